@@ -1,0 +1,1 @@
+//! Criterion benchmarks of seal-flutter live in `benches/*.rs`; this library is empty.

@@ -1,0 +1,148 @@
+//! Property tests over the physical parameter ranges.
+
+use proptest::prelude::*;
+use seal_analytic::kernel::{Column, ModelCoefficients, fill_w_tilde};
+use seal_analytic::*;
+
+fn config() -> ProptestConfig {
+    ProptestConfig { cases: 512, rng_seed: proptest::test_runner::RngSeed::Fixed(0x5ea1_f1), ..ProptestConfig::default() }
+}
+
+fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+    (lo.ln()..hi.ln()).prop_map(f64::exp)
+}
+
+fn models() -> impl Strategy<Value = Model> {
+    prop::sample::select(Model::ALL.to_vec())
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn w_tilde_sign_matches_the_side_of_the_critical_st(
+        model in models(), gamma in 1.01f64..=5.0 / 3.0, omega in log_uniform(1e-3, 1e3),
+        h in 1.0f64..100.0, eh in -3.0f64..3.0, st in log_uniform(1e-2, 1e2),
+    ) {
+        prop_assume!(eh != 0.0);
+        let p = Params::new(omega, st, eh, h, gamma).unwrap();
+        let point = evaluate(model, &p).unwrap();
+        let roots = st_critical_fixed_omega(model, omega, eh, h, gamma).unwrap();
+        let expect_stable = match roots.first() {
+            None => {
+                prop_assert!(eh < 0.0);
+                true
+            }
+            Some(&stc) => {
+                prop_assume!((st / stc - 1.0).abs() > 1e-9);
+                if eh > 0.0 { st > stc } else { st < stc }
+            }
+        };
+        prop_assert_eq!(point.stable, expect_stable, "{:?} roots {:?} point {:?}", p, roots, point);
+    }
+
+    #[test]
+    fn each_implicit_root_is_a_zero_of_the_criterion(
+        model in models(), gamma in 1.01f64..=5.0 / 3.0, k in log_uniform(1e-3, 1e2),
+        h in 1.0f64..100.0, eh in -3.0f64..3.0,
+    ) {
+        let roots = st_critical_fixed_k(model, k, eh, h, gamma).unwrap();
+        for w in roots.windows(2) {
+            prop_assert!(w[0] < w[1]);
+        }
+        for &st in &roots {
+            prop_assert!((ST_SCAN_MIN..=ST_SCAN_MAX).contains(&st));
+            let m = ModelCoefficients::new(model, k * st, h, gamma);
+            let s = 1.0 / st;
+            let scale = m.d0.abs() + (eh * m.a).abs() + m.d1 * s * s;
+            prop_assert!(m.criterion(s, eh).abs() <= 1e-11 * scale, "St {} criterion {}", st, m.criterion(s, eh));
+        }
+    }
+
+    #[test]
+    fn higher_order_tends_to_isothermal_at_low_omega(
+        gamma in 1.01f64..=5.0 / 3.0, h in 1.0f64..100.0, eh in -3.0f64..3.0, st in log_uniform(1e-1, 1e1),
+    ) {
+        // Away from the sign change of the isothermal numerator.
+        let s = 1.0 / st;
+        prop_assume!((gamma - s * s + eh).abs() > 0.05);
+        let omega = 1e-6;
+        let ho = p_hat_c_exact(omega, s, eh, h, gamma);
+        let iso = p_hat_c_isothermal(omega, s, eh, h, gamma);
+        prop_assert!((ho / iso - 1.0).abs() < 1e-5, "ho {} iso {}", ho, iso);
+        prop_assert!((p_hat_s_exact(omega, s, eh, h, gamma) / p_hat_s_isothermal(omega, s, eh, h, gamma) - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn higher_order_pressure_tends_to_cv_at_high_omega(
+        gamma in 1.01f64..=5.0 / 3.0, h in 1.0f64..100.0, eh in -3.0f64..3.0, st in log_uniform(1e-1, 1e1),
+    ) {
+        // The complex amplitude |P̂_HO − P̂_CV|/|P̂_CV| = O(1/Ω̃). The
+        // out-of-phase part alone keeps an O(α∞) difference (the paper: "the
+        // isentropic limit is never recovered").
+        let s = 1.0 / st;
+        prop_assume!((1.0 - s * s).abs() > 0.05);
+        let omega = 1e6;
+        let (hs, hc) = (p_hat_s_exact(omega, s, eh, h, gamma), p_hat_c_exact(omega, s, eh, h, gamma));
+        let (cs, cc) = (p_hat_s_cv(omega, s, eh, h), p_hat_c_cv(omega, s, eh, h));
+        let diff = (hs - cs).hypot(hc - cc);
+        let size = cs.hypot(cc);
+        prop_assert!(diff <= 1e-4 * size, "diff {} size {}", diff, size);
+    }
+
+    #[test]
+    fn map_kernel_equals_the_scalar_closed_forms(
+        model in models(), gamma in 1.01f64..=5.0 / 3.0, omega in log_uniform(1e-3, 1e3),
+        h in 1.0f64..100.0, eh in -3.0f64..3.0, st in log_uniform(1e-2, 1e2),
+    ) {
+        let s = 1.0 / st;
+        let scalar = match model {
+            Model::HigherOrder => p_hat_c_exact(omega, s, eh, h, gamma),
+            Model::Published => p_hat_c_eq29(omega, s, eh, h, gamma),
+            Model::Isentropic => p_hat_c_cv(omega, s, eh, h),
+            Model::Isothermal => p_hat_c_isothermal(omega, s, eh, h, gamma),
+        };
+        let col: Column = ModelCoefficients::new(model, omega, h, gamma).column(s);
+        let mut out = [0.0];
+        fill_w_tilde(&[col], eh, &mut out);
+        let scale = col.cd.abs() + (eh * col.ca).abs();
+        prop_assert!((col.p_hat_c(eh) - scalar).abs() <= 1e-14 * scale.max(scalar.abs()));
+        prop_assert!((out[0] - w_tilde(eh, scalar)).abs() <= 1e-14 * scale.max(scalar.abs()));
+    }
+
+    #[test]
+    fn no_input_gives_nan(
+        model in models(), omega in proptest::num::f64::ANY, st in proptest::num::f64::ANY,
+        eh in proptest::num::f64::ANY, h in proptest::num::f64::ANY, gamma in proptest::num::f64::ANY,
+    ) {
+        if let Ok(p) = Params::new(omega, st, eh, h, gamma) {
+            if let Ok(point) = evaluate(model, &p) {
+                prop_assert!(point.p_hat_c.is_finite() && point.w_tilde.is_finite());
+                prop_assert!(point.p_hat_s.is_none_or(f64::is_finite));
+            }
+        }
+        if let Ok(v) = st_critical_fixed_omega(model, omega, eh, h, gamma) {
+            prop_assert!(v.iter().all(|x| x.is_finite()));
+        }
+    }
+}
+
+#[test]
+fn extreme_valid_inputs_are_finite_or_an_overflow_error() {
+    let values = [1e-300, 1e-150, 1e-8, 1.0, 1e8, 1e150, 1e300];
+    for model in Model::ALL {
+        for &omega in &values {
+            for st in [1e-150, 1e-8, 1.0, 1e8, 1e300, f64::INFINITY] {
+                for eh in [-1e300, -1.0, 0.0, 1e-300, 1.0, 1e300] {
+                    for h in [1.0, 1e8, 1e300] {
+                        let p = Params::new(omega, st, eh, h, 1.4).unwrap();
+                        match evaluate(model, &p) {
+                            Ok(pt) => assert!(pt.p_hat_c.is_finite() && pt.w_tilde.is_finite(), "{model} {p:?}"),
+                            Err(e) => assert!(matches!(e, AnalyticError::Overflow { .. }), "{e:?}"),
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

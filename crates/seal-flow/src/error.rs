@@ -1,0 +1,29 @@
+//! The error type of the steady-flow layer.
+
+use crate::param::ParamError;
+use crate::roots::RootError;
+use thiserror::Error;
+
+/// Why a steady-flow quantity could not be computed.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum FlowError {
+    /// An input is NaN, infinite or outside its physical range (the
+    /// heat-capacity ratio not greater than 1, a non-positive gap, area,
+    /// pressure or temperature, a pressure ratio not greater than 1).
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    /// The exit pressure is not below the supply total pressure, so the seal
+    /// has no forward flow.
+    #[error("pe = {pe} Pa must be below p0 = {p0} Pa (forward flow needs p0/pe > 1)")]
+    NoForwardFlow {
+        /// Supply total pressure, Pa.
+        p0: f64,
+        /// Exit static pressure, Pa.
+        pe: f64,
+    },
+    /// The steady-state root solve failed; this indicates extreme inputs
+    /// (for example γ within 1e-12 of 1) where double precision runs out.
+    #[error("steady-state solve failed: {0}")]
+    Solve(#[from] RootError),
+}

@@ -1,0 +1,128 @@
+//! The quasi-steady orifice function of a fin (Eq. 3, Eq. 5) and its
+//! log-slope, MODEL.md §1.
+
+use crate::error::FlowError;
+use crate::param::{ParamError, check};
+use serde::Serialize;
+
+/// A validated heat-capacity ratio γ and the constants of the orifice
+/// function that depend on it only.
+///
+/// # Examples
+/// ```
+/// let o = seal_flow::Orifice::new(1.4).unwrap();
+/// assert!((o.pi_star() - 1.892929).abs() < 1e-6);
+/// assert!((o.f_e() - 0.684731).abs() < 1e-6);
+/// assert_eq!(o.f(1.0).unwrap(), 0.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Orifice {
+    gamma: f64,
+    pi_star: f64,
+    f_e: f64,
+    /// (γ+1)/(2γ), the exponent of π in front of the square root.
+    e1: f64,
+    /// (γ−1)/γ, the exponent inside the square root.
+    e2: f64,
+    /// 2γ/(γ−1).
+    c: f64,
+}
+
+impl Orifice {
+    /// Builds the orifice function for heat-capacity ratio `gamma`.
+    ///
+    /// # Errors
+    /// [`FlowError::Param`] naming `gamma` when it is NaN, infinite or not
+    /// greater than 1.
+    pub fn new(gamma: f64) -> Result<Self, FlowError> {
+        let gamma = check::greater_than("gamma", gamma, 1.0, "finite and > 1")?;
+        let e1 = (gamma + 1.0) / (2.0 * gamma);
+        let e2 = (gamma - 1.0) / gamma;
+        let half = 0.5 * (gamma + 1.0);
+        let pi_star = half.powf(gamma / (gamma - 1.0));
+        let f_e = gamma.sqrt() * half.powf(-(gamma + 1.0) / (2.0 * (gamma - 1.0)));
+        let c = 2.0 * gamma / (gamma - 1.0);
+        if !(pi_star.is_finite() && f_e.is_finite() && f_e > 0.0 && pi_star > 1.0) {
+            // γ so close to 1 (or so large) that double precision cannot
+            // represent the choking point.
+            return Err(ParamError { name: "gamma", value: gamma, range: "finite and > 1 (between 1 + 1e-9 and 1e6 in practice)" }.into());
+        }
+        Ok(Self { gamma, pi_star, f_e, e1, e2, c })
+    }
+
+    /// The heat-capacity ratio γ.
+    #[inline]
+    pub fn gamma(&self) -> f64 {
+        self.gamma
+    }
+
+    /// The choking pressure ratio π* = ((γ+1)/2)^(γ/(γ−1)) (1.8929 for γ = 1.4).
+    #[inline]
+    pub fn pi_star(&self) -> f64 {
+        self.pi_star
+    }
+
+    /// The choked value f_e = √γ ((γ+1)/2)^(−(γ+1)/(2(γ−1))) (Eq. 5; 0.684731 for γ = 1.4).
+    #[inline]
+    pub fn f_e(&self) -> f64 {
+        self.f_e
+    }
+
+    /// Whether a fin with upstream-total to downstream-static ratio `pi` is
+    /// choked (π ≥ π*).
+    #[inline]
+    pub fn is_choked(&self, pi: f64) -> bool {
+        pi >= self.pi_star
+    }
+
+    /// f(π, γ) for π ≥ 1 without validation (Eq. 3, capped at f_e when choked).
+    #[inline]
+    pub(crate) fn f_raw(&self, pi: f64) -> f64 {
+        if pi >= self.pi_star {
+            self.f_e
+        } else {
+            let x = pi.powf(self.e2);
+            pi.powf(-self.e1) * (self.c * (x - 1.0)).max(0.0).sqrt()
+        }
+    }
+
+    /// g(π) for π > 1 without validation.
+    #[inline]
+    pub(crate) fn g_raw(&self, pi: f64) -> f64 {
+        if pi >= self.pi_star {
+            0.0
+        } else {
+            let x = pi.powf(self.e2);
+            -self.e1 + 0.5 * self.e2 * x / (x - 1.0)
+        }
+    }
+
+    /// The non-dimensional mass flow f(π, γ) = ṁ √(R_g T0) / (P_up A) of a fin
+    /// (Eq. 3), equal to f_e (Eq. 5) when choked (π ≥ π*). Dimensionless.
+    ///
+    /// # Errors
+    /// [`FlowError::Param`] naming `pi` when π is NaN, infinite or below 1
+    /// (reverse flow is outside the model).
+    pub fn f(&self, pi: f64) -> Result<f64, FlowError> {
+        let pi = check::at_least("pi", pi, 1.0, "finite and >= 1")?;
+        Ok(self.f_raw(pi))
+    }
+
+    /// The log-slope g(π) = d ln f / d ln π = −(γ+1)/(2γ) + (γ−1)/(2γ) · x/(x−1),
+    /// x = π^((γ−1)/γ), for 1 < π < π*; zero when choked. g(π*) = 0 from both
+    /// sides, and g → ∞ as π → 1. Dimensionless.
+    ///
+    /// # Errors
+    /// [`FlowError::Param`] naming `pi` when π is NaN, infinite or not above 1
+    /// (g is infinite at π = 1).
+    pub fn g(&self, pi: f64) -> Result<f64, FlowError> {
+        let pi = check::greater_than("pi", pi, 1.0, "finite and > 1")?;
+        let g = self.g_raw(pi);
+        if g.is_finite() {
+            Ok(g)
+        } else {
+            // π so close to 1 that x − 1 rounds to zero.
+            Err(ParamError { name: "pi", value: pi, range: "finite and > 1 (far enough from 1 that g is finite)" }.into())
+        }
+    }
+}

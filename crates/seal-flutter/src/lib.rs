@@ -1,0 +1,2 @@
+//! Placeholder.
+pub use seal_flow as flow;
