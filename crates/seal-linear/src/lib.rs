@@ -1,1 +1,55 @@
-//! Placeholder.
+//! # seal-linear: the harmonic system, solved numerically
+//!
+//! The numeric layer of seal-flutter. It assembles the linearised mass
+//! (Eq. 18), energy (Eq. 13) and circumferential momentum (Eq. 21)
+//! equations of the inter-fin cavity for a travelling wave
+//! θ = Δθ sin(τ + z̃) as a 3×3 complex system in the pressure, density and
+//! velocity amplitudes (MODEL.md §3) and solves it directly:
+//!
+//! ```text
+//! [ h′        iγΩ          iΩσ ] [P ]   [ F_a − iγΩ F_v ]
+//! [ 1 + iΩ   −(1 + iγΩ)     0  ] [Rh] = [ 0             ]
+//! [ σ         0             1  ] [V ]   [ 0             ]
+//! ```
+//!
+//! Row 2 is the barotropy ([`Barotropy`]: higher-order, isentropic or
+//! isothermal). [`Options`] switch on the first-order effects the paper
+//! leaves out (exit temperature, MODEL.md §3; through-flow momentum, §7);
+//! both are off by default, so the default reproduces the paper.
+//!
+//! | item | what |
+//! |---|---|
+//! | [`SystemParams::assemble`] | A and b of MODEL.md §3, per unit Δθ |
+//! | [`solve_faer`] | faer partial-pivot LU (`Mat<c64>`), residual checked |
+//! | [`FaerWorkspace`] | the same with reused storage |
+//! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>` LU, allocation-free |
+//! | [`Seal`], [`Mode`] | SI geometry, operating point and mode → Ω, St, k, F_a, F_v, ẽh′, ε, W in joules (Eq. 32–33), ζ |
+//!
+//! The solve is the reference the closed forms of `seal-analytic` are
+//! checked against (to 1e-12 relative, in `seal-compare` and this crate's
+//! tests), and it covers what has no closed form: unequal gaps with F_a = 0,
+//! the options, any barotropy. Every solve is checked by its normwise
+//! relative residual ([`RESIDUAL_TOL`]); a singular or non-finite system is
+//! an error ([`LinearError::Singular`]), never NaN.
+//!
+//! Work per cycle (MODEL.md §5): W = π S r p_c Δθ² Im(P), S = 2πRL; W > 0 is
+//! unstable. With equal gaps this is Eq. 33, W = π p_c δ² S L W̃/(|r| H h′).
+//!
+//! ```
+//! use seal_linear::{Barotropy, Options, SystemParams, solve_faer, solve_nalgebra};
+//! let p = SystemParams::from_hat(10.0, 0.5, -0.75, 2.5, 1.4, Barotropy::HigherOrder, Options::default()).unwrap();
+//! let (a, b) = (solve_faer(&p).unwrap(), solve_nalgebra(&p).unwrap());
+//! assert!((a.p - b.p).norm() < 1e-13 * a.p.norm());
+//! assert!(a.residual < 1e-15);
+//! ```
+
+mod error;
+mod seal;
+mod system;
+
+pub use error::LinearError;
+pub use faer::c64;
+pub use seal::{Groups, Mode, ModeResult, Seal, SealGeometry};
+pub use system::{
+    Barotropy, FaerWorkspace, Options, RESIDUAL_TOL, Response, SystemParams, solve_faer, solve_nalgebra,
+};
