@@ -5,7 +5,11 @@ use seal_analytic::kernel::{Column, ModelCoefficients, fill_w_tilde};
 use seal_analytic::*;
 
 fn config() -> ProptestConfig {
-    ProptestConfig { cases: 512, rng_seed: proptest::test_runner::RngSeed::Fixed(0x5ea1_f1), ..ProptestConfig::default() }
+    ProptestConfig {
+        cases: 512,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x5ea1_f1),
+        ..ProptestConfig::default()
+    }
 }
 
 fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {

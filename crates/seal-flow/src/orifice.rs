@@ -45,9 +45,21 @@ impl Orifice {
         if !(pi_star.is_finite() && f_e.is_finite() && f_e > 0.0 && pi_star > 1.0) {
             // γ so close to 1 (or so large) that double precision cannot
             // represent the choking point.
-            return Err(ParamError { name: "gamma", value: gamma, range: "finite and > 1 (between 1 + 1e-9 and 1e6 in practice)" }.into());
+            return Err(ParamError {
+                name: "gamma",
+                value: gamma,
+                range: "finite and > 1 (between 1 + 1e-9 and 1e6 in practice)",
+            }
+            .into());
         }
-        Ok(Self { gamma, pi_star, f_e, e1, e2, c })
+        Ok(Self {
+            gamma,
+            pi_star,
+            f_e,
+            e1,
+            e2,
+            c,
+        })
     }
 
     /// The heat-capacity ratio γ.
@@ -122,7 +134,12 @@ impl Orifice {
             Ok(g)
         } else {
             // π so close to 1 that x − 1 rounds to zero.
-            Err(ParamError { name: "pi", value: pi, range: "finite and > 1 (far enough from 1 that g is finite)" }.into())
+            Err(ParamError {
+                name: "pi",
+                value: pi,
+                range: "finite and > 1 (far enough from 1 that g is finite)",
+            }
+            .into())
         }
     }
 }

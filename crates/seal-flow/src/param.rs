@@ -20,7 +20,22 @@ pub struct ParamError {
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = {} is out of range: must be {}", self.name, self.value, self.range)
+        write!(
+            f,
+            "{} = {} is out of range: must be {}",
+            self.name,
+            show(self.value),
+            self.range
+        )
+    }
+}
+
+/// A value as a message shows it: NaN is spelled out, never printed as `NaN`.
+pub fn show(value: f64) -> String {
+    if value.is_nan() {
+        "not-a-number".to_owned()
+    } else {
+        value.to_string()
     }
 }
 
@@ -38,7 +53,11 @@ pub mod check {
         if value.is_finite() && value > 0.0 {
             Ok(value)
         } else {
-            Err(ParamError { name, value, range: "finite and > 0" })
+            Err(ParamError {
+                name,
+                value,
+                range: "finite and > 0",
+            })
         }
     }
 
@@ -50,7 +69,11 @@ pub mod check {
         if value.is_finite() && value >= 0.0 {
             Ok(value)
         } else {
-            Err(ParamError { name, value, range: "finite and >= 0" })
+            Err(ParamError {
+                name,
+                value,
+                range: "finite and >= 0",
+            })
         }
     }
 
@@ -62,7 +85,11 @@ pub mod check {
         if value.is_finite() {
             Ok(value)
         } else {
-            Err(ParamError { name, value, range: "finite" })
+            Err(ParamError {
+                name,
+                value,
+                range: "finite",
+            })
         }
     }
 
@@ -71,12 +98,7 @@ pub mod check {
     ///
     /// # Errors
     /// [`ParamError`] naming `name` when the condition fails.
-    pub fn greater_than(
-        name: &'static str,
-        value: f64,
-        bound: f64,
-        range: &'static str,
-    ) -> Result<f64, ParamError> {
+    pub fn greater_than(name: &'static str, value: f64, bound: f64, range: &'static str) -> Result<f64, ParamError> {
         if value.is_finite() && value > bound {
             Ok(value)
         } else {
@@ -88,12 +110,7 @@ pub mod check {
     ///
     /// # Errors
     /// [`ParamError`] naming `name` when the condition fails.
-    pub fn at_least(
-        name: &'static str,
-        value: f64,
-        bound: f64,
-        range: &'static str,
-    ) -> Result<f64, ParamError> {
+    pub fn at_least(name: &'static str, value: f64, bound: f64, range: &'static str) -> Result<f64, ParamError> {
         if value.is_finite() && value >= bound {
             Ok(value)
         } else {

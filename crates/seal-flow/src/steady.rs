@@ -203,13 +203,7 @@ pub struct SteadySeal {
 /// let s = steady_seal(&gas, &op, 1e-4, 1e-4, 0.2).unwrap();
 /// assert!((s.p_c - 2e5 / 1.230366).abs() < 1.0);
 /// ```
-pub fn steady_seal(
-    gas: &Gas,
-    op: &OperatingPoint,
-    h1: f64,
-    h2: f64,
-    radius: f64,
-) -> Result<SteadySeal, FlowError> {
+pub fn steady_seal(gas: &Gas, op: &OperatingPoint, h1: f64, h2: f64, radius: f64) -> Result<SteadySeal, FlowError> {
     let h1 = check::positive("gap_inlet", h1)?;
     let h2 = check::positive("gap_exit", h2)?;
     let radius = check::positive("radius", radius)?;

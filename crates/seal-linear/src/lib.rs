@@ -50,6 +50,4 @@ mod system;
 pub use error::LinearError;
 pub use faer::c64;
 pub use seal::{Groups, Mode, ModeResult, Seal, SealGeometry};
-pub use system::{
-    Barotropy, FaerWorkspace, Options, RESIDUAL_TOL, Response, SystemParams, solve_faer, solve_nalgebra,
-};
+pub use system::{Barotropy, FaerWorkspace, Options, RESIDUAL_TOL, Response, SystemParams, solve_faer, solve_nalgebra};

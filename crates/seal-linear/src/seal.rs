@@ -176,7 +176,12 @@ impl Seal {
     /// [`LinearError::Flow`] from the steady state (for example p_e ≥ P0).
     pub fn new(gas: Gas, operating: OperatingPoint, geometry: SealGeometry) -> Result<Self, LinearError> {
         let steady = steady_seal(&gas, &operating, geometry.gap_inlet, geometry.gap_exit, geometry.radius)?;
-        Ok(Self { gas, operating, geometry, steady })
+        Ok(Self {
+            gas,
+            operating,
+            geometry,
+            steady,
+        })
     }
 
     /// The non-dimensional groups of `mode` (MODEL.md §2).
@@ -209,7 +214,16 @@ impl Seal {
     /// [`LinearError::Param`] if a group is not finite (extreme inputs).
     pub fn system(&self, mode: &Mode, barotropy: Barotropy, options: Options) -> Result<SystemParams, LinearError> {
         let gr = self.groups(mode);
-        SystemParams::new(gr.omega, gr.sigma, self.gas.gamma(), self.steady.state.h_prime, gr.f_a, gr.f_v, barotropy, options)
+        SystemParams::new(
+            gr.omega,
+            gr.sigma,
+            self.gas.gamma(),
+            self.steady.state.h_prime,
+            gr.f_a,
+            gr.f_v,
+            barotropy,
+            options,
+        )
     }
 
     /// Evaluates `mode`: groups, response, work per cycle and verdict.
@@ -233,8 +247,20 @@ impl Seal {
         let p_hat_c = (groups.f_a != 0.0).then(|| response.p.im * h / groups.f_a);
         let w_tilde = p_hat_c.zip(groups.eh).map(|(p, e)| seal_w_tilde(e, p));
         let w = mode.omega();
-        let damping_ratio = mode.modal_inertia.map(|i| -work / (2.0 * PI * i * w * w * dtheta * dtheta));
-        ModeResult { mode: *mode, barotropy, groups, response, p_hat_c, w_tilde, work_per_cycle: work, stable: work < 0.0, damping_ratio }
+        let damping_ratio = mode
+            .modal_inertia
+            .map(|i| -work / (2.0 * PI * i * w * w * dtheta * dtheta));
+        ModeResult {
+            mode: *mode,
+            barotropy,
+            groups,
+            response,
+            p_hat_c,
+            w_tilde,
+            work_per_cycle: work,
+            stable: work < 0.0,
+            damping_ratio,
+        }
     }
 }
 
@@ -252,6 +278,11 @@ fn finite_result(r: ModeResult) -> Result<ModeResult, LinearError> {
     if ok {
         Ok(r)
     } else {
-        Err(ParamError { name: "case", value: r.work_per_cycle, range: "inputs whose work per cycle is representable in double precision" }.into())
+        Err(ParamError {
+            name: "case",
+            value: r.work_per_cycle,
+            range: "inputs whose work per cycle is representable in double precision",
+        }
+        .into())
     }
 }

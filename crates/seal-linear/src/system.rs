@@ -156,7 +156,11 @@ impl SystemParams {
         };
         // Row 3: circumferential momentum (Eq. 21), with the optional
         // through-flow momentum exchange −(St/(γΩ)) ṽ.
-        let v_coef = if self.options.throughflow_momentum { c(1.0, -1.0 / (g * o)) } else { c(1.0, 0.0) };
+        let v_coef = if self.options.throughflow_momentum {
+            c(1.0, -1.0 / (g * o))
+        } else {
+            c(1.0, 0.0)
+        };
         let row3 = [c(s, 0.0), c(0.0, 0.0), v_coef];
         let b = [c(self.f_a, -g * o * self.f_v), c(0.0, 0.0), c(0.0, 0.0)];
         ([row1, row2, row3], b)
@@ -186,7 +190,9 @@ impl Response {
 }
 
 fn inf_norm_mat(a: &[[c64; 3]; 3]) -> f64 {
-    a.iter().map(|r| r.iter().map(|z| z.norm()).sum::<f64>()).fold(0.0, f64::max)
+    a.iter()
+        .map(|r| r.iter().map(|z| z.norm()).sum::<f64>())
+        .fold(0.0, f64::max)
 }
 
 fn inf_norm(x: &[c64; 3]) -> f64 {
@@ -197,7 +203,9 @@ fn inf_norm(x: &[c64; 3]) -> f64 {
 /// below [`RESIDUAL_TOL`].
 fn checked(a: &[[c64; 3]; 3], b: &[c64; 3], x: [c64; 3]) -> Result<Response, LinearError> {
     if !x.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
-        return Err(LinearError::Singular { residual: f64::INFINITY });
+        return Err(LinearError::Singular {
+            residual: f64::INFINITY,
+        });
     }
     let mut r = [c64::new(0.0, 0.0); 3];
     for i in 0..3 {
@@ -208,7 +216,12 @@ fn checked(a: &[[c64; 3]; 3], b: &[c64; 3], x: [c64; 3]) -> Result<Response, Lin
     if !(residual <= RESIDUAL_TOL) {
         return Err(LinearError::Singular { residual });
     }
-    Ok(Response { p: x[0], rh: x[1], v: x[2], residual })
+    Ok(Response {
+        p: x[0],
+        rh: x[1],
+        v: x[2],
+        residual,
+    })
 }
 
 /// Solves the system with faer's partial-pivot LU on a freshly allocated
@@ -288,12 +301,26 @@ impl FaerWorkspace {
         }
         let par = faer::Par::Seq;
         let stack = MemStack::new(&mut self.stack);
-        let (_, perm) =
-            factor::lu_in_place(self.lu.as_mut(), &mut self.perm_fwd, &mut self.perm_bwd, par, stack, Default::default());
+        let (_, perm) = factor::lu_in_place(
+            self.lu.as_mut(),
+            &mut self.perm_fwd,
+            &mut self.perm_bwd,
+            par,
+            stack,
+            Default::default(),
+        );
         let _ = perm;
         let perm = PermRef::new_checked(&self.perm_fwd, &self.perm_bwd, 3);
         let stack = MemStack::new(&mut self.stack);
-        solve::solve_in_place_with_conj(self.lu.as_ref(), self.lu.as_ref(), perm, Conj::No, self.rhs.as_mut(), par, stack);
+        solve::solve_in_place_with_conj(
+            self.lu.as_ref(),
+            self.lu.as_ref(),
+            perm,
+            Conj::No,
+            self.rhs.as_mut(),
+            par,
+            stack,
+        );
         checked(&a, &b, [self.rhs[(0, 0)], self.rhs[(1, 0)], self.rhs[(2, 0)]])
     }
 }
@@ -307,6 +334,8 @@ pub fn solve_nalgebra(params: &SystemParams) -> Result<Response, LinearError> {
     let (a, b) = params.assemble();
     let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
     let v = nalgebra::Vector3::new(b[0], b[1], b[2]);
-    let x = m.lu().solve(&v).ok_or(LinearError::Singular { residual: f64::INFINITY })?;
+    let x = m.lu().solve(&v).ok_or(LinearError::Singular {
+        residual: f64::INFINITY,
+    })?;
     checked(&a, &b, [x[0], x[1], x[2]])
 }

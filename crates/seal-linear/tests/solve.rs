@@ -25,7 +25,11 @@ fn condition(p: &SystemParams) -> f64 {
     let (a, _) = p.assemble();
     let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
     let inv = m.try_inverse().unwrap();
-    let norm = |m: &nalgebra::Matrix3<C>| (0..3).map(|i| (0..3).map(|j| m[(i, j)].norm()).sum::<f64>()).fold(0.0, f64::max);
+    let norm = |m: &nalgebra::Matrix3<C>| {
+        (0..3)
+            .map(|i| (0..3).map(|j| m[(i, j)].norm()).sum::<f64>())
+            .fold(0.0, f64::max)
+    };
     norm(&m) * norm(&inv)
 }
 
@@ -45,7 +49,10 @@ fn closed_form(b: Barotropy, o: f64, s: f64, e: f64, h: f64, g: f64) -> (f64, f6
     match b {
         Barotropy::HigherOrder => (an::p_hat_s_exact(o, s, e, h, g), an::p_hat_c_exact(o, s, e, h, g)),
         Barotropy::Isentropic => (an::p_hat_s_cv(o, s, e, h), an::p_hat_c_cv(o, s, e, h)),
-        Barotropy::Isothermal => (an::p_hat_s_isothermal(o, s, e, h, g), an::p_hat_c_isothermal(o, s, e, h, g)),
+        Barotropy::Isothermal => (
+            an::p_hat_s_isothermal(o, s, e, h, g),
+            an::p_hat_c_isothermal(o, s, e, h, g),
+        ),
     }
 }
 
@@ -127,7 +134,11 @@ fn zero_nd_has_no_velocity_and_matches_the_printed_zero_nd_forms() {
     let x = solve_faer(&p).unwrap();
     assert_eq!(x.v.norm(), 0.0);
     // Eq. 29 as printed is exact at σ = 0.
-    assert_relative_eq!(x.p_hat(&p).unwrap().im, an::p_hat_c_eq29(1.4, 0.0, -0.5, 2.5, 1.4), max_relative = 1e-13);
+    assert_relative_eq!(
+        x.p_hat(&p).unwrap().im,
+        an::p_hat_c_eq29(1.4, 0.0, -0.5, 2.5, 1.4),
+        max_relative = 1e-13
+    );
 }
 
 #[test]
@@ -140,7 +151,11 @@ fn extreme_omega_and_sigma_solve_cleanly() {
                 let (ps, pc) = closed_form(b, omega, sigma, 0.3, 2.5, 1.4);
                 let ph = x.p_hat(&p).unwrap();
                 let err = (ph - C::new(ps, pc)).norm() * p.epsilon().unwrap();
-                assert!(err <= allowed(CLOSED_FORM_RTOL, &p, &x), "Ω {omega} σ {sigma} {b:?} κ {}", condition(&p));
+                assert!(
+                    err <= allowed(CLOSED_FORM_RTOL, &p, &x),
+                    "Ω {omega} σ {sigma} {b:?} κ {}",
+                    condition(&p)
+                );
             }
         }
     }
@@ -159,9 +174,29 @@ fn the_tilde_form_is_well_defined_at_zero_gap_forcing() {
 fn invalid_system_inputs_are_named() {
     let e = SystemParams::new(0.0, 0.0, 1.4, 2.5, 1.0, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
     assert!(matches!(e, LinearError::Param(ref p) if p.name == "omega"), "{e:?}");
-    let e = SystemParams::new(1.0, -1.0, 1.4, 2.5, 1.0, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
+    let e = SystemParams::new(
+        1.0,
+        -1.0,
+        1.4,
+        2.5,
+        1.0,
+        1.0,
+        Barotropy::HigherOrder,
+        Options::default(),
+    )
+    .unwrap_err();
     assert!(matches!(e, LinearError::Param(ref p) if p.name == "sigma"), "{e:?}");
-    let e = SystemParams::new(1.0, 0.0, 1.4, 2.5, f64::NAN, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
+    let e = SystemParams::new(
+        1.0,
+        0.0,
+        1.4,
+        2.5,
+        f64::NAN,
+        1.0,
+        Barotropy::HigherOrder,
+        Options::default(),
+    )
+    .unwrap_err();
     assert!(matches!(e, LinearError::Param(ref p) if p.name == "f_a"), "{e:?}");
 }
 
@@ -183,7 +218,9 @@ fn dimensional_work_matches_eq_33_for_equal_gaps() {
     for (r_over_l, nd) in [(0.5, 0), (0.5, 4), (-4.0, 6), (2.0, 1)] {
         let r = r_over_l * l;
         let mode = Mode::new(2000.0, nd, r, 1e-3, Some(0.01)).unwrap();
-        let res = seal.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap();
+        let res = seal
+            .evaluate(&mode, Barotropy::HigherOrder, Options::default())
+            .unwrap();
         let gr = res.groups;
         // Equal gaps: F_a = L/H, ẽh′ = γ h′ r H/(sL).
         assert_relative_eq!(gr.f_a, l / h, max_relative = 1e-14);
@@ -191,7 +228,11 @@ fn dimensional_work_matches_eq_33_for_equal_gaps() {
         let wt = res.w_tilde.unwrap();
         // The closed form gives the same W̃.
         let st = gr.st.unwrap_or(f64::INFINITY);
-        let pt = an::evaluate(an::Model::HigherOrder, &an::Params::new(gr.omega, st, gr.eh.unwrap(), hp, 1.4).unwrap()).unwrap();
+        let pt = an::evaluate(
+            an::Model::HigherOrder,
+            &an::Params::new(gr.omega, st, gr.eh.unwrap(), hp, 1.4).unwrap(),
+        )
+        .unwrap();
         assert_relative_eq!(wt, pt.w_tilde, max_relative = 1e-10);
         // Eq. 33: W = π p_c δ² S L W̃/(|r| H h′), δ = rΔθ.
         let delta = r * 1e-3;
@@ -200,7 +241,11 @@ fn dimensional_work_matches_eq_33_for_equal_gaps() {
         assert_eq!(res.stable, wt < 0.0);
         // ζ = −W/(2π I ω² Δθ²).
         let w = 2.0 * std::f64::consts::PI * 2000.0;
-        assert_relative_eq!(res.damping_ratio.unwrap(), -res.work_per_cycle / (2.0 * std::f64::consts::PI * 0.01 * w * w * 1e-6), max_relative = 1e-14);
+        assert_relative_eq!(
+            res.damping_ratio.unwrap(),
+            -res.work_per_cycle / (2.0 * std::f64::consts::PI * 0.01 * w * w * 1e-6),
+            max_relative = 1e-14
+        );
     }
 }
 
@@ -218,7 +263,11 @@ fn fig10_seal_groups_by_hand() {
     let omega = w * st.rho_c * g.height * g.pitch / (1.4 * st.m_dot_per_length);
     assert_relative_eq!(gr.omega, omega, max_relative = 1e-14);
     // Ω = ω p_c V_s/(ṁ a_c²) is the same number (Eq. 14).
-    assert_relative_eq!(gr.omega, w * st.p_c * g.height * g.pitch / (st.m_dot_per_length * st.a_c * st.a_c), max_relative = 1e-12);
+    assert_relative_eq!(
+        gr.omega,
+        w * st.p_c * g.height * g.pitch / (st.m_dot_per_length * st.a_c * st.a_c),
+        max_relative = 1e-12
+    );
     assert_relative_eq!(gr.st.unwrap(), w * 0.3 / (5.0 * st.a_c), max_relative = 1e-14);
     assert_relative_eq!(gr.k, gr.omega / gr.st.unwrap(), max_relative = 1e-12);
 }
@@ -234,7 +283,13 @@ fn unequal_gaps_flip_the_torsion_centre_sign_on_the_low_pressure_side() {
     assert!(near.eh.unwrap() > 0.0);
     // The work still follows W = π S r p_c Δθ² Im(P), and W̃ has W's sign.
     for r_over_l in [0.5, 7.0, -3.0] {
-        let res = seal.evaluate(&Mode::new(2000.0, 3, r_over_l * l, 1e-3, None).unwrap(), Barotropy::HigherOrder, Options::default()).unwrap();
+        let res = seal
+            .evaluate(
+                &Mode::new(2000.0, 3, r_over_l * l, 1e-3, None).unwrap(),
+                Barotropy::HigherOrder,
+                Options::default(),
+            )
+            .unwrap();
         assert_eq!(res.w_tilde.unwrap() > 0.0, res.work_per_cycle > 0.0, "r/L {r_over_l}");
     }
     // F_a = 0 exactly between: ẽh′ undefined, W still defined.
@@ -250,9 +305,18 @@ fn invalid_mode_and_geometry_are_named() {
         other => panic!("{other:?}"),
     };
     assert_eq!(name(SealGeometry::new(0.3, 0.0, 1.0, 1.0, 1.0).unwrap_err()), "pitch");
-    assert_eq!(name(SealGeometry::new(0.3, 1.0, 1.0, -1.0, 1.0).unwrap_err()), "gap_inlet");
+    assert_eq!(
+        name(SealGeometry::new(0.3, 1.0, 1.0, -1.0, 1.0).unwrap_err()),
+        "gap_inlet"
+    );
     assert_eq!(name(Mode::new(0.0, 1, 0.0, 1e-3, None).unwrap_err()), "frequency");
-    assert_eq!(name(Mode::new(10.0, 1, f64::NAN, 1e-3, None).unwrap_err()), "torsion_centre");
+    assert_eq!(
+        name(Mode::new(10.0, 1, f64::NAN, 1e-3, None).unwrap_err()),
+        "torsion_centre"
+    );
     assert_eq!(name(Mode::new(10.0, 1, 0.0, 0.0, None).unwrap_err()), "amplitude");
-    assert_eq!(name(Mode::new(10.0, 1, 0.0, 1e-3, Some(-1.0)).unwrap_err()), "modal_inertia");
+    assert_eq!(
+        name(Mode::new(10.0, 1, 0.0, 1e-3, Some(-1.0)).unwrap_err()),
+        "modal_inertia"
+    );
 }

@@ -1,0 +1,696 @@
+//! The `seal-flutter` command line (clap). Every failure is one line on
+//! stderr naming the argument and its valid range, exit code 2, nothing on
+//! stdout.
+
+use crate::case::Case;
+use crate::error::{UserError, flag, param_message};
+use crate::map::{DimAxis, DimMap, Frequency, MAX_N, NdMap, parse_range};
+use crate::plot::{HeatMap, heat_map};
+use crate::run;
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use seal_analytic::{AnalyticError, Model, Params};
+use seal_flow::{FlowError, Orifice, two_fin};
+use seal_linear::{Barotropy, LinearError, Options, SystemParams, solve_faer};
+use serde_json::json;
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+
+/// Labyrinth-seal flutter: work per cycle, stability per nodal diameter and
+/// stability maps of two-fin straight seals (the higher-order model, the
+/// Corral-Vega model and the isothermal limit). SI units throughout.
+/// Without a subcommand: `run` on the embedded default case.
+#[derive(Debug, Parser)]
+#[command(name = "seal-flutter", version, about, long_about = None)]
+pub struct Cli {
+    /// The command; `run` on the embedded default case when omitted.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Steady flow of a two-fin seal: pi_s, pi_c, h', choking (MODEL.md section 1).
+    Flow(FlowArgs),
+    /// One non-dimensional point: p^_s, p^_c, W~ and the verdict.
+    Point(PointArgs),
+    /// Stability limits: the critical St (Omega or k fixed) or the ND = 0 critical e h'.
+    Critical(CriticalArgs),
+    /// A seal from a case file (TOML or JSON): steady state, groups and verdict per ND.
+    Run(RunArgs),
+    /// A stability map streamed to CSV (non-dimensional, or over a case with --case).
+    Map(MapArgs),
+}
+
+/// `flow`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct FlowArgs {
+    /// Total pressure ratio P0/pe (> 1).
+    #[arg(long = "pi-t", value_name = "X")]
+    pub pi_t: f64,
+    /// Heat-capacity ratio (> 1).
+    #[arg(long, default_value_t = 1.4)]
+    pub gamma: f64,
+    /// Effective gap ratio A2/A1 (exit/inlet, > 0).
+    #[arg(long = "area-ratio", default_value_t = 1.0)]
+    pub area_ratio: f64,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The closed-form or barotropic model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// Higher-order model, exact.
+    Ho,
+    /// Eq. 29 as printed in the paper.
+    Published,
+    /// Isentropic Corral-Vega model.
+    Cv,
+    /// Isothermal limit.
+    Isothermal,
+}
+
+impl From<ModelArg> for Model {
+    fn from(m: ModelArg) -> Self {
+        match m {
+            ModelArg::Ho => Model::HigherOrder,
+            ModelArg::Published => Model::Published,
+            ModelArg::Cv => Model::Isentropic,
+            ModelArg::Isothermal => Model::Isothermal,
+        }
+    }
+}
+
+/// Which solver evaluates a point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SolverArg {
+    /// The closed forms (seal-analytic).
+    Analytic,
+    /// The 3x3 system solved with faer (seal-linear).
+    Linear,
+}
+
+/// `point`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct PointArgs {
+    /// Omega, the discharge time times omega (> 0).
+    #[arg(long, value_name = "W")]
+    pub omega: f64,
+    /// Strouhal number St (> 0), or inf for ND = 0.
+    #[arg(long, value_name = "S")]
+    pub st: f64,
+    /// Non-dimensional torsion centre e h' (finite).
+    #[arg(long, value_name = "E", allow_hyphen_values = true)]
+    pub eh: f64,
+    /// h' (>= 1).
+    #[arg(long = "h-prime", value_name = "H")]
+    pub h_prime: f64,
+    /// Heat-capacity ratio (> 1).
+    #[arg(long, default_value_t = 1.4)]
+    pub gamma: f64,
+    /// Model.
+    #[arg(long, value_enum, default_value_t = ModelArg::Ho)]
+    pub model: ModelArg,
+    /// Solver.
+    #[arg(long, value_enum, default_value_t = SolverArg::Analytic)]
+    pub solver: SolverArg,
+    /// Exit-temperature coupling (linear solver only).
+    #[arg(long = "exit-temperature")]
+    pub exit_temperature: bool,
+    /// Through-flow momentum exchange (linear solver only).
+    #[arg(long = "throughflow-momentum")]
+    pub throughflow_momentum: bool,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `critical`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct CriticalArgs {
+    /// Non-dimensional torsion centre e h' (not with --zero-nd).
+    #[arg(
+        long,
+        value_name = "E",
+        allow_hyphen_values = true,
+        required_unless_present = "zero_nd",
+        conflicts_with = "zero_nd"
+    )]
+    pub eh: Option<f64>,
+    /// h' (>= 1).
+    #[arg(long = "h-prime", value_name = "H")]
+    pub h_prime: f64,
+    /// Omega fixed (explicit critical St).
+    #[arg(long, value_name = "W", conflicts_with = "k")]
+    pub omega: Option<f64>,
+    /// k = Omega/St fixed (implicit, Eq. 37; every root in St 1e-3..1e3).
+    #[arg(long, value_name = "K")]
+    pub k: Option<f64>,
+    /// The ND = 0 critical e h' at --omega instead.
+    #[arg(long = "zero-nd")]
+    pub zero_nd: bool,
+    /// Heat-capacity ratio (> 1).
+    #[arg(long, default_value_t = 1.4)]
+    pub gamma: f64,
+    /// Model.
+    #[arg(long, value_enum, default_value_t = ModelArg::Ho)]
+    pub model: ModelArg,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `run`.
+#[derive(Debug, Args, Default)]
+pub struct RunArgs {
+    /// Case file (TOML, or JSON by extension); the embedded default when omitted.
+    pub case: Option<PathBuf>,
+    /// Print one JSON document.
+    #[arg(long, conflicts_with = "csv")]
+    pub json: bool,
+    /// Print the per-ND table as CSV.
+    #[arg(long)]
+    pub csv: bool,
+}
+
+/// `map`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct MapArgs {
+    /// Dimensional map over this case file (torsion centre r/L x frequency or x ND).
+    #[arg(long, value_name = "CASE")]
+    pub case: Option<PathBuf>,
+    /// Omega fixed (non-dimensional map).
+    #[arg(long, value_name = "W", conflicts_with_all = ["k", "case"])]
+    pub omega: Option<f64>,
+    /// k = Omega/St fixed (non-dimensional map).
+    #[arg(long, value_name = "K", conflicts_with = "case")]
+    pub k: Option<f64>,
+    /// h' (>= 1; non-dimensional map).
+    #[arg(long = "h-prime", value_name = "H", conflicts_with = "case")]
+    pub h_prime: Option<f64>,
+    /// Heat-capacity ratio (> 1; non-dimensional map).
+    #[arg(long, default_value_t = 1.4)]
+    pub gamma: f64,
+    /// Model (non-dimensional map).
+    #[arg(long, value_enum, default_value_t = ModelArg::Ho)]
+    pub model: ModelArg,
+    /// e h' range A:B, linearly spaced.
+    #[arg(long = "eh-range", value_name = "A:B", allow_hyphen_values = true)]
+    pub eh_range: Option<String>,
+    /// St range C:D (> 0), log-spaced.
+    #[arg(long = "st-range", value_name = "C:D")]
+    pub st_range: Option<String>,
+    /// r/L range A:B (dimensional map), linearly spaced.
+    #[arg(long = "r-range", value_name = "A:B", allow_hyphen_values = true)]
+    pub r_range: Option<String>,
+    /// Frequency range C:D in Hz (dimensional map), log-spaced.
+    #[arg(long = "frequency-range", value_name = "C:D", conflicts_with = "nd_range")]
+    pub frequency_range: Option<String>,
+    /// Nodal-diameter range A:B (dimensional map), every integer.
+    #[arg(long = "nd-range", value_name = "A:B")]
+    pub nd_range: Option<String>,
+    /// Points per axis (2..=100000).
+    #[arg(long, default_value_t = 200)]
+    pub n: usize,
+    /// Output CSV file.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: PathBuf,
+    /// Also write an SVG heat map (non-dimensional map).
+    #[arg(long, value_name = "FILE.svg")]
+    pub svg: Option<PathBuf>,
+}
+
+/// Parses the arguments; on a usage error returns its first line only.
+///
+/// # Errors
+/// A [`UserError`] (usage), or `Ok(None)` after printing help or version.
+pub fn parse<I, T>(args: I) -> Result<Option<Cli>, UserError>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    match Cli::try_parse_from(args) {
+        Ok(cli) => Ok(Some(cli)),
+        Err(e) => match e.kind() {
+            clap::error::ErrorKind::DisplayHelp
+            | clap::error::ErrorKind::DisplayVersion
+            | clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                let _ = e.print();
+                Ok(None)
+            }
+            _ => {
+                // clap's message up to its first blank line (the usage and
+                // help hints follow), as one line.
+                let text = e.to_string();
+                let head: Vec<&str> = text
+                    .lines()
+                    .take_while(|l| !l.trim().is_empty())
+                    .map(str::trim)
+                    .collect();
+                let msg = head.join(" ");
+                Err(UserError::new(msg.trim_start_matches("error: ").to_owned()))
+            }
+        },
+    }
+}
+
+fn flow_err(e: FlowError) -> UserError {
+    match e {
+        FlowError::Param(p) => UserError::new(param_message(&flag(p.name), &p)),
+        other => UserError::new(other.to_string()),
+    }
+}
+
+fn analytic_err(e: AnalyticError) -> UserError {
+    match e {
+        AnalyticError::Param(p) => UserError::new(param_message(&flag(p.name), &p)),
+        other => UserError::new(other.to_string()),
+    }
+}
+
+fn linear_err(e: LinearError) -> UserError {
+    match e {
+        LinearError::Param(p) => UserError::new(param_message(&flag(p.name), &p)),
+        other => UserError::new(other.to_string()),
+    }
+}
+
+/// Runs a parsed command, writing its output to `out`.
+///
+/// # Errors
+/// A one-line [`UserError`] for every failure.
+pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<(), UserError> {
+    match cli.command {
+        None => cmd_run(&RunArgs::default(), out),
+        Some(Command::Flow(a)) => cmd_flow(&a, out),
+        Some(Command::Point(a)) => cmd_point(&a, out),
+        Some(Command::Critical(a)) => cmd_critical(&a, out),
+        Some(Command::Run(a)) => cmd_run(&a, out),
+        Some(Command::Map(a)) => cmd_map(&a),
+    }
+}
+
+fn emit(out: &mut dyn Write, text: &str) -> Result<(), UserError> {
+    out.write_all(text.as_bytes())
+        .map_err(|e| UserError::new(format!("cannot write output: {e}")))
+}
+
+fn cmd_flow(a: &FlowArgs, out: &mut dyn Write) -> Result<(), UserError> {
+    let o = Orifice::new(a.gamma).map_err(flow_err)?;
+    let s = two_fin(&o, a.pi_t, a.area_ratio).map_err(flow_err)?;
+    let text = if a.json {
+        json!({
+            "pi_t": s.pi_t, "gamma": a.gamma, "area_ratio": s.area_ratio,
+            "pi_s": s.pi_s, "pi_c": s.pi_c, "h_prime": s.h_prime,
+            "g_inlet": s.g_inlet, "g_exit": s.g_exit,
+            "inlet_choked": s.inlet_choked, "exit_choked": s.exit_choked,
+        })
+        .to_string()
+            + "\n"
+    } else {
+        let yn = |b: bool| if b { "yes" } else { "no" };
+        format!(
+            "two-fin steady state (gamma = {}, A2/A1 = {})\n  {:<28} {:>12.6}  -\n  {:<28} {:>12.6}  -\n  {:<28} {:>12.6}  -\n  {:<28} {:>12.6}  -\n  {:<28} {:>12}\n  {:<28} {:>12}\n  {:<28} {:>12.6}  -\n",
+            a.gamma,
+            a.area_ratio,
+            "pi_T = P0/pe",
+            s.pi_t,
+            "pi_s = P0/pc (inlet fin)",
+            s.pi_s,
+            "pi_c = pc/pe (exit fin)",
+            s.pi_c,
+            "h' = 1 + g(pi_s) + g(pi_c)",
+            s.h_prime,
+            "inlet fin choked",
+            yn(s.inlet_choked),
+            "exit fin choked",
+            yn(s.exit_choked),
+            "choking ratio pi*",
+            o.pi_star(),
+        )
+    };
+    emit(out, &text)
+}
+
+fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
+    let model: Model = a.model.into();
+    let p = Params::new(a.omega, a.st, a.eh, a.h_prime, a.gamma).map_err(analytic_err)?;
+    let aux = seal_analytic::Auxiliaries::new(p.omega, p.h_prime, p.gamma);
+    let (p_hat_s, p_hat_c, w, stable) = match a.solver {
+        SolverArg::Analytic => {
+            if a.exit_temperature {
+                return Err(analytic_err(AnalyticError::LinearOnly {
+                    option: "--exit-temperature",
+                }));
+            }
+            if a.throughflow_momentum {
+                return Err(analytic_err(AnalyticError::LinearOnly {
+                    option: "--throughflow-momentum",
+                }));
+            }
+            let pt = seal_analytic::evaluate(model, &p).map_err(analytic_err)?;
+            (pt.p_hat_s, pt.p_hat_c, pt.w_tilde, pt.stable)
+        }
+        SolverArg::Linear => {
+            let barotropy = match model {
+                Model::HigherOrder => Barotropy::HigherOrder,
+                Model::Isentropic => Barotropy::Isentropic,
+                Model::Isothermal => Barotropy::Isothermal,
+                Model::Published => {
+                    return Err(UserError::new(
+                        "--model published is not available with --solver linear: Eq. 29 as printed is a formula, not a barotropy (use ho, cv or isothermal)",
+                    ));
+                }
+            };
+            let opts = Options {
+                exit_temperature: a.exit_temperature,
+                throughflow_momentum: a.throughflow_momentum,
+            };
+            let sp = SystemParams::from_hat(p.omega, p.sigma, p.eh, p.h_prime, p.gamma, barotropy, opts)
+                .map_err(linear_err)?;
+            let x = solve_faer(&sp).map_err(linear_err)?;
+            let ph = x
+                .p_hat(&sp)
+                .ok_or_else(|| UserError::new("the hat form is singular (F_a = 0)"))?;
+            let w = seal_analytic::w_tilde(p.eh, ph.im);
+            (Some(ph.re), ph.im, w, w < 0.0)
+        }
+    };
+    let text = if a.json {
+        json!({
+            "model": model.name(),
+            "solver": if a.solver == SolverArg::Linear { "linear" } else { "analytic" },
+            "omega": p.omega, "st": if p.sigma == 0.0 { serde_json::Value::Null } else { json!(p.st()) },
+            "eh": p.eh, "h_prime": p.h_prime, "gamma": p.gamma,
+            "p_hat_s": p_hat_s, "p_hat_c": p_hat_c, "w_tilde": w, "stable": stable,
+            "omega_hat": aux.omega_hat, "alpha": aux.alpha, "i_tilde": aux.i_tilde,
+            "omega_tilde": aux.omega_tilde, "omega_bar": aux.omega_bar, "eh_eff": aux.eh_eff(p.eh),
+        })
+        .to_string()
+            + "\n"
+    } else {
+        let st = if p.sigma == 0.0 {
+            "inf (ND = 0)".to_owned()
+        } else {
+            format!("{}", p.st())
+        };
+        let mut t = format!(
+            "model {} ({} solver): Omega = {}, St = {st}, e h' = {}, h' = {}, gamma = {}\n",
+            model.name(),
+            if a.solver == SolverArg::Linear {
+                "linear"
+            } else {
+                "analytic"
+            },
+            p.omega,
+            p.eh,
+            p.h_prime,
+            p.gamma
+        );
+        let rows = [
+            ("Omega~ = Omega/h'", aux.omega_tilde),
+            ("Omega^ (Eq. 30)", aux.omega_hat),
+            ("alpha (Eq. 31)", aux.alpha),
+            ("I~ = (1+alpha)^2", aux.i_tilde),
+            ("Omega_bar = Omega^ Omega~", aux.omega_bar),
+            ("e h'_eff (Eq. 31)", aux.eh_eff(p.eh)),
+        ];
+        for (k, v) in rows {
+            t += &format!("  {k:<28} {v:>+14.6e}\n");
+        }
+        match p_hat_s {
+            Some(v) => t += &format!("  {:<28} {v:>+14.6e}\n", "p^_s (in phase)"),
+            None => t += &format!("  {:<28} {:>14}\n", "p^_s (in phase)", "not given"),
+        }
+        t += &format!("  {:<28} {p_hat_c:>+14.6e}\n", "p^_c (out of phase)");
+        t += &format!("  {:<28} {w:>+14.6e}\n", "W~ = sign(e h') p^_c");
+        t += &format!(
+            "  {:<28} {:>14}\n",
+            "verdict",
+            if stable { "stable" } else { "UNSTABLE" }
+        );
+        t
+    };
+    emit(out, &text)
+}
+
+fn cmd_critical(a: &CriticalArgs, out: &mut dyn Write) -> Result<(), UserError> {
+    let model: Model = a.model.into();
+    if a.zero_nd {
+        let omega = a
+            .omega
+            .ok_or_else(|| UserError::new("--zero-nd needs --omega W (> 0)"))?;
+        if a.k.is_some() {
+            return Err(UserError::new(
+                "--zero-nd takes --omega, not --k (k = Omega/St is 0 at ND = 0)",
+            ));
+        }
+        let e = seal_analytic::eh_critical_zero_nd(model, omega, a.h_prime, a.gamma).map_err(analytic_err)?;
+        let text = if a.json {
+            json!({"model": model.name(), "omega": omega, "h_prime": a.h_prime, "gamma": a.gamma, "eh_critical": e})
+                .to_string()
+                + "\n"
+        } else {
+            format!(
+                "ND = 0 critical e h' ({}, Omega = {omega}, h' = {}): {e:.9}\n  unstable for {e:.6} < e h' < 0; stable otherwise\n",
+                model.name(),
+                a.h_prime
+            )
+        };
+        return emit(out, &text);
+    }
+    let eh =
+        a.eh.ok_or_else(|| UserError::new("--eh E is required (or --zero-nd)"))?;
+    let (roots, what) = match (a.omega, a.k) {
+        (Some(o), None) => (
+            seal_analytic::st_critical_fixed_omega(model, o, eh, a.h_prime, a.gamma),
+            format!("Omega = {o}"),
+        ),
+        (None, Some(k)) => (
+            seal_analytic::st_critical_fixed_k(model, k, eh, a.h_prime, a.gamma),
+            format!("k = Omega/St = {k}"),
+        ),
+        _ => return Err(UserError::new("give exactly one of --omega W or --k K")),
+    };
+    let roots = roots.map_err(analytic_err)?;
+    let text = if a.json {
+        json!({"model": model.name(), "eh": eh, "h_prime": a.h_prime, "gamma": a.gamma,
+               "omega": a.omega, "k": a.k, "st_critical": roots})
+        .to_string()
+            + "\n"
+    } else {
+        let list = if roots.is_empty() {
+            "none (no sign change of W~)".to_owned()
+        } else {
+            roots.iter().map(|r| format!("{r:.9}")).collect::<Vec<_>>().join(", ")
+        };
+        let side = if eh > 0.0 {
+            "e h' > 0: unstable below the critical St"
+        } else {
+            "e h' < 0: W~ > 0 where the criterion is negative (above St_c for Omega fixed)"
+        };
+        format!(
+            "critical St ({}, {what}, e h' = {eh}, h' = {}): {list}\n  {side}\n",
+            model.name(),
+            a.h_prime
+        )
+    };
+    emit(out, &text)
+}
+
+fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
+    let case = Case::load(a.case.as_deref())?;
+    let main = run::evaluate(&case, case.barotropy)?;
+    let text = if a.json {
+        serde_json::to_string_pretty(&run::to_json(&case, &main)).map_err(|e| UserError::new(e.to_string()))? + "\n"
+    } else if a.csv {
+        run::to_csv(&main)
+    } else {
+        let cv = run::evaluate(&case, Barotropy::Isentropic)?;
+        run::to_text(&case, &main, &cv)
+    };
+    emit(out, &text)
+}
+
+fn check_n(n: usize) -> Result<usize, UserError> {
+    if (2..=MAX_N).contains(&n) {
+        Ok(n)
+    } else {
+        Err(UserError::new(format!(
+            "--n = {n} is out of range: must be an integer from 2 to {MAX_N}"
+        )))
+    }
+}
+
+fn create(path: &std::path::Path) -> Result<std::fs::File, UserError> {
+    std::fs::File::create(path).map_err(|e| UserError::new(format!("cannot create '{}': {e}", path.display())))
+}
+
+fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
+    let n = check_n(a.n)?;
+    let progress = std::io::stderr().is_terminal();
+    if let Some(case_path) = &a.case {
+        let case = Case::load(Some(case_path))?;
+        let r = parse_range(
+            "--r-range",
+            a.r_range
+                .as_deref()
+                .ok_or_else(|| UserError::new("--case needs --r-range A:B (r/L)"))?,
+        )?;
+        let axis = match (&a.frequency_range, &a.nd_range) {
+            (Some(f), None) => {
+                let (c, d) = parse_range("--frequency-range", f)?;
+                if c <= 0.0 {
+                    return Err(UserError::new(format!(
+                        "--frequency-range = '{f}' is out of range: frequencies must be > 0 Hz"
+                    )));
+                }
+                DimAxis::Frequency(c, d)
+            }
+            (None, Some(t)) => {
+                let bad = || {
+                    UserError::new(format!(
+                        "--nd-range = '{t}' is out of range: expected A:B with integers 0 <= A < B <= 100000"
+                    ))
+                };
+                let (x, y) = t.split_once(':').ok_or_else(bad)?;
+                let (x, y): (u32, u32) = (
+                    x.trim().parse().map_err(|_| bad())?,
+                    y.trim().parse().map_err(|_| bad())?,
+                );
+                if x >= y || y > 100_000 {
+                    return Err(bad());
+                }
+                DimAxis::NodalDiameter(x, y)
+            }
+            _ => {
+                return Err(UserError::new(
+                    "--case needs one of --frequency-range C:D (Hz) or --nd-range A:B",
+                ));
+            }
+        };
+        if a.svg.is_some() {
+            return Err(UserError::new("--svg is only available for the non-dimensional map"));
+        }
+        let map = DimMap {
+            seal: case.seal,
+            base: case.modes[0],
+            barotropy: case.barotropy,
+            options: case.options,
+            r_over_l: r,
+            axis,
+            n,
+        };
+        let file = create(&a.out)?;
+        return map
+            .write_csv(file, progress)
+            .map_err(|e| UserError::new(format!("cannot write '{}': {e}", a.out.display())));
+    }
+    let model: Model = a.model.into();
+    let frequency = match (a.omega, a.k) {
+        (Some(o), None) => Frequency::Omega(seal_analytic::check_omega(o).map_err(analytic_err)?),
+        (None, Some(k)) => Frequency::K(
+            seal_flow::param::check::positive("k", k).map_err(|p| UserError::new(param_message("--k", &p)))?,
+        ),
+        _ => {
+            return Err(UserError::new(
+                "give exactly one of --omega W or --k K (or --case FILE for a dimensional map)",
+            ));
+        }
+    };
+    let h_prime = seal_analytic::check_h_prime(
+        a.h_prime
+            .ok_or_else(|| UserError::new("--h-prime H (>= 1) is required"))?,
+    )
+    .map_err(analytic_err)?;
+    let gamma = seal_analytic::check_gamma(a.gamma).map_err(analytic_err)?;
+    let eh = parse_range(
+        "--eh-range",
+        a.eh_range
+            .as_deref()
+            .ok_or_else(|| UserError::new("--eh-range A:B is required"))?,
+    )?;
+    let st = parse_range(
+        "--st-range",
+        a.st_range
+            .as_deref()
+            .ok_or_else(|| UserError::new("--st-range C:D is required"))?,
+    )?;
+    if st.0 <= 0.0 {
+        return Err(UserError::new(format!(
+            "--st-range = '{}' is out of range: St must be > 0",
+            a.st_range.as_deref().unwrap_or("")
+        )));
+    }
+    let map = NdMap {
+        model,
+        frequency,
+        h_prime,
+        gamma,
+        eh,
+        st,
+        n,
+    };
+    let file = create(&a.out)?;
+    map.write_csv(file, progress)
+        .map_err(|e| UserError::new(format!("cannot write '{}': {e}", a.out.display())))?;
+    if let Some(svg) = &a.svg {
+        std::fs::write(svg, heat_map(&nd_heat_map(&map)?)?)
+            .map_err(|e| UserError::new(format!("cannot write '{}': {e}", svg.display())))?;
+    }
+    Ok(())
+}
+
+/// The heat map of a non-dimensional map on at most 160×160 cells, with the
+/// critical-St curve.
+///
+/// # Errors
+/// A [`UserError`] if a critical-St solve fails.
+pub fn nd_heat_map(map: &NdMap) -> Result<HeatMap, UserError> {
+    let m = map.n.min(160);
+    let coarse = NdMap { n: m, ..map.clone() };
+    let x: Vec<f64> = (0..m).map(|j| coarse.st_at(j)).collect();
+    let y: Vec<f64> = (0..m).map(|i| coarse.eh_at(i)).collect();
+    let cols = coarse.columns_for(&x);
+    let mut values = vec![0.0; m * m];
+    for (i, row) in values.chunks_mut(m).enumerate() {
+        seal_analytic::kernel::fill_w_tilde(&cols, y[i], row);
+    }
+    let mut curve = Vec::new();
+    for i in 0..400 {
+        let e = crate::map::linspace(map.eh.0, map.eh.1, 400, i);
+        let roots = match map.frequency {
+            Frequency::Omega(o) => seal_analytic::st_critical_fixed_omega(map.model, o, e, map.h_prime, map.gamma),
+            Frequency::K(k) => seal_analytic::st_critical_fixed_k(map.model, k, e, map.h_prime, map.gamma),
+        }
+        .map_err(analytic_err)?;
+        curve.extend(
+            roots
+                .into_iter()
+                .filter(|s| (map.st.0..=map.st.1).contains(s))
+                .map(|s| (s, e)),
+        );
+    }
+    let what = match map.frequency {
+        Frequency::Omega(o) => format!("Omega = {o}"),
+        Frequency::K(k) => format!("k = {k}"),
+    };
+    Ok(HeatMap {
+        title: format!(
+            "W~ ({}, {what}, h' = {}, gamma = {})",
+            map.model.name(),
+            map.h_prime,
+            map.gamma
+        ),
+        x,
+        y,
+        values,
+        curve,
+    })
+}

@@ -1,0 +1,288 @@
+//! `seal-flutter map`: stability maps streamed to CSV.
+//!
+//! Rows are formatted in parallel (rayon) in blocks of about
+//! [`BLOCK_POINTS`] points and written in order through a buffered writer,
+//! so memory stays flat however large the grid.
+
+use crate::error::UserError;
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use seal_analytic::Model;
+use seal_analytic::kernel::{Column, ModelCoefficients, fill_w_tilde};
+use seal_linear::{Barotropy, Mode, Options, Seal};
+use std::io::Write;
+
+/// Points formatted per parallel block (bounds the memory in flight).
+pub const BLOCK_POINTS: usize = 1 << 16;
+/// Grids with more points than this show a progress bar on a terminal.
+pub const PROGRESS_MIN_POINTS: usize = 1_000_000;
+/// The largest grid side accepted.
+pub const MAX_N: usize = 100_000;
+
+/// Ω fixed, or Ω = k·St (Eq. 37).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Frequency {
+    /// Ω fixed over the map.
+    Omega(f64),
+    /// k = Ω/St fixed over the map.
+    K(f64),
+}
+
+/// A non-dimensional map over (ẽh′, St).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NdMap {
+    /// The model.
+    pub model: Model,
+    /// Ω or k.
+    pub frequency: Frequency,
+    /// h′.
+    pub h_prime: f64,
+    /// γ.
+    pub gamma: f64,
+    /// ẽh′ range (linearly spaced).
+    pub eh: (f64, f64),
+    /// St range (log-spaced).
+    pub st: (f64, f64),
+    /// Points per axis.
+    pub n: usize,
+}
+
+/// `i`-th of `n` linearly spaced values from `a` to `b` (exact end points).
+pub fn linspace(a: f64, b: f64, n: usize, i: usize) -> f64 {
+    if n <= 1 || i == 0 {
+        a
+    } else if i == n - 1 {
+        b
+    } else {
+        a + (b - a) * (i as f64 / (n - 1) as f64)
+    }
+}
+
+/// `i`-th of `n` log-spaced values from `a` to `b` (> 0; exact end points).
+pub fn logspace(a: f64, b: f64, n: usize, i: usize) -> f64 {
+    if n <= 1 || i == 0 {
+        a
+    } else if i == n - 1 {
+        b
+    } else {
+        (a.ln() + (b.ln() - a.ln()) * (i as f64 / (n - 1) as f64)).exp()
+    }
+}
+
+impl NdMap {
+    /// The ẽh′ value of row `i`.
+    pub fn eh_at(&self, i: usize) -> f64 {
+        linspace(self.eh.0, self.eh.1, self.n, i)
+    }
+
+    /// The St value of column `j`.
+    pub fn st_at(&self, j: usize) -> f64 {
+        logspace(self.st.0, self.st.1, self.n, j)
+    }
+
+    /// The per-column kernel pairs (see [`seal_analytic::kernel`]).
+    pub fn columns_for(&self, st: &[f64]) -> Vec<Column> {
+        st.iter()
+            .map(|&s| {
+                let omega = match self.frequency {
+                    Frequency::Omega(o) => o,
+                    Frequency::K(k) => k * s,
+                };
+                ModelCoefficients::new(self.model, omega, self.h_prime, self.gamma).column(1.0 / s)
+            })
+            .collect()
+    }
+
+    /// Streams the map as CSV (`eh,st,w_tilde`, ẽh′-major) to `out`.
+    ///
+    /// # Errors
+    /// The writer's I/O error.
+    pub fn write_csv<W: Write>(&self, out: W, progress: bool) -> std::io::Result<()> {
+        let st: Vec<f64> = (0..self.n).map(|j| self.st_at(j)).collect();
+        let columns = self.columns_for(&st);
+        let st_text: Vec<String> = st.iter().map(|&s| fmt_f64(s)).collect();
+        stream_rows(out, "eh,st,w_tilde\n", self.n, self.n, progress, |i, buf| {
+            let eh = self.eh_at(i);
+            let eh_text = fmt_f64(eh);
+            let mut w = vec![0.0; columns.len()];
+            fill_w_tilde(&columns, eh, &mut w);
+            let mut r = ryu::Buffer::new();
+            for (s, v) in st_text.iter().zip(&w) {
+                buf.push_str(&eh_text);
+                buf.push(',');
+                buf.push_str(s);
+                buf.push(',');
+                buf.push_str(r.format_finite(*v));
+                buf.push('\n');
+            }
+        })
+    }
+}
+
+/// Shortest round-trip text of a finite float (ryu), never NaN.
+pub fn fmt_f64(v: f64) -> String {
+    debug_assert!(v.is_finite());
+    ryu::Buffer::new().format_finite(v).to_owned()
+}
+
+/// Writes `header`, then `n_rows` rows of `points_per_row` points each,
+/// formatted by `row(i, buf)` in parallel blocks and written in order.
+///
+/// # Errors
+/// The writer's I/O error.
+pub fn stream_rows<W, F>(
+    out: W,
+    header: &str,
+    n_rows: usize,
+    points_per_row: usize,
+    progress: bool,
+    row: F,
+) -> std::io::Result<()>
+where
+    W: Write,
+    F: Fn(usize, &mut String) + Sync,
+{
+    let mut out = std::io::BufWriter::with_capacity(1 << 20, out);
+    out.write_all(header.as_bytes())?;
+    let total = n_rows.saturating_mul(points_per_row);
+    let bar = (progress && total > PROGRESS_MIN_POINTS).then(|| {
+        let b = ProgressBar::new(n_rows as u64);
+        if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} rows {elapsed_precise} eta {eta}") {
+            b.set_style(style);
+        }
+        b
+    });
+    let block = (BLOCK_POINTS / points_per_row.max(1)).max(1);
+    let mut start = 0;
+    while start < n_rows {
+        let end = (start + block).min(n_rows);
+        let texts: Vec<String> = (start..end)
+            .into_par_iter()
+            .map(|i| {
+                let mut buf = String::with_capacity(points_per_row * 48);
+                row(i, &mut buf);
+                buf
+            })
+            .collect();
+        for t in &texts {
+            out.write_all(t.as_bytes())?;
+        }
+        if let Some(b) = &bar {
+            b.inc((end - start) as u64);
+        }
+        start = end;
+    }
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    out.flush()
+}
+
+/// The second axis of a dimensional map.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DimAxis {
+    /// Frequency, Hz, log-spaced over the range with `n` points.
+    Frequency(f64, f64),
+    /// Nodal diameters from the first to the last, every integer.
+    NodalDiameter(u32, u32),
+}
+
+/// A dimensional map over a case: torsion centre r/L × frequency or × ND.
+#[derive(Debug, Clone)]
+pub struct DimMap {
+    /// The seal.
+    pub seal: Seal,
+    /// The case's first mode (frequency, ND, amplitude, inertia).
+    pub base: Mode,
+    /// Barotropy and options.
+    pub barotropy: Barotropy,
+    /// Options.
+    pub options: Options,
+    /// r/L range, linearly spaced with `n` points.
+    pub r_over_l: (f64, f64),
+    /// The second axis.
+    pub axis: DimAxis,
+    /// Points on the r/L axis (and on a frequency axis).
+    pub n: usize,
+}
+
+impl DimMap {
+    fn axis_len(&self) -> usize {
+        match self.axis {
+            DimAxis::Frequency(..) => self.n,
+            DimAxis::NodalDiameter(a, b) => (b - a + 1) as usize,
+        }
+    }
+
+    /// Streams the map as CSV
+    /// (`r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable`, r/L-major).
+    /// A point whose solve fails is written with empty result cells.
+    ///
+    /// # Errors
+    /// The writer's I/O error.
+    pub fn write_csv<W: Write>(&self, out: W, progress: bool) -> std::io::Result<()> {
+        let m = self.axis_len();
+        let pitch = self.seal.geometry.pitch;
+        stream_rows(
+            out,
+            "r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n",
+            self.n,
+            m,
+            progress,
+            |i, buf| {
+                let rl = linspace(self.r_over_l.0, self.r_over_l.1, self.n, i);
+                let rl_text = fmt_f64(rl);
+                let mut r = ryu::Buffer::new();
+                for j in 0..m {
+                    let (f, nd) = match self.axis {
+                        DimAxis::Frequency(a, b) => (logspace(a, b, m, j), self.base.nodal_diameter),
+                        DimAxis::NodalDiameter(a, _) => (self.base.frequency, a + j as u32),
+                    };
+                    let mode = Mode {
+                        frequency: f,
+                        nodal_diameter: nd,
+                        torsion_centre: rl * pitch,
+                        ..self.base
+                    };
+                    buf.push_str(&rl_text);
+                    buf.push(',');
+                    buf.push_str(r.format_finite(f));
+                    buf.push(',');
+                    buf.push_str(&nd.to_string());
+                    match self.seal.evaluate(&mode, self.barotropy, self.options) {
+                        Ok(res) => {
+                            buf.push(',');
+                            buf.push_str(r.format_finite(res.work_per_cycle));
+                            buf.push(',');
+                            if let Some(w) = res.w_tilde {
+                                buf.push_str(r.format_finite(w));
+                            }
+                            buf.push_str(if res.stable { ",true\n" } else { ",false\n" });
+                        }
+                        Err(_) => buf.push_str(",,,\n"),
+                    }
+                }
+            },
+        )
+    }
+}
+
+/// Parses `A:B` into two finite numbers with A < B, naming `flag` on error.
+///
+/// # Errors
+/// A one-line [`UserError`].
+pub fn parse_range(flag: &str, text: &str) -> Result<(f64, f64), UserError> {
+    let bad = || {
+        UserError::new(format!(
+            "{flag} = '{text}' is not a range: expected A:B with finite numbers A < B"
+        ))
+    };
+    let (a, b) = text.split_once(':').ok_or_else(bad)?;
+    let a: f64 = a.trim().parse().map_err(|_| bad())?;
+    let b: f64 = b.trim().parse().map_err(|_| bad())?;
+    if a.is_finite() && b.is_finite() && a < b {
+        Ok((a, b))
+    } else {
+        Err(bad())
+    }
+}

@@ -1,0 +1,298 @@
+//! SVG figures (plotters' SVG backend, no system fonts needed): line charts
+//! for the reference figures and the stability heat map.
+//!
+//! Output is deterministic: the same data give the same bytes.
+
+use crate::error::UserError;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// One named curve.
+#[derive(Debug, Clone)]
+pub struct Series {
+    /// Legend text.
+    pub name: String,
+    /// Points (x, y); non-finite points break the curve.
+    pub points: Vec<(f64, f64)>,
+    /// Dashed (true) or solid.
+    pub dashed: bool,
+}
+
+impl Series {
+    /// A solid curve.
+    pub fn solid(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Self {
+            name: name.into(),
+            points,
+            dashed: false,
+        }
+    }
+    /// A dashed curve.
+    pub fn dashed(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Self {
+            name: name.into(),
+            points,
+            dashed: true,
+        }
+    }
+}
+
+/// A line chart's axes.
+#[derive(Debug, Clone)]
+pub struct Chart {
+    /// Title.
+    pub title: String,
+    /// x-axis label with units.
+    pub x_label: String,
+    /// y-axis label with units.
+    pub y_label: String,
+    /// Logarithmic x axis.
+    pub log_x: bool,
+    /// Logarithmic y axis.
+    pub log_y: bool,
+    /// x range.
+    pub x: (f64, f64),
+    /// y range.
+    pub y: (f64, f64),
+}
+
+const PALETTE: [RGBColor; 6] = [
+    RGBColor(0, 0, 0),
+    RGBColor(200, 30, 30),
+    RGBColor(30, 90, 200),
+    RGBColor(20, 140, 60),
+    RGBColor(150, 60, 170),
+    RGBColor(220, 130, 0),
+];
+
+fn err<E: std::fmt::Display>(e: E) -> UserError {
+    UserError::new(format!("plotting failed: {e}"))
+}
+
+fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64>>(
+    chart: &mut ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>,
+    series: &[Series],
+) -> Result<(), UserError> {
+    for (k, s) in series.iter().enumerate() {
+        let color = PALETTE[k % PALETTE.len()];
+        let style = color.stroke_width(2);
+        // Split at non-finite points.
+        let mut segments: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+        for &(x, y) in &s.points {
+            if x.is_finite() && y.is_finite() {
+                segments.last_mut().expect("non-empty").push((x, y));
+            } else if !segments.last().expect("non-empty").is_empty() {
+                segments.push(Vec::new());
+            }
+        }
+        let mut labelled = false;
+        for seg in segments.into_iter().filter(|s| !s.is_empty()) {
+            let anno = if s.dashed {
+                chart
+                    .draw_series(DashedLineSeries::new(seg, 6, 4, style))
+                    .map_err(err)?
+            } else {
+                chart.draw_series(LineSeries::new(seg, style)).map_err(err)?
+            };
+            if !labelled {
+                anno.label(s.name.clone())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
+                labelled = true;
+            }
+        }
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(err)
+}
+
+fn mesh<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64>>(
+    chart: &mut ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>,
+    c: &Chart,
+) -> Result<(), UserError>
+where
+    X: plotters::coord::ranged1d::ValueFormatter<f64>,
+    Y: plotters::coord::ranged1d::ValueFormatter<f64>,
+{
+    chart
+        .configure_mesh()
+        .x_desc(c.x_label.as_str())
+        .y_desc(c.y_label.as_str())
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)
+}
+
+fn build(root: &DrawingArea<SVGBackend<'_>, Shift>, c: &Chart, series: &[Series]) -> Result<(), UserError> {
+    root.fill(&WHITE).map_err(err)?;
+    let mut b = ChartBuilder::on(root);
+    b.caption(c.title.as_str(), ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70);
+    let (x0, x1, y0, y1) = (c.x.0, c.x.1, c.y.0, c.y.1);
+    match (c.log_x, c.log_y) {
+        (false, false) => {
+            let mut ch = b.build_cartesian_2d(x0..x1, y0..y1).map_err(err)?;
+            mesh(&mut ch, c)?;
+            draw_series(&mut ch, series)
+        }
+        (true, false) => {
+            let mut ch = b.build_cartesian_2d((x0..x1).log_scale(), y0..y1).map_err(err)?;
+            mesh(&mut ch, c)?;
+            draw_series(&mut ch, series)
+        }
+        (false, true) => {
+            let mut ch = b.build_cartesian_2d(x0..x1, (y0..y1).log_scale()).map_err(err)?;
+            mesh(&mut ch, c)?;
+            draw_series(&mut ch, series)
+        }
+        (true, true) => {
+            let mut ch = b
+                .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+                .map_err(err)?;
+            mesh(&mut ch, c)?;
+            draw_series(&mut ch, series)
+        }
+    }
+}
+
+/// Renders a line chart to an SVG string (800×560).
+///
+/// # Errors
+/// A [`UserError`] if plotters fails (for example an empty range).
+pub fn line_chart(c: &Chart, series: &[Series]) -> Result<String, UserError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (800, 560)).into_drawing_area();
+        build(&root, c, series)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
+/// A heat map of W̃ over (x = St, log; y = ẽh′) with overlaid points.
+#[derive(Debug, Clone)]
+pub struct HeatMap {
+    /// Title.
+    pub title: String,
+    /// Cell centres along x (St, ascending, log-spaced).
+    pub x: Vec<f64>,
+    /// Cell centres along y (ẽh′, ascending).
+    pub y: Vec<f64>,
+    /// Values, y-major: `values[iy * x.len() + ix]`.
+    pub values: Vec<f64>,
+    /// The critical-St curve: points (St, ẽh′).
+    pub curve: Vec<(f64, f64)>,
+}
+
+fn cell_color(v: f64, scale: f64) -> RGBColor {
+    // Unstable (W̃ > 0) red, stable blue, intensity √(|W̃|/max).
+    let t = if scale > 0.0 {
+        (v.abs() / scale).sqrt().min(1.0)
+    } else {
+        0.0
+    };
+    let fade = |c: f64| (255.0 - t * (255.0 - c)).round() as u8;
+    if v > 0.0 {
+        RGBColor(fade(200.0), fade(20.0), fade(20.0))
+    } else {
+        RGBColor(fade(20.0), fade(70.0), fade(200.0))
+    }
+}
+
+/// Renders the heat map to an SVG string (900×640).
+///
+/// # Errors
+/// A [`UserError`] if plotters fails.
+pub fn heat_map(h: &HeatMap) -> Result<String, UserError> {
+    let (nx, ny) = (h.x.len(), h.y.len());
+    if nx < 2 || ny < 2 {
+        return Err(UserError::new("--svg needs at least 2 points per axis (--n >= 2)"));
+    }
+    let scale = h.values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    // Cell edges: geometric midpoints in x, arithmetic in y.
+    let edges = |c: &[f64], log: bool| -> Vec<f64> {
+        let mid = |a: f64, b: f64| if log { (a * b).sqrt() } else { 0.5 * (a + b) };
+        let n = c.len();
+        let mut e = Vec::with_capacity(n + 1);
+        let first = if log { c[0] * c[0] / c[1] } else { 2.0 * c[0] - c[1] };
+        e.push(mid(first, c[0]).max(if log { f64::MIN_POSITIVE } else { f64::MIN }));
+        for w in c.windows(2) {
+            e.push(mid(w[0], w[1]));
+        }
+        let last = if log {
+            c[n - 1] * c[n - 1] / c[n - 2]
+        } else {
+            2.0 * c[n - 1] - c[n - 2]
+        };
+        e.push(mid(c[n - 1], last));
+        e
+    };
+    let ex = edges(&h.x, true);
+    let ey = edges(&h.y, false);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 640)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let mut ch = ChartBuilder::on(&root)
+            .caption(h.title.as_str(), ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d((ex[0]..ex[nx]).log_scale(), ey[0]..ey[ny])
+            .map_err(err)?;
+        ch.configure_mesh()
+            .x_desc("St = omega R/(ND a_c) (-)")
+            .y_desc("e h' (-)")
+            .disable_mesh()
+            .draw()
+            .map_err(err)?;
+        ch.draw_series((0..ny).flat_map(|iy| {
+            let ex = &ex;
+            let ey = &ey;
+            (0..nx).map(move |ix| {
+                let v = h.values[iy * nx + ix];
+                Rectangle::new(
+                    [(ex[ix], ey[iy]), (ex[ix + 1], ey[iy + 1])],
+                    cell_color(v, scale).filled(),
+                )
+            })
+        }))
+        .map_err(err)?;
+        ch.draw_series(std::iter::once(Rectangle::new(
+            [(ex[0], ey[0]), (ex[0], ey[0])],
+            RGBColor(200, 20, 20).filled(),
+        )))
+        .map_err(err)?
+        .label("unstable (W~ > 0)")
+        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], RGBColor(200, 20, 20).filled()));
+        ch.draw_series(std::iter::once(Rectangle::new(
+            [(ex[0], ey[0]), (ex[0], ey[0])],
+            RGBColor(20, 70, 200).filled(),
+        )))
+        .map_err(err)?
+        .label("stable (W~ < 0)")
+        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], RGBColor(20, 70, 200).filled()));
+        ch.draw_series(
+            h.curve
+                .iter()
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                .map(|&p| Circle::new(p, 2, BLACK.filled())),
+        )
+        .map_err(err)?
+        .label("critical St (W~ = 0)")
+        .legend(|(x, y)| Circle::new((x + 6, y), 3, BLACK.filled()));
+        ch.configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}

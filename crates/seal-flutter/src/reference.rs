@@ -1,0 +1,1 @@
+//! Reference tables and figures of `cargo xtask tables` (placeholder).

@@ -1,0 +1,535 @@
+//! End-to-end tests: spawn the seal-flutter program and check its output,
+//! exit codes and one-line errors.
+
+use approx::assert_relative_eq;
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_seal-flutter-e2e"));
+    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    c
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("spawn seal-flutter")
+}
+
+fn json(args: &[&str]) -> Value {
+    let o = run(args);
+    assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).expect("valid JSON")
+}
+
+/// A rejected input: exit 2, nothing on stdout, one line on stderr
+/// containing every `needle`, no panic and no NaN.
+fn rejected(args: &[&str], needles: &[&str]) {
+    let o = run(args);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert!(o.stdout.is_empty(), "{args:?} printed to stdout");
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: not one line: {err}");
+    assert!(!err.contains("panicked") && !err.contains("NaN"), "{err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: '{n}' not in: {err}");
+    }
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("seal-flutter-e2e-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+#[test]
+fn flow_json_reproduces_the_reference_h_prime() {
+    let v = json(&["flow", "--pi-t", "2", "--json"]);
+    assert_relative_eq!(v["h_prime"].as_f64().unwrap(), 2.87191, max_relative = 5e-6);
+    assert_relative_eq!(v["pi_s"].as_f64().unwrap(), 1.230366, max_relative = 5e-6);
+    assert_eq!(v["inlet_choked"], false);
+    assert_eq!(v["exit_choked"], false);
+    let choked = json(&["flow", "--pi-t", "3", "--json"]);
+    assert_eq!(choked["exit_choked"], true);
+    assert_relative_eq!(choked["h_prime"].as_f64().unwrap(), 2.55295, max_relative = 5e-6);
+}
+
+#[test]
+fn flow_rejects_bad_input_cleanly() {
+    rejected(&["flow", "--pi-t", "1"], &["--pi-t", "> 1"]);
+    rejected(&["flow", "--pi-t", "nan"], &["--pi-t", "> 1"]);
+    rejected(&["flow", "--pi-t", "inf"], &["--pi-t"]);
+    rejected(&["flow", "--pi-t", "2", "--gamma", "1"], &["--gamma", "> 1"]);
+    rejected(&["flow", "--pi-t", "2", "--area-ratio", "0"], &["--area-ratio", "> 0"]);
+    rejected(&["flow", "--pi-t", "abc"], &["--pi-t"]);
+    rejected(&["flow"], &["--pi-t"]);
+}
+
+#[test]
+fn point_json_keys_and_solvers_agree() {
+    let base = [
+        "point",
+        "--omega",
+        "0.1",
+        "--st",
+        "1",
+        "--eh",
+        "-0.2",
+        "--h-prime",
+        "2.5",
+        "--json",
+    ];
+    let ho = json(&base);
+    assert_relative_eq!(ho["p_hat_c"].as_f64().unwrap(), -0.00764, max_relative = 1e-3);
+    assert_eq!(ho["stable"], false);
+    assert_relative_eq!(ho["w_tilde"].as_f64().unwrap(), 0.00764, max_relative = 1e-3);
+    let mut pubs = base.to_vec();
+    pubs.extend(["--model", "published"]);
+    let printed = json(&pubs);
+    assert!(printed["p_hat_s"].is_null());
+    assert_relative_eq!(printed["p_hat_c"].as_f64().unwrap(), 0.00798, max_relative = 1e-3);
+    let mut lin = base.to_vec();
+    lin.extend(["--solver", "linear"]);
+    let linear = json(&lin);
+    assert_relative_eq!(
+        linear["p_hat_c"].as_f64().unwrap(),
+        ho["p_hat_c"].as_f64().unwrap(),
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        linear["p_hat_s"].as_f64().unwrap(),
+        ho["p_hat_s"].as_f64().unwrap(),
+        max_relative = 1e-12
+    );
+    // ND = 0 with St = inf.
+    let zero = json(&[
+        "point",
+        "--omega",
+        "1",
+        "--st",
+        "inf",
+        "--eh",
+        "0.3",
+        "--h-prime",
+        "2.5",
+        "--json",
+    ]);
+    assert!(zero["st"].is_null());
+    assert_eq!(zero["stable"], true);
+    // The options with the linear solver change the answer.
+    let mut opt = lin.clone();
+    opt.push("--exit-temperature");
+    let with_t = json(&opt);
+    assert!((with_t["p_hat_c"].as_f64().unwrap() - linear["p_hat_c"].as_f64().unwrap()).abs() > 1e-6);
+}
+
+#[test]
+fn point_rejects_bad_input_cleanly() {
+    fn p<'a>(extra: &[&'a str]) -> Vec<&'a str> {
+        let mut v = vec!["point"];
+        v.extend_from_slice(extra);
+        v
+    }
+    rejected(
+        &p(&["--omega", "0", "--st", "1", "--eh", "0.1", "--h-prime", "2.5"]),
+        &["--omega", "> 0"],
+    );
+    rejected(
+        &p(&["--omega", "1", "--st", "0", "--eh", "0.1", "--h-prime", "2.5"]),
+        &["--st"],
+    );
+    rejected(
+        &p(&["--omega", "1", "--st", "1", "--eh", "nan", "--h-prime", "2.5"]),
+        &["--eh", "finite"],
+    );
+    rejected(
+        &p(&["--omega", "1", "--st", "1", "--eh", "0.1", "--h-prime", "0.5"]),
+        &["--h-prime", ">= 1"],
+    );
+    rejected(
+        &p(&[
+            "--omega",
+            "1",
+            "--st",
+            "1",
+            "--eh",
+            "0.1",
+            "--h-prime",
+            "2.5",
+            "--model",
+            "nonsense",
+        ]),
+        &["--model"],
+    );
+    rejected(
+        &p(&[
+            "--omega",
+            "1",
+            "--st",
+            "1",
+            "--eh",
+            "0.1",
+            "--h-prime",
+            "2.5",
+            "--exit-temperature",
+        ]),
+        &["--exit-temperature", "linear"],
+    );
+    rejected(
+        &p(&[
+            "--omega",
+            "1",
+            "--st",
+            "1",
+            "--eh",
+            "0.1",
+            "--h-prime",
+            "2.5",
+            "--solver",
+            "linear",
+            "--model",
+            "published",
+        ]),
+        &["published"],
+    );
+}
+
+#[test]
+fn critical_returns_every_root() {
+    let v = json(&["critical", "--eh", "-1.2", "--h-prime", "2.5", "--k", "0.01", "--json"]);
+    let roots = v["st_critical"].as_array().unwrap();
+    assert_eq!(roots.len(), 2);
+    let fig9 = json(&[
+        "critical",
+        "--eh",
+        "-0.75",
+        "--h-prime",
+        "2.5",
+        "--omega",
+        "10",
+        "--json",
+    ]);
+    assert_relative_eq!(fig9["st_critical"][0].as_f64().unwrap(), 2.449, max_relative = 2e-4);
+    let none = json(&[
+        "critical",
+        "--eh",
+        "-0.9",
+        "--h-prime",
+        "2.5",
+        "--omega",
+        "10",
+        "--json",
+    ]);
+    assert_eq!(none["st_critical"].as_array().unwrap().len(), 0);
+    let zero = json(&["critical", "--zero-nd", "--omega", "1e8", "--h-prime", "2.5", "--json"]);
+    assert_relative_eq!(zero["eh_critical"].as_f64().unwrap(), -0.897, max_relative = 5e-4);
+    rejected(&["critical", "--eh", "0.1", "--h-prime", "2.5"], &["--omega", "--k"]);
+    rejected(
+        &["critical", "--eh", "0.1", "--h-prime", "2.5", "--k", "-1"],
+        &["--k", "> 0"],
+    );
+}
+
+#[test]
+fn default_run_reports_every_nodal_diameter() {
+    let o = run(&[]);
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.contains("least stable: ND"), "{text}");
+    assert!(text.contains("2.871912"), "h' in the report");
+    assert!(!text.contains("NaN"));
+    let v = json(&["run", "--json"]);
+    let s = &v["steady"];
+    for key in [
+        "pi_s",
+        "pi_c",
+        "h_prime",
+        "p_c",
+        "m_dot",
+        "m_dot_per_length",
+        "inlet_choked",
+        "exit_choked",
+    ] {
+        assert!(!s[key].is_null(), "steady.{key}");
+    }
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 21);
+    for key in [
+        "nd",
+        "omega",
+        "k",
+        "eh",
+        "p_hat_c",
+        "w_tilde",
+        "work_per_cycle",
+        "stable",
+    ] {
+        assert!(!modes[3][key].is_null(), "modes[3].{key}");
+    }
+    assert!(modes[0]["st"].is_null(), "ND 0 has St = inf");
+    assert!(
+        modes[0]["damping_ratio"].is_null(),
+        "no modal inertia in the default case"
+    );
+    assert_relative_eq!(modes[0]["omega"].as_f64().unwrap(), 22.0, max_relative = 0.01);
+    assert_relative_eq!(modes[3]["eh"].as_f64().unwrap(), 0.040, max_relative = 0.01);
+    // The example file is the embedded default.
+    let file = json(&["run", "../examples/paper-fig10.toml", "--json"]);
+    assert_eq!(file["modes"], v["modes"]);
+    let csv = String::from_utf8(run(&["run", "--csv"]).stdout).unwrap();
+    assert!(csv.starts_with("nd,st,omega,k,eh,p_hat_c,w_tilde,work_per_cycle_j,stable,damping_ratio\n"));
+    assert_eq!(csv.lines().count(), 22);
+}
+
+const GOOD: &str = r#"
+[gas]
+gamma = 1.4
+r_gas = 287.05
+[operating]
+p0 = 3.0e5
+t0 = 500.0
+pe = 1.2e5
+[geometry]
+radius = 0.2
+pitch = 8e-3
+height = 5e-3
+gap_inlet = 1.2e-4
+gap_exit = 1.0e-4
+[mode]
+frequency = 1500.0
+torsion_centre = -0.02
+nodal_diameters = [0, 3, 8]
+modal_inertia = 0.05
+[model]
+barotropy = "cv"
+"#;
+
+fn case_with(name: &str, text: &str) -> String {
+    let p = tmp(name);
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
+#[test]
+fn a_toml_case_and_its_json_twin_agree() {
+    let t = case_with("good.toml", GOOD);
+    let v = json(&["run", &t, "--json"]);
+    assert_eq!(v["model"]["barotropy"], "cv");
+    assert_eq!(v["modes"].as_array().unwrap().len(), 3);
+    assert!(v["modes"][1]["damping_ratio"].is_f64());
+    let as_value: toml::Value = toml::from_str(GOOD).unwrap();
+    let j = case_with("good.json", &serde_json::to_string(&as_value).unwrap());
+    let w = json(&["run", &j, "--json"]);
+    assert_eq!(v["modes"], w["modes"]);
+}
+
+#[test]
+fn bad_case_files_name_the_file_and_field() {
+    let cases = [
+        (
+            "malformed.toml",
+            GOOD.replace("p0 = 3.0e5", "p0 = = 3"),
+            vec!["malformed.toml"],
+        ),
+        (
+            "unknown.toml",
+            GOOD.replace("pitch = 8e-3", "pitch = 8e-3\nwidth = 1"),
+            vec!["unknown.toml", "width"],
+        ),
+        (
+            "missing.toml",
+            GOOD.replace("pe = 1.2e5", ""),
+            vec!["missing.toml", "pe"],
+        ),
+        (
+            "nan.toml",
+            GOOD.replace("p0 = 3.0e5", "p0 = nan"),
+            vec!["nan.toml", "[operating] p0"],
+        ),
+        (
+            "gap.toml",
+            GOOD.replace("gap_exit = 1.0e-4", "gap_exit = 0.0"),
+            vec!["gap.toml", "[geometry] gap_exit", "> 0"],
+        ),
+        (
+            "pe.toml",
+            GOOD.replace("pe = 1.2e5", "pe = 3.0e5"),
+            vec!["pe.toml", "[operating] pe", "below p0"],
+        ),
+        (
+            "freq.toml",
+            GOOD.replace("frequency = 1500.0", "frequency = -1.0"),
+            vec!["freq.toml", "[mode] frequency", "> 0"],
+        ),
+        (
+            "gamma.toml",
+            GOOD.replace("gamma = 1.4", "gamma = 1.0"),
+            vec!["gamma.toml", "[gas] gamma", "> 1"],
+        ),
+        (
+            "nd.toml",
+            GOOD.replace("[0, 3, 8]", "[0, -3]"),
+            vec!["nd.toml", "nodal_diameters", ">= 0"],
+        ),
+        (
+            "model.toml",
+            GOOD.replace("\"cv\"", "\"magic\""),
+            vec!["model.toml", "magic"],
+        ),
+    ];
+    for (name, text, needles) in &cases {
+        let path = case_with(name, text);
+        rejected(&["run", &path], needles);
+    }
+    rejected(&["run", "/nonexistent/case.toml"], &["/nonexistent/case.toml"]);
+}
+
+#[test]
+fn nondimensional_map_streams_the_exact_grid() {
+    let out = tmp("map.csv");
+    let svg = tmp("map.svg");
+    let o = run(&[
+        "map",
+        "--omega",
+        "10",
+        "--h-prime",
+        "2.5",
+        "--eh-range",
+        "-2:1",
+        "--st-range",
+        "0.1:10",
+        "--n",
+        "7",
+        "--out",
+        out.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("eh,st,w_tilde"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 49);
+    // ẽh′-major, exact end points.
+    assert_eq!((rows[0][0], rows[0][1]), (-2.0, 0.1));
+    assert_eq!((rows[6][0], rows[6][1]), (-2.0, 10.0));
+    assert_eq!((rows[48][0], rows[48][1]), (1.0, 10.0));
+    for r in &rows {
+        let expect = seal_analytic::w_tilde(r[0], seal_analytic::p_hat_c_exact(10.0, 1.0 / r[1], r[0], 2.5, 1.4));
+        assert!(
+            (r[2] - expect).abs() <= 1e-14 * expect.abs().max(1e-300),
+            "{r:?} vs {expect}"
+        );
+    }
+    let svg_text = std::fs::read_to_string(&svg).unwrap();
+    assert!(svg_text.starts_with("<svg") && svg_text.contains("critical St"));
+    rejected(
+        &[
+            "map",
+            "--omega",
+            "10",
+            "--h-prime",
+            "2.5",
+            "--eh-range",
+            "1:-2",
+            "--st-range",
+            "0.1:10",
+            "--out",
+            "x.csv",
+        ],
+        &["--eh-range"],
+    );
+    rejected(
+        &[
+            "map",
+            "--omega",
+            "10",
+            "--h-prime",
+            "2.5",
+            "--eh-range",
+            "-2:1",
+            "--st-range",
+            "0:10",
+            "--out",
+            "x.csv",
+        ],
+        &["--st-range", "> 0"],
+    );
+    rejected(
+        &[
+            "map",
+            "--omega",
+            "10",
+            "--h-prime",
+            "2.5",
+            "--eh-range",
+            "-2:1",
+            "--st-range",
+            "0.1:10",
+            "--n",
+            "1",
+            "--out",
+            "x.csv",
+        ],
+        &["--n"],
+    );
+    rejected(
+        &[
+            "map",
+            "--h-prime",
+            "2.5",
+            "--eh-range",
+            "-2:1",
+            "--st-range",
+            "0.1:10",
+            "--out",
+            "x.csv",
+        ],
+        &["--omega", "--k"],
+    );
+}
+
+#[test]
+fn dimensional_map_over_a_case() {
+    let out = tmp("dim.csv");
+    let t = case_with("dim.toml", GOOD);
+    let o = run(&[
+        "map",
+        "--case",
+        &t,
+        "--r-range",
+        "-5:5",
+        "--nd-range",
+        "0:4",
+        "--n",
+        "5",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.starts_with("r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n"));
+    assert_eq!(text.lines().count(), 1 + 5 * 5);
+    let o = run(&[
+        "map",
+        "--case",
+        &t,
+        "--r-range",
+        "-5:5",
+        "--frequency-range",
+        "100:5000",
+        "--n",
+        "4",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    assert_eq!(std::fs::read_to_string(&out).unwrap().lines().count(), 1 + 16);
+    rejected(
+        &["map", "--case", &t, "--nd-range", "0:4", "--out", "x.csv"],
+        &["--r-range"],
+    );
+}
