@@ -688,6 +688,9 @@ pub fn nd_heat_map(map: &NdMap) -> Result<HeatMap, UserError> {
             map.h_prime,
             map.gamma
         ),
+        x_label: "St = omega R/(ND a_c) (-)".into(),
+        y_label: "e h' (-)".into(),
+        legend: ("unstable (W~ > 0)", "stable (W~ < 0)"),
         x,
         y,
         values,

@@ -110,13 +110,13 @@ fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64
         .map_err(err)
 }
 
-fn mesh<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64>>(
+fn mesh<'a, 'b: 'a, X, Y>(
     chart: &mut ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>,
     c: &Chart,
 ) -> Result<(), UserError>
 where
-    X: plotters::coord::ranged1d::ValueFormatter<f64>,
-    Y: plotters::coord::ranged1d::ValueFormatter<f64>,
+    X: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>,
 {
     chart
         .configure_mesh()
@@ -175,14 +175,21 @@ pub fn line_chart(c: &Chart, series: &[Series]) -> Result<String, UserError> {
     Ok(svg)
 }
 
-/// A heat map of W̃ over (x = St, log; y = ẽh′) with overlaid points.
+/// A heat map over (x log-scaled, y linear) with overlaid points; for the
+/// stability map x = St, y = ẽh′ and the values are W̃.
 #[derive(Debug, Clone)]
 pub struct HeatMap {
     /// Title.
     pub title: String,
-    /// Cell centres along x (St, ascending, log-spaced).
+    /// x-axis label with units.
+    pub x_label: String,
+    /// y-axis label with units.
+    pub y_label: String,
+    /// Legend texts for positive and negative values.
+    pub legend: (&'static str, &'static str),
+    /// Cell centres along x (ascending, log-spaced).
     pub x: Vec<f64>,
-    /// Cell centres along y (ẽh′, ascending).
+    /// Cell centres along y (ascending, linearly spaced).
     pub y: Vec<f64>,
     /// Values, y-major: `values[iy * x.len() + ix]`.
     pub values: Vec<f64>,
@@ -247,8 +254,8 @@ pub fn heat_map(h: &HeatMap) -> Result<String, UserError> {
             .build_cartesian_2d((ex[0]..ex[nx]).log_scale(), ey[0]..ey[ny])
             .map_err(err)?;
         ch.configure_mesh()
-            .x_desc("St = omega R/(ND a_c) (-)")
-            .y_desc("e h' (-)")
+            .x_desc(h.x_label.as_str())
+            .y_desc(h.y_label.as_str())
             .disable_mesh()
             .draw()
             .map_err(err)?;

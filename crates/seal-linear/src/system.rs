@@ -213,7 +213,7 @@ fn checked(a: &[[c64; 3]; 3], b: &[c64; 3], x: [c64; 3]) -> Result<Response, Lin
     }
     let scale = inf_norm_mat(a) * inf_norm(&x) + inf_norm(b);
     let residual = if scale == 0.0 { 0.0 } else { inf_norm(&r) / scale };
-    if !(residual <= RESIDUAL_TOL) {
+    if residual.is_nan() || residual > RESIDUAL_TOL {
         return Err(LinearError::Singular { residual });
     }
     Ok(Response {
@@ -293,9 +293,9 @@ impl FaerWorkspace {
         use faer::linalg::lu::partial_pivoting::{factor, solve};
         use faer::{Conj, dyn_stack::MemStack, perm::PermRef};
         let (a, b) = params.assemble();
-        for i in 0..3 {
-            for j in 0..3 {
-                self.lu[(i, j)] = a[i][j];
+        for (i, row) in a.iter().enumerate() {
+            for (j, z) in row.iter().enumerate() {
+                self.lu[(i, j)] = *z;
             }
             self.rhs[(i, 0)] = b[i];
         }

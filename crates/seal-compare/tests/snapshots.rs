@@ -1,0 +1,36 @@
+//! The cross-check and the reports, kept as reviewed snapshots. With
+//! `CI=true` a missing or changed snapshot fails.
+
+use seal_compare::*;
+
+#[test]
+fn solve_matches_every_closed_form_over_the_grid() {
+    let grid = Grid::default();
+    for a in cross_check(&grid) {
+        assert!(a.max_relative <= CROSS_CHECK_RTOL, "{a:?}");
+    }
+    insta::assert_snapshot!("cross_check_grid_default", cross_check_report(&grid));
+}
+
+#[test]
+fn eq29_deviation_by_omega_decade_and_st_band() {
+    insta::assert_snapshot!("eq29_deviation_grid_default", eq29_report(&Grid::default()));
+}
+
+#[test]
+fn eq35_against_the_zero_nd_limit() {
+    let text = eq35_report(&Grid::default());
+    // Eq. 35 never changes the sign (MODEL.md section 4).
+    for line in text.lines().skip(2) {
+        assert!(line.trim_end().ends_with(" 0"), "{line}");
+    }
+    insta::assert_snapshot!("eq35_zero_nd_grid_default", text);
+}
+
+#[test]
+fn every_section_6_claim_holds() {
+    for c in claims() {
+        assert!(c.holds(), "{c:?}");
+    }
+    insta::assert_snapshot!("claims_model_section_6", claims_report());
+}
