@@ -26,10 +26,8 @@ fn normalize(s: &str) -> String {
 /// Writes `contents` to `path`, or in check mode reports it as stale.
 fn ensure_file_contents(path: &Path, contents: &str, check: Check) -> Result<bool> {
     let contents = normalize(contents);
-    if let Ok(old) = std::fs::read_to_string(path) {
-        if normalize(&old) == contents {
-            return Ok(true);
-        }
+    if std::fs::read_to_string(path).is_ok_and(|old| normalize(&old) == contents) {
+        return Ok(true);
     }
     match check {
         Check::Yes => {

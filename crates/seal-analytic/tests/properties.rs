@@ -7,7 +7,7 @@ use seal_analytic::*;
 fn config() -> ProptestConfig {
     ProptestConfig {
         cases: 512,
-        rng_seed: proptest::test_runner::RngSeed::Fixed(0x5ea1_f1),
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x005e_a1f1),
         ..ProptestConfig::default()
     }
 }
@@ -119,11 +119,9 @@ proptest! {
         model in models(), omega in proptest::num::f64::ANY, st in proptest::num::f64::ANY,
         eh in proptest::num::f64::ANY, h in proptest::num::f64::ANY, gamma in proptest::num::f64::ANY,
     ) {
-        if let Ok(p) = Params::new(omega, st, eh, h, gamma) {
-            if let Ok(point) = evaluate(model, &p) {
-                prop_assert!(point.p_hat_c.is_finite() && point.w_tilde.is_finite());
-                prop_assert!(point.p_hat_s.is_none_or(f64::is_finite));
-            }
+        if let Ok(point) = Params::new(omega, st, eh, h, gamma).and_then(|p| evaluate(model, &p)) {
+            prop_assert!(point.p_hat_c.is_finite() && point.w_tilde.is_finite());
+            prop_assert!(point.p_hat_s.is_none_or(f64::is_finite));
         }
         if let Ok(v) = st_critical_fixed_omega(model, omega, eh, h, gamma) {
             prop_assert!(v.iter().all(|x| x.is_finite()));

@@ -188,10 +188,8 @@ proptest! {
 
     #[test]
     fn no_input_gives_nan(gamma in proptest::num::f64::ANY, pi_t in proptest::num::f64::ANY, ar in proptest::num::f64::ANY) {
-        if let Ok(o) = Orifice::new(gamma) {
-            if let Ok(s) = two_fin(&o, pi_t, ar) {
-                prop_assert!(s.h_prime.is_finite() && s.pi_s.is_finite() && s.pi_c.is_finite(), "{s:?}");
-            }
+        if let Ok(s) = Orifice::new(gamma).and_then(|o| two_fin(&o, pi_t, ar)) {
+            prop_assert!(s.h_prime.is_finite() && s.pi_s.is_finite() && s.pi_c.is_finite(), "{s:?}");
         }
     }
 }

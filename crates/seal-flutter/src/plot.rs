@@ -16,6 +16,8 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Dashed (true) or solid.
     pub dashed: bool,
+    /// Palette index; `None` takes the series' position.
+    pub color: Option<usize>,
 }
 
 impl Series {
@@ -25,6 +27,7 @@ impl Series {
             name: name.into(),
             points,
             dashed: false,
+            color: None,
         }
     }
     /// A dashed curve.
@@ -33,7 +36,15 @@ impl Series {
             name: name.into(),
             points,
             dashed: true,
+            color: None,
         }
+    }
+
+    /// The same curve drawn in palette colour `k` (pairs of solid and
+    /// dashed curves share a colour).
+    pub fn colored(mut self, k: usize) -> Self {
+        self.color = Some(k);
+        self
     }
 }
 
@@ -54,6 +65,8 @@ pub struct Chart {
     pub x: (f64, f64),
     /// y range.
     pub y: (f64, f64),
+    /// Put the legend in the lower right corner instead of the upper right.
+    pub legend_low: bool,
 }
 
 const PALETTE: [RGBColor; 6] = [
@@ -72,9 +85,10 @@ fn err<E: std::fmt::Display>(e: E) -> UserError {
 fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64>>(
     chart: &mut ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>,
     series: &[Series],
+    legend_low: bool,
 ) -> Result<(), UserError> {
     for (k, s) in series.iter().enumerate() {
-        let color = PALETTE[k % PALETTE.len()];
+        let color = PALETTE[s.color.unwrap_or(k) % PALETTE.len()];
         let style = color.stroke_width(2);
         // Split at non-finite points.
         let mut segments: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
@@ -105,7 +119,11 @@ fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64
         .configure_series_labels()
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
+        .position(if legend_low {
+            SeriesLabelPosition::LowerRight
+        } else {
+            SeriesLabelPosition::UpperRight
+        })
         .draw()
         .map_err(err)
 }
@@ -139,24 +157,24 @@ fn build(root: &DrawingArea<SVGBackend<'_>, Shift>, c: &Chart, series: &[Series]
         (false, false) => {
             let mut ch = b.build_cartesian_2d(x0..x1, y0..y1).map_err(err)?;
             mesh(&mut ch, c)?;
-            draw_series(&mut ch, series)
+            draw_series(&mut ch, series, c.legend_low)
         }
         (true, false) => {
             let mut ch = b.build_cartesian_2d((x0..x1).log_scale(), y0..y1).map_err(err)?;
             mesh(&mut ch, c)?;
-            draw_series(&mut ch, series)
+            draw_series(&mut ch, series, c.legend_low)
         }
         (false, true) => {
             let mut ch = b.build_cartesian_2d(x0..x1, (y0..y1).log_scale()).map_err(err)?;
             mesh(&mut ch, c)?;
-            draw_series(&mut ch, series)
+            draw_series(&mut ch, series, c.legend_low)
         }
         (true, true) => {
             let mut ch = b
                 .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
                 .map_err(err)?;
             mesh(&mut ch, c)?;
-            draw_series(&mut ch, series)
+            draw_series(&mut ch, series, c.legend_low)
         }
     }
 }
@@ -276,24 +294,26 @@ pub fn heat_map(h: &HeatMap) -> Result<String, UserError> {
             RGBColor(200, 20, 20).filled(),
         )))
         .map_err(err)?
-        .label("unstable (W~ > 0)")
+        .label(h.legend.0)
         .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], RGBColor(200, 20, 20).filled()));
         ch.draw_series(std::iter::once(Rectangle::new(
             [(ex[0], ey[0]), (ex[0], ey[0])],
             RGBColor(20, 70, 200).filled(),
         )))
         .map_err(err)?
-        .label("stable (W~ < 0)")
+        .label(h.legend.1)
         .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], RGBColor(20, 70, 200).filled()));
-        ch.draw_series(
-            h.curve
-                .iter()
-                .filter(|(x, y)| x.is_finite() && y.is_finite())
-                .map(|&p| Circle::new(p, 2, BLACK.filled())),
-        )
-        .map_err(err)?
-        .label("critical St (W~ = 0)")
-        .legend(|(x, y)| Circle::new((x + 6, y), 3, BLACK.filled()));
+        if !h.curve.is_empty() {
+            ch.draw_series(
+                h.curve
+                    .iter()
+                    .filter(|(x, y)| x.is_finite() && y.is_finite())
+                    .map(|&p| Circle::new(p, 2, BLACK.filled())),
+            )
+            .map_err(err)?
+            .label("critical St (W~ = 0)")
+            .legend(|(x, y)| Circle::new((x + 6, y), 3, BLACK.filled()));
+        }
         ch.configure_series_labels()
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)

@@ -111,6 +111,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
                 log_y: true,
                 x: (1.0, 4.0),
                 y: (2.0, 50.0),
+                legend_low: false,
             },
             &series,
         )?,
@@ -137,6 +138,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
                 log_y: false,
                 x: (1e-2, 1e2),
                 y: (0.0, 1.5),
+                legend_low: false,
             },
             &[
                 Series::solid("Omega^ (Eq. 30)", rows.iter().map(|r| (r[0], r[1])).collect()),
@@ -195,6 +197,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
                     log_y: false,
                     x: (1e-2, 1e2),
                     y: (lo - pad, hi + pad),
+                    legend_low: false,
                 },
                 &[Series::solid("higher-order", ho), Series::dashed("CV (isentropic)", cv)],
             )?,
@@ -240,6 +243,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
                 log_y: false,
                 x: (1e-2, 1e2),
                 y: (0.65, 1.15),
+                legend_low: false,
             },
             &series,
         )?,
@@ -269,6 +273,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
                 log_y: false,
                 x: (1e-2, 1e2),
                 y: (-1.5, -0.8),
+                legend_low: true,
             },
             &[
                 Series::solid(
@@ -320,6 +325,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
                 log_y: true,
                 x: (-1.0, 2.0),
                 y: (0.5, 20.0),
+                legend_low: false,
             },
             &[
                 Series::solid(
@@ -366,14 +372,20 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
     );
     let mut series = Vec::new();
     for (k, &e) in e9.iter().enumerate() {
-        series.push(Series::solid(
-            format!("HO, e h' = {e}"),
-            rows.iter().map(|r| (r[0], r[1 + 2 * k])).collect(),
-        ));
-        series.push(Series::dashed(
-            format!("CV, e h' = {e}"),
-            rows.iter().map(|r| (r[0], r[2 + 2 * k])).collect(),
-        ));
+        series.push(
+            Series::solid(
+                format!("HO, e h' = {e}"),
+                rows.iter().map(|r| (r[0], r[1 + 2 * k])).collect(),
+            )
+            .colored(k),
+        );
+        series.push(
+            Series::dashed(
+                format!("CV, e h' = {e}"),
+                rows.iter().map(|r| (r[0], r[2 + 2 * k])).collect(),
+            )
+            .colored(k),
+        );
     }
     push(
         "figures/fig9_work_vs_st.svg",
@@ -385,7 +397,10 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
                 log_x: true,
                 log_y: false,
                 x: (0.1, 10.0),
-                y: (-2.5, 1.0),
+                // The resonance dip goes far below; the interest is the sign
+                // change above St = 1 (CSV has the full curves).
+                y: (-0.4, 0.2),
+                legend_low: false,
             },
             &series,
         )?,

@@ -61,7 +61,7 @@ fn barotropies() -> impl Strategy<Value = Barotropy> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 1024, rng_seed: proptest::test_runner::RngSeed::Fixed(0x5ea1_11), ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 1024, rng_seed: proptest::test_runner::RngSeed::Fixed(0x005e_a111), ..ProptestConfig::default() })]
 
     #[test]
     fn solve_equals_closed_forms(
