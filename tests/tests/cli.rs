@@ -67,18 +67,7 @@ fn flow_rejects_bad_input_cleanly() {
 
 #[test]
 fn point_json_keys_and_solvers_agree() {
-    let base = [
-        "point",
-        "--omega",
-        "0.1",
-        "--st",
-        "1",
-        "--eh",
-        "-0.2",
-        "--h-prime",
-        "2.5",
-        "--json",
-    ];
+    let base = ["point", "--omega", "0.1", "--st", "1", "--eh", "-0.2", "--h-prime", "2.5", "--json"];
     let ho = json(&base);
     assert_relative_eq!(ho["p_hat_c"].as_f64().unwrap(), -0.00764, max_relative = 1e-3);
     assert_eq!(ho["stable"], false);
@@ -91,29 +80,10 @@ fn point_json_keys_and_solvers_agree() {
     let mut lin = base.to_vec();
     lin.extend(["--solver", "linear"]);
     let linear = json(&lin);
-    assert_relative_eq!(
-        linear["p_hat_c"].as_f64().unwrap(),
-        ho["p_hat_c"].as_f64().unwrap(),
-        max_relative = 1e-12
-    );
-    assert_relative_eq!(
-        linear["p_hat_s"].as_f64().unwrap(),
-        ho["p_hat_s"].as_f64().unwrap(),
-        max_relative = 1e-12
-    );
+    assert_relative_eq!(linear["p_hat_c"].as_f64().unwrap(), ho["p_hat_c"].as_f64().unwrap(), max_relative = 1e-12);
+    assert_relative_eq!(linear["p_hat_s"].as_f64().unwrap(), ho["p_hat_s"].as_f64().unwrap(), max_relative = 1e-12);
     // ND = 0 with St = inf.
-    let zero = json(&[
-        "point",
-        "--omega",
-        "1",
-        "--st",
-        "inf",
-        "--eh",
-        "0.3",
-        "--h-prime",
-        "2.5",
-        "--json",
-    ]);
+    let zero = json(&["point", "--omega", "1", "--st", "inf", "--eh", "0.3", "--h-prime", "2.5", "--json"]);
     assert!(zero["st"].is_null());
     assert_eq!(zero["stable"], true);
     // The options with the linear solver change the answer.
@@ -130,49 +100,16 @@ fn point_rejects_bad_input_cleanly() {
         v.extend_from_slice(extra);
         v
     }
+    rejected(&p(&["--omega", "0", "--st", "1", "--eh", "0.1", "--h-prime", "2.5"]), &["--omega", "> 0"]);
+    rejected(&p(&["--omega", "1", "--st", "0", "--eh", "0.1", "--h-prime", "2.5"]), &["--st"]);
+    rejected(&p(&["--omega", "1", "--st", "1", "--eh", "nan", "--h-prime", "2.5"]), &["--eh", "finite"]);
+    rejected(&p(&["--omega", "1", "--st", "1", "--eh", "0.1", "--h-prime", "0.5"]), &["--h-prime", ">= 1"]);
     rejected(
-        &p(&["--omega", "0", "--st", "1", "--eh", "0.1", "--h-prime", "2.5"]),
-        &["--omega", "> 0"],
-    );
-    rejected(
-        &p(&["--omega", "1", "--st", "0", "--eh", "0.1", "--h-prime", "2.5"]),
-        &["--st"],
-    );
-    rejected(
-        &p(&["--omega", "1", "--st", "1", "--eh", "nan", "--h-prime", "2.5"]),
-        &["--eh", "finite"],
-    );
-    rejected(
-        &p(&["--omega", "1", "--st", "1", "--eh", "0.1", "--h-prime", "0.5"]),
-        &["--h-prime", ">= 1"],
-    );
-    rejected(
-        &p(&[
-            "--omega",
-            "1",
-            "--st",
-            "1",
-            "--eh",
-            "0.1",
-            "--h-prime",
-            "2.5",
-            "--model",
-            "nonsense",
-        ]),
+        &p(&["--omega", "1", "--st", "1", "--eh", "0.1", "--h-prime", "2.5", "--model", "nonsense"]),
         &["--model"],
     );
     rejected(
-        &p(&[
-            "--omega",
-            "1",
-            "--st",
-            "1",
-            "--eh",
-            "0.1",
-            "--h-prime",
-            "2.5",
-            "--exit-temperature",
-        ]),
+        &p(&["--omega", "1", "--st", "1", "--eh", "0.1", "--h-prime", "2.5", "--exit-temperature"]),
         &["--exit-temperature", "linear"],
     );
     rejected(
@@ -199,35 +136,14 @@ fn critical_returns_every_root() {
     let v = json(&["critical", "--eh", "-1.2", "--h-prime", "2.5", "--k", "0.01", "--json"]);
     let roots = v["st_critical"].as_array().unwrap();
     assert_eq!(roots.len(), 2);
-    let fig9 = json(&[
-        "critical",
-        "--eh",
-        "-0.75",
-        "--h-prime",
-        "2.5",
-        "--omega",
-        "10",
-        "--json",
-    ]);
+    let fig9 = json(&["critical", "--eh", "-0.75", "--h-prime", "2.5", "--omega", "10", "--json"]);
     assert_relative_eq!(fig9["st_critical"][0].as_f64().unwrap(), 2.449, max_relative = 2e-4);
-    let none = json(&[
-        "critical",
-        "--eh",
-        "-0.9",
-        "--h-prime",
-        "2.5",
-        "--omega",
-        "10",
-        "--json",
-    ]);
+    let none = json(&["critical", "--eh", "-0.9", "--h-prime", "2.5", "--omega", "10", "--json"]);
     assert_eq!(none["st_critical"].as_array().unwrap().len(), 0);
     let zero = json(&["critical", "--zero-nd", "--omega", "1e8", "--h-prime", "2.5", "--json"]);
     assert_relative_eq!(zero["eh_critical"].as_f64().unwrap(), -0.897, max_relative = 5e-4);
     rejected(&["critical", "--eh", "0.1", "--h-prime", "2.5"], &["--omega", "--k"]);
-    rejected(
-        &["critical", "--eh", "0.1", "--h-prime", "2.5", "--k", "-1"],
-        &["--k", "> 0"],
-    );
+    rejected(&["critical", "--eh", "0.1", "--h-prime", "2.5", "--k", "-1"], &["--k", "> 0"]);
 }
 
 #[test]
@@ -240,37 +156,16 @@ fn default_run_reports_every_nodal_diameter() {
     assert!(!text.contains("NaN"));
     let v = json(&["run", "--json"]);
     let s = &v["steady"];
-    for key in [
-        "pi_s",
-        "pi_c",
-        "h_prime",
-        "p_c",
-        "m_dot",
-        "m_dot_per_length",
-        "inlet_choked",
-        "exit_choked",
-    ] {
+    for key in ["pi_s", "pi_c", "h_prime", "p_c", "m_dot", "m_dot_per_length", "inlet_choked", "exit_choked"] {
         assert!(!s[key].is_null(), "steady.{key}");
     }
     let modes = v["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 21);
-    for key in [
-        "nd",
-        "omega",
-        "k",
-        "eh",
-        "p_hat_c",
-        "w_tilde",
-        "work_per_cycle",
-        "stable",
-    ] {
+    for key in ["nd", "omega", "k", "eh", "p_hat_c", "w_tilde", "work_per_cycle", "stable"] {
         assert!(!modes[3][key].is_null(), "modes[3].{key}");
     }
     assert!(modes[0]["st"].is_null(), "ND 0 has St = inf");
-    assert!(
-        modes[0]["damping_ratio"].is_null(),
-        "no modal inertia in the default case"
-    );
+    assert!(modes[0]["damping_ratio"].is_null(), "no modal inertia in the default case");
     assert_relative_eq!(modes[0]["omega"].as_f64().unwrap(), 22.0, max_relative = 0.01);
     assert_relative_eq!(modes[3]["eh"].as_f64().unwrap(), 0.040, max_relative = 0.01);
     // The example file is the embedded default.
@@ -326,56 +221,24 @@ fn a_toml_case_and_its_json_twin_agree() {
 #[test]
 fn bad_case_files_name_the_file_and_field() {
     let cases = [
-        (
-            "malformed.toml",
-            GOOD.replace("p0 = 3.0e5", "p0 = = 3"),
-            vec!["malformed.toml"],
-        ),
-        (
-            "unknown.toml",
-            GOOD.replace("pitch = 8e-3", "pitch = 8e-3\nwidth = 1"),
-            vec!["unknown.toml", "width"],
-        ),
-        (
-            "missing.toml",
-            GOOD.replace("pe = 1.2e5", ""),
-            vec!["missing.toml", "pe"],
-        ),
-        (
-            "nan.toml",
-            GOOD.replace("p0 = 3.0e5", "p0 = nan"),
-            vec!["nan.toml", "[operating] p0"],
-        ),
+        ("malformed.toml", GOOD.replace("p0 = 3.0e5", "p0 = = 3"), vec!["malformed.toml"]),
+        ("unknown.toml", GOOD.replace("pitch = 8e-3", "pitch = 8e-3\nwidth = 1"), vec!["unknown.toml", "width"]),
+        ("missing.toml", GOOD.replace("pe = 1.2e5", ""), vec!["missing.toml", "pe"]),
+        ("nan.toml", GOOD.replace("p0 = 3.0e5", "p0 = nan"), vec!["nan.toml", "[operating] p0"]),
         (
             "gap.toml",
             GOOD.replace("gap_exit = 1.0e-4", "gap_exit = 0.0"),
             vec!["gap.toml", "[geometry] gap_exit", "> 0"],
         ),
-        (
-            "pe.toml",
-            GOOD.replace("pe = 1.2e5", "pe = 3.0e5"),
-            vec!["pe.toml", "[operating] pe", "below p0"],
-        ),
+        ("pe.toml", GOOD.replace("pe = 1.2e5", "pe = 3.0e5"), vec!["pe.toml", "[operating] pe", "below p0"]),
         (
             "freq.toml",
             GOOD.replace("frequency = 1500.0", "frequency = -1.0"),
             vec!["freq.toml", "[mode] frequency", "> 0"],
         ),
-        (
-            "gamma.toml",
-            GOOD.replace("gamma = 1.4", "gamma = 1.0"),
-            vec!["gamma.toml", "[gas] gamma", "> 1"],
-        ),
-        (
-            "nd.toml",
-            GOOD.replace("[0, 3, 8]", "[0, -3]"),
-            vec!["nd.toml", "nodal_diameters", ">= 0"],
-        ),
-        (
-            "model.toml",
-            GOOD.replace("\"cv\"", "\"magic\""),
-            vec!["model.toml", "magic"],
-        ),
+        ("gamma.toml", GOOD.replace("gamma = 1.4", "gamma = 1.0"), vec!["gamma.toml", "[gas] gamma", "> 1"]),
+        ("nd.toml", GOOD.replace("[0, 3, 8]", "[0, -3]"), vec!["nd.toml", "nodal_diameters", ">= 0"]),
+        ("model.toml", GOOD.replace("\"cv\"", "\"magic\""), vec!["model.toml", "magic"]),
     ];
     for (name, text, needles) in &cases {
         let path = case_with(name, text);
@@ -409,9 +272,7 @@ fn nondimensional_map_streams_the_exact_grid() {
     let text = std::fs::read_to_string(&out).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("eh,st,w_tilde"));
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
+    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
     assert_eq!(rows.len(), 49);
     // ẽh′-major, exact end points.
     assert_eq!((rows[0][0], rows[0][1]), (-2.0, 0.1));
@@ -419,43 +280,16 @@ fn nondimensional_map_streams_the_exact_grid() {
     assert_eq!((rows[48][0], rows[48][1]), (1.0, 10.0));
     for r in &rows {
         let expect = seal_analytic::w_tilde(r[0], seal_analytic::p_hat_c_exact(10.0, 1.0 / r[1], r[0], 2.5, 1.4));
-        assert!(
-            (r[2] - expect).abs() <= 1e-14 * expect.abs().max(1e-300),
-            "{r:?} vs {expect}"
-        );
+        assert!((r[2] - expect).abs() <= 1e-14 * expect.abs().max(1e-300), "{r:?} vs {expect}");
     }
     let svg_text = std::fs::read_to_string(&svg).unwrap();
     assert!(svg_text.starts_with("<svg") && svg_text.contains("critical St"));
     rejected(
-        &[
-            "map",
-            "--omega",
-            "10",
-            "--h-prime",
-            "2.5",
-            "--eh-range",
-            "1:-2",
-            "--st-range",
-            "0.1:10",
-            "--out",
-            "x.csv",
-        ],
+        &["map", "--omega", "10", "--h-prime", "2.5", "--eh-range", "1:-2", "--st-range", "0.1:10", "--out", "x.csv"],
         &["--eh-range"],
     );
     rejected(
-        &[
-            "map",
-            "--omega",
-            "10",
-            "--h-prime",
-            "2.5",
-            "--eh-range",
-            "-2:1",
-            "--st-range",
-            "0:10",
-            "--out",
-            "x.csv",
-        ],
+        &["map", "--omega", "10", "--h-prime", "2.5", "--eh-range", "-2:1", "--st-range", "0:10", "--out", "x.csv"],
         &["--st-range", "> 0"],
     );
     rejected(
@@ -477,17 +311,7 @@ fn nondimensional_map_streams_the_exact_grid() {
         &["--n"],
     );
     rejected(
-        &[
-            "map",
-            "--h-prime",
-            "2.5",
-            "--eh-range",
-            "-2:1",
-            "--st-range",
-            "0.1:10",
-            "--out",
-            "x.csv",
-        ],
+        &["map", "--h-prime", "2.5", "--eh-range", "-2:1", "--st-range", "0.1:10", "--out", "x.csv"],
         &["--omega", "--k"],
     );
 }
@@ -528,8 +352,5 @@ fn dimensional_map_over_a_case() {
     ]);
     assert!(o.status.success());
     assert_eq!(std::fs::read_to_string(&out).unwrap().lines().count(), 1 + 16);
-    rejected(
-        &["map", "--case", &t, "--nd-range", "0:4", "--out", "x.csv"],
-        &["--r-range"],
-    );
+    rejected(&["map", "--case", &t, "--nd-range", "0:4", "--out", "x.csv"], &["--r-range"]);
 }

@@ -34,11 +34,7 @@ pub fn omega_hat(omega: f64, gamma: f64) -> f64 {
 pub fn alpha(omega: f64, h_prime: f64, gamma: f64) -> f64 {
     let go = gamma * omega;
     let alpha_inf = (gamma - 1.0) / (gamma * h_prime);
-    if go == 0.0 {
-        0.0
-    } else {
-        alpha_inf / (1.0 + 1.0 / (go * go))
-    }
+    if go == 0.0 { 0.0 } else { alpha_inf / (1.0 + 1.0 / (go * go)) }
 }
 
 impl Auxiliaries {

@@ -44,25 +44,10 @@ impl ModelCoefficients {
             Model::HigherOrder | Model::Published => {
                 let x = Auxiliaries::new(omega, h_prime, gamma);
                 let d1 = if model == Model::Published { x.omega_hat } else { 1.0 };
-                Self {
-                    omega_tilde,
-                    a: 1.0 + x.alpha,
-                    d0: x.omega_hat,
-                    d1,
-                }
+                Self { omega_tilde, a: 1.0 + x.alpha, d0: x.omega_hat, d1 }
             }
-            Model::Isentropic => Self {
-                omega_tilde,
-                a: 1.0,
-                d0: 1.0,
-                d1: 1.0,
-            },
-            Model::Isothermal => Self {
-                omega_tilde,
-                a: 1.0,
-                d0: gamma,
-                d1: 1.0,
-            },
+            Model::Isentropic => Self { omega_tilde, a: 1.0, d0: 1.0, d1: 1.0 },
+            Model::Isothermal => Self { omega_tilde, a: 1.0, d0: gamma, d1: 1.0 },
         }
     }
 

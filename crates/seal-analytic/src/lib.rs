@@ -90,10 +90,7 @@ pub fn evaluate(model: Model, p: &Params) -> Result<Point, AnalyticError> {
         Model::HigherOrder => (p_hat_c_exact(o, s, e, h, g), Some(p_hat_s_exact(o, s, e, h, g))),
         Model::Published => (p_hat_c_eq29(o, s, e, h, g), None),
         Model::Isentropic => (p_hat_c_cv(o, s, e, h), Some(p_hat_s_cv(o, s, e, h))),
-        Model::Isothermal => (
-            p_hat_c_isothermal(o, s, e, h, g),
-            Some(p_hat_s_isothermal(o, s, e, h, g)),
-        ),
+        Model::Isothermal => (p_hat_c_isothermal(o, s, e, h, g), Some(p_hat_s_isothermal(o, s, e, h, g))),
     };
     if !p_hat_c.is_finite() {
         return Err(AnalyticError::Overflow { what: "p_hat_c" });
@@ -102,11 +99,5 @@ pub fn evaluate(model: Model, p: &Params) -> Result<Point, AnalyticError> {
         return Err(AnalyticError::Overflow { what: "p_hat_s" });
     }
     let w = w_tilde(e, p_hat_c);
-    Ok(Point {
-        p_hat_s,
-        p_hat_c,
-        w_tilde: w,
-        stable: w < 0.0,
-        aux: Auxiliaries::new(o, h, g),
-    })
+    Ok(Point { p_hat_s, p_hat_c, w_tilde: w, stable: w < 0.0, aux: Auxiliaries::new(o, h, g) })
 }

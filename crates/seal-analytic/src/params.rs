@@ -27,12 +27,7 @@ pub enum Model {
 
 impl Model {
     /// Every model, in the order the reports list them.
-    pub const ALL: [Model; 4] = [
-        Model::HigherOrder,
-        Model::Published,
-        Model::Isentropic,
-        Model::Isothermal,
-    ];
+    pub const ALL: [Model; 4] = [Model::HigherOrder, Model::Published, Model::Isentropic, Model::Isothermal];
 
     /// The short name used on the command line and in files.
     pub fn name(self) -> &'static str {
@@ -57,11 +52,7 @@ pub struct UnknownModel(pub String);
 
 impl fmt::Display for UnknownModel {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "unknown model '{}': expected one of ho, published, cv, isothermal",
-            self.0
-        )
+        write!(f, "unknown model '{}': expected one of ho, published, cv, isothermal", self.0)
     }
 }
 
@@ -115,22 +106,12 @@ impl Params {
         let eh = check::finite("eh", eh)?;
         let h_prime = check_h_prime(h_prime)?;
         let gamma = check_gamma(gamma)?;
-        Ok(Self {
-            omega,
-            sigma,
-            eh,
-            h_prime,
-            gamma,
-        })
+        Ok(Self { omega, sigma, eh, h_prime, gamma })
     }
 
     /// The Strouhal number St = 1/σ (∞ for ND = 0).
     pub fn st(&self) -> f64 {
-        if self.sigma == 0.0 {
-            f64::INFINITY
-        } else {
-            1.0 / self.sigma
-        }
+        if self.sigma == 0.0 { f64::INFINITY } else { 1.0 / self.sigma }
     }
 }
 
@@ -146,12 +127,7 @@ pub fn sigma_of_st(st: f64) -> Result<f64, AnalyticError> {
     if st.is_finite() && st >= 1e-150 {
         Ok(1.0 / st)
     } else {
-        Err(ParamError {
-            name: "st",
-            value: st,
-            range: "> 0 (at least 1e-150) or inf for ND = 0",
-        }
-        .into())
+        Err(ParamError { name: "st", value: st, range: "> 0 (at least 1e-150) or inf for ND = 0" }.into())
     }
 }
 

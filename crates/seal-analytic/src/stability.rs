@@ -78,11 +78,7 @@ pub fn st_critical_fixed_omega(
     let den = m.d0 + eh * m.a;
     if den > 0.0 {
         let st = (m.d1 / den).sqrt();
-        if st.is_finite() {
-            Ok(vec![st])
-        } else {
-            Err(AnalyticError::Overflow { what: "st_critical" })
-        }
+        if st.is_finite() { Ok(vec![st]) } else { Err(AnalyticError::Overflow { what: "st_critical" }) }
     } else {
         Ok(Vec::new())
     }

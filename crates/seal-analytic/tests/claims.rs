@@ -87,11 +87,7 @@ fn figure_9_critical_strouhal_numbers() {
     assert_relative_eq!(ho[0], 2.449, max_relative = 2e-4);
     assert_relative_eq!(cv[0], 2.0, max_relative = 1e-15);
     // ẽh′ = −0.9: HO stable at every St, CV unstable above √10.
-    assert!(
-        st_critical_fixed_omega(Model::HigherOrder, 10.0, -0.9, 2.5, G)
-            .unwrap()
-            .is_empty()
-    );
+    assert!(st_critical_fixed_omega(Model::HigherOrder, 10.0, -0.9, 2.5, G).unwrap().is_empty());
     for st in [0.3, 1.0, 3.0, 10.0, 100.0] {
         let p = Params::new(10.0, st, -0.9, 2.5, G).unwrap();
         assert!(evaluate(Model::HigherOrder, &p).unwrap().stable, "St = {st}");
@@ -112,11 +108,7 @@ fn printed_eq36_is_the_st_limit_of_printed_eq29() {
     assert_relative_eq!(st * st, 1.0 / (1.0 + x.eh_eff(e)), max_relative = 1e-14);
     assert!(p_hat_c_eq29(o, 1.0 / st, e, h, G).abs() < 1e-14);
     let exact = st_critical_fixed_omega(Model::HigherOrder, o, e, h, G).unwrap()[0];
-    assert_relative_eq!(
-        exact * exact,
-        1.0 / (x.omega_hat * (1.0 + x.eh_eff(e))),
-        max_relative = 1e-14
-    );
+    assert_relative_eq!(exact * exact, 1.0 / (x.omega_hat * (1.0 + x.eh_eff(e))), max_relative = 1e-14);
     assert!(p_hat_c_exact(o, 1.0 / exact, e, h, G).abs() < 1e-14);
 }
 
@@ -165,11 +157,7 @@ fn exact_resonance_is_at_st_equal_omega_hat_to_minus_one_half() {
     assert!(st_res < 1.0 - 0.05);
     // |p̂ − 1 + ...|: at resonance with ẽh′ = 0 the in-phase part is 1/(1+α).
     let x = Auxiliaries::new(o, h, G);
-    assert_relative_eq!(
-        p_hat_s_exact(o, 1.0 / st_res, 0.0, h, G),
-        1.0 / (1.0 + x.alpha),
-        max_relative = 1e-12
-    );
+    assert_relative_eq!(p_hat_s_exact(o, 1.0 / st_res, 0.0, h, G), 1.0 / (1.0 + x.alpha), max_relative = 1e-12);
 }
 
 #[test]
@@ -187,19 +175,13 @@ fn implicit_critical_st_has_two_roots_in_the_low_frequency_window() {
     assert!(w(mid) > 0.0);
     assert!(w(roots[0] * 0.9) < 0.0 && w(roots[1] * 1.1) < 0.0);
     // CV has no window here: its criterion 1 − 1.2 − σ² is negative everywhere.
-    assert!(
-        st_critical_fixed_k(Model::Isentropic, 0.01, -1.2, 2.5, G)
-            .unwrap()
-            .is_empty()
-    );
+    assert!(st_critical_fixed_k(Model::Isentropic, 0.01, -1.2, 2.5, G).unwrap().is_empty());
 }
 
 #[test]
 fn fig10_seal_torsion_centre_parameter() {
     // Equal gaps: ẽh′ = γ h′ (r/L)(H/s) with h′(π_T = 2) = 2.87191.
-    let h = seal_flow::two_fin(&seal_flow::Orifice::new(G).unwrap(), 2.0, 1.0)
-        .unwrap()
-        .h_prime;
+    let h = seal_flow::two_fin(&seal_flow::Orifice::new(G).unwrap(), 2.0, 1.0).unwrap().h_prime;
     assert_relative_eq!(h, 2.87, max_relative = 1e-3);
     let eh = G * h * 0.5 * 0.02;
     assert_relative_eq!(eh, 0.040, max_relative = 0.01);
@@ -218,10 +200,7 @@ fn bad_parameters_are_named() {
     assert_eq!(name(Params::new(1.0, 1.0, f64::INFINITY, 2.5, G).unwrap_err()), "eh");
     assert_eq!(name(Params::new(1.0, 1.0, 0.1, 0.5, G).unwrap_err()), "h_prime");
     assert_eq!(name(Params::new(1.0, 1.0, 0.1, 2.5, 1.0).unwrap_err()), "gamma");
-    assert_eq!(
-        name(st_critical_fixed_k(Model::HigherOrder, 0.0, 0.1, 2.5, G).unwrap_err()),
-        "k"
-    );
+    assert_eq!(name(st_critical_fixed_k(Model::HigherOrder, 0.0, 0.1, 2.5, G).unwrap_err()), "k");
     assert_eq!("ho".parse::<Model>().unwrap(), Model::HigherOrder);
     assert!("nonsense".parse::<Model>().is_err());
 }

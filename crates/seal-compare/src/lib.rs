@@ -50,18 +50,10 @@ pub struct Grid {
 impl Default for Grid {
     fn default() -> Self {
         let omega = (0..=36).map(|i| 10f64.powf(-2.0 + f64::from(i) / 9.0)).collect();
-        let mut st: Vec<f64> = (0..12)
-            .map(|i| 0.3 * (10.0f64 / 0.3).powf(f64::from(i) / 11.0))
-            .collect();
+        let mut st: Vec<f64> = (0..12).map(|i| 0.3 * (10.0f64 / 0.3).powf(f64::from(i) / 11.0)).collect();
         st.push(f64::INFINITY);
         let eh = (0..=12).map(|i| -2.0 + 0.25 * f64::from(i)).collect();
-        Self {
-            omega,
-            st,
-            eh,
-            h_prime: vec![2.553, 2.872, 5.0, 20.0],
-            gamma: vec![1.3, 1.4, 5.0 / 3.0],
-        }
+        Self { omega, st, eh, h_prime: vec![2.553, 2.872, 5.0, 20.0], gamma: vec![1.3, 1.4, 5.0 / 3.0] }
     }
 }
 
@@ -94,13 +86,7 @@ impl Grid {
             self.st.iter().flat_map(move |&st| {
                 self.eh.iter().flat_map(move |&eh| {
                     self.h_prime.iter().flat_map(move |&h_prime| {
-                        self.gamma.iter().map(move |&gamma| GridPoint {
-                            omega,
-                            st,
-                            eh,
-                            h_prime,
-                            gamma,
-                        })
+                        self.gamma.iter().map(move |&gamma| GridPoint { omega, st, eh, h_prime, gamma })
                     })
                 })
             })
@@ -136,10 +122,7 @@ pub fn closed_form(b: Barotropy, p: &GridPoint) -> (f64, f64) {
     match b {
         Barotropy::HigherOrder => (an::p_hat_s_exact(o, s, e, h, g), an::p_hat_c_exact(o, s, e, h, g)),
         Barotropy::Isentropic => (an::p_hat_s_cv(o, s, e, h), an::p_hat_c_cv(o, s, e, h)),
-        Barotropy::Isothermal => (
-            an::p_hat_s_isothermal(o, s, e, h, g),
-            an::p_hat_c_isothermal(o, s, e, h, g),
-        ),
+        Barotropy::Isothermal => (an::p_hat_s_isothermal(o, s, e, h, g), an::p_hat_c_isothermal(o, s, e, h, g)),
     }
 }
 
@@ -172,12 +155,7 @@ pub fn cross_check(grid: &Grid) -> Vec<Agreement> {
                     worst = (rel, Some(p));
                 }
             }
-            Agreement {
-                barotropy: b,
-                points: grid.len(),
-                max_relative: worst.0,
-                at: worst.1.expect("non-empty grid"),
-            }
+            Agreement { barotropy: b, points: grid.len(), max_relative: worst.0, at: worst.1.expect("non-empty grid") }
         })
         .collect()
 }
@@ -185,15 +163,8 @@ pub fn cross_check(grid: &Grid) -> Vec<Agreement> {
 /// The cross-check as a text table.
 pub fn cross_check_report(grid: &Grid) -> String {
     let mut o = String::new();
-    let _ = writeln!(
-        o,
-        "faer solve vs closed forms over the seal-compare grid ({} points each)",
-        grid.len()
-    );
-    let _ = writeln!(
-        o,
-        "tolerance: {CROSS_CHECK_RTOL:.0e} relative on the complex hat pressure"
-    );
+    let _ = writeln!(o, "faer solve vs closed forms over the seal-compare grid ({} points each)", grid.len());
+    let _ = writeln!(o, "tolerance: {CROSS_CHECK_RTOL:.0e} relative on the complex hat pressure");
     let _ = writeln!(
         o,
         "{:<12} {:>14}  {:>10} {:>9} {:>6} {:>6} {:>6}  verdict",
@@ -212,11 +183,7 @@ pub fn cross_check_report(grid: &Grid) -> String {
             a.at.eh,
             a.at.h_prime,
             a.at.gamma,
-            if a.max_relative <= CROSS_CHECK_RTOL {
-                "ok"
-            } else {
-                "FAIL"
-            }
+            if a.max_relative <= CROSS_CHECK_RTOL { "ok" } else { "FAIL" }
         );
     }
     o
@@ -233,13 +200,7 @@ const ST_BANDS: [(f64, f64, &str); 4] = [
 fn band_of(st: f64) -> usize {
     ST_BANDS
         .iter()
-        .position(|&(lo, hi, _)| {
-            if lo.is_infinite() {
-                st.is_infinite()
-            } else {
-                st >= lo && st < hi
-            }
-        })
+        .position(|&(lo, hi, _)| if lo.is_infinite() { st.is_infinite() } else { st >= lo && st < hi })
         .expect("grid St in a band")
 }
 
@@ -284,10 +245,7 @@ pub fn eq29_report(grid: &Grid) -> String {
         }
     }
     let mut o = String::new();
-    let _ = writeln!(
-        o,
-        "Eq. 29 as printed vs the higher-order solve: p^_c deviation and stability-verdict flips"
-    );
+    let _ = writeln!(o, "Eq. 29 as printed vs the higher-order solve: p^_c deviation and stability-verdict flips");
     let _ = writeln!(
         o,
         "{:<16} {:<11} {:>7} {:>13} {:>13} {:>7}",
@@ -339,13 +297,7 @@ pub fn eq35_report(grid: &Grid) -> String {
             let (mut lo, mut hi, mut at, mut signs) = (f64::INFINITY, 0.0f64, 0.0, 0usize);
             for &omega in &grid.omega {
                 for &eh in &grid.eh {
-                    let p = GridPoint {
-                        omega,
-                        st: f64::INFINITY,
-                        eh,
-                        h_prime: h,
-                        gamma: g,
-                    };
+                    let p = GridPoint { omega, st: f64::INFINITY, eh, h_prime: h, gamma: g };
                     let (_, exact) = solve_hat(&mut ws, Barotropy::HigherOrder, &p);
                     let printed = an::p_hat_c_eq35(omega, eh, h, g);
                     if exact.abs() < 1e-12 {
@@ -394,27 +346,11 @@ pub fn claims() -> Vec<Claim> {
     let air = seal_flow::Orifice::new(g).expect("valid");
     let h2 = seal_flow::two_fin(&air, 2.0, 1.0).expect("valid").h_prime;
     let hmin = seal_flow::two_fin(&air, 3.0, 1.0).expect("valid").h_prime;
-    let st = |m, o, e, h| {
-        an::st_critical_fixed_omega(m, o, e, h, g)
-            .expect("valid")
-            .first()
-            .copied()
-            .unwrap_or(0.0)
-    };
+    let st = |m, o, e, h| an::st_critical_fixed_omega(m, o, e, h, g).expect("valid").first().copied().unwrap_or(0.0);
     let ho9 = an::st_critical_fixed_omega(Model::HigherOrder, 10.0, -0.9, 2.5, g).expect("valid");
     vec![
-        Claim {
-            what: "h'(pi_T = 2), A2/A1 = 1 (MODEL.md 1; paper 2.87)",
-            quoted: 2.87191,
-            computed: h2,
-            rtol: 5e-6,
-        },
-        Claim {
-            what: "h'_min, choked exit (MODEL.md 1; paper ~2.6)",
-            quoted: 2.55295,
-            computed: hmin,
-            rtol: 5e-6,
-        },
+        Claim { what: "h'(pi_T = 2), A2/A1 = 1 (MODEL.md 1; paper 2.87)", quoted: 2.87191, computed: h2, rtol: 5e-6 },
+        Claim { what: "h'_min, choked exit (MODEL.md 1; paper ~2.6)", quoted: 2.55295, computed: hmin, rtol: 5e-6 },
         Claim {
             what: "Omega^(100) - 1 vs (g-1)/(g^2 Omega^2)",
             quoted: 0.4 / (1.96 * 1e4),
@@ -502,9 +438,7 @@ pub fn claims() -> Vec<Claim> {
         Claim {
             what: "5: implicit St_c roots, eh' -1.2, h' 2.5, k 0.01",
             quoted: 2.0,
-            computed: an::st_critical_fixed_k(Model::HigherOrder, 0.01, -1.2, 2.5, g)
-                .expect("valid")
-                .len() as f64,
+            computed: an::st_critical_fixed_k(Model::HigherOrder, 0.01, -1.2, 2.5, g).expect("valid").len() as f64,
             rtol: 0.0,
         },
     ]

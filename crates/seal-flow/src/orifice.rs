@@ -52,14 +52,7 @@ impl Orifice {
             }
             .into());
         }
-        Ok(Self {
-            gamma,
-            pi_star,
-            f_e,
-            e1,
-            e2,
-            c,
-        })
+        Ok(Self { gamma, pi_star, f_e, e1, e2, c })
     }
 
     /// The heat-capacity ratio γ.
@@ -134,12 +127,8 @@ impl Orifice {
             Ok(g)
         } else {
             // π so close to 1 that x − 1 rounds to zero.
-            Err(ParamError {
-                name: "pi",
-                value: pi,
-                range: "finite and > 1 (far enough from 1 that g is finite)",
-            }
-            .into())
+            Err(ParamError { name: "pi", value: pi, range: "finite and > 1 (far enough from 1 that g is finite)" }
+                .into())
         }
     }
 }

@@ -20,23 +20,13 @@ pub struct ParamError {
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} = {} is out of range: must be {}",
-            self.name,
-            show(self.value),
-            self.range
-        )
+        write!(f, "{} = {} is out of range: must be {}", self.name, show(self.value), self.range)
     }
 }
 
 /// A value as a message shows it: NaN is spelled out, never printed as `NaN`.
 pub fn show(value: f64) -> String {
-    if value.is_nan() {
-        "not-a-number".to_owned()
-    } else {
-        value.to_string()
-    }
+    if value.is_nan() { "not-a-number".to_owned() } else { value.to_string() }
 }
 
 impl std::error::Error for ParamError {}
@@ -53,11 +43,7 @@ pub mod check {
         if value.is_finite() && value > 0.0 {
             Ok(value)
         } else {
-            Err(ParamError {
-                name,
-                value,
-                range: "finite and > 0",
-            })
+            Err(ParamError { name, value, range: "finite and > 0" })
         }
     }
 
@@ -69,11 +55,7 @@ pub mod check {
         if value.is_finite() && value >= 0.0 {
             Ok(value)
         } else {
-            Err(ParamError {
-                name,
-                value,
-                range: "finite and >= 0",
-            })
+            Err(ParamError { name, value, range: "finite and >= 0" })
         }
     }
 
@@ -82,15 +64,7 @@ pub mod check {
     /// # Errors
     /// [`ParamError`] naming `name` when `value` is NaN or infinite.
     pub fn finite(name: &'static str, value: f64) -> Result<f64, ParamError> {
-        if value.is_finite() {
-            Ok(value)
-        } else {
-            Err(ParamError {
-                name,
-                value,
-                range: "finite",
-            })
-        }
+        if value.is_finite() { Ok(value) } else { Err(ParamError { name, value, range: "finite" }) }
     }
 
     /// `value` must be finite and strictly greater than `bound`; `range` is the
@@ -99,11 +73,7 @@ pub mod check {
     /// # Errors
     /// [`ParamError`] naming `name` when the condition fails.
     pub fn greater_than(name: &'static str, value: f64, bound: f64, range: &'static str) -> Result<f64, ParamError> {
-        if value.is_finite() && value > bound {
-            Ok(value)
-        } else {
-            Err(ParamError { name, value, range })
-        }
+        if value.is_finite() && value > bound { Ok(value) } else { Err(ParamError { name, value, range }) }
     }
 
     /// `value` must be finite and at least `bound`.
@@ -111,10 +81,6 @@ pub mod check {
     /// # Errors
     /// [`ParamError`] naming `name` when the condition fails.
     pub fn at_least(name: &'static str, value: f64, bound: f64, range: &'static str) -> Result<f64, ParamError> {
-        if value.is_finite() && value >= bound {
-            Ok(value)
-        } else {
-            Err(ParamError { name, value, range })
-        }
+        if value.is_finite() && value >= bound { Ok(value) } else { Err(ParamError { name, value, range }) }
     }
 }

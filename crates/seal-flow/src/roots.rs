@@ -147,30 +147,18 @@ mod tests {
 
     #[test]
     fn rejects_unbracketed() {
-        assert!(matches!(
-            brent(|x| x * x + 1.0, -1.0, 1.0, 1e-12),
-            Err(RootError::NotBracketed { .. })
-        ));
+        assert!(matches!(brent(|x| x * x + 1.0, -1.0, 1.0, 1e-12), Err(RootError::NotBracketed { .. })));
     }
 
     #[test]
     fn rejects_nan() {
-        assert!(matches!(
-            brent(|_| f64::NAN, -1.0, 1.0, 1e-12),
-            Err(RootError::NotFinite { .. })
-        ));
+        assert!(matches!(brent(|_| f64::NAN, -1.0, 1.0, 1e-12), Err(RootError::NotFinite { .. })));
     }
 
     #[test]
     fn handles_a_kink() {
         // Continuous with a slope jump, like f at the choking point.
-        let r = brent(
-            |x: f64| if x < 1.0 { x - 1.0 } else { 3.0 * (x - 1.0) } - 0.3,
-            0.0,
-            2.0,
-            1e-14,
-        )
-        .unwrap();
+        let r = brent(|x: f64| if x < 1.0 { x - 1.0 } else { 3.0 * (x - 1.0) } - 0.3, 0.0, 2.0, 1e-14).unwrap();
         assert!((r - 1.1).abs() < 1e-13);
     }
 }

@@ -119,18 +119,12 @@ fn bad_inputs_are_rejected_with_their_names() {
     assert_eq!(name(OperatingPoint::new(-1.0, 300.0, 1e5).unwrap_err()), "p0");
     assert_eq!(name(OperatingPoint::new(2e5, f64::NAN, 1e5).unwrap_err()), "t0");
     assert_eq!(name(OperatingPoint::new(2e5, 300.0, 0.0).unwrap_err()), "pe");
-    assert!(matches!(
-        OperatingPoint::new(1e5, 300.0, 1e5),
-        Err(FlowError::NoForwardFlow { .. })
-    ));
+    assert!(matches!(OperatingPoint::new(1e5, 300.0, 1e5), Err(FlowError::NoForwardFlow { .. })));
     let gas = Gas::new(1.4, 287.0).unwrap();
     let op = OperatingPoint::new(2e5, 300.0, 1e5).unwrap();
     assert_eq!(name(steady_seal(&gas, &op, 0.0, 1e-4, 0.1).unwrap_err()), "gap_inlet");
     assert_eq!(name(steady_seal(&gas, &op, 1e-4, -1e-4, 0.1).unwrap_err()), "gap_exit");
-    assert_eq!(
-        name(steady_seal(&gas, &op, 1e-4, 1e-4, f64::NAN).unwrap_err()),
-        "radius"
-    );
+    assert_eq!(name(steady_seal(&gas, &op, 1e-4, 1e-4, f64::NAN).unwrap_err()), "radius");
 }
 
 #[test]
@@ -202,10 +196,7 @@ fn extreme_but_valid_inputs_give_finite_results_or_errors() {
                 for pi_t in [1.0 + 1e-15, 1.0 + 1e-9, 1.5, 1e3, 1e100, 1e300] {
                     for ar in [1e-300, 1e-6, 1.0, 1e6, 1e300] {
                         if let Ok(s) = two_fin(&o, pi_t, ar) {
-                            assert!(
-                                s.h_prime.is_finite() && s.h_prime >= 1.0,
-                                "γ {gamma} π_T {pi_t} ar {ar}: {s:?}"
-                            );
+                            assert!(s.h_prime.is_finite() && s.h_prime >= 1.0, "γ {gamma} π_T {pi_t} ar {ar}: {s:?}");
                         }
                     }
                 }

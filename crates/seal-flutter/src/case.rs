@@ -62,10 +62,7 @@ fn default_amplitude() -> f64 {
 
 impl Default for GasSection {
     fn default() -> Self {
-        Self {
-            gamma: default_gamma(),
-            r_gas: default_r_gas(),
-        }
+        Self { gamma: default_gamma(), r_gas: default_r_gas() }
     }
 }
 
@@ -136,11 +133,7 @@ fn default_barotropy() -> Barotropy {
 
 impl Default for ModelSection {
     fn default() -> Self {
-        Self {
-            barotropy: default_barotropy(),
-            exit_temperature: false,
-            throughflow_momentum: false,
-        }
+        Self { barotropy: default_barotropy(), exit_temperature: false, throughflow_momentum: false }
     }
 }
 
@@ -194,10 +187,7 @@ impl CaseFile {
             serde_json::from_str(text).map_err(|e| UserError::new(format!("{source}: {e}")))
         } else {
             toml::from_str(text).map_err(|e| {
-                let line = e
-                    .span()
-                    .map(|s| format!(":{}", offset_to_line(text, s.start)))
-                    .unwrap_or_default();
+                let line = e.span().map(|s| format!(":{}", offset_to_line(text, s.start))).unwrap_or_default();
                 UserError::new(format!("{source}{line}: {}", e.message()))
             })
         }
@@ -210,10 +200,9 @@ impl CaseFile {
     pub fn validate(&self, source: &str) -> Result<Case, UserError> {
         let field = |section: &str, e: LinearError| -> UserError {
             match e {
-                LinearError::Param(p) | LinearError::Flow(FlowError::Param(p)) => UserError::new(format!(
-                    "{source}: {}",
-                    param_message(&format!("[{section}] {}", p.name), &p)
-                )),
+                LinearError::Param(p) | LinearError::Flow(FlowError::Param(p)) => {
+                    UserError::new(format!("{source}: {}", param_message(&format!("[{section}] {}", p.name), &p)))
+                }
                 LinearError::Flow(FlowError::NoForwardFlow { p0, pe }) => UserError::new(format!(
                     "{source}: [operating] pe = {pe} Pa is out of range: must be below p0 = {p0} Pa (forward flow)"
                 )),
@@ -250,13 +239,7 @@ impl CaseFile {
             exit_temperature: self.model.exit_temperature,
             throughflow_momentum: self.model.throughflow_momentum,
         };
-        Ok(Case {
-            source: source.to_owned(),
-            seal,
-            modes,
-            barotropy: self.model.barotropy,
-            options,
-        })
+        Ok(Case { source: source.to_owned(), seal, modes, barotropy: self.model.barotropy, options })
     }
 }
 

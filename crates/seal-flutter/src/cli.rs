@@ -248,11 +248,7 @@ where
                 // clap's message up to its first blank line (the usage and
                 // help hints follow), as one line.
                 let text = e.to_string();
-                let head: Vec<&str> = text
-                    .lines()
-                    .take_while(|l| !l.trim().is_empty())
-                    .map(str::trim)
-                    .collect();
+                let head: Vec<&str> = text.lines().take_while(|l| !l.trim().is_empty()).map(str::trim).collect();
                 let msg = head.join(" ");
                 Err(UserError::new(msg.trim_start_matches("error: ").to_owned()))
             }
@@ -297,8 +293,7 @@ pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<(), UserError> {
 }
 
 fn emit(out: &mut dyn Write, text: &str) -> Result<(), UserError> {
-    out.write_all(text.as_bytes())
-        .map_err(|e| UserError::new(format!("cannot write output: {e}")))
+    out.write_all(text.as_bytes()).map_err(|e| UserError::new(format!("cannot write output: {e}")))
 }
 
 fn cmd_flow(a: &FlowArgs, out: &mut dyn Write) -> Result<(), UserError> {
@@ -345,14 +340,10 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
     let (p_hat_s, p_hat_c, w, stable) = match a.solver {
         SolverArg::Analytic => {
             if a.exit_temperature {
-                return Err(analytic_err(AnalyticError::LinearOnly {
-                    option: "--exit-temperature",
-                }));
+                return Err(analytic_err(AnalyticError::LinearOnly { option: "--exit-temperature" }));
             }
             if a.throughflow_momentum {
-                return Err(analytic_err(AnalyticError::LinearOnly {
-                    option: "--throughflow-momentum",
-                }));
+                return Err(analytic_err(AnalyticError::LinearOnly { option: "--throughflow-momentum" }));
             }
             let pt = seal_analytic::evaluate(model, &p).map_err(analytic_err)?;
             (pt.p_hat_s, pt.p_hat_c, pt.w_tilde, pt.stable)
@@ -368,16 +359,11 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
                     ));
                 }
             };
-            let opts = Options {
-                exit_temperature: a.exit_temperature,
-                throughflow_momentum: a.throughflow_momentum,
-            };
+            let opts = Options { exit_temperature: a.exit_temperature, throughflow_momentum: a.throughflow_momentum };
             let sp = SystemParams::from_hat(p.omega, p.sigma, p.eh, p.h_prime, p.gamma, barotropy, opts)
                 .map_err(linear_err)?;
             let x = solve_faer(&sp).map_err(linear_err)?;
-            let ph = x
-                .p_hat(&sp)
-                .ok_or_else(|| UserError::new("the hat form is singular (F_a = 0)"))?;
+            let ph = x.p_hat(&sp).ok_or_else(|| UserError::new("the hat form is singular (F_a = 0)"))?;
             let w = seal_analytic::w_tilde(p.eh, ph.im);
             (Some(ph.re), ph.im, w, w < 0.0)
         }
@@ -395,19 +381,11 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
         .to_string()
             + "\n"
     } else {
-        let st = if p.sigma == 0.0 {
-            "inf (ND = 0)".to_owned()
-        } else {
-            format!("{}", p.st())
-        };
+        let st = if p.sigma == 0.0 { "inf (ND = 0)".to_owned() } else { format!("{}", p.st()) };
         let mut t = format!(
             "model {} ({} solver): Omega = {}, St = {st}, e h' = {}, h' = {}, gamma = {}\n",
             model.name(),
-            if a.solver == SolverArg::Linear {
-                "linear"
-            } else {
-                "analytic"
-            },
+            if a.solver == SolverArg::Linear { "linear" } else { "analytic" },
             p.omega,
             p.eh,
             p.h_prime,
@@ -430,11 +408,7 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
         }
         t += &format!("  {:<28} {p_hat_c:>+14.6e}\n", "p^_c (out of phase)");
         t += &format!("  {:<28} {w:>+14.6e}\n", "W~ = sign(e h') p^_c");
-        t += &format!(
-            "  {:<28} {:>14}\n",
-            "verdict",
-            if stable { "stable" } else { "UNSTABLE" }
-        );
+        t += &format!("  {:<28} {:>14}\n", "verdict", if stable { "stable" } else { "UNSTABLE" });
         t
     };
     emit(out, &text)
@@ -443,13 +417,9 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
 fn cmd_critical(a: &CriticalArgs, out: &mut dyn Write) -> Result<(), UserError> {
     let model: Model = a.model.into();
     if a.zero_nd {
-        let omega = a
-            .omega
-            .ok_or_else(|| UserError::new("--zero-nd needs --omega W (> 0)"))?;
+        let omega = a.omega.ok_or_else(|| UserError::new("--zero-nd needs --omega W (> 0)"))?;
         if a.k.is_some() {
-            return Err(UserError::new(
-                "--zero-nd takes --omega, not --k (k = Omega/St is 0 at ND = 0)",
-            ));
+            return Err(UserError::new("--zero-nd takes --omega, not --k (k = Omega/St is 0 at ND = 0)"));
         }
         let e = seal_analytic::eh_critical_zero_nd(model, omega, a.h_prime, a.gamma).map_err(analytic_err)?;
         let text = if a.json {
@@ -465,17 +435,14 @@ fn cmd_critical(a: &CriticalArgs, out: &mut dyn Write) -> Result<(), UserError> 
         };
         return emit(out, &text);
     }
-    let eh =
-        a.eh.ok_or_else(|| UserError::new("--eh E is required (or --zero-nd)"))?;
+    let eh = a.eh.ok_or_else(|| UserError::new("--eh E is required (or --zero-nd)"))?;
     let (roots, what) = match (a.omega, a.k) {
-        (Some(o), None) => (
-            seal_analytic::st_critical_fixed_omega(model, o, eh, a.h_prime, a.gamma),
-            format!("Omega = {o}"),
-        ),
-        (None, Some(k)) => (
-            seal_analytic::st_critical_fixed_k(model, k, eh, a.h_prime, a.gamma),
-            format!("k = Omega/St = {k}"),
-        ),
+        (Some(o), None) => {
+            (seal_analytic::st_critical_fixed_omega(model, o, eh, a.h_prime, a.gamma), format!("Omega = {o}"))
+        }
+        (None, Some(k)) => {
+            (seal_analytic::st_critical_fixed_k(model, k, eh, a.h_prime, a.gamma), format!("k = Omega/St = {k}"))
+        }
         _ => return Err(UserError::new("give exactly one of --omega W or --k K")),
     };
     let roots = roots.map_err(analytic_err)?;
@@ -495,11 +462,7 @@ fn cmd_critical(a: &CriticalArgs, out: &mut dyn Write) -> Result<(), UserError> 
         } else {
             "e h' < 0: W~ > 0 where the criterion is negative (above St_c for Omega fixed)"
         };
-        format!(
-            "critical St ({}, {what}, e h' = {eh}, h' = {}): {list}\n  {side}\n",
-            model.name(),
-            a.h_prime
-        )
+        format!("critical St ({}, {what}, e h' = {eh}, h' = {}): {list}\n  {side}\n", model.name(), a.h_prime)
     };
     emit(out, &text)
 }
@@ -522,9 +485,7 @@ fn check_n(n: usize) -> Result<usize, UserError> {
     if (2..=MAX_N).contains(&n) {
         Ok(n)
     } else {
-        Err(UserError::new(format!(
-            "--n = {n} is out of range: must be an integer from 2 to {MAX_N}"
-        )))
+        Err(UserError::new(format!("--n = {n} is out of range: must be an integer from 2 to {MAX_N}")))
     }
 }
 
@@ -539,9 +500,7 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
         let case = Case::load(Some(case_path))?;
         let r = parse_range(
             "--r-range",
-            a.r_range
-                .as_deref()
-                .ok_or_else(|| UserError::new("--case needs --r-range A:B (r/L)"))?,
+            a.r_range.as_deref().ok_or_else(|| UserError::new("--case needs --r-range A:B (r/L)"))?,
         )?;
         let axis = match (&a.frequency_range, &a.nd_range) {
             (Some(f), None) => {
@@ -560,19 +519,14 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
                     ))
                 };
                 let (x, y) = t.split_once(':').ok_or_else(bad)?;
-                let (x, y): (u32, u32) = (
-                    x.trim().parse().map_err(|_| bad())?,
-                    y.trim().parse().map_err(|_| bad())?,
-                );
+                let (x, y): (u32, u32) = (x.trim().parse().map_err(|_| bad())?, y.trim().parse().map_err(|_| bad())?);
                 if x >= y || y > 100_000 {
                     return Err(bad());
                 }
                 DimAxis::NodalDiameter(x, y)
             }
             _ => {
-                return Err(UserError::new(
-                    "--case needs one of --frequency-range C:D (Hz) or --nd-range A:B",
-                ));
+                return Err(UserError::new("--case needs one of --frequency-range C:D (Hz) or --nd-range A:B"));
             }
         };
         if a.svg.is_some() {
@@ -604,42 +558,23 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
             ));
         }
     };
-    let h_prime = seal_analytic::check_h_prime(
-        a.h_prime
-            .ok_or_else(|| UserError::new("--h-prime H (>= 1) is required"))?,
-    )
-    .map_err(analytic_err)?;
+    let h_prime =
+        seal_analytic::check_h_prime(a.h_prime.ok_or_else(|| UserError::new("--h-prime H (>= 1) is required"))?)
+            .map_err(analytic_err)?;
     let gamma = seal_analytic::check_gamma(a.gamma).map_err(analytic_err)?;
-    let eh = parse_range(
-        "--eh-range",
-        a.eh_range
-            .as_deref()
-            .ok_or_else(|| UserError::new("--eh-range A:B is required"))?,
-    )?;
-    let st = parse_range(
-        "--st-range",
-        a.st_range
-            .as_deref()
-            .ok_or_else(|| UserError::new("--st-range C:D is required"))?,
-    )?;
+    let eh =
+        parse_range("--eh-range", a.eh_range.as_deref().ok_or_else(|| UserError::new("--eh-range A:B is required"))?)?;
+    let st =
+        parse_range("--st-range", a.st_range.as_deref().ok_or_else(|| UserError::new("--st-range C:D is required"))?)?;
     if st.0 <= 0.0 {
         return Err(UserError::new(format!(
             "--st-range = '{}' is out of range: St must be > 0",
             a.st_range.as_deref().unwrap_or("")
         )));
     }
-    let map = NdMap {
-        model,
-        frequency,
-        h_prime,
-        gamma,
-        eh,
-        st,
-        n,
-    };
+    let map = NdMap { model, frequency, h_prime, gamma, eh, st, n };
     let file = create(&a.out)?;
-    map.write_csv(file, progress)
-        .map_err(|e| UserError::new(format!("cannot write '{}': {e}", a.out.display())))?;
+    map.write_csv(file, progress).map_err(|e| UserError::new(format!("cannot write '{}': {e}", a.out.display())))?;
     if let Some(svg) = &a.svg {
         std::fs::write(svg, heat_map(&nd_heat_map(&map)?)?)
             .map_err(|e| UserError::new(format!("cannot write '{}': {e}", svg.display())))?;
@@ -670,24 +605,14 @@ pub fn nd_heat_map(map: &NdMap) -> Result<HeatMap, UserError> {
             Frequency::K(k) => seal_analytic::st_critical_fixed_k(map.model, k, e, map.h_prime, map.gamma),
         }
         .map_err(analytic_err)?;
-        curve.extend(
-            roots
-                .into_iter()
-                .filter(|s| (map.st.0..=map.st.1).contains(s))
-                .map(|s| (s, e)),
-        );
+        curve.extend(roots.into_iter().filter(|s| (map.st.0..=map.st.1).contains(s)).map(|s| (s, e)));
     }
     let what = match map.frequency {
         Frequency::Omega(o) => format!("Omega = {o}"),
         Frequency::K(k) => format!("k = {k}"),
     };
     Ok(HeatMap {
-        title: format!(
-            "W~ ({}, {what}, h' = {}, gamma = {})",
-            map.model.name(),
-            map.h_prime,
-            map.gamma
-        ),
+        title: format!("W~ ({}, {what}, h' = {}, gamma = {})", map.model.name(), map.h_prime, map.gamma),
         x_label: "St = omega R/(ND a_c) (-)".into(),
         y_label: "e h' (-)".into(),
         legend: ("unstable (W~ > 0)", "stable (W~ < 0)"),

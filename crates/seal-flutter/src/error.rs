@@ -28,11 +28,7 @@ impl UserError {
 /// Renders a [`ParamError`] with its name replaced by `label` (for example
 /// `--pi-t` or `[operating] pe`).
 pub fn param_message(label: &str, p: &ParamError) -> String {
-    format!(
-        "{label} = {} is out of range: must be {}",
-        seal_flow::param::show(p.value),
-        p.range
-    )
+    format!("{label} = {} is out of range: must be {}", seal_flow::param::show(p.value), p.range)
 }
 
 /// The command-line spelling of a library parameter name: `pi_t` → `--pi-t`.

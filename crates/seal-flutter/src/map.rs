@@ -223,47 +223,35 @@ impl DimMap {
     pub fn write_csv<W: Write>(&self, out: W, progress: bool) -> std::io::Result<()> {
         let m = self.axis_len();
         let pitch = self.seal.geometry.pitch;
-        stream_rows(
-            out,
-            "r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n",
-            self.n,
-            m,
-            progress,
-            |i, buf| {
-                let rl = linspace(self.r_over_l.0, self.r_over_l.1, self.n, i);
-                let rl_text = fmt_f64(rl);
-                let mut r = ryu::Buffer::new();
-                for j in 0..m {
-                    let (f, nd) = match self.axis {
-                        DimAxis::Frequency(a, b) => (logspace(a, b, m, j), self.base.nodal_diameter),
-                        DimAxis::NodalDiameter(a, _) => (self.base.frequency, a + j as u32),
-                    };
-                    let mode = Mode {
-                        frequency: f,
-                        nodal_diameter: nd,
-                        torsion_centre: rl * pitch,
-                        ..self.base
-                    };
-                    buf.push_str(&rl_text);
-                    buf.push(',');
-                    buf.push_str(r.format_finite(f));
-                    buf.push(',');
-                    buf.push_str(&nd.to_string());
-                    match self.seal.evaluate(&mode, self.barotropy, self.options) {
-                        Ok(res) => {
-                            buf.push(',');
-                            buf.push_str(r.format_finite(res.work_per_cycle));
-                            buf.push(',');
-                            if let Some(w) = res.w_tilde {
-                                buf.push_str(r.format_finite(w));
-                            }
-                            buf.push_str(if res.stable { ",true\n" } else { ",false\n" });
+        stream_rows(out, "r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n", self.n, m, progress, |i, buf| {
+            let rl = linspace(self.r_over_l.0, self.r_over_l.1, self.n, i);
+            let rl_text = fmt_f64(rl);
+            let mut r = ryu::Buffer::new();
+            for j in 0..m {
+                let (f, nd) = match self.axis {
+                    DimAxis::Frequency(a, b) => (logspace(a, b, m, j), self.base.nodal_diameter),
+                    DimAxis::NodalDiameter(a, _) => (self.base.frequency, a + j as u32),
+                };
+                let mode = Mode { frequency: f, nodal_diameter: nd, torsion_centre: rl * pitch, ..self.base };
+                buf.push_str(&rl_text);
+                buf.push(',');
+                buf.push_str(r.format_finite(f));
+                buf.push(',');
+                buf.push_str(&nd.to_string());
+                match self.seal.evaluate(&mode, self.barotropy, self.options) {
+                    Ok(res) => {
+                        buf.push(',');
+                        buf.push_str(r.format_finite(res.work_per_cycle));
+                        buf.push(',');
+                        if let Some(w) = res.w_tilde {
+                            buf.push_str(r.format_finite(w));
                         }
-                        Err(_) => buf.push_str(",,,\n"),
+                        buf.push_str(if res.stable { ",true\n" } else { ",false\n" });
                     }
+                    Err(_) => buf.push_str(",,,\n"),
                 }
-            },
-        )
+            }
+        })
     }
 }
 
@@ -272,17 +260,9 @@ impl DimMap {
 /// # Errors
 /// A one-line [`UserError`].
 pub fn parse_range(flag: &str, text: &str) -> Result<(f64, f64), UserError> {
-    let bad = || {
-        UserError::new(format!(
-            "{flag} = '{text}' is not a range: expected A:B with finite numbers A < B"
-        ))
-    };
+    let bad = || UserError::new(format!("{flag} = '{text}' is not a range: expected A:B with finite numbers A < B"));
     let (a, b) = text.split_once(':').ok_or_else(bad)?;
     let a: f64 = a.trim().parse().map_err(|_| bad())?;
     let b: f64 = b.trim().parse().map_err(|_| bad())?;
-    if a.is_finite() && b.is_finite() && a < b {
-        Ok((a, b))
-    } else {
-        Err(bad())
-    }
+    if a.is_finite() && b.is_finite() && a < b { Ok((a, b)) } else { Err(bad()) }
 }

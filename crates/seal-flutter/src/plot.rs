@@ -23,21 +23,11 @@ pub struct Series {
 impl Series {
     /// A solid curve.
     pub fn solid(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Self {
-            name: name.into(),
-            points,
-            dashed: false,
-            color: None,
-        }
+        Self { name: name.into(), points, dashed: false, color: None }
     }
     /// A dashed curve.
     pub fn dashed(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Self {
-            name: name.into(),
-            points,
-            dashed: true,
-            color: None,
-        }
+        Self { name: name.into(), points, dashed: true, color: None }
     }
 
     /// The same curve drawn in palette colour `k` (pairs of solid and
@@ -102,9 +92,7 @@ fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64
         let mut labelled = false;
         for seg in segments.into_iter().filter(|s| !s.is_empty()) {
             let anno = if s.dashed {
-                chart
-                    .draw_series(DashedLineSeries::new(seg, 6, 4, style))
-                    .map_err(err)?
+                chart.draw_series(DashedLineSeries::new(seg, 6, 4, style)).map_err(err)?
             } else {
                 chart.draw_series(LineSeries::new(seg, style)).map_err(err)?
             };
@@ -119,11 +107,7 @@ fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64
         .configure_series_labels()
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
-        .position(if legend_low {
-            SeriesLabelPosition::LowerRight
-        } else {
-            SeriesLabelPosition::UpperRight
-        })
+        .position(if legend_low { SeriesLabelPosition::LowerRight } else { SeriesLabelPosition::UpperRight })
         .draw()
         .map_err(err)
 }
@@ -148,10 +132,7 @@ where
 fn build(root: &DrawingArea<SVGBackend<'_>, Shift>, c: &Chart, series: &[Series]) -> Result<(), UserError> {
     root.fill(&WHITE).map_err(err)?;
     let mut b = ChartBuilder::on(root);
-    b.caption(c.title.as_str(), ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(70);
+    b.caption(c.title.as_str(), ("sans-serif", 20)).margin(12).x_label_area_size(45).y_label_area_size(70);
     let (x0, x1, y0, y1) = (c.x.0, c.x.1, c.y.0, c.y.1);
     match (c.log_x, c.log_y) {
         (false, false) => {
@@ -170,9 +151,7 @@ fn build(root: &DrawingArea<SVGBackend<'_>, Shift>, c: &Chart, series: &[Series]
             draw_series(&mut ch, series, c.legend_low)
         }
         (true, true) => {
-            let mut ch = b
-                .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
-                .map_err(err)?;
+            let mut ch = b.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale()).map_err(err)?;
             mesh(&mut ch, c)?;
             draw_series(&mut ch, series, c.legend_low)
         }
@@ -217,17 +196,9 @@ pub struct HeatMap {
 
 fn cell_color(v: f64, scale: f64) -> RGBColor {
     // Unstable (W̃ > 0) red, stable blue, intensity √(|W̃|/max).
-    let t = if scale > 0.0 {
-        (v.abs() / scale).sqrt().min(1.0)
-    } else {
-        0.0
-    };
+    let t = if scale > 0.0 { (v.abs() / scale).sqrt().min(1.0) } else { 0.0 };
     let fade = |c: f64| (255.0 - t * (255.0 - c)).round() as u8;
-    if v > 0.0 {
-        RGBColor(fade(200.0), fade(20.0), fade(20.0))
-    } else {
-        RGBColor(fade(20.0), fade(70.0), fade(200.0))
-    }
+    if v > 0.0 { RGBColor(fade(200.0), fade(20.0), fade(20.0)) } else { RGBColor(fade(20.0), fade(70.0), fade(200.0)) }
 }
 
 /// Renders the heat map to an SVG string (900×640).
@@ -250,11 +221,7 @@ pub fn heat_map(h: &HeatMap) -> Result<String, UserError> {
         for w in c.windows(2) {
             e.push(mid(w[0], w[1]));
         }
-        let last = if log {
-            c[n - 1] * c[n - 1] / c[n - 2]
-        } else {
-            2.0 * c[n - 1] - c[n - 2]
-        };
+        let last = if log { c[n - 1] * c[n - 1] / c[n - 2] } else { 2.0 * c[n - 1] - c[n - 2] };
         e.push(mid(c[n - 1], last));
         e
     };
@@ -271,21 +238,13 @@ pub fn heat_map(h: &HeatMap) -> Result<String, UserError> {
             .y_label_area_size(60)
             .build_cartesian_2d((ex[0]..ex[nx]).log_scale(), ey[0]..ey[ny])
             .map_err(err)?;
-        ch.configure_mesh()
-            .x_desc(h.x_label.as_str())
-            .y_desc(h.y_label.as_str())
-            .disable_mesh()
-            .draw()
-            .map_err(err)?;
+        ch.configure_mesh().x_desc(h.x_label.as_str()).y_desc(h.y_label.as_str()).disable_mesh().draw().map_err(err)?;
         ch.draw_series((0..ny).flat_map(|iy| {
             let ex = &ex;
             let ey = &ey;
             (0..nx).map(move |ix| {
                 let v = h.values[iy * nx + ix];
-                Rectangle::new(
-                    [(ex[ix], ey[iy]), (ex[ix + 1], ey[iy + 1])],
-                    cell_color(v, scale).filled(),
-                )
+                Rectangle::new([(ex[ix], ey[iy]), (ex[ix + 1], ey[iy + 1])], cell_color(v, scale).filled())
             })
         }))
         .map_err(err)?;
@@ -314,11 +273,7 @@ pub fn heat_map(h: &HeatMap) -> Result<String, UserError> {
             .label("critical St (W~ = 0)")
             .legend(|(x, y)| Circle::new((x + 6, y), 3, BLACK.filled()));
         }
-        ch.configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
+        ch.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).draw().map_err(err)?;
         root.present().map_err(err)?;
     }
     Ok(svg)

@@ -35,25 +35,15 @@ fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
 fn table(columns: &[&str], rows: &[Vec<f64>]) -> String {
     let mut o = format!("{HEADER}\n{}\n", columns.join(","));
     for r in rows {
-        let cells: Vec<String> = r
-            .iter()
-            .map(|v| {
-                if v.is_finite() {
-                    format!("{v:+.9e}")
-                } else {
-                    String::new()
-                }
-            })
-            .collect();
+        let cells: Vec<String> =
+            r.iter().map(|v| if v.is_finite() { format!("{v:+.9e}") } else { String::new() }).collect();
         let _ = writeln!(o, "{}", cells.join(","));
     }
     o
 }
 
 fn h_prime_of(pi_t: f64, gamma: f64) -> f64 {
-    two_fin(&Orifice::new(gamma).expect("valid gamma"), pi_t, 1.0)
-        .expect("valid pi_t")
-        .h_prime
+    two_fin(&Orifice::new(gamma).expect("valid gamma"), pi_t, 1.0).expect("valid pi_t").h_prime
 }
 
 /// Every generated file, in a fixed order.
@@ -62,12 +52,7 @@ fn h_prime_of(pi_t: f64, gamma: f64) -> f64 {
 /// A [`UserError`] if a figure cannot be drawn.
 pub fn generate() -> Result<Vec<Generated>, UserError> {
     let mut out = Vec::new();
-    let mut push = |path: &str, contents: String| {
-        out.push(Generated {
-            path: path.to_owned(),
-            contents,
-        })
-    };
+    let mut push = |path: &str, contents: String| out.push(Generated { path: path.to_owned(), contents });
     let g = 1.4;
     let h_min = h_prime_of(3.0, g);
     let h2 = h_prime_of(2.0, g);
@@ -75,30 +60,16 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
     // h′ against π_T for three gases.
     let gammas = [1.3, 1.4, 5.0 / 3.0];
     let pis = linspace(1.05, 4.0, 60);
-    let rows: Vec<Vec<f64>> = pis
-        .iter()
-        .map(|&p| {
-            std::iter::once(p)
-                .chain(gammas.iter().map(|&gm| h_prime_of(p, gm)))
-                .collect()
-        })
-        .collect();
+    let rows: Vec<Vec<f64>> =
+        pis.iter().map(|&p| std::iter::once(p).chain(gammas.iter().map(|&gm| h_prime_of(p, gm))).collect()).collect();
     push(
         "tables/h_prime.csv",
-        table(
-            &["pi_t", "h_prime_gamma_1.3", "h_prime_gamma_1.4", "h_prime_gamma_1.667"],
-            &rows,
-        ),
+        table(&["pi_t", "h_prime_gamma_1.3", "h_prime_gamma_1.4", "h_prime_gamma_1.667"], &rows),
     );
     let series: Vec<Series> = gammas
         .iter()
         .enumerate()
-        .map(|(k, &gm)| {
-            Series::solid(
-                format!("gamma = {gm:.3}"),
-                rows.iter().map(|r| (r[0], r[k + 1])).collect(),
-            )
-        })
+        .map(|(k, &gm)| Series::solid(format!("gamma = {gm:.3}"), rows.iter().map(|r| (r[0], r[k + 1])).collect()))
         .collect();
     push(
         "figures/h_prime.svg",
@@ -119,14 +90,8 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
 
     // Fig. 2: Ω̂ and α against Ω for a choked seal.
     let om = logspace(1e-2, 1e2, 81);
-    let rows: Vec<Vec<f64>> = om
-        .iter()
-        .map(|&o| vec![o, an::omega_hat(o, g), an::alpha(o, h_min, g)])
-        .collect();
-    push(
-        "tables/fig2_auxiliaries.csv",
-        table(&["omega", "omega_hat", "alpha_choked"], &rows),
-    );
+    let rows: Vec<Vec<f64>> = om.iter().map(|&o| vec![o, an::omega_hat(o, g), an::alpha(o, h_min, g)]).collect();
+    push("tables/fig2_auxiliaries.csv", table(&["omega", "omega_hat", "alpha_choked"], &rows));
     push(
         "figures/fig2_auxiliaries.svg",
         line_chart(
@@ -149,11 +114,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
 
     // Fig. 3: ND = 0 W̃/|1 + ẽh′| against Ω̃, HO and CV, three torsion centres.
     let omt = logspace(1e-2, 1e2, 81);
-    let panels = [
-        ("a", 0.5, "LPS"),
-        ("b", -1.3, "just above -gamma"),
-        ("c", -1.6, "below -gamma"),
-    ];
+    let panels = [("a", 0.5, "LPS"), ("b", -1.3, "just above -gamma"), ("c", -1.6, "below -gamma")];
     let mut rows = Vec::new();
     for &ot in &omt {
         let mut r = vec![ot];
@@ -168,15 +129,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
     push(
         "tables/fig3_zero_nd_work.csv",
         table(
-            &[
-                "omega_tilde",
-                "ho_eh_+0.5",
-                "cv_eh_+0.5",
-                "ho_eh_-1.3",
-                "cv_eh_-1.3",
-                "ho_eh_-1.6",
-                "cv_eh_-1.6",
-            ],
+            &["omega_tilde", "ho_eh_+0.5", "cv_eh_+0.5", "ho_eh_-1.3", "cv_eh_-1.3", "ho_eh_-1.6", "cv_eh_-1.6"],
             &rows,
         ),
     );
@@ -209,27 +162,17 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
     let hs: Vec<f64> = pts.iter().map(|&p| h_prime_of(p, g)).collect();
     let rows: Vec<Vec<f64>> = om
         .iter()
-        .map(|&o| {
-            std::iter::once(o)
-                .chain(hs.iter().map(|&h| an::Auxiliaries::new(o, h, g).eh_eff_ratio))
-                .collect()
-        })
+        .map(|&o| std::iter::once(o).chain(hs.iter().map(|&h| an::Auxiliaries::new(o, h, g).eh_eff_ratio)).collect())
         .collect();
     push(
         "tables/fig4_eh_eff_ratio.csv",
-        table(
-            &["omega", "pi_t_1.1", "pi_t_1.3", "pi_t_1.6", "pi_t_2.0", "pi_t_3.0"],
-            &rows,
-        ),
+        table(&["omega", "pi_t_1.1", "pi_t_1.3", "pi_t_1.6", "pi_t_2.0", "pi_t_3.0"], &rows),
     );
     let series: Vec<Series> = pts
         .iter()
         .enumerate()
         .map(|(k, &p)| {
-            Series::solid(
-                format!("pi_T = {p} (h' = {:.3})", hs[k]),
-                rows.iter().map(|r| (r[0], r[k + 1])).collect(),
-            )
+            Series::solid(format!("pi_T = {p} (h' = {:.3})", hs[k]), rows.iter().map(|r| (r[0], r[k + 1])).collect())
         })
         .collect();
     push(
@@ -280,10 +223,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
                     format!("HO, pi_T = 1.05 (h' = {h_low:.2})"),
                     rows.iter().map(|r| (r[0], r[1])).collect(),
                 ),
-                Series::solid(
-                    format!("HO, choked (h' = {h_min:.3})"),
-                    rows.iter().map(|r| (r[0], r[2])).collect(),
-                ),
+                Series::solid(format!("HO, choked (h' = {h_min:.3})"), rows.iter().map(|r| (r[0], r[2])).collect()),
                 Series::dashed("CV: -1", rows.iter().map(|r| (r[0], r[3])).collect()),
                 Series::dashed("isothermal: -gamma", rows.iter().map(|r| (r[0], r[4])).collect()),
             ],
@@ -293,11 +233,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
     // Fig. 8: St_c against ẽh′ at Ω = 10: the HO band and CV.
     let ehs = linspace(-1.0, 2.0, 121);
     let stc = |m: Model, e: f64, h: f64| {
-        an::st_critical_fixed_omega(m, 10.0, e, h, g)
-            .expect("valid")
-            .first()
-            .copied()
-            .unwrap_or(f64::NAN)
+        an::st_critical_fixed_omega(m, 10.0, e, h, g).expect("valid").first().copied().unwrap_or(f64::NAN)
     };
     let rows: Vec<Vec<f64>> = ehs
         .iter()
@@ -310,10 +246,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
             ]
         })
         .collect();
-    push(
-        "tables/fig8_critical_st.csv",
-        table(&["eh", "ho_pi_t_1.05", "ho_choked", "cv"], &rows),
-    );
+    push("tables/fig8_critical_st.csv", table(&["eh", "ho_pi_t_1.05", "ho_choked", "cv"], &rows));
     push(
         "figures/fig8_critical_st.svg",
         line_chart(
@@ -332,10 +265,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
                     format!("HO, pi_T = 1.05 (h' = {h_low:.2})"),
                     rows.iter().map(|r| (r[0], r[1])).collect(),
                 ),
-                Series::solid(
-                    format!("HO, choked (h' = {h_min:.3})"),
-                    rows.iter().map(|r| (r[0], r[2])).collect(),
-                ),
+                Series::solid(format!("HO, choked (h' = {h_min:.3})"), rows.iter().map(|r| (r[0], r[2])).collect()),
                 Series::dashed("CV", rows.iter().map(|r| (r[0], r[3])).collect()),
             ],
         )?,
@@ -357,34 +287,15 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
         .collect();
     push(
         "tables/fig9_work_vs_st.csv",
-        table(
-            &[
-                "st",
-                "ho_eh_-0.5",
-                "cv_eh_-0.5",
-                "ho_eh_-0.75",
-                "cv_eh_-0.75",
-                "ho_eh_-0.9",
-                "cv_eh_-0.9",
-            ],
-            &rows,
-        ),
+        table(&["st", "ho_eh_-0.5", "cv_eh_-0.5", "ho_eh_-0.75", "cv_eh_-0.75", "ho_eh_-0.9", "cv_eh_-0.9"], &rows),
     );
     let mut series = Vec::new();
     for (k, &e) in e9.iter().enumerate() {
         series.push(
-            Series::solid(
-                format!("HO, e h' = {e}"),
-                rows.iter().map(|r| (r[0], r[1 + 2 * k])).collect(),
-            )
-            .colored(k),
+            Series::solid(format!("HO, e h' = {e}"), rows.iter().map(|r| (r[0], r[1 + 2 * k])).collect()).colored(k),
         );
         series.push(
-            Series::dashed(
-                format!("CV, e h' = {e}"),
-                rows.iter().map(|r| (r[0], r[2 + 2 * k])).collect(),
-            )
-            .colored(k),
+            Series::dashed(format!("CV, e h' = {e}"), rows.iter().map(|r| (r[0], r[2 + 2 * k])).collect()).colored(k),
         );
     }
     push(
@@ -421,10 +332,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
     }
     push(
         "tables/eq29_deviation_map.csv",
-        table(
-            &["omega", "st", "p_hat_c_exact", "p_hat_c_eq29_printed", "deviation"],
-            &rows,
-        ),
+        table(&["omega", "st", "p_hat_c_exact", "p_hat_c_eq29_printed", "deviation"], &rows),
     );
     push(
         "figures/eq29_deviation_map.svg",

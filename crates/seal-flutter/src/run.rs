@@ -148,11 +148,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         ("cavity density rho_c", format!("{:.6}", s.rho_c), "kg/m^3"),
         ("cavity sound speed a_c", format!("{:.3}", s.a_c), "m/s"),
         ("h' = 1 + g(pi_s) + g(pi_c)", format!("{:.6}", s.state.h_prime), "-"),
-        (
-            "leakage per unit length",
-            format!("{:.6e}", s.m_dot_per_length),
-            "kg/(s m)",
-        ),
+        ("leakage per unit length", format!("{:.6e}", s.m_dot_per_length), "kg/(s m)"),
         ("leakage total", format!("{:.6e}", s.m_dot), "kg/s"),
     ];
     for (name, v, unit) in rows {
@@ -183,12 +179,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         let _ = writeln!(o, "  {:<30} {:>14.6} per rad", "F_a (gap forcing)", gr.f_a);
         let _ = writeln!(o, "  {:<30} {:>14.6} per rad", "F_v = r/s (volume forcing)", gr.f_v);
         let _ = writeln!(o, "  {:<30} {:>14}", "e h' = gamma h' F_v/F_a", fmt_opt(gr.eh, 0, 6));
-        let _ = writeln!(
-            o,
-            "  {:<30} {:>14}",
-            "epsilon = F_a dtheta/h'",
-            fmt_opt(gr.epsilon, 0, 6)
-        );
+        let _ = writeln!(o, "  {:<30} {:>14}", "epsilon = F_a dtheta/h'", fmt_opt(gr.epsilon, 0, 6));
     }
     let _ = writeln!(o, "\nper nodal diameter (W > 0: the gas feeds the vibration)");
     let _ = writeln!(
@@ -206,10 +197,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         "verdict"
     );
     for (r, c) in run.modes.iter().zip(&cv.modes) {
-        let st = r
-            .groups
-            .st
-            .map_or_else(|| format!("{:>9}", "inf"), |x| format!("{x:>9.4}"));
+        let st = r.groups.st.map_or_else(|| format!("{:>9}", "inf"), |x| format!("{x:>9.4}"));
         let _ = writeln!(
             o,
             "  {:>4} {} {:>9.4} {} | {} {:>+13.5e} {:>8} | {} {:>+13.5e} {:>8}",
@@ -217,21 +205,15 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             st,
             r.groups.omega,
             fmt_opt(r.groups.eh, 9, 4),
-            r.w_tilde
-                .map_or_else(|| format!("{:>12}", "-"), |w| format!("{w:>+12.5e}")),
+            r.w_tilde.map_or_else(|| format!("{:>12}", "-"), |w| format!("{w:>+12.5e}")),
             r.work_per_cycle,
             verdict(r.stable),
-            c.w_tilde
-                .map_or_else(|| format!("{:>12}", "-"), |w| format!("{w:>+12.5e}")),
+            c.w_tilde.map_or_else(|| format!("{:>12}", "-"), |w| format!("{w:>+12.5e}")),
             c.work_per_cycle,
             verdict(c.stable),
         );
     }
-    if let Some(worst) = run
-        .modes
-        .iter()
-        .max_by(|a, b| a.work_per_cycle.total_cmp(&b.work_per_cycle))
-    {
+    if let Some(worst) = run.modes.iter().max_by(|a, b| a.work_per_cycle.total_cmp(&b.work_per_cycle)) {
         let _ = writeln!(
             o,
             "\nleast stable: ND {} ({}), W = {:+.5e} J; margin to flutter -W = {:+.5e} J{}",
@@ -239,17 +221,10 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             verdict(worst.stable),
             worst.work_per_cycle,
             -worst.work_per_cycle,
-            worst
-                .damping_ratio
-                .map_or_else(String::new, |z| format!(", damping ratio {z:+.5e}")),
+            worst.damping_ratio.map_or_else(String::new, |z| format!(", damping ratio {z:+.5e}")),
         );
         let n_unstable = run.modes.iter().filter(|r| !r.stable).count();
-        let _ = writeln!(
-            o,
-            "unstable nodal diameters ({}): {n_unstable} of {}",
-            run.barotropy.name(),
-            run.modes.len()
-        );
+        let _ = writeln!(o, "unstable nodal diameters ({}): {n_unstable} of {}", run.barotropy.name(), run.modes.len());
     }
     o
 }

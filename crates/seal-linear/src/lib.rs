@@ -23,6 +23,7 @@
 //! | [`solve_faer`] | faer partial-pivot LU (`Mat<c64>`), residual checked |
 //! | [`FaerWorkspace`] | the same with reused storage |
 //! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>` LU, allocation-free |
+//! | [`solve_fixed`] | the same pivoting written out for 3×3 on `Matrix3`: the hot path of dimensional maps |
 //! | [`Seal`], [`Mode`] | SI geometry, operating point and mode → Ω, St, k, F_a, F_v, ẽh′, ε, W in joules (Eq. 32–33), ζ |
 //!
 //! The solve is the reference the closed forms of `seal-analytic` are
@@ -50,4 +51,6 @@ mod system;
 pub use error::LinearError;
 pub use faer::c64;
 pub use seal::{Groups, Mode, ModeResult, Seal, SealGeometry};
-pub use system::{Barotropy, FaerWorkspace, Options, RESIDUAL_TOL, Response, SystemParams, solve_faer, solve_nalgebra};
+pub use system::{
+    Barotropy, FaerWorkspace, Options, RESIDUAL_TOL, Response, SystemParams, solve_faer, solve_fixed, solve_nalgebra,
+};

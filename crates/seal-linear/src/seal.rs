@@ -3,7 +3,7 @@
 //! response (§3) and the work per cycle in joules (§5, Eq. 32–33).
 
 use crate::error::LinearError;
-use crate::system::{Barotropy, Options, Response, SystemParams, solve_nalgebra};
+use crate::system::{Barotropy, Options, Response, SystemParams, solve_fixed};
 use seal_flow::param::check;
 use seal_flow::{Gas, OperatingPoint, ParamError, SteadySeal, steady_seal};
 use serde::Serialize;
@@ -176,12 +176,7 @@ impl Seal {
     /// [`LinearError::Flow`] from the steady state (for example p_e ≥ P0).
     pub fn new(gas: Gas, operating: OperatingPoint, geometry: SealGeometry) -> Result<Self, LinearError> {
         let steady = steady_seal(&gas, &operating, geometry.gap_inlet, geometry.gap_exit, geometry.radius)?;
-        Ok(Self {
-            gas,
-            operating,
-            geometry,
-            steady,
-        })
+        Ok(Self { gas, operating, geometry, steady })
     }
 
     /// The non-dimensional groups of `mode` (MODEL.md §2).
@@ -234,7 +229,7 @@ impl Seal {
     pub fn evaluate(&self, mode: &Mode, barotropy: Barotropy, options: Options) -> Result<ModeResult, LinearError> {
         let groups = self.groups(mode);
         let params = self.system(mode, barotropy, options)?;
-        let response = solve_nalgebra(&params)?;
+        let response = solve_fixed(&params)?;
         finite_result(self.result(mode, barotropy, groups, response))
     }
 
@@ -247,9 +242,7 @@ impl Seal {
         let p_hat_c = (groups.f_a != 0.0).then(|| response.p.im * h / groups.f_a);
         let w_tilde = p_hat_c.zip(groups.eh).map(|(p, e)| seal_w_tilde(e, p));
         let w = mode.omega();
-        let damping_ratio = mode
-            .modal_inertia
-            .map(|i| -work / (2.0 * PI * i * w * w * dtheta * dtheta));
+        let damping_ratio = mode.modal_inertia.map(|i| -work / (2.0 * PI * i * w * w * dtheta * dtheta));
         ModeResult {
             mode: *mode,
             barotropy,

@@ -8,8 +8,10 @@ use seal_flow::param::check;
 use serde::Serialize;
 
 /// The tolerance on the normwise relative residual
-/// ‖A x − b‖ / (‖A‖ ‖x‖ + ‖b‖) (infinity norms) above which a solve is
-/// rejected as singular. A backward-stable LU gives about 1e-16.
+/// ‖A x − b‖ / (‖A‖ ‖x‖ + ‖b‖) above which a solve is rejected as singular.
+/// The norms are infinity norms with |z| measured as |Re z| + |Im z| (within
+/// √2 of the modulus, and free of square roots in the hot path). A
+/// backward-stable LU gives about 1e-16.
 pub const RESIDUAL_TOL: f64 = 1e-12;
 
 /// The barotropic relation that closes the system (row 2).
@@ -141,6 +143,7 @@ impl SystemParams {
     /// [ 1 + iΩ   −(1 + iγΩ)     0  ] [Rh] = [ 0             ]   (row 2: barotropy)
     /// [ σ         0             1  ] [V ]   [ 0             ]   (row 3: momentum)
     /// ```
+    #[inline]
     pub fn assemble(&self) -> ([[c64; 3]; 3], [c64; 3]) {
         let (o, s, g, h) = (self.omega, self.sigma, self.gamma, self.h_prime);
         let c = |re: f64, im: f64| c64::new(re, im);
@@ -156,11 +159,7 @@ impl SystemParams {
         };
         // Row 3: circumferential momentum (Eq. 21), with the optional
         // through-flow momentum exchange −(St/(γΩ)) ṽ.
-        let v_coef = if self.options.throughflow_momentum {
-            c(1.0, -1.0 / (g * o))
-        } else {
-            c(1.0, 0.0)
-        };
+        let v_coef = if self.options.throughflow_momentum { c(1.0, -1.0 / (g * o)) } else { c(1.0, 0.0) };
         let row3 = [c(s, 0.0), c(0.0, 0.0), v_coef];
         let b = [c(self.f_a, -g * o * self.f_v), c(0.0, 0.0), c(0.0, 0.0)];
         ([row1, row2, row3], b)
@@ -189,23 +188,27 @@ impl Response {
     }
 }
 
-fn inf_norm_mat(a: &[[c64; 3]; 3]) -> f64 {
-    a.iter()
-        .map(|r| r.iter().map(|z| z.norm()).sum::<f64>())
-        .fold(0.0, f64::max)
+#[inline]
+fn abs1(z: c64) -> f64 {
+    z.re.abs() + z.im.abs()
 }
 
+#[inline]
+fn inf_norm_mat(a: &[[c64; 3]; 3]) -> f64 {
+    a.iter().map(|r| abs1(r[0]) + abs1(r[1]) + abs1(r[2])).fold(0.0, f64::max)
+}
+
+#[inline]
 fn inf_norm(x: &[c64; 3]) -> f64 {
-    x.iter().map(|z| z.norm()).fold(0.0, f64::max)
+    abs1(x[0]).max(abs1(x[1])).max(abs1(x[2]))
 }
 
 /// Checks a candidate solution: finite, and a normwise relative residual
 /// below [`RESIDUAL_TOL`].
+#[inline]
 fn checked(a: &[[c64; 3]; 3], b: &[c64; 3], x: [c64; 3]) -> Result<Response, LinearError> {
     if !x.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
-        return Err(LinearError::Singular {
-            residual: f64::INFINITY,
-        });
+        return Err(LinearError::Singular { residual: f64::INFINITY });
     }
     let mut r = [c64::new(0.0, 0.0); 3];
     for i in 0..3 {
@@ -216,12 +219,7 @@ fn checked(a: &[[c64; 3]; 3], b: &[c64; 3], x: [c64; 3]) -> Result<Response, Lin
     if residual.is_nan() || residual > RESIDUAL_TOL {
         return Err(LinearError::Singular { residual });
     }
-    Ok(Response {
-        p: x[0],
-        rh: x[1],
-        v: x[2],
-        residual,
-    })
+    Ok(Response { p: x[0], rh: x[1], v: x[2], residual })
 }
 
 /// Solves the system with faer's partial-pivot LU on a freshly allocated
@@ -240,9 +238,10 @@ fn checked(a: &[[c64; 3]; 3], b: &[c64; 3], x: [c64; 3]) -> Result<Response, Lin
 /// ```
 pub fn solve_faer(params: &SystemParams) -> Result<Response, LinearError> {
     let (a, b) = params.assemble();
-    let am = Mat::<c64>::from_fn(3, 3, |i, j| a[i][j]);
-    let bm = Mat::<c64>::from_fn(3, 1, |i, _| b[i]);
-    let x = am.partial_piv_lu().solve(&bm);
+    // Views of the stack arrays: faer's LU copies A into its own Mat.
+    let am = faer::MatRef::from_row_major_slice(a.as_flattened(), 3, 3);
+    let bm = faer::MatRef::from_column_major_slice(&b, 3, 1);
+    let x = am.partial_piv_lu().solve(bm);
     checked(&a, &b, [x[(0, 0)], x[(1, 0)], x[(2, 0)]])
 }
 
@@ -334,8 +333,60 @@ pub fn solve_nalgebra(params: &SystemParams) -> Result<Response, LinearError> {
     let (a, b) = params.assemble();
     let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
     let v = nalgebra::Vector3::new(b[0], b[1], b[2]);
-    let x = m.lu().solve(&v).ok_or(LinearError::Singular {
-        residual: f64::INFINITY,
-    })?;
+    let x = m.lu().solve(&v).ok_or(LinearError::Singular { residual: f64::INFINITY })?;
     checked(&a, &b, [x[0], x[1], x[2]])
+}
+
+/// Solves the system by Gaussian elimination with partial pivoting written
+/// out for the fixed 3×3 size on nalgebra's `Matrix3<Complex<f64>>`
+/// storage: the hot path of dimensional maps. nalgebra's generic
+/// [`solve_nalgebra`] walks dynamically sized views (pivot search, one
+/// `axpy` per column) and takes ~220 ns per 3×3 complex LU on this
+/// machine; unrolled, the same pivoting order costs a fraction of that.
+/// Pivots are chosen by the largest |Re| + |Im| in the column, as nalgebra
+/// does, and the residual is checked as for the other solvers.
+///
+/// # Errors
+/// [`LinearError::Singular`] for a singular or ill-conditioned system.
+pub fn solve_fixed(params: &SystemParams) -> Result<Response, LinearError> {
+    let (a, b) = params.assemble();
+    let mut m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
+    let mut r = nalgebra::Vector3::new(b[0], b[1], b[2]);
+    // Reciprocals of the pivots, reused by the back substitution: a complex
+    // reciprocal is one real division, a complex division two.
+    let mut inv = [c64::new(0.0, 0.0); 3];
+    for k in 0..3 {
+        // Partial pivoting on column k.
+        let mut piv = k;
+        for i in k + 1..3 {
+            if abs1(m[(i, k)]) > abs1(m[(piv, k)]) {
+                piv = i;
+            }
+        }
+        if piv != k {
+            m.swap_rows(piv, k);
+            r.swap_rows(piv, k);
+        }
+        let d = m[(k, k)];
+        let n2 = d.re * d.re + d.im * d.im;
+        if n2 == 0.0 || !n2.is_finite() {
+            return Err(LinearError::Singular { residual: f64::INFINITY });
+        }
+        let s = 1.0 / n2;
+        inv[k] = c64::new(d.re * s, -d.im * s);
+        for i in k + 1..3 {
+            let l = m[(i, k)] * inv[k];
+            for j in k + 1..3 {
+                let u = m[(k, j)];
+                m[(i, j)] -= l * u;
+            }
+            let rk = r[k];
+            r[i] -= l * rk;
+        }
+    }
+    let x2 = r[2] * inv[2];
+    let x1 = (r[1] - m[(1, 2)] * x2) * inv[1];
+    let x0 = (r[0] - m[(0, 1)] * x1 - m[(0, 2)] * x2) * inv[0];
+
+    checked(&a, &b, [x0, x1, x2])
 }

@@ -25,11 +25,8 @@ fn condition(p: &SystemParams) -> f64 {
     let (a, _) = p.assemble();
     let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
     let inv = m.try_inverse().unwrap();
-    let norm = |m: &nalgebra::Matrix3<C>| {
-        (0..3)
-            .map(|i| (0..3).map(|j| m[(i, j)].norm()).sum::<f64>())
-            .fold(0.0, f64::max)
-    };
+    let norm =
+        |m: &nalgebra::Matrix3<C>| (0..3).map(|i| (0..3).map(|j| m[(i, j)].norm()).sum::<f64>()).fold(0.0, f64::max);
     norm(&m) * norm(&inv)
 }
 
@@ -49,10 +46,7 @@ fn closed_form(b: Barotropy, o: f64, s: f64, e: f64, h: f64, g: f64) -> (f64, f6
     match b {
         Barotropy::HigherOrder => (an::p_hat_s_exact(o, s, e, h, g), an::p_hat_c_exact(o, s, e, h, g)),
         Barotropy::Isentropic => (an::p_hat_s_cv(o, s, e, h), an::p_hat_c_cv(o, s, e, h)),
-        Barotropy::Isothermal => (
-            an::p_hat_s_isothermal(o, s, e, h, g),
-            an::p_hat_c_isothermal(o, s, e, h, g),
-        ),
+        Barotropy::Isothermal => (an::p_hat_s_isothermal(o, s, e, h, g), an::p_hat_c_isothermal(o, s, e, h, g)),
     }
 }
 
@@ -83,6 +77,9 @@ proptest! {
         prop_assert!((n.p - x.p).norm() <= t, "P {} vs {}", n.p, x.p);
         let w = FaerWorkspace::new().solve(&p).unwrap();
         prop_assert!((w.p - x.p).norm() <= t);
+        let f = solve_fixed(&p).unwrap();
+        prop_assert!((f.p - x.p).norm() <= t, "fixed {} vs faer {}", f.p, x.p);
+        prop_assert!((f.rh - x.rh).norm() <= allowed(SOLVER_RTOL, &p, &x).max(SOLVER_RTOL * x.rh.norm()));
     }
 
     #[test]
@@ -121,6 +118,8 @@ fn well_conditioned_solves_agree_to_1e_13_without_allowance() {
             assert!(condition(&p) < 1e3, "κ {}", condition(&p));
             let (x, n) = (solve_faer(&p).unwrap(), solve_nalgebra(&p).unwrap());
             assert!((x.p - n.p).norm() <= SOLVER_RTOL * x.p.norm());
+            let f = solve_fixed(&p).unwrap();
+            assert!((x.p - f.p).norm() <= SOLVER_RTOL * x.p.norm());
             let (ps, pc) = closed_form(b, omega, sigma, -0.4, 2.87, 1.4);
             let ph = x.p_hat(&p).unwrap();
             assert!((ph - C::new(ps, pc)).norm() <= 1e-13 * ps.hypot(pc));
@@ -134,11 +133,7 @@ fn zero_nd_has_no_velocity_and_matches_the_printed_zero_nd_forms() {
     let x = solve_faer(&p).unwrap();
     assert_eq!(x.v.norm(), 0.0);
     // Eq. 29 as printed is exact at σ = 0.
-    assert_relative_eq!(
-        x.p_hat(&p).unwrap().im,
-        an::p_hat_c_eq29(1.4, 0.0, -0.5, 2.5, 1.4),
-        max_relative = 1e-13
-    );
+    assert_relative_eq!(x.p_hat(&p).unwrap().im, an::p_hat_c_eq29(1.4, 0.0, -0.5, 2.5, 1.4), max_relative = 1e-13);
 }
 
 #[test]
@@ -151,11 +146,7 @@ fn extreme_omega_and_sigma_solve_cleanly() {
                 let (ps, pc) = closed_form(b, omega, sigma, 0.3, 2.5, 1.4);
                 let ph = x.p_hat(&p).unwrap();
                 let err = (ph - C::new(ps, pc)).norm() * p.epsilon().unwrap();
-                assert!(
-                    err <= allowed(CLOSED_FORM_RTOL, &p, &x),
-                    "Ω {omega} σ {sigma} {b:?} κ {}",
-                    condition(&p)
-                );
+                assert!(err <= allowed(CLOSED_FORM_RTOL, &p, &x), "Ω {omega} σ {sigma} {b:?} κ {}", condition(&p));
             }
         }
     }
@@ -174,29 +165,10 @@ fn the_tilde_form_is_well_defined_at_zero_gap_forcing() {
 fn invalid_system_inputs_are_named() {
     let e = SystemParams::new(0.0, 0.0, 1.4, 2.5, 1.0, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
     assert!(matches!(e, LinearError::Param(ref p) if p.name == "omega"), "{e:?}");
-    let e = SystemParams::new(
-        1.0,
-        -1.0,
-        1.4,
-        2.5,
-        1.0,
-        1.0,
-        Barotropy::HigherOrder,
-        Options::default(),
-    )
-    .unwrap_err();
+    let e = SystemParams::new(1.0, -1.0, 1.4, 2.5, 1.0, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
     assert!(matches!(e, LinearError::Param(ref p) if p.name == "sigma"), "{e:?}");
-    let e = SystemParams::new(
-        1.0,
-        0.0,
-        1.4,
-        2.5,
-        f64::NAN,
-        1.0,
-        Barotropy::HigherOrder,
-        Options::default(),
-    )
-    .unwrap_err();
+    let e =
+        SystemParams::new(1.0, 0.0, 1.4, 2.5, f64::NAN, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
     assert!(matches!(e, LinearError::Param(ref p) if p.name == "f_a"), "{e:?}");
 }
 
@@ -218,9 +190,7 @@ fn dimensional_work_matches_eq_33_for_equal_gaps() {
     for (r_over_l, nd) in [(0.5, 0), (0.5, 4), (-4.0, 6), (2.0, 1)] {
         let r = r_over_l * l;
         let mode = Mode::new(2000.0, nd, r, 1e-3, Some(0.01)).unwrap();
-        let res = seal
-            .evaluate(&mode, Barotropy::HigherOrder, Options::default())
-            .unwrap();
+        let res = seal.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap();
         let gr = res.groups;
         // Equal gaps: F_a = L/H, ẽh′ = γ h′ r H/(sL).
         assert_relative_eq!(gr.f_a, l / h, max_relative = 1e-14);
@@ -228,11 +198,8 @@ fn dimensional_work_matches_eq_33_for_equal_gaps() {
         let wt = res.w_tilde.unwrap();
         // The closed form gives the same W̃.
         let st = gr.st.unwrap_or(f64::INFINITY);
-        let pt = an::evaluate(
-            an::Model::HigherOrder,
-            &an::Params::new(gr.omega, st, gr.eh.unwrap(), hp, 1.4).unwrap(),
-        )
-        .unwrap();
+        let pt = an::evaluate(an::Model::HigherOrder, &an::Params::new(gr.omega, st, gr.eh.unwrap(), hp, 1.4).unwrap())
+            .unwrap();
         assert_relative_eq!(wt, pt.w_tilde, max_relative = 1e-10);
         // Eq. 33: W = π p_c δ² S L W̃/(|r| H h′), δ = rΔθ.
         let delta = r * 1e-3;
@@ -305,18 +272,9 @@ fn invalid_mode_and_geometry_are_named() {
         other => panic!("{other:?}"),
     };
     assert_eq!(name(SealGeometry::new(0.3, 0.0, 1.0, 1.0, 1.0).unwrap_err()), "pitch");
-    assert_eq!(
-        name(SealGeometry::new(0.3, 1.0, 1.0, -1.0, 1.0).unwrap_err()),
-        "gap_inlet"
-    );
+    assert_eq!(name(SealGeometry::new(0.3, 1.0, 1.0, -1.0, 1.0).unwrap_err()), "gap_inlet");
     assert_eq!(name(Mode::new(0.0, 1, 0.0, 1e-3, None).unwrap_err()), "frequency");
-    assert_eq!(
-        name(Mode::new(10.0, 1, f64::NAN, 1e-3, None).unwrap_err()),
-        "torsion_centre"
-    );
+    assert_eq!(name(Mode::new(10.0, 1, f64::NAN, 1e-3, None).unwrap_err()), "torsion_centre");
     assert_eq!(name(Mode::new(10.0, 1, 0.0, 0.0, None).unwrap_err()), "amplitude");
-    assert_eq!(
-        name(Mode::new(10.0, 1, 0.0, 1e-3, Some(-1.0)).unwrap_err()),
-        "modal_inertia"
-    );
+    assert_eq!(name(Mode::new(10.0, 1, 0.0, 1e-3, Some(-1.0)).unwrap_err()), "modal_inertia");
 }
