@@ -30,12 +30,15 @@
 //! ```
 
 mod error;
+mod multi;
 mod orifice;
 pub mod param;
 pub mod roots;
 mod steady;
 
 pub use error::FlowError;
+pub use multi::{MultiFinState, multi_fin};
+
 pub use orifice::Orifice;
 pub use param::ParamError;
 pub use steady::{Gas, OperatingPoint, STEADY_RTOL, SteadySeal, TwoFinState, steady_seal, two_fin};

@@ -205,3 +205,60 @@ fn extreme_but_valid_inputs_give_finite_results_or_errors() {
         }
     }
 }
+
+#[test]
+fn four_equal_fins_reference_pressures() {
+    // MODEL.md §8: P0 = 3e5 Pa, p_e = 1e5 Pa, γ = 1.4, four equal gaps.
+    let s = seal_flow::multi_fin(&air(), 3.0, &[2e-4; 4]).unwrap();
+    let p: Vec<f64> = s.cavity_pressures.iter().map(|x| x * 3e5).collect();
+    assert_relative_eq!(p[0], 268910.1, max_relative = 4e-7);
+    assert_relative_eq!(p[1], 232915.5, max_relative = 4e-7);
+    assert_relative_eq!(p[2], 188071.5, max_relative = 4e-7);
+    assert_eq!(s.choked, vec![false; 4]);
+    assert_relative_eq!(s.fin_ratios[3], 1.8807, max_relative = 5e-5);
+    assert!(s.mass_balance_residual(&air(), &[2e-4; 4]) <= 1e-12);
+}
+
+#[test]
+fn two_fins_equal_the_two_fin_solve() {
+    for (pi_t, ar) in [(1.2, 1.0), (2.0, 1.0), (3.0, 1.0), (2.0, 0.7), (10.0, 3.0), (1.01, 1.3)] {
+        let two = two_fin(&air(), pi_t, ar).unwrap();
+        let n = seal_flow::multi_fin(&air(), pi_t, &[1.0, ar]).unwrap();
+        assert_relative_eq!(1.0 / n.cavity_pressures[0], two.pi_s, max_relative = 1e-13);
+        assert_relative_eq!(n.h_prime(1), two.h_prime, max_relative = 1e-12);
+        assert_eq!(n.choked, vec![two.inlet_choked, two.exit_choked], "π_T {pi_t} ar {ar}");
+    }
+}
+
+#[test]
+fn a_narrow_middle_fin_chokes() {
+    let s = seal_flow::multi_fin(&air(), 6.0, &[1.0, 0.3, 1.0, 1.0]).unwrap();
+    assert!(s.choked[1], "{s:?}");
+    assert!(s.mass_balance_residual(&air(), &[1.0, 0.3, 1.0, 1.0]) <= 1e-12);
+    // The cavity downstream of the choked fin still balances the flow.
+    assert!(s.cavity_pressures.windows(2).all(|w| w[0] > w[1]));
+}
+
+#[test]
+fn bad_multi_fin_inputs_are_named() {
+    let name = |e: FlowError| match e {
+        FlowError::Param(p) => p.name,
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(name(seal_flow::multi_fin(&air(), 2.0, &[1.0]).unwrap_err()), "gaps");
+    assert_eq!(name(seal_flow::multi_fin(&air(), 2.0, &[1.0, 0.0, 1.0]).unwrap_err()), "gaps");
+    assert_eq!(name(seal_flow::multi_fin(&air(), 1.0, &[1.0, 1.0, 1.0]).unwrap_err()), "pi_t");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, rng_seed: proptest::test_runner::RngSeed::Fixed(0x0005_ea1f), ..ProptestConfig::default() })]
+
+    #[test]
+    fn multi_fin_mass_balance(gamma in 1.05f64..=5.0 / 3.0, pi_t in 1.01f64..20.0, gaps in proptest::collection::vec(0.2f64..2.0, 2..12)) {
+        let o = Orifice::new(gamma).unwrap();
+        let s = seal_flow::multi_fin(&o, pi_t, &gaps).unwrap();
+        prop_assert!(s.mass_balance_residual(&o, &gaps) <= 1e-11, "{s:?}");
+        let prod: f64 = s.fin_ratios.iter().product();
+        prop_assert!((prod / pi_t - 1.0).abs() < 1e-12);
+    }
+}

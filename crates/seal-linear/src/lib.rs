@@ -24,6 +24,7 @@
 //! | [`FaerWorkspace`] | the same with reused storage |
 //! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>` LU, allocation-free |
 //! | [`solve_fixed`] | the same pivoting written out for 3×3 on `Matrix3`: the hot path of dimensional maps |
+//! | [`MultiSeal`] | N fins, N − 1 cavities: the block-tridiagonal system of MODEL.md §8 (faer dense LU), W per cavity |
 //! | [`Seal`], [`Mode`] | SI geometry, operating point and mode → Ω, St, k, F_a, F_v, ẽh′, ε, W in joules (Eq. 32–33), ζ |
 //!
 //! The solve is the reference the closed forms of `seal-analytic` are
@@ -45,11 +46,14 @@
 //! ```
 
 mod error;
+mod multi;
 mod seal;
 mod system;
 
 pub use error::LinearError;
 pub use faer::c64;
+pub use multi::{MultiGeometry, MultiModeResult, MultiSeal, MultiWorkspace};
+
 pub use seal::{Groups, Mode, ModeResult, Seal, SealGeometry};
 pub use system::{
     Barotropy, FaerWorkspace, Options, RESIDUAL_TOL, Response, SystemParams, solve_faer, solve_fixed, solve_nalgebra,

@@ -1,0 +1,147 @@
+//! The N-fin steady state (MODEL.md §8): the same mass flow through every
+//! fin, each cavity's total pressure equal to its static pressure, T0
+//! throughout; any fin may choke.
+
+use crate::error::FlowError;
+use crate::orifice::Orifice;
+use crate::param::check;
+use crate::roots::brent;
+use crate::steady::STEADY_RTOL;
+use serde::Serialize;
+
+/// The N-fin steady state, non-dimensional in the sense that every pressure
+/// is relative to the supply total pressure P0 (p_0 = 1).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MultiFinState {
+    /// Seal total pressure ratio π_T = P0/p_e.
+    pub pi_t: f64,
+    /// Cavity pressures p_k/P0, k = 1..N−1 (N − 1 values, decreasing).
+    pub cavity_pressures: Vec<f64>,
+    /// Each fin's pressure ratio p_{j−1}/p_j, j = 1..N (p_0 = P0, p_N = p_e).
+    pub fin_ratios: Vec<f64>,
+    /// Each fin's log-slope g(p_{j−1}/p_j) (0 when choked), j = 1..N.
+    pub g: Vec<f64>,
+    /// Whether each fin is choked, j = 1..N.
+    pub choked: Vec<bool>,
+    /// The non-dimensional leakage ṁ √(R_g T0)/(P0 · 1 m), i.e. the mass flow
+    /// per unit circumferential length for gaps in metres, divided by P0/√(R_g T0).
+    pub m_dot_scaled: f64,
+}
+
+impl MultiFinState {
+    /// Number of fins N.
+    pub fn fins(&self) -> usize {
+        self.fin_ratios.len()
+    }
+
+    /// h′ of cavity k (1-based): g_k + 1 + g_{k+1}, the diagonal of the mass
+    /// equation (for N = 2 this is the two-fin h′).
+    pub fn h_prime(&self, k: usize) -> f64 {
+        self.g[k - 1] + 1.0 + self.g[k]
+    }
+
+    /// The largest relative mismatch of the fin mass flows.
+    pub fn mass_balance_residual(&self, orifice: &Orifice, gaps: &[f64]) -> f64 {
+        let mut p_up = 1.0;
+        let mut worst = 0.0f64;
+        for (j, &h) in gaps.iter().enumerate() {
+            let m = h * p_up * orifice.f_raw(self.fin_ratios[j]);
+            worst = worst.max((m - self.m_dot_scaled).abs() / self.m_dot_scaled);
+            if j < self.cavity_pressures.len() {
+                p_up = self.cavity_pressures[j];
+            }
+        }
+        worst
+    }
+}
+
+/// The upstream pressure of a fin of gap `h` passing scaled flow `m` into
+/// downstream pressure `p_dn`: the unique p_up > p_dn with h p_up f(p_up/p_dn) = m.
+fn upstream_pressure(orifice: &Orifice, h: f64, m: f64, p_dn: f64) -> Result<f64, FlowError> {
+    let choked = m / (h * orifice.f_e());
+    if choked >= orifice.pi_star() * p_dn {
+        return Ok(choked);
+    }
+    // h p f(p/p_dn) increases from 0 at p = p_dn to h p_dn π* f_e ≥ m at p = π* p_dn.
+    Ok(brent(|p| h * p * orifice.f_raw(p / p_dn) - m, p_dn, orifice.pi_star() * p_dn, STEADY_RTOL)?)
+}
+
+/// Marches upstream from p_N = 1/π_T for flow `m`: returns p_0 and fills `p`
+/// with p_1..p_{N−1}.
+fn march(orifice: &Orifice, gaps: &[f64], m: f64, pe: f64, p: &mut [f64]) -> Result<f64, FlowError> {
+    let mut p_dn = pe;
+    for j in (0..gaps.len()).rev() {
+        let p_up = upstream_pressure(orifice, gaps[j], m, p_dn)?;
+        if j > 0 {
+            p[j - 1] = p_up;
+        }
+        p_dn = p_up;
+    }
+    Ok(p_dn)
+}
+
+/// Solves the N-fin steady state for π_T = P0/p_e and effective gaps
+/// `gaps` = [H_1, …, H_N] (m, or any common unit: only their ratios set the
+/// pressures). Shooting on the mass flow: for a trial ṁ the pressures are
+/// marched upstream from p_e (each fin's upstream pressure is unique, choked
+/// or not), and ṁ is found by Brent's method so that the march ends at P0.
+///
+/// # Errors
+/// [`FlowError::Param`] naming `pi_t` (finite, > 1), `gaps` (at least 2
+/// fins, each finite and > 0).
+///
+/// # Examples
+/// ```
+/// // MODEL.md §8: P0 = 3e5 Pa, p_e = 1e5 Pa, four equal gaps.
+/// let o = seal_flow::Orifice::new(1.4).unwrap();
+/// let s = seal_flow::multi_fin(&o, 3.0, &[1.0, 1.0, 1.0, 1.0]).unwrap();
+/// assert!((s.cavity_pressures[0] * 3e5 - 268910.1).abs() < 0.1);
+/// assert!(!s.choked[3]);
+/// ```
+pub fn multi_fin(orifice: &Orifice, pi_t: f64, gaps: &[f64]) -> Result<MultiFinState, FlowError> {
+    let pi_t = check::greater_than("pi_t", pi_t, 1.0, "finite and > 1 (forward flow)")?;
+    if gaps.len() < 2 {
+        return Err(
+            crate::ParamError { name: "gaps", value: gaps.len() as f64, range: "a list of at least 2 fins" }.into()
+        );
+    }
+    for &h in gaps {
+        check::positive("gaps", h)?;
+    }
+    let pe = 1.0 / pi_t;
+    let mut p = vec![0.0; gaps.len() - 1];
+    // p_0(m) increases from p_e at m = 0; at m = H_1 f_e (P0 = 1) the first
+    // fin alone needs p_0 ≥ 1, so the root is bracketed.
+    let m_hi = gaps[0] * orifice.f_e();
+    let mut failure = None;
+    let m = brent(
+        |m| match march(orifice, gaps, m, pe, &mut p) {
+            Ok(p0) => p0 - 1.0,
+            Err(e) => {
+                failure = Some(e);
+                f64::NAN
+            }
+        },
+        0.0,
+        m_hi,
+        STEADY_RTOL,
+    );
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    let m = m?;
+    march(orifice, gaps, m, pe, &mut p)?;
+    let mut fin_ratios = Vec::with_capacity(gaps.len());
+    let mut up = 1.0;
+    for k in 0..gaps.len() {
+        let dn = if k < p.len() { p[k] } else { pe };
+        fin_ratios.push(up / dn);
+        up = dn;
+    }
+    let g: Vec<f64> = fin_ratios.iter().map(|&r| orifice.g_raw(r)).collect();
+    if g.iter().any(|x| !x.is_finite()) {
+        return Err(crate::roots::RootError::NotFinite { x: m }.into());
+    }
+    let choked = fin_ratios.iter().map(|&r| orifice.is_choked(r)).collect();
+    Ok(MultiFinState { pi_t, cavity_pressures: p, fin_ratios, g, choked, m_dot_scaled: m })
+}
