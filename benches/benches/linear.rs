@@ -18,12 +18,13 @@ fn solves(c: &mut Criterion) {
 
 fn dimensional(c: &mut Criterion) {
     let case = seal_flutter::case::Case::load(None).unwrap();
+    let seal_flutter::case::CaseSeal::Two(seal) = &case.seal else { panic!("the default case has two fins") };
     let mut g = c.benchmark_group("linear/dimensional");
     g.throughput(Throughput::Elements(case.modes.len() as u64));
     g.bench_function("default_case_21_modes", |b| {
         b.iter(|| {
             for m in &case.modes {
-                black_box(case.seal.evaluate(black_box(m), Barotropy::HigherOrder, Options::default()).unwrap());
+                black_box(seal.evaluate(black_box(m), Barotropy::HigherOrder, Options::default()).unwrap());
             }
         })
     });

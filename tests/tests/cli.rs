@@ -354,3 +354,53 @@ fn dimensional_map_over_a_case() {
     assert_eq!(std::fs::read_to_string(&out).unwrap().lines().count(), 1 + 16);
     rejected(&["map", "--case", &t, "--nd-range", "0:4", "--out", "x.csv"], &["--r-range"]);
 }
+
+#[test]
+fn a_four_fin_case_reports_cavities() {
+    let v = json(&["run", "../examples/four-fin.toml", "--json"]);
+    let s = &v["steady"];
+    assert_eq!(s["fins"], 4);
+    let p: Vec<f64> = s["cavity_pressures"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert_relative_eq!(p[0], 268910.1, max_relative = 4e-7);
+    assert_relative_eq!(p[2], 188071.5, max_relative = 4e-7);
+    assert_eq!(s["choked_fins"].as_array().unwrap().len(), 0);
+    for key in ["pi_s", "pi_c", "m_dot", "m_dot_per_length", "inlet_choked", "exit_choked"] {
+        assert!(!s[key].is_null(), "steady.{key}");
+    }
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 6);
+    for m in modes {
+        let cw: f64 = m["cavity_work"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).sum();
+        assert_relative_eq!(cw, m["work_per_cycle"].as_f64().unwrap(), max_relative = 1e-12);
+        assert_eq!(m["cavity_work"].as_array().unwrap().len(), 3);
+    }
+    let text = String::from_utf8(run(&["run", "../examples/four-fin.toml"]).stdout).unwrap();
+    assert!(text.contains("work per cavity"), "{text}");
+    // A two-fin case written with `gaps` is the paper's two-fin model.
+    let two = GOOD.replace("gap_inlet = 1.2e-4\ngap_exit = 1.0e-4", "gaps = [1.2e-4, 1.0e-4]");
+    assert_ne!(two, GOOD);
+    let a = json(&["run", &case_with("two-gaps.toml", &two), "--json"]);
+    let b = json(&["run", &case_with("two-named.toml", GOOD), "--json"]);
+    assert_eq!(a["modes"], b["modes"]);
+}
+
+#[test]
+fn bad_multi_fin_geometry_is_named() {
+    let base = GOOD.replace("gap_inlet = 1.2e-4\ngap_exit = 1.0e-4", "gaps = [1.2e-4, 1.0e-4, 1.0e-4]");
+    rejected(
+        &["run", &case_with("one.toml", &GOOD.replace("gap_inlet = 1.2e-4\ngap_exit = 1.0e-4", "gaps = [1e-4]"))],
+        &["gaps", "2 fins"],
+    );
+    rejected(
+        &["run", &case_with("both.toml", &base.replace("gaps =", "gap_inlet = 1e-4\ngaps ="))],
+        &["gaps", "not both"],
+    );
+    rejected(
+        &["run", &case_with("neg.toml", &base.replace("[1.2e-4, 1.0e-4, 1.0e-4]", "[1.2e-4, -1.0e-4, 1.0e-4]"))],
+        &["[geometry] gaps", "> 0"],
+    );
+    rejected(
+        &["run", &case_with("hts.toml", &base.replace("height = 5e-3", "heights = [5e-3]"))],
+        &["heights", "cavities"],
+    );
+}

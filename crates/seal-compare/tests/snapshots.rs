@@ -34,3 +34,16 @@ fn every_section_6_claim_holds() {
     }
     insta::assert_snapshot!("claims_model_section_6", claims_report());
 }
+
+#[test]
+fn two_fins_in_the_n_fin_solver_equal_the_two_fin_solve() {
+    for (b, opts, worst) in multi_fin_equivalence() {
+        assert!(worst <= 1e-13, "{b:?} {opts:?}: {worst}");
+    }
+    insta::assert_snapshot!("multi_fin_n2_equivalence_all_options", multi_fin_equivalence_report());
+}
+
+#[test]
+fn work_against_fin_count_for_the_paper_seal() {
+    insta::assert_snapshot!("fin_count_paper_seal_n2_to_10", fin_count_report());
+}

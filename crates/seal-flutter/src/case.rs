@@ -14,6 +14,8 @@
 //! height = 5.0e-3      # cavity height s, m
 //! gap_inlet = 1.0e-4   # effective gap C_d·H of fin 1 (high-pressure side), m
 //! gap_exit = 1.0e-4    # effective gap of fin 2 (low-pressure side), m
+//! # or, for N fins: gaps = [H1, ..., HN] (m) instead of gap_inlet/gap_exit,
+//! # and optionally heights = [s1, ..., s(N-1)] (m) instead of height
 //! [mode]
 //! frequency = 2450.0   # Hz
 //! torsion_centre = 3.95e-3   # m from the cavity midpoint, + toward the low-pressure side
@@ -28,7 +30,7 @@
 
 use crate::error::{UserError, param_message};
 use seal_flow::{FlowError, Gas, OperatingPoint};
-use seal_linear::{Barotropy, LinearError, Mode, Options, Seal, SealGeometry};
+use seal_linear::{Barotropy, LinearError, Mode, MultiGeometry, MultiSeal, Options, Seal, SealGeometry};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -86,12 +88,21 @@ pub struct GeometrySection {
     pub radius: f64,
     /// Fin pitch L, m.
     pub pitch: f64,
-    /// Cavity height s, m.
-    pub height: f64,
-    /// Effective inlet gap, m.
-    pub gap_inlet: f64,
-    /// Effective exit gap, m.
-    pub gap_exit: f64,
+    /// Cavity height s (every cavity), m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height: Option<f64>,
+    /// Per-cavity heights s_k (N − 1 values), m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heights: Option<Vec<f64>>,
+    /// Effective inlet gap (two fins), m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gap_inlet: Option<f64>,
+    /// Effective exit gap (two fins), m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gap_exit: Option<f64>,
+    /// Effective gaps of N fins, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gaps: Option<Vec<f64>>,
 }
 
 /// `[mode]`.
@@ -155,13 +166,22 @@ pub struct CaseFile {
     pub model: ModelSection,
 }
 
+/// The seal of a case: the paper's two-fin seal, or N ≥ 3 fins.
+#[derive(Debug, Clone)]
+pub enum CaseSeal {
+    /// Two fins (MODEL.md §1–§5).
+    Two(Seal),
+    /// N ≥ 3 fins (MODEL.md §8).
+    Multi(MultiSeal),
+}
+
 /// A validated case: the seal with its steady state, the modes and the model.
 #[derive(Debug, Clone)]
 pub struct Case {
     /// Where it came from (a path, or the embedded default).
     pub source: String,
     /// The seal.
-    pub seal: Seal,
+    pub seal: CaseSeal,
     /// One mode per nodal diameter, in the file's order.
     pub modes: Vec<Mode>,
     /// Barotropy of the case's model.
@@ -213,8 +233,32 @@ impl CaseFile {
         let o = &self.operating;
         let operating = OperatingPoint::new(o.p0, o.t0, o.pe).map_err(|e| field("operating", e.into()))?;
         let g = &self.geometry;
-        let geometry = SealGeometry::new(g.radius, g.pitch, g.height, g.gap_inlet, g.gap_exit)
-            .map_err(|e| field("geometry", e))?;
+        let missing = |what: &str| UserError::new(format!("{source}: [geometry] {what}"));
+        let gaps: Vec<f64> = match (&g.gaps, g.gap_inlet, g.gap_exit) {
+            (Some(v), None, None) => v.clone(),
+            (None, Some(a), Some(b)) => vec![a, b],
+            (Some(_), _, _) => {
+                return Err(missing("gaps = [...] replaces gap_inlet and gap_exit: give one form, not both"));
+            }
+            _ => return Err(missing("missing field: give gap_inlet and gap_exit (m), or gaps = [H1, ..., HN] (m)")),
+        };
+        if gaps.len() < 2 {
+            return Err(missing("gaps must list at least 2 fins"));
+        }
+        let heights: Vec<f64> = match (g.height, &g.heights) {
+            (Some(h), None) => vec![h; gaps.len() - 1],
+            (None, Some(v)) => v.clone(),
+            (Some(_), Some(_)) => return Err(missing("give height or heights = [...], not both")),
+            (None, None) => return Err(missing("missing field: give height (m) or heights = [s1, ...] (m)")),
+        };
+        if heights.len() != gaps.len() - 1 {
+            return Err(missing(&format!(
+                "heights has {} values but {} fins make {} cavities",
+                heights.len(),
+                gaps.len(),
+                gaps.len() - 1
+            )));
+        }
         let m = &self.mode;
         if m.nodal_diameters.is_empty() {
             return Err(UserError::new(format!(
@@ -234,7 +278,14 @@ impl CaseFile {
                     .map_err(|e| field("mode", e))?,
             );
         }
-        let seal = Seal::new(gas, operating, geometry).map_err(|e| field("operating", e))?;
+        let seal = if gaps.len() == 2 {
+            let geometry =
+                SealGeometry::new(g.radius, g.pitch, heights[0], gaps[0], gaps[1]).map_err(|e| field("geometry", e))?;
+            CaseSeal::Two(Seal::new(gas, operating, geometry).map_err(|e| field("operating", e))?)
+        } else {
+            let geometry = MultiGeometry::new(g.radius, g.pitch, heights, gaps).map_err(|e| field("geometry", e))?;
+            CaseSeal::Multi(MultiSeal::new(gas, operating, geometry).map_err(|e| field("operating", e))?)
+        };
         let options = Options {
             exit_temperature: self.model.exit_temperature,
             throughflow_momentum: self.model.throughflow_momentum,

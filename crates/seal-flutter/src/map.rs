@@ -4,12 +4,13 @@
 //! [`BLOCK_POINTS`] points and written in order through a buffered writer,
 //! so memory stays flat however large the grid.
 
+use crate::case::CaseSeal;
 use crate::error::UserError;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use seal_analytic::Model;
 use seal_analytic::kernel::{Column, ModelCoefficients, fill_w_tilde};
-use seal_linear::{Barotropy, Mode, Options, Seal};
+use seal_linear::{Barotropy, Mode, MultiWorkspace, Options};
 use std::io::Write;
 
 /// Points formatted per parallel block (bounds the memory in flight).
@@ -190,8 +191,8 @@ pub enum DimAxis {
 /// A dimensional map over a case: torsion centre r/L × frequency or × ND.
 #[derive(Debug, Clone)]
 pub struct DimMap {
-    /// The seal.
-    pub seal: Seal,
+    /// The seal (two or N fins).
+    pub seal: CaseSeal,
     /// The case's first mode (frequency, ND, amplitude, inertia).
     pub base: Mode,
     /// Barotropy and options.
@@ -222,11 +223,15 @@ impl DimMap {
     /// The writer's I/O error.
     pub fn write_csv<W: Write>(&self, out: W, progress: bool) -> std::io::Result<()> {
         let m = self.axis_len();
-        let pitch = self.seal.geometry.pitch;
+        let pitch = match &self.seal {
+            CaseSeal::Two(s) => s.geometry.pitch,
+            CaseSeal::Multi(s) => s.geometry.pitch,
+        };
         stream_rows(out, "r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n", self.n, m, progress, |i, buf| {
             let rl = linspace(self.r_over_l.0, self.r_over_l.1, self.n, i);
             let rl_text = fmt_f64(rl);
             let mut r = ryu::Buffer::new();
+            let mut ws = MultiWorkspace::new();
             for j in 0..m {
                 let (f, nd) = match self.axis {
                     DimAxis::Frequency(a, b) => (logspace(a, b, m, j), self.base.nodal_diameter),
@@ -238,15 +243,23 @@ impl DimMap {
                 buf.push_str(r.format_finite(f));
                 buf.push(',');
                 buf.push_str(&nd.to_string());
-                match self.seal.evaluate(&mode, self.barotropy, self.options) {
-                    Ok(res) => {
+                let result = match &self.seal {
+                    CaseSeal::Two(s) => {
+                        s.evaluate(&mode, self.barotropy, self.options).map(|x| (x.work_per_cycle, x.w_tilde, x.stable))
+                    }
+                    CaseSeal::Multi(s) => s
+                        .evaluate_in(&mut ws, &mode, self.barotropy, self.options)
+                        .map(|x| (x.work_per_cycle, None, x.stable)),
+                };
+                match result {
+                    Ok((work, w_tilde, stable)) => {
                         buf.push(',');
-                        buf.push_str(r.format_finite(res.work_per_cycle));
+                        buf.push_str(r.format_finite(work));
                         buf.push(',');
-                        if let Some(w) = res.w_tilde {
+                        if let Some(w) = w_tilde {
                             buf.push_str(r.format_finite(w));
                         }
-                        buf.push_str(if res.stable { ",true\n" } else { ",false\n" });
+                        buf.push_str(if stable { ",true\n" } else { ",false\n" });
                     }
                     Err(_) => buf.push_str(",,,\n"),
                 }
