@@ -347,5 +347,72 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
             curve: Vec::new(),
         })?,
     );
+    // N-fin labyrinths: the least stable ND (0..20) against the torsion
+    // centre for several fin counts (MODEL.md §8), the Fig. 10 seal extended.
+    let fins = [2usize, 3, 4, 6, 10];
+    let rls = linspace(-6.0, 6.0, 97);
+    let worst = fin_count_worst(&fins, &rls);
+    let rows: Vec<Vec<f64>> = rls
+        .iter()
+        .enumerate()
+        .map(|(i, &rl)| std::iter::once(rl).chain(worst.iter().map(|w| w[i])).collect())
+        .collect();
+    push(
+        "tables/fin_count_torsion_centre.csv",
+        table(&["r_over_l", "w_max_j_n2", "w_max_j_n3", "w_max_j_n4", "w_max_j_n6", "w_max_j_n10"], &rows),
+    );
+    let lo = rows.iter().flat_map(|r| r[1..].iter().copied()).fold(0.0f64, f64::min);
+    let hi = rows.iter().flat_map(|r| r[1..].iter().copied()).fold(0.0f64, f64::max);
+    let series: Vec<Series> = fins
+        .iter()
+        .enumerate()
+        .map(|(k, &n)| Series::solid(format!("N = {n} fins"), rows.iter().map(|r| (r[0], r[k + 1])).collect()))
+        .collect();
+    push(
+        "figures/fin_count_torsion_centre.svg",
+        line_chart(
+            &Chart {
+                title: "Least stable ND (0-20): max W per cycle, Fig. 10 seal with N fins (W > 0 unstable)".into(),
+                x_label: "torsion centre r/L from the seal midpoint (+ low-pressure side) (-)".into(),
+                y_label: "max over ND of W (J per cycle)".into(),
+                log_x: false,
+                log_y: false,
+                x: (-6.0, 6.0),
+                y: (lo * 1.05, hi * 1.05),
+                legend_low: true,
+            },
+            &series,
+        )?,
+    );
     Ok(out)
+}
+
+/// For each fin count, the largest work per cycle over ND 0..20 (J, HO) at
+/// each torsion centre r/L of the Fig. 10 seal extended to N fins.
+fn fin_count_worst(fins: &[usize], rls: &[f64]) -> Vec<Vec<f64>> {
+    use seal_compare::paper_seal as ps;
+    use seal_linear::{Barotropy, Mode, MultiGeometry, MultiSeal, MultiWorkspace, Options};
+    let gas = seal_flow::Gas::new(ps::GAMMA, ps::R_GAS).expect("valid");
+    let op = seal_flow::OperatingPoint::new(ps::P0, ps::T0, ps::PE).expect("valid");
+    let mut ws = MultiWorkspace::new();
+    fins.iter()
+        .map(|&n| {
+            let geo =
+                MultiGeometry::new(ps::RADIUS, ps::PITCH, vec![ps::HEIGHT; n - 1], vec![ps::GAP; n]).expect("valid");
+            let seal = MultiSeal::new(gas, op, geo).expect("valid");
+            rls.iter()
+                .map(|&rl| {
+                    (0..=20)
+                        .map(|nd| {
+                            let mode =
+                                Mode::new(ps::FREQUENCY, nd, rl * ps::PITCH, ps::AMPLITUDE, None).expect("valid");
+                            seal.evaluate_in(&mut ws, &mode, Barotropy::HigherOrder, Options::default())
+                                .expect("regular")
+                                .work_per_cycle
+                        })
+                        .fold(f64::NEG_INFINITY, f64::max)
+                })
+                .collect()
+        })
+        .collect()
 }
