@@ -1,0 +1,404 @@
+//! # seal-transient: the cavity's nonlinear equations integrated in time
+//!
+//! The paper checks its model against linearised CFD; this crate checks the
+//! linear chain (h′, Eq. 13, the signs, Eq. 32–33) against the model's own
+//! nonlinear equations (MODEL.md §7), per unit circumferential length, with
+//! V(z, t) = sL + L r θ, A1 = H1 + (r + L/2)θ, A2 = H2 + (r − L/2)θ and
+//! θ = Δθ sin(ωt + ND z/R):
+//!
+//! ```text
+//! ∂(ρV)/∂t         + ∂(ρ v V)/∂z       = ṁ1 − ṁ2
+//! ∂(pV)/∂t /(γ−1)  + ∂(ρ v c_pT V)/∂z  = ṁ1 c_p T0 − ṁ2 c_p T − p ∂V/∂t
+//! ∂v/∂t + v ∂v/∂z + (1/ρ) ∂p/∂z        = 0      (or −ṁ1 v/(ρV) with the through-flow momentum exchange)
+//! ṁ1 = A1 P0 f(P0/p)/√(R_g T0),   ṁ2 = A2 p f(p/p_e)/√(R_g T0)   (√(R_g T) with the exit-temperature option)
+//! ```
+//!
+//! - ND = 0: the z-terms vanish and the state is two ODEs (ρV, pV).
+//! - ND ≥ 1: one circumferential wavelength Λ = 2πR/ND, periodic, with
+//!   [`TransientSettings::points_per_wavelength`] Fourier collocation points
+//!   (spectral differentiation: exact for the first harmonic that the linear
+//!   response holds; 32 points resolve harmonics up to 15, far beyond the
+//!   O(Δθ²) second harmonic).
+//! - Time: the classical fourth-order Runge–Kutta scheme with a fixed step,
+//!   the larger of [`TransientSettings::steps_per_period`] per period and the
+//!   acoustic CFL limit Δt ≤ 2.5/(a k_max) of the spectral operator
+//!   (k_max = π M/Λ). The work W = ∮∫ (p − p_c) ∂V/∂t dz dt is integrated as
+//!   an extra state, so it has the same fourth-order accuracy.
+//! - Started from the steady state; run cycle by cycle until the relative
+//!   change of W from one cycle to the next is below
+//!   [`TransientSettings::tolerance`] (transients decay on the discharge
+//!   time Ω/ω).
+//!
+//! W/Δθ² converges to the linear layer's W as Δθ → 0 with an O(Δθ²) error
+//! (W is even in Δθ: a sign change of Δθ is a half-period shift).
+//!
+//! For ND ≥ 1 without the through-flow momentum exchange nothing damps the
+//! mean swirl: the second-order mean of −(1/ρ) ∂p/∂z drives it secularly,
+//! and no periodic state exists. The model is written in the frame of the
+//! fluid (the paper's hypothesis: zero mean circumferential velocity), so
+//! after every step the run removes the wavelength-mean of v, which keeps
+//! that frame; with the exchange the mean swirl decays by itself and is left
+//! alone. This touches W only at O(Δθ²) relative, the order of the
+//! nonlinear error itself.
+//!
+//! A gap that closes (A_j ≤ 0, rubbing), reverse flow through a fin, or a
+//! non-finite state stops the run with an error, never NaN.
+
+use seal_flow::ParamError;
+use seal_linear::{Mode, Seal};
+use serde::Serialize;
+use std::f64::consts::PI;
+use thiserror::Error;
+
+/// Why a transient run stopped without a result.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum TransientError {
+    /// A setting is out of range.
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    /// A fin gap closes during the cycle: the seal rubs.
+    #[error(
+        "fin {fin} rubs: its gap {gap:e} m closes at amplitude {amplitude:e} rad (needs |theta (r - xi)| < gap; reduce the amplitude)"
+    )]
+    Rubbing {
+        /// The fin (1 inlet, 2 exit).
+        fin: usize,
+        /// Its effective gap, m.
+        gap: f64,
+        /// The amplitude, rad.
+        amplitude: f64,
+    },
+    /// The cavity pressure left (p_e, P0): the flow through a fin reversed.
+    #[error("the flow through a fin reversed at t = {time:e} s (cavity pressure {pressure:e} Pa outside (pe, p0)); reduce the amplitude")]
+    ReverseFlow {
+        /// When, s.
+        time: f64,
+        /// The cavity pressure, Pa.
+        pressure: f64,
+    },
+    /// The state became non-finite.
+    #[error("the integration diverged at t = {time:e} s")]
+    Diverged {
+        /// When, s.
+        time: f64,
+    },
+    /// W did not settle within the cycle limit.
+    #[error("W per cycle did not settle to {tolerance:e} within {cycles} cycles (last change {change:e})")]
+    NoConvergence {
+        /// Cycles run.
+        cycles: usize,
+        /// The tolerance.
+        tolerance: f64,
+        /// The last relative change.
+        change: f64,
+    },
+}
+
+/// Numerical settings of a transient run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TransientSettings {
+    /// Exit flow with √(R_g T) (MODEL.md §3 option).
+    pub exit_temperature: bool,
+    /// Through-flow momentum exchange −ṁ1 v/(ρV) (MODEL.md §7 option).
+    pub throughflow_momentum: bool,
+    /// Collocation points per wavelength for ND ≥ 1 (even, ≥ 4).
+    pub points_per_wavelength: usize,
+    /// Minimum time steps per period (the CFL limit may ask for more).
+    pub steps_per_period: usize,
+    /// Relative cycle-to-cycle change of W at which the run stops.
+    pub tolerance: f64,
+    /// The most cycles run.
+    pub max_cycles: usize,
+}
+
+impl Default for TransientSettings {
+    fn default() -> Self {
+        Self {
+            exit_temperature: false,
+            throughflow_momentum: false,
+            points_per_wavelength: 32,
+            steps_per_period: 400,
+            tolerance: 1e-7,
+            max_cycles: 2000,
+        }
+    }
+}
+
+/// The result of a transient run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TransientResult {
+    /// Work done by the gas on the seal over the last cycle, J (whole circumference).
+    pub work_per_cycle: f64,
+    /// Cycles run.
+    pub cycles: usize,
+    /// W of every cycle, J.
+    pub history: Vec<f64>,
+    /// Time steps per period used.
+    pub steps_per_period: usize,
+    /// Over the last cycle at z = 0: (t s, cavity pressure Pa, volume per unit length m²).
+    pub last_cycle: Vec<(f64, f64, f64)>,
+}
+
+/// The fixed data of one run.
+struct Problem {
+    gamma: f64,
+    r_gas: f64,
+    p0: f64,
+    t0: f64,
+    pe: f64,
+    p_c: f64,
+    h1: f64,
+    h2: f64,
+    half_pitch: f64,
+    pitch: f64,
+    height: f64,
+    r: f64,
+    dtheta: f64,
+    w: f64,
+    k: f64,
+    m: usize,
+    z: Vec<f64>,
+    /// Fourier differentiation matrix, row-major m × m (empty for ND = 0).
+    d: Vec<f64>,
+    settings: TransientSettings,
+    orifice: seal_flow::Orifice,
+}
+
+/// Fourier spectral differentiation on m equispaced points of a period Λ.
+fn fourier_matrix(m: usize, period: f64) -> Vec<f64> {
+    let h = 2.0 * PI / m as f64;
+    let scale = 2.0 * PI / period;
+    let mut d = vec![0.0; m * m];
+    for i in 0..m {
+        for j in 0..m {
+            if i != j {
+                let di = i as f64 - j as f64;
+                let sign = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
+                d[i * m + j] = scale * 0.5 * sign / (0.5 * di * h).tan();
+            }
+        }
+    }
+    d
+}
+
+fn derivative(d: &[f64], m: usize, u: &[f64], out: &mut [f64]) {
+    for i in 0..m {
+        let row = &d[i * m..(i + 1) * m];
+        out[i] = row.iter().zip(u).map(|(a, b)| a * b).sum();
+    }
+}
+
+impl Problem {
+    /// State layout: [ρV; m], [pV/(γ−1); m], [v; m], W (one scalar).
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64], scratch: &mut [Vec<f64>; 6]) -> Result<(), TransientError> {
+        let m = self.m;
+        let (g, rg) = (self.gamma, self.r_gas);
+        let sqrt_rt0 = (rg * self.t0).sqrt();
+        let [flux_m, flux_e, dv, dp, tmp, dvz] = scratch;
+        let mut dw = 0.0;
+        for i in 0..m {
+            let phase = self.w * t + self.k * self.z[i];
+            let theta = self.dtheta * phase.sin();
+            let dtheta_dt = self.dtheta * self.w * phase.cos();
+            let vol = self.height * self.pitch + self.pitch * self.r * theta;
+            let dvol = self.pitch * self.r * dtheta_dt;
+            let a1 = self.h1 + (self.r + self.half_pitch) * theta;
+            let a2 = self.h2 + (self.r - self.half_pitch) * theta;
+            let rho = y[i] / vol;
+            let p = (g - 1.0) * y[m + i] / vol;
+            if !(rho.is_finite() && p.is_finite()) {
+                return Err(TransientError::Diverged { time: t });
+            }
+            if !(p < self.p0 && p > self.pe) {
+                return Err(TransientError::ReverseFlow { time: t, pressure: p });
+            }
+            let temp = p / (rho * rg);
+            let m1 = a1 * self.p0 * self.orifice_f(self.p0 / p) / sqrt_rt0;
+            let exit_rt = if self.settings.exit_temperature { (rg * temp).sqrt() } else { sqrt_rt0 };
+            let m2 = a2 * p * self.orifice_f(p / self.pe) / exit_rt;
+            let cp = g * rg / (g - 1.0);
+            let v = y[2 * m + i];
+            dy[i] = m1 - m2;
+            dy[m + i] = m1 * cp * self.t0 - m2 * cp * temp - p * dvol;
+            dy[2 * m + i] = if self.settings.throughflow_momentum { -m1 * v / (rho * vol) } else { 0.0 };
+            flux_m[i] = rho * v * vol;
+            flux_e[i] = g / (g - 1.0) * p * v * vol;
+            dw += (p - self.p_c) * dvol;
+            // Keep ρ and p for the momentum terms.
+            dv[i] = v;
+            dp[i] = p;
+        }
+        if m > 1 {
+            // Spatial terms: −∂(ρvV)/∂z, −∂(ρ v c_p T V)/∂z, −v ∂v/∂z − (1/ρ) ∂p/∂z.
+            derivative(&self.d, m, flux_m, tmp);
+            for i in 0..m {
+                dy[i] -= tmp[i];
+            }
+            derivative(&self.d, m, flux_e, tmp);
+            for i in 0..m {
+                dy[m + i] -= tmp[i];
+            }
+            derivative(&self.d, m, dv, dvz);
+            derivative(&self.d, m, dp, tmp);
+            for i in 0..m {
+                // flux_m / (v V) would lose ρ where v = 0: recompute it.
+                let phase = self.w * t + self.k * self.z[i];
+                let vol = self.height * self.pitch + self.pitch * self.r * self.dtheta * phase.sin();
+                let rho = y[i] / vol;
+                dy[2 * m + i] += -dv[i] * dvz[i] - tmp[i] / rho;
+            }
+            // The cycle work over one wavelength: trapezoid (spectral) quadrature.
+            dw *= self.z.get(1).copied().unwrap_or(1.0);
+        }
+        dy[3 * m] = dw;
+        Ok(())
+    }
+
+    fn orifice_f(&self, pi: f64) -> f64 {
+        // π ≥ 1 is guaranteed by the reverse-flow check.
+        self.orifice.f(pi).unwrap_or(0.0)
+    }
+}
+
+/// Integrates the nonlinear cavity equations of `seal` under `mode` until W
+/// per cycle settles (see the crate docs).
+///
+/// # Errors
+/// [`TransientError::Rubbing`] when a gap closes within the amplitude,
+/// [`TransientError::ReverseFlow`] / [`TransientError::Diverged`] during the
+/// run, [`TransientError::NoConvergence`] after `max_cycles`,
+/// [`TransientError::Param`] for bad settings.
+pub fn simulate(seal: &Seal, mode: &Mode, settings: &TransientSettings) -> Result<TransientResult, TransientError> {
+    simulate_with_progress(seal, mode, settings, |_| {})
+}
+
+/// [`simulate`], calling `progress(cycle)` after every cycle.
+///
+/// # Errors
+/// As [`simulate`].
+pub fn simulate_with_progress(
+    seal: &Seal,
+    mode: &Mode,
+    settings: &TransientSettings,
+    mut progress: impl FnMut(usize),
+) -> Result<TransientResult, TransientError> {
+    let geo = &seal.geometry;
+    let s = &seal.steady;
+    if settings.points_per_wavelength < 4 || settings.points_per_wavelength % 2 == 1 {
+        return Err(ParamError {
+            name: "points_per_wavelength",
+            value: settings.points_per_wavelength as f64,
+            range: "an even integer >= 4",
+        }
+        .into());
+    }
+    if settings.steps_per_period < 16 {
+        return Err(ParamError { name: "steps_per_period", value: settings.steps_per_period as f64, range: ">= 16" }.into());
+    }
+    if !(settings.tolerance > 0.0 && settings.tolerance.is_finite()) {
+        return Err(ParamError { name: "tolerance", value: settings.tolerance, range: "finite and > 0" }.into());
+    }
+    let half = 0.5 * geo.pitch;
+    let r = mode.torsion_centre;
+    for (fin, gap, arm) in [(1, geo.gap_inlet, r + half), (2, geo.gap_exit, r - half)] {
+        if mode.amplitude * arm.abs() >= gap {
+            return Err(TransientError::Rubbing { fin, gap, amplitude: mode.amplitude });
+        }
+    }
+    let nd = mode.nodal_diameter;
+    let (m, period_z) = if nd == 0 { (1, 1.0) } else { (settings.points_per_wavelength, 2.0 * PI * geo.radius / f64::from(nd)) };
+    let z: Vec<f64> = (0..m).map(|i| period_z * i as f64 / m as f64).collect();
+    let k = if nd == 0 { 0.0 } else { f64::from(nd) / geo.radius };
+    let w = mode.omega();
+    let period = 2.0 * PI / w;
+    // RK4 on the Fourier operator is stable for a k_max Δt ≤ 2.8: keep 2.5.
+    let k_max = PI * m as f64 / period_z;
+    let cfl_steps = if nd == 0 { 0 } else { (period * s.a_c * 1.2 * k_max / 2.5).ceil() as usize };
+    let steps = settings.steps_per_period.max(cfl_steps);
+    let p = Problem {
+        gamma: seal.gas.gamma(),
+        r_gas: seal.gas.r_gas(),
+        p0: seal.operating.p0,
+        t0: seal.operating.t0,
+        pe: seal.operating.pe,
+        p_c: s.p_c,
+        h1: geo.gap_inlet,
+        h2: geo.gap_exit,
+        half_pitch: half,
+        pitch: geo.pitch,
+        height: geo.height,
+        r,
+        dtheta: mode.amplitude,
+        w,
+        k,
+        m,
+        d: if nd == 0 { Vec::new() } else { fourier_matrix(m, period_z) },
+        z,
+        settings: *settings,
+        orifice: *seal.gas.orifice(),
+    };
+    let n = 3 * m + 1;
+    let vol0 = geo.height * geo.pitch;
+    let mut y = vec![0.0; n];
+    for i in 0..m {
+        y[i] = s.rho_c * vol0;
+        y[m + i] = s.p_c * vol0 / (p.gamma - 1.0);
+    }
+    let dt = period / steps as f64;
+    let (mut k1, mut k2, mut k3, mut k4, mut tmp) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut scratch = [vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]];
+    let circumference_factor = if nd == 0 { 2.0 * PI * geo.radius } else { f64::from(nd) };
+    let mut history = Vec::new();
+    let mut t = 0.0;
+    let mut last_cycle = Vec::new();
+    for cycle in 0..settings.max_cycles {
+        y[3 * m] = 0.0;
+        let record = cycle + 1 >= 2;
+        last_cycle.clear();
+        for step in 0..steps {
+            t = (cycle * steps + step) as f64 * dt;
+            if record {
+                let vol = vol0 + geo.pitch * r * mode.amplitude * (w * t).sin();
+                last_cycle.push((t, (p.gamma - 1.0) * y[m] / vol, vol));
+            }
+            p.rhs(t, &y, &mut k1, &mut scratch)?;
+            for j in 0..n {
+                tmp[j] = y[j] + 0.5 * dt * k1[j];
+            }
+            p.rhs(t + 0.5 * dt, &tmp, &mut k2, &mut scratch)?;
+            for j in 0..n {
+                tmp[j] = y[j] + 0.5 * dt * k2[j];
+            }
+            p.rhs(t + 0.5 * dt, &tmp, &mut k3, &mut scratch)?;
+            for j in 0..n {
+                tmp[j] = y[j] + dt * k3[j];
+            }
+            p.rhs(t + dt, &tmp, &mut k4, &mut scratch)?;
+            for j in 0..n {
+                y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+            }
+            if !y.iter().all(|v| v.is_finite()) {
+                return Err(TransientError::Diverged { time: t + dt });
+            }
+            if m > 1 && !settings.throughflow_momentum {
+                let mean = y[2 * m..3 * m].iter().sum::<f64>() / m as f64;
+                y[2 * m..3 * m].iter_mut().for_each(|v| *v -= mean);
+            }
+        }
+        let work = y[3 * m] * circumference_factor;
+        history.push(work);
+        progress(cycle + 1);
+        if let [.., a, b] = history.as_slice() {
+            let change = (b - a).abs() / b.abs().max(f64::MIN_POSITIVE);
+            if change <= settings.tolerance && history.len() >= 3 {
+                return Ok(TransientResult { work_per_cycle: *b, cycles: history.len(), history, steps_per_period: steps, last_cycle });
+            }
+        }
+    }
+    let change = match history.as_slice() {
+        [.., a, b] => (b - a).abs() / b.abs().max(f64::MIN_POSITIVE),
+        _ => f64::INFINITY,
+    };
+    Err(TransientError::NoConvergence { cycles: settings.max_cycles, tolerance: settings.tolerance, change })
+}

@@ -1,0 +1,114 @@
+//! The nonlinear time-domain W converges to the linear layer's W as the
+//! amplitude shrinks (MODEL.md §7), for ND = 0 and ND ≥ 1, torsion centres on
+//! both sides, Ω from ~0.2 to ~22, and each option against its linear twin.
+
+use seal_linear::{Barotropy, Mode, Options, Seal, SealGeometry};
+use seal_transient::{TransientError, TransientSettings, simulate};
+
+/// Required agreement of W_nonlinear/W_linear with 1 at Δθ = 1e-5.
+const RATIO_TOL_AT_1E_5: f64 = 1e-4;
+
+fn seal() -> Seal {
+    // The Fig. 10 seal of the default case: Ω = 22 at 2450 Hz.
+    let gas = seal_flow::Gas::new(1.4, 287.05).unwrap();
+    let op = seal_flow::OperatingPoint::new(2e5, 300.0, 1e5).unwrap();
+    Seal::new(gas, op, SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1e-4).unwrap()).unwrap()
+}
+
+const L: f64 = 7.9e-3;
+
+fn ratio(seal: &Seal, f: f64, nd: u32, r_over_l: f64, amp: f64, opts: Options) -> (f64, usize) {
+    let mode = Mode::new(f, nd, r_over_l * L, amp, None).unwrap();
+    let settings = TransientSettings {
+        exit_temperature: opts.exit_temperature,
+        throughflow_momentum: opts.throughflow_momentum,
+        ..TransientSettings::default()
+    };
+    let nl = simulate(seal, &mode, &settings).unwrap();
+    let lin = seal.evaluate(&mode, Barotropy::HigherOrder, opts).unwrap();
+    (nl.work_per_cycle / lin.work_per_cycle, nl.cycles)
+}
+
+#[test]
+fn zero_nd_converges_with_order_two() {
+    let s = seal();
+    // Ω ≈ 0.2 with the torsion centre on the high-pressure side, Ω ≈ 2.2 on the low.
+    for (f, r_over_l) in [(22.0, -4.0), (245.0, 2.0), (100.0, -1.0)] {
+        let amps = [1e-4, 3e-5, 1e-5];
+        let errs: Vec<f64> = amps.iter().map(|&a| (ratio(&s, f, 0, r_over_l, a, Options::default()).0 - 1.0).abs()).collect();
+        let order = (errs[0] / errs[1]).ln() / (amps[0] / amps[1]).ln();
+        assert!((1.8..2.2).contains(&order), "f {f}: errors {errs:?}, order {order}");
+        let order2 = (errs[1] / errs[2]).ln() / (amps[1] / amps[2]).ln();
+        assert!((1.8..2.2).contains(&order2), "f {f}: errors {errs:?}, order {order2}");
+        assert!(errs[2] < RATIO_TOL_AT_1E_5, "f {f}: {errs:?}");
+    }
+}
+
+#[test]
+fn zero_nd_at_high_omega_on_both_sides() {
+    let s = seal();
+    for r_over_l in [0.5, -4.0] {
+        let (r, cycles) = ratio(&s, 2450.0, 0, r_over_l, 1e-5, Options::default());
+        assert!((r - 1.0).abs() < RATIO_TOL_AT_1E_5, "r/L {r_over_l}: ratio {r}");
+        assert!(cycles > 10, "transients at Ω = 22 take tens of cycles to decay");
+    }
+}
+
+#[test]
+fn travelling_waves_converge_for_nd_1_and_8() {
+    let s = seal();
+    for (nd, f, r_over_l) in [(1, 2450.0, 0.5), (8, 2450.0, -4.0), (1, 245.0, -4.0)] {
+        let (r, _) = ratio(&s, f, nd, r_over_l, 1e-5, Options::default());
+        assert!((r - 1.0).abs() < RATIO_TOL_AT_1E_5, "ND {nd} f {f}: ratio {r}");
+    }
+    // The O(Δθ²) error at ND = 1, Ω ≈ 2.2.
+    let e1 = (ratio(&s, 245.0, 1, -4.0, 1e-4, Options::default()).0 - 1.0).abs();
+    let e2 = (ratio(&s, 245.0, 1, -4.0, 3e-5, Options::default()).0 - 1.0).abs();
+    let order = (e1 / e2).ln() / (1e-4f64 / 3e-5).ln();
+    assert!((1.8..2.2).contains(&order), "ND 1 errors {e1} {e2}, order {order}");
+}
+
+#[test]
+fn each_option_matches_its_linear_twin() {
+    let s = seal();
+    for (opts, nd, f) in [
+        (Options { exit_temperature: true, throughflow_momentum: false }, 0, 245.0),
+        (Options { exit_temperature: false, throughflow_momentum: true }, 1, 245.0),
+        (Options { exit_temperature: true, throughflow_momentum: true }, 1, 2450.0),
+    ] {
+        let (r, _) = ratio(&s, f, nd, -4.0, 1e-5, opts);
+        assert!((r - 1.0).abs() < RATIO_TOL_AT_1E_5, "{opts:?}: ratio {r}");
+        // The option matters: the default linear W is further away.
+        let mode = Mode::new(f, nd, -4.0 * L, 1e-5, None).unwrap();
+        let with = s.evaluate(&mode, Barotropy::HigherOrder, opts).unwrap().work_per_cycle;
+        let without = s.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
+        assert!((with / without - 1.0).abs() > 10.0 * RATIO_TOL_AT_1E_5, "{opts:?} changes W by too little to test");
+    }
+}
+
+#[test]
+fn cv_and_isothermal_do_not_match_at_low_omega() {
+    let s = seal();
+    for (f, r_over_l) in [(22.0, -4.0), (110.0, 2.0)] {
+        let mode = Mode::new(f, 0, r_over_l * L, 1e-5, None).unwrap();
+        let nl = simulate(&s, &mode, &TransientSettings::default()).unwrap().work_per_cycle;
+        let cv = s.evaluate(&mode, Barotropy::Isentropic, Options::default()).unwrap().work_per_cycle;
+        let iso = s.evaluate(&mode, Barotropy::Isothermal, Options::default()).unwrap().work_per_cycle;
+        assert!((cv / nl - 1.0).abs() > 0.02, "f {f}: CV {cv} vs {nl}");
+        assert!((iso / nl - 1.0).abs() > 1e-3, "f {f}: isothermal {iso} vs {nl}");
+    }
+}
+
+#[test]
+fn a_closing_gap_is_rubbing_not_nan() {
+    let s = seal();
+    // |θ (r + L/2)| ≥ H1 = 1e-4 m at r = 4L, Δθ = 3e-3.
+    let mode = Mode::new(1000.0, 0, 4.0 * L, 3e-3, None).unwrap();
+    match simulate(&s, &mode, &TransientSettings::default()) {
+        Err(TransientError::Rubbing { fin: 1, .. }) => {}
+        other => panic!("{other:?}"),
+    }
+    let bad = TransientSettings { points_per_wavelength: 7, ..TransientSettings::default() };
+    let mode = Mode::new(1000.0, 2, L, 1e-5, None).unwrap();
+    assert!(matches!(simulate(&s, &mode, &bad), Err(TransientError::Param(_))));
+}
