@@ -404,3 +404,23 @@ fn bad_multi_fin_geometry_is_named() {
         &["heights", "cavities"],
     );
 }
+
+#[test]
+fn transient_converges_to_the_linear_work() {
+    let svg = tmp("pv.svg");
+    let v = json(&["transient", "--nd", "0", "--amplitudes", "1e-4,1e-5", "--json", "--svg", svg.to_str().unwrap()]);
+    let runs = v["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 2);
+    for r in runs {
+        for key in ["amplitude", "work_per_cycle", "work_per_cycle_linear", "ratio", "cycles"] {
+            assert!(!r[key].is_null(), "{key}");
+        }
+    }
+    assert!((runs[1]["ratio"].as_f64().unwrap() - 1.0).abs() < 1e-4);
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+    rejected(&["transient", "--nd", "-1"], &["--nd", ">= 0"]);
+    rejected(&["transient", "--nd", "2", "--amplitude", "0"], &["--amplitude", "> 0"]);
+    rejected(&["transient", "../examples/four-fin.toml", "--nd", "2"], &["two-fin"]);
+    // A gap that closes is reported as rubbing, not NaN.
+    rejected(&["transient", "--nd", "0", "--amplitude", "0.05"], &["rubs"]);
+}

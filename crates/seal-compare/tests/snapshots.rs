@@ -47,3 +47,15 @@ fn two_fins_in_the_n_fin_solver_equal_the_two_fin_solve() {
 fn work_against_fin_count_for_the_paper_seal() {
     insta::assert_snapshot!("fin_count_paper_seal_n2_to_10", fin_count_report());
 }
+
+#[test]
+fn nonlinear_time_domain_against_the_linear_models() {
+    let text = transient_report();
+    // Every HO ratio is 1 to 1e-4 (column 7).
+    for line in text.lines().skip(2) {
+        let cols: Vec<&str> = line.split_whitespace().collect();
+        let ho: f64 = cols[6].parse().unwrap();
+        assert!((ho - 1.0).abs() < 1e-4, "{line}");
+    }
+    insta::assert_snapshot!("transient_vs_linear_amplitude_1e-5", text);
+}

@@ -40,6 +40,37 @@ pub enum Command {
     Run(RunArgs),
     /// A stability map streamed to CSV (non-dimensional, or over a case with --case).
     Map(MapArgs),
+    /// Nonlinear time-domain run of a two-fin case at one ND, against the linear W (MODEL.md section 7).
+    Transient(TransientArgs),
+}
+
+/// `transient`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct TransientArgs {
+    /// Case file (two fins); the embedded default when omitted.
+    pub case: Option<PathBuf>,
+    /// Nodal diameter (integer >= 0).
+    #[arg(long)]
+    pub nd: i64,
+    /// Rotation amplitude, rad (default: the case's).
+    #[arg(long, conflicts_with = "amplitudes")]
+    pub amplitude: Option<f64>,
+    /// Several amplitudes, rad, comma-separated (e.g. 1e-4,3e-5,1e-5).
+    #[arg(long, value_delimiter = ',')]
+    pub amplitudes: Option<Vec<f64>>,
+    /// Exit-temperature coupling (also in the linear W).
+    #[arg(long = "exit-temperature")]
+    pub exit_temperature: bool,
+    /// Through-flow momentum exchange (also in the linear W).
+    #[arg(long = "throughflow-momentum")]
+    pub throughflow_momentum: bool,
+    /// Print one JSON document.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the cavity p-V loop of the last cycle (largest amplitude) as SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    pub svg: Option<PathBuf>,
 }
 
 /// `flow`.
@@ -289,6 +320,7 @@ pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<(), UserError> {
         Some(Command::Critical(a)) => cmd_critical(&a, out),
         Some(Command::Run(a)) => cmd_run(&a, out),
         Some(Command::Map(a)) => cmd_map(&a),
+        Some(Command::Transient(a)) => cmd_transient(&a, out),
     }
 }
 
@@ -621,4 +653,122 @@ pub fn nd_heat_map(map: &NdMap) -> Result<HeatMap, UserError> {
         values,
         curve,
     })
+}
+
+fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError> {
+    use crate::case::CaseSeal;
+    use seal_transient::{TransientSettings, simulate_with_progress};
+    let case = Case::load(a.case.as_deref())?;
+    let CaseSeal::Two(seal) = &case.seal else {
+        return Err(UserError::new(format!("{}: transient runs two-fin cases only (gap_inlet/gap_exit)", case.source)));
+    };
+    if !(0..=crate::case::MAX_ND).contains(&a.nd) {
+        return Err(UserError::new(format!("--nd = {} is out of range: must be an integer >= 0", a.nd)));
+    }
+    let nd = u32::try_from(a.nd).expect("checked range");
+    let base = case.modes[0];
+    let amps = match (&a.amplitudes, a.amplitude) {
+        (Some(v), None) => v.clone(),
+        (None, Some(x)) => vec![x],
+        _ => vec![base.amplitude],
+    };
+    if amps.is_empty() {
+        return Err(UserError::new("--amplitudes needs at least one value"));
+    }
+    let opts = Options {
+        exit_temperature: a.exit_temperature || case.options.exit_temperature,
+        throughflow_momentum: a.throughflow_momentum || case.options.throughflow_momentum,
+    };
+    let settings = TransientSettings {
+        exit_temperature: opts.exit_temperature,
+        throughflow_momentum: opts.throughflow_momentum,
+        ..TransientSettings::default()
+    };
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new_spinner();
+        if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} {msg} cycle {pos} {elapsed}") {
+            b.set_style(style);
+        }
+        b
+    });
+    let mut rows = Vec::new();
+    let mut loop_pv = Vec::new();
+    for &amp in &amps {
+        let mode = seal_linear::Mode::new(base.frequency, nd, base.torsion_centre, amp, None).map_err(|e| match e {
+            LinearError::Param(p) if p.name == "amplitude" => UserError::new(param_message("--amplitude", &p)),
+            other => linear_err(other),
+        })?;
+        if let Some(b) = &bar {
+            b.set_message(format!("amplitude {amp:e} rad"));
+            b.set_position(0);
+        }
+        let nl = simulate_with_progress(seal, &mode, &settings, |c| {
+            if let Some(b) = &bar {
+                b.set_position(c as u64);
+            }
+        })
+        .map_err(|e| UserError::new(format!("{}: ND {nd}, amplitude {amp:e}: {e}", case.source)))?;
+        let lin = seal.evaluate(&mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
+        if loop_pv.is_empty() || amp >= rows.iter().map(|r: &(f64, f64, f64, usize)| r.0).fold(0.0, f64::max) {
+            loop_pv = nl.last_cycle.iter().map(|&(_, p, v)| (v, p)).collect();
+        }
+        rows.push((amp, nl.work_per_cycle, lin.work_per_cycle, nl.cycles));
+    }
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    if let Some(path) = &a.svg {
+        let (vx, px): (Vec<f64>, Vec<f64>) = loop_pv.iter().copied().unzip();
+        let span = |v: &[f64]| {
+            let (lo, hi) =
+                (v.iter().copied().fold(f64::INFINITY, f64::min), v.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+            let pad = 0.05 * (hi - lo).max(hi.abs() * 1e-12);
+            (lo - pad, hi + pad)
+        };
+        let chart = crate::plot::Chart {
+            title: format!("cavity p-V loop, last cycle, ND {nd} (clockwise: the gas does work)"),
+            x_label: "cavity volume per unit length (m^2)".into(),
+            y_label: "cavity pressure (Pa)".into(),
+            log_x: false,
+            log_y: false,
+            x: span(&vx),
+            y: span(&px),
+            legend_low: false,
+        };
+        let mut pts = loop_pv.clone();
+        if let Some(&first) = pts.first() {
+            pts.push(first);
+        }
+        let svg = crate::plot::line_chart(&chart, &[crate::plot::Series::solid("nonlinear HO", pts)])?;
+        std::fs::write(path, svg).map_err(|e| UserError::new(format!("cannot write '{}': {e}", path.display())))?;
+    }
+    let text = if a.json {
+        let list: Vec<serde_json::Value> = rows
+            .iter()
+            .map(|&(amp, w, wl, cycles)| {
+                json!({"amplitude": amp, "work_per_cycle": w, "work_per_cycle_linear": wl, "ratio": w / wl, "cycles": cycles})
+            })
+            .collect();
+        serde_json::to_string_pretty(&json!({
+            "case": case.source, "nd": nd, "frequency": base.frequency, "torsion_centre": base.torsion_centre,
+            "exit_temperature": opts.exit_temperature, "throughflow_momentum": opts.throughflow_momentum,
+            "runs": list,
+        }))
+        .map_err(|e| UserError::new(e.to_string()))?
+            + "\n"
+    } else {
+        let mut t = format!(
+            "nonlinear time-domain run (MODEL.md section 7): {}, ND {nd}, {} Hz, r = {:e} m\n",
+            case.source, base.frequency, base.torsion_centre
+        );
+        t += &format!(
+            "  {:>12} {:>16} {:>16} {:>14} {:>7}\n",
+            "amplitude", "W nonlinear (J)", "W linear (J)", "ratio", "cycles"
+        );
+        for &(amp, w, wl, cycles) in &rows {
+            t += &format!("  {amp:>12.3e} {w:>+16.8e} {wl:>+16.8e} {:>14.10} {cycles:>7}\n", w / wl);
+        }
+        t
+    };
+    emit(out, &text)
 }

@@ -70,7 +70,9 @@ pub enum TransientError {
         amplitude: f64,
     },
     /// The cavity pressure left (p_e, P0): the flow through a fin reversed.
-    #[error("the flow through a fin reversed at t = {time:e} s (cavity pressure {pressure:e} Pa outside (pe, p0)); reduce the amplitude")]
+    #[error(
+        "the flow through a fin reversed at t = {time:e} s (cavity pressure {pressure:e} Pa outside (pe, p0)); reduce the amplitude"
+    )]
     ReverseFlow {
         /// When, s.
         time: f64,
@@ -294,7 +296,9 @@ pub fn simulate_with_progress(
         .into());
     }
     if settings.steps_per_period < 16 {
-        return Err(ParamError { name: "steps_per_period", value: settings.steps_per_period as f64, range: ">= 16" }.into());
+        return Err(
+            ParamError { name: "steps_per_period", value: settings.steps_per_period as f64, range: ">= 16" }.into()
+        );
     }
     if !(settings.tolerance > 0.0 && settings.tolerance.is_finite()) {
         return Err(ParamError { name: "tolerance", value: settings.tolerance, range: "finite and > 0" }.into());
@@ -307,7 +311,8 @@ pub fn simulate_with_progress(
         }
     }
     let nd = mode.nodal_diameter;
-    let (m, period_z) = if nd == 0 { (1, 1.0) } else { (settings.points_per_wavelength, 2.0 * PI * geo.radius / f64::from(nd)) };
+    let (m, period_z) =
+        if nd == 0 { (1, 1.0) } else { (settings.points_per_wavelength, 2.0 * PI * geo.radius / f64::from(nd)) };
     let z: Vec<f64> = (0..m).map(|i| period_z * i as f64 / m as f64).collect();
     let k = if nd == 0 { 0.0 } else { f64::from(nd) / geo.radius };
     let w = mode.omega();
@@ -346,18 +351,18 @@ pub fn simulate_with_progress(
         y[m + i] = s.p_c * vol0 / (p.gamma - 1.0);
     }
     let dt = period / steps as f64;
-    let (mut k1, mut k2, mut k3, mut k4, mut tmp) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let (mut k1, mut k2, mut k3, mut k4, mut tmp) =
+        (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut scratch = [vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]];
     let circumference_factor = if nd == 0 { 2.0 * PI * geo.radius } else { f64::from(nd) };
     let mut history = Vec::new();
-    let mut t = 0.0;
     let mut last_cycle = Vec::new();
     for cycle in 0..settings.max_cycles {
         y[3 * m] = 0.0;
         let record = cycle + 1 >= 2;
         last_cycle.clear();
         for step in 0..steps {
-            t = (cycle * steps + step) as f64 * dt;
+            let t = (cycle * steps + step) as f64 * dt;
             if record {
                 let vol = vol0 + geo.pitch * r * mode.amplitude * (w * t).sin();
                 last_cycle.push((t, (p.gamma - 1.0) * y[m] / vol, vol));
@@ -392,7 +397,13 @@ pub fn simulate_with_progress(
         if let [.., a, b] = history.as_slice() {
             let change = (b - a).abs() / b.abs().max(f64::MIN_POSITIVE);
             if change <= settings.tolerance && history.len() >= 3 {
-                return Ok(TransientResult { work_per_cycle: *b, cycles: history.len(), history, steps_per_period: steps, last_cycle });
+                return Ok(TransientResult {
+                    work_per_cycle: *b,
+                    cycles: history.len(),
+                    history,
+                    steps_per_period: steps,
+                    last_cycle,
+                });
             }
         }
     }
@@ -401,4 +412,166 @@ pub fn simulate_with_progress(
         _ => f64::INFINITY,
     };
     Err(TransientError::NoConvergence { cycles: settings.max_cycles, tolerance: settings.tolerance, change })
+}
+
+/// The chained nonlinear cavities of an N-fin labyrinth at ND = 0 (MODEL.md
+/// §8 with the §7 equations cavity by cavity): per cavity k the two ODEs
+///
+/// ```text
+/// d(ρ_k V_k)/dt        = ṁ_k − ṁ_{k+1}
+/// d(p_k V_k)/dt /(γ−1) = ṁ_k c_p T_{k−1} − ṁ_{k+1} c_p T_k − p_k dV_k/dt
+/// ṁ_j = A_j p_{j−1} f(p_{j−1}/p_j)/√(R_g T0)     (√(R_g T_{j−1}) with the exit-temperature option)
+/// ```
+///
+/// with p_0 = P0, T_0 = T0, p_N = p_e, V_k = s_k L + L (r − ξ̄_k) θ and
+/// A_j = H_j + (r − ξ_j) θ. Integrated like [`simulate`]; returns W summed
+/// over the cavities (J). Only ND = 0 is supported here.
+///
+/// # Errors
+/// As [`simulate`]; [`TransientError::Param`] for ND ≠ 0.
+pub fn simulate_multi(
+    seal: &seal_linear::MultiSeal,
+    mode: &Mode,
+    settings: &TransientSettings,
+) -> Result<TransientResult, TransientError> {
+    if mode.nodal_diameter != 0 {
+        return Err(ParamError {
+            name: "nd",
+            value: f64::from(mode.nodal_diameter),
+            range: "0 (the chained N-fin simulation is ND 0 only)",
+        }
+        .into());
+    }
+    if settings.steps_per_period < 16 {
+        return Err(
+            ParamError { name: "steps_per_period", value: settings.steps_per_period as f64, range: ">= 16" }.into()
+        );
+    }
+    let geo = &seal.geometry;
+    let (nf, nc) = (geo.fins(), geo.cavities());
+    let r = mode.torsion_centre;
+    for j in 1..=nf {
+        if mode.amplitude * (r - geo.fin_position(j)).abs() >= geo.gaps[j - 1] {
+            return Err(TransientError::Rubbing { fin: j, gap: geo.gaps[j - 1], amplitude: mode.amplitude });
+        }
+    }
+    let g = seal.gas.gamma();
+    let rg = seal.gas.r_gas();
+    let (p0, t0, pe) = (seal.operating.p0, seal.operating.t0, seal.operating.pe);
+    let orifice = *seal.gas.orifice();
+    let cp = g * rg / (g - 1.0);
+    let w = mode.omega();
+    let period = 2.0 * PI / w;
+    let steps = settings.steps_per_period;
+    let dt = period / steps as f64;
+    let arm_c: Vec<f64> = (1..=nc).map(|k| r - geo.cavity_midpoint(k)).collect();
+    let arm_f: Vec<f64> = (1..=nf).map(|j| r - geo.fin_position(j)).collect();
+    let vol0: Vec<f64> = geo.heights.iter().map(|s| s * geo.pitch).collect();
+    let rhs = |t: f64, y: &[f64], dy: &mut [f64]| -> Result<(), TransientError> {
+        let theta = mode.amplitude * (w * t).sin();
+        let dtheta = mode.amplitude * w * (w * t).cos();
+        let mut dw = 0.0;
+        // Upstream state of fin j: (p, T) of cavity j − 1, the plenum for j = 1.
+        let (mut p_up, mut t_up) = (p0, t0);
+        let mut m_in = 0.0;
+        for j in 0..nf {
+            let (p_dn, t_dn) = if j < nc {
+                let vol = vol0[j] + geo.pitch * arm_c[j] * theta;
+                let rho = y[2 * j] / vol;
+                let p = (g - 1.0) * y[2 * j + 1] / vol;
+                if !(rho.is_finite() && p.is_finite()) {
+                    return Err(TransientError::Diverged { time: t });
+                }
+                (p, p / (rho * rg))
+            } else {
+                (pe, t_up)
+            };
+            if p_up.is_nan() || p_dn.is_nan() || p_up <= p_dn {
+                return Err(TransientError::ReverseFlow { time: t, pressure: p_dn });
+            }
+            let a = geo.gaps[j] + arm_f[j] * theta;
+            let rt = if settings.exit_temperature { rg * t_up } else { rg * t0 };
+            let m = a * p_up * orifice.f(p_up / p_dn).unwrap_or(0.0) / rt.sqrt();
+            if j > 0 {
+                // Cavity k = j − 1 (0-based), upstream of fin j, receives m_in at
+                // its upstream temperature and loses m at its own.
+                let k = j - 1;
+                let dvol = geo.pitch * arm_c[k] * dtheta;
+                let t_in = if k == 0 { t0 } else { t_in_of(y, k - 1, &vol0, geo.pitch, &arm_c, theta, g, rg) };
+                dy[2 * k] = m_in - m;
+                dy[2 * k + 1] = m_in * cp * t_in - m * cp * t_up - p_up * dvol;
+                dw += (p_up - seal.cavity_pressures[k]) * dvol;
+            }
+            m_in = m;
+            p_up = p_dn;
+            t_up = t_dn;
+        }
+        dy[2 * nc] = dw;
+        Ok(())
+    };
+    let n = 2 * nc + 1;
+    let mut y = vec![0.0; n];
+    for k in 0..nc {
+        y[2 * k] = seal.cavity_densities[k] * vol0[k];
+        y[2 * k + 1] = seal.cavity_pressures[k] * vol0[k] / (g - 1.0);
+    }
+    let (mut k1, mut k2, mut k3, mut k4, mut tmp) =
+        (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut history = Vec::new();
+    let mut last_cycle = Vec::new();
+    for cycle in 0..settings.max_cycles {
+        y[2 * nc] = 0.0;
+        last_cycle.clear();
+        for step in 0..steps {
+            let t = (cycle * steps + step) as f64 * dt;
+            let vol = vol0[0] + geo.pitch * arm_c[0] * mode.amplitude * (w * t).sin();
+            last_cycle.push((t, (g - 1.0) * y[1] / vol, vol));
+            rhs(t, &y, &mut k1)?;
+            for j in 0..n {
+                tmp[j] = y[j] + 0.5 * dt * k1[j];
+            }
+            rhs(t + 0.5 * dt, &tmp, &mut k2)?;
+            for j in 0..n {
+                tmp[j] = y[j] + 0.5 * dt * k2[j];
+            }
+            rhs(t + 0.5 * dt, &tmp, &mut k3)?;
+            for j in 0..n {
+                tmp[j] = y[j] + dt * k3[j];
+            }
+            rhs(t + dt, &tmp, &mut k4)?;
+            for j in 0..n {
+                y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+            }
+            if !y.iter().all(|v| v.is_finite()) {
+                return Err(TransientError::Diverged { time: t + dt });
+            }
+        }
+        history.push(y[2 * nc] * 2.0 * PI * geo.radius);
+        if let [.., a, b] = history.as_slice() {
+            let change = (b - a).abs() / b.abs().max(f64::MIN_POSITIVE);
+            if change <= settings.tolerance && history.len() >= 3 {
+                return Ok(TransientResult {
+                    work_per_cycle: *b,
+                    cycles: history.len(),
+                    history,
+                    steps_per_period: steps,
+                    last_cycle,
+                });
+            }
+        }
+    }
+    let change = match history.as_slice() {
+        [.., a, b] => (b - a).abs() / b.abs().max(f64::MIN_POSITIVE),
+        _ => f64::INFINITY,
+    };
+    Err(TransientError::NoConvergence { cycles: settings.max_cycles, tolerance: settings.tolerance, change })
+}
+
+/// The temperature of cavity `k` (0-based) in state `y`.
+#[allow(clippy::too_many_arguments)]
+fn t_in_of(y: &[f64], k: usize, vol0: &[f64], pitch: f64, arm_c: &[f64], theta: f64, g: f64, rg: f64) -> f64 {
+    let vol = vol0[k] + pitch * arm_c[k] * theta;
+    let rho = y[2 * k] / vol;
+    let p = (g - 1.0) * y[2 * k + 1] / vol;
+    p / (rho * rg)
 }

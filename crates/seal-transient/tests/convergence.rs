@@ -35,7 +35,8 @@ fn zero_nd_converges_with_order_two() {
     // Ω ≈ 0.2 with the torsion centre on the high-pressure side, Ω ≈ 2.2 on the low.
     for (f, r_over_l) in [(22.0, -4.0), (245.0, 2.0), (100.0, -1.0)] {
         let amps = [1e-4, 3e-5, 1e-5];
-        let errs: Vec<f64> = amps.iter().map(|&a| (ratio(&s, f, 0, r_over_l, a, Options::default()).0 - 1.0).abs()).collect();
+        let errs: Vec<f64> =
+            amps.iter().map(|&a| (ratio(&s, f, 0, r_over_l, a, Options::default()).0 - 1.0).abs()).collect();
         let order = (errs[0] / errs[1]).ln() / (amps[0] / amps[1]).ln();
         assert!((1.8..2.2).contains(&order), "f {f}: errors {errs:?}, order {order}");
         let order2 = (errs[1] / errs[2]).ln() / (amps[1] / amps[2]).ln();
@@ -111,4 +112,38 @@ fn a_closing_gap_is_rubbing_not_nan() {
     let bad = TransientSettings { points_per_wavelength: 7, ..TransientSettings::default() };
     let mode = Mode::new(1000.0, 2, L, 1e-5, None).unwrap();
     assert!(matches!(simulate(&s, &mode, &bad), Err(TransientError::Param(_))));
+}
+
+#[test]
+fn chained_cavities_converge_to_the_n_fin_linear_work() {
+    use seal_linear::{MultiGeometry, MultiSeal};
+    let gas = seal_flow::Gas::new(1.4, 287.05).unwrap();
+    let op = seal_flow::OperatingPoint::new(3e5, 300.0, 1e5).unwrap();
+    let geo = MultiGeometry::new(0.12, L, vec![5e-3; 3], vec![1e-4; 4]).unwrap();
+    let lab = MultiSeal::new(gas, op, geo).unwrap();
+    for (f, r_over_l, opts) in [
+        (245.0, 2.0, Options::default()),
+        (2450.0, -3.0, Options::default()),
+        (245.0, -1.0, Options { exit_temperature: true, throughflow_momentum: false }),
+    ] {
+        let mode = Mode::new(f, 0, r_over_l * L, 1e-5, None).unwrap();
+        let settings = TransientSettings { exit_temperature: opts.exit_temperature, ..TransientSettings::default() };
+        let nl = seal_transient::simulate_multi(&lab, &mode, &settings).unwrap().work_per_cycle;
+        let lin = lab.evaluate(&mode, Barotropy::HigherOrder, opts).unwrap().work_per_cycle;
+        assert!((nl / lin - 1.0).abs() < RATIO_TOL_AT_1E_5, "f {f} r/L {r_over_l}: {nl} vs {lin}");
+        let cv = lab.evaluate(&mode, Barotropy::Isentropic, opts).unwrap().work_per_cycle;
+        assert!((cv / nl - 1.0).abs() > 1e-3, "CV should differ: {cv} vs {nl}");
+    }
+    // N = 2 through the chained path equals the two-fin simulation.
+    let two = seal();
+    let multi2 = MultiSeal::new(
+        seal_flow::Gas::new(1.4, 287.05).unwrap(),
+        seal_flow::OperatingPoint::new(2e5, 300.0, 1e5).unwrap(),
+        MultiGeometry::new(0.12, L, vec![5e-3], vec![1e-4, 1e-4]).unwrap(),
+    )
+    .unwrap();
+    let mode = Mode::new(245.0, 0, 2.0 * L, 1e-5, None).unwrap();
+    let a = simulate(&two, &mode, &TransientSettings::default()).unwrap().work_per_cycle;
+    let b = seal_transient::simulate_multi(&multi2, &mode, &TransientSettings::default()).unwrap().work_per_cycle;
+    assert!((a / b - 1.0).abs() < 1e-9, "{a} vs {b}");
 }
