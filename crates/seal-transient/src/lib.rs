@@ -351,54 +351,92 @@ pub fn simulate_with_progress(
         y[m + i] = s.p_c * vol0 / (p.gamma - 1.0);
     }
     let dt = period / steps as f64;
-    let (mut k1, mut k2, mut k3, mut k4, mut tmp) =
-        (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut scratch = [vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]];
     let circumference_factor = if nd == 0 { 2.0 * PI * geo.radius } else { f64::from(nd) };
+    let remove_mean_swirl = m > 1 && !settings.throughflow_momentum;
+    run_cycles(
+        &mut y,
+        Schedule { steps, dt, work_index: 3 * m, scale: circumference_factor },
+        settings,
+        |t, y, dy| p.rhs(t, y, dy, &mut scratch),
+        |y| {
+            if remove_mean_swirl {
+                let mean = y[2 * m..3 * m].iter().sum::<f64>() / m as f64;
+                y[2 * m..3 * m].iter_mut().for_each(|v| *v -= mean);
+            }
+        },
+        |t, y| {
+            let vol = vol0 + geo.pitch * r * mode.amplitude * (w * t).sin();
+            (t, (p.gamma - 1.0) * y[m] / vol, vol)
+        },
+        &mut progress,
+    )
+}
+
+/// The time grid of a run: steps per period, the step, and where W lives in
+/// the state with the factor that turns it into joules per cycle.
+#[derive(Debug, Clone, Copy)]
+struct Schedule {
+    steps: usize,
+    dt: f64,
+    work_index: usize,
+    scale: f64,
+}
+
+/// Integrates `y` cycle by cycle with classical RK4 until the work per cycle
+/// (state `work_index`, reset each cycle, times `scale`) changes by less
+/// than the tolerance; `after_step` may project the state, `record` gives
+/// (t, p, V) for the last-cycle history.
+fn run_cycles(
+    y: &mut [f64],
+    sched: Schedule,
+    settings: &TransientSettings,
+    mut rhs: impl FnMut(f64, &[f64], &mut [f64]) -> Result<(), TransientError>,
+    mut after_step: impl FnMut(&mut [f64]),
+    record: impl Fn(f64, &[f64]) -> (f64, f64, f64),
+    progress: &mut dyn FnMut(usize),
+) -> Result<TransientResult, TransientError> {
+    let n = y.len();
+    let Schedule { steps, dt, work_index, scale } = sched;
+    let (mut k1, mut k2, mut k3, mut k4, mut tmp) =
+        (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut history = Vec::new();
-    let mut last_cycle = Vec::new();
+    let mut last_cycle = Vec::with_capacity(steps);
     for cycle in 0..settings.max_cycles {
-        y[3 * m] = 0.0;
-        let record = cycle + 1 >= 2;
+        y[work_index] = 0.0;
         last_cycle.clear();
         for step in 0..steps {
             let t = (cycle * steps + step) as f64 * dt;
-            if record {
-                let vol = vol0 + geo.pitch * r * mode.amplitude * (w * t).sin();
-                last_cycle.push((t, (p.gamma - 1.0) * y[m] / vol, vol));
-            }
-            p.rhs(t, &y, &mut k1, &mut scratch)?;
+            last_cycle.push(record(t, y));
+            rhs(t, y, &mut k1)?;
             for j in 0..n {
                 tmp[j] = y[j] + 0.5 * dt * k1[j];
             }
-            p.rhs(t + 0.5 * dt, &tmp, &mut k2, &mut scratch)?;
+            rhs(t + 0.5 * dt, &tmp, &mut k2)?;
             for j in 0..n {
                 tmp[j] = y[j] + 0.5 * dt * k2[j];
             }
-            p.rhs(t + 0.5 * dt, &tmp, &mut k3, &mut scratch)?;
+            rhs(t + 0.5 * dt, &tmp, &mut k3)?;
             for j in 0..n {
                 tmp[j] = y[j] + dt * k3[j];
             }
-            p.rhs(t + dt, &tmp, &mut k4, &mut scratch)?;
+            rhs(t + dt, &tmp, &mut k4)?;
             for j in 0..n {
                 y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
             }
             if !y.iter().all(|v| v.is_finite()) {
                 return Err(TransientError::Diverged { time: t + dt });
             }
-            if m > 1 && !settings.throughflow_momentum {
-                let mean = y[2 * m..3 * m].iter().sum::<f64>() / m as f64;
-                y[2 * m..3 * m].iter_mut().for_each(|v| *v -= mean);
-            }
+            after_step(y);
         }
-        let work = y[3 * m] * circumference_factor;
-        history.push(work);
+        history.push(y[work_index] * scale);
         progress(cycle + 1);
         if let [.., a, b] = history.as_slice() {
             let change = (b - a).abs() / b.abs().max(f64::MIN_POSITIVE);
             if change <= settings.tolerance && history.len() >= 3 {
+                let work_per_cycle = *b;
                 return Ok(TransientResult {
-                    work_per_cycle: *b,
+                    work_per_cycle,
                     cycles: history.len(),
                     history,
                     steps_per_period: steps,
@@ -515,56 +553,18 @@ pub fn simulate_multi(
         y[2 * k] = seal.cavity_densities[k] * vol0[k];
         y[2 * k + 1] = seal.cavity_pressures[k] * vol0[k] / (g - 1.0);
     }
-    let (mut k1, mut k2, mut k3, mut k4, mut tmp) =
-        (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let mut history = Vec::new();
-    let mut last_cycle = Vec::new();
-    for cycle in 0..settings.max_cycles {
-        y[2 * nc] = 0.0;
-        last_cycle.clear();
-        for step in 0..steps {
-            let t = (cycle * steps + step) as f64 * dt;
+    run_cycles(
+        &mut y,
+        Schedule { steps, dt, work_index: 2 * nc, scale: 2.0 * PI * geo.radius },
+        settings,
+        rhs,
+        |_| {},
+        |t, y| {
             let vol = vol0[0] + geo.pitch * arm_c[0] * mode.amplitude * (w * t).sin();
-            last_cycle.push((t, (g - 1.0) * y[1] / vol, vol));
-            rhs(t, &y, &mut k1)?;
-            for j in 0..n {
-                tmp[j] = y[j] + 0.5 * dt * k1[j];
-            }
-            rhs(t + 0.5 * dt, &tmp, &mut k2)?;
-            for j in 0..n {
-                tmp[j] = y[j] + 0.5 * dt * k2[j];
-            }
-            rhs(t + 0.5 * dt, &tmp, &mut k3)?;
-            for j in 0..n {
-                tmp[j] = y[j] + dt * k3[j];
-            }
-            rhs(t + dt, &tmp, &mut k4)?;
-            for j in 0..n {
-                y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-            }
-            if !y.iter().all(|v| v.is_finite()) {
-                return Err(TransientError::Diverged { time: t + dt });
-            }
-        }
-        history.push(y[2 * nc] * 2.0 * PI * geo.radius);
-        if let [.., a, b] = history.as_slice() {
-            let change = (b - a).abs() / b.abs().max(f64::MIN_POSITIVE);
-            if change <= settings.tolerance && history.len() >= 3 {
-                return Ok(TransientResult {
-                    work_per_cycle: *b,
-                    cycles: history.len(),
-                    history,
-                    steps_per_period: steps,
-                    last_cycle,
-                });
-            }
-        }
-    }
-    let change = match history.as_slice() {
-        [.., a, b] => (b - a).abs() / b.abs().max(f64::MIN_POSITIVE),
-        _ => f64::INFINITY,
-    };
-    Err(TransientError::NoConvergence { cycles: settings.max_cycles, tolerance: settings.tolerance, change })
+            (t, (g - 1.0) * y[1] / vol, vol)
+        },
+        &mut |_| {},
+    )
 }
 
 /// The temperature of cavity `k` (0-based) in state `y`.
