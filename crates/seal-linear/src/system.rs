@@ -239,10 +239,11 @@ fn checked(a: &[[c64; 3]; 3], b: &[c64; 3], x: [c64; 3]) -> Result<Response, Lin
 pub fn solve_faer(params: &SystemParams) -> Result<Response, LinearError> {
     let (a, b) = params.assemble();
     // Views of the stack arrays: faer's LU copies A into its own Mat.
+    // The solution overwrites a stack copy of b.
     let am = faer::MatRef::from_row_major_slice(a.as_flattened(), 3, 3);
-    let bm = faer::MatRef::from_column_major_slice(&b, 3, 1);
-    let x = am.partial_piv_lu().solve(bm);
-    checked(&a, &b, [x[(0, 0)], x[(1, 0)], x[(2, 0)]])
+    let mut x = b;
+    am.partial_piv_lu().solve_in_place(faer::MatMut::from_column_major_slice_mut(&mut x, 3, 1));
+    checked(&a, &b, x)
 }
 
 /// Reusable storage for repeated faer solves of the 3×3 system: the matrix,
@@ -338,55 +339,55 @@ pub fn solve_nalgebra(params: &SystemParams) -> Result<Response, LinearError> {
 }
 
 /// Solves the system by Gaussian elimination with partial pivoting written
-/// out for the fixed 3×3 size on nalgebra's `Matrix3<Complex<f64>>`
-/// storage: the hot path of dimensional maps. nalgebra's generic
-/// [`solve_nalgebra`] walks dynamically sized views (pivot search, one
-/// `axpy` per column) and takes ~220 ns per 3×3 complex LU on this
-/// machine; unrolled, the same pivoting order costs a fraction of that.
+/// out for the fixed 3×3 size (straight-line code on stack arrays): the hot
+/// path of dimensional maps and N = 2 modes. nalgebra's generic
+/// [`solve_nalgebra`] walks dynamically sized views (pivot search, one `axpy`
+/// per column) and takes ~200 ns per complex 3×3 LU on this machine.
 /// Pivots are chosen by the largest |Re| + |Im| in the column, as nalgebra
 /// does, and the residual is checked as for the other solvers.
 ///
 /// # Errors
 /// [`LinearError::Singular`] for a singular or ill-conditioned system.
 pub fn solve_fixed(params: &SystemParams) -> Result<Response, LinearError> {
-    let (a, b) = params.assemble();
-    let mut m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
-    let mut r = nalgebra::Vector3::new(b[0], b[1], b[2]);
-    // Reciprocals of the pivots, reused by the back substitution: a complex
-    // reciprocal is one real division, a complex division two.
-    let mut inv = [c64::new(0.0, 0.0); 3];
-    for k in 0..3 {
-        // Partial pivoting on column k.
-        let mut piv = k;
-        for i in k + 1..3 {
-            if abs1(m[(i, k)]) > abs1(m[(piv, k)]) {
-                piv = i;
-            }
-        }
-        if piv != k {
-            m.swap_rows(piv, k);
-            r.swap_rows(piv, k);
-        }
-        let d = m[(k, k)];
-        let n2 = d.re * d.re + d.im * d.im;
-        if n2 == 0.0 || !n2.is_finite() {
-            return Err(LinearError::Singular { residual: f64::INFINITY });
-        }
-        let s = 1.0 / n2;
-        inv[k] = c64::new(d.re * s, -d.im * s);
-        for i in k + 1..3 {
-            let l = m[(i, k)] * inv[k];
-            for j in k + 1..3 {
-                let u = m[(k, j)];
-                m[(i, j)] -= l * u;
-            }
-            let rk = r[k];
-            r[i] -= l * rk;
-        }
+    let (a0, b0) = params.assemble();
+    let (mut a, mut b) = (a0, b0);
+    let singular = LinearError::Singular { residual: f64::INFINITY };
+    // Column 0.
+    let p0 = if abs1(a[1][0]) > abs1(a[0][0]) { 1 } else { 0 };
+    let p0 = if abs1(a[2][0]) > abs1(a[p0][0]) { 2 } else { p0 };
+    a.swap(0, p0);
+    b.swap(0, p0);
+    let i0 = recip(a[0][0]).ok_or(singular.clone())?;
+    for i in 1..3 {
+        let l = a[i][0] * i0;
+        a[i][1] -= l * a[0][1];
+        a[i][2] -= l * a[0][2];
+        b[i] -= l * b[0];
     }
-    let x2 = r[2] * inv[2];
-    let x1 = (r[1] - m[(1, 2)] * x2) * inv[1];
-    let x0 = (r[0] - m[(0, 1)] * x1 - m[(0, 2)] * x2) * inv[0];
+    // Column 1.
+    if abs1(a[2][1]) > abs1(a[1][1]) {
+        a.swap(1, 2);
+        b.swap(1, 2);
+    }
+    let i1 = recip(a[1][1]).ok_or(singular.clone())?;
+    let l = a[2][1] * i1;
+    a[2][2] -= l * a[1][2];
+    b[2] -= l * b[1];
+    // Back substitution with the pivot reciprocals (one real division each).
+    let i2 = recip(a[2][2]).ok_or(singular)?;
+    let x2 = b[2] * i2;
+    let x1 = (b[1] - a[1][2] * x2) * i1;
+    let x0 = (b[0] - a[0][1] * x1 - a[0][2] * x2) * i0;
+    checked(&a0, &b0, [x0, x1, x2])
+}
 
-    checked(&a, &b, [x0, x1, x2])
+/// 1/z, or `None` when z is zero or not finite.
+#[inline]
+fn recip(z: c64) -> Option<c64> {
+    let n2 = z.re * z.re + z.im * z.im;
+    if n2 == 0.0 || !n2.is_finite() {
+        return None;
+    }
+    let s = 1.0 / n2;
+    Some(c64::new(z.re * s, -z.im * s))
 }
