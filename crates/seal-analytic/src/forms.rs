@@ -85,7 +85,7 @@ pub fn p_hat_c_eq35(omega: f64, eh: f64, h_prime: f64, gamma: f64) -> f64 {
     out_of_phase(x.omega_bar, 1.0, 1.0, x.eh_eff(eh))
 }
 
-/// Out-of-phase pressure of the isentropic Corral–Vega model [1]:
+/// Out-of-phase pressure of the isentropic Corral–Vega model \[1\]:
 ///
 /// p̂_c = −Ω̃ (ẽh′ + 1 − σ²) / (1 + Ω̃² (1 − σ²)²).
 #[inline]

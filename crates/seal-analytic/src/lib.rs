@@ -13,8 +13,8 @@
 //! | [`p_hat_c_exact`], [`p_hat_s_exact`] | exact solution of the higher-order system | Eq. 29 corrected |
 //! | [`p_hat_c_eq29`] | Eq. 29 as printed (σ² where Ω̂σ² belongs) | Eq. 29 |
 //! | [`p_hat_c_eq35`] | Eq. 35 as printed (Ĩ dropped) | Eq. 35 |
-//! | [`p_hat_c_cv`], [`p_hat_s_cv`] | isentropic Corral–Vega model | ref. [1] |
-//! | [`p_hat_c_isothermal`], [`p_hat_s_isothermal`] | isothermal (Ehrich) limit | ref. [16] |
+//! | [`p_hat_c_cv`], [`p_hat_s_cv`] | isentropic Corral–Vega model | ref. \[1\] |
+//! | [`p_hat_c_isothermal`], [`p_hat_s_isothermal`] | isothermal (Ehrich) limit | ref. \[16\] |
 //! | [`w_tilde`] | W̃ = sign(ẽh′) p̂_c; stable iff W̃ < 0 | Eq. 33 |
 //! | [`eh_critical_zero_nd`] | ND = 0 limit −Ω̂/(1+α) | Fig. 5 |
 //! | [`st_critical_fixed_omega`] | St_c² = 1/(Ω̂ + ẽh′(1+α)) | Eq. 36 corrected |

@@ -18,7 +18,7 @@ pub enum Model {
     /// The higher-order model as printed in the paper, Eq. 29–31. Exact only
     /// for ND = 0 or Ω → ∞; gives no in-phase part.
     Published,
-    /// The isentropic Corral–Vega model (p̃ = γρ̃), reference [1].
+    /// The isentropic Corral–Vega model (p̃ = γρ̃), reference \[1\].
     #[serde(rename = "cv")]
     Isentropic,
     /// The isothermal (Ehrich) limit p̃ = ρ̃.

@@ -13,7 +13,7 @@
 //! | [`transient`] | seal-transient | the nonlinear cavity equations in time, validating the linear layer (MODEL.md §7) |
 //!
 //! and adds what the command line needs: [`case`] files, the [`run`] report,
-//! streamed [`map`]s, SVG [`plot`]s, the [`reference`] tables of
+//! streamed [`map`]s, SVG [`plot`]s, the [`reference`](mod@reference) tables of
 //! `cargo xtask tables`, and the [`cli`] itself.
 
 pub use seal_analytic as analytic;
