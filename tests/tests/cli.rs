@@ -247,27 +247,18 @@ fn bad_case_files_name_the_file_and_field() {
     rejected(&["run", "/nonexistent/case.toml"], &["/nonexistent/case.toml"]);
 }
 
+/// `map` over the NumPy baseline's axes at Ω = 10, h′ = 2.5, with `extra`.
+fn nd_map<'a>(extra: &[&'a str]) -> Vec<&'a str> {
+    let mut v = vec!["map", "--omega", "10", "--h-prime", "2.5", "--eh-range", "-2:1", "--st-range", "0.1:10"];
+    v.extend_from_slice(extra);
+    v
+}
+
 #[test]
 fn nondimensional_map_streams_the_exact_grid() {
     let out = tmp("map.csv");
     let svg = tmp("map.svg");
-    let o = run(&[
-        "map",
-        "--omega",
-        "10",
-        "--h-prime",
-        "2.5",
-        "--eh-range",
-        "-2:1",
-        "--st-range",
-        "0.1:10",
-        "--n",
-        "7",
-        "--out",
-        out.to_str().unwrap(),
-        "--svg",
-        svg.to_str().unwrap(),
-    ]);
+    let o = run(&nd_map(&["--n", "7", "--out", out.to_str().unwrap(), "--svg", svg.to_str().unwrap()]));
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = std::fs::read_to_string(&out).unwrap();
     let mut lines = text.lines();
@@ -284,32 +275,13 @@ fn nondimensional_map_streams_the_exact_grid() {
     }
     let svg_text = std::fs::read_to_string(&svg).unwrap();
     assert!(svg_text.starts_with("<svg") && svg_text.contains("critical St"));
-    rejected(
-        &["map", "--omega", "10", "--h-prime", "2.5", "--eh-range", "1:-2", "--st-range", "0.1:10", "--out", "x.csv"],
-        &["--eh-range"],
-    );
-    rejected(
-        &["map", "--omega", "10", "--h-prime", "2.5", "--eh-range", "-2:1", "--st-range", "0:10", "--out", "x.csv"],
-        &["--st-range", "> 0"],
-    );
-    rejected(
-        &[
-            "map",
-            "--omega",
-            "10",
-            "--h-prime",
-            "2.5",
-            "--eh-range",
-            "-2:1",
-            "--st-range",
-            "0.1:10",
-            "--n",
-            "1",
-            "--out",
-            "x.csv",
-        ],
-        &["--n"],
-    );
+    let mut bad = nd_map(&["--out", "x.csv"]);
+    bad[6] = "1:-2";
+    rejected(&bad, &["--eh-range"]);
+    let mut bad = nd_map(&["--out", "x.csv"]);
+    bad[8] = "0:10";
+    rejected(&bad, &["--st-range", "> 0"]);
+    rejected(&nd_map(&["--n", "1", "--out", "x.csv"]), &["--n"]);
     rejected(
         &["map", "--h-prime", "2.5", "--eh-range", "-2:1", "--st-range", "0.1:10", "--out", "x.csv"],
         &["--omega", "--k"],

@@ -59,12 +59,9 @@ pub struct TransientArgs {
     /// Several amplitudes, rad, comma-separated (e.g. 1e-4,3e-5,1e-5).
     #[arg(long, value_delimiter = ',')]
     pub amplitudes: Option<Vec<f64>>,
-    /// Exit-temperature coupling (also in the linear W).
-    #[arg(long = "exit-temperature")]
-    pub exit_temperature: bool,
-    /// Through-flow momentum exchange (also in the linear W).
-    #[arg(long = "throughflow-momentum")]
-    pub throughflow_momentum: bool,
+    /// The physics options (also in the linear W), added to the case's.
+    #[command(flatten)]
+    pub physics: PhysicsFlags,
     /// Print one JSON document.
     #[arg(long)]
     pub json: bool,
@@ -124,6 +121,27 @@ pub enum SolverArg {
     Linear,
 }
 
+/// The physics options beyond the paper (MODEL.md §3, §7), off by default.
+#[derive(Debug, Clone, Copy, Args)]
+pub struct PhysicsFlags {
+    /// Exit-temperature coupling: the exit flow scales as p_c/sqrt(T_c).
+    #[arg(long = "exit-temperature")]
+    pub exit_temperature: bool,
+    /// Through-flow momentum exchange in the circumferential momentum equation.
+    #[arg(long = "throughflow-momentum")]
+    pub throughflow_momentum: bool,
+}
+
+impl PhysicsFlags {
+    /// These flags as linear-layer options, or-ed with `base`.
+    pub fn options(self, base: Options) -> Options {
+        Options {
+            exit_temperature: self.exit_temperature || base.exit_temperature,
+            throughflow_momentum: self.throughflow_momentum || base.throughflow_momentum,
+        }
+    }
+}
+
 /// `point`.
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
@@ -149,12 +167,9 @@ pub struct PointArgs {
     /// Solver.
     #[arg(long, value_enum, default_value_t = SolverArg::Analytic)]
     pub solver: SolverArg,
-    /// Exit-temperature coupling (linear solver only).
-    #[arg(long = "exit-temperature")]
-    pub exit_temperature: bool,
-    /// Through-flow momentum exchange (linear solver only).
-    #[arg(long = "throughflow-momentum")]
-    pub throughflow_momentum: bool,
+    /// The physics options (linear solver only).
+    #[command(flatten)]
+    pub physics: PhysicsFlags,
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
@@ -371,10 +386,10 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
     let aux = seal_analytic::Auxiliaries::new(p.omega, p.h_prime, p.gamma);
     let (p_hat_s, p_hat_c, w, stable) = match a.solver {
         SolverArg::Analytic => {
-            if a.exit_temperature {
+            if a.physics.exit_temperature {
                 return Err(analytic_err(AnalyticError::LinearOnly { option: "--exit-temperature" }));
             }
-            if a.throughflow_momentum {
+            if a.physics.throughflow_momentum {
                 return Err(analytic_err(AnalyticError::LinearOnly { option: "--throughflow-momentum" }));
             }
             let pt = seal_analytic::evaluate(model, &p).map_err(analytic_err)?;
@@ -391,7 +406,7 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
                     ));
                 }
             };
-            let opts = Options { exit_temperature: a.exit_temperature, throughflow_momentum: a.throughflow_momentum };
+            let opts = a.physics.options(Options::default());
             let sp = SystemParams::from_hat(p.omega, p.sigma, p.eh, p.h_prime, p.gamma, barotropy, opts)
                 .map_err(linear_err)?;
             let x = solve_faer(&sp).map_err(linear_err)?;
@@ -675,10 +690,7 @@ fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError
     if amps.is_empty() {
         return Err(UserError::new("--amplitudes needs at least one value"));
     }
-    let opts = Options {
-        exit_temperature: a.exit_temperature || case.options.exit_temperature,
-        throughflow_momentum: a.throughflow_momentum || case.options.throughflow_momentum,
-    };
+    let opts = a.physics.options(case.options);
     let settings = TransientSettings {
         exit_temperature: opts.exit_temperature,
         throughflow_momentum: opts.throughflow_momentum,
