@@ -305,12 +305,9 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             m.torsion_centre / pitch
         );
         let _ = writeln!(o, "  {:<30} {:>14.3e} rad", "amplitude", m.amplitude);
-        match first.groups {
-            Some(gr) => {
-                let h = match &case.seal {
-                    CaseSeal::Two(s) => s.steady.state.h_prime,
-                    CaseSeal::Multi(_) => f64::NAN,
-                };
+        match (first.groups, &case.seal) {
+            (Some(gr), CaseSeal::Two(seal)) => {
+                let h = seal.steady.state.h_prime;
                 let _ = writeln!(o, "  {:<30} {:>14.6}", "Omega (Eq. 14)", gr.omega);
                 let _ = writeln!(o, "  {:<30} {:>14.6}", "Omega~ = Omega/h'", gr.omega / h);
                 let _ = writeln!(o, "  {:<30} {:>14.6} per rad", "F_a (gap forcing)", gr.f_a);
@@ -318,7 +315,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
                 let _ = writeln!(o, "  {:<30} {:>14}", "e h' = gamma h' F_v/F_a", fmt_opt(gr.eh, 0, 6));
                 let _ = writeln!(o, "  {:<30} {:>14}", "epsilon = F_a dtheta/h'", fmt_opt(gr.epsilon, 0, 6));
             }
-            None => {
+            _ => {
                 let list: Vec<String> = first.omega_cavities.iter().map(|x| format!("{x:.4}")).collect();
                 let _ = writeln!(o, "  {:<30} {}", "Omega_k per cavity", list.join(", "));
             }

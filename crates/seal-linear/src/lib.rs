@@ -23,7 +23,7 @@
 //! | [`solve_faer`] | faer partial-pivot LU (`Mat<c64>`), residual checked |
 //! | [`FaerWorkspace`] | the same with reused storage |
 //! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>` LU, allocation-free |
-//! | [`solve_fixed`] | the same pivoting written out for 3×3 on `Matrix3`: the hot path of dimensional maps |
+//! | [`solve_fixed`] | partial-pivot elimination written out for 3×3 (straight-line code): the hot path of dimensional maps |
 //! | [`MultiSeal`] | N fins, N − 1 cavities: the block-tridiagonal system of MODEL.md §8 (faer dense LU), W per cavity |
 //! | [`Seal`], [`Mode`] | SI geometry, operating point and mode → Ω, St, k, F_a, F_v, ẽh′, ε, W in joules (Eq. 32–33), ζ |
 //!

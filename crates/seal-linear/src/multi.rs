@@ -27,7 +27,7 @@
 
 use crate::error::LinearError;
 use crate::seal::Mode;
-use crate::system::{Barotropy, Options, RESIDUAL_TOL};
+use crate::system::{Barotropy, Options, RESIDUAL_TOL, abs1};
 use faer::{Mat, c64};
 use seal_flow::param::check;
 use seal_flow::{Gas, MultiFinState, OperatingPoint, ParamError, multi_fin};
@@ -274,7 +274,6 @@ impl MultiWorkspace {
             self.x[(p + 1, 0)] = y[(2 * c + 1, 0)];
             self.x[(v, 0)] = -self.a[(v, p)] * y[(2 * c, 0)] / self.a[(v, v)];
         }
-        let abs1 = |z: c64| z.re.abs() + z.im.abs();
         let n = self.n;
         let mut xn = 0.0f64;
         for i in 0..n {

@@ -188,8 +188,9 @@ impl Response {
     }
 }
 
+/// |Re z| + |Im z|: within √2 of |z|, without a square root.
 #[inline]
-fn abs1(z: c64) -> f64 {
+pub(crate) fn abs1(z: c64) -> f64 {
     z.re.abs() + z.im.abs()
 }
 

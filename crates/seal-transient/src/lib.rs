@@ -509,8 +509,9 @@ pub fn simulate_multi(
         let theta = mode.amplitude * (w * t).sin();
         let dtheta = mode.amplitude * w * (w * t).cos();
         let mut dw = 0.0;
-        // Upstream state of fin j: (p, T) of cavity j − 1, the plenum for j = 1.
-        let (mut p_up, mut t_up) = (p0, t0);
+        // Upstream state of fin j: (p, T) of cavity j − 1, the plenum for
+        // j = 1; t_prev is the temperature of the region upstream of that.
+        let (mut p_up, mut t_up, mut t_prev) = (p0, t0, t0);
         let mut m_in = 0.0;
         for j in 0..nf {
             let (p_dn, t_dn) = if j < nc {
@@ -535,13 +536,13 @@ pub fn simulate_multi(
                 // its upstream temperature and loses m at its own.
                 let k = j - 1;
                 let dvol = geo.pitch * arm_c[k] * dtheta;
-                let t_in = if k == 0 { t0 } else { t_in_of(y, k - 1, &vol0, geo.pitch, &arm_c, theta, g, rg) };
                 dy[2 * k] = m_in - m;
-                dy[2 * k + 1] = m_in * cp * t_in - m * cp * t_up - p_up * dvol;
+                dy[2 * k + 1] = m_in * cp * t_prev - m * cp * t_up - p_up * dvol;
                 dw += (p_up - seal.cavity_pressures[k]) * dvol;
             }
             m_in = m;
             p_up = p_dn;
+            t_prev = t_up;
             t_up = t_dn;
         }
         dy[2 * nc] = dw;
@@ -565,13 +566,4 @@ pub fn simulate_multi(
         },
         &mut |_| {},
     )
-}
-
-/// The temperature of cavity `k` (0-based) in state `y`.
-#[allow(clippy::too_many_arguments)]
-fn t_in_of(y: &[f64], k: usize, vol0: &[f64], pitch: f64, arm_c: &[f64], theta: f64, g: f64, rg: f64) -> f64 {
-    let vol = vol0[k] + pitch * arm_c[k] * theta;
-    let rho = y[2 * k] / vol;
-    let p = (g - 1.0) * y[2 * k + 1] / vol;
-    p / (rho * rg)
 }
