@@ -1,5 +1,5 @@
-//! Linear layer: the 3×3 solve with faer (fresh and with reused storage)
-//! and nalgebra, and a dimensional case of 21 modes.
+//! Linear layer: the 3×3 solve with faer (fresh and with reused storage),
+//! nalgebra and the fixed-size elimination, and a dimensional case of 21 modes.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use seal_linear::{Barotropy, FaerWorkspace, Options, SystemParams, solve_faer, solve_fixed, solve_nalgebra};
@@ -12,7 +12,13 @@ fn solves(c: &mut Criterion) {
     let mut ws = FaerWorkspace::new();
     g.bench_function("faer_reused", |b| b.iter(|| ws.solve(black_box(&p)).unwrap()));
     g.bench_function("nalgebra_lu", |b| b.iter(|| solve_nalgebra(black_box(&p)).unwrap()));
-    g.bench_function("nalgebra_fixed_unrolled", |b| b.iter(|| solve_fixed(black_box(&p)).unwrap()));
+    // nalgebra's own cost, without assembly or the residual check: the LU
+    // of a pre-assembled Matrix3<Complex<f64>> and one solve.
+    let (a, rhs) = p.assemble();
+    let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
+    let v = nalgebra::Vector3::new(rhs[0], rhs[1], rhs[2]);
+    g.bench_function("nalgebra_lu_bare", |b| b.iter(|| black_box(&m).lu().solve(black_box(&v)).unwrap()));
+    g.bench_function("fixed_3x3", |b| b.iter(|| solve_fixed(black_box(&p)).unwrap()));
     g.finish();
 }
 

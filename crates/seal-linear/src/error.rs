@@ -13,10 +13,15 @@ pub enum LinearError {
     /// The steady state could not be computed.
     #[error(transparent)]
     Flow(#[from] FlowError),
-    /// The LU solve produced a non-finite solution or a residual above the
-    /// tolerance: the system is singular or too ill-conditioned for these
-    /// parameters. faer reports no singularity itself, so this is checked.
-    #[error("the harmonic system is singular or ill-conditioned (relative residual {residual:e})")]
+    /// The LU solve broke down: a zero pivot, an overflow or a non-finite
+    /// input gave a non-finite solution, or the normwise backward error
+    /// exceeds [`crate::RESIDUAL_TOL`]. faer reports no singularity itself,
+    /// so this is checked after every solve. The test certifies backward
+    /// stability, not conditioning: a system that is singular only in exact
+    /// arithmetic can still pass it with a very large solution (the seal
+    /// system with the default options is never singular: Re of its Schur
+    /// complement exceeds h′ ≥ 1).
+    #[error("the LU solve of the harmonic system broke down (a zero pivot or an overflow: normwise backward error {residual:e}, limit {limit:e})", limit = crate::RESIDUAL_TOL)]
     Singular {
         /// The normwise relative residual ‖A x − b‖ / (‖A‖ ‖x‖ + ‖b‖), or ∞.
         residual: f64,

@@ -23,7 +23,7 @@
 //! | [`solve_faer`] | faer partial-pivot LU (`Mat<c64>`), residual checked |
 //! | [`FaerWorkspace`] | the same with reused storage |
 //! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>` LU, allocation-free |
-//! | [`solve_fixed`] | partial-pivot elimination written out for 3×3 (straight-line code): the hot path of dimensional maps |
+//! | [`solve_fixed`] | partial-pivot elimination written out for 3×3 on register-held rows, residual checked (~90 ns): the hot path of dimensional maps |
 //! | [`MultiSeal`] | N fins, N − 1 cavities: the block-tridiagonal system of MODEL.md §8 (faer dense LU), W per cavity |
 //! | [`Seal`], [`Mode`] | SI geometry, operating point and mode → Ω, St, k, F_a, F_v, ẽh′, ε, W in joules (Eq. 32–33), ζ |
 //!
@@ -31,8 +31,8 @@
 //! checked against (to 1e-12 relative, in `seal-compare` and this crate's
 //! tests), and it covers what has no closed form: unequal gaps with F_a = 0,
 //! the options, any barotropy. Every solve is checked by its normwise
-//! relative residual ([`RESIDUAL_TOL`]); a singular or non-finite system is
-//! an error ([`LinearError::Singular`]), never NaN.
+//! relative residual ([`RESIDUAL_TOL`]); a breakdown (zero pivot, overflow,
+//! non-finite input) is an error ([`LinearError::Singular`]), never NaN.
 //!
 //! Work per cycle (MODEL.md §5): W = π S r p_c Δθ² Im(P), S = 2πRL; W > 0 is
 //! unstable. With equal gaps this is Eq. 33, W = π p_c δ² S L W̃/(|r| H h′).

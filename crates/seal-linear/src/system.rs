@@ -11,7 +11,9 @@ use serde::Serialize;
 /// ‖A x − b‖ / (‖A‖ ‖x‖ + ‖b‖) above which a solve is rejected as singular.
 /// The norms are infinity norms with |z| measured as |Re z| + |Im z| (within
 /// √2 of the modulus, and free of square roots in the hot path). A
-/// backward-stable LU gives about 1e-16.
+/// backward-stable LU gives about 1e-16; for a 3×3 partial-pivot LU the
+/// growth factor is at most (1 + √2)² with these pivots, so a finite
+/// solution fails the test only after an overflow or underflow.
 pub const RESIDUAL_TOL: f64 = 1e-12;
 
 /// The barotropic relation that closes the system (row 2).
@@ -194,40 +196,48 @@ pub(crate) fn abs1(z: c64) -> f64 {
     z.re.abs() + z.im.abs()
 }
 
-#[inline]
-fn inf_norm_mat(a: &[[c64; 3]; 3]) -> f64 {
-    a.iter().map(|r| abs1(r[0]) + abs1(r[1]) + abs1(r[2])).fold(0.0, f64::max)
-}
-
-#[inline]
-fn inf_norm(x: &[c64; 3]) -> f64 {
-    abs1(x[0]).max(abs1(x[1])).max(abs1(x[2]))
+/// The larger of two finite numbers (a plain comparison: the callers reject
+/// non-finite solutions separately, so NaN handling is not needed here).
+#[inline(always)]
+fn max2(u: f64, v: f64) -> f64 {
+    if u > v { u } else { v }
 }
 
 /// Checks a candidate solution: finite, and a normwise relative residual
-/// below [`RESIDUAL_TOL`].
-#[inline]
+/// ‖A x − b‖∞ / (‖A‖∞ ‖x‖∞ + ‖b‖∞) below [`RESIDUAL_TOL`]. Written as
+/// independent straight-line expressions so that it costs ~25 ns on top of
+/// the solve.
+#[inline(always)]
 fn checked(a: &[[c64; 3]; 3], b: &[c64; 3], x: [c64; 3]) -> Result<Response, LinearError> {
-    if !x.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+    // v·0 is 0 for finite v and NaN for ±∞ or NaN: the sum is 0 exactly
+    // when every component is finite (and cannot overflow).
+    let finite = x.iter().map(|z| z.re * 0.0 + z.im * 0.0).sum::<f64>() == 0.0;
+    if !finite {
         return Err(LinearError::Singular { residual: f64::INFINITY });
     }
-    let mut r = [c64::new(0.0, 0.0); 3];
-    for i in 0..3 {
-        r[i] = a[i][0] * x[0] + a[i][1] * x[1] + a[i][2] * x[2] - b[i];
+    let row = |i: usize| a[i][0] * x[0] + a[i][1] * x[1] + a[i][2] * x[2] - b[i];
+    let (r0, r1, r2) = (row(0), row(1), row(2));
+    let row_norm = |i: usize| abs1(a[i][0]) + abs1(a[i][1]) + abs1(a[i][2]);
+    let a_norm = max2(max2(row_norm(0), row_norm(1)), row_norm(2));
+    let norm3 = |v: [c64; 3]| max2(max2(abs1(v[0]), abs1(v[1])), abs1(v[2]));
+    let scale = a_norm * norm3(x) + norm3(*b);
+    let r_norm = norm3([r0, r1, r2]);
+    // scale = 0 only for A = 0 and b = 0 (x = 0, residual 0).
+    let residual = if scale > 0.0 { r_norm / scale } else { r_norm };
+    // A NaN or overflowed residual fails the comparison.
+    if residual <= RESIDUAL_TOL {
+        Ok(Response { p: x[0], rh: x[1], v: x[2], residual })
+    } else {
+        Err(LinearError::Singular { residual: if residual.is_nan() { f64::INFINITY } else { residual } })
     }
-    let scale = inf_norm_mat(a) * inf_norm(&x) + inf_norm(b);
-    let residual = if scale == 0.0 { 0.0 } else { inf_norm(&r) / scale };
-    if residual.is_nan() || residual > RESIDUAL_TOL {
-        return Err(LinearError::Singular { residual });
-    }
-    Ok(Response { p: x[0], rh: x[1], v: x[2], residual })
 }
 
 /// Solves the system with faer's partial-pivot LU on a freshly allocated
 /// `Mat<c64>`, and checks the residual.
 ///
 /// # Errors
-/// [`LinearError::Singular`] for a singular or ill-conditioned system.
+/// [`LinearError::Singular`] when the LU breaks down (a zero pivot, an
+/// overflow) or the backward error exceeds [`RESIDUAL_TOL`].
 ///
 /// # Examples
 /// ```
@@ -289,7 +299,8 @@ impl FaerWorkspace {
     /// Solves the system in this workspace and checks the residual.
     ///
     /// # Errors
-    /// [`LinearError::Singular`] for a singular or ill-conditioned system.
+    /// [`LinearError::Singular`] when the LU breaks down (a zero pivot, an
+    /// overflow) or the backward error exceeds [`RESIDUAL_TOL`].
     pub fn solve(&mut self, params: &SystemParams) -> Result<Response, LinearError> {
         use faer::linalg::lu::partial_pivoting::{factor, solve};
         use faer::{Conj, dyn_stack::MemStack, perm::PermRef};
@@ -330,7 +341,8 @@ impl FaerWorkspace {
 /// allocation-free, for hot loops. Agrees with [`solve_faer`] to ~1e-15.
 ///
 /// # Errors
-/// [`LinearError::Singular`] for a singular or ill-conditioned system.
+/// [`LinearError::Singular`] when the LU breaks down (a zero pivot, an
+/// overflow) or the backward error exceeds [`RESIDUAL_TOL`].
 pub fn solve_nalgebra(params: &SystemParams) -> Result<Response, LinearError> {
     let (a, b) = params.assemble();
     let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
@@ -340,55 +352,185 @@ pub fn solve_nalgebra(params: &SystemParams) -> Result<Response, LinearError> {
 }
 
 /// Solves the system by Gaussian elimination with partial pivoting written
-/// out for the fixed 3×3 size (straight-line code on stack arrays): the hot
-/// path of dimensional maps and N = 2 modes. nalgebra's generic
-/// [`solve_nalgebra`] walks dynamically sized views (pivot search, one `axpy`
-/// per column) and takes ~200 ns per complex 3×3 LU on this machine.
+/// out for the fixed 3×3 size: the hot path of dimensional maps and N = 2
+/// modes. The augmented rows [a_i0, a_i1, a_i2, b_i] are held as values
+/// (registers), and a row exchange swaps values instead of memory, so the
+/// whole solve, residual check included, is one inlined straight-line
+/// block (~90 ns on this machine). nalgebra's [`solve_nalgebra`] is generic
+/// over the dimension (pivot search, row swaps and one `axpy` per column on
+/// matrix views) and takes ~160 ns for the same LU and solve.
 /// Pivots are chosen by the largest |Re| + |Im| in the column, as nalgebra
 /// does, and the residual is checked as for the other solvers.
 ///
 /// # Errors
-/// [`LinearError::Singular`] for a singular or ill-conditioned system.
+/// [`LinearError::Singular`] when the LU breaks down (a zero pivot, an
+/// overflow) or the backward error exceeds [`RESIDUAL_TOL`].
+#[inline]
 pub fn solve_fixed(params: &SystemParams) -> Result<Response, LinearError> {
-    let (a0, b0) = params.assemble();
-    let (mut a, mut b) = (a0, b0);
-    let singular = LinearError::Singular { residual: f64::INFINITY };
-    // Column 0.
-    let p0 = if abs1(a[1][0]) > abs1(a[0][0]) { 1 } else { 0 };
-    let p0 = if abs1(a[2][0]) > abs1(a[p0][0]) { 2 } else { p0 };
-    a.swap(0, p0);
-    b.swap(0, p0);
-    let i0 = recip(a[0][0]).ok_or(singular.clone())?;
-    for i in 1..3 {
-        let l = a[i][0] * i0;
-        a[i][1] -= l * a[0][1];
-        a[i][2] -= l * a[0][2];
-        b[i] -= l * b[0];
-    }
-    // Column 1.
-    if abs1(a[2][1]) > abs1(a[1][1]) {
-        a.swap(1, 2);
-        b.swap(1, 2);
-    }
-    let i1 = recip(a[1][1]).ok_or(singular.clone())?;
-    let l = a[2][1] * i1;
-    a[2][2] -= l * a[1][2];
-    b[2] -= l * b[1];
-    // Back substitution with the pivot reciprocals (one real division each).
-    let i2 = recip(a[2][2]).ok_or(singular)?;
-    let x2 = b[2] * i2;
-    let x1 = (b[1] - a[1][2] * x2) * i1;
-    let x0 = (b[0] - a[0][1] * x1 - a[0][2] * x2) * i0;
-    checked(&a0, &b0, [x0, x1, x2])
+    let (a, b) = params.assemble();
+    eliminate3(&a, &b)
 }
 
-/// 1/z, or `None` when z is zero or not finite.
-#[inline]
-fn recip(z: c64) -> Option<c64> {
-    let n2 = z.re * z.re + z.im * z.im;
-    if n2 == 0.0 || !n2.is_finite() {
-        return None;
+/// The elimination of [`solve_fixed`] for any 3×3 system A x = b.
+#[inline(always)]
+fn eliminate3(a: &[[c64; 3]; 3], b: &[c64; 3]) -> Result<Response, LinearError> {
+    let aug = |i: usize| [a[i][0], a[i][1], a[i][2], b[i]];
+    let (mut r0, mut r1, mut r2) = (aug(0), aug(1), aug(2));
+    // Column 0: the largest of the three becomes the pivot row r0.
+    if abs1(r1[0]) > abs1(r0[0]) {
+        std::mem::swap(&mut r0, &mut r1);
     }
-    let s = 1.0 / n2;
-    Some(c64::new(z.re * s, -z.im * s))
+    if abs1(r2[0]) > abs1(r0[0]) {
+        std::mem::swap(&mut r0, &mut r2);
+    }
+    let i0 = recip(r0[0]);
+    let eliminate = |r: [c64; 4]| {
+        let l = r[0] * i0;
+        [r[1] - l * r0[1], r[2] - l * r0[2], r[3] - l * r0[3]]
+    };
+    // The reduced 2×2 rows [u_1, u_2, rhs].
+    let (mut u1, mut u2) = (eliminate(r1), eliminate(r2));
+    // Column 1.
+    if abs1(u2[0]) > abs1(u1[0]) {
+        std::mem::swap(&mut u1, &mut u2);
+    }
+    let i1 = recip(u1[0]);
+    let l = u2[0] * i1;
+    let a22 = u2[1] - l * u1[1];
+    let b2 = u2[2] - l * u1[2];
+    // Back substitution with the pivot reciprocals (one real division each).
+    let i2 = recip(a22);
+    let x2 = b2 * i2;
+    let x1 = (u1[2] - u1[1] * x2) * i1;
+    let x0 = (r0[3] - r0[1] * x1 - r0[2] * x2) * i0;
+    checked(a, b, [x0, x1, x2])
+}
+
+/// 1/z with one real division. A zero pivot gives non-finite components and
+/// a pivot beyond ~1e154 (|z|² overflows) gives 0; either way the solution
+/// fails the finiteness or residual test of [`checked`], so no test is
+/// needed here, on the critical path of the elimination.
+#[inline(always)]
+fn recip(z: c64) -> c64 {
+    let s = 1.0 / (z.re * z.re + z.im * z.im);
+    c64::new(z.re * s, -z.im * s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> c64 {
+        c64::new(re, im)
+    }
+
+    /// A general complex matrix with entries from a fixed linear
+    /// congruential sequence in [−1, 1) (seeded, reproducible).
+    fn random_system(seed: &mut u64) -> ([[c64; 3]; 3], [c64; 3]) {
+        let mut next = || {
+            *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (*seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut a = [[c(0.0, 0.0); 3]; 3];
+        for row in &mut a {
+            for z in row.iter_mut() {
+                *z = c(next(), next());
+            }
+        }
+        let b = [c(next(), next()), c(next(), next()), c(next(), next())];
+        (a, b)
+    }
+
+    fn faer_reference(a: &[[c64; 3]; 3], b: &[c64; 3]) -> [c64; 3] {
+        let am = faer::MatRef::from_row_major_slice(a.as_flattened(), 3, 3);
+        let mut x = *b;
+        am.partial_piv_lu().solve_in_place(faer::MatMut::from_column_major_slice_mut(&mut x, 3, 1));
+        x
+    }
+
+    #[test]
+    fn the_fixed_elimination_matches_faer_on_general_matrices() {
+        // General dense matrices exercise every pivot order, which the seal
+        // system (with its fixed zeros) does not.
+        let mut seed = 0x5ea1_f1a7;
+        for _ in 0..2000 {
+            let (a, b) = random_system(&mut seed);
+            let x = eliminate3(&a, &b).unwrap();
+            let r = faer_reference(&a, &b);
+            let xn = r.iter().map(|z| abs1(*z)).fold(0.0, f64::max);
+            // Forward error of two backward-stable solves: κ·u·‖x‖; these
+            // random matrices have κ < 1e6 except rarely, hence 1e-9.
+            for (u, v) in [x.p, x.rh, x.v].iter().zip(r) {
+                assert!(abs1(*u - v) <= 1e-9 * xn, "{u} vs {v}");
+            }
+            assert!(x.residual < 1e-15, "residual {}", x.residual);
+        }
+    }
+
+    #[test]
+    fn a_pivot_in_each_row_is_found() {
+        // A permuted diagonal: the pivot of column 0 sits in row k.
+        for k in 0..3 {
+            let mut a = [[c(0.0, 0.0); 3]; 3];
+            for j in 0..3 {
+                a[(k + j) % 3][j] = c(1.0 + j as f64, 0.5);
+            }
+            let b = [c(1.0, 0.0), c(0.0, 1.0), c(2.0, -1.0)];
+            let x = eliminate3(&a, &b).unwrap();
+            let xs = [x.p, x.rh, x.v];
+            for j in 0..3 {
+                let expected = b[(k + j) % 3] / c(1.0 + j as f64, 0.5);
+                assert!((xs[j] - expected).norm() <= 1e-15 * expected.norm(), "k {k} j {j}");
+            }
+        }
+    }
+
+    #[test]
+    fn breakdowns_are_errors_not_nan() {
+        let b = [c(1.0, 0.0), c(1.0, 0.0), c(1.0, 0.0)];
+        let r0 = [c(1.0, 2.0), c(0.5, 0.0), c(-1.0, 1.0)];
+        let r1 = [c(0.0, 1.0), c(2.0, 0.0), c(1.0, 0.0)];
+        let zero = [c(0.0, 0.0); 3];
+        let no_col0 =
+            [[c(0.0, 0.0), r0[1], r0[2]], [c(0.0, 0.0), r1[1], r1[2]], [c(0.0, 0.0), c(1.0, 0.0), c(3.0, 0.0)]];
+        let huge = [c(1e200, 0.0), c(0.0, 1e200), c(1.0, 0.0)];
+        let nan = [c(f64::NAN, 0.0), c(1.0, 0.0), c(0.0, 0.0)];
+        let inf = [c(1.0, 0.0), c(f64::INFINITY, 0.0), c(0.0, 0.0)];
+        for a in [[r0, zero, r1], no_col0, [huge, r1, r0], [nan, r1, r0], [r0, r1, inf]] {
+            match eliminate3(&a, &b) {
+                Err(LinearError::Singular { residual }) => assert!(!residual.is_nan()),
+                other => panic!("{a:?} gave {other:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn the_residual_test_certifies_backward_stability_not_conditioning() {
+        // Rank 2 in exact arithmetic (row 2 = row 0 + row 1, exactly
+        // representable): rounding leaves a pivot of ~1e-16 and a solution
+        // of ~1e15 that solves a neighbouring system to the last bit. The
+        // residual test accepts it, as it accepts faer's; what it guarantees
+        // is a backward error below RESIDUAL_TOL, which this checks.
+        let r0 = [c(1.0, 2.0), c(0.5, 0.0), c(-1.0, 1.0)];
+        let r1 = [c(0.0, 1.0), c(2.0, 0.0), c(1.0, 0.0)];
+        let r2 = [r0[0] + r1[0], r0[1] + r1[1], r0[2] + r1[2]];
+        let a = [r0, r1, r2];
+        let b = [c(1.0, 0.0), c(1.0, 0.0), c(1.0, 0.0)];
+        let x = eliminate3(&a, &b).unwrap();
+        let xs = [x.p, x.rh, x.v];
+        let an = 7.5; // ‖A‖∞ with |z| = |Re| + |Im|: row 2, 4 + 2.5 + 1.
+        let r = (0..3).map(|i| abs1(a[i][0] * xs[0] + a[i][1] * xs[1] + a[i][2] * xs[2] - b[i])).fold(0.0, f64::max);
+        let xn = xs.iter().map(|z| abs1(*z)).fold(0.0, f64::max);
+        assert!(xn > 1e12, "the solution blows up: ‖x‖ {xn}");
+        assert!(r / (an * xn + 1.0) <= RESIDUAL_TOL);
+        assert!((x.residual - r / (an * xn + 1.0)).abs() <= 1e-12 * x.residual, "{}", x.residual);
+    }
+
+    #[test]
+    fn a_zero_right_side_gives_the_zero_solution() {
+        let (a, _) = random_system(&mut 7);
+        let x = eliminate3(&a, &[c(0.0, 0.0); 3]).unwrap();
+        assert_eq!([x.p, x.rh, x.v], [c(0.0, 0.0); 3]);
+        assert_eq!(x.residual, 0.0);
+    }
 }

@@ -105,6 +105,10 @@ proptest! {
         prop_assert!((x.p - pp).norm() <= 1e-12 * pp.norm().max(1e-300), "{} vs {}", x.p, pp);
         prop_assert!((x.rh - beta * pp).norm() <= 1e-12 * pp.norm().max(1e-300));
         prop_assert!((x.v + sigma * pp / c3).norm() <= 1e-12 * pp.norm().max(1e-300));
+        let f = solve_fixed(&p).unwrap();
+        prop_assert!((f.p - pp).norm() <= 1e-12 * pp.norm().max(1e-300), "fixed {} vs {}", f.p, pp);
+        prop_assert!((f.rh - beta * pp).norm() <= 1e-12 * pp.norm().max(1e-300));
+        prop_assert!((f.v + sigma * pp / c3).norm() <= 1e-12 * pp.norm().max(1e-300));
     }
 }
 
