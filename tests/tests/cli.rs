@@ -102,6 +102,8 @@ fn point_rejects_bad_input_cleanly() {
     }
     rejected(&p(&["--omega", "0", "--st", "1", "--eh", "0.1", "--h-prime", "2.5"]), &["--omega", "> 0"]);
     rejected(&p(&["--omega", "1", "--st", "0", "--eh", "0.1", "--h-prime", "2.5"]), &["--st"]);
+    // A tiny value is echoed in exponent form, not as hundreds of digits.
+    rejected(&p(&["--omega", "1", "--st", "1e-300", "--eh", "0.1", "--h-prime", "2.5"]), &["--st = 1e-300 is"]);
     rejected(&p(&["--omega", "1", "--st", "1", "--eh", "nan", "--h-prime", "2.5"]), &["--eh", "finite"]);
     rejected(&p(&["--omega", "1", "--st", "1", "--eh", "0.1", "--h-prime", "0.5"]), &["--h-prime", ">= 1"]);
     rejected(
@@ -392,6 +394,10 @@ fn transient_converges_to_the_linear_work() {
     assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
     rejected(&["transient", "--nd", "-1"], &["--nd", ">= 0"]);
     rejected(&["transient", "--nd", "2", "--amplitude", "0"], &["--amplitude", "> 0"]);
+    // Every amplitude is checked before the first run, under its own flag.
+    rejected(&["transient", "--nd", "2", "--amplitudes", "1e-5,-1"], &["--amplitudes", "> 0"]);
+    // A high ND whose acoustic CFL limit would take minutes is refused.
+    rejected(&["transient", "--nd", "100000"], &["ND 100000", "time steps per period", "lower ND"]);
     rejected(&["transient", "../examples/four-fin.toml", "--nd", "2"], &["two-fin"]);
     // A gap that closes is reported as rubbing, not NaN.
     rejected(&["transient", "--nd", "0", "--amplitude", "0.05"], &["rubs"]);

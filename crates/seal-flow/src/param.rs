@@ -24,9 +24,18 @@ impl fmt::Display for ParamError {
     }
 }
 
-/// A value as a message shows it: NaN is spelled out, never printed as `NaN`.
+/// A value as a message shows it: NaN is spelled out, never printed as `NaN`;
+/// magnitudes below 1e-4 or from 1e16 up in exponent form (`1e-300`, not
+/// three hundred digits), the rest as given (`0.5`, `100000`).
 pub fn show(value: f64) -> String {
-    if value.is_nan() { "not-a-number".to_owned() } else { value.to_string() }
+    let plain = value == 0.0 || value.is_infinite() || (1e-4..1e16).contains(&value.abs());
+    if value.is_nan() {
+        "not-a-number".to_owned()
+    } else if plain {
+        value.to_string()
+    } else {
+        format!("{value:e}")
+    }
 }
 
 impl std::error::Error for ParamError {}
@@ -82,5 +91,25 @@ pub mod check {
     /// [`ParamError`] naming `name` when the condition fails.
     pub fn at_least(name: &'static str, value: f64, bound: f64, range: &'static str) -> Result<f64, ParamError> {
         if value.is_finite() && value >= bound { Ok(value) } else { Err(ParamError { name, value, range }) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::show;
+
+    #[test]
+    fn values_are_shown_short_and_never_as_nan() {
+        assert_eq!(show(f64::NAN), "not-a-number");
+        assert_eq!(show(0.5), "0.5");
+        assert_eq!(show(-2.0), "-2");
+        assert_eq!(show(100000.0), "100000");
+        assert_eq!(show(0.0), "0");
+        assert_eq!(show(f64::INFINITY), "inf");
+        assert_eq!(show(f64::NEG_INFINITY), "-inf");
+        assert_eq!(show(1e-300), "1e-300");
+        assert_eq!(show(-3.5e-7), "-3.5e-7");
+        assert_eq!(show(2e300), "2e300");
+        assert_eq!(show(1e-4), "0.0001");
     }
 }

@@ -705,22 +705,31 @@ fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError
     });
     let mut rows = Vec::new();
     let mut loop_pv = Vec::new();
-    for &amp in &amps {
-        let mode = seal_linear::Mode::new(base.frequency, nd, base.torsion_centre, amp, None).map_err(|e| match e {
-            LinearError::Param(p) if p.name == "amplitude" => UserError::new(param_message("--amplitude", &p)),
-            other => linear_err(other),
-        })?;
+    // Every amplitude is checked before the first run starts.
+    let modes = amps
+        .iter()
+        .map(|&amp| {
+            seal_linear::Mode::new(base.frequency, nd, base.torsion_centre, amp, None).map_err(|e| match e {
+                LinearError::Param(p) if p.name == "amplitude" => {
+                    let flag = if a.amplitudes.is_some() { "--amplitudes" } else { "--amplitude" };
+                    UserError::new(param_message(flag, &p))
+                }
+                other => linear_err(other),
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    for (&amp, mode) in amps.iter().zip(&modes) {
         if let Some(b) = &bar {
             b.set_message(format!("amplitude {amp:e} rad"));
             b.set_position(0);
         }
-        let nl = simulate_with_progress(seal, &mode, &settings, |c| {
+        let nl = simulate_with_progress(seal, mode, &settings, |c| {
             if let Some(b) = &bar {
                 b.set_position(c as u64);
             }
         })
         .map_err(|e| UserError::new(format!("{}: ND {nd}, amplitude {amp:e}: {e}", case.source)))?;
-        let lin = seal.evaluate(&mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
+        let lin = seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
         if loop_pv.is_empty() || amp >= rows.iter().map(|r: &(f64, f64, f64, usize)| r.0).fold(0.0, f64::max) {
             loop_pv = nl.last_cycle.iter().map(|&(_, p, v)| (v, p)).collect();
         }

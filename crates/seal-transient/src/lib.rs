@@ -85,6 +85,19 @@ pub enum TransientError {
         /// When, s.
         time: f64,
     },
+    /// The acoustic CFL limit of a travelling wave asks for more time steps
+    /// per period than [`TransientSettings::max_steps_per_period`].
+    #[error(
+        "ND {nd} needs {steps} time steps per period (acoustic CFL limit), above the limit of {limit}: the nonlinear run would take minutes; use a lower ND or the linear model"
+    )]
+    TooManySteps {
+        /// The nodal diameter.
+        nd: u32,
+        /// The steps per period the CFL limit asks for.
+        steps: usize,
+        /// The limit.
+        limit: usize,
+    },
     /// W did not settle within the cycle limit.
     #[error("W per cycle did not settle to {tolerance:e} within {cycles} cycles (last change {change:e})")]
     NoConvergence {
@@ -112,6 +125,41 @@ pub struct TransientSettings {
     pub tolerance: f64,
     /// The most cycles run.
     pub max_cycles: usize,
+    /// The most time steps per period that a run may need (≥
+    /// `steps_per_period`). For ND ≥ 1 the acoustic CFL limit asks for
+    /// steps in proportion to ND/ω; past this limit the run is refused with
+    /// [`TransientError::TooManySteps`] rather than left running for
+    /// minutes. The default, 20 000, is ~15 s for a run converging in ~25
+    /// cycles on a 2 GHz core (ND ≈ 2200 for the paper seal at 2450 Hz).
+    pub max_steps_per_period: usize,
+}
+
+impl TransientSettings {
+    /// Checks the numerical settings.
+    ///
+    /// # Errors
+    /// [`TransientError::Param`] naming `points_per_wavelength` (even,
+    /// ≥ 4), `steps_per_period` (≥ 16), `tolerance` (finite, > 0),
+    /// `max_cycles` (≥ 2) or `max_steps_per_period` (≥ `steps_per_period`).
+    pub fn validate(&self) -> Result<(), TransientError> {
+        let bad = |name, value: usize, range| Err(ParamError { name, value: value as f64, range }.into());
+        if self.points_per_wavelength < 4 || self.points_per_wavelength % 2 == 1 {
+            return bad("points_per_wavelength", self.points_per_wavelength, "an even integer >= 4");
+        }
+        if self.steps_per_period < 16 {
+            return bad("steps_per_period", self.steps_per_period, ">= 16");
+        }
+        if !(self.tolerance > 0.0 && self.tolerance.is_finite()) {
+            return Err(ParamError { name: "tolerance", value: self.tolerance, range: "finite and > 0" }.into());
+        }
+        if self.max_cycles < 2 {
+            return bad("max_cycles", self.max_cycles, ">= 2");
+        }
+        if self.max_steps_per_period < self.steps_per_period {
+            return bad("max_steps_per_period", self.max_steps_per_period, ">= steps_per_period");
+        }
+        Ok(())
+    }
 }
 
 impl Default for TransientSettings {
@@ -123,6 +171,7 @@ impl Default for TransientSettings {
             steps_per_period: 400,
             tolerance: 1e-7,
             max_cycles: 2000,
+            max_steps_per_period: 20_000,
         }
     }
 }
@@ -270,7 +319,8 @@ impl Problem {
 /// [`TransientError::Rubbing`] when a gap closes within the amplitude,
 /// [`TransientError::ReverseFlow`] / [`TransientError::Diverged`] during the
 /// run, [`TransientError::NoConvergence`] after `max_cycles`,
-/// [`TransientError::Param`] for bad settings.
+/// [`TransientError::TooManySteps`] when a high ND needs more than
+/// `max_steps_per_period`, [`TransientError::Param`] for bad settings.
 pub fn simulate(seal: &Seal, mode: &Mode, settings: &TransientSettings) -> Result<TransientResult, TransientError> {
     simulate_with_progress(seal, mode, settings, |_| {})
 }
@@ -287,22 +337,7 @@ pub fn simulate_with_progress(
 ) -> Result<TransientResult, TransientError> {
     let geo = &seal.geometry;
     let s = &seal.steady;
-    if settings.points_per_wavelength < 4 || settings.points_per_wavelength % 2 == 1 {
-        return Err(ParamError {
-            name: "points_per_wavelength",
-            value: settings.points_per_wavelength as f64,
-            range: "an even integer >= 4",
-        }
-        .into());
-    }
-    if settings.steps_per_period < 16 {
-        return Err(
-            ParamError { name: "steps_per_period", value: settings.steps_per_period as f64, range: ">= 16" }.into()
-        );
-    }
-    if !(settings.tolerance > 0.0 && settings.tolerance.is_finite()) {
-        return Err(ParamError { name: "tolerance", value: settings.tolerance, range: "finite and > 0" }.into());
-    }
+    settings.validate()?;
     let half = 0.5 * geo.pitch;
     let r = mode.torsion_centre;
     for (fin, gap, arm) in [(1, geo.gap_inlet, r + half), (2, geo.gap_exit, r - half)] {
@@ -321,6 +356,9 @@ pub fn simulate_with_progress(
     let k_max = PI * m as f64 / period_z;
     let cfl_steps = if nd == 0 { 0 } else { (period * s.a_c * 1.2 * k_max / 2.5).ceil() as usize };
     let steps = settings.steps_per_period.max(cfl_steps);
+    if steps > settings.max_steps_per_period {
+        return Err(TransientError::TooManySteps { nd, steps, limit: settings.max_steps_per_period });
+    }
     let p = Problem {
         gamma: seal.gas.gamma(),
         r_gas: seal.gas.r_gas(),
@@ -480,11 +518,7 @@ pub fn simulate_multi(
         }
         .into());
     }
-    if settings.steps_per_period < 16 {
-        return Err(
-            ParamError { name: "steps_per_period", value: settings.steps_per_period as f64, range: ">= 16" }.into()
-        );
-    }
+    settings.validate()?;
     let geo = &seal.geometry;
     let (nf, nc) = (geo.fins(), geo.cavities());
     let r = mode.torsion_centre;

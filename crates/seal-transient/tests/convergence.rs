@@ -6,7 +6,14 @@ use seal_linear::{Barotropy, Mode, Options, Seal, SealGeometry};
 use seal_transient::{TransientError, TransientSettings, simulate};
 
 /// Required agreement of W_nonlinear/W_linear with 1 at Δθ = 1e-5.
-const RATIO_TOL_AT_1E_5: f64 = 1e-4;
+/// MODEL.md §7 quotes 1 ± 1e-5; the worst case here is 1.2e-5 (Ω ≈ 0.2 with
+/// r/L = −4, where the gaps modulate most), and it is the O(Δθ²)
+/// nonlinearity, not the integration, as the order-two tests show.
+const RATIO_TOL_AT_1E_5: f64 = 2e-5;
+
+/// The same for the chained N = 4 cavities at Δθ = 1e-5: MODEL.md §8 quotes
+/// 1e-6; measured 1.4e-8 to 1.1e-6.
+const CHAINED_RATIO_TOL: f64 = 2e-6;
 
 fn seal() -> Seal {
     // The Fig. 10 seal of the default case: Ω = 22 at 2450 Hz.
@@ -115,6 +122,28 @@ fn a_closing_gap_is_rubbing_not_nan() {
 }
 
 #[test]
+fn a_high_nd_is_refused_before_it_runs_for_minutes() {
+    let s = seal();
+    // Steps per period = 1.2 a_c k_max T/2.5 with k_max = 32 ND/(2R):
+    // ND = 10 000 at 2450 Hz asks for ~9e4 steps, above the default 2e4.
+    let mode = Mode::new(2450.0, 10_000, L, 1e-5, None).unwrap();
+    match simulate(&s, &mode, &TransientSettings::default()) {
+        Err(TransientError::TooManySteps { nd: 10_000, steps, limit: 20_000 }) => {
+            let a_c = (1.4f64 * 287.05 * 300.0).sqrt();
+            let expected = 1.2 * a_c * (32.0 * 10_000.0 / (2.0 * 0.12)) / 2450.0 / 2.5;
+            assert!((steps as f64 - expected).abs() <= 1.0, "{steps} vs {expected}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // A limit below steps_per_period is itself refused.
+    let bad = TransientSettings { max_steps_per_period: 100, ..TransientSettings::default() };
+    match simulate(&s, &mode, &bad) {
+        Err(TransientError::Param(p)) => assert_eq!(p.name, "max_steps_per_period"),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
 fn chained_cavities_converge_to_the_n_fin_linear_work() {
     use seal_linear::{MultiGeometry, MultiSeal};
     let gas = seal_flow::Gas::new(1.4, 287.05).unwrap();
@@ -130,7 +159,7 @@ fn chained_cavities_converge_to_the_n_fin_linear_work() {
         let settings = TransientSettings { exit_temperature: opts.exit_temperature, ..TransientSettings::default() };
         let nl = seal_transient::simulate_multi(&lab, &mode, &settings).unwrap().work_per_cycle;
         let lin = lab.evaluate(&mode, Barotropy::HigherOrder, opts).unwrap().work_per_cycle;
-        assert!((nl / lin - 1.0).abs() < RATIO_TOL_AT_1E_5, "f {f} r/L {r_over_l}: {nl} vs {lin}");
+        assert!((nl / lin - 1.0).abs() < CHAINED_RATIO_TOL, "f {f} r/L {r_over_l}: {nl} vs {lin}");
         let cv = lab.evaluate(&mode, Barotropy::Isentropic, opts).unwrap().work_per_cycle;
         assert!((cv / nl - 1.0).abs() > 1e-3, "CV should differ: {cv} vs {nl}");
     }
