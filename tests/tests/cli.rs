@@ -82,6 +82,12 @@ fn point_json_keys_and_solvers_agree() {
     let linear = json(&lin);
     assert_relative_eq!(linear["p_hat_c"].as_f64().unwrap(), ho["p_hat_c"].as_f64().unwrap(), max_relative = 1e-12);
     assert_relative_eq!(linear["p_hat_s"].as_f64().unwrap(), ho["p_hat_s"].as_f64().unwrap(), max_relative = 1e-12);
+    // The linear solve reports how far it can be trusted; the analytic does not.
+    let kappa = linear["condition_number"].as_f64().unwrap();
+    assert!((1.0..1e3).contains(&kappa), "κ {kappa}");
+    let bound = linear["p_hat_error_bound"].as_f64().unwrap();
+    assert!(bound > 0.0 && bound < 1e-12, "bound {bound}");
+    assert!(ho["condition_number"].is_null() && ho["p_hat_error_bound"].is_null());
     // ND = 0 with St = inf.
     let zero = json(&["point", "--omega", "1", "--st", "inf", "--eh", "0.3", "--h-prime", "2.5", "--json"]);
     assert!(zero["st"].is_null());
@@ -102,6 +108,12 @@ fn point_rejects_bad_input_cleanly() {
     }
     rejected(&p(&["--omega", "0", "--st", "1", "--eh", "0.1", "--h-prime", "2.5"]), &["--omega", "> 0"]);
     rejected(&p(&["--omega", "1", "--st", "0", "--eh", "0.1", "--h-prime", "2.5"]), &["--st"]);
+    // At the acoustic resonance with a huge Ω the 3×3 system keeps too few
+    // digits: the linear solver refuses instead of printing a wrong verdict.
+    rejected(
+        &p(&["--omega", "1e200", "--st", "1", "--eh", "0.1", "--h-prime", "2.5", "--solver", "linear"]),
+        &["--omega = 1e200", "ill-conditioned", "analytic"],
+    );
     // A tiny value is echoed in exponent form, not as hundreds of digits.
     rejected(&p(&["--omega", "1", "--st", "1e-300", "--eh", "0.1", "--h-prime", "2.5"]), &["--st = 1e-300 is"]);
     rejected(&p(&["--omega", "1", "--st", "1", "--eh", "nan", "--h-prime", "2.5"]), &["--eh", "finite"]);

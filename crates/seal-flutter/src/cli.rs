@@ -9,6 +9,7 @@ use crate::plot::{HeatMap, heat_map};
 use crate::run;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use seal_analytic::{AnalyticError, Model, Params};
+use seal_flow::param::show;
 use seal_flow::{FlowError, Orifice, two_fin};
 use seal_linear::{Barotropy, LinearError, Options, SystemParams, solve_faer};
 use serde_json::json;
@@ -384,6 +385,8 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
     let model: Model = a.model.into();
     let p = Params::new(a.omega, a.st, a.eh, a.h_prime, a.gamma).map_err(analytic_err)?;
     let aux = seal_analytic::Auxiliaries::new(p.omega, p.h_prime, p.gamma);
+    // (κ(A), the bound on |Δp^|) of the linear solve; None for the analytic.
+    let mut accuracy: Option<(f64, f64)> = None;
     let (p_hat_s, p_hat_c, w, stable) = match a.solver {
         SolverArg::Analytic => {
             if a.physics.exit_temperature {
@@ -411,6 +414,21 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
                 .map_err(linear_err)?;
             let x = solve_faer(&sp).map_err(linear_err)?;
             let ph = x.p_hat(&sp).ok_or_else(|| UserError::new("the hat form is singular (F_a = 0)"))?;
+            // A backward-stable solve loses ~log10 κ digits; refuse a result
+            // that cannot be vouched for to six digits.
+            let kappa = seal_linear::condition_number(&sp);
+            let bound = x.p_error_bound(kappa) / sp.epsilon().unwrap_or(1.0).abs();
+            let relative = bound / (ph.re.abs() + ph.im.abs());
+            // NaN (0/0) counts as too inaccurate.
+            if relative.is_nan() || relative > 1e-6 {
+                return Err(UserError::new(format!(
+                    "--omega = {}, --st = {}: the 3x3 system is too ill-conditioned for the linear solver here (condition number {kappa:.1e}, relative error in p^ up to {}); the analytic solver (the default) is exact",
+                    show(p.omega),
+                    if p.sigma == 0.0 { "inf".to_owned() } else { show(p.st()) },
+                    if relative.is_finite() { format!("{relative:.1e}") } else { "100 %".to_owned() },
+                )));
+            }
+            accuracy = Some((kappa, bound));
             let w = seal_analytic::w_tilde(p.eh, ph.im);
             (Some(ph.re), ph.im, w, w < 0.0)
         }
@@ -424,19 +442,20 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
             "p_hat_s": p_hat_s, "p_hat_c": p_hat_c, "w_tilde": w, "stable": stable,
             "omega_hat": aux.omega_hat, "alpha": aux.alpha, "i_tilde": aux.i_tilde,
             "omega_tilde": aux.omega_tilde, "omega_bar": aux.omega_bar, "eh_eff": aux.eh_eff(p.eh),
+            "condition_number": accuracy.map(|x| x.0), "p_hat_error_bound": accuracy.map(|x| x.1),
         })
         .to_string()
             + "\n"
     } else {
-        let st = if p.sigma == 0.0 { "inf (ND = 0)".to_owned() } else { format!("{}", p.st()) };
+        let st = if p.sigma == 0.0 { "inf (ND = 0)".to_owned() } else { show(p.st()) };
         let mut t = format!(
             "model {} ({} solver): Omega = {}, St = {st}, e h' = {}, h' = {}, gamma = {}\n",
             model.name(),
             if a.solver == SolverArg::Linear { "linear" } else { "analytic" },
-            p.omega,
-            p.eh,
-            p.h_prime,
-            p.gamma
+            show(p.omega),
+            show(p.eh),
+            show(p.h_prime),
+            show(p.gamma)
         );
         let rows = [
             ("Omega~ = Omega/h'", aux.omega_tilde),
@@ -456,6 +475,10 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
         t += &format!("  {:<28} {p_hat_c:>+14.6e}\n", "p^_c (out of phase)");
         t += &format!("  {:<28} {w:>+14.6e}\n", "W~ = sign(e h') p^_c");
         t += &format!("  {:<28} {:>14}\n", "verdict", if stable { "stable" } else { "UNSTABLE" });
+        if let Some((kappa, bound)) = accuracy {
+            t += &format!("  {:<28} {kappa:>14.2e}\n", "condition number of A");
+            t += &format!("  {:<28} {bound:>14.1e}\n", "error bound |dp^| (solve)");
+        }
         t
     };
     emit(out, &text)

@@ -22,6 +22,7 @@
 //! | [`SystemParams::assemble`] | A and b of MODEL.md §3, per unit Δθ |
 //! | [`solve_faer`] | faer partial-pivot LU (`Mat<c64>`), residual checked |
 //! | [`FaerWorkspace`] | the same with reused storage |
+//! | [`condition_number`], [`Response::p_error_bound`] | κ∞(A) and the error bound on P it gives: how many digits a solve can be trusted with |
 //! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>` LU, allocation-free |
 //! | [`solve_fixed`] | partial-pivot elimination written out for 3×3 on register-held rows, residual checked (~90 ns): the hot path of dimensional maps |
 //! | [`MultiSeal`] | N fins, N − 1 cavities: the block-tridiagonal system of MODEL.md §8 (faer dense LU), W per cavity |
@@ -56,5 +57,6 @@ pub use multi::{MultiGeometry, MultiModeResult, MultiSeal, MultiWorkspace};
 
 pub use seal::{Groups, Mode, ModeResult, Seal, SealGeometry};
 pub use system::{
-    Barotropy, FaerWorkspace, Options, RESIDUAL_TOL, Response, SystemParams, solve_faer, solve_fixed, solve_nalgebra,
+    Barotropy, FaerWorkspace, Options, RESIDUAL_TOL, Response, SystemParams, condition_number, solve_faer, solve_fixed,
+    solve_nalgebra,
 };

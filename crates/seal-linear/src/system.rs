@@ -190,6 +190,46 @@ impl Response {
     }
 }
 
+impl Response {
+    /// A bound on the absolute error |ΔP| (measured as |Re| + |Im|) of the
+    /// computed P, given the condition number κ of the system
+    /// ([`condition_number`]): 2κη/(1 − 2κη)·‖x‖∞ with η the backward error
+    /// ([`Response::residual`], at least the machine epsilon). It holds to
+    /// first order in the rounding of the residual itself, and is ∞ once
+    /// 2κη ≥ 1/2 (no digit of P can be vouched for).
+    pub fn p_error_bound(&self, kappa: f64) -> f64 {
+        let k_eta = 2.0 * kappa * self.residual.max(f64::EPSILON);
+        let x_norm = max2(max2(abs1(self.p), abs1(self.rh)), abs1(self.v));
+        if k_eta < 0.5 { k_eta / (1.0 - k_eta) * x_norm } else { f64::INFINITY }
+    }
+}
+
+/// The condition number κ∞(A) = ‖A‖∞ ‖A⁻¹‖∞ of the assembled system, with
+/// |z| measured as |Re z| + |Im z| (a submultiplicative norm on ℂ, so the
+/// usual perturbation bounds hold), from three fixed-size solves for the
+/// columns of A⁻¹; ∞ when one of them breaks down. A backward-stable solve
+/// loses about log10 κ digits: near an acoustic resonance at large Ω the
+/// two O(Ω) terms of row 1 cancel and κ grows like Ω².
+pub fn condition_number(params: &SystemParams) -> f64 {
+    condition3(&params.assemble().0)
+}
+
+/// κ∞ of any 3×3 matrix, as [`condition_number`].
+fn condition3(a: &[[c64; 3]; 3]) -> f64 {
+    let one = c64::new(1.0, 0.0);
+    let zero = c64::new(0.0, 0.0);
+    let mut inv_row_sums = [0.0; 3];
+    for e in [[one, zero, zero], [zero, one, zero], [zero, zero, one]] {
+        let Ok(col) = eliminate3(a, &e) else { return f64::INFINITY };
+        for (sum, z) in inv_row_sums.iter_mut().zip([col.p, col.rh, col.v]) {
+            *sum += abs1(z);
+        }
+    }
+    let row_norm = |i: usize| abs1(a[i][0]) + abs1(a[i][1]) + abs1(a[i][2]);
+    let a_norm = max2(max2(row_norm(0), row_norm(1)), row_norm(2));
+    a_norm * max2(max2(inv_row_sums[0], inv_row_sums[1]), inv_row_sums[2])
+}
+
 /// |Re z| + |Im z|: within √2 of |z|, without a square root.
 #[inline]
 pub(crate) fn abs1(z: c64) -> f64 {
@@ -524,6 +564,38 @@ mod tests {
         assert!(xn > 1e12, "the solution blows up: ‖x‖ {xn}");
         assert!(r / (an * xn + 1.0) <= RESIDUAL_TOL);
         assert!((x.residual - r / (an * xn + 1.0)).abs() <= 1e-12 * x.residual, "{}", x.residual);
+    }
+
+    #[test]
+    fn condition_numbers_of_known_matrices() {
+        let z = c(0.0, 0.0);
+        // Diagonal: ‖A‖ = |4 + 4i|₁ = 8, ‖A⁻¹‖ = max(1, 1/2, 8/32) = 1.
+        let d = [[c(1.0, 0.0), z, z], [z, c(0.0, 2.0), z], [z, z, c(4.0, 4.0)]];
+        assert!((condition3(&d) - 8.0).abs() <= 1e-15 * 8.0);
+        // A shear: A and A⁻¹ = [[1, −t, 0], …] both have norm 1 + |t|₁.
+        for t in [c(1e3, 0.0), c(3e5, -7e5)] {
+            let a = [[c(1.0, 0.0), t, z], [z, c(1.0, 0.0), z], [z, z, c(1.0, 0.0)]];
+            let expected = (1.0 + abs1(t)).powi(2);
+            assert!((condition3(&a) - expected).abs() <= 1e-12 * expected, "{} vs {expected}", condition3(&a));
+        }
+        // Singular: infinite.
+        let s = [[c(1.0, 0.0), z, z], [z, z, z], [z, z, c(1.0, 0.0)]];
+        assert_eq!(condition3(&s), f64::INFINITY);
+    }
+
+    #[test]
+    fn the_error_bound_is_two_kappa_eta_times_the_solution_norm() {
+        // η is at least the machine epsilon: with κ = 1e4 and ‖x‖ = 3 the
+        // bound is 2e4 ε/(1 − 2e4 ε) · 3.
+        let z = c(0.0, 0.0);
+        let r = Response { p: c(1.0, -2.0), rh: c(0.5, 0.0), v: z, residual: 1e-18 };
+        let k_eta = 2e4 * f64::EPSILON;
+        assert!((r.p_error_bound(1e4) - k_eta / (1.0 - k_eta) * 3.0).abs() <= 1e-15 * r.p_error_bound(1e4));
+        // A larger backward error counts as it is.
+        let r2 = Response { residual: 1e-10, ..r };
+        assert!((r2.p_error_bound(1e4) - 2e-6 / (1.0 - 2e-6) * 3.0).abs() <= 1e-12 * r2.p_error_bound(1e4));
+        // Past 2κη = 1/2 nothing is vouched for.
+        assert_eq!(r.p_error_bound(1.2e15), f64::INFINITY);
     }
 
     #[test]

@@ -157,6 +157,38 @@ fn extreme_omega_and_sigma_solve_cleanly() {
 }
 
 #[test]
+fn the_error_bound_covers_the_solve_up_to_resonance_at_large_omega() {
+    // κ grows like Ω at St away from 1 and like Ω² at the acoustic
+    // resonance (St = 1 here); the exact closed form is the reference. The
+    // bound must cover the actual error wherever it is finite, and it must
+    // vouch for six digits over the physical range Ω ≤ 1e3.
+    for st in [1.0, 0.999, 0.5, 2.0] {
+        for omega in [1e-2, 1e-1, 1.0, 10.0, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7] {
+            for b in Barotropy::ALL {
+                let p = SystemParams::from_hat(omega, 1.0 / st, 0.1, 2.5, 1.4, b, Options::default()).unwrap();
+                let x = solve_fixed(&p).unwrap();
+                let kappa = condition_number(&p);
+                let bound = x.p_error_bound(kappa);
+                let (ps, pc) = closed_form(b, omega, 1.0 / st, 0.1, 2.5, 1.4);
+                let exact = C::new(ps, pc) * p.epsilon().unwrap();
+                let err = (x.p - exact).re.abs() + (x.p - exact).im.abs();
+                // The closed form's own rounding, a few ulps of |P|.
+                let closed_form_ulps = 16.0 * f64::EPSILON * exact.norm();
+                assert!(err <= bound + closed_form_ulps, "St {st} Ω {omega} {b:?}: error {err:e} bound {bound:e}");
+                if omega <= 1e3 {
+                    assert!(bound <= 1e-6 * x.p.norm(), "St {st} Ω {omega} {b:?}: bound {bound:e}, κ {kappa:e}");
+                }
+                // |z| ≤ |Re z| + |Im z| ≤ √2 |z|: κ in these norms lies in
+                // [κ, 2κ] of the modulus-norm κ of the reference inverse
+                // (whose own rounding, ~κu, is the 5 % margin at Ω = 1e7).
+                let k2 = condition(&p);
+                assert!(kappa <= 2.0 * 1.05 * k2 && k2 <= 1.05 * kappa, "κ {kappa:e} vs {k2:e}");
+            }
+        }
+    }
+}
+
+#[test]
 fn the_tilde_form_is_well_defined_at_zero_gap_forcing() {
     let p = SystemParams::new(2.0, 0.5, 1.4, 2.5, 0.0, 1.0, Barotropy::HigherOrder, Options::default()).unwrap();
     assert!(p.eh().is_none());
