@@ -359,23 +359,23 @@ fn cmd_flow(a: &FlowArgs, out: &mut dyn Write) -> Result<(), UserError> {
     } else {
         let yn = |b: bool| if b { "yes" } else { "no" };
         format!(
-            "two-fin steady state (gamma = {}, A2/A1 = {})\n  {:<28} {:>12.6}  -\n  {:<28} {:>12.6}  -\n  {:<28} {:>12.6}  -\n  {:<28} {:>12.6}  -\n  {:<28} {:>12}\n  {:<28} {:>12}\n  {:<28} {:>12.6}  -\n",
-            a.gamma,
-            a.area_ratio,
+            "two-fin steady state (gamma = {}, A2/A1 = {})\n  {:<28} {:>12}  -\n  {:<28} {:>12}  -\n  {:<28} {:>12}  -\n  {:<28} {:>12}  -\n  {:<28} {:>12}\n  {:<28} {:>12}\n  {:<28} {:>12}  -\n",
+            show(a.gamma),
+            show(a.area_ratio),
             "pi_T = P0/pe",
-            s.pi_t,
+            digits(s.pi_t, 6),
             "pi_s = P0/pc (inlet fin)",
-            s.pi_s,
+            digits(s.pi_s, 6),
             "pi_c = pc/pe (exit fin)",
-            s.pi_c,
+            digits(s.pi_c, 6),
             "h' = 1 + g(pi_s) + g(pi_c)",
-            s.h_prime,
+            digits(s.h_prime, 6),
             "inlet fin choked",
             yn(s.inlet_choked),
             "exit fin choked",
             yn(s.exit_choked),
             "choking ratio pi*",
-            o.pi_star(),
+            digits(o.pi_star(), 6),
         )
     };
     emit(out, &text)
@@ -498,9 +498,12 @@ fn cmd_critical(a: &CriticalArgs, out: &mut dyn Write) -> Result<(), UserError> 
                 + "\n"
         } else {
             format!(
-                "ND = 0 critical e h' ({}, Omega = {omega}, h' = {}): {e:.9}\n  unstable for {e:.6} < e h' < 0; stable otherwise\n",
+                "ND = 0 critical e h' ({}, Omega = {}, h' = {}): {}\n  unstable for {} < e h' < 0; stable otherwise\n",
                 model.name(),
-                a.h_prime
+                show(omega),
+                show(a.h_prime),
+                digits(e, 9),
+                digits(e, 6)
             )
         };
         return emit(out, &text);
@@ -508,11 +511,12 @@ fn cmd_critical(a: &CriticalArgs, out: &mut dyn Write) -> Result<(), UserError> 
     let eh = a.eh.ok_or_else(|| UserError::new("--eh E is required (or --zero-nd)"))?;
     let (roots, what) = match (a.omega, a.k) {
         (Some(o), None) => {
-            (seal_analytic::st_critical_fixed_omega(model, o, eh, a.h_prime, a.gamma), format!("Omega = {o}"))
+            (seal_analytic::st_critical_fixed_omega(model, o, eh, a.h_prime, a.gamma), format!("Omega = {}", show(o)))
         }
-        (None, Some(k)) => {
-            (seal_analytic::st_critical_fixed_k(model, k, eh, a.h_prime, a.gamma), format!("k = Omega/St = {k}"))
-        }
+        (None, Some(k)) => (
+            seal_analytic::st_critical_fixed_k(model, k, eh, a.h_prime, a.gamma),
+            format!("k = Omega/St = {}", show(k)),
+        ),
         _ => return Err(UserError::new("give exactly one of --omega W or --k K")),
     };
     let roots = roots.map_err(analytic_err)?;
@@ -525,16 +529,27 @@ fn cmd_critical(a: &CriticalArgs, out: &mut dyn Write) -> Result<(), UserError> 
         let list = if roots.is_empty() {
             "none (no sign change of W~)".to_owned()
         } else {
-            roots.iter().map(|r| format!("{r:.9}")).collect::<Vec<_>>().join(", ")
+            roots.iter().map(|&r| digits(r, 9)).collect::<Vec<_>>().join(", ")
         };
         let side = if eh > 0.0 {
             "e h' > 0: unstable below the critical St"
         } else {
             "e h' < 0: W~ > 0 where the criterion is negative (above St_c for Omega fixed)"
         };
-        format!("critical St ({}, {what}, e h' = {eh}, h' = {}): {list}\n  {side}\n", model.name(), a.h_prime)
+        format!(
+            "critical St ({}, {what}, e h' = {}, h' = {}): {list}\n  {side}\n",
+            model.name(),
+            show(eh),
+            show(a.h_prime)
+        )
     };
     emit(out, &text)
+}
+
+/// A result with `decimals` decimals, in exponent form (with as many
+/// significant digits) when it is below 1e-3 or from 1e9 up in magnitude.
+fn digits(x: f64, decimals: usize) -> String {
+    if x == 0.0 || (1e-3..1e9).contains(&x.abs()) { format!("{x:.decimals$}") } else { format!("{x:.decimals$e}") }
 }
 
 fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
