@@ -78,7 +78,10 @@ pub struct Mode {
     /// Rotation amplitude Δθ, rad.
     pub amplitude: f64,
     /// Modal inertia I about the torsion centre, kg·m², for the damping
-    /// ratio; `None` when not known.
+    /// ratio: the whole ring's rotational inertia ∫ i dz, so that the
+    /// vibration energy is E = ½ I ω² Δθ² for every ND (for a travelling
+    /// wave the kinetic and potential energies are each ¼ I ω² Δθ² at every
+    /// instant) and ζ = −W/(4πE). `None` when not known.
     pub modal_inertia: Option<f64>,
 }
 
