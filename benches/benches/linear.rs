@@ -1,5 +1,6 @@
 //! Linear layer: the 3×3 solve with faer (fresh and with reused storage),
-//! nalgebra and the fixed-size elimination, and a dimensional case of 21 modes.
+//! nalgebra (closed-form inverse, with its LU as fallback) and the fixed-size
+//! elimination, and a dimensional case of 21 modes.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use seal_linear::{Barotropy, FaerWorkspace, Options, SystemParams, solve_faer, solve_fixed, solve_nalgebra};
@@ -11,12 +12,16 @@ fn solves(c: &mut Criterion) {
     g.bench_function("faer_fresh", |b| b.iter(|| solve_faer(black_box(&p)).unwrap()));
     let mut ws = FaerWorkspace::new();
     g.bench_function("faer_reused", |b| b.iter(|| ws.solve(black_box(&p)).unwrap()));
-    g.bench_function("nalgebra_lu", |b| b.iter(|| solve_nalgebra(black_box(&p)).unwrap()));
-    // nalgebra's own cost, without assembly or the residual check: the LU
-    // of a pre-assembled Matrix3<Complex<f64>> and one solve.
+    // Assembly, nalgebra's closed-form Matrix3 inverse times b, residual
+    // check (the LU fallback is not taken at this point).
+    g.bench_function("nalgebra", |b| b.iter(|| solve_nalgebra(black_box(&p)).unwrap()));
+    // nalgebra's own costs, without assembly or the residual check, on a
+    // pre-assembled Matrix3<Complex<f64>>: the cofactor inverse and product,
+    // and the LU with one solve (the fallback path).
     let (a, rhs) = p.assemble();
     let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
     let v = nalgebra::Vector3::new(rhs[0], rhs[1], rhs[2]);
+    g.bench_function("nalgebra_inverse_bare", |b| b.iter(|| black_box(&m).try_inverse().unwrap() * black_box(&v)));
     g.bench_function("nalgebra_lu_bare", |b| b.iter(|| black_box(&m).lu().solve(black_box(&v)).unwrap()));
     g.bench_function("fixed_3x3", |b| b.iter(|| solve_fixed(black_box(&p)).unwrap()));
     g.finish();

@@ -23,8 +23,8 @@
 //! | [`solve_faer`] | faer partial-pivot LU (`Mat<c64>`), residual checked |
 //! | [`FaerWorkspace`] | the same with reused storage |
 //! | [`condition_number`], [`Response::p_error_bound`] | κ∞(A) and the error bound on P it gives: how many digits a solve can be trusted with |
-//! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>` LU, allocation-free |
-//! | [`solve_fixed`] | partial-pivot elimination written out for 3×3 on register-held rows, residual checked (~90 ns): the hot path of dimensional maps |
+//! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>`: closed-form inverse, its LU when the residual check rejects that; allocation-free (~80 ns) |
+//! | [`solve_fixed`] | partial-pivot elimination written out for 3×3 on register-held rows, residual checked (~75 ns): the hot path of dimensional maps |
 //! | [`MultiSeal`] | N fins, N − 1 cavities: the block-tridiagonal system of MODEL.md §8 (faer dense LU), W per cavity |
 //! | [`Seal`], [`Mode`] | SI geometry, operating point and mode → Ω, St, k, F_a, F_v, ẽh′, ε, W in joules (Eq. 32–33), ζ |
 //!

@@ -377,18 +377,37 @@ impl FaerWorkspace {
     }
 }
 
-/// Solves the system with nalgebra's fixed-size `Matrix3<Complex<f64>>` LU:
-/// allocation-free, for hot loops. Agrees with [`solve_faer`] to ~1e-15.
+/// Solves the system with nalgebra's fixed-size `Matrix3<Complex<f64>>`,
+/// allocation-free. The fast path is nalgebra's closed-form 3×3 inverse
+/// (`Matrix3::try_inverse`, cofactors over the determinant), x = A⁻¹ b,
+/// ~55 ns. A cofactor inverse is not backward stable: its backward error
+/// grows with the condition number (measured on random complex matrices:
+/// ~1e-14 at κ = 1e4, ~3e-12 at κ = 1e8), so when the residual check
+/// rejects it the system is solved again with nalgebra's partial-pivot LU
+/// (`Matrix3::lu`, backward error ~1e-16 at any κ) and that result is
+/// checked. The seal system at physical Ω is well conditioned and takes
+/// the fast path (tested over Ω = 0.1 … 100, σ = 0 … 3). Agrees with
+/// [`solve_faer`] to ~κ·1e-16.
 ///
 /// # Errors
 /// [`LinearError::Singular`] when the LU breaks down (a zero pivot, an
-/// overflow) or the backward error exceeds [`RESIDUAL_TOL`].
+/// overflow) or its backward error exceeds [`RESIDUAL_TOL`].
 pub fn solve_nalgebra(params: &SystemParams) -> Result<Response, LinearError> {
     let (a, b) = params.assemble();
+    nalgebra3(&a, &b)
+}
+
+/// The two nalgebra paths of [`solve_nalgebra`] for any 3×3 system A x = b.
+fn nalgebra3(a: &[[c64; 3]; 3], b: &[c64; 3]) -> Result<Response, LinearError> {
     let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
     let v = nalgebra::Vector3::new(b[0], b[1], b[2]);
+    if let Some(x) = m.try_inverse().map(|inv| inv * v)
+        && let Ok(r) = checked(a, b, [x[0], x[1], x[2]])
+    {
+        return Ok(r);
+    }
     let x = m.lu().solve(&v).ok_or(LinearError::Singular { residual: f64::INFINITY })?;
-    checked(&a, &b, [x[0], x[1], x[2]])
+    checked(a, b, [x[0], x[1], x[2]])
 }
 
 /// Solves the system by Gaussian elimination with partial pivoting written
@@ -396,9 +415,10 @@ pub fn solve_nalgebra(params: &SystemParams) -> Result<Response, LinearError> {
 /// modes. The augmented rows [a_i0, a_i1, a_i2, b_i] are held as values
 /// (registers), and a row exchange swaps values instead of memory, so the
 /// whole solve, residual check included, is one inlined straight-line
-/// block (~90 ns on this machine). nalgebra's [`solve_nalgebra`] is generic
+/// block (~75 ns on this machine). nalgebra's `Matrix3::lu` is generic
 /// over the dimension (pivot search, row swaps and one `axpy` per column on
-/// matrix views) and takes ~160 ns for the same LU and solve.
+/// matrix views) and takes ~110 ns for the same LU and solve, without
+/// assembly or the check.
 /// Pivots are chosen by the largest |Re| + |Im| in the column, as nalgebra
 /// does, and the residual is checked as for the other solvers.
 ///
@@ -541,6 +561,10 @@ mod tests {
                 Err(LinearError::Singular { residual }) => assert!(!residual.is_nan()),
                 other => panic!("{a:?} gave {other:?}"),
             }
+            match nalgebra3(&a, &b) {
+                Err(LinearError::Singular { residual }) => assert!(!residual.is_nan()),
+                other => panic!("nalgebra: {a:?} gave {other:?}"),
+            }
         }
     }
 
@@ -604,5 +628,84 @@ mod tests {
         let x = eliminate3(&a, &[c(0.0, 0.0); 3]).unwrap();
         assert_eq!([x.p, x.rh, x.v], [c(0.0, 0.0); 3]);
         assert_eq!(x.residual, 0.0);
+    }
+
+    #[test]
+    fn the_nalgebra_solve_matches_faer_on_general_matrices() {
+        // The cofactor fast path on well-conditioned matrices: backward
+        // error as small as the LU's (worst measured 2.9e-16).
+        let mut seed = 0x5ea1_f1a7;
+        for _ in 0..2000 {
+            let (a, b) = random_system(&mut seed);
+            let x = nalgebra3(&a, &b).unwrap();
+            let r = faer_reference(&a, &b);
+            let xn = r.iter().map(|z| abs1(*z)).fold(0.0, f64::max);
+            for (u, v) in [x.p, x.rh, x.v].iter().zip(r) {
+                assert!(abs1(*u - v) <= 1e-9 * xn, "{u} vs {v}");
+            }
+            assert!(x.residual < 1e-15, "residual {}", x.residual);
+        }
+    }
+
+    #[test]
+    fn an_ill_conditioned_system_falls_back_to_the_nalgebra_lu() {
+        // U·diag(1, 1e-6, 1e-12)·Vᴴ with random unitary U, V (κ ≈ 2.5e12):
+        // the cofactor inverse leaves a backward error of ~1e-10, which the
+        // check rejects; the LU's is ~1e-17.
+        let a = [
+            [
+                c(-0.21186707182734899, -0.35527544759209606),
+                c(-0.11644582780337079, -0.46495333800506033),
+                c(0.06894696364479991, 0.11211282340337012),
+            ],
+            [
+                c(-0.4489230434036846, -0.07680699844059943),
+                c(-0.47246629450202365, -0.23513020626758244),
+                c(0.1431596887797929, 0.022488979894065002),
+            ],
+            [
+                c(-0.11975344727763934, -0.12767411922846045),
+                c(-0.09024102213588842, -0.18165374276287982),
+                c(0.03865325953235127, 0.040100477453095904),
+            ],
+        ];
+        let b = [c(1.0, 0.0), c(0.0, 1.0), c(1.0, -1.0)];
+        let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
+        let v = nalgebra::Vector3::new(b[0], b[1], b[2]);
+        let xi = m.try_inverse().unwrap() * v;
+        match checked(&a, &b, [xi[0], xi[1], xi[2]]) {
+            Err(LinearError::Singular { residual }) => assert!(residual > 1e-11, "{residual}"),
+            other => panic!("the cofactor inverse should fail the check here: {other:?}"),
+        }
+        let x = nalgebra3(&a, &b).unwrap();
+        assert!(x.residual < 1e-15, "residual {}", x.residual);
+        // Two solves with backward error ≤ ε differ by at most ~4κε‖x‖.
+        let kappa = condition3(&a);
+        assert!(kappa > 1e12 && kappa < 1e13, "κ {kappa}");
+        let r = faer_reference(&a, &b);
+        let xn = r.iter().map(|z| abs1(*z)).fold(0.0, f64::max);
+        for (u, w) in [x.p, x.rh, x.v].iter().zip(r) {
+            assert!(abs1(*u - w) <= 4.0 * kappa * f64::EPSILON * xn, "{u} vs {w}");
+        }
+    }
+
+    #[test]
+    fn the_seal_system_takes_the_cofactor_path_at_physical_omega() {
+        // The default case's ẽh′ = −0.4, h′ = 2.87 over Ω = 0.1 … 100 and
+        // σ = 0 … 3: the inverse alone passes the check, so solve_nalgebra
+        // costs one cofactor inverse there.
+        for omega in [0.1, 1.0, 10.0, 100.0] {
+            for sigma in [0.0, 0.5, 3.0] {
+                for b in crate::Barotropy::ALL {
+                    let p =
+                        SystemParams::from_hat(omega, sigma, -0.4, 2.87, 1.4, b, crate::Options::default()).unwrap();
+                    let (a, rhs) = p.assemble();
+                    let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
+                    let x = m.try_inverse().unwrap() * nalgebra::Vector3::new(rhs[0], rhs[1], rhs[2]);
+                    let r = checked(&a, &rhs, [x[0], x[1], x[2]]).unwrap();
+                    assert!(r.residual < 1e-15, "Ω {omega} σ {sigma}: {}", r.residual);
+                }
+            }
+        }
     }
 }

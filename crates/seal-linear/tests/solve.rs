@@ -109,6 +109,10 @@ proptest! {
         prop_assert!((f.p - pp).norm() <= 1e-12 * pp.norm().max(1e-300), "fixed {} vs {}", f.p, pp);
         prop_assert!((f.rh - beta * pp).norm() <= 1e-12 * pp.norm().max(1e-300));
         prop_assert!((f.v + sigma * pp / c3).norm() <= 1e-12 * pp.norm().max(1e-300));
+        let n = solve_nalgebra(&p).unwrap();
+        prop_assert!((n.p - pp).norm() <= 1e-12 * pp.norm().max(1e-300), "nalgebra {} vs {}", n.p, pp);
+        prop_assert!((n.rh - beta * pp).norm() <= 1e-12 * pp.norm().max(1e-300));
+        prop_assert!((n.v + sigma * pp / c3).norm() <= 1e-12 * pp.norm().max(1e-300));
     }
 }
 
