@@ -508,14 +508,16 @@ mod tests {
         x
     }
 
-    #[test]
-    fn the_fixed_elimination_matches_faer_on_general_matrices() {
-        // General dense matrices exercise every pivot order, which the seal
-        // system (with its fixed zeros) does not.
+    type Solver3 = fn(&[[c64; 3]; 3], &[c64; 3]) -> Result<Response, LinearError>;
+
+    /// Checks a 3×3 solver against faer on 2000 general dense matrices,
+    /// which exercise every pivot order (the seal system, with its fixed
+    /// zeros, does not).
+    fn matches_faer_on_general_matrices(solve: Solver3) {
         let mut seed = 0x5ea1_f1a7;
         for _ in 0..2000 {
             let (a, b) = random_system(&mut seed);
-            let x = eliminate3(&a, &b).unwrap();
+            let x = solve(&a, &b).unwrap();
             let r = faer_reference(&a, &b);
             let xn = r.iter().map(|z| abs1(*z)).fold(0.0, f64::max);
             // Forward error of two backward-stable solves: κ·u·‖x‖; these
@@ -525,6 +527,18 @@ mod tests {
             }
             assert!(x.residual < 1e-15, "residual {}", x.residual);
         }
+    }
+
+    #[test]
+    fn the_fixed_elimination_matches_faer_on_general_matrices() {
+        matches_faer_on_general_matrices(eliminate3);
+    }
+
+    #[test]
+    fn the_nalgebra_solve_matches_faer_on_general_matrices() {
+        // On these well-conditioned matrices the cofactor fast path leaves a
+        // backward error as small as the LU's (worst measured 2.9e-16).
+        matches_faer_on_general_matrices(nalgebra3);
     }
 
     #[test]
@@ -628,23 +642,6 @@ mod tests {
         let x = eliminate3(&a, &[c(0.0, 0.0); 3]).unwrap();
         assert_eq!([x.p, x.rh, x.v], [c(0.0, 0.0); 3]);
         assert_eq!(x.residual, 0.0);
-    }
-
-    #[test]
-    fn the_nalgebra_solve_matches_faer_on_general_matrices() {
-        // The cofactor fast path on well-conditioned matrices: backward
-        // error as small as the LU's (worst measured 2.9e-16).
-        let mut seed = 0x5ea1_f1a7;
-        for _ in 0..2000 {
-            let (a, b) = random_system(&mut seed);
-            let x = nalgebra3(&a, &b).unwrap();
-            let r = faer_reference(&a, &b);
-            let xn = r.iter().map(|z| abs1(*z)).fold(0.0, f64::max);
-            for (u, v) in [x.p, x.rh, x.v].iter().zip(r) {
-                assert!(abs1(*u - v) <= 1e-9 * xn, "{u} vs {v}");
-            }
-            assert!(x.residual < 1e-15, "residual {}", x.residual);
-        }
     }
 
     #[test]
