@@ -397,16 +397,24 @@ pub fn solve_nalgebra(params: &SystemParams) -> Result<Response, LinearError> {
     nalgebra3(&a, &b)
 }
 
-/// The two nalgebra paths of [`solve_nalgebra`] for any 3×3 system A x = b.
+/// The two nalgebra paths of [`solve_nalgebra`] for any 3×3 system A x = b:
+/// the cofactor inverse, then the LU if the check rejects that.
 fn nalgebra3(a: &[[c64; 3]; 3], b: &[c64; 3]) -> Result<Response, LinearError> {
+    nalgebra_inverse3(a, b).or_else(|_| {
+        let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
+        let x = m.lu().solve(&nalgebra::Vector3::new(b[0], b[1], b[2]));
+        let x = x.ok_or(LinearError::Singular { residual: f64::INFINITY })?;
+        checked(a, b, [x[0], x[1], x[2]])
+    })
+}
+
+/// The fast path of [`solve_nalgebra`]: x = A⁻¹ b with nalgebra's
+/// closed-form `Matrix3::try_inverse`, checked.
+#[inline(always)]
+fn nalgebra_inverse3(a: &[[c64; 3]; 3], b: &[c64; 3]) -> Result<Response, LinearError> {
     let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
-    let v = nalgebra::Vector3::new(b[0], b[1], b[2]);
-    if let Some(x) = m.try_inverse().map(|inv| inv * v)
-        && let Ok(r) = checked(a, b, [x[0], x[1], x[2]])
-    {
-        return Ok(r);
-    }
-    let x = m.lu().solve(&v).ok_or(LinearError::Singular { residual: f64::INFINITY })?;
+    let inv = m.try_inverse().ok_or(LinearError::Singular { residual: f64::INFINITY })?;
+    let x = inv * nalgebra::Vector3::new(b[0], b[1], b[2]);
     checked(a, b, [x[0], x[1], x[2]])
 }
 
@@ -667,10 +675,7 @@ mod tests {
             ],
         ];
         let b = [c(1.0, 0.0), c(0.0, 1.0), c(1.0, -1.0)];
-        let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
-        let v = nalgebra::Vector3::new(b[0], b[1], b[2]);
-        let xi = m.try_inverse().unwrap() * v;
-        match checked(&a, &b, [xi[0], xi[1], xi[2]]) {
+        match nalgebra_inverse3(&a, &b) {
             Err(LinearError::Singular { residual }) => assert!(residual > 1e-11, "{residual}"),
             other => panic!("the cofactor inverse should fail the check here: {other:?}"),
         }
@@ -697,9 +702,7 @@ mod tests {
                     let p =
                         SystemParams::from_hat(omega, sigma, -0.4, 2.87, 1.4, b, crate::Options::default()).unwrap();
                     let (a, rhs) = p.assemble();
-                    let m = nalgebra::Matrix3::from_fn(|i, j| a[i][j]);
-                    let x = m.try_inverse().unwrap() * nalgebra::Vector3::new(rhs[0], rhs[1], rhs[2]);
-                    let r = checked(&a, &rhs, [x[0], x[1], x[2]]).unwrap();
+                    let r = nalgebra_inverse3(&a, &rhs).unwrap();
                     assert!(r.residual < 1e-15, "Ω {omega} σ {sigma}: {}", r.residual);
                 }
             }

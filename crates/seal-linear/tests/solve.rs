@@ -102,17 +102,12 @@ proptest! {
         let half = if exit_temperature { 0.5 } else { 0.0 };
         let lhs = (h - half) + (i * gamma * omega + half) * beta - i * omega * sigma * sigma / c3;
         let pp = (f_a - i * gamma * omega * f_v) / lhs;
-        prop_assert!((x.p - pp).norm() <= 1e-12 * pp.norm().max(1e-300), "{} vs {}", x.p, pp);
-        prop_assert!((x.rh - beta * pp).norm() <= 1e-12 * pp.norm().max(1e-300));
-        prop_assert!((x.v + sigma * pp / c3).norm() <= 1e-12 * pp.norm().max(1e-300));
-        let f = solve_fixed(&p).unwrap();
-        prop_assert!((f.p - pp).norm() <= 1e-12 * pp.norm().max(1e-300), "fixed {} vs {}", f.p, pp);
-        prop_assert!((f.rh - beta * pp).norm() <= 1e-12 * pp.norm().max(1e-300));
-        prop_assert!((f.v + sigma * pp / c3).norm() <= 1e-12 * pp.norm().max(1e-300));
-        let n = solve_nalgebra(&p).unwrap();
-        prop_assert!((n.p - pp).norm() <= 1e-12 * pp.norm().max(1e-300), "nalgebra {} vs {}", n.p, pp);
-        prop_assert!((n.rh - beta * pp).norm() <= 1e-12 * pp.norm().max(1e-300));
-        prop_assert!((n.v + sigma * pp / c3).norm() <= 1e-12 * pp.norm().max(1e-300));
+        let tol = 1e-12 * pp.norm().max(1e-300);
+        for (name, r) in [("faer", x), ("fixed", solve_fixed(&p).unwrap()), ("nalgebra", solve_nalgebra(&p).unwrap())] {
+            prop_assert!((r.p - pp).norm() <= tol, "{name} {} vs {}", r.p, pp);
+            prop_assert!((r.rh - beta * pp).norm() <= tol, "{name} Rh {}", r.rh);
+            prop_assert!((r.v + sigma * pp / c3).norm() <= tol, "{name} V {}", r.v);
+        }
     }
 }
 
