@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Side-by-side: `seal-flutter map --n N` against the NumPy baseline
-# (../shared/baseline/numpy_map.py N), same grid, both writing CSV.
+# (benches/numpy_map.py N), same grid, both writing CSV.
 # Usage: benches/compare_numpy.sh [N]   (needs numpy: pip install numpy)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 n="${1:-1000}"
-baseline="${BASELINE:-../shared/baseline/numpy_map.py}"
+baseline="${BASELINE:-benches/numpy_map.py}"
 out="$(mktemp -d)"
 cargo build --release --quiet
 # Older OpenBLAS guards slow a current NumPy; unset them for this command only.
@@ -19,6 +19,6 @@ echo "grid ${n}x${n}: numpy ${np_s} s (max RSS ${np_kb} KB), seal-flutter ${rs_s
 python3 - "$np_s" "$rs_s" <<'PY'
 import sys
 np_s, rs_s = float(sys.argv[1]), max(float(sys.argv[2]), 0.01)
-print(f"speed-up: {np_s / rs_s:.0f}x (target >= 10x)")
+print(f"speed-up: {np_s / rs_s:.0f}x (target >= 50x)")
 PY
 rm -rf "$out"

@@ -1,8 +1,8 @@
 //! Cross-crate checks: the layers agree with each other on the shipped cases.
 
 use approx::assert_relative_eq;
-use seal_compare::paper_seal as ps;
 use seal_flutter::case::{Case, CaseSeal};
+use seal_paper::paper_seal as ps;
 
 #[test]
 fn seal_compare_paper_seal_is_the_default_case() {
@@ -17,14 +17,17 @@ fn seal_compare_paper_seal_is_the_default_case() {
     assert_eq!((seal.geometry.gap_inlet, seal.geometry.gap_exit), (ps::GAP, ps::GAP));
     assert_eq!(seal.gas.gamma(), ps::GAMMA);
     assert_eq!(seal.gas.r_gas(), ps::R_GAS);
-    let m = case.modes[0];
-    assert_eq!((m.frequency, m.torsion_centre, m.amplitude), (ps::FREQUENCY, ps::TORSION_CENTRE, ps::AMPLITUDE));
+    let m = case.modes[0].clone();
+    assert_eq!(
+        (m.frequency(), m.torsion_centre(), m.amplitude()),
+        (ps::FREQUENCY, Some(ps::TORSION_CENTRE), ps::AMPLITUDE)
+    );
     assert_eq!(case.modes.len(), 21);
 }
 
 #[test]
 fn default_case_matches_the_paper_fig10_groups() {
-    // MODEL.md §6: h′ = 2.87, r/L = 0.5 gives ẽh′ = 0.040; Ω ≈ 22 (the paper: "Ω = 22", Ω̃ = 7.6).
+    // docs/theory.md §6: h′ = 2.87, r/L = 0.5 gives ẽh′ = 0.040; Ω ≈ 22 (the paper: "Ω = 22", Ω̃ = 7.6).
     let case = Case::load(None).unwrap();
     let CaseSeal::Two(seal) = &case.seal else { panic!("two fins") };
     let g = seal.groups(&case.modes[1]);

@@ -1,6 +1,6 @@
 //! `cargo xtask tables [--check]`: regenerates (or checks) the reference
 //! tables `tables/*.csv` and figures `figures/*.svg` from
-//! `seal_flutter::reference::generate`.
+//! `seal_paper::reference::generate`.
 
 use anyhow::{Context, Result, bail};
 use std::path::{Path, PathBuf};
@@ -44,7 +44,7 @@ fn ensure_file_contents(path: &Path, contents: &str, check: Check) -> Result<boo
 
 fn regen(check: Check) -> Result<()> {
     let root = workspace_root();
-    let files = seal_flutter::reference::generate().map_err(|e| anyhow::anyhow!("{e}"))?;
+    let files = seal_paper::reference::generate()?;
     let mut stale = 0;
     for f in &files {
         if !ensure_file_contents(&root.join(&f.path), &f.contents, check)? {

@@ -1,5 +1,5 @@
 //! The asymptotes of the auxiliary functions and stability limits
-//! (MODEL.md §4–§6, the paper's discussion of Figs. 2, 4, 5 and 8).
+//! (docs/theory.md §4–§6, the paper's discussion of Figs. 2, 4, 5 and 8).
 //! Arguments are assumed valid (h′ ≥ 1, γ > 1, Ω > 0).
 
 /// Ω̂ ≈ 1 + Ω⁻² (γ−1)/γ² for Ω ≫ 1 (the paper, after Eq. 31).

@@ -1,5 +1,5 @@
 //! The closed forms of the out-of-phase and in-phase cavity pressure, each
-//! written literally from its equation (MODEL.md §4).
+//! written literally from its equation (docs/theory.md §4).
 //!
 //! All take the hat normalisation p̂ = p̃/ε (Eq. 25) and σ = 1/St (σ = 0 for
 //! ND = 0). Inputs are assumed validated ([`crate::Params`]); every function
@@ -10,7 +10,7 @@
 //! pair (a, d); the division is done in a scaled form so that huge Ω̃ or σ
 //! give 0, not ∞/∞.
 
-use crate::aux::Auxiliaries;
+use crate::auxiliary::Auxiliaries;
 
 /// Im[(1 − iΩ̃e)/(a + iΩ̃d)] = −Ω̃ (d + e a)/(a² + Ω̃² d²), evaluated without
 /// spurious overflow.
@@ -39,7 +39,7 @@ pub(crate) fn in_phase(omega_tilde: f64, a: f64, d: f64, e: f64) -> f64 {
 }
 
 /// Out-of-phase pressure of the higher-order model, exact solution of the
-/// 3×3 system (MODEL.md §4):
+/// 3×3 system (docs/theory.md §4):
 ///
 /// p̂_c = −Ω̃ [(Ω̂ − σ²) + ẽh′(1+α)] / [(1+α)² + Ω̃² (Ω̂ − σ²)²].
 ///
@@ -50,7 +50,7 @@ pub fn p_hat_c_exact(omega: f64, sigma: f64, eh: f64, h_prime: f64, gamma: f64) 
     out_of_phase(x.omega_tilde, 1.0 + x.alpha, x.omega_hat - sigma * sigma, eh)
 }
 
-/// In-phase pressure of the higher-order model, exact (MODEL.md §4):
+/// In-phase pressure of the higher-order model, exact (docs/theory.md §4):
 ///
 /// p̂_s = [(1+α) − Ω̃² ẽh′ (Ω̂ − σ²)] / [(1+α)² + Ω̃² (Ω̂ − σ²)²].
 #[inline]

@@ -1,6 +1,6 @@
 //! The allocation-free kernel behind the batch API and the stability map.
 //!
-//! Every model's out-of-phase pressure has the form (MODEL.md §4)
+//! Every model's out-of-phase pressure has the form (docs/theory.md §4)
 //!
 //! p̂_c = −Ω̃ (d + ẽh′ a) / (a² + Ω̃² d²),   d = d0 − d1 σ²,
 //!
@@ -18,7 +18,7 @@
 //! pair (C_d, C_a) once per St column and then spends one multiply-add per
 //! point.
 
-use crate::aux::Auxiliaries;
+use crate::auxiliary::Auxiliaries;
 use crate::forms::w_tilde;
 use crate::params::Model;
 
@@ -68,7 +68,7 @@ impl ModelCoefficients {
     }
 
     /// The stability function d0 + ẽh′ a − d1 σ², whose sign is the sign of
-    /// −p̂_c (MODEL.md §5): zero on the stability limit.
+    /// −p̂_c (docs/theory.md §5): zero on the stability limit.
     #[inline]
     pub fn criterion(&self, sigma: f64, eh: f64) -> f64 {
         self.d0 + eh * self.a - self.d1 * sigma * sigma

@@ -3,7 +3,7 @@
 //! The closed-form layer of seal-flutter: the cavity's unsteady pressure and
 //! the work per cycle of a two-fin straight labyrinth seal in closed form,
 //! for four models, and every stability limit. All inputs are the
-//! non-dimensional groups of MODEL.md §2: Ω (discharge time × ω, Eq. 14),
+//! non-dimensional groups of docs/theory.md §2: Ω (discharge time × ω, Eq. 14),
 //! σ = 1/St (Eq. 20; σ = 0 for ND = 0), ẽh′ (torsion centre) and h′ (Eq. 17),
 //! plus γ.
 //!
@@ -21,6 +21,7 @@
 //! | [`st_critical_fixed_k`] | the same with Ω = k·St, every root | Eq. 37 |
 //! | [`asymptotes`] | the limits quoted in the paper's text | §4–§6 |
 //! | [`kernel`] | batch and map kernels (one multiply-add per point) | — |
+//! | [`swirl`] | the Doppler shift ω_f/ω = 1 − σM_s, every closed form at signed (Ω_f, σ_f), the critical swirl | docs/theory.md §9 |
 //!
 //! The paper's Eq. 29 is exact only for ND = 0 or Ω → ∞: the exact
 //! form has (Ω̂ − σ²) where the print has Ω̂(1 − σ²). At Ω = 0.1, St = 1,
@@ -29,7 +30,7 @@
 //! of the 3×3 system in `seal-linear` to 1e-12 relative.
 //!
 //! Validity: linear perturbations (ε ≪ 1, Eq. 25), uniform cavity pressure,
-//! no swirl, the assumptions of MODEL.md §1. [`Params::new`] validates
+//! no swirl (see [`swirl`] for the Doppler-shifted forms), the assumptions of docs/theory.md §1. [`Params::new`] validates
 //! Ω > 0, St > 0 or ∞, h′ ≥ 1, γ > 1 and a finite ẽh′; no validated input
 //! gives NaN.
 //!
@@ -43,14 +44,16 @@
 //! ```
 
 pub mod asymptotes;
-mod aux;
+mod auxiliary;
 mod error;
 mod forms;
+pub mod grid;
 pub mod kernel;
 mod params;
 mod stability;
+pub mod swirl;
 
-pub use aux::{Auxiliaries, alpha, omega_hat};
+pub use auxiliary::{Auxiliaries, alpha, omega_hat};
 pub use error::AnalyticError;
 pub use forms::{
     p_hat_c_cv, p_hat_c_eq29, p_hat_c_eq35, p_hat_c_exact, p_hat_c_isothermal, p_hat_s_cv, p_hat_s_exact,

@@ -12,7 +12,7 @@ use std::str::FromStr;
 #[serde(rename_all = "lowercase")]
 pub enum Model {
     /// The higher-order model: the cavity's integral energy equation (Eq. 13),
-    /// solved exactly (MODEL.md §4).
+    /// solved exactly (docs/theory.md §4).
     #[serde(rename = "ho")]
     HigherOrder,
     /// The higher-order model as printed in the paper, Eq. 29–31. Exact only
@@ -72,12 +72,12 @@ impl FromStr for Model {
 }
 
 /// Validated non-dimensional parameters of one operating point of the
-/// two-fin model (MODEL.md §2).
+/// two-fin model (docs/theory.md §2).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Params {
     /// Ω, the cavity discharge time times ω (Eq. 14); > 0.
     pub omega: f64,
-    /// σ = 1/St (Eq. 20); 0 means ND = 0 (St = ∞).
+    /// σ = 1/St (Eq. 20), signed like ND; 0 means ND = 0 (St = ∞).
     pub sigma: f64,
     /// ẽh′ = γ h′ F_v/F_a, the non-dimensional torsion centre; finite.
     pub eh: f64,
@@ -115,19 +115,21 @@ impl Params {
     }
 }
 
-/// σ = 1/St with St = +∞ meaning ND = 0 (σ = 0).
+/// σ = 1/St with St = ±∞ meaning ND = 0 (σ = 0). St is signed like the
+/// nodal diameter (docs/theory.md §9): a negative St is a wave travelling
+/// toward −z; without swirl only |St| matters.
 ///
 /// # Errors
-/// [`AnalyticError::Param`] naming `st` when St is NaN, ≤ 0, −∞, or so small
-/// that σ² overflows (St < 1e-150).
+/// [`AnalyticError::Param`] naming `st` when St is NaN, 0, or so small that
+/// σ² overflows (|St| < 1e-150).
 pub fn sigma_of_st(st: f64) -> Result<f64, AnalyticError> {
-    if st == f64::INFINITY {
+    if st.is_infinite() {
         return Ok(0.0);
     }
-    if st.is_finite() && st >= 1e-150 {
+    if st.is_finite() && st.abs() >= 1e-150 {
         Ok(1.0 / st)
     } else {
-        Err(ParamError { name: "st", value: st, range: "> 0 (at least 1e-150) or inf for ND = 0" }.into())
+        Err(ParamError { name: "st", value: st, range: "nonzero with |St| >= 1e-150, or inf for ND = 0" }.into())
     }
 }
 

@@ -1,4 +1,4 @@
-//! Stability limits of every model (MODEL.md §5).
+//! Stability limits of every model (docs/theory.md §5).
 //!
 //! W̃ = 0 ⇔ d0 + ẽh′ a − d1 σ² = 0 with the model's (a, d0, d1) (see
 //! [`crate::kernel`]): for the higher-order model (Ω̂ − σ²) + ẽh′(1+α) = 0.

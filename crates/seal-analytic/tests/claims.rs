@@ -1,4 +1,4 @@
-//! Every claim of MODEL.md §4–§6 that the closed forms must reproduce.
+//! Every claim of docs/theory.md §4–§6 that the closed forms must reproduce.
 
 use approx::assert_relative_eq;
 use seal_analytic::asymptotes::*;
@@ -195,7 +195,14 @@ fn bad_parameters_are_named() {
     };
     assert_eq!(name(Params::new(0.0, 1.0, 0.1, 2.5, G).unwrap_err()), "omega");
     assert_eq!(name(Params::new(f64::NAN, 1.0, 0.1, 2.5, G).unwrap_err()), "omega");
-    assert_eq!(name(Params::new(1.0, -1.0, 0.1, 2.5, G).unwrap_err()), "st");
+    assert_eq!(name(Params::new(1.0, 0.0, 0.1, 2.5, G).unwrap_err()), "st");
+    // A negative St is a backward wave (docs/theory.md §9): without swirl
+    // it gives exactly the forward wave's response.
+    let (fwd, bwd) = (Params::new(1.0, 1.3, 0.1, 2.5, G).unwrap(), Params::new(1.0, -1.3, 0.1, 2.5, G).unwrap());
+    assert_eq!(
+        evaluate(Model::HigherOrder, &fwd).unwrap().p_hat_c,
+        evaluate(Model::HigherOrder, &bwd).unwrap().p_hat_c
+    );
     assert_eq!(name(Params::new(1.0, f64::NAN, 0.1, 2.5, G).unwrap_err()), "st");
     assert_eq!(name(Params::new(1.0, 1.0, f64::INFINITY, 2.5, G).unwrap_err()), "eh");
     assert_eq!(name(Params::new(1.0, 1.0, 0.1, 0.5, G).unwrap_err()), "h_prime");

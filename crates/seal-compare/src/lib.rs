@@ -12,17 +12,16 @@
 //!   the solve, per Ω decade and St band, and where its stability verdict
 //!   differs;
 //! - [`eq35_report`]: Eq. 35 as printed against the St → ∞ limit of the solve;
-//! - [`claims_report`]: every check of MODEL.md §6 with the paper's value,
+//! - [`claims_report`]: every check of docs/theory.md §6 with the paper's value,
 //!   the computed value and a verdict;
 //! - [`multi_fin_equivalence_report`], [`fin_count_report`]: the N-fin
 //!   solver at N = 2 against the two-fin model, and the paper seal with N fins;
 //! - [`transient_report`]: the nonlinear time-domain W against the linear W
-//!   of the HO, CV and isothermal models (MODEL.md §7).
+//!   of the HO, CV and isothermal models (docs/theory.md §7).
 //!
 //! Everything here is deterministic: the same code gives the same bytes.
 
 use seal_analytic as an;
-use seal_analytic::Model;
 use seal_linear::{Barotropy, FaerWorkspace, Options, SystemParams};
 use std::fmt::Write as _;
 
@@ -324,180 +323,7 @@ pub fn eq35_report(grid: &Grid) -> String {
     o
 }
 
-/// One claim of MODEL.md §6.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Claim {
-    /// What is claimed.
-    pub what: &'static str,
-    /// The paper's (or MODEL.md's) value, as quoted.
-    pub quoted: f64,
-    /// The computed value.
-    pub computed: f64,
-    /// The allowed relative difference, from the quoted precision.
-    pub rtol: f64,
-}
-
-impl Claim {
-    /// Whether the computed value matches the quoted one.
-    pub fn holds(&self) -> bool {
-        (self.computed - self.quoted).abs() <= self.rtol * self.quoted.abs()
-    }
-}
-
-/// Every numerical claim of MODEL.md §6 (and the quoted examples of §1, §4, §5).
-pub fn claims() -> Vec<Claim> {
-    let g = 1.4;
-    let air = seal_flow::Orifice::new(g).expect("valid");
-    let h2 = seal_flow::two_fin(&air, 2.0, 1.0).expect("valid").h_prime;
-    let hmin = seal_flow::two_fin(&air, 3.0, 1.0).expect("valid").h_prime;
-    let st = |m, o, e, h| an::st_critical_fixed_omega(m, o, e, h, g).expect("valid").first().copied().unwrap_or(0.0);
-    let ho9 = an::st_critical_fixed_omega(Model::HigherOrder, 10.0, -0.9, 2.5, g).expect("valid");
-    vec![
-        Claim { what: "h'(pi_T = 2), A2/A1 = 1 (MODEL.md 1; paper 2.87)", quoted: 2.87191, computed: h2, rtol: 5e-6 },
-        Claim { what: "h'_min, choked exit (MODEL.md 1; paper ~2.6)", quoted: 2.55295, computed: hmin, rtol: 5e-6 },
-        Claim {
-            what: "Omega^(100) - 1 vs (g-1)/(g^2 Omega^2)",
-            quoted: 0.4 / (1.96 * 1e4),
-            computed: an::omega_hat(100.0, g) - 1.0,
-            rtol: 1e-4,
-        },
-        Claim {
-            what: "alpha(Omega -> inf), choked: (g-1)/(g h'_min) ~ 0.11",
-            quoted: 0.11,
-            computed: an::alpha(1e9, hmin, g),
-            rtol: 0.02,
-        },
-        Claim {
-            what: "eh'_eff/eh' as Omega -> 0: 1/gamma",
-            quoted: 1.0 / g,
-            computed: an::Auxiliaries::new(1e-9, 2.5, g).eh_eff_ratio,
-            rtol: 1e-9,
-        },
-        Claim {
-            what: "eh'_eff/eh' as Omega -> inf, choked: ~1.1",
-            quoted: 1.1,
-            computed: an::Auxiliaries::new(1e9, hmin, g).eh_eff_ratio,
-            rtol: 0.015,
-        },
-        Claim {
-            what: "ND 0 critical eh', Omega -> 0: -gamma",
-            quoted: -1.4,
-            computed: an::eh_critical_zero_nd(Model::HigherOrder, 1e-9, 2.5, g).expect("valid"),
-            rtol: 1e-9,
-        },
-        Claim {
-            what: "ND 0 critical eh', Omega -> inf, h' = 2.5: -0.897",
-            quoted: -0.897,
-            computed: an::eh_critical_zero_nd(Model::HigherOrder, 1e9, 2.5, g).expect("valid"),
-            rtol: 5e-4,
-        },
-        Claim {
-            what: "ND 0 critical eh', Omega -> inf, h' = 2.553: -0.899",
-            quoted: -0.899,
-            computed: an::eh_critical_zero_nd(Model::HigherOrder, 1e9, 2.553, g).expect("valid"),
-            rtol: 5e-4,
-        },
-        Claim {
-            what: "Fig. 9: St_c at eh' = -0.75, HO: 2.449",
-            quoted: 2.449,
-            computed: st(Model::HigherOrder, 10.0, -0.75, 2.5),
-            rtol: 2e-4,
-        },
-        Claim {
-            what: "Fig. 9: St_c at eh' = -0.75, CV: 2.000",
-            quoted: 2.0,
-            computed: st(Model::Isentropic, 10.0, -0.75, 2.5),
-            rtol: 1e-12,
-        },
-        Claim {
-            what: "Fig. 9: eh' = -0.9, HO critical St count: 0 (stable at all St)",
-            quoted: 0.0,
-            computed: ho9.len() as f64,
-            rtol: 0.0,
-        },
-        Claim {
-            what: "Fig. 9: St_c at eh' = -0.9, CV: 3.16",
-            quoted: 3.16,
-            computed: st(Model::Isentropic, 10.0, -0.9, 2.5),
-            rtol: 2e-3,
-        },
-        Claim {
-            what: "Fig. 10: eh' at r/L = 0.5 (L/s 1.58, H/s 0.02): 0.040",
-            quoted: 0.040,
-            computed: g * h2 * 0.5 * 0.02,
-            rtol: 0.013,
-        },
-        Claim {
-            what: "4: exact p^_c at Omega 0.1, St 1, eh' -0.2, h' 2.5",
-            quoted: -0.00764,
-            computed: an::p_hat_c_exact(0.1, 1.0, -0.2, 2.5, g),
-            rtol: 1e-3,
-        },
-        Claim {
-            what: "4: Eq. 29 printed p^_c at the same point",
-            quoted: 0.00798,
-            computed: an::p_hat_c_eq29(0.1, 1.0, -0.2, 2.5, g),
-            rtol: 1e-3,
-        },
-        Claim {
-            what: "5: implicit St_c roots, eh' -1.2, h' 2.5, k 0.01",
-            quoted: 2.0,
-            computed: an::st_critical_fixed_k(Model::HigherOrder, 0.01, -1.2, 2.5, g).expect("valid").len() as f64,
-            rtol: 0.0,
-        },
-    ]
-}
-
-/// The §6 claims as a text table.
-pub fn claims_report() -> String {
-    let mut o = String::new();
-    let _ = writeln!(
-        o,
-        "{:<66} {:>13} {:>13}  verdict",
-        "claim (MODEL.md section 6 and quoted examples)", "quoted", "computed"
-    );
-    for c in claims() {
-        let _ = writeln!(
-            o,
-            "{:<66} {:>+13.5e} {:>+13.5e}  {}",
-            c.what,
-            c.quoted,
-            c.computed,
-            if c.holds() { "holds" } else { "FAILS" }
-        );
-    }
-    o
-}
-
-/// The paper's validation seal (Fig. 10), as in `examples/paper-fig10.toml`:
-/// π_T = 2 (P0 = 2e5 Pa, p_e = 1e5 Pa, T0 = 300 K), R = 0.12 m,
-/// L = 7.9 mm, s = 5 mm, H = 0.1 mm, f = 2450 Hz (Ω ≈ 22), r = L/2.
-pub mod paper_seal {
-    /// Supply total pressure, Pa.
-    pub const P0: f64 = 2.0e5;
-    /// Supply total temperature, K.
-    pub const T0: f64 = 300.0;
-    /// Exit static pressure, Pa.
-    pub const PE: f64 = 1.0e5;
-    /// Seal radius, m.
-    pub const RADIUS: f64 = 0.12;
-    /// Fin pitch, m.
-    pub const PITCH: f64 = 7.9e-3;
-    /// Cavity height, m.
-    pub const HEIGHT: f64 = 5.0e-3;
-    /// Effective gap, m.
-    pub const GAP: f64 = 1.0e-4;
-    /// Frequency, Hz.
-    pub const FREQUENCY: f64 = 2450.0;
-    /// Torsion centre, m (+ toward the low-pressure side).
-    pub const TORSION_CENTRE: f64 = 3.95e-3;
-    /// Rotation amplitude, rad.
-    pub const AMPLITUDE: f64 = 1.0e-3;
-    /// γ.
-    pub const GAMMA: f64 = 1.4;
-    /// R_g, J/(kg·K).
-    pub const R_GAS: f64 = 287.05;
-}
+pub use seal_paper::{Claim, claims, claims_report, paper_seal};
 
 /// Every option combination of the linear layer.
 pub const ALL_OPTIONS: [Options; 4] = [
@@ -549,10 +375,10 @@ pub fn multi_fin_equivalence() -> Vec<(Barotropy, Options, f64)> {
                             // cancel to far below |P|, and the solves agree in P.
                             let scale = std::f64::consts::PI
                                 * two.geometry.surface()
-                                * mode.torsion_centre.abs()
+                                * mode.torsion_centre().unwrap_or_default().abs()
                                 * two.steady.p_c
-                                * mode.amplitude
-                                * mode.amplitude
+                                * mode.amplitude()
+                                * mode.amplitude()
                                 * a.response.p.norm();
                             let dw = (m.work_per_cycle - a.work_per_cycle).abs() / scale;
                             worst = worst.max(d).max(dw);
@@ -616,7 +442,7 @@ pub fn fin_count_report() -> String {
     for n in 2..=10usize {
         let geo = MultiGeometry::new(ps::RADIUS, ps::PITCH, vec![ps::HEIGHT; n - 1], vec![ps::GAP; n]).expect("valid");
         let seal = MultiSeal::new(gas, op, geo).expect("valid");
-        let w = |nd: u32, ws: &mut MultiWorkspace| {
+        let w = |nd: i32, ws: &mut MultiWorkspace| {
             let mode = Mode::new(ps::FREQUENCY, nd, ps::TORSION_CENTRE, ps::AMPLITUDE, None).expect("valid");
             seal.evaluate_in(ws, &mode, Barotropy::HigherOrder, Options::default()).expect("regular").work_per_cycle
         };
@@ -643,7 +469,7 @@ pub fn fin_count_report() -> String {
 
 /// The cases of [`transient_report`]: (ND, frequency Hz, r/L, options) on the
 /// paper seal; Ω ≈ 0.2, 1, 2.2 and 22.
-pub const TRANSIENT_CASES: [(u32, f64, f64, Options); 9] = [
+pub const TRANSIENT_CASES: [(i32, f64, f64, Options); 9] = [
     (0, 22.0, -4.0, ALL_OPTIONS[0]),
     (0, 110.0, 2.0, ALL_OPTIONS[0]),
     (0, 245.0, -1.0, ALL_OPTIONS[0]),

@@ -20,7 +20,7 @@ fn eq29_deviation_by_omega_decade_and_st_band() {
 #[test]
 fn eq35_against_the_zero_nd_limit() {
     let text = eq35_report(&Grid::default());
-    // Eq. 35 never changes the sign (MODEL.md section 4).
+    // Eq. 35 never changes the sign (docs/theory.md section 4).
     for line in text.lines().skip(2) {
         assert!(line.trim_end().ends_with(" 0"), "{line}");
     }

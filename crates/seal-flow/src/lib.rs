@@ -9,7 +9,8 @@
 //! | [`Orifice::f`] | f(π, γ) = π^(−(γ+1)/(2γ)) √(2γ/(γ−1) (π^((γ−1)/γ) − 1)), capped at f_e | Eq. 3, Eq. 5 |
 //! | [`Orifice::g`] | g(π) = d ln f / d ln π, zero when choked | linearisation of Eq. 4 |
 //! | [`two_fin`] | π_s f(π_s) = (A2/A1) f(π_T/π_s); h′ = 1 + g(π_s) + g(π_c) | Eq. 4, Eq. 17 (App. A of ref. 1) |
-//! | [`steady_seal`] | p_c, ρ_c, a_c, leakage from P0, T0, p_e and the gaps | MODEL.md §1 |
+//! | [`steady_seal`] | p_c, ρ_c, a_c, leakage from P0, T0, p_e and the gaps | docs/theory.md §1 |
+//! | [`swirl::estimate_swirl`] | the steady cavity swirl from pre-swirl and rotor speed (Childs–Scharrer balance, Blasius shear) | docs/theory.md §9 |
 //! | [`roots::brent`] | the bracketed root finder used by every layer | — |
 //!
 //! Validity: ideal gas, adiabatic seal (the cavity's total temperature is
@@ -35,6 +36,7 @@ mod orifice;
 pub mod param;
 pub mod roots;
 mod steady;
+pub mod swirl;
 
 pub use error::FlowError;
 pub use multi::{MultiFinState, multi_fin};

@@ -1,4 +1,4 @@
-//! The N-fin steady state (MODEL.md §8): the same mass flow through every
+//! The N-fin steady state (docs/theory.md §8): the same mass flow through every
 //! fin, each cavity's total pressure equal to its static pressure, T0
 //! throughout; any fin may choke.
 
@@ -92,7 +92,7 @@ fn march(orifice: &Orifice, gaps: &[f64], m: f64, pe: f64, p: &mut [f64]) -> Res
 ///
 /// # Examples
 /// ```
-/// // MODEL.md §8: P0 = 3e5 Pa, p_e = 1e5 Pa, four equal gaps.
+/// // docs/theory.md §8: P0 = 3e5 Pa, p_e = 1e5 Pa, four equal gaps.
 /// let o = seal_flow::Orifice::new(1.4).unwrap();
 /// let s = seal_flow::multi_fin(&o, 3.0, &[1.0, 1.0, 1.0, 1.0]).unwrap();
 /// assert!((s.cavity_pressures[0] * 3e5 - 268910.1).abs() < 0.1);

@@ -1,5 +1,5 @@
 //! The quasi-steady orifice function of a fin (Eq. 3, Eq. 5) and its
-//! log-slope, MODEL.md §1.
+//! log-slope, docs/theory.md §1.
 
 use crate::error::FlowError;
 use crate::param::{ParamError, check};

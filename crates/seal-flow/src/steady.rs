@@ -1,4 +1,4 @@
-//! The two-fin steady state (MODEL.md §1): cavity pressure, choking and h′.
+//! The two-fin steady state (docs/theory.md §1): cavity pressure, choking and h′.
 
 use crate::error::FlowError;
 use crate::orifice::Orifice;
@@ -89,7 +89,7 @@ impl TwoFinState {
 }
 
 /// Solves the two-fin steady state for total pressure ratio `pi_t` = P0/p_e
-/// and effective area ratio `area_ratio` = A2/A1 (MODEL.md §1):
+/// and effective area ratio `area_ratio` = A2/A1 (docs/theory.md §1):
 /// π_s f(π_s) = (A2/A1) f(π_T/π_s), π_s ∈ (1, π_T), by Brent's method to
 /// [`STEADY_RTOL`].
 ///
@@ -169,7 +169,7 @@ impl OperatingPoint {
     }
 }
 
-/// The dimensional two-fin steady state (MODEL.md §1).
+/// The dimensional two-fin steady state (docs/theory.md §1).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SteadySeal {
     /// The non-dimensional state (π_s, π_c, h′, choking).

@@ -1,10 +1,10 @@
-//! Reference values of MODEL.md §1 and properties of the steady flow.
+//! Reference values of docs/theory.md §1 and properties of the steady flow.
 
 use approx::assert_relative_eq;
 use proptest::prelude::*;
 use seal_flow::{FlowError, Gas, OperatingPoint, Orifice, steady_seal, two_fin};
 
-/// Tolerance for values quoted in MODEL.md to 6 significant figures.
+/// Tolerance for values quoted in docs/theory.md to 6 significant figures.
 const QUOTED_6SF: f64 = 5e-6;
 
 fn air() -> Orifice {
@@ -208,7 +208,7 @@ fn extreme_but_valid_inputs_give_finite_results_or_errors() {
 
 #[test]
 fn four_equal_fins_reference_pressures() {
-    // MODEL.md §8: P0 = 3e5 Pa, p_e = 1e5 Pa, γ = 1.4, four equal gaps.
+    // docs/theory.md §8: P0 = 3e5 Pa, p_e = 1e5 Pa, γ = 1.4, four equal gaps.
     let s = seal_flow::multi_fin(&air(), 3.0, &[2e-4; 4]).unwrap();
     let p: Vec<f64> = s.cavity_pressures.iter().map(|x| x * 3e5).collect();
     assert_relative_eq!(p[0], 268910.1, max_relative = 4e-7);
@@ -261,4 +261,47 @@ proptest! {
         let prod: f64 = s.fin_ratios.iter().product();
         prop_assert!((prod / pi_t - 1.0).abs() < 1e-12);
     }
+}
+
+#[test]
+fn the_swirl_estimate_reproduces_the_theory_manual_reference() {
+    // docs/theory.md §9: five fins, gaps 0.12 mm, P0 = 4e5 Pa, pe = 1e5 Pa,
+    // T0 = 300 K, R = 0.15 m, L = 7.9 mm, s = B = 5 mm, 1200 rad/s, ratio 0.3.
+    use seal_flow::swirl::{FinsOn, SwirlInputs, estimate_swirl};
+    let air = seal_flow::Orifice::new(1.4).unwrap();
+    let gaps = [1.2e-4; 5];
+    let st = seal_flow::multi_fin(&air, 4.0, &gaps).unwrap();
+    let (p0, rt) = (4e5, 287.05 * 300.0);
+    let m_dot = st.m_dot_scaled * p0 / f64::sqrt(rt);
+    assert!((m_dot - 0.0642538).abs() < 1e-7, "{m_dot}");
+    let p: Vec<f64> = st.cavity_pressures.iter().map(|x| x * p0).collect();
+    for (got, want) in p.iter().zip([366051.3, 328115.5, 284194.9, 229475.5]) {
+        assert!((got - want).abs() < 0.1, "{got} vs {want}");
+    }
+    let run = |fins_on| {
+        estimate_swirl(&SwirlInputs {
+            m_dot_per_length: m_dot,
+            radius: 0.15,
+            pitch: 7.9e-3,
+            gaps: &gaps,
+            heights: &[5e-3; 4],
+            cavity_pressures: &p,
+            temperature: 300.0,
+            r_gas: 287.05,
+            rotor_speed: 1200.0,
+            inlet_ratio: 0.3,
+            fins_on,
+            viscosity: None,
+        })
+        .unwrap()
+    };
+    for (got, want) in run(FinsOn::Stator).iter().zip([59.1769, 62.4385, 64.5010, 65.7925]) {
+        assert!((got - want).abs() < 1e-4, "stator: {got} vs {want}");
+    }
+    for (got, want) in run(FinsOn::Rotor).iter().zip([74.2303, 86.3957, 93.8594, 98.4435]) {
+        assert!((got - want).abs() < 1e-4, "rotor: {got} vs {want}");
+    }
+    let inter = run(FinsOn::Interlocking);
+    let (stator, rotor) = (run(FinsOn::Stator), run(FinsOn::Rotor));
+    assert!(inter.iter().zip(&stator).zip(&rotor).all(|((i, s), r)| s < i && i < r));
 }

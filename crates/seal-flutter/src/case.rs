@@ -30,7 +30,9 @@
 
 use crate::error::{UserError, param_message};
 use seal_flow::{FlowError, Gas, OperatingPoint};
-use seal_linear::{Barotropy, LinearError, Mode, MultiGeometry, MultiSeal, Options, Seal, SealGeometry};
+use seal_linear::{
+    Barotropy, GeneralShape, LinearError, Mode, MultiGeometry, MultiSeal, Options, Seal, SealGeometry, c64,
+};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -113,7 +115,7 @@ pub struct ModeSection {
     pub frequency: f64,
     /// Torsion-centre offset from the cavity midpoint, m (+ toward the LPS).
     pub torsion_centre: f64,
-    /// Nodal diameters, integers ≥ 0.
+    /// Nodal diameters, signed integers (ND > 0 travels toward +z).
     pub nodal_diameters: Vec<i64>,
     /// Rotation amplitude, rad.
     #[serde(default = "default_amplitude")]
@@ -130,10 +132,10 @@ pub struct ModelSection {
     /// Barotropy: "ho", "cv" or "isothermal".
     #[serde(default = "default_barotropy")]
     pub barotropy: Barotropy,
-    /// Exit-temperature coupling (MODEL.md §3).
+    /// Exit-temperature coupling (docs/theory.md §3).
     #[serde(default)]
     pub exit_temperature: bool,
-    /// Through-flow momentum exchange (MODEL.md §7).
+    /// Through-flow momentum exchange (docs/theory.md §7).
     #[serde(default)]
     pub throughflow_momentum: bool,
 }
@@ -148,6 +150,91 @@ impl Default for ModelSection {
     }
 }
 
+/// One value or a list (for `nd = 2` or `nd = [2, 3]`).
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(untagged)]
+pub enum OneOrMany {
+    /// One value.
+    One(i64),
+    /// A list.
+    Many(Vec<i64>),
+}
+
+impl OneOrMany {
+    fn to_vec(&self) -> Vec<i64> {
+        match self {
+            OneOrMany::One(v) => vec![*v],
+            OneOrMany::Many(v) => v.clone(),
+        }
+    }
+}
+
+/// One `[[modes]]` entry: NDs with their own frequency and shape (docs/theory.md §10).
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModesEntry {
+    /// Signed nodal diameters of this entry.
+    pub nd: OneOrMany,
+    /// Frequency, Hz.
+    pub frequency: f64,
+    /// Torsion centre, m (+ toward the low-pressure side); or give a shape.
+    #[serde(default)]
+    pub torsion_centre: Option<f64>,
+    /// Per fin [re, im] gap change, m per unit modal amplitude (+ opening).
+    #[serde(default)]
+    pub gap_change: Option<Vec<[f64; 2]>>,
+    /// Per cavity [re, im] area change, m²/m per unit modal amplitude (+ growing).
+    #[serde(default)]
+    pub area_change: Option<Vec<[f64; 2]>>,
+    /// Modal amplitude (rad for a torsion centre).
+    #[serde(default = "default_amplitude")]
+    pub amplitude: f64,
+    /// Generalised modal mass (kg m² for torsion), for the damping ratio.
+    #[serde(default)]
+    pub modal_mass: Option<f64>,
+}
+
+/// `[fe]`: modes imported from a finite-element post-processor's CSV.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct FeSection {
+    /// CSV with columns `nd,frequency_hz,kind,index,re,im`, relative to the case file.
+    pub modes_csv: String,
+    /// Modal amplitude of every mode.
+    #[serde(default = "default_amplitude")]
+    pub amplitude: f64,
+    /// Generalised modal mass of every mode, for the damping ratio.
+    #[serde(default)]
+    pub modal_mass: Option<f64>,
+}
+
+/// `[swirl]`: the cavities' mean swirl (docs/theory.md §9).
+#[derive(Debug, Clone, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct SwirlSection {
+    /// m/s, every cavity, relative to the vibrating part, + toward +z.
+    #[serde(default)]
+    pub cavity: Option<f64>,
+    /// m/s, one value per cavity, relative to the vibrating part.
+    #[serde(default)]
+    pub cavities: Option<Vec<f64>>,
+    /// rad/s, + toward +z: estimate the swirl from the machine.
+    #[serde(default)]
+    pub rotor_speed: Option<f64>,
+    /// Pre-swirl / (rotor_speed · radius).
+    #[serde(default)]
+    pub inlet_ratio: Option<f64>,
+    /// "rotor" | "stator" | "interlocking".
+    #[serde(default)]
+    pub fins_on: Option<String>,
+    /// "rotor" | "stator": the part whose mode is given (sets the frame).
+    #[serde(default)]
+    pub vibrating: Option<String>,
+    /// Pa s; Sutherland's law for air when absent.
+    #[serde(default)]
+    pub viscosity: Option<f64>,
+}
+
 /// A case file as written.
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -159,19 +246,29 @@ pub struct CaseFile {
     pub operating: OperatingSection,
     /// `[geometry]`.
     pub geometry: GeometrySection,
-    /// `[mode]`.
-    pub mode: ModeSection,
+    /// `[mode]`: one frequency and torsion centre for a list of NDs.
+    #[serde(default)]
+    pub mode: Option<ModeSection>,
+    /// `[[modes]]`: entries with their own frequency and shape.
+    #[serde(default)]
+    pub modes: Option<Vec<ModesEntry>>,
+    /// `[fe]`: modes from a CSV.
+    #[serde(default)]
+    pub fe: Option<FeSection>,
     /// `[model]`.
     #[serde(default)]
     pub model: ModelSection,
+    /// `[swirl]`.
+    #[serde(default)]
+    pub swirl: Option<SwirlSection>,
 }
 
 /// The seal of a case: the paper's two-fin seal, or N ≥ 3 fins.
 #[derive(Debug, Clone)]
 pub enum CaseSeal {
-    /// Two fins (MODEL.md §1–§5).
+    /// Two fins (docs/theory.md §1–§5).
     Two(Seal),
-    /// N ≥ 3 fins (MODEL.md §8).
+    /// N ≥ 3 fins (docs/theory.md §8).
     Multi(MultiSeal),
 }
 
@@ -182,12 +279,20 @@ pub struct Case {
     pub source: String,
     /// The seal.
     pub seal: CaseSeal,
-    /// One mode per nodal diameter, in the file's order.
+    /// One mode per (nodal diameter, frequency), in the file's order.
     pub modes: Vec<Mode>,
     /// Barotropy of the case's model.
     pub barotropy: Barotropy,
     /// Options of the case's model.
     pub options: Options,
+    /// The cavity swirl, m/s per cavity, relative to the vibrating part
+    /// (zeros without a `[swirl]` section).
+    pub swirl: Vec<f64>,
+    /// The estimated swirl in the stationary frame, m/s per cavity, when
+    /// the case estimates it from the machine.
+    pub swirl_stationary: Option<Vec<f64>>,
+    /// Inputs outside the model's assumptions (docs/theory.md §12).
+    pub warnings: Vec<String>,
 }
 
 /// The largest nodal diameter accepted.
@@ -259,25 +364,8 @@ impl CaseFile {
                 gaps.len() - 1
             )));
         }
-        let m = &self.mode;
-        if m.nodal_diameters.is_empty() {
-            return Err(UserError::new(format!(
-                "{source}: [mode] nodal_diameters is empty: give at least one integer >= 0"
-            )));
-        }
-        let mut modes = Vec::with_capacity(m.nodal_diameters.len());
-        for &nd in &m.nodal_diameters {
-            if !(0..=MAX_ND).contains(&nd) {
-                return Err(UserError::new(format!(
-                    "{source}: [mode] nodal_diameters contains {nd}: each must be an integer >= 0 (and at most {MAX_ND})"
-                )));
-            }
-            let nd = u32::try_from(nd).expect("checked range");
-            modes.push(
-                Mode::new(m.frequency, nd, m.torsion_centre, m.amplitude, m.modal_inertia)
-                    .map_err(|e| field("mode", e))?,
-            );
-        }
+        let base_dir = Path::new(source).parent().map(Path::to_path_buf).unwrap_or_default();
+        let modes = self.modes_of(source, &base_dir, gaps.len())?;
         let seal = if gaps.len() == 2 {
             let geometry =
                 SealGeometry::new(g.radius, g.pitch, heights[0], gaps[0], gaps[1]).map_err(|e| field("geometry", e))?;
@@ -290,7 +378,131 @@ impl CaseFile {
             exit_temperature: self.model.exit_temperature,
             throughflow_momentum: self.model.throughflow_momentum,
         };
-        Ok(Case { source: source.to_owned(), seal, modes, barotropy: self.model.barotropy, options })
+        let (swirl, swirl_stationary) = crate::swirl::of_case(self.swirl.as_ref(), &seal, source)?;
+        let seal = match seal {
+            CaseSeal::Two(s) => CaseSeal::Two(s.with_swirl(swirl[0]).map_err(|e| field("swirl", e))?),
+            CaseSeal::Multi(s) => CaseSeal::Multi(s.with_swirl(swirl.clone()).map_err(|e| field("swirl", e))?),
+        };
+        let mut case = Case {
+            source: source.to_owned(),
+            seal,
+            modes,
+            barotropy: self.model.barotropy,
+            options,
+            swirl,
+            swirl_stationary,
+            warnings: Vec::new(),
+        };
+        crate::validity::check_case(&mut case)?;
+        Ok(case)
+    }
+
+    /// The modes of `[mode]`, `[[modes]]` or `[fe]` (exactly one of them).
+    fn modes_of(&self, source: &str, base_dir: &Path, fins: usize) -> Result<Vec<Mode>, UserError> {
+        let err = |msg: String| UserError::new(format!("{source}: {msg}"));
+        let lin = |section: &str, e: LinearError| match e {
+            LinearError::Param(p) => err(param_message(&format!("{section} {}", p.name), &p)),
+            other => err(format!("{section}: {other}")),
+        };
+        let nd_of = |section: &str, nd: i64| -> Result<i32, UserError> {
+            if (-MAX_ND..=MAX_ND).contains(&nd) {
+                Ok(i32::try_from(nd).unwrap_or_default())
+            } else {
+                Err(err(format!("{section} nd = {nd} is out of range: must be an integer with |nd| <= {MAX_ND}")))
+            }
+        };
+        let mut modes = Vec::new();
+        match (&self.mode, &self.modes, &self.fe) {
+            (Some(m), None, None) => {
+                if m.nodal_diameters.is_empty() {
+                    return Err(err("[mode] nodal_diameters is empty: give at least one integer".into()));
+                }
+                for &nd in &m.nodal_diameters {
+                    let nd = nd_of("[mode] nodal_diameters", nd)?;
+                    modes.push(
+                        Mode::new(m.frequency, nd, m.torsion_centre, m.amplitude, m.modal_inertia)
+                            .map_err(|e| lin("[mode]", e))?,
+                    );
+                }
+            }
+            (None, Some(list), None) => {
+                if list.is_empty() {
+                    return Err(err("[[modes]] is empty: give at least one entry".into()));
+                }
+                for (i, e) in list.iter().enumerate() {
+                    let section = format!("[[modes]] entry {}", i + 1);
+                    let nds = e.nd.to_vec();
+                    if nds.is_empty() {
+                        return Err(err(format!("{section} nd is empty: give an integer or a list")));
+                    }
+                    let shape = match (e.torsion_centre, &e.gap_change, &e.area_change) {
+                        (Some(_), None, None) => None,
+                        (None, Some(g), Some(a)) => {
+                            let c = |v: &[[f64; 2]]| v.iter().map(|z| c64::new(z[0], z[1])).collect::<Vec<_>>();
+                            if g.len() != fins {
+                                return Err(err(format!(
+                                    "{section} gap_change has {} values: the seal has {fins} fins (one [re, im] per fin)",
+                                    g.len()
+                                )));
+                            }
+                            if a.len() + 1 != fins {
+                                return Err(err(format!(
+                                    "{section} area_change has {} values: the seal has {} cavities (one [re, im] per cavity)",
+                                    a.len(),
+                                    fins - 1
+                                )));
+                            }
+                            Some(GeneralShape::new(c(g), c(a)).map_err(|e| lin(&section, e))?)
+                        }
+                        (Some(_), _, _) => {
+                            return Err(err(format!(
+                                "{section}: give either torsion_centre or gap_change and area_change, not both"
+                            )));
+                        }
+                        _ => {
+                            return Err(err(format!(
+                                "{section}: give torsion_centre (m), or gap_change and area_change together"
+                            )));
+                        }
+                    };
+                    for nd in nds {
+                        let nd = nd_of(&section, nd)?;
+                        let mode = match (&shape, e.torsion_centre) {
+                            (Some(sh), _) => Mode::general(e.frequency, nd, sh.clone(), e.amplitude, e.modal_mass),
+                            (None, Some(r)) => Mode::new(e.frequency, nd, r, e.amplitude, e.modal_mass),
+                            (None, None) => unreachable_shape(),
+                        }
+                        .map_err(|x| lin(&section, x))?;
+                        modes.push(mode);
+                    }
+                }
+            }
+            (None, None, Some(fe)) => {
+                let path = base_dir.join(&fe.modes_csv);
+                let text = std::fs::read_to_string(&path)
+                    .map_err(|e| err(format!("[fe] modes_csv: cannot read '{}': {e}", path.display())))?;
+                let csv_name = path.display().to_string();
+                for (nd, f, shape) in crate::fe::parse_modes_csv(&text, &csv_name, fins)? {
+                    let nd = nd_of(&format!("{csv_name}: nd"), nd)?;
+                    modes.push(Mode::general(f, nd, shape, fe.amplitude, fe.modal_mass).map_err(|e| lin("[fe]", e))?);
+                }
+            }
+            (None, None, None) => {
+                return Err(err("missing modes: give [mode], [[modes]] or [fe] (see docs/theory.md §10)".into()));
+            }
+            _ => return Err(err("give only one of [mode], [[modes]] and [fe]".into())),
+        }
+        let mut seen = std::collections::HashSet::new();
+        for m in &modes {
+            if !seen.insert((m.nodal_diameter(), m.frequency().to_bits())) {
+                return Err(err(format!(
+                    "duplicate mode: ND {} at {} Hz appears twice",
+                    m.nodal_diameter(),
+                    seal_flow::param::show(m.frequency())
+                )));
+            }
+        }
+        Ok(modes)
     }
 }
 
@@ -309,5 +521,36 @@ impl Case {
                 CaseFile::parse(&text, &source)?.validate(&source)
             }
         }
+    }
+}
+
+/// The shape match above covers every case; this keeps the match total
+/// without a panic path: a torsion entry always has its centre.
+fn unreachable_shape() -> Result<Mode, LinearError> {
+    Err(seal_flow::ParamError { name: "torsion_centre", value: 0.0, range: "a finite torsion centre (m)" }.into())
+}
+
+impl Case {
+    /// Reads a case from standard input (TOML) under the name `-`.
+    ///
+    /// # Errors
+    /// As [`Case::load`].
+    pub fn from_stdin() -> Result<Self, UserError> {
+        use std::io::Read;
+        let mut text = String::new();
+        std::io::stdin()
+            .read_to_string(&mut text)
+            .map_err(|e| UserError::new(format!("cannot read the case from standard input: {e}")))?;
+        CaseFile::parse(&text, "-")?.validate("-")
+    }
+
+    /// Parses and validates a case given as text (TOML, or JSON when `name`
+    /// ends in `.json`); relative `[fe]` paths are taken from the current
+    /// directory.
+    ///
+    /// # Errors
+    /// As [`Case::load`].
+    pub fn from_text(text: &str, name: &str) -> Result<Self, UserError> {
+        CaseFile::parse(text, name)?.validate(name)
     }
 }

@@ -31,7 +31,7 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Steady flow of a two-fin seal: pi_s, pi_c, h', choking (MODEL.md section 1).
+    /// Steady flow of a two-fin seal: pi_s, pi_c, h', choking (docs/theory.md section 1).
     Flow(FlowArgs),
     /// One non-dimensional point: p^_s, p^_c, W~ and the verdict.
     Point(PointArgs),
@@ -41,7 +41,7 @@ pub enum Command {
     Run(RunArgs),
     /// A stability map streamed to CSV (non-dimensional, or over a case with --case).
     Map(MapArgs),
-    /// Nonlinear time-domain run of a two-fin case at one ND, against the linear W (MODEL.md section 7).
+    /// Nonlinear time-domain run of a two-fin case at one ND, against the linear W (docs/theory.md section 7).
     Transient(TransientArgs),
 }
 
@@ -122,7 +122,7 @@ pub enum SolverArg {
     Linear,
 }
 
-/// The physics options beyond the paper (MODEL.md §3, §7), off by default.
+/// The physics options beyond the paper (docs/theory.md §3, §7), off by default.
 #[derive(Debug, Clone, Copy, Args)]
 pub struct PhysicsFlags {
     /// Exit-temperature coupling: the exit flow scales as p_c/sqrt(T_c).
@@ -150,9 +150,12 @@ pub struct PointArgs {
     /// Omega, the discharge time times omega (> 0).
     #[arg(long, value_name = "W")]
     pub omega: f64,
-    /// Strouhal number St (> 0), or inf for ND = 0.
-    #[arg(long, value_name = "S")]
+    /// Strouhal number St = omega R/(ND a_c), signed like ND (nonzero), or inf for ND = 0.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub st: f64,
+    /// Cavity swirl Mach number M_s = U/a_c relative to the vibrating part (docs/theory.md section 9): omega_f/omega = 1 - M_s/St.
+    #[arg(long = "swirl-mach", value_name = "M", default_value_t = 0.0, allow_hyphen_values = true)]
+    pub swirl_mach: f64,
     /// Non-dimensional torsion centre e h' (finite).
     #[arg(long, value_name = "E", allow_hyphen_values = true)]
     pub eh: f64,
@@ -215,7 +218,7 @@ pub struct CriticalArgs {
 /// `run`.
 #[derive(Debug, Args, Default)]
 pub struct RunArgs {
-    /// Case file (TOML, or JSON by extension); the embedded default when omitted.
+    /// Case file (TOML, or JSON by extension; - reads TOML from standard input); the embedded default when omitted.
     pub case: Option<PathBuf>,
     /// Print one JSON document.
     #[arg(long, conflicts_with = "csv")]
@@ -395,8 +398,19 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
             if a.physics.throughflow_momentum {
                 return Err(analytic_err(AnalyticError::LinearOnly { option: "--throughflow-momentum" }));
             }
-            let pt = seal_analytic::evaluate(model, &p).map_err(analytic_err)?;
-            (pt.p_hat_s, pt.p_hat_c, pt.w_tilde, pt.stable)
+            if !a.swirl_mach.is_finite() {
+                return Err(UserError::new(format!(
+                    "--swirl-mach = {} is out of range: must be finite",
+                    show(a.swirl_mach)
+                )));
+            }
+            let (pc, ps) =
+                seal_analytic::swirl::p_hat_swirl(model, p.omega, p.sigma, p.eh, p.h_prime, p.gamma, a.swirl_mach);
+            if !pc.is_finite() || ps.is_some_and(|v| !v.is_finite()) {
+                return Err(analytic_err(AnalyticError::Overflow { what: "p_hat_c" }));
+            }
+            let w = seal_analytic::w_tilde(p.eh, pc);
+            (ps, pc, w, w < 0.0)
         }
         SolverArg::Linear => {
             let barotropy = match model {
@@ -411,6 +425,7 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
             };
             let opts = a.physics.options(Options::default());
             let sp = SystemParams::from_hat(p.omega, p.sigma, p.eh, p.h_prime, p.gamma, barotropy, opts)
+                .and_then(|sp| sp.with_swirl_mach(a.swirl_mach))
                 .map_err(linear_err)?;
             let x = solve_faer(&sp).map_err(linear_err)?;
             let ph = x.p_hat(&sp).ok_or_else(|| UserError::new("the hat form is singular (F_a = 0)"))?;
@@ -439,6 +454,7 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
             "solver": if a.solver == SolverArg::Linear { "linear" } else { "analytic" },
             "omega": p.omega, "st": if p.sigma == 0.0 { serde_json::Value::Null } else { json!(p.st()) },
             "eh": p.eh, "h_prime": p.h_prime, "gamma": p.gamma,
+            "swirl_mach": a.swirl_mach, "doppler": seal_analytic::swirl::doppler(p.sigma, a.swirl_mach),
             "p_hat_s": p_hat_s, "p_hat_c": p_hat_c, "w_tilde": w, "stable": stable,
             "omega_hat": aux.omega_hat, "alpha": aux.alpha, "i_tilde": aux.i_tilde,
             "omega_tilde": aux.omega_tilde, "omega_bar": aux.omega_bar, "eh_eff": aux.eh_eff(p.eh),
@@ -467,6 +483,14 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
         ];
         for (k, v) in rows {
             t += &format!("  {k:<28} {v:>+14.6e}\n");
+        }
+        if a.swirl_mach != 0.0 {
+            t += &format!("  {:<28} {:>+14.6e}\n", "swirl Mach M_s = U/a_c", a.swirl_mach);
+            t += &format!(
+                "  {:<28} {:>+14.6e}\n",
+                "omega_f/omega = 1 - M_s/St",
+                seal_analytic::swirl::doppler(p.sigma, a.swirl_mach)
+            );
         }
         match p_hat_s {
             Some(v) => t += &format!("  {:<28} {v:>+14.6e}\n", "p^_s (in phase)"),
@@ -553,8 +577,15 @@ fn digits(x: f64, decimals: usize) -> String {
 }
 
 fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
-    let case = Case::load(a.case.as_deref())?;
-    let main = run::evaluate(&case, case.barotropy)?;
+    let case = match a.case.as_deref() {
+        Some(p) if p.as_os_str() == "-" => Case::from_stdin()?,
+        other => Case::load(other)?,
+    };
+    for w in &case.warnings {
+        eprintln!("warning: {w}");
+    }
+    let swirling = case.swirl.iter().any(|&u| u != 0.0);
+    let main = run::evaluate_with(&case, case.barotropy, swirling && !a.csv)?;
     let text = if a.json {
         serde_json::to_string_pretty(&run::to_json(&case, &main)).map_err(|e| UserError::new(e.to_string()))? + "\n"
     } else if a.csv {
@@ -600,12 +631,12 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
             (None, Some(t)) => {
                 let bad = || {
                     UserError::new(format!(
-                        "--nd-range = '{t}' is out of range: expected A:B with integers 0 <= A < B <= 100000"
+                        "--nd-range = '{t}' is out of range: expected A:B with integers -100000 <= A < B <= 100000"
                     ))
                 };
-                let (x, y) = t.split_once(':').ok_or_else(bad)?;
-                let (x, y): (u32, u32) = (x.trim().parse().map_err(|_| bad())?, y.trim().parse().map_err(|_| bad())?);
-                if x >= y || y > 100_000 {
+                let (x, y) = t.rsplit_once(':').ok_or_else(bad)?;
+                let (x, y): (i32, i32) = (x.trim().parse().map_err(|_| bad())?, y.trim().parse().map_err(|_| bad())?);
+                if x >= y || y > 100_000 || x < -100_000 {
                     return Err(bad());
                 }
                 DimAxis::NodalDiameter(x, y)
@@ -619,7 +650,7 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
         }
         let map = DimMap {
             seal: case.seal,
-            base: case.modes[0],
+            base: case.modes.first().cloned().ok_or_else(|| UserError::new("the case has no mode"))?,
             barotropy: case.barotropy,
             options: case.options,
             r_over_l: r,
@@ -715,15 +746,27 @@ fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError
     let CaseSeal::Two(seal) = &case.seal else {
         return Err(UserError::new(format!("{}: transient runs two-fin cases only (gap_inlet/gap_exit)", case.source)));
     };
-    if !(0..=crate::case::MAX_ND).contains(&a.nd) {
-        return Err(UserError::new(format!("--nd = {} is out of range: must be an integer >= 0", a.nd)));
+    if !(-crate::case::MAX_ND..=crate::case::MAX_ND).contains(&a.nd) {
+        return Err(UserError::new(format!(
+            "--nd = {} is out of range: must be an integer with |nd| <= {}",
+            a.nd,
+            crate::case::MAX_ND
+        )));
     }
-    let nd = u32::try_from(a.nd).expect("checked range");
-    let base = case.modes[0];
+    let nd = i32::try_from(a.nd).unwrap_or_default();
+    let Some(base) = case.modes.first().cloned() else {
+        return Err(UserError::new(format!("{}: the case has no mode", case.source)));
+    };
+    let Some(centre) = base.torsion_centre() else {
+        return Err(UserError::new(format!(
+            "{}: transient needs a rigid rotation (torsion_centre); the first mode is a general shape",
+            case.source
+        )));
+    };
     let amps = match (&a.amplitudes, a.amplitude) {
         (Some(v), None) => v.clone(),
         (None, Some(x)) => vec![x],
-        _ => vec![base.amplitude],
+        _ => vec![base.amplitude()],
     };
     if amps.is_empty() {
         return Err(UserError::new("--amplitudes needs at least one value"));
@@ -747,7 +790,7 @@ fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError
     let modes = amps
         .iter()
         .map(|&amp| {
-            seal_linear::Mode::new(base.frequency, nd, base.torsion_centre, amp, None).map_err(|e| match e {
+            seal_linear::Mode::new(base.frequency(), nd, centre, amp, None).map_err(|e| match e {
                 LinearError::Param(p) if p.name == "amplitude" => {
                     let flag = if a.amplitudes.is_some() { "--amplitudes" } else { "--amplitude" };
                     UserError::new(param_message(flag, &p))
@@ -809,7 +852,7 @@ fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError
             })
             .collect();
         serde_json::to_string_pretty(&json!({
-            "case": case.source, "nd": nd, "frequency": base.frequency, "torsion_centre": base.torsion_centre,
+            "case": case.source, "nd": nd, "frequency": base.frequency(), "torsion_centre": centre,
             "exit_temperature": opts.exit_temperature, "throughflow_momentum": opts.throughflow_momentum,
             "runs": list,
         }))
@@ -817,8 +860,10 @@ fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError
             + "\n"
     } else {
         let mut t = format!(
-            "nonlinear time-domain run (MODEL.md section 7): {}, ND {nd}, {} Hz, r = {:e} m\n",
-            case.source, base.frequency, base.torsion_centre
+            "nonlinear time-domain run (docs/theory.md section 7): {}, ND {nd}, {} Hz, r = {:e} m\n",
+            case.source,
+            base.frequency(),
+            centre
         );
         t += &format!(
             "  {:>12} {:>16} {:>16} {:>14} {:>7}\n",

@@ -35,3 +35,10 @@ pub fn param_message(label: &str, p: &ParamError) -> String {
 pub fn flag(name: &str) -> String {
     format!("--{}", name.replace('_', "-"))
 }
+
+#[cfg(feature = "cli")]
+impl From<seal_plot::PlotError> for UserError {
+    fn from(e: seal_plot::PlotError) -> Self {
+        Self::new(format!("--svg: {e}"))
+    }
+}

@@ -9,25 +9,30 @@
 //! | [`flow`] | seal-flow | orifice function, steady state, h′ (Eqs. 3–5, 17) |
 //! | [`analytic`] | seal-analytic | closed forms and stability limits (Eqs. 29–37) |
 //! | [`linear`] | seal-linear | the 3×3 harmonic system (faer), the dimensional seal (Eqs. 13, 18, 21, 32–33) |
-//! | [`compare`] | seal-compare | the cross-check of the solve against the closed forms |
-//! | [`transient`] | seal-transient | the nonlinear cavity equations in time, validating the linear layer (MODEL.md §7) |
+//! | [`transient`] | seal-transient | the nonlinear cavity equations in time, validating the linear layer (docs/theory.md §7) |
 //!
-//! and adds what the command line needs: [`case`] files, the [`run`] report,
-//! streamed [`map`]s, SVG [`plot`]s, the [`reference`](mod@reference) tables of
-//! `cargo xtask tables`, and the [`cli`] itself.
+//! and adds what an engineer's job needs: [`case`] files, the [`run`]
+//! report and streamed [`map`]s; with the `cli` feature (on by default, and
+//! required by the binary) also SVG plots and the command line itself
+//! (`cli`). The paper's reproduction (tables, figures, claims) is the
+//! separate `seal-paper` crate, and the cross-checks are `seal-compare`: the
+//! product carries neither.
 
 pub use seal_analytic as analytic;
-pub use seal_compare as compare;
 pub use seal_flow as flow;
 pub use seal_linear as linear;
 pub use seal_transient as transient;
 
 pub mod case;
+#[cfg(feature = "cli")]
 pub mod cli;
 pub mod error;
+pub mod fe;
 pub mod map;
-pub mod plot;
-pub mod reference;
+#[cfg(feature = "cli")]
+pub use seal_plot as plot;
 pub mod run;
+pub mod swirl;
+pub mod validity;
 
 pub use error::UserError;

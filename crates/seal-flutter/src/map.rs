@@ -6,7 +6,6 @@
 
 use crate::case::CaseSeal;
 use crate::error::UserError;
-use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use seal_analytic::Model;
 use seal_analytic::kernel::{Column, ModelCoefficients, fill_w_tilde};
@@ -48,27 +47,7 @@ pub struct NdMap {
     pub n: usize,
 }
 
-/// `i`-th of `n` linearly spaced values from `a` to `b` (exact end points).
-pub fn linspace(a: f64, b: f64, n: usize, i: usize) -> f64 {
-    if n <= 1 || i == 0 {
-        a
-    } else if i == n - 1 {
-        b
-    } else {
-        a + (b - a) * (i as f64 / (n - 1) as f64)
-    }
-}
-
-/// `i`-th of `n` log-spaced values from `a` to `b` (> 0; exact end points).
-pub fn logspace(a: f64, b: f64, n: usize, i: usize) -> f64 {
-    if n <= 1 || i == 0 {
-        a
-    } else if i == n - 1 {
-        b
-    } else {
-        (a.ln() + (b.ln() - a.ln()) * (i as f64 / (n - 1) as f64)).exp()
-    }
-}
+pub use seal_analytic::grid::{linspace, logspace};
 
 impl NdMap {
     /// The ẽh′ value of row `i`.
@@ -146,13 +125,7 @@ where
     let mut out = std::io::BufWriter::with_capacity(1 << 20, out);
     out.write_all(header.as_bytes())?;
     let total = n_rows.saturating_mul(points_per_row);
-    let bar = (progress && total > PROGRESS_MIN_POINTS).then(|| {
-        let b = ProgressBar::new(n_rows as u64);
-        if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} rows {elapsed_precise} eta {eta}") {
-            b.set_style(style);
-        }
-        b
-    });
+    let bar = (progress && total > PROGRESS_MIN_POINTS).then(|| Progress::new(n_rows as u64));
     let block = (BLOCK_POINTS / points_per_row.max(1)).max(1);
     let mut start = 0;
     while start < n_rows {
@@ -179,13 +152,53 @@ where
     out.flush()
 }
 
+/// A progress bar on stderr (indicatif) with the `cli` feature; nothing
+/// without it, so library users do not pay for indicatif.
+struct Progress {
+    #[cfg(feature = "cli")]
+    bar: indicatif::ProgressBar,
+}
+
+impl Progress {
+    fn new(len: u64) -> Self {
+        #[cfg(feature = "cli")]
+        {
+            let bar = indicatif::ProgressBar::new(len);
+            if let Ok(style) =
+                indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} rows {elapsed_precise} eta {eta}")
+            {
+                bar.set_style(style);
+            }
+            Self { bar }
+        }
+        #[cfg(not(feature = "cli"))]
+        {
+            let _ = len;
+            Self {}
+        }
+    }
+
+    fn inc(&self, n: u64) {
+        #[cfg(feature = "cli")]
+        self.bar.inc(n);
+        #[cfg(not(feature = "cli"))]
+        let _ = n;
+    }
+
+    fn finish_and_clear(self) {
+        #[cfg(feature = "cli")]
+        self.bar.finish_and_clear();
+    }
+}
+
 /// The second axis of a dimensional map.
 #[derive(Debug, Clone, PartialEq)]
 pub enum DimAxis {
     /// Frequency, Hz, log-spaced over the range with `n` points.
     Frequency(f64, f64),
-    /// Nodal diameters from the first to the last, every integer.
-    NodalDiameter(u32, u32),
+    /// Nodal diameters from the first to the last, every integer (signed;
+    /// empty when the last is below the first).
+    NodalDiameter(i32, i32),
 }
 
 /// A dimensional map over a case: torsion centre r/L × frequency or × ND.
@@ -211,7 +224,7 @@ impl DimMap {
     fn axis_len(&self) -> usize {
         match self.axis {
             DimAxis::Frequency(..) => self.n,
-            DimAxis::NodalDiameter(a, b) => (b - a + 1) as usize,
+            DimAxis::NodalDiameter(a, b) => usize::try_from(i64::from(b) - i64::from(a) + 1).unwrap_or(0),
         }
     }
 
@@ -234,23 +247,29 @@ impl DimMap {
             let mut ws = MultiWorkspace::new();
             for j in 0..m {
                 let (f, nd) = match self.axis {
-                    DimAxis::Frequency(a, b) => (logspace(a, b, m, j), self.base.nodal_diameter),
-                    DimAxis::NodalDiameter(a, _) => (self.base.frequency, a + j as u32),
+                    DimAxis::Frequency(a, b) => (logspace(a, b, m, j), self.base.nodal_diameter()),
+                    DimAxis::NodalDiameter(a, _) => {
+                        (self.base.frequency(), i32::try_from(i64::from(a) + j as i64).unwrap_or(i32::MAX))
+                    }
                 };
-                let mode = Mode { frequency: f, nodal_diameter: nd, torsion_centre: rl * pitch, ..self.base };
+                let mode = self
+                    .base
+                    .with_frequency(f)
+                    .and_then(|m| m.with_torsion_centre(rl * pitch))
+                    .map(|m| m.with_nodal_diameter(nd));
                 buf.push_str(&rl_text);
                 buf.push(',');
                 buf.push_str(r.format_finite(f));
                 buf.push(',');
                 buf.push_str(&nd.to_string());
-                let result = match &self.seal {
+                let result = mode.and_then(|mode| match &self.seal {
                     CaseSeal::Two(s) => {
                         s.evaluate(&mode, self.barotropy, self.options).map(|x| (x.work_per_cycle, x.w_tilde, x.stable))
                     }
                     CaseSeal::Multi(s) => s
                         .evaluate_in(&mut ws, &mode, self.barotropy, self.options)
                         .map(|x| (x.work_per_cycle, None, x.stable)),
-                };
+                });
                 match result {
                     Ok((work, w_tilde, stable)) => {
                         buf.push(',');

@@ -3,15 +3,17 @@
 
 use crate::case::{Case, CaseSeal};
 use crate::error::UserError;
-use seal_linear::{Barotropy, Groups};
+use seal_linear::{Barotropy, Groups, Verdict};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
 
 /// One mode's result, for either kind of seal.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModeRow {
-    /// Nodal diameter.
-    pub nd: u32,
+    /// Nodal diameter (signed; ND > 0 travels toward +z).
+    pub nd: i32,
+    /// Frequency, Hz.
+    pub frequency: f64,
     /// St (`None` for ND = 0).
     pub st: Option<f64>,
     /// Ω (of the first cavity for N fins).
@@ -30,10 +32,19 @@ pub struct ModeRow {
     pub work_per_cycle: f64,
     /// Each cavity's share of the work, J.
     pub cavity_work: Vec<f64>,
-    /// W < 0.
+    /// Not unstable (W < 0 or neutral).
     pub stable: bool,
-    /// ζ, with the modal inertia.
+    /// Stable, neutral or unstable (docs/theory.md §5).
+    pub verdict: Verdict,
+    /// ζ, with the modal inertia or mass.
     pub damping_ratio: Option<f64>,
+    /// ω_f/ω per cavity (docs/theory.md §9).
+    pub doppler: Vec<f64>,
+    /// Uniform swirls (m/s, relative to the vibrating part) where W changes
+    /// sign, |U| ≤ 2a_c, sorted; `None` when not computed.
+    pub critical_swirl: Option<Vec<f64>>,
+    /// Whether the mode is a general shape (docs/theory.md §10).
+    pub general_shape: bool,
 }
 
 /// Every mode of a case evaluated with one barotropy.
@@ -45,20 +56,42 @@ pub struct RunResult {
     pub modes: Vec<ModeRow>,
 }
 
-/// Evaluates every mode of `case` with `barotropy` and the case's options.
+/// Evaluates every mode of `case` with `barotropy` and the case's options;
+/// with `critical_swirl` also the critical swirl of every mode.
 ///
 /// # Errors
 /// A one-line [`UserError`] naming the nodal diameter whose solve failed.
 pub fn evaluate(case: &Case, barotropy: Barotropy) -> Result<RunResult, UserError> {
-    let fail = |nd: u32, e: seal_linear::LinearError| UserError::new(format!("{}: ND {nd}: {e}", case.source));
+    evaluate_with(case, barotropy, false)
+}
+
+/// As [`evaluate`], optionally with the critical swirl per mode.
+///
+/// # Errors
+/// A one-line [`UserError`] naming the nodal diameter whose solve failed.
+pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) -> Result<RunResult, UserError> {
+    let fail = |m: &seal_linear::Mode, e: seal_linear::LinearError| {
+        UserError::new(format!(
+            "{}: ND {} at {} Hz: {e}",
+            case.source,
+            m.nodal_diameter(),
+            seal_flow::param::show(m.frequency())
+        ))
+    };
     let modes = match &case.seal {
         CaseSeal::Two(seal) => case
             .modes
             .iter()
             .map(|m| {
-                let r = seal.evaluate(m, barotropy, case.options).map_err(|e| fail(m.nodal_diameter, e))?;
+                let r = seal.evaluate(m, barotropy, case.options).map_err(|e| fail(m, e))?;
+                let crit = if critical_swirl {
+                    Some(seal.critical_swirl(m, barotropy, case.options).map_err(|e| fail(m, e))?)
+                } else {
+                    None
+                };
                 Ok(ModeRow {
-                    nd: m.nodal_diameter,
+                    nd: m.nodal_diameter(),
+                    frequency: m.frequency(),
                     st: r.groups.st,
                     omega: r.groups.omega,
                     omega_cavities: vec![r.groups.omega],
@@ -69,7 +102,11 @@ pub fn evaluate(case: &Case, barotropy: Barotropy) -> Result<RunResult, UserErro
                     work_per_cycle: r.work_per_cycle,
                     cavity_work: vec![r.work_per_cycle],
                     stable: r.stable,
+                    verdict: r.verdict,
                     damping_ratio: r.damping_ratio,
+                    doppler: vec![r.groups.doppler],
+                    critical_swirl: crit,
+                    general_shape: m.torsion_centre().is_none(),
                 })
             })
             .collect::<Result<Vec<_>, UserError>>()?,
@@ -78,10 +115,15 @@ pub fn evaluate(case: &Case, barotropy: Barotropy) -> Result<RunResult, UserErro
             case.modes
                 .iter()
                 .map(|m| {
-                    let r =
-                        seal.evaluate_in(&mut ws, m, barotropy, case.options).map_err(|e| fail(m.nodal_diameter, e))?;
+                    let r = seal.evaluate_in(&mut ws, m, barotropy, case.options).map_err(|e| fail(m, e))?;
+                    let crit = if critical_swirl {
+                        Some(seal.critical_swirl(m, barotropy, case.options).map_err(|e| fail(m, e))?)
+                    } else {
+                        None
+                    };
                     Ok(ModeRow {
-                        nd: m.nodal_diameter,
+                        nd: m.nodal_diameter(),
+                        frequency: m.frequency(),
                         st: r.st,
                         omega: r.omega[0],
                         k: r.st.map_or(0.0, |s| r.omega[0] / s),
@@ -92,13 +134,22 @@ pub fn evaluate(case: &Case, barotropy: Barotropy) -> Result<RunResult, UserErro
                         work_per_cycle: r.work_per_cycle,
                         cavity_work: r.cavity_work,
                         stable: r.stable,
+                        verdict: r.verdict,
                         damping_ratio: r.damping_ratio,
+                        doppler: r.doppler,
+                        critical_swirl: crit,
+                        general_shape: m.torsion_centre().is_none(),
                     })
                 })
                 .collect::<Result<Vec<_>, UserError>>()?
         }
     };
     Ok(RunResult { barotropy, modes })
+}
+
+/// The least stable mode: the largest work per cycle.
+pub fn least_stable(run: &RunResult) -> Option<&ModeRow> {
+    run.modes.iter().max_by(|a, b| a.work_per_cycle.total_cmp(&b.work_per_cycle))
 }
 
 fn opt(v: Option<f64>) -> Value {
@@ -153,6 +204,11 @@ pub fn to_json(case: &Case, run: &RunResult) -> Value {
         }
     };
     let multi = matches!(case.seal, CaseSeal::Multi(_));
+    let mut steady = steady;
+    steady["cavity_swirl"] = json!(case.swirl);
+    if let Some(st) = &case.swirl_stationary {
+        steady["cavity_swirl_stationary"] = json!(st);
+    }
     let modes: Vec<Value> = run
         .modes
         .iter()
@@ -167,9 +223,15 @@ pub fn to_json(case: &Case, run: &RunResult) -> Value {
                 "w_tilde": opt(r.w_tilde),
                 "work_per_cycle": r.work_per_cycle,
                 "stable": r.stable,
+                "verdict": r.verdict.name(),
                 "damping_ratio": opt(r.damping_ratio),
+                "frequency": r.frequency,
+                "doppler": r.doppler,
             });
-            if multi {
+            if let Some(c) = &r.critical_swirl {
+                v["critical_swirl"] = json!(c);
+            }
+            if multi || r.general_shape {
                 v["cavity_work"] = json!(r.cavity_work);
                 v["omega_cavities"] = json!(r.omega_cavities);
             }
@@ -185,6 +247,7 @@ pub fn to_json(case: &Case, run: &RunResult) -> Value {
         },
         "steady": steady,
         "modes": modes,
+        "warnings": case.warnings,
     })
 }
 
@@ -194,11 +257,12 @@ fn cell(v: Option<f64>) -> String {
 
 /// The `--csv` per-ND table (header line first; empty cells for null).
 pub fn to_csv(run: &RunResult) -> String {
-    let mut out = String::from("nd,st,omega,k,eh,p_hat_c,w_tilde,work_per_cycle_j,stable,damping_ratio\n");
+    let mut out =
+        String::from("nd,st,omega,k,eh,p_hat_c,w_tilde,work_per_cycle_j,stable,damping_ratio,frequency_hz,verdict\n");
     for r in &run.modes {
         let _ = writeln!(
             out,
-            "{},{},{:e},{:e},{},{},{},{:e},{},{}",
+            "{},{},{:e},{:e},{},{},{},{:e},{},{},{:e},{}",
             r.nd,
             cell(r.st),
             r.omega,
@@ -209,6 +273,8 @@ pub fn to_csv(run: &RunResult) -> String {
             r.work_per_cycle,
             r.stable,
             cell(r.damping_ratio),
+            r.frequency,
+            r.verdict.name(),
         );
     }
     out
@@ -221,8 +287,18 @@ fn fmt_opt(v: Option<f64>, width: usize, prec: usize) -> String {
     }
 }
 
-fn verdict(stable: bool) -> &'static str {
-    if stable { "stable" } else { "UNSTABLE" }
+fn verdict(v: Verdict) -> &'static str {
+    match v {
+        Verdict::Stable => "stable",
+        Verdict::Neutral => "neutral",
+        Verdict::Unstable => "UNSTABLE",
+    }
+}
+
+/// A number for a report: fixed with `decimals` decimals between 1e-3 and
+/// 1e9, exponent form outside (no 300-digit numbers).
+pub fn digits(x: f64, decimals: usize) -> String {
+    if x == 0.0 || (1e-3..1e9).contains(&x.abs()) { format!("{x:.decimals$}") } else { format!("{x:.decimals$e}") }
 }
 
 fn row(o: &mut String, name: &str, v: String, unit: &str) {
@@ -247,7 +323,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         CaseSeal::Multi(s) => (s.operating, s.geometry.pitch),
     };
     let section = if matches!(case.seal, CaseSeal::Two(_)) { "1" } else { "8" };
-    let _ = writeln!(o, "\nsteady state (MODEL.md section {section})");
+    let _ = writeln!(o, "\nsteady state (docs/theory.md section {section})");
     row(&mut o, "supply total pressure p0", format!("{:.6e}", op.p0), "Pa");
     row(&mut o, "exit static pressure pe", format!("{:.6e}", op.pe), "Pa");
     row(&mut o, "supply total temperature T0", format!("{:.3}", op.t0), "K");
@@ -295,37 +371,83 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         }
     }
     if let (Some(first), Some(m)) = (run.modes.first(), case.modes.first()) {
-        let _ = writeln!(o, "\nmode and groups (MODEL.md section 2)");
-        let _ = writeln!(o, "  {:<30} {:>14.3} Hz", "frequency", m.frequency);
+        let _ = writeln!(o, "\nmode and groups (docs/theory.md sections 2, 10)");
+        let freqs: std::collections::BTreeSet<u64> = case.modes.iter().map(|m| m.frequency().to_bits()).collect();
+        if freqs.len() == 1 {
+            let _ = writeln!(o, "  {:<30} {:>14} Hz", "frequency", digits(m.frequency(), 3));
+        } else {
+            let _ = writeln!(o, "  {:<30} {:>14} (one per mode, in the table)", "frequencies", freqs.len());
+        }
+        match m.torsion_centre() {
+            Some(r) => {
+                let _ = writeln!(o, "  {:<30} {:>14.6e} m (r/L = {})", "torsion centre r", r, digits(r / pitch, 4));
+            }
+            None => {
+                let _ =
+                    writeln!(o, "  {:<30} {:>14}", "mode shape", "general (gap and area changes per unit amplitude)");
+            }
+        }
         let _ = writeln!(
             o,
-            "  {:<30} {:>14.6e} m (r/L = {:.4})",
-            "torsion centre r",
-            m.torsion_centre,
-            m.torsion_centre / pitch
+            "  {:<30} {:>14.3e} {}",
+            "amplitude",
+            m.amplitude(),
+            if m.torsion_centre().is_some() { "rad" } else { "(modal)" }
         );
-        let _ = writeln!(o, "  {:<30} {:>14.3e} rad", "amplitude", m.amplitude);
         match (first.groups, &case.seal) {
-            (Some(gr), CaseSeal::Two(seal)) => {
+            (Some(gr), CaseSeal::Two(seal)) if m.torsion_centre().is_some() => {
                 let h = seal.steady.state.h_prime;
-                let _ = writeln!(o, "  {:<30} {:>14.6}", "Omega (Eq. 14)", gr.omega);
-                let _ = writeln!(o, "  {:<30} {:>14.6}", "Omega~ = Omega/h'", gr.omega / h);
-                let _ = writeln!(o, "  {:<30} {:>14.6} per rad", "F_a (gap forcing)", gr.f_a);
-                let _ = writeln!(o, "  {:<30} {:>14.6} per rad", "F_v = r/s (volume forcing)", gr.f_v);
-                let _ = writeln!(o, "  {:<30} {:>14}", "e h' = gamma h' F_v/F_a", fmt_opt(gr.eh, 0, 6));
-                let _ = writeln!(o, "  {:<30} {:>14}", "epsilon = F_a dtheta/h'", fmt_opt(gr.epsilon, 0, 6));
+                let _ = writeln!(o, "  {:<30} {:>14}", "Omega (Eq. 14)", digits(gr.omega, 6));
+                let _ = writeln!(o, "  {:<30} {:>14}", "Omega~ = Omega/h'", digits(gr.omega / h, 6));
+                let _ = writeln!(o, "  {:<30} {:>14} per rad", "F_a (gap forcing)", digits(gr.f_a, 6));
+                let _ = writeln!(o, "  {:<30} {:>14} per rad", "F_v = r/s (volume forcing)", digits(gr.f_v, 6));
+                let _ = writeln!(
+                    o,
+                    "  {:<30} {:>14}",
+                    "e h' = gamma h' F_v/F_a",
+                    gr.eh.map_or("-".into(), |e| digits(e, 6))
+                );
+                let _ = writeln!(
+                    o,
+                    "  {:<30} {:>14}",
+                    "epsilon = F_a dtheta/h'",
+                    gr.epsilon.map_or("-".into(), |e| digits(e, 6))
+                );
             }
             _ => {
-                let list: Vec<String> = first.omega_cavities.iter().map(|x| format!("{x:.4}")).collect();
+                let list: Vec<String> = first.omega_cavities.iter().map(|x| digits(*x, 4)).collect();
                 let _ = writeln!(o, "  {:<30} {}", "Omega_k per cavity", list.join(", "));
             }
+        }
+    }
+    if case.swirl.iter().any(|&u| u != 0.0) {
+        let _ = writeln!(o, "\ncavity swirl (docs/theory.md section 9), m/s per cavity, + toward +z");
+        let rel: Vec<String> = case.swirl.iter().map(|u| digits(*u, 4)).collect();
+        let _ = writeln!(o, "  {:<30} {}", "relative to the vibrating part", rel.join(", "));
+        if let Some(st) = &case.swirl_stationary {
+            let v: Vec<String> = st.iter().map(|u| digits(*u, 4)).collect();
+            let _ = writeln!(o, "  {:<30} {}", "stationary frame (estimated)", v.join(", "));
+        }
+        let _ =
+            writeln!(o, "  {:>4} {:>12}  {}", "ND", "f (Hz)", "omega_f/omega per cavity; critical uniform swirl (m/s)");
+        for r in &run.modes {
+            let d: Vec<String> = r.doppler.iter().map(|x| digits(*x, 4)).collect();
+            let c = r.critical_swirl.as_ref().map_or_else(String::new, |c| {
+                if c.is_empty() {
+                    "; none".into()
+                } else {
+                    format!("; {}", c.iter().map(|u| digits(*u, 3)).collect::<Vec<_>>().join(", "))
+                }
+            });
+            let _ = writeln!(o, "  {:>4} {:>12} {}{c}", r.nd, digits(r.frequency, 3), d.join(", "));
         }
     }
     let _ = writeln!(o, "\nper nodal diameter (W > 0: the gas feeds the vibration)");
     let _ = writeln!(
         o,
-        "  {:>4} {:>9} {:>9} {:>9} | {:>12} {:>13} {:>8} | {:>12} {:>13} {:>8}",
+        "  {:>4} {:>10} {:>9} {:>9} {:>9} | {:>12} {:>13} {:>8} | {:>12} {:>13} {:>8}",
         "ND",
+        "f (Hz)",
         "St",
         "Omega",
         "e h'",
@@ -338,41 +460,46 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
     );
     let wt = |w: Option<f64>| w.map_or_else(|| format!("{:>12}", "-"), |w| format!("{w:>+12.5e}"));
     for (r, c) in run.modes.iter().zip(&cv.modes) {
-        let st = r.st.map_or_else(|| format!("{:>9}", "inf"), |x| format!("{x:>9.4}"));
+        let st = r.st.map_or_else(|| format!("{:>9}", "inf"), |x| format!("{:>9}", digits(x, 4)));
         let _ = writeln!(
             o,
-            "  {:>4} {} {:>9.4} {} | {} {:>+13.5e} {:>8} | {} {:>+13.5e} {:>8}",
+            "  {:>4} {:>10} {} {:>9} {} | {} {:>+13.5e} {:>8} | {} {:>+13.5e} {:>8}",
             r.nd,
+            digits(r.frequency, 2),
             st,
-            r.omega,
+            digits(r.omega, 4),
             fmt_opt(r.groups.and_then(|g| g.eh), 9, 4),
             wt(r.w_tilde),
             r.work_per_cycle,
-            verdict(r.stable),
+            verdict(r.verdict),
             wt(c.w_tilde),
             c.work_per_cycle,
-            verdict(c.stable),
+            verdict(c.verdict),
         );
     }
-    if matches!(case.seal, CaseSeal::Multi(_)) {
+    if matches!(case.seal, CaseSeal::Multi(_)) || run.modes.iter().any(|r| r.general_shape) {
         let _ = writeln!(o, "\nwork per cavity ({}), J", run.barotropy.name());
         for r in &run.modes {
             let cells: Vec<String> = r.cavity_work.iter().map(|w| format!("{w:+.4e}")).collect();
-            let _ = writeln!(o, "  ND {:>4}: {}", r.nd, cells.join("  "));
+            let _ = writeln!(o, "  ND {:>4} {:>10} Hz: {}", r.nd, digits(r.frequency, 2), cells.join("  "));
         }
     }
-    if let Some(worst) = run.modes.iter().max_by(|a, b| a.work_per_cycle.total_cmp(&b.work_per_cycle)) {
+    if let Some(worst) = least_stable(run) {
         let _ = writeln!(
             o,
-            "\nleast stable: ND {} ({}), W = {:+.5e} J; margin to flutter -W = {:+.5e} J{}",
+            "\nleast stable: ND {} at {} Hz ({}), W = {:+.5e} J; stability margin (energy the gas removes per cycle) {:+.5e} J{}",
             worst.nd,
-            verdict(worst.stable),
+            digits(worst.frequency, 3),
+            verdict(worst.verdict),
             worst.work_per_cycle,
             -worst.work_per_cycle,
             worst.damping_ratio.map_or_else(String::new, |z| format!(", damping ratio {z:+.5e}")),
         );
         let n_unstable = run.modes.iter().filter(|r| !r.stable).count();
-        let _ = writeln!(o, "unstable nodal diameters ({}): {n_unstable} of {}", run.barotropy.name(), run.modes.len());
+        let _ = writeln!(o, "unstable modes ({}): {n_unstable} of {}", run.barotropy.name(), run.modes.len());
+    }
+    for w in &case.warnings {
+        let _ = writeln!(o, "warning: {w}");
     }
     o
 }

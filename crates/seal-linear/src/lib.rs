@@ -4,7 +4,7 @@
 //! (Eq. 18), energy (Eq. 13) and circumferential momentum (Eq. 21)
 //! equations of the inter-fin cavity for a travelling wave
 //! θ = Δθ sin(τ + z̃) as a 3×3 complex system in the pressure, density and
-//! velocity amplitudes (MODEL.md §3) and solves it directly:
+//! velocity amplitudes (docs/theory.md §3) and solves it directly:
 //!
 //! ```text
 //! [ h′        iγΩ          iΩσ ] [P ]   [ F_a − iγΩ F_v ]
@@ -14,18 +14,20 @@
 //!
 //! Row 2 is the barotropy ([`Barotropy`]: higher-order, isentropic or
 //! isothermal). [`Options`] switch on the first-order effects the paper
-//! leaves out (exit temperature, MODEL.md §3; through-flow momentum, §7);
+//! leaves out (exit temperature, docs/theory.md §3; through-flow momentum, §7);
 //! both are off by default, so the default reproduces the paper.
 //!
 //! | item | what |
 //! |---|---|
-//! | [`SystemParams::assemble`] | A and b of MODEL.md §3, per unit Δθ |
+//! | [`SystemParams::assemble`] | A and b of docs/theory.md §3, per unit Δθ |
 //! | [`solve_faer`] | faer partial-pivot LU (`Mat<c64>`), residual checked |
 //! | [`FaerWorkspace`] | the same with reused storage |
 //! | [`condition_number`], [`Response::p_error_bound`] | κ∞(A) and the error bound on P it gives: how many digits a solve can be trusted with |
 //! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>`: closed-form inverse, its LU when the residual check rejects that; allocation-free (~80 ns) |
 //! | [`solve_fixed`] | partial-pivot elimination written out for 3×3 on register-held rows, residual checked (~75 ns): the hot path of dimensional maps |
-//! | [`MultiSeal`] | N fins, N − 1 cavities: the block-tridiagonal system of MODEL.md §8 (faer dense LU), W per cavity |
+//! | [`MultiSeal`] | N fins, N − 1 cavities: the block-tridiagonal system of docs/theory.md §8, solved in O(N) (dense faer LU as its cross-check), a swirl per cavity (§9), any mode shape (§10), W per cavity |
+//! | [`Mode`], [`Shape`], [`GeneralShape`] | signed ND, a rigid rotation or a general shape per unit modal amplitude (§10) |
+//! | [`Verdict`] | stable, neutral or unstable against the work scale (§5) |
 //! | [`Seal`], [`Mode`] | SI geometry, operating point and mode → Ω, St, k, F_a, F_v, ẽh′, ε, W in joules (Eq. 32–33), ζ |
 //!
 //! The solve is the reference the closed forms of `seal-analytic` are
@@ -35,7 +37,7 @@
 //! relative residual ([`RESIDUAL_TOL`]); a breakdown (zero pivot, overflow,
 //! non-finite input) is an error ([`LinearError::Singular`]), never NaN.
 //!
-//! Work per cycle (MODEL.md §5): W = π S r p_c Δθ² Im(P), S = 2πRL; W > 0 is
+//! Work per cycle (docs/theory.md §5): W = π S r p_c Δθ² Im(P), S = 2πRL; W > 0 is
 //! unstable. With equal gaps this is Eq. 33, W = π p_c δ² S L W̃/(|r| H h′).
 //!
 //! ```
@@ -46,16 +48,19 @@
 //! assert!(a.residual < 1e-15);
 //! ```
 
+mod critical;
 mod error;
+mod labyrinth;
 mod multi;
 mod seal;
 mod system;
 
+pub use critical::{CRITICAL_SWIRL_MACH_MAX, CRITICAL_SWIRL_RTOL, CRITICAL_SWIRL_SCAN};
 pub use error::LinearError;
 pub use faer::c64;
 pub use multi::{MultiGeometry, MultiModeResult, MultiSeal, MultiWorkspace};
 
-pub use seal::{Groups, Mode, ModeResult, Seal, SealGeometry};
+pub use seal::{GeneralShape, Groups, Mode, ModeResult, NEUTRAL_RTOL, Seal, SealGeometry, Shape, Verdict};
 pub use system::{
     Barotropy, FaerWorkspace, Options, RESIDUAL_TOL, Response, SystemParams, condition_number, solve_faer, solve_fixed,
     solve_nalgebra,

@@ -1,9 +1,10 @@
 //! The dimensional seal: geometry, operating point and mode in SI units
-//! turned into the non-dimensional groups (MODEL.md §2), the harmonic
+//! turned into the non-dimensional groups (docs/theory.md §2), the harmonic
 //! response (§3) and the work per cycle in joules (§5, Eq. 32–33).
 
 use crate::error::LinearError;
 use crate::system::{Barotropy, Options, Response, SystemParams, solve_fixed};
+use faer::c64;
 use seal_flow::param::check;
 use seal_flow::{Gas, OperatingPoint, ParamError, SteadySeal, steady_seal};
 use serde::Serialize;
@@ -64,37 +65,123 @@ impl SealGeometry {
     }
 }
 
-/// A validated vibration mode: a rigid rotation θ = Δθ sin(ωt + ND z/R)
-/// about a torsion centre.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+/// A mode shape per unit modal amplitude (docs/theory.md §10).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum Shape {
+    /// A rigid rotation about a torsion centre at `r` (m, from the cavity
+    /// midpoint for two fins or the seal midpoint for N fins, + toward the
+    /// low-pressure side); the modal amplitude is the rotation in radians.
+    Torsion {
+        /// The torsion-centre offset r, m.
+        centre: f64,
+    },
+    /// A general shape as the finite-element model gives it.
+    General(GeneralShape),
+}
+
+/// A general mode shape (docs/theory.md §10): per unit modal amplitude, the
+/// complex change δH_j of every fin's effective gap (m, + opening) and δA_k of
+/// every cavity's cross-section (m²/m, + the cavity grows), with the
+/// convention q = Im(Q e^{iη}).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GeneralShape {
+    gap_change: Vec<c64>,
+    area_change: Vec<c64>,
+}
+
+impl GeneralShape {
+    /// Validates a shape: at least two fins, one cavity fewer, finite entries,
+    /// not all zero.
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `gap_change` or `area_change`.
+    pub fn new(gap_change: Vec<c64>, area_change: Vec<c64>) -> Result<Self, LinearError> {
+        if gap_change.len() < 2 {
+            return Err(ParamError {
+                name: "gap_change",
+                value: gap_change.len() as f64,
+                range: "one complex value per fin (at least 2)",
+            }
+            .into());
+        }
+        if area_change.len() + 1 != gap_change.len() {
+            return Err(ParamError {
+                name: "area_change",
+                value: area_change.len() as f64,
+                range: "one complex value per cavity (one fewer than gap_change)",
+            }
+            .into());
+        }
+        for z in &gap_change {
+            check::finite("gap_change", z.re)?;
+            check::finite("gap_change", z.im)?;
+        }
+        for z in &area_change {
+            check::finite("area_change", z.re)?;
+            check::finite("area_change", z.im)?;
+        }
+        if gap_change.iter().chain(&area_change).all(|z| z.re == 0.0 && z.im == 0.0) {
+            return Err(ParamError { name: "gap_change", value: 0.0, range: "a shape that is not all zero" }.into());
+        }
+        Ok(Self { gap_change, area_change })
+    }
+
+    /// δH_j per fin, m per unit modal amplitude.
+    pub fn gap_change(&self) -> &[c64] {
+        &self.gap_change
+    }
+
+    /// δA_k per cavity, m²/m per unit modal amplitude.
+    pub fn area_change(&self) -> &[c64] {
+        &self.area_change
+    }
+
+    /// The shape multiplied by the phase factor e^{iφ} (it leaves W unchanged).
+    pub fn rotated(&self, phi: f64) -> Self {
+        let e = c64::new(phi.cos(), phi.sin());
+        Self {
+            gap_change: self.gap_change.iter().map(|z| z * e).collect(),
+            area_change: self.area_change.iter().map(|z| z * e).collect(),
+        }
+    }
+}
+
+/// A validated vibration mode: θ = Δq sin(ωt − ND z/R) of a shape, with
+/// ND signed (ND > 0 travels toward +z; docs/theory.md §9, §11).
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mode {
-    /// Frequency f, Hz (ω = 2πf).
-    pub frequency: f64,
-    /// Nodal diameter ND ≥ 0.
-    pub nodal_diameter: u32,
-    /// Torsion-centre offset r from the cavity midpoint, m, positive toward
-    /// the low-pressure side (fin 2).
-    pub torsion_centre: f64,
-    /// Rotation amplitude Δθ, rad.
-    pub amplitude: f64,
-    /// Modal inertia I about the torsion centre, kg·m², for the damping
-    /// ratio: the whole ring's rotational inertia ∫ i dz, so that the
-    /// vibration energy is E = ½ I ω² Δθ² for every ND (for a travelling
-    /// wave the kinetic and potential energies are each ¼ I ω² Δθ² at every
-    /// instant) and ζ = −W/(4πE). `None` when not known.
-    pub modal_inertia: Option<f64>,
+    frequency: f64,
+    nodal_diameter: i32,
+    shape: Shape,
+    amplitude: f64,
+    modal_inertia: Option<f64>,
 }
 
 impl Mode {
-    /// Validates the mode.
+    /// A rigid rotation about a torsion centre.
+    ///
+    /// - `frequency`: Hz (ω = 2πf), finite and > 0;
+    /// - `nodal_diameter`: signed, ND > 0 travels toward +z;
+    /// - `torsion_centre`: r, m, + toward the low-pressure side;
+    /// - `amplitude`: Δθ, rad, > 0;
+    /// - `modal_inertia`: I about the torsion centre, kg·m² (the whole ring's
+    ///   ∫ i dz, so that E = ½ I ω² Δθ² for every ND and ζ = −W/(4πE)).
     ///
     /// # Errors
     /// [`LinearError::Param`] naming `frequency` (finite, > 0),
     /// `torsion_centre` (finite), `amplitude` (finite, > 0) or
     /// `modal_inertia` (finite, > 0).
+    ///
+    /// # Examples
+    /// ```
+    /// let m = seal_linear::Mode::new(2450.0, -3, 3.95e-3, 1e-3, None).unwrap();
+    /// assert_eq!(m.nodal_diameter(), -3);
+    /// assert_eq!(m.torsion_centre(), Some(3.95e-3));
+    /// assert!(seal_linear::Mode::new(0.0, 1, 0.0, 1e-3, None).is_err());
+    /// ```
     pub fn new(
         frequency: f64,
-        nodal_diameter: u32,
+        nodal_diameter: i32,
         torsion_centre: f64,
         amplitude: f64,
         modal_inertia: Option<f64>,
@@ -102,15 +189,99 @@ impl Mode {
         Ok(Self {
             frequency: check::positive("frequency", frequency)?,
             nodal_diameter,
-            torsion_centre: check::finite("torsion_centre", torsion_centre)?,
+            shape: Shape::Torsion { centre: check::finite("torsion_centre", torsion_centre)? },
             amplitude: check::positive("amplitude", amplitude)?,
             modal_inertia: modal_inertia.map(|i| check::positive("modal_inertia", i)).transpose()?,
         })
     }
 
+    /// A general shape (docs/theory.md §10) with modal amplitude Δq and an
+    /// optional generalised modal mass m_q (E = ½ m_q ω² Δq²).
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `frequency`, `amplitude` or `modal_mass`.
+    pub fn general(
+        frequency: f64,
+        nodal_diameter: i32,
+        shape: GeneralShape,
+        amplitude: f64,
+        modal_mass: Option<f64>,
+    ) -> Result<Self, LinearError> {
+        Ok(Self {
+            frequency: check::positive("frequency", frequency)?,
+            nodal_diameter,
+            shape: Shape::General(shape),
+            amplitude: check::positive("amplitude", amplitude)?,
+            modal_inertia: modal_mass.map(|i| check::positive("modal_mass", i)).transpose()?,
+        })
+    }
+
+    /// Frequency f, Hz.
+    pub fn frequency(&self) -> f64 {
+        self.frequency
+    }
+
     /// Angular frequency ω = 2πf, rad/s.
     pub fn omega(&self) -> f64 {
         2.0 * PI * self.frequency
+    }
+
+    /// The signed nodal diameter.
+    pub fn nodal_diameter(&self) -> i32 {
+        self.nodal_diameter
+    }
+
+    /// The shape.
+    pub fn shape(&self) -> &Shape {
+        &self.shape
+    }
+
+    /// The torsion centre r (m) of a rigid rotation; `None` for a general shape.
+    pub fn torsion_centre(&self) -> Option<f64> {
+        match self.shape {
+            Shape::Torsion { centre } => Some(centre),
+            Shape::General(_) => None,
+        }
+    }
+
+    /// The modal amplitude (Δθ in rad for torsion, Δq for a general shape).
+    pub fn amplitude(&self) -> f64 {
+        self.amplitude
+    }
+
+    /// The modal inertia (torsion, kg·m²) or generalised modal mass (general
+    /// shape), when known.
+    pub fn modal_inertia(&self) -> Option<f64> {
+        self.modal_inertia
+    }
+
+    /// The same mode at another frequency (Hz).
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `frequency`.
+    pub fn with_frequency(&self, frequency: f64) -> Result<Self, LinearError> {
+        Ok(Self { frequency: check::positive("frequency", frequency)?, ..self.clone() })
+    }
+
+    /// The same mode at another nodal diameter.
+    pub fn with_nodal_diameter(&self, nodal_diameter: i32) -> Self {
+        Self { nodal_diameter, ..self.clone() }
+    }
+
+    /// The same mode as a rigid rotation about another torsion centre (m).
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `torsion_centre`.
+    pub fn with_torsion_centre(&self, centre: f64) -> Result<Self, LinearError> {
+        Ok(Self { shape: Shape::Torsion { centre: check::finite("torsion_centre", centre)? }, ..self.clone() })
+    }
+
+    /// The same mode at another amplitude.
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `amplitude`.
+    pub fn with_amplitude(&self, amplitude: f64) -> Result<Self, LinearError> {
+        Ok(Self { amplitude: check::positive("amplitude", amplitude)?, ..self.clone() })
     }
 }
 
@@ -123,24 +294,27 @@ pub struct Seal {
     pub operating: OperatingPoint,
     /// The geometry.
     pub geometry: SealGeometry,
-    /// The steady state (MODEL.md §1).
+    /// The steady state (docs/theory.md §1).
     pub steady: SteadySeal,
+    swirl: f64,
 }
 
-/// The non-dimensional groups of one mode of a seal (MODEL.md §2).
+/// The non-dimensional groups of one mode of a seal (docs/theory.md §2, §9).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Groups {
-    /// Ω = ω ρ_c V_s/(γ ṁ_s) (Eq. 14).
+    /// Ω = ω ρ_c V_s/(γ ṁ_s) (Eq. 14), in the frame of the vibrating part.
     pub omega: f64,
-    /// St = ωR/(ND a_c) (Eq. 20); `None` (St = ∞) for ND = 0.
+    /// St = ωR/(ND a_c) (Eq. 20), signed like ND; `None` (St = ∞) for ND = 0.
     pub st: Option<f64>,
-    /// σ = 1/St, 0 for ND = 0.
+    /// σ = 1/St, signed, 0 for ND = 0.
     pub sigma: f64,
-    /// k = Ω/St = ND p_c V_s/(R ṁ_s a_c) (Eq. 37).
+    /// k = Ω/St = ND p_c V_s/(R ṁ_s a_c) (Eq. 37), signed.
     pub k: f64,
-    /// F_a, per radian.
+    /// The Doppler ratio ω_f/ω = 1 − ND U/(ωR) of the cavity swirl U (§9); 1 without swirl.
+    pub doppler: f64,
+    /// F_a, per radian (0 for a general shape: the forcing is in the shape).
     pub f_a: f64,
-    /// F_v, per radian.
+    /// F_v, per radian (0 for a general shape).
     pub f_v: f64,
     /// ẽh′ = γh′F_v/F_a; `None` when F_a = 0.
     pub eh: Option<f64>,
@@ -148,8 +322,47 @@ pub struct Groups {
     pub epsilon: Option<f64>,
 }
 
+/// The stability verdict of a mode (docs/theory.md §5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Verdict {
+    /// W < 0 beyond rounding: the gas damps the vibration.
+    Stable,
+    /// |W| at most [`NEUTRAL_RTOL`] of the work scale: no sign can be vouched for.
+    Neutral,
+    /// W > 0 beyond rounding: the gas feeds the vibration (flutter).
+    Unstable,
+}
+
+/// The relative tolerance, on the work scale, below which a work per cycle
+/// is called neutral (docs/theory.md §5).
+pub const NEUTRAL_RTOL: f64 = 1e-12;
+
+impl Verdict {
+    /// The verdict of work `w` (J) against its scale (J, ≥ 0): neutral when
+    /// |w| ≤ [`NEUTRAL_RTOL`]·scale.
+    pub fn of(w: f64, scale: f64) -> Self {
+        if w.abs() <= NEUTRAL_RTOL * scale.abs() || w == 0.0 {
+            Verdict::Neutral
+        } else if w < 0.0 {
+            Verdict::Stable
+        } else {
+            Verdict::Unstable
+        }
+    }
+
+    /// "stable", "neutral" or "unstable".
+    pub fn name(self) -> &'static str {
+        match self {
+            Verdict::Stable => "stable",
+            Verdict::Neutral => "neutral",
+            Verdict::Unstable => "unstable",
+        }
+    }
+}
+
 /// The result for one mode.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModeResult {
     /// The mode.
     pub mode: Mode,
@@ -157,56 +370,95 @@ pub struct ModeResult {
     pub barotropy: Barotropy,
     /// The non-dimensional groups.
     pub groups: Groups,
-    /// The harmonic response per unit Δθ.
+    /// The harmonic response per unit modal amplitude.
     pub response: Response,
-    /// p̂_c = Im(P)/ε₁ with ε₁ = F_a/h′; `None` when F_a = 0.
+    /// p̂_c = Im(P)/ε₁ with ε₁ = F_a/h′; `None` when F_a = 0 or for a general shape.
     pub p_hat_c: Option<f64>,
-    /// W̃ = sign(ẽh′) p̂_c (Eq. 33); `None` when F_a = 0.
+    /// W̃ = sign(ẽh′) p̂_c (Eq. 33); `None` when F_a = 0 or for a general shape.
     pub w_tilde: Option<f64>,
-    /// Work done by the gas on the seal per cycle
-    /// W = π S r p_c Δθ² Im(P), J (Eq. 32; S = 2πRL).
+    /// Work done by the gas on the seal per cycle, J: W = π S r p_c Δθ² Im(P)
+    /// (Eq. 32; S = 2πRL) for torsion, 2π² R Δq² p_c Im(P conj δA) for a
+    /// general shape (§10).
     pub work_per_cycle: f64,
-    /// W < 0: the gas absorbs energy from the vibration.
+    /// The work scale the verdict is judged against, J (§5).
+    pub work_scale: f64,
+    /// The verdict.
+    pub verdict: Verdict,
+    /// Not unstable (W < 0 or neutral).
     pub stable: bool,
-    /// Aerodynamic damping ratio ζ = −W/(2π I ω² Δθ²); `None` without I.
+    /// Aerodynamic damping ratio ζ = −W/(4πE), E = ½ I ω² Δq²; `None` without I.
     pub damping_ratio: Option<f64>,
 }
 
 impl Seal {
-    /// Builds the seal and solves its steady state.
+    /// Builds the seal and solves its steady state; no cavity swirl.
     ///
     /// # Errors
     /// [`LinearError::Flow`] from the steady state (for example p_e ≥ P0).
+    ///
+    /// # Examples
+    /// ```
+    /// use seal_flow::{Gas, OperatingPoint};
+    /// use seal_linear::{Barotropy, Mode, Options, Seal, SealGeometry};
+    /// let geo = SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1e-4).unwrap();
+    /// let seal = Seal::new(Gas::new(1.4, 287.0).unwrap(), OperatingPoint::new(2e5, 300.0, 1e5).unwrap(), geo).unwrap();
+    /// let mode = Mode::new(2450.0, 6, 3.95e-3, 1.0, None).unwrap();
+    /// // docs/theory.md §9 (R_g = 287.0): W per unit Δθ² = +104.0554 J at U = 0, +34.37979 J at U = +100 m/s.
+    /// let w0 = seal.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
+    /// let swirled = seal.with_swirl(100.0).unwrap();
+    /// let w1 = swirled.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
+    /// assert!((w0 - 104.0554).abs() < 1e-3 && (w1 - 34.37979).abs() < 1e-4);
+    /// ```
     pub fn new(gas: Gas, operating: OperatingPoint, geometry: SealGeometry) -> Result<Self, LinearError> {
         let steady = steady_seal(&gas, &operating, geometry.gap_inlet, geometry.gap_exit, geometry.radius)?;
-        Ok(Self { gas, operating, geometry, steady })
+        Ok(Self { gas, operating, geometry, steady, swirl: 0.0 })
     }
 
-    /// The non-dimensional groups of `mode` (MODEL.md §2).
+    /// The same seal with the cavity gas swirling at `u` (m/s, relative to
+    /// the vibrating part, + toward +z; docs/theory.md §9).
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `swirl` when it is not finite.
+    pub fn with_swirl(mut self, u: f64) -> Result<Self, LinearError> {
+        self.swirl = check::finite("swirl", u)?;
+        Ok(self)
+    }
+
+    /// The cavity swirl relative to the vibrating part, m/s.
+    pub fn swirl(&self) -> f64 {
+        self.swirl
+    }
+
+    /// The non-dimensional groups of `mode` (docs/theory.md §2, §9).
     pub fn groups(&self, mode: &Mode) -> Groups {
         let s = &self.steady;
         let g = &self.geometry;
         let w = mode.omega();
         let omega = w * s.rho_c * g.cavity_area() / (self.gas.gamma() * s.m_dot_per_length);
-        let nd = f64::from(mode.nodal_diameter);
-        let st = (mode.nodal_diameter > 0).then(|| w * g.radius / (nd * s.a_c));
+        let nd = f64::from(mode.nodal_diameter());
+        let st = (mode.nodal_diameter() != 0).then(|| w * g.radius / (nd * s.a_c));
         let k = nd * s.p_c * g.cavity_area() / (g.radius * s.m_dot_per_length * s.a_c);
-        let f_a = g.gap_forcing(mode.torsion_centre);
-        let f_v = g.volume_forcing(mode.torsion_centre);
+        let doppler = 1.0 - nd * self.swirl / (w * g.radius);
+        let (f_a, f_v) = match mode.torsion_centre() {
+            Some(r) => (g.gap_forcing(r), g.volume_forcing(r)),
+            None => (0.0, 0.0),
+        };
         let h = s.state.h_prime;
         Groups {
             omega,
             st,
             sigma: st.map_or(0.0, |st| 1.0 / st),
             k,
+            doppler,
             f_a,
             f_v,
             eh: (f_a != 0.0).then(|| self.gas.gamma() * h * f_v / f_a),
-            epsilon: (f_a != 0.0).then(|| f_a * mode.amplitude / h),
+            epsilon: (f_a != 0.0).then(|| f_a * mode.amplitude() / h),
         }
     }
 
-    /// The system parameters of `mode` with `barotropy` and `options`.
+    /// The system parameters of a torsion `mode` with `barotropy` and
+    /// `options` (a general shape gives its torsion-free part: F_a = F_v = 0).
     ///
     /// # Errors
     /// [`LinearError::Param`] if a group is not finite (extreme inputs).
@@ -221,10 +473,13 @@ impl Seal {
             gr.f_v,
             barotropy,
             options,
-        )
+        )?
+        .with_doppler(gr.doppler)
     }
 
-    /// Evaluates `mode`: groups, response, work per cycle and verdict.
+    /// Evaluates `mode`: groups, response, work per cycle and verdict. A
+    /// rigid rotation takes the 3×3 fast path; a general shape the
+    /// labyrinth rows of docs/theory.md §10 with N = 2.
     ///
     /// # Errors
     /// [`LinearError::Singular`] for a singular system; [`LinearError::Param`]
@@ -232,29 +487,82 @@ impl Seal {
     pub fn evaluate(&self, mode: &Mode, barotropy: Barotropy, options: Options) -> Result<ModeResult, LinearError> {
         let groups = self.groups(mode);
         let params = self.system(mode, barotropy, options)?;
-        let response = solve_fixed(&params)?;
+        let response = match mode.shape() {
+            Shape::Torsion { .. } => solve_fixed(&params)?,
+            Shape::General(shape) => self.general_response(&groups, shape, barotropy, options)?,
+        };
         finite_result(self.result(mode, barotropy, groups, response))
+    }
+
+    /// P, Rh, V of a general shape through the labyrinth rows (N = 2).
+    fn general_response(
+        &self,
+        groups: &Groups,
+        shape: &GeneralShape,
+        barotropy: Barotropy,
+        options: Options,
+    ) -> Result<Response, LinearError> {
+        if shape.gap_change().len() != 2 {
+            return Err(ParamError {
+                name: "gap_change",
+                value: shape.gap_change().len() as f64,
+                range: "one value per fin: 2 for a two-fin seal",
+            }
+            .into());
+        }
+        let geo = &self.geometry;
+        let st = &self.steady.state;
+        let gaps = [geo.gap_inlet, geo.gap_exit];
+        let a: Vec<c64> = shape.gap_change().iter().zip(gaps).map(|(d, h)| d / h).collect();
+        let fv = [shape.area_change()[0] / geo.cavity_area()];
+        let rows = crate::labyrinth::Rows {
+            gamma: self.gas.gamma(),
+            g: &[st.g_inlet, st.g_exit],
+            omega: &[groups.omega],
+            doppler: &[groups.doppler],
+            sigma: groups.sigma,
+            gap_forcing: &a,
+            volume_forcing: &fv,
+            barotropy,
+            options,
+        };
+        let mut x = Vec::with_capacity(1);
+        let residual = crate::labyrinth::solve(&rows, &mut Default::default(), &mut x)?;
+        Ok(Response { p: x[0][0], rh: x[0][1], v: x[0][2], residual })
     }
 
     /// Assembles the per-mode result from a solved response.
     fn result(&self, mode: &Mode, barotropy: Barotropy, groups: Groups, response: Response) -> ModeResult {
         let h = self.steady.state.h_prime;
-        let r = mode.torsion_centre;
-        let dtheta = mode.amplitude;
-        let work = PI * self.geometry.surface() * r * self.steady.p_c * dtheta * dtheta * response.p.im;
+        let dq = mode.amplitude();
+        let p_c = self.steady.p_c;
+        let (work, scale) = match mode.shape() {
+            Shape::Torsion { centre: r } => {
+                let k = PI * self.geometry.surface() * r * p_c * dq * dq;
+                (k * response.p.im, k.abs())
+            }
+            Shape::General(shape) => {
+                let k = 2.0 * PI * PI * self.geometry.radius * dq * dq * p_c;
+                let da = shape.area_change()[0];
+                (k * (response.p * da.conj()).im, k * da.norm())
+            }
+        };
         let p_hat_c = (groups.f_a != 0.0).then(|| response.p.im * h / groups.f_a);
         let w_tilde = p_hat_c.zip(groups.eh).map(|(p, e)| seal_w_tilde(e, p));
         let w = mode.omega();
-        let damping_ratio = mode.modal_inertia.map(|i| -work / (2.0 * PI * i * w * w * dtheta * dtheta));
+        let damping_ratio = mode.modal_inertia().map(|i| -work / (2.0 * PI * i * w * w * dq * dq));
+        let verdict = Verdict::of(work, scale);
         ModeResult {
-            mode: *mode,
+            mode: mode.clone(),
             barotropy,
             groups,
             response,
             p_hat_c,
             w_tilde,
             work_per_cycle: work,
-            stable: work < 0.0,
+            work_scale: scale,
+            verdict,
+            stable: verdict != Verdict::Unstable,
             damping_ratio,
         }
     }
@@ -268,6 +576,7 @@ fn seal_w_tilde(eh: f64, p_hat_c: f64) -> f64 {
 /// Checks that a dimensional result is finite (extreme inputs can overflow).
 fn finite_result(r: ModeResult) -> Result<ModeResult, LinearError> {
     let ok = r.work_per_cycle.is_finite()
+        && r.work_scale.is_finite()
         && r.groups.omega.is_finite()
         && r.p_hat_c.is_none_or(f64::is_finite)
         && r.damping_ratio.is_none_or(f64::is_finite);

@@ -1,5 +1,5 @@
 //! The 3×3 complex harmonic system in pressure, density and circumferential
-//! velocity (MODEL.md §3), solved with faer and with nalgebra.
+//! velocity (docs/theory.md §3), solved with faer and with nalgebra.
 
 use crate::error::LinearError;
 use faer::linalg::solvers::Solve;
@@ -46,23 +46,23 @@ impl Barotropy {
 }
 
 /// Physics options beyond the paper; both off by default, so the default
-/// reproduces the paper (MODEL.md §3, §7).
+/// reproduces the paper (docs/theory.md §3, §7).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize)]
 pub struct Options {
     /// The exit flow scales as p_c/√T_c and T̃ = p̃ − ρ̃ perturbs: row 1
     /// becomes [h′ − 1/2, iγΩ + 1/2, iΩσ] (the paper's hypothesis 1 drops it).
     pub exit_temperature: bool,
     /// The inlet jet brings no circumferential momentum while the exit takes
-    /// the cavity's: row 3 becomes [σ, 0, 1 − i/(γΩ)] (MODEL.md §7).
+    /// the cavity's: row 3 becomes [σ, 0, 1 − i/(γΩ)] (docs/theory.md §7).
     pub throughflow_momentum: bool,
 }
 
 /// Validated inputs of the harmonic system, per unit rotation amplitude Δθ.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SystemParams {
-    /// Ω (Eq. 14), > 0.
+    /// Ω (Eq. 14), > 0, in the frame of the vibrating part.
     pub omega: f64,
-    /// σ = 1/St, ≥ 0 (0 for ND = 0).
+    /// σ = 1/St = ND a_c/(ωR), signed like ND (0 for ND = 0).
     pub sigma: f64,
     /// γ, > 1.
     pub gamma: f64,
@@ -76,14 +76,17 @@ pub struct SystemParams {
     pub barotropy: Barotropy,
     /// Rows 1 and 3 options.
     pub options: Options,
+    /// The Doppler ratio ω_f/ω = 1 − σ M_s of a cavity swirling at the swirl
+    /// Mach number M_s = U/a_c relative to the vibrating part (docs/theory.md
+    /// §9); 1 without swirl. Any finite sign: 0 freezes the wave in the gas.
+    pub doppler: f64,
 }
 
 impl SystemParams {
     /// Validates the inputs.
     ///
     /// # Errors
-    /// [`LinearError::Param`] naming `omega` (finite, > 0), `sigma` (finite,
-    /// ≥ 0), `gamma` (finite, > 1), `h_prime` (finite, ≥ 1), `f_a` or `f_v`
+    /// [`LinearError::Param`] naming `omega` (finite, > 0), `sigma` (finite), `gamma` (finite, > 1), `h_prime` (finite, ≥ 1), `f_a` or `f_v`
     /// (finite).
     #[allow(clippy::too_many_arguments)]
     pub fn new(
@@ -98,14 +101,36 @@ impl SystemParams {
     ) -> Result<Self, LinearError> {
         Ok(Self {
             omega: check::positive("omega", omega)?,
-            sigma: check::non_negative("sigma", sigma)?,
+            sigma: check::finite("sigma", sigma)?,
             gamma: check::greater_than("gamma", gamma, 1.0, "finite and > 1")?,
             h_prime: check::at_least("h_prime", h_prime, 1.0, "finite and >= 1")?,
             f_a: check::finite("f_a", f_a)?,
             f_v: check::finite("f_v", f_v)?,
             barotropy,
             options,
+            doppler: 1.0,
         })
+    }
+
+    /// The same system with the cavity gas swirling at the swirl Mach number
+    /// `swirl_mach` = U/a_c relative to the vibrating part (docs/theory.md §9):
+    /// ω_f/ω = 1 − σ M_s, with σ signed like the nodal diameter.
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `swirl_mach` when it is not finite or
+    /// the Doppler ratio overflows.
+    pub fn with_swirl_mach(self, swirl_mach: f64) -> Result<Self, LinearError> {
+        let m = check::finite("swirl_mach", swirl_mach)?;
+        self.with_doppler(1.0 - self.sigma * m)
+    }
+
+    /// The same system at the Doppler ratio `doppler` = ω_f/ω (docs/theory.md §9).
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `doppler` when it is not finite.
+    pub fn with_doppler(mut self, doppler: f64) -> Result<Self, LinearError> {
+        self.doppler = check::finite("doppler", doppler)?;
+        Ok(self)
     }
 
     /// The system built from the hat parameters: F_a = 1 and F_v = ẽh′/(γh′),
@@ -138,7 +163,7 @@ impl SystemParams {
         (self.f_a != 0.0).then(|| self.f_a / self.h_prime)
     }
 
-    /// Assembles the matrix A (row-major) and right side b of MODEL.md §3:
+    /// Assembles the matrix A (row-major) and right side b of docs/theory.md §3:
     ///
     /// ```text
     /// [ h′        iγΩ          iΩσ ] [P ]   [ F_a − iγΩ F_v ]
@@ -148,22 +173,27 @@ impl SystemParams {
     #[inline]
     pub fn assemble(&self) -> ([[c64; 3]; 3], [c64; 3]) {
         let (o, s, g, h) = (self.omega, self.sigma, self.gamma, self.h_prime);
+        let d = self.doppler;
+        // Ω in the time-derivative terms is the gas frame's Ω_f = Ω ω_f/ω
+        // (docs/theory.md §9); exactly Ω without swirl (d = 1).
+        let of = o * d;
         let c = |re: f64, im: f64| c64::new(re, im);
         // Row 1: mass (Eq. 18); with the exit-temperature option the exit
         // flow's −T̃/2 = −(P − Rh)/2 moves to the left side.
         let half = if self.options.exit_temperature { 0.5 } else { 0.0 };
-        let row1 = [c(h - half, 0.0), c(half, g * o), c(0.0, o * s)];
+        let row1 = [c(h - half, 0.0), c(half, g * of), c(0.0, o * s)];
         // Row 2: barotropy (Eq. 13, or its isentropic / isothermal limits).
         let row2 = match self.barotropy {
-            Barotropy::HigherOrder => [c(1.0, o), c(-1.0, -g * o), c(0.0, 0.0)],
+            Barotropy::HigherOrder => [c(1.0, of), c(-1.0, -g * of), c(0.0, 0.0)],
             Barotropy::Isentropic => [c(1.0, 0.0), c(-g, 0.0), c(0.0, 0.0)],
             Barotropy::Isothermal => [c(1.0, 0.0), c(-1.0, 0.0), c(0.0, 0.0)],
         };
-        // Row 3: circumferential momentum (Eq. 21), with the optional
-        // through-flow momentum exchange −(St/(γΩ)) ṽ.
-        let v_coef = if self.options.throughflow_momentum { c(1.0, -1.0 / (g * o)) } else { c(1.0, 0.0) };
-        let row3 = [c(s, 0.0), c(0.0, 0.0), v_coef];
-        let b = [c(self.f_a, -g * o * self.f_v), c(0.0, 0.0), c(0.0, 0.0)];
+        // Row 3: circumferential momentum (Eq. 21) divided by Ω, so that it
+        // stays regular at ω_f = 0 (§9), with the optional through-flow
+        // momentum exchange −(St/(γΩ)) ṽ (§7).
+        let x = if self.options.throughflow_momentum { 1.0 } else { 0.0 };
+        let row3 = [c(s, 0.0), c(0.0, 0.0), c(d, -x / (g * o))];
+        let b = [c(self.f_a, -g * of * self.f_v), c(0.0, 0.0), c(0.0, 0.0)];
         ([row1, row2, row3], b)
     }
 }
@@ -285,7 +315,7 @@ fn checked(a: &[[c64; 3]; 3], b: &[c64; 3], x: [c64; 3]) -> Result<Response, Lin
 /// let p = SystemParams::from_hat(0.1, 1.0, -0.2, 2.5, 1.4, Barotropy::HigherOrder, Options::default()).unwrap();
 /// let x = solve_faer(&p).unwrap();
 /// let p_hat = x.p_hat(&p).unwrap();
-/// assert!((p_hat.im + 0.00764).abs() < 1e-5); // MODEL.md §4, exact form
+/// assert!((p_hat.im + 0.00764).abs() < 1e-5); // docs/theory.md §4, exact form
 /// ```
 pub fn solve_faer(params: &SystemParams) -> Result<Response, LinearError> {
     let (a, b) = params.assemble();

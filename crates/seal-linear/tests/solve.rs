@@ -200,7 +200,8 @@ fn the_tilde_form_is_well_defined_at_zero_gap_forcing() {
 fn invalid_system_inputs_are_named() {
     let e = SystemParams::new(0.0, 0.0, 1.4, 2.5, 1.0, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
     assert!(matches!(e, LinearError::Param(ref p) if p.name == "omega"), "{e:?}");
-    let e = SystemParams::new(1.0, -1.0, 1.4, 2.5, 1.0, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
+    let e =
+        SystemParams::new(1.0, f64::NAN, 1.4, 2.5, 1.0, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
     assert!(matches!(e, LinearError::Param(ref p) if p.name == "sigma"), "{e:?}");
     let e =
         SystemParams::new(1.0, 0.0, 1.4, 2.5, f64::NAN, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
@@ -259,7 +260,7 @@ fn fig10_seal_groups_by_hand() {
     assert_relative_eq!(st.state.h_prime, 2.87191, max_relative = 5e-6);
     let mode = Mode::new(3000.0, 5, 0.5 * g.pitch, 1e-3, None).unwrap();
     let gr = seal.groups(&mode);
-    // ẽh′ at r/L = 0.5 is 0.040 (MODEL.md §6).
+    // ẽh′ at r/L = 0.5 is 0.040 (docs/theory.md §6).
     assert_relative_eq!(gr.eh.unwrap(), 0.040, max_relative = 0.01);
     let w = 2.0 * std::f64::consts::PI * 3000.0;
     let omega = w * st.rho_c * g.height * g.pitch / (1.4 * st.m_dot_per_length);

@@ -2,7 +2,7 @@
 //!
 //! The paper checks its model against linearised CFD; this crate checks the
 //! linear chain (h′, Eq. 13, the signs, Eq. 32–33) against the model's own
-//! nonlinear equations (MODEL.md §7), per unit circumferential length, with
+//! nonlinear equations (docs/theory.md §7), per unit circumferential length, with
 //! V(z, t) = sL + L r θ, A1 = H1 + (r + L/2)θ, A2 = H2 + (r − L/2)θ and
 //! θ = Δθ sin(ωt + ND z/R):
 //!
@@ -113,9 +113,9 @@ pub enum TransientError {
 /// Numerical settings of a transient run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TransientSettings {
-    /// Exit flow with √(R_g T) (MODEL.md §3 option).
+    /// Exit flow with √(R_g T) (docs/theory.md §3 option).
     pub exit_temperature: bool,
-    /// Through-flow momentum exchange −ṁ1 v/(ρV) (MODEL.md §7 option).
+    /// Through-flow momentum exchange −ṁ1 v/(ρV) (docs/theory.md §7 option).
     pub throughflow_momentum: bool,
     /// Collocation points per wavelength for ND ≥ 1 (even, ≥ 4).
     pub points_per_wavelength: usize,
@@ -339,13 +339,22 @@ pub fn simulate_with_progress(
     let s = &seal.steady;
     settings.validate()?;
     let half = 0.5 * geo.pitch;
-    let r = mode.torsion_centre;
+    let r = torsion_centre(mode)?;
+    if seal.swirl() != 0.0 {
+        return Err(ParamError {
+            name: "swirl",
+            value: seal.swirl(),
+            range: "0: the nonlinear check runs without cavity swirl (docs/theory.md §9 gives the swirl form, not yet integrated)",
+        }
+        .into());
+    }
     for (fin, gap, arm) in [(1, geo.gap_inlet, r + half), (2, geo.gap_exit, r - half)] {
-        if mode.amplitude * arm.abs() >= gap {
-            return Err(TransientError::Rubbing { fin, gap, amplitude: mode.amplitude });
+        if mode.amplitude() * arm.abs() >= gap {
+            return Err(TransientError::Rubbing { fin, gap, amplitude: mode.amplitude() });
         }
     }
-    let nd = mode.nodal_diameter;
+    // Without swirl the response depends on |ND| only (docs/theory.md §9).
+    let nd = mode.nodal_diameter().unsigned_abs();
     let (m, period_z) =
         if nd == 0 { (1, 1.0) } else { (settings.points_per_wavelength, 2.0 * PI * geo.radius / f64::from(nd)) };
     let z: Vec<f64> = (0..m).map(|i| period_z * i as f64 / m as f64).collect();
@@ -372,7 +381,7 @@ pub fn simulate_with_progress(
         pitch: geo.pitch,
         height: geo.height,
         r,
-        dtheta: mode.amplitude,
+        dtheta: mode.amplitude(),
         w,
         k,
         m,
@@ -404,7 +413,7 @@ pub fn simulate_with_progress(
             }
         },
         |t, y| {
-            let vol = vol0 + geo.pitch * r * mode.amplitude * (w * t).sin();
+            let vol = vol0 + geo.pitch * r * mode.amplitude() * (w * t).sin();
             (t, (p.gamma - 1.0) * y[m] / vol, vol)
         },
         &mut progress,
@@ -490,7 +499,7 @@ fn run_cycles(
     Err(TransientError::NoConvergence { cycles: settings.max_cycles, tolerance: settings.tolerance, change })
 }
 
-/// The chained nonlinear cavities of an N-fin labyrinth at ND = 0 (MODEL.md
+/// The chained nonlinear cavities of an N-fin labyrinth at ND = 0 (docs/theory.md
 /// §8 with the §7 equations cavity by cavity): per cavity k the two ODEs
 ///
 /// ```text
@@ -510,10 +519,10 @@ pub fn simulate_multi(
     mode: &Mode,
     settings: &TransientSettings,
 ) -> Result<TransientResult, TransientError> {
-    if mode.nodal_diameter != 0 {
+    if mode.nodal_diameter() != 0 {
         return Err(ParamError {
             name: "nd",
-            value: f64::from(mode.nodal_diameter),
+            value: f64::from(mode.nodal_diameter()),
             range: "0 (the chained N-fin simulation is ND 0 only)",
         }
         .into());
@@ -521,10 +530,10 @@ pub fn simulate_multi(
     settings.validate()?;
     let geo = &seal.geometry;
     let (nf, nc) = (geo.fins(), geo.cavities());
-    let r = mode.torsion_centre;
+    let r = torsion_centre(mode)?;
     for j in 1..=nf {
-        if mode.amplitude * (r - geo.fin_position(j)).abs() >= geo.gaps[j - 1] {
-            return Err(TransientError::Rubbing { fin: j, gap: geo.gaps[j - 1], amplitude: mode.amplitude });
+        if mode.amplitude() * (r - geo.fin_position(j)).abs() >= geo.gaps[j - 1] {
+            return Err(TransientError::Rubbing { fin: j, gap: geo.gaps[j - 1], amplitude: mode.amplitude() });
         }
     }
     let g = seal.gas.gamma();
@@ -540,8 +549,8 @@ pub fn simulate_multi(
     let arm_f: Vec<f64> = (1..=nf).map(|j| r - geo.fin_position(j)).collect();
     let vol0: Vec<f64> = geo.heights.iter().map(|s| s * geo.pitch).collect();
     let rhs = |t: f64, y: &[f64], dy: &mut [f64]| -> Result<(), TransientError> {
-        let theta = mode.amplitude * (w * t).sin();
-        let dtheta = mode.amplitude * w * (w * t).cos();
+        let theta = mode.amplitude() * (w * t).sin();
+        let dtheta = mode.amplitude() * w * (w * t).cos();
         let mut dw = 0.0;
         // Upstream state of fin j: (p, T) of cavity j − 1, the plenum for
         // j = 1; t_prev is the temperature of the region upstream of that.
@@ -595,9 +604,18 @@ pub fn simulate_multi(
         rhs,
         |_| {},
         |t, y| {
-            let vol = vol0[0] + geo.pitch * arm_c[0] * mode.amplitude * (w * t).sin();
+            let vol = vol0[0] + geo.pitch * arm_c[0] * mode.amplitude() * (w * t).sin();
             (t, (g - 1.0) * y[1] / vol, vol)
         },
         &mut |_| {},
     )
+}
+
+/// The torsion centre of a rigid-rotation mode; the nonlinear equations here
+/// are written for a rigid rotation.
+fn torsion_centre(mode: &Mode) -> Result<f64, TransientError> {
+    mode.torsion_centre().ok_or_else(|| {
+        ParamError { name: "shape", value: 0.0, range: "a rigid rotation about a torsion centre (the nonlinear check)" }
+            .into()
+    })
 }

@@ -1,17 +1,17 @@
 //! The nonlinear time-domain W converges to the linear layer's W as the
-//! amplitude shrinks (MODEL.md §7), for ND = 0 and ND ≥ 1, torsion centres on
+//! amplitude shrinks (docs/theory.md §7), for ND = 0 and ND ≥ 1, torsion centres on
 //! both sides, Ω from ~0.2 to ~22, and each option against its linear twin.
 
 use seal_linear::{Barotropy, Mode, Options, Seal, SealGeometry};
 use seal_transient::{TransientError, TransientSettings, simulate};
 
 /// Required agreement of W_nonlinear/W_linear with 1 at Δθ = 1e-5.
-/// MODEL.md §7 quotes 1 ± 1e-5; the worst case here is 1.2e-5 (Ω ≈ 0.2 with
+/// docs/theory.md §7 quotes 1 ± 1e-5; the worst case here is 1.2e-5 (Ω ≈ 0.2 with
 /// r/L = −4, where the gaps modulate most), and it is the O(Δθ²)
 /// nonlinearity, not the integration, as the order-two tests show.
 const RATIO_TOL_AT_1E_5: f64 = 2e-5;
 
-/// The same for the chained N = 4 cavities at Δθ = 1e-5: MODEL.md §8 quotes
+/// The same for the chained N = 4 cavities at Δθ = 1e-5: docs/theory.md §8 quotes
 /// 1e-6; measured 1.4e-8 to 1.1e-6.
 const CHAINED_RATIO_TOL: f64 = 2e-6;
 
@@ -24,7 +24,7 @@ fn seal() -> Seal {
 
 const L: f64 = 7.9e-3;
 
-fn ratio(seal: &Seal, f: f64, nd: u32, r_over_l: f64, amp: f64, opts: Options) -> (f64, usize) {
+fn ratio(seal: &Seal, f: f64, nd: i32, r_over_l: f64, amp: f64, opts: Options) -> (f64, usize) {
     let mode = Mode::new(f, nd, r_over_l * L, amp, None).unwrap();
     let settings = TransientSettings {
         exit_temperature: opts.exit_temperature,

@@ -4,11 +4,10 @@
 //! Each table's first line says it is generated; numbers use fixed formats
 //! (`{:+.9e}`), so regenerating changes no byte.
 
-use crate::error::UserError;
-use crate::plot::{Chart, HeatMap, Series, heat_map, line_chart};
 use seal_analytic as an;
 use seal_analytic::Model;
 use seal_flow::{Orifice, two_fin};
+use seal_plot::{Chart, HeatMap, PlotError, Series, heat_map, line_chart};
 use std::fmt::Write as _;
 
 /// The first line of every generated table.
@@ -24,11 +23,11 @@ pub struct Generated {
 }
 
 fn logspace(a: f64, b: f64, n: usize) -> Vec<f64> {
-    (0..n).map(|i| crate::map::logspace(a, b, n, i)).collect()
+    (0..n).map(|i| seal_analytic::grid::logspace(a, b, n, i)).collect()
 }
 
 fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
-    (0..n).map(|i| crate::map::linspace(a, b, n, i)).collect()
+    (0..n).map(|i| seal_analytic::grid::linspace(a, b, n, i)).collect()
 }
 
 /// A CSV table: the header line, a column line, then rows in `{:+.9e}`.
@@ -49,8 +48,8 @@ fn h_prime_of(pi_t: f64, gamma: f64) -> f64 {
 /// Every generated file, in a fixed order.
 ///
 /// # Errors
-/// A [`UserError`] if a figure cannot be drawn.
-pub fn generate() -> Result<Vec<Generated>, UserError> {
+/// A [`PlotError`] if a figure cannot be drawn.
+pub fn generate() -> Result<Vec<Generated>, PlotError> {
     let mut out = Vec::new();
     let mut push = |path: &str, contents: String| out.push(Generated { path: path.to_owned(), contents });
     let g = 1.4;
@@ -75,7 +74,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
         "figures/h_prime.svg",
         line_chart(
             &Chart {
-                title: "h' = 1 + g(pi_s) + g(pi_c), equal gaps (MODEL.md 1)".into(),
+                title: "h' = 1 + g(pi_s) + g(pi_c), equal gaps (theory §1)".into(),
                 x_label: "pi_T = P0/pe (-)".into(),
                 y_label: "h' (-)".into(),
                 log_x: false,
@@ -348,7 +347,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
         })?,
     );
     // N-fin labyrinths: the least stable ND (0..20) against the torsion
-    // centre for several fin counts (MODEL.md §8), the Fig. 10 seal extended.
+    // centre for several fin counts (docs/theory.md §8), the Fig. 10 seal extended.
     let fins = [2usize, 3, 4, 6, 10];
     let rls = linspace(-6.0, 6.0, 97);
     let worst = fin_count_worst(&fins, &rls);
@@ -390,7 +389,7 @@ pub fn generate() -> Result<Vec<Generated>, UserError> {
 /// For each fin count, the largest work per cycle over ND 0..20 (J, HO) at
 /// each torsion centre r/L of the Fig. 10 seal extended to N fins.
 fn fin_count_worst(fins: &[usize], rls: &[f64]) -> Vec<Vec<f64>> {
-    use seal_compare::paper_seal as ps;
+    use crate::paper_seal as ps;
     use seal_linear::{Barotropy, Mode, MultiGeometry, MultiSeal, MultiWorkspace, Options};
     let gas = seal_flow::Gas::new(ps::GAMMA, ps::R_GAS).expect("valid");
     let op = seal_flow::OperatingPoint::new(ps::P0, ps::T0, ps::PE).expect("valid");

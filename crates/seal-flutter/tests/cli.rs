@@ -7,8 +7,8 @@ use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_seal-flutter-e2e"));
-    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    let mut c = Command::new(env!("CARGO_BIN_EXE_seal-flutter"));
+    c.current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
     c
 }
 
@@ -183,10 +183,14 @@ fn default_run_reports_every_nodal_diameter() {
     assert_relative_eq!(modes[0]["omega"].as_f64().unwrap(), 22.0, max_relative = 0.01);
     assert_relative_eq!(modes[3]["eh"].as_f64().unwrap(), 0.040, max_relative = 0.01);
     // The example file is the embedded default.
-    let file = json(&["run", "../examples/paper-fig10.toml", "--json"]);
+    let file = json(&["run", "examples/paper-fig10.toml", "--json"]);
     assert_eq!(file["modes"], v["modes"]);
     let csv = String::from_utf8(run(&["run", "--csv"]).stdout).unwrap();
-    assert!(csv.starts_with("nd,st,omega,k,eh,p_hat_c,w_tilde,work_per_cycle_j,stable,damping_ratio\n"));
+    assert!(
+        csv.starts_with(
+            "nd,st,omega,k,eh,p_hat_c,w_tilde,work_per_cycle_j,stable,damping_ratio,frequency_hz,verdict\n"
+        )
+    );
     assert_eq!(csv.lines().count(), 22);
 }
 
@@ -251,7 +255,7 @@ fn bad_case_files_name_the_file_and_field() {
             vec!["freq.toml", "[mode] frequency", "> 0"],
         ),
         ("gamma.toml", GOOD.replace("gamma = 1.4", "gamma = 1.0"), vec!["gamma.toml", "[gas] gamma", "> 1"]),
-        ("nd.toml", GOOD.replace("[0, 3, 8]", "[0, -3]"), vec!["nd.toml", "nodal_diameters", ">= 0"]),
+        ("nd.toml", GOOD.replace("[0, 3, 8]", "[0, 100001]"), vec!["nd.toml", "nodal_diameters", "|nd| <= 100000"]),
         ("model.toml", GOOD.replace("\"cv\"", "\"magic\""), vec!["model.toml", "magic"]),
     ];
     for (name, text, needles) in &cases {
@@ -343,7 +347,7 @@ fn dimensional_map_over_a_case() {
 
 #[test]
 fn a_four_fin_case_reports_cavities() {
-    let v = json(&["run", "../examples/four-fin.toml", "--json"]);
+    let v = json(&["run", "examples/four-fin.toml", "--json"]);
     let s = &v["steady"];
     assert_eq!(s["fins"], 4);
     let p: Vec<f64> = s["cavity_pressures"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
@@ -360,7 +364,7 @@ fn a_four_fin_case_reports_cavities() {
         assert_relative_eq!(cw, m["work_per_cycle"].as_f64().unwrap(), max_relative = 1e-12);
         assert_eq!(m["cavity_work"].as_array().unwrap().len(), 3);
     }
-    let text = String::from_utf8(run(&["run", "../examples/four-fin.toml"]).stdout).unwrap();
+    let text = String::from_utf8(run(&["run", "examples/four-fin.toml"]).stdout).unwrap();
     assert!(text.contains("work per cavity"), "{text}");
     // A two-fin case written with `gaps` is the paper's two-fin model.
     let two = GOOD.replace("gap_inlet = 1.2e-4\ngap_exit = 1.0e-4", "gaps = [1.2e-4, 1.0e-4]");
@@ -404,13 +408,13 @@ fn transient_converges_to_the_linear_work() {
     }
     assert!((runs[1]["ratio"].as_f64().unwrap() - 1.0).abs() < 1e-4);
     assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
-    rejected(&["transient", "--nd", "-1"], &["--nd", ">= 0"]);
+    rejected(&["transient", "--nd", "-100001"], &["--nd", "|nd| <= 100000"]);
     rejected(&["transient", "--nd", "2", "--amplitude", "0"], &["--amplitude", "> 0"]);
     // Every amplitude is checked before the first run, under its own flag.
     rejected(&["transient", "--nd", "2", "--amplitudes", "1e-5,-1"], &["--amplitudes", "> 0"]);
     // A high ND whose acoustic CFL limit would take minutes is refused.
     rejected(&["transient", "--nd", "100000"], &["ND 100000", "time steps per period", "lower ND"]);
-    rejected(&["transient", "../examples/four-fin.toml", "--nd", "2"], &["two-fin"]);
+    rejected(&["transient", "examples/four-fin.toml", "--nd", "2"], &["two-fin"]);
     // A gap that closes is reported as rubbing, not NaN.
     rejected(&["transient", "--nd", "0", "--amplitude", "0.05"], &["rubs"]);
 }

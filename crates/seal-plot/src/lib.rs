@@ -2,8 +2,40 @@
 //! for the reference figures and the stability heat map.
 //!
 //! Output is deterministic: the same data give the same bytes.
+//!
+//! # seal-plot: the figures of seal-flutter
+//!
+//! One job: turn curves and maps that the other layers computed into SVG
+//! text. It knows nothing of seals; the paper crate (`seal-paper`) and the
+//! command line (`seal-flutter`) use it.
 
-use crate::error::UserError;
+/// Why a figure could not be drawn.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlotError {
+    /// An axis has fewer than two cells.
+    #[error("a heat map needs at least 2 points per axis, got {nx} x {ny}")]
+    TooFewPoints {
+        /// Cells along x.
+        nx: usize,
+        /// Cells along y.
+        ny: usize,
+    },
+    /// The values do not fill the grid.
+    #[error("a heat map of {nx} x {ny} cells needs {} values, got {got}", nx * ny)]
+    ValuesLength {
+        /// Cells along x.
+        nx: usize,
+        /// Cells along y.
+        ny: usize,
+        /// Values given.
+        got: usize,
+    },
+    /// The plotting backend failed.
+    #[error("plotting failed: {0}")]
+    Backend(String),
+}
+
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -68,15 +100,15 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(220, 130, 0),
 ];
 
-fn err<E: std::fmt::Display>(e: E) -> UserError {
-    UserError::new(format!("plotting failed: {e}"))
+fn err<E: std::fmt::Display>(e: E) -> PlotError {
+    PlotError::Backend(e.to_string())
 }
 
 fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64>>(
     chart: &mut ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>,
     series: &[Series],
     legend_low: bool,
-) -> Result<(), UserError> {
+) -> Result<(), PlotError> {
     for (k, s) in series.iter().enumerate() {
         let color = PALETTE[s.color.unwrap_or(k) % PALETTE.len()];
         let style = color.stroke_width(2);
@@ -115,7 +147,7 @@ fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64
 fn mesh<'a, 'b: 'a, X, Y>(
     chart: &mut ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>,
     c: &Chart,
-) -> Result<(), UserError>
+) -> Result<(), PlotError>
 where
     X: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>,
     Y: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>,
@@ -129,7 +161,7 @@ where
         .map_err(err)
 }
 
-fn build(root: &DrawingArea<SVGBackend<'_>, Shift>, c: &Chart, series: &[Series]) -> Result<(), UserError> {
+fn build(root: &DrawingArea<SVGBackend<'_>, Shift>, c: &Chart, series: &[Series]) -> Result<(), PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let mut b = ChartBuilder::on(root);
     b.caption(c.title.as_str(), ("sans-serif", 20)).margin(12).x_label_area_size(45).y_label_area_size(70);
@@ -161,8 +193,8 @@ fn build(root: &DrawingArea<SVGBackend<'_>, Shift>, c: &Chart, series: &[Series]
 /// Renders a line chart to an SVG string (800×560).
 ///
 /// # Errors
-/// A [`UserError`] if plotters fails (for example an empty range).
-pub fn line_chart(c: &Chart, series: &[Series]) -> Result<String, UserError> {
+/// A [`PlotError`] if plotters fails (for example an empty range).
+pub fn line_chart(c: &Chart, series: &[Series]) -> Result<String, PlotError> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (800, 560)).into_drawing_area();
@@ -204,11 +236,14 @@ fn cell_color(v: f64, scale: f64) -> RGBColor {
 /// Renders the heat map to an SVG string (900×640).
 ///
 /// # Errors
-/// A [`UserError`] if plotters fails.
-pub fn heat_map(h: &HeatMap) -> Result<String, UserError> {
+/// A [`PlotError`] if plotters fails.
+pub fn heat_map(h: &HeatMap) -> Result<String, PlotError> {
     let (nx, ny) = (h.x.len(), h.y.len());
     if nx < 2 || ny < 2 {
-        return Err(UserError::new("--svg needs at least 2 points per axis (--n >= 2)"));
+        return Err(PlotError::TooFewPoints { nx, ny });
+    }
+    if h.values.len() != nx * ny {
+        return Err(PlotError::ValuesLength { nx, ny, got: h.values.len() });
     }
     let scale = h.values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     // Cell edges: geometric midpoints in x, arithmetic in y.

@@ -1,0 +1,147 @@
+//! Cavity swirl in closed form (docs/theory.md §9): the Doppler shift, every
+//! closed form at a signed (Ω_f, σ_f), and the critical swirl.
+//!
+//! A cavity whose gas swirls at U relative to the vibrating part sees the
+//! mode at ω_f = ω − ND U/R. With the swirl Mach number M_s = U/a_c and σ
+//! signed like ND (σ = ND a_c/(ωR)), the Doppler ratio is
+//! d = ω_f/ω = 1 − σ M_s, and the U = 0 problem holds at Ω_f = Ω d,
+//! σ_f = σ/d (so that Ω_f σ_f = Ωσ). The closed forms of [`crate`] are odd in
+//! Ω (p̂_c) or even (p̂_s) and depend on σ², so they extend to a negative Ω_f
+//! as they stand; at d = 0 (ND ≠ 0) the wave is frozen in the gas and
+//! p̂ = 0, the limit of the regular form of docs/theory.md §4.
+
+use crate::error::AnalyticError;
+use crate::forms::{
+    p_hat_c_cv, p_hat_c_eq29, p_hat_c_exact, p_hat_c_isothermal, p_hat_s_cv, p_hat_s_exact, p_hat_s_isothermal, w_tilde,
+};
+use crate::params::{Model, Params};
+use seal_flow::param::check;
+use seal_flow::roots::brent;
+
+/// The largest |M_s| the critical-swirl scan covers (|U| ≤ 2 a_c).
+pub const SWIRL_MACH_SCAN_MAX: f64 = 2.0;
+/// Scan points of the critical-swirl scan over [−2, 2].
+pub const SWIRL_MACH_SCAN_POINTS: usize = 8000;
+/// Relative tolerance of each refined critical swirl.
+pub const SWIRL_ROOT_RTOL: f64 = 1e-13;
+
+/// The Doppler ratio ω_f/ω = 1 − σ M_s (docs/theory.md §9).
+#[inline]
+pub fn doppler(sigma: f64, swirl_mach: f64) -> f64 {
+    1.0 - sigma * swirl_mach
+}
+
+/// (p̂_c, p̂_s) of `model` for the lab-frame groups (Ω > 0, σ signed) and a
+/// cavity swirl Mach number M_s: the closed form at Ω_f = Ω(1 − σM_s),
+/// σ_f = σ/(1 − σM_s); (0, 0) where the wave is frozen in the gas. p̂_s is
+/// `None` for Eq. 29 as printed. Inputs are assumed validated ([`Params`]
+/// and a finite M_s).
+#[inline]
+pub fn p_hat_swirl(
+    model: Model,
+    omega: f64,
+    sigma: f64,
+    eh: f64,
+    h_prime: f64,
+    gamma: f64,
+    swirl_mach: f64,
+) -> (f64, Option<f64>) {
+    let d = doppler(sigma, swirl_mach);
+    if d == 0.0 {
+        return (0.0, (model != Model::Published).then_some(0.0));
+    }
+    let (o, s) = (omega * d, sigma / d);
+    match model {
+        Model::HigherOrder => (p_hat_c_exact(o, s, eh, h_prime, gamma), Some(p_hat_s_exact(o, s, eh, h_prime, gamma))),
+        Model::Published => (p_hat_c_eq29(o, s, eh, h_prime, gamma), None),
+        Model::Isentropic => (p_hat_c_cv(o, s, eh, h_prime), Some(p_hat_s_cv(o, s, eh, h_prime))),
+        Model::Isothermal => {
+            (p_hat_c_isothermal(o, s, eh, h_prime, gamma), Some(p_hat_s_isothermal(o, s, eh, h_prime, gamma)))
+        }
+    }
+}
+
+/// W̃ = sign(ẽh′) p̂_c with the cavity swirling at M_s (Eq. 33 at (Ω_f, σ_f)).
+///
+/// # Errors
+/// [`AnalyticError::Param`] naming `swirl_mach` when it is not finite;
+/// [`AnalyticError::Overflow`] when the result is not representable.
+///
+/// # Examples
+/// ```
+/// use seal_analytic::{Model, Params, swirl::w_tilde_swirl};
+/// let p = Params::new(10.0, 1.5, -0.75, 2.5, 1.4).unwrap();
+/// // Swirl at M_s = St freezes the wave in the gas: no work.
+/// assert_eq!(w_tilde_swirl(Model::HigherOrder, &p, 1.5).unwrap(), 0.0);
+/// // The gas overtaking the wave flips the sign.
+/// let w0 = w_tilde_swirl(Model::HigherOrder, &p, 0.0).unwrap();
+/// let w2 = w_tilde_swirl(Model::HigherOrder, &p, 3.0).unwrap();
+/// assert!(w0 * w2 < 0.0);
+/// ```
+pub fn w_tilde_swirl(model: Model, p: &Params, swirl_mach: f64) -> Result<f64, AnalyticError> {
+    let m = check::finite("swirl_mach", swirl_mach)?;
+    let (pc, ps) = p_hat_swirl(model, p.omega, p.sigma, p.eh, p.h_prime, p.gamma, m);
+    if !pc.is_finite() || ps.is_some_and(|v| !v.is_finite()) {
+        return Err(AnalyticError::Overflow { what: "p_hat_c" });
+    }
+    Ok(w_tilde(p.eh, pc))
+}
+
+/// Every swirl Mach number M_s in [−2, 2] at which W̃ changes sign for a mode
+/// with ND ≠ 0 (σ ≠ 0), sorted: the frozen-wave root M_s = 1/σ = St and the
+/// roots where St_f crosses the critical St of §5. Empty for ND 0 (the swirl
+/// does not shift an axisymmetric mode). Roots closer than 4/8000 in M_s are
+/// not resolved.
+///
+/// # Errors
+/// [`AnalyticError::Root`] if a bracketed root cannot be refined.
+///
+/// # Examples
+/// ```
+/// use seal_analytic::{Model, Params, swirl::critical_swirl_mach};
+/// let p = Params::new(10.0, 1.5, -0.75, 2.5, 1.4).unwrap();
+/// let roots = critical_swirl_mach(Model::HigherOrder, &p).unwrap();
+/// assert!(roots.iter().any(|m| (m - 1.5).abs() < 1e-12));
+/// ```
+pub fn critical_swirl_mach(model: Model, p: &Params) -> Result<Vec<f64>, AnalyticError> {
+    if p.sigma == 0.0 {
+        return Ok(Vec::new());
+    }
+    let f = |m: f64| w_tilde(p.eh, p_hat_swirl(model, p.omega, p.sigma, p.eh, p.h_prime, p.gamma, m).0);
+    let n = SWIRL_MACH_SCAN_POINTS;
+    let at = |i: usize| -SWIRL_MACH_SCAN_MAX + 2.0 * SWIRL_MACH_SCAN_MAX * i as f64 / n as f64;
+    let frozen = 1.0 / p.sigma;
+    let mut roots = Vec::new();
+    if frozen.abs() <= SWIRL_MACH_SCAN_MAX {
+        roots.push(frozen);
+    }
+    let (mut x0, mut f0) = (at(0), f(at(0)));
+    for i in 1..=n {
+        let x1 = at(i);
+        let f1 = f(x1);
+        let contains_frozen = (x0 - frozen) * (x1 - frozen) <= 0.0;
+        if !contains_frozen {
+            if f1 == 0.0 {
+                roots.push(x1);
+            } else if f0 != 0.0 && f0.signum() != f1.signum() {
+                roots.push(brent(&f, x0, x1, SWIRL_ROOT_RTOL)?);
+            }
+        } else {
+            // The frozen-wave root is exact; look for a second root in the
+            // same step on either side of it.
+            for (a, b) in [(x0, frozen), (frozen, x1)] {
+                if b - a > 0.0 {
+                    let (mid_a, mid_b) = (a + 1e-9 * (b - a), b - 1e-9 * (b - a));
+                    let (fa, fb) = (f(mid_a), f(mid_b));
+                    if fa != 0.0 && fb != 0.0 && fa.signum() != fb.signum() {
+                        roots.push(brent(&f, mid_a, mid_b, SWIRL_ROOT_RTOL)?);
+                    }
+                }
+            }
+        }
+        (x0, f0) = (x1, f1);
+    }
+    roots.sort_by(f64::total_cmp);
+    roots.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * a.abs().max(1.0));
+    Ok(roots)
+}

@@ -1,0 +1,146 @@
+//! Modes from a finite-element post-processor: a CSV with one row per
+//! shape entry (docs/theory.md §10).
+//!
+//! ```text
+//! nd,frequency_hz,kind,index,re,im
+//! 2,2450.0,gap,1,1.0e-3,0.0
+//! 2,2450.0,gap,2,8.0e-4,1.0e-5
+//! 2,2450.0,area,1,4.0e-6,0.0
+//! ```
+//!
+//! `kind` is `gap` (fin j's effective gap change δH_j, m per unit modal
+//! amplitude, + opening) or `area` (cavity k's cross-section change δA_k,
+//! m²/m, + growing); `index` is 1-based. One mode per (nd, frequency), in
+//! the order of first appearance; an entry a mode does not list is zero.
+
+use crate::error::UserError;
+use seal_linear::{GeneralShape, c64};
+
+/// The columns, in order.
+pub const COLUMNS: [&str; 6] = ["nd", "frequency_hz", "kind", "index", "re", "im"];
+
+/// Parses the CSV `text` (named `name` in errors) for a seal with `fins`
+/// fins: (nd, frequency in Hz, shape) per mode.
+///
+/// # Errors
+/// One line naming the file, the row and the column: missing or unknown
+/// columns, a value that is not a number, an unknown `kind`, an index out of
+/// range, a duplicate entry, a shape that is all zero.
+pub fn parse_modes_csv(text: &str, name: &str, fins: usize) -> Result<Vec<(i64, f64, GeneralShape)>, UserError> {
+    let err = |row: usize, msg: String| UserError::new(format!("{name}:{row}: {msg}"));
+    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let Some((hrow, header)) = lines.next() else {
+        return Err(UserError::new(format!("{name}: empty CSV: expected the header {}", COLUMNS.join(","))));
+    };
+    let cols: Vec<&str> = header.split(',').map(str::trim).collect();
+    if cols != COLUMNS {
+        return Err(err(hrow + 1, format!("header is '{}': expected {}", cols.join(","), COLUMNS.join(","))));
+    }
+    struct Entry {
+        nd: i64,
+        f: f64,
+        gap: Vec<Option<c64>>,
+        area: Vec<Option<c64>>,
+        row: usize,
+    }
+    let mut modes: Vec<Entry> = Vec::new();
+    for (i, line) in lines {
+        let row = i + 1;
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        if cells.len() != COLUMNS.len() {
+            return Err(err(
+                row,
+                format!("{} columns: expected {} ({})", cells.len(), COLUMNS.len(), COLUMNS.join(",")),
+            ));
+        }
+        let num = |c: usize| -> Result<f64, UserError> {
+            cells[c]
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| err(row, format!("{} = '{}' is not a finite number", COLUMNS[c], cells[c])))
+        };
+        let nd: i64 = cells[0].parse().map_err(|_| err(row, format!("nd = '{}' is not an integer", cells[0])))?;
+        let f = num(1)?;
+        if f <= 0.0 {
+            return Err(err(row, format!("frequency_hz = {f} is out of range: must be > 0")));
+        }
+        let index: usize = cells[3]
+            .parse()
+            .ok()
+            .filter(|&k| k >= 1)
+            .ok_or_else(|| err(row, format!("index = '{}' is not an integer >= 1", cells[3])))?;
+        let z = c64::new(num(4)?, num(5)?);
+        let pos = match modes.iter().position(|m| m.nd == nd && m.f == f) {
+            Some(p) => p,
+            None => {
+                modes.push(Entry { nd, f, gap: vec![None; fins], area: vec![None; fins - 1], row });
+                modes.len() - 1
+            }
+        };
+        let m = &mut modes[pos];
+        let (slot, count) = match cells[2] {
+            "gap" => (&mut m.gap, fins),
+            "area" => (&mut m.area, fins - 1),
+            other => return Err(err(row, format!("kind = '{other}' is unknown: expected gap or area"))),
+        };
+        if index > count {
+            return Err(err(
+                row,
+                format!("index = {index} is out of range for kind {}: the seal has {count} (1..={count})", cells[2]),
+            ));
+        }
+        if slot[index - 1].replace(z).is_some() {
+            return Err(err(row, format!("duplicate entry: ND {nd}, {f} Hz, {} {index} appears twice", cells[2])));
+        }
+    }
+    if modes.is_empty() {
+        return Err(UserError::new(format!("{name}: no mode rows after the header")));
+    }
+    modes
+        .into_iter()
+        .map(|m| {
+            let zero = c64::new(0.0, 0.0);
+            let gap: Vec<c64> = m.gap.iter().map(|z| z.unwrap_or(zero)).collect();
+            let area: Vec<c64> = m.area.iter().map(|z| z.unwrap_or(zero)).collect();
+            let shape = GeneralShape::new(gap, area)
+                .map_err(|_| err(m.row, format!("the mode ND {} at {} Hz has an all-zero shape", m.nd, m.f)))?;
+            Ok((m.nd, m.f, shape))
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str =
+        "nd,frequency_hz,kind,index,re,im\n2,100,gap,1,1e-3,0\n2,100,area,1,2e-6,1e-7\n3,120,gap,2,5e-4,0\n";
+
+    #[test]
+    fn groups_rows_by_mode_and_fills_missing_entries_with_zero() {
+        let m = parse_modes_csv(GOOD, "m.csv", 2).unwrap();
+        assert_eq!(m.len(), 2);
+        assert_eq!((m[0].0, m[0].1), (2, 100.0));
+        assert_eq!(m[0].2.gap_change(), &[c64::new(1e-3, 0.0), c64::new(0.0, 0.0)]);
+        assert_eq!(m[0].2.area_change(), &[c64::new(2e-6, 1e-7)]);
+        assert_eq!(m[1].2.gap_change()[1], c64::new(5e-4, 0.0));
+    }
+
+    #[test]
+    fn bad_tables_name_the_row_and_column() {
+        let bad = |t: &str, needle: &str| {
+            let e = parse_modes_csv(t, "m.csv", 2).unwrap_err().to_string();
+            assert!(e.contains(needle) && e.starts_with("m.csv"), "{e}");
+        };
+        bad("nd,frequency_hz,kind,index,re\n", "header");
+        bad("nd,frequency_hz,kind,index,re,im\n2,100,gapp,1,1,0\n", ":2: kind");
+        bad("nd,frequency_hz,kind,index,re,im\n2,100,gap,3,1,0\n", "index = 3");
+        bad("nd,frequency_hz,kind,index,re,im\n2,100,area,2,1,0\n", "index = 2");
+        bad("nd,frequency_hz,kind,index,re,im\n2,100,gap,1,nan,0\n", "re = 'nan'");
+        bad("nd,frequency_hz,kind,index,re,im\n2,100,gap,1,1,0\n2,100,gap,1,2,0\n", "duplicate");
+        bad("nd,frequency_hz,kind,index,re,im\n2,100,gap,1,0,0\n", "all-zero");
+        bad("nd,frequency_hz,kind,index,re,im\n2.5,100,gap,1,1,0\n", "nd = '2.5'");
+        bad("", "empty CSV");
+    }
+}

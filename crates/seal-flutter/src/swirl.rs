@@ -1,0 +1,163 @@
+//! The `[swirl]` section of a case: a given cavity swirl, or one estimated
+//! from the machine (docs/theory.md §9).
+
+use crate::case::{CaseSeal, SwirlSection};
+use crate::error::{UserError, param_message};
+use seal_flow::swirl::{FinsOn, SwirlInputs, estimate_swirl};
+use seal_flow::{FlowError, param::show};
+
+/// Swirl at or above this multiple of a_c is refused (far outside the
+/// low-Mach model); above [`SWIRL_WARN_MACH`] a_c it is warned about.
+pub const SWIRL_MAX_MACH: f64 = 10.0;
+/// Swirl Mach number above which a warning is given.
+pub const SWIRL_WARN_MACH: f64 = 0.3;
+
+/// The part whose mode is given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Vibrating {
+    /// The rotor (a rotating seal's FE model).
+    Rotor,
+    /// The stator (a static seal's FE model).
+    Stator,
+}
+
+/// (swirl relative to the vibrating part per cavity, the estimated swirl in
+/// the stationary frame when estimated).
+///
+/// # Errors
+/// One line naming `[swirl]` and the field.
+pub fn of_case(
+    section: Option<&SwirlSection>,
+    seal: &CaseSeal,
+    source: &str,
+) -> Result<(Vec<f64>, Option<Vec<f64>>), UserError> {
+    let nc = match seal {
+        CaseSeal::Two(_) => 1,
+        CaseSeal::Multi(s) => s.geometry.cavities(),
+    };
+    let a_c = match seal {
+        CaseSeal::Two(s) => s.steady.a_c,
+        CaseSeal::Multi(s) => s.a_c,
+    };
+    let err = |msg: String| UserError::new(format!("{source}: [swirl] {msg}"));
+    let Some(sw) = section else { return Ok((vec![0.0; nc], None)) };
+    let check_u = |name: &str, u: f64| -> Result<f64, UserError> {
+        if u.is_finite() && u.abs() < SWIRL_MAX_MACH * a_c {
+            Ok(u)
+        } else {
+            Err(err(format!(
+                "{name} = {} m/s is out of range: must be finite with |U| < {SWIRL_MAX_MACH} a_c = {} m/s",
+                show(u),
+                show(SWIRL_MAX_MACH * a_c)
+            )))
+        }
+    };
+    let estimated = sw.rotor_speed.is_some()
+        || sw.inlet_ratio.is_some()
+        || sw.fins_on.is_some()
+        || sw.vibrating.is_some()
+        || sw.viscosity.is_some();
+    match (sw.cavity, &sw.cavities, estimated) {
+        (Some(u), None, false) => Ok((vec![check_u("cavity", u)?; nc], None)),
+        (None, Some(v), false) => {
+            if v.len() != nc {
+                return Err(err(format!("cavities has {} values: the seal has {nc} cavities", v.len())));
+            }
+            let out = v.iter().map(|&u| check_u("cavities", u)).collect::<Result<Vec<_>, _>>()?;
+            Ok((out, None))
+        }
+        (None, None, true) => {
+            let need = |name: &str| {
+                err(format!(
+                    "{name} is missing: an estimated swirl needs rotor_speed, inlet_ratio, fins_on and vibrating"
+                ))
+            };
+            let rotor_speed = sw.rotor_speed.ok_or_else(|| need("rotor_speed"))?;
+            let inlet_ratio = sw.inlet_ratio.ok_or_else(|| need("inlet_ratio"))?;
+            let fins_on = match sw.fins_on.as_deref().ok_or_else(|| need("fins_on"))? {
+                "rotor" => FinsOn::Rotor,
+                "stator" => FinsOn::Stator,
+                "interlocking" => FinsOn::Interlocking,
+                other => {
+                    return Err(err(format!("fins_on = '{other}' is unknown: expected rotor, stator or interlocking")));
+                }
+            };
+            let vibrating = match sw.vibrating.as_deref().ok_or_else(|| need("vibrating"))? {
+                "rotor" => Vibrating::Rotor,
+                "stator" => Vibrating::Stator,
+                other => return Err(err(format!("vibrating = '{other}' is unknown: expected rotor or stator"))),
+            };
+            let stationary = estimate(seal, rotor_speed, inlet_ratio, fins_on, sw.viscosity).map_err(|e| match e {
+                FlowError::Param(p) => err(param_message(p.name, &p)),
+                other => err(format!("the swirl estimate failed: {other}")),
+            })?;
+            let radius = match seal {
+                CaseSeal::Two(s) => s.geometry.radius,
+                CaseSeal::Multi(s) => s.geometry.radius,
+            };
+            let relative: Vec<f64> = stationary
+                .iter()
+                .map(|u| match vibrating {
+                    Vibrating::Rotor => u - rotor_speed * radius,
+                    Vibrating::Stator => *u,
+                })
+                .collect();
+            for &u in &relative {
+                check_u("estimated swirl", u)?;
+            }
+            Ok((relative, Some(stationary)))
+        }
+        (None, None, false) => {
+            Err(err("is empty: give cavity, cavities, or rotor_speed with inlet_ratio, fins_on and vibrating".into()))
+        }
+        _ => Err(err(
+            "give one of cavity, cavities, or an estimate (rotor_speed, inlet_ratio, fins_on, vibrating), not several"
+                .into(),
+        )),
+    }
+}
+
+fn estimate(
+    seal: &CaseSeal,
+    rotor_speed: f64,
+    inlet_ratio: f64,
+    fins_on: FinsOn,
+    viscosity: Option<f64>,
+) -> Result<Vec<f64>, FlowError> {
+    match seal {
+        CaseSeal::Two(s) => {
+            let g = &s.geometry;
+            estimate_swirl(&SwirlInputs {
+                m_dot_per_length: s.steady.m_dot_per_length,
+                radius: g.radius,
+                pitch: g.pitch,
+                gaps: &[g.gap_inlet, g.gap_exit],
+                heights: &[g.height],
+                cavity_pressures: &[s.steady.p_c],
+                temperature: s.operating.t0,
+                r_gas: s.gas.r_gas(),
+                rotor_speed,
+                inlet_ratio,
+                fins_on,
+                viscosity,
+            })
+        }
+        CaseSeal::Multi(s) => {
+            let g = &s.geometry;
+            estimate_swirl(&SwirlInputs {
+                m_dot_per_length: s.m_dot_per_length,
+                radius: g.radius,
+                pitch: g.pitch,
+                gaps: &g.gaps,
+                heights: &g.heights,
+                cavity_pressures: &s.cavity_pressures,
+                temperature: s.operating.t0,
+                r_gas: s.gas.r_gas(),
+                rotor_speed,
+                inlet_ratio,
+                fins_on,
+                viscosity,
+            })
+        }
+    }
+}

@@ -1,0 +1,134 @@
+//! Inputs outside the model's assumptions (docs/theory.md §12): warnings,
+//! and the one geometric impossibility that is an error (a gap that closes
+//! within the amplitude).
+
+use crate::case::{Case, CaseSeal};
+use crate::error::UserError;
+use crate::swirl::SWIRL_WARN_MACH;
+use seal_flow::param::show;
+use seal_linear::{Mode, Shape};
+
+/// ε = F_a Δθ/h′ above this warns: the linearisation needs ε ≪ 1.
+pub const EPSILON_WARN: f64 = 0.1;
+/// Cavity aspect ratios L/s outside this range warn (the paper's seals have L/s ≈ 1.6).
+pub const ASPECT_RANGE: (f64, f64) = (0.25, 8.0);
+/// |ẽh′| above this warns: the torsion centre nearly zeroes the gap forcing.
+pub const EH_WARN: f64 = 1e6;
+/// A swirl step between neighbouring cavities above this Mach number warns.
+pub const SWIRL_STEP_WARN_MACH: f64 = 0.1;
+
+/// Per fin: the gap change amplitude |δH_j| Δq, m.
+fn gap_swing(mode: &Mode, positions: &[f64]) -> Vec<f64> {
+    match mode.shape() {
+        Shape::Torsion { centre } => positions.iter().map(|x| (centre - x).abs() * mode.amplitude()).collect(),
+        Shape::General(s) => s.gap_change().iter().map(|z| z.norm() * mode.amplitude()).collect(),
+    }
+}
+
+/// Checks every mode and the geometry; fills `case.warnings`.
+///
+/// # Errors
+/// A gap that closes within a mode's amplitude, naming the fin and the mode.
+pub fn check_case(case: &mut Case) -> Result<(), UserError> {
+    let (gaps, heights, pitch, positions, h_min, a_c): (Vec<f64>, Vec<f64>, f64, Vec<f64>, f64, f64) = match &case.seal
+    {
+        CaseSeal::Two(s) => {
+            let g = &s.geometry;
+            (
+                vec![g.gap_inlet, g.gap_exit],
+                vec![g.height],
+                g.pitch,
+                vec![-0.5 * g.pitch, 0.5 * g.pitch],
+                s.steady.state.h_prime,
+                s.steady.a_c,
+            )
+        }
+        CaseSeal::Multi(s) => {
+            let g = &s.geometry;
+            let h = (1..g.fins()).map(|k| s.state.h_prime(k)).fold(f64::INFINITY, f64::min);
+            (g.gaps.clone(), g.heights.clone(), g.pitch, (1..=g.fins()).map(|j| g.fin_position(j)).collect(), h, s.a_c)
+        }
+    };
+    let mut w = Vec::new();
+    for (j, (&gap, &s)) in gaps.iter().zip(heights.iter().chain(heights.last())).enumerate() {
+        if gap > s {
+            w.push(format!(
+                "fin {}: the gap {} m is larger than the cavity height {} m: the fin no longer throttles the flow (docs/theory.md §12)",
+                j + 1,
+                show(gap),
+                show(s)
+            ));
+        }
+    }
+    for (k, &s) in heights.iter().enumerate() {
+        let ar = pitch / s;
+        if !(ASPECT_RANGE.0..=ASPECT_RANGE.1).contains(&ar) {
+            w.push(format!(
+                "cavity {}: aspect ratio L/s = {} is outside {}..{} (the paper's seals have L/s ~ 1.6; the lumped cavity is less reliable)",
+                k + 1,
+                show(ar),
+                ASPECT_RANGE.0,
+                ASPECT_RANGE.1
+            ));
+        }
+    }
+    for m in &case.modes {
+        let swing = gap_swing(m, &positions);
+        for (j, (&d, &gap)) in swing.iter().zip(&gaps).enumerate() {
+            if d >= gap {
+                return Err(UserError::new(format!(
+                    "{}: mode ND {} at {} Hz: fin {} closes within the amplitude (gap change {} m >= gap {} m): reduce the amplitude",
+                    case.source,
+                    m.nodal_diameter(),
+                    show(m.frequency()),
+                    j + 1,
+                    show(d),
+                    show(gap)
+                )));
+            }
+        }
+        let eps =
+            swing.windows(2).zip(gaps.windows(2)).map(|(d, g)| d[0] / g[0] + d[1] / g[1]).fold(0.0, f64::max) / h_min;
+        if eps > EPSILON_WARN {
+            w.push(format!(
+                "mode ND {} at {} Hz: epsilon = F_a dq/h' ~ {} exceeds {EPSILON_WARN}: the linear model's W ~ amplitude^2 no longer holds",
+                m.nodal_diameter(),
+                show(m.frequency()),
+                show(eps)
+            ));
+        }
+        if let (CaseSeal::Two(s), Some(_)) = (&case.seal, m.torsion_centre()) {
+            if let Some(eh) = s.groups(m).eh.filter(|e| e.abs() > EH_WARN) {
+                w.push(format!(
+                    "mode ND {}: |e h'| = {} exceeds {}: the torsion centre nearly zeroes the gap forcing F_a",
+                    m.nodal_diameter(),
+                    show(eh.abs()),
+                    show(EH_WARN)
+                ));
+            }
+        }
+    }
+    for (k, &u) in case.swirl.iter().enumerate() {
+        if u.abs() > SWIRL_WARN_MACH * a_c {
+            w.push(format!(
+                "cavity {}: swirl {} m/s exceeds {SWIRL_WARN_MACH} a_c = {} m/s: outside the low-Mach model",
+                k + 1,
+                show(u),
+                show(SWIRL_WARN_MACH * a_c)
+            ));
+        }
+    }
+    for (k, pair) in case.swirl.windows(2).enumerate() {
+        let step = (pair[1] - pair[0]).abs() / a_c;
+        if step > SWIRL_STEP_WARN_MACH {
+            w.push(format!(
+                "cavities {} and {}: swirl step {} a_c exceeds {SWIRL_STEP_WARN_MACH}: terms of that order are left out (docs/theory.md §9)",
+                k + 1,
+                k + 2,
+                show(step)
+            ));
+        }
+    }
+    case.warnings = w;
+    Ok(())
+}

@@ -1,0 +1,123 @@
+//! Tidy checks (in the spirit of rust-analyzer's `tidy.rs`): the repository is
+//! self-contained and can be checked out on every platform.
+//!
+//! - No file points outside the repository: every relative path that climbs
+//!   with `../` must, resolved from the file's own folder, stay inside it.
+//! - No file or folder name is reserved on Windows (`aux`, `con`, `nul`,
+//!   `prn`, `com1`…`com9`, `lpt1`…`lpt9`, with or without an extension).
+
+use std::path::{Component, Path, PathBuf};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()
+}
+
+/// Every file of the repository except build output and git's own data.
+fn files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).expect("readable folder") {
+        let path = entry.expect("dir entry").path();
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default().to_owned();
+        if path.is_dir() {
+            if name == "target" || name == ".git" || name == "proptest-regressions" || name == ".venv" {
+                continue;
+            }
+            out.push(path.clone());
+            files(&path, out);
+        } else {
+            out.push(path);
+        }
+    }
+}
+
+/// Lexically normalises `base/rel`; `None` when it climbs above `root`.
+fn resolve(root: &Path, base: &Path, rel: &str) -> Option<PathBuf> {
+    let mut parts: Vec<Component<'_>> = Vec::new();
+    let rel_base = base.strip_prefix(root).ok()?;
+    let joined = rel_base.join(rel);
+    for c in joined.components() {
+        match c {
+            Component::ParentDir => {
+                parts.pop()?;
+            }
+            Component::CurDir => {}
+            other => parts.push(other),
+        }
+    }
+    Some(parts.iter().collect())
+}
+
+/// The relative paths starting with `../` in `text`.
+fn climbing_paths(text: &str) -> Vec<&str> {
+    let bytes = text.as_bytes();
+    let mut found = Vec::new();
+    let mut i = 0;
+    while let Some(pos) = text[i..].find("../") {
+        let start = i + pos;
+        // Only a path that starts here (not `a/../b` in the middle of a word).
+        let prev = if start == 0 { b' ' } else { bytes[start - 1] };
+        let mut end = start;
+        while end < bytes.len() && (bytes[end].is_ascii_alphanumeric() || b"./_-".contains(&bytes[end])) {
+            end += 1;
+        }
+        if !(prev.is_ascii_alphanumeric() || prev == b'/' || prev == b'.') {
+            found.push(&text[start..end]);
+        }
+        i = end.max(start + 3);
+    }
+    found
+}
+
+fn is_reserved(name: &str) -> bool {
+    let stem = name.split('.').next().unwrap_or_default().to_ascii_lowercase();
+    matches!(stem.as_str(), "aux" | "con" | "nul" | "prn")
+        || ((stem.starts_with("com") || stem.starts_with("lpt"))
+            && stem.len() == 4
+            && stem.as_bytes()[3].is_ascii_digit()
+            && stem.as_bytes()[3] != b'0')
+}
+
+#[test]
+fn the_checks_themselves_work() {
+    assert!(is_reserved("aux.rs") && is_reserved("CON") && is_reserved("com1.txt") && is_reserved("lpt9"));
+    assert!(!is_reserved("auxiliary.rs") && !is_reserved("com0") && !is_reserved("console.rs"));
+    let r = Path::new("/repo");
+    assert_eq!(resolve(r, Path::new("/repo/crates/a/src"), "../../../examples/x.toml"), Some("examples/x.toml".into()));
+    assert_eq!(resolve(r, Path::new("/repo/benches"), "../../outside/x.py"), None);
+    let outside = ["..", "/", "..", "/shared/x.md"].concat();
+    assert_eq!(climbing_paths(&format!("see `{outside}` and a/../b")), vec![outside.as_str()]);
+}
+
+#[test]
+fn no_path_leaves_the_repository() {
+    let root = root();
+    let mut all = Vec::new();
+    files(&root, &mut all);
+    let mut bad = Vec::new();
+    for path in all.iter().filter(|p| p.is_file()) {
+        let Ok(text) = std::fs::read_to_string(path) else { continue };
+        // Cargo.lock holds no paths; this file holds examples of bad ones.
+        if path.file_name().is_some_and(|n| n == "Cargo.lock" || n == "tidy.rs") {
+            continue;
+        }
+        let base = path.parent().expect("file in a folder");
+        for rel in climbing_paths(&text) {
+            if resolve(&root, base, rel).is_none() {
+                bad.push(format!("{}: {rel}", path.strip_prefix(&root).unwrap_or(path).display()));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "paths that leave the repository (a clone does not have them):\n{}", bad.join("\n"));
+}
+
+#[test]
+fn no_file_name_is_reserved_on_windows() {
+    let root = root();
+    let mut all = Vec::new();
+    files(&root, &mut all);
+    let bad: Vec<String> = all
+        .iter()
+        .filter(|p| p.file_name().and_then(|n| n.to_str()).is_some_and(is_reserved))
+        .map(|p| p.strip_prefix(&root).unwrap_or(p).display().to_string())
+        .collect();
+    assert!(bad.is_empty(), "names Windows cannot check out: {bad:?}");
+}
