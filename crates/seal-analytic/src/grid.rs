@@ -15,8 +15,8 @@ pub fn linspace(a: f64, b: f64, n: usize, i: usize) -> f64 {
 }
 
 /// The `i`-th of `n` logarithmically spaced values from `a` to `b` (both
-/// > 0); the end points are exact. `n ≤ 1` or `i = 0` gives `a`; `i ≥ n − 1`
-/// gives `b`.
+/// positive); the end points are exact. `n ≤ 1` or `i = 0` gives `a`;
+/// `i ≥ n − 1` gives `b`.
 pub fn logspace(a: f64, b: f64, n: usize, i: usize) -> f64 {
     if n <= 1 || i == 0 {
         a

@@ -428,8 +428,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             let v: Vec<String> = st.iter().map(|u| digits(*u, 4)).collect();
             let _ = writeln!(o, "  {:<30} {}", "stationary frame (estimated)", v.join(", "));
         }
-        let _ =
-            writeln!(o, "  {:>4} {:>12}  {}", "ND", "f (Hz)", "omega_f/omega per cavity; critical uniform swirl (m/s)");
+        let _ = writeln!(o, "  {:>4} {:>12}  omega_f/omega per cavity; critical uniform swirl (m/s)", "ND", "f (Hz)");
         for r in &run.modes {
             let d: Vec<String> = r.doppler.iter().map(|x| digits(*x, 4)).collect();
             let c = r.critical_swirl.as_ref().map_or_else(String::new, |c| {

@@ -53,10 +53,13 @@ fn scan<F: FnMut(f64) -> Result<f64, LinearError>>(
         if !straddles && fx.is_finite() && prev.1.is_finite() {
             if fx == 0.0 {
                 roots.push(x);
-            } else if prev.1 != 0.0 && prev.1.signum() != fx.signum() {
-                if let Ok(r) = brent(&mut f, prev.0, x, CRITICAL_SWIRL_RTOL) {
-                    roots.push(r);
-                }
+            } else if prev.1 != 0.0
+                && prev.1.signum() != fx.signum()
+                && let Ok(r) = brent(&mut f, prev.0, x, CRITICAL_SWIRL_RTOL)
+            {
+                // A failed refinement comes from a failed solve, which
+                // `failed` reports below.
+                roots.push(r);
             }
         }
         prev = (x, fx);

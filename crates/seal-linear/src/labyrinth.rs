@@ -29,6 +29,9 @@
 //! (z = 0) gives every x_k. O(N) time and memory; the normwise backward error
 //! of the whole system is checked afterwards ([`crate::RESIDUAL_TOL`]).
 
+// The 3×3 block algebra reads best with explicit row and column indices.
+#![allow(clippy::needless_range_loop)]
+
 use crate::error::LinearError;
 use crate::system::{Barotropy, Options, RESIDUAL_TOL, abs1};
 use faer::c64;

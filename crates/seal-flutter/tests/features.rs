@@ -1,0 +1,285 @@
+//! End-to-end tests of cavity swirl (docs/theory.md §9), modes as the FE
+//! model gives them (§10), the three-valued verdict and standard input.
+
+use approx::assert_relative_eq;
+use serde_json::Value;
+use std::io::Write as _;
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_seal-flutter"));
+    c.current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+    c
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("spawn seal-flutter")
+}
+
+fn json(args: &[&str]) -> Value {
+    let o = run(args);
+    assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).expect("valid JSON")
+}
+
+fn rejected(args: &[&str], needles: &[&str]) {
+    let o = run(args);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert!(o.stdout.is_empty(), "{args:?} printed to stdout");
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: not one line: {err}");
+    assert!(!err.contains("panicked") && !err.contains("NaN"), "{err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: '{n}' not in: {err}");
+    }
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("seal-flutter-features-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn case_with(name: &str, text: &str) -> String {
+    let p = tmp(name);
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
+/// The default seal with R_g = 287.0, as in the theory manual's §9 and §10 references.
+const SEAL: &str = r#"
+[gas]
+gamma = 1.4
+r_gas = 287.0
+[operating]
+p0 = 2.0e5
+t0 = 300.0
+pe = 1.0e5
+[geometry]
+radius = 0.12
+pitch = 7.9e-3
+height = 5.0e-3
+gap_inlet = 1.0e-4
+gap_exit = 1.0e-4
+"#;
+
+fn work(v: &Value) -> Vec<f64> {
+    v["modes"].as_array().unwrap().iter().map(|m| m["work_per_cycle"].as_f64().unwrap()).collect()
+}
+
+#[test]
+fn a_swirl_section_reproduces_the_doppler_shifted_reference() {
+    // docs/theory.md §9: ND 6, r = L/2, 2450 Hz; W per unit Δθ² = +34.37979 J at
+    // U = +100 m/s and −118.7932 J at U = −100 m/s (ND −6 at +100 m/s).
+    let text = format!(
+        "{SEAL}[mode]\nfrequency = 2450.0\ntorsion_centre = 3.95e-3\nnodal_diameters = [6, -6]\namplitude = 1e-5\n[swirl]\ncavity = 100.0\n"
+    );
+    let v = json(&["run", &case_with("swirl.toml", &text), "--json"]);
+    let w = work(&v);
+    assert_relative_eq!(w[0] / 1e-10, 34.37979, max_relative = 2e-7);
+    assert_relative_eq!(w[1] / 1e-10, -118.7932, max_relative = 2e-7);
+    assert_eq!(v["steady"]["cavity_swirl"], serde_json::json!([100.0]));
+    assert_relative_eq!(v["modes"][0]["doppler"][0].as_f64().unwrap(), 0.6752, max_relative = 1e-4);
+    let crit: Vec<f64> =
+        v["modes"][0]["critical_swirl"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert!(crit.iter().any(|u| (u - 307.876).abs() < 1e-3), "{crit:?}");
+    assert!(crit.windows(2).all(|p| p[0] < p[1]) && crit.iter().all(|u| u.abs() <= 2.0 * 347.2));
+    // The same as per-cavity values.
+    let per = text.replace("cavity = 100.0", "cavities = [100.0]");
+    assert_eq!(work(&json(&["run", &case_with("swirl2.toml", &per), "--json"])), w);
+}
+
+#[test]
+fn an_estimated_swirl_reports_both_frames() {
+    let v = json(&["run", "examples/swirl-estimate.toml", "--json"]);
+    let st: Vec<f64> =
+        v["steady"]["cavity_swirl_stationary"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    for (got, want) in st.iter().zip([59.1769, 62.4385, 64.5010, 65.7925]) {
+        assert!((got - want).abs() < 1e-4, "{got} vs {want}");
+    }
+    assert_eq!(v["steady"]["cavity_swirl"], v["steady"]["cavity_swirl_stationary"], "the stator vibrates");
+    // With the rotor vibrating the relative swirl is U − Ω_rot R.
+    let text = std::fs::read_to_string("../../examples/swirl-estimate.toml")
+        .unwrap()
+        .replace("vibrating = \"stator\"", "vibrating = \"rotor\"");
+    let r = json(&["run", &case_with("rotor.toml", &text), "--json"]);
+    let rel = r["steady"]["cavity_swirl"][0].as_f64().unwrap();
+    assert_relative_eq!(rel, 59.1769 - 1200.0 * 0.15, max_relative = 1e-5);
+}
+
+#[test]
+fn general_shapes_reproduce_the_reference_and_the_csv_equals_the_toml() {
+    // docs/theory.md §10 two-fin reference: ND 0 → −0.31322453, ND 3 → −0.46317092 J per Δq².
+    let text = format!(
+        "{SEAL}[[modes]]\nnd = [0, 3]\nfrequency = 2450.0\ngap_change = [[1.0e-3, 0.0], [5.0e-4, 2.0e-4]]\narea_change = [[3.0e-6, -1.0e-6]]\namplitude = 1e-3\nmodal_mass = 0.05\n"
+    );
+    let v = json(&["run", &case_with("shape.toml", &text), "--json"]);
+    let w = work(&v);
+    assert_relative_eq!(w[0] / 1e-6, -0.31322453, max_relative = 2e-7);
+    assert_relative_eq!(w[1] / 1e-6, -0.46317092, max_relative = 2e-7);
+    assert_eq!(v["modes"][1]["frequency"], 2450.0);
+    assert_eq!(v["modes"][1]["cavity_work"].as_array().unwrap().len(), 1);
+    // ζ = −W/(2π m ω² Δq²).
+    let omega = 2.0 * std::f64::consts::PI * 2450.0;
+    assert_relative_eq!(
+        v["modes"][0]["damping_ratio"].as_f64().unwrap(),
+        -w[0] / (2.0 * std::f64::consts::PI * 0.05 * omega * omega * 1e-6),
+        max_relative = 1e-12
+    );
+    let toml = json(&["run", "examples/fe-modes.toml", "--json"]);
+    let csv = json(&["run", "examples/fe-modes-csv.toml", "--json"]);
+    // fe-modes.toml swirls at 60 m/s; ND 0 does not see swirl.
+    assert_relative_eq!(work(&toml)[0], work(&csv)[0], max_relative = 1e-14);
+    assert_eq!(csv["modes"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn a_torsion_centre_at_the_cavity_midpoint_is_neutral() {
+    let text = format!("{SEAL}[mode]\nfrequency = 2450.0\ntorsion_centre = 0.0\nnodal_diameters = [0, 5]\n");
+    let v = json(&["run", &case_with("neutral.toml", &text), "--json"]);
+    for m in v["modes"].as_array().unwrap() {
+        assert_eq!(m["verdict"], "neutral", "{m}");
+        assert_eq!(m["stable"], true);
+    }
+    let o = run(&["run", &case_with("neutral.toml", &text)]);
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.contains("neutral") && !text.contains("UNSTABLE"), "{text}");
+}
+
+#[test]
+fn run_reads_a_case_from_standard_input() {
+    let mut child = bin().args(["run", "-", "--json"]).stdin(Stdio::piped()).stdout(Stdio::piped()).spawn().unwrap();
+    let text = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
+    child.stdin.take().unwrap().write_all(text.as_bytes()).unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success());
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let file = json(&["run", "examples/paper-fig10.toml", "--json"]);
+    assert_eq!(v["modes"], file["modes"]);
+    assert_eq!(v["case"], "-");
+}
+
+#[test]
+fn point_takes_a_signed_st_and_a_swirl_mach_number() {
+    let a = json(&["point", "--omega", "10", "--st", "-1.5", "--eh", "-0.75", "--h-prime", "2.5", "--json"]);
+    let b = json(&["point", "--omega", "10", "--st", "1.5", "--eh", "-0.75", "--h-prime", "2.5", "--json"]);
+    assert_eq!(a["p_hat_c"], b["p_hat_c"]);
+    // M_s = St freezes the wave: no work; analytic and linear agree with swirl.
+    let f = json(&[
+        "point",
+        "--omega",
+        "10",
+        "--st",
+        "1.5",
+        "--eh",
+        "-0.75",
+        "--h-prime",
+        "2.5",
+        "--swirl-mach",
+        "1.5",
+        "--json",
+    ]);
+    assert_eq!(f["w_tilde"], 0.0);
+    let an = json(&[
+        "point",
+        "--omega",
+        "10",
+        "--st",
+        "1.5",
+        "--eh",
+        "-0.75",
+        "--h-prime",
+        "2.5",
+        "--swirl-mach",
+        "-0.4",
+        "--json",
+    ]);
+    let li = json(&[
+        "point",
+        "--omega",
+        "10",
+        "--st",
+        "1.5",
+        "--eh",
+        "-0.75",
+        "--h-prime",
+        "2.5",
+        "--swirl-mach",
+        "-0.4",
+        "--solver",
+        "linear",
+        "--json",
+    ]);
+    assert_relative_eq!(an["p_hat_c"].as_f64().unwrap(), li["p_hat_c"].as_f64().unwrap(), max_relative = 1e-12);
+    assert_relative_eq!(an["doppler"].as_f64().unwrap(), 1.0 + 0.4 / 1.5, max_relative = 1e-15);
+}
+
+#[test]
+fn bad_swirl_and_mode_sections_name_the_field() {
+    let modes = "[mode]\nfrequency = 2450.0\ntorsion_centre = 3.95e-3\nnodal_diameters = [3]\n";
+    let cases = [
+        (
+            "both.toml",
+            format!("{SEAL}{modes}[swirl]\ncavity = 10.0\nrotor_speed = 100.0\n"),
+            vec!["[swirl]", "not several"],
+        ),
+        ("len.toml", format!("{SEAL}{modes}[swirl]\ncavities = [1.0, 2.0]\n"), vec!["cavities", "1 cavities"]),
+        ("fast.toml", format!("{SEAL}{modes}[swirl]\ncavity = 1e5\n"), vec!["cavity", "10 a_c"]),
+        (
+            "fins.toml",
+            format!(
+                "{SEAL}{modes}[swirl]\nrotor_speed = 100.0\ninlet_ratio = 0.5\nfins_on = \"casing\"\nvibrating = \"rotor\"\n"
+            ),
+            vec!["fins_on", "rotor, stator or interlocking"],
+        ),
+        (
+            "visc.toml",
+            format!(
+                "{SEAL}{modes}[swirl]\nrotor_speed = 100.0\ninlet_ratio = 0.5\nfins_on = \"rotor\"\nvibrating = \"rotor\"\nviscosity = -1.0\n"
+            ),
+            vec!["viscosity"],
+        ),
+        (
+            "twice.toml",
+            format!(
+                "{SEAL}[[modes]]\nnd = 1\nfrequency = 100.0\ntorsion_centre = 0.0\ngap_change = [[1e-3, 0.0], [1e-3, 0.0]]\narea_change = [[1e-6, 0.0]]\n"
+            ),
+            vec!["entry 1", "not both"],
+        ),
+        (
+            "fins3.toml",
+            format!(
+                "{SEAL}[[modes]]\nnd = 1\nfrequency = 100.0\ngap_change = [[1e-3, 0.0]]\narea_change = [[1e-6, 0.0]]\n"
+            ),
+            vec!["gap_change", "2 fins"],
+        ),
+        (
+            "zero.toml",
+            format!(
+                "{SEAL}[[modes]]\nnd = 1\nfrequency = 100.0\ngap_change = [[0.0, 0.0], [0.0, 0.0]]\narea_change = [[0.0, 0.0]]\n"
+            ),
+            vec!["gap_change", "not all zero"],
+        ),
+        (
+            "dup.toml",
+            format!("{SEAL}[[modes]]\nnd = [1, 1]\nfrequency = 100.0\ntorsion_centre = 0.0\n"),
+            vec!["duplicate", "ND 1"],
+        ),
+        (
+            "rub.toml",
+            format!(
+                "{SEAL}[[modes]]\nnd = 2\nfrequency = 100.0\ngap_change = [[1.0, 0.0], [0.0, 0.0]]\narea_change = [[0.0, 0.0]]\namplitude = 1e-3\n"
+            ),
+            vec!["fin 1", "ND 2", "closes"],
+        ),
+        ("none.toml", SEAL.to_owned(), vec!["[mode], [[modes]] or [fe]"]),
+        ("fe.toml", format!("{SEAL}[fe]\nmodes_csv = \"missing.csv\"\n"), vec!["modes_csv", "missing.csv"]),
+    ];
+    for (name, text, needles) in cases {
+        let path = case_with(name, &text);
+        let mut all = vec![name];
+        all.extend(needles);
+        rejected(&["run", &path], &all);
+    }
+}
