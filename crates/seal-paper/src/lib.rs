@@ -2,7 +2,7 @@
 //!
 //! Not part of the product (`publish = false`): this crate holds what
 //! reproduces the higher-order seal flutter paper (docs/theory.md,
-//! reference [1]) rather than what an engineer's case needs:
+//! reference \[1\]) rather than what an engineer's case needs:
 //!
 //! - [`paper_seal`]: the paper's validation seal (its Fig. 10), the default
 //!   case of the command line;
