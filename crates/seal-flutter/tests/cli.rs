@@ -2,45 +2,10 @@
 //! exit codes and one-line errors.
 
 use approx::assert_relative_eq;
-use serde_json::Value;
-use std::path::PathBuf;
-use std::process::{Command, Output};
 
-fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_seal-flutter"));
-    c.current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
-    c
-}
+mod common;
 
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().expect("spawn seal-flutter")
-}
-
-fn json(args: &[&str]) -> Value {
-    let o = run(args);
-    assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).expect("valid JSON")
-}
-
-/// A rejected input: exit 2, nothing on stdout, one line on stderr
-/// containing every `needle`, no panic and no NaN.
-fn rejected(args: &[&str], needles: &[&str]) {
-    let o = run(args);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-    assert!(o.stdout.is_empty(), "{args:?} printed to stdout");
-    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: not one line: {err}");
-    assert!(!err.contains("panicked") && !err.contains("NaN"), "{err}");
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: '{n}' not in: {err}");
-    }
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("seal-flutter-e2e-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+use common::*;
 
 #[test]
 fn flow_json_reproduces_the_reference_h_prime() {
@@ -216,12 +181,6 @@ modal_inertia = 0.05
 [model]
 barotropy = "cv"
 "#;
-
-fn case_with(name: &str, text: &str) -> String {
-    let p = tmp(name);
-    std::fs::write(&p, text).unwrap();
-    p.display().to_string()
-}
 
 #[test]
 fn a_toml_case_and_its_json_twin_agree() {
