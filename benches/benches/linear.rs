@@ -48,7 +48,7 @@ fn dimensional(c: &mut Criterion) {
 fn multi_fin(c: &mut Criterion) {
     use seal_linear::{Mode, MultiGeometry, MultiSeal, MultiWorkspace};
     let mut g = c.benchmark_group("linear/multi_fin_mode");
-    for n in [2usize, 4, 10, 50] {
+    for n in [2usize, 4, 10, 50, 1000] {
         let geo = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3; n - 1], vec![1e-4; n]).unwrap();
         let op = seal_flow::OperatingPoint::new(2e5 * (n as f64 / 2.0).max(1.0), 300.0, 1e5).unwrap();
         let seal = MultiSeal::new(seal_flow::Gas::new(1.4, 287.05).unwrap(), op, geo).unwrap();
