@@ -124,40 +124,49 @@ fn estimate(
     fins_on: FinsOn,
     viscosity: Option<f64>,
 ) -> Result<Vec<f64>, FlowError> {
-    match seal {
+    // The two-fin seal is the one-cavity labyrinth.
+    let (m_dot, radius, pitch, gaps, heights, pressures, t0, r_gas) = match seal {
         CaseSeal::Two(s) => {
             let g = &s.geometry;
-            estimate_swirl(&SwirlInputs {
-                m_dot_per_length: s.steady.m_dot_per_length,
-                radius: g.radius,
-                pitch: g.pitch,
-                gaps: &[g.gap_inlet, g.gap_exit],
-                heights: &[g.height],
-                cavity_pressures: &[s.steady.p_c],
-                temperature: s.operating.t0,
-                r_gas: s.gas.r_gas(),
-                rotor_speed,
-                inlet_ratio,
-                fins_on,
-                viscosity,
-            })
+            let gaps = vec![g.gap_inlet, g.gap_exit];
+            (
+                s.steady.m_dot_per_length,
+                g.radius,
+                g.pitch,
+                gaps,
+                vec![g.height],
+                vec![s.steady.p_c],
+                s.operating.t0,
+                s.gas.r_gas(),
+            )
         }
         CaseSeal::Multi(s) => {
             let g = &s.geometry;
-            estimate_swirl(&SwirlInputs {
-                m_dot_per_length: s.m_dot_per_length,
-                radius: g.radius,
-                pitch: g.pitch,
-                gaps: &g.gaps,
-                heights: &g.heights,
-                cavity_pressures: &s.cavity_pressures,
-                temperature: s.operating.t0,
-                r_gas: s.gas.r_gas(),
-                rotor_speed,
-                inlet_ratio,
-                fins_on,
-                viscosity,
-            })
+            let (gaps, heights) = (g.gaps.clone(), g.heights.clone());
+            (
+                s.m_dot_per_length,
+                g.radius,
+                g.pitch,
+                gaps,
+                heights,
+                s.cavity_pressures.clone(),
+                s.operating.t0,
+                s.gas.r_gas(),
+            )
         }
-    }
+    };
+    estimate_swirl(&SwirlInputs {
+        m_dot_per_length: m_dot,
+        radius,
+        pitch,
+        gaps: &gaps,
+        heights: &heights,
+        cavity_pressures: &pressures,
+        temperature: t0,
+        r_gas,
+        rotor_speed,
+        inlet_ratio,
+        fins_on,
+        viscosity,
+    })
 }
