@@ -61,7 +61,8 @@ pub(crate) struct Rows<'a> {
 
 /// One cavity's blocks: its diagonal block D, its coupling to the cavity
 /// upstream L, the coefficient of P_{k+1} in its mass row, and its right side.
-struct Block {
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Block {
     d: [[c64; 3]; 3],
     l: [[c64; 3]; 3],
     up: c64,
@@ -77,6 +78,12 @@ fn re(x: f64) -> c64 {
 impl Rows<'_> {
     fn cavities(&self) -> usize {
         self.omega.len()
+    }
+
+    /// The blocks of every cavity, assembled once into `out`.
+    fn blocks_into(&self, out: &mut Vec<Block>) {
+        out.clear();
+        out.extend((0..self.cavities()).map(|c| self.block(c)));
     }
 
     /// The blocks of cavity `c` (0-based).
@@ -131,6 +138,7 @@ impl Rows<'_> {
 /// Reusable storage of the block solve: O(N).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct BlockStore {
+    blocks: Vec<Block>,
     y: Vec<[c64; 3]>,
     z: Vec<[c64; 3]>,
 }
@@ -196,13 +204,14 @@ fn mat_vec(m: &[[c64; 3]; 3], v: &[c64; 3]) -> [c64; 3] {
 /// [`LinearError::Singular`] on a zero pivot, a non-finite solution or a
 /// backward error above [`RESIDUAL_TOL`].
 pub(crate) fn solve(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3]>) -> Result<f64, LinearError> {
-    let nc = rows.cavities();
+    rows.blocks_into(&mut store.blocks);
+    let nc = store.blocks.len();
     store.y.clear();
     store.z.clear();
     x.clear();
     let singular = || LinearError::Singular { residual: f64::INFINITY };
     for c in 0..nc {
-        let Block { mut d, l, up, mut b } = rows.block(c);
+        let Block { mut d, l, up, mut b } = store.blocks[c];
         if c > 0 {
             let lz = mat_vec(&l, &store.z[c - 1]);
             let ly = mat_vec(&l, &store.y[c - 1]);
@@ -222,13 +231,13 @@ pub(crate) fn solve(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3
         x[c] = [y[0] - z[0] * next_p, y[1] - z[1] * next_p, y[2] - z[2] * next_p];
         next_p = x[c][0];
     }
-    residual(rows, x)
+    residual(&store.blocks, x)
 }
 
 /// The normwise backward error ‖A x − b‖∞/(‖A‖∞ ‖x‖∞ + ‖b‖∞) of the whole
 /// system, with |z| measured as |Re z| + |Im z|.
-pub(crate) fn residual(rows: &Rows<'_>, x: &[[c64; 3]]) -> Result<f64, LinearError> {
-    let nc = rows.cavities();
+fn residual(blocks: &[Block], x: &[[c64; 3]]) -> Result<f64, LinearError> {
+    let nc = blocks.len();
     let (mut rn, mut an, mut bn, mut xn) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for xc in x {
         for z in xc {
@@ -238,8 +247,7 @@ pub(crate) fn residual(rows: &Rows<'_>, x: &[[c64; 3]]) -> Result<f64, LinearErr
             xn = xn.max(abs1(*z));
         }
     }
-    for c in 0..nc {
-        let blk = rows.block(c);
+    for (c, blk) in blocks.iter().enumerate() {
         for r in 0..3 {
             let mut s = -blk.b[r];
             let mut row = 0.0;
@@ -276,12 +284,13 @@ pub(crate) fn residual(rows: &Rows<'_>, x: &[[c64; 3]]) -> Result<f64, LinearErr
 pub(crate) fn solve_dense(rows: &Rows<'_>) -> Result<(Vec<[c64; 3]>, f64), LinearError> {
     use faer::Mat;
     use faer::linalg::solvers::Solve;
-    let nc = rows.cavities();
+    let mut blocks = Vec::new();
+    rows.blocks_into(&mut blocks);
+    let nc = blocks.len();
     let n = 3 * nc;
     let mut a = Mat::<c64>::zeros(n, n);
     let mut b = Mat::<c64>::zeros(n, 1);
-    for c in 0..nc {
-        let blk = rows.block(c);
+    for (c, blk) in blocks.iter().enumerate() {
         for r in 0..3 {
             for j in 0..3 {
                 a[(3 * c + r, 3 * c + j)] = blk.d[r][j];
@@ -297,6 +306,6 @@ pub(crate) fn solve_dense(rows: &Rows<'_>) -> Result<(Vec<[c64; 3]>, f64), Linea
     }
     let sol = a.partial_piv_lu().solve(&b);
     let x: Vec<[c64; 3]> = (0..nc).map(|c| [sol[(3 * c, 0)], sol[(3 * c + 1, 0)], sol[(3 * c + 2, 0)]]).collect();
-    let res = residual(rows, &x)?;
+    let res = residual(&blocks, &x)?;
     Ok((x, res))
 }
