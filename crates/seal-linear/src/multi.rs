@@ -146,8 +146,14 @@ pub struct MultiModeResult {
 /// solve of a given size.
 #[derive(Debug, Clone, Default)]
 pub struct MultiWorkspace {
+    inputs: Inputs,
     store: BlockStore,
     x: Vec<[c64; 3]>,
+}
+
+/// The per-fin and per-cavity inputs of one mode's rows.
+#[derive(Debug, Clone, Default)]
+struct Inputs {
     a: Vec<c64>,
     fv: Vec<c64>,
     omega: Vec<f64>,
@@ -216,10 +222,13 @@ impl MultiSeal {
 
     /// Ω_k of every cavity for angular frequency `w` (rad/s).
     pub fn omegas(&self, w: f64) -> Vec<f64> {
+        (0..self.geometry.cavities()).map(|c| self.omega_of(c, w)).collect()
+    }
+
+    /// Ω_k = ω ρ_k s_k L/(γ ṁ) of cavity `c` (0-based).
+    fn omega_of(&self, c: usize, w: f64) -> f64 {
         let g = &self.geometry;
-        (0..g.cavities())
-            .map(|c| w * self.cavity_densities[c] * g.heights[c] * g.pitch / (self.gas.gamma() * self.m_dot_per_length))
-            .collect()
+        w * self.cavity_densities[c] * g.heights[c] * g.pitch / (self.gas.gamma() * self.m_dot_per_length)
     }
 
     /// Evaluates `mode` with a fresh workspace.
@@ -235,19 +244,17 @@ impl MultiSeal {
         self.evaluate_in(&mut MultiWorkspace::new(), mode, barotropy, options)
     }
 
-    /// Fills the workspace's per-fin and per-cavity inputs for `mode`;
-    /// returns σ.
-    fn prepare(&self, ws: &mut MultiWorkspace, mode: &Mode) -> Result<f64, LinearError> {
+    /// Fills the per-fin and per-cavity inputs of `mode` with the cavities
+    /// swirling at `swirl` (m/s, one per cavity); returns σ.
+    fn prepare(&self, ws: &mut Inputs, mode: &Mode, swirl: &[f64]) -> Result<f64, LinearError> {
         let geo = &self.geometry;
         let nc = geo.cavities();
         let w = mode.omega();
         let nd = f64::from(mode.nodal_diameter());
         ws.omega.clear();
-        ws.omega.extend((0..nc).map(|c| {
-            w * self.cavity_densities[c] * geo.heights[c] * geo.pitch / (self.gas.gamma() * self.m_dot_per_length)
-        }));
+        ws.omega.extend((0..nc).map(|c| self.omega_of(c, w)));
         ws.doppler.clear();
-        ws.doppler.extend(self.swirl.iter().map(|u| 1.0 - nd * u / (w * geo.radius)));
+        ws.doppler.extend(swirl.iter().map(|u| 1.0 - nd * u / (w * geo.radius)));
         ws.a.clear();
         ws.fv.clear();
         match mode.shape() {
@@ -271,7 +278,7 @@ impl MultiSeal {
         Ok(if mode.nodal_diameter() == 0 { 0.0 } else { nd * self.a_c / (w * geo.radius) })
     }
 
-    fn rows<'a>(&'a self, ws: &'a MultiWorkspace, sigma: f64, barotropy: Barotropy, options: Options) -> Rows<'a> {
+    fn rows<'a>(&'a self, ws: &'a Inputs, sigma: f64, barotropy: Barotropy, options: Options) -> Rows<'a> {
         Rows {
             gamma: self.gas.gamma(),
             g: &self.state.g,
@@ -297,14 +304,23 @@ impl MultiSeal {
         barotropy: Barotropy,
         options: Options,
     ) -> Result<MultiModeResult, LinearError> {
-        let sigma = self.prepare(ws, mode)?;
-        let mut x = std::mem::take(&mut ws.x);
-        let mut store = std::mem::take(&mut ws.store);
-        let solved = crate::labyrinth::solve(&self.rows(ws, sigma, barotropy, options), &mut store, &mut x);
-        ws.store = store;
-        let out = solved.and_then(|residual| self.result(ws, mode, barotropy, sigma, &x, residual));
-        ws.x = x;
-        out
+        self.evaluate_swirl_in(ws, mode, barotropy, options, &self.swirl)
+    }
+
+    /// [`MultiSeal::evaluate_in`] with the cavities swirling at `swirl`
+    /// (m/s, one per cavity) instead of the seal's own swirl.
+    pub(crate) fn evaluate_swirl_in(
+        &self,
+        ws: &mut MultiWorkspace,
+        mode: &Mode,
+        barotropy: Barotropy,
+        options: Options,
+        swirl: &[f64],
+    ) -> Result<MultiModeResult, LinearError> {
+        let sigma = self.prepare(&mut ws.inputs, mode, swirl)?;
+        let rows = self.rows(&ws.inputs, sigma, barotropy, options);
+        let residual = crate::labyrinth::solve(&rows, &mut ws.store, &mut ws.x)?;
+        self.result(&ws.inputs, mode, barotropy, sigma, &ws.x, residual)
     }
 
     /// The same evaluation by a dense faer LU of the whole system (O(N³)):
@@ -318,15 +334,15 @@ impl MultiSeal {
         barotropy: Barotropy,
         options: Options,
     ) -> Result<MultiModeResult, LinearError> {
-        let mut ws = MultiWorkspace::new();
-        let sigma = self.prepare(&mut ws, mode)?;
-        let (x, residual) = crate::labyrinth::solve_dense(&self.rows(&ws, sigma, barotropy, options))?;
-        self.result(&ws, mode, barotropy, sigma, &x, residual)
+        let mut inputs = Inputs::default();
+        let sigma = self.prepare(&mut inputs, mode, &self.swirl)?;
+        let (x, residual) = crate::labyrinth::solve_dense(&self.rows(&inputs, sigma, barotropy, options))?;
+        self.result(&inputs, mode, barotropy, sigma, &x, residual)
     }
 
     fn result(
         &self,
-        ws: &MultiWorkspace,
+        ws: &Inputs,
         mode: &Mode,
         barotropy: Barotropy,
         sigma: f64,
