@@ -463,7 +463,11 @@ impl Seal {
     /// # Errors
     /// [`LinearError::Param`] if a group is not finite (extreme inputs).
     pub fn system(&self, mode: &Mode, barotropy: Barotropy, options: Options) -> Result<SystemParams, LinearError> {
-        let gr = self.groups(mode);
+        self.system_of(&self.groups(mode), barotropy, options)
+    }
+
+    /// The system parameters of already computed groups.
+    fn system_of(&self, gr: &Groups, barotropy: Barotropy, options: Options) -> Result<SystemParams, LinearError> {
         SystemParams::new(
             gr.omega,
             gr.sigma,
@@ -486,7 +490,7 @@ impl Seal {
     /// when a result overflows.
     pub fn evaluate(&self, mode: &Mode, barotropy: Barotropy, options: Options) -> Result<ModeResult, LinearError> {
         let groups = self.groups(mode);
-        let params = self.system(mode, barotropy, options)?;
+        let params = self.system_of(&groups, barotropy, options)?;
         let response = match mode.shape() {
             Shape::Torsion { .. } => solve_fixed(&params)?,
             Shape::General(shape) => self.general_response(&groups, shape, barotropy, options)?,
