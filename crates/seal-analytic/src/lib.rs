@@ -88,19 +88,6 @@ pub struct Point {
 /// [`AnalyticError::Overflow`] when the true value is too large for double
 /// precision (only for extreme |ẽh′| or Ω).
 pub fn evaluate(model: Model, p: &Params) -> Result<Point, AnalyticError> {
-    let (o, s, e, h, g) = (p.omega, p.sigma, p.eh, p.h_prime, p.gamma);
-    let (p_hat_c, p_hat_s) = match model {
-        Model::HigherOrder => (p_hat_c_exact(o, s, e, h, g), Some(p_hat_s_exact(o, s, e, h, g))),
-        Model::Published => (p_hat_c_eq29(o, s, e, h, g), None),
-        Model::Isentropic => (p_hat_c_cv(o, s, e, h), Some(p_hat_s_cv(o, s, e, h))),
-        Model::Isothermal => (p_hat_c_isothermal(o, s, e, h, g), Some(p_hat_s_isothermal(o, s, e, h, g))),
-    };
-    if !p_hat_c.is_finite() {
-        return Err(AnalyticError::Overflow { what: "p_hat_c" });
-    }
-    if p_hat_s.is_some_and(|v| !v.is_finite()) {
-        return Err(AnalyticError::Overflow { what: "p_hat_s" });
-    }
-    let w = w_tilde(e, p_hat_c);
-    Ok(Point { p_hat_s, p_hat_c, w_tilde: w, stable: w < 0.0, aux: Auxiliaries::new(o, h, g) })
+    // Without swirl the Doppler ratio is exactly 1: the same closed forms.
+    swirl::evaluate_swirl(model, p, 0.0)
 }

@@ -10,6 +10,8 @@
 //! as they stand; at d = 0 (ND ≠ 0) the wave is frozen in the gas and
 //! p̂ = 0, the limit of the regular form of docs/theory.md §4.
 
+use crate::Point;
+use crate::auxiliary::Auxiliaries;
 use crate::error::AnalyticError;
 use crate::forms::{
     p_hat_c_cv, p_hat_c_eq29, p_hat_c_exact, p_hat_c_isothermal, p_hat_s_cv, p_hat_s_exact, p_hat_s_isothermal, w_tilde,
@@ -61,7 +63,10 @@ pub fn p_hat_swirl(
     }
 }
 
-/// W̃ = sign(ẽh′) p̂_c with the cavity swirling at M_s (Eq. 33 at (Ω_f, σ_f)).
+/// `model` evaluated with the cavity swirling at the swirl Mach number M_s
+/// (docs/theory.md §9): p̂_c, p̂_s and W̃ = sign(ẽh′) p̂_c (Eq. 33) at
+/// (Ω_f, σ_f); the auxiliaries are those of the lab-frame Ω. M_s = 0 is
+/// [`crate::evaluate`].
 ///
 /// # Errors
 /// [`AnalyticError::Param`] naming `swirl_mach` when it is not finite;
@@ -69,22 +74,26 @@ pub fn p_hat_swirl(
 ///
 /// # Examples
 /// ```
-/// use seal_analytic::{Model, Params, swirl::w_tilde_swirl};
+/// use seal_analytic::{Model, Params, swirl::evaluate_swirl};
 /// let p = Params::new(10.0, 1.5, -0.75, 2.5, 1.4).unwrap();
 /// // Swirl at M_s = St freezes the wave in the gas: no work.
-/// assert_eq!(w_tilde_swirl(Model::HigherOrder, &p, 1.5).unwrap(), 0.0);
+/// assert_eq!(evaluate_swirl(Model::HigherOrder, &p, 1.5).unwrap().w_tilde, 0.0);
 /// // The gas overtaking the wave flips the sign.
-/// let w0 = w_tilde_swirl(Model::HigherOrder, &p, 0.0).unwrap();
-/// let w2 = w_tilde_swirl(Model::HigherOrder, &p, 3.0).unwrap();
+/// let w0 = evaluate_swirl(Model::HigherOrder, &p, 0.0).unwrap().w_tilde;
+/// let w2 = evaluate_swirl(Model::HigherOrder, &p, 3.0).unwrap().w_tilde;
 /// assert!(w0 * w2 < 0.0);
 /// ```
-pub fn w_tilde_swirl(model: Model, p: &Params, swirl_mach: f64) -> Result<f64, AnalyticError> {
+pub fn evaluate_swirl(model: Model, p: &Params, swirl_mach: f64) -> Result<Point, AnalyticError> {
     let m = check::finite("swirl_mach", swirl_mach)?;
-    let (pc, ps) = p_hat_swirl(model, p.omega, p.sigma, p.eh, p.h_prime, p.gamma, m);
-    if !pc.is_finite() || ps.is_some_and(|v| !v.is_finite()) {
+    let (p_hat_c, p_hat_s) = p_hat_swirl(model, p.omega, p.sigma, p.eh, p.h_prime, p.gamma, m);
+    if !p_hat_c.is_finite() {
         return Err(AnalyticError::Overflow { what: "p_hat_c" });
     }
-    Ok(w_tilde(p.eh, pc))
+    if p_hat_s.is_some_and(|v| !v.is_finite()) {
+        return Err(AnalyticError::Overflow { what: "p_hat_s" });
+    }
+    let w = w_tilde(p.eh, p_hat_c);
+    Ok(Point { p_hat_s, p_hat_c, w_tilde: w, stable: w < 0.0, aux: Auxiliaries::new(p.omega, p.h_prime, p.gamma) })
 }
 
 /// Every swirl Mach number M_s in [−2, 2] at which W̃ changes sign for a mode

@@ -398,19 +398,8 @@ fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
             if a.physics.throughflow_momentum {
                 return Err(analytic_err(AnalyticError::LinearOnly { option: "--throughflow-momentum" }));
             }
-            if !a.swirl_mach.is_finite() {
-                return Err(UserError::new(format!(
-                    "--swirl-mach = {} is out of range: must be finite",
-                    show(a.swirl_mach)
-                )));
-            }
-            let (pc, ps) =
-                seal_analytic::swirl::p_hat_swirl(model, p.omega, p.sigma, p.eh, p.h_prime, p.gamma, a.swirl_mach);
-            if !pc.is_finite() || ps.is_some_and(|v| !v.is_finite()) {
-                return Err(analytic_err(AnalyticError::Overflow { what: "p_hat_c" }));
-            }
-            let w = seal_analytic::w_tilde(p.eh, pc);
-            (ps, pc, w, w < 0.0)
+            let pt = seal_analytic::swirl::evaluate_swirl(model, &p, a.swirl_mach).map_err(analytic_err)?;
+            (pt.p_hat_s, pt.p_hat_c, pt.w_tilde, pt.stable)
         }
         SolverArg::Linear => {
             let barotropy = match model {
