@@ -18,7 +18,7 @@ use crate::forms::{
 };
 use crate::params::{Model, Params};
 use seal_flow::param::check;
-use seal_flow::roots::brent;
+use seal_flow::roots::sign_changes;
 
 /// The largest |M_s| the critical-swirl scan covers (|U| ≤ 2 a_c).
 pub const SWIRL_MACH_SCAN_MAX: f64 = 2.0;
@@ -118,39 +118,8 @@ pub fn critical_swirl_mach(model: Model, p: &Params) -> Result<Vec<f64>, Analyti
     }
     let f = |m: f64| w_tilde(p.eh, p_hat_swirl(model, p.omega, p.sigma, p.eh, p.h_prime, p.gamma, m).0);
     let n = SWIRL_MACH_SCAN_POINTS;
-    let at = |i: usize| -SWIRL_MACH_SCAN_MAX + 2.0 * SWIRL_MACH_SCAN_MAX * i as f64 / n as f64;
-    let frozen = 1.0 / p.sigma;
-    let mut roots = Vec::new();
-    if frozen.abs() <= SWIRL_MACH_SCAN_MAX {
-        roots.push(frozen);
-    }
-    let (mut x0, mut f0) = (at(0), f(at(0)));
-    for i in 1..=n {
-        let x1 = at(i);
-        let f1 = f(x1);
-        let contains_frozen = (x0 - frozen) * (x1 - frozen) <= 0.0;
-        if !contains_frozen {
-            if f1 == 0.0 {
-                roots.push(x1);
-            } else if f0 != 0.0 && f0.signum() != f1.signum() {
-                roots.push(brent(&f, x0, x1, SWIRL_ROOT_RTOL)?);
-            }
-        } else {
-            // The frozen-wave root is exact; look for a second root in the
-            // same step on either side of it.
-            for (a, b) in [(x0, frozen), (frozen, x1)] {
-                if b - a > 0.0 {
-                    let (mid_a, mid_b) = (a + 1e-9 * (b - a), b - 1e-9 * (b - a));
-                    let (fa, fb) = (f(mid_a), f(mid_b));
-                    if fa != 0.0 && fb != 0.0 && fa.signum() != fb.signum() {
-                        roots.push(brent(&f, mid_a, mid_b, SWIRL_ROOT_RTOL)?);
-                    }
-                }
-            }
-        }
-        (x0, f0) = (x1, f1);
-    }
-    roots.sort_by(f64::total_cmp);
-    roots.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * a.abs().max(1.0));
-    Ok(roots)
+    let grid: Vec<f64> =
+        (0..=n).map(|i| -SWIRL_MACH_SCAN_MAX + 2.0 * SWIRL_MACH_SCAN_MAX * i as f64 / n as f64).collect();
+    // The frozen-wave root M_s = 1/σ = St is exact.
+    Ok(sign_changes(f, &grid, Some(1.0 / p.sigma), SWIRL_ROOT_RTOL)?)
 }

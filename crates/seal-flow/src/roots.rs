@@ -135,6 +135,62 @@ pub fn brent<F: FnMut(f64) -> f64>(mut f: F, a: f64, b: f64, rtol: f64) -> Resul
     Err(RootError::NoConvergence { iterations: MAX_ITER })
 }
 
+/// Every sign change of `f` over the ascending scan `points`, each refined
+/// by [`brent`] to `rtol`, sorted. A point where `f` is exactly zero is a
+/// root; a sample where `f` is not finite is skipped (no bracket spans it).
+/// `exact` is a root known in closed form: it is reported as it is, the scan
+/// is split just beside it, and no bracket straddles it (so a simple zero
+/// there is not found twice). Roots closer together than one scan step are
+/// not resolved.
+///
+/// # Errors
+/// The [`RootError`] of a refinement that fails.
+///
+/// # Examples
+/// ```
+/// let pts: Vec<f64> = (0..=100).map(|i| -2.0 + 0.04 * i as f64).collect();
+/// let r = seal_flow::roots::sign_changes(|x| (x - 0.5) * (x + 1.2), &pts, Some(0.5), 1e-14).unwrap();
+/// assert_eq!(r.len(), 2);
+/// assert!((r[0] + 1.2).abs() < 1e-13 && r[1] == 0.5);
+/// ```
+pub fn sign_changes<F: FnMut(f64) -> f64>(
+    mut f: F,
+    points: &[f64],
+    exact: Option<f64>,
+    rtol: f64,
+) -> Result<Vec<f64>, RootError> {
+    let (Some(&lo), Some(&hi)) = (points.first(), points.last()) else { return Ok(Vec::new()) };
+    let mut pts = points.to_vec();
+    let mut roots = Vec::new();
+    let exact = exact.filter(|u| (lo..=hi).contains(u));
+    if let Some(u) = exact {
+        roots.push(u);
+        let tiny = 1e-9 * (hi - lo).abs().max(f64::MIN_POSITIVE);
+        pts.retain(|p| (p - u).abs() > tiny);
+        pts.extend([u - tiny, u + tiny].into_iter().filter(|p| (lo..=hi).contains(p)));
+        pts.sort_by(f64::total_cmp);
+    }
+    let mut prev = (pts[0], f(pts[0]));
+    if prev.1 == 0.0 && exact != Some(prev.0) {
+        roots.push(prev.0);
+    }
+    for &x in &pts[1..] {
+        let fx = f(x);
+        let straddles = exact.is_some_and(|u| prev.0 < u && u < x);
+        if !straddles && fx.is_finite() && prev.1.is_finite() {
+            if fx == 0.0 {
+                roots.push(x);
+            } else if prev.1 != 0.0 && prev.1.signum() != fx.signum() {
+                roots.push(brent(&mut f, prev.0, x, rtol)?);
+            }
+        }
+        prev = (x, fx);
+    }
+    roots.sort_by(f64::total_cmp);
+    roots.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * a.abs().max(b.abs()).max(f64::MIN_POSITIVE));
+    Ok(roots)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -10,7 +10,8 @@ use crate::error::LinearError;
 use crate::multi::{MultiSeal, MultiWorkspace};
 use crate::seal::{Mode, Seal};
 use crate::system::{Barotropy, Options};
-use seal_flow::roots::brent;
+use seal_flow::FlowError;
+use seal_flow::roots::sign_changes;
 
 /// The scan covers |U| ≤ this multiple of a_c.
 pub const CRITICAL_SWIRL_MACH_MAX: f64 = 2.0;
@@ -27,49 +28,21 @@ fn scan<F: FnMut(f64) -> Result<f64, LinearError>>(
 ) -> Result<Vec<f64>, LinearError> {
     let lim = CRITICAL_SWIRL_MACH_MAX * a_c;
     let n = CRITICAL_SWIRL_SCAN;
-    let at = |i: usize| -lim + 2.0 * lim * i as f64 / n as f64;
-    let mut roots: Vec<f64> = frozen.filter(|u| u.abs() <= lim).into_iter().collect();
+    let grid: Vec<f64> = (0..=n).map(|i| -lim + 2.0 * lim * i as f64 / n as f64).collect();
+    // A failed solve becomes NaN for the scan and is reported here.
     let mut failed = None;
-    let mut f = |u: f64| match w(u) {
+    let f = |u: f64| match w(u) {
         Ok(v) => v,
         Err(e) => {
             failed = Some(e);
             f64::NAN
         }
     };
-    let mut pts: Vec<f64> = (0..=n).map(at).collect();
-    if let Some(u) = frozen.filter(|u| u.abs() < lim) {
-        // Split the scan at the exact root so that no bracket straddles it.
-        let tiny = 1e-9 * lim;
-        pts.retain(|p| (p - u).abs() > tiny);
-        pts.push(u - tiny);
-        pts.push(u + tiny);
-        pts.sort_by(f64::total_cmp);
-    }
-    let mut prev = (pts[0], f(pts[0]));
-    for &x in &pts[1..] {
-        let fx = f(x);
-        let straddles = frozen.is_some_and(|u| prev.0 < u && u < x);
-        if !straddles && fx.is_finite() && prev.1.is_finite() {
-            if fx == 0.0 {
-                roots.push(x);
-            } else if prev.1 != 0.0
-                && prev.1.signum() != fx.signum()
-                && let Ok(r) = brent(&mut f, prev.0, x, CRITICAL_SWIRL_RTOL)
-            {
-                // A failed refinement comes from a failed solve, which
-                // `failed` reports below.
-                roots.push(r);
-            }
-        }
-        prev = (x, fx);
-    }
+    let roots = sign_changes(f, &grid, frozen, CRITICAL_SWIRL_RTOL);
     if let Some(e) = failed {
         return Err(e);
     }
-    roots.sort_by(f64::total_cmp);
-    roots.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * lim);
-    Ok(roots)
+    Ok(roots.map_err(FlowError::Solve)?)
 }
 
 impl Seal {
