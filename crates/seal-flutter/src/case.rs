@@ -31,7 +31,7 @@
 use crate::error::{UserError, param_message};
 use seal_flow::{FlowError, Gas, OperatingPoint};
 use seal_linear::{
-    Barotropy, GeneralShape, LinearError, Mode, MultiGeometry, MultiSeal, Options, Seal, SealGeometry, c64,
+    Barotropy, GeneralShape, LinearError, Mode, MultiGeometry, MultiSeal, Options, Seal, SealGeometry, Shape, c64,
 };
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -436,7 +436,7 @@ impl CaseFile {
                         return Err(err(format!("{section} nd is empty: give an integer or a list")));
                     }
                     let shape = match (e.torsion_centre, &e.gap_change, &e.area_change) {
-                        (Some(_), None, None) => None,
+                        (Some(r), None, None) => Shape::Torsion { centre: r },
                         (None, Some(g), Some(a)) => {
                             let c = |v: &[[f64; 2]]| v.iter().map(|z| c64::new(z[0], z[1])).collect::<Vec<_>>();
                             if g.len() != fins {
@@ -452,7 +452,7 @@ impl CaseFile {
                                     fins - 1
                                 )));
                             }
-                            Some(GeneralShape::new(c(g), c(a)).map_err(|e| lin(&section, e))?)
+                            Shape::General(GeneralShape::new(c(g), c(a)).map_err(|e| lin(&section, e))?)
                         }
                         (Some(_), _, _) => {
                             return Err(err(format!(
@@ -467,10 +467,9 @@ impl CaseFile {
                     };
                     for nd in nds {
                         let nd = nd_of(&section, nd)?;
-                        let mode = match (&shape, e.torsion_centre) {
-                            (Some(sh), _) => Mode::general(e.frequency, nd, sh.clone(), e.amplitude, e.modal_mass),
-                            (None, Some(r)) => Mode::new(e.frequency, nd, r, e.amplitude, e.modal_mass),
-                            (None, None) => unreachable_shape(),
+                        let mode = match &shape {
+                            Shape::Torsion { centre } => Mode::new(e.frequency, nd, *centre, e.amplitude, e.modal_mass),
+                            Shape::General(g) => Mode::general(e.frequency, nd, g.clone(), e.amplitude, e.modal_mass),
                         }
                         .map_err(|x| lin(&section, x))?;
                         modes.push(mode);
@@ -522,12 +521,6 @@ impl Case {
             }
         }
     }
-}
-
-/// The shape match above covers every case; this keeps the match total
-/// without a panic path: a torsion entry always has its centre.
-fn unreachable_shape() -> Result<Mode, LinearError> {
-    Err(seal_flow::ParamError { name: "torsion_centre", value: 0.0, range: "a finite torsion centre (m)" }.into())
 }
 
 impl Case {

@@ -100,14 +100,12 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
         if let (CaseSeal::Two(s), Some(_)) = (&case.seal, m.torsion_centre())
             && let Some(eh) = s.groups(m).eh.filter(|e| e.abs() > EH_WARN)
         {
-            {
-                w.push(format!(
-                    "mode ND {}: |e h'| = {} exceeds {}: the torsion centre nearly zeroes the gap forcing F_a",
-                    m.nodal_diameter(),
-                    show(eh.abs()),
-                    show(EH_WARN)
-                ));
-            }
+            w.push(format!(
+                "mode ND {}: |e h'| = {} exceeds {}: the torsion centre nearly zeroes the gap forcing F_a",
+                m.nodal_diameter(),
+                show(eh.abs()),
+                show(EH_WARN)
+            ));
         }
     }
     for (k, &u) in case.swirl.iter().enumerate() {
