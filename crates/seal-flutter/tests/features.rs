@@ -125,55 +125,17 @@ fn run_reads_a_case_from_standard_input() {
 
 #[test]
 fn point_takes_a_signed_st_and_a_swirl_mach_number() {
-    let a = json(&["point", "--omega", "10", "--st", "-1.5", "--eh", "-0.75", "--h-prime", "2.5", "--json"]);
-    let b = json(&["point", "--omega", "10", "--st", "1.5", "--eh", "-0.75", "--h-prime", "2.5", "--json"]);
-    assert_eq!(a["p_hat_c"], b["p_hat_c"]);
+    // Ω = 10, ẽh′ = −0.75, h′ = 2.5 at the given St, with extra flags.
+    let point = |st: &str, extra: &[&str]| {
+        let mut args = vec!["point", "--omega", "10", "--st", st, "--eh", "-0.75", "--h-prime", "2.5", "--json"];
+        args.extend_from_slice(extra);
+        json(&args)
+    };
+    assert_eq!(point("-1.5", &[])["p_hat_c"], point("1.5", &[])["p_hat_c"]);
     // M_s = St freezes the wave: no work; analytic and linear agree with swirl.
-    let f = json(&[
-        "point",
-        "--omega",
-        "10",
-        "--st",
-        "1.5",
-        "--eh",
-        "-0.75",
-        "--h-prime",
-        "2.5",
-        "--swirl-mach",
-        "1.5",
-        "--json",
-    ]);
-    assert_eq!(f["w_tilde"], 0.0);
-    let an = json(&[
-        "point",
-        "--omega",
-        "10",
-        "--st",
-        "1.5",
-        "--eh",
-        "-0.75",
-        "--h-prime",
-        "2.5",
-        "--swirl-mach",
-        "-0.4",
-        "--json",
-    ]);
-    let li = json(&[
-        "point",
-        "--omega",
-        "10",
-        "--st",
-        "1.5",
-        "--eh",
-        "-0.75",
-        "--h-prime",
-        "2.5",
-        "--swirl-mach",
-        "-0.4",
-        "--solver",
-        "linear",
-        "--json",
-    ]);
+    assert_eq!(point("1.5", &["--swirl-mach", "1.5"])["w_tilde"], 0.0);
+    let an = point("1.5", &["--swirl-mach", "-0.4"]);
+    let li = point("1.5", &["--swirl-mach", "-0.4", "--solver", "linear"]);
     assert_relative_eq!(an["p_hat_c"].as_f64().unwrap(), li["p_hat_c"].as_f64().unwrap(), max_relative = 1e-12);
     assert_relative_eq!(an["doppler"].as_f64().unwrap(), 1.0 + 0.4 / 1.5, max_relative = 1e-15);
 }
