@@ -17,9 +17,14 @@
 //! - [`multi_fin_equivalence_report`], [`fin_count_report`]: the N-fin
 //!   solver at N = 2 against the two-fin model, and the paper seal with N fins;
 //! - [`transient_report`]: the nonlinear time-domain W against the linear W
-//!   of the HO, CV and isothermal models (docs/theory.md §7).
+//!   of the HO, CV and isothermal models (docs/theory.md §7);
+//! - [`swirl`]: with cavity swirl, the solve against the closed forms at
+//!   signed (Ω_f, σ_f) and the nonlinear W against the Doppler-shifted
+//!   linear W (docs/theory.md §9).
 //!
 //! Everything here is deterministic: the same code gives the same bytes.
+
+pub mod swirl;
 
 use seal_analytic as an;
 use seal_linear::{Barotropy, FaerWorkspace, Options, SystemParams};
@@ -333,7 +338,7 @@ pub const ALL_OPTIONS: [Options; 4] = [
     Options { exit_temperature: true, throughflow_momentum: true },
 ];
 
-fn options_name(o: Options) -> &'static str {
+pub(crate) fn options_name(o: Options) -> &'static str {
     match (o.exit_temperature, o.throughflow_momentum) {
         (false, false) => "default",
         (true, false) => "exit-temperature",

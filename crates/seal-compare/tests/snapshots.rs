@@ -59,3 +59,22 @@ fn nonlinear_time_domain_against_the_linear_models() {
     }
     insta::assert_snapshot!("transient_vs_linear_amplitude_1e-5", text);
 }
+
+#[test]
+fn the_solve_matches_the_closed_forms_with_swirl() {
+    for (b, _, worst, frozen, _) in swirl::swirl_cross_check() {
+        assert!(worst <= CROSS_CHECK_RTOL && frozen <= CROSS_CHECK_RTOL, "{b:?}: {worst:e}, frozen {frozen:e}");
+    }
+    insta::assert_snapshot!("swirl_cross_check", swirl::swirl_cross_check_report());
+}
+
+#[test]
+fn nonlinear_with_swirl_against_the_doppler_shifted_linear_work() {
+    let text = swirl::swirl_transient_report();
+    // Every ratio is 1 to 1e-4 (last column).
+    for line in text.lines().skip(2) {
+        let ratio: f64 = line.split_whitespace().last().unwrap().parse().unwrap();
+        assert!((ratio - 1.0).abs() < 1e-4, "{line}");
+    }
+    insta::assert_snapshot!("transient_with_swirl_amplitude_1e-5", text);
+}

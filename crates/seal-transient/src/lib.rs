@@ -32,14 +32,20 @@
 //! W/Δθ² converges to the linear layer's W as Δθ → 0 with an O(Δθ²) error
 //! (W is even in Δθ: a sign change of Δθ is a half-period shift).
 //!
+//! Cavity swirl (docs/theory.md §9): the run is in the frame of the vibrating
+//! part with θ = Δθ sin(ωt − ND z/R) and v = U + v′, started from v = U. With
+//! U ≠ 0 the energy equation is the internal-energy form
+//! ∂E/∂t + ∂(Ev)/∂z + p [∂V/∂t + ∂(vV)/∂z] = ṁ1 c_p T0 − ṁ2 c_p T (the §7
+//! form drops v V ∂p/∂z, which is first order once U ≠ 0) and the exchange
+//! drives v toward U. At U = 0 the §7 form is kept (the two differ at
+//! O(Δθ²)), so results without swirl are unchanged.
+//!
 //! For ND ≥ 1 without the through-flow momentum exchange nothing damps the
 //! mean swirl: the second-order mean of −(1/ρ) ∂p/∂z drives it secularly,
-//! and no periodic state exists. The model is written in the frame of the
-//! fluid (the paper's hypothesis: zero mean circumferential velocity), so
-//! after every step the run removes the wavelength-mean of v, which keeps
-//! that frame; with the exchange the mean swirl decays by itself and is left
-//! alone. This touches W only at O(Δθ²) relative, the order of the
-//! nonlinear error itself.
+//! and no periodic state exists. After every step the run therefore holds
+//! the wavelength-mean of v at U; with the exchange the mean swirl relaxes
+//! to U by itself and is left alone. This touches W only at O(Δθ²)
+//! relative, the order of the nonlinear error itself.
 //!
 //! A gap that closes (A_j ≤ 0, rubbing), reverse flow through a fin, or a
 //! non-finite state stops the run with an error, never NaN.
@@ -208,6 +214,8 @@ struct Problem {
     dtheta: f64,
     w: f64,
     k: f64,
+    /// Mean cavity swirl U relative to the vibrating part, m/s.
+    swirl: f64,
     m: usize,
     z: Vec<f64>,
     /// Fourier differentiation matrix, row-major m × m (empty for ND = 0).
@@ -242,6 +250,11 @@ fn derivative(d: &[f64], m: usize, u: &[f64], out: &mut [f64]) {
 
 impl Problem {
     /// State layout: [ρV; m], [pV/(γ−1); m], [v; m], W (one scalar).
+    ///
+    /// With a mean swirl (U ≠ 0) the energy equation is the internal-energy
+    /// form of docs/theory.md §9, ∂E/∂t + ∂(Ev)/∂z + p ∂(vV)/∂z = ṁ1 c_p T0 −
+    /// ṁ2 c_p T − p ∂V/∂t; the §7 total-enthalpy flux ∂(ρ v c_p T V)/∂z is
+    /// kept at U = 0, where the two differ by v V ∂p/∂z = O(Δθ²).
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64], scratch: &mut [Vec<f64>; 6]) -> Result<(), TransientError> {
         let m = self.m;
         let (g, rg) = (self.gamma, self.r_gas);
@@ -272,9 +285,10 @@ impl Problem {
             let v = y[2 * m + i];
             dy[i] = m1 - m2;
             dy[m + i] = m1 * cp * self.t0 - m2 * cp * temp - p * dvol;
-            dy[2 * m + i] = if self.settings.throughflow_momentum { -m1 * v / (rho * vol) } else { 0.0 };
+            // The exchange drives v toward the inflow's swirl U (§9).
+            dy[2 * m + i] = if self.settings.throughflow_momentum { -m1 * (v - self.swirl) / (rho * vol) } else { 0.0 };
             flux_m[i] = rho * v * vol;
-            flux_e[i] = g / (g - 1.0) * p * v * vol;
+            flux_e[i] = if self.swirl == 0.0 { g / (g - 1.0) * p * v * vol } else { p * v * vol / (g - 1.0) };
             dw += (p - self.p_c) * dvol;
             // Keep ρ and p for the momentum terms.
             dv[i] = v;
@@ -290,13 +304,21 @@ impl Problem {
             for i in 0..m {
                 dy[m + i] -= tmp[i];
             }
+            if self.swirl != 0.0 {
+                // p ∂(vV)/∂z, with vV = flux_m/ρ.
+                for i in 0..m {
+                    flux_e[i] = dv[i] * self.volume(t, i);
+                }
+                derivative(&self.d, m, flux_e, tmp);
+                for i in 0..m {
+                    dy[m + i] -= dp[i] * tmp[i];
+                }
+            }
             derivative(&self.d, m, dv, dvz);
             derivative(&self.d, m, dp, tmp);
             for i in 0..m {
                 // flux_m / (v V) would lose ρ where v = 0: recompute it.
-                let phase = self.w * t + self.k * self.z[i];
-                let vol = self.height * self.pitch + self.pitch * self.r * self.dtheta * phase.sin();
-                let rho = y[i] / vol;
+                let rho = y[i] / self.volume(t, i);
                 dy[2 * m + i] += -dv[i] * dvz[i] - tmp[i] / rho;
             }
             // The cycle work over one wavelength: trapezoid (spectral) quadrature.
@@ -304,6 +326,12 @@ impl Problem {
         }
         dy[3 * m] = dw;
         Ok(())
+    }
+
+    /// V = sL + L r θ at collocation point `i`, time `t`.
+    fn volume(&self, t: f64, i: usize) -> f64 {
+        let phase = self.w * t + self.k * self.z[i];
+        self.height * self.pitch + self.pitch * self.r * self.dtheta * phase.sin()
     }
 
     fn orifice_f(&self, pi: f64) -> f64 {
@@ -340,30 +368,24 @@ pub fn simulate_with_progress(
     settings.validate()?;
     let half = 0.5 * geo.pitch;
     let r = torsion_centre(mode)?;
-    if seal.swirl() != 0.0 {
-        return Err(ParamError {
-            name: "swirl",
-            value: seal.swirl(),
-            range: "0: the nonlinear check runs without cavity swirl (docs/theory.md §9 gives the swirl form, not yet integrated)",
-        }
-        .into());
-    }
+    let swirl = seal.swirl();
     for (fin, gap, arm) in [(1, geo.gap_inlet, r + half), (2, geo.gap_exit, r - half)] {
         if mode.amplitude() * arm.abs() >= gap {
             return Err(TransientError::Rubbing { fin, gap, amplitude: mode.amplitude() });
         }
     }
-    // Without swirl the response depends on |ND| only (docs/theory.md §9).
+    // θ = Δθ sin(ωt − ND z/R): ND > 0 travels toward +z (docs/theory.md §9).
     let nd = mode.nodal_diameter().unsigned_abs();
     let (m, period_z) =
         if nd == 0 { (1, 1.0) } else { (settings.points_per_wavelength, 2.0 * PI * geo.radius / f64::from(nd)) };
     let z: Vec<f64> = (0..m).map(|i| period_z * i as f64 / m as f64).collect();
-    let k = if nd == 0 { 0.0 } else { f64::from(nd) / geo.radius };
+    let k = -f64::from(mode.nodal_diameter()) / geo.radius;
     let w = mode.omega();
     let period = 2.0 * PI / w;
     // RK4 on the Fourier operator is stable for a k_max Δt ≤ 2.8: keep 2.5.
     let k_max = PI * m as f64 / period_z;
-    let cfl_steps = if nd == 0 { 0 } else { (period * s.a_c * 1.2 * k_max / 2.5).ceil() as usize };
+    // The fastest wave runs at a + |U|.
+    let cfl_steps = if nd == 0 { 0 } else { (period * (s.a_c * 1.2 + swirl.abs()) * k_max / 2.5).ceil() as usize };
     let steps = settings.steps_per_period.max(cfl_steps);
     if steps > settings.max_steps_per_period {
         return Err(TransientError::TooManySteps { nd, steps, limit: settings.max_steps_per_period });
@@ -384,6 +406,7 @@ pub fn simulate_with_progress(
         dtheta: mode.amplitude(),
         w,
         k,
+        swirl,
         m,
         d: if nd == 0 { Vec::new() } else { fourier_matrix(m, period_z) },
         z,
@@ -396,6 +419,7 @@ pub fn simulate_with_progress(
     for i in 0..m {
         y[i] = s.rho_c * vol0;
         y[m + i] = s.p_c * vol0 / (p.gamma - 1.0);
+        y[2 * m + i] = swirl;
     }
     let dt = period / steps as f64;
     let mut scratch = [vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]];
@@ -408,7 +432,8 @@ pub fn simulate_with_progress(
         |t, y, dy| p.rhs(t, y, dy, &mut scratch),
         |y| {
             if remove_mean_swirl {
-                let mean = y[2 * m..3 * m].iter().sum::<f64>() / m as f64;
+                // Hold the wavelength-mean of v at the mean swirl U.
+                let mean = y[2 * m..3 * m].iter().sum::<f64>() / m as f64 - swirl;
                 y[2 * m..3 * m].iter_mut().for_each(|v| *v -= mean);
             }
         },
