@@ -257,8 +257,11 @@ pub struct MapArgs {
     #[arg(long = "st-range", value_name = "C:D")]
     pub st_range: Option<String>,
     /// r/L range A:B (dimensional map), linearly spaced.
-    #[arg(long = "r-range", value_name = "A:B", allow_hyphen_values = true)]
+    #[arg(long = "r-range", value_name = "A:B", allow_hyphen_values = true, conflicts_with = "swirl_range")]
     pub r_range: Option<String>,
+    /// Uniform cavity swirl range A:B in m/s relative to the vibrating part (dimensional map over the case's own mode shape), linearly spaced.
+    #[arg(long = "swirl-range", value_name = "A:B", allow_hyphen_values = true)]
+    pub swirl_range: Option<String>,
     /// Frequency range C:D in Hz (dimensional map), log-spaced.
     #[arg(long = "frequency-range", value_name = "C:D", conflicts_with = "nd_range")]
     pub frequency_range: Option<String>,
@@ -603,10 +606,29 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
     let progress = std::io::stderr().is_terminal();
     if let Some(case_path) = &a.case {
         let case = Case::load(Some(case_path))?;
-        let r = parse_range(
-            "--r-range",
-            a.r_range.as_deref().ok_or_else(|| UserError::new("--case needs --r-range A:B (r/L)"))?,
-        )?;
+        let rows = match (&a.r_range, &a.swirl_range) {
+            (Some(t), None) => {
+                let (x, y) = parse_range("--r-range", t)?;
+                crate::map::RowAxis::TorsionCentre(x, y)
+            }
+            (None, Some(t)) => {
+                let (x, y) = parse_range("--swirl-range", t)?;
+                let a_c = match &case.seal {
+                    crate::case::CaseSeal::Two(s) => s.steady.a_c,
+                    crate::case::CaseSeal::Multi(s) => s.a_c,
+                };
+                let limit = crate::swirl::SWIRL_MAX_MACH * a_c;
+                if x.abs().max(y.abs()) >= limit {
+                    return Err(UserError::new(format!(
+                        "--swirl-range = '{t}' is out of range: |U| must stay below {} a_c = {} m/s",
+                        crate::swirl::SWIRL_MAX_MACH,
+                        show(limit)
+                    )));
+                }
+                crate::map::RowAxis::Swirl(x, y)
+            }
+            _ => return Err(UserError::new("--case needs --r-range A:B (r/L) or --swirl-range A:B (m/s)")),
+        };
         let axis = match (&a.frequency_range, &a.nd_range) {
             (Some(f), None) => {
                 let (c, d) = parse_range("--frequency-range", f)?;
@@ -642,7 +664,7 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
             base: case.modes.first().cloned().ok_or_else(|| UserError::new("the case has no mode"))?,
             barotropy: case.barotropy,
             options: case.options,
-            r_over_l: r,
+            rows,
             axis,
             n,
         };
@@ -650,6 +672,19 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
         return map
             .write_csv(file, progress)
             .map_err(|e| UserError::new(format!("cannot write '{}': {e}", a.out.display())));
+    }
+    // The dimensional axes mean nothing without a case: say so instead of ignoring them.
+    for (flag, given) in [
+        ("--r-range", a.r_range.is_some()),
+        ("--swirl-range", a.swirl_range.is_some()),
+        ("--frequency-range", a.frequency_range.is_some()),
+        ("--nd-range", a.nd_range.is_some()),
+    ] {
+        if given {
+            return Err(UserError::new(format!(
+                "{flag} applies to the dimensional map only: give --case FILE, or use --eh-range and --st-range"
+            )));
+        }
     }
     let model: Model = a.model.into();
     let frequency = match (a.omega, a.k) {

@@ -201,7 +201,19 @@ pub enum DimAxis {
     NodalDiameter(i32, i32),
 }
 
-/// A dimensional map over a case: torsion centre r/L × frequency or × ND.
+/// The first (row) axis of a dimensional map.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RowAxis {
+    /// The torsion centre r/L, linearly spaced: every point is a rigid
+    /// rotation about r.
+    TorsionCentre(f64, f64),
+    /// A uniform cavity swirl U (m/s, relative to the vibrating part),
+    /// linearly spaced (docs/theory.md §9): the case's own mode shape.
+    Swirl(f64, f64),
+}
+
+/// A dimensional map over a case: torsion centre r/L or swirl × frequency
+/// or × ND.
 #[derive(Debug, Clone)]
 pub struct DimMap {
     /// The seal (two or N fins).
@@ -212,11 +224,11 @@ pub struct DimMap {
     pub barotropy: Barotropy,
     /// Options.
     pub options: Options,
-    /// r/L range, linearly spaced with `n` points.
-    pub r_over_l: (f64, f64),
+    /// The row axis, linearly spaced with `n` points.
+    pub rows: RowAxis,
     /// The second axis.
     pub axis: DimAxis,
-    /// Points on the r/L axis (and on a frequency axis).
+    /// Points on the row axis (and on a frequency axis).
     pub n: usize,
 }
 
@@ -228,9 +240,11 @@ impl DimMap {
         }
     }
 
-    /// Streams the map as CSV
-    /// (`r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable`, r/L-major).
-    /// A point whose solve fails is written with empty result cells.
+    /// Streams the map as CSV, row-axis-major:
+    /// `r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable` over the
+    /// torsion centre, `swirl_m_s,frequency_hz,nd,work_per_cycle_j,w_tilde,stable`
+    /// over the swirl. A point whose solve fails is written with empty result
+    /// cells.
     ///
     /// # Errors
     /// The writer's I/O error.
@@ -240,11 +254,23 @@ impl DimMap {
             CaseSeal::Two(s) => s.geometry.pitch,
             CaseSeal::Multi(s) => s.geometry.pitch,
         };
-        stream_rows(out, "r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n", self.n, m, progress, |i, buf| {
-            let rl = linspace(self.r_over_l.0, self.r_over_l.1, self.n, i);
-            let rl_text = fmt_f64(rl);
+        let (header, (lo, hi)) = match self.rows {
+            RowAxis::TorsionCentre(a, b) => ("r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n", (a, b)),
+            RowAxis::Swirl(a, b) => ("swirl_m_s,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n", (a, b)),
+        };
+        stream_rows(out, header, self.n, m, progress, |i, buf| {
+            let x = linspace(lo, hi, self.n, i);
+            let x_text = fmt_f64(x);
             let mut r = ryu::Buffer::new();
             let mut ws = MultiWorkspace::new();
+            // The seal with this row's swirl, or the case's own.
+            let seal = match self.rows {
+                RowAxis::TorsionCentre(..) => Ok(self.seal.clone()),
+                RowAxis::Swirl(..) => match &self.seal {
+                    CaseSeal::Two(s) => s.with_swirl(x).map(CaseSeal::Two),
+                    CaseSeal::Multi(s) => s.clone().with_swirl(vec![x; s.geometry.cavities()]).map(CaseSeal::Multi),
+                },
+            };
             for j in 0..m {
                 let (f, nd) = match self.axis {
                     DimAxis::Frequency(a, b) => (logspace(a, b, m, j), self.base.nodal_diameter()),
@@ -255,14 +281,17 @@ impl DimMap {
                 let mode = self
                     .base
                     .with_frequency(f)
-                    .and_then(|m| m.with_torsion_centre(rl * pitch))
+                    .and_then(|m| match self.rows {
+                        RowAxis::TorsionCentre(..) => m.with_torsion_centre(x * pitch),
+                        RowAxis::Swirl(..) => Ok(m),
+                    })
                     .map(|m| m.with_nodal_diameter(nd));
-                buf.push_str(&rl_text);
+                buf.push_str(&x_text);
                 buf.push(',');
                 buf.push_str(r.format_finite(f));
                 buf.push(',');
                 buf.push_str(&nd.to_string());
-                let result = mode.and_then(|mode| match &self.seal {
+                let result = mode.and_then(|mode| match seal.as_ref().map_err(Clone::clone)? {
                     CaseSeal::Two(s) => {
                         s.evaluate(&mode, self.barotropy, self.options).map(|x| (x.work_per_cycle, x.w_tilde, x.stable))
                     }

@@ -208,3 +208,52 @@ fn bad_swirl_and_mode_sections_name_the_field() {
         rejected(&["run", &path], &all);
     }
 }
+
+#[test]
+fn a_swirl_map_over_nd_matches_run_and_dimensional_flags_need_a_case() {
+    let out = tmp("swirl-map.csv");
+    let out_s = out.display().to_string();
+    let o = run(&[
+        "map",
+        "--case",
+        "examples/paper-fig10.toml",
+        "--swirl-range=-300:300",
+        "--nd-range=-8:8",
+        "--n",
+        "5",
+        "--out",
+        &out_s,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let rows: Vec<&str> = text.lines().collect();
+    assert_eq!(rows[0], "swirl_m_s,frequency_hz,nd,work_per_cycle_j,w_tilde,stable");
+    assert_eq!(rows.len(), 1 + 5 * 17);
+    // Row U = +150 m/s, ND 6 against `run` with the same uniform swirl.
+    let case = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap() + "\n[swirl]\ncavity = 150.0\n";
+    let v = json(&["run", &case_with("sw150.toml", &case), "--json"]);
+    let w_run = v["modes"][6]["work_per_cycle"].as_f64().unwrap();
+    let row = rows.iter().find(|r| r.starts_with("150.0,2450.0,6,")).expect("row U = 150, ND 6");
+    let w_map: f64 = row.split(',').nth(3).unwrap().parse().unwrap();
+    assert_relative_eq!(w_map, w_run, max_relative = 1e-14);
+    rejected(
+        &[
+            "map",
+            "--omega",
+            "10",
+            "--h-prime",
+            "2.5",
+            "--eh-range=-2:1",
+            "--st-range",
+            "0.1:10",
+            "--r-range=0:1",
+            "--out",
+            &out_s,
+        ],
+        &["--r-range", "--case"],
+    );
+    rejected(
+        &["map", "--case", "examples/paper-fig10.toml", "--swirl-range=-1e5:0", "--nd-range", "0:3", "--out", &out_s],
+        &["--swirl-range", "a_c"],
+    );
+}

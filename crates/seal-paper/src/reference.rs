@@ -383,7 +383,75 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
             &series,
         )?,
     );
+    swirl_figure(&mut push)?;
     Ok(out)
+}
+
+/// Beyond the paper (docs/theory.md §9): W against a uniform cavity swirl
+/// for the Fig. 10 seal, forward and backward waves, with every critical
+/// swirl (where W changes sign) marked by a dashed vertical line.
+fn swirl_figure(push: &mut impl FnMut(&str, String)) -> Result<(), PlotError> {
+    use crate::paper_seal as ps;
+    use seal_linear::{Barotropy, Mode, Options, Seal, SealGeometry};
+    let gas = seal_flow::Gas::new(ps::GAMMA, ps::R_GAS).expect("valid");
+    let op = seal_flow::OperatingPoint::new(ps::P0, ps::T0, ps::PE).expect("valid");
+    let geo = SealGeometry::new(ps::RADIUS, ps::PITCH, ps::HEIGHT, ps::GAP, ps::GAP).expect("valid");
+    let seal = Seal::new(gas, op, geo).expect("valid");
+    let nds = [2, -2, 6, -6];
+    let us = linspace(-500.0, 500.0, 801);
+    let modes: Vec<Mode> = nds
+        .iter()
+        .map(|&nd| Mode::new(ps::FREQUENCY, nd, ps::TORSION_CENTRE, ps::AMPLITUDE, None).expect("valid"))
+        .collect();
+    let w = |u: f64, m: &Mode| {
+        seal.with_swirl(u)
+            .expect("finite")
+            .evaluate(m, Barotropy::HigherOrder, Options::default())
+            .expect("regular")
+            .work_per_cycle
+    };
+    let rows: Vec<Vec<f64>> =
+        us.iter().map(|&u| std::iter::once(u).chain(modes.iter().map(|m| w(u, m))).collect()).collect();
+    push("tables/swirl_work.csv", table(&["swirl_m_s", "w_j_nd+2", "w_j_nd-2", "w_j_nd+6", "w_j_nd-6"], &rows));
+    let crit: Vec<Vec<f64>> = modes
+        .iter()
+        .map(|m| seal.critical_swirl(m, Barotropy::HigherOrder, Options::default()).expect("regular"))
+        .collect();
+    let crit_rows: Vec<Vec<f64>> =
+        nds.iter().zip(&crit).flat_map(|(&nd, us)| us.iter().map(move |&u| vec![f64::from(nd), u])).collect();
+    push("tables/swirl_critical.csv", table(&["nd", "critical_swirl_m_s"], &crit_rows));
+    let lo = rows.iter().flat_map(|r| r[1..].iter().copied()).fold(0.0f64, f64::min) * 1.05;
+    let hi = rows.iter().flat_map(|r| r[1..].iter().copied()).fold(0.0f64, f64::max) * 1.05;
+    let mut series: Vec<Series> = nds
+        .iter()
+        .enumerate()
+        .map(|(k, &nd)| {
+            let name = format!("ND {nd:+} ({})", if nd > 0 { "forward" } else { "backward" });
+            Series::solid(name, rows.iter().map(|r| (r[0], r[k + 1])).collect()).colored(k + 1)
+        })
+        .collect();
+    for (k, us) in crit.iter().enumerate() {
+        for &u in us.iter().filter(|u| u.abs() <= 500.0) {
+            series.push(Series::dashed("", vec![(u, lo), (u, hi)]).colored(k + 1));
+        }
+    }
+    push(
+        "figures/swirl_work.svg",
+        line_chart(
+            &Chart {
+                title: "Fig. 10 seal with cavity swirl: W per cycle (HO); dashed: critical swirl (W = 0)".into(),
+                x_label: "uniform cavity swirl U relative to the vibrating part (m/s, + toward +z)".into(),
+                y_label: "W (J per cycle, > 0 unstable)".into(),
+                log_x: false,
+                log_y: false,
+                x: (-500.0, 500.0),
+                y: (lo, hi),
+                legend_low: true,
+            },
+            &series,
+        )?,
+    );
+    Ok(())
 }
 
 /// For each fin count, the largest work per cycle over ND 0..20 (J, HO) at

@@ -42,7 +42,7 @@ use plotters::prelude::*;
 /// One named curve.
 #[derive(Debug, Clone)]
 pub struct Series {
-    /// Legend text.
+    /// Legend text; empty keeps the series out of the legend.
     pub name: String,
     /// Points (x, y); non-finite points break the curve.
     pub points: Vec<(f64, f64)>,
@@ -128,7 +128,8 @@ fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64
             } else {
                 chart.draw_series(LineSeries::new(seg, style)).map_err(err)?
             };
-            if !labelled {
+            // A series without a name (a marker line) stays out of the legend.
+            if !labelled && !s.name.is_empty() {
                 anno.label(s.name.clone())
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
                 labelled = true;
