@@ -39,6 +39,16 @@ fn dimensional(c: &mut Criterion) {
             }
         })
     });
+    // The same modes with the cavity swirling at 80 m/s (docs/theory.md §9):
+    // the Doppler ratio is one multiply more per mode.
+    let swirled = seal.with_swirl(80.0).unwrap();
+    g.bench_function("default_case_21_modes_swirl", |b| {
+        b.iter(|| {
+            for m in &case.modes {
+                black_box(swirled.evaluate(black_box(m), Barotropy::HigherOrder, Options::default()).unwrap());
+            }
+        })
+    });
     g.bench_function("default_case_with_steady_state", |b| {
         b.iter(|| seal_flutter::run::evaluate(black_box(&case), Barotropy::HigherOrder).unwrap())
     });

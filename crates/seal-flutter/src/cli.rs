@@ -266,7 +266,7 @@ pub struct MapArgs {
     #[arg(long = "frequency-range", value_name = "C:D", conflicts_with = "nd_range")]
     pub frequency_range: Option<String>,
     /// Nodal-diameter range A:B (dimensional map), every integer.
-    #[arg(long = "nd-range", value_name = "A:B")]
+    #[arg(long = "nd-range", value_name = "A:B", allow_hyphen_values = true)]
     pub nd_range: Option<String>,
     /// Points per axis (2..=100000).
     #[arg(long, default_value_t = 200)]
@@ -576,8 +576,9 @@ fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
     for w in &case.warnings {
         eprintln!("warning: {w}");
     }
-    let swirling = case.swirl.iter().any(|&u| u != 0.0);
-    let main = run::evaluate_with(&case, case.barotropy, swirling && !a.csv)?;
+    // The critical swirl is part of every report and JSON document (the CSV
+    // table has one row per mode and no room for a list).
+    let main = run::evaluate_with(&case, case.barotropy, !a.csv)?;
     let text = if a.json {
         serde_json::to_string_pretty(&run::to_json(&case, &main)).map_err(|e| UserError::new(e.to_string()))? + "\n"
     } else if a.csv {

@@ -420,7 +420,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             }
         }
     }
-    if case.swirl.iter().any(|&u| u != 0.0) {
+    if run.modes.iter().any(|r| r.critical_swirl.is_some()) {
         let _ = writeln!(o, "\ncavity swirl (docs/theory.md section 9), m/s per cavity, + toward +z");
         let rel: Vec<String> = case.swirl.iter().map(|u| digits(*u, 4)).collect();
         let _ = writeln!(o, "  {:<30} {}", "relative to the vibrating part", rel.join(", "));

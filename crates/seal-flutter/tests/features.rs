@@ -257,3 +257,59 @@ fn a_swirl_map_over_nd_matches_run_and_dimensional_flags_need_a_case() {
         &["--swirl-range", "a_c"],
     );
 }
+
+fn warnings(v: &Value) -> Vec<String> {
+    v["warnings"].as_array().unwrap().iter().map(|w| w.as_str().unwrap().to_owned()).collect()
+}
+
+#[test]
+fn swirl_outside_the_low_mach_model_is_warned_about() {
+    let four = std::fs::read_to_string("../../examples/four-fin.toml").unwrap();
+    // 120 m/s > 0.3 a_c (104 m/s); a step of 40 m/s ~ 0.115 a_c between cavities 1 and 2.
+    let text = format!("{four}\n[swirl]\ncavities = [60.0, 100.0, 120.0]\n");
+    let o = run(&["run", &case_with("fast-swirl.toml", &text), "--json"]);
+    assert!(o.status.success());
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let w = warnings(&v);
+    assert!(w.iter().any(|w| w.contains("cavity 3") && w.contains("0.3 a_c")), "{w:?}");
+    assert!(w.iter().any(|w| w.contains("cavities 1 and 2") && w.contains("swirl step")), "{w:?}");
+    assert!(!w.iter().any(|w| w.contains("cavities 2 and 3")), "a 20 m/s step is 0.058 a_c: {w:?}");
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(stderr.lines().filter(|l| l.starts_with("warning: ")).count(), w.len());
+    // The default case stays inside every assumption.
+    assert!(warnings(&json(&["run", "--json"])).is_empty());
+}
+
+#[test]
+fn negative_nodal_diameters_are_values_not_flags() {
+    let out = tmp("nd-neg.csv");
+    let o = run(&[
+        "map",
+        "--case",
+        "examples/paper-fig10.toml",
+        "--r-range",
+        "0:1",
+        "--nd-range",
+        "-3:3",
+        "--n",
+        "2",
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.lines().nth(1).unwrap().starts_with("0.0,2450.0,-3,"), "{text}");
+}
+
+#[test]
+fn transient_uses_the_case_swirl() {
+    // ND 6 at U = +100 m/s: the nonlinear W matches the Doppler-shifted linear W.
+    let text = format!(
+        "{SEAL}[mode]\nfrequency = 2450.0\ntorsion_centre = 3.95e-3\nnodal_diameters = [6]\namplitude = 1e-5\n[swirl]\ncavity = 100.0\n"
+    );
+    let v = json(&["transient", &case_with("tr-swirl.toml", &text), "--nd", "6", "--json"]);
+    let row = &v["runs"][0];
+    let ratio = row["ratio"].as_f64().unwrap();
+    assert!((ratio - 1.0).abs() < 1e-4, "{v}");
+    assert_relative_eq!(row["work_per_cycle_linear"].as_f64().unwrap() / 1e-10, 34.37979, max_relative = 2e-7);
+}
