@@ -533,9 +533,11 @@ fn run_cycles(
 /// ṁ_j = A_j p_{j−1} f(p_{j−1}/p_j)/√(R_g T0)     (√(R_g T_{j−1}) with the exit-temperature option)
 /// ```
 ///
-/// with p_0 = P0, T_0 = T0, p_N = p_e, V_k = s_k L + L (r − ξ̄_k) θ and
-/// A_j = H_j + (r − ξ_j) θ. Integrated like [`simulate`]; returns W summed
-/// over the cavities (J). Only ND = 0 is supported here.
+/// with p_0 = P0, T_0 = T0, p_N = p_e, V_k = s_k L + Im(δA_k Δq e^{iωt}) and
+/// A_j = H_j + Im(δH_j Δq e^{iωt}) (docs/theory.md §10; a rigid rotation is
+/// δH_j = r − ξ_j, δA_k = L (r − ξ̄_k) with Δq = Δθ). Integrated like
+/// [`simulate`]; returns W summed over the cavities (J). Only ND = 0 is
+/// supported here.
 ///
 /// # Errors
 /// As [`simulate`]; [`TransientError::Param`] for ND ≠ 0.
@@ -555,10 +557,34 @@ pub fn simulate_multi(
     settings.validate()?;
     let geo = &seal.geometry;
     let (nf, nc) = (geo.fins(), geo.cavities());
-    let r = torsion_centre(mode)?;
-    for j in 1..=nf {
-        if mode.amplitude() * (r - geo.fin_position(j)).abs() >= geo.gaps[j - 1] {
-            return Err(TransientError::Rubbing { fin: j, gap: geo.gaps[j - 1], amplitude: mode.amplitude() });
+    // Per fin the gap change and per cavity the volume change per unit
+    // modal amplitude as (in phase with sin ωt, with cos ωt): the rigid
+    // rotation δH_j = r − ξ_j, δA_k = L (r − ξ̄_k), or the general shape
+    // (docs/theory.md §10: A_j = H_j + Im(δH_j Δq e^{iωt})).
+    let (gap_change, area_change): (Vec<(f64, f64)>, Vec<(f64, f64)>) = match mode.shape() {
+        seal_linear::Shape::Torsion { centre: r } => (
+            (1..=nf).map(|j| (r - geo.fin_position(j), 0.0)).collect(),
+            (1..=nc).map(|k| (geo.pitch * (r - geo.cavity_midpoint(k)), 0.0)).collect(),
+        ),
+        seal_linear::Shape::General(sh) => {
+            if sh.gap_change().len() != nf {
+                return Err(ParamError {
+                    name: "gap_change",
+                    value: sh.gap_change().len() as f64,
+                    range: "one value per fin of the seal",
+                }
+                .into());
+            }
+            (
+                sh.gap_change().iter().map(|z| (z.re, z.im)).collect(),
+                sh.area_change().iter().map(|z| (z.re, z.im)).collect(),
+            )
+        }
+    };
+    let dq = mode.amplitude();
+    for (j, &(re, im)) in gap_change.iter().enumerate() {
+        if dq * re.hypot(im) >= geo.gaps[j] {
+            return Err(TransientError::Rubbing { fin: j + 1, gap: geo.gaps[j], amplitude: dq });
         }
     }
     let g = seal.gas.gamma();
@@ -570,12 +596,11 @@ pub fn simulate_multi(
     let period = 2.0 * PI / w;
     let steps = settings.steps_per_period;
     let dt = period / steps as f64;
-    let arm_c: Vec<f64> = (1..=nc).map(|k| r - geo.cavity_midpoint(k)).collect();
-    let arm_f: Vec<f64> = (1..=nf).map(|j| r - geo.fin_position(j)).collect();
     let vol0: Vec<f64> = geo.heights.iter().map(|s| s * geo.pitch).collect();
+    // Im((re + i im) Δq e^{iωt}) and its time derivative.
+    let swing = |(re, im): (f64, f64), t: f64| dq * (re * (w * t).sin() + im * (w * t).cos());
+    let rate = |(re, im): (f64, f64), t: f64| dq * w * (re * (w * t).cos() - im * (w * t).sin());
     let rhs = |t: f64, y: &[f64], dy: &mut [f64]| -> Result<(), TransientError> {
-        let theta = mode.amplitude() * (w * t).sin();
-        let dtheta = mode.amplitude() * w * (w * t).cos();
         let mut dw = 0.0;
         // Upstream state of fin j: (p, T) of cavity j − 1, the plenum for
         // j = 1; t_prev is the temperature of the region upstream of that.
@@ -583,7 +608,7 @@ pub fn simulate_multi(
         let mut m_in = 0.0;
         for j in 0..nf {
             let (p_dn, t_dn) = if j < nc {
-                let vol = vol0[j] + geo.pitch * arm_c[j] * theta;
+                let vol = vol0[j] + swing(area_change[j], t);
                 let rho = y[2 * j] / vol;
                 let p = (g - 1.0) * y[2 * j + 1] / vol;
                 if !(rho.is_finite() && p.is_finite()) {
@@ -596,14 +621,14 @@ pub fn simulate_multi(
             if p_up.is_nan() || p_dn.is_nan() || p_up <= p_dn {
                 return Err(TransientError::ReverseFlow { time: t, pressure: p_dn });
             }
-            let a = geo.gaps[j] + arm_f[j] * theta;
+            let a = geo.gaps[j] + swing(gap_change[j], t);
             let rt = if settings.exit_temperature { rg * t_up } else { rg * t0 };
             let m = a * p_up * orifice.f(p_up / p_dn).unwrap_or(0.0) / rt.sqrt();
             if j > 0 {
                 // Cavity k = j − 1 (0-based), upstream of fin j, receives m_in at
                 // its upstream temperature and loses m at its own.
                 let k = j - 1;
-                let dvol = geo.pitch * arm_c[k] * dtheta;
+                let dvol = rate(area_change[k], t);
                 dy[2 * k] = m_in - m;
                 dy[2 * k + 1] = m_in * cp * t_prev - m * cp * t_up - p_up * dvol;
                 dw += (p_up - seal.cavity_pressures[k]) * dvol;
@@ -629,7 +654,7 @@ pub fn simulate_multi(
         rhs,
         |_| {},
         |t, y| {
-            let vol = vol0[0] + geo.pitch * arm_c[0] * mode.amplitude() * (w * t).sin();
+            let vol = vol0[0] + swing(area_change[0], t);
             (t, (g - 1.0) * y[1] / vol, vol)
         },
         &mut |_| {},

@@ -176,3 +176,62 @@ fn chained_cavities_converge_to_the_n_fin_linear_work() {
     let b = seal_transient::simulate_multi(&multi2, &mode, &TransientSettings::default()).unwrap().work_per_cycle;
     assert!((a / b - 1.0).abs() < 1e-9, "{a} vs {b}");
 }
+
+#[test]
+fn chained_cavities_with_a_general_shape_match_the_linear_work() {
+    // docs/theory.md §10: four fins at ND 0 with complex shapes (phase lags
+    // between fins), stable and unstable: W/Δq² of the chained nonlinear
+    // equations equals the linear W to 1e-6 at Δq = 1e-5.
+    use approx::assert_relative_eq;
+    use seal_flow::{Gas, OperatingPoint};
+    use seal_linear::{GeneralShape, MultiGeometry, MultiSeal, c64};
+    let geo = MultiGeometry::new(0.12, L, vec![5e-3; 3], vec![1e-4; 4]).unwrap();
+    let seal =
+        MultiSeal::new(Gas::new(1.4, 287.0).unwrap(), OperatingPoint::new(3e5, 300.0, 1e5).unwrap(), geo).unwrap();
+    let c = c64::new;
+    let shapes = [
+        // The theory manual's reference shape: W/Δq² = −0.78125422 J at 1200 Hz.
+        GeneralShape::new(
+            vec![c(1e-3, 0.0), c(8e-4, 1e-4), c(6e-4, 2e-4), c(4e-4, 0.0)],
+            vec![c(4e-6, 0.0), c(3e-6, 1e-6), c(2e-6, -1e-6)],
+        )
+        .unwrap(),
+        // Gaps opening where the cavities shrink: the gas feeds the vibration.
+        GeneralShape::new(
+            vec![c(-2e-4, 0.0), c(-1e-4, 5e-5), c(3e-4, 1e-4), c(6e-4, 0.0)],
+            vec![c(4e-6, 0.0), c(2e-6, 0.0), c(-1e-6, 5e-7)],
+        )
+        .unwrap(),
+    ];
+    let mut signs = Vec::new();
+    for shape in shapes {
+        let mode = Mode::general(1200.0, 0, shape, 1e-5, None).unwrap();
+        let lin = seal.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
+        let non = seal_transient::simulate_multi(&seal, &mode, &TransientSettings::default()).unwrap().work_per_cycle;
+        assert!((non / lin - 1.0).abs() < CHAINED_RATIO_TOL, "{non} vs {lin}");
+        signs.push(lin.signum());
+    }
+    assert_relative_eq!(
+        seal.evaluate(
+            &Mode::general(
+                1200.0,
+                0,
+                GeneralShape::new(
+                    vec![c(1e-3, 0.0), c(8e-4, 1e-4), c(6e-4, 2e-4), c(4e-4, 0.0)],
+                    vec![c(4e-6, 0.0), c(3e-6, 1e-6), c(2e-6, -1e-6)],
+                )
+                .unwrap(),
+                1.0,
+                None
+            )
+            .unwrap(),
+            Barotropy::HigherOrder,
+            Options::default()
+        )
+        .unwrap()
+        .work_per_cycle,
+        -0.78125422,
+        max_relative = 2e-7
+    );
+    assert_eq!(signs, vec![-1.0, 1.0], "one stable and one unstable shape");
+}
