@@ -561,7 +561,7 @@ pub fn simulate_multi(
     // modal amplitude as (in phase with sin ωt, with cos ωt): the rigid
     // rotation δH_j = r − ξ_j, δA_k = L (r − ξ̄_k), or the general shape
     // (docs/theory.md §10: A_j = H_j + Im(δH_j Δq e^{iωt})).
-    let (gap_change, area_change): (Vec<(f64, f64)>, Vec<(f64, f64)>) = match mode.shape() {
+    let (gap_change, area_change): (Vec<Phasor>, Vec<Phasor>) = match mode.shape() {
         seal_linear::Shape::Torsion { centre: r } => (
             (1..=nf).map(|j| (r - geo.fin_position(j), 0.0)).collect(),
             (1..=nc).map(|k| (geo.pitch * (r - geo.cavity_midpoint(k)), 0.0)).collect(),
@@ -660,6 +660,10 @@ pub fn simulate_multi(
         &mut |_| {},
     )
 }
+
+/// A real amplitude pair (in phase with sin ωt, with cos ωt) per unit modal
+/// amplitude: Im((re + i im) e^{iωt}) = re sin ωt + im cos ωt.
+type Phasor = (f64, f64);
 
 /// The torsion centre of a rigid-rotation mode; the nonlinear equations here
 /// are written for a rigid rotation.
