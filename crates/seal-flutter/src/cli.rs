@@ -226,6 +226,22 @@ pub struct RunArgs {
     /// Print the per-ND table as CSV.
     #[arg(long)]
     pub csv: bool,
+    /// Also write an SVG chart of every mode against its ND, with the frequency on a second axis.
+    #[arg(long, value_name = "FILE.svg")]
+    pub svg: Option<PathBuf>,
+    /// What the chart plots: the work per cycle W (J) or the damping ratio (needs modal_inertia or modal_mass).
+    #[arg(long = "svg-quantity", value_enum, default_value_t = SvgQuantity::Work, requires = "svg")]
+    pub svg_quantity: SvgQuantity,
+}
+
+/// The quantity of `run --svg`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
+pub enum SvgQuantity {
+    /// Work per cycle W, J.
+    #[default]
+    Work,
+    /// Aerodynamic damping ratio ζ = −W/(4πE).
+    Damping,
 }
 
 /// `map`.
@@ -579,6 +595,10 @@ fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
     // The critical swirl is part of every report and JSON document (the CSV
     // table has one row per mode and no room for a list).
     let main = run::evaluate_with(&case, case.barotropy, !a.csv)?;
+    if let Some(path) = &a.svg {
+        let svg = crate::plot::mode_chart(&run::mode_chart(&case, &main, a.svg_quantity == SvgQuantity::Damping)?)?;
+        write_atomic(path, svg.as_bytes())?;
+    }
     let text = if a.json {
         serde_json::to_string_pretty(&run::to_json(&case, &main)).map_err(|e| UserError::new(e.to_string()))? + "\n"
     } else if a.csv {
@@ -588,6 +608,19 @@ fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
         run::to_text(&case, &main, &cv)
     };
     emit(out, &text)
+}
+
+/// Writes `bytes` to a temporary file beside `path` and renames it over
+/// `path`, so that a failure never leaves a partial file.
+fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<(), UserError> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.partial-{}", std::process::id()));
+    let fail = |e: std::io::Error| UserError::new(format!("cannot write '{}': {e}", path.display()));
+    std::fs::write(&tmp, bytes).map_err(fail)?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        fail(e)
+    })
 }
 
 fn check_n(n: usize) -> Result<usize, UserError> {

@@ -502,3 +502,40 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
     }
     o
 }
+
+/// The per-ND chart of `run --svg` (docs/theory.md §10): W (J) or, with
+/// `damping`, ζ of every mode against its ND, its frequency on the right axis.
+///
+/// # Errors
+/// `--svg-quantity damping` on a mode without a modal inertia or mass.
+#[cfg(feature = "cli")]
+pub fn mode_chart(case: &Case, run: &RunResult, damping: bool) -> Result<seal_plot::ModeChart, UserError> {
+    let modes = run
+        .modes
+        .iter()
+        .map(|r| {
+            let value = if damping {
+                r.damping_ratio.ok_or_else(|| {
+                    UserError::new(format!(
+                        "--svg-quantity damping needs modal_inertia (or modal_mass) for every mode: ND {} at {} Hz has none",
+                        r.nd,
+                        digits(r.frequency, 3)
+                    ))
+                })?
+            } else {
+                r.work_per_cycle
+            };
+            Ok(seal_plot::ModePoint { nd: r.nd, frequency: r.frequency, value, unstable: r.verdict == Verdict::Unstable })
+        })
+        .collect::<Result<Vec<_>, UserError>>()?;
+    let what = if damping { "damping ratio" } else { "work per cycle" };
+    Ok(seal_plot::ModeChart {
+        title: format!("{}: {what} per mode ({})", case.source, run.barotropy.name()),
+        value_label: if damping {
+            "damping ratio (-, < 0 unstable)".into()
+        } else {
+            "W (J per cycle, > 0 unstable)".into()
+        },
+        modes,
+    })
+}

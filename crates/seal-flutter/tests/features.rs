@@ -313,3 +313,21 @@ fn transient_uses_the_case_swirl() {
     assert!((ratio - 1.0).abs() < 1e-4, "{v}");
     assert_relative_eq!(row["work_per_cycle_linear"].as_f64().unwrap() / 1e-10, 34.37979, max_relative = 2e-7);
 }
+
+#[test]
+fn run_draws_every_mode_against_its_nd_with_the_frequency() {
+    let svg = tmp("modes.svg");
+    let o = run(&["run", "examples/fe-modes.toml", "--svg", &svg.display().to_string(), "--svg-quantity", "damping"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg") && text.contains("frequency (Hz)") && text.contains("damping ratio"));
+    // Four modes: four filled circles (plus the two legend circles).
+    assert_eq!(text.matches("<circle").count(), 4 + 2, "{text}");
+    // ζ needs a modal mass on every mode: refused, and no file is left behind.
+    let none = tmp("none.svg");
+    rejected(
+        &["run", "--svg", &none.display().to_string(), "--svg-quantity", "damping"],
+        &["--svg-quantity", "modal_inertia"],
+    );
+    assert!(!none.exists());
+}
