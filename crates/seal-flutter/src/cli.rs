@@ -642,6 +642,12 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
         let case = Case::load(Some(case_path))?;
         let rows = match (&a.r_range, &a.swirl_range) {
             (Some(t), None) => {
+                if case.modes.iter().any(|m| m.torsion_centre().is_none()) {
+                    return Err(UserError::new(format!(
+                        "--r-range maps rigid rotations about a torsion centre, but {} has general mode shapes: map them over --swirl-range A:B (m/s) instead",
+                        case.source
+                    )));
+                }
                 let (x, y) = parse_range("--r-range", t)?;
                 crate::map::RowAxis::TorsionCentre(x, y)
             }
@@ -696,6 +702,7 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
         let map = DimMap {
             seal: case.seal,
             base: case.modes.first().cloned().ok_or_else(|| UserError::new("the case has no mode"))?,
+            modes: case.modes.clone(),
             barotropy: case.barotropy,
             options: case.options,
             rows,

@@ -218,8 +218,12 @@ pub enum RowAxis {
 pub struct DimMap {
     /// The seal (two or N fins).
     pub seal: CaseSeal,
-    /// The case's first mode (frequency, ND, amplitude, inertia).
+    /// The case's first mode (frequency, ND, shape, amplitude, inertia).
     pub base: Mode,
+    /// Every mode of the case: on an ND axis each ND takes its own entry
+    /// (frequency and shape, docs/theory.md §10) when the case has one, and
+    /// `base` at that ND otherwise.
+    pub modes: Vec<Mode>,
     /// Barotropy and options.
     pub barotropy: Barotropy,
     /// Options.
@@ -272,14 +276,15 @@ impl DimMap {
                 },
             };
             for j in 0..m {
-                let (f, nd) = match self.axis {
-                    DimAxis::Frequency(a, b) => (logspace(a, b, m, j), self.base.nodal_diameter()),
+                let (own, f, nd) = match self.axis {
+                    DimAxis::Frequency(a, b) => (&self.base, logspace(a, b, m, j), self.base.nodal_diameter()),
                     DimAxis::NodalDiameter(a, _) => {
-                        (self.base.frequency(), i32::try_from(i64::from(a) + j as i64).unwrap_or(i32::MAX))
+                        let nd = i32::try_from(i64::from(a) + j as i64).unwrap_or(i32::MAX);
+                        let own = self.modes.iter().find(|m| m.nodal_diameter() == nd).unwrap_or(&self.base);
+                        (own, own.frequency(), nd)
                     }
                 };
-                let mode = self
-                    .base
+                let mode = own
                     .with_frequency(f)
                     .and_then(|m| match self.rows {
                         RowAxis::TorsionCentre(..) => m.with_torsion_centre(x * pitch),

@@ -331,3 +331,35 @@ fn run_draws_every_mode_against_its_nd_with_the_frequency() {
     );
     assert!(!none.exists());
 }
+
+#[test]
+fn a_swirl_map_of_fe_modes_takes_each_nd_from_its_own_entry() {
+    let out = tmp("fe-map.csv");
+    let out_s = out.display().to_string();
+    let o = run(&[
+        "map",
+        "--case",
+        "examples/fe-modes.toml",
+        "--swirl-range=0:60",
+        "--nd-range=-4:8",
+        "--n",
+        "2",
+        "--out",
+        &out_s,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    // fe-modes.toml swirls at 60 m/s: its `run` rows are the map's U = 60 rows.
+    let v = json(&["run", "examples/fe-modes.toml", "--json"]);
+    for m in v["modes"].as_array().unwrap() {
+        let (nd, f) = (m["nd"].as_i64().unwrap(), m["frequency"].as_f64().unwrap());
+        let prefix = format!("60.0,{f:?},{nd},");
+        let row = text.lines().find(|l| l.starts_with(&prefix)).unwrap_or_else(|| panic!("{prefix} in {text}"));
+        let w: f64 = row.split(',').nth(3).unwrap().parse().unwrap();
+        assert_relative_eq!(w, m["work_per_cycle"].as_f64().unwrap(), max_relative = 1e-14);
+    }
+    rejected(
+        &["map", "--case", "examples/fe-modes.toml", "--r-range=0:1", "--nd-range", "0:3", "--out", &out_s],
+        &["--r-range", "general mode shapes", "--swirl-range"],
+    );
+}
