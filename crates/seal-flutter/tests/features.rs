@@ -90,11 +90,17 @@ fn general_shapes_reproduce_the_reference_and_the_csv_equals_the_toml() {
         -w[0] / (2.0 * std::f64::consts::PI * 0.05 * omega * omega * 1e-6),
         max_relative = 1e-12
     );
+    // The CSV twin gives the same modes and the same work (ND 8's rigid
+    // rotation written as its shape goes through the general path).
     let toml = json(&["run", "examples/fe-modes.toml", "--json"]);
     let csv = json(&["run", "examples/fe-modes-csv.toml", "--json"]);
-    // fe-modes.toml swirls at 60 m/s; ND 0 does not see swirl.
-    assert_relative_eq!(work(&toml)[0], work(&csv)[0], max_relative = 1e-14);
-    assert_eq!(csv["modes"].as_array().unwrap().len(), 2);
+    let (a, b) = (work(&toml), work(&csv));
+    assert_eq!(a.len(), 4);
+    assert_eq!(a.len(), b.len());
+    for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+        assert_eq!(toml["modes"][i]["nd"], csv["modes"][i]["nd"]);
+        assert_relative_eq!(*x, *y, max_relative = 1e-12);
+    }
 }
 
 #[test]
