@@ -31,7 +31,7 @@
 //!
 //! Validity: linear perturbations (ε ≪ 1, Eq. 25), uniform cavity pressure,
 //! no swirl (see [`swirl`] for the Doppler-shifted forms), the assumptions of docs/theory.md §1. [`Params::new`] validates
-//! Ω > 0, St > 0 or ∞, h′ ≥ 1, γ > 1 and a finite ẽh′; no validated input
+//! Ω > 0, St > 0 or ∞, h′ ≥ 1, γ from 1 + 1e-6 to 10 and a finite ẽh′; no validated input
 //! gives NaN.
 //!
 //! ```

@@ -92,7 +92,7 @@ impl Params {
     ///
     /// # Errors
     /// [`AnalyticError::Param`] naming `omega` (finite, > 0), `st` (> 0, or
-    /// +∞), `eh` (finite), `h_prime` (finite, ≥ 1) or `gamma` (finite, > 1).
+    /// +∞), `eh` (finite), `h_prime` (finite, ≥ 1) or `gamma` (the one policy of `seal_flow::param::check::gamma`: 1 + 1e-6 to 10).
     ///
     /// # Examples
     /// ```
@@ -149,10 +149,10 @@ pub fn check_h_prime(h_prime: f64) -> Result<f64, AnalyticError> {
     Ok(check::at_least("h_prime", h_prime, 1.0, "finite and >= 1")?)
 }
 
-/// Validates γ (finite, > 1).
+/// Validates γ with the one policy of every layer, `seal_flow::param::check::gamma` (1 + 1e-6 to 10).
 ///
 /// # Errors
 /// [`AnalyticError::Param`] naming `gamma`.
 pub fn check_gamma(gamma: f64) -> Result<f64, AnalyticError> {
-    Ok(check::greater_than("gamma", gamma, 1.0, "finite and > 1")?)
+    Ok(check::gamma(gamma)?)
 }

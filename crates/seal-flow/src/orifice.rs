@@ -32,26 +32,18 @@ impl Orifice {
     /// Builds the orifice function for heat-capacity ratio `gamma`.
     ///
     /// # Errors
-    /// [`FlowError::Param`] naming `gamma` when it is NaN, infinite or not
-    /// greater than 1.
+    /// [`FlowError::Param`] naming `gamma` outside the one policy
+    /// [`check::gamma`] (finite, from 1 + 1e-6 to 10).
     pub fn new(gamma: f64) -> Result<Self, FlowError> {
-        let gamma = check::greater_than("gamma", gamma, 1.0, "finite and > 1")?;
+        let gamma = check::gamma(gamma)?;
         let e1 = (gamma + 1.0) / (2.0 * gamma);
         let e2 = (gamma - 1.0) / gamma;
-        let half = 0.5 * (gamma + 1.0);
-        let pi_star = half.powf(gamma / (gamma - 1.0));
-        let f_e = gamma.sqrt() * half.powf(-(gamma + 1.0) / (2.0 * (gamma - 1.0)));
+        // ln((γ+1)/2) = ln1p((γ−1)/2): exact as γ → 1, where the exponents
+        // γ/(γ−1) grow without bound.
+        let ln_half = (0.5 * (gamma - 1.0)).ln_1p();
+        let pi_star = (gamma / (gamma - 1.0) * ln_half).exp();
+        let f_e = gamma.sqrt() * (-(gamma + 1.0) / (2.0 * (gamma - 1.0)) * ln_half).exp();
         let c = 2.0 * gamma / (gamma - 1.0);
-        if !(pi_star.is_finite() && f_e.is_finite() && f_e > 0.0 && pi_star > 1.0) {
-            // γ so close to 1 (or so large) that double precision cannot
-            // represent the choking point.
-            return Err(ParamError {
-                name: "gamma",
-                value: gamma,
-                range: "finite and > 1 (between 1 + 1e-9 and 1e6 in practice)",
-            }
-            .into());
-        }
         Ok(Self { gamma, pi_star, f_e, e1, e2, c })
     }
 
@@ -86,8 +78,9 @@ impl Orifice {
         if pi >= self.pi_star {
             self.f_e
         } else {
-            let x = pi.powf(self.e2);
-            pi.powf(-self.e1) * (self.c * (x - 1.0)).max(0.0).sqrt()
+            // x − 1 = π^((γ−1)/γ) − 1 by exp_m1: no cancellation as γ → 1.
+            let xm1 = (self.e2 * pi.ln()).exp_m1();
+            pi.powf(-self.e1) * (self.c * xm1).max(0.0).sqrt()
         }
     }
 
@@ -97,8 +90,8 @@ impl Orifice {
         if pi >= self.pi_star {
             0.0
         } else {
-            let x = pi.powf(self.e2);
-            -self.e1 + 0.5 * self.e2 * x / (x - 1.0)
+            let xm1 = (self.e2 * pi.ln()).exp_m1();
+            -self.e1 + 0.5 * self.e2 * (1.0 + xm1) / xm1
         }
     }
 

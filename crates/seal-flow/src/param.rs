@@ -40,9 +40,33 @@ pub fn show(value: f64) -> String {
 
 impl std::error::Error for ParamError {}
 
+/// The smallest heat-capacity ratio accepted, 1 + 1e-6: down to it the
+/// orifice function, h′ and the work per cycle are computed without
+/// cancellation (the γ − 1 differences are taken with `exp_m1`/`ln_1p`) and
+/// vary smoothly toward the γ → 1 limit (tested); closer to 1 the model
+/// itself (an ideal gas with cp/cv → 1) has no physical meaning.
+pub const GAMMA_MIN: f64 = 1.0 + 1e-6;
+/// The largest heat-capacity ratio accepted, 10: no ideal gas exceeds 5/3
+/// (monatomic), and the choking ratio π* = ((γ+1)/2)^(γ/(γ−1)) stays below
+/// 7 up to here, well inside the steady solver's brackets.
+pub const GAMMA_MAX: f64 = 10.0;
+
 /// Range checks used by the validated constructors.
 pub mod check {
-    use super::ParamError;
+    use super::{GAMMA_MAX, GAMMA_MIN, ParamError};
+
+    /// The heat-capacity ratio γ: finite, from [`GAMMA_MIN`] to
+    /// [`GAMMA_MAX`]. The one policy for γ of every layer and command.
+    ///
+    /// # Errors
+    /// [`ParamError`] naming `gamma`.
+    pub fn gamma(value: f64) -> Result<f64, ParamError> {
+        if value.is_finite() && (GAMMA_MIN..=GAMMA_MAX).contains(&value) {
+            Ok(value)
+        } else {
+            Err(ParamError { name: "gamma", value, range: "finite, from 1 + 1e-6 to 10 (5/3 for a monatomic gas)" })
+        }
+    }
 
     /// `value` must be finite and strictly positive.
     ///

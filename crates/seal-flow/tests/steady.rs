@@ -305,3 +305,28 @@ fn the_swirl_estimate_reproduces_the_theory_manual_reference() {
     let (stator, rotor) = (run(FinsOn::Stator), run(FinsOn::Rotor));
     assert!(inter.iter().zip(&stator).zip(&rotor).all(|((i, s), r)| s < i && i < r));
 }
+
+#[test]
+fn h_prime_is_smooth_down_to_the_smallest_gamma_and_tends_to_the_limit() {
+    // As γ → 1: f(π) → √(2 ln π)/π, g(π) → −1 + 1/(2 ln π), π* → e^{1/2}.
+    use seal_flow::param::{GAMMA_MAX, GAMMA_MIN};
+    let lim = Orifice::new(GAMMA_MIN).unwrap();
+    for pi in [1.01, 1.2, 1.5] {
+        let f1 = (2.0 * f64::ln(pi)).sqrt() / pi;
+        let g1 = -1.0 + 0.5 / f64::ln(pi);
+        // The γ − 1 = 1e-6 values are within O(1e-6) of the limit.
+        assert!((lim.f(pi).unwrap() / f1 - 1.0).abs() < 3e-6, "f({pi})");
+        assert!((lim.g(pi).unwrap() / g1 - 1.0).abs() < 3e-6 * (1.0 + g1.abs()), "g({pi})");
+    }
+    assert!((lim.pi_star() / 0.5f64.exp() - 1.0).abs() < 1e-6);
+    // h′ is linear in γ − 1 near the bound: second differences vanish to
+    // rounding, no cancellation noise (the old π^((γ−1)/γ) − 1 lost ~1e-10).
+    let h = |dg: f64| two_fin(&Orifice::new(1.0 + dg).unwrap(), 2.0, 1.0).unwrap().h_prime;
+    let (a, b, c) = (h(1e-6), h(2e-6), h(3e-6));
+    assert!(((a - 2.0 * b + c) / (b - a)).abs() < 1e-3, "{a} {b} {c}");
+    // Just outside the policy: refused, naming gamma.
+    for g in [1.0 + 5e-7, 1.0 + 1e-15, GAMMA_MAX * 1.0001, 1e300] {
+        assert!(matches!(Orifice::new(g), Err(FlowError::Param(p)) if p.name == "gamma"), "{g}");
+    }
+    assert!(Orifice::new(GAMMA_MAX).is_ok());
+}

@@ -24,7 +24,16 @@ fn flow_rejects_bad_input_cleanly() {
     rejected(&["flow", "--pi-t", "1"], &["--pi-t", "> 1"]);
     rejected(&["flow", "--pi-t", "nan"], &["--pi-t", "> 1"]);
     rejected(&["flow", "--pi-t", "inf"], &["--pi-t"]);
-    rejected(&["flow", "--pi-t", "2", "--gamma", "1"], &["--gamma", "> 1"]);
+    rejected(&["flow", "--pi-t", "2", "--gamma", "1"], &["--gamma", "from 1 + 1e-6 to 10"]);
+    // One policy for γ in every command: values that once gave silently wrong
+    // h′ (γ = 1 + 1e-15, 1 + 4e-16) or were accepted far outside any gas.
+    for g in ["1.000000000000001", "1.0000000000000004", "1.0000001", "1e7", "1e300"] {
+        rejected(&["flow", "--pi-t", "2", "--gamma", g], &["--gamma", "from 1 + 1e-6 to 10"]);
+        rejected(
+            &["point", "--omega", "1", "--st", "2", "--eh", "0.1", "--h-prime", "2.5", "--gamma", g],
+            &["--gamma", "from 1 + 1e-6 to 10"],
+        );
+    }
     rejected(&["flow", "--pi-t", "2", "--area-ratio", "0"], &["--area-ratio", "> 0"]);
     rejected(&["flow", "--pi-t", "abc"], &["--pi-t"]);
     rejected(&["flow"], &["--pi-t"]);
@@ -213,7 +222,11 @@ fn bad_case_files_name_the_file_and_field() {
             GOOD.replace("frequency = 1500.0", "frequency = -1.0"),
             vec!["freq.toml", "[mode] frequency", "> 0"],
         ),
-        ("gamma.toml", GOOD.replace("gamma = 1.4", "gamma = 1.0"), vec!["gamma.toml", "[gas] gamma", "> 1"]),
+        (
+            "gamma.toml",
+            GOOD.replace("gamma = 1.4", "gamma = 1.0"),
+            vec!["gamma.toml", "[gas] gamma", "from 1 + 1e-6 to 10"],
+        ),
         ("nd.toml", GOOD.replace("[0, 3, 8]", "[0, 100001]"), vec!["nd.toml", "nodal_diameters", "|nd| <= 100000"]),
         ("model.toml", GOOD.replace("\"cv\"", "\"magic\""), vec!["model.toml", "magic"]),
     ];

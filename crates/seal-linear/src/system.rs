@@ -86,7 +86,7 @@ impl SystemParams {
     /// Validates the inputs.
     ///
     /// # Errors
-    /// [`LinearError::Param`] naming `omega` (finite, > 0), `sigma` (finite), `gamma` (finite, > 1), `h_prime` (finite, ≥ 1), `f_a` or `f_v`
+    /// [`LinearError::Param`] naming `omega` (finite, > 0), `sigma` (finite), `gamma` (1 + 1e-6 to 10), `h_prime` (finite, ≥ 1), `f_a` or `f_v`
     /// (finite).
     #[allow(clippy::too_many_arguments)]
     pub fn new(
@@ -102,7 +102,7 @@ impl SystemParams {
         Ok(Self {
             omega: check::positive("omega", omega)?,
             sigma: check::finite("sigma", sigma)?,
-            gamma: check::greater_than("gamma", gamma, 1.0, "finite and > 1")?,
+            gamma: check::gamma(gamma)?,
             h_prime: check::at_least("h_prime", h_prime, 1.0, "finite and >= 1")?,
             f_a: check::finite("f_a", f_a)?,
             f_v: check::finite("f_v", f_v)?,
@@ -149,7 +149,7 @@ impl SystemParams {
     ) -> Result<Self, LinearError> {
         let eh = check::finite("eh", eh)?;
         let h = check::at_least("h_prime", h_prime, 1.0, "finite and >= 1")?;
-        let g = check::greater_than("gamma", gamma, 1.0, "finite and > 1")?;
+        let g = check::gamma(gamma)?;
         Self::new(omega, sigma, g, h, 1.0, eh / (g * h), barotropy, options)
     }
 
