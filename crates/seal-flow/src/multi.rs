@@ -108,6 +108,8 @@ pub fn multi_fin(orifice: &Orifice, pi_t: f64, gaps: &[f64]) -> Result<MultiFinS
     for &h in gaps {
         check::positive("gaps", h)?;
     }
+    let (lo, hi) = gaps.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &h| (a.min(h), b.max(h)));
+    check::area_ratio("gaps (largest/smallest)", hi / lo)?;
     let pe = 1.0 / pi_t;
     let mut p = vec![0.0; gaps.len() - 1];
     // p_0(m) increases from p_e at m = 0; at m = H_1 f_e (P0 = 1) the first

@@ -51,6 +51,14 @@ pub const GAMMA_MIN: f64 = 1.0 + 1e-6;
 /// 7 up to here, well inside the steady solver's brackets.
 pub const GAMMA_MAX: f64 = 10.0;
 
+/// The smallest effective area (gap) ratio between two fins accepted, 1e-4:
+/// from 1e-4 to 1e4 the steady state is solved for every π_T from 1 + 1e-9
+/// to 1e6 (tested); beyond, the throttling of one fin underflows double
+/// precision, and fins whose gaps differ by 10⁴ are no labyrinth.
+pub const AREA_RATIO_MIN: f64 = 1e-4;
+/// The largest effective area (gap) ratio accepted, 1e4.
+pub const AREA_RATIO_MAX: f64 = 1e4;
+
 /// Range checks used by the validated constructors.
 pub mod check {
     use super::{GAMMA_MAX, GAMMA_MIN, ParamError};
@@ -65,6 +73,19 @@ pub mod check {
             Ok(value)
         } else {
             Err(ParamError { name: "gamma", value, range: "finite, from 1 + 1e-6 to 10 (5/3 for a monatomic gas)" })
+        }
+    }
+
+    /// An effective area ratio `name` (A2/A1, or the ratio of two fins'
+    /// gaps): finite, from [`super::AREA_RATIO_MIN`] to [`super::AREA_RATIO_MAX`].
+    ///
+    /// # Errors
+    /// [`ParamError`] naming `name`.
+    pub fn area_ratio(name: &'static str, value: f64) -> Result<f64, ParamError> {
+        if value.is_finite() && (super::AREA_RATIO_MIN..=super::AREA_RATIO_MAX).contains(&value) {
+            Ok(value)
+        } else {
+            Err(ParamError { name, value, range: "finite, from 1e-4 to 1e4 (gaps within a factor 10^4 of each other)" })
         }
     }
 

@@ -95,7 +95,7 @@ impl TwoFinState {
 ///
 /// # Errors
 /// [`FlowError::Param`] naming `pi_t` (must be finite and > 1) or
-/// `area_ratio` (finite and > 0); [`FlowError::Solve`] if double precision
+/// `area_ratio` (finite, from 1e-4 to 1e4); [`FlowError::Solve`] if double precision
 /// runs out (π_T within ~1e-15 of 1).
 ///
 /// # Examples
@@ -107,7 +107,7 @@ impl TwoFinState {
 /// ```
 pub fn two_fin(orifice: &Orifice, pi_t: f64, area_ratio: f64) -> Result<TwoFinState, FlowError> {
     let pi_t = check::greater_than("pi_t", pi_t, 1.0, "finite and > 1 (forward flow)")?;
-    let area_ratio = check::positive("area_ratio", area_ratio)?;
+    let area_ratio = check::area_ratio("area_ratio", area_ratio)?;
     // F < 0 at π_s = 1 (no inflow), F > 0 at π_s = π_T (no outflow) and F is
     // increasing, so the root is unique.
     let residual = |pi_s: f64| pi_s * orifice.f_raw(pi_s) - area_ratio * orifice.f_raw(pi_t / pi_s);
@@ -207,6 +207,7 @@ pub fn steady_seal(gas: &Gas, op: &OperatingPoint, h1: f64, h2: f64, radius: f64
     let h1 = check::positive("gap_inlet", h1)?;
     let h2 = check::positive("gap_exit", h2)?;
     let radius = check::positive("radius", radius)?;
+    check::area_ratio("gap_exit/gap_inlet", h2 / h1)?;
     let state = two_fin(gas.orifice(), op.pi_t(), h2 / h1)?;
     let p_c = op.p0 / state.pi_s;
     let rt0 = gas.r_gas() * op.t0;

@@ -298,6 +298,28 @@ pub struct Case {
 /// The largest nodal diameter accepted.
 pub const MAX_ND: i64 = 100_000;
 
+/// The `[section] key` of the `key = value` line holding byte `offset`,
+/// so that a value TOML cannot read (an overflowing number, a wrong type)
+/// is reported with the field it belongs to.
+fn field_at(text: &str, offset: usize) -> Option<String> {
+    let offset = offset.min(text.len());
+    let start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let line = text[start..].lines().next()?;
+    let key = line.split_once('=')?.0.trim();
+    if key.is_empty() || key.starts_with('[') || key.starts_with('#') {
+        return None;
+    }
+    // The nearest header above: `[name]` or `[[name]]`, kept as written.
+    let section = text[..start]
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('['))
+        .and_then(|l| l.find(']').map(|i| format!("{}{} ", &l[..=i], if l.starts_with("[[") { "]" } else { "" })))
+        .unwrap_or_default();
+    Some(format!("{section}{key}"))
+}
+
 fn offset_to_line(text: &str, offset: usize) -> usize {
     text[..offset.min(text.len())].bytes().filter(|&b| b == b'\n').count() + 1
 }
@@ -313,7 +335,9 @@ impl CaseFile {
         } else {
             toml::from_str(text).map_err(|e| {
                 let line = e.span().map(|s| format!(":{}", offset_to_line(text, s.start))).unwrap_or_default();
-                UserError::new(format!("{source}{line}: {}", e.message()))
+                let field =
+                    e.span().and_then(|s| field_at(text, s.start)).map(|f| format!(" {f}:")).unwrap_or_default();
+                UserError::new(format!("{source}{line}:{field} {}", e.message()))
             })
         }
     }

@@ -326,17 +326,17 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
     let _ = writeln!(o, "\nsteady state (docs/theory.md section {section})");
     row(&mut o, "supply total pressure p0", format!("{:.6e}", op.p0), "Pa");
     row(&mut o, "exit static pressure pe", format!("{:.6e}", op.pe), "Pa");
-    row(&mut o, "supply total temperature T0", format!("{:.3}", op.t0), "K");
-    row(&mut o, "pressure ratio pi_T = p0/pe", format!("{:.6}", op.pi_t()), "-");
+    row(&mut o, "supply total temperature T0", digits(op.t0, 3), "K");
+    row(&mut o, "pressure ratio pi_T = p0/pe", digits(op.pi_t(), 6), "-");
     match &case.seal {
         CaseSeal::Two(seal) => {
             let s = &seal.steady;
-            row(&mut o, "inlet fin ratio pi_s = p0/pc", format!("{:.6}", s.state.pi_s), "-");
-            row(&mut o, "exit fin ratio pi_c = pc/pe", format!("{:.6}", s.state.pi_c), "-");
+            row(&mut o, "inlet fin ratio pi_s = p0/pc", digits(s.state.pi_s, 6), "-");
+            row(&mut o, "exit fin ratio pi_c = pc/pe", digits(s.state.pi_c, 6), "-");
             row(&mut o, "cavity pressure pc", format!("{:.6e}", s.p_c), "Pa");
-            row(&mut o, "cavity density rho_c", format!("{:.6}", s.rho_c), "kg/m^3");
-            row(&mut o, "cavity sound speed a_c", format!("{:.3}", s.a_c), "m/s");
-            row(&mut o, "h' = 1 + g(pi_s) + g(pi_c)", format!("{:.6}", s.state.h_prime), "-");
+            row(&mut o, "cavity density rho_c", digits(s.rho_c, 6), "kg/m^3");
+            row(&mut o, "cavity sound speed a_c", digits(s.a_c, 3), "m/s");
+            row(&mut o, "h' = 1 + g(pi_s) + g(pi_c)", digits(s.state.h_prime, 6), "-");
             row(&mut o, "leakage per unit length", format!("{:.6e}", s.m_dot_per_length), "kg/(s m)");
             row(&mut o, "leakage total", format!("{:.6e}", s.m_dot), "kg/s");
             let choked = match (s.state.inlet_choked, s.state.exit_choked) {
@@ -351,7 +351,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             let st = &seal.state;
             let n = st.fins();
             row(&mut o, "fins", n.to_string(), "");
-            row(&mut o, "cavity sound speed a_c", format!("{:.3}", seal.a_c), "m/s");
+            row(&mut o, "cavity sound speed a_c", digits(seal.a_c, 3), "m/s");
             row(&mut o, "leakage per unit length", format!("{:.6e}", seal.m_dot_per_length), "kg/(s m)");
             row(&mut o, "leakage total", format!("{:.6e}", seal.m_dot), "kg/s");
             let choked: Vec<String> = (1..=n).filter(|&j| st.choked[j - 1]).map(|j| j.to_string()).collect();
@@ -360,14 +360,14 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             for k in 1..n {
                 let _ = writeln!(
                     o,
-                    "  {:>6} {:>14.6e} {:>12.6} {:>12.6}",
+                    "  {:>6} {:>14.6e} {:>12} {:>12}",
                     k,
                     seal.cavity_pressures[k - 1],
-                    st.fin_ratios[k - 1],
-                    st.h_prime(k)
+                    digits(st.fin_ratios[k - 1], 6),
+                    digits(st.h_prime(k), 6)
                 );
             }
-            let _ = writeln!(o, "  {:>6} {:>14} {:>12.6}   (exit fin)", "", "", st.fin_ratios[n - 1]);
+            let _ = writeln!(o, "  {:>6} {:>14} {:>12}   (exit fin)", "", "", digits(st.fin_ratios[n - 1], 6));
         }
     }
     if let (Some(first), Some(m)) = (run.modes.first(), case.modes.first()) {

@@ -14,6 +14,12 @@ pub const EPSILON_WARN: f64 = 0.1;
 pub const ASPECT_RANGE: (f64, f64) = (0.25, 8.0);
 /// |ẽh′| above this warns: the torsion centre nearly zeroes the gap forcing.
 pub const EH_WARN: f64 = 1e6;
+/// The largest discharge group Ω = ω ρ V/(γ ṁ) of any cavity accepted for
+/// a dimensional result: the condition number of the harmonic system grows
+/// like Ω off resonance and like Ω² at the acoustic resonance, so up to
+/// 1e5 at least six digits of W survive in every model (the HO and CV
+/// columns alike); beyond, the verdict would be rounding.
+pub const OMEGA_MAX: f64 = 1e5;
 /// A swirl step between neighbouring cavities above this Mach number warns.
 pub const SWIRL_STEP_WARN_MACH: f64 = 0.1;
 
@@ -28,7 +34,9 @@ fn gap_swing(mode: &Mode, positions: &[f64]) -> Vec<f64> {
 /// Checks every mode and the geometry; fills `case.warnings`.
 ///
 /// # Errors
-/// A gap that closes within a mode's amplitude, naming the fin and the mode.
+/// A gap that closes within a mode's amplitude, naming the fin and the mode;
+/// a frequency whose Ω exceeds [`OMEGA_MAX`], naming the mode and the largest
+/// frequency the seal allows.
 pub fn check_case(case: &mut Case) -> Result<(), UserError> {
     let (gaps, heights, pitch, positions, h_min, a_c): (Vec<f64>, Vec<f64>, f64, Vec<f64>, f64, f64) = match &case.seal
     {
@@ -73,6 +81,21 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
         }
     }
     for m in &case.modes {
+        let omega_max = match &case.seal {
+            CaseSeal::Two(s) => s.groups(m).omega,
+            CaseSeal::Multi(s) => s.omegas(m.omega()).into_iter().fold(0.0, f64::max),
+        };
+        if omega_max.is_nan() || omega_max > OMEGA_MAX {
+            return Err(UserError::new(format!(
+                "{}: mode ND {} at {} Hz: frequency out of range: it gives Omega = {:.4e} (discharge time x omega), above {} where fewer than six digits of W survive; this seal allows frequencies up to {:.4e} Hz",
+                case.source,
+                m.nodal_diameter(),
+                show(m.frequency()),
+                omega_max,
+                show(OMEGA_MAX),
+                m.frequency() * OMEGA_MAX / omega_max
+            )));
+        }
         let swing = gap_swing(m, &positions);
         for (j, (&d, &gap)) in swing.iter().zip(&gaps).enumerate() {
             if d >= gap {

@@ -34,7 +34,11 @@ fn flow_rejects_bad_input_cleanly() {
             &["--gamma", "from 1 + 1e-6 to 10"],
         );
     }
-    rejected(&["flow", "--pi-t", "2", "--area-ratio", "0"], &["--area-ratio", "> 0"]);
+    rejected(&["flow", "--pi-t", "2", "--area-ratio", "0"], &["--area-ratio", "from 1e-4 to 1e4"]);
+    // Area ratios whose steady state once failed with "the function is not finite".
+    for ar in ["1e-300", "1e10", "1e-5"] {
+        rejected(&["flow", "--pi-t", "2", "--area-ratio", ar], &["--area-ratio", "from 1e-4 to 1e4"]);
+    }
     rejected(&["flow", "--pi-t", "abc"], &["--pi-t"]);
     rejected(&["flow"], &["--pi-t"]);
 }

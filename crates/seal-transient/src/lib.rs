@@ -104,8 +104,24 @@ pub enum TransientError {
         /// The limit.
         limit: usize,
     },
+    /// The start-up transient decays on the discharge time Ω/ω, so a large Ω
+    /// needs about Ω ln(1/tolerance)/(2π) cycles to settle, more than
+    /// [`TransientSettings::max_cycles`].
+    #[error(
+        "Omega = {omega:.4e} needs about {cycles:.0} cycles to settle, above the limit of {limit}: the nonlinear run would not finish; lower the frequency or use the linear model"
+    )]
+    TooManyCycles {
+        /// The largest cavity Ω.
+        omega: f64,
+        /// The estimated cycles.
+        cycles: f64,
+        /// The limit.
+        limit: usize,
+    },
     /// W did not settle within the cycle limit.
-    #[error("W per cycle did not settle to {tolerance:e} within {cycles} cycles (last change {change:e})")]
+    #[error(
+        "W per cycle did not settle to {tolerance:e} within {cycles} cycles (last change {change:e}); an amplitude near the 1e-8 rad floor or an Omega near the cycle limit settles slowest"
+    )]
     NoConvergence {
         /// Cycles run.
         cycles: usize,
@@ -366,6 +382,7 @@ pub fn simulate_with_progress(
     let geo = &seal.geometry;
     let s = &seal.steady;
     settings.validate()?;
+    check_settles(mode, seal.groups(mode).omega, settings)?;
     let half = 0.5 * geo.pitch;
     let r = torsion_centre(mode)?;
     let swirl = seal.swirl();
@@ -555,6 +572,7 @@ pub fn simulate_multi(
         .into());
     }
     settings.validate()?;
+    check_settles(mode, seal.omegas(mode.omega()).into_iter().fold(0.0, f64::max), settings)?;
     let geo = &seal.geometry;
     let (nf, nc) = (geo.fins(), geo.cavities());
     // Per fin the gap change and per cavity the volume change per unit
@@ -664,6 +682,29 @@ pub fn simulate_multi(
 /// A real amplitude pair (in phase with sin ωt, with cos ωt) per unit modal
 /// amplitude: Im((re + i im) e^{iωt}) = re sin ωt + im cos ωt.
 type Phasor = (f64, f64);
+
+/// The smallest modal amplitude the nonlinear run accepts: below it the
+/// cycle-to-cycle change of W is rounding of the pressure state (relative
+/// 1e-16 against a perturbation ~ F_a Δθ) and never settles to the tolerance.
+pub const MIN_AMPLITUDE: f64 = 1e-8;
+
+/// Refuses, before any step, a run that cannot settle: an amplitude below
+/// [`MIN_AMPLITUDE`] or an Ω whose start-up transient outlasts `max_cycles`.
+fn check_settles(mode: &Mode, omega: f64, settings: &TransientSettings) -> Result<(), TransientError> {
+    if mode.amplitude() < MIN_AMPLITUDE {
+        return Err(ParamError {
+            name: "amplitude",
+            value: mode.amplitude(),
+            range: ">= 1e-8 for the nonlinear run (rounding swamps smaller cycles; the linear W needs no amplitude)",
+        }
+        .into());
+    }
+    let cycles = omega * (1.0 / settings.tolerance).ln() / (2.0 * PI);
+    if cycles.is_nan() || cycles > settings.max_cycles as f64 {
+        return Err(TransientError::TooManyCycles { omega, cycles, limit: settings.max_cycles });
+    }
+    Ok(())
+}
 
 /// The torsion centre of a rigid-rotation mode; the nonlinear equations here
 /// are written for a rigid rotation.

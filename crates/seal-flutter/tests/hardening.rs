@@ -1,0 +1,65 @@
+//! Inputs that once gave a wrong answer, a silent result or an error that
+//! named neither the input nor its range (issue "Hardening"): each is now a
+//! right answer or a one-line refusal naming the field and the range.
+
+mod common;
+
+use common::*;
+
+fn default_with(name: &str, from: &str, to: &str) -> String {
+    let text = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
+    assert!(text.contains(from), "{from}");
+    case_with(name, &text.replacen(from, to, 1))
+}
+
+#[test]
+fn extreme_case_values_name_their_field_and_range() {
+    let cases = [
+        ("gap.toml", "gap_inlet = 1.0e-4", "gap_inlet = 1e-300", vec!["gap_exit/gap_inlet", "from 1e-4 to 1e4"]),
+        ("freq.toml", "frequency = 2450.0 ", "frequency = 1e300 ", vec!["ND 0", "frequency out of range", "Hz"]),
+        // At 1e16 Hz the CV column once read +1.98e-4 UNSTABLE from rounding.
+        ("freq16.toml", "frequency = 2450.0 ", "frequency = 1e16 ", vec!["Omega", "six digits"]),
+        (
+            "tc.toml",
+            "torsion_centre = 3.95e-3 ",
+            "torsion_centre = 1e300 ",
+            vec!["fin 1", "closes within the amplitude"],
+        ),
+        ("p0.toml", "p0 = 2.0e5 ", "p0 = 1e400 ", vec!["[operating] p0", "overflowed"]),
+        ("type.toml", "radius = 0.12 ", "radius = \"big\" ", vec!["[geometry] radius", "expected f64"]),
+    ];
+    for (name, from, to, needles) in cases {
+        let path = default_with(name, from, to);
+        let mut all = vec![name];
+        all.extend(needles);
+        rejected(&["run", &path], &all);
+        rejected(&["run", &path, "--json"], &[name]);
+    }
+}
+
+#[test]
+fn a_transient_that_cannot_settle_is_refused_at_once() {
+    rejected(&["transient", "--nd", "0", "--amplitude", "1e-16"], &["amplitude", ">= 1e-8"]);
+    let fast = default_with("fast.toml", "frequency = 2450.0 ", "frequency = 1e6 ");
+    let t = std::time::Instant::now();
+    rejected(&["transient", &fast, "--nd", "0"], &["Omega", "cycles", "linear model"]);
+    assert!(t.elapsed().as_secs() < 5, "refused before running");
+}
+
+#[test]
+fn reports_print_readable_numbers_at_extreme_inputs() {
+    // Pressures of 1e250 Pa once printed a 250-digit density (fixed-point
+    // formats); the same seal at T0 = 1e-300 K is now refused by its Omega.
+    let text = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
+    let dense = case_with(
+        "dense.toml",
+        &text.replacen("p0 = 2.0e5 ", "p0 = 2e250 ", 1).replacen("pe = 1.0e5 ", "pe = 1e250 ", 1),
+    );
+    let o = run(&["run", &dense]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(out.lines().all(|l| l.len() < 200), "{out}");
+    assert!(out.contains("cavity density rho_c") && !out.contains("NaN"), "{out}");
+    let cold = default_with("cold.toml", "t0 = 300.0 ", "t0 = 1e-300 ");
+    rejected(&["run", &cold], &["cold.toml", "frequency out of range", "Omega"]);
+}
