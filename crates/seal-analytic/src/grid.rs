@@ -10,7 +10,10 @@ pub fn linspace(a: f64, b: f64, n: usize, i: usize) -> f64 {
     } else if i >= n - 1 {
         b
     } else {
-        a + (b - a) * (i as f64 / (n - 1) as f64)
+        let t = i as f64 / (n - 1) as f64;
+        let span = b - a;
+        // b − a can overflow for ends near ±f64::MAX: blend instead.
+        if span.is_finite() { a + span * t } else { a * (1.0 - t) + b * t }
     }
 }
 
@@ -39,5 +42,9 @@ mod tests {
         assert_eq!(logspace(0.1, 10.0, 3, 2), 10.0);
         assert!((logspace(0.1, 10.0, 3, 1) - 1.0).abs() < 1e-15);
         assert_eq!(linspace(3.0, 5.0, 1, 7), 3.0);
+        // Ends near ±f64::MAX: b − a overflows, the grid stays finite.
+        let x = linspace(-1e308, 1e308, 5, 2);
+        assert!(x.is_finite() && x.abs() < 1e300, "{x}");
+        assert!(linspace(-1e308, 1e308, 5, 3).is_finite());
     }
 }

@@ -284,9 +284,12 @@ pub struct MapArgs {
     /// Nodal-diameter range A:B (dimensional map), every integer.
     #[arg(long = "nd-range", value_name = "A:B", allow_hyphen_values = true)]
     pub nd_range: Option<String>,
-    /// Points per axis (2..=100000).
+    /// Points per axis (2..=100000): both axes of the non-dimensional map; the row axis (--r-range or --swirl-range) and a --frequency-range axis of the dimensional map (an --nd-range axis has every integer).
     #[arg(long, default_value_t = 200)]
     pub n: usize,
+    /// Write a map larger than the size limit (2 GB of CSV).
+    #[arg(long)]
+    pub force: bool,
     /// Output CSV file.
     #[arg(long, value_name = "FILE.csv")]
     pub out: PathBuf,
@@ -589,6 +592,9 @@ fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
         Some(p) if p.as_os_str() == "-" => Case::from_stdin()?,
         other => Case::load(other)?,
     };
+    if let Some(svg) = &a.svg {
+        check_outputs(&[("--svg", svg.as_path())])?;
+    }
     for w in &case.warnings {
         eprintln!("warning: {w}");
     }
@@ -631,12 +637,106 @@ fn check_n(n: usize) -> Result<usize, UserError> {
     }
 }
 
-fn create(path: &std::path::Path) -> Result<std::fs::File, UserError> {
-    std::fs::File::create(path).map_err(|e| UserError::new(format!("cannot create '{}': {e}", path.display())))
+/// The largest |value| of an --eh-range end: beyond it W̃ leaves double
+/// precision's comfortable range and ẽh′ means a torsion centre that zeroes
+/// the gap forcing.
+pub const EH_RANGE_MAX: f64 = 1e12;
+/// The largest |r/L| of an --r-range end.
+pub const R_RANGE_MAX: f64 = 1e6;
+/// The St range of the non-dimensional map: 1e-6 ≤ C < D ≤ 1e6.
+pub const ST_RANGE: (f64, f64) = (1e-6, 1e6);
+
+/// Checks that both ends of `range` lie within ±`limit`, naming `flag`.
+fn within(flag: &str, range: (f64, f64), limit: f64) -> Result<(f64, f64), UserError> {
+    if range.0.abs().max(range.1.abs()) <= limit {
+        Ok(range)
+    } else {
+        Err(UserError::new(format!(
+            "{flag} = {}:{} is out of range: both ends must lie within -{limit:e}..{limit:e}",
+            show(range.0),
+            show(range.1)
+        )))
+    }
+}
+
+/// The largest map written without `--force`, bytes of CSV.
+pub const MAP_SIZE_LIMIT: f64 = 2e9;
+
+/// Checks every output path before any work: its folder exists, it is not
+/// a folder itself, and no two outputs are the same file.
+fn check_outputs(outputs: &[(&str, &std::path::Path)]) -> Result<(), UserError> {
+    let mut seen: Vec<(std::path::PathBuf, &str)> = Vec::new();
+    for &(flag, path) in outputs {
+        let bad = |why: String| UserError::new(format!("{flag} = '{}': {why}", path.display()));
+        let parent = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => std::path::Path::new("."),
+        };
+        let dir =
+            parent.canonicalize().map_err(|e| bad(format!("its folder '{}' is not usable: {e}", parent.display())))?;
+        if !dir.is_dir() {
+            return Err(bad(format!("'{}' is not a folder", parent.display())));
+        }
+        if path.is_dir() {
+            return Err(bad("is a folder, not a file".into()));
+        }
+        let full = dir.join(path.file_name().ok_or_else(|| bad("has no file name".into()))?);
+        if let Some((_, other)) = seen.iter().find(|(p, _)| *p == full) {
+            return Err(bad(format!("is the same file as {other}: give distinct outputs")));
+        }
+        seen.push((full, flag));
+    }
+    Ok(())
+}
+
+/// Streams an output through `write` into a temporary file beside `path`
+/// and renames it over `path` on success; on an error or Ctrl-C the
+/// temporary file is removed, so no partial file is ever left.
+fn stream_atomic(
+    path: &std::path::Path,
+    write: impl FnOnce(std::fs::File) -> std::io::Result<()>,
+) -> Result<(), UserError> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.partial-{}", std::process::id()));
+    let file =
+        std::fs::File::create(&tmp).map_err(|e| UserError::new(format!("cannot create '{}': {e}", path.display())))?;
+    let done = write(file).and_then(|()| std::fs::rename(&tmp, path));
+    done.map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        if e.kind() == std::io::ErrorKind::Interrupted {
+            UserError::new(format!("interrupted: nothing was written to '{}'", path.display()))
+        } else {
+            UserError::new(format!("cannot write '{}': {e}", path.display()))
+        }
+    })
+}
+
+/// Refuses a map above [`MAP_SIZE_LIMIT`] unless `force`, and says how big
+/// it will be when it is large.
+fn check_size(rows: f64, bytes_per_row: f64, force: bool, out: &std::path::Path) -> Result<(), UserError> {
+    let bytes = rows * bytes_per_row;
+    if bytes > MAP_SIZE_LIMIT && !force {
+        return Err(UserError::new(format!(
+            "--n: the map would have {rows:.3e} rows (about {:.1} GB of CSV), above the {:.0} GB limit: lower --n or add --force",
+            bytes / 1e9,
+            MAP_SIZE_LIMIT / 1e9
+        )));
+    }
+    if bytes > 1e7 {
+        eprintln!("seal-flutter: map: {rows:.3e} rows, about {:.0} MB, to '{}'", bytes / 1e6, out.display());
+    }
+    Ok(())
 }
 
 fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
     let n = check_n(a.n)?;
+    let mut outputs = vec![("--out", a.out.as_path())];
+    if let Some(svg) = &a.svg {
+        outputs.push(("--svg", svg.as_path()));
+    }
+    check_outputs(&outputs)?;
+    // Ctrl-C stops the stream at the next block; the partial file is removed.
+    let _ = ctrlc::set_handler(|| crate::map::INTERRUPTED.store(true, std::sync::atomic::Ordering::Relaxed));
     let progress = std::io::stderr().is_terminal();
     if let Some(case_path) = &a.case {
         let case = Case::load(Some(case_path))?;
@@ -648,7 +748,7 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
                         case.source
                     )));
                 }
-                let (x, y) = parse_range("--r-range", t)?;
+                let (x, y) = within("--r-range", parse_range("--r-range", t)?, R_RANGE_MAX)?;
                 crate::map::RowAxis::TorsionCentre(x, y)
             }
             (None, Some(t)) => {
@@ -709,10 +809,12 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
             axis,
             n,
         };
-        let file = create(&a.out)?;
-        return map
-            .write_csv(file, progress)
-            .map_err(|e| UserError::new(format!("cannot write '{}': {e}", a.out.display())));
+        let cols = match map.axis {
+            DimAxis::Frequency(..) => n as f64,
+            DimAxis::NodalDiameter(x, y) => f64::from(y) - f64::from(x) + 1.0,
+        };
+        check_size(n as f64 * cols, 60.0, a.force, &a.out)?;
+        return stream_atomic(&a.out, |file| map.write_csv(file, progress));
     }
     // The dimensional axes mean nothing without a case: say so instead of ignoring them.
     for (flag, given) in [
@@ -745,20 +847,22 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
     let gamma = seal_analytic::check_gamma(a.gamma).map_err(analytic_err)?;
     let eh =
         parse_range("--eh-range", a.eh_range.as_deref().ok_or_else(|| UserError::new("--eh-range A:B is required"))?)?;
+    let eh = within("--eh-range", eh, EH_RANGE_MAX)?;
     let st =
         parse_range("--st-range", a.st_range.as_deref().ok_or_else(|| UserError::new("--st-range C:D is required"))?)?;
-    if st.0 <= 0.0 {
+    if st.0 < ST_RANGE.0 || st.1 > ST_RANGE.1 {
         return Err(UserError::new(format!(
-            "--st-range = '{}' is out of range: St must be > 0",
-            a.st_range.as_deref().unwrap_or("")
+            "--st-range = '{}' is out of range: St must lie within {:e}..{:e} (log-spaced)",
+            a.st_range.as_deref().unwrap_or(""),
+            ST_RANGE.0,
+            ST_RANGE.1
         )));
     }
     let map = NdMap { model, frequency, h_prime, gamma, eh, st, n };
-    let file = create(&a.out)?;
-    map.write_csv(file, progress).map_err(|e| UserError::new(format!("cannot write '{}': {e}", a.out.display())))?;
+    check_size(n as f64 * n as f64, 45.0, a.force, &a.out)?;
+    stream_atomic(&a.out, |file| map.write_csv(file, progress))?;
     if let Some(svg) = &a.svg {
-        std::fs::write(svg, heat_map(&nd_heat_map(&map)?)?)
-            .map_err(|e| UserError::new(format!("cannot write '{}': {e}", svg.display())))?;
+        write_atomic(svg, heat_map(&nd_heat_map(&map)?)?.as_bytes())?;
     }
     Ok(())
 }

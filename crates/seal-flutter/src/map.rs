@@ -129,6 +129,9 @@ where
     let block = (BLOCK_POINTS / points_per_row.max(1)).max(1);
     let mut start = 0;
     while start < n_rows {
+        if INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
+            return Err(std::io::Error::new(std::io::ErrorKind::Interrupted, "interrupted"));
+        }
         let end = (start + block).min(n_rows);
         let texts: Vec<String> = (start..end)
             .into_par_iter()
@@ -151,6 +154,11 @@ where
     }
     out.flush()
 }
+
+/// Set (by the command line's Ctrl-C handler) to stop a streamed map at the
+/// next block: [`stream_rows`] then returns an `Interrupted` I/O error, so the
+/// caller can remove its partial output.
+pub static INTERRUPTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
 /// A progress bar on stderr (indicatif) with the `cli` feature; nothing
 /// without it, so library users do not pay for indicatif.

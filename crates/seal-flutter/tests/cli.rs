@@ -274,7 +274,7 @@ fn nondimensional_map_streams_the_exact_grid() {
     rejected(&bad, &["--eh-range"]);
     let mut bad = nd_map(&["--out", "x.csv"]);
     bad[8] = "0:10";
-    rejected(&bad, &["--st-range", "> 0"]);
+    rejected(&bad, &["--st-range", "within 1e-6..1e6"]);
     rejected(&nd_map(&["--n", "1", "--out", "x.csv"]), &["--n"]);
     rejected(
         &["map", "--h-prime", "2.5", "--eh-range", "-2:1", "--st-range", "0.1:10", "--out", "x.csv"],

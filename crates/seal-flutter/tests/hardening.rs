@@ -63,3 +63,94 @@ fn reports_print_readable_numbers_at_extreme_inputs() {
     let cold = default_with("cold.toml", "t0 = 300.0 ", "t0 = 1e-300 ");
     rejected(&["run", &cold], &["cold.toml", "frequency out of range", "Omega"]);
 }
+
+fn nd_map(out: &str, extra: &[&str]) -> std::process::Output {
+    let mut args =
+        vec!["map", "--omega", "10", "--h-prime", "2.5", "--eh-range=-2:1", "--st-range", "0.1:10", "--out", out];
+    args.extend_from_slice(extra);
+    run(&args)
+}
+
+fn leftovers(dir: &std::path::Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
+        .filter(|n| n.contains(".partial-"))
+        .collect()
+}
+
+#[test]
+fn outputs_are_checked_before_any_work_and_never_left_partial() {
+    let dir = tmp("outputs");
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("m.csv");
+    let csv_s = csv.display().to_string();
+    // A bad --svg folder once failed only after the CSV was written.
+    let o = nd_map(&csv_s, &["--svg", "/nonexistent-folder/m.svg"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--svg"));
+    assert!(!csv.exists(), "no CSV before the outputs are known to be writable");
+    // --out and --svg the same file: refused, not overwritten.
+    let o = nd_map(&csv_s, &["--svg", &csv_s]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("same file"));
+    // A map above the size limit is refused unless --force, before writing.
+    let o = nd_map(&csv_s, &["--n", "100000"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("--force") && err.contains("GB"), "{err}");
+    assert!(!csv.exists());
+    // Grid ends near the overflow limit are refused instead of written as ±1.8e308.
+    let o = run(&[
+        "map",
+        "--omega",
+        "10",
+        "--h-prime",
+        "2.5",
+        "--eh-range=-1e308:1e308",
+        "--st-range",
+        "0.1:10",
+        "--n",
+        "5",
+        "--out",
+        &csv_s,
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--eh-range"));
+    assert!(leftovers(csv.parent().unwrap()).is_empty());
+}
+
+#[test]
+fn ctrl_c_leaves_no_partial_map() {
+    let dir = tmp("ctrl-c");
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("big.csv");
+    let mut child = bin()
+        .args([
+            "map",
+            "--omega",
+            "10",
+            "--h-prime",
+            "2.5",
+            "--eh-range=-2:1",
+            "--st-range",
+            "0.1:10",
+            "--n",
+            "30000",
+            "--force",
+            "--out",
+        ])
+        .arg(&csv)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(600));
+    let killed = std::process::Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(killed.success());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("interrupted"), "{err}");
+    assert!(!csv.exists(), "the target was never written");
+    assert!(leftovers(csv.parent().unwrap()).is_empty(), "the temporary file was removed");
+}
