@@ -260,17 +260,17 @@ pub struct MapArgs {
     /// h' (>= 1; non-dimensional map).
     #[arg(long = "h-prime", value_name = "H", conflicts_with = "case")]
     pub h_prime: Option<f64>,
-    /// Heat-capacity ratio (> 1; non-dimensional map).
-    #[arg(long, default_value_t = 1.4)]
+    /// Heat-capacity ratio (1 + 1e-6 to 10; non-dimensional map: a case has its own).
+    #[arg(long, default_value_t = 1.4, conflicts_with = "case")]
     pub gamma: f64,
-    /// Model (non-dimensional map).
-    #[arg(long, value_enum, default_value_t = ModelArg::Ho)]
+    /// Model (non-dimensional map: a case has its own [model]).
+    #[arg(long, value_enum, default_value_t = ModelArg::Ho, conflicts_with = "case")]
     pub model: ModelArg,
-    /// e h' range A:B, linearly spaced.
-    #[arg(long = "eh-range", value_name = "A:B", allow_hyphen_values = true)]
+    /// e h' range A:B, linearly spaced (non-dimensional map).
+    #[arg(long = "eh-range", value_name = "A:B", allow_hyphen_values = true, conflicts_with = "case")]
     pub eh_range: Option<String>,
-    /// St range C:D (> 0), log-spaced.
-    #[arg(long = "st-range", value_name = "C:D")]
+    /// St range C:D (1e-6 to 1e6), log-spaced (non-dimensional map).
+    #[arg(long = "st-range", value_name = "C:D", conflicts_with = "case")]
     pub st_range: Option<String>,
     /// r/L range A:B (dimensional map), linearly spaced.
     #[arg(long = "r-range", value_name = "A:B", allow_hyphen_values = true, conflicts_with = "swirl_range")]
@@ -284,6 +284,15 @@ pub struct MapArgs {
     /// Nodal-diameter range A:B (dimensional map), every integer.
     #[arg(long = "nd-range", value_name = "A:B", allow_hyphen_values = true)]
     pub nd_range: Option<String>,
+    /// The nodal diameter of a --frequency-range map (default: the case's only ND).
+    #[arg(
+        long,
+        value_name = "ND",
+        allow_hyphen_values = true,
+        conflicts_with = "nd_range",
+        requires = "frequency_range"
+    )]
+    pub nd: Option<i32>,
     /// Points per axis (2..=100000): both axes of the non-dimensional map; the row axis (--r-range or --swirl-range) and a --frequency-range axis of the dimensional map (an --nd-range axis has every integer).
     #[arg(long, default_value_t = 200)]
     pub n: usize,
@@ -799,9 +808,33 @@ fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
         if a.svg.is_some() {
             return Err(UserError::new("--svg is only available for the non-dimensional map"));
         }
+        // A frequency axis maps one ND: the one asked for, or the case's only one.
+        let base = match (&axis, a.nd) {
+            (DimAxis::Frequency(..), Some(nd)) => case
+                .modes
+                .iter()
+                .find(|m| m.nodal_diameter() == nd)
+                .cloned()
+                .or_else(|| case.modes.first().map(|m| m.with_nodal_diameter(nd))),
+            (DimAxis::Frequency(..), None) => {
+                let mut nds: Vec<i32> = case.modes.iter().map(|m| m.nodal_diameter()).collect();
+                nds.sort_unstable();
+                nds.dedup();
+                if nds.len() > 1 {
+                    return Err(UserError::new(format!(
+                        "--frequency-range maps one nodal diameter: give --nd N ({} has NDs {})",
+                        case.source,
+                        nds.iter().map(i32::to_string).collect::<Vec<_>>().join(", ")
+                    )));
+                }
+                case.modes.first().cloned()
+            }
+            _ => case.modes.first().cloned(),
+        }
+        .ok_or_else(|| UserError::new("the case has no mode"))?;
         let map = DimMap {
             seal: case.seal,
-            base: case.modes.first().cloned().ok_or_else(|| UserError::new("the case has no mode"))?,
+            base,
             modes: case.modes.clone(),
             barotropy: case.barotropy,
             options: case.options,

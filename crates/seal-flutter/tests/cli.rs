@@ -311,13 +311,41 @@ fn dimensional_map_over_a_case() {
         "-5:5",
         "--frequency-range",
         "100:5000",
+        "--nd",
+        "3",
         "--n",
         "4",
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(o.status.success());
-    assert_eq!(std::fs::read_to_string(&out).unwrap().lines().count(), 1 + 16);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(text.lines().count(), 1 + 16);
+    assert!(text.lines().skip(1).all(|l| l.split(',').nth(2) == Some("3")), "{text}");
+    // Several NDs and no --nd: the frequency axis once quietly took the first.
+    rejected(
+        &["map", "--case", &t, "--r-range", "-5:5", "--frequency-range", "100:5000", "--out", "x.csv"],
+        &["--frequency-range", "--nd"],
+    );
+    // Non-dimensional flags with a case once left the map unchanged.
+    rejected(
+        &[
+            "map",
+            "--case",
+            &t,
+            "--model",
+            "cv",
+            "--gamma",
+            "1.1",
+            "--r-range",
+            "0:1",
+            "--nd-range",
+            "0:3",
+            "--out",
+            "x.csv",
+        ],
+        &["--case", "--model"],
+    );
     rejected(&["map", "--case", &t, "--nd-range", "0:4", "--out", "x.csv"], &["--r-range"]);
 }
 

@@ -125,7 +125,7 @@ fn ctrl_c_leaves_no_partial_map() {
     let dir = tmp("ctrl-c");
     std::fs::create_dir_all(&dir).unwrap();
     let csv = dir.join("big.csv");
-    let mut child = bin()
+    let child = bin()
         .args([
             "map",
             "--omega",
