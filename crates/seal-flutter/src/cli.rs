@@ -41,7 +41,7 @@ pub enum Command {
     Run(RunArgs),
     /// A stability map streamed to CSV (non-dimensional, or over a case with --case).
     Map(MapArgs),
-    /// Nonlinear time-domain run of a two-fin case at one ND, against the linear W (docs/theory.md section 7).
+    /// Nonlinear time-domain run of a case at one ND (two fins; N fins at ND 0), against the linear W (docs/theory.md section 7).
     Transient(TransientArgs),
 }
 
@@ -49,7 +49,7 @@ pub enum Command {
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
 pub struct TransientArgs {
-    /// Case file (two fins); the embedded default when omitted.
+    /// Case file (two fins at any ND, N fins at ND 0); the embedded default when omitted.
     pub case: Option<PathBuf>,
     /// Nodal diameter (integer >= 0).
     #[arg(long)]
@@ -646,6 +646,10 @@ fn check_n(n: usize) -> Result<usize, UserError> {
     }
 }
 
+/// The Ω range over which the nonlinear run's agreement with the linear W
+/// was shown (docs/theory.md §7, §12); outside it `transient` warns.
+pub const TRANSIENT_OMEGA_SHOWN: (f64, f64) = (0.05, 100.0);
+
 /// The largest |value| of an --eh-range end: beyond it W̃ leaves double
 /// precision's comfortable range and ẽh′ means a torsion centre that zeroes
 /// the gap forcing.
@@ -943,11 +947,9 @@ pub fn nd_heat_map(map: &NdMap) -> Result<HeatMap, UserError> {
 
 fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError> {
     use crate::case::CaseSeal;
-    use seal_transient::{TransientSettings, simulate_with_progress};
+    use seal_linear::Verdict;
+    use seal_transient::{TransientSettings, simulate_multi, simulate_with_progress};
     let case = Case::load(a.case.as_deref())?;
-    let CaseSeal::Two(seal) = &case.seal else {
-        return Err(UserError::new(format!("{}: transient runs two-fin cases only (gap_inlet/gap_exit)", case.source)));
-    };
     if !(-crate::case::MAX_ND..=crate::case::MAX_ND).contains(&a.nd) {
         return Err(UserError::new(format!(
             "--nd = {} is out of range: must be an integer with |nd| <= {}",
@@ -956,14 +958,17 @@ fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError
         )));
     }
     let nd = i32::try_from(a.nd).unwrap_or_default();
-    let Some(base) = case.modes.first().cloned() else {
-        return Err(UserError::new(format!("{}: the case has no mode", case.source)));
-    };
-    let Some(centre) = base.torsion_centre() else {
+    if matches!(case.seal, CaseSeal::Multi(_)) && nd != 0 {
         return Err(UserError::new(format!(
-            "{}: transient needs a rigid rotation (torsion_centre); the first mode is a general shape",
+            "--nd = {nd} is out of range for {} (N fins): the chained N-fin cavities run at ND 0 only",
             case.source
         )));
+    }
+    if let Some(path) = &a.svg {
+        check_outputs(&[("--svg", path.as_path())])?;
+    }
+    let Some(base) = case.modes.first().cloned() else {
+        return Err(UserError::new(format!("{}: the case has no mode", case.source)));
     };
     let amps = match (&a.amplitudes, a.amplitude) {
         (Some(v), None) => v.clone(),
@@ -979,20 +984,11 @@ fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError
         throughflow_momentum: opts.throughflow_momentum,
         ..TransientSettings::default()
     };
-    let bar = std::io::stderr().is_terminal().then(|| {
-        let b = indicatif::ProgressBar::new_spinner();
-        if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} {msg} cycle {pos} {elapsed}") {
-            b.set_style(style);
-        }
-        b
-    });
-    let mut rows = Vec::new();
-    let mut loop_pv = Vec::new();
     // Every amplitude is checked before the first run starts.
     let modes = amps
         .iter()
         .map(|&amp| {
-            seal_linear::Mode::new(base.frequency(), nd, centre, amp, None).map_err(|e| match e {
+            base.with_nodal_diameter(nd).with_amplitude(amp).map_err(|e| match e {
                 LinearError::Param(p) if p.name == "amplitude" => {
                     let flag = if a.amplitudes.is_some() { "--amplitudes" } else { "--amplitude" };
                     UserError::new(param_message(flag, &p))
@@ -1001,26 +997,62 @@ fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
+    let omega = match &case.seal {
+        CaseSeal::Two(s) => s.groups(&base).omega,
+        CaseSeal::Multi(s) => s.omegas(base.omega()).into_iter().fold(0.0, f64::max),
+    };
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new_spinner();
+        if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} {msg} cycle {pos} {elapsed}") {
+            b.set_style(style);
+        }
+        b
+    });
+    // (amplitude, W nonlinear, W linear, verdict of the linear W, cycles)
+    let mut rows: Vec<(f64, f64, f64, Verdict, usize)> = Vec::new();
+    let mut loop_pv = Vec::new();
     for (&amp, mode) in amps.iter().zip(&modes) {
         if let Some(b) = &bar {
-            b.set_message(format!("amplitude {amp:e} rad"));
+            b.set_message(format!("amplitude {amp:e}"));
             b.set_position(0);
         }
-        let nl = simulate_with_progress(seal, mode, &settings, |c| {
+        let progress = |c: usize| {
             if let Some(b) = &bar {
                 b.set_position(c as u64);
             }
-        })
-        .map_err(|e| UserError::new(format!("{}: ND {nd}, amplitude {amp:e}: {e}", case.source)))?;
-        let lin = seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
-        if loop_pv.is_empty() || amp >= rows.iter().map(|r: &(f64, f64, f64, usize)| r.0).fold(0.0, f64::max) {
+        };
+        let fail = |e: seal_transient::TransientError| {
+            UserError::new(format!("{}: ND {nd}, amplitude {amp:e}: {e}", case.source))
+        };
+        let (nl, lin_w, verdict) = match &case.seal {
+            CaseSeal::Two(seal) => {
+                let nl = simulate_with_progress(seal, mode, &settings, progress).map_err(fail)?;
+                let lin = seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
+                (nl, lin.work_per_cycle, lin.verdict)
+            }
+            CaseSeal::Multi(seal) => {
+                let nl = simulate_multi(seal, mode, &settings).map_err(fail)?;
+                let lin = seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
+                (nl, lin.work_per_cycle, lin.verdict)
+            }
+        };
+        if loop_pv.is_empty() || amp >= rows.iter().map(|r| r.0).fold(0.0, f64::max) {
             loop_pv = nl.last_cycle.iter().map(|&(_, p, v)| (v, p)).collect();
         }
-        rows.push((amp, nl.work_per_cycle, lin.work_per_cycle, nl.cycles));
+        rows.push((amp, nl.work_per_cycle, lin_w, verdict, nl.cycles));
     }
     if let Some(b) = bar {
         b.finish_and_clear();
     }
+    if !(TRANSIENT_OMEGA_SHOWN.0..=TRANSIENT_OMEGA_SHOWN.1).contains(&omega) {
+        eprintln!(
+            "warning: Omega = {omega:.4} is outside {}..{}, where the nonlinear run's agreement with the linear W was shown (docs/theory.md section 12)",
+            TRANSIENT_OMEGA_SHOWN.0, TRANSIENT_OMEGA_SHOWN.1
+        );
+    }
+    // The ratio of a neutral linear W (0/0 at a torsion centre at the cavity
+    // midpoint) is not defined: absent, not NaN.
+    let ratio = |w: f64, wl: f64, v: Verdict| (v != Verdict::Neutral).then(|| w / wl);
     if let Some(path) = &a.svg {
         let (vx, px): (Vec<f64>, Vec<f64>) = loop_pv.iter().copied().unzip();
         let span = |v: &[f64]| {
@@ -1030,7 +1062,7 @@ fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError
             (lo - pad, hi + pad)
         };
         let chart = crate::plot::Chart {
-            title: format!("cavity p-V loop, last cycle, ND {nd} (clockwise: the gas does work)"),
+            title: format!("cavity p-V loop (cavity 1), last cycle, ND {nd} (clockwise: the gas does work)"),
             x_label: "cavity volume per unit length (m^2)".into(),
             y_label: "cavity pressure (Pa)".into(),
             log_x: false,
@@ -1044,35 +1076,38 @@ fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError
             pts.push(first);
         }
         let svg = crate::plot::line_chart(&chart, &[crate::plot::Series::solid("nonlinear HO", pts)])?;
-        std::fs::write(path, svg).map_err(|e| UserError::new(format!("cannot write '{}': {e}", path.display())))?;
+        write_atomic(path, svg.as_bytes())?;
     }
+    let centre = base.torsion_centre();
     let text = if a.json {
         let list: Vec<serde_json::Value> = rows
             .iter()
-            .map(|&(amp, w, wl, cycles)| {
-                json!({"amplitude": amp, "work_per_cycle": w, "work_per_cycle_linear": wl, "ratio": w / wl, "cycles": cycles})
+            .map(|&(amp, w, wl, v, cycles)| {
+                json!({"amplitude": amp, "work_per_cycle": w, "work_per_cycle_linear": wl, "ratio": ratio(w, wl, v),
+                       "verdict_linear": v.name(), "cycles": cycles})
             })
             .collect();
         serde_json::to_string_pretty(&json!({
             "case": case.source, "nd": nd, "frequency": base.frequency(), "torsion_centre": centre,
             "exit_temperature": opts.exit_temperature, "throughflow_momentum": opts.throughflow_momentum,
-            "runs": list,
+            "swirl": case.swirl, "runs": list,
         }))
         .map_err(|e| UserError::new(e.to_string()))?
             + "\n"
     } else {
+        let shape = centre.map_or_else(|| "general mode shape".to_owned(), |r| format!("r = {r:e} m"));
         let mut t = format!(
-            "nonlinear time-domain run (docs/theory.md section 7): {}, ND {nd}, {} Hz, r = {:e} m\n",
+            "nonlinear time-domain run (docs/theory.md section 7): {}, ND {nd}, {} Hz, {shape}\n",
             case.source,
-            base.frequency(),
-            centre
+            show(base.frequency()),
         );
         t += &format!(
             "  {:>12} {:>16} {:>16} {:>14} {:>7}\n",
             "amplitude", "W nonlinear (J)", "W linear (J)", "ratio", "cycles"
         );
-        for &(amp, w, wl, cycles) in &rows {
-            t += &format!("  {amp:>12.3e} {w:>+16.8e} {wl:>+16.8e} {:>14.10} {cycles:>7}\n", w / wl);
+        for &(amp, w, wl, v, cycles) in &rows {
+            let r = ratio(w, wl, v).map_or_else(|| "- (neutral)".to_owned(), |r| format!("{r:.10}"));
+            t += &format!("  {amp:>12.3e} {w:>+16.8e} {wl:>+16.8e} {r:>14} {cycles:>7}\n");
         }
         t
     };

@@ -418,7 +418,11 @@ fn transient_converges_to_the_linear_work() {
     rejected(&["transient", "--nd", "2", "--amplitudes", "1e-5,-1"], &["--amplitudes", "> 0"]);
     // A high ND whose acoustic CFL limit would take minutes is refused.
     rejected(&["transient", "--nd", "100000"], &["ND 100000", "time steps per period", "lower ND"]);
-    rejected(&["transient", "examples/four-fin.toml", "--nd", "2"], &["two-fin"]);
+    rejected(&["transient", "examples/four-fin.toml", "--nd", "2"], &["--nd", "ND 0 only"]);
+    // The chained N-fin cavities at ND 0 run through the CLI (once refused).
+    let v = json(&["transient", "examples/four-fin.toml", "--nd", "0", "--amplitude", "1e-5", "--json"]);
+    let r = v["runs"][0]["ratio"].as_f64().unwrap();
+    assert!((r - 1.0).abs() < 2e-6, "{v}");
     // A gap that closes is reported as rubbing, not NaN.
     rejected(&["transient", "--nd", "0", "--amplitude", "0.05"], &["rubs"]);
 }

@@ -154,3 +154,25 @@ fn ctrl_c_leaves_no_partial_map() {
     assert!(!csv.exists(), "the target was never written");
     assert!(leftovers(csv.parent().unwrap()).is_empty(), "the temporary file was removed");
 }
+
+#[test]
+fn a_neutral_transient_has_no_ratio_instead_of_nan() {
+    let neutral = default_with("neutral.toml", "torsion_centre = 3.95e-3 ", "torsion_centre = 0.0 ");
+    let v = json(&["transient", &neutral, "--nd", "0", "--json"]);
+    assert!(v["runs"][0]["ratio"].is_null(), "{v}");
+    assert_eq!(v["runs"][0]["verdict_linear"], "neutral");
+    let o = run(&["transient", &neutral, "--nd", "0"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("(neutral)") && !text.contains("NaN"), "{text}");
+}
+
+#[test]
+fn a_transient_outside_the_shown_omega_range_is_warned_about() {
+    // Omega ~ 200 (22 kHz on the default seal): it runs, with a warning.
+    let fast = default_with("omega200.toml", "frequency = 2450.0 ", "frequency = 22000.0 ");
+    let o = run(&["transient", &fast, "--nd", "0", "--amplitude", "1e-5"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("warning: Omega") && err.contains("0.05..100"), "{err}");
+    assert!(run(&["transient", "--nd", "0", "--amplitude", "1e-5"]).stderr.is_empty());
+}
