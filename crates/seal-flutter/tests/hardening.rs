@@ -176,3 +176,18 @@ fn a_transient_outside_the_shown_omega_range_is_warned_about() {
     assert!(err.contains("warning: Omega") && err.contains("0.05..100"), "{err}");
     assert!(run(&["transient", "--nd", "0", "--amplitude", "1e-5"]).stderr.is_empty());
 }
+
+#[test]
+fn the_p_v_loop_ticks_are_distinct_at_small_amplitude() {
+    // Every x tick once read 0.00004: the loop spans 1e-6 of the volume.
+    let svg = tmp("pv.svg");
+    let o = run(&["transient", "--nd", "0", "--amplitude", "1e-5", "--svg", &svg.display().to_string()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    // plotters writes each tick label on a line of its own.
+    let mut ticks: Vec<&str> = text.lines().map(str::trim).filter(|l| l.ends_with("e-5") && !l.contains('<')).collect();
+    let n = ticks.len();
+    ticks.sort_unstable();
+    ticks.dedup();
+    assert!(n >= 4 && ticks.len() == n, "x ticks {ticks:?} of {n}");
+}

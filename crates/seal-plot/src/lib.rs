@@ -153,13 +153,37 @@ where
     X: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>,
     Y: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>,
 {
-    chart
-        .configure_mesh()
-        .x_desc(c.x_label.as_str())
-        .y_desc(c.y_label.as_str())
-        .light_line_style(WHITE.mix(0.0))
-        .draw()
-        .map_err(err)
+    let (fx, fy) = (narrow_axis(c.x, c.log_x), narrow_axis(c.y, c.log_y));
+    let label_x = move |v: &f64| narrow_tick(*v, fx.unwrap_or(3));
+    let label_y = move |v: &f64| narrow_tick(*v, fy.unwrap_or(3));
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc(c.x_label.as_str()).y_desc(c.y_label.as_str()).light_line_style(WHITE.mix(0.0));
+    // Other axes keep plotters' default labels (and every figure its bytes).
+    if fx.is_some() {
+        mesh.x_label_formatter(&label_x);
+    }
+    if fy.is_some() {
+        mesh.y_label_formatter(&label_y);
+    }
+    mesh.draw().map_err(err)
+}
+
+/// For a linear axis whose span is below 1 % of its magnitude (a p–V loop
+/// at small amplitude), the significant digits its ticks need; `None` for
+/// other axes, which keep plotters' default labels.
+fn narrow_axis(range: (f64, f64), log: bool) -> Option<usize> {
+    let (lo, hi) = range;
+    let (span, mag) = ((hi - lo).abs(), lo.abs().max(hi.abs()));
+    if log || !(span > 0.0 && span.is_finite()) || span >= 1e-2 * mag {
+        return None;
+    }
+    // Digits to tell ticks a fifth of the span apart, plus one.
+    Some(((mag / (span / 5.0)).log10().ceil() as usize + 1).clamp(3, 16))
+}
+
+/// A tick label with `digits` significant digits in exponent form.
+fn narrow_tick(v: f64, digits: usize) -> String {
+    format!("{v:.prec$e}", prec = digits - 1)
 }
 
 fn build(root: &DrawingArea<SVGBackend<'_>, Shift>, c: &Chart, series: &[Series]) -> Result<(), PlotError> {
