@@ -563,22 +563,62 @@ fn cmd_critical(a: &CriticalArgs, out: &mut dyn Write) -> Result<(), UserError> 
         ),
         _ => return Err(UserError::new("give exactly one of --omega W or --k K")),
     };
-    let roots = roots.map_err(analytic_err)?;
+    let roots = if eh == 0.0 { Vec::new() } else { roots.map_err(analytic_err)? };
+    // The unstable St intervals, from the sign of W~ at a point inside each
+    // interval between the roots (always right, whatever the model and form).
+    let mut unstable: Vec<(f64, f64)> = Vec::new();
+    if eh != 0.0 {
+        let mut edges = vec![0.0];
+        edges.extend(&roots);
+        edges.push(f64::INFINITY);
+        for w in edges.windows(2) {
+            let st = match (w[0] == 0.0, w[1].is_infinite()) {
+                (true, true) => 1.0,
+                (true, false) => 0.5 * w[1],
+                (false, true) => 2.0 * w[0],
+                (false, false) => (w[0] * w[1]).sqrt(),
+            };
+            let omega = a.omega.unwrap_or_else(|| a.k.unwrap_or(1.0) * st);
+            let pt = Params::new(omega, st, eh, a.h_prime, a.gamma)
+                .and_then(|p| seal_analytic::evaluate(model, &p))
+                .map_err(analytic_err)?;
+            if pt.w_tilde > 0.0 {
+                unstable.push((w[0], w[1]));
+            }
+        }
+    }
     let text = if a.json {
+        let intervals: Vec<serde_json::Value> = unstable
+            .iter()
+            .map(|&(lo, hi)| json!([lo, if hi.is_finite() { json!(hi) } else { json!(null) }]))
+            .collect();
         json!({"model": model.name(), "eh": eh, "h_prime": a.h_prime, "gamma": a.gamma,
-               "omega": a.omega, "k": a.k, "st_critical": roots})
+               "omega": a.omega, "k": a.k, "st_critical": roots, "unstable_st": intervals})
         .to_string()
             + "\n"
     } else {
-        let list = if roots.is_empty() {
+        let list = if eh == 0.0 {
+            "none (W~ = 0 at every St)".to_owned()
+        } else if roots.is_empty() {
             "none (no sign change of W~)".to_owned()
         } else {
             roots.iter().map(|&r| digits(r, 9)).collect::<Vec<_>>().join(", ")
         };
-        let side = if eh > 0.0 {
-            "e h' > 0: unstable below the critical St"
+        let side = if eh == 0.0 {
+            "e h' = 0 (torsion centre at the cavity midpoint): W~ = 0 at every St, neutral".to_owned()
+        } else if unstable.is_empty() {
+            "stable at every St".to_owned()
         } else {
-            "e h' < 0: W~ > 0 where the criterion is negative (above St_c for Omega fixed)"
+            let parts: Vec<String> = unstable
+                .iter()
+                .map(|&(lo, hi)| match (lo == 0.0, hi.is_infinite()) {
+                    (true, true) => "every St".to_owned(),
+                    (true, false) => format!("St < {}", digits(hi, 6)),
+                    (false, true) => format!("St > {}", digits(lo, 6)),
+                    (false, false) => format!("{} < St < {} (between the two roots)", digits(lo, 6), digits(hi, 6)),
+                })
+                .collect();
+            format!("unstable for {}; stable elsewhere", parts.join(" and "))
         };
         format!(
             "critical St ({}, {what}, e h' = {}, h' = {}): {list}\n  {side}\n",

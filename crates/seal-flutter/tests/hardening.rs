@@ -191,3 +191,37 @@ fn the_p_v_loop_ticks_are_distinct_at_small_amplitude() {
     ticks.dedup();
     assert!(n >= 4 && ticks.len() == n, "x ticks {ticks:?} of {n}");
 }
+
+#[test]
+fn critical_says_where_the_seal_is_unstable() {
+    // Two roots with k fixed: unstable between them (the hint once did not say so).
+    let v = json(&["critical", "--eh", "-1.2", "--h-prime", "2.5", "--k", "0.01", "--json"]);
+    let roots: Vec<f64> = v["st_critical"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    assert_eq!(roots.len(), 2);
+    assert_eq!(v["unstable_st"], serde_json::json!([[roots[0], roots[1]]]));
+    // Check the interval against `point` inside and outside it (Omega = k St).
+    let w = |st: f64| {
+        let p = json(&[
+            "point",
+            "--omega",
+            &(0.01 * st).to_string(),
+            "--st",
+            &st.to_string(),
+            "--eh",
+            "-1.2",
+            "--h-prime",
+            "2.5",
+            "--json",
+        ]);
+        p["w_tilde"].as_f64().unwrap()
+    };
+    let mid = (roots[0] * roots[1]).sqrt();
+    assert!(w(mid) > 0.0 && w(0.5 * roots[0]) < 0.0 && w(2.0 * roots[1]) < 0.0);
+    let text = String::from_utf8(run(&["critical", "--eh", "-1.2", "--h-prime", "2.5", "--k", "0.01"]).stdout).unwrap();
+    assert!(text.contains("between the two roots"), "{text}");
+    // e h' = 0 is neutral everywhere, not an "e h' < 0" hint.
+    let z = json(&["critical", "--eh", "0", "--h-prime", "2.5", "--omega", "10", "--json"]);
+    assert_eq!(z["st_critical"], serde_json::json!([]));
+    let text = String::from_utf8(run(&["critical", "--eh", "0", "--h-prime", "2.5", "--omega", "10"]).stdout).unwrap();
+    assert!(text.contains("neutral") && !text.contains("< 0"), "{text}");
+}
