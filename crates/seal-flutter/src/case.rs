@@ -298,6 +298,12 @@ pub struct Case {
 /// The largest nodal diameter accepted.
 pub const MAX_ND: i64 = 100_000;
 
+/// A parser's message with a NaN it quotes spelled out, as every other
+/// message spells it (the program never prints "NaN").
+fn no_nan(msg: &str) -> String {
+    msg.replace("NaN", "not-a-number")
+}
+
 /// The `[section] key` of the `key = value` line holding byte `offset`,
 /// so that a value TOML cannot read (an overflowing number, a wrong type)
 /// is reported with the field it belongs to.
@@ -331,13 +337,13 @@ impl CaseFile {
     /// A one-line [`UserError`] naming the file, the line and the field.
     pub fn parse(text: &str, source: &str) -> Result<Self, UserError> {
         if source.ends_with(".json") {
-            serde_json::from_str(text).map_err(|e| UserError::new(format!("{source}: {e}")))
+            serde_json::from_str(text).map_err(|e| UserError::new(format!("{source}: {}", no_nan(&e.to_string()))))
         } else {
             toml::from_str(text).map_err(|e| {
                 let line = e.span().map(|s| format!(":{}", offset_to_line(text, s.start))).unwrap_or_default();
                 let field =
                     e.span().and_then(|s| field_at(text, s.start)).map(|f| format!(" {f}:")).unwrap_or_default();
-                UserError::new(format!("{source}{line}:{field} {}", e.message()))
+                UserError::new(format!("{source}{line}:{field} {}", no_nan(e.message())))
             })
         }
     }

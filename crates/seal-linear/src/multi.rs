@@ -352,28 +352,31 @@ impl MultiSeal {
         let geo = &self.geometry;
         let nc = geo.cavities();
         let dq = mode.amplitude();
-        let k = 2.0 * PI * PI * geo.radius * dq * dq;
+        // Per unit modal amplitude squared first: the verdict and ζ stay
+        // defined when Δq² underflows (W itself is then 0).
+        let k = 2.0 * PI * PI * geo.radius;
         let area = |c: usize| -> c64 {
             match mode.shape() {
                 Shape::Torsion { centre: r } => c64::new(geo.pitch * (r - geo.cavity_midpoint(c + 1)), 0.0),
                 Shape::General(shape) => shape.area_change()[c],
             }
         };
-        let cavity_work: Vec<f64> =
-            (0..nc).map(|c| k * self.cavity_pressures[c] * (x[c][0] * area(c).conj()).im).collect();
-        let scale: f64 = (0..nc).map(|c| k * self.cavity_pressures[c] * area(c).norm()).sum();
-        let work: f64 = cavity_work.iter().sum();
-        if !work.is_finite() || !scale.is_finite() {
+        let unit: Vec<f64> = (0..nc).map(|c| k * self.cavity_pressures[c] * (x[c][0] * area(c).conj()).im).collect();
+        let scale_unit: f64 = (0..nc).map(|c| k * self.cavity_pressures[c] * area(c).norm()).sum();
+        let work_unit: f64 = unit.iter().sum();
+        let cavity_work: Vec<f64> = unit.iter().map(|u| u * dq * dq).collect();
+        let (work, scale) = (work_unit * dq * dq, scale_unit * dq * dq);
+        if !work_unit.is_finite() || !scale_unit.is_finite() {
             return Err(ParamError {
                 name: "case",
-                value: work,
+                value: work_unit,
                 range: "inputs whose work per cycle is representable",
             }
             .into());
         }
         let w = mode.omega();
-        let damping_ratio = mode.modal_inertia().map(|inertia| -work / (2.0 * PI * inertia * w * w * dq * dq));
-        let verdict = Verdict::of(work, scale);
+        let damping_ratio = mode.modal_inertia().map(|inertia| -work_unit / (2.0 * PI * inertia * w * w));
+        let verdict = Verdict::of(work_unit, scale_unit);
         Ok(MultiModeResult {
             mode: mode.clone(),
             barotropy,

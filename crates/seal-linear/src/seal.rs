@@ -540,22 +540,25 @@ impl Seal {
         let h = self.steady.state.h_prime;
         let dq = mode.amplitude();
         let p_c = self.steady.p_c;
-        let (work, scale) = match mode.shape() {
+        // Per unit modal amplitude squared first: the verdict and ζ stay
+        // defined when Δq² underflows (W itself is then 0).
+        let (work_unit, scale_unit) = match mode.shape() {
             Shape::Torsion { centre: r } => {
-                let k = PI * self.geometry.surface() * r * p_c * dq * dq;
+                let k = PI * self.geometry.surface() * r * p_c;
                 (k * response.p.im, k.abs())
             }
             Shape::General(shape) => {
-                let k = 2.0 * PI * PI * self.geometry.radius * dq * dq * p_c;
+                let k = 2.0 * PI * PI * self.geometry.radius * p_c;
                 let da = shape.area_change()[0];
                 (k * (response.p * da.conj()).im, k * da.norm())
             }
         };
+        let (work, scale) = (work_unit * dq * dq, scale_unit * dq * dq);
         let p_hat_c = (groups.f_a != 0.0).then(|| response.p.im * h / groups.f_a);
         let w_tilde = p_hat_c.zip(groups.eh).map(|(p, e)| seal_w_tilde(e, p));
         let w = mode.omega();
-        let damping_ratio = mode.modal_inertia().map(|i| -work / (2.0 * PI * i * w * w * dq * dq));
-        let verdict = Verdict::of(work, scale);
+        let damping_ratio = mode.modal_inertia().map(|i| -work_unit / (2.0 * PI * i * w * w));
+        let verdict = Verdict::of(work_unit, scale_unit);
         ModeResult {
             mode: mode.clone(),
             barotropy,

@@ -327,3 +327,24 @@ fn ten_thousand_fins_solve_in_linear_storage() {
     assert!(r.work_per_cycle.is_finite() && r.residual < 1e-12);
     assert_eq!(r.cavity_work.len(), n - 1);
 }
+
+#[test]
+fn the_damping_ratio_and_verdict_do_not_depend_on_the_amplitude_even_when_w_underflows() {
+    // Δq = 1e-300 once gave ζ = 0/0 = NaN (found by the CLI fuzz test).
+    let four = multi(4, 3e5);
+    let two = default_seal();
+    for dq in [1e-3, 1e-200, 1e-300] {
+        let m = Mode::new(1200.0, 3, 0.004, dq, Some(0.05)).unwrap();
+        let a = four.evaluate(&m, Barotropy::HigherOrder, Options::default()).unwrap();
+        let b = two.evaluate(&m, Barotropy::HigherOrder, Options::default()).unwrap();
+        let m0 = Mode::new(1200.0, 3, 0.004, 1e-3, Some(0.05)).unwrap();
+        let (a0, b0) = (
+            four.evaluate(&m0, Barotropy::HigherOrder, Options::default()).unwrap(),
+            two.evaluate(&m0, Barotropy::HigherOrder, Options::default()).unwrap(),
+        );
+        assert_relative_eq!(a.damping_ratio.unwrap(), a0.damping_ratio.unwrap(), max_relative = 1e-15);
+        assert_relative_eq!(b.damping_ratio.unwrap(), b0.damping_ratio.unwrap(), max_relative = 1e-15);
+        assert_eq!((a.verdict, b.verdict), (a0.verdict, b0.verdict));
+        assert_ne!(a.verdict, Verdict::Neutral);
+    }
+}
