@@ -116,7 +116,8 @@ pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) ->
                 .iter()
                 .map(|m| {
                     let r = seal.evaluate_in(&mut ws, m, barotropy, case.options).map_err(|e| fail(m, e))?;
-                    let crit = if critical_swirl {
+                    // The scan costs ~1600 solves per mode: skipped for very long labyrinths.
+                    let crit = if critical_swirl && seal.geometry.cavities() <= CRITICAL_SWIRL_MAX_CAVITIES {
                         Some(seal.critical_swirl(m, barotropy, case.options).map_err(|e| fail(m, e))?)
                     } else {
                         None
@@ -146,6 +147,11 @@ pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) ->
     };
     Ok(RunResult { barotropy, modes })
 }
+
+/// Above this many cavities `run` does not scan for the critical swirl (the
+/// scan solves the labyrinth ~1600 times per mode); JSON then has no
+/// `critical_swirl` and the report says so.
+pub const CRITICAL_SWIRL_MAX_CAVITIES: usize = 200;
 
 /// The least stable mode: the largest work per cycle.
 pub fn least_stable(run: &RunResult) -> Option<&ModeRow> {
@@ -420,7 +426,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             }
         }
     }
-    if run.modes.iter().any(|r| r.critical_swirl.is_some()) {
+    if run.modes.iter().any(|r| r.critical_swirl.is_some()) || case.swirl.iter().any(|&u| u != 0.0) {
         let _ = writeln!(o, "\ncavity swirl (docs/theory.md section 9), m/s per cavity, + toward +z");
         let rel: Vec<String> = case.swirl.iter().map(|u| digits(*u, 4)).collect();
         let _ = writeln!(o, "  {:<30} {}", "relative to the vibrating part", rel.join(", "));
@@ -431,7 +437,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         let _ = writeln!(o, "  {:>4} {:>12}  omega_f/omega per cavity; critical uniform swirl (m/s)", "ND", "f (Hz)");
         for r in &run.modes {
             let d: Vec<String> = r.doppler.iter().map(|x| digits(*x, 4)).collect();
-            let c = r.critical_swirl.as_ref().map_or_else(String::new, |c| {
+            let c = r.critical_swirl.as_ref().map_or_else(|| "; not scanned (over 200 cavities)".to_owned(), |c| {
                 if c.is_empty() {
                     "; none".into()
                 } else {
