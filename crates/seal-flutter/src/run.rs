@@ -437,13 +437,16 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         let _ = writeln!(o, "  {:>4} {:>12}  omega_f/omega per cavity; critical uniform swirl (m/s)", "ND", "f (Hz)");
         for r in &run.modes {
             let d: Vec<String> = r.doppler.iter().map(|x| digits(*x, 4)).collect();
-            let c = r.critical_swirl.as_ref().map_or_else(|| "; not scanned (over 200 cavities)".to_owned(), |c| {
-                if c.is_empty() {
-                    "; none".into()
-                } else {
-                    format!("; {}", c.iter().map(|u| digits(*u, 3)).collect::<Vec<_>>().join(", "))
-                }
-            });
+            let c = r.critical_swirl.as_ref().map_or_else(
+                || "; not scanned (over 200 cavities)".to_owned(),
+                |c| {
+                    if c.is_empty() {
+                        "; none".into()
+                    } else {
+                        format!("; {}", c.iter().map(|u| digits(*u, 3)).collect::<Vec<_>>().join(", "))
+                    }
+                },
+            );
             let _ = writeln!(o, "  {:>4} {:>12} {}{c}", r.nd, digits(r.frequency, 3), d.join(", "));
         }
     }

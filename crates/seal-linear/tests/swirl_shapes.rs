@@ -348,3 +348,45 @@ fn the_damping_ratio_and_verdict_do_not_depend_on_the_amplitude_even_when_w_unde
         assert_ne!(a.verdict, Verdict::Neutral);
     }
 }
+
+#[test]
+fn uniform_swirl_is_the_still_labyrinth_at_the_doppler_shifted_frequency() {
+    // docs/theory.md §9: with every U_k = U the rows are those of U = 0 at
+    // ω_f = ω − ND U/R (Ω_f σ_f = Ω σ), so W(f, U) = W(f_f, 0) for f_f > 0,
+    // and, for f_f < 0, the conjugate system: W(f, U) = −W(|f_f|, 0) of the
+    // conjugate shape (time reversal turns phase leads into lags). Four fins,
+    // every option and barotropy, with a general shape.
+    let still = multi(4, 3e5);
+    let shape = GeneralShape::new(
+        vec![c(1e-3, 0.0), c(8e-4, 1e-4), c(6e-4, 2e-4), c(4e-4, 0.0)],
+        vec![c(4e-6, 0.0), c(3e-6, 1e-6), c(2e-6, -1e-6)],
+    )
+    .unwrap();
+    let (f, nd) = (1500.0, 5);
+    let omega = 2.0 * std::f64::consts::PI * f;
+    for opts in ALL_OPTIONS {
+        for b in Barotropy::ALL {
+            for u in [-120.0, 60.0, 200.0, 400.0] {
+                let ff = f * (1.0 - f64::from(nd) * u / (omega * 0.12));
+                let swirled = still.clone().with_swirl(vec![u; 3]).unwrap();
+                let w = swirled.evaluate(&Mode::general(f, nd, shape.clone(), 1.0, None).unwrap(), b, opts).unwrap();
+                let seen = if ff > 0.0 {
+                    shape.clone()
+                } else {
+                    GeneralShape::new(
+                        shape.gap_change().iter().map(|z| z.conj()).collect(),
+                        shape.area_change().iter().map(|z| z.conj()).collect(),
+                    )
+                    .unwrap()
+                };
+                let frame = still.evaluate(&Mode::general(ff.abs(), nd, seen, 1.0, None).unwrap(), b, opts).unwrap();
+                let expect = frame.work_per_cycle * ff.signum();
+                assert!(
+                    (w.work_per_cycle - expect).abs() <= 1e-12 * w.work_scale,
+                    "U = {u}, {b:?}, {opts:?}: {} vs {expect}",
+                    w.work_per_cycle
+                );
+            }
+        }
+    }
+}
