@@ -361,6 +361,10 @@ impl CaseFile {
                 LinearError::Flow(FlowError::NoForwardFlow { p0, pe }) => UserError::new(format!(
                     "{source}: [operating] pe = {pe} Pa is out of range: must be below p0 = {p0} Pa (forward flow)"
                 )),
+                LinearError::Flow(FlowError::Solve(e)) => UserError::new(format!(
+                    "{source}: [operating] and [geometry]: the steady state could not be solved for pi_T = p0/pe = {} with these gaps (double precision runs out: {e}); bring the gaps or the pressure ratio closer to a real seal",
+                    seal_flow::param::show(self.operating.p0 / self.operating.pe)
+                )),
                 other => UserError::new(format!("{source}: {other}")),
             }
         };
