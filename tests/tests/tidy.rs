@@ -18,7 +18,14 @@ fn files(dir: &Path, out: &mut Vec<PathBuf>) {
         let path = entry.expect("dir entry").path();
         let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default().to_owned();
         if path.is_dir() {
-            if name == "target" || name == ".git" || name == "proptest-regressions" || name == ".venv" {
+            // Build output, git's data, virtual environments and Python caches.
+            if name == "target"
+                || name == ".git"
+                || name == "proptest-regressions"
+                || name.starts_with(".venv")
+                || name == "__pycache__"
+                || name == ".pytest_cache"
+            {
                 continue;
             }
             out.push(path.clone());

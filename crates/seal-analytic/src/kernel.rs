@@ -67,6 +67,23 @@ impl ModelCoefficients {
         }
     }
 
+    /// The in-phase pair: p̂_s = (a − ẽh′ Ω̃² d)/(a² + Ω̃² d²) = C_d + ẽh′ C_a
+    /// at σ = 1/St (affine in ẽh′ like [`ModelCoefficients::column`]).
+    #[inline]
+    pub fn in_phase_column(&self, sigma: f64) -> Column {
+        let (w, a) = (self.omega_tilde, self.a);
+        let d = self.d0 - self.d1 * sigma * sigma;
+        let t = w * d;
+        if t.abs() <= 1.0 {
+            let den = a * a + t * t;
+            Column { cd: a / den, ca: -w * t / den }
+        } else {
+            let u = a / t;
+            let q = u * u + 1.0;
+            Column { cd: (u / t) / q, ca: -(w / t) / q }
+        }
+    }
+
     /// The stability function d0 + ẽh′ a − d1 σ², whose sign is the sign of
     /// −p̂_c (docs/theory.md §5): zero on the stability limit.
     #[inline]
@@ -123,4 +140,27 @@ pub fn fill_p_hat_c(model: Model, omega: f64, h_prime: f64, gamma: f64, sigma: &
     for ((o, &s), &e) in out.iter_mut().zip(sigma).zip(eh) {
         *o = m.column(s).p_hat_c(e);
     }
+}
+
+/// The affine coefficients of (p̂_c, p̂_s) in ẽh′ at one (Ω, σ) with the
+/// cavity swirling at M_s (docs/theory.md §9): the closed forms at
+/// Ω_f = Ω(1 − σM_s), σ_f = σ/(1 − σM_s), zero where the wave is frozen.
+/// `p_hat_s` is `None` for Eq. 29 as printed. Inputs are assumed validated.
+#[inline]
+pub fn affine_swirl(
+    model: Model,
+    omega: f64,
+    sigma: f64,
+    h_prime: f64,
+    gamma: f64,
+    swirl_mach: f64,
+) -> (Column, Option<Column>) {
+    let d = 1.0 - sigma * swirl_mach;
+    let zero = Column { cd: 0.0, ca: 0.0 };
+    if d == 0.0 {
+        return (zero, (model != Model::Published).then_some(zero));
+    }
+    let c = ModelCoefficients::new(model, omega * d, h_prime, gamma);
+    let s = sigma / d;
+    (c.column(s), (model != Model::Published).then(|| c.in_phase_column(s)))
 }

@@ -148,3 +148,29 @@ fn extreme_valid_inputs_are_finite_or_an_overflow_error() {
         }
     }
 }
+
+#[test]
+fn the_affine_kernel_equals_the_closed_forms_with_swirl() {
+    use seal_analytic::kernel::affine_swirl;
+    use seal_analytic::swirl::p_hat_swirl;
+    for model in Model::ALL {
+        for omega in [0.05, 1.0, 22.0, 1e4] {
+            for st in [-2.0f64, 0.4, 1.1, 5.0, f64::INFINITY] {
+                let sigma = if st.is_infinite() { 0.0 } else { 1.0 / st };
+                for m in [0.0, -0.7, 0.35, st.min(3.0)] {
+                    let (pc, ps) = affine_swirl(model, omega, sigma, 2.5, 1.4, m);
+                    for eh in [-1.5, -0.2, 0.0, 0.04, 1.2] {
+                        let (c, s) = p_hat_swirl(model, omega, sigma, eh, 2.5, 1.4, m);
+                        let tol = 1e-13 * (c.abs() + 1e-300).max(1e-16);
+                        assert!((pc.p_hat_c(eh) - c).abs() <= tol.max(1e-15), "{model:?} {omega} {st} {m} {eh}");
+                        match (ps, s) {
+                            (Some(k), Some(v)) => assert!((k.p_hat_c(eh) - v).abs() <= 1e-13 * v.abs().max(1e-2)),
+                            (None, None) => {}
+                            other => panic!("{other:?}"),
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

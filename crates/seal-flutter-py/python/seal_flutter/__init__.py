@@ -1,0 +1,275 @@
+"""seal_flutter: labyrinth-seal flutter prediction from Python.
+
+The higher-order conceptual model of labyrinth-seal flutter (Corral, Greco
+and Vega), its Corral-Vega and isothermal limits, the cavity swirl (Doppler
+shift) and the dimensional case files of the ``seal-flutter`` command line,
+computed by the same Rust code. The theory manual is ``docs/theory.md`` of
+the seal-flutter repository; every section number below refers to it.
+
+Functions (SI units; non-dimensional groups as in the theory manual, §2):
+
+- :func:`flow` -- the two-fin steady state and h' (§1).
+- :func:`point` -- the closed forms p^_c, p^_s and W~, broadcast like a ufunc (§4, §9).
+- :func:`critical`, :func:`critical_zero_nd` -- the stability limits (§5).
+- :func:`run` -- a whole case (path, TOML text or dict), the ``run --json`` document.
+- :func:`map` -- a W~ stability map over (e h', St) as a 2-D array.
+
+Every invalid input raises ``ValueError`` with the command line's one-line
+message, naming the argument and its valid range. The numerical work runs
+with the GIL released, in parallel for large arrays.
+"""
+
+from __future__ import annotations
+
+import json as _json
+import os as _os
+from typing import Any, Dict, List, Optional, Union
+
+import numpy as _np
+
+from . import _core
+
+__all__ = ["flow", "point", "critical", "critical_zero_nd", "run", "map", "MODELS"]
+
+#: The model names :func:`point`, :func:`critical` and :func:`map` accept.
+MODELS = ("ho", "published", "cv", "isothermal")
+
+
+def _float_array(name: str, value: Any) -> _np.ndarray:
+    """``value`` as a float64 array; ints and bools are promoted, anything
+    else (complex, strings, objects) is refused with ValueError."""
+    arr = _np.asarray(value)
+    if arr.dtype.kind not in "biuf":
+        raise ValueError(f"--{name.replace('_', '-')}: expected real numbers, got an array of dtype {arr.dtype}")
+    return arr.astype(_np.float64, copy=False)
+
+
+def _scalar_or_array(x: _np.ndarray, shape: tuple) -> Union[float, bool, _np.ndarray]:
+    if shape == ():
+        return x.reshape(()).item()
+    return x.reshape(shape)
+
+
+def flow(pi_t: Any, gamma: float = 1.4, area_ratio: float = 1.0) -> Dict[str, Any]:
+    """Steady state of a two-fin straight labyrinth seal (theory manual §1).
+
+    Parameters
+    ----------
+    pi_t : float or array_like
+        Pressure ratio P0/pe across the seal (> 1), dimensionless.
+    gamma : float
+        Heat-capacity ratio, 1 + 1e-6 to 10 (1.4 for air).
+    area_ratio : float
+        Effective exit over inlet gap A2/A1 = (Cd H)_2 / (Cd H)_1, 1e-4 to 1e4.
+
+    Returns
+    -------
+    dict
+        ``pi_s`` (P0/pc), ``pi_c`` (pc/pe), ``h_prime`` (Eq. 17),
+        ``g_inlet``, ``g_exit`` (log-slopes of the orifice function),
+        ``inlet_choked``, ``exit_choked``: floats and bools for a scalar
+        ``pi_t``, arrays of its shape otherwise.
+
+    Examples
+    --------
+    >>> round(flow(2.0)["h_prime"], 5)
+    2.87191
+    """
+    arr = _float_array("pi_t", pi_t)
+    cols = _core.flow(_np.ascontiguousarray(arr.ravel()), float(gamma), float(area_ratio))
+    keys = ("pi_s", "pi_c", "h_prime", "g_inlet", "g_exit", "inlet_choked", "exit_choked")
+    return {k: _scalar_or_array(c, arr.shape) for k, c in zip(keys, cols)}
+
+
+def _outer_grid(arrays, shape):
+    """(rows, cols, st_rows) when Omega, h', gamma and M_s are scalars and St
+    and e h' span the two axes of a 2-D grid (``st[None, :]`` with
+    ``eh[:, None]``, or the transpose): the fast path of :func:`point`."""
+    omega, st, eh, h, g, m = arrays
+    if len(shape) != 2 or any(a.size != 1 for a in (omega, h, g, m)):
+        return None
+    rows_n, cols_n = shape
+
+    def axis(a):
+        s = a.shape if a.ndim == 2 else (1,) + a.shape if a.ndim == 1 else None
+        if s == (rows_n, 1) and rows_n > 1:
+            return "rows"
+        if s == (1, cols_n) and cols_n > 1:
+            return "cols"
+        return None
+
+    ax_st, ax_eh = axis(st), axis(eh)
+    if ax_st == "cols" and ax_eh == "rows":
+        return _np.ascontiguousarray(eh.ravel()), _np.ascontiguousarray(st.ravel()), False
+    if ax_st == "rows" and ax_eh == "cols":
+        return _np.ascontiguousarray(st.ravel()), _np.ascontiguousarray(eh.ravel()), True
+    return None
+
+
+def point(
+    omega: Any,
+    st: Any,
+    eh: Any,
+    h_prime: Any,
+    gamma: Any = 1.4,
+    model: str = "ho",
+    swirl_mach: Any = 0.0,
+) -> Dict[str, Any]:
+    """The closed-form cavity pressure and work per cycle (theory manual §4, §5, §9).
+
+    Every numeric argument broadcasts against the others like a NumPy ufunc.
+
+    Parameters
+    ----------
+    omega : array_like
+        Omega, the cavity discharge time times omega (Eq. 14), > 0.
+    st : array_like
+        Strouhal number St = omega R / (ND a_c), signed like the nodal
+        diameter (nonzero); ``numpy.inf`` for ND 0.
+    eh : array_like
+        The non-dimensional torsion centre e h' = gamma h' F_v / F_a, finite.
+    h_prime : array_like
+        h' (Eq. 17), >= 1.
+    gamma : array_like
+        Heat-capacity ratio, 1 + 1e-6 to 10.
+    model : str
+        ``"ho"`` (higher order, exact), ``"published"`` (Eq. 29 as printed),
+        ``"cv"`` (isentropic Corral-Vega) or ``"isothermal"``.
+    swirl_mach : array_like
+        Cavity swirl Mach number M_s = U/a_c relative to the vibrating part;
+        the Doppler ratio is omega_f/omega = 1 - M_s/St (§9).
+
+    Returns
+    -------
+    dict
+        ``p_hat_c`` (out of phase), ``p_hat_s`` (in phase; NaN for
+        ``"published"``, which gives none) and ``w_tilde`` = sign(e h') p^_c
+        (Eq. 33; > 0 unstable): float64 arrays of the broadcast shape
+        (floats for all-scalar input).
+
+    Examples
+    --------
+    >>> r = point(0.1, 1.0, -0.2, 2.5)
+    >>> round(r["p_hat_c"], 5)
+    -0.00764
+    """
+    names = ("omega", "st", "eh", "h_prime", "gamma", "swirl_mach")
+    arrays = [_float_array(n, v) for n, v in zip(names, (omega, st, eh, h_prime, gamma, swirl_mach))]
+    try:
+        b = _np.broadcast_arrays(*arrays)
+    except ValueError as e:
+        raise ValueError(f"point: the arguments do not broadcast together: {e}") from None
+    shape = b[0].shape
+    outer = _outer_grid(arrays, shape)
+    if outer is not None:
+        rows, cols, st_rows = outer
+        scalars = [float(arrays[i].reshape(-1)[0]) for i in (0, 3, 4, 5)]
+        pc, ps, w = _core.point_outer(rows, cols, st_rows, *scalars, str(model))
+        return {"p_hat_c": pc, "p_hat_s": ps, "w_tilde": w}
+    flat = [_np.ascontiguousarray(x.ravel()) for x in b]
+    pc, ps, w = _core.point(*flat, str(model))
+    return {
+        "p_hat_c": _scalar_or_array(pc, shape),
+        "p_hat_s": _scalar_or_array(ps, shape),
+        "w_tilde": _scalar_or_array(w, shape),
+    }
+
+
+def critical(
+    eh: float,
+    h_prime: float,
+    omega: Optional[float] = None,
+    k: Optional[float] = None,
+    gamma: float = 1.4,
+    model: str = "ho",
+) -> List[float]:
+    """Every critical Strouhal number, where W~ changes sign (theory manual §5).
+
+    Give exactly one of ``omega`` (Omega fixed: the explicit St_c) or ``k``
+    (k = Omega/St fixed, a real seal at one ND, Eq. 37: every root in St
+    1e-3 to 1e3).
+
+    Returns
+    -------
+    list of float
+        The critical St, ascending.
+
+    Examples
+    --------
+    >>> [round(s, 3) for s in critical(-0.75, 2.5, omega=10.0)]
+    [2.449]
+    """
+    return list(_core.critical(float(eh), float(h_prime), omega, k, float(gamma), str(model)))
+
+
+def critical_zero_nd(omega: float, h_prime: float, gamma: float = 1.4, model: str = "ho") -> float:
+    """The ND 0 critical e h' at Omega: seals with e h' < 0 are unstable for
+    this value < e h' < 0 (theory manual §5)."""
+    return float(_core.critical_zero_nd(float(omega), float(h_prime), float(gamma), str(model)))
+
+
+def run(case: Union[str, "_os.PathLike[str]", Dict[str, Any], None] = None) -> Dict[str, Any]:
+    """Evaluate a whole case: the document ``seal-flutter run --json`` prints.
+
+    Parameters
+    ----------
+    case : path, str, dict or None
+        A path to a case file (TOML, or JSON by extension), the TOML text of
+        a case, a dict with the case's sections (``{"operating": {...},
+        "geometry": {...}, "mode": {...}}``), or None for the embedded default
+        case (the paper's Fig. 10 seal).
+
+    Returns
+    -------
+    dict
+        ``steady``, ``modes`` (per mode: ``nd``, ``frequency`` in Hz,
+        ``work_per_cycle`` in J, ``verdict``, ``damping_ratio``, ``doppler``,
+        ``critical_swirl`` in m/s, ...), ``model`` and ``warnings``.
+    """
+    if case is None:
+        text = _core.run(None, "embedded default", None)
+    elif isinstance(case, dict):
+        text = _core.run(_json.dumps(case), "case.json", None)
+    elif isinstance(case, _os.PathLike) or (isinstance(case, str) and "\n" not in case and "=" not in case):
+        text = _core.run(None, str(case), _os.fspath(case))
+    elif isinstance(case, str):
+        text = _core.run(case, "case.toml", None)
+    else:
+        raise ValueError(f"case: expected a path, TOML text or a dict, got {type(case).__name__}")
+    return _json.loads(text)
+
+
+def map(
+    h_prime: float,
+    eh_range: tuple = (-2.0, 1.0),
+    st_range: tuple = (0.1, 10.0),
+    n: int = 200,
+    omega: Optional[float] = None,
+    k: Optional[float] = None,
+    gamma: float = 1.4,
+    model: str = "ho",
+) -> _np.ndarray:
+    """A stability map: W~ on an (e h', St) grid, as ``seal-flutter map`` streams it.
+
+    Rows are e h' (``n`` values, linearly spaced over ``eh_range``), columns
+    St (``n`` values, log-spaced over ``st_range``): the axes are
+    ``numpy.linspace(*eh_range, n)`` and ``numpy.geomspace(*st_range, n)``.
+    Give exactly one of ``omega`` (fixed) or ``k`` (Omega = k St).
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (n, n); W~ > 0 is unstable.
+    """
+    n = int(n)
+    return _core.map(
+        (float(eh_range[0]), float(eh_range[1])),
+        (float(st_range[0]), float(st_range[1])),
+        n,
+        n,
+        float(h_prime),
+        float(gamma),
+        str(model),
+        omega,
+        k,
+    )

@@ -1,0 +1,341 @@
+//! # seal_flutter._core: the compiled half of the Python package
+//!
+//! The kernels behind `seal_flutter` (see `python/seal_flutter/__init__.py`,
+//! which broadcasts, checks dtypes and documents every argument with its
+//! units). Each function here takes contiguous 1-D `float64` arrays or
+//! scalars, releases the GIL for the numerical work, runs large inputs in
+//! parallel (rayon), and raises `ValueError` with the same one-line message
+//! as the `seal-flutter` command line.
+
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use rayon::prelude::*;
+use seal_analytic::{AnalyticError, Model, Params};
+use seal_flow::ParamError;
+use seal_flutter::error::{flag, param_message};
+
+/// Inputs above this many elements are evaluated in parallel.
+const PARALLEL_MIN: usize = 1 << 14;
+
+fn param_err(p: &ParamError) -> PyErr {
+    PyValueError::new_err(param_message(&flag(p.name), p))
+}
+
+fn analytic_err(e: AnalyticError) -> PyErr {
+    match e {
+        AnalyticError::Param(p) => param_err(&p),
+        other => PyValueError::new_err(other.to_string()),
+    }
+}
+
+fn model_of(name: &str) -> PyResult<Model> {
+    name.parse::<Model>().map_err(|e| PyValueError::new_err(format!("--model = '{name}': {e}")))
+}
+
+fn slice<'a>(a: &'a PyReadonlyArray1<'_, f64>, name: &str) -> PyResult<&'a [f64]> {
+    a.as_slice().map_err(|_| PyValueError::new_err(format!("{name}: expected a contiguous float64 array")))
+}
+
+/// The steady state of a two-fin seal for every `pi_t`: (pi_s, pi_c,
+/// h_prime, g_inlet, g_exit, inlet_choked, exit_choked).
+#[pyfunction]
+#[pyo3(signature = (pi_t, gamma, area_ratio))]
+#[allow(clippy::type_complexity)]
+fn flow<'py>(
+    py: Python<'py>,
+    pi_t: PyReadonlyArray1<'py, f64>,
+    gamma: f64,
+    area_ratio: f64,
+) -> PyResult<(
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<bool>>,
+    Bound<'py, PyArray1<bool>>,
+)> {
+    let pi = slice(&pi_t, "pi_t")?;
+    let orifice = seal_flow::Orifice::new(gamma).map_err(|e| match e {
+        seal_flow::FlowError::Param(p) => param_err(&p),
+        other => PyValueError::new_err(other.to_string()),
+    })?;
+    let out: Result<Vec<seal_flow::TwoFinState>, String> = py.detach(|| {
+        pi.iter()
+            .map(|&x| {
+                seal_flow::two_fin(&orifice, x, area_ratio).map_err(|e| match e {
+                    seal_flow::FlowError::Param(p) => param_message(&flag(p.name), &p),
+                    other => other.to_string(),
+                })
+            })
+            .collect()
+    });
+    let s = out.map_err(PyValueError::new_err)?;
+    let col = |f: fn(&seal_flow::TwoFinState) -> f64| s.iter().map(f).collect::<Vec<f64>>().into_pyarray(py);
+    Ok((
+        col(|x| x.pi_s),
+        col(|x| x.pi_c),
+        col(|x| x.h_prime),
+        col(|x| x.g_inlet),
+        col(|x| x.g_exit),
+        s.iter().map(|x| x.inlet_choked).collect::<Vec<bool>>().into_pyarray(py),
+        s.iter().map(|x| x.exit_choked).collect::<Vec<bool>>().into_pyarray(py),
+    ))
+}
+
+/// One point: (p_hat_c, p_hat_s or NaN for the printed Eq. 29, w_tilde), or
+/// the message of its first invalid input.
+fn point_one(model: Model, o: f64, st: f64, eh: f64, h: f64, g: f64, m: f64) -> Result<(f64, f64, f64), String> {
+    let p = Params::new(o, st, eh, h, g).map_err(|e| match e {
+        AnalyticError::Param(p) => param_message(&flag(p.name), &p),
+        other => other.to_string(),
+    })?;
+    let pt = seal_analytic::swirl::evaluate_swirl(model, &p, m).map_err(|e| match e {
+        AnalyticError::Param(p) => param_message(&flag(p.name), &p),
+        other => other.to_string(),
+    })?;
+    Ok((pt.p_hat_c, pt.p_hat_s.unwrap_or(f64::NAN), pt.w_tilde))
+}
+
+/// The closed form of `model` at every element of the (already broadcast,
+/// equally long) inputs: (p_hat_c, p_hat_s, w_tilde).
+#[pyfunction]
+#[pyo3(signature = (omega, st, eh, h_prime, gamma, swirl_mach, model))]
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+fn point<'py>(
+    py: Python<'py>,
+    omega: PyReadonlyArray1<'py, f64>,
+    st: PyReadonlyArray1<'py, f64>,
+    eh: PyReadonlyArray1<'py, f64>,
+    h_prime: PyReadonlyArray1<'py, f64>,
+    gamma: PyReadonlyArray1<'py, f64>,
+    swirl_mach: PyReadonlyArray1<'py, f64>,
+    model: &str,
+) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+    let model = model_of(model)?;
+    let cols = [
+        slice(&omega, "omega")?,
+        slice(&st, "st")?,
+        slice(&eh, "eh")?,
+        slice(&h_prime, "h_prime")?,
+        slice(&gamma, "gamma")?,
+        slice(&swirl_mach, "swirl_mach")?,
+    ];
+    let n = cols[0].len();
+    if cols.iter().any(|c| c.len() != n) {
+        return Err(PyValueError::new_err("point: the inputs must have one shape after broadcasting"));
+    }
+    let result: Result<(Vec<f64>, Vec<f64>, Vec<f64>), String> = py.detach(|| {
+        let (mut pc, mut ps, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let run = |range: std::ops::Range<usize>, pc: &mut [f64], ps: &mut [f64], w: &mut [f64]| {
+            for (k, i) in range.enumerate() {
+                let (a, b, c) =
+                    point_one(model, cols[0][i], cols[1][i], cols[2][i], cols[3][i], cols[4][i], cols[5][i])
+                        .map_err(|e| format!("element {i}: {e}"))?;
+                pc[k] = a;
+                ps[k] = b;
+                w[k] = c;
+            }
+            Ok::<(), String>(())
+        };
+        if n < PARALLEL_MIN {
+            run(0..n, &mut pc, &mut ps, &mut w)?;
+        } else {
+            let chunk = n.div_ceil(rayon::current_num_threads() * 8).max(1024);
+            pc.par_chunks_mut(chunk)
+                .zip(ps.par_chunks_mut(chunk))
+                .zip(w.par_chunks_mut(chunk))
+                .enumerate()
+                .try_for_each(|(j, ((a, b), c))| run(j * chunk..(j * chunk + a.len()), a, b, c))?;
+        }
+        Ok((pc, ps, w))
+    });
+    let (pc, ps, w) = result.map_err(PyValueError::new_err)?;
+    Ok((pc.into_pyarray(py), ps.into_pyarray(py), w.into_pyarray(py)))
+}
+
+/// The outer-product fast path of `point`: Ω, h′, γ and M_s fixed, St and
+/// ẽh′ on the two axes of a grid (St along the rows when `st_rows`). The
+/// closed forms are affine in ẽh′ at fixed (Ω, St) (`seal_analytic::kernel`),
+/// so each St costs one coefficient evaluation and each point two
+/// multiply-adds: the map kernel's speed.
+#[pyfunction]
+#[pyo3(signature = (rows, cols, st_rows, omega, h_prime, gamma, swirl_mach, model))]
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+fn point_outer<'py>(
+    py: Python<'py>,
+    rows: PyReadonlyArray1<'py, f64>,
+    cols: PyReadonlyArray1<'py, f64>,
+    st_rows: bool,
+    omega: f64,
+    h_prime: f64,
+    gamma: f64,
+    swirl_mach: f64,
+    model: &str,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+    use seal_analytic::kernel::{Column, affine_swirl};
+    let model = model_of(model)?;
+    let (r, c) = (slice(&rows, "rows")?, slice(&cols, "cols")?);
+    let (st, eh) = if st_rows { (r, c) } else { (c, r) };
+    // The scalars and every St and ẽh′, validated as the per-point path does.
+    Params::new(omega, 1.0, 0.0, h_prime, gamma).map_err(analytic_err)?;
+    seal_flow::param::check::finite("swirl_mach", swirl_mach).map_err(|p| param_err(&p))?;
+    let sigma: Vec<f64> =
+        st.iter().map(|&x| seal_analytic::sigma_of_st(x)).collect::<Result<_, _>>().map_err(analytic_err)?;
+    for &e in eh {
+        seal_flow::param::check::finite("eh", e).map_err(|p| param_err(&p))?;
+    }
+    let (m, n) = (r.len(), c.len());
+    let result: Result<(Vec<f64>, Vec<f64>, Vec<f64>), String> = py.detach(|| {
+        // Per St: p̂_c = cd + ẽh′ ca and p̂_s = sd + ẽh′ sa.
+        let (mut cd, mut ca, mut sd, mut sa) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        for &s in &sigma {
+            let (pc, ps) = affine_swirl(model, omega, s, h_prime, gamma, swirl_mach);
+            let ps = ps.unwrap_or(Column { cd: f64::NAN, ca: f64::NAN });
+            cd.push(pc.cd);
+            ca.push(pc.ca);
+            sd.push(ps.cd);
+            sa.push(ps.ca);
+        }
+        // Finite coefficients and a finite largest |ẽh′ ca| bound every output.
+        let emax = eh.iter().fold(0.0f64, |a, e| a.max(e.abs()));
+        let camax = ca.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        if !(cd.iter().all(|x| x.is_finite()) && (emax * camax).is_finite()) {
+            return Err(AnalyticError::Overflow { what: "p_hat_c" }.to_string());
+        }
+        let sign = |e: f64| f64::from(u8::from(e > 0.0)) - f64::from(u8::from(e < 0.0));
+        let (mut pc, mut ps, mut w) = (vec![0.0; m * n], vec![0.0; m * n], vec![0.0; m * n]);
+        // One row: straight loops over slices, which the compiler vectorises.
+        let fill = |i: usize, pc: &mut [f64], ps: &mut [f64], w: &mut [f64]| {
+            if st_rows {
+                let (a, b, x, y) = (cd[i], ca[i], sd[i], sa[i]);
+                for j in 0..n {
+                    let e = eh[j];
+                    pc[j] = a + e * b;
+                    ps[j] = x + e * y;
+                    w[j] = sign(e) * pc[j];
+                }
+            } else {
+                let (e, se) = (eh[i], sign(eh[i]));
+                for j in 0..n {
+                    pc[j] = cd[j] + e * ca[j];
+                    ps[j] = sd[j] + e * sa[j];
+                    w[j] = se * pc[j];
+                }
+            }
+        };
+        if m * n < PARALLEL_MIN || n == 0 {
+            for i in 0..m {
+                let rng = i * n..(i + 1) * n;
+                fill(i, &mut pc[rng.clone()], &mut ps[rng.clone()], &mut w[rng]);
+            }
+        } else {
+            pc.par_chunks_mut(n)
+                .zip(ps.par_chunks_mut(n))
+                .zip(w.par_chunks_mut(n))
+                .enumerate()
+                .for_each(|(i, ((a, b), c))| fill(i, a, b, c));
+        }
+        Ok((pc, ps, w))
+    });
+    let (pc, ps, w) = result.map_err(PyValueError::new_err)?;
+    Ok((
+        pc.into_pyarray(py).reshape([m, n])?,
+        ps.into_pyarray(py).reshape([m, n])?,
+        w.into_pyarray(py).reshape([m, n])?,
+    ))
+}
+
+/// Every critical St: Ω fixed (`omega`) or Ω = k·St (`k`).
+#[pyfunction]
+#[pyo3(signature = (eh, h_prime, omega, k, gamma, model))]
+fn critical(eh: f64, h_prime: f64, omega: Option<f64>, k: Option<f64>, gamma: f64, model: &str) -> PyResult<Vec<f64>> {
+    let model = model_of(model)?;
+    match (omega, k) {
+        (Some(o), None) => seal_analytic::st_critical_fixed_omega(model, o, eh, h_prime, gamma).map_err(analytic_err),
+        (None, Some(k)) => seal_analytic::st_critical_fixed_k(model, k, eh, h_prime, gamma).map_err(analytic_err),
+        _ => Err(PyValueError::new_err("give exactly one of --omega W or --k K")),
+    }
+}
+
+/// The ND 0 critical ẽh′ at Ω.
+#[pyfunction]
+#[pyo3(signature = (omega, h_prime, gamma, model))]
+fn critical_zero_nd(omega: f64, h_prime: f64, gamma: f64, model: &str) -> PyResult<f64> {
+    seal_analytic::eh_critical_zero_nd(model_of(model)?, omega, h_prime, gamma).map_err(analytic_err)
+}
+
+/// `run --json` of a case given as text (`name` ending in .json for JSON)
+/// or, with `path`, read from a file; returns the JSON document as text.
+#[pyfunction]
+#[pyo3(signature = (text, name, path))]
+fn run(py: Python<'_>, text: Option<String>, name: &str, path: Option<std::path::PathBuf>) -> PyResult<String> {
+    let name = name.to_owned();
+    py.detach(move || {
+        let case = match (text, path) {
+            (_, Some(p)) => seal_flutter::case::Case::load(Some(&p)),
+            (Some(t), None) => seal_flutter::case::Case::from_text(&t, &name),
+            (None, None) => seal_flutter::case::Case::load(None),
+        }?;
+        let main = seal_flutter::run::evaluate_with(&case, case.barotropy, true)?;
+        serde_json::to_string(&seal_flutter::run::to_json(&case, &main))
+            .map_err(|e| seal_flutter::UserError::new(e.to_string()))
+    })
+    .map_err(|e| PyValueError::new_err(e.to_string()))
+}
+
+/// W̃ of `model` on the grid ẽh′ (rows, linear) × St (columns, log):
+/// an (n_eh, n_st) array.
+#[pyfunction]
+#[pyo3(signature = (eh_range, st_range, n_eh, n_st, h_prime, gamma, model, omega, k))]
+#[allow(clippy::too_many_arguments)]
+fn map<'py>(
+    py: Python<'py>,
+    eh_range: (f64, f64),
+    st_range: (f64, f64),
+    n_eh: usize,
+    n_st: usize,
+    h_prime: f64,
+    gamma: f64,
+    model: &str,
+    omega: Option<f64>,
+    k: Option<f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let model = model_of(model)?;
+    if n_eh < 1 || n_st < 1 || n_eh.saturating_mul(n_st) > 100_000_000 {
+        return Err(PyValueError::new_err("--n: the grid needs 1 to 1e8 points"));
+    }
+    let fixed = match (omega, k) {
+        (Some(o), None) => Ok(o),
+        (None, Some(k)) => Err(k),
+        _ => return Err(PyValueError::new_err("give exactly one of --omega W or --k K")),
+    };
+    let out: Result<Vec<f64>, String> = py.detach(|| {
+        (0..n_eh * n_st)
+            .into_par_iter()
+            .map(|idx| {
+                let (i, j) = (idx / n_st, idx % n_st);
+                let eh = seal_analytic::grid::linspace(eh_range.0, eh_range.1, n_eh, i);
+                let st = seal_analytic::grid::logspace(st_range.0, st_range.1, n_st, j);
+                let o = fixed.unwrap_or_else(|k| k * st);
+                point_one(model, o, st, eh, h_prime, gamma, 0.0).map(|r| r.2)
+            })
+            .collect()
+    });
+    let v = out.map_err(PyValueError::new_err)?;
+    v.into_pyarray(py).reshape([n_eh, n_st])
+}
+
+/// The compiled kernels of `seal_flutter`.
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(flow, m)?)?;
+    m.add_function(wrap_pyfunction!(point, m)?)?;
+    m.add_function(wrap_pyfunction!(point_outer, m)?)?;
+    m.add_function(wrap_pyfunction!(critical, m)?)?;
+    m.add_function(wrap_pyfunction!(critical_zero_nd, m)?)?;
+    m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(map, m)?)?;
+    Ok(())
+}

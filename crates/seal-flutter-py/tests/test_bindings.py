@@ -1,0 +1,208 @@
+"""The Python bindings against the command line's JSON, broadcasting, dtype
+and shape errors, NaN/inf refusals, and the GIL released during the work."""
+
+import json
+import math
+import os
+import pathlib
+import shutil
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import seal_flutter as sf
+
+ROOT = pathlib.Path(__file__).resolve().parents[3]
+
+
+def _cli():
+    """The seal-flutter binary that `cargo test --workspace` built (or $SEAL_FLUTTER_BIN)."""
+    env = os.environ.get("SEAL_FLUTTER_BIN")
+    if env:
+        return env
+    for profile in ("release", "debug"):
+        p = ROOT / "target" / profile / "seal-flutter"
+        if p.exists():
+            return str(p)
+    found = shutil.which("seal-flutter")
+    if found:
+        return found
+    pytest.skip("no seal-flutter binary: run `cargo build` first")
+
+
+def cli_json(*args):
+    out = subprocess.run([_cli(), *args, "--json"], cwd=ROOT, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    return json.loads(out.stdout)
+
+
+def cli_error(*args):
+    out = subprocess.run([_cli(), *args], cwd=ROOT, capture_output=True, text=True)
+    assert out.returncode == 2
+    return out.stderr.strip().removeprefix("seal-flutter: error: ")
+
+
+def test_flow_matches_the_cli_and_the_reference():
+    v = cli_json("flow", "--pi-t", "2")
+    r = sf.flow(2.0)
+    assert r["h_prime"] == pytest.approx(2.87191, rel=5e-6)
+    for key in ("pi_s", "pi_c", "h_prime"):
+        assert r[key] == v[key]
+    assert r["exit_choked"] is False and sf.flow(3.0)["exit_choked"] is True
+    arr = sf.flow(np.array([[1.5, 2.0], [3.0, 4.0]]))
+    assert arr["h_prime"].shape == (2, 2) and arr["h_prime"][0, 1] == r["h_prime"]
+    assert arr["exit_choked"].dtype == np.bool_
+
+
+def test_point_matches_the_cli_for_every_model_and_with_swirl():
+    for model in sf.MODELS:
+        for st, swirl in [("2", "0"), ("inf", "0"), ("-1.5", "0.4"), ("1.5", "1.5")]:
+            v = cli_json("point", "--omega", "10", "--st", st, "--eh", "-0.75", "--h-prime", "2.5",
+                         "--model", model, "--swirl-mach", swirl)
+            r = sf.point(10.0, float(st), -0.75, 2.5, model=model, swirl_mach=float(swirl))
+            assert r["p_hat_c"] == v["p_hat_c"]
+            assert r["w_tilde"] == v["w_tilde"]
+            if v["p_hat_s"] is None:
+                assert math.isnan(r["p_hat_s"])
+            else:
+                assert r["p_hat_s"] == v["p_hat_s"]
+    # The paper's misprint example (docs/theory.md §4): opposite signs.
+    assert sf.point(0.1, 1.0, -0.2, 2.5)["p_hat_c"] == pytest.approx(-0.00764, abs=1e-5)
+    assert sf.point(0.1, 1.0, -0.2, 2.5, model="published")["p_hat_c"] == pytest.approx(0.00798, abs=1e-5)
+
+
+def test_point_broadcasts_like_a_ufunc():
+    omega = np.array([1.0, 10.0, 100.0])[:, None]
+    st = np.geomspace(0.3, 10.0, 5)[None, :]
+    r = sf.point(omega, st, -0.5, 2.5)
+    assert r["w_tilde"].shape == (3, 5) and r["w_tilde"].dtype == np.float64
+    for i in range(3):
+        for j in range(5):
+            one = sf.point(float(omega[i, 0]), float(st[0, j]), -0.5, 2.5)
+            assert r["w_tilde"][i, j] == one["w_tilde"]
+    # Integers are promoted; a 0-d input gives a float.
+    assert isinstance(sf.point(10, 2, 0, 3)["p_hat_c"], float)
+    # Large inputs (parallel path) equal the serial ones.
+    big = np.linspace(0.5, 50.0, 100_000)
+    w = sf.point(big, 1.3, -0.4, 2.5)["w_tilde"]
+    assert w[12345] == sf.point(float(big[12345]), 1.3, -0.4, 2.5)["w_tilde"]
+
+
+def test_shape_dtype_and_value_errors_are_value_errors_with_the_cli_message():
+    with pytest.raises(ValueError, match="broadcast"):
+        sf.point(np.ones(3), np.ones(4), 0.1, 2.5)
+    with pytest.raises(ValueError, match="dtype"):
+        sf.point(np.array([1 + 2j]), 1.0, 0.1, 2.5)
+    with pytest.raises(ValueError, match="dtype"):
+        sf.point("ten", 1.0, 0.1, 2.5)
+    for bad in (math.nan, math.inf, -1.0, 0.0):
+        with pytest.raises(ValueError, match="--omega"):
+            sf.point(np.array([1.0, bad]), 1.0, 0.1, 2.5)
+    with pytest.raises(ValueError, match="--h-prime"):
+        sf.point(1.0, 1.0, 0.1, 0.5)
+    with pytest.raises(ValueError, match="unknown model"):
+        sf.point(1.0, 1.0, 0.1, 2.5, model="xx")
+    # The same one-line message as the command line.
+    msg = cli_error("flow", "--pi-t", "2", "--gamma", "1")
+    with pytest.raises(ValueError) as e:
+        sf.flow(2.0, gamma=1.0)
+    assert str(e.value) == msg
+    msg = cli_error("point", "--omega", "-1", "--st", "1", "--eh", "0.1", "--h-prime", "2.5")
+    with pytest.raises(ValueError) as e:
+        sf.point(-1.0, 1.0, 0.1, 2.5)
+    assert str(e.value).endswith(msg)
+
+
+def test_critical_matches_the_cli():
+    v = cli_json("critical", "--eh", "-1.2", "--h-prime", "2.5", "--k", "0.01")
+    assert sf.critical(-1.2, 2.5, k=0.01) == v["st_critical"]
+    assert sf.critical(-0.75, 2.5, omega=10.0) == pytest.approx([2.448868], rel=1e-6)
+    assert sf.critical(-0.9, 2.5, omega=10.0) == []
+    z = cli_json("critical", "--zero-nd", "--omega", "1", "--h-prime", "2.5")
+    assert sf.critical_zero_nd(1.0, 2.5) == z["eh_critical"]
+    with pytest.raises(ValueError, match="exactly one"):
+        sf.critical(-1.0, 2.5)
+
+
+def test_run_takes_a_path_a_toml_string_or_a_dict_like_the_cli():
+    v = cli_json("run", "examples/four-fin.toml")
+    by_path = sf.run(ROOT / "examples" / "four-fin.toml")
+    assert by_path["modes"] == v["modes"] and by_path["steady"] == v["steady"]
+    text = (ROOT / "examples" / "four-fin.toml").read_text()
+    assert sf.run(text)["modes"] == v["modes"]
+    case = {
+        "operating": {"p0": 3.0e5, "t0": 300.0, "pe": 1.0e5},
+        "geometry": {"radius": 0.12, "pitch": 7.9e-3, "height": 5.0e-3, "gaps": [1.0e-4] * 4},
+        "mode": {"frequency": 2450.0, "torsion_centre": 3.95e-3, "nodal_diameters": [0, 2, 4, 6, 8, 10], "amplitude": 1.0e-3},
+        "model": {"barotropy": "ho"},
+    }
+    assert sf.run(case)["modes"] == v["modes"]
+    default = sf.run()
+    assert len(default["modes"]) == 21
+    with pytest.raises(ValueError, match="pe"):
+        sf.run({**case, "operating": {"p0": 1e5, "t0": 300.0, "pe": 2e5}})
+    with pytest.raises(ValueError, match="cannot read"):
+        sf.run("no-such-file.toml")
+
+
+def test_map_matches_point():
+    w = sf.map(2.5, (-2.0, 1.0), (0.1, 10.0), n=7, omega=10.0)
+    assert w.shape == (7, 7)
+    eh, st = np.linspace(-2.0, 1.0, 7), np.geomspace(0.1, 10.0, 7)
+    ref = sf.point(10.0, st[None, :], eh[:, None], 2.5)["w_tilde"]
+    np.testing.assert_allclose(w, ref, rtol=1e-12, atol=0)
+    with pytest.raises(ValueError, match="exactly one"):
+        sf.map(2.5, n=3)
+
+
+def test_the_gil_is_released_during_the_work():
+    # While one thread evaluates a large array, another thread keeps running
+    # Python code; if the GIL were held it would be starved.
+    big = np.linspace(0.5, 50.0, 3_000_000)
+    ticks = []
+    stop = threading.Event()
+
+    def ticker():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    t = threading.Thread(target=ticker)
+    t.start()
+    time.sleep(0.01)
+    start = len(ticks)
+    t0 = time.perf_counter()
+    sf.point(big, 1.3, -0.4, 2.5)
+    elapsed = time.perf_counter() - t0
+    during = len(ticks) - start
+    stop.set()
+    t.join()
+    assert elapsed > 0.02, "the work should take measurable time"
+    assert during >= 3, f"the other thread ran {during} times in {elapsed:.3f} s"
+
+
+def test_help_reads_well():
+    doc = sf.point.__doc__
+    assert "Omega" in doc and "swirl" in doc and "Returns" in doc
+    assert sf.__doc__.startswith("seal_flutter")
+
+
+def test_the_outer_grid_fast_path_equals_the_per_point_path():
+    st = np.geomspace(0.2, 8.0, 9)
+    eh = np.linspace(-1.5, 1.0, 11)
+    for model in sf.MODELS:
+        for swirl in (0.0, 0.3, -0.8):
+            fast = sf.point(10.0, st[None, :], eh[:, None], 2.5, model=model, swirl_mach=swirl)
+            slow = sf.point(np.full((11, 9), 10.0), st[None, :], eh[:, None], 2.5, model=model, swirl_mach=swirl)
+            for key in ("p_hat_c", "p_hat_s", "w_tilde"):
+                assert fast[key].shape == (11, 9)
+                np.testing.assert_allclose(fast[key], slow[key], rtol=1e-12, atol=1e-15)
+            transposed = sf.point(10.0, st[:, None], eh[None, :], 2.5, model=model, swirl_mach=swirl)
+            np.testing.assert_allclose(transposed["w_tilde"], slow["w_tilde"].T, rtol=1e-12, atol=1e-15)
+    with pytest.raises(ValueError, match="--st"):
+        sf.point(10.0, np.array([[0.0, 1.0]]), eh[:, None], 2.5)
+    with pytest.raises(ValueError, match="--eh"):
+        sf.point(10.0, st[None, :], np.array([[np.nan], [1.0]]), 2.5)
