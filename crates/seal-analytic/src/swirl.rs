@@ -48,11 +48,16 @@ pub fn p_hat_swirl(
     gamma: f64,
     swirl_mach: f64,
 ) -> (f64, Option<f64>) {
-    let d = doppler(sigma, swirl_mach);
-    if d == 0.0 {
-        return (0.0, (model != Model::Published).then_some(0.0));
-    }
-    let (o, s) = (omega * d, sigma / d);
+    // Without swirl the Doppler ratio is exactly 1: skip its division.
+    let (o, s) = if swirl_mach == 0.0 {
+        (omega, sigma)
+    } else {
+        let d = doppler(sigma, swirl_mach);
+        if d == 0.0 {
+            return (0.0, (model != Model::Published).then_some(0.0));
+        }
+        (omega * d, sigma / d)
+    };
     match model {
         Model::HigherOrder => (p_hat_c_exact(o, s, eh, h_prime, gamma), Some(p_hat_s_exact(o, s, eh, h_prime, gamma))),
         Model::Published => (p_hat_c_eq29(o, s, eh, h_prime, gamma), None),

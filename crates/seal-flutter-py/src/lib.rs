@@ -7,7 +7,7 @@
 //! parallel (rayon), and raises `ValueError` with the same one-line message
 //! as the `seal-flutter` command line.
 
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use rayon::prelude::*;
@@ -155,60 +155,75 @@ fn point<'py>(
     Ok((pc.into_pyarray(py), ps.into_pyarray(py), w.into_pyarray(py)))
 }
 
-/// The outer-product fast path of `point`: Ω, h′, γ and M_s fixed, St and
-/// ẽh′ on the two axes of a grid (St along the rows when `st_rows`). The
-/// closed forms are affine in ẽh′ at fixed (Ω, St) (`seal_analytic::kernel`),
-/// so each St costs one coefficient evaluation and each point two
-/// multiply-adds: the map kernel's speed.
-#[pyfunction]
-#[pyo3(signature = (rows, cols, st_rows, omega, h_prime, gamma, swirl_mach, model))]
-#[allow(clippy::too_many_arguments, clippy::type_complexity)]
-fn point_outer<'py>(
-    py: Python<'py>,
-    rows: PyReadonlyArray1<'py, f64>,
-    cols: PyReadonlyArray1<'py, f64>,
+/// The inputs of the outer-grid fast path, validated.
+struct Outer<'a> {
+    st: &'a [f64],
+    eh: &'a [f64],
+    sigma: Vec<f64>,
     st_rows: bool,
     omega: f64,
     h_prime: f64,
     gamma: f64,
     swirl_mach: f64,
-    model: &str,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
-    use seal_analytic::kernel::{Column, affine_swirl};
-    let model = model_of(model)?;
-    let (r, c) = (slice(&rows, "rows")?, slice(&cols, "cols")?);
-    let (st, eh) = if st_rows { (r, c) } else { (c, r) };
-    // The scalars and every St and ẽh′, validated as the per-point path does.
-    Params::new(omega, 1.0, 0.0, h_prime, gamma).map_err(analytic_err)?;
-    seal_flow::param::check::finite("swirl_mach", swirl_mach).map_err(|p| param_err(&p))?;
-    let sigma: Vec<f64> =
-        st.iter().map(|&x| seal_analytic::sigma_of_st(x)).collect::<Result<_, _>>().map_err(analytic_err)?;
-    for &e in eh {
-        seal_flow::param::check::finite("eh", e).map_err(|p| param_err(&p))?;
+    model: Model,
+}
+
+impl<'a> Outer<'a> {
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        rows: &'a [f64],
+        cols: &'a [f64],
+        st_rows: bool,
+        omega: f64,
+        h_prime: f64,
+        gamma: f64,
+        swirl_mach: f64,
+        model: &str,
+    ) -> PyResult<Self> {
+        let model = model_of(model)?;
+        let (st, eh) = if st_rows { (rows, cols) } else { (cols, rows) };
+        // The scalars and every St and ẽh′, validated as the per-point path does.
+        Params::new(omega, 1.0, 0.0, h_prime, gamma).map_err(analytic_err)?;
+        seal_flow::param::check::finite("swirl_mach", swirl_mach).map_err(|p| param_err(&p))?;
+        let sigma: Vec<f64> =
+            st.iter().map(|&x| seal_analytic::sigma_of_st(x)).collect::<Result<_, _>>().map_err(analytic_err)?;
+        for &e in eh {
+            seal_flow::param::check::finite("eh", e).map_err(|p| param_err(&p))?;
+        }
+        Ok(Self { st, eh, sigma, st_rows, omega, h_prime, gamma, swirl_mach, model })
     }
-    let (m, n) = (r.len(), c.len());
-    let result: Result<(Vec<f64>, Vec<f64>, Vec<f64>), String> = py.detach(|| {
-        // Per St: p̂_c = cd + ẽh′ ca and p̂_s = sd + ẽh′ sa.
+
+    /// (rows, columns) of the grid.
+    fn shape(&self) -> (usize, usize) {
+        if self.st_rows { (self.st.len(), self.eh.len()) } else { (self.eh.len(), self.st.len()) }
+    }
+
+    /// Writes p̂_c, p̂_s and W̃ into the row-major outputs. The closed forms
+    /// are affine in ẽh′ at fixed (Ω, St) (`seal_analytic::kernel`): one
+    /// coefficient evaluation per St, two multiply-adds per point.
+    fn fill(&self, pc: &mut [f64], ps: &mut [f64], w: &mut [f64]) -> Result<(), String> {
+        use seal_analytic::kernel::{Column, affine_swirl};
+        let (m, n) = self.shape();
         let (mut cd, mut ca, mut sd, mut sa) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-        for &s in &sigma {
-            let (pc, ps) = affine_swirl(model, omega, s, h_prime, gamma, swirl_mach);
-            let ps = ps.unwrap_or(Column { cd: f64::NAN, ca: f64::NAN });
-            cd.push(pc.cd);
-            ca.push(pc.ca);
-            sd.push(ps.cd);
-            sa.push(ps.ca);
+        for &s in &self.sigma {
+            let (c, p) = affine_swirl(self.model, self.omega, s, self.h_prime, self.gamma, self.swirl_mach);
+            let p = p.unwrap_or(Column { cd: f64::NAN, ca: f64::NAN });
+            cd.push(c.cd);
+            ca.push(c.ca);
+            sd.push(p.cd);
+            sa.push(p.ca);
         }
         // Finite coefficients and a finite largest |ẽh′ ca| bound every output.
-        let emax = eh.iter().fold(0.0f64, |a, e| a.max(e.abs()));
+        let emax = self.eh.iter().fold(0.0f64, |a, e| a.max(e.abs()));
         let camax = ca.iter().fold(0.0f64, |a, x| a.max(x.abs()));
         if !(cd.iter().all(|x| x.is_finite()) && (emax * camax).is_finite()) {
             return Err(AnalyticError::Overflow { what: "p_hat_c" }.to_string());
         }
+        let eh = self.eh;
         let sign = |e: f64| f64::from(u8::from(e > 0.0)) - f64::from(u8::from(e < 0.0));
-        let (mut pc, mut ps, mut w) = (vec![0.0; m * n], vec![0.0; m * n], vec![0.0; m * n]);
         // One row: straight loops over slices, which the compiler vectorises.
         let fill = |i: usize, pc: &mut [f64], ps: &mut [f64], w: &mut [f64]| {
-            if st_rows {
+            if self.st_rows {
                 let (a, b, x, y) = (cd[i], ca[i], sd[i], sa[i]);
                 for j in 0..n {
                     let e = eh[j];
@@ -237,14 +252,80 @@ fn point_outer<'py>(
                 .enumerate()
                 .for_each(|(i, ((a, b), c))| fill(i, a, b, c));
         }
-        Ok((pc, ps, w))
-    });
-    let (pc, ps, w) = result.map_err(PyValueError::new_err)?;
-    Ok((
-        pc.into_pyarray(py).reshape([m, n])?,
-        ps.into_pyarray(py).reshape([m, n])?,
-        w.into_pyarray(py).reshape([m, n])?,
-    ))
+        Ok(())
+    }
+}
+
+/// The outer-product fast path of `point`: Ω, h′, γ and M_s fixed, St and
+/// ẽh′ on the two axes of a grid (St along the rows when `st_rows`):
+/// (p_hat_c, p_hat_s, w_tilde) as new (rows, cols) arrays.
+#[pyfunction]
+#[pyo3(signature = (rows, cols, st_rows, omega, h_prime, gamma, swirl_mach, model))]
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+fn point_outer<'py>(
+    py: Python<'py>,
+    rows: PyReadonlyArray1<'py, f64>,
+    cols: PyReadonlyArray1<'py, f64>,
+    st_rows: bool,
+    omega: f64,
+    h_prime: f64,
+    gamma: f64,
+    swirl_mach: f64,
+    model: &str,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+    let o =
+        Outer::new(slice(&rows, "rows")?, slice(&cols, "cols")?, st_rows, omega, h_prime, gamma, swirl_mach, model)?;
+    let (m, n) = o.shape();
+    // The outputs are numpy arrays written in place: no zeroing, no copy.
+    // SAFETY: `fill` writes every element of the three arrays before they
+    // are returned, and nothing else holds them meanwhile.
+    let (pc_a, ps_a, w_a) = unsafe {
+        (
+            PyArray2::<f64>::new(py, [m, n], false),
+            PyArray2::<f64>::new(py, [m, n], false),
+            PyArray2::<f64>::new(py, [m, n], false),
+        )
+    };
+    // SAFETY: the arrays were just created, C-contiguous and not shared.
+    let (pc, ps, w) = unsafe { (pc_a.as_slice_mut()?, ps_a.as_slice_mut()?, w_a.as_slice_mut()?) };
+    py.detach(|| o.fill(pc, ps, w)).map_err(PyValueError::new_err)?;
+    Ok((pc_a, ps_a, w_a))
+}
+
+/// [`point_outer`] writing into caller-owned (rows, cols) float64 arrays
+/// (`out=` of `seal_flutter.point`): no allocation at all.
+#[pyfunction]
+#[pyo3(signature = (rows, cols, st_rows, omega, h_prime, gamma, swirl_mach, model, pc, ps, w))]
+#[allow(clippy::too_many_arguments)]
+fn point_outer_into(
+    py: Python<'_>,
+    rows: PyReadonlyArray1<'_, f64>,
+    cols: PyReadonlyArray1<'_, f64>,
+    st_rows: bool,
+    omega: f64,
+    h_prime: f64,
+    gamma: f64,
+    swirl_mach: f64,
+    model: &str,
+    mut pc: numpy::PyReadwriteArray2<'_, f64>,
+    mut ps: numpy::PyReadwriteArray2<'_, f64>,
+    mut w: numpy::PyReadwriteArray2<'_, f64>,
+) -> PyResult<()> {
+    let o =
+        Outer::new(slice(&rows, "rows")?, slice(&cols, "cols")?, st_rows, omega, h_prime, gamma, swirl_mach, model)?;
+    let (m, n) = o.shape();
+    let bad = || PyValueError::new_err(format!("out: expected three C-contiguous float64 arrays of shape ({m}, {n})"));
+    for a in [&pc, &ps, &w] {
+        if a.shape() != [m, n] {
+            return Err(bad());
+        }
+    }
+    let (pc, ps, w) = (
+        pc.as_slice_mut().map_err(|_| bad())?,
+        ps.as_slice_mut().map_err(|_| bad())?,
+        w.as_slice_mut().map_err(|_| bad())?,
+    );
+    py.detach(|| o.fill(pc, ps, w)).map_err(PyValueError::new_err)
 }
 
 /// Every critical St: Ω fixed (`omega`) or Ω = k·St (`k`).
@@ -333,6 +414,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(flow, m)?)?;
     m.add_function(wrap_pyfunction!(point, m)?)?;
     m.add_function(wrap_pyfunction!(point_outer, m)?)?;
+    m.add_function(wrap_pyfunction!(point_outer_into, m)?)?;
     m.add_function(wrap_pyfunction!(critical, m)?)?;
     m.add_function(wrap_pyfunction!(critical_zero_nd, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;

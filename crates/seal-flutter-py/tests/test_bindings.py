@@ -206,3 +206,22 @@ def test_the_outer_grid_fast_path_equals_the_per_point_path():
         sf.point(10.0, np.array([[0.0, 1.0]]), eh[:, None], 2.5)
     with pytest.raises(ValueError, match="--eh"):
         sf.point(10.0, st[None, :], np.array([[np.nan], [1.0]]), 2.5)
+
+
+def test_out_writes_in_place_like_a_ufunc():
+    st = np.geomspace(0.2, 8.0, 9)
+    eh = np.linspace(-1.5, 1.0, 11)
+    ref = sf.point(10.0, st[None, :], eh[:, None], 2.5, swirl_mach=0.2)
+    out = tuple(np.empty((11, 9)) for _ in range(3))
+    r = sf.point(10.0, st[None, :], eh[:, None], 2.5, swirl_mach=0.2, out=out)
+    assert r["w_tilde"] is out[2]
+    for key, o in zip(("p_hat_c", "p_hat_s", "w_tilde"), out):
+        np.testing.assert_array_equal(o, ref[key])
+    # The general path fills out too.
+    gen = tuple(np.empty((11, 9)) for _ in range(3))
+    sf.point(np.full((11, 9), 10.0), st[None, :], eh[:, None], 2.5, swirl_mach=0.2, out=gen)
+    np.testing.assert_allclose(gen[2], ref["w_tilde"], rtol=1e-12, atol=1e-15)
+    with pytest.raises(ValueError, match="out"):
+        sf.point(10.0, st[None, :], eh[:, None], 2.5, out=(np.empty((2, 2)),) * 3)
+    with pytest.raises(ValueError, match="out"):
+        sf.point(10.0, st[None, :], eh[:, None], 2.5, out=tuple(np.empty((11, 9), dtype=np.float32) for _ in range(3)))

@@ -114,6 +114,7 @@ def point(
     gamma: Any = 1.4,
     model: str = "ho",
     swirl_mach: Any = 0.0,
+    out: Optional[tuple] = None,
 ) -> Dict[str, Any]:
     """The closed-form cavity pressure and work per cycle (theory manual §4, §5, §9).
 
@@ -138,6 +139,9 @@ def point(
     swirl_mach : array_like
         Cavity swirl Mach number M_s = U/a_c relative to the vibrating part;
         the Doppler ratio is omega_f/omega = 1 - M_s/St (§9).
+    out : tuple of three float64 arrays, optional
+        Arrays of the broadcast shape to write (p_hat_c, p_hat_s, w_tilde)
+        into, like a ufunc's ``out=``: repeated sweeps then allocate nothing.
 
     Returns
     -------
@@ -160,14 +164,27 @@ def point(
     except ValueError as e:
         raise ValueError(f"point: the arguments do not broadcast together: {e}") from None
     shape = b[0].shape
+    if out is not None:
+        if len(out) != 3 or any(
+            not isinstance(o, _np.ndarray) or o.dtype != _np.float64 or o.shape != shape or not o.flags.c_contiguous
+            for o in out
+        ):
+            raise ValueError(f"out: expected three C-contiguous float64 arrays of shape {shape}")
     outer = _outer_grid(arrays, shape)
     if outer is not None:
         rows, cols, st_rows = outer
         scalars = [float(arrays[i].reshape(-1)[0]) for i in (0, 3, 4, 5)]
+        if out is not None:
+            _core.point_outer_into(rows, cols, st_rows, *scalars, str(model), *out)
+            return {"p_hat_c": out[0], "p_hat_s": out[1], "w_tilde": out[2]}
         pc, ps, w = _core.point_outer(rows, cols, st_rows, *scalars, str(model))
         return {"p_hat_c": pc, "p_hat_s": ps, "w_tilde": w}
     flat = [_np.ascontiguousarray(x.ravel()) for x in b]
     pc, ps, w = _core.point(*flat, str(model))
+    if out is not None:
+        for o, v in zip(out, (pc, ps, w)):
+            o[...] = v.reshape(shape)
+        return {"p_hat_c": out[0], "p_hat_s": out[1], "w_tilde": out[2]}
     return {
         "p_hat_c": _scalar_or_array(pc, shape),
         "p_hat_s": _scalar_or_array(ps, shape),

@@ -19,6 +19,7 @@ def point(
     gamma: ArrayLike = 1.4,
     model: str = "ho",
     swirl_mach: ArrayLike = 0.0,
+    out: Optional[Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]] = None,
 ) -> Dict[str, Union[float, npt.NDArray[np.float64]]]: ...
 def critical(
     eh: float,
