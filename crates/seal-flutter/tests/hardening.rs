@@ -225,3 +225,32 @@ fn critical_says_where_the_seal_is_unstable() {
     let text = String::from_utf8(run(&["critical", "--eh", "0", "--h-prime", "2.5", "--omega", "10"]).stdout).unwrap();
     assert!(text.contains("neutral") && !text.contains("< 0"), "{text}");
 }
+
+#[test]
+fn inputs_outside_the_model_assumptions_are_warned_about() {
+    // Each once passed without a word: a 1 m gap in a 5 mm cavity, an
+    // amplitude with epsilon ~ 0.3, a cavity far longer than high, and a
+    // torsion centre that nearly zeroes the gap forcing.
+    let cases = [
+        ("wide-gap.toml", "gap_exit = 1.0e-4", "gap_exit = 6.0e-3", "larger than the cavity height"),
+        ("big-amp.toml", "amplitude = 1.0e-3 ", "amplitude = 1.0e-2 ", "epsilon"),
+        ("long.toml", "pitch = 7.9e-3 ", "pitch = 5.0e-2 ", "aspect ratio"),
+    ];
+    for (name, from, to, needle) in cases {
+        let path = default_with(name, from, to);
+        let v = json(&["run", &path, "--json"]);
+        let w: Vec<&str> = v["warnings"].as_array().unwrap().iter().map(|x| x.as_str().unwrap()).collect();
+        assert!(w.iter().any(|x| x.contains(needle)), "{name}: {w:?}");
+    }
+    // F_a = (r + L/2)/H1 − (r − L/2)/H2 = 0 at r = −(L/2)(H1 + H2)/(H2 − H1):
+    // with H1 = 1.0e-4 and H2 = 1.2e-4, r = −5.5 L = −4.345e-2 m; 1 nm off it
+    // |e h'| ~ 2e7.
+    let text = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
+    let zero_fa = text
+        .replacen("gap_exit = 1.0e-4", "gap_exit = 1.2e-4", 1)
+        .replacen("torsion_centre = 3.95e-3 ", "torsion_centre = -4.3449999e-2 ", 1)
+        .replacen("amplitude = 1.0e-3 ", "amplitude = 1.0e-6 ", 1);
+    let v = json(&["run", &case_with("zero-fa.toml", &zero_fa), "--json"]);
+    let w: Vec<&str> = v["warnings"].as_array().unwrap().iter().map(|x| x.as_str().unwrap()).collect();
+    assert!(w.iter().any(|x| x.contains("e h'")), "{w:?}");
+}
