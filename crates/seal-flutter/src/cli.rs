@@ -41,8 +41,37 @@ pub enum Command {
     Run(RunArgs),
     /// A stability map streamed to CSV (non-dimensional, or over a case with --case).
     Map(MapArgs),
+    /// Screen many seals: every case file (or folder of them) in parallel, one row per seal with its least stable mode.
+    Screen(ScreenArgs),
     /// Nonlinear time-domain run of a case at one ND (two fins; N fins at ND 0), against the linear W (docs/theory.md section 7).
     Transient(TransientArgs),
+}
+
+/// `screen`.
+#[derive(Debug, Args)]
+pub struct ScreenArgs {
+    /// Case files, or folders of case files (*.toml, *.json).
+    #[arg(required = true)]
+    pub paths: Vec<PathBuf>,
+    /// Print one JSON array, one object per seal.
+    #[arg(long, conflicts_with = "csv")]
+    pub json: bool,
+    /// Print the rows as CSV.
+    #[arg(long)]
+    pub csv: bool,
+    /// Exit with code 1 when any seal is unstable (for design-review pipelines).
+    #[arg(long = "fail-on-unstable")]
+    pub fail_on_unstable: bool,
+}
+
+/// How a successful command ends: the binary exits 0, or 1 for
+/// `screen --fail-on-unstable` with an unstable seal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Everything passed.
+    Done,
+    /// `screen --fail-on-unstable` found an unstable seal.
+    Unstable,
 }
 
 /// `transient`.
@@ -362,16 +391,51 @@ fn linear_err(e: LinearError) -> UserError {
 ///
 /// # Errors
 /// A one-line [`UserError`] for every failure.
-pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<(), UserError> {
+pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<Outcome, UserError> {
+    let done = |r: Result<(), UserError>| r.map(|()| Outcome::Done);
     match cli.command {
-        None => cmd_run(&RunArgs::default(), out),
-        Some(Command::Flow(a)) => cmd_flow(&a, out),
-        Some(Command::Point(a)) => cmd_point(&a, out),
-        Some(Command::Critical(a)) => cmd_critical(&a, out),
-        Some(Command::Run(a)) => cmd_run(&a, out),
-        Some(Command::Map(a)) => cmd_map(&a),
-        Some(Command::Transient(a)) => cmd_transient(&a, out),
+        None => done(cmd_run(&RunArgs::default(), out)),
+        Some(Command::Flow(a)) => done(cmd_flow(&a, out)),
+        Some(Command::Point(a)) => done(cmd_point(&a, out)),
+        Some(Command::Critical(a)) => done(cmd_critical(&a, out)),
+        Some(Command::Run(a)) => done(cmd_run(&a, out)),
+        Some(Command::Map(a)) => done(cmd_map(&a)),
+        Some(Command::Screen(a)) => cmd_screen(&a, out),
+        Some(Command::Transient(a)) => done(cmd_transient(&a, out)),
     }
+}
+
+fn cmd_screen(a: &ScreenArgs, out: &mut dyn Write) -> Result<Outcome, UserError> {
+    let files = crate::screen::collect(&a.paths)?;
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new(files.len() as u64);
+        if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} seals {elapsed_precise}") {
+            b.set_style(style);
+        }
+        b
+    });
+    let rows = crate::screen::screen(&files, &|| {
+        if let Some(b) = &bar {
+            b.inc(1);
+        }
+    });
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let text = if a.json {
+        serde_json::to_string_pretty(&rows).map_err(|e| UserError::new(e.to_string()))? + "\n"
+    } else if a.csv {
+        crate::screen::to_csv(&rows)
+    } else {
+        crate::screen::to_text(&rows)
+    };
+    emit(out, &text)?;
+    let failed = rows.iter().filter(|r| r.error.is_some()).count();
+    if failed > 0 {
+        return Err(UserError::new(format!("{failed} of {} cases failed (see their rows)", rows.len())));
+    }
+    let unstable = rows.iter().any(|r| r.verdict == Some("unstable"));
+    Ok(if a.fail_on_unstable && unstable { Outcome::Unstable } else { Outcome::Done })
 }
 
 fn emit(out: &mut dyn Write, text: &str) -> Result<(), UserError> {

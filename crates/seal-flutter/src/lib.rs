@@ -32,6 +32,7 @@ pub mod map;
 #[cfg(feature = "cli")]
 pub use seal_plot as plot;
 pub mod run;
+pub mod screen;
 pub mod swirl;
 pub mod validity;
 

@@ -80,6 +80,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
             ));
         }
     }
+    let (mut large_eps, mut large_eh) = (Vec::new(), Vec::new());
     for m in &case.modes {
         let omega_max = match &case.seal {
             CaseSeal::Two(s) => s.groups(m).omega,
@@ -113,23 +114,34 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
         let eps =
             swing.windows(2).zip(gaps.windows(2)).map(|(d, g)| d[0] / g[0] + d[1] / g[1]).fold(0.0, f64::max) / h_min;
         if eps > EPSILON_WARN {
-            w.push(format!(
-                "mode ND {} at {} Hz: epsilon = F_a dq/h' ~ {} exceeds {EPSILON_WARN}: the linear model's W ~ amplitude^2 no longer holds",
-                m.nodal_diameter(),
-                show(m.frequency()),
-                show(eps)
-            ));
+            large_eps.push((m.nodal_diameter(), m.frequency(), eps));
         }
         if let (CaseSeal::Two(s), Some(_)) = (&case.seal, m.torsion_centre())
             && let Some(eh) = s.groups(m).eh.filter(|e| e.abs() > EH_WARN)
         {
-            w.push(format!(
-                "mode ND {}: |e h'| = {} exceeds {}: the torsion centre nearly zeroes the gap forcing F_a",
-                m.nodal_diameter(),
-                show(eh.abs()),
-                show(EH_WARN)
-            ));
+            large_eh.push((m.nodal_diameter(), m.frequency(), eh.abs()));
         }
+    }
+    // One warning per kind, naming the modes, rather than one per mode.
+    let modes = |v: &[(i32, f64, f64)]| -> String {
+        let shown: Vec<String> = v.iter().take(6).map(|(nd, f, _)| format!("ND {nd} at {} Hz", show(*f))).collect();
+        let more = if v.len() > 6 { format!(" and {} more", v.len() - 6) } else { String::new() };
+        format!("{}{more}", shown.join(", "))
+    };
+    if !large_eps.is_empty() {
+        let worst = large_eps.iter().fold(0.0f64, |a, x| a.max(x.2));
+        w.push(format!(
+            "epsilon = F_a dq/h' up to {worst:.3} exceeds {EPSILON_WARN} ({}): the linear model's W ~ amplitude^2 no longer holds",
+            modes(&large_eps)
+        ));
+    }
+    if !large_eh.is_empty() {
+        let worst = large_eh.iter().fold(0.0f64, |a, x| a.max(x.2));
+        w.push(format!(
+            "|e h'| up to {worst:.3e} exceeds {} ({}): the torsion centre nearly zeroes the gap forcing F_a",
+            show(EH_WARN),
+            modes(&large_eh)
+        ));
     }
     for (k, &u) in case.swirl.iter().enumerate() {
         if u.abs() > SWIRL_WARN_MACH * a_c {

@@ -56,9 +56,9 @@ fn execute(args: &[String]) -> Result<String, String> {
         let r =
             cli::parse(std::iter::once("seal-flutter".to_owned()).chain(args.iter().cloned())).and_then(|c| match c {
                 Some(c) => cli::execute(c, &mut out),
-                None => Ok(()),
+                None => Ok(cli::Outcome::Done),
             });
-        r.map(|()| String::from_utf8(out).expect("UTF-8 output")).map_err(|e| e.to_string())
+        r.map(|_| String::from_utf8(out).expect("UTF-8 output")).map_err(|e| e.to_string())
     }));
     match caught {
         Ok(r) => r,

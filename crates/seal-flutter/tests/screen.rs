@@ -1,0 +1,59 @@
+//! `seal-flutter screen`: many seals in parallel, one row per seal.
+
+mod common;
+
+use common::*;
+
+#[test]
+fn screening_an_engine_gives_one_row_per_seal_with_its_least_stable_mode() {
+    let v = json(&["screen", "examples/engine", "--json"]);
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 4);
+    for r in rows {
+        for key in ["case", "nd", "frequency", "work_per_cycle", "damping_ratio", "verdict", "error"] {
+            assert!(r.get(key).is_some(), "{key} in {r}");
+        }
+        assert!(r["error"].is_null());
+        // The row is the case's least stable mode: the largest W of `run`.
+        let case = r["case"].as_str().unwrap();
+        let run = json(&["run", case, "--json"]);
+        let worst = run["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| m["work_per_cycle"].as_f64().unwrap())
+            .fold(f64::MIN, f64::max);
+        assert_eq!(r["work_per_cycle"].as_f64().unwrap(), worst, "{case}");
+        assert_eq!(r["margin"].as_f64().unwrap(), -worst);
+    }
+    let lpt = rows.iter().find(|r| r["case"].as_str().unwrap().ends_with("lpt-interstage.toml")).unwrap();
+    assert_eq!(lpt["verdict"], "stable");
+    // A design-review pipeline: exit 1 when any seal is unstable.
+    assert_eq!(run(&["screen", "examples/engine"]).status.code(), Some(0));
+    assert_eq!(run(&["screen", "examples/engine", "--fail-on-unstable"]).status.code(), Some(1));
+    assert_eq!(run(&["screen", "examples/engine/lpt-interstage.toml", "--fail-on-unstable"]).status.code(), Some(0));
+    let csv = String::from_utf8(run(&["screen", "examples/engine", "--csv"]).stdout).unwrap();
+    assert!(csv.starts_with("case,nd,frequency_hz,work_per_cycle_j,damping_ratio,verdict,margin_j"));
+    assert_eq!(csv.lines().count(), 5);
+}
+
+#[test]
+fn a_broken_case_is_reported_in_its_row_and_does_not_stop_the_others() {
+    let dir = tmp("engine");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy("../../examples/four-fin.toml", dir.join("a-good.toml")).unwrap();
+    std::fs::write(dir.join("b-bad.toml"), "[operating]\np0 = 1e5\n").unwrap();
+    let o = run(&["screen", &dir.display().to_string(), "--json"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("1 of 2 cases failed"), "{err}");
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(v[0]["error"].is_null() && v[0]["verdict"].is_string());
+    assert!(v[1]["error"].as_str().unwrap().contains("b-bad.toml"), "{v}");
+    // An empty folder is an error, not an empty success.
+    let empty = tmp("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    rejected(&["screen", &empty.display().to_string()], &["no case files"]);
+    rejected(&["screen", "no/such/path"], &["neither a case file nor a folder"]);
+}
