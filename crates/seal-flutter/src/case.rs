@@ -261,6 +261,9 @@ pub struct CaseFile {
     /// `[swirl]`.
     #[serde(default)]
     pub swirl: Option<SwirlSection>,
+    /// `[uncertainty]`: distributions of uncertain inputs, for `run --samples`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub uncertainty: Option<crate::uncertainty::UncertaintySection>,
 }
 
 /// The seal of a case: the paper's two-fin seal, or N ≥ 3 fins.
@@ -331,6 +334,23 @@ fn offset_to_line(text: &str, offset: usize) -> usize {
 }
 
 impl CaseFile {
+    /// Reads and parses the case file at `path` (the embedded default when
+    /// `None`); returns it with the name it is reported under.
+    ///
+    /// # Errors
+    /// A one-line [`UserError`] for a missing or malformed file.
+    pub fn load(path: Option<&Path>) -> Result<(Self, String), UserError> {
+        match path {
+            None => Ok((CaseFile::parse(DEFAULT_CASE, DEFAULT_CASE_NAME)?, DEFAULT_CASE_NAME.to_owned())),
+            Some(p) => {
+                let source = p.display().to_string();
+                let text = std::fs::read_to_string(p)
+                    .map_err(|e| UserError::new(format!("cannot read case file '{source}': {e}")))?;
+                Ok((CaseFile::parse(&text, &source)?, source))
+            }
+        }
+    }
+
     /// Parses TOML, or JSON when `source` ends in `.json`.
     ///
     /// # Errors
@@ -545,15 +565,8 @@ impl Case {
     /// # Errors
     /// A one-line [`UserError`] for a missing or malformed file or an invalid value.
     pub fn load(path: Option<&Path>) -> Result<Self, UserError> {
-        match path {
-            None => CaseFile::parse(DEFAULT_CASE, DEFAULT_CASE_NAME)?.validate(DEFAULT_CASE_NAME),
-            Some(p) => {
-                let source = p.display().to_string();
-                let text = std::fs::read_to_string(p)
-                    .map_err(|e| UserError::new(format!("cannot read case file '{source}': {e}")))?;
-                CaseFile::parse(&text, &source)?.validate(&source)
-            }
-        }
+        let (file, source) = CaseFile::load(path)?;
+        file.validate(&source)
     }
 }
 

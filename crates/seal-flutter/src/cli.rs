@@ -255,6 +255,12 @@ pub struct RunArgs {
     /// Print the per-ND table as CSV.
     #[arg(long)]
     pub csv: bool,
+    /// Monte Carlo over the case's [uncertainty] section with N samples (adds percentiles, P(unstable) and a sensitivity table).
+    #[arg(long, value_name = "N")]
+    pub samples: Option<usize>,
+    /// The seed of the Monte Carlo (an integer; the same seed gives the same bytes).
+    #[arg(long, value_name = "S", default_value_t = 0, requires = "samples")]
+    pub seed: u64,
     /// Also write an SVG chart of every mode against its ND, with the frequency on a second axis.
     #[arg(long, value_name = "FILE.svg")]
     pub svg: Option<PathBuf>,
@@ -718,13 +724,43 @@ fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
         let svg = crate::plot::mode_chart(&run::mode_chart(&case, &main, a.svg_quantity == SvgQuantity::Damping)?)?;
         write_atomic(path, svg.as_bytes())?;
     }
+    let uncertainty = match a.samples {
+        None => None,
+        Some(n) => {
+            let (file, source) = match a.case.as_deref() {
+                Some(p) if p.as_os_str() == "-" => {
+                    return Err(UserError::new("--samples needs a case file, not standard input"));
+                }
+                other => crate::case::CaseFile::load(other)?,
+            };
+            let section = file.uncertainty.clone().ok_or_else(|| {
+                UserError::new(format!(
+                    "{source}: --samples needs an [uncertainty] section (see the README, Screening an engine)"
+                ))
+            })?;
+            let bar = std::io::stderr().is_terminal().then(|| indicatif::ProgressBar::new(n as u64));
+            let u = crate::uncertainty::monte_carlo(&file, &section, &source, n, a.seed, &|done| {
+                if let Some(b) = &bar {
+                    b.set_position(done as u64);
+                }
+            })?;
+            if let Some(b) = bar {
+                b.finish_and_clear();
+            }
+            Some(u)
+        }
+    };
     let text = if a.json {
-        serde_json::to_string_pretty(&run::to_json(&case, &main)).map_err(|e| UserError::new(e.to_string()))? + "\n"
+        let mut doc = run::to_json(&case, &main);
+        if let Some(u) = &uncertainty {
+            doc["uncertainty"] = serde_json::to_value(u).map_err(|e| UserError::new(e.to_string()))?;
+        }
+        serde_json::to_string_pretty(&doc).map_err(|e| UserError::new(e.to_string()))? + "\n"
     } else if a.csv {
         run::to_csv(&main)
     } else {
         let cv = run::evaluate(&case, Barotropy::Isentropic)?;
-        run::to_text(&case, &main, &cv)
+        run::to_text(&case, &main, &cv) + &uncertainty.as_ref().map(crate::uncertainty::to_text).unwrap_or_default()
     };
     emit(out, &text)
 }

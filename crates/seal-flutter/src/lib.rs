@@ -34,6 +34,7 @@ pub use seal_plot as plot;
 pub mod run;
 pub mod screen;
 pub mod swirl;
+pub mod uncertainty;
 pub mod validity;
 
 pub use error::UserError;

@@ -1,0 +1,548 @@
+//! Uncertain inputs (`[uncertainty]`, `run --samples N --seed S`): Monte
+//! Carlo over the clearances, the operating point, the swirl, the frequency
+//! and the torsion centre, and a one-at-a-time sensitivity (tornado).
+//!
+//! ```toml
+//! [uncertainty]                                  # each entry optional
+//! gap_factor = { dist = "normal", mean = 1.0, sd = 0.1 }        # multiplies every gap
+//! p0 = { dist = "normal", mean = 2.0e5, sd = 5.0e3 }           # Pa
+//! pe = { dist = "uniform", low = 0.9e5, high = 1.1e5 }         # Pa
+//! t0 = { dist = "lognormal", median = 300.0, sigma = 0.05 }     # K
+//! frequency = { dist = "uniform", low = 2000.0, high = 2600.0 } # Hz, replaces every mode's
+//! swirl = { dist = "uniform", low = 40.0, high = 90.0 }         # m/s, a uniform cavity swirl
+//! torsion_centre = { dist = "normal", mean = 3.95e-3, sd = 1e-3 } # m, replaces every rigid rotation's
+//! ```
+//!
+//! Samples are drawn from one seeded generator (`rand`'s `StdRng`, the
+//! distributions of `rand_distr`) in a fixed order and evaluated in parallel
+//! in blocks, so the same seed gives the same bytes whatever the thread
+//! count, and memory does not grow with the sample count: the percentiles
+//! are streamed by the P² algorithm (Jain and Chlamtac 1985), five markers
+//! per quantile. A sample whose inputs leave the model (pe ≥ p0, a gap that
+//! closes, …) is counted in `samples_rejected` and left out.
+
+use crate::case::{CaseFile, SwirlSection};
+use crate::error::UserError;
+use crate::run;
+use rand::SeedableRng;
+use rand::rngs::StdRng;
+use rand_distr::{Distribution, LogNormal, Normal, Uniform};
+use rayon::prelude::*;
+use seal_linear::Verdict;
+use serde::{Deserialize, Serialize};
+
+/// A distribution of one uncertain input.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[serde(tag = "dist", rename_all = "lowercase", deny_unknown_fields)]
+pub enum Dist {
+    /// Normal with `mean` and standard deviation `sd` (> 0).
+    Normal {
+        /// Mean.
+        mean: f64,
+        /// Standard deviation, > 0.
+        sd: f64,
+    },
+    /// Uniform on `low` < `high`.
+    Uniform {
+        /// Lower end.
+        low: f64,
+        /// Upper end.
+        high: f64,
+    },
+    /// Log-normal with `median` (> 0) and log standard deviation `sigma` (> 0).
+    Lognormal {
+        /// Median, > 0.
+        median: f64,
+        /// Standard deviation of the logarithm, > 0.
+        sigma: f64,
+    },
+}
+
+/// The z of the 5 % and 95 % quantiles of the standard normal.
+const Z95: f64 = 1.6448536269514722;
+
+impl Dist {
+    fn check(&self, field: &str) -> Result<(), String> {
+        let ok = |x: f64| x.is_finite();
+        match *self {
+            Dist::Normal { mean, sd } if ok(mean) && ok(sd) && sd > 0.0 => Ok(()),
+            Dist::Normal { .. } => Err(format!("{field}: a normal needs a finite mean and sd > 0")),
+            Dist::Uniform { low, high } if ok(low) && ok(high) && low < high => Ok(()),
+            Dist::Uniform { .. } => Err(format!("{field}: a uniform needs finite low < high")),
+            Dist::Lognormal { median, sigma } if ok(median) && median > 0.0 && ok(sigma) && sigma > 0.0 => Ok(()),
+            Dist::Lognormal { .. } => Err(format!("{field}: a lognormal needs median > 0 and sigma > 0")),
+        }
+    }
+
+    /// The nominal value: the mean, the midpoint or the median.
+    pub fn nominal(&self) -> f64 {
+        match *self {
+            Dist::Normal { mean, .. } => mean,
+            Dist::Uniform { low, high } => 0.5 * (low + high),
+            Dist::Lognormal { median, .. } => median,
+        }
+    }
+
+    /// The 5 % and 95 % quantiles (the ends of a tornado bar).
+    pub fn p5_p95(&self) -> (f64, f64) {
+        match *self {
+            Dist::Normal { mean, sd } => (mean - Z95 * sd, mean + Z95 * sd),
+            Dist::Uniform { low, high } => (low + 0.05 * (high - low), low + 0.95 * (high - low)),
+            Dist::Lognormal { median, sigma } => (median * (-Z95 * sigma).exp(), median * (Z95 * sigma).exp()),
+        }
+    }
+
+    fn sampler(&self) -> Sampler {
+        // The parameters were checked by `check`, so every constructor succeeds.
+        match *self {
+            Dist::Normal { mean, sd } => Normal::new(mean, sd).map(Sampler::Normal),
+            Dist::Uniform { low, high } => {
+                return Uniform::new(low, high).map_or(Sampler::Fixed(low), Sampler::Uniform);
+            }
+            Dist::Lognormal { median, sigma } => LogNormal::new(median.ln(), sigma).map(Sampler::LogNormal),
+        }
+        .unwrap_or(Sampler::Fixed(self.nominal()))
+    }
+}
+
+enum Sampler {
+    Normal(Normal<f64>),
+    Uniform(Uniform<f64>),
+    LogNormal(LogNormal<f64>),
+    Fixed(f64),
+}
+
+impl Sampler {
+    fn draw(&self, rng: &mut StdRng) -> f64 {
+        match self {
+            Sampler::Normal(d) => d.sample(rng),
+            Sampler::Uniform(d) => d.sample(rng),
+            Sampler::LogNormal(d) => d.sample(rng),
+            Sampler::Fixed(x) => *x,
+        }
+    }
+}
+
+/// `[uncertainty]`.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct UncertaintySection {
+    /// Multiplies every gap.
+    #[serde(default)]
+    pub gap_factor: Option<Dist>,
+    /// Supply total pressure, Pa.
+    #[serde(default)]
+    pub p0: Option<Dist>,
+    /// Exit static pressure, Pa.
+    #[serde(default)]
+    pub pe: Option<Dist>,
+    /// Supply total temperature, K.
+    #[serde(default)]
+    pub t0: Option<Dist>,
+    /// Uniform cavity swirl relative to the vibrating part, m/s.
+    #[serde(default)]
+    pub swirl: Option<Dist>,
+    /// Frequency of every mode, Hz.
+    #[serde(default)]
+    pub frequency: Option<Dist>,
+    /// Torsion centre of every rigid rotation, m.
+    #[serde(default)]
+    pub torsion_centre: Option<Dist>,
+}
+
+/// The uncertain inputs in a fixed order.
+const INPUTS: [&str; 7] = ["gap_factor", "p0", "pe", "t0", "swirl", "frequency", "torsion_centre"];
+
+impl UncertaintySection {
+    fn entries(&self) -> Vec<(&'static str, Dist)> {
+        let all = [self.gap_factor, self.p0, self.pe, self.t0, self.swirl, self.frequency, self.torsion_centre];
+        INPUTS.iter().zip(all).filter_map(|(n, d)| d.map(|d| (*n, d))).collect()
+    }
+}
+
+/// Applies one value of input `name` to a copy of the case file.
+fn apply(file: &mut CaseFile, name: &str, x: f64) {
+    match name {
+        "gap_factor" => {
+            let g = &mut file.geometry;
+            g.gap_inlet = g.gap_inlet.map(|v| v * x);
+            g.gap_exit = g.gap_exit.map(|v| v * x);
+            if let Some(v) = g.gaps.as_mut() {
+                v.iter_mut().for_each(|h| *h *= x);
+            }
+        }
+        "p0" => file.operating.p0 = x,
+        "pe" => file.operating.pe = x,
+        "t0" => file.operating.t0 = x,
+        "swirl" => file.swirl = Some(SwirlSection { cavity: Some(x), ..SwirlSection::default() }),
+        "frequency" => {
+            if let Some(m) = file.mode.as_mut() {
+                m.frequency = x;
+            }
+            if let Some(list) = file.modes.as_mut() {
+                list.iter_mut().for_each(|e| e.frequency = x);
+            }
+        }
+        "torsion_centre" => {
+            if let Some(m) = file.mode.as_mut() {
+                m.torsion_centre = x;
+            }
+            if let Some(list) = file.modes.as_mut() {
+                list.iter_mut().filter(|e| e.torsion_centre.is_some()).for_each(|e| e.torsion_centre = Some(x));
+            }
+        }
+        _ => {}
+    }
+}
+
+/// One mode of one sample: W (J), ζ and the verdict.
+type Sampled = (f64, Option<f64>, Verdict);
+
+/// W (J) and ζ of every mode of one sampled case, or `None` if the sample
+/// leaves the model.
+fn evaluate(file: &CaseFile, source: &str) -> Option<Vec<Sampled>> {
+    let case = file.validate(source).ok()?;
+    let r = run::evaluate(&case, case.barotropy).ok()?;
+    Some(r.modes.iter().map(|m| (m.work_per_cycle, m.damping_ratio, m.verdict)).collect())
+}
+
+/// The P² streaming estimate of one quantile (Jain and Chlamtac 1985):
+/// five markers, O(1) memory.
+#[derive(Debug, Clone)]
+struct P2 {
+    p: f64,
+    q: [f64; 5],
+    n: [f64; 5],
+    want: [f64; 5],
+    step: [f64; 5],
+    count: usize,
+}
+
+impl P2 {
+    fn new(p: f64) -> Self {
+        Self {
+            p,
+            q: [0.0; 5],
+            n: [0.0, 1.0, 2.0, 3.0, 4.0],
+            want: [0.0, 2.0 * p, 4.0 * p, 2.0 + 2.0 * p, 4.0],
+            step: [0.0, p / 2.0, p, (1.0 + p) / 2.0, 1.0],
+            count: 0,
+        }
+    }
+
+    fn add(&mut self, x: f64) {
+        if self.count < 5 {
+            self.q[self.count] = x;
+            self.count += 1;
+            if self.count == 5 {
+                self.q.sort_by(f64::total_cmp);
+            }
+            return;
+        }
+        self.count += 1;
+        let k = if x < self.q[0] {
+            self.q[0] = x;
+            0
+        } else if x >= self.q[4] {
+            self.q[4] = x;
+            3
+        } else {
+            (0..4).find(|&i| x < self.q[i + 1]).unwrap_or(3)
+        };
+        for i in k + 1..5 {
+            self.n[i] += 1.0;
+        }
+        for i in 0..5 {
+            self.want[i] += self.step[i];
+        }
+        for i in 1..4 {
+            let d = self.want[i] - self.n[i];
+            if (d >= 1.0 && self.n[i + 1] - self.n[i] > 1.0) || (d <= -1.0 && self.n[i - 1] - self.n[i] < -1.0) {
+                let s = d.signum();
+                let (q0, q1, q2) = (self.q[i - 1], self.q[i], self.q[i + 1]);
+                let (n0, n1, n2) = (self.n[i - 1], self.n[i], self.n[i + 1]);
+                let parabolic = q1
+                    + s / (n2 - n0) * ((n1 - n0 + s) * (q2 - q1) / (n2 - n1) + (n2 - n1 - s) * (q1 - q0) / (n1 - n0));
+                self.q[i] = if q0 < parabolic && parabolic < q2 {
+                    parabolic
+                } else {
+                    let j = if s > 0.0 { i + 1 } else { i - 1 };
+                    q1 + s * (self.q[j] - q1) / (self.n[j] - n1)
+                };
+                self.n[i] += s;
+            }
+        }
+    }
+
+    fn value(&self) -> Option<f64> {
+        match self.count {
+            0 => None,
+            c if c < 5 => {
+                let mut v = self.q[..c].to_vec();
+                v.sort_by(f64::total_cmp);
+                let idx = ((c - 1) as f64 * self.p).round() as usize;
+                Some(v[idx])
+            }
+            _ => Some(self.q[2]),
+        }
+    }
+}
+
+/// The statistics of one mode over the samples.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeStats {
+    /// Nodal diameter.
+    pub nd: i32,
+    /// The nominal frequency, Hz.
+    pub frequency: f64,
+    /// The fraction of samples in which the mode is unstable.
+    pub p_unstable: f64,
+    /// Its standard error √(p(1−p)/N).
+    pub p_unstable_stderr: f64,
+    /// W (J): 5th, 50th and 95th percentiles.
+    pub w_p5: f64,
+    /// Median W, J.
+    pub w_p50: f64,
+    /// 95th percentile of W, J.
+    pub w_p95: f64,
+    /// ζ percentiles (without a modal inertia or mass: absent).
+    pub zeta_p5: Option<f64>,
+    /// Median ζ.
+    pub zeta_p50: Option<f64>,
+    /// 95th percentile of ζ.
+    pub zeta_p95: Option<f64>,
+}
+
+/// One bar of the tornado: the least stable nominal mode's W with one input
+/// at its 5 % and 95 % quantiles, the others nominal.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sensitivity {
+    /// The input.
+    pub input: &'static str,
+    /// Its 5 % quantile.
+    pub low: f64,
+    /// Its 95 % quantile.
+    pub high: f64,
+    /// W at `low`, J (`None` if that input leaves the model).
+    pub w_low: Option<f64>,
+    /// W at `high`, J.
+    pub w_high: Option<f64>,
+}
+
+/// The result of `run --samples`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Uncertainty {
+    /// Samples drawn.
+    pub samples: usize,
+    /// Samples whose inputs left the model (left out of the statistics).
+    pub samples_rejected: usize,
+    /// The seed.
+    pub seed: u64,
+    /// Per mode, in the case's order.
+    pub modes: Vec<ModeStats>,
+    /// The least stable nominal mode (ND, frequency) the tornado is about.
+    pub sensitivity_mode: (i32, f64),
+    /// One bar per uncertain input.
+    pub sensitivity: Vec<Sensitivity>,
+}
+
+/// Samples per block: drawn in order, evaluated in parallel.
+const BLOCK: usize = 1024;
+
+/// Monte Carlo over the `[uncertainty]` of `file` (named `source`) with
+/// `samples` draws from `seed`, plus the one-at-a-time sensitivity.
+///
+/// # Errors
+/// No `[uncertainty]` section, an invalid distribution, zero samples, or a
+/// nominal case that does not evaluate.
+pub fn monte_carlo(
+    file: &CaseFile,
+    section: &UncertaintySection,
+    source: &str,
+    samples: usize,
+    seed: u64,
+    tick: &(dyn Fn(usize) + Sync),
+) -> Result<Uncertainty, UserError> {
+    let err = |m: String| UserError::new(format!("{source}: [uncertainty] {m}"));
+    if samples == 0 {
+        return Err(UserError::new("--samples = 0 is out of range: must be an integer >= 1"));
+    }
+    let entries = section.entries();
+    if entries.is_empty() {
+        return Err(err(
+            "has no entry: give at least one of gap_factor, p0, pe, t0, swirl, frequency, torsion_centre".into()
+        ));
+    }
+    for (name, d) in &entries {
+        d.check(name).map_err(err)?;
+    }
+    let mut nominal_file = file.clone();
+    nominal_file.uncertainty = None;
+    let nominal_case = nominal_file.validate(source)?;
+    let nominal = run::evaluate(&nominal_case, nominal_case.barotropy)?;
+    let nm = nominal.modes.len();
+    let samplers: Vec<(&str, Sampler)> = entries.iter().map(|(n, d)| (*n, d.sampler())).collect();
+    let mut rng = StdRng::seed_from_u64(seed);
+    let quant = || [P2::new(0.05), P2::new(0.5), P2::new(0.95)];
+    let mut w_q: Vec<[P2; 3]> = (0..nm).map(|_| quant()).collect();
+    let mut z_q: Vec<[P2; 3]> = (0..nm).map(|_| quant()).collect();
+    let mut unstable = vec![0usize; nm];
+    let (mut ok, mut rejected, mut done) = (0usize, 0usize, 0usize);
+    while done < samples {
+        let k = BLOCK.min(samples - done);
+        // Drawn in a fixed order from the one generator: reproducible.
+        let block: Vec<Vec<f64>> = (0..k).map(|_| samplers.iter().map(|(_, s)| s.draw(&mut rng)).collect()).collect();
+        let results: Vec<Option<Vec<Sampled>>> = block
+            .par_iter()
+            .map(|values| {
+                let mut f = nominal_file.clone();
+                for ((name, _), &x) in samplers.iter().zip(values) {
+                    apply(&mut f, name, x);
+                }
+                evaluate(&f, source).filter(|r| r.len() == nm)
+            })
+            .collect();
+        for r in results {
+            match r {
+                None => rejected += 1,
+                Some(modes) => {
+                    ok += 1;
+                    for (i, (w, z, v)) in modes.into_iter().enumerate() {
+                        w_q[i].iter_mut().for_each(|q| q.add(w));
+                        if let Some(z) = z {
+                            z_q[i].iter_mut().for_each(|q| q.add(z));
+                        }
+                        if v == Verdict::Unstable {
+                            unstable[i] += 1;
+                        }
+                    }
+                }
+            }
+        }
+        done += k;
+        tick(done);
+    }
+    if ok == 0 {
+        return Err(err(format!(
+            "every one of the {samples} samples left the model (pe >= p0, a closing gap, ...): narrow the distributions"
+        )));
+    }
+    let modes = nominal
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(i, m)| {
+            let p = unstable[i] as f64 / ok as f64;
+            ModeStats {
+                nd: m.nd,
+                frequency: m.frequency,
+                p_unstable: p,
+                p_unstable_stderr: (p * (1.0 - p) / ok as f64).sqrt(),
+                w_p5: w_q[i][0].value().unwrap_or(f64::NAN),
+                w_p50: w_q[i][1].value().unwrap_or(f64::NAN),
+                w_p95: w_q[i][2].value().unwrap_or(f64::NAN),
+                zeta_p5: z_q[i][0].value(),
+                zeta_p50: z_q[i][1].value(),
+                zeta_p95: z_q[i][2].value(),
+            }
+        })
+        .collect();
+    // The tornado: the least stable nominal mode, one input at a time.
+    let worst = (0..nm)
+        .max_by(|&a, &b| nominal.modes[a].work_per_cycle.total_cmp(&nominal.modes[b].work_per_cycle))
+        .unwrap_or(0);
+    let sensitivity = entries
+        .iter()
+        .map(|(name, d)| {
+            let (low, high) = d.p5_p95();
+            let at = |x: f64| {
+                let mut f = nominal_file.clone();
+                apply(&mut f, name, x);
+                evaluate(&f, source).and_then(|r| r.get(worst).map(|m| m.0))
+            };
+            Sensitivity { input: name, low, high, w_low: at(low), w_high: at(high) }
+        })
+        .collect();
+    let sensitivity_mode = nominal.modes.get(worst).map_or((0, 0.0), |m| (m.nd, m.frequency));
+    Ok(Uncertainty { samples, samples_rejected: rejected, seed, modes, sensitivity_mode, sensitivity })
+}
+
+/// The uncertainty section of the text report.
+pub fn to_text(u: &Uncertainty) -> String {
+    let d = |x: f64| format!("{x:+.4e}");
+    let mut o = format!(
+        "\nuncertainty: {} samples (seed {}), {} left the model\n  {:>4} {:>10} {:>11} {:>9} {:>12} {:>12} {:>12}\n",
+        u.samples,
+        u.seed,
+        u.samples_rejected,
+        "ND",
+        "f (Hz)",
+        "P(unstable)",
+        "+-",
+        "W p5 (J)",
+        "W p50 (J)",
+        "W p95 (J)"
+    );
+    for m in &u.modes {
+        o += &format!(
+            "  {:>4} {:>10} {:>11.4} {:>9.4} {:>12} {:>12} {:>12}\n",
+            m.nd,
+            run::digits(m.frequency, 2),
+            m.p_unstable,
+            m.p_unstable_stderr,
+            d(m.w_p5),
+            d(m.w_p50),
+            d(m.w_p95)
+        );
+    }
+    o += &format!(
+        "sensitivity of W (ND {} at {} Hz), one input at a time at its 5 % and 95 % quantiles\n",
+        u.sensitivity_mode.0,
+        run::digits(u.sensitivity_mode.1, 2)
+    );
+    let cell = |w: Option<f64>| w.map_or_else(|| "(left the model)".to_owned(), d);
+    for s in &u.sensitivity {
+        o += &format!(
+            "  {:<15} {:>12} .. {:<12} W {} .. {}\n",
+            s.input,
+            run::digits(s.low, 4),
+            run::digits(s.high, 4),
+            cell(s.w_low),
+            cell(s.w_high)
+        );
+    }
+    o
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn p2_quantiles_of_a_known_sequence() {
+        // 0..10000 shuffled by a fixed stride: the quantiles are known.
+        let n = 10_000usize;
+        let mut qs = [P2::new(0.05), P2::new(0.5), P2::new(0.95)];
+        for i in 0..n {
+            let x = ((i * 7919) % n) as f64;
+            qs.iter_mut().for_each(|q| q.add(x));
+        }
+        for (q, want) in qs.iter().zip([500.0, 5000.0, 9500.0]) {
+            assert!((q.value().unwrap() - want).abs() < 0.01 * n as f64, "{:?} vs {want}", q.value());
+        }
+        let mut few = P2::new(0.5);
+        [3.0, 1.0, 2.0].iter().for_each(|&x| few.add(x));
+        assert_eq!(few.value(), Some(2.0));
+    }
+
+    #[test]
+    fn distribution_quantiles_and_checks() {
+        let n = Dist::Normal { mean: 1.0, sd: 0.1 };
+        let (lo, hi) = n.p5_p95();
+        assert!((lo - 0.8355146).abs() < 1e-6 && (hi - 1.1644854).abs() < 1e-6);
+        assert_eq!(Dist::Uniform { low: 0.0, high: 10.0 }.p5_p95(), (0.5, 9.5));
+        assert!(Dist::Normal { mean: 1.0, sd: 0.0 }.check("p0").is_err());
+        assert!(Dist::Uniform { low: 2.0, high: 1.0 }.check("p0").is_err());
+        assert!(Dist::Lognormal { median: -1.0, sigma: 0.1 }.check("t0").is_err());
+    }
+}
