@@ -261,6 +261,9 @@ pub struct CaseFile {
     /// `[swirl]`.
     #[serde(default)]
     pub swirl: Option<SwirlSection>,
+    /// `[sweep]`: an operating line evaluated point by point.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sweep: Option<crate::sweep::SweepSection>,
     /// `[uncertainty]`: distributions of uncertain inputs, for `run --samples`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub uncertainty: Option<crate::uncertainty::UncertaintySection>,

@@ -255,6 +255,12 @@ pub struct RunArgs {
     /// Print the per-ND table as CSV.
     #[arg(long)]
     pub csv: bool,
+    /// With a [sweep] section: write W against speed per ND as SVG.
+    #[arg(long = "sweep-svg", value_name = "FILE.svg")]
+    pub sweep_svg: Option<PathBuf>,
+    /// With a [sweep] section: write the Campbell chart (frequency per ND against speed, points coloured by W) as SVG.
+    #[arg(long = "campbell-svg", value_name = "FILE.svg")]
+    pub campbell_svg: Option<PathBuf>,
     /// Monte Carlo over the case's [uncertainty] section with N samples (adds percentiles, P(unstable) and a sensitivity table).
     #[arg(long, value_name = "N")]
     pub samples: Option<usize>,
@@ -724,6 +730,60 @@ fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
         let svg = crate::plot::mode_chart(&run::mode_chart(&case, &main, a.svg_quantity == SvgQuantity::Damping)?)?;
         write_atomic(path, svg.as_bytes())?;
     }
+    // The operating line of a [sweep] section, when the case has one.
+    let sweep = if a.case.as_deref().is_some_and(|p| p.as_os_str() == "-") {
+        None
+    } else {
+        let (file, source) = crate::case::CaseFile::load(a.case.as_deref())?;
+        match &file.sweep {
+            Some(sec) => Some(crate::sweep::evaluate(&file, sec, &source)?),
+            None => None,
+        }
+    };
+    if (a.sweep_svg.is_some() || a.campbell_svg.is_some()) && sweep.is_none() {
+        return Err(UserError::new("--sweep-svg and --campbell-svg need a case with a [sweep] section"));
+    }
+    if let Some(sw) = &sweep {
+        let mut by_nd: Vec<(i32, Vec<(f64, f64, f64)>)> = Vec::new();
+        for p in &sw.points {
+            for m in &p.modes {
+                match by_nd.iter_mut().find(|(nd, _)| *nd == m.nd) {
+                    Some((_, v)) => v.push((p.speed, m.frequency, m.work_per_cycle)),
+                    None => by_nd.push((m.nd, vec![(p.speed, m.frequency, m.work_per_cycle)])),
+                }
+            }
+        }
+        let label = format!("rotor speed ({})", sw.speed_unit);
+        if let Some(path) = &a.sweep_svg {
+            let series: Vec<crate::plot::Series> = by_nd
+                .iter()
+                .map(|(nd, v)| crate::plot::Series::solid(format!("ND {nd}"), v.iter().map(|p| (p.0, p.2)).collect()))
+                .collect();
+            let all: Vec<(f64, f64, f64)> = by_nd.iter().flat_map(|(_, v)| v.iter().copied()).collect();
+            let (lo, hi) = all.iter().fold((0.0f64, 0.0f64), |acc, p| (acc.0.min(p.2), acc.1.max(p.2)));
+            let (s0, s1) = (sw.points[0].speed, sw.points[sw.points.len() - 1].speed);
+            let pad = 0.05 * (hi - lo).max(1e-30);
+            let chart = crate::plot::Chart {
+                title: format!("{}: work per cycle along the operating line (> 0 unstable)", case.source),
+                x_label: label.clone(),
+                y_label: "W (J per cycle)".into(),
+                log_x: false,
+                log_y: false,
+                x: (s0, s1),
+                y: (lo - pad, hi + pad),
+                legend_low: false,
+            };
+            write_atomic(path, crate::plot::line_chart(&chart, &series)?.as_bytes())?;
+        }
+        if let Some(path) = &a.campbell_svg {
+            let chart = crate::plot::Campbell {
+                title: format!("{}: Campbell chart with the work per cycle", case.source),
+                speed_label: label,
+                lines: by_nd.iter().map(|(nd, v)| (format!("ND {nd}"), v.clone())).collect(),
+            };
+            write_atomic(path, crate::plot::campbell_chart(&chart)?.as_bytes())?;
+        }
+    }
     let uncertainty = match a.samples {
         None => None,
         Some(n) => {
@@ -755,12 +815,17 @@ fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
         if let Some(u) = &uncertainty {
             doc["uncertainty"] = serde_json::to_value(u).map_err(|e| UserError::new(e.to_string()))?;
         }
+        if let Some(sw) = &sweep {
+            doc["sweep"] = serde_json::to_value(sw).map_err(|e| UserError::new(e.to_string()))?;
+        }
         serde_json::to_string_pretty(&doc).map_err(|e| UserError::new(e.to_string()))? + "\n"
     } else if a.csv {
         run::to_csv(&main)
     } else {
         let cv = run::evaluate(&case, Barotropy::Isentropic)?;
-        run::to_text(&case, &main, &cv) + &uncertainty.as_ref().map(crate::uncertainty::to_text).unwrap_or_default()
+        run::to_text(&case, &main, &cv)
+            + &sweep.as_ref().map(crate::sweep::to_text).unwrap_or_default()
+            + &uncertainty.as_ref().map(crate::uncertainty::to_text).unwrap_or_default()
     };
     emit(out, &text)
 }

@@ -33,6 +33,7 @@ pub mod map;
 pub use seal_plot as plot;
 pub mod run;
 pub mod screen;
+pub mod sweep;
 pub mod swirl;
 pub mod uncertainty;
 pub mod validity;

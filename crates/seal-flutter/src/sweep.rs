@@ -1,0 +1,279 @@
+//! Operating lines (`[sweep]`): a seal evaluated point by point along a
+//! speed line, with the operating point, the clearances and the swirl
+//! changing with speed and, from a Campbell table, a frequency per ND and
+//! point.
+//!
+//! ```toml
+//! [sweep]
+//! speed_unit = "rpm"                     # "rpm" | "rad/s"
+//! speed = [3000.0, 6000.0, 9000.0]
+//! p0 = [1.5e5, 2.0e5, 2.6e5]             # Pa, optional, one per point (also pe, t0)
+//! clearance_factor = [1.1, 1.0, 0.9]     # multiplies every gap, optional
+//! swirl = [20.0, 40.0, 60.0]             # m/s uniform cavity swirl, optional
+//! campbell = [{ nd = 2, frequency = [2400.0, 2420.0, 2450.0] },
+//!             { nd = 4, frequency = [2500.0, 2530.0, 2580.0] }]   # Hz per point, optional
+//! ```
+//!
+//! Without a Campbell table each point keeps the case's modes. With one,
+//! the modes are the `[mode]` section's (torsion centre, amplitude, inertia)
+//! at each listed ND with that point's frequency, and every ND of
+//! `nodal_diameters` must be listed.
+
+use crate::case::{CaseFile, SwirlSection};
+use crate::error::UserError;
+use crate::run;
+use seal_linear::Verdict;
+use serde::{Deserialize, Serialize};
+
+/// One ND's frequencies along the sweep.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct CampbellLine {
+    /// Nodal diameter (signed).
+    pub nd: i64,
+    /// Frequency at every point, Hz.
+    pub frequency: Vec<f64>,
+}
+
+/// `[sweep]`.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSection {
+    /// "rpm" or "rad/s".
+    #[serde(default = "default_unit")]
+    pub speed_unit: String,
+    /// Rotor speed at every point.
+    pub speed: Vec<f64>,
+    /// Supply total pressure per point, Pa.
+    #[serde(default)]
+    pub p0: Option<Vec<f64>>,
+    /// Exit static pressure per point, Pa.
+    #[serde(default)]
+    pub pe: Option<Vec<f64>>,
+    /// Supply total temperature per point, K.
+    #[serde(default)]
+    pub t0: Option<Vec<f64>>,
+    /// Factor on every gap per point.
+    #[serde(default)]
+    pub clearance_factor: Option<Vec<f64>>,
+    /// Uniform cavity swirl per point, m/s relative to the vibrating part.
+    #[serde(default)]
+    pub swirl: Option<Vec<f64>>,
+    /// Frequencies per ND and point, Hz.
+    #[serde(default)]
+    pub campbell: Option<Vec<CampbellLine>>,
+}
+
+fn default_unit() -> String {
+    "rpm".to_owned()
+}
+
+/// One mode at one point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepMode {
+    /// Nodal diameter.
+    pub nd: i32,
+    /// Frequency, Hz.
+    pub frequency: f64,
+    /// Work per cycle, J.
+    pub work_per_cycle: f64,
+    /// Verdict.
+    pub verdict: &'static str,
+}
+
+/// One point of the sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepPoint {
+    /// Speed, in `speed_unit`.
+    pub speed: f64,
+    /// Every mode, or the error that stopped this point.
+    pub modes: Vec<SweepMode>,
+    /// The one-line error, when the point failed.
+    pub error: Option<String>,
+}
+
+/// A speed where a mode's verdict flips, by linear interpolation of W.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Flip {
+    /// Nodal diameter.
+    pub nd: i32,
+    /// The interpolated speed where W = 0, in `speed_unit`.
+    pub speed: f64,
+    /// "stable -> unstable" or "unstable -> stable" with increasing speed.
+    pub change: &'static str,
+}
+
+/// The whole sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sweep {
+    /// "rpm" or "rad/s".
+    pub speed_unit: String,
+    /// Every point.
+    pub points: Vec<SweepPoint>,
+    /// Every verdict flip.
+    pub flips: Vec<Flip>,
+}
+
+/// Evaluates the sweep of `file` (named `source`).
+///
+/// # Errors
+/// One line naming `[sweep]` and the field: an unknown unit, lists of the
+/// wrong length, a Campbell table missing an ND, speeds not increasing.
+pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<Sweep, UserError> {
+    let err = |m: String| UserError::new(format!("{source}: [sweep] {m}"));
+    if sweep.speed_unit != "rpm" && sweep.speed_unit != "rad/s" {
+        return Err(err(format!("speed_unit = '{}' is unknown: expected rpm or rad/s", sweep.speed_unit)));
+    }
+    let n = sweep.speed.len();
+    if n < 2 {
+        return Err(err("speed needs at least 2 points".into()));
+    }
+    if sweep.speed.iter().any(|s| !s.is_finite()) || sweep.speed.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(err("speed must be finite and strictly increasing".into()));
+    }
+    let lists = [
+        ("p0", &sweep.p0),
+        ("pe", &sweep.pe),
+        ("t0", &sweep.t0),
+        ("clearance_factor", &sweep.clearance_factor),
+        ("swirl", &sweep.swirl),
+    ];
+    for (name, list) in &lists {
+        if let Some(v) = list
+            && v.len() != n
+        {
+            return Err(err(format!("{name} has {} values but speed has {n}: give one per point", v.len())));
+        }
+    }
+    if let Some(c) = &sweep.campbell {
+        let base = file
+            .mode
+            .as_ref()
+            .ok_or_else(|| err("campbell needs a [mode] section (torsion centre, amplitude)".into()))?;
+        for line in c {
+            if line.frequency.len() != n {
+                return Err(err(format!(
+                    "campbell ND {} has {} frequencies but speed has {n}: give one per point",
+                    line.nd,
+                    line.frequency.len()
+                )));
+            }
+        }
+        for nd in &base.nodal_diameters {
+            if !c.iter().any(|l| l.nd == *nd) {
+                return Err(err(format!("campbell has no line for ND {nd} of [mode] nodal_diameters")));
+            }
+        }
+    }
+    let mut nominal = file.clone();
+    nominal.sweep = None;
+    let points: Vec<SweepPoint> = (0..n)
+        .map(|i| {
+            let mut f = nominal.clone();
+            if let Some(v) = &sweep.p0 {
+                f.operating.p0 = v[i];
+            }
+            if let Some(v) = &sweep.pe {
+                f.operating.pe = v[i];
+            }
+            if let Some(v) = &sweep.t0 {
+                f.operating.t0 = v[i];
+            }
+            if let Some(v) = &sweep.clearance_factor {
+                let g = &mut f.geometry;
+                g.gap_inlet = g.gap_inlet.map(|h| h * v[i]);
+                g.gap_exit = g.gap_exit.map(|h| h * v[i]);
+                if let Some(gaps) = g.gaps.as_mut() {
+                    gaps.iter_mut().for_each(|h| *h *= v[i]);
+                }
+            }
+            if let Some(v) = &sweep.swirl {
+                f.swirl = Some(SwirlSection { cavity: Some(v[i]), ..SwirlSection::default() });
+            }
+            if let (Some(c), Some(m)) = (&sweep.campbell, f.mode.as_mut()) {
+                // Per ND its own frequency: one [[modes]] entry per line.
+                let entries = c
+                    .iter()
+                    .map(|l| crate::case::ModesEntry {
+                        nd: crate::case::OneOrMany::One(l.nd),
+                        frequency: l.frequency[i],
+                        torsion_centre: Some(m.torsion_centre),
+                        gap_change: None,
+                        area_change: None,
+                        amplitude: m.amplitude,
+                        modal_mass: m.modal_inertia,
+                    })
+                    .collect();
+                f.modes = Some(entries);
+                f.mode = None;
+            }
+            let result = f.validate(source).and_then(|case| run::evaluate(&case, case.barotropy));
+            match result {
+                Ok(r) => SweepPoint {
+                    speed: sweep.speed[i],
+                    modes: r
+                        .modes
+                        .iter()
+                        .map(|m| SweepMode {
+                            nd: m.nd,
+                            frequency: m.frequency,
+                            work_per_cycle: m.work_per_cycle,
+                            verdict: m.verdict.name(),
+                        })
+                        .collect(),
+                    error: None,
+                },
+                Err(e) => SweepPoint { speed: sweep.speed[i], modes: Vec::new(), error: Some(e.to_string()) },
+            }
+        })
+        .collect();
+    let mut flips = Vec::new();
+    for pair in points.windows(2) {
+        for a in &pair[0].modes {
+            let Some(b) = pair[1].modes.iter().find(|m| m.nd == a.nd) else { continue };
+            let (ua, ub) = (a.verdict == Verdict::Unstable.name(), b.verdict == Verdict::Unstable.name());
+            if ua != ub {
+                let (wa, wb) = (a.work_per_cycle, b.work_per_cycle);
+                let t = if wa != wb { wa / (wa - wb) } else { 0.5 };
+                flips.push(Flip {
+                    nd: a.nd,
+                    speed: pair[0].speed + t.clamp(0.0, 1.0) * (pair[1].speed - pair[0].speed),
+                    change: if ub { "stable -> unstable" } else { "unstable -> stable" },
+                });
+            }
+        }
+    }
+    Ok(Sweep { speed_unit: sweep.speed_unit.clone(), points, flips })
+}
+
+/// The sweep section of the text report: W per (point, ND) and the flips.
+pub fn to_text(s: &Sweep) -> String {
+    let mut o = format!("\noperating line ({} points), W (J) per mode; * unstable\n", s.points.len());
+    let nds: Vec<i32> =
+        s.points.iter().find(|p| !p.modes.is_empty()).map_or_else(Vec::new, |p| p.modes.iter().map(|m| m.nd).collect());
+    o += &format!("  {:>10}", format!("speed ({})", s.speed_unit));
+    for nd in &nds {
+        o += &format!(" {:>13}", format!("ND {nd}"));
+    }
+    o += "\n";
+    for p in &s.points {
+        o += &format!("  {:>10}", run::digits(p.speed, 1));
+        match &p.error {
+            Some(e) => o += &format!(" error: {e}"),
+            None => {
+                for m in &p.modes {
+                    let star = if m.verdict == Verdict::Unstable.name() { "*" } else { " " };
+                    o += &format!(" {:>+12.4e}{star}", m.work_per_cycle);
+                }
+            }
+        }
+        o += "\n";
+    }
+    if s.flips.is_empty() {
+        o += "  no verdict changes along the line\n";
+    }
+    for f in &s.flips {
+        o += &format!("  ND {}: {} at about {} {}\n", f.nd, f.change, run::digits(f.speed, 1), s.speed_unit);
+    }
+    o
+}
