@@ -441,6 +441,9 @@ pub fn mode_chart(c: &ModeChart) -> Result<String, PlotError> {
     Ok(svg)
 }
 
+/// One point of a Campbell chart: (speed, frequency in Hz, W in J).
+pub type CampbellPoint = (f64, f64, f64);
+
 /// A Campbell-style chart: every mode's frequency against speed, one grey
 /// line per ND, each point a circle coloured by the sign of W (red
 /// unstable, blue stable) and sized by |W|.
@@ -450,8 +453,8 @@ pub struct Campbell {
     pub title: String,
     /// Speed-axis label with units.
     pub speed_label: String,
-    /// Per ND: its label and the points (speed, frequency Hz, W J).
-    pub lines: Vec<(String, Vec<(f64, f64, f64)>)>,
+    /// Per ND: its label and its points.
+    pub lines: Vec<(String, Vec<CampbellPoint>)>,
 }
 
 /// Renders a [`Campbell`] chart to an SVG string (900×560).
