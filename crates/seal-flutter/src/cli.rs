@@ -744,7 +744,7 @@ fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
         return Err(UserError::new("--sweep-svg and --campbell-svg need a case with a [sweep] section"));
     }
     if let Some(sw) = &sweep {
-        let mut by_nd: Vec<(i32, Vec<(f64, f64, f64)>)> = Vec::new();
+        let mut by_nd: Vec<(i32, Vec<crate::plot::CampbellPoint>)> = Vec::new();
         for p in &sw.points {
             for m in &p.modes {
                 match by_nd.iter_mut().find(|(nd, _)| *nd == m.nd) {
