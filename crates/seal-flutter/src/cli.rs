@@ -261,6 +261,9 @@ pub struct RunArgs {
     /// With a [sweep] section: write the Campbell chart (frequency per ND against speed, points coloured by W) as SVG.
     #[arg(long = "campbell-svg", value_name = "FILE.svg")]
     pub campbell_svg: Option<PathBuf>,
+    /// With --samples: write the one-at-a-time sensitivity (tornado) of the least stable mode's W as SVG.
+    #[arg(long = "tornado-svg", value_name = "FILE.svg", requires = "samples")]
+    pub tornado_svg: Option<PathBuf>,
     /// Monte Carlo over the case's [uncertainty] section with N samples (adds percentiles, P(unstable) and a sensitivity table).
     #[arg(long, value_name = "N")]
     pub samples: Option<usize>,
@@ -806,6 +809,24 @@ fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
             })?;
             if let Some(b) = bar {
                 b.finish_and_clear();
+            }
+            if let Some(path) = &a.tornado_svg {
+                let worst = main.modes.iter().find(|m| (m.nd, m.frequency) == u.sensitivity_mode);
+                let chart = crate::plot::Tornado {
+                    title: format!(
+                        "{source}: sensitivity of W, ND {} at {} Hz (one input at a time)",
+                        u.sensitivity_mode.0,
+                        show(u.sensitivity_mode.1)
+                    ),
+                    value_label: "W (J per cycle, > 0 unstable)".into(),
+                    nominal: worst.map_or(0.0, |m| m.work_per_cycle),
+                    bars: u
+                        .sensitivity
+                        .iter()
+                        .filter_map(|b| Some((b.input.to_owned(), b.w_low?, b.w_high?)))
+                        .collect(),
+                };
+                write_atomic(path, crate::plot::tornado_chart(&chart)?.as_bytes())?;
             }
             Some(u)
         }

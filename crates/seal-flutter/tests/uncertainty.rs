@@ -57,6 +57,13 @@ fn monte_carlo_is_reproducible_and_consistent_with_the_nominal_case() {
     }
     let s = u["sensitivity"].as_array().unwrap();
     assert_eq!(s.len(), 6, "one bar per uncertain input");
+    // The tornado SVG: two half-bars per input around the nominal W.
+    let svg = tmp("tornado.svg");
+    let o = run(&["run", "examples/uncertainty.toml", "--samples", "100", "--tornado-svg", &svg.display().to_string()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("torsion_centre") && text.contains("sensitivity of W"));
+    assert!(text.matches("<rect").count() >= 12, "{}", text.matches("<rect").count());
 }
 
 #[test]
