@@ -820,11 +820,7 @@ fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
                     ),
                     value_label: "W (J per cycle, > 0 unstable)".into(),
                     nominal: worst.map_or(0.0, |m| m.work_per_cycle),
-                    bars: u
-                        .sensitivity
-                        .iter()
-                        .filter_map(|b| Some((b.input.to_owned(), b.w_low?, b.w_high?)))
-                        .collect(),
+                    bars: u.sensitivity.iter().filter_map(|b| Some((b.input.clone(), b.w_low?, b.w_high?))).collect(),
                 };
                 write_atomic(path, crate::plot::tornado_chart(&chart)?.as_bytes())?;
             }

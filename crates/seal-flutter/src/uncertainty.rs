@@ -5,6 +5,7 @@
 //! ```toml
 //! [uncertainty]                                  # each entry optional
 //! gap_factor = { dist = "normal", mean = 1.0, sd = 0.1 }        # multiplies every gap
+//! # gap_factors = [{ dist = "normal", mean = 1.0, sd = 0.05 }, ...]  # or one factor per fin
 //! p0 = { dist = "normal", mean = 2.0e5, sd = 5.0e3 }           # Pa
 //! pe = { dist = "uniform", low = 0.9e5, high = 1.1e5 }         # Pa
 //! t0 = { dist = "lognormal", median = 300.0, sigma = 0.05 }     # K
@@ -130,6 +131,10 @@ pub struct UncertaintySection {
     /// Multiplies every gap.
     #[serde(default)]
     pub gap_factor: Option<Dist>,
+    /// One factor per fin, fin 1 (high-pressure side) first: multiplies that
+    /// fin's gap (on top of `gap_factor`).
+    #[serde(default)]
+    pub gap_factors: Option<Vec<Dist>>,
     /// Supply total pressure, Pa.
     #[serde(default)]
     pub p0: Option<Dist>,
@@ -154,14 +159,35 @@ pub struct UncertaintySection {
 const INPUTS: [&str; 7] = ["gap_factor", "p0", "pe", "t0", "swirl", "frequency", "torsion_centre"];
 
 impl UncertaintySection {
-    fn entries(&self) -> Vec<(&'static str, Dist)> {
+    fn entries(&self) -> Vec<(String, Dist)> {
         let all = [self.gap_factor, self.p0, self.pe, self.t0, self.swirl, self.frequency, self.torsion_centre];
-        INPUTS.iter().zip(all).filter_map(|(n, d)| d.map(|d| (*n, d))).collect()
+        let mut out: Vec<(String, Dist)> =
+            INPUTS.iter().zip(all).filter_map(|(n, d)| d.map(|d| ((*n).to_owned(), d))).collect();
+        if let Some(v) = &self.gap_factors {
+            out.extend(v.iter().enumerate().map(|(j, d)| (format!("gap_factors[{}]", j + 1), *d)));
+        }
+        out
     }
 }
 
 /// Applies one value of input `name` to a copy of the case file.
 fn apply(file: &mut CaseFile, name: &str, x: f64) {
+    if let Some(j) =
+        name.strip_prefix("gap_factors[").and_then(|r| r.strip_suffix(']')).and_then(|k| k.parse::<usize>().ok())
+    {
+        let g = &mut file.geometry;
+        match (j, g.gaps.as_mut()) {
+            (_, Some(gaps)) => {
+                if let Some(h) = gaps.get_mut(j - 1) {
+                    *h *= x;
+                }
+            }
+            (1, None) => g.gap_inlet = g.gap_inlet.map(|h| h * x),
+            (2, None) => g.gap_exit = g.gap_exit.map(|h| h * x),
+            _ => {}
+        }
+        return;
+    }
     match name {
         "gap_factor" => {
             let g = &mut file.geometry;
@@ -318,7 +344,7 @@ pub struct ModeStats {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Sensitivity {
     /// The input.
-    pub input: &'static str,
+    pub input: String,
     /// Its 5 % quantile.
     pub low: f64,
     /// Its 95 % quantile.
@@ -376,12 +402,21 @@ pub fn monte_carlo(
     for (name, d) in &entries {
         d.check(name).map_err(err)?;
     }
+    if let Some(v) = &section.gap_factors {
+        let fins = file.geometry.gaps.as_ref().map_or(2, Vec::len);
+        if v.len() != fins {
+            return Err(err(format!(
+                "gap_factors has {} entries but the seal has {fins} fins: give one per fin",
+                v.len()
+            )));
+        }
+    }
     let mut nominal_file = file.clone();
     nominal_file.uncertainty = None;
     let nominal_case = nominal_file.validate(source)?;
     let nominal = run::evaluate(&nominal_case, nominal_case.barotropy)?;
     let nm = nominal.modes.len();
-    let samplers: Vec<(&str, Sampler)> = entries.iter().map(|(n, d)| (*n, d.sampler())).collect();
+    let samplers: Vec<(&str, Sampler)> = entries.iter().map(|(n, d)| (n.as_str(), d.sampler())).collect();
     let mut rng = StdRng::seed_from_u64(seed);
     let quant = || [P2::new(0.05), P2::new(0.5), P2::new(0.95)];
     let mut w_q: Vec<[P2; 3]> = (0..nm).map(|_| quant()).collect();
@@ -460,7 +495,7 @@ pub fn monte_carlo(
                 apply(&mut f, name, x);
                 evaluate(&f, source).and_then(|r| r.get(worst).map(|m| m.0))
             };
-            Sensitivity { input: name, low, high, w_low: at(low), w_high: at(high) }
+            Sensitivity { input: name.clone(), low, high, w_low: at(low), w_high: at(high) }
         })
         .collect();
     let sensitivity_mode = nominal.modes.get(worst).map_or((0, 0.0), |m| (m.nd, m.frequency));

@@ -103,3 +103,21 @@ fn bad_uncertainty_input_names_the_field() {
     rejected(&["run", "examples/uncertainty.toml", "--samples", "10", "--seed", "x"], &["--seed"]);
     rejected(&["run", "examples/four-fin.toml", "--samples", "10"], &["[uncertainty]"]);
 }
+
+#[test]
+fn per_fin_gap_factors_move_one_fin_at_a_time() {
+    let text = std::fs::read_to_string("../../examples/uncertainty.toml").unwrap();
+    let head = text.split("\n[uncertainty]").next().unwrap().to_owned();
+    let d = "{ dist = \"normal\", mean = 1.0, sd = 0.05 }";
+    let body = format!("{head}\n[uncertainty]\ngap_factors = [{d}, {d}, {d}, {d}]\n");
+    let v = json(&["run", &case_with("perfin.toml", &body), "--samples", "300", "--json"]);
+    let s = v["uncertainty"]["sensitivity"].as_array().unwrap();
+    let names: Vec<&str> = s.iter().map(|b| b["input"].as_str().unwrap()).collect();
+    assert_eq!(names, ["gap_factors[1]", "gap_factors[2]", "gap_factors[3]", "gap_factors[4]"]);
+    // Each fin's gap matters, and differently.
+    let spans: Vec<f64> =
+        s.iter().map(|b| (b["w_high"].as_f64().unwrap() - b["w_low"].as_f64().unwrap()).abs()).collect();
+    assert!(spans.iter().all(|&x| x > 0.0) && spans[0] != spans[3], "{spans:?}");
+    let three = format!("{head}\n[uncertainty]\ngap_factors = [{d}, {d}, {d}]\n");
+    rejected(&["run", &case_with("three.toml", &three), "--samples", "10"], &["gap_factors", "4 fins"]);
+}
