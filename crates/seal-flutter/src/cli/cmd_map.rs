@@ -1,0 +1,322 @@
+//! `seal-flutter map`: its arguments, the grid limits, and the streamed CSV and SVG.
+
+use super::*;
+
+/// `map`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct MapArgs {
+    /// Dimensional map over this case file (torsion centre r/L x frequency or x ND).
+    #[arg(long, value_name = "CASE")]
+    pub case: Option<PathBuf>,
+    /// Omega fixed (non-dimensional map).
+    #[arg(long, value_name = "W", conflicts_with_all = ["k", "case"])]
+    pub omega: Option<f64>,
+    /// k = Omega/St fixed (non-dimensional map).
+    #[arg(long, value_name = "K", conflicts_with = "case")]
+    pub k: Option<f64>,
+    /// h' (>= 1; non-dimensional map).
+    #[arg(long = "h-prime", value_name = "H", conflicts_with = "case")]
+    pub h_prime: Option<f64>,
+    /// Heat-capacity ratio (1 + 1e-6 to 10; non-dimensional map: a case has its own).
+    #[arg(long, default_value_t = 1.4, conflicts_with = "case")]
+    pub gamma: f64,
+    /// Model (non-dimensional map: a case has its own [model]).
+    #[arg(long, value_enum, default_value_t = ModelArg::Ho, conflicts_with = "case")]
+    pub model: ModelArg,
+    /// e h' range A:B, linearly spaced (non-dimensional map).
+    #[arg(long = "eh-range", value_name = "A:B", allow_hyphen_values = true, conflicts_with = "case")]
+    pub eh_range: Option<String>,
+    /// St range C:D (1e-6 to 1e6), log-spaced (non-dimensional map).
+    #[arg(long = "st-range", value_name = "C:D", conflicts_with = "case")]
+    pub st_range: Option<String>,
+    /// r/L range A:B (dimensional map), linearly spaced.
+    #[arg(long = "r-range", value_name = "A:B", allow_hyphen_values = true, conflicts_with = "swirl_range")]
+    pub r_range: Option<String>,
+    /// Uniform cavity swirl range A:B in m/s relative to the vibrating part (dimensional map over the case's own mode shape), linearly spaced.
+    #[arg(long = "swirl-range", value_name = "A:B", allow_hyphen_values = true)]
+    pub swirl_range: Option<String>,
+    /// Frequency range C:D in Hz (dimensional map), log-spaced.
+    #[arg(long = "frequency-range", value_name = "C:D", conflicts_with = "nd_range")]
+    pub frequency_range: Option<String>,
+    /// Nodal-diameter range A:B (dimensional map), every integer.
+    #[arg(long = "nd-range", value_name = "A:B", allow_hyphen_values = true)]
+    pub nd_range: Option<String>,
+    /// The nodal diameter of a --frequency-range map (default: the case's only ND).
+    #[arg(
+        long,
+        value_name = "ND",
+        allow_hyphen_values = true,
+        conflicts_with = "nd_range",
+        requires = "frequency_range"
+    )]
+    pub nd: Option<i32>,
+    /// Points per axis (2..=100000): both axes of the non-dimensional map; the row axis (--r-range or --swirl-range) and a --frequency-range axis of the dimensional map (an --nd-range axis has every integer).
+    #[arg(long, default_value_t = 200)]
+    pub n: usize,
+    /// Write a map larger than the size limit (2 GB of CSV).
+    #[arg(long)]
+    pub force: bool,
+    /// Output CSV file.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: PathBuf,
+    /// Also write an SVG heat map (non-dimensional map).
+    #[arg(long, value_name = "FILE.svg")]
+    pub svg: Option<PathBuf>,
+}
+
+pub(super) fn check_n(n: usize) -> Result<usize, UserError> {
+    if (2..=MAX_N).contains(&n) {
+        Ok(n)
+    } else {
+        Err(UserError::new(format!("--n = {n} is out of range: must be an integer from 2 to {MAX_N}")))
+    }
+}
+
+/// The largest |value| of an --eh-range end: beyond it W̃ leaves double
+/// precision's comfortable range and ẽh′ means a torsion centre that zeroes
+/// the gap forcing.
+pub const EH_RANGE_MAX: f64 = 1e12;
+
+/// The largest |r/L| of an --r-range end.
+pub const R_RANGE_MAX: f64 = 1e6;
+
+/// The St range of the non-dimensional map: 1e-6 ≤ C < D ≤ 1e6.
+pub const ST_RANGE: (f64, f64) = (1e-6, 1e6);
+
+/// Checks that both ends of `range` lie within ±`limit`, naming `flag`.
+pub(super) fn within(flag: &str, range: (f64, f64), limit: f64) -> Result<(f64, f64), UserError> {
+    if range.0.abs().max(range.1.abs()) <= limit {
+        Ok(range)
+    } else {
+        Err(UserError::new(format!(
+            "{flag} = {}:{} is out of range: both ends must lie within -{limit:e}..{limit:e}",
+            show(range.0),
+            show(range.1)
+        )))
+    }
+}
+
+/// The largest map written without `--force`, bytes of CSV.
+pub const MAP_SIZE_LIMIT: f64 = 2e9;
+
+/// Refuses a map above [`MAP_SIZE_LIMIT`] unless `force`, and says how big
+/// it will be when it is large.
+pub(super) fn check_size(rows: f64, bytes_per_row: f64, force: bool, out: &std::path::Path) -> Result<(), UserError> {
+    let bytes = rows * bytes_per_row;
+    if bytes > MAP_SIZE_LIMIT && !force {
+        return Err(UserError::new(format!(
+            "--n: the map would have {rows:.3e} rows (about {:.1} GB of CSV), above the {:.0} GB limit: lower --n or add --force",
+            bytes / 1e9,
+            MAP_SIZE_LIMIT / 1e9
+        )));
+    }
+    if bytes > 1e7 {
+        eprintln!("seal-flutter: map: {rows:.3e} rows, about {:.0} MB, to '{}'", bytes / 1e6, out.display());
+    }
+    Ok(())
+}
+
+pub(super) fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
+    let n = check_n(a.n)?;
+    let mut outputs = vec![("--out", a.out.as_path())];
+    if let Some(svg) = &a.svg {
+        outputs.push(("--svg", svg.as_path()));
+    }
+    check_outputs(&outputs)?;
+    // Ctrl-C stops the stream at the next block; the partial file is removed.
+    let _ = ctrlc::set_handler(|| crate::map::INTERRUPTED.store(true, std::sync::atomic::Ordering::Relaxed));
+    let progress = std::io::stderr().is_terminal();
+    if let Some(case_path) = &a.case {
+        let case = Case::load(Some(case_path))?;
+        let rows = match (&a.r_range, &a.swirl_range) {
+            (Some(t), None) => {
+                if case.modes.iter().any(|m| m.torsion_centre().is_none()) {
+                    return Err(UserError::new(format!(
+                        "--r-range maps rigid rotations about a torsion centre, but {} has general mode shapes: map them over --swirl-range A:B (m/s) instead",
+                        case.source
+                    )));
+                }
+                let (x, y) = within("--r-range", parse_range("--r-range", t)?, R_RANGE_MAX)?;
+                crate::map::RowAxis::TorsionCentre(x, y)
+            }
+            (None, Some(t)) => {
+                let (x, y) = parse_range("--swirl-range", t)?;
+                let a_c = match &case.seal {
+                    crate::case::CaseSeal::Two(s) => s.steady.a_c,
+                    crate::case::CaseSeal::Multi(s) => s.a_c,
+                };
+                let limit = crate::swirl::SWIRL_MAX_MACH * a_c;
+                if x.abs().max(y.abs()) >= limit {
+                    return Err(UserError::new(format!(
+                        "--swirl-range = '{t}' is out of range: |U| must stay below {} a_c = {} m/s",
+                        crate::swirl::SWIRL_MAX_MACH,
+                        show(limit)
+                    )));
+                }
+                crate::map::RowAxis::Swirl(x, y)
+            }
+            _ => return Err(UserError::new("--case needs --r-range A:B (r/L) or --swirl-range A:B (m/s)")),
+        };
+        let axis = match (&a.frequency_range, &a.nd_range) {
+            (Some(f), None) => {
+                let (c, d) = parse_range("--frequency-range", f)?;
+                if c <= 0.0 {
+                    return Err(UserError::new(format!(
+                        "--frequency-range = '{f}' is out of range: frequencies must be > 0 Hz"
+                    )));
+                }
+                DimAxis::Frequency(c, d)
+            }
+            (None, Some(t)) => {
+                let bad = || {
+                    UserError::new(format!(
+                        "--nd-range = '{t}' is out of range: expected A:B with integers -100000 <= A < B <= 100000"
+                    ))
+                };
+                let (x, y) = t.rsplit_once(':').ok_or_else(bad)?;
+                let (x, y): (i32, i32) = (x.trim().parse().map_err(|_| bad())?, y.trim().parse().map_err(|_| bad())?);
+                if x >= y || y > 100_000 || x < -100_000 {
+                    return Err(bad());
+                }
+                DimAxis::NodalDiameter(x, y)
+            }
+            _ => {
+                return Err(UserError::new("--case needs one of --frequency-range C:D (Hz) or --nd-range A:B"));
+            }
+        };
+        if a.svg.is_some() {
+            return Err(UserError::new("--svg is only available for the non-dimensional map"));
+        }
+        // A frequency axis maps one ND: the one asked for, or the case's only one.
+        let base = match (&axis, a.nd) {
+            (DimAxis::Frequency(..), Some(nd)) => case
+                .modes
+                .iter()
+                .find(|m| m.nodal_diameter() == nd)
+                .cloned()
+                .or_else(|| case.modes.first().map(|m| m.with_nodal_diameter(nd))),
+            (DimAxis::Frequency(..), None) => {
+                let mut nds: Vec<i32> = case.modes.iter().map(|m| m.nodal_diameter()).collect();
+                nds.sort_unstable();
+                nds.dedup();
+                if nds.len() > 1 {
+                    return Err(UserError::new(format!(
+                        "--frequency-range maps one nodal diameter: give --nd N ({} has NDs {})",
+                        case.source,
+                        nds.iter().map(i32::to_string).collect::<Vec<_>>().join(", ")
+                    )));
+                }
+                case.modes.first().cloned()
+            }
+            _ => case.modes.first().cloned(),
+        }
+        .ok_or_else(|| UserError::new("the case has no mode"))?;
+        let map = DimMap {
+            seal: case.seal,
+            base,
+            modes: case.modes.clone(),
+            barotropy: case.barotropy,
+            options: case.options,
+            rows,
+            axis,
+            n,
+        };
+        let cols = match map.axis {
+            DimAxis::Frequency(..) => n as f64,
+            DimAxis::NodalDiameter(x, y) => f64::from(y) - f64::from(x) + 1.0,
+        };
+        check_size(n as f64 * cols, 60.0, a.force, &a.out)?;
+        return stream_atomic(&a.out, |file| map.write_csv(file, progress));
+    }
+    // The dimensional axes mean nothing without a case: say so instead of ignoring them.
+    for (flag, given) in [
+        ("--r-range", a.r_range.is_some()),
+        ("--swirl-range", a.swirl_range.is_some()),
+        ("--frequency-range", a.frequency_range.is_some()),
+        ("--nd-range", a.nd_range.is_some()),
+    ] {
+        if given {
+            return Err(UserError::new(format!(
+                "{flag} applies to the dimensional map only: give --case FILE, or use --eh-range and --st-range"
+            )));
+        }
+    }
+    let model: Model = a.model.into();
+    let frequency = match (a.omega, a.k) {
+        (Some(o), None) => Frequency::Omega(seal_analytic::check_omega(o).map_err(analytic_err)?),
+        (None, Some(k)) => Frequency::K(
+            seal_flow::param::check::positive("k", k).map_err(|p| UserError::new(param_message("--k", &p)))?,
+        ),
+        _ => {
+            return Err(UserError::new(
+                "give exactly one of --omega W or --k K (or --case FILE for a dimensional map)",
+            ));
+        }
+    };
+    let h_prime =
+        seal_analytic::check_h_prime(a.h_prime.ok_or_else(|| UserError::new("--h-prime H (>= 1) is required"))?)
+            .map_err(analytic_err)?;
+    let gamma = seal_analytic::check_gamma(a.gamma).map_err(analytic_err)?;
+    let eh =
+        parse_range("--eh-range", a.eh_range.as_deref().ok_or_else(|| UserError::new("--eh-range A:B is required"))?)?;
+    let eh = within("--eh-range", eh, EH_RANGE_MAX)?;
+    let st =
+        parse_range("--st-range", a.st_range.as_deref().ok_or_else(|| UserError::new("--st-range C:D is required"))?)?;
+    if st.0 < ST_RANGE.0 || st.1 > ST_RANGE.1 {
+        return Err(UserError::new(format!(
+            "--st-range = '{}' is out of range: St must lie within {:e}..{:e} (log-spaced)",
+            a.st_range.as_deref().unwrap_or(""),
+            ST_RANGE.0,
+            ST_RANGE.1
+        )));
+    }
+    let map = NdMap { model, frequency, h_prime, gamma, eh, st, n };
+    check_size(n as f64 * n as f64, 45.0, a.force, &a.out)?;
+    stream_atomic(&a.out, |file| map.write_csv(file, progress))?;
+    if let Some(svg) = &a.svg {
+        write_atomic(svg, heat_map(&nd_heat_map(&map)?)?.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// The heat map of a non-dimensional map on at most 160×160 cells, with the
+/// critical-St curve.
+///
+/// # Errors
+/// A [`UserError`] if a critical-St solve fails.
+pub fn nd_heat_map(map: &NdMap) -> Result<HeatMap, UserError> {
+    let m = map.n.min(160);
+    let coarse = NdMap { n: m, ..map.clone() };
+    let x: Vec<f64> = (0..m).map(|j| coarse.st_at(j)).collect();
+    let y: Vec<f64> = (0..m).map(|i| coarse.eh_at(i)).collect();
+    let cols = coarse.columns_for(&x);
+    let mut values = vec![0.0; m * m];
+    for (i, row) in values.chunks_mut(m).enumerate() {
+        seal_analytic::kernel::fill_w_tilde(&cols, y[i], row);
+    }
+    let mut curve = Vec::new();
+    for i in 0..400 {
+        let e = crate::map::linspace(map.eh.0, map.eh.1, 400, i);
+        let roots = match map.frequency {
+            Frequency::Omega(o) => seal_analytic::st_critical_fixed_omega(map.model, o, e, map.h_prime, map.gamma),
+            Frequency::K(k) => seal_analytic::st_critical_fixed_k(map.model, k, e, map.h_prime, map.gamma),
+        }
+        .map_err(analytic_err)?;
+        curve.extend(roots.into_iter().filter(|s| (map.st.0..=map.st.1).contains(s)).map(|s| (s, e)));
+    }
+    let what = match map.frequency {
+        Frequency::Omega(o) => format!("Omega = {o}"),
+        Frequency::K(k) => format!("k = {k}"),
+    };
+    Ok(HeatMap {
+        title: format!("W~ ({}, {what}, h' = {}, gamma = {})", map.model.name(), map.h_prime, map.gamma),
+        x_label: "St = omega R/(ND a_c) (-)".into(),
+        y_label: "e h' (-)".into(),
+        legend: ("unstable (W~ > 0)", "stable (W~ < 0)"),
+        x,
+        y,
+        values,
+        curve,
+    })
+}

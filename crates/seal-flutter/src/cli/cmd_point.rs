@@ -1,0 +1,152 @@
+//! `seal-flutter point`: its arguments and its rendering.
+
+use super::*;
+
+/// `point`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct PointArgs {
+    /// Omega, the discharge time times omega (> 0).
+    #[arg(long, value_name = "W")]
+    pub omega: f64,
+    /// Strouhal number St = omega R/(ND a_c), signed like ND (nonzero), or inf for ND = 0.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub st: f64,
+    /// Cavity swirl Mach number M_s = U/a_c relative to the vibrating part (docs/theory.md section 9): omega_f/omega = 1 - M_s/St.
+    #[arg(long = "swirl-mach", value_name = "M", default_value_t = 0.0, allow_hyphen_values = true)]
+    pub swirl_mach: f64,
+    /// Non-dimensional torsion centre e h' (finite).
+    #[arg(long, value_name = "E", allow_hyphen_values = true)]
+    pub eh: f64,
+    /// h' (>= 1).
+    #[arg(long = "h-prime", value_name = "H")]
+    pub h_prime: f64,
+    /// Heat-capacity ratio (> 1).
+    #[arg(long, default_value_t = 1.4)]
+    pub gamma: f64,
+    /// Model.
+    #[arg(long, value_enum, default_value_t = ModelArg::Ho)]
+    pub model: ModelArg,
+    /// Solver.
+    #[arg(long, value_enum, default_value_t = SolverArg::Analytic)]
+    pub solver: SolverArg,
+    /// The physics options (linear solver only).
+    #[command(flatten)]
+    pub physics: PhysicsFlags,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub(super) fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
+    let model: Model = a.model.into();
+    let p = Params::new(a.omega, a.st, a.eh, a.h_prime, a.gamma).map_err(analytic_err)?;
+    let aux = seal_analytic::Auxiliaries::new(p.omega, p.h_prime, p.gamma);
+    // (κ(A), the bound on |Δp^|) of the linear solve; None for the analytic.
+    let mut accuracy: Option<(f64, f64)> = None;
+    let (p_hat_s, p_hat_c, w, stable) = match a.solver {
+        SolverArg::Analytic => {
+            if a.physics.exit_temperature {
+                return Err(analytic_err(AnalyticError::LinearOnly { option: "--exit-temperature" }));
+            }
+            if a.physics.throughflow_momentum {
+                return Err(analytic_err(AnalyticError::LinearOnly { option: "--throughflow-momentum" }));
+            }
+            let pt = seal_analytic::swirl::evaluate_swirl(model, &p, a.swirl_mach).map_err(analytic_err)?;
+            (pt.p_hat_s, pt.p_hat_c, pt.w_tilde, pt.stable)
+        }
+        SolverArg::Linear => {
+            let barotropy = match model {
+                Model::HigherOrder => Barotropy::HigherOrder,
+                Model::Isentropic => Barotropy::Isentropic,
+                Model::Isothermal => Barotropy::Isothermal,
+                Model::Published => {
+                    return Err(UserError::new(
+                        "--model published is not available with --solver linear: Eq. 29 as printed is a formula, not a barotropy (use ho, cv or isothermal)",
+                    ));
+                }
+            };
+            let opts = a.physics.options(Options::default());
+            let sp = SystemParams::from_hat(p.omega, p.sigma, p.eh, p.h_prime, p.gamma, barotropy, opts)
+                .and_then(|sp| sp.with_swirl_mach(a.swirl_mach))
+                .map_err(linear_err)?;
+            let x = solve_faer(&sp).map_err(linear_err)?;
+            let ph = x.p_hat(&sp).ok_or_else(|| UserError::new("the hat form is singular (F_a = 0)"))?;
+            // A backward-stable solve loses ~log10 κ digits; refuse a result
+            // that cannot be vouched for to six digits.
+            let kappa = seal_linear::condition_number(&sp);
+            let bound = x.p_error_bound(kappa) / sp.epsilon().unwrap_or(1.0).abs();
+            let relative = bound / (ph.re.abs() + ph.im.abs());
+            // NaN (0/0) counts as too inaccurate.
+            if relative.is_nan() || relative > 1e-6 {
+                return Err(UserError::new(format!(
+                    "--omega = {}, --st = {}: the 3x3 system is too ill-conditioned for the linear solver here (condition number {kappa:.1e}, relative error in p^ up to {}); the analytic solver (the default) is exact",
+                    show(p.omega),
+                    if p.sigma == 0.0 { "inf".to_owned() } else { show(p.st()) },
+                    if relative.is_finite() { format!("{relative:.1e}") } else { "100 %".to_owned() },
+                )));
+            }
+            accuracy = Some((kappa, bound));
+            let w = seal_analytic::w_tilde(p.eh, ph.im);
+            (Some(ph.re), ph.im, w, w < 0.0)
+        }
+    };
+    let text = if a.json {
+        json!({
+            "model": model.name(),
+            "solver": if a.solver == SolverArg::Linear { "linear" } else { "analytic" },
+            "omega": p.omega, "st": if p.sigma == 0.0 { serde_json::Value::Null } else { json!(p.st()) },
+            "eh": p.eh, "h_prime": p.h_prime, "gamma": p.gamma,
+            "swirl_mach": a.swirl_mach, "doppler": seal_analytic::swirl::doppler(p.sigma, a.swirl_mach),
+            "p_hat_s": p_hat_s, "p_hat_c": p_hat_c, "w_tilde": w, "stable": stable,
+            "omega_hat": aux.omega_hat, "alpha": aux.alpha, "i_tilde": aux.i_tilde,
+            "omega_tilde": aux.omega_tilde, "omega_bar": aux.omega_bar, "eh_eff": aux.eh_eff(p.eh),
+            "condition_number": accuracy.map(|x| x.0), "p_hat_error_bound": accuracy.map(|x| x.1),
+        })
+        .to_string()
+            + "\n"
+    } else {
+        let st = if p.sigma == 0.0 { "inf (ND = 0)".to_owned() } else { show(p.st()) };
+        let mut t = format!(
+            "model {} ({} solver): Omega = {}, St = {st}, e h' = {}, h' = {}, gamma = {}\n",
+            model.name(),
+            if a.solver == SolverArg::Linear { "linear" } else { "analytic" },
+            show(p.omega),
+            show(p.eh),
+            show(p.h_prime),
+            show(p.gamma)
+        );
+        let rows = [
+            ("Omega~ = Omega/h'", aux.omega_tilde),
+            ("Omega^ (Eq. 30)", aux.omega_hat),
+            ("alpha (Eq. 31)", aux.alpha),
+            ("I~ = (1+alpha)^2", aux.i_tilde),
+            ("Omega_bar = Omega^ Omega~", aux.omega_bar),
+            ("e h'_eff (Eq. 31)", aux.eh_eff(p.eh)),
+        ];
+        for (k, v) in rows {
+            t += &format!("  {k:<28} {v:>+14.6e}\n");
+        }
+        if a.swirl_mach != 0.0 {
+            t += &format!("  {:<28} {:>+14.6e}\n", "swirl Mach M_s = U/a_c", a.swirl_mach);
+            t += &format!(
+                "  {:<28} {:>+14.6e}\n",
+                "omega_f/omega = 1 - M_s/St",
+                seal_analytic::swirl::doppler(p.sigma, a.swirl_mach)
+            );
+        }
+        match p_hat_s {
+            Some(v) => t += &format!("  {:<28} {v:>+14.6e}\n", "p^_s (in phase)"),
+            None => t += &format!("  {:<28} {:>14}\n", "p^_s (in phase)", "not given"),
+        }
+        t += &format!("  {:<28} {p_hat_c:>+14.6e}\n", "p^_c (out of phase)");
+        t += &format!("  {:<28} {w:>+14.6e}\n", "W~ = sign(e h') p^_c");
+        t += &format!("  {:<28} {:>14}\n", "verdict", if stable { "stable" } else { "UNSTABLE" });
+        if let Some((kappa, bound)) = accuracy {
+            t += &format!("  {:<28} {kappa:>14.2e}\n", "condition number of A");
+            t += &format!("  {:<28} {bound:>14.1e}\n", "error bound |dp^| (solve)");
+        }
+        t
+    };
+    emit(out, &text)
+}

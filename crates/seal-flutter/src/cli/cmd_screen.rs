@@ -1,0 +1,53 @@
+//! `seal-flutter screen`: its arguments and its rendering.
+
+use super::*;
+
+/// `screen`.
+#[derive(Debug, Args)]
+pub struct ScreenArgs {
+    /// Case files, or folders of case files (*.toml, *.json).
+    #[arg(required = true)]
+    pub paths: Vec<PathBuf>,
+    /// Print one JSON array, one object per seal.
+    #[arg(long, conflicts_with = "csv")]
+    pub json: bool,
+    /// Print the rows as CSV.
+    #[arg(long)]
+    pub csv: bool,
+    /// Exit with code 1 when any seal is unstable (for design-review pipelines).
+    #[arg(long = "fail-on-unstable")]
+    pub fail_on_unstable: bool,
+}
+
+pub(super) fn cmd_screen(a: &ScreenArgs, out: &mut dyn Write) -> Result<Outcome, UserError> {
+    let files = crate::screen::collect(&a.paths)?;
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new(files.len() as u64);
+        if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} seals {elapsed_precise}") {
+            b.set_style(style);
+        }
+        b
+    });
+    let rows = crate::screen::screen(&files, &|| {
+        if let Some(b) = &bar {
+            b.inc(1);
+        }
+    });
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let text = if a.json {
+        serde_json::to_string_pretty(&rows).map_err(|e| UserError::new(e.to_string()))? + "\n"
+    } else if a.csv {
+        crate::screen::to_csv(&rows)
+    } else {
+        crate::screen::to_text(&rows)
+    };
+    emit(out, &text)?;
+    let failed = rows.iter().filter(|r| r.error.is_some()).count();
+    if failed > 0 {
+        return Err(UserError::new(format!("{failed} of {} cases failed (see their rows)", rows.len())));
+    }
+    let unstable = rows.iter().any(|r| r.verdict == Some("unstable"));
+    Ok(if a.fail_on_unstable && unstable { Outcome::Unstable } else { Outcome::Done })
+}

@@ -1,0 +1,206 @@
+//! The `seal-flutter` command line (clap). Every failure is one line on
+//! stderr naming the argument and its valid range, exit code 2, nothing on
+//! stdout.
+
+use crate::case::Case;
+use crate::error::{UserError, flag, param_message};
+use crate::map::{DimAxis, DimMap, Frequency, MAX_N, NdMap, parse_range};
+use crate::plot::{HeatMap, heat_map};
+use crate::run;
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use seal_analytic::{AnalyticError, Model, Params};
+use seal_flow::param::show;
+use seal_flow::{FlowError, Orifice, two_fin};
+use seal_linear::{Barotropy, LinearError, Options, SystemParams, solve_faer};
+use serde_json::json;
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+
+mod cmd_critical;
+mod cmd_flow;
+mod cmd_map;
+mod cmd_point;
+mod cmd_run;
+mod cmd_screen;
+mod cmd_transient;
+mod output;
+
+pub use cmd_critical::CriticalArgs;
+use cmd_critical::cmd_critical;
+pub use cmd_flow::FlowArgs;
+use cmd_flow::cmd_flow;
+use cmd_map::cmd_map;
+pub use cmd_map::{EH_RANGE_MAX, MAP_SIZE_LIMIT, MapArgs, R_RANGE_MAX, ST_RANGE, nd_heat_map};
+pub use cmd_point::PointArgs;
+use cmd_point::cmd_point;
+use cmd_run::cmd_run;
+pub use cmd_run::{RunArgs, SvgQuantity};
+pub use cmd_screen::ScreenArgs;
+use cmd_screen::cmd_screen;
+use cmd_transient::cmd_transient;
+pub use cmd_transient::{TRANSIENT_OMEGA_SHOWN, TransientArgs};
+use output::{check_outputs, digits, emit, stream_atomic, write_atomic};
+
+/// Labyrinth-seal flutter: work per cycle, stability per nodal diameter and
+/// stability maps of two-fin straight seals (the higher-order model, the
+/// Corral-Vega model and the isothermal limit). SI units throughout.
+/// Without a subcommand: `run` on the embedded default case.
+#[derive(Debug, Parser)]
+#[command(name = "seal-flutter", version, about, long_about = None)]
+pub struct Cli {
+    /// The command; `run` on the embedded default case when omitted.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Steady flow of a two-fin seal: pi_s, pi_c, h', choking (docs/theory.md section 1).
+    Flow(FlowArgs),
+    /// One non-dimensional point: p^_s, p^_c, W~ and the verdict.
+    Point(PointArgs),
+    /// Stability limits: the critical St (Omega or k fixed) or the ND = 0 critical e h'.
+    Critical(CriticalArgs),
+    /// A seal from a case file (TOML or JSON): steady state, groups and verdict per ND.
+    Run(RunArgs),
+    /// A stability map streamed to CSV (non-dimensional, or over a case with --case).
+    Map(MapArgs),
+    /// Screen many seals: every case file (or folder of them) in parallel, one row per seal with its least stable mode.
+    Screen(ScreenArgs),
+    /// Nonlinear time-domain run of a case at one ND (two fins; N fins at ND 0), against the linear W (docs/theory.md section 7).
+    Transient(TransientArgs),
+}
+
+/// How a successful command ends: the binary exits 0, or 1 for
+/// `screen --fail-on-unstable` with an unstable seal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Everything passed.
+    Done,
+    /// `screen --fail-on-unstable` found an unstable seal.
+    Unstable,
+}
+
+/// The closed-form or barotropic model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// Higher-order model, exact.
+    Ho,
+    /// Eq. 29 as printed in the paper.
+    Published,
+    /// Isentropic Corral-Vega model.
+    Cv,
+    /// Isothermal limit.
+    Isothermal,
+}
+
+impl From<ModelArg> for Model {
+    fn from(m: ModelArg) -> Self {
+        match m {
+            ModelArg::Ho => Model::HigherOrder,
+            ModelArg::Published => Model::Published,
+            ModelArg::Cv => Model::Isentropic,
+            ModelArg::Isothermal => Model::Isothermal,
+        }
+    }
+}
+
+/// Which solver evaluates a point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SolverArg {
+    /// The closed forms (seal-analytic).
+    Analytic,
+    /// The 3x3 system solved with faer (seal-linear).
+    Linear,
+}
+
+/// The physics options beyond the paper (docs/theory.md §3, §7), off by default.
+#[derive(Debug, Clone, Copy, Args)]
+pub struct PhysicsFlags {
+    /// Exit-temperature coupling: the exit flow scales as p_c/sqrt(T_c).
+    #[arg(long = "exit-temperature")]
+    pub exit_temperature: bool,
+    /// Through-flow momentum exchange in the circumferential momentum equation.
+    #[arg(long = "throughflow-momentum")]
+    pub throughflow_momentum: bool,
+}
+
+impl PhysicsFlags {
+    /// These flags as linear-layer options, or-ed with `base`.
+    pub fn options(self, base: Options) -> Options {
+        Options {
+            exit_temperature: self.exit_temperature || base.exit_temperature,
+            throughflow_momentum: self.throughflow_momentum || base.throughflow_momentum,
+        }
+    }
+}
+
+/// Parses the arguments; on a usage error returns its first line only.
+///
+/// # Errors
+/// A [`UserError`] (usage), or `Ok(None)` after printing help or version.
+pub fn parse<I, T>(args: I) -> Result<Option<Cli>, UserError>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    match Cli::try_parse_from(args) {
+        Ok(cli) => Ok(Some(cli)),
+        Err(e) => match e.kind() {
+            clap::error::ErrorKind::DisplayHelp
+            | clap::error::ErrorKind::DisplayVersion
+            | clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                let _ = e.print();
+                Ok(None)
+            }
+            _ => {
+                // clap's message up to its first blank line (the usage and
+                // help hints follow), as one line.
+                let text = e.to_string();
+                let head: Vec<&str> = text.lines().take_while(|l| !l.trim().is_empty()).map(str::trim).collect();
+                let msg = head.join(" ");
+                Err(UserError::new(msg.trim_start_matches("error: ").to_owned()))
+            }
+        },
+    }
+}
+
+fn flow_err(e: FlowError) -> UserError {
+    match e {
+        FlowError::Param(p) => UserError::new(param_message(&flag(p.name), &p)),
+        other => UserError::new(other.to_string()),
+    }
+}
+
+fn analytic_err(e: AnalyticError) -> UserError {
+    match e {
+        AnalyticError::Param(p) => UserError::new(param_message(&flag(p.name), &p)),
+        other => UserError::new(other.to_string()),
+    }
+}
+
+fn linear_err(e: LinearError) -> UserError {
+    match e {
+        LinearError::Param(p) => UserError::new(param_message(&flag(p.name), &p)),
+        other => UserError::new(other.to_string()),
+    }
+}
+
+/// Runs a parsed command, writing its output to `out`.
+///
+/// # Errors
+/// A one-line [`UserError`] for every failure.
+pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<Outcome, UserError> {
+    let done = |r: Result<(), UserError>| r.map(|()| Outcome::Done);
+    match cli.command {
+        None => done(cmd_run(&RunArgs::default(), out)),
+        Some(Command::Flow(a)) => done(cmd_flow(&a, out)),
+        Some(Command::Point(a)) => done(cmd_point(&a, out)),
+        Some(Command::Critical(a)) => done(cmd_critical(&a, out)),
+        Some(Command::Run(a)) => done(cmd_run(&a, out)),
+        Some(Command::Map(a)) => done(cmd_map(&a)),
+        Some(Command::Screen(a)) => cmd_screen(&a, out),
+        Some(Command::Transient(a)) => done(cmd_transient(&a, out)),
+    }
+}
