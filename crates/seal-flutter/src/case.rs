@@ -567,6 +567,17 @@ impl Case {
     ///
     /// # Errors
     /// A one-line [`UserError`] for a missing or malformed file or an invalid value.
+    ///
+    /// # Examples
+    /// ```
+    /// use seal_flutter::{case::Case, run};
+    /// // The embedded default: the paper's Fig. 10 seal, ND 0-20 at 2450 Hz.
+    /// let case = Case::load(None).unwrap();
+    /// let result = run::evaluate(&case, case.barotropy).unwrap();
+    /// let worst = run::least_stable(&result).unwrap();
+    /// assert_eq!(worst.nd, 6);
+    /// assert!(worst.work_per_cycle > 0.0, "ND 6 flutters");
+    /// ```
     pub fn load(path: Option<&Path>) -> Result<Self, UserError> {
         let (file, source) = CaseFile::load(path)?;
         file.validate(&source)

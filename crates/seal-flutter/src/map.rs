@@ -30,7 +30,7 @@ pub enum Frequency {
 
 /// A non-dimensional map over (ẽh′, St).
 #[derive(Debug, Clone, PartialEq)]
-pub struct NdMap {
+pub struct StabilityMap {
     /// The model.
     pub model: Model,
     /// Ω or k.
@@ -49,7 +49,11 @@ pub struct NdMap {
 
 pub use seal_analytic::grid::{linspace, logspace};
 
-impl NdMap {
+/// The former name of [`StabilityMap`] ("ND" means nodal diameter in this
+/// project; this map is non-dimensional). Kept so that old code builds.
+pub type NdMap = StabilityMap;
+
+impl StabilityMap {
     /// The ẽh′ value of row `i`.
     pub fn eh_at(&self, i: usize) -> f64 {
         linspace(self.eh.0, self.eh.1, self.n, i)

@@ -365,6 +365,19 @@ impl Problem {
 /// run, [`TransientError::NoConvergence`] after `max_cycles`,
 /// [`TransientError::TooManySteps`] when a high ND needs more than
 /// `max_steps_per_period`, [`TransientError::Param`] for bad settings.
+///
+/// # Examples
+/// ```
+/// use seal_flow::{Gas, OperatingPoint};
+/// use seal_linear::{Barotropy, Mode, Options, Seal, SealGeometry};
+/// use seal_transient::{TransientSettings, simulate};
+/// let geo = SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1e-4).unwrap();
+/// let seal = Seal::new(Gas::new(1.4, 287.05).unwrap(), OperatingPoint::new(2e5, 300.0, 1e5).unwrap(), geo).unwrap();
+/// let mode = Mode::new(2450.0, 0, 3.95e-3, 1e-5, None).unwrap();
+/// let nonlinear = simulate(&seal, &mode, &TransientSettings::default()).unwrap().work_per_cycle;
+/// let linear = seal.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
+/// assert!((nonlinear / linear - 1.0).abs() < 2e-5);
+/// ```
 pub fn simulate(seal: &Seal, mode: &Mode, settings: &TransientSettings) -> Result<TransientResult, TransientError> {
     simulate_with_progress(seal, mode, settings, |_| {})
 }

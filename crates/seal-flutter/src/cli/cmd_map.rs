@@ -271,7 +271,7 @@ pub(super) fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
             ST_RANGE.1
         )));
     }
-    let map = NdMap { model, frequency, h_prime, gamma, eh, st, n };
+    let map = StabilityMap { model, frequency, h_prime, gamma, eh, st, n };
     check_size(n as f64 * n as f64, 45.0, a.force, &a.out)?;
     stream_atomic(&a.out, |file| map.write_csv(file, progress))?;
     if let Some(svg) = &a.svg {
@@ -285,9 +285,9 @@ pub(super) fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
 ///
 /// # Errors
 /// A [`UserError`] if a critical-St solve fails.
-pub fn nd_heat_map(map: &NdMap) -> Result<HeatMap, UserError> {
+pub fn nd_heat_map(map: &StabilityMap) -> Result<HeatMap, UserError> {
     let m = map.n.min(160);
-    let coarse = NdMap { n: m, ..map.clone() };
+    let coarse = StabilityMap { n: m, ..map.clone() };
     let x: Vec<f64> = (0..m).map(|j| coarse.st_at(j)).collect();
     let y: Vec<f64> = (0..m).map(|i| coarse.eh_at(i)).collect();
     let cols = coarse.columns_for(&x);

@@ -4,7 +4,7 @@
 
 use crate::case::Case;
 use crate::error::{UserError, flag, param_message};
-use crate::map::{DimAxis, DimMap, Frequency, MAX_N, NdMap, parse_range};
+use crate::map::{DimAxis, DimMap, Frequency, MAX_N, StabilityMap, parse_range};
 use crate::plot::{HeatMap, heat_map};
 use crate::run;
 use clap::{Args, Parser, Subcommand, ValueEnum};
