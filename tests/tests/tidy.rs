@@ -128,3 +128,25 @@ fn no_file_name_is_reserved_on_windows() {
         .collect();
     assert!(bad.is_empty(), "names Windows cannot check out: {bad:?}");
 }
+
+/// The README's `cargo run --release` needs exactly one binary among the
+/// workspace's default members (the root manifest is virtual, so cargo picks
+/// from them), and a plain `cargo test` must run the product's tests.
+#[test]
+fn a_plain_cargo_run_has_one_binary_and_cargo_test_runs_the_product() {
+    let root = root();
+    let manifest: toml::Table = std::fs::read_to_string(root.join("Cargo.toml")).unwrap().parse().unwrap();
+    let members = manifest["workspace"]["default-members"].as_array().expect("workspace.default-members");
+    let members: Vec<&str> = members.iter().map(|m| m.as_str().unwrap()).collect();
+    assert!(members.contains(&"crates/seal-flutter"), "{members:?}");
+    let with_binaries: Vec<&str> = members
+        .iter()
+        .copied()
+        .filter(|m| {
+            let dir = root.join(m);
+            let cargo = std::fs::read_to_string(dir.join("Cargo.toml")).unwrap();
+            dir.join("src/main.rs").exists() || dir.join("src/bin").exists() || cargo.contains("[[bin]]")
+        })
+        .collect();
+    assert_eq!(with_binaries, ["crates/seal-flutter"], "binaries among the default members");
+}

@@ -22,6 +22,19 @@ pub enum FlowError {
         /// Exit static pressure, Pa.
         pe: f64,
     },
+    /// A derived steady-state quantity (cavity density, pressure, speed of
+    /// sound, leakage) is not a finite positive number although every input
+    /// is in range: their combination (say p0 = 1e300 Pa with r_gas =
+    /// 1e-300 J/(kg K)) overflows or underflows double precision.
+    #[error("the steady state has {quantity} = {shown} {unit}: the inputs overflow double precision (check p0, t0, r_gas, the gaps and the radius)", shown = crate::param::show(*value))]
+    Overflow {
+        /// The derived quantity's name (`"rho_c"`).
+        quantity: &'static str,
+        /// Its value (infinite, zero or not a number).
+        value: f64,
+        /// Its unit.
+        unit: &'static str,
+    },
     /// The steady-state root solve failed; this indicates extreme inputs
     /// (for example γ within 1e-12 of 1) where double precision runs out.
     #[error("steady-state solve failed: {0}")]

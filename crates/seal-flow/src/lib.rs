@@ -43,4 +43,4 @@ pub use multi::{MultiFinState, multi_fin};
 
 pub use orifice::Orifice;
 pub use param::ParamError;
-pub use steady::{Gas, OperatingPoint, STEADY_RTOL, SteadySeal, TwoFinState, steady_seal, two_fin};
+pub use steady::{Gas, OperatingPoint, STEADY_RTOL, SteadySeal, TwoFinState, representable, steady_seal, two_fin};

@@ -212,13 +212,35 @@ pub fn steady_seal(gas: &Gas, op: &OperatingPoint, h1: f64, h2: f64, radius: f64
     let p_c = op.p0 / state.pi_s;
     let rt0 = gas.r_gas() * op.t0;
     let m_dot_per_length = h1 * op.p0 * gas.orifice().f_raw(state.pi_s) / rt0.sqrt();
-    Ok(SteadySeal {
-        state,
-        p_c,
-        rho_c: p_c / rt0,
-        t_c: op.t0,
-        a_c: gas.sound_speed(op.t0),
-        m_dot_per_length,
-        m_dot: 2.0 * std::f64::consts::PI * radius * m_dot_per_length,
-    })
+    let m_dot = 2.0 * std::f64::consts::PI * radius * m_dot_per_length;
+    let a_c = gas.sound_speed(op.t0);
+    representable(&[
+        ("p_c", p_c, "Pa"),
+        ("rho_c", p_c / rt0, "kg/m^3"),
+        ("a_c", a_c, "m/s"),
+        ("m_dot_per_length", m_dot_per_length, "kg/(s m)"),
+        ("m_dot", m_dot, "kg/s"),
+    ])?;
+    Ok(SteadySeal { state, p_c, rho_c: p_c / rt0, t_c: op.t0, a_c, m_dot_per_length, m_dot })
+}
+
+/// Checks that derived steady-state quantities `(name, value, unit)` are
+/// finite and positive, as they are whenever their inputs' combination is
+/// representable in double precision.
+///
+/// # Errors
+/// [`FlowError::Overflow`] naming the first quantity that is not.
+///
+/// # Examples
+/// ```
+/// use seal_flow::{FlowError, representable};
+/// assert!(representable(&[("rho_c", 2.3, "kg/m^3")]).is_ok());
+/// let e = representable(&[("rho_c", f64::INFINITY, "kg/m^3")]).unwrap_err();
+/// assert!(matches!(e, FlowError::Overflow { quantity: "rho_c", .. }));
+/// ```
+pub fn representable(quantities: &[(&'static str, f64, &'static str)]) -> Result<(), FlowError> {
+    match quantities.iter().find(|(_, v, _)| !(v.is_finite() && *v > 0.0)) {
+        Some(&(quantity, value, unit)) => Err(FlowError::Overflow { quantity, value, unit }),
+        None => Ok(()),
+    }
 }

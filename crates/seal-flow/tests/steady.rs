@@ -330,3 +330,17 @@ fn h_prime_is_smooth_down_to_the_smallest_gamma_and_tends_to_the_limit() {
     }
     assert!(Orifice::new(GAMMA_MAX).is_ok());
 }
+
+#[test]
+fn a_steady_state_that_overflows_is_refused_naming_the_quantity() {
+    // Every input in range, but rho_c = p_c/(R_g T0) = 1e300/(1e-300 * 300) overflows.
+    let gas = Gas::new(1.4, 1e-300).unwrap();
+    let op = OperatingPoint::new(1e300, 300.0, 5e299).unwrap();
+    let e = steady_seal(&gas, &op, 1e-4, 1e-4, 0.2).unwrap_err();
+    assert!(matches!(e, FlowError::Overflow { quantity: "rho_c", value, .. } if value == f64::INFINITY), "{e:?}");
+    assert!(e.to_string().contains("rho_c = inf kg/m^3"), "{e}");
+    // An underflow is refused too: the leakage per unit length of 1e-300 Pa through 1e-300 m gaps.
+    let op = OperatingPoint::new(1e-300, 300.0, 5e-301).unwrap();
+    let e = steady_seal(&Gas::new(1.4, 287.0).unwrap(), &op, 1e-300, 1e-300, 0.2).unwrap_err();
+    assert!(matches!(e, FlowError::Overflow { quantity: "m_dot_per_length", value, .. } if value == 0.0), "{e:?}");
+}

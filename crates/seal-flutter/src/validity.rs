@@ -31,6 +31,11 @@ fn gap_swing(mode: &Mode, positions: &[f64]) -> Vec<f64> {
     }
 }
 
+/// Four significant digits in exponent form; a non-finite value spelled out.
+fn four(x: f64) -> String {
+    if x.is_finite() { format!("{x:.4e}") } else { show(x) }
+}
+
 /// Checks every mode and the geometry; fills `case.warnings`.
 ///
 /// # Errors
@@ -88,13 +93,13 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
         };
         if omega_max.is_nan() || omega_max > OMEGA_MAX {
             return Err(UserError::new(format!(
-                "{}: mode ND {} at {} Hz: frequency out of range: it gives Omega = {:.4e} (discharge time x omega), above {} where fewer than six digits of W survive; this seal allows frequencies up to {:.4e} Hz",
+                "{}: mode ND {} at {} Hz: frequency out of range: it gives Omega = {} (discharge time x omega), above {} where fewer than six digits of W survive; this seal allows frequencies up to {} Hz",
                 case.source,
                 m.nodal_diameter(),
                 show(m.frequency()),
-                omega_max,
+                four(omega_max),
                 show(OMEGA_MAX),
-                m.frequency() * OMEGA_MAX / omega_max
+                four(m.frequency() * OMEGA_MAX / omega_max)
             )));
         }
         let swing = gap_swing(m, &positions);

@@ -4,6 +4,7 @@
 //! one error line; and never a partial output file. 10 000 cases in all.
 
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 use seal_flutter::cli;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
@@ -41,6 +42,17 @@ const VALUES: [&str; 22] = [
     "100000",
     "3.95e-3",
 ];
+
+/// `cases` cases from a fixed seed, so that CI runs the same inputs every
+/// time; `PROPTEST_RNG_SEED` and `PROPTEST_CASES` override both for a deeper
+/// search (`PROPTEST_RNG_SEED=$RANDOM PROPTEST_CASES=100000 cargo test --test fuzz`).
+fn config(cases: u32) -> ProptestConfig {
+    let base = ProptestConfig::default();
+    let rng_seed =
+        if std::env::var_os("PROPTEST_RNG_SEED").is_some() { base.rng_seed } else { RngSeed::Fixed(0x5ea1_f1a7) };
+    let cases = if std::env::var_os("PROPTEST_CASES").is_some() { base.cases } else { cases };
+    ProptestConfig { cases, failure_persistence: None, rng_seed, ..base }
+}
 
 fn scratch() -> PathBuf {
     let dir = std::env::temp_dir().join(format!("seal-flutter-fuzz-{}", std::process::id()));
@@ -139,7 +151,7 @@ fn mutate(text: &str, muts: &[Mutation]) -> String {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 6000, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(config(6000))]
 
     #[test]
     fn mutated_case_files_give_a_result_or_one_line(
@@ -169,7 +181,7 @@ fn number() -> impl Strategy<Value = String> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 4000, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(config(4000))]
 
     #[test]
     fn mutated_argument_vectors_give_a_result_or_one_line(

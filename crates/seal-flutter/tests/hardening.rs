@@ -254,3 +254,36 @@ fn inputs_outside_the_model_assumptions_are_warned_about() {
     let w: Vec<&str> = v["warnings"].as_array().unwrap().iter().map(|x| x.as_str().unwrap()).collect();
     assert!(w.iter().any(|x| x.contains("e h'")), "{w:?}");
 }
+
+#[test]
+fn a_steady_state_that_overflows_names_the_quantity_not_nan() {
+    // p0 = 1e300 Pa with r_gas = 1e-300 J/(kg K): each in range, but the
+    // cavity density p_c/(R_g T0) overflows. Found by the fuzz test, which
+    // once printed "Omega = NaN ... frequencies up to NaN Hz".
+    for example in ["paper-fig10", "four-fin"] {
+        let text = std::fs::read_to_string(format!("../../examples/{example}.toml")).unwrap();
+        let text = set_value(&set_value(&text, "p0", "1e300"), "r_gas", "1e-300");
+        let name = format!("overflow-{example}.toml");
+        let path = case_with(&name, &text);
+        rejected(&["run", &path], &[&name, "rho_c = inf kg/m^3", "overflow double precision", "r_gas"]);
+    }
+}
+
+/// `text` with the first `key = …` line's value replaced by `value`.
+fn set_value(text: &str, key: &str, value: &str) -> String {
+    let mut done = false;
+    let lines: Vec<String> = text
+        .lines()
+        .map(|l| {
+            let t = l.trim_start();
+            if !done && t.starts_with(key) && t[key.len()..].trim_start().starts_with('=') {
+                done = true;
+                format!("{key} = {value}")
+            } else {
+                l.to_owned()
+            }
+        })
+        .collect();
+    assert!(done, "no {key} line");
+    lines.join("\n") + "\n"
+}

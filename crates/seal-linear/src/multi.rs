@@ -176,12 +176,23 @@ impl MultiSeal {
         let state = multi_fin(gas.orifice(), operating.pi_t(), &geometry.gaps)?;
         let rt0 = gas.r_gas() * operating.t0;
         let cavity_pressures: Vec<f64> = state.cavity_pressures.iter().map(|p| p * operating.p0).collect();
-        let cavity_densities = cavity_pressures.iter().map(|p| p / rt0).collect();
+        let cavity_densities: Vec<f64> = cavity_pressures.iter().map(|p| p / rt0).collect();
         let m_dot_per_length = state.m_dot_scaled * operating.p0 / rt0.sqrt();
+        let m_dot = 2.0 * PI * geometry.radius * m_dot_per_length;
+        let a_c = gas.sound_speed(operating.t0);
+        // The first cavity pressure or density that is not finite and positive, if any.
+        let worst = |v: &[f64]| v.iter().copied().find(|x| !(x.is_finite() && *x > 0.0)).unwrap_or(1.0);
+        seal_flow::representable(&[
+            ("p_c", worst(&cavity_pressures), "Pa"),
+            ("rho_c", worst(&cavity_densities), "kg/m^3"),
+            ("a_c", a_c, "m/s"),
+            ("m_dot_per_length", m_dot_per_length, "kg/(s m)"),
+            ("m_dot", m_dot, "kg/s"),
+        ])?;
         let swirl = vec![0.0; geometry.cavities()];
         Ok(Self {
-            a_c: gas.sound_speed(operating.t0),
-            m_dot: 2.0 * PI * geometry.radius * m_dot_per_length,
+            a_c,
+            m_dot,
             gas,
             operating,
             geometry,
