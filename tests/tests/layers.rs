@@ -8,15 +8,15 @@ use seal_paper::paper_seal as ps;
 fn seal_compare_paper_seal_is_the_default_case() {
     let case = Case::load(None).unwrap();
     let CaseSeal::Two(seal) = &case.seal else { panic!("two fins") };
-    assert_eq!(seal.operating.p0, ps::P0);
-    assert_eq!(seal.operating.t0, ps::T0);
-    assert_eq!(seal.operating.pe, ps::PE);
-    assert_eq!(seal.geometry.radius, ps::RADIUS);
-    assert_eq!(seal.geometry.pitch, ps::PITCH);
-    assert_eq!(seal.geometry.height, ps::HEIGHT);
-    assert_eq!((seal.geometry.gap_inlet, seal.geometry.gap_exit), (ps::GAP, ps::GAP));
-    assert_eq!(seal.gas.gamma(), ps::GAMMA);
-    assert_eq!(seal.gas.r_gas(), ps::R_GAS);
+    assert_eq!(seal.operating().p0, ps::P0);
+    assert_eq!(seal.operating().t0, ps::T0);
+    assert_eq!(seal.operating().pe, ps::PE);
+    assert_eq!(seal.geometry().radius(), ps::RADIUS);
+    assert_eq!(seal.geometry().pitch(), ps::PITCH);
+    assert_eq!(seal.geometry().height(), ps::HEIGHT);
+    assert_eq!((seal.geometry().gap_inlet(), seal.geometry().gap_exit()), (ps::GAP, ps::GAP));
+    assert_eq!(seal.gas().gamma(), ps::GAMMA);
+    assert_eq!(seal.gas().r_gas(), ps::R_GAS);
     let m = case.modes[0].clone();
     assert_eq!(
         (m.frequency(), m.torsion_centre(), m.amplitude()),
@@ -31,8 +31,8 @@ fn default_case_matches_the_paper_fig10_groups() {
     let case = Case::load(None).unwrap();
     let CaseSeal::Two(seal) = &case.seal else { panic!("two fins") };
     let g = seal.groups(&case.modes[1]);
-    assert_relative_eq!(seal.steady.state.h_prime, 2.87, max_relative = 1e-3);
+    assert_relative_eq!(seal.steady().state.h_prime, 2.87, max_relative = 1e-3);
     assert_relative_eq!(g.eh.unwrap(), 0.040, max_relative = 0.01);
     assert_relative_eq!(g.omega, 22.0, max_relative = 0.01);
-    assert_relative_eq!(g.omega / seal.steady.state.h_prime, 7.6, max_relative = 0.01);
+    assert_relative_eq!(g.omega / seal.steady().state.h_prime, 7.6, max_relative = 0.01);
 }

@@ -76,15 +76,48 @@ impl FromStr for Model {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Params {
     /// Ω, the cavity discharge time times ω (Eq. 14); > 0.
-    pub omega: f64,
+    omega: f64,
     /// σ = 1/St (Eq. 20), signed like ND; 0 means ND = 0 (St = ∞).
-    pub sigma: f64,
+    sigma: f64,
     /// ẽh′ = γ h′ F_v/F_a, the non-dimensional torsion centre; finite.
-    pub eh: f64,
+    eh: f64,
     /// h′ (Eq. 17); ≥ 1.
-    pub h_prime: f64,
+    h_prime: f64,
     /// γ; > 1.
-    pub gamma: f64,
+    gamma: f64,
+}
+
+/// Read access to the validated fields.
+impl Params {
+    /// Ω, the cavity discharge time times ω (Eq. 14); > 0.
+    #[inline]
+    pub fn omega(&self) -> f64 {
+        self.omega
+    }
+
+    /// σ = 1/St (Eq. 20), signed like ND; 0 means ND = 0 (St = ∞).
+    #[inline]
+    pub fn sigma(&self) -> f64 {
+        self.sigma
+    }
+
+    /// ẽh′ = γ h′ F_v/F_a, the non-dimensional torsion centre; finite.
+    #[inline]
+    pub fn eh(&self) -> f64 {
+        self.eh
+    }
+
+    /// h′ (Eq. 17); ≥ 1.
+    #[inline]
+    pub fn h_prime(&self) -> f64 {
+        self.h_prime
+    }
+
+    /// γ; > 1.
+    #[inline]
+    pub fn gamma(&self) -> f64 {
+        self.gamma
+    }
 }
 
 impl Params {
@@ -97,7 +130,7 @@ impl Params {
     /// # Examples
     /// ```
     /// let p = seal_analytic::Params::new(10.0, f64::INFINITY, -0.5, 2.5, 1.4).unwrap();
-    /// assert_eq!(p.sigma, 0.0);
+    /// assert_eq!(p.sigma(), 0.0);
     /// assert!(seal_analytic::Params::new(10.0, 0.0, -0.5, 2.5, 1.4).is_err());
     /// ```
     pub fn new(omega: f64, st: f64, eh: f64, h_prime: f64, gamma: f64) -> Result<Self, AnalyticError> {

@@ -90,15 +90,21 @@ pub fn p_hat_swirl(
 /// ```
 pub fn evaluate_swirl(model: Model, p: &Params, swirl_mach: f64) -> Result<Point, AnalyticError> {
     let m = check::finite("swirl_mach", swirl_mach)?;
-    let (p_hat_c, p_hat_s) = p_hat_swirl(model, p.omega, p.sigma, p.eh, p.h_prime, p.gamma, m);
+    let (p_hat_c, p_hat_s) = p_hat_swirl(model, p.omega(), p.sigma(), p.eh(), p.h_prime(), p.gamma(), m);
     if !p_hat_c.is_finite() {
         return Err(AnalyticError::Overflow { what: "p_hat_c" });
     }
     if p_hat_s.is_some_and(|v| !v.is_finite()) {
         return Err(AnalyticError::Overflow { what: "p_hat_s" });
     }
-    let w = w_tilde(p.eh, p_hat_c);
-    Ok(Point { p_hat_s, p_hat_c, w_tilde: w, stable: w < 0.0, aux: Auxiliaries::new(p.omega, p.h_prime, p.gamma) })
+    let w = w_tilde(p.eh(), p_hat_c);
+    Ok(Point {
+        p_hat_s,
+        p_hat_c,
+        w_tilde: w,
+        stable: w < 0.0,
+        aux: Auxiliaries::new(p.omega(), p.h_prime(), p.gamma()),
+    })
 }
 
 /// Every swirl Mach number M_s in [−2, 2] at which W̃ changes sign for a mode
@@ -118,13 +124,13 @@ pub fn evaluate_swirl(model: Model, p: &Params, swirl_mach: f64) -> Result<Point
 /// assert!(roots.iter().any(|m| (m - 1.5).abs() < 1e-12));
 /// ```
 pub fn critical_swirl_mach(model: Model, p: &Params) -> Result<Vec<f64>, AnalyticError> {
-    if p.sigma == 0.0 {
+    if p.sigma() == 0.0 {
         return Ok(Vec::new());
     }
-    let f = |m: f64| w_tilde(p.eh, p_hat_swirl(model, p.omega, p.sigma, p.eh, p.h_prime, p.gamma, m).0);
+    let f = |m: f64| w_tilde(p.eh(), p_hat_swirl(model, p.omega(), p.sigma(), p.eh(), p.h_prime(), p.gamma(), m).0);
     let n = SWIRL_MACH_SCAN_POINTS;
     let grid: Vec<f64> =
         (0..=n).map(|i| -SWIRL_MACH_SCAN_MAX + 2.0 * SWIRL_MACH_SCAN_MAX * i as f64 / n as f64).collect();
     // The frozen-wave root M_s = 1/σ = St is exact.
-    Ok(sign_changes(f, &grid, Some(1.0 / p.sigma), SWIRL_ROOT_RTOL)?)
+    Ok(sign_changes(f, &grid, Some(1.0 / p.sigma()), SWIRL_ROOT_RTOL)?)
 }

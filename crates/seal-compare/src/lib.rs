@@ -27,7 +27,7 @@
 pub mod swirl;
 
 use seal_analytic as an;
-use seal_linear::{Barotropy, FaerWorkspace, Options, SystemParams};
+use seal_linear::{Barotropy, FaerWorkspace, LinearError, Options, SystemParams};
 use std::fmt::Write as _;
 
 /// The relative agreement the cross-check asserts between the faer solve and
@@ -43,16 +43,11 @@ pub const CROSS_CHECK_RTOL: f64 = 1e-12;
 /// - γ ∈ {1.3, 1.4, 5/3}.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Grid {
-    /// Ω values.
-    pub omega: Vec<f64>,
-    /// St values; `f64::INFINITY` is ND = 0.
-    pub st: Vec<f64>,
-    /// ẽh′ values.
-    pub eh: Vec<f64>,
-    /// h′ values.
-    pub h_prime: Vec<f64>,
-    /// γ values.
-    pub gamma: Vec<f64>,
+    omega: Vec<f64>,
+    st: Vec<f64>,
+    eh: Vec<f64>,
+    h_prime: Vec<f64>,
+    gamma: Vec<f64>,
 }
 
 impl Default for Grid {
@@ -62,6 +57,67 @@ impl Default for Grid {
         st.push(f64::INFINITY);
         let eh = (0..=12).map(|i| -2.0 + 0.25 * f64::from(i)).collect();
         Self { omega, st, eh, h_prime: vec![2.553, 2.872, 5.0, 20.0], gamma: vec![1.3, 1.4, 5.0 / 3.0] }
+    }
+}
+
+impl Grid {
+    /// A custom grid; every value is validated as [`seal_analytic::Params::new`]
+    /// validates it, so that every point of the grid can be solved.
+    ///
+    /// # Errors
+    /// [`an::AnalyticError::Param`] naming the first axis that is empty
+    /// (`omega`, `st`, `eh`, `h_prime` or `gamma`: at least one value each) or
+    /// the first value out of its range.
+    ///
+    /// # Examples
+    /// ```
+    /// let g = seal_compare::Grid::new(vec![1.0, 10.0], vec![2.0, f64::INFINITY], vec![-0.5], vec![2.5], vec![1.4]).unwrap();
+    /// assert_eq!(g.len(), 4);
+    /// assert!(seal_compare::Grid::new(vec![0.0], vec![2.0], vec![-0.5], vec![2.5], vec![1.4]).is_err());
+    /// assert!(seal_compare::Grid::new(vec![], vec![2.0], vec![-0.5], vec![2.5], vec![1.4]).is_err());
+    /// ```
+    pub fn new(
+        omega: Vec<f64>,
+        st: Vec<f64>,
+        eh: Vec<f64>,
+        h_prime: Vec<f64>,
+        gamma: Vec<f64>,
+    ) -> Result<Self, an::AnalyticError> {
+        for (name, axis) in [("omega", &omega), ("st", &st), ("eh", &eh), ("h_prime", &h_prime), ("gamma", &gamma)] {
+            if axis.is_empty() {
+                return Err(seal_flow::ParamError { name, value: 0.0, range: "at least one value" }.into());
+            }
+        }
+        let grid = Self { omega, st, eh, h_prime, gamma };
+        for p in grid.points() {
+            an::Params::new(p.omega, p.st, p.eh, p.h_prime, p.gamma)?;
+        }
+        Ok(grid)
+    }
+
+    /// Ω values.
+    pub fn omega(&self) -> &[f64] {
+        &self.omega
+    }
+
+    /// St values; `f64::INFINITY` is ND = 0.
+    pub fn st(&self) -> &[f64] {
+        &self.st
+    }
+
+    /// ẽh′ values.
+    pub fn eh(&self) -> &[f64] {
+        &self.eh
+    }
+
+    /// h′ values.
+    pub fn h_prime(&self) -> &[f64] {
+        &self.h_prime
+    }
+
+    /// γ values.
+    pub fn gamma(&self) -> &[f64] {
+        &self.gamma
     }
 }
 
@@ -114,14 +170,23 @@ impl Grid {
 
 /// The hat pressure P̂ = (p̂_s, p̂_c) of the faer solve at a grid point.
 ///
-/// # Panics
-/// Never on the grid's values (all valid, all well conditioned).
-pub fn solve_hat(ws: &mut FaerWorkspace, b: Barotropy, p: &GridPoint) -> (f64, f64) {
-    let sp = SystemParams::from_hat(p.omega, p.sigma(), p.eh, p.h_prime, p.gamma, b, Options::default())
-        .expect("grid values are valid");
-    let x = ws.solve(&sp).expect("grid systems are regular");
-    let ph = x.p_hat(&sp).expect("F_a = 1");
-    (ph.re, ph.im)
+/// # Errors
+/// [`LinearError::Param`] for a point outside the validated ranges (a point
+/// of a [`Grid`] never is); [`LinearError::Singular`] if the solve breaks down.
+pub fn solve_hat(ws: &mut FaerWorkspace, b: Barotropy, p: &GridPoint) -> Result<(f64, f64), LinearError> {
+    let sp = SystemParams::from_hat(p.omega, p.sigma(), p.eh, p.h_prime, p.gamma, b, Options::default())?;
+    let x = ws.solve(&sp)?;
+    // F_a = 1 in the hat form, so P̂ always exists.
+    let ph = x.p_hat(&sp).unwrap_or(x.p);
+    Ok((ph.re, ph.im))
+}
+
+/// The solve of a point of a validated [`Grid`]: every such point is valid
+/// and the seal system with the default options is regular (Re of its Schur
+/// complement exceeds h′ ≥ 1), so a failure here is a bug in seal-linear,
+/// reported as a NaN that the reports print as `NaN` and the tests reject.
+fn solve_grid_point(ws: &mut FaerWorkspace, b: Barotropy, p: &GridPoint) -> (f64, f64) {
+    solve_hat(ws, b, p).unwrap_or((f64::NAN, f64::NAN))
 }
 
 /// The closed form (p̂_s, p̂_c) of a barotropy.
@@ -154,16 +219,20 @@ pub fn cross_check(grid: &Grid) -> Vec<Agreement> {
     Barotropy::ALL
         .iter()
         .map(|&b| {
-            let mut worst = (0.0f64, None);
+            // A grid has at least one point (Grid::new refuses an empty axis).
+            let first =
+                grid.points().next().unwrap_or(GridPoint { omega: 1.0, st: 1.0, eh: 0.0, h_prime: 1.0, gamma: 1.4 });
+            let mut worst = (f64::NEG_INFINITY, first);
             for p in grid.points() {
-                let (s, c) = solve_hat(&mut ws, b, &p);
+                let (s, c) = solve_grid_point(&mut ws, b, &p);
                 let (cs, cc) = closed_form(b, &p);
                 let rel = (s - cs).hypot(c - cc) / cs.hypot(cc);
-                if rel > worst.0 || worst.1.is_none() {
-                    worst = (rel, Some(p));
+                // A NaN (a failed solve) is the worst of all.
+                if rel.is_nan() || rel > worst.0 {
+                    worst = (if rel.is_nan() { f64::INFINITY } else { rel }, p);
                 }
             }
-            Agreement { barotropy: b, points: grid.len(), max_relative: worst.0, at: worst.1.expect("non-empty grid") }
+            Agreement { barotropy: b, points: grid.len(), max_relative: worst.0.max(0.0), at: worst.1 }
         })
         .collect()
 }
@@ -197,19 +266,22 @@ pub fn cross_check_report(grid: &Grid) -> String {
     o
 }
 
-/// The St bands of the Eq. 29 report.
-const ST_BANDS: [(f64, f64, &str); 4] = [
+/// The St bands of the Eq. 29 report; the last collects the St of a custom
+/// grid outside the default grid's range (and is printed only when used).
+const ST_BANDS: [(f64, f64, &str); 5] = [
     (0.3, 1.0, "[0.3, 1)"),
     (1.0, 3.0, "[1, 3)"),
     (3.0, 10.0 + 1e-9, "[3, 10]"),
     (f64::INFINITY, f64::INFINITY, "inf (ND 0)"),
+    (f64::NAN, f64::NAN, "other"),
 ];
 
+/// The band of `st`: one of the first four, or the last ("other").
 fn band_of(st: f64) -> usize {
-    ST_BANDS
+    ST_BANDS[..ST_BANDS.len() - 1]
         .iter()
         .position(|&(lo, hi, _)| if lo.is_infinite() { st.is_infinite() } else { st >= lo && st < hi })
-        .expect("grid St in a band")
+        .unwrap_or(ST_BANDS.len() - 1)
 }
 
 /// Where and by how much Eq. 29 as printed departs from the higher-order
@@ -229,7 +301,7 @@ pub fn eq29_report(grid: &Grid) -> String {
     let mut samples = Vec::new();
     let mut data = Vec::with_capacity(grid.len());
     for p in grid.points() {
-        let (_, exact) = solve_hat(&mut ws, Barotropy::HigherOrder, &p);
+        let (_, exact) = solve_grid_point(&mut ws, Barotropy::HigherOrder, &p);
         let printed = an::p_hat_c_eq29(p.omega, p.sigma(), p.eh, p.h_prime, p.gamma);
         let d = ((p.omega.log10() + 2.0).floor() as usize).min(decades - 1);
         let k = d * nb + band_of(p.st);
@@ -262,6 +334,9 @@ pub fn eq29_report(grid: &Grid) -> String {
     for d in 0..decades {
         for (b, band) in ST_BANDS.iter().enumerate() {
             let k = d * nb + b;
+            if b == nb - 1 && n[k] == 0 {
+                continue;
+            }
             let lo = -2 + d as i32;
             let _ = writeln!(
                 o,
@@ -306,7 +381,7 @@ pub fn eq35_report(grid: &Grid) -> String {
             for &omega in &grid.omega {
                 for &eh in &grid.eh {
                     let p = GridPoint { omega, st: f64::INFINITY, eh, h_prime: h, gamma: g };
-                    let (_, exact) = solve_hat(&mut ws, Barotropy::HigherOrder, &p);
+                    let (_, exact) = solve_grid_point(&mut ws, Barotropy::HigherOrder, &p);
                     let printed = an::p_hat_c_eq35(omega, eh, h, g);
                     if exact.abs() < 1e-12 {
                         continue;
@@ -379,9 +454,9 @@ pub fn multi_fin_equivalence() -> Vec<(Barotropy, Options, f64)> {
                             // W relative to its scale π S |r| p_c Δθ² |P|: W ∝ Im P can
                             // cancel to far below |P|, and the solves agree in P.
                             let scale = std::f64::consts::PI
-                                * two.geometry.surface()
+                                * two.geometry().surface()
                                 * mode.torsion_centre().unwrap_or_default().abs()
-                                * two.steady.p_c
+                                * two.steady().p_c
                                 * mode.amplitude()
                                 * mode.amplitude()
                                 * a.response.p.norm();
@@ -453,12 +528,12 @@ pub fn fin_count_report() -> String {
         };
         let all: Vec<f64> = (0..=20).map(|nd| w(nd, &mut ws)).collect();
         let (worst, w_worst) = all.iter().copied().enumerate().max_by(|a, b| a.1.total_cmp(&b.1)).expect("non-empty");
-        let choked: Vec<String> = (1..=n).filter(|&j| seal.state.choked[j - 1]).map(|j| j.to_string()).collect();
+        let choked: Vec<String> = (1..=n).filter(|&j| seal.state().choked[j - 1]).map(|j| j.to_string()).collect();
         let _ = writeln!(
             o,
             "{:>3} {:>12.5e} {:>7} {:>+13.5e} {:>+13.5e} {:>+13.5e} {:>+13.5e} {:>6} {:>+13.5e} {:>9}",
             n,
-            seal.cavity_pressures[0],
+            seal.cavity_pressures()[0],
             if choked.is_empty() { "none".to_owned() } else { choked.join(",") },
             all[0],
             all[3],

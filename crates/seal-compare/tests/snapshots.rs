@@ -78,3 +78,26 @@ fn nonlinear_with_swirl_against_the_doppler_shifted_linear_work() {
     }
     insta::assert_snapshot!("transient_with_swirl_amplitude_1e-5", text);
 }
+
+#[test]
+fn custom_grids_are_validated_and_never_panic() {
+    // Values outside the validated ranges are refused by name.
+    let e = Grid::new(vec![1.0], vec![0.0], vec![0.0], vec![2.5], vec![1.4]).unwrap_err();
+    assert!(e.to_string().contains("st"), "{e}");
+    let e = Grid::new(vec![1.0], vec![2.0], vec![0.0], vec![0.5], vec![1.4]).unwrap_err();
+    assert!(e.to_string().contains("h_prime"), "{e}");
+    assert!(Grid::new(vec![1.0], vec![2.0], vec![], vec![2.5], vec![1.4]).is_err());
+    // A grid whose St lies outside the default bands (0.1, and a negative St,
+    // a wave travelling toward -z) reports them in the "other" band.
+    let grid = Grid::new(vec![0.5, 200.0], vec![0.1, -2.0, 2.0], vec![-0.5, 0.5], vec![2.5], vec![1.4]).unwrap();
+    let text = eq29_report(&grid);
+    assert!(text.lines().any(|l| l.contains("other") && l.contains(" 4 ")), "{text}");
+    for a in cross_check(&grid) {
+        assert!(a.max_relative <= CROSS_CHECK_RTOL, "{a:?}");
+        assert_eq!(a.points, 12);
+    }
+    // A point outside the ranges is an error, not a panic.
+    let bad = GridPoint { omega: -1.0, st: 2.0, eh: 0.0, h_prime: 2.5, gamma: 1.4 };
+    let mut ws = seal_linear::FaerWorkspace::new();
+    assert!(solve_hat(&mut ws, seal_linear::Barotropy::HigherOrder, &bad).is_err());
+}

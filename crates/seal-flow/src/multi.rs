@@ -26,6 +26,9 @@ pub struct MultiFinState {
     /// The non-dimensional leakage ṁ √(R_g T0)/(P0 · 1 m), i.e. the mass flow
     /// per unit circumferential length for gaps in metres, divided by P0/√(R_g T0).
     pub m_dot_scaled: f64,
+    /// The effective gaps H_j the state was solved for, j = 1..N (m, or the
+    /// common unit they were given in).
+    pub gaps: Vec<f64>,
 }
 
 impl MultiFinState {
@@ -34,22 +37,36 @@ impl MultiFinState {
         self.fin_ratios.len()
     }
 
-    /// h′ of cavity k (1-based): g_k + 1 + g_{k+1}, the diagonal of the mass
-    /// equation (for N = 2 this is the two-fin h′).
-    pub fn h_prime(&self, k: usize) -> f64 {
-        self.g[k - 1] + 1.0 + self.g[k]
+    /// h′ of cavity k (1-based, 1..N−1): g_k + 1 + g_{k+1}, the diagonal of
+    /// the mass equation (for N = 2 this is the two-fin h′); `None` for a k
+    /// outside 1..N−1.
+    ///
+    /// # Examples
+    /// ```
+    /// let o = seal_flow::Orifice::new(1.4).unwrap();
+    /// let s = seal_flow::multi_fin(&o, 3.0, &[1.0, 1.0, 1.0]).unwrap();
+    /// assert!(s.h_prime(1).unwrap() > 1.0 && s.h_prime(2).is_some());
+    /// assert_eq!((s.h_prime(0), s.h_prime(3)), (None, None));
+    /// ```
+    pub fn h_prime(&self, k: usize) -> Option<f64> {
+        let before = self.g.get(k.checked_sub(1)?)?;
+        let after = self.g.get(k)?;
+        Some(before + 1.0 + after)
     }
 
-    /// The largest relative mismatch of the fin mass flows.
-    pub fn mass_balance_residual(&self, orifice: &Orifice, gaps: &[f64]) -> f64 {
-        let mut p_up = 1.0;
+    /// h′ of every cavity, k = 1..N−1.
+    pub fn h_primes(&self) -> Vec<f64> {
+        self.g.windows(2).map(|w| w[0] + 1.0 + w[1]).collect()
+    }
+
+    /// The largest relative mismatch of the fin mass flows through the gaps
+    /// the state was solved for.
+    pub fn mass_balance_residual(&self, orifice: &Orifice) -> f64 {
+        let ups = std::iter::once(&1.0).chain(&self.cavity_pressures);
         let mut worst = 0.0f64;
-        for (j, &h) in gaps.iter().enumerate() {
-            let m = h * p_up * orifice.f_raw(self.fin_ratios[j]);
+        for ((&h, &ratio), &p_up) in self.gaps.iter().zip(&self.fin_ratios).zip(ups) {
+            let m = h * p_up * orifice.f_raw(ratio);
             worst = worst.max((m - self.m_dot_scaled).abs() / self.m_dot_scaled);
-            if j < self.cavity_pressures.len() {
-                p_up = self.cavity_pressures[j];
-            }
         }
         worst
     }
@@ -145,5 +162,5 @@ pub fn multi_fin(orifice: &Orifice, pi_t: f64, gaps: &[f64]) -> Result<MultiFinS
         return Err(crate::roots::RootError::NotFinite { x: m }.into());
     }
     let choked = fin_ratios.iter().map(|&r| orifice.is_choked(r)).collect();
-    Ok(MultiFinState { pi_t, cavity_pressures: p, fin_ratios, g, choked, m_dot_scaled: m })
+    Ok(MultiFinState { pi_t, cavity_pressures: p, fin_ratios, g, choked, m_dot_scaled: m, gaps: gaps.to_vec() })
 }

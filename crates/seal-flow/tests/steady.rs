@@ -216,7 +216,7 @@ fn four_equal_fins_reference_pressures() {
     assert_relative_eq!(p[2], 188071.5, max_relative = 4e-7);
     assert_eq!(s.choked, vec![false; 4]);
     assert_relative_eq!(s.fin_ratios[3], 1.8807, max_relative = 5e-5);
-    assert!(s.mass_balance_residual(&air(), &[2e-4; 4]) <= 1e-12);
+    assert!(s.mass_balance_residual(&air()) <= 1e-12);
 }
 
 #[test]
@@ -225,7 +225,7 @@ fn two_fins_equal_the_two_fin_solve() {
         let two = two_fin(&air(), pi_t, ar).unwrap();
         let n = seal_flow::multi_fin(&air(), pi_t, &[1.0, ar]).unwrap();
         assert_relative_eq!(1.0 / n.cavity_pressures[0], two.pi_s, max_relative = 1e-13);
-        assert_relative_eq!(n.h_prime(1), two.h_prime, max_relative = 1e-12);
+        assert_relative_eq!(n.h_prime(1).unwrap(), two.h_prime, max_relative = 1e-12);
         assert_eq!(n.choked, vec![two.inlet_choked, two.exit_choked], "π_T {pi_t} ar {ar}");
     }
 }
@@ -234,7 +234,7 @@ fn two_fins_equal_the_two_fin_solve() {
 fn a_narrow_middle_fin_chokes() {
     let s = seal_flow::multi_fin(&air(), 6.0, &[1.0, 0.3, 1.0, 1.0]).unwrap();
     assert!(s.choked[1], "{s:?}");
-    assert!(s.mass_balance_residual(&air(), &[1.0, 0.3, 1.0, 1.0]) <= 1e-12);
+    assert!(s.mass_balance_residual(&air()) <= 1e-12);
     // The cavity downstream of the choked fin still balances the flow.
     assert!(s.cavity_pressures.windows(2).all(|w| w[0] > w[1]));
 }
@@ -257,7 +257,7 @@ proptest! {
     fn multi_fin_mass_balance(gamma in 1.05f64..=5.0 / 3.0, pi_t in 1.01f64..20.0, gaps in proptest::collection::vec(0.2f64..2.0, 2..12)) {
         let o = Orifice::new(gamma).unwrap();
         let s = seal_flow::multi_fin(&o, pi_t, &gaps).unwrap();
-        prop_assert!(s.mass_balance_residual(&o, &gaps) <= 1e-11, "{s:?}");
+        prop_assert!(s.mass_balance_residual(&o) <= 1e-11, "{s:?}");
         let prod: f64 = s.fin_ratios.iter().product();
         prop_assert!((prod / pi_t - 1.0).abs() < 1e-12);
     }

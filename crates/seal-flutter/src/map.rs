@@ -267,8 +267,8 @@ impl DimMap {
     pub fn write_csv<W: Write>(&self, out: W, progress: bool) -> std::io::Result<()> {
         let m = self.axis_len();
         let pitch = match &self.seal {
-            CaseSeal::Two(s) => s.geometry.pitch,
-            CaseSeal::Multi(s) => s.geometry.pitch,
+            CaseSeal::Two(s) => s.geometry().pitch(),
+            CaseSeal::Multi(s) => s.geometry().pitch(),
         };
         let (header, (lo, hi)) = match self.rows {
             RowAxis::TorsionCentre(a, b) => ("r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n", (a, b)),
@@ -284,7 +284,7 @@ impl DimMap {
                 RowAxis::TorsionCentre(..) => Ok(self.seal.clone()),
                 RowAxis::Swirl(..) => match &self.seal {
                     CaseSeal::Two(s) => s.with_swirl(x).map(CaseSeal::Two),
-                    CaseSeal::Multi(s) => s.clone().with_swirl(vec![x; s.geometry.cavities()]).map(CaseSeal::Multi),
+                    CaseSeal::Multi(s) => s.clone().with_swirl(vec![x; s.geometry().cavities()]).map(CaseSeal::Multi),
                 },
             };
             for j in 0..m {

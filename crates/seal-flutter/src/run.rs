@@ -117,7 +117,7 @@ pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) ->
                 .map(|m| {
                     let r = seal.evaluate_in(&mut ws, m, barotropy, case.options).map_err(|e| fail(m, e))?;
                     // The scan costs ~1600 solves per mode: skipped for very long labyrinths.
-                    let crit = if critical_swirl && seal.geometry.cavities() <= CRITICAL_SWIRL_MAX_CAVITIES {
+                    let crit = if critical_swirl && seal.geometry().cavities() <= CRITICAL_SWIRL_MAX_CAVITIES {
                         Some(seal.critical_swirl(m, barotropy, case.options).map_err(|e| fail(m, e))?)
                     } else {
                         None
@@ -170,7 +170,7 @@ fn opt(v: Option<f64>) -> Value {
 pub fn to_json(case: &Case, run: &RunResult) -> Value {
     let steady = match &case.seal {
         CaseSeal::Two(seal) => {
-            let s = &seal.steady;
+            let s = seal.steady();
             json!({
                 "fins": 2,
                 "pi_t": s.state.pi_t,
@@ -187,10 +187,10 @@ pub fn to_json(case: &Case, run: &RunResult) -> Value {
             })
         }
         CaseSeal::Multi(seal) => {
-            let st = &seal.state;
+            let st = seal.state();
             let n = st.fins();
             let choked: Vec<usize> = (1..=n).filter(|&j| st.choked[j - 1]).collect();
-            let h_cav: Vec<f64> = (1..n).map(|k| st.h_prime(k)).collect();
+            let h_cav: Vec<f64> = st.h_primes();
             json!({
                 "fins": n,
                 "pi_t": st.pi_t,
@@ -199,10 +199,10 @@ pub fn to_json(case: &Case, run: &RunResult) -> Value {
                 "h_prime": Value::Null,
                 "h_prime_cavities": h_cav,
                 "p_c": Value::Null,
-                "cavity_pressures": seal.cavity_pressures,
-                "a_c": seal.a_c,
-                "m_dot": seal.m_dot,
-                "m_dot_per_length": seal.m_dot_per_length,
+                "cavity_pressures": seal.cavity_pressures(),
+                "a_c": seal.a_c(),
+                "m_dot": seal.m_dot(),
+                "m_dot_per_length": seal.m_dot_per_length(),
                 "inlet_choked": st.choked[0],
                 "exit_choked": st.choked[n - 1],
                 "choked_fins": choked,
@@ -325,8 +325,8 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         if case.options.throughflow_momentum { "on" } else { "off" },
     );
     let (op, pitch) = match &case.seal {
-        CaseSeal::Two(s) => (s.operating, s.geometry.pitch),
-        CaseSeal::Multi(s) => (s.operating, s.geometry.pitch),
+        CaseSeal::Two(s) => (s.operating(), s.geometry().pitch()),
+        CaseSeal::Multi(s) => (s.operating(), s.geometry().pitch()),
     };
     let section = if matches!(case.seal, CaseSeal::Two(_)) { "1" } else { "8" };
     let _ = writeln!(o, "\nsteady state (docs/theory.md section {section})");
@@ -336,7 +336,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
     row(&mut o, "pressure ratio pi_T = p0/pe", digits(op.pi_t(), 6), "-");
     match &case.seal {
         CaseSeal::Two(seal) => {
-            let s = &seal.steady;
+            let s = seal.steady();
             row(&mut o, "inlet fin ratio pi_s = p0/pc", digits(s.state.pi_s, 6), "-");
             row(&mut o, "exit fin ratio pi_c = pc/pe", digits(s.state.pi_c, 6), "-");
             row(&mut o, "cavity pressure pc", format!("{:.6e}", s.p_c), "Pa");
@@ -354,23 +354,23 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             row(&mut o, "choked fins", choked.to_owned(), "");
         }
         CaseSeal::Multi(seal) => {
-            let st = &seal.state;
+            let st = seal.state();
             let n = st.fins();
             row(&mut o, "fins", n.to_string(), "");
-            row(&mut o, "cavity sound speed a_c", digits(seal.a_c, 3), "m/s");
-            row(&mut o, "leakage per unit length", format!("{:.6e}", seal.m_dot_per_length), "kg/(s m)");
-            row(&mut o, "leakage total", format!("{:.6e}", seal.m_dot), "kg/s");
+            row(&mut o, "cavity sound speed a_c", digits(seal.a_c(), 3), "m/s");
+            row(&mut o, "leakage per unit length", format!("{:.6e}", seal.m_dot_per_length()), "kg/(s m)");
+            row(&mut o, "leakage total", format!("{:.6e}", seal.m_dot()), "kg/s");
             let choked: Vec<String> = (1..=n).filter(|&j| st.choked[j - 1]).map(|j| j.to_string()).collect();
             row(&mut o, "choked fins", if choked.is_empty() { "none".into() } else { choked.join(", ") }, "");
             let _ = writeln!(o, "  {:>6} {:>14} {:>12} {:>12}", "cavity", "p_k (Pa)", "fin ratio", "h'_k");
-            for k in 1..n {
+            for (k, h) in (1..n).zip(st.h_primes()) {
                 let _ = writeln!(
                     o,
                     "  {:>6} {:>14.6e} {:>12} {:>12}",
                     k,
-                    seal.cavity_pressures[k - 1],
+                    seal.cavity_pressures()[k - 1],
                     digits(st.fin_ratios[k - 1], 6),
-                    digits(st.h_prime(k), 6)
+                    digits(h, 6)
                 );
             }
             let _ = writeln!(o, "  {:>6} {:>14} {:>12}   (exit fin)", "", "", digits(st.fin_ratios[n - 1], 6));
@@ -402,7 +402,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         );
         match (first.groups, &case.seal) {
             (Some(gr), CaseSeal::Two(seal)) if m.torsion_centre().is_some() => {
-                let h = seal.steady.state.h_prime;
+                let h = seal.steady().state.h_prime;
                 let _ = writeln!(o, "  {:<30} {:>14}", "Omega (Eq. 14)", digits(gr.omega, 6));
                 let _ = writeln!(o, "  {:<30} {:>14}", "Omega~ = Omega/h'", digits(gr.omega / h, 6));
                 let _ = writeln!(o, "  {:<30} {:>14} per rad", "F_a (gap forcing)", digits(gr.f_a, 6));

@@ -33,11 +33,11 @@ pub fn of_case(
 ) -> Result<(Vec<f64>, Option<Vec<f64>>), UserError> {
     let nc = match seal {
         CaseSeal::Two(_) => 1,
-        CaseSeal::Multi(s) => s.geometry.cavities(),
+        CaseSeal::Multi(s) => s.geometry().cavities(),
     };
     let a_c = match seal {
-        CaseSeal::Two(s) => s.steady.a_c,
-        CaseSeal::Multi(s) => s.a_c,
+        CaseSeal::Two(s) => s.steady().a_c,
+        CaseSeal::Multi(s) => s.a_c(),
     };
     let err = |msg: String| UserError::new(format!("{source}: [swirl] {msg}"));
     let Some(sw) = section else { return Ok((vec![0.0; nc], None)) };
@@ -92,8 +92,8 @@ pub fn of_case(
                 other => err(format!("the swirl estimate failed: {other}")),
             })?;
             let radius = match seal {
-                CaseSeal::Two(s) => s.geometry.radius,
-                CaseSeal::Multi(s) => s.geometry.radius,
+                CaseSeal::Two(s) => s.geometry().radius(),
+                CaseSeal::Multi(s) => s.geometry().radius(),
             };
             let relative: Vec<f64> = stationary
                 .iter()
@@ -127,31 +127,31 @@ fn estimate(
     // The two-fin seal is the one-cavity labyrinth.
     let (m_dot, radius, pitch, gaps, heights, pressures, t0, r_gas) = match seal {
         CaseSeal::Two(s) => {
-            let g = &s.geometry;
-            let gaps = vec![g.gap_inlet, g.gap_exit];
+            let g = s.geometry();
+            let gaps = vec![g.gap_inlet(), g.gap_exit()];
             (
-                s.steady.m_dot_per_length,
-                g.radius,
-                g.pitch,
+                s.steady().m_dot_per_length,
+                g.radius(),
+                g.pitch(),
                 gaps,
-                vec![g.height],
-                vec![s.steady.p_c],
-                s.operating.t0,
-                s.gas.r_gas(),
+                vec![g.height()],
+                vec![s.steady().p_c],
+                s.operating().t0,
+                s.gas().r_gas(),
             )
         }
         CaseSeal::Multi(s) => {
-            let g = &s.geometry;
-            let (gaps, heights) = (g.gaps.clone(), g.heights.clone());
+            let g = s.geometry();
+            let (gaps, heights) = (g.gaps().to_vec(), g.heights().to_vec());
             (
-                s.m_dot_per_length,
-                g.radius,
-                g.pitch,
+                s.m_dot_per_length(),
+                g.radius(),
+                g.pitch(),
                 gaps,
                 heights,
-                s.cavity_pressures.clone(),
-                s.operating.t0,
-                s.gas.r_gas(),
+                s.cavity_pressures().to_vec(),
+                s.operating().t0,
+                s.gas().r_gas(),
             )
         }
     };

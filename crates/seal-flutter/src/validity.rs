@@ -46,20 +46,27 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
     let (gaps, heights, pitch, positions, h_min, a_c): (Vec<f64>, Vec<f64>, f64, Vec<f64>, f64, f64) = match &case.seal
     {
         CaseSeal::Two(s) => {
-            let g = &s.geometry;
+            let g = s.geometry();
             (
-                vec![g.gap_inlet, g.gap_exit],
-                vec![g.height],
-                g.pitch,
-                vec![-0.5 * g.pitch, 0.5 * g.pitch],
-                s.steady.state.h_prime,
-                s.steady.a_c,
+                vec![g.gap_inlet(), g.gap_exit()],
+                vec![g.height()],
+                g.pitch(),
+                vec![-0.5 * g.pitch(), 0.5 * g.pitch()],
+                s.steady().state.h_prime,
+                s.steady().a_c,
             )
         }
         CaseSeal::Multi(s) => {
-            let g = &s.geometry;
-            let h = (1..g.fins()).map(|k| s.state.h_prime(k)).fold(f64::INFINITY, f64::min);
-            (g.gaps.clone(), g.heights.clone(), g.pitch, (1..=g.fins()).map(|j| g.fin_position(j)).collect(), h, s.a_c)
+            let g = s.geometry();
+            let h = s.state().h_primes().into_iter().fold(f64::INFINITY, f64::min);
+            (
+                g.gaps().to_vec(),
+                g.heights().to_vec(),
+                g.pitch(),
+                (1..=g.fins()).map(|j| g.fin_position(j)).collect(),
+                h,
+                s.a_c(),
+            )
         }
     };
     let mut w = Vec::new();

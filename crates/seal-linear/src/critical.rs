@@ -56,10 +56,10 @@ impl Seal {
         if mode.nodal_diameter() == 0 {
             return Ok(Vec::new());
         }
-        let frozen = mode.omega() * self.geometry.radius / f64::from(mode.nodal_diameter());
+        let frozen = mode.omega() * self.geometry().radius() / f64::from(mode.nodal_diameter());
         scan(
             |u| Ok(self.with_swirl(u)?.evaluate(mode, barotropy, options)?.work_per_cycle),
-            self.steady.a_c,
+            self.steady().a_c,
             Some(frozen),
         )
     }
@@ -74,14 +74,14 @@ impl MultiSeal {
         if mode.nodal_diameter() == 0 {
             return Ok(Vec::new());
         }
-        let frozen = mode.omega() * self.geometry.radius / f64::from(mode.nodal_diameter());
+        let frozen = mode.omega() * self.geometry().radius() / f64::from(mode.nodal_diameter());
         let mut ws = MultiWorkspace::new();
-        let nc = self.geometry.cavities();
+        let nc = self.geometry().cavities();
         scan(
             |u| {
                 Ok(self.clone().with_swirl(vec![u; nc])?.evaluate_in(&mut ws, mode, barotropy, options)?.work_per_cycle)
             },
-            self.a_c,
+            self.a_c(),
             Some(frozen),
         )
     }

@@ -21,13 +21,40 @@ use std::f64::consts::PI;
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MultiGeometry {
     /// Seal radius R, m.
-    pub radius: f64,
+    radius: f64,
     /// Fin pitch L (every cavity's length), m.
-    pub pitch: f64,
+    pitch: f64,
     /// Cavity heights s_k, k = 1..N−1, m.
-    pub heights: Vec<f64>,
+    heights: Vec<f64>,
     /// Effective gaps H_j = C_d·H, j = 1..N (fin 1 on the high-pressure side), m.
-    pub gaps: Vec<f64>,
+    gaps: Vec<f64>,
+}
+
+/// Read access to the validated fields.
+impl MultiGeometry {
+    /// Seal radius R, m.
+    #[inline]
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// Fin pitch L (every cavity's length), m.
+    #[inline]
+    pub fn pitch(&self) -> f64 {
+        self.pitch
+    }
+
+    /// Cavity heights s_k, k = 1..N−1, m.
+    #[inline]
+    pub fn heights(&self) -> &[f64] {
+        &self.heights
+    }
+
+    /// Effective gaps H_j = C_d·H, j = 1..N (fin 1 on the high-pressure side), m.
+    #[inline]
+    pub fn gaps(&self) -> &[f64] {
+        &self.gaps
+    }
 }
 
 impl MultiGeometry {
@@ -90,24 +117,81 @@ impl MultiGeometry {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MultiSeal {
     /// The gas.
-    pub gas: Gas,
+    gas: Gas,
     /// The operating point.
-    pub operating: OperatingPoint,
+    operating: OperatingPoint,
     /// The geometry.
-    pub geometry: MultiGeometry,
+    geometry: MultiGeometry,
     /// The non-dimensional steady state.
-    pub state: MultiFinState,
+    state: MultiFinState,
     /// Cavity pressures p_k, Pa.
-    pub cavity_pressures: Vec<f64>,
+    cavity_pressures: Vec<f64>,
     /// Cavity densities ρ_k = p_k/(R_g T0), kg/m³.
-    pub cavity_densities: Vec<f64>,
+    cavity_densities: Vec<f64>,
     /// Speed of sound, the same in every cavity (T0), m/s.
-    pub a_c: f64,
+    a_c: f64,
     /// Leakage per unit circumferential length, kg/(s·m).
-    pub m_dot_per_length: f64,
+    m_dot_per_length: f64,
     /// Total leakage 2πR ṁ, kg/s.
-    pub m_dot: f64,
+    m_dot: f64,
     swirl: Vec<f64>,
+}
+
+/// Read access to the validated fields.
+impl MultiSeal {
+    /// The gas.
+    #[inline]
+    pub fn gas(&self) -> &Gas {
+        &self.gas
+    }
+
+    /// The operating point.
+    #[inline]
+    pub fn operating(&self) -> &OperatingPoint {
+        &self.operating
+    }
+
+    /// The geometry.
+    #[inline]
+    pub fn geometry(&self) -> &MultiGeometry {
+        &self.geometry
+    }
+
+    /// The non-dimensional steady state.
+    #[inline]
+    pub fn state(&self) -> &MultiFinState {
+        &self.state
+    }
+
+    /// Cavity pressures p_k, Pa.
+    #[inline]
+    pub fn cavity_pressures(&self) -> &[f64] {
+        &self.cavity_pressures
+    }
+
+    /// Cavity densities ρ_k = p_k/(R_g T0), kg/m³.
+    #[inline]
+    pub fn cavity_densities(&self) -> &[f64] {
+        &self.cavity_densities
+    }
+
+    /// Speed of sound, the same in every cavity (T0), m/s.
+    #[inline]
+    pub fn a_c(&self) -> f64 {
+        self.a_c
+    }
+
+    /// Leakage per unit circumferential length, kg/(s·m).
+    #[inline]
+    pub fn m_dot_per_length(&self) -> f64 {
+        self.m_dot_per_length
+    }
+
+    /// Total leakage 2πR ṁ, kg/s.
+    #[inline]
+    pub fn m_dot(&self) -> f64 {
+        self.m_dot
+    }
 }
 
 /// The result of one mode of an N-fin seal.

@@ -14,15 +14,48 @@ use std::f64::consts::PI;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SealGeometry {
     /// Seal radius R, m.
-    pub radius: f64,
+    radius: f64,
     /// Fin pitch (cavity length) L, m.
-    pub pitch: f64,
+    pitch: f64,
     /// Cavity height s, m.
-    pub height: f64,
+    height: f64,
     /// Effective inlet gap H1 = C_d·H (fin 1, high-pressure side), m.
-    pub gap_inlet: f64,
+    gap_inlet: f64,
     /// Effective exit gap H2 = C_d·H (fin 2, low-pressure side), m.
-    pub gap_exit: f64,
+    gap_exit: f64,
+}
+
+/// Read access to the validated fields.
+impl SealGeometry {
+    /// Seal radius R, m.
+    #[inline]
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// Fin pitch (cavity length) L, m.
+    #[inline]
+    pub fn pitch(&self) -> f64 {
+        self.pitch
+    }
+
+    /// Cavity height s, m.
+    #[inline]
+    pub fn height(&self) -> f64 {
+        self.height
+    }
+
+    /// Effective inlet gap H1 = C_d·H (fin 1, high-pressure side), m.
+    #[inline]
+    pub fn gap_inlet(&self) -> f64 {
+        self.gap_inlet
+    }
+
+    /// Effective exit gap H2 = C_d·H (fin 2, low-pressure side), m.
+    #[inline]
+    pub fn gap_exit(&self) -> f64 {
+        self.gap_exit
+    }
 }
 
 impl SealGeometry {
@@ -289,14 +322,41 @@ impl Mode {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Seal {
     /// The gas.
-    pub gas: Gas,
+    gas: Gas,
     /// The operating point.
-    pub operating: OperatingPoint,
+    operating: OperatingPoint,
     /// The geometry.
-    pub geometry: SealGeometry,
+    geometry: SealGeometry,
     /// The steady state (docs/theory.md §1).
-    pub steady: SteadySeal,
+    steady: SteadySeal,
     swirl: f64,
+}
+
+/// Read access to the validated fields.
+impl Seal {
+    /// The gas.
+    #[inline]
+    pub fn gas(&self) -> &Gas {
+        &self.gas
+    }
+
+    /// The operating point.
+    #[inline]
+    pub fn operating(&self) -> &OperatingPoint {
+        &self.operating
+    }
+
+    /// The geometry.
+    #[inline]
+    pub fn geometry(&self) -> &SealGeometry {
+        &self.geometry
+    }
+
+    /// The steady state (docs/theory.md §1).
+    #[inline]
+    pub fn steady(&self) -> &SteadySeal {
+        &self.steady
+    }
 }
 
 /// The non-dimensional groups of one mode of a seal (docs/theory.md §2, §9).
@@ -468,13 +528,13 @@ impl Seal {
 
     /// The system parameters of already computed groups.
     fn system_of(&self, gr: &Groups, barotropy: Barotropy, options: Options) -> Result<SystemParams, LinearError> {
-        SystemParams::new(
+        SystemParams::from_forcing(
             gr.omega,
             gr.sigma,
-            self.gas.gamma(),
-            self.steady.state.h_prime,
             gr.f_a,
             gr.f_v,
+            self.steady.state.h_prime,
+            self.gas.gamma(),
             barotropy,
             options,
         )?

@@ -61,41 +61,101 @@ pub struct Options {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SystemParams {
     /// Ω (Eq. 14), > 0, in the frame of the vibrating part.
-    pub omega: f64,
+    omega: f64,
     /// σ = 1/St = ND a_c/(ωR), signed like ND (0 for ND = 0).
-    pub sigma: f64,
+    sigma: f64,
     /// γ, > 1.
-    pub gamma: f64,
+    gamma: f64,
     /// h′ (Eq. 17), ≥ 1.
-    pub h_prime: f64,
+    h_prime: f64,
     /// Gap forcing per radian F_a = (r + L/2)/H1 − (r − L/2)/H2.
-    pub f_a: f64,
+    f_a: f64,
     /// Volume forcing per radian F_v = r/s.
-    pub f_v: f64,
+    f_v: f64,
     /// Row 2.
-    pub barotropy: Barotropy,
+    barotropy: Barotropy,
     /// Rows 1 and 3 options.
-    pub options: Options,
+    options: Options,
     /// The Doppler ratio ω_f/ω = 1 − σ M_s of a cavity swirling at the swirl
     /// Mach number M_s = U/a_c relative to the vibrating part (docs/theory.md
     /// §9); 1 without swirl. Any finite sign: 0 freezes the wave in the gas.
-    pub doppler: f64,
+    doppler: f64,
+}
+
+/// Read access to the validated fields.
+impl SystemParams {
+    /// Ω (Eq. 14), > 0, in the frame of the vibrating part.
+    #[inline]
+    pub fn omega(&self) -> f64 {
+        self.omega
+    }
+
+    /// σ = 1/St = ND a_c/(ωR), signed like ND (0 for ND = 0).
+    #[inline]
+    pub fn sigma(&self) -> f64 {
+        self.sigma
+    }
+
+    /// γ, > 1.
+    #[inline]
+    pub fn gamma(&self) -> f64 {
+        self.gamma
+    }
+
+    /// h′ (Eq. 17), ≥ 1.
+    #[inline]
+    pub fn h_prime(&self) -> f64 {
+        self.h_prime
+    }
+
+    /// Gap forcing per radian F_a = (r + L/2)/H1 − (r − L/2)/H2.
+    #[inline]
+    pub fn f_a(&self) -> f64 {
+        self.f_a
+    }
+
+    /// Volume forcing per radian F_v = r/s.
+    #[inline]
+    pub fn f_v(&self) -> f64 {
+        self.f_v
+    }
+
+    /// Row 2.
+    #[inline]
+    pub fn barotropy(&self) -> Barotropy {
+        self.barotropy
+    }
+
+    /// Rows 1 and 3 options.
+    #[inline]
+    pub fn options(&self) -> Options {
+        self.options
+    }
+
+    /// The Doppler ratio ω_f/ω = 1 − σ M_s of a cavity swirling at the swirl
+    /// Mach number M_s = U/a_c relative to the vibrating part (docs/theory.md
+    /// §9); 1 without swirl. Any finite sign: 0 freezes the wave in the gas.
+    #[inline]
+    pub fn doppler(&self) -> f64 {
+        self.doppler
+    }
 }
 
 impl SystemParams {
-    /// Validates the inputs.
+    /// Validates the inputs, in the closed forms' order: Ω, σ, the forcing
+    /// (F_a, F_v), h′, γ.
     ///
     /// # Errors
-    /// [`LinearError::Param`] naming `omega` (finite, > 0), `sigma` (finite), `gamma` (1 + 1e-6 to 10), `h_prime` (finite, ≥ 1), `f_a` or `f_v`
-    /// (finite).
+    /// [`LinearError::Param`] naming `omega` (finite, > 0), `sigma` (finite),
+    /// `f_a` or `f_v` (finite), `h_prime` (finite, ≥ 1) or `gamma` (1 + 1e-6 to 10).
     #[allow(clippy::too_many_arguments)]
-    pub fn new(
+    pub fn from_forcing(
         omega: f64,
         sigma: f64,
-        gamma: f64,
-        h_prime: f64,
         f_a: f64,
         f_v: f64,
+        h_prime: f64,
+        gamma: f64,
         barotropy: Barotropy,
         options: Options,
     ) -> Result<Self, LinearError> {
@@ -110,6 +170,36 @@ impl SystemParams {
             options,
             doppler: 1.0,
         })
+    }
+
+    /// The system of the closed forms' validated parameters (F_a = 1, F_v =
+    /// ẽh′/(γh′)): the direct solve of the same point `seal_analytic::evaluate`
+    /// gives in closed form.
+    ///
+    /// # Examples
+    /// ```
+    /// use seal_linear::{Barotropy, Options, SystemParams, solve_faer};
+    /// let p = seal_analytic::Params::new(10.0, 2.0, -0.75, 2.5, 1.4).unwrap();
+    /// let sp = SystemParams::from_params(&p, Barotropy::HigherOrder, Options::default());
+    /// let closed = seal_analytic::evaluate(seal_analytic::Model::HigherOrder, &p).unwrap();
+    /// let p_hat = solve_faer(&sp).unwrap().p_hat(&sp).unwrap();
+    /// // P̂_c = Im P̂ (Eq. 29), P̂_s = Re P̂.
+    /// assert!((p_hat.im - closed.p_hat_c).abs() < 1e-13);
+    /// assert!((p_hat.re - closed.p_hat_s.unwrap()).abs() < 1e-13);
+    /// ```
+    pub fn from_params(p: &seal_analytic::Params, barotropy: Barotropy, options: Options) -> Self {
+        let (g, h) = (p.gamma(), p.h_prime());
+        Self {
+            omega: p.omega(),
+            sigma: p.sigma(),
+            gamma: g,
+            h_prime: h,
+            f_a: 1.0,
+            f_v: p.eh() / (g * h),
+            barotropy,
+            options,
+            doppler: 1.0,
+        }
     }
 
     /// The same system with the cavity gas swirling at the swirl Mach number
@@ -137,7 +227,7 @@ impl SystemParams {
     /// so that ε = 1/h′ and P̂ = h′ P.
     ///
     /// # Errors
-    /// As [`SystemParams::new`], naming `eh` when ẽh′ is not finite.
+    /// As [`SystemParams::from_forcing`], naming `eh` when ẽh′ is not finite.
     pub fn from_hat(
         omega: f64,
         sigma: f64,
@@ -150,7 +240,7 @@ impl SystemParams {
         let eh = check::finite("eh", eh)?;
         let h = check::at_least("h_prime", h_prime, 1.0, "finite and >= 1")?;
         let g = check::gamma(gamma)?;
-        Self::new(omega, sigma, g, h, 1.0, eh / (g * h), barotropy, options)
+        Self::from_forcing(omega, sigma, 1.0, eh / (g * h), h, g, barotropy, options)
     }
 
     /// ẽh′ = γ h′ F_v/F_a; `None` when F_a = 0 (the hat form is singular).

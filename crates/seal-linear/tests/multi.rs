@@ -25,8 +25,8 @@ fn two_fins_equal_the_two_fin_model_with_every_option() {
     let (h1, h2, s, l, radius) = (1.1e-4, 0.9e-4, 5e-3, 7.9e-3, 0.12);
     let two = Seal::new(gas(), op(), SealGeometry::new(radius, l, s, h1, h2).unwrap()).unwrap();
     let multi = MultiSeal::new(gas(), op(), MultiGeometry::new(radius, l, vec![s], vec![h1, h2]).unwrap()).unwrap();
-    assert_relative_eq!(multi.cavity_pressures[0], two.steady.p_c, max_relative = 1e-13);
-    assert_relative_eq!(multi.m_dot_per_length, two.steady.m_dot_per_length, max_relative = 1e-13);
+    assert_relative_eq!(multi.cavity_pressures()[0], two.steady().p_c, max_relative = 1e-13);
+    assert_relative_eq!(multi.m_dot_per_length(), two.steady().m_dot_per_length, max_relative = 1e-13);
     for b in Barotropy::ALL {
         for opts in ALL_OPTIONS {
             for (r_over_l, nd, f) in [(0.5, 0, 2450.0), (-4.0, 3, 2450.0), (7.0, 8, 800.0), (0.1, 1, 50.0)] {
@@ -55,9 +55,9 @@ fn four_fin() -> MultiSeal {
 #[test]
 fn four_fin_steady_state_matches_model_md() {
     let s = four_fin();
-    assert_relative_eq!(s.cavity_pressures[0], 268910.1, max_relative = 4e-7);
-    assert_relative_eq!(s.cavity_pressures[1], 232915.5, max_relative = 4e-7);
-    assert_relative_eq!(s.cavity_pressures[2], 188071.5, max_relative = 4e-7);
+    assert_relative_eq!(s.cavity_pressures()[0], 268910.1, max_relative = 4e-7);
+    assert_relative_eq!(s.cavity_pressures()[1], 232915.5, max_relative = 4e-7);
+    assert_relative_eq!(s.cavity_pressures()[2], 188071.5, max_relative = 4e-7);
 }
 
 #[test]

@@ -63,7 +63,7 @@ proptest! {
         h in 1.0f64..100.0, f_a in prop_oneof![-50.0f64..-0.1, 0.1f64..50.0], f_v in -20.0f64..20.0,
         sigma in prop_oneof![Just(0.0), log_uniform(1e-2, 1e2)],
     ) {
-        let p = SystemParams::new(omega, sigma, gamma, h, f_a, f_v, b, Options::default()).unwrap();
+        let p = SystemParams::from_forcing(omega, sigma, f_a, f_v, h, gamma, b, Options::default()).unwrap();
         let x = solve_faer(&p).unwrap();
         let p_hat = x.p_hat(&p).unwrap();
         let e = p.eh().unwrap();
@@ -89,7 +89,7 @@ proptest! {
         exit_temperature: bool, throughflow_momentum: bool,
     ) {
         let opts = Options { exit_temperature, throughflow_momentum };
-        let p = SystemParams::new(omega, sigma, gamma, h, f_a, f_v, b, opts).unwrap();
+        let p = SystemParams::from_forcing(omega, sigma, f_a, f_v, h, gamma, b, opts).unwrap();
         let x = solve_faer(&p).unwrap();
         // Rh = βP from row 2, V = −σP/c3 from row 3, then row 1 for P.
         let i = C::new(0.0, 1.0);
@@ -189,7 +189,8 @@ fn the_error_bound_covers_the_solve_up_to_resonance_at_large_omega() {
 
 #[test]
 fn the_tilde_form_is_well_defined_at_zero_gap_forcing() {
-    let p = SystemParams::new(2.0, 0.5, 1.4, 2.5, 0.0, 1.0, Barotropy::HigherOrder, Options::default()).unwrap();
+    let p =
+        SystemParams::from_forcing(2.0, 0.5, 0.0, 1.0, 2.5, 1.4, Barotropy::HigherOrder, Options::default()).unwrap();
     assert!(p.eh().is_none());
     let x = solve_faer(&p).unwrap();
     assert!(x.p_hat(&p).is_none());
@@ -198,13 +199,14 @@ fn the_tilde_form_is_well_defined_at_zero_gap_forcing() {
 
 #[test]
 fn invalid_system_inputs_are_named() {
-    let e = SystemParams::new(0.0, 0.0, 1.4, 2.5, 1.0, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
+    let e = SystemParams::from_forcing(0.0, 0.0, 1.0, 1.0, 2.5, 1.4, Barotropy::HigherOrder, Options::default())
+        .unwrap_err();
     assert!(matches!(e, LinearError::Param(ref p) if p.name == "omega"), "{e:?}");
-    let e =
-        SystemParams::new(1.0, f64::NAN, 1.4, 2.5, 1.0, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
+    let e = SystemParams::from_forcing(1.0, f64::NAN, 1.0, 1.0, 2.5, 1.4, Barotropy::HigherOrder, Options::default())
+        .unwrap_err();
     assert!(matches!(e, LinearError::Param(ref p) if p.name == "sigma"), "{e:?}");
-    let e =
-        SystemParams::new(1.0, 0.0, 1.4, 2.5, f64::NAN, 1.0, Barotropy::HigherOrder, Options::default()).unwrap_err();
+    let e = SystemParams::from_forcing(1.0, 0.0, f64::NAN, 1.0, 2.5, 1.4, Barotropy::HigherOrder, Options::default())
+        .unwrap_err();
     assert!(matches!(e, LinearError::Param(ref p) if p.name == "f_a"), "{e:?}");
 }
 
@@ -220,9 +222,9 @@ fn paper_seal(gap_exit_ratio: f64) -> Seal {
 #[test]
 fn dimensional_work_matches_eq_33_for_equal_gaps() {
     let seal = paper_seal(1.0);
-    let g = seal.geometry;
-    let (h, l) = (g.gap_inlet, g.pitch);
-    let hp = seal.steady.state.h_prime;
+    let g = seal.geometry();
+    let (h, l) = (g.gap_inlet(), g.pitch());
+    let hp = seal.steady().state.h_prime;
     for (r_over_l, nd) in [(0.5, 0), (0.5, 4), (-4.0, 6), (2.0, 1)] {
         let r = r_over_l * l;
         let mode = Mode::new(2000.0, nd, r, 1e-3, Some(0.01)).unwrap();
@@ -230,7 +232,7 @@ fn dimensional_work_matches_eq_33_for_equal_gaps() {
         let gr = res.groups;
         // Equal gaps: F_a = L/H, ẽh′ = γ h′ r H/(sL).
         assert_relative_eq!(gr.f_a, l / h, max_relative = 1e-14);
-        assert_relative_eq!(gr.eh.unwrap(), 1.4 * hp * r * h / (g.height * l), max_relative = 1e-14);
+        assert_relative_eq!(gr.eh.unwrap(), 1.4 * hp * r * h / (g.height() * l), max_relative = 1e-14);
         let wt = res.w_tilde.unwrap();
         // The closed form gives the same W̃.
         let st = gr.st.unwrap_or(f64::INFINITY);
@@ -239,7 +241,7 @@ fn dimensional_work_matches_eq_33_for_equal_gaps() {
         assert_relative_eq!(wt, pt.w_tilde, max_relative = 1e-10);
         // Eq. 33: W = π p_c δ² S L W̃/(|r| H h′), δ = rΔθ.
         let delta = r * 1e-3;
-        let eq33 = std::f64::consts::PI * seal.steady.p_c * delta * delta * g.surface() * l * wt / (r.abs() * h * hp);
+        let eq33 = std::f64::consts::PI * seal.steady().p_c * delta * delta * g.surface() * l * wt / (r.abs() * h * hp);
         assert_relative_eq!(res.work_per_cycle, eq33, max_relative = 1e-12);
         assert_eq!(res.stable, wt < 0.0);
         // ζ = −W/(2π I ω² Δθ²).
@@ -255,20 +257,20 @@ fn dimensional_work_matches_eq_33_for_equal_gaps() {
 #[test]
 fn fig10_seal_groups_by_hand() {
     let seal = paper_seal(1.0);
-    let g = seal.geometry;
-    let st = seal.steady;
+    let g = seal.geometry();
+    let st = seal.steady();
     assert_relative_eq!(st.state.h_prime, 2.87191, max_relative = 5e-6);
-    let mode = Mode::new(3000.0, 5, 0.5 * g.pitch, 1e-3, None).unwrap();
+    let mode = Mode::new(3000.0, 5, 0.5 * g.pitch(), 1e-3, None).unwrap();
     let gr = seal.groups(&mode);
     // ẽh′ at r/L = 0.5 is 0.040 (docs/theory.md §6).
     assert_relative_eq!(gr.eh.unwrap(), 0.040, max_relative = 0.01);
     let w = 2.0 * std::f64::consts::PI * 3000.0;
-    let omega = w * st.rho_c * g.height * g.pitch / (1.4 * st.m_dot_per_length);
+    let omega = w * st.rho_c * g.height() * g.pitch() / (1.4 * st.m_dot_per_length);
     assert_relative_eq!(gr.omega, omega, max_relative = 1e-14);
     // Ω = ω p_c V_s/(ṁ a_c²) is the same number (Eq. 14).
     assert_relative_eq!(
         gr.omega,
-        w * st.p_c * g.height * g.pitch / (st.m_dot_per_length * st.a_c * st.a_c),
+        w * st.p_c * g.height() * g.pitch() / (st.m_dot_per_length * st.a_c * st.a_c),
         max_relative = 1e-12
     );
     assert_relative_eq!(gr.st.unwrap(), w * 0.3 / (5.0 * st.a_c), max_relative = 1e-14);
@@ -279,7 +281,7 @@ fn fig10_seal_groups_by_hand() {
 fn unequal_gaps_flip_the_torsion_centre_sign_on_the_low_pressure_side() {
     // H2,eff < H1,eff: at r/L = 7 ẽh′ < 0 although r > 0 (the paper's Fig. 7c).
     let seal = paper_seal(0.8);
-    let l = seal.geometry.pitch;
+    let l = seal.geometry().pitch();
     let far = seal.groups(&Mode::new(2000.0, 0, 7.0 * l, 1e-3, None).unwrap());
     assert!(far.f_a < 0.0 && far.eh.unwrap() < 0.0, "{far:?}");
     let near = seal.groups(&Mode::new(2000.0, 0, 0.5 * l, 1e-3, None).unwrap());
@@ -296,9 +298,9 @@ fn unequal_gaps_flip_the_torsion_centre_sign_on_the_low_pressure_side() {
         assert_eq!(res.w_tilde.unwrap() > 0.0, res.work_per_cycle > 0.0, "r/L {r_over_l}");
     }
     // F_a = 0 exactly between: ẽh′ undefined, W still defined.
-    let g = seal.geometry;
-    let r0 = -0.5 * l * (1.0 / g.gap_inlet + 1.0 / g.gap_exit) / (1.0 / g.gap_inlet - 1.0 / g.gap_exit);
-    assert!(g.gap_forcing(r0).abs() < 1e-9 * l / g.gap_inlet);
+    let g = seal.geometry();
+    let r0 = -0.5 * l * (1.0 / g.gap_inlet() + 1.0 / g.gap_exit()) / (1.0 / g.gap_inlet() - 1.0 / g.gap_exit());
+    assert!(g.gap_forcing(r0).abs() < 1e-9 * l / g.gap_inlet());
 }
 
 #[test]

@@ -90,9 +90,9 @@ fn the_critical_swirl_contains_the_frozen_wave_and_brackets_sign_changes() {
         assert!(wu(-0.5) * wu(0.5) < 0.0, "no sign change at {u}");
     }
     // Between the roots the sign of W is constant: check one point per gap.
-    let mut edges = vec![-2.0 * seal.steady.a_c];
+    let mut edges = vec![-2.0 * seal.steady().a_c];
     edges.extend(&roots);
-    edges.push(2.0 * seal.steady.a_c);
+    edges.push(2.0 * seal.steady().a_c);
     let mut last = 0.0f64;
     for pair in edges.windows(2) {
         let mid = 0.5 * (pair[0] + pair[1]);
@@ -228,7 +228,7 @@ fn torsion_through_the_general_path_equals_the_torsion_path() {
     }
     let four = multi(4, 3e5).with_swirl(vec![50.0, 60.0, 70.0]).unwrap();
     let r = 0.004;
-    let geo = &four.geometry;
+    let geo = four.geometry();
     let shape = GeneralShape::new(
         (1..=4).map(|j| c(r - geo.fin_position(j), 0.0)).collect(),
         (1..=3).map(|k| c(l * (r - geo.cavity_midpoint(k)), 0.0)).collect(),
@@ -256,12 +256,12 @@ fn a_radial_translation_matches_the_hand_derivation() {
     let mode = Mode::general(2450.0, 0, shape, 1.0, None).unwrap();
     let r = two.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap();
     let g = two.groups(&mode);
-    let (o, gam, h) = (g.omega, 1.4, two.steady.state.h_prime);
+    let (o, gam, h) = (g.omega, 1.4, two.steady().state.h_prime);
     let i = c(0.0, 1.0);
     let fv = delta / 5e-3;
     let p = -i * (gam * o * fv) / (h + i * (gam * o) * (1.0 + i * o) / (1.0 + i * (gam * o)));
     assert!((r.response.p - p).norm() < 1e-13 * p.norm());
-    let hand = 2.0 * std::f64::consts::PI.powi(2) * 0.12 * two.steady.p_c * 7.9e-3 * delta * p.im;
+    let hand = 2.0 * std::f64::consts::PI.powi(2) * 0.12 * two.steady().p_c * 7.9e-3 * delta * p.im;
     assert_relative_eq!(r.work_per_cycle, hand, max_relative = 1e-13);
     assert!(r.work_per_cycle < 0.0, "a pure breathing of the cavity is damped");
 }

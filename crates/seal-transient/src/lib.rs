@@ -392,14 +392,14 @@ pub fn simulate_with_progress(
     settings: &TransientSettings,
     mut progress: impl FnMut(usize),
 ) -> Result<TransientResult, TransientError> {
-    let geo = &seal.geometry;
-    let s = &seal.steady;
+    let geo = seal.geometry();
+    let s = seal.steady();
     settings.validate()?;
     check_settles(mode, seal.groups(mode).omega, settings)?;
-    let half = 0.5 * geo.pitch;
+    let half = 0.5 * geo.pitch();
     let r = torsion_centre(mode)?;
     let swirl = seal.swirl();
-    for (fin, gap, arm) in [(1, geo.gap_inlet, r + half), (2, geo.gap_exit, r - half)] {
+    for (fin, gap, arm) in [(1, geo.gap_inlet(), r + half), (2, geo.gap_exit(), r - half)] {
         if mode.amplitude() * arm.abs() >= gap {
             return Err(TransientError::Rubbing { fin, gap, amplitude: mode.amplitude() });
         }
@@ -407,9 +407,9 @@ pub fn simulate_with_progress(
     // θ = Δθ sin(ωt − ND z/R): ND > 0 travels toward +z (docs/theory.md §9).
     let nd = mode.nodal_diameter().unsigned_abs();
     let (m, period_z) =
-        if nd == 0 { (1, 1.0) } else { (settings.points_per_wavelength, 2.0 * PI * geo.radius / f64::from(nd)) };
+        if nd == 0 { (1, 1.0) } else { (settings.points_per_wavelength, 2.0 * PI * geo.radius() / f64::from(nd)) };
     let z: Vec<f64> = (0..m).map(|i| period_z * i as f64 / m as f64).collect();
-    let k = -f64::from(mode.nodal_diameter()) / geo.radius;
+    let k = -f64::from(mode.nodal_diameter()) / geo.radius();
     let w = mode.omega();
     let period = 2.0 * PI / w;
     // RK4 on the Fourier operator is stable for a k_max Δt ≤ 2.8: keep 2.5.
@@ -421,17 +421,17 @@ pub fn simulate_with_progress(
         return Err(TransientError::TooManySteps { nd, steps, limit: settings.max_steps_per_period });
     }
     let p = Problem {
-        gamma: seal.gas.gamma(),
-        r_gas: seal.gas.r_gas(),
-        p0: seal.operating.p0,
-        t0: seal.operating.t0,
-        pe: seal.operating.pe,
+        gamma: seal.gas().gamma(),
+        r_gas: seal.gas().r_gas(),
+        p0: seal.operating().p0,
+        t0: seal.operating().t0,
+        pe: seal.operating().pe,
         p_c: s.p_c,
-        h1: geo.gap_inlet,
-        h2: geo.gap_exit,
+        h1: geo.gap_inlet(),
+        h2: geo.gap_exit(),
         half_pitch: half,
-        pitch: geo.pitch,
-        height: geo.height,
+        pitch: geo.pitch(),
+        height: geo.height(),
         r,
         dtheta: mode.amplitude(),
         w,
@@ -441,10 +441,10 @@ pub fn simulate_with_progress(
         d: if nd == 0 { Vec::new() } else { fourier_matrix(m, period_z) },
         z,
         settings: *settings,
-        orifice: *seal.gas.orifice(),
+        orifice: *seal.gas().orifice(),
     };
     let n = 3 * m + 1;
-    let vol0 = geo.height * geo.pitch;
+    let vol0 = geo.height() * geo.pitch();
     let mut y = vec![0.0; n];
     for i in 0..m {
         y[i] = s.rho_c * vol0;
@@ -453,7 +453,7 @@ pub fn simulate_with_progress(
     }
     let dt = period / steps as f64;
     let mut scratch = [vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]];
-    let circumference_factor = if nd == 0 { 2.0 * PI * geo.radius } else { f64::from(nd) };
+    let circumference_factor = if nd == 0 { 2.0 * PI * geo.radius() } else { f64::from(nd) };
     let remove_mean_swirl = m > 1 && !settings.throughflow_momentum;
     run_cycles(
         &mut y,
@@ -468,7 +468,7 @@ pub fn simulate_with_progress(
             }
         },
         |t, y| {
-            let vol = vol0 + geo.pitch * r * mode.amplitude() * (w * t).sin();
+            let vol = vol0 + geo.pitch() * r * mode.amplitude() * (w * t).sin();
             (t, (p.gamma - 1.0) * y[m] / vol, vol)
         },
         &mut progress,
@@ -586,7 +586,7 @@ pub fn simulate_multi(
     }
     settings.validate()?;
     check_settles(mode, seal.omegas(mode.omega()).into_iter().fold(0.0, f64::max), settings)?;
-    let geo = &seal.geometry;
+    let geo = seal.geometry();
     let (nf, nc) = (geo.fins(), geo.cavities());
     // Per fin the gap change and per cavity the volume change per unit
     // modal amplitude as (in phase with sin ωt, with cos ωt): the rigid
@@ -595,7 +595,7 @@ pub fn simulate_multi(
     let (gap_change, area_change): (Vec<Phasor>, Vec<Phasor>) = match mode.shape() {
         seal_linear::Shape::Torsion { centre: r } => (
             (1..=nf).map(|j| (r - geo.fin_position(j), 0.0)).collect(),
-            (1..=nc).map(|k| (geo.pitch * (r - geo.cavity_midpoint(k)), 0.0)).collect(),
+            (1..=nc).map(|k| (geo.pitch() * (r - geo.cavity_midpoint(k)), 0.0)).collect(),
         ),
         seal_linear::Shape::General(sh) => {
             if sh.gap_change().len() != nf {
@@ -614,20 +614,20 @@ pub fn simulate_multi(
     };
     let dq = mode.amplitude();
     for (j, &(re, im)) in gap_change.iter().enumerate() {
-        if dq * re.hypot(im) >= geo.gaps[j] {
-            return Err(TransientError::Rubbing { fin: j + 1, gap: geo.gaps[j], amplitude: dq });
+        if dq * re.hypot(im) >= geo.gaps()[j] {
+            return Err(TransientError::Rubbing { fin: j + 1, gap: geo.gaps()[j], amplitude: dq });
         }
     }
-    let g = seal.gas.gamma();
-    let rg = seal.gas.r_gas();
-    let (p0, t0, pe) = (seal.operating.p0, seal.operating.t0, seal.operating.pe);
-    let orifice = *seal.gas.orifice();
+    let g = seal.gas().gamma();
+    let rg = seal.gas().r_gas();
+    let (p0, t0, pe) = (seal.operating().p0, seal.operating().t0, seal.operating().pe);
+    let orifice = *seal.gas().orifice();
     let cp = g * rg / (g - 1.0);
     let w = mode.omega();
     let period = 2.0 * PI / w;
     let steps = settings.steps_per_period;
     let dt = period / steps as f64;
-    let vol0: Vec<f64> = geo.heights.iter().map(|s| s * geo.pitch).collect();
+    let vol0: Vec<f64> = geo.heights().iter().map(|s| s * geo.pitch()).collect();
     // Im((re + i im) Δq e^{iωt}) and its time derivative.
     let swing = |(re, im): (f64, f64), t: f64| dq * (re * (w * t).sin() + im * (w * t).cos());
     let rate = |(re, im): (f64, f64), t: f64| dq * w * (re * (w * t).cos() - im * (w * t).sin());
@@ -652,7 +652,7 @@ pub fn simulate_multi(
             if p_up.is_nan() || p_dn.is_nan() || p_up <= p_dn {
                 return Err(TransientError::ReverseFlow { time: t, pressure: p_dn });
             }
-            let a = geo.gaps[j] + swing(gap_change[j], t);
+            let a = geo.gaps()[j] + swing(gap_change[j], t);
             let rt = if settings.exit_temperature { rg * t_up } else { rg * t0 };
             let m = a * p_up * orifice.f(p_up / p_dn).unwrap_or(0.0) / rt.sqrt();
             if j > 0 {
@@ -662,7 +662,7 @@ pub fn simulate_multi(
                 let dvol = rate(area_change[k], t);
                 dy[2 * k] = m_in - m;
                 dy[2 * k + 1] = m_in * cp * t_prev - m * cp * t_up - p_up * dvol;
-                dw += (p_up - seal.cavity_pressures[k]) * dvol;
+                dw += (p_up - seal.cavity_pressures()[k]) * dvol;
             }
             m_in = m;
             p_up = p_dn;
@@ -675,12 +675,12 @@ pub fn simulate_multi(
     let n = 2 * nc + 1;
     let mut y = vec![0.0; n];
     for k in 0..nc {
-        y[2 * k] = seal.cavity_densities[k] * vol0[k];
-        y[2 * k + 1] = seal.cavity_pressures[k] * vol0[k] / (g - 1.0);
+        y[2 * k] = seal.cavity_densities()[k] * vol0[k];
+        y[2 * k + 1] = seal.cavity_pressures()[k] * vol0[k] / (g - 1.0);
     }
     run_cycles(
         &mut y,
-        Schedule { steps, dt, work_index: 2 * nc, scale: 2.0 * PI * geo.radius },
+        Schedule { steps, dt, work_index: 2 * nc, scale: 2.0 * PI * geo.radius() },
         settings,
         rhs,
         |_| {},

@@ -41,7 +41,7 @@ pub struct PointArgs {
 pub(super) fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserError> {
     let model: Model = a.model.into();
     let p = Params::new(a.omega, a.st, a.eh, a.h_prime, a.gamma).map_err(analytic_err)?;
-    let aux = seal_analytic::Auxiliaries::new(p.omega, p.h_prime, p.gamma);
+    let aux = seal_analytic::Auxiliaries::new(p.omega(), p.h_prime(), p.gamma());
     // (κ(A), the bound on |Δp^|) of the linear solve; None for the analytic.
     let mut accuracy: Option<(f64, f64)> = None;
     let (p_hat_s, p_hat_c, w, stable) = match a.solver {
@@ -67,9 +67,8 @@ pub(super) fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserEr
                 }
             };
             let opts = a.physics.options(Options::default());
-            let sp = SystemParams::from_hat(p.omega, p.sigma, p.eh, p.h_prime, p.gamma, barotropy, opts)
-                .and_then(|sp| sp.with_swirl_mach(a.swirl_mach))
-                .map_err(linear_err)?;
+            let sp =
+                SystemParams::from_params(&p, barotropy, opts).with_swirl_mach(a.swirl_mach).map_err(linear_err)?;
             let x = solve_faer(&sp).map_err(linear_err)?;
             let ph = x.p_hat(&sp).ok_or_else(|| UserError::new("the hat form is singular (F_a = 0)"))?;
             // A backward-stable solve loses ~log10 κ digits; refuse a result
@@ -81,13 +80,13 @@ pub(super) fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserEr
             if relative.is_nan() || relative > 1e-6 {
                 return Err(UserError::new(format!(
                     "--omega = {}, --st = {}: the 3x3 system is too ill-conditioned for the linear solver here (condition number {kappa:.1e}, relative error in p^ up to {}); the analytic solver (the default) is exact",
-                    show(p.omega),
-                    if p.sigma == 0.0 { "inf".to_owned() } else { show(p.st()) },
+                    show(p.omega()),
+                    if p.sigma() == 0.0 { "inf".to_owned() } else { show(p.st()) },
                     if relative.is_finite() { format!("{relative:.1e}") } else { "100 %".to_owned() },
                 )));
             }
             accuracy = Some((kappa, bound));
-            let w = seal_analytic::w_tilde(p.eh, ph.im);
+            let w = seal_analytic::w_tilde(p.eh(), ph.im);
             (Some(ph.re), ph.im, w, w < 0.0)
         }
     };
@@ -95,26 +94,26 @@ pub(super) fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserEr
         json!({
             "model": model.name(),
             "solver": if a.solver == SolverArg::Linear { "linear" } else { "analytic" },
-            "omega": p.omega, "st": if p.sigma == 0.0 { serde_json::Value::Null } else { json!(p.st()) },
-            "eh": p.eh, "h_prime": p.h_prime, "gamma": p.gamma,
-            "swirl_mach": a.swirl_mach, "doppler": seal_analytic::swirl::doppler(p.sigma, a.swirl_mach),
+            "omega": p.omega(), "st": if p.sigma() == 0.0 { serde_json::Value::Null } else { json!(p.st()) },
+            "eh": p.eh(), "h_prime": p.h_prime(), "gamma": p.gamma(),
+            "swirl_mach": a.swirl_mach, "doppler": seal_analytic::swirl::doppler(p.sigma(), a.swirl_mach),
             "p_hat_s": p_hat_s, "p_hat_c": p_hat_c, "w_tilde": w, "stable": stable,
             "omega_hat": aux.omega_hat, "alpha": aux.alpha, "i_tilde": aux.i_tilde,
-            "omega_tilde": aux.omega_tilde, "omega_bar": aux.omega_bar, "eh_eff": aux.eh_eff(p.eh),
+            "omega_tilde": aux.omega_tilde, "omega_bar": aux.omega_bar, "eh_eff": aux.eh_eff(p.eh()),
             "condition_number": accuracy.map(|x| x.0), "p_hat_error_bound": accuracy.map(|x| x.1),
         })
         .to_string()
             + "\n"
     } else {
-        let st = if p.sigma == 0.0 { "inf (ND = 0)".to_owned() } else { show(p.st()) };
+        let st = if p.sigma() == 0.0 { "inf (ND = 0)".to_owned() } else { show(p.st()) };
         let mut t = format!(
             "model {} ({} solver): Omega = {}, St = {st}, e h' = {}, h' = {}, gamma = {}\n",
             model.name(),
             if a.solver == SolverArg::Linear { "linear" } else { "analytic" },
-            show(p.omega),
-            show(p.eh),
-            show(p.h_prime),
-            show(p.gamma)
+            show(p.omega()),
+            show(p.eh()),
+            show(p.h_prime()),
+            show(p.gamma())
         );
         let rows = [
             ("Omega~ = Omega/h'", aux.omega_tilde),
@@ -122,7 +121,7 @@ pub(super) fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserEr
             ("alpha (Eq. 31)", aux.alpha),
             ("I~ = (1+alpha)^2", aux.i_tilde),
             ("Omega_bar = Omega^ Omega~", aux.omega_bar),
-            ("e h'_eff (Eq. 31)", aux.eh_eff(p.eh)),
+            ("e h'_eff (Eq. 31)", aux.eh_eff(p.eh())),
         ];
         for (k, v) in rows {
             t += &format!("  {k:<28} {v:>+14.6e}\n");
@@ -132,7 +131,7 @@ pub(super) fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserEr
             t += &format!(
                 "  {:<28} {:>+14.6e}\n",
                 "omega_f/omega = 1 - M_s/St",
-                seal_analytic::swirl::doppler(p.sigma, a.swirl_mach)
+                seal_analytic::swirl::doppler(p.sigma(), a.swirl_mach)
             );
         }
         match p_hat_s {
