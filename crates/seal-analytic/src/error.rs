@@ -22,10 +22,14 @@ pub enum AnalyticError {
         /// The quantity that overflowed.
         what: &'static str,
     },
-    /// The option is only available with the linear solver.
-    #[error("{option} is only available with the linear solver (--solver linear)")]
-    LinearOnly {
-        /// The option's name.
-        option: &'static str,
-    },
+}
+
+impl AnalyticError {
+    /// The offending input when the error is an input out of range.
+    pub fn param(&self) -> Option<&ParamError> {
+        match self {
+            AnalyticError::Param(p) => Some(p),
+            _ => None,
+        }
+    }
 }

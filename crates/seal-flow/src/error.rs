@@ -40,3 +40,13 @@ pub enum FlowError {
     #[error("steady-state solve failed: {0}")]
     Solve(#[from] RootError),
 }
+
+impl FlowError {
+    /// The offending input when the error is an input out of range.
+    pub fn param(&self) -> Option<&ParamError> {
+        match self {
+            FlowError::Param(p) => Some(p),
+            _ => None,
+        }
+    }
+}

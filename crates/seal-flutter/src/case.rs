@@ -457,9 +457,9 @@ impl CaseFile {
     /// The modes of `[mode]`, `[[modes]]` or `[fe]` (exactly one of them).
     fn modes_of(&self, source: &str, base_dir: &Path, fins: usize) -> Result<Vec<Mode>, UserError> {
         let err = |msg: String| UserError::new(format!("{source}: {msg}"));
-        let lin = |section: &str, e: LinearError| match e {
-            LinearError::Param(p) => err(param_message(&format!("{section} {}", p.name), &p)),
-            other => err(format!("{section}: {other}")),
+        let lin = |section: &str, e: LinearError| match e.param() {
+            Some(_) => err(UserError::from_library(&e, |name| format!("{section} {name}")).0),
+            None => err(format!("{section}: {e}")),
         };
         let nd_of = |section: &str, nd: i64| -> Result<i32, UserError> {
             if (-MAX_ND..=MAX_ND).contains(&nd) {

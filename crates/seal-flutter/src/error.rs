@@ -25,6 +25,42 @@ impl UserError {
     }
 }
 
+/// A library layer's error: its message, and the offending input when it
+/// is an input out of range. The one place where library errors become
+/// user errors is [`UserError::from_library`].
+pub trait LibraryError: fmt::Display {
+    /// The input out of range, if that is the error.
+    fn param(&self) -> Option<&ParamError>;
+}
+
+macro_rules! library_error {
+    ($($t:ty),*) => {$(
+        impl LibraryError for $t {
+            fn param(&self) -> Option<&ParamError> {
+                <$t>::param(self)
+            }
+        }
+    )*};
+}
+library_error!(
+    seal_flow::FlowError,
+    seal_analytic::AnalyticError,
+    seal_linear::LinearError,
+    seal_transient::TransientError
+);
+
+impl UserError {
+    /// A library error as the user sees it: an input out of range is named
+    /// by `label(name)` (the flag `--pi-t`, the case field `[operating] pe`)
+    /// with its value and range; any other error keeps the library's message.
+    pub fn from_library(e: &impl LibraryError, label: impl Fn(&str) -> String) -> Self {
+        match e.param() {
+            Some(p) => Self::new(param_message(&label(p.name), p)),
+            None => Self::new(e.to_string()),
+        }
+    }
+}
+
 /// Renders a [`ParamError`] with its name replaced by `label` (for example
 /// `--pi-t` or `[operating] pe`).
 pub fn param_message(label: &str, p: &ParamError) -> String {

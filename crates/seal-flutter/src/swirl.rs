@@ -2,7 +2,7 @@
 //! from the machine (docs/theory.md §9).
 
 use crate::case::{CaseSeal, SwirlSection};
-use crate::error::{UserError, param_message};
+use crate::error::UserError;
 use seal_flow::swirl::{FinsOn, SwirlInputs, estimate_swirl};
 use seal_flow::{FlowError, param::show};
 
@@ -87,10 +87,11 @@ pub fn of_case(
                 "stator" => Vibrating::Stator,
                 other => return Err(err(format!("vibrating = '{other}' is unknown: expected rotor or stator"))),
             };
-            let stationary = estimate(seal, rotor_speed, inlet_ratio, fins_on, sw.viscosity).map_err(|e| match e {
-                FlowError::Param(p) => err(param_message(p.name, &p)),
-                other => err(format!("the swirl estimate failed: {other}")),
-            })?;
+            let stationary =
+                estimate(seal, rotor_speed, inlet_ratio, fins_on, sw.viscosity).map_err(|e| match e.param() {
+                    Some(_) => err(UserError::from_library(&e, str::to_owned).0),
+                    None => err(format!("the swirl estimate failed: {e}")),
+                })?;
             let radius = match seal {
                 CaseSeal::Two(s) => s.geometry().radius(),
                 CaseSeal::Multi(s) => s.geometry().radius(),

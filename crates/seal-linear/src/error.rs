@@ -27,3 +27,15 @@ pub enum LinearError {
         residual: f64,
     },
 }
+
+impl LinearError {
+    /// The offending input when the error is an input out of range, here
+    /// or in the steady state.
+    pub fn param(&self) -> Option<&ParamError> {
+        match self {
+            LinearError::Param(p) => Some(p),
+            LinearError::Flow(f) => f.param(),
+            _ => None,
+        }
+    }
+}

@@ -208,6 +208,16 @@ fn invalid_system_inputs_are_named() {
     let e = SystemParams::from_forcing(1.0, 0.0, f64::NAN, 1.0, 2.5, 1.4, Barotropy::HigherOrder, Options::default())
         .unwrap_err();
     assert!(matches!(e, LinearError::Param(ref p) if p.name == "f_a"), "{e:?}");
+    // The accessor names the input here and in the steady state beneath.
+    assert_eq!(e.param().map(|p| p.name), Some("f_a"));
+    let gas = seal_flow::Gas::new(1.4, 287.0).unwrap();
+    let op = seal_flow::OperatingPoint::new(2e5, 300.0, 1e5).unwrap();
+    let geo = MultiGeometry::new(0.2, 8e-3, vec![5e-3], vec![1e-4, 1e-9]).unwrap();
+    let e = MultiSeal::new(gas, op, geo).unwrap_err();
+    assert!(matches!(e, LinearError::Flow(_)), "{e:?}");
+    assert_eq!(e.param().map(|p| p.name), Some("gaps (largest/smallest)"));
+    let singular = LinearError::Singular { residual: f64::INFINITY };
+    assert!(singular.param().is_none());
 }
 
 fn paper_seal(gap_exit_ratio: f64) -> Seal {

@@ -132,6 +132,16 @@ pub enum TransientError {
     },
 }
 
+impl TransientError {
+    /// The offending setting when the error is an input out of range.
+    pub fn param(&self) -> Option<&ParamError> {
+        match self {
+            TransientError::Param(p) => Some(p),
+            _ => None,
+        }
+    }
+}
+
 /// Numerical settings of a transient run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TransientSettings {

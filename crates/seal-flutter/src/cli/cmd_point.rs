@@ -47,10 +47,14 @@ pub(super) fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserEr
     let (p_hat_s, p_hat_c, w, stable) = match a.solver {
         SolverArg::Analytic => {
             if a.physics.exit_temperature {
-                return Err(analytic_err(AnalyticError::LinearOnly { option: "--exit-temperature" }));
+                return Err(UserError::new(
+                    "--exit-temperature is only available with the linear solver (--solver linear)",
+                ));
             }
             if a.physics.throughflow_momentum {
-                return Err(analytic_err(AnalyticError::LinearOnly { option: "--throughflow-momentum" }));
+                return Err(UserError::new(
+                    "--throughflow-momentum is only available with the linear solver (--solver linear)",
+                ));
             }
             let pt = seal_analytic::swirl::evaluate_swirl(model, &p, a.swirl_mach).map_err(analytic_err)?;
             (pt.p_hat_s, pt.p_hat_c, pt.w_tilde, pt.stable)

@@ -167,24 +167,15 @@ where
 }
 
 fn flow_err(e: FlowError) -> UserError {
-    match e {
-        FlowError::Param(p) => UserError::new(param_message(&flag(p.name), &p)),
-        other => UserError::new(other.to_string()),
-    }
+    UserError::from_library(&e, flag)
 }
 
 fn analytic_err(e: AnalyticError) -> UserError {
-    match e {
-        AnalyticError::Param(p) => UserError::new(param_message(&flag(p.name), &p)),
-        other => UserError::new(other.to_string()),
-    }
+    UserError::from_library(&e, flag)
 }
 
 fn linear_err(e: LinearError) -> UserError {
-    match e {
-        LinearError::Param(p) => UserError::new(param_message(&flag(p.name), &p)),
-        other => UserError::new(other.to_string()),
-    }
+    UserError::from_library(&e, flag)
 }
 
 /// Runs a parsed command, writing its output to `out`.
