@@ -269,14 +269,9 @@ pub struct CaseFile {
     pub uncertainty: Option<crate::uncertainty::UncertaintySection>,
 }
 
-/// The seal of a case: the paper's two-fin seal, or N ≥ 3 fins.
-#[derive(Debug, Clone)]
-pub enum CaseSeal {
-    /// Two fins (docs/theory.md §1–§5).
-    Two(Seal),
-    /// N ≥ 3 fins (docs/theory.md §8).
-    Multi(MultiSeal),
-}
+/// The seal of a case: the one labyrinth type of seal-linear, two fins (the
+/// paper's seal, with its closed-form fast path) or N ≥ 3.
+pub type CaseSeal = seal_linear::Labyrinth;
 
 /// A validated case: the seal with its steady state, the modes and the model.
 #[derive(Debug, Clone)]
@@ -436,10 +431,7 @@ impl CaseFile {
             throughflow_momentum: self.model.throughflow_momentum,
         };
         let (swirl, swirl_stationary) = crate::swirl::of_case(self.swirl.as_ref(), &seal, source)?;
-        let seal = match seal {
-            CaseSeal::Two(s) => CaseSeal::Two(s.with_swirl(swirl[0]).map_err(|e| field("swirl", e))?),
-            CaseSeal::Multi(s) => CaseSeal::Multi(s.with_swirl(swirl.clone()).map_err(|e| field("swirl", e))?),
-        };
+        let seal = seal.with_swirl(swirl.clone()).map_err(|e| field("swirl", e))?;
         let mut case = Case {
             source: source.to_owned(),
             seal,

@@ -266,10 +266,7 @@ impl DimMap {
     /// The writer's I/O error.
     pub fn write_csv<W: Write>(&self, out: W, progress: bool) -> std::io::Result<()> {
         let m = self.axis_len();
-        let pitch = match &self.seal {
-            CaseSeal::Two(s) => s.geometry().pitch(),
-            CaseSeal::Multi(s) => s.geometry().pitch(),
-        };
+        let pitch = self.seal.pitch();
         let (header, (lo, hi)) = match self.rows {
             RowAxis::TorsionCentre(a, b) => ("r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n", (a, b)),
             RowAxis::Swirl(a, b) => ("swirl_m_s,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n", (a, b)),
@@ -282,10 +279,7 @@ impl DimMap {
             // The seal with this row's swirl, or the case's own.
             let seal = match self.rows {
                 RowAxis::TorsionCentre(..) => Ok(self.seal.clone()),
-                RowAxis::Swirl(..) => match &self.seal {
-                    CaseSeal::Two(s) => s.with_swirl(x).map(CaseSeal::Two),
-                    CaseSeal::Multi(s) => s.clone().with_swirl(vec![x; s.geometry().cavities()]).map(CaseSeal::Multi),
-                },
+                RowAxis::Swirl(..) => self.seal.clone().with_uniform_swirl(x),
             };
             for j in 0..m {
                 let (own, f, nd) = match self.axis {
@@ -308,13 +302,11 @@ impl DimMap {
                 buf.push_str(r.format_finite(f));
                 buf.push(',');
                 buf.push_str(&nd.to_string());
-                let result = mode.and_then(|mode| match seal.as_ref().map_err(Clone::clone)? {
-                    CaseSeal::Two(s) => {
-                        s.evaluate(&mode, self.barotropy, self.options).map(|x| (x.work_per_cycle, x.w_tilde, x.stable))
-                    }
-                    CaseSeal::Multi(s) => s
+                let result = mode.and_then(|mode| {
+                    seal.as_ref()
+                        .map_err(Clone::clone)?
                         .evaluate_in(&mut ws, &mode, self.barotropy, self.options)
-                        .map(|x| (x.work_per_cycle, None, x.stable)),
+                        .map(|x| (x.work_per_cycle, x.w_tilde, x.stable))
                 });
                 match result {
                     Ok((work, w_tilde, stable)) => {

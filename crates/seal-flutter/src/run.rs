@@ -4,7 +4,8 @@
 use crate::case::{Case, CaseSeal};
 use crate::error::UserError;
 use seal_linear::{Barotropy, Groups, Verdict};
-use serde_json::{Value, json};
+use serde::Serialize;
+use serde_json::Value;
 use std::fmt::Write as _;
 
 /// One mode's result, for either kind of seal.
@@ -78,73 +79,40 @@ pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) ->
             seal_flow::param::show(m.frequency())
         ))
     };
-    let modes = match &case.seal {
-        CaseSeal::Two(seal) => case
-            .modes
-            .iter()
-            .map(|m| {
-                let r = seal.evaluate(m, barotropy, case.options).map_err(|e| fail(m, e))?;
-                let crit = if critical_swirl {
-                    Some(seal.critical_swirl(m, barotropy, case.options).map_err(|e| fail(m, e))?)
-                } else {
-                    None
-                };
-                Ok(ModeRow {
-                    nd: m.nodal_diameter(),
-                    frequency: m.frequency(),
-                    st: r.groups.st,
-                    omega: r.groups.omega,
-                    omega_cavities: vec![r.groups.omega],
-                    k: r.groups.k,
-                    groups: Some(r.groups),
-                    p_hat_c: r.p_hat_c,
-                    w_tilde: r.w_tilde,
-                    work_per_cycle: r.work_per_cycle,
-                    cavity_work: vec![r.work_per_cycle],
-                    stable: r.stable,
-                    verdict: r.verdict,
-                    damping_ratio: r.damping_ratio,
-                    doppler: vec![r.groups.doppler],
-                    critical_swirl: crit,
-                    general_shape: m.torsion_centre().is_none(),
-                })
+    let seal = &case.seal;
+    let mut ws = seal_linear::MultiWorkspace::new();
+    let modes = case
+        .modes
+        .iter()
+        .map(|m| {
+            let r = seal.evaluate_in(&mut ws, m, barotropy, case.options).map_err(|e| fail(m, e))?;
+            // The scan costs ~1600 solves per mode: skipped for very long labyrinths.
+            let crit = if critical_swirl && seal.cavities() <= CRITICAL_SWIRL_MAX_CAVITIES {
+                Some(seal.critical_swirl(m, barotropy, case.options).map_err(|e| fail(m, e))?)
+            } else {
+                None
+            };
+            Ok(ModeRow {
+                nd: m.nodal_diameter(),
+                frequency: m.frequency(),
+                st: r.st,
+                omega: r.omega[0],
+                k: r.groups.as_ref().map_or(r.k(), |g| g.k),
+                omega_cavities: r.omega,
+                groups: r.groups,
+                p_hat_c: r.p_hat_c,
+                w_tilde: r.w_tilde,
+                work_per_cycle: r.work_per_cycle,
+                cavity_work: r.cavity_work,
+                stable: r.stable,
+                verdict: r.verdict,
+                damping_ratio: r.damping_ratio,
+                doppler: r.doppler,
+                critical_swirl: crit,
+                general_shape: m.torsion_centre().is_none(),
             })
-            .collect::<Result<Vec<_>, UserError>>()?,
-        CaseSeal::Multi(seal) => {
-            let mut ws = seal_linear::MultiWorkspace::new();
-            case.modes
-                .iter()
-                .map(|m| {
-                    let r = seal.evaluate_in(&mut ws, m, barotropy, case.options).map_err(|e| fail(m, e))?;
-                    // The scan costs ~1600 solves per mode: skipped for very long labyrinths.
-                    let crit = if critical_swirl && seal.geometry().cavities() <= CRITICAL_SWIRL_MAX_CAVITIES {
-                        Some(seal.critical_swirl(m, barotropy, case.options).map_err(|e| fail(m, e))?)
-                    } else {
-                        None
-                    };
-                    Ok(ModeRow {
-                        nd: m.nodal_diameter(),
-                        frequency: m.frequency(),
-                        st: r.st,
-                        omega: r.omega[0],
-                        k: r.st.map_or(0.0, |s| r.omega[0] / s),
-                        omega_cavities: r.omega,
-                        groups: None,
-                        p_hat_c: None,
-                        w_tilde: None,
-                        work_per_cycle: r.work_per_cycle,
-                        cavity_work: r.cavity_work,
-                        stable: r.stable,
-                        verdict: r.verdict,
-                        damping_ratio: r.damping_ratio,
-                        doppler: r.doppler,
-                        critical_swirl: crit,
-                        general_shape: m.torsion_centre().is_none(),
-                    })
-                })
-                .collect::<Result<Vec<_>, UserError>>()?
-        }
-    };
+        })
+        .collect::<Result<Vec<_>, UserError>>()?;
     Ok(RunResult { barotropy, modes })
 }
 
@@ -158,103 +126,189 @@ pub fn least_stable(run: &RunResult) -> Option<&ModeRow> {
     run.modes.iter().max_by(|a, b| a.work_per_cycle.total_cmp(&b.work_per_cycle))
 }
 
-fn opt(v: Option<f64>) -> Value {
-    v.map_or(Value::Null, Value::from)
+/// The `--json` document (docs: README "Output"), as serde types.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunJson<'a> {
+    /// The case file, or "default".
+    pub case: &'a str,
+    /// The model used.
+    pub model: ModelJson,
+    /// The steady state.
+    pub steady: SteadyJson,
+    /// One entry per mode, in the case's order.
+    pub modes: Vec<ModeJson>,
+    /// The case's warnings (inputs outside the model's assumptions).
+    pub warnings: &'a [String],
 }
 
-/// The `--json` document: `{"steady": {...}, "modes": [...]}` plus the
-/// model used. With N ≥ 3 fins, `steady` gains `cavity_pressures` (Pa) and
-/// `choked_fins` (1-based), each mode `cavity_work` (J), and the two-fin
-/// quantities without an N-fin meaning (`h_prime`, `p_c`, `eh`, `p_hat_c`,
-/// `w_tilde`) are null.
-pub fn to_json(case: &Case, run: &RunResult) -> Value {
-    let steady = match &case.seal {
-        CaseSeal::Two(seal) => {
-            let s = seal.steady();
-            json!({
-                "fins": 2,
-                "pi_t": s.state.pi_t,
-                "pi_s": s.state.pi_s,
-                "pi_c": s.state.pi_c,
-                "h_prime": s.state.h_prime,
-                "p_c": s.p_c,
-                "rho_c": s.rho_c,
-                "a_c": s.a_c,
-                "m_dot": s.m_dot,
-                "m_dot_per_length": s.m_dot_per_length,
-                "inlet_choked": s.state.inlet_choked,
-                "exit_choked": s.state.exit_choked,
+/// The model of a run.
+#[derive(Debug, Clone, Serialize)]
+pub struct ModelJson {
+    /// `ho`, `cv` or `isothermal`.
+    pub barotropy: &'static str,
+    /// docs/theory.md §7.
+    pub exit_temperature: bool,
+    /// docs/theory.md §7.
+    pub throughflow_momentum: bool,
+}
+
+/// The steady state of a run: the same keys for two and N fins, where the
+/// two-fin quantities without an N-fin meaning (`h_prime`, `p_c`) are null
+/// and the N-fin lists (`h_prime_cavities`, `cavity_pressures`,
+/// `choked_fins`) are present only for N ≥ 3.
+#[derive(Debug, Clone, Serialize)]
+pub struct SteadyJson {
+    /// N.
+    pub fins: usize,
+    /// π_T = p0/pe.
+    pub pi_t: f64,
+    /// The first fin's pressure ratio.
+    pub pi_s: f64,
+    /// The last fin's pressure ratio.
+    pub pi_c: f64,
+    /// h′ (two fins; null for N ≥ 3).
+    pub h_prime: Option<f64>,
+    /// h′ of every cavity (N ≥ 3).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub h_prime_cavities: Option<Vec<f64>>,
+    /// Cavity pressure, Pa (two fins; null for N ≥ 3).
+    pub p_c: Option<f64>,
+    /// Every cavity's pressure, Pa (N ≥ 3).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cavity_pressures: Option<Vec<f64>>,
+    /// Cavity density, kg/m³ (two fins).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rho_c: Option<f64>,
+    /// Speed of sound, m/s.
+    pub a_c: f64,
+    /// Total leakage, kg/s.
+    pub m_dot: f64,
+    /// Leakage per unit circumferential length, kg/(s m).
+    pub m_dot_per_length: f64,
+    /// Fin 1 choked.
+    pub inlet_choked: bool,
+    /// Fin N choked.
+    pub exit_choked: bool,
+    /// The choked fins, 1-based (N ≥ 3).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub choked_fins: Option<Vec<usize>>,
+    /// Cavity swirl relative to the vibrating part, m/s per cavity.
+    pub cavity_swirl: Vec<f64>,
+    /// Cavity swirl in the stationary frame, m/s (when estimated).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cavity_swirl_stationary: Option<Vec<f64>>,
+}
+
+/// One mode of a run.
+#[derive(Debug, Clone, Serialize)]
+pub struct ModeJson {
+    /// Nodal diameter, signed.
+    pub nd: i32,
+    /// St (null for ND = 0).
+    pub st: Option<f64>,
+    /// Ω of the first cavity.
+    pub omega: f64,
+    /// k = Ω/St.
+    pub k: f64,
+    /// ẽh′ (two fins, rigid torsion).
+    pub eh: Option<f64>,
+    /// p̂_c (two fins, rigid torsion).
+    pub p_hat_c: Option<f64>,
+    /// W̃ (two fins, rigid torsion).
+    pub w_tilde: Option<f64>,
+    /// Work per cycle, J.
+    pub work_per_cycle: f64,
+    /// Not unstable.
+    pub stable: bool,
+    /// `stable`, `neutral` or `unstable`.
+    pub verdict: &'static str,
+    /// ζ (with a modal inertia or mass).
+    pub damping_ratio: Option<f64>,
+    /// Hz.
+    pub frequency: f64,
+    /// ω_f/ω per cavity.
+    pub doppler: Vec<f64>,
+    /// Uniform swirls where W changes sign, m/s (when computed).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub critical_swirl: Option<Vec<f64>>,
+    /// Each cavity's share of W, J (N ≥ 3 fins or a general shape).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cavity_work: Option<Vec<f64>>,
+    /// Ω of every cavity (N ≥ 3 fins or a general shape).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub omega_cavities: Option<Vec<f64>>,
+}
+
+impl<'a> RunJson<'a> {
+    /// The document of `run` on `case`.
+    pub fn new(case: &'a Case, run: &RunResult) -> Self {
+        let seal = &case.seal;
+        let multi = seal.fins() > 2;
+        let (ratios, choked) = (seal.fin_ratios(), seal.choked());
+        let n = seal.fins();
+        let two = seal.as_two().map(|s| *s.steady());
+        let steady = SteadyJson {
+            fins: n,
+            pi_t: seal.operating().pi_t(),
+            pi_s: ratios[0],
+            pi_c: ratios[n - 1],
+            h_prime: two.map(|s| s.state.h_prime),
+            h_prime_cavities: multi.then(|| seal.h_primes()),
+            p_c: two.map(|s| s.p_c),
+            cavity_pressures: multi.then(|| seal.cavity_pressures()),
+            rho_c: two.map(|s| s.rho_c),
+            a_c: seal.a_c(),
+            m_dot: seal.m_dot(),
+            m_dot_per_length: seal.m_dot_per_length(),
+            inlet_choked: choked[0],
+            exit_choked: choked[n - 1],
+            choked_fins: multi.then(|| (1..=n).filter(|&j| choked[j - 1]).collect()),
+            cavity_swirl: case.swirl.clone(),
+            cavity_swirl_stationary: case.swirl_stationary.clone(),
+        };
+        let modes = run
+            .modes
+            .iter()
+            .map(|r| {
+                let per_cavity = multi || r.general_shape;
+                ModeJson {
+                    nd: r.nd,
+                    st: r.st,
+                    omega: r.omega,
+                    k: r.k,
+                    eh: r.groups.and_then(|g| g.eh),
+                    p_hat_c: r.p_hat_c,
+                    w_tilde: r.w_tilde,
+                    work_per_cycle: r.work_per_cycle,
+                    stable: r.stable,
+                    verdict: r.verdict.name(),
+                    damping_ratio: r.damping_ratio,
+                    frequency: r.frequency,
+                    doppler: r.doppler.clone(),
+                    critical_swirl: r.critical_swirl.clone(),
+                    cavity_work: per_cavity.then(|| r.cavity_work.clone()),
+                    omega_cavities: per_cavity.then(|| r.omega_cavities.clone()),
+                }
             })
+            .collect();
+        RunJson {
+            case: &case.source,
+            model: ModelJson {
+                barotropy: run.barotropy.name(),
+                exit_temperature: case.options.exit_temperature,
+                throughflow_momentum: case.options.throughflow_momentum,
+            },
+            steady,
+            modes,
+            warnings: &case.warnings,
         }
-        CaseSeal::Multi(seal) => {
-            let st = seal.state();
-            let n = st.fins();
-            let choked: Vec<usize> = (1..=n).filter(|&j| st.choked[j - 1]).collect();
-            let h_cav: Vec<f64> = st.h_primes();
-            json!({
-                "fins": n,
-                "pi_t": st.pi_t,
-                "pi_s": st.fin_ratios[0],
-                "pi_c": st.fin_ratios[n - 1],
-                "h_prime": Value::Null,
-                "h_prime_cavities": h_cav,
-                "p_c": Value::Null,
-                "cavity_pressures": seal.cavity_pressures(),
-                "a_c": seal.a_c(),
-                "m_dot": seal.m_dot(),
-                "m_dot_per_length": seal.m_dot_per_length(),
-                "inlet_choked": st.choked[0],
-                "exit_choked": st.choked[n - 1],
-                "choked_fins": choked,
-            })
-        }
-    };
-    let multi = matches!(case.seal, CaseSeal::Multi(_));
-    let mut steady = steady;
-    steady["cavity_swirl"] = json!(case.swirl);
-    if let Some(st) = &case.swirl_stationary {
-        steady["cavity_swirl_stationary"] = json!(st);
     }
-    let modes: Vec<Value> = run
-        .modes
-        .iter()
-        .map(|r| {
-            let mut v = json!({
-                "nd": r.nd,
-                "st": opt(r.st),
-                "omega": r.omega,
-                "k": r.k,
-                "eh": opt(r.groups.and_then(|g| g.eh)),
-                "p_hat_c": opt(r.p_hat_c),
-                "w_tilde": opt(r.w_tilde),
-                "work_per_cycle": r.work_per_cycle,
-                "stable": r.stable,
-                "verdict": r.verdict.name(),
-                "damping_ratio": opt(r.damping_ratio),
-                "frequency": r.frequency,
-                "doppler": r.doppler,
-            });
-            if let Some(c) = &r.critical_swirl {
-                v["critical_swirl"] = json!(c);
-            }
-            if multi || r.general_shape {
-                v["cavity_work"] = json!(r.cavity_work);
-                v["omega_cavities"] = json!(r.omega_cavities);
-            }
-            v
-        })
-        .collect();
-    json!({
-        "case": case.source,
-        "model": {
-            "barotropy": run.barotropy.name(),
-            "exit_temperature": case.options.exit_temperature,
-            "throughflow_momentum": case.options.throughflow_momentum,
-        },
-        "steady": steady,
-        "modes": modes,
-        "warnings": case.warnings,
-    })
+}
+
+/// The `--json` document as a JSON value (other sections, such as
+/// `uncertainty`, are added to it by their commands).
+pub fn to_json(case: &Case, run: &RunResult) -> Value {
+    serde_json::to_value(RunJson::new(case, run)).unwrap_or(Value::Null)
 }
 
 fn cell(v: Option<f64>) -> String {
@@ -324,11 +378,8 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         if case.options.exit_temperature { "on" } else { "off" },
         if case.options.throughflow_momentum { "on" } else { "off" },
     );
-    let (op, pitch) = match &case.seal {
-        CaseSeal::Two(s) => (s.operating(), s.geometry().pitch()),
-        CaseSeal::Multi(s) => (s.operating(), s.geometry().pitch()),
-    };
-    let section = if matches!(case.seal, CaseSeal::Two(_)) { "1" } else { "8" };
+    let (op, pitch) = (case.seal.operating(), case.seal.pitch());
+    let section = if case.seal.fins() == 2 { "1" } else { "8" };
     let _ = writeln!(o, "\nsteady state (docs/theory.md section {section})");
     row(&mut o, "supply total pressure p0", format!("{:.6e}", op.p0), "Pa");
     row(&mut o, "exit static pressure pe", format!("{:.6e}", op.pe), "Pa");
@@ -485,7 +536,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             verdict(c.verdict),
         );
     }
-    if matches!(case.seal, CaseSeal::Multi(_)) || run.modes.iter().any(|r| r.general_shape) {
+    if case.seal.fins() > 2 || run.modes.iter().any(|r| r.general_shape) {
         let _ = writeln!(o, "\nwork per cavity ({}), J", run.barotropy.name());
         for r in &run.modes {
             let cells: Vec<String> = r.cavity_work.iter().map(|w| format!("{w:+.4e}")).collect();

@@ -31,14 +31,7 @@ pub fn of_case(
     seal: &CaseSeal,
     source: &str,
 ) -> Result<(Vec<f64>, Option<Vec<f64>>), UserError> {
-    let nc = match seal {
-        CaseSeal::Two(_) => 1,
-        CaseSeal::Multi(s) => s.geometry().cavities(),
-    };
-    let a_c = match seal {
-        CaseSeal::Two(s) => s.steady().a_c,
-        CaseSeal::Multi(s) => s.a_c(),
-    };
+    let (nc, a_c) = (seal.cavities(), seal.a_c());
     let err = |msg: String| UserError::new(format!("{source}: [swirl] {msg}"));
     let Some(sw) = section else { return Ok((vec![0.0; nc], None)) };
     let check_u = |name: &str, u: f64| -> Result<f64, UserError> {
@@ -92,10 +85,7 @@ pub fn of_case(
                     Some(_) => err(UserError::from_library(&e, str::to_owned).0),
                     None => err(format!("the swirl estimate failed: {e}")),
                 })?;
-            let radius = match seal {
-                CaseSeal::Two(s) => s.geometry().radius(),
-                CaseSeal::Multi(s) => s.geometry().radius(),
-            };
+            let radius = seal.radius();
             let relative: Vec<f64> = stationary
                 .iter()
                 .map(|u| match vibrating {
@@ -126,45 +116,16 @@ fn estimate(
     viscosity: Option<f64>,
 ) -> Result<Vec<f64>, FlowError> {
     // The two-fin seal is the one-cavity labyrinth.
-    let (m_dot, radius, pitch, gaps, heights, pressures, t0, r_gas) = match seal {
-        CaseSeal::Two(s) => {
-            let g = s.geometry();
-            let gaps = vec![g.gap_inlet(), g.gap_exit()];
-            (
-                s.steady().m_dot_per_length,
-                g.radius(),
-                g.pitch(),
-                gaps,
-                vec![g.height()],
-                vec![s.steady().p_c],
-                s.operating().t0,
-                s.gas().r_gas(),
-            )
-        }
-        CaseSeal::Multi(s) => {
-            let g = s.geometry();
-            let (gaps, heights) = (g.gaps().to_vec(), g.heights().to_vec());
-            (
-                s.m_dot_per_length(),
-                g.radius(),
-                g.pitch(),
-                gaps,
-                heights,
-                s.cavity_pressures().to_vec(),
-                s.operating().t0,
-                s.gas().r_gas(),
-            )
-        }
-    };
+    let (gaps, heights, pressures) = (seal.gaps(), seal.heights(), seal.cavity_pressures());
     estimate_swirl(&SwirlInputs {
-        m_dot_per_length: m_dot,
-        radius,
-        pitch,
+        m_dot_per_length: seal.m_dot_per_length(),
+        radius: seal.radius(),
+        pitch: seal.pitch(),
         gaps: &gaps,
         heights: &heights,
         cavity_pressures: &pressures,
-        temperature: t0,
-        r_gas,
+        temperature: seal.operating().t0,
+        r_gas: seal.gas().r_gas(),
         rotor_speed,
         inlet_ratio,
         fins_on,

@@ -43,32 +43,10 @@ fn four(x: f64) -> String {
 /// a frequency whose Ω exceeds [`OMEGA_MAX`], naming the mode and the largest
 /// frequency the seal allows.
 pub fn check_case(case: &mut Case) -> Result<(), UserError> {
-    let (gaps, heights, pitch, positions, h_min, a_c): (Vec<f64>, Vec<f64>, f64, Vec<f64>, f64, f64) = match &case.seal
-    {
-        CaseSeal::Two(s) => {
-            let g = s.geometry();
-            (
-                vec![g.gap_inlet(), g.gap_exit()],
-                vec![g.height()],
-                g.pitch(),
-                vec![-0.5 * g.pitch(), 0.5 * g.pitch()],
-                s.steady().state.h_prime,
-                s.steady().a_c,
-            )
-        }
-        CaseSeal::Multi(s) => {
-            let g = s.geometry();
-            let h = s.state().h_primes().into_iter().fold(f64::INFINITY, f64::min);
-            (
-                g.gaps().to_vec(),
-                g.heights().to_vec(),
-                g.pitch(),
-                (1..=g.fins()).map(|j| g.fin_position(j)).collect(),
-                h,
-                s.a_c(),
-            )
-        }
-    };
+    let seal = &case.seal;
+    let (gaps, heights, pitch, positions, a_c) =
+        (seal.gaps(), seal.heights(), seal.pitch(), seal.fin_positions(), seal.a_c());
+    let h_min = seal.h_primes().into_iter().fold(f64::INFINITY, f64::min);
     let mut w = Vec::new();
     for (j, (&gap, &s)) in gaps.iter().zip(heights.iter().chain(heights.last())).enumerate() {
         if gap > s {
@@ -94,10 +72,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
     }
     let (mut large_eps, mut large_eh) = (Vec::new(), Vec::new());
     for m in &case.modes {
-        let omega_max = match &case.seal {
-            CaseSeal::Two(s) => s.groups(m).omega,
-            CaseSeal::Multi(s) => s.omegas(m.omega()).into_iter().fold(0.0, f64::max),
-        };
+        let omega_max = seal.omegas(m.omega()).into_iter().fold(0.0, f64::max);
         if omega_max.is_nan() || omega_max > OMEGA_MAX {
             return Err(UserError::new(format!(
                 "{}: mode ND {} at {} Hz: frequency out of range: it gives Omega = {} (discharge time x omega), above {} where fewer than six digits of W survive; this seal allows frequencies up to {} Hz",

@@ -48,6 +48,7 @@
 //! assert!(a.residual < 1e-15);
 //! ```
 
+mod any_fins;
 mod critical;
 mod error;
 mod labyrinth;
@@ -55,6 +56,7 @@ mod multi;
 mod seal;
 mod system;
 
+pub use any_fins::{Labyrinth, LabyrinthResult};
 pub use critical::{CRITICAL_SWIRL_MACH_MAX, CRITICAL_SWIRL_RTOL, CRITICAL_SWIRL_SCAN};
 pub use error::LinearError;
 pub use faer::c64;

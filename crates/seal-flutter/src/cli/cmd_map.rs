@@ -142,10 +142,7 @@ pub(super) fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
             }
             (None, Some(t)) => {
                 let (x, y) = parse_range("--swirl-range", t)?;
-                let a_c = match &case.seal {
-                    crate::case::CaseSeal::Two(s) => s.steady().a_c,
-                    crate::case::CaseSeal::Multi(s) => s.a_c(),
-                };
+                let a_c = case.seal.a_c();
                 let limit = crate::swirl::SWIRL_MAX_MACH * a_c;
                 if x.abs().max(y.abs()) >= limit {
                     return Err(UserError::new(format!(

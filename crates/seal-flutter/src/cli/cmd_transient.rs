@@ -45,7 +45,7 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
         )));
     }
     let nd = i32::try_from(a.nd).unwrap_or_default();
-    if matches!(case.seal, CaseSeal::Multi(_)) && nd != 0 {
+    if case.seal.fins() > 2 && nd != 0 {
         return Err(UserError::new(format!(
             "--nd = {nd} is out of range for {} (N fins): the chained N-fin cavities run at ND 0 only",
             case.source
@@ -84,10 +84,7 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let omega = match &case.seal {
-        CaseSeal::Two(s) => s.groups(&base).omega,
-        CaseSeal::Multi(s) => s.omegas(base.omega()).into_iter().fold(0.0, f64::max),
-    };
+    let omega = case.seal.omegas(base.omega()).into_iter().fold(0.0, f64::max);
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new_spinner();
         if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} {msg} cycle {pos} {elapsed}") {

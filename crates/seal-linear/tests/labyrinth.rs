@@ -1,0 +1,54 @@
+//! The one labyrinth type: a two-fin seal is the N = 2 case, with the same
+//! answers through `Labyrinth` as through the N-fin solver.
+
+use seal_flow::{Gas, OperatingPoint};
+use seal_linear::*;
+
+fn pair() -> (Labyrinth, Labyrinth) {
+    let gas = Gas::new(1.4, 287.0).unwrap();
+    let op = OperatingPoint::new(2e5, 300.0, 1e5).unwrap();
+    let two = Seal::new(gas, op, SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1.2e-4).unwrap()).unwrap();
+    let multi =
+        MultiSeal::new(gas, op, MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4, 1.2e-4]).unwrap()).unwrap();
+    (two.into(), multi.into())
+}
+
+#[test]
+fn two_fins_answer_alike_through_either_solver() {
+    let (two, multi) = pair();
+    assert_eq!((two.fins(), two.cavities()), (2, 1));
+    assert_eq!(two.fin_positions(), multi.fin_positions());
+    assert_eq!(two.fin_positions(), vec![-0.5 * 7.9e-3, 0.5 * 7.9e-3]);
+    for (a, b) in [
+        (two.a_c(), multi.a_c()),
+        (two.m_dot(), multi.m_dot()),
+        (two.h_primes()[0], multi.h_primes()[0]),
+        (two.cavity_pressures()[0], multi.cavity_pressures()[0]),
+        (two.omegas(1e4)[0], multi.omegas(1e4)[0]),
+    ] {
+        assert!((a - b).abs() <= 1e-12 * a.abs(), "{a} vs {b}");
+    }
+    for u in [0.0, 40.0, -60.0] {
+        let (t, m) = (two.clone().with_uniform_swirl(u).unwrap(), multi.clone().with_uniform_swirl(u).unwrap());
+        for nd in [0, 3, -5] {
+            let mode = Mode::new(2450.0, nd, 3.95e-3, 1.0, Some(0.02)).unwrap();
+            let (a, b) = (
+                t.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap(),
+                m.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap(),
+            );
+            let tol = 1e-12 * a.work_per_cycle.abs().max(1e-300);
+            assert!((a.work_per_cycle - b.work_per_cycle).abs() <= tol, "ND {nd} U {u}: {a:?} vs {b:?}");
+            assert_eq!(a.verdict, b.verdict);
+            assert!(a.groups.is_some() && b.groups.is_none());
+            assert!((a.k() - a.groups.unwrap().k).abs() <= 1e-12 * a.k().abs().max(1.0));
+        }
+    }
+}
+
+#[test]
+fn a_swirl_list_of_the_wrong_length_is_refused() {
+    let (two, multi) = pair();
+    let e = two.with_swirl(vec![1.0, 2.0]).unwrap_err();
+    assert_eq!(e.param().map(|p| p.name), Some("swirl"));
+    assert!(multi.with_swirl(vec![]).is_err());
+}
