@@ -33,7 +33,8 @@
 #![allow(clippy::needless_range_loop)]
 
 use crate::error::LinearError;
-use crate::system::{Barotropy, Options, RESIDUAL_TOL, abs1};
+use crate::solve::{RESIDUAL_TOL, abs1};
+use crate::system::{Barotropy, Options};
 use faer::c64;
 
 /// The coefficients of one labyrinth's cavity rows (docs/theory.md §8–§10).

@@ -52,9 +52,13 @@ mod any_fins;
 mod critical;
 mod error;
 mod labyrinth;
+mod mode;
 mod multi;
+mod multi_geometry;
 mod seal;
+mod solve;
 mod system;
+mod verdict;
 
 pub use any_fins::{Labyrinth, LabyrinthResult};
 pub use critical::{CRITICAL_SWIRL_MACH_MAX, CRITICAL_SWIRL_RTOL, CRITICAL_SWIRL_SCAN};
@@ -63,7 +67,5 @@ pub use faer::c64;
 pub use multi::{MultiGeometry, MultiModeResult, MultiSeal, MultiWorkspace};
 
 pub use seal::{GeneralShape, Groups, Mode, ModeResult, NEUTRAL_RTOL, Seal, SealGeometry, Shape, Verdict};
-pub use system::{
-    Barotropy, FaerWorkspace, Options, RESIDUAL_TOL, Response, SystemParams, condition_number, solve_faer, solve_fixed,
-    solve_nalgebra,
-};
+pub use solve::{FaerWorkspace, RESIDUAL_TOL, Response, condition_number, solve_faer, solve_fixed, solve_nalgebra};
+pub use system::{Barotropy, Options, SystemParams};

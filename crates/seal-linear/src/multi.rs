@@ -9,6 +9,7 @@
 
 use crate::error::LinearError;
 use crate::labyrinth::{BlockStore, Rows};
+pub use crate::multi_geometry::MultiGeometry;
 use crate::seal::{Mode, Shape, Verdict};
 use crate::system::{Barotropy, Options};
 use faer::c64;
@@ -16,102 +17,6 @@ use seal_flow::param::check;
 use seal_flow::{Gas, MultiFinState, OperatingPoint, ParamError, multi_fin};
 use serde::Serialize;
 use std::f64::consts::PI;
-
-/// Validated N-fin geometry, metres.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct MultiGeometry {
-    /// Seal radius R, m.
-    radius: f64,
-    /// Fin pitch L (every cavity's length), m.
-    pitch: f64,
-    /// Cavity heights s_k, k = 1..N−1, m.
-    heights: Vec<f64>,
-    /// Effective gaps H_j = C_d·H, j = 1..N (fin 1 on the high-pressure side), m.
-    gaps: Vec<f64>,
-}
-
-/// Read access to the validated fields.
-impl MultiGeometry {
-    /// Seal radius R, m.
-    #[inline]
-    pub fn radius(&self) -> f64 {
-        self.radius
-    }
-
-    /// Fin pitch L (every cavity's length), m.
-    #[inline]
-    pub fn pitch(&self) -> f64 {
-        self.pitch
-    }
-
-    /// Cavity heights s_k, k = 1..N−1, m.
-    #[inline]
-    pub fn heights(&self) -> &[f64] {
-        &self.heights
-    }
-
-    /// Effective gaps H_j = C_d·H, j = 1..N (fin 1 on the high-pressure side), m.
-    #[inline]
-    pub fn gaps(&self) -> &[f64] {
-        &self.gaps
-    }
-}
-
-impl MultiGeometry {
-    /// Validates the geometry: at least 2 fins, one height per cavity.
-    ///
-    /// # Errors
-    /// [`LinearError::Param`] naming `radius`, `pitch`, `heights` or `gaps`.
-    pub fn new(radius: f64, pitch: f64, heights: Vec<f64>, gaps: Vec<f64>) -> Result<Self, LinearError> {
-        let radius = check::positive("radius", radius)?;
-        let pitch = check::positive("pitch", pitch)?;
-        if gaps.len() < 2 {
-            return Err(
-                ParamError { name: "gaps", value: gaps.len() as f64, range: "a list of at least 2 fins" }.into()
-            );
-        }
-        for &h in &gaps {
-            check::positive("gaps", h)?;
-        }
-        if heights.len() != gaps.len() - 1 {
-            return Err(ParamError {
-                name: "heights",
-                value: heights.len() as f64,
-                range: "one height per cavity (one fewer than gaps)",
-            }
-            .into());
-        }
-        for &s in &heights {
-            check::positive("heights", s)?;
-        }
-        Ok(Self { radius, pitch, heights, gaps })
-    }
-
-    /// Number of fins N.
-    pub fn fins(&self) -> usize {
-        self.gaps.len()
-    }
-
-    /// Number of cavities N − 1.
-    pub fn cavities(&self) -> usize {
-        self.gaps.len() - 1
-    }
-
-    /// Position ξ_j of fin j (1-based) from the seal midpoint along the flow, m.
-    pub fn fin_position(&self, j: usize) -> f64 {
-        (j as f64 - 1.0 - 0.5 * (self.fins() as f64 - 1.0)) * self.pitch
-    }
-
-    /// Midpoint ξ̄_k of cavity k (1-based), m.
-    pub fn cavity_midpoint(&self, k: usize) -> f64 {
-        0.5 * (self.fin_position(k) + self.fin_position(k + 1))
-    }
-
-    /// Seal surface of one cavity S = 2πRL, m².
-    pub fn surface(&self) -> f64 {
-        2.0 * PI * self.radius * self.pitch
-    }
-}
 
 /// An N-fin seal with its steady state solved.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -257,12 +162,12 @@ impl MultiSeal {
     /// # Errors
     /// [`LinearError::Flow`] from the steady state.
     pub fn new(gas: Gas, operating: OperatingPoint, geometry: MultiGeometry) -> Result<Self, LinearError> {
-        let state = multi_fin(gas.orifice(), operating.pi_t(), &geometry.gaps)?;
+        let state = multi_fin(gas.orifice(), operating.pi_t(), geometry.gaps())?;
         let rt0 = gas.r_gas() * operating.t0;
         let cavity_pressures: Vec<f64> = state.cavity_pressures.iter().map(|p| p * operating.p0).collect();
         let cavity_densities: Vec<f64> = cavity_pressures.iter().map(|p| p / rt0).collect();
         let m_dot_per_length = state.m_dot_scaled * operating.p0 / rt0.sqrt();
-        let m_dot = 2.0 * PI * geometry.radius * m_dot_per_length;
+        let m_dot = 2.0 * PI * geometry.radius() * m_dot_per_length;
         let a_c = gas.sound_speed(operating.t0);
         // The first cavity pressure or density that is not finite and positive, if any.
         let worst = |v: &[f64]| v.iter().copied().find(|x| !(x.is_finite() && *x > 0.0)).unwrap_or(1.0);
@@ -323,7 +228,7 @@ impl MultiSeal {
     /// Ω_k = ω ρ_k s_k L/(γ ṁ) of cavity `c` (0-based).
     fn omega_of(&self, c: usize, w: f64) -> f64 {
         let g = &self.geometry;
-        w * self.cavity_densities[c] * g.heights[c] * g.pitch / (self.gas.gamma() * self.m_dot_per_length)
+        w * self.cavity_densities[c] * g.heights()[c] * g.pitch() / (self.gas.gamma() * self.m_dot_per_length)
     }
 
     /// Evaluates `mode` with a fresh workspace.
@@ -349,13 +254,13 @@ impl MultiSeal {
         ws.omega.clear();
         ws.omega.extend((0..nc).map(|c| self.omega_of(c, w)));
         ws.doppler.clear();
-        ws.doppler.extend(swirl.iter().map(|u| 1.0 - nd * u / (w * geo.radius)));
+        ws.doppler.extend(swirl.iter().map(|u| 1.0 - nd * u / (w * geo.radius())));
         ws.a.clear();
         ws.fv.clear();
         match mode.shape() {
             Shape::Torsion { centre: r } => {
-                ws.a.extend((1..=geo.fins()).map(|j| c64::new((r - geo.fin_position(j)) / geo.gaps[j - 1], 0.0)));
-                ws.fv.extend((1..=nc).map(|k| c64::new((r - geo.cavity_midpoint(k)) / geo.heights[k - 1], 0.0)));
+                ws.a.extend((1..=geo.fins()).map(|j| c64::new((r - geo.fin_position(j)) / geo.gaps()[j - 1], 0.0)));
+                ws.fv.extend((1..=nc).map(|k| c64::new((r - geo.cavity_midpoint(k)) / geo.heights()[k - 1], 0.0)));
             }
             Shape::General(shape) => {
                 if shape.gap_change().len() != geo.fins() {
@@ -366,11 +271,11 @@ impl MultiSeal {
                     }
                     .into());
                 }
-                ws.a.extend(shape.gap_change().iter().zip(&geo.gaps).map(|(d, h)| d / h));
-                ws.fv.extend(shape.area_change().iter().zip(&geo.heights).map(|(d, s)| d / (s * geo.pitch)));
+                ws.a.extend(shape.gap_change().iter().zip(geo.gaps()).map(|(d, h)| d / h));
+                ws.fv.extend(shape.area_change().iter().zip(geo.heights()).map(|(d, s)| d / (s * geo.pitch())));
             }
         }
-        Ok(if mode.nodal_diameter() == 0 { 0.0 } else { nd * self.a_c / (w * geo.radius) })
+        Ok(if mode.nodal_diameter() == 0 { 0.0 } else { nd * self.a_c / (w * geo.radius()) })
     }
 
     fn rows<'a>(&'a self, ws: &'a Inputs, sigma: f64, barotropy: Barotropy, options: Options) -> Rows<'a> {
@@ -449,10 +354,10 @@ impl MultiSeal {
         let dq = mode.amplitude();
         // Per unit modal amplitude squared first: the verdict and ζ stay
         // defined when Δq² underflows (W itself is then 0).
-        let k = 2.0 * PI * PI * geo.radius;
+        let k = 2.0 * PI * PI * geo.radius();
         let area = |c: usize| -> c64 {
             match mode.shape() {
-                Shape::Torsion { centre: r } => c64::new(geo.pitch * (r - geo.cavity_midpoint(c + 1)), 0.0),
+                Shape::Torsion { centre: r } => c64::new(geo.pitch() * (r - geo.cavity_midpoint(c + 1)), 0.0),
                 Shape::General(shape) => shape.area_change()[c],
             }
         };
