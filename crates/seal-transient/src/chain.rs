@@ -1,0 +1,143 @@
+//! The chained nonlinear cavities of an N-fin labyrinth at ND = 0
+//! (docs/theory.md §8, §10).
+
+#[allow(clippy::wildcard_imports)]
+use super::*;
+
+/// The chained nonlinear cavities of an N-fin labyrinth at ND = 0 (docs/theory.md
+/// §8 with the §7 equations cavity by cavity): per cavity k the two ODEs
+///
+/// ```text
+/// d(ρ_k V_k)/dt        = ṁ_k − ṁ_{k+1}
+/// d(p_k V_k)/dt /(γ−1) = ṁ_k c_p T_{k−1} − ṁ_{k+1} c_p T_k − p_k dV_k/dt
+/// ṁ_j = A_j p_{j−1} f(p_{j−1}/p_j)/√(R_g T0)     (√(R_g T_{j−1}) with the exit-temperature option)
+/// ```
+///
+/// with p_0 = P0, T_0 = T0, p_N = p_e, V_k = s_k L + Im(δA_k Δq e^{iωt}) and
+/// A_j = H_j + Im(δH_j Δq e^{iωt}) (docs/theory.md §10; a rigid rotation is
+/// δH_j = r − ξ_j, δA_k = L (r − ξ̄_k) with Δq = Δθ). Integrated like
+/// [`simulate`]; returns W summed over the cavities (J). Only ND = 0 is
+/// supported here.
+///
+/// # Errors
+/// As [`simulate`]; [`TransientError::Param`] for ND ≠ 0.
+pub fn simulate_multi(
+    seal: &seal_linear::MultiSeal,
+    mode: &Mode,
+    settings: &TransientSettings,
+) -> Result<TransientResult, TransientError> {
+    if mode.nodal_diameter() != 0 {
+        return Err(ParamError {
+            name: "nd",
+            value: f64::from(mode.nodal_diameter()),
+            range: "0 (the chained N-fin simulation is ND 0 only)",
+        }
+        .into());
+    }
+    settings.validate()?;
+    check_settles(mode, seal.omegas(mode.omega()).into_iter().fold(0.0, f64::max), settings)?;
+    let geo = seal.geometry();
+    let (nf, nc) = (geo.fins(), geo.cavities());
+    // Per fin the gap change and per cavity the volume change per unit
+    // modal amplitude as (in phase with sin ωt, with cos ωt): the rigid
+    // rotation δH_j = r − ξ_j, δA_k = L (r − ξ̄_k), or the general shape
+    // (docs/theory.md §10: A_j = H_j + Im(δH_j Δq e^{iωt})).
+    let (gap_change, area_change): (Vec<Phasor>, Vec<Phasor>) = match mode.shape() {
+        seal_linear::Shape::Torsion { centre: r } => (
+            (1..=nf).map(|j| (r - geo.fin_position(j), 0.0)).collect(),
+            (1..=nc).map(|k| (geo.pitch() * (r - geo.cavity_midpoint(k)), 0.0)).collect(),
+        ),
+        seal_linear::Shape::General(sh) => {
+            if sh.gap_change().len() != nf {
+                return Err(ParamError {
+                    name: "gap_change",
+                    value: sh.gap_change().len() as f64,
+                    range: "one value per fin of the seal",
+                }
+                .into());
+            }
+            (
+                sh.gap_change().iter().map(|z| (z.re, z.im)).collect(),
+                sh.area_change().iter().map(|z| (z.re, z.im)).collect(),
+            )
+        }
+    };
+    let dq = mode.amplitude();
+    for (j, &(re, im)) in gap_change.iter().enumerate() {
+        if dq * re.hypot(im) >= geo.gaps()[j] {
+            return Err(TransientError::Rubbing { fin: j + 1, gap: geo.gaps()[j], amplitude: dq });
+        }
+    }
+    let g = seal.gas().gamma();
+    let rg = seal.gas().r_gas();
+    let (p0, t0, pe) = (seal.operating().p0, seal.operating().t0, seal.operating().pe);
+    let orifice = *seal.gas().orifice();
+    let cp = g * rg / (g - 1.0);
+    let w = mode.omega();
+    let period = 2.0 * PI / w;
+    let steps = settings.steps_per_period;
+    let dt = period / steps as f64;
+    let vol0: Vec<f64> = geo.heights().iter().map(|s| s * geo.pitch()).collect();
+    // Im((re + i im) Δq e^{iωt}) and its time derivative.
+    let swing = |(re, im): (f64, f64), t: f64| dq * (re * (w * t).sin() + im * (w * t).cos());
+    let rate = |(re, im): (f64, f64), t: f64| dq * w * (re * (w * t).cos() - im * (w * t).sin());
+    let rhs = |t: f64, y: &[f64], dy: &mut [f64]| -> Result<(), TransientError> {
+        let mut dw = 0.0;
+        // Upstream state of fin j: (p, T) of cavity j − 1, the plenum for
+        // j = 1; t_prev is the temperature of the region upstream of that.
+        let (mut p_up, mut t_up, mut t_prev) = (p0, t0, t0);
+        let mut m_in = 0.0;
+        for j in 0..nf {
+            let (p_dn, t_dn) = if j < nc {
+                let vol = vol0[j] + swing(area_change[j], t);
+                let rho = y[2 * j] / vol;
+                let p = (g - 1.0) * y[2 * j + 1] / vol;
+                if !(rho.is_finite() && p.is_finite()) {
+                    return Err(TransientError::Diverged { time: t });
+                }
+                (p, p / (rho * rg))
+            } else {
+                (pe, t_up)
+            };
+            if p_up.is_nan() || p_dn.is_nan() || p_up <= p_dn {
+                return Err(TransientError::ReverseFlow { time: t, pressure: p_dn });
+            }
+            let a = geo.gaps()[j] + swing(gap_change[j], t);
+            let rt = if settings.exit_temperature { rg * t_up } else { rg * t0 };
+            let m = a * p_up * orifice.f(p_up / p_dn).unwrap_or(0.0) / rt.sqrt();
+            if j > 0 {
+                // Cavity k = j − 1 (0-based), upstream of fin j, receives m_in at
+                // its upstream temperature and loses m at its own.
+                let k = j - 1;
+                let dvol = rate(area_change[k], t);
+                dy[2 * k] = m_in - m;
+                dy[2 * k + 1] = m_in * cp * t_prev - m * cp * t_up - p_up * dvol;
+                dw += (p_up - seal.cavity_pressures()[k]) * dvol;
+            }
+            m_in = m;
+            p_up = p_dn;
+            t_prev = t_up;
+            t_up = t_dn;
+        }
+        dy[2 * nc] = dw;
+        Ok(())
+    };
+    let n = 2 * nc + 1;
+    let mut y = vec![0.0; n];
+    for k in 0..nc {
+        y[2 * k] = seal.cavity_densities()[k] * vol0[k];
+        y[2 * k + 1] = seal.cavity_pressures()[k] * vol0[k] / (g - 1.0);
+    }
+    run_cycles(
+        &mut y,
+        Schedule { steps, dt, work_index: 2 * nc, scale: 2.0 * PI * geo.radius() },
+        settings,
+        rhs,
+        |_| {},
+        |t, y| {
+            let vol = vol0[0] + swing(area_change[0], t);
+            (t, (g - 1.0) * y[1] / vol, vol)
+        },
+        &mut |_| {},
+    )
+}

@@ -1,0 +1,90 @@
+//! Why a transient run stops without a result.
+
+#[allow(clippy::wildcard_imports)]
+use super::*;
+
+/// Why a transient run stopped without a result.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum TransientError {
+    /// A setting is out of range.
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    /// A fin gap closes during the cycle: the seal rubs.
+    #[error(
+        "fin {fin} rubs: its gap {gap:e} m closes at amplitude {amplitude:e} rad (needs |theta (r - xi)| < gap; reduce the amplitude)"
+    )]
+    Rubbing {
+        /// The fin (1 inlet, 2 exit).
+        fin: usize,
+        /// Its effective gap, m.
+        gap: f64,
+        /// The amplitude, rad.
+        amplitude: f64,
+    },
+    /// The cavity pressure left (p_e, P0): the flow through a fin reversed.
+    #[error(
+        "the flow through a fin reversed at t = {time:e} s (cavity pressure {pressure:e} Pa outside (pe, p0)); reduce the amplitude"
+    )]
+    ReverseFlow {
+        /// When, s.
+        time: f64,
+        /// The cavity pressure, Pa.
+        pressure: f64,
+    },
+    /// The state became non-finite.
+    #[error("the integration diverged at t = {time:e} s")]
+    Diverged {
+        /// When, s.
+        time: f64,
+    },
+    /// The acoustic CFL limit of a travelling wave asks for more time steps
+    /// per period than [`TransientSettings::max_steps_per_period`].
+    #[error(
+        "ND {nd} needs {steps} time steps per period (acoustic CFL limit), above the limit of {limit}: the nonlinear run would take minutes; use a lower ND or the linear model"
+    )]
+    TooManySteps {
+        /// The nodal diameter.
+        nd: u32,
+        /// The steps per period the CFL limit asks for.
+        steps: usize,
+        /// The limit.
+        limit: usize,
+    },
+    /// The start-up transient decays on the discharge time Ω/ω, so a large Ω
+    /// needs about Ω ln(1/tolerance)/(2π) cycles to settle, more than
+    /// [`TransientSettings::max_cycles`].
+    #[error(
+        "Omega = {omega:.4e} needs about {cycles:.0} cycles to settle, above the limit of {limit}: the nonlinear run would not finish; lower the frequency or use the linear model"
+    )]
+    TooManyCycles {
+        /// The largest cavity Ω.
+        omega: f64,
+        /// The estimated cycles.
+        cycles: f64,
+        /// The limit.
+        limit: usize,
+    },
+    /// W did not settle within the cycle limit.
+    #[error(
+        "W per cycle did not settle to {tolerance:e} within {cycles} cycles (last change {change:e}); an amplitude near the 1e-8 rad floor or an Omega near the cycle limit settles slowest"
+    )]
+    NoConvergence {
+        /// Cycles run.
+        cycles: usize,
+        /// The tolerance.
+        tolerance: f64,
+        /// The last relative change.
+        change: f64,
+    },
+}
+
+impl TransientError {
+    /// The offending setting when the error is an input out of range.
+    pub fn param(&self) -> Option<&ParamError> {
+        match self {
+            TransientError::Param(p) => Some(p),
+            _ => None,
+        }
+    }
+}
