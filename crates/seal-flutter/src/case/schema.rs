@@ -1,0 +1,233 @@
+//! The case file's sections as TOML gives them, before validation: one
+//! serde type per section, unknown keys refused.
+
+#[allow(clippy::wildcard_imports)]
+use super::*;
+
+/// `[gas]`.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct GasSection {
+    /// Heat-capacity ratio γ.
+    #[serde(default = "default_gamma")]
+    pub gamma: f64,
+    /// Specific gas constant, J/(kg·K).
+    #[serde(default = "default_r_gas")]
+    pub r_gas: f64,
+}
+
+fn default_gamma() -> f64 {
+    1.4
+}
+fn default_r_gas() -> f64 {
+    287.05
+}
+fn default_amplitude() -> f64 {
+    1e-3
+}
+
+impl Default for GasSection {
+    fn default() -> Self {
+        Self { gamma: default_gamma(), r_gas: default_r_gas() }
+    }
+}
+
+/// `[operating]`.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct OperatingSection {
+    /// Supply total pressure, Pa.
+    pub p0: f64,
+    /// Supply total temperature, K.
+    pub t0: f64,
+    /// Exit static pressure, Pa.
+    pub pe: f64,
+}
+
+/// `[geometry]`.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct GeometrySection {
+    /// Seal radius, m.
+    pub radius: f64,
+    /// Fin pitch L, m.
+    pub pitch: f64,
+    /// Cavity height s (every cavity), m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height: Option<f64>,
+    /// Per-cavity heights s_k (N − 1 values), m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heights: Option<Vec<f64>>,
+    /// Effective inlet gap (two fins), m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gap_inlet: Option<f64>,
+    /// Effective exit gap (two fins), m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gap_exit: Option<f64>,
+    /// Effective gaps of N fins, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gaps: Option<Vec<f64>>,
+}
+
+/// `[mode]`.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModeSection {
+    /// Frequency, Hz.
+    pub frequency: f64,
+    /// Torsion-centre offset from the cavity midpoint, m (+ toward the LPS).
+    pub torsion_centre: f64,
+    /// Nodal diameters, signed integers (ND > 0 travels toward +z).
+    pub nodal_diameters: Vec<i64>,
+    /// Rotation amplitude, rad.
+    #[serde(default = "default_amplitude")]
+    pub amplitude: f64,
+    /// Modal inertia about the torsion centre, kg·m².
+    #[serde(default)]
+    pub modal_inertia: Option<f64>,
+}
+
+/// `[model]`.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelSection {
+    /// Barotropy: "ho", "cv" or "isothermal".
+    #[serde(default = "default_barotropy")]
+    pub barotropy: Barotropy,
+    /// Exit-temperature coupling (docs/theory.md §3).
+    #[serde(default)]
+    pub exit_temperature: bool,
+    /// Through-flow momentum exchange (docs/theory.md §7).
+    #[serde(default)]
+    pub throughflow_momentum: bool,
+}
+
+fn default_barotropy() -> Barotropy {
+    Barotropy::HigherOrder
+}
+
+impl Default for ModelSection {
+    fn default() -> Self {
+        Self { barotropy: default_barotropy(), exit_temperature: false, throughflow_momentum: false }
+    }
+}
+
+/// One value or a list (for `nd = 2` or `nd = [2, 3]`).
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(untagged)]
+pub enum OneOrMany {
+    /// One value.
+    One(i64),
+    /// A list.
+    Many(Vec<i64>),
+}
+
+impl OneOrMany {
+    /// The value or values as a list.
+    pub fn to_vec(&self) -> Vec<i64> {
+        match self {
+            OneOrMany::One(v) => vec![*v],
+            OneOrMany::Many(v) => v.clone(),
+        }
+    }
+}
+
+/// One `[[modes]]` entry: NDs with their own frequency and shape (docs/theory.md §10).
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModesEntry {
+    /// Signed nodal diameters of this entry.
+    pub nd: OneOrMany,
+    /// Frequency, Hz.
+    pub frequency: f64,
+    /// Torsion centre, m (+ toward the low-pressure side); or give a shape.
+    #[serde(default)]
+    pub torsion_centre: Option<f64>,
+    /// Per fin [re, im] gap change, m per unit modal amplitude (+ opening).
+    #[serde(default)]
+    pub gap_change: Option<Vec<[f64; 2]>>,
+    /// Per cavity [re, im] area change, m²/m per unit modal amplitude (+ growing).
+    #[serde(default)]
+    pub area_change: Option<Vec<[f64; 2]>>,
+    /// Modal amplitude (rad for a torsion centre).
+    #[serde(default = "default_amplitude")]
+    pub amplitude: f64,
+    /// Generalised modal mass (kg m² for torsion), for the damping ratio.
+    #[serde(default)]
+    pub modal_mass: Option<f64>,
+}
+
+/// `[fe]`: modes imported from a finite-element post-processor's CSV.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct FeSection {
+    /// CSV with columns `nd,frequency_hz,kind,index,re,im`, relative to the case file.
+    pub modes_csv: String,
+    /// Modal amplitude of every mode.
+    #[serde(default = "default_amplitude")]
+    pub amplitude: f64,
+    /// Generalised modal mass of every mode, for the damping ratio.
+    #[serde(default)]
+    pub modal_mass: Option<f64>,
+}
+
+/// `[swirl]`: the cavities' mean swirl (docs/theory.md §9).
+#[derive(Debug, Clone, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct SwirlSection {
+    /// m/s, every cavity, relative to the vibrating part, + toward +z.
+    #[serde(default)]
+    pub cavity: Option<f64>,
+    /// m/s, one value per cavity, relative to the vibrating part.
+    #[serde(default)]
+    pub cavities: Option<Vec<f64>>,
+    /// rad/s, + toward +z: estimate the swirl from the machine.
+    #[serde(default)]
+    pub rotor_speed: Option<f64>,
+    /// Pre-swirl / (rotor_speed · radius).
+    #[serde(default)]
+    pub inlet_ratio: Option<f64>,
+    /// "rotor" | "stator" | "interlocking".
+    #[serde(default)]
+    pub fins_on: Option<String>,
+    /// "rotor" | "stator": the part whose mode is given (sets the frame).
+    #[serde(default)]
+    pub vibrating: Option<String>,
+    /// Pa s; Sutherland's law for air when absent.
+    #[serde(default)]
+    pub viscosity: Option<f64>,
+}
+
+/// A case file as written.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    /// `[gas]`.
+    #[serde(default)]
+    pub gas: GasSection,
+    /// `[operating]`.
+    pub operating: OperatingSection,
+    /// `[geometry]`.
+    pub geometry: GeometrySection,
+    /// `[mode]`: one frequency and torsion centre for a list of NDs.
+    #[serde(default)]
+    pub mode: Option<ModeSection>,
+    /// `[[modes]]`: entries with their own frequency and shape.
+    #[serde(default)]
+    pub modes: Option<Vec<ModesEntry>>,
+    /// `[fe]`: modes from a CSV.
+    #[serde(default)]
+    pub fe: Option<FeSection>,
+    /// `[model]`.
+    #[serde(default)]
+    pub model: ModelSection,
+    /// `[swirl]`.
+    #[serde(default)]
+    pub swirl: Option<SwirlSection>,
+    /// `[sweep]`: an operating line evaluated point by point.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sweep: Option<crate::sweep::SweepSection>,
+    /// `[uncertainty]`: distributions of uncertain inputs, for `run --samples`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub uncertainty: Option<crate::uncertainty::UncertaintySection>,
+}

@@ -1,0 +1,191 @@
+//! The `run --json` document as serde types: the same keys for two and N
+//! fins (README, "Output").
+
+use super::{Case, RunResult};
+use serde::Serialize;
+use serde_json::Value;
+
+/// The `--json` document (docs: README "Output"), as serde types.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunJson<'a> {
+    /// The case file, or "default".
+    pub case: &'a str,
+    /// The model used.
+    pub model: ModelJson,
+    /// The steady state.
+    pub steady: SteadyJson,
+    /// One entry per mode, in the case's order.
+    pub modes: Vec<ModeJson>,
+    /// The case's warnings (inputs outside the model's assumptions).
+    pub warnings: &'a [String],
+}
+
+/// The model of a run.
+#[derive(Debug, Clone, Serialize)]
+pub struct ModelJson {
+    /// `ho`, `cv` or `isothermal`.
+    pub barotropy: &'static str,
+    /// docs/theory.md §7.
+    pub exit_temperature: bool,
+    /// docs/theory.md §7.
+    pub throughflow_momentum: bool,
+}
+
+/// The steady state of a run: the same keys for two and N fins, where the
+/// two-fin quantities without an N-fin meaning (`h_prime`, `p_c`) are null
+/// and the N-fin lists (`h_prime_cavities`, `cavity_pressures`,
+/// `choked_fins`) are present only for N ≥ 3.
+#[derive(Debug, Clone, Serialize)]
+pub struct SteadyJson {
+    /// N.
+    pub fins: usize,
+    /// π_T = p0/pe.
+    pub pi_t: f64,
+    /// The first fin's pressure ratio.
+    pub pi_s: f64,
+    /// The last fin's pressure ratio.
+    pub pi_c: f64,
+    /// h′ (two fins; null for N ≥ 3).
+    pub h_prime: Option<f64>,
+    /// h′ of every cavity (N ≥ 3).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub h_prime_cavities: Option<Vec<f64>>,
+    /// Cavity pressure, Pa (two fins; null for N ≥ 3).
+    pub p_c: Option<f64>,
+    /// Every cavity's pressure, Pa (N ≥ 3).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cavity_pressures: Option<Vec<f64>>,
+    /// Cavity density, kg/m³ (two fins).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rho_c: Option<f64>,
+    /// Speed of sound, m/s.
+    pub a_c: f64,
+    /// Total leakage, kg/s.
+    pub m_dot: f64,
+    /// Leakage per unit circumferential length, kg/(s m).
+    pub m_dot_per_length: f64,
+    /// Fin 1 choked.
+    pub inlet_choked: bool,
+    /// Fin N choked.
+    pub exit_choked: bool,
+    /// The choked fins, 1-based (N ≥ 3).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub choked_fins: Option<Vec<usize>>,
+    /// Cavity swirl relative to the vibrating part, m/s per cavity.
+    pub cavity_swirl: Vec<f64>,
+    /// Cavity swirl in the stationary frame, m/s (when estimated).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cavity_swirl_stationary: Option<Vec<f64>>,
+}
+
+/// One mode of a run.
+#[derive(Debug, Clone, Serialize)]
+pub struct ModeJson {
+    /// Nodal diameter, signed.
+    pub nd: i32,
+    /// St (null for ND = 0).
+    pub st: Option<f64>,
+    /// Ω of the first cavity.
+    pub omega: f64,
+    /// k = Ω/St.
+    pub k: f64,
+    /// ẽh′ (two fins, rigid torsion).
+    pub eh: Option<f64>,
+    /// p̂_c (two fins, rigid torsion).
+    pub p_hat_c: Option<f64>,
+    /// W̃ (two fins, rigid torsion).
+    pub w_tilde: Option<f64>,
+    /// Work per cycle, J.
+    pub work_per_cycle: f64,
+    /// Not unstable.
+    pub stable: bool,
+    /// `stable`, `neutral` or `unstable`.
+    pub verdict: &'static str,
+    /// ζ (with a modal inertia or mass).
+    pub damping_ratio: Option<f64>,
+    /// Hz.
+    pub frequency: f64,
+    /// ω_f/ω per cavity.
+    pub doppler: Vec<f64>,
+    /// Uniform swirls where W changes sign, m/s (when computed).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub critical_swirl: Option<Vec<f64>>,
+    /// Each cavity's share of W, J (N ≥ 3 fins or a general shape).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cavity_work: Option<Vec<f64>>,
+    /// Ω of every cavity (N ≥ 3 fins or a general shape).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub omega_cavities: Option<Vec<f64>>,
+}
+
+impl<'a> RunJson<'a> {
+    /// The document of `run` on `case`.
+    pub fn new(case: &'a Case, run: &RunResult) -> Self {
+        let seal = &case.seal;
+        let multi = seal.fins() > 2;
+        let (ratios, choked) = (seal.fin_ratios(), seal.choked());
+        let n = seal.fins();
+        let two = seal.as_two().map(|s| *s.steady());
+        let steady = SteadyJson {
+            fins: n,
+            pi_t: seal.operating().pi_t(),
+            pi_s: ratios[0],
+            pi_c: ratios[n - 1],
+            h_prime: two.map(|s| s.state.h_prime),
+            h_prime_cavities: multi.then(|| seal.h_primes()),
+            p_c: two.map(|s| s.p_c),
+            cavity_pressures: multi.then(|| seal.cavity_pressures()),
+            rho_c: two.map(|s| s.rho_c),
+            a_c: seal.a_c(),
+            m_dot: seal.m_dot(),
+            m_dot_per_length: seal.m_dot_per_length(),
+            inlet_choked: choked[0],
+            exit_choked: choked[n - 1],
+            choked_fins: multi.then(|| (1..=n).filter(|&j| choked[j - 1]).collect()),
+            cavity_swirl: case.swirl.clone(),
+            cavity_swirl_stationary: case.swirl_stationary.clone(),
+        };
+        let modes = run
+            .modes
+            .iter()
+            .map(|r| {
+                let per_cavity = multi || r.general_shape;
+                ModeJson {
+                    nd: r.nd,
+                    st: r.st,
+                    omega: r.omega,
+                    k: r.k,
+                    eh: r.groups.and_then(|g| g.eh),
+                    p_hat_c: r.p_hat_c,
+                    w_tilde: r.w_tilde,
+                    work_per_cycle: r.work_per_cycle,
+                    stable: r.stable,
+                    verdict: r.verdict.name(),
+                    damping_ratio: r.damping_ratio,
+                    frequency: r.frequency,
+                    doppler: r.doppler.clone(),
+                    critical_swirl: r.critical_swirl.clone(),
+                    cavity_work: per_cavity.then(|| r.cavity_work.clone()),
+                    omega_cavities: per_cavity.then(|| r.omega_cavities.clone()),
+                }
+            })
+            .collect();
+        RunJson {
+            case: &case.source,
+            model: ModelJson {
+                barotropy: run.barotropy.name(),
+                exit_temperature: case.options.exit_temperature,
+                throughflow_momentum: case.options.throughflow_momentum,
+            },
+            steady,
+            modes,
+            warnings: &case.warnings,
+        }
+    }
+}
+
+/// The `--json` document as a JSON value (other sections, such as
+/// `uncertainty`, are added to it by their commands).
+pub fn to_json(case: &Case, run: &RunResult) -> Value {
+    serde_json::to_value(RunJson::new(case, run)).unwrap_or(Value::Null)
+}

@@ -1,0 +1,107 @@
+//! The per-ND stability chart of `run --svg`: W or ζ per mode with its
+//! frequency on a second axis.
+
+#[allow(clippy::wildcard_imports)]
+use super::*;
+
+/// One mode of a per-ND stability chart.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModePoint {
+    /// Nodal diameter (signed).
+    pub nd: i32,
+    /// Frequency, Hz (right axis).
+    pub frequency: f64,
+    /// The plotted value (W in J, or ζ) on the left axis.
+    pub value: f64,
+    /// Whether the mode is unstable (drawn red) or not (blue).
+    pub unstable: bool,
+}
+
+/// A per-ND stability chart: the value (W or ζ) of every mode against its
+/// nodal diameter on the left axis, and each mode's frequency on the right
+/// axis, the picture of a design review.
+#[derive(Debug, Clone)]
+pub struct ModeChart {
+    /// Title.
+    pub title: String,
+    /// Left-axis label with units.
+    pub value_label: String,
+    /// The modes.
+    pub modes: Vec<ModePoint>,
+}
+
+/// Renders a [`ModeChart`] to an SVG string (900×560): filled circles for the
+/// value (red unstable, blue stable or neutral) with a zero line, hollow
+/// squares joined by a grey line for the frequency.
+///
+/// # Errors
+/// [`PlotError::TooFewPoints`] without modes; [`PlotError::Backend`] if
+/// plotters fails or a value is not finite.
+pub fn mode_chart(c: &ModeChart) -> Result<String, PlotError> {
+    if c.modes.is_empty() {
+        return Err(PlotError::TooFewPoints { nx: 0, ny: 0 });
+    }
+    if c.modes.iter().any(|m| !(m.value.is_finite() && m.frequency.is_finite())) {
+        return Err(PlotError::Backend("a mode's value or frequency is not finite".into()));
+    }
+    let nd_lo = c.modes.iter().map(|m| m.nd).min().unwrap_or(0);
+    let nd_hi = c.modes.iter().map(|m| m.nd).max().unwrap_or(0);
+    let (x0, x1) = (f64::from(nd_lo) - 0.5, f64::from(nd_hi) + 0.5);
+    let vmax = c.modes.iter().fold(0.0f64, |a, m| a.max(m.value.abs()));
+    let vpad = if vmax > 0.0 { 1.1 * vmax } else { 1.0 };
+    let fmax = c.modes.iter().fold(0.0f64, |a, m| a.max(m.frequency));
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let mut ch = ChartBuilder::on(&root)
+            .caption(c.title.as_str(), ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(45)
+            .y_label_area_size(80)
+            .right_y_label_area_size(70)
+            .build_cartesian_2d(x0..x1, -vpad..vpad)
+            .map_err(err)?
+            .set_secondary_coord(x0..x1, 0.0..(1.1 * fmax).max(1.0));
+        ch.configure_mesh()
+            .x_desc("nodal diameter ND (signed: + travels toward +z)")
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_desc(c.value_label.as_str())
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(err)?;
+        ch.configure_secondary_axes().y_desc("frequency (Hz), grey squares").draw().map_err(err)?;
+        ch.draw_series(LineSeries::new(vec![(x0, 0.0), (x1, 0.0)], BLACK.stroke_width(1))).map_err(err)?;
+        let grey = RGBColor(120, 120, 120);
+        let mut by_nd: Vec<(f64, f64)> = c.modes.iter().map(|m| (f64::from(m.nd), m.frequency)).collect();
+        by_nd.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        ch.draw_secondary_series(LineSeries::new(by_nd.clone(), grey.stroke_width(1))).map_err(err)?;
+        ch.draw_secondary_series(
+            by_nd
+                .iter()
+                .map(|&(x, f)| Rectangle::new([(x - 0.12, f - 0.012 * fmax), (x + 0.12, f + 0.012 * fmax)], grey)),
+        )
+        .map_err(err)?;
+        let (red, blue) = (PALETTE[1], PALETTE[2]);
+        ch.draw_series(
+            c.modes.iter().filter(|m| m.unstable).map(|m| Circle::new((f64::from(m.nd), m.value), 5, red.filled())),
+        )
+        .map_err(err)?
+        .label("unstable")
+        .legend(move |(x, y)| Circle::new((x + 9, y), 5, red.filled()));
+        ch.draw_series(
+            c.modes.iter().filter(|m| !m.unstable).map(|m| Circle::new((f64::from(m.nd), m.value), 5, blue.filled())),
+        )
+        .map_err(err)?
+        .label("stable or neutral")
+        .legend(move |(x, y)| Circle::new((x + 9, y), 5, blue.filled()));
+        ch.configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
