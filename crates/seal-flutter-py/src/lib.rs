@@ -6,6 +6,10 @@
 //! scalars, releases the GIL for the numerical work, runs large inputs in
 //! parallel (rayon), and raises `ValueError` with the same one-line message
 //! as the `seal-flutter` command line.
+//!
+//! (Longer than 400 lines on purpose: PyO3 registers the module's functions
+//! from one file, one `#[pyfunction]` per Python function, each a thin
+//! wrapper of one library call.)
 
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;

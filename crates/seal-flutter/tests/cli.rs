@@ -1,5 +1,7 @@
 //! End-to-end tests: spawn the seal-flutter program and check its output,
 //! exit codes and one-line errors.
+//! (Longer than 400 lines on purpose: one short test per command and flag,
+//! the README's examples among them, in the order of the README.)
 
 use approx::assert_relative_eq;
 

@@ -3,6 +3,10 @@
 //!
 //! Each table's first line says it is generated; numbers use fixed formats
 //! (`{:+.9e}`), so regenerating changes no byte.
+//!
+//! (Longer than 400 lines on purpose: one short function per table or
+//! figure of the paper, listed in the order of the paper, so that a reader
+//! finds every reproduction in one place.)
 
 use seal_analytic as an;
 use seal_analytic::Model;
