@@ -7,9 +7,9 @@
 //! parallel (rayon), and raises `ValueError` with the same one-line message
 //! as the `seal-flutter` command line.
 //!
-//! (Longer than 400 lines on purpose: PyO3 registers the module's functions
-//! from one file, one `#[pyfunction]` per Python function, each a thin
-//! wrapper of one library call.)
+//! (Longer than 400 lines on purpose: one `#[pyfunction]` per Python
+//! function, each a thin wrapper of one library call, kept together so that
+//! the compiled API reads in one place next to its module registration.)
 
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
