@@ -145,12 +145,12 @@ pub fn eq29_report(grid: &Grid) -> String {
             let lo = -2 + d as i32;
             let _ = writeln!(
                 o,
-                "{:<16} {:<11} {:>7} {:>13.3e} {:>13.3e} {:>7}",
+                "{:<16} {:<11} {:>7} {:>13} {:>13} {:>7}",
                 format!("[1e{lo}, 1e{})", lo + 1),
                 band.2,
                 n[k],
-                max_abs[k],
-                max_rel[k],
+                deviation(max_abs[k]),
+                deviation(max_rel[k]),
                 flips[k]
             );
         }
@@ -166,6 +166,21 @@ pub fn eq29_report(grid: &Grid) -> String {
         );
     }
     o
+}
+
+/// A deviation for the Eq. 29 table: four digits where Eq. 29 departs from
+/// the solve, and at rounding level (below [`CROSS_CHECK_RTOL`], where Eq. 29
+/// is exact, as at ND = 0) only the power of ten that bounds it, like the
+/// cross-check column: the last digits of rounding noise depend on the
+/// platform's libm.
+fn deviation(x: f64) -> String {
+    if x > CROSS_CHECK_RTOL {
+        format!("{x:.3e}")
+    } else if x > 0.0 {
+        format!("<= {:.0e}", 10f64.powf(x.log10().ceil()))
+    } else {
+        "0".to_owned()
+    }
 }
 
 /// Eq. 35 as printed against the St → ∞ (ND = 0) limit of the solve: per
