@@ -36,7 +36,7 @@ pub use grid::{Grid, GridPoint, closed_form, solve_hat};
 use multi_fin::options_name;
 pub use multi_fin::{ALL_OPTIONS, fin_count_report, multi_fin_equivalence, multi_fin_equivalence_report};
 pub use seal_paper::{Claim, claims, claims_report, paper_seal};
-pub use transient::{TRANSIENT_CASES, transient_report};
+pub use transient::{TRANSIENT_CASES, TransientRow, transient_report, transient_rows, transient_table};
 
 use seal_analytic as an;
 use seal_linear::{Barotropy, FaerWorkspace, LinearError, Options, SystemParams};

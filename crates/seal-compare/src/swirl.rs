@@ -117,17 +117,73 @@ pub const SWIRL_TRANSIENT_CASES: [(i32, f64, f64, f64, Options); 8] = [
     (2, 150.0, -1.0, 150.0, crate::ALL_OPTIONS[2]),
 ];
 
+/// One row of [`swirl_transient_report`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SwirlTransientRow {
+    /// Nodal diameter.
+    pub nd: i32,
+    /// Frequency, Hz.
+    pub frequency: f64,
+    /// Torsion centre r/L.
+    pub r_over_l: f64,
+    /// Mean cavity swirl relative to the vibrating part, m/s.
+    pub swirl: f64,
+    /// ω_f/ω.
+    pub doppler: f64,
+    /// The options of both runs.
+    pub options: Options,
+    /// The linear HO W without swirl, J.
+    pub w_still: f64,
+    /// The nonlinear W with the swirl, J.
+    pub w_nonlinear: f64,
+    /// W nonlinear / the Doppler-shifted linear HO W.
+    pub ratio: f64,
+}
+
 /// The nonlinear W with a mean swirl at Δθ = 1e-5 against the
 /// Doppler-shifted linear HO W, for [`SWIRL_TRANSIENT_CASES`] on the paper
 /// seal (R = 0.12 m; the ND 2, 150 Hz, r/L = −1 rows are the issue's
 /// stable-turned-unstable example scaled to this radius).
-pub fn swirl_transient_report() -> String {
+///
+/// # Panics
+/// If a nonlinear run of these fixed cases fails to converge: a bug.
+pub fn swirl_transient_rows() -> Vec<SwirlTransientRow> {
     use seal_linear::{Mode, Seal, SealGeometry};
     let gas = seal_flow::Gas::new(ps::GAMMA, ps::R_GAS).expect("valid");
     let op = seal_flow::OperatingPoint::new(ps::P0, ps::T0, ps::PE).expect("valid");
     let seal =
         Seal::new(gas, op, SealGeometry::new(ps::RADIUS, ps::PITCH, ps::HEIGHT, ps::GAP, ps::GAP).expect("valid"))
             .expect("valid");
+    SWIRL_TRANSIENT_CASES
+        .iter()
+        .map(|&(nd, f, rl, u, opts)| {
+            let mode = Mode::new(f, nd, rl * ps::PITCH, 1e-5, None).expect("valid");
+            let s = seal.with_swirl(u).expect("finite");
+            let settings = seal_transient::TransientSettings {
+                exit_temperature: opts.exit_temperature,
+                throughflow_momentum: opts.throughflow_momentum,
+                ..Default::default()
+            };
+            let nl = seal_transient::simulate(&s, &mode, &settings).expect("converges").work_per_cycle;
+            let lin = s.evaluate(&mode, Barotropy::HigherOrder, opts).expect("regular");
+            let still = seal.evaluate(&mode, Barotropy::HigherOrder, opts).expect("regular").work_per_cycle;
+            SwirlTransientRow {
+                nd,
+                frequency: f,
+                r_over_l: rl,
+                swirl: u,
+                doppler: lin.groups.doppler,
+                options: opts,
+                w_still: still,
+                w_nonlinear: nl,
+                ratio: nl / lin.work_per_cycle,
+            }
+        })
+        .collect()
+}
+
+/// [`swirl_transient_rows`] as a text table.
+pub fn swirl_transient_table(rows: &[SwirlTransientRow]) -> String {
     let mut o = String::new();
     let _ = writeln!(o, "nonlinear W with mean swirl vs Doppler-shifted linear HO W, paper seal, amplitude 1e-5 rad");
     let _ = writeln!(
@@ -135,30 +191,25 @@ pub fn swirl_transient_report() -> String {
         "{:>3} {:>7} {:>5} {:>7} {:>9} {:<12} {:>14} {:>14} {:>12}",
         "ND", "f (Hz)", "r/L", "U (m/s)", "wf/w", "options", "W linear U=0", "W nonlinear", "ratio"
     );
-    for (nd, f, rl, u, opts) in SWIRL_TRANSIENT_CASES {
-        let mode = Mode::new(f, nd, rl * ps::PITCH, 1e-5, None).expect("valid");
-        let s = seal.with_swirl(u).expect("finite");
-        let settings = seal_transient::TransientSettings {
-            exit_temperature: opts.exit_temperature,
-            throughflow_momentum: opts.throughflow_momentum,
-            ..Default::default()
-        };
-        let nl = seal_transient::simulate(&s, &mode, &settings).expect("converges").work_per_cycle;
-        let lin = s.evaluate(&mode, Barotropy::HigherOrder, opts).expect("regular");
-        let still = seal.evaluate(&mode, Barotropy::HigherOrder, opts).expect("regular").work_per_cycle;
+    for r in rows {
         let _ = writeln!(
             o,
             "{:>3} {:>7.1} {:>+5.1} {:>+7.1} {:>+9.4} {:<12} {:>+14.6e} {:>+14.6e} {:>12.6}",
-            nd,
-            f,
-            rl,
-            u,
-            lin.groups.doppler,
-            options_name(opts),
-            still,
-            nl,
-            nl / lin.work_per_cycle
+            r.nd,
+            r.frequency,
+            r.r_over_l,
+            r.swirl,
+            r.doppler,
+            options_name(r.options),
+            r.w_still,
+            r.w_nonlinear,
+            r.ratio
         );
     }
     o
+}
+
+/// The table of [`swirl_transient_rows`].
+pub fn swirl_transient_report() -> String {
+    swirl_transient_table(&swirl_transient_rows())
 }

@@ -50,14 +50,14 @@ fn work_against_fin_count_for_the_paper_seal() {
 
 #[test]
 fn nonlinear_time_domain_against_the_linear_models() {
-    let text = transient_report();
-    // Every HO ratio is 1 to 1e-4 (column 7).
-    for line in text.lines().skip(2) {
-        let cols: Vec<&str> = line.split_whitespace().collect();
-        let ho: f64 = cols[6].parse().unwrap();
-        assert!((ho - 1.0).abs() < 1e-4, "{line}");
+    let rows = transient_rows();
+    assert_eq!(rows.len(), TRANSIENT_CASES.len());
+    // Every HO ratio is 1 to 1e-4, and the linear W's sign is the nonlinear one.
+    for r in &rows {
+        assert!((r.ratio[0] - 1.0).abs() < 1e-4, "{r:?}");
+        assert!(r.ratio.iter().all(|&x| x > 0.0), "{r:?}");
     }
-    insta::assert_snapshot!("transient_vs_linear_amplitude_1e-5", text);
+    insta::assert_snapshot!("transient_vs_linear_amplitude_1e-5", transient_table(&rows));
 }
 
 #[test]
@@ -70,13 +70,15 @@ fn the_solve_matches_the_closed_forms_with_swirl() {
 
 #[test]
 fn nonlinear_with_swirl_against_the_doppler_shifted_linear_work() {
-    let text = swirl::swirl_transient_report();
-    // Every ratio is 1 to 1e-4 (last column).
-    for line in text.lines().skip(2) {
-        let ratio: f64 = line.split_whitespace().last().unwrap().parse().unwrap();
-        assert!((ratio - 1.0).abs() < 1e-4, "{line}");
+    let rows = swirl::swirl_transient_rows();
+    assert_eq!(rows.len(), swirl::SWIRL_TRANSIENT_CASES.len());
+    // Every ratio is 1 to 1e-4, sign flips included: some rows change the
+    // sign of W against the still gas.
+    for r in &rows {
+        assert!((r.ratio - 1.0).abs() < 1e-4, "{r:?}");
     }
-    insta::assert_snapshot!("transient_with_swirl_amplitude_1e-5", text);
+    assert!(rows.iter().any(|r| r.w_nonlinear.signum() != r.w_still.signum()), "no sign flip among {rows:?}");
+    insta::assert_snapshot!("transient_with_swirl_amplitude_1e-5", swirl::swirl_transient_table(&rows));
 }
 
 #[test]
