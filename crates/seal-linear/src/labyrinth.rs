@@ -88,6 +88,7 @@ impl Rows<'_> {
     }
 
     /// The blocks of cavity `c` (0-based).
+    #[inline(always)]
     fn block(&self, c: usize) -> Block {
         let i = c64::new(0.0, 1.0);
         let (g, o, df) = (self.gamma, self.omega[c], self.doppler[c]);
@@ -136,10 +137,30 @@ impl Rows<'_> {
     }
 }
 
+/// One cavity's rows by their nonzeros (see the module documentation):
+/// mass `d00 P + d01 Rh + i d02 V + l00 P⁻ + l01 Rh⁻ + up P⁺ = b0`, energy
+/// `d10 P + d11 Rh (− P⁻ + Rh⁻ for HO) = 0`, momentum `σ P + d22 V + i t V⁻ = 0`.
+#[derive(Debug, Clone, Copy)]
+struct Coeffs {
+    d00: f64,
+    d01: c64,
+    d02: f64,
+    d10: c64,
+    d11: c64,
+    d22: c64,
+    l00: f64,
+    l01: f64,
+    t: f64,
+    up: f64,
+    b0: c64,
+}
+
 /// Reusable storage of the block solve: O(N).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct BlockStore {
-    blocks: Vec<Block>,
+    /// The structural coefficients of every cavity, kept by the structured
+    /// elimination for its residual.
+    coeffs: Vec<Coeffs>,
     y: Vec<[c64; 3]>,
     z: Vec<[c64; 3]>,
 }
@@ -190,41 +211,76 @@ fn solve3x2(mut a: [[c64; 3]; 3], mut p: [c64; 3], mut q: [c64; 3]) -> Option<([
     Some((u, v))
 }
 
-fn mat_vec(m: &[[c64; 3]; 3], v: &[c64; 3]) -> [c64; 3] {
-    [
-        m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
-        m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
-        m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2],
-    ]
+/// 1/z with one real division.
+#[inline(always)]
+fn recip(z: c64) -> c64 {
+    let s = 1.0 / (z.re * z.re + z.im * z.im);
+    c64::new(z.re * s, -z.im * s)
+}
+
+/// L v for the structure of a lower block: rows 0 and 1 couple to P and Rh
+/// upstream, row 2 to V upstream.
+#[inline(always)]
+fn lower_vec(l: &[[c64; 3]; 3], v: &[c64; 3]) -> [c64; 3] {
+    [l[0][0] * v[0] + l[0][1] * v[1], l[1][0] * v[0] + l[1][1] * v[1], l[2][2] * v[2]]
 }
 
 /// Solves the cavity rows; returns (P_k, Rh_k, V_k) per cavity into `x` and
-/// the normwise backward error.
+/// the normwise backward error. The cavities are eliminated by their
+/// structure ([`eliminate_structured`]); where that meets a zero pivot, or its result
+/// fails the backward-error check, the whole system is solved again with
+/// partial pivoting in every 3×3 block.
 ///
 /// # Errors
 /// [`LinearError::Singular`] on a zero pivot, a non-finite solution or a
 /// backward error above [`RESIDUAL_TOL`].
 pub(crate) fn solve(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3]>) -> Result<f64, LinearError> {
-    rows.blocks_into(&mut store.blocks);
-    let nc = store.blocks.len();
+    // The blocks are cheap to form and are formed where they are used (here
+    // and in the residual) rather than stored: O(1) memory beyond y, z, x.
+    let blocks = |c: usize| rows.block(c);
+    let nc = rows.cavities();
+    if let Some(norms) = eliminate_structured(rows, store, x)
+        && let Ok(res) = residual_structured(rows, store, x, norms)
+    {
+        return Ok(res);
+    }
+    if !eliminate(nc, blocks, store, x) {
+        return Err(LinearError::Singular { residual: f64::INFINITY });
+    }
+    residual(nc, blocks, x)
+}
+
+/// Forward elimination with partial pivoting in every 3×3 block, and back
+/// substitution, over the blocks of [`Rows::block`]. `false` on a zero pivot.
+fn eliminate(nc: usize, block: impl Fn(usize) -> Block, store: &mut BlockStore, x: &mut Vec<[c64; 3]>) -> bool {
     store.y.clear();
     store.z.clear();
-    x.clear();
-    let singular = || LinearError::Singular { residual: f64::INFINITY };
+    let (mut y_prev, mut z_prev) = ([ZERO; 3], [ZERO; 3]);
     for c in 0..nc {
-        let Block { mut d, l, up, mut b } = store.blocks[c];
+        let blk = &block(c);
+        let mut d = blk.d;
+        let mut b = blk.b;
         if c > 0 {
-            let lz = mat_vec(&l, &store.z[c - 1]);
-            let ly = mat_vec(&l, &store.y[c - 1]);
+            let lz = lower_vec(&blk.l, &z_prev);
+            let ly = lower_vec(&blk.l, &y_prev);
             for r in 0..3 {
                 d[r][0] -= lz[r];
                 b[r] -= ly[r];
             }
         }
-        let (y, z) = solve3x2(d, b, [up, ZERO, ZERO]).ok_or_else(singular)?;
+        let Some((y, z)) = solve3x2(d, b, [blk.up, ZERO, ZERO]) else { return false };
         store.y.push(y);
         store.z.push(z);
+        (y_prev, z_prev) = (y, z);
     }
+    back_substitute(store, x);
+    true
+}
+
+/// x_k = y_k − z_k P_{k+1}, from the last cavity (z = 0) up.
+fn back_substitute(store: &BlockStore, x: &mut Vec<[c64; 3]>) {
+    let nc = store.y.len();
+    x.clear();
     x.resize(nc, [ZERO; 3]);
     let mut next_p = ZERO;
     for c in (0..nc).rev() {
@@ -232,13 +288,130 @@ pub(crate) fn solve(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3
         x[c] = [y[0] - z[0] * next_p, y[1] - z[1] * next_p, y[2] - z[2] * next_p];
         next_p = x[c][0];
     }
-    residual(&store.blocks, x)
+}
+
+/// The forward elimination of [`eliminate`] without pivoting, written on the
+/// rows' own coefficients (docs/theory.md §8–§10, the rows of this module's
+/// documentation) rather than on assembled blocks: the energy row holds P
+/// and Rh only and the momentum row P and V only, so Rh and V follow from P
+/// and the mass row's Schur complement gives P; real coefficients multiply
+/// as reals. `false` where one of these pivots vanishes (the frozen wave
+/// without the through-flow exchange has a zero V pivot): the caller then
+/// pivots. The result is checked by the same backward error as every solve.
+///
+/// Returns ‖A‖∞ and ‖b‖∞ (|z| as |Re z| + |Im z|) for the residual.
+fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3]>) -> Option<(f64, f64)> {
+    let nc = rows.cavities();
+    let g = rows.gamma;
+    let half = if rows.options.exit_temperature { 0.5 } else { 0.0 };
+    let exchange = if rows.options.throughflow_momentum { 1.0 } else { 0.0 };
+    let sigma = rows.sigma;
+    let ho = rows.barotropy == Barotropy::HigherOrder;
+    store.y.clear();
+    store.z.clear();
+    store.coeffs.clear();
+    let (mut a_norm, mut b_norm) = (0.0f64, 0.0f64);
+    // y and z of the cavity upstream (zero above the first: L_1 = 0).
+    let (mut yp, mut zp) = ([ZERO; 3], [ZERO; 3]);
+    let i = c64::new(0.0, 1.0);
+    for c in 0..nc {
+        let (o, df) = (rows.omega[c], rows.doppler[c]);
+        let gof = g * o * df;
+        let (g_in, g_out) = (rows.g[c], rows.g[c + 1]);
+        // The lower block: l00 = half − (1 + g_k), l01 = −half (mass); −1, +1
+        // (HO energy: −(P − Rh) upstream); l22 = i t (momentum exchange).
+        let (l00, l01) = (half - (1.0 + g_in), -half);
+        let t = exchange / (g * o);
+        let lower =
+            |v: &[c64; 3]| -> [c64; 3] { [v[0] * l00 + v[1] * l01, if ho { v[1] - v[0] } else { ZERO }, i * v[2] * t] };
+        let (ly, lz) = (lower(&yp), lower(&zp));
+        // Diagonal block with the eliminated upstream coupling in column P.
+        let d00_own = g_in + 1.0 + g_out - half;
+        let d00 = c64::new(d00_own, 0.0) - lz[0];
+        let d01 = c64::new(half, gof);
+        let d02 = c64::new(0.0, o * sigma);
+        let (d10, d11) = match rows.barotropy {
+            Barotropy::HigherOrder => (c64::new(1.0, o * df), c64::new(-1.0, -gof)),
+            Barotropy::Isentropic => (c64::new(1.0, 0.0), c64::new(-g, 0.0)),
+            Barotropy::Isothermal => (c64::new(1.0, 0.0), c64::new(-1.0, 0.0)),
+        };
+        let d22 = c64::new(df, -t);
+        let up = if c + 1 < nc { -g_out } else { 0.0 };
+        let b0_own = rows.gap_forcing[c] - rows.gap_forcing[c + 1] - i * rows.volume_forcing[c] * gof;
+        let upstream = if c > 0 { 1.0 } else { 0.0 };
+        let row_sums = [
+            d00_own.abs() + abs1(d01) + d02.im.abs() + upstream * (l00.abs() + l01.abs()) + up.abs(),
+            abs1(d10) + abs1(d11) + if ho { 2.0 * upstream } else { 0.0 },
+            sigma.abs() + abs1(d22) + upstream * t.abs(),
+        ];
+        a_norm = a_norm.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
+        b_norm = b_norm.max(abs1(b0_own));
+        store.coeffs.push(Coeffs { d00: d00_own, d01, d02: d02.im, d10, d11, d22, l00, l01, t, up, b0: b0_own });
+        let d10 = d10 - lz[1];
+        let d20 = c64::new(sigma, 0.0) - lz[2];
+        let b0 = b0_own - ly[0];
+        let (b1, b2) = (-ly[1], -ly[2]);
+        if abs1(d22) == 0.0 {
+            return None;
+        }
+        let (i11, i22) = (recip(d11), recip(d22));
+        let (a1, a2) = (d01 * i11, d02 * i22);
+        let schur = d00 - a1 * d10 - a2 * d20;
+        if abs1(schur) == 0.0 {
+            return None;
+        }
+        let is = recip(schur);
+        let y0 = (b0 - a1 * b1 - a2 * b2) * is;
+        let z0 = is * up;
+        let y = [y0, (b1 - d10 * y0) * i11, (b2 - d20 * y0) * i22];
+        let z = [z0, -(d10 * z0) * i11, -(d20 * z0) * i22];
+        store.y.push(y);
+        store.z.push(z);
+        (yp, zp) = (y, z);
+    }
+    back_substitute(store, x);
+    Some((a_norm, b_norm))
+}
+
+/// The normwise backward error of the structured elimination's solution,
+/// from the coefficients it kept: as [`residual`], on the same rows.
+fn residual_structured(
+    rows: &Rows<'_>,
+    store: &BlockStore,
+    x: &[[c64; 3]],
+    (a_norm, b_norm): (f64, f64),
+) -> Result<f64, LinearError> {
+    let ho = rows.barotropy == Barotropy::HigherOrder;
+    let (sigma, i) = (rows.sigma, c64::new(0.0, 1.0));
+    let nc = x.len();
+    let (mut rn, mut xn) = (0.0f64, 0.0f64);
+    let mut prev = [ZERO; 3];
+    for (c, (k, xc)) in store.coeffs.iter().zip(x).enumerate() {
+        for z in xc {
+            if !(z.re.is_finite() && z.im.is_finite()) {
+                return Err(LinearError::Singular { residual: f64::INFINITY });
+            }
+            xn = xn.max(abs1(*z));
+        }
+        let next_p = if c + 1 < nc { x[c + 1][0] } else { ZERO };
+        let r0 = xc[0] * k.d00 + k.d01 * xc[1] + i * xc[2] * k.d02 + prev[0] * k.l00 + prev[1] * k.l01 + next_p * k.up
+            - k.b0;
+        let r1 = k.d10 * xc[0] + k.d11 * xc[1] + if ho { prev[1] - prev[0] } else { ZERO };
+        let r2 = xc[0] * sigma + k.d22 * xc[2] + i * prev[2] * k.t;
+        rn = rn.max(abs1(r0)).max(abs1(r1)).max(abs1(r2));
+        prev = *xc;
+    }
+    let scale = a_norm * xn + b_norm;
+    let res = if scale == 0.0 { 0.0 } else { rn / scale };
+    if res.is_nan() || res > RESIDUAL_TOL {
+        return Err(LinearError::Singular { residual: res });
+    }
+    Ok(res)
 }
 
 /// The normwise backward error ‖A x − b‖∞/(‖A‖∞ ‖x‖∞ + ‖b‖∞) of the whole
 /// system, with |z| measured as |Re z| + |Im z|.
-fn residual(blocks: &[Block], x: &[[c64; 3]]) -> Result<f64, LinearError> {
-    let nc = blocks.len();
+fn residual(nc: usize, block: impl Fn(usize) -> Block, x: &[[c64; 3]]) -> Result<f64, LinearError> {
     let (mut rn, mut an, mut bn, mut xn) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for xc in x {
         for z in xc {
@@ -248,26 +421,25 @@ fn residual(blocks: &[Block], x: &[[c64; 3]]) -> Result<f64, LinearError> {
             xn = xn.max(abs1(*z));
         }
     }
-    for (c, blk) in blocks.iter().enumerate() {
-        for r in 0..3 {
-            let mut s = -blk.b[r];
-            let mut row = 0.0;
-            for j in 0..3 {
-                s += blk.d[r][j] * x[c][j];
-                row += abs1(blk.d[r][j]);
-                if c > 0 {
-                    s += blk.l[r][j] * x[c - 1][j];
-                    row += abs1(blk.l[r][j]);
-                }
-            }
-            if r == 0 && c + 1 < nc {
-                s += blk.up * x[c + 1][0];
-                row += abs1(blk.up);
-            }
-            rn = rn.max(abs1(s));
-            an = an.max(row);
-            bn = bn.max(abs1(blk.b[r]));
-        }
+    // The structural nonzeros only (see `Rows::block`): the mass row couples
+    // to every unknown here, to P and Rh upstream and to P downstream; the
+    // energy row to P and Rh here and upstream; the momentum row to P and V
+    // here and to V upstream.
+    for (c, xc) in x.iter().enumerate().take(nc) {
+        let blk = &block(c);
+        let (d, l) = (&blk.d, &blk.l);
+        let xp = if c > 0 { x[c - 1] } else { [ZERO; 3] };
+        let xn0 = if c + 1 < nc { x[c + 1][0] } else { ZERO };
+        let s0 = d[0][0] * xc[0] + d[0][1] * xc[1] + d[0][2] * xc[2] + l[0][0] * xp[0] + l[0][1] * xp[1] + blk.up * xn0
+            - blk.b[0];
+        let s1 = d[1][0] * xc[0] + d[1][1] * xc[1] + l[1][0] * xp[0] + l[1][1] * xp[1] - blk.b[1];
+        let s2 = d[2][0] * xc[0] + d[2][2] * xc[2] + l[2][2] * xp[2] - blk.b[2];
+        let a0 = abs1(d[0][0]) + abs1(d[0][1]) + abs1(d[0][2]) + abs1(l[0][0]) + abs1(l[0][1]) + abs1(blk.up);
+        let a1 = abs1(d[1][0]) + abs1(d[1][1]) + abs1(l[1][0]) + abs1(l[1][1]);
+        let a2 = abs1(d[2][0]) + abs1(d[2][2]) + abs1(l[2][2]);
+        rn = rn.max(abs1(s0)).max(abs1(s1)).max(abs1(s2));
+        an = an.max(a0).max(a1).max(a2);
+        bn = bn.max(abs1(blk.b[0])).max(abs1(blk.b[1])).max(abs1(blk.b[2]));
     }
     let scale = an * xn + bn;
     let res = if scale == 0.0 { 0.0 } else { rn / scale };
@@ -307,6 +479,6 @@ pub(crate) fn solve_dense(rows: &Rows<'_>) -> Result<(Vec<[c64; 3]>, f64), Linea
     }
     let sol = a.partial_piv_lu().solve(&b);
     let x: Vec<[c64; 3]> = (0..nc).map(|c| [sol[(3 * c, 0)], sol[(3 * c + 1, 0)], sol[(3 * c + 2, 0)]]).collect();
-    let res = residual(&blocks, &x)?;
+    let res = residual(nc, |c| blocks[c], &x)?;
     Ok((x, res))
 }

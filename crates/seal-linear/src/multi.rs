@@ -361,10 +361,19 @@ impl MultiSeal {
                 Shape::General(shape) => shape.area_change()[c],
             }
         };
-        let unit: Vec<f64> = (0..nc).map(|c| k * self.cavity_pressures[c] * (x[c][0] * area(c).conj()).im).collect();
-        let scale_unit: f64 = (0..nc).map(|c| k * self.cavity_pressures[c] * area(c).norm()).sum();
-        let work_unit: f64 = unit.iter().sum();
-        let cavity_work: Vec<f64> = unit.iter().map(|u| u * dq * dq).collect();
+        // W_k per unit amplitude² (Eq. 32 per cavity, docs/theory.md §10) and
+        // the verdict's scale Σ k p_k |δA_k|, in one pass; cavity_work holds
+        // W_k per unit amplitude² until it is scaled below.
+        let (mut work_unit, mut scale_unit) = (0.0, 0.0);
+        let mut cavity_work = Vec::with_capacity(nc);
+        for (c, (xc, &p)) in x.iter().zip(&self.cavity_pressures).enumerate() {
+            let (a, kp) = (area(c), k * p);
+            let w = kp * (xc[0] * a.conj()).im;
+            work_unit += w;
+            scale_unit += kp * (a.re * a.re + a.im * a.im).sqrt();
+            cavity_work.push(w);
+        }
+        cavity_work.iter_mut().for_each(|w| *w *= dq * dq);
         let (work, scale) = (work_unit * dq * dq, scale_unit * dq * dq);
         if !work_unit.is_finite() || !scale_unit.is_finite() {
             return Err(ParamError {

@@ -221,7 +221,18 @@ fn torsion_through_the_general_path_equals_the_torsion_path() {
                     GeneralShape::new(vec![c(r + 0.5 * l, 0.0), c(r - 0.5 * l, 0.0)], vec![c(l * r, 0.0)]).unwrap();
                 let g = Mode::general(2450.0, nd, shape, 1e-3, Some(0.03)).unwrap();
                 let (a, bb) = (s.evaluate(&t, b, opts).unwrap(), s.evaluate(&g, b, opts).unwrap());
-                assert!((a.work_per_cycle - bb.work_per_cycle).abs() <= 1e-13 * a.work_scale, "{a:?}");
+                // The two solves (the closed 3×3 elimination and the labyrinth
+                // rows' structured elimination) agree on P to 1e-13 relative;
+                // W = k Im P with the work scale k (per unit |P|), so W agrees
+                // to 1e-13 k |P|.
+                let p = a.response.p.norm();
+                assert!((a.response.p - bb.response.p).norm() <= 1e-13 * p, "{opts:?} {b:?} {nd}: {a:?} {bb:?}");
+                assert!(
+                    (a.work_per_cycle - bb.work_per_cycle).abs() <= 1e-13 * a.work_scale * p,
+                    "{opts:?} {b:?} {nd}: {} vs {}",
+                    a.work_per_cycle,
+                    bb.work_per_cycle
+                );
                 assert_relative_eq!(a.damping_ratio.unwrap(), bb.damping_ratio.unwrap(), max_relative = 1e-12);
             }
         }
@@ -386,6 +397,33 @@ fn uniform_swirl_is_the_still_labyrinth_at_the_doppler_shifted_frequency() {
                     "U = {u}, {b:?}, {opts:?}: {} vs {expect}",
                     w.work_per_cycle
                 );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_frozen_wave_on_n_fins_takes_the_pivoted_path_and_matches_the_dense_lu() {
+    // At U = ωR/ND in every cavity the wave is frozen in the gas (d_k = 0):
+    // without the through-flow exchange the momentum row's V pivot vanishes,
+    // so the structured elimination hands over to partial pivoting. Both
+    // must agree with the dense faer LU, and W vanishes (docs/theory.md §9).
+    let mode = Mode::new(2450.0, 6, 3.95e-3, 1e-3, None).unwrap();
+    let frozen = mode.omega() * 0.12 / 6.0;
+    for (u, opts) in [(frozen, ALL_OPTIONS[0]), (frozen, ALL_OPTIONS[2]), (0.7 * frozen, ALL_OPTIONS[0])] {
+        let four = multi(4, 3e5).with_swirl(vec![u; 3]).unwrap();
+        for b in Barotropy::ALL {
+            let fast = four.evaluate(&mode, b, opts).unwrap();
+            let dense = four.evaluate_dense(&mode, b, opts).unwrap();
+            let scale = fast.work_scale * fast.response.iter().map(|x| x[0].norm()).fold(1.0, f64::max);
+            assert!((fast.work_per_cycle - dense.work_per_cycle).abs() <= 1e-12 * scale, "{b:?} {opts:?} U {u}");
+            for (x, y) in fast.response.iter().zip(&dense.response) {
+                for (p, q) in x.iter().zip(y) {
+                    assert!((p - q).norm() <= 1e-12 * (1.0 + q.norm()), "{b:?} {opts:?}: {x:?} vs {y:?}");
+                }
+            }
+            if u == frozen {
+                assert!(fast.work_per_cycle.abs() <= 1e-12 * scale, "{b:?} {opts:?}: W = {}", fast.work_per_cycle);
             }
         }
     }
