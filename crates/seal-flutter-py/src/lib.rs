@@ -225,46 +225,56 @@ impl<'a> Outer<'a> {
         }
         let eh = self.eh;
         let sign = |e: f64| f64::from(u8::from(e > 0.0)) - f64::from(u8::from(e < 0.0));
-        // One row: straight loops over slices, which the compiler vectorises.
-        let fill = |i: usize, pc: &mut [f64], ps: &mut [f64], w: &mut [f64]| {
+        // One row: straight loops over slices, which the compiler vectorises;
+        // an output not asked for is an empty slice and is skipped.
+        let fill = |i: usize, pc: Option<&mut [f64]>, ps: Option<&mut [f64]>, w: Option<&mut [f64]>| {
             if self.st_rows {
                 let (a, b, x, y) = (cd[i], ca[i], sd[i], sa[i]);
-                for j in 0..n {
-                    let e = eh[j];
-                    pc[j] = a + e * b;
-                    ps[j] = x + e * y;
-                    w[j] = sign(e) * pc[j];
+                if let Some(pc) = pc {
+                    pc.iter_mut().zip(eh).for_each(|(p, &e)| *p = a + e * b);
+                }
+                if let Some(ps) = ps {
+                    ps.iter_mut().zip(eh).for_each(|(p, &e)| *p = x + e * y);
+                }
+                if let Some(w) = w {
+                    w.iter_mut().zip(eh).for_each(|(p, &e)| *p = sign(e) * (a + e * b));
                 }
             } else {
                 let (e, se) = (eh[i], sign(eh[i]));
-                for j in 0..n {
-                    pc[j] = cd[j] + e * ca[j];
-                    ps[j] = sd[j] + e * sa[j];
-                    w[j] = se * pc[j];
+                if let Some(pc) = pc {
+                    pc.iter_mut().zip(cd.iter().zip(&ca)).for_each(|(p, (&c, &k))| *p = c + e * k);
+                }
+                if let Some(ps) = ps {
+                    ps.iter_mut().zip(sd.iter().zip(&sa)).for_each(|(p, (&c, &k))| *p = c + e * k);
+                }
+                if let Some(w) = w {
+                    w.iter_mut().zip(cd.iter().zip(&ca)).for_each(|(p, (&c, &k))| *p = se * (c + e * k));
                 }
             }
         };
+        let rows: Vec<_> =
+            rows_of(pc, m, n).into_iter().zip(rows_of(ps, m, n)).zip(rows_of(w, m, n)).enumerate().collect();
         if m * n < PARALLEL_MIN || n == 0 {
-            for i in 0..m {
-                let rng = i * n..(i + 1) * n;
-                fill(i, &mut pc[rng.clone()], &mut ps[rng.clone()], &mut w[rng]);
-            }
+            rows.into_iter().for_each(|(i, ((a, b), c))| fill(i, a, b, c));
         } else {
-            pc.par_chunks_mut(n)
-                .zip(ps.par_chunks_mut(n))
-                .zip(w.par_chunks_mut(n))
-                .enumerate()
-                .for_each(|(i, ((a, b), c))| fill(i, a, b, c));
+            rows.into_par_iter().for_each(|(i, ((a, b), c))| fill(i, a, b, c));
         }
         Ok(())
     }
 }
 
+/// The `m` rows of `n` values of an output, or `m` Nones for an output not
+/// asked for (an empty slice).
+fn rows_of(out: &mut [f64], m: usize, n: usize) -> Vec<Option<&mut [f64]>> {
+    if out.is_empty() || n == 0 { (0..m).map(|_| None).collect() } else { out.chunks_mut(n).map(Some).collect() }
+}
+
 /// The outer-product fast path of `point`: Ω, h′, γ and M_s fixed, St and
 /// ẽh′ on the two axes of a grid (St along the rows when `st_rows`):
-/// (p_hat_c, p_hat_s, w_tilde) as new (rows, cols) arrays.
+/// (p_hat_c, p_hat_s, w_tilde) as new (rows, cols) arrays, each only if
+/// asked for in `which` (None otherwise).
 #[pyfunction]
-#[pyo3(signature = (rows, cols, st_rows, omega, h_prime, gamma, swirl_mach, model))]
+#[pyo3(signature = (rows, cols, st_rows, omega, h_prime, gamma, swirl_mach, model, which))]
 #[allow(clippy::too_many_arguments, clippy::type_complexity)]
 fn point_outer<'py>(
     py: Python<'py>,
@@ -276,28 +286,39 @@ fn point_outer<'py>(
     gamma: f64,
     swirl_mach: f64,
     model: &str,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+    which: (bool, bool, bool),
+) -> PyResult<(Option<Bound<'py, PyArray2<f64>>>, Option<Bound<'py, PyArray2<f64>>>, Option<Bound<'py, PyArray2<f64>>>)>
+{
     let o =
         Outer::new(slice(&rows, "rows")?, slice(&cols, "cols")?, st_rows, omega, h_prime, gamma, swirl_mach, model)?;
     let (m, n) = o.shape();
     // The outputs are numpy arrays written in place: no zeroing, no copy.
-    // SAFETY: `fill` writes every element of the three arrays before they
-    // are returned, and nothing else holds them meanwhile.
-    let (pc_a, ps_a, w_a) = unsafe {
-        (
-            PyArray2::<f64>::new(py, [m, n], false),
-            PyArray2::<f64>::new(py, [m, n], false),
-            PyArray2::<f64>::new(py, [m, n], false),
-        )
-    };
-    // SAFETY: the arrays were just created, C-contiguous and not shared.
-    let (pc, ps, w) = unsafe { (pc_a.as_slice_mut()?, ps_a.as_slice_mut()?, w_a.as_slice_mut()?) };
-    py.detach(|| o.fill(pc, ps, w)).map_err(PyValueError::new_err)?;
+    // SAFETY: `fill` writes every element of each array asked for before it
+    // is returned, and nothing else holds them meanwhile.
+    let new = |want: bool| want.then(|| unsafe { PyArray2::<f64>::new(py, [m, n], false) });
+    let (pc_a, ps_a, w_a) = (new(which.0), new(which.1), new(which.2));
+    {
+        // SAFETY: the arrays were just created, C-contiguous and not shared.
+        let pc: &mut [f64] = match &pc_a {
+            Some(a) => unsafe { a.as_slice_mut()? },
+            None => &mut [],
+        };
+        let ps: &mut [f64] = match &ps_a {
+            Some(a) => unsafe { a.as_slice_mut()? },
+            None => &mut [],
+        };
+        let w: &mut [f64] = match &w_a {
+            Some(a) => unsafe { a.as_slice_mut()? },
+            None => &mut [],
+        };
+        py.detach(|| o.fill(pc, ps, w)).map_err(PyValueError::new_err)?;
+    }
     Ok((pc_a, ps_a, w_a))
 }
 
 /// [`point_outer`] writing into caller-owned (rows, cols) float64 arrays
-/// (`out=` of `seal_flutter.point`): no allocation at all.
+/// (`out=` of `seal_flutter.point`): no allocation at all. An output given
+/// as None is not computed.
 #[pyfunction]
 #[pyo3(signature = (rows, cols, st_rows, omega, h_prime, gamma, swirl_mach, model, pc, ps, w))]
 #[allow(clippy::too_many_arguments)]
@@ -311,24 +332,31 @@ fn point_outer_into(
     gamma: f64,
     swirl_mach: f64,
     model: &str,
-    mut pc: numpy::PyReadwriteArray2<'_, f64>,
-    mut ps: numpy::PyReadwriteArray2<'_, f64>,
-    mut w: numpy::PyReadwriteArray2<'_, f64>,
+    mut pc: Option<numpy::PyReadwriteArray2<'_, f64>>,
+    mut ps: Option<numpy::PyReadwriteArray2<'_, f64>>,
+    mut w: Option<numpy::PyReadwriteArray2<'_, f64>>,
 ) -> PyResult<()> {
     let o =
         Outer::new(slice(&rows, "rows")?, slice(&cols, "cols")?, st_rows, omega, h_prime, gamma, swirl_mach, model)?;
     let (m, n) = o.shape();
-    let bad = || PyValueError::new_err(format!("out: expected three C-contiguous float64 arrays of shape ({m}, {n})"));
-    for a in [&pc, &ps, &w] {
+    let bad = || PyValueError::new_err(format!("out: expected C-contiguous float64 arrays of shape ({m}, {n})"));
+    for a in [&pc, &ps, &w].into_iter().flatten() {
         if a.shape() != [m, n] {
             return Err(bad());
         }
     }
-    let (pc, ps, w) = (
-        pc.as_slice_mut().map_err(|_| bad())?,
-        ps.as_slice_mut().map_err(|_| bad())?,
-        w.as_slice_mut().map_err(|_| bad())?,
-    );
+    let pc: &mut [f64] = match pc.as_mut() {
+        Some(a) => a.as_slice_mut().map_err(|_| bad())?,
+        None => &mut [],
+    };
+    let ps: &mut [f64] = match ps.as_mut() {
+        Some(a) => a.as_slice_mut().map_err(|_| bad())?,
+        None => &mut [],
+    };
+    let w: &mut [f64] = match w.as_mut() {
+        Some(a) => a.as_slice_mut().map_err(|_| bad())?,
+        None => &mut [],
+    };
     py.detach(|| o.fill(pc, ps, w)).map_err(PyValueError::new_err)
 }
 
@@ -340,7 +368,7 @@ fn critical(eh: f64, h_prime: f64, omega: Option<f64>, k: Option<f64>, gamma: f6
     match (omega, k) {
         (Some(o), None) => seal_analytic::st_critical_fixed_omega(model, o, eh, h_prime, gamma).map_err(analytic_err),
         (None, Some(k)) => seal_analytic::st_critical_fixed_k(model, k, eh, h_prime, gamma).map_err(analytic_err),
-        _ => Err(PyValueError::new_err("give exactly one of --omega W or --k K")),
+        _ => Err(PyValueError::new_err("critical: give exactly one of omega or k")),
     }
 }
 

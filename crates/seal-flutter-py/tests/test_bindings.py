@@ -225,3 +225,29 @@ def test_out_writes_in_place_like_a_ufunc():
         sf.point(10.0, st[None, :], eh[:, None], 2.5, out=(np.empty((2, 2)),) * 3)
     with pytest.raises(ValueError, match="out"):
         sf.point(10.0, st[None, :], eh[:, None], 2.5, out=tuple(np.empty((11, 9), dtype=np.float32) for _ in range(3)))
+
+
+def test_outputs_selects_what_is_computed_and_returned():
+    st = np.geomspace(0.2, 8.0, 9)
+    eh = np.linspace(-1.5, 1.0, 11)
+    ref = sf.point(10.0, st[None, :], eh[:, None], 2.5, swirl_mach=0.3)
+    # The outer fast path, fresh and into out=, and the general path.
+    only_w = sf.point(10.0, st[None, :], eh[:, None], 2.5, swirl_mach=0.3, outputs=("w_tilde",))
+    assert set(only_w) == {"w_tilde"}
+    np.testing.assert_array_equal(only_w["w_tilde"], ref["w_tilde"])
+    w = np.full((11, 9), np.nan)
+    r = sf.point(10.0, st[None, :], eh[:, None], 2.5, swirl_mach=0.3, outputs="w_tilde", out=(w,))
+    assert r["w_tilde"] is w
+    np.testing.assert_array_equal(w, ref["w_tilde"])
+    two = sf.point(10.0, st[None, :], eh[:, None], 2.5, swirl_mach=0.3, outputs=("p_hat_s", "p_hat_c"))
+    assert list(two) == ["p_hat_s", "p_hat_c"]
+    np.testing.assert_array_equal(two["p_hat_s"], ref["p_hat_s"])
+    general = sf.point(np.full((11, 9), 10.0), st[None, :], eh[:, None], 2.5, swirl_mach=0.3, outputs=["p_hat_c"])
+    assert set(general) == {"p_hat_c"}
+    np.testing.assert_allclose(general["p_hat_c"], ref["p_hat_c"], rtol=1e-12, atol=1e-15)
+    # Unknown, repeated or no outputs, and an out= of the wrong count, are refused.
+    for bad in (("w",), ("w_tilde", "w_tilde"), ()):
+        with pytest.raises(ValueError, match="outputs"):
+            sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=bad)
+    with pytest.raises(ValueError, match="one per output"):
+        sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=("w_tilde",), out=(w, w))

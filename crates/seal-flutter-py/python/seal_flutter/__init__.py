@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import json as _json
 import os as _os
-from typing import Any, Dict, List, Optional, Union
+from typing import Any, Dict, List, Optional, Sequence, Union
 
 import numpy as _np
 
@@ -106,6 +106,10 @@ def _outer_grid(arrays, shape):
     return None
 
 
+#: The outputs of :func:`point`, in the order of ``out=``.
+_POINT_OUTPUTS = ("p_hat_c", "p_hat_s", "w_tilde")
+
+
 def point(
     omega: Any,
     st: Any,
@@ -115,6 +119,7 @@ def point(
     model: str = "ho",
     swirl_mach: Any = 0.0,
     out: Optional[tuple] = None,
+    outputs: Sequence[str] = _POINT_OUTPUTS,
 ) -> Dict[str, Any]:
     """The closed-form cavity pressure and work per cycle (theory manual §4, §5, §9).
 
@@ -139,17 +144,23 @@ def point(
     swirl_mach : array_like
         Cavity swirl Mach number M_s = U/a_c relative to the vibrating part;
         the Doppler ratio is omega_f/omega = 1 - M_s/St (§9).
-    out : tuple of three float64 arrays, optional
-        Arrays of the broadcast shape to write (p_hat_c, p_hat_s, w_tilde)
-        into, like a ufunc's ``out=``: repeated sweeps then allocate nothing.
+    out : tuple of float64 arrays, optional
+        Arrays of the broadcast shape to write the outputs into, one per
+        entry of ``outputs`` and in its order, like a ufunc's ``out=``:
+        repeated sweeps then allocate nothing.
+    outputs : sequence of str
+        Which of ``"p_hat_c"``, ``"p_hat_s"``, ``"w_tilde"`` to compute and
+        return (default all three). A stability map needs only
+        ``("w_tilde",)``: on a St x e h' grid that writes a third of the
+        memory.
 
     Returns
     -------
     dict
-        ``p_hat_c`` (out of phase), ``p_hat_s`` (in phase; NaN for
-        ``"published"``, which gives none) and ``w_tilde`` = sign(e h') p^_c
-        (Eq. 33; > 0 unstable): float64 arrays of the broadcast shape
-        (floats for all-scalar input).
+        The requested ``outputs``: ``p_hat_c`` (out of phase), ``p_hat_s``
+        (in phase; NaN for ``"published"``, which gives none) and
+        ``w_tilde`` = sign(e h') p^_c (Eq. 33; > 0 unstable): float64 arrays
+        of the broadcast shape (floats for all-scalar input).
 
     Examples
     --------
@@ -157,6 +168,14 @@ def point(
     >>> round(r["p_hat_c"], 5)
     -0.00764
     """
+    if isinstance(outputs, str):
+        outputs = (outputs,)
+    outputs = tuple(outputs)
+    if not outputs or len(set(outputs)) != len(outputs) or any(o not in _POINT_OUTPUTS for o in outputs):
+        raise ValueError(
+            f"outputs = {outputs!r} is out of range: must be distinct names among {', '.join(_POINT_OUTPUTS)}"
+        )
+    which = tuple(o in outputs for o in _POINT_OUTPUTS)
     names = ("omega", "st", "eh", "h_prime", "gamma", "swirl_mach")
     arrays = [_float_array(n, v) for n, v in zip(names, (omega, st, eh, h_prime, gamma, swirl_mach))]
     try:
@@ -165,31 +184,32 @@ def point(
         raise ValueError(f"point: the arguments do not broadcast together: {e}") from None
     shape = b[0].shape
     if out is not None:
-        if len(out) != 3 or any(
+        if len(out) != len(outputs) or any(
             not isinstance(o, _np.ndarray) or o.dtype != _np.float64 or o.shape != shape or not o.flags.c_contiguous
             for o in out
         ):
-            raise ValueError(f"out: expected three C-contiguous float64 arrays of shape {shape}")
+            raise ValueError(
+                f"out: expected {len(outputs)} C-contiguous float64 arrays of shape {shape}, one per output"
+            )
     outer = _outer_grid(arrays, shape)
     if outer is not None:
         rows, cols, st_rows = outer
         scalars = [float(arrays[i].reshape(-1)[0]) for i in (0, 3, 4, 5)]
         if out is not None:
-            _core.point_outer_into(rows, cols, st_rows, *scalars, str(model), *out)
-            return {"p_hat_c": out[0], "p_hat_s": out[1], "w_tilde": out[2]}
-        pc, ps, w = _core.point_outer(rows, cols, st_rows, *scalars, str(model))
-        return {"p_hat_c": pc, "p_hat_s": ps, "w_tilde": w}
+            given = dict(zip(outputs, out))
+            _core.point_outer_into(
+                rows, cols, st_rows, *scalars, str(model), *(given.get(o) for o in _POINT_OUTPUTS)
+            )
+            return dict(given)
+        got = _core.point_outer(rows, cols, st_rows, *scalars, str(model), which)
+        return {o: got[_POINT_OUTPUTS.index(o)] for o in outputs}
     flat = [_np.ascontiguousarray(x.ravel()) for x in b]
-    pc, ps, w = _core.point(*flat, str(model))
+    got = dict(zip(_POINT_OUTPUTS, _core.point(*flat, str(model))))
     if out is not None:
-        for o, v in zip(out, (pc, ps, w)):
-            o[...] = v.reshape(shape)
-        return {"p_hat_c": out[0], "p_hat_s": out[1], "w_tilde": out[2]}
-    return {
-        "p_hat_c": _scalar_or_array(pc, shape),
-        "p_hat_s": _scalar_or_array(ps, shape),
-        "w_tilde": _scalar_or_array(w, shape),
-    }
+        for o, v in zip(out, outputs):
+            o[...] = got[v].reshape(shape)
+        return dict(zip(outputs, out))
+    return {o: _scalar_or_array(got[o], shape) for o in outputs}
 
 
 def critical(

@@ -1,7 +1,7 @@
 """Type stubs of seal_flutter (see the module docstring for units and sections)."""
 
 import os
-from typing import Any, Dict, List, Optional, Tuple, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -19,7 +19,8 @@ def point(
     gamma: ArrayLike = 1.4,
     model: str = "ho",
     swirl_mach: ArrayLike = 0.0,
-    out: Optional[Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]] = None,
+    out: Optional[Tuple[npt.NDArray[np.float64], ...]] = None,
+    outputs: Sequence[str] = ("p_hat_c", "p_hat_s", "w_tilde"),
 ) -> Dict[str, Union[float, npt.NDArray[np.float64]]]: ...
 def critical(
     eh: float,
