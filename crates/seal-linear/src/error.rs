@@ -13,6 +13,13 @@ pub enum LinearError {
     /// The steady state could not be computed.
     #[error(transparent)]
     Flow(#[from] FlowError),
+    /// The work per cycle (or its scale) overflows double precision although
+    /// the solve succeeded: the inputs' combination is too extreme.
+    #[error("the {quantity} overflows double precision for these inputs")]
+    Overflow {
+        /// The quantity that overflowed ("work per cycle").
+        quantity: &'static str,
+    },
     /// The LU solve broke down: a zero pivot, an overflow or a non-finite
     /// input gave a non-finite solution, or the normwise backward error
     /// exceeds [`crate::RESIDUAL_TOL`]. faer reports no singularity itself,

@@ -376,12 +376,7 @@ impl MultiSeal {
         cavity_work.iter_mut().for_each(|w| *w *= dq * dq);
         let (work, scale) = (work_unit * dq * dq, scale_unit * dq * dq);
         if !work_unit.is_finite() || !scale_unit.is_finite() {
-            return Err(ParamError {
-                name: "case",
-                value: work_unit,
-                range: "inputs whose work per cycle is representable",
-            }
-            .into());
+            return Err(LinearError::Overflow { quantity: "work per cycle" });
         }
         let w = mode.omega();
         let damping_ratio = mode.modal_inertia().map(|inertia| -work_unit / (2.0 * PI * inertia * w * w));

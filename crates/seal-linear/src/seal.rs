@@ -391,14 +391,5 @@ fn finite_result(r: ModeResult) -> Result<ModeResult, LinearError> {
         && r.groups.omega.is_finite()
         && r.p_hat_c.is_none_or(f64::is_finite)
         && r.damping_ratio.is_none_or(f64::is_finite);
-    if ok {
-        Ok(r)
-    } else {
-        Err(ParamError {
-            name: "case",
-            value: r.work_per_cycle,
-            range: "inputs whose work per cycle is representable in double precision",
-        }
-        .into())
-    }
+    if ok { Ok(r) } else { Err(LinearError::Overflow { quantity: "work per cycle" }) }
 }

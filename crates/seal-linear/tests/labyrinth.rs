@@ -52,3 +52,21 @@ fn a_swirl_list_of_the_wrong_length_is_refused() {
     assert_eq!(e.param().map(|p| p.name), Some("swirl"));
     assert!(multi.with_swirl(vec![]).is_err());
 }
+
+#[test]
+fn a_work_per_cycle_that_overflows_is_its_own_error() {
+    // Every input in range, but W = 2π² R p_c Im(P δA*) ~ 1e311 J with a
+    // 1e8 m radius at 1e306 Pa: an overflow, reported as such, never inf.
+    let gas = Gas::new(1.4, 287.0).unwrap();
+    let op = OperatingPoint::new(1e306, 300.0, 5e305).unwrap();
+    let two: Labyrinth =
+        Seal::new(gas, op, SealGeometry::new(1e8, 7.9e-3, 5e-3, 1e-4, 1.2e-4).unwrap()).unwrap().into();
+    let four: Labyrinth =
+        MultiSeal::new(gas, op, MultiGeometry::new(1e8, 7.9e-3, vec![5e-3; 3], vec![1e-4; 4]).unwrap()).unwrap().into();
+    let mode = Mode::new(2450.0, 3, 3.95e-3, 1.0, None).unwrap();
+    for seal in [two, four] {
+        let e = seal.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap_err();
+        assert!(matches!(e, LinearError::Overflow { quantity: "work per cycle" }), "{e:?}");
+        assert!(e.param().is_none());
+    }
+}
