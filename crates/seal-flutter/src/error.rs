@@ -5,18 +5,14 @@ use std::fmt;
 
 /// A user-facing error: one line that names the argument, field or file
 /// and, for a value, its valid range. The CLI prints it and exits with 2.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{}", one_line(.0))]
 pub struct UserError(pub String);
 
-impl fmt::Display for UserError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        // Never more than one line, whatever a dependency's message holds.
-        let one_line: String = self.0.split_whitespace().collect::<Vec<_>>().join(" ");
-        f.write_str(&one_line)
-    }
+/// Never more than one line, whatever a dependency's message holds.
+fn one_line(msg: &str) -> String {
+    msg.split_whitespace().collect::<Vec<_>>().join(" ")
 }
-
-impl std::error::Error for UserError {}
 
 impl UserError {
     /// An error from a message.

@@ -21,7 +21,7 @@ pub struct MapArgs {
     /// Heat-capacity ratio (1 + 1e-6 to 10; non-dimensional map: a case has its own).
     #[arg(long, default_value_t = 1.4, conflicts_with = "case")]
     pub gamma: f64,
-    /// Model (non-dimensional map: a case has its own [model]).
+    /// Model (non-dimensional map: a case has its own `[model]`).
     #[arg(long, value_enum, default_value_t = ModelArg::Ho, conflicts_with = "case")]
     pub model: ModelArg,
     /// e h' range A:B, linearly spaced (non-dimensional map).

@@ -13,16 +13,16 @@ pub struct RunArgs {
     /// Print the per-ND table as CSV.
     #[arg(long)]
     pub csv: bool,
-    /// With a [sweep] section: write W against speed per ND as SVG.
+    /// With a `[sweep]` section: write W against speed per ND as SVG.
     #[arg(long = "sweep-svg", value_name = "FILE.svg")]
     pub sweep_svg: Option<PathBuf>,
-    /// With a [sweep] section: write the Campbell chart (frequency per ND against speed, points coloured by W) as SVG.
+    /// With a `[sweep]` section: write the Campbell chart (frequency per ND against speed, points coloured by W) as SVG.
     #[arg(long = "campbell-svg", value_name = "FILE.svg")]
     pub campbell_svg: Option<PathBuf>,
     /// With --samples: write the one-at-a-time sensitivity (tornado) of the least stable mode's W as SVG.
     #[arg(long = "tornado-svg", value_name = "FILE.svg", requires = "samples")]
     pub tornado_svg: Option<PathBuf>,
-    /// Monte Carlo over the case's [uncertainty] section with N samples (adds percentiles, P(unstable) and a sensitivity table).
+    /// Monte Carlo over the case's `[uncertainty]` section with N samples (adds percentiles, P(unstable) and a sensitivity table).
     #[arg(long, value_name = "N")]
     pub samples: Option<usize>,
     /// The seed of the Monte Carlo (an integer; the same seed gives the same bytes).

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The end-to-end rows of the README's speed table, in one run: wall time and
+# peak resident memory (/usr/bin/time) of the release binary on
+# - a 10 000-fin case (`run --csv`),
+# - `screen` of 50 case files x 21 NDs (the paper seal, ND 0-20, repeated),
+# - `run examples/uncertainty.toml --samples 100000`,
+# - `map --n 4000` (16 million CSV rows).
+# The NumPy comparison is benches/compare_numpy.sh; the criterion rows are
+# `cargo bench -p seal-flutter-benches`.
+# Usage: benches/end_to_end.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo build --release --quiet
+bin=target/release/seal-flutter
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+measure() { # label, command...
+  local label="$1"
+  shift
+  local t
+  t=$( { /usr/bin/time -f "%e %M" "$@" >/dev/null; } 2>&1 | tail -1)
+  read -r s kb <<<"$t"
+  printf '%-44s %8s s %10s kB\n' "$label" "$s" "$kb"
+}
+
+# A 10 000-fin labyrinth: the four-fin example's cavity, P0 = 3e5 Pa.
+{
+  sed -n '/^\[gas\]/,/^\[geometry\]/p' examples/four-fin.toml | sed '$d'
+  printf '[geometry]\nradius = 0.12\npitch = 7.9e-3\nheight = 5.0e-3\ngaps = ['
+  for i in $(seq 1 10000); do printf '1.0e-4%s' "$([ "$i" -lt 10000 ] && echo ', ')"; done
+  printf ']\n\n[mode]\nfrequency = 2450.0\ntorsion_centre = 3.95e-3\nnodal_diameters = [0, 2, 4, 6, 8, 10]\namplitude = 1.0e-6\n'
+} >"$work/n10000.toml"
+
+# 50 case files of 21 NDs each.
+mkdir "$work/fleet"
+for i in $(seq 1 50); do cp examples/paper-fig10.toml "$work/fleet/seal-$i.toml"; done
+
+measure "10 000-fin case, run --csv" "$bin" run "$work/n10000.toml" --csv
+measure "screen, 50 case files" "$bin" screen "$work/fleet"
+measure "uncertainty, 100 000 samples" "$bin" run examples/uncertainty.toml --samples 100000 --seed 1
+measure "map --n 4000 (16 million rows)" "$bin" map --omega 10 --h-prime 2.5 \
+  --eh-range=-2:1 --st-range 0.1:10 --n 4000 --out "$work/map4k.csv"
