@@ -148,12 +148,8 @@ pub struct SwirlTransientRow {
 /// # Panics
 /// If a nonlinear run of these fixed cases fails to converge: a bug.
 pub fn swirl_transient_rows() -> Vec<SwirlTransientRow> {
-    use seal_linear::{Mode, Seal, SealGeometry};
-    let gas = seal_flow::Gas::new(ps::GAMMA, ps::R_GAS).expect("valid");
-    let op = seal_flow::OperatingPoint::new(ps::P0, ps::T0, ps::PE).expect("valid");
-    let seal =
-        Seal::new(gas, op, SealGeometry::new(ps::RADIUS, ps::PITCH, ps::HEIGHT, ps::GAP, ps::GAP).expect("valid"))
-            .expect("valid");
+    use seal_linear::Mode;
+    let seal = ps::seal();
     SWIRL_TRANSIENT_CASES
         .iter()
         .map(|&(nd, f, rl, u, opts)| {

@@ -44,12 +44,8 @@ pub struct TransientRow {
 /// If a nonlinear run of these fixed cases fails to converge: a bug.
 pub fn transient_rows() -> Vec<TransientRow> {
     use paper_seal as ps;
-    use seal_linear::{Mode, Seal, SealGeometry};
-    let gas = seal_flow::Gas::new(ps::GAMMA, ps::R_GAS).expect("valid");
-    let op = seal_flow::OperatingPoint::new(ps::P0, ps::T0, ps::PE).expect("valid");
-    let seal =
-        Seal::new(gas, op, SealGeometry::new(ps::RADIUS, ps::PITCH, ps::HEIGHT, ps::GAP, ps::GAP).expect("valid"))
-            .expect("valid");
+    use seal_linear::Mode;
+    let seal = ps::seal();
     TRANSIENT_CASES
         .iter()
         .map(|&(nd, f, rl, opts)| {

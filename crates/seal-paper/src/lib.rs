@@ -194,4 +194,15 @@ pub mod paper_seal {
     pub const GAMMA: f64 = 1.4;
     /// R_g, J/(kg·K).
     pub const R_GAS: f64 = 287.05;
+
+    /// The paper seal with equal gaps, its steady state solved.
+    ///
+    /// # Panics
+    /// Never: every constant above is in range.
+    pub fn seal() -> seal_linear::Seal {
+        let gas = seal_flow::Gas::new(GAMMA, R_GAS).expect("valid");
+        let op = seal_flow::OperatingPoint::new(P0, T0, PE).expect("valid");
+        let geo = seal_linear::SealGeometry::new(RADIUS, PITCH, HEIGHT, GAP, GAP).expect("valid");
+        seal_linear::Seal::new(gas, op, geo).expect("valid")
+    }
 }
