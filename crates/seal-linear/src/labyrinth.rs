@@ -218,6 +218,12 @@ fn recip(z: c64) -> c64 {
     c64::new(z.re * s, -z.im * s)
 }
 
+/// i s z for a real s: a swap and two products, not a complex product.
+#[inline(always)]
+fn i_times(s: f64, z: c64) -> c64 {
+    c64::new(-s * z.im, s * z.re)
+}
+
 /// L v for the structure of a lower block: rows 0 and 1 couple to P and Rh
 /// upstream, row 2 to V upstream.
 #[inline(always)]
@@ -313,7 +319,6 @@ fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c6
     let (mut a_norm, mut b_norm) = (0.0f64, 0.0f64);
     // y and z of the cavity upstream (zero above the first: L_1 = 0).
     let (mut yp, mut zp) = ([ZERO; 3], [ZERO; 3]);
-    let i = c64::new(0.0, 1.0);
     for c in 0..nc {
         let (o, df) = (rows.omega[c], rows.doppler[c]);
         let gof = g * o * df;
@@ -322,14 +327,15 @@ fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c6
         // (HO energy: −(P − Rh) upstream); l22 = i t (momentum exchange).
         let (l00, l01) = (half - (1.0 + g_in), -half);
         let t = exchange / (g * o);
-        let lower =
-            |v: &[c64; 3]| -> [c64; 3] { [v[0] * l00 + v[1] * l01, if ho { v[1] - v[0] } else { ZERO }, i * v[2] * t] };
+        let lower = |v: &[c64; 3]| -> [c64; 3] {
+            [v[0] * l00 + v[1] * l01, if ho { v[1] - v[0] } else { ZERO }, i_times(t, v[2])]
+        };
         let (ly, lz) = (lower(&yp), lower(&zp));
         // Diagonal block with the eliminated upstream coupling in column P.
         let d00_own = g_in + 1.0 + g_out - half;
         let d00 = c64::new(d00_own, 0.0) - lz[0];
         let d01 = c64::new(half, gof);
-        let d02 = c64::new(0.0, o * sigma);
+        let d02 = o * sigma; // imaginary: the coefficient is i Ω σ
         let (d10, d11) = match rows.barotropy {
             Barotropy::HigherOrder => (c64::new(1.0, o * df), c64::new(-1.0, -gof)),
             Barotropy::Isentropic => (c64::new(1.0, 0.0), c64::new(-g, 0.0)),
@@ -337,16 +343,16 @@ fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c6
         };
         let d22 = c64::new(df, -t);
         let up = if c + 1 < nc { -g_out } else { 0.0 };
-        let b0_own = rows.gap_forcing[c] - rows.gap_forcing[c + 1] - i * rows.volume_forcing[c] * gof;
+        let b0_own = rows.gap_forcing[c] - rows.gap_forcing[c + 1] - i_times(gof, rows.volume_forcing[c]);
         let upstream = if c > 0 { 1.0 } else { 0.0 };
         let row_sums = [
-            d00_own.abs() + abs1(d01) + d02.im.abs() + upstream * (l00.abs() + l01.abs()) + up.abs(),
+            d00_own.abs() + abs1(d01) + d02.abs() + upstream * (l00.abs() + l01.abs()) + up.abs(),
             abs1(d10) + abs1(d11) + if ho { 2.0 * upstream } else { 0.0 },
             sigma.abs() + abs1(d22) + upstream * t.abs(),
         ];
         a_norm = a_norm.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
         b_norm = b_norm.max(abs1(b0_own));
-        store.coeffs.push(Coeffs { d00: d00_own, d01, d02: d02.im, d10, d11, d22, l00, l01, t, up, b0: b0_own });
+        store.coeffs.push(Coeffs { d00: d00_own, d01, d02, d10, d11, d22, l00, l01, t, up, b0: b0_own });
         let d10 = d10 - lz[1];
         let d20 = c64::new(sigma, 0.0) - lz[2];
         let b0 = b0_own - ly[0];
@@ -355,7 +361,7 @@ fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c6
             return None;
         }
         let (i11, i22) = (recip(d11), recip(d22));
-        let (a1, a2) = (d01 * i11, d02 * i22);
+        let (a1, a2) = (d01 * i11, i_times(d02, i22));
         let schur = d00 - a1 * d10 - a2 * d20;
         if abs1(schur) == 0.0 {
             return None;
@@ -382,7 +388,7 @@ fn residual_structured(
     (a_norm, b_norm): (f64, f64),
 ) -> Result<f64, LinearError> {
     let ho = rows.barotropy == Barotropy::HigherOrder;
-    let (sigma, i) = (rows.sigma, c64::new(0.0, 1.0));
+    let sigma = rows.sigma;
     let nc = x.len();
     let (mut rn, mut xn) = (0.0f64, 0.0f64);
     let mut prev = [ZERO; 3];
@@ -394,10 +400,11 @@ fn residual_structured(
             xn = xn.max(abs1(*z));
         }
         let next_p = if c + 1 < nc { x[c + 1][0] } else { ZERO };
-        let r0 = xc[0] * k.d00 + k.d01 * xc[1] + i * xc[2] * k.d02 + prev[0] * k.l00 + prev[1] * k.l01 + next_p * k.up
-            - k.b0;
+        let r0 =
+            xc[0] * k.d00 + k.d01 * xc[1] + i_times(k.d02, xc[2]) + prev[0] * k.l00 + prev[1] * k.l01 + next_p * k.up
+                - k.b0;
         let r1 = k.d10 * xc[0] + k.d11 * xc[1] + if ho { prev[1] - prev[0] } else { ZERO };
-        let r2 = xc[0] * sigma + k.d22 * xc[2] + i * prev[2] * k.t;
+        let r2 = xc[0] * sigma + k.d22 * xc[2] + i_times(k.t, prev[2]);
         rn = rn.max(abs1(r0)).max(abs1(r1)).max(abs1(r2));
         prev = *xc;
     }
