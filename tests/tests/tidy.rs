@@ -150,3 +150,48 @@ fn a_plain_cargo_run_has_one_binary_and_cargo_test_runs_the_product() {
         .collect();
     assert_eq!(with_binaries, ["crates/seal-flutter"], "binaries among the default members");
 }
+
+/// A machine timing in a doc comment (`~75 ns`, `2.5 µs`, `8 ms`), if any:
+/// the README's speed table is the one place for timings, re-measured in
+/// one run; rustdoc that quotes them goes stale on the next machine.
+fn timing_in(line: &str) -> Option<&str> {
+    let doc = line.trim_start();
+    if !(doc.starts_with("///") || doc.starts_with("//!")) {
+        return None;
+    }
+    for unit in [" ns", " µs", " ms", "ns)", "µs)"] {
+        let mut from = 0;
+        while let Some(at) = doc[from..].find(unit) {
+            let at = from + at;
+            let before = doc[..at].trim_end_matches(' ');
+            let after = doc[at + unit.len()..].chars().next();
+            let word_ends = unit.ends_with(')') || after.is_none_or(|c| !c.is_alphanumeric());
+            if before.chars().next_back().is_some_and(|c| c.is_ascii_digit()) && word_ends {
+                return Some(doc);
+            }
+            from = at + unit.len();
+        }
+    }
+    None
+}
+
+#[test]
+fn no_machine_timings_in_rustdoc() {
+    assert!(timing_in("/// costs ~75 ns on this machine").is_some());
+    assert!(timing_in("//! (10 000 fins in 2.5 ms)").is_some());
+    assert!(timing_in("/// Ω ≈ 22, ns = 3").is_none() && timing_in("let t = 5; // 5 ms").is_none());
+    assert!(timing_in("/// 3 nsamples").is_none());
+    let root = root();
+    let mut all = Vec::new();
+    files(&root.join("crates"), &mut all);
+    let mut bad = Vec::new();
+    for path in all.iter().filter(|p| p.extension().is_some_and(|e| e == "rs")) {
+        let Ok(text) = std::fs::read_to_string(path) else { continue };
+        for (n, line) in text.lines().enumerate() {
+            if let Some(doc) = timing_in(line) {
+                bad.push(format!("{}:{}: {doc}", path.strip_prefix(&root).unwrap_or(path).display(), n + 1));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "timings in rustdoc (they belong in the README's speed table):\n{}", bad.join("\n"));
+}

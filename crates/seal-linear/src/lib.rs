@@ -23,8 +23,9 @@
 //! | [`solve_faer`] | faer partial-pivot LU (`Mat<c64>`), residual checked |
 //! | [`FaerWorkspace`] | the same with reused storage |
 //! | [`condition_number`], [`Response::p_error_bound`] | κ∞(A) and the error bound on P it gives: how many digits a solve can be trusted with |
-//! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>`: closed-form inverse, its LU when the residual check rejects that; allocation-free (~80 ns) |
-//! | [`solve_fixed`] | partial-pivot elimination written out for 3×3 on register-held rows, residual checked (~75 ns): the hot path of dimensional maps |
+//! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>`: closed-form inverse, its LU when the residual check rejects that; allocation-free |
+//! | [`solve_fixed`] | partial-pivot elimination written out for 3×3 on register-held rows, residual checked: the hot path of dimensional maps (timings: README, Speed) |
+//! | [`Labyrinth`], [`LabyrinthResult`] | one labyrinth type over two fins ([`Seal`], with its closed-form fast path) and N fins ([`MultiSeal`]): what commands, reports and JSON ask |
 //! | [`MultiSeal`] | N fins, N − 1 cavities: the block-tridiagonal system of docs/theory.md §8, solved in O(N) (dense faer LU as its cross-check), a swirl per cavity (§9), any mode shape (§10), W per cavity |
 //! | [`Mode`], [`Shape`], [`GeneralShape`] | signed ND, a rigid rotation or a general shape per unit modal amplitude (§10) |
 //! | [`Verdict`] | stable, neutral or unstable against the work scale (§5) |

@@ -96,7 +96,7 @@ fn max2(u: f64, v: f64) -> f64 {
 
 /// Checks a candidate solution: finite, and a normwise relative residual
 /// ‖A x − b‖∞ / (‖A‖∞ ‖x‖∞ + ‖b‖∞) below [`RESIDUAL_TOL`]. Written as
-/// independent straight-line expressions so that it costs ~25 ns on top of
+/// independent straight-line expressions so that it costs little on top of
 /// the solve.
 #[inline(always)]
 fn checked(a: &[[c64; 3]; 3], b: &[c64; 3], x: [c64; 3]) -> Result<Response, LinearError> {
@@ -230,8 +230,8 @@ impl FaerWorkspace {
 
 /// Solves the system with nalgebra's fixed-size `Matrix3<Complex<f64>>`,
 /// allocation-free. The fast path is nalgebra's closed-form 3×3 inverse
-/// (`Matrix3::try_inverse`, cofactors over the determinant), x = A⁻¹ b,
-/// ~55 ns. A cofactor inverse is not backward stable: its backward error
+/// (`Matrix3::try_inverse`, cofactors over the determinant), x = A⁻¹ b.
+/// A cofactor inverse is not backward stable: its backward error
 /// grows with the condition number (measured on random complex matrices:
 /// ~1e-14 at κ = 1e4, ~3e-12 at κ = 1e8), so when the residual check
 /// rejects it the system is solved again with nalgebra's partial-pivot LU
@@ -274,10 +274,10 @@ fn nalgebra_inverse3(a: &[[c64; 3]; 3], b: &[c64; 3]) -> Result<Response, Linear
 /// modes. The augmented rows [a_i0, a_i1, a_i2, b_i] are held as values
 /// (registers), and a row exchange swaps values instead of memory, so the
 /// whole solve, residual check included, is one inlined straight-line
-/// block (~75 ns on this machine). nalgebra's `Matrix3::lu` is generic
-/// over the dimension (pivot search, row swaps and one `axpy` per column on
-/// matrix views) and takes ~110 ns for the same LU and solve, without
-/// assembly or the check.
+/// block. nalgebra's `Matrix3::lu` is generic over the dimension (pivot
+/// search, row swaps and one `axpy` per column on matrix views) and is
+/// slower for the same LU and solve, without assembly or the check (the
+/// README's speed table has the figures).
 /// Pivots are chosen by the largest |Re| + |Im| in the column, as nalgebra
 /// does, and the residual is checked as for the other solvers.
 ///
