@@ -269,6 +269,31 @@ fn rows_of(out: &mut [f64], m: usize, n: usize) -> Vec<Option<&mut [f64]>> {
     if out.is_empty() || n == 0 { (0..m).map(|_| None).collect() } else { out.chunks_mut(n).map(Some).collect() }
 }
 
+/// The storage of a just created output array, or an empty slice (an
+/// output not asked for, which `Outer::fill` skips).
+///
+/// # Safety
+/// `a` must have been created by the caller, C-contiguous, and be borrowed
+/// by nothing else while the slice lives.
+// The same shape as numpy's own unsafe `as_slice_mut(&self) -> &mut [T]`.
+#[allow(clippy::mut_from_ref)]
+unsafe fn fresh_slice<'a>(a: &'a Option<Bound<'_, PyArray2<f64>>>) -> PyResult<&'a mut [f64]> {
+    match a {
+        // SAFETY: as the caller promises.
+        Some(a) => Ok(unsafe { a.as_slice_mut()? }),
+        None => Ok(&mut []),
+    }
+}
+
+/// The storage of a caller's `out=` array (`None` if it is not contiguous),
+/// or an empty slice for an output not asked for.
+fn out_slice<'a>(a: &'a mut Option<numpy::PyReadwriteArray2<'_, f64>>) -> Option<&'a mut [f64]> {
+    match a {
+        Some(a) => a.as_slice_mut().ok(),
+        None => Some(&mut []),
+    }
+}
+
 /// The outer-product fast path of `point`: Ω, h′, γ and M_s fixed, St and
 /// ẽh′ on the two axes of a grid (St along the rows when `st_rows`):
 /// (p_hat_c, p_hat_s, w_tilde) as new (rows, cols) arrays, each only if
@@ -298,19 +323,9 @@ fn point_outer<'py>(
     let new = |want: bool| want.then(|| unsafe { PyArray2::<f64>::new(py, [m, n], false) });
     let (pc_a, ps_a, w_a) = (new(which.0), new(which.1), new(which.2));
     {
-        // SAFETY: the arrays were just created, C-contiguous and not shared.
-        let pc: &mut [f64] = match &pc_a {
-            Some(a) => unsafe { a.as_slice_mut()? },
-            None => &mut [],
-        };
-        let ps: &mut [f64] = match &ps_a {
-            Some(a) => unsafe { a.as_slice_mut()? },
-            None => &mut [],
-        };
-        let w: &mut [f64] = match &w_a {
-            Some(a) => unsafe { a.as_slice_mut()? },
-            None => &mut [],
-        };
+        // SAFETY: the three arrays were just created above, C-contiguous,
+        // distinct and not shared; `fill` writes every element of each.
+        let (pc, ps, w) = unsafe { (fresh_slice(&pc_a)?, fresh_slice(&ps_a)?, fresh_slice(&w_a)?) };
         py.detach(|| o.fill(pc, ps, w)).map_err(PyValueError::new_err)?;
     }
     Ok((pc_a, ps_a, w_a))
@@ -345,18 +360,8 @@ fn point_outer_into(
             return Err(bad());
         }
     }
-    let pc: &mut [f64] = match pc.as_mut() {
-        Some(a) => a.as_slice_mut().map_err(|_| bad())?,
-        None => &mut [],
-    };
-    let ps: &mut [f64] = match ps.as_mut() {
-        Some(a) => a.as_slice_mut().map_err(|_| bad())?,
-        None => &mut [],
-    };
-    let w: &mut [f64] = match w.as_mut() {
-        Some(a) => a.as_slice_mut().map_err(|_| bad())?,
-        None => &mut [],
-    };
+    let (pc, ps, w) =
+        (out_slice(&mut pc).ok_or_else(bad)?, out_slice(&mut ps).ok_or_else(bad)?, out_slice(&mut w).ok_or_else(bad)?);
     py.detach(|| o.fill(pc, ps, w)).map_err(PyValueError::new_err)
 }
 

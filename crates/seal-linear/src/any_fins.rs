@@ -140,8 +140,10 @@ impl Labyrinth {
     /// Fin positions ξ_j from the seal midpoint along the flow, m
     /// (−L/2 and +L/2 for two fins).
     pub fn fin_positions(&self) -> Vec<f64> {
-        let (n, pitch) = (self.fins(), self.pitch());
-        (0..n).map(|j| (j as f64 - 0.5 * (n as f64 - 1.0)) * pitch).collect()
+        match self {
+            Labyrinth::Two(s) => vec![-0.5 * s.geometry().pitch(), 0.5 * s.geometry().pitch()],
+            Labyrinth::Multi(s) => (1..=s.geometry().fins()).map(|j| s.geometry().fin_position(j)).collect(),
+        }
     }
 
     /// Cavity pressures p_k, Pa.
@@ -247,10 +249,7 @@ impl Labyrinth {
     /// Ω_k of every cavity at angular frequency `w` (rad/s).
     pub fn omegas(&self, w: f64) -> Vec<f64> {
         match self {
-            Labyrinth::Two(s) => {
-                let g = s.geometry();
-                vec![w * s.steady().rho_c * g.cavity_area() / (s.gas().gamma() * s.steady().m_dot_per_length)]
-            }
+            Labyrinth::Two(s) => vec![s.omega_at(w)],
             Labyrinth::Multi(s) => s.omegas(w),
         }
     }

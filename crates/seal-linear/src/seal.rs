@@ -233,12 +233,17 @@ impl Seal {
         self.swirl
     }
 
+    /// Ω = ω ρ_c V_s/(γ ṁ_s) (Eq. 14) at angular frequency `w` (rad/s).
+    pub fn omega_at(&self, w: f64) -> f64 {
+        w * self.steady.rho_c * self.geometry.cavity_area() / (self.gas.gamma() * self.steady.m_dot_per_length)
+    }
+
     /// The non-dimensional groups of `mode` (docs/theory.md §2, §9).
     pub fn groups(&self, mode: &Mode) -> Groups {
         let s = &self.steady;
         let g = &self.geometry;
         let w = mode.omega();
-        let omega = w * s.rho_c * g.cavity_area() / (self.gas.gamma() * s.m_dot_per_length);
+        let omega = self.omega_at(w);
         let nd = f64::from(mode.nodal_diameter());
         let st = (mode.nodal_diameter() != 0).then(|| w * g.radius / (nd * s.a_c));
         let k = nd * s.p_c * g.cavity_area() / (g.radius * s.m_dot_per_length * s.a_c);
