@@ -60,10 +60,7 @@ pub use forms::{
     p_hat_s_isothermal, w_tilde,
 };
 pub use params::{Model, Params, UnknownModel, check_gamma, check_h_prime, check_omega, sigma_of_st};
-pub use stability::{
-    ST_ROOT_RTOL, ST_SCAN_MAX, ST_SCAN_MIN, ST_SCAN_PER_DECADE, eh_critical_zero_nd, st_critical_fixed_k,
-    st_critical_fixed_omega,
-};
+pub use stability::{eh_critical_zero_nd, st_critical_fixed_k, st_critical_fixed_omega};
 
 use serde::Serialize;
 

@@ -7,17 +7,6 @@ use crate::error::AnalyticError;
 use crate::kernel::ModelCoefficients;
 use crate::params::{Model, check_gamma, check_h_prime, check_omega};
 use seal_flow::param::check;
-use seal_flow::roots::brent;
-
-/// Lower end of the Strouhal-number scan of [`st_critical_fixed_k`].
-pub const ST_SCAN_MIN: f64 = 1e-3;
-/// Upper end of the Strouhal-number scan of [`st_critical_fixed_k`].
-pub const ST_SCAN_MAX: f64 = 1e3;
-/// Scan points per decade of St: roots closer together than about 0.6 % in
-/// St are not resolved (the criterion is smooth; no such pair is known).
-pub const ST_SCAN_PER_DECADE: usize = 400;
-/// Relative tolerance to which each critical St is refined.
-pub const ST_ROOT_RTOL: f64 = 1e-13;
 
 /// The ND = 0 critical torsion-centre parameter ẽh′_c = −d0/a: seals with
 /// ẽh′ < 0 are unstable iff ẽh′ > ẽh′_c; seals with ẽh′ > 0 are stable.
@@ -86,16 +75,28 @@ pub fn st_critical_fixed_omega(
 
 /// The critical Strouhal numbers of a real seal, where Ω = k·St with
 /// k = Ω/St fixed by the base flow, geometry and ND (Eq. 37). The equation
-/// St² (d0(Ω) + ẽh′ a(Ω)) − d1(Ω) = 0 is implicit in St and may have
-/// several roots (ẽh′ = −1.2, h′ = 2.5, k = 0.01 has two: the low-frequency
-/// unstable window on the high-pressure side). Returns every root in
-/// [[`ST_SCAN_MIN`], [`ST_SCAN_MAX`]], ascending, found by a log-spaced scan
-/// ([`ST_SCAN_PER_DECADE`]) and refined by Brent's method to
-/// [`ST_ROOT_RTOL`]; empty when there is no sign change in that range.
+/// St² (d0(Ω) + ẽh′ a(Ω)) − d1(Ω) = 0 looks implicit in St, but every
+/// model's coefficients are rational in Ω² (docs/theory.md §5):
+/// Ω̂ = 1 + (γ−1)/(1+γ²Ω²) and α = α∞ γ²Ω²/(1+γ²Ω²) with α∞ = (γ−1)/(γh′),
+/// so d0 + ẽh′a = D∞ + c/(1+γ²Ω²) with D∞ = 1 + ẽh′(1+α∞) and
+/// c = γ − 1 − ẽh′α∞. Multiplied by (1+γ²Ω²) the criterion is a quadratic
+/// in y = St²:
+///
+/// ```text
+/// D∞γ²k² y² + (D∞ + c − γ²k²) y − d1(0) = 0,   d1(0) = γ (Eq. 29 as printed), 1 otherwise
+/// ```
+///
+/// (CV and isothermal: linear, (1 + ẽh′) y = 1 and (γ + ẽh′) y = 1). Its
+/// constant term is negative, so there are at most two positive roots and
+/// they are found exactly, wherever they lie: the low-frequency unstable
+/// window of ẽh′ = −1.2, h′ = 2.5 reaches St ≈ 1834 at k = 3·10⁻⁴. A
+/// double root (tangency, no sign change) is not a stability limit and is
+/// not returned. Ascending.
 ///
 /// # Errors
 /// [`AnalyticError::Param`] naming `k` (finite, > 0), `eh`, `h_prime` or
-/// `gamma`; [`AnalyticError::Root`] if a refinement fails.
+/// `gamma`; [`AnalyticError::Overflow`] if k is so large or small that a
+/// coefficient or root leaves double precision.
 ///
 /// # Examples
 /// ```
@@ -108,27 +109,39 @@ pub fn st_critical_fixed_k(model: Model, k: f64, eh: f64, h_prime: f64, gamma: f
     let eh = check::finite("eh", eh)?;
     let h_prime = check_h_prime(h_prime)?;
     let gamma = check_gamma(gamma)?;
-    let g = |st: f64| {
-        let m = ModelCoefficients::new(model, k * st, h_prime, gamma);
-        st * st * (m.d0 + eh * m.a) - m.d1
-    };
-    let decades = (ST_SCAN_MAX / ST_SCAN_MIN).log10();
-    let n = (decades * ST_SCAN_PER_DECADE as f64).round() as usize;
-    let st_at = |i: usize| ST_SCAN_MIN * 10f64.powf(decades * i as f64 / n as f64);
-    let mut roots = Vec::new();
-    let (mut x0, mut g0) = (st_at(0), g(st_at(0)));
-    if g0 == 0.0 {
-        roots.push(x0);
-    }
-    for i in 1..=n {
-        let x1 = st_at(i);
-        let g1 = g(x1);
-        if g1 == 0.0 {
-            roots.push(x1);
-        } else if g0 != 0.0 && g0.signum() != g1.signum() {
-            roots.push(brent(&g, x0, x1, ST_ROOT_RTOL)?);
+    // A y² + B y + C = 0 in y = St².
+    let (a, b, c) = match model {
+        Model::HigherOrder | Model::Published => {
+            let g2k2 = gamma * gamma * k * k;
+            let alpha_inf = (gamma - 1.0) / (gamma * h_prime);
+            let d_inf = 1.0 + eh * (1.0 + alpha_inf);
+            let c = (gamma - 1.0) - eh * alpha_inf;
+            let d1_zero = if model == Model::Published { gamma } else { 1.0 };
+            (d_inf * g2k2, d_inf + c - g2k2, -d1_zero)
         }
-        (x0, g0) = (x1, g1);
+        Model::Isentropic => (0.0, 1.0 + eh, -1.0),
+        Model::Isothermal => (0.0, gamma + eh, -1.0),
+    };
+    if !(a.is_finite() && b.is_finite()) {
+        return Err(AnalyticError::Overflow { what: "st_critical" });
     }
+    let mut y = Vec::with_capacity(2);
+    if a == 0.0 {
+        if b > 0.0 {
+            y.push(-c / b);
+        }
+    } else {
+        let disc = b * b - 4.0 * a * c;
+        if disc > 0.0 {
+            // The stable pair: q = −(B + sign(B)√disc)/2, roots q/A and C/q.
+            let q = -0.5 * (b + b.signum() * disc.sqrt());
+            y.extend([q / a, c / q]);
+        }
+    }
+    let mut roots: Vec<f64> = y.into_iter().filter(|&y| y > 0.0).map(f64::sqrt).collect();
+    if roots.iter().any(|r| !r.is_finite()) {
+        return Err(AnalyticError::Overflow { what: "st_critical" });
+    }
+    roots.sort_by(f64::total_cmp);
     Ok(roots)
 }

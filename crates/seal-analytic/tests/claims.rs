@@ -179,6 +179,27 @@ fn implicit_critical_st_has_two_roots_in_the_low_frequency_window() {
 }
 
 #[test]
+fn implicit_critical_st_finds_the_far_root_of_a_small_k() {
+    // k = 3e-4: the window's upper end lies near Ω = k St where
+    // d0 + ẽh′a changes sign, at St ≈ 1834, beyond any fixed scan of
+    // 1e-3..1e3. Both roots are zeros of p̂_c itself.
+    let (k, eh) = (3e-4, -1.2);
+    let roots = st_critical_fixed_k(Model::HigherOrder, k, eh, 2.5, G).unwrap();
+    assert_eq!(roots.len(), 2, "{roots:?}");
+    assert_relative_eq!(roots[0], 2.236_070_6, max_relative = 1e-7);
+    assert_relative_eq!(roots[1], 1833.826, max_relative = 1e-6);
+    for &st in &roots {
+        let m = seal_analytic::kernel::ModelCoefficients::new(Model::HigherOrder, k * st, 2.5, G);
+        let s = 1.0 / st;
+        let scale = m.d0.abs() + (eh * m.a).abs() + m.d1 * s * s;
+        assert!(m.criterion(s, eh).abs() < 1e-13 * scale, "St {st}");
+    }
+    // Unstable between them, stable beyond the far one.
+    let w = |st: f64| w_tilde(eh, p_hat_c_exact(k * st, 1.0 / st, eh, 2.5, G));
+    assert!(w(100.0) > 0.0 && w(1900.0) < 0.0 && w(1.0) < 0.0);
+}
+
+#[test]
 fn fig10_seal_torsion_centre_parameter() {
     // Equal gaps: ẽh′ = γ h′ (r/L)(H/s) with h′(π_T = 2) = 2.87191.
     let h = seal_flow::two_fin(&seal_flow::Orifice::new(G).unwrap(), 2.0, 1.0).unwrap().h_prime;

@@ -54,8 +54,32 @@ proptest! {
         for w in roots.windows(2) {
             prop_assert!(w[0] < w[1]);
         }
+        // An independent reference: a log scan of the criterion itself (as
+        // Ω = k St) with every sign change bisected, over a range that
+        // holds every returned root and six decades more on each side.
+        let lo = roots.first().map_or(1e-3, |r| r.min(1e-3)) * 1e-6;
+        let hi = roots.last().map_or(1e3, |r| r.max(1e3)) * 1e6;
+        let criterion = |st: f64| ModelCoefficients::new(model, k * st, h, gamma).criterion(1.0 / st, eh);
+        let n = 20_000;
+        let at = |i: usize| lo * (hi / lo).powf(i as f64 / n as f64);
+        let mut scanned = Vec::new();
+        for i in 0..n {
+            let (mut a, mut b) = (at(i), at(i + 1));
+            let (fa, fb) = (criterion(a), criterion(b));
+            if fa == 0.0 || fa.signum() == fb.signum() {
+                continue;
+            }
+            for _ in 0..200 {
+                let m = (a * b).sqrt();
+                if criterion(m).signum() == fa.signum() { a = m } else { b = m }
+            }
+            scanned.push((a * b).sqrt());
+        }
+        prop_assert_eq!(scanned.len(), roots.len(), "scan {:?} closed form {:?}", scanned, roots);
+        for (s, r) in scanned.iter().zip(&roots) {
+            prop_assert!((s / r - 1.0).abs() < 1e-9, "scan {} closed form {}", s, r);
+        }
         for &st in &roots {
-            prop_assert!((ST_SCAN_MIN..=ST_SCAN_MAX).contains(&st));
             let m = ModelCoefficients::new(model, k * st, h, gamma);
             let s = 1.0 / st;
             let scale = m.d0.abs() + (eh * m.a).abs() + m.d1 * s * s;

@@ -12,9 +12,21 @@
 //! amplitude, + opening) or `area` (cavity k's cross-section change δA_k,
 //! m²/m, + growing); `index` is 1-based. One mode per (nd, frequency), in
 //! the order of first appearance; an entry a mode does not list is zero.
+//!
+//! Rows belong to one mode when their ND is the same and their frequencies
+//! agree within [`FREQUENCY_MATCH`] (relative): a post-processor that prints
+//! a frequency with a different last digit on one row does not split a
+//! mode. Several modes of one ND must list the same entries, so that a row
+//! whose frequency was mistyped (a split mode, half its shape in each part)
+//! is an error naming its rows rather than a bogus second mode.
 
 use crate::error::UserError;
+use seal_flow::param::show;
 use seal_linear::{GeneralShape, c64};
+
+/// Two rows of one ND are one mode when their frequencies differ by at most
+/// this fraction of the larger (FE tables print 7 to 10 significant digits).
+pub const FREQUENCY_MATCH: f64 = 1e-6;
 
 /// The columns, in order.
 pub const COLUMNS: [&str; 6] = ["nd", "frequency_hz", "kind", "index", "re", "im"];
@@ -42,6 +54,7 @@ pub fn parse_modes_csv(text: &str, name: &str, fins: usize) -> Result<Vec<(i64, 
         gap: Vec<Option<c64>>,
         area: Vec<Option<c64>>,
         row: usize,
+        rows: Vec<usize>,
     }
     let mut modes: Vec<Entry> = Vec::new();
     for (i, line) in lines {
@@ -71,14 +84,15 @@ pub fn parse_modes_csv(text: &str, name: &str, fins: usize) -> Result<Vec<(i64, 
             .filter(|&k| k >= 1)
             .ok_or_else(|| err(row, format!("index = '{}' is not an integer >= 1", cells[3])))?;
         let z = c64::new(num(4)?, num(5)?);
-        let pos = match modes.iter().position(|m| m.nd == nd && m.f == f) {
+        let pos = match modes.iter().position(|m| m.nd == nd && (m.f - f).abs() <= FREQUENCY_MATCH * m.f.max(f)) {
             Some(p) => p,
             None => {
-                modes.push(Entry { nd, f, gap: vec![None; fins], area: vec![None; fins - 1], row });
+                modes.push(Entry { nd, f, gap: vec![None; fins], area: vec![None; fins - 1], row, rows: Vec::new() });
                 modes.len() - 1
             }
         };
         let m = &mut modes[pos];
+        m.rows.push(row);
         let (slot, count) = match cells[2] {
             "gap" => (&mut m.gap, fins),
             "area" => (&mut m.area, fins - 1),
@@ -96,6 +110,23 @@ pub fn parse_modes_csv(text: &str, name: &str, fins: usize) -> Result<Vec<(i64, 
     }
     if modes.is_empty() {
         return Err(UserError::new(format!("{name}: no mode rows after the header")));
+    }
+    // Modes of one ND list the same entries (else a mistyped frequency split one).
+    let listed = |m: &Entry| -> Vec<bool> { m.gap.iter().chain(&m.area).map(Option::is_some).collect() };
+    for (i, a) in modes.iter().enumerate() {
+        if let Some(b) = modes[..i].iter().find(|b| b.nd == a.nd && listed(b) != listed(a)) {
+            let rows = |m: &Entry| m.rows.iter().map(usize::to_string).collect::<Vec<_>>().join(", ");
+            return Err(UserError::new(format!(
+                "{name}: ND {} has rows at {} Hz (rows {}) and at {} Hz (rows {}) that list different entries: \
+                 rows of one mode must give one frequency_hz (within a relative {FREQUENCY_MATCH:e}), \
+                 and two modes of one ND must each list every entry (0 where it is zero)",
+                a.nd,
+                show(b.f),
+                rows(b),
+                show(a.f),
+                rows(a)
+            )));
+        }
     }
     modes
         .into_iter()
@@ -128,6 +159,20 @@ mod tests {
     }
 
     #[test]
+    fn a_frequency_differing_in_the_tenth_digit_is_the_same_mode() {
+        let text = "nd,frequency_hz,kind,index,re,im\n2,2450.0,gap,1,1e-3,0\n2,2450.000001,gap,2,5e-4,0\n\
+                    2,2450,area,1,2e-6,0\n2,3100,gap,1,1,0\n2,3100,gap,2,1,0\n2,3100,area,1,0,0\n";
+        let modes = parse_modes_csv(text, "m.csv", 2).unwrap();
+        assert_eq!(modes.len(), 2, "one mode at 2450 Hz and one at 3100 Hz");
+        assert_eq!(modes[0].1, 2450.0, "the first row's frequency");
+        assert_eq!(modes[0].2.gap_change()[1], c64::new(5e-4, 0.0), "the off-digit row belongs to the first mode");
+        assert_eq!(modes[1].2.gap_change()[0], c64::new(1.0, 0.0));
+        // Beyond the tolerance with the same entries: two genuine modes.
+        let two = "nd,frequency_hz,kind,index,re,im\n2,100,gap,1,1,0\n2,100.001,gap,1,2,0\n";
+        assert_eq!(parse_modes_csv(two, "m.csv", 2).unwrap().len(), 2);
+    }
+
+    #[test]
     fn bad_tables_name_the_row_and_column() {
         let bad = |t: &str, needle: &str| {
             let e = parse_modes_csv(t, "m.csv", 2).unwrap_err().to_string();
@@ -141,6 +186,11 @@ mod tests {
         bad("nd,frequency_hz,kind,index,re,im\n2,100,gap,1,1,0\n2,100,gap,1,2,0\n", "duplicate");
         bad("nd,frequency_hz,kind,index,re,im\n2,100,gap,1,0,0\n", "all-zero");
         bad("nd,frequency_hz,kind,index,re,im\n2.5,100,gap,1,1,0\n", "nd = '2.5'");
+        // A mistyped frequency on one row: a split mode, named with its rows.
+        bad(
+            "nd,frequency_hz,kind,index,re,im\n2,2450,gap,1,1e-3,0\n2,2451,gap,2,1e-3,0\n2,2450,area,1,1e-6,0\n",
+            "ND 2 has rows at 2450 Hz (rows 2, 4) and at 2451 Hz (rows 3)",
+        );
         bad("", "empty CSV");
     }
 }

@@ -19,6 +19,17 @@ pub const PROGRESS_MIN_POINTS: usize = 1_000_000;
 /// The largest grid side accepted.
 pub const MAX_N: usize = 100_000;
 
+/// The largest |value| of an --eh-range end: beyond it W̃ leaves double
+/// precision's comfortable range and ẽh′ means a torsion centre that zeroes
+/// the gap forcing.
+pub const EH_RANGE_MAX: f64 = 1e12;
+
+/// The largest |r/L| of an --r-range end.
+pub const R_RANGE_MAX: f64 = 1e6;
+
+/// The St range of the non-dimensional map: 1e-6 ≤ C < D ≤ 1e6.
+pub const ST_RANGE: (f64, f64) = (1e-6, 1e6);
+
 /// Ω fixed, or Ω = k·St (Eq. 37).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Frequency {
@@ -77,7 +88,9 @@ impl StabilityMap {
             .collect()
     }
 
-    /// Streams the map as CSV (`eh,st,w_tilde`, ẽh′-major) to `out`.
+    /// Streams the map as CSV (`eh,st,w_tilde,verdict`, ẽh′-major) to
+    /// `out`; the verdict is the sign of W̃ (`unstable` where W̃ > 0,
+    /// `neutral` where it is exactly 0).
     ///
     /// # Errors
     /// The writer's I/O error.
@@ -85,7 +98,7 @@ impl StabilityMap {
         let st: Vec<f64> = (0..self.n).map(|j| self.st_at(j)).collect();
         let columns = self.columns_for(&st);
         let st_text: Vec<String> = st.iter().map(|&s| fmt_f64(s)).collect();
-        stream_rows(out, "eh,st,w_tilde\n", self.n, self.n, progress, |i, buf| {
+        stream_rows(out, "eh,st,w_tilde,verdict\n", self.n, self.n, progress, |i, buf| {
             let eh = self.eh_at(i);
             let eh_text = fmt_f64(eh);
             let mut w = vec![0.0; columns.len()];
@@ -97,8 +110,15 @@ impl StabilityMap {
                 buf.push_str(s);
                 buf.push(',');
                 buf.push_str(r.format_finite(*v));
-                buf.push('\n');
+                buf.push_str(if *v > 0.0 {
+                    ",unstable\n"
+                } else if *v < 0.0 {
+                    ",stable\n"
+                } else {
+                    ",neutral\n"
+                });
             }
+            Ok(())
         })
     }
 }
@@ -111,9 +131,12 @@ pub fn fmt_f64(v: f64) -> String {
 
 /// Writes `header`, then `n_rows` rows of `points_per_row` points each,
 /// formatted by `row(i, buf)` in parallel blocks and written in order.
+/// A row that cannot be computed stops the stream before its block is
+/// written: `row` returns the reason, which comes back as an
+/// [`std::io::ErrorKind::InvalidData`] error carrying it.
 ///
 /// # Errors
-/// The writer's I/O error.
+/// The writer's I/O error, or the first row's reason.
 pub fn stream_rows<W, F>(
     out: W,
     header: &str,
@@ -124,7 +147,7 @@ pub fn stream_rows<W, F>(
 ) -> std::io::Result<()>
 where
     W: Write,
-    F: Fn(usize, &mut String) + Sync,
+    F: Fn(usize, &mut String) -> Result<(), String> + Sync,
 {
     let mut out = std::io::BufWriter::with_capacity(1 << 20, out);
     out.write_all(header.as_bytes())?;
@@ -141,10 +164,10 @@ where
             .into_par_iter()
             .map(|i| {
                 let mut buf = String::with_capacity(points_per_row * 48);
-                row(i, &mut buf);
-                buf
+                row(i, &mut buf).map(|()| buf)
             })
-            .collect();
+            .collect::<Result<_, String>>()
+            .map_err(|why| std::io::Error::new(std::io::ErrorKind::InvalidData, why))?;
         for t in &texts {
             out.write_all(t.as_bytes())?;
         }
@@ -257,19 +280,24 @@ impl DimMap {
     }
 
     /// Streams the map as CSV, row-axis-major:
-    /// `r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable` over the
-    /// torsion centre, `swirl_m_s,frequency_hz,nd,work_per_cycle_j,w_tilde,stable`
-    /// over the swirl. A point whose solve fails is written with empty result
-    /// cells.
+    /// `r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable,verdict`
+    /// over the torsion centre,
+    /// `swirl_m_s,frequency_hz,nd,work_per_cycle_j,w_tilde,stable,verdict`
+    /// over the swirl (`w_tilde` is empty where it is not defined: N ≥ 3
+    /// fins or a general shape). A point whose solve fails stops the map
+    /// with an error naming the point: no row has empty result cells.
     ///
     /// # Errors
-    /// The writer's I/O error.
+    /// The writer's I/O error, or [`std::io::ErrorKind::InvalidData`]
+    /// naming the first point that cannot be solved.
     pub fn write_csv<W: Write>(&self, out: W, progress: bool) -> std::io::Result<()> {
         let m = self.axis_len();
         let pitch = self.seal.pitch();
         let (header, (lo, hi)) = match self.rows {
-            RowAxis::TorsionCentre(a, b) => ("r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n", (a, b)),
-            RowAxis::Swirl(a, b) => ("swirl_m_s,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n", (a, b)),
+            RowAxis::TorsionCentre(a, b) => {
+                ("r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable,verdict\n", (a, b))
+            }
+            RowAxis::Swirl(a, b) => ("swirl_m_s,frequency_hz,nd,work_per_cycle_j,w_tilde,stable,verdict\n", (a, b)),
         };
         stream_rows(out, header, self.n, m, progress, |i, buf| {
             let x = linspace(lo, hi, self.n, i);
@@ -306,21 +334,34 @@ impl DimMap {
                     seal.as_ref()
                         .map_err(Clone::clone)?
                         .evaluate_in(&mut ws, &mode, self.barotropy, self.options)
-                        .map(|x| (x.work_per_cycle, x.w_tilde, x.stable))
+                        .map(|x| (x.work_per_cycle, x.w_tilde, x.stable, x.verdict))
                 });
                 match result {
-                    Ok((work, w_tilde, stable)) => {
+                    Ok((work, w_tilde, stable, verdict)) => {
                         buf.push(',');
                         buf.push_str(r.format_finite(work));
                         buf.push(',');
                         if let Some(w) = w_tilde {
                             buf.push_str(r.format_finite(w));
                         }
-                        buf.push_str(if stable { ",true\n" } else { ",false\n" });
+                        buf.push_str(if stable { ",true," } else { ",false," });
+                        buf.push_str(verdict.name());
+                        buf.push('\n');
                     }
-                    Err(_) => buf.push_str(",,,\n"),
+                    Err(e) => {
+                        let what = match self.rows {
+                            RowAxis::TorsionCentre(..) => format!("r/L = {}", seal_flow::param::show(x)),
+                            RowAxis::Swirl(..) => format!("swirl {} m/s", seal_flow::param::show(x)),
+                        };
+                        return Err(format!(
+                            "the point {what}, {} Hz, ND {nd} cannot be solved: {}",
+                            seal_flow::param::show(f),
+                            crate::error::UserError::from_library(&e, crate::error::flag)
+                        ));
+                    }
                 }
             }
+            Ok(())
         })
     }
 }

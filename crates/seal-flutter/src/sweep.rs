@@ -145,6 +145,18 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
             return Err(err(format!("{name} has {} values but speed has {n}: give one per point", v.len())));
         }
     }
+    for (name, list) in &lists {
+        if let Some(i) = list.as_ref().and_then(|v| v.iter().position(|x| !x.is_finite())) {
+            return Err(err(format!("{name}[{}] is not a finite number", i + 1)));
+        }
+    }
+    if let Some(i) = sweep.clearance_factor.as_ref().and_then(|v| v.iter().position(|&x| x <= 0.0)) {
+        return Err(err(format!(
+            "clearance_factor[{}] = {} is out of range: must be > 0 (it multiplies every gap)",
+            i + 1,
+            seal_flow::param::show(sweep.clearance_factor.as_ref().map_or(0.0, |v| v[i]))
+        )));
+    }
     if let Some(c) = &sweep.campbell {
         let base = file
             .mode
@@ -223,7 +235,11 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
                         .collect(),
                     error: None,
                 },
-                Err(e) => SweepPoint { speed: sweep.speed[i], modes: Vec::new(), error: Some(e.to_string()) },
+                Err(e) => SweepPoint {
+                    speed: sweep.speed[i],
+                    modes: Vec::new(),
+                    error: Some(name_sweep_field(&e.to_string(), sweep, i)),
+                },
             }
         })
         .collect();
@@ -244,6 +260,53 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
         }
     }
     Ok(Sweep { speed_unit: sweep.speed_unit.clone(), points, flips })
+}
+
+/// A point's error with the case field it names replaced by the `[sweep]`
+/// list entry the value came from (`[operating] pe` → `[sweep] pe[3]`,
+/// 1-based like the points), so the message names what the user wrote.
+fn name_sweep_field(msg: &str, sweep: &SweepSection, i: usize) -> String {
+    let k = i + 1;
+    let mut out = msg.to_owned();
+    let overridden = [
+        ("[operating] p0", "p0", sweep.p0.is_some()),
+        ("[operating] pe", "pe", sweep.pe.is_some()),
+        ("[operating] t0", "t0", sweep.t0.is_some()),
+        ("[swirl] cavity", "swirl", sweep.swirl.is_some()),
+    ];
+    for (field, list, given) in overridden {
+        if given {
+            out = out.replace(field, &format!("[sweep] {list}[{k}]"));
+        }
+    }
+    // The bound a range names ("below p0 = 50000 Pa") came from the sweep too.
+    if sweep.p0.is_some() {
+        out = out.replace("below p0 = ", &format!("below [sweep] p0[{k}] = "));
+    }
+    if sweep.clearance_factor.is_some() {
+        for field in ["[geometry] gaps", "[geometry] gap_inlet", "[geometry] gap_exit"] {
+            out = out.replace(field, &format!("{field} times [sweep] clearance_factor[{k}]"));
+        }
+    }
+    format!("point {k}: {out}")
+}
+
+/// The number of points that failed, as the error the command exits with
+/// after printing every row (like `screen`).
+///
+/// # Errors
+/// When at least one point failed.
+pub fn check_points(s: &Sweep) -> Result<(), UserError> {
+    let failed: Vec<&SweepPoint> = s.points.iter().filter(|p| p.error.is_some()).collect();
+    match failed.first() {
+        None => Ok(()),
+        Some(first) => Err(UserError::new(format!(
+            "{} of {} [sweep] points failed (see their rows); the first: {}",
+            failed.len(),
+            s.points.len(),
+            first.error.as_deref().unwrap_or_default()
+        ))),
+    }
 }
 
 /// The sweep section of the text report: W per (point, ND) and the flips.

@@ -32,8 +32,15 @@ fn gap_swing(mode: &Mode, positions: &[f64]) -> Vec<f64> {
 }
 
 /// Four significant digits in exponent form; a non-finite value spelled out.
-fn four(x: f64) -> String {
+pub(crate) fn four(x: f64) -> String {
     if x.is_finite() { format!("{x:.4e}") } else { show(x) }
+}
+
+/// The highest frequency (Hz) whose largest cavity Ω stays within
+/// [`OMEGA_MAX`]: Ω_k = ω ρ_k V_k/(γ ṁ) is linear in ω (Eq. 14).
+pub fn frequency_limit(seal: &CaseSeal) -> f64 {
+    let per_hz = seal.omegas(2.0 * std::f64::consts::PI).into_iter().fold(0.0, f64::max);
+    OMEGA_MAX / per_hz
 }
 
 /// Checks every mode and the geometry; fills `case.warnings`.
@@ -96,6 +103,22 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
                     show(d),
                     show(gap)
                 )));
+            }
+        }
+        if let Shape::General(s) = m.shape() {
+            for (k, (dz, &h)) in s.area_change().iter().zip(&heights).enumerate() {
+                let (d, area) = (dz.norm() * m.amplitude(), pitch * h);
+                if d >= area {
+                    return Err(UserError::new(format!(
+                        "{}: mode ND {} at {} Hz: cavity {} collapses within the amplitude (area change {} m^2/m >= cavity area L s = {} m^2/m): reduce the amplitude or check area_change",
+                        case.source,
+                        m.nodal_diameter(),
+                        show(m.frequency()),
+                        k + 1,
+                        four(d),
+                        four(area)
+                    )));
+                }
             }
         }
         let eps =

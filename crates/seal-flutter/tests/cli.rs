@@ -258,9 +258,27 @@ fn nondimensional_map_streams_the_exact_grid() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = std::fs::read_to_string(&out).unwrap();
     let mut lines = text.lines();
-    assert_eq!(lines.next(), Some("eh,st,w_tilde"));
-    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    assert_eq!(lines.next(), Some("eh,st,w_tilde,verdict"));
+    let (rows, verdicts): (Vec<Vec<f64>>, Vec<&str>) = lines
+        .map(|l| {
+            let (nums, verdict) = l.rsplit_once(',').unwrap();
+            (nums.split(',').map(|x| x.parse().unwrap()).collect(), verdict)
+        })
+        .unzip();
     assert_eq!(rows.len(), 49);
+    // The verdict column is the sign of W̃ (ẽh′ = 0 has W̃ = 0: neutral).
+    for (r, v) in rows.iter().zip(&verdicts) {
+        let expect = if r[2] > 0.0 {
+            "unstable"
+        } else if r[2] < 0.0 {
+            "stable"
+        } else {
+            "neutral"
+        };
+        assert_eq!(*v, expect, "{r:?}");
+    }
+    assert_eq!(verdicts.iter().filter(|v| **v == "neutral").count(), 7, "the e h' = 0 row");
+    assert!(verdicts.contains(&"unstable") && verdicts.contains(&"stable"));
     // ẽh′-major, exact end points.
     assert_eq!((rows[0][0], rows[0][1]), (-2.0, 0.1));
     assert_eq!((rows[6][0], rows[6][1]), (-2.0, 10.0));
@@ -303,7 +321,7 @@ fn dimensional_map_over_a_case() {
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = std::fs::read_to_string(&out).unwrap();
-    assert!(text.starts_with("r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable\n"));
+    assert!(text.starts_with("r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable,verdict\n"));
     assert_eq!(text.lines().count(), 1 + 5 * 5);
     let o = run(&[
         "map",

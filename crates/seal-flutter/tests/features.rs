@@ -233,7 +233,7 @@ fn a_swirl_map_over_nd_matches_run_and_dimensional_flags_need_a_case() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = std::fs::read_to_string(&out).unwrap();
     let rows: Vec<&str> = text.lines().collect();
-    assert_eq!(rows[0], "swirl_m_s,frequency_hz,nd,work_per_cycle_j,w_tilde,stable");
+    assert_eq!(rows[0], "swirl_m_s,frequency_hz,nd,work_per_cycle_j,w_tilde,stable,verdict");
     assert_eq!(rows.len(), 1 + 5 * 17);
     // Row U = +150 m/s, ND 6 against `run` with the same uniform swirl.
     let case = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap() + "\n[swirl]\ncavity = 150.0\n";

@@ -287,3 +287,144 @@ fn set_value(text: &str, key: &str, value: &str) -> String {
     assert!(done, "no {key} line");
     lines.join("\n") + "\n"
 }
+
+fn example(name: &str) -> String {
+    std::fs::read_to_string(format!("{}/../../examples/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
+#[test]
+fn csv_refuses_what_it_cannot_carry_before_any_work() {
+    rejected(&["run", "examples/sweep.toml", "--csv"], &["--csv", "[sweep]", "--json"]);
+    let t = std::time::Instant::now();
+    rejected(&["run", "examples/uncertainty.toml", "--samples", "100000", "--csv"], &["--csv", "--samples", "--json"]);
+    assert!(t.elapsed().as_secs() < 5, "refused before the Monte Carlo");
+}
+
+#[test]
+fn a_failed_sweep_point_prints_every_row_then_exits_2_naming_the_sweep_entry() {
+    let text = example("sweep.toml").replacen(
+        "p0 = [1.3e5, 1.6e5, 2.0e5, 2.5e5]",
+        "p0 = [1.3e5, 1.6e5, 2.0e5, 2.5e5]\npe = [1.0e5, 1.0e5, 3.0e5, 1.0e5]",
+        1,
+    );
+    let case = case_with("bad-sweep.toml", &text);
+    let o = run(&["run", &case]);
+    assert_eq!(o.status.code(), Some(2));
+    let out = String::from_utf8_lossy(&o.stdout);
+    let err = String::from_utf8_lossy(&o.stderr);
+    // Every point has its row: three with W, the third with its error.
+    let rows: Vec<&str> = out.lines().skip_while(|l| !l.starts_with("operating line")).skip(2).take(4).collect();
+    assert_eq!(rows.len(), 4, "{out}");
+    assert!(rows[2].contains("error: point 3") && rows[2].contains("[sweep] pe[3] = 300000"), "{}", rows[2]);
+    assert!(rows[3].trim_start().starts_with("13000.0") && rows[3].contains('e'), "{}", rows[3]);
+    assert!(!out.contains("[operating] pe"), "the sweep's value is not blamed on [operating]");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("1 of 4 [sweep] points failed") && err.contains("[sweep] pe[3]"), "{err}");
+    // JSON: the point carries its error, the exit code is the same.
+    let o = run(&["run", &case, "--json"]);
+    assert_eq!(o.status.code(), Some(2));
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let e = doc["sweep"]["points"][2]["error"].as_str().unwrap();
+    assert!(e.contains("[sweep] pe[3]"), "{e}");
+    // A clearance factor that closes a gap names both fields.
+    let text = example("sweep.toml").replacen(
+        "clearance_factor = [1.2, 1.1, 1.0, 0.9]",
+        "clearance_factor = [1.2, 1.1, -1.0, 0.9]",
+        1,
+    );
+    rejected(&["run", &case_with("bad-cf.toml", &text)], &["[sweep] clearance_factor[3] = -1", "> 0"]);
+    // A p0 that closes the pressure ratio at one point names [sweep] p0[2].
+    let text =
+        example("sweep.toml").replacen("p0 = [1.3e5, 1.6e5, 2.0e5, 2.5e5]", "p0 = [1.3e5, 0.5e5, 2.0e5, 2.5e5]", 1);
+    let o = run(&["run", &case_with("bad-p0.toml", &text)]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("point 2") && err.contains("below [sweep] p0[2] = 50000 Pa"), "{err}");
+}
+
+#[test]
+fn the_dimensional_map_keeps_runs_frequency_limit_and_writes_no_empty_cell() {
+    for case in ["examples/paper-fig10.toml", "examples/four-fin.toml"] {
+        let out = tmp("freq-limit.csv");
+        let _ = std::fs::remove_file(&out);
+        let args =
+            ["map", "--case", case, "--r-range=-1:1", "--frequency-range", "1:1e300", "--out", out.to_str().unwrap()];
+        rejected(&args, &["--frequency-range", "at most", "Hz", "Omega"]);
+        assert!(!out.exists(), "refused before any work");
+    }
+    // The limit is the frequency at which run refuses: a map up to just
+    // below it is written with a value in every cell but w_tilde (N fins).
+    let msg = String::from_utf8_lossy(
+        &run(&[
+            "map",
+            "--case",
+            "examples/four-fin.toml",
+            "--r-range=-1:1",
+            "--frequency-range",
+            "1:1e300",
+            "--out",
+            "x.csv",
+        ])
+        .stderr,
+    )
+    .into_owned();
+    let limit: f64 = msg.split("at most ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+    let out = tmp("freq-below.csv");
+    let range = format!("100:{}", limit * 0.999);
+    let o = run(&[
+        "map",
+        "--case",
+        "examples/four-fin.toml",
+        "--r-range=-1:1",
+        "--frequency-range",
+        &range,
+        "--nd",
+        "2",
+        "--n",
+        "4",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    for line in text.lines().skip(1) {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), 7, "{line}");
+        for (i, c) in cells.iter().enumerate() {
+            assert!(i == 4 || !c.is_empty(), "empty cell {i}: {line}");
+        }
+    }
+    let toml = std::fs::read_to_string("../../examples/four-fin.toml").unwrap();
+    let above = toml.replacen("frequency = ", &format!("frequency = {} #", limit * 1.001), 1);
+    let above = case_with("above-limit.toml", &above);
+    rejected(&["run", &above], &["frequency out of range"]);
+}
+
+#[test]
+fn pairs_have_two_numbers_and_cavities_cannot_collapse() {
+    let text = example("fe-modes.toml");
+    let three = text.replacen("[[1.0e-3, 0.0], [8.0e-4", "[[1.0e-3, 0.0, 5.0], [8.0e-4", 1);
+    rejected(&["run", &case_with("three.toml", &three)], &["gap_change", "entry 1 has 3 numbers", "[re, im]"]);
+    let one = text.replacen("[[4.0e-6, 0.0], [3.0e-6", "[[4.0e-6], [3.0e-6", 1);
+    rejected(&["run", &case_with("one.toml", &one)], &["area_change", "entry 1 has 1 numbers"]);
+    // Cavity 1 is L s = 7.9e-3 x 5e-3 = 3.95e-5 m^2/m; a change of 4e-2 per
+    // unit amplitude at amplitude 1e-3 removes 4e-5 of it.
+    let collapse = text.replacen("[[4.0e-6, 0.0], [3.0e-6", "[[4.0e-2, 0.0], [3.0e-6", 1);
+    rejected(&["run", &case_with("collapse.toml", &collapse)], &["ND 0", "cavity 1 collapses", "3.9500e-5"]);
+    let fine = text.replacen("[[4.0e-6, 0.0], [3.0e-6", "[[3.9e-2, 0.0], [3.0e-6", 1);
+    let o = run(&["run", &case_with("nearly.toml", &fine)]);
+    assert!(o.status.success(), "a cavity that keeps 1 % of its area runs: {}", String::from_utf8_lossy(&o.stderr));
+}
+
+#[test]
+fn critical_k_reports_every_root_however_far() {
+    let o = run(&["critical", "--eh=-1.2", "--h-prime", "2.5", "--k", "0.0003"]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("2.236070626, 1833.826361908"), "{text}");
+    assert!(text.contains("unstable for 2.236071 < St < 1833.826362"), "{text}");
+    let doc = json(&["critical", "--eh=-1.2", "--h-prime", "2.5", "--k", "0.0003", "--json"]);
+    let roots: Vec<f64> = doc["st_critical"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    assert_eq!(roots.len(), 2, "{doc}");
+    assert!((roots[1] / 1_833.826_361_908 - 1.0).abs() < 1e-9);
+}

@@ -144,10 +144,10 @@ pub struct ModesEntry {
     #[serde(default)]
     pub torsion_centre: Option<f64>,
     /// Per fin [re, im] gap change, m per unit modal amplitude (+ opening).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "pairs")]
     pub gap_change: Option<Vec<[f64; 2]>>,
     /// Per cavity [re, im] area change, m²/m per unit modal amplitude (+ growing).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "pairs")]
     pub area_change: Option<Vec<[f64; 2]>>,
     /// Modal amplitude (rad for a torsion centre).
     #[serde(default = "default_amplitude")]
@@ -155,6 +155,24 @@ pub struct ModesEntry {
     /// Generalised modal mass (kg m² for torsion), for the damping ratio.
     #[serde(default)]
     pub modal_mass: Option<f64>,
+}
+
+/// A list of `[re, im]` pairs, each exactly two numbers (serde's fixed
+/// arrays let a TOML reader drop a third entry silently).
+fn pairs<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Vec<[f64; 2]>>, D::Error> {
+    let raw: Vec<Vec<f64>> = Deserialize::deserialize(d)?;
+    raw.into_iter()
+        .enumerate()
+        .map(|(i, v)| match v[..] {
+            [re, im] => Ok([re, im]),
+            _ => Err(serde::de::Error::custom(format!(
+                "entry {} has {} numbers: each entry is one [re, im] pair of two numbers",
+                i + 1,
+                v.len()
+            ))),
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map(Some)
 }
 
 /// `[fe]`: modes imported from a finite-element post-processor's CSV.

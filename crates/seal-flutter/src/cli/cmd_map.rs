@@ -57,8 +57,8 @@ pub struct MapArgs {
     /// Write a map larger than the size limit (2 GB of CSV).
     #[arg(long)]
     pub force: bool,
-    /// Output CSV file.
-    #[arg(long, value_name = "FILE.csv")]
+    /// Output CSV file (- for standard output).
+    #[arg(long, value_name = "FILE.csv", allow_hyphen_values = true)]
     pub out: PathBuf,
     /// Also write an SVG heat map (non-dimensional map).
     #[arg(long, value_name = "FILE.svg")]
@@ -73,16 +73,7 @@ pub(super) fn check_n(n: usize) -> Result<usize, UserError> {
     }
 }
 
-/// The largest |value| of an --eh-range end: beyond it W̃ leaves double
-/// precision's comfortable range and ẽh′ means a torsion centre that zeroes
-/// the gap forcing.
-pub const EH_RANGE_MAX: f64 = 1e12;
-
-/// The largest |r/L| of an --r-range end.
-pub const R_RANGE_MAX: f64 = 1e6;
-
-/// The St range of the non-dimensional map: 1e-6 ≤ C < D ≤ 1e6.
-pub const ST_RANGE: (f64, f64) = (1e-6, 1e6);
+pub use crate::map::{EH_RANGE_MAX, R_RANGE_MAX, ST_RANGE};
 
 /// Checks that both ends of `range` lie within ±`limit`, naming `flag`.
 pub(super) fn within(flag: &str, range: (f64, f64), limit: f64) -> Result<(f64, f64), UserError> {
@@ -117,13 +108,14 @@ pub(super) fn check_size(rows: f64, bytes_per_row: f64, force: bool, out: &std::
     Ok(())
 }
 
-pub(super) fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
+pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError> {
     let n = check_n(a.n)?;
     let mut outputs = vec![("--out", a.out.as_path())];
     if let Some(svg) = &a.svg {
         outputs.push(("--svg", svg.as_path()));
     }
-    check_outputs(&outputs)?;
+    let inputs: Vec<(&str, &std::path::Path)> = a.case.iter().map(|c| ("--case file", c.as_path())).collect();
+    check_outputs(&outputs, &inputs)?;
     // Ctrl-C stops the stream at the next block; the partial file is removed.
     let _ = ctrlc::set_handler(|| crate::map::INTERRUPTED.store(true, std::sync::atomic::Ordering::Relaxed));
     let progress = std::io::stderr().is_terminal();
@@ -158,9 +150,13 @@ pub(super) fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
         let axis = match (&a.frequency_range, &a.nd_range) {
             (Some(f), None) => {
                 let (c, d) = parse_range("--frequency-range", f)?;
-                if c <= 0.0 {
+                let limit = crate::validity::frequency_limit(&case.seal);
+                if c <= 0.0 || d > limit || limit.is_nan() {
                     return Err(UserError::new(format!(
-                        "--frequency-range = '{f}' is out of range: frequencies must be > 0 Hz"
+                        "--frequency-range = '{f}' is out of range: frequencies must be > 0 Hz and at most {} Hz for {} (Omega <= {}, as for run)",
+                        crate::validity::four(limit),
+                        case.source,
+                        show(crate::validity::OMEGA_MAX)
                     )));
                 }
                 DimAxis::Frequency(c, d)
@@ -224,7 +220,7 @@ pub(super) fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
             DimAxis::NodalDiameter(x, y) => f64::from(y) - f64::from(x) + 1.0,
         };
         check_size(n as f64 * cols, 60.0, a.force, &a.out)?;
-        return stream_atomic(&a.out, |file| map.write_csv(file, progress));
+        return stream_atomic(&a.out, out, |file| map.write_csv(file, progress));
     }
     // The dimensional axes mean nothing without a case: say so instead of ignoring them.
     for (flag, given) in [
@@ -270,7 +266,7 @@ pub(super) fn cmd_map(a: &MapArgs) -> Result<(), UserError> {
     }
     let map = StabilityMap { model, frequency, h_prime, gamma, eh, st, n };
     check_size(n as f64 * n as f64, 45.0, a.force, &a.out)?;
-    stream_atomic(&a.out, |file| map.write_csv(file, progress))?;
+    stream_atomic(&a.out, out, |file| map.write_csv(file, progress))?;
     if let Some(svg) = &a.svg {
         write_atomic(svg, heat_map(&nd_heat_map(&map)?)?.as_bytes())?;
     }

@@ -42,6 +42,21 @@ pub(super) fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserEr
     let model: Model = a.model.into();
     let p = Params::new(a.omega, a.st, a.eh, a.h_prime, a.gamma).map_err(analytic_err)?;
     let aux = seal_analytic::Auxiliaries::new(p.omega(), p.h_prime(), p.gamma());
+    // The swirl policy of every entry point (README, input policy).
+    let (max, warn) = (crate::swirl::SWIRL_MAX_MACH, crate::swirl::SWIRL_WARN_MACH);
+    if !(a.swirl_mach.is_finite() && a.swirl_mach.abs() < max) {
+        return Err(UserError::new(format!(
+            "--swirl-mach = {} is out of range: |M_s| must stay below {max} (the low-Mach cavity model)",
+            show(a.swirl_mach)
+        )));
+    }
+    let warnings: Vec<String> = (a.swirl_mach.abs() > warn)
+        .then(|| format!("--swirl-mach = {} exceeds {warn}: outside the low-Mach cavity model", show(a.swirl_mach)))
+        .into_iter()
+        .collect();
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
     // (κ(A), the bound on |Δp^|) of the linear solve; None for the analytic.
     let mut accuracy: Option<(f64, f64)> = None;
     let (p_hat_s, p_hat_c, w, stable) = match a.solver {
@@ -105,6 +120,7 @@ pub(super) fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserEr
             "omega_hat": aux.omega_hat, "alpha": aux.alpha, "i_tilde": aux.i_tilde,
             "omega_tilde": aux.omega_tilde, "omega_bar": aux.omega_bar, "eh_eff": aux.eh_eff(p.eh()),
             "condition_number": accuracy.map(|x| x.0), "p_hat_error_bound": accuracy.map(|x| x.1),
+            "warnings": warnings,
         })
         .to_string()
             + "\n"

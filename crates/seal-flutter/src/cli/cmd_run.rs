@@ -51,8 +51,35 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
         Some(p) if p.as_os_str() == "-" => Case::from_stdin()?,
         other => Case::load(other)?,
     };
-    if let Some(svg) = &a.svg {
-        check_outputs(&[("--svg", svg.as_path())])?;
+    // Every output is checked before any work: distinct files, none the case itself.
+    let outputs: Vec<(&str, &std::path::Path)> = [
+        ("--svg", &a.svg),
+        ("--sweep-svg", &a.sweep_svg),
+        ("--campbell-svg", &a.campbell_svg),
+        ("--tornado-svg", &a.tornado_svg),
+    ]
+    .into_iter()
+    .filter_map(|(flag, p)| Some((flag, p.as_deref()?)))
+    .collect();
+    let inputs: Vec<(&str, &std::path::Path)> = a.case.iter().map(|c| ("case file", c.as_path())).collect();
+    check_outputs(&outputs, &inputs)?;
+    // CSV is one table of the nominal modes: refuse what it cannot carry
+    // before any work instead of computing it and throwing it away.
+    if a.csv && a.samples.is_some() {
+        return Err(UserError::new(
+            "--csv carries the per-mode table only, not the Monte Carlo of --samples: use --json (or drop --samples)",
+        ));
+    }
+    // The raw case file, for its [sweep] and [uncertainty] sections.
+    let file = match a.case.as_deref() {
+        Some(p) if p.as_os_str() == "-" => None,
+        other => Some(crate::case::CaseFile::load(other)?),
+    };
+    if a.csv && file.as_ref().is_some_and(|(f, _)| f.sweep.is_some()) {
+        return Err(UserError::new(format!(
+            "--csv carries the per-mode table only, but {} has a [sweep] operating line: use --json for both, or the text report",
+            case.source
+        )));
     }
     for w in &case.warnings {
         eprintln!("warning: {w}");
@@ -65,14 +92,12 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
         write_atomic(path, svg.as_bytes())?;
     }
     // The operating line of a [sweep] section, when the case has one.
-    let sweep = if a.case.as_deref().is_some_and(|p| p.as_os_str() == "-") {
-        None
-    } else {
-        let (file, source) = crate::case::CaseFile::load(a.case.as_deref())?;
-        match &file.sweep {
-            Some(sec) => Some(crate::sweep::evaluate(&file, sec, &source)?),
+    let sweep = match &file {
+        Some((file, source)) => match &file.sweep {
+            Some(sec) => Some(crate::sweep::evaluate(file, sec, source)?),
             None => None,
-        }
+        },
+        None => None,
     };
     if (a.sweep_svg.is_some() || a.campbell_svg.is_some()) && sweep.is_none() {
         return Err(UserError::new("--sweep-svg and --campbell-svg need a case with a [sweep] section"));
@@ -121,11 +146,8 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
     let uncertainty = match a.samples {
         None => None,
         Some(n) => {
-            let (file, source) = match a.case.as_deref() {
-                Some(p) if p.as_os_str() == "-" => {
-                    return Err(UserError::new("--samples needs a case file, not standard input"));
-                }
-                other => crate::case::CaseFile::load(other)?,
+            let Some((file, source)) = &file else {
+                return Err(UserError::new("--samples needs a case file, not standard input"));
             };
             let section = file.uncertainty.clone().ok_or_else(|| {
                 UserError::new(format!(
@@ -133,7 +155,7 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
                 ))
             })?;
             let bar = std::io::stderr().is_terminal().then(|| indicatif::ProgressBar::new(n as u64));
-            let u = crate::uncertainty::monte_carlo(&file, &section, &source, n, a.seed, &|done| {
+            let u = crate::uncertainty::monte_carlo(file, &section, source, n, a.seed, &|done| {
                 if let Some(b) = &bar {
                     b.set_position(done as u64);
                 }
@@ -175,5 +197,7 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
             + &sweep.as_ref().map(crate::sweep::to_text).unwrap_or_default()
             + &uncertainty.as_ref().map(crate::uncertainty::to_text).unwrap_or_default()
     };
-    emit(out, &text)
+    emit(out, &text)?;
+    // Every row is printed; a failed operating point still fails the run.
+    sweep.as_ref().map_or(Ok(()), crate::sweep::check_points)
 }

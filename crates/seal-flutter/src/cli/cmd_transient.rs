@@ -52,7 +52,8 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
         )));
     }
     if let Some(path) = &a.svg {
-        check_outputs(&[("--svg", path.as_path())])?;
+        let inputs: Vec<(&str, &std::path::Path)> = a.case.iter().map(|c| ("case file", c.as_path())).collect();
+        check_outputs(&[("--svg", path.as_path())], &inputs)?;
     }
     let Some(base) = case.modes.first().cloned() else {
         return Err(UserError::new(format!("{}: the case has no mode", case.source)));

@@ -190,7 +190,7 @@ pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<Outcome, UserError> {
         Some(Command::Point(a)) => done(cmd_point(&a, out)),
         Some(Command::Critical(a)) => done(cmd_critical(&a, out)),
         Some(Command::Run(a)) => done(cmd_run(&a, out)),
-        Some(Command::Map(a)) => done(cmd_map(&a)),
+        Some(Command::Map(a)) => done(cmd_map(&a, out)),
         Some(Command::Screen(a)) => cmd_screen(&a, out),
         Some(Command::Transient(a)) => done(cmd_transient(&a, out)),
     }

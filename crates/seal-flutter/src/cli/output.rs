@@ -1,6 +1,23 @@
-//! What every command shares to write its output: printing, the digit helper, and output files checked before any work and written atomically.
+//! What every command shares to write its output: printing, the digit
+//! helper, and output files checked before any work and written so that
+//! nothing at the path is ever destroyed.
+//!
+//! An output path is resolved before any work ([`check_outputs`]):
+//! - `-` (where the flag allows it) is standard output;
+//! - a symbolic link is followed to its target (a chain of them too), and
+//!   the target is what gets replaced: the link stays a link;
+//! - a regular file, or a name that does not exist yet, is written to a
+//!   temporary file beside it (created exclusively, with the old file's
+//!   permissions) and renamed over it, so a failure or Ctrl-C leaves the
+//!   old file as it was and never a partial one;
+//! - a device, FIFO or socket (`/dev/null`, a named pipe) is written into
+//!   directly: there is no file to replace, and renaming over it would
+//!   destroy it;
+//! - a folder is refused, and so are two outputs that are one file
+//!   (through a link, a hard link or `..`) or an output that is an input.
 
 use super::*;
+use std::path::{Path, PathBuf};
 
 pub(super) fn emit(out: &mut dyn Write, text: &str) -> Result<(), UserError> {
     out.write_all(text.as_bytes()).map_err(|e| UserError::new(format!("cannot write output: {e}")))
@@ -8,68 +25,233 @@ pub(super) fn emit(out: &mut dyn Write, text: &str) -> Result<(), UserError> {
 
 /// A result with `decimals` decimals, in exponent form (with as many
 /// significant digits) when it is below 1e-3 or from 1e9 up in magnitude.
+/// A result that rounds to zero prints as zero without a sign.
 pub(super) fn digits(x: f64, decimals: usize) -> String {
-    if x == 0.0 || (1e-3..1e9).contains(&x.abs()) { format!("{x:.decimals$}") } else { format!("{x:.decimals$e}") }
+    let text =
+        if x == 0.0 || (1e-3..1e9).contains(&x.abs()) { format!("{x:.decimals$}") } else { format!("{x:.decimals$e}") };
+    unsigned_zero(text)
 }
 
-/// Writes `bytes` to a temporary file beside `path` and renames it over
-/// `path`, so that a failure never leaves a partial file.
-pub(super) fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<(), UserError> {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.partial-{}", std::process::id()));
-    let fail = |e: std::io::Error| UserError::new(format!("cannot write '{}': {e}", path.display()));
-    std::fs::write(&tmp, bytes).map_err(fail)?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        fail(e)
-    })
+/// `-0.000` and `-0.00e0` (a negative number that rounds to zero) without
+/// the sign, which reads as a result of its own.
+pub(super) fn unsigned_zero(text: String) -> String {
+    match text.strip_prefix('-') {
+        Some(rest) if rest.bytes().take_while(|b| *b != b'e').all(|b| b == b'0' || b == b'.') => rest.to_owned(),
+        _ => text,
+    }
 }
 
-/// Checks every output path before any work: its folder exists, it is not
-/// a folder itself, and no two outputs are the same file.
-pub(super) fn check_outputs(outputs: &[(&str, &std::path::Path)]) -> Result<(), UserError> {
-    let mut seen: Vec<(std::path::PathBuf, &str)> = Vec::new();
-    for &(flag, path) in outputs {
-        let bad = |why: String| UserError::new(format!("{flag} = '{}': {why}", path.display()));
-        let parent = match path.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p,
-            _ => std::path::Path::new("."),
+/// Where an output goes once its path is resolved.
+#[derive(Debug, Clone, PartialEq, Eq)]
+enum Dest {
+    /// `-`: standard output.
+    Stdout,
+    /// A regular file, or a new one: the full path of the file to replace
+    /// (symbolic links followed).
+    Replace(PathBuf),
+    /// A device, FIFO or socket: written into directly.
+    Special(PathBuf),
+}
+
+/// How two destinations are recognised as one file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+enum Identity {
+    Stdout,
+    /// An existing file: device and inode (hard links and every path to it).
+    #[cfg(unix)]
+    Inode(u64, u64),
+    /// A file that does not exist yet (or no inodes here): its full path.
+    Path(PathBuf),
+}
+
+/// The most symbolic links followed for one path (Linux's own limit).
+const MAX_LINKS: usize = 40;
+
+/// Follows `path` through symbolic links to what an output would write.
+fn resolve(flag: &str, path: &Path, stdout_ok: bool) -> Result<Dest, UserError> {
+    let bad = |why: String| UserError::new(format!("{flag} = '{}': {why}", path.display()));
+    if path.as_os_str() == "-" {
+        return if stdout_ok {
+            Ok(Dest::Stdout)
+        } else {
+            Err(bad("standard output carries the report here: give a file name (./- for a file named '-')".into()))
         };
-        let dir =
-            parent.canonicalize().map_err(|e| bad(format!("its folder '{}' is not usable: {e}", parent.display())))?;
-        if !dir.is_dir() {
-            return Err(bad(format!("'{}' is not a folder", parent.display())));
+    }
+    if path.as_os_str().is_empty() {
+        return Err(bad("is empty: give a file name".into()));
+    }
+    let mut p = path.to_path_buf();
+    for _ in 0..MAX_LINKS {
+        match std::fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let target = std::fs::read_link(&p).map_err(|e| bad(format!("cannot read the link: {e}")))?;
+                p = if target.is_absolute() { target } else { parent_of(&p).join(target) };
+            }
+            Ok(m) if m.is_dir() => {
+                return Err(bad(if p == path {
+                    "is a folder, not a file".into()
+                } else {
+                    format!("links to the folder '{}', not a file", p.display())
+                }));
+            }
+            Ok(m) if m.is_file() => {
+                let full = p.canonicalize().map_err(|e| bad(format!("cannot resolve '{}': {e}", p.display())))?;
+                return Ok(Dest::Replace(full));
+            }
+            Ok(_) => return Ok(Dest::Special(p)),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                let parent = parent_of(&p);
+                let dir = parent
+                    .canonicalize()
+                    .map_err(|e| bad(format!("its folder '{}' is not usable: {e}", parent.display())))?;
+                if !dir.is_dir() {
+                    return Err(bad(format!("'{}' is not a folder", parent.display())));
+                }
+                let name = p.file_name().ok_or_else(|| bad("has no file name".into()))?;
+                return Ok(Dest::Replace(dir.join(name)));
+            }
+            Err(e) => return Err(bad(format!("cannot be examined: {e}"))),
         }
-        if path.is_dir() {
-            return Err(bad("is a folder, not a file".into()));
+    }
+    Err(bad(format!("more than {MAX_LINKS} symbolic links in a row")))
+}
+
+/// The folder a path's file name sits in (`.` for a bare name).
+fn parent_of(p: &Path) -> &Path {
+    match p.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
+fn identity(dest: &Dest) -> Identity {
+    let path = match dest {
+        Dest::Stdout => return Identity::Stdout,
+        Dest::Replace(p) | Dest::Special(p) => p,
+    };
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        if let Ok(m) = std::fs::metadata(path) {
+            return Identity::Inode(m.dev(), m.ino());
         }
-        let full = dir.join(path.file_name().ok_or_else(|| bad("has no file name".into()))?);
-        if let Some((_, other)) = seen.iter().find(|(p, _)| *p == full) {
-            return Err(bad(format!("is the same file as {other}: give distinct outputs")));
+    }
+    Identity::Path(path.canonicalize().unwrap_or_else(|_| path.clone()))
+}
+
+/// Checks every output before any work: `(flag, path)` pairs, where
+/// `--out` may be `-` for standard output. Each must resolve to a file
+/// (see the module doc), no two may be one file, and none may be one of
+/// the `inputs` (`(label, path)`: the case file a command reads).
+pub(super) fn check_outputs(outputs: &[(&str, &Path)], inputs: &[(&str, &Path)]) -> Result<(), UserError> {
+    let mut seen: Vec<(Identity, &str)> = Vec::new();
+    for &(label, path) in inputs {
+        if path.as_os_str() != "-"
+            && let Ok(meta) = std::fs::metadata(path)
+            && meta.is_file()
+        {
+            seen.push((identity(&Dest::Replace(path.to_path_buf())), label));
         }
-        seen.push((full, flag));
+    }
+    let n_inputs = seen.len();
+    for &(flag, path) in outputs {
+        let dest = resolve(flag, path, flag == "--out")?;
+        let id = identity(&dest);
+        if let Some(i) = seen.iter().position(|(p, _)| *p == id) {
+            let other = seen[i].1;
+            let what = if i < n_inputs {
+                format!("is the {other}: writing it would destroy the input; give another file")
+            } else if id == Identity::Stdout {
+                format!("standard output is already taken by {other}: give a file")
+            } else {
+                format!("is the same file as {other}: give distinct outputs")
+            };
+            return Err(UserError::new(format!("{flag} = '{}' {what}", path.display())));
+        }
+        seen.push((id, flag));
     }
     Ok(())
 }
 
-/// Streams an output through `write` into a temporary file beside `path`
-/// and renames it over `path` on success; on an error or Ctrl-C the
+/// Writes `bytes` to `path` as the module doc says (a regular file is
+/// replaced atomically, a device or FIFO written into).
+pub(super) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), UserError> {
+    let mut none = std::io::sink();
+    stream_atomic(path, &mut none, |w| w.write_all(bytes))
+}
+
+/// Streams an output through `write` to `path` (resolved as the module doc
+/// says; `-` is `stdout`). A regular file is written to a temporary file
+/// beside it and renamed over it on success; on an error or Ctrl-C the
 /// temporary file is removed, so no partial file is ever left.
 pub(super) fn stream_atomic(
-    path: &std::path::Path,
-    write: impl FnOnce(std::fs::File) -> std::io::Result<()>,
+    path: &Path,
+    stdout: &mut dyn Write,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> Result<(), UserError> {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.partial-{}", std::process::id()));
-    let file =
-        std::fs::File::create(&tmp).map_err(|e| UserError::new(format!("cannot create '{}': {e}", path.display())))?;
-    let done = write(file).and_then(|()| std::fs::rename(&tmp, path));
+    let dest = resolve("output", path, true)?;
+    let shown = if dest == Dest::Stdout { "standard output".to_owned() } else { format!("'{}'", path.display()) };
+    let done = match &dest {
+        Dest::Stdout => write(stdout).and_then(|()| stdout.flush()),
+        Dest::Special(p) => std::fs::OpenOptions::new().write(true).open(p).and_then(|mut f| write(&mut f)),
+        Dest::Replace(target) => replace(target, write),
+    };
     done.map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        if e.kind() == std::io::ErrorKind::Interrupted {
-            UserError::new(format!("interrupted: nothing was written to '{}'", path.display()))
+        let gone = if matches!(dest, Dest::Replace(_)) { "nothing was written to" } else { "incomplete output to" };
+        if e.kind() == std::io::ErrorKind::InvalidData {
+            // A row that could not be computed (the map's own message).
+            UserError::new(format!("{e}; {gone} {shown}"))
+        } else if e.kind() == std::io::ErrorKind::Interrupted {
+            match dest {
+                Dest::Replace(_) => UserError::new(format!("interrupted: nothing was written to {shown}")),
+                _ => UserError::new(format!("interrupted: the output to {shown} is incomplete")),
+            }
         } else {
-            UserError::new(format!("cannot write '{}': {e}", path.display()))
+            UserError::new(format!("cannot write {shown}: {e}"))
         }
     })
+}
+
+/// Writes a temporary file beside `target` and renames it over `target`.
+fn replace(target: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> std::io::Result<()> {
+    let dir = parent_of(target);
+    let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let (tmp, mut file) = (0u32..)
+        .map(|k| dir.join(format!(".{name}.partial-{}-{k}", std::process::id())))
+        .find_map(|tmp| match std::fs::OpenOptions::new().write(true).create_new(true).open(&tmp) {
+            Ok(f) => Some(Ok((tmp, f))),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => None,
+            Err(e) => Some(Err(e)),
+        })
+        .unwrap_or_else(|| Err(std::io::Error::other("no free temporary name")))?;
+    let done = (|| {
+        if let Ok(old) = std::fs::metadata(target) {
+            file.set_permissions(old.permissions())?;
+        }
+        write(&mut file)?;
+        file.flush()?;
+        drop(file);
+        std::fs::rename(&tmp, target)
+    })();
+    if done.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    done
+}
+
+#[cfg(test)]
+mod tests {
+    use super::unsigned_zero;
+
+    #[test]
+    fn negative_zero_loses_its_sign_and_nothing_else_does() {
+        assert_eq!(unsigned_zero("-0.000".into()), "0.000");
+        assert_eq!(unsigned_zero("-0.00000e0".into()), "0.00000e0");
+        assert_eq!(unsigned_zero("-0.001".into()), "-0.001");
+        assert_eq!(unsigned_zero("-1.00e-300".into()), "-1.00e-300");
+        assert_eq!(unsigned_zero("-0.00e5".into()), "0.00e5");
+        assert_eq!(super::digits(-1e-12, 3), "-1.000e-12");
+        assert_eq!(super::digits(-1e-4, 2), "-1.00e-4");
+        assert_eq!(super::digits(-0.0, 3), "0.000");
+    }
 }
