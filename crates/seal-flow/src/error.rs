@@ -15,7 +15,7 @@ pub enum FlowError {
     Param(#[from] ParamError),
     /// The exit pressure is not below the supply total pressure, so the seal
     /// has no forward flow.
-    #[error("pe = {pe} Pa must be below p0 = {p0} Pa (forward flow needs p0/pe > 1)")]
+    #[error("pe = {} Pa must be below p0 = {} Pa (forward flow needs p0/pe > 1)", crate::param::show(*.pe), crate::param::show(*.p0))]
     NoForwardFlow {
         /// Supply total pressure, Pa.
         p0: f64,

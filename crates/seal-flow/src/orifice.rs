@@ -19,6 +19,8 @@ use serde::Serialize;
 pub struct Orifice {
     gamma: f64,
     pi_star: f64,
+    /// ln π*, where a fin chokes in the logarithmic variable.
+    ln_pi_star: f64,
     f_e: f64,
     /// (γ+1)/(2γ), the exponent of π in front of the square root.
     e1: f64,
@@ -41,10 +43,11 @@ impl Orifice {
         // ln((γ+1)/2) = ln1p((γ−1)/2): exact as γ → 1, where the exponents
         // γ/(γ−1) grow without bound.
         let ln_half = (0.5 * (gamma - 1.0)).ln_1p();
-        let pi_star = (gamma / (gamma - 1.0) * ln_half).exp();
+        let ln_pi_star = gamma / (gamma - 1.0) * ln_half;
+        let pi_star = ln_pi_star.exp();
         let f_e = gamma.sqrt() * (-(gamma + 1.0) / (2.0 * (gamma - 1.0)) * ln_half).exp();
         let c = 2.0 * gamma / (gamma - 1.0);
-        Ok(Self { gamma, pi_star, f_e, e1, e2, c })
+        Ok(Self { gamma, pi_star, ln_pi_star, f_e, e1, e2, c })
     }
 
     /// The heat-capacity ratio γ.
@@ -75,24 +78,41 @@ impl Orifice {
     /// f(π, γ) for π ≥ 1 without validation (Eq. 3, capped at f_e when choked).
     #[inline]
     pub(crate) fn f_raw(&self, pi: f64) -> f64 {
-        if pi >= self.pi_star {
-            self.f_e
-        } else {
-            // x − 1 = π^((γ−1)/γ) − 1 by exp_m1: no cancellation as γ → 1.
-            let xm1 = (self.e2 * pi.ln()).exp_m1();
-            pi.powf(-self.e1) * (self.c * xm1).max(0.0).sqrt()
-        }
+        if pi >= self.pi_star { self.f_e } else { self.f_unchoked(pi.ln()) }
     }
 
     /// g(π) for π > 1 without validation.
     #[inline]
     pub(crate) fn g_raw(&self, pi: f64) -> f64 {
-        if pi >= self.pi_star {
-            0.0
-        } else {
-            let xm1 = (self.e2 * pi.ln()).exp_m1();
-            -self.e1 + 0.5 * self.e2 * (1.0 + xm1) / xm1
-        }
+        if pi >= self.pi_star { 0.0 } else { self.g_unchoked(pi.ln()) }
+    }
+
+    /// f of ln π ≥ 0 (Eq. 3, f_e when choked): exact however close π is to
+    /// 1, where π − 1 itself would be lost to rounding.
+    #[inline]
+    pub(crate) fn f_ln(&self, ln_pi: f64) -> f64 {
+        if ln_pi >= self.ln_pi_star { self.f_e } else { self.f_unchoked(ln_pi) }
+    }
+
+    /// g of ln π > 0 (zero when choked), as [`Orifice::f_ln`].
+    #[inline]
+    pub(crate) fn g_ln(&self, ln_pi: f64) -> f64 {
+        if ln_pi >= self.ln_pi_star { 0.0 } else { self.g_unchoked(ln_pi) }
+    }
+
+    /// π^(−(γ+1)/(2γ)) √(2γ/(γ−1) (x − 1)) with x − 1 = π^((γ−1)/γ) − 1 by
+    /// exp_m1: no cancellation as γ → 1 or π → 1.
+    #[inline]
+    fn f_unchoked(&self, ln_pi: f64) -> f64 {
+        let xm1 = (self.e2 * ln_pi).exp_m1();
+        (-self.e1 * ln_pi).exp() * (self.c * xm1).max(0.0).sqrt()
+    }
+
+    /// −(γ+1)/(2γ) + (γ−1)/(2γ) · x/(x − 1), x − 1 by exp_m1.
+    #[inline]
+    fn g_unchoked(&self, ln_pi: f64) -> f64 {
+        let xm1 = (self.e2 * ln_pi).exp_m1();
+        -self.e1 + 0.5 * self.e2 * (1.0 + xm1) / xm1
     }
 
     /// The non-dimensional mass flow f(π, γ) = ṁ √(R_g T0) / (P_up A) of a fin

@@ -52,8 +52,9 @@ pub const GAMMA_MIN: f64 = 1.0 + 1e-6;
 pub const GAMMA_MAX: f64 = 10.0;
 
 /// The smallest effective area (gap) ratio between two fins accepted, 1e-4:
-/// from 1e-4 to 1e4 the steady state is solved for every π_T from 1 + 1e-9
-/// to 1e6 (tested); beyond, the throttling of one fin underflows double
+/// from 1e-4 to 1e4 the two-fin steady state is solved for every π_T from
+/// one ulp above 1 (it is solved in ln π, which does not cancel) to 1e6
+/// (tested on a dense grid); beyond, the throttling of one fin underflows double
 /// precision, and fins whose gaps differ by 10⁴ are no labyrinth.
 pub const AREA_RATIO_MIN: f64 = 1e-4;
 /// The largest effective area (gap) ratio accepted, 1e4.

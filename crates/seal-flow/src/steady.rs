@@ -108,16 +108,28 @@ impl TwoFinState {
 pub fn two_fin(orifice: &Orifice, pi_t: f64, area_ratio: f64) -> Result<TwoFinState, FlowError> {
     let pi_t = check::greater_than("pi_t", pi_t, 1.0, "finite and > 1 (forward flow)")?;
     let area_ratio = check::area_ratio("area_ratio", area_ratio)?;
-    // F < 0 at π_s = 1 (no inflow), F > 0 at π_s = π_T (no outflow) and F is
-    // increasing, so the root is unique.
-    let residual = |pi_s: f64| pi_s * orifice.f_raw(pi_s) - area_ratio * orifice.f_raw(pi_t / pi_s);
-    let pi_s = brent(residual, 1.0, pi_t, STEADY_RTOL)?;
-    let pi_c = pi_t / pi_s;
-    if !(pi_s > 1.0 && pi_c > 1.0) {
+    // Solved in u = ln π_s ∈ (0, ln π_T), with ln π_c = ln π_T − u: as
+    // π_T → 1 the variables π_s − 1 and π_c − 1 are lost to rounding (for an
+    // area ratio of 1e4 at π_T = 1 + 1e-8, π_s − 1 ≈ 1e-16), their
+    // logarithms are not. F < 0 at u = 0 (no inflow), F > 0 at u = ln π_T
+    // (no outflow) and F is increasing, so the root is unique. The smaller
+    // of ln π_s and ln π_c is the unknown (ln π_s for A2/A1 ≤ 1), so that it
+    // carries the root's relative accuracy and the other is L minus it.
+    let ln_pi_t = (pi_t - 1.0).ln_1p();
+    let mass = |u: f64, v: f64| u.exp() * orifice.f_ln(u) - area_ratio * orifice.f_ln(v);
+    let (u, v) = if area_ratio <= 1.0 {
+        let u = brent(|u| mass(u, ln_pi_t - u), 0.0, ln_pi_t, STEADY_RTOL)?;
+        (u, ln_pi_t - u)
+    } else {
+        let v = brent(|v| mass(ln_pi_t - v, v), 0.0, ln_pi_t, STEADY_RTOL)?;
+        (ln_pi_t - v, v)
+    };
+    let (pi_s, pi_c) = (u.exp(), v.exp());
+    if !(u > 0.0 && v > 0.0) {
         return Err(crate::roots::RootError::NotFinite { x: pi_s }.into());
     }
-    let g_inlet = orifice.g_raw(pi_s);
-    let g_exit = orifice.g_raw(pi_c);
+    let g_inlet = orifice.g_ln(u);
+    let g_exit = orifice.g_ln(v);
     let h_prime = 1.0 + g_inlet + g_exit;
     if !h_prime.is_finite() {
         return Err(crate::roots::RootError::NotFinite { x: pi_s }.into());

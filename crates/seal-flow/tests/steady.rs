@@ -344,3 +344,39 @@ fn a_steady_state_that_overflows_is_refused_naming_the_quantity() {
     let e = steady_seal(&Gas::new(1.4, 287.0).unwrap(), &op, 1e-300, 1e-300, 0.2).unwrap_err();
     assert!(matches!(e, FlowError::Overflow { quantity: "m_dot_per_length", value, .. } if value == 0.0), "{e:?}");
 }
+
+/// Near π_T = 1 the flow is incompressible: f(π) → √(2 ln π), so the mass
+/// balance e^u √(2u) = A √(2(L − u)) in u = ln π_s, L = ln π_T gives
+/// u = A²L/(1 + A²) and h′ = 1 + g_s + g_c → 1/(2u) + 1/(2(L − u)) to first
+/// order in L. Every area ratio of the accepted range and every π_T − 1 of
+/// a dense log grid down to one ulp solves, and matches that limit.
+#[test]
+fn the_steady_state_solves_down_to_one_ulp_above_pi_t_one() {
+    let mut solved = 0;
+    for gamma in [1.0 + 1e-6, 1.4, 10.0] {
+        let o = Orifice::new(gamma).unwrap();
+        for i in 0..=40 {
+            // π_T − 1 from 2.2e-16 (one ulp) to 1e-6, 41 points per decade band.
+            let eps = (f64::EPSILON.ln() + (1e-6f64.ln() - f64::EPSILON.ln()) * f64::from(i) / 40.0).exp();
+            let pi_t = 1.0 + eps;
+            let l = (pi_t - 1.0).ln_1p();
+            for j in 0..=16 {
+                let ar = 10f64.powf(-4.0 + 0.5 * f64::from(j));
+                let s = two_fin(&o, pi_t, ar).unwrap_or_else(|e| panic!("γ {gamma} π_T − 1 = {eps:e} A = {ar:e}: {e}"));
+                let a2 = ar * ar;
+                let (u, rest) = (a2 * l / (1.0 + a2), l / (1.0 + a2));
+                let h = 1.0 / (2.0 * u) + 1.0 / (2.0 * rest);
+                // First-order corrections are O(L) relative, plus rounding.
+                let tol = 50.0 * l + 1e-12;
+                assert!(
+                    (s.h_prime / h - 1.0).abs() <= tol,
+                    "γ {gamma} π_T − 1 = {eps:e} A = {ar:e}: h′ {} vs limit {h}",
+                    s.h_prime
+                );
+                assert!(s.pi_s >= 1.0 && s.pi_c >= 1.0 && s.pi_s <= pi_t);
+                solved += 1;
+            }
+        }
+    }
+    assert_eq!(solved, 3 * 41 * 17);
+}

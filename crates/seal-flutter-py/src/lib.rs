@@ -17,13 +17,56 @@ use pyo3::prelude::*;
 use rayon::prelude::*;
 use seal_analytic::{AnalyticError, Model, Params};
 use seal_flow::ParamError;
-use seal_flutter::error::{flag, param_message};
+use seal_flutter::error::param_message;
 
 /// Inputs above this many elements are evaluated in parallel.
 const PARALLEL_MIN: usize = 1 << 14;
 
+/// An input out of range, named by its Python argument (`pi_t`, not the
+/// command line's `--pi-t`).
 fn param_err(p: &ParamError) -> PyErr {
-    PyValueError::new_err(param_message(&flag(p.name), p))
+    PyValueError::new_err(param_message(p.name, p))
+}
+
+/// The message of a library error, its input named as Python names it.
+fn py_message(e: &impl seal_flutter::error::LibraryError) -> String {
+    seal_flutter::UserError::from_library(e, str::to_owned).to_string()
+}
+
+/// A fresh, uninitialised float64 array from `numpy.empty`, so that a size
+/// numpy cannot allocate raises numpy's own `MemoryError` instead of a
+/// null-pointer panic.
+fn empty2<'py>(py: Python<'py>, m: usize, n: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let a = py.import("numpy")?.call_method1("empty", ((m, n),))?;
+    Ok(a.cast_into::<PyArray2<f64>>()?)
+}
+
+/// A zeroed vector of `n` floats, or `MemoryError` naming `what` and the
+/// size when it cannot be had (instead of aborting the interpreter).
+fn zeros(n: usize, what: &str) -> PyResult<Vec<f64>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| {
+        pyo3::exceptions::PyMemoryError::new_err(format!(
+            "{what}: cannot allocate {n} float64 values ({:.3} GB)",
+            n as f64 * 8.0 / 1e9
+        ))
+    })?;
+    v.resize(n, 0.0);
+    Ok(v)
+}
+
+/// |M_s| below this is accepted (the command line's policy: |U| < 10 a_c).
+const SWIRL_MAX_MACH: f64 = seal_flutter::swirl::SWIRL_MAX_MACH;
+
+fn check_swirl_mach(m: f64) -> Result<f64, String> {
+    if m.is_finite() && m.abs() < SWIRL_MAX_MACH {
+        Ok(m)
+    } else {
+        Err(format!(
+            "swirl_mach = {} is out of range: |M_s| must stay below {SWIRL_MAX_MACH} (the low-Mach cavity model; above 0.3 it is outside its assumptions)",
+            seal_flow::param::show(m)
+        ))
+    }
 }
 
 fn analytic_err(e: AnalyticError) -> PyErr {
@@ -33,8 +76,17 @@ fn analytic_err(e: AnalyticError) -> PyErr {
     }
 }
 
+/// The model of one of the command line's exact names (ho, published, cv,
+/// isothermal): `"HO"` is refused there, so it is here.
 fn model_of(name: &str) -> PyResult<Model> {
-    name.parse::<Model>().map_err(|e| PyValueError::new_err(format!("--model = '{name}': {e}")))
+    match name {
+        "ho" | "published" | "cv" | "isothermal" => {
+            name.parse::<Model>().map_err(|e| PyValueError::new_err(format!("model = '{name}': {e}")))
+        }
+        _ => Err(PyValueError::new_err(format!(
+            "model = '{name}' is unknown: expected one of ho, published, cv, isothermal (lower case)"
+        ))),
+    }
 }
 
 fn slice<'a>(a: &'a PyReadonlyArray1<'_, f64>, name: &str) -> PyResult<&'a [f64]> {
@@ -61,19 +113,9 @@ fn flow<'py>(
     Bound<'py, PyArray1<bool>>,
 )> {
     let pi = slice(&pi_t, "pi_t")?;
-    let orifice = seal_flow::Orifice::new(gamma).map_err(|e| match e {
-        seal_flow::FlowError::Param(p) => param_err(&p),
-        other => PyValueError::new_err(other.to_string()),
-    })?;
+    let orifice = seal_flow::Orifice::new(gamma).map_err(|e| PyValueError::new_err(py_message(&e)))?;
     let out: Result<Vec<seal_flow::TwoFinState>, String> = py.detach(|| {
-        pi.iter()
-            .map(|&x| {
-                seal_flow::two_fin(&orifice, x, area_ratio).map_err(|e| match e {
-                    seal_flow::FlowError::Param(p) => param_message(&flag(p.name), &p),
-                    other => other.to_string(),
-                })
-            })
-            .collect()
+        pi.iter().map(|&x| seal_flow::two_fin(&orifice, x, area_ratio).map_err(|e| py_message(&e))).collect()
     });
     let s = out.map_err(PyValueError::new_err)?;
     let col = |f: fn(&seal_flow::TwoFinState) -> f64| s.iter().map(f).collect::<Vec<f64>>().into_pyarray(py);
@@ -91,14 +133,9 @@ fn flow<'py>(
 /// One point: (p_hat_c, p_hat_s or NaN for the printed Eq. 29, w_tilde), or
 /// the message of its first invalid input.
 fn point_one(model: Model, o: f64, st: f64, eh: f64, h: f64, g: f64, m: f64) -> Result<(f64, f64, f64), String> {
-    let p = Params::new(o, st, eh, h, g).map_err(|e| match e {
-        AnalyticError::Param(p) => param_message(&flag(p.name), &p),
-        other => other.to_string(),
-    })?;
-    let pt = seal_analytic::swirl::evaluate_swirl(model, &p, m).map_err(|e| match e {
-        AnalyticError::Param(p) => param_message(&flag(p.name), &p),
-        other => other.to_string(),
-    })?;
+    let p = Params::new(o, st, eh, h, g).map_err(|e| py_message(&e))?;
+    let m = check_swirl_mach(m)?;
+    let pt = seal_analytic::swirl::evaluate_swirl(model, &p, m).map_err(|e| py_message(&e))?;
     Ok((pt.p_hat_c, pt.p_hat_s.unwrap_or(f64::NAN), pt.w_tilde))
 }
 
@@ -130,8 +167,8 @@ fn point<'py>(
     if cols.iter().any(|c| c.len() != n) {
         return Err(PyValueError::new_err("point: the inputs must have one shape after broadcasting"));
     }
+    let (mut pc, mut ps, mut w) = (zeros(n, "point")?, zeros(n, "point")?, zeros(n, "point")?);
     let result: Result<(Vec<f64>, Vec<f64>, Vec<f64>), String> = py.detach(|| {
-        let (mut pc, mut ps, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         let run = |range: std::ops::Range<usize>, pc: &mut [f64], ps: &mut [f64], w: &mut [f64]| {
             for (k, i) in range.enumerate() {
                 let (a, b, c) =
@@ -188,7 +225,7 @@ impl<'a> Outer<'a> {
         let (st, eh) = if st_rows { (rows, cols) } else { (cols, rows) };
         // The scalars and every St and ẽh′, validated as the per-point path does.
         Params::new(omega, 1.0, 0.0, h_prime, gamma).map_err(analytic_err)?;
-        seal_flow::param::check::finite("swirl_mach", swirl_mach).map_err(|p| param_err(&p))?;
+        check_swirl_mach(swirl_mach).map_err(PyValueError::new_err)?;
         let sigma: Vec<f64> =
             st.iter().map(|&x| seal_analytic::sigma_of_st(x)).collect::<Result<_, _>>().map_err(analytic_err)?;
         for &e in eh {
@@ -320,8 +357,8 @@ fn point_outer<'py>(
     // The outputs are numpy arrays written in place: no zeroing, no copy.
     // SAFETY: `fill` writes every element of each array asked for before it
     // is returned, and nothing else holds them meanwhile.
-    let new = |want: bool| want.then(|| unsafe { PyArray2::<f64>::new(py, [m, n], false) });
-    let (pc_a, ps_a, w_a) = (new(which.0), new(which.1), new(which.2));
+    let new = |want: bool| want.then(|| empty2(py, m, n)).transpose();
+    let (pc_a, ps_a, w_a) = (new(which.0)?, new(which.1)?, new(which.2)?);
     {
         // SAFETY: the three arrays were just created above, C-contiguous,
         // distinct and not shared; `fill` writes every element of each.
@@ -370,6 +407,13 @@ fn point_outer_into(
 #[pyo3(signature = (eh, h_prime, omega, k, gamma, model))]
 fn critical(eh: f64, h_prime: f64, omega: Option<f64>, k: Option<f64>, gamma: f64, model: &str) -> PyResult<Vec<f64>> {
     let model = model_of(model)?;
+    let eh_max = seal_flutter::map::EH_RANGE_MAX;
+    if !(eh.is_finite() && eh.abs() <= eh_max) {
+        return Err(PyValueError::new_err(format!(
+            "eh = {} is out of range: must be finite with |e h'| <= {eh_max:e}",
+            seal_flow::param::show(eh)
+        )));
+    }
     match (omega, k) {
         (Some(o), None) => seal_analytic::st_critical_fixed_omega(model, o, eh, h_prime, gamma).map_err(analytic_err),
         (None, Some(k)) => seal_analytic::st_critical_fixed_k(model, k, eh, h_prime, gamma).map_err(analytic_err),
@@ -385,20 +429,43 @@ fn critical_zero_nd(omega: f64, h_prime: f64, gamma: f64, model: &str) -> PyResu
 }
 
 /// `run --json` of a case given as text (`name` ending in .json for JSON)
-/// or, with `path`, read from a file; returns the JSON document as text.
+/// or, with `path`, read from a file; returns the JSON document as text,
+/// with the `[sweep]` operating line when the case has one and, with
+/// `samples`, the Monte Carlo of its `[uncertainty]` section (`seed`).
 #[pyfunction]
-#[pyo3(signature = (text, name, path))]
-fn run(py: Python<'_>, text: Option<String>, name: &str, path: Option<std::path::PathBuf>) -> PyResult<String> {
+#[pyo3(signature = (text, name, path, samples, seed))]
+fn run(
+    py: Python<'_>,
+    text: Option<String>,
+    name: &str,
+    path: Option<std::path::PathBuf>,
+    samples: Option<usize>,
+    seed: u64,
+) -> PyResult<String> {
+    use seal_flutter::case::CaseFile;
     let name = name.to_owned();
     py.detach(move || {
-        let case = match (text, path) {
-            (_, Some(p)) => seal_flutter::case::Case::load(Some(&p)),
-            (Some(t), None) => seal_flutter::case::Case::from_text(&t, &name),
-            (None, None) => seal_flutter::case::Case::load(None),
+        let (file, source) = match (text, path) {
+            (_, Some(p)) => CaseFile::load(Some(&p)),
+            (Some(t), None) => CaseFile::parse(&t, &name).map(|f| (f, name.clone())),
+            (None, None) => CaseFile::load(None),
         }?;
+        let case = file.validate(&source)?;
         let main = seal_flutter::run::evaluate_with(&case, case.barotropy, true)?;
-        serde_json::to_string(&seal_flutter::run::to_json(&case, &main))
-            .map_err(|e| seal_flutter::UserError::new(e.to_string()))
+        let mut doc = seal_flutter::run::to_json(&case, &main);
+        let json_err = |e: serde_json::Error| seal_flutter::UserError::new(e.to_string());
+        if let Some(sec) = &file.sweep {
+            doc["sweep"] =
+                serde_json::to_value(seal_flutter::sweep::evaluate(&file, sec, &source)?).map_err(json_err)?;
+        }
+        if let Some(n) = samples {
+            let section = file.uncertainty.clone().ok_or_else(|| {
+                seal_flutter::UserError::new(format!("{source}: samples needs an [uncertainty] section"))
+            })?;
+            let u = seal_flutter::uncertainty::monte_carlo(&file, &section, &source, n, seed, &|_| {})?;
+            doc["uncertainty"] = serde_json::to_value(u).map_err(json_err)?;
+        }
+        serde_json::to_string(&doc).map_err(|e| seal_flutter::UserError::new(e.to_string()))
     })
     .map_err(|e| PyValueError::new_err(e.to_string()))
 }
@@ -421,13 +488,45 @@ fn map<'py>(
     k: Option<f64>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let model = model_of(model)?;
-    if n_eh < 1 || n_st < 1 || n_eh.saturating_mul(n_st) > 100_000_000 {
-        return Err(PyValueError::new_err("--n: the grid needs 1 to 1e8 points"));
+    let max_n = seal_flutter::map::MAX_N;
+    if !(2..=max_n).contains(&n_eh) || !(2..=max_n).contains(&n_st) || n_eh.saturating_mul(n_st) > 100_000_000 {
+        return Err(PyValueError::new_err(format!(
+            "n = {n_eh} is out of range: must be an integer from 2 to {max_n}, with n * n at most 1e8 points"
+        )));
+    }
+    let range = |name: &str, r: (f64, f64)| {
+        if r.0.is_finite() && r.1.is_finite() && r.0 < r.1 {
+            Ok(r)
+        } else {
+            Err(PyValueError::new_err(format!(
+                "{name} = ({}, {}) is not a range: expected (A, B) with finite numbers A < B",
+                seal_flow::param::show(r.0),
+                seal_flow::param::show(r.1)
+            )))
+        }
+    };
+    let eh_range = range("eh_range", eh_range)?;
+    let st_range = range("st_range", st_range)?;
+    let eh_max = seal_flutter::map::EH_RANGE_MAX;
+    if eh_range.0.abs().max(eh_range.1.abs()) > eh_max {
+        return Err(PyValueError::new_err(format!(
+            "eh_range = ({}, {}) is out of range: both ends must lie within -{eh_max:e}..{eh_max:e}",
+            seal_flow::param::show(eh_range.0),
+            seal_flow::param::show(eh_range.1)
+        )));
+    }
+    let (st_lo, st_hi) = seal_flutter::map::ST_RANGE;
+    if st_range.0 < st_lo || st_range.1 > st_hi {
+        return Err(PyValueError::new_err(format!(
+            "st_range = ({}, {}) is out of range: St must lie within {st_lo:e}..{st_hi:e} (log-spaced, > 0)",
+            seal_flow::param::show(st_range.0),
+            seal_flow::param::show(st_range.1)
+        )));
     }
     let fixed = match (omega, k) {
         (Some(o), None) => Ok(o),
         (None, Some(k)) => Err(k),
-        _ => return Err(PyValueError::new_err("give exactly one of --omega W or --k K")),
+        _ => return Err(PyValueError::new_err("map: give exactly one of omega or k")),
     };
     let out: Result<Vec<f64>, String> = py.detach(|| {
         (0..n_eh * n_st)

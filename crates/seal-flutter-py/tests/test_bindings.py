@@ -1,6 +1,7 @@
 """The Python bindings against the command line's JSON, broadcasting, dtype
 and shape errors, NaN/inf refusals, and the GIL released during the work."""
 
+import functools
 import json
 import math
 import os
@@ -18,19 +19,21 @@ import seal_flutter as sf
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 
 
+@functools.lru_cache(maxsize=None)
 def _cli():
-    """The seal-flutter binary that `cargo test --workspace` built (or $SEAL_FLUTTER_BIN)."""
+    """The current seal-flutter binary: $SEAL_FLUTTER_BIN, or the one cargo
+    builds from this checkout now (a no-op after `cargo test --workspace`),
+    so a stale target/release binary is never compared against. Skips only
+    when there is no cargo to build it with."""
     env = os.environ.get("SEAL_FLUTTER_BIN")
     if env:
         return env
-    for profile in ("release", "debug"):
-        p = ROOT / "target" / profile / "seal-flutter"
-        if p.exists():
-            return str(p)
-    found = shutil.which("seal-flutter")
-    if found:
-        return found
-    pytest.skip("no seal-flutter binary: run `cargo build` first")
+    cargo = shutil.which("cargo")
+    if cargo is None:
+        pytest.skip("no cargo to build the seal-flutter binary (set SEAL_FLUTTER_BIN)")
+    built = subprocess.run([cargo, "build", "--quiet", "-p", "seal-flutter"], cwd=ROOT, capture_output=True, text=True)
+    assert built.returncode == 0, built.stderr
+    return str(ROOT / "target" / "debug" / "seal-flutter")
 
 
 def cli_json(*args):
@@ -57,6 +60,7 @@ def test_flow_matches_the_cli_and_the_reference():
     assert arr["exit_choked"].dtype == np.bool_
 
 
+@pytest.mark.filterwarnings("ignore:swirl_mach")
 def test_point_matches_the_cli_for_every_model_and_with_swirl():
     for model in sf.MODELS:
         for st, swirl in [("2", "0"), ("inf", "0"), ("-1.5", "0.4"), ("1.5", "1.5")]:
@@ -66,7 +70,7 @@ def test_point_matches_the_cli_for_every_model_and_with_swirl():
             assert r["p_hat_c"] == v["p_hat_c"]
             assert r["w_tilde"] == v["w_tilde"]
             if v["p_hat_s"] is None:
-                assert math.isnan(r["p_hat_s"])
+                assert r["p_hat_s"] is None and model == "published"
             else:
                 assert r["p_hat_s"] == v["p_hat_s"]
     # The paper's misprint example (docs/theory.md §4): opposite signs.
@@ -99,21 +103,29 @@ def test_shape_dtype_and_value_errors_are_value_errors_with_the_cli_message():
     with pytest.raises(ValueError, match="dtype"):
         sf.point("ten", 1.0, 0.1, 2.5)
     for bad in (math.nan, math.inf, -1.0, 0.0):
-        with pytest.raises(ValueError, match="--omega"):
+        with pytest.raises(ValueError, match="^element 1: omega = "):
             sf.point(np.array([1.0, bad]), 1.0, 0.1, 2.5)
-    with pytest.raises(ValueError, match="--h-prime"):
+    with pytest.raises(ValueError, match="h_prime = 0.5 is out of range"):
         sf.point(1.0, 1.0, 0.1, 0.5)
-    with pytest.raises(ValueError, match="unknown model"):
-        sf.point(1.0, 1.0, 0.1, 2.5, model="xx")
-    # The same one-line message as the command line.
+    for model in ("xx", "HO", "Cv"):
+        with pytest.raises(ValueError, match="is unknown"):
+            sf.point(1.0, 1.0, 0.1, 2.5, model=model)
+        with pytest.raises(ValueError, match="is unknown"):
+            sf.map(2.5, n=3, omega=1.0, model=model)
+
+
+def test_errors_carry_the_cli_message_with_the_python_argument_names():
     msg = cli_error("flow", "--pi-t", "2", "--gamma", "1")
     with pytest.raises(ValueError) as e:
         sf.flow(2.0, gamma=1.0)
-    assert str(e.value) == msg
+    assert str(e.value) == msg.replace("--gamma", "gamma")
     msg = cli_error("point", "--omega", "-1", "--st", "1", "--eh", "0.1", "--h-prime", "2.5")
     with pytest.raises(ValueError) as e:
         sf.point(-1.0, 1.0, 0.1, 2.5)
-    assert str(e.value).endswith(msg)
+    assert str(e.value).endswith(msg.replace("--omega", "omega")) and "--" not in str(e.value)
+    with pytest.raises(ValueError) as e:
+        sf.flow(1.5, area_ratio=1e9)
+    assert str(e.value).startswith("area_ratio = 1000000000 is out of range")
 
 
 def test_critical_matches_the_cli():
@@ -190,6 +202,7 @@ def test_help_reads_well():
     assert sf.__doc__.startswith("seal_flutter")
 
 
+@pytest.mark.filterwarnings("ignore:swirl_mach")
 def test_the_outer_grid_fast_path_equals_the_per_point_path():
     st = np.geomspace(0.2, 8.0, 9)
     eh = np.linspace(-1.5, 1.0, 11)
@@ -198,13 +211,16 @@ def test_the_outer_grid_fast_path_equals_the_per_point_path():
             fast = sf.point(10.0, st[None, :], eh[:, None], 2.5, model=model, swirl_mach=swirl)
             slow = sf.point(np.full((11, 9), 10.0), st[None, :], eh[:, None], 2.5, model=model, swirl_mach=swirl)
             for key in ("p_hat_c", "p_hat_s", "w_tilde"):
+                if model == "published" and key == "p_hat_s":
+                    assert fast[key] is None and slow[key] is None
+                    continue
                 assert fast[key].shape == (11, 9)
                 np.testing.assert_allclose(fast[key], slow[key], rtol=1e-12, atol=1e-15)
             transposed = sf.point(10.0, st[:, None], eh[None, :], 2.5, model=model, swirl_mach=swirl)
             np.testing.assert_allclose(transposed["w_tilde"], slow["w_tilde"].T, rtol=1e-12, atol=1e-15)
-    with pytest.raises(ValueError, match="--st"):
+    with pytest.raises(ValueError, match="^st = 0 is out of range"):
         sf.point(10.0, np.array([[0.0, 1.0]]), eh[:, None], 2.5)
-    with pytest.raises(ValueError, match="--eh"):
+    with pytest.raises(ValueError, match="^eh = not-a-number"):
         sf.point(10.0, st[None, :], np.array([[np.nan], [1.0]]), 2.5)
 
 
@@ -250,4 +266,77 @@ def test_outputs_selects_what_is_computed_and_returned():
         with pytest.raises(ValueError, match="outputs"):
             sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=bad)
     with pytest.raises(ValueError, match="one per output"):
-        sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=("w_tilde",), out=(w, w))
+        sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=("w_tilde",), out=(w, w.copy()))
+
+
+def test_python_parity_with_the_cli_policies():
+    st = np.geomspace(0.2, 8.0, 9)
+    eh = np.linspace(-1.5, 1.0, 11)
+    # out= with one array (not a tuple), and arrays that share memory.
+    w = np.empty((11, 9))
+    with pytest.raises(ValueError, match="tuple"):
+        sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=("w_tilde",), out=w)
+    for shape in ((11, 9), (400, 300)):
+        b = np.empty(shape)
+        grid = (np.geomspace(0.2, 8.0, shape[1])[None, :], np.linspace(-1.5, 1.0, shape[0])[:, None])
+        with pytest.raises(ValueError, match="share memory"):
+            sf.point(10.0, *grid, 2.5, out=(b, b, b))
+        with pytest.raises(ValueError, match="share memory"):
+            sf.point(10.0, *grid, 2.5, outputs=("p_hat_c", "w_tilde"), out=(b, b[:, :]))
+    # published has no p_hat_s: None by default, an error by name.
+    r = sf.point(10.0, st[None, :], eh[:, None], 2.5, model="published")
+    assert r["p_hat_s"] is None and r["w_tilde"].shape == (11, 9)
+    assert sf.point(10.0, 2.0, -0.75, 2.5, model="published")["p_hat_s"] is None
+    with pytest.raises(ValueError, match="no p_hat_s"):
+        sf.point(10.0, 2.0, -0.75, 2.5, model="published", outputs=("p_hat_s",))
+    # map: ranges of exactly two increasing numbers, an integer n from 2.
+    for bad in ((1.0, -2.0), (-2.0, 1.0, 3.0), (1.0,), "ab"):
+        with pytest.raises(ValueError, match="eh_range"):
+            sf.map(2.5, eh_range=bad, n=3, omega=10.0)
+    with pytest.raises(ValueError, match=r"st_range = \(-1, 10\) is out of range"):
+        sf.map(2.5, st_range=(-1.0, 10.0), n=3, omega=10.0)
+    for bad in (1, 10.9, True, 100_001, "7"):
+        with pytest.raises(ValueError, match="^n = "):
+            sf.map(2.5, n=bad, omega=10.0)
+    assert sf.map(2.5, n=np.int64(3), omega=10.0).shape == (3, 3)
+    # The swirl policy: refused from |M_s| = 10, warned above 0.3.
+    with pytest.raises(ValueError, match="swirl_mach = 100 is out of range"):
+        sf.point(10.0, 2.0, -0.75, 2.5, swirl_mach=100.0)
+    with pytest.raises(ValueError, match="swirl_mach"):
+        sf.point(10.0, st[None, :], eh[:, None], 2.5, swirl_mach=-10.0)
+    with pytest.warns(UserWarning, match="low-Mach"):
+        sf.point(10.0, 2.0, -0.75, 2.5, swirl_mach=0.5)
+    msg = cli_error("point", "--omega", "10", "--st", "2", "--eh", "-0.75", "--h-prime", "2.5", "--swirl-mach", "100")
+    assert "--swirl-mach = 100 is out of range" in msg
+
+
+def test_allocation_failure_is_a_memory_error_not_a_panic():
+    st = np.geomspace(0.1, 10.0, 100_000)
+    eh = np.linspace(-2.0, 1.0, 100_000)
+    # 1e10 points of three outputs: 240 GB, which numpy refuses.
+    with pytest.raises(MemoryError):
+        sf.point(10.0, st[None, :], eh[:, None], 2.5)
+    with pytest.raises(MemoryError):
+        sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=("w_tilde",))
+
+
+def test_run_takes_numpy_values_sweeps_and_samples_like_the_cli():
+    case = {
+        "operating": {"p0": np.float64(3.0e5), "t0": np.float32(300.0), "pe": 1.0e5},
+        "geometry": {"radius": 0.12, "pitch": 7.9e-3, "height": 5.0e-3, "gaps": np.full(4, 1.0e-4)},
+        "mode": {"frequency": 2450.0, "torsion_centre": 3.95e-3, "nodal_diameters": np.array([0, 2]), "amplitude": 1.0e-3},
+    }
+    r = sf.run(case)
+    assert [m["nd"] for m in r["modes"]] == [0, 2]
+    v = cli_json("run", "examples/sweep.toml")
+    py = sf.run(ROOT / "examples" / "sweep.toml")
+    assert py["sweep"] == v["sweep"]
+    u = cli_json("run", "examples/uncertainty.toml", "--samples", "40", "--seed", "3")
+    pu = sf.run(ROOT / "examples" / "uncertainty.toml", samples=40, seed=3)
+    assert pu["uncertainty"] == u["uncertainty"]
+    with pytest.raises(ValueError, match="uncertainty"):
+        sf.run(ROOT / "examples" / "four-fin.toml", samples=10)
+    with pytest.raises(ValueError, match="^samples = 0"):
+        sf.run(samples=0)
+    with pytest.raises(ValueError, match="current directory"):
+        sf.run("examples/no-such-case.toml")

@@ -125,12 +125,15 @@ impl CaseFile {
         }
     }
 
-    /// Parses TOML, or JSON when `source` ends in `.json`.
+    /// Parses TOML, or JSON when `source` ends in `.json` (any case); a
+    /// leading byte-order mark is skipped.
     ///
     /// # Errors
     /// A one-line [`UserError`] naming the file, the line and the field.
     pub fn parse(text: &str, source: &str) -> Result<Self, UserError> {
-        if source.ends_with(".json") {
+        // A byte-order mark (as some Windows editors write) is not content.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        if source.to_ascii_lowercase().ends_with(".json") {
             serde_json::from_str(text).map_err(|e| UserError::new(format!("{source}: {}", no_nan(&e.to_string()))))
         } else {
             toml::from_str(text).map_err(|e| {
@@ -150,10 +153,22 @@ impl CaseFile {
         let field = |section: &str, e: LinearError| -> UserError {
             match e {
                 LinearError::Param(p) | LinearError::Flow(FlowError::Param(p)) => {
+                    // The section a parameter is written in, whichever
+                    // constructor checked it (a gap ratio is geometry).
+                    let section = match p.name.split([' ', '/']).next().unwrap_or_default() {
+                        "p0" | "pe" | "t0" => "operating",
+                        "gamma" | "r_gas" => "gas",
+                        n if n.starts_with("gap") || ["radius", "pitch", "height", "heights"].contains(&n) => {
+                            "geometry"
+                        }
+                        _ => section,
+                    };
                     UserError::new(format!("{source}: {}", param_message(&format!("[{section}] {}", p.name), &p)))
                 }
                 LinearError::Flow(FlowError::NoForwardFlow { p0, pe }) => UserError::new(format!(
-                    "{source}: [operating] pe = {pe} Pa is out of range: must be below p0 = {p0} Pa (forward flow)"
+                    "{source}: [operating] pe = {} Pa is out of range: must be below p0 = {} Pa (forward flow)",
+                    seal_flow::param::show(pe),
+                    seal_flow::param::show(p0)
                 )),
                 LinearError::Flow(FlowError::Solve(e)) => UserError::new(format!(
                     "{source}: [operating] and [geometry]: the steady state could not be solved for pi_T = p0/pe = {} with these gaps (double precision runs out: {e}); bring the gaps or the pressure ratio closer to a real seal",
@@ -229,11 +244,12 @@ impl CaseFile {
             Some(_) => err(UserError::from_library(&e, |name| format!("{section} {name}")).0),
             None => err(format!("{section}: {e}")),
         };
-        let nd_of = |section: &str, nd: i64| -> Result<i32, UserError> {
+        // `field` names the value as the user wrote it ("[[modes]] entry 2 nd").
+        let nd_of = |field: &str, nd: i64| -> Result<i32, UserError> {
             if (-MAX_ND..=MAX_ND).contains(&nd) {
                 Ok(i32::try_from(nd).unwrap_or_default())
             } else {
-                Err(err(format!("{section} nd = {nd} is out of range: must be an integer with |nd| <= {MAX_ND}")))
+                Err(err(format!("{field} = {nd} is out of range: must be an integer with |nd| <= {MAX_ND}")))
             }
         };
         let mut modes = Vec::new();
@@ -291,7 +307,7 @@ impl CaseFile {
                         }
                     };
                     for nd in nds {
-                        let nd = nd_of(&section, nd)?;
+                        let nd = nd_of(&format!("{section} nd"), nd)?;
                         let mode = match &shape {
                             Shape::Torsion { centre } => Mode::new(e.frequency, nd, *centre, e.amplitude, e.modal_mass),
                             Shape::General(g) => Mode::general(e.frequency, nd, g.clone(), e.amplitude, e.modal_mass),

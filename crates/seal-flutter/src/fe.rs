@@ -40,6 +40,7 @@ pub const COLUMNS: [&str; 6] = ["nd", "frequency_hz", "kind", "index", "re", "im
 /// range, a duplicate entry, a shape that is all zero.
 pub fn parse_modes_csv(text: &str, name: &str, fins: usize) -> Result<Vec<(i64, f64, GeneralShape)>, UserError> {
     let err = |row: usize, msg: String| UserError::new(format!("{name}:{row}: {msg}"));
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
     let Some((hrow, header)) = lines.next() else {
         return Err(UserError::new(format!("{name}: empty CSV: expected the header {}", COLUMNS.join(","))));
@@ -57,6 +58,7 @@ pub fn parse_modes_csv(text: &str, name: &str, fins: usize) -> Result<Vec<(i64, 
         rows: Vec<usize>,
     }
     let mut modes: Vec<Entry> = Vec::new();
+    let mut by_nd: std::collections::BTreeMap<i64, Vec<usize>> = std::collections::BTreeMap::new();
     for (i, line) in lines {
         let row = i + 1;
         let cells: Vec<&str> = line.split(',').map(str::trim).collect();
@@ -84,10 +86,13 @@ pub fn parse_modes_csv(text: &str, name: &str, fins: usize) -> Result<Vec<(i64, 
             .filter(|&k| k >= 1)
             .ok_or_else(|| err(row, format!("index = '{}' is not an integer >= 1", cells[3])))?;
         let z = c64::new(num(4)?, num(5)?);
-        let pos = match modes.iter().position(|m| m.nd == nd && (m.f - f).abs() <= FREQUENCY_MATCH * m.f.max(f)) {
+        // The modes of this ND so far (a few per ND: linear in the rows).
+        let of_nd = by_nd.entry(nd).or_default();
+        let pos = match of_nd.iter().copied().find(|&p| (modes[p].f - f).abs() <= FREQUENCY_MATCH * modes[p].f.max(f)) {
             Some(p) => p,
             None => {
                 modes.push(Entry { nd, f, gap: vec![None; fins], area: vec![None; fins - 1], row, rows: Vec::new() });
+                of_nd.push(modes.len() - 1);
                 modes.len() - 1
             }
         };
@@ -113,8 +118,9 @@ pub fn parse_modes_csv(text: &str, name: &str, fins: usize) -> Result<Vec<(i64, 
     }
     // Modes of one ND list the same entries (else a mistyped frequency split one).
     let listed = |m: &Entry| -> Vec<bool> { m.gap.iter().chain(&m.area).map(Option::is_some).collect() };
-    for (i, a) in modes.iter().enumerate() {
-        if let Some(b) = modes[..i].iter().find(|b| b.nd == a.nd && listed(b) != listed(a)) {
+    for of_nd in by_nd.values() {
+        let (b, rest) = (&modes[of_nd[0]], &of_nd[1..]);
+        if let Some(a) = rest.iter().map(|&p| &modes[p]).find(|a| listed(a) != listed(b)) {
             let rows = |m: &Entry| m.rows.iter().map(usize::to_string).collect::<Vec<_>>().join(", ");
             return Err(UserError::new(format!(
                 "{name}: ND {} has rows at {} Hz (rows {}) and at {} Hz (rows {}) that list different entries: \

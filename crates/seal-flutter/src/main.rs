@@ -1,6 +1,6 @@
 //! The `seal-flutter` binary: parse, run, and on any failure print one line
 //! on stderr and exit with code 2 (code 1: `screen --fail-on-unstable`
-//! found an unstable seal).
+//! found an unstable seal; 130: a map stopped by Ctrl-C).
 
 use std::process::ExitCode;
 
@@ -20,7 +20,13 @@ fn main() -> ExitCode {
         Ok(Outcome::Unstable) => ExitCode::from(1),
         Err(e) => {
             eprintln!("seal-flutter: error: {e}");
-            ExitCode::from(2)
+            // Ctrl-C during a map: 128 + SIGINT, as for every other command
+            // (which the signal ends directly).
+            if seal_flutter::map::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
+                ExitCode::from(130)
+            } else {
+                ExitCode::from(2)
+            }
         }
     }
 }

@@ -227,7 +227,7 @@ impl Progress {
 }
 
 /// The second axis of a dimensional map.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum DimAxis {
     /// Frequency, Hz, log-spaced over the range with `n` points.
     Frequency(f64, f64),
@@ -271,7 +271,43 @@ pub struct DimMap {
     pub n: usize,
 }
 
+/// The longest shortest-round-trip text of an f64 (ryu), e.g.
+/// `-2.2250738585072014e-308`.
+pub const MAX_FLOAT_TEXT: usize = 24;
+
+/// The bytes of `n` floats' texts, each as [`fmt_f64`] writes it.
+fn text_len(n: usize, at: impl Fn(usize) -> f64) -> f64 {
+    (0..n).map(|i| fmt_f64(at(i)).len() as f64).sum()
+}
+
+impl StabilityMap {
+    /// An upper bound on the CSV's size in bytes: the axes' texts exactly,
+    /// every W̃ at the longest float text and the longest verdict.
+    pub fn size_bound(&self) -> f64 {
+        let n = self.n as f64;
+        let per_point = (MAX_FLOAT_TEXT + ",,".len() + ",unstable\n".len()) as f64;
+        "eh,st,w_tilde,verdict\n".len() as f64
+            + n * text_len(self.n, |i| self.eh_at(i))
+            + n * text_len(self.n, |j| self.st_at(j))
+            + n * n * per_point
+    }
+}
+
 impl DimMap {
+    /// An upper bound on the CSV's size in bytes: the row axis's texts
+    /// exactly, every other number at the longest float text (an ND at its
+    /// longest, `-100000`) and the longest flags.
+    pub fn size_bound(&self) -> f64 {
+        let (lo, hi) = match self.rows {
+            RowAxis::TorsionCentre(a, b) | RowAxis::Swirl(a, b) => (a, b),
+        };
+        let m = self.axis_len() as f64;
+        let per_point = (3 * MAX_FLOAT_TEXT + "-100000".len() + ",,,,,false,unstable\n".len()) as f64;
+        "swirl_m_s,frequency_hz,nd,work_per_cycle_j,w_tilde,stable,verdict\n".len() as f64
+            + m * text_len(self.n, |i| linspace(lo, hi, self.n, i))
+            + self.n as f64 * m * per_point
+    }
+
     fn axis_len(&self) -> usize {
         match self.axis {
             DimAxis::Frequency(..) => self.n,
@@ -376,4 +412,53 @@ pub fn parse_range(flag: &str, text: &str) -> Result<(f64, f64), UserError> {
     let a: f64 = a.trim().parse().map_err(|_| bad())?;
     let b: f64 = b.trim().parse().map_err(|_| bad())?;
     if a.is_finite() && b.is_finite() && a < b { Ok((a, b)) } else { Err(bad()) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_size_bound_bounds_the_bytes_written_and_is_tight() {
+        for (eh, st, omega) in [((-2.0, 1.0), (0.1, 10.0), 10.0), ((-0.123_456_789, 0.987_654_321), (1e-6, 1e6), 0.3)] {
+            for n in [2, 7, 300] {
+                let map = StabilityMap {
+                    model: Model::HigherOrder,
+                    frequency: Frequency::Omega(omega),
+                    h_prime: 2.5,
+                    gamma: 1.4,
+                    eh,
+                    st,
+                    n,
+                };
+                let mut bytes = Vec::new();
+                map.write_csv(&mut bytes, false).unwrap();
+                let (real, bound) = (bytes.len() as f64, map.size_bound());
+                assert!(bound >= real, "n = {n}: bound {bound} < {real}");
+                assert!(bound <= 1.35 * real, "n = {n}: bound {bound} is loose against {real}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_dimensional_size_bound_bounds_the_bytes_written() {
+        let case = crate::case::Case::load(None).unwrap();
+        for rows in [RowAxis::TorsionCentre(-1.0, 1.0), RowAxis::Swirl(-33.3, 77.7)] {
+            for axis in [DimAxis::Frequency(100.0, 12_345.678), DimAxis::NodalDiameter(-3, 20)] {
+                let map = DimMap {
+                    seal: case.seal.clone(),
+                    base: case.modes[0].clone(),
+                    modes: case.modes.clone(),
+                    barotropy: case.barotropy,
+                    options: case.options,
+                    rows,
+                    axis,
+                    n: 9,
+                };
+                let mut bytes = Vec::new();
+                map.write_csv(&mut bytes, false).unwrap();
+                assert!(map.size_bound() >= bytes.len() as f64, "{rows:?} {axis:?}");
+            }
+        }
+    }
 }

@@ -79,13 +79,14 @@ pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) ->
     };
     let seal = &case.seal;
     let mut ws = seal_linear::MultiWorkspace::new();
+    // The scan costs ~1600 solves per mode: within a budget of cavity-modes.
+    let scan = critical_swirl && critical_swirl_scanned(seal.cavities(), case.modes.len());
     let modes = case
         .modes
         .iter()
         .map(|m| {
             let r = seal.evaluate_in(&mut ws, m, barotropy, case.options).map_err(|e| fail(m, e))?;
-            // The scan costs ~1600 solves per mode: skipped for very long labyrinths.
-            let crit = if critical_swirl && seal.cavities() <= CRITICAL_SWIRL_MAX_CAVITIES {
+            let crit = if scan {
                 Some(seal.critical_swirl(m, barotropy, case.options).map_err(|e| fail(m, e))?)
             } else {
                 None
@@ -118,6 +119,18 @@ pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) ->
 /// scan solves the labyrinth ~1600 times per mode); JSON then has no
 /// `critical_swirl` and the report says so.
 pub const CRITICAL_SWIRL_MAX_CAVITIES: usize = 200;
+
+/// Above this many cavities times modes `run` does not scan for the
+/// critical swirl either: a case with thousands of FE modes then reports
+/// in about the time of its CSV table (`map --swirl-range` maps the swirl
+/// of any one mode instead).
+pub const CRITICAL_SWIRL_BUDGET: usize = 2_000;
+
+/// Whether `run` scans the critical swirl of a case with `cavities`
+/// cavities and `modes` modes.
+pub fn critical_swirl_scanned(cavities: usize, modes: usize) -> bool {
+    cavities <= CRITICAL_SWIRL_MAX_CAVITIES && cavities.saturating_mul(modes) <= CRITICAL_SWIRL_BUDGET
+}
 
 /// The least stable mode: the largest work per cycle.
 pub fn least_stable(run: &RunResult) -> Option<&ModeRow> {
@@ -174,7 +187,18 @@ fn verdict(v: Verdict) -> &'static str {
 /// A number for a report: fixed with `decimals` decimals between 1e-3 and
 /// 1e9, exponent form outside (no 300-digit numbers).
 pub fn digits(x: f64, decimals: usize) -> String {
-    if x == 0.0 || (1e-3..1e9).contains(&x.abs()) { format!("{x:.decimals$}") } else { format!("{x:.decimals$e}") }
+    let text =
+        if x == 0.0 || (1e-3..1e9).contains(&x.abs()) { format!("{x:.decimals$}") } else { format!("{x:.decimals$e}") };
+    unsigned_zero(text)
+}
+
+/// `-0.000` and `-0.00e0` (a negative zero, or a negative number that
+/// rounds to zero) without the sign, which reads as a result of its own.
+pub fn unsigned_zero(text: String) -> String {
+    match text.strip_prefix('-') {
+        Some(rest) if rest.bytes().take_while(|b| *b != b'e').all(|b| b == b'0' || b == b'.') => rest.to_owned(),
+        _ => text,
+    }
 }
 
 fn row(o: &mut String, name: &str, v: String, unit: &str) {
@@ -293,7 +317,16 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             }
         }
     }
-    if run.modes.iter().any(|r| r.critical_swirl.is_some()) || case.swirl.iter().any(|&u| u != 0.0) {
+    let scanned = run.modes.iter().any(|r| r.critical_swirl.is_some());
+    if !scanned && !case.swirl.iter().any(|&u| u != 0.0) && run.modes.iter().any(|r| r.nd != 0) {
+        let _ = writeln!(
+            o,
+            "\ncritical uniform swirl: not scanned ({} cavities x {} modes; the scan runs up to {CRITICAL_SWIRL_MAX_CAVITIES} cavities and {CRITICAL_SWIRL_BUDGET} cavities x modes): map --case FILE --swirl-range A:B maps W over the swirl",
+            case.seal.cavities(),
+            run.modes.len()
+        );
+    }
+    if scanned || case.swirl.iter().any(|&u| u != 0.0) {
         let _ = writeln!(o, "\ncavity swirl (docs/theory.md section 9), m/s per cavity, + toward +z");
         let rel: Vec<String> = case.swirl.iter().map(|u| digits(*u, 4)).collect();
         let _ = writeln!(o, "  {:<30} {}", "relative to the vibrating part", rel.join(", "));
@@ -305,9 +338,15 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         for r in &run.modes {
             let d: Vec<String> = r.doppler.iter().map(|x| digits(*x, 4)).collect();
             let c = r.critical_swirl.as_ref().map_or_else(
-                || "; not scanned (over 200 cavities)".to_owned(),
+                || {
+                    format!(
+                        "; not scanned (over {CRITICAL_SWIRL_MAX_CAVITIES} cavities, or over {CRITICAL_SWIRL_BUDGET} cavities x modes: use map --swirl-range)"
+                    )
+                },
                 |c| {
-                    if c.is_empty() {
+                    if c.is_empty() && r.verdict == Verdict::Neutral && r.nd != 0 {
+                        "; none: W = 0 at every swirl (no net forcing)".into()
+                    } else if c.is_empty() {
                         "; none".into()
                     } else {
                         format!("; {}", c.iter().map(|u| digits(*u, 3)).collect::<Vec<_>>().join(", "))
@@ -367,7 +406,8 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             digits(worst.frequency, 3),
             verdict(worst.verdict),
             worst.work_per_cycle,
-            -worst.work_per_cycle,
+            // 0 − W: a zero margin is +0, not −0.
+            0.0 - worst.work_per_cycle,
             worst.damping_ratio.map_or_else(String::new, |z| format!(", damping ratio {z:+.5e}")),
         );
         let n_unstable = run.modes.iter().filter(|r| !r.stable).count();

@@ -33,10 +33,41 @@ pub struct ScreenRow {
     pub unstable_modes: Option<usize>,
     /// The one-line error, when the case failed.
     pub error: Option<String>,
+    /// What the row does not cover: the case's `[sweep]` and
+    /// `[uncertainty]` sections, which screening does not evaluate.
+    pub note: Option<String>,
+}
+
+/// Whether `p` names a case file by its extension (`.toml` or `.json`, any case).
+fn is_case_file(p: &Path) -> bool {
+    p.extension()
+        .and_then(|x| x.to_str())
+        .is_some_and(|x| x.eq_ignore_ascii_case("toml") || x.eq_ignore_ascii_case("json"))
+}
+
+/// Every case file below `dir`, subfolders included (sorted by path); a
+/// link that leads nowhere is kept, so that its row says so.
+fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<(), UserError> {
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(|e| UserError::new(format!("cannot read folder '{}': {e}", dir.display())))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            walk(&p, out)?;
+        } else if is_case_file(&p) {
+            out.push(p);
+        }
+    }
+    Ok(())
 }
 
 /// The case files named by `paths`: files as given, folders by their
-/// `*.toml` and `*.json` files (sorted, not recursive).
+/// `*.toml` and `*.json` files (any case), subfolders included, each
+/// sorted. A file named twice (by two paths, or a path and its folder) is
+/// screened once, at its first place. A dangling link is screened, and its
+/// row names it.
 ///
 /// # Errors
 /// A path that does not exist, or a folder without case files.
@@ -44,20 +75,16 @@ pub fn collect(paths: &[PathBuf]) -> Result<Vec<PathBuf>, UserError> {
     let mut out = Vec::new();
     for p in paths {
         if p.is_dir() {
-            let mut found: Vec<PathBuf> = std::fs::read_dir(p)
-                .map_err(|e| UserError::new(format!("cannot read folder '{}': {e}", p.display())))?
-                .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|f| f.is_file() && f.extension().is_some_and(|x| x == "toml" || x == "json"))
-                .collect();
+            let mut found = Vec::new();
+            walk(p, &mut found)?;
             if found.is_empty() {
                 return Err(UserError::new(format!(
-                    "'{}' holds no case files (*.toml or *.json): nothing to screen",
+                    "'{}' holds no case files (*.toml or *.json, in it or its subfolders): nothing to screen",
                     p.display()
                 )));
             }
-            found.sort();
             out.extend(found);
-        } else if p.is_file() {
+        } else if p.is_file() || p.is_symlink() {
             out.push(p.clone());
         } else {
             return Err(UserError::new(format!("'{}' is neither a case file nor a folder", p.display())));
@@ -66,6 +93,8 @@ pub fn collect(paths: &[PathBuf]) -> Result<Vec<PathBuf>, UserError> {
     if out.is_empty() {
         return Err(UserError::new("give at least one case file or folder to screen"));
     }
+    let mut seen = std::collections::HashSet::new();
+    out.retain(|p| seen.insert(p.canonicalize().unwrap_or_else(|_| p.clone())));
     Ok(out)
 }
 
@@ -82,8 +111,22 @@ pub fn screen_one(path: &Path) -> ScreenRow {
         margin: None,
         unstable_modes: None,
         error: Some(e.to_string()),
+        note: None,
     };
+    if path.is_symlink() && !path.exists() {
+        return failed(UserError::new(format!("'{name}' is a link to nothing (a dangling symbolic link)")));
+    }
     let result = Case::load(Some(path)).and_then(|case| run::evaluate(&case, case.barotropy));
+    // What screening does not evaluate is said in the row, not left out.
+    let note = crate::case::CaseFile::load(Some(path)).ok().and_then(|(f, _)| {
+        let skipped: Vec<&str> = [("[sweep]", f.sweep.is_some()), ("[uncertainty]", f.uncertainty.is_some())]
+            .into_iter()
+            .filter_map(|(s, given)| given.then_some(s))
+            .collect();
+        (!skipped.is_empty()).then(|| {
+            format!("{} not evaluated: screen takes the nominal point; run the case for them", skipped.join(" and "))
+        })
+    });
     match result {
         Err(e) => failed(e),
         Ok(r) => match run::least_stable(&r) {
@@ -95,9 +138,10 @@ pub fn screen_one(path: &Path) -> ScreenRow {
                 work_per_cycle: Some(worst.work_per_cycle),
                 damping_ratio: worst.damping_ratio,
                 verdict: Some(worst.verdict.name()),
-                margin: Some(-worst.work_per_cycle),
+                margin: Some(0.0 - worst.work_per_cycle),
                 unstable_modes: Some(r.modes.iter().filter(|m| m.verdict == Verdict::Unstable).count()),
                 error: None,
+                note,
             },
         },
     }
@@ -119,12 +163,13 @@ pub fn screen(files: &[PathBuf], tick: &(dyn Fn() + Sync)) -> Vec<ScreenRow> {
 /// The rows as CSV (header first; empty cells for what a failed case lacks).
 pub fn to_csv(rows: &[ScreenRow]) -> String {
     let cell = |v: Option<f64>| v.map_or_else(String::new, |x| format!("{x:e}"));
-    let mut o =
-        String::from("case,nd,frequency_hz,work_per_cycle_j,damping_ratio,verdict,margin_j,unstable_modes,error\n");
+    let mut o = String::from(
+        "case,nd,frequency_hz,work_per_cycle_j,damping_ratio,verdict,margin_j,unstable_modes,error,note\n",
+    );
     for r in rows {
         let quote = |s: &str| format!("\"{}\"", s.replace('"', "\"\""));
         o += &format!(
-            "{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{}\n",
             quote(&r.case),
             r.nd.map_or_else(String::new, |n| n.to_string()),
             cell(r.frequency),
@@ -134,6 +179,7 @@ pub fn to_csv(rows: &[ScreenRow]) -> String {
             cell(r.margin),
             r.unstable_modes.map_or_else(String::new, |n| n.to_string()),
             r.error.as_deref().map_or_else(String::new, quote),
+            r.note.as_deref().map_or_else(String::new, quote),
         );
     }
     o
@@ -161,6 +207,9 @@ pub fn to_text(rows: &[ScreenRow]) -> String {
                     r.margin.unwrap_or_default(),
                     r.unstable_modes.unwrap_or_default(),
                 );
+                if let Some(n) = &r.note {
+                    o += &format!("{:<40} note: {n}\n", "");
+                }
             }
         }
     }

@@ -176,6 +176,18 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
                 return Err(err(format!("campbell has no line for ND {nd} of [mode] nodal_diameters")));
             }
         }
+        for (i, line) in c.iter().enumerate() {
+            if !base.nodal_diameters.contains(&line.nd) {
+                return Err(err(format!(
+                    "campbell entry {} is ND {}, which is not in [mode] nodal_diameters: add it there or remove the line",
+                    i + 1,
+                    line.nd
+                )));
+            }
+            if c[..i].iter().any(|l| l.nd == line.nd) {
+                return Err(err(format!("campbell has two lines for ND {}: give one per ND", line.nd)));
+            }
+        }
     }
     let mut nominal = file.clone();
     nominal.sweep = None;
@@ -278,6 +290,12 @@ fn name_sweep_field(msg: &str, sweep: &SweepSection, i: usize) -> String {
         if given {
             out = out.replace(field, &format!("[sweep] {list}[{k}]"));
         }
+    }
+    // With a Campbell table each line became a [[modes]] entry of its own.
+    for (e, line) in sweep.campbell.as_deref().unwrap_or_default().iter().enumerate().rev() {
+        let entry = format!("[[modes]] entry {}", e + 1);
+        out = out.replace(&format!("{entry} frequency"), &format!("[sweep] campbell ND {} frequency[{k}]", line.nd));
+        out = out.replace(&entry, &format!("[sweep] campbell ND {} (with [mode])", line.nd));
     }
     // The bound a range names ("below p0 = 50000 Pa") came from the sweep too.
     if sweep.p0.is_some() {

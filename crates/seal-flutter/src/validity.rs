@@ -20,6 +20,11 @@ pub const EH_WARN: f64 = 1e6;
 /// 1e5 at least six digits of W survive in every model (the HO and CV
 /// columns alike); beyond, the verdict would be rounding.
 pub const OMEGA_MAX: f64 = 1e5;
+/// The smallest modal amplitude accepted: W ∝ amplitude² stays a normal
+/// double far above this (at 1e-300 it printed +0.00000e0 J UNSTABLE).
+pub const AMPLITUDE_MIN: f64 = 1e-100;
+/// The smallest |St| of a mode with ND ≠ 0, as the closed forms accept it.
+pub const ST_MIN: f64 = 1e-150;
 /// A swirl step between neighbouring cavities above this Mach number warns.
 pub const SWIRL_STEP_WARN_MACH: f64 = 0.1;
 
@@ -90,6 +95,29 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
                 show(OMEGA_MAX),
                 four(m.frequency() * OMEGA_MAX / omega_max)
             )));
+        }
+        if m.amplitude() < AMPLITUDE_MIN {
+            return Err(UserError::new(format!(
+                "{}: mode ND {} at {} Hz: amplitude = {} is out of range: must be >= {AMPLITUDE_MIN:e} (W grows as the amplitude squared and would underflow to 0 J; the verdict and the damping ratio do not depend on the amplitude)",
+                case.source,
+                m.nodal_diameter(),
+                show(m.frequency()),
+                show(m.amplitude())
+            )));
+        }
+        // St = ωR/(ND a_c) (Eq. 15) must leave σ² = 1/St² representable.
+        if m.nodal_diameter() != 0 {
+            let st = m.omega() * seal.radius() / (f64::from(m.nodal_diameter()) * a_c);
+            if st.is_nan() || st.abs() < ST_MIN {
+                return Err(UserError::new(format!(
+                    "{}: mode ND {} at {} Hz: St = omega R/(ND a_c) = {} is below {ST_MIN:e}: check [geometry] radius = {} m (and the frequency)",
+                    case.source,
+                    m.nodal_diameter(),
+                    show(m.frequency()),
+                    four(st.abs()),
+                    show(seal.radius())
+                )));
+            }
         }
         let swing = gap_swing(m, &positions);
         for (j, (&d, &gap)) in swing.iter().zip(&gaps).enumerate() {

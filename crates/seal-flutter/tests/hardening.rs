@@ -149,7 +149,8 @@ fn ctrl_c_leaves_no_partial_map() {
     assert!(killed.success());
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    // 128 + SIGINT, as run exits when Ctrl-C ends it.
+    assert_eq!(out.status.code(), Some(130), "{err}");
     assert!(err.contains("interrupted"), "{err}");
     assert!(!csv.exists(), "the target was never written");
     assert!(leftovers(csv.parent().unwrap()).is_empty(), "the temporary file was removed");
@@ -427,4 +428,145 @@ fn critical_k_reports_every_root_however_far() {
     let roots: Vec<f64> = doc["st_critical"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
     assert_eq!(roots.len(), 2, "{doc}");
     assert!((roots[1] / 1_833.826_361_908 - 1.0).abs() < 1e-9);
+}
+
+#[test]
+fn errors_name_the_users_own_field() {
+    let four = example("four-fin.toml");
+    let gaps = four.replacen("gaps = [1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4]", "gaps = [1.0e-4, 0.99e-8, 1.0e-4, 1.0e-4]", 1);
+    assert_ne!(gaps, four);
+    rejected(&["run", &case_with("ratio.toml", &gaps)], &["[geometry] gaps (largest/smallest)", "1e-4 to 1e4"]);
+    // A bound printed in short form, never as 300 digits.
+    let p0 = default_with("tiny-p0.toml", "p0 = 2.0e5 ", "p0 = 1e-300 ");
+    let o = run(&["run", &p0]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("must be below p0 = 1e-300 Pa") && err.len() < 300, "{err}");
+    // A Campbell frequency names its [sweep] line and point.
+    let c0 = example("sweep.toml").replacen("{ nd = 2, frequency = [2200.0", "{ nd = 2, frequency = [0.0", 1);
+    let o = run(&["run", &case_with("campbell0.toml", &c0)]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("[sweep] campbell ND 2 frequency[1] = 0") && !err.contains("[[modes]]"), "{err}");
+    rejected(&["critical", "--eh", "1e300", "--h-prime", "2.5", "--omega", "10"], &["--eh = 1e300", "1e12"]);
+    let r = default_with("tiny-radius.toml", "radius = 0.12 ", "radius = 1e-300 ");
+    rejected(&["run", &r], &["ND 1", "St", "[geometry] radius = 1e-300"]);
+    let csv = std::fs::read_to_string("../../examples/fe-modes.csv").unwrap();
+    let big_nd: String = csv.lines().map(|l| l.replacen("8,2600", "100001,2600", 1) + "\n").collect();
+    assert_ne!(big_nd, csv);
+    let dir = tmp("nd-big");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("fe-modes.csv"), big_nd).unwrap();
+    std::fs::write(dir.join("case.toml"), example("fe-modes-csv.toml")).unwrap();
+    let case = dir.join("case.toml").display().to_string();
+    let o = run(&["run", &case]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("fe-modes.csv: nd = 100001 is out of range") && !err.contains("nd nd"), "{err}");
+}
+
+#[test]
+fn flow_solves_one_ulp_above_a_unit_pressure_ratio() {
+    let doc = json(&["flow", "--pi-t", "1.000000000000001", "--area-ratio", "1e-4", "--json"]);
+    let h = doc["h_prime"].as_f64().unwrap();
+    // Incompressible limit: h′ = (1 + A²)²/(2 L A²), L = ln π_T.
+    let (l, a2) = (1.000_000_000_000_001f64.ln(), 1e-8);
+    let expect = (1.0 + a2) * (1.0 + a2) / (2.0 * l * a2);
+    assert!((h / expect - 1.0).abs() < 1e-9, "h' {h} vs {expect}");
+}
+
+#[test]
+fn transient_honours_the_model_reads_standard_input_and_reports_warnings() {
+    let cv = default_with("cv-transient.toml", "barotropy = \"ho\"", "barotropy = \"cv\"");
+    rejected(&["transient", &cv, "--nd", "2"], &["[model] barotropy = cv", "higher-order", "ho"]);
+    let text = example("paper-fig10.toml");
+    let mut child = bin()
+        .args(["transient", "-", "--nd", "2", "--json"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::io::Write::write_all(child.stdin.as_mut().unwrap(), text.as_bytes()).unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success());
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(doc["case"], "-");
+    assert_eq!(doc["warnings"], serde_json::json!([]));
+    // A case with a warning carries it in JSON too.
+    let wide = default_with("wide-transient.toml", "height = 5.0e-3 ", "height = 5.0e-4 ");
+    let doc = json(&["transient", &wide, "--nd", "2", "--json"]);
+    let w = doc["warnings"].as_array().unwrap();
+    assert!(w.iter().any(|w| w.as_str().unwrap().contains("aspect ratio")), "{doc}");
+}
+
+#[test]
+fn a_mode_with_no_forcing_has_no_critical_swirl_and_a_long_case_says_it_was_not_scanned() {
+    // The torsion centre at the cavity midpoint: e h' = 0, W = 0 at every swirl.
+    let mid = default_with("midpoint.toml", "torsion_centre = 3.95e-3 ", "torsion_centre = 0.0 ");
+    let o = run(&["run", &mid]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let lines: Vec<&str> = text.lines().filter(|l| l.contains("W = 0 at every swirl")).collect();
+    assert_eq!(lines.len(), 20, "every ND but 0:\n{text}");
+    let doc = json(&["run", &mid, "--json"]);
+    for m in doc["modes"].as_array().unwrap() {
+        assert_eq!(m["critical_swirl"], serde_json::json!([]), "{m}");
+    }
+    // 2001 modes of a two-fin seal: over the scan budget, said, not silent.
+    let nds: Vec<String> = (1..=2001).map(|n| n.to_string()).collect();
+    let long =
+        default_with("many-modes.toml", "nodal_diameters = [", &format!("nodal_diameters = [{}] # ", nds.join(", ")));
+    let o = run(&["run", &long]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout);
+    let said: Vec<&str> = text.lines().filter(|l| l.contains("not scanned")).collect();
+    assert_eq!(said.len(), 1, "{said:?}");
+    assert!(said[0].contains("1 cavities x 2001 modes"), "{}", said[0]);
+}
+
+#[test]
+fn byte_order_marks_and_upper_case_extensions_are_read() {
+    let text = example("paper-fig10.toml");
+    let reference = json(&["run", "examples/paper-fig10.toml", "--json"]);
+    let bom = case_with("bom.toml", &format!("\u{feff}{text}"));
+    assert_eq!(json(&["run", &bom, "--json"])["modes"], reference["modes"]);
+    // A JSON case with a BOM and an upper-case extension is JSON.
+    let as_json = serde_json::to_string(&serde_json::json!({
+        "operating": {"p0": 2.0e5, "t0": 300.0, "pe": 1.0e5},
+        "geometry": {"radius": 0.12, "pitch": 7.9e-3, "height": 5.0e-3, "gap_inlet": 1.0e-4, "gap_exit": 1.0e-4},
+        "mode": {"frequency": 2450.0, "torsion_centre": 3.95e-3, "nodal_diameters": [2], "amplitude": 1.0e-3},
+    }))
+    .unwrap();
+    let upper = case_with("CASE.JSON", &format!("\u{feff}{as_json}"));
+    let doc = json(&["run", &upper, "--json"]);
+    let nd2 = reference["modes"].as_array().unwrap().iter().find(|m| m["nd"] == 2).unwrap();
+    assert_eq!(doc["modes"][0]["work_per_cycle"], nd2["work_per_cycle"]);
+    // A modes CSV with a BOM.
+    let dir = tmp("bom-fe");
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = std::fs::read_to_string("../../examples/fe-modes.csv").unwrap();
+    std::fs::write(dir.join("fe-modes.csv"), format!("\u{feff}{csv}")).unwrap();
+    std::fs::write(dir.join("case.toml"), example("fe-modes-csv.toml")).unwrap();
+    let with_bom = json(&["run", &dir.join("case.toml").display().to_string(), "--json"]);
+    assert_eq!(with_bom["modes"], json(&["run", "examples/fe-modes-csv.toml", "--json"])["modes"]);
+}
+
+#[test]
+fn a_campbell_line_for_an_nd_the_case_lacks_is_refused() {
+    let text = example("sweep.toml").replacen(
+        "  { nd = 6, frequency",
+        "  { nd = 9, frequency = [1.0, 2.0, 3.0, 4.0] },\n  { nd = 6, frequency",
+        1,
+    );
+    rejected(&["run", &case_with("campbell-extra.toml", &text)], &["campbell entry 4 is ND 9", "nodal_diameters"]);
+}
+
+#[test]
+fn an_underflowing_amplitude_is_refused_and_no_negative_zero_is_printed() {
+    let tiny = default_with("tiny-amp.toml", "amplitude = 1.0e-3", "amplitude = 1e-300");
+    rejected(&["run", &tiny], &["amplitude = 1e-300", ">= 1e-100"]);
+    // The torsion centre at the midpoint: W = 0, and its margin reads 0, not -0.
+    let mid = default_with("mid-zero.toml", "torsion_centre = 3.95e-3 ", "torsion_centre = 0.0 ");
+    let o = run(&["run", &mid]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(!text.contains("-0.00000e0") && !text.contains(" -0.000 "), "{text}");
+    let o = run(&["run", &mid, "--json"]);
+    assert!(!String::from_utf8_lossy(&o.stdout).contains("-0.0"));
 }

@@ -57,3 +57,27 @@ fn a_broken_case_is_reported_in_its_row_and_does_not_stop_the_others() {
     rejected(&["screen", &empty.display().to_string()], &["no case files"]);
     rejected(&["screen", "no/such/path"], &["neither a case file nor a folder"]);
 }
+
+#[test]
+fn screen_walks_subfolders_any_case_dedups_and_names_dangling_links_and_skipped_sections() {
+    let dir = tmp("walk");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("hpt")).unwrap();
+    let fig10 = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
+    let sweep = std::fs::read_to_string("../../examples/sweep.toml").unwrap();
+    std::fs::write(dir.join("a.toml"), &fig10).unwrap();
+    std::fs::write(dir.join("hpt").join("UPPER.TOML"), &fig10).unwrap();
+    std::fs::write(dir.join("sweep.toml"), &sweep).unwrap();
+    std::os::unix::fs::symlink(dir.join("gone.toml"), dir.join("dangling.toml")).unwrap();
+    let a = dir.join("a.toml").display().to_string();
+    let v = json(&["screen", &dir.display().to_string(), &a, "--json"]);
+    let rows = v["rows"].as_array().unwrap_or_else(|| v.as_array().unwrap());
+    let names: Vec<&str> = rows.iter().map(|r| r["case"].as_str().unwrap()).collect();
+    assert_eq!(names.len(), 4, "a.toml once, the subfolder's UPPER.TOML, sweep.toml, the link: {names:?}");
+    assert!(names[0].ends_with("a.toml") && names[1].ends_with("dangling.toml"));
+    assert!(names[2].ends_with("hpt/UPPER.TOML") && names[3].ends_with("sweep.toml"), "{names:?}");
+    assert!(rows[1]["error"].as_str().unwrap().contains("dangling"), "{}", rows[1]);
+    assert!(rows[3]["note"].as_str().unwrap().contains("[sweep] not evaluated"), "{}", rows[3]);
+    assert!(rows[0]["note"].is_null());
+    assert_eq!(rows[2]["work_per_cycle"], rows[0]["work_per_cycle"]);
+}

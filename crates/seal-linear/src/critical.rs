@@ -10,6 +10,7 @@ use crate::error::LinearError;
 use crate::multi::{MultiSeal, MultiWorkspace};
 use crate::seal::{Mode, Seal};
 use crate::system::{Barotropy, Options};
+use crate::verdict::Verdict;
 use seal_flow::FlowError;
 use seal_flow::roots::sign_changes;
 
@@ -21,7 +22,12 @@ pub const CRITICAL_SWIRL_SCAN: usize = 1600;
 /// Relative tolerance of each refined root.
 pub const CRITICAL_SWIRL_RTOL: f64 = 1e-12;
 
-fn scan<F: FnMut(f64) -> Result<f64, LinearError>>(
+/// The scan of W(U); `w` gives the work per cycle (J) and its verdict. A
+/// neutral W (zero to rounding, docs/theory.md §5) counts as an exact zero,
+/// so rounding noise is not taken for sign changes; a W that is neutral at
+/// every scanned swirl (no forcing at all: W ≡ 0) has no critical swirl and
+/// gives an empty list.
+fn scan<F: FnMut(f64) -> Result<(f64, Verdict), LinearError>>(
     mut w: F,
     a_c: f64,
     frozen: Option<f64>,
@@ -31,8 +37,13 @@ fn scan<F: FnMut(f64) -> Result<f64, LinearError>>(
     let grid: Vec<f64> = (0..=n).map(|i| -lim + 2.0 * lim * i as f64 / n as f64).collect();
     // A failed solve becomes NaN for the scan and is reported here.
     let mut failed = None;
+    let mut signal = false;
     let f = |u: f64| match w(u) {
-        Ok(v) => v,
+        Ok((_, Verdict::Neutral)) => 0.0,
+        Ok((work, _)) => {
+            signal = true;
+            work
+        }
         Err(e) => {
             failed = Some(e);
             f64::NAN
@@ -42,7 +53,8 @@ fn scan<F: FnMut(f64) -> Result<f64, LinearError>>(
     if let Some(e) = failed {
         return Err(e);
     }
-    Ok(roots.map_err(FlowError::Solve)?)
+    let roots = roots.map_err(FlowError::Solve)?;
+    Ok(if signal { roots } else { Vec::new() })
 }
 
 impl Seal {
@@ -58,7 +70,7 @@ impl Seal {
         }
         let frozen = mode.omega() * self.geometry().radius() / f64::from(mode.nodal_diameter());
         scan(
-            |u| Ok(self.with_swirl(u)?.evaluate(mode, barotropy, options)?.work_per_cycle),
+            |u| self.with_swirl(u)?.evaluate(mode, barotropy, options).map(|r| (r.work_per_cycle, r.verdict)),
             self.steady().a_c,
             Some(frozen),
         )
@@ -79,7 +91,8 @@ impl MultiSeal {
         let nc = self.geometry().cavities();
         scan(
             |u| {
-                Ok(self.clone().with_swirl(vec![u; nc])?.evaluate_in(&mut ws, mode, barotropy, options)?.work_per_cycle)
+                let r = self.clone().with_swirl(vec![u; nc])?.evaluate_in(&mut ws, mode, barotropy, options)?;
+                Ok((r.work_per_cycle, r.verdict))
             },
             self.a_c(),
             Some(frozen),

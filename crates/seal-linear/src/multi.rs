@@ -373,13 +373,15 @@ impl MultiSeal {
             scale_unit += kp * (a.re * a.re + a.im * a.im).sqrt();
             cavity_work.push(w);
         }
-        cavity_work.iter_mut().for_each(|w| *w *= dq * dq);
+        // + 0.0: a work that is zero (no forcing) is +0, never −0.
+        cavity_work.iter_mut().for_each(|w| *w = *w * dq * dq + 0.0);
+        let work_unit = work_unit + 0.0;
         let (work, scale) = (work_unit * dq * dq, scale_unit * dq * dq);
         if !work_unit.is_finite() || !scale_unit.is_finite() {
             return Err(LinearError::Overflow { quantity: "work per cycle" });
         }
         let w = mode.omega();
-        let damping_ratio = mode.modal_inertia().map(|inertia| -work_unit / (2.0 * PI * inertia * w * w));
+        let damping_ratio = mode.modal_inertia().map(|inertia| 0.0 - work_unit / (2.0 * PI * inertia * w * w));
         let verdict = Verdict::of(work_unit, scale_unit);
         Ok(MultiModeResult {
             mode: mode.clone(),

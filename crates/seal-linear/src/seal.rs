@@ -362,11 +362,13 @@ impl Seal {
                 (k * (response.p * da.conj()).im, k * da.norm())
             }
         };
+        // + 0.0: a work that is zero (no forcing) is +0, never −0.
+        let work_unit = work_unit + 0.0;
         let (work, scale) = (work_unit * dq * dq, scale_unit * dq * dq);
         let p_hat_c = (groups.f_a != 0.0).then(|| response.p.im * h / groups.f_a);
         let w_tilde = p_hat_c.zip(groups.eh).map(|(p, e)| seal_w_tilde(e, p));
         let w = mode.omega();
-        let damping_ratio = mode.modal_inertia().map(|i| -work_unit / (2.0 * PI * i * w * w));
+        let damping_ratio = mode.modal_inertia().map(|i| 0.0 - work_unit / (2.0 * PI * i * w * w));
         let verdict = Verdict::of(work_unit, scale_unit);
         ModeResult {
             mode: mode.clone(),

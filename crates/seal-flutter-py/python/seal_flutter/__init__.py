@@ -22,8 +22,10 @@ with the GIL released, in parallel for large arrays.
 from __future__ import annotations
 
 import json as _json
+import numbers as _numbers
 import os as _os
-from typing import Any, Dict, List, Optional, Sequence, Union
+import warnings as _warnings
+import typing as _t
 
 import numpy as _np
 
@@ -34,23 +36,60 @@ __all__ = ["flow", "point", "critical", "critical_zero_nd", "run", "map", "MODEL
 #: The model names :func:`point`, :func:`critical` and :func:`map` accept.
 MODELS = ("ho", "published", "cv", "isothermal")
 
+#: |M_s| above this is outside the low-Mach cavity model: :func:`point` warns.
+SWIRL_WARN_MACH = 0.3
 
-def _float_array(name: str, value: Any) -> _np.ndarray:
+
+def _model(model: _t.Any) -> str:
+    """The model name, exactly as the command line spells it."""
+    if not isinstance(model, str) or model not in MODELS:
+        raise ValueError(f"model = {model!r} is unknown: expected one of {', '.join(MODELS)} (lower case)")
+    return model
+
+
+def _float_array(name: str, value: _t.Any) -> _np.ndarray:
     """``value`` as a float64 array; ints and bools are promoted, anything
     else (complex, strings, objects) is refused with ValueError."""
     arr = _np.asarray(value)
     if arr.dtype.kind not in "biuf":
-        raise ValueError(f"--{name.replace('_', '-')}: expected real numbers, got an array of dtype {arr.dtype}")
+        raise ValueError(f"{name}: expected real numbers, got an array of dtype {arr.dtype}")
     return arr.astype(_np.float64, copy=False)
 
 
-def _scalar_or_array(x: _np.ndarray, shape: tuple) -> Union[float, bool, _np.ndarray]:
+def _range(name: str, value: _t.Any) -> tuple:
+    """A (A, B) range of exactly two finite real numbers with A < B."""
+    try:
+        a, b = (float(x) for x in value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} = {value!r} is not a range: expected (A, B), two finite numbers with A < B") from None
+    if not (_np.isfinite(a) and _np.isfinite(b) and a < b):
+        raise ValueError(f"{name} = {value!r} is not a range: expected (A, B), two finite numbers with A < B")
+    return a, b
+
+
+def _count(name: str, value: _t.Any, low: int, high: int) -> int:
+    """An integer from ``low`` to ``high`` (no floats, no bools)."""
+    if isinstance(value, bool) or not isinstance(value, _numbers.Integral) or not low <= int(value) <= high:
+        raise ValueError(f"{name} = {value!r} is out of range: must be an integer from {low} to {high}")
+    return int(value)
+
+
+def _jsonable(x: _t.Any) -> _t.Any:
+    """numpy scalars and arrays in a dict case as plain Python numbers and lists."""
+    if isinstance(x, _np.generic):
+        return x.item()
+    if isinstance(x, _np.ndarray):
+        return x.tolist()
+    raise TypeError(f"case: {type(x).__name__} is not a number, string, list or dict")
+
+
+def _scalar_or_array(x: _np.ndarray, shape: tuple) -> _t.Union[float, bool, _np.ndarray]:
     if shape == ():
         return x.reshape(()).item()
     return x.reshape(shape)
 
 
-def flow(pi_t: Any, gamma: float = 1.4, area_ratio: float = 1.0) -> Dict[str, Any]:
+def flow(pi_t: _t.Any, gamma: float = 1.4, area_ratio: float = 1.0) -> _t.Dict[str, _t.Any]:
     """Steady state of a two-fin straight labyrinth seal (theory manual §1).
 
     Parameters
@@ -111,16 +150,16 @@ _POINT_OUTPUTS = ("p_hat_c", "p_hat_s", "w_tilde")
 
 
 def point(
-    omega: Any,
-    st: Any,
-    eh: Any,
-    h_prime: Any,
-    gamma: Any = 1.4,
+    omega: _t.Any,
+    st: _t.Any,
+    eh: _t.Any,
+    h_prime: _t.Any,
+    gamma: _t.Any = 1.4,
     model: str = "ho",
-    swirl_mach: Any = 0.0,
-    out: Optional[tuple] = None,
-    outputs: Sequence[str] = _POINT_OUTPUTS,
-) -> Dict[str, Any]:
+    swirl_mach: _t.Any = 0.0,
+    out: _t.Optional[tuple] = None,
+    outputs: _t.Sequence[str] = _POINT_OUTPUTS,
+) -> _t.Dict[str, _t.Any]:
     """The closed-form cavity pressure and work per cycle (theory manual §4, §5, §9).
 
     Every numeric argument broadcasts against the others like a NumPy ufunc.
@@ -143,11 +182,13 @@ def point(
         ``"cv"`` (isentropic Corral-Vega) or ``"isothermal"``.
     swirl_mach : array_like
         Cavity swirl Mach number M_s = U/a_c relative to the vibrating part;
-        the Doppler ratio is omega_f/omega = 1 - M_s/St (§9).
+        the Doppler ratio is omega_f/omega = 1 - M_s/St (§9). |M_s| < 10;
+        above 0.3 (outside the low-Mach model) a warning is issued.
     out : tuple of float64 arrays, optional
         Arrays of the broadcast shape to write the outputs into, one per
         entry of ``outputs`` and in its order, like a ufunc's ``out=``:
-        repeated sweeps then allocate nothing.
+        repeated sweeps then allocate nothing. A tuple even for one output;
+        no two may share memory.
     outputs : sequence of str
         Which of ``"p_hat_c"``, ``"p_hat_s"``, ``"w_tilde"`` to compute and
         return (default all three). A stability map needs only
@@ -158,7 +199,8 @@ def point(
     -------
     dict
         The requested ``outputs``: ``p_hat_c`` (out of phase), ``p_hat_s``
-        (in phase; NaN for ``"published"``, which gives none) and
+        (in phase; None for ``"published"``, which gives none, and an error
+        if asked for by name) and
         ``w_tilde`` = sign(e h') p^_c (Eq. 33; > 0 unstable): float64 arrays
         of the broadcast shape (floats for all-scalar input).
 
@@ -168,6 +210,7 @@ def point(
     >>> round(r["p_hat_c"], 5)
     -0.00764
     """
+    outputs_given = outputs is not _POINT_OUTPUTS
     if isinstance(outputs, str):
         outputs = (outputs,)
     outputs = tuple(outputs)
@@ -175,6 +218,11 @@ def point(
         raise ValueError(
             f"outputs = {outputs!r} is out of range: must be distinct names among {', '.join(_POINT_OUTPUTS)}"
         )
+    model = _model(model)
+    if model == "published" and "p_hat_s" in outputs:
+        if outputs_given:
+            raise ValueError('outputs: "published" (Eq. 29 as printed) gives no p_hat_s: ask for p_hat_c or w_tilde')
+        outputs = tuple(o for o in outputs if o != "p_hat_s")
     which = tuple(o in outputs for o in _POINT_OUTPUTS)
     names = ("omega", "st", "eh", "h_prime", "gamma", "swirl_mach")
     arrays = [_float_array(n, v) for n, v in zip(names, (omega, st, eh, h_prime, gamma, swirl_mach))]
@@ -183,7 +231,23 @@ def point(
     except ValueError as e:
         raise ValueError(f"point: the arguments do not broadcast together: {e}") from None
     shape = b[0].shape
+    m_s = arrays[5]
+    if m_s.size and _np.all(_np.isfinite(m_s)) and SWIRL_WARN_MACH < _np.max(_np.abs(m_s)) < 10.0:
+        _warnings.warn(
+            f"swirl_mach up to {float(_np.max(_np.abs(m_s))):.3g} exceeds {SWIRL_WARN_MACH}: outside the low-Mach cavity model",
+            stacklevel=2,
+        )
+    if isinstance(out, _np.ndarray):
+        raise ValueError(
+            f"out: expected a tuple of {len(outputs)} arrays, one per output ({', '.join(outputs)}), "
+            "not a single array: write out=(a,) for one output"
+        )
     if out is not None:
+        out = tuple(out)
+        for i in range(len(out)):
+            for j in range(i):
+                if isinstance(out[i], _np.ndarray) and isinstance(out[j], _np.ndarray) and _np.shares_memory(out[i], out[j]):
+                    raise ValueError(f"out: arrays {j + 1} and {i + 1} share memory: give one distinct array per output")
         if len(out) != len(outputs) or any(
             not isinstance(o, _np.ndarray) or o.dtype != _np.float64 or o.shape != shape or not o.flags.c_contiguous
             for o in out
@@ -202,29 +266,36 @@ def point(
             )
             return dict(given)
         got = _core.point_outer(rows, cols, st_rows, *scalars, str(model), which)
-        return {o: got[_POINT_OUTPUTS.index(o)] for o in outputs}
+        return _with_none({o: got[_POINT_OUTPUTS.index(o)] for o in outputs}, model, outputs_given)
     flat = [_np.ascontiguousarray(x.ravel()) for x in b]
     got = dict(zip(_POINT_OUTPUTS, _core.point(*flat, str(model))))
     if out is not None:
         for o, v in zip(out, outputs):
             o[...] = got[v].reshape(shape)
-        return dict(zip(outputs, out))
-    return {o: _scalar_or_array(got[o], shape) for o in outputs}
+        return _with_none(dict(zip(outputs, out)), model, outputs_given)
+    return _with_none({o: _scalar_or_array(got[o], shape) for o in outputs}, model, outputs_given)
+
+
+def _with_none(result: dict, model: str, outputs_given: bool) -> dict:
+    """The printed Eq. 29 has no in-phase part: its p_hat_s is None (by default)."""
+    if model == "published" and not outputs_given:
+        result["p_hat_s"] = None
+    return result
 
 
 def critical(
     eh: float,
     h_prime: float,
-    omega: Optional[float] = None,
-    k: Optional[float] = None,
+    omega: _t.Optional[float] = None,
+    k: _t.Optional[float] = None,
     gamma: float = 1.4,
     model: str = "ho",
-) -> List[float]:
+) -> _t.List[float]:
     """Every critical Strouhal number, where W~ changes sign (theory manual §5).
 
     Give exactly one of ``omega`` (Omega fixed: the explicit St_c) or ``k``
-    (k = Omega/St fixed, a real seal at one ND, Eq. 37: every root in St
-    1e-3 to 1e3).
+    (k = Omega/St fixed, a real seal at one ND, Eq. 37: every root, found
+    exactly as the positive roots of a quadratic in St^2).
 
     Returns
     -------
@@ -236,16 +307,20 @@ def critical(
     >>> [round(s, 3) for s in critical(-0.75, 2.5, omega=10.0)]
     [2.449]
     """
-    return list(_core.critical(float(eh), float(h_prime), omega, k, float(gamma), str(model)))
+    return list(_core.critical(float(eh), float(h_prime), omega, k, float(gamma), _model(model)))
 
 
 def critical_zero_nd(omega: float, h_prime: float, gamma: float = 1.4, model: str = "ho") -> float:
     """The ND 0 critical e h' at Omega: seals with e h' < 0 are unstable for
     this value < e h' < 0 (theory manual §5)."""
-    return float(_core.critical_zero_nd(float(omega), float(h_prime), float(gamma), str(model)))
+    return float(_core.critical_zero_nd(float(omega), float(h_prime), float(gamma), _model(model)))
 
 
-def run(case: Union[str, "_os.PathLike[str]", Dict[str, Any], None] = None) -> Dict[str, Any]:
+def run(
+    case: _t.Union[str, "_os.PathLike[str]", _t.Dict[str, _t.Any], None] = None,
+    samples: _t.Optional[int] = None,
+    seed: int = 0,
+) -> _t.Dict[str, _t.Any]:
     """Evaluate a whole case: the document ``seal-flutter run --json`` prints.
 
     Parameters
@@ -256,21 +331,39 @@ def run(case: Union[str, "_os.PathLike[str]", Dict[str, Any], None] = None) -> D
         "geometry": {...}, "mode": {...}}``), or None for the embedded default
         case (the paper's Fig. 10 seal).
 
+        A relative path is taken from the current directory.
+    samples : int, optional
+        Also run the Monte Carlo of the case's ``[uncertainty]`` section with
+        this many samples (``seal-flutter run --samples N``).
+    seed : int
+        The Monte Carlo's seed (the same seed gives the same numbers).
+
     Returns
     -------
     dict
         ``steady``, ``modes`` (per mode: ``nd``, ``frequency`` in Hz,
         ``work_per_cycle`` in J, ``verdict``, ``damping_ratio``, ``doppler``,
-        ``critical_swirl`` in m/s, ...), ``model`` and ``warnings``.
+        ``critical_swirl`` in m/s, ...), ``model`` and ``warnings``; with a
+        ``[sweep]`` section ``sweep`` (a point that failed carries its
+        ``error``), with ``samples`` ``uncertainty``, as ``run --json``.
     """
+    if samples is not None:
+        samples = _count("samples", samples, 1, 10**9)
+    seed = _count("seed", seed, 0, 2**64 - 1)
     if case is None:
-        text = _core.run(None, "embedded default", None)
+        text = _core.run(None, "embedded default", None, samples, seed)
     elif isinstance(case, dict):
-        text = _core.run(_json.dumps(case), "case.json", None)
+        text = _core.run(_json.dumps(case, default=_jsonable), "case.json", None, samples, seed)
     elif isinstance(case, _os.PathLike) or (isinstance(case, str) and "\n" not in case and "=" not in case):
-        text = _core.run(None, str(case), _os.fspath(case))
+        path = _os.fspath(case)
+        if not _os.path.isabs(path) and not _os.path.exists(path):
+            raise ValueError(
+                f"cannot read case file '{path}': not found relative to the current directory '{_os.getcwd()}' "
+                "(relative paths are taken from there; give an absolute path or TOML text)"
+            )
+        text = _core.run(None, str(case), path, samples, seed)
     elif isinstance(case, str):
-        text = _core.run(case, "case.toml", None)
+        text = _core.run(case, "case.toml", None, samples, seed)
     else:
         raise ValueError(f"case: expected a path, TOML text or a dict, got {type(case).__name__}")
     return _json.loads(text)
@@ -281,8 +374,8 @@ def map(
     eh_range: tuple = (-2.0, 1.0),
     st_range: tuple = (0.1, 10.0),
     n: int = 200,
-    omega: Optional[float] = None,
-    k: Optional[float] = None,
+    omega: _t.Optional[float] = None,
+    k: _t.Optional[float] = None,
     gamma: float = 1.4,
     model: str = "ho",
 ) -> _np.ndarray:
@@ -291,22 +384,16 @@ def map(
     Rows are e h' (``n`` values, linearly spaced over ``eh_range``), columns
     St (``n`` values, log-spaced over ``st_range``): the axes are
     ``numpy.linspace(*eh_range, n)`` and ``numpy.geomspace(*st_range, n)``.
-    Give exactly one of ``omega`` (fixed) or ``k`` (Omega = k St).
+    Give exactly one of ``omega`` (fixed) or ``k`` (Omega = k St). ``n`` is
+    an integer from 2 to 100000 (n * n at most 1e8); each range is (A, B)
+    with A < B, St within 1e-6..1e6, e h' within +-1e12.
 
     Returns
     -------
     numpy.ndarray
         float64, shape (n, n); W~ > 0 is unstable.
     """
-    n = int(n)
-    return _core.map(
-        (float(eh_range[0]), float(eh_range[1])),
-        (float(st_range[0]), float(st_range[1])),
-        n,
-        n,
-        float(h_prime),
-        float(gamma),
-        str(model),
-        omega,
-        k,
-    )
+    n = _count("n", n, 2, 100_000)
+    eh_range = _range("eh_range", eh_range)
+    st_range = _range("st_range", st_range)
+    return _core.map(eh_range, st_range, n, n, float(h_prime), float(gamma), _model(model), omega, k)

@@ -21,7 +21,7 @@ def point(
     swirl_mach: ArrayLike = 0.0,
     out: Optional[Tuple[npt.NDArray[np.float64], ...]] = None,
     outputs: Sequence[str] = ("p_hat_c", "p_hat_s", "w_tilde"),
-) -> Dict[str, Union[float, npt.NDArray[np.float64]]]: ...
+) -> Dict[str, Union[float, npt.NDArray[np.float64], None]]: ...
 def critical(
     eh: float,
     h_prime: float,
@@ -31,7 +31,11 @@ def critical(
     model: str = "ho",
 ) -> List[float]: ...
 def critical_zero_nd(omega: float, h_prime: float, gamma: float = 1.4, model: str = "ho") -> float: ...
-def run(case: Union[str, os.PathLike[str], Dict[str, Any], None] = None) -> Dict[str, Any]: ...
+def run(
+    case: Union[str, os.PathLike[str], Dict[str, Any], None] = None,
+    samples: Optional[int] = None,
+    seed: int = 0,
+) -> Dict[str, Any]: ...
 def map(
     h_prime: float,
     eh_range: Tuple[float, float] = (-2.0, 1.0),

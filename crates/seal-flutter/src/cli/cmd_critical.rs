@@ -63,6 +63,13 @@ pub(super) fn cmd_critical(a: &CriticalArgs, out: &mut dyn Write) -> Result<(), 
         return emit(out, &text);
     }
     let eh = a.eh.ok_or_else(|| UserError::new("--eh E is required (or --zero-nd)"))?;
+    let eh_max = crate::map::EH_RANGE_MAX;
+    if !(eh.is_finite() && eh.abs() <= eh_max) {
+        return Err(UserError::new(format!(
+            "--eh = {} is out of range: must be finite with |e h'| <= {eh_max:e} (as for map --eh-range; beyond it the torsion centre zeroes the gap forcing)",
+            show(eh)
+        )));
+    }
     let (roots, what) = match (a.omega, a.k) {
         (Some(o), None) => {
             (seal_analytic::st_critical_fixed_omega(model, o, eh, a.h_prime, a.gamma), format!("Omega = {}", show(o)))

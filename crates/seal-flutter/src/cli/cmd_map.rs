@@ -91,19 +91,19 @@ pub(super) fn within(flag: &str, range: (f64, f64), limit: f64) -> Result<(f64, 
 /// The largest map written without `--force`, bytes of CSV.
 pub const MAP_SIZE_LIMIT: f64 = 2e9;
 
-/// Refuses a map above [`MAP_SIZE_LIMIT`] unless `force`, and says how big
-/// it will be when it is large.
-pub(super) fn check_size(rows: f64, bytes_per_row: f64, force: bool, out: &std::path::Path) -> Result<(), UserError> {
-    let bytes = rows * bytes_per_row;
+/// Refuses a map above [`MAP_SIZE_LIMIT`] unless `force` (`bytes` is an
+/// upper bound on its size), and says how big it will be when it is large.
+pub(super) fn check_size(rows: f64, bytes: f64, force: bool, out: &std::path::Path) -> Result<(), UserError> {
     if bytes > MAP_SIZE_LIMIT && !force {
         return Err(UserError::new(format!(
-            "--n: the map would have {rows:.3e} rows (about {:.1} GB of CSV), above the {:.0} GB limit: lower --n or add --force",
+            "--n: the map would have {rows:.3e} rows (up to {:.2} GB of CSV), above the {:.0} GB limit: lower --n or add --force",
             bytes / 1e9,
             MAP_SIZE_LIMIT / 1e9
         )));
     }
     if bytes > 1e7 {
-        eprintln!("seal-flutter: map: {rows:.3e} rows, about {:.0} MB, to '{}'", bytes / 1e6, out.display());
+        let to = if out.as_os_str() == "-" { "standard output".to_owned() } else { format!("'{}'", out.display()) };
+        eprintln!("seal-flutter: map: {rows:.3e} rows, up to {:.0} MB, to {to}", bytes / 1e6);
     }
     Ok(())
 }
@@ -219,7 +219,7 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
             DimAxis::Frequency(..) => n as f64,
             DimAxis::NodalDiameter(x, y) => f64::from(y) - f64::from(x) + 1.0,
         };
-        check_size(n as f64 * cols, 60.0, a.force, &a.out)?;
+        check_size(n as f64 * cols, map.size_bound(), a.force, &a.out)?;
         return stream_atomic(&a.out, out, |file| map.write_csv(file, progress));
     }
     // The dimensional axes mean nothing without a case: say so instead of ignoring them.
@@ -265,7 +265,7 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
         )));
     }
     let map = StabilityMap { model, frequency, h_prime, gamma, eh, st, n };
-    check_size(n as f64 * n as f64, 45.0, a.force, &a.out)?;
+    check_size(n as f64 * n as f64, map.size_bound(), a.force, &a.out)?;
     stream_atomic(&a.out, out, |file| map.write_csv(file, progress))?;
     if let Some(svg) = &a.svg {
         write_atomic(svg, heat_map(&nd_heat_map(&map)?)?.as_bytes())?;

@@ -6,9 +6,9 @@ use super::*;
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
 pub struct TransientArgs {
-    /// Case file (two fins at any ND, N fins at ND 0); the embedded default when omitted.
+    /// Case file (two fins at any ND, N fins at ND 0; - reads TOML from standard input); the embedded default when omitted.
     pub case: Option<PathBuf>,
-    /// Nodal diameter (integer >= 0).
+    /// Nodal diameter (signed integer, |ND| <= 100000; N fins: 0).
     #[arg(long)]
     pub nd: i64,
     /// Rotation amplitude, rad (default: the case's).
@@ -36,7 +36,19 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
     use crate::case::CaseSeal;
     use seal_linear::Verdict;
     use seal_transient::{TransientSettings, simulate_multi, simulate_with_progress};
-    let case = Case::load(a.case.as_deref())?;
+    let case = match a.case.as_deref() {
+        Some(p) if p.as_os_str() == "-" => Case::from_stdin()?,
+        other => Case::load(other)?,
+    };
+    // The nonlinear equations are the higher-order (non-barotropic) ones:
+    // a case of another model has no nonlinear twin here.
+    if case.barotropy != Barotropy::HigherOrder {
+        return Err(UserError::new(format!(
+            "{}: [model] barotropy = {}: the nonlinear run integrates the higher-order equations only (docs/theory.md section 7); set barotropy = \"ho\" (or remove [model] barotropy) to compare it with the linear HO model",
+            case.source,
+            case.barotropy.name()
+        )));
+    }
     if !(-crate::case::MAX_ND..=crate::case::MAX_ND).contains(&a.nd) {
         return Err(UserError::new(format!(
             "--nd = {} is out of range: must be an integer with |nd| <= {}",
@@ -109,15 +121,18 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
         let fail = |e: seal_transient::TransientError| {
             UserError::new(format!("{}: ND {nd}, amplitude {amp:e}: {e}", case.source))
         };
+        // The linear W first: a mode it cannot solve (a frozen wave, where
+        // the swirl carries the pattern at the wave speed) is refused at
+        // once instead of after the whole nonlinear run.
         let (nl, lin_w, verdict) = match &case.seal {
             CaseSeal::Two(seal) => {
-                let nl = simulate_with_progress(seal, mode, &settings, progress).map_err(fail)?;
                 let lin = seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
+                let nl = simulate_with_progress(seal, mode, &settings, progress).map_err(fail)?;
                 (nl, lin.work_per_cycle, lin.verdict)
             }
             CaseSeal::Multi(seal) => {
-                let nl = simulate_multi(seal, mode, &settings).map_err(fail)?;
                 let lin = seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
+                let nl = simulate_multi(seal, mode, &settings).map_err(fail)?;
                 (nl, lin.work_per_cycle, lin.verdict)
             }
         };
@@ -129,11 +144,15 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
     if let Some(b) = bar {
         b.finish_and_clear();
     }
+    let mut warnings = case.warnings.clone();
     if !(TRANSIENT_OMEGA_SHOWN.0..=TRANSIENT_OMEGA_SHOWN.1).contains(&omega) {
-        eprintln!(
-            "warning: Omega = {omega:.4} is outside {}..{}, where the nonlinear run's agreement with the linear W was shown (docs/theory.md section 12)",
+        warnings.push(format!(
+            "Omega = {omega:.4} is outside {}..{}, where the nonlinear run's agreement with the linear W was shown (docs/theory.md section 12)",
             TRANSIENT_OMEGA_SHOWN.0, TRANSIENT_OMEGA_SHOWN.1
-        );
+        ));
+    }
+    for w in &warnings {
+        eprintln!("warning: {w}");
     }
     // The ratio of a neutral linear W (0/0 at a torsion centre at the cavity
     // midpoint) is not defined: absent, not NaN.
@@ -175,7 +194,7 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
         serde_json::to_string_pretty(&json!({
             "case": case.source, "nd": nd, "frequency": base.frequency(), "torsion_centre": centre,
             "exit_temperature": opts.exit_temperature, "throughflow_momentum": opts.throughflow_momentum,
-            "swirl": case.swirl, "runs": list,
+            "swirl": case.swirl, "runs": list, "warnings": warnings,
         }))
         .map_err(|e| UserError::new(e.to_string()))?
             + "\n"

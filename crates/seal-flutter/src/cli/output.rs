@@ -23,23 +23,7 @@ pub(super) fn emit(out: &mut dyn Write, text: &str) -> Result<(), UserError> {
     out.write_all(text.as_bytes()).map_err(|e| UserError::new(format!("cannot write output: {e}")))
 }
 
-/// A result with `decimals` decimals, in exponent form (with as many
-/// significant digits) when it is below 1e-3 or from 1e9 up in magnitude.
-/// A result that rounds to zero prints as zero without a sign.
-pub(super) fn digits(x: f64, decimals: usize) -> String {
-    let text =
-        if x == 0.0 || (1e-3..1e9).contains(&x.abs()) { format!("{x:.decimals$}") } else { format!("{x:.decimals$e}") };
-    unsigned_zero(text)
-}
-
-/// `-0.000` and `-0.00e0` (a negative number that rounds to zero) without
-/// the sign, which reads as a result of its own.
-pub(super) fn unsigned_zero(text: String) -> String {
-    match text.strip_prefix('-') {
-        Some(rest) if rest.bytes().take_while(|b| *b != b'e').all(|b| b == b'0' || b == b'.') => rest.to_owned(),
-        _ => text,
-    }
-}
+pub(super) use crate::run::digits;
 
 /// Where an output goes once its path is resolved.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -241,7 +225,7 @@ fn replace(target: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<
 
 #[cfg(test)]
 mod tests {
-    use super::unsigned_zero;
+    use crate::run::{digits, unsigned_zero};
 
     #[test]
     fn negative_zero_loses_its_sign_and_nothing_else_does() {
@@ -250,8 +234,8 @@ mod tests {
         assert_eq!(unsigned_zero("-0.001".into()), "-0.001");
         assert_eq!(unsigned_zero("-1.00e-300".into()), "-1.00e-300");
         assert_eq!(unsigned_zero("-0.00e5".into()), "0.00e5");
-        assert_eq!(super::digits(-1e-12, 3), "-1.000e-12");
-        assert_eq!(super::digits(-1e-4, 2), "-1.00e-4");
-        assert_eq!(super::digits(-0.0, 3), "0.000");
+        assert_eq!(digits(-1e-12, 3), "-1.000e-12");
+        assert_eq!(digits(-1e-4, 2), "-1.00e-4");
+        assert_eq!(digits(-0.0, 3), "0.000");
     }
 }
