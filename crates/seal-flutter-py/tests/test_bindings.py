@@ -6,6 +6,7 @@ import json
 import math
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import threading
@@ -340,3 +341,50 @@ def test_run_takes_numpy_values_sweeps_and_samples_like_the_cli():
         sf.run(samples=0)
     with pytest.raises(ValueError, match="current directory"):
         sf.run("examples/no-such-case.toml")
+
+
+STRESS = [0, -1, 1e300, -1e300, 1e-300, math.nan, math.inf, -math.inf, 2, 0.5, -0.0, 1.0000000001, 100000,
+          3.95e-3, True, "text", None, [1.0, 2.0], (), np.float32(2.0), np.array([[1.0], [2.0]]), np.int64(7)]
+
+
+def _one_line_error(e):
+    text = str(e)
+    assert text and "\n" not in text and "panick" not in text.lower(), text
+    assert not re.search(r"\bnan\b", text, re.IGNORECASE), text
+
+
+def _finite(x):
+    if x is None or isinstance(x, (bool, np.bool_)):
+        return
+    if isinstance(x, dict):
+        for v in x.values():
+            _finite(v)
+    elif isinstance(x, (list, tuple)):
+        for v in x:
+            _finite(v)
+    else:
+        arr = np.asarray(x)
+        if arr.dtype.kind in "fc":
+            assert np.all(np.isfinite(arr)), x
+
+
+@pytest.mark.filterwarnings("ignore:swirl_mach")
+def test_argument_fuzzing_gives_finite_results_or_one_line_value_errors():
+    rng = np.random.default_rng(0x5EA1)
+    calls = [
+        lambda v: sf.flow(v[0], gamma=v[1], area_ratio=v[2]),
+        lambda v: sf.point(v[0], v[1], v[2], v[3], gamma=v[4], swirl_mach=v[5]),
+        lambda v: sf.point(v[0], v[1], v[2], v[3], model=str(v[4])),
+        lambda v: sf.critical(v[0], v[1], k=v[2]),
+        lambda v: sf.critical(v[0], v[1], omega=v[2], model="cv"),
+        lambda v: sf.critical_zero_nd(v[0], v[1]),
+        lambda v: sf.map(v[0], eh_range=(v[1], v[2]), st_range=(v[3], v[4]), n=3, omega=v[5]),
+        lambda v: sf.map(2.5, n=v[0], k=v[1]),
+    ]
+    for i in range(3000):
+        call = calls[i % len(calls)]
+        v = [STRESS[j] for j in rng.integers(0, len(STRESS), size=6)]
+        try:
+            _finite(call(v))
+        except (ValueError, TypeError, MemoryError) as e:
+            _one_line_error(e)

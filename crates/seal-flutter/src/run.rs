@@ -357,9 +357,13 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         }
     }
     let _ = writeln!(o, "\nper nodal diameter (W > 0: the gas feeds the vibration)");
+    // The damping ratio ζ = −W/(4πE) per mode, when the case gives the
+    // modal inertia or mass (ζ < 0: unstable).
+    let zeta = run.modes.iter().any(|r| r.damping_ratio.is_some());
+    let zeta_head = if zeta { format!(" {:>12}", "zeta") } else { String::new() };
     let _ = writeln!(
         o,
-        "  {:>4} {:>10} {:>9} {:>9} {:>9} | {:>12} {:>13} {:>8} | {:>12} {:>13} {:>8}",
+        "  {:>4} {:>10} {:>9} {:>9} {:>9} | {:>12} {:>13} {:>8}{zeta_head} | {:>12} {:>13} {:>8}",
         "ND",
         "f (Hz)",
         "St",
@@ -375,9 +379,14 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
     let wt = |w: Option<f64>| w.map_or_else(|| format!("{:>12}", "-"), |w| format!("{w:>+12.5e}"));
     for (r, c) in run.modes.iter().zip(&cv.modes) {
         let st = r.st.map_or_else(|| format!("{:>9}", "inf"), |x| format!("{:>9}", digits(x, 4)));
+        let z = if zeta {
+            format!(" {:>12}", r.damping_ratio.map_or_else(|| "-".to_owned(), |z| format!("{z:+.4e}")))
+        } else {
+            String::new()
+        };
         let _ = writeln!(
             o,
-            "  {:>4} {:>10} {} {:>9} {} | {} {:>+13.5e} {:>8} | {} {:>+13.5e} {:>8}",
+            "  {:>4} {:>10} {} {:>9} {} | {} {:>+13.5e} {:>8}{z} | {} {:>+13.5e} {:>8}",
             r.nd,
             digits(r.frequency, 2),
             st,

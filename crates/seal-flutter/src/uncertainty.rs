@@ -430,8 +430,12 @@ pub fn monte_carlo(
 /// The uncertainty section of the text report.
 pub fn to_text(u: &Uncertainty) -> String {
     let d = |x: f64| format!("{x:+.4e}");
+    // ζ percentiles when the case gives a modal inertia or mass.
+    let zeta = u.modes.iter().any(|m| m.zeta_p50.is_some());
+    let zeta_head =
+        if zeta { format!(" {:>12} {:>12} {:>12}", "zeta p5", "zeta p50", "zeta p95") } else { String::new() };
     let mut o = format!(
-        "\nuncertainty: {} samples (seed {}), {} left the model\n  {:>4} {:>10} {:>11} {:>9} {:>12} {:>12} {:>12}\n",
+        "\nuncertainty: {} samples (seed {}), {} left the model\n  {:>4} {:>10} {:>11} {:>9} {:>12} {:>12} {:>12}{zeta_head}\n",
         u.samples,
         u.seed,
         u.samples_rejected,
@@ -443,9 +447,15 @@ pub fn to_text(u: &Uncertainty) -> String {
         "W p50 (J)",
         "W p95 (J)"
     );
+    let opt = |z: Option<f64>| z.map_or_else(|| "-".to_owned(), d);
     for m in &u.modes {
+        let z = if zeta {
+            format!(" {:>12} {:>12} {:>12}", opt(m.zeta_p5), opt(m.zeta_p50), opt(m.zeta_p95))
+        } else {
+            String::new()
+        };
         o += &format!(
-            "  {:>4} {:>10} {:>11.4} {:>9.4} {:>12} {:>12} {:>12}\n",
+            "  {:>4} {:>10} {:>11.4} {:>9.4} {:>12} {:>12} {:>12}{z}\n",
             m.nd,
             run::digits(m.frequency, 2),
             m.p_unstable,

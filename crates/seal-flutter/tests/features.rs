@@ -369,3 +369,42 @@ fn a_swirl_map_of_fe_modes_takes_each_nd_from_its_own_entry() {
         &["--r-range", "general mode shapes", "--swirl-range"],
     );
 }
+
+#[test]
+fn the_template_runs_every_readme_command_and_its_commented_sections_parse() {
+    let doc = json(&["run", "examples/template.toml", "--json"]);
+    assert_eq!(doc["modes"].as_array().unwrap().len(), 11);
+    // As given it is the paper's Fig. 10 seal: the same W as the default case.
+    let default = json(&["run", "--json"]);
+    assert_eq!(doc["modes"][6]["work_per_cycle"], default["modes"][6]["work_per_cycle"]);
+    let out = tmp("template-dim.csv");
+    let o = run(&[
+        "map",
+        "--case",
+        "examples/template.toml",
+        "--r-range=-5:5",
+        "--nd-range",
+        "0:20",
+        "--n",
+        "5",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read_to_string(&out).unwrap().lines().count(), 1 + 5 * 21);
+    // Every commented section, uncommented, is a valid case.
+    let text = std::fs::read_to_string("../../examples/template.toml").unwrap();
+    let on: String = text
+        .lines()
+        .map(|l| {
+            let bare = l.trim_start_matches("# ");
+            let section = ["[swirl]", "cavity =", "[sweep]", "speed =", "p0 = [", "[uncertainty]", "p0 = {"];
+            if l.starts_with("# ") && section.iter().any(|s| bare.starts_with(s)) { bare } else { l }
+        })
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let all = case_with("template-on.toml", &on);
+    let doc = json(&["run", &all, "--json", "--samples", "20"]);
+    assert!(doc["sweep"]["points"].as_array().unwrap().len() == 3 && doc["uncertainty"].is_object(), "{doc}");
+    assert_eq!(doc["steady"]["cavity_swirl"][0], 60.0);
+}

@@ -213,3 +213,136 @@ proptest! {
         check(&args, &[out, svg])?;
     }
 }
+
+/// What an output path is, before the command runs.
+#[derive(Debug, Clone, Copy)]
+enum Target {
+    /// A name that does not exist yet.
+    New,
+    /// An existing regular file.
+    Existing,
+    /// A symbolic link to an existing file.
+    Link,
+    /// A symbolic link to a file that does not exist.
+    Dangling,
+    /// `/dev/null`.
+    Device,
+    /// A folder.
+    Folder,
+    /// A name in a folder that does not exist.
+    NoFolder,
+    /// The other output of the same command, through a link.
+    SameThroughLink,
+    /// `-` (standard output).
+    Dash,
+}
+
+const TARGETS: [Target; 9] = [
+    Target::New,
+    Target::Existing,
+    Target::Link,
+    Target::Dangling,
+    Target::Device,
+    Target::Folder,
+    Target::NoFolder,
+    Target::SameThroughLink,
+    Target::Dash,
+];
+
+proptest! {
+    #![proptest_config(config(400))]
+
+    /// Every output flag pointed at every kind of path: the command either
+    /// writes its output where the path leads (a device stays a device, a
+    /// link stays a link) or refuses in one line and leaves what was there.
+    #[test]
+    fn output_paths_of_every_kind_never_destroy_what_is_there(
+        cmd in 0..4usize,
+        first in 0..TARGETS.len(),
+        second in 0..TARGETS.len(),
+        k in 0..u32::MAX,
+    ) {
+        let dir = scratch().join(format!("out-{k}"));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let make = |t: Target, name: &str, other: &std::path::Path| -> PathBuf {
+            let p = dir.join(name);
+            match t {
+                Target::New => p,
+                Target::Existing => {
+                    std::fs::write(&p, "old").unwrap();
+                    p
+                }
+                Target::Link => {
+                    let target = dir.join(format!("{name}.target"));
+                    std::fs::write(&target, "old").unwrap();
+                    std::os::unix::fs::symlink(&target, &p).unwrap();
+                    p
+                }
+                Target::Dangling => {
+                    std::os::unix::fs::symlink(dir.join(format!("{name}.missing")), &p).unwrap();
+                    p
+                }
+                Target::Device => PathBuf::from("/dev/null"),
+                Target::Folder => {
+                    std::fs::create_dir_all(&p).unwrap();
+                    p
+                }
+                Target::NoFolder => dir.join("no-such-folder").join(name),
+                Target::SameThroughLink => {
+                    std::os::unix::fs::symlink(other, &p).unwrap();
+                    p
+                }
+                Target::Dash => PathBuf::from("-"),
+            }
+        };
+        let a = make(TARGETS[first], "a.out", &dir.join("unused"));
+        let b = make(TARGETS[second], "b.out", &a);
+        let s = |x: &str| x.to_owned();
+        let (a_s, b_s) = (a.display().to_string(), b.display().to_string());
+        let args: Vec<String> = match cmd {
+            0 => vec![s("map"), s("--omega"), s("10"), s("--h-prime"), s("2.5"), s("--eh-range=-2:1"),
+                      s("--st-range"), s("0.1:10"), s("--n"), s("3"), s("--out"), a_s.clone(), s("--svg"), b_s.clone()],
+            1 => vec![s("run"), s("examples/sweep.toml"), s("--svg"), a_s.clone(), s("--campbell-svg"), b_s.clone()],
+            2 => vec![s("run"), s("examples/uncertainty.toml"), s("--samples"), s("5"), s("--tornado-svg"), a_s.clone(),
+                      s("--svg"), b_s.clone()],
+            _ => vec![s("map"), s("--case"), s("examples/paper-fig10.toml"), s("--r-range=-1:1"), s("--nd-range"), s("0:2"),
+                      s("--n"), s("2"), s("--out"), a_s.clone()],
+        };
+        let _ = std::env::set_current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+        let before: Vec<Option<std::fs::Metadata>> = [&a, &b].iter().map(|p| std::fs::symlink_metadata(p).ok()).collect();
+        let result = execute(&args);
+        use std::os::unix::fs::FileTypeExt;
+        prop_assert!(std::fs::metadata("/dev/null").unwrap().file_type().is_char_device(), "{args:?}");
+        for (p, was) in [&a, &b].iter().zip(&before) {
+            if let Some(was) = was {
+                let now = std::fs::symlink_metadata(p).unwrap();
+                prop_assert_eq!(was.file_type().is_symlink(), now.file_type().is_symlink(), "{:?}: {}", args, p.display());
+                prop_assert_eq!(was.is_dir(), now.is_dir());
+            }
+        }
+        match result {
+            Ok(_) => {
+                // Where a regular file (or a link's target) was named, it now holds the output.
+                for (p, t) in [(&a, TARGETS[first]), (&b, TARGETS[second])] {
+                    if matches!(t, Target::Existing | Target::Link) && args.contains(&p.display().to_string()) {
+                        let body = std::fs::read_to_string(p).unwrap();
+                        prop_assert!(body != "old", "{:?}: {} is stale", args, p.display());
+                    }
+                }
+            }
+            Err(msg) => {
+                prop_assert!(!msg.contains('\n') && !msg.is_empty(), "{args:?}: {msg:?}");
+                for (p, t) in [(&a, TARGETS[first]), (&b, TARGETS[second])] {
+                    if matches!(t, Target::Existing | Target::Link) {
+                        prop_assert_eq!(std::fs::read_to_string(p).unwrap(), "old", "{:?}: {}", args, p.display());
+                    }
+                }
+            }
+        }
+        for e in std::fs::read_dir(&dir).unwrap().flatten() {
+            prop_assert!(!e.file_name().to_string_lossy().contains(".partial-"), "{args:?}: partial file left");
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}

@@ -22,6 +22,7 @@ with the GIL released, in parallel for large arrays.
 from __future__ import annotations
 
 import json as _json
+import re as _re
 import numbers as _numbers
 import os as _os
 import warnings as _warnings
@@ -40,10 +41,16 @@ MODELS = ("ho", "published", "cv", "isothermal")
 SWIRL_WARN_MACH = 0.3
 
 
+def _r(x: _t.Any) -> str:
+    """``repr(x)`` on one line (a message is always one line), NaN spelled
+    out as the command line spells it."""
+    return _re.sub(r"\bnan\b", "not-a-number", " ".join(repr(x).split()))
+
+
 def _model(model: _t.Any) -> str:
     """The model name, exactly as the command line spells it."""
     if not isinstance(model, str) or model not in MODELS:
-        raise ValueError(f"model = {model!r} is unknown: expected one of {', '.join(MODELS)} (lower case)")
+        raise ValueError(f"model = {_r(model)} is unknown: expected one of {', '.join(MODELS)} (lower case)")
     return model
 
 
@@ -61,16 +68,16 @@ def _range(name: str, value: _t.Any) -> tuple:
     try:
         a, b = (float(x) for x in value)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} = {value!r} is not a range: expected (A, B), two finite numbers with A < B") from None
+        raise ValueError(f"{name} = {_r(value)} is not a range: expected (A, B), two finite numbers with A < B") from None
     if not (_np.isfinite(a) and _np.isfinite(b) and a < b):
-        raise ValueError(f"{name} = {value!r} is not a range: expected (A, B), two finite numbers with A < B")
+        raise ValueError(f"{name} = {_r(value)} is not a range: expected (A, B), two finite numbers with A < B")
     return a, b
 
 
 def _count(name: str, value: _t.Any, low: int, high: int) -> int:
     """An integer from ``low`` to ``high`` (no floats, no bools)."""
     if isinstance(value, bool) or not isinstance(value, _numbers.Integral) or not low <= int(value) <= high:
-        raise ValueError(f"{name} = {value!r} is out of range: must be an integer from {low} to {high}")
+        raise ValueError(f"{name} = {_r(value)} is out of range: must be an integer from {low} to {high}")
     return int(value)
 
 
@@ -216,7 +223,7 @@ def point(
     outputs = tuple(outputs)
     if not outputs or len(set(outputs)) != len(outputs) or any(o not in _POINT_OUTPUTS for o in outputs):
         raise ValueError(
-            f"outputs = {outputs!r} is out of range: must be distinct names among {', '.join(_POINT_OUTPUTS)}"
+            f"outputs = {_r(outputs)} is out of range: must be distinct names among {', '.join(_POINT_OUTPUTS)}"
         )
     model = _model(model)
     if model == "published" and "p_hat_s" in outputs:
