@@ -235,9 +235,12 @@ enum Target {
     SameThroughLink,
     /// `-` (standard output).
     Dash,
+    /// A named pipe with a reader on the other end.
+    Fifo,
 }
 
-const TARGETS: [Target; 9] = [
+const TARGETS: [Target; 10] = [
+    Target::Fifo,
     Target::New,
     Target::Existing,
     Target::Link,
@@ -294,6 +297,10 @@ proptest! {
                     p
                 }
                 Target::Dash => PathBuf::from("-"),
+                Target::Fifo => {
+                    assert!(std::process::Command::new("mkfifo").arg(&p).status().unwrap().success());
+                    p
+                }
             }
         };
         let a = make(TARGETS[first], "a.out", &dir.join("unused"));
@@ -310,9 +317,41 @@ proptest! {
                       s("--n"), s("2"), s("--out"), a_s.clone()],
         };
         let _ = std::env::set_current_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
-        let before: Vec<Option<std::fs::Metadata>> = [&a, &b].iter().map(|p| std::fs::symlink_metadata(p).ok()).collect();
-        let result = execute(&args);
         use std::os::unix::fs::FileTypeExt;
+        let before: Vec<Option<std::fs::Metadata>> = [&a, &b].iter().map(|p| std::fs::symlink_metadata(p).ok()).collect();
+        // A FIFO's reader: opened without blocking (so a command that refuses
+        // before opening the pipe does not hang the test), drained until done.
+        let done = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let readers: Vec<_> = [(&a, TARGETS[first]), (&b, TARGETS[second])]
+            .into_iter()
+            .filter(|(_, t)| matches!(t, Target::Fifo))
+            .map(|(p, _)| {
+                use std::os::unix::fs::OpenOptionsExt;
+                let mut f = std::fs::OpenOptions::new().read(true).custom_flags(0o4000).open(p).unwrap();
+                let done = done.clone();
+                std::thread::spawn(move || {
+                    let mut buf = [0u8; 1 << 16];
+                    loop {
+                        match std::io::Read::read(&mut f, &mut buf) {
+                            Ok(0) if done.load(std::sync::atomic::Ordering::Relaxed) => break,
+                            Ok(_) => {}
+                            Err(_) if done.load(std::sync::atomic::Ordering::Relaxed) => break,
+                            Err(_) => std::thread::sleep(std::time::Duration::from_millis(1)),
+                        }
+                    }
+                })
+            })
+            .collect();
+        let result = execute(&args);
+        done.store(true, std::sync::atomic::Ordering::Relaxed);
+        for r in readers {
+            r.join().unwrap();
+        }
+        for (p, t) in [(&a, TARGETS[first]), (&b, TARGETS[second])] {
+            if matches!(t, Target::Fifo) {
+                prop_assert!(std::fs::symlink_metadata(p).unwrap().file_type().is_fifo(), "{args:?}: the FIFO was replaced");
+            }
+        }
         prop_assert!(std::fs::metadata("/dev/null").unwrap().file_type().is_char_device(), "{args:?}");
         for (p, was) in [&a, &b].iter().zip(&before) {
             if let Some(was) = was {

@@ -70,8 +70,11 @@ fn screen_walks_subfolders_any_case_dedups_and_names_dangling_links_and_skipped_
     std::fs::write(dir.join("sweep.toml"), &sweep).unwrap();
     std::os::unix::fs::symlink(dir.join("gone.toml"), dir.join("dangling.toml")).unwrap();
     let a = dir.join("a.toml").display().to_string();
-    let v = json(&["screen", &dir.display().to_string(), &a, "--json"]);
-    let rows = v["rows"].as_array().unwrap_or_else(|| v.as_array().unwrap());
+    // The dangling link fails its row: exit 2 after every row, as any failed case.
+    let o = run(&["screen", &dir.display().to_string(), &a, "--json"]);
+    assert_eq!(o.status.code(), Some(2));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rows = v.as_array().unwrap();
     let names: Vec<&str> = rows.iter().map(|r| r["case"].as_str().unwrap()).collect();
     assert_eq!(names.len(), 4, "a.toml once, the subfolder's UPPER.TOML, sweep.toml, the link: {names:?}");
     assert!(names[0].ends_with("a.toml") && names[1].ends_with("dangling.toml"));

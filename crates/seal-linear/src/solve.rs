@@ -49,9 +49,19 @@ impl Response {
     /// first order in the rounding of the residual itself, and is ∞ once
     /// 2κη ≥ 1/2 (no digit of P can be vouched for).
     pub fn p_error_bound(&self, kappa: f64) -> f64 {
-        let k_eta = 2.0 * kappa * self.residual.max(f64::EPSILON);
         let x_norm = max2(max2(abs1(self.p), abs1(self.rh)), abs1(self.v));
-        if k_eta < 0.5 { k_eta / (1.0 - k_eta) * x_norm } else { f64::INFINITY }
+        self.relative_error_bound(kappa) * x_norm
+    }
+
+    /// The normwise relative forward error bound ‖Δx‖∞/‖x‖∞ ≤ 2κη/(1 − 2κη)
+    /// of the whole solution (η the backward error, at least the machine
+    /// epsilon), ∞ once 2κη ≥ 1/2. It bounds
+    /// |Δp| relative to the largest component, so a p that is itself near
+    /// zero (a W̃ near its sign change) is still known to this many digits
+    /// of the solution's scale.
+    pub fn relative_error_bound(&self, kappa: f64) -> f64 {
+        let k_eta = 2.0 * kappa * self.residual.max(f64::EPSILON);
+        if k_eta < 0.5 { k_eta / (1.0 - k_eta) } else { f64::INFINITY }
     }
 }
 

@@ -94,15 +94,29 @@ pub(super) fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserEr
             // that cannot be vouched for to six digits.
             let kappa = seal_linear::condition_number(&sp);
             let bound = x.p_error_bound(kappa) / sp.epsilon().unwrap_or(1.0).abs();
+            // Relative to p^ itself, so that its sign (the verdict) is
+            // vouched for; NaN (0/0) counts as too inaccurate.
             let relative = bound / (ph.re.abs() + ph.im.abs());
-            // NaN (0/0) counts as too inaccurate.
             if relative.is_nan() || relative > 1e-6 {
-                return Err(UserError::new(format!(
-                    "--omega = {}, --st = {}: the 3x3 system is too ill-conditioned for the linear solver here (condition number {kappa:.1e}, relative error in p^ up to {}); the analytic solver (the default) is exact",
+                let normwise = x.relative_error_bound(kappa);
+                let point = format!(
+                    "--omega = {}, --st = {}",
                     show(p.omega()),
-                    if p.sigma() == 0.0 { "inf".to_owned() } else { show(p.st()) },
-                    if relative.is_finite() { format!("{relative:.1e}") } else { "100 %".to_owned() },
-                )));
+                    if p.sigma() == 0.0 { "inf".to_owned() } else { show(p.st()) }
+                );
+                // Two different reasons: the system is ill-conditioned, or
+                // it is fine and p^ is tiny against the rest of the solution.
+                return Err(UserError::new(if normwise.is_finite() && normwise <= 1e-6 {
+                    format!(
+                        "{point}: p^ = {} is too small against the rest of the solution for the linear solver to vouch for six digits (condition number {kappa:.1e} is fine; absolute error bound {bound:.1e}); the analytic solver (the default) is exact",
+                        show(ph.re.abs() + ph.im.abs())
+                    )
+                } else {
+                    format!(
+                        "{point}: the 3x3 system is too ill-conditioned for the linear solver here (condition number {kappa:.1e}, normwise relative error up to {}); the analytic solver (the default) is exact",
+                        if normwise.is_finite() { format!("{normwise:.1e}") } else { "unbounded".to_owned() }
+                    )
+                }));
             }
             accuracy = Some((kappa, bound));
             let w = seal_analytic::w_tilde(p.eh(), ph.im);
