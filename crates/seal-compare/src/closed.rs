@@ -89,13 +89,31 @@ fn band_of(st: f64) -> usize {
         .unwrap_or(ST_BANDS.len() - 1)
 }
 
+/// One (Ω decade, St band) cell of the Eq. 29 comparison.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Eq29Band {
+    /// The decade's lower end, 10^k.
+    pub omega_from: f64,
+    /// The St band's label (`[0.3, 1)`, …, `inf (ND 0)`).
+    pub band: &'static str,
+    /// Grid points in the cell.
+    pub points: usize,
+    /// The largest |p̂_c(Eq. 29) − p̂_c(solve)|.
+    pub max_abs: f64,
+    /// The largest relative deviation over points whose |p̂_c| is at least
+    /// 1e-3 of the cell's largest (so that zero crossings do not dominate).
+    pub max_rel: f64,
+    /// Points whose stability verdict differs.
+    pub flips: usize,
+}
+
+/// A point where Eq. 29's verdict differs: (point, W̃ exact, W̃ printed).
+pub type Eq29Flip = (GridPoint, f64, f64);
+
 /// Where and by how much Eq. 29 as printed departs from the higher-order
-/// solve: per Ω decade and St band, the max absolute deviation of p̂_c, the
-/// max relative deviation (over points whose |p̂_c| is at least 1e-3 of the
-/// band's largest, so that zero crossings do not dominate), and the count of
-/// points whose stability verdict differs; then the first verdict
-/// disagreements.
-pub fn eq29_report(grid: &Grid) -> String {
+/// solve: per Ω decade and St band ([`Eq29Band`]), and every point whose
+/// stability verdict differs.
+pub fn eq29_bands(grid: &Grid) -> (Vec<Eq29Band>, Vec<Eq29Flip>) {
     let mut ws = FaerWorkspace::new();
     let decades = 4usize;
     let nb = ST_BANDS.len();
@@ -103,7 +121,7 @@ pub fn eq29_report(grid: &Grid) -> String {
     let mut max_ref = vec![0.0f64; decades * nb];
     let mut n = vec![0usize; decades * nb];
     let mut flips = vec![0usize; decades * nb];
-    let mut samples = Vec::new();
+    let mut flipped = Vec::new();
     let mut data = Vec::with_capacity(grid.len());
     for p in grid.points() {
         let (_, exact) = solve_grid_point(&mut ws, Barotropy::HigherOrder, &p);
@@ -124,11 +142,32 @@ pub fn eq29_report(grid: &Grid) -> String {
         let (we, wp) = (an::w_tilde(p.eh, exact), an::w_tilde(p.eh, printed));
         if p.eh != 0.0 && (we < 0.0) != (wp < 0.0) {
             flips[k] += 1;
-            if samples.len() < 12 {
-                samples.push((p, we, wp));
-            }
+            flipped.push((p, we, wp));
         }
     }
+    let mut bands = Vec::new();
+    for d in 0..decades {
+        for (b, band) in ST_BANDS.iter().enumerate() {
+            let k = d * nb + b;
+            if b == nb - 1 && n[k] == 0 {
+                continue;
+            }
+            bands.push(Eq29Band {
+                omega_from: 10f64.powi(d as i32 - 2),
+                band: band.2,
+                points: n[k],
+                max_abs: max_abs[k],
+                max_rel: max_rel[k],
+                flips: flips[k],
+            });
+        }
+    }
+    (bands, flipped)
+}
+
+/// [`eq29_bands`] as the reviewed table, with the first verdict flips.
+pub fn eq29_report(grid: &Grid) -> String {
+    let (bands, flipped) = eq29_bands(grid);
     let mut o = String::new();
     let _ = writeln!(o, "Eq. 29 as printed vs the higher-order solve: p^_c deviation and stability-verdict flips");
     let _ = writeln!(
@@ -136,29 +175,22 @@ pub fn eq29_report(grid: &Grid) -> String {
         "{:<16} {:<11} {:>7} {:>13} {:>13} {:>7}",
         "Omega decade", "St band", "points", "max |dev|", "max rel dev", "flips"
     );
-    for d in 0..decades {
-        for (b, band) in ST_BANDS.iter().enumerate() {
-            let k = d * nb + b;
-            if b == nb - 1 && n[k] == 0 {
-                continue;
-            }
-            let lo = -2 + d as i32;
-            let _ = writeln!(
-                o,
-                "{:<16} {:<11} {:>7} {:>13} {:>13} {:>7}",
-                format!("[1e{lo}, 1e{})", lo + 1),
-                band.2,
-                n[k],
-                deviation(max_abs[k]),
-                deviation(max_rel[k]),
-                flips[k]
-            );
-        }
+    for b in &bands {
+        let lo = b.omega_from.log10().round() as i32;
+        let _ = writeln!(
+            o,
+            "{:<16} {:<11} {:>7} {:>13} {:>13} {:>7}",
+            format!("[1e{lo}, 1e{})", lo + 1),
+            b.band,
+            b.points,
+            deviation(b.max_abs),
+            deviation(b.max_rel),
+            b.flips
+        );
     }
-    let total: usize = flips.iter().sum();
-    let _ = writeln!(o, "total verdict flips: {total} of {} points", grid.len());
+    let _ = writeln!(o, "total verdict flips: {} of {} points", flipped.len(), grid.len());
     let _ = writeln!(o, "first flips (Omega, St, eh', h', gamma: W~ exact, W~ printed):");
-    for (p, we, wp) in samples {
+    for (p, we, wp) in flipped.iter().take(12) {
         let _ = writeln!(
             o,
             "  {:>10.4e} {:>8.4} {:>+6.2} {:>6.3} {:>6.4}: {:>+12.4e} {:>+12.4e}",
@@ -183,18 +215,28 @@ fn deviation(x: f64) -> String {
     }
 }
 
-/// Eq. 35 as printed against the St → ∞ (ND = 0) limit of the solve: per
-/// h′ and γ, the largest ratio printed/exact and where, and the count of
-/// sign disagreements (there should be none).
-pub fn eq35_report(grid: &Grid) -> String {
+/// One (h′, γ) row of the Eq. 35 comparison.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Eq35Row {
+    /// h′.
+    pub h_prime: f64,
+    /// γ.
+    pub gamma: f64,
+    /// The smallest ratio p̂_c(Eq. 35)/p̂_c(solve) over Ω and ẽh′.
+    pub min_ratio: f64,
+    /// The largest ratio.
+    pub max_ratio: f64,
+    /// The Ω of the largest ratio.
+    pub at_omega: f64,
+    /// Points where the two signs differ (there should be none).
+    pub sign_diff: usize,
+}
+
+/// Eq. 35 as printed against the St → ∞ (ND = 0) limit of the solve, per
+/// h′ and γ of the grid.
+pub fn eq35_rows(grid: &Grid) -> Vec<Eq35Row> {
     let mut ws = FaerWorkspace::new();
-    let mut o = String::new();
-    let _ = writeln!(o, "Eq. 35 as printed vs the ND = 0 solve: p^_c(Eq. 35) / p^_c(solve)");
-    let _ = writeln!(
-        o,
-        "{:>6} {:>6} {:>12} {:>12} {:>11} {:>10}",
-        "h'", "gamma", "min ratio", "max ratio", "at Omega", "sign diff"
-    );
+    let mut rows = Vec::new();
     for &h in grid.h_prime() {
         for &g in grid.gamma() {
             let (mut lo, mut hi, mut at, mut signs) = (f64::INFINITY, 0.0f64, 0.0, 0usize);
@@ -217,8 +259,27 @@ pub fn eq35_report(grid: &Grid) -> String {
                     }
                 }
             }
-            let _ = writeln!(o, "{h:>6.3} {g:>6.4} {lo:>12.6} {hi:>12.6} {at:>11.4e} {signs:>10}");
+            rows.push(Eq35Row { h_prime: h, gamma: g, min_ratio: lo, max_ratio: hi, at_omega: at, sign_diff: signs });
         }
+    }
+    rows
+}
+
+/// [`eq35_rows`] as the reviewed table.
+pub fn eq35_report(grid: &Grid) -> String {
+    let mut o = String::new();
+    let _ = writeln!(o, "Eq. 35 as printed vs the ND = 0 solve: p^_c(Eq. 35) / p^_c(solve)");
+    let _ = writeln!(
+        o,
+        "{:>6} {:>6} {:>12} {:>12} {:>11} {:>10}",
+        "h'", "gamma", "min ratio", "max ratio", "at Omega", "sign diff"
+    );
+    for r in eq35_rows(grid) {
+        let _ = writeln!(
+            o,
+            "{:>6.3} {:>6.4} {:>12.6} {:>12.6} {:>11.4e} {:>10}",
+            r.h_prime, r.gamma, r.min_ratio, r.max_ratio, r.at_omega, r.sign_diff
+        );
     }
     o
 }

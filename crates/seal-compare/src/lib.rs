@@ -30,7 +30,10 @@ mod multi_fin;
 pub mod swirl;
 mod transient;
 
-pub use closed::{Agreement, cross_check, cross_check_report, eq29_report, eq35_report};
+pub use closed::{
+    Agreement, Eq29Band, Eq29Flip, Eq35Row, cross_check, cross_check_report, eq29_bands, eq29_report, eq35_report,
+    eq35_rows,
+};
 use grid::solve_grid_point;
 pub use grid::{Grid, GridPoint, closed_form, solve_hat};
 use multi_fin::options_name;

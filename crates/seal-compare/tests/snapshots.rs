@@ -14,17 +14,55 @@ fn solve_matches_every_closed_form_over_the_grid() {
 
 #[test]
 fn eq29_deviation_by_omega_decade_and_st_band() {
-    insta::assert_snapshot!("eq29_deviation_grid_default", eq29_report(&Grid::default()));
+    // README: Eq. 29 flips the verdict at 1347 of 75036 grid points, all but
+    // one at Omega < 10 (that one at Omega in [10, 100), St in [1, 3)); it is
+    // exact at ND 0.
+    let grid = Grid::default();
+    let (bands, flips) = eq29_bands(&grid);
+    assert_eq!((flips.len(), grid.len()), (1347, 75036));
+    let high: Vec<_> = flips.iter().filter(|f| f.0.omega >= 10.0).collect();
+    assert_eq!(high.len(), 1, "{high:?}");
+    assert!((1.0..3.0).contains(&high[0].0.st), "{high:?}");
+    for b in bands.iter().filter(|b| b.band.starts_with("inf")) {
+        assert!(b.max_rel <= CROSS_CHECK_RTOL && b.flips == 0, "{b:?}");
+    }
+    // docs/theory.md §4: for Omega >= 10, at most 0.21 % for St 3-10, up to
+    // 5.4 % (St 0.3-1) and 8.0 % (St 1-3) near the resonance.
+    let at = |band: &str| bands.iter().find(|b| b.omega_from == 10.0 && b.band == band).map(|b| b.max_rel);
+    assert!(at("[3, 10]").is_some_and(|r| r < 2.1e-3 + 1e-5), "{:?}", at("[3, 10]"));
+    assert!(at("[0.3, 1)").is_some_and(|r| (r - 5.4e-2).abs() < 5e-4), "{:?}", at("[0.3, 1)"));
+    assert!(at("[1, 3)").is_some_and(|r| (r - 8.0e-2).abs() < 5e-4), "{:?}", at("[1, 3)"));
+    insta::assert_snapshot!("eq29_deviation_grid_default", eq29_report(&grid));
 }
 
 #[test]
 fn eq35_against_the_zero_nd_limit() {
-    let text = eq35_report(&Grid::default());
-    // Eq. 35 never changes the sign (docs/theory.md section 4).
-    for line in text.lines().skip(2) {
-        assert!(line.trim_end().ends_with(" 0"), "{line}");
+    // README: Eq. 35 overstates |p^_c| by up to 14 % (h' = 2.553, gamma = 1.4)
+    // and up to 21 % for gamma = 5/3, never changing its sign (it never
+    // understates either).
+    let grid = Grid::default();
+    let rows = eq35_rows(&grid);
+    for r in &rows {
+        assert_eq!(r.sign_diff, 0, "{r:?}");
+        assert!(r.min_ratio >= 1.0, "{r:?}");
     }
-    insta::assert_snapshot!("eq35_zero_nd_grid_default", text);
+    let worst = |g: f64| rows.iter().filter(|r| r.gamma == g).fold((0.0f64, 0.0), |a, r| a.max_by_ratio(r));
+    let (air, air_h) = worst(1.4);
+    assert!((air - 1.0 - 0.14).abs() < 0.005 && air_h == 2.553, "{air} at h' {air_h}");
+    let (mono, _) = worst(5.0 / 3.0);
+    assert!((mono - 1.0 - 0.21).abs() < 0.005, "{mono}");
+    insta::assert_snapshot!("eq35_zero_nd_grid_default", eq35_report(&grid));
+}
+
+/// (largest ratio, its h′) folded over rows.
+trait MaxByRatio {
+    fn max_by_ratio(self, r: &Eq35Row) -> (f64, f64);
+}
+
+impl MaxByRatio for (f64, f64) {
+    fn max_by_ratio(self, r: &Eq35Row) -> (f64, f64) {
+        if r.max_ratio > self.0 { (r.max_ratio, r.h_prime) } else { self }
+    }
 }
 
 #[test]
@@ -52,11 +90,22 @@ fn work_against_fin_count_for_the_paper_seal() {
 fn nonlinear_time_domain_against_the_linear_models() {
     let rows = transient_rows();
     assert_eq!(rows.len(), TRANSIENT_CASES.len());
-    // Every HO ratio is 1 to 1e-4, and the linear W's sign is the nonlinear one.
+    // README and docs/theory.md §7: every HO ratio is within 2e-5 of 1 at
+    // Δθ = 1e-5 for ND 0, 1, 3 and 8 and Ω from 0.2 to 22, while the CV
+    // model is off by up to 52 % and the isothermal one by up to 58 %; the
+    // linear W's sign is the nonlinear one.
     for r in &rows {
-        assert!((r.ratio[0] - 1.0).abs() < 1e-4, "{r:?}");
+        assert!((r.ratio[0] - 1.0).abs() < 2e-5, "{r:?}");
         assert!(r.ratio.iter().all(|&x| x > 0.0), "{r:?}");
     }
+    for nd in [0, 1, 3, 8] {
+        assert!(rows.iter().any(|r| r.nd == nd), "ND {nd}");
+    }
+    let omega = rows.iter().fold((f64::INFINITY, 0.0f64), |a, r| (a.0.min(r.omega), a.1.max(r.omega)));
+    assert!((omega.0 - 0.2).abs() < 0.01 && (omega.1 - 22.0).abs() < 0.1, "{omega:?}");
+    let off = |i: usize| rows.iter().map(|r| (r.ratio[i] - 1.0).abs()).fold(0.0, f64::max);
+    assert!((off(1) - 0.52).abs() < 0.005, "CV off by {}", off(1));
+    assert!((off(2) - 0.58).abs() < 0.005, "isothermal off by {}", off(2));
     insta::assert_snapshot!("transient_vs_linear_amplitude_1e-5", transient_table(&rows));
 }
 
@@ -72,11 +121,14 @@ fn the_solve_matches_the_closed_forms_with_swirl() {
 fn nonlinear_with_swirl_against_the_doppler_shifted_linear_work() {
     let rows = swirl::swirl_transient_rows();
     assert_eq!(rows.len(), swirl::SWIRL_TRANSIENT_CASES.len());
-    // Every ratio is 1 to 1e-4, sign flips included: some rows change the
-    // sign of W against the still gas.
+    // README and docs/theory.md §9: every ratio is 1 to better than 1e-6,
+    // sign flips included (some rows change the sign of W against the still
+    // gas), for ω_f/ω from −1.65 to +1.6.
     for r in &rows {
-        assert!((r.ratio - 1.0).abs() < 1e-4, "{r:?}");
+        assert!((r.ratio - 1.0).abs() < 1e-6, "{r:?}");
     }
+    let d = rows.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, r| (a.0.min(r.doppler), a.1.max(r.doppler)));
+    assert!(d.0 < -1.65 && d.1 > 1.6, "{d:?}");
     assert!(rows.iter().any(|r| r.w_nonlinear.signum() != r.w_still.signum()), "no sign flip among {rows:?}");
     insta::assert_snapshot!("transient_with_swirl_amplitude_1e-5", swirl::swirl_transient_table(&rows));
 }

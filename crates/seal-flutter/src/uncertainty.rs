@@ -336,6 +336,33 @@ pub fn monte_carlo(
             )));
         }
     }
+    // An input must have somewhere to go: a sampled frequency replaces the
+    // one frequency of [mode] (or of [[modes]] entries that share one); a
+    // torsion centre needs rigid-rotation modes. Otherwise refuse, rather
+    // than give every mode one frequency or ignore the input.
+    let names: Vec<&str> = entries.iter().map(|(n, _)| n.as_str()).collect();
+    if names.contains(&"frequency") {
+        let distinct = |v: &[f64]| v.iter().any(|&f| f != v[0]);
+        let ok = match (&file.mode, &file.modes) {
+            (Some(_), _) => true,
+            (None, Some(list)) => !distinct(&list.iter().map(|e| e.frequency).collect::<Vec<_>>()),
+            _ => false,
+        };
+        if !ok {
+            return Err(err(
+                "frequency needs one frequency to sample: a [mode] section, or [[modes]] entries that share one (this case's modes have several, or come from [fe])".into(),
+            ));
+        }
+    }
+    if names.contains(&"torsion_centre") {
+        let ok = file.mode.is_some()
+            || file.modes.as_ref().is_some_and(|list| list.iter().any(|e| e.torsion_centre.is_some()));
+        if !ok {
+            return Err(err(
+                "torsion_centre needs rigid-rotation modes ([mode], or [[modes]] with torsion_centre): this case's modes are general shapes".into(),
+            ));
+        }
+    }
     let mut nominal_file = file.clone();
     nominal_file.uncertainty = None;
     let nominal_case = nominal_file.validate(source)?;

@@ -9,12 +9,14 @@ use seal_flutter::cli;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
-const EXAMPLES: [&str; 5] = [
+const EXAMPLES: [&str; 7] = [
     include_str!("../../../examples/paper-fig10.toml"),
     include_str!("../../../examples/four-fin.toml"),
     include_str!("../../../examples/fe-modes.toml"),
     include_str!("../../../examples/swirl-estimate.toml"),
     include_str!("../../../examples/fe-modes-csv.toml"),
+    include_str!("../../../examples/sweep.toml"),
+    include_str!("../../../examples/uncertainty.toml"),
 ];
 
 /// Values that stress a field: extremes, non-finite, wrong types.
@@ -78,10 +80,86 @@ fn execute(args: &[String]) -> Result<String, String> {
     }
 }
 
+/// The JSON keys that may be null (documented optional fields: absent for
+/// ND 0, without a modal inertia, for N fins or general shapes, in a failed
+/// row); a null anywhere else is a number that went missing (serde_json
+/// writes NaN and ±inf as null).
+const NULLABLE: [&str; 27] = [
+    "st",
+    "damping_ratio",
+    "eh",
+    "p_c",
+    "w_tilde",
+    "p_hat_c",
+    "h_prime",
+    "p_hat_s",
+    "condition_number",
+    "p_hat_error_bound",
+    "omega",
+    "ratio",
+    "zeta_p5",
+    "zeta_p50",
+    "zeta_p95",
+    "w_low",
+    "w_high",
+    "error",
+    "nd",
+    "frequency",
+    "work_per_cycle",
+    "verdict",
+    "margin",
+    "unstable_modes",
+    "note",
+    "critical_swirl",
+    "torsion_centre",
+];
+
+fn no_stray_null(v: &serde_json::Value, key: &str, args: &[String]) -> Result<(), TestCaseError> {
+    match v {
+        serde_json::Value::Null => prop_assert!(NULLABLE.contains(&key), "{args:?}: '{key}' is null"),
+        serde_json::Value::Array(a) => {
+            for x in a {
+                no_stray_null(x, key, args)?;
+            }
+        }
+        serde_json::Value::Object(o) => {
+            for (k, x) in o {
+                no_stray_null(x, k, args)?;
+            }
+        }
+        _ => {}
+    }
+    Ok(())
+}
+
+/// Every CSV cell is a finite number, a known word or empty (an optional
+/// value); never inf, NaN or a stray string.
+fn csv_cells_are_data(text: &str, args: &[String]) -> Result<(), TestCaseError> {
+    const WORDS: [&str; 6] = ["true", "false", "stable", "unstable", "neutral", ""];
+    for line in text.lines().skip(1) {
+        for cell in line.split(',') {
+            let ok = WORDS.contains(&cell) || cell.starts_with('"') || cell.parse::<f64>().is_ok_and(f64::is_finite);
+            prop_assert!(ok, "{args:?}: CSV cell '{cell}' in {line}");
+        }
+    }
+    Ok(())
+}
+
 fn check(args: &[String], outputs: &[PathBuf]) -> Result<(), TestCaseError> {
     match execute(args) {
         Ok(text) => {
             prop_assert!(!text.contains("NaN") && !text.to_lowercase().contains(" nan"), "{args:?}: {text}");
+            if args.iter().any(|a| a == "--json") {
+                let doc: serde_json::Value =
+                    serde_json::from_str(&text).map_err(|e| TestCaseError::fail(format!("{args:?}: not JSON: {e}")))?;
+                no_stray_null(&doc, "", args)?;
+            }
+            if args.iter().any(|a| a == "--csv") {
+                csv_cells_are_data(&text, args)?;
+            }
+            for p in outputs.iter().filter(|p| p.extension().is_some_and(|x| x == "csv") && p.exists()) {
+                csv_cells_are_data(&std::fs::read_to_string(p).unwrap_or_default(), args)?;
+            }
             for p in outputs {
                 if p.exists() {
                     let body = std::fs::read_to_string(p).unwrap_or_default();
@@ -164,10 +242,25 @@ proptest! {
         std::fs::write(dir.join("fe-modes.csv"), include_str!("../../../examples/fe-modes.csv")).unwrap();
         let path = dir.join(format!("case-{which}.toml"));
         std::fs::write(&path, mutate(EXAMPLES[which], &muts)).unwrap();
-        // --csv skips the critical-swirl scan, which keeps 6000 cases fast.
-        let args = vec!["run".to_owned(), path.display().to_string(), if json { "--json" } else { "--csv" }.to_owned()];
-        let args = if json && which != 0 { vec![args[0].clone(), args[1].clone(), "--csv".to_owned()] } else { args };
+        // --csv skips the critical-swirl scan, which keeps 6000 cases fast;
+        // the sweep runs in its JSON (CSV refuses it), the uncertainty with
+        // a few samples; every case also through screen and transient now and then.
+        let mut args = vec!["run".to_owned(), path.display().to_string(), if json { "--json" } else { "--csv" }.to_owned()];
+        if json && which != 0 && which != 5 && which != 6 {
+            args[2] = "--csv".to_owned();
+        }
+        if which == 6 && json {
+            args.extend(["--samples".to_owned(), "4".to_owned()]);
+        }
         check(&args, &[])?;
+        if muts.len() == 1 && json {
+            let screen = vec!["screen".to_owned(), path.display().to_string(), "--json".to_owned()];
+            check(&screen, &[])?;
+        }
+        if muts.len() == 2 && json && which == 0 {
+            let transient = vec!["transient".to_owned(), path.display().to_string(), "--nd".to_owned(), "1".to_owned(), "--json".to_owned()];
+            check(&transient, &[])?;
+        }
     }
 }
 

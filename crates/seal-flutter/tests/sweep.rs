@@ -77,3 +77,44 @@ fn bad_sweeps_name_the_field() {
     }
     rejected(&["run", "examples/four-fin.toml", "--campbell-svg", "x.svg"], &["[sweep]"]);
 }
+
+#[test]
+fn every_sweep_override_is_the_case_with_that_value() {
+    // pe, t0 and clearance_factor per point, each point against the case
+    // with the value written into [operating] / [geometry] by hand.
+    let base = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
+    let nds = base.lines().find(|l| l.starts_with("nodal_diameters")).unwrap().to_owned();
+    let base = base.replacen(&nds, "nodal_diameters = [0, 3, 6]", 1);
+    let sweep = "\n[sweep]\nspeed = [1000.0, 2000.0, 3000.0]\npe = [1.0e5, 0.9e5, 0.8e5]\nt0 = [300.0, 350.0, 400.0]\nclearance_factor = [1.0, 0.8, 1.3]\n";
+    let doc = json(&["run", &case_with("overrides.toml", &(base.clone() + sweep)), "--json"]);
+    let points = doc["sweep"]["points"].as_array().unwrap();
+    for (i, (pe, t0, cf)) in [(1.0e5, 300.0, 1.0), (0.9e5, 350.0, 0.8), (0.8e5, 400.0, 1.3)].into_iter().enumerate() {
+        let by_hand = base
+            .replacen("pe = 1.0e5 ", &format!("pe = {pe:e} "), 1)
+            .replacen("t0 = 300.0 ", &format!("t0 = {t0} "), 1)
+            .replacen("gap_inlet = 1.0e-4 ", &format!("gap_inlet = {:e} ", 1.0e-4 * cf), 1)
+            .replacen("gap_exit = 1.0e-4 ", &format!("gap_exit = {:e} ", 1.0e-4 * cf), 1);
+        assert_eq!(by_hand.matches(" = ").count(), base.matches(" = ").count());
+        let hand = json(&["run", &case_with(&format!("hand-{i}.toml"), &by_hand), "--json"]);
+        for (m, h) in points[i]["modes"].as_array().unwrap().iter().zip(hand["modes"].as_array().unwrap()) {
+            assert_eq!(m["nd"], h["nd"]);
+            let (a, b) = (m["work_per_cycle"].as_f64().unwrap(), h["work_per_cycle"].as_f64().unwrap());
+            assert!((a - b).abs() <= 1e-12 * b.abs(), "point {i} ND {}: {a} vs {b}", m["nd"]);
+        }
+    }
+    // A flip is where the straight line through the two points' W crosses 0.
+    for f in doc["sweep"]["flips"].as_array().unwrap() {
+        let nd = &f["nd"];
+        let w: Vec<(f64, f64)> = points
+            .iter()
+            .map(|p| {
+                let m = p["modes"].as_array().unwrap().iter().find(|m| &m["nd"] == nd).unwrap();
+                (p["speed"].as_f64().unwrap(), m["work_per_cycle"].as_f64().unwrap())
+            })
+            .collect();
+        let s = f["speed"].as_f64().unwrap();
+        let pair = w.windows(2).find(|p| p[0].1.signum() != p[1].1.signum() && p[0].0 <= s && s <= p[1].0).unwrap();
+        let line = pair[0].0 + pair[0].1 / (pair[0].1 - pair[1].1) * (pair[1].0 - pair[0].0);
+        assert!((s - line).abs() < 1e-9 * s, "ND {nd}: {s} vs {line}");
+    }
+}

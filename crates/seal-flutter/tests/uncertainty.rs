@@ -121,3 +121,105 @@ fn per_fin_gap_factors_move_one_fin_at_a_time() {
     let three = format!("{head}\n[uncertainty]\ngap_factors = [{d}, {d}, {d}]\n");
     rejected(&["run", &case_with("three.toml", &three), "--samples", "10"], &["gap_factors", "4 fins"]);
 }
+
+/// The paper's Fig. 10 seal at one ND, with `extra` appended (an
+/// `[uncertainty]` section or an override).
+fn fig10_at(nd: i32, extra: &str) -> String {
+    let text = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
+    let nds: String = text.lines().find(|l| l.starts_with("nodal_diameters")).unwrap().to_owned();
+    text.replacen(&nds, &format!("nodal_diameters = [{nd}]"), 1) + extra
+}
+
+fn work(case: &str) -> f64 {
+    json(&["run", case, "--json"])["modes"][0]["work_per_cycle"].as_f64().unwrap()
+}
+
+#[test]
+fn a_uniform_swirl_straddling_a_critical_swirl_gives_p_unstable_exactly() {
+    // The critical swirls of ND 2 without swirl, from run (the frozen wave is one).
+    let nominal = case_with("crit-nominal.toml", &fig10_at(2, ""));
+    let crit: Vec<f64> = json(&["run", &nominal, "--json"])["modes"][0]["critical_swirl"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    // A window around the first positive root that holds no other.
+    let uc = *crit.iter().find(|&&u| u > 0.0).unwrap();
+    let others = crit.iter().filter(|&&u| u != uc).fold(f64::INFINITY, |a, &u| a.min((u - uc).abs()));
+    let half = (0.4 * others).min(50.0);
+    let (a, b) = (uc - half, uc + 0.5 * half);
+    // Which side is unstable: W at the window's lower end.
+    let low = work(&case_with("crit-low.toml", &fig10_at(2, &format!("\n[swirl]\ncavity = {a}\n"))));
+    let expect = if low > 0.0 { (uc - a) / (b - a) } else { (b - uc) / (b - a) };
+    let n = 20_000;
+    let section = format!("\n[uncertainty]\nswirl = {{ dist = \"uniform\", low = {a}, high = {b} }}\n");
+    let doc = json(&["run", &case_with("crit-mc.toml", &fig10_at(2, &section)), "--json", "--samples", &n.to_string()]);
+    let m = &doc["uncertainty"]["modes"][0];
+    let (p, se) = (m["p_unstable"].as_f64().unwrap(), m["p_unstable_stderr"].as_f64().unwrap());
+    let sd = (expect * (1.0 - expect) / f64::from(n)).sqrt();
+    assert!((p - expect).abs() < 4.0 * sd, "P(unstable) {p} vs exactly {expect} (sd {sd})");
+    assert!((se - sd).abs() < 0.05 * sd, "standard error {se} vs {sd}");
+}
+
+#[test]
+fn percentiles_of_a_monotone_map_of_one_input_are_the_map_of_its_percentiles() {
+    // z for the 5th and 95th percentiles of a normal.
+    let z = 1.644_853_626_951_472_2;
+    let (mu, sd) = (2.0e5, 4.0e3);
+    let with =
+        |name: &str, p0: f64| case_with(name, &fig10_at(6, "").replacen("p0 = 2.0e5 ", &format!("p0 = {p0} "), 1));
+    let (w5, w50, w95) =
+        (work(&with("q5.toml", mu - z * sd)), work(&with("q50.toml", mu)), work(&with("q95.toml", mu + z * sd)));
+    assert!(w5 < w50 && w50 < w95, "W is monotone in p0 here: {w5} {w50} {w95}");
+    let section = format!("\n[uncertainty]\np0 = {{ dist = \"normal\", mean = {mu}, sd = {sd} }}\n");
+    let doc =
+        json(&["run", &case_with("q-mc.toml", &fig10_at(6, &section)), "--json", "--samples", "20000", "--seed", "7"]);
+    let m = &doc["uncertainty"]["modes"][0];
+    let span = w95 - w5;
+    for (key, expect) in [("w_p5", w5), ("w_p50", w50), ("w_p95", w95)] {
+        let got = m[key].as_f64().unwrap();
+        assert!((got - expect).abs() < 0.01 * span, "{key}: {got} vs {expect} (span {span})");
+    }
+    // The tornado bar of p0 is W at the 5 % and 95 % quantiles, exactly.
+    let bar = &doc["uncertainty"]["sensitivity"][0];
+    assert_eq!(bar["input"], "p0");
+    assert!((bar["low"].as_f64().unwrap() - (mu - z * sd)).abs() < 1e-6 * mu);
+    assert!((bar["w_low"].as_f64().unwrap() / w5 - 1.0).abs() < 1e-9, "{bar}");
+    assert!((bar["w_high"].as_f64().unwrap() / w95 - 1.0).abs() < 1e-9, "{bar}");
+}
+
+#[test]
+fn a_lognormal_temperature_and_a_normal_frequency_map_their_medians() {
+    for (section, name, key, value) in [
+        ("t0 = { dist = \"lognormal\", median = 300.0, sigma = 0.03 }", "t0", "t0 = 300.0", 300.0),
+        ("frequency = { dist = \"normal\", mean = 2450.0, sd = 20.0 }", "frequency", "frequency = 2450.0", 2450.0),
+    ] {
+        let text = fig10_at(6, &format!("\n[uncertainty]\n{section}\n"));
+        assert!(text.contains(key));
+        let doc = json(&["run", &case_with(&format!("{name}-mc.toml"), &text), "--json", "--samples", "20000"]);
+        let m = &doc["uncertainty"]["modes"][0];
+        let nominal = work(&case_with(&format!("{name}-nominal.toml"), &fig10_at(6, "")));
+        let span = m["w_p95"].as_f64().unwrap() - m["w_p5"].as_f64().unwrap();
+        assert!(span.abs() > 0.0, "{name} moves W");
+        assert!((m["w_p50"].as_f64().unwrap() - nominal).abs() < 0.01 * span.abs(), "{name}: {m}");
+        let _ = value;
+    }
+}
+
+#[test]
+fn an_input_with_nowhere_to_go_is_refused_not_ignored() {
+    let fe = std::fs::read_to_string("../../examples/fe-modes.toml").unwrap();
+    let freq = fe.clone() + "\n[uncertainty]\nfrequency = { dist = \"normal\", mean = 1450.0, sd = 10.0 }\n";
+    let dir = tmp("nowhere");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("freq.toml");
+    std::fs::write(&path, freq).unwrap();
+    rejected(&["run", path.to_str().unwrap(), "--samples", "10"], &["[uncertainty] frequency", "several"]);
+    let csv = std::fs::read_to_string("../../examples/fe-modes-csv.toml").unwrap()
+        + "\n[uncertainty]\ntorsion_centre = { dist = \"normal\", mean = 0.0, sd = 1e-3 }\n";
+    std::fs::write(dir.join("fe-modes.csv"), std::fs::read_to_string("../../examples/fe-modes.csv").unwrap()).unwrap();
+    let path = dir.join("tc.toml");
+    std::fs::write(&path, csv).unwrap();
+    rejected(&["run", path.to_str().unwrap(), "--samples", "10"], &["[uncertainty] torsion_centre", "general shapes"]);
+}

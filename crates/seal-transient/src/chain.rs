@@ -110,8 +110,7 @@ pub fn simulate_multi(
                 // its upstream temperature and loses m at its own.
                 let k = j - 1;
                 let dvol = rate(area_change[k], t);
-                dy[2 * k] = m_in - m;
-                dy[2 * k + 1] = m_in * cp * t_prev - m * cp * t_up - p_up * dvol;
+                (dy[2 * k], dy[2 * k + 1]) = cavity_sources(m_in, t_prev, m, t_up, cp, p_up, dvol);
                 dw += (p_up - seal.cavity_pressures()[k]) * dvol;
             }
             m_in = m;

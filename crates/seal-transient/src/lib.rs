@@ -72,6 +72,19 @@ pub use two_fin::{simulate, simulate_with_progress};
 /// amplitude: Im((re + i im) e^{iωt}) = re sin ωt + im cos ωt.
 type Phasor = (f64, f64);
 
+/// The mass and energy sources of one lumped cavity, the paper's Appendix A
+/// tank equations (Eq. A.1) with an inlet and an exit at once (docs/theory.md
+/// §7): (d(ρV)/dt, d(pV/(γ−1))/dt) for an inflow `m_in` (kg/s) of
+/// stagnation temperature `t_in` (its total enthalpy c_p T_in), an outflow
+/// `m_out` leaving at the cavity's own temperature `t_cavity` (the cavity's
+/// kinetic energy neglected), pressure `p` and volume rate `dvol` (the
+/// −p dV/dt work). Discharging alone it keeps p/ρ^γ constant (Eq. A.3);
+/// charging alone, p − (γ−1)c_p T_in ρ (Eq. A.6): both are tested.
+#[inline]
+pub fn cavity_sources(m_in: f64, t_in: f64, m_out: f64, t_cavity: f64, cp: f64, p: f64, dvol: f64) -> (f64, f64) {
+    (m_in - m_out, m_in * cp * t_in - m_out * cp * t_cavity - p * dvol)
+}
+
 /// The smallest modal amplitude the nonlinear run accepts: below it the
 /// cycle-to-cycle change of W is rounding of the pressure state (relative
 /// 1e-16 against a perturbation ~ F_a Δθ) and never settles to the tolerance.

@@ -91,8 +91,7 @@ impl Problem {
             let m2 = a2 * p * self.orifice_f(p / self.pe) / exit_rt;
             let cp = g * rg / (g - 1.0);
             let v = y[2 * m + i];
-            dy[i] = m1 - m2;
-            dy[m + i] = m1 * cp * self.t0 - m2 * cp * temp - p * dvol;
+            (dy[i], dy[m + i]) = cavity_sources(m1, self.t0, m2, temp, cp, p, dvol);
             // The exchange drives v toward the inflow's swirl U (§9).
             dy[2 * m + i] = if self.settings.throughflow_momentum { -m1 * (v - self.swirl) / (rho * vol) } else { 0.0 };
             flux_m[i] = rho * v * vol;

@@ -6,13 +6,13 @@ use seal_linear::{Barotropy, Mode, Options, Seal, SealGeometry};
 use seal_transient::{TransientError, TransientSettings, simulate};
 
 /// Required agreement of W_nonlinear/W_linear with 1 at Δθ = 1e-5.
-/// docs/theory.md §7 quotes 1 ± 1e-5; the worst case here is 1.2e-5 (Ω ≈ 0.2 with
+/// docs/theory.md §7 states 2e-5; the worst case here is 1.2e-5 (Ω ≈ 0.2 with
 /// r/L = −4, where the gaps modulate most), and it is the O(Δθ²)
 /// nonlinearity, not the integration, as the order-two tests show.
 const RATIO_TOL_AT_1E_5: f64 = 2e-5;
 
-/// The same for the chained N = 4 cavities at Δθ = 1e-5: docs/theory.md §8 quotes
-/// 1e-6; measured 1.4e-8 to 1.1e-6.
+/// The same for the chained N = 4 cavities at Δθ = 1e-5, as docs/theory.md §8
+/// states (2e-6); measured 1.4e-8 to 1.1e-6.
 const CHAINED_RATIO_TOL: f64 = 2e-6;
 
 fn seal() -> Seal {
@@ -150,6 +150,7 @@ fn chained_cavities_converge_to_the_n_fin_linear_work() {
     let op = seal_flow::OperatingPoint::new(3e5, 300.0, 1e5).unwrap();
     let geo = MultiGeometry::new(0.12, L, vec![5e-3; 3], vec![1e-4; 4]).unwrap();
     let lab = MultiSeal::new(gas, op, geo).unwrap();
+    let mut cv_off = Vec::new();
     for (f, r_over_l, opts) in [
         (245.0, 2.0, Options::default()),
         (2450.0, -3.0, Options::default()),
@@ -161,8 +162,11 @@ fn chained_cavities_converge_to_the_n_fin_linear_work() {
         let lin = lab.evaluate(&mode, Barotropy::HigherOrder, opts).unwrap().work_per_cycle;
         assert!((nl / lin - 1.0).abs() < CHAINED_RATIO_TOL, "f {f} r/L {r_over_l}: {nl} vs {lin}");
         let cv = lab.evaluate(&mode, Barotropy::Isentropic, opts).unwrap().work_per_cycle;
-        assert!((cv / nl - 1.0).abs() > 1e-3, "CV should differ: {cv} vs {nl}");
+        cv_off.push((cv / nl - 1.0).abs());
     }
+    // docs/theory.md §8: the CV model is off by 1.1-3.6 % on these cases.
+    let (lo, hi) = cv_off.iter().fold((f64::INFINITY, 0.0f64), |a, &x| (a.0.min(x), a.1.max(x)));
+    assert!((lo - 0.011).abs() < 5e-4 && (hi - 0.036).abs() < 5e-4, "CV off by {cv_off:?}");
     // N = 2 through the chained path equals the two-fin simulation.
     let two = seal();
     let multi2 = MultiSeal::new(

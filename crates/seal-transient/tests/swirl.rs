@@ -7,8 +7,10 @@ use seal_linear::{Barotropy, Mode, Options, Seal, SealGeometry};
 use seal_transient::{TransientSettings, simulate};
 
 /// W/Δθ² at Δθ = 1e-5 matches the linear W to this relative tolerance (the
-/// nonlinear error is O(Δθ²); the issue asks for 1e-4).
-const SWIRL_RATIO_TOL: f64 = 1e-4;
+/// nonlinear error is O(Δθ²)), as the README and docs/theory.md §9 state:
+/// the worst case here is 1.9e-6 (U = +590 m/s, ω_f/ω = −0.92, without the
+/// exchange); the snapshot's rows are within 1e-6.
+const SWIRL_RATIO_TOL: f64 = 2e-6;
 
 fn seal(u: f64) -> Seal {
     let geo = SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1e-4).unwrap();

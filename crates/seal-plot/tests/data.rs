@@ -1,0 +1,156 @@
+//! The charts carry the values and colours they claim: the SVG is parsed
+//! back (circles, rectangles and their fills) and compared with the data
+//! drawn; and every chart's bytes are deterministic.
+
+use seal_plot::{Campbell, HeatMap, Tornado, campbell_chart, heat_map, tornado_chart};
+
+const RED: &str = "#C81E1E";
+const BLUE: &str = "#1E5AC8";
+
+/// The value of attribute `name` in an SVG element line.
+fn attr<'a>(line: &'a str, name: &str) -> &'a str {
+    let key = format!(" {name}=\"");
+    let start = line.find(&key).unwrap_or_else(|| panic!("no {name} in {line}")) + key.len();
+    let end = line[start..].find('"').unwrap() + start;
+    &line[start..end]
+}
+
+fn num(line: &str, name: &str) -> f64 {
+    attr(line, name).parse().unwrap()
+}
+
+fn elements<'a>(svg: &'a str, tag: &str) -> Vec<&'a str> {
+    svg.lines().filter(|l| l.trim_start().starts_with(&format!("<{tag} "))).collect()
+}
+
+fn rgb(hex: &str) -> (u8, u8, u8) {
+    let v = u32::from_str_radix(hex.trim_start_matches('#'), 16).unwrap();
+    ((v >> 16) as u8, (v >> 8) as u8, v as u8)
+}
+
+#[test]
+fn campbell_points_are_red_where_w_is_positive_and_sized_by_its_magnitude() {
+    let line = |nd: i32, sign: f64| {
+        (
+            format!("ND {nd}"),
+            (0..5)
+                .map(|i| {
+                    (
+                        1000.0 * f64::from(i + 1),
+                        100.0 * f64::from(nd) + 3.0 * f64::from(i),
+                        sign * f64::from(i * i + 1) * 1e-6,
+                    )
+                })
+                .collect::<Vec<_>>(),
+        )
+    };
+    let c = Campbell {
+        title: "t".into(),
+        speed_label: "rpm".into(),
+        lines: vec![line(2, 1.0), line(4, -1.0), line(6, 1.0)],
+    };
+    let svg = campbell_chart(&c).unwrap();
+    assert_eq!(svg, campbell_chart(&c).unwrap(), "deterministic bytes");
+    let circles = elements(&svg, "circle");
+    let points: Vec<(f64, f64, f64)> = c.lines.iter().flat_map(|(_, v)| v.iter().copied()).collect();
+    assert_eq!(circles.len(), points.len());
+    let wmax = points.iter().fold(0.0f64, |a, p| a.max(p.2.abs()));
+    for (circle, p) in circles.iter().zip(&points) {
+        assert_eq!(attr(circle, "fill"), if p.2 > 0.0 { RED } else { BLUE }, "{p:?}: {circle}");
+        let r = (3.0 + 9.0 * (p.2.abs() / wmax).sqrt()).round();
+        assert_eq!(num(circle, "r"), r, "{p:?}: {circle}");
+    }
+    // Positions: x grows with speed, y falls with frequency (SVG y runs down).
+    for pair in circles.windows(2).take(4) {
+        assert!(num(pair[1], "cx") > num(pair[0], "cx") && num(pair[1], "cy") < num(pair[0], "cy"));
+    }
+}
+
+#[test]
+fn tornado_bars_end_at_their_low_and_high_values_widest_on_top() {
+    let t = Tornado {
+        title: "t".into(),
+        value_label: "W (J)".into(),
+        nominal: 1.0,
+        bars: vec![("p0".into(), 0.2, 3.0), ("t0".into(), 1.5, 0.75), ("gap".into(), -1.0, 2.0)],
+    };
+    let svg = tornado_chart(&t).unwrap();
+    assert_eq!(svg, tornado_chart(&t).unwrap(), "deterministic bytes");
+    // Skip the background; then per bar a blue (low end) and a red (high end) rectangle.
+    let rects: Vec<&str> =
+        elements(&svg, "rect").into_iter().filter(|r| [RED, BLUE].contains(&attr(r, "fill"))).collect();
+    assert_eq!(rects.len(), 2 * t.bars.len());
+    // Every rectangle has one edge on the nominal line; the other end is an
+    // affine function of the value: fit it on the widest bar, check the rest.
+    let ends = |r: &str| (num(r, "x"), num(r, "x") + num(r, "width"));
+    let (a, b) = (ends(rects[0]), ends(rects[1]));
+    let x_nominal = [a.0, a.1].into_iter().find(|x| *x == b.0 || *x == b.1).unwrap();
+    let far = |r: &str| {
+        let (l, h) = ends(r);
+        if (l - x_nominal).abs() < 0.5 { h } else { l }
+    };
+    // Drawn bottom to top by width: the last pair is the widest (gap, on top).
+    let sorted = {
+        let mut v = t.bars.clone();
+        v.sort_by(|x, y| (x.2 - x.1).abs().total_cmp(&(y.2 - y.1).abs()));
+        v
+    };
+    let scale = (far(rects[5]) - x_nominal) / (sorted[2].2 - t.nominal);
+    for (k, bar) in sorted.iter().enumerate() {
+        let (lo, hi) = (rects[2 * k], rects[2 * k + 1]);
+        assert_eq!((attr(lo, "fill"), attr(hi, "fill")), (BLUE, RED));
+        for (r, v) in [(lo, bar.1), (hi, bar.2)] {
+            let expect = x_nominal + scale * (v - t.nominal);
+            assert!((far(r) - expect).abs() <= 1.5, "{}: end at {} px, value {v} maps to {expect}", bar.0, far(r));
+        }
+    }
+    let top = |r: &str| num(r, "y");
+    assert!(top(rects[4]) < top(rects[2]) && top(rects[2]) < top(rects[0]), "widest on top");
+}
+
+#[test]
+fn heat_map_cells_carry_the_sign_and_the_magnitude_of_their_values() {
+    let (nx, ny) = (6usize, 5usize);
+    let x: Vec<f64> = (0..nx).map(|i| 0.1 * 10f64.powf(i as f64 * 2.0 / 5.0)).collect();
+    let y: Vec<f64> = (0..ny).map(|j| -2.0 + 0.75 * j as f64).collect();
+    let values: Vec<f64> = (0..nx * ny).map(|k| (k as f64 - 13.5) * 0.01).collect();
+    let h = HeatMap {
+        title: "t".into(),
+        x_label: "St".into(),
+        y_label: "e h'".into(),
+        legend: ("unstable", "stable"),
+        x,
+        y,
+        values: values.clone(),
+        curve: vec![],
+    };
+    let svg = heat_map(&h).unwrap();
+    assert_eq!(svg, heat_map(&h).unwrap(), "deterministic bytes");
+    // The cells: filled rectangles that are neither the white background nor the legend swatches.
+    let cells: Vec<&str> = elements(&svg, "rect")
+        .into_iter()
+        .filter(|r| {
+            let fill = attr(r, "fill");
+            fill.starts_with('#') && fill != "#FFFFFF" && num(r, "width") > 20.0
+        })
+        .collect();
+    assert_eq!(cells.len(), nx * ny, "one rectangle per cell");
+    // Order cells by position: y-major from the bottom (largest SVG y), x left to right.
+    let mut pos: Vec<(f64, f64, &str)> = cells.iter().map(|c| (num(c, "y"), num(c, "x"), *c)).collect();
+    pos.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.total_cmp(&b.1)));
+    let vmax = values.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    for ((_, _, cell), v) in pos.iter().zip(&values) {
+        let (r, g, b) = rgb(attr(cell, "fill"));
+        if *v > 0.0 {
+            assert!(r > b, "{v}: {cell}")
+        } else {
+            assert!(b > r, "{v}: {cell}")
+        }
+        // Intensity √(|v|/max): the fade from white is that fraction of the full colour.
+        // Green fades from white (255) to 20 (red cells) or 70 (blue cells).
+        let t = (v.abs() / vmax).sqrt();
+        let full = if *v > 0.0 { 20.0 } else { 70.0 };
+        let expect = 255.0 - t * (255.0 - full);
+        assert!((f64::from(g) - expect).abs() <= 1.0, "{v}: green {g} vs {expect}");
+    }
+}
