@@ -388,3 +388,22 @@ def test_argument_fuzzing_gives_finite_results_or_one_line_value_errors():
             _finite(call(v))
         except (ValueError, TypeError, MemoryError) as e:
             _one_line_error(e)
+
+
+def test_every_python_argument_matches_the_cli():
+    # flow: area_ratio and gamma.
+    for ar, g in [(0.5, 1.4), (2.0, 1.3), (1.0, 5 / 3)]:
+        v = cli_json("flow", "--pi-t", "2.5", "--area-ratio", repr(ar), "--gamma", repr(g))
+        r = sf.flow(2.5, gamma=g, area_ratio=ar)
+        for key in ("pi_s", "pi_c", "h_prime"):
+            assert r[key] == v[key], (ar, g, key)
+    # critical: k with every model, omega with every model.
+    for model in sf.MODELS:
+        v = cli_json("critical", "--eh=-1.2", "--h-prime", "2.5", "--k", "0.02", "--model", model)
+        assert sf.critical(-1.2, 2.5, k=0.02, model=model) == v["st_critical"], model
+        v = cli_json("critical", "--eh=-0.5", "--h-prime", "3", "--omega", "4", "--model", model, "--gamma", "1.3")
+        assert sf.critical(-0.5, 3.0, omega=4.0, gamma=1.3, model=model) == v["st_critical"], model
+    # point: gamma as well as the model.
+    v = cli_json("point", "--omega", "2", "--st", "1.5", "--eh", "0.3", "--h-prime", "4", "--gamma", "1.3", "--model", "isothermal")
+    r = sf.point(2.0, 1.5, 0.3, 4.0, gamma=1.3, model="isothermal")
+    assert (r["p_hat_c"], r["w_tilde"]) == (v["p_hat_c"], v["w_tilde"])

@@ -408,3 +408,104 @@ fn the_template_runs_every_readme_command_and_its_commented_sections_parse() {
     assert!(doc["sweep"]["points"].as_array().unwrap().len() == 3 && doc["uncertainty"].is_object(), "{doc}");
     assert_eq!(doc["steady"]["cavity_swirl"][0], 60.0);
 }
+
+#[test]
+fn the_dimensional_map_cells_are_the_runs_of_their_points() {
+    // --r-range x --nd-range: the cell (r/L, ND) is run with that torsion
+    // centre at that ND; --frequency-range: run at that frequency.
+    let text = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
+    let out = tmp("dim-cells.csv");
+    let o = run(&[
+        "map",
+        "--case",
+        "examples/paper-fig10.toml",
+        "--r-range=-1:2",
+        "--nd-range",
+        "0:4",
+        "--n",
+        "4",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(&out).unwrap();
+    for line in csv.lines().skip(1).step_by(3) {
+        let c: Vec<&str> = line.split(',').collect();
+        let (r, nd, w): (f64, i32, f64) = (c[0].parse().unwrap(), c[2].parse().unwrap(), c[3].parse().unwrap());
+        let case =
+            text.replacen("torsion_centre = 3.95e-3 ", &format!("torsion_centre = {:e} ", r * 7.9e-3), 1).replacen(
+                text.lines().find(|l| l.starts_with("nodal_diameters")).unwrap(),
+                &format!("nodal_diameters = [{nd}]"),
+                1,
+            );
+        let doc = json(&["run", &case_with("dim-cell.toml", &case), "--json"]);
+        let want = doc["modes"][0]["work_per_cycle"].as_f64().unwrap();
+        assert!((w - want).abs() <= 1e-12 * want.abs(), "r/L {r} ND {nd}: {w} vs {want}");
+        assert_eq!(c[6], doc["modes"][0]["verdict"].as_str().unwrap());
+    }
+    let o = run(&[
+        "map",
+        "--case",
+        "examples/paper-fig10.toml",
+        "--r-range=0.5:1",
+        "--frequency-range",
+        "100:5000",
+        "--nd",
+        "3",
+        "--n",
+        "3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(&out).unwrap();
+    for line in csv.lines().skip(1) {
+        let c: Vec<&str> = line.split(',').collect();
+        let (r, f, w): (f64, f64, f64) = (c[0].parse().unwrap(), c[1].parse().unwrap(), c[3].parse().unwrap());
+        let case = text
+            .replacen("torsion_centre = 3.95e-3 ", &format!("torsion_centre = {:e} ", r * 7.9e-3), 1)
+            .replacen("frequency = 2450.0 ", &format!("frequency = {f:e} "), 1)
+            .replacen(text.lines().find(|l| l.starts_with("nodal_diameters")).unwrap(), "nodal_diameters = [3]", 1);
+        let doc = json(&["run", &case_with("freq-cell.toml", &case), "--json"]);
+        let want = doc["modes"][0]["work_per_cycle"].as_f64().unwrap();
+        assert!((w - want).abs() <= 1e-12 * want.abs(), "r/L {r} f {f}: {w} vs {want}");
+    }
+}
+
+#[test]
+fn run_csv_carries_the_json_numbers() {
+    for case in ["examples/paper-fig10.toml", "examples/four-fin.toml", "examples/fe-modes.toml"] {
+        let doc = json(&["run", case, "--json"]);
+        let o = run(&["run", case, "--csv"]);
+        assert!(o.status.success());
+        let csv = String::from_utf8(o.stdout).unwrap();
+        let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+        for (line, m) in csv.lines().skip(1).zip(doc["modes"].as_array().unwrap()) {
+            let c: Vec<&str> = line.split(',').collect();
+            assert_eq!(c[col("nd")], m["nd"].to_string());
+            assert_eq!(c[col("verdict")], m["verdict"].as_str().unwrap());
+            for (csv_key, json_key) in [
+                ("work_per_cycle_j", "work_per_cycle"),
+                ("frequency_hz", "frequency"),
+                ("damping_ratio", "damping_ratio"),
+                ("w_tilde", "w_tilde"),
+            ] {
+                let cell = c[col(csv_key)];
+                match m[json_key].as_f64() {
+                    // serde_json's default parser may be 1 ulp off (no
+                    // float_roundtrip feature); Rust's parse of the CSV is exact.
+                    Some(v) => {
+                        let x = cell.parse::<f64>().unwrap();
+                        assert!(
+                            (x - v).abs() <= 4.0 * f64::EPSILON * v.abs(),
+                            "{case} ND {}: {csv_key} {x} vs {v}",
+                            m["nd"]
+                        );
+                    }
+                    None => assert!(cell.is_empty(), "{case}: {csv_key} '{cell}' but JSON has none"),
+                }
+            }
+        }
+    }
+}

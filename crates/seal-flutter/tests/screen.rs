@@ -25,6 +25,16 @@ fn screening_an_engine_gives_one_row_per_seal_with_its_least_stable_mode() {
             .fold(f64::MIN, f64::max);
         assert_eq!(r["work_per_cycle"].as_f64().unwrap(), worst, "{case}");
         assert_eq!(r["margin"].as_f64().unwrap(), -worst);
+        // The same mode's ND, frequency and damping ratio, and the count of unstable modes.
+        let modes = run["modes"].as_array().unwrap();
+        let m = modes.iter().find(|m| m["work_per_cycle"].as_f64().unwrap() == worst).unwrap();
+        for (row_key, mode_key) in
+            [("nd", "nd"), ("frequency", "frequency"), ("damping_ratio", "damping_ratio"), ("verdict", "verdict")]
+        {
+            assert_eq!(r[row_key], m[mode_key], "{case}: {row_key}");
+        }
+        let unstable = modes.iter().filter(|m| m["verdict"] == "unstable").count();
+        assert_eq!(r["unstable_modes"].as_u64().unwrap() as usize, unstable, "{case}");
     }
     let lpt = rows.iter().find(|r| r["case"].as_str().unwrap().ends_with("lpt-interstage.toml")).unwrap();
     assert_eq!(lpt["verdict"], "stable");

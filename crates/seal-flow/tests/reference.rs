@@ -1,0 +1,61 @@
+//! Values from an independent generator (`tests/reference/generate.py`:
+//! plain Python floats and bisection, written from docs/theory.md alone)
+//! for inputs the other tests do not pin: unequal areas and other γ for the
+//! two-fin steady state, and the swirl estimate with interlocking fins, a
+//! stronger pre-swirl and a given viscosity.
+
+use seal_flow::swirl::{FinsOn, SwirlInputs, estimate_swirl};
+use seal_flow::{Orifice, two_fin};
+
+/// (π_T, A2/A1, γ, π_s, π_c, h′) printed by generate.py.
+const TWO_FIN: [(f64, f64, f64, f64, f64, f64); 6] = [
+    (2.0, 0.5, 1.4, 1.0588540599701548, 1.8888344254508243, 8.960348885102457),
+    (2.0, 2.0, 1.4, 1.6255326840065751, 1.2303659100046187, 2.871911514641697),
+    (3.0, 1.0, 1.3, 1.2302193876601097, 2.4385894337968708, 2.586751213299864),
+    (1.5, 1.0, 1.6666666666666667, 1.1721050184403672, 1.279748807829471, 4.778342192342943),
+    (5.0, 0.8, 1.4, 1.1516709732287094, 4.341517773937205, 3.755493752216993),
+    (1.05, 3.0, 1.1, 1.0448193589044577, 1.0049584084094445, 111.62905048493229),
+];
+
+#[test]
+fn the_two_fin_steady_state_matches_the_independent_generator() {
+    for (pi_t, ar, g, pi_s, pi_c, h) in TWO_FIN {
+        let s = two_fin(&Orifice::new(g).unwrap(), pi_t, ar).unwrap();
+        for (got, want, what) in [(s.pi_s, pi_s, "pi_s"), (s.pi_c, pi_c, "pi_c"), (s.h_prime, h, "h'")] {
+            assert!((got / want - 1.0).abs() < 1e-11, "pi_T {pi_t}, A {ar}, gamma {g}: {what} {got} vs {want}");
+        }
+    }
+}
+
+#[test]
+fn the_swirl_estimate_matches_the_independent_generator() {
+    // The theory manual's five-fin reference seal (§9), its m' and pressures.
+    let (gaps, p) = ([1.2e-4; 5], [366051.3, 328115.5, 284194.9, 229475.5]);
+    let run = |fins_on, inlet_ratio, viscosity| {
+        estimate_swirl(&SwirlInputs {
+            m_dot_per_length: 0.0642538,
+            radius: 0.15,
+            pitch: 7.9e-3,
+            gaps: &gaps,
+            heights: &[5e-3; 4],
+            cavity_pressures: &p,
+            temperature: 300.0,
+            r_gas: 287.05,
+            rotor_speed: 1200.0,
+            inlet_ratio,
+            fins_on,
+            viscosity,
+        })
+        .unwrap()
+    };
+    for (fins_on, ratio, mu, want) in [
+        (FinsOn::Stator, 0.3, None, [59.176924, 62.438532, 64.500968, 65.792525]),
+        (FinsOn::Interlocking, 0.3, None, [66.913996, 74.771023, 79.593673, 82.539390]),
+        (FinsOn::Stator, 0.6, None, [94.363328, 86.080763, 80.965293, 77.809721]),
+        (FinsOn::Rotor, 0.3, Some(2e-5), [74.486223, 86.723325, 94.185715, 98.744660]),
+    ] {
+        for (got, want) in run(fins_on, ratio, mu).iter().zip(want) {
+            assert!((got - want).abs() < 2e-6, "{fins_on:?}, ratio {ratio}, mu {mu:?}: {got} vs {want}");
+        }
+    }
+}

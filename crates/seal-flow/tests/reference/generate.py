@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""Independent reference values for crates/seal-flow/tests/reference.rs.
+
+Written from docs/theory.md (sections 1 and 9) alone, in plain Python
+floats with bisection (no code shared with the Rust crates), as SciPy keeps
+its mpmath generators beside the values they produce. Run it and paste the
+printed table into reference.rs when the physics changes:
+
+    python3 crates/seal-flow/tests/reference/generate.py
+"""
+import math
+
+
+def orifice_f(pi, g):
+    """Eq. 3: f = pi^-(g+1)/(2g) sqrt(2g/(g-1) (pi^((g-1)/g) - 1)), capped when choked."""
+    pi_star = ((g + 1) / 2) ** (g / (g - 1))
+    pi = min(pi, pi_star)
+    return pi ** (-(g + 1) / (2 * g)) * math.sqrt(2 * g / (g - 1) * (pi ** ((g - 1) / g) - 1))
+
+
+def orifice_g(pi, g):
+    """The log-slope d ln f / d ln pi; 0 when choked."""
+    pi_star = ((g + 1) / 2) ** (g / (g - 1))
+    if pi >= pi_star:
+        return 0.0
+    x = pi ** ((g - 1) / g)
+    return -(g + 1) / (2 * g) + (g - 1) / (2 * g) * x / (x - 1)
+
+
+def bisect(fun, lo, hi, n=300):
+    flo = fun(lo)
+    for _ in range(n):
+        mid = 0.5 * (lo + hi)
+        fm = fun(mid)
+        if (fm < 0) == (flo < 0):
+            lo, flo = mid, fm
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def two_fin(pi_t, area_ratio, g):
+    """Mass balance pi_s f(pi_s) = A f(pi_t/pi_s); h' = 1 + g(pi_s) + g(pi_c)."""
+    pi_s = bisect(lambda s: s * orifice_f(s, g) - area_ratio * orifice_f(pi_t / s, g), 1.0 + 1e-15, pi_t - 1e-15)
+    pi_c = pi_t / pi_s
+    return pi_s, pi_c, 1 + orifice_g(pi_s, g) + orifice_g(pi_c, g)
+
+
+def sutherland(t):
+    return 1.458e-6 * t ** 1.5 / (t + 110.4)
+
+
+def swirl(fins_on, inlet_ratio, viscosity=None):
+    """docs/theory.md section 9: the Childs-Scharrer balance cavity by cavity
+    for the five-fin reference seal, with the reference's m' and pressures."""
+    m = 0.0642538
+    p = [366051.3, 328115.5, 284194.9, 229475.5]
+    r, L, b, c, w, t0, rg = 0.15, 7.9e-3, 5e-3, 1.2e-4, 1200.0, 300.0, 287.05
+    a_r, a_s = {"rotor": ((2 * b + L) / L, 1.0), "stator": (1.0, (2 * b + L) / L),
+                "interlocking": ((b + L) / L, (b + L) / L)}[fins_on]
+    dh = 2 * (c + b) * L / (c + b + L)
+    u_prev = inlet_ratio * w * r
+    out = []
+    for pk in p:
+        rho = pk / (rg * t0)
+        nu = (viscosity if viscosity is not None else sutherland(t0)) / rho
+
+        def tau(u):
+            return 0.0 if u == 0 else 0.5 * rho * 0.079 * (abs(u) * dh / nu) ** -0.25 * abs(u) * u
+
+        def balance(u):
+            return m * (u - u_prev) - L * (tau(w * r - u) * a_r - tau(u) * a_s)
+
+        u = bisect(balance, -1000.0, 1000.0)
+        out.append(u)
+        u_prev = u
+    return out
+
+
+if __name__ == "__main__":
+    for pi_t, ar, g in [(2.0, 0.5, 1.4), (2.0, 2.0, 1.4), (3.0, 1.0, 1.3), (1.5, 1.0, 5 / 3), (5.0, 0.8, 1.4), (1.05, 3.0, 1.1)]:
+        s, c, h = two_fin(pi_t, ar, g)
+        print(f"    ({pi_t!r}, {ar!r}, {g!r}, {s!r}, {c!r}, {h!r}),")
+    for label, args in [("stator (the theory manual's reference)", ("stator", 0.3)), ("interlocking", ("interlocking", 0.3)), ("stator, inlet_ratio 0.6", ("stator", 0.6)),
+                        ("rotor, viscosity 2e-5", ("rotor", 0.3, 2e-5))]:
+        print(label, ", ".join(f"{u:.6f}" for u in swirl(*args)))
