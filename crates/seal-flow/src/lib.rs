@@ -30,6 +30,7 @@
 //! assert!((s.h_prime - 2.87191).abs() < 1e-5);
 //! ```
 
+pub mod discharge;
 mod error;
 mod multi;
 mod orifice;

@@ -407,3 +407,20 @@ def test_every_python_argument_matches_the_cli():
     v = cli_json("point", "--omega", "2", "--st", "1.5", "--eh", "0.3", "--h-prime", "4", "--gamma", "1.3", "--model", "isothermal")
     r = sf.point(2.0, 1.5, 0.3, 4.0, gamma=1.3, model="isothermal")
     assert (r["p_hat_c"], r["w_tilde"]) == (v["p_hat_c"], v["w_tilde"])
+
+
+def test_run_takes_a_case_from_the_drawing():
+    # docs/theory.md section 13: ND 4 is unstable from the drawing.
+    case = {
+        "operating": {"p0": 3.0e5, "t0": 300.0, "pe": 1.0e5},
+        "geometry": {"radius": 0.12, "pitch": 3.175e-3, "height": 3.175e-3,
+                     "clearances": [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3], "tip_width": 0.15e-3},
+        "discharge": {"model": "laby3", "carry_over": "vermes"},
+        "mode": {"frequency": 2450.0, "torsion_centre": -9.525e-3, "nodal_diameters": [0, 4], "amplitude": 1.0e-3},
+    }
+    r = sf.run(case)
+    w = {m["nd"]: m["work_per_cycle"] / 1e-6 for m in r["modes"]}
+    assert w[0] == pytest.approx(155.276056, rel=2e-8) and w[4] == pytest.approx(94.8600005, rel=2e-8)
+    assert [round(f["kappa"], 8) for f in r["steady"]["drawing"]] == [1.00801154, 1.29016118, 1.24531953, 1.29016118]
+    cli = cli_json("run", "examples/drawing.toml")
+    assert r["steady"]["drawing"] == cli["steady"]["drawing"]

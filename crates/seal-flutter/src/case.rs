@@ -68,6 +68,10 @@ pub struct Case {
     /// The estimated swirl in the stationary frame, m/s per cavity, when
     /// the case estimates it from the machine.
     pub swirl_stationary: Option<Vec<f64>>,
+    /// Every fin's C_d, μ, κ and effective gap when the geometry gives
+    /// clearances from the drawing (docs/theory.md §13); the modes' gap
+    /// changes are then δH_j = κ_j (H_j/c_j) δc_j.
+    pub drawing: Option<Vec<seal_flow::discharge::FinDischarge>>,
     /// Inputs outside the model's assumptions (docs/theory.md §12).
     pub warnings: Vec<String>,
 }
@@ -182,13 +186,25 @@ impl CaseFile {
         let operating = OperatingPoint::new(o.p0, o.t0, o.pe).map_err(|e| field("operating", e.into()))?;
         let g = &self.geometry;
         let missing = |what: &str| UserError::new(format!("{source}: [geometry] {what}"));
-        let gaps: Vec<f64> = match (&g.gaps, g.gap_inlet, g.gap_exit) {
-            (Some(v), None, None) => v.clone(),
-            (None, Some(a), Some(b)) => vec![a, b],
-            (Some(_), _, _) => {
+        // Effective gaps as given, or from the drawing (docs/theory.md §13).
+        let drawing = self.drawing(source)?;
+        let gaps: Vec<f64> = match (&g.gaps, g.gap_inlet, g.gap_exit, &drawing) {
+            (None, None, None, Some(d)) => d.iter().map(|f| f.effective_gap).collect(),
+            (_, _, _, Some(_)) => {
+                return Err(missing(
+                    "clearances = [...] (geometric, from the drawing) replaces gaps, gap_inlet and gap_exit (effective): give one form",
+                ));
+            }
+            (Some(v), None, None, None) => v.clone(),
+            (None, Some(a), Some(b), None) => vec![a, b],
+            (Some(_), _, _, None) => {
                 return Err(missing("gaps = [...] replaces gap_inlet and gap_exit: give one form, not both"));
             }
-            _ => return Err(missing("missing field: give gap_inlet and gap_exit (m), or gaps = [H1, ..., HN] (m)")),
+            _ => {
+                return Err(missing(
+                    "missing field: give gap_inlet and gap_exit (m), gaps = [H1, ..., HN] (effective, m) or clearances = [c1, ..., cN] (geometric, m, with tip_width)",
+                ));
+            }
         };
         if gaps.len() < 2 {
             return Err(missing("gaps must list at least 2 fins"));
@@ -208,7 +224,7 @@ impl CaseFile {
             )));
         }
         let base_dir = Path::new(source).parent().map(Path::to_path_buf).unwrap_or_default();
-        let modes = self.modes_of(source, &base_dir, gaps.len())?;
+        let mut modes = self.modes_of(source, &base_dir, gaps.len())?;
         let seal = if gaps.len() == 2 {
             let geometry =
                 SealGeometry::new(g.radius, g.pitch, heights[0], gaps[0], gaps[1]).map_err(|e| field("geometry", e))?;
@@ -221,7 +237,12 @@ impl CaseFile {
             exit_temperature: self.model.exit_temperature,
             throughflow_momentum: self.model.throughflow_momentum,
         };
-        let (swirl, swirl_stationary) = crate::swirl::of_case(self.swirl.as_ref(), &seal, source)?;
+        if let Some(d) = &drawing {
+            modes = from_drawing_modes(&modes, d, &seal.fin_positions(), g.pitch, source)?;
+        }
+        let clearances: Option<Vec<f64>> = drawing.as_ref().map(|d| d.iter().map(|f| f.clearance).collect());
+        let (swirl, swirl_stationary) =
+            crate::swirl::of_case(self.swirl.as_ref(), &seal, clearances.as_deref(), source)?;
         let seal = seal.with_swirl(swirl.clone()).map_err(|e| field("swirl", e))?;
         let mut case = Case {
             source: source.to_owned(),
@@ -231,10 +252,109 @@ impl CaseFile {
             options,
             swirl,
             swirl_stationary,
+            drawing,
             warnings: Vec::new(),
         };
         crate::validity::check_case(&mut case)?;
+        // The Laby3 polynomial outside the w/c range it was fitted on.
+        if let (Some(fins), true) = (&case.drawing, self.discharge.as_ref().is_none_or(|d| d.model == "laby3")) {
+            let (lo, hi) = seal_flow::discharge::LABY3_S_RANGE;
+            let out: Vec<String> = fins
+                .iter()
+                .enumerate()
+                .filter(|(_, f)| !(lo..=hi).contains(&(f.tip_width / f.clearance)))
+                .map(|(j, f)| format!("fin {} (w/c = {})", j + 1, seal_flow::param::show(f.tip_width / f.clearance)))
+                .collect();
+            if !out.is_empty() {
+                case.warnings.push(format!(
+                    "[discharge] laby3: {} outside w/c = {lo}..{hi}, where the Laby3 C_d polynomial was fitted (give model = \"constant\" with a C_d from CFD)",
+                    out.join(", ")
+                ));
+            }
+        }
         Ok(case)
+    }
+
+    /// The fins from the drawing: `[geometry] clearances` with `tip_width`
+    /// or `tip_widths`, and `[discharge]`; `None` without clearances.
+    fn drawing(&self, source: &str) -> Result<Option<Vec<seal_flow::discharge::FinDischarge>>, UserError> {
+        use seal_flow::discharge::{CarryOver, DischargeModel, from_drawing};
+        let err = |msg: String| UserError::new(format!("{source}: {msg}"));
+        let g = &self.geometry;
+        let Some(c) = &g.clearances else {
+            if g.tip_width.is_some() || g.tip_widths.is_some() || self.discharge.is_some() {
+                return Err(err(
+                    "[geometry] tip_width and [discharge] go with clearances = [c1, ..., cN] (the geometric clearances from the drawing, m)".into(),
+                ));
+            }
+            return Ok(None);
+        };
+        let n = c.len();
+        if n < 2 {
+            return Err(err("[geometry] clearances must list at least 2 fins".into()));
+        }
+        let widths = match (g.tip_width, &g.tip_widths) {
+            (Some(w), None) => vec![w; n],
+            (None, Some(v)) if v.len() == n => v.clone(),
+            (None, Some(v)) => {
+                return Err(err(format!(
+                    "[geometry] tip_widths has {} values but clearances has {n}: one per fin",
+                    v.len()
+                )));
+            }
+            (Some(_), Some(_)) => return Err(err("[geometry] give tip_width or tip_widths, not both".into())),
+            (None, None) => {
+                return Err(err(
+                    "[geometry] clearances need the fin tip width: tip_width = w (m) or tip_widths = [...]".into(),
+                ));
+            }
+        };
+        let section =
+            self.discharge.clone().unwrap_or(DischargeSection { model: "laby3".into(), cd: None, carry_over: None });
+        let model = match (section.model.as_str(), &section.cd) {
+            ("laby3", None) => DischargeModel::Laby3,
+            ("laby3", Some(_)) => {
+                return Err(err(
+                    "[discharge] cd is for model = \"constant\": the laby3 model computes C_d from w/c".into()
+                ));
+            }
+            ("constant", Some(OneOrManyF64::One(x))) => DischargeModel::Constant(vec![*x; n]),
+            ("constant", Some(OneOrManyF64::Many(v))) => DischargeModel::Constant(v.clone()),
+            ("constant", None) => {
+                return Err(err("[discharge] model = \"constant\" needs cd (one value or one per fin)".into()));
+            }
+            (other, _) => {
+                return Err(err(format!("[discharge] model = '{other}' is unknown: expected laby3 or constant")));
+            }
+        };
+        let interlocking = self.swirl.as_ref().and_then(|s| s.fins_on.as_deref()) == Some("interlocking");
+        let carry = match (section.carry_over.as_deref(), interlocking) {
+            (None, true) | (Some("none"), _) => CarryOver::None,
+            (None, false) | (Some("vermes"), false) => CarryOver::Vermes,
+            (Some("vermes"), true) => {
+                return Err(err(
+                    "[discharge] carry_over = \"vermes\" with [swirl] fins_on = \"interlocking\": interlocking fins have no carry-over".into(),
+                ));
+            }
+            (Some(other), _) => {
+                return Err(err(format!("[discharge] carry_over = '{other}' is unknown: expected vermes or none")));
+            }
+        };
+        from_drawing(c, &widths, g.pitch, &model, carry).map(Some).map_err(|e| {
+            let Some(p) = e.param() else { return err(e.to_string()) };
+            match p.name {
+                "carry_over" => {
+                    let fin = (1..n).find(|&j| 8.52 / ((g.pitch - widths[j]) / c[j] + 7.23) >= 1.0).map_or(2, |j| j + 1);
+                    err(format!(
+                        "[discharge] carry_over = vermes: at fin {fin} X = (L - w)/c = {} gives alpha = 8.52/(X + 7.23) >= 1, which is not physical (X must exceed 1.29: a clearance well below the pitch); use carry_over = \"none\" or check clearances",
+                        seal_flow::param::show((g.pitch - widths[fin - 1]) / c[fin - 1])
+                    ))
+                }
+                "cd" => err(param_message("[discharge] cd", p)),
+                "tip_widths" if g.tip_width.is_some() => err(param_message("[geometry] tip_width", p)),
+                name => err(param_message(&format!("[geometry] {name}"), p)),
+            }
+        })
     }
 
     /// The modes of `[mode]`, `[[modes]]` or `[fe]` (exactly one of them).
@@ -366,6 +486,39 @@ impl Case {
         let (file, source) = CaseFile::load(path)?;
         file.validate(&source)
     }
+}
+
+/// The modes with their gap changes as the drawing makes them
+/// (docs/theory.md §13): a mode moves the geometric clearances (a rigid
+/// rotation about r by (r − ξ_j) per radian, a general shape by its listed
+/// gap changes), and the effective gaps follow by δH_j = κ_j (H_j/c_j) δc_j;
+/// the cavity area changes are geometric as they are. A rotation becomes the
+/// general shape δH_j = κ_j (H_j/c_j)(r − ξ_j), δA_k = L (r − ξ̄_k).
+fn from_drawing_modes(
+    modes: &[Mode],
+    fins: &[seal_flow::discharge::FinDischarge],
+    positions: &[f64],
+    pitch: f64,
+    source: &str,
+) -> Result<Vec<Mode>, UserError> {
+    let dh_dc: Vec<f64> = fins.iter().map(seal_flow::discharge::FinDischarge::gap_sensitivity).collect();
+    modes
+        .iter()
+        .map(|m| {
+            let (gap, area): (Vec<c64>, Vec<c64>) = match m.shape() {
+                Shape::Torsion { centre } => (
+                    positions.iter().zip(&dh_dc).map(|(x, k)| c64::new(k * (centre - x), 0.0)).collect(),
+                    positions.windows(2).map(|w| c64::new(pitch * (centre - 0.5 * (w[0] + w[1])), 0.0)).collect(),
+                ),
+                Shape::General(s) => {
+                    (s.gap_change().iter().zip(&dh_dc).map(|(z, k)| z * *k).collect(), s.area_change().to_vec())
+                }
+            };
+            let shape = GeneralShape::new(gap, area).map_err(|e| UserError::new(format!("{source}: {e}")))?;
+            Mode::general(m.frequency(), m.nodal_diameter(), shape, m.amplitude(), m.modal_inertia())
+                .map_err(|e| UserError::new(format!("{source}: {e}")))
+        })
+        .collect()
 }
 
 impl Case {

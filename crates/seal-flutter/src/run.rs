@@ -267,6 +267,35 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             let _ = writeln!(o, "  {:>6} {:>14} {:>12}   (exit fin)", "", "", digits(st.fin_ratios[n - 1], 6));
         }
     }
+    if let Some(fins) = &case.drawing {
+        let _ = writeln!(
+            o,
+            "\neffective gaps from the drawing (docs/theory.md section 13): H = C_d mu c, dH = kappa (H/c) dc"
+        );
+        let _ = writeln!(
+            o,
+            "  {:>4} {:>12} {:>12} {:>9} {:>9} {:>9} {:>12} {:>9}",
+            "fin", "c (m)", "w (m)", "C_d", "mu", "kappa", "H (m)", "dH/dc"
+        );
+        for (j, f) in fins.iter().enumerate() {
+            let _ = writeln!(
+                o,
+                "  {:>4} {:>12} {:>12} {:>9} {:>9} {:>9} {:>12} {:>9}",
+                j + 1,
+                digits(f.clearance, 4),
+                digits(f.tip_width, 4),
+                digits(f.cd, 5),
+                digits(f.mu, 5),
+                digits(f.kappa, 5),
+                digits(f.effective_gap, 4),
+                digits(f.gap_sensitivity(), 4)
+            );
+        }
+        let _ = writeln!(
+            o,
+            "  (the modes move the clearances; every mode's gap changes are dH, so it reads as a general shape)"
+        );
+    }
     if let (Some(first), Some(m)) = (run.modes.first(), case.modes.first()) {
         let _ = writeln!(o, "\nmode and groups (docs/theory.md sections 2, 10)");
         let freqs: std::collections::BTreeSet<u64> = case.modes.iter().map(|m| m.frequency().to_bits()).collect();

@@ -204,12 +204,7 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
                 f.operating.t0 = v[i];
             }
             if let Some(v) = &sweep.clearance_factor {
-                let g = &mut f.geometry;
-                g.gap_inlet = g.gap_inlet.map(|h| h * v[i]);
-                g.gap_exit = g.gap_exit.map(|h| h * v[i]);
-                if let Some(gaps) = g.gaps.as_mut() {
-                    gaps.iter_mut().for_each(|h| *h *= v[i]);
-                }
+                f.geometry.scale_gaps(v[i]);
             }
             if let Some(v) = &sweep.swirl {
                 f.swirl = Some(SwirlSection { cavity: Some(v[i]), ..SwirlSection::default() });
@@ -302,7 +297,7 @@ fn name_sweep_field(msg: &str, sweep: &SweepSection, i: usize) -> String {
         out = out.replace("below p0 = ", &format!("below [sweep] p0[{k}] = "));
     }
     if sweep.clearance_factor.is_some() {
-        for field in ["[geometry] gaps", "[geometry] gap_inlet", "[geometry] gap_exit"] {
+        for field in ["[geometry] gaps", "[geometry] gap_inlet", "[geometry] gap_exit", "[geometry] clearances"] {
             out = out.replace(field, &format!("{field} times [sweep] clearance_factor[{k}]"));
         }
     }

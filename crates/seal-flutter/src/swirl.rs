@@ -29,6 +29,7 @@ pub enum Vibrating {
 pub fn of_case(
     section: Option<&SwirlSection>,
     seal: &CaseSeal,
+    clearances: Option<&[f64]>,
     source: &str,
 ) -> Result<(Vec<f64>, Option<Vec<f64>>), UserError> {
     let (nc, a_c) = (seal.cavities(), seal.a_c());
@@ -81,9 +82,11 @@ pub fn of_case(
                 other => return Err(err(format!("vibrating = '{other}' is unknown: expected rotor or stator"))),
             };
             let stationary =
-                estimate(seal, rotor_speed, inlet_ratio, fins_on, sw.viscosity).map_err(|e| match e.param() {
-                    Some(_) => err(UserError::from_library(&e, str::to_owned).0),
-                    None => err(format!("the swirl estimate failed: {e}")),
+                estimate(seal, clearances, rotor_speed, inlet_ratio, fins_on, sw.viscosity).map_err(|e| {
+                    match e.param() {
+                        Some(_) => err(UserError::from_library(&e, str::to_owned).0),
+                        None => err(format!("the swirl estimate failed: {e}")),
+                    }
                 })?;
             let radius = seal.radius();
             let relative: Vec<f64> = stationary
@@ -110,13 +113,16 @@ pub fn of_case(
 
 fn estimate(
     seal: &CaseSeal,
+    clearances: Option<&[f64]>,
     rotor_speed: f64,
     inlet_ratio: f64,
     fins_on: FinsOn,
     viscosity: Option<f64>,
 ) -> Result<Vec<f64>, FlowError> {
-    // The two-fin seal is the one-cavity labyrinth.
+    // The two-fin seal is the one-cavity labyrinth. D_h uses the geometric
+    // clearance when the drawing gives it (as ROSS does), else the gap.
     let (gaps, heights, pressures) = (seal.gaps(), seal.heights(), seal.cavity_pressures());
+    let gaps = clearances.map_or(gaps, <[f64]>::to_vec);
     estimate_swirl(&SwirlInputs {
         m_dot_per_length: seal.m_dot_per_length(),
         radius: seal.radius(),

@@ -182,28 +182,11 @@ fn apply(file: &mut CaseFile, name: &str, x: f64) {
     if let Some(j) =
         name.strip_prefix("gap_factors[").and_then(|r| r.strip_suffix(']')).and_then(|k| k.parse::<usize>().ok())
     {
-        let g = &mut file.geometry;
-        match (j, g.gaps.as_mut()) {
-            (_, Some(gaps)) => {
-                if let Some(h) = gaps.get_mut(j - 1) {
-                    *h *= x;
-                }
-            }
-            (1, None) => g.gap_inlet = g.gap_inlet.map(|h| h * x),
-            (2, None) => g.gap_exit = g.gap_exit.map(|h| h * x),
-            _ => {}
-        }
+        file.geometry.scale_gap(j, x);
         return;
     }
     match name {
-        "gap_factor" => {
-            let g = &mut file.geometry;
-            g.gap_inlet = g.gap_inlet.map(|v| v * x);
-            g.gap_exit = g.gap_exit.map(|v| v * x);
-            if let Some(v) = g.gaps.as_mut() {
-                v.iter_mut().for_each(|h| *h *= x);
-            }
-        }
+        "gap_factor" => file.geometry.scale_gaps(x),
         "p0" => file.operating.p0 = x,
         "pe" => file.operating.pe = x,
         "t0" => file.operating.t0 = x,
@@ -328,7 +311,7 @@ pub fn monte_carlo(
         d.check(name).map_err(err)?;
     }
     if let Some(v) = &section.gap_factors {
-        let fins = file.geometry.gaps.as_ref().map_or(2, Vec::len);
+        let fins = file.geometry.fins();
         if v.len() != fins {
             return Err(err(format!(
                 "gap_factors has {} entries but the seal has {fins} fins: give one per fin",

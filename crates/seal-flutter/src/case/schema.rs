@@ -67,6 +67,77 @@ pub struct GeometrySection {
     /// Effective gaps of N fins, m.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gaps: Option<Vec<f64>>,
+    /// Geometric radial clearances of N fins from the drawing, m (instead of
+    /// the effective gaps; docs/theory.md §13).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clearances: Option<Vec<f64>>,
+    /// Fin tip width (every fin), m, with `clearances`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tip_width: Option<f64>,
+    /// Per-fin tip widths, m, with `clearances`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tip_widths: Option<Vec<f64>>,
+}
+
+impl GeometrySection {
+    /// Multiplies every fin's gap by `factor`: the effective gaps, or the
+    /// clearances from the drawing (whose C_d, μ and κ then follow).
+    pub fn scale_gaps(&mut self, factor: f64) {
+        for j in 1..=self.fins() {
+            self.scale_gap(j, factor);
+        }
+    }
+
+    /// Multiplies fin `j`'s (1-based) gap or clearance by `factor`.
+    pub fn scale_gap(&mut self, j: usize, factor: f64) {
+        let one = |v: &mut Option<Vec<f64>>| {
+            if let Some(h) = v.as_mut().and_then(|v| v.get_mut(j - 1)) {
+                *h *= factor;
+            }
+        };
+        one(&mut self.gaps);
+        one(&mut self.clearances);
+        match j {
+            1 => self.gap_inlet = self.gap_inlet.map(|h| h * factor),
+            2 => self.gap_exit = self.gap_exit.map(|h| h * factor),
+            _ => {}
+        }
+    }
+
+    /// The number of fins the section lists (2 for gap_inlet/gap_exit).
+    pub fn fins(&self) -> usize {
+        self.gaps.as_ref().or(self.clearances.as_ref()).map_or(2, Vec::len)
+    }
+}
+
+/// `[discharge]`: how `[geometry] clearances` become effective gaps
+/// (docs/theory.md §13).
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct DischargeSection {
+    /// `"laby3"` (default) or `"constant"`.
+    #[serde(default = "default_discharge_model")]
+    pub model: String,
+    /// C_d for `"constant"`: one value or one per fin.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cd: Option<OneOrManyF64>,
+    /// `"vermes"` (default; none for interlocking fins) or `"none"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub carry_over: Option<String>,
+}
+
+fn default_discharge_model() -> String {
+    "laby3".to_owned()
+}
+
+/// One number or a list of numbers.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(untagged)]
+pub enum OneOrManyF64 {
+    /// The same for every fin.
+    One(f64),
+    /// One per fin.
+    Many(Vec<f64>),
 }
 
 /// `[mode]`.
@@ -242,6 +313,9 @@ pub struct CaseFile {
     /// `[swirl]`.
     #[serde(default)]
     pub swirl: Option<SwirlSection>,
+    /// `[discharge]`: C_d and carry-over of `[geometry] clearances`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub discharge: Option<DischargeSection>,
     /// `[sweep]`: an operating line evaluated point by point.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sweep: Option<crate::sweep::SweepSection>,

@@ -123,6 +123,12 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
         let case = Case::load(Some(case_path))?;
         let rows = match (&a.r_range, &a.swirl_range) {
             (Some(t), None) => {
+                if case.drawing.is_some() {
+                    return Err(UserError::new(format!(
+                        "--r-range rebuilds a rigid rotation per row, but {} gives clearances from the drawing, whose rotations become kappa-scaled shapes (docs/theory.md section 13): map them over --swirl-range A:B (m/s) instead",
+                        case.source
+                    )));
+                }
                 if case.modes.iter().any(|m| m.torsion_centre().is_none()) {
                     return Err(UserError::new(format!(
                         "--r-range maps rigid rotations about a torsion centre, but {} has general mode shapes: map them over --swirl-range A:B (m/s) instead",

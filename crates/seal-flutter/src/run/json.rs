@@ -76,6 +76,29 @@ pub struct SteadyJson {
     /// Cavity swirl in the stationary frame, m/s (when estimated).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cavity_swirl_stationary: Option<Vec<f64>>,
+    /// Every fin from the drawing (with `[geometry] clearances`,
+    /// docs/theory.md §13).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub drawing: Option<Vec<FinJson>>,
+}
+
+/// One fin from the drawing.
+#[derive(Debug, Clone, Serialize)]
+pub struct FinJson {
+    /// Geometric radial clearance c, m.
+    pub clearance: f64,
+    /// Tip width w, m.
+    pub tip_width: f64,
+    /// Discharge coefficient C_d.
+    pub cd: f64,
+    /// Carry-over factor μ.
+    pub carry_over: f64,
+    /// κ = d ln H/d ln c.
+    pub kappa: f64,
+    /// Effective gap H = C_d μ c, m.
+    pub effective_gap: f64,
+    /// dH/dc = κ C_d μ.
+    pub gap_sensitivity: f64,
 }
 
 /// One mode of a run.
@@ -144,6 +167,19 @@ impl<'a> RunJson<'a> {
             choked_fins: multi.then(|| (1..=n).filter(|&j| choked[j - 1]).collect()),
             cavity_swirl: case.swirl.clone(),
             cavity_swirl_stationary: case.swirl_stationary.clone(),
+            drawing: case.drawing.as_ref().map(|d| {
+                d.iter()
+                    .map(|f| FinJson {
+                        clearance: f.clearance,
+                        tip_width: f.tip_width,
+                        cd: f.cd,
+                        carry_over: f.mu,
+                        kappa: f.kappa,
+                        effective_gap: f.effective_gap,
+                        gap_sensitivity: f.gap_sensitivity(),
+                    })
+                    .collect()
+            }),
         };
         let modes = run
             .modes

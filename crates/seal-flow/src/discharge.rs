@@ -1,0 +1,247 @@
+//! Effective gaps from the drawing (docs/theory.md §13): a fin's effective
+//! gap is H = C_d μ c, with c its geometric radial clearance, C_d its
+//! discharge coefficient and μ the kinetic-energy carry-over factor of the
+//! jet arriving from the fin upstream. The mode moves the geometric
+//! clearance; the effective gap follows with the sensitivity
+//! κ = d ln H/d ln c = 1 + d ln C_d/d ln c + d ln μ/d ln c, so that
+//! δH = κ (H/c) δc (giving effective gaps directly means δH = δc).
+//!
+//! - Discharge coefficient `Laby3`: the polynomial of the Laby3 code (as
+//!   ROSS's `LabyrinthSeal` uses it) in s = w/c, the tip width over the
+//!   clearance, C_d = 0.67675 − 0.08519 s + 0.0878 s² − 0.01819 s³ +
+//!   0.00111 s⁴, fitted for s of order [`LABY3_S_RANGE`]; or `Constant`
+//!   (from steady CFD, as the paper recommends), d ln C_d/d ln c = 0.
+//! - Carry-over `Vermes` for fins 2…N (fin 1 sees the plenum, μ_1 = 1):
+//!   X = (L − w)/c, α = 8.52/(X + 7.23), μ = 1/√(1 − α); α ≥ 1 is not
+//!   physical and is refused. `None` for interlocking fins (as ROSS) or when
+//!   switched off.
+
+use crate::error::FlowError;
+use crate::param::{ParamError, check};
+
+/// The s = w/c range over which the Laby3 polynomial was fitted; outside it
+/// the caller warns.
+pub const LABY3_S_RANGE: (f64, f64) = (0.1, 5.0);
+
+/// The Laby3 polynomial's coefficients, lowest power first.
+const LABY3: [f64; 5] = [0.67675, -0.08519, 0.0878, -0.01819, 0.00111];
+
+/// How the discharge coefficient is found.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DischargeModel {
+    /// The Laby3 polynomial in w/c.
+    Laby3,
+    /// Given values, one per fin (C_d does not depend on the clearance).
+    Constant(Vec<f64>),
+}
+
+/// Whether a fin's jet carries kinetic energy into the next fin.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CarryOver {
+    /// Vermes' carry-over factor for fins 2…N.
+    Vermes,
+    /// None (interlocking fins, or switched off): μ = 1.
+    None,
+}
+
+/// One fin from the drawing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FinDischarge {
+    /// Geometric radial clearance c, m.
+    pub clearance: f64,
+    /// Tip width w, m.
+    pub tip_width: f64,
+    /// Discharge coefficient C_d.
+    pub cd: f64,
+    /// Carry-over factor μ (1 for fin 1 and without carry-over).
+    pub mu: f64,
+    /// κ = d ln H/d ln c.
+    pub kappa: f64,
+    /// Effective gap H = C_d μ c, m.
+    pub effective_gap: f64,
+}
+
+impl FinDischarge {
+    /// dH/dc = κ C_d μ: how the effective gap follows the geometric
+    /// clearance (1 when effective gaps are given directly).
+    pub fn gap_sensitivity(&self) -> f64 {
+        self.kappa * self.effective_gap / self.clearance
+    }
+}
+
+/// C_d(s) of the Laby3 polynomial and d ln C_d/d ln c = −s C_d′(s)/C_d.
+pub fn laby3(s: f64) -> (f64, f64) {
+    let cd = LABY3.iter().rev().fold(0.0, |acc, &a| acc * s + a);
+    let slope = LABY3.iter().enumerate().skip(1).rev().fold(0.0, |acc, (k, &a)| acc * s + k as f64 * a);
+    (cd, -s * slope / cd)
+}
+
+/// Vermes' carry-over of a fin with X = (L − w)/c: (μ, d ln μ/d ln c), or
+/// `None` when α = 8.52/(X + 7.23) ≥ 1 (no physical μ).
+pub fn vermes(x: f64) -> Option<(f64, f64)> {
+    let alpha = 8.52 / (x + 7.23);
+    if !(0.0..1.0).contains(&alpha) {
+        return None;
+    }
+    let d_alpha = alpha * x / (x + 7.23);
+    Some(((1.0 - alpha).sqrt().recip(), 0.5 * d_alpha / (1.0 - alpha)))
+}
+
+/// Every fin's C_d, μ, κ and effective gap from its clearance and tip width
+/// and the pitch L (docs/theory.md §13).
+///
+/// # Errors
+/// [`FlowError::Param`] naming `clearances`, `tip_widths` (finite, > 0, as
+/// many as the fins, a tip narrower than the pitch), `cd` (finite, in
+/// (0, 2]; one per fin) or `carry_over` (α ≥ 1 at a fin: its X = (L − w)/c
+/// is below 1.29).
+pub fn from_drawing(
+    clearances: &[f64],
+    tip_widths: &[f64],
+    pitch: f64,
+    model: &DischargeModel,
+    carry_over: CarryOver,
+) -> Result<Vec<FinDischarge>, FlowError> {
+    let pitch = check::positive("pitch", pitch)?;
+    if tip_widths.len() != clearances.len() {
+        return Err(ParamError { name: "tip_widths", value: tip_widths.len() as f64, range: "one per fin" }.into());
+    }
+    if let DischargeModel::Constant(cd) = model
+        && cd.len() != clearances.len()
+    {
+        return Err(ParamError { name: "cd", value: cd.len() as f64, range: "one value, or one per fin" }.into());
+    }
+    clearances
+        .iter()
+        .zip(tip_widths)
+        .enumerate()
+        .map(|(j, (&c, &w))| {
+            let c = check::positive("clearances", c)?;
+            let w = check::positive("tip_widths", w)?;
+            if w >= pitch {
+                return Err(ParamError { name: "tip_widths", value: w, range: "below the pitch L" }.into());
+            }
+            let (cd, dln_cd) = match model {
+                DischargeModel::Laby3 => laby3(w / c),
+                DischargeModel::Constant(v) => {
+                    let cd = v[j];
+                    if !(cd.is_finite() && cd > 0.0 && cd <= 2.0) {
+                        return Err(ParamError { name: "cd", value: cd, range: "finite, in (0, 2]" }.into());
+                    }
+                    (cd, 0.0)
+                }
+            };
+            if !(cd.is_finite() && cd > 0.0) {
+                return Err(ParamError {
+                    name: "tip_widths",
+                    value: w,
+                    range: "a w/c where the Laby3 C_d is positive",
+                }
+                .into());
+            }
+            let (mu, dln_mu) = match carry_over {
+                CarryOver::Vermes if j > 0 => vermes((pitch - w) / c).ok_or(ParamError {
+                    name: "carry_over",
+                    value: (pitch - w) / c,
+                    range: "X = (L - w)/c above 1.29 at every fin 2..N (Vermes' alpha = 8.52/(X + 7.23) < 1)",
+                })?,
+                _ => (1.0, 0.0),
+            };
+            Ok(FinDischarge {
+                clearance: c,
+                tip_width: w,
+                cd,
+                mu,
+                kappa: 1.0 + dln_cd + dln_mu,
+                effective_gap: cd * mu * c,
+            })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn reference() -> Vec<FinDischarge> {
+        let c = [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3];
+        from_drawing(&c, &[0.15e-3; 4], 3.175e-3, &DischargeModel::Laby3, CarryOver::Vermes).unwrap()
+    }
+
+    #[test]
+    fn the_theory_manual_reference_fins() {
+        // docs/theory.md §13: four fins, c = 0.30, 0.30, 0.25, 0.30 mm, w = 0.15 mm, L = 3.175 mm.
+        let f = reference();
+        let want_cd = [0.65390063, 0.65390063, 0.65345882, 0.65390063];
+        let want_mu = [1.0, 1.40318062, 1.33722067, 1.40318062];
+        let want_kappa = [1.00801154, 1.29016118, 1.24531953, 1.29016118];
+        for (j, fin) in f.iter().enumerate() {
+            assert!((fin.cd - want_cd[j]).abs() < 5e-9, "fin {}: C_d {}", j + 1, fin.cd);
+            assert!((fin.mu - want_mu[j]).abs() < 5e-9, "fin {}: mu {}", j + 1, fin.mu);
+            assert!((fin.kappa - want_kappa[j]).abs() < 5e-9, "fin {}: kappa {}", j + 1, fin.kappa);
+            assert_eq!(fin.effective_gap, fin.cd * fin.mu * fin.clearance);
+        }
+        // dH/dc = κ C_d μ: 0.659 at the first fin, 1.09 to 1.18 behind it
+        // (from the reference values above).
+        let dh: Vec<f64> = f.iter().map(FinDischarge::gap_sensitivity).collect();
+        for (got, want) in dh.iter().zip([0.659_139_4, 1.183_775_4, 1.088_183_4, 1.183_775_4]) {
+            assert!((got - want).abs() < 2e-6, "{dh:?}");
+        }
+    }
+
+    #[test]
+    fn kappa_is_the_log_slope_of_the_effective_gap() {
+        // Central differences of ln H(c) against the analytic κ, every model.
+        let (w, pitch) = (0.15e-3, 3.175e-3);
+        for model in [DischargeModel::Laby3, DischargeModel::Constant(vec![0.7; 3])] {
+            for carry in [CarryOver::Vermes, CarryOver::None] {
+                for c0 in [0.05e-3, 0.2e-3, 0.6e-3, 1.2e-3] {
+                    let h = |c: f64| {
+                        from_drawing(&[c; 3], &[w; 3], pitch, &model, carry)
+                            .unwrap()
+                            .iter()
+                            .map(|f| f.effective_gap.ln())
+                            .collect::<Vec<_>>()
+                    };
+                    let eps = 1e-6;
+                    let (up, dn) = (h(c0 * (1.0 + eps)), h(c0 * (1.0 - eps)));
+                    let fins = from_drawing(&[c0; 3], &[w; 3], pitch, &model, carry).unwrap();
+                    for j in 0..3 {
+                        let fd = (up[j] - dn[j]) / ((1.0 + eps).ln() - (1.0 - eps).ln());
+                        assert!(
+                            (fd - fins[j].kappa).abs() < 1e-7,
+                            "{model:?} {carry:?} c {c0} fin {j}: fd {fd} vs {}",
+                            fins[j].kappa
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn unphysical_inputs_are_refused_by_name() {
+        let name = |e: FlowError| e.param().map(|p| p.name).unwrap_or_default();
+        let run = |c: &[f64], w: &[f64], m: &DischargeModel, co| from_drawing(c, w, 3e-3, m, co);
+        // X = (L − w)/c below 1.29: α ≥ 1 at fin 2.
+        assert_eq!(
+            name(run(&[1e-3, 2.5e-3], &[0.1e-3; 2], &DischargeModel::Laby3, CarryOver::Vermes).unwrap_err()),
+            "carry_over"
+        );
+        // The first fin has no carry-over, so the same clearance there is fine.
+        assert!(run(&[2.5e-3, 1e-3], &[0.1e-3; 2], &DischargeModel::Laby3, CarryOver::Vermes).is_ok());
+        assert_eq!(
+            name(run(&[0.0, 1e-4], &[1e-4; 2], &DischargeModel::Laby3, CarryOver::None).unwrap_err()),
+            "clearances"
+        );
+        assert_eq!(name(run(&[1e-4; 2], &[1e-4], &DischargeModel::Laby3, CarryOver::None).unwrap_err()), "tip_widths");
+        assert_eq!(
+            name(run(&[1e-4; 2], &[4e-3; 2], &DischargeModel::Laby3, CarryOver::None).unwrap_err()),
+            "tip_widths"
+        );
+        let m = DischargeModel::Constant(vec![0.7, f64::NAN]);
+        assert_eq!(name(run(&[1e-4; 2], &[1e-4; 2], &m, CarryOver::None).unwrap_err()), "cd");
+        let m = DischargeModel::Constant(vec![0.7]);
+        assert_eq!(name(run(&[1e-4; 2], &[1e-4; 2], &m, CarryOver::None).unwrap_err()), "cd");
+    }
+}

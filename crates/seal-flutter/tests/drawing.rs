@@ -1,0 +1,188 @@
+//! Effective gaps from the drawing (docs/theory.md §13) through the case
+//! file: the theory manual's reference values, the κ-scaled forcing, and
+//! what it does to the verdict.
+
+mod common;
+
+use common::*;
+
+fn drawing() -> String {
+    std::fs::read_to_string("../../examples/drawing.toml").unwrap()
+}
+
+/// W/Δθ² (J) of every mode of a case text.
+fn w_per_amp2(name: &str, text: &str) -> Vec<(i64, f64)> {
+    let doc = json(&["run", &case_with(name, text), "--json"]);
+    doc["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| (m["nd"].as_i64().unwrap(), m["work_per_cycle"].as_f64().unwrap() / 1e-6))
+        .collect()
+}
+
+fn at(w: &[(i64, f64)], nd: i64) -> f64 {
+    w.iter().find(|(n, _)| *n == nd).unwrap().1
+}
+
+fn close(got: f64, want: f64, what: &str) {
+    assert!((got - want).abs() <= 2e-8 * want.abs(), "{what}: {got} vs {want}");
+}
+
+#[test]
+fn the_theory_manual_reference_from_the_drawing() {
+    let doc = json(&["run", "examples/drawing.toml", "--json"]);
+    let fins = doc["steady"]["drawing"].as_array().unwrap();
+    let want = [
+        (0.65390063, 1.0, 1.00801154),
+        (0.65390063, 1.40318062, 1.29016118),
+        (0.65345882, 1.33722067, 1.24531953),
+        (0.65390063, 1.40318062, 1.29016118),
+    ];
+    for (f, (cd, mu, kappa)) in fins.iter().zip(want) {
+        assert!((f["cd"].as_f64().unwrap() - cd).abs() < 5e-9, "{f}");
+        assert!((f["carry_over"].as_f64().unwrap() - mu).abs() < 5e-9, "{f}");
+        assert!((f["kappa"].as_f64().unwrap() - kappa).abs() < 5e-9, "{f}");
+    }
+    let p: Vec<f64> =
+        doc["steady"]["cavity_pressures"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    for (got, want) in p.iter().zip([251705.43, 224319.05, 163667.05]) {
+        assert!((got - want).abs() < 0.01, "{got} vs {want}");
+    }
+    assert!((doc["steady"]["m_dot_per_length"].as_f64().unwrap() - 0.10352034).abs() < 1e-8);
+    let w = w_per_amp2("drawing-ref.toml", &drawing());
+    close(at(&w, 0), 155.276056, "ND 0");
+    close(at(&w, 4), 94.8600005, "ND 4");
+}
+
+#[test]
+fn the_same_effective_gaps_given_directly_flip_nd_4() {
+    // gaps = H_j from the drawing imply dH = dc: ND 4 turns stable.
+    let doc = json(&["run", "examples/drawing.toml", "--json"]);
+    let h: Vec<String> = doc["steady"]["drawing"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| format!("{:e}", f["effective_gap"].as_f64().unwrap()))
+        .collect();
+    let text = drawing()
+        .replacen("clearances = [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3]", &format!("gaps = [{}]", h.join(", ")), 1)
+        .replacen("tip_width = 0.15e-3 ", "", 1);
+    let text = text.split("[discharge]").next().unwrap().to_owned() + "[mode]" + text.split("[mode]").nth(1).unwrap();
+    let w = w_per_amp2("effective.toml", &text);
+    close(at(&w, 0), 75.5349783, "ND 0");
+    close(at(&w, 4), -14.6689696, "ND 4");
+    assert!(at(&w_per_amp2("drawing-flip.toml", &drawing()), 4) > 0.0, "from the drawing ND 4 is unstable");
+}
+
+#[test]
+fn without_carry_over_and_with_a_constant_discharge_coefficient() {
+    let none = drawing().replacen("carry_over = \"vermes\"", "carry_over = \"none\"", 1);
+    let w = w_per_amp2("no-carry.toml", &none);
+    close(at(&w, 0), 55.8290071, "no carry-over ND 0");
+    close(at(&w, 4), -51.1141045, "no carry-over ND 4");
+    let constant = none.replacen("model = \"laby3\"", "model = \"constant\"\ncd = 0.7", 1);
+    let w = w_per_amp2("constant.toml", &constant);
+    close(at(&w, 0), 57.7495064, "constant ND 0");
+    close(at(&w, 4), -52.4231990, "constant ND 4");
+}
+
+#[test]
+fn a_unit_discharge_without_carry_over_is_the_gaps_case_exactly() {
+    // C_d = 1, μ = 1: H = c and κ = 1, so dH = dc, the effective-gap model.
+    let drawn = drawing().replacen("model = \"laby3\"", "model = \"constant\"\ncd = [1.0, 1.0, 1.0, 1.0]", 1).replacen(
+        "carry_over = \"vermes\"",
+        "carry_over = \"none\"",
+        1,
+    );
+    let gaps = drawing().replacen("clearances = [", "gaps = [", 1).replacen("tip_width = 0.15e-3 ", "", 1);
+    let gaps = gaps.split("[discharge]").next().unwrap().to_owned() + "[mode]" + gaps.split("[mode]").nth(1).unwrap();
+    for ((na, a), (nb, b)) in w_per_amp2("unit-cd.toml", &drawn).iter().zip(w_per_amp2("unit-gaps.toml", &gaps)) {
+        assert_eq!(*na, nb);
+        assert!((a - b).abs() <= 1e-12 * b.abs(), "ND {na}: {a} vs {b}");
+    }
+}
+
+#[test]
+fn sweeps_and_samples_scale_the_clearances_and_re_evaluate_the_discharge() {
+    // clearance_factor 0.8 at point 2 is the drawing with every clearance x 0.8.
+    let sweep = drawing() + "\n[sweep]\nspeed = [1000.0, 2000.0]\nclearance_factor = [1.0, 0.8]\n";
+    let doc = json(&["run", &case_with("drawing-sweep.toml", &sweep), "--json"]);
+    let scaled = drawing().replacen(
+        "clearances = [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3]",
+        &format!("clearances = [{:e}, {:e}, {:e}, {:e}]", 0.30e-3 * 0.8, 0.30e-3 * 0.8, 0.25e-3 * 0.8, 0.30e-3 * 0.8),
+        1,
+    );
+    let by_hand = w_per_amp2("drawing-scaled.toml", &scaled);
+    let point = doc["sweep"]["points"][1]["modes"].as_array().unwrap();
+    for m in point {
+        let w = m["work_per_cycle"].as_f64().unwrap() / 1e-6;
+        let want = at(&by_hand, m["nd"].as_i64().unwrap());
+        assert!((w - want).abs() <= 1e-12 * want.abs(), "ND {}: {w} vs {want}", m["nd"]);
+    }
+    // The C_d of the scaled clearances differs (w/c changed): not a plain scaling.
+    let a = json(&["run", &case_with("drawing-scaled2.toml", &scaled), "--json"]);
+    assert_ne!(
+        a["steady"]["drawing"][0]["cd"],
+        json(&["run", "examples/drawing.toml", "--json"])["steady"]["drawing"][0]["cd"]
+    );
+    // A gap_factor with no spread samples the nominal case.
+    let mc = drawing() + "\n[uncertainty]\ngap_factor = { dist = \"normal\", mean = 1.0, sd = 1e-12 }\n";
+    let doc = json(&["run", &case_with("drawing-mc.toml", &mc), "--json", "--samples", "16"]);
+    let nominal = w_per_amp2("drawing-nominal.toml", &drawing());
+    for m in doc["uncertainty"]["modes"].as_array().unwrap() {
+        let want = at(&nominal, m["nd"].as_i64().unwrap());
+        let p50 = m["w_p50"].as_f64().unwrap() / 1e-6;
+        assert!((p50 - want).abs() <= 1e-6 * want.abs(), "ND {}: {p50} vs {want}", m["nd"]);
+    }
+}
+
+#[test]
+fn drawing_inputs_are_checked_and_named() {
+    let d = drawing();
+    let both = d.replacen("tip_width = 0.15e-3 ", "tip_width = 0.15e-3\ngaps = [1e-4, 1e-4, 1e-4, 1e-4]", 1);
+    rejected(&["run", &case_with("both.toml", &both)], &["clearances", "replaces gaps"]);
+    let no_tip = d.replacen("tip_width = 0.15e-3 ", "", 1);
+    rejected(&["run", &case_with("no-tip.toml", &no_tip)], &["[geometry]", "tip_width"]);
+    let tips = d.replacen("tip_width = 0.15e-3 ", "tip_widths = [0.15e-3, 0.15e-3]", 1);
+    rejected(&["run", &case_with("tips.toml", &tips)], &["tip_widths has 2 values", "one per fin"]);
+    // A clearance close to the pitch: Vermes' alpha >= 1 at fin 3.
+    let wide = d.replacen("0.25e-3, 0.30e-3]", "2.8e-3, 0.30e-3]", 1);
+    rejected(&["run", &case_with("wide.toml", &wide)], &["carry_over", "fin 3", "alpha"]);
+    let cd = d.replacen("model = \"laby3\"", "model = \"laby3\"\ncd = 0.7", 1);
+    rejected(&["run", &case_with("cd.toml", &cd)], &["[discharge] cd", "constant"]);
+    let bad = d.replacen("model = \"laby3\"", "model = \"laby9\"", 1);
+    rejected(&["run", &case_with("model.toml", &bad)], &["[discharge] model = 'laby9'", "laby3 or constant"]);
+    let neg = d.replacen("0.25e-3, 0.30e-3]", "-0.25e-3, 0.30e-3]", 1);
+    rejected(&["run", &case_with("neg.toml", &neg)], &["[geometry] clearances = -0.00025"]);
+    let stray =
+        std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap() + "\n[discharge]\nmodel = \"laby3\"\n";
+    rejected(&["run", &case_with("stray.toml", &stray)], &["[discharge]", "clearances"]);
+    // w/c outside the fitted range warns.
+    let thin = d.replacen("tip_width = 0.15e-3 ", "tip_width = 2.0e-3 ", 1);
+    let doc = json(&["run", &case_with("thin.toml", &thin), "--json"]);
+    let warnings = doc["warnings"].as_array().unwrap();
+    assert!(
+        warnings.iter().any(|w| w.as_str().unwrap().contains("laby3") && w.as_str().unwrap().contains("fin 3")),
+        "{doc}"
+    );
+}
+
+#[test]
+fn interlocking_fins_have_no_carry_over_and_the_swirl_estimate_uses_the_clearance() {
+    let d = drawing().replacen("carry_over = \"vermes\"", "", 1);
+    let est =
+        "\n[swirl]\nrotor_speed = 1200.0\ninlet_ratio = 0.3\nfins_on = \"interlocking\"\nvibrating = \"stator\"\n";
+    let doc = json(&["run", &case_with("inter.toml", &(d.clone() + est)), "--json"]);
+    for f in doc["steady"]["drawing"].as_array().unwrap() {
+        assert_eq!(f["carry_over"], 1.0, "{f}");
+    }
+    rejected(
+        &["run", &case_with("inter-vermes.toml", &(drawing() + est))],
+        &["carry_over = \"vermes\"", "interlocking"],
+    );
+    // The report shows the table.
+    let o = run(&["run", "examples/drawing.toml"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("effective gaps from the drawing") && text.contains("kappa"), "{text}");
+}
