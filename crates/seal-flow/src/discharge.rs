@@ -87,6 +87,57 @@ pub fn vermes(x: f64) -> Option<(f64, f64)> {
     Some(((1.0 - alpha).sqrt().recip(), 0.5 * d_alpha / (1.0 - alpha)))
 }
 
+/// A labyrinth from the drawing: its fins and the models that made them,
+/// so that the effective gap can be evaluated at any clearance (the
+/// nonlinear run's H_j(c_j(t))).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Drawing {
+    /// Every fin at its drawn clearance.
+    pub fins: Vec<FinDischarge>,
+    /// The discharge model.
+    pub model: DischargeModel,
+    /// The carry-over model.
+    pub carry_over: CarryOver,
+    /// The pitch L, m.
+    pub pitch: f64,
+}
+
+impl Drawing {
+    /// The labyrinth of [`from_drawing`] with its models.
+    ///
+    /// # Errors
+    /// As [`from_drawing`].
+    pub fn new(
+        clearances: &[f64],
+        tip_widths: &[f64],
+        pitch: f64,
+        model: DischargeModel,
+        carry_over: CarryOver,
+    ) -> Result<Self, FlowError> {
+        let fins = from_drawing(clearances, tip_widths, pitch, &model, carry_over)?;
+        Ok(Self { fins, model, carry_over, pitch })
+    }
+
+    /// Fin `j`'s (0-based) effective gap C_d(c) μ(c) c at clearance `c`
+    /// (its tip width and models as drawn), or `None` where that clearance
+    /// has no physical gap (c ≤ 0, or α ≥ 1).
+    pub fn effective_gap_at(&self, j: usize, c: f64) -> Option<f64> {
+        let w = self.fins.get(j)?.tip_width;
+        if !(c.is_finite() && c > 0.0) {
+            return None;
+        }
+        let cd = match &self.model {
+            DischargeModel::Laby3 => laby3(w / c).0,
+            DischargeModel::Constant(v) => *v.get(j)?,
+        };
+        let mu = match self.carry_over {
+            CarryOver::Vermes if j > 0 => vermes((self.pitch - w) / c)?.0,
+            _ => 1.0,
+        };
+        (cd > 0.0).then_some(cd * mu * c)
+    }
+}
+
 /// Every fin's C_d, μ, κ and effective gap from its clearance and tip width
 /// and the pitch L (docs/theory.md §13).
 ///
@@ -217,6 +268,22 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_effective_gap_at_the_drawn_clearance_is_the_fins_own() {
+        let c = [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3];
+        let d = Drawing::new(&c, &[0.15e-3; 4], 3.175e-3, DischargeModel::Laby3, CarryOver::Vermes).unwrap();
+        for (j, f) in d.fins.iter().enumerate() {
+            assert_eq!(d.effective_gap_at(j, f.clearance), Some(f.effective_gap));
+            // Its log slope is κ.
+            let e = 1e-6;
+            let (up, dn) =
+                (d.effective_gap_at(j, c[j] * (1.0 + e)).unwrap(), d.effective_gap_at(j, c[j] * (1.0 - e)).unwrap());
+            assert!(((up.ln() - dn.ln()) / ((1.0 + e).ln() - (1.0 - e).ln()) - f.kappa).abs() < 1e-7);
+        }
+        assert_eq!(d.effective_gap_at(1, -1e-4), None);
+        assert_eq!(d.effective_gap_at(1, 3e-3), None, "alpha >= 1");
     }
 
     #[test]

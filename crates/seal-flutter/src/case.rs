@@ -71,7 +71,7 @@ pub struct Case {
     /// Every fin's C_d, μ, κ and effective gap when the geometry gives
     /// clearances from the drawing (docs/theory.md §13); the modes' gap
     /// changes are then δH_j = κ_j (H_j/c_j) δc_j.
-    pub drawing: Option<Vec<seal_flow::discharge::FinDischarge>>,
+    pub drawing: Option<seal_flow::discharge::Drawing>,
     /// Inputs outside the model's assumptions (docs/theory.md §12).
     pub warnings: Vec<String>,
 }
@@ -189,7 +189,7 @@ impl CaseFile {
         // Effective gaps as given, or from the drawing (docs/theory.md §13).
         let drawing = self.drawing(source)?;
         let gaps: Vec<f64> = match (&g.gaps, g.gap_inlet, g.gap_exit, &drawing) {
-            (None, None, None, Some(d)) => d.iter().map(|f| f.effective_gap).collect(),
+            (None, None, None, Some(d)) => d.fins.iter().map(|f| f.effective_gap).collect(),
             (_, _, _, Some(_)) => {
                 return Err(missing(
                     "clearances = [...] (geometric, from the drawing) replaces gaps, gap_inlet and gap_exit (effective): give one form",
@@ -238,9 +238,9 @@ impl CaseFile {
             throughflow_momentum: self.model.throughflow_momentum,
         };
         if let Some(d) = &drawing {
-            modes = from_drawing_modes(&modes, d, &seal.fin_positions(), g.pitch, source)?;
+            modes = from_drawing_modes(&modes, &d.fins, &seal.fin_positions(), g.pitch, source)?;
         }
-        let clearances: Option<Vec<f64>> = drawing.as_ref().map(|d| d.iter().map(|f| f.clearance).collect());
+        let clearances: Option<Vec<f64>> = drawing.as_ref().map(|d| d.fins.iter().map(|f| f.clearance).collect());
         let (swirl, swirl_stationary) =
             crate::swirl::of_case(self.swirl.as_ref(), &seal, clearances.as_deref(), source)?;
         let seal = seal.with_swirl(swirl.clone()).map_err(|e| field("swirl", e))?;
@@ -257,7 +257,8 @@ impl CaseFile {
         };
         crate::validity::check_case(&mut case)?;
         // The Laby3 polynomial outside the w/c range it was fitted on.
-        if let (Some(fins), true) = (&case.drawing, self.discharge.as_ref().is_none_or(|d| d.model == "laby3")) {
+        if let (Some(d), true) = (&case.drawing, self.discharge.as_ref().is_none_or(|d| d.model == "laby3")) {
+            let fins = &d.fins;
             let (lo, hi) = seal_flow::discharge::LABY3_S_RANGE;
             let out: Vec<String> = fins
                 .iter()
@@ -277,8 +278,8 @@ impl CaseFile {
 
     /// The fins from the drawing: `[geometry] clearances` with `tip_width`
     /// or `tip_widths`, and `[discharge]`; `None` without clearances.
-    fn drawing(&self, source: &str) -> Result<Option<Vec<seal_flow::discharge::FinDischarge>>, UserError> {
-        use seal_flow::discharge::{CarryOver, DischargeModel, from_drawing};
+    fn drawing(&self, source: &str) -> Result<Option<seal_flow::discharge::Drawing>, UserError> {
+        use seal_flow::discharge::{CarryOver, DischargeModel, Drawing};
         let err = |msg: String| UserError::new(format!("{source}: {msg}"));
         let g = &self.geometry;
         let Some(c) = &g.clearances else {
@@ -340,7 +341,7 @@ impl CaseFile {
                 return Err(err(format!("[discharge] carry_over = '{other}' is unknown: expected vermes or none")));
             }
         };
-        from_drawing(c, &widths, g.pitch, &model, carry).map(Some).map_err(|e| {
+        Drawing::new(c, &widths, g.pitch, model, carry).map(Some).map_err(|e| {
             let Some(p) = e.param() else { return err(e.to_string()) };
             match p.name {
                 "carry_over" => {

@@ -267,7 +267,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             let _ = writeln!(o, "  {:>6} {:>14} {:>12}   (exit fin)", "", "", digits(st.fin_ratios[n - 1], 6));
         }
     }
-    if let Some(fins) = &case.drawing {
+    if let Some(fins) = case.drawing.as_ref().map(|d| &d.fins) {
         let _ = writeln!(
             o,
             "\neffective gaps from the drawing (docs/theory.md section 13): H = C_d mu c, dH = kappa (H/c) dc"

@@ -186,3 +186,26 @@ fn interlocking_fins_have_no_carry_over_and_the_swirl_estimate_uses_the_clearanc
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("effective gaps from the drawing") && text.contains("kappa"), "{text}");
 }
+
+#[test]
+fn the_nonlinear_run_with_the_instantaneous_effective_gaps_converges_to_the_kappa_forced_work() {
+    // The chained ND 0 cavities forced by H_j(c_j(t)) = C_d(c) mu(c) c: as the
+    // amplitude shrinks W_nonlinear/W_linear -> 1 with an O(dtheta^2) error,
+    // which holds only if the linear forcing is dH = kappa (H/c) dc.
+    let ratio = |amp: &str| {
+        let doc = json(&["transient", "examples/drawing.toml", "--nd", "0", "--amplitude", amp, "--json"]);
+        doc["runs"][0]["ratio"].as_f64().unwrap()
+    };
+    let (big, small) = (ratio("1e-4"), ratio("1e-5"));
+    assert!((small - 1.0).abs() < 1e-6, "1e-5: {small}");
+    assert!((big - 1.0).abs() < 1e-5 && (small - 1.0).abs() < (big - 1.0).abs(), "1e-4: {big}, 1e-5: {small}");
+    // The effective-gap forcing (dH = dc) is far from the nonlinear run:
+    // its linear W at ND 0 is 75.53 J/rad^2 against 155.28.
+    let doc = json(&["transient", "examples/drawing.toml", "--nd", "0", "--amplitude", "1e-5", "--json"]);
+    let w = doc["runs"][0]["work_per_cycle"].as_f64().unwrap() / 1e-10;
+    assert!((w / 155.276056 - 1.0).abs() < 1e-6 && (w / 75.5349783 - 1.0).abs() > 1.0, "{w}");
+    // Two fins from the drawing: refused, not run with the wrong law.
+    let two =
+        drawing().replacen("clearances = [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3]", "clearances = [0.30e-3, 0.30e-3]", 1);
+    rejected(&["transient", &case_with("two-drawn.toml", &two), "--nd", "0"], &["3 or more fins", "2 fins"]);
+}

@@ -26,6 +26,24 @@ pub fn simulate_multi(
     mode: &Mode,
     settings: &TransientSettings,
 ) -> Result<TransientResult, TransientError> {
+    simulate_multi_with_gaps(seal, mode, settings, None)
+}
+
+/// As [`simulate_multi`], with each fin's gap a nonlinear function of its
+/// motion: `gap_law(j, s)` gives fin j's (0-based) gap A_j(t) for the
+/// linear swing s = Im(δH_j Δq e^{iωt}) of the mode (instead of H_j + s),
+/// e.g. the effective gap C_d(c) μ(c) c of a clearance c = c_j + s/(dH/dc)
+/// from the drawing (docs/theory.md §13); `None` where the fin closes.
+///
+/// # Errors
+/// As [`simulate_multi`]; [`TransientError::Rubbing`] where the law has no
+/// gap.
+pub fn simulate_multi_with_gaps(
+    seal: &seal_linear::MultiSeal,
+    mode: &Mode,
+    settings: &TransientSettings,
+    gap_law: Option<&GapLaw<'_>>,
+) -> Result<TransientResult, TransientError> {
     if mode.nodal_diameter() != 0 {
         return Err(ParamError {
             name: "nd",
@@ -102,7 +120,13 @@ pub fn simulate_multi(
             if p_up.is_nan() || p_dn.is_nan() || p_up <= p_dn {
                 return Err(TransientError::ReverseFlow { time: t, pressure: p_dn });
             }
-            let a = geo.gaps()[j] + swing(gap_change[j], t);
+            let s = swing(gap_change[j], t);
+            let a = match gap_law {
+                None => geo.gaps()[j] + s,
+                Some(law) => {
+                    law(j, s).ok_or(TransientError::Rubbing { fin: j + 1, gap: geo.gaps()[j], amplitude: dq })?
+                }
+            };
             let rt = if settings.exit_temperature { rg * t_up } else { rg * t0 };
             let m = a * p_up * orifice.f(p_up / p_dn).unwrap_or(0.0) / rt.sqrt();
             if j > 0 {

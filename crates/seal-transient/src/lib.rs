@@ -62,7 +62,10 @@ mod error;
 mod settings;
 mod two_fin;
 
-pub use chain::simulate_multi;
+pub use chain::{simulate_multi, simulate_multi_with_gaps};
+
+/// A fin's gap A_j(t) from its linear swing (see [`simulate_multi_with_gaps`]).
+pub type GapLaw<'a> = dyn Fn(usize, f64) -> Option<f64> + Sync + 'a;
 use cycles::{Schedule, run_cycles};
 pub use error::TransientError;
 pub use settings::{TransientResult, TransientSettings};

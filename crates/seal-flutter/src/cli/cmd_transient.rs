@@ -67,6 +67,12 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
         let inputs: Vec<(&str, &std::path::Path)> = a.case.iter().map(|c| ("case file", c.as_path())).collect();
         check_outputs(&[("--svg", path.as_path())], &inputs)?;
     }
+    if case.drawing.is_some() && case.seal.fins() == 2 {
+        return Err(UserError::new(format!(
+            "{}: transient from the drawing runs the chained cavities of 3 or more fins (ND 0); this case has 2 fins: give gap_inlet and gap_exit, or 3+ clearances",
+            case.source
+        )));
+    }
     let Some(base) = case.modes.first().cloned() else {
         return Err(UserError::new(format!("{}: the case has no mode", case.source)));
     };
@@ -132,7 +138,18 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
             }
             CaseSeal::Multi(seal) => {
                 let lin = seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
-                let nl = simulate_multi(seal, mode, &settings).map_err(fail)?;
+                // From the drawing the gaps follow the clearances nonlinearly:
+                // H_j(c_j(t)) = C_d(c) μ(c) c with c = c_j + s/(dH/dc)_j.
+                let nl = match &case.drawing {
+                    Some(d) => {
+                        let law = |j: usize, s: f64| {
+                            let f = d.fins.get(j)?;
+                            d.effective_gap_at(j, f.clearance + s / f.gap_sensitivity())
+                        };
+                        seal_transient::simulate_multi_with_gaps(seal, mode, &settings, Some(&law)).map_err(fail)?
+                    }
+                    None => simulate_multi(seal, mode, &settings).map_err(fail)?,
+                };
                 (nl, lin.work_per_cycle, lin.verdict)
             }
         };

@@ -168,7 +168,8 @@ impl<'a> RunJson<'a> {
             cavity_swirl: case.swirl.clone(),
             cavity_swirl_stationary: case.swirl_stationary.clone(),
             drawing: case.drawing.as_ref().map(|d| {
-                d.iter()
+                d.fins
+                    .iter()
                     .map(|f| FinJson {
                         clearance: f.clearance,
                         tip_width: f.tip_width,
