@@ -20,11 +20,14 @@
 //!   of the HO, CV and isothermal models (docs/theory.md §7);
 //! - [`swirl`]: with cavity swirl, the solve against the closed forms at
 //!   signed (Ω_f, σ_f) and the nonlinear W against the Doppler-shifted
-//!   linear W (docs/theory.md §9).
+//!   linear W (docs/theory.md §9);
+//! - [`drawing_table`]: the nonlinear run with the drawing's instantaneous
+//!   effective gaps against the κ-forced linear W (docs/theory.md §13).
 //!
 //! Everything here is deterministic: the same code gives the same bytes.
 
 mod closed;
+mod drawing;
 mod grid;
 mod multi_fin;
 pub mod swirl;
@@ -34,6 +37,7 @@ pub use closed::{
     Agreement, Eq29Band, Eq29Flip, Eq35Row, cross_check, cross_check_report, eq29_bands, eq29_report, eq35_report,
     eq35_rows,
 };
+pub use drawing::{DrawingRow, drawing_rows, drawing_table};
 use grid::solve_grid_point;
 pub use grid::{Grid, GridPoint, closed_form, solve_hat};
 use multi_fin::options_name;

@@ -155,3 +155,21 @@ fn custom_grids_are_validated_and_never_panic() {
     let mut ws = seal_linear::FaerWorkspace::new();
     assert!(solve_hat(&mut ws, seal_linear::Barotropy::HigherOrder, &bad).is_err());
 }
+
+#[test]
+fn the_drawings_kappa_against_the_nonlinear_equations() {
+    // docs/theory.md §13: W_nonlinear/W_linear -> 1 with the kappa-scaled
+    // forcing as the amplitude shrinks (O(dtheta^2)), while the effective-gap
+    // forcing dH = dc stays far off: that proves kappa.
+    let rows = drawing_rows();
+    assert_eq!(rows.len(), 4);
+    for pair in rows.chunks(2) {
+        let (big, small) = (pair[0], pair[1]);
+        assert!((small.ratio_kappa - 1.0).abs() < 1e-6, "{small:?}");
+        assert!(
+            (big.ratio_kappa - 1.0).abs() < 1e-5 && (small.ratio_kappa - 1.0).abs() < (big.ratio_kappa - 1.0).abs()
+        );
+        assert!((small.ratio_effective - 1.0).abs() > 0.1, "{small:?}");
+    }
+    insta::assert_snapshot!("drawing_kappa_against_the_nonlinear_run", drawing_table(&rows));
+}

@@ -544,6 +544,46 @@ fn map<'py>(
     v.into_pyarray(py).reshape([n_eh, n_st])
 }
 
+/// Effective gaps from the drawing (docs/theory.md §13): per fin
+/// (C_d, μ, κ, H, dH/dc) as five lists.
+#[pyfunction]
+#[pyo3(signature = (clearances, tip_widths, pitch, model, cd, carry_over))]
+#[allow(clippy::type_complexity)]
+fn effective_gaps(
+    clearances: Vec<f64>,
+    tip_widths: Vec<f64>,
+    pitch: f64,
+    model: &str,
+    cd: Option<Vec<f64>>,
+    carry_over: &str,
+) -> PyResult<(Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>)> {
+    use seal_flow::discharge::{CarryOver, DischargeModel, from_drawing};
+    let model = match (model, cd) {
+        ("laby3", None) => DischargeModel::Laby3,
+        ("constant", Some(v)) => DischargeModel::Constant(v),
+        ("laby3", Some(_)) => {
+            return Err(PyValueError::new_err("cd is for model = 'constant': laby3 computes C_d from w/c"));
+        }
+        ("constant", None) => {
+            return Err(PyValueError::new_err("model = 'constant' needs cd (one value or one per fin)"));
+        }
+        (other, _) => {
+            return Err(PyValueError::new_err(format!("model = '{other}' is unknown: expected laby3 or constant")));
+        }
+    };
+    let carry = match carry_over {
+        "vermes" => CarryOver::Vermes,
+        "none" => CarryOver::None,
+        other => {
+            return Err(PyValueError::new_err(format!("carry_over = '{other}' is unknown: expected vermes or none")));
+        }
+    };
+    let fins = from_drawing(&clearances, &tip_widths, pitch, &model, carry)
+        .map_err(|e| PyValueError::new_err(py_message(&e)))?;
+    let col = |f: fn(&seal_flow::discharge::FinDischarge) -> f64| fins.iter().map(f).collect::<Vec<f64>>();
+    Ok((col(|f| f.cd), col(|f| f.mu), col(|f| f.kappa), col(|f| f.effective_gap), col(|f| f.gap_sensitivity())))
+}
+
 /// The compiled kernels of `seal_flutter`.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -555,5 +595,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(critical_zero_nd, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(map, m)?)?;
+    m.add_function(wrap_pyfunction!(effective_gaps, m)?)?;
     Ok(())
 }

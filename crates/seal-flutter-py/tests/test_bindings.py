@@ -421,6 +421,21 @@ def test_run_takes_a_case_from_the_drawing():
     r = sf.run(case)
     w = {m["nd"]: m["work_per_cycle"] / 1e-6 for m in r["modes"]}
     assert w[0] == pytest.approx(155.276056, rel=2e-8) and w[4] == pytest.approx(94.8600005, rel=2e-8)
-    assert [round(f["kappa"], 8) for f in r["steady"]["drawing"]] == [1.00801154, 1.29016118, 1.24531953, 1.29016118]
-    cli = cli_json("run", "examples/drawing.toml")
-    assert r["steady"]["drawing"] == cli["steady"]["drawing"]
+    assert [round(f["kappa"], 8) for f in r["steady"]["fin_gaps"]] == [1.00801154, 1.29016118, 1.24531953, 1.29016118]
+    cli = cli_json("run", "examples/from-drawing.toml")
+    assert r["steady"]["fin_gaps"] == cli["steady"]["fin_gaps"]
+
+
+def test_effective_gaps_from_the_drawing_match_the_case():
+    g = sf.effective_gaps([0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3], 0.15e-3, 3.175e-3)
+    cli = cli_json("run", "examples/from-drawing.toml")["steady"]["fin_gaps"]
+    for key in ("cd", "carry_over_factor", "kappa", "effective_gap", "gap_sensitivity"):
+        assert list(g[key]) == [f[key] for f in cli], key
+    none = sf.effective_gaps([0.3e-3, 0.3e-3], [0.15e-3, 0.15e-3], 3.175e-3, model="constant", cd=0.7, carry_over="none")
+    assert list(none["effective_gap"]) == [0.7 * 0.3e-3, 0.7 * 0.3e-3] and list(none["kappa"]) == [1.0, 1.0]
+    with pytest.raises(ValueError, match="carry_over"):
+        sf.effective_gaps([0.3e-3, 2.8e-3], 0.15e-3, 3.175e-3)
+    with pytest.raises(ValueError, match="cd is for"):
+        sf.effective_gaps([0.3e-3, 0.3e-3], 0.15e-3, 3.175e-3, cd=0.7)
+    with pytest.raises(ValueError, match="clearances"):
+        sf.effective_gaps([0.3e-3, -1.0], 0.15e-3, 3.175e-3)

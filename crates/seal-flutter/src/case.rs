@@ -72,6 +72,10 @@ pub struct Case {
     /// clearances from the drawing (docs/theory.md §13); the modes' gap
     /// changes are then δH_j = κ_j (H_j/c_j) δc_j.
     pub drawing: Option<seal_flow::discharge::Drawing>,
+    /// Every mode of the file is a rigid rotation about a torsion centre
+    /// (from the drawing they are solved as κ-scaled general shapes, but
+    /// they are still rotations: `map --r-range` may move their centre).
+    pub rotations: bool,
     /// Inputs outside the model's assumptions (docs/theory.md §12).
     pub warnings: Vec<String>,
 }
@@ -237,6 +241,7 @@ impl CaseFile {
             exit_temperature: self.model.exit_temperature,
             throughflow_momentum: self.model.throughflow_momentum,
         };
+        let rotations = modes.iter().all(|m| m.torsion_centre().is_some());
         if let Some(d) = &drawing {
             modes = from_drawing_modes(&modes, &d.fins, &seal.fin_positions(), g.pitch, source)?;
         }
@@ -253,6 +258,7 @@ impl CaseFile {
             swirl,
             swirl_stationary,
             drawing,
+            rotations,
             warnings: Vec::new(),
         };
         crate::validity::check_case(&mut case)?;
@@ -489,12 +495,32 @@ impl Case {
     }
 }
 
-/// The modes with their gap changes as the drawing makes them
-/// (docs/theory.md §13): a mode moves the geometric clearances (a rigid
-/// rotation about r by (r − ξ_j) per radian, a general shape by its listed
-/// gap changes), and the effective gaps follow by δH_j = κ_j (H_j/c_j) δc_j;
-/// the cavity area changes are geometric as they are. A rotation becomes the
-/// general shape δH_j = κ_j (H_j/c_j)(r − ξ_j), δA_k = L (r − ξ̄_k).
+/// A mode with its gap changes as the drawing makes them (docs/theory.md
+/// §13): the mode moves the geometric clearances (a rigid rotation about r
+/// by (r − ξ_j) per radian, a general shape by its listed gap changes), and
+/// the effective gaps follow by δH_j = κ_j (H_j/c_j) δc_j; the cavity area
+/// changes are geometric as they are. A rotation becomes the general shape
+/// δH_j = κ_j (H_j/c_j)(r − ξ_j), δA_k = L (r − ξ̄_k).
+///
+/// # Errors
+/// A shape that does not fit the fins, or a mode the linear layer refuses.
+pub fn drawn_mode(
+    m: &Mode,
+    fins: &[seal_flow::discharge::FinDischarge],
+    positions: &[f64],
+    pitch: f64,
+) -> Result<Mode, LinearError> {
+    let dh_dc = fins.iter().map(seal_flow::discharge::FinDischarge::gap_sensitivity);
+    let (gap, area): (Vec<c64>, Vec<c64>) = match m.shape() {
+        Shape::Torsion { centre } => (
+            positions.iter().zip(dh_dc).map(|(x, k)| c64::new(k * (centre - x), 0.0)).collect(),
+            positions.windows(2).map(|w| c64::new(pitch * (centre - 0.5 * (w[0] + w[1])), 0.0)).collect(),
+        ),
+        Shape::General(s) => (s.gap_change().iter().zip(dh_dc).map(|(z, k)| z * k).collect(), s.area_change().to_vec()),
+    };
+    Mode::general(m.frequency(), m.nodal_diameter(), GeneralShape::new(gap, area)?, m.amplitude(), m.modal_inertia())
+}
+
 fn from_drawing_modes(
     modes: &[Mode],
     fins: &[seal_flow::discharge::FinDischarge],
@@ -502,23 +528,9 @@ fn from_drawing_modes(
     pitch: f64,
     source: &str,
 ) -> Result<Vec<Mode>, UserError> {
-    let dh_dc: Vec<f64> = fins.iter().map(seal_flow::discharge::FinDischarge::gap_sensitivity).collect();
     modes
         .iter()
-        .map(|m| {
-            let (gap, area): (Vec<c64>, Vec<c64>) = match m.shape() {
-                Shape::Torsion { centre } => (
-                    positions.iter().zip(&dh_dc).map(|(x, k)| c64::new(k * (centre - x), 0.0)).collect(),
-                    positions.windows(2).map(|w| c64::new(pitch * (centre - 0.5 * (w[0] + w[1])), 0.0)).collect(),
-                ),
-                Shape::General(s) => {
-                    (s.gap_change().iter().zip(&dh_dc).map(|(z, k)| z * *k).collect(), s.area_change().to_vec())
-                }
-            };
-            let shape = GeneralShape::new(gap, area).map_err(|e| UserError::new(format!("{source}: {e}")))?;
-            Mode::general(m.frequency(), m.nodal_diameter(), shape, m.amplitude(), m.modal_inertia())
-                .map_err(|e| UserError::new(format!("{source}: {e}")))
-        })
+        .map(|m| drawn_mode(m, fins, positions, pitch).map_err(|e| UserError::new(format!("{source}: {e}"))))
         .collect()
 }
 

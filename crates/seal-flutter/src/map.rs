@@ -269,6 +269,10 @@ pub struct DimMap {
     pub axis: DimAxis,
     /// Points on the row axis (and on a frequency axis).
     pub n: usize,
+    /// The fins from the drawing, when the case gives clearances: a
+    /// torsion-centre row's rotation then moves the clearances and the
+    /// effective gaps follow (docs/theory.md §13).
+    pub drawing: Option<Vec<seal_flow::discharge::FinDischarge>>,
 }
 
 /// The longest shortest-round-trip text of an f64 (ryu), e.g.
@@ -356,9 +360,15 @@ impl DimMap {
                 };
                 let mode = own
                     .with_frequency(f)
-                    .and_then(|m| match self.rows {
-                        RowAxis::TorsionCentre(..) => m.with_torsion_centre(x * pitch),
-                        RowAxis::Swirl(..) => Ok(m),
+                    .and_then(|m| match (self.rows, &self.drawing) {
+                        (RowAxis::TorsionCentre(..), None) => m.with_torsion_centre(x * pitch),
+                        (RowAxis::TorsionCentre(..), Some(fins)) => crate::case::drawn_mode(
+                            &m.with_torsion_centre(x * pitch)?,
+                            fins,
+                            &self.seal.fin_positions(),
+                            pitch,
+                        ),
+                        (RowAxis::Swirl(..), _) => Ok(m),
                     })
                     .map(|m| m.with_nodal_diameter(nd));
                 buf.push_str(&x_text);
@@ -454,6 +464,7 @@ mod tests {
                     rows,
                     axis,
                     n: 9,
+                    drawing: None,
                 };
                 let mut bytes = Vec::new();
                 map.write_csv(&mut bytes, false).unwrap();

@@ -274,16 +274,17 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         );
         let _ = writeln!(
             o,
-            "  {:>4} {:>12} {:>12} {:>9} {:>9} {:>9} {:>12} {:>9}",
-            "fin", "c (m)", "w (m)", "C_d", "mu", "kappa", "H (m)", "dH/dc"
+            "  {:>4} {:>12} {:>12} {:>8} {:>9} {:>9} {:>9} {:>12} {:>9}",
+            "fin", "c (m)", "w (m)", "w/c", "C_d", "mu", "kappa", "H (m)", "dH/dc"
         );
         for (j, f) in fins.iter().enumerate() {
             let _ = writeln!(
                 o,
-                "  {:>4} {:>12} {:>12} {:>9} {:>9} {:>9} {:>12} {:>9}",
+                "  {:>4} {:>12} {:>12} {:>8} {:>9} {:>9} {:>9} {:>12} {:>9}",
                 j + 1,
                 digits(f.clearance, 4),
                 digits(f.tip_width, 4),
+                digits(f.tip_width / f.clearance, 3),
                 digits(f.cd, 5),
                 digits(f.mu, 5),
                 digits(f.kappa, 5),

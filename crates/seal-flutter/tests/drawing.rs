@@ -7,7 +7,7 @@ mod common;
 use common::*;
 
 fn drawing() -> String {
-    std::fs::read_to_string("../../examples/drawing.toml").unwrap()
+    std::fs::read_to_string("../../examples/from-drawing.toml").unwrap()
 }
 
 /// W/Δθ² (J) of every mode of a case text.
@@ -31,8 +31,8 @@ fn close(got: f64, want: f64, what: &str) {
 
 #[test]
 fn the_theory_manual_reference_from_the_drawing() {
-    let doc = json(&["run", "examples/drawing.toml", "--json"]);
-    let fins = doc["steady"]["drawing"].as_array().unwrap();
+    let doc = json(&["run", "examples/from-drawing.toml", "--json"]);
+    let fins = doc["steady"]["fin_gaps"].as_array().unwrap();
     let want = [
         (0.65390063, 1.0, 1.00801154),
         (0.65390063, 1.40318062, 1.29016118),
@@ -41,7 +41,7 @@ fn the_theory_manual_reference_from_the_drawing() {
     ];
     for (f, (cd, mu, kappa)) in fins.iter().zip(want) {
         assert!((f["cd"].as_f64().unwrap() - cd).abs() < 5e-9, "{f}");
-        assert!((f["carry_over"].as_f64().unwrap() - mu).abs() < 5e-9, "{f}");
+        assert!((f["carry_over_factor"].as_f64().unwrap() - mu).abs() < 5e-9, "{f}");
         assert!((f["kappa"].as_f64().unwrap() - kappa).abs() < 5e-9, "{f}");
     }
     let p: Vec<f64> =
@@ -58,8 +58,8 @@ fn the_theory_manual_reference_from_the_drawing() {
 #[test]
 fn the_same_effective_gaps_given_directly_flip_nd_4() {
     // gaps = H_j from the drawing imply dH = dc: ND 4 turns stable.
-    let doc = json(&["run", "examples/drawing.toml", "--json"]);
-    let h: Vec<String> = doc["steady"]["drawing"]
+    let doc = json(&["run", "examples/from-drawing.toml", "--json"]);
+    let h: Vec<String> = doc["steady"]["fin_gaps"]
         .as_array()
         .unwrap()
         .iter()
@@ -123,8 +123,8 @@ fn sweeps_and_samples_scale_the_clearances_and_re_evaluate_the_discharge() {
     // The C_d of the scaled clearances differs (w/c changed): not a plain scaling.
     let a = json(&["run", &case_with("drawing-scaled2.toml", &scaled), "--json"]);
     assert_ne!(
-        a["steady"]["drawing"][0]["cd"],
-        json(&["run", "examples/drawing.toml", "--json"])["steady"]["drawing"][0]["cd"]
+        a["steady"]["fin_gaps"][0]["cd"],
+        json(&["run", "examples/from-drawing.toml", "--json"])["steady"]["fin_gaps"][0]["cd"]
     );
     // A gap_factor with no spread samples the nominal case.
     let mc = drawing() + "\n[uncertainty]\ngap_factor = { dist = \"normal\", mean = 1.0, sd = 1e-12 }\n";
@@ -174,15 +174,15 @@ fn interlocking_fins_have_no_carry_over_and_the_swirl_estimate_uses_the_clearanc
     let est =
         "\n[swirl]\nrotor_speed = 1200.0\ninlet_ratio = 0.3\nfins_on = \"interlocking\"\nvibrating = \"stator\"\n";
     let doc = json(&["run", &case_with("inter.toml", &(d.clone() + est)), "--json"]);
-    for f in doc["steady"]["drawing"].as_array().unwrap() {
-        assert_eq!(f["carry_over"], 1.0, "{f}");
+    for f in doc["steady"]["fin_gaps"].as_array().unwrap() {
+        assert_eq!(f["carry_over_factor"], 1.0, "{f}");
     }
     rejected(
         &["run", &case_with("inter-vermes.toml", &(drawing() + est))],
         &["carry_over = \"vermes\"", "interlocking"],
     );
     // The report shows the table.
-    let o = run(&["run", "examples/drawing.toml"]);
+    let o = run(&["run", "examples/from-drawing.toml"]);
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("effective gaps from the drawing") && text.contains("kappa"), "{text}");
 }
@@ -193,7 +193,7 @@ fn the_nonlinear_run_with_the_instantaneous_effective_gaps_converges_to_the_kapp
     // amplitude shrinks W_nonlinear/W_linear -> 1 with an O(dtheta^2) error,
     // which holds only if the linear forcing is dH = kappa (H/c) dc.
     let ratio = |amp: &str| {
-        let doc = json(&["transient", "examples/drawing.toml", "--nd", "0", "--amplitude", amp, "--json"]);
+        let doc = json(&["transient", "examples/from-drawing.toml", "--nd", "0", "--amplitude", amp, "--json"]);
         doc["runs"][0]["ratio"].as_f64().unwrap()
     };
     let (big, small) = (ratio("1e-4"), ratio("1e-5"));
@@ -201,11 +201,117 @@ fn the_nonlinear_run_with_the_instantaneous_effective_gaps_converges_to_the_kapp
     assert!((big - 1.0).abs() < 1e-5 && (small - 1.0).abs() < (big - 1.0).abs(), "1e-4: {big}, 1e-5: {small}");
     // The effective-gap forcing (dH = dc) is far from the nonlinear run:
     // its linear W at ND 0 is 75.53 J/rad^2 against 155.28.
-    let doc = json(&["transient", "examples/drawing.toml", "--nd", "0", "--amplitude", "1e-5", "--json"]);
+    let doc = json(&["transient", "examples/from-drawing.toml", "--nd", "0", "--amplitude", "1e-5", "--json"]);
     let w = doc["runs"][0]["work_per_cycle"].as_f64().unwrap() / 1e-10;
     assert!((w / 155.276056 - 1.0).abs() < 1e-6 && (w / 75.5349783 - 1.0).abs() > 1.0, "{w}");
     // Two fins from the drawing: refused, not run with the wrong law.
     let two =
         drawing().replacen("clearances = [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3]", "clearances = [0.30e-3, 0.30e-3]", 1);
     rejected(&["transient", &case_with("two-drawn.toml", &two), "--nd", "0"], &["3 or more fins", "2 fins"]);
+}
+
+#[test]
+fn the_worked_example_and_its_effective_gap_twin_disagree_on_nd_4() {
+    let drawn = json(&["run", "examples/from-drawing.toml", "--json"]);
+    let twin = json(&["run", "examples/from-drawing-effective.toml", "--json"]);
+    // The same steady state (the twin's gaps are the drawing's H) ...
+    assert_eq!(drawn["steady"]["cavity_pressures"], twin["steady"]["cavity_pressures"]);
+    for f in twin["steady"]["fin_gaps"].as_array().unwrap() {
+        assert!(f["kappa"].is_null() && f["cd"].is_null() && f["gap_sensitivity"] == 1.0, "{f}");
+    }
+    // ... and the opposite verdict at ND 4.
+    let nd4 = |d: &serde_json::Value| {
+        d["modes"].as_array().unwrap().iter().find(|m| m["nd"] == 4).unwrap()["verdict"].clone()
+    };
+    assert_eq!((nd4(&drawn), nd4(&twin)), (serde_json::json!("unstable"), serde_json::json!("stable")));
+}
+
+#[test]
+fn leakage_of_ross_golden_labyrinths_this_model_and_the_difference() {
+    // ROSS 2.x golden seals (docs/theory.md §13 peer table): p_in 308 kPa,
+    // p_out 94.3 kPa, T 283.15 K, shaft diameter 145 mm, pitch = tooth height
+    // 3.175 mm, tip width 0.1524 mm, M = 28.96807 kg/kmol, gamma = 1.41;
+    // total leakage = m' 2 pi (R + c/2).
+    let r_gas = 8314.462618 / 28.96807;
+    for (fins_on, c, teeth, p_in, this_model, ross) in [
+        ("interlocking", 0.30e-3, 16, 308e3, 0.0225231, 0.0237191),
+        ("rotor", 0.25e-3, 16, 308e3, 0.0244957, 0.0249155),
+        ("stator", 0.30e-3, 16, 308e3, 0.0307077, 0.0310139),
+        ("interlocking", 0.30e-3, 3, 1e6, 0.1506255, 0.1552946),
+    ] {
+        let carry = if fins_on == "interlocking" { "none" } else { "vermes" };
+        let clearances = vec![format!("{c:e}"); teeth].join(", ");
+        let text = format!(
+            "[gas]\ngamma = 1.41\nr_gas = {r_gas}\n[operating]\np0 = {p_in}\nt0 = 283.15\npe = 94300.0\n\
+             [geometry]\nradius = 0.0725\npitch = 3.175e-3\nheight = 3.175e-3\nclearances = [{clearances}]\ntip_width = 0.1524e-3\n\
+             [discharge]\ncarry_over = \"{carry}\"\n[mode]\nfrequency = 100.0\ntorsion_centre = 0.0\nnodal_diameters = [0]\namplitude = 1e-4\n"
+        );
+        let doc = json(&["run", &case_with("ross.toml", &text), "--json"]);
+        let m = doc["steady"]["m_dot_per_length"].as_f64().unwrap() * 2.0 * std::f64::consts::PI * (0.0725 + c / 2.0);
+        assert!((m - this_model).abs() <= 5e-8, "{fins_on} c {c} {teeth} teeth: {m} vs {this_model}");
+        // The stated difference from ROSS (its isentropic temperature drop
+        // per tooth and kinetic carry-over, against the adiabatic cavity here).
+        let diff = m / ross - 1.0;
+        let stated = match (fins_on, teeth) {
+            ("interlocking", 16) => -0.050,
+            ("rotor", _) => -0.017,
+            ("stator", _) => -0.010,
+            _ => -0.030,
+        };
+        assert!((diff - stated).abs() < 0.0006, "{fins_on} {teeth}: {diff} vs {stated}");
+    }
+}
+
+#[test]
+fn an_r_range_map_of_a_drawing_rebuilds_the_rotation_from_the_fins() {
+    let out = tmp("drawing-map.csv");
+    let o = run(&[
+        "map",
+        "--case",
+        "examples/from-drawing.toml",
+        "--r-range=-3:1",
+        "--nd-range",
+        "0:4",
+        "--n",
+        "3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(&out).unwrap();
+    let cell = |r: f64, nd: i64| -> f64 {
+        let line = csv
+            .lines()
+            .skip(1)
+            .find(|l| {
+                let c: Vec<&str> = l.split(',').collect();
+                c[0].parse::<f64>().unwrap() == r && c[2].parse::<i64>().unwrap() == nd
+            })
+            .unwrap();
+        line.split(',').nth(3).unwrap().parse().unwrap()
+    };
+    // r/L = -3 is the example's own torsion centre: its ND 0 and ND 4.
+    let w = w_per_amp2("drawing-map-ref.toml", &drawing());
+    close(cell(-3.0, 0) / 1e-6, at(&w, 0), "map r/L -3, ND 0");
+    close(cell(-3.0, 4) / 1e-6, at(&w, 4), "map r/L -3, ND 4");
+    // r/L = -1 against the example with that centre.
+    let moved = drawing().replacen("torsion_centre = -9.525e-3", "torsion_centre = -3.175e-3", 1);
+    let w = w_per_amp2("drawing-map-moved.toml", &moved);
+    close(cell(-1.0, 2) / 1e-6, at(&w, 2), "map r/L -1, ND 2");
+    // [[modes]] shapes from the drawing are not rotations: refused as for gaps.
+    let shapes = drawing().split("[mode]").next().unwrap().to_owned()
+        + "[[modes]]\nnd = 0\nfrequency = 2450.0\ngap_change = [[1e-3, 0.0], [1e-3, 0.0], [1e-3, 0.0], [1e-3, 0.0]]\narea_change = [[1e-6, 0.0], [1e-6, 0.0], [1e-6, 0.0]]\n";
+    rejected(
+        &[
+            "map",
+            "--case",
+            &case_with("drawing-shapes.toml", &shapes),
+            "--r-range=-1:1",
+            "--nd-range",
+            "0:2",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        &["--r-range", "general mode shapes"],
+    );
 }

@@ -13,6 +13,7 @@ Functions (SI units; non-dimensional groups as in the theory manual, §2):
 - :func:`critical`, :func:`critical_zero_nd` -- the stability limits (§5).
 - :func:`run` -- a whole case (path, TOML text or dict), the ``run --json`` document.
 - :func:`map` -- a W~ stability map over (e h', St) as a 2-D array.
+- :func:`effective_gaps` -- effective gaps, C_d, carry-over and kappa from the drawing (§13).
 
 Every invalid input raises ``ValueError`` with the command line's one-line
 message, naming the argument and its valid range. The numerical work runs
@@ -32,7 +33,7 @@ import numpy as _np
 
 from . import _core
 
-__all__ = ["flow", "point", "critical", "critical_zero_nd", "run", "map", "MODELS"]
+__all__ = ["flow", "point", "critical", "critical_zero_nd", "run", "map", "effective_gaps", "MODELS"]
 
 #: The model names :func:`point`, :func:`critical` and :func:`map` accept.
 MODELS = ("ho", "published", "cv", "isothermal")
@@ -404,3 +405,53 @@ def map(
     eh_range = _range("eh_range", eh_range)
     st_range = _range("st_range", st_range)
     return _core.map(eh_range, st_range, n, n, float(h_prime), float(gamma), _model(model), omega, k)
+
+
+def effective_gaps(
+    clearances: _t.Any,
+    tip_widths: _t.Any,
+    pitch: float,
+    model: str = "laby3",
+    cd: _t.Any = None,
+    carry_over: str = "vermes",
+) -> _t.Dict[str, _np.ndarray]:
+    """Effective gaps from the drawing (theory manual §13): H = C_d mu c.
+
+    Parameters
+    ----------
+    clearances : array_like
+        Geometric radial clearance of every fin, m (fin 1 on the high-pressure side).
+    tip_widths : float or array_like
+        Fin tip width, m: one value for every fin, or one per fin.
+    pitch : float
+        Fin pitch L, m.
+    model : str
+        ``"laby3"`` (the Laby3 C_d polynomial in w/c) or ``"constant"`` (give ``cd``).
+    cd : float or array_like, optional
+        The discharge coefficient(s) of ``model="constant"``.
+    carry_over : str
+        ``"vermes"`` (fins 2..N; the default) or ``"none"`` (interlocking fins).
+
+    Returns
+    -------
+    dict
+        float64 arrays, one value per fin: ``cd``, ``carry_over_factor`` (mu),
+        ``kappa`` (d ln H/d ln c), ``effective_gap`` (m) and
+        ``gap_sensitivity`` (dH/dc = kappa C_d mu).
+
+    Examples
+    --------
+    >>> g = effective_gaps([0.3e-3, 0.3e-3, 0.25e-3, 0.3e-3], 0.15e-3, 3.175e-3)
+    >>> [round(k, 6) for k in g["kappa"]]
+    [1.008012, 1.290161, 1.24532, 1.290161]
+    """
+    c = _float_array("clearances", clearances).ravel()
+    w = _float_array("tip_widths", tip_widths).ravel()
+    if w.size == 1:
+        w = _np.full(c.size, float(w[0]))
+    if cd is not None:
+        cd = _float_array("cd", cd).ravel()
+        cd = [float(cd[0])] * c.size if cd.size == 1 else [float(x) for x in cd]
+    cols = _core.effective_gaps([float(x) for x in c], [float(x) for x in w], float(pitch), str(model), cd, str(carry_over))
+    keys = ("cd", "carry_over_factor", "kappa", "effective_gap", "gap_sensitivity")
+    return {k: _np.asarray(v, dtype=_np.float64) for k, v in zip(keys, cols)}

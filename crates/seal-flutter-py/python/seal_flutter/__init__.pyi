@@ -46,3 +46,11 @@ def map(
     gamma: float = 1.4,
     model: str = "ho",
 ) -> npt.NDArray[np.float64]: ...
+def effective_gaps(
+    clearances: ArrayLike,
+    tip_widths: ArrayLike,
+    pitch: float,
+    model: str = "laby3",
+    cd: Optional[ArrayLike] = None,
+    carry_over: str = "vermes",
+) -> Dict[str, npt.NDArray[np.float64]]: ...

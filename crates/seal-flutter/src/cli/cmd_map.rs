@@ -123,13 +123,9 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
         let case = Case::load(Some(case_path))?;
         let rows = match (&a.r_range, &a.swirl_range) {
             (Some(t), None) => {
-                if case.drawing.is_some() {
-                    return Err(UserError::new(format!(
-                        "--r-range rebuilds a rigid rotation per row, but {} gives clearances from the drawing, whose rotations become kappa-scaled shapes (docs/theory.md section 13): map them over --swirl-range A:B (m/s) instead",
-                        case.source
-                    )));
-                }
-                if case.modes.iter().any(|m| m.torsion_centre().is_none()) {
+                // From the drawing every mode reads as a general shape, but a
+                // rotation about each row's centre is rebuilt from the fins.
+                if !case.rotations {
                     return Err(UserError::new(format!(
                         "--r-range maps rigid rotations about a torsion centre, but {} has general mode shapes: map them over --swirl-range A:B (m/s) instead",
                         case.source
@@ -220,6 +216,7 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
             rows,
             axis,
             n,
+            drawing: case.drawing.as_ref().map(|d| d.fins.clone()),
         };
         let cols = match map.axis {
             DimAxis::Frequency(..) => n as f64,

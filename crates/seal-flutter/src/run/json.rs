@@ -76,28 +76,30 @@ pub struct SteadyJson {
     /// Cavity swirl in the stationary frame, m/s (when estimated).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cavity_swirl_stationary: Option<Vec<f64>>,
-    /// Every fin from the drawing (with `[geometry] clearances`,
-    /// docs/theory.md §13).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub drawing: Option<Vec<FinJson>>,
+    /// Every fin (docs/theory.md §13): from the drawing its clearance, tip
+    /// width, C_d, carry-over factor and κ; for effective gaps given
+    /// directly those are null and the effective gap is the gap. (`fins`
+    /// is the count.)
+    pub fin_gaps: Vec<FinJson>,
 }
 
-/// One fin from the drawing.
+/// One fin.
 #[derive(Debug, Clone, Serialize)]
 pub struct FinJson {
-    /// Geometric radial clearance c, m.
-    pub clearance: f64,
-    /// Tip width w, m.
-    pub tip_width: f64,
-    /// Discharge coefficient C_d.
-    pub cd: f64,
-    /// Carry-over factor μ.
-    pub carry_over: f64,
-    /// κ = d ln H/d ln c.
-    pub kappa: f64,
-    /// Effective gap H = C_d μ c, m.
+    /// Geometric radial clearance c, m (null for effective gaps).
+    pub clearance: Option<f64>,
+    /// Tip width w, m (null for effective gaps).
+    pub tip_width: Option<f64>,
+    /// Discharge coefficient C_d (null for effective gaps).
+    pub cd: Option<f64>,
+    /// Carry-over factor μ (null for effective gaps).
+    pub carry_over_factor: Option<f64>,
+    /// κ = d ln H/d ln c (null for effective gaps).
+    pub kappa: Option<f64>,
+    /// Effective gap H, m.
     pub effective_gap: f64,
-    /// dH/dc = κ C_d μ.
+    /// dH/dc = κ C_d μ: how the effective gap follows the clearance (1 for
+    /// effective gaps given directly, which imply δH = δc).
     pub gap_sensitivity: f64,
 }
 
@@ -167,20 +169,34 @@ impl<'a> RunJson<'a> {
             choked_fins: multi.then(|| (1..=n).filter(|&j| choked[j - 1]).collect()),
             cavity_swirl: case.swirl.clone(),
             cavity_swirl_stationary: case.swirl_stationary.clone(),
-            drawing: case.drawing.as_ref().map(|d| {
-                d.fins
+            fin_gaps: match &case.drawing {
+                Some(d) => d
+                    .fins
                     .iter()
                     .map(|f| FinJson {
-                        clearance: f.clearance,
-                        tip_width: f.tip_width,
-                        cd: f.cd,
-                        carry_over: f.mu,
-                        kappa: f.kappa,
+                        clearance: Some(f.clearance),
+                        tip_width: Some(f.tip_width),
+                        cd: Some(f.cd),
+                        carry_over_factor: Some(f.mu),
+                        kappa: Some(f.kappa),
                         effective_gap: f.effective_gap,
                         gap_sensitivity: f.gap_sensitivity(),
                     })
-                    .collect()
-            }),
+                    .collect(),
+                None => seal
+                    .gaps()
+                    .iter()
+                    .map(|&h| FinJson {
+                        clearance: None,
+                        tip_width: None,
+                        cd: None,
+                        carry_over_factor: None,
+                        kappa: None,
+                        effective_gap: h,
+                        gap_sensitivity: 1.0,
+                    })
+                    .collect(),
+            },
         };
         let modes = run
             .modes
