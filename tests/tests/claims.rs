@@ -195,6 +195,12 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
     ),
     (
         "docs/theory.md",
+        "two fins agree to 1e-8 at",
+        "crates/seal-flutter/tests/drawing.rs",
+        "the_nonlinear_run_with_the_instantaneous_effective_gaps_converges_to_the_kappa_forced_work",
+    ),
+    (
+        "docs/theory.md",
         "2.2361 < St < 1833.8 at",
         "crates/seal-analytic/tests/claims.rs",
         "implicit_critical_st_finds_the_far_root_of_a_small_k",

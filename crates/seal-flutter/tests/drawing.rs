@@ -204,10 +204,17 @@ fn the_nonlinear_run_with_the_instantaneous_effective_gaps_converges_to_the_kapp
     let doc = json(&["transient", "examples/from-drawing.toml", "--nd", "0", "--amplitude", "1e-5", "--json"]);
     let w = doc["runs"][0]["work_per_cycle"].as_f64().unwrap() / 1e-10;
     assert!((w / 155.276056 - 1.0).abs() < 1e-6 && (w / 75.5349783 - 1.0).abs() > 1.0, "{w}");
-    // Two fins from the drawing: refused, not run with the wrong law.
-    let two =
-        drawing().replacen("clearances = [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3]", "clearances = [0.30e-3, 0.30e-3]", 1);
-    rejected(&["transient", &case_with("two-drawn.toml", &two), "--nd", "0"], &["3 or more fins", "2 fins"]);
+    // Two fins from the drawing, at ND 0 and ND 2: the rotation's fins see
+    // C_d(c) mu(c) c at their instantaneous clearances.
+    let two = drawing()
+        .replacen("clearances = [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3]", "clearances = [0.30e-3, 0.25e-3]", 1)
+        .replacen("torsion_centre = -9.525e-3", "torsion_centre = -1.5e-3", 1);
+    let two = case_with("two-drawn.toml", &two);
+    for nd in ["0", "2"] {
+        let doc = json(&["transient", &two, "--nd", nd, "--amplitude", "1e-5", "--json"]);
+        let r = doc["runs"][0]["ratio"].as_f64().unwrap();
+        assert!((r - 1.0).abs() < 1e-8, "two fins, ND {nd}: {r}");
+    }
 }
 
 #[test]

@@ -69,7 +69,7 @@ pub type GapLaw<'a> = dyn Fn(usize, f64) -> Option<f64> + Sync + 'a;
 use cycles::{Schedule, run_cycles};
 pub use error::TransientError;
 pub use settings::{TransientResult, TransientSettings};
-pub use two_fin::{simulate, simulate_with_progress};
+pub use two_fin::{simulate, simulate_with_gaps, simulate_with_progress};
 
 /// A real amplitude pair (in phase with sin ωt, with cos ωt) per unit modal
 /// amplitude: Im((re + i im) e^{iωt}) = re sin ωt + im cos ωt.

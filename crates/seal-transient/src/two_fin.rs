@@ -6,7 +6,9 @@
 use super::*;
 
 /// The fixed data of one run.
-struct Problem {
+struct Problem<'a> {
+    /// The fins' gaps as functions of their swing (the drawing's H(c)).
+    gap_law: Option<&'a GapLaw<'a>>,
     gamma: f64,
     r_gas: f64,
     p0: f64,
@@ -56,7 +58,7 @@ fn derivative(d: &[f64], m: usize, u: &[f64], out: &mut [f64]) {
     }
 }
 
-impl Problem {
+impl Problem<'_> {
     /// State layout: [ρV; m], [pV/(γ−1); m], [v; m], W (one scalar).
     ///
     /// With a mean swirl (U ≠ 0) the energy equation is the internal-energy
@@ -75,8 +77,14 @@ impl Problem {
             let dtheta_dt = self.dtheta * self.w * phase.cos();
             let vol = self.height * self.pitch + self.pitch * self.r * theta;
             let dvol = self.pitch * self.r * dtheta_dt;
-            let a1 = self.h1 + (self.r + self.half_pitch) * theta;
-            let a2 = self.h2 + (self.r - self.half_pitch) * theta;
+            let (s1, s2) = ((self.r + self.half_pitch) * theta, (self.r - self.half_pitch) * theta);
+            let (a1, a2) = match self.gap_law {
+                None => (self.h1 + s1, self.h2 + s2),
+                Some(law) => {
+                    let rub = |fin: usize, gap: f64| TransientError::Rubbing { fin, gap, amplitude: self.dtheta };
+                    (law(0, s1).ok_or_else(|| rub(1, self.h1))?, law(1, s2).ok_or_else(|| rub(2, self.h2))?)
+                }
+            };
             let rho = y[i] / vol;
             let p = (g - 1.0) * y[m + i] / vol;
             if !(rho.is_finite() && p.is_finite()) {
@@ -181,6 +189,24 @@ pub fn simulate_with_progress(
     seal: &Seal,
     mode: &Mode,
     settings: &TransientSettings,
+    progress: impl FnMut(usize),
+) -> Result<TransientResult, TransientError> {
+    simulate_with_gaps(seal, mode, settings, None, progress)
+}
+
+/// [`simulate_with_progress`] with each fin's gap a nonlinear function of
+/// its swing: `gap_law(j, s)` gives fin j's (0-based) gap for the rotation's
+/// geometric swing s = (r ± L/2) θ(t) instead of H_j + s (the drawing's
+/// C_d(c) μ(c) c at c = c_j + s, docs/theory.md §13); `None` where the fin
+/// closes.
+///
+/// # Errors
+/// As [`simulate`].
+pub fn simulate_with_gaps(
+    seal: &Seal,
+    mode: &Mode,
+    settings: &TransientSettings,
+    gap_law: Option<&GapLaw<'_>>,
     mut progress: impl FnMut(usize),
 ) -> Result<TransientResult, TransientError> {
     let geo = seal.geometry();
@@ -212,6 +238,7 @@ pub fn simulate_with_progress(
         return Err(TransientError::TooManySteps { nd, steps, limit: settings.max_steps_per_period });
     }
     let p = Problem {
+        gap_law,
         gamma: seal.gas().gamma(),
         r_gas: seal.gas().r_gas(),
         p0: seal.operating().p0,

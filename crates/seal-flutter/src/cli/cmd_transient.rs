@@ -67,9 +67,9 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
         let inputs: Vec<(&str, &std::path::Path)> = a.case.iter().map(|c| ("case file", c.as_path())).collect();
         check_outputs(&[("--svg", path.as_path())], &inputs)?;
     }
-    if case.drawing.is_some() && case.seal.fins() == 2 {
+    if case.drawing.is_some() && case.seal.fins() == 2 && !case.rotations {
         return Err(UserError::new(format!(
-            "{}: transient from the drawing runs the chained cavities of 3 or more fins (ND 0); this case has 2 fins: give gap_inlet and gap_exit, or 3+ clearances",
+            "{}: transient of two fins from the drawing takes a rigid rotation ([mode] or [[modes]] torsion_centre), not a general shape",
             case.source
         )));
     }
@@ -133,7 +133,21 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
         let (nl, lin_w, verdict) = match &case.seal {
             CaseSeal::Two(seal) => {
                 let lin = seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
-                let nl = simulate_with_progress(seal, mode, &settings, progress).map_err(fail)?;
+                let nl = match &case.drawing {
+                    // The rotation back from its drawn shape (δA = L r for
+                    // two fins), each fin's gap C_d(c) μ(c) c at c = c_j + s.
+                    Some(d) => {
+                        let r = match mode.shape() {
+                            seal_linear::Shape::General(g) => g.area_change()[0].re / seal.geometry().pitch(),
+                            seal_linear::Shape::Torsion { centre } => *centre,
+                        };
+                        let rotation = mode.with_torsion_centre(r).map_err(linear_err)?;
+                        let law = |j: usize, s: f64| d.effective_gap_at(j, d.fins.get(j)?.clearance + s);
+                        seal_transient::simulate_with_gaps(seal, &rotation, &settings, Some(&law), progress)
+                            .map_err(fail)?
+                    }
+                    None => simulate_with_progress(seal, mode, &settings, progress).map_err(fail)?,
+                };
                 (nl, lin.work_per_cycle, lin.verdict)
             }
             CaseSeal::Multi(seal) => {
