@@ -1,11 +1,12 @@
 //! Values from an independent generator (`tests/reference/generate.py`:
 //! plain Python floats and bisection, written from docs/theory.md alone)
 //! for inputs the other tests do not pin: unequal areas and other γ for the
-//! two-fin steady state, and the swirl estimate with interlocking fins, a
-//! stronger pre-swirl and a given viscosity.
+//! two-fin steady state, N fins with unequal gaps and a choked exit or
+//! middle fin, and the swirl estimate with interlocking fins, a stronger
+//! pre-swirl and a given viscosity.
 
 use seal_flow::swirl::{FinsOn, SwirlInputs, estimate_swirl};
-use seal_flow::{Orifice, two_fin};
+use seal_flow::{Orifice, multi_fin, two_fin};
 
 /// (π_T, A2/A1, γ, π_s, π_c, h′) printed by generate.py.
 const TWO_FIN: [(f64, f64, f64, f64, f64, f64); 6] = [
@@ -56,6 +57,41 @@ fn the_swirl_estimate_matches_the_independent_generator() {
     ] {
         for (got, want) in run(fins_on, ratio, mu).iter().zip(want) {
             assert!((got - want).abs() < 2e-6, "{fins_on:?}, ratio {ratio}, mu {mu:?}: {got} vs {want}");
+        }
+    }
+}
+
+/// (π_T, gaps, ṁ per (P0/√(R_g T0)), cavity pressures per P0) printed by
+/// generate.py (γ = 1.4): unequal gaps with a choked exit, a narrow middle
+/// fin that chokes (and chokes the next), five unequal fins unchoked.
+const MULTI_FIN: [(f64, &[f64], f64, &[f64]); 3] = [
+    (
+        3.0,
+        &[0.0001, 8e-05, 0.00012, 9e-05],
+        4.011987558065274e-05,
+        &[0.9110419770253262, 0.7376932262405567, 0.6510236840864143],
+    ),
+    (6.0, &[0.0001, 4e-05, 0.0001], 2.6396497090228178e-05, &[0.9637536308717627, 0.38550145234870503]),
+    (
+        2.0,
+        &[0.0001, 0.00015, 0.0002, 0.0001, 5e-05],
+        2.964844860942529e-05,
+        &[0.9537574272226008, 0.932782073244319, 0.9208385351561912, 0.8701151544690426],
+    ),
+];
+
+#[test]
+fn the_n_fin_steady_state_matches_the_independent_generator() {
+    let air = Orifice::new(1.4).unwrap();
+    // Which fins choke: the exit; the narrow middle fin and the one after it; none.
+    let choked = [vec![false, false, false, true], vec![false, true, true], vec![false; 5]];
+    for ((pi_t, gaps, m, p), choked) in MULTI_FIN.into_iter().zip(choked) {
+        let s = multi_fin(&air, pi_t, gaps).unwrap();
+        assert_eq!(s.choked, choked, "pi_T {pi_t} {gaps:?}");
+        assert!((s.m_dot_scaled / m - 1.0).abs() < 1e-10, "pi_T {pi_t} {gaps:?}: m {} vs {m}", s.m_dot_scaled);
+        assert_eq!(s.cavity_pressures.len(), p.len());
+        for (got, want) in s.cavity_pressures.iter().zip(p) {
+            assert!((got / want - 1.0).abs() < 1e-10, "pi_T {pi_t} {gaps:?}: p {got} vs {want}");
         }
     }
 }

@@ -26,7 +26,7 @@ fn at(w: &[(i64, f64)], nd: i64) -> f64 {
 }
 
 fn close(got: f64, want: f64, what: &str) {
-    assert!((got - want).abs() <= 2e-8 * want.abs(), "{what}: {got} vs {want}");
+    assert!((got - want).abs() <= 1e-8 * want.abs(), "{what}: {got} vs {want}");
 }
 
 #[test]
@@ -321,4 +321,21 @@ fn an_r_range_map_of_a_drawing_rebuilds_the_rotation_from_the_fins() {
         ],
         &["--r-range", "general mode shapes"],
     );
+}
+
+#[test]
+fn screen_takes_a_case_from_the_drawing() {
+    let o = run(&["screen", "examples/from-drawing.toml", "examples/from-drawing-effective.toml", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rows: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let drawn = json(&["run", "examples/from-drawing.toml", "--json"]);
+    let worst = drawn["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["work_per_cycle"].as_f64().unwrap())
+        .fold(f64::MIN, f64::max);
+    assert_eq!(rows[0]["work_per_cycle"].as_f64().unwrap(), worst);
+    // From the drawing ND 0, 2 and 4 are unstable; with effective gaps ND 4 is not.
+    assert!(rows[0]["unstable_modes"].as_u64().unwrap() > rows[1]["unstable_modes"].as_u64().unwrap(), "{rows}");
 }

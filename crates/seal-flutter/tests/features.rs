@@ -509,3 +509,47 @@ fn run_csv_carries_the_json_numbers() {
         }
     }
 }
+
+#[test]
+fn model_options_from_a_case_file_are_the_non_dimensional_point_with_those_options() {
+    // The dimensional case (Seal: steady state, groups, its own assembly)
+    // against the non-dimensional point at the case's own groups.
+    let text = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
+    for (model, flags, point_flags) in [
+        ("ho", "exit_temperature = true\nthroughflow_momentum = false", vec!["--exit-temperature"]),
+        ("ho", "exit_temperature = false\nthroughflow_momentum = true", vec!["--throughflow-momentum"]),
+        ("cv", "exit_temperature = false\nthroughflow_momentum = false", vec!["--model", "cv"]),
+        ("isothermal", "exit_temperature = false\nthroughflow_momentum = false", vec!["--model", "isothermal"]),
+    ] {
+        let case = text.replacen("barotropy = \"ho\"", &format!("barotropy = \"{model}\""), 1).replacen(
+            "exit_temperature = false\nthroughflow_momentum = false",
+            flags,
+            1,
+        );
+        let doc = json(&["run", &case_with("model-options.toml", &case), "--json"]);
+        assert_eq!(doc["model"]["barotropy"], model);
+        for m in doc["modes"].as_array().unwrap().iter().filter(|m| [1, 6, 15].contains(&m["nd"].as_i64().unwrap())) {
+            let g = |k: &str| m[k].as_f64().unwrap().to_string();
+            let h = doc["steady"]["h_prime"].as_f64().unwrap().to_string();
+            let (omega, st, eh) = (g("omega"), g("st"), g("eh"));
+            let mut args = vec![
+                "point",
+                "--omega",
+                &omega,
+                "--st",
+                &st,
+                "--eh",
+                &eh,
+                "--h-prime",
+                &h,
+                "--solver",
+                "linear",
+                "--json",
+            ];
+            args.extend(point_flags.iter().copied());
+            let p = json(&args);
+            let (a, b) = (m["w_tilde"].as_f64().unwrap(), p["w_tilde"].as_f64().unwrap());
+            assert!((a - b).abs() <= 1e-10 * b.abs(), "{model} {flags:?} ND {}: case {a} vs point {b}", m["nd"]);
+        }
+    }
+}

@@ -46,6 +46,50 @@ def two_fin(pi_t, area_ratio, g):
     return pi_s, pi_c, 1 + orifice_g(pi_s, g) + orifice_g(pi_c, g)
 
 
+def multi_fin(pi_t, gaps, g):
+    """N fins (theory manual section 8): one mass flow m through every fin
+    (m = H f(p_up/p_dn) p_up per sqrt(R T0), pressures per supply pressure).
+    Marching from the supply with the unchoked branch of each fin, the end
+    pressure falls as m grows until some fin cannot pass m: bisection on m
+    finds the flow that ends at 1/pi_t, or the capacity of the fin that
+    chokes. Downstream of a choked fin the pressures come from marching
+    back from the exit (each fin's upstream pressure for the flow m)."""
+    pi_star = ((g + 1) / 2) ** (g / (g - 1))
+    f_e = orifice_f(pi_star, g)
+    pe = 1.0 / pi_t
+
+    def forward(m):
+        p, out = 1.0, []
+        for j, h in enumerate(gaps):
+            if m > h * p * f_e:
+                return None, j, out
+            p = bisect(lambda q: h * p * orifice_f(p / q, g) - m, p / pi_star, p)
+            out.append(p)
+        return p, None, out
+
+    lo, hi = 0.0, gaps[0] * f_e
+    for _ in range(200):
+        m = 0.5 * (lo + hi)
+        p_end, _, _ = forward(m)
+        if p_end is None or p_end < pe:
+            hi = m
+        else:
+            lo = m
+    m = lo
+    p_end, _, cav = forward(m)
+    _, choked, _ = forward(hi)
+    if choked is not None and choked < len(gaps) - 1:
+        # Fins after the choked one, marched back from the exit.
+        back, q = [], pe
+        for h in reversed(gaps[choked + 1:]):
+            q = bisect(lambda u: h * u * orifice_f(u / q, g) - m, q * (1 + 1e-15), q * pi_star * 1e3)
+            back.append(q)
+        cav = cav[:choked] + list(reversed(back))
+    else:
+        cav = cav[:-1]
+    return m, cav
+
+
 def sutherland(t):
     return 1.458e-6 * t ** 1.5 / (t + 110.4)
 
@@ -81,6 +125,9 @@ if __name__ == "__main__":
     for pi_t, ar, g in [(2.0, 0.5, 1.4), (2.0, 2.0, 1.4), (3.0, 1.0, 1.3), (1.5, 1.0, 5 / 3), (5.0, 0.8, 1.4), (1.05, 3.0, 1.1)]:
         s, c, h = two_fin(pi_t, ar, g)
         print(f"    ({pi_t!r}, {ar!r}, {g!r}, {s!r}, {c!r}, {h!r}),")
+    for pi_t, gaps in [(3.0, [1e-4, 0.8e-4, 1.2e-4, 0.9e-4]), (6.0, [1e-4, 0.4e-4, 1e-4]), (2.0, [1e-4, 1.5e-4, 2e-4, 1e-4, 0.5e-4])]:
+        m, p = multi_fin(pi_t, gaps, 1.4)
+        print(f"    ({pi_t!r}, &{gaps!r}, {m!r}, &{p!r}),")
     for label, args in [("stator (the theory manual's reference)", ("stator", 0.3)), ("interlocking", ("interlocking", 0.3)), ("stator, inlet_ratio 0.6", ("stator", 0.6)),
                         ("rotor, viscosity 2e-5", ("rotor", 0.3, 2e-5))]:
         print(label, ", ".join(f"{u:.6f}" for u in swirl(*args)))
