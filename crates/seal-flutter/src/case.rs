@@ -72,6 +72,9 @@ pub struct Case {
     /// clearances from the drawing (docs/theory.md §13); the modes' gap
     /// changes are then δH_j = κ_j (H_j/c_j) δc_j.
     pub drawing: Option<seal_flow::discharge::Drawing>,
+    /// The structure's own damping ratio ζ_s of every mode (aligned with
+    /// `modes`), when the case gives `structural_damping`.
+    pub structural_damping: Vec<Option<f64>>,
     /// Every mode of the file is a rigid rotation about a torsion centre
     /// (from the drawing they are solved as κ-scaled general shapes, but
     /// they are still rotations: `map --r-range` may move their centre).
@@ -241,6 +244,7 @@ impl CaseFile {
             exit_temperature: self.model.exit_temperature,
             throughflow_momentum: self.model.throughflow_momentum,
         };
+        let structural_damping = self.structural_dampings(source, &modes)?;
         let rotations = modes.iter().all(|m| m.torsion_centre().is_some());
         if let Some(d) = &drawing {
             modes = from_drawing_modes(&modes, &d.fins, &seal.fin_positions(), g.pitch, source)?;
@@ -259,6 +263,7 @@ impl CaseFile {
             swirl_stationary,
             drawing,
             rotations,
+            structural_damping,
             warnings: Vec::new(),
         };
         crate::validity::check_case(&mut case)?;
@@ -362,6 +367,42 @@ impl CaseFile {
                 name => err(param_message(&format!("[geometry] {name}"), p)),
             }
         })
+    }
+
+    /// Each mode's structural damping ratio ζ_s, in the order
+    /// [`CaseFile::modes_of`] makes the modes; checked ≥ 0 with a modal
+    /// inertia or mass to turn it into a net damping.
+    fn structural_dampings(&self, source: &str, modes: &[Mode]) -> Result<Vec<Option<f64>>, UserError> {
+        let per_mode: Vec<(String, Option<f64>)> = match (&self.mode, &self.modes, &self.fe) {
+            (Some(m), _, _) => vec![("[mode]".to_owned(), m.structural_damping); modes.len()],
+            (None, Some(list), _) => list
+                .iter()
+                .enumerate()
+                .flat_map(|(i, e)| {
+                    std::iter::repeat_n(
+                        (format!("[[modes]] entry {}", i + 1), e.structural_damping),
+                        e.nd.to_vec().len(),
+                    )
+                })
+                .collect(),
+            (None, None, Some(fe)) => vec![("[fe]".to_owned(), fe.structural_damping); modes.len()],
+            _ => vec![(String::new(), None); modes.len()],
+        };
+        modes
+            .iter()
+            .zip(per_mode)
+            .map(|(m, (section, zeta))| match zeta {
+                None => Ok(None),
+                Some(z) if !(z.is_finite() && z >= 0.0) => Err(UserError::new(format!(
+                    "{source}: {section} structural_damping = {} is out of range: must be a finite damping ratio >= 0 (e.g. 0.002)",
+                    seal_flow::param::show(z)
+                ))),
+                Some(_) if m.modal_inertia().is_none() => Err(UserError::new(format!(
+                    "{source}: {section} structural_damping needs the modal inertia or mass (modal_inertia in [mode], modal_mass in [[modes]] and [fe]) to compare with the aerodynamic damping"
+                ))),
+                Some(z) => Ok(Some(z)),
+            })
+            .collect()
     }
 
     /// The modes of `[mode]`, `[[modes]]` or `[fe]` (exactly one of them).

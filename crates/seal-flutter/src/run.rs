@@ -37,6 +37,8 @@ pub struct ModeRow {
     pub verdict: Verdict,
     /// ζ, with the modal inertia or mass.
     pub damping_ratio: Option<f64>,
+    /// The structure's own damping ratio ζ_s, when the case gives it.
+    pub structural_damping: Option<f64>,
     /// ω_f/ω per cavity (docs/theory.md §9).
     pub doppler: Vec<f64>,
     /// Uniform swirls (m/s, relative to the vibrating part) where W changes
@@ -44,6 +46,39 @@ pub struct ModeRow {
     pub critical_swirl: Option<Vec<f64>>,
     /// Whether the mode is a general shape (docs/theory.md §10).
     pub general_shape: bool,
+}
+
+impl ModeRow {
+    /// The logarithmic decrement δ = 2πζ/√(1 − ζ²) of the aerodynamic
+    /// damping (ln of the ratio of successive amplitudes; < 0 grows);
+    /// `None` without ζ or for |ζ| ≥ 1 (no oscillation to decrement).
+    pub fn log_decrement(&self) -> Option<f64> {
+        self.damping_ratio.and_then(log_decrement)
+    }
+
+    /// The net damping ratio ζ + ζ_s, with the structure's own damping.
+    pub fn net_damping_ratio(&self) -> Option<f64> {
+        Some(self.damping_ratio? + self.structural_damping?)
+    }
+
+    /// The verdict with the structure's damping: stable when ζ + ζ_s > 0,
+    /// unstable when < 0; without structural damping (or ζ_s = 0) the
+    /// aerodynamic verdict, neutral level included.
+    pub fn net_verdict(&self) -> Option<Verdict> {
+        let net = self.net_damping_ratio()?;
+        Some(if self.structural_damping == Some(0.0) || net == 0.0 {
+            self.verdict
+        } else if net > 0.0 {
+            Verdict::Stable
+        } else {
+            Verdict::Unstable
+        })
+    }
+}
+
+/// δ = 2πζ/√(1 − ζ²) for |ζ| < 1 (docs/theory.md §5).
+pub fn log_decrement(zeta: f64) -> Option<f64> {
+    (zeta.abs() < 1.0).then(|| 2.0 * std::f64::consts::PI * zeta / (1.0 - zeta * zeta).sqrt())
 }
 
 /// Every mode of a case evaluated with one barotropy.
@@ -84,7 +119,8 @@ pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) ->
     let modes = case
         .modes
         .iter()
-        .map(|m| {
+        .enumerate()
+        .map(|(i, m)| {
             let r = seal.evaluate_in(&mut ws, m, barotropy, case.options).map_err(|e| fail(m, e))?;
             let crit = if scan {
                 Some(seal.critical_swirl(m, barotropy, case.options).map_err(|e| fail(m, e))?)
@@ -106,6 +142,7 @@ pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) ->
                 stable: r.stable,
                 verdict: r.verdict,
                 damping_ratio: r.damping_ratio,
+                structural_damping: case.structural_damping.get(i).copied().flatten(),
                 doppler: r.doppler,
                 critical_swirl: crit,
                 general_shape: m.torsion_centre().is_none(),
@@ -132,6 +169,16 @@ pub fn critical_swirl_scanned(cavities: usize, modes: usize) -> bool {
     cavities <= CRITICAL_SWIRL_MAX_CAVITIES && cavities.saturating_mul(modes) <= CRITICAL_SWIRL_BUDGET
 }
 
+/// The least stable mode with the structure's damping: the smallest net
+/// damping ratio ζ + ζ_s when every mode has one, else [`least_stable`].
+pub fn least_stable_net(run: &RunResult) -> Option<&ModeRow> {
+    let nets: Option<Vec<f64>> = run.modes.iter().map(ModeRow::net_damping_ratio).collect();
+    match nets {
+        Some(n) if !n.is_empty() => run.modes.iter().zip(n).min_by(|a, b| a.1.total_cmp(&b.1)).map(|(m, _)| m),
+        _ => least_stable(run),
+    }
+}
+
 /// The least stable mode: the largest work per cycle.
 pub fn least_stable(run: &RunResult) -> Option<&ModeRow> {
     run.modes.iter().max_by(|a, b| a.work_per_cycle.total_cmp(&b.work_per_cycle))
@@ -146,12 +193,13 @@ fn cell(v: Option<f64>) -> String {
 
 /// The `--csv` per-ND table (header line first; empty cells for null).
 pub fn to_csv(run: &RunResult) -> String {
-    let mut out =
-        String::from("nd,st,omega,k,eh,p_hat_c,w_tilde,work_per_cycle_j,stable,damping_ratio,frequency_hz,verdict\n");
+    let mut out = String::from(
+        "nd,st,omega,k,eh,p_hat_c,w_tilde,work_per_cycle_j,stable,damping_ratio,frequency_hz,verdict,log_decrement,net_damping_ratio,net_verdict\n",
+    );
     for r in &run.modes {
         let _ = writeln!(
             out,
-            "{},{},{:e},{:e},{},{},{},{:e},{},{},{:e},{}",
+            "{},{},{:e},{:e},{},{},{},{:e},{},{},{:e},{},{},{},{}",
             r.nd,
             cell(r.st),
             r.omega,
@@ -164,6 +212,9 @@ pub fn to_csv(run: &RunResult) -> String {
             cell(r.damping_ratio),
             r.frequency,
             r.verdict.name(),
+            cell(r.log_decrement()),
+            cell(r.net_damping_ratio()),
+            r.net_verdict().map_or("", Verdict::name),
         );
     }
     out
@@ -390,7 +441,12 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
     // The damping ratio ζ = −W/(4πE) per mode, when the case gives the
     // modal inertia or mass (ζ < 0: unstable).
     let zeta = run.modes.iter().any(|r| r.damping_ratio.is_some());
-    let zeta_head = if zeta { format!(" {:>12}", "zeta") } else { String::new() };
+    let net = run.modes.iter().any(|r| r.structural_damping.is_some());
+    let zeta_head = match (zeta, net) {
+        (false, _) => String::new(),
+        (true, false) => format!(" {:>12} {:>12}", "zeta", "log dec"),
+        (true, true) => format!(" {:>12} {:>12} {:>10} {:>12} {:>8}", "zeta", "log dec", "zeta_s", "net zeta", "net"),
+    };
     let _ = writeln!(
         o,
         "  {:>4} {:>10} {:>9} {:>9} {:>9} | {:>12} {:>13} {:>8}{zeta_head} | {:>12} {:>13} {:>8}",
@@ -409,10 +465,18 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
     let wt = |w: Option<f64>| w.map_or_else(|| format!("{:>12}", "-"), |w| format!("{w:>+12.5e}"));
     for (r, c) in run.modes.iter().zip(&cv.modes) {
         let st = r.st.map_or_else(|| format!("{:>9}", "inf"), |x| format!("{:>9}", digits(x, 4)));
-        let z = if zeta {
-            format!(" {:>12}", r.damping_ratio.map_or_else(|| "-".to_owned(), |z| format!("{z:+.4e}")))
-        } else {
-            String::new()
+        let e = |v: Option<f64>| v.map_or_else(|| "-".to_owned(), |z| format!("{z:+.4e}"));
+        let z = match (zeta, net) {
+            (false, _) => String::new(),
+            (true, false) => format!(" {:>12} {:>12}", e(r.damping_ratio), e(r.log_decrement())),
+            (true, true) => format!(
+                " {:>12} {:>12} {:>10} {:>12} {:>8}",
+                e(r.damping_ratio),
+                e(r.log_decrement()),
+                r.structural_damping.map_or_else(|| "-".to_owned(), |z| digits(z, 4)),
+                e(r.net_damping_ratio()),
+                r.net_verdict().map_or("-", verdict)
+            ),
         };
         let _ = writeln!(
             o,

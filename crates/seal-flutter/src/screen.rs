@@ -26,6 +26,12 @@ pub struct ScreenRow {
     pub damping_ratio: Option<f64>,
     /// Its verdict: "stable", "neutral" or "unstable".
     pub verdict: Option<&'static str>,
+    /// Its net damping ratio ζ + ζ_s, when the case gives structural damping.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub net_damping_ratio: Option<f64>,
+    /// The verdict of ζ + ζ_s, when the case gives structural damping.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub net_verdict: Option<&'static str>,
     /// The stability margin −W, J: the energy the gas removes per cycle
     /// (negative when unstable).
     pub margin: Option<f64>,
@@ -108,6 +114,8 @@ pub fn screen_one(path: &Path) -> ScreenRow {
         work_per_cycle: None,
         damping_ratio: None,
         verdict: None,
+        net_damping_ratio: None,
+        net_verdict: None,
         margin: None,
         unstable_modes: None,
         error: Some(e.to_string()),
@@ -129,7 +137,7 @@ pub fn screen_one(path: &Path) -> ScreenRow {
     });
     match result {
         Err(e) => failed(e),
-        Ok(r) => match run::least_stable(&r) {
+        Ok(r) => match run::least_stable_net(&r) {
             None => failed(UserError::new("the case has no mode")),
             Some(worst) => ScreenRow {
                 case: name.clone(),
@@ -138,6 +146,8 @@ pub fn screen_one(path: &Path) -> ScreenRow {
                 work_per_cycle: Some(worst.work_per_cycle),
                 damping_ratio: worst.damping_ratio,
                 verdict: Some(worst.verdict.name()),
+                net_damping_ratio: worst.net_damping_ratio(),
+                net_verdict: worst.net_verdict().map(Verdict::name),
                 margin: Some(0.0 - worst.work_per_cycle),
                 unstable_modes: Some(r.modes.iter().filter(|m| m.verdict == Verdict::Unstable).count()),
                 error: None,
@@ -169,7 +179,7 @@ pub fn to_csv(rows: &[ScreenRow]) -> String {
     for r in rows {
         let quote = |s: &str| format!("\"{}\"", s.replace('"', "\"\""));
         o += &format!(
-            "{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{}\n",
             quote(&r.case),
             r.nd.map_or_else(String::new, |n| n.to_string()),
             cell(r.frequency),
@@ -180,6 +190,8 @@ pub fn to_csv(rows: &[ScreenRow]) -> String {
             r.unstable_modes.map_or_else(String::new, |n| n.to_string()),
             r.error.as_deref().map_or_else(String::new, quote),
             r.note.as_deref().map_or_else(String::new, quote),
+            cell(r.net_damping_ratio),
+            r.net_verdict.unwrap_or(""),
         );
     }
     o

@@ -221,6 +221,7 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
                         area_change: None,
                         amplitude: m.amplitude,
                         modal_mass: m.modal_inertia,
+                        structural_damping: m.structural_damping,
                     })
                     .collect();
                 f.modes = Some(entries);

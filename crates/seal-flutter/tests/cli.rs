@@ -168,7 +168,7 @@ fn default_run_reports_every_nodal_diameter() {
     let csv = String::from_utf8(run(&["run", "--csv"]).stdout).unwrap();
     assert!(
         csv.starts_with(
-            "nd,st,omega,k,eh,p_hat_c,w_tilde,work_per_cycle_j,stable,damping_ratio,frequency_hz,verdict\n"
+            "nd,st,omega,k,eh,p_hat_c,w_tilde,work_per_cycle_j,stable,damping_ratio,frequency_hz,verdict,log_decrement,net_damping_ratio,net_verdict\n"
         )
     );
     assert_eq!(csv.lines().count(), 22);

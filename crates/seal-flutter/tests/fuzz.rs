@@ -84,7 +84,8 @@ fn execute(args: &[String]) -> Result<String, String> {
 /// ND 0, without a modal inertia, for N fins or general shapes, in a failed
 /// row); a null anywhere else is a number that went missing (serde_json
 /// writes NaN and ±inf as null).
-const NULLABLE: [&str; 32] = [
+const NULLABLE: [&str; 33] = [
+    "log_decrement",
     "clearance",
     "tip_width",
     "cd",

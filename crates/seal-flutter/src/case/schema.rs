@@ -156,6 +156,10 @@ pub struct ModeSection {
     /// Modal inertia about the torsion centre, kg·m².
     #[serde(default)]
     pub modal_inertia: Option<f64>,
+    /// The structure's own damping ratio ζ_s ≥ 0 (needs `modal_inertia`):
+    /// adds to the aerodynamic ζ in `net_damping_ratio`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub structural_damping: Option<f64>,
 }
 
 /// `[model]`.
@@ -226,6 +230,9 @@ pub struct ModesEntry {
     /// Generalised modal mass (kg m² for torsion), for the damping ratio.
     #[serde(default)]
     pub modal_mass: Option<f64>,
+    /// The structure's own damping ratio ζ_s ≥ 0 (needs `modal_mass`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub structural_damping: Option<f64>,
 }
 
 /// A list of `[re, im]` pairs, each exactly two numbers (serde's fixed
@@ -258,6 +265,9 @@ pub struct FeSection {
     /// Generalised modal mass of every mode, for the damping ratio.
     #[serde(default)]
     pub modal_mass: Option<f64>,
+    /// The structure's own damping ratio ζ_s ≥ 0 of every mode (needs `modal_mass`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub structural_damping: Option<f64>,
 }
 
 /// `[swirl]`: the cavities' mean swirl (docs/theory.md §9).

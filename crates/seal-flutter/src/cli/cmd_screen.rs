@@ -14,7 +14,7 @@ pub struct ScreenArgs {
     /// Print the rows as CSV.
     #[arg(long)]
     pub csv: bool,
-    /// Exit with code 1 when any seal is unstable (for design-review pipelines).
+    /// Exit with code 1 when any seal is unstable (by its net damping when the case gives structural_damping).
     #[arg(long = "fail-on-unstable")]
     pub fail_on_unstable: bool,
 }
@@ -48,6 +48,7 @@ pub(super) fn cmd_screen(a: &ScreenArgs, out: &mut dyn Write) -> Result<Outcome,
     if failed > 0 {
         return Err(UserError::new(format!("{failed} of {} cases failed (see their rows)", rows.len())));
     }
-    let unstable = rows.iter().any(|r| r.verdict == Some("unstable"));
+    // With the structure's damping given, the net verdict decides.
+    let unstable = rows.iter().any(|r| r.net_verdict.or(r.verdict) == Some("unstable"));
     Ok(if a.fail_on_unstable && unstable { Outcome::Unstable } else { Outcome::Done })
 }

@@ -2,6 +2,7 @@
 //! fins (README, "Output").
 
 use super::{Case, RunResult};
+use seal_linear::Verdict;
 use serde::Serialize;
 use serde_json::Value;
 
@@ -128,6 +129,17 @@ pub struct ModeJson {
     pub verdict: &'static str,
     /// ζ (with a modal inertia or mass).
     pub damping_ratio: Option<f64>,
+    /// The logarithmic decrement δ = 2πζ/√(1 − ζ²) (null without ζ or for |ζ| ≥ 1).
+    pub log_decrement: Option<f64>,
+    /// The structure's own damping ratio ζ_s, when given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub structural_damping: Option<f64>,
+    /// ζ + ζ_s, when ζ_s is given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub net_damping_ratio: Option<f64>,
+    /// The verdict of ζ + ζ_s, when ζ_s is given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub net_verdict: Option<&'static str>,
     /// Hz.
     pub frequency: f64,
     /// ω_f/ω per cavity.
@@ -215,6 +227,10 @@ impl<'a> RunJson<'a> {
                     stable: r.stable,
                     verdict: r.verdict.name(),
                     damping_ratio: r.damping_ratio,
+                    log_decrement: r.log_decrement(),
+                    structural_damping: r.structural_damping,
+                    net_damping_ratio: r.net_damping_ratio(),
+                    net_verdict: r.net_verdict().map(Verdict::name),
                     frequency: r.frequency,
                     doppler: r.doppler.clone(),
                     critical_swirl: r.critical_swirl.clone(),
