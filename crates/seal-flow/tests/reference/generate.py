@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Independent reference values for crates/seal-flow/tests/reference.rs.
+"""Independent reference values for crates/seal-flow/tests/reference.rs
+(and the N-fin work of crates/seal-flutter/tests/features.rs).
 
 Written from docs/theory.md (sections 1 and 9) alone, in plain Python
 floats with bisection (no code shared with the Rust crates), as SciPy keeps
@@ -90,6 +91,72 @@ def multi_fin(pi_t, gaps, g):
     return m, cav
 
 
+def solve(a, b):
+    """Dense complex Gaussian elimination with partial pivoting."""
+    n = len(b)
+    m = [row[:] + [b[i]] for i, row in enumerate(a)]
+    for c in range(n):
+        piv = max(range(c, n), key=lambda r: abs(m[r][c]))
+        m[c], m[piv] = m[piv], m[c]
+        for r in range(c + 1, n):
+            f = m[r][c] / m[c][c]
+            for k in range(c, n + 1):
+                m[r][k] -= f * m[c][k]
+    x = [0j] * n
+    for r in reversed(range(n)):
+        x[r] = (m[r][n] - sum(m[r][k] * x[k] for k in range(r + 1, n))) / m[r][r]
+    return x
+
+
+def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp):
+    """The N-fin linear HO work per cycle (theory manual section 8): the
+    3(N-1) rows in (P_k, Rh_k, V_k) per cavity, normalised by each cavity's
+    own p_k and rho_k, solved densely; W = sum pi S (r - xi_k) p_k amp^2 Im P_k."""
+    n = len(gaps)
+    m_scaled, pc = multi_fin(p0 / pe, gaps, g)
+    p = [1.0] + pc + [pe / p0]
+    ratios = [p[j] / p[j + 1] for j in range(n)]
+    gj = [orifice_g(x, g) for x in ratios]
+    m_dot = m_scaled * p0 / math.sqrt(rg * t0)            # kg/(s m)
+    w = 2 * math.pi * freq
+    a_c = math.sqrt(g * rg * t0)
+    sigma = nd * a_c / (w * radius)
+    xi = [(j - (n - 1) / 2) * pitch for j in range(n)]
+    xbar = [(xi[k] + xi[k + 1]) / 2 for k in range(n - 1)]
+    a_t = [(r - xi[j]) / gaps[j] for j in range(n)]
+    nc = n - 1
+    rows = [[0j] * (3 * nc) for _ in range(3 * nc)]
+    rhs = [0j] * (3 * nc)
+    for k in range(nc):
+        pk = p[k + 1] * p0
+        rho = pk / (rg * t0)
+        vol = heights[k] * pitch
+        om = w * rho * vol / (g * m_dot)
+        fv = (r - xbar[k]) / heights[k]
+        P, R, V = 3 * k, 3 * k + 1, 3 * k + 2
+        # mass
+        rows[P][R] += 1j * g * om
+        rows[P][V] += 1j * om * sigma
+        rows[P][P] += gj[k] + 1 + gj[k + 1]
+        if k > 0:
+            rows[P][3 * (k - 1)] -= 1 + gj[k]
+        if k < nc - 1:
+            rows[P][3 * (k + 1)] -= gj[k + 1]
+        rhs[P] = a_t[k] - a_t[k + 1] - 1j * g * om * fv
+        # energy
+        rows[R][P] += 1 + 1j * om
+        rows[R][R] -= 1 + 1j * g * om
+        if k > 0:
+            rows[R][3 * (k - 1)] -= 1
+            rows[R][3 * (k - 1) + 1] += 1
+        # momentum
+        rows[V][P] += sigma
+        rows[V][V] += 1
+    x = solve(rows, rhs)
+    surface = 2 * math.pi * radius * pitch
+    return sum(math.pi * surface * (r - xbar[k]) * p[k + 1] * p0 * amp * amp * x[3 * k].imag for k in range(nc))
+
+
 def sutherland(t):
     return 1.458e-6 * t ** 1.5 / (t + 110.4)
 
@@ -128,6 +195,11 @@ if __name__ == "__main__":
     for pi_t, gaps in [(3.0, [1e-4, 0.8e-4, 1.2e-4, 0.9e-4]), (6.0, [1e-4, 0.4e-4, 1e-4]), (2.0, [1e-4, 1.5e-4, 2e-4, 1e-4, 0.5e-4])]:
         m, p = multi_fin(pi_t, gaps, 1.4)
         print(f"    ({pi_t!r}, &{gaps!r}, {m!r}, &{p!r}),")
+    for heights, gaps, p0, nd, r in [([5e-3, 4e-3, 6e-3], [1e-4, 0.8e-4, 1.2e-4, 0.9e-4], 3e5, 0, 3.95e-3),
+                                     ([5e-3, 4e-3, 6e-3], [1e-4, 0.8e-4, 1.2e-4, 0.9e-4], 3e5, 3, -8e-3),
+                                     ([5e-3, 3e-3], [1e-4, 0.4e-4, 1e-4], 6e5, 5, 2e-3)]:
+        wpc = n_fin_work(p0, 1e5, 300.0, 1.4, 287.05, 0.12, 7.9e-3, heights, gaps, 2450.0, nd, r, 1e-3)
+        print(f"    ({heights!r}, {gaps!r}, {p0!r}, {nd}, {r!r}, {wpc!r}),")
     for label, args in [("stator (the theory manual's reference)", ("stator", 0.3)), ("interlocking", ("interlocking", 0.3)), ("stator, inlet_ratio 0.6", ("stator", 0.6)),
                         ("rotor, viscosity 2e-5", ("rotor", 0.3, 2e-5))]:
         print(label, ", ".join(f"{u:.6f}" for u in swirl(*args)))
