@@ -11,6 +11,7 @@
 //! | [`two_fin`] | π_s f(π_s) = (A2/A1) f(π_T/π_s); h′ = 1 + g(π_s) + g(π_c) | Eq. 4, Eq. 17 (App. A of ref. 1) |
 //! | [`steady_seal`] | p_c, ρ_c, a_c, leakage from P0, T0, p_e and the gaps | docs/theory.md §1 |
 //! | [`swirl::estimate_swirl`] | the steady cavity swirl from pre-swirl and rotor speed (Childs–Scharrer balance, Blasius shear) | docs/theory.md §9 |
+//! | [`discharge::from_drawing`] | effective gaps H = C_d μ c from clearances and tip widths (Laby3 C_d, Vermes carry-over) and κ = d ln H/d ln c | docs/theory.md §13 |
 //! | [`roots::brent`] | the bracketed root finder used by every layer | — |
 //!
 //! Validity: ideal gas, adiabatic seal (the cavity's total temperature is
