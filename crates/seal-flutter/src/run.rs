@@ -549,7 +549,13 @@ pub fn mode_chart(case: &Case, run: &RunResult, damping: bool) -> Result<seal_pl
         .collect::<Result<Vec<_>, UserError>>()?;
     let what = if damping { "damping ratio" } else { "work per cycle" };
     Ok(seal_plot::ModeChart {
-        title: format!("{}: {what} per mode ({})", case.source, run.barotropy.name()),
+        title: format!(
+            "{}: {what} per mode ({})",
+            std::path::Path::new(&case.source)
+                .file_name()
+                .map_or_else(|| case.source.clone(), |n| n.to_string_lossy().into_owned()),
+            run.barotropy.name()
+        ),
         value_label: if damping {
             "damping ratio (-, < 0 unstable)".into()
         } else {

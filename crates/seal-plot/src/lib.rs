@@ -38,6 +38,25 @@ pub enum PlotError {
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// A number in engineering notation with four significant digits: the
+/// exponent a multiple of 3 (`191.8e3`, `12.50e-3`), none from 1 to 1000.
+pub fn engineering(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return if x.is_finite() { "0".to_owned() } else { format!("{x}") };
+    }
+    let e = x.abs().log10().floor() as i32;
+    let e3 = 3 * e.div_euclid(3);
+    let mantissa = x / 10f64.powi(e3);
+    // Rounding may carry 999.95 up to 1000: move to the next exponent.
+    let decimals = usize::try_from(3 - (e - e3)).unwrap_or(0);
+    let text = format!("{mantissa:.decimals$}");
+    if text.trim_start_matches('-').starts_with("1000") {
+        return engineering(x.signum() * 10f64.powi(e3 + 3));
+    }
+    if e3 == 0 { text } else { format!("{text}e{e3}") }
+}
 
 /// One named curve.
 #[derive(Debug, Clone)]
@@ -238,3 +257,20 @@ pub use campbell::{Campbell, CampbellPoint, campbell_chart};
 pub use heat_map::{HeatMap, heat_map};
 pub use mode_chart::{ModeChart, ModePoint, mode_chart};
 pub use tornado::{Tornado, tornado_chart};
+
+#[cfg(test)]
+mod tests {
+    use super::engineering;
+
+    #[test]
+    fn engineering_notation_has_four_digits_and_exponents_in_threes() {
+        assert_eq!(engineering(191_775.731_9), "191.8e3");
+        assert_eq!(engineering(2e5), "200.0e3");
+        assert_eq!(engineering(0.0125), "12.50e-3");
+        assert_eq!(engineering(300.0), "300.0");
+        assert_eq!(engineering(3.95e-3), "3.950e-3");
+        assert_eq!(engineering(-1.5), "-1.500");
+        assert_eq!(engineering(999.96), "1.000e3");
+        assert_eq!(engineering(0.0), "0");
+    }
+}

@@ -63,10 +63,16 @@ pub fn mode_chart(c: &ModeChart) -> Result<String, PlotError> {
             .build_cartesian_2d(x0..x1, -vpad..vpad)
             .map_err(err)?
             .set_secondary_coord(x0..x1, 0.0..(1.1 * fmax).max(1.0));
+        // Integer ticks only: a label where the tick is an ND, none between.
+        let nd_ticks = usize::try_from(nd_hi - nd_lo + 1).unwrap_or(1).clamp(2, 21);
+        let nd_label =
+            |x: &f64| if (x - x.round()).abs() < 1e-9 { format!("{}", x.round() as i64) } else { String::new() };
         ch.configure_mesh()
             .x_desc("nodal diameter ND (signed: + travels toward +z)")
-            .x_label_formatter(&|x| format!("{x:.0}"))
+            .x_labels(nd_ticks)
+            .x_label_formatter(&nd_label)
             .y_desc(c.value_label.as_str())
+            .y_label_formatter(&|v| engineering(*v))
             .light_line_style(WHITE.mix(0.0))
             .draw()
             .map_err(err)?;

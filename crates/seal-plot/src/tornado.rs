@@ -3,6 +3,9 @@
 #[allow(clippy::wildcard_imports)]
 use super::*;
 
+/// One bar: the input's label, the value at its low quantile, at its high one.
+type Bar = (String, f64, f64);
+
 /// A tornado chart: per input, a horizontal bar from the value at its low
 /// quantile to the value at its high one, around a nominal line.
 #[derive(Debug, Clone)]
@@ -15,6 +18,9 @@ pub struct Tornado {
     pub nominal: f64,
     /// Per input: its label, the value at its low quantile, at its high one.
     pub bars: Vec<(String, f64, f64)>,
+    /// Per bar (in the order of `bars`), the input's own low and high values
+    /// printed at the bar's ends; empty for none.
+    pub inputs: Vec<(f64, f64)>,
 }
 
 /// Renders a [`Tornado`] chart to an SVG string (900×480), widest bar on top.
@@ -29,8 +35,12 @@ pub fn tornado_chart(t: &Tornado) -> Result<String, PlotError> {
     if !t.nominal.is_finite() || t.bars.iter().any(|b| !(b.1.is_finite() && b.2.is_finite())) {
         return Err(PlotError::Backend("a tornado value is not finite".into()));
     }
-    let mut bars = t.bars.clone();
-    bars.sort_by(|a, b| (a.2 - a.1).abs().total_cmp(&(b.2 - b.1).abs()));
+    // Each bar with its input values, widest on top.
+    let mut bars: Vec<(Bar, Option<(f64, f64)>)> =
+        t.bars.iter().cloned().enumerate().map(|(k, b)| (b, t.inputs.get(k).copied())).collect();
+    bars.sort_by(|a, b| (a.0.2 - a.0.1).abs().total_cmp(&(b.0.2 - b.0.1).abs()));
+    let inputs: Vec<Option<(f64, f64)>> = bars.iter().map(|b| b.1).collect();
+    let bars: Vec<Bar> = bars.into_iter().map(|b| b.0).collect();
     let lo = bars.iter().fold(t.nominal, |m, b| m.min(b.1).min(b.2));
     let hi = bars.iter().fold(t.nominal, |m, b| m.max(b.1).max(b.2));
     let pad = 0.08 * (hi - lo).max(1e-300);
@@ -78,6 +88,21 @@ pub fn tornado_chart(t: &Tornado) -> Result<String, PlotError> {
                 red.mix(0.5).filled(),
             )))
             .map_err(err)?;
+            // The input's own values at the bar's ends (outside the bar).
+            if let Some((lo, hi)) = inputs[k] {
+                let style = ("sans-serif", 13).into_font().color(&BLACK);
+                for (value, at) in [(lo, b.1), (hi, b.2)] {
+                    let (text, pos) = (
+                        engineering(value),
+                        if at < t.nominal {
+                            Pos::new(HPos::Right, VPos::Center)
+                        } else {
+                            Pos::new(HPos::Left, VPos::Center)
+                        },
+                    );
+                    ch.draw_series(std::iter::once(Text::new(text, (at, y), style.clone().pos(pos)))).map_err(err)?;
+                }
+            }
         }
         ch.draw_series(LineSeries::new(vec![(t.nominal, -0.5), (t.nominal, n as f64 - 0.5)], BLACK.stroke_width(2)))
             .map_err(err)?;

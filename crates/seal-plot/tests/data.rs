@@ -23,6 +23,21 @@ fn elements<'a>(svg: &'a str, tag: &str) -> Vec<&'a str> {
     svg.lines().filter(|l| l.trim_start().starts_with(&format!("<{tag} "))).collect()
 }
 
+/// The contents of every `<text>` element (plotters writes the content on
+/// the line after the opening tag).
+fn texts(svg: &str) -> Vec<&str> {
+    let lines: Vec<&str> = svg.lines().collect();
+    lines
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| l.trim_start().starts_with("<text"))
+        .filter_map(|(i, l)| match l.split_once('>') {
+            Some((_, rest)) if !rest.trim().is_empty() => rest.split('<').next(),
+            _ => lines.get(i + 1).map(|n| n.trim()),
+        })
+        .collect()
+}
+
 fn rgb(hex: &str) -> (u8, u8, u8) {
     let v = u32::from_str_radix(hex.trim_start_matches('#'), 16).unwrap();
     ((v >> 16) as u8, (v >> 8) as u8, v as u8)
@@ -73,6 +88,7 @@ fn tornado_bars_end_at_their_low_and_high_values_widest_on_top() {
         value_label: "W (J)".into(),
         nominal: 1.0,
         bars: vec![("p0".into(), 0.2, 3.0), ("t0".into(), 1.5, 0.75), ("gap".into(), -1.0, 2.0)],
+        inputs: vec![(191_775.73, 208_224.27), (290.0, 310.0), (0.9, 1.1)],
     };
     let svg = tornado_chart(&t).unwrap();
     assert_eq!(svg, tornado_chart(&t).unwrap(), "deterministic bytes");
@@ -153,4 +169,42 @@ fn heat_map_cells_carry_the_sign_and_the_magnitude_of_their_values() {
         let expect = 255.0 - t * (255.0 - full);
         assert!((f64::from(g) - expect).abs() <= 1.0, "{v}: green {g} vs {expect}");
     }
+}
+
+#[test]
+fn tornado_bars_carry_their_input_values_and_mode_charts_integer_nd_ticks() {
+    let t = Tornado {
+        title: "t".into(),
+        value_label: "W (J)".into(),
+        nominal: 1.0,
+        bars: vec![("p0".into(), 0.2, 3.0), ("t0".into(), 1.5, 0.75)],
+        inputs: vec![(191_775.73, 208_224.27), (290.0, 310.0)],
+    };
+    let svg = tornado_chart(&t).unwrap();
+    let labels = texts(&svg);
+    for label in ["191.8e3", "208.2e3", "290.0", "310.0"] {
+        assert!(labels.contains(&label), "{label} not on the chart: {labels:?}");
+    }
+    // Without inputs no value labels.
+    let bare = tornado_chart(&Tornado { inputs: vec![], ..t }).unwrap();
+    assert!(!texts(&bare).contains(&"191.8e3"));
+    // Mode chart: every x tick label is an integer ND, none empty-between.
+    use seal_plot::{ModeChart, ModePoint, mode_chart};
+    let modes: Vec<ModePoint> = (-4..=4)
+        .map(|nd| ModePoint {
+            nd,
+            frequency: 1000.0 + 10.0 * f64::from(nd),
+            value: f64::from(nd) * 1e-6,
+            unstable: nd > 0,
+        })
+        .collect();
+    let svg = mode_chart(&ModeChart { title: "m".into(), value_label: "W (J)".into(), modes }).unwrap();
+    let texts = texts(&svg);
+    for nd in -4..=4 {
+        assert!(texts.contains(&nd.to_string().as_str()), "ND {nd} tick missing: {texts:?}");
+    }
+    // No half-ND tick labels (-3.5, 0.5, ...).
+    assert!(!texts.iter().any(|t| t.parse::<f64>().is_ok_and(|v| (v.fract().abs() - 0.5).abs() < 1e-9)), "{texts:?}");
+    // The value axis in engineering notation: W of 1e-6 J reads 4.000e-6, not 0.0.
+    assert!(texts.contains(&"4.000e-6") && !texts.contains(&"-0.0"), "{texts:?}");
 }

@@ -123,7 +123,7 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
             let (s0, s1) = (sw.points[0].speed, sw.points[sw.points.len() - 1].speed);
             let pad = 0.05 * (hi - lo).max(1e-30);
             let chart = crate::plot::Chart {
-                title: format!("{}: work per cycle along the operating line (> 0 unstable)", case.source),
+                title: format!("{}: work per cycle along the operating line (> 0 unstable)", file_name(&case.source)),
                 x_label: label.clone(),
                 y_label: "W (J per cycle)".into(),
                 log_x: false,
@@ -136,7 +136,7 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
         }
         if let Some(path) = &a.campbell_svg {
             let chart = crate::plot::Campbell {
-                title: format!("{}: Campbell chart with the work per cycle", case.source),
+                title: format!("{}: Campbell chart with the work per cycle", file_name(&case.source)),
                 speed_label: label,
                 lines: by_nd.iter().map(|(nd, v)| (format!("ND {nd}"), v.clone())).collect(),
             };
@@ -167,13 +167,20 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
                 let worst = main.modes.iter().find(|m| (m.nd, m.frequency) == u.sensitivity_mode);
                 let chart = crate::plot::Tornado {
                     title: format!(
-                        "{source}: sensitivity of W, ND {} at {} Hz (one input at a time)",
+                        "{}: sensitivity of W, ND {} at {} Hz (one input at a time)",
+                        file_name(source),
                         u.sensitivity_mode.0,
                         show(u.sensitivity_mode.1)
                     ),
                     value_label: "W (J per cycle, > 0 unstable)".into(),
                     nominal: worst.map_or(0.0, |m| m.work_per_cycle),
                     bars: u.sensitivity.iter().filter_map(|b| Some((b.input.clone(), b.w_low?, b.w_high?))).collect(),
+                    inputs: u
+                        .sensitivity
+                        .iter()
+                        .filter(|b| b.w_low.is_some() && b.w_high.is_some())
+                        .map(|b| (b.low, b.high))
+                        .collect(),
                 };
                 write_atomic(path, crate::plot::tornado_chart(&chart)?.as_bytes())?;
             }
@@ -200,4 +207,9 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
     emit(out, &text)?;
     // Every row is printed; a failed operating point still fails the run.
     sweep.as_ref().map_or(Ok(()), crate::sweep::check_points)
+}
+
+/// A case's name for a chart title: its file name, not the whole path.
+fn file_name(source: &str) -> String {
+    std::path::Path::new(source).file_name().map_or_else(|| source.to_owned(), |n| n.to_string_lossy().into_owned())
 }
