@@ -1,8 +1,10 @@
 //! The solve against the closed forms (exact HO, CV, isothermal) over the
 //! grid, and Eq. 29 and Eq. 35 as printed against the solve.
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use crate::{CROSS_CHECK_RTOL, Grid, GridPoint, closed_form, solve_grid_point};
+use seal_analytic as an;
+use seal_linear::{Barotropy, FaerWorkspace};
+use std::fmt::Write as _;
 
 /// The worst agreement of one closed form with the solve.
 #[derive(Debug, Clone, Copy, PartialEq)]

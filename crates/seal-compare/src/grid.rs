@@ -1,8 +1,8 @@
 //! The comparison grid and the two answers at one of its points: the faer
 //! solve and the closed form.
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use seal_analytic as an;
+use seal_linear::{Barotropy, FaerWorkspace, LinearError, Options, SystemParams};
 
 /// The comparison grid.
 ///

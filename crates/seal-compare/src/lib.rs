@@ -45,10 +45,6 @@ pub use multi_fin::{ALL_OPTIONS, fin_count_report, multi_fin_equivalence, multi_
 pub use seal_paper::{Claim, claims, claims_report, paper_seal};
 pub use transient::{TRANSIENT_CASES, TransientRow, transient_report, transient_rows, transient_table};
 
-use seal_analytic as an;
-use seal_linear::{Barotropy, FaerWorkspace, LinearError, Options, SystemParams};
-use std::fmt::Write as _;
-
 /// The relative agreement the cross-check asserts between the faer solve and
 /// the closed forms over the whole [`Grid`].
 pub const CROSS_CHECK_RTOL: f64 = 1e-12;

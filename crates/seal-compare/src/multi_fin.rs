@@ -1,8 +1,9 @@
 //! The N-fin solver at N = 2 against the two-fin model, and the paper seal
 //! with N fins.
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use crate::paper_seal;
+use seal_linear::{Barotropy, Options};
+use std::fmt::Write as _;
 
 /// Every option combination of the linear layer.
 pub const ALL_OPTIONS: [Options; 4] = [

@@ -1,7 +1,8 @@
 //! The nonlinear time-domain W against the linear W (docs/theory.md §7).
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use crate::{ALL_OPTIONS, options_name, paper_seal};
+use seal_linear::{Barotropy, Options};
+use std::fmt::Write as _;
 
 /// The cases of [`transient_report`]: (ND, frequency Hz, r/L, options) on the
 /// paper seal; Ω ≈ 0.2, 1, 2.2 and 22.

@@ -33,7 +33,6 @@ use seal_flow::{FlowError, Gas, OperatingPoint};
 use seal_linear::{
     Barotropy, GeneralShape, LinearError, Mode, MultiGeometry, MultiSeal, Options, Seal, SealGeometry, Shape, c64,
 };
-use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// The embedded default case, modelled on the paper's validation seal

@@ -1,8 +1,8 @@
 //! The case file's sections as TOML gives them, before validation: one
 //! serde type per section, unknown keys refused.
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use seal_linear::Barotropy;
+use serde::{Deserialize, Serialize};
 
 /// `[gas]`.
 #[derive(Debug, Clone, Deserialize, Serialize)]
