@@ -35,6 +35,24 @@ pub enum DischargeModel {
     Constant(Vec<f64>),
 }
 
+impl DischargeModel {
+    /// The model named `name` (`"laby3"` or `"constant"`) with the
+    /// constant's per-fin values `cd`.
+    ///
+    /// # Errors
+    /// A reason for the user, naming `model` or `cd`: an unknown name, a
+    /// `cd` given to laby3, or constant without one.
+    pub fn from_name(name: &str, cd: Option<Vec<f64>>) -> Result<Self, String> {
+        match (name, cd) {
+            ("laby3", None) => Ok(Self::Laby3),
+            ("laby3", Some(_)) => Err("cd is for model = \"constant\": the laby3 model computes C_d from w/c".into()),
+            ("constant", Some(v)) => Ok(Self::Constant(v)),
+            ("constant", None) => Err("model = \"constant\" needs cd (one value or one per fin)".into()),
+            (other, _) => Err(format!("model = '{other}' is unknown: expected laby3 or constant")),
+        }
+    }
+}
+
 /// Whether a fin's jet carries kinetic energy into the next fin.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CarryOver {
@@ -42,6 +60,20 @@ pub enum CarryOver {
     Vermes,
     /// None (interlocking fins, or switched off): μ = 1.
     None,
+}
+
+impl CarryOver {
+    /// The model named `"vermes"` or `"none"`.
+    ///
+    /// # Errors
+    /// A reason for the user naming `carry_over`.
+    pub fn from_name(name: &str) -> Result<Self, String> {
+        match name {
+            "vermes" => Ok(Self::Vermes),
+            "none" => Ok(Self::None),
+            other => Err(format!("carry_over = '{other}' is unknown: expected vermes or none")),
+        }
+    }
 }
 
 /// One fin from the drawing.
@@ -123,18 +155,7 @@ impl Drawing {
     /// has no physical gap (c ≤ 0, or α ≥ 1).
     pub fn effective_gap_at(&self, j: usize, c: f64) -> Option<f64> {
         let w = self.fins.get(j)?.tip_width;
-        if !(c.is_finite() && c > 0.0) {
-            return None;
-        }
-        let cd = match &self.model {
-            DischargeModel::Laby3 => laby3(w / c).0,
-            DischargeModel::Constant(v) => *v.get(j)?,
-        };
-        let mu = match self.carry_over {
-            CarryOver::Vermes if j > 0 => vermes((self.pitch - w) / c)?.0,
-            _ => 1.0,
-        };
-        (cd > 0.0).then_some(cd * mu * c)
+        fin(j, c, w, self.pitch, &self.model, self.carry_over).ok().map(|f| f.effective_gap)
     }
 }
 
@@ -162,52 +183,46 @@ pub fn from_drawing(
     {
         return Err(ParamError { name: "cd", value: cd.len() as f64, range: "one value, or one per fin" }.into());
     }
-    clearances
-        .iter()
-        .zip(tip_widths)
-        .enumerate()
-        .map(|(j, (&c, &w))| {
-            let c = check::positive("clearances", c)?;
-            let w = check::positive("tip_widths", w)?;
-            if w >= pitch {
-                return Err(ParamError { name: "tip_widths", value: w, range: "below the pitch L" }.into());
+    clearances.iter().zip(tip_widths).enumerate().map(|(j, (&c, &w))| fin(j, c, w, pitch, model, carry_over)).collect()
+}
+
+/// Fin `j` (0-based; fin 0 sees the plenum and has no carry-over) of
+/// clearance `c` and tip width `w` in a labyrinth of pitch `pitch`.
+fn fin(
+    j: usize,
+    c: f64,
+    w: f64,
+    pitch: f64,
+    model: &DischargeModel,
+    carry_over: CarryOver,
+) -> Result<FinDischarge, FlowError> {
+    let c = check::positive("clearances", c)?;
+    let w = check::positive("tip_widths", w)?;
+    if w >= pitch {
+        return Err(ParamError { name: "tip_widths", value: w, range: "below the pitch L" }.into());
+    }
+    let (cd, dln_cd) = match model {
+        DischargeModel::Laby3 => laby3(w / c),
+        DischargeModel::Constant(v) => {
+            let cd = v[j];
+            if !(cd.is_finite() && cd > 0.0 && cd <= 2.0) {
+                return Err(ParamError { name: "cd", value: cd, range: "finite, in (0, 2]" }.into());
             }
-            let (cd, dln_cd) = match model {
-                DischargeModel::Laby3 => laby3(w / c),
-                DischargeModel::Constant(v) => {
-                    let cd = v[j];
-                    if !(cd.is_finite() && cd > 0.0 && cd <= 2.0) {
-                        return Err(ParamError { name: "cd", value: cd, range: "finite, in (0, 2]" }.into());
-                    }
-                    (cd, 0.0)
-                }
-            };
-            if !(cd.is_finite() && cd > 0.0) {
-                return Err(ParamError {
-                    name: "tip_widths",
-                    value: w,
-                    range: "a w/c where the Laby3 C_d is positive",
-                }
-                .into());
-            }
-            let (mu, dln_mu) = match carry_over {
-                CarryOver::Vermes if j > 0 => vermes((pitch - w) / c).ok_or(ParamError {
-                    name: "carry_over",
-                    value: (pitch - w) / c,
-                    range: "X = (L - w)/c above 1.29 at every fin 2..N (Vermes' alpha = 8.52/(X + 7.23) < 1)",
-                })?,
-                _ => (1.0, 0.0),
-            };
-            Ok(FinDischarge {
-                clearance: c,
-                tip_width: w,
-                cd,
-                mu,
-                kappa: 1.0 + dln_cd + dln_mu,
-                effective_gap: cd * mu * c,
-            })
-        })
-        .collect()
+            (cd, 0.0)
+        }
+    };
+    if !(cd.is_finite() && cd > 0.0) {
+        return Err(ParamError { name: "tip_widths", value: w, range: "a w/c where the Laby3 C_d is positive" }.into());
+    }
+    let (mu, dln_mu) = match carry_over {
+        CarryOver::Vermes if j > 0 => vermes((pitch - w) / c).ok_or(ParamError {
+            name: "carry_over",
+            value: (pitch - w) / c,
+            range: "X = (L - w)/c above 1.29 at every fin 2..N (Vermes' alpha = 8.52/(X + 7.23) < 1)",
+        })?,
+        _ => (1.0, 0.0),
+    };
+    Ok(FinDischarge { clearance: c, tip_width: w, cd, mu, kappa: 1.0 + dln_cd + dln_mu, effective_gap: cd * mu * c })
 }
 
 #[cfg(test)]

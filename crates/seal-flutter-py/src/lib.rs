@@ -558,26 +558,8 @@ fn effective_gaps(
     carry_over: &str,
 ) -> PyResult<(Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>)> {
     use seal_flow::discharge::{CarryOver, DischargeModel, from_drawing};
-    let model = match (model, cd) {
-        ("laby3", None) => DischargeModel::Laby3,
-        ("constant", Some(v)) => DischargeModel::Constant(v),
-        ("laby3", Some(_)) => {
-            return Err(PyValueError::new_err("cd is for model = 'constant': laby3 computes C_d from w/c"));
-        }
-        ("constant", None) => {
-            return Err(PyValueError::new_err("model = 'constant' needs cd (one value or one per fin)"));
-        }
-        (other, _) => {
-            return Err(PyValueError::new_err(format!("model = '{other}' is unknown: expected laby3 or constant")));
-        }
-    };
-    let carry = match carry_over {
-        "vermes" => CarryOver::Vermes,
-        "none" => CarryOver::None,
-        other => {
-            return Err(PyValueError::new_err(format!("carry_over = '{other}' is unknown: expected vermes or none")));
-        }
-    };
+    let model = DischargeModel::from_name(model, cd).map_err(PyValueError::new_err)?;
+    let carry = CarryOver::from_name(carry_over).map_err(PyValueError::new_err)?;
     let fins = from_drawing(&clearances, &tip_widths, pitch, &model, carry)
         .map_err(|e| PyValueError::new_err(py_message(&e)))?;
     let col = |f: fn(&seal_flow::discharge::FinDischarge) -> f64| fins.iter().map(f).collect::<Vec<f64>>();

@@ -322,43 +322,34 @@ impl CaseFile {
         };
         let section =
             self.discharge.clone().unwrap_or(DischargeSection { model: "laby3".into(), cd: None, carry_over: None });
-        let model = match (section.model.as_str(), &section.cd) {
-            ("laby3", None) => DischargeModel::Laby3,
-            ("laby3", Some(_)) => {
-                return Err(err(
-                    "[discharge] cd is for model = \"constant\": the laby3 model computes C_d from w/c".into()
-                ));
-            }
-            ("constant", Some(OneOrManyF64::One(x))) => DischargeModel::Constant(vec![*x; n]),
-            ("constant", Some(OneOrManyF64::Many(v))) => DischargeModel::Constant(v.clone()),
-            ("constant", None) => {
-                return Err(err("[discharge] model = \"constant\" needs cd (one value or one per fin)".into()));
-            }
-            (other, _) => {
-                return Err(err(format!("[discharge] model = '{other}' is unknown: expected laby3 or constant")));
-            }
-        };
+        let cd = section.cd.map(|v| match v {
+            OneOrManyF64::One(x) => vec![x; n],
+            OneOrManyF64::Many(v) => v,
+        });
+        let model = DischargeModel::from_name(&section.model, cd).map_err(|m| err(format!("[discharge] {m}")))?;
         let interlocking = self.swirl.as_ref().and_then(|s| s.fins_on.as_deref()) == Some("interlocking");
-        let carry = match (section.carry_over.as_deref(), interlocking) {
-            (None, true) | (Some("none"), _) => CarryOver::None,
-            (None, false) | (Some("vermes"), false) => CarryOver::Vermes,
-            (Some("vermes"), true) => {
+        let carry = match section.carry_over.as_deref().map(CarryOver::from_name).transpose() {
+            Err(m) => return Err(err(format!("[discharge] {m}"))),
+            Ok(Some(CarryOver::Vermes)) if interlocking => {
                 return Err(err(
                     "[discharge] carry_over = \"vermes\" with [swirl] fins_on = \"interlocking\": interlocking fins have no carry-over".into(),
                 ));
             }
-            (Some(other), _) => {
-                return Err(err(format!("[discharge] carry_over = '{other}' is unknown: expected vermes or none")));
-            }
+            Ok(Some(carry)) => carry,
+            Ok(None) if interlocking => CarryOver::None,
+            Ok(None) => CarryOver::Vermes,
         };
         Drawing::new(c, &widths, g.pitch, model, carry).map(Some).map_err(|e| {
             let Some(p) = e.param() else { return err(e.to_string()) };
             match p.name {
                 "carry_over" => {
-                    let fin = (1..n).find(|&j| 8.52 / ((g.pitch - widths[j]) / c[j] + 7.23) >= 1.0).map_or(2, |j| j + 1);
+                    // The first fin whose carry-over has no physical μ; p.value is its X.
+                    let fin = (1..n)
+                        .find(|&j| seal_flow::discharge::vermes((g.pitch - widths[j]) / c[j]).is_none())
+                        .map_or(2, |j| j + 1);
                     err(format!(
                         "[discharge] carry_over = vermes: at fin {fin} X = (L - w)/c = {} gives alpha = 8.52/(X + 7.23) >= 1, which is not physical (X must exceed 1.29: a clearance well below the pitch); use carry_over = \"none\" or check clearances",
-                        seal_flow::param::show((g.pitch - widths[fin - 1]) / c[fin - 1])
+                        seal_flow::param::show(p.value)
                     ))
                 }
                 "cd" => err(param_message("[discharge] cd", p)),

@@ -333,6 +333,8 @@ impl DimMap {
     pub fn write_csv<W: Write>(&self, out: W, progress: bool) -> std::io::Result<()> {
         let m = self.axis_len();
         let pitch = self.seal.pitch();
+        // Fin positions once, for rebuilding a drawn rotation per cell.
+        let positions = self.seal.fin_positions();
         let (header, (lo, hi)) = match self.rows {
             RowAxis::TorsionCentre(a, b) => {
                 ("r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable,verdict\n", (a, b))
@@ -362,12 +364,9 @@ impl DimMap {
                     .with_frequency(f)
                     .and_then(|m| match (self.rows, &self.drawing) {
                         (RowAxis::TorsionCentre(..), None) => m.with_torsion_centre(x * pitch),
-                        (RowAxis::TorsionCentre(..), Some(fins)) => crate::case::drawn_mode(
-                            &m.with_torsion_centre(x * pitch)?,
-                            fins,
-                            &self.seal.fin_positions(),
-                            pitch,
-                        ),
+                        (RowAxis::TorsionCentre(..), Some(fins)) => {
+                            crate::case::drawn_mode(&m.with_torsion_centre(x * pitch)?, fins, &positions, pitch)
+                        }
                         (RowAxis::Swirl(..), _) => Ok(m),
                     })
                     .map(|m| m.with_nodal_diameter(nd));

@@ -3,7 +3,7 @@
 //! that fails to load or solve is reported in its own row and does not stop
 //! the others.
 
-use crate::case::Case;
+use crate::case::CaseFile;
 use crate::error::UserError;
 use crate::run;
 use rayon::prelude::*;
@@ -124,18 +124,20 @@ pub fn screen_one(path: &Path) -> ScreenRow {
     if path.is_symlink() && !path.exists() {
         return failed(UserError::new(format!("'{name}' is a link to nothing (a dangling symbolic link)")));
     }
-    let result = Case::load(Some(path)).and_then(|case| run::evaluate(&case, case.barotropy));
+    // The file is read once: its sections for the note, then validated.
+    let (file, source) = match CaseFile::load(Some(path)) {
+        Ok(loaded) => loaded,
+        Err(e) => return failed(e),
+    };
     // What screening does not evaluate is said in the row, not left out.
-    let note = crate::case::CaseFile::load(Some(path)).ok().and_then(|(f, _)| {
-        let skipped: Vec<&str> = [("[sweep]", f.sweep.is_some()), ("[uncertainty]", f.uncertainty.is_some())]
-            .into_iter()
-            .filter_map(|(s, given)| given.then_some(s))
-            .collect();
-        (!skipped.is_empty()).then(|| {
-            format!("{} not evaluated: screen takes the nominal point; run the case for them", skipped.join(" and "))
-        })
+    let skipped: Vec<&str> = [("[sweep]", file.sweep.is_some()), ("[uncertainty]", file.uncertainty.is_some())]
+        .into_iter()
+        .filter_map(|(s, given)| given.then_some(s))
+        .collect();
+    let note = (!skipped.is_empty()).then(|| {
+        format!("{} not evaluated: screen takes the nominal point; run the case for them", skipped.join(" and "))
     });
-    match result {
+    match file.validate(&source).and_then(|case| run::evaluate(&case, case.barotropy)) {
         Err(e) => failed(e),
         Ok(r) => match run::least_stable_net(&r) {
             None => failed(UserError::new("the case has no mode")),

@@ -93,7 +93,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
                 show(m.frequency()),
                 four(omega_max),
                 show(OMEGA_MAX),
-                four(m.frequency() * OMEGA_MAX / omega_max)
+                four(frequency_limit(seal))
             )));
         }
         if m.amplitude() < AMPLITUDE_MIN {

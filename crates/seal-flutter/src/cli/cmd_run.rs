@@ -47,9 +47,15 @@ pub enum SvgQuantity {
 }
 
 pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
-    let case = match a.case.as_deref() {
-        Some(p) if p.as_os_str() == "-" => Case::from_stdin()?,
-        other => Case::load(other)?,
+    // The raw case file (for its [sweep] and [uncertainty] sections), read
+    // once and validated into the case; standard input has only the case.
+    let file = match a.case.as_deref() {
+        Some(p) if p.as_os_str() == "-" => None,
+        other => Some(crate::case::CaseFile::load(other)?),
+    };
+    let case = match &file {
+        Some((f, source)) => f.validate(source)?,
+        None => Case::from_stdin()?,
     };
     // Every output is checked before any work: distinct files, none the case itself.
     let outputs: Vec<(&str, &std::path::Path)> = [
@@ -70,11 +76,6 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
             "--csv carries the per-mode table only, not the Monte Carlo of --samples: use --json (or drop --samples)",
         ));
     }
-    // The raw case file, for its [sweep] and [uncertainty] sections.
-    let file = match a.case.as_deref() {
-        Some(p) if p.as_os_str() == "-" => None,
-        other => Some(crate::case::CaseFile::load(other)?),
-    };
     if a.csv && file.as_ref().is_some_and(|(f, _)| f.sweep.is_some()) {
         return Err(UserError::new(format!(
             "--csv carries the per-mode table only, but {} has a [sweep] operating line: use --json for both, or the text report",
