@@ -22,7 +22,9 @@
 //!   signed (Ω_f, σ_f) and the nonlinear W against the Doppler-shifted
 //!   linear W (docs/theory.md §9);
 //! - [`drawing_table`]: the nonlinear run with the drawing's instantaneous
-//!   effective gaps against the κ-forced linear W (docs/theory.md §13).
+//!   effective gaps against the κ-forced linear W (docs/theory.md §13);
+//! - [`stepped_table`]: the nonlinear chained cavities of a stepped seal
+//!   against the linear W of rigid motions by the chord rule (§14).
 //!
 //! Everything here is deterministic: the same code gives the same bytes.
 
@@ -30,6 +32,7 @@ mod closed;
 mod drawing;
 mod grid;
 mod multi_fin;
+mod stepped;
 pub mod swirl;
 mod transient;
 
@@ -43,6 +46,7 @@ pub use grid::{Grid, GridPoint, closed_form, solve_hat};
 use multi_fin::options_name;
 pub use multi_fin::{ALL_OPTIONS, fin_count_report, multi_fin_equivalence, multi_fin_equivalence_report};
 pub use seal_paper::{Claim, claims, claims_report, paper_seal};
+pub use stepped::{SteppedRow, stepped_rows, stepped_table};
 pub use transient::{TRANSIENT_CASES, TransientRow, transient_report, transient_rows, transient_table};
 
 /// The relative agreement the cross-check asserts between the faer solve and

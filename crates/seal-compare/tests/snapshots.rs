@@ -173,3 +173,25 @@ fn the_drawings_kappa_against_the_nonlinear_equations() {
     }
     insta::assert_snapshot!("drawing_kappa_against_the_nonlinear_run", drawing_table(&rows));
 }
+
+#[test]
+fn the_stepped_seal_against_the_nonlinear_equations() {
+    // docs/theory.md §14: the chained nonlinear ND 0 cavities with stepped
+    // radii and off-axis centres give the linear W to 1e-6 at the small
+    // amplitude, and the error falls with the amplitude (O(dq)) until it
+    // reaches the integration's own 1e-7.
+    let rows = stepped_rows();
+    assert_eq!(rows.len(), 8);
+    for pair in rows.chunks(2) {
+        let (big, small) = (&pair[0], &pair[1]);
+        assert!((small.ratio() - 1.0).abs() < 1e-6, "{small:?}");
+        let (e_big, e_small) = ((big.ratio() - 1.0).abs(), (small.ratio() - 1.0).abs());
+        assert!(e_small < e_big || e_big < 1e-7, "{big:?} {small:?}");
+    }
+    // The radial position of the centre matters on a stepped seal (1.8x).
+    let r = rows[0].w_linear / rows[2].w_linear;
+    assert!((1.8..1.9).contains(&r), "{r}");
+    // Pure axial motion is stable without swirl.
+    assert!(rows[4].w_nonlinear < 0.0 && rows[5].w_nonlinear < 0.0);
+    insta::assert_snapshot!("stepped_against_the_nonlinear_run", stepped_table(&rows));
+}

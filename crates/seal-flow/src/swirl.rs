@@ -84,6 +84,11 @@ pub struct SwirlInputs<'a> {
     pub fins_on: FinsOn,
     /// Dynamic viscosity, Pa·s; `None` for Sutherland's law for air.
     pub viscosity: Option<f64>,
+    /// Each cavity's mean radius R̄_k, m, for a stepped seal (docs/theory.md
+    /// §14): cavity k's wall speed is Ω_rot R̄_k and its flow per unit
+    /// circumference ṁ R/R̄_k (the total flow is one), the inlet swirl
+    /// U_0 = ratio × Ω_rot R̄_1. `None`: every cavity at `radius`.
+    pub cavity_radii: Option<&'a [f64]>,
 }
 
 /// The steady swirl U_k of every cavity, m/s, in the stationary frame.
@@ -102,6 +107,7 @@ pub struct SwirlInputs<'a> {
 ///     m_dot_per_length: 0.05, radius: 0.15, pitch: 7.9e-3, gaps: &[1.2e-4, 1.2e-4],
 ///     heights: &[5e-3], cavity_pressures: &[2e5], temperature: 300.0, r_gas: 287.05,
 ///     rotor_speed: 0.0, inlet_ratio: 0.0, fins_on: FinsOn::Stator, viscosity: None,
+///     cavity_radii: None,
 /// }).unwrap();
 /// assert_eq!(u, vec![0.0]);
 /// ```
@@ -126,11 +132,24 @@ pub fn estimate_swirl(inp: &SwirlInputs<'_>) -> Result<Vec<f64>, FlowError> {
         }
         .into());
     }
-    let wall = omega * radius;
-    let mut u_prev = ratio * wall;
+    if let Some(r) = inp.cavity_radii {
+        if r.len() != nc {
+            return Err(
+                ParamError { name: "cavity_radii", value: r.len() as f64, range: "one radius per cavity" }.into()
+            );
+        }
+        for &x in r {
+            check::positive("cavity_radii", x)?;
+        }
+    }
+    let radius_of = |k: usize| inp.cavity_radii.map_or(radius, |r| r[k]);
+    let mut u_prev = ratio * omega * radius_of(0);
     check::finite("inlet_ratio", u_prev)?;
     let mut out = Vec::with_capacity(nc);
     for k in 0..nc {
+        // Cavity k's wall speed and flow per unit circumference at its own radius.
+        let wall = omega * radius_of(k);
+        let m_dot = m_dot * radius / radius_of(k);
         let p = check::positive("cavity_pressures", inp.cavity_pressures[k])?;
         let b = check::positive("heights", inp.heights[k])?;
         let c = check::positive("gaps", inp.gaps[k])?;

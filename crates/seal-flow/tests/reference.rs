@@ -46,6 +46,7 @@ fn the_swirl_estimate_matches_the_independent_generator() {
             inlet_ratio,
             fins_on,
             viscosity,
+            cavity_radii: None,
         })
         .unwrap()
     };

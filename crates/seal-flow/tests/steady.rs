@@ -292,6 +292,7 @@ fn the_swirl_estimate_reproduces_the_theory_manual_reference() {
             inlet_ratio: 0.3,
             fins_on,
             viscosity: None,
+            cavity_radii: None,
         })
         .unwrap()
     };

@@ -31,7 +31,8 @@
 use crate::error::{UserError, param_message};
 use seal_flow::{FlowError, Gas, OperatingPoint};
 use seal_linear::{
-    Barotropy, GeneralShape, LinearError, Mode, MultiGeometry, MultiSeal, Options, Seal, SealGeometry, Shape, c64,
+    Barotropy, GeneralShape, LinearError, Mode, Motion, MultiGeometry, MultiSeal, Options, Seal, SealGeometry, Shape,
+    c64,
 };
 use std::path::Path;
 
@@ -78,6 +79,12 @@ pub struct Case {
     /// (from the drawing they are solved as κ-scaled general shapes, but
     /// they are still rotations: `map --r-range` may move their centre).
     pub rotations: bool,
+    /// The rigid motion of the fin carrier each mode was made from
+    /// (aligned with `modes`; docs/theory.md §14): a `[[modes]] motion`, or
+    /// a rotation of a stepped seal about (torsion_centre,
+    /// torsion_centre_radius). Such a mode is solved as the general shape
+    /// the chord rule gives.
+    pub motions: Vec<Option<seal_linear::Motion>>,
     /// Inputs outside the model's assumptions (docs/theory.md §12).
     pub warnings: Vec<String>,
 }
@@ -168,7 +175,9 @@ impl CaseFile {
                     let section = match p.name.split([' ', '/']).next().unwrap_or_default() {
                         "p0" | "pe" | "t0" => "operating",
                         "gamma" | "r_gas" => "gas",
-                        n if n.starts_with("gap") || ["radius", "pitch", "height", "heights"].contains(&n) => {
+                        n if n.starts_with("gap")
+                            || ["radius", "pitch", "height", "heights", "tip_radii", "land_normals"].contains(&n) =>
+                        {
                             "geometry"
                         }
                         _ => section,
@@ -229,15 +238,56 @@ impl CaseFile {
                 gaps.len() - 1
             )));
         }
-        let base_dir = Path::new(source).parent().map(Path::to_path_buf).unwrap_or_default();
-        let mut modes = self.modes_of(source, &base_dir, gaps.len())?;
-        let seal = if gaps.len() == 2 {
-            let geometry =
-                SealGeometry::new(g.radius, g.pitch, heights[0], gaps[0], gaps[1]).map_err(|e| field("geometry", e))?;
-            CaseSeal::Two(Seal::new(gas, operating, geometry).map_err(|e| field("operating", e))?)
+        // The radius, or a tip radius per fin (a stepped seal, docs/theory.md §14).
+        let radii: Vec<f64> = match (g.radius, &g.tip_radii) {
+            (Some(r), None) => vec![r; gaps.len()],
+            (None, Some(v)) if v.len() == gaps.len() => v.clone(),
+            (None, Some(v)) => {
+                return Err(missing(&format!(
+                    "tip_radii has {} values but the seal has {} fins (one tip radius per fin, m)",
+                    v.len(),
+                    gaps.len()
+                )));
+            }
+            (Some(_), Some(_)) => {
+                return Err(missing("give radius (a straight seal) or tip_radii = [R1, ..., RN] (m), not both"));
+            }
+            (None, None) => {
+                return Err(missing("missing field: give radius (m) or tip_radii = [R1, ..., RN] (m, one per fin)"));
+            }
+        };
+        if let Some(n) = &g.land_normals
+            && n.len() != gaps.len()
+        {
+            return Err(missing(&format!(
+                "land_normals has {} entries but the seal has {} fins (one [n_z, n_r] per fin)",
+                n.len(),
+                gaps.len()
+            )));
+        }
+        // Two fins at one radius are the paper's seal: validated as such
+        // first, so its errors name gap_inlet and gap_exit.
+        let straight = radii.iter().all(|&r| r == radii[0]);
+        let two = if gaps.len() == 2 && straight {
+            Some(SealGeometry::new(radii[0], g.pitch, heights[0], gaps[0], gaps[1]).map_err(|e| field("geometry", e))?)
         } else {
-            let geometry = MultiGeometry::new(g.radius, g.pitch, heights, gaps).map_err(|e| field("geometry", e))?;
-            CaseSeal::Multi(MultiSeal::new(gas, operating, geometry).map_err(|e| field("operating", e))?)
+            None
+        };
+        // The geometry the kinematics of a rigid motion are read on.
+        let kinematics = MultiGeometry::stepped(
+            radii.clone(),
+            g.pitch,
+            heights.clone(),
+            gaps.clone(),
+            g.land.unwrap_or_default(),
+            g.land_normals.clone(),
+        )
+        .map_err(|e| field("geometry", e))?;
+        let base_dir = Path::new(source).parent().map(Path::to_path_buf).unwrap_or_default();
+        let (mut modes, motions) = self.modes_of(source, &base_dir, &kinematics)?;
+        let seal = match two {
+            Some(geometry) => CaseSeal::Two(Seal::new(gas, operating, geometry).map_err(|e| field("operating", e))?),
+            None => CaseSeal::Multi(MultiSeal::new(gas, operating, kinematics).map_err(|e| field("operating", e))?),
         };
         let options = Options {
             exit_temperature: self.model.exit_temperature,
@@ -262,6 +312,7 @@ impl CaseFile {
             swirl_stationary,
             drawing,
             rotations,
+            motions,
             structural_damping,
             warnings: Vec::new(),
         };
@@ -395,9 +446,36 @@ impl CaseFile {
             .collect()
     }
 
-    /// The modes of `[mode]`, `[[modes]]` or `[fe]` (exactly one of them).
-    fn modes_of(&self, source: &str, base_dir: &Path, fins: usize) -> Result<Vec<Mode>, UserError> {
+    /// The modes of `[mode]`, `[[modes]]` or `[fe]` (exactly one of them),
+    /// with the rigid motion each was made from (docs/theory.md §14): a
+    /// rotation of a stepped seal, or a `[[modes]] motion`, becomes the
+    /// general shape `geometry`'s chord rule gives.
+    fn modes_of(
+        &self,
+        source: &str,
+        base_dir: &Path,
+        geometry: &MultiGeometry,
+    ) -> Result<(Vec<Mode>, Vec<Option<Motion>>), UserError> {
+        let fins = geometry.fins();
         let err = |msg: String| UserError::new(format!("{source}: {msg}"));
+        let stepped = !geometry.is_straight();
+        // A rotation about (z_c, r_c): kept as the torsion of §10 on a
+        // straight seal (r_c does not matter there), turned into the chord
+        // rule's shape on a stepped one.
+        let rotation = |section: &str, zc: f64, rc: Option<f64>| -> Result<Option<Motion>, UserError> {
+            match (stepped, rc) {
+                (false, _) => Ok(None),
+                (true, Some(rc)) => {
+                    seal_flow::param::check::finite("torsion_centre_radius", rc)
+                        .map_err(|e| err(param_message(&format!("{section} torsion_centre_radius"), &e)))?;
+                    Ok(Some(Motion::rotation_about(zc, rc)))
+                }
+                (true, None) => Err(err(format!(
+                    "{section} torsion_centre_radius is missing: the tip radii differ, so a rotation's gap and area changes depend on the centre's radius (m, absolute; docs/theory.md section 14)"
+                ))),
+            }
+        };
+        let mut motions = Vec::new();
         let lin = |section: &str, e: LinearError| match e.param() {
             Some(_) => err(UserError::from_library(&e, |name| format!("{section} {name}")).0),
             None => err(format!("{section}: {e}")),
@@ -416,12 +494,17 @@ impl CaseFile {
                 if m.nodal_diameters.is_empty() {
                     return Err(err("[mode] nodal_diameters is empty: give at least one integer".into()));
                 }
+                let motion = rotation("[mode]", m.torsion_centre, m.torsion_centre_radius)?;
                 for &nd in &m.nodal_diameters {
                     let nd = nd_of("[mode] nodal_diameters", nd)?;
-                    modes.push(
-                        Mode::new(m.frequency, nd, m.torsion_centre, m.amplitude, m.modal_inertia)
-                            .map_err(|e| lin("[mode]", e))?,
-                    );
+                    let mode = match &motion {
+                        None => Mode::new(m.frequency, nd, m.torsion_centre, m.amplitude, m.modal_inertia),
+                        Some(mo) => geometry
+                            .rigid_shape(mo)
+                            .and_then(|s| Mode::general(m.frequency, nd, s, m.amplitude, m.modal_inertia)),
+                    };
+                    modes.push(mode.map_err(|e| lin("[mode]", e))?);
+                    motions.push(motion);
                 }
             }
             (None, Some(list), None) => {
@@ -434,9 +517,49 @@ impl CaseFile {
                     if nds.is_empty() {
                         return Err(err(format!("{section} nd is empty: give an integer or a list")));
                     }
-                    let shape = match (e.torsion_centre, &e.gap_change, &e.area_change) {
-                        (Some(r), None, None) => Shape::Torsion { centre: r },
-                        (None, Some(g), Some(a)) => {
+                    let mut motion = None;
+                    if e.torsion_centre_radius.is_some() && e.torsion_centre.is_none() {
+                        return Err(err(format!(
+                            "{section} torsion_centre_radius goes with torsion_centre (or give the centre in motion)"
+                        )));
+                    }
+                    let shape = match (e.torsion_centre, &e.gap_change, &e.area_change, &e.motion) {
+                        (Some(r), None, None, None) => {
+                            motion = rotation(&section, r, e.torsion_centre_radius)?;
+                            match &motion {
+                                None => Shape::Torsion { centre: r },
+                                Some(mo) => Shape::General(geometry.rigid_shape(mo).map_err(|x| lin(&section, x))?),
+                            }
+                        }
+                        (None, None, None, Some(mo)) => {
+                            let centre = match (mo.centre, mo.rotation) {
+                                (Some(c), _) => c,
+                                (None, 0.0) => [0.0, 0.0],
+                                (None, _) => {
+                                    return Err(err(format!(
+                                        "{section} motion: a rotation needs centre = [z_c, r_c] (m: z from the seal midpoint, r absolute)"
+                                    )));
+                                }
+                            };
+                            let m = Motion { axial: mo.axial, radial: mo.radial, rotation: mo.rotation, centre };
+                            let shape = geometry.rigid_shape(&m).map_err(|x| {
+                                err(format!(
+                                    "{section} motion {}",
+                                    match x.param() {
+                                        Some(p) if p.value == 0.0 => "moves no gap and no cavity wall: give axial (on a stepped seal), radial or rotation".to_owned(),
+                                        _ => "must hold finite numbers (axial m, radial m, rotation rad, centre [m, m])".to_owned(),
+                                    }
+                                ))
+                            })?;
+                            motion = Some(m);
+                            Shape::General(shape)
+                        }
+                        (None, _, _, Some(_)) | (Some(_), _, _, Some(_)) => {
+                            return Err(err(format!(
+                                "{section}: give one of torsion_centre, motion, or gap_change and area_change"
+                            )));
+                        }
+                        (None, Some(g), Some(a), None) => {
                             let c = |v: &[[f64; 2]]| v.iter().map(|z| c64::new(z[0], z[1])).collect::<Vec<_>>();
                             if g.len() != fins {
                                 return Err(err(format!(
@@ -453,14 +576,14 @@ impl CaseFile {
                             }
                             Shape::General(GeneralShape::new(c(g), c(a)).map_err(|e| lin(&section, e))?)
                         }
-                        (Some(_), _, _) => {
+                        (Some(_), _, _, None) => {
                             return Err(err(format!(
                                 "{section}: give either torsion_centre or gap_change and area_change, not both"
                             )));
                         }
                         _ => {
                             return Err(err(format!(
-                                "{section}: give torsion_centre (m), or gap_change and area_change together"
+                                "{section}: give torsion_centre (m), motion = {{ axial, radial, rotation, centre }}, or gap_change and area_change together"
                             )));
                         }
                     };
@@ -472,6 +595,7 @@ impl CaseFile {
                         }
                         .map_err(|x| lin(&section, x))?;
                         modes.push(mode);
+                        motions.push(motion);
                     }
                 }
             }
@@ -483,6 +607,7 @@ impl CaseFile {
                 for (nd, f, shape) in crate::fe::parse_modes_csv(&text, &csv_name, fins)? {
                     let nd = nd_of(&format!("{csv_name}: nd"), nd)?;
                     modes.push(Mode::general(f, nd, shape, fe.amplitude, fe.modal_mass).map_err(|e| lin("[fe]", e))?);
+                    motions.push(None);
                 }
             }
             (None, None, None) => {
@@ -500,7 +625,7 @@ impl CaseFile {
                 )));
             }
         }
-        Ok(modes)
+        Ok((modes, motions))
     }
 }
 

@@ -256,6 +256,44 @@ fn row(o: &mut String, name: &str, v: String, unit: &str) {
     let _ = writeln!(o, "  {name:<30} {v:>14} {unit}");
 }
 
+/// The rigid motions the modes were made from and the gap and area changes
+/// the chord rule gives (docs/theory.md §14), one block per distinct motion.
+fn motion_shapes(o: &mut String, case: &Case) {
+    let mut seen: Vec<seal_linear::Motion> = Vec::new();
+    for (mode, motion) in case.modes.iter().zip(&case.motions) {
+        let (Some(mo), seal_linear::Shape::General(shape)) = (motion, mode.shape()) else { continue };
+        if seen.contains(mo) {
+            continue;
+        }
+        seen.push(*mo);
+        let nds: Vec<String> = case
+            .modes
+            .iter()
+            .zip(&case.motions)
+            .filter(|(_, m)| m.as_ref() == Some(mo))
+            .map(|(m, _)| m.nodal_diameter().to_string())
+            .collect();
+        let _ = writeln!(
+            o,
+            "\nrigid motion of the fin carrier (docs/theory.md section 14), ND {}: per unit modal amplitude",
+            nds.join(", ")
+        );
+        let _ = writeln!(
+            o,
+            "  axial {} m, radial {} m, rotation {} rad about (z_c, r_c) = ({}, {}) m",
+            digits(mo.axial, 6),
+            digits(mo.radial, 6),
+            digits(mo.rotation, 6),
+            digits(mo.centre[0], 6),
+            digits(mo.centre[1], 6)
+        );
+        let gap: Vec<String> = shape.gap_change().iter().map(|z| format!("{:.6e}", z.re)).collect();
+        let area: Vec<String> = shape.area_change().iter().map(|z| format!("{:.6e}", z.re)).collect();
+        let _ = writeln!(o, "  {:<30} {} m", "gap change dH_j (+ opening)", gap.join(", "));
+        let _ = writeln!(o, "  {:<30} {} m^2/m", "area change dA_k (chord rule)", area.join(", "));
+    }
+}
+
 /// The human report: steady state, groups, the per-ND table with the
 /// case's model and the Corral–Vega model side by side, and the least
 /// stable nodal diameter.
@@ -348,6 +386,17 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             "  (the modes move the clearances; every mode's gap changes are dH, so it reads as a general shape)"
         );
     }
+    if case.seal.is_stepped() {
+        let radii = case.seal.tip_radii();
+        let _ = writeln!(o, "\nstepped seal (docs/theory.md section 14): flows 2 pi R_j H_j, volumes 2 pi Rbar_k A_k");
+        let list = |v: &[f64]| v.iter().map(|x| digits(*x, 5)).collect::<Vec<_>>().join(", ");
+        let _ = writeln!(o, "  {:<30} {} m", "tip radii R_j", list(&radii));
+        let mean: Vec<f64> = radii.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+        let _ = writeln!(o, "  {:<30} {} m", "cavity mean radii Rbar_k", list(&mean));
+        let _ =
+            writeln!(o, "  {:<30} {} m (the mean tip radius)", "St and k quoted at R", digits(case.seal.radius(), 5));
+    }
+    motion_shapes(&mut o, case);
     if let (Some(first), Some(m)) = (run.modes.first(), case.modes.first()) {
         let _ = writeln!(o, "\nmode and groups (docs/theory.md sections 2, 10)");
         let freqs: std::collections::BTreeSet<u64> = case.modes.iter().map(|m| m.frequency().to_bits()).collect();

@@ -217,6 +217,8 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
                         nd: crate::case::OneOrMany::One(l.nd),
                         frequency: l.frequency[i],
                         torsion_centre: Some(m.torsion_centre),
+                        torsion_centre_radius: m.torsion_centre_radius,
+                        motion: None,
                         gap_change: None,
                         area_change: None,
                         amplitude: m.amplitude,

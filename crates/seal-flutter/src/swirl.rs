@@ -88,11 +88,15 @@ pub fn of_case(
                         None => err(format!("the swirl estimate failed: {e}")),
                     }
                 })?;
-            let radius = seal.radius();
+            // Relative to a vibrating rotor: minus its surface speed at each
+            // cavity's mean radius (docs/theory.md §14; R for a straight seal).
+            let radii = seal.tip_radii();
             let relative: Vec<f64> = stationary
                 .iter()
-                .map(|u| match vibrating {
-                    Vibrating::Rotor => u - rotor_speed * radius,
+                .enumerate()
+                .map(|(k, u)| match vibrating {
+                    Vibrating::Rotor if seal.is_stepped() => u - rotor_speed * 0.5 * (radii[k] + radii[k + 1]),
+                    Vibrating::Rotor => u - rotor_speed * seal.radius(),
                     Vibrating::Stator => *u,
                 })
                 .collect();
@@ -123,6 +127,7 @@ fn estimate(
     // clearance when the drawing gives it (as ROSS does), else the gap.
     let (gaps, heights, pressures) = (seal.gaps(), seal.heights(), seal.cavity_pressures());
     let gaps = clearances.map_or(gaps, <[f64]>::to_vec);
+    let cavity_radii: Vec<f64> = seal.tip_radii().windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
     estimate_swirl(&SwirlInputs {
         m_dot_per_length: seal.m_dot_per_length(),
         radius: seal.radius(),
@@ -136,5 +141,6 @@ fn estimate(
         inlet_ratio,
         fins_on,
         viscosity,
+        cavity_radii: seal.is_stepped().then_some(&cavity_radii[..]),
     })
 }

@@ -113,6 +113,23 @@ impl Labyrinth {
         }
     }
 
+    /// Tip radius R_j of every fin, m (all R for a straight seal;
+    /// docs/theory.md §14).
+    pub fn tip_radii(&self) -> Vec<f64> {
+        match self {
+            Labyrinth::Two(s) => vec![s.geometry().radius(); 2],
+            Labyrinth::Multi(s) => s.geometry().tip_radii().to_vec(),
+        }
+    }
+
+    /// Whether the fins sit at different radii (a stepped seal, §14).
+    pub fn is_stepped(&self) -> bool {
+        match self {
+            Labyrinth::Two(_) => false,
+            Labyrinth::Multi(s) => !s.geometry().is_straight(),
+        }
+    }
+
     /// Fin pitch L, m.
     pub fn pitch(&self) -> f64 {
         match self {

@@ -86,7 +86,12 @@ impl MultiSeal {
         if mode.nodal_diameter() == 0 {
             return Ok(Vec::new());
         }
-        let frozen = mode.omega() * self.geometry().radius() / f64::from(mode.nodal_diameter());
+        // The wave is frozen in every cavity at one swirl only when the
+        // cavities share one radius (a stepped seal's freeze at ωR̄_k/ND each).
+        let frozen = self
+            .geometry()
+            .is_straight()
+            .then(|| mode.omega() * self.geometry().radius() / f64::from(mode.nodal_diameter()));
         let mut ws = MultiWorkspace::new();
         let nc = self.geometry().cavities();
         scan(
@@ -95,7 +100,7 @@ impl MultiSeal {
                 Ok((r.work_per_cycle, r.verdict))
             },
             self.a_c(),
-            Some(frozen),
+            frozen,
         )
     }
 }

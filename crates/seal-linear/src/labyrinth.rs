@@ -4,15 +4,16 @@
 //! Unknowns per cavity k = 1..N−1, normalised by the cavity's own steady
 //! pressure and density: x_k = (P_k, Rh_k, V_k). With Ω_k the cavity's
 //! discharge group, d_k = ω_f,k/ω its Doppler ratio (§9; 1 without swirl),
-//! σ = ND a_c/(ωR) (signed), g_j fin j's log-slope, ã_j the gap forcing and
+//! σ_k = ND a_c/(ω R̄_k) (signed; R̄_k the cavity's mean radius, R for a
+//! straight seal, §14), g_j fin j's log-slope, ã_j the gap forcing and
 //! F_v,k the volume forcing (complex for a general mode shape, §10), the rows
 //! are, per unit modal amplitude:
 //!
 //! ```text
-//! mass k:     iγΩ_k d_k Rh_k + iΩ_k σ V_k + (g_k + 1 + g_{k+1}) P_k − (1 + g_k) P_{k−1} − g_{k+1} P_{k+1}
+//! mass k:     iγΩ_k d_k Rh_k + iΩ_k σ_k V_k + (g_k + 1 + g_{k+1}) P_k − (1 + g_k) P_{k−1} − g_{k+1} P_{k+1}
 //!                 = ã_k − ã_{k+1} − iγΩ_k d_k F_v,k
 //! energy k:   (1 + iΩ_k d_k) P_k − (1 + iγΩ_k d_k) Rh_k = P_{k−1} − Rh_{k−1}    (HO; CV P_k = γRh_k; isothermal P_k = Rh_k)
-//! momentum k: σ P_k + (d_k − i x/(γΩ_k)) V_k + (i x/(γΩ_k)) V_{k−1} = 0        (x = 1 with the through-flow exchange)
+//! momentum k: σ_k P_k + (d_k − i x/(γΩ_k)) V_k + (i x/(γΩ_k)) V_{k−1} = 0        (x = 1 with the through-flow exchange)
 //! ```
 //!
 //! with P_0 = P_N = Rh_0 = V_0 = 0. The momentum row is §9's Ω-multiplied row
@@ -48,8 +49,8 @@ pub(crate) struct Rows<'a> {
     pub omega: &'a [f64],
     /// ω_f,k/ω of every cavity (N − 1 values).
     pub doppler: &'a [f64],
-    /// σ = ND a_c/(ωR), signed.
-    pub sigma: f64,
+    /// σ_k = ND a_c/(ω R̄_k) of every cavity (N − 1 values), signed.
+    pub sigma: &'a [f64],
     /// ã_j per unit modal amplitude (N values).
     pub gap_forcing: &'a [c64],
     /// F_v,k per unit modal amplitude (N − 1 values).
@@ -101,7 +102,7 @@ impl Rows<'_> {
         // Mass.
         d[0][0] = re(self.g[c] + 1.0 + self.g[c + 1] - half);
         d[0][1] = c64::new(half, g * of);
-        d[0][2] = c64::new(0.0, o * self.sigma);
+        d[0][2] = c64::new(0.0, o * self.sigma[c]);
         if c > 0 {
             l[0][0] = re(-(1.0 + self.g[c]) + half);
             l[0][1] = re(-half);
@@ -128,7 +129,7 @@ impl Rows<'_> {
             }
         }
         // Momentum, divided by Ω_k: regular at d_k = 0.
-        d[2][0] = re(self.sigma);
+        d[2][0] = re(self.sigma[c]);
         d[2][2] = c64::new(df, -x / (g * o));
         if c > 0 {
             l[2][2] = c64::new(0.0, x / (g * o));
@@ -311,7 +312,6 @@ fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c6
     let g = rows.gamma;
     let half = if rows.options.exit_temperature { 0.5 } else { 0.0 };
     let exchange = if rows.options.throughflow_momentum { 1.0 } else { 0.0 };
-    let sigma = rows.sigma;
     let ho = rows.barotropy == Barotropy::HigherOrder;
     store.y.clear();
     store.z.clear();
@@ -320,7 +320,7 @@ fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c6
     // y and z of the cavity upstream (zero above the first: L_1 = 0).
     let (mut yp, mut zp) = ([ZERO; 3], [ZERO; 3]);
     for c in 0..nc {
-        let (o, df) = (rows.omega[c], rows.doppler[c]);
+        let (o, df, sigma) = (rows.omega[c], rows.doppler[c], rows.sigma[c]);
         let gof = g * o * df;
         let (g_in, g_out) = (rows.g[c], rows.g[c + 1]);
         // The lower block: l00 = half − (1 + g_k), l01 = −half (mass); −1, +1
@@ -388,7 +388,6 @@ fn residual_structured(
     (a_norm, b_norm): (f64, f64),
 ) -> Result<f64, LinearError> {
     let ho = rows.barotropy == Barotropy::HigherOrder;
-    let sigma = rows.sigma;
     let nc = x.len();
     let (mut rn, mut xn) = (0.0f64, 0.0f64);
     let mut prev = [ZERO; 3];
@@ -404,7 +403,7 @@ fn residual_structured(
             xc[0] * k.d00 + k.d01 * xc[1] + i_times(k.d02, xc[2]) + prev[0] * k.l00 + prev[1] * k.l01 + next_p * k.up
                 - k.b0;
         let r1 = k.d10 * xc[0] + k.d11 * xc[1] + if ho { prev[1] - prev[0] } else { ZERO };
-        let r2 = xc[0] * sigma + k.d22 * xc[2] + i_times(k.t, prev[2]);
+        let r2 = xc[0] * rows.sigma[c] + k.d22 * xc[2] + i_times(k.t, prev[2]);
         rn = rn.max(abs1(r0)).max(abs1(r1)).max(abs1(r2));
         prev = *xc;
     }

@@ -66,6 +66,7 @@ pub use critical::{CRITICAL_SWIRL_MACH_MAX, CRITICAL_SWIRL_RTOL, CRITICAL_SWIRL_
 pub use error::LinearError;
 pub use faer::c64;
 pub use multi::{MultiGeometry, MultiModeResult, MultiSeal, MultiWorkspace};
+pub use multi_geometry::{Land, Motion};
 
 pub use seal::{GeneralShape, Groups, Mode, ModeResult, NEUTRAL_RTOL, Seal, SealGeometry, Shape, Verdict};
 pub use solve::{FaerWorkspace, RESIDUAL_TOL, Response, condition_number, solve_faer, solve_fixed, solve_nalgebra};

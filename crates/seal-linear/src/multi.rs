@@ -147,6 +147,7 @@ struct Inputs {
     fv: Vec<c64>,
     omega: Vec<f64>,
     doppler: Vec<f64>,
+    sigma: Vec<f64>,
 }
 
 impl MultiWorkspace {
@@ -162,7 +163,13 @@ impl MultiSeal {
     /// # Errors
     /// [`LinearError::Flow`] from the steady state.
     pub fn new(gas: Gas, operating: OperatingPoint, geometry: MultiGeometry) -> Result<Self, LinearError> {
-        let state = multi_fin(gas.orifice(), operating.pi_t(), geometry.gaps())?;
+        // One total flow through every fin's 2πR_j H_j (docs/theory.md §14):
+        // §8's march on the gaps weighted by R_j/R (the gaps for a straight seal).
+        let state = if geometry.is_straight() {
+            multi_fin(gas.orifice(), operating.pi_t(), geometry.gaps())?
+        } else {
+            multi_fin(gas.orifice(), operating.pi_t(), &geometry.weighted_gaps())?
+        };
         let rt0 = gas.r_gas() * operating.t0;
         let cavity_pressures: Vec<f64> = state.cavity_pressures.iter().map(|p| p * operating.p0).collect();
         let cavity_densities: Vec<f64> = cavity_pressures.iter().map(|p| p / rt0).collect();
@@ -225,10 +232,19 @@ impl MultiSeal {
         (0..self.geometry.cavities()).map(|c| self.omega_of(c, w)).collect()
     }
 
-    /// Ω_k = ω ρ_k s_k L/(γ ṁ) of cavity `c` (0-based).
+    /// Ω_k = ω ρ_k V_k/(γ ṁ) of cavity `c` (0-based), V_k = 2πR̄_k s_k L and
+    /// ṁ = 2πR ṁ′ the total flow (ω ρ_k s_k L/(γ ṁ′) for a straight seal).
     fn omega_of(&self, c: usize, w: f64) -> f64 {
         let g = &self.geometry;
-        w * self.cavity_densities[c] * g.heights()[c] * g.pitch() / (self.gas.gamma() * self.m_dot_per_length)
+        let v = g.heights()[c] * g.pitch() * self.radius_ratio(c);
+        w * self.cavity_densities[c] * v / (self.gas.gamma() * self.m_dot_per_length)
+    }
+
+    /// R̄_k/R of cavity `c` (exactly 1 for a straight seal).
+    #[inline]
+    fn radius_ratio(&self, c: usize) -> f64 {
+        let g = &self.geometry;
+        if g.is_straight() { 1.0 } else { g.cavity_radius(c) / g.radius() }
     }
 
     /// Evaluates `mode` with a fresh workspace.
@@ -245,19 +261,33 @@ impl MultiSeal {
     }
 
     /// Fills the per-fin and per-cavity inputs of `mode` with the cavities
-    /// swirling at `swirl` (m/s, one per cavity); returns σ.
+    /// swirling at `swirl` (m/s, one per cavity); returns σ at the
+    /// reference radius R (σ_k = σ R/R̄_k per cavity, docs/theory.md §14).
     fn prepare(&self, ws: &mut Inputs, mode: &Mode, swirl: &[f64]) -> Result<f64, LinearError> {
         let geo = &self.geometry;
         let nc = geo.cavities();
         let w = mode.omega();
         let nd = f64::from(mode.nodal_diameter());
+        let sigma = if mode.nodal_diameter() == 0 { 0.0 } else { nd * self.a_c / (w * geo.radius()) };
         ws.omega.clear();
         ws.omega.extend((0..nc).map(|c| self.omega_of(c, w)));
+        // The Doppler ratio ω_f,k/ω = 1 − ND U_k/(ω R̄_k) and σ_k (§9, §14).
         ws.doppler.clear();
-        ws.doppler.extend(swirl.iter().map(|u| 1.0 - nd * u / (w * geo.radius())));
+        ws.doppler
+            .extend(swirl.iter().enumerate().map(|(c, u)| 1.0 - nd * u / (w * geo.radius() * self.radius_ratio(c))));
+        ws.sigma.clear();
+        ws.sigma.extend((0..nc).map(|c| sigma / self.radius_ratio(c)));
         ws.a.clear();
         ws.fv.clear();
         match mode.shape() {
+            Shape::Torsion { centre } if !geo.is_straight() => {
+                return Err(ParamError {
+                    name: "torsion_centre",
+                    value: *centre,
+                    range: "a rigid motion with the centre's radius for a stepped seal (MultiGeometry::rigid_shape): its gap and area changes depend on r_c",
+                }
+                .into());
+            }
             Shape::Torsion { centre: r } => {
                 ws.a.extend((1..=geo.fins()).map(|j| c64::new((r - geo.fin_position(j)) / geo.gaps()[j - 1], 0.0)));
                 ws.fv.extend((1..=nc).map(|k| c64::new((r - geo.cavity_midpoint(k)) / geo.heights()[k - 1], 0.0)));
@@ -275,16 +305,16 @@ impl MultiSeal {
                 ws.fv.extend(shape.area_change().iter().zip(geo.heights()).map(|(d, s)| d / (s * geo.pitch())));
             }
         }
-        Ok(if mode.nodal_diameter() == 0 { 0.0 } else { nd * self.a_c / (w * geo.radius()) })
+        Ok(sigma)
     }
 
-    fn rows<'a>(&'a self, ws: &'a Inputs, sigma: f64, barotropy: Barotropy, options: Options) -> Rows<'a> {
+    fn rows<'a>(&'a self, ws: &'a Inputs, barotropy: Barotropy, options: Options) -> Rows<'a> {
         Rows {
             gamma: self.gas.gamma(),
             g: &self.state.g,
             omega: &ws.omega,
             doppler: &ws.doppler,
-            sigma,
+            sigma: &ws.sigma,
             gap_forcing: &ws.a,
             volume_forcing: &ws.fv,
             barotropy,
@@ -318,7 +348,7 @@ impl MultiSeal {
         swirl: &[f64],
     ) -> Result<MultiModeResult, LinearError> {
         let sigma = self.prepare(&mut ws.inputs, mode, swirl)?;
-        let rows = self.rows(&ws.inputs, sigma, barotropy, options);
+        let rows = self.rows(&ws.inputs, barotropy, options);
         let residual = crate::labyrinth::solve(&rows, &mut ws.store, &mut ws.x)?;
         self.result(&ws.inputs, mode, barotropy, sigma, &ws.x, residual)
     }
@@ -336,7 +366,7 @@ impl MultiSeal {
     ) -> Result<MultiModeResult, LinearError> {
         let mut inputs = Inputs::default();
         let sigma = self.prepare(&mut inputs, mode, &self.swirl)?;
-        let (x, residual) = crate::labyrinth::solve_dense(&self.rows(&inputs, sigma, barotropy, options))?;
+        let (x, residual) = crate::labyrinth::solve_dense(&self.rows(&inputs, barotropy, options))?;
         self.result(&inputs, mode, barotropy, sigma, &x, residual)
     }
 
@@ -353,8 +383,9 @@ impl MultiSeal {
         let nc = geo.cavities();
         let dq = mode.amplitude();
         // Per unit modal amplitude squared first: the verdict and ζ stay
-        // defined when Δq² underflows (W itself is then 0).
-        let k = 2.0 * PI * PI * geo.radius();
+        // defined when Δq² underflows (W itself is then 0). W_k carries the
+        // cavity's own mean radius (§14): 2π² R̄_k.
+        let k0 = 2.0 * PI * PI * geo.radius();
         let area = |c: usize| -> c64 {
             match mode.shape() {
                 Shape::Torsion { centre: r } => c64::new(geo.pitch() * (r - geo.cavity_midpoint(c + 1)), 0.0),
@@ -367,7 +398,7 @@ impl MultiSeal {
         let (mut work_unit, mut scale_unit) = (0.0, 0.0);
         let mut cavity_work = Vec::with_capacity(nc);
         for (c, (xc, &p)) in x.iter().zip(&self.cavity_pressures).enumerate() {
-            let (a, kp) = (area(c), k * p);
+            let (a, kp) = (area(c), k0 * self.radius_ratio(c) * p);
             let w = kp * (xc[0] * a.conj()).im;
             work_unit += w;
             scale_unit += kp * (a.re * a.re + a.im * a.im).sqrt();

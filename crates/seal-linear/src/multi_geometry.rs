@@ -1,18 +1,80 @@
-//! The validated geometry of an N-fin labyrinth (docs/theory.md §8): radius,
-//! pitch, a height per cavity and an effective gap per fin, and the fin and
-//! cavity positions along the flow.
+//! The validated geometry of an N-fin labyrinth (docs/theory.md §8, §14):
+//! pitch, a height per cavity, an effective gap and a tip radius per fin
+//! (equal radii for a straight seal, their own for a stepped one), the side
+//! of the land, and the fin and cavity positions along the flow; and the
+//! gap and area changes of a rigid motion of the fin carrier (the chord
+//! rule, §14).
 
 use crate::error::LinearError;
+use crate::mode::GeneralShape;
+use faer::c64;
 use seal_flow::ParamError;
 use seal_flow::param::check;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+
+/// Which side of the fin tips the land (the stationary seal surface the
+/// fins face) is on (docs/theory.md §14).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Land {
+    /// Radially outside the tips (fins on the inner part): a gap opens when
+    /// the carrier moves inward.
+    #[default]
+    Outside,
+    /// Radially inside the tips (fins on the outer part); the kinematics
+    /// measure r toward the land.
+    Inside,
+}
+
+impl Land {
+    /// +1 outside, −1 inside: the sign that turns r into the coordinate
+    /// measured toward the land.
+    pub fn sign(self) -> f64 {
+        match self {
+            Land::Outside => 1.0,
+            Land::Inside => -1.0,
+        }
+    }
+}
+
+/// A rigid motion of the fin carrier in the meridional plane per unit modal
+/// amplitude (docs/theory.md §14): an axial translation (m, + toward the
+/// low-pressure side), a radial translation (m, + outward) and a rotation
+/// (rad) about `centre` = (z_c, r_c) (m: z from the seal midpoint along the
+/// flow, r absolute). A point (z, r) moves by
+/// (u_z − θ(r − r_c), u_r + θ(z − z_c)), r measured toward the land.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Motion {
+    /// u_z, m per unit amplitude.
+    pub axial: f64,
+    /// u_r, m per unit amplitude, + outward.
+    pub radial: f64,
+    /// θ, rad per unit amplitude.
+    pub rotation: f64,
+    /// (z_c, r_c), m.
+    pub centre: [f64; 2],
+}
+
+impl Motion {
+    /// A rigid rotation of one radian about (z_c, r_c).
+    pub fn rotation_about(z_c: f64, r_c: f64) -> Self {
+        Self { axial: 0.0, radial: 0.0, rotation: 1.0, centre: [z_c, r_c] }
+    }
+}
 
 /// Validated N-fin geometry, metres.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MultiGeometry {
-    /// Seal radius R, m.
+    /// Reference radius R (the mean tip radius), m.
     radius: f64,
+    /// Tip radius R_j of every fin, m (all R for a straight seal).
+    tip_radii: Vec<f64>,
+    /// The side of the land.
+    land: Land,
+    /// Unit normal (n_z, n_r) from each fin's tip toward its land; `None`:
+    /// cylindrical lands (n = +e_r toward the land).
+    land_normals: Option<Vec<[f64; 2]>>,
     /// Fin pitch L (every cavity's length), m.
     pitch: f64,
     /// Cavity heights s_k, k = 1..N−1, m.
@@ -23,10 +85,29 @@ pub struct MultiGeometry {
 
 /// Read access to the validated fields.
 impl MultiGeometry {
-    /// Seal radius R, m.
+    /// Seal radius R, m: the mean tip radius of a stepped seal, the one
+    /// that St and k are quoted at.
     #[inline]
     pub fn radius(&self) -> f64 {
         self.radius
+    }
+
+    /// Tip radius R_j of every fin, m.
+    #[inline]
+    pub fn tip_radii(&self) -> &[f64] {
+        &self.tip_radii
+    }
+
+    /// The side of the land.
+    #[inline]
+    pub fn land(&self) -> Land {
+        self.land
+    }
+
+    /// The unit normals from each tip toward its land, when given.
+    #[inline]
+    pub fn land_normals(&self) -> Option<&[[f64; 2]]> {
+        self.land_normals.as_deref()
     }
 
     /// Fin pitch L (every cavity's length), m.
@@ -75,7 +156,129 @@ impl MultiGeometry {
         for &s in &heights {
             check::positive("heights", s)?;
         }
-        Ok(Self { radius, pitch, heights, gaps })
+        let tip_radii = vec![radius; gaps.len()];
+        Ok(Self { radius, tip_radii, land: Land::Outside, land_normals: None, pitch, heights, gaps })
+    }
+
+    /// A stepped geometry (docs/theory.md §14): each fin at its own tip
+    /// radius, the land on `land`'s side, optionally a normal per fin from
+    /// its tip toward its land (normalised here; a fin facing a step riser
+    /// has n = (±1, 0)). Equal radii without normals give [`Self::new`].
+    ///
+    /// # Errors
+    /// As [`Self::new`], and [`LinearError::Param`] naming `tip_radii` (one
+    /// per fin, positive, each step below half the mean radius) or
+    /// `land_normals` (one finite non-zero vector per fin).
+    pub fn stepped(
+        tip_radii: Vec<f64>,
+        pitch: f64,
+        heights: Vec<f64>,
+        gaps: Vec<f64>,
+        land: Land,
+        land_normals: Option<Vec<[f64; 2]>>,
+    ) -> Result<Self, LinearError> {
+        for &r in &tip_radii {
+            check::positive("tip_radii", r)?;
+        }
+        if tip_radii.len() != gaps.len() {
+            return Err(
+                ParamError { name: "tip_radii", value: tip_radii.len() as f64, range: "one radius per fin" }.into()
+            );
+        }
+        let mean = tip_radii.iter().sum::<f64>() / tip_radii.len() as f64;
+        let mut g = Self::new(mean, pitch, heights, gaps)?;
+        let normals = match land_normals {
+            None => None,
+            Some(v) => {
+                if v.len() != g.fins() {
+                    return Err(ParamError {
+                        name: "land_normals",
+                        value: v.len() as f64,
+                        range: "one [n_z, n_r] per fin",
+                    }
+                    .into());
+                }
+                let mut out = Vec::with_capacity(v.len());
+                for [nz, nr] in v {
+                    check::finite("land_normals", nz)?;
+                    check::finite("land_normals", nr)?;
+                    let len = nz.hypot(nr);
+                    if !(len > 0.0 && len.is_finite()) {
+                        return Err(ParamError {
+                            name: "land_normals",
+                            value: len,
+                            range: "a non-zero vector [n_z, n_r] from the tip toward the land",
+                        }
+                        .into());
+                    }
+                    out.push([nz / len, nr / len]);
+                }
+                Some(out)
+            }
+        };
+        g.tip_radii = tip_radii;
+        g.land = land;
+        g.land_normals = normals;
+        Ok(g)
+    }
+
+    /// Whether every fin has the same tip radius (a straight seal): then
+    /// the §8–§10 rows hold as they are, and two fins take the closed form.
+    pub fn is_straight(&self) -> bool {
+        self.tip_radii.iter().all(|&r| r == self.tip_radii[0])
+    }
+
+    /// Mean radius R̄_k = (R_k + R_{k+1})/2 of cavity `c` (0-based), m.
+    #[inline]
+    pub fn cavity_radius(&self, c: usize) -> f64 {
+        0.5 * (self.tip_radii[c] + self.tip_radii[c + 1])
+    }
+
+    /// The gap and area changes of a rigid motion of the fin carrier
+    /// (docs/theory.md §14), per unit modal amplitude. With r measured
+    /// toward the land (r → −r for a land inside) and u the displacement:
+    /// fin j's gap changes by δH_j = −u(tip_j)·n_j (n_j = +e_r unless a
+    /// land normal is given), and cavity k's cross-section by the chord
+    /// rule δA_k = −ℓ_k u(m_k)·n_k = Δr_k u_z(m_k) − L u_r(m_k), the chord
+    /// from tip k to tip k+1 (length ℓ_k, midpoint m_k, unit normal n_k =
+    /// (−Δr_k, L)/ℓ_k toward the land, Δr_k = r_{k+1} − r_k). Exact to first
+    /// order: a rigid motion is divergence free, so the flux through the
+    /// carrier's wetted boundary is the flux through the chord, and u is
+    /// linear along it.
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `motion` when an entry is not finite
+    /// or the motion changes nothing.
+    pub fn rigid_shape(&self, motion: &Motion) -> Result<GeneralShape, LinearError> {
+        let Motion { axial, radial, rotation, centre: [zc, rc] } = *motion;
+        for v in [axial, radial, rotation, zc, rc] {
+            check::finite("motion", v)?;
+        }
+        let s = self.land.sign();
+        let (u_r, r_c) = (s * radial, s * rc);
+        let u = |z: f64, r: f64| (axial - rotation * (r - r_c), u_r + rotation * (z - zc));
+        let tip = |j: usize| (self.fin_position(j + 1), s * self.tip_radii[j]);
+        let gap: Vec<c64> = (0..self.fins())
+            .map(|j| {
+                let (z, r) = tip(j);
+                let (nz, nr) = match &self.land_normals {
+                    Some(n) => (n[j][0], s * n[j][1]),
+                    None => (0.0, 1.0),
+                };
+                let (uz, ur) = u(z, r);
+                c64::new(-(uz * nz + ur * nr) + 0.0, 0.0)
+            })
+            .collect();
+        let area: Vec<c64> = (0..self.cavities())
+            .map(|c| {
+                let ((z0, r0), (z1, r1)) = (tip(c), tip(c + 1));
+                let (uz, ur) = u(0.5 * (z0 + z1), 0.5 * (r0 + r1));
+                c64::new((r1 - r0) * uz - (z1 - z0) * ur + 0.0, 0.0)
+            })
+            .collect();
+        GeneralShape::new(gap, area).map_err(|_| {
+            ParamError { name: "motion", value: 0.0, range: "a motion that moves a gap or a cavity wall" }.into()
+        })
     }
 
     /// Number of fins N.
@@ -98,8 +301,14 @@ impl MultiGeometry {
         0.5 * (self.fin_position(k) + self.fin_position(k + 1))
     }
 
-    /// Seal surface of one cavity S = 2πRL, m².
+    /// Seal surface of one cavity S = 2πRL, m² (at the reference radius).
     pub fn surface(&self) -> f64 {
         2.0 * PI * self.radius * self.pitch
+    }
+
+    /// The gaps weighted by the tip radii, R_j H_j/R (m): the steady state of
+    /// a stepped seal is §8's with these (one total flow through 2πR_j H_j).
+    pub fn weighted_gaps(&self) -> Vec<f64> {
+        self.gaps.iter().zip(&self.tip_radii).map(|(h, r)| h * r / self.radius).collect()
     }
 }

@@ -333,7 +333,7 @@ impl Seal {
             g: &[st.g_inlet, st.g_exit],
             omega: &[groups.omega],
             doppler: &[groups.doppler],
-            sigma: groups.sigma,
+            sigma: &[groups.sigma],
             gap_forcing: &a,
             volume_forcing: &fv,
             barotropy,

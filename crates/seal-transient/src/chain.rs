@@ -15,7 +15,10 @@ use super::*;
 ///
 /// with p_0 = P0, T_0 = T0, p_N = p_e, V_k = s_k L + Im(δA_k Δq e^{iωt}) and
 /// A_j = H_j + Im(δH_j Δq e^{iωt}) (docs/theory.md §10; a rigid rotation is
-/// δH_j = r − ξ_j, δA_k = L (r − ξ̄_k) with Δq = Δθ). Integrated like
+/// δH_j = r − ξ_j, δA_k = L (r − ξ̄_k) with Δq = Δθ). A stepped seal
+/// (docs/theory.md §14) passes 2πR_j A_j through fin j and holds 2πR̄_k V_k in
+/// cavity k: per unit circumference at the reference radius R, fin j's gap
+/// is scaled by R_j/R and cavity k's cross-section by R̄_k/R. Integrated like
 /// [`simulate`]; returns W summed over the cavities (J). Only ND = 0 is
 /// supported here.
 ///
@@ -95,7 +98,13 @@ pub fn simulate_multi_with_gaps(
     let period = 2.0 * PI / w;
     let steps = settings.steps_per_period;
     let dt = period / steps as f64;
-    let vol0: Vec<f64> = geo.heights().iter().map(|s| s * geo.pitch()).collect();
+    // Per unit circumference at R: fin j passes R_j/R of its gap's flow and
+    // cavity k holds R̄_k/R of its cross-section (both 1 for a straight seal).
+    let fin_scale: Vec<f64> = geo.tip_radii().iter().map(|r| r / geo.radius()).collect();
+    let cav_scale: Vec<f64> = (0..nc).map(|k| geo.cavity_radius(k) / geo.radius()).collect();
+    let straight = geo.is_straight();
+    let scaled = |x: f64, f: f64| if straight { x } else { x * f };
+    let vol0: Vec<f64> = geo.heights().iter().enumerate().map(|(k, s)| scaled(s * geo.pitch(), cav_scale[k])).collect();
     // Im((re + i im) Δq e^{iωt}) and its time derivative.
     let swing = |(re, im): (f64, f64), t: f64| dq * (re * (w * t).sin() + im * (w * t).cos());
     let rate = |(re, im): (f64, f64), t: f64| dq * w * (re * (w * t).cos() - im * (w * t).sin());
@@ -107,7 +116,7 @@ pub fn simulate_multi_with_gaps(
         let mut m_in = 0.0;
         for j in 0..nf {
             let (p_dn, t_dn) = if j < nc {
-                let vol = vol0[j] + swing(area_change[j], t);
+                let vol = vol0[j] + scaled(swing(area_change[j], t), cav_scale[j]);
                 let rho = y[2 * j] / vol;
                 let p = (g - 1.0) * y[2 * j + 1] / vol;
                 if !(rho.is_finite() && p.is_finite()) {
@@ -127,13 +136,14 @@ pub fn simulate_multi_with_gaps(
                     law(j, s).ok_or(TransientError::Rubbing { fin: j + 1, gap: geo.gaps()[j], amplitude: dq })?
                 }
             };
+            let a = scaled(a, fin_scale[j]);
             let rt = if settings.exit_temperature { rg * t_up } else { rg * t0 };
             let m = a * p_up * orifice.f(p_up / p_dn).unwrap_or(0.0) / rt.sqrt();
             if j > 0 {
                 // Cavity k = j − 1 (0-based), upstream of fin j, receives m_in at
                 // its upstream temperature and loses m at its own.
                 let k = j - 1;
-                let dvol = rate(area_change[k], t);
+                let dvol = scaled(rate(area_change[k], t), cav_scale[k]);
                 (dy[2 * k], dy[2 * k + 1]) = cavity_sources(m_in, t_prev, m, t_up, cp, p_up, dvol);
                 dw += (p_up - seal.cavity_pressures()[k]) * dvol;
             }
@@ -158,7 +168,7 @@ pub fn simulate_multi_with_gaps(
         rhs,
         |_| {},
         |t, y| {
-            let vol = vol0[0] + swing(area_change[0], t);
+            let vol = vol0[0] + scaled(swing(area_change[0], t), cav_scale[0]);
             (t, (g - 1.0) * y[1] / vol, vol)
         },
         &mut |_| {},

@@ -48,8 +48,21 @@ pub struct OperatingSection {
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct GeometrySection {
-    /// Seal radius, m.
-    pub radius: f64,
+    /// Seal radius, m (a straight seal; or give `tip_radii`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius: Option<f64>,
+    /// Tip radius of every fin, m (a stepped seal, docs/theory.md §14;
+    /// instead of `radius`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tip_radii: Option<Vec<f64>>,
+    /// The side of the land: "outside" (default; the land radially outside
+    /// the tips) or "inside".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub land: Option<seal_linear::Land>,
+    /// Per fin [n_z, n_r]: the unit normal from the tip toward its land
+    /// (default [0, 1]: cylindrical lands; [±1, 0] for a fin facing a riser).
+    #[serde(default, deserialize_with = "pairs", skip_serializing_if = "Option::is_none")]
+    pub land_normals: Option<Vec<[f64; 2]>>,
     /// Fin pitch L, m.
     pub pitch: f64,
     /// Cavity height s (every cavity), m.
@@ -153,6 +166,10 @@ pub struct ModeSection {
     /// Rotation amplitude, rad.
     #[serde(default = "default_amplitude")]
     pub amplitude: f64,
+    /// The torsion centre's radius r_c, m (absolute): needed when the tip
+    /// radii differ (docs/theory.md §14).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub torsion_centre_radius: Option<f64>,
     /// Modal inertia about the torsion centre, kg·m².
     #[serde(default)]
     pub modal_inertia: Option<f64>,
@@ -218,6 +235,12 @@ pub struct ModesEntry {
     /// Torsion centre, m (+ toward the low-pressure side); or give a shape.
     #[serde(default)]
     pub torsion_centre: Option<f64>,
+    /// The torsion centre's radius r_c, m (absolute; stepped seals, docs/theory.md §14).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub torsion_centre_radius: Option<f64>,
+    /// A rigid motion of the fin carrier per unit modal amplitude (docs/theory.md §14).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motion: Option<MotionEntry>,
     /// Per fin [re, im] gap change, m per unit modal amplitude (+ opening).
     #[serde(default, deserialize_with = "pairs")]
     pub gap_change: Option<Vec<[f64; 2]>>,
@@ -233,6 +256,27 @@ pub struct ModesEntry {
     /// The structure's own damping ratio ζ_s ≥ 0 (needs `modal_mass`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub structural_damping: Option<f64>,
+}
+
+/// `motion = { axial, radial, rotation, centre = [z_c, r_c] }` of a
+/// `[[modes]]` entry: per unit modal amplitude, m, m and rad; omitted
+/// entries are 0; `centre` (m: z from the seal midpoint, r absolute) is
+/// needed with a rotation.
+#[derive(Debug, Clone, Copy, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotionEntry {
+    /// Axial translation u_z, m (+ toward the low-pressure side).
+    #[serde(default)]
+    pub axial: f64,
+    /// Radial translation u_r, m (+ outward).
+    #[serde(default)]
+    pub radial: f64,
+    /// Rotation θ, rad (+ as the torsion of docs/theory.md §10).
+    #[serde(default)]
+    pub rotation: f64,
+    /// Centre of the rotation (z_c, r_c), m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub centre: Option<[f64; 2]>,
 }
 
 /// A list of `[re, im]` pairs, each exactly two numbers (serde's fixed

@@ -82,6 +82,27 @@ pub struct SteadyJson {
     /// directly those are null and the effective gap is the gap. (`fins`
     /// is the count.)
     pub fin_gaps: Vec<FinJson>,
+    /// Every fin's tip radius, m (a stepped seal, docs/theory.md §14).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tip_radii: Option<Vec<f64>>,
+}
+
+/// The rigid motion a mode was made from and the shape the chord rule
+/// gives (docs/theory.md §14), per unit modal amplitude.
+#[derive(Debug, Clone, Serialize)]
+pub struct MotionJson {
+    /// u_z, m (+ toward the low-pressure side).
+    pub axial: f64,
+    /// u_r, m (+ outward).
+    pub radial: f64,
+    /// θ, rad.
+    pub rotation: f64,
+    /// (z_c, r_c), m.
+    pub centre: [f64; 2],
+    /// δH_j per fin, m (+ opening; κ-scaled from the drawing).
+    pub gap_change: Vec<f64>,
+    /// δA_k per cavity, m²/m (+ growing).
+    pub area_change: Vec<f64>,
 }
 
 /// One fin.
@@ -153,6 +174,9 @@ pub struct ModeJson {
     /// Ω of every cavity (N ≥ 3 fins or a general shape).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub omega_cavities: Option<Vec<f64>>,
+    /// The rigid motion of the fin carrier the mode was made from.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub motion: Option<MotionJson>,
 }
 
 impl<'a> RunJson<'a> {
@@ -209,11 +233,25 @@ impl<'a> RunJson<'a> {
                     })
                     .collect(),
             },
+            tip_radii: seal.is_stepped().then(|| seal.tip_radii()),
+        };
+        let motion = |i: usize| -> Option<MotionJson> {
+            let mo = case.motions.get(i).copied().flatten()?;
+            let seal_linear::Shape::General(shape) = case.modes.get(i)?.shape() else { return None };
+            Some(MotionJson {
+                axial: mo.axial,
+                radial: mo.radial,
+                rotation: mo.rotation,
+                centre: mo.centre,
+                gap_change: shape.gap_change().iter().map(|z| z.re).collect(),
+                area_change: shape.area_change().iter().map(|z| z.re).collect(),
+            })
         };
         let modes = run
             .modes
             .iter()
-            .map(|r| {
+            .enumerate()
+            .map(|(i, r)| {
                 let per_cavity = multi || r.general_shape;
                 ModeJson {
                     nd: r.nd,
@@ -236,6 +274,7 @@ impl<'a> RunJson<'a> {
                     critical_swirl: r.critical_swirl.clone(),
                     cavity_work: per_cavity.then(|| r.cavity_work.clone()),
                     omega_cavities: per_cavity.then(|| r.omega_cavities.clone()),
+                    motion: motion(i),
                 }
             })
             .collect();

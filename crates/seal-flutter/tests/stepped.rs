@@ -1,0 +1,199 @@
+//! Stepped labyrinths and rigid-body modes through the program (docs/theory.md
+//! §14): the theory manual's reference values through `run --json`, the case
+//! file's new fields, and their refusals.
+
+mod common;
+use common::{case_with, json, rejected, run};
+use serde_json::Value;
+
+/// The issue asks for the reference values to 1e-8 relative through `run --json`.
+const REF_RTOL: f64 = 1e-8;
+
+const HEAD: &str = r#"
+[gas]
+gamma = 1.4
+r_gas = 287.05
+[operating]
+p0 = 3.0e5
+t0 = 300.0
+pe = 1.0e5
+[geometry]
+tip_radii = [0.120, 0.122, 0.124, 0.126]
+pitch = 7.9e-3
+height = 5.0e-3
+gaps = [1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4]
+"#;
+
+fn works(v: &Value) -> Vec<f64> {
+    v["modes"].as_array().unwrap().iter().map(|m| m["work_per_cycle"].as_f64().unwrap()).collect()
+}
+
+fn close(got: f64, want: f64) {
+    assert!((got / want - 1.0).abs() < REF_RTOL, "{got} vs {want}");
+}
+
+#[test]
+fn the_stepped_reference_values_come_through_run_json() {
+    // A rotation about (-2L, r_c) via [mode], an axial motion via [[modes]].
+    let amp: f64 = 1e-5;
+    for (rc, want) in [(0.10, [776.30181, 1466.37281]), (0.14, [424.926469, 841.793544])] {
+        let text = format!(
+            "{HEAD}[mode]\nfrequency = 2450.0\ntorsion_centre = -15.8e-3\ntorsion_centre_radius = {rc}\nnodal_diameters = [0, 4]\namplitude = {amp:e}\n"
+        );
+        let v = json(&["run", &case_with(&format!("rot{rc}.toml"), &text), "--json"]);
+        for (w, want) in works(&v).iter().zip(want) {
+            close(w / (amp * amp), want);
+        }
+        let p: Vec<f64> =
+            v["steady"]["cavity_pressures"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        for (p, want) in p.iter().zip([266882.44, 229523.56, 184192.05]) {
+            assert!((p / want - 1.0).abs() < 3e-8, "{p}");
+        }
+        assert_eq!(v["steady"]["tip_radii"][3].as_f64(), Some(0.126));
+        assert_eq!(v["modes"][0]["motion"]["centre"][1].as_f64(), Some(rc));
+    }
+    // With a uniform swirl of 60 m/s: ND 4 -> +2219.33794.
+    let text = format!(
+        "{HEAD}[mode]\nfrequency = 2450.0\ntorsion_centre = -15.8e-3\ntorsion_centre_radius = 0.10\nnodal_diameters = [4]\namplitude = {amp:e}\n[swirl]\ncavity = 60.0\n"
+    );
+    close(works(&json(&["run", &case_with("rot-swirl.toml", &text), "--json"]))[0] / (amp * amp), 2219.33794);
+    // Pure axial motion, u_z = 1 m per unit amplitude.
+    let text =
+        format!("{HEAD}[[modes]]\nnd = [0, 4]\nfrequency = 2450.0\nmotion = {{ axial = 1.0 }}\namplitude = {amp:e}\n");
+    let v = json(&["run", &case_with("axial.toml", &text), "--json"]);
+    for (w, want) in works(&v).iter().zip([-14079.3394, -64529.7537]) {
+        close(w / (amp * amp), want);
+    }
+    assert!(v["modes"].as_array().unwrap().iter().all(|m| m["verdict"] == "stable"));
+    let text = format!(
+        "{HEAD}[[modes]]\nnd = 8\nfrequency = 300.0\nmotion = {{ axial = 1.0 }}\namplitude = {amp:e}\n[swirl]\ncavity = 150.0\n"
+    );
+    close(works(&json(&["run", &case_with("axial-swirl.toml", &text), "--json"]))[0] / (amp * amp), 535.160967);
+}
+
+#[test]
+fn a_straight_seal_ignores_the_centres_radius() {
+    // +564.246094 and +1160.80553 (docs/theory.md §14) for any r_c, through
+    // `radius` and through equal tip radii.
+    let amp: f64 = 1e-5;
+    for (geometry, rc) in [("radius = 0.12", "0.10"), ("tip_radii = [0.12, 0.12, 0.12, 0.12]", "0.14")] {
+        let text = HEAD.replace("tip_radii = [0.120, 0.122, 0.124, 0.126]", geometry)
+            + &format!(
+                "[mode]\nfrequency = 2450.0\ntorsion_centre = -15.8e-3\ntorsion_centre_radius = {rc}\nnodal_diameters = [0, 4]\namplitude = {amp:e}\n"
+            );
+        let v = json(&["run", &case_with("straight.toml", &text), "--json"]);
+        for (w, want) in works(&v).iter().zip([564.246094, 1160.80553]) {
+            close(w / (amp * amp), want);
+        }
+        assert!(v["steady"].get("tip_radii").is_none());
+        assert!(v["modes"][0].get("motion").is_none(), "a straight seal's rotation stays a torsion");
+    }
+}
+
+#[test]
+fn the_example_prints_the_shape_it_used() {
+    let o = run(&["run", "examples/stepped.toml"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("stepped seal (docs/theory.md section 14)"), "{text}");
+    assert!(text.contains("tip radii R_j                  0.12000, 0.12200, 0.12400, 0.12600 m"), "{text}");
+    // δH_j = z_c − ξ_j = −2L − (−1.5L …) and δA_k = Δr u_z(m_k) − L u_r(m_k) at r_c = 0.10 m:
+    // cavity 1: 0.002·(−(0.121 − 0.10)) − L·(−L − (−2L)) = −4.2e-5 − 6.241e-5 = −1.0441e-4.
+    assert!(text.contains("gap change dH_j (+ opening)    -3.950000e-3, -1.185000e-2, -1.975000e-2, -2.765000e-2 m"));
+    assert!(text.contains("area change dA_k (chord rule)  -1.044100e-4, -1.708200e-4, -2.372300e-4 m^2/m"));
+}
+
+#[test]
+fn the_nonlinear_chain_runs_a_stepped_seal() {
+    let text = format!(
+        "{HEAD}[mode]\nfrequency = 2450.0\ntorsion_centre = -15.8e-3\ntorsion_centre_radius = 0.10\nnodal_diameters = [0]\namplitude = 1e-6\n"
+    );
+    let v = json(&["transient", &case_with("tr.toml", &text), "--nd", "0", "--json"]);
+    let r = v["runs"][0]["ratio"].as_f64().unwrap();
+    assert!((r - 1.0).abs() < 2e-6, "{r}");
+    close(v["runs"][0]["work_per_cycle_linear"].as_f64().unwrap() / 1e-12, 776.30181);
+}
+
+#[test]
+fn stepped_inputs_are_refused_with_their_names() {
+    let case = |name: &str, geometry: &str, modes: &str| {
+        case_with(name, &(HEAD.replace("tip_radii = [0.120, 0.122, 0.124, 0.126]", geometry) + modes))
+    };
+    let rot = "[mode]\nfrequency = 2450.0\ntorsion_centre = 0.0\ntorsion_centre_radius = 0.1\nnodal_diameters = [0]\namplitude = 1e-5\n";
+    let stepped = "tip_radii = [0.120, 0.122, 0.124, 0.126]";
+    rejected(
+        &["run", &case("a.toml", "tip_radii = [0.12, 0.13]", rot)],
+        &["[geometry] tip_radii has 2 values", "4 fins"],
+    );
+    rejected(
+        &["run", &case("b.toml", "radius = 0.12\ntip_radii = [0.12, 0.12, 0.12, 0.12]", rot)],
+        &["[geometry]", "radius", "tip_radii", "not both"],
+    );
+    rejected(&["run", &case("c.toml", "tip_radii = [0.12, -0.12, 0.12, 0.12]", rot)], &["[geometry] tip_radii", "> 0"]);
+    rejected(&["run", &case("d.toml", "", rot)], &["[geometry]", "radius", "tip_radii"]);
+    rejected(&["run", &case("e.toml", &format!("{stepped}\nland = \"above\""), rot)], &["land", "outside", "inside"]);
+    rejected(
+        &["run", &case("f.toml", &format!("{stepped}\nland_normals = [[0, 1], [0, 1]]"), rot)],
+        &["[geometry] land_normals has 2 entries", "4 fins"],
+    );
+    rejected(
+        &["run", &case("g.toml", &format!("{stepped}\nland_normals = [[0, 1], [0, 0], [0, 1], [0, 1]]"), rot)],
+        &["[geometry] land_normals", "non-zero"],
+    );
+    // A stepped seal's rotation needs the centre's radius.
+    let no_rc = "[mode]\nfrequency = 2450.0\ntorsion_centre = 0.0\nnodal_diameters = [0]\namplitude = 1e-5\n";
+    rejected(
+        &["run", &case("h.toml", stepped, no_rc)],
+        &["[mode] torsion_centre_radius is missing", "tip radii differ"],
+    );
+    let modes = |m: &str| format!("[[modes]]\nnd = 0\nfrequency = 2450.0\n{m}\namplitude = 1e-5\n");
+    rejected(
+        &["run", &case("i.toml", stepped, &modes("torsion_centre = 0.0"))],
+        &["[[modes]] entry 1 torsion_centre_radius"],
+    );
+    rejected(
+        &["run", &case("j.toml", stepped, &modes("motion = { rotation = 1.0 }"))],
+        &["[[modes]] entry 1 motion", "centre = [z_c, r_c]"],
+    );
+    rejected(
+        &["run", &case("k.toml", "radius = 0.12", &modes("motion = { axial = 1.0 }"))],
+        &["[[modes]] entry 1 motion moves no gap"],
+    );
+    rejected(&["run", &case("l.toml", stepped, &modes("motion = { axial = 1.0, spin = 2.0 }"))], &["spin"]);
+    rejected(
+        &["run", &case("m.toml", stepped, &modes("motion = { axial = 1.0 }\ntorsion_centre = 0.0"))],
+        &["[[modes]] entry 1", "one of torsion_centre, motion"],
+    );
+    rejected(
+        &[
+            "run",
+            &case(
+                "n.toml",
+                stepped,
+                &modes(
+                    "torsion_centre_radius = 0.1\ngap_change = [[1e-3, 0], [0, 0], [0, 0], [0, 0]]\narea_change = [[0, 0], [0, 0], [0, 0]]",
+                ),
+            ),
+        ],
+        &["[[modes]] entry 1 torsion_centre_radius goes with torsion_centre"],
+    );
+}
+
+#[test]
+fn two_stepped_fins_take_the_n_fin_solve_and_equal_radii_the_closed_form() {
+    let two = |radii: &str| {
+        format!(
+            "[operating]\np0 = 2e5\nt0 = 300.0\npe = 1e5\n[geometry]\ntip_radii = {radii}\npitch = 7.9e-3\nheight = 5e-3\ngaps = [1e-4, 1e-4]\n[mode]\nfrequency = 2450.0\ntorsion_centre = 3.95e-3\ntorsion_centre_radius = 0.1\nnodal_diameters = [0, 6]\namplitude = 1e-3\n"
+        )
+    };
+    let flat = json(&["run", &case_with("two-flat.toml", &two("[0.12, 0.12]")), "--json"]);
+    // The closed-form path gives the two-fin groups (p_hat_c) and the
+    // default case's W (the same seal: examples/paper-fig10.toml).
+    assert!(flat["modes"][0]["p_hat_c"].is_number());
+    let paper = json(&["run", "--json"]);
+    assert_eq!(flat["modes"][1]["work_per_cycle"], paper["modes"][6]["work_per_cycle"]);
+    let stepped = json(&["run", &case_with("two-step.toml", &two("[0.12, 0.125]")), "--json"]);
+    assert!(stepped["modes"][0]["p_hat_c"].is_null());
+    assert!(stepped["modes"][0]["motion"].is_object());
+    assert_eq!(stepped["steady"]["fins"], 2);
+}
