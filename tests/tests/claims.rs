@@ -99,6 +99,24 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
     ("README.md", "within 2× of the map kernel per point", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
     (
         "docs/theory.md",
+        "totals above, hold to 1e-8 through the library and through `run --json`",
+        "crates/seal-flutter/tests/stepped.rs",
+        "the_stepped_reference_values_come_through_run_json",
+    ),
+    (
+        "docs/theory.md",
+        "1e-6 at the smaller amplitude for rotations about two centre radii",
+        "crates/seal-compare/tests/snapshots.rs",
+        "the_stepped_seal_against_the_nonlinear_equations",
+    ),
+    (
+        "docs/theory.md",
+        "from 0.14 m to 0.10 m multiplies W at ND 0 by 1.83",
+        "crates/seal-linear/tests/stepped.rs",
+        "the_radial_position_of_the_centre_moves_a_stepped_seals_work_by_about_two",
+    ),
+    (
+        "docs/theory.md",
         "direct solve to 1e-12 over the 75 036-point grid",
         "crates/seal-compare/tests/snapshots.rs",
         "solve_matches_every_closed_form_over_the_grid",

@@ -439,3 +439,22 @@ def test_effective_gaps_from_the_drawing_match_the_case():
         sf.effective_gaps([0.3e-3, 0.3e-3], 0.15e-3, 3.175e-3, cd=0.7)
     with pytest.raises(ValueError, match="clearances"):
         sf.effective_gaps([0.3e-3, -1.0], 0.15e-3, 3.175e-3)
+
+
+def test_run_takes_a_stepped_seal_and_rigid_motions():
+    # docs/theory.md section 14: the stepped reference seal, a rotation about
+    # (-2L, 0.10 m) and a pure axial motion, W per unit amplitude squared.
+    geometry = {"tip_radii": [0.120, 0.122, 0.124, 0.126], "pitch": 7.9e-3, "height": 5e-3, "gaps": [1e-4] * 4}
+    base = {"gas": {"gamma": 1.4, "r_gas": 287.05}, "operating": {"p0": 3e5, "t0": 300.0, "pe": 1e5}, "geometry": geometry}
+    rot = dict(base, mode={"frequency": 2450.0, "torsion_centre": -15.8e-3, "torsion_centre_radius": 0.10,
+                           "nodal_diameters": [0, 4], "amplitude": 1e-5})
+    w = [m["work_per_cycle"] / 1e-10 for m in sf.run(rot)["modes"]]
+    assert w == pytest.approx([776.30181, 1466.37281], rel=1e-8)
+    axial = dict(base, modes=[{"nd": [0, 4], "frequency": 2450.0, "motion": {"axial": 1.0}, "amplitude": 1e-5}])
+    r = sf.run(axial)
+    assert [m["work_per_cycle"] / 1e-10 for m in r["modes"]] == pytest.approx([-14079.3394, -64529.7537], rel=1e-8)
+    assert r["modes"][0]["motion"]["area_change"] == pytest.approx([0.002, 0.002, 0.002], rel=1e-12)
+    cli = cli_json("run", "examples/stepped.toml")
+    assert sf.run(ROOT / "examples" / "stepped.toml")["modes"] == cli["modes"]
+    with pytest.raises(ValueError, match="torsion_centre_radius is missing"):
+        sf.run(dict(base, mode={"frequency": 2450.0, "torsion_centre": 0.0, "nodal_diameters": [0]}))

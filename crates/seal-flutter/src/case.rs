@@ -15,13 +15,16 @@
 //! gap_inlet = 1.0e-4   # effective gap C_d·H of fin 1 (high-pressure side), m
 //! gap_exit = 1.0e-4    # effective gap of fin 2 (low-pressure side), m
 //! # or, for N fins: gaps = [H1, ..., HN] (m) instead of gap_inlet/gap_exit,
-//! # and optionally heights = [s1, ..., s(N-1)] (m) instead of height
+//! # and optionally heights = [s1, ..., s(N-1)] (m) instead of height;
+//! # a stepped seal: tip_radii = [R1, ..., RN] (m) instead of radius, land =
+//! # "outside" | "inside", land_normals = [[nz, nr], ...] (docs/theory.md §14)
 //! [mode]
 //! frequency = 2450.0   # Hz
 //! torsion_centre = 3.95e-3   # m from the cavity midpoint, + toward the low-pressure side
 //! nodal_diameters = [0, 1, 2]
 //! amplitude = 1e-3     # rad, optional
 //! modal_inertia = 0.05 # kg m², optional
+//! # torsion_centre_radius = 0.10  # m, absolute (stepped seals)
 //! [model]      # optional
 //! barotropy = "ho"     # "ho" | "cv" | "isothermal"
 //! exit_temperature = false
@@ -630,6 +633,17 @@ impl CaseFile {
 }
 
 impl Case {
+    /// The radius r_c of the centre when every mode is a unit rotation of a
+    /// stepped seal about one centre radius (docs/theory.md §14): such modes
+    /// are rotations that `map --r-range` may move axially.
+    pub fn rotation_radius(&self) -> Option<f64> {
+        let first = self.motions.first().copied().flatten()?;
+        let unit = |m: &Motion| m.axial == 0.0 && m.radial == 0.0 && m.rotation == 1.0;
+        (self.seal.is_stepped()
+            && self.motions.iter().all(|m| m.is_some_and(|m| unit(&m) && m.centre[1] == first.centre[1])))
+        .then_some(first.centre[1])
+    }
+
     /// Loads a case from `path`, or the embedded default when `None`.
     ///
     /// # Errors

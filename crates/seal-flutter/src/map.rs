@@ -273,6 +273,10 @@ pub struct DimMap {
     /// torsion-centre row's rotation then moves the clearances and the
     /// effective gaps follow (docs/theory.md §13).
     pub drawing: Option<Vec<seal_flow::discharge::FinDischarge>>,
+    /// A stepped seal's rotations: the radius r_c of their centre (m); a
+    /// torsion-centre row then rotates about (r/L · L, r_c) by the chord
+    /// rule (docs/theory.md §14).
+    pub centre_radius: Option<f64>,
 }
 
 /// The longest shortest-round-trip text of an f64 (ryu), e.g.
@@ -363,6 +367,23 @@ impl DimMap {
                 let mode = own
                     .with_frequency(f)
                     .and_then(|m| match (self.rows, &self.drawing) {
+                        (RowAxis::TorsionCentre(..), _)
+                            if let (Some(rc), CaseSeal::Multi(s)) = (self.centre_radius, &self.seal) =>
+                        {
+                            let shape =
+                                s.geometry().rigid_shape(&seal_linear::Motion::rotation_about(x * pitch, rc))?;
+                            let m = Mode::general(
+                                m.frequency(),
+                                m.nodal_diameter(),
+                                shape,
+                                m.amplitude(),
+                                m.modal_inertia(),
+                            )?;
+                            match &self.drawing {
+                                None => Ok(m),
+                                Some(fins) => crate::case::drawn_mode(&m, fins, &positions, pitch),
+                            }
+                        }
                         (RowAxis::TorsionCentre(..), None) => m.with_torsion_centre(x * pitch),
                         (RowAxis::TorsionCentre(..), Some(fins)) => {
                             crate::case::drawn_mode(&m.with_torsion_centre(x * pitch)?, fins, &positions, pitch)
@@ -464,6 +485,7 @@ mod tests {
                     axis,
                     n: 9,
                     drawing: None,
+                    centre_radius: None,
                 };
                 let mut bytes = Vec::new();
                 map.write_csv(&mut bytes, false).unwrap();

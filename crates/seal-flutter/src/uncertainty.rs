@@ -12,6 +12,7 @@
 //! frequency = { dist = "uniform", low = 2000.0, high = 2600.0 } # Hz, replaces every mode's
 //! swirl = { dist = "uniform", low = 40.0, high = 90.0 }         # m/s, a uniform cavity swirl
 //! torsion_centre = { dist = "normal", mean = 3.95e-3, sd = 1e-3 } # m, replaces every rigid rotation's
+//! torsion_centre_radius = { dist = "normal", mean = 0.10, sd = 0.01 } # m, r_c of every rotation (stepped seals)
 //! ```
 //!
 //! Samples are drawn from one seeded generator (`rand`'s `StdRng`, the
@@ -160,14 +161,28 @@ pub struct UncertaintySection {
     /// Torsion centre of every rigid rotation, m.
     #[serde(default)]
     pub torsion_centre: Option<Dist>,
+    /// The radius r_c of every rotation's centre, m (a stepped seal,
+    /// docs/theory.md §14).
+    #[serde(default)]
+    pub torsion_centre_radius: Option<Dist>,
 }
 
 /// The uncertain inputs in a fixed order.
-const INPUTS: [&str; 7] = ["gap_factor", "p0", "pe", "t0", "swirl", "frequency", "torsion_centre"];
+const INPUTS: [&str; 8] =
+    ["gap_factor", "p0", "pe", "t0", "swirl", "frequency", "torsion_centre", "torsion_centre_radius"];
 
 impl UncertaintySection {
     fn entries(&self) -> Vec<(String, Dist)> {
-        let all = [self.gap_factor, self.p0, self.pe, self.t0, self.swirl, self.frequency, self.torsion_centre];
+        let all = [
+            self.gap_factor,
+            self.p0,
+            self.pe,
+            self.t0,
+            self.swirl,
+            self.frequency,
+            self.torsion_centre,
+            self.torsion_centre_radius,
+        ];
         let mut out: Vec<(String, Dist)> =
             INPUTS.iter().zip(all).filter_map(|(n, d)| d.map(|d| ((*n).to_owned(), d))).collect();
         if let Some(v) = &self.gap_factors {
@@ -205,6 +220,19 @@ fn apply(file: &mut CaseFile, name: &str, x: f64) {
             }
             if let Some(list) = file.modes.as_mut() {
                 list.iter_mut().filter(|e| e.torsion_centre.is_some()).for_each(|e| e.torsion_centre = Some(x));
+            }
+        }
+        "torsion_centre_radius" => {
+            if let Some(m) = file.mode.as_mut() {
+                m.torsion_centre_radius = Some(x);
+            }
+            for e in file.modes.iter_mut().flatten() {
+                if e.torsion_centre.is_some() {
+                    e.torsion_centre_radius = Some(x);
+                }
+                if let Some(c) = e.motion.as_mut().and_then(|m| m.centre.as_mut()) {
+                    c[1] = x;
+                }
             }
         }
         _ => {}
@@ -304,7 +332,7 @@ pub fn monte_carlo(
     let entries = section.entries();
     if entries.is_empty() {
         return Err(err(
-            "has no entry: give at least one of gap_factor, p0, pe, t0, swirl, frequency, torsion_centre".into()
+            "has no entry: give at least one of gap_factor, p0, pe, t0, swirl, frequency, torsion_centre, torsion_centre_radius".into()
         ));
     }
     for (name, d) in &entries {
@@ -343,6 +371,18 @@ pub fn monte_carlo(
         if !ok {
             return Err(err(
                 "torsion_centre needs rigid-rotation modes ([mode], or [[modes]] with torsion_centre): this case's modes are general shapes".into(),
+            ));
+        }
+    }
+    if names.contains(&"torsion_centre_radius") {
+        let stepped = file.geometry.tip_radii.as_ref().is_some_and(|r| r.iter().any(|&x| x != r[0]));
+        let rotations = file.mode.is_some()
+            || file.modes.as_ref().is_some_and(|list| {
+                list.iter().any(|e| e.torsion_centre.is_some() || e.motion.is_some_and(|m| m.rotation != 0.0))
+            });
+        if !(stepped && rotations) {
+            return Err(err(
+                "torsion_centre_radius needs a stepped seal ([geometry] tip_radii that differ) with rotating modes ([mode], or [[modes]] with torsion_centre or a motion's rotation): elsewhere the centre's radius does not change W".into(),
             ));
         }
     }

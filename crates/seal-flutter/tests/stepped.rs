@@ -197,3 +197,61 @@ fn two_stepped_fins_take_the_n_fin_solve_and_equal_radii_the_closed_form() {
     assert!(stepped["modes"][0]["motion"].is_object());
     assert_eq!(stepped["steady"]["fins"], 2);
 }
+
+#[test]
+fn the_centres_radius_is_an_uncertain_input_of_a_stepped_seal() {
+    let mode = |rc: f64| {
+        format!(
+            "{HEAD}[mode]\nfrequency = 2450.0\ntorsion_centre = -15.8e-3\ntorsion_centre_radius = {rc}\nnodal_diameters = [0]\namplitude = 1e-5\n"
+        )
+    };
+    let u = "[uncertainty]\ntorsion_centre_radius = { dist = \"uniform\", low = 0.10, high = 0.14 }\n";
+    let v = json(&["run", &case_with("u.toml", &(mode(0.12) + u)), "--samples", "64", "--seed", "3", "--json"]);
+    let bar = &v["uncertainty"]["sensitivity"][0];
+    assert_eq!(bar["input"], "torsion_centre_radius");
+    // The tornado's ends are the 5 % and 95 % quantiles, 0.102 and 0.138 m,
+    // each evaluated as the case with that r_c.
+    for (end, rc) in [("low", 0.102), ("high", 0.138)] {
+        assert!((bar[end].as_f64().unwrap() - rc).abs() < 1e-12);
+        let direct = json(&["run", &case_with(&format!("u-{end}.toml"), &mode(rc)), "--json"]);
+        let w = bar[format!("w_{end}")].as_f64().unwrap();
+        let want = direct["modes"][0]["work_per_cycle"].as_f64().unwrap();
+        assert!((w / want - 1.0).abs() < 1e-12, "{end}: {w} vs {want}");
+    }
+    // W falls as the centre rises from 0.10 to 0.14 m (776 -> 425 per rad^2).
+    assert!(bar["w_low"].as_f64() > bar["w_high"].as_f64());
+    // On a straight seal it would change nothing: refused.
+    let straight = mode(0.12).replace("tip_radii = [0.120, 0.122, 0.124, 0.126]", "radius = 0.12") + u;
+    rejected(
+        &["run", &case_with("u-straight.toml", &straight), "--samples", "8", "--json"],
+        &["[uncertainty] torsion_centre_radius needs a stepped seal"],
+    );
+}
+
+#[test]
+fn a_torsion_centre_map_of_a_stepped_seal_rotates_about_the_cases_radius() {
+    // The row r/L = -2 of examples/stepped.toml is the example itself
+    // (torsion_centre = -2L, r_c = 0.10 m): 776.30181 and 800.19… per rad^2
+    // at ND 0 and 1, times the amplitude 1e-4 squared.
+    let out = run(&[
+        "map",
+        "--case",
+        "examples/stepped.toml",
+        "--r-range",
+        "-2:2",
+        "--nd-range",
+        "0:1",
+        "--n",
+        "3",
+        "--out",
+        "-",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    let row: Vec<&str> = text.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!(&row[..3], ["-2.0", "2450.0", "0"]);
+    close(row[3].parse::<f64>().unwrap() / 1e-8, 776.30181);
+    let v = json(&["run", "examples/stepped.toml", "--json"]);
+    let nd1: Vec<&str> = text.lines().nth(2).unwrap().split(',').collect();
+    assert_eq!(nd1[3].parse::<f64>().unwrap(), v["modes"][1]["work_per_cycle"].as_f64().unwrap());
+}

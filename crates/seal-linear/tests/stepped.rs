@@ -101,11 +101,11 @@ fn the_chord_rule_gives_the_rigid_torsion_of_a_straight_seal() {
 
 #[test]
 fn the_radial_position_of_the_centre_moves_a_stepped_seals_work_by_about_two() {
-    // docs/theory.md §14: r_c from 0.14 to 0.10 m changes W by 1.8x at ND 0.
+    // docs/theory.md §14: r_c from 0.14 to 0.10 m multiplies W by 1.83 at ND 0.
     let s = seal(&STEPPED, Land::Outside, None);
     let ratio = work(&s, 2450.0, 0, Motion::rotation_about(-2.0 * L, 0.10), 0.0)
         / work(&s, 2450.0, 0, Motion::rotation_about(-2.0 * L, 0.14), 0.0);
-    assert!((1.8..1.9).contains(&ratio), "ratio {ratio}");
+    assert!((ratio - 1.83).abs() < 0.005, "ratio {ratio}");
 }
 
 #[test]
@@ -212,4 +212,80 @@ fn bad_stepped_inputs_are_named() {
     let s = seal(&[0.12; 3], Land::Outside, None);
     // A pure axial motion of a straight seal changes nothing.
     assert!(s.geometry().rigid_shape(&axial()).unwrap_err().to_string().contains("motion"));
+}
+
+#[test]
+fn stepped_seals_match_the_independent_dense_solve() {
+    // crates/seal-flow/tests/reference/generate.py `stepped_work`: the
+    // totals, the chord rule and the rows of docs/theory.md §14 written
+    // again in plain Python with a dense elimination (land inside, a fin
+    // facing a riser, unequal gaps and heights, a swirl per cavity, two
+    // stepped fins). W per unit amplitude squared, J.
+    let gas = Gas::new(1.4, 287.05).unwrap();
+    #[allow(clippy::type_complexity)]
+    let cases: [(f64, Vec<f64>, Vec<f64>, Vec<f64>, f64, i32, Motion, Vec<f64>, Land, Option<Vec<[f64; 2]>>, f64);
+        4] = [
+        (
+            3e5,
+            vec![0.126, 0.124, 0.122, 0.120],
+            vec![5e-3, 4e-3, 6e-3],
+            vec![1e-4, 0.8e-4, 1.2e-4, 0.9e-4],
+            1800.0,
+            3,
+            Motion { axial: 0.5, radial: 0.3, rotation: 1.0, centre: [L, 0.13] },
+            vec![20.0, 35.0, 50.0],
+            Land::Inside,
+            None,
+            -552247.9017096271,
+        ),
+        (
+            4e5,
+            vec![0.2, 0.21, 0.215],
+            vec![4e-3, 6e-3],
+            vec![1e-4, 1.5e-4, 0.8e-4],
+            900.0,
+            0,
+            Motion { axial: 0.2, radial: 0.0, rotation: 1.0, centre: [-L, 0.18] },
+            vec![0.0, 0.0],
+            Land::Outside,
+            Some(vec![[0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]),
+            -122230.33137651719,
+        ),
+        (
+            4e5,
+            vec![0.2, 0.21, 0.215],
+            vec![4e-3, 6e-3],
+            vec![1e-4, 1.5e-4, 0.8e-4],
+            900.0,
+            5,
+            Motion { axial: 0.2, radial: 0.0, rotation: 1.0, centre: [-L, 0.18] },
+            vec![0.0, 0.0],
+            Land::Outside,
+            Some(vec![[0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]),
+            23472.809420228303,
+        ),
+        (
+            2e5,
+            vec![0.15, 0.155],
+            vec![5e-3],
+            vec![1e-4, 1e-4],
+            2450.0,
+            2,
+            Motion::rotation_about(L / 2.0, 0.12),
+            vec![0.0],
+            Land::Outside,
+            None,
+            198.6475260449118,
+        ),
+    ];
+    for (p0, radii, heights, gaps, f, nd, motion, swirl, land, normals, want) in cases {
+        let geo = MultiGeometry::stepped(radii, L, heights, gaps, land, normals).unwrap();
+        let s =
+            MultiSeal::new(gas, OperatingPoint::new(p0, 300.0, 1e5).unwrap(), geo).unwrap().with_swirl(swirl).unwrap();
+        let mode = Mode::general(f, nd, s.geometry().rigid_shape(&motion).unwrap(), 1.0, None).unwrap();
+        let own = s.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
+        assert_relative_eq!(own, want, max_relative = 1e-11);
+        let dense = s.evaluate_dense(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
+        assert_relative_eq!(dense, want, max_relative = 1e-11);
+    }
 }

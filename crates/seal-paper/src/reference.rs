@@ -388,7 +388,68 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
         )?,
     );
     swirl_figure(&mut push)?;
+    stepped_figure(&mut push)?;
     Ok(out)
+}
+
+/// Beyond the paper (docs/theory.md §14): W of a rotation about (−2L, r_c)
+/// against the centre's radius r_c, for the stepped reference seal (tip
+/// radii 0.120–0.126 m) and the straight seal at R = 0.12 m, ND 0 and 4.
+fn stepped_figure(push: &mut impl FnMut(&str, String)) -> Result<(), PlotError> {
+    use seal_linear::{Barotropy, Land, Mode, Motion, MultiGeometry, MultiSeal, Options};
+    let pitch = 7.9e-3;
+    let gas = seal_flow::Gas::new(1.4, 287.05).expect("valid");
+    let op = seal_flow::OperatingPoint::new(3e5, 300.0, 1e5).expect("valid");
+    let seal = |radii: Vec<f64>| {
+        let geo =
+            MultiGeometry::stepped(radii, pitch, vec![5e-3; 3], vec![1e-4; 4], Land::Outside, None).expect("valid");
+        MultiSeal::new(gas, op, geo).expect("valid")
+    };
+    let seals = [seal(vec![0.120, 0.122, 0.124, 0.126]), seal(vec![0.12; 4])];
+    let rcs = linspace(0.05, 0.20, 151);
+    let w = |s: &MultiSeal, rc: f64, nd: i32| {
+        let shape = s.geometry().rigid_shape(&Motion::rotation_about(-2.0 * pitch, rc)).expect("valid");
+        let mode = Mode::general(2450.0, nd, shape, 1.0, None).expect("valid");
+        s.evaluate(&mode, Barotropy::HigherOrder, Options::default()).expect("regular").work_per_cycle
+    };
+    let cols = [(0, 0), (0, 4), (1, 0), (1, 4)];
+    let rows: Vec<Vec<f64>> = rcs
+        .iter()
+        .map(|&rc| std::iter::once(rc).chain(cols.iter().map(|&(k, nd)| w(&seals[k], rc, nd))).collect())
+        .collect();
+    push(
+        "tables/stepped_centre_radius.csv",
+        table(&["r_c_m", "w_j_stepped_nd0", "w_j_stepped_nd4", "w_j_straight_nd0", "w_j_straight_nd4"], &rows),
+    );
+    let lo = rows.iter().flat_map(|r| r[1..].iter().copied()).fold(0.0f64, f64::min) * 1.05;
+    let hi = rows.iter().flat_map(|r| r[1..].iter().copied()).fold(0.0f64, f64::max) * 1.05;
+    let names = ["stepped, ND 0", "stepped, ND 4", "straight, ND 0", "straight, ND 4"];
+    let series: Vec<Series> = names
+        .iter()
+        .enumerate()
+        .map(|(k, name)| {
+            let pts = rows.iter().map(|r| (r[0], r[k + 1])).collect();
+            let s = if k < 2 { Series::solid(*name, pts) } else { Series::dashed(*name, pts) };
+            s.colored(k % 2 + 1)
+        })
+        .collect();
+    push(
+        "figures/stepped_centre_radius.svg",
+        line_chart(
+            &Chart {
+                title: "Rotation about (z_c = -2L, r_c): W per rad^2 (HO, 2450 Hz), stepped 0.120-0.126 m vs straight 0.12 m".into(),
+                x_label: "radius r_c of the torsion centre (m, absolute)".into(),
+                y_label: "W (J per cycle per rad^2, > 0 unstable)".into(),
+                log_x: false,
+                log_y: false,
+                x: (0.05, 0.20),
+                y: (lo, hi),
+                legend_low: false,
+            },
+            &series,
+        )?,
+    );
+    Ok(())
 }
 
 /// Beyond the paper (docs/theory.md §9): W against a uniform cavity swirl

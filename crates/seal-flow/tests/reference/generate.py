@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Independent reference values for crates/seal-flow/tests/reference.rs
-(and the N-fin work of crates/seal-flutter/tests/features.rs).
+(and the N-fin work of crates/seal-flutter/tests/features.rs, the stepped
+seals of crates/seal-linear/tests/stepped.rs).
 
 Written from docs/theory.md (sections 1 and 9) alone, in plain Python
 floats with bisection (no code shared with the Rust crates), as SciPy keeps
@@ -157,6 +158,67 @@ def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp
     return sum(math.pi * surface * (r - xbar[k]) * p[k + 1] * p0 * amp * amp * x[3 * k].imag for k in range(nc))
 
 
+def stepped_work(p0, pe, t0, g, rg, radii, pitch, heights, gaps, freq, nd, motion, swirl, land_sign=1, normals=None):
+    """A stepped labyrinth (theory manual section 14), in totals: fin j passes
+    2 pi R_j H_j, cavity k holds 2 pi Rbar_k s_k L, sigma_k and the Doppler
+    ratio at Rbar_k, W = sum 2 pi^2 Rbar_k p_k Im(P_k conj dA_k). The rigid
+    motion (u_z, u_r, theta, z_c, r_c) gives dH_j = -u(tip_j).n_j and, by the
+    chord rule, dA_k = -l_k u(m_k).n_k; r is measured toward the land
+    (land_sign = -1 flips it for a land inside the tips)."""
+    n = len(gaps)
+    uz, ur, th, zc, rc = motion
+    m_scaled, pc = multi_fin(p0 / pe, [radii[j] * gaps[j] for j in range(n)], g)
+    p = [1.0] + pc + [pe / p0]
+    gj = [orifice_g(p[j] / p[j + 1], g) for j in range(n)]
+    m_tot = 2 * math.pi * m_scaled * p0 / math.sqrt(rg * t0)
+    w = 2 * math.pi * freq
+    a_c = math.sqrt(g * rg * t0)
+    z = [(j - (n - 1) / 2) * pitch for j in range(n)]
+    s = land_sign
+    rr = [s * x for x in radii]
+
+    def u(zz, r):
+        return (uz - th * (r - s * rc), s * ur + th * (zz - zc))
+    dh = []
+    for j in range(n):
+        nz, nr = (0.0, 1.0) if normals is None else (normals[j][0], s * normals[j][1])
+        length = math.hypot(nz, nr)
+        uu = u(z[j], rr[j])
+        dh.append(-(uu[0] * nz + uu[1] * nr) / length)
+    da = []
+    for k in range(n - 1):
+        dz, dr = z[k + 1] - z[k], rr[k + 1] - rr[k]
+        um = u((z[k] + z[k + 1]) / 2, (rr[k] + rr[k + 1]) / 2)
+        da.append(dr * um[0] - dz * um[1])
+    nc = n - 1
+    rows = [[0j] * (3 * nc) for _ in range(3 * nc)]
+    rhs = [0j] * (3 * nc)
+    for k in range(nc):
+        rbar = (radii[k] + radii[k + 1]) / 2
+        rho = p[k + 1] * p0 / (rg * t0)
+        om = w * rho * 2 * math.pi * rbar * heights[k] * pitch / (g * m_tot)
+        d = 1 - nd * swirl[k] / (w * rbar)
+        sig = nd * a_c / (w * rbar)
+        P, R, V = 3 * k, 3 * k + 1, 3 * k + 2
+        rows[P][R] += 1j * g * om * d
+        rows[P][V] += 1j * om * sig
+        rows[P][P] += gj[k] + 1 + gj[k + 1]
+        if k > 0:
+            rows[P][3 * (k - 1)] -= 1 + gj[k]
+        if k < nc - 1:
+            rows[P][3 * (k + 1)] -= gj[k + 1]
+        rhs[P] = dh[k] / gaps[k] - dh[k + 1] / gaps[k + 1] - 1j * g * om * d * da[k] / (heights[k] * pitch)
+        rows[R][P] += 1 + 1j * om * d
+        rows[R][R] -= 1 + 1j * g * om * d
+        if k > 0:
+            rows[R][3 * (k - 1)] -= 1
+            rows[R][3 * (k - 1) + 1] += 1
+        rows[V][P] += sig
+        rows[V][V] += d
+    x = solve(rows, rhs)
+    return sum(2 * math.pi ** 2 * (radii[k] + radii[k + 1]) / 2 * p[k + 1] * p0 * x[3 * k].imag * da[k] for k in range(nc))
+
+
 def sutherland(t):
     return 1.458e-6 * t ** 1.5 / (t + 110.4)
 
@@ -200,6 +262,24 @@ if __name__ == "__main__":
                                      ([5e-3, 3e-3], [1e-4, 0.4e-4, 1e-4], 6e5, 5, 2e-3)]:
         wpc = n_fin_work(p0, 1e5, 300.0, 1.4, 287.05, 0.12, 7.9e-3, heights, gaps, 2450.0, nd, r, 1e-3)
         print(f"    ({heights!r}, {gaps!r}, {p0!r}, {nd}, {r!r}, {wpc!r}),")
+    L = 7.9e-3
+    stepped_cases = [
+        # land inside, radii falling, a mixed motion, a swirl per cavity
+        dict(p0=3e5, radii=[0.126, 0.124, 0.122, 0.120], heights=[5e-3, 4e-3, 6e-3], gaps=[1e-4, 0.8e-4, 1.2e-4, 0.9e-4],
+             freq=1800.0, nd=3, motion=(0.5, 0.3, 1.0, L, 0.13), swirl=[20.0, 35.0, 50.0], land_sign=-1, normals=None),
+        # a fin facing a riser (n = +e_z), three fins, ND 0 and 5
+        dict(p0=4e5, radii=[0.2, 0.21, 0.215], heights=[4e-3, 6e-3], gaps=[1e-4, 1.5e-4, 0.8e-4],
+             freq=900.0, nd=0, motion=(0.2, 0.0, 1.0, -L, 0.18), swirl=[0.0, 0.0], land_sign=1, normals=[[0, 1], [1, 0], [0, 1]]),
+        dict(p0=4e5, radii=[0.2, 0.21, 0.215], heights=[4e-3, 6e-3], gaps=[1e-4, 1.5e-4, 0.8e-4],
+             freq=900.0, nd=5, motion=(0.2, 0.0, 1.0, -L, 0.18), swirl=[0.0, 0.0], land_sign=1, normals=[[0, 1], [1, 0], [0, 1]]),
+        # two stepped fins, a rotation
+        dict(p0=2e5, radii=[0.15, 0.155], heights=[5e-3], gaps=[1e-4, 1e-4],
+             freq=2450.0, nd=2, motion=(0.0, 0.0, 1.0, L / 2, 0.12), swirl=[0.0], land_sign=1, normals=None),
+    ]
+    for c in stepped_cases:
+        wpc = stepped_work(c["p0"], 1e5, 300.0, 1.4, 287.05, c["radii"], L, c["heights"], c["gaps"], c["freq"], c["nd"],
+                           c["motion"], c["swirl"], c["land_sign"], c["normals"])
+        print(f"    stepped {c['nd']} {c['freq']}: {wpc!r}")
     for label, args in [("stator (the theory manual's reference)", ("stator", 0.3)), ("interlocking", ("interlocking", 0.3)), ("stator, inlet_ratio 0.6", ("stator", 0.6)),
                         ("rotor, viscosity 2e-5", ("rotor", 0.3, 2e-5))]:
         print(label, ", ".join(f"{u:.6f}" for u in swirl(*args)))

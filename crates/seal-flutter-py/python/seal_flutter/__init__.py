@@ -331,6 +331,10 @@ def run(
 ) -> _t.Dict[str, _t.Any]:
     """Evaluate a whole case: the document ``seal-flutter run --json`` prints.
 
+    Any case the command line reads: two or N fins, a stepped seal
+    (``geometry.tip_radii``) with rigid motions (``mode.torsion_centre_radius``,
+    ``modes[i].motion``; docs/theory.md section 14), the drawing, swirl.
+
     Parameters
     ----------
     case : path, str, dict or None

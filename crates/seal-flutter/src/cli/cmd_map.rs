@@ -125,7 +125,7 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
             (Some(t), None) => {
                 // From the drawing every mode reads as a general shape, but a
                 // rotation about each row's centre is rebuilt from the fins.
-                if !case.rotations {
+                if !case.rotations && case.rotation_radius().is_none() {
                     return Err(UserError::new(format!(
                         "--r-range maps rigid rotations about a torsion centre, but {} has general mode shapes: map them over --swirl-range A:B (m/s) instead",
                         case.source
@@ -207,6 +207,7 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
             _ => case.modes.first().cloned(),
         }
         .ok_or_else(|| UserError::new("the case has no mode"))?;
+        let centre_radius = case.rotation_radius();
         let map = DimMap {
             seal: case.seal,
             base,
@@ -216,6 +217,7 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
             rows,
             axis,
             n,
+            centre_radius,
             drawing: case.drawing.as_ref().map(|d| d.fins.clone()),
         };
         let cols = match map.axis {
