@@ -74,6 +74,27 @@ fn multi_fin(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, solves, dimensional, multi_fin);
+/// A stepped seal (docs/theory.md §14): the rigid motion's shape by the
+/// chord rule, and one mode solved with per-cavity radii, against the
+/// straight seal of the same fins (`multi_fin_mode/reused_workspace/10`).
+fn stepped(c: &mut Criterion) {
+    use seal_linear::{Land, Mode, Motion, MultiGeometry, MultiSeal, MultiWorkspace};
+    let mut g = c.benchmark_group("linear/stepped_mode");
+    let n = 10;
+    let radii: Vec<f64> = (0..n).map(|j| 0.12 + 0.002 * j as f64).collect();
+    let geo = MultiGeometry::stepped(radii, 7.9e-3, vec![5e-3; n - 1], vec![1e-4; n], Land::Outside, None).unwrap();
+    let op = seal_flow::OperatingPoint::new(1e6, 300.0, 1e5).unwrap();
+    let seal = MultiSeal::new(seal_flow::Gas::new(1.4, 287.05).unwrap(), op, geo).unwrap();
+    let motion = Motion::rotation_about(-0.0158, 0.10);
+    g.bench_function("rigid_shape_10_fins", |b| b.iter(|| seal.geometry().rigid_shape(black_box(&motion)).unwrap()));
+    let mode = Mode::general(2450.0, 6, seal.geometry().rigid_shape(&motion).unwrap(), 1e-4, None).unwrap();
+    let mut ws = MultiWorkspace::new();
+    g.bench_function("reused_workspace_10_fins", |b| {
+        b.iter(|| seal.evaluate_in(&mut ws, black_box(&mode), Barotropy::HigherOrder, Options::default()).unwrap())
+    });
+    g.finish();
+}
+
+criterion_group!(benches, solves, dimensional, multi_fin, stepped);
 
 criterion_main!(benches);
