@@ -470,6 +470,55 @@ fn run(
     .map_err(|e| PyValueError::new_err(e.to_string()))
 }
 
+/// The design-review report of a case (as `run` takes it) written to `out`
+/// (`seal-flutter run CASE --report OUT`): one self-contained HTML page,
+/// with the `[sweep]` and, with `samples`, the Monte Carlo figures.
+#[pyfunction]
+#[pyo3(signature = (text, name, path, out, samples, seed))]
+fn report(
+    py: Python<'_>,
+    text: Option<String>,
+    name: &str,
+    path: Option<std::path::PathBuf>,
+    out: std::path::PathBuf,
+    samples: Option<usize>,
+    seed: u64,
+) -> PyResult<()> {
+    use seal_flutter::case::CaseFile;
+    let name = name.to_owned();
+    py.detach(move || {
+        // The output may not be the case file it reports on.
+        let inputs: Vec<(&str, &std::path::Path)> = path.iter().map(|p| ("case file", p.as_path())).collect();
+        seal_flutter::output::check_outputs(&[("path", out.as_path())], &inputs)?;
+        let (file, source, case_text) = match (text, &path) {
+            (_, Some(p)) => CaseFile::read(Some(p)),
+            (Some(t), None) => CaseFile::parse(&t, &name).map(|f| (f, name.clone(), t)),
+            (None, None) => CaseFile::read(None),
+        }?;
+        let case = file.validate(&source)?;
+        let main = seal_flutter::run::evaluate_with(&case, case.barotropy, true)?;
+        let sweep = file.sweep.as_ref().map(|sec| seal_flutter::sweep::evaluate(&file, sec, &source)).transpose()?;
+        let uncertainty = match samples {
+            None => None,
+            Some(n) => {
+                let section = file.uncertainty.clone().ok_or_else(|| {
+                    seal_flutter::UserError::new(format!("{source}: samples needs an [uncertainty] section"))
+                })?;
+                Some(seal_flutter::uncertainty::monte_carlo(&file, &section, &source, n, seed, &|_| {})?)
+            }
+        };
+        let html = seal_flutter::report::run_report(&seal_flutter::report::ReportInput {
+            case: &case,
+            case_text: &case_text,
+            run: &main,
+            sweep: sweep.as_ref(),
+            uncertainty: uncertainty.as_ref(),
+        })?;
+        seal_flutter::output::write_atomic(&out, html.as_bytes())
+    })
+    .map_err(|e| PyValueError::new_err(e.to_string()))
+}
+
 /// W̃ of `model` on the grid ẽh′ (rows, linear) × St (columns, log):
 /// an (n_eh, n_st) array.
 #[pyfunction]
@@ -571,6 +620,7 @@ fn effective_gaps(
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(flow, m)?)?;
     m.add_function(wrap_pyfunction!(point, m)?)?;
+    m.add_function(wrap_pyfunction!(report, m)?)?;
     m.add_function(wrap_pyfunction!(point_outer, m)?)?;
     m.add_function(wrap_pyfunction!(point_outer_into, m)?)?;
     m.add_function(wrap_pyfunction!(critical, m)?)?;

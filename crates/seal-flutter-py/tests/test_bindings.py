@@ -458,3 +458,25 @@ def test_run_takes_a_stepped_seal_and_rigid_motions():
     assert sf.run(ROOT / "examples" / "stepped.toml")["modes"] == cli["modes"]
     with pytest.raises(ValueError, match="torsion_centre_radius is missing"):
         sf.run(dict(base, mode={"frequency": 2450.0, "torsion_centre": 0.0, "nodal_diameters": [0]}))
+
+
+def test_report_writes_the_same_page_as_the_cli(tmp_path):
+    out = tmp_path / "r.html"
+    sf.report(ROOT / "examples" / "paper-fig10.toml", out)
+    cli = tmp_path / "cli.html"
+    done = subprocess.run([_cli(), "run", "examples/paper-fig10.toml", "--report", str(cli)], cwd=ROOT, capture_output=True)
+    assert done.returncode == 0, done.stderr
+    assert out.read_bytes() == cli.read_bytes()
+    html = out.read_text()
+    assert "UNSTABLE: least stable mode ND 6 at 2450.000 Hz" in html and "<script" not in html.lower()
+    # A dict case and a Monte Carlo; the report may not overwrite its case.
+    sf.report({"operating": {"p0": 2e5, "t0": 300.0, "pe": 1e5},
+               "geometry": {"radius": 0.12, "pitch": 7.9e-3, "height": 5e-3, "gap_inlet": 1e-4, "gap_exit": 1e-4},
+               "mode": {"frequency": 2450.0, "torsion_centre": 3.95e-3, "nodal_diameters": [0, 6]}}, tmp_path / "d.html")
+    assert "id=\"fig-modes\"" in (tmp_path / "d.html").read_text()
+    case = tmp_path / "c.toml"
+    case.write_text((ROOT / "examples" / "paper-fig10.toml").read_text())
+    with pytest.raises(ValueError, match="case file"):
+        sf.report(case, case)
+    with pytest.raises(ValueError, match="samples needs an \\[uncertainty\\] section"):
+        sf.report(case, tmp_path / "u.html", samples=10)

@@ -134,13 +134,34 @@ impl CaseFile {
     /// # Errors
     /// A one-line [`UserError`] for a missing or malformed file.
     pub fn load(path: Option<&Path>) -> Result<(Self, String), UserError> {
+        Self::read(path).map(|(file, source, _)| (file, source))
+    }
+
+    /// As [`CaseFile::load`], with the text as read (for the report's echo
+    /// and its SHA-256); `-` reads standard input.
+    ///
+    /// # Errors
+    /// As [`CaseFile::load`].
+    pub fn read(path: Option<&Path>) -> Result<(Self, String, String), UserError> {
         match path {
-            None => Ok((CaseFile::parse(DEFAULT_CASE, DEFAULT_CASE_NAME)?, DEFAULT_CASE_NAME.to_owned())),
+            None => Ok((
+                CaseFile::parse(DEFAULT_CASE, DEFAULT_CASE_NAME)?,
+                DEFAULT_CASE_NAME.to_owned(),
+                DEFAULT_CASE.to_owned(),
+            )),
+            Some(p) if p.as_os_str() == "-" => {
+                use std::io::Read;
+                let mut text = String::new();
+                std::io::stdin()
+                    .read_to_string(&mut text)
+                    .map_err(|e| UserError::new(format!("cannot read the case from standard input: {e}")))?;
+                Ok((CaseFile::parse(&text, "-")?, "-".to_owned(), text))
+            }
             Some(p) => {
                 let source = p.display().to_string();
                 let text = std::fs::read_to_string(p)
                     .map_err(|e| UserError::new(format!("cannot read case file '{source}': {e}")))?;
-                Ok((CaseFile::parse(&text, &source)?, source))
+                Ok((CaseFile::parse(&text, &source)?, source, text))
             }
         }
     }

@@ -68,7 +68,7 @@ pub fn flag(name: &str) -> String {
     format!("--{}", name.replace('_', "-"))
 }
 
-#[cfg(feature = "cli")]
+#[cfg(feature = "report")]
 impl From<seal_plot::PlotError> for UserError {
     fn from(e: seal_plot::PlotError) -> Self {
         Self::new(format!("--svg: {e}"))

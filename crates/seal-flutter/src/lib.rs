@@ -12,9 +12,10 @@
 //! | [`transient`] | seal-transient | the nonlinear cavity equations in time, validating the linear layer (docs/theory.md §7) |
 //!
 //! and adds what an engineer's job needs: [`case`] files, the [`run`]
-//! report and streamed [`map`]s; with the `cli` feature (on by default, and
-//! required by the binary) also SVG plots and the command line itself
-//! (`cli`). The paper's reproduction (tables, figures, claims) is the
+//! report and streamed [`map`]s; with the `report` feature SVG plots and
+//! the HTML design-review [`report`](crate) (`report` module), and with
+//! the `cli` feature (on by default, required by the binary, and implying
+//! `report`) the command line itself (`cli`). The paper's reproduction (tables, figures, claims) is the
 //! separate `seal-paper` crate, and the cross-checks are `seal-compare`: the
 //! product carries neither.
 
@@ -29,8 +30,11 @@ pub mod cli;
 pub mod error;
 pub mod fe;
 pub mod map;
-#[cfg(feature = "cli")]
+pub mod output;
+#[cfg(feature = "report")]
 pub use seal_plot as plot;
+#[cfg(feature = "report")]
+pub mod report;
 pub mod run;
 pub mod screen;
 pub mod sweep;

@@ -576,7 +576,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
 ///
 /// # Errors
 /// `--svg-quantity damping` on a mode without a modal inertia or mass.
-#[cfg(feature = "cli")]
+#[cfg(feature = "report")]
 pub fn mode_chart(case: &Case, run: &RunResult, damping: bool) -> Result<seal_plot::ModeChart, UserError> {
     let modes = run
         .modes

@@ -72,15 +72,15 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
     let series: Vec<Series> = gammas
         .iter()
         .enumerate()
-        .map(|(k, &gm)| Series::solid(format!("gamma = {gm:.3}"), rows.iter().map(|r| (r[0], r[k + 1])).collect()))
+        .map(|(k, &gm)| Series::solid(format!("γ = {gm:.3}"), rows.iter().map(|r| (r[0], r[k + 1])).collect()))
         .collect();
     push(
         "figures/h_prime.svg",
         line_chart(
             &Chart {
-                title: "h' = 1 + g(pi_s) + g(pi_c), equal gaps (theory §1)".into(),
-                x_label: "pi_T = P0/pe (-)".into(),
-                y_label: "h' (-)".into(),
+                title: "h′ = 1 + g(π_s) + g(π_c), equal gaps (theory §1)".into(),
+                x_label: "π_T = P0/pe (-)".into(),
+                y_label: "h′ (-)".into(),
                 log_x: false,
                 log_y: true,
                 x: (1.0, 4.0),
@@ -99,9 +99,9 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
         "figures/fig2_auxiliaries.svg",
         line_chart(
             &Chart {
-                title: format!("Fig. 2: auxiliary functions, choked seal (h' = {h_min:.4}, gamma = 1.4)"),
-                x_label: "Omega (-)".into(),
-                y_label: "Omega^, alpha (-)".into(),
+                title: format!("Fig. 2: auxiliary functions, choked seal (h′ = {h_min:.4}, γ = 1.4)"),
+                x_label: "Ω (-)".into(),
+                y_label: "Ω̂, α (-)".into(),
                 log_x: true,
                 log_y: false,
                 x: (1e-2, 1e2),
@@ -109,8 +109,8 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
                 legend_low: false,
             },
             &[
-                Series::solid("Omega^ (Eq. 30)", rows.iter().map(|r| (r[0], r[1])).collect()),
-                Series::dashed("alpha (Eq. 31)", rows.iter().map(|r| (r[0], r[2])).collect()),
+                Series::solid("Ω̂ (Eq. 30)", rows.iter().map(|r| (r[0], r[1])).collect()),
+                Series::dashed("α (Eq. 31)", rows.iter().map(|r| (r[0], r[2])).collect()),
             ],
         )?,
     );
@@ -146,9 +146,9 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
             &format!("figures/fig3{tag}_zero_nd_work.svg"),
             line_chart(
                 &Chart {
-                    title: format!("Fig. 3{tag}: ND 0, e h' = {e} ({what}), h' = {h2:.3}"),
-                    x_label: "Omega~ = Omega/h' (-)".into(),
-                    y_label: "W~/|1 + e h'| (-)".into(),
+                    title: format!("Fig. 3{tag}: ND 0, ẽh′ = {e} ({what}), h′ = {h2:.3}"),
+                    x_label: "Ω̃ = Ω/h′ (-)".into(),
+                    y_label: "W̃/|1 + ẽh′| (-)".into(),
                     log_x: true,
                     log_y: false,
                     x: (1e-2, 1e2),
@@ -175,16 +175,16 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
         .iter()
         .enumerate()
         .map(|(k, &p)| {
-            Series::solid(format!("pi_T = {p} (h' = {:.3})", hs[k]), rows.iter().map(|r| (r[0], r[k + 1])).collect())
+            Series::solid(format!("π_T = {p} (h′ = {:.3})", hs[k]), rows.iter().map(|r| (r[0], r[k + 1])).collect())
         })
         .collect();
     push(
         "figures/fig4_eh_eff_ratio.svg",
         line_chart(
             &Chart {
-                title: "Fig. 4: e h'_eff / e h' = (1 + alpha)/Omega^ (Eq. 31), gamma = 1.4".into(),
-                x_label: "Omega (-)".into(),
-                y_label: "e h'_eff / e h' (-)".into(),
+                title: "Fig. 4: ẽh′_eff / ẽh′ = (1 + α)/Ω̂ (Eq. 31), γ = 1.4".into(),
+                x_label: "Ω (-)".into(),
+                y_label: "ẽh′_eff / ẽh′ (-)".into(),
                 log_x: true,
                 log_y: false,
                 x: (1e-2, 1e2),
@@ -212,9 +212,9 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
         "figures/fig5_zero_nd_boundary.svg",
         line_chart(
             &Chart {
-                title: "Fig. 5: ND 0 critical e h' (unstable between it and 0)".into(),
-                x_label: "Omega~ = Omega/h' (-)".into(),
-                y_label: "critical e h' (-)".into(),
+                title: "Fig. 5: ND 0 critical ẽh′ (unstable between it and 0)".into(),
+                x_label: "Ω̃ = Ω/h′ (-)".into(),
+                y_label: "critical ẽh′ (-)".into(),
                 log_x: true,
                 log_y: false,
                 x: (1e-2, 1e2),
@@ -222,13 +222,10 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
                 legend_low: true,
             },
             &[
-                Series::solid(
-                    format!("HO, pi_T = 1.05 (h' = {h_low:.2})"),
-                    rows.iter().map(|r| (r[0], r[1])).collect(),
-                ),
-                Series::solid(format!("HO, choked (h' = {h_min:.3})"), rows.iter().map(|r| (r[0], r[2])).collect()),
+                Series::solid(format!("HO, π_T = 1.05 (h′ = {h_low:.2})"), rows.iter().map(|r| (r[0], r[1])).collect()),
+                Series::solid(format!("HO, choked (h′ = {h_min:.3})"), rows.iter().map(|r| (r[0], r[2])).collect()),
                 Series::dashed("CV: -1", rows.iter().map(|r| (r[0], r[3])).collect()),
-                Series::dashed("isothermal: -gamma", rows.iter().map(|r| (r[0], r[4])).collect()),
+                Series::dashed("isothermal: -γ", rows.iter().map(|r| (r[0], r[4])).collect()),
             ],
         )?,
     );
@@ -254,8 +251,8 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
         "figures/fig8_critical_st.svg",
         line_chart(
             &Chart {
-                title: "Fig. 8: critical St at Omega = 10 (unstable below for e h' > 0, above for e h' < 0)".into(),
-                x_label: "e h' (-)".into(),
+                title: "Fig. 8: critical St at Ω = 10 (unstable below for ẽh′ > 0, above for ẽh′ < 0)".into(),
+                x_label: "ẽh′ (-)".into(),
                 y_label: "St_c (-)".into(),
                 log_x: false,
                 log_y: true,
@@ -264,11 +261,8 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
                 legend_low: false,
             },
             &[
-                Series::solid(
-                    format!("HO, pi_T = 1.05 (h' = {h_low:.2})"),
-                    rows.iter().map(|r| (r[0], r[1])).collect(),
-                ),
-                Series::solid(format!("HO, choked (h' = {h_min:.3})"), rows.iter().map(|r| (r[0], r[2])).collect()),
+                Series::solid(format!("HO, π_T = 1.05 (h′ = {h_low:.2})"), rows.iter().map(|r| (r[0], r[1])).collect()),
+                Series::solid(format!("HO, choked (h′ = {h_min:.3})"), rows.iter().map(|r| (r[0], r[2])).collect()),
                 Series::dashed("CV", rows.iter().map(|r| (r[0], r[3])).collect()),
             ],
         )?,
@@ -295,19 +289,19 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
     let mut series = Vec::new();
     for (k, &e) in e9.iter().enumerate() {
         series.push(
-            Series::solid(format!("HO, e h' = {e}"), rows.iter().map(|r| (r[0], r[1 + 2 * k])).collect()).colored(k),
+            Series::solid(format!("HO, ẽh′ = {e}"), rows.iter().map(|r| (r[0], r[1 + 2 * k])).collect()).colored(k),
         );
         series.push(
-            Series::dashed(format!("CV, e h' = {e}"), rows.iter().map(|r| (r[0], r[2 + 2 * k])).collect()).colored(k),
+            Series::dashed(format!("CV, ẽh′ = {e}"), rows.iter().map(|r| (r[0], r[2 + 2 * k])).collect()).colored(k),
         );
     }
     push(
         "figures/fig9_work_vs_st.svg",
         line_chart(
             &Chart {
-                title: "Fig. 9: W~ against St, Omega = 10, h' = 2.5 (W~ > 0 unstable)".into(),
-                x_label: "St = omega R/(ND a_c) (-)".into(),
-                y_label: "W~ = sign(e h') p^_c (-)".into(),
+                title: "Fig. 9: W̃ against St, Ω = 10, h′ = 2.5 (W̃ > 0 unstable)".into(),
+                x_label: "St = ω R/(ND a_c) (-)".into(),
+                y_label: "W̃ = sign(ẽh′) p̂_c (-)".into(),
                 log_x: true,
                 log_y: false,
                 x: (0.1, 10.0),
@@ -340,14 +334,15 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
     push(
         "figures/eq29_deviation_map.svg",
         heat_map(&HeatMap {
-            title: "p^_c(Eq. 29 printed) - p^_c(exact), e h' = -0.2, h' = 2.5".into(),
+            title: "p̂_c(Eq. 29 printed) - p̂_c(exact), ẽh′ = -0.2, h′ = 2.5".into(),
             x_label: "St (-)".into(),
-            y_label: "log10 Omega (-)".into(),
+            y_label: "log10 Ω (-)".into(),
             legend: ("printed above exact", "printed below exact"),
             x: st_map.clone(),
             y: om_map.iter().map(|o| o.log10()).collect(),
             values,
             curve: Vec::new(),
+            bar_label: "p̂_c(printed) − p̂_c(exact) (-); 0: no difference".into(),
         })?,
     );
     // N-fin labyrinths: the least stable ND (0..20) against the torsion

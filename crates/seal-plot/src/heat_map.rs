@@ -23,6 +23,9 @@ pub struct HeatMap {
     pub values: Vec<f64>,
     /// The critical-St curve: points (St, ẽh′).
     pub curve: Vec<(f64, f64)>,
+    /// The colour bar's label with units ("W̃ (-)"); its black line at 0
+    /// is the stability limit.
+    pub bar_label: String,
 }
 
 fn cell_color(v: f64, scale: f64) -> RGBColor {
@@ -32,7 +35,42 @@ fn cell_color(v: f64, scale: f64) -> RGBColor {
     if v > 0.0 { RGBColor(fade(200.0), fade(20.0), fade(20.0)) } else { RGBColor(fade(20.0), fade(70.0), fade(200.0)) }
 }
 
-/// Renders the heat map to an SVG string (900×640).
+/// The colour bar beside the map: the diverging scale symmetric about 0
+/// (blue below, red above, intensity √(|v|/max) as the cells), its ticks
+/// in engineering notation, and the stability limit v = 0 drawn across.
+fn colour_bar(area: &DrawingArea<SVGBackend<'_>, Shift>, scale: f64, label: &str) -> Result<(), PlotError> {
+    let s = if scale > 0.0 && scale.is_finite() { scale } else { 1.0 };
+    let mut ch = ChartBuilder::on(area)
+        .margin_top(44)
+        .margin_bottom(57)
+        .margin_right(8)
+        .y_label_area_size(80)
+        .build_cartesian_2d(0.0..1.0, -s..s)
+        .map_err(err)?;
+    let label_y = |v: &f64| engineering(*v);
+    ch.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_desc(label)
+        .y_label_formatter(&label_y)
+        .y_labels(9)
+        .y_label_style(("sans-serif", 13))
+        .axis_desc_style(("sans-serif", 14))
+        .draw()
+        .map_err(err)?;
+    let n = 120;
+    ch.draw_series((0..n).map(|i| {
+        let (a, b) = (-s + 2.0 * s * i as f64 / n as f64, -s + 2.0 * s * (i + 1) as f64 / n as f64);
+        Rectangle::new([(0.0, a), (1.0, b)], cell_color(0.5 * (a + b), s).filled())
+    }))
+    .map_err(err)?;
+    ch.draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (1.0, 0.0)], BLACK.stroke_width(2))))
+        .map_err(err)?;
+    ch.draw_series(std::iter::once(Rectangle::new([(0.0, -s), (1.0, s)], BLACK.stroke_width(1)))).map_err(err)?;
+    Ok(())
+}
+
+/// Renders the heat map to an SVG string (1000×640: the map and its colour bar).
 ///
 /// # Errors
 /// A [`PlotError`] if plotters fails.
@@ -63,8 +101,9 @@ pub fn heat_map(h: &HeatMap) -> Result<String, PlotError> {
     let ey = edges(&h.y, false);
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (900, 640)).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
+        let full = SVGBackend::with_string(&mut svg, (1000, 640)).into_drawing_area();
+        full.fill(&WHITE).map_err(err)?;
+        let (root, bar) = full.split_horizontally(870);
         let mut ch = ChartBuilder::on(&root)
             .caption(h.title.as_str(), ("sans-serif", 20))
             .margin(12)
@@ -104,11 +143,12 @@ pub fn heat_map(h: &HeatMap) -> Result<String, PlotError> {
                     .map(|&p| Circle::new(p, 2, BLACK.filled())),
             )
             .map_err(err)?
-            .label("critical St (W~ = 0)")
+            .label("critical St (W̃ = 0)")
             .legend(|(x, y)| Circle::new((x + 6, y), 3, BLACK.filled()));
         }
         ch.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).draw().map_err(err)?;
-        root.present().map_err(err)?;
+        colour_bar(&bar, scale, &h.bar_label)?;
+        full.present().map_err(err)?;
     }
     Ok(svg)
 }

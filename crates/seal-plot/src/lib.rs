@@ -149,8 +149,14 @@ fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64
             };
             // A series without a name (a marker line) stays out of the legend.
             if !labelled && !s.name.is_empty() {
-                anno.label(s.name.clone())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
+                // The legend's sample is dashed like its curve.
+                let dashed = s.dashed;
+                anno.label(s.name.clone()).legend(move |(x, y)| {
+                    let seg = |a: i32, b: i32| PathElement::new(vec![(x + a, y), (x + b, y)], color.stroke_width(2));
+                    // Three pieces either way (one type): gaps for a dashed curve.
+                    let (a, b) = if dashed { ((0, 5), (8, 13)) } else { ((0, 8), (7, 14)) };
+                    EmptyElement::at((x, y)) + seg(a.0, a.1) + seg(b.0, b.1) + seg(if dashed { 16 } else { 13 }, 20)
+                });
                 labelled = true;
             }
         }
@@ -173,15 +179,16 @@ where
     Y: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>,
 {
     let (fx, fy) = (narrow_axis(c.x, c.log_x), narrow_axis(c.y, c.log_y));
-    let label_x = move |v: &f64| narrow_tick(*v, fx.unwrap_or(3));
-    let label_y = move |v: &f64| narrow_tick(*v, fy.unwrap_or(3));
+    let (ex, ey) = (wide_axis(c.x, c.log_x), wide_axis(c.y, c.log_y));
+    let label_x = move |v: &f64| if ex { engineering(*v) } else { narrow_tick(*v, fx.unwrap_or(3)) };
+    let label_y = move |v: &f64| if ey { engineering(*v) } else { narrow_tick(*v, fy.unwrap_or(3)) };
     let mut mesh = chart.configure_mesh();
     mesh.x_desc(c.x_label.as_str()).y_desc(c.y_label.as_str()).light_line_style(WHITE.mix(0.0));
-    // Other axes keep plotters' default labels (and every figure its bytes).
-    if fx.is_some() {
+    // Other axes keep plotters' default labels.
+    if fx.is_some() || ex {
         mesh.x_label_formatter(&label_x);
     }
-    if fy.is_some() {
+    if fy.is_some() || ey {
         mesh.y_label_formatter(&label_y);
     }
     mesh.draw().map_err(err)
@@ -198,6 +205,15 @@ fn narrow_axis(range: (f64, f64), log: bool) -> Option<usize> {
     }
     // Digits to tell ticks a fifth of the span apart, plus one.
     Some(((mag / (span / 5.0)).log10().ceil() as usize + 1).clamp(3, 16))
+}
+
+/// A linear axis whose magnitude is below 1e-2 or from 1e4 up, where
+/// plotters' plain labels read "0.00006" or "250000.0": its ticks are in
+/// engineering notation ([`engineering`]). A narrow axis (see
+/// [`narrow_axis`]) keeps its exponent form.
+fn wide_axis(range: (f64, f64), log: bool) -> bool {
+    let mag = range.0.abs().max(range.1.abs());
+    !log && narrow_axis(range, log).is_none() && mag.is_finite() && mag > 0.0 && !(1e-2..1e4).contains(&mag)
 }
 
 /// A tick label with `digits` significant digits in exponent form.

@@ -139,6 +139,7 @@ fn heat_map_cells_carry_the_sign_and_the_magnitude_of_their_values() {
         y,
         values: values.clone(),
         curve: vec![],
+        bar_label: "v (-)".into(),
     };
     let svg = heat_map(&h).unwrap();
     assert_eq!(svg, heat_map(&h).unwrap(), "deterministic bytes");
@@ -147,10 +148,26 @@ fn heat_map_cells_carry_the_sign_and_the_magnitude_of_their_values() {
         .into_iter()
         .filter(|r| {
             let fill = attr(r, "fill");
-            fill.starts_with('#') && fill != "#FFFFFF" && num(r, "width") > 20.0
+            fill.starts_with('#') && fill != "#FFFFFF" && num(r, "width") > 20.0 && num(r, "x") < 870.0
         })
         .collect();
     assert_eq!(cells.len(), nx * ny, "one rectangle per cell");
+    // The colour bar right of the map: 120 slices from the most negative
+    // value (bottom, full blue) through white at 0 to the most positive
+    // (top, full red), the scale symmetric about 0.
+    let mut bar: Vec<(f64, (u8, u8, u8))> = elements(&svg, "rect")
+        .into_iter()
+        .filter(|r| attr(r, "fill").starts_with('#') && num(r, "x") > 870.0)
+        .map(|r| (num(r, "y"), rgb(attr(r, "fill"))))
+        .collect();
+    bar.sort_by(|a, b| b.0.total_cmp(&a.0));
+    assert_eq!(bar.len(), 120, "the colour bar's slices");
+    let (bottom, top) = (bar[0].1, bar[119].1);
+    assert!(bottom.2 > 190 && bottom.0 < 40, "full blue at the bottom: {bottom:?}");
+    assert!(top.0 > 190 && top.2 < 40, "full red at the top: {top:?}");
+    let (below, above) = (bar[59].1, bar[60].1);
+    assert!(below.2 > below.0 && above.0 > above.2, "the sign changes at the middle: {below:?} {above:?}");
+    assert!(below.0 > 200 && above.2 > 200, "near white at 0");
     // Order cells by position: y-major from the bottom (largest SVG y), x left to right.
     let mut pos: Vec<(f64, f64, &str)> = cells.iter().map(|c| (num(c, "y"), num(c, "x"), *c)).collect();
     pos.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.total_cmp(&b.1)));

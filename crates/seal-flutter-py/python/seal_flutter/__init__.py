@@ -33,7 +33,7 @@ import numpy as _np
 
 from . import _core
 
-__all__ = ["flow", "point", "critical", "critical_zero_nd", "run", "map", "effective_gaps", "MODELS"]
+__all__ = ["flow", "point", "critical", "critical_zero_nd", "run", "report", "map", "effective_gaps", "MODELS"]
 
 #: The model names :func:`point`, :func:`critical` and :func:`map` accept.
 MODELS = ("ho", "published", "cv", "isothermal")
@@ -379,6 +379,53 @@ def run(
     else:
         raise ValueError(f"case: expected a path, TOML text or a dict, got {type(case).__name__}")
     return _json.loads(text)
+
+
+def report(
+    case: _t.Union[str, "_os.PathLike[str]", _t.Dict[str, _t.Any], None],
+    path: _t.Union[str, "_os.PathLike[str]"],
+    samples: _t.Optional[int] = None,
+    seed: int = 0,
+) -> None:
+    """Write the design-review report of a case: ``seal-flutter run CASE --report PATH``.
+
+    One self-contained HTML file (inline figures and style, no script, nothing
+    fetched; the same input gives the same bytes): the verdict, the inputs
+    with units, the steady state per fin and cavity, the per-mode table (W in
+    J, the damping ratio and logarithmic decrement, the verdict), the figures
+    the case supports and the provenance (version, model, the case's SHA-256).
+
+    Parameters
+    ----------
+    case : path, str, dict or None
+        As for :func:`run`.
+    path : path
+        The HTML file to write. An existing file is replaced atomically (never
+        left half-written); it may not be the case file itself.
+    samples, seed : int, optional
+        Also run the Monte Carlo of the case's ``[uncertainty]`` section and
+        draw P(unstable) per mode and the tornado.
+    """
+    if samples is not None:
+        samples = _count("samples", samples, 1, 10**9)
+    seed = _count("seed", seed, 0, 2**64 - 1)
+    out = _os.fspath(path)
+    if case is None:
+        _core.report(None, "embedded default", None, out, samples, seed)
+    elif isinstance(case, dict):
+        _core.report(_json.dumps(case, default=_jsonable), "case.json", None, out, samples, seed)
+    elif isinstance(case, _os.PathLike) or (isinstance(case, str) and "\n" not in case and "=" not in case):
+        case_path = _os.fspath(case)
+        if not _os.path.isabs(case_path) and not _os.path.exists(case_path):
+            raise ValueError(
+                f"cannot read case file '{case_path}': not found relative to the current directory '{_os.getcwd()}' "
+                "(relative paths are taken from there; give an absolute path or TOML text)"
+            )
+        _core.report(None, str(case), case_path, out, samples, seed)
+    elif isinstance(case, str):
+        _core.report(case, "case.toml", None, out, samples, seed)
+    else:
+        raise ValueError(f"case: expected a path, TOML text or a dict, got {type(case).__name__}")
 
 
 def map(

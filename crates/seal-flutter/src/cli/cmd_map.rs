@@ -304,17 +304,18 @@ pub fn nd_heat_map(map: &StabilityMap) -> Result<HeatMap, UserError> {
         curve.extend(roots.into_iter().filter(|s| (map.st.0..=map.st.1).contains(s)).map(|s| (s, e)));
     }
     let what = match map.frequency {
-        Frequency::Omega(o) => format!("Omega = {o}"),
+        Frequency::Omega(o) => format!("Ω = {o}"),
         Frequency::K(k) => format!("k = {k}"),
     };
     Ok(HeatMap {
-        title: format!("W~ ({}, {what}, h' = {}, gamma = {})", map.model.name(), map.h_prime, map.gamma),
-        x_label: "St = omega R/(ND a_c) (-)".into(),
-        y_label: "e h' (-)".into(),
-        legend: ("unstable (W~ > 0)", "stable (W~ < 0)"),
+        title: format!("W̃ ({}, {what}, h′ = {}, γ = {})", map.model.name(), map.h_prime, map.gamma),
+        x_label: "St = ω R/(ND a_c) (-)".into(),
+        y_label: "ẽh′ (-)".into(),
+        legend: ("unstable (W̃ > 0)", "stable (W̃ < 0)"),
         x,
         y,
         values,
         curve,
+        bar_label: "W̃ (-); black line: W̃ = 0, stability limit".into(),
     })
 }

@@ -31,6 +31,9 @@ pub struct RunArgs {
     /// Also write an SVG chart of every mode against its ND, with the frequency on a second axis.
     #[arg(long, value_name = "FILE.svg")]
     pub svg: Option<PathBuf>,
+    /// Write the design-review report: one self-contained HTML page (verdict, inputs, steady state, modes, figures, provenance).
+    #[arg(long, value_name = "FILE.html")]
+    pub report: Option<PathBuf>,
     /// What the chart plots: the work per cycle W (J) or the damping ratio (needs modal_inertia or modal_mass).
     #[arg(long = "svg-quantity", value_enum, default_value_t = SvgQuantity::Work, requires = "svg")]
     pub svg_quantity: SvgQuantity,
@@ -49,20 +52,17 @@ pub enum SvgQuantity {
 pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError> {
     // The raw case file (for its [sweep] and [uncertainty] sections), read
     // once and validated into the case; standard input has only the case.
-    let file = match a.case.as_deref() {
-        Some(p) if p.as_os_str() == "-" => None,
-        other => Some(crate::case::CaseFile::load(other)?),
-    };
-    let case = match &file {
-        Some((f, source)) => f.validate(source)?,
-        None => Case::from_stdin()?,
-    };
+    let (raw, source, case_text) = crate::case::CaseFile::read(a.case.as_deref())?;
+    let case = raw.validate(&source)?;
+    // Standard input has only the case: no [sweep] or [uncertainty] is run from it.
+    let file = (source != "-").then(|| (raw, source.clone()));
     // Every output is checked before any work: distinct files, none the case itself.
     let outputs: Vec<(&str, &std::path::Path)> = [
         ("--svg", &a.svg),
         ("--sweep-svg", &a.sweep_svg),
         ("--campbell-svg", &a.campbell_svg),
         ("--tornado-svg", &a.tornado_svg),
+        ("--report", &a.report),
     ]
     .into_iter()
     .filter_map(|(flag, p)| Some((flag, p.as_deref()?)))
@@ -103,45 +103,15 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
     if (a.sweep_svg.is_some() || a.campbell_svg.is_some()) && sweep.is_none() {
         return Err(UserError::new("--sweep-svg and --campbell-svg need a case with a [sweep] section"));
     }
-    if let Some(sw) = &sweep {
-        let mut by_nd: Vec<(i32, Vec<crate::plot::CampbellPoint>)> = Vec::new();
-        for p in &sw.points {
-            for m in &p.modes {
-                match by_nd.iter_mut().find(|(nd, _)| *nd == m.nd) {
-                    Some((_, v)) => v.push((p.speed, m.frequency, m.work_per_cycle)),
-                    None => by_nd.push((m.nd, vec![(p.speed, m.frequency, m.work_per_cycle)])),
-                }
-            }
-        }
-        let label = format!("rotor speed ({})", sw.speed_unit);
+    if let Some(sw) = &sweep
+        && (a.sweep_svg.is_some() || a.campbell_svg.is_some())
+    {
+        let (sweep_svg, campbell_svg) = crate::report::sweep_figures(&case, sw)?;
         if let Some(path) = &a.sweep_svg {
-            let series: Vec<crate::plot::Series> = by_nd
-                .iter()
-                .map(|(nd, v)| crate::plot::Series::solid(format!("ND {nd}"), v.iter().map(|p| (p.0, p.2)).collect()))
-                .collect();
-            let all: Vec<(f64, f64, f64)> = by_nd.iter().flat_map(|(_, v)| v.iter().copied()).collect();
-            let (lo, hi) = all.iter().fold((0.0f64, 0.0f64), |acc, p| (acc.0.min(p.2), acc.1.max(p.2)));
-            let (s0, s1) = (sw.points[0].speed, sw.points[sw.points.len() - 1].speed);
-            let pad = 0.05 * (hi - lo).max(1e-30);
-            let chart = crate::plot::Chart {
-                title: format!("{}: work per cycle along the operating line (> 0 unstable)", file_name(&case.source)),
-                x_label: label.clone(),
-                y_label: "W (J per cycle)".into(),
-                log_x: false,
-                log_y: false,
-                x: (s0, s1),
-                y: (lo - pad, hi + pad),
-                legend_low: false,
-            };
-            write_atomic(path, crate::plot::line_chart(&chart, &series)?.as_bytes())?;
+            write_atomic(path, sweep_svg.as_bytes())?;
         }
         if let Some(path) = &a.campbell_svg {
-            let chart = crate::plot::Campbell {
-                title: format!("{}: Campbell chart with the work per cycle", file_name(&case.source)),
-                speed_label: label,
-                lines: by_nd.iter().map(|(nd, v)| (format!("ND {nd}"), v.clone())).collect(),
-            };
-            write_atomic(path, crate::plot::campbell_chart(&chart)?.as_bytes())?;
+            write_atomic(path, campbell_svg.as_bytes())?;
         }
     }
     let uncertainty = match a.samples {
@@ -165,25 +135,7 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
                 b.finish_and_clear();
             }
             if let Some(path) = &a.tornado_svg {
-                let worst = main.modes.iter().find(|m| (m.nd, m.frequency) == u.sensitivity_mode);
-                let chart = crate::plot::Tornado {
-                    title: format!(
-                        "{}: sensitivity of W, ND {} at {} Hz (one input at a time)",
-                        file_name(source),
-                        u.sensitivity_mode.0,
-                        show(u.sensitivity_mode.1)
-                    ),
-                    value_label: "W (J per cycle, > 0 unstable)".into(),
-                    nominal: worst.map_or(0.0, |m| m.work_per_cycle),
-                    bars: u.sensitivity.iter().filter_map(|b| Some((b.input.clone(), b.w_low?, b.w_high?))).collect(),
-                    inputs: u
-                        .sensitivity
-                        .iter()
-                        .filter(|b| b.w_low.is_some() && b.w_high.is_some())
-                        .map(|b| (b.low, b.high))
-                        .collect(),
-                };
-                write_atomic(path, crate::plot::tornado_chart(&chart)?.as_bytes())?;
+                write_atomic(path, crate::report::tornado_figure(&case, &main, &u)?.as_bytes())?;
             }
             Some(u)
         }
@@ -205,12 +157,17 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
             + &sweep.as_ref().map(crate::sweep::to_text).unwrap_or_default()
             + &uncertainty.as_ref().map(crate::uncertainty::to_text).unwrap_or_default()
     };
+    if let Some(path) = &a.report {
+        let html = crate::report::run_report(&crate::report::ReportInput {
+            case: &case,
+            case_text: &case_text,
+            run: &main,
+            sweep: sweep.as_ref(),
+            uncertainty: uncertainty.as_ref(),
+        })?;
+        write_atomic(path, html.as_bytes())?;
+    }
     emit(out, &text)?;
     // Every row is printed; a failed operating point still fails the run.
     sweep.as_ref().map_or(Ok(()), crate::sweep::check_points)
-}
-
-/// A case's name for a chart title: its file name, not the whole path.
-fn file_name(source: &str) -> String {
-    std::path::Path::new(source).file_name().map_or_else(|| source.to_owned(), |n| n.to_string_lossy().into_owned())
 }

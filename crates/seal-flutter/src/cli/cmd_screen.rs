@@ -17,10 +17,17 @@ pub struct ScreenArgs {
     /// Exit with code 1 when any seal is unstable (by its net damping when the case gives structural_damping).
     #[arg(long = "fail-on-unstable")]
     pub fail_on_unstable: bool,
+    /// Write the design-review report: one HTML page with every seal sorted by margin and a section per seal.
+    #[arg(long, value_name = "FILE.html")]
+    pub report: Option<PathBuf>,
 }
 
 pub(super) fn cmd_screen(a: &ScreenArgs, out: &mut dyn Write) -> Result<Outcome, UserError> {
     let files = crate::screen::collect(&a.paths)?;
+    if let Some(path) = &a.report {
+        let inputs: Vec<(&str, &std::path::Path)> = files.iter().map(|f| ("case file", f.as_path())).collect();
+        check_outputs(&[("--report", path.as_path())], &inputs)?;
+    }
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new(files.len() as u64);
         if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} seals {elapsed_precise}") {
@@ -43,6 +50,11 @@ pub(super) fn cmd_screen(a: &ScreenArgs, out: &mut dyn Write) -> Result<Outcome,
     } else {
         crate::screen::to_text(&rows)
     };
+    if let Some(path) = &a.report {
+        let seals: Vec<crate::report::ScreenedSeal> =
+            rows.iter().cloned().map(crate::report::ScreenedSeal::of).collect();
+        write_atomic(path, crate::report::screen_report(&seals)?.as_bytes())?;
+    }
     emit(out, &text)?;
     let failed = rows.iter().filter(|r| r.error.is_some()).count();
     if failed > 0 {

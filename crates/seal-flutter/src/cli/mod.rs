@@ -23,8 +23,9 @@ mod cmd_point;
 mod cmd_run;
 mod cmd_screen;
 mod cmd_transient;
-mod output;
 
+use crate::output::{check_outputs, emit, stream_atomic, write_atomic};
+use crate::run::digits;
 pub use cmd_critical::CriticalArgs;
 use cmd_critical::cmd_critical;
 pub use cmd_flow::FlowArgs;
@@ -39,7 +40,6 @@ pub use cmd_screen::ScreenArgs;
 use cmd_screen::cmd_screen;
 use cmd_transient::cmd_transient;
 pub use cmd_transient::{TRANSIENT_OMEGA_SHOWN, TransientArgs};
-use output::{check_outputs, digits, emit, stream_atomic, write_atomic};
 
 /// Labyrinth-seal flutter: work per cycle, stability per nodal diameter and
 /// stability maps of two-fin straight seals (the higher-order model, the

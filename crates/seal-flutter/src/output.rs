@@ -1,5 +1,5 @@
-//! What every command shares to write its output: printing, the digit
-//! helper, and output files checked before any work and written so that
+//! What every output shares (the command line's, the report's, Python's):
+//! printing, and output files checked before any work and written so that
 //! nothing at the path is ever destroyed.
 //!
 //! An output path is resolved before any work ([`check_outputs`]):
@@ -16,14 +16,17 @@
 //! - a folder is refused, and so are two outputs that are one file
 //!   (through a link, a hard link or `..`) or an output that is an input.
 
-use super::*;
+use crate::error::UserError;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
-pub(super) fn emit(out: &mut dyn Write, text: &str) -> Result<(), UserError> {
+/// Prints `text` to `out` (a command's standard output).
+///
+/// # Errors
+/// The write's I/O error as one line.
+pub fn emit(out: &mut dyn Write, text: &str) -> Result<(), UserError> {
     out.write_all(text.as_bytes()).map_err(|e| UserError::new(format!("cannot write output: {e}")))
 }
-
-pub(super) use crate::run::digits;
 
 /// Where an output goes once its path is resolved.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -127,7 +130,7 @@ fn identity(dest: &Dest) -> Identity {
 /// `--out` may be `-` for standard output. Each must resolve to a file
 /// (see the module doc), no two may be one file, and none may be one of
 /// the `inputs` (`(label, path)`: the case file a command reads).
-pub(super) fn check_outputs(outputs: &[(&str, &Path)], inputs: &[(&str, &Path)]) -> Result<(), UserError> {
+pub fn check_outputs(outputs: &[(&str, &Path)], inputs: &[(&str, &Path)]) -> Result<(), UserError> {
     let mut seen: Vec<(Identity, &str)> = Vec::new();
     for &(label, path) in inputs {
         if path.as_os_str() != "-"
@@ -159,7 +162,7 @@ pub(super) fn check_outputs(outputs: &[(&str, &Path)], inputs: &[(&str, &Path)])
 
 /// Writes `bytes` to `path` as the module doc says (a regular file is
 /// replaced atomically, a device or FIFO written into).
-pub(super) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), UserError> {
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), UserError> {
     let mut none = std::io::sink();
     stream_atomic(path, &mut none, |w| w.write_all(bytes))
 }
@@ -168,7 +171,7 @@ pub(super) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), UserError> {
 /// says; `-` is `stdout`). A regular file is written to a temporary file
 /// beside it and renamed over it on success; on an error or Ctrl-C the
 /// temporary file is removed, so no partial file is ever left.
-pub(super) fn stream_atomic(
+pub fn stream_atomic(
     path: &Path,
     stdout: &mut dyn Write,
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,

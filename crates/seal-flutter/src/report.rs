@@ -1,0 +1,702 @@
+//! The design-review report (`run CASE --report FILE.html`, `screen PATH…
+//! --report FILE.html`): one self-contained HTML file per case or per
+//! screening, for a room that reads pictures and one page per seal.
+//!
+//! What it promises:
+//! - **one file**: inline CSS and inline SVG figures, nothing fetched (no
+//!   link, no image source, no font outside the file), readable without
+//!   running any script, and a Content-Security-Policy that forbids
+//!   scripts and fetches, so a report that travels by mail runs nothing;
+//! - **safe to open**: everything echoed from a case (its name, its text,
+//!   its comments, warnings) is HTML-escaped ([`escape`]);
+//! - **deterministic**: the same input gives the same bytes (no timestamp;
+//!   provenance is the program's version, the model and the SHA-256 of the
+//!   case text).
+//!
+//! Layout: the verdict first (least stable mode, margin, unstable modes,
+//! warnings), then the inputs with units, the steady state per fin and per
+//! cavity, the per-mode table (W, ζ, δ, verdict coloured), the figures the
+//! case supports (the mode chart; W against a uniform swirl with its
+//! critical swirls; with a `[sweep]` the sweep and Campbell charts; with
+//! `--samples` P(unstable) per mode and the tornado), and the provenance.
+
+use crate::case::Case;
+use crate::error::UserError;
+use crate::run::{RunResult, digits};
+use crate::screen::ScreenRow;
+use crate::sweep::Sweep;
+use crate::uncertainty::Uncertainty;
+use seal_linear::Verdict;
+use sha2::{Digest, Sha256};
+use std::fmt::Write as _;
+
+/// Everything one case's report shows.
+#[derive(Debug, Clone, Copy)]
+pub struct ReportInput<'a> {
+    /// The validated case.
+    pub case: &'a Case,
+    /// The case file's text as read (echoed and hashed).
+    pub case_text: &'a str,
+    /// The run of the case's own model, with the critical swirls.
+    pub run: &'a RunResult,
+    /// The `[sweep]` operating line, when the case has one.
+    pub sweep: Option<&'a Sweep>,
+    /// The Monte Carlo of `--samples`, when run.
+    pub uncertainty: Option<&'a Uncertainty>,
+}
+
+/// HTML-escapes `s` for text and attribute values: & < > " '.
+pub fn escape(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '"' => o.push_str("&quot;"),
+            '\'' => o.push_str("&#39;"),
+            c => o.push(c),
+        }
+    }
+    o
+}
+
+/// The lowercase hex SHA-256 of `text`.
+pub fn sha256_hex(text: &str) -> String {
+    Sha256::digest(text.as_bytes()).iter().fold(String::with_capacity(64), |mut s, b| {
+        let _ = write!(s, "{b:02x}");
+        s
+    })
+}
+
+/// A case's name for titles: its file name, not the whole path.
+pub fn file_name(source: &str) -> String {
+    std::path::Path::new(source).file_name().map_or_else(|| source.to_owned(), |n| n.to_string_lossy().into_owned())
+}
+
+const STYLE: &str = "\
+body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,sans-serif;margin:0;background:#f4f5f7;color:#1d2433}\
+main{max-width:1000px;margin:0 auto;padding:24px;background:#fff}\
+h1{font-size:1.6em;margin:0 0 4px}h2{font-size:1.25em;border-bottom:2px solid #d6dae2;padding-bottom:4px;margin-top:32px}\
+h3{font-size:1.05em;margin:20px 0 6px}.sub{color:#5a6478;margin:0}\
+table{border-collapse:collapse;margin:8px 0;font-size:.92em}th,td{border:1px solid #d6dae2;padding:3px 8px;text-align:right}\
+th{background:#eef0f4}td.l,th.l{text-align:left}\
+.verdict{border-radius:6px;padding:12px 16px;margin-top:16px}.verdict h2{border:0;margin:0 0 6px}\
+.verdict.unstable{background:#fde8e8;border:2px solid #c81e1e}.verdict.stable{background:#e6f4ea;border:2px solid #15803d}\
+.verdict.neutral{background:#fff7e0;border:2px solid #b7791f}.big{font-size:1.3em;font-weight:600;margin:4px 0}\
+.v-unstable{color:#fff;background:#c81e1e;font-weight:600}.v-stable{color:#fff;background:#15803d}\
+.v-neutral{color:#1d2433;background:#f6d365}.warn{color:#8a4b00}\
+figure{margin:16px 0;overflow-x:auto}figcaption{color:#5a6478;font-size:.9em}\
+pre{background:#f6f8fa;border:1px solid #d6dae2;padding:8px;overflow-x:auto;font-size:.85em}\
+footer{margin-top:32px;color:#5a6478;font-size:.85em;border-top:1px solid #d6dae2;padding-top:8px}\
+code{font-size:.95em}";
+
+/// The head of a report page: no script, nothing fetched (the policy
+/// forbids both; inline style and inline SVG only).
+fn head(title: &str) -> String {
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'\">\n\
+<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
+<meta name=\"generator\" content=\"seal-flutter {}\">\n<title>{}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<main>\n",
+        env!("CARGO_PKG_VERSION"),
+        escape(title)
+    )
+}
+
+const TAIL: &str = "</main>\n</body>\n</html>\n";
+
+fn verdict_class(v: Verdict) -> &'static str {
+    match v {
+        Verdict::Stable => "stable",
+        Verdict::Neutral => "neutral",
+        Verdict::Unstable => "unstable",
+    }
+}
+
+fn sci(x: f64) -> String {
+    crate::run::unsigned_zero(format!("{x:+.5e}"))
+}
+
+fn opt(x: Option<f64>) -> String {
+    x.map_or_else(|| "–".to_owned(), sci)
+}
+
+/// The model line: barotropy and options.
+fn model_line(case: &Case, run: &RunResult) -> String {
+    format!(
+        "{} (exit temperature {}, through-flow momentum {})",
+        run.barotropy.name(),
+        if case.options.exit_temperature { "on" } else { "off" },
+        if case.options.throughflow_momentum { "on" } else { "off" }
+    )
+}
+
+/// The verdict box of one case.
+fn verdict_section(o: &mut String, case: &Case, run: &RunResult, id: &str) {
+    let worst = crate::run::least_stable_net(run);
+    let n_unstable = run.modes.iter().filter(|m| m.verdict == Verdict::Unstable).count();
+    let verdict = worst.map_or(Verdict::Neutral, |w| w.net_verdict().unwrap_or(w.verdict));
+    let _ = write!(o, "<section id=\"{id}\" class=\"verdict {}\">\n<h2>Verdict</h2>\n", verdict_class(verdict));
+    if let Some(w) = worst {
+        let _ = writeln!(
+            o,
+            "<p class=\"big\">{}: least stable mode ND {} at {} Hz, W = {} J per cycle</p>",
+            verdict.name().to_uppercase(),
+            w.nd,
+            digits(w.frequency, 3),
+            sci(w.work_per_cycle)
+        );
+        let _ = writeln!(
+            o,
+            "<table>\n<tr><th class=\"l\">stability margin (energy the gas removes per cycle)</th><td>{} J</td></tr>",
+            sci(0.0 - w.work_per_cycle)
+        );
+        let _ = writeln!(
+            o,
+            "<tr><th class=\"l\">unstable modes ({})</th><td>{n_unstable} of {}</td></tr>",
+            run.barotropy.name(),
+            run.modes.len()
+        );
+        if let Some(z) = w.damping_ratio {
+            let _ = writeln!(o, "<tr><th class=\"l\">aerodynamic damping ratio ζ</th><td>{}</td></tr>", sci(z));
+        }
+        if let (Some(zs), Some(net)) = (w.structural_damping, w.net_damping_ratio()) {
+            let _ = writeln!(
+                o,
+                "<tr><th class=\"l\">with the structure's ζ_s = {}: net ζ</th><td>{}</td></tr>",
+                sci(zs),
+                sci(net)
+            );
+        }
+        let _ = writeln!(o, "<tr><th class=\"l\">model</th><td>{}</td></tr>\n</table>", escape(&model_line(case, run)));
+    } else {
+        o.push_str("<p class=\"big\">the case has no mode</p>\n");
+    }
+    if case.warnings.is_empty() {
+        o.push_str("<p>No warnings: every input is inside the model's assumptions (docs/theory.md §12).</p>\n");
+    } else {
+        let _ = writeln!(o, "<h3>Warnings ({})</h3>\n<ul class=\"warn\">", case.warnings.len());
+        for w in &case.warnings {
+            let _ = writeln!(o, "<li>{}</li>", escape(w));
+        }
+        o.push_str("</ul>\n");
+    }
+    o.push_str("</section>\n");
+}
+
+fn row(o: &mut String, name: &str, value: String, unit: &str) {
+    let _ = writeln!(o, "<tr><th class=\"l\">{name}</th><td>{value}</td><td class=\"l\">{unit}</td></tr>");
+}
+
+fn list(v: &[f64], d: usize) -> String {
+    v.iter().map(|x| digits(*x, d)).collect::<Vec<_>>().join(", ")
+}
+
+fn sci_list(v: &[f64]) -> String {
+    v.iter().map(|x| format!("{x:.4e}")).collect::<Vec<_>>().join(", ")
+}
+
+/// The inputs with units and the case file echoed.
+fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
+    let s = &case.seal;
+    let _ = write!(
+        o,
+        "<section id=\"{id}\">\n<h2>Inputs</h2>\n<table>\n<tr><th class=\"l\">quantity</th><th>value</th><th class=\"l\">unit</th></tr>\n"
+    );
+    row(o, "heat-capacity ratio γ", digits(s.gas().gamma(), 4), "–");
+    row(o, "gas constant R_g", digits(s.gas().r_gas(), 3), "J/(kg K)");
+    let op = s.operating();
+    row(o, "supply total pressure p0", sci(op.p0), "Pa");
+    row(o, "supply total temperature T0", digits(op.t0, 2), "K");
+    row(o, "exit static pressure pe", sci(op.pe), "Pa");
+    row(o, "pressure ratio π_T = p0/pe", digits(op.pi_t(), 5), "–");
+    row(o, "fins N", s.fins().to_string(), "");
+    if s.is_stepped() {
+        row(o, "tip radii R_j", list(&s.tip_radii(), 5), "m");
+    } else {
+        row(o, "seal radius R", digits(s.radius(), 5), "m");
+    }
+    row(o, "fin pitch L", sci(s.pitch()), "m");
+    row(o, "cavity heights s_k", sci_list(&s.heights()), "m");
+    row(o, "effective gaps H_j", sci_list(&s.gaps()), "m");
+    if let Some(d) = &case.drawing {
+        let c: Vec<f64> = d.fins.iter().map(|f| f.clearance).collect();
+        row(o, "clearances c_j (from the drawing)", sci_list(&c), "m");
+    }
+    let freqs: std::collections::BTreeSet<u64> = case.modes.iter().map(|m| m.frequency().to_bits()).collect();
+    row(
+        o,
+        "modes",
+        format!("{} ({} frequenc{})", case.modes.len(), freqs.len(), if freqs.len() == 1 { "y" } else { "ies" }),
+        "",
+    );
+    if let Some(m) = case.modes.first() {
+        match m.torsion_centre() {
+            Some(r) => row(o, "torsion centre r", sci(r), "m (+ toward the low-pressure side)"),
+            None => row(o, "mode shape", "general (gap and area changes)".into(), "per unit modal amplitude"),
+        }
+        row(o, "amplitude", sci(m.amplitude()), if m.torsion_centre().is_some() { "rad" } else { "(modal)" });
+    }
+    if case.swirl.iter().any(|&u| u != 0.0) {
+        row(o, "cavity swirl U_k (relative to the vibrating part)", list(&case.swirl, 3), "m/s");
+    }
+    o.push_str("</table>\n");
+    let _ = write!(
+        o,
+        "<details>\n<summary>The case file as read ({} bytes)</summary>\n<pre>{}</pre>\n</details>\n</section>\n",
+        case_text.len(),
+        escape(case_text)
+    );
+}
+
+/// The steady state per fin and per cavity.
+fn steady_section(o: &mut String, case: &Case, id: &str) {
+    let s = &case.seal;
+    let n = s.fins();
+    let _ = write!(
+        o,
+        "<section id=\"{id}\">\n<h2>Steady state</h2>\n<p>Leakage {} kg/s in total ({} kg/(s m) per unit circumference), sound speed a_c = {} m/s (docs/theory.md §1, §8).</p>\n",
+        sci(s.m_dot()),
+        sci(s.m_dot_per_length()),
+        digits(s.a_c(), 3)
+    );
+    let (ratios, choked, gaps) = (s.fin_ratios(), s.choked(), s.gaps());
+    let radii = s.tip_radii();
+    o.push_str("<h3>Per fin</h3>\n<table>\n<tr><th>fin</th><th>pressure ratio p<sub>j−1</sub>/p<sub>j</sub></th><th>choked</th><th>effective gap H (m)</th>");
+    if s.is_stepped() {
+        o.push_str("<th>tip radius (m)</th>");
+    }
+    if case.drawing.is_some() {
+        o.push_str("<th>clearance c (m)</th><th>C_d</th><th>μ</th><th>κ</th>");
+    }
+    o.push_str("</tr>\n");
+    for j in 0..n {
+        let _ = write!(
+            o,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.4e}</td>",
+            j + 1,
+            digits(ratios[j], 6),
+            if choked[j] { "yes" } else { "no" },
+            gaps[j]
+        );
+        if s.is_stepped() {
+            let _ = write!(o, "<td>{}</td>", digits(radii[j], 5));
+        }
+        if let Some(f) = case.drawing.as_ref().and_then(|d| d.fins.get(j)) {
+            let _ = write!(
+                o,
+                "<td>{:.4e}</td><td>{}</td><td>{}</td><td>{}</td>",
+                f.clearance,
+                digits(f.cd, 5),
+                digits(f.mu, 5),
+                digits(f.kappa, 5)
+            );
+        }
+        o.push_str("</tr>\n");
+    }
+    o.push_str("</table>\n<h3>Per cavity</h3>\n<table>\n<tr><th>cavity</th><th>p<sub>k</sub> (Pa)</th><th>ρ<sub>k</sub> (kg/m³)</th><th>h′<sub>k</sub></th><th>swirl U<sub>k</sub> (m/s)</th></tr>\n");
+    let (p, rho, h) = (s.cavity_pressures(), s.cavity_densities(), s.h_primes());
+    for k in 0..s.cavities() {
+        let _ = writeln!(
+            o,
+            "<tr><td>{}</td><td>{:.6e}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            k + 1,
+            p[k],
+            digits(rho[k], 5),
+            digits(h[k], 6),
+            digits(case.swirl.get(k).copied().unwrap_or(0.0), 3)
+        );
+    }
+    o.push_str("</table>\n</section>\n");
+}
+
+/// The per-mode table.
+fn modes_section(o: &mut String, run: &RunResult, id: &str) {
+    let net = run.modes.iter().any(|m| m.structural_damping.is_some());
+    let _ = write!(
+        o,
+        "<section id=\"{id}\">\n<h2>Modes ({})</h2>\n<table>\n<tr><th>ND</th><th>f (Hz)</th><th>St</th><th>W (J per cycle)</th><th>ζ</th><th>δ (log decrement)</th>",
+        run.barotropy.name()
+    );
+    if net {
+        o.push_str("<th>ζ_s</th><th>net ζ</th><th>net verdict</th>");
+    }
+    o.push_str("<th>verdict</th></tr>\n");
+    for m in &run.modes {
+        let _ = write!(
+            o,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
+            m.nd,
+            digits(m.frequency, 3),
+            m.st.map_or_else(|| "∞".to_owned(), |s| digits(s, 4)),
+            sci(m.work_per_cycle),
+            opt(m.damping_ratio),
+            opt(m.log_decrement())
+        );
+        if net {
+            let nv = m.net_verdict();
+            let _ = write!(
+                o,
+                "<td>{}</td><td>{}</td><td class=\"v-{}\">{}</td>",
+                opt(m.structural_damping),
+                opt(m.net_damping_ratio()),
+                nv.map_or("neutral", verdict_class),
+                nv.map_or("–", Verdict::name)
+            );
+        }
+        let _ = writeln!(o, "<td class=\"v-{}\">{}</td></tr>", verdict_class(m.verdict), m.verdict.name());
+    }
+    o.push_str("</table>\n<p>W &gt; 0: the gas feeds the vibration (unstable); ζ = −W/(4πE) and δ = 2πζ/√(1 − ζ²) need a modal inertia or mass (docs/theory.md §5).</p>\n</section>\n");
+}
+
+fn figure(o: &mut String, id: &str, svg: &str, caption: &str) {
+    let _ = write!(o, "<figure id=\"{id}\">\n{svg}\n<figcaption>{}</figcaption>\n</figure>\n", escape(caption));
+}
+
+/// W of `mode` against a uniform swirl, its critical swirls dashed.
+fn swirl_figure(case: &Case, run: &RunResult) -> Result<Option<String>, UserError> {
+    // The least stable mode that has a travelling wave and a scanned swirl.
+    let Some((i, m)) = run
+        .modes
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| m.nd != 0 && m.critical_swirl.is_some())
+        .max_by(|a, b| a.1.work_per_cycle.total_cmp(&b.1.work_per_cycle))
+    else {
+        return Ok(None);
+    };
+    if case.seal.cavities() > crate::run::CRITICAL_SWIRL_MAX_CAVITIES {
+        return Ok(None);
+    }
+    let crit = m.critical_swirl.clone().unwrap_or_default();
+    let a_c = case.seal.a_c();
+    let reach = crit.iter().fold(0.5 * a_c, |a, u| a.max(1.2 * u.abs())).min(1.9 * a_c);
+    let mode = &case.modes[i];
+    let n = 161;
+    let mut pts = Vec::with_capacity(n);
+    let mut ws = seal_linear::MultiWorkspace::new();
+    for k in 0..n {
+        let u = -reach + 2.0 * reach * k as f64 / (n - 1) as f64;
+        let seal = case.seal.clone().with_uniform_swirl(u).map_err(|e| UserError::new(e.to_string()))?;
+        match seal.evaluate_in(&mut ws, mode, run.barotropy, case.options) {
+            Ok(r) => pts.push((u, r.work_per_cycle)),
+            Err(_) => pts.push((u, f64::NAN)),
+        }
+    }
+    let (lo, hi) = pts.iter().filter(|p| p.1.is_finite()).fold((0.0f64, 0.0f64), |a, p| (a.0.min(p.1), a.1.max(p.1)));
+    let pad = 0.05 * (hi - lo).max(f64::MIN_POSITIVE);
+    let (lo, hi) = (lo - pad, hi + pad);
+    let mut series =
+        vec![seal_plot::Series::solid(format!("ND {} at {} Hz", m.nd, digits(m.frequency, 1)), pts).colored(2)];
+    for (k, &u) in crit.iter().filter(|u| u.abs() <= reach).enumerate() {
+        let name = if k == 0 { "critical swirl (W = 0)" } else { "" };
+        series.push(seal_plot::Series::dashed(name, vec![(u, lo), (u, hi)]).colored(1));
+    }
+    if case.swirl.iter().any(|&u| u != 0.0) {
+        let mean = case.swirl.iter().sum::<f64>() / case.swirl.len() as f64;
+        series.push(seal_plot::Series::dashed("the case's mean swirl", vec![(mean, lo), (mean, hi)]).colored(3));
+    }
+    let chart = seal_plot::Chart {
+        title: format!(
+            "{}: W against a uniform cavity swirl, ND {} ({})",
+            file_name(&case.source),
+            m.nd,
+            run.barotropy.name()
+        ),
+        x_label: "uniform cavity swirl U relative to the vibrating part (m/s, + toward +z)".into(),
+        y_label: "W (J per cycle, > 0 unstable)".into(),
+        log_x: false,
+        log_y: false,
+        x: (-reach, reach),
+        y: (lo, hi),
+        legend_low: true,
+    };
+    Ok(Some(seal_plot::line_chart(&chart, &series)?))
+}
+
+/// The sweep chart (W against speed per ND) and the Campbell chart of a
+/// `[sweep]` operating line (`run --sweep-svg`, `--campbell-svg`).
+///
+/// # Errors
+/// A chart that cannot be drawn.
+pub fn sweep_figures(case: &Case, sw: &Sweep) -> Result<(String, String), UserError> {
+    let mut by_nd: Vec<(i32, Vec<seal_plot::CampbellPoint>)> = Vec::new();
+    for p in &sw.points {
+        for m in &p.modes {
+            match by_nd.iter_mut().find(|(nd, _)| *nd == m.nd) {
+                Some((_, v)) => v.push((p.speed, m.frequency, m.work_per_cycle)),
+                None => by_nd.push((m.nd, vec![(p.speed, m.frequency, m.work_per_cycle)])),
+            }
+        }
+    }
+    let label = format!("rotor speed ({})", sw.speed_unit);
+    let series: Vec<seal_plot::Series> = by_nd
+        .iter()
+        .map(|(nd, v)| seal_plot::Series::solid(format!("ND {nd}"), v.iter().map(|p| (p.0, p.2)).collect()))
+        .collect();
+    let all: Vec<(f64, f64, f64)> = by_nd.iter().flat_map(|(_, v)| v.iter().copied()).collect();
+    let (lo, hi) = all.iter().fold((0.0f64, 0.0f64), |acc, p| (acc.0.min(p.2), acc.1.max(p.2)));
+    let (s0, s1) = match (sw.points.first(), sw.points.last()) {
+        (Some(a), Some(b)) => (a.speed, b.speed),
+        _ => (0.0, 1.0),
+    };
+    let pad = 0.05 * (hi - lo).max(1e-30);
+    let chart = seal_plot::Chart {
+        title: format!("{}: work per cycle along the operating line (> 0 unstable)", file_name(&case.source)),
+        x_label: label.clone(),
+        y_label: "W (J per cycle)".into(),
+        log_x: false,
+        log_y: false,
+        x: (s0, s1),
+        y: (lo - pad, hi + pad),
+        legend_low: false,
+    };
+    let sweep_svg = seal_plot::line_chart(&chart, &series)?;
+    let campbell = seal_plot::Campbell {
+        title: format!("{}: Campbell chart with the work per cycle", file_name(&case.source)),
+        speed_label: label,
+        lines: by_nd.iter().map(|(nd, v)| (format!("ND {nd}"), v.clone())).collect(),
+    };
+    Ok((sweep_svg, seal_plot::campbell_chart(&campbell)?))
+}
+
+/// The tornado of `--samples` (`run --tornado-svg`): the least stable
+/// nominal mode's W with one input at a time at its 5 % and 95 % quantiles.
+///
+/// # Errors
+/// A chart that cannot be drawn.
+pub fn tornado_figure(case: &Case, run: &RunResult, u: &Uncertainty) -> Result<String, UserError> {
+    let worst = run.modes.iter().find(|m| (m.nd, m.frequency) == u.sensitivity_mode);
+    let chart = seal_plot::Tornado {
+        title: format!(
+            "{}: sensitivity of W, ND {} at {} Hz (one input at a time)",
+            file_name(&case.source),
+            u.sensitivity_mode.0,
+            seal_flow::param::show(u.sensitivity_mode.1)
+        ),
+        value_label: "W (J per cycle, > 0 unstable)".into(),
+        nominal: worst.map_or(0.0, |m| m.work_per_cycle),
+        bars: u.sensitivity.iter().filter_map(|b| Some((b.input.clone(), b.w_low?, b.w_high?))).collect(),
+        inputs: u
+            .sensitivity
+            .iter()
+            .filter(|b| b.w_low.is_some() && b.w_high.is_some())
+            .map(|b| (b.low, b.high))
+            .collect(),
+    };
+    Ok(seal_plot::tornado_chart(&chart)?)
+}
+
+/// P(unstable) of every mode against its ND.
+fn p_unstable_figure(case: &Case, u: &Uncertainty) -> Result<String, UserError> {
+    let modes = u
+        .modes
+        .iter()
+        .map(|m| seal_plot::ModePoint {
+            nd: m.nd,
+            frequency: m.frequency,
+            value: m.p_unstable,
+            unstable: m.p_unstable > 0.5,
+        })
+        .collect();
+    let chart = seal_plot::ModeChart {
+        title: format!("{}: probability of flutter per mode ({} samples)", file_name(&case.source), u.samples),
+        value_label: "P(unstable) (-)".into(),
+        modes,
+    };
+    Ok(seal_plot::mode_chart(&chart)?)
+}
+
+/// The body of one case: verdict, inputs, steady state, modes, figures;
+/// `prefix` keeps element ids unique when several cases share a page.
+fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), UserError> {
+    let (case, run) = (r.case, r.run);
+    verdict_section(o, case, run, &format!("{prefix}verdict"));
+    inputs_section(o, case, r.case_text, &format!("{prefix}inputs"));
+    steady_section(o, case, &format!("{prefix}steady"));
+    modes_section(o, run, &format!("{prefix}modes"));
+    let _ = write!(o, "<section id=\"{prefix}figures\">\n<h2>Figures</h2>\n");
+    let chart = crate::run::mode_chart(case, run, false)?;
+    figure(
+        o,
+        &format!("{prefix}fig-modes"),
+        &seal_plot::mode_chart(&chart)?,
+        "W per mode against its nodal diameter (red unstable, blue stable), the frequency on the right axis.",
+    );
+    if let Some(svg) = swirl_figure(case, run)? {
+        figure(
+            o,
+            &format!("{prefix}fig-swirl"),
+            &svg,
+            "W of the least stable travelling-wave mode against a uniform cavity swirl; dashed: the critical swirls where W changes sign (docs/theory.md §9).",
+        );
+    }
+    if let Some(sw) = r.sweep {
+        let (sweep_svg, campbell_svg) = sweep_figures(case, sw)?;
+        figure(o, &format!("{prefix}fig-sweep"), &sweep_svg, "W per ND along the [sweep] operating line.");
+        figure(
+            o,
+            &format!("{prefix}fig-campbell"),
+            &campbell_svg,
+            "Campbell chart: every mode's frequency against speed, circles coloured by the sign of W (red unstable) and sized by |W|.",
+        );
+    }
+    if let Some(u) = r.uncertainty {
+        figure(
+            o,
+            &format!("{prefix}fig-p-unstable"),
+            &p_unstable_figure(case, u)?,
+            "The fraction of Monte Carlo samples in which each mode is unstable.",
+        );
+        if !u.sensitivity.is_empty() {
+            figure(
+                o,
+                &format!("{prefix}fig-tornado"),
+                &tornado_figure(case, run, u)?,
+                "One input at a time at its 5 % and 95 % quantiles: the least stable mode's W.",
+            );
+        }
+    }
+    o.push_str("</section>\n");
+    if let Some(sw) = r.sweep {
+        let _ = write!(
+            o,
+            "<section id=\"{prefix}sweep\">\n<h2>Operating line</h2>\n<pre>{}</pre>\n</section>\n",
+            escape(&crate::sweep::to_text(sw))
+        );
+    }
+    if let Some(u) = r.uncertainty {
+        let _ = write!(
+            o,
+            "<section id=\"{prefix}uncertainty\">\n<h2>Uncertainty</h2>\n<pre>{}</pre>\n</section>\n",
+            escape(&crate::uncertainty::to_text(u))
+        );
+    }
+    Ok(())
+}
+
+fn provenance(o: &mut String, case: &Case, run: &RunResult, case_text: &str) {
+    let _ = writeln!(
+        o,
+        "<footer id=\"provenance\">\n<p>seal-flutter {} · model {} · case <code>{}</code> · SHA-256 <code>{}</code></p>\n<p>The model and every equation: docs/theory.md in the seal-flutter repository.</p>\n</footer>",
+        env!("CARGO_PKG_VERSION"),
+        escape(&model_line(case, run)),
+        escape(&file_name(&case.source)),
+        sha256_hex(case_text)
+    );
+}
+
+/// The report of one case: a self-contained HTML page.
+///
+/// # Errors
+/// A figure that cannot be drawn.
+pub fn run_report(r: &ReportInput<'_>) -> Result<String, UserError> {
+    let name = file_name(&r.case.source);
+    let mut o = head(&format!("seal-flutter report: {name}"));
+    let _ = write!(
+        o,
+        "<header>\n<h1>Labyrinth seal flutter: {}</h1>\n<p class=\"sub\">{} fins{}, {} modes, model {}</p>\n</header>\n",
+        escape(&name),
+        r.case.seal.fins(),
+        if r.case.seal.is_stepped() { ", stepped" } else { "" },
+        r.run.modes.len(),
+        escape(&model_line(r.case, r.run))
+    );
+    case_body(&mut o, r, "")?;
+    provenance(&mut o, r.case, r.run, r.case_text);
+    o.push_str(TAIL);
+    Ok(o)
+}
+
+/// One seal of a screening report: its row, and its case when it ran.
+#[derive(Debug, Clone)]
+pub struct ScreenedSeal {
+    /// The screening row.
+    pub row: ScreenRow,
+    /// The case, its text and its run, when the case evaluated.
+    pub detail: Option<(Case, String, RunResult)>,
+}
+
+impl ScreenedSeal {
+    /// Loads `row`'s case again for its section (read once, here).
+    pub fn of(row: ScreenRow) -> Self {
+        let detail = if row.error.is_some() {
+            None
+        } else {
+            std::fs::read_to_string(&row.case).ok().and_then(|text| {
+                let case = crate::case::CaseFile::parse(&text, &row.case).and_then(|f| f.validate(&row.case)).ok()?;
+                let run = crate::run::evaluate_with(&case, case.barotropy, true).ok()?;
+                Some((case, text, run))
+            })
+        };
+        Self { row, detail }
+    }
+}
+
+/// The report of a screening: one table of every seal sorted by margin
+/// (least stable first; failed cases last), then a section per seal.
+///
+/// # Errors
+/// A figure that cannot be drawn.
+pub fn screen_report(seals: &[ScreenedSeal]) -> Result<String, UserError> {
+    let mut order: Vec<usize> = (0..seals.len()).collect();
+    // The margin −W (J) of each seal's least stable mode; failed cases last.
+    let key = |s: &ScreenedSeal| s.row.margin.unwrap_or(f64::INFINITY);
+    order.sort_by(|&a, &b| key(&seals[a]).total_cmp(&key(&seals[b])).then(a.cmp(&b)));
+    let unstable = seals.iter().filter(|s| s.row.net_verdict.or(s.row.verdict) == Some("unstable")).count();
+    let failed = seals.iter().filter(|s| s.row.error.is_some()).count();
+    let mut o = head("seal-flutter screening report");
+    let _ = write!(
+        o,
+        "<header>\n<h1>Labyrinth seal flutter: screening of {} seals</h1>\n<p class=\"sub\">{unstable} unstable, {failed} failed</p>\n</header>\n",
+        seals.len()
+    );
+    let class = if unstable > 0 || failed > 0 { "unstable" } else { "stable" };
+    let _ = write!(
+        o,
+        "<section id=\"verdict\" class=\"verdict {class}\">\n<h2>Verdict</h2>\n<p class=\"big\">{unstable} of {} seals unstable{}</p>\n<table>\n<tr><th class=\"l\">case</th><th>ND</th><th>f (Hz)</th><th>W (J)</th><th>ζ</th><th>margin −W (J)</th><th>modes unstable</th><th>verdict</th><th class=\"l\">note</th></tr>\n",
+        seals.len(),
+        if failed > 0 { format!(", {failed} failed") } else { String::new() }
+    );
+    for (rank, &i) in order.iter().enumerate() {
+        let r = &seals[i].row;
+        let v = r.net_verdict.or(r.verdict);
+        let name = escape(&r.case);
+        let link = if seals[i].detail.is_some() { format!("<a href=\"#seal{}\">{name}</a>", rank + 1) } else { name };
+        let _ = writeln!(
+            o,
+            "<tr><td class=\"l\">{link}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"v-{}\">{}</td><td class=\"l\">{}</td></tr>",
+            r.nd.map_or_else(|| "–".into(), |n| n.to_string()),
+            r.frequency.map_or_else(|| "–".into(), |f| digits(f, 3)),
+            opt(r.work_per_cycle),
+            opt(r.net_damping_ratio.or(r.damping_ratio)),
+            opt(r.margin),
+            r.unstable_modes.map_or_else(|| "–".into(), |n| n.to_string()),
+            match v {
+                Some("unstable") => "unstable",
+                Some("stable") => "stable",
+                _ => "neutral",
+            },
+            v.unwrap_or("failed"),
+            escape(r.error.as_deref().or(r.note.as_deref()).unwrap_or(""))
+        );
+    }
+    o.push_str("</table>\n</section>\n");
+    for (rank, &i) in order.iter().enumerate() {
+        if let Some((case, text, run)) = &seals[i].detail {
+            let prefix = format!("seal{}-", rank + 1);
+            let _ =
+                write!(o, "<article id=\"seal{}\">\n<h2>{}. {}</h2>\n", rank + 1, rank + 1, escape(&seals[i].row.case));
+            case_body(&mut o, &ReportInput { case, case_text: text, run, sweep: None, uncertainty: None }, &prefix)?;
+            let _ = writeln!(o, "<p>case SHA-256 <code>{}</code></p>\n</article>", sha256_hex(text));
+        }
+    }
+    let _ = writeln!(
+        o,
+        "<footer id=\"provenance\">\n<p>seal-flutter {} · each case with its own model · screened at the nominal point ([sweep] and [uncertainty] are run by <code>run</code>)</p>\n</footer>",
+        env!("CARGO_PKG_VERSION")
+    );
+    o.push_str(TAIL);
+    Ok(o)
+}

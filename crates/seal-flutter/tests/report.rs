@@ -1,0 +1,270 @@
+//! The design-review report (`run --report`, `screen --report`): its HTML
+//! held by a reviewed snapshot, self-contained and deterministic, safe to
+//! open, and rendered in a real browser (headless Chromium: a PNG that is
+//! not blank, and a DOM that holds the verdict, every section and every
+//! figure).
+//!
+//! Without Chromium on the machine the browser checks are skipped with a
+//! note, unless `SEAL_FLUTTER_REQUIRE_BROWSER=1` (set by `.ci/run`, which
+//! installs Debian's `chromium`): then they fail.
+
+mod common;
+use common::{case_with, rejected, run, tmp};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn report_of(args: &[&str], name: &str) -> (PathBuf, String) {
+    let path = tmp(name);
+    let mut all: Vec<&str> = args.to_vec();
+    let p = path.display().to_string();
+    all.extend(["--report", &p]);
+    let o = run(&all);
+    assert!(o.status.success(), "{all:?}: {}", String::from_utf8_lossy(&o.stderr));
+    let html = std::fs::read_to_string(&path).unwrap();
+    (path, html)
+}
+
+/// The HTML with every inline SVG's body elided: the page's structure and
+/// numbers, reviewable line by line (the figures have their own tests).
+fn elide_svg(html: &str) -> String {
+    let mut out = String::new();
+    let mut rest = html;
+    while let Some(i) = rest.find("<svg") {
+        out.push_str(&rest[..i]);
+        let end = rest[i..].find("</svg>").map_or(rest.len(), |j| i + j + "</svg>".len());
+        out.push_str(&format!("<svg …{} bytes…>", end - i));
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+#[test]
+fn the_default_cases_report_is_the_reviewed_page() {
+    let (_, html) = report_of(&["run", "examples/paper-fig10.toml"], "fig10.html");
+    insta::assert_snapshot!("report_paper_fig10", elide_svg(&html));
+    // Deterministic: the same input gives the same bytes.
+    let (_, again) = report_of(&["run", "examples/paper-fig10.toml"], "fig10-again.html");
+    assert_eq!(html, again);
+    // The verdict first: ND 6 is the least stable mode of the default case.
+    let verdict = html.find("id=\"verdict\"").unwrap();
+    assert!(verdict < html.find("id=\"inputs\"").unwrap());
+    assert!(html.contains("UNSTABLE: least stable mode ND 6 at 2450.000 Hz, W = +1.04029e-4 J per cycle"));
+    assert!(html.contains("<td>15 of 21</td>"));
+    // Provenance: the SHA-256 of the case text as read.
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/paper-fig10.toml")).unwrap();
+    assert!(html.contains(&seal_flutter::report::sha256_hex(&text)));
+    assert!(html.contains(&format!("seal-flutter {}", env!("CARGO_PKG_VERSION"))));
+}
+
+#[test]
+fn sha256_is_the_standard_digest() {
+    // FIPS 180-2 test vectors.
+    assert_eq!(
+        seal_flutter::report::sha256_hex("abc"),
+        "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
+    );
+    assert_eq!(
+        seal_flutter::report::sha256_hex(""),
+        "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"
+    );
+}
+
+/// Everything the page would fetch or run: nothing, but in-page anchors and
+/// the SVG namespace (a name, not a fetch).
+fn assert_self_contained(html: &str) {
+    let lower = html.to_lowercase();
+    for bad in ["<script", "<link", "<img", "<iframe", "<object", "<embed", "@import", "url(", "src=", "javascript:"] {
+        assert!(!lower.contains(bad), "the report holds '{bad}'");
+    }
+    for (i, _) in lower.match_indices("href=") {
+        let rest = &lower[i + 5..];
+        assert!(rest.starts_with("\"#"), "a link out of the page: {}", &rest[..rest.len().min(60)]);
+    }
+    let without_ns = lower.replace("xmlns=\"http://www.w3.org/2000/svg\"", "");
+    assert!(!without_ns.contains("http://") && !without_ns.contains("https://"), "an address outside the file");
+    assert!(lower.contains("content-security-policy") && lower.contains("default-src 'none'"));
+}
+
+#[test]
+fn reports_reference_nothing_outside_themselves() {
+    let (_, html) = report_of(&["run", "examples/sweep.toml"], "sweep.html");
+    assert_self_contained(&html);
+    assert!(html.contains("id=\"fig-sweep\"") && html.contains("id=\"fig-campbell\""));
+    let (_, html) =
+        report_of(&["run", "examples/uncertainty.toml", "--samples", "64", "--seed", "1"], "uncertainty.html");
+    assert_self_contained(&html);
+    assert!(html.contains("id=\"fig-p-unstable\"") && html.contains("id=\"fig-tornado\""));
+    let (_, html) = report_of(&["screen", "examples"], "screen.html");
+    assert_self_contained(&html);
+}
+
+fn chromium() -> Option<PathBuf> {
+    let found = ["chromium", "chromium-browser", "google-chrome"].iter().find_map(|name| {
+        std::env::var_os("PATH")?.to_str()?.split(':').map(|d| Path::new(d).join(name)).find(|p| p.is_file())
+    });
+    if found.is_none() {
+        assert!(
+            std::env::var("SEAL_FLUTTER_REQUIRE_BROWSER").as_deref() != Ok("1"),
+            "SEAL_FLUTTER_REQUIRE_BROWSER=1 but no chromium on PATH (apt-get install -y chromium)"
+        );
+        eprintln!("note: no chromium on PATH: the browser checks of the report are skipped");
+    }
+    found
+}
+
+/// Headless Chromium with the flags this machine needs (no network, no
+/// first-run work, a fresh profile); returns its standard output.
+fn browser(exe: &Path, page: &Path, extra: &[&str]) -> String {
+    let profile = tmp(&format!("chromium-profile-{}", page.file_stem().unwrap().to_string_lossy()));
+    let mut c = Command::new(exe);
+    c.args([
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--hide-scrollbars",
+    ])
+    .arg(format!("--user-data-dir={}", profile.display()))
+    .args(extra)
+    .arg(format!("file://{}", page.display()));
+    let o = c.output().expect("start chromium");
+    assert!(o.status.success(), "chromium failed: {}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// The fraction of pixels of a PNG that are not (near) white, and how many
+/// distinct colours it has.
+fn ink(png_path: &Path) -> (f64, usize) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(png_path).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let channels = info.color_type.samples();
+    let px = &buf[..info.buffer_size()];
+    let mut colours = std::collections::HashSet::new();
+    let mut inked = 0usize;
+    let n = px.len() / channels;
+    for p in px.chunks(channels) {
+        let rgb = (p[0], p[1 % channels], p[2 % channels]);
+        colours.insert(rgb);
+        if rgb.0 < 235 || rgb.1 < 235 || rgb.2 < 235 {
+            inked += 1;
+        }
+    }
+    (inked as f64 / n as f64, colours.len())
+}
+
+#[test]
+fn the_report_renders_in_a_real_browser() {
+    let Some(exe) = chromium() else { return };
+    let (page, _) = report_of(&["run", "examples/paper-fig10.toml"], "browser-fig10.html");
+    let dom = browser(&exe, &page, &["--dump-dom"]);
+    // The verdict, every section and every figure are in the rendered DOM.
+    assert!(dom.contains("UNSTABLE: least stable mode ND 6 at 2450.000 Hz"), "{}", &dom[..dom.len().min(2000)]);
+    for id in ["verdict", "inputs", "steady", "modes", "figures", "fig-modes", "fig-swirl", "provenance"] {
+        assert!(dom.contains(&format!("id=\"{id}\"")), "section {id} missing from the DOM");
+    }
+    assert_eq!(dom.matches("<svg").count(), 2, "two figures drawn");
+    assert!(!dom.to_lowercase().contains("<script"));
+    // The page is not blank: a PNG with ink and colour (red and green verdicts, figures).
+    let shot = tmp("browser-fig10.png");
+    browser(&exe, &page, &[&format!("--screenshot={}", shot.display()), "--window-size=1100,3000"]);
+    let (inked, colours) = ink(&shot);
+    assert!(inked > 0.05, "the page is nearly blank: {inked} of its pixels have ink");
+    assert!(colours > 50, "the page has {colours} colours");
+    // A sweep and a Monte Carlo bring their figures.
+    let (page, _) =
+        report_of(&["run", "examples/uncertainty.toml", "--samples", "64", "--seed", "1"], "browser-unc.html");
+    let dom = browser(&exe, &page, &["--dump-dom"]);
+    for id in ["fig-p-unstable", "fig-tornado", "uncertainty"] {
+        assert!(dom.contains(&format!("id=\"{id}\"")), "{id} missing");
+    }
+    let (page, _) = report_of(&["run", "examples/sweep.toml"], "browser-sweep.html");
+    let dom = browser(&exe, &page, &["--dump-dom"]);
+    for id in ["fig-sweep", "fig-campbell", "sweep"] {
+        assert!(dom.contains(&format!("id=\"{id}\"")), "{id} missing");
+    }
+}
+
+const HOSTILE: &str = r#"# <script>alert("comment")</script> a comment that is markup
+[operating]
+p0 = 2.0e5
+t0 = 300.0
+pe = 1.0e5
+[geometry]
+radius = 0.12
+pitch = 7.9e-3
+height = 5.0e-3
+gap_inlet = 1.0e-4
+gap_exit = 1.0e-4
+[mode]
+frequency = 2450.0
+torsion_centre = 3.95e-3
+nodal_diameters = [0, 6]
+amplitude = 1.0e-3
+"#;
+
+#[test]
+fn markup_in_a_case_is_shown_not_run() {
+    // A case named and commented <script>…</script>: escaped wherever it is
+    // echoed (title, header, the case text, the figures' titles).
+    let dir = tmp("hostile");
+    std::fs::create_dir_all(&dir).unwrap();
+    let case = dir.join("<script>alert('name')<!script>.toml");
+    std::fs::write(&case, HOSTILE).unwrap();
+    let c = case.display().to_string();
+    let (page, html) = report_of(&["run", &c], "hostile.html");
+    assert!(!html.to_lowercase().contains("<script"), "unescaped markup in the report");
+    assert!(html.contains("&lt;script&gt;alert(&#39;name&#39;)&lt;!script&gt;.toml"));
+    assert!(html.contains("# &lt;script&gt;alert(&quot;comment&quot;)&lt;/script&gt; a comment that is markup"));
+    assert_self_contained(&html);
+    if let Some(exe) = chromium() {
+        let dom = browser(&exe, &page, &["--dump-dom"]);
+        // In the browser the markup is text: no script element exists, and
+        // the text reads as the user wrote it.
+        assert!(!dom.to_lowercase().contains("<script"), "a script element in the DOM");
+        assert!(dom.contains("&lt;script&gt;alert(\"comment\")&lt;/script&gt;"), "the comment is not shown as text");
+    }
+    // screen --report escapes the path too.
+    let (_, html) = report_of(&["screen", &c], "hostile-screen.html");
+    assert!(!html.to_lowercase().contains("<script"));
+}
+
+#[test]
+fn screen_report_sorts_every_seal_by_margin_with_a_section_each() {
+    let (page, html) = report_of(&["screen", "examples"], "screen-all.html");
+    let files = seal_flutter::screen::collect(&[PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples"))])
+        .unwrap();
+    assert_eq!(html.matches("<article id=\"seal").count(), files.len(), "a section per seal");
+    // The table's margins ascend (least stable first).
+    let table = &html[html.find("id=\"verdict\"").unwrap()..html.find("</table>").unwrap()];
+    let margins: Vec<f64> = table
+        .lines()
+        .filter(|l| l.starts_with("<tr><td"))
+        .map(|l| {
+            let cells: Vec<&str> = l.split("<td>").collect();
+            cells[5].trim_end_matches("</td>").parse::<f64>().unwrap()
+        })
+        .collect();
+    assert_eq!(margins.len(), files.len());
+    assert!(margins.windows(2).all(|w| w[0] <= w[1]), "{margins:?}");
+    if let Some(exe) = chromium() {
+        let dom = browser(&exe, &page, &["--dump-dom"]);
+        assert_eq!(dom.matches("<article id=\"seal").count(), files.len());
+    }
+}
+
+#[test]
+fn report_paths_are_checked_before_any_work() {
+    let c = case_with("plain.toml", HOSTILE);
+    // The report may not be the case file itself, nor another output.
+    rejected(&["run", &c, "--report", &c], &["--report", "case file"]);
+    let svg = tmp("same.svg").display().to_string();
+    rejected(&["run", &c, "--svg", &svg, "--report", &svg], &["--svg", "--report"]);
+}
