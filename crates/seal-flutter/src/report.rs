@@ -453,10 +453,30 @@ pub fn sweep_figures(case: &Case, sw: &Sweep) -> Result<(String, String), UserEr
         legend_low: false,
     };
     let sweep_svg = seal_plot::line_chart(&chart, &series)?;
+    // Per ND the cavity acoustic frequency in the vibrating part's frame:
+    // St_f = 1 in the gas frame, ω_f = ND a_c/R, shifted by the mean swirl,
+    // f = ND (a_c + U)/(2πR) (docs/theory.md §9), at every point's a_c and U.
+    let acoustic = by_nd
+        .iter()
+        .map(|(nd, _)| {
+            if *nd == 0 {
+                return Vec::new();
+            }
+            sw.points
+                .iter()
+                .filter_map(|p| {
+                    let (a_c, u, r) = p.acoustic?;
+                    Some((p.speed, (f64::from(*nd) * (a_c + u) / (2.0 * std::f64::consts::PI * r)).abs()))
+                })
+                .collect()
+        })
+        .collect();
     let campbell = seal_plot::Campbell {
         title: format!("{}: Campbell chart with the work per cycle", file_name(&case.source)),
         speed_label: label,
         lines: by_nd.iter().map(|(nd, v)| (format!("ND {nd}"), v.clone())).collect(),
+        eo_hz_per_speed: Some(if sw.speed_unit == "rad/s" { 1.0 / (2.0 * std::f64::consts::PI) } else { 1.0 / 60.0 }),
+        acoustic,
     };
     Ok((sweep_svg, seal_plot::campbell_chart(&campbell)?))
 }

@@ -90,6 +90,12 @@ pub struct SweepPoint {
     pub modes: Vec<SweepMode>,
     /// The one-line error, when the point failed.
     pub error: Option<String>,
+    /// The point's cavity sound speed a_c (m/s), mean cavity swirl U
+    /// relative to the vibrating part (m/s) and seal radius R (m), for the
+    /// Campbell chart's acoustic lines f = ND (a_c + U)/(2πR) (St_f = 1,
+    /// docs/theory.md §9); not part of the JSON.
+    #[serde(skip)]
+    pub acoustic: Option<(f64, f64, f64)>,
 }
 
 /// A speed where a mode's verdict flips, by linear interpolation of W.
@@ -229,9 +235,13 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
                 f.modes = Some(entries);
                 f.mode = None;
             }
-            let result = f.validate(source).and_then(|case| run::evaluate(&case, case.barotropy));
+            let result = f.validate(source).and_then(|case| {
+                let u = case.swirl.iter().sum::<f64>() / case.swirl.len().max(1) as f64;
+                let acoustic = (case.seal.a_c(), u, case.seal.radius());
+                run::evaluate(&case, case.barotropy).map(|r| (r, acoustic))
+            });
             match result {
-                Ok(r) => SweepPoint {
+                Ok((r, acoustic)) => SweepPoint {
                     speed: sweep.speed[i],
                     modes: r
                         .modes
@@ -244,11 +254,13 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
                         })
                         .collect(),
                     error: None,
+                    acoustic: Some(acoustic),
                 },
                 Err(e) => SweepPoint {
                     speed: sweep.speed[i],
                     modes: Vec::new(),
                     error: Some(name_sweep_field(&e.to_string(), sweep, i)),
+                    acoustic: None,
                 },
             }
         })

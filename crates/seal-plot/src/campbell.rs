@@ -1,4 +1,6 @@
-//! The Campbell-style chart of an operating line (`[sweep]`).
+//! The Campbell chart of an operating line (`[sweep]`): every mode's
+//! frequency against speed with its work per cycle, the engine orders and
+//! the cavity acoustic lines, where what matters is where they cross.
 
 #[allow(clippy::wildcard_imports)]
 use super::*;
@@ -6,9 +8,14 @@ use super::*;
 /// One point of a Campbell chart: (speed, frequency in Hz, W in J).
 pub type CampbellPoint = (f64, f64, f64);
 
-/// A Campbell-style chart: every mode's frequency against speed, one grey
-/// line per ND, each point a circle coloured by the sign of W (red
-/// unstable, blue stable) and sized by |W|.
+/// A Campbell chart: every mode's frequency against speed, one line per ND
+/// in its own colour and labelled at its end, each point a circle coloured
+/// by the sign of W (red unstable, with a black ring; blue stable) and
+/// sized by |W|; the engine orders EO = k (f = k × `eo_hz_per_speed` ×
+/// speed) that cross the modes' frequencies as grey lines labelled "EO k"
+/// (at most 12: every n-th of more); and per ND
+/// its cavity acoustic frequency (St_f = 1 in the gas frame, shifted by the
+/// swirl) dashed in the ND's colour.
 #[derive(Debug, Clone)]
 pub struct Campbell {
     /// Title.
@@ -17,6 +24,50 @@ pub struct Campbell {
     pub speed_label: String,
     /// Per ND: its label and its points.
     pub lines: Vec<(String, Vec<CampbellPoint>)>,
+    /// The frequency of engine order 1 per unit speed, Hz: 1/60 for rpm,
+    /// 1/(2π) for rad/s; `None` draws no engine orders.
+    pub eo_hz_per_speed: Option<f64>,
+    /// Per ND (aligned with `lines`): its acoustic frequency (speed, Hz),
+    /// or an empty list (ND 0 has none).
+    pub acoustic: Vec<Vec<(f64, f64)>>,
+}
+
+/// The most engine-order lines drawn: beyond it every n-th order is.
+const MAX_EO_LINES: usize = 12;
+
+/// The ND lines' colours: none of them red or blue, which mark unstable
+/// and stable points.
+const ND_PALETTE: [RGBColor; 6] = [
+    RGBColor(20, 140, 60),
+    RGBColor(150, 60, 170),
+    RGBColor(220, 130, 0),
+    RGBColor(0, 150, 160),
+    RGBColor(140, 90, 40),
+    RGBColor(90, 90, 90),
+];
+
+/// The part of the polyline `p` below `ymax` (cut where it crosses), as
+/// pieces.
+fn below(p: &[(f64, f64)], ymax: f64) -> Vec<Vec<(f64, f64)>> {
+    let mut out: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    for (i, &(x, y)) in p.iter().enumerate() {
+        if i > 0 {
+            let (x0, y0) = p[i - 1];
+            if (y0 <= ymax) != (y <= ymax) {
+                let t = (ymax - y0) / (y - y0);
+                let cut = (x0 + t * (x - x0), ymax);
+                out.last_mut().expect("non-empty").push(cut);
+                if y > ymax {
+                    out.push(Vec::new());
+                }
+            }
+        }
+        if y <= ymax {
+            out.last_mut().expect("non-empty").push((x, y));
+        }
+    }
+    out.retain(|s| s.len() >= 2);
+    out
 }
 
 /// Renders a [`Campbell`] chart to an SVG string (900×560).
@@ -36,6 +87,8 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
     let fmax = pts.iter().fold(0.0f64, |a, p| a.max(p.1));
     let wmax = pts.iter().fold(0.0f64, |a, p| a.max(p.2.abs()));
     let pad = 0.05 * (s1 - s0).max(1e-9);
+    let (x0, x1) = (s0 - pad, s1 + pad);
+    let ymax = (1.25 * fmax).max(1.0);
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
@@ -45,17 +98,69 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
             .margin(12)
             .x_label_area_size(45)
             .y_label_area_size(80)
-            .build_cartesian_2d((s0 - pad)..(s1 + pad), 0.0..(1.1 * fmax).max(1.0))
+            .build_cartesian_2d(x0..x1, 0.0..ymax)
             .map_err(err)?;
+        let label_y = |v: &f64| engineering(*v);
         ch.configure_mesh()
             .x_desc(c.speed_label.as_str())
-            .y_desc("frequency (Hz); circles: W, red unstable, blue stable, area ~ |W|")
+            .y_desc("frequency (Hz)")
+            .y_label_formatter(&label_y)
             .light_line_style(WHITE.mix(0.0))
             .draw()
             .map_err(err)?;
         let grey = RGBColor(150, 150, 150);
-        for (_, v) in &c.lines {
-            ch.draw_series(LineSeries::new(v.iter().map(|p| (p.0, p.1)), grey.stroke_width(1))).map_err(err)?;
+        // Engine orders f = k e s that cross the modes' band (between the
+        // lowest and the highest mode frequency over the speeds), at most
+        // MAX_EO_LINES of them (every n-th); each runs to the chart's edge.
+        if let Some(e) = c.eo_hz_per_speed.filter(|e| e.is_finite() && *e > 0.0) {
+            let lo = x0.max(0.0);
+            let fmin = pts.iter().fold(f64::INFINITY, |a, p| a.min(p.1));
+            let kmin = ((fmin / (e * s1.max(f64::MIN_POSITIVE))).ceil() as usize).max(1);
+            let kmax = if lo > 0.0 { (fmax / (e * lo)).floor() as usize } else { kmin + MAX_EO_LINES };
+            let step = (kmax.saturating_sub(kmin) + 1).div_ceil(MAX_EO_LINES).max(1);
+            for k in (kmin..=kmax).step_by(step) {
+                let f = |s: f64| k as f64 * e * s;
+                let end = if f(x1) <= ymax { (x1, f(x1)) } else { (ymax / (k as f64 * e), ymax) };
+                if end.0 <= lo {
+                    continue;
+                }
+                let anno = ch
+                    .draw_series(DashedLineSeries::new(vec![(lo, f(lo)), end], 3, 3, grey.stroke_width(1)))
+                    .map_err(err)?;
+                if k == kmin {
+                    anno.label("engine orders EO k (f = k × speed)")
+                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(1)));
+                }
+                let style = TextStyle::from(("sans-serif", 11).into_font())
+                    .color(&grey)
+                    .pos(Pos::new(HPos::Right, VPos::Bottom));
+                ch.draw_series(std::iter::once(Text::new(format!("EO {k}"), end, style))).map_err(err)?;
+            }
+        }
+        // Per ND: the acoustic line (dashed), the mode line and its label.
+        for (n, (name, v)) in c.lines.iter().enumerate() {
+            let color = ND_PALETTE[n % ND_PALETTE.len()];
+            if let Some(a) = c.acoustic.get(n).filter(|a| a.len() >= 2) {
+                for (i, piece) in below(a, ymax).into_iter().enumerate() {
+                    let anno =
+                        ch.draw_series(DashedLineSeries::new(piece, 8, 4, color.stroke_width(1))).map_err(err)?;
+                    // One legend entry: on the first ND that has an acoustic line.
+                    if i == 0 && c.acoustic.iter().take(n).all(|a| a.len() < 2 || below(a, ymax).is_empty()) {
+                        anno.label("cavity acoustic St_f = 1 (dashed, per ND)").legend(move |(x, y)| {
+                            EmptyElement::at((x, y))
+                                + PathElement::new(vec![(0, 0), (8, 0)], color.stroke_width(1))
+                                + PathElement::new(vec![(12, 0), (20, 0)], color.stroke_width(1))
+                        });
+                    }
+                }
+            }
+            ch.draw_series(LineSeries::new(v.iter().map(|p| (p.0, p.1)), color.stroke_width(2))).map_err(err)?;
+            if let Some(last) = v.last() {
+                let style = TextStyle::from(("sans-serif", 13).into_font())
+                    .color(&color)
+                    .pos(Pos::new(HPos::Left, VPos::Bottom));
+                ch.draw_series(std::iter::once(Text::new(name.clone(), (last.0, last.1), style))).map_err(err)?;
+            }
         }
         let (red, blue) = (PALETTE[1], PALETTE[2]);
         let size = |w: f64| if wmax > 0.0 { (3.0 + 9.0 * (w.abs() / wmax).sqrt()).round() as i32 } else { 3 };
@@ -63,7 +168,26 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
             let color = if p.2 > 0.0 { red } else { blue };
             Circle::new((p.0, p.1), size(p.2), color.mix(0.8).filled())
         }))
-        .map_err(err)?;
+        .map_err(err)?
+        .label("stable (W < 0), area ~ |W|")
+        .legend(move |(x, y)| Circle::new((x + 10, y), 5, blue.mix(0.8).filled()));
+        // Unstable points are ringed in black as well as red.
+        ch.draw_series(
+            pts.iter().filter(|p| p.2 > 0.0).map(|p| Circle::new((p.0, p.1), size(p.2) + 2, BLACK.stroke_width(1))),
+        )
+        .map_err(err)?
+        .label("unstable (W > 0), ringed")
+        .legend(move |(x, y)| {
+            EmptyElement::at((x, y))
+                + Circle::new((10, 0), 5, red.mix(0.8).filled())
+                + Circle::new((10, 0), 7, BLACK.stroke_width(1))
+        });
+        ch.configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()
+            .map_err(err)?;
         root.present().map_err(err)?;
     }
     Ok(svg)

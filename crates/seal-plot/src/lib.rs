@@ -152,7 +152,8 @@ fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64
                 // The legend's sample is dashed like its curve.
                 let dashed = s.dashed;
                 anno.label(s.name.clone()).legend(move |(x, y)| {
-                    let seg = |a: i32, b: i32| PathElement::new(vec![(x + a, y), (x + b, y)], color.stroke_width(2));
+                    // Composed elements are placed relative to the anchor (x, y).
+                    let seg = |a: i32, b: i32| PathElement::new(vec![(a, 0), (b, 0)], color.stroke_width(2));
                     // Three pieces either way (one type): gaps for a dashed curve.
                     let (a, b) = if dashed { ((0, 5), (8, 13)) } else { ((0, 8), (7, 14)) };
                     EmptyElement::at((x, y)) + seg(a.0, a.1) + seg(b.0, b.1) + seg(if dashed { 16 } else { 13 }, 20)

@@ -63,12 +63,30 @@ fn campbell_points_are_red_where_w_is_positive_and_sized_by_its_magnitude() {
         title: "t".into(),
         speed_label: "rpm".into(),
         lines: vec![line(2, 1.0), line(4, -1.0), line(6, 1.0)],
+        eo_hz_per_speed: Some(1.0 / 60.0),
+        acoustic: vec![vec![(1000.0, 150.0), (5000.0, 170.0)], vec![], vec![(1000.0, 900.0), (5000.0, 900.0)]],
     };
     let svg = campbell_chart(&c).unwrap();
     assert_eq!(svg, campbell_chart(&c).unwrap(), "deterministic bytes");
-    let circles = elements(&svg, "circle");
     let points: Vec<(f64, f64, f64)> = c.lines.iter().flat_map(|(_, v)| v.iter().copied()).collect();
-    assert_eq!(circles.len(), points.len());
+    // The filled circles are the points (in order); the black rings mark
+    // the unstable ones; the legend's samples come after.
+    let all = elements(&svg, "circle");
+    let circles = &all[..points.len()];
+    let rings: Vec<&&str> = all[points.len()..].iter().filter(|c| attr(c, "stroke") == "#000000").collect();
+    assert_eq!(rings.len() - 1, points.iter().filter(|p| p.2 > 0.0).count(), "one ring per unstable point (+ legend)");
+    // Every ND is labelled, and the engine orders that cross the modes'
+    // band: the chart starts at 1000 − 5 % of the 4000 rpm span = 800 rpm,
+    // the modes span 200..612 Hz up to 5000 rpm, so EO k crosses them for
+    // k·5000/60 ≥ 200 and k·800/60 ≤ 612: k = 3..45, 43 orders, every
+    // fourth drawn (at most 12): EO 3, 7, …, 43.
+    let t = texts(&svg);
+    for name in ["ND 2", "ND 4", "ND 6"] {
+        assert!(t.contains(&name), "{name} not labelled: {t:?}");
+    }
+    let eo: Vec<&&str> = t.iter().filter(|s| s.starts_with("EO ")).collect();
+    assert_eq!(eo.len(), 11, "{eo:?}");
+    assert!(t.contains(&"EO 3") && t.contains(&"EO 43") && !t.contains(&"EO 2") && !t.contains(&"EO 47"));
     let wmax = points.iter().fold(0.0f64, |a, p| a.max(p.2.abs()));
     for (circle, p) in circles.iter().zip(&points) {
         assert_eq!(attr(circle, "fill"), if p.2 > 0.0 { RED } else { BLUE }, "{p:?}: {circle}");
