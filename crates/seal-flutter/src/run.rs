@@ -606,7 +606,7 @@ pub fn mode_chart(case: &Case, run: &RunResult, damping: bool) -> Result<seal_pl
             run.barotropy.name()
         ),
         value_label: if damping {
-            "damping ratio (-, < 0 unstable)".into()
+            "damping ratio ζ (-, < 0 unstable)".into()
         } else {
             "W (J per cycle, > 0 unstable)".into()
         },

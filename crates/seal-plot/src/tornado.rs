@@ -67,7 +67,7 @@ pub fn tornado_chart(t: &Tornado) -> Result<String, PlotError> {
         };
         ch.configure_mesh()
             .x_desc(t.value_label.as_str())
-            .x_label_formatter(&|v| format!("{v:.2e}"))
+            .x_label_formatter(&|v| engineering(*v))
             .y_desc("input (5 % .. 95 % quantile; red: the high end)")
             .y_labels(n)
             .y_label_formatter(&label_y)
@@ -105,6 +105,23 @@ pub fn tornado_chart(t: &Tornado) -> Result<String, PlotError> {
             }
         }
         ch.draw_series(LineSeries::new(vec![(t.nominal, -0.5), (t.nominal, n as f64 - 0.5)], BLACK.stroke_width(2)))
+            .map_err(err)?
+            .label("nominal W")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK.stroke_width(2)));
+        // Legend entries for the two ends (empty series: only their samples).
+        for (name, color) in
+            [("input at its 5 % quantile", blue.mix(0.7)), ("input at its 95 % quantile", red.mix(0.5))]
+        {
+            ch.draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())
+                .map_err(err)?
+                .label(name)
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], color.filled()));
+        }
+        ch.configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()
             .map_err(err)?;
         root.present().map_err(err)?;
     }

@@ -111,9 +111,11 @@ fn tornado_bars_end_at_their_low_and_high_values_widest_on_top() {
     let svg = tornado_chart(&t).unwrap();
     assert_eq!(svg, tornado_chart(&t).unwrap(), "deterministic bytes");
     // Skip the background; then per bar a blue (low end) and a red (high end) rectangle.
-    let rects: Vec<&str> =
+    // The legend's two swatches (a blue and a red) come last.
+    let all: Vec<&str> =
         elements(&svg, "rect").into_iter().filter(|r| [RED, BLUE].contains(&attr(r, "fill"))).collect();
-    assert_eq!(rects.len(), 2 * t.bars.len());
+    assert_eq!(all.len(), 2 * t.bars.len() + 2);
+    let rects = &all[..2 * t.bars.len()];
     // Every rectangle has one edge on the nominal line; the other end is an
     // affine function of the value: fit it on the widest bar, check the rest.
     let ends = |r: &str| (num(r, "x"), num(r, "x") + num(r, "width"));
