@@ -362,23 +362,26 @@ def run(
     if samples is not None:
         samples = _count("samples", samples, 1, 10**9)
     seed = _count("seed", seed, 0, 2**64 - 1)
+    return _json.loads(_core.run(*_case_args(case), samples, seed))
+
+
+def _case_args(case):
+    """(text, name, path) of a case as :func:`run` and :func:`report` take it."""
     if case is None:
-        text = _core.run(None, "embedded default", None, samples, seed)
-    elif isinstance(case, dict):
-        text = _core.run(_json.dumps(case, default=_jsonable), "case.json", None, samples, seed)
-    elif isinstance(case, _os.PathLike) or (isinstance(case, str) and "\n" not in case and "=" not in case):
+        return None, "embedded default", None
+    if isinstance(case, dict):
+        return _json.dumps(case, default=_jsonable), "case.json", None
+    if isinstance(case, _os.PathLike) or (isinstance(case, str) and "\n" not in case and "=" not in case):
         path = _os.fspath(case)
         if not _os.path.isabs(path) and not _os.path.exists(path):
             raise ValueError(
                 f"cannot read case file '{path}': not found relative to the current directory '{_os.getcwd()}' "
                 "(relative paths are taken from there; give an absolute path or TOML text)"
             )
-        text = _core.run(None, str(case), path, samples, seed)
-    elif isinstance(case, str):
-        text = _core.run(case, "case.toml", None, samples, seed)
-    else:
-        raise ValueError(f"case: expected a path, TOML text or a dict, got {type(case).__name__}")
-    return _json.loads(text)
+        return None, str(case), path
+    if isinstance(case, str):
+        return case, "case.toml", None
+    raise ValueError(f"case: expected a path, TOML text or a dict, got {type(case).__name__}")
 
 
 def report(
@@ -409,23 +412,8 @@ def report(
     if samples is not None:
         samples = _count("samples", samples, 1, 10**9)
     seed = _count("seed", seed, 0, 2**64 - 1)
-    out = _os.fspath(path)
-    if case is None:
-        _core.report(None, "embedded default", None, out, samples, seed)
-    elif isinstance(case, dict):
-        _core.report(_json.dumps(case, default=_jsonable), "case.json", None, out, samples, seed)
-    elif isinstance(case, _os.PathLike) or (isinstance(case, str) and "\n" not in case and "=" not in case):
-        case_path = _os.fspath(case)
-        if not _os.path.isabs(case_path) and not _os.path.exists(case_path):
-            raise ValueError(
-                f"cannot read case file '{case_path}': not found relative to the current directory '{_os.getcwd()}' "
-                "(relative paths are taken from there; give an absolute path or TOML text)"
-            )
-        _core.report(None, str(case), case_path, out, samples, seed)
-    elif isinstance(case, str):
-        _core.report(case, "case.toml", None, out, samples, seed)
-    else:
-        raise ValueError(f"case: expected a path, TOML text or a dict, got {type(case).__name__}")
+    text, name, case_path = _case_args(case)
+    _core.report(text, name, case_path, _os.fspath(path), samples, seed)
 
 
 def map(
