@@ -2,8 +2,9 @@
 //! frequency against speed with its work per cycle, the engine orders and
 //! the cavity acoustic lines, where what matters is where they cross.
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use crate::{PALETTE, PlotError, engineering, err};
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// One point of a Campbell chart: (speed, frequency in Hz, W in J).
 pub type CampbellPoint = (f64, f64, f64);

@@ -1,7 +1,8 @@
 //! The stability-map heat map (W̃ over St and ẽh′) with overlaid points.
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use crate::{PlotError, engineering, err};
+use plotters::coord::Shift;
+use plotters::prelude::*;
 
 /// A heat map over (x log-scaled, y linear) with overlaid points; for the
 /// stability map x = St, y = ẽh′ and the values are W̃.

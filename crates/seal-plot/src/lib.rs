@@ -38,7 +38,6 @@ pub enum PlotError {
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// A number in engineering notation with four significant digits: the
 /// exponent a multiple of 3 (`191.8e3`, `12.50e-3`), none from 1 to 1000.

@@ -1,8 +1,8 @@
 //! The per-ND stability chart of `run --svg`: W or ζ per mode with its
 //! frequency on a second axis.
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use crate::{PALETTE, PlotError, engineering, err};
+use plotters::prelude::*;
 
 /// One mode of a per-ND stability chart.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,7 +1,8 @@
 //! The one-at-a-time sensitivity (tornado) chart of `[uncertainty]`.
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use crate::{PALETTE, PlotError, engineering, err};
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// One bar: the input's label, the value at its low quantile, at its high one.
 type Bar = (String, f64, f64);

@@ -1,8 +1,13 @@
 //! The chained nonlinear cavities of an N-fin labyrinth at ND = 0
 //! (docs/theory.md §8, §10).
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use crate::{
+    GapLaw, Phasor, Schedule, TransientError, TransientResult, TransientSettings, cavity_sources, check_settles,
+    run_cycles,
+};
+use seal_flow::ParamError;
+use seal_linear::Mode;
+use std::f64::consts::PI;
 
 /// The chained nonlinear cavities of an N-fin labyrinth at ND = 0 (docs/theory.md
 /// §8 with the §7 equations cavity by cavity): per cavity k the two ODEs

@@ -1,8 +1,7 @@
 //! The cycle-by-cycle RK4 integration shared by the two-fin and the chained
 //! N-fin runs, with the work per cycle as an extra state.
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use crate::{TransientError, TransientResult, TransientSettings};
 
 /// The time grid of a run: steps per period, the step, and where W lives in
 /// the state with the factor that turns it into joules per cycle.

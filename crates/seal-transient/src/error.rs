@@ -1,7 +1,7 @@
 //! Why a transient run stops without a result.
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use seal_flow::ParamError;
+use thiserror::Error;
 
 /// Why a transient run stopped without a result.
 #[derive(Debug, Clone, PartialEq, Error)]

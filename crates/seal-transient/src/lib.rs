@@ -50,11 +50,10 @@
 //! A gap that closes (A_j ≤ 0, rubbing), reverse flow through a fin, or a
 //! non-finite state stops the run with an error, never NaN.
 
+use cycles::{Schedule, run_cycles};
 use seal_flow::ParamError;
-use seal_linear::{Mode, Seal};
-use serde::Serialize;
+use seal_linear::Mode;
 use std::f64::consts::PI;
-use thiserror::Error;
 
 mod chain;
 mod cycles;
@@ -66,7 +65,6 @@ pub use chain::{simulate_multi, simulate_multi_with_gaps};
 
 /// A fin's gap A_j(t) from its linear swing (see [`simulate_multi_with_gaps`]).
 pub type GapLaw<'a> = dyn Fn(usize, f64) -> Option<f64> + Sync + 'a;
-use cycles::{Schedule, run_cycles};
 pub use error::TransientError;
 pub use settings::{TransientResult, TransientSettings};
 pub use two_fin::{simulate, simulate_with_gaps, simulate_with_progress};

@@ -1,7 +1,8 @@
 //! The numerical settings of a transient run and its result.
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use crate::TransientError;
+use seal_flow::ParamError;
+use serde::Serialize;
 
 /// Numerical settings of a transient run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

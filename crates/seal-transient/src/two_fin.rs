@@ -2,8 +2,12 @@
 //! unit circumferential length, at ND = 0 as two ODEs and at ND ≥ 1 on one
 //! wavelength with Fourier collocation.
 
-#[allow(clippy::wildcard_imports)]
-use super::*;
+use crate::{
+    GapLaw, Schedule, TransientError, TransientResult, TransientSettings, cavity_sources, check_settles, run_cycles,
+    torsion_centre,
+};
+use seal_linear::{Mode, Seal};
+use std::f64::consts::PI;
 
 /// The fixed data of one run.
 struct Problem<'a> {

@@ -1,6 +1,14 @@
 //! `seal-flutter critical`: its arguments and its rendering.
 
-use super::*;
+use crate::cli::{ModelArg, analytic_err};
+use crate::error::UserError;
+use crate::output::emit;
+use crate::run::digits;
+use clap::Args;
+use seal_analytic::{Model, Params};
+use seal_flow::param::show;
+use serde_json::json;
+use std::io::Write;
 
 /// `critical`.
 #[derive(Debug, Args)]

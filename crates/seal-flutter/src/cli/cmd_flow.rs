@@ -1,6 +1,14 @@
 //! `seal-flutter flow`: its arguments and its rendering.
 
-use super::*;
+use crate::cli::flow_err;
+use crate::error::UserError;
+use crate::output::emit;
+use crate::run::digits;
+use clap::Args;
+use seal_flow::param::show;
+use seal_flow::{Orifice, two_fin};
+use serde_json::json;
+use std::io::Write;
 
 /// `flow`.
 #[derive(Debug, Args)]

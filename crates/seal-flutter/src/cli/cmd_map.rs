@@ -1,6 +1,16 @@
 //! `seal-flutter map`: its arguments, the grid limits, and the streamed CSV and SVG.
 
-use super::*;
+use crate::case::Case;
+use crate::cli::{ModelArg, analytic_err};
+use crate::error::{UserError, param_message};
+use crate::map::{DimAxis, DimMap, Frequency, MAX_N, StabilityMap, parse_range};
+use crate::output::{check_outputs, stream_atomic, write_atomic};
+use crate::plot::{HeatMap, heat_map};
+use clap::Args;
+use seal_analytic::Model;
+use seal_flow::param::show;
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
 
 /// `map`.
 #[derive(Debug, Args)]

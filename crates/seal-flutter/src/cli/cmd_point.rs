@@ -1,6 +1,14 @@
 //! `seal-flutter point`: its arguments and its rendering.
 
-use super::*;
+use crate::cli::{ModelArg, PhysicsFlags, SolverArg, analytic_err, linear_err};
+use crate::error::UserError;
+use crate::output::emit;
+use clap::Args;
+use seal_analytic::{Model, Params};
+use seal_flow::param::show;
+use seal_linear::{Barotropy, Options, SystemParams, solve_faer};
+use serde_json::json;
+use std::io::Write;
 
 /// `point`.
 #[derive(Debug, Args)]

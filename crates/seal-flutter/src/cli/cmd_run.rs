@@ -1,6 +1,12 @@
 //! `seal-flutter run`: its arguments and its rendering (report, JSON, CSV, charts, sweep, uncertainty).
 
-use super::*;
+use crate::error::UserError;
+use crate::output::{check_outputs, emit, write_atomic};
+use crate::run;
+use clap::{Args, ValueEnum};
+use seal_linear::Barotropy;
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
 
 /// `run`.
 #[derive(Debug, Args, Default)]

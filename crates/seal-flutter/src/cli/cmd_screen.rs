@@ -1,6 +1,11 @@
 //! `seal-flutter screen`: its arguments and its rendering.
 
-use super::*;
+use crate::cli::Outcome;
+use crate::error::UserError;
+use crate::output::{check_outputs, emit, write_atomic};
+use clap::Args;
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
 
 /// `screen`.
 #[derive(Debug, Args)]

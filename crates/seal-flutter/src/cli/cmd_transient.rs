@@ -1,6 +1,15 @@
 //! `seal-flutter transient`: its arguments and its rendering.
 
-use super::*;
+use crate::case::Case;
+use crate::cli::{PhysicsFlags, linear_err};
+use crate::error::{UserError, param_message};
+use crate::output::{check_outputs, emit, write_atomic};
+use clap::Args;
+use seal_flow::param::show;
+use seal_linear::{Barotropy, LinearError};
+use serde_json::json;
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
 
 /// `transient`.
 #[derive(Debug, Args)]

@@ -2,19 +2,12 @@
 //! stderr naming the argument and its valid range, exit code 2, nothing on
 //! stdout.
 
-use crate::case::Case;
-use crate::error::{UserError, flag, param_message};
-use crate::map::{DimAxis, DimMap, Frequency, MAX_N, StabilityMap, parse_range};
-use crate::plot::{HeatMap, heat_map};
-use crate::run;
+use crate::error::{UserError, flag};
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use seal_analytic::{AnalyticError, Model, Params};
-use seal_flow::param::show;
-use seal_flow::{FlowError, Orifice, two_fin};
-use seal_linear::{Barotropy, LinearError, Options, SystemParams, solve_faer};
-use serde_json::json;
-use std::io::{IsTerminal, Write};
-use std::path::PathBuf;
+use seal_analytic::{AnalyticError, Model};
+use seal_flow::FlowError;
+use seal_linear::{LinearError, Options};
+use std::io::Write;
 
 mod cmd_critical;
 mod cmd_flow;
@@ -24,8 +17,6 @@ mod cmd_run;
 mod cmd_screen;
 mod cmd_transient;
 
-use crate::output::{check_outputs, emit, stream_atomic, write_atomic};
-use crate::run::digits;
 pub use cmd_critical::CriticalArgs;
 use cmd_critical::cmd_critical;
 pub use cmd_flow::FlowArgs;
