@@ -195,3 +195,34 @@ fn no_machine_timings_in_rustdoc() {
     }
     assert!(bad.is_empty(), "timings in rustdoc (they belong in the README's speed table):\n{}", bad.join("\n"));
 }
+
+#[test]
+fn the_embedded_default_case_is_examples_paper_fig10() {
+    // The crate embeds its own copy (a published crate cannot reach outside
+    // its folder); the README and users read examples/paper-fig10.toml.
+    let root = root();
+    let embedded = std::fs::read_to_string(root.join("crates/seal-flutter/src/default_case.toml")).unwrap();
+    let example = std::fs::read_to_string(root.join("examples/paper-fig10.toml")).unwrap();
+    assert_eq!(embedded, example, "copy examples/paper-fig10.toml to crates/seal-flutter/src/default_case.toml");
+}
+
+#[test]
+fn every_published_crate_has_its_readme_and_stays_inside_its_folder() {
+    // cargo publish packages a crate's own folder only.
+    let root = root();
+    for krate in ["seal-flow", "seal-analytic", "seal-linear", "seal-transient", "seal-plot", "seal-flutter"] {
+        let dir = root.join("crates").join(krate);
+        let manifest = std::fs::read_to_string(dir.join("Cargo.toml")).unwrap();
+        assert!(manifest.contains("readme = \"README.md\""), "{krate}: readme");
+        assert!(dir.join("README.md").is_file(), "{krate}: README.md");
+        let mut srcs = Vec::new();
+        files(&dir.join("src"), &mut srcs);
+        for f in srcs.iter().filter(|f| f.extension().is_some_and(|e| e == "rs")) {
+            let text = std::fs::read_to_string(f).unwrap();
+            for (i, _) in text.match_indices("include_str!(\"") {
+                let rel = &text[i + 14..];
+                assert!(!rel.starts_with("../../"), "{}: includes a file outside its crate", f.display());
+            }
+        }
+    }
+}

@@ -88,3 +88,8 @@ pub fn evaluate(model: Model, p: &Params) -> Result<Point, AnalyticError> {
     // Without swirl the Doppler ratio is exactly 1: the same closed forms.
     swirl::evaluate_swirl(model, p, 0.0)
 }
+
+/// The examples of the crate's README, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -46,3 +46,8 @@ pub use multi::{MultiFinState, multi_fin};
 pub use orifice::Orifice;
 pub use param::ParamError;
 pub use steady::{Gas, OperatingPoint, STEADY_RTOL, SteadySeal, TwoFinState, representable, steady_seal, two_fin};
+
+/// The examples of the crate's README, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -41,7 +41,7 @@ use std::path::Path;
 
 /// The embedded default case, modelled on the paper's validation seal
 /// (Fig. 10): π_T = 2, L/s = 1.58, H/s = 0.02, γ = 1.4, Ω ≈ 22, ND 0–20.
-pub const DEFAULT_CASE: &str = include_str!("../../../examples/paper-fig10.toml");
+pub const DEFAULT_CASE: &str = include_str!("default_case.toml");
 /// The name the default case is reported under.
 pub const DEFAULT_CASE_NAME: &str = "embedded default (examples/paper-fig10.toml)";
 

@@ -43,3 +43,8 @@ pub mod uncertainty;
 pub mod validity;
 
 pub use error::UserError;
+
+/// The examples of the crate's README, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -339,6 +339,11 @@ impl DimMap {
         let pitch = self.seal.pitch();
         // Fin positions once, for rebuilding a drawn rotation per cell.
         let positions = self.seal.fin_positions();
+        // A stepped seal's centre radius and geometry, for its rotations.
+        let stepped = match (&self.seal, self.centre_radius) {
+            (CaseSeal::Multi(s), Some(rc)) => Some((rc, s.geometry())),
+            _ => None,
+        };
         let (header, (lo, hi)) = match self.rows {
             RowAxis::TorsionCentre(a, b) => {
                 ("r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable,verdict\n", (a, b))
@@ -366,12 +371,10 @@ impl DimMap {
                 };
                 let mode = own
                     .with_frequency(f)
-                    .and_then(|m| match (self.rows, &self.drawing) {
-                        (RowAxis::TorsionCentre(..), _)
-                            if let (Some(rc), CaseSeal::Multi(s)) = (self.centre_radius, &self.seal) =>
-                        {
-                            let shape =
-                                s.geometry().rigid_shape(&seal_linear::Motion::rotation_about(x * pitch, rc))?;
+                    .and_then(|m| match (self.rows, &self.drawing, stepped) {
+                        // A stepped seal's rotation about (r/L · L, r_c) by the chord rule.
+                        (RowAxis::TorsionCentre(..), _, Some((rc, geo))) => {
+                            let shape = geo.rigid_shape(&seal_linear::Motion::rotation_about(x * pitch, rc))?;
                             let m = Mode::general(
                                 m.frequency(),
                                 m.nodal_diameter(),
@@ -384,11 +387,11 @@ impl DimMap {
                                 Some(fins) => crate::case::drawn_mode(&m, fins, &positions, pitch),
                             }
                         }
-                        (RowAxis::TorsionCentre(..), None) => m.with_torsion_centre(x * pitch),
-                        (RowAxis::TorsionCentre(..), Some(fins)) => {
+                        (RowAxis::TorsionCentre(..), None, None) => m.with_torsion_centre(x * pitch),
+                        (RowAxis::TorsionCentre(..), Some(fins), None) => {
                             crate::case::drawn_mode(&m.with_torsion_centre(x * pitch)?, fins, &positions, pitch)
                         }
-                        (RowAxis::Swirl(..), _) => Ok(m),
+                        (RowAxis::Swirl(..), _, _) => Ok(m),
                     })
                     .map(|m| m.with_nodal_diameter(nd));
                 buf.push_str(&x_text);

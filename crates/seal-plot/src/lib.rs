@@ -290,3 +290,8 @@ mod tests {
         assert_eq!(engineering(0.0), "0");
     }
 }
+
+/// The examples of the crate's README, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -117,3 +117,8 @@ fn torsion_centre(mode: &Mode) -> Result<f64, TransientError> {
             .into()
     })
 }
+
+/// The examples of the crate's README, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
