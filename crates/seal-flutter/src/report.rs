@@ -80,7 +80,7 @@ main{max-width:1000px;margin:0 auto;padding:24px;background:#fff}\
 h1{font-size:1.6em;margin:0 0 4px}h2{font-size:1.25em;border-bottom:2px solid #d6dae2;padding-bottom:4px;margin-top:32px}\
 h3{font-size:1.05em;margin:20px 0 6px}.sub{color:#5a6478;margin:0}\
 table{border-collapse:collapse;margin:8px 0;font-size:.92em}th,td{border:1px solid #d6dae2;padding:3px 8px;text-align:right}\
-th{background:#eef0f4}td.l,th.l{text-align:left}\
+td{white-space:nowrap}th{background:#eef0f4}td.l,th.l{text-align:left;white-space:normal}\
 .verdict{border-radius:6px;padding:12px 16px;margin-top:16px}.verdict h2{border:0;margin:0 0 6px}\
 .verdict.unstable{background:#fde8e8;border:2px solid #c81e1e}.verdict.stable{background:#e6f4ea;border:2px solid #15803d}\
 .verdict.neutral{background:#fff7e0;border:2px solid #b7791f}.big{font-size:1.3em;font-weight:600;margin:4px 0}\
