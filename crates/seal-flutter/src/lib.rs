@@ -13,7 +13,7 @@
 //!
 //! and adds what an engineer's job needs: [`case`] files, the [`run`]
 //! report and streamed [`map`]s; with the `report` feature SVG plots and
-//! the HTML design-review [`report`](crate) (`report` module), and with
+//! the HTML design-review report (the `report` module), and with
 //! the `cli` feature (on by default, required by the binary, and implying
 //! `report`) the command line itself (`cli`). The paper's reproduction (tables, figures, claims) is the
 //! separate `seal-paper` crate, and the cross-checks are `seal-compare`: the

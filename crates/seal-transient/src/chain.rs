@@ -24,11 +24,11 @@ use std::f64::consts::PI;
 /// (docs/theory.md §14) passes 2πR_j A_j through fin j and holds 2πR̄_k V_k in
 /// cavity k: per unit circumference at the reference radius R, fin j's gap
 /// is scaled by R_j/R and cavity k's cross-section by R̄_k/R. Integrated like
-/// [`simulate`]; returns W summed over the cavities (J). Only ND = 0 is
+/// [`simulate`](crate::simulate); returns W summed over the cavities (J). Only ND = 0 is
 /// supported here.
 ///
 /// # Errors
-/// As [`simulate`]; [`TransientError::Param`] for ND ≠ 0.
+/// As [`simulate`](crate::simulate); [`TransientError::Param`] for ND ≠ 0.
 pub fn simulate_multi(
     seal: &seal_linear::MultiSeal,
     mode: &Mode,

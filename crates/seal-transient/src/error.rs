@@ -39,7 +39,7 @@ pub enum TransientError {
         time: f64,
     },
     /// The acoustic CFL limit of a travelling wave asks for more time steps
-    /// per period than [`TransientSettings::max_steps_per_period`].
+    /// per period than [`TransientSettings::max_steps_per_period`](crate::TransientSettings::max_steps_per_period).
     #[error(
         "ND {nd} needs {steps} time steps per period (acoustic CFL limit), above the limit of {limit}: the nonlinear run would take minutes; use a lower ND or the linear model"
     )]
@@ -53,7 +53,7 @@ pub enum TransientError {
     },
     /// The start-up transient decays on the discharge time Ω/ω, so a large Ω
     /// needs about Ω ln(1/tolerance)/(2π) cycles to settle, more than
-    /// [`TransientSettings::max_cycles`].
+    /// [`TransientSettings::max_cycles`](crate::TransientSettings::max_cycles).
     #[error(
         "Omega = {omega:.4e} needs about {cycles:.0} cycles to settle, above the limit of {limit}: the nonlinear run would not finish; lower the frequency or use the linear model"
     )]
