@@ -135,6 +135,12 @@ pub fn fmt_f64(v: f64) -> String {
 /// written: `row` returns the reason, which comes back as an
 /// [`std::io::ErrorKind::InvalidData`] error carrying it.
 ///
+/// Pipelined: while this thread writes block k, the rayon pool formats
+/// block k + 1, so the workers do not wait for the write and the write
+/// does not wait for them; the two blocks' row buffers are reused (cleared,
+/// capacity kept) from block to block. The bytes are the same as formatting
+/// and writing one block after the other.
+///
 /// # Errors
 /// The writer's I/O error, or the first row's reason.
 pub fn stream_rows<W, F>(
@@ -154,27 +160,46 @@ where
     let total = n_rows.saturating_mul(points_per_row);
     let bar = (progress && total > PROGRESS_MIN_POINTS).then(|| Progress::new(n_rows as u64));
     let block = (BLOCK_POINTS / points_per_row.max(1)).max(1);
+    let invalid = |why: String| std::io::Error::new(std::io::ErrorKind::InvalidData, why);
+    // Formats rows start..end into `bufs` (grown to the block, reused).
+    let format = |bufs: &mut Vec<String>, start: usize, end: usize| -> Result<(), String> {
+        if bufs.len() < end - start {
+            bufs.resize_with(end - start, || String::with_capacity(points_per_row * 48));
+        }
+        bufs[..end - start].par_iter_mut().enumerate().try_for_each(|(j, buf)| {
+            buf.clear();
+            row(start + j, buf)
+        })
+    };
+    let (mut cur, mut next) = (Vec::new(), Vec::new());
     let mut start = 0;
+    let mut end = block.min(n_rows);
+    if start < end {
+        format(&mut cur, start, end).map_err(invalid)?;
+    }
     while start < n_rows {
         if INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
             return Err(std::io::Error::new(std::io::ErrorKind::Interrupted, "interrupted"));
         }
-        let end = (start + block).min(n_rows);
-        let texts: Vec<String> = (start..end)
-            .into_par_iter()
-            .map(|i| {
-                let mut buf = String::with_capacity(points_per_row * 48);
-                row(i, &mut buf).map(|()| buf)
-            })
-            .collect::<Result<_, String>>()
-            .map_err(|why| std::io::Error::new(std::io::ErrorKind::InvalidData, why))?;
-        for t in &texts {
-            out.write_all(t.as_bytes())?;
-        }
+        let next_end = (end + block).min(n_rows);
+        let mut formatted = Ok(());
+        let mut written = Ok(());
+        // Block k written here while block k + 1 is formatted by the pool.
+        rayon::in_place_scope(|s| {
+            if end < next_end {
+                let (next, formatted) = (&mut next, &mut formatted);
+                let format = &format;
+                s.spawn(move |_| *formatted = format(next, end, next_end));
+            }
+            written = cur[..end - start].iter().try_for_each(|t| out.write_all(t.as_bytes()));
+        });
+        written?;
+        formatted.map_err(invalid)?;
         if let Some(b) = &bar {
             b.inc((end - start) as u64);
         }
-        start = end;
+        std::mem::swap(&mut cur, &mut next);
+        (start, end) = (end, next_end);
     }
     if let Some(b) = bar {
         b.finish_and_clear();
