@@ -1,6 +1,10 @@
 //! Unit tests of the 3×3 solvers against each other and their residual.
 
-use super::*;
+use super::{RESIDUAL_TOL, Response, abs1, condition3, eliminate3, nalgebra_inverse3, nalgebra3};
+use crate::error::LinearError;
+use crate::system::SystemParams;
+use faer::c64;
+use faer::linalg::solvers::Solve;
 
 fn c(re: f64, im: f64) -> c64 {
     c64::new(re, im)
