@@ -70,6 +70,9 @@ pub struct MultiGeometry {
     radius: f64,
     /// Tip radius R_j of every fin, m (all R for a straight seal).
     tip_radii: Vec<f64>,
+    /// Every tip radius is the same (kept: the per-cavity hot paths ask).
+    #[serde(skip)]
+    straight: bool,
     /// The side of the land.
     land: Land,
     /// Unit normal (n_z, n_r) from each fin's tip toward its land; `None`:
@@ -157,7 +160,7 @@ impl MultiGeometry {
             check::positive("heights", s)?;
         }
         let tip_radii = vec![radius; gaps.len()];
-        Ok(Self { radius, tip_radii, land: Land::Outside, land_normals: None, pitch, heights, gaps })
+        Ok(Self { radius, tip_radii, straight: true, land: Land::Outside, land_normals: None, pitch, heights, gaps })
     }
 
     /// A stepped geometry (docs/theory.md §14): each fin at its own tip
@@ -216,6 +219,7 @@ impl MultiGeometry {
                 Some(out)
             }
         };
+        g.straight = tip_radii.iter().all(|&r| r == tip_radii[0]);
         g.tip_radii = tip_radii;
         g.land = land;
         g.land_normals = normals;
@@ -225,7 +229,7 @@ impl MultiGeometry {
     /// Whether every fin has the same tip radius (a straight seal): then
     /// the §8–§10 rows hold as they are, and two fins take the closed form.
     pub fn is_straight(&self) -> bool {
-        self.tip_radii.iter().all(|&r| r == self.tip_radii[0])
+        self.straight
     }
 
     /// Mean radius R̄_k = (R_k + R_{k+1})/2 of cavity `c` (0-based), m.
