@@ -138,15 +138,19 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
                 ch.draw_series(std::iter::once(Text::new(format!("EO {k}"), end, style))).map_err(err)?;
             }
         }
-        // Per ND: the acoustic line (dashed), the mode line and its label.
+        // Per ND: the acoustic line (dashed, cut at the chart's top), the
+        // mode line and its label; one legend entry, on the first ND that
+        // has an acoustic line on the chart.
+        let acoustic: Vec<Vec<Vec<(f64, f64)>>> = c.acoustic.iter().map(|a| below(a, ymax)).collect();
+        let legend_nd = acoustic.iter().position(|pieces| !pieces.is_empty());
         for (n, (name, v)) in c.lines.iter().enumerate() {
             let color = ND_PALETTE[n % ND_PALETTE.len()];
-            if let Some(a) = c.acoustic.get(n).filter(|a| a.len() >= 2) {
-                for (i, piece) in below(a, ymax).into_iter().enumerate() {
-                    let anno =
-                        ch.draw_series(DashedLineSeries::new(piece, 8, 4, color.stroke_width(1))).map_err(err)?;
-                    // One legend entry: on the first ND that has an acoustic line.
-                    if i == 0 && c.acoustic.iter().take(n).all(|a| a.len() < 2 || below(a, ymax).is_empty()) {
+            if let Some(pieces) = acoustic.get(n) {
+                for (i, piece) in pieces.iter().enumerate() {
+                    let anno = ch
+                        .draw_series(DashedLineSeries::new(piece.clone(), 8, 4, color.stroke_width(1)))
+                        .map_err(err)?;
+                    if i == 0 && legend_nd == Some(n) {
                         anno.label("cavity acoustic St_f = 1 (dashed, per ND)").legend(move |(x, y)| {
                             EmptyElement::at((x, y))
                                 + PathElement::new(vec![(0, 0), (8, 0)], color.stroke_width(1))
