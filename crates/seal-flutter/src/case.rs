@@ -731,12 +731,8 @@ impl Case {
     /// # Errors
     /// As [`Case::load`].
     pub fn from_stdin() -> Result<Self, UserError> {
-        use std::io::Read;
-        let mut text = String::new();
-        std::io::stdin()
-            .read_to_string(&mut text)
-            .map_err(|e| UserError::new(format!("cannot read the case from standard input: {e}")))?;
-        CaseFile::parse(&text, "-")?.validate("-")
+        let (file, source, _) = CaseFile::read(Some(Path::new("-")))?;
+        file.validate(&source)
     }
 
     /// Parses and validates a case given as text (TOML, or JSON when `name`

@@ -391,8 +391,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         let _ = writeln!(o, "\nstepped seal (docs/theory.md section 14): flows 2 pi R_j H_j, volumes 2 pi Rbar_k A_k");
         let list = |v: &[f64]| v.iter().map(|x| digits(*x, 5)).collect::<Vec<_>>().join(", ");
         let _ = writeln!(o, "  {:<30} {} m", "tip radii R_j", list(&radii));
-        let mean: Vec<f64> = radii.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
-        let _ = writeln!(o, "  {:<30} {} m", "cavity mean radii Rbar_k", list(&mean));
+        let _ = writeln!(o, "  {:<30} {} m", "cavity mean radii Rbar_k", list(&case.seal.cavity_radii()));
         let _ =
             writeln!(o, "  {:<30} {} m (the mean tip radius)", "St and k quoted at R", digits(case.seal.radius(), 5));
     }
@@ -598,13 +597,7 @@ pub fn mode_chart(case: &Case, run: &RunResult, damping: bool) -> Result<seal_pl
         .collect::<Result<Vec<_>, UserError>>()?;
     let what = if damping { "damping ratio" } else { "work per cycle" };
     Ok(seal_plot::ModeChart {
-        title: format!(
-            "{}: {what} per mode ({})",
-            std::path::Path::new(&case.source)
-                .file_name()
-                .map_or_else(|| case.source.clone(), |n| n.to_string_lossy().into_owned()),
-            run.barotropy.name()
-        ),
+        title: format!("{}: {what} per mode ({})", crate::report::file_name(&case.source), run.barotropy.name()),
         value_label: if damping {
             "damping ratio ζ (-, < 0 unstable)".into()
         } else {

@@ -90,13 +90,12 @@ pub fn of_case(
                 })?;
             // Relative to a vibrating rotor: minus its surface speed at each
             // cavity's mean radius (docs/theory.md §14; R for a straight seal).
-            let radii = seal.tip_radii();
+            let radii = seal.cavity_radii();
             let relative: Vec<f64> = stationary
                 .iter()
-                .enumerate()
-                .map(|(k, u)| match vibrating {
-                    Vibrating::Rotor if seal.is_stepped() => u - rotor_speed * 0.5 * (radii[k] + radii[k + 1]),
-                    Vibrating::Rotor => u - rotor_speed * seal.radius(),
+                .zip(&radii)
+                .map(|(u, r)| match vibrating {
+                    Vibrating::Rotor => u - rotor_speed * r,
                     Vibrating::Stator => *u,
                 })
                 .collect();
@@ -127,7 +126,7 @@ fn estimate(
     // clearance when the drawing gives it (as ROSS does), else the gap.
     let (gaps, heights, pressures) = (seal.gaps(), seal.heights(), seal.cavity_pressures());
     let gaps = clearances.map_or(gaps, <[f64]>::to_vec);
-    let cavity_radii: Vec<f64> = seal.tip_radii().windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+    let cavity_radii = seal.cavity_radii();
     estimate_swirl(&SwirlInputs {
         m_dot_per_length: seal.m_dot_per_length(),
         radius: seal.radius(),

@@ -122,6 +122,17 @@ impl Labyrinth {
         }
     }
 
+    /// Mean radius R̄_k = (R_k + R_{k+1})/2 of every cavity, m (all R for a
+    /// straight seal; docs/theory.md §14).
+    pub fn cavity_radii(&self) -> Vec<f64> {
+        match self {
+            Labyrinth::Multi(s) if !s.geometry().is_straight() => {
+                (0..s.geometry().cavities()).map(|c| s.geometry().cavity_radius(c)).collect()
+            }
+            _ => vec![self.radius(); self.cavities()],
+        }
+    }
+
     /// Whether the fins sit at different radii (a stepped seal, §14).
     pub fn is_stepped(&self) -> bool {
         match self {
