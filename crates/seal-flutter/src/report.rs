@@ -635,23 +635,7 @@ pub struct ScreenedSeal {
     /// The screening row.
     pub row: ScreenRow,
     /// The case, its text and its run, when the case evaluated.
-    pub detail: Option<(Case, String, RunResult)>,
-}
-
-impl ScreenedSeal {
-    /// Loads `row`'s case again for its section (read once, here).
-    pub fn of(row: ScreenRow) -> Self {
-        let detail = if row.error.is_some() {
-            None
-        } else {
-            std::fs::read_to_string(&row.case).ok().and_then(|text| {
-                let case = crate::case::CaseFile::parse(&text, &row.case).and_then(|f| f.validate(&row.case)).ok()?;
-                let run = crate::run::evaluate_with(&case, case.barotropy, true).ok()?;
-                Some((case, text, run))
-            })
-        };
-        Self { row, detail }
-    }
+    pub detail: Option<crate::screen::ScreenDetail>,
 }
 
 /// The report of a screening: one table of every seal sorted by margin

@@ -104,28 +104,41 @@ pub fn collect(paths: &[PathBuf]) -> Result<Vec<PathBuf>, UserError> {
     Ok(out)
 }
 
+/// A screened seal's case, its text as read and its run, kept for a
+/// report (see [`screen_detailed`]).
+pub type ScreenDetail = (crate::case::Case, String, run::RunResult);
+
 /// Evaluates one case: its least stable mode.
 pub fn screen_one(path: &Path) -> ScreenRow {
+    screen_case(path, false).0
+}
+
+/// Evaluates one case (read once): its row and, when it evaluated, the
+/// case, its text and its run (with the critical swirl when asked).
+fn screen_case(path: &Path, critical_swirl: bool) -> (ScreenRow, Option<ScreenDetail>) {
     let name = path.display().to_string();
-    let failed = |e: UserError| ScreenRow {
-        case: name.clone(),
-        nd: None,
-        frequency: None,
-        work_per_cycle: None,
-        damping_ratio: None,
-        verdict: None,
-        net_damping_ratio: None,
-        net_verdict: None,
-        margin: None,
-        unstable_modes: None,
-        error: Some(e.to_string()),
-        note: None,
+    let failed = |e: UserError| {
+        let row = ScreenRow {
+            case: name.clone(),
+            nd: None,
+            frequency: None,
+            work_per_cycle: None,
+            damping_ratio: None,
+            verdict: None,
+            net_damping_ratio: None,
+            net_verdict: None,
+            margin: None,
+            unstable_modes: None,
+            error: Some(e.to_string()),
+            note: None,
+        };
+        (row, None)
     };
     if path.is_symlink() && !path.exists() {
         return failed(UserError::new(format!("'{name}' is a link to nothing (a dangling symbolic link)")));
     }
     // The file is read once: its sections for the note, then validated.
-    let (file, source) = match CaseFile::load(Some(path)) {
+    let (file, source, text) = match CaseFile::read(Some(path)) {
         Ok(loaded) => loaded,
         Err(e) => return failed(e),
     };
@@ -137,24 +150,30 @@ pub fn screen_one(path: &Path) -> ScreenRow {
     let note = (!skipped.is_empty()).then(|| {
         format!("{} not evaluated: screen takes the nominal point; run the case for them", skipped.join(" and "))
     });
-    match file.validate(&source).and_then(|case| run::evaluate(&case, case.barotropy)) {
+    let evaluated = file
+        .validate(&source)
+        .and_then(|case| run::evaluate_with(&case, case.barotropy, critical_swirl).map(|r| (case, r)));
+    match evaluated {
         Err(e) => failed(e),
-        Ok(r) => match run::least_stable_net(&r) {
+        Ok((case, r)) => match run::least_stable_net(&r) {
             None => failed(UserError::new("the case has no mode")),
-            Some(worst) => ScreenRow {
-                case: name.clone(),
-                nd: Some(worst.nd),
-                frequency: Some(worst.frequency),
-                work_per_cycle: Some(worst.work_per_cycle),
-                damping_ratio: worst.damping_ratio,
-                verdict: Some(worst.verdict.name()),
-                net_damping_ratio: worst.net_damping_ratio(),
-                net_verdict: worst.net_verdict().map(Verdict::name),
-                margin: Some(0.0 - worst.work_per_cycle),
-                unstable_modes: Some(r.modes.iter().filter(|m| m.verdict == Verdict::Unstable).count()),
-                error: None,
-                note,
-            },
+            Some(worst) => {
+                let row = ScreenRow {
+                    case: name.clone(),
+                    nd: Some(worst.nd),
+                    frequency: Some(worst.frequency),
+                    work_per_cycle: Some(worst.work_per_cycle),
+                    damping_ratio: worst.damping_ratio,
+                    verdict: Some(worst.verdict.name()),
+                    net_damping_ratio: worst.net_damping_ratio(),
+                    net_verdict: worst.net_verdict().map(Verdict::name),
+                    margin: Some(0.0 - worst.work_per_cycle),
+                    unstable_modes: Some(r.modes.iter().filter(|m| m.verdict == Verdict::Unstable).count()),
+                    error: None,
+                    note,
+                };
+                (row, Some((case, text, r)))
+            }
         },
     }
 }
@@ -168,6 +187,19 @@ pub fn screen(files: &[PathBuf], tick: &(dyn Fn() + Sync)) -> Vec<ScreenRow> {
             let row = screen_one(f);
             tick();
             row
+        })
+        .collect()
+}
+
+/// As [`screen`], keeping every evaluated case, its text and its run with
+/// the critical swirl (what `screen --report` shows per seal).
+pub fn screen_detailed(files: &[PathBuf], tick: &(dyn Fn() + Sync)) -> Vec<(ScreenRow, Option<ScreenDetail>)> {
+    files
+        .par_iter()
+        .map(|f| {
+            let done = screen_case(f, true);
+            tick();
+            done
         })
         .collect()
 }

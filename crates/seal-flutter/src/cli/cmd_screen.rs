@@ -40,11 +40,17 @@ pub(super) fn cmd_screen(a: &ScreenArgs, out: &mut dyn Write) -> Result<Outcome,
         }
         b
     });
-    let rows = crate::screen::screen(&files, &|| {
+    let tick = || {
         if let Some(b) = &bar {
             b.inc(1);
         }
-    });
+    };
+    // With --report every case is kept (read and solved once) for its section.
+    let (rows, details): (Vec<_>, Vec<_>) = if a.report.is_some() {
+        crate::screen::screen_detailed(&files, &tick).into_iter().unzip()
+    } else {
+        (crate::screen::screen(&files, &tick), Vec::new())
+    };
     if let Some(b) = bar {
         b.finish_and_clear();
     }
@@ -56,8 +62,12 @@ pub(super) fn cmd_screen(a: &ScreenArgs, out: &mut dyn Write) -> Result<Outcome,
         crate::screen::to_text(&rows)
     };
     if let Some(path) = &a.report {
-        let seals: Vec<crate::report::ScreenedSeal> =
-            rows.iter().cloned().map(crate::report::ScreenedSeal::of).collect();
+        let seals: Vec<crate::report::ScreenedSeal> = rows
+            .iter()
+            .cloned()
+            .zip(details)
+            .map(|(row, detail)| crate::report::ScreenedSeal { row, detail })
+            .collect();
         write_atomic(path, crate::report::screen_report(&seals)?.as_bytes())?;
     }
     emit(out, &text)?;
