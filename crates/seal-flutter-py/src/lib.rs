@@ -428,6 +428,45 @@ fn critical_zero_nd(omega: f64, h_prime: f64, gamma: f64, model: &str) -> PyResu
     seal_analytic::eh_critical_zero_nd(model_of(model)?, omega, h_prime, gamma).map_err(analytic_err)
 }
 
+/// One case as `run` and `report` take it, evaluated: the case, its text
+/// as read, the run with the critical swirl, the `[sweep]` operating line
+/// when the case has one and, with `samples`, the Monte Carlo.
+struct Evaluated {
+    case: seal_flutter::case::Case,
+    case_text: String,
+    main: seal_flutter::run::RunResult,
+    sweep: Option<seal_flutter::sweep::Sweep>,
+    uncertainty: Option<seal_flutter::uncertainty::Uncertainty>,
+}
+
+fn evaluate_case(
+    text: Option<String>,
+    name: &str,
+    path: Option<&std::path::Path>,
+    samples: Option<usize>,
+    seed: u64,
+) -> Result<Evaluated, seal_flutter::UserError> {
+    use seal_flutter::case::CaseFile;
+    let (file, source, case_text) = match (text, path) {
+        (_, Some(p)) => CaseFile::read(Some(p)),
+        (Some(t), None) => CaseFile::parse(&t, name).map(|f| (f, name.to_owned(), t)),
+        (None, None) => CaseFile::read(None),
+    }?;
+    let case = file.validate(&source)?;
+    let main = seal_flutter::run::evaluate_with(&case, case.barotropy, true)?;
+    let sweep = file.sweep.as_ref().map(|sec| seal_flutter::sweep::evaluate(&file, sec, &source)).transpose()?;
+    let uncertainty = match samples {
+        None => None,
+        Some(n) => {
+            let section = file.uncertainty.clone().ok_or_else(|| {
+                seal_flutter::UserError::new(format!("{source}: samples needs an [uncertainty] section"))
+            })?;
+            Some(seal_flutter::uncertainty::monte_carlo(&file, &section, &source, n, seed, &|_| {})?)
+        }
+    };
+    Ok(Evaluated { case, case_text, main, sweep, uncertainty })
+}
+
 /// `run --json` of a case given as text (`name` ending in .json for JSON)
 /// or, with `path`, read from a file; returns the JSON document as text,
 /// with the `[sweep]` operating line when the case has one and, with
@@ -442,27 +481,15 @@ fn run(
     samples: Option<usize>,
     seed: u64,
 ) -> PyResult<String> {
-    use seal_flutter::case::CaseFile;
     let name = name.to_owned();
     py.detach(move || {
-        let (file, source) = match (text, path) {
-            (_, Some(p)) => CaseFile::load(Some(&p)),
-            (Some(t), None) => CaseFile::parse(&t, &name).map(|f| (f, name.clone())),
-            (None, None) => CaseFile::load(None),
-        }?;
-        let case = file.validate(&source)?;
-        let main = seal_flutter::run::evaluate_with(&case, case.barotropy, true)?;
-        let mut doc = seal_flutter::run::to_json(&case, &main);
+        let e = evaluate_case(text, &name, path.as_deref(), samples, seed)?;
+        let mut doc = seal_flutter::run::to_json(&e.case, &e.main);
         let json_err = |e: serde_json::Error| seal_flutter::UserError::new(e.to_string());
-        if let Some(sec) = &file.sweep {
-            doc["sweep"] =
-                serde_json::to_value(seal_flutter::sweep::evaluate(&file, sec, &source)?).map_err(json_err)?;
+        if let Some(sw) = &e.sweep {
+            doc["sweep"] = serde_json::to_value(sw).map_err(json_err)?;
         }
-        if let Some(n) = samples {
-            let section = file.uncertainty.clone().ok_or_else(|| {
-                seal_flutter::UserError::new(format!("{source}: samples needs an [uncertainty] section"))
-            })?;
-            let u = seal_flutter::uncertainty::monte_carlo(&file, &section, &source, n, seed, &|_| {})?;
+        if let Some(u) = &e.uncertainty {
             doc["uncertainty"] = serde_json::to_value(u).map_err(json_err)?;
         }
         serde_json::to_string(&doc).map_err(|e| seal_flutter::UserError::new(e.to_string()))
@@ -484,35 +511,18 @@ fn report(
     samples: Option<usize>,
     seed: u64,
 ) -> PyResult<()> {
-    use seal_flutter::case::CaseFile;
     let name = name.to_owned();
     py.detach(move || {
         // The output may not be the case file it reports on.
         let inputs: Vec<(&str, &std::path::Path)> = path.iter().map(|p| ("case file", p.as_path())).collect();
         seal_flutter::output::check_outputs(&[("path", out.as_path())], &inputs)?;
-        let (file, source, case_text) = match (text, &path) {
-            (_, Some(p)) => CaseFile::read(Some(p)),
-            (Some(t), None) => CaseFile::parse(&t, &name).map(|f| (f, name.clone(), t)),
-            (None, None) => CaseFile::read(None),
-        }?;
-        let case = file.validate(&source)?;
-        let main = seal_flutter::run::evaluate_with(&case, case.barotropy, true)?;
-        let sweep = file.sweep.as_ref().map(|sec| seal_flutter::sweep::evaluate(&file, sec, &source)).transpose()?;
-        let uncertainty = match samples {
-            None => None,
-            Some(n) => {
-                let section = file.uncertainty.clone().ok_or_else(|| {
-                    seal_flutter::UserError::new(format!("{source}: samples needs an [uncertainty] section"))
-                })?;
-                Some(seal_flutter::uncertainty::monte_carlo(&file, &section, &source, n, seed, &|_| {})?)
-            }
-        };
+        let e = evaluate_case(text, &name, path.as_deref(), samples, seed)?;
         let html = seal_flutter::report::run_report(&seal_flutter::report::ReportInput {
-            case: &case,
-            case_text: &case_text,
-            run: &main,
-            sweep: sweep.as_ref(),
-            uncertainty: uncertainty.as_ref(),
+            case: &e.case,
+            case_text: &e.case_text,
+            run: &e.main,
+            sweep: e.sweep.as_ref(),
+            uncertainty: e.uncertainty.as_ref(),
         })?;
         seal_flutter::output::write_atomic(&out, html.as_bytes())
     })
