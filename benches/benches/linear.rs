@@ -70,6 +70,11 @@ fn multi_fin(c: &mut Criterion) {
         g.bench_function(criterion::BenchmarkId::new("fresh", n), |b| {
             b.iter(|| seal.evaluate(black_box(&mode), Barotropy::HigherOrder, Options::default()).unwrap())
         });
+        // W, verdict and ζ alone: forward elimination with W folded in and
+        // its certificate (issue 25's targets: N = 10 ≤ 0.5 µs, N = 1000 ≤ 50 µs).
+        g.bench_function(criterion::BenchmarkId::new("summary", n), |b| {
+            b.iter(|| seal.summary_in(&mut ws, black_box(&mode), Barotropy::HigherOrder, Options::default()).unwrap())
+        });
     }
     g.finish();
 }

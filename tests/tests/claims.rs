@@ -19,6 +19,12 @@ fn root() -> PathBuf {
 /// `measured` for a benchmark script named as the test file).
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
+        "docs/theory.md",
+        "W agrees with the full solve to 1e-12 of its work scale",
+        "crates/seal-linear/tests/summary.rs",
+        "the_summary_equals_the_full_solve_and_is_certified_over_the_physical_range",
+    ),
+    (
         "README.md",
         "computed without cancellation down to 1 + 1e-6",
         "crates/seal-flow/tests/steady.rs",

@@ -104,14 +104,7 @@ pub fn evaluate(case: &Case, barotropy: Barotropy) -> Result<RunResult, UserErro
 /// # Errors
 /// A one-line [`UserError`] naming the nodal diameter whose solve failed.
 pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) -> Result<RunResult, UserError> {
-    let fail = |m: &seal_linear::Mode, e: seal_linear::LinearError| {
-        UserError::new(format!(
-            "{}: ND {} at {} Hz: {e}",
-            case.source,
-            m.nodal_diameter(),
-            seal_flow::param::show(m.frequency())
-        ))
-    };
+    let fail = |m: &seal_linear::Mode, e| mode_error(case, m, e);
     let seal = &case.seal;
     let mut ws = seal_linear::MultiWorkspace::new();
     // The scan costs ~1600 solves per mode: within a budget of cavity-modes.
@@ -150,6 +143,31 @@ pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) ->
         })
         .collect::<Result<Vec<_>, UserError>>()?;
     Ok(RunResult { barotropy, modes })
+}
+
+/// The one-line error of a mode whose solve failed, naming it.
+fn mode_error(case: &Case, m: &seal_linear::Mode, e: seal_linear::LinearError) -> UserError {
+    UserError::new(format!(
+        "{}: ND {} at {} Hz: {e}",
+        case.source,
+        m.nodal_diameter(),
+        seal_flow::param::show(m.frequency())
+    ))
+}
+
+/// W, the verdict and ζ of every mode of `case` with `barotropy`, by the
+/// summary solve ([`seal_linear::Labyrinth::summary_in`]): what the
+/// uncertainty and sweeps need, without the per-cavity solution `run`
+/// reports.
+///
+/// # Errors
+/// A one-line [`UserError`] naming the nodal diameter whose solve failed.
+pub fn summaries(case: &Case, barotropy: Barotropy) -> Result<Vec<seal_linear::ModeSummary>, UserError> {
+    let mut ws = seal_linear::MultiWorkspace::new();
+    case.modes
+        .iter()
+        .map(|m| case.seal.summary_in(&mut ws, m, barotropy, case.options).map_err(|e| mode_error(case, m, e)))
+        .collect()
 }
 
 /// Above this many cavities `run` does not scan for the critical swirl (the

@@ -243,11 +243,12 @@ fn apply(file: &mut CaseFile, name: &str, x: f64) {
 type Sampled = (f64, Option<f64>, Verdict);
 
 /// W (J) and ζ of every mode of one sampled case, or `None` if the sample
-/// leaves the model.
+/// leaves the model: the summary solve (W, verdict and ζ alone, with its
+/// certificate; [`seal_linear::Labyrinth::summary_in`]).
 fn evaluate(file: &CaseFile, source: &str) -> Option<Vec<Sampled>> {
     let case = file.validate(source).ok()?;
-    let r = run::evaluate(&case, case.barotropy).ok()?;
-    Some(r.modes.iter().map(|m| (m.work_per_cycle, m.damping_ratio, m.verdict)).collect())
+    let r = run::summaries(&case, case.barotropy).ok()?;
+    Some(r.iter().map(|m| (m.work_per_cycle, m.damping_ratio, m.verdict)).collect())
 }
 
 /// The statistics of one mode over the samples.

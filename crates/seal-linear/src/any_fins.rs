@@ -5,7 +5,7 @@
 //! exists for two fins alone (the groups ẽh′, p̂_c, W̃) is an `Option`.
 
 use crate::error::LinearError;
-use crate::multi::{MultiSeal, MultiWorkspace};
+use crate::multi::{ModeSummary, MultiSeal, MultiWorkspace};
 use crate::seal::{Groups, Mode, Seal, Verdict};
 use crate::system::{Barotropy, Options};
 use seal_flow::{Gas, OperatingPoint, ParamError};
@@ -343,6 +343,36 @@ impl Labyrinth {
                 }
             }
         })
+    }
+
+    /// W, the verdict and ζ of `mode` alone: the two-fin solve (its 3×3
+    /// system is already O(1)), or the N-fin summary solve with its
+    /// certificate ([`MultiSeal::summary_in`]). What screening, sweeps, the
+    /// uncertainty and maps need; `run` keeps [`Labyrinth::evaluate_in`].
+    ///
+    /// # Errors
+    /// As [`Labyrinth::evaluate_in`].
+    pub fn summary_in(
+        &self,
+        ws: &mut MultiWorkspace,
+        mode: &Mode,
+        barotropy: Barotropy,
+        options: Options,
+    ) -> Result<ModeSummary, LinearError> {
+        match self {
+            Labyrinth::Two(s) => {
+                let r = s.evaluate(mode, barotropy, options)?;
+                Ok(ModeSummary {
+                    work_per_cycle: r.work_per_cycle,
+                    work_scale: r.work_scale,
+                    verdict: r.verdict,
+                    damping_ratio: r.damping_ratio,
+                    backward_error: r.response.residual,
+                    certified: false,
+                })
+            }
+            Labyrinth::Multi(s) => s.summary_in(ws, mode, barotropy, options),
+        }
     }
 
     /// The uniform swirls (m/s) where W of `mode` changes sign, |U| ≤

@@ -153,6 +153,7 @@ struct Coeffs {
     l01: f64,
     t: f64,
     up: f64,
+    sigma: f64,
     b0: c64,
 }
 
@@ -297,6 +298,100 @@ fn back_substitute(store: &BlockStore, x: &mut Vec<[c64; 3]>) {
     }
 }
 
+impl Rows<'_> {
+    /// The nonzeros of cavity `c`'s rows (0-based; the rows of this
+    /// module's documentation) and the ∞-norms (|z| as |Re z| + |Im z|) of
+    /// its three rows of A. The one place the cavity equations are written
+    /// for the structured elimination, its residual and the summary solve.
+    #[inline(always)]
+    fn coeffs(&self, c: usize) -> (Coeffs, [f64; 3]) {
+        let nc = self.cavities();
+        let g = self.gamma;
+        let half = if self.options.exit_temperature { 0.5 } else { 0.0 };
+        let exchange = if self.options.throughflow_momentum { 1.0 } else { 0.0 };
+        let ho = self.barotropy == Barotropy::HigherOrder;
+        let (o, df, sigma) = (self.omega[c], self.doppler[c], self.sigma[c]);
+        let gof = g * o * df;
+        let (g_in, g_out) = (self.g[c], self.g[c + 1]);
+        // The lower block: l00 = half − (1 + g_k), l01 = −half (mass); −1, +1
+        // (HO energy: −(P − Rh) upstream); l22 = i t (momentum exchange).
+        let (l00, l01) = (half - (1.0 + g_in), -half);
+        let t = exchange / (g * o);
+        let d00 = g_in + 1.0 + g_out - half;
+        let d01 = c64::new(half, gof);
+        let d02 = o * sigma; // imaginary: the coefficient is i Ω σ
+        let (d10, d11) = match self.barotropy {
+            Barotropy::HigherOrder => (c64::new(1.0, o * df), c64::new(-1.0, -gof)),
+            Barotropy::Isentropic => (c64::new(1.0, 0.0), c64::new(-g, 0.0)),
+            Barotropy::Isothermal => (c64::new(1.0, 0.0), c64::new(-1.0, 0.0)),
+        };
+        let d22 = c64::new(df, -t);
+        let up = if c + 1 < nc { -g_out } else { 0.0 };
+        let b0 = self.gap_forcing[c] - self.gap_forcing[c + 1] - i_times(gof, self.volume_forcing[c]);
+        let upstream = if c > 0 { 1.0 } else { 0.0 };
+        let row_sums = [
+            d00.abs() + abs1(d01) + d02.abs() + upstream * (l00.abs() + l01.abs()) + up.abs(),
+            abs1(d10) + abs1(d11) + if ho { 2.0 * upstream } else { 0.0 },
+            sigma.abs() + abs1(d22) + upstream * t.abs(),
+        ];
+        (Coeffs { d00, d01, d02, d10, d11, d22, l00, l01, t, up, sigma, b0 }, row_sums)
+    }
+}
+
+/// One cavity's step of the structured elimination: x_k = y − z P_{k+1},
+/// with the pivots and multipliers the summary's certificate reads.
+#[derive(Debug, Clone, Copy)]
+struct Step {
+    y: [c64; 3],
+    z: [c64; 3],
+    /// The P column of the energy and momentum rows after the upstream
+    /// elimination (d10 − (L z)_1, σ − (L z)_2).
+    d10: c64,
+    d20: c64,
+    /// 1/d11, 1/d22 and 1/(the Schur complement of P).
+    i11: c64,
+    i22: c64,
+    is: c64,
+    /// The multipliers of Rh and V in the mass row, d01/d11 and iΩσ/d22.
+    a1: c64,
+    a2: c64,
+    /// The Schur complement of P (the mass row's pivot).
+    schur: c64,
+}
+
+/// Eliminates cavity `k` given the y and z of the cavity upstream (zero
+/// above the first): the energy row gives Rh and the momentum row V from
+/// P, and the mass row's Schur complement gives P. `None` where a pivot
+/// vanishes.
+#[inline(always)]
+fn step(k: &Coeffs, ho: bool, yp: &[c64; 3], zp: &[c64; 3]) -> Option<Step> {
+    let lower = |v: &[c64; 3]| -> [c64; 3] {
+        [v[0] * k.l00 + v[1] * k.l01, if ho { v[1] - v[0] } else { ZERO }, i_times(k.t, v[2])]
+    };
+    let (ly, lz) = (lower(yp), lower(zp));
+    // Diagonal block with the eliminated upstream coupling in column P.
+    let d00 = c64::new(k.d00, 0.0) - lz[0];
+    let d10 = k.d10 - lz[1];
+    let d20 = c64::new(k.sigma, 0.0) - lz[2];
+    let b0 = k.b0 - ly[0];
+    let (b1, b2) = (-ly[1], -ly[2]);
+    if abs1(k.d22) == 0.0 {
+        return None;
+    }
+    let (i11, i22) = (recip(k.d11), recip(k.d22));
+    let (a1, a2) = (k.d01 * i11, i_times(k.d02, i22));
+    let schur = d00 - a1 * d10 - a2 * d20;
+    if abs1(schur) == 0.0 {
+        return None;
+    }
+    let is = recip(schur);
+    let y0 = (b0 - a1 * b1 - a2 * b2) * is;
+    let z0 = is * k.up;
+    let y = [y0, (b1 - d10 * y0) * i11, (b2 - d20 * y0) * i22];
+    let z = [z0, -(d10 * z0) * i11, -(d20 * z0) * i22];
+    Some(Step { y, z, d10, d20, i11, i22, is, a1, a2, schur })
+}
+
 /// The forward elimination of [`eliminate`] without pivoting, written on the
 /// rows' own coefficients (docs/theory.md §8–§10, the rows of this module's
 /// documentation) rather than on assembled blocks: the energy row holds P
@@ -309,9 +404,6 @@ fn back_substitute(store: &BlockStore, x: &mut Vec<[c64; 3]>) {
 /// Returns ‖A‖∞ and ‖b‖∞ (|z| as |Re z| + |Im z|) for the residual.
 fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3]>) -> Option<(f64, f64)> {
     let nc = rows.cavities();
-    let g = rows.gamma;
-    let half = if rows.options.exit_temperature { 0.5 } else { 0.0 };
-    let exchange = if rows.options.throughflow_momentum { 1.0 } else { 0.0 };
     let ho = rows.barotropy == Barotropy::HigherOrder;
     store.y.clear();
     store.z.clear();
@@ -320,63 +412,107 @@ fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c6
     // y and z of the cavity upstream (zero above the first: L_1 = 0).
     let (mut yp, mut zp) = ([ZERO; 3], [ZERO; 3]);
     for c in 0..nc {
-        let (o, df, sigma) = (rows.omega[c], rows.doppler[c], rows.sigma[c]);
-        let gof = g * o * df;
-        let (g_in, g_out) = (rows.g[c], rows.g[c + 1]);
-        // The lower block: l00 = half − (1 + g_k), l01 = −half (mass); −1, +1
-        // (HO energy: −(P − Rh) upstream); l22 = i t (momentum exchange).
-        let (l00, l01) = (half - (1.0 + g_in), -half);
-        let t = exchange / (g * o);
-        let lower = |v: &[c64; 3]| -> [c64; 3] {
-            [v[0] * l00 + v[1] * l01, if ho { v[1] - v[0] } else { ZERO }, i_times(t, v[2])]
-        };
-        let (ly, lz) = (lower(&yp), lower(&zp));
-        // Diagonal block with the eliminated upstream coupling in column P.
-        let d00_own = g_in + 1.0 + g_out - half;
-        let d00 = c64::new(d00_own, 0.0) - lz[0];
-        let d01 = c64::new(half, gof);
-        let d02 = o * sigma; // imaginary: the coefficient is i Ω σ
-        let (d10, d11) = match rows.barotropy {
-            Barotropy::HigherOrder => (c64::new(1.0, o * df), c64::new(-1.0, -gof)),
-            Barotropy::Isentropic => (c64::new(1.0, 0.0), c64::new(-g, 0.0)),
-            Barotropy::Isothermal => (c64::new(1.0, 0.0), c64::new(-1.0, 0.0)),
-        };
-        let d22 = c64::new(df, -t);
-        let up = if c + 1 < nc { -g_out } else { 0.0 };
-        let b0_own = rows.gap_forcing[c] - rows.gap_forcing[c + 1] - i_times(gof, rows.volume_forcing[c]);
-        let upstream = if c > 0 { 1.0 } else { 0.0 };
-        let row_sums = [
-            d00_own.abs() + abs1(d01) + d02.abs() + upstream * (l00.abs() + l01.abs()) + up.abs(),
-            abs1(d10) + abs1(d11) + if ho { 2.0 * upstream } else { 0.0 },
-            sigma.abs() + abs1(d22) + upstream * t.abs(),
-        ];
+        let (k, row_sums) = rows.coeffs(c);
         a_norm = a_norm.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
-        b_norm = b_norm.max(abs1(b0_own));
-        store.coeffs.push(Coeffs { d00: d00_own, d01, d02, d10, d11, d22, l00, l01, t, up, b0: b0_own });
-        let d10 = d10 - lz[1];
-        let d20 = c64::new(sigma, 0.0) - lz[2];
-        let b0 = b0_own - ly[0];
-        let (b1, b2) = (-ly[1], -ly[2]);
-        if abs1(d22) == 0.0 {
-            return None;
-        }
-        let (i11, i22) = (recip(d11), recip(d22));
-        let (a1, a2) = (d01 * i11, i_times(d02, i22));
-        let schur = d00 - a1 * d10 - a2 * d20;
-        if abs1(schur) == 0.0 {
-            return None;
-        }
-        let is = recip(schur);
-        let y0 = (b0 - a1 * b1 - a2 * b2) * is;
-        let z0 = is * up;
-        let y = [y0, (b1 - d10 * y0) * i11, (b2 - d20 * y0) * i22];
-        let z = [z0, -(d10 * z0) * i11, -(d20 * z0) * i22];
-        store.y.push(y);
-        store.z.push(z);
-        (yp, zp) = (y, z);
+        b_norm = b_norm.max(abs1(k.b0));
+        store.coeffs.push(k);
+        let s = step(&k, ho, &yp, &zp)?;
+        store.y.push(s.y);
+        store.z.push(s.z);
+        (yp, zp) = (s.y, s.z);
     }
     back_substitute(store, x);
     Some((a_norm, b_norm))
+}
+
+/// The constant c of the summary's certificate η ≤ c u ρ (u = 2⁻⁵³): the
+/// structured elimination is Gaussian elimination without pivoting in the
+/// order (Rh_k, V_k, P_k), k = 1..N−1, whose every entry of L̂ Û and every
+/// step of the two triangular solves is an inner product of at most six
+/// terms (the band), so Higham's Theorems 9.3–9.4 give |ΔA| ≤ (3γ₆ + γ₆²)
+/// |L̂||Û| ≈ 18u |L̂||Û| in real arithmetic; complex products and the
+/// one-division reciprocal at most double that (Higham §3.6). 64 leaves a
+/// margin of almost two.
+pub(crate) const CERTIFICATE_C: f64 = 64.0;
+
+/// Unit roundoff u = 2⁻⁵³.
+const UNIT_ROUNDOFF: f64 = f64::EPSILON / 2.0;
+
+/// What the summary solve returns.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Summary {
+    /// Σ_k c_k P_k for the caller's weights c_k.
+    pub sum: c64,
+    /// Σ_k s_k, the caller's second per-cavity value (the verdict's scale).
+    pub scale: f64,
+    /// The bound c u ρ on the normwise backward error,
+    /// ρ = ‖|L̂||Û|‖∞/‖A‖∞ (at most [`RESIDUAL_TOL`]).
+    pub bound: f64,
+}
+
+/// Σ_k c_k P_k over the cavities without the per-cavity solution: the
+/// structured elimination forward only, with the back substitution folded
+/// into the sum. With P_k = y_k − z_k P_{k+1} (the P components of
+/// [`Step`]), the partial sum Σ_{j≤k} c_j P_j = u_k + v_k P_{k+1} where
+/// u_k = u_{k−1} + (v_{k−1} + c_k) y_k and v_k = −(v_{k−1} + c_k) z_k; the
+/// last cavity has z = 0, so the sum is u_{N−1}. O(1) memory. `weight(k)`
+/// gives (c_k, s_k); the s_k are summed alongside.
+///
+/// The certificate: the growth ρ = ‖|L̂||Û|‖∞/‖A‖∞ of the point LU this
+/// elimination is, bounded row by row from the pivots and multipliers of
+/// each step (each row of L̂ has at most five entries off its diagonal, so
+/// O(1) per cavity, in real arithmetic on |·|₁ magnitudes, |ab|₁ ≤ |a|₁|b|₁).
+/// The computed x̂ solves (A + ΔA) x̂ = b with ‖ΔA‖∞ ≤ c u ‖|L̂||Û|‖∞ ≤
+/// c u ρ ‖A‖∞ ([`CERTIFICATE_C`]), and the folded back substitution is the
+/// adjoint solve with the same Û, covered by the same bound. `None` (the
+/// caller takes the full solve with its measured residual) where a pivot
+/// vanishes, a value is not finite, or c u ρ exceeds [`RESIDUAL_TOL`], the
+/// test every full solve passes.
+#[inline]
+pub(crate) fn summarize(rows: &Rows<'_>, weight: impl Fn(usize) -> (c64, f64)) -> Option<Summary> {
+    let nc = rows.cavities();
+    let ho = rows.barotropy == Barotropy::HigherOrder;
+    let (mut a_norm, mut lu_norm) = (0.0f64, 0.0f64);
+    let (mut yp, mut zp) = ([ZERO; 3], [ZERO; 3]);
+    let (mut u, mut v, mut scale) = (ZERO, ZERO, 0.0);
+    // Magnitudes of the upstream cavity's step: |1/d11|, |1/d22|, |d10'|,
+    // |d20'|, |1/Schur| and the 1-norms of its three rows of Û (energy,
+    // momentum, mass); zero above the first cavity, which has no upstream.
+    let (mut i11p, mut i22p, mut d10p, mut d20p, mut isp) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    let mut pn = [0.0f64; 3];
+    for c in 0..nc {
+        let (k, row_sums) = rows.coeffs(c);
+        a_norm = a_norm.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
+        let s = step(&k, ho, &yp, &zp)?;
+        // Û rows: energy [d11 (Rh), d10' (P)], momentum [d22 (V), d20' (P)],
+        // mass [Schur (P), up (P_{k+1})].
+        let (d10, d20) = (abs1(s.d10), abs1(s.d20));
+        let un = [abs1(k.d11) + d10, abs1(k.d22) + d20, abs1(s.schur) + k.up.abs()];
+        // L̂ rows times the Û row norms: the unit diagonal, the mass row's
+        // multipliers of Rh and V, and the multipliers of the upstream
+        // cavity's pivots Rh_{k−1} (1/d11 per unit entry), V_{k−1} (i t/d22)
+        // and P_{k−1} (the entries those eliminations leave, over the Schur
+        // complement).
+        let (l00, l01, t) = (k.l00.abs(), k.l01.abs(), k.t.abs());
+        let rp = d10p * i11p;
+        let e = if ho { un[0] + i11p * pn[0] + (1.0 + rp) * isp * pn[2] } else { un[0] };
+        let m = un[1] + t * i22p * (pn[1] + d20p * isp * pn[2]);
+        let mass =
+            un[2] + abs1(s.a1) * un[0] + abs1(s.a2) * un[1] + l01 * i11p * pn[0] + (l00 + l01 * rp) * isp * pn[2];
+        lu_norm = lu_norm.max(e).max(m).max(mass);
+        // The sum, with P_{k+1} still unknown.
+        let (ck, sk) = weight(c);
+        let w = v + ck;
+        u += w * s.y[0];
+        v = -(w * s.z[0]);
+        scale += sk;
+        (yp, zp) = (s.y, s.z);
+        (i11p, i22p, d10p, d20p, isp) = (abs1(s.i11), abs1(s.i22), d10, d20, abs1(s.is));
+        pn = un;
+    }
+    let bound = CERTIFICATE_C * UNIT_ROUNDOFF * (lu_norm / a_norm);
+    let finite = u.re.is_finite() && u.im.is_finite();
+    (finite && bound <= RESIDUAL_TOL).then_some(Summary { sum: u, scale, bound })
 }
 
 /// The normwise backward error of the structured elimination's solution,
@@ -403,7 +539,7 @@ fn residual_structured(
             xc[0] * k.d00 + k.d01 * xc[1] + i_times(k.d02, xc[2]) + prev[0] * k.l00 + prev[1] * k.l01 + next_p * k.up
                 - k.b0;
         let r1 = k.d10 * xc[0] + k.d11 * xc[1] + if ho { prev[1] - prev[0] } else { ZERO };
-        let r2 = xc[0] * rows.sigma[c] + k.d22 * xc[2] + i_times(k.t, prev[2]);
+        let r2 = xc[0] * k.sigma + k.d22 * xc[2] + i_times(k.t, prev[2]);
         rn = rn.max(abs1(r0)).max(abs1(r1)).max(abs1(r2));
         prev = *xc;
     }
@@ -487,4 +623,171 @@ pub(crate) fn solve_dense(rows: &Rows<'_>) -> Result<(Vec<[c64; 3]>, f64), Linea
     let x: Vec<[c64; 3]> = (0..nc).map(|c| [sol[(3 * c, 0)], sol[(3 * c + 1, 0)], sol[(3 * c + 2, 0)]]).collect();
     let res = residual(nc, |c| blocks[c], &x)?;
     Ok((x, res))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// ρ = ‖|L||U|‖∞/‖A‖∞ of Gaussian elimination without pivoting on the
+    /// dense system, unknowns and rows reordered to (Rh_k, V_k, P_k) and
+    /// (energy_k, momentum_k, mass_k): the growth the summary's certificate
+    /// accumulates, computed here from the whole matrix.
+    fn dense_growth(rows: &Rows<'_>) -> f64 {
+        let mut blocks = Vec::new();
+        rows.blocks_into(&mut blocks);
+        let nc = blocks.len();
+        let n = 3 * nc;
+        // Block row r (mass 0, energy 1, momentum 2) and column j (P, Rh, V)
+        // of cavity c go to position 3c + perm[r] / 3c + perm[j].
+        let perm = [2usize, 0, 1];
+        let mut a = vec![vec![ZERO; n]; n];
+        for (c, blk) in blocks.iter().enumerate() {
+            for r in 0..3 {
+                for j in 0..3 {
+                    a[3 * c + perm[r]][3 * c + perm[j]] = blk.d[r][j];
+                    if c > 0 {
+                        a[3 * c + perm[r]][3 * (c - 1) + perm[j]] = blk.l[r][j];
+                    }
+                }
+            }
+            if c + 1 < nc {
+                a[3 * c + perm[0]][3 * (c + 1) + perm[0]] = blk.up;
+            }
+        }
+        let a_norm = a.iter().map(|r| r.iter().map(|z| abs1(*z)).sum::<f64>()).fold(0.0, f64::max);
+        let mut u = a.clone();
+        let mut l = vec![vec![ZERO; n]; n];
+        for k in 0..n {
+            l[k][k] = c64::new(1.0, 0.0);
+            for r in k + 1..n {
+                let m = u[r][k] / u[k][k];
+                l[r][k] = m;
+                for j in k..n {
+                    let t = u[k][j];
+                    u[r][j] -= m * t;
+                }
+            }
+        }
+        let lu = (0..n)
+            .map(|r| (0..n).map(|j| abs1(l[r][j]) * u[j].iter().map(|z| abs1(*z)).sum::<f64>()).sum::<f64>())
+            .fold(0.0, f64::max);
+        lu / a_norm
+    }
+
+    #[derive(Debug, Clone)]
+    struct Case {
+        g: Vec<f64>,
+        omega: Vec<f64>,
+        doppler: Vec<f64>,
+        sigma: Vec<f64>,
+        a: Vec<c64>,
+        fv: Vec<c64>,
+    }
+
+    fn rows<'a>(c: &'a Case, barotropy: Barotropy, options: Options) -> Rows<'a> {
+        Rows {
+            gamma: 1.4,
+            g: &c.g,
+            omega: &c.omega,
+            doppler: &c.doppler,
+            sigma: &c.sigma,
+            gap_forcing: &c.a,
+            volume_forcing: &c.fv,
+            barotropy,
+            options,
+        }
+    }
+
+    fn case() -> impl Strategy<Value = Case> {
+        (2usize..7).prop_flat_map(|nc| {
+            (
+                proptest::collection::vec(0.0f64..4.0, nc + 1),
+                proptest::collection::vec(0.05f64..60.0, nc),
+                proptest::collection::vec(-2.0f64..2.0, nc),
+                proptest::collection::vec(-3.0f64..3.0, nc),
+                proptest::collection::vec((-1.0f64..1.0, -1.0f64..1.0), nc + 1),
+                proptest::collection::vec((-1.0f64..1.0, -1.0f64..1.0), nc),
+            )
+                .prop_map(|(g, omega, doppler, sigma, a, fv)| Case {
+                    g,
+                    omega,
+                    doppler,
+                    sigma,
+                    a: a.into_iter().map(|(x, y)| c64::new(x, y)).collect(),
+                    fv: fv.into_iter().map(|(x, y)| c64::new(x, y)).collect(),
+                })
+        })
+    }
+
+    const BAROTROPIES: [Barotropy; 3] = [Barotropy::HigherOrder, Barotropy::Isentropic, Barotropy::Isothermal];
+
+    proptest! {
+        /// The growth accumulated per cavity bounds the growth of the whole
+        /// elimination from above, within the factor its products of
+        /// |·|₁ norms may add (|ab|₁ ≤ |a|₁|b|₁): the certificate is neither
+        /// optimistic nor far off.
+        #[test]
+        fn the_certificate_bounds_the_growth_of_the_elimination(c in case(), b in 0usize..3, opt in 0u8..4) {
+            let options = Options { exit_temperature: opt & 1 != 0, throughflow_momentum: opt & 2 != 0 };
+            let r = rows(&c, BAROTROPIES[b], options);
+            let dense = dense_growth(&r);
+            if let Some(s) = summarize(&r, |_| (c64::new(1.0, 0.0), 0.0)) {
+                let rho = s.bound / (CERTIFICATE_C * UNIT_ROUNDOFF);
+                prop_assert!(rho >= dense * (1.0 - 1e-9), "rho {rho} below the dense growth {dense}");
+                prop_assert!(rho <= 2.0 * dense, "rho {rho} far above the dense growth {dense}");
+            } else {
+                // Refused only for growth near or beyond the bound (the
+                // accumulated ρ is at most twice the dense one), or a zero pivot.
+                prop_assert!(2.0 * CERTIFICATE_C * UNIT_ROUNDOFF * dense > RESIDUAL_TOL || !dense.is_finite());
+            }
+        }
+
+        /// The folded sum equals Σ c_k P_k of the full structured solve, and
+        /// the full solve's measured backward error stays below the bound.
+        #[test]
+        fn the_folded_sum_is_the_sum_of_the_solution(c in case(), b in 0usize..3, opt in 0u8..4) {
+            let options = Options { exit_temperature: opt & 1 != 0, throughflow_momentum: opt & 2 != 0 };
+            let r = rows(&c, BAROTROPIES[b], options);
+            let weight = |k: usize| c64::new(1.0 + k as f64, 0.5 - k as f64);
+            let pair = |k: usize| (weight(k), 0.0);
+            let mut store = BlockStore::default();
+            let mut x = Vec::new();
+            if let (Some(s), Some(norms)) = (summarize(&r, pair), eliminate_structured(&r, &mut store, &mut x)) {
+                let full: c64 = x.iter().enumerate().map(|(k, xk)| weight(k) * xk[0]).sum();
+                let mag: f64 = x.iter().enumerate().map(|(k, xk)| abs1(weight(k)) * abs1(xk[0])).sum();
+                prop_assert!(abs1(s.sum - full) <= 1e-13 * mag.max(f64::MIN_POSITIVE), "{:?} vs {full:?}", s.sum);
+                let res = residual_structured(&r, &store, &x, norms).unwrap();
+                prop_assert!(res <= s.bound, "residual {res} above the certificate {}", s.bound);
+            }
+        }
+    }
+
+    /// A frozen wave without the through-flow exchange has a zero V pivot:
+    /// no summary, the caller pivots. Close to it the growth is beyond the
+    /// bound and the summary is refused too.
+    #[test]
+    fn frozen_and_nearly_frozen_waves_are_refused() {
+        let mut c = Case {
+            g: vec![1.0, 0.8, 0.9, 1.2],
+            omega: vec![20.0; 3],
+            doppler: vec![1.0, 0.0, 1.0],
+            sigma: vec![0.7; 3],
+            a: vec![c64::new(1.0, 0.0); 4],
+            fv: vec![c64::new(0.5, 0.0); 3],
+        };
+        let r = rows(&c, Barotropy::HigherOrder, Options::default());
+        assert!(summarize(&r, |_| (c64::new(1.0, 0.0), 0.0)).is_none());
+        c.doppler[1] = 1e-9;
+        let r = rows(&c, Barotropy::HigherOrder, Options::default());
+        assert!(dense_growth(&r) > 1e6);
+        assert!(summarize(&r, |_| (c64::new(1.0, 0.0), 0.0)).is_none());
+        // With the exchange the V pivot is regular: the summary is certified.
+        let ex = Options { exit_temperature: false, throughflow_momentum: true };
+        c.doppler[1] = 0.0;
+        let r = rows(&c, Barotropy::HigherOrder, ex);
+        let s = summarize(&r, |_| (c64::new(1.0, 0.0), 0.0)).unwrap();
+        assert!(s.bound < 1e-13, "{}", s.bound);
+    }
 }

@@ -27,6 +27,7 @@
 //! | [`solve_fixed`] | partial-pivot elimination written out for 3×3 on register-held rows, residual checked: the hot path of dimensional maps (timings: README, Speed) |
 //! | [`Labyrinth`], [`LabyrinthResult`] | one labyrinth type over two fins ([`Seal`], with its closed-form fast path) and N fins ([`MultiSeal`]): what commands, reports and JSON ask |
 //! | [`MultiSeal`] | N fins, N − 1 cavities: the block-tridiagonal system of docs/theory.md §8, solved in O(N) (dense faer LU as its cross-check), a swirl per cavity (§9), any mode shape (§10), W per cavity |
+//! | [`ModeSummary`], [`Labyrinth::summary_in`] | W, verdict and ζ alone: the N-fin elimination forward only, W folded in, with a backward-stability certificate per step (growth of the elimination) and the full solve where it fails |
 //! | [`Mode`], [`Shape`], [`GeneralShape`] | signed ND, a rigid rotation or a general shape per unit modal amplitude (§10) |
 //! | [`Verdict`] | stable, neutral or unstable against the work scale (§5) |
 //! | [`Seal`], [`Mode`] | SI geometry, operating point and mode → Ω, St, k, F_a, F_v, ẽh′, ε, W in joules (Eq. 32–33), ζ |
@@ -65,7 +66,7 @@ pub use any_fins::{Labyrinth, LabyrinthResult};
 pub use critical::{CRITICAL_SWIRL_MACH_MAX, CRITICAL_SWIRL_RTOL, CRITICAL_SWIRL_SCAN};
 pub use error::LinearError;
 pub use faer::c64;
-pub use multi::{MultiGeometry, MultiModeResult, MultiSeal, MultiWorkspace};
+pub use multi::{ModeSummary, MultiGeometry, MultiModeResult, MultiSeal, MultiWorkspace};
 pub use multi_geometry::{Land, Motion};
 
 pub use seal::{GeneralShape, Groups, Mode, ModeResult, NEUTRAL_RTOL, Seal, SealGeometry, Shape, Verdict};

@@ -8,7 +8,7 @@
 //! ([`MultiSeal::evaluate_dense`]) is the cross-check of the block solve.
 
 use crate::error::LinearError;
-use crate::labyrinth::{BlockStore, Rows};
+use crate::labyrinth::{BlockStore, Rows, summarize};
 pub use crate::multi_geometry::MultiGeometry;
 use crate::seal::{Mode, Shape, Verdict};
 use crate::system::{Barotropy, Options};
@@ -131,6 +131,29 @@ pub struct MultiModeResult {
     pub residual: f64,
 }
 
+/// W, the verdict and ζ of one mode without the per-cavity solution: what
+/// screening, sweeps, the uncertainty and maps need
+/// ([`MultiSeal::summary_in`], [`crate::Labyrinth::summary_in`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ModeSummary {
+    /// Total work per cycle, J (W > 0 unstable).
+    pub work_per_cycle: f64,
+    /// The work scale the verdict is judged against, J (§5).
+    pub work_scale: f64,
+    /// The verdict.
+    pub verdict: Verdict,
+    /// ζ = −W/(4πE); `None` without the modal inertia or mass.
+    pub damping_ratio: Option<f64>,
+    /// A bound on the normwise backward error of the solve: the summary
+    /// solve's certificate c u ρ, or the measured residual where the full
+    /// solve was taken (both at most [`crate::RESIDUAL_TOL`]).
+    pub backward_error: f64,
+    /// Whether the certificate held; `false` where the full solve (with its
+    /// residual) was taken instead: a vanishing pivot, a frozen wave, or
+    /// growth beyond the certificate's bound.
+    pub certified: bool,
+}
+
 /// Reusable storage for N-fin solves: O(N), no allocation after the first
 /// solve of a given size.
 #[derive(Debug, Clone, Default)]
@@ -241,7 +264,7 @@ impl MultiSeal {
     }
 
     /// R̄_k/R of cavity `c` (exactly 1 for a straight seal).
-    #[inline]
+    #[inline(always)]
     fn radius_ratio(&self, c: usize) -> f64 {
         let g = &self.geometry;
         if g.is_straight() { 1.0 } else { g.cavity_radius(c) / g.radius() }
@@ -337,6 +360,55 @@ impl MultiSeal {
         self.evaluate_swirl_in(ws, mode, barotropy, options, &self.swirl)
     }
 
+    /// W, the verdict and ζ of `mode` by the summary solve (the `labyrinth`
+    /// module's `summarize`): the elimination forward only, with W's sum
+    /// folded into it and a certificate of backward stability accumulated
+    /// on the way (the growth of the elimination, O(1) per cavity). Where
+    /// the certificate fails it takes [`MultiSeal::evaluate_in`] with its
+    /// measured residual, so the answer is always one [`crate::RESIDUAL_TOL`]
+    /// vouches for. Equal to [`MultiSeal::evaluate_in`]'s W to rounding.
+    ///
+    /// # Errors
+    /// As [`MultiSeal::evaluate_in`].
+    pub fn summary_in(
+        &self,
+        ws: &mut MultiWorkspace,
+        mode: &Mode,
+        barotropy: Barotropy,
+        options: Options,
+    ) -> Result<ModeSummary, LinearError> {
+        self.prepare(&mut ws.inputs, mode, &self.swirl)?;
+        let rows = self.rows(&ws.inputs, barotropy, options);
+        let k0 = 2.0 * PI * PI * self.geometry.radius();
+        // W_k = kp_k Im(P_k conj δA_k) = Im(c_k P_k) with c_k = kp_k conj δA_k,
+        // and the verdict's scale kp_k |δA_k|.
+        let weight = |c: usize| -> (c64, f64) {
+            let a = self.area_change(mode, c);
+            let kp = k0 * self.radius_ratio(c) * self.cavity_pressures[c];
+            (a.conj() * kp, kp * (a.re * a.re + a.im * a.im).sqrt())
+        };
+        if let Some(s) = summarize(&rows, weight) {
+            let t = self.totals(mode, s.sum.im + 0.0, s.scale)?;
+            return Ok(ModeSummary {
+                work_per_cycle: t.work,
+                work_scale: t.scale,
+                verdict: t.verdict,
+                damping_ratio: t.damping_ratio,
+                backward_error: s.bound,
+                certified: true,
+            });
+        }
+        let r = self.evaluate_in(ws, mode, barotropy, options)?;
+        Ok(ModeSummary {
+            work_per_cycle: r.work_per_cycle,
+            work_scale: r.work_scale,
+            verdict: r.verdict,
+            damping_ratio: r.damping_ratio,
+            backward_error: r.residual,
+            certified: false,
+        })
+    }
+
     /// [`MultiSeal::evaluate_in`] with the cavities swirling at `swirl`
     /// (m/s, one per cavity) instead of the seal's own swirl.
     pub(crate) fn evaluate_swirl_in(
@@ -370,6 +442,34 @@ impl MultiSeal {
         self.result(&inputs, mode, barotropy, sigma, &x, residual)
     }
 
+    /// δA_k of cavity `c` (0-based) per unit modal amplitude: L(r − ξ̄_k)
+    /// for a torsion, the shape's own otherwise.
+    #[inline(always)]
+    fn area_change(&self, mode: &Mode, c: usize) -> c64 {
+        let geo = &self.geometry;
+        match mode.shape() {
+            Shape::Torsion { centre: r } => c64::new(geo.pitch() * (r - geo.cavity_midpoint(c + 1)), 0.0),
+            Shape::General(shape) => shape.area_change()[c],
+        }
+    }
+
+    /// W, its scale, the verdict and ζ from the work and the scale per unit
+    /// modal amplitude squared (docs/theory.md §5, §10).
+    fn totals(&self, mode: &Mode, work_unit: f64, scale_unit: f64) -> Result<Totals, LinearError> {
+        let dq = mode.amplitude();
+        if !work_unit.is_finite() || !scale_unit.is_finite() {
+            return Err(LinearError::Overflow { quantity: "work per cycle" });
+        }
+        let w = mode.omega();
+        let damping_ratio = mode.modal_inertia().map(|inertia| 0.0 - work_unit / (2.0 * PI * inertia * w * w));
+        Ok(Totals {
+            work: work_unit * dq * dq,
+            scale: scale_unit * dq * dq,
+            verdict: Verdict::of(work_unit, scale_unit),
+            damping_ratio,
+        })
+    }
+
     fn result(
         &self,
         ws: &Inputs,
@@ -386,19 +486,13 @@ impl MultiSeal {
         // defined when Δq² underflows (W itself is then 0). W_k carries the
         // cavity's own mean radius (§14): 2π² R̄_k.
         let k0 = 2.0 * PI * PI * geo.radius();
-        let area = |c: usize| -> c64 {
-            match mode.shape() {
-                Shape::Torsion { centre: r } => c64::new(geo.pitch() * (r - geo.cavity_midpoint(c + 1)), 0.0),
-                Shape::General(shape) => shape.area_change()[c],
-            }
-        };
         // W_k per unit amplitude² (Eq. 32 per cavity, docs/theory.md §10) and
         // the verdict's scale Σ k p_k |δA_k|, in one pass; cavity_work holds
         // W_k per unit amplitude² until it is scaled below.
         let (mut work_unit, mut scale_unit) = (0.0, 0.0);
         let mut cavity_work = Vec::with_capacity(nc);
         for (c, (xc, &p)) in x.iter().zip(&self.cavity_pressures).enumerate() {
-            let (a, kp) = (area(c), k0 * self.radius_ratio(c) * p);
+            let (a, kp) = (self.area_change(mode, c), k0 * self.radius_ratio(c) * p);
             let w = kp * (xc[0] * a.conj()).im;
             work_unit += w;
             scale_unit += kp * (a.re * a.re + a.im * a.im).sqrt();
@@ -406,14 +500,7 @@ impl MultiSeal {
         }
         // + 0.0: a work that is zero (no forcing) is +0, never −0.
         cavity_work.iter_mut().for_each(|w| *w = *w * dq * dq + 0.0);
-        let work_unit = work_unit + 0.0;
-        let (work, scale) = (work_unit * dq * dq, scale_unit * dq * dq);
-        if !work_unit.is_finite() || !scale_unit.is_finite() {
-            return Err(LinearError::Overflow { quantity: "work per cycle" });
-        }
-        let w = mode.omega();
-        let damping_ratio = mode.modal_inertia().map(|inertia| 0.0 - work_unit / (2.0 * PI * inertia * w * w));
-        let verdict = Verdict::of(work_unit, scale_unit);
+        let t = self.totals(mode, work_unit + 0.0, scale_unit)?;
         Ok(MultiModeResult {
             mode: mode.clone(),
             barotropy,
@@ -422,12 +509,20 @@ impl MultiSeal {
             st: (sigma != 0.0).then(|| 1.0 / sigma),
             response: x.to_vec(),
             cavity_work,
-            work_per_cycle: work,
-            work_scale: scale,
-            verdict,
-            stable: verdict != Verdict::Unstable,
-            damping_ratio,
+            work_per_cycle: t.work,
+            work_scale: t.scale,
+            verdict: t.verdict,
+            stable: t.verdict != Verdict::Unstable,
+            damping_ratio: t.damping_ratio,
             residual,
         })
     }
+}
+
+/// W, its scale, the verdict and ζ of one mode (J, J, −, −).
+struct Totals {
+    work: f64,
+    scale: f64,
+    verdict: Verdict,
+    damping_ratio: Option<f64>,
 }
