@@ -54,7 +54,8 @@ impl DischargeModel {
 }
 
 /// Whether a fin's jet carries kinetic energy into the next fin.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum CarryOver {
     /// Vermes' carry-over factor for fins 2…N.
     Vermes,

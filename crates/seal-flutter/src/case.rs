@@ -342,7 +342,9 @@ impl CaseFile {
         };
         crate::validity::check_case(&mut case)?;
         // The Laby3 polynomial outside the w/c range it was fitted on.
-        if let (Some(d), true) = (&case.drawing, self.discharge.as_ref().is_none_or(|d| d.model == "laby3")) {
+        if let (Some(d), true) =
+            (&case.drawing, self.discharge.as_ref().is_none_or(|d| d.model == DischargeKind::Laby3))
+        {
             let fins = &d.fins;
             let (lo, hi) = seal_flow::discharge::LABY3_S_RANGE;
             let out: Vec<String> = fins
@@ -395,24 +397,26 @@ impl CaseFile {
                 ));
             }
         };
-        let section =
-            self.discharge.clone().unwrap_or(DischargeSection { model: "laby3".into(), cd: None, carry_over: None });
+        let section = self.discharge.clone().unwrap_or(DischargeSection {
+            model: DischargeKind::Laby3,
+            cd: None,
+            carry_over: None,
+        });
         let cd = section.cd.map(|v| match v {
             OneOrManyF64::One(x) => vec![x; n],
             OneOrManyF64::Many(v) => v,
         });
-        let model = DischargeModel::from_name(&section.model, cd).map_err(|m| err(format!("[discharge] {m}")))?;
-        let interlocking = self.swirl.as_ref().and_then(|s| s.fins_on.as_deref()) == Some("interlocking");
-        let carry = match section.carry_over.as_deref().map(CarryOver::from_name).transpose() {
-            Err(m) => return Err(err(format!("[discharge] {m}"))),
-            Ok(Some(CarryOver::Vermes)) if interlocking => {
+        let model = DischargeModel::from_name(section.model.name(), cd).map_err(|m| err(format!("[discharge] {m}")))?;
+        let interlocking = self.swirl.as_ref().and_then(|s| s.fins_on) == Some(FinsOn::Interlocking);
+        let carry = match section.carry_over {
+            Some(CarryOver::Vermes) if interlocking => {
                 return Err(err(
                     "[discharge] carry_over = \"vermes\" with [swirl] fins_on = \"interlocking\": interlocking fins have no carry-over".into(),
                 ));
             }
-            Ok(Some(carry)) => carry,
-            Ok(None) if interlocking => CarryOver::None,
-            Ok(None) => CarryOver::Vermes,
+            Some(carry) => carry,
+            None if interlocking => CarryOver::None,
+            None => CarryOver::Vermes,
         };
         Drawing::new(c, &widths, g.pitch, model, carry).map(Some).map_err(|e| {
             let Some(p) = e.param() else { return err(e.to_string()) };

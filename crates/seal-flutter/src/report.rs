@@ -475,7 +475,7 @@ pub fn sweep_figures(case: &Case, sw: &Sweep) -> Result<(String, String), UserEr
         title: format!("{}: Campbell chart with the work per cycle", file_name(&case.source)),
         speed_label: label,
         lines: by_nd.iter().map(|(nd, v)| (format!("ND {nd}"), v.clone())).collect(),
-        eo_hz_per_speed: Some(if sw.speed_unit == "rad/s" { 1.0 / (2.0 * std::f64::consts::PI) } else { 1.0 / 60.0 }),
+        eo_hz_per_speed: Some(sw.speed_unit.hz_per_unit()),
         acoustic,
     };
     Ok((sweep_svg, seal_plot::campbell_chart(&campbell)?))

@@ -39,9 +39,9 @@ pub struct CampbellLine {
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct SweepSection {
-    /// "rpm" or "rad/s".
-    #[serde(default = "default_unit")]
-    pub speed_unit: String,
+    /// "rpm" (the default) or "rad/s".
+    #[serde(default)]
+    pub speed_unit: SpeedUnit,
     /// Rotor speed at every point.
     pub speed: Vec<f64>,
     /// Supply total pressure per point, Pa.
@@ -64,8 +64,41 @@ pub struct SweepSection {
     pub campbell: Option<Vec<CampbellLine>>,
 }
 
-fn default_unit() -> String {
-    "rpm".to_owned()
+/// The unit of a sweep's rotor speed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Deserialize, Serialize)]
+pub enum SpeedUnit {
+    /// Revolutions per minute.
+    #[default]
+    #[serde(rename = "rpm")]
+    Rpm,
+    /// Radians per second.
+    #[serde(rename = "rad/s")]
+    RadPerSecond,
+}
+
+impl SpeedUnit {
+    /// The unit as written in case files and output.
+    pub fn name(self) -> &'static str {
+        match self {
+            SpeedUnit::Rpm => "rpm",
+            SpeedUnit::RadPerSecond => "rad/s",
+        }
+    }
+
+    /// Revolutions per second per unit of speed: the engine-order frequency
+    /// of order 1, Hz per unit.
+    pub fn hz_per_unit(self) -> f64 {
+        match self {
+            SpeedUnit::Rpm => 1.0 / 60.0,
+            SpeedUnit::RadPerSecond => 1.0 / (2.0 * std::f64::consts::PI),
+        }
+    }
+}
+
+impl std::fmt::Display for SpeedUnit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
 }
 
 /// One mode at one point.
@@ -78,7 +111,7 @@ pub struct SweepMode {
     /// Work per cycle, J.
     pub work_per_cycle: f64,
     /// Verdict.
-    pub verdict: &'static str,
+    pub verdict: Verdict,
 }
 
 /// One point of the sweep.
@@ -112,8 +145,8 @@ pub struct Flip {
 /// The whole sweep.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Sweep {
-    /// "rpm" or "rad/s".
-    pub speed_unit: String,
+    /// The unit of the speeds.
+    pub speed_unit: SpeedUnit,
     /// Every point.
     pub points: Vec<SweepPoint>,
     /// Every verdict flip.
@@ -127,9 +160,6 @@ pub struct Sweep {
 /// wrong length, a Campbell table missing an ND, speeds not increasing.
 pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<Sweep, UserError> {
     let err = |m: String| UserError::new(format!("{source}: [sweep] {m}"));
-    if sweep.speed_unit != "rpm" && sweep.speed_unit != "rad/s" {
-        return Err(err(format!("speed_unit = '{}' is unknown: expected rpm or rad/s", sweep.speed_unit)));
-    }
     let n = sweep.speed.len();
     if n < 2 {
         return Err(err("speed needs at least 2 points".into()));
@@ -250,7 +280,7 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
                             nd: m.nd,
                             frequency: m.frequency,
                             work_per_cycle: m.work_per_cycle,
-                            verdict: m.verdict.name(),
+                            verdict: m.verdict,
                         })
                         .collect(),
                     error: None,
@@ -269,7 +299,7 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
     for pair in points.windows(2) {
         for a in &pair[0].modes {
             let Some(b) = pair[1].modes.iter().find(|m| m.nd == a.nd) else { continue };
-            let (ua, ub) = (a.verdict == Verdict::Unstable.name(), b.verdict == Verdict::Unstable.name());
+            let (ua, ub) = (a.verdict == Verdict::Unstable, b.verdict == Verdict::Unstable);
             if ua != ub {
                 let (wa, wb) = (a.work_per_cycle, b.work_per_cycle);
                 let t = if wa != wb { wa / (wa - wb) } else { 0.5 };
@@ -281,7 +311,7 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
             }
         }
     }
-    Ok(Sweep { speed_unit: sweep.speed_unit.clone(), points, flips })
+    Ok(Sweep { speed_unit: sweep.speed_unit, points, flips })
 }
 
 /// A point's error with the case field it names replaced by the `[sweep]`
@@ -353,7 +383,7 @@ pub fn to_text(s: &Sweep) -> String {
             Some(e) => o += &format!(" error: {e}"),
             None => {
                 for m in &p.modes {
-                    let star = if m.verdict == Verdict::Unstable.name() { "*" } else { " " };
+                    let star = if m.verdict == Verdict::Unstable { "*" } else { " " };
                     o += &format!(" {:>+12.4e}{star}", m.work_per_cycle);
                 }
             }

@@ -1,6 +1,7 @@
 //! The `[swirl]` section of a case: a given cavity swirl, or one estimated
 //! from the machine (docs/theory.md §9).
 
+pub use crate::case::Vibrating;
 use crate::case::{CaseSeal, SwirlSection};
 use crate::error::UserError;
 use seal_flow::swirl::{FinsOn, SwirlInputs, estimate_swirl};
@@ -11,15 +12,6 @@ use seal_flow::{FlowError, param::show};
 pub const SWIRL_MAX_MACH: f64 = 10.0;
 /// Swirl Mach number above which a warning is given.
 pub const SWIRL_WARN_MACH: f64 = 0.3;
-
-/// The part whose mode is given.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Vibrating {
-    /// The rotor (a rotating seal's FE model).
-    Rotor,
-    /// The stator (a static seal's FE model).
-    Stator,
-}
 
 /// (swirl relative to the vibrating part per cavity, the estimated swirl in
 /// the stationary frame when estimated).
@@ -68,19 +60,8 @@ pub fn of_case(
             };
             let rotor_speed = sw.rotor_speed.ok_or_else(|| need("rotor_speed"))?;
             let inlet_ratio = sw.inlet_ratio.ok_or_else(|| need("inlet_ratio"))?;
-            let fins_on = match sw.fins_on.as_deref().ok_or_else(|| need("fins_on"))? {
-                "rotor" => FinsOn::Rotor,
-                "stator" => FinsOn::Stator,
-                "interlocking" => FinsOn::Interlocking,
-                other => {
-                    return Err(err(format!("fins_on = '{other}' is unknown: expected rotor, stator or interlocking")));
-                }
-            };
-            let vibrating = match sw.vibrating.as_deref().ok_or_else(|| need("vibrating"))? {
-                "rotor" => Vibrating::Rotor,
-                "stator" => Vibrating::Stator,
-                other => return Err(err(format!("vibrating = '{other}' is unknown: expected rotor or stator"))),
-            };
+            let fins_on = sw.fins_on.ok_or_else(|| need("fins_on"))?;
+            let vibrating = sw.vibrating.ok_or_else(|| need("vibrating"))?;
             let stationary =
                 estimate(seal, clearances, rotor_speed, inlet_ratio, fins_on, sw.viscosity).map_err(|e| {
                     match e.param() {

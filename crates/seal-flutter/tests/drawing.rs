@@ -152,7 +152,15 @@ fn drawing_inputs_are_checked_and_named() {
     let cd = d.replacen("model = \"laby3\"", "model = \"laby3\"\ncd = 0.7", 1);
     rejected(&["run", &case_with("cd.toml", &cd)], &["[discharge] cd", "constant"]);
     let bad = d.replacen("model = \"laby3\"", "model = \"laby9\"", 1);
-    rejected(&["run", &case_with("model.toml", &bad)], &["[discharge] model = 'laby9'", "laby3 or constant"]);
+    rejected(
+        &["run", &case_with("model.toml", &bad)],
+        &["[discharge] model", "unknown variant `laby9`, expected `laby3` or `constant`"],
+    );
+    let carry = d.replacen("carry_over = \"vermes\"", "carry_over = \"full\"", 1);
+    rejected(
+        &["run", &case_with("carry.toml", &carry)],
+        &["[discharge] carry_over", "unknown variant `full`, expected `vermes` or `none`"],
+    );
     let neg = d.replacen("0.25e-3, 0.30e-3]", "-0.25e-3, 0.30e-3]", 1);
     rejected(&["run", &case_with("neg.toml", &neg)], &["[geometry] clearances = -0.00025"]);
     let stray =

@@ -162,7 +162,14 @@ fn bad_swirl_and_mode_sections_name_the_field() {
             format!(
                 "{SEAL}{modes}[swirl]\nrotor_speed = 100.0\ninlet_ratio = 0.5\nfins_on = \"casing\"\nvibrating = \"rotor\"\n"
             ),
-            vec!["fins_on", "rotor, stator or interlocking"],
+            vec!["[swirl] fins_on", "unknown variant `casing`, expected one of `rotor`, `stator`, `interlocking`"],
+        ),
+        (
+            "vib.toml",
+            format!(
+                "{SEAL}{modes}[swirl]\nrotor_speed = 100.0\ninlet_ratio = 0.5\nfins_on = \"rotor\"\nvibrating = \"casing\"\n"
+            ),
+            vec!["[swirl] vibrating", "unknown variant `casing`, expected `rotor` or `stator`"],
         ),
         (
             "visc.toml",

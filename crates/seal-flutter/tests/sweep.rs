@@ -56,7 +56,7 @@ fn bad_sweeps_name_the_field() {
         (
             "unit.toml",
             text.replacen("speed_unit = \"rpm\"", "speed_unit = \"hz\"", 1),
-            vec!["speed_unit", "rpm or rad/s"],
+            vec!["speed_unit", "unknown variant `hz`, expected `rpm` or `rad/s`"],
         ),
         (
             "nd.toml",

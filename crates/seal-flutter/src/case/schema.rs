@@ -1,6 +1,7 @@
 //! The case file's sections as TOML gives them, before validation: one
 //! serde type per section, unknown keys refused.
 
+pub use seal_flow::swirl::FinsOn;
 use seal_linear::Barotropy;
 use serde::{Deserialize, Serialize};
 
@@ -129,18 +130,35 @@ impl GeometrySection {
 #[serde(deny_unknown_fields)]
 pub struct DischargeSection {
     /// `"laby3"` (default) or `"constant"`.
-    #[serde(default = "default_discharge_model")]
-    pub model: String,
+    #[serde(default)]
+    pub model: DischargeKind,
     /// C_d for `"constant"`: one value or one per fin.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cd: Option<OneOrManyF64>,
     /// `"vermes"` (default; none for interlocking fins) or `"none"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub carry_over: Option<String>,
+    pub carry_over: Option<seal_flow::discharge::CarryOver>,
 }
 
-fn default_discharge_model() -> String {
-    "laby3".to_owned()
+/// `[discharge] model`: how C_d is found (docs/theory.md §13).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DischargeKind {
+    /// The Laby3 polynomial in w/c (the default).
+    #[default]
+    Laby3,
+    /// Given values, `cd`.
+    Constant,
+}
+
+impl DischargeKind {
+    /// The name as written in case files.
+    pub fn name(self) -> &'static str {
+        match self {
+            DischargeKind::Laby3 => "laby3",
+            DischargeKind::Constant => "constant",
+        }
+    }
 }
 
 /// One number or a list of numbers.
@@ -314,6 +332,16 @@ pub struct FeSection {
     pub structural_damping: Option<f64>,
 }
 
+/// The part whose mode is given: it sets the frame the swirl is relative to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Vibrating {
+    /// The rotor (a rotating seal's FE model).
+    Rotor,
+    /// The stator (a static seal's FE model).
+    Stator,
+}
+
 /// `[swirl]`: the cavities' mean swirl (docs/theory.md §9).
 #[derive(Debug, Clone, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
@@ -332,10 +360,10 @@ pub struct SwirlSection {
     pub inlet_ratio: Option<f64>,
     /// "rotor" | "stator" | "interlocking".
     #[serde(default)]
-    pub fins_on: Option<String>,
+    pub fins_on: Option<FinsOn>,
     /// "rotor" | "stator": the part whose mode is given (sets the frame).
     #[serde(default)]
-    pub vibrating: Option<String>,
+    pub vibrating: Option<Vibrating>,
     /// Pa s; Sutherland's law for air when absent.
     #[serde(default)]
     pub viscosity: Option<f64>,
