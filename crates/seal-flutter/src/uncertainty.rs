@@ -167,46 +167,78 @@ pub struct UncertaintySection {
     pub torsion_centre_radius: Option<Dist>,
 }
 
-/// The uncertain inputs in a fixed order.
-const INPUTS: [&str; 8] =
-    ["gap_factor", "p0", "pe", "t0", "swirl", "frequency", "torsion_centre", "torsion_centre_radius"];
+/// One uncertain input, resolved when the section is read: where a
+/// sampled value goes in the case.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Input {
+    /// Multiplies every gap (or clearance).
+    GapFactor,
+    /// Multiplies the gap of fin j (0-based; written 1-based).
+    GapFactorOf(usize),
+    /// Supply total pressure, Pa.
+    P0,
+    /// Exit static pressure, Pa.
+    Pe,
+    /// Supply total temperature, K.
+    T0,
+    /// A uniform cavity swirl, m/s.
+    Swirl,
+    /// The frequency of every mode, Hz.
+    Frequency,
+    /// The torsion centre of every rigid rotation, m.
+    TorsionCentre,
+    /// The centre's radius r_c of every rotation, m.
+    TorsionCentreRadius,
+}
+
+impl Input {
+    /// The name as written in `[uncertainty]` (`gap_factors[j]` 1-based).
+    pub fn name(self) -> String {
+        match self {
+            Input::GapFactor => "gap_factor".into(),
+            Input::GapFactorOf(j) => format!("gap_factors[{}]", j + 1),
+            Input::P0 => "p0".into(),
+            Input::Pe => "pe".into(),
+            Input::T0 => "t0".into(),
+            Input::Swirl => "swirl".into(),
+            Input::Frequency => "frequency".into(),
+            Input::TorsionCentre => "torsion_centre".into(),
+            Input::TorsionCentreRadius => "torsion_centre_radius".into(),
+        }
+    }
+}
 
 impl UncertaintySection {
-    fn entries(&self) -> Vec<(String, Dist)> {
+    /// The inputs given, in the one fixed order the samples are drawn in.
+    fn entries(&self) -> Vec<(Input, Dist)> {
         let all = [
-            self.gap_factor,
-            self.p0,
-            self.pe,
-            self.t0,
-            self.swirl,
-            self.frequency,
-            self.torsion_centre,
-            self.torsion_centre_radius,
+            (Input::GapFactor, self.gap_factor),
+            (Input::P0, self.p0),
+            (Input::Pe, self.pe),
+            (Input::T0, self.t0),
+            (Input::Swirl, self.swirl),
+            (Input::Frequency, self.frequency),
+            (Input::TorsionCentre, self.torsion_centre),
+            (Input::TorsionCentreRadius, self.torsion_centre_radius),
         ];
-        let mut out: Vec<(String, Dist)> =
-            INPUTS.iter().zip(all).filter_map(|(n, d)| d.map(|d| ((*n).to_owned(), d))).collect();
+        let mut out: Vec<(Input, Dist)> = all.into_iter().filter_map(|(n, d)| d.map(|d| (n, d))).collect();
         if let Some(v) = &self.gap_factors {
-            out.extend(v.iter().enumerate().map(|(j, d)| (format!("gap_factors[{}]", j + 1), *d)));
+            out.extend(v.iter().enumerate().map(|(j, d)| (Input::GapFactorOf(j), *d)));
         }
         out
     }
 }
 
-/// Applies one value of input `name` to a copy of the case file.
-fn apply(file: &mut CaseFile, name: &str, x: f64) {
-    if let Some(j) =
-        name.strip_prefix("gap_factors[").and_then(|r| r.strip_suffix(']')).and_then(|k| k.parse::<usize>().ok())
-    {
-        file.geometry.scale_gap(j, x);
-        return;
-    }
-    match name {
-        "gap_factor" => file.geometry.scale_gaps(x),
-        "p0" => file.operating.p0 = x,
-        "pe" => file.operating.pe = x,
-        "t0" => file.operating.t0 = x,
-        "swirl" => file.swirl = Some(SwirlSection { cavity: Some(x), ..SwirlSection::default() }),
-        "frequency" => {
+/// Applies one value of `input` to a copy of the case file.
+fn apply(file: &mut CaseFile, input: Input, x: f64) {
+    match input {
+        Input::GapFactorOf(j) => file.geometry.scale_gap(j + 1, x),
+        Input::GapFactor => file.geometry.scale_gaps(x),
+        Input::P0 => file.operating.p0 = x,
+        Input::Pe => file.operating.pe = x,
+        Input::T0 => file.operating.t0 = x,
+        Input::Swirl => file.swirl = Some(SwirlSection { cavity: Some(x), ..SwirlSection::default() }),
+        Input::Frequency => {
             if let Some(m) = file.mode.as_mut() {
                 m.frequency = x;
             }
@@ -214,7 +246,7 @@ fn apply(file: &mut CaseFile, name: &str, x: f64) {
                 list.iter_mut().for_each(|e| e.frequency = x);
             }
         }
-        "torsion_centre" => {
+        Input::TorsionCentre => {
             if let Some(m) = file.mode.as_mut() {
                 m.torsion_centre = x;
             }
@@ -222,7 +254,7 @@ fn apply(file: &mut CaseFile, name: &str, x: f64) {
                 list.iter_mut().filter(|e| e.torsion_centre.is_some()).for_each(|e| e.torsion_centre = Some(x));
             }
         }
-        "torsion_centre_radius" => {
+        Input::TorsionCentreRadius => {
             if let Some(m) = file.mode.as_mut() {
                 m.torsion_centre_radius = Some(x);
             }
@@ -235,20 +267,39 @@ fn apply(file: &mut CaseFile, name: &str, x: f64) {
                 }
             }
         }
-        _ => {}
+    }
+}
+
+/// Why a sample left the model, for counting: the field its error names
+/// (`[operating] pe`, `[geometry] gaps`, …), or the failed solve.
+fn reason(message: &str, source: &str) -> String {
+    let m = message.strip_prefix(source).and_then(|r| r.strip_prefix(": ")).unwrap_or(message);
+    let head = |t: &str| {
+        let end = [" = ", ":", " is ", " has ", " ("].iter().filter_map(|p| t.find(p)).min().unwrap_or(t.len());
+        t[..end].trim_end().to_owned()
+    };
+    if m.starts_with('[') {
+        head(m)
+    } else if let Some(rest) = m.strip_prefix("mode ND ").and_then(|r| r.split_once(": ")) {
+        // "mode ND 3 at 2450 Hz: frequency out of range: …" → "mode: frequency out of range".
+        format!("mode: {}", head(rest.1))
+    } else if m.starts_with("ND ") {
+        "a mode's solve".to_owned()
+    } else {
+        m.split(':').next().unwrap_or(m).to_owned()
     }
 }
 
 /// One mode of one sample: W (J), ζ and the verdict.
 type Sampled = (f64, Option<f64>, Verdict);
 
-/// W (J) and ζ of every mode of one sampled case, or `None` if the sample
-/// leaves the model: the summary solve (W, verdict and ζ alone, with its
-/// certificate; [`seal_linear::Labyrinth::summary_in`]).
-fn evaluate(file: &CaseFile, source: &str) -> Option<Vec<Sampled>> {
-    let case = file.validate(source).ok()?;
-    let r = run::summaries(&case, case.barotropy).ok()?;
-    Some(r.iter().map(|m| (m.work_per_cycle, m.damping_ratio, m.verdict)).collect())
+/// W (J) and ζ of every mode of one sampled case, or the error that took
+/// the sample out of the model: the summary solve (W, verdict and ζ alone,
+/// with its certificate; [`seal_linear::Labyrinth::summary_in`]).
+fn evaluate(file: &CaseFile, source: &str) -> Result<Vec<Sampled>, UserError> {
+    let case = file.validate(source)?;
+    let r = run::summaries(&case, case.barotropy)?;
+    Ok(r.iter().map(|m| (m.work_per_cycle, m.damping_ratio, m.verdict)).collect())
 }
 
 /// The statistics of one mode over the samples.
@@ -299,6 +350,10 @@ pub struct Uncertainty {
     pub samples: usize,
     /// Samples whose inputs left the model (left out of the statistics).
     pub samples_rejected: usize,
+    /// The rejected samples per reason: the field the error named
+    /// (`[operating] pe`, `[geometry] gaps`, …) and the count, sorted by
+    /// the field.
+    pub samples_rejected_by: std::collections::BTreeMap<String, usize>,
     /// The seed.
     pub seed: u64,
     /// Per mode, in the case's order.
@@ -336,8 +391,8 @@ pub fn monte_carlo(
             "has no entry: give at least one of gap_factor, p0, pe, t0, swirl, frequency, torsion_centre, torsion_centre_radius".into()
         ));
     }
-    for (name, d) in &entries {
-        d.check(name).map_err(err)?;
+    for (input, d) in &entries {
+        d.check(&input.name()).map_err(err)?;
     }
     if let Some(v) = &section.gap_factors {
         let fins = file.geometry.fins();
@@ -352,8 +407,8 @@ pub fn monte_carlo(
     // one frequency of [mode] (or of [[modes]] entries that share one); a
     // torsion centre needs rigid-rotation modes. Otherwise refuse, rather
     // than give every mode one frequency or ignore the input.
-    let names: Vec<&str> = entries.iter().map(|(n, _)| n.as_str()).collect();
-    if names.contains(&"frequency") {
+    let inputs: Vec<Input> = entries.iter().map(|(n, _)| *n).collect();
+    if inputs.contains(&Input::Frequency) {
         let distinct = |v: &[f64]| v.iter().any(|&f| f != v[0]);
         let ok = match (&file.mode, &file.modes) {
             (Some(_), _) => true,
@@ -366,7 +421,7 @@ pub fn monte_carlo(
             ));
         }
     }
-    if names.contains(&"torsion_centre") {
+    if inputs.contains(&Input::TorsionCentre) {
         let ok = file.mode.is_some()
             || file.modes.as_ref().is_some_and(|list| list.iter().any(|e| e.torsion_centre.is_some()));
         if !ok {
@@ -375,7 +430,7 @@ pub fn monte_carlo(
             ));
         }
     }
-    if names.contains(&"torsion_centre_radius") {
+    if inputs.contains(&Input::TorsionCentreRadius) {
         let stepped = file.geometry.tip_radii.as_ref().is_some_and(|r| r.iter().any(|&x| x != r[0]));
         let rotations = file.mode.is_some()
             || file.modes.as_ref().is_some_and(|list| {
@@ -392,31 +447,39 @@ pub fn monte_carlo(
     let nominal_case = nominal_file.validate(source)?;
     let nominal = run::evaluate(&nominal_case, nominal_case.barotropy)?;
     let nm = nominal.modes.len();
-    let samplers: Vec<(&str, Sampler)> = entries.iter().map(|(n, d)| (n.as_str(), d.sampler())).collect();
+    let samplers: Vec<(Input, Sampler)> = entries.iter().map(|(n, d)| (*n, d.sampler())).collect();
     let mut rng = StdRng::seed_from_u64(seed);
     let quant = || [P2::new(0.05), P2::new(0.5), P2::new(0.95)];
     let mut w_q: Vec<[P2; 3]> = (0..nm).map(|_| quant()).collect();
     let mut z_q: Vec<[P2; 3]> = (0..nm).map(|_| quant()).collect();
     let mut unstable = vec![0usize; nm];
     let (mut ok, mut rejected, mut done) = (0usize, 0usize, 0usize);
+    let mut by_reason = std::collections::BTreeMap::new();
     while done < samples {
         let k = BLOCK.min(samples - done);
         // Drawn in a fixed order from the one generator: reproducible.
         let block: Vec<Vec<f64>> = (0..k).map(|_| samplers.iter().map(|(_, s)| s.draw(&mut rng)).collect()).collect();
-        let results: Vec<Option<Vec<Sampled>>> = block
+        let results: Vec<Result<Vec<Sampled>, String>> = block
             .par_iter()
             .map(|values| {
                 let mut f = nominal_file.clone();
-                for ((name, _), &x) in samplers.iter().zip(values) {
-                    apply(&mut f, name, x);
+                for ((input, _), &x) in samplers.iter().zip(values) {
+                    apply(&mut f, *input, x);
                 }
-                evaluate(&f, source).filter(|r| r.len() == nm)
+                match evaluate(&f, source) {
+                    Ok(r) if r.len() == nm => Ok(r),
+                    Ok(_) => Err("a different number of modes".to_owned()),
+                    Err(e) => Err(reason(&e.to_string(), source)),
+                }
             })
             .collect();
         for r in results {
             match r {
-                None => rejected += 1,
-                Some(modes) => {
+                Err(why) => {
+                    rejected += 1;
+                    *by_reason.entry(why).or_insert(0) += 1;
+                }
+                Ok(modes) => {
                     ok += 1;
                     for (i, (w, z, v)) in modes.into_iter().enumerate() {
                         w_q[i].iter_mut().for_each(|q| q.add(w));
@@ -464,18 +527,26 @@ pub fn monte_carlo(
         .unwrap_or(0);
     let sensitivity = entries
         .iter()
-        .map(|(name, d)| {
+        .map(|(input, d)| {
             let (low, high) = d.p5_p95();
             let at = |x: f64| {
                 let mut f = nominal_file.clone();
-                apply(&mut f, name, x);
-                evaluate(&f, source).and_then(|r| r.get(worst).map(|m| m.0))
+                apply(&mut f, *input, x);
+                evaluate(&f, source).ok().and_then(|r| r.get(worst).map(|m| m.0))
             };
-            Sensitivity { input: name.clone(), low, high, w_low: at(low), w_high: at(high) }
+            Sensitivity { input: input.name(), low, high, w_low: at(low), w_high: at(high) }
         })
         .collect();
     let sensitivity_mode = nominal.modes.get(worst).map_or((0, 0.0), |m| (m.nd, m.frequency));
-    Ok(Uncertainty { samples, samples_rejected: rejected, seed, modes, sensitivity_mode, sensitivity })
+    Ok(Uncertainty {
+        samples,
+        samples_rejected: rejected,
+        samples_rejected_by: by_reason,
+        seed,
+        modes,
+        sensitivity_mode,
+        sensitivity,
+    })
 }
 
 /// The uncertainty section of the text report.
@@ -485,8 +556,15 @@ pub fn to_text(u: &Uncertainty) -> String {
     let zeta = u.modes.iter().any(|m| m.zeta_p50.is_some());
     let zeta_head =
         if zeta { format!(" {:>12} {:>12} {:>12}", "zeta p5", "zeta p50", "zeta p95") } else { String::new() };
+    // Why samples left the model, when any did.
+    let why = if u.samples_rejected_by.is_empty() {
+        String::new()
+    } else {
+        let parts: Vec<String> = u.samples_rejected_by.iter().map(|(r, n)| format!("{r}: {n}")).collect();
+        format!(" ({})", parts.join(", "))
+    };
     let mut o = format!(
-        "\nuncertainty: {} samples (seed {}), {} left the model\n  {:>4} {:>10} {:>11} {:>9} {:>12} {:>12} {:>12}{zeta_head}\n",
+        "\nuncertainty: {} samples (seed {}), {} left the model{why}\n  {:>4} {:>10} {:>11} {:>9} {:>12} {:>12} {:>12}{zeta_head}\n",
         u.samples,
         u.seed,
         u.samples_rejected,

@@ -223,3 +223,23 @@ fn an_input_with_nowhere_to_go_is_refused_not_ignored() {
     std::fs::write(&path, csv).unwrap();
     rejected(&["run", path.to_str().unwrap(), "--samples", "10"], &["[uncertainty] torsion_centre", "general shapes"]);
 }
+
+#[test]
+fn rejected_samples_are_counted_per_reason() {
+    // The Fig. 10 seal has p0 = 2e5 Pa; pe uniform on 0.5e5..2.5e5 Pa puts
+    // exactly a quarter of the samples at pe >= p0 (no forward flow).
+    let section = "\n[uncertainty]\npe = { dist = \"uniform\", low = 0.5e5, high = 2.5e5 }\n";
+    let case = case_with("reasons.toml", &fig10_at(3, section));
+    let n = 8_000;
+    let doc = json(&["run", &case, "--json", "--samples", &n.to_string(), "--seed", "3"]);
+    let u = &doc["uncertainty"];
+    let rejected = u["samples_rejected"].as_u64().unwrap();
+    let by = u["samples_rejected_by"].as_object().unwrap();
+    assert_eq!(by.keys().collect::<Vec<_>>(), ["[operating] pe"], "{by:?}");
+    assert_eq!(by["[operating] pe"].as_u64().unwrap(), rejected);
+    let (expect, sd) = (0.25 * f64::from(n), (f64::from(n) * 0.25 * 0.75).sqrt());
+    assert!((rejected as f64 - expect).abs() < 4.0 * sd, "{rejected} rejected, expected {expect} ± {sd}");
+    let text = run(&["run", &case, "--samples", &n.to_string(), "--seed", "3"]);
+    let text = String::from_utf8_lossy(&text.stdout);
+    assert!(text.contains(&format!("{rejected} left the model ([operating] pe: {rejected})")), "{text}");
+}
