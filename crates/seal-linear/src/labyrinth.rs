@@ -363,16 +363,26 @@ struct Step {
 /// above the first): the energy row gives Rh and the momentum row V from
 /// P, and the mass row's Schur complement gives P. `None` where a pivot
 /// vanishes.
+///
+/// `EXIT` and `EXCH` say whether the exit-temperature and the through-flow
+/// exchange terms may be nonzero: `step::<true, true>` is the general step
+/// (the full solve), and the summary takes the one its options allow, in
+/// which the terms that are zero by construction are not formed (without
+/// the exchange nothing downstream reads V, so y\[2\] and z\[2\] are dead).
 #[inline(always)]
-fn step(k: &Coeffs, ho: bool, yp: &[c64; 3], zp: &[c64; 3]) -> Option<Step> {
+fn step<const EXIT: bool, const EXCH: bool>(k: &Coeffs, ho: bool, yp: &[c64; 3], zp: &[c64; 3]) -> Option<Step> {
     let lower = |v: &[c64; 3]| -> [c64; 3] {
-        [v[0] * k.l00 + v[1] * k.l01, if ho { v[1] - v[0] } else { ZERO }, i_times(k.t, v[2])]
+        [
+            if EXIT { v[0] * k.l00 + v[1] * k.l01 } else { v[0] * k.l00 },
+            if ho { v[1] - v[0] } else { ZERO },
+            if EXCH { i_times(k.t, v[2]) } else { ZERO },
+        ]
     };
     let (ly, lz) = (lower(yp), lower(zp));
     // Diagonal block with the eliminated upstream coupling in column P.
     let d00 = c64::new(k.d00, 0.0) - lz[0];
     let d10 = k.d10 - lz[1];
-    let d20 = c64::new(k.sigma, 0.0) - lz[2];
+    let d20 = if EXCH { c64::new(k.sigma, 0.0) - lz[2] } else { c64::new(k.sigma, 0.0) };
     let b0 = k.b0 - ly[0];
     let (b1, b2) = (-ly[1], -ly[2]);
     if abs1(k.d22) == 0.0 {
@@ -385,7 +395,7 @@ fn step(k: &Coeffs, ho: bool, yp: &[c64; 3], zp: &[c64; 3]) -> Option<Step> {
         return None;
     }
     let is = recip(schur);
-    let y0 = (b0 - a1 * b1 - a2 * b2) * is;
+    let y0 = if EXCH { (b0 - a1 * b1 - a2 * b2) * is } else { (b0 - a1 * b1) * is };
     let z0 = is * k.up;
     let y = [y0, (b1 - d10 * y0) * i11, (b2 - d20 * y0) * i22];
     let z = [z0, -(d10 * z0) * i11, -(d20 * z0) * i22];
@@ -416,7 +426,7 @@ fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c6
         a_norm = a_norm.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
         b_norm = b_norm.max(abs1(k.b0));
         store.coeffs.push(k);
-        let s = step(&k, ho, &yp, &zp)?;
+        let s = step::<true, true>(&k, ho, &yp, &zp)?;
         store.y.push(s.y);
         store.z.push(s.z);
         (yp, zp) = (s.y, s.z);
@@ -470,6 +480,20 @@ pub(crate) struct Summary {
 /// test every full solve passes.
 #[inline]
 pub(crate) fn summarize(rows: &Rows<'_>, weight: impl Fn(usize) -> (c64, f64)) -> Option<Summary> {
+    match (rows.options.exit_temperature, rows.options.throughflow_momentum) {
+        (false, false) => summarize_as::<false, false>(rows, weight),
+        (true, false) => summarize_as::<true, false>(rows, weight),
+        (false, true) => summarize_as::<false, true>(rows, weight),
+        (true, true) => summarize_as::<true, true>(rows, weight),
+    }
+}
+
+/// [`summarize`] with the step its options allow (see [`step`]).
+#[inline(always)]
+fn summarize_as<const EXIT: bool, const EXCH: bool>(
+    rows: &Rows<'_>,
+    weight: impl Fn(usize) -> (c64, f64),
+) -> Option<Summary> {
     let nc = rows.cavities();
     let ho = rows.barotropy == Barotropy::HigherOrder;
     let (mut a_norm, mut lu_norm) = (0.0f64, 0.0f64);
@@ -483,7 +507,7 @@ pub(crate) fn summarize(rows: &Rows<'_>, weight: impl Fn(usize) -> (c64, f64)) -
     for c in 0..nc {
         let (k, row_sums) = rows.coeffs(c);
         a_norm = a_norm.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
-        let s = step(&k, ho, &yp, &zp)?;
+        let s = step::<EXIT, EXCH>(&k, ho, &yp, &zp)?;
         // Û rows: energy [d11 (Rh), d10' (P)], momentum [d22 (V), d20' (P)],
         // mass [Schur (P), up (P_{k+1})].
         let (d10, d20) = (abs1(s.d10), abs1(s.d20));
@@ -496,9 +520,12 @@ pub(crate) fn summarize(rows: &Rows<'_>, weight: impl Fn(usize) -> (c64, f64)) -
         let (l00, l01, t) = (k.l00.abs(), k.l01.abs(), k.t.abs());
         let rp = d10p * i11p;
         let e = if ho { un[0] + i11p * pn[0] + (1.0 + rp) * isp * pn[2] } else { un[0] };
-        let m = un[1] + t * i22p * (pn[1] + d20p * isp * pn[2]);
-        let mass =
-            un[2] + abs1(s.a1) * un[0] + abs1(s.a2) * un[1] + l01 * i11p * pn[0] + (l00 + l01 * rp) * isp * pn[2];
+        let m = if EXCH { un[1] + t * i22p * (pn[1] + d20p * isp * pn[2]) } else { un[1] };
+        let mass = if EXIT {
+            un[2] + abs1(s.a1) * un[0] + abs1(s.a2) * un[1] + l01 * i11p * pn[0] + (l00 + l01 * rp) * isp * pn[2]
+        } else {
+            un[2] + abs1(s.a1) * un[0] + abs1(s.a2) * un[1] + l00 * isp * pn[2]
+        };
         lu_norm = lu_norm.max(e).max(m).max(mass);
         // The sum, with P_{k+1} still unknown.
         let (ck, sk) = weight(c);

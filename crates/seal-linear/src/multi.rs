@@ -40,6 +40,10 @@ pub struct MultiSeal {
     /// Total leakage 2πR ṁ, kg/s.
     m_dot: f64,
     swirl: Vec<f64>,
+    /// 2π² R̄_k p_k s_k L of every cavity, J per unit F_v,k: the weight of
+    /// Im(P_k conj F_v,k) in W (δA_k = s_k L F_v,k), for the summary solve.
+    #[serde(skip)]
+    work_weights: Vec<f64>,
 }
 
 /// Read access to the validated fields.
@@ -209,6 +213,12 @@ impl MultiSeal {
             ("m_dot", m_dot, "kg/s"),
         ])?;
         let swirl = vec![0.0; geometry.cavities()];
+        let work_weights = (0..geometry.cavities())
+            .map(|c| {
+                let r = if geometry.is_straight() { geometry.radius() } else { geometry.cavity_radius(c) };
+                2.0 * PI * PI * r * cavity_pressures[c] * geometry.heights()[c] * geometry.pitch()
+            })
+            .collect();
         Ok(Self {
             a_c,
             m_dot,
@@ -220,6 +230,7 @@ impl MultiSeal {
             cavity_densities,
             m_dot_per_length,
             swirl,
+            work_weights,
         })
     }
 
@@ -379,13 +390,13 @@ impl MultiSeal {
     ) -> Result<ModeSummary, LinearError> {
         self.prepare(&mut ws.inputs, mode, &self.swirl)?;
         let rows = self.rows(&ws.inputs, barotropy, options);
-        let k0 = 2.0 * PI * PI * self.geometry.radius();
-        // W_k = kp_k Im(P_k conj δA_k) = Im(c_k P_k) with c_k = kp_k conj δA_k,
-        // and the verdict's scale kp_k |δA_k|.
+        // W_k = 2π² R̄_k p_k Im(P_k conj δA_k) with δA_k = s_k L F_v,k (the
+        // volume forcing the rows were given): Im(c_k P_k), c_k = w_k conj F_v,k,
+        // and the verdict's scale w_k |F_v,k|.
+        let (fv, ww) = (&ws.inputs.fv, &self.work_weights);
         let weight = |c: usize| -> (c64, f64) {
-            let a = self.area_change(mode, c);
-            let kp = k0 * self.radius_ratio(c) * self.cavity_pressures[c];
-            (a.conj() * kp, kp * (a.re * a.re + a.im * a.im).sqrt())
+            let f = fv[c];
+            (f.conj() * ww[c], ww[c] * (f.re * f.re + f.im * f.im).sqrt())
         };
         if let Some(s) = summarize(&rows, weight) {
             let t = self.totals(mode, s.sum.im + 0.0, s.scale)?;

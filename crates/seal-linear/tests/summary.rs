@@ -37,7 +37,8 @@ fn agree(s: &MultiSeal, mode: &Mode, b: Barotropy, o: Options) -> ModeSummary {
         sum.work_per_cycle,
         full.work_per_cycle
     );
-    assert_eq!(sum.work_scale, full.work_scale);
+    // The scale is formed from F_v,k s_k L rather than δA_k: equal to rounding.
+    assert!((sum.work_scale - full.work_scale).abs() <= 1e-14 * full.work_scale);
     assert_eq!(sum.verdict, full.verdict);
     match (sum.damping_ratio, full.damping_ratio) {
         (Some(a), Some(z)) => assert!((a - z).abs() <= 1e-12 * z.abs().max(1e-300) + 1e-300 || (a - z).abs() <= tol),
