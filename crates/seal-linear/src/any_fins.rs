@@ -11,6 +11,9 @@ use crate::system::{Barotropy, Options};
 use seal_flow::{Gas, OperatingPoint, ParamError};
 
 /// A labyrinth seal with its steady state solved: two fins or N ≥ 3.
+// One labyrinth per case, never held in bulk: boxing the larger variant
+// would buy nothing but an indirection on every access.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 pub enum Labyrinth {
     /// Two fins, one cavity (docs/theory.md §1–§5).
