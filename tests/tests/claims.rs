@@ -20,6 +20,12 @@ fn root() -> PathBuf {
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
         "docs/theory.md",
+        "gaps, Newton settles every time and its flow equals Brent's",
+        "crates/seal-flow/src/multi.rs",
+        "newton_settles_and_equals_brent_over_the_range",
+    ),
+    (
+        "docs/theory.md",
         "W agrees with the full solve to 1e-12 of its work scale",
         "crates/seal-linear/tests/summary.rs",
         "the_summary_equals_the_full_solve_and_is_certified_over_the_physical_range",

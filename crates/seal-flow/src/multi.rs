@@ -97,11 +97,111 @@ fn march(orifice: &Orifice, gaps: &[f64], m: f64, pe: f64, p: &mut [f64]) -> Res
     Ok(p_dn)
 }
 
+/// The upstream pressure of a fin by Newton's method on τ = ln(p_up/p_dn),
+/// with d ln p_up/d ln m: (p_up, s_up) for the fin of gap `h` passing
+/// scaled flow `m` into `p_dn`, whose own d ln p_dn/d ln m is `s_dn`.
+/// `tau` holds the last τ of this fin (a warm start) and receives the new
+/// one. `None` where the iteration does not settle (the caller then takes
+/// Brent's method).
+///
+/// Unchoked, τ solves ψ(τ) = τ + ln f = ln(m/(h p_dn)) with
+/// ψ′ = 1 + g (g the fin's log-slope, `Orifice::g_raw`); ψ is increasing
+/// with ψ → −∞ as τ → 0, so the root is bracketed by (0, ln π*) and a
+/// Newton step that leaves the bracket is replaced by bisection. From
+/// h p_up f(π) = m: d ln m = (1 + g) d ln p_up − g d ln p_dn, so
+/// s_up = (1 + g s_dn)/(1 + g) (s_up = 1 when choked, g = 0).
+#[inline]
+fn upstream_newton(orifice: &Orifice, h: f64, m: f64, p_dn: f64, s_dn: f64, tau: &mut f64) -> Option<(f64, f64)> {
+    let choked = m / (h * orifice.f_e());
+    if choked >= orifice.pi_star() * p_dn {
+        *tau = orifice.ln_pi_star;
+        return Some((choked, 1.0));
+    }
+    let target = (m / (h * p_dn)).ln();
+    let (mut lo, mut hi) = (0.0, orifice.ln_pi_star);
+    let mut t = if *tau > lo && *tau < hi { *tau } else { 0.5 * hi };
+    for _ in 0..100 {
+        let (psi, g) = orifice.psi_and_g(t);
+        let r = psi - target;
+        if !(r.is_finite() && g.is_finite()) {
+            return None;
+        }
+        if r < 0.0 {
+            lo = t;
+        } else {
+            hi = t;
+        }
+        let mut next = t - r / (1.0 + g);
+        if !(next > lo && next < hi) {
+            next = 0.5 * (lo + hi);
+        }
+        let done = (next - t).abs() <= 2.0 * f64::EPSILON * t || hi - lo <= 2.0 * f64::EPSILON * hi;
+        t = next;
+        if done {
+            *tau = t;
+            let g = orifice.g_ln(t);
+            return Some((p_dn * t.exp(), (1.0 + g * s_dn) / (1.0 + g)));
+        }
+    }
+    None
+}
+
+/// The scaled flow by Newton's method on ln m (docs/theory.md §8): each
+/// march upstream from p_e gives ln p_0 and its slope d ln p_0/d ln m, and
+/// the flow is moved until p_0 = 1 (P0), inside the bracket (0, `m_hi`)
+/// that Brent's method would take, bisecting where a step leaves it.
+/// `None` where it does not settle.
+fn flow_newton(orifice: &Orifice, gaps: &[f64], pe: f64, m_hi: f64, p: &mut [f64]) -> Option<f64> {
+    let n = gaps.len();
+    // A first guess of every fin's τ, an equal share of ln π_T, and the
+    // flow the last fin passes at it (exact for equal gaps in the
+    // incompressible limit).
+    let tau0 = (-pe.ln() / n as f64).min(orifice.ln_pi_star);
+    let mut tau = vec![tau0; n];
+    let (mut lo, mut hi) = (0.0, m_hi);
+    let guess = gaps[n - 1] * pe * tau0.exp() * orifice.f_ln(tau0);
+    let mut m = if guess > 0.0 && guess < m_hi { guess } else { 0.5 * m_hi };
+    for _ in 0..100 {
+        let (mut p_dn, mut s) = (pe, 0.0);
+        for j in (0..n).rev() {
+            let (p_up, s_up) = upstream_newton(orifice, gaps[j], m, p_dn, s, &mut tau[j])?;
+            if j > 0 {
+                p[j - 1] = p_up;
+            }
+            (p_dn, s) = (p_up, s_up);
+        }
+        let r = p_dn.ln();
+        if !r.is_finite() || !(s > 0.0) {
+            return None;
+        }
+        if r < 0.0 {
+            lo = m;
+        } else {
+            hi = m;
+        }
+        if r == 0.0 {
+            return Some(m);
+        }
+        let mut next = m * (-r / s).exp();
+        if !(next > lo && next < hi) {
+            next = 0.5 * (lo + hi);
+        }
+        if (next - m).abs() <= 2.0 * f64::EPSILON * m {
+            return Some(next);
+        }
+        m = next;
+    }
+    None
+}
+
 /// Solves the N-fin steady state for π_T = P0/p_e and effective gaps
 /// `gaps` = [H_1, …, H_N] (m, or any common unit: only their ratios set the
 /// pressures). Shooting on the mass flow: for a trial ṁ the pressures are
 /// marched upstream from p_e (each fin's upstream pressure is unique, choked
-/// or not), and ṁ is found by Brent's method so that the march ends at P0.
+/// or not), and ṁ is found so that the march ends at P0: by Newton's method
+/// on ln ṁ with the march's own slope d ln p_0/d ln ṁ (each fin by Newton's
+/// method on ln π, warm-started), safeguarded by the bracket, and by Brent's
+/// method where that does not settle.
 ///
 /// # Errors
 /// [`FlowError::Param`] naming `pi_t` (finite, > 1), `gaps` (at least 2
@@ -132,23 +232,31 @@ pub fn multi_fin(orifice: &Orifice, pi_t: f64, gaps: &[f64]) -> Result<MultiFinS
     // p_0(m) increases from p_e at m = 0; at m = H_1 f_e (P0 = 1) the first
     // fin alone needs p_0 ≥ 1, so the root is bracketed.
     let m_hi = gaps[0] * orifice.f_e();
-    let mut failure = None;
-    let m = brent(
-        |m| match march(orifice, gaps, m, pe, &mut p) {
-            Ok(p0) => p0 - 1.0,
-            Err(e) => {
-                failure = Some(e);
-                f64::NAN
+    // Newton's method on the flow first (a handful of marches, each fin by
+    // Newton warm-started from the last march); Brent's method where it
+    // does not settle.
+    let m = match flow_newton(orifice, gaps, pe, m_hi, &mut p) {
+        Some(m) => m,
+        None => {
+            let mut failure = None;
+            let m = brent(
+                |m| match march(orifice, gaps, m, pe, &mut p) {
+                    Ok(p0) => p0 - 1.0,
+                    Err(e) => {
+                        failure = Some(e);
+                        f64::NAN
+                    }
+                },
+                0.0,
+                m_hi,
+                STEADY_RTOL,
+            );
+            if let Some(e) = failure {
+                return Err(e);
             }
-        },
-        0.0,
-        m_hi,
-        STEADY_RTOL,
-    );
-    if let Some(e) = failure {
-        return Err(e);
-    }
-    let m = m?;
+            m?
+        }
+    };
     march(orifice, gaps, m, pe, &mut p)?;
     let mut fin_ratios = Vec::with_capacity(gaps.len());
     let mut up = 1.0;
@@ -163,4 +271,62 @@ pub fn multi_fin(orifice: &Orifice, pi_t: f64, gaps: &[f64]) -> Result<MultiFinS
     }
     let choked = fin_ratios.iter().map(|&r| orifice.is_choked(r)).collect();
     Ok(MultiFinState { pi_t, cavity_pressures: p, fin_ratios, g, choked, m_dot_scaled: m, gaps: gaps.to_vec() })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The flow by Brent's method, the march as it was solved before
+    /// Newton's method: the reference the Newton flow is checked against.
+    fn brent_flow(orifice: &Orifice, gaps: &[f64], pe: f64) -> f64 {
+        let mut p = vec![0.0; gaps.len() - 1];
+        brent(|m| march(orifice, gaps, m, pe, &mut p).unwrap() - 1.0, 0.0, gaps[0] * orifice.f_e(), STEADY_RTOL)
+            .unwrap()
+    }
+
+    #[test]
+    fn newton_settles_and_equals_brent_over_the_range() {
+        let mut worst = 0.0f64;
+        for gamma in [1.4, 1.3, 1.01, 1.67] {
+            let o = Orifice::new(gamma).unwrap();
+            for pi_t in [1.0 + 1e-9, 1.0 + 1e-4, 1.05, 1.5, 2.0, 3.0, 8.0, 40.0, 500.0] {
+                for n in [2usize, 3, 4, 10, 57, 1000] {
+                    for spread in [0.0, 0.3, 0.9] {
+                        // Unequal gaps, the smallest anywhere (choking moves with it).
+                        let gaps: Vec<f64> =
+                            (0..n).map(|j| 1e-4 * (1.0 + spread * ((j * 7 % 5) as f64 - 2.0) / 2.0)).collect();
+                        let pe = 1.0 / pi_t;
+                        let mut p = vec![0.0; n - 1];
+                        let m = flow_newton(&o, &gaps, pe, gaps[0] * o.f_e(), &mut p).unwrap_or_else(|| {
+                            panic!("no Newton flow: gamma {gamma} pi_t {pi_t} n {n} spread {spread}")
+                        });
+                        let b = brent_flow(&o, &gaps, pe);
+                        let d = (m - b).abs() / b;
+                        let st = multi_fin(&o, pi_t, &gaps).unwrap();
+                        // The flow's condition number: the march holds ln p_0 to
+                        // about N ε, and S_0 = d ln p_0/d ln m turns that into
+                        // the flow's (small near π_T = 1, where m ∝ √Δp).
+                        let s0 = st.g.iter().rev().fold(0.0, |s, &g| (1.0 + g * s) / (1.0 + g));
+                        let tol = 8.0 * n as f64 * f64::EPSILON / s0;
+                        worst = worst.max(d / tol);
+                        assert!(
+                            d <= tol,
+                            "gamma {gamma} pi_t {pi_t} n {n} spread {spread}: {m} vs {b} ({d:e}, tol {tol:e})"
+                        );
+                        // Each fin's flow h p f(π) is held only to N ε/ln π
+                        // (f ∝ √ln π for π near 1): the mass balance to that.
+                        let ln_min = st.fin_ratios.iter().map(|r| r.ln()).fold(f64::INFINITY, f64::min);
+                        let res = st.mass_balance_residual(&o);
+                        let tol_res = tol.max(8.0 * n as f64 * f64::EPSILON / ln_min);
+                        assert!(
+                            res <= tol_res,
+                            "pi_t {pi_t} n {n} spread {spread}: mass balance {res:e} ({tol_res:e})"
+                        );
+                    }
+                }
+            }
+        }
+        eprintln!("largest difference from Brent's flow, in units of the tolerance: {worst:e}");
+    }
 }

@@ -20,7 +20,7 @@ pub struct Orifice {
     gamma: f64,
     pi_star: f64,
     /// ln π*, where a fin chokes in the logarithmic variable.
-    ln_pi_star: f64,
+    pub(crate) ln_pi_star: f64,
     f_e: f64,
     /// (γ+1)/(2γ), the exponent of π in front of the square root.
     e1: f64,
@@ -98,6 +98,16 @@ impl Orifice {
     #[inline]
     pub(crate) fn g_ln(&self, ln_pi: f64) -> f64 {
         if ln_pi >= self.ln_pi_star { 0.0 } else { self.g_unchoked(ln_pi) }
+    }
+
+    /// ψ = ln π + ln f and g at τ = ln π, 0 < τ < ln π* (unchoked): the
+    /// function whose root gives a fin's upstream pressure, and its slope
+    /// less one. One exp_m1 and one logarithm.
+    #[inline]
+    pub(crate) fn psi_and_g(&self, tau: f64) -> (f64, f64) {
+        let xm1 = (self.e2 * tau).exp_m1();
+        let psi = tau * (1.0 - self.e1) + 0.5 * (self.c * xm1).ln();
+        (psi, -self.e1 + 0.5 * self.e2 * (1.0 + xm1) / xm1)
     }
 
     /// π^(−(γ+1)/(2γ)) √(2γ/(γ−1) (x − 1)) with x − 1 = π^((γ−1)/γ) − 1 by
