@@ -171,7 +171,7 @@ fn flow_newton(orifice: &Orifice, gaps: &[f64], pe: f64, m_hi: f64, p: &mut [f64
             (p_dn, s) = (p_up, s_up);
         }
         let r = p_dn.ln();
-        if !r.is_finite() || !(s > 0.0) {
+        if !r.is_finite() || s.is_nan() || s <= 0.0 {
             return None;
         }
         if r < 0.0 {
