@@ -4,6 +4,8 @@
 # - a 10 000-fin case (`run --csv`),
 # - `screen` of 50 case files x 21 NDs (the paper seal, ND 0-20, repeated),
 # - `run examples/uncertainty.toml --samples 100000`,
+# - 11 fins over 100 000 NDs, `run --json` and `run --csv` (streamed in
+#   blocks of modes: memory flat in the number of modes),
 # - `map --n 4000` (16 million CSV rows).
 # The NumPy comparison is benches/compare_numpy.sh; the criterion rows are
 # `cargo bench -p seal-flutter-benches`.
@@ -32,12 +34,23 @@ measure() { # label, command...
   printf ']\n\n[mode]\nfrequency = 2450.0\ntorsion_centre = 3.95e-3\nnodal_diameters = [0, 2, 4, 6, 8, 10]\namplitude = 1.0e-6\n'
 } >"$work/n10000.toml"
 
+# Eleven fins, P0 = 6e5 Pa, ND 0 .. 99 999.
+{
+  printf '[operating]\np0 = 6.0e5\nt0 = 300.0\npe = 1.0e5\n\n[geometry]\nradius = 0.12\npitch = 7.9e-3\nheight = 5.0e-3\n'
+  printf 'gaps = [1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4]\n\n'
+  printf '[mode]\nfrequency = 2450.0\ntorsion_centre = 3.95e-3\namplitude = 1.0e-4\nnodal_diameters = ['
+  seq -s ', ' 0 99999 | tr -d '\n'
+  printf ']\n'
+} >"$work/nd100k.toml"
+
 # 50 case files of 21 NDs each.
 mkdir "$work/fleet"
 for i in $(seq 1 50); do cp examples/paper-fig10.toml "$work/fleet/seal-$i.toml"; done
 
 measure "10 000-fin case, run --csv" "$bin" run "$work/n10000.toml" --csv
 measure "screen, 50 case files" "$bin" screen "$work/fleet"
+measure "11 fins x 100 000 NDs, run --json" "$bin" run "$work/nd100k.toml" --json
+measure "11 fins x 100 000 NDs, run --csv" "$bin" run "$work/nd100k.toml" --csv
 measure "uncertainty, 100 000 samples" "$bin" run examples/uncertainty.toml --samples 100000 --seed 1
 measure "map --n 4000 (16 million rows)" "$bin" map --omega 10 --h-prime 2.5 \
   --eh-range=-2:1 --st-range 0.1:10 --n 4000 --out "$work/map4k.csv"

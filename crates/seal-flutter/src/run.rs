@@ -104,16 +104,32 @@ pub fn evaluate(case: &Case, barotropy: Barotropy) -> Result<RunResult, UserErro
 /// # Errors
 /// A one-line [`UserError`] naming the nodal diameter whose solve failed.
 pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) -> Result<RunResult, UserError> {
+    let modes = evaluate_range(case, barotropy, critical_swirl, 0..case.modes.len())?;
+    Ok(RunResult { barotropy, modes })
+}
+
+/// The rows of the modes `range` of `case` (the critical swirl as
+/// [`evaluate_with`] decides it for the whole case).
+///
+/// # Errors
+/// A one-line [`UserError`] naming the nodal diameter whose solve failed.
+fn evaluate_range(
+    case: &Case,
+    barotropy: Barotropy,
+    critical_swirl: bool,
+    range: std::ops::Range<usize>,
+) -> Result<Vec<ModeRow>, UserError> {
     let fail = |m: &seal_linear::Mode, e| mode_error(case, m, e);
     let seal = &case.seal;
     let mut ws = seal_linear::MultiWorkspace::new();
     // The scan costs ~1600 solves per mode: within a budget of cavity-modes.
     let scan = critical_swirl && critical_swirl_scanned(seal.cavities(), case.modes.len());
-    let modes = case
-        .modes
+    let start = range.start;
+    case.modes[range]
         .iter()
         .enumerate()
-        .map(|(i, m)| {
+        .map(|(j, m)| {
+            let i = start + j;
             let r = seal.evaluate_in(&mut ws, m, barotropy, case.options).map_err(|e| fail(m, e))?;
             let crit = if scan {
                 Some(seal.critical_swirl(m, barotropy, case.options).map_err(|e| fail(m, e))?)
@@ -141,8 +157,94 @@ pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) ->
                 general_shape: m.torsion_centre().is_none(),
             })
         })
-        .collect::<Result<Vec<_>, UserError>>()?;
-    Ok(RunResult { barotropy, modes })
+        .collect()
+}
+
+/// Modes per block of [`stream`]: the rows of one block are formed,
+/// written and dropped before the next.
+pub const STREAM_BLOCK: usize = 1024;
+
+/// What [`stream`] writes.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StreamFormat {
+    /// The `--csv` table.
+    Csv,
+    /// The `--json` document, with further top-level sections (`sweep`,
+    /// `uncertainty`) by key.
+    Json(Vec<(&'static str, serde_json::Value)>),
+}
+
+/// Writes the `--csv` table or the `--json` document of `case` to `out`
+/// in blocks of [`STREAM_BLOCK`] modes, the same bytes as [`to_csv`] and
+/// [`to_json`] (pretty-printed, newline-terminated) of [`evaluate_with`]
+/// (with the critical swirl for JSON): memory stays flat in the number of
+/// modes. Every mode is solved once by the summary solve before anything
+/// is written, so a mode that cannot be solved is an error before output.
+///
+/// # Errors
+/// A one-line [`UserError`]: a mode's solve, or the output.
+pub fn stream(
+    case: &Case,
+    barotropy: Barotropy,
+    format: &StreamFormat,
+    out: &mut dyn std::io::Write,
+) -> Result<(), UserError> {
+    summaries(case, barotropy)?;
+    let write = |out: &mut dyn std::io::Write, text: &str| {
+        out.write_all(text.as_bytes()).map_err(|e| UserError::new(format!("cannot write output: {e}")))
+    };
+    let n = case.modes.len();
+    let blocks = (0..n).step_by(STREAM_BLOCK).map(|a| a..(a + STREAM_BLOCK).min(n));
+    match format {
+        StreamFormat::Csv => {
+            write(out, CSV_HEADER)?;
+            for range in blocks {
+                let mut text = String::new();
+                for r in &evaluate_range(case, barotropy, false, range)? {
+                    csv_row(&mut text, r);
+                }
+                write(out, &text)?;
+            }
+        }
+        StreamFormat::Json(extras) => {
+            // The document without its modes, pretty-printed as to_json's
+            // is, and the modes written in its place one block at a time.
+            let empty = RunResult { barotropy, modes: Vec::new() };
+            let mut doc = to_json(case, &empty);
+            for (key, value) in extras {
+                doc[*key] = value.clone();
+            }
+            let text = serde_json::to_string_pretty(&doc).map_err(|e| UserError::new(e.to_string()))? + "\n";
+            let (head, tail) = text
+                .split_once("\"modes\": []")
+                .ok_or_else(|| UserError::new("internal: the JSON document has no modes key"))?;
+            write(out, head)?;
+            write(out, "\"modes\": [\n")?;
+            for range in blocks {
+                let start = range.start;
+                let mut text = String::new();
+                for (j, r) in evaluate_range(case, barotropy, true, range)?.iter().enumerate() {
+                    let value = serde_json::to_value(json::mode_json(case, start + j, r))
+                        .map_err(|e| UserError::new(e.to_string()))?;
+                    let item = serde_json::to_string_pretty(&value).map_err(|e| UserError::new(e.to_string()))?;
+                    if start + j > 0 {
+                        text.push_str(",\n");
+                    }
+                    for (k, line) in item.lines().enumerate() {
+                        if k > 0 {
+                            text.push('\n');
+                        }
+                        text.push_str("    ");
+                        text.push_str(line);
+                    }
+                }
+                write(out, &text)?;
+            }
+            write(out, "\n  ]")?;
+            write(out, tail)?;
+        }
+    }
+    Ok(())
 }
 
 /// The one-line error of a mode whose solve failed, naming it.
@@ -209,31 +311,37 @@ fn cell(v: Option<f64>) -> String {
     v.map_or_else(String::new, |x| format!("{x:e}"))
 }
 
+/// The header line of the `--csv` table.
+const CSV_HEADER: &str = "nd,st,omega,k,eh,p_hat_c,w_tilde,work_per_cycle_j,stable,damping_ratio,frequency_hz,verdict,log_decrement,net_damping_ratio,net_verdict\n";
+
+/// One row of the `--csv` table, appended to `out`.
+fn csv_row(out: &mut String, r: &ModeRow) {
+    let _ = writeln!(
+        out,
+        "{},{},{:e},{:e},{},{},{},{:e},{},{},{:e},{},{},{},{}",
+        r.nd,
+        cell(r.st),
+        r.omega,
+        r.k,
+        cell(r.groups.and_then(|g| g.eh)),
+        cell(r.p_hat_c),
+        cell(r.w_tilde),
+        r.work_per_cycle,
+        r.stable,
+        cell(r.damping_ratio),
+        r.frequency,
+        r.verdict.name(),
+        cell(r.log_decrement()),
+        cell(r.net_damping_ratio()),
+        r.net_verdict().map_or("", Verdict::name),
+    );
+}
+
 /// The `--csv` per-ND table (header line first; empty cells for null).
 pub fn to_csv(run: &RunResult) -> String {
-    let mut out = String::from(
-        "nd,st,omega,k,eh,p_hat_c,w_tilde,work_per_cycle_j,stable,damping_ratio,frequency_hz,verdict,log_decrement,net_damping_ratio,net_verdict\n",
-    );
+    let mut out = String::from(CSV_HEADER);
     for r in &run.modes {
-        let _ = writeln!(
-            out,
-            "{},{},{:e},{:e},{},{},{},{:e},{},{},{:e},{},{},{},{}",
-            r.nd,
-            cell(r.st),
-            r.omega,
-            r.k,
-            cell(r.groups.and_then(|g| g.eh)),
-            cell(r.p_hat_c),
-            cell(r.w_tilde),
-            r.work_per_cycle,
-            r.stable,
-            cell(r.damping_ratio),
-            r.frequency,
-            r.verdict.name(),
-            cell(r.log_decrement()),
-            cell(r.net_damping_ratio()),
-            r.net_verdict().map_or("", Verdict::name),
-        );
+        csv_row(&mut out, r);
     }
     out
 }

@@ -91,11 +91,15 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
     for w in &case.warnings {
         eprintln!("warning: {w}");
     }
+    // JSON and CSV alone are streamed in blocks of modes (memory flat in
+    // the number of modes); the charts and the report need every row.
+    let streamed = (a.json || a.csv) && a.svg.is_none() && a.report.is_none() && a.tornado_svg.is_none();
     // The critical swirl is part of every report and JSON document (the CSV
     // table has one row per mode and no room for a list).
-    let main = run::evaluate_with(&case, case.barotropy, !a.csv)?;
+    let main = if streamed { None } else { Some(run::evaluate_with(&case, case.barotropy, !a.csv)?) };
+    let rows = || main.as_ref().ok_or_else(|| UserError::new("internal: the run was streamed"));
     if let Some(path) = &a.svg {
-        let svg = crate::plot::mode_chart(&run::mode_chart(&case, &main, a.svg_quantity == SvgQuantity::Damping)?)?;
+        let svg = crate::plot::mode_chart(&run::mode_chart(&case, rows()?, a.svg_quantity == SvgQuantity::Damping)?)?;
         write_atomic(path, svg.as_bytes())?;
     }
     // The operating line of a [sweep] section, when the case has one.
@@ -141,13 +145,30 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
                 b.finish_and_clear();
             }
             if let Some(path) = &a.tornado_svg {
-                write_atomic(path, crate::report::tornado_figure(&case, &main, &u)?.as_bytes())?;
+                write_atomic(path, crate::report::tornado_figure(&case, rows()?, &u)?.as_bytes())?;
             }
             Some(u)
         }
     };
+    if streamed {
+        let format = if a.json {
+            let mut extras = Vec::new();
+            if let Some(u) = &uncertainty {
+                extras.push(("uncertainty", serde_json::to_value(u).map_err(|e| UserError::new(e.to_string()))?));
+            }
+            if let Some(sw) = &sweep {
+                extras.push(("sweep", serde_json::to_value(sw).map_err(|e| UserError::new(e.to_string()))?));
+            }
+            run::StreamFormat::Json(extras)
+        } else {
+            run::StreamFormat::Csv
+        };
+        run::stream(&case, case.barotropy, &format, out)?;
+        return sweep.as_ref().map_or(Ok(()), crate::sweep::check_points);
+    }
+    let main = rows()?;
     let text = if a.json {
-        let mut doc = run::to_json(&case, &main);
+        let mut doc = run::to_json(&case, main);
         if let Some(u) = &uncertainty {
             doc["uncertainty"] = serde_json::to_value(u).map_err(|e| UserError::new(e.to_string()))?;
         }
@@ -156,10 +177,10 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
         }
         serde_json::to_string_pretty(&doc).map_err(|e| UserError::new(e.to_string()))? + "\n"
     } else if a.csv {
-        run::to_csv(&main)
+        run::to_csv(main)
     } else {
         let cv = run::evaluate(&case, Barotropy::Isentropic)?;
-        run::to_text(&case, &main, &cv)
+        run::to_text(&case, main, &cv)
             + &sweep.as_ref().map(crate::sweep::to_text).unwrap_or_default()
             + &uncertainty.as_ref().map(crate::uncertainty::to_text).unwrap_or_default()
     };
@@ -167,7 +188,7 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
         let html = crate::report::run_report(&crate::report::ReportInput {
             case: &case,
             case_text: &case_text,
-            run: &main,
+            run: main,
             sweep: sweep.as_ref(),
             uncertainty: uncertainty.as_ref(),
         })?;

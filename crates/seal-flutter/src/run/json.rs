@@ -235,49 +235,7 @@ impl<'a> RunJson<'a> {
             },
             tip_radii: seal.is_stepped().then(|| seal.tip_radii()),
         };
-        let motion = |i: usize| -> Option<MotionJson> {
-            let mo = case.motions.get(i).copied().flatten()?;
-            let seal_linear::Shape::General(shape) = case.modes.get(i)?.shape() else { return None };
-            Some(MotionJson {
-                axial: mo.axial,
-                radial: mo.radial,
-                rotation: mo.rotation,
-                centre: mo.centre,
-                gap_change: shape.gap_change().iter().map(|z| z.re).collect(),
-                area_change: shape.area_change().iter().map(|z| z.re).collect(),
-            })
-        };
-        let modes = run
-            .modes
-            .iter()
-            .enumerate()
-            .map(|(i, r)| {
-                let per_cavity = multi || r.general_shape;
-                ModeJson {
-                    nd: r.nd,
-                    st: r.st,
-                    omega: r.omega,
-                    k: r.k,
-                    eh: r.groups.and_then(|g| g.eh),
-                    p_hat_c: r.p_hat_c,
-                    w_tilde: r.w_tilde,
-                    work_per_cycle: r.work_per_cycle,
-                    stable: r.stable,
-                    verdict: r.verdict.name(),
-                    damping_ratio: r.damping_ratio,
-                    log_decrement: r.log_decrement(),
-                    structural_damping: r.structural_damping,
-                    net_damping_ratio: r.net_damping_ratio(),
-                    net_verdict: r.net_verdict().map(Verdict::name),
-                    frequency: r.frequency,
-                    doppler: r.doppler.clone(),
-                    critical_swirl: r.critical_swirl.clone(),
-                    cavity_work: per_cavity.then(|| r.cavity_work.clone()),
-                    omega_cavities: per_cavity.then(|| r.omega_cavities.clone()),
-                    motion: motion(i),
-                }
-            })
-            .collect();
+        let modes = run.modes.iter().enumerate().map(|(i, r)| mode_json(case, i, r)).collect();
         RunJson {
             case: &case.source,
             model: ModelJson {
@@ -289,6 +247,46 @@ impl<'a> RunJson<'a> {
             modes,
             warnings: &case.warnings,
         }
+    }
+}
+
+/// The JSON entry of mode `i` of `case`, whose row is `r`.
+pub(super) fn mode_json(case: &Case, i: usize, r: &super::ModeRow) -> ModeJson {
+    let motion = || -> Option<MotionJson> {
+        let mo = case.motions.get(i).copied().flatten()?;
+        let seal_linear::Shape::General(shape) = case.modes.get(i)?.shape() else { return None };
+        Some(MotionJson {
+            axial: mo.axial,
+            radial: mo.radial,
+            rotation: mo.rotation,
+            centre: mo.centre,
+            gap_change: shape.gap_change().iter().map(|z| z.re).collect(),
+            area_change: shape.area_change().iter().map(|z| z.re).collect(),
+        })
+    };
+    let per_cavity = case.seal.fins() > 2 || r.general_shape;
+    ModeJson {
+        nd: r.nd,
+        st: r.st,
+        omega: r.omega,
+        k: r.k,
+        eh: r.groups.and_then(|g| g.eh),
+        p_hat_c: r.p_hat_c,
+        w_tilde: r.w_tilde,
+        work_per_cycle: r.work_per_cycle,
+        stable: r.stable,
+        verdict: r.verdict.name(),
+        damping_ratio: r.damping_ratio,
+        log_decrement: r.log_decrement(),
+        structural_damping: r.structural_damping,
+        net_damping_ratio: r.net_damping_ratio(),
+        net_verdict: r.net_verdict().map(Verdict::name),
+        frequency: r.frequency,
+        doppler: r.doppler.clone(),
+        critical_swirl: r.critical_swirl.clone(),
+        cavity_work: per_cavity.then(|| r.cavity_work.clone()),
+        omega_cavities: per_cavity.then(|| r.omega_cavities.clone()),
+        motion: motion(),
     }
 }
 
