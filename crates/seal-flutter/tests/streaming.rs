@@ -23,7 +23,7 @@ fn streamed_json_and_csv_equal_the_whole_documents() {
     let nds: Vec<String> = (0..2500).map(|n| (n - 1200).to_string()).collect();
     let big = format!(
         "[operating]\np0 = 6.0e5\nt0 = 300.0\npe = 1.0e5\n[geometry]\nradius = 0.12\npitch = 7.9e-3\nheight = 5.0e-3\ngaps = [{}]\n[mode]\nfrequency = 2450.0\ntorsion_centre = 3.95e-3\namplitude = 1.0e-4\nmodal_inertia = 0.05\nnodal_diameters = [{}]\n",
-        vec!["1.0e-4"; 11].join(", "),
+        ["1.0e-4"; 11].join(", "),
         nds.join(", ")
     );
     let big = case_with("stream-big.toml", &big);
