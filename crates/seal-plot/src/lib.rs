@@ -180,15 +180,25 @@ where
 {
     let (fx, fy) = (narrow_axis(c.x, c.log_x), narrow_axis(c.y, c.log_y));
     let (ex, ey) = (wide_axis(c.x, c.log_x), wide_axis(c.y, c.log_y));
-    let label_x = move |v: &f64| if ex { engineering(*v) } else { narrow_tick(*v, fx.unwrap_or(3)) };
-    let label_y = move |v: &f64| if ey { engineering(*v) } else { narrow_tick(*v, fy.unwrap_or(3)) };
+    let (lx, ly) = (wide_log_axis(c.x, c.log_x), wide_log_axis(c.y, c.log_y));
+    let label = |wide: bool, log: bool, narrow: Option<usize>, v: f64| {
+        if log {
+            log_tick(v)
+        } else if wide {
+            engineering(v)
+        } else {
+            narrow_tick(v, narrow.unwrap_or(3))
+        }
+    };
+    let label_x = move |v: &f64| label(ex, lx, fx, *v);
+    let label_y = move |v: &f64| label(ey, ly, fy, *v);
     let mut mesh = chart.configure_mesh();
     mesh.x_desc(c.x_label.as_str()).y_desc(c.y_label.as_str()).light_line_style(WHITE.mix(0.0));
     // Other axes keep plotters' default labels.
-    if fx.is_some() || ex {
+    if fx.is_some() || ex || lx {
         mesh.x_label_formatter(&label_x);
     }
-    if fy.is_some() || ey {
+    if fy.is_some() || ey || ly {
         mesh.y_label_formatter(&label_y);
     }
     mesh.draw().map_err(err)
@@ -214,6 +224,30 @@ fn narrow_axis(range: (f64, f64), log: bool) -> Option<usize> {
 fn wide_axis(range: (f64, f64), log: bool) -> bool {
     let mag = range.0.abs().max(range.1.abs());
     !log && narrow_axis(range, log).is_none() && mag.is_finite() && mag > 0.0 && !(1e-2..1e4).contains(&mag)
+}
+
+/// A logarithmic axis reaching below 1e-2 or to 1e4 and beyond, where
+/// plotters' plain labels read "9.99999e-5" or "1000000.0": its ticks are
+/// powers of ten ([`log_tick`]).
+fn wide_log_axis(range: (f64, f64), log: bool) -> bool {
+    let (lo, hi) = (range.0.abs().min(range.1.abs()), range.0.abs().max(range.1.abs()));
+    log && lo > 0.0 && hi.is_finite() && (lo < 1e-2 || hi >= 1e4)
+}
+
+/// A tick of a logarithmic axis: a power of ten as 10ᵏ (0.01 … 1000
+/// written out), any other value in engineering notation.
+fn log_tick(v: f64) -> String {
+    let k = v.log10().round();
+    if v > 0.0 && (v.log10() - k).abs() < 1e-9 {
+        let k = k as i32;
+        if (-2..=3).contains(&k) {
+            return format!("{}", 10f64.powi(k));
+        }
+        const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+        let digits: String = k.unsigned_abs().to_string().chars().map(|d| SUP[d as usize - '0' as usize]).collect();
+        return format!("10{}{digits}", if k < 0 { "⁻" } else { "" });
+    }
+    engineering(v)
 }
 
 /// A tick label with `digits` significant digits in exponent form.
@@ -277,6 +311,17 @@ pub use tornado::{Tornado, tornado_chart};
 #[cfg(test)]
 mod tests {
     use super::engineering;
+
+    #[test]
+    fn log_ticks_are_powers_of_ten() {
+        assert_eq!(super::log_tick(1e-7), "10⁻⁷");
+        assert_eq!(super::log_tick(1e6), "10⁶");
+        assert_eq!(super::log_tick(1e-12), "10⁻¹²");
+        assert_eq!(super::log_tick(0.01), "0.01");
+        assert_eq!(super::log_tick(1000.0), "1000");
+        assert_eq!(super::log_tick(1.0), "1");
+        assert_eq!(super::log_tick(3e5), "300.0e3");
+    }
 
     #[test]
     fn engineering_notation_has_four_digits_and_exponents_in_threes() {
