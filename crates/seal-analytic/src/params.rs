@@ -133,6 +133,7 @@ impl Params {
     /// assert_eq!(p.sigma(), 0.0);
     /// assert!(seal_analytic::Params::new(10.0, 0.0, -0.5, 2.5, 1.4).is_err());
     /// ```
+    #[inline]
     pub fn new(omega: f64, st: f64, eh: f64, h_prime: f64, gamma: f64) -> Result<Self, AnalyticError> {
         let omega = check_omega(omega)?;
         let sigma = sigma_of_st(st)?;
@@ -155,6 +156,7 @@ impl Params {
 /// # Errors
 /// [`AnalyticError::Param`] naming `st` when St is NaN, 0, or so small that
 /// σ² overflows (|St| < 1e-150).
+#[inline]
 pub fn sigma_of_st(st: f64) -> Result<f64, AnalyticError> {
     if st.is_infinite() {
         return Ok(0.0);
@@ -170,6 +172,7 @@ pub fn sigma_of_st(st: f64) -> Result<f64, AnalyticError> {
 ///
 /// # Errors
 /// [`AnalyticError::Param`] naming `omega`.
+#[inline]
 pub fn check_omega(omega: f64) -> Result<f64, AnalyticError> {
     Ok(check::positive("omega", omega)?)
 }
@@ -178,6 +181,7 @@ pub fn check_omega(omega: f64) -> Result<f64, AnalyticError> {
 ///
 /// # Errors
 /// [`AnalyticError::Param`] naming `h_prime`.
+#[inline]
 pub fn check_h_prime(h_prime: f64) -> Result<f64, AnalyticError> {
     Ok(check::at_least("h_prime", h_prime, 1.0, "finite and >= 1")?)
 }
@@ -186,6 +190,7 @@ pub fn check_h_prime(h_prime: f64) -> Result<f64, AnalyticError> {
 ///
 /// # Errors
 /// [`AnalyticError::Param`] naming `gamma`.
+#[inline]
 pub fn check_gamma(gamma: f64) -> Result<f64, AnalyticError> {
     Ok(check::gamma(gamma)?)
 }

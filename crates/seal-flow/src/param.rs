@@ -94,6 +94,7 @@ pub mod check {
     ///
     /// # Errors
     /// [`ParamError`] naming `name` when `value` is NaN, infinite or ≤ 0.
+    #[inline]
     pub fn positive(name: &'static str, value: f64) -> Result<f64, ParamError> {
         if value.is_finite() && value > 0.0 {
             Ok(value)
@@ -118,6 +119,7 @@ pub mod check {
     ///
     /// # Errors
     /// [`ParamError`] naming `name` when `value` is NaN or infinite.
+    #[inline]
     pub fn finite(name: &'static str, value: f64) -> Result<f64, ParamError> {
         if value.is_finite() { Ok(value) } else { Err(ParamError { name, value, range: "finite" }) }
     }
@@ -127,6 +129,7 @@ pub mod check {
     ///
     /// # Errors
     /// [`ParamError`] naming `name` when the condition fails.
+    #[inline]
     pub fn greater_than(name: &'static str, value: f64, bound: f64, range: &'static str) -> Result<f64, ParamError> {
         if value.is_finite() && value > bound { Ok(value) } else { Err(ParamError { name, value, range }) }
     }
@@ -135,6 +138,7 @@ pub mod check {
     ///
     /// # Errors
     /// [`ParamError`] naming `name` when the condition fails.
+    #[inline]
     pub fn at_least(name: &'static str, value: f64, bound: f64, range: &'static str) -> Result<f64, ParamError> {
         if value.is_finite() && value >= bound { Ok(value) } else { Err(ParamError { name, value, range }) }
     }

@@ -11,7 +11,9 @@
 //! function, each a thin wrapper of one library call, kept together so that
 //! the compiled API reads in one place next to its module registration.)
 
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods};
+use numpy::{
+    IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArrayDyn, PyUntypedArrayMethods,
+};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use rayon::prelude::*;
@@ -132,63 +134,138 @@ fn flow<'py>(
 
 /// One point: (p_hat_c, p_hat_s or NaN for the printed Eq. 29, w_tilde), or
 /// the message of its first invalid input.
+#[inline]
 fn point_one(model: Model, o: f64, st: f64, eh: f64, h: f64, g: f64, m: f64) -> Result<(f64, f64, f64), String> {
     let p = Params::new(o, st, eh, h, g).map_err(|e| py_message(&e))?;
     let m = check_swirl_mach(m)?;
-    let pt = seal_analytic::swirl::evaluate_swirl(model, &p, m).map_err(|e| py_message(&e))?;
-    Ok((pt.p_hat_c, pt.p_hat_s.unwrap_or(f64::NAN), pt.w_tilde))
+    // The closed form alone: evaluate_swirl's overflow checks, without the
+    // auxiliaries of its Point, which Python does not return.
+    let (p_hat_c, p_hat_s) =
+        seal_analytic::swirl::p_hat_swirl(model, p.omega(), p.sigma(), p.eh(), p.h_prime(), p.gamma(), m);
+    if !p_hat_c.is_finite() || p_hat_s.is_some_and(|v| !v.is_finite()) {
+        let what = if p_hat_c.is_finite() { "p_hat_s" } else { "p_hat_c" };
+        return Err(py_message(&AnalyticError::Overflow { what }));
+    }
+    Ok((p_hat_c, p_hat_s.unwrap_or(f64::NAN), seal_analytic::w_tilde(p.eh(), p_hat_c)))
 }
 
-/// The closed form of `model` at every element of the (already broadcast,
-/// equally long) inputs: (p_hat_c, p_hat_s, w_tilde).
+/// One broadcast input read in place: its first element and its strides in
+/// elements (zero along the axes it is broadcast over), as NumPy's
+/// `broadcast_arrays` gives it, so the general path copies nothing.
+#[derive(Clone, Copy)]
+struct Strided {
+    ptr: *const f64,
+    strides: [isize; MAX_DIMS],
+}
+
+// The arrays are borrowed read-only (PyReadonlyArray) for the whole call,
+// and only read: the raw pointers may be shared across the rayon workers.
+unsafe impl Send for Strided {}
+unsafe impl Sync for Strided {}
+
+/// The most axes the general path takes (NumPy's own limit is 64).
+const MAX_DIMS: usize = 32;
+
+impl Strided {
+    fn new(a: &PyReadonlyArrayDyn<'_, f64>, name: &str, shape: &[usize]) -> PyResult<Self> {
+        let v = a.as_array();
+        if v.shape() != shape {
+            return Err(PyValueError::new_err(format!("{name}: expected the broadcast shape {shape:?}")));
+        }
+        let mut strides = [0isize; MAX_DIMS];
+        strides[..shape.len()].copy_from_slice(v.strides());
+        Ok(Self { ptr: v.as_ptr(), strides })
+    }
+
+    /// The element at `offset` elements from the first.
+    ///
+    /// # Safety
+    /// `offset` must be that of an element of the array: Σ index · stride
+    /// over a valid multi-index.
+    #[inline(always)]
+    unsafe fn at(&self, offset: isize) -> f64 {
+        unsafe { *self.ptr.offset(offset) }
+    }
+}
+
+/// The closed form of `model` at every element of the broadcast inputs
+/// (NumPy views of one shape, read in place through their strides, in C
+/// order): (p_hat_c, p_hat_s, w_tilde), flat.
 #[pyfunction]
 #[pyo3(signature = (omega, st, eh, h_prime, gamma, swirl_mach, model))]
 #[allow(clippy::too_many_arguments, clippy::type_complexity)]
 fn point<'py>(
     py: Python<'py>,
-    omega: PyReadonlyArray1<'py, f64>,
-    st: PyReadonlyArray1<'py, f64>,
-    eh: PyReadonlyArray1<'py, f64>,
-    h_prime: PyReadonlyArray1<'py, f64>,
-    gamma: PyReadonlyArray1<'py, f64>,
-    swirl_mach: PyReadonlyArray1<'py, f64>,
+    omega: PyReadonlyArrayDyn<'py, f64>,
+    st: PyReadonlyArrayDyn<'py, f64>,
+    eh: PyReadonlyArrayDyn<'py, f64>,
+    h_prime: PyReadonlyArrayDyn<'py, f64>,
+    gamma: PyReadonlyArrayDyn<'py, f64>,
+    swirl_mach: PyReadonlyArrayDyn<'py, f64>,
     model: &str,
 ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
     let model = model_of(model)?;
-    let cols = [
-        slice(&omega, "omega")?,
-        slice(&st, "st")?,
-        slice(&eh, "eh")?,
-        slice(&h_prime, "h_prime")?,
-        slice(&gamma, "gamma")?,
-        slice(&swirl_mach, "swirl_mach")?,
-    ];
-    let n = cols[0].len();
-    if cols.iter().any(|c| c.len() != n) {
-        return Err(PyValueError::new_err("point: the inputs must have one shape after broadcasting"));
+    let shape: Vec<usize> = omega.shape().to_vec();
+    if shape.len() > MAX_DIMS {
+        return Err(PyValueError::new_err(format!("point: at most {MAX_DIMS} dimensions")));
     }
+    let names = ["omega", "st", "eh", "h_prime", "gamma", "swirl_mach"];
+    let arrays = [&omega, &st, &eh, &h_prime, &gamma, &swirl_mach];
+    let mut views = Vec::with_capacity(6);
+    for (a, name) in arrays.iter().zip(names) {
+        views.push(Strided::new(a, name, &shape)?);
+    }
+    let views: [Strided; 6] = views.try_into().map_err(|_| PyValueError::new_err("point: six inputs"))?;
+    let n: usize = shape.iter().product();
+    // Rows of the last axis: each is read with fixed strides.
+    let d = shape.len();
+    let inner = if d == 0 { 1 } else { shape[d - 1] };
     let (mut pc, mut ps, mut w) = (zeros(n, "point")?, zeros(n, "point")?, zeros(n, "point")?);
+    if n == 0 {
+        return Ok((pc.into_pyarray(py), ps.into_pyarray(py), w.into_pyarray(py)));
+    }
     let result: Result<(Vec<f64>, Vec<f64>, Vec<f64>), String> = py.detach(|| {
-        let run = |range: std::ops::Range<usize>, pc: &mut [f64], ps: &mut [f64], w: &mut [f64]| {
-            for (k, i) in range.enumerate() {
-                let (a, b, c) =
-                    point_one(model, cols[0][i], cols[1][i], cols[2][i], cols[3][i], cols[4][i], cols[5][i])
-                        .map_err(|e| format!("element {i}: {e}"))?;
-                pc[k] = a;
-                ps[k] = b;
-                w[k] = c;
+        // Rows `rows` (of `inner` elements each) into the output chunks.
+        let run = |rows: std::ops::Range<usize>, pc: &mut [f64], ps: &mut [f64], w: &mut [f64]| {
+            for (r_local, r) in rows.enumerate() {
+                // The offset of the row's first element in every input.
+                let mut base = [0isize; 6];
+                let mut rest = r;
+                for ax in (0..d.saturating_sub(1)).rev() {
+                    let i = (rest % shape[ax]) as isize;
+                    rest /= shape[ax];
+                    for (b, v) in base.iter_mut().zip(&views) {
+                        *b += i * v.strides[ax];
+                    }
+                }
+                let last = if d == 0 { [0isize; 6] } else { views.map(|v| v.strides[d - 1]) };
+                for j in 0..inner {
+                    let k = r_local * inner + j;
+                    let x = |q: usize| {
+                        // SAFETY: row r and column j < inner index an element
+                        // of the broadcast shape, which every view has.
+                        unsafe { views[q].at(base[q] + j as isize * last[q]) }
+                    };
+                    let (a, b, c) = point_one(model, x(0), x(1), x(2), x(3), x(4), x(5))
+                        .map_err(|e| format!("element {}: {e}", r * inner + j))?;
+                    pc[k] = a;
+                    ps[k] = b;
+                    w[k] = c;
+                }
             }
             Ok::<(), String>(())
         };
+        let rows = n / inner;
         if n < PARALLEL_MIN {
-            run(0..n, &mut pc, &mut ps, &mut w)?;
+            run(0..rows, &mut pc, &mut ps, &mut w)?;
         } else {
-            let chunk = n.div_ceil(rayon::current_num_threads() * 8).max(1024);
+            let rows_per = rows.div_ceil(rayon::current_num_threads() * 8).max(1024usize.div_ceil(inner));
+            let chunk = rows_per * inner;
             pc.par_chunks_mut(chunk)
                 .zip(ps.par_chunks_mut(chunk))
                 .zip(w.par_chunks_mut(chunk))
                 .enumerate()
-                .try_for_each(|(j, ((a, b), c))| run(j * chunk..(j * chunk + a.len()), a, b, c))?;
+                .try_for_each(|(c, ((a, b), e))| run(c * rows_per..c * rows_per + a.len() / inner, a, b, e))?;
         }
         Ok((pc, ps, w))
     });

@@ -96,6 +96,32 @@ def test_point_broadcasts_like_a_ufunc():
     assert w[12345] == sf.point(float(big[12345]), 1.3, -0.4, 2.5)["w_tilde"]
 
 
+def test_the_general_path_reads_strided_views_in_place():
+    # Reversed, stepped, transposed and 0-stride views, in three dimensions:
+    # read through their strides, they give what contiguous copies give,
+    # element by element in C order.
+    rng = np.random.default_rng(7)
+    omega = np.geomspace(0.1, 100.0, 24).reshape(2, 3, 4)[:, ::-1, :]
+    st = np.linspace(-4.0, 4.0, 8)[::2] + 0.05
+    eh = rng.uniform(-2.0, 1.0, (4, 3)).T[None, :, :]
+    h = np.broadcast_to(np.array([1.5, 2.5, 4.0])[None, :, None], (2, 3, 4))
+    mach = np.linspace(-0.2, 0.2, 12).reshape(3, 4)[::-1]
+    r = sf.point(omega, st, eh, h, swirl_mach=mach)
+    c = [np.ascontiguousarray(x) for x in np.broadcast_arrays(omega, st, eh, h, 1.4, mach)]
+    assert not any(x.flags.c_contiguous for x in (omega, eh, mach))
+    for key in ("p_hat_c", "p_hat_s", "w_tilde"):
+        assert r[key].shape == (2, 3, 4) and r[key].flags.c_contiguous
+    for idx in np.ndindex(2, 3, 4):
+        one = sf.point(*(float(x[idx]) for x in c[:4]), swirl_mach=float(c[5][idx]))
+        for key in ("p_hat_c", "p_hat_s", "w_tilde"):
+            assert r[key][idx] == one[key], (idx, key)
+    # An invalid element is named by its index in C order of the broadcast shape.
+    bad = omega.copy()
+    bad[1, 2, 3] = -1.0
+    with pytest.raises(ValueError, match=r"^element 23: omega = -1"):
+        sf.point(bad[:, ::-1, :][:, ::-1, :], st, eh, h)
+
+
 def test_shape_dtype_and_value_errors_are_value_errors_with_the_cli_message():
     with pytest.raises(ValueError, match="broadcast"):
         sf.point(np.ones(3), np.ones(4), 0.1, 2.5)

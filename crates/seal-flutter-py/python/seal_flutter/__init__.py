@@ -275,8 +275,8 @@ def point(
             return dict(given)
         got = _core.point_outer(rows, cols, st_rows, *scalars, str(model), which)
         return _with_none({o: got[_POINT_OUTPUTS.index(o)] for o in outputs}, model, outputs_given)
-    flat = [_np.ascontiguousarray(x.ravel()) for x in b]
-    got = dict(zip(_POINT_OUTPUTS, _core.point(*flat, str(model))))
+    # The broadcast views are read in place (through their strides): no copies.
+    got = dict(zip(_POINT_OUTPUTS, _core.point(*b, str(model))))
     if out is not None:
         for o, v in zip(out, outputs):
             o[...] = got[v].reshape(shape)
