@@ -109,7 +109,12 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
         "eq35_against_the_zero_nd_limit",
     ),
     ("README.md", "within 2× of the map kernel per point", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
-    ("README.md", "within 3× of the outer-grid path per point", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
+    (
+        "README.md",
+        "within 3× of the outer-grid path per point",
+        "crates/seal-flutter-py/bench/bench_point.py",
+        "measured",
+    ),
     ("README.md", "so within 3× would need the closed form", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
     (
         "docs/theory.md",

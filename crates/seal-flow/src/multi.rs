@@ -131,11 +131,14 @@ fn upstream_newton(orifice: &Orifice, h: f64, m: f64, p_dn: f64, s_dn: f64, tau:
         } else {
             hi = t;
         }
-        let mut next = t - r / (1.0 + g);
-        if !(next > lo && next < hi) {
-            next = 0.5 * (lo + hi);
-        }
-        let done = (next - t).abs() <= 2.0 * f64::EPSILON * t || hi - lo <= 2.0 * f64::EPSILON * hi;
+        let newton = t - r / (1.0 + g);
+        let inside = newton > lo && newton < hi;
+        let next = if inside { newton } else { 0.5 * (lo + hi) };
+        // A Newton step below 1e-8 of τ leaves an error of order (1e-8)²
+        // (quadratic convergence, |ψ″/2ψ′| τ ≤ 1/2 here): take it as the root.
+        let done = (inside && (next - t).abs() <= 1e-8 * t)
+            || (next - t).abs() <= 2.0 * f64::EPSILON * t
+            || hi - lo <= 2.0 * f64::EPSILON * hi;
         t = next;
         if done {
             *tau = t;
@@ -150,7 +153,8 @@ fn upstream_newton(orifice: &Orifice, h: f64, m: f64, p_dn: f64, s_dn: f64, tau:
 /// march upstream from p_e gives ln p_0 and its slope d ln p_0/d ln m, and
 /// the flow is moved until p_0 = 1 (P0), inside the bracket (0, `m_hi`)
 /// that Brent's method would take, bisecting where a step leaves it.
-/// `None` where it does not settle.
+/// `None` where it does not settle; otherwise `p` holds p_1..p_{N−1} at
+/// the flow returned.
 fn flow_newton(orifice: &Orifice, gaps: &[f64], pe: f64, m_hi: f64, p: &mut [f64]) -> Option<f64> {
     let n = gaps.len();
     // A first guess of every fin's τ, an equal share of ln π_T, and the
@@ -161,7 +165,9 @@ fn flow_newton(orifice: &Orifice, gaps: &[f64], pe: f64, m_hi: f64, p: &mut [f64
     let (mut lo, mut hi) = (0.0, m_hi);
     let guess = gaps[n - 1] * pe * tau0.exp() * orifice.f_ln(tau0);
     let mut m = if guess > 0.0 && guess < m_hi { guess } else { 0.5 * m_hi };
-    for _ in 0..100 {
+    // One march upstream from p_e at flow m: p_0 and d ln p_0/d ln m, with
+    // p_1..p_{N−1} in `p`.
+    let mut march = |m: f64, p: &mut [f64]| -> Option<(f64, f64)> {
         let (mut p_dn, mut s) = (pe, 0.0);
         for j in (0..n).rev() {
             let (p_up, s_up) = upstream_newton(orifice, gaps[j], m, p_dn, s, &mut tau[j])?;
@@ -170,7 +176,11 @@ fn flow_newton(orifice: &Orifice, gaps: &[f64], pe: f64, m_hi: f64, p: &mut [f64
             }
             (p_dn, s) = (p_up, s_up);
         }
-        let r = p_dn.ln();
+        Some((p_dn, s))
+    };
+    for _ in 0..100 {
+        let (p0, s) = march(m, p)?;
+        let r = p0.ln();
         if !r.is_finite() || s.is_nan() || s <= 0.0 {
             return None;
         }
@@ -182,11 +192,14 @@ fn flow_newton(orifice: &Orifice, gaps: &[f64], pe: f64, m_hi: f64, p: &mut [f64
         if r == 0.0 {
             return Some(m);
         }
-        let mut next = m * (-r / s).exp();
-        if !(next > lo && next < hi) {
-            next = 0.5 * (lo + hi);
-        }
-        if (next - m).abs() <= 2.0 * f64::EPSILON * m {
+        let step = -r / s;
+        let newton = m * step.exp();
+        let inside = newton > lo && newton < hi;
+        let next = if inside { newton } else { 0.5 * (lo + hi) };
+        // As for each fin: a Newton step below 1e-8 in ln m is the root to
+        // rounding; the pressures are marched once more at it.
+        if (inside && step.abs() <= 1e-8) || (next - m).abs() <= 2.0 * f64::EPSILON * m {
+            march(next, p)?;
             return Some(next);
         }
         m = next;
@@ -236,6 +249,7 @@ pub fn multi_fin(orifice: &Orifice, pi_t: f64, gaps: &[f64]) -> Result<MultiFinS
     // Newton warm-started from the last march); Brent's method where it
     // does not settle.
     let m = match flow_newton(orifice, gaps, pe, m_hi, &mut p) {
+        // The pressures of its last march are in p.
         Some(m) => m,
         None => {
             let mut failure = None;
@@ -254,10 +268,11 @@ pub fn multi_fin(orifice: &Orifice, pi_t: f64, gaps: &[f64]) -> Result<MultiFinS
             if let Some(e) = failure {
                 return Err(e);
             }
-            m?
+            let m = m?;
+            march(orifice, gaps, m, pe, &mut p)?;
+            m
         }
     };
-    march(orifice, gaps, m, pe, &mut p)?;
     let mut fin_ratios = Vec::with_capacity(gaps.len());
     let mut up = 1.0;
     for k in 0..gaps.len() {

@@ -442,32 +442,37 @@ impl CaseFile {
     /// [`CaseFile::modes_of`] makes the modes; checked ≥ 0 with a modal
     /// inertia or mass to turn it into a net damping.
     fn structural_dampings(&self, source: &str, modes: &[Mode]) -> Result<Vec<Option<f64>>, UserError> {
-        let per_mode: Vec<(String, Option<f64>)> = match (&self.mode, &self.modes, &self.fe) {
-            (Some(m), _, _) => vec![("[mode]".to_owned(), m.structural_damping); modes.len()],
+        // Per mode its ζ_s and the [[modes]] entry it came from (0 for [mode]
+        // and [fe]); the section's name is formed only for a message.
+        let per_mode: Vec<(usize, Option<f64>)> = match (&self.mode, &self.modes, &self.fe) {
+            (Some(m), _, _) => vec![(0, m.structural_damping); modes.len()],
             (None, Some(list), _) => list
                 .iter()
                 .enumerate()
-                .flat_map(|(i, e)| {
-                    std::iter::repeat_n(
-                        (format!("[[modes]] entry {}", i + 1), e.structural_damping),
-                        e.nd.to_vec().len(),
-                    )
-                })
+                .flat_map(|(i, e)| std::iter::repeat_n((i, e.structural_damping), e.nd.to_vec().len()))
                 .collect(),
-            (None, None, Some(fe)) => vec![("[fe]".to_owned(), fe.structural_damping); modes.len()],
-            _ => vec![(String::new(), None); modes.len()],
+            (None, None, Some(fe)) => vec![(0, fe.structural_damping); modes.len()],
+            _ => vec![(0, None); modes.len()],
+        };
+        let section = |entry: usize| match (&self.mode, &self.modes, &self.fe) {
+            (Some(_), _, _) => "[mode]".to_owned(),
+            (None, Some(_), _) => format!("[[modes]] entry {}", entry + 1),
+            (None, None, Some(_)) => "[fe]".to_owned(),
+            _ => String::new(),
         };
         modes
             .iter()
             .zip(per_mode)
-            .map(|(m, (section, zeta))| match zeta {
+            .map(|(m, (entry, zeta))| match zeta {
                 None => Ok(None),
                 Some(z) if !(z.is_finite() && z >= 0.0) => Err(UserError::new(format!(
-                    "{source}: {section} structural_damping = {} is out of range: must be a finite damping ratio >= 0 (e.g. 0.002)",
+                    "{source}: {} structural_damping = {} is out of range: must be a finite damping ratio >= 0 (e.g. 0.002)",
+                    section(entry),
                     seal_flow::param::show(z)
                 ))),
                 Some(_) if m.modal_inertia().is_none() => Err(UserError::new(format!(
-                    "{source}: {section} structural_damping needs the modal inertia or mass (modal_inertia in [mode], modal_mass in [[modes]] and [fe]) to compare with the aerodynamic damping"
+                    "{source}: {} structural_damping needs the modal inertia or mass (modal_inertia in [mode], modal_mass in [[modes]] and [fe]) to compare with the aerodynamic damping",
+                    section(entry)
                 ))),
                 Some(z) => Ok(Some(z)),
             })
@@ -643,8 +648,13 @@ impl CaseFile {
             }
             _ => return Err(err("give only one of [mode], [[modes]] and [fe]".into())),
         }
+        // Duplicates by sorting (no hashing per case); the first one in the
+        // file's order is then named by the ordered scan.
+        let mut keys: Vec<(i32, u64)> = modes.iter().map(|m| (m.nodal_diameter(), m.frequency().to_bits())).collect();
+        keys.sort_unstable();
+        let any_duplicate = keys.windows(2).any(|w| w[0] == w[1]);
         let mut seen = std::collections::HashSet::new();
-        for m in &modes {
+        for m in modes.iter().filter(|_| any_duplicate) {
             if !seen.insert((m.nodal_diameter(), m.frequency().to_bits())) {
                 return Err(err(format!(
                     "duplicate mode: ND {} at {} Hz appears twice",
