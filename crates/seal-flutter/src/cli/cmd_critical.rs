@@ -7,7 +7,6 @@ use crate::run::digits;
 use clap::Args;
 use seal_analytic::{Model, Params};
 use seal_flow::param::show;
-use serde_json::json;
 use std::io::Write;
 
 /// `critical`.
@@ -55,9 +54,13 @@ pub(super) fn cmd_critical(a: &CriticalArgs, out: &mut dyn Write) -> Result<(), 
         }
         let e = seal_analytic::eh_critical_zero_nd(model, omega, a.h_prime, a.gamma).map_err(analytic_err)?;
         let text = if a.json {
-            json!({"model": model.name(), "omega": omega, "h_prime": a.h_prime, "gamma": a.gamma, "eh_critical": e})
-                .to_string()
-                + "\n"
+            crate::documents::to_line(&crate::documents::ZeroNdCriticalJson {
+                model: model.name(),
+                omega,
+                h_prime: a.h_prime,
+                gamma: a.gamma,
+                eh_critical: e,
+            })?
         } else {
             format!(
                 "ND = 0 critical e h' ({}, Omega = {}, h' = {}): {}\n  unstable for {} < e h' < 0; stable otherwise\n",
@@ -113,14 +116,16 @@ pub(super) fn cmd_critical(a: &CriticalArgs, out: &mut dyn Write) -> Result<(), 
         }
     }
     let text = if a.json {
-        let intervals: Vec<serde_json::Value> = unstable
-            .iter()
-            .map(|&(lo, hi)| json!([lo, if hi.is_finite() { json!(hi) } else { json!(null) }]))
-            .collect();
-        json!({"model": model.name(), "eh": eh, "h_prime": a.h_prime, "gamma": a.gamma,
-               "omega": a.omega, "k": a.k, "st_critical": roots, "unstable_st": intervals})
-        .to_string()
-            + "\n"
+        crate::documents::to_line(&crate::documents::CriticalJson {
+            model: model.name(),
+            eh,
+            h_prime: a.h_prime,
+            gamma: a.gamma,
+            omega: a.omega,
+            k: a.k,
+            st_critical: roots.clone(),
+            unstable_st: unstable.iter().map(|&(lo, hi)| [Some(lo), hi.is_finite().then_some(hi)]).collect(),
+        })?
     } else {
         let list = if eh == 0.0 {
             "none (W~ = 0 at every St)".to_owned()

@@ -7,7 +7,6 @@ use crate::run::digits;
 use clap::Args;
 use seal_flow::param::show;
 use seal_flow::{Orifice, two_fin};
-use serde_json::json;
 use std::io::Write;
 
 /// `flow`.
@@ -32,14 +31,18 @@ pub(super) fn cmd_flow(a: &FlowArgs, out: &mut dyn Write) -> Result<(), UserErro
     let o = Orifice::new(a.gamma).map_err(flow_err)?;
     let s = two_fin(&o, a.pi_t, a.area_ratio).map_err(flow_err)?;
     let text = if a.json {
-        json!({
-            "pi_t": s.pi_t, "gamma": a.gamma, "area_ratio": s.area_ratio,
-            "pi_s": s.pi_s, "pi_c": s.pi_c, "h_prime": s.h_prime,
-            "g_inlet": s.g_inlet, "g_exit": s.g_exit,
-            "inlet_choked": s.inlet_choked, "exit_choked": s.exit_choked,
-        })
-        .to_string()
-            + "\n"
+        crate::documents::to_line(&crate::documents::FlowJson {
+            pi_t: s.pi_t,
+            gamma: a.gamma,
+            area_ratio: s.area_ratio,
+            pi_s: s.pi_s,
+            pi_c: s.pi_c,
+            h_prime: s.h_prime,
+            g_inlet: s.g_inlet,
+            g_exit: s.g_exit,
+            inlet_choked: s.inlet_choked,
+            exit_choked: s.exit_choked,
+        })?
     } else {
         let yn = |b: bool| if b { "yes" } else { "no" };
         format!(

@@ -7,7 +7,6 @@ use clap::Args;
 use seal_analytic::{Model, Params};
 use seal_flow::param::show;
 use seal_linear::{Barotropy, Options, SystemParams, solve_faer};
-use serde_json::json;
 use std::io::Write;
 
 /// `point`.
@@ -132,20 +131,30 @@ pub(super) fn cmd_point(a: &PointArgs, out: &mut dyn Write) -> Result<(), UserEr
         }
     };
     let text = if a.json {
-        json!({
-            "model": model.name(),
-            "solver": if a.solver == SolverArg::Linear { "linear" } else { "analytic" },
-            "omega": p.omega(), "st": if p.sigma() == 0.0 { serde_json::Value::Null } else { json!(p.st()) },
-            "eh": p.eh(), "h_prime": p.h_prime(), "gamma": p.gamma(),
-            "swirl_mach": a.swirl_mach, "doppler": seal_analytic::swirl::doppler(p.sigma(), a.swirl_mach),
-            "p_hat_s": p_hat_s, "p_hat_c": p_hat_c, "w_tilde": w, "stable": stable,
-            "omega_hat": aux.omega_hat, "alpha": aux.alpha, "i_tilde": aux.i_tilde,
-            "omega_tilde": aux.omega_tilde, "omega_bar": aux.omega_bar, "eh_eff": aux.eh_eff(p.eh()),
-            "condition_number": accuracy.map(|x| x.0), "p_hat_error_bound": accuracy.map(|x| x.1),
-            "warnings": warnings,
-        })
-        .to_string()
-            + "\n"
+        crate::documents::to_line(&crate::documents::PointJson {
+            model: model.name(),
+            solver: if a.solver == SolverArg::Linear { "linear" } else { "analytic" },
+            omega: p.omega(),
+            st: (p.sigma() != 0.0).then(|| p.st()),
+            eh: p.eh(),
+            h_prime: p.h_prime(),
+            gamma: p.gamma(),
+            swirl_mach: a.swirl_mach,
+            doppler: seal_analytic::swirl::doppler(p.sigma(), a.swirl_mach),
+            p_hat_s,
+            p_hat_c,
+            w_tilde: w,
+            stable,
+            omega_hat: aux.omega_hat,
+            alpha: aux.alpha,
+            i_tilde: aux.i_tilde,
+            omega_tilde: aux.omega_tilde,
+            omega_bar: aux.omega_bar,
+            eh_eff: aux.eh_eff(p.eh()),
+            condition_number: accuracy.map(|x| x.0),
+            p_hat_error_bound: accuracy.map(|x| x.1),
+            warnings,
+        })?
     } else {
         let st = if p.sigma() == 0.0 { "inf (ND = 0)".to_owned() } else { show(p.st()) };
         let mut t = format!(

@@ -7,7 +7,6 @@ use crate::output::{check_outputs, emit, write_atomic};
 use clap::Args;
 use seal_flow::param::show;
 use seal_linear::{Barotropy, LinearError};
-use serde_json::json;
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 
@@ -224,20 +223,28 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
     }
     let centre = base.torsion_centre();
     let text = if a.json {
-        let list: Vec<serde_json::Value> = rows
+        let runs = rows
             .iter()
-            .map(|&(amp, w, wl, v, cycles)| {
-                json!({"amplitude": amp, "work_per_cycle": w, "work_per_cycle_linear": wl, "ratio": ratio(w, wl, v),
-                       "verdict_linear": v.name(), "cycles": cycles})
+            .map(|&(amp, w, wl, v, cycles)| crate::documents::TransientRunJson {
+                amplitude: amp,
+                work_per_cycle: w,
+                work_per_cycle_linear: wl,
+                ratio: ratio(w, wl, v),
+                verdict_linear: v.name(),
+                cycles,
             })
             .collect();
-        serde_json::to_string_pretty(&json!({
-            "case": case.source, "nd": nd, "frequency": base.frequency(), "torsion_centre": centre,
-            "exit_temperature": opts.exit_temperature, "throughflow_momentum": opts.throughflow_momentum,
-            "swirl": case.swirl, "runs": list, "warnings": warnings,
-        }))
-        .map_err(|e| UserError::new(e.to_string()))?
-            + "\n"
+        crate::documents::to_pretty(&crate::documents::TransientJson {
+            case: case.source.clone(),
+            nd,
+            frequency: base.frequency(),
+            torsion_centre: centre,
+            exit_temperature: opts.exit_temperature,
+            throughflow_momentum: opts.throughflow_momentum,
+            swirl: case.swirl.clone(),
+            runs,
+            warnings,
+        })?
     } else {
         let shape = centre.map_or_else(|| "general mode shape".to_owned(), |r| format!("r = {r:e} m"));
         let mut t = format!(
