@@ -350,8 +350,9 @@ impl Labyrinth {
 
     /// W, the verdict and ζ of `mode` alone: the two-fin solve (its 3×3
     /// system is already O(1)), or the N-fin summary solve with its
-    /// certificate ([`MultiSeal::summary_in`]). What screening, sweeps, the
-    /// uncertainty and maps need; `run` keeps [`Labyrinth::evaluate_in`].
+    /// certificate ([`MultiSeal::summary_in`]): for callers that need no
+    /// per-cavity solution (seal-flutter's Monte Carlo). Its W equals
+    /// [`Labyrinth::evaluate_in`]'s to rounding, not to the last bit.
     ///
     /// # Errors
     /// As [`Labyrinth::evaluate_in`].

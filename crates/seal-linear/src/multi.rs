@@ -135,9 +135,9 @@ pub struct MultiModeResult {
     pub residual: f64,
 }
 
-/// W, the verdict and ζ of one mode without the per-cavity solution: what
-/// screening, sweeps, the uncertainty and maps need
-/// ([`MultiSeal::summary_in`], [`crate::Labyrinth::summary_in`]).
+/// W, the verdict and ζ of one mode without the per-cavity solution
+/// ([`MultiSeal::summary_in`], [`crate::Labyrinth::summary_in`]): what a
+/// screening loop or a Monte Carlo needs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ModeSummary {
     /// Total work per cycle, J (W > 0 unstable).
