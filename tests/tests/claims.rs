@@ -115,7 +115,9 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
         "crates/seal-flutter-py/bench/bench_point.py",
         "measured",
     ),
-    ("README.md", "so within 3× would need the closed form", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
+    ("README.md", "It is within 3× in this run (2.9×)", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
+    ("README.md", "It meets 1 s in this run and misses it by up to 14 %", "benches/end_to_end.sh", "measured"),
+    ("README.md", "writing can come within 1.3× of that", "benches/map_vs_dd.sh", "measured"),
     (
         "docs/theory.md",
         "totals above, hold to 1e-8 through the library and through `run --json`",
