@@ -89,6 +89,23 @@ pub fn p_hat_swirl(
 /// assert!(w0 * w2 < 0.0);
 /// ```
 pub fn evaluate_swirl(model: Model, p: &Params, swirl_mach: f64) -> Result<Point, AnalyticError> {
+    let (p_hat_c, p_hat_s, w) = pressures_swirl(model, p, swirl_mach)?;
+    Ok(Point {
+        p_hat_s,
+        p_hat_c,
+        w_tilde: w,
+        stable: w < 0.0,
+        aux: Auxiliaries::new(p.omega(), p.h_prime(), p.gamma()),
+    })
+}
+
+/// (p̂_c, p̂_s, W̃) of [`evaluate_swirl`] without the auxiliaries of its
+/// [`Point`]: for callers that evaluate many points and return only these.
+///
+/// # Errors
+/// As [`evaluate_swirl`].
+#[inline]
+pub fn pressures_swirl(model: Model, p: &Params, swirl_mach: f64) -> Result<(f64, Option<f64>, f64), AnalyticError> {
     let m = check::finite("swirl_mach", swirl_mach)?;
     let (p_hat_c, p_hat_s) = p_hat_swirl(model, p.omega(), p.sigma(), p.eh(), p.h_prime(), p.gamma(), m);
     if !p_hat_c.is_finite() {
@@ -97,14 +114,7 @@ pub fn evaluate_swirl(model: Model, p: &Params, swirl_mach: f64) -> Result<Point
     if p_hat_s.is_some_and(|v| !v.is_finite()) {
         return Err(AnalyticError::Overflow { what: "p_hat_s" });
     }
-    let w = w_tilde(p.eh(), p_hat_c);
-    Ok(Point {
-        p_hat_s,
-        p_hat_c,
-        w_tilde: w,
-        stable: w < 0.0,
-        aux: Auxiliaries::new(p.omega(), p.h_prime(), p.gamma()),
-    })
+    Ok((p_hat_c, p_hat_s, w_tilde(p.eh(), p_hat_c)))
 }
 
 /// Every swirl Mach number M_s in [−2, 2] at which W̃ changes sign for a mode

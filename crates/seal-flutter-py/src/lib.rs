@@ -138,15 +138,9 @@ fn flow<'py>(
 fn point_one(model: Model, o: f64, st: f64, eh: f64, h: f64, g: f64, m: f64) -> Result<(f64, f64, f64), String> {
     let p = Params::new(o, st, eh, h, g).map_err(|e| py_message(&e))?;
     let m = check_swirl_mach(m)?;
-    // The closed form alone: evaluate_swirl's overflow checks, without the
-    // auxiliaries of its Point, which Python does not return.
-    let (p_hat_c, p_hat_s) =
-        seal_analytic::swirl::p_hat_swirl(model, p.omega(), p.sigma(), p.eh(), p.h_prime(), p.gamma(), m);
-    if !p_hat_c.is_finite() || p_hat_s.is_some_and(|v| !v.is_finite()) {
-        let what = if p_hat_c.is_finite() { "p_hat_s" } else { "p_hat_c" };
-        return Err(py_message(&AnalyticError::Overflow { what }));
-    }
-    Ok((p_hat_c, p_hat_s.unwrap_or(f64::NAN), seal_analytic::w_tilde(p.eh(), p_hat_c)))
+    // The closed form without the auxiliaries of a Point, which Python does not return.
+    let (p_hat_c, p_hat_s, w) = seal_analytic::swirl::pressures_swirl(model, &p, m).map_err(|e| py_message(&e))?;
+    Ok((p_hat_c, p_hat_s.unwrap_or(f64::NAN), w))
 }
 
 /// One broadcast input read in place: its first element and its strides in

@@ -453,8 +453,9 @@ pub fn monte_carlo(
     let mut w_q: Vec<[P2; 3]> = (0..nm).map(|_| quant()).collect();
     let mut z_q: Vec<[P2; 3]> = (0..nm).map(|_| quant()).collect();
     let mut unstable = vec![0usize; nm];
-    let (mut ok, mut rejected, mut done) = (0usize, 0usize, 0usize);
-    let mut by_reason = std::collections::BTreeMap::new();
+    let (mut ok, mut done) = (0usize, 0usize);
+    // Rejected samples per reason (their total is the count rejected).
+    let mut by_reason: std::collections::BTreeMap<String, usize> = std::collections::BTreeMap::new();
     while done < samples {
         let k = BLOCK.min(samples - done);
         // Drawn in a fixed order from the one generator: reproducible.
@@ -475,10 +476,7 @@ pub fn monte_carlo(
             .collect();
         for r in results {
             match r {
-                Err(why) => {
-                    rejected += 1;
-                    *by_reason.entry(why).or_insert(0) += 1;
-                }
+                Err(why) => *by_reason.entry(why).or_insert(0) += 1,
                 Ok(modes) => {
                     ok += 1;
                     for (i, (w, z, v)) in modes.into_iter().enumerate() {
@@ -540,7 +538,7 @@ pub fn monte_carlo(
     let sensitivity_mode = nominal.modes.get(worst).map_or((0, 0.0), |m| (m.nd, m.frequency));
     Ok(Uncertainty {
         samples,
-        samples_rejected: rejected,
+        samples_rejected: by_reason.values().sum(),
         samples_rejected_by: by_reason,
         seed,
         modes,

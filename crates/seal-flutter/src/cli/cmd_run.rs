@@ -150,30 +150,27 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
             Some(u)
         }
     };
+    // The JSON document's sections beside the run's own.
+    let mut extras = Vec::new();
+    if a.json {
+        let value = |v: serde_json::Result<serde_json::Value>| v.map_err(|e| UserError::new(e.to_string()));
+        if let Some(u) = &uncertainty {
+            extras.push(("uncertainty", value(serde_json::to_value(u))?));
+        }
+        if let Some(sw) = &sweep {
+            extras.push(("sweep", value(serde_json::to_value(sw))?));
+        }
+    }
     if streamed {
-        let format = if a.json {
-            let mut extras = Vec::new();
-            if let Some(u) = &uncertainty {
-                extras.push(("uncertainty", serde_json::to_value(u).map_err(|e| UserError::new(e.to_string()))?));
-            }
-            if let Some(sw) = &sweep {
-                extras.push(("sweep", serde_json::to_value(sw).map_err(|e| UserError::new(e.to_string()))?));
-            }
-            run::StreamFormat::Json(extras)
-        } else {
-            run::StreamFormat::Csv
-        };
+        let format = if a.json { run::StreamFormat::Json(extras) } else { run::StreamFormat::Csv };
         run::stream(&case, case.barotropy, &format, out)?;
         return sweep.as_ref().map_or(Ok(()), crate::sweep::check_points);
     }
     let main = rows()?;
     let text = if a.json {
         let mut doc = run::to_json(&case, main);
-        if let Some(u) = &uncertainty {
-            doc["uncertainty"] = serde_json::to_value(u).map_err(|e| UserError::new(e.to_string()))?;
-        }
-        if let Some(sw) = &sweep {
-            doc["sweep"] = serde_json::to_value(sw).map_err(|e| UserError::new(e.to_string()))?;
+        for (key, v) in extras {
+            doc[key] = v;
         }
         serde_json::to_string_pretty(&doc).map_err(|e| UserError::new(e.to_string()))? + "\n"
     } else if a.csv {
