@@ -29,7 +29,7 @@ fn solves(c: &mut Criterion) {
 
 fn dimensional(c: &mut Criterion) {
     let case = seal_flutter::case::Case::load(None).unwrap();
-    let seal_flutter::case::CaseSeal::Two(seal) = &case.seal else { panic!("the default case has two fins") };
+    let seal = case.seal.two_fin().expect("the default case has two fins at one radius");
     let mut g = c.benchmark_group("linear/dimensional");
     g.throughput(Throughput::Elements(case.modes.len() as u64));
     g.bench_function("default_case_21_modes", |b| {
@@ -56,12 +56,12 @@ fn dimensional(c: &mut Criterion) {
 }
 
 fn multi_fin(c: &mut Criterion) {
-    use seal_linear::{Mode, MultiGeometry, MultiSeal, MultiWorkspace};
+    use seal_linear::{Labyrinth, Mode, MultiGeometry, MultiWorkspace};
     let mut g = c.benchmark_group("linear/multi_fin_mode");
     for n in [2usize, 4, 10, 50, 1000] {
         let geo = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3; n - 1], vec![1e-4; n]).unwrap();
         let op = seal_flow::OperatingPoint::new(2e5 * (n as f64 / 2.0).max(1.0), 300.0, 1e5).unwrap();
-        let seal = MultiSeal::new(seal_flow::Gas::new(1.4, 287.05).unwrap(), op, geo).unwrap();
+        let seal = Labyrinth::new(seal_flow::Gas::new(1.4, 287.05).unwrap(), op, geo).unwrap();
         let mode = Mode::new(2450.0, 6, 3.95e-3, 1e-3, None).unwrap();
         let mut ws = MultiWorkspace::new();
         g.bench_function(criterion::BenchmarkId::new("reused_workspace", n), |b| {
@@ -83,13 +83,13 @@ fn multi_fin(c: &mut Criterion) {
 /// chord rule, and one mode solved with per-cavity radii, against the
 /// straight seal of the same fins (`multi_fin_mode/reused_workspace/10`).
 fn stepped(c: &mut Criterion) {
-    use seal_linear::{Land, Mode, Motion, MultiGeometry, MultiSeal, MultiWorkspace};
+    use seal_linear::{Labyrinth, Land, Mode, Motion, MultiGeometry, MultiWorkspace};
     let mut g = c.benchmark_group("linear/stepped_mode");
     let n = 10;
     let radii: Vec<f64> = (0..n).map(|j| 0.12 + 0.002 * j as f64).collect();
     let geo = MultiGeometry::stepped(radii, 7.9e-3, vec![5e-3; n - 1], vec![1e-4; n], Land::Outside, None).unwrap();
     let op = seal_flow::OperatingPoint::new(1e6, 300.0, 1e5).unwrap();
-    let seal = MultiSeal::new(seal_flow::Gas::new(1.4, 287.05).unwrap(), op, geo).unwrap();
+    let seal = Labyrinth::new(seal_flow::Gas::new(1.4, 287.05).unwrap(), op, geo).unwrap();
     let motion = Motion::rotation_about(-0.0158, 0.10);
     g.bench_function("rigid_shape_10_fins", |b| b.iter(|| seal.geometry().rigid_shape(black_box(&motion)).unwrap()));
     let mode = Mode::general(2450.0, 6, seal.geometry().rigid_shape(&motion).unwrap(), 1e-4, None).unwrap();

@@ -9,7 +9,7 @@
 //! batches, each batch at least 50 ms long (a single call for the longest
 //! runs), on the machine it runs on; compare rows of one run only.
 
-use seal_flutter::linear::{Barotropy, Mode, MultiGeometry, MultiSeal, MultiWorkspace, Options};
+use seal_flutter::linear::{Barotropy, Labyrinth, Mode, MultiGeometry, MultiWorkspace, Options};
 use seal_plot::{Chart, Series, line_chart};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -34,11 +34,11 @@ fn per_call(mut f: impl FnMut()) -> f64 {
     times[2]
 }
 
-fn seal(n: usize) -> MultiSeal {
+fn seal(n: usize) -> Labyrinth {
     let geo = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3; n - 1], vec![1e-4; n]).expect("geometry");
     // About the same pressure drop per fin at every N.
     let op = seal_flutter::flow::OperatingPoint::new(1e5 * (1.0 + 0.5 * n as f64), 300.0, 1e5).expect("operating");
-    MultiSeal::new(seal_flutter::flow::Gas::new(1.4, 287.05).expect("gas"), op, geo).expect("steady state")
+    Labyrinth::new(seal_flutter::flow::Gas::new(1.4, 287.05).expect("gas"), op, geo).expect("steady state")
 }
 
 fn main() {

@@ -1,13 +1,13 @@
 //! Cross-crate checks: the layers agree with each other on the shipped cases.
 
 use approx::assert_relative_eq;
-use seal_flutter::case::{Case, CaseSeal};
+use seal_flutter::case::Case;
 use seal_paper::paper_seal as ps;
 
 #[test]
 fn seal_compare_paper_seal_is_the_default_case() {
     let case = Case::load(None).unwrap();
-    let CaseSeal::Two(seal) = &case.seal else { panic!("two fins") };
+    let seal = case.seal.two_fin().expect("two fins at one radius");
     assert_eq!(seal.operating().p0, ps::P0);
     assert_eq!(seal.operating().t0, ps::T0);
     assert_eq!(seal.operating().pe, ps::PE);
@@ -29,7 +29,7 @@ fn seal_compare_paper_seal_is_the_default_case() {
 fn default_case_matches_the_paper_fig10_groups() {
     // docs/theory.md §6: h′ = 2.87, r/L = 0.5 gives ẽh′ = 0.040; Ω ≈ 22 (the paper: "Ω = 22", Ω̃ = 7.6).
     let case = Case::load(None).unwrap();
-    let CaseSeal::Two(seal) = &case.seal else { panic!("two fins") };
+    let seal = case.seal.two_fin().expect("two fins at one radius");
     let g = seal.groups(&case.modes[1]);
     assert_relative_eq!(seal.steady().state.h_prime, 2.87, max_relative = 1e-3);
     assert_relative_eq!(g.eh.unwrap(), 0.040, max_relative = 0.01);

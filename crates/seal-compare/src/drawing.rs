@@ -6,7 +6,7 @@
 
 use seal_flow::discharge::{CarryOver, DischargeModel, Drawing};
 use seal_flow::{Gas, OperatingPoint};
-use seal_linear::{Barotropy, GeneralShape, Mode, MultiGeometry, MultiSeal, Options, c64};
+use seal_linear::{Barotropy, GeneralShape, Labyrinth, Mode, MultiGeometry, Options, c64};
 use seal_transient::{TransientSettings, simulate_multi_with_gaps};
 use std::fmt::Write as _;
 
@@ -37,7 +37,7 @@ pub fn drawing_rows() -> Vec<DrawingRow> {
     let h: Vec<f64> = d.fins.iter().map(|f| f.effective_gap).collect();
     let geo = MultiGeometry::new(0.12, pitch, vec![pitch; 3], h).expect("valid geometry");
     let seal =
-        MultiSeal::new(Gas::new(1.4, 287.05).expect("air"), OperatingPoint::new(3e5, 300.0, 1e5).expect("op"), geo)
+        Labyrinth::new(Gas::new(1.4, 287.05).expect("air"), OperatingPoint::new(3e5, 300.0, 1e5).expect("op"), geo)
             .expect("steady state");
     let xi: Vec<f64> = (1..=4).map(|j| seal.geometry().fin_position(j)).collect();
     let mut rows = Vec::new();

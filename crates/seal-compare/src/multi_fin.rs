@@ -29,7 +29,7 @@ pub(crate) fn options_name(o: Options) -> &'static str {
 /// {100, 2450, 20000} Hz and exit/inlet gap ratios {0.8, 1, 1.25}.
 pub fn multi_fin_equivalence() -> Vec<(Barotropy, Options, f64)> {
     use paper_seal as ps;
-    use seal_linear::{Mode, MultiGeometry, MultiSeal, MultiWorkspace, Seal, SealGeometry};
+    use seal_linear::{Labyrinth, Mode, MultiGeometry, MultiWorkspace, Seal, SealGeometry};
     let gas = seal_flow::Gas::new(ps::GAMMA, ps::R_GAS).expect("valid");
     let op = seal_flow::OperatingPoint::new(ps::P0, ps::T0, ps::PE).expect("valid");
     let mut out = Vec::new();
@@ -43,7 +43,7 @@ pub fn multi_fin_equivalence() -> Vec<(Barotropy, Options, f64)> {
                     Seal::new(gas, op, SealGeometry::new(ps::RADIUS, ps::PITCH, ps::HEIGHT, h1, h2).expect("valid"))
                         .expect("valid");
                 let geo = MultiGeometry::new(ps::RADIUS, ps::PITCH, vec![ps::HEIGHT], vec![h1, h2]).expect("valid");
-                let multi = MultiSeal::new(gas, op, geo).expect("valid");
+                let multi = Labyrinth::new_general(gas, op, geo).expect("valid");
                 for rl in [-4.0, -1.0, 0.5, 2.0, 7.0] {
                     for nd in [0, 1, 3, 8, 20] {
                         for f in [100.0, 2450.0, 20000.0] {
@@ -96,7 +96,7 @@ pub fn multi_fin_equivalence_report() -> String {
 /// work per cycle (J, HO) at ND 0, 3, 6 and 10, and the least stable ND of 0..20.
 pub fn fin_count_report() -> String {
     use paper_seal as ps;
-    use seal_linear::{Mode, MultiGeometry, MultiSeal, MultiWorkspace};
+    use seal_linear::{Labyrinth, Mode, MultiGeometry, MultiWorkspace};
     let gas = seal_flow::Gas::new(ps::GAMMA, ps::R_GAS).expect("valid");
     let op = seal_flow::OperatingPoint::new(ps::P0, ps::T0, ps::PE).expect("valid");
     let mut o = String::new();
@@ -121,7 +121,7 @@ pub fn fin_count_report() -> String {
     let mut ws = MultiWorkspace::new();
     for n in 2..=10usize {
         let geo = MultiGeometry::new(ps::RADIUS, ps::PITCH, vec![ps::HEIGHT; n - 1], vec![ps::GAP; n]).expect("valid");
-        let seal = MultiSeal::new(gas, op, geo).expect("valid");
+        let seal = Labyrinth::new(gas, op, geo).expect("valid");
         let w = |nd: i32, ws: &mut MultiWorkspace| {
             let mode = Mode::new(ps::FREQUENCY, nd, ps::TORSION_CENTRE, ps::AMPLITUDE, None).expect("valid");
             seal.evaluate_in(ws, &mode, Barotropy::HigherOrder, Options::default()).expect("regular").work_per_cycle

@@ -5,7 +5,7 @@
 //! of the same shape.
 
 use seal_flow::{Gas, OperatingPoint};
-use seal_linear::{Barotropy, Land, Mode, Motion, MultiGeometry, MultiSeal, Options};
+use seal_linear::{Barotropy, Labyrinth, Land, Mode, Motion, MultiGeometry, Options};
 use seal_transient::{TransientSettings, simulate_multi};
 use std::fmt::Write as _;
 
@@ -48,7 +48,7 @@ pub fn stepped_rows() -> Vec<SteppedRow> {
     )
     .expect("valid geometry");
     let seal =
-        MultiSeal::new(Gas::new(1.4, 287.05).expect("air"), OperatingPoint::new(3e5, 300.0, 1e5).expect("op"), geo)
+        Labyrinth::new(Gas::new(1.4, 287.05).expect("air"), OperatingPoint::new(3e5, 300.0, 1e5).expect("op"), geo)
             .expect("steady state");
     let motions: [(&'static str, Motion, f64); 4] = [
         ("rotation about (-2L, 0.10 m)", Motion::rotation_about(-2.0 * pitch, 0.10), 1e-5),

@@ -1,4 +1,4 @@
-//! # seal-flow: the steady flow of a two-fin labyrinth seal
+//! # seal-flow: the steady flow of a labyrinth seal
 //!
 //! The first layer of seal-flutter. It models the quasi-steady flow through
 //! the fins and the steady state of the inter-fin cavity, and supplies the
@@ -10,6 +10,7 @@
 //! | [`Orifice::g`] | g(π) = d ln f / d ln π, zero when choked | linearisation of Eq. 4 |
 //! | [`two_fin`] | π_s f(π_s) = (A2/A1) f(π_T/π_s); h′ = 1 + g(π_s) + g(π_c) | Eq. 4, Eq. 17 (App. A of ref. 1) |
 //! | [`steady_seal`] | p_c, ρ_c, a_c, leakage from P0, T0, p_e and the gaps | docs/theory.md §1 |
+//! | [`multi_fin`], [`SteadyLabyrinth`] | N fins: one flow through every fin, any fin choked; the dimensional state per cavity (two fins: the closed form as it is) | docs/theory.md §8, §14 |
 //! | [`swirl::estimate_swirl`] | the steady cavity swirl from pre-swirl and rotor speed (Childs–Scharrer balance, Blasius shear) | docs/theory.md §9 |
 //! | [`discharge::from_drawing`] | effective gaps H = C_d μ c from clearances and tip widths (Laby3 C_d, Vermes carry-over) and κ = d ln H/d ln c | docs/theory.md §13 |
 //! | [`roots::brent`] | the bracketed root finder used by every layer | — |
@@ -41,7 +42,7 @@ mod steady;
 pub mod swirl;
 
 pub use error::FlowError;
-pub use multi::{MultiFinState, multi_fin};
+pub use multi::{MultiFinState, SteadyLabyrinth, multi_fin};
 
 pub use orifice::Orifice;
 pub use param::ParamError;

@@ -6,7 +6,7 @@ use crate::error::FlowError;
 use crate::orifice::Orifice;
 use crate::param::check;
 use crate::roots::brent;
-use crate::steady::STEADY_RTOL;
+use crate::steady::{Gas, OperatingPoint, STEADY_RTOL, SteadySeal, representable};
 use serde::Serialize;
 
 /// The N-fin steady state, non-dimensional in the sense that every pressure
@@ -286,6 +286,117 @@ pub fn multi_fin(orifice: &Orifice, pi_t: f64, gaps: &[f64]) -> Result<MultiFinS
     }
     let choked = fin_ratios.iter().map(|&r| orifice.is_choked(r)).collect();
     Ok(MultiFinState { pi_t, cavity_pressures: p, fin_ratios, g, choked, m_dot_scaled: m, gaps: gaps.to_vec() })
+}
+
+/// The dimensional steady state of a labyrinth of N ≥ 2 fins
+/// (docs/theory.md §1, §8, §14): the per-cavity pressures, densities and
+/// h′, the speed of sound and the leakage, from P0, T0, p_e and the fins'
+/// gaps. One type for every fin count: [`SteadyLabyrinth::solve`] marches
+/// N fins ([`multi_fin`]); [`SteadyLabyrinth::from_two_fin`] takes the
+/// two-fin closed form ([`crate::steady_seal`]) as it is, so a two-fin seal
+/// keeps the paper's numbers to the last bit.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SteadyLabyrinth {
+    /// The non-dimensional state: pressures relative to P0, each fin's
+    /// ratio, log-slope g and choking.
+    pub state: MultiFinState,
+    /// h′ of every cavity, k = 1..N−1 (Eq. 17: g_k + 1 + g_{k+1}).
+    pub h_primes: Vec<f64>,
+    /// Cavity pressures p_k, Pa.
+    pub cavity_pressures: Vec<f64>,
+    /// Cavity densities ρ_k = p_k/(R_g T0), kg/m³.
+    pub cavity_densities: Vec<f64>,
+    /// Speed of sound √(γ R_g T0), the same in every cavity, m/s.
+    pub a_c: f64,
+    /// Leakage per unit circumferential length at the reference radius, kg/(s·m).
+    pub m_dot_per_length: f64,
+    /// Total leakage 2πR ṁ′, kg/s.
+    pub m_dot: f64,
+}
+
+impl SteadyLabyrinth {
+    /// Solves the steady state of fins with gaps `gaps` (m; H_j R_j/R for a
+    /// stepped seal, so that one total flow passes every fin's 2πR_j H_j,
+    /// docs/theory.md §14) at reference radius `radius` (m).
+    ///
+    /// # Errors
+    /// The errors of [`multi_fin`]; [`FlowError::Param`] naming `radius`
+    /// when it is not finite and > 0; [`FlowError::Overflow`] naming the
+    /// first derived quantity that is not representable.
+    ///
+    /// # Examples
+    /// ```
+    /// use seal_flow::{Gas, OperatingPoint, SteadyLabyrinth};
+    /// // docs/theory.md §8: four equal gaps, P0 = 3e5 Pa, p_e = 1e5 Pa.
+    /// let (gas, op) = (Gas::new(1.4, 287.05).unwrap(), OperatingPoint::new(3e5, 300.0, 1e5).unwrap());
+    /// let s = SteadyLabyrinth::solve(&gas, &op, &[1e-4; 4], 0.1).unwrap();
+    /// assert!((s.cavity_pressures[0] - 268910.1).abs() < 0.1);
+    /// assert_eq!(s.h_primes.len(), 3);
+    /// ```
+    pub fn solve(gas: &Gas, op: &OperatingPoint, gaps: &[f64], radius: f64) -> Result<Self, FlowError> {
+        let radius = check::positive("radius", radius)?;
+        let state = multi_fin(gas.orifice(), op.pi_t(), gaps)?;
+        let rt0 = gas.r_gas() * op.t0;
+        let cavity_pressures: Vec<f64> = state.cavity_pressures.iter().map(|p| p * op.p0).collect();
+        let cavity_densities: Vec<f64> = cavity_pressures.iter().map(|p| p / rt0).collect();
+        let m_dot_per_length = state.m_dot_scaled * op.p0 / rt0.sqrt();
+        let m_dot = 2.0 * std::f64::consts::PI * radius * m_dot_per_length;
+        let a_c = gas.sound_speed(op.t0);
+        // The first cavity pressure or density that is not finite and positive, if any.
+        let worst = |v: &[f64]| v.iter().copied().find(|x| !(x.is_finite() && *x > 0.0)).unwrap_or(1.0);
+        representable(&[
+            ("p_c", worst(&cavity_pressures), "Pa"),
+            ("rho_c", worst(&cavity_densities), "kg/m^3"),
+            ("a_c", a_c, "m/s"),
+            ("m_dot_per_length", m_dot_per_length, "kg/(s m)"),
+            ("m_dot", m_dot, "kg/s"),
+        ])?;
+        let h_primes = state.h_primes();
+        Ok(Self { state, h_primes, cavity_pressures, cavity_densities, a_c, m_dot_per_length, m_dot })
+    }
+
+    /// The two-fin closed form `s` ([`crate::steady_seal`] of gaps `gaps`
+    /// for `gas` at `op`) in the labyrinth's terms, every number as that solve gave
+    /// it (h′, p_c, ρ_c, a_c and the leakage are copied, not recomputed).
+    ///
+    /// # Examples
+    /// ```
+    /// use seal_flow::{Gas, OperatingPoint, SteadyLabyrinth, steady_seal};
+    /// let (gas, op) = (Gas::new(1.4, 287.0).unwrap(), OperatingPoint::new(2e5, 300.0, 1e5).unwrap());
+    /// let two = steady_seal(&gas, &op, 1e-4, 1e-4, 0.12).unwrap();
+    /// let s = SteadyLabyrinth::from_two_fin(&two, &gas, &op, [1e-4, 1e-4]);
+    /// assert_eq!((s.h_primes[0], s.cavity_pressures[0]), (two.state.h_prime, two.p_c));
+    /// // The N-fin march of the same seal agrees to rounding.
+    /// let n = SteadyLabyrinth::solve(&gas, &op, &[1e-4, 1e-4], 0.12).unwrap();
+    /// assert!((n.cavity_pressures[0] / s.cavity_pressures[0] - 1.0).abs() < 1e-13);
+    /// ```
+    pub fn from_two_fin(s: &SteadySeal, gas: &Gas, op: &OperatingPoint, gaps: [f64; 2]) -> Self {
+        let t = &s.state;
+        let state = MultiFinState {
+            pi_t: t.pi_t,
+            cavity_pressures: vec![s.p_c / op.p0],
+            fin_ratios: vec![t.pi_s, t.pi_c],
+            g: vec![t.g_inlet, t.g_exit],
+            choked: vec![t.inlet_choked, t.exit_choked],
+            // ṁ √(R_g T0)/P0 = H_1 f(π_s) (docs/theory.md §1).
+            m_dot_scaled: gaps[0] * gas.orifice().f_raw(t.pi_s),
+            gaps: gaps.to_vec(),
+        };
+        Self {
+            state,
+            h_primes: vec![t.h_prime],
+            cavity_pressures: vec![s.p_c],
+            cavity_densities: vec![s.rho_c],
+            a_c: s.a_c,
+            m_dot_per_length: s.m_dot_per_length,
+            m_dot: s.m_dot,
+        }
+    }
+
+    /// The number of fins N.
+    pub fn fins(&self) -> usize {
+        self.state.fins()
+    }
 }
 
 #[cfg(test)]

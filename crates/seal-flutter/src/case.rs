@@ -34,8 +34,7 @@
 use crate::error::{UserError, param_message};
 use seal_flow::{FlowError, Gas, OperatingPoint};
 use seal_linear::{
-    Barotropy, GeneralShape, LinearError, Mode, Motion, MultiGeometry, MultiSeal, Options, Seal, SealGeometry, Shape,
-    c64,
+    Barotropy, GeneralShape, Labyrinth, LinearError, Mode, Motion, MultiGeometry, Options, SealGeometry, Shape, c64,
 };
 use std::path::Path;
 
@@ -48,17 +47,13 @@ pub const DEFAULT_CASE_NAME: &str = "embedded default (examples/paper-fig10.toml
 mod schema;
 pub use schema::*;
 
-/// The seal of a case: the one labyrinth type of seal-linear, two fins (the
-/// paper's seal, with its closed-form fast path) or N ≥ 3.
-pub type CaseSeal = seal_linear::Labyrinth;
-
 /// A validated case: the seal with its steady state, the modes and the model.
 #[derive(Debug, Clone)]
 pub struct Case {
     /// Where it came from (a path, or the embedded default).
     pub source: String,
     /// The seal.
-    pub seal: CaseSeal,
+    pub seal: Labyrinth,
     /// One mode per (nodal diameter, frequency), in the file's order.
     pub modes: Vec<Mode>,
     /// Barotropy of the case's model.
@@ -292,11 +287,9 @@ impl CaseFile {
         // Two fins at one radius are the paper's seal: validated as such
         // first, so its errors name gap_inlet and gap_exit.
         let straight = radii.iter().all(|&r| r == radii[0]);
-        let two = if gaps.len() == 2 && straight {
-            Some(SealGeometry::new(radii[0], g.pitch, heights[0], gaps[0], gaps[1]).map_err(|e| field("geometry", e))?)
-        } else {
-            None
-        };
+        if gaps.len() == 2 && straight {
+            SealGeometry::new(radii[0], g.pitch, heights[0], gaps[0], gaps[1]).map_err(|e| field("geometry", e))?;
+        }
         // The geometry the kinematics of a rigid motion are read on.
         let kinematics = MultiGeometry::stepped(
             radii.clone(),
@@ -309,10 +302,7 @@ impl CaseFile {
         .map_err(|e| field("geometry", e))?;
         let base_dir = Path::new(source).parent().map(Path::to_path_buf).unwrap_or_default();
         let (mut modes, motions) = self.modes_of(source, &base_dir, &kinematics)?;
-        let seal = match two {
-            Some(geometry) => CaseSeal::Two(Seal::new(gas, operating, geometry).map_err(|e| field("operating", e))?),
-            None => CaseSeal::Multi(MultiSeal::new(gas, operating, kinematics).map_err(|e| field("operating", e))?),
-        };
+        let seal = Labyrinth::new(gas, operating, kinematics).map_err(|e| field("operating", e))?;
         let options = Options {
             exit_temperature: self.model.exit_temperature,
             throughflow_momentum: self.model.throughflow_momentum,

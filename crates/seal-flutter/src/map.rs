@@ -4,12 +4,11 @@
 //! [`BLOCK_POINTS`] points and written in order through a buffered writer,
 //! so memory stays flat however large the grid.
 
-use crate::case::CaseSeal;
 use crate::error::UserError;
 use rayon::prelude::*;
 use seal_analytic::Model;
 use seal_analytic::kernel::{Column, ModelCoefficients, fill_w_tilde};
-use seal_linear::{Barotropy, Mode, MultiWorkspace, Options};
+use seal_linear::{Barotropy, Labyrinth, Mode, MultiWorkspace, Options};
 use std::io::Write;
 
 /// Points formatted per parallel block (bounds the memory in flight).
@@ -277,7 +276,7 @@ pub enum RowAxis {
 #[derive(Debug, Clone)]
 pub struct DimMap {
     /// The seal (two or N fins).
-    pub seal: CaseSeal,
+    pub seal: Labyrinth,
     /// The case's first mode (frequency, ND, shape, amplitude, inertia).
     pub base: Mode,
     /// Every mode of the case: on an ND axis each ND takes its own entry
@@ -365,10 +364,7 @@ impl DimMap {
         // Fin positions once, for rebuilding a drawn rotation per cell.
         let positions = self.seal.fin_positions();
         // A stepped seal's centre radius and geometry, for its rotations.
-        let stepped = match (&self.seal, self.centre_radius) {
-            (CaseSeal::Multi(s), Some(rc)) => Some((rc, s.geometry())),
-            _ => None,
-        };
+        let stepped = self.centre_radius.map(|rc| (rc, self.seal.geometry()));
         let (header, (lo, hi)) = match self.rows {
             RowAxis::TorsionCentre(a, b) => {
                 ("r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable,verdict\n", (a, b))

@@ -213,13 +213,13 @@ fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
     row(o, "pressure ratio π_T = p0/pe", digits(op.pi_t(), 5), "–");
     row(o, "fins N", s.fins().to_string(), "");
     if s.is_stepped() {
-        row(o, "tip radii R_j", list(&s.tip_radii(), 5), "m");
+        row(o, "tip radii R_j", list(s.tip_radii(), 5), "m");
     } else {
         row(o, "seal radius R", digits(s.radius(), 5), "m");
     }
     row(o, "fin pitch L", sci(s.pitch()), "m");
-    row(o, "cavity heights s_k", sci_list(&s.heights()), "m");
-    row(o, "effective gaps H_j", sci_list(&s.gaps()), "m");
+    row(o, "cavity heights s_k", sci_list(s.heights()), "m");
+    row(o, "effective gaps H_j", sci_list(s.gaps()), "m");
     if let Some(d) = &case.drawing {
         let c: Vec<f64> = d.fins.iter().map(|f| f.clearance).collect();
         row(o, "clearances c_j (from the drawing)", sci_list(&c), "m");

@@ -1,7 +1,7 @@
 //! `seal-flutter run`: a case's steady state, groups and verdict per nodal
 //! diameter, as a human report, JSON or CSV.
 
-use crate::case::{Case, CaseSeal};
+use crate::case::Case;
 use crate::error::UserError;
 use seal_linear::{Barotropy, Groups, Verdict};
 use std::fmt::Write as _;
@@ -440,8 +440,8 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
     row(&mut o, "exit static pressure pe", format!("{:.6e}", op.pe), "Pa");
     row(&mut o, "supply total temperature T0", digits(op.t0, 3), "K");
     row(&mut o, "pressure ratio pi_T = p0/pe", digits(op.pi_t(), 6), "-");
-    match &case.seal {
-        CaseSeal::Two(seal) => {
+    match case.seal.two_fin() {
+        Some(seal) => {
             let s = seal.steady();
             row(&mut o, "inlet fin ratio pi_s = p0/pc", digits(s.state.pi_s, 6), "-");
             row(&mut o, "exit fin ratio pi_c = pc/pe", digits(s.state.pi_c, 6), "-");
@@ -459,8 +459,8 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             };
             row(&mut o, "choked fins", choked.to_owned(), "");
         }
-        CaseSeal::Multi(seal) => {
-            let st = seal.state();
+        None => {
+            let (seal, st) = (&case.seal, case.seal.state());
             let n = st.fins();
             row(&mut o, "fins", n.to_string(), "");
             row(&mut o, "cavity sound speed a_c", digits(seal.a_c(), 3), "m/s");
@@ -516,7 +516,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         let radii = case.seal.tip_radii();
         let _ = writeln!(o, "\nstepped seal (docs/theory.md section 14): flows 2 pi R_j H_j, volumes 2 pi Rbar_k A_k");
         let list = |v: &[f64]| v.iter().map(|x| digits(*x, 5)).collect::<Vec<_>>().join(", ");
-        let _ = writeln!(o, "  {:<30} {} m", "tip radii R_j", list(&radii));
+        let _ = writeln!(o, "  {:<30} {} m", "tip radii R_j", list(radii));
         let _ = writeln!(o, "  {:<30} {} m", "cavity mean radii Rbar_k", list(&case.seal.cavity_radii()));
         let _ =
             writeln!(o, "  {:<30} {} m (the mean tip radius)", "St and k quoted at R", digits(case.seal.radius(), 5));
@@ -546,8 +546,8 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             m.amplitude(),
             if m.torsion_centre().is_some() { "rad" } else { "(modal)" }
         );
-        match (first.groups, &case.seal) {
-            (Some(gr), CaseSeal::Two(seal)) if m.torsion_centre().is_some() => {
+        match (first.groups, case.seal.two_fin()) {
+            (Some(gr), Some(seal)) if m.torsion_centre().is_some() => {
                 let h = seal.steady().state.h_prime;
                 let _ = writeln!(o, "  {:<30} {:>14}", "Omega (Eq. 14)", digits(gr.omega, 6));
                 let _ = writeln!(o, "  {:<30} {:>14}", "Omega~ = Omega/h'", digits(gr.omega / h, 6));

@@ -1,11 +1,12 @@
 //! The `[swirl]` section of a case: a given cavity swirl, or one estimated
 //! from the machine (docs/theory.md §9).
 
+use crate::case::SwirlSection;
 pub use crate::case::Vibrating;
-use crate::case::{CaseSeal, SwirlSection};
 use crate::error::UserError;
 use seal_flow::swirl::{FinsOn, SwirlInputs, estimate_swirl};
 use seal_flow::{FlowError, param::show};
+use seal_linear::Labyrinth;
 
 /// Swirl at or above this multiple of a_c is refused (far outside the
 /// low-Mach model); above [`SWIRL_WARN_MACH`] a_c it is warned about.
@@ -20,7 +21,7 @@ pub const SWIRL_WARN_MACH: f64 = 0.3;
 /// One line naming `[swirl]` and the field.
 pub fn of_case(
     section: Option<&SwirlSection>,
-    seal: &CaseSeal,
+    seal: &Labyrinth,
     clearances: Option<&[f64]>,
     source: &str,
 ) -> Result<(Vec<f64>, Option<Vec<f64>>), UserError> {
@@ -96,7 +97,7 @@ pub fn of_case(
 }
 
 fn estimate(
-    seal: &CaseSeal,
+    seal: &Labyrinth,
     clearances: Option<&[f64]>,
     rotor_speed: f64,
     inlet_ratio: f64,
@@ -106,15 +107,15 @@ fn estimate(
     // The two-fin seal is the one-cavity labyrinth. D_h uses the geometric
     // clearance when the drawing gives it (as ROSS does), else the gap.
     let (gaps, heights, pressures) = (seal.gaps(), seal.heights(), seal.cavity_pressures());
-    let gaps = clearances.map_or(gaps, <[f64]>::to_vec);
+    let gaps = clearances.unwrap_or(gaps);
     let cavity_radii = seal.cavity_radii();
     estimate_swirl(&SwirlInputs {
         m_dot_per_length: seal.m_dot_per_length(),
         radius: seal.radius(),
         pitch: seal.pitch(),
-        gaps: &gaps,
-        heights: &heights,
-        cavity_pressures: &pressures,
+        gaps,
+        heights,
+        cavity_pressures: pressures,
         temperature: seal.operating().t0,
         r_gas: seal.gas().r_gas(),
         rotor_speed,

@@ -2,10 +2,11 @@
 //! and the one geometric impossibility that is an error (a gap that closes
 //! within the amplitude).
 
-use crate::case::{Case, CaseSeal};
+use crate::case::Case;
 use crate::error::UserError;
 use crate::swirl::SWIRL_WARN_MACH;
 use seal_flow::param::show;
+use seal_linear::Labyrinth;
 use seal_linear::{Mode, Shape};
 
 /// ε = F_a Δθ/h′ above this warns: the linearisation needs ε ≪ 1.
@@ -43,7 +44,7 @@ pub(crate) fn four(x: f64) -> String {
 
 /// The highest frequency (Hz) whose largest cavity Ω stays within
 /// [`OMEGA_MAX`]: Ω_k = ω ρ_k V_k/(γ ṁ) is linear in ω (Eq. 14).
-pub fn frequency_limit(seal: &CaseSeal) -> f64 {
+pub fn frequency_limit(seal: &Labyrinth) -> f64 {
     let per_hz = seal.omegas(2.0 * std::f64::consts::PI).into_iter().fold(0.0, f64::max);
     OMEGA_MAX / per_hz
 }
@@ -58,7 +59,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
     let seal = &case.seal;
     let (gaps, heights, pitch, positions, a_c) =
         (seal.gaps(), seal.heights(), seal.pitch(), seal.fin_positions(), seal.a_c());
-    let h_min = seal.h_primes().into_iter().fold(f64::INFINITY, f64::min);
+    let h_min = seal.h_primes().iter().copied().fold(f64::INFINITY, f64::min);
     let mut w = Vec::new();
     for (j, (&gap, &s)) in gaps.iter().zip(heights.iter().chain(heights.last())).enumerate() {
         if gap > s {
@@ -120,7 +121,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
             }
         }
         let swing = gap_swing(m, &positions);
-        for (j, (&d, &gap)) in swing.iter().zip(&gaps).enumerate() {
+        for (j, (&d, &gap)) in swing.iter().zip(gaps).enumerate() {
             if d >= gap {
                 return Err(UserError::new(format!(
                     "{}: mode ND {} at {} Hz: fin {} closes within the amplitude (gap change {} m >= gap {} m): reduce the amplitude",
@@ -134,7 +135,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
             }
         }
         if let Shape::General(s) = m.shape() {
-            for (k, (dz, &h)) in s.area_change().iter().zip(&heights).enumerate() {
+            for (k, (dz, &h)) in s.area_change().iter().zip(heights).enumerate() {
                 let (d, area) = (dz.norm() * m.amplitude(), pitch * h);
                 if d >= area {
                     return Err(UserError::new(format!(
@@ -154,7 +155,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
         if eps > EPSILON_WARN {
             large_eps.push((m.nodal_diameter(), m.frequency(), eps));
         }
-        if let (CaseSeal::Two(s), Some(_)) = (&case.seal, m.torsion_centre())
+        if let (Some(s), Some(_)) = (case.seal.two_fin(), m.torsion_centre())
             && let Some(eh) = s.groups(m).eh.filter(|e| e.abs() > EH_WARN)
         {
             large_eh.push((m.nodal_diameter(), m.frequency(), eh.abs()));

@@ -6,12 +6,13 @@
 //! found by scanning W over [−2a_c, 2a_c], bracketing each sign change and
 //! refining it with Brent's method.
 
+use crate::any_fins::{Labyrinth, MultiWorkspace};
 use crate::error::LinearError;
-use crate::multi::{MultiSeal, MultiWorkspace};
 use crate::seal::{Mode, Seal};
 use crate::system::{Barotropy, Options};
 use crate::verdict::Verdict;
 use seal_flow::FlowError;
+use seal_flow::param::check;
 use seal_flow::roots::sign_changes;
 
 /// The scan covers |U| ≤ this multiple of a_c.
@@ -77,12 +78,16 @@ impl Seal {
     }
 }
 
-impl MultiSeal {
-    /// As [`Seal::critical_swirl`], with the same swirl in every cavity.
+impl Labyrinth {
+    /// As [`Seal::critical_swirl`], with the same swirl in every cavity
+    /// (two fins at one radius: [`Seal::critical_swirl`] itself).
     ///
     /// # Errors
     /// A solve that fails at a scanned swirl.
     pub fn critical_swirl(&self, mode: &Mode, barotropy: Barotropy, options: Options) -> Result<Vec<f64>, LinearError> {
+        if let Some(seal) = self.two_fin() {
+            return seal.critical_swirl(mode, barotropy, options);
+        }
         if mode.nodal_diameter() == 0 {
             return Ok(Vec::new());
         }
@@ -93,10 +98,12 @@ impl MultiSeal {
             .is_straight()
             .then(|| mode.omega() * self.geometry().radius() / f64::from(mode.nodal_diameter()));
         let mut ws = MultiWorkspace::new();
-        let nc = self.geometry().cavities();
+        let mut swirl = vec![0.0; self.cavities()];
         scan(
             |u| {
-                let r = self.clone().with_swirl(vec![u; nc])?.evaluate_in(&mut ws, mode, barotropy, options)?;
+                check::finite("swirl", u)?;
+                swirl.fill(u);
+                let r = self.evaluate_swirl_in(&mut ws, mode, barotropy, options, &swirl)?;
                 Ok((r.work_per_cycle, r.verdict))
             },
             self.a_c(),

@@ -25,12 +25,12 @@
 //! | [`condition_number`], [`Response::p_error_bound`] | κ∞(A) and the error bound on P it gives: how many digits a solve can be trusted with |
 //! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>`: closed-form inverse, its LU when the residual check rejects that; allocation-free |
 //! | [`solve_fixed`] | partial-pivot elimination written out for 3×3 on register-held rows, residual checked: the hot path of dimensional maps (timings: README, Speed) |
-//! | [`Labyrinth`], [`LabyrinthResult`] | one labyrinth type over two fins ([`Seal`], with its closed-form fast path) and N fins ([`MultiSeal`]): what commands, reports and JSON ask |
-//! | [`MultiSeal`] | N fins, N − 1 cavities: the block-tridiagonal system of docs/theory.md §8, solved in O(N) (dense faer LU as its cross-check), a swirl per cavity (§9), any mode shape (§10), W per cavity |
+//! | [`Labyrinth`], [`LabyrinthResult`] | the one seal type, N ≥ 2 fins and N − 1 cavities ([`MultiGeometry`]): the block-tridiagonal system of docs/theory.md §8, solved in O(N) (dense faer LU as its cross-check), a swirl per cavity (§9), any mode shape (§10), stepped fins (§14), W per cavity; two fins at one radius solved by the closed-form fast path ([`Seal`]) inside the same call |
 //! | [`ModeSummary`], [`Labyrinth::summary_in`] | W, verdict and ζ alone: the N-fin elimination forward only, W folded in, with a backward-stability certificate per step (growth of the elimination) and the full solve where it fails |
 //! | [`Mode`], [`Shape`], [`GeneralShape`] | signed ND, a rigid rotation or a general shape per unit modal amplitude (§10) |
 //! | [`Verdict`] | stable, neutral or unstable against the work scale (§5) |
-//! | [`Seal`], [`Mode`] | SI geometry, operating point and mode → Ω, St, k, F_a, F_v, ẽh′, ε, W in joules (Eq. 32–33), ζ |
+//! | [`Seal`], [`Mode`] | the paper's two-fin seal: SI geometry, operating point and mode → Ω, St, k, F_a, F_v, ẽh′, ε, W in joules (Eq. 32–33), ζ |
+//! | `MultiSeal`, `MultiModeResult` | deprecated aliases of [`Labyrinth`] and [`LabyrinthResult`] (one release) |
 //!
 //! The solve is the reference the closed forms of `seal-analytic` are
 //! checked against (to 1e-12 relative, in `seal-compare` and this crate's
@@ -55,18 +55,18 @@ mod critical;
 mod error;
 mod labyrinth;
 mod mode;
-mod multi;
 mod multi_geometry;
 mod seal;
 mod solve;
 mod system;
 mod verdict;
 
-pub use any_fins::{Labyrinth, LabyrinthResult};
+pub use any_fins::{Labyrinth, LabyrinthResult, ModeSummary, MultiGeometry, MultiWorkspace};
+#[allow(deprecated)]
+pub use any_fins::{MultiModeResult, MultiSeal};
 pub use critical::{CRITICAL_SWIRL_MACH_MAX, CRITICAL_SWIRL_RTOL, CRITICAL_SWIRL_SCAN};
 pub use error::LinearError;
 pub use faer::c64;
-pub use multi::{ModeSummary, MultiGeometry, MultiModeResult, MultiSeal, MultiWorkspace};
 pub use multi_geometry::{Land, Motion};
 
 pub use seal::{GeneralShape, Groups, Mode, ModeResult, NEUTRAL_RTOL, Seal, SealGeometry, Shape, Verdict};

@@ -7,6 +7,7 @@
 
 use crate::error::LinearError;
 use crate::mode::GeneralShape;
+use crate::seal::SealGeometry;
 use faer::c64;
 use seal_flow::ParamError;
 use seal_flow::param::check;
@@ -161,6 +162,22 @@ impl MultiGeometry {
         }
         let tip_radii = vec![radius; gaps.len()];
         Ok(Self { radius, tip_radii, straight: true, land: Land::Outside, land_normals: None, pitch, heights, gaps })
+    }
+
+    /// The geometry of a two-fin seal: one cavity of height s between gaps
+    /// H1 and H2, at one radius (everything [`SealGeometry::new`] accepts).
+    pub fn from_two_fin(g: &SealGeometry) -> Self {
+        let radius = g.radius();
+        Self {
+            radius,
+            tip_radii: vec![radius; 2],
+            straight: true,
+            land: Land::Outside,
+            land_normals: None,
+            pitch: g.pitch(),
+            heights: vec![g.height()],
+            gaps: vec![g.gap_inlet(), g.gap_exit()],
+        }
     }
 
     /// A stepped geometry (docs/theory.md §14): each fin at its own tip

@@ -1,5 +1,6 @@
-//! The one labyrinth type: a two-fin seal is the N = 2 case, with the same
-//! answers through `Labyrinth` as through the N-fin solver.
+//! The one labyrinth type: a two-fin seal is the N = 2 case, whose
+//! closed-form fast path gives the same answers as the N-fin march and
+//! block solve of the same seal.
 
 use seal_flow::{Gas, OperatingPoint};
 use seal_linear::*;
@@ -7,10 +8,31 @@ use seal_linear::*;
 fn pair() -> (Labyrinth, Labyrinth) {
     let gas = Gas::new(1.4, 287.0).unwrap();
     let op = OperatingPoint::new(2e5, 300.0, 1e5).unwrap();
-    let two = Seal::new(gas, op, SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1.2e-4).unwrap()).unwrap();
-    let multi =
-        MultiSeal::new(gas, op, MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4, 1.2e-4]).unwrap()).unwrap();
-    (two.into(), multi.into())
+    let geo = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4, 1.2e-4]).unwrap();
+    let two = Labyrinth::new(gas, op, geo.clone()).unwrap();
+    let multi = Labyrinth::new_general(gas, op, geo).unwrap();
+    (two, multi)
+}
+
+#[test]
+fn two_fins_at_one_radius_take_the_paper_seal_and_keep_its_numbers() {
+    let (two, multi) = pair();
+    assert!(two.two_fin().is_some() && multi.two_fin().is_none());
+    // The paper's seal as a labyrinth is the same labyrinth, bit for bit.
+    let gas = Gas::new(1.4, 287.0).unwrap();
+    let op = OperatingPoint::new(2e5, 300.0, 1e5).unwrap();
+    let seal = Seal::new(gas, op, SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1.2e-4).unwrap()).unwrap();
+    let from: Labyrinth = seal.into();
+    assert_eq!(from, two);
+    // Its steady state is the closed form's, not recomputed.
+    assert_eq!(two.h_primes()[0], seal.steady().state.h_prime);
+    assert_eq!(two.cavity_pressures()[0], seal.steady().p_c);
+    assert_eq!(two.fin_ratios(), &[seal.steady().state.pi_s, seal.steady().state.pi_c]);
+    let mode = Mode::new(2450.0, 3, 3.95e-3, 1.0, Some(0.02)).unwrap();
+    let a = two.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap();
+    let b = seal.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap();
+    assert_eq!((a.work_per_cycle, a.p_hat_c, a.groups), (b.work_per_cycle, b.p_hat_c, Some(b.groups)));
+    assert_eq!(a.response, vec![[b.response.p, b.response.rh, b.response.v]]);
 }
 
 #[test]
@@ -61,8 +83,7 @@ fn a_work_per_cycle_that_overflows_is_its_own_error() {
     let op = OperatingPoint::new(1e306, 300.0, 5e305).unwrap();
     let two: Labyrinth =
         Seal::new(gas, op, SealGeometry::new(1e8, 7.9e-3, 5e-3, 1e-4, 1.2e-4).unwrap()).unwrap().into();
-    let four: Labyrinth =
-        MultiSeal::new(gas, op, MultiGeometry::new(1e8, 7.9e-3, vec![5e-3; 3], vec![1e-4; 4]).unwrap()).unwrap().into();
+    let four = Labyrinth::new(gas, op, MultiGeometry::new(1e8, 7.9e-3, vec![5e-3; 3], vec![1e-4; 4]).unwrap()).unwrap();
     let mode = Mode::new(2450.0, 3, 3.95e-3, 1.0, None).unwrap();
     for seal in [two, four] {
         let e = seal.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap_err();

@@ -24,7 +24,9 @@ const ALL_OPTIONS: [Options; 4] = [
 fn two_fins_equal_the_two_fin_model_with_every_option() {
     let (h1, h2, s, l, radius) = (1.1e-4, 0.9e-4, 5e-3, 7.9e-3, 0.12);
     let two = Seal::new(gas(), op(), SealGeometry::new(radius, l, s, h1, h2).unwrap()).unwrap();
-    let multi = MultiSeal::new(gas(), op(), MultiGeometry::new(radius, l, vec![s], vec![h1, h2]).unwrap()).unwrap();
+    // The N-fin march and block solve at N = 2 (not the two-fin fast path).
+    let multi =
+        Labyrinth::new_general(gas(), op(), MultiGeometry::new(radius, l, vec![s], vec![h1, h2]).unwrap()).unwrap();
     assert_relative_eq!(multi.cavity_pressures()[0], two.steady().p_c, max_relative = 1e-13);
     assert_relative_eq!(multi.m_dot_per_length(), two.steady().m_dot_per_length, max_relative = 1e-13);
     for b in Barotropy::ALL {
@@ -47,9 +49,9 @@ fn two_fins_equal_the_two_fin_model_with_every_option() {
     }
 }
 
-fn four_fin() -> MultiSeal {
+fn four_fin() -> Labyrinth {
     let g = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3; 3], vec![1e-4; 4]).unwrap();
-    MultiSeal::new(gas(), OperatingPoint::new(3e5, 300.0, 1e5).unwrap(), g).unwrap()
+    Labyrinth::new(gas(), OperatingPoint::new(3e5, 300.0, 1e5).unwrap(), g).unwrap()
 }
 
 #[test]

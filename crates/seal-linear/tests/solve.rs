@@ -213,7 +213,12 @@ fn invalid_system_inputs_are_named() {
     let gas = seal_flow::Gas::new(1.4, 287.0).unwrap();
     let op = seal_flow::OperatingPoint::new(2e5, 300.0, 1e5).unwrap();
     let geo = MultiGeometry::new(0.2, 8e-3, vec![5e-3], vec![1e-4, 1e-9]).unwrap();
-    let e = MultiSeal::new(gas, op, geo).unwrap_err();
+    // Two fins at one radius: the two-fin closed form's names; the N-fin
+    // march's through the general path.
+    let e = Labyrinth::new(gas, op, geo.clone()).unwrap_err();
+    assert!(matches!(e, LinearError::Flow(_)), "{e:?}");
+    assert_eq!(e.param().map(|p| p.name), Some("gap_exit/gap_inlet"));
+    let e = Labyrinth::new_general(gas, op, geo).unwrap_err();
     assert!(matches!(e, LinearError::Flow(_)), "{e:?}");
     assert_eq!(e.param().map(|p| p.name), Some("gaps (largest/smallest)"));
     let singular = LinearError::Singular { residual: f64::INFINITY };

@@ -5,7 +5,7 @@
 
 use approx::assert_relative_eq;
 use seal_flow::{Gas, OperatingPoint};
-use seal_linear::{Barotropy, Land, Mode, Motion, MultiGeometry, MultiSeal, Options, Verdict, c64};
+use seal_linear::{Barotropy, Labyrinth, Land, Mode, Motion, MultiGeometry, Options, Verdict, c64};
 
 /// The reference values are quoted to 9 significant figures; the issue asks
 /// for 1e-8 relative.
@@ -16,14 +16,14 @@ const SAME_RTOL: f64 = 1e-12;
 const L: f64 = 7.9e-3;
 const STEPPED: [f64; 4] = [0.120, 0.122, 0.124, 0.126];
 
-fn seal(radii: &[f64], land: Land, normals: Option<Vec<[f64; 2]>>) -> MultiSeal {
+fn seal(radii: &[f64], land: Land, normals: Option<Vec<[f64; 2]>>) -> Labyrinth {
     let n = radii.len();
     let geo = MultiGeometry::stepped(radii.to_vec(), L, vec![5e-3; n - 1], vec![1e-4; n], land, normals).unwrap();
     let gas = Gas::new(1.4, 287.05).unwrap();
-    MultiSeal::new(gas, OperatingPoint::new(3e5, 300.0, 1e5).unwrap(), geo).unwrap()
+    Labyrinth::new(gas, OperatingPoint::new(3e5, 300.0, 1e5).unwrap(), geo).unwrap()
 }
 
-fn work(s: &MultiSeal, f: f64, nd: i32, motion: Motion, swirl: f64) -> f64 {
+fn work(s: &Labyrinth, f: f64, nd: i32, motion: Motion, swirl: f64) -> f64 {
     let shape = s.geometry().rigid_shape(&motion).unwrap();
     let mode = Mode::general(f, nd, shape, 1.0, None).unwrap();
     let s = s.clone().with_swirl(vec![swirl; s.geometry().cavities()]).unwrap();
@@ -121,7 +121,7 @@ fn pure_axial_motion_of_a_stepped_seal_is_stable_without_swirl() {
                 let geo =
                     MultiGeometry::stepped(radii.clone(), L, vec![5e-3; nf - 1], vec![1e-4; nf], land, None).unwrap();
                 let s =
-                    MultiSeal::new(Gas::new(1.4, 287.05).unwrap(), OperatingPoint::new(p0, 300.0, 1e5).unwrap(), geo)
+                    Labyrinth::new(Gas::new(1.4, 287.05).unwrap(), OperatingPoint::new(p0, 300.0, 1e5).unwrap(), geo)
                         .unwrap();
                 for f in [50.0, 400.0, 2450.0, 8000.0] {
                     for nd in [-4, 0, 1, 4, 9, 16] {
@@ -180,7 +180,7 @@ fn a_fin_facing_a_riser_sees_the_axial_motion() {
 fn equal_radii_through_the_stepped_constructor_are_the_straight_seal() {
     let a = seal(&[0.12; 4], Land::Outside, None);
     let geo = MultiGeometry::new(0.12, L, vec![5e-3; 3], vec![1e-4; 4]).unwrap();
-    let b = MultiSeal::new(Gas::new(1.4, 287.05).unwrap(), OperatingPoint::new(3e5, 300.0, 1e5).unwrap(), geo).unwrap();
+    let b = Labyrinth::new(Gas::new(1.4, 287.05).unwrap(), OperatingPoint::new(3e5, 300.0, 1e5).unwrap(), geo).unwrap();
     assert_eq!(a, b);
     let shape = seal_linear::GeneralShape::new(
         vec![c64::new(1e-3, 0.0), c64::new(8e-4, 1e-4), c64::new(6e-4, 2e-4), c64::new(4e-4, 0.0)],
@@ -281,7 +281,7 @@ fn stepped_seals_match_the_independent_dense_solve() {
     for (p0, radii, heights, gaps, f, nd, motion, swirl, land, normals, want) in cases {
         let geo = MultiGeometry::stepped(radii, L, heights, gaps, land, normals).unwrap();
         let s =
-            MultiSeal::new(gas, OperatingPoint::new(p0, 300.0, 1e5).unwrap(), geo).unwrap().with_swirl(swirl).unwrap();
+            Labyrinth::new(gas, OperatingPoint::new(p0, 300.0, 1e5).unwrap(), geo).unwrap().with_swirl(swirl).unwrap();
         let mode = Mode::general(f, nd, s.geometry().rigid_shape(&motion).unwrap(), 1.0, None).unwrap();
         let own = s.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
         assert_relative_eq!(own, want, max_relative = 1e-11);

@@ -17,14 +17,14 @@ const ALL_OPTIONS: [Options; 4] = [
     Options { exit_temperature: true, throughflow_momentum: true },
 ];
 
-fn seal(n: usize, gaps: impl Fn(usize) -> f64) -> MultiSeal {
+fn seal(n: usize, gaps: impl Fn(usize) -> f64) -> Labyrinth {
     let g = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3; n - 1], (0..n).map(gaps).collect()).unwrap();
-    MultiSeal::new(gas(), OperatingPoint::new(1e5 * (1.0 + 0.5 * n as f64), 300.0, 1e5).unwrap(), g).unwrap()
+    Labyrinth::new(gas(), OperatingPoint::new(1e5 * (1.0 + 0.5 * n as f64), 300.0, 1e5).unwrap(), g).unwrap()
 }
 
 /// The summary and the full solve of one mode agree: W to 1e-12 of its
 /// work scale (the scale the verdict reads), the verdict, and ζ.
-fn agree(s: &MultiSeal, mode: &Mode, b: Barotropy, o: Options) -> ModeSummary {
+fn agree(s: &Labyrinth, mode: &Mode, b: Barotropy, o: Options) -> ModeSummary {
     let mut ws = MultiWorkspace::new();
     let full = s.evaluate_in(&mut ws, mode, b, o).unwrap();
     let sum = s.summary_in(&mut ws, mode, b, o).unwrap();
@@ -91,7 +91,7 @@ fn general_shapes_swirl_and_stepped_seals_agree() {
     // A stepped seal's rigid rotation (docs/theory.md §14).
     let radii: Vec<f64> = (0..5).map(|j| 0.12 + 0.002 * j as f64).collect();
     let geo = MultiGeometry::stepped(radii, 7.9e-3, vec![5e-3; 4], vec![1e-4; 5], Land::Outside, None).unwrap();
-    let stepped = MultiSeal::new(gas(), OperatingPoint::new(4e5, 300.0, 1e5).unwrap(), geo).unwrap();
+    let stepped = Labyrinth::new(gas(), OperatingPoint::new(4e5, 300.0, 1e5).unwrap(), geo).unwrap();
     let shape = stepped.geometry().rigid_shape(&Motion::rotation_about(-0.0158, 0.10)).unwrap();
     for nd in [0, 4, 9] {
         let mode = Mode::general(2450.0, nd, shape.clone(), 1e-4, None).unwrap();
@@ -123,21 +123,20 @@ fn a_frozen_wave_falls_back_to_the_full_solve() {
 
 #[test]
 fn the_labyrinth_takes_the_summary_for_n_fins_and_the_solve_for_two() {
-    let two = Labyrinth::Two(
-        Seal::new(
-            gas(),
-            OperatingPoint::new(2e5, 300.0, 1e5).unwrap(),
-            SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1e-4).unwrap(),
-        )
-        .unwrap(),
-    );
+    let two = Labyrinth::new(
+        gas(),
+        OperatingPoint::new(2e5, 300.0, 1e5).unwrap(),
+        MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4; 2]).unwrap(),
+    )
+    .unwrap();
+    assert!(two.two_fin().is_some());
     let mode = Mode::new(2450.0, 6, 3.95e-3, 1e-4, Some(0.05)).unwrap();
     let mut ws = MultiWorkspace::new();
     let full = two.evaluate_in(&mut ws, &mode, Barotropy::HigherOrder, Options::default()).unwrap();
     let sum = two.summary_in(&mut ws, &mode, Barotropy::HigherOrder, Options::default()).unwrap();
     assert_eq!(sum.work_per_cycle, full.work_per_cycle);
     assert!(!sum.certified && sum.backward_error <= 1e-15);
-    let multi = Labyrinth::Multi(seal(5, |_| 1e-4));
+    let multi = seal(5, |_| 1e-4);
     let full = multi.evaluate_in(&mut ws, &mode, Barotropy::HigherOrder, Options::default()).unwrap();
     let sum = multi.summary_in(&mut ws, &mode, Barotropy::HigherOrder, Options::default()).unwrap();
     assert!(sum.certified && (sum.work_per_cycle - full.work_per_cycle).abs() <= 1e-12 * full.work_scale);

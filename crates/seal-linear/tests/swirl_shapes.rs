@@ -4,7 +4,7 @@
 
 use approx::assert_relative_eq;
 use seal_flow::{Gas, OperatingPoint};
-use seal_linear::{Barotropy, GeneralShape, Mode, MultiGeometry, MultiSeal, Options, Seal, SealGeometry, Verdict, c64};
+use seal_linear::{Barotropy, GeneralShape, Labyrinth, Mode, MultiGeometry, Options, Seal, SealGeometry, Verdict, c64};
 
 /// Reference values are quoted to 7 significant figures.
 const REF_RTOL: f64 = 2e-7;
@@ -102,9 +102,11 @@ fn the_critical_swirl_contains_the_frozen_wave_and_brackets_sign_changes() {
     }
 }
 
-fn multi(n: usize, p0: f64) -> MultiSeal {
+/// N fins through the N-fin march and block solve (N = 2 included: not the
+/// two-fin fast path).
+fn multi(n: usize, p0: f64) -> Labyrinth {
     let geo = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3; n - 1], vec![1e-4; n]).unwrap();
-    MultiSeal::new(air(), OperatingPoint::new(p0, 300.0, 1e5).unwrap(), geo).unwrap()
+    Labyrinth::new_general(air(), OperatingPoint::new(p0, 300.0, 1e5).unwrap(), geo).unwrap()
 }
 
 #[test]
@@ -331,7 +333,7 @@ fn bad_shapes_are_refused_with_the_field_named() {
 fn ten_thousand_fins_solve_in_linear_storage() {
     let n = 10_000;
     let geo = MultiGeometry::new(0.2, 5e-3, vec![4e-3; n - 1], vec![1e-4; n]).unwrap();
-    let seal = MultiSeal::new(air(), OperatingPoint::new(1e7, 300.0, 1e5).unwrap(), geo).unwrap();
+    let seal = Labyrinth::new(air(), OperatingPoint::new(1e7, 300.0, 1e5).unwrap(), geo).unwrap();
     let r = seal
         .evaluate(&Mode::new(500.0, 3, 0.0, 1e-6, None).unwrap(), Barotropy::HigherOrder, Options::default())
         .unwrap();

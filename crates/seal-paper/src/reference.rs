@@ -391,18 +391,18 @@ pub fn generate() -> Result<Vec<Generated>, PlotError> {
 /// against the centre's radius r_c, for the stepped reference seal (tip
 /// radii 0.120–0.126 m) and the straight seal at R = 0.12 m, ND 0 and 4.
 fn stepped_figure(push: &mut impl FnMut(&str, String)) -> Result<(), PlotError> {
-    use seal_linear::{Barotropy, Land, Mode, Motion, MultiGeometry, MultiSeal, Options};
+    use seal_linear::{Barotropy, Labyrinth, Land, Mode, Motion, MultiGeometry, Options};
     let pitch = 7.9e-3;
     let gas = seal_flow::Gas::new(1.4, 287.05).expect("valid");
     let op = seal_flow::OperatingPoint::new(3e5, 300.0, 1e5).expect("valid");
     let seal = |radii: Vec<f64>| {
         let geo =
             MultiGeometry::stepped(radii, pitch, vec![5e-3; 3], vec![1e-4; 4], Land::Outside, None).expect("valid");
-        MultiSeal::new(gas, op, geo).expect("valid")
+        Labyrinth::new(gas, op, geo).expect("valid")
     };
     let seals = [seal(vec![0.120, 0.122, 0.124, 0.126]), seal(vec![0.12; 4])];
     let rcs = linspace(0.05, 0.20, 151);
-    let w = |s: &MultiSeal, rc: f64, nd: i32| {
+    let w = |s: &Labyrinth, rc: f64, nd: i32| {
         let shape = s.geometry().rigid_shape(&Motion::rotation_about(-2.0 * pitch, rc)).expect("valid");
         let mode = Mode::general(2450.0, nd, shape, 1.0, None).expect("valid");
         s.evaluate(&mode, Barotropy::HigherOrder, Options::default()).expect("regular").work_per_cycle
@@ -518,7 +518,7 @@ fn swirl_figure(push: &mut impl FnMut(&str, String)) -> Result<(), PlotError> {
 /// each torsion centre r/L of the Fig. 10 seal extended to N fins.
 fn fin_count_worst(fins: &[usize], rls: &[f64]) -> Vec<Vec<f64>> {
     use crate::paper_seal as ps;
-    use seal_linear::{Barotropy, Mode, MultiGeometry, MultiSeal, MultiWorkspace, Options};
+    use seal_linear::{Barotropy, Labyrinth, Mode, MultiGeometry, MultiWorkspace, Options};
     let gas = seal_flow::Gas::new(ps::GAMMA, ps::R_GAS).expect("valid");
     let op = seal_flow::OperatingPoint::new(ps::P0, ps::T0, ps::PE).expect("valid");
     let mut ws = MultiWorkspace::new();
@@ -526,7 +526,7 @@ fn fin_count_worst(fins: &[usize], rls: &[f64]) -> Vec<Vec<f64>> {
         .map(|&n| {
             let geo =
                 MultiGeometry::new(ps::RADIUS, ps::PITCH, vec![ps::HEIGHT; n - 1], vec![ps::GAP; n]).expect("valid");
-            let seal = MultiSeal::new(gas, op, geo).expect("valid");
+            let seal = Labyrinth::new(gas, op, geo).expect("valid");
             rls.iter()
                 .map(|&rl| {
                     (0..=20)

@@ -30,7 +30,7 @@ use std::f64::consts::PI;
 /// # Errors
 /// As [`simulate`](crate::simulate); [`TransientError::Param`] for ND ≠ 0.
 pub fn simulate_multi(
-    seal: &seal_linear::MultiSeal,
+    seal: &seal_linear::Labyrinth,
     mode: &Mode,
     settings: &TransientSettings,
 ) -> Result<TransientResult, TransientError> {
@@ -47,7 +47,7 @@ pub fn simulate_multi(
 /// As [`simulate_multi`]; [`TransientError::Rubbing`] where the law has no
 /// gap.
 pub fn simulate_multi_with_gaps(
-    seal: &seal_linear::MultiSeal,
+    seal: &seal_linear::Labyrinth,
     mode: &Mode,
     settings: &TransientSettings,
     gap_law: Option<&GapLaw<'_>>,

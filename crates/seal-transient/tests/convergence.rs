@@ -145,11 +145,11 @@ fn a_high_nd_is_refused_before_it_runs_for_minutes() {
 
 #[test]
 fn chained_cavities_converge_to_the_n_fin_linear_work() {
-    use seal_linear::{MultiGeometry, MultiSeal};
+    use seal_linear::{Labyrinth, MultiGeometry};
     let gas = seal_flow::Gas::new(1.4, 287.05).unwrap();
     let op = seal_flow::OperatingPoint::new(3e5, 300.0, 1e5).unwrap();
     let geo = MultiGeometry::new(0.12, L, vec![5e-3; 3], vec![1e-4; 4]).unwrap();
-    let lab = MultiSeal::new(gas, op, geo).unwrap();
+    let lab = Labyrinth::new(gas, op, geo).unwrap();
     let mut cv_off = Vec::new();
     for (f, r_over_l, opts) in [
         (245.0, 2.0, Options::default()),
@@ -169,7 +169,7 @@ fn chained_cavities_converge_to_the_n_fin_linear_work() {
     assert!((lo - 0.011).abs() < 5e-4 && (hi - 0.036).abs() < 5e-4, "CV off by {cv_off:?}");
     // N = 2 through the chained path equals the two-fin simulation.
     let two = seal();
-    let multi2 = MultiSeal::new(
+    let multi2 = Labyrinth::new_general(
         seal_flow::Gas::new(1.4, 287.05).unwrap(),
         seal_flow::OperatingPoint::new(2e5, 300.0, 1e5).unwrap(),
         MultiGeometry::new(0.12, L, vec![5e-3], vec![1e-4, 1e-4]).unwrap(),
@@ -188,10 +188,10 @@ fn chained_cavities_with_a_general_shape_match_the_linear_work() {
     // equations equals the linear W to 1e-6 at Δq = 1e-5.
     use approx::assert_relative_eq;
     use seal_flow::{Gas, OperatingPoint};
-    use seal_linear::{GeneralShape, MultiGeometry, MultiSeal, c64};
+    use seal_linear::{GeneralShape, Labyrinth, MultiGeometry, c64};
     let geo = MultiGeometry::new(0.12, L, vec![5e-3; 3], vec![1e-4; 4]).unwrap();
     let seal =
-        MultiSeal::new(Gas::new(1.4, 287.0).unwrap(), OperatingPoint::new(3e5, 300.0, 1e5).unwrap(), geo).unwrap();
+        Labyrinth::new(Gas::new(1.4, 287.0).unwrap(), OperatingPoint::new(3e5, 300.0, 1e5).unwrap(), geo).unwrap();
     let c = c64::new;
     let shapes = [
         // The theory manual's reference shape: W/Δq² = −0.78125422 J at 1200 Hz.

@@ -41,7 +41,6 @@ pub struct TransientArgs {
 pub const TRANSIENT_OMEGA_SHOWN: (f64, f64) = (0.05, 100.0);
 
 pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<(), UserError> {
-    use crate::case::CaseSeal;
     use seal_linear::Verdict;
     use seal_transient::{TransientSettings, simulate_multi, simulate_with_progress};
     let case = match a.case.as_deref() {
@@ -138,43 +137,32 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
         // The linear W first: a mode it cannot solve (a frozen wave, where
         // the swirl carries the pattern at the wave speed) is refused at
         // once instead of after the whole nonlinear run.
-        let (nl, lin_w, verdict) = match &case.seal {
-            CaseSeal::Two(seal) => {
-                let lin = seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
-                let nl = match &case.drawing {
-                    // The rotation back from its drawn shape (δA = L r for
-                    // two fins), each fin's gap C_d(c) μ(c) c at c = c_j + s.
-                    Some(d) => {
-                        let r = match mode.shape() {
-                            seal_linear::Shape::General(g) => g.area_change()[0].re / seal.geometry().pitch(),
-                            seal_linear::Shape::Torsion { centre } => *centre,
-                        };
-                        let rotation = mode.with_torsion_centre(r).map_err(linear_err)?;
-                        let law = |j: usize, s: f64| d.effective_gap_at(j, d.fins.get(j)?.clearance + s);
-                        seal_transient::simulate_with_gaps(seal, &rotation, &settings, Some(&law), progress)
-                            .map_err(fail)?
-                    }
-                    None => simulate_with_progress(seal, mode, &settings, progress).map_err(fail)?,
+        let lin = case.seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
+        let nl = match (case.seal.two_fin(), &case.drawing) {
+            // Two fins: the rotation back from its drawn shape (δA = L r),
+            // each fin's gap C_d(c) μ(c) c at c = c_j + s.
+            (Some(seal), Some(d)) => {
+                let r = match mode.shape() {
+                    seal_linear::Shape::General(g) => g.area_change()[0].re / seal.geometry().pitch(),
+                    seal_linear::Shape::Torsion { centre } => *centre,
                 };
-                (nl, lin.work_per_cycle, lin.verdict)
+                let rotation = mode.with_torsion_centre(r).map_err(linear_err)?;
+                let law = |j: usize, s: f64| d.effective_gap_at(j, d.fins.get(j)?.clearance + s);
+                seal_transient::simulate_with_gaps(seal, &rotation, &settings, Some(&law), progress).map_err(fail)?
             }
-            CaseSeal::Multi(seal) => {
-                let lin = seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
-                // From the drawing the gaps follow the clearances nonlinearly:
-                // H_j(c_j(t)) = C_d(c) μ(c) c with c = c_j + s/(dH/dc)_j.
-                let nl = match &case.drawing {
-                    Some(d) => {
-                        let law = |j: usize, s: f64| {
-                            let f = d.fins.get(j)?;
-                            d.effective_gap_at(j, f.clearance + s / f.gap_sensitivity())
-                        };
-                        seal_transient::simulate_multi_with_gaps(seal, mode, &settings, Some(&law)).map_err(fail)?
-                    }
-                    None => simulate_multi(seal, mode, &settings).map_err(fail)?,
+            (Some(seal), None) => simulate_with_progress(seal, mode, &settings, progress).map_err(fail)?,
+            // N fins from the drawing: the gaps follow the clearances
+            // nonlinearly, H_j(c_j(t)) = C_d(c) μ(c) c with c = c_j + s/(dH/dc)_j.
+            (None, Some(d)) => {
+                let law = |j: usize, s: f64| {
+                    let f = d.fins.get(j)?;
+                    d.effective_gap_at(j, f.clearance + s / f.gap_sensitivity())
                 };
-                (nl, lin.work_per_cycle, lin.verdict)
+                seal_transient::simulate_multi_with_gaps(&case.seal, mode, &settings, Some(&law)).map_err(fail)?
             }
+            (None, None) => simulate_multi(&case.seal, mode, &settings).map_err(fail)?,
         };
+        let (lin_w, verdict) = (lin.work_per_cycle, lin.verdict);
         if loop_pv.is_empty() || amp >= rows.iter().map(|r| r.0).fold(0.0, f64::max) {
             loop_pv = nl.last_cycle.iter().map(|&(_, p, v)| (v, p)).collect();
         }

@@ -186,16 +186,16 @@ impl<'a> RunJson<'a> {
         let multi = seal.fins() > 2;
         let (ratios, choked) = (seal.fin_ratios(), seal.choked());
         let n = seal.fins();
-        let two = seal.as_two().map(|s| *s.steady());
+        let two = seal.two_fin().map(|s| *s.steady());
         let steady = SteadyJson {
             fins: n,
             pi_t: seal.operating().pi_t(),
             pi_s: ratios[0],
             pi_c: ratios[n - 1],
             h_prime: two.map(|s| s.state.h_prime),
-            h_prime_cavities: multi.then(|| seal.h_primes()),
+            h_prime_cavities: multi.then(|| seal.h_primes().to_vec()),
             p_c: two.map(|s| s.p_c),
-            cavity_pressures: multi.then(|| seal.cavity_pressures()),
+            cavity_pressures: multi.then(|| seal.cavity_pressures().to_vec()),
             rho_c: two.map(|s| s.rho_c),
             a_c: seal.a_c(),
             m_dot: seal.m_dot(),
@@ -233,7 +233,7 @@ impl<'a> RunJson<'a> {
                     })
                     .collect(),
             },
-            tip_radii: seal.is_stepped().then(|| seal.tip_radii()),
+            tip_radii: seal.is_stepped().then(|| seal.tip_radii().to_vec()),
         };
         let modes = run.modes.iter().enumerate().map(|(i, r)| mode_json(case, i, r)).collect();
         RunJson {
