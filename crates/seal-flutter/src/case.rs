@@ -37,6 +37,7 @@ use seal_linear::{
     Barotropy, GeneralShape, Labyrinth, LinearError, Mode, Motion, MultiGeometry, Options, SealGeometry, Shape, c64,
 };
 use std::path::Path;
+use std::sync::Arc;
 
 /// The embedded default case, modelled on the paper's validation seal
 /// (Fig. 10): π_T = 2, L/s = 1.58, H/s = 0.02, γ = 1.4, Ω ≈ 22, ND 0–20.
@@ -44,7 +45,9 @@ pub const DEFAULT_CASE: &str = include_str!("default_case.toml");
 /// The name the default case is reported under.
 pub const DEFAULT_CASE_NAME: &str = "embedded default (examples/paper-fig10.toml)";
 
+mod edit;
 mod schema;
+pub use edit::Edit;
 pub use schema::*;
 
 /// A validated case: the seal with its steady state, the modes and the model.
@@ -85,6 +88,10 @@ pub struct Case {
     pub motions: Vec<Option<seal_linear::Motion>>,
     /// Inputs outside the model's assumptions (docs/theory.md §12).
     pub warnings: Vec<String>,
+    /// The case file this case was validated from, before `edits`.
+    origin: Arc<CaseFile>,
+    /// The typed edits applied since ([`Case::edited`]).
+    edits: Vec<Edit>,
 }
 
 /// The largest nodal diameter accepted.
@@ -186,6 +193,12 @@ impl CaseFile {
     /// # Errors
     /// A one-line [`UserError`] naming the file, the field and its range.
     pub fn validate(&self, source: &str) -> Result<Case, UserError> {
+        self.validate_from(source, None, Vec::new())
+    }
+
+    /// [`CaseFile::validate`] of this file, which is `origin` with `edits`
+    /// applied (`None`: the file itself, copied once the case is valid).
+    fn validate_from(&self, source: &str, origin: Option<Arc<CaseFile>>, edits: Vec<Edit>) -> Result<Case, UserError> {
         let field = |section: &str, e: LinearError| -> UserError {
             match e {
                 LinearError::Param(p) | LinearError::Flow(FlowError::Param(p)) => {
@@ -329,6 +342,8 @@ impl CaseFile {
             motions,
             structural_damping,
             warnings: Vec::new(),
+            origin: origin.unwrap_or_else(|| Arc::new(self.clone())),
+            edits,
         };
         crate::validity::check_case(&mut case)?;
         // The Laby3 polynomial outside the w/c range it was fitted on.

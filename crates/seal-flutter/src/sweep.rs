@@ -19,7 +19,7 @@
 //! at each listed ND with that point's frequency, and every ND of
 //! `nodal_diameters` must be listed.
 
-use crate::case::{CaseFile, SwirlSection};
+use crate::case::{CaseFile, Edit};
 use crate::error::UserError;
 use crate::run;
 use seal_linear::Verdict;
@@ -227,45 +227,37 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
     }
     let mut nominal = file.clone();
     nominal.sweep = None;
+    // The nominal case edited per point; a nominal file that is not a valid
+    // case by itself (its values only placeholders for the sweep's) is
+    // edited as a file instead, with the same result.
+    let nominal_case = nominal.validate(source).ok();
     let points: Vec<SweepPoint> = (0..n)
         .map(|i| {
-            let mut f = nominal.clone();
+            let mut edits = Vec::new();
             if let Some(v) = &sweep.p0 {
-                f.operating.p0 = v[i];
+                edits.push(Edit::P0(v[i]));
             }
             if let Some(v) = &sweep.pe {
-                f.operating.pe = v[i];
+                edits.push(Edit::Pe(v[i]));
             }
             if let Some(v) = &sweep.t0 {
-                f.operating.t0 = v[i];
+                edits.push(Edit::T0(v[i]));
             }
             if let Some(v) = &sweep.clearance_factor {
-                f.geometry.scale_gaps(v[i]);
+                edits.push(Edit::GapFactor(v[i]));
             }
             if let Some(v) = &sweep.swirl {
-                f.swirl = Some(SwirlSection { cavity: Some(v[i]), ..SwirlSection::default() });
+                edits.push(Edit::UniformSwirl(v[i]));
             }
-            if let (Some(c), Some(m)) = (&sweep.campbell, f.mode.as_mut()) {
-                // Per ND its own frequency: one [[modes]] entry per line.
-                let entries = c
-                    .iter()
-                    .map(|l| crate::case::ModesEntry {
-                        nd: crate::case::OneOrMany::One(l.nd),
-                        frequency: l.frequency[i],
-                        torsion_centre: Some(m.torsion_centre),
-                        torsion_centre_radius: m.torsion_centre_radius,
-                        motion: None,
-                        gap_change: None,
-                        area_change: None,
-                        amplitude: m.amplitude,
-                        modal_mass: m.modal_inertia,
-                        structural_damping: m.structural_damping,
-                    })
-                    .collect();
-                f.modes = Some(entries);
-                f.mode = None;
+            if let Some(c) = &sweep.campbell {
+                // Per ND its own frequency: one mode per line.
+                edits.push(Edit::Campbell(c.iter().map(|l| (l.nd, l.frequency[i])).collect()));
             }
-            let result = f.validate(source).and_then(|case| {
+            let case = match &nominal_case {
+                Some(c) => c.edited(&edits),
+                None => nominal.validate_edited(source, &edits),
+            };
+            let result = case.and_then(|case| {
                 let u = case.swirl.iter().sum::<f64>() / case.swirl.len().max(1) as f64;
                 let acoustic = (case.seal.a_c(), u, case.seal.radius());
                 run::evaluate(&case, case.barotropy).map(|r| (r, acoustic))

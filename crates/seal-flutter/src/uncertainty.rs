@@ -27,7 +27,7 @@
 //! Monte Carlo and the sensitivity share the one order of the inputs and
 //! the one evaluation of a sampled case; the quantile estimator is apart.)
 
-use crate::case::{CaseFile, SwirlSection};
+use crate::case::{Case, CaseFile, Edit};
 use crate::error::UserError;
 use crate::run;
 use rand::SeedableRng;
@@ -229,43 +229,19 @@ impl UncertaintySection {
     }
 }
 
-/// Applies one value of `input` to a copy of the case file.
-fn apply(file: &mut CaseFile, input: Input, x: f64) {
-    match input {
-        Input::GapFactorOf(j) => file.geometry.scale_gap(j + 1, x),
-        Input::GapFactor => file.geometry.scale_gaps(x),
-        Input::P0 => file.operating.p0 = x,
-        Input::Pe => file.operating.pe = x,
-        Input::T0 => file.operating.t0 = x,
-        Input::Swirl => file.swirl = Some(SwirlSection { cavity: Some(x), ..SwirlSection::default() }),
-        Input::Frequency => {
-            if let Some(m) = file.mode.as_mut() {
-                m.frequency = x;
-            }
-            if let Some(list) = file.modes.as_mut() {
-                list.iter_mut().for_each(|e| e.frequency = x);
-            }
-        }
-        Input::TorsionCentre => {
-            if let Some(m) = file.mode.as_mut() {
-                m.torsion_centre = x;
-            }
-            if let Some(list) = file.modes.as_mut() {
-                list.iter_mut().filter(|e| e.torsion_centre.is_some()).for_each(|e| e.torsion_centre = Some(x));
-            }
-        }
-        Input::TorsionCentreRadius => {
-            if let Some(m) = file.mode.as_mut() {
-                m.torsion_centre_radius = Some(x);
-            }
-            for e in file.modes.iter_mut().flatten() {
-                if e.torsion_centre.is_some() {
-                    e.torsion_centre_radius = Some(x);
-                }
-                if let Some(c) = e.motion.as_mut().and_then(|m| m.centre.as_mut()) {
-                    c[1] = x;
-                }
-            }
+impl Input {
+    /// The edit of the case that sets this input to `x`.
+    fn edit(self, x: f64) -> Edit {
+        match self {
+            Input::GapFactorOf(j) => Edit::GapFactorOf(j, x),
+            Input::GapFactor => Edit::GapFactor(x),
+            Input::P0 => Edit::P0(x),
+            Input::Pe => Edit::Pe(x),
+            Input::T0 => Edit::T0(x),
+            Input::Swirl => Edit::UniformSwirl(x),
+            Input::Frequency => Edit::Frequency(x),
+            Input::TorsionCentre => Edit::TorsionCentre(x),
+            Input::TorsionCentreRadius => Edit::TorsionCentreRadius(x),
         }
     }
 }
@@ -293,11 +269,12 @@ fn reason(message: &str, source: &str) -> String {
 /// One mode of one sample: W (J), ζ and the verdict.
 type Sampled = (f64, Option<f64>, Verdict);
 
-/// W (J) and ζ of every mode of one sampled case, or the error that took
-/// the sample out of the model: the summary solve (W, verdict and ζ alone,
-/// with its certificate; [`seal_linear::Labyrinth::summary_in`]).
-fn evaluate(file: &CaseFile, source: &str) -> Result<Vec<Sampled>, UserError> {
-    let case = file.validate(source)?;
+/// W (J) and ζ of every mode of the nominal case with `edits` (one
+/// sample), or the error that took the sample out of the model: the summary
+/// solve (W, verdict and ζ alone, with its certificate;
+/// [`seal_linear::Labyrinth::summary_in`]).
+fn evaluate(nominal: &Case, edits: &[Edit]) -> Result<Vec<Sampled>, UserError> {
+    let case = nominal.edited(edits)?;
     let r = run::summaries(&case, case.barotropy)?;
     Ok(r.iter().map(|m| (m.work_per_cycle, m.damping_ratio, m.verdict)).collect())
 }
@@ -463,11 +440,8 @@ pub fn monte_carlo(
         let results: Vec<Result<Vec<Sampled>, String>> = block
             .par_iter()
             .map(|values| {
-                let mut f = nominal_file.clone();
-                for ((input, _), &x) in samplers.iter().zip(values) {
-                    apply(&mut f, *input, x);
-                }
-                match evaluate(&f, source) {
+                let edits: Vec<Edit> = samplers.iter().zip(values).map(|((input, _), &x)| input.edit(x)).collect();
+                match evaluate(&nominal_case, &edits) {
                     Ok(r) if r.len() == nm => Ok(r),
                     Ok(_) => Err("a different number of modes".to_owned()),
                     Err(e) => Err(reason(&e.to_string(), source)),
@@ -527,11 +501,7 @@ pub fn monte_carlo(
         .iter()
         .map(|(input, d)| {
             let (low, high) = d.p5_p95();
-            let at = |x: f64| {
-                let mut f = nominal_file.clone();
-                apply(&mut f, *input, x);
-                evaluate(&f, source).ok().and_then(|r| r.get(worst).map(|m| m.0))
-            };
+            let at = |x: f64| evaluate(&nominal_case, &[input.edit(x)]).ok().and_then(|r| r.get(worst).map(|m| m.0));
             Sensitivity { input: input.name(), low, high, w_low: at(low), w_high: at(high) }
         })
         .collect();

@@ -1,0 +1,308 @@
+//! Typed edits of a validated case: what a sweep point or a Monte Carlo
+//! sample changes (an operating value, a gap factor, the swirl, the modes'
+//! frequency or torsion centre), applied to the [`Case`] itself.
+//!
+//! [`Case::edited`] rebuilds only what an edit reaches: the operating point
+//! and the geometry go to a new [`Labyrinth`] (its steady state), the swirl
+//! is resolved again on it, the modes are edited in place, and the checks
+//! of docs/theory.md §12 run again. A form it does not rebuild directly
+//! (effective gaps from the drawing, a stepped seal's rotation, a Campbell
+//! table's modes), and every edit that fails, goes through the case file:
+//! the edits applied to the file the case was read from, which is then
+//! validated as a whole. So an edited case, and the error of an edit that
+//! leaves the model, are always those the edited file gives (tested on
+//! every example).
+
+use super::{Case, CaseFile, ModeSection, ModesEntry, OneOrMany, SwirlSection};
+use crate::error::UserError;
+use seal_flow::OperatingPoint;
+use seal_linear::{Labyrinth, Mode, MultiGeometry};
+use std::sync::Arc;
+
+/// One change to a validated case.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Edit {
+    /// Multiplies every gap (or the clearance of every fin from the drawing).
+    GapFactor(f64),
+    /// Multiplies the gap (or clearance) of fin `j` (0-based).
+    GapFactorOf(usize, f64),
+    /// The supply total pressure p0, Pa.
+    P0(f64),
+    /// The exit static pressure pe, Pa.
+    Pe(f64),
+    /// The supply total temperature T0, K.
+    T0(f64),
+    /// Every cavity swirls at this speed relative to the vibrating part,
+    /// m/s (replaces the case's `[swirl]`).
+    UniformSwirl(f64),
+    /// Every mode of `[mode]` or `[[modes]]` at this frequency, Hz (modes
+    /// from `[fe]` keep theirs).
+    Frequency(f64),
+    /// Every rigid rotation about this torsion centre, m.
+    TorsionCentre(f64),
+    /// Every rotation's centre at this radius r_c, m (a stepped seal,
+    /// docs/theory.md §14).
+    TorsionCentreRadius(f64),
+    /// A Campbell table's point: the `[mode]` rotation at each (ND, Hz),
+    /// one mode per pair in this order.
+    Campbell(Vec<(i64, f64)>),
+}
+
+impl Edit {
+    /// Applies the edit to a case file, as if the user had written it.
+    fn apply_to(&self, file: &mut CaseFile) {
+        match self {
+            Edit::GapFactorOf(j, x) => file.geometry.scale_gap(j + 1, *x),
+            Edit::GapFactor(x) => file.geometry.scale_gaps(*x),
+            Edit::P0(x) => file.operating.p0 = *x,
+            Edit::Pe(x) => file.operating.pe = *x,
+            Edit::T0(x) => file.operating.t0 = *x,
+            Edit::UniformSwirl(x) => file.swirl = Some(SwirlSection { cavity: Some(*x), ..SwirlSection::default() }),
+            Edit::Frequency(x) => {
+                if let Some(m) = file.mode.as_mut() {
+                    m.frequency = *x;
+                }
+                if let Some(list) = file.modes.as_mut() {
+                    list.iter_mut().for_each(|e| e.frequency = *x);
+                }
+            }
+            Edit::TorsionCentre(x) => {
+                if let Some(m) = file.mode.as_mut() {
+                    m.torsion_centre = *x;
+                }
+                if let Some(list) = file.modes.as_mut() {
+                    list.iter_mut().filter(|e| e.torsion_centre.is_some()).for_each(|e| e.torsion_centre = Some(*x));
+                }
+            }
+            Edit::TorsionCentreRadius(x) => {
+                if let Some(m) = file.mode.as_mut() {
+                    m.torsion_centre_radius = Some(*x);
+                }
+                for e in file.modes.iter_mut().flatten() {
+                    if e.torsion_centre.is_some() {
+                        e.torsion_centre_radius = Some(*x);
+                    }
+                    if let Some(c) = e.motion.as_mut().and_then(|m| m.centre.as_mut()) {
+                        c[1] = *x;
+                    }
+                }
+            }
+            Edit::Campbell(lines) => {
+                if let Some(m) = file.mode.take() {
+                    file.modes = Some(lines.iter().map(|&(nd, f)| campbell_entry(&m, nd, f)).collect());
+                }
+            }
+        }
+    }
+}
+
+impl CaseFile {
+    /// This file with `edits` applied in order (as [`Edit`] says each
+    /// changes it), validated: [`Case::edited`] without a valid case to
+    /// start from.
+    ///
+    /// # Errors
+    /// As [`CaseFile::validate`] of the edited file.
+    pub fn validate_edited(&self, source: &str, edits: &[Edit]) -> Result<Case, UserError> {
+        edited_file(&Arc::new(self.clone()), source, edits.to_vec())
+    }
+}
+
+/// `origin` with `edits` applied, validated; the case remembers both.
+fn edited_file(origin: &Arc<CaseFile>, source: &str, edits: Vec<Edit>) -> Result<Case, UserError> {
+    let mut file = (**origin).clone();
+    for e in &edits {
+        e.apply_to(&mut file);
+    }
+    file.validate_from(source, Some(Arc::clone(origin)), edits)
+}
+
+/// The `[[modes]]` entry of one Campbell line's point: the `[mode]`
+/// rotation at ND `nd` and `frequency` (Hz).
+fn campbell_entry(m: &ModeSection, nd: i64, frequency: f64) -> ModesEntry {
+    ModesEntry {
+        nd: OneOrMany::One(nd),
+        frequency,
+        torsion_centre: Some(m.torsion_centre),
+        torsion_centre_radius: m.torsion_centre_radius,
+        motion: None,
+        gap_change: None,
+        area_change: None,
+        amplitude: m.amplitude,
+        modal_mass: m.modal_inertia,
+        structural_damping: m.structural_damping,
+    }
+}
+
+impl Case {
+    /// The case with `edits` applied in order (a sweep point, a Monte Carlo
+    /// sample): every value checked and the steady state solved again, as
+    /// if the file had said so.
+    ///
+    /// # Errors
+    /// The one-line [`UserError`] the edited case file gives: the field
+    /// (`[operating] pe`, `[geometry] gaps`, `[mode] frequency`, …) and its
+    /// range, or the steady state that cannot be solved.
+    ///
+    /// # Examples
+    /// ```
+    /// use seal_flutter::case::{Case, Edit};
+    /// let case = Case::load(None).unwrap();
+    /// // The default case at p0 = 2.2e5 Pa with every gap 10 % wider.
+    /// let hot = case.edited(&[Edit::P0(2.2e5), Edit::GapFactor(1.1)]).unwrap();
+    /// assert_eq!(hot.seal.operating().p0, 2.2e5);
+    /// assert!((hot.seal.gaps()[0] / case.seal.gaps()[0] - 1.1).abs() < 1e-15);
+    /// // An exit pressure above the supply leaves the model, naming the field.
+    /// let e = case.edited(&[Edit::Pe(3e5)]).unwrap_err();
+    /// assert!(e.to_string().contains("[operating] pe"), "{e}");
+    /// ```
+    pub fn edited(&self, edits: &[Edit]) -> Result<Case, UserError> {
+        if let Some(case) = self.rebuilt(edits) {
+            return Ok(case);
+        }
+        let mut all = self.edits.clone();
+        all.extend_from_slice(edits);
+        edited_file(&self.origin, &self.source, all)
+    }
+
+    /// The case at another operating point (Pa, K, Pa).
+    ///
+    /// # Errors
+    /// As [`Case::edited`].
+    pub fn with_operating(&self, p0: f64, t0: f64, pe: f64) -> Result<Case, UserError> {
+        self.edited(&[Edit::P0(p0), Edit::T0(t0), Edit::Pe(pe)])
+    }
+
+    /// The case with every gap (or clearance) multiplied by `factor`.
+    ///
+    /// # Errors
+    /// As [`Case::edited`].
+    pub fn with_gap_factor(&self, factor: f64) -> Result<Case, UserError> {
+        self.edited(&[Edit::GapFactor(factor)])
+    }
+
+    /// The case with every cavity swirling at `u` (m/s).
+    ///
+    /// # Errors
+    /// As [`Case::edited`].
+    pub fn with_uniform_swirl(&self, u: f64) -> Result<Case, UserError> {
+        self.edited(&[Edit::UniformSwirl(u)])
+    }
+
+    /// The case with every mode of `[mode]` or `[[modes]]` at `frequency` (Hz).
+    ///
+    /// # Errors
+    /// As [`Case::edited`].
+    pub fn with_frequency(&self, frequency: f64) -> Result<Case, UserError> {
+        self.edited(&[Edit::Frequency(frequency)])
+    }
+
+    /// The edits applied directly to the validated parts, or `None` where
+    /// they take the case file (a form rebuilt only there, or any failure:
+    /// the file then gives the error). Mirrors `CaseFile::validate` for
+    /// what the edits reach: the operating point and the gaps through
+    /// [`Labyrinth::new`], the swirl through `swirl::of_case`, the modes
+    /// through the same constructors, the checks through
+    /// `validity::check_case`.
+    fn rebuilt(&self, edits: &[Edit]) -> Option<Case> {
+        let file = &*self.origin;
+        // Effective gaps from the drawing and the Laby3 range warning are
+        // formed from the clearances: through the file.
+        if self.drawing.is_some() {
+            return None;
+        }
+        let op = self.seal.operating();
+        let (mut p0, mut t0, mut pe) = (op.p0, op.t0, op.pe);
+        let mut gaps: Option<Vec<f64>> = None;
+        let mut modes: Option<Vec<Mode>> = None;
+        // The `[swirl]` in force: the last uniform swirl of the edits so far, or the file's.
+        let mut swirl = self.edits.iter().rev().find_map(|e| match e {
+            Edit::UniformSwirl(u) => Some(SwirlSection { cavity: Some(*u), ..SwirlSection::default() }),
+            _ => None,
+        });
+        let mut swirl_edited = swirl.is_some();
+        for e in edits {
+            match *e {
+                Edit::GapFactor(x) => {
+                    gaps.get_or_insert_with(|| self.seal.gaps().to_vec()).iter_mut().for_each(|h| *h *= x);
+                }
+                Edit::GapFactorOf(j, x) => {
+                    if let Some(h) = gaps.get_or_insert_with(|| self.seal.gaps().to_vec()).get_mut(j) {
+                        *h *= x;
+                    }
+                }
+                Edit::P0(x) => p0 = x,
+                Edit::Pe(x) => pe = x,
+                Edit::T0(x) => t0 = x,
+                Edit::UniformSwirl(u) => {
+                    swirl = Some(SwirlSection { cavity: Some(u), ..SwirlSection::default() });
+                    swirl_edited = true;
+                }
+                // [fe] modes keep their frequency (the file's edit does not reach them).
+                Edit::Frequency(_) if file.fe.is_some() => {}
+                Edit::Frequency(f) => {
+                    let list = modes.get_or_insert_with(|| self.modes.clone());
+                    for m in list.iter_mut() {
+                        *m = m.with_frequency(f).ok()?;
+                    }
+                }
+                // A stepped seal's rotations are chord-rule shapes: through the file.
+                Edit::TorsionCentre(_) if self.motions.iter().any(Option::is_some) => return None,
+                Edit::TorsionCentre(r) => {
+                    let list = modes.get_or_insert_with(|| self.modes.clone());
+                    for m in list.iter_mut().filter(|m| m.torsion_centre().is_some()) {
+                        *m = m.with_torsion_centre(r).ok()?;
+                    }
+                }
+                Edit::TorsionCentreRadius(_) | Edit::Campbell(_) => return None,
+            }
+        }
+        if let Some(list) = &modes
+            && has_duplicates(list)
+        {
+            return None;
+        }
+        let operating = OperatingPoint::new(p0, t0, pe).ok()?;
+        let geometry = match gaps {
+            None => self.seal.geometry().clone(),
+            Some(gaps) => {
+                let g = self.seal.geometry();
+                // The file's own normals: the constructor normalises them.
+                let normals = file.geometry.land_normals.clone();
+                MultiGeometry::stepped(g.tip_radii().to_vec(), g.pitch(), g.heights().to_vec(), gaps, g.land(), normals)
+                    .ok()?
+            }
+        };
+        let seal = Labyrinth::new(*self.seal.gas(), operating, geometry).ok()?;
+        let section = if swirl_edited { swirl.as_ref() } else { file.swirl.as_ref() };
+        let (swirl, swirl_stationary) = crate::swirl::of_case(section, &seal, None, &self.source).ok()?;
+        let seal = seal.with_swirl(swirl.clone()).ok()?;
+        let mut edits_all = self.edits.clone();
+        edits_all.extend_from_slice(edits);
+        let mut case = Case {
+            source: self.source.clone(),
+            seal,
+            modes: modes.unwrap_or_else(|| self.modes.clone()),
+            barotropy: self.barotropy,
+            options: self.options,
+            swirl,
+            swirl_stationary,
+            drawing: None,
+            structural_damping: self.structural_damping.clone(),
+            rotations: self.rotations,
+            motions: self.motions.clone(),
+            warnings: Vec::new(),
+            origin: Arc::clone(&self.origin),
+            edits: edits_all,
+        };
+        crate::validity::check_case(&mut case).ok()?;
+        Some(case)
+    }
+}
+
+/// Whether two modes share their ND and frequency (the file then refuses them).
+fn has_duplicates(modes: &[Mode]) -> bool {
+    let mut keys: Vec<(i32, u64)> = modes.iter().map(|m| (m.nodal_diameter(), m.frequency().to_bits())).collect();
+    keys.sort_unstable();
+    keys.windows(2).any(|w| w[0] == w[1])
+}

@@ -1,0 +1,110 @@
+//! Typed edits of a validated case (`Case::edited`) against the edited case
+//! file validated from scratch (`CaseFile::validate_edited`): the same JSON,
+//! text and warnings, or the same error, on every example, for edits that
+//! stay in the model, leave it, and combine.
+
+use seal_flutter::case::{Case, CaseFile, Edit};
+use seal_flutter::run;
+use std::path::{Path, PathBuf};
+
+fn examples() -> Vec<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+    let mut out = Vec::new();
+    for dir in [root.clone(), root.join("engine")] {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.extension().is_some_and(|x| x == "toml") {
+                out.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// Everything a user sees of a case: the run's JSON and text, or the error.
+fn seen(case: Result<Case, seal_flutter::UserError>) -> String {
+    match case {
+        Err(e) => format!("error: {e}"),
+        Ok(c) => match run::evaluate(&c, c.barotropy) {
+            Err(e) => format!("run error: {e}"),
+            Ok(r) => {
+                let cv = run::evaluate(&c, seal_flutter::linear::Barotropy::Isentropic).unwrap_or(r.clone());
+                format!("{}\n{}\n{:?}", run::to_json(&c, &r), run::to_text(&c, &r, &cv), c.warnings)
+            }
+        },
+    }
+}
+
+fn edit_sets() -> Vec<Vec<Edit>> {
+    use Edit::*;
+    let mut sets: Vec<Vec<Edit>> = vec![
+        vec![],
+        vec![P0(2.6e5)],
+        vec![Pe(1.1e5)],
+        vec![T0(340.0)],
+        vec![P0(9e4)],  // below pe: no forward flow
+        vec![T0(-5.0)], // out of range
+        vec![GapFactor(1.15)],
+        vec![GapFactor(0.0)],  // a closed gap
+        vec![GapFactor(40.0)], // gaps above the cavity height: warnings
+        vec![GapFactorOf(0, 1.3)],
+        vec![GapFactorOf(1, 0.6)],
+        vec![UniformSwirl(35.0)],
+        vec![UniformSwirl(1e4)], // beyond the low-Mach model
+        vec![Frequency(1800.0)],
+        vec![Frequency(-1.0)],
+        vec![TorsionCentre(-2e-3)],
+        vec![TorsionCentre(f64::INFINITY)],
+        vec![TorsionCentreRadius(0.1)],
+        vec![GapFactor(0.9), P0(3.1e5), Pe(0.98e5), T0(310.0), UniformSwirl(20.0), TorsionCentre(5e-3)],
+        vec![GapFactor(1.1), GapFactorOf(0, 0.95), Frequency(2000.0)],
+    ];
+    // An edit after an edit: the second starts from the first's case.
+    sets.push(vec![P0(2.4e5), GapFactor(1.05)]);
+    sets
+}
+
+#[test]
+fn an_edited_case_is_the_edited_file_validated() {
+    let mut compared = 0;
+    for path in examples() {
+        let (file, source) = CaseFile::load(Some(&path)).unwrap();
+        let mut nominal = file.clone();
+        nominal.sweep = None;
+        nominal.uncertainty = None;
+        let Ok(case) = nominal.validate(&source) else { continue };
+        for edits in edit_sets() {
+            let direct = seen(case.edited(&edits));
+            let via_file = seen(nominal.validate_edited(&source, &edits));
+            assert_eq!(direct, via_file, "{}: {edits:?}", path.display());
+            compared += 1;
+        }
+        // Two edits in a row equal both at once.
+        let twice = case.edited(&[Edit::P0(2.4e5)]).and_then(|c| c.edited(&[Edit::GapFactor(1.05)]));
+        assert_eq!(seen(twice), seen(nominal.validate_edited(&source, &[Edit::P0(2.4e5), Edit::GapFactor(1.05)])));
+    }
+    assert!(compared >= 15 * 21, "only {compared} comparisons");
+}
+
+#[test]
+fn edits_move_what_they_name_and_nothing_else() {
+    let case = Case::load(None).unwrap();
+    let hot = case.with_operating(2.5e5, 320.0, 1.1e5).unwrap();
+    let op = hot.seal.operating();
+    assert_eq!((op.p0, op.t0, op.pe), (2.5e5, 320.0, 1.1e5));
+    assert_eq!(hot.seal.gaps(), case.seal.gaps());
+    assert_eq!(hot.modes, case.modes);
+    let wide = case.with_gap_factor(1.2).unwrap();
+    for (a, b) in wide.seal.gaps().iter().zip(case.seal.gaps()) {
+        assert_eq!(*a, b * 1.2);
+    }
+    let swirled = case.with_uniform_swirl(40.0).unwrap();
+    assert_eq!(swirled.swirl, vec![40.0]);
+    assert_eq!(swirled.seal.swirl(), &[40.0]);
+    let f = case.with_frequency(1000.0).unwrap();
+    assert!(f.modes.iter().all(|m| m.frequency() == 1000.0));
+    // An exit pressure above the supply names the field.
+    let e = case.with_operating(1e5, 300.0, 2e5).unwrap_err().to_string();
+    assert!(e.contains("[operating] pe") && e.contains("forward flow"), "{e}");
+}
