@@ -88,53 +88,34 @@ impl Rows<'_> {
         out.extend((0..self.cavities()).map(|c| self.block(c)));
     }
 
-    /// The blocks of cavity `c` (0-based).
+    /// The blocks of cavity `c` (0-based), laid out from its coefficients
+    /// ([`Rows::coeffs`]: the cavity equations are written once).
     #[inline(always)]
     fn block(&self, c: usize) -> Block {
-        let i = c64::new(0.0, 1.0);
-        let (g, o, df) = (self.gamma, self.omega[c], self.doppler[c]);
-        let of = o * df;
-        let half = if self.options.exit_temperature { 0.5 } else { 0.0 };
-        let x = if self.options.throughflow_momentum { 1.0 } else { 0.0 };
-        let nc = self.cavities();
+        let (k, _) = self.coeffs(c);
+        let upstream = c > 0;
         let mut d = [[ZERO; 3]; 3];
         let mut l = [[ZERO; 3]; 3];
         // Mass.
-        d[0][0] = re(self.g[c] + 1.0 + self.g[c + 1] - half);
-        d[0][1] = c64::new(half, g * of);
-        d[0][2] = c64::new(0.0, o * self.sigma[c]);
-        if c > 0 {
-            l[0][0] = re(-(1.0 + self.g[c]) + half);
-            l[0][1] = re(-half);
-        }
-        let up = if c + 1 < nc { re(-self.g[c + 1]) } else { ZERO };
-        let b0 = self.gap_forcing[c] - self.gap_forcing[c + 1] - i * (g * of) * self.volume_forcing[c];
-        // Energy (barotropy).
-        match self.barotropy {
-            Barotropy::HigherOrder => {
-                d[1][0] = c64::new(1.0, of);
-                d[1][1] = c64::new(-1.0, -g * of);
-                if c > 0 {
-                    l[1][0] = re(-1.0);
-                    l[1][1] = re(1.0);
-                }
-            }
-            Barotropy::Isentropic => {
-                d[1][0] = re(1.0);
-                d[1][1] = re(-g);
-            }
-            Barotropy::Isothermal => {
-                d[1][0] = re(1.0);
-                d[1][1] = re(-1.0);
-            }
-        }
+        d[0][0] = re(k.d00);
+        d[0][1] = k.d01;
+        d[0][2] = c64::new(0.0, k.d02);
+        // Energy (barotropy); the HO row reads −(P − Rh) of the cavity upstream.
+        d[1][0] = k.d10;
+        d[1][1] = k.d11;
         // Momentum, divided by Ω_k: regular at d_k = 0.
-        d[2][0] = re(self.sigma[c]);
-        d[2][2] = c64::new(df, -x / (g * o));
-        if c > 0 {
-            l[2][2] = c64::new(0.0, x / (g * o));
+        d[2][0] = re(k.sigma);
+        d[2][2] = k.d22;
+        if upstream {
+            l[0][0] = re(k.l00);
+            l[0][1] = re(k.l01);
+            if self.barotropy == Barotropy::HigherOrder {
+                l[1][0] = re(-1.0);
+                l[1][1] = re(1.0);
+            }
+            l[2][2] = c64::new(0.0, k.t);
         }
-        Block { d, l, up, b: [b0, ZERO, ZERO] }
+        Block { d, l, up: re(k.up), b: [k.b0, ZERO, ZERO] }
     }
 }
 
@@ -301,8 +282,10 @@ fn back_substitute(store: &BlockStore, x: &mut Vec<[c64; 3]>) {
 impl Rows<'_> {
     /// The nonzeros of cavity `c`'s rows (0-based; the rows of this
     /// module's documentation) and the ∞-norms (|z| as |Re z| + |Im z|) of
-    /// its three rows of A. The one place the cavity equations are written
-    /// for the structured elimination, its residual and the summary solve.
+    /// its three rows of A. The one place the cavity equations are written:
+    /// the structured elimination, its residual and the summary solve read
+    /// them, and [`Rows::block`] lays them out for the pivoting path and
+    /// the dense LU.
     #[inline(always)]
     fn coeffs(&self, c: usize) -> (Coeffs, [f64; 3]) {
         let nc = self.cavities();
