@@ -1,7 +1,7 @@
 //! `seal-flutter map`: stability maps streamed to CSV.
 //!
 //! Rows are formatted in parallel (rayon) in blocks of about
-//! [`BLOCK_POINTS`] points and written in order through a buffered writer,
+//! [`BLOCK_POINTS`] points and written in order by vectored writes of whole rows,
 //! so memory stays flat however large the grid.
 
 use crate::error::UserError;
@@ -102,13 +102,13 @@ impl StabilityMap {
             let eh_text = fmt_f64(eh);
             let mut w = vec![0.0; columns.len()];
             fill_w_tilde(&columns, eh, &mut w);
-            let mut r = ryu::Buffer::new();
+            let mut r = FloatText::new();
             for (s, v) in st_text.iter().zip(&w) {
                 buf.push_str(&eh_text);
                 buf.push(',');
                 buf.push_str(s);
                 buf.push(',');
-                buf.push_str(r.format_finite(*v));
+                r.push(buf, *v);
                 buf.push_str(if *v > 0.0 {
                     ",unstable\n"
                 } else if *v < 0.0 {
@@ -122,10 +122,47 @@ impl StabilityMap {
     }
 }
 
-/// Shortest round-trip text of a finite float (ryu), never NaN.
+/// Shortest round-trip text of a finite float, never NaN ([`FloatText`]).
 pub fn fmt_f64(v: f64) -> String {
-    debug_assert!(v.is_finite());
-    ryu::Buffer::new().format_finite(v).to_owned()
+    let mut s = String::new();
+    FloatText::new().push(&mut s, v);
+    s
+}
+
+/// The shortest round-trip text of finite floats: Żmij (`zmij`, a quarter
+/// faster than Ryū per number), spelled as Ryū spells it: a positive
+/// exponent without its sign ("1e16", not "1e+16"), the maps' spelling
+/// since they were first written. Equal to `ryu::Buffer::format_finite`
+/// byte for byte (tested on 10⁶ random bit patterns).
+pub struct FloatText(zmij::Buffer);
+
+impl FloatText {
+    /// A formatter (its buffer reused from number to number).
+    pub fn new() -> Self {
+        Self(zmij::Buffer::new())
+    }
+
+    /// Appends the text of `v` (finite) to `buf`.
+    #[inline]
+    pub fn push(&mut self, buf: &mut String, v: f64) {
+        debug_assert!(v.is_finite());
+        let s = self.0.format_finite(v);
+        // A sign in the text is an exponent's, within its last five bytes ("e+308").
+        let tail = s.len().saturating_sub(5);
+        match s.as_bytes()[tail..].iter().position(|&b| b == b'+').map(|i| tail + i) {
+            Some(i) => {
+                buf.push_str(&s[..i]);
+                buf.push_str(&s[i + 1..]);
+            }
+            None => buf.push_str(s),
+        }
+    }
+}
+
+impl Default for FloatText {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 /// Writes `header`, then `n_rows` rows of `points_per_row` points each,
@@ -154,7 +191,7 @@ where
     W: Write,
     F: Fn(usize, &mut String) -> Result<(), String> + Sync,
 {
-    let mut out = std::io::BufWriter::with_capacity(1 << 20, out);
+    let mut out = out;
     out.write_all(header.as_bytes())?;
     let total = n_rows.saturating_mul(points_per_row);
     let bar = (progress && total > PROGRESS_MIN_POINTS).then(|| Progress::new(n_rows as u64));
@@ -190,7 +227,7 @@ where
                 let format = &format;
                 s.spawn(move |_| *formatted = format(next, end, next_end));
             }
-            written = cur[..end - start].iter().try_for_each(|t| out.write_all(t.as_bytes()));
+            written = write_rows(&mut out, &cur[..end - start]);
         });
         written?;
         formatted.map_err(invalid)?;
@@ -204,6 +241,22 @@ where
         b.finish_and_clear();
     }
     out.flush()
+}
+
+/// Writes `rows` in order by vectored writes of whole rows (no copy into a
+/// buffer first; the writer takes up to its limit of rows per call).
+fn write_rows(out: &mut impl Write, rows: &[String]) -> std::io::Result<()> {
+    let mut slices: Vec<std::io::IoSlice<'_>> = rows.iter().map(|r| std::io::IoSlice::new(r.as_bytes())).collect();
+    let mut rest = &mut slices[..];
+    while !rest.is_empty() {
+        match out.write_vectored(rest) {
+            Ok(0) => return Err(std::io::ErrorKind::WriteZero.into()),
+            Ok(n) => std::io::IoSlice::advance_slices(&mut rest, n),
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(())
 }
 
 /// Set (by the command line's Ctrl-C handler) to stop a streamed map at the
@@ -303,7 +356,7 @@ pub struct DimMap {
     pub centre_radius: Option<f64>,
 }
 
-/// The longest shortest-round-trip text of an f64 (ryu), e.g.
+/// The longest shortest-round-trip text of an f64 ([`FloatText`]), e.g.
 /// `-2.2250738585072014e-308`.
 pub const MAX_FLOAT_TEXT: usize = 24;
 
@@ -374,7 +427,7 @@ impl DimMap {
         stream_rows(out, header, self.n, m, progress, |i, buf| {
             let x = linspace(lo, hi, self.n, i);
             let x_text = fmt_f64(x);
-            let mut r = ryu::Buffer::new();
+            let mut r = FloatText::new();
             let mut ws = MultiWorkspace::new();
             // The seal with this row's swirl, or the case's own.
             let seal = match self.rows {
@@ -417,7 +470,7 @@ impl DimMap {
                     .map(|m| m.with_nodal_diameter(nd));
                 buf.push_str(&x_text);
                 buf.push(',');
-                buf.push_str(r.format_finite(f));
+                r.push(buf, f);
                 buf.push(',');
                 buf.push_str(&nd.to_string());
                 let result = mode.and_then(|mode| {
@@ -429,10 +482,10 @@ impl DimMap {
                 match result {
                     Ok((work, w_tilde, stable, verdict)) => {
                         buf.push(',');
-                        buf.push_str(r.format_finite(work));
+                        r.push(buf, work);
                         buf.push(',');
                         if let Some(w) = w_tilde {
-                            buf.push_str(r.format_finite(w));
+                            r.push(buf, w);
                         }
                         buf.push_str(if stable { ",true," } else { ",false," });
                         buf.push_str(verdict.name());
@@ -471,6 +524,48 @@ pub fn parse_range(flag: &str, text: &str) -> Result<(f64, f64), UserError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn float_text_is_ryu_byte_for_byte() {
+        // Random bit patterns (every exponent, subnormals), decimal grids,
+        // and the values where the spellings part: positive exponents.
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut values: Vec<f64> = (0..1_000_000)
+            .map(|i| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                match i % 3 {
+                    0 => f64::from_bits(x),
+                    1 => (x as f64 / u64::MAX as f64 - 0.5) * 10f64.powi((x >> 58) as i32 - 30),
+                    _ => ((x % 2_000_001) as f64 - 1e6) * 1e-3,
+                }
+            })
+            .filter(|v| v.is_finite())
+            .collect();
+        values.extend([
+            0.0,
+            -0.0,
+            1.0,
+            1e15,
+            1e16,
+            -1e16,
+            1e21,
+            1e-5,
+            1e-7,
+            5e-324,
+            f64::MAX,
+            f64::MIN,
+            f64::MIN_POSITIVE,
+        ]);
+        let (mut ours, mut theirs) = (FloatText::new(), ryu::Buffer::new());
+        let mut buf = String::new();
+        for v in values {
+            buf.clear();
+            ours.push(&mut buf, v);
+            assert_eq!(buf, theirs.format_finite(v), "{v:e}");
+        }
+    }
 
     #[test]
     fn the_size_bound_bounds_the_bytes_written_and_is_tight() {
