@@ -97,6 +97,18 @@ pub struct Case {
 /// The largest nodal diameter accepted.
 pub const MAX_ND: i64 = 100_000;
 
+/// A nodal diameter as read (`label` names it: `[mode] nodal_diameters`,
+/// `--nd`), within ±[`MAX_ND`].
+///
+/// # Errors
+/// The message naming `label` and the range.
+pub fn nodal_diameter(label: &str, nd: i64) -> Result<i32, String> {
+    match i32::try_from(nd) {
+        Ok(v) if (-MAX_ND..=MAX_ND).contains(&nd) => Ok(v),
+        _ => Err(format!("{label} = {nd} is out of range: must be an integer with |nd| <= {MAX_ND}")),
+    }
+}
+
 /// A parser's message with a NaN it quotes spelled out, as every other
 /// message spells it (the program never prints "NaN").
 fn no_nan(msg: &str) -> String {
@@ -519,13 +531,7 @@ impl CaseFile {
             None => err(format!("{section}: {e}")),
         };
         // `field` names the value as the user wrote it ("[[modes]] entry 2 nd").
-        let nd_of = |field: &str, nd: i64| -> Result<i32, UserError> {
-            if (-MAX_ND..=MAX_ND).contains(&nd) {
-                Ok(i32::try_from(nd).unwrap_or_default())
-            } else {
-                Err(err(format!("{field} = {nd} is out of range: must be an integer with |nd| <= {MAX_ND}")))
-            }
-        };
+        let nd_of = |field: &str, nd: i64| nodal_diameter(field, nd).map_err(err);
         let mut modes = Vec::new();
         match (&self.mode, &self.modes, &self.fe) {
             (Some(m), None, None) => {

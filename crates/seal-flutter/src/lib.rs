@@ -31,7 +31,9 @@ pub mod documents;
 pub mod error;
 pub mod fe;
 pub mod map;
+pub mod nonlinear;
 pub mod output;
+pub mod point;
 #[cfg(feature = "report")]
 pub use seal_plot as plot;
 #[cfg(feature = "report")]

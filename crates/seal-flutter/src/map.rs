@@ -17,6 +17,8 @@ pub const BLOCK_POINTS: usize = 1 << 16;
 pub const PROGRESS_MIN_POINTS: usize = 1_000_000;
 /// The largest grid side accepted.
 pub const MAX_N: usize = 100_000;
+/// The largest map written without `--force`, bytes of CSV.
+pub const MAP_SIZE_LIMIT: f64 = 2e9;
 
 /// The largest |value| of an --eh-range end: beyond it W̃ leaves double
 /// precision's comfortable range and ẽh′ means a torsion centre that zeroes
@@ -118,6 +120,53 @@ impl StabilityMap {
                 });
             }
             Ok(())
+        })
+    }
+}
+
+/// The heat map of a non-dimensional map ([`StabilityMap::heat_map`]).
+impl StabilityMap {
+    /// The heat map of a non-dimensional map on at most 160×160 cells, with the
+    /// critical-St curve.
+    ///
+    /// # Errors
+    /// A [`UserError`] if a critical-St solve fails.
+    #[cfg(feature = "report")]
+    pub fn heat_map(&self) -> Result<crate::plot::HeatMap, UserError> {
+        let map = self;
+        let m = map.n.min(160);
+        let coarse = StabilityMap { n: m, ..map.clone() };
+        let x: Vec<f64> = (0..m).map(|j| coarse.st_at(j)).collect();
+        let y: Vec<f64> = (0..m).map(|i| coarse.eh_at(i)).collect();
+        let cols = coarse.columns_for(&x);
+        let mut values = vec![0.0; m * m];
+        for (i, row) in values.chunks_mut(m).enumerate() {
+            seal_analytic::kernel::fill_w_tilde(&cols, y[i], row);
+        }
+        let mut curve = Vec::new();
+        for i in 0..400 {
+            let e = crate::map::linspace(map.eh.0, map.eh.1, 400, i);
+            let roots = match map.frequency {
+                Frequency::Omega(o) => seal_analytic::st_critical_fixed_omega(map.model, o, e, map.h_prime, map.gamma),
+                Frequency::K(k) => seal_analytic::st_critical_fixed_k(map.model, k, e, map.h_prime, map.gamma),
+            }
+            .map_err(|e| UserError::from_library(&e, crate::error::flag))?;
+            curve.extend(roots.into_iter().filter(|s| (map.st.0..=map.st.1).contains(s)).map(|s| (s, e)));
+        }
+        let what = match map.frequency {
+            Frequency::Omega(o) => format!("Ω = {o}"),
+            Frequency::K(k) => format!("k = {k}"),
+        };
+        Ok(crate::plot::HeatMap {
+            title: format!("W̃ ({}, {what}, h′ = {}, γ = {})", map.model.name(), map.h_prime, map.gamma),
+            x_label: "St = ω R/(ND a_c) (-)".into(),
+            y_label: "ẽh′ (-)".into(),
+            legend: ("unstable (W̃ > 0)", "stable (W̃ < 0)"),
+            x,
+            y,
+            values,
+            curve,
+            bar_label: "W̃ (-); black line: W̃ = 0, stability limit".into(),
         })
     }
 }

@@ -34,6 +34,26 @@ impl Barotropy {
             Barotropy::Isothermal => "isothermal",
         }
     }
+
+    /// The barotropy of a closed-form model: HO, CV (isentropic) or
+    /// isothermal; `None` for Eq. 29 as printed, which is a formula, not a
+    /// barotropy.
+    ///
+    /// # Examples
+    /// ```
+    /// use seal_analytic::Model;
+    /// use seal_linear::Barotropy;
+    /// assert_eq!(Barotropy::of_model(Model::Isentropic), Some(Barotropy::Isentropic));
+    /// assert_eq!(Barotropy::of_model(Model::Published), None);
+    /// ```
+    pub fn of_model(model: seal_analytic::Model) -> Option<Barotropy> {
+        match model {
+            seal_analytic::Model::HigherOrder => Some(Barotropy::HigherOrder),
+            seal_analytic::Model::Isentropic => Some(Barotropy::Isentropic),
+            seal_analytic::Model::Isothermal => Some(Barotropy::Isothermal),
+            seal_analytic::Model::Published => None,
+        }
+    }
 }
 
 /// Physics options beyond the paper; both off by default, so the default

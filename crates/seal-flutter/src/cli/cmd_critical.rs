@@ -12,7 +12,7 @@ use std::io::Write;
 /// `critical`.
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
-pub struct CriticalArgs {
+pub(crate) struct CriticalArgs {
     /// Non-dimensional torsion centre e h' (not with --zero-nd).
     #[arg(
         long,
@@ -21,28 +21,28 @@ pub struct CriticalArgs {
         required_unless_present = "zero_nd",
         conflicts_with = "zero_nd"
     )]
-    pub eh: Option<f64>,
+    pub(crate) eh: Option<f64>,
     /// h' (>= 1).
     #[arg(long = "h-prime", value_name = "H")]
-    pub h_prime: f64,
+    pub(crate) h_prime: f64,
     /// Omega fixed (explicit critical St).
     #[arg(long, value_name = "W", conflicts_with = "k")]
-    pub omega: Option<f64>,
+    pub(crate) omega: Option<f64>,
     /// k = Omega/St fixed (implicit, Eq. 37; every root in St 1e-3..1e3).
     #[arg(long, value_name = "K")]
-    pub k: Option<f64>,
+    pub(crate) k: Option<f64>,
     /// The ND = 0 critical e h' at --omega instead.
     #[arg(long = "zero-nd")]
-    pub zero_nd: bool,
+    pub(crate) zero_nd: bool,
     /// Heat-capacity ratio (> 1).
     #[arg(long, default_value_t = 1.4)]
-    pub gamma: f64,
+    pub(crate) gamma: f64,
     /// Model.
     #[arg(long, value_enum, default_value_t = ModelArg::Ho)]
-    pub model: ModelArg,
+    pub(crate) model: ModelArg,
     /// Print one JSON object.
     #[arg(long)]
-    pub json: bool,
+    pub(crate) json: bool,
 }
 
 pub(super) fn cmd_critical(a: &CriticalArgs, out: &mut dyn Write) -> Result<(), UserError> {

@@ -12,19 +12,19 @@ use std::io::Write;
 /// `flow`.
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
-pub struct FlowArgs {
+pub(crate) struct FlowArgs {
     /// Total pressure ratio P0/pe (> 1).
     #[arg(long = "pi-t", value_name = "X")]
-    pub pi_t: f64,
+    pub(crate) pi_t: f64,
     /// Heat-capacity ratio (> 1).
     #[arg(long, default_value_t = 1.4)]
-    pub gamma: f64,
+    pub(crate) gamma: f64,
     /// Effective gap ratio A2/A1 (exit/inlet, > 0).
     #[arg(long = "area-ratio", default_value_t = 1.0)]
-    pub area_ratio: f64,
+    pub(crate) area_ratio: f64,
     /// Print one JSON object.
     #[arg(long)]
-    pub json: bool,
+    pub(crate) json: bool,
 }
 
 pub(super) fn cmd_flow(a: &FlowArgs, out: &mut dyn Write) -> Result<(), UserError> {

@@ -3,9 +3,11 @@
 use crate::case::Case;
 use crate::cli::{ModelArg, analytic_err};
 use crate::error::{UserError, param_message};
-use crate::map::{DimAxis, DimMap, Frequency, MAX_N, StabilityMap, parse_range};
+use crate::map::{
+    DimAxis, DimMap, EH_RANGE_MAX, Frequency, MAP_SIZE_LIMIT, MAX_N, R_RANGE_MAX, ST_RANGE, StabilityMap, parse_range,
+};
 use crate::output::{check_outputs, stream_atomic, write_atomic};
-use crate::plot::{HeatMap, heat_map};
+use crate::plot::heat_map;
 use clap::Args;
 use seal_analytic::Model;
 use seal_flow::param::show;
@@ -15,43 +17,43 @@ use std::path::PathBuf;
 /// `map`.
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
-pub struct MapArgs {
+pub(crate) struct MapArgs {
     /// Dimensional map over this case file (torsion centre r/L x frequency or x ND).
     #[arg(long, value_name = "CASE")]
-    pub case: Option<PathBuf>,
+    pub(crate) case: Option<PathBuf>,
     /// Omega fixed (non-dimensional map).
     #[arg(long, value_name = "W", conflicts_with_all = ["k", "case"])]
-    pub omega: Option<f64>,
+    pub(crate) omega: Option<f64>,
     /// k = Omega/St fixed (non-dimensional map).
     #[arg(long, value_name = "K", conflicts_with = "case")]
-    pub k: Option<f64>,
+    pub(crate) k: Option<f64>,
     /// h' (>= 1; non-dimensional map).
     #[arg(long = "h-prime", value_name = "H", conflicts_with = "case")]
-    pub h_prime: Option<f64>,
+    pub(crate) h_prime: Option<f64>,
     /// Heat-capacity ratio (1 + 1e-6 to 10; non-dimensional map: a case has its own).
     #[arg(long, default_value_t = 1.4, conflicts_with = "case")]
-    pub gamma: f64,
+    pub(crate) gamma: f64,
     /// Model (non-dimensional map: a case has its own `[model]`).
     #[arg(long, value_enum, default_value_t = ModelArg::Ho, conflicts_with = "case")]
-    pub model: ModelArg,
+    pub(crate) model: ModelArg,
     /// e h' range A:B, linearly spaced (non-dimensional map).
     #[arg(long = "eh-range", value_name = "A:B", allow_hyphen_values = true, conflicts_with = "case")]
-    pub eh_range: Option<String>,
+    pub(crate) eh_range: Option<String>,
     /// St range C:D (1e-6 to 1e6), log-spaced (non-dimensional map).
     #[arg(long = "st-range", value_name = "C:D", conflicts_with = "case")]
-    pub st_range: Option<String>,
+    pub(crate) st_range: Option<String>,
     /// r/L range A:B (dimensional map), linearly spaced.
     #[arg(long = "r-range", value_name = "A:B", allow_hyphen_values = true, conflicts_with = "swirl_range")]
-    pub r_range: Option<String>,
+    pub(crate) r_range: Option<String>,
     /// Uniform cavity swirl range A:B in m/s relative to the vibrating part (dimensional map over the case's own mode shape), linearly spaced.
     #[arg(long = "swirl-range", value_name = "A:B", allow_hyphen_values = true)]
-    pub swirl_range: Option<String>,
+    pub(crate) swirl_range: Option<String>,
     /// Frequency range C:D in Hz (dimensional map), log-spaced.
     #[arg(long = "frequency-range", value_name = "C:D", conflicts_with = "nd_range")]
-    pub frequency_range: Option<String>,
+    pub(crate) frequency_range: Option<String>,
     /// Nodal-diameter range A:B (dimensional map), every integer.
     #[arg(long = "nd-range", value_name = "A:B", allow_hyphen_values = true)]
-    pub nd_range: Option<String>,
+    pub(crate) nd_range: Option<String>,
     /// The nodal diameter of a --frequency-range map (default: the case's only ND).
     #[arg(
         long,
@@ -60,19 +62,19 @@ pub struct MapArgs {
         conflicts_with = "nd_range",
         requires = "frequency_range"
     )]
-    pub nd: Option<i32>,
+    pub(crate) nd: Option<i32>,
     /// Points per axis (2..=100000): both axes of the non-dimensional map; the row axis (--r-range or --swirl-range) and a --frequency-range axis of the dimensional map (an --nd-range axis has every integer).
     #[arg(long, default_value_t = 200)]
-    pub n: usize,
+    pub(crate) n: usize,
     /// Write a map larger than the size limit (2 GB of CSV).
     #[arg(long)]
-    pub force: bool,
+    pub(crate) force: bool,
     /// Output CSV file (- for standard output).
     #[arg(long, value_name = "FILE.csv", allow_hyphen_values = true)]
-    pub out: PathBuf,
+    pub(crate) out: PathBuf,
     /// Also write an SVG heat map (non-dimensional map).
     #[arg(long, value_name = "FILE.svg")]
-    pub svg: Option<PathBuf>,
+    pub(crate) svg: Option<PathBuf>,
 }
 
 pub(super) fn check_n(n: usize) -> Result<usize, UserError> {
@@ -82,8 +84,6 @@ pub(super) fn check_n(n: usize) -> Result<usize, UserError> {
         Err(UserError::new(format!("--n = {n} is out of range: must be an integer from 2 to {MAX_N}")))
     }
 }
-
-pub use crate::map::{EH_RANGE_MAX, R_RANGE_MAX, ST_RANGE};
 
 /// Checks that both ends of `range` lie within ±`limit`, naming `flag`.
 pub(super) fn within(flag: &str, range: (f64, f64), limit: f64) -> Result<(f64, f64), UserError> {
@@ -97,9 +97,6 @@ pub(super) fn within(flag: &str, range: (f64, f64), limit: f64) -> Result<(f64, 
         )))
     }
 }
-
-/// The largest map written without `--force`, bytes of CSV.
-pub const MAP_SIZE_LIMIT: f64 = 2e9;
 
 /// Refuses a map above [`MAP_SIZE_LIMIT`] unless `force` (`bytes` is an
 /// upper bound on its size), and says how big it will be when it is large.
@@ -283,49 +280,7 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
     check_size(n as f64 * n as f64, map.size_bound(), a.force, &a.out)?;
     stream_atomic(&a.out, out, |file| map.write_csv(file, progress))?;
     if let Some(svg) = &a.svg {
-        write_atomic(svg, heat_map(&nd_heat_map(&map)?)?.as_bytes())?;
+        write_atomic(svg, heat_map(&map.heat_map()?)?.as_bytes())?;
     }
     Ok(())
-}
-
-/// The heat map of a non-dimensional map on at most 160×160 cells, with the
-/// critical-St curve.
-///
-/// # Errors
-/// A [`UserError`] if a critical-St solve fails.
-pub fn nd_heat_map(map: &StabilityMap) -> Result<HeatMap, UserError> {
-    let m = map.n.min(160);
-    let coarse = StabilityMap { n: m, ..map.clone() };
-    let x: Vec<f64> = (0..m).map(|j| coarse.st_at(j)).collect();
-    let y: Vec<f64> = (0..m).map(|i| coarse.eh_at(i)).collect();
-    let cols = coarse.columns_for(&x);
-    let mut values = vec![0.0; m * m];
-    for (i, row) in values.chunks_mut(m).enumerate() {
-        seal_analytic::kernel::fill_w_tilde(&cols, y[i], row);
-    }
-    let mut curve = Vec::new();
-    for i in 0..400 {
-        let e = crate::map::linspace(map.eh.0, map.eh.1, 400, i);
-        let roots = match map.frequency {
-            Frequency::Omega(o) => seal_analytic::st_critical_fixed_omega(map.model, o, e, map.h_prime, map.gamma),
-            Frequency::K(k) => seal_analytic::st_critical_fixed_k(map.model, k, e, map.h_prime, map.gamma),
-        }
-        .map_err(analytic_err)?;
-        curve.extend(roots.into_iter().filter(|s| (map.st.0..=map.st.1).contains(s)).map(|s| (s, e)));
-    }
-    let what = match map.frequency {
-        Frequency::Omega(o) => format!("Ω = {o}"),
-        Frequency::K(k) => format!("k = {k}"),
-    };
-    Ok(HeatMap {
-        title: format!("W̃ ({}, {what}, h′ = {}, γ = {})", map.model.name(), map.h_prime, map.gamma),
-        x_label: "St = ω R/(ND a_c) (-)".into(),
-        y_label: "ẽh′ (-)".into(),
-        legend: ("unstable (W̃ > 0)", "stable (W̃ < 0)"),
-        x,
-        y,
-        values,
-        curve,
-        bar_label: "W̃ (-); black line: W̃ = 0, stability limit".into(),
-    })
 }

@@ -10,44 +10,44 @@ use std::path::PathBuf;
 
 /// `run`.
 #[derive(Debug, Args, Default)]
-pub struct RunArgs {
+pub(crate) struct RunArgs {
     /// Case file (TOML, or JSON by extension; - reads TOML from standard input); the embedded default when omitted.
-    pub case: Option<PathBuf>,
+    pub(crate) case: Option<PathBuf>,
     /// Print one JSON document.
     #[arg(long, conflicts_with = "csv")]
-    pub json: bool,
+    pub(crate) json: bool,
     /// Print the per-ND table as CSV.
     #[arg(long)]
-    pub csv: bool,
+    pub(crate) csv: bool,
     /// With a `[sweep]` section: write W against speed per ND as SVG.
     #[arg(long = "sweep-svg", value_name = "FILE.svg")]
-    pub sweep_svg: Option<PathBuf>,
+    pub(crate) sweep_svg: Option<PathBuf>,
     /// With a `[sweep]` section: write the Campbell chart (frequency per ND against speed, points coloured by W) as SVG.
     #[arg(long = "campbell-svg", value_name = "FILE.svg")]
-    pub campbell_svg: Option<PathBuf>,
+    pub(crate) campbell_svg: Option<PathBuf>,
     /// With --samples: write the one-at-a-time sensitivity (tornado) of the least stable mode's W as SVG.
     #[arg(long = "tornado-svg", value_name = "FILE.svg", requires = "samples")]
-    pub tornado_svg: Option<PathBuf>,
+    pub(crate) tornado_svg: Option<PathBuf>,
     /// Monte Carlo over the case's `[uncertainty]` section with N samples (adds percentiles, P(unstable) and a sensitivity table).
     #[arg(long, value_name = "N")]
-    pub samples: Option<usize>,
+    pub(crate) samples: Option<usize>,
     /// The seed of the Monte Carlo (an integer; the same seed gives the same bytes).
     #[arg(long, value_name = "S", default_value_t = 0, requires = "samples")]
-    pub seed: u64,
+    pub(crate) seed: u64,
     /// Also write an SVG chart of every mode against its ND, with the frequency on a second axis.
     #[arg(long, value_name = "FILE.svg")]
-    pub svg: Option<PathBuf>,
+    pub(crate) svg: Option<PathBuf>,
     /// Write the design-review report: one self-contained HTML page (verdict, inputs, steady state, modes, figures, provenance).
     #[arg(long, value_name = "FILE.html")]
-    pub report: Option<PathBuf>,
+    pub(crate) report: Option<PathBuf>,
     /// What the chart plots: the work per cycle W (J) or the damping ratio (needs modal_inertia or modal_mass).
     #[arg(long = "svg-quantity", value_enum, default_value_t = SvgQuantity::Work, requires = "svg")]
-    pub svg_quantity: SvgQuantity,
+    pub(crate) svg_quantity: SvgQuantity,
 }
 
 /// The quantity of `run --svg`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
-pub enum SvgQuantity {
+pub(crate) enum SvgQuantity {
     /// Work per cycle W, J.
     #[default]
     Work,

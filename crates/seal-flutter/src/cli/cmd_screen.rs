@@ -9,22 +9,22 @@ use std::path::PathBuf;
 
 /// `screen`.
 #[derive(Debug, Args)]
-pub struct ScreenArgs {
+pub(crate) struct ScreenArgs {
     /// Case files, or folders of case files (*.toml, *.json).
     #[arg(required = true)]
-    pub paths: Vec<PathBuf>,
+    pub(crate) paths: Vec<PathBuf>,
     /// Print one JSON array, one object per seal.
     #[arg(long, conflicts_with = "csv")]
-    pub json: bool,
+    pub(crate) json: bool,
     /// Print the rows as CSV.
     #[arg(long)]
-    pub csv: bool,
+    pub(crate) csv: bool,
     /// Exit with code 1 when any seal is unstable (by its net damping when the case gives structural_damping).
     #[arg(long = "fail-on-unstable")]
-    pub fail_on_unstable: bool,
+    pub(crate) fail_on_unstable: bool,
     /// Write the design-review report: one HTML page with every seal sorted by margin and a section per seal.
     #[arg(long, value_name = "FILE.html")]
-    pub report: Option<PathBuf>,
+    pub(crate) report: Option<PathBuf>,
 }
 
 pub(super) fn cmd_screen(a: &ScreenArgs, out: &mut dyn Write) -> Result<Outcome, UserError> {

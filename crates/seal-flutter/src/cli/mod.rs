@@ -6,7 +6,7 @@ use crate::error::{UserError, flag};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use seal_analytic::{AnalyticError, Model};
 use seal_flow::FlowError;
-use seal_linear::{LinearError, Options};
+use seal_linear::Options;
 use std::io::Write;
 
 mod cmd_critical;
@@ -17,20 +17,13 @@ mod cmd_run;
 mod cmd_screen;
 mod cmd_transient;
 
-pub use cmd_critical::CriticalArgs;
-use cmd_critical::cmd_critical;
-pub use cmd_flow::FlowArgs;
-use cmd_flow::cmd_flow;
-use cmd_map::cmd_map;
-pub use cmd_map::{EH_RANGE_MAX, MAP_SIZE_LIMIT, MapArgs, R_RANGE_MAX, ST_RANGE, nd_heat_map};
-pub use cmd_point::PointArgs;
-use cmd_point::cmd_point;
-use cmd_run::cmd_run;
-pub use cmd_run::{RunArgs, SvgQuantity};
-pub use cmd_screen::ScreenArgs;
-use cmd_screen::cmd_screen;
-use cmd_transient::cmd_transient;
-pub use cmd_transient::{TRANSIENT_OMEGA_SHOWN, TransientArgs};
+use cmd_critical::{CriticalArgs, cmd_critical};
+use cmd_flow::{FlowArgs, cmd_flow};
+use cmd_map::{MapArgs, cmd_map};
+use cmd_point::{PointArgs, cmd_point};
+use cmd_run::{RunArgs, cmd_run};
+use cmd_screen::{ScreenArgs, cmd_screen};
+use cmd_transient::{TransientArgs, cmd_transient};
 
 /// Labyrinth-seal flutter: work per cycle, stability per nodal diameter and
 /// stability maps of two-fin straight seals (the higher-order model, the
@@ -41,12 +34,12 @@ pub use cmd_transient::{TRANSIENT_OMEGA_SHOWN, TransientArgs};
 pub struct Cli {
     /// The command; `run` on the embedded default case when omitted.
     #[command(subcommand)]
-    pub command: Option<Command>,
+    command: Option<Command>,
 }
 
 /// The subcommands.
 #[derive(Debug, Subcommand)]
-pub enum Command {
+enum Command {
     /// Steady flow of a two-fin seal: pi_s, pi_c, h', choking (docs/theory.md section 1).
     Flow(FlowArgs),
     /// One non-dimensional point: p^_s, p^_c, W~ and the verdict.
@@ -75,7 +68,7 @@ pub enum Outcome {
 
 /// The closed-form or barotropic model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ModelArg {
+pub(crate) enum ModelArg {
     /// Higher-order model, exact.
     Ho,
     /// Eq. 29 as printed in the paper.
@@ -99,7 +92,7 @@ impl From<ModelArg> for Model {
 
 /// Which solver evaluates a point.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum SolverArg {
+pub(crate) enum SolverArg {
     /// The closed forms (seal-analytic).
     Analytic,
     /// The 3x3 system solved with faer (seal-linear).
@@ -108,18 +101,18 @@ pub enum SolverArg {
 
 /// The physics options beyond the paper (docs/theory.md §3, §7), off by default.
 #[derive(Debug, Clone, Copy, Args)]
-pub struct PhysicsFlags {
+pub(crate) struct PhysicsFlags {
     /// Exit-temperature coupling: the exit flow scales as p_c/sqrt(T_c).
     #[arg(long = "exit-temperature")]
-    pub exit_temperature: bool,
+    pub(crate) exit_temperature: bool,
     /// Through-flow momentum exchange in the circumferential momentum equation.
     #[arg(long = "throughflow-momentum")]
-    pub throughflow_momentum: bool,
+    pub(crate) throughflow_momentum: bool,
 }
 
 impl PhysicsFlags {
     /// These flags as linear-layer options, or-ed with `base`.
-    pub fn options(self, base: Options) -> Options {
+    pub(crate) fn options(self, base: Options) -> Options {
         Options {
             exit_temperature: self.exit_temperature || base.exit_temperature,
             throughflow_momentum: self.throughflow_momentum || base.throughflow_momentum,
@@ -162,10 +155,6 @@ fn flow_err(e: FlowError) -> UserError {
 }
 
 fn analytic_err(e: AnalyticError) -> UserError {
-    UserError::from_library(&e, flag)
-}
-
-fn linear_err(e: LinearError) -> UserError {
     UserError::from_library(&e, flag)
 }
 

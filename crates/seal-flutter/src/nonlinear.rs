@@ -1,0 +1,273 @@
+//! The nonlinear check of a case (docs/theory.md §7): one mode of the case
+//! integrated in time by the nonlinear cavity equations (seal-transient) at
+//! one or more amplitudes, each against the linear W of the same mode. Two
+//! fins at any nodal diameter; N fins at ND 0 through the chained cavities.
+//! `seal-flutter transient` parses its arguments, calls [`study`] and
+//! renders the result ([`Study::to_text`], [`Study::document`],
+//! [`Study::loop_chart`]).
+
+use crate::case::Case;
+use crate::documents::{TransientJson, TransientRunJson};
+use crate::error::{UserError, flag, param_message};
+use seal_linear::{Barotropy, LinearError, Mode, Options, Verdict};
+use seal_transient::{TransientSettings, simulate_multi, simulate_with_progress};
+
+/// The Ω range over which the nonlinear run's agreement with the linear W
+/// was shown (docs/theory.md §7, §12); outside it the study warns.
+pub const TRANSIENT_OMEGA_SHOWN: (f64, f64) = (0.05, 100.0);
+
+/// One amplitude of a [`Study`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Run {
+    /// The modal amplitude (rad for a rotation).
+    pub amplitude: f64,
+    /// W of the nonlinear run, J.
+    pub work_per_cycle: f64,
+    /// The linear W of the same mode, J.
+    pub work_per_cycle_linear: f64,
+    /// The linear verdict.
+    pub verdict_linear: Verdict,
+    /// Cycles integrated until the response was periodic.
+    pub cycles: usize,
+}
+
+impl Run {
+    /// W nonlinear / W linear; `None` where the linear W is neutral (0/0 at
+    /// a torsion centre at the cavity midpoint), never NaN.
+    pub fn ratio(&self) -> Option<f64> {
+        (self.verdict_linear != Verdict::Neutral).then(|| self.work_per_cycle / self.work_per_cycle_linear)
+    }
+}
+
+/// The nonlinear study of one mode of a case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Study {
+    /// The case file.
+    pub source: String,
+    /// The mode studied (its amplitude the case's).
+    pub mode: Mode,
+    /// The physics options of both the nonlinear and the linear W.
+    pub options: Options,
+    /// The cavity swirl, m/s per cavity.
+    pub swirl: Vec<f64>,
+    /// One run per amplitude, in the order given.
+    pub runs: Vec<Run>,
+    /// The p-V loop of cavity 1 over the last cycle of the largest
+    /// amplitude: (volume per unit length m², pressure Pa).
+    pub loop_pv: Vec<(f64, f64)>,
+    /// The case's warnings and the study's own.
+    pub warnings: Vec<String>,
+}
+
+/// Runs the nonlinear study of the case's first mode at nodal diameter `nd`
+/// (named `--nd` in messages) and each of `amplitudes` (named `amplitude_label` in messages, e.g.
+/// `--amplitudes`), with the case's options or-ed with `options`;
+/// `progress(run, cycle)` after every cycle of every run.
+///
+/// # Errors
+/// A case of another barotropy than HO (the nonlinear equations are the
+/// HO ones), an ND out of range or ≠ 0 on N fins, a two-fin case from the drawing with a
+/// general shape, an amplitude out of range, or a run that fails.
+pub fn study(
+    case: &Case,
+    nd: i64,
+    amplitudes: &[f64],
+    amplitude_label: &str,
+    options: Options,
+    progress: &dyn Fn(usize, usize),
+) -> Result<Study, UserError> {
+    let linear_err = |e: LinearError| UserError::from_library(&e, flag);
+    if case.barotropy != Barotropy::HigherOrder {
+        return Err(UserError::new(format!(
+            "{}: [model] barotropy = {}: the nonlinear run integrates the higher-order equations only (docs/theory.md section 7); set barotropy = \"ho\" (or remove [model] barotropy) to compare it with the linear HO model",
+            case.source,
+            case.barotropy.name()
+        )));
+    }
+    let nd = crate::case::nodal_diameter("--nd", nd).map_err(UserError::new)?;
+    if case.seal.fins() > 2 && nd != 0 {
+        return Err(UserError::new(format!(
+            "--nd = {nd} is out of range for {} (N fins): the chained N-fin cavities run at ND 0 only",
+            case.source
+        )));
+    }
+    if case.drawing.is_some() && case.seal.fins() == 2 && !case.rotations {
+        return Err(UserError::new(format!(
+            "{}: transient of two fins from the drawing takes a rigid rotation ([mode] or [[modes]] torsion_centre), not a general shape",
+            case.source
+        )));
+    }
+    let Some(base) = case.modes.first() else {
+        return Err(UserError::new(format!("{}: the case has no mode", case.source)));
+    };
+    if amplitudes.is_empty() {
+        return Err(UserError::new(format!("{amplitude_label} needs at least one value")));
+    }
+    let opts = Options {
+        exit_temperature: options.exit_temperature || case.options.exit_temperature,
+        throughflow_momentum: options.throughflow_momentum || case.options.throughflow_momentum,
+    };
+    let settings = TransientSettings {
+        exit_temperature: opts.exit_temperature,
+        throughflow_momentum: opts.throughflow_momentum,
+        ..TransientSettings::default()
+    };
+    // Every amplitude is checked before the first run starts.
+    let modes = amplitudes
+        .iter()
+        .map(|&amp| {
+            base.with_nodal_diameter(nd).with_amplitude(amp).map_err(|e| match e {
+                LinearError::Param(p) if p.name == "amplitude" => UserError::new(param_message(amplitude_label, &p)),
+                other => linear_err(other),
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let omega = case.seal.omegas(base.omega()).into_iter().fold(0.0, f64::max);
+    let mut runs: Vec<Run> = Vec::new();
+    let mut loop_pv = Vec::new();
+    for (k, (&amp, mode)) in amplitudes.iter().zip(&modes).enumerate() {
+        let fail = |e: seal_transient::TransientError| {
+            UserError::new(format!("{}: ND {nd}, amplitude {amp:e}: {e}", case.source))
+        };
+        let cycle = |c: usize| progress(k, c);
+        // The linear W first: a mode it cannot solve (a frozen wave, where
+        // the swirl carries the pattern at the wave speed) is refused at
+        // once instead of after the whole nonlinear run.
+        let lin = case.seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
+        let nl = match (case.seal.two_fin(), &case.drawing) {
+            // Two fins: the rotation back from its drawn shape (δA = L r),
+            // each fin's gap C_d(c) μ(c) c at c = c_j + s.
+            (Some(seal), Some(d)) => {
+                let r = match mode.shape() {
+                    seal_linear::Shape::General(g) => g.area_change()[0].re / seal.geometry().pitch(),
+                    seal_linear::Shape::Torsion { centre } => *centre,
+                };
+                let rotation = mode.with_torsion_centre(r).map_err(linear_err)?;
+                let law = |j: usize, s: f64| d.effective_gap_at(j, d.fins.get(j)?.clearance + s);
+                seal_transient::simulate_with_gaps(seal, &rotation, &settings, Some(&law), cycle).map_err(fail)?
+            }
+            (Some(seal), None) => simulate_with_progress(seal, mode, &settings, cycle).map_err(fail)?,
+            // N fins from the drawing: the gaps follow the clearances
+            // nonlinearly, H_j(c_j(t)) = C_d(c) μ(c) c with c = c_j + s/(dH/dc)_j.
+            (None, Some(d)) => {
+                let law = |j: usize, s: f64| {
+                    let f = d.fins.get(j)?;
+                    d.effective_gap_at(j, f.clearance + s / f.gap_sensitivity())
+                };
+                seal_transient::simulate_multi_with_gaps(&case.seal, mode, &settings, Some(&law)).map_err(fail)?
+            }
+            (None, None) => simulate_multi(&case.seal, mode, &settings).map_err(fail)?,
+        };
+        if loop_pv.is_empty() || amp >= runs.iter().map(|r| r.amplitude).fold(0.0, f64::max) {
+            loop_pv = nl.last_cycle.iter().map(|&(_, p, v)| (v, p)).collect();
+        }
+        runs.push(Run {
+            amplitude: amp,
+            work_per_cycle: nl.work_per_cycle,
+            work_per_cycle_linear: lin.work_per_cycle,
+            verdict_linear: lin.verdict,
+            cycles: nl.cycles,
+        });
+    }
+    let mut warnings = case.warnings.clone();
+    if !(TRANSIENT_OMEGA_SHOWN.0..=TRANSIENT_OMEGA_SHOWN.1).contains(&omega) {
+        warnings.push(format!(
+            "Omega = {omega:.4} is outside {}..{}, where the nonlinear run's agreement with the linear W was shown (docs/theory.md section 12)",
+            TRANSIENT_OMEGA_SHOWN.0, TRANSIENT_OMEGA_SHOWN.1
+        ));
+    }
+    Ok(Study {
+        source: case.source.clone(),
+        mode: base.with_nodal_diameter(nd),
+        options: opts,
+        swirl: case.swirl.clone(),
+        runs,
+        loop_pv,
+        warnings,
+    })
+}
+
+impl Study {
+    /// The table a terminal reads: one row per amplitude.
+    pub fn to_text(&self) -> String {
+        let m = &self.mode;
+        let shape = m.torsion_centre().map_or_else(|| "general mode shape".to_owned(), |r| format!("r = {r:e} m"));
+        let mut t = format!(
+            "nonlinear time-domain run (docs/theory.md section 7): {}, ND {}, {} Hz, {shape}\n",
+            self.source,
+            m.nodal_diameter(),
+            seal_flow::param::show(m.frequency()),
+        );
+        t += &format!(
+            "  {:>12} {:>16} {:>16} {:>14} {:>7}\n",
+            "amplitude", "W nonlinear (J)", "W linear (J)", "ratio", "cycles"
+        );
+        for r in &self.runs {
+            let ratio = r.ratio().map_or_else(|| "- (neutral)".to_owned(), |x| format!("{x:.10}"));
+            t += &format!(
+                "  {:>12.3e} {:>+16.8e} {:>+16.8e} {ratio:>14} {:>7}\n",
+                r.amplitude, r.work_per_cycle, r.work_per_cycle_linear, r.cycles
+            );
+        }
+        t
+    }
+
+    /// The `--json` document.
+    pub fn document(&self) -> TransientJson {
+        TransientJson {
+            case: self.source.clone(),
+            nd: self.mode.nodal_diameter(),
+            frequency: self.mode.frequency(),
+            torsion_centre: self.mode.torsion_centre(),
+            exit_temperature: self.options.exit_temperature,
+            throughflow_momentum: self.options.throughflow_momentum,
+            swirl: self.swirl.clone(),
+            runs: self
+                .runs
+                .iter()
+                .map(|r| TransientRunJson {
+                    amplitude: r.amplitude,
+                    work_per_cycle: r.work_per_cycle,
+                    work_per_cycle_linear: r.work_per_cycle_linear,
+                    ratio: r.ratio(),
+                    verdict_linear: r.verdict_linear.name(),
+                    cycles: r.cycles,
+                })
+                .collect(),
+            warnings: self.warnings.clone(),
+        }
+    }
+
+    /// The cavity p-V loop of the last cycle (largest amplitude) as SVG.
+    ///
+    /// # Errors
+    /// A [`UserError`] if the chart cannot be drawn.
+    #[cfg(feature = "report")]
+    pub fn loop_chart(&self) -> Result<String, UserError> {
+        let (vx, px): (Vec<f64>, Vec<f64>) = self.loop_pv.iter().copied().unzip();
+        let span = |v: &[f64]| {
+            let (lo, hi) =
+                (v.iter().copied().fold(f64::INFINITY, f64::min), v.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+            let pad = 0.05 * (hi - lo).max(hi.abs() * 1e-12);
+            (lo - pad, hi + pad)
+        };
+        let chart = crate::plot::Chart {
+            title: format!(
+                "cavity p-V loop (cavity 1), last cycle, ND {} (clockwise: the gas does work)",
+                self.mode.nodal_diameter()
+            ),
+            x_label: "cavity volume per unit length (m^2)".into(),
+            y_label: "cavity pressure (Pa)".into(),
+            log_x: false,
+            log_y: false,
+            x: span(&vx),
+            y: span(&px),
+            legend_low: false,
+        };
+        let mut pts = self.loop_pv.clone();
+        if let Some(&first) = pts.first() {
+            pts.push(first);
+        }
+        Ok(crate::plot::line_chart(&chart, &[crate::plot::Series::solid("nonlinear HO", pts)])?)
+    }
+}
