@@ -46,8 +46,7 @@ pub const DEFAULT_CASE: &str = include_str!("default_case.toml");
 pub const DEFAULT_CASE_NAME: &str = "embedded default (examples/paper-fig10.toml)";
 
 mod edit;
-mod schema;
-pub use edit::Edit;
+pub(crate) mod schema;
 pub use schema::*;
 
 /// A validated case: the seal with its steady state, the modes and the model.
@@ -92,6 +91,35 @@ pub struct Case {
     origin: Arc<CaseFile>,
     /// The typed edits applied since ([`Case::edited`]).
     edits: Vec<Edit>,
+}
+
+/// One change to a validated case.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Edit {
+    /// Multiplies every gap (or the clearance of every fin from the drawing).
+    GapFactor(f64),
+    /// Multiplies the gap (or clearance) of fin `j` (0-based).
+    GapFactorOf(usize, f64),
+    /// The supply total pressure p0, Pa.
+    P0(f64),
+    /// The exit static pressure pe, Pa.
+    Pe(f64),
+    /// The supply total temperature T0, K.
+    T0(f64),
+    /// Every cavity swirls at this speed relative to the vibrating part,
+    /// m/s (replaces the case's `[swirl]`).
+    UniformSwirl(f64),
+    /// Every mode of `[mode]` or `[[modes]]` at this frequency, Hz (modes
+    /// from `[fe]` keep theirs).
+    Frequency(f64),
+    /// Every rigid rotation about this torsion centre, m.
+    TorsionCentre(f64),
+    /// Every rotation's centre at this radius r_c, m (a stepped seal,
+    /// docs/theory.md §14).
+    TorsionCentreRadius(f64),
+    /// A Campbell table's point: the `[mode]` rotation at each (ND, Hz),
+    /// one mode per pair in this order.
+    Campbell(Vec<(i64, f64)>),
 }
 
 /// The largest nodal diameter accepted.
@@ -357,7 +385,7 @@ impl CaseFile {
             origin: origin.unwrap_or_else(|| Arc::new(self.clone())),
             edits,
         };
-        crate::validity::check_case(&mut case)?;
+        case.warnings = crate::validity::check(&case.seal, &case.modes, &case.source)?;
         // The Laby3 polynomial outside the w/c range it was fitted on.
         if let (Some(d), true) =
             (&case.drawing, self.discharge.as_ref().is_none_or(|d| d.model == DischargeKind::Laby3))
@@ -679,6 +707,11 @@ impl CaseFile {
 }
 
 impl Case {
+    /// The case's name for titles: its file name, not the whole path.
+    pub fn file_name(&self) -> String {
+        Path::new(&self.source).file_name().map_or_else(|| self.source.clone(), |n| n.to_string_lossy().into_owned())
+    }
+
     /// The radius r_c of the centre when every mode is a unit rotation of a
     /// stepped seal about one centre radius (docs/theory.md §14): such modes
     /// are rotations that `map --r-range` may move axially.

@@ -69,11 +69,6 @@ pub fn sha256_hex(text: &str) -> String {
     })
 }
 
-/// A case's name for titles: its file name, not the whole path.
-pub fn file_name(source: &str) -> String {
-    std::path::Path::new(source).file_name().map_or_else(|| source.to_owned(), |n| n.to_string_lossy().into_owned())
-}
-
 const STYLE: &str = "\
 body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,sans-serif;margin:0;background:#f4f5f7;color:#1d2433}\
 main{max-width:1000px;margin:0 auto;padding:24px;background:#fff}\
@@ -400,7 +395,7 @@ fn swirl_figure(case: &Case, run: &RunResult) -> Result<Option<String>, UserErro
     let chart = seal_plot::Chart {
         title: format!(
             "{}: W against a uniform cavity swirl, ND {} ({})",
-            file_name(&case.source),
+            case.file_name(),
             m.nd,
             run.barotropy.name()
         ),
@@ -443,7 +438,7 @@ pub fn sweep_figures(case: &Case, sw: &Sweep) -> Result<(String, String), UserEr
     };
     let pad = 0.05 * (hi - lo).max(1e-30);
     let chart = seal_plot::Chart {
-        title: format!("{}: work per cycle along the operating line (> 0 unstable)", file_name(&case.source)),
+        title: format!("{}: work per cycle along the operating line (> 0 unstable)", case.file_name()),
         x_label: label.clone(),
         y_label: "W (J per cycle)".into(),
         log_x: false,
@@ -472,7 +467,7 @@ pub fn sweep_figures(case: &Case, sw: &Sweep) -> Result<(String, String), UserEr
         })
         .collect();
     let campbell = seal_plot::Campbell {
-        title: format!("{}: Campbell chart with the work per cycle", file_name(&case.source)),
+        title: format!("{}: Campbell chart with the work per cycle", case.file_name()),
         speed_label: label,
         lines: by_nd.iter().map(|(nd, v)| (format!("ND {nd}"), v.clone())).collect(),
         eo_hz_per_speed: Some(sw.speed_unit.hz_per_unit()),
@@ -491,7 +486,7 @@ pub fn tornado_figure(case: &Case, run: &RunResult, u: &Uncertainty) -> Result<S
     let chart = seal_plot::Tornado {
         title: format!(
             "{}: sensitivity of W, ND {} at {} Hz (one input at a time)",
-            file_name(&case.source),
+            case.file_name(),
             u.sensitivity_mode.0,
             seal_flow::param::show(u.sensitivity_mode.1)
         ),
@@ -521,7 +516,7 @@ fn p_unstable_figure(case: &Case, u: &Uncertainty) -> Result<String, UserError> 
         })
         .collect();
     let chart = seal_plot::ModeChart {
-        title: format!("{}: probability of flutter per mode ({} samples)", file_name(&case.source), u.samples),
+        title: format!("{}: probability of flutter per mode ({} samples)", case.file_name(), u.samples),
         value_label: "P(unstable) (-)".into(),
         modes,
     };
@@ -602,7 +597,7 @@ fn provenance(o: &mut String, case: &Case, run: &RunResult, case_text: &str) {
         "<footer id=\"provenance\">\n<p>seal-flutter {} · model {} · case <code>{}</code> · SHA-256 <code>{}</code></p>\n<p>The model and every equation: docs/theory.md in the seal-flutter repository.</p>\n</footer>",
         env!("CARGO_PKG_VERSION"),
         escape(&model_line(case, run)),
-        escape(&file_name(&case.source)),
+        escape(&case.file_name()),
         sha256_hex(case_text)
     );
 }
@@ -612,7 +607,7 @@ fn provenance(o: &mut String, case: &Case, run: &RunResult, case_text: &str) {
 /// # Errors
 /// A figure that cannot be drawn.
 pub fn run_report(r: &ReportInput<'_>) -> Result<String, UserError> {
-    let name = file_name(&r.case.source);
+    let name = r.case.file_name();
     let mut o = head(&format!("seal-flutter report: {name}"));
     let _ = write!(
         o,

@@ -723,7 +723,7 @@ pub fn mode_chart(case: &Case, run: &RunResult, damping: bool) -> Result<seal_pl
         .collect::<Result<Vec<_>, UserError>>()?;
     let what = if damping { "damping ratio" } else { "work per cycle" };
     Ok(seal_plot::ModeChart {
-        title: format!("{}: {what} per mode ({})", crate::report::file_name(&case.source), run.barotropy.name()),
+        title: format!("{}: {what} per mode ({})", case.file_name(), run.barotropy.name()),
         value_label: if damping {
             "damping ratio ζ (-, < 0 unstable)".into()
         } else {

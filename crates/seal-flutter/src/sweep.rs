@@ -19,62 +19,12 @@
 //! at each listed ND with that point's frequency, and every ND of
 //! `nodal_diameters` must be listed.
 
+pub use crate::case::{CampbellLine, SpeedUnit, SweepSection};
 use crate::case::{CaseFile, Edit};
 use crate::error::UserError;
 use crate::run;
 use seal_linear::Verdict;
-use serde::{Deserialize, Serialize};
-
-/// One ND's frequencies along the sweep.
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct CampbellLine {
-    /// Nodal diameter (signed).
-    pub nd: i64,
-    /// Frequency at every point, Hz.
-    pub frequency: Vec<f64>,
-}
-
-/// `[sweep]`.
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct SweepSection {
-    /// "rpm" (the default) or "rad/s".
-    #[serde(default)]
-    pub speed_unit: SpeedUnit,
-    /// Rotor speed at every point.
-    pub speed: Vec<f64>,
-    /// Supply total pressure per point, Pa.
-    #[serde(default)]
-    pub p0: Option<Vec<f64>>,
-    /// Exit static pressure per point, Pa.
-    #[serde(default)]
-    pub pe: Option<Vec<f64>>,
-    /// Supply total temperature per point, K.
-    #[serde(default)]
-    pub t0: Option<Vec<f64>>,
-    /// Factor on every gap per point.
-    #[serde(default)]
-    pub clearance_factor: Option<Vec<f64>>,
-    /// Uniform cavity swirl per point, m/s relative to the vibrating part.
-    #[serde(default)]
-    pub swirl: Option<Vec<f64>>,
-    /// Frequencies per ND and point, Hz.
-    #[serde(default)]
-    pub campbell: Option<Vec<CampbellLine>>,
-}
-
-/// The unit of a sweep's rotor speed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Deserialize, Serialize)]
-pub enum SpeedUnit {
-    /// Revolutions per minute.
-    #[default]
-    #[serde(rename = "rpm")]
-    Rpm,
-    /// Radians per second.
-    #[serde(rename = "rad/s")]
-    RadPerSecond,
-}
+use serde::Serialize;
 
 impl SpeedUnit {
     /// The unit as written in case files and output.

@@ -1,8 +1,8 @@
 //! The `[swirl]` section of a case: a given cavity swirl, or one estimated
 //! from the machine (docs/theory.md §9).
 
-use crate::case::SwirlSection;
-pub use crate::case::Vibrating;
+use crate::case::schema::SwirlSection;
+pub use crate::case::schema::Vibrating;
 use crate::error::UserError;
 use seal_flow::swirl::{FinsOn, SwirlInputs, estimate_swirl};
 use seal_flow::{FlowError, param::show};

@@ -28,6 +28,7 @@
 //! the one evaluation of a sampled case; the quantile estimator is apart.)
 
 use crate::case::{Case, CaseFile, Edit};
+pub use crate::case::{Dist, UncertaintySection};
 use crate::error::UserError;
 use crate::run;
 use rand::SeedableRng;
@@ -35,37 +36,10 @@ use rand::rngs::StdRng;
 use rand_distr::{Distribution, LogNormal, Normal, Uniform};
 use rayon::prelude::*;
 use seal_linear::Verdict;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 mod quantile;
 use quantile::P2;
-
-/// A distribution of one uncertain input.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
-#[serde(tag = "dist", rename_all = "lowercase", deny_unknown_fields)]
-pub enum Dist {
-    /// Normal with `mean` and standard deviation `sd` (> 0).
-    Normal {
-        /// Mean.
-        mean: f64,
-        /// Standard deviation, > 0.
-        sd: f64,
-    },
-    /// Uniform on `low` < `high`.
-    Uniform {
-        /// Lower end.
-        low: f64,
-        /// Upper end.
-        high: f64,
-    },
-    /// Log-normal with `median` (> 0) and log standard deviation `sigma` (> 0).
-    Lognormal {
-        /// Median, > 0.
-        median: f64,
-        /// Standard deviation of the logarithm, > 0.
-        sigma: f64,
-    },
-}
 
 /// The z of the 5 % and 95 % quantiles of the standard normal.
 const Z95: f64 = 1.6448536269514722;
@@ -130,41 +104,6 @@ impl Sampler {
             Sampler::Fixed(x) => *x,
         }
     }
-}
-
-/// `[uncertainty]`.
-#[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct UncertaintySection {
-    /// Multiplies every gap.
-    #[serde(default)]
-    pub gap_factor: Option<Dist>,
-    /// One factor per fin, fin 1 (high-pressure side) first: multiplies that
-    /// fin's gap (on top of `gap_factor`).
-    #[serde(default)]
-    pub gap_factors: Option<Vec<Dist>>,
-    /// Supply total pressure, Pa.
-    #[serde(default)]
-    pub p0: Option<Dist>,
-    /// Exit static pressure, Pa.
-    #[serde(default)]
-    pub pe: Option<Dist>,
-    /// Supply total temperature, K.
-    #[serde(default)]
-    pub t0: Option<Dist>,
-    /// Uniform cavity swirl relative to the vibrating part, m/s.
-    #[serde(default)]
-    pub swirl: Option<Dist>,
-    /// Frequency of every mode, Hz.
-    #[serde(default)]
-    pub frequency: Option<Dist>,
-    /// Torsion centre of every rigid rotation, m.
-    #[serde(default)]
-    pub torsion_centre: Option<Dist>,
-    /// The radius r_c of every rotation's centre, m (a stepped seal,
-    /// docs/theory.md §14).
-    #[serde(default)]
-    pub torsion_centre_radius: Option<Dist>,
 }
 
 /// One uncertain input, resolved when the section is read: where a

@@ -2,7 +2,6 @@
 //! and the one geometric impossibility that is an error (a gap that closes
 //! within the amplitude).
 
-use crate::case::Case;
 use crate::error::UserError;
 use crate::swirl::SWIRL_WARN_MACH;
 use seal_flow::param::show;
@@ -49,14 +48,14 @@ pub fn frequency_limit(seal: &Labyrinth) -> f64 {
     OMEGA_MAX / per_hz
 }
 
-/// Checks every mode and the geometry; fills `case.warnings`.
+/// Checks every mode of the case `source` and its seal (with its swirl);
+/// returns the warnings.
 ///
 /// # Errors
 /// A gap that closes within a mode's amplitude, naming the fin and the mode;
 /// a frequency whose Ω exceeds [`OMEGA_MAX`], naming the mode and the largest
 /// frequency the seal allows.
-pub fn check_case(case: &mut Case) -> Result<(), UserError> {
-    let seal = &case.seal;
+pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<String>, UserError> {
     let (gaps, heights, pitch, positions, a_c) =
         (seal.gaps(), seal.heights(), seal.pitch(), seal.fin_positions(), seal.a_c());
     let h_min = seal.h_primes().iter().copied().fold(f64::INFINITY, f64::min);
@@ -84,12 +83,12 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
         }
     }
     let (mut large_eps, mut large_eh) = (Vec::new(), Vec::new());
-    for m in &case.modes {
+    for m in modes {
         let omega_max = seal.omegas(m.omega()).into_iter().fold(0.0, f64::max);
         if omega_max.is_nan() || omega_max > OMEGA_MAX {
             return Err(UserError::new(format!(
                 "{}: mode ND {} at {} Hz: frequency out of range: it gives Omega = {} (discharge time x omega), above {} where fewer than six digits of W survive; this seal allows frequencies up to {} Hz",
-                case.source,
+                source,
                 m.nodal_diameter(),
                 show(m.frequency()),
                 four(omega_max),
@@ -100,7 +99,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
         if m.amplitude() < AMPLITUDE_MIN {
             return Err(UserError::new(format!(
                 "{}: mode ND {} at {} Hz: amplitude = {} is out of range: must be >= {AMPLITUDE_MIN:e} (W grows as the amplitude squared and would underflow to 0 J; the verdict and the damping ratio do not depend on the amplitude)",
-                case.source,
+                source,
                 m.nodal_diameter(),
                 show(m.frequency()),
                 show(m.amplitude())
@@ -112,7 +111,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
             if st.is_nan() || st.abs() < ST_MIN {
                 return Err(UserError::new(format!(
                     "{}: mode ND {} at {} Hz: St = omega R/(ND a_c) = {} is below {ST_MIN:e}: check [geometry] radius = {} m (and the frequency)",
-                    case.source,
+                    source,
                     m.nodal_diameter(),
                     show(m.frequency()),
                     four(st.abs()),
@@ -125,7 +124,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
             if d >= gap {
                 return Err(UserError::new(format!(
                     "{}: mode ND {} at {} Hz: fin {} closes within the amplitude (gap change {} m >= gap {} m): reduce the amplitude",
-                    case.source,
+                    source,
                     m.nodal_diameter(),
                     show(m.frequency()),
                     j + 1,
@@ -140,7 +139,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
                 if d >= area {
                     return Err(UserError::new(format!(
                         "{}: mode ND {} at {} Hz: cavity {} collapses within the amplitude (area change {} m^2/m >= cavity area L s = {} m^2/m): reduce the amplitude or check area_change",
-                        case.source,
+                        source,
                         m.nodal_diameter(),
                         show(m.frequency()),
                         k + 1,
@@ -155,7 +154,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
         if eps > EPSILON_WARN {
             large_eps.push((m.nodal_diameter(), m.frequency(), eps));
         }
-        if let (Some(s), Some(_)) = (case.seal.two_fin(), m.torsion_centre())
+        if let (Some(s), Some(_)) = (seal.two_fin(), m.torsion_centre())
             && let Some(eh) = s.groups(m).eh.filter(|e| e.abs() > EH_WARN)
         {
             large_eh.push((m.nodal_diameter(), m.frequency(), eh.abs()));
@@ -182,7 +181,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
             modes(&large_eh)
         ));
     }
-    for (k, &u) in case.swirl.iter().enumerate() {
+    for (k, &u) in seal.swirl().iter().enumerate() {
         if u.abs() > SWIRL_WARN_MACH * a_c {
             w.push(format!(
                 "cavity {}: swirl {} m/s exceeds {SWIRL_WARN_MACH} a_c = {} m/s: outside the low-Mach model",
@@ -192,7 +191,7 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
             ));
         }
     }
-    for (k, pair) in case.swirl.windows(2).enumerate() {
+    for (k, pair) in seal.swirl().windows(2).enumerate() {
         let step = (pair[1] - pair[0]).abs() / a_c;
         if step > SWIRL_STEP_WARN_MACH {
             w.push(format!(
@@ -203,6 +202,5 @@ pub fn check_case(case: &mut Case) -> Result<(), UserError> {
             ));
         }
     }
-    case.warnings = w;
-    Ok(())
+    Ok(w)
 }

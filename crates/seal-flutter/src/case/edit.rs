@@ -13,40 +13,11 @@
 //! leaves the model, are always those the edited file gives (tested on
 //! every example).
 
-use super::{Case, CaseFile, ModeSection, ModesEntry, OneOrMany, SwirlSection};
+use super::{Case, CaseFile, Edit, ModeSection, ModesEntry, OneOrMany, SwirlSection};
 use crate::error::UserError;
 use seal_flow::OperatingPoint;
 use seal_linear::{Labyrinth, Mode, MultiGeometry};
 use std::sync::Arc;
-
-/// One change to a validated case.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Edit {
-    /// Multiplies every gap (or the clearance of every fin from the drawing).
-    GapFactor(f64),
-    /// Multiplies the gap (or clearance) of fin `j` (0-based).
-    GapFactorOf(usize, f64),
-    /// The supply total pressure p0, Pa.
-    P0(f64),
-    /// The exit static pressure pe, Pa.
-    Pe(f64),
-    /// The supply total temperature T0, K.
-    T0(f64),
-    /// Every cavity swirls at this speed relative to the vibrating part,
-    /// m/s (replaces the case's `[swirl]`).
-    UniformSwirl(f64),
-    /// Every mode of `[mode]` or `[[modes]]` at this frequency, Hz (modes
-    /// from `[fe]` keep theirs).
-    Frequency(f64),
-    /// Every rigid rotation about this torsion centre, m.
-    TorsionCentre(f64),
-    /// Every rotation's centre at this radius r_c, m (a stepped seal,
-    /// docs/theory.md §14).
-    TorsionCentreRadius(f64),
-    /// A Campbell table's point: the `[mode]` rotation at each (ND, Hz),
-    /// one mode per pair in this order.
-    Campbell(Vec<(i64, f64)>),
-}
 
 impl Edit {
     /// Applies the edit to a case file, as if the user had written it.
@@ -203,7 +174,7 @@ impl Case {
     /// what the edits reach: the operating point and the gaps through
     /// [`Labyrinth::new`], the swirl through `swirl::of_case`, the modes
     /// through the same constructors, the checks through
-    /// `validity::check_case`.
+    /// `validity::check`.
     fn rebuilt(&self, edits: &[Edit]) -> Option<Case> {
         let file = &*self.origin;
         // Effective gaps from the drawing and the Laby3 range warning are
@@ -295,7 +266,7 @@ impl Case {
             origin: Arc::clone(&self.origin),
             edits: edits_all,
         };
-        crate::validity::check_case(&mut case).ok()?;
+        case.warnings = crate::validity::check(&case.seal, &case.modes, &case.source).ok()?;
         Some(case)
     }
 }

@@ -400,8 +400,121 @@ pub struct CaseFile {
     pub discharge: Option<DischargeSection>,
     /// `[sweep]`: an operating line evaluated point by point.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub sweep: Option<crate::sweep::SweepSection>,
+    pub sweep: Option<SweepSection>,
     /// `[uncertainty]`: distributions of uncertain inputs, for `run --samples`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub uncertainty: Option<crate::uncertainty::UncertaintySection>,
+    pub uncertainty: Option<UncertaintySection>,
+}
+
+/// One ND's frequencies along the sweep.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct CampbellLine {
+    /// Nodal diameter (signed).
+    pub nd: i64,
+    /// Frequency at every point, Hz.
+    pub frequency: Vec<f64>,
+}
+
+/// `[sweep]`.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSection {
+    /// "rpm" (the default) or "rad/s".
+    #[serde(default)]
+    pub speed_unit: SpeedUnit,
+    /// Rotor speed at every point.
+    pub speed: Vec<f64>,
+    /// Supply total pressure per point, Pa.
+    #[serde(default)]
+    pub p0: Option<Vec<f64>>,
+    /// Exit static pressure per point, Pa.
+    #[serde(default)]
+    pub pe: Option<Vec<f64>>,
+    /// Supply total temperature per point, K.
+    #[serde(default)]
+    pub t0: Option<Vec<f64>>,
+    /// Factor on every gap per point.
+    #[serde(default)]
+    pub clearance_factor: Option<Vec<f64>>,
+    /// Uniform cavity swirl per point, m/s relative to the vibrating part.
+    #[serde(default)]
+    pub swirl: Option<Vec<f64>>,
+    /// Frequencies per ND and point, Hz.
+    #[serde(default)]
+    pub campbell: Option<Vec<CampbellLine>>,
+}
+
+/// The unit of a sweep's rotor speed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Deserialize, Serialize)]
+pub enum SpeedUnit {
+    /// Revolutions per minute.
+    #[default]
+    #[serde(rename = "rpm")]
+    Rpm,
+    /// Radians per second.
+    #[serde(rename = "rad/s")]
+    RadPerSecond,
+}
+
+/// A distribution of one uncertain input.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[serde(tag = "dist", rename_all = "lowercase", deny_unknown_fields)]
+pub enum Dist {
+    /// Normal with `mean` and standard deviation `sd` (> 0).
+    Normal {
+        /// Mean.
+        mean: f64,
+        /// Standard deviation, > 0.
+        sd: f64,
+    },
+    /// Uniform on `low` < `high`.
+    Uniform {
+        /// Lower end.
+        low: f64,
+        /// Upper end.
+        high: f64,
+    },
+    /// Log-normal with `median` (> 0) and log standard deviation `sigma` (> 0).
+    Lognormal {
+        /// Median, > 0.
+        median: f64,
+        /// Standard deviation of the logarithm, > 0.
+        sigma: f64,
+    },
+}
+
+/// `[uncertainty]`.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct UncertaintySection {
+    /// Multiplies every gap.
+    #[serde(default)]
+    pub gap_factor: Option<Dist>,
+    /// One factor per fin, fin 1 (high-pressure side) first: multiplies that
+    /// fin's gap (on top of `gap_factor`).
+    #[serde(default)]
+    pub gap_factors: Option<Vec<Dist>>,
+    /// Supply total pressure, Pa.
+    #[serde(default)]
+    pub p0: Option<Dist>,
+    /// Exit static pressure, Pa.
+    #[serde(default)]
+    pub pe: Option<Dist>,
+    /// Supply total temperature, K.
+    #[serde(default)]
+    pub t0: Option<Dist>,
+    /// Uniform cavity swirl relative to the vibrating part, m/s.
+    #[serde(default)]
+    pub swirl: Option<Dist>,
+    /// Frequency of every mode, Hz.
+    #[serde(default)]
+    pub frequency: Option<Dist>,
+    /// Torsion centre of every rigid rotation, m.
+    #[serde(default)]
+    pub torsion_centre: Option<Dist>,
+    /// The radius r_c of every rotation's centre, m (a stepped seal,
+    /// docs/theory.md §14).
+    #[serde(default)]
+    pub torsion_centre_radius: Option<Dist>,
 }
