@@ -203,7 +203,7 @@ pub fn stream_atomic(
 fn replace(target: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> std::io::Result<()> {
     let dir = parent_of(target);
     let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let (tmp, mut file) = (0u32..)
+    let (tmp, file) = (0u32..)
         .map(|k| dir.join(format!(".{name}.partial-{}-{k}", std::process::id())))
         .find_map(|tmp| match std::fs::OpenOptions::new().write(true).create_new(true).open(&tmp) {
             Ok(f) => Some(Ok((tmp, f))),
@@ -215,6 +215,7 @@ fn replace(target: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<
         if let Ok(old) = std::fs::metadata(target) {
             file.set_permissions(old.permissions())?;
         }
+        let mut file = Writeback::new(file);
         write(&mut file)?;
         file.flush()?;
         drop(file);
@@ -224,6 +225,70 @@ fn replace(target: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<
         let _ = std::fs::remove_file(&tmp);
     }
     done
+}
+
+/// Start the write-back of a large output every this many bytes.
+const WRITEBACK_STEP: u64 = 8 << 20;
+
+/// A new file that starts the write-back of what it has been given every
+/// [`WRITEBACK_STEP`] bytes (Linux: `posix_fadvise(POSIX_FADV_DONTNEED)` on
+/// the range just written, which starts the write-back and does not wait
+/// for it). The rename over an existing file then has little left to
+/// write: ext4 writes a replacing file's data at the rename
+/// (`auto_da_alloc`), which otherwise made the rename of a 67 MB map take
+/// as long as its formatting.
+struct Writeback {
+    file: std::fs::File,
+    written: u64,
+    started: u64,
+}
+
+impl Writeback {
+    fn new(file: std::fs::File) -> Self {
+        Self { file, written: 0, started: 0 }
+    }
+
+    /// Starts the write-back of the bytes written since the last start.
+    fn start(&mut self) {
+        #[cfg(target_os = "linux")]
+        {
+            use nix::fcntl::{PosixFadviseAdvice, posix_fadvise};
+            let (from, len) = (self.started, self.written - self.started);
+            if let (Ok(from), Ok(len)) = (i64::try_from(from), i64::try_from(len)) {
+                // Advice only: a refusal leaves the rename to write the data.
+                let _ = posix_fadvise(&self.file, from, len, PosixFadviseAdvice::POSIX_FADV_DONTNEED);
+            }
+        }
+        self.started = self.written;
+    }
+
+    fn wrote(&mut self, n: usize) -> usize {
+        self.written += n as u64;
+        if self.written - self.started >= WRITEBACK_STEP {
+            self.start();
+        }
+        n
+    }
+}
+
+impl Write for Writeback {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let n = self.file.write(buf)?;
+        Ok(self.wrote(n))
+    }
+
+    fn write_vectored(&mut self, bufs: &[std::io::IoSlice<'_>]) -> std::io::Result<usize> {
+        let n = self.file.write_vectored(bufs)?;
+        Ok(self.wrote(n))
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.file.flush()?;
+        if self.written > self.started {
+            self.start();
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]

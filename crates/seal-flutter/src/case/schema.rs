@@ -344,28 +344,21 @@ pub enum Vibrating {
 
 /// `[swirl]`: the cavities' mean swirl (docs/theory.md §9).
 #[derive(Debug, Clone, Default, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct SwirlSection {
     /// m/s, every cavity, relative to the vibrating part, + toward +z.
-    #[serde(default)]
     pub cavity: Option<f64>,
     /// m/s, one value per cavity, relative to the vibrating part.
-    #[serde(default)]
     pub cavities: Option<Vec<f64>>,
     /// rad/s, + toward +z: estimate the swirl from the machine.
-    #[serde(default)]
     pub rotor_speed: Option<f64>,
     /// Pre-swirl / (rotor_speed · radius).
-    #[serde(default)]
     pub inlet_ratio: Option<f64>,
     /// "rotor" | "stator" | "interlocking".
-    #[serde(default)]
     pub fins_on: Option<FinsOn>,
     /// "rotor" | "stator": the part whose mode is given (sets the frame).
-    #[serde(default)]
     pub vibrating: Option<Vibrating>,
     /// Pa s; Sutherland's law for air when absent.
-    #[serde(default)]
     pub viscosity: Option<f64>,
 }
 
@@ -486,35 +479,26 @@ pub enum Dist {
 
 /// `[uncertainty]`.
 #[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct UncertaintySection {
     /// Multiplies every gap.
-    #[serde(default)]
     pub gap_factor: Option<Dist>,
     /// One factor per fin, fin 1 (high-pressure side) first: multiplies that
     /// fin's gap (on top of `gap_factor`).
-    #[serde(default)]
     pub gap_factors: Option<Vec<Dist>>,
     /// Supply total pressure, Pa.
-    #[serde(default)]
     pub p0: Option<Dist>,
     /// Exit static pressure, Pa.
-    #[serde(default)]
     pub pe: Option<Dist>,
     /// Supply total temperature, K.
-    #[serde(default)]
     pub t0: Option<Dist>,
     /// Uniform cavity swirl relative to the vibrating part, m/s.
-    #[serde(default)]
     pub swirl: Option<Dist>,
     /// Frequency of every mode, Hz.
-    #[serde(default)]
     pub frequency: Option<Dist>,
     /// Torsion centre of every rigid rotation, m.
-    #[serde(default)]
     pub torsion_centre: Option<Dist>,
     /// The radius r_c of every rotation's centre, m (a stepped seal,
     /// docs/theory.md §14).
-    #[serde(default)]
     pub torsion_centre_radius: Option<Dist>,
 }
