@@ -1,7 +1,7 @@
 //! `seal-flutter map`: stability maps streamed to CSV.
 //!
 //! Rows are formatted in parallel (rayon) in blocks of about
-//! [`BLOCK_POINTS`] points and written in order by vectored writes of whole rows,
+//! [`BLOCK_POINTS`] points and written in order through a buffered writer,
 //! so memory stays flat however large the grid.
 
 use crate::error::UserError;
@@ -240,7 +240,7 @@ where
     W: Write,
     F: Fn(usize, &mut String) -> Result<(), String> + Sync,
 {
-    let mut out = out;
+    let mut out = std::io::BufWriter::with_capacity(1 << 20, out);
     out.write_all(header.as_bytes())?;
     let total = n_rows.saturating_mul(points_per_row);
     let bar = (progress && total > PROGRESS_MIN_POINTS).then(|| Progress::new(n_rows as u64));
@@ -276,7 +276,7 @@ where
                 let format = &format;
                 s.spawn(move |_| *formatted = format(next, end, next_end));
             }
-            written = write_rows(&mut out, &cur[..end - start]);
+            written = cur[..end - start].iter().try_for_each(|t| out.write_all(t.as_bytes()));
         });
         written?;
         formatted.map_err(invalid)?;
@@ -290,22 +290,6 @@ where
         b.finish_and_clear();
     }
     out.flush()
-}
-
-/// Writes `rows` in order by vectored writes of whole rows (no copy into a
-/// buffer first; the writer takes up to its limit of rows per call).
-fn write_rows(out: &mut impl Write, rows: &[String]) -> std::io::Result<()> {
-    let mut slices: Vec<std::io::IoSlice<'_>> = rows.iter().map(|r| std::io::IoSlice::new(r.as_bytes())).collect();
-    let mut rest = &mut slices[..];
-    while !rest.is_empty() {
-        match out.write_vectored(rest) {
-            Ok(0) => return Err(std::io::ErrorKind::WriteZero.into()),
-            Ok(n) => std::io::IoSlice::advance_slices(&mut rest, n),
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-            Err(e) => return Err(e),
-        }
-    }
-    Ok(())
 }
 
 /// Set (by the command line's Ctrl-C handler) to stop a streamed map at the

@@ -212,10 +212,11 @@ fn replace(target: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<
         })
         .unwrap_or_else(|| Err(std::io::Error::other("no free temporary name")))?;
     let done = (|| {
-        if let Ok(old) = std::fs::metadata(target) {
+        let replacing = std::fs::metadata(target).ok();
+        if let Some(old) = &replacing {
             file.set_permissions(old.permissions())?;
         }
-        let mut file = Writeback::new(file);
+        let mut file = Writeback::new(file, replacing.is_some());
         write(&mut file)?;
         file.flush()?;
         drop(file);
@@ -227,25 +228,34 @@ fn replace(target: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<
     done
 }
 
-/// Start the write-back of a large output every this many bytes.
+/// Start the write-back of a replacing file every this many bytes...
 const WRITEBACK_STEP: u64 = 8 << 20;
+/// ...over its first this many bytes: about what the disk takes in while
+/// the rest is formatted. Beyond, forcing the write-back would make the
+/// writer wait for the disk (a 1 GB map: 1.5–2.4 s instead of 1.2 s); the
+/// rest is left to the page cache and the rename, as without.
+const WRITEBACK_SPAN: u64 = 128 << 20;
 
-/// A new file that starts the write-back of what it has been given every
-/// [`WRITEBACK_STEP`] bytes (Linux: `posix_fadvise(POSIX_FADV_DONTNEED)` on
-/// the range just written, which starts the write-back and does not wait
-/// for it). The rename over an existing file then has little left to
-/// write: ext4 writes a replacing file's data at the rename
-/// (`auto_da_alloc`), which otherwise made the rename of a 67 MB map take
-/// as long as its formatting.
+/// The temporary file that will replace an existing one: it starts the
+/// write-back of what it has been given every [`WRITEBACK_STEP`] bytes of
+/// its first [`WRITEBACK_SPAN`]
+/// (Linux: `posix_fadvise(POSIX_FADV_DONTNEED)` on the range just written,
+/// which starts the write-back and does not wait for it). ext4 writes a
+/// replacing file's data at the rename (`auto_da_alloc`), which otherwise
+/// made the rename of a 67 MB map take as long as its formatting; started
+/// early, that write overlaps the formatting. A file that replaces nothing
+/// is left to the page cache (`enabled` false): forcing its write-back
+/// would make a 1 GB map wait for the disk.
 struct Writeback {
     file: std::fs::File,
+    enabled: bool,
     written: u64,
     started: u64,
 }
 
 impl Writeback {
-    fn new(file: std::fs::File) -> Self {
-        Self { file, written: 0, started: 0 }
+    fn new(file: std::fs::File, enabled: bool) -> Self {
+        Self { file, enabled, written: 0, started: 0 }
     }
 
     /// Starts the write-back of the bytes written since the last start.
@@ -264,7 +274,7 @@ impl Writeback {
 
     fn wrote(&mut self, n: usize) -> usize {
         self.written += n as u64;
-        if self.written - self.started >= WRITEBACK_STEP {
+        if self.enabled && self.started < WRITEBACK_SPAN && self.written - self.started >= WRITEBACK_STEP {
             self.start();
         }
         n
@@ -284,7 +294,7 @@ impl Write for Writeback {
 
     fn flush(&mut self) -> std::io::Result<()> {
         self.file.flush()?;
-        if self.written > self.started {
+        if self.enabled && self.started < WRITEBACK_SPAN && self.written > self.started {
             self.start();
         }
         Ok(())
