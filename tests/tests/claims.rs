@@ -115,9 +115,14 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
         "crates/seal-flutter-py/bench/bench_point.py",
         "measured",
     ),
-    ("README.md", "It is within 3× in this run (2.9×)", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
-    ("README.md", "It meets 1 s in this run and misses it by up to 14 %", "benches/end_to_end.sh", "measured"),
-    ("README.md", "writing can come within 1.3× of that", "benches/map_vs_dd.sh", "measured"),
+    (
+        "README.md",
+        "It was within 3× in the previous round's run (2.9×)",
+        "crates/seal-flutter-py/bench/bench_point.py",
+        "measured",
+    ),
+    ("README.md", "It meets 1 s in this run", "benches/end_to_end.sh", "measured"),
+    ("README.md", "within 1.3× of it", "benches/map_vs_dd.sh", "measured"),
     (
         "docs/theory.md",
         "totals above, hold to 1e-8 through the library and through `run --json`",
