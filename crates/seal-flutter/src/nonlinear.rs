@@ -64,6 +64,20 @@ pub struct Study {
 /// `--amplitudes`), with the case's options or-ed with `options`;
 /// `progress(run, cycle)` after every cycle of every run.
 ///
+/// # Examples
+/// ```
+/// use seal_flutter::{case::Case, nonlinear};
+/// // The default case at ND 0: at a small amplitude the nonlinear W is the
+/// // linear one (docs/theory.md §7).
+/// let case = Case::load(None).unwrap();
+/// let s = nonlinear::study(&case, 0, &[1e-5], "--amplitude", Default::default(), &|_, _| {}).unwrap();
+/// let ratio = s.runs[0].ratio().unwrap();
+/// assert!((ratio - 1.0).abs() < 1e-3, "{ratio}");
+/// // ND 0 on a two-fin case is fine; an ND beyond the range is named.
+/// let e = nonlinear::study(&case, 1 << 40, &[1e-5], "--amplitude", Default::default(), &|_, _| {});
+/// assert!(e.unwrap_err().to_string().starts_with("--nd = "));
+/// ```
+///
 /// # Errors
 /// A case of another barotropy than HO (the nonlinear equations are the
 /// HO ones), an ND out of range or ≠ 0 on N fins, a two-fin case from the drawing with a

@@ -87,6 +87,23 @@ pub struct Point {
 /// An input out of range (`--omega`, `--st`, `--swirl-mach`, …), an option
 /// or model the solver does not have, or a linear solve whose error bound
 /// does not vouch for six digits of p̂ (the analytic solver is exact).
+///
+/// # Examples
+/// ```
+/// use seal_flutter::point::{Request, Solver, evaluate};
+/// use seal_flutter::analytic::Model;
+/// // Corral–Vega (docs/theory.md §4): p̂_c = −Ω̃ (ẽh′ + 1 − σ²)/(1 + Ω̃² (1 − σ²)²),
+/// // Ω̃ = Ω/h′ = 4 and σ = 1/St = 0.5: −4 · 1/(1 + 16 · 0.5625) = −0.4.
+/// let req = Request {
+///     omega: 10.0, st: 2.0, eh: 0.25, h_prime: 2.5, gamma: 1.4, swirl_mach: 0.0,
+///     model: Model::Isentropic, solver: Solver::Analytic, options: Default::default(),
+/// };
+/// let p = evaluate(&req).unwrap();
+/// assert!((p.p_hat_c + 0.4).abs() < 1e-14 && p.stable);
+/// // The 3×3 solve of the same point, vouched for to six digits.
+/// let q = evaluate(&Request { solver: Solver::Linear, ..req }).unwrap();
+/// assert!((q.p_hat_c + 0.4).abs() < 1e-6 * 0.4 && q.accuracy.is_some());
+/// ```
 pub fn evaluate(req: &Request) -> Result<Point, UserError> {
     let p = Params::new(req.omega, req.st, req.eh, req.h_prime, req.gamma)
         .map_err(|e| UserError::from_library(&e, flag))?;
