@@ -689,9 +689,7 @@ impl CaseFile {
         }
         // Duplicates by sorting (no hashing per case); the first one in the
         // file's order is then named by the ordered scan.
-        let mut keys: Vec<(i32, u64)> = modes.iter().map(|m| (m.nodal_diameter(), m.frequency().to_bits())).collect();
-        keys.sort_unstable();
-        let any_duplicate = keys.windows(2).any(|w| w[0] == w[1]);
+        let any_duplicate = has_duplicates(&modes);
         let mut seen = std::collections::HashSet::new();
         for m in modes.iter().filter(|_| any_duplicate) {
             if !seen.insert((m.nodal_diameter(), m.frequency().to_bits())) {
@@ -704,6 +702,13 @@ impl CaseFile {
         }
         Ok((modes, motions))
     }
+}
+
+/// Whether two modes share their ND and frequency (found by sorting).
+fn has_duplicates(modes: &[Mode]) -> bool {
+    let mut keys: Vec<(i32, u64)> = modes.iter().map(|m| (m.nodal_diameter(), m.frequency().to_bits())).collect();
+    keys.sort_unstable();
+    keys.windows(2).any(|w| w[0] == w[1])
 }
 
 impl Case {

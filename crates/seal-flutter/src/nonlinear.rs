@@ -61,7 +61,8 @@ pub struct Study {
 
 /// Runs the nonlinear study of the case's first mode at nodal diameter `nd`
 /// (named `--nd` in messages) and each of `amplitudes` (named `amplitude_label` in messages, e.g.
-/// `--amplitudes`), with the case's options or-ed with `options`;
+/// `--amplitudes`), with the physics `options` in both the nonlinear and the
+/// linear W (`case.options` for the case as it is);
 /// `progress(run, cycle)` after every cycle of every run.
 ///
 /// # Examples
@@ -70,11 +71,11 @@ pub struct Study {
 /// // The default case at ND 0: at a small amplitude the nonlinear W is the
 /// // linear one (docs/theory.md §7).
 /// let case = Case::load(None).unwrap();
-/// let s = nonlinear::study(&case, 0, &[1e-5], "--amplitude", Default::default(), &|_, _| {}).unwrap();
+/// let s = nonlinear::study(&case, 0, &[1e-5], "--amplitude", case.options, &|_, _| {}).unwrap();
 /// let ratio = s.runs[0].ratio().unwrap();
 /// assert!((ratio - 1.0).abs() < 1e-3, "{ratio}");
 /// // ND 0 on a two-fin case is fine; an ND beyond the range is named.
-/// let e = nonlinear::study(&case, 1 << 40, &[1e-5], "--amplitude", Default::default(), &|_, _| {});
+/// let e = nonlinear::study(&case, 1 << 40, &[1e-5], "--amplitude", case.options, &|_, _| {});
 /// assert!(e.unwrap_err().to_string().starts_with("--nd = "));
 /// ```
 ///
@@ -117,13 +118,9 @@ pub fn study(
     if amplitudes.is_empty() {
         return Err(UserError::new(format!("{amplitude_label} needs at least one value")));
     }
-    let opts = Options {
-        exit_temperature: options.exit_temperature || case.options.exit_temperature,
-        throughflow_momentum: options.throughflow_momentum || case.options.throughflow_momentum,
-    };
     let settings = TransientSettings {
-        exit_temperature: opts.exit_temperature,
-        throughflow_momentum: opts.throughflow_momentum,
+        exit_temperature: options.exit_temperature,
+        throughflow_momentum: options.throughflow_momentum,
         ..TransientSettings::default()
     };
     // Every amplitude is checked before the first run starts.
@@ -147,7 +144,7 @@ pub fn study(
         // The linear W first: a mode it cannot solve (a frozen wave, where
         // the swirl carries the pattern at the wave speed) is refused at
         // once instead of after the whole nonlinear run.
-        let lin = case.seal.evaluate(mode, Barotropy::HigherOrder, opts).map_err(linear_err)?;
+        let lin = case.seal.evaluate(mode, Barotropy::HigherOrder, options).map_err(linear_err)?;
         let nl = match (case.seal.two_fin(), &case.drawing) {
             // Two fins: the rotation back from its drawn shape (δA = L r),
             // each fin's gap C_d(c) μ(c) c at c = c_j + s.
@@ -193,7 +190,7 @@ pub fn study(
     Ok(Study {
         source: case.source.clone(),
         mode: base.with_nodal_diameter(nd),
-        options: opts,
+        options,
         swirl: case.swirl.clone(),
         runs,
         loop_pv,

@@ -258,8 +258,12 @@ impl Writeback {
         Self { file, enabled, written: 0, started: 0 }
     }
 
-    /// Starts the write-back of the bytes written since the last start.
-    fn start(&mut self) {
+    /// Starts the write-back of the bytes written since the last start,
+    /// once at least `min` (> 0) of them are there, within the span.
+    fn start_after(&mut self, min: u64) {
+        if !(self.enabled && self.started < WRITEBACK_SPAN && self.written - self.started >= min) {
+            return;
+        }
         #[cfg(target_os = "linux")]
         {
             use nix::fcntl::{PosixFadviseAdvice, posix_fadvise};
@@ -274,9 +278,7 @@ impl Writeback {
 
     fn wrote(&mut self, n: usize) -> usize {
         self.written += n as u64;
-        if self.enabled && self.started < WRITEBACK_SPAN && self.written - self.started >= WRITEBACK_STEP {
-            self.start();
-        }
+        self.start_after(WRITEBACK_STEP);
         n
     }
 }
@@ -294,9 +296,7 @@ impl Write for Writeback {
 
     fn flush(&mut self) -> std::io::Result<()> {
         self.file.flush()?;
-        if self.enabled && self.started < WRITEBACK_SPAN && self.written > self.started {
-            self.start();
-        }
+        self.start_after(1);
         Ok(())
     }
 }

@@ -10,8 +10,9 @@
 //! ([`Labyrinth::evaluate_dense`]) as its cross-check. Two fins at one
 //! radius take the paper's closed-form fast path inside the solve ([`Seal`]:
 //! the 3×3 system of docs/theory.md §3, and the non-dimensional groups ẽh′,
-//! p̂_c, W̃); [`Labyrinth::evaluate_block_in`] is the block solve whatever
-//! N, the fast path's equivalence check (to 1e-13 with every option).
+//! p̂_c, W̃); [`Labyrinth::new_general`] takes the N-fin march and the
+//! block solve whatever N, the fast path's equivalence check (to 1e-13
+//! with every option).
 
 use crate::error::LinearError;
 use crate::labyrinth::{BlockStore, Rows, summarize};
@@ -59,13 +60,14 @@ pub type MultiModeResult = LabyrinthResult;
 /// solved (nothing is solved again).
 impl From<Seal> for Labyrinth {
     fn from(seal: Seal) -> Self {
-        let geometry = MultiGeometry::from_two_fin(seal.geometry());
-        let (gas, operating) = (*seal.gas(), *seal.operating());
-        let steady =
-            SteadyLabyrinth::from_two_fin(seal.steady(), &gas, &operating, [geometry.gaps()[0], geometry.gaps()[1]]);
-        let work_weights = work_weights(&geometry, &steady);
-        Self { gas, operating, geometry, steady, swirl: vec![seal.swirl()], work_weights, two: Some(seal) }
+        Self::of_two_fin(MultiGeometry::from_two_fin(seal.geometry()), seal)
     }
+}
+
+/// The mean radius R̄_k of cavity `c`: R itself for a straight seal (the
+/// reference radius, not the mean of equal tip radii re-added).
+fn mean_radius(geometry: &MultiGeometry, c: usize) -> f64 {
+    if geometry.is_straight() { geometry.radius() } else { geometry.cavity_radius(c) }
 }
 
 /// 2π² R̄_k p_k s_k L of every cavity (J per unit F_v,k): the weights of W
@@ -73,8 +75,12 @@ impl From<Seal> for Labyrinth {
 fn work_weights(geometry: &MultiGeometry, steady: &SteadyLabyrinth) -> Vec<f64> {
     (0..geometry.cavities())
         .map(|c| {
-            let r = if geometry.is_straight() { geometry.radius() } else { geometry.cavity_radius(c) };
-            2.0 * PI * PI * r * steady.cavity_pressures[c] * geometry.heights()[c] * geometry.pitch()
+            2.0 * PI
+                * PI
+                * mean_radius(geometry, c)
+                * steady.cavity_pressures[c]
+                * geometry.heights()[c]
+                * geometry.pitch()
         })
         .collect()
 }
@@ -146,7 +152,7 @@ impl Labyrinth {
     /// Mean radius R̄_k = (R_k + R_{k+1})/2 of every cavity, m (all R for a
     /// straight seal; docs/theory.md §14).
     pub fn cavity_radii(&self) -> Vec<f64> {
-        (0..self.cavities()).map(|c| self.radius() * self.radius_ratio(c)).collect()
+        (0..self.cavities()).map(|c| mean_radius(&self.geometry, c)).collect()
     }
 
     /// Whether the fins sit at different radii (a stepped seal, §14).
@@ -382,10 +388,18 @@ impl Labyrinth {
         }
         let (h, s) = (geometry.gaps(), geometry.heights()[0]);
         let seal = Seal::new(gas, operating, SealGeometry::new(geometry.radius(), geometry.pitch(), s, h[0], h[1])?)?;
+        Ok(Self::of_two_fin(geometry, seal))
+    }
+
+    /// The labyrinth of the two-fin `seal` on `geometry` (its own, with any
+    /// land the caller gave): the closed form's steady state and swirl as
+    /// they are, the seal kept for the fast path.
+    fn of_two_fin(geometry: MultiGeometry, seal: Seal) -> Self {
+        let (gas, operating) = (*seal.gas(), *seal.operating());
+        let h = geometry.gaps();
         let steady = SteadyLabyrinth::from_two_fin(seal.steady(), &gas, &operating, [h[0], h[1]]);
-        let swirl = vec![0.0; 1];
         let work_weights = work_weights(&geometry, &steady);
-        Ok(Self { gas, operating, geometry, steady, swirl, work_weights, two: Some(seal) })
+        Self { gas, operating, geometry, steady, swirl: vec![seal.swirl()], work_weights, two: Some(seal) }
     }
 
     /// As [`Labyrinth::new`] without the two-fin fast path: the N-fin march
@@ -614,8 +628,9 @@ impl Labyrinth {
         Ok(ModeSummary::of(r.work_per_cycle, r.work_scale, r.verdict, r.damping_ratio, r.residual))
     }
 
-    /// [`Labyrinth::evaluate_in`] with the cavities swirling at `swirl`
-    /// (m/s, one per cavity) instead of the seal's own swirl.
+    /// The block solve of `mode` (whatever N: no two-fin fast path) with the
+    /// cavities swirling at `swirl` (m/s, one per cavity) instead of the
+    /// seal's own swirl.
     pub(crate) fn evaluate_swirl_in(
         &self,
         ws: &mut MultiWorkspace,

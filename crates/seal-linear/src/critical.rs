@@ -12,7 +12,6 @@ use crate::seal::{Mode, Seal};
 use crate::system::{Barotropy, Options};
 use crate::verdict::Verdict;
 use seal_flow::FlowError;
-use seal_flow::param::check;
 use seal_flow::roots::sign_changes;
 
 /// The scan covers |U| ≤ this multiple of a_c.
@@ -101,7 +100,6 @@ impl Labyrinth {
         let mut swirl = vec![0.0; self.cavities()];
         scan(
             |u| {
-                check::finite("swirl", u)?;
                 swirl.fill(u);
                 let r = self.evaluate_swirl_in(&mut ws, mode, barotropy, options, &swirl)?;
                 Ok((r.work_per_cycle, r.verdict))

@@ -128,12 +128,11 @@ impl Case {
     /// assert!(e.to_string().contains("[operating] pe"), "{e}");
     /// ```
     pub fn edited(&self, edits: &[Edit]) -> Result<Case, UserError> {
-        if let Some(case) = self.rebuilt(edits) {
-            return Ok(case);
+        let all = [self.edits.as_slice(), edits].concat();
+        match self.rebuilt(edits, &all) {
+            Some(case) => Ok(case),
+            None => edited_file(&self.origin, &self.source, all),
         }
-        let mut all = self.edits.clone();
-        all.extend_from_slice(edits);
-        edited_file(&self.origin, &self.source, all)
     }
 
     /// The case at another operating point (Pa, K, Pa).
@@ -175,7 +174,7 @@ impl Case {
     /// [`Labyrinth::new`], the swirl through `swirl::of_case`, the modes
     /// through the same constructors, the checks through
     /// `validity::check`.
-    fn rebuilt(&self, edits: &[Edit]) -> Option<Case> {
+    fn rebuilt(&self, edits: &[Edit], all: &[Edit]) -> Option<Case> {
         let file = &*self.origin;
         // Effective gaps from the drawing and the Laby3 range warning are
         // formed from the clearances: through the file.
@@ -191,7 +190,6 @@ impl Case {
             Edit::UniformSwirl(u) => Some(SwirlSection { cavity: Some(*u), ..SwirlSection::default() }),
             _ => None,
         });
-        let mut swirl_edited = swirl.is_some();
         for e in edits {
             match *e {
                 Edit::GapFactor(x) => {
@@ -205,10 +203,7 @@ impl Case {
                 Edit::P0(x) => p0 = x,
                 Edit::Pe(x) => pe = x,
                 Edit::T0(x) => t0 = x,
-                Edit::UniformSwirl(u) => {
-                    swirl = Some(SwirlSection { cavity: Some(u), ..SwirlSection::default() });
-                    swirl_edited = true;
-                }
+                Edit::UniformSwirl(u) => swirl = Some(SwirlSection { cavity: Some(u), ..SwirlSection::default() }),
                 // [fe] modes keep their frequency (the file's edit does not reach them).
                 Edit::Frequency(_) if file.fe.is_some() => {}
                 Edit::Frequency(f) => {
@@ -229,7 +224,7 @@ impl Case {
             }
         }
         if let Some(list) = &modes
-            && has_duplicates(list)
+            && super::has_duplicates(list)
         {
             return None;
         }
@@ -245,11 +240,9 @@ impl Case {
             }
         };
         let seal = Labyrinth::new(*self.seal.gas(), operating, geometry).ok()?;
-        let section = if swirl_edited { swirl.as_ref() } else { file.swirl.as_ref() };
+        let section = swirl.as_ref().or(file.swirl.as_ref());
         let (swirl, swirl_stationary) = crate::swirl::of_case(section, &seal, None, &self.source).ok()?;
         let seal = seal.with_swirl(swirl.clone()).ok()?;
-        let mut edits_all = self.edits.clone();
-        edits_all.extend_from_slice(edits);
         let mut case = Case {
             source: self.source.clone(),
             seal,
@@ -264,16 +257,9 @@ impl Case {
             motions: self.motions.clone(),
             warnings: Vec::new(),
             origin: Arc::clone(&self.origin),
-            edits: edits_all,
+            edits: all.to_vec(),
         };
         case.warnings = crate::validity::check(&case.seal, &case.modes, &case.source).ok()?;
         Some(case)
     }
-}
-
-/// Whether two modes share their ND and frequency (the file then refuses them).
-fn has_duplicates(modes: &[Mode]) -> bool {
-    let mut keys: Vec<(i32, u64)> = modes.iter().map(|m| (m.nodal_diameter(), m.frequency().to_bits())).collect();
-    keys.sort_unstable();
-    keys.windows(2).any(|w| w[0] == w[1])
 }

@@ -5,7 +5,6 @@ use crate::cli::PhysicsFlags;
 use crate::error::UserError;
 use crate::output::{check_outputs, emit, write_atomic};
 use clap::Args;
-use seal_linear::Options;
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 
@@ -62,7 +61,7 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
             b.set_position(cycle as u64);
         }
     };
-    let study = crate::nonlinear::study(&case, a.nd, &amps, label, a.physics.options(Options::default()), &progress)?;
+    let study = crate::nonlinear::study(&case, a.nd, &amps, label, a.physics.options(case.options), &progress)?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
