@@ -33,6 +33,7 @@
 // The 3×3 block algebra reads best with explicit row and column indices.
 #![allow(clippy::needless_range_loop)]
 
+use crate::cavity::{Cavity, Coeffs, i_times};
 use crate::error::LinearError;
 use crate::solve::{RESIDUAL_TOL, abs1};
 use crate::system::{Barotropy, Options};
@@ -119,25 +120,6 @@ impl Rows<'_> {
     }
 }
 
-/// One cavity's rows by their nonzeros (see the module documentation):
-/// mass `d00 P + d01 Rh + i d02 V + l00 P⁻ + l01 Rh⁻ + up P⁺ = b0`, energy
-/// `d10 P + d11 Rh (− P⁻ + Rh⁻ for HO) = 0`, momentum `σ P + d22 V + i t V⁻ = 0`.
-#[derive(Debug, Clone, Copy)]
-struct Coeffs {
-    d00: f64,
-    d01: c64,
-    d02: f64,
-    d10: c64,
-    d11: c64,
-    d22: c64,
-    l00: f64,
-    l01: f64,
-    t: f64,
-    up: f64,
-    sigma: f64,
-    b0: c64,
-}
-
 /// Reusable storage of the block solve: O(N).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct BlockStore {
@@ -199,12 +181,6 @@ fn solve3x2(mut a: [[c64; 3]; 3], mut p: [c64; 3], mut q: [c64; 3]) -> Option<([
 fn recip(z: c64) -> c64 {
     let s = 1.0 / (z.re * z.re + z.im * z.im);
     c64::new(z.re * s, -z.im * s)
-}
-
-/// i s z for a real s: a swap and two products, not a complex product.
-#[inline(always)]
-fn i_times(s: f64, z: c64) -> c64 {
-    c64::new(-s * z.im, s * z.re)
 }
 
 /// L v for the structure of a lower block: rows 0 and 1 couple to P and Rh
@@ -280,44 +256,27 @@ fn back_substitute(store: &BlockStore, x: &mut Vec<[c64; 3]>) {
 }
 
 impl Rows<'_> {
-    /// The nonzeros of cavity `c`'s rows (0-based; the rows of this
-    /// module's documentation) and the ∞-norms (|z| as |Re z| + |Im z|) of
-    /// its three rows of A. The one place the cavity equations are written:
-    /// the structured elimination, its residual and the summary solve read
-    /// them, and [`Rows::block`] lays them out for the pivoting path and
-    /// the dense LU.
+    /// The nonzeros of cavity `c`'s rows (0-based) and the ∞-norms of its
+    /// three rows of A, from the one table of the cavity equations
+    /// ([`Coeffs::of`]): the structured elimination, its residual and the
+    /// summary solve read them, and [`Rows::block`] lays them out for the
+    /// pivoting path and the dense LU.
     #[inline(always)]
     fn coeffs(&self, c: usize) -> (Coeffs, [f64; 3]) {
-        let nc = self.cavities();
-        let g = self.gamma;
-        let half = if self.options.exit_temperature { 0.5 } else { 0.0 };
-        let exchange = if self.options.throughflow_momentum { 1.0 } else { 0.0 };
-        let ho = self.barotropy == Barotropy::HigherOrder;
-        let (o, df, sigma) = (self.omega[c], self.doppler[c], self.sigma[c]);
-        let gof = g * o * df;
         let (g_in, g_out) = (self.g[c], self.g[c + 1]);
-        // The lower block: l00 = half − (1 + g_k), l01 = −half (mass); −1, +1
-        // (HO energy: −(P − Rh) upstream); l22 = i t (momentum exchange).
-        let (l00, l01) = (half - (1.0 + g_in), -half);
-        let t = exchange / (g * o);
-        let d00 = g_in + 1.0 + g_out - half;
-        let d01 = c64::new(half, gof);
-        let d02 = o * sigma; // imaginary: the coefficient is i Ω σ
-        let (d10, d11) = match self.barotropy {
-            Barotropy::HigherOrder => (c64::new(1.0, o * df), c64::new(-1.0, -gof)),
-            Barotropy::Isentropic => (c64::new(1.0, 0.0), c64::new(-g, 0.0)),
-            Barotropy::Isothermal => (c64::new(1.0, 0.0), c64::new(-1.0, 0.0)),
+        let cavity = Cavity {
+            gamma: self.gamma,
+            omega: self.omega[c],
+            doppler: self.doppler[c],
+            sigma: self.sigma[c],
+            g_in,
+            mass: g_in + 1.0 + g_out,
+            up: if c + 1 < self.cavities() { -g_out } else { 0.0 },
+            gap_forcing: self.gap_forcing[c] - self.gap_forcing[c + 1],
+            volume_forcing: self.volume_forcing[c],
+            upstream: c > 0,
         };
-        let d22 = c64::new(df, -t);
-        let up = if c + 1 < nc { -g_out } else { 0.0 };
-        let b0 = self.gap_forcing[c] - self.gap_forcing[c + 1] - i_times(gof, self.volume_forcing[c]);
-        let upstream = if c > 0 { 1.0 } else { 0.0 };
-        let row_sums = [
-            d00.abs() + abs1(d01) + d02.abs() + upstream * (l00.abs() + l01.abs()) + up.abs(),
-            abs1(d10) + abs1(d11) + if ho { 2.0 * upstream } else { 0.0 },
-            sigma.abs() + abs1(d22) + upstream * t.abs(),
-        ];
-        (Coeffs { d00, d01, d02, d10, d11, d22, l00, l01, t, up, sigma, b0 }, row_sums)
+        Coeffs::of(&cavity, self.barotropy, self.options)
     }
 }
 

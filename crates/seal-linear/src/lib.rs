@@ -51,6 +51,7 @@
 //! ```
 
 mod any_fins;
+mod cavity;
 mod critical;
 mod error;
 mod labyrinth;

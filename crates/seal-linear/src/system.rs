@@ -2,6 +2,7 @@
 //! velocity (docs/theory.md §3): its validated parameters, the barotropies
 //! and options, and its assembly. The solvers are in `solve`.
 
+use crate::cavity::{Cavity, Coeffs};
 use crate::error::LinearError;
 use faer::c64;
 use seal_flow::param::check;
@@ -273,28 +274,26 @@ impl SystemParams {
     /// ```
     #[inline]
     pub fn assemble(&self) -> ([[c64; 3]; 3], [c64; 3]) {
-        let (o, s, g, h) = (self.omega, self.sigma, self.gamma, self.h_prime);
-        let d = self.doppler;
-        // Ω in the time-derivative terms is the gas frame's Ω_f = Ω ω_f/ω
-        // (docs/theory.md §9); exactly Ω without swirl (d = 1).
-        let of = o * d;
-        let c = |re: f64, im: f64| c64::new(re, im);
-        // Row 1: mass (Eq. 18); with the exit-temperature option the exit
-        // flow's −T̃/2 = −(P − Rh)/2 moves to the left side.
-        let half = if self.options.exit_temperature { 0.5 } else { 0.0 };
-        let row1 = [c(h - half, 0.0), c(half, g * of), c(0.0, o * s)];
-        // Row 2: barotropy (Eq. 13, or its isentropic / isothermal limits).
-        let row2 = match self.barotropy {
-            Barotropy::HigherOrder => [c(1.0, of), c(-1.0, -g * of), c(0.0, 0.0)],
-            Barotropy::Isentropic => [c(1.0, 0.0), c(-g, 0.0), c(0.0, 0.0)],
-            Barotropy::Isothermal => [c(1.0, 0.0), c(-1.0, 0.0), c(0.0, 0.0)],
+        // The single cavity's rows from the one table of the cavity
+        // equations (docs/theory.md §3, §7, §9): no cavity up- or downstream,
+        // h′ on the mass row's diagonal.
+        let cavity = Cavity {
+            gamma: self.gamma,
+            omega: self.omega,
+            doppler: self.doppler,
+            sigma: self.sigma,
+            g_in: 0.0,
+            mass: self.h_prime,
+            up: 0.0,
+            gap_forcing: c64::new(self.f_a, 0.0),
+            volume_forcing: c64::new(self.f_v, 0.0),
+            upstream: false,
         };
-        // Row 3: circumferential momentum (Eq. 21) divided by Ω, so that it
-        // stays regular at ω_f = 0 (§9), with the optional through-flow
-        // momentum exchange −(St/(γΩ)) ṽ (§7).
-        let x = if self.options.throughflow_momentum { 1.0 } else { 0.0 };
-        let row3 = [c(s, 0.0), c(0.0, 0.0), c(d, -x / (g * o))];
-        let b = [c(self.f_a, -g * of * self.f_v), c(0.0, 0.0), c(0.0, 0.0)];
-        ([row1, row2, row3], b)
+        let (k, _) = Coeffs::of(&cavity, self.barotropy, self.options);
+        let zero = c64::new(0.0, 0.0);
+        let row1 = [c64::new(k.d00, 0.0), k.d01, c64::new(0.0, k.d02)];
+        let row2 = [k.d10, k.d11, zero];
+        let row3 = [c64::new(k.sigma, 0.0), zero, k.d22];
+        ([row1, row2, row3], [k.b0, zero, zero])
     }
 }

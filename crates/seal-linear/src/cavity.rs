@@ -1,0 +1,172 @@
+//! The cavity equations, written once (docs/theory.md §3, §7–§10): the
+//! nonzero coefficients of one cavity's mass, energy (barotropy) and
+//! circumferential-momentum rows, for every barotropy and option.
+//!
+//! Every solve reads this one table: the paper's single-cavity 3×3
+//! ([`crate::SystemParams::assemble`], the two-fin fast path and the closed
+//! forms' cross-check), the N-fin blocks of the pivoting path and the dense
+//! LU, the structured elimination, its residual and the summary solve
+//! (`labyrinth.rs`). A new term of the cavity equations is one edit in
+//! [`Coeffs::of`].
+//!
+//! With P⁻, Rh⁻, V⁻ the unknowns of the cavity upstream and P⁺ the pressure
+//! of the cavity downstream, the rows are
+//!
+//! ```text
+//! mass:      d00 P + d01 Rh + i d02 V + l00 P⁻ + l01 Rh⁻ + up P⁺ = b0
+//! energy:    d10 P + d11 Rh  (− P⁻ + Rh⁻ for HO)                  = 0
+//! momentum:  σ P   + d22 V   + i t V⁻                             = 0
+//! ```
+//!
+//! with, for Ω the cavity's discharge group, d its Doppler ratio ω_f/ω and
+//! γΩ_f = (γΩ) d, ½ the exit-temperature term (0 without it) and x the
+//! through-flow exchange (0 or 1):
+//! d00 = m − ½ (m = g_k + 1 + g_{k+1}, h′ for the paper's cavity),
+//! d01 = ½ + iγΩ_f, d02 = Ωσ, l00 = ½ − (1 + g_k), l01 = −½,
+//! (d10, d11) = (1 + iΩ_f, −(1 + iγΩ_f)) (HO), (1, −γ) (CV), (1, −1)
+//! (isothermal), d22 = d − i t, t = x/(γΩ), up = −g_{k+1} (0 for the last
+//! cavity), b0 = F_a − iγΩ_f F_v.
+
+use crate::solve::abs1;
+use crate::system::{Barotropy, Options};
+use faer::c64;
+
+/// One cavity's inputs to its rows.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Cavity {
+    /// γ.
+    pub gamma: f64,
+    /// Ω of the cavity (> 0), in the frame of the vibrating part.
+    pub omega: f64,
+    /// ω_f/ω (§9); 1 without swirl.
+    pub doppler: f64,
+    /// σ = ND a_c/(ω R̄), signed.
+    pub sigma: f64,
+    /// g_k of the fin upstream: the coefficient −(1 + g_k) of P⁻ (read only
+    /// where `upstream`).
+    pub g_in: f64,
+    /// The mass row's P coefficient without the exit-temperature term:
+    /// g_k + 1 + g_{k+1}, which is h′ (Eq. 17) for the paper's cavity.
+    pub mass: f64,
+    /// The coefficient of P⁺: −g_{k+1}, or 0 for the last cavity.
+    pub up: f64,
+    /// The net gap forcing F_a = ã_k − ã_{k+1} per unit amplitude.
+    pub gap_forcing: c64,
+    /// The volume forcing F_v per unit amplitude.
+    pub volume_forcing: c64,
+    /// Whether a cavity lies upstream (its L block is nonzero).
+    pub upstream: bool,
+}
+
+/// One cavity's rows by their nonzeros (see the module documentation).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Coeffs {
+    pub d00: f64,
+    pub d01: c64,
+    pub d02: f64,
+    pub d10: c64,
+    pub d11: c64,
+    pub d22: c64,
+    pub l00: f64,
+    pub l01: f64,
+    pub t: f64,
+    pub up: f64,
+    pub sigma: f64,
+    pub b0: c64,
+}
+
+/// i s z for a real s: a swap and two products, not a complex product.
+#[inline(always)]
+pub(crate) fn i_times(s: f64, z: c64) -> c64 {
+    c64::new(-s * z.im, s * z.re)
+}
+
+impl Coeffs {
+    /// The rows of `cav` under `barotropy` and `options`, and the ∞-norms
+    /// (|z| as |Re z| + |Im z|) of its three rows of A (the L block counted
+    /// where a cavity lies upstream).
+    #[inline(always)]
+    pub(crate) fn of(cav: &Cavity, barotropy: Barotropy, options: Options) -> (Coeffs, [f64; 3]) {
+        let g = cav.gamma;
+        // Exit temperature (§7): the exit flow's −T̃/2 = −(P − Rh)/2 moves
+        // to the left side of the fin's flow balance.
+        let half = if options.exit_temperature { 0.5 } else { 0.0 };
+        // Through-flow momentum exchange (§7): −(St/(γΩ)) ṽ in the
+        // Ω-divided momentum row (Eq. 21), regular at ω_f = 0 (§9).
+        let exchange = if options.throughflow_momentum { 1.0 } else { 0.0 };
+        let (o, df, sigma) = (cav.omega, cav.doppler, cav.sigma);
+        // Ω in the time-derivative terms is the gas frame's Ω_f = Ω ω_f/ω
+        // (§9); exactly Ω without swirl (d = 1).
+        let gof = g * o * df;
+        // Mass (Eq. 18): the lower block l00 = ½ − (1 + g_k), l01 = −½.
+        let (l00, l01) = (half - (1.0 + cav.g_in), -half);
+        let t = exchange / (g * o);
+        let d00 = cav.mass - half;
+        let d01 = c64::new(half, gof);
+        let d02 = o * sigma; // imaginary: the coefficient is i Ω σ
+        // Energy (Eq. 13) or its isentropic / isothermal limits.
+        let (d10, d11) = match barotropy {
+            Barotropy::HigherOrder => (c64::new(1.0, o * df), c64::new(-1.0, -gof)),
+            Barotropy::Isentropic => (c64::new(1.0, 0.0), c64::new(-g, 0.0)),
+            Barotropy::Isothermal => (c64::new(1.0, 0.0), c64::new(-1.0, 0.0)),
+        };
+        // Momentum (Eq. 21) divided by Ω.
+        let d22 = c64::new(df, -t);
+        let b0 = cav.gap_forcing - i_times(gof, cav.volume_forcing);
+        let upstream = if cav.upstream { 1.0 } else { 0.0 };
+        let ho = barotropy == Barotropy::HigherOrder;
+        let up = cav.up;
+        let row_sums = [
+            d00.abs() + abs1(d01) + d02.abs() + upstream * (l00.abs() + l01.abs()) + up.abs(),
+            abs1(d10) + abs1(d11) + if ho { 2.0 * upstream } else { 0.0 },
+            sigma.abs() + abs1(d22) + upstream * t.abs(),
+        ];
+        (Coeffs { d00, d01, d02, d10, d11, d22, l00, l01, t, up, sigma, b0 }, row_sums)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{Barotropy, Options, SystemParams};
+    use faer::c64;
+
+    /// The paper's 3×3 from the table against the rows written out by hand
+    /// (docs/theory.md §3, §7, §9) at Ω = 2, σ = 0.5, γ = 1.4, h′ = 2.5,
+    /// F_a = 1, F_v = 0.3, ω_f/ω = 0.8 with both options:
+    /// γΩ_f = 2.24, Ω_f = 1.6, t = 1/(γΩ) = 1/2.8.
+    #[test]
+    fn the_paper_cavity_from_the_table_is_the_system_written_out() {
+        let both = Options { exit_temperature: true, throughflow_momentum: true };
+        let p = SystemParams::from_forcing(2.0, 0.5, 1.0, 0.3, 2.5, 1.4, Barotropy::HigherOrder, both)
+            .unwrap()
+            .with_doppler(0.8)
+            .unwrap();
+        let (a, b) = p.assemble();
+        let c = c64::new;
+        let expected = [
+            [c(2.0, 0.0), c(0.5, 2.24), c(0.0, 1.0)],
+            [c(1.0, 1.6), c(-1.0, -2.24), c(0.0, 0.0)],
+            [c(0.5, 0.0), c(0.0, 0.0), c(0.8, -1.0 / 2.8)],
+        ];
+        for (r, row) in expected.iter().enumerate() {
+            for (k, e) in row.iter().enumerate() {
+                assert!((a[r][k] - e).norm() < 1e-15, "A[{r}][{k}] = {} against {e}", a[r][k]);
+            }
+        }
+        let rhs = [c(1.0, -0.672), c(0.0, 0.0), c(0.0, 0.0)];
+        for (r, e) in rhs.iter().enumerate() {
+            assert!((b[r] - e).norm() < 1e-15, "b[{r}] = {} against {e}", b[r]);
+        }
+        // Without the options and swirl, the CV row 2 and the paper's rows.
+        let p = SystemParams::from_forcing(2.0, 0.5, 1.0, 0.3, 2.5, 1.4, Barotropy::Isentropic, Options::default())
+            .unwrap();
+        let (a, b) = p.assemble();
+        let expected = [
+            [c(2.5, 0.0), c(0.0, 2.8), c(0.0, 1.0)],
+            [c(1.0, 0.0), c(-1.4, 0.0), c(0.0, 0.0)],
+            [c(0.5, 0.0), c(0.0, 0.0), c(1.0, 0.0)],
+        ];
+        assert_eq!(a, expected);
+        assert!((b[0] - c(1.0, -0.84)).norm() < 1e-15);
+    }
+}
