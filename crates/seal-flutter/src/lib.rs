@@ -27,6 +27,7 @@ pub use seal_transient as transient;
 pub mod case;
 #[cfg(feature = "cli")]
 pub mod cli;
+pub mod critical;
 pub mod documents;
 pub mod error;
 pub mod fe;

@@ -306,40 +306,11 @@ fn nondimensional_map_streams_the_exact_grid() {
 fn dimensional_map_over_a_case() {
     let out = tmp("dim.csv");
     let t = case_with("dim.toml", GOOD);
-    let o = run(&[
-        "map",
-        "--case",
-        &t,
-        "--r-range",
-        "-5:5",
-        "--nd-range",
-        "0:4",
-        "--n",
-        "5",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let text = std::fs::read_to_string(&out).unwrap();
+    let text = map_csv(&out, &["--case", &t, "--r-range", "-5:5", "--nd-range", "0:4", "--n", "5"]);
     assert!(text.starts_with("r_over_l,frequency_hz,nd,work_per_cycle_j,w_tilde,stable,verdict\n"));
     assert_eq!(text.lines().count(), 1 + 5 * 5);
-    let o = run(&[
-        "map",
-        "--case",
-        &t,
-        "--r-range",
-        "-5:5",
-        "--frequency-range",
-        "100:5000",
-        "--nd",
-        "3",
-        "--n",
-        "4",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let text = std::fs::read_to_string(&out).unwrap();
+    let text =
+        map_csv(&out, &["--case", &t, "--r-range", "-5:5", "--frequency-range", "100:5000", "--nd", "3", "--n", "4"]);
     assert_eq!(text.lines().count(), 1 + 16);
     assert!(text.lines().skip(1).all(|l| l.split(',').nth(2) == Some("3")), "{text}");
     // Several NDs and no --nd: the frequency axis once quietly took the first.

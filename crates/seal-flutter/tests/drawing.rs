@@ -280,20 +280,8 @@ fn leakage_of_ross_golden_labyrinths_this_model_and_the_difference() {
 #[test]
 fn an_r_range_map_of_a_drawing_rebuilds_the_rotation_from_the_fins() {
     let out = tmp("drawing-map.csv");
-    let o = run(&[
-        "map",
-        "--case",
-        "examples/from-drawing.toml",
-        "--r-range=-3:1",
-        "--nd-range",
-        "0:4",
-        "--n",
-        "3",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let csv = std::fs::read_to_string(&out).unwrap();
+    let csv =
+        map_csv(&out, &["--case", "examples/from-drawing.toml", "--r-range=-3:1", "--nd-range", "0:4", "--n", "3"]);
     let cell = |r: f64, nd: i64| -> f64 {
         let line = csv
             .lines()

@@ -226,19 +226,10 @@ fn bad_swirl_and_mode_sections_name_the_field() {
 fn a_swirl_map_over_nd_matches_run_and_dimensional_flags_need_a_case() {
     let out = tmp("swirl-map.csv");
     let out_s = out.display().to_string();
-    let o = run(&[
-        "map",
-        "--case",
-        "examples/paper-fig10.toml",
-        "--swirl-range=-300:300",
-        "--nd-range=-8:8",
-        "--n",
-        "5",
-        "--out",
-        &out_s,
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let text = std::fs::read_to_string(&out).unwrap();
+    let text = map_csv(
+        &out,
+        &["--case", "examples/paper-fig10.toml", "--swirl-range=-300:300", "--nd-range=-8:8", "--n", "5"],
+    );
     let rows: Vec<&str> = text.lines().collect();
     assert_eq!(rows[0], "swirl_m_s,frequency_hz,nd,work_per_cycle_j,w_tilde,stable,verdict");
     assert_eq!(rows.len(), 1 + 5 * 17);
@@ -296,21 +287,8 @@ fn swirl_outside_the_low_mach_model_is_warned_about() {
 #[test]
 fn negative_nodal_diameters_are_values_not_flags() {
     let out = tmp("nd-neg.csv");
-    let o = run(&[
-        "map",
-        "--case",
-        "examples/paper-fig10.toml",
-        "--r-range",
-        "0:1",
-        "--nd-range",
-        "-3:3",
-        "--n",
-        "2",
-        "--out",
-        &out.display().to_string(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let text = std::fs::read_to_string(&out).unwrap();
+    let text =
+        map_csv(&out, &["--case", "examples/paper-fig10.toml", "--r-range", "0:1", "--nd-range", "-3:3", "--n", "2"]);
     assert!(text.lines().nth(1).unwrap().starts_with("0.0,2450.0,-3,"), "{text}");
 }
 
@@ -349,19 +327,8 @@ fn run_draws_every_mode_against_its_nd_with_the_frequency() {
 fn a_swirl_map_of_fe_modes_takes_each_nd_from_its_own_entry() {
     let out = tmp("fe-map.csv");
     let out_s = out.display().to_string();
-    let o = run(&[
-        "map",
-        "--case",
-        "examples/fe-modes.toml",
-        "--swirl-range=0:60",
-        "--nd-range=-4:8",
-        "--n",
-        "2",
-        "--out",
-        &out_s,
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let text = std::fs::read_to_string(&out).unwrap();
+    let text =
+        map_csv(&out, &["--case", "examples/fe-modes.toml", "--swirl-range=0:60", "--nd-range=-4:8", "--n", "2"]);
     // fe-modes.toml swirls at 60 m/s: its `run` rows are the map's U = 60 rows.
     let v = json(&["run", "examples/fe-modes.toml", "--json"]);
     for m in v["modes"].as_array().unwrap() {
@@ -385,20 +352,12 @@ fn the_template_runs_every_readme_command_and_its_commented_sections_parse() {
     let default = json(&["run", "--json"]);
     assert_eq!(doc["modes"][6]["work_per_cycle"], default["modes"][6]["work_per_cycle"]);
     let out = tmp("template-dim.csv");
-    let o = run(&[
-        "map",
-        "--case",
-        "examples/template.toml",
-        "--r-range=-5:5",
-        "--nd-range",
-        "0:20",
-        "--n",
-        "5",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert_eq!(std::fs::read_to_string(&out).unwrap().lines().count(), 1 + 5 * 21);
+    assert_eq!(
+        map_csv(&out, &["--case", "examples/template.toml", "--r-range=-5:5", "--nd-range", "0:20", "--n", "5"])
+            .lines()
+            .count(),
+        1 + 5 * 21
+    );
     // Every commented section, uncommented, is a valid case.
     let text = std::fs::read_to_string("../../examples/template.toml").unwrap();
     let on: String = text
@@ -422,20 +381,8 @@ fn the_dimensional_map_cells_are_the_runs_of_their_points() {
     // centre at that ND; --frequency-range: run at that frequency.
     let text = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
     let out = tmp("dim-cells.csv");
-    let o = run(&[
-        "map",
-        "--case",
-        "examples/paper-fig10.toml",
-        "--r-range=-1:2",
-        "--nd-range",
-        "0:4",
-        "--n",
-        "4",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let csv = std::fs::read_to_string(&out).unwrap();
+    let csv =
+        map_csv(&out, &["--case", "examples/paper-fig10.toml", "--r-range=-1:2", "--nd-range", "0:4", "--n", "4"]);
     for line in csv.lines().skip(1).step_by(3) {
         let c: Vec<&str> = line.split(',').collect();
         let (r, nd, w): (f64, i32, f64) = (c[0].parse().unwrap(), c[2].parse().unwrap(), c[3].parse().unwrap());
@@ -450,22 +397,20 @@ fn the_dimensional_map_cells_are_the_runs_of_their_points() {
         assert!((w - want).abs() <= 1e-12 * want.abs(), "r/L {r} ND {nd}: {w} vs {want}");
         assert_eq!(c[6], doc["modes"][0]["verdict"].as_str().unwrap());
     }
-    let o = run(&[
-        "map",
-        "--case",
-        "examples/paper-fig10.toml",
-        "--r-range=0.5:1",
-        "--frequency-range",
-        "100:5000",
-        "--nd",
-        "3",
-        "--n",
-        "3",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let csv = std::fs::read_to_string(&out).unwrap();
+    let csv = map_csv(
+        &out,
+        &[
+            "--case",
+            "examples/paper-fig10.toml",
+            "--r-range=0.5:1",
+            "--frequency-range",
+            "100:5000",
+            "--nd",
+            "3",
+            "--n",
+            "3",
+        ],
+    );
     for line in csv.lines().skip(1) {
         let c: Vec<&str> = line.split(',').collect();
         let (r, f, w): (f64, f64, f64) = (c[0].parse().unwrap(), c[1].parse().unwrap(), c[3].parse().unwrap());

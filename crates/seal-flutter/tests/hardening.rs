@@ -372,22 +372,10 @@ fn the_dimensional_map_keeps_runs_frequency_limit_and_writes_no_empty_cell() {
     let limit: f64 = msg.split("at most ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
     let out = tmp("freq-below.csv");
     let range = format!("100:{}", limit * 0.999);
-    let o = run(&[
-        "map",
-        "--case",
-        "examples/four-fin.toml",
-        "--r-range=-1:1",
-        "--frequency-range",
-        &range,
-        "--nd",
-        "2",
-        "--n",
-        "4",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let text = std::fs::read_to_string(&out).unwrap();
+    let text = map_csv(
+        &out,
+        &["--case", "examples/four-fin.toml", "--r-range=-1:1", "--frequency-range", &range, "--nd", "2", "--n", "4"],
+    );
     for line in text.lines().skip(1) {
         let cells: Vec<&str> = line.split(',').collect();
         assert_eq!(cells.len(), 7, "{line}");

@@ -2,7 +2,7 @@
 //! frequency against speed with its work per cycle, the engine orders and
 //! the cavity acoustic lines, where what matters is where they cross.
 
-use crate::{PALETTE, PlotError, engineering, err};
+use crate::{PALETTE, PlotError, engineering, err, frame, legend};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -37,15 +37,10 @@ pub struct Campbell {
 const MAX_EO_LINES: usize = 12;
 
 /// The ND lines' colours: none of them red or blue, which mark unstable
-/// and stable points.
-const ND_PALETTE: [RGBColor; 6] = [
-    RGBColor(20, 140, 60),
-    RGBColor(150, 60, 170),
-    RGBColor(220, 130, 0),
-    RGBColor(0, 150, 160),
-    RGBColor(140, 90, 40),
-    RGBColor(90, 90, 90),
-];
+/// and stable points (the line palette's green, purple and orange, then
+/// teal, brown and grey).
+const ND_PALETTE: [RGBColor; 6] =
+    [PALETTE[3], PALETTE[4], PALETTE[5], RGBColor(0, 150, 160), RGBColor(140, 90, 40), RGBColor(90, 90, 90)];
 
 /// The part of the polyline `p` below `ymax` (cut where it crosses), as
 /// pieces.
@@ -94,13 +89,7 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
     {
         let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let mut ch = ChartBuilder::on(&root)
-            .caption(c.title.as_str(), ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(45)
-            .y_label_area_size(80)
-            .build_cartesian_2d(x0..x1, 0.0..ymax)
-            .map_err(err)?;
+        let mut ch = frame(&root, c.title.as_str(), 80).build_cartesian_2d(x0..x1, 0.0..ymax).map_err(err)?;
         let label_y = |v: &f64| engineering(*v);
         ch.configure_mesh()
             .x_desc(c.speed_label.as_str())
@@ -187,12 +176,7 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
                 + Circle::new((10, 0), 5, red.mix(0.8).filled())
                 + Circle::new((10, 0), 7, BLACK.stroke_width(1))
         });
-        ch.configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::LowerRight)
-            .draw()
-            .map_err(err)?;
+        legend(&mut ch, SeriesLabelPosition::LowerRight)?;
         root.present().map_err(err)?;
     }
     Ok(svg)

@@ -122,6 +122,33 @@ fn err<E: std::fmt::Display>(e: E) -> PlotError {
     PlotError::Backend(e.to_string())
 }
 
+/// The house frame of a chart on `root`: `title` in 20 px sans-serif, a
+/// 12 px margin, 45 px under the x axis and `y_labels` px beside the y axis.
+fn frame<'a, 'b>(
+    root: &'a DrawingArea<SVGBackend<'b>, Shift>,
+    title: &str,
+    y_labels: u32,
+) -> ChartBuilder<'a, 'static, SVGBackend<'b>> {
+    let mut b = ChartBuilder::on(root);
+    b.caption(title, ("sans-serif", 20)).margin(12).x_label_area_size(45).y_label_area_size(y_labels);
+    b
+}
+
+/// Draws the series labels at `position` on a translucent white box with a
+/// black border.
+fn legend<'a, 'b: 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, SVGBackend<'b>, CT>,
+    position: SeriesLabelPosition,
+) -> Result<(), PlotError> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(position)
+        .draw()
+        .map_err(err)
+}
+
 fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64>>(
     chart: &mut ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>,
     series: &[Series],
@@ -161,13 +188,7 @@ fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64
             }
         }
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(if legend_low { SeriesLabelPosition::LowerRight } else { SeriesLabelPosition::UpperRight })
-        .draw()
-        .map_err(err)
+    legend(chart, if legend_low { SeriesLabelPosition::LowerRight } else { SeriesLabelPosition::UpperRight })
 }
 
 fn mesh<'a, 'b: 'a, X, Y>(
@@ -257,8 +278,7 @@ fn narrow_tick(v: f64, digits: usize) -> String {
 
 fn build(root: &DrawingArea<SVGBackend<'_>, Shift>, c: &Chart, series: &[Series]) -> Result<(), PlotError> {
     root.fill(&WHITE).map_err(err)?;
-    let mut b = ChartBuilder::on(root);
-    b.caption(c.title.as_str(), ("sans-serif", 20)).margin(12).x_label_area_size(45).y_label_area_size(70);
+    let mut b = frame(root, c.title.as_str(), 70);
     let (x0, x1, y0, y1) = (c.x.0, c.x.1, c.y.0, c.y.1);
     match (c.log_x, c.log_y) {
         (false, false) => {

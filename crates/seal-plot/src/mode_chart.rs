@@ -1,7 +1,7 @@
 //! The per-ND stability chart of `run --svg`: W or ζ per mode with its
 //! frequency on a second axis.
 
-use crate::{PALETTE, PlotError, engineering, err};
+use crate::{PALETTE, PlotError, engineering, err, frame, legend};
 use plotters::prelude::*;
 
 /// One mode of a per-ND stability chart.
@@ -54,11 +54,7 @@ pub fn mode_chart(c: &ModeChart) -> Result<String, PlotError> {
     {
         let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let mut ch = ChartBuilder::on(&root)
-            .caption(c.title.as_str(), ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(45)
-            .y_label_area_size(80)
+        let mut ch = frame(&root, c.title.as_str(), 80)
             .right_y_label_area_size(70)
             .build_cartesian_2d(x0..x1, -vpad..vpad)
             .map_err(err)?
@@ -101,12 +97,7 @@ pub fn mode_chart(c: &ModeChart) -> Result<String, PlotError> {
         .map_err(err)?
         .label("stable or neutral")
         .legend(move |(x, y)| Circle::new((x + 9, y), 5, blue.filled()));
-        ch.configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()
-            .map_err(err)?;
+        legend(&mut ch, SeriesLabelPosition::UpperLeft)?;
         root.present().map_err(err)?;
     }
     Ok(svg)

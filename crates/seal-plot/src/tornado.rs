@@ -1,6 +1,6 @@
 //! The one-at-a-time sensitivity (tornado) chart of `[uncertainty]`.
 
-use crate::{PALETTE, PlotError, engineering, err};
+use crate::{PALETTE, PlotError, engineering, err, legend};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -118,12 +118,7 @@ pub fn tornado_chart(t: &Tornado) -> Result<String, PlotError> {
                 .label(name)
                 .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], color.filled()));
         }
-        ch.configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::LowerRight)
-            .draw()
-            .map_err(err)?;
+        legend(&mut ch, SeriesLabelPosition::LowerRight)?;
         root.present().map_err(err)?;
     }
     Ok(svg)

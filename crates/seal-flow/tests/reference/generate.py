@@ -109,6 +109,31 @@ def solve(a, b):
     return x
 
 
+def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing):
+    """Adds cavity k's HO rows (theory manual sections 8-10) to the dense
+    system: mass, energy and the momentum row divided by Omega_k, with the
+    Doppler ratio d (1 without swirl) and the right side `forcing`."""
+    P, R, V = 3 * k, 3 * k + 1, 3 * k + 2
+    # mass
+    rows[P][R] += 1j * g * om * d
+    rows[P][V] += 1j * om * sig
+    rows[P][P] += gj[k] + 1 + gj[k + 1]
+    if k > 0:
+        rows[P][3 * (k - 1)] -= 1 + gj[k]
+    if k < nc - 1:
+        rows[P][3 * (k + 1)] -= gj[k + 1]
+    rhs[P] = forcing
+    # energy
+    rows[R][P] += 1 + 1j * om * d
+    rows[R][R] -= 1 + 1j * g * om * d
+    if k > 0:
+        rows[R][3 * (k - 1)] -= 1
+        rows[R][3 * (k - 1) + 1] += 1
+    # momentum
+    rows[V][P] += sig
+    rows[V][V] += d
+
+
 def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp):
     """The N-fin linear HO work per cycle (theory manual section 8): the
     3(N-1) rows in (P_k, Rh_k, V_k) per cavity, normalised by each cavity's
@@ -134,25 +159,7 @@ def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp
         vol = heights[k] * pitch
         om = w * rho * vol / (g * m_dot)
         fv = (r - xbar[k]) / heights[k]
-        P, R, V = 3 * k, 3 * k + 1, 3 * k + 2
-        # mass
-        rows[P][R] += 1j * g * om
-        rows[P][V] += 1j * om * sigma
-        rows[P][P] += gj[k] + 1 + gj[k + 1]
-        if k > 0:
-            rows[P][3 * (k - 1)] -= 1 + gj[k]
-        if k < nc - 1:
-            rows[P][3 * (k + 1)] -= gj[k + 1]
-        rhs[P] = a_t[k] - a_t[k + 1] - 1j * g * om * fv
-        # energy
-        rows[R][P] += 1 + 1j * om
-        rows[R][R] -= 1 + 1j * g * om
-        if k > 0:
-            rows[R][3 * (k - 1)] -= 1
-            rows[R][3 * (k - 1) + 1] += 1
-        # momentum
-        rows[V][P] += sigma
-        rows[V][V] += 1
+        cavity_rows(rows, rhs, k, nc, gj, g, om, 1.0, sigma, a_t[k] - a_t[k + 1] - 1j * g * om * fv)
     x = solve(rows, rhs)
     surface = 2 * math.pi * radius * pitch
     return sum(math.pi * surface * (r - xbar[k]) * p[k + 1] * p0 * amp * amp * x[3 * k].imag for k in range(nc))
@@ -199,22 +206,8 @@ def stepped_work(p0, pe, t0, g, rg, radii, pitch, heights, gaps, freq, nd, motio
         om = w * rho * 2 * math.pi * rbar * heights[k] * pitch / (g * m_tot)
         d = 1 - nd * swirl[k] / (w * rbar)
         sig = nd * a_c / (w * rbar)
-        P, R, V = 3 * k, 3 * k + 1, 3 * k + 2
-        rows[P][R] += 1j * g * om * d
-        rows[P][V] += 1j * om * sig
-        rows[P][P] += gj[k] + 1 + gj[k + 1]
-        if k > 0:
-            rows[P][3 * (k - 1)] -= 1 + gj[k]
-        if k < nc - 1:
-            rows[P][3 * (k + 1)] -= gj[k + 1]
-        rhs[P] = dh[k] / gaps[k] - dh[k + 1] / gaps[k + 1] - 1j * g * om * d * da[k] / (heights[k] * pitch)
-        rows[R][P] += 1 + 1j * om * d
-        rows[R][R] -= 1 + 1j * g * om * d
-        if k > 0:
-            rows[R][3 * (k - 1)] -= 1
-            rows[R][3 * (k - 1) + 1] += 1
-        rows[V][P] += sig
-        rows[V][V] += d
+        forcing = dh[k] / gaps[k] - dh[k + 1] / gaps[k + 1] - 1j * g * om * d * da[k] / (heights[k] * pitch)
+        cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing)
     x = solve(rows, rhs)
     return sum(2 * math.pi ** 2 * (radii[k] + radii[k + 1]) / 2 * p[k + 1] * p0 * x[3 * k].imag * da[k] for k in range(nc))
 

@@ -54,3 +54,13 @@ pub fn case_with(name: &str, text: &str) -> String {
     std::fs::write(&p, text).unwrap();
     p.display().to_string()
 }
+
+/// Runs `map` with `args` and `--out out` (exit 0 asserted); returns the CSV.
+pub fn map_csv(out: &std::path::Path, args: &[&str]) -> String {
+    let mut all = vec!["map"];
+    all.extend_from_slice(args);
+    all.extend_from_slice(&["--out", out.to_str().unwrap()]);
+    let o = run(&all);
+    assert!(o.status.success(), "{all:?}: {}", String::from_utf8_lossy(&o.stderr));
+    std::fs::read_to_string(out).unwrap()
+}
