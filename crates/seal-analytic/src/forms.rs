@@ -46,7 +46,12 @@ pub(crate) fn in_phase(omega_tilde: f64, a: f64, d: f64, e: f64) -> f64 {
 /// This is what Eq. 29 should read; see [`p_hat_c_eq29`] for the printed form.
 #[inline]
 pub fn p_hat_c_exact(omega: f64, sigma: f64, eh: f64, h_prime: f64, gamma: f64) -> f64 {
-    let x = Auxiliaries::new(omega, h_prime, gamma);
+    p_hat_c_exact_at(&Auxiliaries::new(omega, h_prime, gamma), sigma, eh)
+}
+
+/// [`p_hat_c_exact`] from the auxiliaries of its (Ω, h′, γ).
+#[inline]
+pub(crate) fn p_hat_c_exact_at(x: &Auxiliaries, sigma: f64, eh: f64) -> f64 {
     out_of_phase(x.omega_tilde, 1.0 + x.alpha, x.omega_hat - sigma * sigma, eh)
 }
 
@@ -55,7 +60,12 @@ pub fn p_hat_c_exact(omega: f64, sigma: f64, eh: f64, h_prime: f64, gamma: f64) 
 /// p̂_s = [(1+α) − Ω̃² ẽh′ (Ω̂ − σ²)] / [(1+α)² + Ω̃² (Ω̂ − σ²)²].
 #[inline]
 pub fn p_hat_s_exact(omega: f64, sigma: f64, eh: f64, h_prime: f64, gamma: f64) -> f64 {
-    let x = Auxiliaries::new(omega, h_prime, gamma);
+    p_hat_s_exact_at(&Auxiliaries::new(omega, h_prime, gamma), sigma, eh)
+}
+
+/// [`p_hat_s_exact`] from the auxiliaries of its (Ω, h′, γ).
+#[inline]
+pub(crate) fn p_hat_s_exact_at(x: &Auxiliaries, sigma: f64, eh: f64) -> f64 {
     in_phase(x.omega_tilde, 1.0 + x.alpha, x.omega_hat - sigma * sigma, eh)
 }
 
@@ -67,7 +77,12 @@ pub fn p_hat_s_exact(omega: f64, sigma: f64, eh: f64, h_prime: f64, gamma: f64) 
 /// for σ = 0 (ND = 0) or Ω → ∞. The paper gives no in-phase part.
 #[inline]
 pub fn p_hat_c_eq29(omega: f64, sigma: f64, eh: f64, h_prime: f64, gamma: f64) -> f64 {
-    let x = Auxiliaries::new(omega, h_prime, gamma);
+    p_hat_c_eq29_at(&Auxiliaries::new(omega, h_prime, gamma), sigma, eh)
+}
+
+/// [`p_hat_c_eq29`] from the auxiliaries of its (Ω, h′, γ).
+#[inline]
+pub(crate) fn p_hat_c_eq29_at(x: &Auxiliaries, sigma: f64, eh: f64) -> f64 {
     let d = 1.0 - sigma * sigma;
     // −Ω̄ (e_eff + d)/(Ĩ + Ω̄² d²) is out_of_phase with Ω̃ → Ω̄, a → √Ĩ = 1+α,
     // e → e_eff/(1+α) (so that e·a = e_eff).

@@ -14,7 +14,8 @@ use crate::Point;
 use crate::auxiliary::Auxiliaries;
 use crate::error::AnalyticError;
 use crate::forms::{
-    p_hat_c_cv, p_hat_c_eq29, p_hat_c_exact, p_hat_c_isothermal, p_hat_s_cv, p_hat_s_exact, p_hat_s_isothermal, w_tilde,
+    p_hat_c_cv, p_hat_c_eq29, p_hat_c_eq29_at, p_hat_c_exact, p_hat_c_exact_at, p_hat_c_isothermal, p_hat_s_cv,
+    p_hat_s_exact, p_hat_s_exact_at, p_hat_s_isothermal, w_tilde,
 };
 use crate::params::{Model, Params};
 use seal_flow::param::check;
@@ -115,6 +116,88 @@ pub fn pressures_swirl(model: Model, p: &Params, swirl_mach: f64) -> Result<(f64
         return Err(AnalyticError::Overflow { what: "p_hat_s" });
     }
     Ok((p_hat_c, p_hat_s, w_tilde(p.eh(), p_hat_c)))
+}
+
+/// [`pressures_swirl`] over many points that share (Ω_f, h′, γ) in runs,
+/// as an array broadcast along St and ẽh′ does: the auxiliaries of Eqs.
+/// 30–31 (five divisions, more than half of the HO form's) are kept from
+/// the previous point while its (Ω_f, h′, γ) is the same to the bit, so
+/// every result is bit for bit that of [`pressures_swirl`]. Only the HO
+/// form and Eq. 29 read them; the other models are evaluated as they stand.
+///
+/// # Examples
+/// ```
+/// use seal_analytic::{Model, Params, swirl::{Evaluator, pressures_swirl}};
+/// let mut ev = Evaluator::new(Model::HigherOrder);
+/// for st in [0.3, 0.7, 1.9] {
+///     let p = Params::new(10.0, st, -0.75, 2.5, 1.4).unwrap();
+///     assert_eq!(ev.pressures(&p, 0.2).unwrap(), pressures_swirl(Model::HigherOrder, &p, 0.2).unwrap());
+/// }
+/// ```
+#[derive(Debug, Clone)]
+pub struct Evaluator {
+    model: Model,
+    /// The bits of the (Ω_f, h′, γ) `aux` was computed at (NaN's before the
+    /// first point: validated inputs are never NaN).
+    key: (u64, u64, u64),
+    aux: Auxiliaries,
+}
+
+impl Evaluator {
+    /// An evaluator of `model` with nothing kept yet.
+    pub fn new(model: Model) -> Self {
+        let nan = f64::NAN.to_bits();
+        Self { model, key: (nan, nan, nan), aux: Auxiliaries::new(0.0, 1.0, 1.4) }
+    }
+
+    /// The auxiliaries at (Ω_f, h′, γ), kept or computed.
+    #[inline]
+    fn aux(&mut self, omega: f64, h_prime: f64, gamma: f64) -> &Auxiliaries {
+        // Three scalar compares (an array compare reads the key back from
+        // the stack in one wide load, which stalls store forwarding).
+        let key = (omega.to_bits(), h_prime.to_bits(), gamma.to_bits());
+        if !(self.key.0 == key.0 && self.key.1 == key.1 && self.key.2 == key.2) {
+            self.aux = Auxiliaries::new(omega, h_prime, gamma);
+            self.key = key;
+        }
+        &self.aux
+    }
+
+    /// As [`pressures_swirl`]: p̂_c, p̂_s (`None` for Eq. 29 as printed) and W̃.
+    ///
+    /// # Errors
+    /// As [`pressures_swirl`].
+    #[inline]
+    pub fn pressures(&mut self, p: &Params, swirl_mach: f64) -> Result<(f64, Option<f64>, f64), AnalyticError> {
+        let m = check::finite("swirl_mach", swirl_mach)?;
+        let model = self.model;
+        let (eh, h, g) = (p.eh(), p.h_prime(), p.gamma());
+        let (p_hat_c, p_hat_s) = match model {
+            Model::HigherOrder | Model::Published => {
+                // The frame of p_hat_swirl: exactly (Ω, σ) without swirl.
+                let d = if m == 0.0 { 1.0 } else { doppler(p.sigma(), m) };
+                if d == 0.0 {
+                    (0.0, (model != Model::Published).then_some(0.0))
+                } else {
+                    let (o, s) = if m == 0.0 { (p.omega(), p.sigma()) } else { (p.omega() * d, p.sigma() / d) };
+                    let x = *self.aux(o, h, g);
+                    if model == Model::HigherOrder {
+                        (p_hat_c_exact_at(&x, s, eh), Some(p_hat_s_exact_at(&x, s, eh)))
+                    } else {
+                        (p_hat_c_eq29_at(&x, s, eh), None)
+                    }
+                }
+            }
+            _ => p_hat_swirl(model, p.omega(), p.sigma(), eh, h, g, m),
+        };
+        if !p_hat_c.is_finite() {
+            return Err(AnalyticError::Overflow { what: "p_hat_c" });
+        }
+        if p_hat_s.is_some_and(|v| !v.is_finite()) {
+            return Err(AnalyticError::Overflow { what: "p_hat_s" });
+        }
+        Ok((p_hat_c, p_hat_s, w_tilde(eh, p_hat_c)))
+    }
 }
 
 /// Every swirl Mach number M_s in [−2, 2] at which W̃ changes sign for a mode

@@ -23,6 +23,34 @@ fn models() -> impl Strategy<Value = Model> {
 proptest! {
     #![proptest_config(config())]
 
+    /// The evaluator that keeps the auxiliaries between points gives
+    /// `pressures_swirl` bit for bit, whether a point repeats the previous
+    /// (Ω, h′, γ) or not, with and without swirl, at the frozen wave too.
+    #[test]
+    fn the_evaluator_is_pressures_swirl_bit_for_bit(
+        model in models(), gamma in 1.01f64..=5.0 / 3.0, omega in log_uniform(1e-3, 1e3),
+        h in 1.0f64..100.0, points in prop::collection::vec((-3.0f64..3.0, log_uniform(1e-2, 1e2), -1.5f64..1.5, 0u8..4), 1..24),
+    ) {
+        let mut ev = swirl::Evaluator::new(model);
+        for (k, &(eh, st, m, change)) in points.iter().enumerate() {
+            // Every other point on average moves Ω or h′; a few sit on the frozen wave.
+            let (o, hh) = match change { 0 => (omega * 1.5, h), 1 => (omega, h + 1.0), _ => (omega, h) };
+            // Without swirl Ω_f = Ω, so runs of points share (Ω_f, h′, γ).
+            let m = if k % 5 == 4 { st } else if k % 3 == 0 { m } else { 0.0 };
+            let p = Params::new(o, st, eh, hh, gamma).unwrap();
+            let want = swirl::pressures_swirl(model, &p, m);
+            let got = ev.pressures(&p, m);
+            match (want, got) {
+                (Ok(a), Ok(b)) => {
+                    prop_assert_eq!(a.0.to_bits(), b.0.to_bits());
+                    prop_assert_eq!(a.1.map(f64::to_bits), b.1.map(f64::to_bits));
+                    prop_assert_eq!(a.2.to_bits(), b.2.to_bits());
+                }
+                (a, b) => prop_assert_eq!(a.is_err(), b.is_err()),
+            }
+        }
+    }
+
     #[test]
     fn w_tilde_sign_matches_the_side_of_the_critical_st(
         model in models(), gamma in 1.01f64..=5.0 / 3.0, omega in log_uniform(1e-3, 1e3),

@@ -69,6 +69,7 @@ pub mod check {
     ///
     /// # Errors
     /// [`ParamError`] naming `gamma`.
+    #[inline]
     pub fn gamma(value: f64) -> Result<f64, ParamError> {
         if value.is_finite() && (GAMMA_MIN..=GAMMA_MAX).contains(&value) {
             Ok(value)

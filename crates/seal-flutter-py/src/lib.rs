@@ -17,6 +17,7 @@ use numpy::{
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use rayon::prelude::*;
+use seal_analytic::swirl::Evaluator;
 use seal_analytic::{AnalyticError, Model, Params};
 use seal_flow::ParamError;
 use seal_flutter::error::param_message;
@@ -38,28 +39,21 @@ fn py_message(e: &impl seal_flutter::error::LibraryError) -> String {
 /// A fresh, uninitialised float64 array from `numpy.empty`, so that a size
 /// numpy cannot allocate raises numpy's own `MemoryError` instead of a
 /// null-pointer panic.
+fn empty1<'py>(py: Python<'py>, n: usize) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let a = py.import("numpy")?.call_method1("empty", (n,))?;
+    Ok(a.cast_into::<PyArray1<f64>>()?)
+}
+
+/// [`empty1`] of shape (m, n).
 fn empty2<'py>(py: Python<'py>, m: usize, n: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let a = py.import("numpy")?.call_method1("empty", ((m, n),))?;
     Ok(a.cast_into::<PyArray2<f64>>()?)
 }
 
-/// A zeroed vector of `n` floats, or `MemoryError` naming `what` and the
-/// size when it cannot be had (instead of aborting the interpreter).
-fn zeros(n: usize, what: &str) -> PyResult<Vec<f64>> {
-    let mut v = Vec::new();
-    v.try_reserve_exact(n).map_err(|_| {
-        pyo3::exceptions::PyMemoryError::new_err(format!(
-            "{what}: cannot allocate {n} float64 values ({:.3} GB)",
-            n as f64 * 8.0 / 1e9
-        ))
-    })?;
-    v.resize(n, 0.0);
-    Ok(v)
-}
-
 /// |M_s| below this is accepted (the command line's policy: |U| < 10 a_c).
 const SWIRL_MAX_MACH: f64 = seal_flutter::swirl::SWIRL_MAX_MACH;
 
+#[inline]
 fn check_swirl_mach(m: f64) -> Result<f64, String> {
     if m.is_finite() && m.abs() < SWIRL_MAX_MACH {
         Ok(m)
@@ -135,11 +129,12 @@ fn flow<'py>(
 /// One point: (p_hat_c, p_hat_s or NaN for the printed Eq. 29, w_tilde), or
 /// the message of its first invalid input.
 #[inline]
-fn point_one(model: Model, o: f64, st: f64, eh: f64, h: f64, g: f64, m: f64) -> Result<(f64, f64, f64), String> {
+fn point_one(ev: &mut Evaluator, o: f64, st: f64, eh: f64, h: f64, g: f64, m: f64) -> Result<(f64, f64, f64), String> {
     let p = Params::new(o, st, eh, h, g).map_err(|e| py_message(&e))?;
     let m = check_swirl_mach(m)?;
-    // The closed form without the auxiliaries of a Point, which Python does not return.
-    let (p_hat_c, p_hat_s, w) = seal_analytic::swirl::pressures_swirl(model, &p, m).map_err(|e| py_message(&e))?;
+    // The closed form without the auxiliaries of a Point, which Python does
+    // not return; those of Eqs. 30–31 are kept while (Ω_f, h′, γ) repeats.
+    let (p_hat_c, p_hat_s, w) = ev.pressures(&p, m).map_err(|e| py_message(&e))?;
     Ok((p_hat_c, p_hat_s.unwrap_or(f64::NAN), w))
 }
 
@@ -214,13 +209,19 @@ fn point<'py>(
     // Rows of the last axis: each is read with fixed strides.
     let d = shape.len();
     let inner = if d == 0 { 1 } else { shape[d - 1] };
-    let (mut pc, mut ps, mut w) = (zeros(n, "point")?, zeros(n, "point")?, zeros(n, "point")?);
+    // The outputs are numpy arrays written in place: no zeroing, no copy.
+    let (pc_a, ps_a, w_a) = (empty1(py, n)?, empty1(py, n)?, empty1(py, n)?);
     if n == 0 {
-        return Ok((pc.into_pyarray(py), ps.into_pyarray(py), w.into_pyarray(py)));
+        return Ok((pc_a, ps_a, w_a));
     }
-    let result: Result<(Vec<f64>, Vec<f64>, Vec<f64>), String> = py.detach(|| {
+    // SAFETY: the three arrays were just created above, C-contiguous,
+    // distinct and not shared; `run` writes every element of each before
+    // they are returned, and on an error they are dropped unread.
+    let (pc, ps, w) = unsafe { (pc_a.as_slice_mut()?, ps_a.as_slice_mut()?, w_a.as_slice_mut()?) };
+    let result: Result<(), String> = py.detach(|| {
         // Rows `rows` (of `inner` elements each) into the output chunks.
         let run = |rows: std::ops::Range<usize>, pc: &mut [f64], ps: &mut [f64], w: &mut [f64]| {
+            let mut ev = Evaluator::new(model);
             for (r_local, r) in rows.enumerate() {
                 // The offset of the row's first element in every input.
                 let mut base = [0isize; 6];
@@ -240,7 +241,7 @@ fn point<'py>(
                         // of the broadcast shape, which every view has.
                         unsafe { views[q].at(base[q] + j as isize * last[q]) }
                     };
-                    let (a, b, c) = point_one(model, x(0), x(1), x(2), x(3), x(4), x(5))
+                    let (a, b, c) = point_one(&mut ev, x(0), x(1), x(2), x(3), x(4), x(5))
                         .map_err(|e| format!("element {}: {e}", r * inner + j))?;
                     pc[k] = a;
                     ps[k] = b;
@@ -251,7 +252,7 @@ fn point<'py>(
         };
         let rows = n / inner;
         if n < PARALLEL_MIN {
-            run(0..rows, &mut pc, &mut ps, &mut w)?;
+            run(0..rows, pc, ps, w)?;
         } else {
             let rows_per = rows.div_ceil(rayon::current_num_threads() * 8).max(1024usize.div_ceil(inner));
             let chunk = rows_per * inner;
@@ -261,10 +262,10 @@ fn point<'py>(
                 .enumerate()
                 .try_for_each(|(c, ((a, b), e))| run(c * rows_per..c * rows_per + a.len() / inner, a, b, e))?;
         }
-        Ok((pc, ps, w))
+        Ok(())
     });
-    let (pc, ps, w) = result.map_err(PyValueError::new_err)?;
-    Ok((pc.into_pyarray(py), ps.into_pyarray(py), w.into_pyarray(py)))
+    result.map_err(PyValueError::new_err)?;
+    Ok((pc_a, ps_a, w_a))
 }
 
 /// The inputs of the outer-grid fast path, validated.
@@ -661,13 +662,16 @@ fn map<'py>(
     let out: Result<Vec<f64>, String> = py.detach(|| {
         (0..n_eh * n_st)
             .into_par_iter()
-            .map(|idx| {
-                let (i, j) = (idx / n_st, idx % n_st);
-                let eh = seal_analytic::grid::linspace(eh_range.0, eh_range.1, n_eh, i);
-                let st = seal_analytic::grid::logspace(st_range.0, st_range.1, n_st, j);
-                let o = fixed.unwrap_or_else(|k| k * st);
-                point_one(model, o, st, eh, h_prime, gamma, 0.0).map(|r| r.2)
-            })
+            .map_init(
+                || Evaluator::new(model),
+                |ev, idx| {
+                    let (i, j) = (idx / n_st, idx % n_st);
+                    let eh = seal_analytic::grid::linspace(eh_range.0, eh_range.1, n_eh, i);
+                    let st = seal_analytic::grid::logspace(st_range.0, st_range.1, n_st, j);
+                    let o = fixed.unwrap_or_else(|k| k * st);
+                    point_one(ev, o, st, eh, h_prime, gamma, 0.0).map(|r| r.2)
+                },
+            )
             .collect()
     });
     let v = out.map_err(PyValueError::new_err)?;
