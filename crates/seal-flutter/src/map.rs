@@ -98,29 +98,163 @@ impl StabilityMap {
     pub fn write_csv<W: Write>(&self, out: W, progress: bool) -> std::io::Result<()> {
         let st: Vec<f64> = (0..self.n).map(|j| self.st_at(j)).collect();
         let columns = self.columns_for(&st);
-        let st_text: Vec<String> = st.iter().map(|&s| fmt_f64(s)).collect();
+        // Each row's cells are laid out from fixed-width pieces: the row's
+        // "ẽh′," and every column's "St," formatted once, and the verdict,
+        // each copied as one 32-byte move (a variable-length copy is a
+        // memmove call), then W̃ as its text.
+        let st_cells: Vec<Cell> = st.iter().map(|&s| Cell::of_float(s)).collect();
+        let verdicts = [Cell::of(b",unstable\n"), Cell::of(b",stable\n"), Cell::of(b",neutral\n")];
         stream_rows(out, "eh,st,w_tilde,verdict\n", self.n, self.n, progress, |i, buf| {
             let eh = self.eh_at(i);
-            let eh_text = fmt_f64(eh);
+            let eh_cell = Cell::of_float(eh);
             let mut w = vec![0.0; columns.len()];
             fill_w_tilde(&columns, eh, &mut w);
             let mut r = FloatText::new();
-            for (s, v) in st_text.iter().zip(&w) {
-                buf.push_str(&eh_text);
-                buf.push(',');
-                buf.push_str(s);
-                buf.push(',');
-                r.push(buf, *v);
-                buf.push_str(if *v > 0.0 {
-                    ",unstable\n"
+            // Room for every cell's full width; the row keeps only its text.
+            let room = buf.room(w.len() * (3 * Cell::WIDTH + MAX_FLOAT_TEXT));
+            let mut at = 0;
+            for (s, v) in st_cells.iter().zip(&w) {
+                at = eh_cell.put(room, at);
+                at = s.put(room, at);
+                at = r.put(room, at, *v);
+                let verdict = if *v > 0.0 {
+                    0
                 } else if *v < 0.0 {
-                    ",stable\n"
+                    1
                 } else {
-                    ",neutral\n"
-                });
+                    2
+                };
+                at = verdicts[verdict].put(room, at);
             }
+            buf.advance(at);
             Ok(())
         })
+    }
+}
+
+/// A short ASCII text (at most [`Cell::WIDTH`] bytes) zero-padded to its
+/// full width, so that it is copied with one fixed-size move.
+#[derive(Clone, Copy)]
+struct Cell {
+    bytes: [u8; Cell::WIDTH],
+    len: usize,
+}
+
+impl Cell {
+    /// The width every cell is copied with.
+    const WIDTH: usize = 32;
+
+    /// `text` (at most `WIDTH` bytes; longer is cut, which the callers'
+    /// texts never are).
+    fn of(text: &[u8]) -> Self {
+        let len = text.len().min(Self::WIDTH);
+        let mut bytes = [0; Self::WIDTH];
+        bytes[..len].copy_from_slice(&text[..len]);
+        Self { bytes, len }
+    }
+
+    /// `v`'s text ([`fmt_f64`], at most [`MAX_FLOAT_TEXT`] bytes) and a comma.
+    fn of_float(v: f64) -> Self {
+        let mut t = fmt_f64(v).into_bytes();
+        t.push(b',');
+        Self::of(&t)
+    }
+
+    /// Writes the cell at `at` in `buf` (which has `WIDTH` bytes of room
+    /// there); returns where its text ends.
+    #[inline(always)]
+    fn put(&self, buf: &mut [u8], at: usize) -> usize {
+        buf[at..at + Self::WIDTH].copy_from_slice(&self.bytes);
+        at + self.len
+    }
+}
+
+impl FloatText {
+    /// Writes the text of `v` (finite) at `at` in `buf` (which has
+    /// [`MAX_FLOAT_TEXT`] bytes of room there); returns where it ends.
+    #[inline]
+    fn put(&mut self, buf: &mut [u8], at: usize, v: f64) -> usize {
+        debug_assert!(v.is_finite());
+        let s = self.0.format_finite(v).as_bytes();
+        // A sign in the text is an exponent's, within its last five bytes ("e+308").
+        let tail = s.len().saturating_sub(5);
+        match s[tail..].iter().position(|&b| b == b'+').map(|i| tail + i) {
+            Some(i) => {
+                let end = copy_short(buf, at, &s[..i]);
+                copy_short(buf, end, &s[i + 1..])
+            }
+            None => copy_short(buf, at, s),
+        }
+    }
+}
+
+/// Copies `s` (at most 32 bytes) to `buf` at `at`; returns where it ends.
+/// Two fixed-size moves that overlap where `s` is shorter than both (a
+/// variable-length copy is a memmove call, the larger part of a short
+/// text's cost).
+#[inline(always)]
+fn copy_short(buf: &mut [u8], at: usize, s: &[u8]) -> usize {
+    let n = s.len();
+    let d = &mut buf[at..at + n];
+    match n {
+        16..=32 => {
+            d[..16].copy_from_slice(&s[..16]);
+            d[n - 16..].copy_from_slice(&s[n - 16..]);
+        }
+        8..=15 => {
+            d[..8].copy_from_slice(&s[..8]);
+            d[n - 8..].copy_from_slice(&s[n - 8..]);
+        }
+        4..=7 => {
+            d[..4].copy_from_slice(&s[..4]);
+            d[n - 4..].copy_from_slice(&s[n - 4..]);
+        }
+        _ => d.copy_from_slice(s),
+    }
+    at + n
+}
+
+/// One row's text in [`stream_rows`]: its storage only grows (zeroed once,
+/// when it does) and is reused from block to block, so laying a row out
+/// in room set aside for it costs no clearing.
+#[derive(Debug, Default)]
+pub struct RowBuf {
+    bytes: Vec<u8>,
+    len: usize,
+}
+
+impl RowBuf {
+    /// The text so far.
+    pub fn as_bytes(&self) -> &[u8] {
+        &self.bytes[..self.len]
+    }
+
+    /// Empties the row (its storage is kept).
+    pub fn clear(&mut self) {
+        self.len = 0;
+    }
+
+    /// `n` bytes of room after the text, to write into and then
+    /// [`RowBuf::advance`] over.
+    #[inline]
+    pub fn room(&mut self, n: usize) -> &mut [u8] {
+        if self.bytes.len() < self.len + n {
+            self.bytes.resize(self.len + n, 0);
+        }
+        &mut self.bytes[self.len..self.len + n]
+    }
+
+    /// Keeps the first `n` bytes of the room as text.
+    #[inline]
+    pub fn advance(&mut self, n: usize) {
+        self.len = (self.len + n).min(self.bytes.len());
+    }
+
+    /// Appends `s`.
+    #[inline]
+    pub fn push_bytes(&mut self, s: &[u8]) {
+        self.room(s.len()).copy_from_slice(s);
+        self.advance(s.len());
     }
 }
 
@@ -173,9 +307,10 @@ impl StabilityMap {
 
 /// Shortest round-trip text of a finite float, never NaN ([`FloatText`]).
 pub fn fmt_f64(v: f64) -> String {
-    let mut s = String::new();
-    FloatText::new().push(&mut s, v);
-    s
+    let mut s = [0; MAX_FLOAT_TEXT];
+    let end = FloatText::new().put(&mut s, 0, v);
+    // ASCII digits, '.', '-' and 'e' only.
+    String::from_utf8_lossy(&s[..end]).into_owned()
 }
 
 /// The shortest round-trip text of finite floats: Żmij (`zmij`, a quarter
@@ -193,18 +328,9 @@ impl FloatText {
 
     /// Appends the text of `v` (finite) to `buf`.
     #[inline]
-    pub fn push(&mut self, buf: &mut String, v: f64) {
-        debug_assert!(v.is_finite());
-        let s = self.0.format_finite(v);
-        // A sign in the text is an exponent's, within its last five bytes ("e+308").
-        let tail = s.len().saturating_sub(5);
-        match s.as_bytes()[tail..].iter().position(|&b| b == b'+').map(|i| tail + i) {
-            Some(i) => {
-                buf.push_str(&s[..i]);
-                buf.push_str(&s[i + 1..]);
-            }
-            None => buf.push_str(s),
-        }
+    pub fn push(&mut self, buf: &mut RowBuf, v: f64) {
+        let end = self.put(buf.room(MAX_FLOAT_TEXT), 0, v);
+        buf.advance(end);
     }
 }
 
@@ -238,7 +364,7 @@ pub fn stream_rows<W, F>(
 ) -> std::io::Result<()>
 where
     W: Write,
-    F: Fn(usize, &mut String) -> Result<(), String> + Sync,
+    F: Fn(usize, &mut RowBuf) -> Result<(), String> + Sync,
 {
     let mut out = std::io::BufWriter::with_capacity(1 << 20, out);
     out.write_all(header.as_bytes())?;
@@ -247,9 +373,9 @@ where
     let block = (BLOCK_POINTS / points_per_row.max(1)).max(1);
     let invalid = |why: String| std::io::Error::new(std::io::ErrorKind::InvalidData, why);
     // Formats rows start..end into `bufs` (grown to the block, reused).
-    let format = |bufs: &mut Vec<String>, start: usize, end: usize| -> Result<(), String> {
+    let format = |bufs: &mut Vec<RowBuf>, start: usize, end: usize| -> Result<(), String> {
         if bufs.len() < end - start {
-            bufs.resize_with(end - start, || String::with_capacity(points_per_row * 48));
+            bufs.resize_with(end - start, RowBuf::default);
         }
         bufs[..end - start].par_iter_mut().enumerate().try_for_each(|(j, buf)| {
             buf.clear();
@@ -501,11 +627,11 @@ impl DimMap {
                         (RowAxis::Swirl(..), _, _) => Ok(m),
                     })
                     .map(|m| m.with_nodal_diameter(nd));
-                buf.push_str(&x_text);
-                buf.push(',');
+                buf.push_bytes(x_text.as_bytes());
+                buf.push_bytes(b",");
                 r.push(buf, f);
-                buf.push(',');
-                buf.push_str(&nd.to_string());
+                buf.push_bytes(b",");
+                buf.push_bytes(nd.to_string().as_bytes());
                 let result = mode.and_then(|mode| {
                     seal.as_ref()
                         .map_err(Clone::clone)?
@@ -514,15 +640,15 @@ impl DimMap {
                 });
                 match result {
                     Ok((work, w_tilde, stable, verdict)) => {
-                        buf.push(',');
+                        buf.push_bytes(b",");
                         r.push(buf, work);
-                        buf.push(',');
+                        buf.push_bytes(b",");
                         if let Some(w) = w_tilde {
                             r.push(buf, w);
                         }
-                        buf.push_str(if stable { ",true," } else { ",false," });
-                        buf.push_str(verdict.name());
-                        buf.push('\n');
+                        buf.push_bytes(if stable { b",true," } else { b",false," });
+                        buf.push_bytes(verdict.name().as_bytes());
+                        buf.push_bytes(b"\n");
                     }
                     Err(e) => {
                         let what = match self.rows {
@@ -591,13 +717,32 @@ mod tests {
             f64::MIN,
             f64::MIN_POSITIVE,
         ]);
+        // Every text length from 3 ("1.0") to 24, signed, with and without
+        // exponents: each class of `copy_short`'s overlapping moves.
+        let digits = "12345678901234567";
+        for k in 0..=digits.len() {
+            for scale in ["", "e-20", "e20", "e-300", "e300", "e5", "e-5"] {
+                let v: f64 = format!("1.{}{scale}", &digits[..k]).parse().unwrap();
+                values.extend([v, -v, v / 7.0]);
+            }
+        }
         let (mut ours, mut theirs) = (FloatText::new(), ryu::Buffer::new());
-        let mut buf = String::new();
+        let mut buf = RowBuf::default();
+        let mut lengths = std::collections::BTreeSet::new();
         for v in values {
             buf.clear();
             ours.push(&mut buf, v);
-            assert_eq!(buf, theirs.format_finite(v), "{v:e}");
+            assert_eq!(buf.as_bytes(), theirs.format_finite(v).as_bytes(), "{v:e}");
+            lengths.insert(buf.as_bytes().len());
         }
+        assert!((3..=24).all(|n| lengths.contains(&n)), "lengths covered: {lengths:?}");
+        // Texts laid out one after another, as a map row does.
+        let mut row = RowBuf::default();
+        for v in [1.5, -2.25e-300, 1e16, 0.1] {
+            ours.push(&mut row, v);
+            row.push_bytes(b",");
+        }
+        assert_eq!(row.as_bytes(), b"1.5,-2.25e-300,1e16,0.1,");
     }
 
     #[test]
