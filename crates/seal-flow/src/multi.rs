@@ -70,6 +70,28 @@ impl MultiFinState {
         }
         worst
     }
+
+    /// The relative accuracy to which double precision holds this state,
+    /// whatever the method (docs/theory.md §8): the march holds ln p_0 to
+    /// about N ε, which S_0 = d ln p_0/d ln ṁ (from the fins' log-slopes)
+    /// turns into 8Nε/S_0 on the leakage, and each fin's flow h p f(π),
+    /// with f ∝ √ln π near π = 1, is held to 8Nε/ln π_min. Below 1e-13 for a
+    /// seal with a real pressure drop; it grows without bound as π_T → 1
+    /// (S_0 and ln π_min → 0), where W and ζ carry no more digits than it.
+    ///
+    /// # Examples
+    /// ```
+    /// let o = seal_flow::Orifice::new(1.4).unwrap();
+    /// assert!(seal_flow::multi_fin(&o, 2.0, &[1.0; 4]).unwrap().accuracy() < 1e-13);
+    /// // A thousand fins sharing a pressure ratio of 1 + 1e-9.
+    /// assert!(seal_flow::multi_fin(&o, 1.0 + 1e-9, &[1.0; 1000]).unwrap().accuracy() > 1e-6);
+    /// ```
+    pub fn accuracy(&self) -> f64 {
+        let n = self.fins() as f64;
+        let s0 = self.g.iter().rev().fold(0.0, |s, &g| (1.0 + g * s) / (1.0 + g));
+        let ln_min = self.fin_ratios.iter().map(|r| r.ln()).fold(f64::INFINITY, f64::min);
+        8.0 * n * f64::EPSILON / s0.min(ln_min)
+    }
 }
 
 /// The upstream pressure of a fin of gap `h` passing scaled flow `m` into
@@ -435,6 +457,7 @@ mod tests {
                         // the flow's (small near π_T = 1, where m ∝ √Δp).
                         let s0 = st.g.iter().rev().fold(0.0, |s, &g| (1.0 + g * s) / (1.0 + g));
                         let tol = 8.0 * n as f64 * f64::EPSILON / s0;
+                        assert!(tol <= st.accuracy());
                         worst = worst.max(d / tol);
                         assert!(
                             d <= tol,
@@ -442,9 +465,8 @@ mod tests {
                         );
                         // Each fin's flow h p f(π) is held only to N ε/ln π
                         // (f ∝ √ln π for π near 1): the mass balance to that.
-                        let ln_min = st.fin_ratios.iter().map(|r| r.ln()).fold(f64::INFINITY, f64::min);
                         let res = st.mass_balance_residual(&o);
-                        let tol_res = tol.max(8.0 * n as f64 * f64::EPSILON / ln_min);
+                        let tol_res = st.accuracy();
                         assert!(
                             res <= tol_res,
                             "pi_t {pi_t} n {n} spread {spread}: mass balance {res:e} ({tol_res:e})"

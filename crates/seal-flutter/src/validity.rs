@@ -27,6 +27,11 @@ pub const AMPLITUDE_MIN: f64 = 1e-100;
 pub const ST_MIN: f64 = 1e-150;
 /// A swirl step between neighbouring cavities above this Mach number warns.
 pub const SWIRL_STEP_WARN_MACH: f64 = 0.1;
+/// A steady state held to a relative accuracy worse than this warns
+/// ([`seal_flow::MultiFinState::accuracy`]): near π_T = 1, with many fins,
+/// double precision holds the leakage and the fins' flows to fewer than
+/// eight digits, and W and ζ to no more.
+pub const STEADY_ACCURACY_WARN: f64 = 1e-8;
 
 /// Per fin: the gap change amplitude |δH_j| Δq, m.
 fn gap_swing(mode: &Mode, positions: &[f64]) -> Vec<f64> {
@@ -60,6 +65,16 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
         (seal.gaps(), seal.heights(), seal.pitch(), seal.fin_positions(), seal.a_c());
     let h_min = seal.h_primes().iter().copied().fold(f64::INFINITY, f64::min);
     let mut w = Vec::new();
+    let state = &seal.steady().state;
+    let accuracy = state.accuracy();
+    if accuracy > STEADY_ACCURACY_WARN {
+        w.push(format!(
+            "pressure ratio {} over {} fins: the steady state is held only to about {} relative near pi_T = 1 (docs/theory.md §8), and W and the damping to no more digits than that",
+            show(state.pi_t),
+            state.fins(),
+            four(accuracy)
+        ));
+    }
     for (j, (&gap, &s)) in gaps.iter().zip(heights.iter().chain(heights.last())).enumerate() {
         if gap > s {
             w.push(format!(

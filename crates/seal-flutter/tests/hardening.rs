@@ -257,6 +257,30 @@ fn inputs_outside_the_model_assumptions_are_warned_about() {
 }
 
 #[test]
+fn a_pressure_ratio_next_to_one_warns_that_the_steady_state_loses_digits() {
+    // Four fins at pi_T = 1 + 1e-9/3: 8 N eps/ln(pi_min) with ln(pi_min) =
+    // ln(pi_T)/4 = 8.3e-11 is 8.5e-5, far above the 1e-8 that warns; at
+    // pi_T = 1 + 1e-5 (1.4e-9) and for every example nothing is said.
+    let text = std::fs::read_to_string("../../examples/four-fin.toml").unwrap();
+    let low_f = set_value(&text, "frequency", "100.0");
+    let warned = |pe: &str| -> Vec<String> {
+        let path = case_with(&format!("near-one-{pe}.toml"), &set_value(&low_f, "pe", pe));
+        let v = json(&["run", &path, "--json"]);
+        v["warnings"].as_array().unwrap().iter().map(|x| x.as_str().unwrap().to_owned()).collect()
+    };
+    let w = warned("299999.9999");
+    let hit: Vec<&String> = w.iter().filter(|x| x.contains("steady state is held only to about")).collect();
+    assert_eq!(hit.len(), 1, "{w:?}");
+    assert!(hit[0].contains("over 4 fins") && hit[0].contains("8.52"), "{}", hit[0]);
+    assert!(!warned("299997.0").iter().any(|x| x.contains("steady state")));
+    for example in ["paper-fig10", "four-fin", "stepped", "from-drawing", "engine/fan-shaft"] {
+        let v = json(&["run", &format!("examples/{example}.toml"), "--json"]);
+        let w = v["warnings"].as_array().unwrap();
+        assert!(!w.iter().any(|x| x.as_str().unwrap().contains("steady state")), "{example}: {w:?}");
+    }
+}
+
+#[test]
 fn a_steady_state_that_overflows_names_the_quantity_not_nan() {
     // p0 = 1e300 Pa with r_gas = 1e-300 J/(kg K): each in range, but the
     // cavity density p_c/(R_g T0) overflows. Found by the fuzz test, which
