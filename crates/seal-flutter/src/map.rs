@@ -4,10 +4,12 @@
 //! [`BLOCK_POINTS`] points and written in order through a buffered writer,
 //! so memory stays flat however large the grid.
 
+use crate::case::Case;
 use crate::error::UserError;
 use rayon::prelude::*;
 use seal_analytic::Model;
 use seal_analytic::kernel::{Column, ModelCoefficients, fill_w_tilde};
+use seal_flow::param::show;
 use seal_linear::{Barotropy, Labyrinth, Mode, MultiWorkspace, Options};
 use std::io::Write;
 
@@ -513,6 +515,104 @@ pub struct DimMap {
     /// torsion-centre row then rotates about (r/L · L, r_c) by the chord
     /// rule (docs/theory.md §14).
     pub centre_radius: Option<f64>,
+}
+
+impl DimMap {
+    /// The map of `case` over `rows` × `axis` with `n` points per axis, the
+    /// case's checks applied to the axes (docs/theory.md §9, §12): a
+    /// torsion-centre row needs rigid rotations (a case of general shapes
+    /// is mapped over swirl instead), |U| stays below the low-Mach limit
+    /// [`crate::swirl::SWIRL_MAX_MACH`] a_c, and frequencies keep every
+    /// cavity's Ω within [`crate::validity::OMEGA_MAX`]. A frequency axis
+    /// maps one ND: `nd` (the case's own mode of that ND, or its first mode
+    /// moved to it), or the case's only one.
+    ///
+    /// # Errors
+    /// A one-line [`UserError`] naming the flag (`--r-range`,
+    /// `--swirl-range`, `--frequency-range`, `--nd`) and its valid range.
+    pub fn of_case(case: &Case, rows: RowAxis, axis: DimAxis, nd: Option<i32>, n: usize) -> Result<Self, UserError> {
+        match rows {
+            RowAxis::TorsionCentre(..) => {
+                // From the drawing every mode reads as a general shape, but a
+                // rotation about each row's centre is rebuilt from the fins.
+                if !case.rotations && case.rotation_radius().is_none() {
+                    return Err(UserError::new(format!(
+                        "--r-range maps rigid rotations about a torsion centre, but {} has general mode shapes: map them over --swirl-range A:B (m/s) instead",
+                        case.source
+                    )));
+                }
+            }
+            RowAxis::Swirl(x, y) => {
+                let limit = crate::swirl::SWIRL_MAX_MACH * case.seal.a_c();
+                if x.abs().max(y.abs()) >= limit {
+                    return Err(UserError::new(format!(
+                        "--swirl-range = {}:{} is out of range: |U| must stay below {} a_c = {} m/s",
+                        show(x),
+                        show(y),
+                        crate::swirl::SWIRL_MAX_MACH,
+                        show(limit)
+                    )));
+                }
+            }
+        }
+        if let DimAxis::Frequency(c, d) = axis {
+            let limit = crate::validity::frequency_limit(&case.seal);
+            if c <= 0.0 || d > limit || limit.is_nan() {
+                return Err(UserError::new(format!(
+                    "--frequency-range = {}:{} is out of range: frequencies must be > 0 Hz and at most {} Hz for {} (Omega <= {}, as for run)",
+                    show(c),
+                    show(d),
+                    crate::validity::four(limit),
+                    case.source,
+                    show(crate::validity::OMEGA_MAX)
+                )));
+            }
+        }
+        let base = match (axis, nd) {
+            (DimAxis::Frequency(..), Some(nd)) => case
+                .modes
+                .iter()
+                .find(|m| m.nodal_diameter() == nd)
+                .cloned()
+                .or_else(|| case.modes.first().map(|m| m.with_nodal_diameter(nd))),
+            (DimAxis::Frequency(..), None) => {
+                let mut nds: Vec<i32> = case.modes.iter().map(|m| m.nodal_diameter()).collect();
+                nds.sort_unstable();
+                nds.dedup();
+                if nds.len() > 1 {
+                    return Err(UserError::new(format!(
+                        "--frequency-range maps one nodal diameter: give --nd N ({} has NDs {})",
+                        case.source,
+                        nds.iter().map(i32::to_string).collect::<Vec<_>>().join(", ")
+                    )));
+                }
+                case.modes.first().cloned()
+            }
+            _ => case.modes.first().cloned(),
+        }
+        .ok_or_else(|| UserError::new("the case has no mode"))?;
+        Ok(DimMap {
+            seal: case.seal.clone(),
+            base,
+            modes: case.modes.clone(),
+            barotropy: case.barotropy,
+            options: case.options,
+            rows,
+            axis,
+            n,
+            centre_radius: case.rotation_radius(),
+            drawing: case.drawing.as_ref().map(|d| d.fins.clone()),
+        })
+    }
+
+    /// The number of rows the map writes.
+    pub fn row_count(&self) -> f64 {
+        let cols = match self.axis {
+            DimAxis::Frequency(..) => self.n as f64,
+            DimAxis::NodalDiameter(x, y) => f64::from(y) - f64::from(x) + 1.0,
+        };
+        self.n as f64 * cols
+    }
 }
 
 /// The longest shortest-round-trip text of an f64 ([`FloatText`]), e.g.

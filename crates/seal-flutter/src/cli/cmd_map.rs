@@ -130,28 +130,11 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
         let case = Case::load(Some(case_path))?;
         let rows = match (&a.r_range, &a.swirl_range) {
             (Some(t), None) => {
-                // From the drawing every mode reads as a general shape, but a
-                // rotation about each row's centre is rebuilt from the fins.
-                if !case.rotations && case.rotation_radius().is_none() {
-                    return Err(UserError::new(format!(
-                        "--r-range maps rigid rotations about a torsion centre, but {} has general mode shapes: map them over --swirl-range A:B (m/s) instead",
-                        case.source
-                    )));
-                }
                 let (x, y) = within("--r-range", parse_range("--r-range", t)?, R_RANGE_MAX)?;
                 crate::map::RowAxis::TorsionCentre(x, y)
             }
             (None, Some(t)) => {
                 let (x, y) = parse_range("--swirl-range", t)?;
-                let a_c = case.seal.a_c();
-                let limit = crate::swirl::SWIRL_MAX_MACH * a_c;
-                if x.abs().max(y.abs()) >= limit {
-                    return Err(UserError::new(format!(
-                        "--swirl-range = '{t}' is out of range: |U| must stay below {} a_c = {} m/s",
-                        crate::swirl::SWIRL_MAX_MACH,
-                        show(limit)
-                    )));
-                }
                 crate::map::RowAxis::Swirl(x, y)
             }
             _ => return Err(UserError::new("--case needs --r-range A:B (r/L) or --swirl-range A:B (m/s)")),
@@ -159,15 +142,6 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
         let axis = match (&a.frequency_range, &a.nd_range) {
             (Some(f), None) => {
                 let (c, d) = parse_range("--frequency-range", f)?;
-                let limit = crate::validity::frequency_limit(&case.seal);
-                if c <= 0.0 || d > limit || limit.is_nan() {
-                    return Err(UserError::new(format!(
-                        "--frequency-range = '{f}' is out of range: frequencies must be > 0 Hz and at most {} Hz for {} (Omega <= {}, as for run)",
-                        crate::validity::four(limit),
-                        case.source,
-                        show(crate::validity::OMEGA_MAX)
-                    )));
-                }
                 DimAxis::Frequency(c, d)
             }
             (None, Some(t)) => {
@@ -190,48 +164,8 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
         if a.svg.is_some() {
             return Err(UserError::new("--svg is only available for the non-dimensional map"));
         }
-        // A frequency axis maps one ND: the one asked for, or the case's only one.
-        let base = match (&axis, a.nd) {
-            (DimAxis::Frequency(..), Some(nd)) => case
-                .modes
-                .iter()
-                .find(|m| m.nodal_diameter() == nd)
-                .cloned()
-                .or_else(|| case.modes.first().map(|m| m.with_nodal_diameter(nd))),
-            (DimAxis::Frequency(..), None) => {
-                let mut nds: Vec<i32> = case.modes.iter().map(|m| m.nodal_diameter()).collect();
-                nds.sort_unstable();
-                nds.dedup();
-                if nds.len() > 1 {
-                    return Err(UserError::new(format!(
-                        "--frequency-range maps one nodal diameter: give --nd N ({} has NDs {})",
-                        case.source,
-                        nds.iter().map(i32::to_string).collect::<Vec<_>>().join(", ")
-                    )));
-                }
-                case.modes.first().cloned()
-            }
-            _ => case.modes.first().cloned(),
-        }
-        .ok_or_else(|| UserError::new("the case has no mode"))?;
-        let centre_radius = case.rotation_radius();
-        let map = DimMap {
-            seal: case.seal,
-            base,
-            modes: case.modes.clone(),
-            barotropy: case.barotropy,
-            options: case.options,
-            rows,
-            axis,
-            n,
-            centre_radius,
-            drawing: case.drawing.as_ref().map(|d| d.fins.clone()),
-        };
-        let cols = match map.axis {
-            DimAxis::Frequency(..) => n as f64,
-            DimAxis::NodalDiameter(x, y) => f64::from(y) - f64::from(x) + 1.0,
-        };
-        check_size(n as f64 * cols, map.size_bound(), a.force, &a.out)?;
+        let map = DimMap::of_case(&case, rows, axis, a.nd, n)?;
+        check_size(map.row_count(), map.size_bound(), a.force, &a.out)?;
         return stream_atomic(&a.out, out, |file| map.write_csv(file, progress));
     }
     // The dimensional axes mean nothing without a case: say so instead of ignoring them.
