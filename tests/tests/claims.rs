@@ -117,12 +117,12 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
     ),
     (
         "README.md",
-        "It was within 3× in the previous round's run (2.9×)",
+        "It now meets 3× (2.4× and 2.7× in this",
         "crates/seal-flutter-py/bench/bench_point.py",
         "measured",
     ),
     ("README.md", "It meets 1 s in this run", "benches/end_to_end.sh", "measured"),
-    ("README.md", "within 1.3× of it", "benches/map_vs_dd.sh", "measured"),
+    ("README.md", "so the floor is near 0.042 s, 1.8× dd", "benches/map_vs_dd.sh", "measured"),
     (
         "docs/theory.md",
         "totals above, hold to 1e-8 through the library and through `run --json`",
