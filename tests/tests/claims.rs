@@ -115,12 +115,7 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
         "crates/seal-flutter-py/bench/bench_point.py",
         "measured",
     ),
-    (
-        "README.md",
-        "It now meets 3× (2.4× and 2.7× in this",
-        "crates/seal-flutter-py/bench/bench_point.py",
-        "measured",
-    ),
+    ("README.md", "It now meets 3× (2.4× and 2.7× in this", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
     ("README.md", "It meets 1 s in this run", "benches/end_to_end.sh", "measured"),
     ("README.md", "so the floor is near 0.042 s, 1.8× dd", "benches/map_vs_dd.sh", "measured"),
     (

@@ -14,11 +14,11 @@
 //! block solve whatever N, the fast path's equivalence check (to 1e-13
 //! with every option).
 
+use crate::cavity::{Barotropy, Options};
 use crate::error::LinearError;
 use crate::labyrinth::{BlockStore, Rows, summarize};
 pub use crate::multi_geometry::MultiGeometry;
 use crate::seal::{Groups, Mode, ModeResult, Seal, SealGeometry, Shape, Verdict};
-use crate::system::{Barotropy, Options};
 use faer::c64;
 use seal_flow::param::check;
 use seal_flow::{Gas, MultiFinState, OperatingPoint, ParamError, SteadyLabyrinth};

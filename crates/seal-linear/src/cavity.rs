@@ -27,9 +27,75 @@
 //! (isothermal), d22 = d − i t, t = x/(γΩ), up = −g_{k+1} (0 for the last
 //! cavity), b0 = F_a − iγΩ_f F_v.
 
-use crate::solve::abs1;
-use crate::system::{Barotropy, Options};
 use faer::c64;
+use serde::Serialize;
+
+/// The barotropic relation that closes the system (row 2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, serde::Deserialize)]
+pub enum Barotropy {
+    /// The cavity's integral energy equation (Eq. 13):
+    /// (1 + iΩ) P − (1 + iγΩ) Rh = 0.
+    #[serde(rename = "ho")]
+    HigherOrder,
+    /// Isentropic perturbations (the Corral–Vega model): P − γ Rh = 0.
+    #[serde(rename = "cv")]
+    Isentropic,
+    /// Isothermal perturbations (Ehrich): P − Rh = 0.
+    #[serde(rename = "isothermal")]
+    Isothermal,
+}
+
+impl Barotropy {
+    /// Every barotropy.
+    pub const ALL: [Barotropy; 3] = [Barotropy::HigherOrder, Barotropy::Isentropic, Barotropy::Isothermal];
+
+    /// The short name used on the command line and in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Barotropy::HigherOrder => "ho",
+            Barotropy::Isentropic => "cv",
+            Barotropy::Isothermal => "isothermal",
+        }
+    }
+
+    /// The barotropy of a closed-form model: HO, CV (isentropic) or
+    /// isothermal; `None` for Eq. 29 as printed, which is a formula, not a
+    /// barotropy.
+    ///
+    /// # Examples
+    /// ```
+    /// use seal_analytic::Model;
+    /// use seal_linear::Barotropy;
+    /// assert_eq!(Barotropy::of_model(Model::Isentropic), Some(Barotropy::Isentropic));
+    /// assert_eq!(Barotropy::of_model(Model::Published), None);
+    /// ```
+    pub fn of_model(model: seal_analytic::Model) -> Option<Barotropy> {
+        match model {
+            seal_analytic::Model::HigherOrder => Some(Barotropy::HigherOrder),
+            seal_analytic::Model::Isentropic => Some(Barotropy::Isentropic),
+            seal_analytic::Model::Isothermal => Some(Barotropy::Isothermal),
+            seal_analytic::Model::Published => None,
+        }
+    }
+}
+
+/// Physics options beyond the paper; both off by default, so the default
+/// reproduces the paper (docs/theory.md §3, §7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize)]
+pub struct Options {
+    /// The exit flow scales as p_c/√T_c and T̃ = p̃ − ρ̃ perturbs: row 1
+    /// becomes [h′ − 1/2, iγΩ + 1/2, iΩσ] (the paper's hypothesis 1 drops it).
+    pub exit_temperature: bool,
+    /// The inlet jet brings no circumferential momentum while the exit takes
+    /// the cavity's: row 3 becomes [σ, 0, 1 − i/(γΩ)] (docs/theory.md §7).
+    pub throughflow_momentum: bool,
+}
+
+/// |Re z| + |Im z|: within √2 of |z|, without a square root.
+#[inline]
+pub(crate) fn abs1(z: c64) -> f64 {
+    z.re.abs() + z.im.abs()
+}
 
 /// One cavity's inputs to its rows.
 #[derive(Debug, Clone, Copy)]

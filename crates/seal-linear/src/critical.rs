@@ -7,9 +7,9 @@
 //! refining it with Brent's method.
 
 use crate::any_fins::{Labyrinth, MultiWorkspace};
+use crate::cavity::{Barotropy, Options};
 use crate::error::LinearError;
 use crate::seal::{Mode, Seal};
-use crate::system::{Barotropy, Options};
 use crate::verdict::Verdict;
 use seal_flow::FlowError;
 use seal_flow::roots::sign_changes;

@@ -33,10 +33,11 @@
 // The 3×3 block algebra reads best with explicit row and column indices.
 #![allow(clippy::needless_range_loop)]
 
+use crate::cavity::abs1;
+use crate::cavity::{Barotropy, Options};
 use crate::cavity::{Cavity, Coeffs, i_times};
 use crate::error::LinearError;
-use crate::solve::{RESIDUAL_TOL, abs1};
-use crate::system::{Barotropy, Options};
+use crate::solve::RESIDUAL_TOL;
 use faer::c64;
 
 /// The coefficients of one labyrinth's cavity rows (docs/theory.md §8–§10).

@@ -70,9 +70,10 @@ pub use error::LinearError;
 pub use faer::c64;
 pub use multi_geometry::{Land, Motion};
 
+pub use cavity::{Barotropy, Options};
 pub use seal::{GeneralShape, Groups, Mode, ModeResult, NEUTRAL_RTOL, Seal, SealGeometry, Shape, Verdict};
 pub use solve::{FaerWorkspace, RESIDUAL_TOL, Response, condition_number, solve_faer, solve_fixed, solve_nalgebra};
-pub use system::{Barotropy, Options, SystemParams};
+pub use system::SystemParams;
 
 /// The examples of the crate's README, compiled and run as doctests.
 #[cfg(doctest)]

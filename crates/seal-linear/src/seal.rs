@@ -2,10 +2,11 @@
 //! turned into the non-dimensional groups (docs/theory.md §2), the harmonic
 //! response (§3) and the work per cycle in joules (§5, Eq. 32–33).
 
+use crate::cavity::{Barotropy, Options};
 use crate::error::LinearError;
 pub use crate::mode::{GeneralShape, Mode, Shape};
 use crate::solve::{Response, solve_fixed};
-use crate::system::{Barotropy, Options, SystemParams};
+use crate::system::SystemParams;
 pub use crate::verdict::{NEUTRAL_RTOL, Verdict};
 use faer::c64;
 use seal_flow::param::check;

@@ -4,6 +4,7 @@
 //! workspace), nalgebra's LU (the cross-check) and a fixed-size elimination
 //! (the hot path).
 
+use crate::cavity::abs1;
 use crate::error::LinearError;
 use crate::system::SystemParams;
 use faer::linalg::solvers::Solve;
@@ -89,12 +90,6 @@ fn condition3(a: &[[c64; 3]; 3]) -> f64 {
     let row_norm = |i: usize| abs1(a[i][0]) + abs1(a[i][1]) + abs1(a[i][2]);
     let a_norm = max2(max2(row_norm(0), row_norm(1)), row_norm(2));
     a_norm * max2(max2(inv_row_sums[0], inv_row_sums[1]), inv_row_sums[2])
-}
-
-/// |Re z| + |Im z|: within √2 of |z|, without a square root.
-#[inline]
-pub(crate) fn abs1(z: c64) -> f64 {
-    z.re.abs() + z.im.abs()
 }
 
 /// The larger of two finite numbers (a plain comparison: the callers reject
