@@ -15,6 +15,12 @@ use std::io::Write;
 
 /// Points formatted per parallel block (bounds the memory in flight).
 pub const BLOCK_POINTS: usize = 1 << 16;
+
+/// The write buffer of [`stream_rows`]: a block's runs of rows longer than
+/// this (a large map's, about 1 MB each) are written from their own
+/// buffers without a copy; shorter ones are gathered into writes of this
+/// size.
+const WRITE_BUFFER: usize = 256 << 10;
 /// Grids with more points than this show a progress bar on a terminal.
 pub const PROGRESS_MIN_POINTS: usize = 1_000_000;
 /// The largest grid side accepted.
@@ -216,9 +222,10 @@ fn copy_short(buf: &mut [u8], at: usize, s: &[u8]) -> usize {
     at + n
 }
 
-/// One row's text in [`stream_rows`]: its storage only grows (zeroed once,
-/// when it does) and is reused from block to block, so laying a row out
-/// in room set aside for it costs no clearing.
+/// The text of a run of rows in [`stream_rows`] (each `row` call appends
+/// one): its storage only grows (zeroed once, when it does) and is reused
+/// from block to block, so laying a row out in room set aside for it costs
+/// no clearing.
 #[derive(Debug, Default)]
 pub struct RowBuf {
     bytes: Vec<u8>,
@@ -231,7 +238,7 @@ impl RowBuf {
         &self.bytes[..self.len]
     }
 
-    /// Empties the row (its storage is kept).
+    /// Empties the text (its storage is kept).
     pub fn clear(&mut self) {
         self.len = 0;
     }
@@ -350,9 +357,12 @@ impl Default for FloatText {
 ///
 /// Pipelined: while this thread writes block k, the rayon pool formats
 /// block k + 1, so the workers do not wait for the write and the write
-/// does not wait for them; the two blocks' row buffers are reused (cleared,
-/// capacity kept) from block to block. The bytes are the same as formatting
-/// and writing one block after the other.
+/// does not wait for them. A block's rows are formatted in a few runs of
+/// consecutive rows (two per worker), each appended to one [`RowBuf`], and
+/// a run longer than the write buffer is written from its own storage
+/// without a copy; the two blocks' buffers are reused from block to block.
+/// The bytes are the same as formatting and writing one row after the
+/// other.
 ///
 /// # Errors
 /// The writer's I/O error, or the first row's reason.
@@ -368,20 +378,28 @@ where
     W: Write,
     F: Fn(usize, &mut RowBuf) -> Result<(), String> + Sync,
 {
-    let mut out = std::io::BufWriter::with_capacity(1 << 20, out);
+    let mut out = std::io::BufWriter::with_capacity(WRITE_BUFFER, out);
     out.write_all(header.as_bytes())?;
     let total = n_rows.saturating_mul(points_per_row);
     let bar = (progress && total > PROGRESS_MIN_POINTS).then(|| Progress::new(n_rows as u64));
     let block = (BLOCK_POINTS / points_per_row.max(1)).max(1);
     let invalid = |why: String| std::io::Error::new(std::io::ErrorKind::InvalidData, why);
-    // Formats rows start..end into `bufs` (grown to the block, reused).
+    // A block's rows in `chunks` contiguous runs, one buffer each: rows
+    // start..end in runs of `per` rows, the last shorter.
+    let chunks = 2 * rayon::current_num_threads().max(1);
+    let runs = |start: usize, end: usize| {
+        let per = (end - start).div_ceil(chunks).max(1);
+        (per, (end - start).div_ceil(per))
+    };
+    // Formats rows start..end into the first runs of `bufs` (grown, reused).
     let format = |bufs: &mut Vec<RowBuf>, start: usize, end: usize| -> Result<(), String> {
-        if bufs.len() < end - start {
-            bufs.resize_with(end - start, RowBuf::default);
+        let (per, k) = runs(start, end);
+        if bufs.len() < k {
+            bufs.resize_with(k, RowBuf::default);
         }
-        bufs[..end - start].par_iter_mut().enumerate().try_for_each(|(j, buf)| {
+        bufs[..k].par_iter_mut().enumerate().try_for_each(|(c, buf)| {
             buf.clear();
-            row(start + j, buf)
+            (start + c * per..(start + (c + 1) * per).min(end)).try_for_each(|i| row(i, buf))
         })
     };
     let (mut cur, mut next) = (Vec::new(), Vec::new());
@@ -404,7 +422,7 @@ where
                 let format = &format;
                 s.spawn(move |_| *formatted = format(next, end, next_end));
             }
-            written = cur[..end - start].iter().try_for_each(|t| out.write_all(t.as_bytes()));
+            written = cur[..runs(start, end).1].iter().try_for_each(|t| out.write_all(t.as_bytes()));
         });
         written?;
         formatted.map_err(invalid)?;
