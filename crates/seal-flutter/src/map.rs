@@ -184,9 +184,11 @@ impl FloatText {
     fn put(&mut self, buf: &mut [u8], at: usize, v: f64) -> usize {
         debug_assert!(v.is_finite());
         let s = self.0.format_finite(v).as_bytes();
-        // A sign in the text is an exponent's, within its last five bytes ("e+308").
-        let tail = s.len().saturating_sub(5);
-        match s[tail..].iter().position(|&b| b == b'+').map(|i| tail + i) {
+        // A '+' in the text is an exponent's, followed by its one to three
+        // digits ("e+308"): three compares, not a scan.
+        let n = s.len();
+        let plus = (2..=4).find(|&k| n >= k && s[n - k] == b'+').map(|k| n - k);
+        match plus {
             Some(i) => {
                 let end = copy_short(buf, at, &s[..i]);
                 copy_short(buf, end, &s[i + 1..])
