@@ -115,9 +115,9 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
         "crates/seal-flutter-py/bench/bench_point.py",
         "measured",
     ),
-    ("README.md", "It now meets 3× (2.4× and 2.7× in this", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
+    ("README.md", "It now meets 3× at the edge (3.0× in", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
     ("README.md", "It meets 1 s in this run", "benches/end_to_end.sh", "measured"),
-    ("README.md", "so the floor is near 0.042 s, 1.8× dd", "benches/map_vs_dd.sh", "measured"),
+    ("README.md", "formatting's 52 ms, so the floor is near 0.035–0.040 s", "benches/map_vs_dd.sh", "measured"),
     (
         "docs/theory.md",
         "totals above, hold to 1e-8 through the library and through `run --json`",
