@@ -6,10 +6,10 @@
 //! ([`Critical::to_text`], [`Critical::document`]).
 
 use crate::documents::{CriticalJson, ZeroNdCriticalJson};
-use crate::error::{UserError, flag};
+use crate::error::{UserError, flag_err};
 use crate::map::EH_RANGE_MAX;
 use crate::run::digits;
-use seal_analytic::{AnalyticError, Model, Params};
+use seal_analytic::{Model, Params};
 use seal_flow::param::show;
 
 /// What is held fixed while St varies.
@@ -40,11 +40,6 @@ pub struct Critical {
     /// infinite for the last), each found from the sign of W̃ at a point
     /// inside it.
     pub unstable: Vec<(f64, f64)>,
-}
-
-/// The closed forms' errors as the user's one line, naming the flag.
-fn analytic_err(e: AnalyticError) -> UserError {
-    UserError::from_library(&e, flag)
 }
 
 /// ẽh′ checked: finite, |ẽh′| ≤ [`EH_RANGE_MAX`] (beyond it the torsion
@@ -87,7 +82,7 @@ pub fn st_critical(model: Model, eh: f64, h_prime: f64, gamma: f64, fixed: Fixed
         Fixed::Omega(o) => seal_analytic::st_critical_fixed_omega(model, o, eh, h_prime, gamma),
         Fixed::K(k) => seal_analytic::st_critical_fixed_k(model, k, eh, h_prime, gamma),
     };
-    let roots = if eh == 0.0 { Vec::new() } else { roots.map_err(analytic_err)? };
+    let roots = if eh == 0.0 { Vec::new() } else { roots.map_err(flag_err)? };
     // The unstable St intervals, from the sign of W̃ at a point inside each
     // interval between the roots (always right, whatever the model and form).
     let mut unstable: Vec<(f64, f64)> = Vec::new();
@@ -108,7 +103,7 @@ pub fn st_critical(model: Model, eh: f64, h_prime: f64, gamma: f64, fixed: Fixed
             };
             let pt = Params::new(omega, st, eh, h_prime, gamma)
                 .and_then(|p| seal_analytic::evaluate(model, &p))
-                .map_err(analytic_err)?;
+                .map_err(flag_err)?;
             if pt.w_tilde > 0.0 {
                 unstable.push((w[0], w[1]));
             }
@@ -196,7 +191,7 @@ pub struct ZeroNd {
 /// # Errors
 /// A [`UserError`] naming `--omega`, `--h-prime` or `--gamma` when out of range.
 pub fn zero_nd(model: Model, omega: f64, h_prime: f64, gamma: f64) -> Result<ZeroNd, UserError> {
-    let eh_critical = seal_analytic::eh_critical_zero_nd(model, omega, h_prime, gamma).map_err(analytic_err)?;
+    let eh_critical = seal_analytic::eh_critical_zero_nd(model, omega, h_prime, gamma).map_err(flag_err)?;
     Ok(ZeroNd { model, omega, h_prime, gamma, eh_critical })
 }
 

@@ -57,6 +57,12 @@ impl UserError {
     }
 }
 
+/// A library error of a command-line argument: [`UserError::from_library`]
+/// with the parameter named as its flag (`pi_t` → `--pi-t`), for `map_err`.
+pub(crate) fn flag_err<E: LibraryError>(e: E) -> UserError {
+    UserError::from_library(&e, flag)
+}
+
 /// Renders a [`ParamError`] with its name replaced by `label` (for example
 /// `--pi-t` or `[operating] pe`).
 pub fn param_message(label: &str, p: &ParamError) -> String {

@@ -295,7 +295,7 @@ impl StabilityMap {
                 Frequency::Omega(o) => seal_analytic::st_critical_fixed_omega(map.model, o, e, map.h_prime, map.gamma),
                 Frequency::K(k) => seal_analytic::st_critical_fixed_k(map.model, k, e, map.h_prime, map.gamma),
             }
-            .map_err(|e| UserError::from_library(&e, crate::error::flag))?;
+            .map_err(crate::error::flag_err)?;
             curve.extend(roots.into_iter().filter(|s| (map.st.0..=map.st.1).contains(s)).map(|s| (s, e)));
         }
         let what = match map.frequency {
@@ -778,7 +778,7 @@ impl DimMap {
                         return Err(format!(
                             "the point {what}, {} Hz, ND {nd} cannot be solved: {}",
                             seal_flow::param::show(f),
-                            crate::error::UserError::from_library(&e, crate::error::flag)
+                            crate::error::flag_err(e)
                         ));
                     }
                 }

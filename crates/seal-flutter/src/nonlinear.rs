@@ -8,7 +8,7 @@
 
 use crate::case::Case;
 use crate::documents::{TransientJson, TransientRunJson};
-use crate::error::{UserError, flag, param_message};
+use crate::error::{UserError, flag_err, param_message};
 use seal_linear::{Barotropy, LinearError, Mode, Options, Verdict};
 use seal_transient::{TransientSettings, simulate_multi, simulate_with_progress};
 
@@ -91,7 +91,6 @@ pub fn study(
     options: Options,
     progress: &dyn Fn(usize, usize),
 ) -> Result<Study, UserError> {
-    let linear_err = |e: LinearError| UserError::from_library(&e, flag);
     if case.barotropy != Barotropy::HigherOrder {
         return Err(UserError::new(format!(
             "{}: [model] barotropy = {}: the nonlinear run integrates the higher-order equations only (docs/theory.md section 7); set barotropy = \"ho\" (or remove [model] barotropy) to compare it with the linear HO model",
@@ -129,7 +128,7 @@ pub fn study(
         .map(|&amp| {
             base.with_nodal_diameter(nd).with_amplitude(amp).map_err(|e| match e {
                 LinearError::Param(p) if p.name == "amplitude" => UserError::new(param_message(amplitude_label, &p)),
-                other => linear_err(other),
+                other => flag_err(other),
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
@@ -144,7 +143,7 @@ pub fn study(
         // The linear W first: a mode it cannot solve (a frozen wave, where
         // the swirl carries the pattern at the wave speed) is refused at
         // once instead of after the whole nonlinear run.
-        let lin = case.seal.evaluate(mode, Barotropy::HigherOrder, options).map_err(linear_err)?;
+        let lin = case.seal.evaluate(mode, Barotropy::HigherOrder, options).map_err(flag_err)?;
         let nl = match (case.seal.two_fin(), &case.drawing) {
             // Two fins: the rotation back from its drawn shape (δA = L r),
             // each fin's gap C_d(c) μ(c) c at c = c_j + s.
@@ -153,7 +152,7 @@ pub fn study(
                     seal_linear::Shape::General(g) => g.area_change()[0].re / seal.geometry().pitch(),
                     seal_linear::Shape::Torsion { centre } => *centre,
                 };
-                let rotation = mode.with_torsion_centre(r).map_err(linear_err)?;
+                let rotation = mode.with_torsion_centre(r).map_err(flag_err)?;
                 let law = |j: usize, s: f64| d.effective_gap_at(j, d.fins.get(j)?.clearance + s);
                 seal_transient::simulate_with_gaps(seal, &rotation, &settings, Some(&law), cycle).map_err(fail)?
             }

@@ -6,7 +6,7 @@
 //! renders the result ([`Point::to_text`], [`Point::document`]).
 
 use crate::documents::PointJson;
-use crate::error::{UserError, flag};
+use crate::error::{UserError, flag_err};
 use crate::swirl::{SWIRL_MAX_MACH, SWIRL_WARN_MACH};
 use seal_analytic::{Auxiliaries, Model, Params};
 use seal_flow::param::show;
@@ -105,8 +105,7 @@ pub struct Point {
 /// assert!((q.p_hat_c + 0.4).abs() < 1e-6 * 0.4 && q.accuracy.is_some());
 /// ```
 pub fn evaluate(req: &Request) -> Result<Point, UserError> {
-    let p = Params::new(req.omega, req.st, req.eh, req.h_prime, req.gamma)
-        .map_err(|e| UserError::from_library(&e, flag))?;
+    let p = Params::new(req.omega, req.st, req.eh, req.h_prime, req.gamma).map_err(flag_err)?;
     let aux = Auxiliaries::new(p.omega(), p.h_prime(), p.gamma());
     // The swirl policy of every entry point (README, input policy).
     let m_s = req.swirl_mach;
@@ -133,8 +132,7 @@ pub fn evaluate(req: &Request) -> Result<Point, UserError> {
                     "--throughflow-momentum is only available with the linear solver (--solver linear)",
                 ));
             }
-            let pt = seal_analytic::swirl::evaluate_swirl(req.model, &p, m_s)
-                .map_err(|e| UserError::from_library(&e, flag))?;
+            let pt = seal_analytic::swirl::evaluate_swirl(req.model, &p, m_s).map_err(flag_err)?;
             (pt.p_hat_s, pt.p_hat_c, pt.w_tilde, pt.stable)
         }
         Solver::Linear => {
@@ -155,14 +153,13 @@ fn linear_p_hat(
     swirl_mach: f64,
     options: Options,
 ) -> Result<(seal_linear::c64, (f64, f64)), UserError> {
-    let linear_err = |e: seal_linear::LinearError| UserError::from_library(&e, flag);
     let Some(barotropy) = Barotropy::of_model(model) else {
         return Err(UserError::new(
             "--model published is not available with --solver linear: Eq. 29 as printed is a formula, not a barotropy (use ho, cv or isothermal)",
         ));
     };
-    let sp = SystemParams::from_params(p, barotropy, options).with_swirl_mach(swirl_mach).map_err(linear_err)?;
-    let x = solve_faer(&sp).map_err(linear_err)?;
+    let sp = SystemParams::from_params(p, barotropy, options).with_swirl_mach(swirl_mach).map_err(flag_err)?;
+    let x = solve_faer(&sp).map_err(flag_err)?;
     let ph = x.p_hat(&sp).ok_or_else(|| UserError::new("the hat form is singular (F_a = 0)"))?;
     // A backward-stable solve loses ~log10 κ digits; refuse a result
     // that cannot be vouched for to six digits.

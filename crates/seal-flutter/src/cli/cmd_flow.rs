@@ -1,7 +1,6 @@
 //! `seal-flutter flow`: its arguments and its rendering.
 
-use crate::cli::flow_err;
-use crate::error::UserError;
+use crate::error::{UserError, flag_err};
 use crate::output::emit;
 use crate::run::digits;
 use clap::Args;
@@ -28,8 +27,8 @@ pub(crate) struct FlowArgs {
 }
 
 pub(super) fn cmd_flow(a: &FlowArgs, out: &mut dyn Write) -> Result<(), UserError> {
-    let o = Orifice::new(a.gamma).map_err(flow_err)?;
-    let s = two_fin(&o, a.pi_t, a.area_ratio).map_err(flow_err)?;
+    let o = Orifice::new(a.gamma).map_err(flag_err)?;
+    let s = two_fin(&o, a.pi_t, a.area_ratio).map_err(flag_err)?;
     let text = if a.json {
         crate::documents::to_line(&crate::documents::FlowJson {
             pi_t: s.pi_t,

@@ -1,8 +1,8 @@
 //! `seal-flutter map`: its arguments, the grid limits, and the streamed CSV and SVG.
 
 use crate::case::Case;
-use crate::cli::{ModelArg, analytic_err};
-use crate::error::{UserError, param_message};
+use crate::cli::ModelArg;
+use crate::error::{UserError, flag_err, param_message};
 use crate::map::{
     DimAxis, DimMap, EH_RANGE_MAX, Frequency, MAP_SIZE_LIMIT, MAX_N, R_RANGE_MAX, ST_RANGE, StabilityMap, parse_range,
 };
@@ -183,7 +183,7 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
     }
     let model: Model = a.model.into();
     let frequency = match (a.omega, a.k) {
-        (Some(o), None) => Frequency::Omega(seal_analytic::check_omega(o).map_err(analytic_err)?),
+        (Some(o), None) => Frequency::Omega(seal_analytic::check_omega(o).map_err(flag_err)?),
         (None, Some(k)) => Frequency::K(
             seal_flow::param::check::positive("k", k).map_err(|p| UserError::new(param_message("--k", &p)))?,
         ),
@@ -195,8 +195,8 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
     };
     let h_prime =
         seal_analytic::check_h_prime(a.h_prime.ok_or_else(|| UserError::new("--h-prime H (>= 1) is required"))?)
-            .map_err(analytic_err)?;
-    let gamma = seal_analytic::check_gamma(a.gamma).map_err(analytic_err)?;
+            .map_err(flag_err)?;
+    let gamma = seal_analytic::check_gamma(a.gamma).map_err(flag_err)?;
     let eh =
         parse_range("--eh-range", a.eh_range.as_deref().ok_or_else(|| UserError::new("--eh-range A:B is required"))?)?;
     let eh = within("--eh-range", eh, EH_RANGE_MAX)?;

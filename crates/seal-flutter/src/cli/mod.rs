@@ -2,10 +2,9 @@
 //! stderr naming the argument and its valid range, exit code 2, nothing on
 //! stdout.
 
-use crate::error::{UserError, flag};
+use crate::error::UserError;
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use seal_analytic::{AnalyticError, Model};
-use seal_flow::FlowError;
+use seal_analytic::Model;
 use seal_linear::Options;
 use std::io::Write;
 
@@ -148,14 +147,6 @@ where
             }
         },
     }
-}
-
-fn flow_err(e: FlowError) -> UserError {
-    UserError::from_library(&e, flag)
-}
-
-fn analytic_err(e: AnalyticError) -> UserError {
-    UserError::from_library(&e, flag)
 }
 
 /// Runs a parsed command, writing its output to `out`.
