@@ -14,8 +14,8 @@ use crate::Point;
 use crate::auxiliary::Auxiliaries;
 use crate::error::AnalyticError;
 use crate::forms::{
-    p_hat_c_cv, p_hat_c_eq29, p_hat_c_eq29_at, p_hat_c_exact, p_hat_c_exact_at, p_hat_c_isothermal, p_hat_s_cv,
-    p_hat_s_exact, p_hat_s_exact_at, p_hat_s_isothermal, w_tilde,
+    p_hat_c_cv, p_hat_c_eq29_at, p_hat_c_exact_at, p_hat_c_isothermal, p_hat_s_cv, p_hat_s_exact_at,
+    p_hat_s_isothermal, w_tilde,
 };
 use crate::params::{Model, Params};
 use seal_flow::param::check;
@@ -49,6 +49,24 @@ pub fn p_hat_swirl(
     gamma: f64,
     swirl_mach: f64,
 ) -> (f64, Option<f64>) {
+    p_hat_swirl_with(model, omega, sigma, eh, h_prime, gamma, swirl_mach, |o| Auxiliaries::new(o, h_prime, gamma))
+}
+
+/// [`p_hat_swirl`] with the auxiliaries of Eqs. 30–31 at the gas frame's
+/// Ω_f given by `aux` (the HO form and Eq. 29 read them), so that a caller
+/// may keep them from point to point ([`Evaluator`]).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn p_hat_swirl_with(
+    model: Model,
+    omega: f64,
+    sigma: f64,
+    eh: f64,
+    h_prime: f64,
+    gamma: f64,
+    swirl_mach: f64,
+    aux: impl FnOnce(f64) -> Auxiliaries,
+) -> (f64, Option<f64>) {
     // Without swirl the Doppler ratio is exactly 1: skip its division.
     let (o, s) = if swirl_mach == 0.0 {
         (omega, sigma)
@@ -60,13 +78,28 @@ pub fn p_hat_swirl(
         (omega * d, sigma / d)
     };
     match model {
-        Model::HigherOrder => (p_hat_c_exact(o, s, eh, h_prime, gamma), Some(p_hat_s_exact(o, s, eh, h_prime, gamma))),
-        Model::Published => (p_hat_c_eq29(o, s, eh, h_prime, gamma), None),
+        Model::HigherOrder => {
+            let x = aux(o);
+            (p_hat_c_exact_at(&x, s, eh), Some(p_hat_s_exact_at(&x, s, eh)))
+        }
+        Model::Published => (p_hat_c_eq29_at(&aux(o), s, eh), None),
         Model::Isentropic => (p_hat_c_cv(o, s, eh, h_prime), Some(p_hat_s_cv(o, s, eh, h_prime))),
         Model::Isothermal => {
             (p_hat_c_isothermal(o, s, eh, h_prime, gamma), Some(p_hat_s_isothermal(o, s, eh, h_prime, gamma)))
         }
     }
+}
+
+/// (p̂_c, p̂_s) checked to be finite, and W̃ = sign(ẽh′) p̂_c (Eq. 33).
+#[inline]
+fn checked(p_hat_c: f64, p_hat_s: Option<f64>, eh: f64) -> Result<(f64, Option<f64>, f64), AnalyticError> {
+    if !p_hat_c.is_finite() {
+        return Err(AnalyticError::Overflow { what: "p_hat_c" });
+    }
+    if p_hat_s.is_some_and(|v| !v.is_finite()) {
+        return Err(AnalyticError::Overflow { what: "p_hat_s" });
+    }
+    Ok((p_hat_c, p_hat_s, w_tilde(eh, p_hat_c)))
 }
 
 /// `model` evaluated with the cavity swirling at the swirl Mach number M_s
@@ -109,13 +142,7 @@ pub fn evaluate_swirl(model: Model, p: &Params, swirl_mach: f64) -> Result<Point
 pub fn pressures_swirl(model: Model, p: &Params, swirl_mach: f64) -> Result<(f64, Option<f64>, f64), AnalyticError> {
     let m = check::finite("swirl_mach", swirl_mach)?;
     let (p_hat_c, p_hat_s) = p_hat_swirl(model, p.omega(), p.sigma(), p.eh(), p.h_prime(), p.gamma(), m);
-    if !p_hat_c.is_finite() {
-        return Err(AnalyticError::Overflow { what: "p_hat_c" });
-    }
-    if p_hat_s.is_some_and(|v| !v.is_finite()) {
-        return Err(AnalyticError::Overflow { what: "p_hat_s" });
-    }
-    Ok((p_hat_c, p_hat_s, w_tilde(p.eh(), p_hat_c)))
+    checked(p_hat_c, p_hat_s, p.eh())
 }
 
 /// [`pressures_swirl`] over many points that share (Ω_f, h′, γ) in runs,
@@ -170,33 +197,10 @@ impl Evaluator {
     #[inline]
     pub fn pressures(&mut self, p: &Params, swirl_mach: f64) -> Result<(f64, Option<f64>, f64), AnalyticError> {
         let m = check::finite("swirl_mach", swirl_mach)?;
-        let model = self.model;
         let (eh, h, g) = (p.eh(), p.h_prime(), p.gamma());
-        let (p_hat_c, p_hat_s) = match model {
-            Model::HigherOrder | Model::Published => {
-                // The frame of p_hat_swirl: exactly (Ω, σ) without swirl.
-                let d = if m == 0.0 { 1.0 } else { doppler(p.sigma(), m) };
-                if d == 0.0 {
-                    (0.0, (model != Model::Published).then_some(0.0))
-                } else {
-                    let (o, s) = if m == 0.0 { (p.omega(), p.sigma()) } else { (p.omega() * d, p.sigma() / d) };
-                    let x = *self.aux(o, h, g);
-                    if model == Model::HigherOrder {
-                        (p_hat_c_exact_at(&x, s, eh), Some(p_hat_s_exact_at(&x, s, eh)))
-                    } else {
-                        (p_hat_c_eq29_at(&x, s, eh), None)
-                    }
-                }
-            }
-            _ => p_hat_swirl(model, p.omega(), p.sigma(), eh, h, g, m),
-        };
-        if !p_hat_c.is_finite() {
-            return Err(AnalyticError::Overflow { what: "p_hat_c" });
-        }
-        if p_hat_s.is_some_and(|v| !v.is_finite()) {
-            return Err(AnalyticError::Overflow { what: "p_hat_s" });
-        }
-        Ok((p_hat_c, p_hat_s, w_tilde(eh, p_hat_c)))
+        let (p_hat_c, p_hat_s) =
+            p_hat_swirl_with(self.model, p.omega(), p.sigma(), eh, h, g, m, |o| *self.aux(o, h, g));
+        checked(p_hat_c, p_hat_s, eh)
     }
 }
 
