@@ -87,10 +87,16 @@ impl MultiFinState {
     /// assert!(seal_flow::multi_fin(&o, 1.0 + 1e-9, &[1.0; 1000]).unwrap().accuracy() > 1e-6);
     /// ```
     pub fn accuracy(&self) -> f64 {
-        let n = self.fins() as f64;
-        let s0 = self.g.iter().rev().fold(0.0, |s, &g| (1.0 + g * s) / (1.0 + g));
         let ln_min = self.fin_ratios.iter().map(|r| r.ln()).fold(f64::INFINITY, f64::min);
-        8.0 * n * f64::EPSILON / s0.min(ln_min)
+        self.leakage_accuracy().max(8.0 * self.fins() as f64 * f64::EPSILON / ln_min)
+    }
+
+    /// The part of [`MultiFinState::accuracy`] on the leakage alone:
+    /// 8Nε/S_0, with S_0 = d ln p_0/d ln ṁ marched from the exit
+    /// (s_N = 0, s_{j−1} = (1 + g_j s_j)/(1 + g_j)).
+    pub fn leakage_accuracy(&self) -> f64 {
+        let s0 = self.g.iter().rev().fold(0.0, |s, &g| (1.0 + g * s) / (1.0 + g));
+        8.0 * self.fins() as f64 * f64::EPSILON / s0
     }
 }
 
@@ -455,8 +461,7 @@ mod tests {
                         // The flow's condition number: the march holds ln p_0 to
                         // about N ε, and S_0 = d ln p_0/d ln m turns that into
                         // the flow's (small near π_T = 1, where m ∝ √Δp).
-                        let s0 = st.g.iter().rev().fold(0.0, |s, &g| (1.0 + g * s) / (1.0 + g));
-                        let tol = 8.0 * n as f64 * f64::EPSILON / s0;
+                        let tol = st.leakage_accuracy();
                         assert!(tol <= st.accuracy());
                         worst = worst.max(d / tol);
                         assert!(

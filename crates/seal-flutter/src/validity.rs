@@ -65,7 +65,7 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
         (seal.gaps(), seal.heights(), seal.pitch(), seal.fin_positions(), seal.a_c());
     let h_min = seal.h_primes().iter().copied().fold(f64::INFINITY, f64::min);
     let mut w = Vec::new();
-    let state = &seal.steady().state;
+    let state = seal.state();
     let accuracy = state.accuracy();
     if accuracy > STEADY_ACCURACY_WARN {
         w.push(format!(

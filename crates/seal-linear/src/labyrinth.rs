@@ -33,9 +33,7 @@
 // The 3×3 block algebra reads best with explicit row and column indices.
 #![allow(clippy::needless_range_loop)]
 
-use crate::cavity::abs1;
-use crate::cavity::{Barotropy, Options};
-use crate::cavity::{Cavity, Coeffs, i_times};
+use crate::cavity::{Barotropy, Cavity, Coeffs, Options, abs1, i_times};
 use crate::error::LinearError;
 use crate::solve::RESIDUAL_TOL;
 use faer::c64;
