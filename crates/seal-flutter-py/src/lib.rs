@@ -11,8 +11,10 @@
 //! function, each a thin wrapper of one library call, kept together so that
 //! the compiled API reads in one place next to its module registration.)
 
+use numpy::ndarray::Dimension;
 use numpy::{
-    IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArrayDyn, PyUntypedArrayMethods,
+    IntoPyArray, Ix1, Ix2, PyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArrayDyn,
+    PyUntypedArrayMethods,
 };
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -39,15 +41,9 @@ fn py_message(e: &impl seal_flutter::error::LibraryError) -> String {
 /// A fresh, uninitialised float64 array from `numpy.empty`, so that a size
 /// numpy cannot allocate raises numpy's own `MemoryError` instead of a
 /// null-pointer panic.
-fn empty1<'py>(py: Python<'py>, n: usize) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let a = py.import("numpy")?.call_method1("empty", (n,))?;
-    Ok(a.cast_into::<PyArray1<f64>>()?)
-}
-
-/// [`empty1`] of shape (m, n).
-fn empty2<'py>(py: Python<'py>, m: usize, n: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let a = py.import("numpy")?.call_method1("empty", ((m, n),))?;
-    Ok(a.cast_into::<PyArray2<f64>>()?)
+fn empty<'py, D: Dimension>(py: Python<'py>, shape: impl IntoPyObject<'py>) -> PyResult<Bound<'py, PyArray<f64, D>>> {
+    let a = py.import("numpy")?.call_method1("empty", (shape,))?;
+    Ok(a.cast_into::<PyArray<f64, D>>()?)
 }
 
 /// |M_s| below this is accepted (the command line's policy: |U| < 10 a_c).
@@ -210,7 +206,8 @@ fn point<'py>(
     let d = shape.len();
     let inner = if d == 0 { 1 } else { shape[d - 1] };
     // The outputs are numpy arrays written in place: no zeroing, no copy.
-    let (pc_a, ps_a, w_a) = (empty1(py, n)?, empty1(py, n)?, empty1(py, n)?);
+    let new = || empty::<Ix1>(py, n);
+    let (pc_a, ps_a, w_a) = (new()?, new()?, new()?);
     if n == 0 {
         return Ok((pc_a, ps_a, w_a));
     }
@@ -429,7 +426,7 @@ fn point_outer<'py>(
     // The outputs are numpy arrays written in place: no zeroing, no copy.
     // SAFETY: `fill` writes every element of each array asked for before it
     // is returned, and nothing else holds them meanwhile.
-    let new = |want: bool| want.then(|| empty2(py, m, n)).transpose();
+    let new = |want: bool| want.then(|| empty::<Ix2>(py, (m, n))).transpose();
     let (pc_a, ps_a, w_a) = (new(which.0)?, new(which.1)?, new(which.2)?);
     {
         // SAFETY: the three arrays were just created above, C-contiguous,
