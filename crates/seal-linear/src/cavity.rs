@@ -14,7 +14,7 @@
 //!
 //! ```text
 //! mass:      d00 P + d01 Rh + i d02 V + l00 P⁻ + l01 Rh⁻ + up P⁺ = b0
-//! energy:    d10 P + d11 Rh  (− P⁻ + Rh⁻ for HO)                  = 0
+//! energy:    d10 P + d11 Rh           + l10 P⁻ + l11 Rh⁻          = 0
 //! momentum:  σ P   + d22 V   + i t V⁻                             = 0
 //! ```
 //!
@@ -24,8 +24,11 @@
 //! d00 = m − ½ (m = g_k + 1 + g_{k+1}, h′ for the paper's cavity),
 //! d01 = ½ + iγΩ_f, d02 = Ωσ, l00 = ½ − (1 + g_k), l01 = −½,
 //! (d10, d11) = (1 + iΩ_f, −(1 + iγΩ_f)) (HO), (1, −γ) (CV), (1, −1)
-//! (isothermal), d22 = d − i t, t = x/(γΩ), up = −g_{k+1} (0 for the last
-//! cavity), b0 = F_a − iγΩ_f F_v.
+//! (isothermal), (l10, l11) = (−1, 1) for HO (the inflow carries the
+//! upstream cavity's temperature perturbation P⁻ − Rh⁻, docs/theory.md §8)
+//! and 0 otherwise, d22 = d − i t, t = x/(γΩ), up = −g_{k+1} (0 for the
+//! last cavity), b0 = F_a − iγΩ_f F_v. The lower block (l··, t) multiplies
+//! the upstream cavity's unknowns, which are zero above the first cavity.
 
 use faer::c64;
 use serde::Serialize;
@@ -135,6 +138,8 @@ pub(crate) struct Coeffs {
     pub d22: c64,
     pub l00: f64,
     pub l01: f64,
+    pub l10: f64,
+    pub l11: f64,
     pub t: f64,
     pub up: f64,
     pub sigma: f64,
@@ -171,23 +176,24 @@ impl Coeffs {
         let d01 = c64::new(half, gof);
         let d02 = o * sigma; // imaginary: the coefficient is i Ω σ
         // Energy (Eq. 13) or its isentropic / isothermal limits.
-        let (d10, d11) = match barotropy {
-            Barotropy::HigherOrder => (c64::new(1.0, o * df), c64::new(-1.0, -gof)),
-            Barotropy::Isentropic => (c64::new(1.0, 0.0), c64::new(-g, 0.0)),
-            Barotropy::Isothermal => (c64::new(1.0, 0.0), c64::new(-1.0, 0.0)),
+        // HO (§8): the through-flow brings the upstream cavity's
+        // temperature perturbation, −(P⁻ − Rh⁻) on the left.
+        let (d10, d11, l10, l11): (c64, c64, f64, f64) = match barotropy {
+            Barotropy::HigherOrder => (c64::new(1.0, o * df), c64::new(-1.0, -gof), -1.0, 1.0),
+            Barotropy::Isentropic => (c64::new(1.0, 0.0), c64::new(-g, 0.0), 0.0, 0.0),
+            Barotropy::Isothermal => (c64::new(1.0, 0.0), c64::new(-1.0, 0.0), 0.0, 0.0),
         };
         // Momentum (Eq. 21) divided by Ω.
         let d22 = c64::new(df, -t);
         let b0 = cav.gap_forcing - i_times(gof, cav.volume_forcing);
         let upstream = if cav.upstream { 1.0 } else { 0.0 };
-        let ho = barotropy == Barotropy::HigherOrder;
         let up = cav.up;
         let row_sums = [
             d00.abs() + abs1(d01) + d02.abs() + upstream * (l00.abs() + l01.abs()) + up.abs(),
-            abs1(d10) + abs1(d11) + if ho { 2.0 * upstream } else { 0.0 },
+            abs1(d10) + abs1(d11) + upstream * (l10.abs() + l11.abs()),
             sigma.abs() + abs1(d22) + upstream * t.abs(),
         ];
-        (Coeffs { d00, d01, d02, d10, d11, d22, l00, l01, t, up, sigma, b0 }, row_sums)
+        (Coeffs { d00, d01, d02, d10, d11, d22, l00, l01, l10, l11, t, up, sigma, b0 }, row_sums)
     }
 }
 

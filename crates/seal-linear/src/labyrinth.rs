@@ -100,7 +100,7 @@ impl Rows<'_> {
         d[0][0] = re(k.d00);
         d[0][1] = k.d01;
         d[0][2] = c64::new(0.0, k.d02);
-        // Energy (barotropy); the HO row reads −(P − Rh) of the cavity upstream.
+        // Energy (barotropy).
         d[1][0] = k.d10;
         d[1][1] = k.d11;
         // Momentum, divided by Ω_k: regular at d_k = 0.
@@ -109,10 +109,8 @@ impl Rows<'_> {
         if upstream {
             l[0][0] = re(k.l00);
             l[0][1] = re(k.l01);
-            if self.barotropy == Barotropy::HigherOrder {
-                l[1][0] = re(-1.0);
-                l[1][1] = re(1.0);
-            }
+            l[1][0] = re(k.l10);
+            l[1][1] = re(k.l11);
             l[2][2] = c64::new(0.0, k.t);
         }
         Block { d, l, up: re(k.up), b: [k.b0, ZERO, ZERO] }
@@ -204,7 +202,7 @@ pub(crate) fn solve(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3
     let blocks = |c: usize| rows.block(c);
     let nc = rows.cavities();
     if let Some(norms) = eliminate_structured(rows, store, x)
-        && let Ok(res) = residual_structured(rows, store, x, norms)
+        && let Ok(res) = residual_structured(store, x, norms)
     {
         return Ok(res);
     }
@@ -311,11 +309,11 @@ struct Step {
 /// which the terms that are zero by construction are not formed (without
 /// the exchange nothing downstream reads V, so y\[2\] and z\[2\] are dead).
 #[inline(always)]
-fn step<const EXIT: bool, const EXCH: bool>(k: &Coeffs, ho: bool, yp: &[c64; 3], zp: &[c64; 3]) -> Option<Step> {
+fn step<const EXIT: bool, const EXCH: bool>(k: &Coeffs, yp: &[c64; 3], zp: &[c64; 3]) -> Option<Step> {
     let lower = |v: &[c64; 3]| -> [c64; 3] {
         [
             if EXIT { v[0] * k.l00 + v[1] * k.l01 } else { v[0] * k.l00 },
-            if ho { v[1] - v[0] } else { ZERO },
+            v[0] * k.l10 + v[1] * k.l11,
             if EXCH { i_times(k.t, v[2]) } else { ZERO },
         ]
     };
@@ -355,7 +353,6 @@ fn step<const EXIT: bool, const EXCH: bool>(k: &Coeffs, ho: bool, yp: &[c64; 3],
 /// Returns ‖A‖∞ and ‖b‖∞ (|z| as |Re z| + |Im z|) for the residual.
 fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3]>) -> Option<(f64, f64)> {
     let nc = rows.cavities();
-    let ho = rows.barotropy == Barotropy::HigherOrder;
     store.y.clear();
     store.z.clear();
     store.coeffs.clear();
@@ -367,7 +364,7 @@ fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c6
         a_norm = a_norm.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
         b_norm = b_norm.max(abs1(k.b0));
         store.coeffs.push(k);
-        let s = step::<true, true>(&k, ho, &yp, &zp)?;
+        let s = step::<true, true>(&k, &yp, &zp)?;
         store.y.push(s.y);
         store.z.push(s.z);
         (yp, zp) = (s.y, s.z);
@@ -436,7 +433,6 @@ fn summarize_as<const EXIT: bool, const EXCH: bool>(
     weight: impl Fn(usize) -> (c64, f64),
 ) -> Option<Summary> {
     let nc = rows.cavities();
-    let ho = rows.barotropy == Barotropy::HigherOrder;
     let (mut a_norm, mut lu_norm) = (0.0f64, 0.0f64);
     let (mut yp, mut zp) = ([ZERO; 3], [ZERO; 3]);
     let (mut u, mut v, mut scale) = (ZERO, ZERO, 0.0);
@@ -448,7 +444,7 @@ fn summarize_as<const EXIT: bool, const EXCH: bool>(
     for c in 0..nc {
         let (k, row_sums) = rows.coeffs(c);
         a_norm = a_norm.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
-        let s = step::<EXIT, EXCH>(&k, ho, &yp, &zp)?;
+        let s = step::<EXIT, EXCH>(&k, &yp, &zp)?;
         // Û rows: energy [d11 (Rh), d10' (P)], momentum [d22 (V), d20' (P)],
         // mass [Schur (P), up (P_{k+1})].
         let (d10, d20) = (abs1(s.d10), abs1(s.d20));
@@ -458,9 +454,9 @@ fn summarize_as<const EXIT: bool, const EXCH: bool>(
         // cavity's pivots Rh_{k−1} (1/d11 per unit entry), V_{k−1} (i t/d22)
         // and P_{k−1} (the entries those eliminations leave, over the Schur
         // complement).
-        let (l00, l01, t) = (k.l00.abs(), k.l01.abs(), k.t.abs());
+        let (l00, l01, l10, l11, t) = (k.l00.abs(), k.l01.abs(), k.l10.abs(), k.l11.abs(), k.t.abs());
         let rp = d10p * i11p;
-        let e = if ho { un[0] + i11p * pn[0] + (1.0 + rp) * isp * pn[2] } else { un[0] };
+        let e = un[0] + l11 * i11p * pn[0] + (l10 + l11 * rp) * isp * pn[2];
         let m = if EXCH { un[1] + t * i22p * (pn[1] + d20p * isp * pn[2]) } else { un[1] };
         let mass = if EXIT {
             un[2] + abs1(s.a1) * un[0] + abs1(s.a2) * un[1] + l01 * i11p * pn[0] + (l00 + l01 * rp) * isp * pn[2]
@@ -485,13 +481,7 @@ fn summarize_as<const EXIT: bool, const EXCH: bool>(
 
 /// The normwise backward error of the structured elimination's solution,
 /// from the coefficients it kept: as [`residual`], on the same rows.
-fn residual_structured(
-    rows: &Rows<'_>,
-    store: &BlockStore,
-    x: &[[c64; 3]],
-    (a_norm, b_norm): (f64, f64),
-) -> Result<f64, LinearError> {
-    let ho = rows.barotropy == Barotropy::HigherOrder;
+fn residual_structured(store: &BlockStore, x: &[[c64; 3]], (a_norm, b_norm): (f64, f64)) -> Result<f64, LinearError> {
     let nc = x.len();
     let (mut rn, mut xn) = (0.0f64, 0.0f64);
     let mut prev = [ZERO; 3];
@@ -506,7 +496,7 @@ fn residual_structured(
         let r0 =
             xc[0] * k.d00 + k.d01 * xc[1] + i_times(k.d02, xc[2]) + prev[0] * k.l00 + prev[1] * k.l01 + next_p * k.up
                 - k.b0;
-        let r1 = k.d10 * xc[0] + k.d11 * xc[1] + if ho { prev[1] - prev[0] } else { ZERO };
+        let r1 = k.d10 * xc[0] + k.d11 * xc[1] + (prev[0] * k.l10 + prev[1] * k.l11);
         let r2 = xc[0] * k.sigma + k.d22 * xc[2] + i_times(k.t, prev[2]);
         rn = rn.max(abs1(r0)).max(abs1(r1)).max(abs1(r2));
         prev = *xc;
@@ -726,7 +716,7 @@ mod tests {
                 let full: c64 = x.iter().enumerate().map(|(k, xk)| weight(k) * xk[0]).sum();
                 let mag: f64 = x.iter().enumerate().map(|(k, xk)| abs1(weight(k)) * abs1(xk[0])).sum();
                 prop_assert!(abs1(s.sum - full) <= 1e-13 * mag.max(f64::MIN_POSITIVE), "{:?} vs {full:?}", s.sum);
-                let res = residual_structured(&r, &store, &x, norms).unwrap();
+                let res = residual_structured(&store, &x, norms).unwrap();
                 prop_assert!(res <= s.bound, "residual {res} above the certificate {}", s.bound);
             }
         }
@@ -757,5 +747,43 @@ mod tests {
         let r = rows(&c, Barotropy::HigherOrder, ex);
         let s = summarize(&r, |_| (c64::new(1.0, 0.0), 0.0)).unwrap();
         assert!(s.bound < 1e-13, "{}", s.bound);
+    }
+
+    /// The coupling of cavity 2 to cavity 1 (the L block) from the table
+    /// against docs/theory.md §8's rows written out by hand, g_2 = 0.8,
+    /// Ω_2 = 2, γ = 1.4: mass −(1 + g_2) P⁻ (with the exit temperature
+    /// ½(P⁻ − Rh⁻) more), the HO energy row's −(P⁻ − Rh⁻) moved to the
+    /// left (none for CV and isothermal), the exchange's i/(γΩ) V⁻; the
+    /// first cavity has none.
+    #[test]
+    fn the_upstream_coupling_from_the_table_is_the_rows_written_out() {
+        let c = Case {
+            g: vec![1.0, 0.8, 0.9, 1.2],
+            omega: vec![3.0, 2.0, 5.0],
+            doppler: vec![1.0; 3],
+            sigma: vec![0.7; 3],
+            a: vec![c64::new(1.0, 0.0); 4],
+            fv: vec![c64::new(0.5, 0.0); 3],
+        };
+        let z = c64::new;
+        let both = Options { exit_temperature: true, throughflow_momentum: true };
+        let ho = rows(&c, Barotropy::HigherOrder, both).block(1).l;
+        let expected = [
+            [z(0.5 - 1.8, 0.0), z(-0.5, 0.0), z(0.0, 0.0)],
+            [z(-1.0, 0.0), z(1.0, 0.0), z(0.0, 0.0)],
+            [z(0.0, 0.0), z(0.0, 0.0), z(0.0, 1.0 / 2.8)],
+        ];
+        for (r, row) in expected.iter().enumerate() {
+            for (k, e) in row.iter().enumerate() {
+                assert!((ho[r][k] - e).norm() < 1e-15, "HO L[{r}][{k}] = {} against {e}", ho[r][k]);
+            }
+        }
+        for b in [Barotropy::Isentropic, Barotropy::Isothermal] {
+            let l = rows(&c, b, Options::default()).block(1).l;
+            assert_eq!(l[0], [z(-1.8, 0.0), z(0.0, 0.0), z(0.0, 0.0)], "{b:?}");
+            assert_eq!(l[1], [ZERO; 3], "{b:?}");
+            assert_eq!(l[2], [ZERO; 3], "{b:?}");
+        }
+        assert_eq!(rows(&c, Barotropy::HigherOrder, both).block(0).l, [[ZERO; 3]; 3]);
     }
 }
