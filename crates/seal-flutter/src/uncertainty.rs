@@ -387,23 +387,25 @@ pub fn monte_carlo(
                 }
             })
             .collect();
-        for r in results {
+        for r in &results {
             match r {
-                Err(why) => *by_reason.entry(why).or_insert(0) += 1,
-                Ok(modes) => {
-                    ok += 1;
-                    for (i, (w, z, v)) in modes.into_iter().enumerate() {
-                        w_q[i].iter_mut().for_each(|q| q.add(w));
-                        if let Some(z) = z {
-                            z_q[i].iter_mut().for_each(|q| q.add(z));
-                        }
-                        if v == Verdict::Unstable {
-                            unstable[i] += 1;
-                        }
-                    }
-                }
+                Err(why) => *by_reason.entry(why.clone()).or_insert(0) += 1,
+                Ok(_) => ok += 1,
             }
         }
+        // Each mode's estimators take the block's samples in order, the
+        // modes in parallel (the estimates are those of one thread).
+        (&mut w_q, &mut z_q, &mut unstable).into_par_iter().enumerate().for_each(|(i, (w_q, z_q, unstable))| {
+            for &(w, z, v) in results.iter().filter_map(|r| r.as_ref().ok()).map(|modes| &modes[i]) {
+                w_q.iter_mut().for_each(|q| q.add(w));
+                if let Some(z) = z {
+                    z_q.iter_mut().for_each(|q| q.add(z));
+                }
+                if v == Verdict::Unstable {
+                    *unstable += 1;
+                }
+            }
+        });
         done += k;
         tick(done);
     }
