@@ -570,7 +570,7 @@ impl DimMap {
                         show(x),
                         show(y),
                         crate::swirl::SWIRL_MAX_MACH,
-                        show(limit)
+                        crate::validity::four(limit)
                     )));
                 }
             }

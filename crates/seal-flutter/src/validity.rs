@@ -41,9 +41,25 @@ fn gap_swing(mode: &Mode, positions: &[f64]) -> Vec<f64> {
     }
 }
 
-/// Four significant digits in exponent form; a non-finite value spelled out.
+/// A derived number (a limit, a ratio, an accuracy) to five significant
+/// digits: plain from 1e-3 to 1e6 without trailing zeros ("104.17",
+/// "0.3"), in exponent form elsewhere ("8.5000e-5"); a non-finite value
+/// spelled out. The user's own values are echoed in full ([`show`]).
 pub(crate) fn four(x: f64) -> String {
-    if x.is_finite() { format!("{x:.4e}") } else { show(x) }
+    if !x.is_finite() {
+        return show(x);
+    }
+    if x == 0.0 {
+        return "0".to_owned();
+    }
+    if !(1e-3..1e6).contains(&x.abs()) {
+        return format!("{x:.4e}");
+    }
+    // Five significant digits: 4 − ⌊log10 |x|⌋ decimals, then the zeros
+    // they end in trimmed.
+    let decimals = (4 - x.abs().log10().floor() as i32).max(0) as usize;
+    let text = format!("{x:.decimals$}");
+    if text.contains('.') { text.trim_end_matches('0').trim_end_matches('.').to_owned() } else { text }
 }
 
 /// The highest frequency (Hz) whose largest cavity Ω stays within
@@ -91,7 +107,7 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             w.push(format!(
                 "cavity {}: aspect ratio L/s = {} is outside {}..{} (the paper's seals have L/s ~ 1.6; the lumped cavity is less reliable)",
                 k + 1,
-                show(ar),
+                four(ar),
                 ASPECT_RANGE.0,
                 ASPECT_RANGE.1
             ));
@@ -202,7 +218,7 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
                 "cavity {}: swirl {} m/s exceeds {SWIRL_WARN_MACH} a_c = {} m/s: outside the low-Mach model",
                 k + 1,
                 show(u),
-                show(SWIRL_WARN_MACH * a_c)
+                four(SWIRL_WARN_MACH * a_c)
             ));
         }
     }
@@ -213,9 +229,36 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
                 "cavities {} and {}: swirl step {} a_c exceeds {SWIRL_STEP_WARN_MACH}: terms of that order are left out (docs/theory.md §9)",
                 k + 1,
                 k + 2,
-                show(step)
+                four(step)
             ));
         }
     }
     Ok(w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::four;
+
+    /// Derived numbers read as an engineer writes them: five significant
+    /// digits, plain where that is short, trailing zeros dropped.
+    #[test]
+    fn derived_numbers_have_five_significant_digits() {
+        let cases = [
+            (104.16568532871081, "104.17"),
+            (0.3, "0.3"),
+            (2450.0, "2450"),
+            (24123.4, "24123"),
+            (-0.0123456, "-0.012346"),
+            (9.999_996, "10"),
+            (8.5e-5, "8.5000e-5"),
+            (1.5e7, "1.5000e7"),
+            (0.0, "0"),
+            (f64::INFINITY, "inf"),
+        ];
+        for (x, want) in cases {
+            assert_eq!(four(x), want, "{x}");
+        }
+        assert_eq!(four(f64::NAN), "not-a-number");
+    }
 }
