@@ -1,6 +1,6 @@
 //! The stability-map heat map (W̃ over St and ẽh′) with overlaid points.
 
-use crate::{PlotError, engineering, err};
+use crate::{PlotError, default_tick, engineering, err};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -112,7 +112,14 @@ pub fn heat_map(h: &HeatMap) -> Result<String, PlotError> {
             .y_label_area_size(60)
             .build_cartesian_2d((ex[0]..ex[nx]).log_scale(), ey[0]..ey[ny])
             .map_err(err)?;
-        ch.configure_mesh().x_desc(h.x_label.as_str()).y_desc(h.y_label.as_str()).disable_mesh().draw().map_err(err)?;
+        let label_y = |v: &f64| default_tick::<plotters::coord::types::RangedCoordf64>(v);
+        ch.configure_mesh()
+            .x_desc(h.x_label.as_str())
+            .y_desc(h.y_label.as_str())
+            .y_label_formatter(&label_y)
+            .disable_mesh()
+            .draw()
+            .map_err(err)?;
         ch.draw_series((0..ny).flat_map(|iy| {
             let ex = &ex;
             let ey = &ey;

@@ -202,27 +202,33 @@ where
     let (fx, fy) = (narrow_axis(c.x, c.log_x), narrow_axis(c.y, c.log_y));
     let (ex, ey) = (wide_axis(c.x, c.log_x), wide_axis(c.y, c.log_y));
     let (lx, ly) = (wide_log_axis(c.x, c.log_x), wide_log_axis(c.y, c.log_y));
+    // Other axes keep plotters' default labels ([`default_tick`]).
     let label = |wide: bool, log: bool, narrow: Option<usize>, v: f64| {
         if log {
-            log_tick(v)
+            Some(log_tick(v))
         } else if wide {
-            engineering(v)
+            Some(engineering(v))
         } else {
-            narrow_tick(v, narrow.unwrap_or(3))
+            narrow.map(|digits| narrow_tick(v, digits))
         }
     };
-    let label_x = move |v: &f64| label(ex, lx, fx, *v);
-    let label_y = move |v: &f64| label(ey, ly, fy, *v);
+    let label_x = move |v: &f64| label(ex, lx, fx, *v).unwrap_or_else(|| default_tick::<X>(v));
+    let label_y = move |v: &f64| label(ey, ly, fy, *v).unwrap_or_else(|| default_tick::<Y>(v));
     let mut mesh = chart.configure_mesh();
     mesh.x_desc(c.x_label.as_str()).y_desc(c.y_label.as_str()).light_line_style(WHITE.mix(0.0));
-    // Other axes keep plotters' default labels.
-    if fx.is_some() || ex || lx {
-        mesh.x_label_formatter(&label_x);
-    }
-    if fy.is_some() || ey || ly {
-        mesh.y_label_formatter(&label_y);
-    }
+    mesh.x_label_formatter(&label_x).y_label_formatter(&label_y);
     mesh.draw().map_err(err)
+}
+
+/// plotters' default tick label of an axis of type `R`, without the sign
+/// of a zero: a tick that is a sum of steps lands at −1e-17 and printed as
+/// "-0.0", which reads as a value below zero.
+pub(crate) fn default_tick<R: plotters::coord::ranged1d::ValueFormatter<f64>>(v: &f64) -> String {
+    let text = R::format(v);
+    match text.strip_prefix('-') {
+        Some(rest) if rest.parse::<f64>() == Ok(0.0) => rest.to_owned(),
+        _ => text,
+    }
 }
 
 /// For a linear axis whose span is below 1 % of its magnitude (a p–V loop

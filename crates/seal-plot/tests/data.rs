@@ -245,3 +245,42 @@ fn tornado_bars_carry_their_input_values_and_mode_charts_integer_nd_ticks() {
     // The value axis in engineering notation: W of 1e-6 J reads 4.000e-6, not 0.0.
     assert!(texts.contains(&"4.000e-6") && !texts.contains(&"-0.0"), "{texts:?}");
 }
+
+/// An axis through zero keeps plotters' labels but not the sign of its
+/// zero: the heat map over ẽh′ = −1 … 1 printed its middle tick as "-0.0"
+/// (a sum of tick steps at −1e-17), and so could a line chart's default axis.
+#[test]
+fn ticks_at_zero_have_no_sign() {
+    let (nx, ny) = (4usize, 11usize);
+    let h = HeatMap {
+        title: "t".into(),
+        x_label: "St".into(),
+        y_label: "e h'".into(),
+        legend: ("unstable", "stable"),
+        x: (0..nx).map(|i| 0.1 * 10f64.powi(i as i32)).collect(),
+        y: (0..ny).map(|j| -1.0 + 0.2 * j as f64).collect(),
+        values: vec![0.5; nx * ny],
+        curve: vec![],
+        bar_label: "v (-)".into(),
+    };
+    let svg = heat_map(&h).unwrap();
+    let ticks = texts(&svg);
+    assert!(ticks.contains(&"0.0") && ticks.contains(&"-0.2") && ticks.contains(&"0.2"), "{ticks:?}");
+    assert!(!ticks.iter().any(|t| t.starts_with("-0") && t.parse::<f64>() == Ok(0.0)), "{ticks:?}");
+    let chart = seal_plot::Chart {
+        title: "t".into(),
+        x_label: "x".into(),
+        y_label: "y".into(),
+        log_x: false,
+        log_y: false,
+        x: (-1.0, 1.0),
+        y: (-0.3, 0.3),
+        legend_low: false,
+    };
+    let series =
+        [seal_plot::Series { name: String::new(), points: vec![(-1.0, -0.3), (1.0, 0.3)], dashed: false, color: None }];
+    let ticks: Vec<String> =
+        texts(&seal_plot::line_chart(&chart, &series).unwrap()).into_iter().map(str::to_owned).collect();
+    assert!(ticks.iter().any(|t| t == "0.0"), "{ticks:?}");
+    assert!(!ticks.iter().any(|t| t.starts_with("-0") && t.parse::<f64>() == Ok(0.0)), "{ticks:?}");
+}
