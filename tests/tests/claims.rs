@@ -115,7 +115,7 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
         "crates/seal-flutter-py/bench/bench_point.py",
         "measured",
     ),
-    ("README.md", "It now meets 3× at the edge (3.0× in", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
+    ("README.md", "It is at 3× and not reliably under", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
     ("README.md", "It meets 1 s in this run", "benches/end_to_end.sh", "measured"),
     ("README.md", "formatting's 52 ms, so the floor is near 0.035–0.040 s", "benches/map_vs_dd.sh", "measured"),
     (
