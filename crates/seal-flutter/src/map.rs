@@ -570,7 +570,7 @@ impl DimMap {
                         show(x),
                         show(y),
                         crate::swirl::SWIRL_MAX_MACH,
-                        crate::validity::four(limit)
+                        crate::validity::five_digits(limit)
                     )));
                 }
             }
@@ -582,7 +582,7 @@ impl DimMap {
                     "--frequency-range = {}:{} is out of range: frequencies must be > 0 Hz and at most {} Hz for {} (Omega <= {}, as for run)",
                     show(c),
                     show(d),
-                    crate::validity::four(limit),
+                    crate::validity::five_digits(limit),
                     case.source,
                     show(crate::validity::OMEGA_MAX)
                 )));

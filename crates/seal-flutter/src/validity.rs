@@ -43,9 +43,10 @@ fn gap_swing(mode: &Mode, positions: &[f64]) -> Vec<f64> {
 
 /// A derived number (a limit, a ratio, an accuracy) to five significant
 /// digits: plain from 1e-3 to 1e6 without trailing zeros ("104.17",
-/// "0.3"), in exponent form elsewhere ("8.5000e-5"); a non-finite value
-/// spelled out. The user's own values are echoed in full ([`show`]).
-pub(crate) fn four(x: f64) -> String {
+/// "0.3"; a whole number from 1e5 on keeps its sixth digit, "179468"), in
+/// exponent form elsewhere ("8.5000e-5"); a non-finite value spelled out.
+/// The user's own values are echoed in full ([`show`]).
+pub(crate) fn five_digits(x: f64) -> String {
     if !x.is_finite() {
         return show(x);
     }
@@ -88,7 +89,7 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             "pressure ratio {} over {} fins: the steady state is held only to about {} relative near pi_T = 1 (docs/theory.md §8), and W and the damping to no more digits than that",
             show(state.pi_t),
             state.fins(),
-            four(accuracy)
+            five_digits(accuracy)
         ));
     }
     for (j, (&gap, &s)) in gaps.iter().zip(heights.iter().chain(heights.last())).enumerate() {
@@ -107,7 +108,7 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             w.push(format!(
                 "cavity {}: aspect ratio L/s = {} is outside {}..{} (the paper's seals have L/s ~ 1.6; the lumped cavity is less reliable)",
                 k + 1,
-                four(ar),
+                five_digits(ar),
                 ASPECT_RANGE.0,
                 ASPECT_RANGE.1
             ));
@@ -122,9 +123,9 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
                 source,
                 m.nodal_diameter(),
                 show(m.frequency()),
-                four(omega_max),
+                five_digits(omega_max),
                 show(OMEGA_MAX),
-                four(frequency_limit(seal))
+                five_digits(frequency_limit(seal))
             )));
         }
         if m.amplitude() < AMPLITUDE_MIN {
@@ -145,7 +146,7 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
                     source,
                     m.nodal_diameter(),
                     show(m.frequency()),
-                    four(st.abs()),
+                    five_digits(st.abs()),
                     show(seal.radius())
                 )));
             }
@@ -174,8 +175,8 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
                         m.nodal_diameter(),
                         show(m.frequency()),
                         k + 1,
-                        four(d),
-                        four(area)
+                        five_digits(d),
+                        five_digits(area)
                     )));
                 }
             }
@@ -218,7 +219,7 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
                 "cavity {}: swirl {} m/s exceeds {SWIRL_WARN_MACH} a_c = {} m/s: outside the low-Mach model",
                 k + 1,
                 show(u),
-                four(SWIRL_WARN_MACH * a_c)
+                five_digits(SWIRL_WARN_MACH * a_c)
             ));
         }
     }
@@ -229,7 +230,7 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
                 "cavities {} and {}: swirl step {} a_c exceeds {SWIRL_STEP_WARN_MACH}: terms of that order are left out (docs/theory.md §9)",
                 k + 1,
                 k + 2,
-                four(step)
+                five_digits(step)
             ));
         }
     }
@@ -238,7 +239,7 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
 
 #[cfg(test)]
 mod tests {
-    use super::four;
+    use super::five_digits;
 
     /// Derived numbers read as an engineer writes them: five significant
     /// digits, plain where that is short, trailing zeros dropped.
@@ -257,8 +258,8 @@ mod tests {
             (f64::INFINITY, "inf"),
         ];
         for (x, want) in cases {
-            assert_eq!(four(x), want, "{x}");
+            assert_eq!(five_digits(x), want, "{x}");
         }
-        assert_eq!(four(f64::NAN), "not-a-number");
+        assert_eq!(five_digits(f64::NAN), "not-a-number");
     }
 }
