@@ -3,7 +3,8 @@
 //! for inputs the other tests do not pin: unequal areas and other γ for the
 //! two-fin steady state, N fins with unequal gaps and a choked exit or
 //! middle fin, and the swirl estimate with interlocking fins, a stronger
-//! pre-swirl and a given viscosity.
+//! pre-swirl and a given viscosity; beside them the theory manual's own
+//! swirl reference (§9), on the same five-fin seal.
 
 use seal_flow::swirl::{FinsOn, SwirlInputs, estimate_swirl};
 use seal_flow::{Orifice, multi_fin, two_fin};
@@ -28,28 +29,64 @@ fn the_two_fin_steady_state_matches_the_independent_generator() {
     }
 }
 
+/// The swirl estimate on the theory manual's five-fin reference seal (§9):
+/// gaps 0.12 mm, R = 0.15 m, L = 7.9 mm, s = B = 5 mm, T0 = 300 K, 1200 rad/s,
+/// with its leakage m′ (kg/(s m)) and cavity pressures `p` (Pa).
+fn five_fin_swirl(
+    m_dot_per_length: f64,
+    p: &[f64],
+    inlet_ratio: f64,
+    fins_on: FinsOn,
+    viscosity: Option<f64>,
+) -> Vec<f64> {
+    estimate_swirl(&SwirlInputs {
+        m_dot_per_length,
+        radius: 0.15,
+        pitch: 7.9e-3,
+        gaps: &[1.2e-4; 5],
+        heights: &[5e-3; 4],
+        cavity_pressures: p,
+        temperature: 300.0,
+        r_gas: 287.05,
+        rotor_speed: 1200.0,
+        inlet_ratio,
+        fins_on,
+        viscosity,
+        cavity_radii: None,
+    })
+    .unwrap()
+}
+
+#[test]
+fn the_swirl_estimate_reproduces_the_theory_manual_reference() {
+    // docs/theory.md §9: five fins, gaps 0.12 mm, P0 = 4e5 Pa, pe = 1e5 Pa,
+    // T0 = 300 K, R = 0.15 m, L = 7.9 mm, s = B = 5 mm, 1200 rad/s, ratio 0.3.
+    let air = Orifice::new(1.4).unwrap();
+    let st = multi_fin(&air, 4.0, &[1.2e-4; 5]).unwrap();
+    let (p0, rt) = (4e5, 287.05 * 300.0);
+    let m_dot = st.m_dot_scaled * p0 / f64::sqrt(rt);
+    assert!((m_dot - 0.0642538).abs() < 1e-7, "{m_dot}");
+    let p: Vec<f64> = st.cavity_pressures.iter().map(|x| x * p0).collect();
+    for (got, want) in p.iter().zip([366051.3, 328115.5, 284194.9, 229475.5]) {
+        assert!((got - want).abs() < 0.1, "{got} vs {want}");
+    }
+    let run = |fins_on| five_fin_swirl(m_dot, &p, 0.3, fins_on, None);
+    for (got, want) in run(FinsOn::Stator).iter().zip([59.1769, 62.4385, 64.5010, 65.7925]) {
+        assert!((got - want).abs() < 1e-4, "stator: {got} vs {want}");
+    }
+    for (got, want) in run(FinsOn::Rotor).iter().zip([74.2303, 86.3957, 93.8594, 98.4435]) {
+        assert!((got - want).abs() < 1e-4, "rotor: {got} vs {want}");
+    }
+    let inter = run(FinsOn::Interlocking);
+    let (stator, rotor) = (run(FinsOn::Stator), run(FinsOn::Rotor));
+    assert!(inter.iter().zip(&stator).zip(&rotor).all(|((i, s), r)| s < i && i < r));
+}
+
 #[test]
 fn the_swirl_estimate_matches_the_independent_generator() {
     // The theory manual's five-fin reference seal (§9), its m' and pressures.
-    let (gaps, p) = ([1.2e-4; 5], [366051.3, 328115.5, 284194.9, 229475.5]);
-    let run = |fins_on, inlet_ratio, viscosity| {
-        estimate_swirl(&SwirlInputs {
-            m_dot_per_length: 0.0642538,
-            radius: 0.15,
-            pitch: 7.9e-3,
-            gaps: &gaps,
-            heights: &[5e-3; 4],
-            cavity_pressures: &p,
-            temperature: 300.0,
-            r_gas: 287.05,
-            rotor_speed: 1200.0,
-            inlet_ratio,
-            fins_on,
-            viscosity,
-            cavity_radii: None,
-        })
-        .unwrap()
-    };
+    let p = [366051.3, 328115.5, 284194.9, 229475.5];
+    let run = |fins_on, inlet_ratio, viscosity| five_fin_swirl(0.0642538, &p, inlet_ratio, fins_on, viscosity);
     for (fins_on, ratio, mu, want) in [
         (FinsOn::Stator, 0.3, None, [59.176924, 62.438532, 64.500968, 65.792525]),
         (FinsOn::Interlocking, 0.3, None, [66.913996, 74.771023, 79.593673, 82.539390]),

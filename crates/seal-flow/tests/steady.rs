@@ -264,50 +264,6 @@ proptest! {
 }
 
 #[test]
-fn the_swirl_estimate_reproduces_the_theory_manual_reference() {
-    // docs/theory.md §9: five fins, gaps 0.12 mm, P0 = 4e5 Pa, pe = 1e5 Pa,
-    // T0 = 300 K, R = 0.15 m, L = 7.9 mm, s = B = 5 mm, 1200 rad/s, ratio 0.3.
-    use seal_flow::swirl::{FinsOn, SwirlInputs, estimate_swirl};
-    let air = seal_flow::Orifice::new(1.4).unwrap();
-    let gaps = [1.2e-4; 5];
-    let st = seal_flow::multi_fin(&air, 4.0, &gaps).unwrap();
-    let (p0, rt) = (4e5, 287.05 * 300.0);
-    let m_dot = st.m_dot_scaled * p0 / f64::sqrt(rt);
-    assert!((m_dot - 0.0642538).abs() < 1e-7, "{m_dot}");
-    let p: Vec<f64> = st.cavity_pressures.iter().map(|x| x * p0).collect();
-    for (got, want) in p.iter().zip([366051.3, 328115.5, 284194.9, 229475.5]) {
-        assert!((got - want).abs() < 0.1, "{got} vs {want}");
-    }
-    let run = |fins_on| {
-        estimate_swirl(&SwirlInputs {
-            m_dot_per_length: m_dot,
-            radius: 0.15,
-            pitch: 7.9e-3,
-            gaps: &gaps,
-            heights: &[5e-3; 4],
-            cavity_pressures: &p,
-            temperature: 300.0,
-            r_gas: 287.05,
-            rotor_speed: 1200.0,
-            inlet_ratio: 0.3,
-            fins_on,
-            viscosity: None,
-            cavity_radii: None,
-        })
-        .unwrap()
-    };
-    for (got, want) in run(FinsOn::Stator).iter().zip([59.1769, 62.4385, 64.5010, 65.7925]) {
-        assert!((got - want).abs() < 1e-4, "stator: {got} vs {want}");
-    }
-    for (got, want) in run(FinsOn::Rotor).iter().zip([74.2303, 86.3957, 93.8594, 98.4435]) {
-        assert!((got - want).abs() < 1e-4, "rotor: {got} vs {want}");
-    }
-    let inter = run(FinsOn::Interlocking);
-    let (stator, rotor) = (run(FinsOn::Stator), run(FinsOn::Rotor));
-    assert!(inter.iter().zip(&stator).zip(&rotor).all(|((i, s), r)| s < i && i < r));
-}
-
-#[test]
 fn h_prime_is_smooth_down_to_the_smallest_gamma_and_tends_to_the_limit() {
     // As γ → 1: f(π) → √(2 ln π)/π, g(π) → −1 + 1/(2 ln π), π* → e^{1/2}.
     use seal_flow::param::{GAMMA_MAX, GAMMA_MIN};

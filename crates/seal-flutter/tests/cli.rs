@@ -174,28 +174,7 @@ fn default_run_reports_every_nodal_diameter() {
     assert_eq!(csv.lines().count(), 22);
 }
 
-const GOOD: &str = r#"
-[gas]
-gamma = 1.4
-r_gas = 287.05
-[operating]
-p0 = 3.0e5
-t0 = 500.0
-pe = 1.2e5
-[geometry]
-radius = 0.2
-pitch = 8e-3
-height = 5e-3
-gap_inlet = 1.2e-4
-gap_exit = 1.0e-4
-[mode]
-frequency = 1500.0
-torsion_centre = -0.02
-nodal_diameters = [0, 3, 8]
-modal_inertia = 0.05
-[model]
-barotropy = "cv"
-"#;
+const GOOD: &str = include_str!("cases/good.toml");
 
 #[test]
 fn a_toml_case_and_its_json_twin_agree() {

@@ -325,12 +325,7 @@ fn screen_takes_a_case_from_the_drawing() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let rows: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let drawn = json(&["run", "examples/from-drawing.toml", "--json"]);
-    let worst = drawn["modes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|m| m["work_per_cycle"].as_f64().unwrap())
-        .fold(f64::MIN, f64::max);
+    let worst = worst_work(&drawn);
     assert_eq!(rows[0]["work_per_cycle"].as_f64().unwrap(), worst);
     // From the drawing ND 0, 2 and 4 are unstable; with effective gaps ND 4 is not.
     assert!(rows[0]["unstable_modes"].as_u64().unwrap() > rows[1]["unstable_modes"].as_u64().unwrap(), "{rows}");

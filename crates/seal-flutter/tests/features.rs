@@ -11,25 +11,7 @@ mod common;
 use common::*;
 
 /// The default seal with R_g = 287.0, as in the theory manual's §9 and §10 references.
-const SEAL: &str = r#"
-[gas]
-gamma = 1.4
-r_gas = 287.0
-[operating]
-p0 = 2.0e5
-t0 = 300.0
-pe = 1.0e5
-[geometry]
-radius = 0.12
-pitch = 7.9e-3
-height = 5.0e-3
-gap_inlet = 1.0e-4
-gap_exit = 1.0e-4
-"#;
-
-fn work(v: &Value) -> Vec<f64> {
-    v["modes"].as_array().unwrap().iter().map(|m| m["work_per_cycle"].as_f64().unwrap()).collect()
-}
+const SEAL: &str = include_str!("cases/paper_seal_r287.toml");
 
 #[test]
 fn a_swirl_section_reproduces_the_doppler_shifted_reference() {
@@ -39,7 +21,7 @@ fn a_swirl_section_reproduces_the_doppler_shifted_reference() {
         "{SEAL}[mode]\nfrequency = 2450.0\ntorsion_centre = 3.95e-3\nnodal_diameters = [6, -6]\namplitude = 1e-5\n[swirl]\ncavity = 100.0\n"
     );
     let v = json(&["run", &case_with("swirl.toml", &text), "--json"]);
-    let w = work(&v);
+    let w = works(&v);
     assert_relative_eq!(w[0] / 1e-10, 34.37979, max_relative = 2e-7);
     assert_relative_eq!(w[1] / 1e-10, -118.7932, max_relative = 2e-7);
     assert_eq!(v["steady"]["cavity_swirl"], serde_json::json!([100.0]));
@@ -50,7 +32,7 @@ fn a_swirl_section_reproduces_the_doppler_shifted_reference() {
     assert!(crit.windows(2).all(|p| p[0] < p[1]) && crit.iter().all(|u| u.abs() <= 2.0 * 347.2));
     // The same as per-cavity values.
     let per = text.replace("cavity = 100.0", "cavities = [100.0]");
-    assert_eq!(work(&json(&["run", &case_with("swirl2.toml", &per), "--json"])), w);
+    assert_eq!(works(&json(&["run", &case_with("swirl2.toml", &per), "--json"])), w);
 }
 
 #[test]
@@ -78,7 +60,7 @@ fn general_shapes_reproduce_the_reference_and_the_csv_equals_the_toml() {
         "{SEAL}[[modes]]\nnd = [0, 3]\nfrequency = 2450.0\ngap_change = [[1.0e-3, 0.0], [5.0e-4, 2.0e-4]]\narea_change = [[3.0e-6, -1.0e-6]]\namplitude = 1e-3\nmodal_mass = 0.05\n"
     );
     let v = json(&["run", &case_with("shape.toml", &text), "--json"]);
-    let w = work(&v);
+    let w = works(&v);
     assert_relative_eq!(w[0] / 1e-6, -0.31322453, max_relative = 2e-7);
     assert_relative_eq!(w[1] / 1e-6, -0.46317092, max_relative = 2e-7);
     assert_eq!(v["modes"][1]["frequency"], 2450.0);
@@ -94,7 +76,7 @@ fn general_shapes_reproduce_the_reference_and_the_csv_equals_the_toml() {
     // rotation written as its shape goes through the general path).
     let toml = json(&["run", "examples/fe-modes.toml", "--json"]);
     let csv = json(&["run", "examples/fe-modes-csv.toml", "--json"]);
-    let (a, b) = (work(&toml), work(&csv));
+    let (a, b) = (works(&toml), works(&csv));
     assert_eq!(a.len(), 4);
     assert_eq!(a.len(), b.len());
     for (i, (x, y)) in a.iter().zip(&b).enumerate() {
@@ -240,22 +222,9 @@ fn a_swirl_map_over_nd_matches_run_and_dimensional_flags_need_a_case() {
     let row = rows.iter().find(|r| r.starts_with("150.0,2450.0,6,")).expect("row U = 150, ND 6");
     let w_map: f64 = row.split(',').nth(3).unwrap().parse().unwrap();
     assert_relative_eq!(w_map, w_run, max_relative = 1e-14);
-    rejected(
-        &[
-            "map",
-            "--omega",
-            "10",
-            "--h-prime",
-            "2.5",
-            "--eh-range=-2:1",
-            "--st-range",
-            "0.1:10",
-            "--r-range=0:1",
-            "--out",
-            &out_s,
-        ],
-        &["--r-range", "--case"],
-    );
+    let mut args = words("map --omega 10 --h-prime 2.5 --eh-range=-2:1 --st-range 0.1:10 --r-range=0:1 --out");
+    args.push(&out_s);
+    rejected(&args, &["--r-range", "--case"]);
     rejected(
         &["map", "--case", "examples/paper-fig10.toml", "--swirl-range=-1e5:0", "--nd-range", "0:3", "--out", &out_s],
         &["--swirl-range", "a_c"],

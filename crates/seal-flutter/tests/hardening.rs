@@ -126,20 +126,7 @@ fn ctrl_c_leaves_no_partial_map() {
     std::fs::create_dir_all(&dir).unwrap();
     let csv = dir.join("big.csv");
     let child = bin()
-        .args([
-            "map",
-            "--omega",
-            "10",
-            "--h-prime",
-            "2.5",
-            "--eh-range=-2:1",
-            "--st-range",
-            "0.1:10",
-            "--n",
-            "30000",
-            "--force",
-            "--out",
-        ])
+        .args(words("map --omega 10 --h-prime 2.5 --eh-range=-2:1 --st-range 0.1:10 --n 30000 --force --out"))
         .arg(&csv)
         .stderr(std::process::Stdio::piped())
         .spawn()

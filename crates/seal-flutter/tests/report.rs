@@ -192,23 +192,7 @@ fn the_report_renders_in_a_real_browser() {
     }
 }
 
-const HOSTILE: &str = r#"# <script>alert("comment")</script> a comment that is markup
-[operating]
-p0 = 2.0e5
-t0 = 300.0
-pe = 1.0e5
-[geometry]
-radius = 0.12
-pitch = 7.9e-3
-height = 5.0e-3
-gap_inlet = 1.0e-4
-gap_exit = 1.0e-4
-[mode]
-frequency = 2450.0
-torsion_centre = 3.95e-3
-nodal_diameters = [0, 6]
-amplitude = 1.0e-3
-"#;
+const HOSTILE: &str = include_str!("cases/hostile.toml");
 
 #[test]
 fn markup_in_a_case_is_shown_not_run() {

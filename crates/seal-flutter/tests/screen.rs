@@ -17,12 +17,7 @@ fn screening_an_engine_gives_one_row_per_seal_with_its_least_stable_mode() {
         // The row is the case's least stable mode: the largest W of `run`.
         let case = r["case"].as_str().unwrap();
         let run = json(&["run", case, "--json"]);
-        let worst = run["modes"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|m| m["work_per_cycle"].as_f64().unwrap())
-            .fold(f64::MIN, f64::max);
+        let worst = worst_work(&run);
         assert_eq!(r["work_per_cycle"].as_f64().unwrap(), worst, "{case}");
         assert_eq!(r["margin"].as_f64().unwrap(), -worst);
         // The same mode's ND, frequency and damping ratio, and the count of unstable modes.

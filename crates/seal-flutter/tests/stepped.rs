@@ -3,30 +3,12 @@
 //! file's new fields, and their refusals.
 
 mod common;
-use common::{case_with, json, rejected, run};
-use serde_json::Value;
+use common::{case_with, json, rejected, run, works};
 
 /// The issue asks for the reference values to 1e-8 relative through `run --json`.
 const REF_RTOL: f64 = 1e-8;
 
-const HEAD: &str = r#"
-[gas]
-gamma = 1.4
-r_gas = 287.05
-[operating]
-p0 = 3.0e5
-t0 = 300.0
-pe = 1.0e5
-[geometry]
-tip_radii = [0.120, 0.122, 0.124, 0.126]
-pitch = 7.9e-3
-height = 5.0e-3
-gaps = [1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4]
-"#;
-
-fn works(v: &Value) -> Vec<f64> {
-    v["modes"].as_array().unwrap().iter().map(|m| m["work_per_cycle"].as_f64().unwrap()).collect()
-}
+const HEAD: &str = include_str!("cases/stepped_head.toml");
 
 fn close(got: f64, want: f64) {
     assert!((got / want - 1.0).abs() < REF_RTOL, "{got} vs {want}");

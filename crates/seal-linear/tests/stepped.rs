@@ -222,21 +222,31 @@ fn stepped_seals_match_the_independent_dense_solve() {
     // facing a riser, unequal gaps and heights, a swirl per cavity, two
     // stepped fins). W per unit amplitude squared, J.
     let gas = Gas::new(1.4, 287.05).unwrap();
+    // (P0, tip radii, heights, gaps, f, motion, swirl, land, normals, [(ND, W)]).
     #[allow(clippy::type_complexity)]
-    let cases: [(f64, Vec<f64>, Vec<f64>, Vec<f64>, f64, i32, Motion, Vec<f64>, Land, Option<Vec<[f64; 2]>>, f64);
-        4] = [
+    let cases: [(
+        f64,
+        Vec<f64>,
+        Vec<f64>,
+        Vec<f64>,
+        f64,
+        Motion,
+        Vec<f64>,
+        Land,
+        Option<Vec<[f64; 2]>>,
+        Vec<(i32, f64)>,
+    ); 3] = [
         (
             3e5,
             vec![0.126, 0.124, 0.122, 0.120],
             vec![5e-3, 4e-3, 6e-3],
             vec![1e-4, 0.8e-4, 1.2e-4, 0.9e-4],
             1800.0,
-            3,
             Motion { axial: 0.5, radial: 0.3, rotation: 1.0, centre: [L, 0.13] },
             vec![20.0, 35.0, 50.0],
             Land::Inside,
             None,
-            -552247.9017096271,
+            vec![(3, -552247.9017096271)],
         ),
         (
             4e5,
@@ -244,25 +254,11 @@ fn stepped_seals_match_the_independent_dense_solve() {
             vec![4e-3, 6e-3],
             vec![1e-4, 1.5e-4, 0.8e-4],
             900.0,
-            0,
             Motion { axial: 0.2, radial: 0.0, rotation: 1.0, centre: [-L, 0.18] },
             vec![0.0, 0.0],
             Land::Outside,
             Some(vec![[0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]),
-            -122230.33137651719,
-        ),
-        (
-            4e5,
-            vec![0.2, 0.21, 0.215],
-            vec![4e-3, 6e-3],
-            vec![1e-4, 1.5e-4, 0.8e-4],
-            900.0,
-            5,
-            Motion { axial: 0.2, radial: 0.0, rotation: 1.0, centre: [-L, 0.18] },
-            vec![0.0, 0.0],
-            Land::Outside,
-            Some(vec![[0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]),
-            23472.809420228303,
+            vec![(0, -122230.33137651719), (5, 23472.809420228303)],
         ),
         (
             2e5,
@@ -270,22 +266,23 @@ fn stepped_seals_match_the_independent_dense_solve() {
             vec![5e-3],
             vec![1e-4, 1e-4],
             2450.0,
-            2,
             Motion::rotation_about(L / 2.0, 0.12),
             vec![0.0],
             Land::Outside,
             None,
-            198.6475260449118,
+            vec![(2, 198.6475260449118)],
         ),
     ];
-    for (p0, radii, heights, gaps, f, nd, motion, swirl, land, normals, want) in cases {
+    for (p0, radii, heights, gaps, f, motion, swirl, land, normals, nd_w) in cases {
         let geo = MultiGeometry::stepped(radii, L, heights, gaps, land, normals).unwrap();
         let s =
             Labyrinth::new(gas, OperatingPoint::new(p0, 300.0, 1e5).unwrap(), geo).unwrap().with_swirl(swirl).unwrap();
-        let mode = Mode::general(f, nd, s.geometry().rigid_shape(&motion).unwrap(), 1.0, None).unwrap();
-        let own = s.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
-        assert_relative_eq!(own, want, max_relative = 1e-11);
-        let dense = s.evaluate_dense(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
-        assert_relative_eq!(dense, want, max_relative = 1e-11);
+        for (nd, want) in nd_w {
+            let mode = Mode::general(f, nd, s.geometry().rigid_shape(&motion).unwrap(), 1.0, None).unwrap();
+            let own = s.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
+            assert_relative_eq!(own, want, max_relative = 1e-11);
+            let dense = s.evaluate_dense(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
+            assert_relative_eq!(dense, want, max_relative = 1e-11);
+        }
     }
 }

@@ -64,3 +64,18 @@ pub fn map_csv(out: &std::path::Path, args: &[&str]) -> String {
     assert!(o.status.success(), "{all:?}: {}", String::from_utf8_lossy(&o.stderr));
     std::fs::read_to_string(out).unwrap()
 }
+
+/// Every mode's `work_per_cycle` (J) of a `run --json` document, in order.
+pub fn works(v: &Value) -> Vec<f64> {
+    v["modes"].as_array().unwrap().iter().map(|m| m["work_per_cycle"].as_f64().unwrap()).collect()
+}
+
+/// The largest `work_per_cycle` (J) of a `run --json` document: its least stable mode's.
+pub fn worst_work(v: &Value) -> f64 {
+    works(v).into_iter().fold(f64::MIN, f64::max)
+}
+
+/// A command line as typed, split at white space: `words("map --n 5")`.
+pub fn words(line: &str) -> Vec<&str> {
+    line.split_whitespace().collect()
+}
