@@ -51,12 +51,18 @@ impl ModelCoefficients {
         }
     }
 
+    /// (Ω̃, a, d, t) at σ = 1/St: d = d0 − d1 σ² and t = Ω̃ d, which both
+    /// column pairs read.
+    #[inline]
+    fn at(&self, sigma: f64) -> (f64, f64, f64, f64) {
+        let d = self.d0 - self.d1 * sigma * sigma;
+        (self.omega_tilde, self.a, d, self.omega_tilde * d)
+    }
+
     /// The column pair (C_d, C_a) at σ = 1/St.
     #[inline]
     pub fn column(&self, sigma: f64) -> Column {
-        let (w, a) = (self.omega_tilde, self.a);
-        let d = self.d0 - self.d1 * sigma * sigma;
-        let t = w * d;
+        let (w, a, d, t) = self.at(sigma);
         if t.abs() <= 1.0 {
             let s = -w / (a * a + t * t);
             Column { cd: s * d, ca: s * a }
@@ -71,9 +77,7 @@ impl ModelCoefficients {
     /// at σ = 1/St (affine in ẽh′ like [`ModelCoefficients::column`]).
     #[inline]
     pub fn in_phase_column(&self, sigma: f64) -> Column {
-        let (w, a) = (self.omega_tilde, self.a);
-        let d = self.d0 - self.d1 * sigma * sigma;
-        let t = w * d;
+        let (w, a, _, t) = self.at(sigma);
         if t.abs() <= 1.0 {
             let den = a * a + t * t;
             Column { cd: a / den, ca: -w * t / den }

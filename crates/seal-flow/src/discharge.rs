@@ -176,9 +176,7 @@ pub fn from_drawing(
     carry_over: CarryOver,
 ) -> Result<Vec<FinDischarge>, FlowError> {
     let pitch = check::positive("pitch", pitch)?;
-    if tip_widths.len() != clearances.len() {
-        return Err(ParamError { name: "tip_widths", value: tip_widths.len() as f64, range: "one per fin" }.into());
-    }
+    check::count("tip_widths", tip_widths.len(), clearances.len(), "one per fin")?;
     if let DischargeModel::Constant(cd) = model
         && cd.len() != clearances.len()
     {

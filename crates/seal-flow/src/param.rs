@@ -116,6 +116,15 @@ pub mod check {
         }
     }
 
+    /// A list `name` must hold `want` values; `range` says how many in words.
+    ///
+    /// # Errors
+    /// [`ParamError`] naming `name`, its value the length given.
+    #[inline]
+    pub fn count(name: &'static str, len: usize, want: usize, range: &'static str) -> Result<(), ParamError> {
+        if len == want { Ok(()) } else { Err(ParamError { name, value: len as f64, range }) }
+    }
+
     /// `value` must be finite (any sign).
     ///
     /// # Errors
@@ -162,5 +171,14 @@ mod tests {
         assert_eq!(show(-3.5e-7), "-3.5e-7");
         assert_eq!(show(2e300), "2e300");
         assert_eq!(show(1e-4), "0.0001");
+    }
+
+    #[test]
+    fn a_list_of_the_wrong_length_is_named_with_its_length() {
+        use super::check::count;
+        assert_eq!(count("heights", 3, 3, "one per cavity"), Ok(()));
+        let e = count("heights", 2, 3, "one per cavity").unwrap_err();
+        assert_eq!((e.name, e.value, e.range), ("heights", 2.0, "one per cavity"));
+        assert_eq!(count("gaps", 0, 1, "one per fin").unwrap_err().value, 0.0);
     }
 }

@@ -133,11 +133,7 @@ pub fn estimate_swirl(inp: &SwirlInputs<'_>) -> Result<Vec<f64>, FlowError> {
         .into());
     }
     if let Some(r) = inp.cavity_radii {
-        if r.len() != nc {
-            return Err(
-                ParamError { name: "cavity_radii", value: r.len() as f64, range: "one radius per cavity" }.into()
-            );
-        }
+        check::count("cavity_radii", r.len(), nc, "one radius per cavity")?;
         for &x in r {
             check::positive("cavity_radii", x)?;
         }

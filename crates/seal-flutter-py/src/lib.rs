@@ -13,7 +13,7 @@
 
 use numpy::ndarray::Dimension;
 use numpy::{
-    IntoPyArray, Ix1, Ix2, PyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArrayDyn,
+    IntoPyArray, Ix1, PyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArrayDyn,
     PyUntypedArrayMethods,
 };
 use pyo3::exceptions::PyValueError;
@@ -375,22 +375,6 @@ fn rows_of(out: &mut [f64], m: usize, n: usize) -> Vec<Option<&mut [f64]>> {
     if out.is_empty() || n == 0 { (0..m).map(|_| None).collect() } else { out.chunks_mut(n).map(Some).collect() }
 }
 
-/// The storage of a just created output array, or an empty slice (an
-/// output not asked for, which `Outer::fill` skips).
-///
-/// # Safety
-/// `a` must have been created by the caller, C-contiguous, and be borrowed
-/// by nothing else while the slice lives.
-// The same shape as numpy's own unsafe `as_slice_mut(&self) -> &mut [T]`.
-#[allow(clippy::mut_from_ref)]
-unsafe fn fresh_slice<'a>(a: &'a Option<Bound<'_, PyArray2<f64>>>) -> PyResult<&'a mut [f64]> {
-    match a {
-        // SAFETY: as the caller promises.
-        Some(a) => Ok(unsafe { a.as_slice_mut()? }),
-        None => Ok(&mut []),
-    }
-}
-
 /// The storage of a caller's `out=` array (`None` if it is not contiguous),
 /// or an empty slice for an output not asked for.
 fn out_slice<'a>(a: &'a mut Option<numpy::PyReadwriteArray2<'_, f64>>) -> Option<&'a mut [f64]> {
@@ -401,44 +385,9 @@ fn out_slice<'a>(a: &'a mut Option<numpy::PyReadwriteArray2<'_, f64>>) -> Option
 }
 
 /// The outer-product fast path of `point`: Ω, h′, γ and M_s fixed, St and
-/// ẽh′ on the two axes of a grid (St along the rows when `st_rows`):
-/// (p_hat_c, p_hat_s, w_tilde) as new (rows, cols) arrays, each only if
-/// asked for in `which` (None otherwise).
-#[pyfunction]
-#[pyo3(signature = (rows, cols, st_rows, omega, h_prime, gamma, swirl_mach, model, which))]
-#[allow(clippy::too_many_arguments, clippy::type_complexity)]
-fn point_outer<'py>(
-    py: Python<'py>,
-    rows: PyReadonlyArray1<'py, f64>,
-    cols: PyReadonlyArray1<'py, f64>,
-    st_rows: bool,
-    omega: f64,
-    h_prime: f64,
-    gamma: f64,
-    swirl_mach: f64,
-    model: &str,
-    which: (bool, bool, bool),
-) -> PyResult<(Option<Bound<'py, PyArray2<f64>>>, Option<Bound<'py, PyArray2<f64>>>, Option<Bound<'py, PyArray2<f64>>>)>
-{
-    let o =
-        Outer::new(slice(&rows, "rows")?, slice(&cols, "cols")?, st_rows, omega, h_prime, gamma, swirl_mach, model)?;
-    let (m, n) = o.shape();
-    // The outputs are numpy arrays written in place: no zeroing, no copy.
-    // SAFETY: `fill` writes every element of each array asked for before it
-    // is returned, and nothing else holds them meanwhile.
-    let new = |want: bool| want.then(|| empty::<Ix2>(py, (m, n))).transpose();
-    let (pc_a, ps_a, w_a) = (new(which.0)?, new(which.1)?, new(which.2)?);
-    {
-        // SAFETY: the three arrays were just created above, C-contiguous,
-        // distinct and not shared; `fill` writes every element of each.
-        let (pc, ps, w) = unsafe { (fresh_slice(&pc_a)?, fresh_slice(&ps_a)?, fresh_slice(&w_a)?) };
-        py.detach(|| o.fill(pc, ps, w)).map_err(PyValueError::new_err)?;
-    }
-    Ok((pc_a, ps_a, w_a))
-}
-
-/// [`point_outer`] writing into caller-owned (rows, cols) float64 arrays
-/// (`out=` of `seal_flutter.point`): no allocation at all. An output given
+/// ẽh′ on the two axes of a grid (St along the rows when `st_rows`),
+/// written into (rows, cols) float64 arrays: the caller's (`out=` of
+/// `seal_flutter.point`) or new ones from the Python side. An output given
 /// as None is not computed.
 #[pyfunction]
 #[pyo3(signature = (rows, cols, st_rows, omega, h_prime, gamma, swirl_mach, model, pc, ps, w))]
@@ -703,7 +652,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(flow, m)?)?;
     m.add_function(wrap_pyfunction!(point, m)?)?;
     m.add_function(wrap_pyfunction!(report, m)?)?;
-    m.add_function(wrap_pyfunction!(point_outer, m)?)?;
     m.add_function(wrap_pyfunction!(point_outer_into, m)?)?;
     m.add_function(wrap_pyfunction!(critical, m)?)?;
     m.add_function(wrap_pyfunction!(critical_zero_nd, m)?)?;

@@ -116,24 +116,22 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
     }
     let (mut large_eps, mut large_eh) = (Vec::new(), Vec::new());
     for m in modes {
+        // Every refusal below names the mode the same way.
+        let refuse = |what: String| {
+            UserError::new(format!("{source}: mode ND {} at {} Hz: {what}", m.nodal_diameter(), show(m.frequency())))
+        };
         let omega_max = seal.omegas(m.omega()).into_iter().fold(0.0, f64::max);
         if omega_max.is_nan() || omega_max > OMEGA_MAX {
-            return Err(UserError::new(format!(
-                "{}: mode ND {} at {} Hz: frequency out of range: it gives Omega = {} (discharge time x omega), above {} where fewer than six digits of W survive; this seal allows frequencies up to {} Hz",
-                source,
-                m.nodal_diameter(),
-                show(m.frequency()),
+            return Err(refuse(format!(
+                "frequency out of range: it gives Omega = {} (discharge time x omega), above {} where fewer than six digits of W survive; this seal allows frequencies up to {} Hz",
                 five_digits(omega_max),
                 show(OMEGA_MAX),
                 five_digits(frequency_limit(seal))
             )));
         }
         if m.amplitude() < AMPLITUDE_MIN {
-            return Err(UserError::new(format!(
-                "{}: mode ND {} at {} Hz: amplitude = {} is out of range: must be >= {AMPLITUDE_MIN:e} (W grows as the amplitude squared and would underflow to 0 J; the verdict and the damping ratio do not depend on the amplitude)",
-                source,
-                m.nodal_diameter(),
-                show(m.frequency()),
+            return Err(refuse(format!(
+                "amplitude = {} is out of range: must be >= {AMPLITUDE_MIN:e} (W grows as the amplitude squared and would underflow to 0 J; the verdict and the damping ratio do not depend on the amplitude)",
                 show(m.amplitude())
             )));
         }
@@ -141,11 +139,8 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
         if m.nodal_diameter() != 0 {
             let st = m.omega() * seal.radius() / (f64::from(m.nodal_diameter()) * a_c);
             if st.is_nan() || st.abs() < ST_MIN {
-                return Err(UserError::new(format!(
-                    "{}: mode ND {} at {} Hz: St = omega R/(ND a_c) = {} is below {ST_MIN:e}: check [geometry] radius = {} m (and the frequency)",
-                    source,
-                    m.nodal_diameter(),
-                    show(m.frequency()),
+                return Err(refuse(format!(
+                    "St = omega R/(ND a_c) = {} is below {ST_MIN:e}: check [geometry] radius = {} m (and the frequency)",
                     five_digits(st.abs()),
                     show(seal.radius())
                 )));
@@ -154,11 +149,8 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
         let swing = gap_swing(m, &positions);
         for (j, (&d, &gap)) in swing.iter().zip(gaps).enumerate() {
             if d >= gap {
-                return Err(UserError::new(format!(
-                    "{}: mode ND {} at {} Hz: fin {} closes within the amplitude (gap change {} m >= gap {} m): reduce the amplitude",
-                    source,
-                    m.nodal_diameter(),
-                    show(m.frequency()),
+                return Err(refuse(format!(
+                    "fin {} closes within the amplitude (gap change {} m >= gap {} m): reduce the amplitude",
                     j + 1,
                     show(d),
                     show(gap)
@@ -169,11 +161,8 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             for (k, (dz, &h)) in s.area_change().iter().zip(heights).enumerate() {
                 let (d, area) = (dz.norm() * m.amplitude(), pitch * h);
                 if d >= area {
-                    return Err(UserError::new(format!(
-                        "{}: mode ND {} at {} Hz: cavity {} collapses within the amplitude (area change {} m^2/m >= cavity area L s = {} m^2/m): reduce the amplitude or check area_change",
-                        source,
-                        m.nodal_diameter(),
-                        show(m.frequency()),
+                    return Err(refuse(format!(
+                        "cavity {} collapses within the amplitude (area change {} m^2/m >= cavity area L s = {} m^2/m): reduce the amplitude or check area_change",
                         k + 1,
                         five_digits(d),
                         five_digits(area)

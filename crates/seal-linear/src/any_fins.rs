@@ -427,14 +427,7 @@ impl Labyrinth {
     /// [`LinearError::Param`] naming `swirl` for a wrong length or a value
     /// that is not finite.
     pub fn with_swirl(mut self, swirl: Vec<f64>) -> Result<Self, LinearError> {
-        if swirl.len() != self.geometry.cavities() {
-            return Err(ParamError {
-                name: "swirl",
-                value: swirl.len() as f64,
-                range: "one value per cavity (one fewer than the fins)",
-            }
-            .into());
-        }
+        check::count("swirl", swirl.len(), self.geometry.cavities(), "one value per cavity (one fewer than the fins)")?;
         for &u in &swirl {
             check::finite("swirl", u)?;
         }
@@ -525,14 +518,7 @@ impl Labyrinth {
                 ws.fv.extend((1..=nc).map(|k| c64::new((r - geo.cavity_midpoint(k)) / geo.heights()[k - 1], 0.0)));
             }
             Shape::General(shape) => {
-                if shape.gap_change().len() != geo.fins() {
-                    return Err(ParamError {
-                        name: "gap_change",
-                        value: shape.gap_change().len() as f64,
-                        range: "one value per fin of the seal",
-                    }
-                    .into());
-                }
+                check::count("gap_change", shape.gap_change().len(), geo.fins(), "one value per fin of the seal")?;
                 ws.a.extend(shape.gap_change().iter().zip(geo.gaps()).map(|(d, h)| d / h));
                 ws.fv.extend(shape.area_change().iter().zip(geo.heights()).map(|(d, s)| d / (s * geo.pitch())));
             }

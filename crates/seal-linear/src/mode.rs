@@ -49,14 +49,13 @@ impl GeneralShape {
             }
             .into());
         }
-        if area_change.len() + 1 != gap_change.len() {
-            return Err(ParamError {
-                name: "area_change",
-                value: area_change.len() as f64,
-                range: "one complex value per cavity (one fewer than gap_change)",
-            }
-            .into());
-        }
+        let cavities = gap_change.len() - 1;
+        check::count(
+            "area_change",
+            area_change.len(),
+            cavities,
+            "one complex value per cavity (one fewer than gap_change)",
+        )?;
         for z in &gap_change {
             check::finite("gap_change", z.re)?;
             check::finite("gap_change", z.im)?;
@@ -131,13 +130,14 @@ impl Mode {
         amplitude: f64,
         modal_inertia: Option<f64>,
     ) -> Result<Self, LinearError> {
-        Ok(Self {
-            frequency: check::positive("frequency", frequency)?,
+        let centre = check::finite("torsion_centre", torsion_centre).map_err(LinearError::from);
+        Self::checked(
+            frequency,
             nodal_diameter,
-            shape: Shape::Torsion { centre: check::finite("torsion_centre", torsion_centre)? },
-            amplitude: check::positive("amplitude", amplitude)?,
-            modal_inertia: modal_inertia.map(|i| check::positive("modal_inertia", i)).transpose()?,
-        })
+            centre.map(|centre| Shape::Torsion { centre }),
+            amplitude,
+            (modal_inertia, "modal_inertia"),
+        )
     }
 
     /// A general shape (docs/theory.md §10) with modal amplitude Δq and an
@@ -152,12 +152,25 @@ impl Mode {
         amplitude: f64,
         modal_mass: Option<f64>,
     ) -> Result<Self, LinearError> {
+        Self::checked(frequency, nodal_diameter, Ok(Shape::General(shape)), amplitude, (modal_mass, "modal_mass"))
+    }
+
+    /// Both constructors' checks, in the order their errors are reported:
+    /// frequency, the shape, amplitude, the modal inertia or mass (`inertia`
+    /// with its field's name).
+    fn checked(
+        frequency: f64,
+        nodal_diameter: i32,
+        shape: Result<Shape, LinearError>,
+        amplitude: f64,
+        inertia: (Option<f64>, &'static str),
+    ) -> Result<Self, LinearError> {
         Ok(Self {
             frequency: check::positive("frequency", frequency)?,
             nodal_diameter,
-            shape: Shape::General(shape),
+            shape: shape?,
             amplitude: check::positive("amplitude", amplitude)?,
-            modal_inertia: modal_mass.map(|i| check::positive("modal_mass", i)).transpose()?,
+            modal_inertia: inertia.0.map(|i| check::positive(inertia.1, i)).transpose()?,
         })
     }
 

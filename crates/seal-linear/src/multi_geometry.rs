@@ -149,14 +149,7 @@ impl MultiGeometry {
         for &h in &gaps {
             check::positive("gaps", h)?;
         }
-        if heights.len() != gaps.len() - 1 {
-            return Err(ParamError {
-                name: "heights",
-                value: heights.len() as f64,
-                range: "one height per cavity (one fewer than gaps)",
-            }
-            .into());
-        }
+        check::count("heights", heights.len(), gaps.len() - 1, "one height per cavity (one fewer than gaps)")?;
         for &s in &heights {
             check::positive("heights", s)?;
         }
@@ -200,24 +193,13 @@ impl MultiGeometry {
         for &r in &tip_radii {
             check::positive("tip_radii", r)?;
         }
-        if tip_radii.len() != gaps.len() {
-            return Err(
-                ParamError { name: "tip_radii", value: tip_radii.len() as f64, range: "one radius per fin" }.into()
-            );
-        }
+        check::count("tip_radii", tip_radii.len(), gaps.len(), "one radius per fin")?;
         let mean = tip_radii.iter().sum::<f64>() / tip_radii.len() as f64;
         let mut g = Self::new(mean, pitch, heights, gaps)?;
         let normals = match land_normals {
             None => None,
             Some(v) => {
-                if v.len() != g.fins() {
-                    return Err(ParamError {
-                        name: "land_normals",
-                        value: v.len() as f64,
-                        range: "one [n_z, n_r] per fin",
-                    }
-                    .into());
-                }
+                check::count("land_normals", v.len(), g.fins(), "one [n_z, n_r] per fin")?;
                 let mut out = Vec::with_capacity(v.len());
                 for [nz, nr] in v {
                     check::finite("land_normals", nz)?;

@@ -10,7 +10,7 @@ use crate::system::SystemParams;
 pub use crate::verdict::{NEUTRAL_RTOL, Verdict};
 use faer::c64;
 use seal_flow::param::check;
-use seal_flow::{Gas, OperatingPoint, ParamError, SteadySeal, steady_seal};
+use seal_flow::{Gas, OperatingPoint, SteadySeal, steady_seal};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -316,14 +316,7 @@ impl Seal {
         barotropy: Barotropy,
         options: Options,
     ) -> Result<Response, LinearError> {
-        if shape.gap_change().len() != 2 {
-            return Err(ParamError {
-                name: "gap_change",
-                value: shape.gap_change().len() as f64,
-                range: "one value per fin: 2 for a two-fin seal",
-            }
-            .into());
-        }
+        check::count("gap_change", shape.gap_change().len(), 2, "one value per fin: 2 for a two-fin seal")?;
         let geo = &self.geometry;
         let st = &self.steady.state;
         let gaps = [geo.gap_inlet, geo.gap_exit];

@@ -129,20 +129,13 @@ pub fn heat_map(h: &HeatMap) -> Result<String, PlotError> {
             })
         }))
         .map_err(err)?;
-        ch.draw_series(std::iter::once(Rectangle::new(
-            [(ex[0], ey[0]), (ex[0], ey[0])],
-            RGBColor(200, 20, 20).filled(),
-        )))
-        .map_err(err)?
-        .label(h.legend.0)
-        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], RGBColor(200, 20, 20).filled()));
-        ch.draw_series(std::iter::once(Rectangle::new(
-            [(ex[0], ey[0]), (ex[0], ey[0])],
-            RGBColor(20, 70, 200).filled(),
-        )))
-        .map_err(err)?
-        .label(h.legend.1)
-        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], RGBColor(20, 70, 200).filled()));
+        // The legend's two swatches: an empty rectangle each, labelled.
+        for (colour, label) in [(RGBColor(200, 20, 20), h.legend.0), (RGBColor(20, 70, 200), h.legend.1)] {
+            ch.draw_series(std::iter::once(Rectangle::new([(ex[0], ey[0]), (ex[0], ey[0])], colour.filled())))
+                .map_err(err)?
+                .label(label)
+                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], colour.filled()));
+        }
         if !h.curve.is_empty() {
             ch.draw_series(
                 h.curve

@@ -6,6 +6,7 @@ use crate::{
     run_cycles,
 };
 use seal_flow::ParamError;
+use seal_flow::param::check;
 use seal_linear::Mode;
 use std::f64::consts::PI;
 
@@ -74,14 +75,7 @@ pub fn simulate_multi_with_gaps(
             (1..=nc).map(|k| (geo.pitch() * (r - geo.cavity_midpoint(k)), 0.0)).collect(),
         ),
         seal_linear::Shape::General(sh) => {
-            if sh.gap_change().len() != nf {
-                return Err(ParamError {
-                    name: "gap_change",
-                    value: sh.gap_change().len() as f64,
-                    range: "one value per fin of the seal",
-                }
-                .into());
-            }
+            check::count("gap_change", sh.gap_change().len(), nf, "one value per fin of the seal")?;
             (
                 sh.gap_change().iter().map(|z| (z.re, z.im)).collect(),
                 sh.area_change().iter().map(|z| (z.re, z.im)).collect(),

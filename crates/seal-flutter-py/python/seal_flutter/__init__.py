@@ -231,7 +231,6 @@ def point(
         if outputs_given:
             raise ValueError('outputs: "published" (Eq. 29 as printed) gives no p_hat_s: ask for p_hat_c or w_tilde')
         outputs = tuple(o for o in outputs if o != "p_hat_s")
-    which = tuple(o in outputs for o in _POINT_OUTPUTS)
     names = ("omega", "st", "eh", "h_prime", "gamma", "swirl_mach")
     arrays = [_float_array(n, v) for n, v in zip(names, (omega, st, eh, h_prime, gamma, swirl_mach))]
     try:
@@ -267,14 +266,10 @@ def point(
     if outer is not None:
         rows, cols, st_rows = outer
         scalars = [float(arrays[i].reshape(-1)[0]) for i in (0, 3, 4, 5)]
-        if out is not None:
-            given = dict(zip(outputs, out))
-            _core.point_outer_into(
-                rows, cols, st_rows, *scalars, str(model), *(given.get(o) for o in _POINT_OUTPUTS)
-            )
-            return dict(given)
-        got = _core.point_outer(rows, cols, st_rows, *scalars, str(model), which)
-        return _with_none({o: got[_POINT_OUTPUTS.index(o)] for o in outputs}, model, outputs_given)
+        # Into the caller's arrays, or new ones (written whole: no zeroing).
+        given = dict(zip(outputs, out)) if out is not None else {o: _np.empty(shape) for o in outputs}
+        _core.point_outer_into(rows, cols, st_rows, *scalars, str(model), *(given.get(o) for o in _POINT_OUTPUTS))
+        return given if out is not None else _with_none(given, model, outputs_given)
     # The broadcast views are read in place (through their strides): no copies.
     got = dict(zip(_POINT_OUTPUTS, _core.point(*b, str(model))))
     if out is not None:
