@@ -265,6 +265,9 @@ fn point<'py>(
     Ok((pc_a, ps_a, w_a))
 }
 
+/// The fixed scalars of an outer grid: (Ω, h′, γ, M_s).
+type Scalars = (f64, f64, f64, f64);
+
 /// The inputs of the outer-grid fast path, validated.
 struct Outer<'a> {
     st: &'a [f64],
@@ -279,17 +282,9 @@ struct Outer<'a> {
 }
 
 impl<'a> Outer<'a> {
-    #[allow(clippy::too_many_arguments)]
-    fn new(
-        rows: &'a [f64],
-        cols: &'a [f64],
-        st_rows: bool,
-        omega: f64,
-        h_prime: f64,
-        gamma: f64,
-        swirl_mach: f64,
-        model: &str,
-    ) -> PyResult<Self> {
+    /// The grid's two axes and its fixed scalars (Ω, h′, γ, M_s).
+    fn new(rows: &'a [f64], cols: &'a [f64], st_rows: bool, scalars: Scalars, model: &str) -> PyResult<Self> {
+        let (omega, h_prime, gamma, swirl_mach) = scalars;
         let model = model_of(model)?;
         let (st, eh) = if st_rows { (rows, cols) } else { (cols, rows) };
         // The scalars and every St and ẽh′, validated as the per-point path does.
@@ -388,26 +383,22 @@ fn out_slice<'a>(a: &'a mut Option<numpy::PyReadwriteArray2<'_, f64>>) -> Option
 /// ẽh′ on the two axes of a grid (St along the rows when `st_rows`),
 /// written into (rows, cols) float64 arrays: the caller's (`out=` of
 /// `seal_flutter.point`) or new ones from the Python side. An output given
-/// as None is not computed.
+/// as None is not computed. `scalars` are (Ω, h′, γ, M_s).
 #[pyfunction]
-#[pyo3(signature = (rows, cols, st_rows, omega, h_prime, gamma, swirl_mach, model, pc, ps, w))]
+#[pyo3(signature = (rows, cols, st_rows, scalars, model, pc, ps, w))]
 #[allow(clippy::too_many_arguments)]
 fn point_outer_into(
     py: Python<'_>,
     rows: PyReadonlyArray1<'_, f64>,
     cols: PyReadonlyArray1<'_, f64>,
     st_rows: bool,
-    omega: f64,
-    h_prime: f64,
-    gamma: f64,
-    swirl_mach: f64,
+    scalars: Scalars,
     model: &str,
     mut pc: Option<numpy::PyReadwriteArray2<'_, f64>>,
     mut ps: Option<numpy::PyReadwriteArray2<'_, f64>>,
     mut w: Option<numpy::PyReadwriteArray2<'_, f64>>,
 ) -> PyResult<()> {
-    let o =
-        Outer::new(slice(&rows, "rows")?, slice(&cols, "cols")?, st_rows, omega, h_prime, gamma, swirl_mach, model)?;
+    let o = Outer::new(slice(&rows, "rows")?, slice(&cols, "cols")?, st_rows, scalars, model)?;
     let (m, n) = o.shape();
     let bad = || PyValueError::new_err(format!("out: expected C-contiguous float64 arrays of shape ({m}, {n})"));
     for a in [&pc, &ps, &w].into_iter().flatten() {

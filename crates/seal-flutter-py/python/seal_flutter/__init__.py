@@ -265,10 +265,10 @@ def point(
     outer = _outer_grid(arrays, shape)
     if outer is not None:
         rows, cols, st_rows = outer
-        scalars = [float(arrays[i].reshape(-1)[0]) for i in (0, 3, 4, 5)]
+        scalars = tuple(float(arrays[i].reshape(-1)[0]) for i in (0, 3, 4, 5))
         # Into the caller's arrays, or new ones (written whole: no zeroing).
         given = dict(zip(outputs, out)) if out is not None else {o: _np.empty(shape) for o in outputs}
-        _core.point_outer_into(rows, cols, st_rows, *scalars, str(model), *(given.get(o) for o in _POINT_OUTPUTS))
+        _core.point_outer_into(rows, cols, st_rows, scalars, str(model), *(given.get(o) for o in _POINT_OUTPUTS))
         return given if out is not None else _with_none(given, model, outputs_given)
     # The broadcast views are read in place (through their strides): no copies.
     got = dict(zip(_POINT_OUTPUTS, _core.point(*b, str(model))))
