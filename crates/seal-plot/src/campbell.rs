@@ -2,7 +2,7 @@
 //! frequency against speed with its work per cycle, the engine orders and
 //! the cavity acoustic lines, where what matters is where they cross.
 
-use crate::{PALETTE, PlotError, engineering, err, frame, legend};
+use crate::{PALETTE, PlotError, engineering_tick, err, frame, legend};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -90,7 +90,7 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
         let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let mut ch = frame(&root, c.title.as_str(), 80).build_cartesian_2d(x0..x1, 0.0..ymax).map_err(err)?;
-        let label_y = |v: &f64| engineering(*v);
+        let label_y = |v: &f64| engineering_tick(*v, ymax);
         ch.configure_mesh()
             .x_desc(c.speed_label.as_str())
             .y_desc("frequency (Hz)")

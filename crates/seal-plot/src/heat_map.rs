@@ -1,6 +1,6 @@
 //! The stability-map heat map (W̃ over St and ẽh′) with overlaid points.
 
-use crate::{PlotError, default_tick, engineering, err};
+use crate::{PlotError, default_tick, engineering_tick, err};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -48,7 +48,7 @@ fn colour_bar(area: &DrawingArea<SVGBackend<'_>, Shift>, scale: f64, label: &str
         .y_label_area_size(80)
         .build_cartesian_2d(0.0..1.0, -s..s)
         .map_err(err)?;
-    let label_y = |v: &f64| engineering(*v);
+    let label_y = |v: &f64| engineering_tick(*v, 2.0 * s);
     ch.configure_mesh()
         .disable_mesh()
         .disable_x_axis()

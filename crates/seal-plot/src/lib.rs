@@ -41,20 +41,30 @@ use plotters::prelude::*;
 
 /// A number in engineering notation with four significant digits: the
 /// exponent a multiple of 3 (`191.8e3`, `12.50e-3`), none from 1 to 1000.
+/// The digits are those of `{:.3e}` (correctly rounded, a carry moving
+/// to the next power of ten: 0.09999999999999998 is `100.0e-3`).
 pub fn engineering(x: f64) -> String {
     if x == 0.0 || !x.is_finite() {
         return if x.is_finite() { "0".to_owned() } else { format!("{x}") };
     }
-    let e = x.abs().log10().floor() as i32;
+    // "d.ddde±k": the four digits and the decimal exponent after rounding.
+    let sci = format!("{:.3e}", x.abs());
+    let (mantissa, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
+    let e: i32 = exp.parse().unwrap_or(0);
+    let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
     let e3 = 3 * e.div_euclid(3);
-    let mantissa = x / 10f64.powi(e3);
-    // Rounding may carry 999.95 up to 1000: move to the next exponent.
-    let decimals = usize::try_from(3 - (e - e3)).unwrap_or(0);
-    let text = format!("{mantissa:.decimals$}");
-    if text.trim_start_matches('-').starts_with("1000") {
-        return engineering(x.signum() * 10f64.powi(e3 + 3));
-    }
+    let whole = 1 + usize::try_from(e - e3).unwrap_or(0);
+    let sign = if x < 0.0 { "-" } else { "" };
+    let text = format!("{sign}{}.{}", &digits[..whole], &digits[whole..]);
     if e3 == 0 { text } else { format!("{text}e{e3}") }
+}
+
+/// A tick label in engineering notation on a linear axis spanning `span`:
+/// a tick within 1e-9 of the span from zero is "0". plotters places the
+/// ticks as sums of steps, so the one meant to be zero lands at a rounding
+/// error (−3.388e-21) that [`engineering`] would print as a value.
+pub(crate) fn engineering_tick(v: f64, span: f64) -> String {
+    if v.abs() <= 1e-9 * span.abs() { "0".to_owned() } else { engineering(v) }
 }
 
 /// One named curve.
@@ -203,17 +213,18 @@ where
     let (ex, ey) = (wide_axis(c.x, c.log_x), wide_axis(c.y, c.log_y));
     let (lx, ly) = (wide_log_axis(c.x, c.log_x), wide_log_axis(c.y, c.log_y));
     // Other axes keep plotters' default labels ([`default_tick`]).
-    let label = |wide: bool, log: bool, narrow: Option<usize>, v: f64| {
+    let label = |wide: bool, log: bool, narrow: Option<usize>, span: f64, v: f64| {
         if log {
             Some(log_tick(v))
         } else if wide {
-            Some(engineering(v))
+            Some(engineering_tick(v, span))
         } else {
             narrow.map(|digits| narrow_tick(v, digits))
         }
     };
-    let label_x = move |v: &f64| label(ex, lx, fx, *v).unwrap_or_else(|| default_tick::<X>(v));
-    let label_y = move |v: &f64| label(ey, ly, fy, *v).unwrap_or_else(|| default_tick::<Y>(v));
+    let (sx, sy) = (c.x.1 - c.x.0, c.y.1 - c.y.0);
+    let label_x = move |v: &f64| label(ex, lx, fx, sx, *v).unwrap_or_else(|| default_tick::<X>(v));
+    let label_y = move |v: &f64| label(ey, ly, fy, sy, *v).unwrap_or_else(|| default_tick::<Y>(v));
     let mut mesh = chart.configure_mesh();
     mesh.x_desc(c.x_label.as_str()).y_desc(c.y_label.as_str()).light_line_style(WHITE.mix(0.0));
     mesh.x_label_formatter(&label_x).y_label_formatter(&label_y);
@@ -359,6 +370,13 @@ mod tests {
         assert_eq!(engineering(-1.5), "-1.500");
         assert_eq!(engineering(999.96), "1.000e3");
         assert_eq!(engineering(0.0), "0");
+        // A carry into the next power of ten keeps four digits.
+        assert_eq!(engineering(0.09999999999999998), "100.0e-3");
+        assert_eq!(engineering(-0.09999999999999998), "-100.0e-3");
+        assert_eq!(engineering(9.99951e-7), "1.000e-6");
+        assert_eq!(engineering(99.994), "99.99");
+        assert_eq!(engineering(1e-300), "1.000e-300");
+        assert_eq!(engineering(f64::MAX), "179.8e306");
     }
 }
 

@@ -1,7 +1,7 @@
 //! The per-ND stability chart of `run --svg`: W or ζ per mode with its
 //! frequency on a second axis.
 
-use crate::{PALETTE, PlotError, engineering, err, frame, legend};
+use crate::{PALETTE, PlotError, engineering_tick, err, frame, legend};
 use plotters::prelude::*;
 
 /// One mode of a per-ND stability chart.
@@ -68,7 +68,7 @@ pub fn mode_chart(c: &ModeChart) -> Result<String, PlotError> {
             .x_labels(nd_ticks)
             .x_label_formatter(&nd_label)
             .y_desc(c.value_label.as_str())
-            .y_label_formatter(&|v| engineering(*v))
+            .y_label_formatter(&|v| engineering_tick(*v, 2.0 * vpad))
             .light_line_style(WHITE.mix(0.0))
             .draw()
             .map_err(err)?;

@@ -1,6 +1,6 @@
 //! The one-at-a-time sensitivity (tornado) chart of `[uncertainty]`.
 
-use crate::{PALETTE, PlotError, engineering, err, legend};
+use crate::{PALETTE, PlotError, engineering, engineering_tick, err, legend};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -68,7 +68,7 @@ pub fn tornado_chart(t: &Tornado) -> Result<String, PlotError> {
         };
         ch.configure_mesh()
             .x_desc(t.value_label.as_str())
-            .x_label_formatter(&|v| engineering(*v))
+            .x_label_formatter(&|v| engineering_tick(*v, hi - lo + 2.0 * pad))
             .y_desc("input (5 % .. 95 % quantile; red: the high end)")
             .y_labels(n)
             .y_label_formatter(&label_y)

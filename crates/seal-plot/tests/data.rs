@@ -284,3 +284,40 @@ fn ticks_at_zero_have_no_sign() {
     assert!(ticks.iter().any(|t| t == "0.0"), "{ticks:?}");
     assert!(!ticks.iter().any(|t| t.starts_with("-0") && t.parse::<f64>() == Ok(0.0)), "{ticks:?}");
 }
+
+/// The engineering-notation axes through zero label their zero tick "0":
+/// plotters places it as a sum of steps, a rounding error from zero, which
+/// the mode chart of `run --svg` printed as "-3.388e-21" (the LPT
+/// interstage example) and the tornado as "-111.0e-18". Every tick label
+/// of the value axis is a multiple of the axis's tick step to 1e-9.
+#[test]
+fn engineering_axes_through_zero_label_zero_as_zero() {
+    use seal_plot::{ModeChart, ModePoint, mode_chart};
+    // Is `t` the text of a number smaller than 1e-9 of `scale` but not 0?
+    let tiny = |t: &str, scale: f64| t.parse::<f64>().is_ok_and(|v| v != 0.0 && v.abs() < 1e-9 * scale);
+    let mut zeros = 0;
+    for k in 0..60 {
+        let v = 1e-7 * 1.37f64.powi(k);
+        let modes = vec![
+            ModePoint { nd: 0, frequency: 100.0, value: v, unstable: true },
+            ModePoint { nd: 1, frequency: 100.0, value: -0.3 * v, unstable: false },
+        ];
+        let ticks = texts(&mode_chart(&ModeChart { title: "m".into(), value_label: "W (J)".into(), modes }).unwrap())
+            .into_iter()
+            .map(str::to_owned)
+            .collect::<Vec<_>>();
+        assert!(!ticks.iter().any(|t| tiny(t, v)), "W up to {v}: {ticks:?}");
+        zeros += usize::from(ticks.iter().any(|t| t == "0"));
+        let t = Tornado {
+            title: "t".into(),
+            value_label: "W (J)".into(),
+            nominal: 0.1 * v,
+            bars: vec![("a".into(), -0.37 * v, v)],
+            inputs: vec![],
+        };
+        let ticks = texts(&tornado_chart(&t).unwrap()).into_iter().map(str::to_owned).collect::<Vec<_>>();
+        assert!(!ticks.iter().any(|t| tiny(t, v)), "tornado to {v}: {ticks:?}");
+    }
+    // Each chart's symmetric value axis has its zero tick.
+    assert_eq!(zeros, 60);
+}
