@@ -117,22 +117,30 @@ impl StabilityMap {
             let eh_cell = Cell::of_float(eh);
             let mut w = vec![0.0; columns.len()];
             fill_w_tilde(&columns, eh, &mut w);
-            let mut r = FloatText::new();
+            let mut texts: [zmij::Buffer; BATCH] = std::array::from_fn(|_| zmij::Buffer::new());
             // Room for every cell's full width; the row keeps only its text.
             let room = buf.room(w.len() * (3 * Cell::WIDTH + MAX_FLOAT_TEXT));
             let mut at = 0;
-            for (s, v) in st_cells.iter().zip(&w) {
-                at = eh_cell.put(room, at);
-                at = s.put(room, at);
-                at = r.put(room, at, *v);
-                let verdict = if *v > 0.0 {
-                    0
-                } else if *v < 0.0 {
-                    1
-                } else {
-                    2
-                };
-                at = verdicts[verdict].put(room, at);
+            // W̃ formatted BATCH at a time before any is copied, so that the
+            // copies do not wait for the formatter's last stores.
+            for (cells, ws) in st_cells.chunks(BATCH).zip(w.chunks(BATCH)) {
+                let mut shown = [&b""[..]; BATCH];
+                for ((t, b), v) in shown.iter_mut().zip(texts.iter_mut()).zip(ws) {
+                    *t = b.format_finite(*v).as_bytes();
+                }
+                for ((s, v), t) in cells.iter().zip(ws).zip(shown) {
+                    at = eh_cell.put(room, at);
+                    at = s.put(room, at);
+                    at = put_ryu_spelling(room, at, t);
+                    let verdict = if *v > 0.0 {
+                        0
+                    } else if *v < 0.0 {
+                        1
+                    } else {
+                        2
+                    };
+                    at = verdicts[verdict].put(room, at);
+                }
             }
             buf.advance(at);
             Ok(())
@@ -183,18 +191,27 @@ impl FloatText {
     #[inline]
     fn put(&mut self, buf: &mut [u8], at: usize, v: f64) -> usize {
         debug_assert!(v.is_finite());
-        let s = self.0.format_finite(v).as_bytes();
-        // A '+' in the text is an exponent's, followed by its one to three
-        // digits ("e+308"): three compares, not a scan.
-        let n = s.len();
-        let plus = (2..=4).find(|&k| n >= k && s[n - k] == b'+').map(|k| n - k);
-        match plus {
-            Some(i) => {
-                let end = copy_short(buf, at, &s[..i]);
-                copy_short(buf, end, &s[i + 1..])
-            }
-            None => copy_short(buf, at, s),
+        put_ryu_spelling(buf, at, self.0.format_finite(v).as_bytes())
+    }
+}
+
+/// Numbers formatted ahead of their copy in the map's rows.
+const BATCH: usize = 8;
+
+/// Writes Żmij's text `s` at `at` in `buf` as Ryū spells it (a positive
+/// exponent without its '+'); returns where it ends.
+#[inline(always)]
+fn put_ryu_spelling(buf: &mut [u8], at: usize, s: &[u8]) -> usize {
+    // A '+' in the text is an exponent's, followed by its one to three
+    // digits ("e+308"): three compares, not a scan.
+    let n = s.len();
+    let plus = (2..=4).find(|&k| n >= k && s[n - k] == b'+').map(|k| n - k);
+    match plus {
+        Some(i) => {
+            let end = copy_short(buf, at, &s[..i]);
+            copy_short(buf, end, &s[i + 1..])
         }
+        None => copy_short(buf, at, s),
     }
 }
 
@@ -884,6 +901,46 @@ mod tests {
                 assert!(bound >= real, "n = {n}: bound {bound} < {real}");
                 assert!(bound <= 1.35 * real, "n = {n}: bound {bound} is loose against {real}");
             }
+        }
+    }
+
+    #[test]
+    fn map_rows_are_the_cells_formatted_one_by_one() {
+        // The rows format W̃ in batches of BATCH: every size around a batch,
+        // checked cell by cell against a plain row formatter with Ryū.
+        for n in [2, 7, 8, 9, 17, 64] {
+            let map = StabilityMap {
+                model: Model::HigherOrder,
+                frequency: Frequency::Omega(0.3),
+                h_prime: 2.5,
+                gamma: 1.4,
+                eh: (-0.123_456_789, 0.987_654_321),
+                st: (1e-6, 1e6),
+                n,
+            };
+            let mut bytes = Vec::new();
+            map.write_csv(&mut bytes, false).unwrap();
+            let st: Vec<f64> = (0..n).map(|j| map.st_at(j)).collect();
+            let columns = map.columns_for(&st);
+            let mut want = String::from("eh,st,w_tilde,verdict\n");
+            let mut ryu = ryu::Buffer::new();
+            for i in 0..n {
+                let eh = map.eh_at(i);
+                let mut w = vec![0.0; n];
+                fill_w_tilde(&columns, eh, &mut w);
+                for (s, v) in st.iter().zip(&w) {
+                    let verdict = if *v > 0.0 {
+                        "unstable"
+                    } else if *v < 0.0 {
+                        "stable"
+                    } else {
+                        "neutral"
+                    };
+                    let (a, b, c) = (ryu.format(eh).to_owned(), ryu.format(*s).to_owned(), ryu.format(*v).to_owned());
+                    want.push_str(&format!("{a},{b},{c},{verdict}\n"));
+                }
+            }
+            assert_eq!(String::from_utf8(bytes).unwrap(), want, "n = {n}");
         }
     }
 
