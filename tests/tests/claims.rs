@@ -117,7 +117,7 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
     ),
     ("README.md", "It is at 3× and not reliably under", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
     ("README.md", "It meets 1 s in this run", "benches/end_to_end.sh", "measured"),
-    ("README.md", "formatting's 52 ms, so the floor is near 0.035–0.040 s", "benches/map_vs_dd.sh", "measured"),
+    ("README.md", "formatting's 30–50 ms, so the floor is near 0.025–0.040 s", "benches/map_vs_dd.sh", "measured"),
     (
         "docs/theory.md",
         "totals above, hold to 1e-8 through the library and through `run --json`",
