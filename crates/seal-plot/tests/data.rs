@@ -288,8 +288,9 @@ fn ticks_at_zero_have_no_sign() {
 /// The engineering-notation axes through zero label their zero tick "0":
 /// plotters places it as a sum of steps, a rounding error from zero, which
 /// the mode chart of `run --svg` printed as "-3.388e-21" (the LPT
-/// interstage example) and the tornado as "-111.0e-18". Every tick label
-/// of the value axis is a multiple of the axis's tick step to 1e-9.
+/// interstage example) and the tornado as "-111.0e-18". No label reads a
+/// nonzero number within 1e-9 of the charted values' scale, and every mode
+/// chart (its value axis symmetric about zero) has its "0".
 #[test]
 fn engineering_axes_through_zero_label_zero_as_zero() {
     use seal_plot::{ModeChart, ModePoint, mode_chart};
