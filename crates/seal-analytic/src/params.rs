@@ -158,14 +158,50 @@ impl Params {
 /// σ² overflows (|St| < 1e-150).
 #[inline]
 pub fn sigma_of_st(st: f64) -> Result<f64, AnalyticError> {
-    if st.is_infinite() {
-        return Ok(0.0);
-    }
-    if st.is_finite() && st.abs() >= 1e-150 {
-        Ok(1.0 / st)
+    if st_is_valid(st) {
+        Ok(sigma_of_valid_st(st))
     } else {
         Err(ParamError { name: "st", value: st, range: "nonzero with |St| >= 1e-150, or inf for ND = 0" }.into())
     }
+}
+
+/// Whether [`sigma_of_st`] takes St.
+#[inline]
+fn st_is_valid(st: f64) -> bool {
+    st.is_infinite() || (st.is_finite() && st.abs() >= 1e-150)
+}
+
+/// σ of an St that [`sigma_of_st`] takes.
+#[inline]
+fn sigma_of_valid_st(st: f64) -> f64 {
+    if st.is_infinite() { 0.0 } else { 1.0 / st }
+}
+
+/// [`sigma_of_st`] of every St into `sigma`, with every St checked before
+/// the first division (so that the divisions of a batch overlap).
+///
+/// # Errors
+/// [`sigma_of_st`]'s error for the first St it does not take; `sigma` is
+/// then left as it was.
+///
+/// # Panics
+/// If `sigma` is shorter than `st`.
+///
+/// # Examples
+/// ```
+/// let mut sigma = [0.0; 3];
+/// seal_analytic::sigmas_of_st(&[2.0, f64::INFINITY, -0.5], &mut sigma).unwrap();
+/// assert_eq!(sigma, [0.5, 0.0, -2.0]);
+/// assert!(seal_analytic::sigmas_of_st(&[2.0, 0.0], &mut sigma).is_err());
+/// ```
+pub fn sigmas_of_st(st: &[f64], sigma: &mut [f64]) -> Result<(), AnalyticError> {
+    if let Some(&bad) = st.iter().find(|&&s| !st_is_valid(s)) {
+        return sigma_of_st(bad).map(|_| ()); // its error
+    }
+    for (s, &t) in sigma[..st.len()].iter_mut().zip(st) {
+        *s = sigma_of_valid_st(t);
+    }
+    Ok(())
 }
 
 /// Validates Ω (finite, > 0).

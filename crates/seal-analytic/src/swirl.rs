@@ -202,6 +202,72 @@ impl Evaluator {
             p_hat_swirl_with(self.model, p.omega(), p.sigma(), eh, h, g, m, |o| *self.aux(o, h, g));
         checked(p_hat_c, p_hat_s, eh)
     }
+
+    /// [`Evaluator::pressures`] at many points without swirl that share
+    /// (Ω, h′, γ): point i at σ = `sigma[i]`, ẽh′ = `eh[i]` writes p̂_c, p̂_s
+    /// (NaN for Eq. 29 as printed) and W̃ into `out[0..3][i]`, bit for bit
+    /// the per-point results. With nothing to check or branch on between
+    /// points, the processor overlaps their division chains (and the
+    /// compiler may pair them in two-lane registers), which a loop of
+    /// [`Evaluator::pressures`] with its checks between the chains does not.
+    ///
+    /// The inputs must be those of valid [`Params`] (σ of
+    /// [`crate::sigma_of_st`], a finite ẽh′).
+    ///
+    /// # Errors
+    /// [`AnalyticError::Overflow`] when an output is not finite; the caller
+    /// then evaluates point by point to name the first such point. The
+    /// outputs written so far are unspecified.
+    ///
+    /// # Panics
+    /// If `eh` or an output is shorter than `sigma`.
+    ///
+    /// # Examples
+    /// ```
+    /// use seal_analytic::{Model, Params, swirl::Evaluator};
+    /// let (sigma, eh) = ([0.0, 0.5, -2.0], [-0.75, 0.1, 1.2]);
+    /// let (mut pc, mut ps, mut w) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+    /// let mut ev = Evaluator::new(Model::HigherOrder);
+    /// ev.pressures_shared(10.0, 2.5, 1.4, &sigma, &eh, [&mut pc, &mut ps, &mut w]).unwrap();
+    /// for i in 0..3 {
+    ///     let st = if sigma[i] == 0.0 { f64::INFINITY } else { 1.0 / sigma[i] };
+    ///     let p = Params::new(10.0, st, eh[i], 2.5, 1.4).unwrap();
+    ///     let (c, s, x) = Evaluator::new(Model::HigherOrder).pressures(&p, 0.0).unwrap();
+    ///     assert_eq!((pc[i], ps[i], w[i]), (c, s.unwrap(), x));
+    /// }
+    /// ```
+    pub fn pressures_shared(
+        &mut self,
+        omega: f64,
+        h_prime: f64,
+        gamma: f64,
+        sigma: &[f64],
+        eh: &[f64],
+        out: [&mut [f64]; 3],
+    ) -> Result<(), AnalyticError> {
+        let n = sigma.len();
+        let [pc, ps, w] = out;
+        let (eh, pc, ps, w) = (&eh[..n], &mut pc[..n], &mut ps[..n], &mut w[..n]);
+        let (model, x) = (self.model, *self.aux(omega, h_prime, gamma));
+        // Non-finite outputs are found after the loop, not between its points.
+        let (mut finite_c, mut finite_s) = (true, true);
+        for i in 0..n {
+            let (c, s) = p_hat_swirl_with(model, omega, sigma[i], eh[i], h_prime, gamma, 0.0, |_| x);
+            let s = s.unwrap_or(f64::NAN);
+            finite_c &= c.is_finite();
+            finite_s &= s.is_finite() || model == Model::Published;
+            pc[i] = c;
+            ps[i] = s;
+            w[i] = w_tilde(eh[i], c);
+        }
+        if !finite_c {
+            return Err(AnalyticError::Overflow { what: "p_hat_c" });
+        }
+        if !finite_s {
+            return Err(AnalyticError::Overflow { what: "p_hat_s" });
+        }
+        Ok(())
+    }
 }
 
 /// Every swirl Mach number M_s in [−2, 2] at which W̃ changes sign for a mode

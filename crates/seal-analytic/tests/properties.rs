@@ -51,6 +51,49 @@ proptest! {
         }
     }
 
+    /// A batch that shares (Ω, h′, γ) without swirl gives what the
+    /// evaluator gives point by point, bit for bit: both arms of the
+    /// overflow-safe quotients (|Ω̃ d| on either side of 1), ND 0 (St = ±∞)
+    /// and negative St; an overflow is an error of either.
+    #[test]
+    fn a_shared_batch_is_the_evaluator_point_by_point(
+        model in models(), gamma in 1.01f64..=5.0 / 3.0, omega in log_uniform(1e-3, 1e3),
+        h in 1.0f64..100.0,
+        points in prop::collection::vec((-3.0f64..3.0, log_uniform(1e-2, 1e2), 0u8..8), 1..80),
+    ) {
+        let mut sts = Vec::new();
+        let mut ehs = Vec::new();
+        for &(eh, st, kind) in &points {
+            sts.push(match kind { 0 => f64::INFINITY, 1 => f64::NEG_INFINITY, 2 | 3 => -st, _ => st });
+            ehs.push(if kind == 7 { 1e308 } else { eh });
+        }
+        let sigma: Vec<f64> = sts.iter().map(|&s| sigma_of_st(s).unwrap()).collect();
+        let n = sigma.len();
+        let (mut pc, mut ps, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let got = swirl::Evaluator::new(model).pressures_shared(omega, h, gamma, &sigma, &ehs, [&mut pc, &mut ps, &mut w]);
+        let mut ev = swirl::Evaluator::new(model);
+        let want: Vec<_> =
+            (0..n).map(|i| ev.pressures(&Params::new(omega, sts[i], ehs[i], h, gamma).unwrap(), 0.0)).collect();
+        match want.iter().position(Result::is_err) {
+            Some(i) => {
+                // The batch names the same kind of overflow as the first failing point.
+                let first = want[i].clone().unwrap_err().to_string();
+                let either = want.iter().filter_map(|r| r.clone().err()).map(|e| e.to_string()).collect::<Vec<_>>();
+                let e = got.unwrap_err().to_string();
+                prop_assert!(either.contains(&e), "{} vs {:?} (first {})", e, either, first);
+            }
+            None => {
+                prop_assert!(got.is_ok());
+                for (i, r) in want.iter().enumerate() {
+                    let (c, s, x) = r.clone().unwrap();
+                    prop_assert_eq!(pc[i].to_bits(), c.to_bits());
+                    prop_assert_eq!(ps[i].to_bits(), s.unwrap_or(f64::NAN).to_bits());
+                    prop_assert_eq!(w[i].to_bits(), x.to_bits());
+                }
+            }
+        }
+    }
+
     #[test]
     fn w_tilde_sign_matches_the_side_of_the_critical_st(
         model in models(), gamma in 1.01f64..=5.0 / 3.0, omega in log_uniform(1e-3, 1e3),

@@ -134,6 +134,36 @@ fn point_one(ev: &mut Evaluator, o: f64, st: f64, eh: f64, h: f64, g: f64, m: f6
     Ok((p_hat_c, p_hat_s.unwrap_or(f64::NAN), w))
 }
 
+/// Points of a row the general path reads and evaluates together.
+const BATCH: usize = 64;
+
+/// Evaluates the first `b` points of a batch (`x`: Ω, St, ẽh′, h′, γ, M_s;
+/// `along[q]`: input q varies along the row, else `x[q]` holds one value)
+/// at once into `out` when they share (Ω, h′, γ), have no swirl and are all
+/// valid (`Evaluator::pressures_shared`, bit for bit [`point_one`]); false,
+/// with `out` unspecified, when they do not or an output overflows.
+#[inline]
+fn shared_batch(ev: &mut Evaluator, x: &[[f64; BATCH]; 6], along: &[bool; 6], b: usize, out: [&mut [f64]; 3]) -> bool {
+    let same = |q: usize| !along[q] || x[q][..b].iter().all(|v| v.to_bits() == x[q][0].to_bits());
+    let (o, h, g, m) = (x[0][0], x[3][0], x[4][0], x[5][0]);
+    if !(m == 0.0 && same(0) && same(3) && same(4) && same(5)) || Params::new(o, 1.0, 0.0, h, g).is_err() {
+        return false;
+    }
+    // σ = 1/St (which checks St), once when St is the row's.
+    let mut sigma = [0.0f64; BATCH];
+    let nst = if along[1] { b } else { 1 };
+    if seal_analytic::sigmas_of_st(&x[1][..nst], &mut sigma).is_err() {
+        return false;
+    }
+    if !along[1] {
+        let s0 = sigma[0];
+        sigma[..b].fill(s0);
+    }
+    let eh = &x[2][..b];
+    (if along[2] { eh.iter().all(|e| e.is_finite()) } else { eh[0].is_finite() })
+        && ev.pressures_shared(o, h, g, &sigma[..b], eh, out).is_ok()
+}
+
 /// One broadcast input read in place: its first element and its strides in
 /// elements (zero along the axes it is broadcast over), as NumPy's
 /// `broadcast_arrays` gives it, so the general path copies nothing.
@@ -219,6 +249,7 @@ fn point<'py>(
         // Rows `rows` (of `inner` elements each) into the output chunks.
         let run = |rows: std::ops::Range<usize>, pc: &mut [f64], ps: &mut [f64], w: &mut [f64]| {
             let mut ev = Evaluator::new(model);
+            let mut x = [[0.0f64; BATCH]; 6];
             for (r_local, r) in rows.enumerate() {
                 // The offset of the row's first element in every input.
                 let mut base = [0isize; 6];
@@ -231,18 +262,38 @@ fn point<'py>(
                     }
                 }
                 let last = if d == 0 { [0isize; 6] } else { views.map(|v| v.strides[d - 1]) };
-                for j in 0..inner {
-                    let k = r_local * inner + j;
-                    let x = |q: usize| {
-                        // SAFETY: row r and column j < inner index an element
-                        // of the broadcast shape, which every view has.
-                        unsafe { views[q].at(base[q] + j as isize * last[q]) }
-                    };
-                    let (a, b, c) = point_one(&mut ev, x(0), x(1), x(2), x(3), x(4), x(5))
-                        .map_err(|e| format!("element {}: {e}", r * inner + j))?;
-                    pc[k] = a;
-                    ps[k] = b;
-                    w[k] = c;
+                // The row in batches: each read into `x`, then evaluated at
+                // once when it shares (Ω, h′, γ) without swirl and every input
+                // is valid, else point by point (which names a bad element).
+                // An input broadcast along the row (stride 0) is read once.
+                let along: [bool; 6] = std::array::from_fn(|q| last[q] != 0);
+                for (q, xq) in x.iter_mut().enumerate() {
+                    if !along[q] {
+                        // SAFETY: the row's first element is an element.
+                        xq.fill(unsafe { views[q].at(base[q]) });
+                    }
+                }
+                for j0 in (0..inner).step_by(BATCH) {
+                    let b = BATCH.min(inner - j0);
+                    for (q, xq) in x.iter_mut().enumerate().filter(|(q, _)| along[*q]) {
+                        for (i, v) in xq[..b].iter_mut().enumerate() {
+                            // SAFETY: row r and column j0 + i < inner index an
+                            // element of the broadcast shape, which every view has.
+                            *v = unsafe { views[q].at(base[q] + (j0 + i) as isize * last[q]) };
+                        }
+                    }
+                    let k = r_local * inner + j0;
+                    let (pc, ps, w) = (&mut pc[k..k + b], &mut ps[k..k + b], &mut w[k..k + b]);
+                    if !shared_batch(&mut ev, &x, &along, b, [&mut *pc, &mut *ps, &mut *w]) {
+                        for i in 0..b {
+                            let (a, s, c) =
+                                point_one(&mut ev, x[0][i], x[1][i], x[2][i], x[3][i], x[4][i], x[5][i])
+                                    .map_err(|e| format!("element {}: {e}", r * inner + j0 + i))?;
+                            pc[i] = a;
+                            ps[i] = s;
+                            w[i] = c;
+                        }
+                    }
                 }
             }
             Ok::<(), String>(())

@@ -122,6 +122,37 @@ def test_the_general_path_reads_strided_views_in_place():
         sf.point(bad[:, ::-1, :][:, ::-1, :], st, eh, h)
 
 
+def test_the_general_path_gives_the_same_bits_batched_or_point_by_point():
+    # A row is read in batches of 64: a batch sharing (omega, h_prime, gamma)
+    # without swirl is evaluated at once, any other point by point. Rows of
+    # 192 repeat the same 64 (St, eh) (ND 0 and negative St among them); the
+    # second batch of each row has one omega changed, so it runs point by
+    # point, and the third has a swirl of -0.0 (no swirl, batched).
+    st = np.tile(np.concatenate([[np.inf, -np.inf], np.geomspace(0.05, 20.0, 31), -np.geomspace(0.05, 20.0, 31)]), 3)
+    eh = np.tile(np.linspace(-2.0, 1.5, 64), 3)
+    for model in sf.MODELS:
+        omega = np.full((4, 192), 10.0)
+        omega[:, 64 + 63] = 11.0
+        omega[1] = 0.01  # |Omega~ d| below 1: the other arm of the quotients
+        mach = np.zeros(192)
+        mach[128:] = -0.0
+        r = sf.point(omega, st, eh, 2.5, model=model, swirl_mach=mach)
+        for key in ("p_hat_c", "p_hat_s", "w_tilde"):
+            if r[key] is None:  # Eq. 29 as printed has no in-phase part
+                assert model == "published" and key == "p_hat_s"
+                continue
+            a, b, c = r[key][:, :63], r[key][:, 64:127], r[key][:, 128:191]
+            assert np.array_equal(a.view(np.int64), b.view(np.int64)), (model, key)
+            assert np.array_equal(a.view(np.int64), c.view(np.int64)), (model, key)
+        one = sf.point(0.01, float(st[40]), float(eh[40]), 2.5, model=model)
+        assert r["w_tilde"][1, 40] == one["w_tilde"]
+    # A bad element inside a batch is named, whichever batch it is in.
+    bad = np.tile(st[:64], 3)
+    bad[70] = 0.0
+    with pytest.raises(ValueError, match=r"^element 70: st = 0 "):
+        sf.point(10.0, bad, eh, 2.5)
+
+
 def test_shape_dtype_and_value_errors_are_value_errors_with_the_cli_message():
     with pytest.raises(ValueError, match="broadcast"):
         sf.point(np.ones(3), np.ones(4), 0.1, 2.5)
