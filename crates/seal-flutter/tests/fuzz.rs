@@ -152,6 +152,10 @@ fn csv_cells_are_data(text: &str, args: &[String]) -> Result<(), TestCaseError> 
 }
 
 fn check(args: &[String], outputs: &[PathBuf]) -> Result<(), TestCaseError> {
+    // The outputs are scratch files: none is there before the command runs.
+    for p in outputs {
+        let _ = std::fs::remove_file(p);
+    }
     match execute(args) {
         Ok(text) => {
             prop_assert!(!text.contains("NaN") && !text.to_lowercase().contains(" nan"), "{args:?}: {text}");
@@ -176,6 +180,13 @@ fn check(args: &[String], outputs: &[PathBuf]) -> Result<(), TestCaseError> {
         Err(msg) => {
             prop_assert!(!msg.is_empty() && !msg.contains('\n'), "{args:?}: {msg:?}");
             prop_assert!(!msg.contains("NaN"), "{args:?}: {msg}");
+            // A failed command writes no file, except a sweep with failed
+            // points, whose rows (and figures) show the failures.
+            if !msg.contains("[sweep] points failed") {
+                for p in outputs {
+                    prop_assert!(!p.exists(), "{args:?} failed ({msg}) but wrote {}", p.display());
+                }
+            }
         }
     }
     // Whatever happened, no temporary (partial) file is left behind.
@@ -259,6 +270,20 @@ proptest! {
             args.extend(["--samples".to_owned(), "4".to_owned()]);
         }
         check(&args, &[])?;
+        // The sweep and the uncertainty now and then with a chart: an error
+        // found late (an invalid [sweep] line, a failed sample) writes no file.
+        if muts.len() == 1 && !json && (which == 5 || which == 6) {
+            // In a folder of its own: the argument fuzz looks for partial
+            // files beside its outputs, in parallel with this test.
+            let charts = dir.join("charts");
+            std::fs::create_dir_all(&charts).unwrap();
+            let svg = charts.join(format!("case-{which}.svg"));
+            let mut args = vec!["run".to_owned(), path.display().to_string(), "--svg".to_owned(), svg.display().to_string()];
+            if which == 6 {
+                args.extend(["--samples".to_owned(), "4".to_owned()]);
+            }
+            check(&args, &[svg])?;
+        }
         if muts.len() == 1 && json {
             let screen = vec!["screen".to_owned(), path.display().to_string(), "--json".to_owned()];
             check(&screen, &[])?;

@@ -80,6 +80,57 @@ fn leftovers(dir: &std::path::Path) -> Vec<String> {
 }
 
 #[test]
+fn a_run_refused_after_its_solve_writes_none_of_its_files() {
+    // The [sweep] line is checked after the nominal solve, and --svg was
+    // once written before it: a run that fails writes no chart or report.
+    let sweep = include_str!("../../../examples/sweep.toml");
+    assert!(sweep.contains("speed = [4000.0, 7000.0,"));
+    let case = case_with("late-sweep.toml", &sweep.replace("speed = [4000.0, 7000.0,", "speed = [4000.0, 2.0,"));
+    let dir = tmp("late-refusal");
+    std::fs::create_dir_all(&dir).unwrap();
+    let files: Vec<String> = ["mode.svg", "sweep.svg", "campbell.svg", "report.html"]
+        .iter()
+        .map(|f| dir.join(f).display().to_string())
+        .collect();
+    for f in &files {
+        let _ = std::fs::remove_file(f);
+    }
+    let args = [
+        "run",
+        &case,
+        "--svg",
+        &files[0],
+        "--sweep-svg",
+        &files[1],
+        "--campbell-svg",
+        &files[2],
+        "--report",
+        &files[3],
+    ];
+    rejected(&args, &["[sweep] speed", "strictly increasing"]);
+    for f in &files {
+        assert!(!std::path::Path::new(f).exists(), "{f} written by a failed run");
+    }
+    // The same with the case's own line: every file is written.
+    let args = [
+        "run",
+        "examples/sweep.toml",
+        "--svg",
+        &files[0],
+        "--sweep-svg",
+        &files[1],
+        "--campbell-svg",
+        &files[2],
+        "--report",
+        &files[3],
+    ];
+    assert!(run(&args).status.success());
+    for f in &files {
+        assert!(std::fs::metadata(f).unwrap().len() > 1000, "{f}");
+    }
+}
+
+#[test]
 fn outputs_are_checked_before_any_work_and_never_left_partial() {
     let dir = tmp("outputs");
     std::fs::create_dir_all(&dir).unwrap();

@@ -98,11 +98,9 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
     // table has one row per mode and no room for a list).
     let main = if streamed { None } else { Some(run::evaluate_with(&case, case.barotropy, !a.csv)?) };
     let rows = || main.as_ref().ok_or_else(|| UserError::new("internal: the run was streamed"));
-    if let Some(path) = &a.svg {
-        let svg = crate::plot::mode_chart(&run::mode_chart(&case, rows()?, a.svg_quantity == SvgQuantity::Damping)?)?;
-        write_atomic(path, svg.as_bytes())?;
-    }
-    // The operating line of a [sweep] section, when the case has one.
+    // Everything is computed before the first file is written, so that an
+    // error (an invalid [sweep] line, a failed sample) leaves no output:
+    // first the operating line of a [sweep] section, when the case has one.
     let sweep = match &file {
         Some((file, source)) => match &file.sweep {
             Some(sec) => Some(crate::sweep::evaluate(file, sec, source)?),
@@ -112,17 +110,6 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
     };
     if (a.sweep_svg.is_some() || a.campbell_svg.is_some()) && sweep.is_none() {
         return Err(UserError::new("--sweep-svg and --campbell-svg need a case with a [sweep] section"));
-    }
-    if let Some(sw) = &sweep
-        && (a.sweep_svg.is_some() || a.campbell_svg.is_some())
-    {
-        let (sweep_svg, campbell_svg) = crate::report::sweep_figures(&case, sw)?;
-        if let Some(path) = &a.sweep_svg {
-            write_atomic(path, sweep_svg.as_bytes())?;
-        }
-        if let Some(path) = &a.campbell_svg {
-            write_atomic(path, campbell_svg.as_bytes())?;
-        }
     }
     let uncertainty = match a.samples {
         None => None,
@@ -144,12 +131,25 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
             if let Some(b) = bar {
                 b.finish_and_clear();
             }
-            if let Some(path) = &a.tornado_svg {
-                write_atomic(path, crate::report::tornado_figure(&case, rows()?, &u)?.as_bytes())?;
-            }
             Some(u)
         }
     };
+    // The figures, each with the file it goes to.
+    let mut figures: Vec<(&std::path::Path, String)> = Vec::new();
+    if let Some(path) = &a.svg {
+        let chart = run::mode_chart(&case, rows()?, a.svg_quantity == SvgQuantity::Damping)?;
+        figures.push((path, crate::plot::mode_chart(&chart)?));
+    }
+    if let Some(sw) = &sweep
+        && (a.sweep_svg.is_some() || a.campbell_svg.is_some())
+    {
+        let (sweep_svg, campbell_svg) = crate::report::sweep_figures(&case, sw)?;
+        figures.extend(a.sweep_svg.as_deref().map(|p| (p, sweep_svg)));
+        figures.extend(a.campbell_svg.as_deref().map(|p| (p, campbell_svg)));
+    }
+    if let (Some(path), Some(u)) = (&a.tornado_svg, &uncertainty) {
+        figures.push((path, crate::report::tornado_figure(&case, rows()?, u)?));
+    }
     // The JSON document's sections beside the run's own.
     let mut extras = Vec::new();
     if a.json {
@@ -162,8 +162,10 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
         }
     }
     if streamed {
+        // The sweep's figures are the only files a streamed run writes.
         let format = if a.json { run::StreamFormat::Json(extras) } else { run::StreamFormat::Csv };
         run::stream(&case, case.barotropy, &format, out)?;
+        write_figures(&figures)?;
         return sweep.as_ref().map_or(Ok(()), crate::sweep::check_points);
     }
     let main = rows()?;
@@ -189,9 +191,15 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
             sweep: sweep.as_ref(),
             uncertainty: uncertainty.as_ref(),
         })?;
-        write_atomic(path, html.as_bytes())?;
+        figures.push((path, html));
     }
+    write_figures(&figures)?;
     emit(out, &text)?;
     // Every row is printed; a failed operating point still fails the run.
     sweep.as_ref().map_or(Ok(()), crate::sweep::check_points)
+}
+
+/// Writes every figure (and the report) to its file, each atomically.
+fn write_figures(figures: &[(&std::path::Path, String)]) -> Result<(), UserError> {
+    figures.iter().try_for_each(|(path, text)| write_atomic(path, text.as_bytes()))
 }
