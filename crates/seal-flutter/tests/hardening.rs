@@ -95,36 +95,20 @@ fn a_run_refused_after_its_solve_writes_none_of_its_files() {
     for f in &files {
         let _ = std::fs::remove_file(f);
     }
-    let args = [
-        "run",
-        &case,
-        "--svg",
-        &files[0],
-        "--sweep-svg",
-        &files[1],
-        "--campbell-svg",
-        &files[2],
-        "--report",
-        &files[3],
-    ];
-    rejected(&args, &["[sweep] speed", "strictly increasing"]);
+    let args = |case: &str| -> Vec<String> {
+        let flags = ["--svg", "--sweep-svg", "--campbell-svg", "--report"];
+        let mut v = vec!["run".to_owned(), case.to_owned()];
+        v.extend(flags.iter().zip(&files).flat_map(|(flag, f)| [(*flag).to_owned(), f.clone()]));
+        v
+    };
+    let refused = args(&case);
+    rejected(&refused.iter().map(String::as_str).collect::<Vec<_>>(), &["[sweep] speed", "strictly increasing"]);
     for f in &files {
         assert!(!std::path::Path::new(f).exists(), "{f} written by a failed run");
     }
     // The same with the case's own line: every file is written.
-    let args = [
-        "run",
-        "examples/sweep.toml",
-        "--svg",
-        &files[0],
-        "--sweep-svg",
-        &files[1],
-        "--campbell-svg",
-        &files[2],
-        "--report",
-        &files[3],
-    ];
-    assert!(run(&args).status.success());
+    let good = args("examples/sweep.toml");
+    assert!(run(&good.iter().map(String::as_str).collect::<Vec<_>>()).status.success());
     for f in &files {
         assert!(std::fs::metadata(f).unwrap().len() > 1000, "{f}");
     }
