@@ -115,7 +115,13 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
         "crates/seal-flutter-py/bench/bench_point.py",
         "measured",
     ),
-    ("README.md", "It is at 3× and not reliably under", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
+    ("README.md", "It meets 3× in this run (2.6×; 3.7× in", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
+    (
+        "README.md",
+        "`outputs=\"w_tilde\"` it writes what the kernel writes: within 2× of the",
+        "crates/seal-flutter-py/bench/bench_point.py",
+        "measured",
+    ),
     ("README.md", "It meets 1 s in this run", "benches/end_to_end.sh", "measured"),
     ("README.md", "formatting's 30–50 ms, so the floor is near 0.025–0.040 s", "benches/map_vs_dd.sh", "measured"),
     (
