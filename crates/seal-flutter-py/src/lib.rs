@@ -286,9 +286,8 @@ fn point<'py>(
                     let (pc, ps, w) = (&mut pc[k..k + b], &mut ps[k..k + b], &mut w[k..k + b]);
                     if !shared_batch(&mut ev, &x, &along, b, [&mut *pc, &mut *ps, &mut *w]) {
                         for i in 0..b {
-                            let (a, s, c) =
-                                point_one(&mut ev, x[0][i], x[1][i], x[2][i], x[3][i], x[4][i], x[5][i])
-                                    .map_err(|e| format!("element {}: {e}", r * inner + j0 + i))?;
+                            let (a, s, c) = point_one(&mut ev, x[0][i], x[1][i], x[2][i], x[3][i], x[4][i], x[5][i])
+                                .map_err(|e| format!("element {}: {e}", r * inner + j0 + i))?;
                             pc[i] = a;
                             ps[i] = s;
                             w[i] = c;
