@@ -181,24 +181,24 @@ fn sigma_of_valid_st(st: f64) -> f64 {
 /// the first division (so that the divisions of a batch overlap).
 ///
 /// # Errors
-/// [`sigma_of_st`]'s error for the first St it does not take; `sigma` is
-/// then left as it was.
-///
-/// # Panics
-/// If `sigma` is shorter than `st`.
+/// [`sigma_of_st`]'s error for the first St it does not take, or
+/// [`AnalyticError::Param`] naming `sigma` when it is not as long as `st`;
+/// `sigma` is then left as it was.
 ///
 /// # Examples
 /// ```
 /// let mut sigma = [0.0; 3];
 /// seal_analytic::sigmas_of_st(&[2.0, f64::INFINITY, -0.5], &mut sigma).unwrap();
 /// assert_eq!(sigma, [0.5, 0.0, -2.0]);
-/// assert!(seal_analytic::sigmas_of_st(&[2.0, 0.0], &mut sigma).is_err());
+/// assert!(seal_analytic::sigmas_of_st(&[2.0, 0.0, 1.0], &mut sigma).is_err());
+/// assert!(seal_analytic::sigmas_of_st(&[2.0], &mut sigma).is_err());
 /// ```
 pub fn sigmas_of_st(st: &[f64], sigma: &mut [f64]) -> Result<(), AnalyticError> {
+    check::count("sigma", sigma.len(), st.len(), "as many values as st")?;
     if let Some(&bad) = st.iter().find(|&&s| !st_is_valid(s)) {
         return sigma_of_st(bad).map(|_| ()); // its error
     }
-    for (s, &t) in sigma[..st.len()].iter_mut().zip(st) {
+    for (s, &t) in sigma.iter_mut().zip(st) {
         *s = sigma_of_valid_st(t);
     }
     Ok(())

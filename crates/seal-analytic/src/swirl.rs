@@ -215,12 +215,11 @@ impl Evaluator {
     /// [`crate::sigma_of_st`], a finite ẽh′).
     ///
     /// # Errors
-    /// [`AnalyticError::Overflow`] when an output is not finite; the caller
-    /// then evaluates point by point to name the first such point. The
-    /// outputs written so far are unspecified.
-    ///
-    /// # Panics
-    /// If `eh` or an output is shorter than `sigma`.
+    /// [`AnalyticError::Overflow`] when an output is not finite (the caller
+    /// then evaluates point by point to name the first such point; the
+    /// outputs written so far are unspecified), or [`AnalyticError::Param`]
+    /// naming `eh` or `out` when it is not as long as `sigma` (nothing is
+    /// written).
     ///
     /// # Examples
     /// ```
@@ -235,6 +234,8 @@ impl Evaluator {
     ///     let (c, s, x) = Evaluator::new(Model::HigherOrder).pressures(&p, 0.0).unwrap();
     ///     assert_eq!((pc[i], ps[i], w[i]), (c, s.unwrap(), x));
     /// }
+    /// // Inputs of other lengths are an error, not a panic.
+    /// assert!(ev.pressures_shared(10.0, 2.5, 1.4, &sigma, &eh[..2], [&mut pc, &mut ps, &mut w]).is_err());
     /// ```
     pub fn pressures_shared(
         &mut self,
@@ -246,7 +247,12 @@ impl Evaluator {
         out: [&mut [f64]; 3],
     ) -> Result<(), AnalyticError> {
         let n = sigma.len();
+        check::count("eh", eh.len(), n, "as many values as sigma")?;
+        for o in &out {
+            check::count("out", o.len(), n, "three outputs, each as long as sigma")?;
+        }
         let [pc, ps, w] = out;
+        // Lengths checked above: the slices let the loop drop its bounds checks.
         let (eh, pc, ps, w) = (&eh[..n], &mut pc[..n], &mut ps[..n], &mut w[..n]);
         let (model, x) = (self.model, *self.aux(omega, h_prime, gamma));
         // Non-finite outputs are found after the loop, not between its points.
