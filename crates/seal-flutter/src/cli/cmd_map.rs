@@ -214,7 +214,10 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
     check_size(n as f64 * n as f64, map.size_bound(), a.force, &a.out)?;
     // The heat map is drawn before the CSV is written, so that its error
     // leaves no CSV behind.
-    let svg = a.svg.as_ref().map(|path| Ok::<_, UserError>((path, heat_map(&map.heat_map()?)?))).transpose()?;
+    let svg = match &a.svg {
+        Some(path) => Some((path, heat_map(&map.heat_map()?)?)),
+        None => None,
+    };
     stream_atomic(&a.out, out, |file| map.write_csv(file, progress))?;
     if let Some((path, svg)) = svg {
         write_atomic(path, svg.as_bytes())?;
