@@ -20,6 +20,24 @@ fn root() -> PathBuf {
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
         "docs/theory.md",
+        "written in totals (`crates/seal-flow/tests/reference/generate.py`), to 2e-6 m/s on the reference seal",
+        "crates/seal-flow/tests/reference.rs",
+        "the_stepped_swirl_estimate_balances_torques_as_the_independent_generator",
+    ),
+    (
+        "docs/theory.md",
+        "the free-vortex limit of a huge leakage to 1e-6",
+        "crates/seal-flow/tests/reference.rs",
+        "a_stepped_swirl_without_wall_shear_is_a_free_vortex",
+    ),
+    (
+        "docs/theory.md",
+        "equal radii give the straight estimate bit for bit",
+        "crates/seal-flow/tests/reference.rs",
+        "equal_cavity_radii_give_the_straight_estimate_to_the_bit",
+    ),
+    (
+        "docs/theory.md",
         "gaps, Newton settles every time and its flow equals Brent's",
         "crates/seal-flow/src/multi.rs",
         "newton_settles_and_equals_brent_over_the_range",

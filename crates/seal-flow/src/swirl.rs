@@ -16,6 +16,11 @@
 //! each U_k is the one root of a monotone scalar equation, bracketed between
 //! the smallest and largest of U_{k−1}, 0 and Ω_rot R and refined by Brent's
 //! method.
+//!
+//! A stepped seal (docs/theory.md §14) balances torques of the totals,
+//! ṁ_tot (R̄_k U_k − R̄_{k−1} U_{k−1}) = 2π R̄_k² L (τ_r a_r − τ_s a_s), which is
+//! the balance above at R̄_k (wall speed Ω_rot R̄_k, ṁ per unit circumference
+//! at R̄_k) with U_{k−1} replaced by R̄_{k−1} U_{k−1}/R̄_k.
 
 use crate::error::FlowError;
 use crate::param::{ParamError, check};
@@ -86,8 +91,10 @@ pub struct SwirlInputs<'a> {
     pub viscosity: Option<f64>,
     /// Each cavity's mean radius R̄_k, m, for a stepped seal (docs/theory.md
     /// §14): cavity k's wall speed is Ω_rot R̄_k and its flow per unit
-    /// circumference ṁ R/R̄_k (the total flow is one), the inlet swirl
-    /// U_0 = ratio × Ω_rot R̄_1. `None`: every cavity at `radius`.
+    /// circumference ṁ R/R̄_k (the total flow is one), the swirl entering
+    /// cavity 1 is ratio × Ω_rot R̄_1, and the swirl entering cavity k > 1 is
+    /// R̄_{k−1} U_{k−1}/R̄_k (the angular momentum carried through the fin).
+    /// `None`: every cavity at `radius`.
     pub cavity_radii: Option<&'a [f64]>,
 }
 
@@ -146,6 +153,11 @@ pub fn estimate_swirl(inp: &SwirlInputs<'_>) -> Result<Vec<f64>, FlowError> {
         // Cavity k's wall speed and flow per unit circumference at its own radius.
         let wall = omega * radius_of(k);
         let m_dot = m_dot * radius / radius_of(k);
+        // The jet from cavity k − 1 keeps its angular momentum R̄_{k−1} U_{k−1}
+        // through the fin (no torque acts on it there), so it enters cavity k
+        // with the swirl R̄_{k−1} U_{k−1}/R̄_k: the torque balance of the totals
+        // (docs/theory.md §14). The factor is exactly 1 at one radius.
+        let u_in = if k == 0 { u_prev } else { u_prev * (radius_of(k - 1) / radius_of(k)) };
         let p = check::positive("cavity_pressures", inp.cavity_pressures[k])?;
         let b = check::positive("heights", inp.heights[k])?;
         let c = check::positive("gaps", inp.gaps[k])?;
@@ -157,9 +169,9 @@ pub fn estimate_swirl(inp: &SwirlInputs<'_>) -> Result<Vec<f64>, FlowError> {
             let au = u.abs();
             if au == 0.0 { 0.0 } else { 0.5 * rho * BLASIUS_N * (au * dh / nu).powf(BLASIUS_M) * au * u }
         };
-        let f = |u: f64| m_dot * (u - u_prev) - l * (tau(wall - u) * a_r - tau(u) * a_s);
-        let lo = u_prev.min(0.0).min(wall);
-        let hi = u_prev.max(0.0).max(wall);
+        let f = |u: f64| m_dot * (u - u_in) - l * (tau(wall - u) * a_r - tau(u) * a_s);
+        let lo = u_in.min(0.0).min(wall);
+        let hi = u_in.max(0.0).max(wall);
         let u = if lo == hi {
             lo
         } else {

@@ -3,8 +3,9 @@
 //! for inputs the other tests do not pin: unequal areas and other γ for the
 //! two-fin steady state, N fins with unequal gaps and a choked exit or
 //! middle fin, and the swirl estimate with interlocking fins, a stronger
-//! pre-swirl and a given viscosity; beside them the theory manual's own
-//! swirl reference (§9), on the same five-fin seal.
+//! pre-swirl and a given viscosity, and the stepped seal's torque balance
+//! (§14); beside them the theory manual's own swirl reference (§9), on the
+//! same five-fin seal.
 
 use seal_flow::swirl::{FinsOn, SwirlInputs, estimate_swirl};
 use seal_flow::{Orifice, multi_fin, two_fin};
@@ -29,32 +30,41 @@ fn the_two_fin_steady_state_matches_the_independent_generator() {
     }
 }
 
-/// The swirl estimate on the theory manual's five-fin reference seal (§9):
-/// gaps 0.12 mm, R = 0.15 m, L = 7.9 mm, s = B = 5 mm, T0 = 300 K, 1200 rad/s,
-/// with its leakage m′ (kg/(s m)) and cavity pressures `p` (Pa).
-fn five_fin_swirl(
+/// The swirl estimate of a seal with equal `gap`s (m) and cavity heights
+/// B = 5 mm, L = 7.9 mm, T0 = 300 K, R_g = 287.05, Sutherland air unless
+/// `viscosity` (Pa s), at `radius` (m; the cavities at `cavity_radii` for a
+/// stepped seal), from its leakage m′ (kg/(s m)) at `radius`, its cavity
+/// pressures `p` (Pa) and the machine's (Ω_rot, pre-swirl ratio, fins).
+fn estimate(
+    (radius, gap, cavity_radii): (f64, f64, Option<&[f64]>),
     m_dot_per_length: f64,
     p: &[f64],
-    inlet_ratio: f64,
-    fins_on: FinsOn,
+    (rotor_speed, inlet_ratio, fins_on): (f64, f64, FinsOn),
     viscosity: Option<f64>,
 ) -> Vec<f64> {
     estimate_swirl(&SwirlInputs {
         m_dot_per_length,
-        radius: 0.15,
+        radius,
         pitch: 7.9e-3,
-        gaps: &[1.2e-4; 5],
-        heights: &[5e-3; 4],
+        gaps: &vec![gap; p.len() + 1],
+        heights: &vec![5e-3; p.len()],
         cavity_pressures: p,
         temperature: 300.0,
         r_gas: 287.05,
-        rotor_speed: 1200.0,
+        rotor_speed,
         inlet_ratio,
         fins_on,
         viscosity,
-        cavity_radii: None,
+        cavity_radii,
     })
     .unwrap()
+}
+
+/// The swirl estimate on the theory manual's five-fin reference seal (§9):
+/// gaps 0.12 mm, R = 0.15 m, 1200 rad/s, with its leakage m′ (kg/(s m)) and
+/// cavity pressures `p` (Pa).
+fn five_fin_swirl(m_dot: f64, p: &[f64], inlet_ratio: f64, fins_on: FinsOn, viscosity: Option<f64>) -> Vec<f64> {
+    estimate((0.15, 1.2e-4, None), m_dot, p, (1200.0, inlet_ratio, fins_on), viscosity)
 }
 
 #[test]
@@ -96,6 +106,58 @@ fn the_swirl_estimate_matches_the_independent_generator() {
         for (got, want) in run(fins_on, ratio, mu).iter().zip(want) {
             assert!((got - want).abs() < 2e-6, "{fins_on:?}, ratio {ratio}, mu {mu:?}: {got} vs {want}");
         }
+    }
+}
+
+#[test]
+fn the_stepped_swirl_estimate_balances_torques_as_the_independent_generator() {
+    // The theory manual's stepped reference seal (§14: tip radii
+    // 0.120–0.126 m, P0 = 3e5 Pa, pe = 1e5 Pa), its steady state marched
+    // here; generate.py's stepped_swirl balances the torques in totals (not
+    // per unit circumference as here).
+    let r = 0.123;
+    let (p0, rt) = (3e5, 287.05 * 300.0);
+    let weighted: Vec<f64> = [0.120, 0.122, 0.124, 0.126].iter().map(|rj| 1e-4 * rj / r).collect();
+    let st = multi_fin(&Orifice::new(1.4).unwrap(), 3.0, &weighted).unwrap();
+    let m_dot = st.m_dot_scaled * p0 / f64::sqrt(rt);
+    assert!((m_dot / 0.044006102212030884 - 1.0).abs() < 1e-12, "{m_dot}");
+    let p: Vec<f64> = st.cavity_pressures.iter().map(|x| x * p0).collect();
+    for (got, want) in p.iter().zip([266882.44, 229523.56, 184192.05]) {
+        assert!((got - want).abs() < 0.01, "{got} vs {want}");
+    }
+    for (machine, want) in [
+        ((1500.0, 0.3, FinsOn::Rotor), [76.573174, 89.162612, 96.816807]),
+        ((1500.0, 0.6, FinsOn::Stator), [93.972204, 84.774905, 79.776652]),
+        ((-900.0, -0.2, FinsOn::Interlocking), [-0.756986, -16.176740, -26.291899]),
+    ] {
+        for (got, want) in estimate((r, 1e-4, Some(&[0.121, 0.123, 0.125])), m_dot, &p, machine, None).iter().zip(want)
+        {
+            assert!((got - want).abs() < 2e-6, "{machine:?}: {got} vs {want}");
+        }
+    }
+}
+
+#[test]
+fn equal_cavity_radii_give_the_straight_estimate_to_the_bit() {
+    // At one radius the carried angular momentum's factor is exactly 1.
+    let p = [366051.3, 328115.5, 284194.9, 229475.5];
+    let machine = (1200.0, 0.3, FinsOn::Rotor);
+    let straight = estimate((0.15, 1.2e-4, None), 0.0642538, &p, machine, None);
+    let at_one_radius = estimate((0.15, 1.2e-4, Some(&[0.15; 4])), 0.0642538, &p, machine, None);
+    assert_eq!(straight, at_one_radius);
+}
+
+#[test]
+fn a_stepped_swirl_without_wall_shear_is_a_free_vortex() {
+    // A leakage so large that the wall shear does nothing: the swirl only
+    // carries its angular momentum, R̄_k U_k = R̄_1 U_1, where a balance of
+    // linear momentum would keep U_k = U_1.
+    let radii = [0.121, 0.131, 0.141];
+    let u = estimate((0.131, 1e-4, Some(&radii)), 1e9, &[2.5e5, 2e5, 1.5e5], (1500.0, 0.4, FinsOn::Rotor), None);
+    let u1 = 0.4 * 1500.0 * radii[0];
+    for (k, (uk, rk)) in u.iter().zip(radii).enumerate() {
+        let want = u1 * radii[0] / rk;
+        assert!((uk / want - 1.0).abs() < 1e-6, "cavity {}: {uk} vs the free vortex {want}", k + 1);
     }
 }
 

@@ -86,6 +86,27 @@ fn the_example_prints_the_shape_it_used() {
 }
 
 #[test]
+fn a_stepped_seal_estimates_its_swirl_by_torques_and_converts_it_per_cavity_radius() {
+    // The swirl estimate of seal-flow's independent generator (generate.py,
+    // stepped_swirl: the torque balance of the totals, §14) through the
+    // program, and the rotor's surface speed at each cavity's mean radius
+    // R̄_k = 0.121, 0.123, 0.125 m taken off it for a vibrating rotor.
+    let text = format!(
+        "{HEAD}[mode]\nfrequency = 2450.0\ntorsion_centre = -15.8e-3\ntorsion_centre_radius = 0.10\nnodal_diameters = [4]\namplitude = 1e-5\n[swirl]\nrotor_speed = 1500.0\ninlet_ratio = 0.3\nfins_on = \"rotor\"\nvibrating = \"rotor\"\n"
+    );
+    let v = json(&["run", &case_with("estimate.toml", &text), "--json"]);
+    let list =
+        |key: &str| -> Vec<f64> { v["steady"][key].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect() };
+    let (stationary, relative) = (list("cavity_swirl_stationary"), list("cavity_swirl"));
+    for (k, (u, want)) in stationary.iter().zip([76.573174, 89.162612, 96.816807]).enumerate() {
+        assert!((u - want).abs() < 2e-6, "cavity {}: {u} vs {want}", k + 1);
+    }
+    for ((u, rel), rbar) in stationary.iter().zip(&relative).zip([0.121, 0.123, 0.125]) {
+        assert!((rel - (u - 1500.0 * rbar)).abs() < 1e-9, "{rel} vs {u} - 1500 * {rbar}");
+    }
+}
+
+#[test]
 fn the_nonlinear_chain_runs_a_stepped_seal() {
     let text = format!(
         "{HEAD}[mode]\nfrequency = 2450.0\ntorsion_centre = -15.8e-3\ntorsion_centre_radius = 0.10\nnodal_diameters = [0]\namplitude = 1e-6\n"

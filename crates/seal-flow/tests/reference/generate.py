@@ -243,6 +243,41 @@ def swirl(fins_on, inlet_ratio, viscosity=None):
     return out
 
 
+def stepped_swirl(fins_on, inlet_ratio, rotor_speed):
+    """docs/theory.md sections 9 and 14: the swirl of the stepped reference
+    seal (tip radii 0.120-0.126 m, gaps 0.1 mm, L = 7.9 mm, s = B = 5 mm,
+    P0 = 3e5 Pa, pe = 1e5 Pa, T0 = 300 K), balancing the torque on each
+    cavity in totals: m_tot (Rbar_k U_k - Rbar_{k-1} U_{k-1}) =
+    2 pi Rbar_k^2 L (tau_r a_r - tau_s a_s), the swirl entering cavity 1
+    inlet_ratio * rotor_speed * Rbar_1. The steady state is section 8's
+    march with the gaps weighted by R_j/R (one total flow)."""
+    radii, gap, L, b, p0, t0, rg = [0.120, 0.122, 0.124, 0.126], 1e-4, 7.9e-3, 5e-3, 3e5, 300.0, 287.05
+    r = sum(radii) / len(radii)
+    m, cav = multi_fin(3.0, [gap * rj / r for rj in radii], 1.4)
+    m_tot = 2 * math.pi * r * m * p0 / math.sqrt(rg * t0)
+    a_r, a_s = {"rotor": ((2 * b + L) / L, 1.0), "stator": (1.0, (2 * b + L) / L),
+                "interlocking": ((b + L) / L, (b + L) / L)}[fins_on]
+    dh = 2 * (gap + b) * L / (gap + b + L)
+    rbar = [(radii[k] + radii[k + 1]) / 2 for k in range(len(cav))]
+    momentum_in = rbar[0] * inlet_ratio * rotor_speed * rbar[0]
+    out = []
+    for k, pk in enumerate(cav):
+        rho = pk * p0 / (rg * t0)
+        nu = sutherland(t0) / rho
+
+        def tau(u):
+            return 0.0 if u == 0 else 0.5 * rho * 0.079 * (abs(u) * dh / nu) ** -0.25 * abs(u) * u
+
+        def torque(u):
+            wall = rotor_speed * rbar[k]
+            return m_tot * (rbar[k] * u - momentum_in) - 2 * math.pi * rbar[k] ** 2 * L * (tau(wall - u) * a_r - tau(u) * a_s)
+
+        u = bisect(torque, -1000.0, 1000.0)
+        out.append(u)
+        momentum_in = rbar[k] * u
+    return [x * p0 for x in cav], m * p0 / math.sqrt(rg * t0), out
+
+
 if __name__ == "__main__":
     for pi_t, ar, g in [(2.0, 0.5, 1.4), (2.0, 2.0, 1.4), (3.0, 1.0, 1.3), (1.5, 1.0, 5 / 3), (5.0, 0.8, 1.4), (1.05, 3.0, 1.1)]:
         s, c, h = two_fin(pi_t, ar, g)
@@ -276,3 +311,7 @@ if __name__ == "__main__":
     for label, args in [("stator (the theory manual's reference)", ("stator", 0.3)), ("interlocking", ("interlocking", 0.3)), ("stator, inlet_ratio 0.6", ("stator", 0.6)),
                         ("rotor, viscosity 2e-5", ("rotor", 0.3, 2e-5))]:
         print(label, ", ".join(f"{u:.6f}" for u in swirl(*args)))
+    for fins_on, ratio, speed in [("rotor", 0.3, 1500.0), ("stator", 0.6, 1500.0), ("interlocking", -0.2, -900.0)]:
+        p, m, u = stepped_swirl(fins_on, ratio, speed)
+        print(f"stepped {fins_on}, ratio {ratio}, {speed} rad/s: p {', '.join(f'{x:.2f}' for x in p)}; m' {m!r}; U",
+              ", ".join(f"{x:.6f}" for x in u))
