@@ -20,6 +20,12 @@ fn root() -> PathBuf {
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
         "docs/theory.md",
+        "same generator's dense solve, to 1e-12 through the O(N) solve, the dense LU and the summary solve",
+        "crates/seal-linear/tests/stepped.rs",
+        "the_through_flow_exchange_of_a_stepped_seal_carries_angular_momentum",
+    ),
+    (
+        "docs/theory.md",
         "written in totals (`crates/seal-flow/tests/reference/generate.py`), to 2e-6 m/s on the reference seal",
         "crates/seal-flow/tests/reference.rs",
         "the_stepped_swirl_estimate_balances_torques_as_the_independent_generator",

@@ -348,6 +348,8 @@ struct Inputs {
     omega: Vec<f64>,
     doppler: Vec<f64>,
     sigma: Vec<f64>,
+    /// R̄_{k−1}/R̄_k per cavity of a stepped seal (empty at one radius).
+    inflow: Vec<f64>,
 }
 
 impl MultiWorkspace {
@@ -502,6 +504,12 @@ impl Labyrinth {
             .extend(swirl.iter().enumerate().map(|(c, u)| 1.0 - nd * u / (w * geo.radius() * self.radius_ratio(c))));
         ws.sigma.clear();
         ws.sigma.extend((0..nc).map(|c| sigma / self.radius_ratio(c)));
+        // The through-flow brings the upstream cavity's angular momentum (§14).
+        ws.inflow.clear();
+        if !geo.is_straight() {
+            ws.inflow
+                .extend((0..nc).map(|c| if c == 0 { 1.0 } else { geo.cavity_radius(c - 1) / geo.cavity_radius(c) }));
+        }
         ws.a.clear();
         ws.fv.clear();
         match mode.shape() {
@@ -535,6 +543,7 @@ impl Labyrinth {
             sigma: &ws.sigma,
             gap_forcing: &ws.a,
             volume_forcing: &ws.fv,
+            inflow: (!self.geometry.is_straight()).then_some(&ws.inflow[..]),
             barotropy,
             options,
         }

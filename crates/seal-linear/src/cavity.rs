@@ -26,9 +26,11 @@
 //! (d10, d11) = (1 + iΩ_f, −(1 + iγΩ_f)) (HO), (1, −γ) (CV), (1, −1)
 //! (isothermal), (l10, l11) = (−1, 1) for HO (the inflow carries the
 //! upstream cavity's temperature perturbation P⁻ − Rh⁻, docs/theory.md §8)
-//! and 0 otherwise, d22 = d − i t, t = x/(γΩ), up = −g_{k+1} (0 for the
-//! last cavity), b0 = F_a − iγΩ_f F_v. The lower block (l··, t) multiplies
-//! the upstream cavity's unknowns, which are zero above the first cavity.
+//! and 0 otherwise, d22 = d − i x/(γΩ), t = ρ x/(γΩ) with ρ = R̄_{k−1}/R̄_k
+//! (the jet brings the upstream cavity's angular momentum, docs/theory.md
+//! §14; ρ = 1 at one radius), up = −g_{k+1} (0 for the last cavity),
+//! b0 = F_a − iγΩ_f F_v. The lower block (l··, t) multiplies the upstream
+//! cavity's unknowns, which are zero above the first cavity.
 
 use faer::c64;
 use serde::Serialize;
@@ -125,6 +127,10 @@ pub(crate) struct Cavity {
     pub volume_forcing: c64,
     /// Whether a cavity lies upstream (its L block is nonzero).
     pub upstream: bool,
+    /// R̄_{k−1}/R̄_k: the through-flow's swirl perturbation enters with the
+    /// upstream cavity's angular momentum (docs/theory.md §14); exactly 1
+    /// at one radius.
+    pub inflow: f64,
 }
 
 /// One cavity's rows by their nonzeros (see the module documentation).
@@ -140,6 +146,7 @@ pub(crate) struct Coeffs {
     pub l01: f64,
     pub l10: f64,
     pub l11: f64,
+    /// The coefficient of i V⁻ in the momentum row (the exchange's inflow).
     pub t: f64,
     pub up: f64,
     pub sigma: f64,
@@ -171,7 +178,10 @@ impl Coeffs {
         let gof = g * o * df;
         // Mass (Eq. 18): the lower block l00 = ½ − (1 + g_k), l01 = −½.
         let (l00, l01) = (half - (1.0 + cav.g_in), -half);
-        let t = exchange / (g * o);
+        let x = exchange / (g * o);
+        // The jet keeps its angular momentum through the fin (§14): the
+        // upstream swirl arrives scaled by R̄_{k−1}/R̄_k.
+        let t = x * cav.inflow;
         let d00 = cav.mass - half;
         let d01 = c64::new(half, gof);
         let d02 = o * sigma; // imaginary: the coefficient is i Ω σ
@@ -184,7 +194,7 @@ impl Coeffs {
             Barotropy::Isothermal => (c64::new(1.0, 0.0), c64::new(-1.0, 0.0), 0.0, 0.0),
         };
         // Momentum (Eq. 21) divided by Ω.
-        let d22 = c64::new(df, -t);
+        let d22 = c64::new(df, -x);
         let b0 = cav.gap_forcing - i_times(gof, cav.volume_forcing);
         let upstream = if cav.upstream { 1.0 } else { 0.0 };
         let up = cav.up;

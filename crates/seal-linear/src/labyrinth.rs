@@ -55,6 +55,10 @@ pub(crate) struct Rows<'a> {
     pub gap_forcing: &'a [c64],
     /// F_v,k per unit modal amplitude (N − 1 values).
     pub volume_forcing: &'a [c64],
+    /// R̄_{k−1}/R̄_k of every cavity (1 for the first) of a stepped seal,
+    /// read by the through-flow exchange (docs/theory.md §14); `None` at
+    /// one radius.
+    pub inflow: Option<&'a [f64]>,
     /// Row 2 of each cavity.
     pub barotropy: Barotropy,
     /// Exit temperature and through-flow exchange.
@@ -272,6 +276,7 @@ impl Rows<'_> {
             gap_forcing: self.gap_forcing[c] - self.gap_forcing[c + 1],
             volume_forcing: self.volume_forcing[c],
             upstream: c > 0,
+            inflow: self.inflow.map_or(1.0, |r| r[c]),
         };
         Coeffs::of(&cavity, self.barotropy, self.options)
     }
@@ -653,6 +658,7 @@ mod tests {
             sigma: &c.sigma,
             gap_forcing: &c.a,
             volume_forcing: &c.fv,
+            inflow: None,
             barotropy,
             options,
         }

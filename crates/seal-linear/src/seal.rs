@@ -330,6 +330,7 @@ impl Seal {
             sigma: &[groups.sigma],
             gap_forcing: &a,
             volume_forcing: &fv,
+            inflow: None,
             barotropy,
             options,
         };

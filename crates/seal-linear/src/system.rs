@@ -228,6 +228,7 @@ impl SystemParams {
             gap_forcing: c64::new(self.f_a, 0.0),
             volume_forcing: c64::new(self.f_v, 0.0),
             upstream: false,
+            inflow: 1.0,
         };
         let (k, _) = Coeffs::of(&cavity, self.barotropy, self.options);
         let zero = c64::new(0.0, 0.0);

@@ -5,7 +5,7 @@
 
 use approx::assert_relative_eq;
 use seal_flow::{Gas, OperatingPoint};
-use seal_linear::{Barotropy, Labyrinth, Land, Mode, Motion, MultiGeometry, Options, Verdict, c64};
+use seal_linear::{Barotropy, Labyrinth, Land, Mode, Motion, MultiGeometry, MultiWorkspace, Options, Verdict, c64};
 
 /// The reference values are quoted to 9 significant figures; the issue asks
 /// for 1e-8 relative.
@@ -284,5 +284,43 @@ fn stepped_seals_match_the_independent_dense_solve() {
             let dense = s.evaluate_dense(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
             assert_relative_eq!(dense, want, max_relative = 1e-11);
         }
+    }
+}
+
+#[test]
+fn the_through_flow_exchange_of_a_stepped_seal_carries_angular_momentum() {
+    // generate.py `stepped_work` with the exchange (docs/theory.md §7, §14):
+    // the jet from cavity k − 1 brings its swirl perturbation scaled by
+    // R̄_{k−1}/R̄_k. Without that factor the same rows give −616526.17,
+    // +1954.2664 and −410.84250: 0.07–0.3 % away, far outside SAME_RTOL.
+    let exchange = Options { throughflow_momentum: true, ..Options::default() };
+    let gas = Gas::new(1.4, 287.05).unwrap();
+    let inside = MultiGeometry::stepped(
+        vec![0.126, 0.124, 0.122, 0.120],
+        L,
+        vec![5e-3, 4e-3, 6e-3],
+        vec![1e-4, 0.8e-4, 1.2e-4, 0.9e-4],
+        Land::Inside,
+        None,
+    )
+    .unwrap();
+    let inside = Labyrinth::new(gas, OperatingPoint::new(3e5, 300.0, 1e5).unwrap(), inside).unwrap();
+    let reference = seal(&STEPPED, Land::Outside, None);
+    let mixed = Motion { axial: 0.5, radial: 0.3, rotation: 1.0, centre: [L, 0.13] };
+    let rotation = Motion::rotation_about(-2.0 * L, 0.10);
+    for (s, f, nd, motion, swirl, want) in [
+        (&inside, 1800.0, 3, mixed, [20.0, 35.0, 50.0], -615376.271192599),
+        (&reference, 2450.0, 4, rotation, [40.0, 60.0, 80.0], 1948.582230492233),
+        (&reference, 2450.0, 8, rotation, [40.0, 60.0, 80.0], -411.1507216755068),
+    ] {
+        let s = s.clone().with_swirl(swirl.to_vec()).unwrap();
+        let mode = Mode::general(f, nd, s.geometry().rigid_shape(&motion).unwrap(), 1.0, None).unwrap();
+        let own = s.evaluate(&mode, Barotropy::HigherOrder, exchange).unwrap().work_per_cycle;
+        assert_relative_eq!(own, want, max_relative = SAME_RTOL);
+        let dense = s.evaluate_dense(&mode, Barotropy::HigherOrder, exchange).unwrap().work_per_cycle;
+        assert_relative_eq!(dense, want, max_relative = SAME_RTOL);
+        let summary =
+            s.summary_in(&mut MultiWorkspace::new(), &mode, Barotropy::HigherOrder, exchange).unwrap().work_per_cycle;
+        assert_relative_eq!(summary, want, max_relative = SAME_RTOL);
     }
 }

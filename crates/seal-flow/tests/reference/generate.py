@@ -109,10 +109,14 @@ def solve(a, b):
     return x
 
 
-def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing):
+def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, exchange=None):
     """Adds cavity k's HO rows (theory manual sections 8-10) to the dense
     system: mass, energy and the momentum row divided by Omega_k, with the
-    Doppler ratio d (1 without swirl) and the right side `forcing`."""
+    Doppler ratio d (1 without swirl) and the right side `forcing`. With
+    `exchange` (section 7's through-flow momentum) the momentum row gains
+    -i/(g om) V_k and, from the jet of cavity k-1, +i/(g om) times
+    `exchange` (the angular-momentum factor Rbar_{k-1}/Rbar_k of section 14)
+    times V_{k-1}."""
     P, R, V = 3 * k, 3 * k + 1, 3 * k + 2
     # mass
     rows[P][R] += 1j * g * om * d
@@ -132,6 +136,10 @@ def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing):
     # momentum
     rows[V][P] += sig
     rows[V][V] += d
+    if exchange is not None:
+        rows[V][V] -= 1j / (g * om)
+        if k > 0:
+            rows[V][3 * (k - 1) + 2] += 1j / (g * om) * exchange
 
 
 def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp):
@@ -165,7 +173,8 @@ def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp
     return sum(math.pi * surface * (r - xbar[k]) * p[k + 1] * p0 * amp * amp * x[3 * k].imag for k in range(nc))
 
 
-def stepped_work(p0, pe, t0, g, rg, radii, pitch, heights, gaps, freq, nd, motion, swirl, land_sign=1, normals=None):
+def stepped_work(p0, pe, t0, g, rg, radii, pitch, heights, gaps, freq, nd, motion, swirl, land_sign=1, normals=None,
+                 exchange=False):
     """A stepped labyrinth (theory manual section 14), in totals: fin j passes
     2 pi R_j H_j, cavity k holds 2 pi Rbar_k s_k L, sigma_k and the Doppler
     ratio at Rbar_k, W = sum 2 pi^2 Rbar_k p_k Im(P_k conj dA_k). The rigid
@@ -207,7 +216,8 @@ def stepped_work(p0, pe, t0, g, rg, radii, pitch, heights, gaps, freq, nd, motio
         d = 1 - nd * swirl[k] / (w * rbar)
         sig = nd * a_c / (w * rbar)
         forcing = dh[k] / gaps[k] - dh[k + 1] / gaps[k + 1] - 1j * g * om * d * da[k] / (heights[k] * pitch)
-        cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing)
+        inflow = (radii[k - 1] + radii[k]) / 2 / rbar if k > 0 else 1.0
+        cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, inflow if exchange else None)
     x = solve(rows, rhs)
     return sum(2 * math.pi ** 2 * (radii[k] + radii[k + 1]) / 2 * p[k + 1] * p0 * x[3 * k].imag * da[k] for k in range(nc))
 
@@ -308,6 +318,17 @@ if __name__ == "__main__":
         wpc = stepped_work(c["p0"], 1e5, 300.0, 1.4, 287.05, c["radii"], L, c["heights"], c["gaps"], c["freq"], c["nd"],
                            c["motion"], c["swirl"], c["land_sign"], c["normals"])
         print(f"    stepped {c['nd']} {c['freq']}: {wpc!r}")
+    # The through-flow exchange of a stepped seal: the first case, and the
+    # theory manual's stepped reference seal rotating about (-2L, 0.10 m)
+    # with a swirl per cavity.
+    c = stepped_cases[0]
+    wpc = stepped_work(c["p0"], 1e5, 300.0, 1.4, 287.05, c["radii"], L, c["heights"], c["gaps"], c["freq"], c["nd"],
+                       c["motion"], c["swirl"], c["land_sign"], c["normals"], exchange=True)
+    print(f"    stepped {c['nd']} {c['freq']} with the exchange: {wpc!r}")
+    for nd in [4, 8]:
+        wpc = stepped_work(3e5, 1e5, 300.0, 1.4, 287.05, [0.120, 0.122, 0.124, 0.126], L, [5e-3] * 3, [1e-4] * 4, 2450.0,
+                           nd, (0.0, 0.0, 1.0, -2 * L, 0.10), [40.0, 60.0, 80.0], 1, None, exchange=True)
+        print(f"    stepped reference ND {nd} with the exchange: {wpc!r}")
     for label, args in [("stator (the theory manual's reference)", ("stator", 0.3)), ("interlocking", ("interlocking", 0.3)), ("stator, inlet_ratio 0.6", ("stator", 0.6)),
                         ("rotor, viscosity 2e-5", ("rotor", 0.3, 2e-5))]:
         print(label, ", ".join(f"{u:.6f}" for u in swirl(*args)))
