@@ -515,6 +515,14 @@ def test_run_takes_a_stepped_seal_and_rigid_motions():
     assert sf.run(ROOT / "examples" / "stepped.toml")["modes"] == cli["modes"]
     with pytest.raises(ValueError, match="torsion_centre_radius is missing"):
         sf.run(dict(base, mode={"frequency": 2450.0, "torsion_centre": 0.0, "nodal_diameters": [0]}))
+    # The estimated swirl balances torques (section 14): seal-flow's
+    # independent generator gives these stationary swirls, and a vibrating
+    # rotor's frame takes off its surface speed at each cavity's mean radius.
+    swirl = {"rotor_speed": 1500.0, "inlet_ratio": 0.3, "fins_on": "rotor", "vibrating": "rotor"}
+    steady = sf.run(dict(rot, swirl=swirl))["steady"]
+    assert steady["cavity_swirl_stationary"] == pytest.approx([76.573174, 89.162612, 96.816807], abs=2e-6)
+    assert steady["cavity_swirl"] == pytest.approx(
+        [u - 1500.0 * r for u, r in zip(steady["cavity_swirl_stationary"], [0.121, 0.123, 0.125])], abs=1e-9)
 
 
 def test_report_writes_the_same_page_as_the_cli(tmp_path):
