@@ -207,7 +207,7 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             w.push(format!(
                 "cavity {}: swirl {} m/s exceeds {SWIRL_WARN_MACH} a_c = {} m/s: outside the low-Mach model",
                 k + 1,
-                show(u),
+                five_digits(u),
                 five_digits(SWIRL_WARN_MACH * a_c)
             ));
         }

@@ -104,6 +104,14 @@ fn a_stepped_seal_estimates_its_swirl_by_torques_and_converts_it_per_cavity_radi
     for ((u, rel), rbar) in stationary.iter().zip(&relative).zip([0.121, 0.123, 0.125]) {
         assert!((rel - (u - 1500.0 * rbar)).abs() < 1e-9, "{rel} vs {u} - 1500 * {rbar}");
     }
+    // Cavity 1 swirls at 76.573 − 181.5 = −104.93 m/s relative to the
+    // rotor, above 0.3 a_c: the warning gives the derived value as an
+    // engineer writes it.
+    let warnings: Vec<&str> = v["warnings"].as_array().unwrap().iter().map(|w| w.as_str().unwrap()).collect();
+    assert!(
+        warnings.contains(&"cavity 1: swirl -104.93 m/s exceeds 0.3 a_c = 104.17 m/s: outside the low-Mach model"),
+        "{warnings:?}"
+    );
 }
 
 #[test]
