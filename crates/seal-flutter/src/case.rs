@@ -405,6 +405,22 @@ impl CaseFile {
                 ));
             }
         }
+        // Vermes' carry-over is a straight-through correlation: where the tip
+        // radius steps by more than the next fin's clearance, the jet meets
+        // the step instead of the next clearance (docs/theory.md §14).
+        if let Some(d) = case.drawing.as_ref().filter(|d| d.carry_over == seal_flow::discharge::CarryOver::Vermes) {
+            let radii = case.seal.tip_radii();
+            let stepped: Vec<String> = (1..radii.len())
+                .filter(|&j| (radii[j] - radii[j - 1]).abs() > d.fins[j].clearance)
+                .map(|j| format!("fin {}", j + 1))
+                .collect();
+            if !stepped.is_empty() {
+                case.warnings.push(format!(
+                    "[discharge] carry_over = vermes on a stepped seal: the tip radius steps by more than the clearance before {}, so the jet meets the step, not the next clearance, and Vermes' straight-through carry-over overstates the leakage (give carry_over = \"none\")",
+                    stepped.join(", ")
+                ));
+            }
+        }
         Ok(case)
     }
 

@@ -266,3 +266,36 @@ fn a_torsion_centre_map_of_a_stepped_seal_rotates_about_the_cases_radius() {
     let nd1: Vec<&str> = text.lines().nth(2).unwrap().split(',').collect();
     assert_eq!(nd1[3].parse::<f64>().unwrap(), v["modes"][1]["work_per_cycle"].as_f64().unwrap());
 }
+
+#[test]
+fn vermes_carry_over_on_a_stepped_drawing_is_warned_about() {
+    // Steps of 2 mm against clearances of 0.3 mm: the jet meets the step.
+    let drawing = |radii: &str, carry: &str| {
+        format!(
+            "[operating]\np0 = 3.0e5\nt0 = 300.0\npe = 1.0e5\n[geometry]\ntip_radii = {radii}\npitch = 7.9e-3\nheight = 5.0e-3\nclearances = [3e-4, 3e-4, 3e-4, 3e-4]\ntip_width = 1.5e-4\n{carry}[mode]\nfrequency = 2450.0\ntorsion_centre = -15.8e-3\ntorsion_centre_radius = 0.10\nnodal_diameters = [0]\namplitude = 1e-5\n"
+        )
+    };
+    let warned = |text: &str, name: &str| -> Vec<String> {
+        let v = json(&["run", &case_with(name, text), "--json"]);
+        v["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|w| w.as_str().unwrap().to_owned())
+            .filter(|w| w.contains("carry_over = vermes on a stepped seal"))
+            .collect()
+    };
+    let w = warned(&drawing("[0.120, 0.122, 0.124, 0.126]", ""), "steps.toml");
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(w[0].contains("before fin 2, fin 3, fin 4") && w[0].contains("carry_over = \"none\""), "{w:?}");
+    // Only the steps larger than the clearance are named.
+    let w = warned(&drawing("[0.120, 0.1201, 0.123, 0.1231]", ""), "one-step.toml");
+    assert!(w.len() == 1 && w[0].contains("before fin 3,") && !w[0].contains("fin 2"), "{w:?}");
+    // No carry-over, steps within the clearance, or a straight seal: no warning.
+    assert!(
+        warned(&drawing("[0.120, 0.122, 0.124, 0.126]", "[discharge]\ncarry_over = \"none\"\n"), "none.toml")
+            .is_empty()
+    );
+    assert!(warned(&drawing("[0.1200, 0.1201, 0.1202, 0.1203]", ""), "small.toml").is_empty());
+    assert!(warned(&drawing("[0.123, 0.123, 0.123, 0.123]", ""), "straight.toml").is_empty());
+}
