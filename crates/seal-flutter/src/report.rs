@@ -236,6 +236,9 @@ fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
     if case.swirl.iter().any(|&u| u != 0.0) {
         row(o, "cavity swirl U_k (relative to the vibrating part)", list(&case.swirl, 3), "m/s");
     }
+    if let Some(u) = &case.swirl_stationary {
+        row(o, "cavity swirl, stationary frame (estimated, docs/theory.md §9)", list(u, 3), "m/s");
+    }
     o.push_str("</table>\n");
     let _ = write!(
         o,
@@ -290,18 +293,26 @@ fn steady_section(o: &mut String, case: &Case, id: &str) {
         }
         o.push_str("</tr>\n");
     }
-    o.push_str("</table>\n<h3>Per cavity</h3>\n<table>\n<tr><th>cavity</th><th>p<sub>k</sub> (Pa)</th><th>ρ<sub>k</sub> (kg/m³)</th><th>h′<sub>k</sub></th><th>swirl U<sub>k</sub> (m/s)</th></tr>\n");
+    o.push_str("</table>\n<h3>Per cavity</h3>\n<table>\n<tr><th>cavity</th><th>p<sub>k</sub> (Pa)</th><th>ρ<sub>k</sub> (kg/m³)</th><th>h′<sub>k</sub></th><th>swirl U<sub>k</sub> (m/s)</th>");
+    if case.swirl_stationary.is_some() {
+        o.push_str("<th>estimated U<sub>k</sub>, stationary (m/s)</th>");
+    }
+    o.push_str("</tr>\n");
     let (p, rho, h) = (s.cavity_pressures(), s.cavity_densities(), s.h_primes());
     for k in 0..s.cavities() {
-        let _ = writeln!(
+        let _ = write!(
             o,
-            "<tr><td>{}</td><td>{:.6e}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            "<tr><td>{}</td><td>{:.6e}</td><td>{}</td><td>{}</td><td>{}</td>",
             k + 1,
             p[k],
             digits(rho[k], 5),
             digits(h[k], 6),
             digits(case.swirl.get(k).copied().unwrap_or(0.0), 3)
         );
+        if let Some(u) = case.swirl_stationary.as_ref().and_then(|u| u.get(k)) {
+            let _ = write!(o, "<td>{}</td>", digits(*u, 3));
+        }
+        o.push_str("</tr>\n");
     }
     o.push_str("</table>\n</section>\n");
 }

@@ -195,6 +195,28 @@ fn the_report_renders_in_a_real_browser() {
 const HOSTILE: &str = include_str!("cases/hostile.toml");
 
 #[test]
+fn an_estimated_swirl_is_shown_in_both_frames() {
+    // The fins on the rotor give docs/theory.md §9's reference swirl
+    // (74.2303 … 98.4435 m/s). A vibrating rotor: the relative swirl is the
+    // estimate less its surface speed (1200 rad/s × 0.15 m = 180 m/s), both
+    // in the report.
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/swirl-estimate.toml"))
+        .unwrap()
+        .replace("fins_on = \"stator\"", "fins_on = \"rotor\"")
+        .replace("vibrating = \"stator\"", "vibrating = \"rotor\"");
+    let case = case_with("estimate-rotor.toml", &text);
+    let (_, html) = report_of(&["run", &case], "estimate-rotor.html");
+    assert!(html.contains(
+        "<tr><th class=\"l\">cavity swirl, stationary frame (estimated, docs/theory.md §9)</th><td>74.230, 86.396, 93.859, 98.443</td><td class=\"l\">m/s</td></tr>"
+    ));
+    assert!(html.contains("<th>estimated U<sub>k</sub>, stationary (m/s)</th>"));
+    assert!(html.contains("<td>-105.770</td><td>74.230</td></tr>"), "cavity 1: 74.230 - 180 m/s relative");
+    // Without an estimate neither appears.
+    let (_, plain) = report_of(&["run", "examples/four-fin.toml"], "plain-swirl.html");
+    assert!(!plain.contains("stationary"));
+}
+
+#[test]
 fn markup_in_a_case_is_shown_not_run() {
     // A case named and commented <script>…</script>: escaped wherever it is
     // echoed (title, header, the case text, the figures' titles).
