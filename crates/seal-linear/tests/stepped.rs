@@ -291,8 +291,8 @@ fn stepped_seals_match_the_independent_dense_solve() {
 fn the_through_flow_exchange_of_a_stepped_seal_carries_angular_momentum() {
     // generate.py `stepped_work` with the exchange (docs/theory.md §7, §14):
     // the jet from cavity k − 1 brings its swirl perturbation scaled by
-    // R̄_{k−1}/R̄_k. Without that factor the same rows give −616526.17,
-    // +1954.2664 and −410.84250: 0.07–0.3 % away, far outside SAME_RTOL.
+    // R̄_{k−1}/R̄_k. Without that factor the same generator gives the
+    // `without` values: 0.07–0.3 % away, far outside SAME_RTOL.
     let exchange = Options { throughflow_momentum: true, ..Options::default() };
     let gas = Gas::new(1.4, 287.05).unwrap();
     let inside = MultiGeometry::stepped(
@@ -308,15 +308,17 @@ fn the_through_flow_exchange_of_a_stepped_seal_carries_angular_momentum() {
     let reference = seal(&STEPPED, Land::Outside, None);
     let mixed = Motion { axial: 0.5, radial: 0.3, rotation: 1.0, centre: [L, 0.13] };
     let rotation = Motion::rotation_about(-2.0 * L, 0.10);
-    for (s, f, nd, motion, swirl, want) in [
-        (&inside, 1800.0, 3, mixed, [20.0, 35.0, 50.0], -615376.271192599),
-        (&reference, 2450.0, 4, rotation, [40.0, 60.0, 80.0], 1948.582230492233),
-        (&reference, 2450.0, 8, rotation, [40.0, 60.0, 80.0], -411.1507216755068),
+    for (s, f, nd, motion, swirl, want, without) in [
+        (&inside, 1800.0, 3, mixed, [20.0, 35.0, 50.0], -615376.271192599, -616526.1711999406),
+        (&reference, 2450.0, 4, rotation, [40.0, 60.0, 80.0], 1948.582230492233, 1954.266423157243),
+        (&reference, 2450.0, 8, rotation, [40.0, 60.0, 80.0], -411.1507216755068, -410.84250233624266),
     ] {
         let s = s.clone().with_swirl(swirl.to_vec()).unwrap();
         let mode = Mode::general(f, nd, s.geometry().rigid_shape(&motion).unwrap(), 1.0, None).unwrap();
         let own = s.evaluate(&mode, Barotropy::HigherOrder, exchange).unwrap().work_per_cycle;
         assert_relative_eq!(own, want, max_relative = SAME_RTOL);
+        let moved = (own / without - 1.0).abs();
+        assert!((7e-4..3e-3).contains(&moved), "the factor moves W by {moved}");
         let dense = s.evaluate_dense(&mode, Barotropy::HigherOrder, exchange).unwrap().work_per_cycle;
         assert_relative_eq!(dense, want, max_relative = SAME_RTOL);
         let summary =

@@ -174,13 +174,15 @@ def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp
 
 
 def stepped_work(p0, pe, t0, g, rg, radii, pitch, heights, gaps, freq, nd, motion, swirl, land_sign=1, normals=None,
-                 exchange=False):
+                 exchange=None):
     """A stepped labyrinth (theory manual section 14), in totals: fin j passes
     2 pi R_j H_j, cavity k holds 2 pi Rbar_k s_k L, sigma_k and the Doppler
     ratio at Rbar_k, W = sum 2 pi^2 Rbar_k p_k Im(P_k conj dA_k). The rigid
     motion (u_z, u_r, theta, z_c, r_c) gives dH_j = -u(tip_j).n_j and, by the
     chord rule, dA_k = -l_k u(m_k).n_k; r is measured toward the land
-    (land_sign = -1 flips it for a land inside the tips)."""
+    (land_sign = -1 flips it for a land inside the tips). `exchange`: None
+    (off), "angular" (section 14: the jet keeps its angular momentum) or
+    "linear" (the upstream swirl as it is, for comparison)."""
     n = len(gaps)
     uz, ur, th, zc, rc = motion
     m_scaled, pc = multi_fin(p0 / pe, [radii[j] * gaps[j] for j in range(n)], g)
@@ -216,7 +218,7 @@ def stepped_work(p0, pe, t0, g, rg, radii, pitch, heights, gaps, freq, nd, motio
         d = 1 - nd * swirl[k] / (w * rbar)
         sig = nd * a_c / (w * rbar)
         forcing = dh[k] / gaps[k] - dh[k + 1] / gaps[k + 1] - 1j * g * om * d * da[k] / (heights[k] * pitch)
-        inflow = (radii[k - 1] + radii[k]) / 2 / rbar if k > 0 else 1.0
+        inflow = (radii[k - 1] + radii[k]) / 2 / rbar if k > 0 and exchange == "angular" else 1.0
         cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, inflow if exchange else None)
     x = solve(rows, rhs)
     return sum(2 * math.pi ** 2 * (radii[k] + radii[k + 1]) / 2 * p[k + 1] * p0 * x[3 * k].imag * da[k] for k in range(nc))
@@ -322,13 +324,14 @@ if __name__ == "__main__":
     # theory manual's stepped reference seal rotating about (-2L, 0.10 m)
     # with a swirl per cavity.
     c = stepped_cases[0]
-    wpc = stepped_work(c["p0"], 1e5, 300.0, 1.4, 287.05, c["radii"], L, c["heights"], c["gaps"], c["freq"], c["nd"],
-                       c["motion"], c["swirl"], c["land_sign"], c["normals"], exchange=True)
-    print(f"    stepped {c['nd']} {c['freq']} with the exchange: {wpc!r}")
-    for nd in [4, 8]:
-        wpc = stepped_work(3e5, 1e5, 300.0, 1.4, 287.05, [0.120, 0.122, 0.124, 0.126], L, [5e-3] * 3, [1e-4] * 4, 2450.0,
-                           nd, (0.0, 0.0, 1.0, -2 * L, 0.10), [40.0, 60.0, 80.0], 1, None, exchange=True)
-        print(f"    stepped reference ND {nd} with the exchange: {wpc!r}")
+    for kind in ["angular", "linear"]:
+        wpc = stepped_work(c["p0"], 1e5, 300.0, 1.4, 287.05, c["radii"], L, c["heights"], c["gaps"], c["freq"], c["nd"],
+                           c["motion"], c["swirl"], c["land_sign"], c["normals"], exchange=kind)
+        print(f"    stepped {c['nd']} {c['freq']} with the exchange ({kind}): {wpc!r}")
+        for nd in [4, 8]:
+            wpc = stepped_work(3e5, 1e5, 300.0, 1.4, 287.05, [0.120, 0.122, 0.124, 0.126], L, [5e-3] * 3, [1e-4] * 4,
+                               2450.0, nd, (0.0, 0.0, 1.0, -2 * L, 0.10), [40.0, 60.0, 80.0], 1, None, exchange=kind)
+            print(f"    stepped reference ND {nd} with the exchange ({kind}): {wpc!r}")
     for label, args in [("stator (the theory manual's reference)", ("stator", 0.3)), ("interlocking", ("interlocking", 0.3)), ("stator, inlet_ratio 0.6", ("stator", 0.6)),
                         ("rotor, viscosity 2e-5", ("rotor", 0.3, 2e-5))]:
         print(label, ", ".join(f"{u:.6f}" for u in swirl(*args)))
