@@ -352,7 +352,8 @@ pub struct SwirlSection {
     pub cavities: Option<Vec<f64>>,
     /// rad/s, + toward +z: estimate the swirl from the machine.
     pub rotor_speed: Option<f64>,
-    /// Pre-swirl / (rotor_speed · radius).
+    /// Pre-swirl / (rotor_speed · radius): the swirl entering cavity 1, at
+    /// cavity 1's mean radius R̄_1 for a stepped seal (docs/theory.md §14).
     pub inlet_ratio: Option<f64>,
     /// "rotor" | "stator" | "interlocking".
     pub fins_on: Option<FinsOn>,
