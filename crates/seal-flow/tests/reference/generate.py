@@ -109,15 +109,24 @@ def solve(a, b):
     return x
 
 
-def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, exchange=None):
+def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, exchange=None, exit_temperature=False):
     """Adds cavity k's HO rows (theory manual sections 8-10) to the dense
     system: mass, energy and the momentum row divided by Omega_k, with the
     Doppler ratio d (1 without swirl) and the right side `forcing`. With
     `exchange` (section 7's through-flow momentum) the momentum row gains
     -i/(g om) V_k and, from the jet of cavity k-1, +i/(g om) times
     `exchange` (the angular-momentum factor Rbar_{k-1}/Rbar_k of section 14)
-    times V_{k-1}."""
+    times V_{k-1}. With `exit_temperature` (section 7) every fin's flow
+    perturbation gains -(P - Rh)/2 of the cavity upstream of it (none for
+    the supply): cavity k's outflow through fin k+1 minus its inflow
+    through fin k."""
     P, R, V = 3 * k, 3 * k + 1, 3 * k + 2
+    if exit_temperature:
+        rows[P][P] -= 0.5
+        rows[P][R] += 0.5
+        if k > 0:
+            rows[P][3 * (k - 1)] += 0.5
+            rows[P][3 * (k - 1) + 1] -= 0.5
     # mass
     rows[P][R] += 1j * g * om * d
     rows[P][V] += 1j * om * sig
@@ -142,7 +151,8 @@ def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, exchange=None):
             rows[V][3 * (k - 1) + 2] += 1j / (g * om) * exchange
 
 
-def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp):
+def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp, exit_temperature=False,
+               exchange=False):
     """The N-fin linear HO work per cycle (theory manual section 8): the
     3(N-1) rows in (P_k, Rh_k, V_k) per cavity, normalised by each cavity's
     own p_k and rho_k, solved densely; W = sum pi S (r - xi_k) p_k amp^2 Im P_k."""
@@ -167,7 +177,8 @@ def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp
         vol = heights[k] * pitch
         om = w * rho * vol / (g * m_dot)
         fv = (r - xbar[k]) / heights[k]
-        cavity_rows(rows, rhs, k, nc, gj, g, om, 1.0, sigma, a_t[k] - a_t[k + 1] - 1j * g * om * fv)
+        cavity_rows(rows, rhs, k, nc, gj, g, om, 1.0, sigma, a_t[k] - a_t[k + 1] - 1j * g * om * fv,
+                    1.0 if exchange else None, exit_temperature)
     x = solve(rows, rhs)
     surface = 2 * math.pi * radius * pitch
     return sum(math.pi * surface * (r - xbar[k]) * p[k + 1] * p0 * amp * amp * x[3 * k].imag for k in range(nc))
@@ -302,6 +313,9 @@ if __name__ == "__main__":
                                      ([5e-3, 3e-3], [1e-4, 0.4e-4, 1e-4], 6e5, 5, 2e-3)]:
         wpc = n_fin_work(p0, 1e5, 300.0, 1.4, 287.05, 0.12, 7.9e-3, heights, gaps, 2450.0, nd, r, 1e-3)
         print(f"    ({heights!r}, {gaps!r}, {p0!r}, {nd}, {r!r}, {wpc!r}),")
+        for t, x in [(True, False), (False, True), (True, True)]:
+            wpc = n_fin_work(p0, 1e5, 300.0, 1.4, 287.05, 0.12, 7.9e-3, heights, gaps, 2450.0, nd, r, 1e-3, t, x)
+            print(f"        exit temperature {t}, exchange {x}: {wpc!r}")
     L = 7.9e-3
     stepped_cases = [
         # land inside, radii falling, a mixed motion, a swirl per cavity
