@@ -20,6 +20,12 @@ fn root() -> PathBuf {
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
         "docs/theory.md",
+        "through `run --json` to 1e-12 without the options, with each and with both",
+        "crates/seal-flutter/tests/features.rs",
+        "n_fins_with_unequal_heights_gaps_and_choked_fins_match_an_independent_solve",
+    ),
+    (
+        "docs/theory.md",
         "same generator's dense solve, to 1e-12 through the O(N) solve, the dense LU and the summary solve",
         "crates/seal-linear/tests/stepped.rs",
         "the_through_flow_exchange_of_a_stepped_seal_carries_angular_momentum",
