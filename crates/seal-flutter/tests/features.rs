@@ -538,7 +538,8 @@ fn n_fins_with_unequal_heights_gaps_and_choked_fins_match_an_independent_solve()
     // steady state (a choked exit; a choked middle fin that chokes the
     // next), W at amplitude 1e-3 rad, 2450 Hz, HO; without the options,
     // then with the exit temperature, the through-flow exchange and both
-    // (§7, §8: written there from the fin flows, not from the cavity table).
+    // (§7, §8: written there from the fin flows, not from the cavity table),
+    // and both under the CV and isothermal barotropies.
     for (heights, gaps, p0, nd, r, want) in [
         (
             "5e-3, 4e-3, 6e-3",
@@ -546,7 +547,14 @@ fn n_fins_with_unequal_heights_gaps_and_choked_fins_match_an_independent_solve()
             3e5,
             0,
             3.95e-3,
-            [-0.000177371525653674, -0.0001769500012511492, -0.000177371525653674, -0.0001769500012511492],
+            [
+                -0.000177371525653674,
+                -0.0001769500012511492,
+                -0.000177371525653674,
+                -0.0001769500012511492,
+                -0.00017606607292023257,
+                -0.00011905086511114705,
+            ],
         ),
         (
             "5e-3, 4e-3, 6e-3",
@@ -554,7 +562,14 @@ fn n_fins_with_unequal_heights_gaps_and_choked_fins_match_an_independent_solve()
             3e5,
             3,
             -8e-3,
-            [0.00043801017356481114, 0.00043979554456096066, 0.0004351703798475324, 0.0004369567042062648],
+            [
+                0.00043801017356481114,
+                0.00043979554456096066,
+                0.0004351703798475324,
+                0.0004369567042062648,
+                0.0004405263641468312,
+                0.0002830518930578784,
+            ],
         ),
         (
             "5e-3, 3e-3",
@@ -562,20 +577,35 @@ fn n_fins_with_unequal_heights_gaps_and_choked_fins_match_an_independent_solve()
             6e5,
             5,
             2e-3,
-            [-8.115125772019144e-05, -5.339660872545301e-05, -0.00017146065893327864, -0.00015528867445520106],
+            [
+                -8.115125772019144e-05,
+                -5.339660872545301e-05,
+                -0.00017146065893327864,
+                -0.00015528867445520106,
+                -0.0001154721860409488,
+                -5.020849867456875e-05,
+            ],
         ),
     ] {
-        for ((t, x), want) in [(false, false), (true, false), (false, true), (true, true)].into_iter().zip(want) {
+        let runs = [
+            ("ho", false, false),
+            ("ho", true, false),
+            ("ho", false, true),
+            ("ho", true, true),
+            ("cv", true, true),
+            ("isothermal", true, true),
+        ];
+        for ((b, t, x), want) in runs.into_iter().zip(want) {
             let text = format!(
                 "[gas]\ngamma = 1.4\nr_gas = 287.05\n[operating]\np0 = {p0}\nt0 = 300.0\npe = 1e5\n[geometry]\nradius = 0.12\n\
                  pitch = 7.9e-3\nheights = [{heights}]\ngaps = [{gaps}]\n[mode]\nfrequency = 2450.0\ntorsion_centre = {r}\n\
-                 nodal_diameters = [{nd}]\namplitude = 1e-3\n[model]\nexit_temperature = {t}\nthroughflow_momentum = {x}\n"
+                 nodal_diameters = [{nd}]\namplitude = 1e-3\n[model]\nbarotropy = \"{b}\"\nexit_temperature = {t}\nthroughflow_momentum = {x}\n"
             );
             let doc = json(&["run", &case_with("n-fin-ref.toml", &text), "--json"]);
             let w = doc["modes"][0]["work_per_cycle"].as_f64().unwrap();
             assert!(
                 (w / want - 1.0).abs() < 1e-12,
-                "heights [{heights}], gaps [{gaps}], ND {nd}, options ({t}, {x}): {w} vs {want}"
+                "heights [{heights}], gaps [{gaps}], ND {nd}, {b} with options ({t}, {x}): {w} vs {want}"
             );
         }
     }

@@ -109,7 +109,7 @@ def solve(a, b):
     return x
 
 
-def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, exchange=None, exit_temperature=False):
+def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, exchange=None, exit_temperature=False, barotropy="ho"):
     """Adds cavity k's HO rows (theory manual sections 8-10) to the dense
     system: mass, energy and the momentum row divided by Omega_k, with the
     Doppler ratio d (1 without swirl) and the right side `forcing`. With
@@ -119,7 +119,9 @@ def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, exchange=None, exi
     times V_{k-1}. With `exit_temperature` (section 7) every fin's flow
     perturbation gains -(P - Rh)/2 of the cavity upstream of it (none for
     the supply): cavity k's outflow through fin k+1 minus its inflow
-    through fin k."""
+    through fin k. `barotropy`: "ho" (the energy equation, with the inflow's
+    temperature perturbation from upstream), "cv" (P = g Rh) or
+    "isothermal" (P = Rh)."""
     P, R, V = 3 * k, 3 * k + 1, 3 * k + 2
     if exit_temperature:
         rows[P][P] -= 0.5
@@ -137,11 +139,15 @@ def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, exchange=None, exi
         rows[P][3 * (k + 1)] -= gj[k + 1]
     rhs[P] = forcing
     # energy
-    rows[R][P] += 1 + 1j * om * d
-    rows[R][R] -= 1 + 1j * g * om * d
-    if k > 0:
-        rows[R][3 * (k - 1)] -= 1
-        rows[R][3 * (k - 1) + 1] += 1
+    if barotropy == "ho":
+        rows[R][P] += 1 + 1j * om * d
+        rows[R][R] -= 1 + 1j * g * om * d
+        if k > 0:
+            rows[R][3 * (k - 1)] -= 1
+            rows[R][3 * (k - 1) + 1] += 1
+    else:
+        rows[R][P] += 1
+        rows[R][R] -= g if barotropy == "cv" else 1
     # momentum
     rows[V][P] += sig
     rows[V][V] += d
@@ -152,7 +158,7 @@ def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, exchange=None, exi
 
 
 def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp, exit_temperature=False,
-               exchange=False):
+               exchange=False, barotropy="ho"):
     """The N-fin linear HO work per cycle (theory manual section 8): the
     3(N-1) rows in (P_k, Rh_k, V_k) per cavity, normalised by each cavity's
     own p_k and rho_k, solved densely; W = sum pi S (r - xi_k) p_k amp^2 Im P_k."""
@@ -178,7 +184,7 @@ def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp
         om = w * rho * vol / (g * m_dot)
         fv = (r - xbar[k]) / heights[k]
         cavity_rows(rows, rhs, k, nc, gj, g, om, 1.0, sigma, a_t[k] - a_t[k + 1] - 1j * g * om * fv,
-                    1.0 if exchange else None, exit_temperature)
+                    1.0 if exchange else None, exit_temperature, barotropy)
     x = solve(rows, rhs)
     surface = 2 * math.pi * radius * pitch
     return sum(math.pi * surface * (r - xbar[k]) * p[k + 1] * p0 * amp * amp * x[3 * k].imag for k in range(nc))
@@ -316,6 +322,9 @@ if __name__ == "__main__":
         for t, x in [(True, False), (False, True), (True, True)]:
             wpc = n_fin_work(p0, 1e5, 300.0, 1.4, 287.05, 0.12, 7.9e-3, heights, gaps, 2450.0, nd, r, 1e-3, t, x)
             print(f"        exit temperature {t}, exchange {x}: {wpc!r}")
+        for b in ["cv", "isothermal"]:
+            wpc = n_fin_work(p0, 1e5, 300.0, 1.4, 287.05, 0.12, 7.9e-3, heights, gaps, 2450.0, nd, r, 1e-3, True, True, b)
+            print(f"        {b}, both options: {wpc!r}")
     L = 7.9e-3
     stepped_cases = [
         # land inside, radii falling, a mixed motion, a swirl per cavity
