@@ -20,6 +20,12 @@ fn root() -> PathBuf {
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
         "docs/theory.md",
+        "the rotation's clearances matches the κ-forced linear W to 1e-6 at Δθ = 1e-5 on a stepped seal",
+        "crates/seal-flutter/tests/stepped.rs",
+        "a_stepped_seal_from_the_drawing_matches_its_nonlinear_chain",
+    ),
+    (
+        "docs/theory.md",
         "through `run --json` to 1e-12 without the options, with each and with both",
         "crates/seal-flutter/tests/features.rs",
         "n_fins_with_unequal_heights_gaps_and_choked_fins_match_an_independent_solve",

@@ -299,3 +299,26 @@ fn vermes_carry_over_on_a_stepped_drawing_is_warned_about() {
     assert!(warned(&drawing("[0.1200, 0.1201, 0.1202, 0.1203]", ""), "small.toml").is_empty());
     assert!(warned(&drawing("[0.123, 0.123, 0.123, 0.123]", ""), "straight.toml").is_empty());
 }
+
+#[test]
+fn a_stepped_seal_from_the_drawing_matches_its_nonlinear_chain() {
+    // §13 and §14 together: the chained nonlinear ND 0 cavities, fins at
+    // their own radii, each effective gap H_j(c_j(t)) from the drawing as
+    // the rotation about (−3L, 0.10 m) moves the clearances, against the
+    // κ-forced linear W, with Vermes' carry-over and without it.
+    let text = |carry: &str| {
+        format!(
+            "[operating]\np0 = 3.0e5\nt0 = 300.0\npe = 1.0e5\n[geometry]\ntip_radii = [0.120, 0.122, 0.124, 0.126]\npitch = 3.175e-3\nheight = 3.175e-3\nclearances = [3e-4, 3e-4, 2.5e-4, 3e-4]\ntip_width = 1.5e-4\n[discharge]\ncarry_over = \"{carry}\"\n[mode]\nfrequency = 2450.0\ntorsion_centre = -9.525e-3\ntorsion_centre_radius = 0.10\nnodal_diameters = [0]\namplitude = 1e-5\n"
+        )
+    };
+    let mut linear = Vec::new();
+    for carry in ["vermes", "none"] {
+        let v = json(&["transient", &case_with(&format!("drawn-{carry}.toml"), &text(carry)), "--nd", "0", "--json"]);
+        let r = v["runs"][0]["ratio"].as_f64().unwrap();
+        assert!((r - 1.0).abs() < 1e-6, "{carry}: nonlinear / linear W = {r}");
+        linear.push(v["runs"][0]["work_per_cycle_linear"].as_f64().unwrap());
+    }
+    // The steps (2 mm) exceed the clearances (0.3 mm), where carry-over is
+    // warned about: on this seal it decides the verdict.
+    assert!(linear[0] > 0.0 && linear[1] < 0.0, "W with and without carry-over: {linear:?}");
+}
