@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Independent reference values for crates/seal-flow/tests/reference.rs
 (and the N-fin work of crates/seal-flutter/tests/features.rs, the stepped
-seals of crates/seal-linear/tests/stepped.rs).
+seals of crates/seal-linear/tests/stepped.rs and their swirl estimate).
 
-Written from docs/theory.md (sections 1 and 9) alone, in plain Python
+Written from docs/theory.md (sections 1, 7-9 and 14) alone, in plain Python
 floats with bisection (no code shared with the Rust crates), as SciPy keeps
 its mpmath generators beside the values they produce. Run it and paste the
 printed table into reference.rs when the physics changes:
@@ -159,9 +159,10 @@ def cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, exchange=None, exi
 
 def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp, exit_temperature=False,
                exchange=False, barotropy="ho"):
-    """The N-fin linear HO work per cycle (theory manual section 8): the
-    3(N-1) rows in (P_k, Rh_k, V_k) per cavity, normalised by each cavity's
-    own p_k and rho_k, solved densely; W = sum pi S (r - xi_k) p_k amp^2 Im P_k."""
+    """The N-fin linear work per cycle (theory manual section 8; HO unless
+    `barotropy`, section 7's options on request): the 3(N-1) rows in
+    (P_k, Rh_k, V_k) per cavity, normalised by each cavity's own p_k and
+    rho_k, solved densely; W = sum pi S (r - xi_k) p_k amp^2 Im P_k."""
     n = len(gaps)
     m_scaled, pc = multi_fin(p0 / pe, gaps, g)
     p = [1.0] + pc + [pe / p0]
