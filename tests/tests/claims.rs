@@ -20,7 +20,7 @@ fn root() -> PathBuf {
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
         "docs/theory.md",
-        "the rotation's clearances matches the κ-forced linear W to 1e-6 at Δθ = 1e-5 on a stepped seal",
+        "the rotation's clearances match the κ-forced linear W to 1e-6 at Δθ = 1e-5 on a stepped seal",
         "crates/seal-flutter/tests/stepped.rs",
         "a_stepped_seal_from_the_drawing_matches_its_nonlinear_chain",
     ),
