@@ -411,7 +411,7 @@ impl CaseFile {
         if let Some(d) = case.drawing.as_ref().filter(|d| d.carry_over == seal_flow::discharge::CarryOver::Vermes) {
             let radii = case.seal.tip_radii();
             let stepped: Vec<String> = (1..radii.len())
-                .filter(|&j| (radii[j] - radii[j - 1]).abs() > d.fins[j].clearance)
+                .filter(|&j| d.fins.get(j).is_some_and(|f| (radii[j] - radii[j - 1]).abs() > f.clearance))
                 .map(|j| format!("fin {}", j + 1))
                 .collect();
             if !stepped.is_empty() {
