@@ -540,6 +540,14 @@ fn n_fins_with_unequal_heights_gaps_and_choked_fins_match_an_independent_solve()
     // then with the exit temperature, the through-flow exchange and both
     // (§7, §8: written there from the fin flows, not from the cavity table),
     // and both under the CV and isothermal barotropies.
+    let runs = [
+        ("ho", false, false),
+        ("ho", true, false),
+        ("ho", false, true),
+        ("ho", true, true),
+        ("cv", true, true),
+        ("isothermal", true, true),
+    ];
     for (heights, gaps, p0, nd, r, want) in [
         (
             "5e-3, 4e-3, 6e-3",
@@ -587,14 +595,6 @@ fn n_fins_with_unequal_heights_gaps_and_choked_fins_match_an_independent_solve()
             ],
         ),
     ] {
-        let runs = [
-            ("ho", false, false),
-            ("ho", true, false),
-            ("ho", false, true),
-            ("ho", true, true),
-            ("cv", true, true),
-            ("isothermal", true, true),
-        ];
         for ((b, t, x), want) in runs.into_iter().zip(want) {
             let text = format!(
                 "[gas]\ngamma = 1.4\nr_gas = 287.05\n[operating]\np0 = {p0}\nt0 = 300.0\npe = 1e5\n[geometry]\nradius = 0.12\n\
