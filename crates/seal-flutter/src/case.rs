@@ -552,12 +552,17 @@ impl CaseFile {
     ) -> Result<(Vec<Mode>, Vec<Option<Motion>>), UserError> {
         let fins = geometry.fins();
         let err = |msg: String| UserError::new(format!("{source}: {msg}"));
-        let stepped = !geometry.is_straight();
+        let by_chord = geometry.rotation_needs_centre_radius();
+        let why = if geometry.is_straight() {
+            "a land normal is not radial, so a rotation's gap changes depend"
+        } else {
+            "the tip radii differ, so a rotation's gap and area changes depend"
+        };
         // A rotation about (z_c, r_c): kept as the torsion of §10 on a
-        // straight seal (r_c does not matter there), turned into the chord
-        // rule's shape on a stepped one.
+        // straight seal with radial lands (r_c does not matter there),
+        // turned into the chord rule's shape otherwise.
         let rotation = |section: &str, zc: f64, rc: Option<f64>| -> Result<Option<Motion>, UserError> {
-            match (stepped, rc) {
+            match (by_chord, rc) {
                 (false, _) => Ok(None),
                 (true, Some(rc)) => {
                     seal_flow::param::check::finite("torsion_centre_radius", rc)
@@ -565,7 +570,7 @@ impl CaseFile {
                     Ok(Some(Motion::rotation_about(zc, rc)))
                 }
                 (true, None) => Err(err(format!(
-                    "{section} torsion_centre_radius is missing: the tip radii differ, so a rotation's gap and area changes depend on the centre's radius (m, absolute; docs/theory.md section 14)"
+                    "{section} torsion_centre_radius is missing: {why} on the centre's radius (m, absolute; docs/theory.md section 14)"
                 ))),
             }
         };
@@ -733,13 +738,14 @@ impl Case {
         Path::new(&self.source).file_name().map_or_else(|| self.source.clone(), |n| n.to_string_lossy().into_owned())
     }
 
-    /// The radius r_c of the centre when every mode is a unit rotation of a
-    /// stepped seal about one centre radius (docs/theory.md §14): such modes
+    /// The radius r_c of the centre when every mode is a unit rotation
+    /// about one centre radius of a seal whose rotations depend on it (a
+    /// stepped seal or a fin facing a riser, docs/theory.md §14): such modes
     /// are rotations that `map --r-range` may move axially.
     pub fn rotation_radius(&self) -> Option<f64> {
         let first = self.motions.first().copied().flatten()?;
         let unit = |m: &Motion| m.axial == 0.0 && m.radial == 0.0 && m.rotation == 1.0;
-        (self.seal.is_stepped()
+        (self.seal.geometry().rotation_needs_centre_radius()
             && self.motions.iter().all(|m| m.is_some_and(|m| unit(&m) && m.centre[1] == first.centre[1])))
         .then_some(first.centre[1])
     }

@@ -346,21 +346,21 @@ pub fn monte_carlo(
             ));
         }
     }
+    let mut nominal_file = file.clone();
+    nominal_file.uncertainty = None;
+    let nominal_case = nominal_file.validate(source)?;
     if inputs.contains(&Input::TorsionCentreRadius) {
-        let stepped = file.geometry.tip_radii.as_ref().is_some_and(|r| r.iter().any(|&x| x != r[0]));
+        let stepped = nominal_case.seal.geometry().rotation_needs_centre_radius();
         let rotations = file.mode.is_some()
             || file.modes.as_ref().is_some_and(|list| {
                 list.iter().any(|e| e.torsion_centre.is_some() || e.motion.is_some_and(|m| m.rotation != 0.0))
             });
         if !(stepped && rotations) {
             return Err(err(
-                "torsion_centre_radius needs a stepped seal ([geometry] tip_radii that differ) with rotating modes ([mode], or [[modes]] with torsion_centre or a motion's rotation): elsewhere the centre's radius does not change W".into(),
+                "torsion_centre_radius needs a stepped seal ([geometry] tip_radii that differ, or a land normal that is not radial) with rotating modes ([mode], or [[modes]] with torsion_centre or a motion's rotation): elsewhere the centre's radius does not change W".into(),
             ));
         }
     }
-    let mut nominal_file = file.clone();
-    nominal_file.uncertainty = None;
-    let nominal_case = nominal_file.validate(source)?;
     let nominal = run::evaluate(&nominal_case, nominal_case.barotropy)?;
     let nm = nominal.modes.len();
     let samplers: Vec<(Input, Sampler)> = entries.iter().map(|(n, d)| (*n, d.sampler())).collect();

@@ -73,6 +73,61 @@ fn a_straight_seal_ignores_the_centres_radius() {
 }
 
 #[test]
+fn a_fin_facing_a_riser_makes_a_rotation_depend_on_the_centres_radius() {
+    // Equal tip radii, but fin 3 faces an axial land (n = e_z): its gap
+    // changes by δH_3 = −u_z(tip) = θ(R − r_c), so the rotation is not
+    // §10's torsion and needs r_c (docs/theory.md §14). The kinematics by
+    // hand, given as a general shape, must give the same W as the rotation
+    // the program builds: δH_j = z_c − ξ_j for the radial lands (ξ_j =
+    // −1.5L … 1.5L), δH_3 = 0.12 − r_c, and the chord rule on equal radii
+    // δA_k = −L u_r(m_k) = L(z_c − ξ̄_k).
+    let amp: f64 = 1e-5;
+    let l = 7.9e-3;
+    let zc = -2.0 * l;
+    let straight = HEAD.replace(
+        "tip_radii = [0.120, 0.122, 0.124, 0.126]",
+        "radius = 0.12\nland_normals = [[0.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]",
+    );
+    let rot = |rc: &str| {
+        format!(
+            "{straight}[mode]\nfrequency = 2450.0\ntorsion_centre = {zc:e}\n{rc}nodal_diameters = [0, 4]\namplitude = {amp:e}\n"
+        )
+    };
+    rejected(
+        &["run", &case_with("riser-no-rc.toml", &rot(""))],
+        &["[mode] torsion_centre_radius is missing", "land normal is not radial"],
+    );
+    let mut by_rc = Vec::new();
+    for rc in [0.10, 0.14] {
+        let v = json(&["run", &case_with("riser.toml", &rot(&format!("torsion_centre_radius = {rc}\n"))), "--json"]);
+        let mut gap: Vec<f64> = [-1.5, -0.5, 0.5, 1.5].iter().map(|x| zc - x * l).collect();
+        gap[2] = 0.12 - rc;
+        let area: Vec<f64> = [-1.0, 0.0, 1.0].iter().map(|x| l * (zc - x * l)).collect();
+        let got: Vec<f64> =
+            v["modes"][0]["motion"]["gap_change"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        for (g, w) in got.iter().zip(&gap) {
+            assert!((g - w).abs() < 1e-15, "gap change {got:?} vs {gap:?}");
+        }
+        let pairs = |v: &[f64]| v.iter().map(|x| format!("[{x:e}, 0.0]")).collect::<Vec<_>>().join(", ");
+        let shape = format!(
+            "{straight}[[modes]]\nnd = [0, 4]\nfrequency = 2450.0\ngap_change = [{}]\narea_change = [{}]\namplitude = {amp:e}\n",
+            pairs(&gap),
+            pairs(&area)
+        );
+        let by_hand = works(&json(&["run", &case_with("riser-shape.toml", &shape), "--json"]));
+        let w = works(&v);
+        for (a, b) in w.iter().zip(&by_hand) {
+            assert!((a / b - 1.0).abs() < 1e-12, "{a} vs {b} by hand");
+        }
+        by_rc.push(w[1]);
+    }
+    // The centre's radius moves W, and W differs from the radial-land torsion
+    // (+1160.80553 J at ND 4, docs/theory.md §14) it would be without the riser.
+    assert!((by_rc[0] / by_rc[1] - 1.0).abs() > 1e-3, "{by_rc:?}");
+    assert!(by_rc.iter().all(|w| (w / (amp * amp) / 1160.80553 - 1.0).abs() > 1e-3), "{by_rc:?}");
+}
+
+#[test]
 fn the_example_prints_the_shape_it_used() {
     let o = run(&["run", "examples/stepped.toml"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

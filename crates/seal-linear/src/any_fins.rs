@@ -513,11 +513,11 @@ impl Labyrinth {
         ws.a.clear();
         ws.fv.clear();
         match mode.shape() {
-            Shape::Torsion { centre } if !geo.is_straight() => {
+            Shape::Torsion { centre } if geo.rotation_needs_centre_radius() => {
                 return Err(ParamError {
                     name: "torsion_centre",
                     value: *centre,
-                    range: "a rigid motion with the centre's radius for a stepped seal (MultiGeometry::rigid_shape): its gap and area changes depend on r_c",
+                    range: "a rigid motion with the centre's radius for a stepped seal or a fin facing a riser (MultiGeometry::rigid_shape): its gap changes depend on r_c",
                 }
                 .into());
             }

@@ -231,6 +231,18 @@ impl MultiGeometry {
         self.straight
     }
 
+    /// Whether a rigid rotation's gap changes depend on the radius r_c of
+    /// its centre (docs/theory.md §14): fins at different radii, or a fin
+    /// whose land normal is not the radial one toward the land (a fin
+    /// facing a step riser, δH_j = −u·n_j). Otherwise a rotation about z_c
+    /// is §10's torsion, δH_j = z_c − ξ_j and δA_k = L(z_c − ξ̄_k), for
+    /// every r_c, and a [`crate::Shape::Torsion`] mode holds.
+    pub fn rotation_needs_centre_radius(&self) -> bool {
+        let s = self.land.sign();
+        !self.straight
+            || self.land_normals.as_ref().is_some_and(|n| n.iter().any(|&[nz, nr]| !(nz == 0.0 && s * nr > 0.0)))
+    }
+
     /// Mean radius R̄_k = (R_k + R_{k+1})/2 of cavity `c` (0-based), m.
     #[inline]
     pub fn cavity_radius(&self, c: usize) -> f64 {

@@ -195,9 +195,24 @@ fn equal_radii_through_the_stepped_constructor_are_the_straight_seal() {
 
 #[test]
 fn a_stepped_seal_refuses_a_torsion_without_the_centres_radius() {
+    let torsion = Mode::new(2450.0, 0, 0.0, 1.0, None).unwrap();
     let s = seal(&STEPPED, Land::Outside, None);
-    let e = s.evaluate(&Mode::new(2450.0, 0, 0.0, 1.0, None).unwrap(), Barotropy::HigherOrder, Options::default());
+    let e = s.evaluate(&torsion, Barotropy::HigherOrder, Options::default());
     assert!(e.unwrap_err().to_string().contains("torsion_centre"));
+    // Equal radii with a fin facing a riser: δH of that fin depends on r_c,
+    // so §10's torsion does not hold either. Radial normals (either length,
+    // land inside or outside) keep it.
+    let riser = seal(&[0.12; 4], Land::Outside, Some(vec![[0.0, 1.0], [1.0, 0.0], [0.0, 1.0], [0.0, 1.0]]));
+    assert!(riser.geometry().rotation_needs_centre_radius());
+    let e = riser.evaluate(&torsion, Barotropy::HigherOrder, Options::default());
+    assert!(e.unwrap_err().to_string().contains("torsion_centre"));
+    for (land, n_r) in [(Land::Outside, 2.0), (Land::Inside, -1.0)] {
+        let radial = seal(&[0.12; 4], land, Some(vec![[0.0, n_r]; 4]));
+        assert!(!radial.geometry().rotation_needs_centre_radius(), "{land:?}");
+        assert!(radial.evaluate(&torsion, Barotropy::HigherOrder, Options::default()).is_ok());
+    }
+    assert!(!seal(&[0.12; 4], Land::Outside, None).geometry().rotation_needs_centre_radius());
+    assert!(seal(&STEPPED, Land::Outside, None).geometry().rotation_needs_centre_radius());
 }
 
 #[test]

@@ -60,8 +60,9 @@ pub struct GeometrySection {
     /// the tips) or "inside".
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub land: Option<seal_linear::Land>,
-    /// Per fin [n_z, n_r]: the unit normal from the tip toward its land
-    /// (default [0, 1]: cylindrical lands; [±1, 0] for a fin facing a riser).
+    /// Per fin [n_z, n_r]: the normal from the tip toward its land, in
+    /// absolute (z, r) (default: the cylinder facing the tip, [0, 1] for a
+    /// land outside, [0, −1] inside; [±1, 0] for a fin facing a riser).
     #[serde(default, deserialize_with = "pairs", skip_serializing_if = "Option::is_none")]
     pub land_normals: Option<Vec<[f64; 2]>>,
     /// Fin pitch L, m.
