@@ -15,7 +15,9 @@
 //!
 //! Layout: the verdict first (least stable mode, margin, unstable modes,
 //! warnings), then the inputs with units, the steady state per fin and per
-//! cavity, the per-mode table (W, ζ, δ, verdict coloured), the figures the
+//! cavity (from the drawing: c, w, w/c, C_d, μ, κ and dH/dc), the mode
+//! shapes when any mode is a general shape (δH_j, δA_k and the rigid motion
+//! or torsion each was made from), the per-mode table (W, ζ, δ, verdict coloured), the figures the
 //! case supports (the mode chart; W against a uniform swirl with its
 //! critical swirls; with a `[sweep]` the sweep and Campbell charts; with
 //! `--samples` P(unstable) per mode and the tornado), and the provenance.
@@ -266,7 +268,7 @@ fn steady_section(o: &mut String, case: &Case, id: &str) {
         o.push_str("<th>tip radius (m)</th>");
     }
     if case.drawing.is_some() {
-        o.push_str("<th>clearance c (m)</th><th>C_d</th><th>μ</th><th>κ</th>");
+        o.push_str("<th>clearance c (m)</th><th>tip width w (m)</th><th>w/c</th><th>C_d</th><th>μ</th><th>κ</th><th>dH/dc</th>");
     }
     o.push_str("</tr>\n");
     for j in 0..n {
@@ -284,16 +286,23 @@ fn steady_section(o: &mut String, case: &Case, id: &str) {
         if let Some(f) = case.drawing.as_ref().and_then(|d| d.fins.get(j)) {
             let _ = write!(
                 o,
-                "<td>{:.4e}</td><td>{}</td><td>{}</td><td>{}</td>",
+                "<td>{:.4e}</td><td>{:.4e}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
                 f.clearance,
+                f.tip_width,
+                digits(f.tip_width / f.clearance, 3),
                 digits(f.cd, 5),
                 digits(f.mu, 5),
-                digits(f.kappa, 5)
+                digits(f.kappa, 5),
+                digits(f.gap_sensitivity(), 4)
             );
         }
         o.push_str("</tr>\n");
     }
-    o.push_str("</table>\n<h3>Per cavity</h3>\n<table>\n<tr><th>cavity</th><th>p<sub>k</sub> (Pa)</th><th>ρ<sub>k</sub> (kg/m³)</th><th>h′<sub>k</sub></th><th>swirl U<sub>k</sub> (m/s)</th>");
+    o.push_str("</table>\n");
+    if case.drawing.is_some() {
+        o.push_str("<p>From the drawing (docs/theory.md §13): H = C<sub>d</sub> μ c; a mode's clearance change δc moves the effective gap by δH = κ (H/c) δc, so dH/dc = κ C<sub>d</sub> μ (1 for effective gaps given directly).</p>\n");
+    }
+    o.push_str("<h3>Per cavity</h3>\n<table>\n<tr><th>cavity</th><th>p<sub>k</sub> (Pa)</th><th>ρ<sub>k</sub> (kg/m³)</th><th>h′<sub>k</sub></th><th>swirl U<sub>k</sub> (m/s)</th>");
     if case.swirl_stationary.is_some() {
         o.push_str("<th>estimated U<sub>k</sub>, stationary (m/s)</th>");
     }
@@ -311,6 +320,112 @@ fn steady_section(o: &mut String, case: &Case, id: &str) {
         );
         if let Some(u) = case.swirl_stationary.as_ref().and_then(|u| u.get(k)) {
             let _ = write!(o, "<td>{}</td>", digits(*u, 3));
+        }
+        o.push_str("</tr>\n");
+    }
+    o.push_str("</table>\n</section>\n");
+}
+
+/// A complex shape entry: its real part, and its imaginary part where the
+/// FE model gives a phase.
+fn complex(re: f64, im: f64) -> String {
+    if im == 0.0 { sci(re) } else { format!("{} {} {:.5e}i", sci(re), if im < 0.0 { "−" } else { "+" }, im.abs()) }
+}
+
+/// What a row of the mode-shape table was made from.
+#[derive(Clone, Copy, PartialEq)]
+enum Made {
+    /// The shape as given (`[[modes]]`, `[fe]`), or made from the drawing.
+    Given,
+    /// A rigid motion of the fin carrier, by the chord rule (§14).
+    Motion(seal_linear::Motion),
+    /// A rigid torsion about r (§10), shown as the shape it implies.
+    Torsion(f64),
+}
+
+/// The mode shapes when any mode is a general shape (docs/theory.md §10,
+/// §14): one row per distinct shape, with the modes that share it, what it
+/// was made from, δH_j per fin and δA_k per cavity (a torsion mode of the
+/// same case as the shape it implies, δH_j = r − ξ_j, δA_k = L(r − ξ̄_k)).
+/// Absent when every mode is a rigid torsion, which the inputs give.
+fn shapes_section(o: &mut String, case: &Case, id: &str) {
+    if !case.modes.iter().any(|m| matches!(m.shape(), seal_linear::Shape::General(_))) {
+        return;
+    }
+    // (shape, what made it, its modes as (frequency, the NDs)), in the case's order.
+    type Modes = Vec<(f64, Vec<i32>)>;
+    let mut rows: Vec<(seal_linear::GeneralShape, Made, Modes)> = Vec::new();
+    for (i, m) in case.modes.iter().enumerate() {
+        let (shape, made) = match m.shape() {
+            seal_linear::Shape::General(shape) => {
+                (shape.clone(), case.motions.get(i).copied().flatten().map_or(Made::Given, Made::Motion))
+            }
+            seal_linear::Shape::Torsion { centre } => {
+                // A torsion is kept as such only where r_c does not matter (§14).
+                let rotation = seal_linear::Motion::rotation_about(*centre, case.seal.radius());
+                let Ok(shape) = case.seal.geometry().rigid_shape(&rotation) else { continue };
+                (shape, Made::Torsion(*centre))
+            }
+        };
+        let (f, nd) = (m.frequency(), m.nodal_diameter());
+        let at = match rows.iter().position(|(s, by, _)| *s == shape && *by == made) {
+            Some(at) => at,
+            None => {
+                rows.push((shape, made, Vec::new()));
+                rows.len() - 1
+            }
+        };
+        let modes = &mut rows[at].2;
+        match modes.iter_mut().find(|(g, _)| *g == f) {
+            Some(g) => g.1.push(nd),
+            None => modes.push((f, vec![nd])),
+        }
+    }
+    let (n, c) = (case.seal.fins(), case.seal.cavities());
+    let _ = write!(
+        o,
+        "<section id=\"{id}\">\n<h2>Mode shapes</h2>\n<p>Per unit modal amplitude: δH<sub>j</sub> the change of fin j's effective gap (m, + opening{}), δA<sub>k</sub> the change of cavity k's cross-section (m²/m, + growing); docs/theory.md §10{}.</p>\n",
+        if case.drawing.is_some() { "; the clearance change times dH/dc, docs/theory.md §13" } else { "" },
+        if case.motions.iter().any(Option::is_some) { ", §14 (a rigid motion by the chord rule)" } else { "" }
+    );
+    o.push_str("<table>\n<tr><th class=\"l\">modes</th>");
+    let with_made = rows.iter().any(|r| r.1 != Made::Given);
+    if with_made {
+        o.push_str("<th class=\"l\">rigid motion: u<sub>z</sub>, u<sub>r</sub> (m), θ (rad) about (z<sub>c</sub>, r<sub>c</sub>) (m); or torsion about r (m)</th>");
+    }
+    for j in 1..=n {
+        let _ = write!(o, "<th>δH<sub>{j}</sub> (m)</th>");
+    }
+    for k in 1..=c {
+        let _ = write!(o, "<th>δA<sub>{k}</sub> (m²/m)</th>");
+    }
+    o.push_str("</tr>\n");
+    for (shape, made, modes) in &rows {
+        let label: Vec<String> = modes
+            .iter()
+            .map(|(f, nds)| {
+                let nds: Vec<String> = nds.iter().map(i32::to_string).collect();
+                format!("ND {} at {} Hz", nds.join(", "), digits(*f, 3))
+            })
+            .collect();
+        let _ = write!(o, "<tr><td class=\"l\">{}</td>", label.join("; "));
+        if with_made {
+            let text = match made {
+                Made::Given => "–".to_owned(),
+                Made::Motion(mo) => format!(
+                    "{}, {}, {} about ({}, {})",
+                    digits(mo.axial, 6),
+                    digits(mo.radial, 6),
+                    digits(mo.rotation, 6),
+                    digits(mo.centre[0], 6),
+                    digits(mo.centre[1], 6)
+                ),
+                Made::Torsion(r) => format!("torsion about r = {}", sci(*r)),
+            };
+            let _ = write!(o, "<td class=\"l\">{text}</td>");
+        }
+        for z in shape.gap_change().iter().chain(shape.area_change()) {
+            let _ = write!(o, "<td>{}</td>", complex(z.re, z.im));
         }
         o.push_str("</tr>\n");
     }
@@ -541,6 +656,7 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
     verdict_section(o, case, run, &format!("{prefix}verdict"));
     inputs_section(o, case, r.case_text, &format!("{prefix}inputs"));
     steady_section(o, case, &format!("{prefix}steady"));
+    shapes_section(o, case, &format!("{prefix}shapes"));
     modes_section(o, run, &format!("{prefix}modes"));
     let _ = write!(o, "<section id=\"{prefix}figures\">\n<h2>Figures</h2>\n");
     let chart = crate::run::mode_chart(case, run, false)?;

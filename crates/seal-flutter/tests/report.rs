@@ -190,6 +190,43 @@ fn the_report_renders_in_a_real_browser() {
     for id in ["fig-sweep", "fig-campbell", "sweep"] {
         assert!(dom.contains(&format!("id=\"{id}\"")), "{id} missing");
     }
+    let (page, _) = report_of(&["run", "examples/stepped.toml"], "browser-stepped.html");
+    let dom = browser(&exe, &page, &["--dump-dom"]);
+    assert!(dom.contains("id=\"shapes\"") && dom.contains("-1.18500e-2"), "shapes missing");
+}
+
+#[test]
+fn the_drawing_and_the_mode_shapes_are_in_the_report() {
+    // From the drawing, per fin: c, w, w/c, C_d, mu, kappa and dH/dc =
+    // kappa C_d mu (docs/theory.md §13's reference fins: fin 1 1.00801154 ×
+    // 0.65390063 × 1 = 0.6591, fin 2 1.29016118 × 0.65390063 × 1.40318062 =
+    // 1.1838).
+    let (_, html) = report_of(&["run", "examples/from-drawing.toml"], "drawing.html");
+    assert!(html.contains(
+        "<th>clearance c (m)</th><th>tip width w (m)</th><th>w/c</th><th>C_d</th><th>μ</th><th>κ</th><th>dH/dc</th>"
+    ));
+    assert!(html.contains("<td>3.0000e-4</td><td>1.5000e-4</td><td>0.500</td><td>0.65390</td><td>1.00000</td><td>1.00801</td><td>0.6591</td></tr>"));
+    assert!(html.contains("<td>0.65390</td><td>1.40318</td><td>1.29016</td><td>1.1838</td></tr>"));
+    // A stepped seal's rotation about (z_c, r_c) = (−2L, 0.10 m): δH_j = z_c − ξ_j
+    // = −0.5L … −3.5L, and the chord rule's δA_1 = 0.002·(−0.021) − L·L = −1.0441e-4.
+    let (_, html) = report_of(&["run", "examples/stepped.toml"], "stepped.html");
+    assert!(html.contains("<h2>Mode shapes</h2>"));
+    assert!(html.contains(
+        "<tr><td class=\"l\">ND 0, 1, 2, 3, 4, 5, 6, 7, 8 at 2450.000 Hz</td><td class=\"l\">0.000000, 0.000000, 1.000000 about (-0.015800, 0.100000)</td><td>-3.95000e-3</td><td>-1.18500e-2</td><td>-1.97500e-2</td><td>-2.76500e-2</td><td>-1.04410e-4</td><td>-1.70820e-4</td><td>-2.37230e-4</td></tr>"
+    ), "{html}");
+    // FE shapes with a phase, grouped by shape and frequency; the torsion
+    // mode of the same case (ND 8 about r = L/2) as the shape it implies:
+    // δH_j = r − ξ_j = 2L, L, 0, −L and δA_k = L(r − ξ̄_k) = L·(1.5L, 0.5L, −0.5L).
+    let (_, html) = report_of(&["run", "examples/fe-modes.toml"], "fe.html");
+    assert!(html.contains(
+        "<tr><td class=\"l\">ND 0 at 1200.000 Hz; ND 4, -4 at 1450.000 Hz</td><td class=\"l\">–</td><td>+1.00000e-3</td><td>+8.00000e-4 + 1.00000e-4i</td><td>+6.00000e-4 + 2.00000e-4i</td><td>+4.00000e-4</td><td>+4.00000e-6</td><td>+3.00000e-6 + 1.00000e-6i</td><td>+2.00000e-6 − 1.00000e-6i</td></tr>"
+    ), "{html}");
+    assert!(html.contains(
+        "<tr><td class=\"l\">ND 8 at 2600.000 Hz</td><td class=\"l\">torsion about r = +3.95000e-3</td><td>+1.58000e-2</td><td>+7.90000e-3</td><td>+0.00000e0</td><td>-7.90000e-3</td><td>+9.36150e-5</td><td>+3.12050e-5</td><td>-3.12050e-5</td></tr>"
+    ), "{html}");
+    // Rigid torsions alone: the inputs give the centre, no shape table.
+    let (_, html) = report_of(&["run", "examples/four-fin.toml"], "torsion.html");
+    assert!(!html.contains("Mode shapes"));
 }
 
 const HOSTILE: &str = include_str!("cases/hostile.toml");
