@@ -125,6 +125,11 @@ fn a_fin_facing_a_riser_makes_a_rotation_depend_on_the_centres_radius() {
     // (+1160.80553 J at ND 4, docs/theory.md §14) it would be without the riser.
     assert!((by_rc[0] / by_rc[1] - 1.0).abs() > 1e-3, "{by_rc:?}");
     assert!(by_rc.iter().all(|w| (w / (amp * amp) / 1160.80553 - 1.0).abs() > 1e-3), "{by_rc:?}");
+    // The nonlinear ND 0 chain with that shape agrees with the linear W.
+    let tr = rot("torsion_centre_radius = 0.10\n").replace(&format!("amplitude = {amp:e}"), "amplitude = 1e-6");
+    let v = json(&["transient", &case_with("riser-tr.toml", &tr), "--nd", "0", "--json"]);
+    let r = v["runs"][0]["ratio"].as_f64().unwrap();
+    assert!((r - 1.0).abs() < 2e-6, "{r}");
 }
 
 #[test]
