@@ -17,10 +17,11 @@
 //! warnings), then the inputs with units, the steady state per fin and per
 //! cavity (from the drawing: c, w, w/c, C_d, μ, κ and dH/dc), the mode
 //! shapes when any mode is a general shape (δH_j, δA_k and the rigid motion
-//! or torsion each was made from), the per-mode table (W, ζ, δ, verdict coloured), the figures the
-//! case supports (the mode chart; W against a uniform swirl with its
-//! critical swirls; with a `[sweep]` the sweep and Campbell charts; with
-//! `--samples` P(unstable) per mode and the tornado), and the provenance.
+//! or torsion each was made from), the per-mode table (W, ζ, δ, verdict
+//! coloured), the figures the case supports (the mode chart; W against a
+//! uniform swirl with its critical swirls; with a `[sweep]` the sweep and
+//! Campbell charts; with `--samples` P(unstable) per mode and the tornado),
+//! and the provenance.
 
 use crate::case::Case;
 use crate::error::UserError;
