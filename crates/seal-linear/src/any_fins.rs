@@ -361,7 +361,8 @@ impl MultiWorkspace {
 
 impl Labyrinth {
     /// Builds the seal and solves its steady state; no cavity swirl. Two
-    /// fins at one radius are solved by the two-fin closed form
+    /// fins at one radius (their lands facing the tips) are solved by the
+    /// two-fin closed form
     /// ([`seal_flow::steady_seal`]) and keep the paper's fast path; any
     /// other seal by the N-fin march ([`SteadyLabyrinth::solve`]).
     ///
@@ -385,7 +386,9 @@ impl Labyrinth {
     /// assert!((b.work_per_cycle / r.work_per_cycle - 1.0).abs() < 1e-12 && b.groups.is_none());
     /// ```
     pub fn new(gas: Gas, operating: OperatingPoint, geometry: MultiGeometry) -> Result<Self, LinearError> {
-        if !(geometry.fins() == 2 && geometry.is_straight()) {
+        // The paper's closed form holds for two fins at one radius whose
+        // lands face their tips (a riser makes a rotation depend on r_c, §14).
+        if geometry.fins() != 2 || geometry.rotation_needs_centre_radius() {
             return Self::new_general(gas, operating, geometry);
         }
         let (h, s) = (geometry.gaps(), geometry.heights()[0]);
