@@ -405,6 +405,27 @@ impl CaseFile {
                 ));
             }
         }
+        // A land normal whose radial part points away from the land's side
+        // (absolute coordinates: n_r ≥ 0 toward a land outside, ≤ 0 inside)
+        // turns the sign of that fin's gap change: most likely a normal
+        // written toward +r for a land inside (docs/theory.md §14).
+        if let Some(normals) = case.seal.geometry().land_normals() {
+            let s = case.seal.geometry().land().sign();
+            let away: Vec<String> = normals
+                .iter()
+                .enumerate()
+                .filter(|(_, n)| s * n[1] < 0.0)
+                .map(|(j, _)| format!("fin {}", j + 1))
+                .collect();
+            if !away.is_empty() {
+                case.warnings.push(format!(
+                    "[geometry] land_normals of {} point away from the land (land = \"{}\"): the normal goes from the tip toward its land in absolute (z, r), n_r {} 0, or a gap opens where it closes",
+                    away.join(", "),
+                    if s > 0.0 { "outside" } else { "inside" },
+                    if s > 0.0 { ">=" } else { "<=" }
+                ));
+            }
+        }
         // Vermes' carry-over is a straight-through correlation: where the tip
         // radius steps by more than the next fin's clearance, the jet meets
         // the step instead of the next clearance (docs/theory.md §14).
@@ -554,7 +575,7 @@ impl CaseFile {
         let err = |msg: String| UserError::new(format!("{source}: {msg}"));
         let by_chord = geometry.rotation_needs_centre_radius();
         let why = if geometry.is_straight() {
-            "a land normal is not radial, so a rotation's gap changes depend"
+            "a land normal is not the radial one toward the land ([0, 1] for a land outside, [0, -1] inside, absolute (z, r)), so a rotation's gap changes depend"
         } else {
             "the tip radii differ, so a rotation's gap and area changes depend"
         };

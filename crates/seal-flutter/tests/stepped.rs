@@ -95,8 +95,27 @@ fn a_fin_facing_a_riser_makes_a_rotation_depend_on_the_centres_radius() {
     };
     rejected(
         &["run", &case_with("riser-no-rc.toml", &rot(""))],
-        &["[mode] torsion_centre_radius is missing", "land normal is not radial"],
+        &["[mode] torsion_centre_radius is missing", "land normal is not the radial one toward the land"],
     );
+    // A normal toward +r for a land inside points away from it: warned.
+    let inside = |normal: &str| {
+        rot("torsion_centre_radius = 0.10\n").replace(
+            "land_normals = [[0.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]",
+            &format!("land = \"inside\"\nland_normals = [{normal}, [0.0, -1.0], [1.0, 0.0], [0.0, -1.0]]"),
+        )
+    };
+    let warned = |normal: &str| -> Vec<String> {
+        let v = json(&["run", &case_with("riser-inside.toml", &inside(normal)), "--json"]);
+        v["warnings"].as_array().unwrap().iter().map(|w| w.as_str().unwrap().to_owned()).collect()
+    };
+    assert!(
+        warned("[0.0, 1.0]")
+            .iter()
+            .any(|w| w.starts_with("[geometry] land_normals of fin 1 point away from the land (land = \"inside\")")),
+        "{:?}",
+        warned("[0.0, 1.0]")
+    );
+    assert!(warned("[0.0, -1.0]").iter().all(|w| !w.contains("land_normals")));
     let mut by_rc = Vec::new();
     for rc in [0.10, 0.14] {
         let v = json(&["run", &case_with("riser.toml", &rot(&format!("torsion_centre_radius = {rc}\n"))), "--json"]);
