@@ -509,9 +509,11 @@ pub fn to_text(u: &Uncertainty) -> String {
         run::digits(u.sensitivity_mode.1, 2)
     );
     let cell = |w: Option<f64>| w.map_or_else(|| "(left the model)".to_owned(), d);
+    // The name column fits the longest name (torsion_centre_radius).
+    let width = u.sensitivity.iter().map(|s| s.input.chars().count()).max().unwrap_or(0).max(15);
     for s in &u.sensitivity {
         o += &format!(
-            "  {:<15} {:>12} .. {:<12} W {} .. {}\n",
+            "  {:<width$} {:>12} .. {:<12} W {} .. {}\n",
             s.input,
             run::digits(s.low, 4),
             run::digits(s.high, 4),

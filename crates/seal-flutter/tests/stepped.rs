@@ -310,12 +310,25 @@ fn the_centres_radius_is_an_uncertain_input_of_a_stepped_seal() {
     }
     // W falls as the centre rises from 0.10 to 0.14 m (776 -> 425 per rad^2).
     assert!(bar["w_low"].as_f64() > bar["w_high"].as_f64());
-    // On a straight seal it would change nothing: refused.
+    // The text's name column fits the name.
+    let o = run(&["run", &case_with("u.toml", &(mode(0.12) + u)), "--samples", "64", "--seed", "3"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("\n  torsion_centre_radius       0.1020 .. 0.1380       W "), "{text}");
+    // On a straight seal it would change nothing: refused; a fin facing a
+    // riser makes it count again.
     let straight = mode(0.12).replace("tip_radii = [0.120, 0.122, 0.124, 0.126]", "radius = 0.12") + u;
     rejected(
         &["run", &case_with("u-straight.toml", &straight), "--samples", "8", "--json"],
         &["[uncertainty] torsion_centre_radius needs a stepped seal"],
     );
+    let riser = straight.replacen(
+        "radius = 0.12",
+        "radius = 0.12\nland_normals = [[0.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]",
+        1,
+    );
+    let v = json(&["run", &case_with("u-riser.toml", &riser), "--samples", "8", "--json"]);
+    let bar = &v["uncertainty"]["sensitivity"][0];
+    assert!(bar["w_low"].as_f64() != bar["w_high"].as_f64(), "{bar}");
 }
 
 #[test]
