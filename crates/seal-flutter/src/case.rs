@@ -79,6 +79,11 @@ pub struct Case {
     /// (from the drawing they are solved as κ-scaled general shapes, but
     /// they are still rotations: `map --r-range` may move their centre).
     pub rotations: bool,
+    /// The torsion centre r each mode was given with, m (aligned with
+    /// `modes`): a §10 torsion's own, kept for a rotation from the drawing,
+    /// which is solved as its κ-scaled shape; `None` for a shape or a
+    /// rigid motion (`motions`).
+    pub torsion_centres: Vec<Option<f64>>,
     /// The rigid motion of the fin carrier each mode was made from
     /// (aligned with `modes`; docs/theory.md §14): a `[[modes]] motion`, or
     /// a rotation of a stepped seal about (torsion_centre,
@@ -362,6 +367,7 @@ impl CaseFile {
         };
         let structural_damping = self.structural_dampings(source, &modes)?;
         let rotations = modes.iter().all(|m| m.torsion_centre().is_some());
+        let torsion_centres: Vec<Option<f64>> = modes.iter().map(Mode::torsion_centre).collect();
         if let Some(d) = &drawing {
             modes = from_drawing_modes(&modes, &d.fins, &seal.fin_positions(), g.pitch, source)?;
         }
@@ -379,6 +385,7 @@ impl CaseFile {
             swirl_stationary,
             drawing,
             rotations,
+            torsion_centres,
             motions,
             structural_damping,
             warnings: Vec::new(),

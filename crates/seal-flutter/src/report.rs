@@ -230,11 +230,13 @@ fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
         "",
     );
     if let Some(m) = case.modes.first() {
-        match m.torsion_centre() {
+        // A rotation from the drawing is solved as its κ-scaled shape (§13).
+        let centre = case.torsion_centres.first().copied().flatten();
+        match centre {
             Some(r) => row(o, "torsion centre r", sci(r), "m (+ toward the low-pressure side)"),
             None => row(o, "mode shape", "general (gap and area changes)".into(), "per unit modal amplitude"),
         }
-        row(o, "amplitude", sci(m.amplitude()), if m.torsion_centre().is_some() { "rad" } else { "(modal)" });
+        row(o, "amplitude", sci(m.amplitude()), if centre.is_some() { "rad" } else { "(modal)" });
     }
     if case.swirl.iter().any(|&u| u != 0.0) {
         row(o, "cavity swirl U_k (relative to the vibrating part)", list(&case.swirl, 3), "m/s");
@@ -359,7 +361,14 @@ fn shapes_section(o: &mut String, case: &Case, id: &str) {
     for (i, m) in case.modes.iter().enumerate() {
         let (shape, made) = match m.shape() {
             seal_linear::Shape::General(shape) => {
-                (shape.clone(), case.motions.get(i).copied().flatten().map_or(Made::Given, Made::Motion))
+                let made =
+                    match (case.motions.get(i).copied().flatten(), case.torsion_centres.get(i).copied().flatten()) {
+                        (Some(mo), _) => Made::Motion(mo),
+                        // A rotation from the drawing, as its κ-scaled shape.
+                        (None, Some(r)) => Made::Torsion(r),
+                        (None, None) => Made::Given,
+                    };
+                (shape.clone(), made)
             }
             seal_linear::Shape::Torsion { centre } => {
                 // A torsion is kept as such only where r_c does not matter (§14).

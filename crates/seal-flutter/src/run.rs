@@ -530,9 +530,18 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         } else {
             let _ = writeln!(o, "  {:<30} {:>14} (one per mode, in the table)", "frequencies", freqs.len());
         }
-        match m.torsion_centre() {
+        // A rotation from the drawing is solved as its κ-scaled shape (§13).
+        let centre = case.torsion_centres.first().copied().flatten();
+        match centre {
             Some(r) => {
                 let _ = writeln!(o, "  {:<30} {:>14.6e} m (r/L = {})", "torsion centre r", r, digits(r / pitch, 4));
+                if m.torsion_centre().is_none() {
+                    let _ = writeln!(
+                        o,
+                        "  {:<30} {:>14}",
+                        "mode shape", "the rotation's clearance changes times dH/dc (docs/theory.md section 13)"
+                    );
+                }
             }
             None => {
                 let _ =
@@ -544,7 +553,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             "  {:<30} {:>14.3e} {}",
             "amplitude",
             m.amplitude(),
-            if m.torsion_centre().is_some() { "rad" } else { "(modal)" }
+            if centre.is_some() { "rad" } else { "(modal)" }
         );
         match (first.groups, case.seal.two_fin()) {
             (Some(gr), Some(seal)) if m.torsion_centre().is_some() => {

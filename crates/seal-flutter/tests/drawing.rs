@@ -193,6 +193,9 @@ fn interlocking_fins_have_no_carry_over_and_the_swirl_estimate_uses_the_clearanc
     let o = run(&["run", "examples/from-drawing.toml"]);
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("effective gaps from the drawing") && text.contains("kappa"), "{text}");
+    // The rotation keeps its centre and its unit, though it is solved as a shape.
+    assert!(text.contains("torsion centre r                 -9.525000e-3 m (r/L = -3.0000)"), "{text}");
+    assert!(text.contains("amplitude                            1.000e-3 rad"), "{text}");
 }
 
 #[test]

@@ -207,6 +207,12 @@ fn the_drawing_and_the_mode_shapes_are_in_the_report() {
     ));
     assert!(html.contains("<td>3.0000e-4</td><td>1.5000e-4</td><td>0.500</td><td>0.65390</td><td>1.00000</td><td>1.00801</td><td>0.6591</td></tr>"));
     assert!(html.contains("<td>0.65390</td><td>1.40318</td><td>1.29016</td><td>1.1838</td></tr>"));
+    // Its rotation about r = -3L keeps its centre in the inputs and is shown
+    // as the shape it is solved as: δH_1 = dH/dc (r − ξ_1) = 0.659139 ×
+    // (−3L + 1.5L) = −3.13915e-3 m with L = 3.175 mm, δA_1 = L(r + L) = −2.01612e-5.
+    assert!(html.contains("<tr><th class=\"l\">torsion centre r</th><td>-9.52500e-3</td>"));
+    assert!(html.contains("<td class=\"l\">torsion about r = -9.52500e-3</td><td>-3.13915e-3</td>"), "{html}");
+    assert!(html.contains("<td>-2.01612e-5</td>"));
     // A stepped seal's rotation about (z_c, r_c) = (−2L, 0.10 m): δH_j = z_c − ξ_j
     // = −0.5L … −3.5L, and the chord rule's δA_1 = 0.002·(−0.021) − L·L = −1.0441e-4.
     let (_, html) = report_of(&["run", "examples/stepped.toml"], "stepped.html");

@@ -243,10 +243,12 @@ impl Case {
         let section = swirl.as_ref().or(file.swirl.as_ref());
         let (swirl, swirl_stationary) = crate::swirl::of_case(section, &seal, None, &self.source).ok()?;
         let seal = seal.with_swirl(swirl.clone()).ok()?;
+        let modes = modes.unwrap_or_else(|| self.modes.clone());
         let mut case = Case {
             source: self.source.clone(),
             seal,
-            modes: modes.unwrap_or_else(|| self.modes.clone()),
+            torsion_centres: modes.iter().map(Mode::torsion_centre).collect(),
+            modes,
             barotropy: self.barotropy,
             options: self.options,
             swirl,
