@@ -545,3 +545,8 @@ def test_report_writes_the_same_page_as_the_cli(tmp_path):
         sf.report(case, case)
     with pytest.raises(ValueError, match="samples needs an \\[uncertainty\\] section"):
         sf.report(case, tmp_path / "u.html", samples=10)
+    # A stepped seal's report shows the rigid motion and the shape it gave
+    # (dH_1 = z_c - xi_1 = -2L + 1.5L = -3.95e-3 m), as the CLI's does.
+    sf.report(ROOT / "examples" / "stepped.toml", tmp_path / "s.html")
+    html = (tmp_path / "s.html").read_text()
+    assert "<h2>Mode shapes</h2>" in html and "about (-0.015800, 0.100000)</td><td>-3.95000e-3</td>" in html
