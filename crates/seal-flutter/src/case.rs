@@ -448,6 +448,17 @@ impl CaseFile {
                     stepped.join(", ")
                 ));
             }
+            // Likewise where a fin faces a riser: the jet from upstream meets
+            // the riser's face, not a clearance over a cylindrical land.
+            let geometry = case.seal.geometry();
+            let risers: Vec<String> =
+                (1..geometry.fins()).filter(|&j| geometry.faces_riser(j)).map(|j| format!("fin {}", j + 1)).collect();
+            if !risers.is_empty() {
+                case.warnings.push(format!(
+                    "[discharge] carry_over = vermes where a fin faces a riser ({}): the jet from upstream meets the riser, not the next clearance over a cylindrical land, and Vermes' straight-through carry-over overstates the leakage (give carry_over = \"none\")",
+                    risers.join(", ")
+                ));
+            }
         }
         Ok(case)
     }

@@ -390,6 +390,27 @@ fn vermes_carry_over_on_a_stepped_drawing_is_warned_about() {
     );
     assert!(warned(&drawing("[0.1200, 0.1201, 0.1202, 0.1203]", ""), "small.toml").is_empty());
     assert!(warned(&drawing("[0.123, 0.123, 0.123, 0.123]", ""), "straight.toml").is_empty());
+    // A fin behind the first facing a riser: the jet meets the riser.
+    let risers = |normals: &str, carry: &str| -> Vec<String> {
+        let text = drawing("[0.123, 0.123, 0.123, 0.123]", carry)
+            .replace("tip_width = 1.5e-4\n", &format!("tip_width = 1.5e-4\nland_normals = {normals}\n"));
+        let v = json(&["run", &case_with("riser.toml", &text), "--json"]);
+        v["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|w| w.as_str().unwrap().to_owned())
+            .filter(|w| w.contains("carry_over = vermes where a fin faces a riser"))
+            .collect()
+    };
+    let w = risers("[[0.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]", "");
+    assert!(w.len() == 1 && w[0].contains("(fin 3)"), "{w:?}");
+    // Fin 1 sees the plenum (no carry-over); radial normals and "none" are quiet.
+    assert!(risers("[[1.0, 0.0], [0.0, 1.0], [0.0, 1.0], [0.0, 1.0]]", "").is_empty());
+    assert!(risers("[[0.0, 1.0], [0.0, 2.0], [0.0, 1.0], [0.0, 1.0]]", "").is_empty());
+    assert!(
+        risers("[[0.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]", "[discharge]\ncarry_over = \"none\"\n").is_empty()
+    );
 }
 
 #[test]

@@ -238,9 +238,16 @@ impl MultiGeometry {
     /// is §10's torsion, δH_j = z_c − ξ_j and δA_k = L(z_c − ξ̄_k), for
     /// every r_c, and a [`crate::Shape::Torsion`] mode holds.
     pub fn rotation_needs_centre_radius(&self) -> bool {
+        !self.straight || (0..self.fins()).any(|j| self.faces_riser(j))
+    }
+
+    /// Whether fin `j` (0-based) faces anything but the cylinder toward its
+    /// land: its land normal, when given, is not the radial one toward the
+    /// land's side (+e_r for a land outside, −e_r inside; a riser has
+    /// n = (±1, 0)).
+    pub fn faces_riser(&self, j: usize) -> bool {
         let s = self.land.sign();
-        !self.straight
-            || self.land_normals.as_ref().is_some_and(|n| n.iter().any(|&[nz, nr]| !(nz == 0.0 && s * nr > 0.0)))
+        self.land_normals.as_ref().and_then(|n| n.get(j)).is_some_and(|&[nz, nr]| !(nz == 0.0 && s * nr > 0.0))
     }
 
     /// Mean radius R̄_k = (R_k + R_{k+1})/2 of cavity `c` (0-based), m.
