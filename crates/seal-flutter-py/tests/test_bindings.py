@@ -549,4 +549,4 @@ def test_report_writes_the_same_page_as_the_cli(tmp_path):
     # (dH_1 = z_c - xi_1 = -2L + 1.5L = -3.95e-3 m), as the CLI's does.
     sf.report(ROOT / "examples" / "stepped.toml", tmp_path / "s.html")
     html = (tmp_path / "s.html").read_text()
-    assert "<h2>Mode shapes</h2>" in html and "about (-0.015800, 0.100000)</td><td>-3.95000e-3</td>" in html
+    assert "<h2>Mode shapes</h2>" in html and "about (z_c, r_c) = (-0.015800, 0.100000) m</td><td>-3.95000e-3</td>" in html

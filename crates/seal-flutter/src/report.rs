@@ -401,7 +401,7 @@ fn shapes_section(o: &mut String, case: &Case, id: &str) {
     o.push_str("<table>\n<tr><th class=\"l\">modes</th>");
     let with_made = rows.iter().any(|r| r.1 != Made::Given);
     if with_made {
-        o.push_str("<th class=\"l\">rigid motion: u<sub>z</sub>, u<sub>r</sub> (m), θ (rad) about (z<sub>c</sub>, r<sub>c</sub>) (m); or torsion about r (m)</th>");
+        o.push_str("<th class=\"l\">made from (a rigid motion, or a torsion)</th>");
     }
     for j in 1..=n {
         let _ = write!(o, "<th>δH<sub>{j}</sub> (m)</th>");
@@ -422,15 +422,8 @@ fn shapes_section(o: &mut String, case: &Case, id: &str) {
         if with_made {
             let text = match made {
                 Made::Given => "–".to_owned(),
-                Made::Motion(mo) => format!(
-                    "{}, {}, {} about ({}, {})",
-                    digits(mo.axial, 6),
-                    digits(mo.radial, 6),
-                    digits(mo.rotation, 6),
-                    digits(mo.centre[0], 6),
-                    digits(mo.centre[1], 6)
-                ),
-                Made::Torsion(r) => format!("torsion about r = {}", sci(*r)),
+                Made::Motion(mo) => crate::run::motion_text(mo),
+                Made::Torsion(r) => format!("torsion about r = {} m", sci(*r)),
             };
             let _ = write!(o, "<td class=\"l\">{text}</td>");
         }

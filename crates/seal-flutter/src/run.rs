@@ -382,6 +382,19 @@ fn row(o: &mut String, name: &str, v: String, unit: &str) {
     let _ = writeln!(o, "  {name:<30} {v:>14} {unit}");
 }
 
+/// A rigid motion per unit modal amplitude as `run` and the report print
+/// it (docs/theory.md §14).
+pub fn motion_text(mo: &seal_linear::Motion) -> String {
+    format!(
+        "axial {} m, radial {} m, rotation {} rad about (z_c, r_c) = ({}, {}) m",
+        digits(mo.axial, 6),
+        digits(mo.radial, 6),
+        digits(mo.rotation, 6),
+        digits(mo.centre[0], 6),
+        digits(mo.centre[1], 6)
+    )
+}
+
 /// The rigid motions the modes were made from and the gap and area changes
 /// the chord rule gives (docs/theory.md §14), one block per distinct motion.
 fn motion_shapes(o: &mut String, case: &Case) {
@@ -404,15 +417,7 @@ fn motion_shapes(o: &mut String, case: &Case) {
             "\nrigid motion of the fin carrier (docs/theory.md section 14), ND {}: per unit modal amplitude",
             nds.join(", ")
         );
-        let _ = writeln!(
-            o,
-            "  axial {} m, radial {} m, rotation {} rad about (z_c, r_c) = ({}, {}) m",
-            digits(mo.axial, 6),
-            digits(mo.radial, 6),
-            digits(mo.rotation, 6),
-            digits(mo.centre[0], 6),
-            digits(mo.centre[1], 6)
-        );
+        let _ = writeln!(o, "  {}", motion_text(mo));
         let gap: Vec<String> = shape.gap_change().iter().map(|z| format!("{:.6e}", z.re)).collect();
         let area: Vec<String> = shape.area_change().iter().map(|z| format!("{:.6e}", z.re)).collect();
         let _ = writeln!(o, "  {:<30} {} m", "gap change dH_j (+ opening)", gap.join(", "));

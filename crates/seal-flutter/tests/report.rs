@@ -211,14 +211,14 @@ fn the_drawing_and_the_mode_shapes_are_in_the_report() {
     // as the shape it is solved as: δH_1 = dH/dc (r − ξ_1) = 0.659139 ×
     // (−3L + 1.5L) = −3.13915e-3 m with L = 3.175 mm, δA_1 = L(r + L) = −2.01612e-5.
     assert!(html.contains("<tr><th class=\"l\">torsion centre r</th><td>-9.52500e-3</td>"));
-    assert!(html.contains("<td class=\"l\">torsion about r = -9.52500e-3</td><td>-3.13915e-3</td>"), "{html}");
+    assert!(html.contains("<td class=\"l\">torsion about r = -9.52500e-3 m</td><td>-3.13915e-3</td>"), "{html}");
     assert!(html.contains("<td>-2.01612e-5</td>"));
     // A stepped seal's rotation about (z_c, r_c) = (−2L, 0.10 m): δH_j = z_c − ξ_j
     // = −0.5L … −3.5L, and the chord rule's δA_1 = 0.002·(−0.021) − L·L = −1.0441e-4.
     let (_, html) = report_of(&["run", "examples/stepped.toml"], "stepped.html");
     assert!(html.contains("<h2>Mode shapes</h2>"));
     assert!(html.contains(
-        "<tr><td class=\"l\">ND 0, 1, 2, 3, 4, 5, 6, 7, 8 at 2450.000 Hz</td><td class=\"l\">0.000000, 0.000000, 1.000000 about (-0.015800, 0.100000)</td><td>-3.95000e-3</td><td>-1.18500e-2</td><td>-1.97500e-2</td><td>-2.76500e-2</td><td>-1.04410e-4</td><td>-1.70820e-4</td><td>-2.37230e-4</td></tr>"
+        "<tr><td class=\"l\">ND 0, 1, 2, 3, 4, 5, 6, 7, 8 at 2450.000 Hz</td><td class=\"l\">axial 0.000000 m, radial 0.000000 m, rotation 1.000000 rad about (z_c, r_c) = (-0.015800, 0.100000) m</td><td>-3.95000e-3</td><td>-1.18500e-2</td><td>-1.97500e-2</td><td>-2.76500e-2</td><td>-1.04410e-4</td><td>-1.70820e-4</td><td>-2.37230e-4</td></tr>"
     ), "{html}");
     // FE shapes with a phase, grouped by shape and frequency; the torsion
     // mode of the same case (ND 8 about r = L/2) as the shape it implies:
@@ -228,7 +228,7 @@ fn the_drawing_and_the_mode_shapes_are_in_the_report() {
         "<tr><td class=\"l\">ND 0 at 1200.000 Hz; ND 4, -4 at 1450.000 Hz</td><td class=\"l\">–</td><td>+1.00000e-3</td><td>+8.00000e-4 + 1.00000e-4i</td><td>+6.00000e-4 + 2.00000e-4i</td><td>+4.00000e-4</td><td>+4.00000e-6</td><td>+3.00000e-6 + 1.00000e-6i</td><td>+2.00000e-6 − 1.00000e-6i</td></tr>"
     ), "{html}");
     assert!(html.contains(
-        "<tr><td class=\"l\">ND 8 at 2600.000 Hz</td><td class=\"l\">torsion about r = +3.95000e-3</td><td>+1.58000e-2</td><td>+7.90000e-3</td><td>+0.00000e0</td><td>-7.90000e-3</td><td>+9.36150e-5</td><td>+3.12050e-5</td><td>-3.12050e-5</td></tr>"
+        "<tr><td class=\"l\">ND 8 at 2600.000 Hz</td><td class=\"l\">torsion about r = +3.95000e-3 m</td><td>+1.58000e-2</td><td>+7.90000e-3</td><td>+0.00000e0</td><td>-7.90000e-3</td><td>+9.36150e-5</td><td>+3.12050e-5</td><td>-3.12050e-5</td></tr>"
     ), "{html}");
     // Rigid torsions alone: the inputs give the centre, no shape table.
     let (_, html) = report_of(&["run", "examples/four-fin.toml"], "torsion.html");

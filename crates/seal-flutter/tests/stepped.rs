@@ -3,7 +3,7 @@
 //! file's new fields, and their refusals.
 
 mod common;
-use common::{case_with, json, rejected, run, works};
+use common::{case_with, json, rejected, run, warnings_with, works};
 
 /// The issue asks for the reference values to 1e-8 relative through `run --json`.
 const REF_RTOL: f64 = 1e-8;
@@ -105,17 +105,15 @@ fn a_fin_facing_a_riser_makes_a_rotation_depend_on_the_centres_radius() {
         )
     };
     let warned = |normal: &str| -> Vec<String> {
-        let v = json(&["run", &case_with("riser-inside.toml", &inside(normal)), "--json"]);
-        v["warnings"].as_array().unwrap().iter().map(|w| w.as_str().unwrap().to_owned()).collect()
+        warnings_with(&json(&["run", &case_with("riser-inside.toml", &inside(normal)), "--json"]), "land_normals")
     };
+    let w = warned("[0.0, 1.0]");
     assert!(
-        warned("[0.0, 1.0]")
-            .iter()
-            .any(|w| w.starts_with("[geometry] land_normals of fin 1 point away from the land (land = \"inside\")")),
-        "{:?}",
-        warned("[0.0, 1.0]")
+        w.len() == 1
+            && w[0].starts_with("[geometry] land_normals of fin 1 point away from the land (land = \"inside\")"),
+        "{w:?}"
     );
-    assert!(warned("[0.0, -1.0]").iter().all(|w| !w.contains("land_normals")));
+    assert!(warned("[0.0, -1.0]").is_empty());
     let mut by_rc = Vec::new();
     for rc in [0.10, 0.14] {
         let v = json(&["run", &case_with("riser.toml", &rot(&format!("torsion_centre_radius = {rc}\n"))), "--json"]);
@@ -368,14 +366,7 @@ fn vermes_carry_over_on_a_stepped_drawing_is_warned_about() {
         )
     };
     let warned = |text: &str, name: &str| -> Vec<String> {
-        let v = json(&["run", &case_with(name, text), "--json"]);
-        v["warnings"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|w| w.as_str().unwrap().to_owned())
-            .filter(|w| w.contains("carry_over = vermes on a stepped seal"))
-            .collect()
+        warnings_with(&json(&["run", &case_with(name, text), "--json"]), "carry_over = vermes on a stepped seal")
     };
     let w = warned(&drawing("[0.120, 0.122, 0.124, 0.126]", ""), "steps.toml");
     assert_eq!(w.len(), 1, "{w:?}");
@@ -394,14 +385,10 @@ fn vermes_carry_over_on_a_stepped_drawing_is_warned_about() {
     let risers = |normals: &str, carry: &str| -> Vec<String> {
         let text = drawing("[0.123, 0.123, 0.123, 0.123]", carry)
             .replace("tip_width = 1.5e-4\n", &format!("tip_width = 1.5e-4\nland_normals = {normals}\n"));
-        let v = json(&["run", &case_with("riser.toml", &text), "--json"]);
-        v["warnings"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|w| w.as_str().unwrap().to_owned())
-            .filter(|w| w.contains("carry_over = vermes where a fin faces a riser"))
-            .collect()
+        warnings_with(
+            &json(&["run", &case_with("riser.toml", &text), "--json"]),
+            "carry_over = vermes where a fin faces a riser",
+        )
     };
     let w = risers("[[0.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]", "");
     assert!(w.len() == 1 && w[0].contains("(fin 3)"), "{w:?}");

@@ -75,6 +75,17 @@ pub fn worst_work(v: &Value) -> f64 {
     works(v).into_iter().fold(f64::MIN, f64::max)
 }
 
+/// The `warnings` of a `--json` document that contain `needle`.
+pub fn warnings_with(v: &Value, needle: &str) -> Vec<String> {
+    v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap().to_owned())
+        .filter(|w| w.contains(needle))
+        .collect()
+}
+
 /// A command line as typed, split at white space: `words("map --n 5")`.
 pub fn words(line: &str) -> Vec<&str> {
     line.split_whitespace().collect()
