@@ -355,9 +355,13 @@ fn shapes_section(o: &mut String, case: &Case, id: &str) {
     if !case.modes.iter().any(|m| matches!(m.shape(), seal_linear::Shape::General(_))) {
         return;
     }
-    // (shape, what made it, its modes as (frequency, the NDs)), in the case's order.
+    // (shape, what made it, its modes as (frequency, the NDs)), in the case's
+    // order; found by the bits of shape, origin and frequency, so that
+    // thousands of FE modes cost no more than their count.
     type Modes = Vec<(f64, Vec<i32>)>;
     let mut rows: Vec<(seal_linear::GeneralShape, Made, Modes)> = Vec::new();
+    let mut row_of: std::collections::HashMap<Vec<u64>, usize> = std::collections::HashMap::new();
+    let mut group_of: std::collections::HashMap<(usize, u64), usize> = std::collections::HashMap::new();
     for (i, m) in case.modes.iter().enumerate() {
         let (shape, made) = match m.shape() {
             seal_linear::Shape::General(shape) => {
@@ -378,18 +382,24 @@ fn shapes_section(o: &mut String, case: &Case, id: &str) {
             }
         };
         let (f, nd) = (m.frequency(), m.nodal_diameter());
-        let at = match rows.iter().position(|(s, by, _)| *s == shape && *by == made) {
-            Some(at) => at,
-            None => {
-                rows.push((shape, made, Vec::new()));
-                rows.len() - 1
+        let mut key: Vec<u64> = match made {
+            Made::Given => vec![0],
+            Made::Motion(mo) => {
+                [1.0, mo.axial, mo.radial, mo.rotation, mo.centre[0], mo.centre[1]].map(f64::to_bits).to_vec()
             }
+            Made::Torsion(r) => vec![2, r.to_bits()],
         };
+        key.extend(shape.gap_change().iter().chain(shape.area_change()).flat_map(|z| [z.re.to_bits(), z.im.to_bits()]));
+        let at = *row_of.entry(key).or_insert_with(|| {
+            rows.push((shape, made, Vec::new()));
+            rows.len() - 1
+        });
         let modes = &mut rows[at].2;
-        match modes.iter_mut().find(|(g, _)| *g == f) {
-            Some(g) => g.1.push(nd),
-            None => modes.push((f, vec![nd])),
-        }
+        let group = *group_of.entry((at, f.to_bits())).or_insert_with(|| {
+            modes.push((f, Vec::new()));
+            modes.len() - 1
+        });
+        modes[group].1.push(nd);
     }
     let (n, c) = (case.seal.fins(), case.seal.cavities());
     let _ = write!(
