@@ -18,10 +18,10 @@
 //! cavity (from the drawing: c, w, w/c, C_d, μ, κ and dH/dc), the mode
 //! shapes when any mode is a general shape (δH_j, δA_k and the rigid motion
 //! or torsion each was made from), the per-mode table (W, ζ, δ, verdict
-//! coloured), the figures the case supports (the mode chart; W against a
-//! uniform swirl with its critical swirls; with a `[sweep]` the sweep and
-//! Campbell charts; with `--samples` P(unstable) per mode and the tornado),
-//! and the provenance.
+//! coloured), the figures the case supports (the mode chart; the mode
+//! shapes against the axial position; W against a uniform swirl with its
+//! critical swirls; with a `[sweep]` the sweep and Campbell charts; with
+//! `--samples` P(unstable) per mode and the tornado), and the provenance.
 
 use crate::case::Case;
 use crate::error::UserError;
@@ -346,20 +346,22 @@ enum Made {
     Torsion(f64),
 }
 
-/// The mode shapes when any mode is a general shape (docs/theory.md §10,
-/// §14): one row per distinct shape, with the modes that share it, what it
-/// was made from, δH_j per fin and δA_k per cavity (a torsion mode of the
-/// same case as the shape it implies, δH_j = r − ξ_j, δA_k = L(r − ξ̄_k)).
-/// Absent when every mode is a rigid torsion, which the inputs give.
-fn shapes_section(o: &mut String, case: &Case, id: &str) {
+/// One row of the mode-shape table: a distinct shape, what it was made
+/// from, and its modes as (frequency, the NDs), in the case's order.
+type ShapeRow = (seal_linear::GeneralShape, Made, Vec<(f64, Vec<i32>)>);
+
+/// The distinct mode shapes when any mode is a general shape
+/// (docs/theory.md §10, §14), with the modes that share each and what
+/// each was made from (a torsion mode of the same case as the shape it
+/// implies, δH_j = r − ξ_j, δA_k = L(r − ξ̄_k)); empty when every mode is a
+/// rigid torsion, which the inputs give. Found by the bits of shape,
+/// origin and frequency, so that thousands of FE modes cost no more than
+/// their count.
+fn shape_rows(case: &Case) -> Vec<ShapeRow> {
     if !case.modes.iter().any(|m| matches!(m.shape(), seal_linear::Shape::General(_))) {
-        return;
+        return Vec::new();
     }
-    // (shape, what made it, its modes as (frequency, the NDs)), in the case's
-    // order; found by the bits of shape, origin and frequency, so that
-    // thousands of FE modes cost no more than their count.
-    type Modes = Vec<(f64, Vec<i32>)>;
-    let mut rows: Vec<(seal_linear::GeneralShape, Made, Modes)> = Vec::new();
+    let mut rows: Vec<ShapeRow> = Vec::new();
     let mut row_of: std::collections::HashMap<Vec<u64>, usize> = std::collections::HashMap::new();
     let mut group_of: std::collections::HashMap<(usize, u64), usize> = std::collections::HashMap::new();
     for (i, m) in case.modes.iter().enumerate() {
@@ -401,6 +403,71 @@ fn shapes_section(o: &mut String, case: &Case, id: &str) {
         });
         modes[group].1.push(nd);
     }
+    rows
+}
+
+/// "ND 4, -4 at 1450.000 Hz; ND 8 at 2600.000 Hz": the modes of a shape
+/// row, each frequency with `d` decimals.
+fn modes_label(modes: &[(f64, Vec<i32>)], d: usize) -> String {
+    let label: Vec<String> = modes
+        .iter()
+        .map(|(f, nds)| {
+            let nds: Vec<String> = nds.iter().map(i32::to_string).collect();
+            format!("ND {} at {} Hz", nds.join(", "), digits(*f, d))
+        })
+        .collect();
+    label.join("; ")
+}
+
+/// The figure of the first [`SHAPES_DRAWN`] shape rows: δH_j at each fin's
+/// axial position and δA_k/L at each cavity's midpoint (both m per unit
+/// modal amplitude, their in-phase parts), one colour per shape; `None`
+/// without general shapes.
+///
+/// # Errors
+/// A chart that cannot be drawn.
+fn shapes_figure(case: &Case, rows: &[ShapeRow]) -> Result<Option<String>, UserError> {
+    if rows.is_empty() {
+        return Ok(None);
+    }
+    let (xi, pitch) = (case.seal.fin_positions(), case.seal.pitch());
+    let mid: Vec<f64> = xi.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+    let mut series = Vec::new();
+    for (k, (shape, _, modes)) in rows.iter().take(SHAPES_DRAWN).enumerate() {
+        let gap = xi.iter().zip(shape.gap_change()).map(|(&x, z)| (x, z.re)).collect();
+        let area = mid.iter().zip(shape.area_change()).map(|(&x, z)| (x, z.re / pitch)).collect();
+        // The row's first mode names it ("…" where it has more).
+        let (f, nds) = &modes[0];
+        let more = if modes.len() > 1 || nds.len() > 1 { " …" } else { "" };
+        let name = format!("ND {} at {} Hz{more}", nds[0], digits(*f, 1));
+        series.push(seal_plot::Series::solid(format!("{name}: δH_j"), gap).colored(k + 1));
+        series.push(seal_plot::Series::dashed(format!("{name}: δA_k/L"), area).colored(k + 1));
+    }
+    let ys = series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
+    let (lo, hi) = ys.fold((0.0f64, 0.0f64), |a, y| (a.0.min(y), a.1.max(y)));
+    let pad = 0.08 * (hi - lo).max(f64::MIN_POSITIVE);
+    let half = 0.5 * pitch;
+    let chart = seal_plot::Chart {
+        title: format!("{}: mode shapes per unit modal amplitude", case.file_name()),
+        x_label: "axial position z from the seal midpoint (m, + toward the low-pressure side)".into(),
+        y_label: "δH_j (solid) and δA_k/L (dashed), m".into(),
+        log_x: false,
+        log_y: false,
+        x: (xi[0] - half, xi[xi.len() - 1] + half),
+        y: (lo - pad, hi + pad),
+        legend_low: false,
+    };
+    Ok(Some(seal_plot::line_chart(&chart, &series)?))
+}
+
+/// Shape rows drawn in the figure (the table lists every one).
+const SHAPES_DRAWN: usize = 4;
+
+/// The mode-shape table (see [`shape_rows`]).
+fn shapes_section(o: &mut String, case: &Case, rows: &[ShapeRow], id: &str) {
+    if rows.is_empty() {
+        return;
+    }
     let (n, c) = (case.seal.fins(), case.seal.cavities());
     let _ = write!(
         o,
@@ -420,15 +487,8 @@ fn shapes_section(o: &mut String, case: &Case, id: &str) {
         let _ = write!(o, "<th>δA<sub>{k}</sub> (m²/m)</th>");
     }
     o.push_str("</tr>\n");
-    for (shape, made, modes) in &rows {
-        let label: Vec<String> = modes
-            .iter()
-            .map(|(f, nds)| {
-                let nds: Vec<String> = nds.iter().map(i32::to_string).collect();
-                format!("ND {} at {} Hz", nds.join(", "), digits(*f, 3))
-            })
-            .collect();
-        let _ = write!(o, "<tr><td class=\"l\">{}</td>", label.join("; "));
+    for (shape, made, modes) in rows {
+        let _ = write!(o, "<tr><td class=\"l\">{}</td>", modes_label(modes, 3));
         if with_made {
             let text = match made {
                 Made::Given => "–".to_owned(),
@@ -669,7 +729,8 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
     verdict_section(o, case, run, &format!("{prefix}verdict"));
     inputs_section(o, case, r.case_text, &format!("{prefix}inputs"));
     steady_section(o, case, &format!("{prefix}steady"));
-    shapes_section(o, case, &format!("{prefix}shapes"));
+    let shapes = shape_rows(case);
+    shapes_section(o, case, &shapes, &format!("{prefix}shapes"));
     modes_section(o, run, &format!("{prefix}modes"));
     let _ = write!(o, "<section id=\"{prefix}figures\">\n<h2>Figures</h2>\n");
     let chart = crate::run::mode_chart(case, run, false)?;
@@ -679,6 +740,18 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
         &seal_plot::mode_chart(&chart)?,
         "W per mode against its nodal diameter (red unstable, blue stable), the frequency on the right axis.",
     );
+    if let Some(svg) = shapes_figure(case, &shapes)? {
+        let more = shapes.len().saturating_sub(SHAPES_DRAWN);
+        figure(
+            o,
+            &format!("{prefix}fig-shapes"),
+            &svg,
+            &format!(
+                "The mode shapes: each fin's gap change δH_j (solid) and each cavity's area change δA_k over the pitch (dashed), in-phase parts, per unit modal amplitude (the table gives the phases){}.",
+                if more > 0 { format!("; the first {SHAPES_DRAWN} of {} shapes", shapes.len()) } else { String::new() }
+            ),
+        );
+    }
     if let Some(svg) = swirl_figure(case, run)? {
         figure(
             o,

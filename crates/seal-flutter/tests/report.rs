@@ -193,6 +193,7 @@ fn the_report_renders_in_a_real_browser() {
     let (page, _) = report_of(&["run", "examples/stepped.toml"], "browser-stepped.html");
     let dom = browser(&exe, &page, &["--dump-dom"]);
     assert!(dom.contains("id=\"shapes\"") && dom.contains("-1.18500e-2"), "shapes missing");
+    assert!(dom.contains("id=\"fig-shapes\""), "the shape figure is missing");
 }
 
 #[test]
@@ -230,9 +231,14 @@ fn the_drawing_and_the_mode_shapes_are_in_the_report() {
     assert!(html.contains(
         "<tr><td class=\"l\">ND 8 at 2600.000 Hz</td><td class=\"l\">torsion about r = +3.95000e-3 m</td><td>+1.58000e-2</td><td>+7.90000e-3</td><td>+0.00000e0</td><td>-7.90000e-3</td><td>+9.36150e-5</td><td>+3.12050e-5</td><td>-3.12050e-5</td></tr>"
     ), "{html}");
-    // Rigid torsions alone: the inputs give the centre, no shape table.
+    // The figure draws each shape's δH_j and δA_k/L against z, one colour each.
+    assert!(html.contains("id=\"fig-shapes\""));
+    for name in ["ND 0 at 1200.0 Hz …: δH_j", "ND 0 at 1200.0 Hz …: δA_k/L", "ND 8 at 2600.0 Hz: δH_j"] {
+        assert!(html.contains(name), "legend {name} missing");
+    }
+    // Rigid torsions alone: the inputs give the centre, no shape table or figure.
     let (_, html) = report_of(&["run", "examples/four-fin.toml"], "torsion.html");
-    assert!(!html.contains("Mode shapes"));
+    assert!(!html.contains("Mode shapes") && !html.contains("fig-shapes"));
 }
 
 const HOSTILE: &str = include_str!("cases/hostile.toml");
