@@ -446,6 +446,11 @@ fn shapes_figure(case: &Case, rows: &[ShapeRow]) -> Result<Option<String>, UserE
     let ys = series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
     let (lo, hi) = ys.fold((0.0f64, 0.0f64), |a, y| (a.0.min(y), a.1.max(y)));
     let pad = 0.08 * (hi - lo).max(f64::MIN_POSITIVE);
+    // The case bounds a shape by its gaps over the amplitude (≥ 1e-100),
+    // but an axis that overflowed would be left to the table, not drawn.
+    if !(lo - pad).is_finite() || !(hi + pad).is_finite() {
+        return Ok(None);
+    }
     let half = 0.5 * pitch;
     let chart = seal_plot::Chart {
         title: format!("{}: mode shapes per unit modal amplitude", case.file_name()),
