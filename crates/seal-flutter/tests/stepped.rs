@@ -142,6 +142,15 @@ fn a_fin_facing_a_riser_makes_a_rotation_depend_on_the_centres_radius() {
     // (+1160.80553 J at ND 4, docs/theory.md §14) it would be without the riser.
     assert!((by_rc[0] / by_rc[1] - 1.0).abs() > 1e-3, "{by_rc:?}");
     assert!(by_rc.iter().all(|w| (w / (amp * amp) / 1160.80553 - 1.0).abs() > 1e-3), "{by_rc:?}");
+    // map --r-range rotates about (r/L · L, r_c) there too: its row at the
+    // case's centre, r/L = −2, is the run's W.
+    let case = case_with("riser-map.toml", &rot("torsion_centre_radius = 0.14\n"));
+    let out = run(&["map", "--case", &case, "--r-range=-2:0", "--nd-range", "3:4", "--n", "2", "--out", "-"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    let row: Vec<&str> = text.lines().nth(2).unwrap().split(',').collect();
+    assert_eq!(&row[..3], ["-2.0", "2450.0", "4"]);
+    assert_eq!(row[3].parse::<f64>().unwrap(), by_rc[1]);
     // The nonlinear ND 0 chain with that shape agrees with the linear W.
     let tr = rot("torsion_centre_radius = 0.10\n").replace(&format!("amplitude = {amp:e}"), "amplitude = 1e-6");
     let v = json(&["transient", &case_with("riser-tr.toml", &tr), "--nd", "0", "--json"]);
