@@ -515,6 +515,14 @@ def test_run_takes_a_stepped_seal_and_rigid_motions():
     assert sf.run(ROOT / "examples" / "stepped.toml")["modes"] == cli["modes"]
     with pytest.raises(ValueError, match="torsion_centre_radius is missing"):
         sf.run(dict(base, mode={"frequency": 2450.0, "torsion_centre": 0.0, "nodal_diameters": [0]}))
+    # Equal radii with fin 3 facing a riser: the rotation needs r_c too, and
+    # that fin's gap change is theta (R - r_c) = 0.02 m per radian.
+    riser = {"radius": 0.12, "pitch": 7.9e-3, "height": 5e-3, "gaps": [1e-4] * 4,
+             "land_normals": [[0.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]}
+    with pytest.raises(ValueError, match="land normal is not the radial one"):
+        sf.run(dict(base, geometry=riser, mode={"frequency": 2450.0, "torsion_centre": 0.0, "nodal_diameters": [0]}))
+    r = sf.run(dict(base, geometry=riser, mode=dict(rot["mode"])))
+    assert r["modes"][0]["motion"]["gap_change"][2] == pytest.approx(0.02, rel=1e-12)
     # The estimated swirl balances torques (section 14): seal-flow's
     # independent generator gives these stationary swirls, and a vibrating
     # rotor's frame takes off its surface speed at each cavity's mean radius.
