@@ -89,6 +89,13 @@ pub fn of_case(
         (None, None, false) => {
             Err(err("is empty: give cavity, cavities, or rotor_speed with inlet_ratio, fins_on and vibrating".into()))
         }
+        // viscosity is the estimate's only optional input: alone beside a
+        // given swirl it would do nothing.
+        (Some(_), None, true) | (None, Some(_), true)
+            if sw.rotor_speed.is_none() && sw.inlet_ratio.is_none() && sw.fins_on.is_none() && sw.vibrating.is_none() =>
+        {
+            Err(err("viscosity is for an estimated swirl (rotor_speed, inlet_ratio, fins_on, vibrating): with cavity or cavities given it does nothing, so leave it out".into()))
+        }
         _ => Err(err(
             "give one of cavity, cavities, or an estimate (rotor_speed, inlet_ratio, fins_on, vibrating), not several"
                 .into(),

@@ -140,6 +140,11 @@ fn bad_swirl_and_mode_sections_name_the_field() {
         ("len.toml", format!("{SEAL}{modes}[swirl]\ncavities = [1.0, 2.0]\n"), vec!["cavities", "1 cavities"]),
         ("fast.toml", format!("{SEAL}{modes}[swirl]\ncavity = 1e5\n"), vec!["cavity", "10 a_c"]),
         (
+            "visc-given.toml",
+            format!("{SEAL}{modes}[swirl]\ncavity = 1.0\nviscosity = 1.8e-5\n"),
+            vec!["[swirl] viscosity is for an estimated swirl", "leave it out"],
+        ),
+        (
             "fins.toml",
             format!(
                 "{SEAL}{modes}[swirl]\nrotor_speed = 100.0\ninlet_ratio = 0.5\nfins_on = \"casing\"\nvibrating = \"rotor\"\n"
