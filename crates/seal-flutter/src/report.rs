@@ -215,6 +215,15 @@ fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
     } else {
         row(o, "seal radius R", digits(s.radius(), 5), "m");
     }
+    let geometry = s.geometry();
+    if geometry.land() == seal_linear::Land::Inside || geometry.land_normals().is_some() {
+        let side = if geometry.land() == seal_linear::Land::Inside { "inside the tips" } else { "outside the tips" };
+        row(o, "land", side.into(), "");
+    }
+    if let Some(normals) = geometry.land_normals() {
+        let text: Vec<String> = normals.iter().map(|n| format!("[{}, {}]", digits(n[0], 3), digits(n[1], 3))).collect();
+        row(o, "land normals [n_z, n_r] per fin", text.join(", "), "– (absolute (z, r), normalised)");
+    }
     row(o, "fin pitch L", sci(s.pitch()), "m");
     row(o, "cavity heights s_k", sci_list(s.heights()), "m");
     row(o, "effective gaps H_j", sci_list(s.gaps()), "m");

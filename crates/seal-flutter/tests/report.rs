@@ -236,6 +236,16 @@ fn the_drawing_and_the_mode_shapes_are_in_the_report() {
     for name in ["ND 0 at 1200.0 Hz …: δH_j", "ND 0 at 1200.0 Hz …: δA_k/L", "ND 8 at 2600.0 Hz: δH_j"] {
         assert!(html.contains(name), "legend {name} missing");
     }
+    // A fin facing a riser on equal radii: the inputs give the lands, and its
+    // rotation about (z_c, r_c) = (L/2, 0.10 m) opens fin 3 by R − r_c = 0.02 m.
+    let riser = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/four-fin.toml"))
+        .unwrap()
+        .replacen("radius = 0.12", "radius = 0.12\nland_normals = [[0, 1], [0, 1], [1, 0], [0, 1]]", 1)
+        .replacen("torsion_centre = 3.95e-3", "torsion_centre = 3.95e-3\ntorsion_centre_radius = 0.10", 1);
+    let (_, html) = report_of(&["run", &case_with("riser.toml", &riser)], "riser.html");
+    assert!(html.contains("<tr><th class=\"l\">land</th><td>outside the tips</td>"));
+    assert!(html.contains("<td>[0.000, 1.000], [0.000, 1.000], [1.000, 0.000], [0.000, 1.000]</td>"));
+    assert!(html.contains("rotation 1.000000 rad about (z_c, r_c) = (0.003950, 0.100000) m</td><td>+1.58000e-2</td><td>+7.90000e-3</td><td>+2.00000e-2</td>"), "{html}");
     // Rigid torsions alone: the inputs give the centre, no shape table or figure.
     let (_, html) = report_of(&["run", "examples/four-fin.toml"], "torsion.html");
     assert!(!html.contains("Mode shapes") && !html.contains("fig-shapes"));
