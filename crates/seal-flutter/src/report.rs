@@ -221,8 +221,7 @@ fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
         row(o, "land", side.into(), "");
     }
     if let Some(normals) = geometry.land_normals() {
-        let text: Vec<String> = normals.iter().map(|n| format!("[{}, {}]", digits(n[0], 3), digits(n[1], 3))).collect();
-        row(o, "land normals [n_z, n_r] per fin", text.join(", "), "– (absolute (z, r), normalised)");
+        row(o, "land normals [n_z, n_r] per fin", crate::run::normals_text(normals), "– (absolute (z, r), normalised)");
     }
     row(o, "fin pitch L", sci(s.pitch()), "m");
     row(o, "cavity heights s_k", sci_list(s.heights()), "m");

@@ -382,6 +382,12 @@ fn row(o: &mut String, name: &str, v: String, unit: &str) {
     let _ = writeln!(o, "  {name:<30} {v:>14} {unit}");
 }
 
+/// Land normals as `run` and the report print them: `[0.000, 1.000], …`.
+pub fn normals_text(normals: &[[f64; 2]]) -> String {
+    let text: Vec<String> = normals.iter().map(|n| format!("[{}, {}]", digits(n[0], 3), digits(n[1], 3))).collect();
+    text.join(", ")
+}
+
 /// A rigid motion per unit modal amplitude as `run` and the report print
 /// it (docs/theory.md §14).
 pub fn motion_text(mo: &seal_linear::Motion) -> String {
@@ -525,6 +531,14 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         let _ = writeln!(o, "  {:<30} {} m", "cavity mean radii Rbar_k", list(&case.seal.cavity_radii()));
         let _ =
             writeln!(o, "  {:<30} {} m (the mean tip radius)", "St and k quoted at R", digits(case.seal.radius(), 5));
+    }
+    if let Some(normals) = case.seal.geometry().land_normals() {
+        let side = if case.seal.geometry().land() == seal_linear::Land::Inside { "inside" } else { "outside" };
+        let _ = writeln!(
+            o,
+            "\nland normals [n_z, n_r] per fin, absolute (docs/theory.md section 14; the land {side} the tips)\n  {}",
+            normals_text(normals)
+        );
     }
     motion_shapes(&mut o, case);
     if let (Some(first), Some(m)) = (run.modes.first(), case.modes.first()) {

@@ -142,6 +142,17 @@ fn a_fin_facing_a_riser_makes_a_rotation_depend_on_the_centres_radius() {
     // (+1160.80553 J at ND 4, docs/theory.md §14) it would be without the riser.
     assert!((by_rc[0] / by_rc[1] - 1.0).abs() > 1e-3, "{by_rc:?}");
     assert!(by_rc.iter().all(|w| (w / (amp * amp) / 1160.80553 - 1.0).abs() > 1e-3), "{by_rc:?}");
+    // run prints the normals and the motion's gap changes.
+    let o = run(&["run", &case_with("riser-text.toml", &rot("torsion_centre_radius = 0.10\n"))]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("land normals [n_z, n_r] per fin, absolute (docs/theory.md section 14; the land outside the tips)\n  [0.000, 1.000], [0.000, 1.000], [1.000, 0.000], [0.000, 1.000]\n"),
+        "{text}"
+    );
+    assert!(
+        text.contains("gap change dH_j (+ opening)    -3.950000e-3, -1.185000e-2, 2.000000e-2, -2.765000e-2 m"),
+        "{text}"
+    );
     // map --r-range rotates about (r/L · L, r_c) there too: its row at the
     // case's centre, r/L = −2, is the run's W.
     let case = case_with("riser-map.toml", &rot("torsion_centre_radius = 0.14\n"));
