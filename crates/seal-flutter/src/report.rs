@@ -346,7 +346,7 @@ fn complex(re: f64, im: f64) -> String {
 /// What a row of the mode-shape table was made from.
 #[derive(Clone, Copy, PartialEq)]
 enum Made {
-    /// The shape as given (`[[modes]]`, `[fe]`), or made from the drawing.
+    /// The shape as given (`[[modes]]`, `[fe]`; κ-scaled from the drawing).
     Given,
     /// A rigid motion of the fin carrier, by the chord rule (§14).
     Motion(seal_linear::Motion),
