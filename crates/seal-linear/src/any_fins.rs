@@ -42,6 +42,11 @@ pub struct Labyrinth {
     /// Im(P_k conj F_v,k) in W (δA_k = s_k L F_v,k), for the summary solve.
     #[serde(skip)]
     work_weights: Vec<f64>,
+    /// R̄_{k−1}/R̄_k of every cavity (1 for the first) of a stepped seal, the
+    /// through-flow's angular-momentum factor (docs/theory.md §14); empty at
+    /// one radius. Geometry only: computed once, not per mode.
+    #[serde(skip)]
+    inflow: Vec<f64>,
     /// The paper's two-fin model of the same seal (two fins at one
     /// radius): the closed-form fast path of every solve.
     #[serde(skip)]
@@ -68,6 +73,18 @@ impl From<Seal> for Labyrinth {
 /// reference radius, not the mean of equal tip radii re-added).
 fn mean_radius(geometry: &MultiGeometry, c: usize) -> f64 {
     if geometry.is_straight() { geometry.radius() } else { geometry.cavity_radius(c) }
+}
+
+/// R̄_{k−1}/R̄_k of every cavity (1 for the first): the jet brings the
+/// upstream cavity's angular momentum (docs/theory.md §14); empty for a
+/// straight seal, where every factor is 1.
+fn inflow_ratios(geometry: &MultiGeometry) -> Vec<f64> {
+    if geometry.is_straight() {
+        return Vec::new();
+    }
+    (0..geometry.cavities())
+        .map(|c| if c == 0 { 1.0 } else { geometry.cavity_radius(c - 1) / geometry.cavity_radius(c) })
+        .collect()
 }
 
 /// 2π² R̄_k p_k s_k L of every cavity (J per unit F_v,k): the weights of W
@@ -348,8 +365,6 @@ struct Inputs {
     omega: Vec<f64>,
     doppler: Vec<f64>,
     sigma: Vec<f64>,
-    /// R̄_{k−1}/R̄_k per cavity of a stepped seal (empty at one radius).
-    inflow: Vec<f64>,
 }
 
 impl MultiWorkspace {
@@ -404,7 +419,8 @@ impl Labyrinth {
         let h = geometry.gaps();
         let steady = SteadyLabyrinth::from_two_fin(seal.steady(), &gas, &operating, [h[0], h[1]]);
         let work_weights = work_weights(&geometry, &steady);
-        Self { gas, operating, geometry, steady, swirl: vec![seal.swirl()], work_weights, two: Some(seal) }
+        let inflow = inflow_ratios(&geometry);
+        Self { gas, operating, geometry, steady, swirl: vec![seal.swirl()], work_weights, inflow, two: Some(seal) }
     }
 
     /// As [`Labyrinth::new`] without the two-fin fast path: the N-fin march
@@ -422,7 +438,8 @@ impl Labyrinth {
         let steady = SteadyLabyrinth::solve(&gas, &operating, &gaps, geometry.radius())?;
         let swirl = vec![0.0; geometry.cavities()];
         let work_weights = work_weights(&geometry, &steady);
-        Ok(Self { gas, operating, geometry, steady, swirl, work_weights, two: None })
+        let inflow = inflow_ratios(&geometry);
+        Ok(Self { gas, operating, geometry, steady, swirl, work_weights, inflow, two: None })
     }
 
     /// The same seal with cavity k swirling at `swirl[k]` (m/s, relative to
@@ -507,12 +524,6 @@ impl Labyrinth {
             .extend(swirl.iter().enumerate().map(|(c, u)| 1.0 - nd * u / (w * geo.radius() * self.radius_ratio(c))));
         ws.sigma.clear();
         ws.sigma.extend((0..nc).map(|c| sigma / self.radius_ratio(c)));
-        // The through-flow brings the upstream cavity's angular momentum (§14).
-        ws.inflow.clear();
-        if !geo.is_straight() {
-            ws.inflow
-                .extend((0..nc).map(|c| if c == 0 { 1.0 } else { geo.cavity_radius(c - 1) / geo.cavity_radius(c) }));
-        }
         ws.a.clear();
         ws.fv.clear();
         match mode.shape() {
@@ -546,7 +557,7 @@ impl Labyrinth {
             sigma: &ws.sigma,
             gap_forcing: &ws.a,
             volume_forcing: &ws.fv,
-            inflow: (!self.geometry.is_straight()).then_some(&ws.inflow[..]),
+            inflow: (!self.inflow.is_empty()).then_some(&self.inflow[..]),
             barotropy,
             options,
         }
