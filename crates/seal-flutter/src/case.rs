@@ -366,8 +366,8 @@ impl CaseFile {
             throughflow_momentum: self.model.throughflow_momentum,
         };
         let structural_damping = self.structural_dampings(source, &modes)?;
-        let rotations = modes.iter().all(|m| m.torsion_centre().is_some());
         let torsion_centres: Vec<Option<f64>> = modes.iter().map(Mode::torsion_centre).collect();
+        let rotations = torsion_centres.iter().all(Option::is_some);
         if let Some(d) = &drawing {
             modes = from_drawing_modes(&modes, &d.fins, &seal.fin_positions(), g.pitch, source)?;
         }
@@ -428,7 +428,7 @@ impl CaseFile {
                 case.warnings.push(format!(
                     "[geometry] land_normals of {} point away from the land (land = \"{}\"): the normal goes from the tip toward its land in absolute (z, r), n_r {} 0, or a gap opens where it closes",
                     away.join(", "),
-                    if s > 0.0 { "outside" } else { "inside" },
+                    case.seal.geometry().land().name(),
                     if s > 0.0 { ">=" } else { "<=" }
                 ));
             }

@@ -217,8 +217,7 @@ fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
     }
     let geometry = s.geometry();
     if geometry.land() == seal_linear::Land::Inside || geometry.land_normals().is_some() {
-        let side = if geometry.land() == seal_linear::Land::Inside { "inside the tips" } else { "outside the tips" };
-        row(o, "land", side.into(), "");
+        row(o, "land", format!("{} the tips", geometry.land().name()), "");
     }
     if let Some(normals) = geometry.land_normals() {
         row(o, "land normals [n_z, n_r] per fin", crate::run::normals_text(normals), "– (absolute (z, r), normalised)");

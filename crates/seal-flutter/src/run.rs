@@ -533,7 +533,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             writeln!(o, "  {:<30} {} m (the mean tip radius)", "St and k quoted at R", digits(case.seal.radius(), 5));
     }
     if let Some(normals) = case.seal.geometry().land_normals() {
-        let side = if case.seal.geometry().land() == seal_linear::Land::Inside { "inside" } else { "outside" };
+        let side = case.seal.geometry().land().name();
         let _ = writeln!(
             o,
             "\nland normals [n_z, n_r] per fin, absolute (docs/theory.md section 14; the land {side} the tips)\n  {}",

@@ -39,11 +39,10 @@ pub fn of_case(
             )))
         }
     };
-    let estimated = sw.rotor_speed.is_some()
-        || sw.inlet_ratio.is_some()
-        || sw.fins_on.is_some()
-        || sw.vibrating.is_some()
-        || sw.viscosity.is_some();
+    // The estimate's inputs; viscosity is its only optional one.
+    let estimate_given =
+        sw.rotor_speed.is_some() || sw.inlet_ratio.is_some() || sw.fins_on.is_some() || sw.vibrating.is_some();
+    let estimated = estimate_given || sw.viscosity.is_some();
     match (sw.cavity, &sw.cavities, estimated) {
         (Some(u), None, false) => Ok((vec![check_u("cavity", u)?; nc], None)),
         (None, Some(v), false) => {
@@ -89,11 +88,8 @@ pub fn of_case(
         (None, None, false) => {
             Err(err("is empty: give cavity, cavities, or rotor_speed with inlet_ratio, fins_on and vibrating".into()))
         }
-        // viscosity is the estimate's only optional input: alone beside a
-        // given swirl it would do nothing.
-        (Some(_), None, true) | (None, Some(_), true)
-            if sw.rotor_speed.is_none() && sw.inlet_ratio.is_none() && sw.fins_on.is_none() && sw.vibrating.is_none() =>
-        {
+        // A viscosity alone beside a given swirl would do nothing.
+        (Some(_), None, true) | (None, Some(_), true) if !estimate_given => {
             Err(err("viscosity is for an estimated swirl (rotor_speed, inlet_ratio, fins_on, vibrating): with cavity or cavities given it does nothing, so leave it out".into()))
         }
         _ => Err(err(

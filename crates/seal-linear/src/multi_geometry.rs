@@ -37,6 +37,14 @@ impl Land {
             Land::Inside => -1.0,
         }
     }
+
+    /// "outside" or "inside", as the case file writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Land::Outside => "outside",
+            Land::Inside => "inside",
+        }
+    }
 }
 
 /// A rigid motion of the fin carrier in the meridional plane per unit modal
