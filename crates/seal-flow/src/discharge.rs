@@ -92,6 +92,9 @@ pub struct FinDischarge {
     pub kappa: f64,
     /// Effective gap H = C_d μ c, m.
     pub effective_gap: f64,
+    /// Whether Vermes' carry-over applies to this fin (μ from the jet of
+    /// the fin upstream; never fin 1).
+    pub carry_over: bool,
 }
 
 impl FinDischarge {
@@ -129,7 +132,7 @@ pub struct Drawing {
     pub fins: Vec<FinDischarge>,
     /// The discharge model.
     pub model: DischargeModel,
-    /// The carry-over model.
+    /// The carry-over model as asked for (per fin: [`FinDischarge::carry_over`]).
     pub carry_over: CarryOver,
     /// The pitch L, m.
     pub pitch: f64,
@@ -147,16 +150,42 @@ impl Drawing {
         model: DischargeModel,
         carry_over: CarryOver,
     ) -> Result<Self, FlowError> {
-        let fins = from_drawing(clearances, tip_widths, pitch, &model, carry_over)?;
+        let carry = vec![carry_over == CarryOver::Vermes; clearances.len()];
+        Self::with_carry(clearances, tip_widths, pitch, model, carry_over, &carry)
+    }
+
+    /// As [`Drawing::new`], with Vermes' carry-over only at the fins where
+    /// `carry` is true (one flag per fin; fin 1 never has any): a stepped
+    /// seal's default, where a step larger than the clearance or a riser
+    /// breaks the jet (docs/theory.md §14).
+    ///
+    /// # Errors
+    /// As [`from_drawing`]; `carry` of another length than the clearances
+    /// names `carry_over`.
+    pub fn with_carry(
+        clearances: &[f64],
+        tip_widths: &[f64],
+        pitch: f64,
+        model: DischargeModel,
+        carry_over: CarryOver,
+        carry: &[bool],
+    ) -> Result<Self, FlowError> {
+        check::count("carry_over", carry.len(), clearances.len(), "one flag per fin")?;
+        let fins = fins_of(clearances, tip_widths, pitch, &model, carry)?;
         Ok(Self { fins, model, carry_over, pitch })
+    }
+
+    /// The fins (1-based) that have Vermes' carry-over.
+    pub fn carry_over_fins(&self) -> Vec<usize> {
+        self.fins.iter().enumerate().filter(|(_, f)| f.carry_over).map(|(j, _)| j + 1).collect()
     }
 
     /// Fin `j`'s (0-based) effective gap C_d(c) μ(c) c at clearance `c`
     /// (its tip width and models as drawn), or `None` where that clearance
     /// has no physical gap (c ≤ 0, or α ≥ 1).
     pub fn effective_gap_at(&self, j: usize, c: f64) -> Option<f64> {
-        let w = self.fins.get(j)?.tip_width;
-        fin(j, c, w, self.pitch, &self.model, self.carry_over).ok().map(|f| f.effective_gap)
+        let f = self.fins.get(j)?;
+        fin(j, c, f.tip_width, self.pitch, &self.model, f.carry_over).ok().map(|f| f.effective_gap)
     }
 }
 
@@ -167,7 +196,8 @@ impl Drawing {
 /// [`FlowError::Param`] naming `clearances`, `tip_widths` (finite, > 0, as
 /// many as the fins, a tip narrower than the pitch), `cd` (finite, in
 /// (0, 2]; one per fin) or `carry_over` (α ≥ 1 at a fin: its X = (L − w)/c
-/// is below 1.29).
+/// is below 1.29); [`FlowError::Correlation`] where a fin's w/c takes the
+/// Laby3 C_d out of (0, 1] or κ to 0 or below ([`LABY3_CD_LIMIT`]).
 pub fn from_drawing(
     clearances: &[f64],
     tip_widths: &[f64],
@@ -175,33 +205,78 @@ pub fn from_drawing(
     model: &DischargeModel,
     carry_over: CarryOver,
 ) -> Result<Vec<FinDischarge>, FlowError> {
+    fins_of(clearances, tip_widths, pitch, model, &vec![carry_over == CarryOver::Vermes; clearances.len()])
+}
+
+/// [`from_drawing`] with carry-over per fin.
+fn fins_of(
+    clearances: &[f64],
+    tip_widths: &[f64],
+    pitch: f64,
+    model: &DischargeModel,
+    carry: &[bool],
+) -> Result<Vec<FinDischarge>, FlowError> {
     let pitch = check::positive("pitch", pitch)?;
+    if clearances.len() < 2 {
+        return Err(ParamError {
+            name: "clearances",
+            value: clearances.len() as f64,
+            range: "a list of at least 2 fins",
+        }
+        .into());
+    }
     check::count("tip_widths", tip_widths.len(), clearances.len(), "one per fin")?;
     if let DischargeModel::Constant(cd) = model
         && cd.len() != clearances.len()
     {
         return Err(ParamError { name: "cd", value: cd.len() as f64, range: "one value, or one per fin" }.into());
     }
-    clearances.iter().zip(tip_widths).enumerate().map(|(j, (&c, &w))| fin(j, c, w, pitch, model, carry_over)).collect()
+    clearances
+        .iter()
+        .zip(tip_widths)
+        .zip(carry)
+        .enumerate()
+        .map(|(j, ((&c, &w), &k))| fin(j, c, w, pitch, model, k))
+        .collect()
 }
 
+/// The range of a Laby3 C_d that means anything. Every fin from the drawing
+/// is checked against three limits (docs/theory.md §13), and refused with
+/// [`FlowError::Correlation`] outside them: a discharge coefficient in
+/// (0, 1] (a sharp fin's jet contracts; above 1 the fitted polynomial has
+/// left its data, which happens from w/c ≈ 8.85), a carry-over factor μ
+/// that is finite and ≥ 1, and a gap sensitivity κ = d ln H/d ln c > 0
+/// (opening a clearance opens the gap; the Laby3 κ turns negative from
+/// w/c ≈ 8.04). Between the fitted range [`LABY3_S_RANGE`] and these limits
+/// the caller warns ([`laby3_fit_warning`]).
+pub const LABY3_CD_LIMIT: &str = "in (0, 1] (a fin's discharge coefficient)";
+
 /// Fin `j` (0-based; fin 0 sees the plenum and has no carry-over) of
-/// clearance `c` and tip width `w` in a labyrinth of pitch `pitch`.
-fn fin(
-    j: usize,
-    c: f64,
-    w: f64,
-    pitch: f64,
-    model: &DischargeModel,
-    carry_over: CarryOver,
-) -> Result<FinDischarge, FlowError> {
+/// clearance `c` and tip width `w` in a labyrinth of pitch `pitch`, with
+/// Vermes' carry-over where `carry` (and j > 0).
+fn fin(j: usize, c: f64, w: f64, pitch: f64, model: &DischargeModel, carry: bool) -> Result<FinDischarge, FlowError> {
     let c = check::positive("clearances", c)?;
     let w = check::positive("tip_widths", w)?;
     if w >= pitch {
         return Err(ParamError { name: "tip_widths", value: w, range: "below the pitch L" }.into());
     }
+    let s = w / c;
+    let outside = |correlation, quantity, value, limit| FlowError::Correlation {
+        fin: j + 1,
+        w_over_c: s,
+        correlation,
+        quantity,
+        value,
+        limit,
+    };
     let (cd, dln_cd) = match model {
-        DischargeModel::Laby3 => laby3(w / c),
+        DischargeModel::Laby3 => {
+            let (cd, dln_cd) = laby3(s);
+            if !(cd.is_finite() && cd > 0.0 && cd <= 1.0) {
+                return Err(outside("Laby3", "C_d", cd, LABY3_CD_LIMIT));
+            }
+            (cd, dln_cd)
+        }
         DischargeModel::Constant(v) => {
             let cd = v[j];
             if !(cd.is_finite() && cd > 0.0 && cd <= 2.0) {
@@ -210,18 +285,61 @@ fn fin(
             (cd, 0.0)
         }
     };
-    if !(cd.is_finite() && cd > 0.0) {
-        return Err(ParamError { name: "tip_widths", value: w, range: "a w/c where the Laby3 C_d is positive" }.into());
-    }
-    let (mu, dln_mu) = match carry_over {
-        CarryOver::Vermes if j > 0 => vermes((pitch - w) / c).ok_or(ParamError {
+    let (mu, dln_mu) = match carry {
+        true if j > 0 => vermes((pitch - w) / c).ok_or(ParamError {
             name: "carry_over",
             value: (pitch - w) / c,
             range: "X = (L - w)/c above 1.29 at every fin 2..N (Vermes' alpha = 8.52/(X + 7.23) < 1)",
         })?,
         _ => (1.0, 0.0),
     };
-    Ok(FinDischarge { clearance: c, tip_width: w, cd, mu, kappa: 1.0 + dln_cd + dln_mu, effective_gap: cd * mu * c })
+    if !(mu.is_finite() && mu >= 1.0) {
+        return Err(outside("Vermes", "mu", mu, "finite and >= 1"));
+    }
+    let kappa = 1.0 + dln_cd + dln_mu;
+    if !(kappa.is_finite() && kappa > 0.0) {
+        let correlation = if matches!(model, DischargeModel::Laby3) { "Laby3" } else { "Vermes" };
+        return Err(outside(correlation, "kappa = d ln H/d ln c", kappa, "> 0 (opening the clearance opens the gap)"));
+    }
+    Ok(FinDischarge {
+        clearance: c,
+        tip_width: w,
+        cd,
+        mu,
+        kappa,
+        effective_gap: cd * mu * c,
+        carry_over: carry && j > 0,
+    })
+}
+
+/// The fins (1-based) whose w/c lies outside the range the Laby3
+/// polynomial was fitted on, [`LABY3_S_RANGE`], with their w/c: still
+/// evaluated (their C_d, μ and κ are within [`fin`]'s limits) but to be
+/// warned about.
+pub fn laby3_outside_fit(fins: &[FinDischarge]) -> Vec<(usize, f64)> {
+    let (lo, hi) = LABY3_S_RANGE;
+    fins.iter()
+        .enumerate()
+        .map(|(j, f)| (j + 1, f.tip_width / f.clearance))
+        .filter(|(_, s)| !(lo..=hi).contains(s))
+        .collect()
+}
+
+/// The warning for [`laby3_outside_fit`]'s fins (`None` when every fin is
+/// inside the fitted range): one line, every such fin with its w/c to five
+/// digits, and what to do.
+pub fn laby3_fit_warning(fins: &[FinDischarge]) -> Option<String> {
+    let out = laby3_outside_fit(fins);
+    if out.is_empty() {
+        return None;
+    }
+    let (lo, hi) = LABY3_S_RANGE;
+    let list: Vec<String> =
+        out.iter().map(|(j, s)| format!("fin {j} (w/c = {})", crate::param::show_digits(*s, 5))).collect();
+    Some(format!(
+        "[discharge] laby3: {} outside w/c = {lo}..{hi}, where the Laby3 C_d polynomial was fitted: its C_d and kappa there are extrapolated (give model = \"constant\" with a C_d from CFD)",
+        list.join(", ")
+    ))
 }
 
 #[cfg(test)]
@@ -324,5 +442,84 @@ mod tests {
         assert_eq!(name(run(&[1e-4; 2], &[1e-4; 2], &m, CarryOver::None).unwrap_err()), "cd");
         let m = DischargeModel::Constant(vec![0.7]);
         assert_eq!(name(run(&[1e-4; 2], &[1e-4; 2], &m, CarryOver::None).unwrap_err()), "cd");
+    }
+
+    /// The fin and quantity of a correlation refusal.
+    fn refused(e: FlowError) -> (usize, &'static str, f64) {
+        match e {
+            FlowError::Correlation { fin, quantity, w_over_c, .. } => (fin, quantity, w_over_c),
+            other => panic!("not a correlation refusal: {other}"),
+        }
+    }
+
+    #[test]
+    fn the_laby3_polynomial_is_refused_where_it_means_nothing() {
+        // w/c = 10 (c = 15 µm, w = 150 µm): the polynomial gives
+        // C_d = 0.67675 − 0.8519 + 8.78 − 18.19 + 11.1 = 1.51485 > 1.
+        let (cd, _) = laby3(10.0);
+        assert!((cd - 1.51485).abs() < 1e-12, "{cd}");
+        let e =
+            from_drawing(&[1.5e-5; 4], &[1.5e-4; 4], 3.175e-3, &DischargeModel::Laby3, CarryOver::Vermes).unwrap_err();
+        assert_eq!(refused(e.clone()), (1, "C_d", 1.5e-4 / 1.5e-5));
+        assert!(e.to_string().starts_with("fin 1: w/c = 10 gives C_d = 1.514"), "{e}");
+        // Only the second fin out of range: it is the one named.
+        let e =
+            from_drawing(&[3e-4, 1.5e-5], &[1.5e-4; 2], 3.175e-3, &DischargeModel::Laby3, CarryOver::None).unwrap_err();
+        assert_eq!(refused(e).0, 2);
+        // w/c = 8.5: C_d = 0.935 is below 1, but κ = 1 + d ln C_d/d ln c is
+        // negative (opening the clearance would shrink the gap): refused.
+        let (cd, dln) = laby3(8.5);
+        assert!(cd < 1.0 && 1.0 + dln < 0.0, "{cd} {dln}");
+        let e = from_drawing(&[1e-5; 2], &[8.5e-5; 2], 3e-3, &DischargeModel::Laby3, CarryOver::None).unwrap_err();
+        assert_eq!(refused(e).1, "kappa = d ln H/d ln c");
+        // A clearance of 1e-12 m: refused, not an effective gap of 1e17 m.
+        let e = from_drawing(&[1e-12, 1e-4], &[1.5e-4; 2], 3e-3, &DischargeModel::Laby3, CarryOver::None).unwrap_err();
+        assert_eq!(refused(e).0, 1);
+        // The constant model is no correlation: C_d as given, κ = 1.
+        let m = DischargeModel::Constant(vec![0.7; 4]);
+        let f = from_drawing(&[1.5e-5; 4], &[1.5e-4; 4], 3.175e-3, &m, CarryOver::None).unwrap();
+        assert!(f.iter().all(|f| f.kappa == 1.0 && f.cd == 0.7));
+    }
+
+    #[test]
+    fn between_the_fitted_range_and_the_limits_the_fins_are_warned_about() {
+        // w/c = 8 (c = 15 µm, w = 120 µm): C_d = 0.84771, κ of fin 1 =
+        // 1 − 8 C_d′(8)/C_d = 0.0524 (> 0, so evaluated), beyond the fit.
+        let f =
+            from_drawing(&[1.5e-5, 3e-4], &[1.2e-4; 2], 3.175e-3, &DischargeModel::Laby3, CarryOver::Vermes).unwrap();
+        assert!((f[0].cd - 0.84771).abs() < 1e-9 && (f[0].kappa - 0.0524118).abs() < 1e-6, "{:?}", f[0]);
+        assert_eq!(laby3_outside_fit(&f), vec![(1, 1.2e-4 / 1.5e-5)]);
+        let w = laby3_fit_warning(&f).unwrap();
+        assert!(w.contains("fin 1 (w/c = 8)") && !w.contains("fin 2"), "{w}");
+        // w/c = 0.4 and 0.5: inside the fit, no warning.
+        let f =
+            from_drawing(&[3e-4, 3e-4], &[1.5e-4, 1.2e-4], 3.175e-3, &DischargeModel::Laby3, CarryOver::None).unwrap();
+        assert_eq!(laby3_fit_warning(&f), None);
+    }
+
+    #[test]
+    fn carry_over_per_fin() {
+        // The reference fins with Vermes only at fin 3: fins 2 and 4 keep μ = 1.
+        let c = [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3];
+        let d = Drawing::with_carry(
+            &c,
+            &[0.15e-3; 4],
+            3.175e-3,
+            DischargeModel::Laby3,
+            CarryOver::Vermes,
+            &[true, false, true, false],
+        )
+        .unwrap();
+        let mu: Vec<f64> = d.fins.iter().map(|f| f.mu).collect();
+        assert_eq!(mu[0], 1.0, "fin 1 never has carry-over");
+        assert_eq!((mu[1], mu[3]), (1.0, 1.0));
+        assert!((mu[2] - 1.33722067).abs() < 5e-9, "{mu:?}");
+        assert_eq!(d.carry_over_fins(), vec![3]);
+        // The law H(c) follows each fin's own flag.
+        assert_eq!(d.effective_gap_at(1, 0.3e-3), Some(d.fins[1].effective_gap));
+        assert!(
+            Drawing::with_carry(&c, &[0.15e-3; 4], 3.175e-3, DischargeModel::Laby3, CarryOver::Vermes, &[true])
+                .is_err()
+        );
     }
 }

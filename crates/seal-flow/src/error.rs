@@ -26,7 +26,7 @@ pub enum FlowError {
     /// sound, leakage) is not a finite positive number although every input
     /// is in range: their combination (say p0 = 1e300 Pa with r_gas =
     /// 1e-300 J/(kg K)) overflows or underflows double precision.
-    #[error("the steady state has {quantity} = {shown} {unit}: the inputs overflow double precision (check p0, t0, r_gas, the gaps and the radius)", shown = crate::param::show(*value))]
+    #[error("the steady state has {quantity} = {shown} {unit}: the inputs overflow or underflow double precision (check p0, t0, r_gas, the gaps and the radius or tip radii)", shown = crate::param::show(*value))]
     Overflow {
         /// The derived quantity's name (`"rho_c"`).
         quantity: &'static str,
@@ -34,6 +34,27 @@ pub enum FlowError {
         value: f64,
         /// Its unit.
         unit: &'static str,
+    },
+    /// A fitted correlation evaluated where it means nothing: at fin `fin`
+    /// (1-based) the tip width over the clearance `w_over_c` gives a
+    /// `quantity` (`"C_d"`, `"mu"`, `"kappa"`) of `value`, outside `limit`
+    /// (docs/theory.md §13). Outside its fitted range the Laby3 polynomial
+    /// turns C_d above 1 and κ negative, so that opening a clearance would
+    /// shrink the gap and every verdict flip.
+    #[error("fin {fin}: w/c = {} gives {quantity} = {}, which must be {limit}: the {correlation} correlation means nothing there", crate::param::show_digits(*.w_over_c, 5), crate::param::show_digits(*.value, 5))]
+    Correlation {
+        /// The fin, 1-based (fin 1 on the high-pressure side).
+        fin: usize,
+        /// Its tip width over its clearance, w/c.
+        w_over_c: f64,
+        /// The correlation: `"Laby3"` or `"Vermes"`.
+        correlation: &'static str,
+        /// What it gave: `"C_d"`, `"mu"` or `"kappa"`.
+        quantity: &'static str,
+        /// The value it gave.
+        value: f64,
+        /// The range the value must lie in, in words.
+        limit: &'static str,
     },
     /// The steady-state root solve failed; this indicates extreme inputs
     /// (for example γ within 1e-12 of 1) where double precision runs out.

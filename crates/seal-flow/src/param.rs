@@ -38,6 +38,20 @@ pub fn show(value: f64) -> String {
     }
 }
 
+/// A derived value as a message or warning shows it: `digits` significant
+/// digits, trailing zeros dropped (`5.000000000000001` → `5`,
+/// `104.16568532871081` → `104.17` with 5), NaN spelled out; exponent form
+/// where [`show`] uses it.
+pub fn show_digits(value: f64, digits: usize) -> String {
+    if !value.is_finite() || value == 0.0 {
+        return show(value);
+    }
+    let digits = digits.max(1);
+    // Round to the digits in exponent form, then print as `show` would.
+    let rounded: f64 = format!("{:.*e}", digits - 1, value).parse().unwrap_or(value);
+    show(rounded)
+}
+
 impl std::error::Error for ParamError {}
 
 /// The smallest heat-capacity ratio accepted, 1 + 1e-6: down to it the

@@ -666,7 +666,8 @@ fn map<'py>(
 }
 
 /// Effective gaps from the drawing (docs/theory.md §13): per fin
-/// (C_d, μ, κ, H, dH/dc) as five lists.
+/// (C_d, μ, κ, H, dH/dc) as five lists, and the warning for fins whose
+/// w/c lies outside the range the Laby3 polynomial was fitted on.
 #[pyfunction]
 #[pyo3(signature = (clearances, tip_widths, pitch, model, cd, carry_over))]
 #[allow(clippy::type_complexity)]
@@ -677,14 +678,30 @@ fn effective_gaps(
     model: &str,
     cd: Option<Vec<f64>>,
     carry_over: &str,
-) -> PyResult<(Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>)> {
-    use seal_flow::discharge::{CarryOver, DischargeModel, from_drawing};
+) -> PyResult<(Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Option<String>)> {
+    use seal_flow::FlowError;
+    use seal_flow::discharge::{CarryOver, DischargeModel, from_drawing, laby3_fit_warning};
     let model = DischargeModel::from_name(model, cd).map_err(PyValueError::new_err)?;
     let carry = CarryOver::from_name(carry_over).map_err(PyValueError::new_err)?;
-    let fins = from_drawing(&clearances, &tip_widths, pitch, &model, carry)
-        .map_err(|e| PyValueError::new_err(py_message(&e)))?;
+    let fins = from_drawing(&clearances, &tip_widths, pitch, &model, carry).map_err(|e| match e {
+        FlowError::Correlation { .. } => PyValueError::new_err(format!(
+            "clearances: {e}; check the clearance and tip width, or give model=\"constant\" with a C_d from CFD"
+        )),
+        e => PyValueError::new_err(py_message(&e)),
+    })?;
+    let warning = match model {
+        DischargeModel::Laby3 => laby3_fit_warning(&fins),
+        DischargeModel::Constant(_) => None,
+    };
     let col = |f: fn(&seal_flow::discharge::FinDischarge) -> f64| fins.iter().map(f).collect::<Vec<f64>>();
-    Ok((col(|f| f.cd), col(|f| f.mu), col(|f| f.kappa), col(|f| f.effective_gap), col(|f| f.gap_sensitivity())))
+    Ok((
+        col(|f| f.cd),
+        col(|f| f.mu),
+        col(|f| f.kappa),
+        col(|f| f.effective_gap),
+        col(|f| f.gap_sensitivity()),
+        warning,
+    ))
 }
 
 /// The compiled kernels of `seal_flutter`.

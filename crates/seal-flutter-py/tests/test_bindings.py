@@ -498,6 +498,37 @@ def test_effective_gaps_from_the_drawing_match_the_case():
         sf.effective_gaps([0.3e-3, -1.0], 0.15e-3, 3.175e-3)
 
 
+def test_effective_gaps_refuse_a_correlation_where_it_means_nothing():
+    # w/c = 10: the Laby3 polynomial gives C_d = 1.515 and kappa = -3.3.
+    with pytest.raises(ValueError, match=r"fin 1: w/c = 10 gives C_d = 1\.51"):
+        sf.effective_gaps([1.5e-5] * 4, 1.5e-4, 3.175e-3)
+    # w/c = 8: C_d = 0.84771 and kappa of fin 1 = 0.0524, beyond the fit:
+    # computed, with a ModelRangeWarning naming that fin only.
+    with pytest.warns(sf.ModelRangeWarning, match=r"fin 1 \(w/c = 8\)") as record:
+        g = sf.effective_gaps([1.5e-5, 3e-4], 1.2e-4, 3.175e-3)
+    assert g["kappa"][0] == pytest.approx(0.0524118, abs=1e-6)
+    assert all("fin 2" not in str(w.message) for w in record)
+    # Inside the fit: no warning at all.
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        sf.effective_gaps([0.3e-3] * 3, 0.15e-3, 3.175e-3)
+
+
+def test_effective_gaps_refuse_malformed_lists():
+    for bad in ([0.3e-3], [], [[0.3e-3, 0.3e-3], [0.3e-3, 0.3e-3]]):
+        with pytest.raises(ValueError, match="clearances: expected a 1-D list of at least 2"):
+            sf.effective_gaps(bad, 0.15e-3, 3.175e-3)
+    with pytest.raises(ValueError, match="cd: expected one number for every fin or a 1-D list of 3"):
+        sf.effective_gaps([0.3e-3] * 3, 0.15e-3, 3.175e-3, model="constant", cd=[0.7])
+    with pytest.raises(ValueError, match="tip_widths: expected one number for every fin or a 1-D list of 3"):
+        sf.effective_gaps([0.3e-3] * 3, [[0.15e-3] * 3], 3.175e-3)
+    # One value for every fin is what a scalar says.
+    g = sf.effective_gaps([0.3e-3] * 3, 0.15e-3, 3.175e-3, model="constant", cd=0.7, carry_over="none")
+    assert list(g["cd"]) == [0.7] * 3
+
+
 def test_run_takes_a_stepped_seal_and_rigid_motions():
     # docs/theory.md section 14: the stepped reference seal, a rotation about
     # (-2L, 0.10 m) and a pure axial motion, W per unit amplitude squared.

@@ -92,6 +92,10 @@ pub struct Case {
     pub motions: Vec<Option<seal_linear::Motion>>,
     /// Inputs outside the model's assumptions (docs/theory.md §12).
     pub warnings: Vec<String>,
+    /// The files besides the case file that the result depends on, each
+    /// as it was named (resolved against the case's folder) and its text as
+    /// read: `[fe] modes_csv`.
+    input_files: Vec<(String, Arc<str>)>,
     /// The case file this case was validated from, before `edits`.
     origin: Arc<CaseFile>,
     /// The typed edits applied since ([`Case::edited`]).
@@ -155,8 +159,13 @@ fn field_at(text: &str, offset: usize) -> Option<String> {
     let offset = offset.min(text.len());
     let start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
     let line = text[start..].lines().next()?;
+    // A table header names itself (a duplicate table, say).
+    let trimmed = line.trim();
+    if trimmed.starts_with('[') {
+        return trimmed.find(']').map(|i| trimmed[..=i].to_owned() + if trimmed.starts_with("[[") { "]" } else { "" });
+    }
     let key = line.split_once('=')?.0.trim();
-    if key.is_empty() || key.starts_with('[') || key.starts_with('#') {
+    if key.is_empty() || key.starts_with('#') {
         return None;
     }
     // The nearest header above: `[name]` or `[[name]]`, kept as written.
@@ -168,6 +177,57 @@ fn field_at(text: &str, offset: usize) -> Option<String> {
         .and_then(|l| l.find(']').map(|i| format!("{}{} ", &l[..=i], if l.starts_with("[[") { "]" } else { "" })))
         .unwrap_or_default();
     Some(format!("{section}{key}"))
+}
+
+/// The field a deserialisation error is at, in the case file's words:
+/// `[geometry] gaps`, `[[modes]] entry 2 motion centre`, `[swirl] cavity`;
+/// `None` at the top level.
+fn field_path(path: &serde_path_to_error::Path) -> Option<String> {
+    use serde_path_to_error::Segment;
+    let segs: Vec<&Segment> = path.iter().collect();
+    let (first, rest) = segs.split_first()?;
+    let Segment::Map { key } = first else { return None };
+    let (mut out, rest) = match rest.split_first() {
+        Some((Segment::Seq { index }, more)) => (format!("[[{key}]] entry {}", index + 1), more),
+        _ => (format!("[{key}]"), rest),
+    };
+    for seg in rest {
+        match seg {
+            Segment::Map { key } => {
+                out.push(' ');
+                out.push_str(key);
+            }
+            Segment::Seq { index } => out.push_str(&format!(" entry {}", index + 1)),
+            Segment::Enum { .. } | Segment::Unknown => {}
+        }
+    }
+    Some(out)
+}
+
+/// A TOML reader's message in the case file's words: an enum given a
+/// number or a table is "wanted string or table" there.
+fn toml_message(msg: &str) -> String {
+    types_in_words(msg.trim_end()).replace("wanted string or table", "expected a name in quotes (a string)")
+}
+
+/// Rust's type names in a reader's message as the user knows them.
+fn types_in_words(msg: &str) -> String {
+    msg.replace("expected f64", "expected a number").replace("expected i64", "expected an integer")
+}
+
+/// A JSON reader's message without its own " at line L column C" (the
+/// line is given before the field).
+fn json_message(msg: &str) -> String {
+    let msg = match msg.rfind(" at line ") {
+        Some(i) => &msg[..i],
+        None => msg,
+    };
+    let msg = if msg == "trailing characters" {
+        "trailing characters after the case's closing brace: a JSON case is one object"
+    } else {
+        msg
+    };
+    types_in_words(msg)
 }
 
 fn offset_to_line(text: &str, offset: usize) -> usize {
@@ -222,14 +282,27 @@ impl CaseFile {
         // A byte-order mark (as some Windows editors write) is not content.
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         if source.to_ascii_lowercase().ends_with(".json") {
-            serde_json::from_str(text).map_err(|e| UserError::new(format!("{source}: {}", no_nan(&e.to_string()))))
+            let shown = |e: &serde_json::Error, field: Option<String>| {
+                let field = field.map(|f| format!(" {f}:")).unwrap_or_default();
+                UserError::new(format!("{source}:{}:{field} {}", e.line(), no_nan(&json_message(&e.to_string()))))
+            };
+            let de = &mut serde_json::Deserializer::from_str(text);
+            let file =
+                serde_path_to_error::deserialize(&mut *de).map_err(|e| shown(e.inner(), field_path(e.path())))?;
+            // Nothing but white space may follow the document.
+            de.end().map_err(|e| shown(&e, None))?;
+            Ok(file)
         } else {
-            toml::from_str(text).map_err(|e| {
+            let toml_error = |e: &toml::de::Error, path: Option<String>| {
                 let line = e.span().map(|s| format!(":{}", offset_to_line(text, s.start))).unwrap_or_default();
-                let field =
-                    e.span().and_then(|s| field_at(text, s.start)).map(|f| format!(" {f}:")).unwrap_or_default();
-                UserError::new(format!("{source}{line}:{field} {}", no_nan(e.message())))
-            })
+                let field = path
+                    .or_else(|| e.span().and_then(|s| field_at(text, s.start)))
+                    .map(|f| format!(" {f}:"))
+                    .unwrap_or_default();
+                UserError::new(format!("{source}{line}:{field} {}", no_nan(&toml_message(e.message()))))
+            };
+            let de = toml::Deserializer::parse(text).map_err(|e| toml_error(&e, None))?;
+            serde_path_to_error::deserialize(de).map_err(|e| toml_error(e.inner(), field_path(e.path())))
         }
     }
 
@@ -259,6 +332,15 @@ impl CaseFile {
                         }
                         _ => section,
                     };
+                    if p.name == "gap_exit/gap_inlet" && self.geometry.gaps.is_some() {
+                        // The two-fin check of a `gaps = [H1, H2]` list: a
+                        // ratio the user did not write, in five digits.
+                        return UserError::new(format!(
+                            "{source}: [geometry] gaps: fin 2's gap is {} times fin 1's, out of range: must be {}",
+                            seal_flow::param::show_digits(p.value, 5),
+                            p.range
+                        ));
+                    }
                     UserError::new(format!("{source}: {}", param_message(&format!("[{section}] {}", p.name), &p)))
                 }
                 LinearError::Flow(FlowError::NoForwardFlow { p0, pe }) => UserError::new(format!(
@@ -270,6 +352,9 @@ impl CaseFile {
                     "{source}: [operating] and [geometry]: the steady state could not be solved for pi_T = p0/pe = {} with these gaps (double precision runs out: {e}); bring the gaps or the pressure ratio closer to a real seal",
                     seal_flow::param::show(self.operating.p0 / self.operating.pe)
                 )),
+                e @ (LinearError::TipRadii { .. } | LinearError::ZeroNormal { .. }) => {
+                    UserError::new(format!("{source}: [geometry] {e}"))
+                }
                 other => UserError::new(format!("{source}: {other}")),
             }
         };
@@ -359,7 +444,7 @@ impl CaseFile {
         )
         .map_err(|e| field("geometry", e))?;
         let base_dir = Path::new(source).parent().map(Path::to_path_buf).unwrap_or_default();
-        let (mut modes, motions) = self.modes_of(source, &base_dir, &kinematics)?;
+        let (mut modes, motions, input_files) = self.modes_of(source, &base_dir, &kinematics)?;
         let seal = Labyrinth::new(gas, operating, kinematics).map_err(|e| field("operating", e))?;
         let options = Options {
             exit_temperature: self.model.exit_temperature,
@@ -389,28 +474,18 @@ impl CaseFile {
             motions,
             structural_damping,
             warnings: Vec::new(),
+            input_files,
             origin: origin.unwrap_or_else(|| Arc::new(self.clone())),
             edits,
         };
         case.warnings = crate::validity::check(&case.seal, &case.modes, &case.source)?;
-        // The Laby3 polynomial outside the w/c range it was fitted on.
+        // The Laby3 polynomial outside the w/c range it was fitted on (but
+        // inside the limits where it still means something).
         if let (Some(d), true) =
             (&case.drawing, self.discharge.as_ref().is_none_or(|d| d.model == DischargeKind::Laby3))
+            && let Some(w) = seal_flow::discharge::laby3_fit_warning(&d.fins)
         {
-            let fins = &d.fins;
-            let (lo, hi) = seal_flow::discharge::LABY3_S_RANGE;
-            let out: Vec<String> = fins
-                .iter()
-                .enumerate()
-                .filter(|(_, f)| !(lo..=hi).contains(&(f.tip_width / f.clearance)))
-                .map(|(j, f)| format!("fin {} (w/c = {})", j + 1, seal_flow::param::show(f.tip_width / f.clearance)))
-                .collect();
-            if !out.is_empty() {
-                case.warnings.push(format!(
-                    "[discharge] laby3: {} outside w/c = {lo}..{hi}, where the Laby3 C_d polynomial was fitted (give model = \"constant\" with a C_d from CFD)",
-                    out.join(", ")
-                ));
-            }
+            case.warnings.push(w);
         }
         // A land normal whose radial part points away from the land's side
         // (absolute coordinates: n_r ≥ 0 toward a land outside, ≤ 0 inside)
@@ -435,27 +510,32 @@ impl CaseFile {
         }
         // Vermes' carry-over is a straight-through correlation: where the tip
         // radius steps by more than the next fin's clearance, the jet meets
-        // the step instead of the next clearance (docs/theory.md §14).
-        if let Some(d) = case.drawing.as_ref().filter(|d| d.carry_over == seal_flow::discharge::CarryOver::Vermes) {
+        // the step instead of the next clearance (docs/theory.md §14). The
+        // default leaves those fins without it; this warns where
+        // `carry_over = "vermes"` forced it.
+        if let Some(d) = &case.drawing {
             let radii = case.seal.tip_radii();
+            let has = |j: usize| d.fins.get(j).is_some_and(|f| f.carry_over);
             let stepped: Vec<String> = (1..radii.len())
-                .filter(|&j| d.fins.get(j).is_some_and(|f| (radii[j] - radii[j - 1]).abs() > f.clearance))
+                .filter(|&j| has(j) && (radii[j] - radii[j - 1]).abs() > d.fins[j].clearance)
                 .map(|j| format!("fin {}", j + 1))
                 .collect();
             if !stepped.is_empty() {
                 case.warnings.push(format!(
-                    "[discharge] carry_over = vermes on a stepped seal: the tip radius steps by more than the clearance before {}, so the jet meets the step, not the next clearance, and Vermes' straight-through carry-over overstates the leakage (give carry_over = \"none\")",
+                    "[discharge] carry_over = vermes on a stepped seal: the tip radius steps by more than the clearance before {}, so the jet meets the step, not the next clearance, and Vermes' straight-through carry-over overstates the leakage (leave carry_over out: the default has none there)",
                     stepped.join(", ")
                 ));
             }
             // Likewise where a fin faces a riser: the jet from upstream meets
             // the riser's face, not a clearance over a cylindrical land.
             let geometry = case.seal.geometry();
-            let risers: Vec<String> =
-                (1..geometry.fins()).filter(|&j| geometry.faces_riser(j)).map(|j| format!("fin {}", j + 1)).collect();
+            let risers: Vec<String> = (1..geometry.fins())
+                .filter(|&j| has(j) && geometry.faces_riser(j))
+                .map(|j| format!("fin {}", j + 1))
+                .collect();
             if !risers.is_empty() {
                 case.warnings.push(format!(
-                    "[discharge] carry_over = vermes where a fin faces a riser ({}): the jet from upstream meets the riser, not the next clearance over a cylindrical land, and Vermes' straight-through carry-over overstates the leakage (give carry_over = \"none\")",
+                    "[discharge] carry_over = vermes where a fin faces a riser ({}): the jet from upstream meets the riser, not the next clearance over a cylindrical land, and Vermes' straight-through carry-over overstates the leakage (leave carry_over out: the default has none there)",
                     risers.join(", ")
                 ));
             }
@@ -502,10 +582,17 @@ impl CaseFile {
             cd: None,
             carry_over: None,
         });
-        let cd = section.cd.map(|v| match v {
-            OneOrManyF64::One(x) => vec![x; n],
-            OneOrManyF64::Many(v) => v,
-        });
+        let cd = match section.cd {
+            None => None,
+            Some(OneOrManyF64::One(x)) => Some(vec![x; n]),
+            Some(OneOrManyF64::Many(v)) if v.len() == n => Some(v),
+            Some(OneOrManyF64::Many(v)) => {
+                return Err(err(format!(
+                    "[discharge] cd has {} values but the seal has {n} fins: give one value for every fin or one per fin",
+                    v.len()
+                )));
+            }
+        };
         let model = DischargeModel::from_name(section.model.name(), cd).map_err(|m| err(format!("[discharge] {m}")))?;
         let interlocking = self.swirl.as_ref().and_then(|s| s.fins_on) == Some(FinsOn::Interlocking);
         let carry = match section.carry_over {
@@ -518,17 +605,49 @@ impl CaseFile {
             None if interlocking => CarryOver::None,
             None => CarryOver::Vermes,
         };
-        Drawing::new(c, &widths, g.pitch, model, carry).map(Some).map_err(|e| {
+        // Per fin: Vermes' carry-over where asked for; by default not where
+        // the tip radius steps by more than the fin's clearance or the fin
+        // faces a riser, since the jet then meets the step, not the next
+        // clearance (docs/theory.md §14). `carry_over = "vermes"` forces it.
+        let radii = g.tip_radii.clone().unwrap_or_else(|| vec![g.radius.unwrap_or(0.0); n]);
+        let land = g.land.unwrap_or_default();
+        let breaks_jet = |j: usize| {
+            j > 0
+                && (radii.get(j).zip(radii.get(j - 1)).is_some_and(|(a, b)| (a - b).abs() > c[j])
+                    || g.land_normals
+                        .as_ref()
+                        .and_then(|v| v.get(j))
+                        .is_some_and(|&nv| seal_linear::normal_faces_riser(nv, land)))
+        };
+        let per_fin: Vec<bool> = (0..n)
+            .map(|j| match (carry, section.carry_over) {
+                (CarryOver::None, _) => false,
+                (CarryOver::Vermes, Some(_)) => true,
+                (CarryOver::Vermes, None) => !breaks_jet(j),
+            })
+            .collect();
+        Drawing::with_carry(c, &widths, g.pitch, model, carry, &per_fin).map(Some).map_err(|e| {
+            if let FlowError::Correlation { fin, w_over_c, correlation, quantity, value, limit } = e {
+                let (lo, hi) = seal_flow::discharge::LABY3_S_RANGE;
+                let show = seal_flow::param::show_digits;
+                return err(format!(
+                    "[geometry] clearances: fin {fin} has w/c = {} (tip width {} m over clearance {} m), where the {correlation} correlation (fitted for w/c of order {lo}..{hi}) gives {quantity} = {}, which must be {limit}: it means nothing there; check the clearance and tip width, or give [discharge] model = \"constant\" with a C_d from CFD",
+                    show(w_over_c, 5),
+                    show(widths[fin - 1], 5),
+                    show(c[fin - 1], 5),
+                    show(value, 5)
+                ));
+            }
             let Some(p) = e.param() else { return err(e.to_string()) };
             match p.name {
                 "carry_over" => {
                     // The first fin whose carry-over has no physical μ; p.value is its X.
                     let fin = (1..n)
-                        .find(|&j| seal_flow::discharge::vermes((g.pitch - widths[j]) / c[j]).is_none())
+                        .find(|&j| per_fin[j] && seal_flow::discharge::vermes((g.pitch - widths[j]) / c[j]).is_none())
                         .map_or(2, |j| j + 1);
                     err(format!(
                         "[discharge] carry_over = vermes: at fin {fin} X = (L - w)/c = {} gives alpha = 8.52/(X + 7.23) >= 1, which is not physical (X must exceed 1.29: a clearance well below the pitch); use carry_over = \"none\" or check clearances",
-                        seal_flow::param::show(p.value)
+                        seal_flow::param::show_digits(p.value, 5)
                     ))
                 }
                 "cd" => err(param_message("[discharge] cd", p)),
@@ -588,8 +707,9 @@ impl CaseFile {
         source: &str,
         base_dir: &Path,
         geometry: &MultiGeometry,
-    ) -> Result<(Vec<Mode>, Vec<Option<Motion>>), UserError> {
+    ) -> Result<(Vec<Mode>, Vec<Option<Motion>>, Vec<(String, Arc<str>)>), UserError> {
         let fins = geometry.fins();
+        let mut files = Vec::new();
         let err = |msg: String| UserError::new(format!("{source}: {msg}"));
         let by_chord = geometry.rotation_needs_centre_radius();
         let why = if geometry.is_straight() {
@@ -604,7 +724,7 @@ impl CaseFile {
             match (by_chord, rc) {
                 (false, _) => Ok(None),
                 (true, Some(rc)) => {
-                    seal_flow::param::check::finite("torsion_centre_radius", rc)
+                    centre_radius(rc)
                         .map_err(|e| err(param_message(&format!("{section} torsion_centre_radius"), &e)))?;
                     Ok(Some(Motion::rotation_about(zc, rc)))
                 }
@@ -665,7 +785,18 @@ impl CaseFile {
                         }
                         (None, None, None, Some(mo)) => {
                             let centre = match (mo.centre, mo.rotation) {
-                                (Some(c), _) => c,
+                                (Some(c), _) => {
+                                    centre_radius(c[1]).map_err(|e| {
+                                        err(format!(
+                                            "{section} motion centre = [{}, {}]: r_c = {} is out of range: must be {}",
+                                            seal_flow::param::show(c[0]),
+                                            seal_flow::param::show(c[1]),
+                                            seal_flow::param::show(c[1]),
+                                            e.range
+                                        ))
+                                    })?;
+                                    c
+                                }
                                 (None, 0.0) => [0.0, 0.0],
                                 (None, _) => {
                                     return Err(err(format!(
@@ -741,6 +872,7 @@ impl CaseFile {
                     modes.push(Mode::general(f, nd, shape, fe.amplitude, fe.modal_mass).map_err(|e| lin("[fe]", e))?);
                     motions.push(None);
                 }
+                files.push((csv_name, Arc::from(text)));
             }
             (None, None, None) => {
                 return Err(err("missing modes: give [mode], [[modes]] or [fe] (see docs/theory.md §10)".into()));
@@ -760,7 +892,21 @@ impl CaseFile {
                 )));
             }
         }
-        Ok((modes, motions))
+        Ok((modes, motions, files))
+    }
+}
+
+/// A rotation centre's absolute radius r_c, m: finite and ≥ 0 (the axis is
+/// the smallest radius there is).
+fn centre_radius(rc: f64) -> Result<f64, seal_flow::ParamError> {
+    if rc.is_finite() && rc >= 0.0 {
+        Ok(rc)
+    } else {
+        Err(seal_flow::ParamError {
+            name: "torsion_centre_radius",
+            value: rc,
+            range: "a finite absolute radius >= 0 m (r is measured from the axis, not from the seal)",
+        })
     }
 }
 
@@ -772,6 +918,13 @@ fn has_duplicates(modes: &[Mode]) -> bool {
 }
 
 impl Case {
+    /// The files besides the case file that the result depends on
+    /// (`[fe] modes_csv`), each as named and with its text as read: the
+    /// report names and hashes every one of them.
+    pub fn input_files(&self) -> &[(String, Arc<str>)] {
+        &self.input_files
+    }
+
     /// The case's name for titles: its file name, not the whole path.
     pub fn file_name(&self) -> String {
         Path::new(&self.source).file_name().map_or_else(|| self.source.clone(), |n| n.to_string_lossy().into_owned())

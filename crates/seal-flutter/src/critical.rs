@@ -17,7 +17,7 @@ use seal_flow::param::show;
 pub enum Fixed {
     /// Ω (> 0): the explicit critical St.
     Omega(f64),
-    /// k = Ω/St (> 0): the implicit form (Eq. 37), every root in St 1e-3..1e3.
+    /// k = Ω/St (> 0): the implicit form (Eq. 37), every root, exact wherever it lies (the positive roots of a quadratic in St²).
     K(f64),
 }
 

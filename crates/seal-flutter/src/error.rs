@@ -77,6 +77,6 @@ pub fn flag(name: &str) -> String {
 #[cfg(feature = "report")]
 impl From<seal_plot::PlotError> for UserError {
     fn from(e: seal_plot::PlotError) -> Self {
-        Self::new(format!("--svg: {e}"))
+        Self::new(format!("a figure cannot be drawn: {e}"))
     }
 }

@@ -25,7 +25,26 @@ use std::path::{Path, PathBuf};
 /// # Errors
 /// The write's I/O error as one line.
 pub fn emit(out: &mut dyn Write, text: &str) -> Result<(), UserError> {
-    out.write_all(text.as_bytes()).map_err(|e| UserError::new(format!("cannot write output: {e}")))
+    out.write_all(text.as_bytes()).and_then(|()| out.flush()).map_err(|e| {
+        closed(&e);
+        UserError::new(format!("cannot write output: {e}"))
+    })
+}
+
+/// Set when standard output's reader went away (`seal-flutter run --json |
+/// head`): the command line then exits quietly with 141 (128 + SIGPIPE), as
+/// a Unix tool killed by SIGPIPE does, instead of printing "Broken pipe".
+pub static STDOUT_CLOSED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+fn closed(e: &std::io::Error) {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        STDOUT_CLOSED.store(true, std::sync::atomic::Ordering::Relaxed);
+    }
+}
+
+/// `n` and its noun, singular for one: "1 seal", "2 seals", "1 sample".
+pub fn count(n: usize, noun: &str) -> String {
+    if n == 1 { format!("1 {noun}") } else { format!("{n} {noun}s") }
 }
 
 /// Where an output goes once its path is resolved.
@@ -126,6 +145,26 @@ fn identity(dest: &Dest) -> Identity {
     Identity::Path(path.canonicalize().unwrap_or_else(|_| path.clone()))
 }
 
+/// Whether a file can be created beside `target` (where its temporary file
+/// will go): a probe file is created and removed at once. `/proc/version`
+/// is a regular file in a folder where no file can be made.
+fn writable_folder(flag: &str, path: &Path, target: &Path) -> Result<(), UserError> {
+    let dir = parent_of(target);
+    let probe = dir.join(format!(".seal-flutter-probe-{}", std::process::id()));
+    match std::fs::OpenOptions::new().write(true).create_new(true).open(&probe) {
+        Ok(_) => {
+            let _ = std::fs::remove_file(&probe);
+            Ok(())
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => Ok(()),
+        Err(e) => Err(UserError::new(format!(
+            "{flag} = '{}': no file can be written in its folder '{}' ({e}): give a path in a folder you can write to",
+            path.display(),
+            dir.display()
+        ))),
+    }
+}
+
 /// Checks every output before any work: `(flag, path)` pairs, where
 /// `--out` may be `-` for standard output. Each must resolve to a file
 /// (see the module doc), no two may be one file, and none may be one of
@@ -143,6 +182,9 @@ pub fn check_outputs(outputs: &[(&str, &Path)], inputs: &[(&str, &Path)]) -> Res
     let n_inputs = seen.len();
     for &(flag, path) in outputs {
         let dest = resolve(flag, path, flag == "--out")?;
+        if let Dest::Replace(target) = &dest {
+            writable_folder(flag, path, target)?;
+        }
         let id = identity(&dest);
         if let Some(i) = seen.iter().position(|(p, _)| *p == id) {
             let other = seen[i].1;
@@ -179,7 +221,7 @@ pub fn stream_atomic(
     let dest = resolve("output", path, true)?;
     let shown = if dest == Dest::Stdout { "standard output".to_owned() } else { format!("'{}'", path.display()) };
     let done = match &dest {
-        Dest::Stdout => write(stdout).and_then(|()| stdout.flush()),
+        Dest::Stdout => write(stdout).and_then(|()| stdout.flush()).inspect_err(closed),
         Dest::Special(p) => std::fs::OpenOptions::new().write(true).open(p).and_then(|mut f| write(&mut f)),
         Dest::Replace(target) => replace(target, write),
     };
@@ -199,18 +241,116 @@ pub fn stream_atomic(
     })
 }
 
+/// The temporary files this process is writing (each with the output it
+/// will replace), so that a terminating signal can remove them
+/// ([`abandon_partials`]); `closed` once it has, so that no new one starts.
+struct Partials {
+    files: Vec<(PathBuf, PathBuf)>,
+    closed: bool,
+}
+
+static PARTIALS: std::sync::Mutex<Partials> = std::sync::Mutex::new(Partials { files: Vec::new(), closed: false });
+
+fn partials() -> std::sync::MutexGuard<'static, Partials> {
+    PARTIALS.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+/// Removes every temporary file this process is writing and lets no new
+/// one start: what a terminating signal does before the process exits, so
+/// that no partial file is left (the outputs they would have replaced are
+/// untouched). Returns those outputs, for the message.
+pub fn abandon_partials() -> Vec<PathBuf> {
+    let mut p = partials();
+    p.closed = true;
+    p.files
+        .drain(..)
+        .map(|(tmp, target)| {
+            let _ = std::fs::remove_file(&tmp);
+            target
+        })
+        .collect()
+}
+
+/// The process id of a temporary file `file_name` of output `name`
+/// (`.<name>.partial-<pid>-<k>`), if it is one.
+fn partial_pid(file_name: &str, name: &str) -> Option<u32> {
+    let rest = file_name.strip_prefix('.')?.strip_prefix(name)?.strip_prefix(".partial-")?;
+    let (pid, k) = rest.split_once('-')?;
+    (k.bytes().all(|b| b.is_ascii_digit()) && !k.is_empty()).then_some(())?;
+    pid.parse().ok()
+}
+
+/// Whether process `pid` still runs (Unix: `kill(pid, 0)` does not report
+/// "no such process"); elsewhere every process is taken to run.
+fn runs(pid: u32) -> bool {
+    #[cfg(unix)]
+    {
+        let Ok(raw) = i32::try_from(pid) else { return false };
+        !matches!(nix::sys::signal::kill(nix::unistd::Pid::from_raw(raw), None), Err(nix::errno::Errno::ESRCH))
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = pid;
+        true
+    }
+}
+
+/// Removes the temporary files that earlier processes, now gone, left
+/// beside `target` (a `SIGKILL` or a power cut gives no process the chance
+/// to remove its own), and says so on standard error, with their size.
+fn remove_stale_partials(dir: &Path, name: &str) {
+    let Ok(entries) = std::fs::read_dir(dir) else { return };
+    for e in entries.flatten() {
+        let file = e.file_name().to_string_lossy().into_owned();
+        let Some(pid) = partial_pid(&file, name) else { continue };
+        if pid == std::process::id() || runs(pid) {
+            continue;
+        }
+        let size = e.metadata().map(|m| m.len()).unwrap_or(0);
+        if std::fs::remove_file(e.path()).is_ok() {
+            eprintln!(
+                "seal-flutter: removed '{}' ({}), a partial output left by process {pid}, which no longer runs",
+                e.path().display(),
+                bytes_text(size)
+            );
+        }
+    }
+}
+
+/// A size in bytes as people read it: "512 B", "3.7 GB".
+fn bytes_text(n: u64) -> String {
+    match n {
+        0..1_000 => format!("{n} B"),
+        1_000..1_000_000 => format!("{:.1} kB", n as f64 / 1e3),
+        1_000_000..1_000_000_000 => format!("{:.1} MB", n as f64 / 1e6),
+        _ => format!("{:.1} GB", n as f64 / 1e9),
+    }
+}
+
 /// Writes a temporary file beside `target` and renames it over `target`.
+/// The temporary file is registered while it exists, so that a terminating
+/// signal removes it ([`abandon_partials`]); stale ones of dead processes
+/// are removed first.
 fn replace(target: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> std::io::Result<()> {
     let dir = parent_of(target);
     let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let (tmp, file) = (0u32..)
-        .map(|k| dir.join(format!(".{name}.partial-{}-{k}", std::process::id())))
-        .find_map(|tmp| match std::fs::OpenOptions::new().write(true).create_new(true).open(&tmp) {
-            Ok(f) => Some(Ok((tmp, f))),
-            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => None,
-            Err(e) => Some(Err(e)),
-        })
-        .unwrap_or_else(|| Err(std::io::Error::other("no free temporary name")))?;
+    remove_stale_partials(dir, &name);
+    let (tmp, file) = {
+        let mut reg = partials();
+        if reg.closed {
+            return Err(std::io::Error::new(std::io::ErrorKind::Interrupted, "interrupted"));
+        }
+        let (tmp, file) = (0u32..)
+            .map(|k| dir.join(format!(".{name}.partial-{}-{k}", std::process::id())))
+            .find_map(|tmp| match std::fs::OpenOptions::new().write(true).create_new(true).open(&tmp) {
+                Ok(f) => Some(Ok((tmp, f))),
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => None,
+                Err(e) => Some(Err(e)),
+            })
+            .unwrap_or_else(|| Err(std::io::Error::other("no free temporary name")))?;
+        reg.files.push((tmp.clone(), target.to_path_buf()));
+        (tmp, file)
+    };
     let done = (|| {
         let replacing = std::fs::metadata(target).ok();
         if let Some(old) = &replacing {
@@ -220,10 +360,18 @@ fn replace(target: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<
         write(&mut file)?;
         file.flush()?;
         drop(file);
+        // Renamed under the lock, so that a signal removes either the
+        // temporary file or nothing.
+        let mut reg = partials();
+        if reg.closed {
+            return Err(std::io::Error::new(std::io::ErrorKind::Interrupted, "interrupted"));
+        }
+        reg.files.retain(|(t, _)| *t != tmp);
         std::fs::rename(&tmp, target)
     })();
     if done.is_err() {
         let _ = std::fs::remove_file(&tmp);
+        partials().files.retain(|(t, _)| *t != tmp);
     }
     done
 }

@@ -254,10 +254,20 @@ fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
     o.push_str("</table>\n");
     let _ = write!(
         o,
-        "<details>\n<summary>The case file as read ({} bytes)</summary>\n<pre>{}</pre>\n</details>\n</section>\n",
+        "<details>\n<summary>The case file as read ({} bytes)</summary>\n<pre>{}</pre>\n</details>\n",
         case_text.len(),
         escape(case_text)
     );
+    for (name, text) in case.input_files() {
+        let _ = write!(
+            o,
+            "<details>\n<summary>Input <code>{}</code> as read ({} bytes)</summary>\n<pre>{}</pre>\n</details>\n",
+            escape(name),
+            text.len(),
+            escape(text)
+        );
+    }
+    o.push_str("</section>\n");
 }
 
 /// The steady state per fin and per cavity.
@@ -311,6 +321,9 @@ fn steady_section(o: &mut String, case: &Case, id: &str) {
     o.push_str("</table>\n");
     if case.drawing.is_some() {
         o.push_str("<p>From the drawing (docs/theory.md §13): H = C<sub>d</sub> μ c; a mode's clearance change δc moves the effective gap by δH = κ (H/c) δc, so dH/dc = κ C<sub>d</sub> μ (1 for effective gaps given directly).</p>\n");
+        if let Some(d) = &case.drawing {
+            let _ = writeln!(o, "<p>{}.</p>", escape(&crate::run::carry_over_text(d)));
+        }
     }
     o.push_str("<h3>Per cavity</h3>\n<table>\n<tr><th>cavity</th><th>p<sub>k</sub> (Pa)</th><th>ρ<sub>k</sub> (kg/m³)</th><th>h′<sub>k</sub></th><th>swirl U<sub>k</sub> (m/s)</th>");
     if case.swirl_stationary.is_some() {
@@ -694,6 +707,22 @@ pub fn sweep_figures(case: &Case, sw: &Sweep) -> Result<(String, String), UserEr
 /// A chart that cannot be drawn.
 pub fn tornado_figure(case: &Case, run: &RunResult, u: &Uncertainty) -> Result<String, UserError> {
     let worst = run.modes.iter().find(|m| (m.nd, m.frequency) == u.sensitivity_mode);
+    let nominal = worst.map_or(0.0, |m| m.work_per_cycle);
+    // A bar with one end that left the model is drawn from the nominal W to
+    // the end that is left, and its label says which end left.
+    let drawn: Vec<&crate::uncertainty::Sensitivity> =
+        u.sensitivity.iter().filter(|b| b.w_low.is_some() || b.w_high.is_some()).collect();
+    if drawn.is_empty() {
+        return Err(UserError::new(format!(
+            "--tornado-svg: no bar to draw: at every input's 5 % and 95 % quantiles the case left the model ({})",
+            u.sensitivity.iter().map(|b| b.input.as_str()).collect::<Vec<_>>().join(", ")
+        )));
+    }
+    let label = |b: &crate::uncertainty::Sensitivity| match (b.w_low, b.w_high) {
+        (None, _) => format!("{} (5 %: left the model)", b.input),
+        (_, None) => format!("{} (95 %: left the model)", b.input),
+        _ => b.input.clone(),
+    };
     let chart = seal_plot::Tornado {
         title: format!(
             "{}: sensitivity of W, ND {} at {} Hz (one input at a time)",
@@ -702,16 +731,27 @@ pub fn tornado_figure(case: &Case, run: &RunResult, u: &Uncertainty) -> Result<S
             seal_flow::param::show(u.sensitivity_mode.1)
         ),
         value_label: "W (J per cycle, > 0 unstable)".into(),
-        nominal: worst.map_or(0.0, |m| m.work_per_cycle),
-        bars: u.sensitivity.iter().filter_map(|b| Some((b.input.clone(), b.w_low?, b.w_high?))).collect(),
-        inputs: u
-            .sensitivity
-            .iter()
-            .filter(|b| b.w_low.is_some() && b.w_high.is_some())
-            .map(|b| (b.low, b.high))
-            .collect(),
+        nominal,
+        bars: drawn.iter().map(|b| (label(b), b.w_low.unwrap_or(nominal), b.w_high.unwrap_or(nominal))).collect(),
+        inputs: drawn.iter().map(|b| (b.low, b.high)).collect(),
     };
-    Ok(seal_plot::tornado_chart(&chart)?)
+    seal_plot::tornado_chart(&chart).map_err(|e| UserError::new(format!("--tornado-svg: {e}")))
+}
+
+/// What of a Monte Carlo left the model, for a figure's caption: "" when
+/// nothing did, else " 14 of 100 samples left the model ([mode]
+/// frequency: 14) and are not counted."
+fn left_the_model(u: &Uncertainty) -> String {
+    if u.samples_rejected == 0 {
+        return String::new();
+    }
+    let why: Vec<String> = u.samples_rejected_by.iter().map(|(r, n)| format!("{r}: {n}")).collect();
+    format!(
+        " {} of {} left the model ({}) and are not counted.",
+        u.samples_rejected,
+        crate::output::count(u.samples, "sample"),
+        why.join(", ")
+    )
 }
 
 /// P(unstable) of every mode against its ND.
@@ -727,7 +767,11 @@ fn p_unstable_figure(case: &Case, u: &Uncertainty) -> Result<String, UserError> 
         })
         .collect();
     let chart = seal_plot::ModeChart {
-        title: format!("{}: probability of flutter per mode ({} samples)", case.file_name(), u.samples),
+        title: format!(
+            "{}: probability of flutter per mode ({})",
+            case.file_name(),
+            crate::output::count(u.samples, "sample")
+        ),
         value_label: "P(unstable) (-)".into(),
         modes,
     };
@@ -771,6 +815,19 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
             &svg,
             "W of the least stable travelling-wave mode against a uniform cavity swirl; dashed: the critical swirls where W changes sign (docs/theory.md §9).",
         );
+    } else if run.modes.iter().any(|m| m.nd != 0)
+        && !crate::run::critical_swirl_scanned(case.seal.cavities(), case.modes.len())
+    {
+        // Said, not silently dropped: the scan that the figure is drawn
+        // from was skipped for the size of the case.
+        let _ = writeln!(
+            o,
+            "<p id=\"{prefix}no-swirl\">No swirl figure: the critical-swirl scan was skipped ({} cavities × {} modes; it runs up to {} cavities and {} cavities × modes). <code>seal-flutter map --case FILE --swirl-range A:B</code> maps W over the swirl of any mode.</p>",
+            case.seal.cavities(),
+            case.modes.len(),
+            crate::run::CRITICAL_SWIRL_MAX_CAVITIES,
+            crate::run::CRITICAL_SWIRL_BUDGET
+        );
     }
     if let Some(sw) = r.sweep {
         let (sweep_svg, campbell_svg) = sweep_figures(case, sw)?;
@@ -787,14 +844,34 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
             o,
             &format!("{prefix}fig-p-unstable"),
             &p_unstable_figure(case, u)?,
-            "The fraction of Monte Carlo samples in which each mode is unstable.",
+            &format!("The fraction of Monte Carlo samples in which each mode is unstable.{}", left_the_model(u)),
         );
-        if !u.sensitivity.is_empty() {
+        let left: Vec<&str> = u
+            .sensitivity
+            .iter()
+            .filter(|b| b.w_low.is_none() || b.w_high.is_none())
+            .map(|b| b.input.as_str())
+            .collect();
+        let left_text = if left.is_empty() {
+            String::new()
+        } else {
+            format!(
+                " At a quantile of {} the case left the model: that end of its bar is the nominal W.",
+                left.join(", ")
+            )
+        };
+        if u.sensitivity.iter().any(|b| b.w_low.is_some() || b.w_high.is_some()) {
             figure(
                 o,
                 &format!("{prefix}fig-tornado"),
                 &tornado_figure(case, run, u)?,
-                "One input at a time at its 5 % and 95 % quantiles: the least stable mode's W.",
+                &format!("One input at a time at its 5 % and 95 % quantiles: the least stable mode's W.{left_text}"),
+            );
+        } else if !u.sensitivity.is_empty() {
+            let _ = writeln!(
+                o,
+                "<p id=\"{prefix}no-tornado\">No sensitivity figure: at both quantiles of every input ({}) the case left the model.</p>",
+                escape(&left.join(", "))
             );
         }
     }
@@ -819,12 +896,22 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
 fn provenance(o: &mut String, case: &Case, run: &RunResult, case_text: &str) {
     let _ = writeln!(
         o,
-        "<footer id=\"provenance\">\n<p>seal-flutter {} · model {} · case <code>{}</code> · SHA-256 <code>{}</code></p>\n<p>The model and every equation: docs/theory.md in the seal-flutter repository.</p>\n</footer>",
+        "<footer id=\"provenance\">\n<p>seal-flutter {} · model {} · case <code>{}</code> · SHA-256 <code>{}</code></p>",
         env!("CARGO_PKG_VERSION"),
         escape(&model_line(case, run)),
         escape(&case.file_name()),
         sha256_hex(case_text)
     );
+    input_files_hashes(o, case);
+    o.push_str("<p>The model and every equation: docs/theory.md in the seal-flutter repository.</p>\n</footer>\n");
+}
+
+/// Every file besides the case file that the result depends on, named with
+/// its SHA-256 (the provenance).
+fn input_files_hashes(o: &mut String, case: &Case) {
+    for (name, text) in case.input_files() {
+        let _ = writeln!(o, "<p>input <code>{}</code> · SHA-256 <code>{}</code></p>", escape(name), sha256_hex(text));
+    }
 }
 
 /// The report of one case: a self-contained HTML page.
@@ -873,14 +960,14 @@ pub fn screen_report(seals: &[ScreenedSeal]) -> Result<String, UserError> {
     let mut o = head("seal-flutter screening report");
     let _ = write!(
         o,
-        "<header>\n<h1>Labyrinth seal flutter: screening of {} seals</h1>\n<p class=\"sub\">{unstable} unstable, {failed} failed</p>\n</header>\n",
-        seals.len()
+        "<header>\n<h1>Labyrinth seal flutter: screening of {}</h1>\n<p class=\"sub\">{unstable} unstable, {failed} failed</p>\n</header>\n",
+        crate::output::count(seals.len(), "seal")
     );
     let class = if unstable > 0 || failed > 0 { "unstable" } else { "stable" };
     let _ = write!(
         o,
-        "<section id=\"verdict\" class=\"verdict {class}\">\n<h2>Verdict</h2>\n<p class=\"big\">{unstable} of {} seals unstable{}</p>\n<table>\n<tr><th class=\"l\">case</th><th>ND</th><th>f (Hz)</th><th>W (J)</th><th>ζ</th><th>margin −W (J)</th><th>modes unstable</th><th>verdict</th><th class=\"l\">note</th></tr>\n",
-        seals.len(),
+        "<section id=\"verdict\" class=\"verdict {class}\">\n<h2>Verdict</h2>\n<p class=\"big\">{unstable} of {} unstable{}</p>\n<table>\n<tr><th class=\"l\">case</th><th>ND</th><th>f (Hz)</th><th>W (J)</th><th>ζ</th><th>margin −W (J)</th><th>modes unstable</th><th>verdict</th><th class=\"l\">note</th></tr>\n",
+        crate::output::count(seals.len(), "seal"),
         if failed > 0 { format!(", {failed} failed") } else { String::new() }
     );
     for (rank, &i) in order.iter().enumerate() {
@@ -913,7 +1000,9 @@ pub fn screen_report(seals: &[ScreenedSeal]) -> Result<String, UserError> {
             let _ =
                 write!(o, "<article id=\"seal{}\">\n<h2>{}. {}</h2>\n", rank + 1, rank + 1, escape(&seals[i].row.case));
             case_body(&mut o, &ReportInput { case, case_text: text, run, sweep: None, uncertainty: None }, &prefix)?;
-            let _ = writeln!(o, "<p>case SHA-256 <code>{}</code></p>\n</article>", sha256_hex(text));
+            let _ = writeln!(o, "<p>case SHA-256 <code>{}</code></p>", sha256_hex(text));
+            input_files_hashes(&mut o, case);
+            o.push_str("</article>\n");
         }
     }
     let _ = writeln!(

@@ -190,9 +190,7 @@ pub fn stream(
     out: &mut dyn std::io::Write,
 ) -> Result<(), UserError> {
     summaries(case, barotropy)?;
-    let write = |out: &mut dyn std::io::Write, text: &str| {
-        out.write_all(text.as_bytes()).map_err(|e| UserError::new(format!("cannot write output: {e}")))
-    };
+    let write = |out: &mut dyn std::io::Write, text: &str| crate::output::emit(out, text);
     let n = case.modes.len();
     let blocks = (0..n).step_by(STREAM_BLOCK).map(|a| a..(a + STREAM_BLOCK).min(n));
     match format {
@@ -388,6 +386,24 @@ pub fn normals_text(normals: &[[f64; 2]]) -> String {
     text.join(", ")
 }
 
+/// Which fins of a drawing have Vermes' carry-over, as `run` and the
+/// report say it (docs/theory.md §13, §14): "carry-over (Vermes): fins 2,
+/// 3, 4", with the fins the stepped default left without it.
+pub fn carry_over_text(d: &seal_flow::discharge::Drawing) -> String {
+    let list = |v: &[usize]| v.iter().map(usize::to_string).collect::<Vec<_>>().join(", ");
+    let with = d.carry_over_fins();
+    let without: Vec<usize> = (2..=d.fins.len()).filter(|j| !with.contains(j)).collect();
+    match (with.is_empty(), without.is_empty()) {
+        (true, _) => "carry-over: none (mu = 1 at every fin)".to_owned(),
+        (false, true) => format!("carry-over (Vermes): fins {}", list(&with)),
+        (false, false) => format!(
+            "carry-over (Vermes): fins {}; none at fins {} (a step larger than the clearance or a riser breaks the jet; carry_over = \"vermes\" forces it)",
+            list(&with),
+            list(&without)
+        ),
+    }
+}
+
 /// A rigid motion per unit modal amplitude as `run` and the report print
 /// it (docs/theory.md §14).
 pub fn motion_text(mo: &seal_linear::Motion) -> String {
@@ -517,6 +533,9 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
                 digits(f.effective_gap, 4),
                 digits(f.gap_sensitivity(), 4)
             );
+        }
+        if let Some(d) = &case.drawing {
+            let _ = writeln!(o, "  {}", carry_over_text(d));
         }
         let _ = writeln!(
             o,

@@ -54,14 +54,25 @@ impl Dist {
             Dist::Uniform { .. } => Err(format!("{field}: a uniform needs finite low < high")),
             Dist::Lognormal { median, sigma } if ok(median) && median > 0.0 && ok(sigma) && sigma > 0.0 => Ok(()),
             Dist::Lognormal { .. } => Err(format!("{field}: a lognormal needs median > 0 and sigma > 0")),
+        }?;
+        // The sensitivity runs the case at the 5 % and 95 % quantiles: both
+        // must be numbers (sd = 1.2e308 puts them at ±inf).
+        let (lo, hi) = self.p5_p95();
+        if !(lo.is_finite() && hi.is_finite() && self.nominal().is_finite()) {
+            return Err(format!(
+                "{field}: its 5 % and 95 % quantiles ({} .. {}) overflow double precision: narrow the distribution",
+                seal_flow::param::show(lo),
+                seal_flow::param::show(hi)
+            ));
         }
+        Ok(())
     }
 
     /// The nominal value: the mean, the midpoint or the median.
     pub fn nominal(&self) -> f64 {
         match *self {
             Dist::Normal { mean, .. } => mean,
-            Dist::Uniform { low, high } => 0.5 * (low + high),
+            Dist::Uniform { low, high } => 0.5 * low + 0.5 * high,
             Dist::Lognormal { median, .. } => median,
         }
     }
@@ -70,7 +81,8 @@ impl Dist {
     pub fn p5_p95(&self) -> (f64, f64) {
         match *self {
             Dist::Normal { mean, sd } => (mean - Z95 * sd, mean + Z95 * sd),
-            Dist::Uniform { low, high } => (low + 0.05 * (high - low), low + 0.95 * (high - low)),
+            // Weighted sums: high − low overflows for ±1e308.
+            Dist::Uniform { low, high } => (0.95 * low + 0.05 * high, 0.05 * low + 0.95 * high),
             Dist::Lognormal { median, sigma } => (median * (-Z95 * sigma).exp(), median * (Z95 * sigma).exp()),
         }
     }
@@ -442,7 +454,12 @@ pub fn monte_carlo(
         .iter()
         .map(|(input, d)| {
             let (low, high) = d.p5_p95();
-            let at = |x: f64| evaluate(&nominal_case, &[input.edit(x)]).ok().and_then(|r| r.get(worst).map(|m| m.0));
+            let at = |x: f64| {
+                evaluate(&nominal_case, &[input.edit(x)])
+                    .ok()
+                    .and_then(|r| r.get(worst).map(|m| m.0))
+                    .filter(|w| w.is_finite())
+            };
             Sensitivity { input: input.name(), low, high, w_low: at(low), w_high: at(high) }
         })
         .collect();
@@ -473,8 +490,8 @@ pub fn to_text(u: &Uncertainty) -> String {
         format!(" ({})", parts.join(", "))
     };
     let mut o = format!(
-        "\nuncertainty: {} samples (seed {}), {} left the model{why}\n  {:>4} {:>10} {:>11} {:>9} {:>12} {:>12} {:>12}{zeta_head}\n",
-        u.samples,
+        "\nuncertainty: {} (seed {}), {} left the model{why}\n  {:>4} {:>10} {:>11} {:>9} {:>12} {:>12} {:>12}{zeta_head}\n",
+        crate::output::count(u.samples, "sample"),
         u.seed,
         u.samples_rejected,
         "ND",

@@ -97,8 +97,8 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             w.push(format!(
                 "fin {}: the gap {} m is larger than the cavity height {} m: the fin no longer throttles the flow (docs/theory.md §12)",
                 j + 1,
-                show(gap),
-                show(s)
+                five_digits(gap),
+                five_digits(s)
             ));
         }
     }
@@ -140,8 +140,9 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             let st = m.omega() * seal.radius() / (f64::from(m.nodal_diameter()) * a_c);
             if st.is_nan() || st.abs() < ST_MIN {
                 return Err(refuse(format!(
-                    "St = omega R/(ND a_c) = {} is below {ST_MIN:e}: check [geometry] radius = {} m (and the frequency)",
+                    "St = omega R/(ND a_c) = {} is below {ST_MIN:e}: check [geometry] {} = {} m (and the frequency)",
                     five_digits(st.abs()),
+                    if seal.is_stepped() { "tip_radii, whose mean" } else { "radius" },
                     show(seal.radius())
                 )));
             }
@@ -152,8 +153,8 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
                 return Err(refuse(format!(
                     "fin {} closes within the amplitude (gap change {} m >= gap {} m): reduce the amplitude",
                     j + 1,
-                    show(d),
-                    show(gap)
+                    five_digits(d),
+                    five_digits(gap)
                 )));
             }
         }

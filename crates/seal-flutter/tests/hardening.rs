@@ -26,7 +26,7 @@ fn extreme_case_values_name_their_field_and_range() {
             vec!["fin 1", "closes within the amplitude"],
         ),
         ("p0.toml", "p0 = 2.0e5 ", "p0 = 1e400 ", vec!["[operating] p0", "overflowed"]),
-        ("type.toml", "radius = 0.12 ", "radius = \"big\" ", vec!["[geometry] radius", "expected f64"]),
+        ("type.toml", "radius = 0.12 ", "radius = \"big\" ", vec!["[geometry] radius", "expected a number"]),
     ];
     for (name, from, to, needles) in cases {
         let path = default_with(name, from, to);
@@ -312,7 +312,7 @@ fn a_steady_state_that_overflows_names_the_quantity_not_nan() {
         let text = set_value(&set_value(&text, "p0", "1e300"), "r_gas", "1e-300");
         let name = format!("overflow-{example}.toml");
         let path = case_with(&name, &text);
-        rejected(&["run", &path], &[&name, "rho_c = inf kg/m^3", "overflow double precision", "r_gas"]);
+        rejected(&["run", &path], &[&name, "rho_c = inf kg/m^3", "overflow or underflow double precision", "r_gas"]);
     }
 }
 

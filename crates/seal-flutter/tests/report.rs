@@ -333,3 +333,37 @@ fn report_paths_are_checked_before_any_work() {
     let svg = tmp("same.svg").display().to_string();
     rejected(&["run", &c, "--svg", &svg, "--report", &svg], &["--svg", "--report"]);
 }
+
+#[test]
+fn the_provenance_names_and_hashes_every_input_file() {
+    // An edited [fe] modes_csv once changed ND 8's W under the same hash:
+    // the report hashed the TOML only.
+    let dir = tmp("provenance");
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = std::fs::read_to_string("../../examples/fe-modes.csv").unwrap();
+    std::fs::write(dir.join("fe-modes.csv"), &csv).unwrap();
+    let case = dir.join("fe.toml");
+    std::fs::copy("../../examples/fe-modes-csv.toml", &case).unwrap();
+    let case = case.display().to_string();
+    let (_, before) = report_of(&["run", &case], "prov-before.html");
+    let csv_name = dir.join("fe-modes.csv").display().to_string();
+    let hash = |html: &str| -> String {
+        let at = html.find(&format!("input <code>{csv_name}</code> · SHA-256 <code>")).expect("the CSV is named");
+        html[at..].split("SHA-256 <code>").nth(1).unwrap()[..64].to_owned()
+    };
+    let h1 = hash(&before);
+    assert!(h1.bytes().all(|b| b.is_ascii_hexdigit()), "{h1}");
+    // The CSV as read is echoed beside the case file.
+    assert!(before.contains(&format!("Input <code>{csv_name}</code> as read ({} bytes)", csv.len())));
+    // One number of the CSV edited: another hash, the case's own unchanged.
+    assert!(csv.contains("0,1200.0,gap,1,1.0e-3,0.0"));
+    std::fs::write(dir.join("fe-modes.csv"), csv.replace("0,1200.0,gap,1,1.0e-3,0.0", "0,1200.0,gap,1,2.0e-3,0.0"))
+        .unwrap();
+    let (_, after) = report_of(&["run", &case], "prov-after.html");
+    assert_ne!(hash(&after), h1);
+    let case_hash = |html: &str| html.split("· SHA-256 <code>").nth(1).unwrap()[..64].to_owned();
+    assert_eq!(case_hash(&after), case_hash(&before));
+    // A case without input files names none.
+    let (_, plain) = report_of(&["run", "examples/paper-fig10.toml"], "prov-plain.html");
+    assert!(!plain.contains("input <code>"));
+}

@@ -246,7 +246,7 @@ fn stepped_inputs_are_refused_with_their_names() {
     );
     rejected(
         &["run", &case("g.toml", &format!("{stepped}\nland_normals = [[0, 1], [0, 0], [0, 1], [0, 1]]"), rot)],
-        &["[geometry] land_normals", "non-zero"],
+        &["[geometry] land_normals", "fin 2's normal is the zero vector"],
     );
     // A stepped seal's rotation needs the centre's radius.
     let no_rc = "[mode]\nfrequency = 2450.0\ntorsion_centre = 0.0\nnodal_diameters = [0]\namplitude = 1e-5\n";
@@ -378,8 +378,11 @@ fn a_torsion_centre_map_of_a_stepped_seal_rotates_about_the_cases_radius() {
 }
 
 #[test]
-fn vermes_carry_over_on_a_stepped_drawing_is_warned_about() {
+fn vermes_carry_over_forced_on_a_stepped_drawing_is_warned_about() {
     // Steps of 2 mm against clearances of 0.3 mm: the jet meets the step.
+    // The default has no carry-over there (docs/theory.md §14, tested in
+    // correlation.rs); `carry_over = "vermes"` forces it, with a warning.
+    let forced = "[discharge]\ncarry_over = \"vermes\"\n";
     let drawing = |radii: &str, carry: &str| {
         format!(
             "[operating]\np0 = 3.0e5\nt0 = 300.0\npe = 1.0e5\n[geometry]\ntip_radii = {radii}\npitch = 7.9e-3\nheight = 5.0e-3\nclearances = [3e-4, 3e-4, 3e-4, 3e-4]\ntip_width = 1.5e-4\n{carry}[mode]\nfrequency = 2450.0\ntorsion_centre = -15.8e-3\ntorsion_centre_radius = 0.10\nnodal_diameters = [0]\namplitude = 1e-5\n"
@@ -388,19 +391,20 @@ fn vermes_carry_over_on_a_stepped_drawing_is_warned_about() {
     let warned = |text: &str, name: &str| -> Vec<String> {
         warnings_with(&json(&["run", &case_with(name, text), "--json"]), "carry_over = vermes on a stepped seal")
     };
-    let w = warned(&drawing("[0.120, 0.122, 0.124, 0.126]", ""), "steps.toml");
+    let w = warned(&drawing("[0.120, 0.122, 0.124, 0.126]", forced), "steps.toml");
+    assert!(warned(&drawing("[0.120, 0.122, 0.124, 0.126]", ""), "steps-default.toml").is_empty());
     assert_eq!(w.len(), 1, "{w:?}");
-    assert!(w[0].contains("before fin 2, fin 3, fin 4") && w[0].contains("carry_over = \"none\""), "{w:?}");
+    assert!(w[0].contains("before fin 2, fin 3, fin 4") && w[0].contains("leave carry_over out"), "{w:?}");
     // Only the steps larger than the clearance are named.
-    let w = warned(&drawing("[0.120, 0.1201, 0.123, 0.1231]", ""), "one-step.toml");
+    let w = warned(&drawing("[0.120, 0.1201, 0.123, 0.1231]", forced), "one-step.toml");
     assert!(w.len() == 1 && w[0].contains("before fin 3,") && !w[0].contains("fin 2"), "{w:?}");
     // No carry-over, steps within the clearance, or a straight seal: no warning.
     assert!(
         warned(&drawing("[0.120, 0.122, 0.124, 0.126]", "[discharge]\ncarry_over = \"none\"\n"), "none.toml")
             .is_empty()
     );
-    assert!(warned(&drawing("[0.1200, 0.1201, 0.1202, 0.1203]", ""), "small.toml").is_empty());
-    assert!(warned(&drawing("[0.123, 0.123, 0.123, 0.123]", ""), "straight.toml").is_empty());
+    assert!(warned(&drawing("[0.1200, 0.1201, 0.1202, 0.1203]", forced), "small.toml").is_empty());
+    assert!(warned(&drawing("[0.123, 0.123, 0.123, 0.123]", forced), "straight.toml").is_empty());
     // A fin behind the first facing a riser: the jet meets the riser.
     let risers = |normals: &str, carry: &str| -> Vec<String> {
         let text = drawing("[0.123, 0.123, 0.123, 0.123]", carry)
@@ -410,11 +414,12 @@ fn vermes_carry_over_on_a_stepped_drawing_is_warned_about() {
             "carry_over = vermes where a fin faces a riser",
         )
     };
-    let w = risers("[[0.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]", "");
+    let w = risers("[[0.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]", forced);
     assert!(w.len() == 1 && w[0].contains("(fin 3)"), "{w:?}");
+    assert!(risers("[[0.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]", "").is_empty(), "the default has none there");
     // Fin 1 sees the plenum (no carry-over); radial normals and "none" are quiet.
-    assert!(risers("[[1.0, 0.0], [0.0, 1.0], [0.0, 1.0], [0.0, 1.0]]", "").is_empty());
-    assert!(risers("[[0.0, 1.0], [0.0, 2.0], [0.0, 1.0], [0.0, 1.0]]", "").is_empty());
+    assert!(risers("[[1.0, 0.0], [0.0, 1.0], [0.0, 1.0], [0.0, 1.0]]", forced).is_empty());
+    assert!(risers("[[0.0, 1.0], [0.0, 2.0], [0.0, 1.0], [0.0, 1.0]]", forced).is_empty());
     assert!(
         risers("[[0.0, 1.0], [0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]", "[discharge]\ncarry_over = \"none\"\n").is_empty()
     );

@@ -243,3 +243,47 @@ fn rejected_samples_are_counted_per_reason() {
     let text = String::from_utf8_lossy(&text.stdout);
     assert!(text.contains(&format!("{rejected} left the model ([operating] pe: {rejected})")), "{text}");
 }
+
+/// The default case with one uncertain input whose spread takes samples
+/// out of the model.
+fn leaving(name: &str, line: &str) -> String {
+    let text = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
+    case_with(name, &format!("{text}\n[uncertainty]\n{line}\n"))
+}
+
+#[test]
+fn a_report_shows_what_is_left_when_samples_leave_the_model() {
+    // frequency normal(2450, 2000): 14 of 100 samples (and the 5 % quantile)
+    // have a negative frequency. The report was once refused with a
+    // message about a heat map and a --svg flag nobody gave.
+    for (name, line, field) in [
+        ("f-wide.toml", "frequency = { dist = \"normal\", mean = 2450.0, sd = 2000.0 }", "frequency"),
+        ("t-wide.toml", "t0 = { dist = \"normal\", mean = 300.0, sd = 200.0 }", "t0"),
+    ] {
+        let case = leaving(name, line);
+        let html = tmp(&format!("{name}.html"));
+        let svg = tmp(&format!("{name}.svg"));
+        let o = run(&[
+            "run",
+            &case,
+            "--samples",
+            "100",
+            "--report",
+            html.to_str().unwrap(),
+            "--tornado-svg",
+            svg.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{name}: {}", String::from_utf8_lossy(&o.stderr));
+        let page = std::fs::read_to_string(&html).unwrap();
+        let v = json(&["run", &case, "--samples", "100", "--json"]);
+        let rejected = v["uncertainty"]["samples_rejected"].as_u64().unwrap();
+        assert!(rejected > 0, "{name}");
+        // The P(unstable) caption counts them, with the field.
+        let said = format!("{rejected} of 100 samples left the model (");
+        assert!(page.contains(&said) && page.contains(field), "{name}: {said}");
+        // The tornado is drawn with the end that is left, and says which left.
+        let tornado = std::fs::read_to_string(&svg).unwrap();
+        assert!(tornado.contains("(5 %: left the model)"), "{name}");
+        assert!(page.contains("that end of its bar is the nominal W"), "{name}");
+    }
+}

@@ -20,6 +20,23 @@ pub enum LinearError {
         /// The quantity that overflowed ("work per cycle").
         quantity: &'static str,
     },
+    /// A land normal is the zero vector (or has no finite length): it
+    /// points nowhere.
+    #[error(
+        "land_normals: fin {fin}'s normal is the zero vector: give [n_z, n_r] from the tip toward its land (e.g. [0, 1] for a cylindrical land outside)"
+    )]
+    ZeroNormal {
+        /// The fin, 1-based.
+        fin: usize,
+    },
+    /// A tip radius does not leave room for its gap or its step: on a land
+    /// inside the tips the land's radius R_j − H_j is not positive, or two
+    /// neighbouring tips step by half the mean radius or more.
+    #[error("tip_radii: {why}")]
+    TipRadii {
+        /// What is wrong, in words naming the fin.
+        why: String,
+    },
     /// The LU solve broke down: a zero pivot, an overflow or a non-finite
     /// input gave a non-finite solution, or the normwise backward error
     /// exceeds [`crate::RESIDUAL_TOL`]. faer reports no singularity itself,

@@ -68,7 +68,7 @@ pub use any_fins::{MultiModeResult, MultiSeal};
 pub use critical::{CRITICAL_SWIRL_MACH_MAX, CRITICAL_SWIRL_RTOL, CRITICAL_SWIRL_SCAN};
 pub use error::LinearError;
 pub use faer::c64;
-pub use multi_geometry::{Land, Motion};
+pub use multi_geometry::{Land, Motion, RADIAL_NORMAL_TOLERANCE, normal_faces_riser, unit_normal};
 
 pub use cavity::{Barotropy, Options};
 pub use seal::{GeneralShape, Groups, Mode, ModeResult, NEUTRAL_RTOL, Seal, SealGeometry, Shape, Verdict};

@@ -72,6 +72,31 @@ impl Motion {
     }
 }
 
+/// A land normal within this angle (rad) of the radial direction is radial:
+/// CAD exports cos 90° as 6.1e-17, and single precision leaves 1e-7, where
+/// the user drew a cylindrical land. 1e-6 rad is 0.2 arc seconds.
+pub const RADIAL_NORMAL_TOLERANCE: f64 = 1e-6;
+
+/// The unit normal `[n_z, n_r]` as the geometry keeps it: normalised, and
+/// exactly radial ([0, ±1]) within [`RADIAL_NORMAL_TOLERANCE`] of radial;
+/// `None` for a zero or non-finite vector.
+pub fn unit_normal([nz, nr]: [f64; 2]) -> Option<[f64; 2]> {
+    let len = nz.hypot(nr);
+    if !(nz.is_finite() && nr.is_finite() && len > 0.0 && len.is_finite()) {
+        return None;
+    }
+    let (nz, nr) = (nz / len, nr / len);
+    // |n_z| is the sine of the angle from radial.
+    Some(if nz.abs() <= RADIAL_NORMAL_TOLERANCE { [0.0, nr.signum()] } else { [nz, nr] })
+}
+
+/// Whether a fin with land normal `normal` (as given; see [`unit_normal`])
+/// faces a riser on `land`'s side: the normal is not the radial one toward
+/// the land. A zero or non-finite normal is no riser (the geometry refuses it).
+pub fn normal_faces_riser(normal: [f64; 2], land: Land) -> bool {
+    unit_normal(normal).is_some_and(|[nz, nr]| !(nz == 0.0 && land.sign() * nr > 0.0))
+}
+
 /// Validated N-fin geometry, metres.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MultiGeometry {
@@ -187,9 +212,12 @@ impl MultiGeometry {
     /// has n = (±1, 0)). Equal radii without normals give [`Self::new`].
     ///
     /// # Errors
-    /// As [`Self::new`], and [`LinearError::Param`] naming `tip_radii` (one
-    /// per fin, positive, each step below half the mean radius) or
-    /// `land_normals` (one finite non-zero vector per fin).
+    /// As [`Self::new`], [`LinearError::Param`] naming `tip_radii` (one per
+    /// fin, positive) or `land_normals` (one finite vector per fin),
+    /// [`LinearError::ZeroNormal`] for a zero normal, and
+    /// [`LinearError::TipRadii`] for a step of half the mean radius or more,
+    /// or, with the land inside, a tip radius not above its gap. A normal
+    /// within [`RADIAL_NORMAL_TOLERANCE`] of radial is kept as radial.
     pub fn stepped(
         tip_radii: Vec<f64>,
         pitch: f64,
@@ -202,26 +230,54 @@ impl MultiGeometry {
             check::positive("tip_radii", r)?;
         }
         check::count("tip_radii", tip_radii.len(), gaps.len(), "one radius per fin")?;
-        let mean = tip_radii.iter().sum::<f64>() / tip_radii.len() as f64;
+        // Radii near the largest double would overflow their sum: then
+        // summed as fractions (which would underflow the smallest ones).
+        let n = tip_radii.len() as f64;
+        let sum = tip_radii.iter().sum::<f64>();
+        let mean = if sum.is_finite() { sum / n } else { tip_radii.iter().map(|r| r / n).sum::<f64>() };
         let mut g = Self::new(mean, pitch, heights, gaps)?;
+        let show = seal_flow::param::show_digits;
+        // A step of half the mean radius or more is no stepped labyrinth
+        // (the cavity's mean radius R̄_k no longer stands for its wall).
+        if let Some(j) = (1..tip_radii.len())
+            .find(|&j| tip_radii[j] != tip_radii[j - 1] && (tip_radii[j] - tip_radii[j - 1]).abs() >= 0.5 * mean)
+        {
+            return Err(LinearError::TipRadii {
+                why: format!(
+                    "fin {} steps by {} m from fin {j} ({} m to {} m): each step must be below half the mean tip radius, {} m",
+                    j + 1,
+                    show((tip_radii[j] - tip_radii[j - 1]).abs(), 5),
+                    show(tip_radii[j - 1], 5),
+                    show(tip_radii[j], 5),
+                    show(0.5 * mean, 5)
+                ),
+            });
+        }
+        // A land inside the tips sits at R_j − H_j, which must be a radius.
+        if land == Land::Inside
+            && let Some(j) = (0..tip_radii.len()).find(|&j| tip_radii[j] <= g.gaps[j])
+        {
+            return Err(LinearError::TipRadii {
+                why: format!(
+                    "fin {}'s tip radius {} m is not above its gap {} m, so the land inside the tips (land = \"inside\") would sit at a radius <= 0: give tip radii above the gaps",
+                    j + 1,
+                    show(tip_radii[j], 5),
+                    show(g.gaps[j], 5)
+                ),
+            });
+        }
         let normals = match land_normals {
             None => None,
             Some(v) => {
                 check::count("land_normals", v.len(), g.fins(), "one [n_z, n_r] per fin")?;
                 let mut out = Vec::with_capacity(v.len());
-                for [nz, nr] in v {
-                    check::finite("land_normals", nz)?;
-                    check::finite("land_normals", nr)?;
-                    let len = nz.hypot(nr);
-                    if !(len > 0.0 && len.is_finite()) {
-                        return Err(ParamError {
-                            name: "land_normals",
-                            value: len,
-                            range: "a non-zero vector [n_z, n_r] from the tip toward the land",
-                        }
-                        .into());
-                    }
-                    out.push([nz / len, nr / len]);
+                for (j, n) in v.into_iter().enumerate() {
+                    check::finite("land_normals", n[0])?;
+                    check::finite("land_normals", n[1])?;
+                    let Some(unit) = unit_normal(n) else {
+                        return Err(LinearError::ZeroNormal { fin: j + 1 });
+                    };
+                    out.push(unit);
                 }
                 Some(out)
             }
@@ -254,8 +310,7 @@ impl MultiGeometry {
     /// land's side (+e_r for a land outside, −e_r inside; a riser has
     /// n = (±1, 0)).
     pub fn faces_riser(&self, j: usize) -> bool {
-        let s = self.land.sign();
-        self.land_normals.as_ref().and_then(|n| n.get(j)).is_some_and(|&[nz, nr]| !(nz == 0.0 && s * nr > 0.0))
+        self.land_normals.as_ref().and_then(|n| n.get(j)).is_some_and(|&n| normal_faces_riser(n, self.land))
     }
 
     /// Mean radius R̄_k = (R_k + R_{k+1})/2 of cavity `c` (0-based), m.

@@ -12,14 +12,15 @@ pub enum TransientError {
     Param(#[from] ParamError),
     /// A fin gap closes during the cycle: the seal rubs.
     #[error(
-        "fin {fin} rubs: its gap {gap:e} m closes at amplitude {amplitude:e} rad (needs |theta (r - xi)| < gap; reduce the amplitude)"
+        "fin {fin} rubs: its gap {} m closes within the modal amplitude {} (the gap change there reaches the gap): reduce the amplitude", seal_flow::param::show_digits(*.gap, 5), seal_flow::param::show(*.amplitude)
     )]
     Rubbing {
         /// The fin (1 inlet, 2 exit).
         fin: usize,
         /// Its effective gap, m.
         gap: f64,
-        /// The amplitude, rad.
+        /// The modal amplitude (rad for a rotation, the mode's own unit for a
+        /// shape).
         amplitude: f64,
     },
     /// The cavity pressure left (p_e, P0): the flow through a fin reversed.

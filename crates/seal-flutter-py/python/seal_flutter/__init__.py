@@ -33,10 +33,28 @@ import numpy as _np
 
 from . import _core
 
-__all__ = ["flow", "point", "critical", "critical_zero_nd", "run", "report", "map", "effective_gaps", "MODELS"]
+__all__ = [
+    "flow",
+    "point",
+    "critical",
+    "critical_zero_nd",
+    "run",
+    "report",
+    "map",
+    "effective_gaps",
+    "MODELS",
+    "ModelRangeWarning",
+]
 
 #: The model names :func:`point`, :func:`critical` and :func:`map` accept.
 MODELS = ("ho", "published", "cv", "isothermal")
+
+class ModelRangeWarning(UserWarning):
+    """An input outside the range a model or correlation was fitted or
+    derived for, but inside the limits where it still means something (for
+    example the Laby3 C_d polynomial beyond w/c = 0.1..5): the result is
+    computed and extrapolated. ``str(w)`` is the command line's warning."""
+
 
 #: |M_s| above this is outside the low-Mach cavity model: :func:`point` warns.
 SWIRL_WARN_MACH = 0.3
@@ -145,11 +163,16 @@ def _outer_grid(arrays, shape):
             return "cols"
         return None
 
+    # C-contiguous and aligned (a view into a bytes buffer at an odd offset
+    # is contiguous but not aligned): copied only when not already so.
+    def flat(a):
+        return _np.require(a.ravel(), dtype=_np.float64, requirements=["C", "A"])
+
     ax_st, ax_eh = axis(st), axis(eh)
     if ax_st == "cols" and ax_eh == "rows":
-        return _np.ascontiguousarray(eh.ravel()), _np.ascontiguousarray(st.ravel()), False
+        return flat(eh), flat(st), False
     if ax_st == "rows" and ax_eh == "cols":
-        return _np.ascontiguousarray(st.ravel()), _np.ascontiguousarray(eh.ravel()), True
+        return flat(st), flat(eh), True
     return None
 
 
@@ -194,9 +217,12 @@ def point(
         above 0.3 (outside the low-Mach model) a warning is issued.
     out : tuple of float64 arrays, optional
         Arrays of the broadcast shape to write the outputs into, one per
-        entry of ``outputs`` and in its order, like a ufunc's ``out=``:
-        repeated sweeps then allocate nothing. A tuple even for one output;
-        no two may share memory.
+        entry of ``outputs`` and in its order, like a ufunc's ``out=``: any
+        writable float64 array or view (strided, transposed, unaligned).
+        C-contiguous aligned arrays are written in place, so repeated sweeps
+        allocate nothing; other views are written through a temporary copy.
+        A tuple even for one output; no two may share memory, and two calls
+        running at once (threads) may not share one.
     outputs : sequence of str
         Which of ``"p_hat_c"``, ``"p_hat_s"``, ``"w_tilde"`` to compute and
         return (default all three). A stability map needs only
@@ -256,19 +282,34 @@ def point(
                 if isinstance(out[i], _np.ndarray) and isinstance(out[j], _np.ndarray) and _np.shares_memory(out[i], out[j]):
                     raise ValueError(f"out: arrays {j + 1} and {i + 1} share memory: give one distinct array per output")
         if len(out) != len(outputs) or any(
-            not isinstance(o, _np.ndarray) or o.dtype != _np.float64 or o.shape != shape or not o.flags.c_contiguous
-            for o in out
+            not isinstance(o, _np.ndarray) or o.dtype != _np.float64 or o.shape != shape for o in out
         ):
-            raise ValueError(
-                f"out: expected {len(outputs)} C-contiguous float64 arrays of shape {shape}, one per output"
-            )
+            raise ValueError(f"out: expected {len(outputs)} float64 arrays of shape {shape}, one per output")
+        for i, o in enumerate(out):
+            if not o.flags.writeable:
+                raise ValueError(f"out: array {i + 1} is read-only: give writable float64 arrays")
     outer = _outer_grid(arrays, shape)
     if outer is not None:
         rows, cols, st_rows = outer
         scalars = tuple(float(arrays[i].reshape(-1)[0]) for i in (0, 3, 4, 5))
-        # Into the caller's arrays, or new ones (written whole: no zeroing).
+        # Into the caller's arrays where they are C-contiguous and aligned, as
+        # a ufunc's out= takes any writable view otherwise: then into new
+        # ones, copied into the caller's (written whole: no zeroing).
         given = dict(zip(outputs, out)) if out is not None else {o: _np.empty(shape) for o in outputs}
-        _core.point_outer_into(rows, cols, st_rows, scalars, str(model), *(given.get(o) for o in _POINT_OUTPUTS))
+        direct = {
+            o: a if a.flags.c_contiguous and a.flags.aligned else _np.empty(shape) for o, a in given.items()
+        }
+        try:
+            _core.point_outer_into(rows, cols, st_rows, scalars, str(model), *(direct.get(o) for o in _POINT_OUTPUTS))
+        except Exception as e:  # numpy's borrow checker: another thread writes into the same array
+            if "borrow" in str(e):
+                raise ValueError(
+                    "out: an array is being written by another call at the same time: give each concurrent call its own out= arrays"
+                ) from None
+            raise
+        for o, a in given.items():
+            if direct[o] is not a:
+                a[...] = direct[o]
         return given if out is not None else _with_none(given, model, outputs_given)
     # The broadcast views are read in place (through their strides): no copies.
     got = dict(zip(_POINT_OUTPUTS, _core.point(*b, str(model))))
@@ -473,19 +514,50 @@ def effective_gaps(
         ``kappa`` (d ln H/d ln c), ``effective_gap`` (m) and
         ``gap_sensitivity`` (dH/dc = kappa C_d mu).
 
+    Raises
+    ------
+    ValueError
+        Fewer than 2 fins, a list that is not 1-D or not one per fin, or a
+        fin where the Laby3 correlation means nothing (C_d outside (0, 1] or
+        kappa <= 0, from w/c of about 8): the message names the fin and its w/c.
+
+    Warns
+    -----
+    ModelRangeWarning
+        Fins whose w/c lies outside 0.1..5, where the Laby3 polynomial was
+        fitted (the values are extrapolated).
+
     Examples
     --------
     >>> g = effective_gaps([0.3e-3, 0.3e-3, 0.25e-3, 0.3e-3], 0.15e-3, 3.175e-3)
     >>> [round(k, 6) for k in g["kappa"]]
     [1.008012, 1.290161, 1.24532, 1.290161]
     """
-    c = _float_array("clearances", clearances).ravel()
-    w = _float_array("tip_widths", tip_widths).ravel()
-    if w.size == 1:
-        w = _np.full(c.size, float(w[0]))
+    c = _float_array("clearances", clearances)
+    if c.ndim != 1 or c.size < 2:
+        raise ValueError(
+            f"clearances: expected a 1-D list of at least 2 fins' clearances (m), got shape {c.shape}"
+        )
+    n = c.size
+
+    def per_fin(name: str, value: _t.Any) -> _np.ndarray:
+        # One value for every fin (a scalar), or exactly one per fin.
+        v = _float_array(name, value)
+        if v.ndim == 0:
+            return _np.full(n, float(v))
+        if v.ndim != 1 or v.size != n:
+            raise ValueError(
+                f"{name}: expected one number for every fin or a 1-D list of {n} (one per fin), got shape {v.shape}"
+            )
+        return v
+
+    w = per_fin("tip_widths", tip_widths)
     if cd is not None:
-        cd = _float_array("cd", cd).ravel()
-        cd = [float(cd[0])] * c.size if cd.size == 1 else [float(x) for x in cd]
-    cols = _core.effective_gaps([float(x) for x in c], [float(x) for x in w], float(pitch), str(model), cd, str(carry_over))
+        cd = [float(x) for x in per_fin("cd", cd)]
+    *cols, warning = _core.effective_gaps(
+        [float(x) for x in c], [float(x) for x in w], float(pitch), str(model), cd, str(carry_over)
+    )
+    if warning is not None:
+        _warnings.warn(ModelRangeWarning(warning), stacklevel=2)
     keys = ("cd", "carry_over_factor", "kappa", "effective_gap", "gap_sensitivity")
     return {k: _np.asarray(v, dtype=_np.float64) for k, v in zip(keys, cols)}

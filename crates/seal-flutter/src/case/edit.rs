@@ -258,6 +258,7 @@ impl Case {
             rotations: self.rotations,
             motions: self.motions.clone(),
             warnings: Vec::new(),
+            input_files: self.input_files.clone(),
             origin: Arc::clone(&self.origin),
             edits: all.to_vec(),
         };

@@ -23,19 +23,19 @@ pub(crate) struct CriticalArgs {
     )]
     pub(crate) eh: Option<f64>,
     /// h' (>= 1).
-    #[arg(long = "h-prime", value_name = "H")]
+    #[arg(value_parser = super::number, long = "h-prime", value_name = "H")]
     pub(crate) h_prime: f64,
     /// Omega fixed (explicit critical St).
-    #[arg(long, value_name = "W", conflicts_with = "k")]
+    #[arg(value_parser = super::number, long, value_name = "W", conflicts_with = "k")]
     pub(crate) omega: Option<f64>,
-    /// k = Omega/St fixed (implicit, Eq. 37; every root in St 1e-3..1e3).
-    #[arg(long, value_name = "K")]
+    /// k = Omega/St fixed (implicit, Eq. 37): every root, exact wherever it lies (the positive roots of a quadratic in St^2).
+    #[arg(value_parser = super::number, long, value_name = "K")]
     pub(crate) k: Option<f64>,
     /// The ND = 0 critical e h' at --omega instead.
     #[arg(long = "zero-nd")]
     pub(crate) zero_nd: bool,
     /// Heat-capacity ratio (> 1).
-    #[arg(long, default_value_t = 1.4)]
+    #[arg(value_parser = super::number, long, default_value_t = 1.4)]
     pub(crate) gamma: f64,
     /// Model.
     #[arg(long, value_enum, default_value_t = ModelArg::Ho)]

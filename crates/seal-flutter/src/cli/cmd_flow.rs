@@ -13,13 +13,13 @@ use std::io::Write;
 #[command(allow_negative_numbers = true)]
 pub(crate) struct FlowArgs {
     /// Total pressure ratio P0/pe (> 1).
-    #[arg(long = "pi-t", value_name = "X")]
+    #[arg(value_parser = super::number, long = "pi-t", value_name = "X")]
     pub(crate) pi_t: f64,
     /// Heat-capacity ratio (> 1).
-    #[arg(long, default_value_t = 1.4)]
+    #[arg(value_parser = super::number, long, default_value_t = 1.4)]
     pub(crate) gamma: f64,
     /// Effective gap ratio A2/A1 (exit/inlet, > 0).
-    #[arg(long = "area-ratio", default_value_t = 1.0)]
+    #[arg(value_parser = super::number, long = "area-ratio", default_value_t = 1.0)]
     pub(crate) area_ratio: f64,
     /// Print one JSON object.
     #[arg(long)]

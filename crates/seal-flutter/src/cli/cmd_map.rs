@@ -22,16 +22,16 @@ pub(crate) struct MapArgs {
     #[arg(long, value_name = "CASE")]
     pub(crate) case: Option<PathBuf>,
     /// Omega fixed (non-dimensional map).
-    #[arg(long, value_name = "W", conflicts_with_all = ["k", "case"])]
+    #[arg(value_parser = super::number, long, value_name = "W", conflicts_with_all = ["k", "case"])]
     pub(crate) omega: Option<f64>,
     /// k = Omega/St fixed (non-dimensional map).
-    #[arg(long, value_name = "K", conflicts_with = "case")]
+    #[arg(value_parser = super::number, long, value_name = "K", conflicts_with = "case")]
     pub(crate) k: Option<f64>,
     /// h' (>= 1; non-dimensional map).
-    #[arg(long = "h-prime", value_name = "H", conflicts_with = "case")]
+    #[arg(value_parser = super::number, long = "h-prime", value_name = "H", conflicts_with = "case")]
     pub(crate) h_prime: Option<f64>,
     /// Heat-capacity ratio (1 + 1e-6 to 10; non-dimensional map: a case has its own).
-    #[arg(long, default_value_t = 1.4, conflicts_with = "case")]
+    #[arg(value_parser = super::number, long, default_value_t = 1.4, conflicts_with = "case")]
     pub(crate) gamma: f64,
     /// Model (non-dimensional map: a case has its own `[model]`).
     #[arg(long, value_enum, default_value_t = ModelArg::Ho, conflicts_with = "case")]
@@ -123,8 +123,6 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
     }
     let inputs: Vec<(&str, &std::path::Path)> = a.case.iter().map(|c| ("--case file", c.as_path())).collect();
     check_outputs(&outputs, &inputs)?;
-    // Ctrl-C stops the stream at the next block; the partial file is removed.
-    let _ = ctrlc::set_handler(|| crate::map::INTERRUPTED.store(true, std::sync::atomic::Ordering::Relaxed));
     let progress = std::io::stderr().is_terminal();
     if let Some(case_path) = &a.case {
         let case = Case::load(Some(case_path))?;

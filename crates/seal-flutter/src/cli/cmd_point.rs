@@ -12,22 +12,22 @@ use std::io::Write;
 #[command(allow_negative_numbers = true)]
 pub(crate) struct PointArgs {
     /// Omega, the discharge time times omega (> 0).
-    #[arg(long, value_name = "W")]
+    #[arg(value_parser = super::number, long, value_name = "W")]
     pub(crate) omega: f64,
     /// Strouhal number St = omega R/(ND a_c), signed like ND (nonzero), or inf for ND = 0.
-    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    #[arg(value_parser = super::number, long, value_name = "S", allow_hyphen_values = true)]
     pub(crate) st: f64,
     /// Cavity swirl Mach number M_s = U/a_c relative to the vibrating part (docs/theory.md section 9): omega_f/omega = 1 - M_s/St.
-    #[arg(long = "swirl-mach", value_name = "M", default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(value_parser = super::number, long = "swirl-mach", value_name = "M", default_value_t = 0.0, allow_hyphen_values = true)]
     pub(crate) swirl_mach: f64,
     /// Non-dimensional torsion centre e h' (finite).
-    #[arg(long, value_name = "E", allow_hyphen_values = true)]
+    #[arg(value_parser = super::number, long, value_name = "E", allow_hyphen_values = true)]
     pub(crate) eh: f64,
     /// h' (>= 1).
-    #[arg(long = "h-prime", value_name = "H")]
+    #[arg(value_parser = super::number, long = "h-prime", value_name = "H")]
     pub(crate) h_prime: f64,
     /// Heat-capacity ratio (> 1).
-    #[arg(long, default_value_t = 1.4)]
+    #[arg(value_parser = super::number, long, default_value_t = 1.4)]
     pub(crate) gamma: f64,
     /// Model.
     #[arg(long, value_enum, default_value_t = ModelArg::Ho)]

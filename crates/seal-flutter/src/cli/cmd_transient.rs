@@ -18,10 +18,10 @@ pub(crate) struct TransientArgs {
     #[arg(long)]
     pub(crate) nd: i64,
     /// Rotation amplitude, rad (default: the case's).
-    #[arg(long, conflicts_with = "amplitudes")]
+    #[arg(value_parser = super::number, long, conflicts_with = "amplitudes")]
     pub(crate) amplitude: Option<f64>,
     /// Several amplitudes, rad, comma-separated (e.g. 1e-4,3e-5,1e-5).
-    #[arg(long, value_delimiter = ',')]
+    #[arg(value_parser = super::number, long, value_delimiter = ',')]
     pub(crate) amplitudes: Option<Vec<f64>>,
     /// The physics options (also in the linear W), added to the case's.
     #[command(flatten)]

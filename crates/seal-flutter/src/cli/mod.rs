@@ -15,6 +15,7 @@ mod cmd_point;
 mod cmd_run;
 mod cmd_screen;
 mod cmd_transient;
+pub mod signals;
 
 use cmd_critical::{CriticalArgs, cmd_critical};
 use cmd_flow::{FlowArgs, cmd_flow};
@@ -53,6 +54,19 @@ enum Command {
     Screen(ScreenArgs),
     /// Nonlinear time-domain run of a case at one ND (two fins; N fins at ND 0), against the linear W (docs/theory.md section 7).
     Transient(TransientArgs),
+}
+
+/// A number argument: what Rust reads as an `f64`, except a literal that
+/// overflows to infinity (`1e400`), which would otherwise be taken as `inf`
+/// without a word. `inf`, `-inf` and `nan` written as such are passed on
+/// (each command says whether it takes them).
+pub(crate) fn number(s: &str) -> Result<f64, String> {
+    let v: f64 = s.trim().parse().map_err(|_| format!("'{s}' is not a number"))?;
+    let spelled = s.trim().trim_start_matches(['+', '-']).to_ascii_lowercase();
+    if v.is_infinite() && !matches!(spelled.as_str(), "inf" | "infinity") {
+        return Err(format!("{s} overflows double precision (|x| > 1.8e308): give a finite number"));
+    }
+    Ok(v)
 }
 
 /// How a successful command ends: the binary exits 0, or 1 for

@@ -116,6 +116,10 @@ pub struct FinJson {
     pub cd: Option<f64>,
     /// Carry-over factor μ (null for effective gaps).
     pub carry_over_factor: Option<f64>,
+    /// Whether Vermes' carry-over applies to this fin (null for effective
+    /// gaps): never fin 1, and by default not behind a step larger than
+    /// the clearance or at a fin facing a riser (docs/theory.md §14).
+    pub carry_over: Option<bool>,
     /// κ = d ln H/d ln c (null for effective gaps).
     pub kappa: Option<f64>,
     /// Effective gap H, m.
@@ -214,6 +218,7 @@ impl<'a> RunJson<'a> {
                         tip_width: Some(f.tip_width),
                         cd: Some(f.cd),
                         carry_over_factor: Some(f.mu),
+                        carry_over: Some(f.carry_over),
                         kappa: Some(f.kappa),
                         effective_gap: f.effective_gap,
                         gap_sensitivity: f.gap_sensitivity(),
@@ -227,6 +232,7 @@ impl<'a> RunJson<'a> {
                         tip_width: None,
                         cd: None,
                         carry_over_factor: None,
+                        carry_over: None,
                         kappa: None,
                         effective_gap: h,
                         gap_sensitivity: 1.0,
