@@ -20,6 +20,18 @@ fn root() -> PathBuf {
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
         "docs/theory.md",
+        "normal within 1e-6 rad of radial (CAD writes cos 90° as 6.1e-17) is taken",
+        "crates/seal-flutter/tests/messages.rs",
+        "a_normal_within_the_stated_angle_of_radial_is_radial",
+    ),
+    (
+        "docs/theory.md",
+        "squared (tested in `crates/seal-flutter/tests/correlation.rs`).",
+        "crates/seal-flutter/tests/correlation.rs",
+        "a_stepped_seal_has_no_carry_over_where_the_step_beats_the_clearance",
+    ),
+    (
+        "docs/theory.md",
         "the rotation's clearances match the κ-forced linear W to 1e-6 at Δθ = 1e-5 on a stepped seal",
         "crates/seal-flutter/tests/stepped.rs",
         "a_stepped_seal_from_the_drawing_matches_its_nonlinear_chain",

@@ -589,3 +589,70 @@ def test_report_writes_the_same_page_as_the_cli(tmp_path):
     sf.report(ROOT / "examples" / "stepped.toml", tmp_path / "s.html")
     html = (tmp_path / "s.html").read_text()
     assert "<h2>Mode shapes</h2>" in html and "about (z_c, r_c) = (-0.015800, 0.100000) m</td><td>-3.95000e-3</td>" in html
+
+
+def test_point_out_takes_any_writable_float64_view():
+    st = np.logspace(-1, 1, 50)
+    eh = np.linspace(-2.0, 1.0, 40)
+    ref = sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=("w_tilde",))["w_tilde"]
+    # A transposed (F-ordered) view and a strided view, written through.
+    t = np.empty((50, 40)).T
+    sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=("w_tilde",), out=(t,))
+    assert np.array_equal(t, ref)
+    big = np.zeros((80, 50))
+    strided = big[::2]
+    sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=("w_tilde",), out=(strided,))
+    assert np.array_equal(big[::2], ref) and not big[1::2].any()
+    # Unaligned arrays (a view of a bytes buffer at an odd offset) in and out:
+    # contiguous but not aligned once gave "cols: expected a contiguous float64 array".
+    buf = bytearray(8 * 50 + 1)
+    st_u = np.frombuffer(buf, dtype=np.float64, count=50, offset=1)
+    st_u[:] = st
+    assert not st_u.flags.aligned
+    got = sf.point(10.0, st_u[None, :], eh[:, None], 2.5, outputs=("w_tilde",))["w_tilde"]
+    assert np.array_equal(got, ref)
+    out_buf = bytearray(8 * 2000 + 1)
+    out_u = np.frombuffer(out_buf, dtype=np.float64, count=2000, offset=1).reshape(40, 50)
+    sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=("w_tilde",), out=(out_u,))
+    assert np.array_equal(out_u, ref)
+    with pytest.raises(ValueError, match="out: array 1 is read-only"):
+        ro = np.empty((40, 50))
+        ro.flags.writeable = False
+        sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=("w_tilde",), out=(ro,))
+
+
+def test_two_threads_sharing_one_out_array_are_told_so():
+    st = np.logspace(-1, 1, 2000)
+    eh = np.linspace(-2.0, 1.0, 1000)
+    shared = np.empty((1000, 2000))
+    errors = []
+
+    def work():
+        for _ in range(4):
+            try:
+                sf.point(10.0, st[None, :], eh[:, None], 2.5, outputs=("w_tilde",), out=(shared,))
+            except ValueError as e:
+                errors.append(str(e))
+
+    threads = [threading.Thread(target=work) for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    # Whichever calls collided were told in the user's words, never numpy's
+    # "already borrowed while processing 'pc'".
+    for e in errors:
+        assert e.startswith("out: an array is being written by another call at the same time"), e
+
+
+def test_report_with_samples_that_leave_the_model(tmp_path):
+    case = tmp_path / "wide.toml"
+    case.write_text(
+        (ROOT / "examples" / "paper-fig10.toml").read_text()
+        + '\n[uncertainty]\nfrequency = { dist = "normal", mean = 2450.0, sd = 2000.0 }\n'
+    )
+    out = tmp_path / "r.html"
+    sf.report(case, out, samples=100)
+    html = out.read_text()
+    assert "of 100 samples left the model ([mode] frequency" in html
+    assert "(5 %: left the model)" in html

@@ -123,3 +123,76 @@ fn a_small_step_keeps_its_carry_over_and_the_text_names_both_kinds() {
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(out.contains("carry-over (Vermes): fins 2, 4; none at fins 3"), "{out}");
 }
+
+mod fuzz {
+    //! The correlation-range class over random drawings, through the
+    //! library: every drawing is either refused naming a fin whose w/c
+    //! takes the polynomial out of its limits, or evaluated with every
+    //! fin's C_d in (0, 1] and κ > 0 and warned about exactly the fins
+    //! outside the fitted w/c range.
+
+    use proptest::prelude::*;
+    use proptest::test_runner::RngSeed;
+    use seal_flutter::case::Case;
+
+    fn drawing(c: &[f64], w: f64, carry: bool) -> String {
+        let list: Vec<String> = c.iter().map(|x| format!("{x:e}")).collect();
+        format!(
+            "[operating]\np0 = 3e5\nt0 = 300.0\npe = 1e5\n[geometry]\nradius = 0.12\npitch = 3.175e-3\nheight = 3.175e-3\nclearances = [{}]\ntip_width = {w:e}\n[discharge]\ncarry_over = \"{}\"\n[mode]\nfrequency = 2450.0\ntorsion_centre = -9.525e-3\nnodal_diameters = [0, 4]\namplitude = 1e-9\n",
+            list.join(", "),
+            if carry { "vermes" } else { "none" }
+        )
+    }
+
+    proptest! {
+        // A fixed seed: CI runs the same 400 drawings every time.
+        #![proptest_config(ProptestConfig {
+            cases: 400,
+            failure_persistence: None,
+            rng_seed: RngSeed::Fixed(0x5ea1_c0d),
+            ..ProptestConfig::default()
+        })]
+
+        #[test]
+        fn a_drawing_is_refused_by_its_fin_or_evaluated_inside_the_limits(
+            log_c in prop::collection::vec(-6.5f64..-3.0, 2..6),
+            log_w in -5.0f64..-3.0,
+            carry in any::<bool>(),
+        ) {
+            let c: Vec<f64> = log_c.iter().map(|x| 10f64.powf(*x)).collect();
+            let w = 10f64.powf(log_w);
+            match Case::from_text(&drawing(&c, w, carry), "fuzz.toml") {
+                Ok(case) => {
+                    let d = case.drawing.as_ref().unwrap();
+                    for f in &d.fins {
+                        prop_assert!(f.cd > 0.0 && f.cd <= 1.0 && f.kappa > 0.0 && f.mu >= 1.0, "{f:?}");
+                    }
+                    // The warning names exactly the fins outside 0.1..5.
+                    let outside: Vec<usize> =
+                        (0..c.len()).filter(|&j| !(0.1..=5.0).contains(&(w / c[j]))).map(|j| j + 1).collect();
+                    let warning = case.warnings.iter().find(|m| m.contains("[discharge] laby3"));
+                    prop_assert_eq!(warning.is_some(), !outside.is_empty(), "{:?}", case.warnings);
+                    if let Some(m) = warning {
+                        for j in 1..=c.len() {
+                            prop_assert_eq!(m.contains(&format!("fin {j} (")), outside.contains(&j), "{}", m);
+                        }
+                    }
+                }
+                Err(e) => {
+                    let m = e.to_string();
+                    if let Some(at) = m.find("[geometry] clearances: fin ") {
+                        // The fin named is one whose w/c is beyond C_d = 1 or κ = 0
+                        // (w/c ≈ 8.04), and the first such fin.
+                        let fin: usize = m[at + 27..].split(' ').next().unwrap().parse().unwrap();
+                        prop_assert!(w / c[fin - 1] > 8.0, "{m}");
+                        prop_assert!((0..fin - 1).all(|j| w / c[j] < 8.1), "{m}");
+                    } else {
+                        // Anything else is some other input's one-line refusal.
+                        prop_assert!(!m.contains('\n') && !m.is_empty(), "{m}");
+                        prop_assert!(!m.contains("NaN"), "{m}");
+                    }
+                }
+            }
+        }
+    }
+}

@@ -242,3 +242,104 @@ fn a_closed_pipe_ends_quietly() {
         assert_eq!(out.status.code(), Some(141), "{format}: {err}");
     }
 }
+
+mod fuzz {
+    //! The JSON-path class: a field of an example given the wrong type, in
+    //! JSON and in TOML, is refused naming that field as the case file
+    //! writes it (`[section] key`, `[[modes]] entry N key`).
+
+    use proptest::prelude::*;
+    use proptest::test_runner::RngSeed;
+    use seal_flutter::case::CaseFile;
+    use serde_json::Value;
+
+    const EXAMPLES: [&str; 6] = [
+        include_str!("../../../examples/paper-fig10.toml"),
+        include_str!("../../../examples/four-fin.toml"),
+        include_str!("../../../examples/fe-modes.toml"),
+        include_str!("../../../examples/stepped.toml"),
+        include_str!("../../../examples/sweep.toml"),
+        include_str!("../../../examples/uncertainty.toml"),
+    ];
+
+    /// Every leaf of `v` with its path (keys and indices).
+    fn leaves(v: &Value, path: &mut Vec<String>, out: &mut Vec<Vec<String>>) {
+        match v {
+            Value::Object(m) => {
+                for (k, x) in m {
+                    path.push(k.clone());
+                    leaves(x, path, out);
+                    path.pop();
+                }
+            }
+            Value::Array(a) => {
+                for (i, x) in a.iter().enumerate() {
+                    path.push(format!("#{i}"));
+                    leaves(x, path, out);
+                    path.pop();
+                }
+            }
+            _ => out.push(path.clone()),
+        }
+    }
+
+    fn at<'a>(v: &'a mut Value, path: &[String]) -> &'a mut Value {
+        path.iter().fold(v, |v, p| match p.strip_prefix('#') {
+            Some(i) => &mut v[i.parse::<usize>().unwrap()],
+            None => &mut v[p.as_str()],
+        })
+    }
+
+    /// The field as the case file's messages name it.
+    fn named(path: &[String]) -> String {
+        let mut out = match path.get(1).and_then(|p| p.strip_prefix('#')) {
+            Some(i) => format!("[[{}]] entry {}", path[0], i.parse::<usize>().unwrap() + 1),
+            None => format!("[{}]", path[0]),
+        };
+        let skip = if out.starts_with("[[") { 2 } else { 1 };
+        // The first key below the section: deeper parts of an internally
+        // tagged distribution are not tracked by serde.
+        if let Some(key) = path.get(skip) {
+            match key.strip_prefix('#') {
+                Some(i) => out += &format!(" entry {}", i.parse::<usize>().unwrap() + 1),
+                None => out += &format!(" {key}"),
+            }
+        }
+        out
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig {
+            cases: 300,
+            failure_persistence: None,
+            rng_seed: RngSeed::Fixed(0x5ea1_9a7),
+            ..ProptestConfig::default()
+        })]
+
+        #[test]
+        fn a_wrong_type_names_its_field_in_json_and_toml(which in 0..EXAMPLES.len(), pick in any::<prop::sample::Index>(), json in any::<bool>()) {
+            let table: toml::Table = toml::from_str(EXAMPLES[which]).unwrap();
+            let mut doc = serde_json::to_value(&table).unwrap();
+            let mut all = Vec::new();
+            leaves(&doc, &mut Vec::new(), &mut all);
+            let path = pick.get(&all).clone();
+            let leaf = at(&mut doc, &path);
+            // A string where a number is, and a number where a name is.
+            *leaf = if leaf.is_string() { Value::from(7) } else { Value::from("x") };
+            let (text, name) = if json {
+                (serde_json::to_string(&doc).unwrap(), "fuzz.json")
+            } else {
+                let t: toml::Table = serde_json::from_value(doc).unwrap();
+                (toml::to_string(&t).unwrap(), "fuzz.toml")
+            };
+            // No field takes both a number and a string: always refused,
+            // naming the field.
+            let m = match CaseFile::parse(&text, name) {
+                Ok(_) => return Err(TestCaseError::fail(format!("{path:?}: a wrong type was accepted"))),
+                Err(e) => e.to_string(),
+            };
+            prop_assert!(m.contains(&named(&path)), "{path:?} -> {m}");
+            prop_assert!(!m.contains('\n'), "{m}");
+        }
+    }
+}

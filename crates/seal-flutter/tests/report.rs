@@ -109,9 +109,24 @@ fn chromium() -> Option<PathBuf> {
             std::env::var("SEAL_FLUTTER_REQUIRE_BROWSER").as_deref() != Ok("1"),
             "SEAL_FLUTTER_REQUIRE_BROWSER=1 but no chromium on PATH (apt-get install -y chromium)"
         );
-        eprintln!("note: no chromium on PATH: the browser checks of the report are skipped");
+        skipped_without_browser();
     }
     found
+}
+
+/// Says that the browser checks are skipped, past the test harness's
+/// capture (written to the process's standard error itself, not through
+/// `eprintln!`, which the harness swallows for a passing test), once per
+/// test binary: a silent pass would read as a checked report.
+fn skipped_without_browser() {
+    use std::io::Write as _;
+    static SAID: std::sync::Once = std::sync::Once::new();
+    SAID.call_once(|| {
+        let _ = writeln!(
+            std::io::stderr().lock(),
+            "SKIPPED: the report's browser checks (no chromium on PATH; apt-get install -y chromium, or set SEAL_FLUTTER_REQUIRE_BROWSER=1 to make them fail)"
+        );
+    });
 }
 
 /// Headless Chromium with the flags this machine needs (no network, no

@@ -118,3 +118,58 @@ fn a_signal_during_a_run_that_writes_a_report_leaves_nothing() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("interrupted by SIGTERM"));
     assert!(!html.exists() && leftovers(&dir).is_empty());
 }
+
+mod fuzz {
+    //! The signal class: a random terminating signal at a random moment of
+    //! a long map or a long Monte Carlo with a report. Whenever it lands,
+    //! the program ends with 128 + its number, the outputs that were there
+    //! are as they were, and no partial file is left.
+
+    use super::*;
+    use proptest::prelude::*;
+    use proptest::test_runner::RngSeed;
+
+    proptest! {
+        #![proptest_config(ProptestConfig {
+            cases: 12,
+            failure_persistence: None,
+            rng_seed: RngSeed::Fixed(0x5ea1_5167),
+            ..ProptestConfig::default()
+        })]
+
+        #[test]
+        fn a_signal_at_any_moment_leaves_the_outputs_as_they_were(
+            which in 0..4usize,
+            delay_ms in 0u64..400,
+            map in any::<bool>(),
+        ) {
+            let (name, number) = [("TERM", 15), ("HUP", 1), ("QUIT", 3), ("INT", 2)][which];
+            let dir = folder(&format!("fuzz-{name}-{delay_ms}-{map}"));
+            let out = dir.join(if map { "m.csv" } else { "r.html" });
+            std::fs::write(&out, "what was there\n").unwrap();
+            let mut cmd = bin();
+            if map {
+                cmd.args(words(BIG_MAP)).arg(&out);
+            } else {
+                cmd.args(["run", "examples/uncertainty.toml", "--samples", "1000000", "--report"]).arg(&out);
+            }
+            let child = cmd.stderr(std::process::Stdio::piped()).spawn().unwrap();
+            std::thread::sleep(Duration::from_millis(delay_ms));
+            signal(&child, name);
+            let o = child.wait_with_output().unwrap();
+            let err = String::from_utf8_lossy(&o.stderr);
+            // 128 + its number; or, when it landed before the program had
+            // set up its handling (the first milliseconds), ended by it.
+            use std::os::unix::process::ExitStatusExt;
+            prop_assert!(
+                o.status.code() == Some(128 + number) || o.status.signal() == Some(number),
+                "{:?}: {}",
+                o.status,
+                err
+            );
+            prop_assert!(!err.contains("panicked"), "{}", err);
+            prop_assert_eq!(std::fs::read_to_string(&out).unwrap(), "what was there\n");
+            prop_assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+        }
+    }
+}
