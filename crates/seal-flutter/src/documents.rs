@@ -153,8 +153,18 @@ pub struct TransientRunJson {
     pub ratio: Option<f64>,
     /// The linear verdict.
     pub verdict_linear: &'static str,
-    /// Cycles until periodic.
+    /// Periods integrated in all (start-up, Newton, error estimate).
     pub cycles: usize,
+    /// Time steps per period.
+    pub steps_per_period: usize,
+    /// The periodicity residual of the periodic state found by shooting,
+    /// max_i |Φ(x)_i − x_i|/s_i (docs/theory.md §7).
+    pub periodicity_residual: f64,
+    /// Newton iterations on the period map.
+    pub newton_iterations: usize,
+    /// The time-integration error of W estimated from twice the steps, J
+    /// (null where the finer run did not reach the periodicity tolerance).
+    pub work_error_estimate: Option<f64>,
 }
 
 /// `doc` on one line, keys sorted, newline-terminated.

@@ -27,8 +27,18 @@ pub struct Run {
     pub work_per_cycle_linear: f64,
     /// The linear verdict.
     pub verdict_linear: Verdict,
-    /// Cycles integrated until the response was periodic.
+    /// Periods integrated in all (start-up cycles, Newton's and the error
+    /// estimate's).
     pub cycles: usize,
+    /// Time steps per period.
+    pub steps_per_period: usize,
+    /// The periodicity residual of the periodic state (docs/theory.md §7).
+    pub periodicity_residual: f64,
+    /// Newton iterations on the period map.
+    pub newton_iterations: usize,
+    /// The time-integration error of W from twice the steps, J (`None`
+    /// where the finer run did not reach the periodicity tolerance).
+    pub work_error_estimate: Option<f64>,
 }
 
 impl Run {
@@ -177,6 +187,10 @@ pub fn study(
             work_per_cycle_linear: lin.work_per_cycle,
             verdict_linear: lin.verdict,
             cycles: nl.cycles,
+            steps_per_period: nl.steps_per_period,
+            periodicity_residual: nl.periodicity_residual,
+            newton_iterations: nl.newton_iterations,
+            work_error_estimate: Some(nl.error_estimate).filter(|e| e.is_finite()),
         });
     }
     let mut warnings = case.warnings.clone();
@@ -209,14 +223,27 @@ impl Study {
             seal_flow::param::show(m.frequency()),
         );
         t += &format!(
-            "  {:>12} {:>16} {:>16} {:>14} {:>7}\n",
-            "amplitude", "W nonlinear (J)", "W linear (J)", "ratio", "cycles"
+            "  {:>10} {:>15} {:>15} {:>13} {:>7} {:>6} {:>9} {:>10}\n",
+            "amplitude", "W nonlinear (J)", "W linear (J)", "ratio", "periods", "Newton", "residual", "W err (J)"
         );
         for r in &self.runs {
             let ratio = r.ratio().map_or_else(|| "- (neutral)".to_owned(), |x| format!("{x:.10}"));
             t += &format!(
-                "  {:>12.3e} {:>+16.8e} {:>+16.8e} {ratio:>14} {:>7}\n",
-                r.amplitude, r.work_per_cycle, r.work_per_cycle_linear, r.cycles
+                "  {:>10.3e} {:>+15.8e} {:>+15.8e} {ratio:>13} {:>7} {:>6} {:>9.1e} {:>10}\n",
+                r.amplitude,
+                r.work_per_cycle,
+                r.work_per_cycle_linear,
+                r.cycles,
+                r.newton_iterations,
+                r.periodicity_residual,
+                r.work_error_estimate.map_or_else(|| "-".to_owned(), |e| format!("{e:.1e}"))
+            );
+        }
+        if let Some(r) = self.runs.first() {
+            t += &format!(
+                "  the periodic state by shooting (Newton on the period map), {} RK4 steps per period; W err: the time-integration error of W from {} steps (docs/theory.md section 7)\n",
+                r.steps_per_period,
+                2 * r.steps_per_period
             );
         }
         t
@@ -242,6 +269,10 @@ impl Study {
                     ratio: r.ratio(),
                     verdict_linear: r.verdict_linear.name(),
                     cycles: r.cycles,
+                    steps_per_period: r.steps_per_period,
+                    periodicity_residual: r.periodicity_residual,
+                    newton_iterations: r.newton_iterations,
+                    work_error_estimate: r.work_error_estimate,
                 })
                 .collect(),
             warnings: self.warnings.clone(),

@@ -42,9 +42,9 @@ fn closed(e: &std::io::Error) {
     }
 }
 
-/// `n` and its noun, singular for one: "1 seal", "2 seals", "1 sample".
-pub fn count(n: usize, noun: &str) -> String {
-    if n == 1 { format!("1 {noun}") } else { format!("{n} {noun}s") }
+/// `n` and its noun, singular for one: "1 seal", "2 seals", "1 cavity".
+pub fn count(n: usize, one: &str, many: &str) -> String {
+    if n == 1 { format!("1 {one}") } else { format!("{n} {many}") }
 }
 
 /// Where an output goes once its path is resolved.

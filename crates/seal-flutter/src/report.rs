@@ -749,7 +749,7 @@ fn left_the_model(u: &Uncertainty) -> String {
     format!(
         " {} of {} left the model ({}) and are not counted.",
         u.samples_rejected,
-        crate::output::count(u.samples, "sample"),
+        crate::output::count(u.samples, "sample", "samples"),
         why.join(", ")
     )
 }
@@ -770,7 +770,7 @@ fn p_unstable_figure(case: &Case, u: &Uncertainty) -> Result<String, UserError> 
         title: format!(
             "{}: probability of flutter per mode ({})",
             case.file_name(),
-            crate::output::count(u.samples, "sample")
+            crate::output::count(u.samples, "sample", "samples")
         ),
         value_label: "P(unstable) (-)".into(),
         modes,
@@ -822,9 +822,9 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
         // from was skipped for the size of the case.
         let _ = writeln!(
             o,
-            "<p id=\"{prefix}no-swirl\">No swirl figure: the critical-swirl scan was skipped ({} cavities × {} modes; it runs up to {} cavities and {} cavities × modes). <code>seal-flutter map --case FILE --swirl-range A:B</code> maps W over the swirl of any mode.</p>",
-            case.seal.cavities(),
-            case.modes.len(),
+            "<p id=\"{prefix}no-swirl\">No swirl figure: the critical-swirl scan was skipped ({} × {}; it runs up to {} cavities and {} cavities × modes). <code>seal-flutter map --case FILE --swirl-range A:B</code> maps W over the swirl of any mode.</p>",
+            crate::output::count(case.seal.cavities(), "cavity", "cavities"),
+            crate::output::count(case.modes.len(), "mode", "modes"),
             crate::run::CRITICAL_SWIRL_MAX_CAVITIES,
             crate::run::CRITICAL_SWIRL_BUDGET
         );
@@ -961,13 +961,13 @@ pub fn screen_report(seals: &[ScreenedSeal]) -> Result<String, UserError> {
     let _ = write!(
         o,
         "<header>\n<h1>Labyrinth seal flutter: screening of {}</h1>\n<p class=\"sub\">{unstable} unstable, {failed} failed</p>\n</header>\n",
-        crate::output::count(seals.len(), "seal")
+        crate::output::count(seals.len(), "seal", "seals")
     );
     let class = if unstable > 0 || failed > 0 { "unstable" } else { "stable" };
     let _ = write!(
         o,
         "<section id=\"verdict\" class=\"verdict {class}\">\n<h2>Verdict</h2>\n<p class=\"big\">{unstable} of {} unstable{}</p>\n<table>\n<tr><th class=\"l\">case</th><th>ND</th><th>f (Hz)</th><th>W (J)</th><th>ζ</th><th>margin −W (J)</th><th>modes unstable</th><th>verdict</th><th class=\"l\">note</th></tr>\n",
-        crate::output::count(seals.len(), "seal"),
+        crate::output::count(seals.len(), "seal", "seals"),
         if failed > 0 { format!(", {failed} failed") } else { String::new() }
     );
     for (rank, &i) in order.iter().enumerate() {

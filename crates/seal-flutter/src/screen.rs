@@ -261,6 +261,6 @@ pub fn to_text(rows: &[ScreenRow]) -> String {
     }
     let failed = rows.iter().filter(|r| r.error.is_some()).count();
     let unstable = rows.iter().filter(|r| r.verdict == Some("unstable")).count();
-    o += &format!("{}: {unstable} unstable, {failed} failed\n", crate::output::count(rows.len(), "seal"));
+    o += &format!("{}: {unstable} unstable, {failed} failed\n", crate::output::count(rows.len(), "seal", "seals"));
     o
 }

@@ -491,7 +491,7 @@ pub fn to_text(u: &Uncertainty) -> String {
     };
     let mut o = format!(
         "\nuncertainty: {} (seed {}), {} left the model{why}\n  {:>4} {:>10} {:>11} {:>9} {:>12} {:>12} {:>12}{zeta_head}\n",
-        crate::output::count(u.samples, "sample"),
+        crate::output::count(u.samples, "sample", "samples"),
         u.seed,
         u.samples_rejected,
         "ND",

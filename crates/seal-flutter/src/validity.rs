@@ -102,6 +102,20 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             ));
         }
     }
+    // A step taller than the cavity: the cavity is no longer the s × L
+    // box the model lumps (docs/theory.md §14).
+    let radii = seal.tip_radii();
+    for (k, &s) in heights.iter().enumerate() {
+        let step = (radii[k + 1] - radii[k]).abs();
+        if step > s {
+            w.push(format!(
+                "cavity {}: the tip radius steps by {} m, more than the cavity height {} m: the cavity is no longer the s x L section the model lumps (docs/theory.md §14)",
+                k + 1,
+                five_digits(step),
+                five_digits(s)
+            ));
+        }
+    }
     for (k, &s) in heights.iter().enumerate() {
         let ar = pitch / s;
         if !(ASPECT_RANGE.0..=ASPECT_RANGE.1).contains(&ar) {

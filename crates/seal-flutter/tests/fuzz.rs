@@ -84,13 +84,14 @@ fn execute(args: &[String]) -> Result<String, String> {
 /// ND 0, without a modal inertia, for N fins or general shapes, in a failed
 /// row); a null anywhere else is a number that went missing (serde_json
 /// writes NaN and ±inf as null).
-const NULLABLE: [&str; 34] = [
+const NULLABLE: [&str; 35] = [
     "log_decrement",
     "clearance",
     "tip_width",
     "cd",
     "carry_over_factor",
     "carry_over",
+    "work_error_estimate",
     "kappa",
     "st",
     "damping_ratio",

@@ -56,6 +56,17 @@ fn tip_radii_that_leave_no_labyrinth_are_refused() {
         &["run", &p],
         &["[geometry] tip_radii", "fin 1's tip radius 5e-5 m is not above its gap 0.00012 m", "inside"],
     );
+    // 40 mm steps on 5 mm cavities: below half the mean radius, so run,
+    // but warned about per cavity.
+    let p = variant(
+        "tall.toml",
+        "stepped.toml",
+        "tip_radii = [0.120, 0.122, 0.124, 0.126]",
+        "tip_radii = [0.1, 0.14, 0.1, 0.14]",
+    );
+    let w = warnings_with(&json(&["run", &p, "--json"]), "more than the cavity height");
+    assert_eq!(w.len(), 3, "{w:?}");
+    assert!(w[0].starts_with("cavity 1: the tip radius steps by 0.04 m, more than the cavity height 0.005 m"), "{w:?}");
     // Radii near the largest double once blamed "radius = inf".
     let p = variant(
         "huge.toml",
@@ -342,4 +353,37 @@ mod fuzz {
             prop_assert!(!m.contains('\n'), "{m}");
         }
     }
+}
+
+#[test]
+fn output_details_that_once_misled() {
+    // A distribution whose quantiles overflow is refused, not a tornado row of inf.
+    let text = format!(
+        "{}\n[uncertainty]\nt0 = {{ dist = \"normal\", mean = 300.0, sd = 1.2e308 }}\n",
+        example("paper-fig10.toml")
+    );
+    rejected(
+        &["run", &case_with("sd.toml", &text), "--samples", "10"],
+        &["[uncertainty] t0", "quantiles", "overflow double precision: narrow the distribution"],
+    );
+    // The roots with k fixed are exact wherever they lie.
+    let o = run(&["critical", "--help"]);
+    let help = String::from_utf8_lossy(&o.stdout);
+    assert!(!help.contains("1e-3..1e3") && help.contains("exact wherever it lies"), "{help}");
+    // A report whose critical-swirl scan is skipped says why it has no swirl figure.
+    let nds: Vec<String> = (0..=2000).map(|n| n.to_string()).collect();
+    let many = example("paper-fig10.toml").replacen(
+        "nodal_diameters = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20]",
+        &format!("nodal_diameters = [{}]", nds.join(", ")),
+        1,
+    );
+    let html = tmp("many.html");
+    let o = run(&["run", &case_with("many-nd.toml", &many), "--report", html.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(
+        !page.contains("id=\"fig-swirl\"")
+            && page.contains("No swirl figure: the critical-swirl scan was skipped (1 cavity × 2001 modes"),
+        "no note"
+    );
 }

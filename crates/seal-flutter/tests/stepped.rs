@@ -447,3 +447,32 @@ fn a_stepped_seal_from_the_drawing_matches_its_nonlinear_chain() {
     // warned about: on this seal it decides the verdict.
     assert!(linear[0] > 0.0 && linear[1] < 0.0, "W with and without carry-over: {linear:?}");
 }
+
+#[test]
+fn the_six_fin_chain_gives_its_periodic_answer_not_an_early_stop() {
+    // The nonlinear issue's reproduction: six fins, land inside, axial plus
+    // rotation. The old stopping rule (W changing by at most 1e-7 from one
+    // cycle to the next) stopped at cycle 23 with a ratio of 1.0000370,
+    // where the change per cycle dips on its way down; an independent
+    // integration's periodic answer is 0.9999957.
+    let text = "[gas]\ngamma = 1.4\nr_gas = 287.05\n[operating]\np0 = 290000.0\nt0 = 350.0\npe = 110000.0\n[geometry]\ntip_radii = [0.1046, 0.1069, 0.1091, 0.1118, 0.114, 0.1162]\nland = \"inside\"\npitch = 0.006\nheight = 0.0044\ngaps = [0.00012, 0.00011, 0.0001, 0.0001, 0.00011, 9e-05]\n[[modes]]\nnd = [0, -3, 5]\nfrequency = 2210.0\nmotion = { axial = 0.37, radial = 0.0, rotation = 1.0, centre = [-0.0031, 0.1133] }\namplitude = 1e-06\n";
+    let case = case_with("six-fin.toml", text);
+    let v = json(&["transient", &case, "--nd", "0", "--amplitudes", "1e-5,3e-6,1e-6", "--json"]);
+    let runs = v["runs"].as_array().unwrap();
+    let ratio = |k: usize| runs[k]["ratio"].as_f64().unwrap();
+    assert!((ratio(0) - 0.9999957).abs() < 2e-7, "{}", ratio(0));
+    // The ratio tends to 1 as O(amplitude²): 1 − ratio falls by (10/3)² per step.
+    for k in 0..2 {
+        let order = ((1.0 - ratio(k)) / (1.0 - ratio(k + 1))).ln() / (10.0f64 / 3.0).ln();
+        assert!((1.8..2.2).contains(&order), "amplitudes {k}, {}: order {order}", k + 1);
+    }
+    // The run reports how periodic the state is, how it was found and how
+    // large the time-integration error of W is.
+    for r in runs {
+        assert!(r["newton_iterations"].as_u64().unwrap() >= 1, "{r}");
+        assert_eq!(r["steps_per_period"], 400);
+        assert!(r["periodicity_residual"].as_f64().unwrap() < 1e-7, "{r}");
+        let err = r["work_error_estimate"].as_f64().unwrap();
+        assert!(err < 1e-6 * r["work_per_cycle"].as_f64().unwrap().abs(), "{r}");
+    }
+}

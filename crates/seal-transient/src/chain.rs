@@ -160,10 +160,13 @@ pub fn simulate_multi_with_gaps(
         y[2 * k] = seal.cavity_densities()[k] * vol0[k];
         y[2 * k + 1] = seal.cavity_pressures()[k] * vol0[k] / (g - 1.0);
     }
+    // Each entry's own scale for the periodicity residual: its steady value.
+    let scales = y.clone();
     run_cycles(
         &mut y,
         Schedule { steps, dt, work_index: 2 * nc, scale: 2.0 * PI * geo.radius() },
         settings,
+        &scales,
         rhs,
         |_| {},
         |t, y| {

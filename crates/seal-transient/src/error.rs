@@ -66,17 +66,19 @@ pub enum TransientError {
         /// The limit.
         limit: usize,
     },
-    /// W did not settle within the cycle limit.
+    /// Newton's method on the period map did not bring the periodicity
+    /// residual to the tolerance: no periodic state was found, and no
+    /// ratio is given.
     #[error(
-        "W per cycle did not settle to {tolerance:e} within {cycles} cycles (last change {change:e}); an amplitude near the 1e-8 rad floor or an Omega near the cycle limit settles slowest"
+        "the periodic state was not found: after {iterations} Newton iterations the periodicity residual is {residual:e}, above {tolerance:e} (the nonlinear response is far from the linear one: lower the amplitude)"
     )]
     NoConvergence {
-        /// Cycles run.
-        cycles: usize,
-        /// The tolerance.
+        /// Newton iterations run.
+        iterations: usize,
+        /// The periodicity residual asked for.
         tolerance: f64,
-        /// The last relative change.
-        change: f64,
+        /// The residual reached, relative to the oscillation.
+        residual: f64,
     },
 }
 

@@ -24,10 +24,13 @@
 //!   acoustic CFL limit Δt ≤ 2.5/(a k_max) of the spectral operator
 //!   (k_max = π M/Λ). The work W = ∮∫ (p − p_c) ∂V/∂t dz dt is integrated as
 //!   an extra state, so it has the same fourth-order accuracy.
-//! - Started from the steady state; run cycle by cycle until the relative
-//!   change of W from one cycle to the next is below
-//!   [`TransientSettings::tolerance`] (transients decay on the discharge
-//!   time Ω/ω).
+//! - The periodic state found directly (docs/theory.md §7): a few cycles
+//!   from the steady state give the guess, then Newton–Krylov on the period
+//!   map Φ(x) = x (each Jacobian–vector product one extra period, each
+//!   Newton step by GMRES) to a periodicity residual of
+//!   [`TransientSettings::tolerance`] relative to the oscillation (or
+//!   rounding's floor); the result reports the residual, the Newton
+//!   iterations and W's time-integration error from twice the steps.
 //!
 //! W/Δθ² converges to the linear layer's W as Δθ → 0 with an O(Δθ²) error
 //! (W is even in Δθ: a sign change of Δθ is a half-period shift).
@@ -102,7 +105,9 @@ fn check_settles(mode: &Mode, omega: f64, settings: &TransientSettings) -> Resul
         }
         .into());
     }
-    let cycles = omega * (1.0 / settings.tolerance).ln() / (2.0 * PI);
+    // The start-up cycles decay on the discharge time Ω/ω to the change at
+    // which Newton takes over.
+    let cycles = omega * (1.0 / cycles::WARM_UP_CHANGE).ln() / (2.0 * PI);
     if cycles.is_nan() || cycles > settings.max_cycles as f64 {
         return Err(TransientError::TooManyCycles { omega, cycles, limit: settings.max_cycles });
     }

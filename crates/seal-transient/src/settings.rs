@@ -15,9 +15,16 @@ pub struct TransientSettings {
     pub points_per_wavelength: usize,
     /// Minimum time steps per period (the CFL limit may ask for more).
     pub steps_per_period: usize,
-    /// Relative cycle-to-cycle change of W at which the run stops.
+    /// The periodicity residual the periodic state is solved to, relative
+    /// to the oscillation: the largest difference between the state after
+    /// one period and before it, max_i |Φ(x)_i − x_i|/s_i (each entry over
+    /// its own scale s_i), over the largest swing of the state from the
+    /// steady one, max_i |x_i(t) − x_i,steady|/s_i (docs/theory.md §7).
+    /// Where the oscillation is so small that this is below rounding
+    /// (about 2e-13 of the state), rounding's floor is taken.
     pub tolerance: f64,
-    /// The most cycles run.
+    /// The most start-up cycles before Newton takes over (the guess; with
+    /// a slow transient Newton starts from where they end).
     pub max_cycles: usize,
     /// The most time steps per period that a run may need (≥
     /// `steps_per_period`). For ND ≥ 1 the acoustic CFL limit asks for
@@ -63,7 +70,7 @@ impl Default for TransientSettings {
             throughflow_momentum: false,
             points_per_wavelength: 32,
             steps_per_period: 400,
-            tolerance: 1e-7,
+            tolerance: 1e-10,
             max_cycles: 2000,
             max_steps_per_period: 20_000,
         }
@@ -75,12 +82,21 @@ impl Default for TransientSettings {
 pub struct TransientResult {
     /// Work done by the gas on the seal over the last cycle, J (whole circumference).
     pub work_per_cycle: f64,
-    /// Cycles run.
+    /// Periods integrated in all (start-up cycles, Newton's periods and the
+    /// error estimate's, in periods of `steps_per_period` steps).
     pub cycles: usize,
-    /// W of every cycle, J.
+    /// W of every start-up cycle, then of the periodic cycle, J.
     pub history: Vec<f64>,
     /// Time steps per period used.
     pub steps_per_period: usize,
-    /// Over the last cycle at z = 0: (t s, cavity pressure Pa, volume per unit length m²).
+    /// Over the periodic cycle at z = 0: (t s, cavity pressure Pa, volume per unit length m²).
     pub last_cycle: Vec<(f64, f64, f64)>,
+    /// The periodicity residual reached, relative to the oscillation (see
+    /// [`TransientSettings::tolerance`]).
+    pub periodicity_residual: f64,
+    /// Newton iterations on the period map.
+    pub newton_iterations: usize,
+    /// The time-integration error of W estimated from the same periodic
+    /// orbit at twice the steps, J (RK4: |W_n − W_2n| · 16/15).
+    pub error_estimate: f64,
 }

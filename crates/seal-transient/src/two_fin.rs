@@ -277,10 +277,21 @@ pub fn simulate_with_gaps(
     let mut scratch = [vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]];
     let circumference_factor = if nd == 0 { 2.0 * PI * geo.radius() } else { f64::from(nd) };
     let remove_mean_swirl = m > 1 && !settings.throughflow_momentum;
+    // Each entry's own scale for the periodicity residual: the steady mass
+    // and energy, and the sound speed for the velocity.
+    let a_c = (p.gamma * s.p_c / s.rho_c).sqrt();
+    let scales: Vec<f64> = (0..n)
+        .map(|i| match i / m {
+            0 => s.rho_c * vol0,
+            1 => s.p_c * vol0 / (p.gamma - 1.0),
+            _ => a_c,
+        })
+        .collect();
     run_cycles(
         &mut y,
         Schedule { steps, dt, work_index: 3 * m, scale: circumference_factor },
         settings,
+        &scales,
         |t, y, dy| p.rhs(t, y, dy, &mut scratch),
         |y| {
             if remove_mean_swirl {
