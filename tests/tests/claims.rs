@@ -92,7 +92,7 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
     ),
     (
         "README.md",
-        "settle within 2000 cycles",
+        "(W changing by 1e-3) within 2000 cycles",
         "crates/seal-flutter/tests/hardening.rs",
         "a_transient_that_cannot_settle_is_refused_at_once",
     ),

@@ -314,7 +314,7 @@ fn fin(j: usize, c: f64, w: f64, pitch: f64, model: &DischargeModel, carry: bool
 
 /// The fins (1-based) whose w/c lies outside the range the Laby3
 /// polynomial was fitted on, [`LABY3_S_RANGE`], with their w/c: still
-/// evaluated (their C_d, μ and κ are within [`fin`]'s limits) but to be
+/// evaluated (their C_d, μ and κ are within the limits of [`LABY3_CD_LIMIT`]) but to be
 /// warned about.
 pub fn laby3_outside_fit(fins: &[FinDischarge]) -> Vec<(usize, f64)> {
     let (lo, hi) = LABY3_S_RANGE;

@@ -49,6 +49,14 @@ mod edit;
 pub(crate) mod schema;
 pub use schema::*;
 
+/// The files besides the case file that a case was read from, each as named
+/// and with its text as read.
+pub type InputFiles = Vec<(String, Arc<str>)>;
+
+/// What [`CaseFile::modes_of`] reads: the modes, the rigid motion each was
+/// made from, and the files it read.
+type ModesRead = (Vec<Mode>, Vec<Option<Motion>>, InputFiles);
+
 /// A validated case: the seal with its steady state, the modes and the model.
 #[derive(Debug, Clone)]
 pub struct Case {
@@ -95,7 +103,7 @@ pub struct Case {
     /// The files besides the case file that the result depends on, each
     /// as it was named (resolved against the case's folder) and its text as
     /// read: `[fe] modes_csv`.
-    input_files: Vec<(String, Arc<str>)>,
+    input_files: InputFiles,
     /// The case file this case was validated from, before `edits`.
     origin: Arc<CaseFile>,
     /// The typed edits applied since ([`Case::edited`]).
@@ -702,12 +710,7 @@ impl CaseFile {
     /// with the rigid motion each was made from (docs/theory.md §14): a
     /// rotation of a stepped seal, or a `[[modes]] motion`, becomes the
     /// general shape `geometry`'s chord rule gives.
-    fn modes_of(
-        &self,
-        source: &str,
-        base_dir: &Path,
-        geometry: &MultiGeometry,
-    ) -> Result<(Vec<Mode>, Vec<Option<Motion>>, Vec<(String, Arc<str>)>), UserError> {
+    fn modes_of(&self, source: &str, base_dir: &Path, geometry: &MultiGeometry) -> Result<ModesRead, UserError> {
         let fins = geometry.fins();
         let mut files = Vec::new();
         let err = |msg: String| UserError::new(format!("{source}: {msg}"));

@@ -149,7 +149,7 @@ mod fuzz {
         #![proptest_config(ProptestConfig {
             cases: 400,
             failure_persistence: None,
-            rng_seed: RngSeed::Fixed(0x5ea1_c0d),
+            rng_seed: RngSeed::Fixed(0x05ea_1c0d),
             ..ProptestConfig::default()
         })]
 

@@ -323,7 +323,7 @@ mod fuzz {
         #![proptest_config(ProptestConfig {
             cases: 300,
             failure_persistence: None,
-            rng_seed: RngSeed::Fixed(0x5ea1_9a7),
+            rng_seed: RngSeed::Fixed(0x05ea_19a7),
             ..ProptestConfig::default()
         })]
 

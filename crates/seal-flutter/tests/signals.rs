@@ -25,7 +25,7 @@ const BIG_MAP: &str = "map --omega 10 --h-prime 2.5 --eh-range=-2:1 --st-range 0
 /// Starts a map far too large to finish into `csv` and waits until its
 /// temporary file has data (so the signal lands mid-write).
 fn start_big_map(csv: &Path) -> std::process::Child {
-    let child = bin().args(words(BIG_MAP)).arg(csv).stderr(std::process::Stdio::piped()).spawn().unwrap();
+    let mut child = bin().args(words(BIG_MAP)).arg(csv).stderr(std::process::Stdio::piped()).spawn().unwrap();
     let dir = csv.parent().unwrap();
     let t = Instant::now();
     while t.elapsed() < Duration::from_secs(20) {
@@ -37,6 +37,8 @@ fn start_big_map(csv: &Path) -> std::process::Child {
         }
         std::thread::sleep(Duration::from_millis(20));
     }
+    let _ = child.kill();
+    let _ = child.wait();
     panic!("the map never started writing");
 }
 

@@ -10,8 +10,8 @@
 //! equations and the stated step, not of a stopping rule: the run reports
 //! the periodicity residual max_i |Φ(x)_i − x_i|/s_i (s_i the state's own
 //! scale), the Newton iterations, the periods integrated and the
-//! time-integration error of W estimated from the same orbit at twice the
-//! steps (RK4: W_n − W is (W_n − W_2n)·16/15).
+//! time-integration error of W estimated from one period of the orbit at
+//! twice the steps (RK4: W_n − W is about (W_n − W_2n)·16/15).
 
 use crate::{TransientError, TransientResult, TransientSettings};
 
@@ -39,6 +39,9 @@ const KRYLOV_MAX: usize = 200;
 /// Newton residual (inexact Newton: the outer iteration does the rest).
 const KRYLOV_RTOL: f64 = 1e-6;
 
+/// A recorder of each step's (t, state).
+type Record<'r> = Option<&'r mut dyn FnMut(f64, &[f64])>;
+
 /// One RK4 integrator over a fixed grid, with its scratch vectors.
 struct Stepper<R, A> {
     rhs: R,
@@ -54,13 +57,7 @@ where
     /// Integrates `y` over one period of `steps` steps of `dt` from t = 0
     /// (the forcing is periodic: every period starts at phase 0), `record`ing
     /// each step's start when asked.
-    fn period(
-        &mut self,
-        y: &mut [f64],
-        steps: usize,
-        dt: f64,
-        mut record: Option<&mut dyn FnMut(f64, &[f64])>,
-    ) -> Result<(), TransientError> {
+    fn period(&mut self, y: &mut [f64], steps: usize, dt: f64, mut record: Record<'_>) -> Result<(), TransientError> {
         let n = y.len();
         let [k1, k2, k3, k4, tmp] = &mut self.k;
         for step in 0..steps {
@@ -119,11 +116,7 @@ where
         y
     }
 
-    fn apply(
-        &mut self,
-        u: &[f64],
-        record: Option<&mut dyn FnMut(f64, &[f64])>,
-    ) -> Result<(Vec<f64>, f64), TransientError> {
+    fn apply(&mut self, u: &[f64], record: Record<'_>) -> Result<(Vec<f64>, f64), TransientError> {
         let mut y = self.full(u);
         y[self.sched.work_index] = 0.0;
         self.stepper.period(&mut y, self.steps, self.dt, record)?;
@@ -325,7 +318,9 @@ pub(crate) fn run_cycles(
     // Relative to the oscillation, as the tolerance is (rounding's floor
     // allowed for where the oscillation is tiny).
     let relative = residual / osc.max(f64::MIN_POSITIVE);
-    if !(residual <= (settings.tolerance * osc).max(STALL_FACTOR * ROUNDING_FLOOR)) {
+    // A NaN residual is no convergence either.
+    let accepted = residual <= (settings.tolerance * osc).max(STALL_FACTOR * ROUNDING_FLOOR);
+    if !accepted {
         return Err(TransientError::NoConvergence { iterations, tolerance: settings.tolerance, residual: relative });
     }
     // The periodic cycle once more, recorded.
@@ -336,18 +331,18 @@ pub(crate) fn run_cycles(
     history.push(work_per_cycle);
     y.copy_from_slice(&map.full(&u));
     let coarse_periods = map.periods;
-    // The same orbit at twice the steps: the time-integration error of W.
+    // One period at twice the steps from the periodic state: W's
+    // time-integration error (RK4: W_n − W ≈ (W_n − W_2n)·16/15; the
+    // state's own O(Δt⁴) mismatch at the finer step is of the same order,
+    // so this is an estimate of the error's size, not a correction).
     let index = map.index.clone();
     let mut fine =
         PeriodMap { stepper: map.stepper, sched, steps: 2 * steps, dt: 0.5 * dt, scales: &scales, index, periods: 0 };
-    let (_, w_fine, fine_residual, _) = shoot(&mut fine, u, settings.tolerance, osc)?;
-    let error_estimate = if fine_residual <= (settings.tolerance * osc).max(STALL_FACTOR * ROUNDING_FLOOR) {
-        (work_per_cycle - w_fine).abs() * 16.0 / 15.0
-    } else {
-        f64::INFINITY
-    };
-    // In periods of `steps` steps: a fine period costs two.
-    let periods = cycles + coarse_periods + 2 * fine.periods;
+    let u_fine: Vec<f64> = fine.index.iter().map(|&i| y[i] / scales[i]).collect();
+    let (_, w_fine) = fine.apply(&u_fine, None)?;
+    let error_estimate = (work_per_cycle - w_fine).abs() * 16.0 / 15.0;
+    // In periods of `steps` steps: the fine one costs two.
+    let periods = cycles + coarse_periods + 2;
     Ok(TransientResult {
         work_per_cycle,
         cycles: periods,

@@ -96,7 +96,7 @@ pub struct TransientResult {
     pub periodicity_residual: f64,
     /// Newton iterations on the period map.
     pub newton_iterations: usize,
-    /// The time-integration error of W estimated from the same periodic
-    /// orbit at twice the steps, J (RK4: |W_n − W_2n| · 16/15).
+    /// The time-integration error of W estimated from one period of the
+    /// periodic orbit at twice the steps, J (RK4: about |W_n − W_2n| · 16/15).
     pub error_estimate: f64,
 }
