@@ -195,3 +195,22 @@ fn the_stepped_seal_against_the_nonlinear_equations() {
     assert!(rows[4].w_nonlinear < 0.0 && rows[5].w_nonlinear < 0.0);
     insta::assert_snapshot!("stepped_against_the_nonlinear_run", stepped_table(&rows));
 }
+
+#[test]
+fn the_n_fin_chain_tends_to_the_linear_work_as_the_amplitude_squared() {
+    // docs/theory.md §7, §8: the periodic state found by shooting, so the
+    // ratio's error falls as O(dq^2), ~100x per decade, down to the floor
+    // the periodicity residual leaves (the old stopping rule left an
+    // eight-fin chain at +7.7e-6 whatever the amplitude).
+    let rows = seal_compare::proof_rows();
+    assert_eq!(rows.len(), 9);
+    for chain in rows.chunks(3) {
+        for pair in chain.windows(2) {
+            let (e1, e2) = (1.0 - pair[0].ratio(), 1.0 - pair[1].ratio());
+            let order = (e1 / e2).ln() / 10f64.ln();
+            assert!((1.8..2.2).contains(&order) || e2.abs() < 1e-8, "{pair:?}: order {order}");
+        }
+        assert!((1.0 - chain[2].ratio()).abs() < 1e-8, "{:?}", chain[2]);
+    }
+    insta::assert_snapshot!("n_fin_chain_proof_nd0", seal_compare::proof_table(&rows));
+}
