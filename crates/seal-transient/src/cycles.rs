@@ -126,6 +126,28 @@ where
     }
 }
 
+/// A point of the recorded cycle: (t s, cavity pressure Pa, volume).
+type Sample = (f64, f64, f64);
+
+impl<R, A> PeriodMap<'_, R, A>
+where
+    R: FnMut(f64, &[f64], &mut [f64]) -> Result<(), TransientError>,
+    A: FnMut(&mut [f64]),
+{
+    /// [`PeriodMap::apply`], with the period's history through `record`
+    /// written into `into` (cleared first).
+    fn apply_recorded(
+        &mut self,
+        u: &[f64],
+        record: &dyn Fn(f64, &[f64]) -> Sample,
+        into: &mut Vec<Sample>,
+    ) -> Result<(Vec<f64>, f64), TransientError> {
+        into.clear();
+        let mut keep = |t: f64, y: &[f64]| into.push(record(t, y));
+        self.apply(u, Some(&mut keep))
+    }
+}
+
 fn norm(v: &[f64]) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
@@ -212,23 +234,27 @@ const STALL_FACTOR: f64 = 100.0;
 /// Newton–Krylov on Φ(u) = u from `u`, to a residual max |Φ(u) − u|
 /// (scaled) of `tol` times `osc`, the size of the oscillation, or to
 /// rounding's floor where that is below it. Returns the periodic u, its
-/// W, the scaled residual and the Newton iterations; the caller checks
+/// W, the scaled residual and the Newton iterations, with the history of
+/// the periodic u's period through `record` in `cycle`; the caller checks
 /// the residual.
 fn shoot<R, A>(
     map: &mut PeriodMap<'_, R, A>,
     mut u: Vec<f64>,
     tol: f64,
     osc: f64,
+    record: &dyn Fn(f64, &[f64]) -> Sample,
+    cycle: &mut Vec<Sample>,
 ) -> Result<(Vec<f64>, f64, f64, usize), TransientError>
 where
     R: FnMut(f64, &[f64], &mut [f64]) -> Result<(), TransientError>,
     A: FnMut(&mut [f64]),
 {
     let target = (tol * osc).max(ROUNDING_FLOOR);
-    let (mut phi, mut w) = map.apply(&u, None)?;
+    let (mut phi, mut w) = map.apply_recorded(&u, record, cycle)?;
     let mut r: Vec<f64> = phi.iter().zip(&u).map(|(a, b)| a - b).collect();
     let mut res = max_abs(&r);
     let mut iterations = 0;
+    let mut trial_cycle = Vec::with_capacity(cycle.len());
     while res > target && iterations < NEWTON_MAX {
         iterations += 1;
         // (∂Φ/∂u − I) v by a directional difference of one period.
@@ -242,7 +268,7 @@ where
             Ok(p.iter().zip(&base).zip(v).map(|((a, b), vk)| (a - b) / eps - vk).collect())
         })?;
         let trial: Vec<f64> = u.iter().zip(&delta).map(|(a, d)| a + d).collect();
-        let (phi_t, w_t) = map.apply(&trial, None)?;
+        let (phi_t, w_t) = map.apply_recorded(&trial, record, &mut trial_cycle)?;
         let r_t: Vec<f64> = phi_t.iter().zip(&trial).map(|(a, b)| a - b).collect();
         let res_t = max_abs(&r_t);
         if res_t >= res {
@@ -251,6 +277,7 @@ where
             break;
         }
         (u, phi, w, r, res) = (trial, phi_t, w_t, r_t, res_t);
+        std::mem::swap(cycle, &mut trial_cycle);
     }
     Ok((u, w, res, iterations))
 }
@@ -279,12 +306,25 @@ pub(crate) fn run_cycles(
     let Schedule { steps, dt, work_index, scale } = sched;
     let start = y.to_vec();
     let mut stepper = Stepper { rhs, after_step, k: std::array::from_fn(|_| vec![0.0; n]) };
-    // Start-up cycles from the steady state: the first guess.
+    let scales: Vec<f64> = (0..n)
+        .map(|i| if scales[i] > 0.0 && scales[i].is_finite() { scales[i] } else { y[i].abs().max(1.0) })
+        .collect();
+    let index: Vec<usize> = (0..n).filter(|&i| i != work_index).collect();
+    // Start-up cycles from the steady state: the first guess, and the size
+    // of the oscillation (scaled: how far the state swings from the steady
+    // state over the last of them).
     let mut history = Vec::new();
     let mut cycles = 0;
+    let mut swing = vec![0.0f64; index.len()];
     while cycles < settings.max_cycles {
         y[work_index] = 0.0;
-        stepper.period(y, steps, dt, None)?;
+        swing.iter_mut().for_each(|s| *s = 0.0);
+        let mut track = |_: f64, s: &[f64]| {
+            for (k, &i) in index.iter().enumerate() {
+                swing[k] = swing[k].max(((s[i] - start[i]) / scales[i]).abs());
+            }
+        };
+        stepper.period(y, steps, dt, Some(&mut track))?;
         cycles += 1;
         history.push(y[work_index] * scale);
         progress(cycles);
@@ -295,26 +335,13 @@ pub(crate) fn run_cycles(
             break;
         }
     }
-    let scales: Vec<f64> = (0..n)
-        .map(|i| if scales[i] > 0.0 && scales[i].is_finite() { scales[i] } else { y[i].abs().max(1.0) })
-        .collect();
-    let index: Vec<usize> = (0..n).filter(|&i| i != work_index).collect();
-    let u0: Vec<f64> = index.iter().map(|&i| y[i] / scales[i]).collect();
-    // The size of the oscillation, scaled: how far the state swings from
-    // the steady state over the last start-up cycle.
-    let mut swing = vec![0.0f64; index.len()];
-    {
-        let mut z = y.to_vec();
-        let mut track = |_: f64, s: &[f64]| {
-            for (k, &i) in index.iter().enumerate() {
-                swing[k] = swing[k].max(((s[i] - start[i]) / scales[i]).abs());
-            }
-        };
-        stepper.period(&mut z, steps, dt, Some(&mut track))?;
-    }
     let osc = max_abs(&swing);
-    let mut map = PeriodMap { stepper: &mut stepper, sched, steps, dt, scales: &scales, index, periods: 1 };
-    let (u, work_per_cycle, residual, iterations) = shoot(&mut map, u0, settings.tolerance, osc)?;
+    let u0: Vec<f64> = index.iter().map(|&i| y[i] / scales[i]).collect();
+    let mut map = PeriodMap { stepper: &mut stepper, sched, steps, dt, scales: &scales, index, periods: 0 };
+    // The periodic cycle's history is kept from the evaluation that found it.
+    let mut last_cycle = Vec::with_capacity(steps);
+    let (u, work_per_cycle, residual, iterations) =
+        shoot(&mut map, u0, settings.tolerance, osc, &record, &mut last_cycle)?;
     // Relative to the oscillation, as the tolerance is (rounding's floor
     // allowed for where the oscillation is tiny).
     let relative = residual / osc.max(f64::MIN_POSITIVE);
@@ -323,26 +350,18 @@ pub(crate) fn run_cycles(
     if !accepted {
         return Err(TransientError::NoConvergence { iterations, tolerance: settings.tolerance, residual: relative });
     }
-    // The periodic cycle once more, recorded.
-    let mut last_cycle = Vec::with_capacity(steps);
-    let mut rec = |t: f64, y: &[f64]| last_cycle.push(record(t, y));
-    let (_, w_check) = map.apply(&u, Some(&mut rec))?;
-    debug_assert!((w_check - work_per_cycle).abs() <= 1e-9 * work_per_cycle.abs().max(f64::MIN_POSITIVE));
     history.push(work_per_cycle);
     y.copy_from_slice(&map.full(&u));
-    let coarse_periods = map.periods;
     // One period at twice the steps from the periodic state: W's
     // time-integration error (RK4: W_n − W ≈ (W_n − W_2n)·16/15; the
     // state's own O(Δt⁴) mismatch at the finer step is of the same order,
     // so this is an estimate of the error's size, not a correction).
-    let index = map.index.clone();
-    let mut fine =
-        PeriodMap { stepper: map.stepper, sched, steps: 2 * steps, dt: 0.5 * dt, scales: &scales, index, periods: 0 };
-    let u_fine: Vec<f64> = fine.index.iter().map(|&i| y[i] / scales[i]).collect();
-    let (_, w_fine) = fine.apply(&u_fine, None)?;
-    let error_estimate = (work_per_cycle - w_fine).abs() * 16.0 / 15.0;
+    let mut fine = y.to_vec();
+    fine[work_index] = 0.0;
+    map.stepper.period(&mut fine, 2 * steps, 0.5 * dt, None)?;
+    let error_estimate = (work_per_cycle - fine[work_index] * scale).abs() * 16.0 / 15.0;
     // In periods of `steps` steps: the fine one costs two.
-    let periods = cycles + coarse_periods + 2;
+    let periods = cycles + map.periods + 2;
     Ok(TransientResult {
         work_per_cycle,
         cycles: periods,
