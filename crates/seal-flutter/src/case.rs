@@ -522,12 +522,17 @@ impl CaseFile {
         // default leaves those fins without it; this warns where
         // `carry_over = "vermes"` forced it.
         if let Some(d) = &case.drawing {
-            let radii = case.seal.tip_radii();
-            let has = |j: usize| d.fins.get(j).is_some_and(|f| f.carry_over);
-            let stepped: Vec<String> = (1..radii.len())
-                .filter(|&j| has(j) && (radii[j] - radii[j - 1]).abs() > d.fins[j].clearance)
-                .map(|j| format!("fin {}", j + 1))
-                .collect();
+            let geometry = case.seal.geometry();
+            let (radii, normals, land) = (geometry.tip_radii(), geometry.land_normals(), geometry.land());
+            // The fins with carry-over whose jet the geometry breaks, by how.
+            let broken = |how: fn(JetBreak) -> bool| -> Vec<String> {
+                (1..radii.len())
+                    .filter(|&j| d.fins.get(j).is_some_and(|f| f.carry_over))
+                    .filter(|&j| how(jet_break(j, radii, d.fins[j].clearance, normals, land)))
+                    .map(|j| format!("fin {}", j + 1))
+                    .collect()
+            };
+            let stepped = broken(|b| b.step);
             if !stepped.is_empty() {
                 case.warnings.push(format!(
                     "[discharge] carry_over = vermes on a stepped seal: the tip radius steps by more than the clearance before {}, so the jet meets the step, not the next clearance, and Vermes' straight-through carry-over overstates the leakage (leave carry_over out: the default has none there)",
@@ -536,11 +541,7 @@ impl CaseFile {
             }
             // Likewise where a fin faces a riser: the jet from upstream meets
             // the riser's face, not a clearance over a cylindrical land.
-            let geometry = case.seal.geometry();
-            let risers: Vec<String> = (1..geometry.fins())
-                .filter(|&j| has(j) && geometry.faces_riser(j))
-                .map(|j| format!("fin {}", j + 1))
-                .collect();
+            let risers = broken(|b| b.riser);
             if !risers.is_empty() {
                 case.warnings.push(format!(
                     "[discharge] carry_over = vermes where a fin faces a riser ({}): the jet from upstream meets the riser, not the next clearance over a cylindrical land, and Vermes' straight-through carry-over overstates the leakage (leave carry_over out: the default has none there)",
@@ -617,21 +618,16 @@ impl CaseFile {
         // the tip radius steps by more than the fin's clearance or the fin
         // faces a riser, since the jet then meets the step, not the next
         // clearance (docs/theory.md §14). `carry_over = "vermes"` forces it.
+        // The drawing is read before the geometry is built: the radii and
+        // normals as written.
         let radii = g.tip_radii.clone().unwrap_or_else(|| vec![g.radius.unwrap_or(0.0); n]);
-        let land = g.land.unwrap_or_default();
-        let breaks_jet = |j: usize| {
-            j > 0
-                && (radii.get(j).zip(radii.get(j - 1)).is_some_and(|(a, b)| (a - b).abs() > c[j])
-                    || g.land_normals
-                        .as_ref()
-                        .and_then(|v| v.get(j))
-                        .is_some_and(|&nv| seal_linear::normal_faces_riser(nv, land)))
-        };
         let per_fin: Vec<bool> = (0..n)
             .map(|j| match (carry, section.carry_over) {
                 (CarryOver::None, _) => false,
                 (CarryOver::Vermes, Some(_)) => true,
-                (CarryOver::Vermes, None) => !breaks_jet(j),
+                (CarryOver::Vermes, None) => {
+                    !jet_break(j, &radii, c[j], g.land_normals.as_deref(), g.land.unwrap_or_default()).any()
+                }
             })
             .collect();
         Drawing::with_carry(c, &widths, g.pitch, model, carry, &per_fin).map(Some).map_err(|e| {
@@ -896,6 +892,42 @@ impl CaseFile {
             }
         }
         Ok((modes, motions, files))
+    }
+}
+
+/// How the geometry breaks the jet arriving at a fin (docs/theory.md §14),
+/// so that Vermes' straight-through carry-over does not hold there.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+struct JetBreak {
+    /// The tip radius steps by more than the fin's clearance.
+    step: bool,
+    /// The fin faces a riser (its land normal is not the radial one).
+    riser: bool,
+}
+
+impl JetBreak {
+    fn any(self) -> bool {
+        self.step || self.riser
+    }
+}
+
+/// How the jet arriving at fin `j` (0-based; fin 0 sees the plenum) is
+/// broken, for tip radii `radii`, the fin's clearance, the land normals as
+/// given (or kept) and the land's side: the one rule of the stepped
+/// carry-over default and of its warnings.
+fn jet_break(
+    j: usize,
+    radii: &[f64],
+    clearance: f64,
+    normals: Option<&[[f64; 2]]>,
+    land: seal_linear::Land,
+) -> JetBreak {
+    if j == 0 {
+        return JetBreak::default();
+    }
+    JetBreak {
+        step: radii.get(j).zip(radii.get(j - 1)).is_some_and(|(a, b)| (a - b).abs() > clearance),
+        riser: normals.and_then(|v| v.get(j)).is_some_and(|&nv| seal_linear::normal_faces_riser(nv, land)),
     }
 }
 
