@@ -146,3 +146,39 @@ pub fn w_tilde(eh: f64, p_hat_c: f64) -> f64 {
         0.0
     }
 }
+
+/// (p̂_c, p̂_s) of a cavity over honeycomb cells (docs/theory.md §15), no
+/// swirl: the mass row's diagonal h′ gains i Ω c, c = (ω_land/ω)(γ/n) φ the
+/// cells' storage ratio, which in every model's rational form
+/// p̂ = (1 − iΩ̃ẽh′)/(a + iΩ̃ d) is d → d + c: the cells stiffen the cavity
+/// as a negative σ² would (HO d = Ω̂ − σ², CV 1 − σ², isothermal γ − σ²).
+/// `c = 0` is [`p_hat_c_exact`] and [`p_hat_s_exact`] (and their CV and
+/// isothermal twins) exactly. Eq. 29 as printed ([`crate::Model::Published`])
+/// is a formula, not a barotropy: it takes the HO form here.
+///
+/// # Examples
+/// ```
+/// use seal_analytic::{Model, p_hat_c_exact, p_hat_with_cells};
+/// let (pc, _) = p_hat_with_cells(Model::HigherOrder, 3.0, 0.5, -0.75, 2.5, 1.4, 0.0);
+/// assert_eq!(pc, p_hat_c_exact(3.0, 0.5, -0.75, 2.5, 1.4));
+/// ```
+pub fn p_hat_with_cells(
+    model: crate::Model,
+    omega: f64,
+    sigma: f64,
+    eh: f64,
+    h_prime: f64,
+    gamma: f64,
+    cells: f64,
+) -> (f64, f64) {
+    let s2 = sigma * sigma;
+    let (omega_tilde, a, d) = match model {
+        crate::Model::HigherOrder | crate::Model::Published => {
+            let x = Auxiliaries::new(omega, h_prime, gamma);
+            (x.omega_tilde, 1.0 + x.alpha, x.omega_hat - s2 + cells)
+        }
+        crate::Model::Isentropic => (omega / h_prime, 1.0, 1.0 - s2 + cells),
+        crate::Model::Isothermal => (omega / h_prime, 1.0, gamma - s2 + cells),
+    };
+    (out_of_phase(omega_tilde, a, d, eh), in_phase(omega_tilde, a, d, eh))
+}

@@ -57,7 +57,7 @@ pub use auxiliary::{Auxiliaries, alpha, omega_hat};
 pub use error::AnalyticError;
 pub use forms::{
     p_hat_c_cv, p_hat_c_eq29, p_hat_c_eq35, p_hat_c_exact, p_hat_c_isothermal, p_hat_s_cv, p_hat_s_exact,
-    p_hat_s_isothermal, w_tilde,
+    p_hat_s_isothermal, p_hat_with_cells, w_tilde,
 };
 pub use params::{Model, Params, UnknownModel, check_gamma, check_h_prime, check_omega, sigma_of_st, sigmas_of_st};
 pub use stability::{eh_critical_zero_nd, st_critical_fixed_k, st_critical_fixed_omega};

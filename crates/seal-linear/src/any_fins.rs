@@ -365,6 +365,9 @@ struct Inputs {
     omega: Vec<f64>,
     doppler: Vec<f64>,
     sigma: Vec<f64>,
+    /// The cells' storage Ω_k (ω_land,k/ω)(γ/n) φ_k (§15); empty for
+    /// smooth lands.
+    cells: Vec<f64>,
 }
 
 impl MultiWorkspace {
@@ -407,7 +410,12 @@ impl Labyrinth {
             return Self::new_general(gas, operating, geometry);
         }
         let (h, s) = (geometry.gaps(), geometry.heights()[0]);
-        let seal = Seal::new(gas, operating, SealGeometry::new(geometry.radius(), geometry.pitch(), s, h[0], h[1])?)?;
+        let mut seal =
+            Seal::new(gas, operating, SealGeometry::new(geometry.radius(), geometry.pitch(), s, h[0], h[1])?)?;
+        if let Some(cells) = geometry.honeycomb() {
+            let storage = cells.process().storage_factor(gas.gamma()) * geometry.cell_ratio(0);
+            seal = seal.with_cells(storage, cells.land_speed()[0]);
+        }
         Ok(Self::of_two_fin(geometry, seal))
     }
 
@@ -524,6 +532,16 @@ impl Labyrinth {
             .extend(swirl.iter().enumerate().map(|(c, u)| 1.0 - nd * u / (w * geo.radius() * self.radius_ratio(c))));
         ws.sigma.clear();
         ws.sigma.extend((0..nc).map(|c| sigma / self.radius_ratio(c)));
+        // The cells' storage at the frequency the land sees (§15):
+        // Ω_k (1 − ND U_land,k/(ω R̄_k)) (γ/n) φ_k.
+        ws.cells.clear();
+        if let Some(cells) = geo.honeycomb() {
+            let factor = cells.process().storage_factor(self.gas.gamma());
+            ws.cells.extend(cells.land_speed().iter().enumerate().map(|(c, u)| {
+                let land = 1.0 - nd * u / (w * geo.radius() * self.radius_ratio(c));
+                ws.omega[c] * land * factor * geo.cell_ratio(c)
+            }));
+        }
         ws.a.clear();
         ws.fv.clear();
         match mode.shape() {
@@ -558,6 +576,7 @@ impl Labyrinth {
             gap_forcing: &ws.a,
             volume_forcing: &ws.fv,
             inflow: (!self.inflow.is_empty()).then_some(&self.inflow[..]),
+            cells: (!ws.cells.is_empty()).then_some(&ws.cells[..]),
             barotropy,
             options,
         }

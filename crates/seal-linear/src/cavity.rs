@@ -21,7 +21,9 @@
 //! with, for Ω the cavity's discharge group, d its Doppler ratio ω_f/ω and
 //! γΩ_f = (γΩ) d, ½ the exit-temperature term (0 without it) and x the
 //! through-flow exchange (0 or 1):
-//! d00 = m − ½ (m = g_k + 1 + g_{k+1}, h′ for the paper's cavity),
+//! d00 = m − ½ + i c (m = g_k + 1 + g_{k+1}, h′ for the paper's cavity;
+//! c = Ω (ω_land/ω)(γ/n) φ the honeycomb cells' storage, docs/theory.md §15,
+//! 0 for a smooth land),
 //! d01 = ½ + iγΩ_f, d02 = Ωσ, l00 = ½ − (1 + g_k), l01 = −½,
 //! (d10, d11) = (1 + iΩ_f, −(1 + iγΩ_f)) (HO), (1, −γ) (CV), (1, −1)
 //! (isothermal), (l10, l11) = (−1, 1) for HO (the inflow carries the
@@ -125,6 +127,9 @@ pub(crate) struct Cavity {
     pub gap_forcing: c64,
     /// The volume forcing F_v per unit amplitude.
     pub volume_forcing: c64,
+    /// The honeycomb cells' storage Ω (ω_land/ω)(γ/n) φ: the coefficient of
+    /// i P in the mass row (docs/theory.md §15); 0 for a smooth land.
+    pub cells: f64,
     /// Whether a cavity lies upstream (its L block is nonzero).
     pub upstream: bool,
     /// R̄_{k−1}/R̄_k: the through-flow's swirl perturbation enters with the
@@ -136,7 +141,7 @@ pub(crate) struct Cavity {
 /// One cavity's rows by their nonzeros (see the module documentation).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Coeffs {
-    pub d00: f64,
+    pub d00: c64,
     pub d01: c64,
     pub d02: f64,
     pub d10: c64,
@@ -182,7 +187,8 @@ impl Coeffs {
         // The jet keeps its angular momentum through the fin (§14): the
         // upstream swirl arrives scaled by R̄_{k−1}/R̄_k.
         let t = x * cav.inflow;
-        let d00 = cav.mass - half;
+        // Honeycomb cells (§15): their storage i Ω (ω_land/ω)(γ/n) φ P.
+        let d00 = c64::new(cav.mass - half, cav.cells);
         let d01 = c64::new(half, gof);
         let d02 = o * sigma; // imaginary: the coefficient is i Ω σ
         // Energy (Eq. 13) or its isentropic / isothermal limits.
@@ -199,7 +205,7 @@ impl Coeffs {
         let upstream = if cav.upstream { 1.0 } else { 0.0 };
         let up = cav.up;
         let row_sums = [
-            d00.abs() + abs1(d01) + d02.abs() + upstream * (l00.abs() + l01.abs()) + up.abs(),
+            abs1(d00) + abs1(d01) + d02.abs() + upstream * (l00.abs() + l01.abs()) + up.abs(),
             abs1(d10) + abs1(d11) + upstream * (l10.abs() + l11.abs()),
             sigma.abs() + abs1(d22) + upstream * t.abs(),
         ];

@@ -59,6 +59,9 @@ pub(crate) struct Rows<'a> {
     /// read by the through-flow exchange (docs/theory.md §14); `None` at
     /// one radius.
     pub inflow: Option<&'a [f64]>,
+    /// The honeycomb cells' storage Ω_k (ω_land,k/ω)(γ/n) φ_k of every
+    /// cavity (docs/theory.md §15); `None` for smooth lands.
+    pub cells: Option<&'a [f64]>,
     /// Row 2 of each cavity.
     pub barotropy: Barotropy,
     /// Exit temperature and through-flow exchange.
@@ -101,7 +104,7 @@ impl Rows<'_> {
         let mut d = [[ZERO; 3]; 3];
         let mut l = [[ZERO; 3]; 3];
         // Mass.
-        d[0][0] = re(k.d00);
+        d[0][0] = k.d00;
         d[0][1] = k.d01;
         d[0][2] = c64::new(0.0, k.d02);
         // Energy (barotropy).
@@ -275,6 +278,7 @@ impl Rows<'_> {
             up: if c + 1 < self.cavities() { -g_out } else { 0.0 },
             gap_forcing: self.gap_forcing[c] - self.gap_forcing[c + 1],
             volume_forcing: self.volume_forcing[c],
+            cells: self.cells.map_or(0.0, |s| s[c]),
             upstream: c > 0,
             inflow: self.inflow.map_or(1.0, |r| r[c]),
         };
@@ -324,7 +328,7 @@ fn step<const EXIT: bool, const EXCH: bool>(k: &Coeffs, yp: &[c64; 3], zp: &[c64
     };
     let (ly, lz) = (lower(yp), lower(zp));
     // Diagonal block with the eliminated upstream coupling in column P.
-    let d00 = c64::new(k.d00, 0.0) - lz[0];
+    let d00 = k.d00 - lz[0];
     let d10 = k.d10 - lz[1];
     let d20 = if EXCH { c64::new(k.sigma, 0.0) - lz[2] } else { c64::new(k.sigma, 0.0) };
     let b0 = k.b0 - ly[0];
@@ -499,7 +503,7 @@ fn residual_structured(store: &BlockStore, x: &[[c64; 3]], (a_norm, b_norm): (f6
         }
         let next_p = if c + 1 < nc { x[c + 1][0] } else { ZERO };
         let r0 =
-            xc[0] * k.d00 + k.d01 * xc[1] + i_times(k.d02, xc[2]) + prev[0] * k.l00 + prev[1] * k.l01 + next_p * k.up
+            k.d00 * xc[0] + k.d01 * xc[1] + i_times(k.d02, xc[2]) + prev[0] * k.l00 + prev[1] * k.l01 + next_p * k.up
                 - k.b0;
         let r1 = k.d10 * xc[0] + k.d11 * xc[1] + (prev[0] * k.l10 + prev[1] * k.l11);
         let r2 = xc[0] * k.sigma + k.d22 * xc[2] + i_times(k.t, prev[2]);
@@ -659,6 +663,7 @@ mod tests {
             gap_forcing: &c.a,
             volume_forcing: &c.fv,
             inflow: None,
+            cells: None,
             barotropy,
             options,
         }

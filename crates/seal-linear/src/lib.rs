@@ -28,6 +28,7 @@
 //! | [`Labyrinth`], [`LabyrinthResult`] | the one seal type, N ≥ 2 fins and N − 1 cavities ([`MultiGeometry`]): the block-tridiagonal system of docs/theory.md §8, solved in O(N) (dense faer LU as its cross-check), a swirl per cavity (§9), any mode shape (§10), stepped fins (§14), W per cavity; two fins at one radius solved by the closed-form fast path ([`Seal`]) inside the same call |
 //! | [`ModeSummary`], [`Labyrinth::summary_in`] | W, verdict and ζ alone: the N-fin elimination forward only, W folded in, with a backward-stability certificate per step (growth of the elimination) and the full solve where it fails |
 //! | [`Mode`], [`Shape`], [`GeneralShape`] | signed ND, a rigid rotation or a general shape per unit modal amplitude (§10) |
+//! | [`Honeycomb`], [`MultiGeometry::with_honeycomb`] | honeycomb cells in the land as a capacitance on each cavity (§15): the mass row gains i Ω_k (ω_land,k/ω)(γ/n) φ_k P_k |
 //! | [`Verdict`] | stable, neutral or unstable against the work scale (§5) |
 //! | [`Seal`], [`Mode`] | the paper's two-fin seal: SI geometry, operating point and mode → Ω, St, k, F_a, F_v, ẽh′, ε, W in joules (Eq. 32–33), ζ |
 //! | `MultiSeal`, `MultiModeResult` | deprecated aliases of [`Labyrinth`] and [`LabyrinthResult`] (one release) |
@@ -54,6 +55,7 @@ mod any_fins;
 mod cavity;
 mod critical;
 mod error;
+mod honeycomb;
 mod labyrinth;
 mod mode;
 mod multi_geometry;
@@ -68,6 +70,7 @@ pub use any_fins::{MultiModeResult, MultiSeal};
 pub use critical::{CRITICAL_SWIRL_MACH_MAX, CRITICAL_SWIRL_RTOL, CRITICAL_SWIRL_SCAN};
 pub use error::LinearError;
 pub use faer::c64;
+pub use honeycomb::{CELL_RATIO_MAX, CellProcess, Honeycomb};
 pub use multi_geometry::{Land, Motion, RADIAL_NORMAL_TOLERANCE, normal_faces_riser, unit_normal};
 
 pub use cavity::{Barotropy, Options};

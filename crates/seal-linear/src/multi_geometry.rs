@@ -6,6 +6,7 @@
 //! rule, §14).
 
 use crate::error::LinearError;
+use crate::honeycomb::{CELL_RATIO_MAX, Honeycomb};
 use crate::mode::GeneralShape;
 use crate::seal::SealGeometry;
 use faer::c64;
@@ -118,6 +119,10 @@ pub struct MultiGeometry {
     heights: Vec<f64>,
     /// Effective gaps H_j = C_d·H, j = 1..N (fin 1 on the high-pressure side), m.
     gaps: Vec<f64>,
+    /// Honeycomb cells in the land over the cavities (docs/theory.md §15);
+    /// `None`: smooth lands.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    honeycomb: Option<Honeycomb>,
 }
 
 /// Read access to the validated fields.
@@ -164,6 +169,12 @@ impl MultiGeometry {
     pub fn gaps(&self) -> &[f64] {
         &self.gaps
     }
+
+    /// The honeycomb cells in the land, when the land has them.
+    #[inline]
+    pub fn honeycomb(&self) -> Option<&Honeycomb> {
+        self.honeycomb.as_ref()
+    }
 }
 
 impl MultiGeometry {
@@ -187,7 +198,17 @@ impl MultiGeometry {
             check::positive("heights", s)?;
         }
         let tip_radii = vec![radius; gaps.len()];
-        Ok(Self { radius, tip_radii, straight: true, land: Land::Outside, land_normals: None, pitch, heights, gaps })
+        Ok(Self {
+            radius,
+            tip_radii,
+            straight: true,
+            land: Land::Outside,
+            land_normals: None,
+            pitch,
+            heights,
+            gaps,
+            honeycomb: None,
+        })
     }
 
     /// The geometry of a two-fin seal: one cavity of height s between gaps
@@ -203,6 +224,7 @@ impl MultiGeometry {
             pitch: g.pitch(),
             heights: vec![g.height()],
             gaps: vec![g.gap_inlet(), g.gap_exit()],
+            honeycomb: None,
         }
     }
 
@@ -287,6 +309,54 @@ impl MultiGeometry {
         g.land = land;
         g.land_normals = normals;
         Ok(g)
+    }
+
+    /// The same geometry with honeycomb cells in the land over its cavities
+    /// (docs/theory.md §15); cells of depth 0 everywhere are a smooth land
+    /// (`None` is kept).
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `cell_depth` for a count other than one
+    /// per cavity, or a cell volume above [`CELL_RATIO_MAX`] times its
+    /// cavity's.
+    pub fn with_honeycomb(mut self, honeycomb: Honeycomb) -> Result<Self, LinearError> {
+        check::count(
+            "cell_depth",
+            honeycomb.depths().len(),
+            self.cavities(),
+            "one depth per cavity (one fewer than the fins)",
+        )?;
+        for (c, &d) in honeycomb.depths().iter().enumerate() {
+            let ratio = honeycomb.open_fraction() * d / self.heights[c];
+            if !(ratio <= CELL_RATIO_MAX) {
+                return Err(ParamError {
+                    name: "cell_depth",
+                    value: d,
+                    range: "a cell volume open_fraction·cell_depth·2πR̄L of at most 100 times the cavity's s·2πR̄L",
+                }
+                .into());
+            }
+        }
+        self.honeycomb = honeycomb.any().then_some(honeycomb);
+        Ok(self)
+    }
+
+    /// The same geometry with other effective gaps (a sweep point, a
+    /// sample): every other input, the land's cells with it, kept.
+    ///
+    /// # Errors
+    /// As [`MultiGeometry::stepped`].
+    pub fn with_gaps(&self, gaps: Vec<f64>) -> Result<Self, LinearError> {
+        let g = Self::stepped(self.tip_radii.clone(), self.pitch, self.heights.clone(), gaps, self.land, None)?;
+        // The normals as validated (unit already: not normalised twice).
+        Ok(Self { land_normals: self.land_normals.clone(), honeycomb: self.honeycomb.clone(), ..g })
+    }
+
+    /// φ_k = V_h,k/V_k = φ_open d_k/s_k of cavity `c` (0-based): the cells'
+    /// volume over the cavity's (docs/theory.md §15); 0 for a smooth land.
+    #[inline]
+    pub fn cell_ratio(&self, c: usize) -> f64 {
+        self.honeycomb.as_ref().map_or(0.0, |h| h.open_fraction() * h.depths()[c] / self.heights[c])
     }
 
     /// Whether every fin has the same tip radius (a straight seal): then

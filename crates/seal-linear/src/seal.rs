@@ -114,6 +114,11 @@ pub struct Seal {
     /// The steady state (docs/theory.md §1).
     steady: SteadySeal,
     swirl: f64,
+    /// Honeycomb cells over the cavity (docs/theory.md §15): (γ/n) φ and
+    /// the land's speed relative to the vibrating part (m/s); (0, 0) for a
+    /// smooth land.
+    #[serde(skip)]
+    cells: (f64, f64),
 }
 
 /// Read access to the validated fields.
@@ -216,7 +221,7 @@ impl Seal {
     /// ```
     pub fn new(gas: Gas, operating: OperatingPoint, geometry: SealGeometry) -> Result<Self, LinearError> {
         let steady = steady_seal(&gas, &operating, geometry.gap_inlet, geometry.gap_exit, geometry.radius)?;
-        Ok(Self { gas, operating, geometry, steady, swirl: 0.0 })
+        Ok(Self { gas, operating, geometry, steady, swirl: 0.0, cells: (0.0, 0.0) })
     }
 
     /// The same seal with the cavity gas swirling at `u` (m/s, relative to
@@ -232,6 +237,21 @@ impl Seal {
     /// The cavity swirl relative to the vibrating part, m/s.
     pub fn swirl(&self) -> f64 {
         self.swirl
+    }
+
+    /// The same seal with honeycomb cells over its cavity (docs/theory.md
+    /// §15): `storage` = (γ/n) φ, the land moving at `land_speed` (m/s)
+    /// relative to the vibrating part.
+    pub(crate) fn with_cells(mut self, storage: f64, land_speed: f64) -> Self {
+        self.cells = (storage, land_speed);
+        self
+    }
+
+    /// (ω_land/ω)(γ/n) φ of a mode with σ = ND a_c/(ωR): the cells' storage
+    /// at the frequency the land sees, ω_land/ω = 1 − σ U_land/a_c (§15).
+    fn cell_storage(&self, sigma: f64) -> f64 {
+        let (storage, land_speed) = self.cells;
+        if storage == 0.0 { 0.0 } else { storage * (1.0 - sigma * land_speed / self.steady.a_c) }
     }
 
     /// Ω = ω ρ_c V_s/(γ ṁ_s) (Eq. 14) at angular frequency `w` (rad/s).
@@ -288,7 +308,8 @@ impl Seal {
             barotropy,
             options,
         )?
-        .with_doppler(gr.doppler)
+        .with_doppler(gr.doppler)?
+        .with_cells(self.cell_storage(gr.sigma))
     }
 
     /// Evaluates `mode`: groups, response, work per cycle and verdict. A
@@ -331,6 +352,7 @@ impl Seal {
             gap_forcing: &a,
             volume_forcing: &fv,
             inflow: None,
+            cells: Some(&[groups.omega * self.cell_storage(groups.sigma)]),
             barotropy,
             options,
         };

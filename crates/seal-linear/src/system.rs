@@ -32,6 +32,14 @@ pub struct SystemParams {
     /// Mach number M_s = U/a_c relative to the vibrating part (docs/theory.md
     /// §9); 1 without swirl. Any finite sign: 0 freezes the wave in the gas.
     doppler: f64,
+    /// The honeycomb cells' storage ratio (ω_land/ω)(γ/n) φ (docs/theory.md
+    /// §15): the mass row's diagonal gains i Ω times it; 0 for a smooth land.
+    #[serde(skip_serializing_if = "is_zero")]
+    cells: f64,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 /// Read access to the validated fields.
@@ -91,6 +99,13 @@ impl SystemParams {
     pub fn doppler(&self) -> f64 {
         self.doppler
     }
+
+    /// The honeycomb cells' storage ratio (ω_land/ω)(γ/n) φ (docs/theory.md
+    /// §15); 0 for a smooth land.
+    #[inline]
+    pub fn cells(&self) -> f64 {
+        self.cells
+    }
 }
 
 impl SystemParams {
@@ -121,6 +136,7 @@ impl SystemParams {
             barotropy,
             options,
             doppler: 1.0,
+            cells: 0.0,
         })
     }
 
@@ -151,6 +167,7 @@ impl SystemParams {
             barotropy,
             options,
             doppler: 1.0,
+            cells: 0.0,
         }
     }
 
@@ -172,6 +189,20 @@ impl SystemParams {
     /// [`LinearError::Param`] naming `doppler` when it is not finite.
     pub fn with_doppler(mut self, doppler: f64) -> Result<Self, LinearError> {
         self.doppler = check::finite("doppler", doppler)?;
+        Ok(self)
+    }
+
+    /// The same system with honeycomb cells over the cavity (docs/theory.md
+    /// §15): `cells` = (ω_land/ω)(γ/n) φ, the cells' volume ratio φ stored
+    /// at the polytropic index n and seen at the land's frequency ω_land.
+    /// The mass row's diagonal becomes h′ + i Ω `cells`; in the closed forms
+    /// of seal-analytic this is d → d + `cells`
+    /// (`seal_analytic::p_hat_with_cells`).
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `cells` when it is not finite.
+    pub fn with_cells(mut self, cells: f64) -> Result<Self, LinearError> {
+        self.cells = check::finite("cells", cells)?;
         Ok(self)
     }
 
@@ -227,12 +258,13 @@ impl SystemParams {
             up: 0.0,
             gap_forcing: c64::new(self.f_a, 0.0),
             volume_forcing: c64::new(self.f_v, 0.0),
+            cells: self.omega * self.cells,
             upstream: false,
             inflow: 1.0,
         };
         let (k, _) = Coeffs::of(&cavity, self.barotropy, self.options);
         let zero = c64::new(0.0, 0.0);
-        let row1 = [c64::new(k.d00, 0.0), k.d01, c64::new(0.0, k.d02)];
+        let row1 = [k.d00, k.d01, c64::new(0.0, k.d02)];
         let row2 = [k.d10, k.d11, zero];
         let row3 = [c64::new(k.sigma, 0.0), zero, k.d22];
         ([row1, row2, row3], [k.b0, zero, zero])
