@@ -25,6 +25,9 @@
 //! amplitude = 1e-3     # rad, optional
 //! modal_inertia = 0.05 # kg m², optional
 //! # torsion_centre_radius = 0.10  # m, absolute (stepped seals)
+//! [honeycomb]  # optional: cells in the land (docs/theory.md §15; crate::honeycomb)
+//! cell_depth = 3.0e-3  # m, or one per cavity
+//! open_fraction = 0.88
 //! [model]      # optional
 //! barotropy = "ho"     # "ho" | "cv" | "isothermal"
 //! exit_temperature = false
@@ -451,6 +454,11 @@ impl CaseFile {
             g.land_normals.clone(),
         )
         .map_err(|e| field("geometry", e))?;
+        // Honeycomb cells in the land (docs/theory.md §15), the land's speed
+        // from the machine's `[swirl]` as the file gave it (an edit's swirl
+        // moves the gas, not the rotor).
+        let machine_swirl = origin.as_ref().map_or(self.swirl.as_ref(), |o| o.swirl.as_ref());
+        let kinematics = crate::honeycomb::with_cells(self.honeycomb.as_ref(), machine_swirl, kinematics, source)?;
         let base_dir = Path::new(source).parent().map(Path::to_path_buf).unwrap_or_default();
         let (mut modes, motions, input_files) = self.modes_of(source, &base_dir, &kinematics)?;
         let seal = Labyrinth::new(gas, operating, kinematics).map_err(|e| field("operating", e))?;
@@ -487,6 +495,11 @@ impl CaseFile {
             edits,
         };
         case.warnings = crate::validity::check(&case.seal, &case.modes, &case.source)?;
+        case.warnings.extend(crate::honeycomb::warnings(
+            case.seal.geometry(),
+            case.swirl_stationary.is_some(),
+            case.drawing.is_some(),
+        ));
         // The Laby3 polynomial outside the w/c range it was fitted on (but
         // inside the limits where it still means something).
         if let (Some(d), true) =

@@ -31,6 +31,7 @@ pub mod critical;
 pub mod documents;
 pub mod error;
 pub mod fe;
+pub mod honeycomb;
 pub mod map;
 pub mod nonlinear;
 pub mod output;

@@ -404,6 +404,33 @@ pub fn carry_over_text(d: &seal_flow::discharge::Drawing) -> String {
     }
 }
 
+/// The honeycomb block of `run`'s text (docs/theory.md §15), when the land
+/// has cells.
+fn honeycomb_text(o: &mut String, case: &Case) {
+    let g = case.seal.geometry();
+    let Some(h) = g.honeycomb() else { return };
+    let list = |v: &[f64], d: usize| v.iter().map(|x| digits(*x, d)).collect::<Vec<_>>().join(", ");
+    let ratios: Vec<f64> = (0..g.cavities()).map(|c| g.cell_ratio(c)).collect();
+    let _ = writeln!(o, "\nhoneycomb lands (docs/theory.md section 15): cells at the cavity pressure, a capacitance");
+    let _ = writeln!(o, "  {:<30} {} m", "cell depth d_k", list(h.depths(), 4));
+    let _ = writeln!(o, "  {:<30} {}", "open fraction", digits(h.open_fraction(), 5));
+    let _ = writeln!(o, "  {:<30} {}", "cell volume ratio phi_k", list(&ratios, 5));
+    let process = match h.process() {
+        seal_linear::CellProcess::Isentropic => "isentropic (n = gamma)",
+        seal_linear::CellProcess::Isothermal => "isothermal (n = 1)",
+    };
+    let _ = writeln!(o, "  {:<30} {process}", "cell gas");
+    match h.land_speed() {
+        Some(u) => {
+            let _ = writeln!(o, "  {:<30} {} m/s relative to the vibrating part", "land speed U_land_k", list(u, 4));
+        }
+        None => {
+            let _ = writeln!(o, "  {:<30} not known (ND 0 only)", "land speed U_land_k");
+        }
+    }
+    let _ = writeln!(o, "  {:<30} that of a smooth land (the cells' effect is not modelled)", "leakage");
+}
+
 /// A rigid motion per unit modal amplitude as `run` and the report print
 /// it (docs/theory.md §14).
 pub fn motion_text(mo: &seal_linear::Motion) -> String {
@@ -551,6 +578,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         let _ =
             writeln!(o, "  {:<30} {} m (the mean tip radius)", "St and k quoted at R", digits(case.seal.radius(), 5));
     }
+    honeycomb_text(&mut o, case);
     if let Some(normals) = case.seal.geometry().land_normals() {
         let side = case.seal.geometry().land().name();
         let _ = writeln!(

@@ -129,6 +129,10 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
         }
     }
     let (mut large_eps, mut large_eh) = (Vec::new(), Vec::new());
+    // Cells deeper than the wavelength allows (docs/theory.md §15): the
+    // largest k d per cavity, with the mode it is reached at.
+    let mut deep: Vec<(usize, f64, i32, f64)> = Vec::new();
+    let cells = seal.geometry().honeycomb();
     for m in modes {
         // Every refusal below names the mode the same way.
         let refuse = |what: String| {
@@ -159,6 +163,26 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
                     if seal.is_stepped() { "tip_radii, whose mean" } else { "radius" },
                     show(seal.radius())
                 )));
+            }
+        }
+        if let Some(cells) = cells {
+            let nd = m.nodal_diameter();
+            let Some(speeds) = cells.land_speed().or((nd == 0).then_some(&[][..])) else {
+                return Err(refuse(
+                    "over honeycomb cells at ND != 0 the land's speed relative to the vibrating part is needed, and [swirl] does not give it (a given swirl, or fins_on = \"interlocking\"): give [honeycomb] land_speed (m/s; 0 when the land is part of the vibrating part), or [swirl] rotor_speed with fins_on and vibrating (docs/theory.md §15)".into(),
+                ));
+            };
+            let radii = seal.cavity_radii();
+            for (c, &d) in cells.depths().iter().enumerate() {
+                let u = speeds.get(c).copied().unwrap_or(0.0);
+                let kd = (m.omega() - f64::from(nd) * u / radii[c]).abs() * d / a_c;
+                if kd > crate::honeycomb::CELL_WAVE_WARN {
+                    match deep.iter_mut().find(|x| x.0 == c) {
+                        Some(x) if x.1 < kd => *x = (c, kd, nd, m.frequency()),
+                        Some(_) => {}
+                        None => deep.push((c, kd, nd, m.frequency())),
+                    }
+                }
             }
         }
         let swing = gap_swing(m, &positions);
@@ -215,6 +239,16 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             "|e h'| up to {worst:.3e} exceeds {} ({}): the torsion centre nearly zeroes the gap forcing F_a",
             show(EH_WARN),
             modes(&large_eh)
+        ));
+    }
+    for (c, kd, nd, f) in deep {
+        w.push(format!(
+            "cavity {}: honeycomb cells {} m deep are not short against the wavelength (k d = {} > {} at ND {nd}, {} Hz): the lumped capacitance of docs/theory.md §15 is off by about (k d)^2/3",
+            c + 1,
+            five_digits(seal.geometry().honeycomb().map_or(0.0, |h| h.depths()[c])),
+            five_digits(kd),
+            crate::honeycomb::CELL_WAVE_WARN,
+            show(f)
         ));
     }
     for (k, &u) in seal.swirl().iter().enumerate() {

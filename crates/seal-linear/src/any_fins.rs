@@ -414,7 +414,9 @@ impl Labyrinth {
             Seal::new(gas, operating, SealGeometry::new(geometry.radius(), geometry.pitch(), s, h[0], h[1])?)?;
         if let Some(cells) = geometry.honeycomb() {
             let storage = cells.process().storage_factor(gas.gamma()) * geometry.cell_ratio(0);
-            seal = seal.with_cells(storage, cells.land_speed()[0]);
+            // An unknown land speed only serves ND = 0 (the solve refuses
+            // ND ≠ 0 in `prepare`): 0 there changes nothing.
+            seal = seal.with_cells(storage, cells.land_speed().map_or(0.0, |u| u[0]));
         }
         Ok(Self::of_two_fin(geometry, seal))
     }
@@ -537,7 +539,9 @@ impl Labyrinth {
         ws.cells.clear();
         if let Some(cells) = geo.honeycomb() {
             let factor = cells.process().storage_factor(self.gas.gamma());
-            ws.cells.extend(cells.land_speed().iter().enumerate().map(|(c, u)| {
+            let speeds = land_speed(cells, mode.nodal_diameter())?;
+            ws.cells.extend((0..nc).map(|c| {
+                let u = speeds.map_or(0.0, |s| s[c]);
                 let land = 1.0 - nd * u / (w * geo.radius() * self.radius_ratio(c));
                 ws.omega[c] * land * factor * geo.cell_ratio(c)
             }));
@@ -564,6 +568,15 @@ impl Labyrinth {
             }
         }
         Ok(sigma)
+    }
+
+    /// The fast path's check of what `prepare` refuses: a land speed that
+    /// is not known at ND ≠ 0 over cells.
+    fn check_land_speed(&self, mode: &Mode) -> Result<(), LinearError> {
+        match self.geometry.honeycomb() {
+            Some(cells) => land_speed(cells, mode.nodal_diameter()).map(|_| ()),
+            None => Ok(()),
+        }
     }
 
     fn rows<'a>(&'a self, ws: &'a Inputs, barotropy: Barotropy, options: Options) -> Rows<'a> {
@@ -598,7 +611,10 @@ impl Labyrinth {
         options: Options,
     ) -> Result<LabyrinthResult, LinearError> {
         match &self.two {
-            Some(seal) => seal.evaluate(mode, barotropy, options).map(LabyrinthResult::from_two_fin),
+            Some(seal) => {
+                self.check_land_speed(mode)?;
+                seal.evaluate(mode, barotropy, options).map(LabyrinthResult::from_two_fin)
+            }
             None => self.evaluate_swirl_in(ws, mode, barotropy, options, &self.swirl),
         }
     }
@@ -622,6 +638,7 @@ impl Labyrinth {
     ) -> Result<ModeSummary, LinearError> {
         if let Some(seal) = &self.two {
             // Two fins: the 3×3 closed-form solve is O(1) already.
+            self.check_land_speed(mode)?;
             let r = seal.evaluate(mode, barotropy, options)?;
             return Ok(ModeSummary::of(
                 r.work_per_cycle,
@@ -767,6 +784,25 @@ impl Labyrinth {
             damping_ratio: t.damping_ratio,
             residual,
         })
+    }
+}
+
+/// The land speeds of `cells` for a mode at nodal diameter `nd`: `None`
+/// (zero) at ND 0, where ω_land = ω whatever the land does.
+///
+/// # Errors
+/// [`LinearError::Param`] naming `land_speed` at ND ≠ 0 when it is not
+/// known (docs/theory.md §15).
+pub(crate) fn land_speed(cells: &crate::Honeycomb, nd: i32) -> Result<Option<&[f64]>, LinearError> {
+    match cells.land_speed() {
+        Some(u) => Ok(Some(u)),
+        None if nd == 0 => Ok(None),
+        None => Err(ParamError {
+            name: "land_speed",
+            value: f64::from(nd),
+            range: "known for a mode at ND != 0 over honeycomb cells: the cells see the frequency of their land, which moves relative to the vibrating part (give land_speed, or the rotor speed and which parts carry the fins and vibrate)",
+        }
+        .into()),
     }
 }
 

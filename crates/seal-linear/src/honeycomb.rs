@@ -65,13 +65,16 @@ pub struct Honeycomb {
     open_fraction: f64,
     /// Isentropic or isothermal cells.
     process: CellProcess,
-    /// U_land,k per cavity, m/s, relative to the vibrating part, + toward +z.
-    land_speed: Vec<f64>,
+    /// U_land,k per cavity, m/s, relative to the vibrating part, + toward
+    /// +z; `None` where the case cannot know it (the solve then refuses
+    /// ND ≠ 0, where it matters).
+    land_speed: Option<Vec<f64>>,
 }
 
 impl Honeycomb {
-    /// Validates the cells: depths finite and ≥ 0 (not all 0), an open
-    /// fraction in (0, 1], land speeds finite and as many as the depths.
+    /// Validates the cells: depths finite and ≥ 0, an open fraction in
+    /// (0, 1], land speeds finite and as many as the depths (`None`: not
+    /// known, which only ND = 0 can do without).
     ///
     /// # Errors
     /// [`LinearError::Param`] naming `cell_depth`, `open_fraction` or
@@ -80,15 +83,16 @@ impl Honeycomb {
     /// # Examples
     /// ```
     /// use seal_linear::{CellProcess, Honeycomb};
-    /// let h = Honeycomb::new(vec![3e-3, 0.0, 3e-3], 0.88, CellProcess::Isentropic, vec![0.0; 3]).unwrap();
+    /// let h = Honeycomb::new(vec![3e-3, 0.0, 3e-3], 0.88, CellProcess::Isentropic, Some(vec![0.0; 3])).unwrap();
     /// assert_eq!(h.depths()[1], 0.0);
-    /// assert!(Honeycomb::new(vec![-1e-3], 0.88, CellProcess::Isentropic, vec![0.0]).is_err());
+    /// assert!(Honeycomb::new(vec![-1e-3], 0.88, CellProcess::Isentropic, None).is_err());
+    /// assert!(Honeycomb::new(vec![1e-3], 1.2, CellProcess::Isentropic, None).is_err());
     /// ```
     pub fn new(
         depths: Vec<f64>,
         open_fraction: f64,
         process: CellProcess,
-        land_speed: Vec<f64>,
+        land_speed: Option<Vec<f64>>,
     ) -> Result<Self, LinearError> {
         for &d in &depths {
             check::at_least("cell_depth", d, 0.0, "finite and >= 0 m (0 for a smooth land over a cavity)")?;
@@ -97,9 +101,11 @@ impl Honeycomb {
         if !(phi > 0.0 && phi <= 1.0) {
             return Err(ParamError { name: "open_fraction", value: phi, range: "in (0, 1]" }.into());
         }
-        check::count("land_speed", land_speed.len(), depths.len(), "one value per cavity")?;
-        for &u in &land_speed {
-            check::finite("land_speed", u)?;
+        if let Some(speeds) = &land_speed {
+            check::count("land_speed", speeds.len(), depths.len(), "one value per cavity")?;
+            for &u in speeds {
+                check::finite("land_speed", u)?;
+            }
         }
         Ok(Self { depths, open_fraction: phi, process, land_speed })
     }
@@ -149,10 +155,11 @@ impl Honeycomb {
         self.process
     }
 
-    /// U_land,k of every cavity, m/s relative to the vibrating part.
+    /// U_land,k of every cavity, m/s relative to the vibrating part;
+    /// `None` when not known.
     #[inline]
-    pub fn land_speed(&self) -> &[f64] {
-        &self.land_speed
+    pub fn land_speed(&self) -> Option<&[f64]> {
+        self.land_speed.as_deref()
     }
 
     /// Whether any cavity has cells (a depth above 0).

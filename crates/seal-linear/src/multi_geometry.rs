@@ -332,7 +332,7 @@ impl MultiGeometry {
                 return Err(ParamError {
                     name: "cell_depth",
                     value: d,
-                    range: "a cell volume open_fraction·cell_depth·2πR̄L of at most 100 times the cavity's s·2πR̄L",
+                    range: "at most 100 x height / open_fraction, so that the cells hold at most 100 times the cavity's volume",
                 }
                 .into());
             }

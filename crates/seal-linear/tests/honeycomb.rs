@@ -31,7 +31,7 @@ fn straight(cells: Option<(Vec<f64>, CellProcess, f64)>) -> Labyrinth {
     let mut geo = MultiGeometry::new(0.12, L, vec![L; 3], GAPS.to_vec()).unwrap();
     if let Some((depths, process, u)) = cells {
         let n = depths.len();
-        geo = geo.with_honeycomb(Honeycomb::new(depths, 0.88, process, vec![u; n]).unwrap()).unwrap();
+        geo = geo.with_honeycomb(Honeycomb::new(depths, 0.88, process, Some(vec![u; n])).unwrap()).unwrap();
     }
     Labyrinth::new(gas(), op(), geo).unwrap()
 }
@@ -96,7 +96,7 @@ fn the_stepped_reference_with_cells_holds() {
     let geo = MultiGeometry::stepped(radii, 7.9e-3, vec![5e-3; 3], vec![1e-4; 4], Land::Outside, None).unwrap();
     let with = geo
         .clone()
-        .with_honeycomb(Honeycomb::new(vec![2.5e-3; 3], 0.9, CellProcess::Isentropic, vec![0.0; 3]).unwrap())
+        .with_honeycomb(Honeycomb::new(vec![2.5e-3; 3], 0.9, CellProcess::Isentropic, Some(vec![0.0; 3])).unwrap())
         .unwrap();
     assert_relative_eq!(with.cell_ratio(1), 0.45, max_relative = 1e-15);
     let (smooth, cells) = (Labyrinth::new(gas(), op(), geo).unwrap(), Labyrinth::new(gas(), op(), with).unwrap());
@@ -129,7 +129,7 @@ fn the_two_fin_fast_path_with_cells_is_the_block_solve() {
     // block path: with cells on a moving land, every barotropy and option.
     let geo = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1.2e-4, 0.9e-4])
         .unwrap()
-        .with_honeycomb(Honeycomb::new(vec![4e-3], 0.85, CellProcess::Isothermal, vec![-120.0]).unwrap())
+        .with_honeycomb(Honeycomb::new(vec![4e-3], 0.85, CellProcess::Isothermal, Some(vec![-120.0])).unwrap())
         .unwrap();
     let fast = Labyrinth::new(gas(), op(), geo.clone()).unwrap().with_uniform_swirl(35.0).unwrap();
     let block = Labyrinth::new_general(gas(), op(), geo).unwrap().with_uniform_swirl(35.0).unwrap();
@@ -173,4 +173,43 @@ fn the_closed_form_with_cells_is_the_direct_solve() {
             assert_relative_eq!(p.re, ps, max_relative = 1e-12);
         }
     }
+}
+
+#[test]
+fn an_unknown_land_speed_serves_nd_0_and_is_refused_elsewhere() {
+    for fins in [2usize, 4] {
+        let geo = MultiGeometry::new(0.12, L, vec![L; fins - 1], GAPS[..fins].to_vec())
+            .unwrap()
+            .with_honeycomb(Honeycomb::new(vec![3e-3; fins - 1], 0.88, CellProcess::Isentropic, None).unwrap())
+            .unwrap();
+        let known = MultiGeometry::new(0.12, L, vec![L; fins - 1], GAPS[..fins].to_vec())
+            .unwrap()
+            .with_honeycomb(
+                Honeycomb::new(vec![3e-3; fins - 1], 0.88, CellProcess::Isentropic, Some(vec![0.0; fins - 1])).unwrap(),
+            )
+            .unwrap();
+        let (s, k) = (Labyrinth::new(gas(), op(), geo).unwrap(), Labyrinth::new(gas(), op(), known).unwrap());
+        let w = |s: &Labyrinth, nd| s.evaluate(&torsion(nd), Barotropy::HigherOrder, Options::default());
+        assert_eq!(w(&s, 0).unwrap().work_per_cycle, w(&k, 0).unwrap().work_per_cycle);
+        let e = w(&s, 4).unwrap_err();
+        assert_eq!(e.param().map(|p| p.name), Some("land_speed"), "{e}");
+        let e = s.summary_in(&mut MultiWorkspace::new(), &torsion(-2), Barotropy::HigherOrder, Options::default());
+        assert!(e.is_err());
+    }
+}
+
+#[test]
+fn bad_cells_are_refused_naming_the_field() {
+    let geo = || MultiGeometry::new(0.12, L, vec![L; 3], GAPS.to_vec()).unwrap();
+    let h = |d: Vec<f64>, phi| Honeycomb::new(d, phi, CellProcess::Isentropic, None);
+    let name = |e: seal_linear::LinearError| e.param().map(|p| p.name);
+    assert_eq!(name(h(vec![f64::NAN; 3], 0.9).unwrap_err()), Some("cell_depth"));
+    assert_eq!(name(h(vec![1e-3; 3], 0.0).unwrap_err()), Some("open_fraction"));
+    assert_eq!(name(h(vec![1e-3; 3], f64::INFINITY).unwrap_err()), Some("open_fraction"));
+    // Two depths for three cavities; a cell volume of 101 times the cavity's.
+    assert_eq!(name(geo().with_honeycomb(h(vec![1e-3; 2], 0.9).unwrap()).unwrap_err()), Some("cell_depth"));
+    assert_eq!(name(geo().with_honeycomb(h(vec![0.0, 101.0 * L, 0.0], 1.0).unwrap()).unwrap_err()), Some("cell_depth"));
+    assert!(geo().with_honeycomb(h(vec![0.0, 100.0 * L, 0.0], 1.0).unwrap()).is_ok());
+    assert_eq!(name(Honeycomb::open_fraction_of(1e-3, 1e-3).unwrap_err()), Some("foil_thickness"));
+    assert_eq!(name(Honeycomb::open_fraction_of(-1e-3, 0.0).unwrap_err()), Some("cell_size"));
 }

@@ -16,7 +16,7 @@
 use super::{Case, CaseFile, Edit, ModeSection, ModesEntry, OneOrMany, SwirlSection};
 use crate::error::UserError;
 use seal_flow::OperatingPoint;
-use seal_linear::{Labyrinth, Mode, MultiGeometry};
+use seal_linear::{Labyrinth, Mode};
 use std::sync::Arc;
 
 impl Edit {
@@ -231,13 +231,8 @@ impl Case {
         let operating = OperatingPoint::new(p0, t0, pe).ok()?;
         let geometry = match gaps {
             None => self.seal.geometry().clone(),
-            Some(gaps) => {
-                let g = self.seal.geometry();
-                // The file's own normals: the constructor normalises them.
-                let normals = file.geometry.land_normals.clone();
-                MultiGeometry::stepped(g.tip_radii().to_vec(), g.pitch(), g.heights().to_vec(), gaps, g.land(), normals)
-                    .ok()?
-            }
+            // Every other input of the geometry kept: its normals, its cells.
+            Some(gaps) => self.seal.geometry().with_gaps(gaps).ok()?,
         };
         let seal = Labyrinth::new(*self.seal.gas(), operating, geometry).ok()?;
         let section = swirl.as_ref().or(file.swirl.as_ref());
@@ -263,6 +258,8 @@ impl Case {
             edits: all.to_vec(),
         };
         case.warnings = crate::validity::check(&case.seal, &case.modes, &case.source).ok()?;
+        // No drawing here (that takes the file).
+        case.warnings.extend(crate::honeycomb::warnings(case.seal.geometry(), case.swirl_stationary.is_some(), false));
         Some(case)
     }
 }

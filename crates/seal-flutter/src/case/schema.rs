@@ -177,31 +177,95 @@ pub enum OneOrManyF64 {
 /// with one per fin") instead of serde's "did not match any variant".
 impl<'de> Deserialize<'de> for OneOrManyF64 {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V;
-        impl<'de> serde::de::Visitor<'de> for V {
-            type Value = OneOrManyF64;
-            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-                f.write_str("a number, or a list of numbers with one per fin")
-            }
-            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<Self::Value, E> {
-                Ok(OneOrManyF64::One(v))
-            }
-            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<Self::Value, E> {
-                Ok(OneOrManyF64::One(v as f64))
-            }
-            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<Self::Value, E> {
-                Ok(OneOrManyF64::One(v as f64))
-            }
-            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
-                let mut v = Vec::new();
-                while let Some(x) = seq.next_element::<f64>()? {
-                    v.push(x);
-                }
-                Ok(OneOrManyF64::Many(v))
-            }
-        }
-        d.deserialize_any(V)
+        one_or_many(d, "a number, or a list of numbers with one per fin")
     }
+}
+
+/// A [`OneOrManyF64`] whose list has one number per cavity.
+#[derive(Debug, Clone, Serialize)]
+#[serde(transparent)]
+pub struct PerCavity(pub OneOrManyF64);
+
+impl<'de> Deserialize<'de> for PerCavity {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        one_or_many(d, "a number, or a list of numbers with one per cavity").map(PerCavity)
+    }
+}
+
+/// One number or a list, `expecting` told when it is neither.
+fn one_or_many<'de, D: serde::Deserializer<'de>>(d: D, expecting: &'static str) -> Result<OneOrManyF64, D::Error> {
+    struct V(&'static str);
+    impl<'de> serde::de::Visitor<'de> for V {
+        type Value = OneOrManyF64;
+        fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str(self.0)
+        }
+        fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<Self::Value, E> {
+            Ok(OneOrManyF64::One(v))
+        }
+        fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<Self::Value, E> {
+            Ok(OneOrManyF64::One(v as f64))
+        }
+        fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<Self::Value, E> {
+            Ok(OneOrManyF64::One(v as f64))
+        }
+        fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
+            let mut v = Vec::new();
+            while let Some(x) = seq.next_element::<f64>()? {
+                v.push(x);
+            }
+            Ok(OneOrManyF64::Many(v))
+        }
+    }
+    d.deserialize_any(V(expecting))
+}
+
+impl OneOrManyF64 {
+    /// `n` values: the one repeated, or the list when it has `n`; `None`
+    /// for a list of another length.
+    pub fn to_vec(&self, n: usize) -> Option<Vec<f64>> {
+        match self {
+            OneOrManyF64::One(x) => Some(vec![*x; n]),
+            OneOrManyF64::Many(v) if v.len() == n => Some(v.clone()),
+            OneOrManyF64::Many(_) => None,
+        }
+    }
+
+    /// How many values were written.
+    pub fn len(&self) -> usize {
+        match self {
+            OneOrManyF64::One(_) => 1,
+            OneOrManyF64::Many(v) => v.len(),
+        }
+    }
+
+    /// Whether an empty list was written.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// `[honeycomb]`: open cells in the land over the cavities
+/// (docs/theory.md §15).
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct HoneycombSection {
+    /// Cell depth d, m: one value for every cavity or one per cavity (0 for
+    /// a smooth land over a cavity).
+    pub cell_depth: PerCavity,
+    /// The open-area fraction φ_open in (0, 1]; or give `cell_size` and
+    /// `foil_thickness`.
+    pub open_fraction: Option<f64>,
+    /// Cell size across flats D, m (with `foil_thickness`: φ_open = (1 − t/D)²).
+    pub cell_size: Option<f64>,
+    /// Foil thickness t, m.
+    pub foil_thickness: Option<f64>,
+    /// "isentropic" (default) | "isothermal".
+    pub cell_process: Option<seal_linear::CellProcess>,
+    /// The land's circumferential speed relative to the vibrating part, m/s
+    /// (+ toward +z; one value or one per cavity); by default from
+    /// `[swirl]`'s rotor_speed, fins_on and vibrating, 0 without `[swirl]`.
+    pub land_speed: Option<PerCavity>,
 }
 
 /// `[mode]`.
@@ -493,6 +557,9 @@ pub struct CaseFile {
     /// `[discharge]`: C_d and carry-over of `[geometry] clearances`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub discharge: Option<DischargeSection>,
+    /// Honeycomb cells in the land (docs/theory.md §15).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub honeycomb: Option<HoneycombSection>,
     /// `[sweep]`: an operating line evaluated point by point.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sweep: Option<SweepSection>,

@@ -85,6 +85,39 @@ pub struct SteadyJson {
     /// Every fin's tip radius, m (a stepped seal, docs/theory.md §14).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tip_radii: Option<Vec<f64>>,
+    /// Honeycomb cells in the land (docs/theory.md §15).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub honeycomb: Option<HoneycombJson>,
+}
+
+/// The honeycomb cells over the cavities (docs/theory.md §15).
+#[derive(Debug, Clone, Serialize)]
+pub struct HoneycombJson {
+    /// Cell depth d_k per cavity, m.
+    pub cell_depth: Vec<f64>,
+    /// Open-area fraction φ_open.
+    pub open_fraction: f64,
+    /// φ_k = V_h,k/V_k per cavity.
+    pub cell_volume_ratio: Vec<f64>,
+    /// "isentropic" | "isothermal".
+    pub cell_process: &'static str,
+    /// U_land,k per cavity, m/s relative to the vibrating part; null when
+    /// not known (then only ND 0 is solved).
+    pub land_speed: Option<Vec<f64>>,
+}
+
+impl HoneycombJson {
+    /// The cells of `geometry`, when it has them.
+    pub fn of(geometry: &seal_linear::MultiGeometry) -> Option<Self> {
+        let h = geometry.honeycomb()?;
+        Some(HoneycombJson {
+            cell_depth: h.depths().to_vec(),
+            open_fraction: h.open_fraction(),
+            cell_volume_ratio: (0..geometry.cavities()).map(|c| geometry.cell_ratio(c)).collect(),
+            cell_process: h.process().name(),
+            land_speed: h.land_speed().map(<[f64]>::to_vec),
+        })
+    }
 }
 
 /// The rigid motion a mode was made from and the shape the chord rule
@@ -240,6 +273,7 @@ impl<'a> RunJson<'a> {
                     .collect(),
             },
             tip_radii: seal.is_stepped().then(|| seal.tip_radii().to_vec()),
+            honeycomb: HoneycombJson::of(seal.geometry()),
         };
         let modes = run.modes.iter().enumerate().map(|(i, r)| mode_json(case, i, r)).collect();
         RunJson {

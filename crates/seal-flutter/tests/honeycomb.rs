@@ -1,0 +1,156 @@
+//! Honeycomb lands through the program (docs/theory.md §15): the theory
+//! manual's reference values through `run --json`, the `[honeycomb]`
+//! section's refusals, the land's speed from `[swirl]`, the warnings, and
+//! cells of depth 0 giving today's outputs byte for byte.
+
+mod common;
+use common::{case_with, json, rejected, run, warnings_with, works};
+
+/// The issue asks for the reference values to 1e-8 relative through `run --json`.
+const REF_RTOL: f64 = 1e-8;
+
+const EXAMPLE: &str = include_str!("../../../examples/honeycomb.toml");
+const STEPPED: &str = include_str!("cases/stepped_head.toml");
+
+fn close(got: f64, want: f64) {
+    assert!((got / want - 1.0).abs() < REF_RTOL, "{got} vs {want}");
+}
+
+/// The example with its `[honeycomb]` section replaced by `cells` and its
+/// nodal diameters by `nds`.
+fn example(cells: &str, nds: &str) -> String {
+    let head = &EXAMPLE[..EXAMPLE.find("\n[honeycomb]").unwrap() + 1];
+    head.replace("nodal_diameters = [0, 1, 2, 3, 4, 5, 6, 7, 8]", &format!("nodal_diameters = {nds}")) + cells
+}
+
+/// W per unit amplitude squared (J/rad²) of every mode of `text`.
+fn unit_works(name: &str, text: &str) -> Vec<f64> {
+    let v = json(&["run", &case_with(name, text), "--json"]);
+    works(&v).iter().map(|w| w / 1e-8).collect()
+}
+
+#[test]
+fn the_reference_values_come_through_run_json() {
+    let v = json(&["run", "examples/honeycomb.toml", "--json"]);
+    let w: Vec<f64> = works(&v).iter().map(|w| w / 1e-8).collect();
+    for (nd, want) in [(0, 88.1639923), (4, 110.217424), (8, -528.087792)] {
+        close(w[nd], want);
+    }
+    let h = &v["steady"]["honeycomb"];
+    assert!((h["cell_volume_ratio"][2].as_f64().unwrap() - 0.8314961).abs() < 1e-7, "{h}");
+    assert_eq!(h["cell_process"], "isentropic");
+    assert_eq!(h["land_speed"][0].as_f64(), Some(0.0));
+    let cases = [
+        (
+            "cell_depth = 3.0e-3\nopen_fraction = 0.88\ncell_process = \"isothermal\"\n",
+            [77.8877721, 96.6573405, -621.238733],
+        ),
+        ("cell_depth = 3.0e-3\nopen_fraction = 0.88\nland_speed = -150.0\n", [88.1639923, 99.1148800, -332.900612]),
+        ("cell_depth = [3.0e-3, 0.0, 3.0e-3]\nopen_fraction = 0.88\n", [f64::NAN, 104.566092, f64::NAN]),
+        ("cell_depth = 0.0\nopen_fraction = 0.88\n", [119.644421, 44.8485829, -201.531984]),
+    ];
+    for (i, (cells, want)) in cases.iter().enumerate() {
+        let text = example(&format!("[honeycomb]\n{cells}"), "[0, 4, 8]");
+        for (got, want) in unit_works(&format!("ref{i}.toml"), &text).iter().zip(want).filter(|(_, w)| !w.is_nan()) {
+            close(*got, *want);
+        }
+    }
+}
+
+#[test]
+fn the_stepped_reference_with_cells_comes_through_run_json() {
+    let text = format!(
+        "{STEPPED}[mode]\nfrequency = 2450.0\ntorsion_centre = -15.8e-3\ntorsion_centre_radius = 0.10\nnodal_diameters = [0, 4]\namplitude = 1e-4\n[honeycomb]\ncell_depth = 2.5e-3\nopen_fraction = 0.9\n"
+    );
+    let w = unit_works("stepped-cells.toml", &text);
+    close(w[0], 552.933980);
+    close(w[1], 839.791142);
+}
+
+#[test]
+fn cells_of_depth_zero_give_todays_outputs_byte_for_byte() {
+    let path = case_with("zero.toml", &example("", "[0, 3, 8]"));
+    let before: Vec<Vec<u8>> = [vec!["run"], vec!["run", "--json"], vec!["run", "--csv"]]
+        .iter()
+        .map(|a| run(&[a, &[path.as_str()][..]].concat()).stdout)
+        .collect();
+    std::fs::write(
+        &path,
+        example("[honeycomb]\ncell_depth = 0.0\ncell_size = 1.6e-3\nfoil_thickness = 1e-4\n", "[0, 3, 8]"),
+    )
+    .unwrap();
+    let after: Vec<Vec<u8>> = [vec!["run"], vec!["run", "--json"], vec!["run", "--csv"]]
+        .iter()
+        .map(|a| run(&[a, &[path.as_str()][..]].concat()).stdout)
+        .collect();
+    assert!(!before[0].is_empty());
+    assert_eq!(before, after);
+}
+
+#[test]
+fn bad_cells_are_refused_naming_the_field() {
+    let bad = [
+        ("cell_depth = -1e-3\nopen_fraction = 0.9\n", "[honeycomb] cell_depth = -0.001 is out of range"),
+        ("cell_depth = nan\nopen_fraction = 0.9\n", "[honeycomb] cell_depth"),
+        (
+            "cell_depth = 3e-3\nopen_fraction = 1.2\n",
+            "[honeycomb] open_fraction = 1.2 is out of range: must be in (0, 1]",
+        ),
+        ("cell_depth = 3e-3\nopen_fraction = 0.0\n", "[honeycomb] open_fraction"),
+        ("cell_depth = 3e-3\n", "open_fraction is missing"),
+        ("cell_depth = 3e-3\nopen_fraction = 0.9\ncell_size = 1.6e-3\nfoil_thickness = 1e-4\n", "not both"),
+        ("cell_depth = 3e-3\ncell_size = 1.6e-3\n", "cell_size and foil_thickness go together"),
+        ("cell_depth = 3e-3\ncell_size = 1.6e-3\nfoil_thickness = 2e-3\n", "[honeycomb] foil_thickness"),
+        ("cell_depth = [3e-3, 3e-3]\nopen_fraction = 0.9\n", "cell_depth has 2 values: the seal has 3 cavities"),
+        ("cell_depth = 0.4\nopen_fraction = 1.0\n", "at most 100 times the cavity"),
+        ("cell_depth = \"deep\"\nopen_fraction = 0.9\n", "a list of numbers with one per cavity"),
+        ("cell_depth = 3e-3\nopen_fraction = 0.9\ncell_process = \"adiabatic\"\n", "cell_process"),
+        ("cell_depth = 3e-3\nopen_fraction = 0.9\ncells = 4\n", "cells"),
+        ("cell_depth = 3e-3\nopen_fraction = 0.9\nland_speed = [1.0, 2.0]\n", "land_speed has 2 values"),
+    ];
+    for (i, (cells, needle)) in bad.iter().enumerate() {
+        let p = case_with(&format!("bad{i}.toml"), &example(&format!("[honeycomb]\n{cells}"), "[0, 4]"));
+        rejected(&["run", &p], &[needle]);
+    }
+}
+
+#[test]
+fn the_land_speed_follows_from_the_swirl_section_or_is_refused() {
+    let cells = "[honeycomb]\ncell_depth = 3.0e-3\nopen_fraction = 0.88\n";
+    // Fins on a vibrating rotor, a stationary honeycomb: U_land = -Omega R.
+    let swirl = "[swirl]\nrotor_speed = 1000.0\ninlet_ratio = 0.0\nfins_on = \"rotor\"\nvibrating = \"rotor\"\n";
+    let v = json(&["run", &case_with("rotor.toml", &format!("{}{swirl}", example(cells, "[4]"))), "--json"]);
+    let u = v["steady"]["honeycomb"]["land_speed"].as_array().unwrap();
+    assert!(u.iter().all(|x| (x.as_f64().unwrap() + 120.0).abs() < 1e-12), "{u:?}");
+    assert_eq!(warnings_with(&v, "[swirl] estimated over honeycomb cells").len(), 1);
+    // The land on the vibrating part: at rest relative to it.
+    let swirl = swirl.replace("vibrating = \"rotor\"", "vibrating = \"stator\"");
+    let v = json(&["run", &case_with("stator.toml", &format!("{}{swirl}", example(cells, "[4]"))), "--json"]);
+    assert_eq!(v["steady"]["honeycomb"]["land_speed"][1].as_f64(), Some(0.0));
+    // A given swirl says nothing of the land: ND 0 runs, ND 4 is refused.
+    let given = format!("{}[swirl]\ncavity = 50.0\n", example(cells, "[0]"));
+    assert!(run(&["run", &case_with("given0.toml", &given)]).status.success());
+    let given = format!("{}[swirl]\ncavity = 50.0\n", example(cells, "[0, 4]"));
+    rejected(&["run", &case_with("given4.toml", &given)], &["mode ND 4", "[honeycomb] land_speed"]);
+    let inter = format!("{}{}", example(cells, "[2]"), swirl.replace("\"rotor\"", "\"interlocking\""));
+    rejected(&["run", &case_with("inter.toml", &inter)], &["land_speed", "interlocking"]);
+    // Given explicitly, it is used as given.
+    let given = format!("{}land_speed = -150.0\n[swirl]\ncavity = 0.0\n", example(cells, "[4]"));
+    close(unit_works("explicit.toml", &given)[0], 99.1148800);
+}
+
+#[test]
+fn deep_cells_and_cells_under_the_drawings_gaps_warn() {
+    let deep = example("[honeycomb]\ncell_depth = 3.0e-2\nopen_fraction = 0.88\n", "[0, 8]");
+    let v = json(&["run", &case_with("deep.toml", &deep), "--json"]);
+    let w = warnings_with(&v, "not short against the wavelength");
+    assert_eq!(w.len(), 3, "{w:?}");
+    assert!(w[0].contains("cavity 1") && w[0].contains("k d = 1.3"), "{w:?}");
+    // 3 mm at 2450 Hz is k d = 0.13: no warning.
+    let v = json(&["run", "examples/honeycomb.toml", "--json"]);
+    assert!(warnings_with(&v, "wavelength").is_empty());
+    let drawn = include_str!("../../../examples/from-drawing.toml").to_owned()
+        + "[honeycomb]\ncell_depth = 3.0e-3\nopen_fraction = 0.88\n";
+    let v = json(&["run", &case_with("drawn.toml", &drawn), "--json"]);
+    assert_eq!(warnings_with(&v, "the effective gaps from the drawing are those of a smooth land").len(), 1);
+}
