@@ -656,3 +656,29 @@ def test_report_with_samples_that_leave_the_model(tmp_path):
     html = out.read_text()
     assert "of 100 samples left the model ([mode] frequency" in html
     assert "(5 %: left the model)" in html
+
+
+def test_run_takes_honeycomb_lands():
+    # docs/theory.md section 15: the four-fin reference seal over 3 mm cells,
+    # W per unit amplitude squared (J/rad^2), to 1e-8 as the CLI gives it.
+    geometry = {"radius": 0.12, "pitch": 3.175e-3, "height": 3.175e-3, "gaps": [0.20e-3, 0.18e-3, 0.16e-3, 0.19e-3]}
+    base = {"gas": {"gamma": 1.4, "r_gas": 287.05}, "operating": {"p0": 3e5, "t0": 300.0, "pe": 1e5},
+            "geometry": geometry,
+            "mode": {"frequency": 2450.0, "torsion_centre": -9.525e-3, "nodal_diameters": [0, 4, 8], "amplitude": 1e-5}}
+    works = lambda case: [m["work_per_cycle"] / 1e-10 for m in sf.run(case)["modes"]]
+    cells = {"cell_depth": 3e-3, "open_fraction": 0.88}
+    assert works(dict(base, honeycomb=cells)) == pytest.approx([88.1639923, 110.217424, -528.087792], rel=1e-8)
+    assert works(dict(base, honeycomb=dict(cells, cell_process="isothermal"))) == pytest.approx(
+        [77.8877721, 96.6573405, -621.238733], rel=1e-8)
+    assert works(dict(base, honeycomb=dict(cells, land_speed=-150.0))) == pytest.approx(
+        [88.1639923, 99.1148800, -332.900612], rel=1e-8)
+    assert works(dict(base, honeycomb=dict(cells, cell_depth=[3e-3, 0.0, 3e-3])))[1] == pytest.approx(104.566092, rel=1e-8)
+    r = sf.run(dict(base, honeycomb=cells))
+    assert r["steady"]["honeycomb"]["cell_volume_ratio"] == pytest.approx([0.8314961] * 3, rel=1e-7)
+    # The example file gives what the command line gives.
+    assert sf.run(ROOT / "examples" / "honeycomb.toml")["modes"] == cli_json("run", "examples/honeycomb.toml")["modes"]
+    # Bad cells: the command line's one line, as a ValueError.
+    with pytest.raises(ValueError, match=r"\[honeycomb\] open_fraction = 1.2 is out of range"):
+        sf.run(dict(base, honeycomb=dict(cells, open_fraction=1.2)))
+    with pytest.raises(ValueError, match=r"\[honeycomb\] land_speed"):
+        sf.run(dict(base, honeycomb=cells, swirl={"cavity": 40.0}))

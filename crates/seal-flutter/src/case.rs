@@ -140,6 +140,11 @@ pub enum Edit {
     /// A Campbell table's point: the `[mode]` rotation at each (ND, Hz),
     /// one mode per pair in this order.
     Campbell(Vec<(i64, f64)>),
+    /// Multiplies every honeycomb cell depth (docs/theory.md §15).
+    CellDepthFactor(f64),
+    /// The honeycomb's open-area fraction (replaces cell_size and
+    /// foil_thickness where the file gave those).
+    OpenFraction(f64),
 }
 
 /// The largest nodal diameter accepted.

@@ -140,6 +140,10 @@ pub enum Input {
     TorsionCentre,
     /// The centre's radius r_c of every rotation, m.
     TorsionCentreRadius,
+    /// Multiplies every honeycomb cell depth.
+    CellDepthFactor,
+    /// The honeycomb's open-area fraction.
+    OpenFraction,
 }
 
 impl Input {
@@ -155,6 +159,8 @@ impl Input {
             Input::Frequency => "frequency".into(),
             Input::TorsionCentre => "torsion_centre".into(),
             Input::TorsionCentreRadius => "torsion_centre_radius".into(),
+            Input::CellDepthFactor => "cell_depth_factor".into(),
+            Input::OpenFraction => "open_fraction".into(),
         }
     }
 }
@@ -171,6 +177,8 @@ impl UncertaintySection {
             (Input::Frequency, self.frequency),
             (Input::TorsionCentre, self.torsion_centre),
             (Input::TorsionCentreRadius, self.torsion_centre_radius),
+            (Input::CellDepthFactor, self.cell_depth_factor),
+            (Input::OpenFraction, self.open_fraction),
         ];
         let mut out: Vec<(Input, Dist)> = all.into_iter().filter_map(|(n, d)| d.map(|d| (n, d))).collect();
         if let Some(v) = &self.gap_factors {
@@ -193,6 +201,8 @@ impl Input {
             Input::Frequency => Edit::Frequency(x),
             Input::TorsionCentre => Edit::TorsionCentre(x),
             Input::TorsionCentreRadius => Edit::TorsionCentreRadius(x),
+            Input::CellDepthFactor => Edit::CellDepthFactor(x),
+            Input::OpenFraction => Edit::OpenFraction(x),
         }
     }
 }
@@ -316,7 +326,7 @@ pub fn monte_carlo(
     let entries = section.entries();
     if entries.is_empty() {
         return Err(err(
-            "has no entry: give at least one of gap_factor, p0, pe, t0, swirl, frequency, torsion_centre, torsion_centre_radius".into()
+            "has no entry: give at least one of gap_factor, p0, pe, t0, swirl, frequency, torsion_centre, torsion_centre_radius, cell_depth_factor, open_fraction".into()
         ));
     }
     for (input, d) in &entries {
@@ -336,6 +346,12 @@ pub fn monte_carlo(
     // torsion centre needs rigid-rotation modes. Otherwise refuse, rather
     // than give every mode one frequency or ignore the input.
     let inputs: Vec<Input> = entries.iter().map(|(n, _)| *n).collect();
+    // The honeycomb's inputs need cells to act on.
+    if let Some(i) = inputs.iter().find(|i| matches!(i, Input::CellDepthFactor | Input::OpenFraction))
+        && file.honeycomb.is_none()
+    {
+        return Err(err(format!("{} needs a [honeycomb] section: the case has a smooth land", i.name())));
+    }
     if inputs.contains(&Input::Frequency) {
         let distinct = |v: &[f64]| v.iter().any(|&f| f != v[0]);
         let ok = match (&file.mode, &file.modes) {

@@ -59,6 +59,14 @@ fn edit_sets() -> Vec<Vec<Edit>> {
         vec![TorsionCentreRadius(0.1)],
         vec![GapFactor(0.9), P0(3.1e5), Pe(0.98e5), T0(310.0), UniformSwirl(20.0), TorsionCentre(5e-3)],
         vec![GapFactor(1.1), GapFactorOf(0, 0.95), Frequency(2000.0)],
+        // Honeycomb cells (docs/theory.md §15): deeper, none, negative, a
+        // smaller and an impossible open fraction, and with other edits.
+        vec![CellDepthFactor(1.3)],
+        vec![CellDepthFactor(0.0)],
+        vec![CellDepthFactor(-1.0)],
+        vec![OpenFraction(0.7)],
+        vec![OpenFraction(1.5)],
+        vec![CellDepthFactor(0.8), OpenFraction(0.95), GapFactor(1.1), UniformSwirl(30.0)],
     ];
     // An edit after an edit: the second starts from the first's case.
     sets.push(vec![P0(2.4e5), GapFactor(1.05)]);

@@ -154,3 +154,36 @@ fn deep_cells_and_cells_under_the_drawings_gaps_warn() {
     let v = json(&["run", &case_with("drawn.toml", &drawn), "--json"]);
     assert_eq!(warnings_with(&v, "the effective gaps from the drawing are those of a smooth land").len(), 1);
 }
+
+#[test]
+fn the_cells_are_uncertain_inputs_of_the_monte_carlo() {
+    let text = example(
+        "[honeycomb]\ncell_depth = 3.0e-3\nopen_fraction = 0.88\n[uncertainty]\ncell_depth_factor = { dist = \"normal\", mean = 1.0, sd = 0.2 }\nopen_fraction = { dist = \"uniform\", low = 0.7, high = 1.1 }\n",
+        "[4]",
+    );
+    let v = json(&["run", &case_with("mc.toml", &text), "--samples", "400", "--json"]);
+    let u = &v["uncertainty"];
+    // A quarter of the open fractions exceed 1: counted under their field.
+    let left = u["samples_rejected_by"]["[honeycomb] open_fraction"].as_u64().unwrap();
+    assert!((70..130).contains(&left), "{u}");
+    assert_eq!(u["samples_rejected"].as_u64(), Some(left));
+    let names: Vec<&str> = u["sensitivity"].as_array().unwrap().iter().map(|s| s["input"].as_str().unwrap()).collect();
+    assert_eq!(names, ["cell_depth_factor", "open_fraction"]);
+    // The tornado's ends are the case run at those depths (W at ND 4 is not
+    // monotone in the depth: +44.8 smooth, +119.9 at 2 mm, +110.2 at 3 mm).
+    let depth = &u["sensitivity"][0];
+    for (x, w) in [("low", "w_low"), ("high", "w_high")] {
+        let d = 3.0e-3 * depth[x].as_f64().unwrap();
+        let direct = unit_works(
+            &format!("mc-{x}.toml"),
+            &example(&format!("[honeycomb]\ncell_depth = {d:e}\nopen_fraction = 0.88\n"), "[4]"),
+        );
+        assert!((depth[w].as_f64().unwrap() / 1e-8 / direct[0] - 1.0).abs() < 1e-12, "{depth} vs {direct:?}");
+    }
+    // Without cells the inputs have nothing to act on.
+    let smooth = example("[uncertainty]\nopen_fraction = { dist = \"uniform\", low = 0.7, high = 0.9 }\n", "[4]");
+    rejected(
+        &["run", &case_with("mc-smooth.toml", &smooth), "--samples", "10"],
+        &["open_fraction needs a [honeycomb] section"],
+    );
+}

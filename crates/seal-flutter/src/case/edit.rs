@@ -13,7 +13,7 @@
 //! leaves the model, are always those the edited file gives (tested on
 //! every example).
 
-use super::{Case, CaseFile, Edit, ModeSection, ModesEntry, OneOrMany, SwirlSection};
+use super::{Case, CaseFile, Edit, ModeSection, ModesEntry, OneOrMany, OneOrManyF64, SwirlSection};
 use crate::error::UserError;
 use seal_flow::OperatingPoint;
 use seal_linear::{Labyrinth, Mode};
@@ -61,6 +61,19 @@ impl Edit {
             Edit::Campbell(lines) => {
                 if let Some(m) = file.mode.take() {
                     file.modes = Some(lines.iter().map(|&(nd, f)| campbell_entry(&m, nd, f)).collect());
+                }
+            }
+            Edit::CellDepthFactor(x) => {
+                if let Some(h) = file.honeycomb.as_mut() {
+                    h.cell_depth.0 = match &h.cell_depth.0 {
+                        OneOrManyF64::One(d) => OneOrManyF64::One(d * x),
+                        OneOrManyF64::Many(v) => OneOrManyF64::Many(v.iter().map(|d| d * x).collect()),
+                    };
+                }
+            }
+            Edit::OpenFraction(x) => {
+                if let Some(h) = file.honeycomb.as_mut() {
+                    (h.open_fraction, h.cell_size, h.foil_thickness) = (Some(*x), None, None);
                 }
             }
         }
@@ -185,6 +198,9 @@ impl Case {
         let (mut p0, mut t0, mut pe) = (op.p0, op.t0, op.pe);
         let mut gaps: Option<Vec<f64>> = None;
         let mut modes: Option<Vec<Mode>> = None;
+        // The cells' depth factor and open fraction (a smooth land: through the file).
+        let cells = self.seal.geometry().honeycomb();
+        let (mut depth_factor, mut open) = (1.0, cells.map(|h| h.open_fraction()));
         // The `[swirl]` in force: the last uniform swirl of the edits so far, or the file's.
         let mut swirl = self.edits.iter().rev().find_map(|e| match e {
             Edit::UniformSwirl(u) => Some(SwirlSection { cavity: Some(*u), ..SwirlSection::default() }),
@@ -221,6 +237,8 @@ impl Case {
                     }
                 }
                 Edit::TorsionCentreRadius(_) | Edit::Campbell(_) => return None,
+                Edit::CellDepthFactor(x) => depth_factor *= x,
+                Edit::OpenFraction(x) => open = Some(x),
             }
         }
         if let Some(list) = &modes
@@ -233,6 +251,17 @@ impl Case {
             None => self.seal.geometry().clone(),
             // Every other input of the geometry kept: its normals, its cells.
             Some(gaps) => self.seal.geometry().with_gaps(gaps).ok()?,
+        };
+        let geometry = match cells {
+            Some(h) if depth_factor != 1.0 || open != Some(h.open_fraction()) => {
+                let depths = h.depths().iter().map(|d| d * depth_factor).collect();
+                let land = h.land_speed().map(<[f64]>::to_vec);
+                let cells = seal_linear::Honeycomb::new(depths, open?, h.process(), land).ok()?;
+                geometry.with_honeycomb(cells).ok()?
+            }
+            // A cell edit of a case without cells: the file says what it means.
+            None if depth_factor != 1.0 || open.is_some() => return None,
+            _ => geometry,
         };
         let seal = Labyrinth::new(*self.seal.gas(), operating, geometry).ok()?;
         let section = swirl.as_ref().or(file.swirl.as_ref());

@@ -670,4 +670,10 @@ pub struct UncertaintySection {
     /// The radius r_c of every rotation's centre, m (a stepped seal,
     /// docs/theory.md §14).
     pub torsion_centre_radius: Option<Dist>,
+    /// Multiplies every `[honeycomb] cell_depth` (docs/theory.md §15).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cell_depth_factor: Option<Dist>,
+    /// `[honeycomb] open_fraction`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub open_fraction: Option<Dist>,
 }
