@@ -213,3 +213,55 @@ fn bad_cells_are_refused_naming_the_field() {
     assert_eq!(name(Honeycomb::open_fraction_of(1e-3, 1e-3).unwrap_err()), Some("foil_thickness"));
     assert_eq!(name(Honeycomb::open_fraction_of(-1e-3, 0.0).unwrap_err()), Some("cell_size"));
 }
+
+#[test]
+fn the_independent_generator_agrees_with_cells_on_stepped_seals() {
+    // crates/seal-flow/tests/reference/generate.py `stepped_work(cells=…)`:
+    // a dense solve written from the theory manual alone. A land inside
+    // with falling radii, a mixed motion, swirl per cavity and cells of
+    // three depths (one cavity smooth) on a land moving at −90…−100 m/s;
+    // and fin 2 facing a riser with cells 3 and 6 mm deep at ND 5.
+    let l = 7.9e-3;
+    let land = Some(vec![-90.0, -95.0, -100.0]);
+    let inside = MultiGeometry::stepped(
+        vec![0.126, 0.124, 0.122, 0.120],
+        l,
+        vec![5e-3, 4e-3, 6e-3],
+        vec![1e-4, 0.8e-4, 1.2e-4, 0.9e-4],
+        Land::Inside,
+        None,
+    )
+    .unwrap();
+    let motion = Motion { axial: 0.5, radial: 0.3, rotation: 1.0, centre: [l, 0.13] };
+    for (process, want) in
+        [(CellProcess::Isentropic, -439695.7354388505), (CellProcess::Isothermal, -449728.85584890353)]
+    {
+        let cells = Honeycomb::new(vec![2e-3, 0.0, 4.5e-3], 0.85, process, land.clone()).unwrap();
+        let s = Labyrinth::new(gas(), op(), inside.clone().with_honeycomb(cells).unwrap())
+            .unwrap()
+            .with_swirl(vec![20.0, 35.0, 50.0])
+            .unwrap();
+        let shape = s.geometry().rigid_shape(&motion).unwrap();
+        assert_relative_eq!(
+            work(&s, 3, |nd| Mode::general(1800.0, nd, shape.clone(), 1.0, None).unwrap()),
+            want,
+            max_relative = 1e-11
+        );
+    }
+    let riser = MultiGeometry::stepped(
+        vec![0.2, 0.21, 0.215],
+        l,
+        vec![4e-3, 6e-3],
+        vec![1e-4, 1.5e-4, 0.8e-4],
+        Land::Outside,
+        Some(vec![[0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]),
+    )
+    .unwrap()
+    .with_honeycomb(Honeycomb::new(vec![3e-3, 6e-3], 0.9, CellProcess::Isentropic, Some(vec![0.0; 2])).unwrap())
+    .unwrap();
+    let s = Labyrinth::new(gas(), OperatingPoint::new(4e5, 300.0, 1e5).unwrap(), riser).unwrap();
+    let motion = Motion { axial: 0.2, radial: 0.0, rotation: 1.0, centre: [-l, 0.18] };
+    let shape = s.geometry().rigid_shape(&motion).unwrap();
+    let w = work(&s, 5, |nd| Mode::general(900.0, nd, shape.clone(), 1.0, None).unwrap());
+    assert_relative_eq!(w, -117331.80047600699, max_relative = 1e-11);
+}

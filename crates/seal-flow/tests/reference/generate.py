@@ -192,7 +192,7 @@ def n_fin_work(p0, pe, t0, g, rg, radius, pitch, heights, gaps, freq, nd, r, amp
 
 
 def stepped_work(p0, pe, t0, g, rg, radii, pitch, heights, gaps, freq, nd, motion, swirl, land_sign=1, normals=None,
-                 exchange=None):
+                 exchange=None, cells=None):
     """A stepped labyrinth (theory manual section 14), in totals: fin j passes
     2 pi R_j H_j, cavity k holds 2 pi Rbar_k s_k L, sigma_k and the Doppler
     ratio at Rbar_k, W = sum 2 pi^2 Rbar_k p_k Im(P_k conj dA_k). The rigid
@@ -200,7 +200,11 @@ def stepped_work(p0, pe, t0, g, rg, radii, pitch, heights, gaps, freq, nd, motio
     chord rule, dA_k = -l_k u(m_k).n_k; r is measured toward the land
     (land_sign = -1 flips it for a land inside the tips). `exchange`: None
     (off), "angular" (section 14: the jet keeps its angular momentum) or
-    "linear" (the upstream swirl as it is, for comparison)."""
+    "linear" (the upstream swirl as it is, for comparison). `cells`
+    (section 15, honeycomb lands): (depths d_k, open fraction, polytropic
+    index n, land speeds U_land_k), the cells' volume ratio
+    phi_k = open d_k / s_k stored as rho'/rho = P/n at the land's frequency
+    w - ND U_land/Rbar_k: the mass row gains i Omega_k (w_land/w) (g/n) phi_k P_k."""
     n = len(gaps)
     uz, ur, th, zc, rc = motion
     m_scaled, pc = multi_fin(p0 / pe, [radii[j] * gaps[j] for j in range(n)], g)
@@ -238,6 +242,10 @@ def stepped_work(p0, pe, t0, g, rg, radii, pitch, heights, gaps, freq, nd, motio
         forcing = dh[k] / gaps[k] - dh[k + 1] / gaps[k + 1] - 1j * g * om * d * da[k] / (heights[k] * pitch)
         inflow = (radii[k - 1] + radii[k]) / 2 / rbar if k > 0 and exchange == "angular" else 1.0
         cavity_rows(rows, rhs, k, nc, gj, g, om, d, sig, forcing, inflow if exchange else None)
+        if cells is not None:
+            depths, open_fraction, n_poly, land = cells
+            phi = open_fraction * depths[k] / heights[k]
+            rows[3 * k][3 * k] += 1j * om * (1 - nd * land[k] / (w * rbar)) * (g / n_poly) * phi
     x = solve(rows, rhs)
     return sum(2 * math.pi ** 2 * (radii[k] + radii[k + 1]) / 2 * p[k + 1] * p0 * x[3 * k].imag * da[k] for k in range(nc))
 
@@ -356,6 +364,24 @@ if __name__ == "__main__":
             wpc = stepped_work(3e5, 1e5, 300.0, 1.4, 287.05, [0.120, 0.122, 0.124, 0.126], L, [5e-3] * 3, [1e-4] * 4,
                                2450.0, nd, (0.0, 0.0, 1.0, -2 * L, 0.10), [40.0, 60.0, 80.0], 1, None, exchange=kind)
             print(f"    stepped reference ND {nd} with the exchange ({kind}): {wpc!r}")
+    # Honeycomb lands (section 15): the first stepped case (land inside, a
+    # mixed motion, swirl) with cells of three depths on a moving land,
+    # isentropic and isothermal, and the riser case at ND 5.
+    for n_poly, label in [(1.4, "isentropic"), (1.0, "isothermal")]:
+        c = stepped_cases[0]
+        cells = ([2e-3, 0.0, 4.5e-3], 0.85, n_poly, [-90.0, -95.0, -100.0])
+        wpc = stepped_work(c["p0"], 1e5, 300.0, 1.4, 287.05, c["radii"], L, c["heights"], c["gaps"], c["freq"], c["nd"],
+                           c["motion"], c["swirl"], c["land_sign"], c["normals"], cells=cells)
+        print(f"    honeycomb {label}, stepped {c['nd']} {c['freq']}: {wpc!r}")
+    c = stepped_cases[2]
+    wpc = stepped_work(c["p0"], 1e5, 300.0, 1.4, 287.05, c["radii"], L, c["heights"], c["gaps"], c["freq"], c["nd"],
+                       c["motion"], c["swirl"], c["land_sign"], c["normals"], cells=([3e-3, 6e-3], 0.9, 1.4, [0.0, 0.0]))
+    print(f"    honeycomb isentropic, riser {c['nd']} {c['freq']}: {wpc!r}")
+    # The theory manual's stepped reference with 2.5 mm cells (section 15).
+    for nd, want in [(0, 552.933980), (4, 839.791142)]:
+        wpc = stepped_work(3e5, 1e5, 300.0, 1.4, 287.05, [0.120, 0.122, 0.124, 0.126], L, [5e-3] * 3, [1e-4] * 4,
+                           2450.0, nd, (0.0, 0.0, 1.0, -2 * L, 0.10), [0.0] * 3, cells=([2.5e-3] * 3, 0.9, 1.4, [0.0] * 3))
+        print(f"    honeycomb stepped reference ND {nd}: {wpc!r} (theory manual {want})")
     for label, args in [("stator (the theory manual's reference)", ("stator", 0.3)), ("interlocking", ("interlocking", 0.3)), ("stator, inlet_ratio 0.6", ("stator", 0.6)),
                         ("rotor, viscosity 2e-5", ("rotor", 0.3, 2e-5))]:
         print(label, ", ".join(f"{u:.6f}" for u in swirl(*args)))
