@@ -24,13 +24,17 @@
 //! - [`drawing_table`]: the nonlinear run with the drawing's instantaneous
 //!   effective gaps against the κ-forced linear W (docs/theory.md §13);
 //! - [`stepped_table`]: the nonlinear chained cavities of a stepped seal
-//!   against the linear W of rigid motions by the chord rule (§14).
+//!   against the linear W of rigid motions by the chord rule (§14);
+//! - [`honeycomb_table`]: the chained cavities with honeycomb cell gas
+//!   against the linear W, and the closed forms with cells against the
+//!   solve (§15).
 //!
 //! Everything here is deterministic: the same code gives the same bytes.
 
 mod closed;
 mod drawing;
 mod grid;
+mod honeycomb;
 mod multi_fin;
 mod proof;
 mod stepped;
@@ -44,6 +48,7 @@ pub use closed::{
 pub use drawing::{DrawingRow, drawing_rows, drawing_table};
 use grid::solve_grid_point;
 pub use grid::{Grid, GridPoint, closed_form, solve_hat};
+pub use honeycomb::{HONEYCOMB_AMPLITUDES, HoneycombRow, cells_closed_form_deviation, honeycomb_rows, honeycomb_table};
 use multi_fin::options_name;
 pub use multi_fin::{ALL_OPTIONS, fin_count_report, multi_fin_equivalence, multi_fin_equivalence_report};
 pub use proof::{PROOF_AMPLITUDES, PROOF_FINS, PROOF_NDS, ProofRow, proof_rows, proof_table};

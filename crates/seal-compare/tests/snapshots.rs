@@ -214,3 +214,22 @@ fn the_n_fin_chain_tends_to_the_linear_work_as_the_amplitude_squared() {
     }
     insta::assert_snapshot!("n_fin_chain_proof_nd0", seal_compare::proof_table(&rows));
 }
+
+#[test]
+fn honeycomb_cells_against_the_nonlinear_run() {
+    // docs/theory.md §15: the chained cavities with cell gas (isentropic or
+    // isothermal, filling with the cavity's enthalpy, emptying with the
+    // cells') tend to the linear W, whose only change is the mass row's
+    // storage; the isentropic reference seal at 1e-5 rad within 2.5e-7
+    // (the theory manual's independent integration: 1.2e-7).
+    let rows = seal_compare::honeycomb_rows();
+    assert_eq!(rows.len(), 15);
+    for case in rows.chunks(3) {
+        let e: Vec<f64> = case.iter().map(|r| (1.0 - r.ratio()).abs()).collect();
+        assert!(e[1] < 2e-6 && e[2] < e[1] / 5.0, "{case:?}");
+    }
+    assert!((1.0 - rows[1].ratio()).abs() < 2.5e-7, "{:?}", rows[1]);
+    let closed = seal_compare::cells_closed_form_deviation();
+    assert!(closed < 1e-12, "{closed:e}");
+    insta::assert_snapshot!("honeycomb_against_the_nonlinear_run", seal_compare::honeycomb_table(&rows, closed));
+}

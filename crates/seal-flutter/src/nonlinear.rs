@@ -115,6 +115,15 @@ pub fn study(
             case.source
         )));
     }
+    // Honeycomb cells (docs/theory.md §15) live in the chained cavities,
+    // which take two fins as well, at ND 0.
+    let cells = case.seal.geometry().honeycomb().is_some();
+    if cells && nd != 0 {
+        return Err(UserError::new(format!(
+            "--nd = {nd} is out of range for {} (honeycomb cells): the chained cavities that hold the cells run at ND 0 only",
+            case.source
+        )));
+    }
     if case.drawing.is_some() && case.seal.fins() == 2 && !case.rotations {
         return Err(UserError::new(format!(
             "{}: transient of two fins from the drawing takes a rigid rotation ([mode] or [[modes]] torsion_centre), not a general shape",
@@ -154,7 +163,7 @@ pub fn study(
         // the swirl carries the pattern at the wave speed) is refused at
         // once instead of after the whole nonlinear run.
         let lin = case.seal.evaluate(mode, Barotropy::HigherOrder, options).map_err(flag_err)?;
-        let nl = match (case.seal.two_fin(), &case.drawing) {
+        let nl = match (case.seal.two_fin().filter(|_| !cells), &case.drawing) {
             // Two fins: the rotation back from its drawn shape (δA = L r),
             // each fin's gap C_d(c) μ(c) c at c = c_j + s.
             (Some(seal), Some(d)) => {

@@ -24,7 +24,11 @@ use std::f64::consts::PI;
 /// δH_j = r − ξ_j, δA_k = L (r − ξ̄_k) with Δq = Δθ). A stepped seal
 /// (docs/theory.md §14) passes 2πR_j A_j through fin j and holds 2πR̄_k V_k in
 /// cavity k: per unit circumference at the reference radius R, fin j's gap
-/// is scaled by R_j/R and cavity k's cross-section by R̄_k/R. Integrated like
+/// is scaled by R_j/R and cavity k's cross-section by R̄_k/R. Honeycomb
+/// cells over cavity k (docs/theory.md §15) hold gas at p_k with the
+/// density ρ_k (p_k/p̄_k)^(1/n) in their constant volume V_h,k, which the
+/// cavity fills with its enthalpy and the cells empty with theirs: the
+/// cavity's equations lose that exchange. Integrated like
 /// [`simulate`](crate::simulate); returns W summed over the cavities (J). Only ND = 0 is
 /// supported here.
 ///
@@ -104,6 +108,22 @@ pub fn simulate_multi_with_gaps(
     let straight = geo.is_straight();
     let scaled = |x: f64, f: f64| if straight { x } else { x * f };
     let vol0: Vec<f64> = geo.heights().iter().enumerate().map(|(k, s)| scaled(s * geo.pitch(), cav_scale[k])).collect();
+    // Honeycomb cells (docs/theory.md §15): per cavity the cells' volume
+    // (rigid with their land, so constant) and polytropic index.
+    let honeycomb = geo.honeycomb();
+    let cell_volume: Vec<f64> = (0..nc).map(|k| geo.cell_ratio(k) * vol0[k]).collect();
+    let index = honeycomb.map_or(g, |h| match h.process() {
+        seal_linear::CellProcess::Isentropic => g,
+        seal_linear::CellProcess::Isothermal => 1.0,
+    });
+    let cells_at = |k: usize| Cells {
+        volume: cell_volume[k],
+        density: seal.cavity_densities()[k],
+        pressure: seal.cavity_pressures()[k],
+        index,
+        gamma: g,
+        r_gas: rg,
+    };
     // Im((re + i im) Δq e^{iωt}) and its time derivative.
     let swing = |(re, im): (f64, f64), t: f64| dq * (re * (w * t).sin() + im * (w * t).cos());
     let rate = |(re, im): (f64, f64), t: f64| dq * w * (re * (w * t).cos() - im * (w * t).sin());
@@ -144,6 +164,12 @@ pub fn simulate_multi_with_gaps(
                 let k = j - 1;
                 let dvol = scaled(rate(area_change[k], t), cav_scale[k]);
                 (dy[2 * k], dy[2 * k + 1]) = cavity_sources(m_in, t_prev, m, t_up, cp, p_up, dvol);
+                if cell_volume[k] > 0.0 {
+                    let vol = vol0[k] + scaled(swing(area_change[k], t), cav_scale[k]);
+                    let (dm, de) = cells_exchange(&cells_at(k), p_up, t_up, vol, dvol, dy[2 * k + 1]);
+                    dy[2 * k] -= dm;
+                    dy[2 * k + 1] -= de;
+                }
                 dw += (p_up - seal.cavity_pressures()[k]) * dvol;
             }
             m_in = m;
@@ -175,4 +201,37 @@ pub fn simulate_multi_with_gaps(
         },
         &mut |_| {},
     )
+}
+
+/// A cavity's honeycomb cells (docs/theory.md §15): their volume, the
+/// steady density and pressure of their gas (the cavity's), the polytropic
+/// index n of its compression, γ and R_g.
+struct Cells {
+    volume: f64,
+    density: f64,
+    pressure: f64,
+    index: f64,
+    gamma: f64,
+    r_gas: f64,
+}
+
+/// The mass and energy a cavity at pressure `p` and temperature `t`
+/// (volume `vol`, changing at `dvol`) gives its cells per unit time, given
+/// its energy source `source_e` without them (d(pV)/dt/(γ−1) = source_e
+/// − the cells' share). The cell gas is at the cavity's pressure with the
+/// density ρ_h0 (p/p̄)^(1/n); so the cells take ṁ_h = C dp/dt, C = V_h ρ_h/(n p),
+/// carrying the cavity's enthalpy when they fill and their own when they
+/// empty. With E = pV/(γ−1), dp/dt solves
+/// dp/dt (V + (γ−1) C c_p T_x) = (γ−1) source_e − p dV/dt, and the sign of
+/// the right side says which way the gas goes (the factor is positive).
+fn cells_exchange(c: &Cells, p: f64, t: f64, vol: f64, dvol: f64, source_e: f64) -> (f64, f64) {
+    let g = c.gamma;
+    let cp = g * c.r_gas / (g - 1.0);
+    let rho = c.density * (p / c.pressure).powf(1.0 / c.index);
+    let capacity = c.volume * rho / (c.index * p);
+    let push = (g - 1.0) * source_e - p * dvol;
+    let t_exchange = if push > 0.0 { t } else { p / (rho * c.r_gas) };
+    let dp = push / (vol + (g - 1.0) * capacity * cp * t_exchange);
+    let m = capacity * dp;
+    (m, m * cp * t_exchange)
 }
