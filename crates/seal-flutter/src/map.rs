@@ -628,6 +628,18 @@ impl DimMap {
             _ => case.modes.first().cloned(),
         }
         .ok_or_else(|| UserError::new("the case has no mode"))?;
+        // Over honeycomb cells a wave at ND != 0 needs the land's speed
+        // (docs/theory.md §15), which a case may leave unknown.
+        let travelling = match axis {
+            DimAxis::NodalDiameter(x, y) => x != 0 || y != 0,
+            DimAxis::Frequency(..) => base.nodal_diameter() != 0,
+        };
+        if travelling && case.seal.geometry().honeycomb().is_some_and(|h| h.land_speed().is_none()) {
+            return Err(UserError::new(format!(
+                "{}: [honeycomb] land_speed is not known (a given [swirl], or interlocking fins) and the map reaches ND != 0, where the cells see their land's frequency: give land_speed (m/s relative to the vibrating part), or map ND 0 only",
+                case.source
+            )));
+        }
         Ok(DimMap {
             seal: case.seal.clone(),
             base,

@@ -229,6 +229,15 @@ fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
         let c: Vec<f64> = d.fins.iter().map(|f| f.clearance).collect();
         row(o, "clearances c_j (from the drawing)", sci_list(&c), "m");
     }
+    if let Some(h) = geometry.honeycomb() {
+        row(o, "honeycomb cell depth d_k (docs/theory.md §15)", sci_list(h.depths()), "m");
+        row(o, "honeycomb open fraction", digits(h.open_fraction(), 5), "–");
+        row(o, "cell gas", h.process().name().to_owned(), "");
+        match h.land_speed() {
+            Some(u) => row(o, "land speed U_land,k (relative to the vibrating part)", list(u, 3), "m/s"),
+            None => row(o, "land speed U_land,k", "not known (ND 0 only)".into(), ""),
+        }
+    }
     let freqs: std::collections::BTreeSet<u64> = case.modes.iter().map(|m| m.frequency().to_bits()).collect();
     row(
         o,
@@ -329,6 +338,10 @@ fn steady_section(o: &mut String, case: &Case, id: &str) {
     if case.swirl_stationary.is_some() {
         o.push_str("<th>estimated U<sub>k</sub>, stationary (m/s)</th>");
     }
+    let cells = s.geometry().honeycomb().is_some();
+    if cells {
+        o.push_str("<th>cell volume ratio φ<sub>k</sub></th>");
+    }
     o.push_str("</tr>\n");
     let (p, rho, h) = (s.cavity_pressures(), s.cavity_densities(), s.h_primes());
     for k in 0..s.cavities() {
@@ -344,9 +357,16 @@ fn steady_section(o: &mut String, case: &Case, id: &str) {
         if let Some(u) = case.swirl_stationary.as_ref().and_then(|u| u.get(k)) {
             let _ = write!(o, "<td>{}</td>", digits(*u, 3));
         }
+        if cells {
+            let _ = write!(o, "<td>{}</td>", digits(s.geometry().cell_ratio(k), 5));
+        }
         o.push_str("</tr>\n");
     }
-    o.push_str("</table>\n</section>\n");
+    o.push_str("</table>\n");
+    if cells {
+        o.push_str("<p>Honeycomb cells (docs/theory.md §15): gas at the cavity's pressure in a volume φ<sub>k</sub> times the cavity's, a capacitance on the cavity; the leakage is that of a smooth land (the cells' effect on it is not modelled).</p>\n");
+    }
+    o.push_str("</section>\n");
 }
 
 /// A complex shape entry: its real part, and its imaginary part where the

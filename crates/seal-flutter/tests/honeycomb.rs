@@ -187,3 +187,66 @@ fn the_cells_are_uncertain_inputs_of_the_monte_carlo() {
         &["open_fraction needs a [honeycomb] section"],
     );
 }
+
+#[test]
+fn the_cells_reach_sweep_points_maps_and_screens() {
+    let cells = "[honeycomb]\ncell_depth = 4.0e-3\nopen_fraction = 0.9\ncell_process = \"isothermal\"\n";
+    // A sweep point (speed 10000 rpm: p0 2e5 Pa, clearance factor 1, swirl
+    // 50 m/s, the Campbell frequencies) is the case run at that point.
+    let sweep = include_str!("../../../examples/sweep.toml").to_owned() + cells;
+    let v = json(&["run", &case_with("sweep-cells.toml", &sweep), "--json"]);
+    let point = &v["sweep"]["points"][2];
+    assert_eq!(point["speed"].as_f64(), Some(10000.0));
+    let head = &sweep[..sweep.find("[mode]").unwrap()];
+    let mut at = head.to_owned();
+    for (nd, f) in [(0, 2420.0), (2, 2330.0), (4, 2550.0), (6, 3070.0)] {
+        at += &format!("[[modes]]\nnd = {nd}\nfrequency = {f}\ntorsion_centre = -1.2e-2\namplitude = 1.0e-4\n");
+    }
+    // The sweep's machine has no [swirl]: its land is at rest in the
+    // vibrating part's frame, which a given swirl must then say.
+    at += &format!("[swirl]\ncavity = 50.0\n{cells}land_speed = 0.0\n");
+    let direct = json(&["run", &case_with("sweep-point.toml", &at), "--json"]);
+    for (m, w) in point["modes"].as_array().unwrap().iter().zip(works(&direct)) {
+        let got = m["work_per_cycle"].as_f64().unwrap();
+        assert!((got / w - 1.0).abs() < 1e-12, "{got} vs {w}");
+    }
+    // Without the cells the point differs: the cells were not dropped.
+    let smooth = json(&["run", "examples/sweep.toml", "--json"]);
+    let w0 = smooth["sweep"]["points"][2]["modes"][2]["work_per_cycle"].as_f64().unwrap();
+    assert!((point["modes"][2]["work_per_cycle"].as_f64().unwrap() / w0 - 1.0).abs() > 0.05);
+    // A map over the case is the case's run at its own modes.
+    let out = common::tmp("cells-map.csv");
+    let csv = common::map_csv(
+        &out,
+        &["--case", "examples/honeycomb.toml", "--n", "3", "--r-range", "-3:3", "--nd-range", "0:8"],
+    );
+    let whole = json(&["run", "examples/honeycomb.toml", "--json"]);
+    for (line, w) in csv.lines().skip(1).take(9).zip(works(&whole)) {
+        let got: f64 = line.split(',').nth(3).unwrap().parse().unwrap();
+        assert!((got / w - 1.0).abs() < 1e-12, "{line} vs {w}");
+    }
+    // An unknown land speed: the map refuses ND != 0 with the case's words.
+    let given =
+        format!("{}[swirl]\ncavity = 30.0\n", example("[honeycomb]\ncell_depth = 3e-3\nopen_fraction = 0.9\n", "[0]"));
+    let path = case_with("given-map.toml", &given);
+    rejected(
+        &[
+            "map",
+            "--case",
+            &path,
+            "--n",
+            "3",
+            "--r-range",
+            "-3:3",
+            "--nd-range",
+            "0:4",
+            "--out",
+            common::tmp("no.csv").to_str().unwrap(),
+        ],
+        &["[honeycomb] land_speed is not known"],
+    );
+    // screen reads the example folder, honeycomb included.
+    let o = run(&["screen", "examples", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("honeycomb.toml"));
+}
