@@ -100,6 +100,29 @@ fn stepped(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, solves, dimensional, multi_fin, stepped);
+/// Honeycomb lands (docs/theory.md §15): one mode of the ten-fin seal of
+/// `multi_fin_mode/*/10` over 3 mm cells on a moving land, by the full and
+/// the summary solve (the cells are one imaginary term on each mass row).
+fn honeycomb(c: &mut Criterion) {
+    use seal_linear::{CellProcess, Honeycomb, Labyrinth, Mode, MultiGeometry, MultiWorkspace};
+    let mut g = c.benchmark_group("linear/honeycomb_mode");
+    let n = 10;
+    let cells = Honeycomb::new(vec![3e-3; n - 1], 0.88, CellProcess::Isentropic, Some(vec![-150.0; n - 1])).unwrap();
+    let geo =
+        MultiGeometry::new(0.12, 7.9e-3, vec![5e-3; n - 1], vec![1e-4; n]).unwrap().with_honeycomb(cells).unwrap();
+    let op = seal_flow::OperatingPoint::new(1e6, 300.0, 1e5).unwrap();
+    let seal = Labyrinth::new(seal_flow::Gas::new(1.4, 287.05).unwrap(), op, geo).unwrap();
+    let mode = Mode::new(2450.0, 6, 3.95e-3, 1e-3, None).unwrap();
+    let mut ws = MultiWorkspace::new();
+    g.bench_function("reused_workspace_10_fins", |b| {
+        b.iter(|| seal.evaluate_in(&mut ws, black_box(&mode), Barotropy::HigherOrder, Options::default()).unwrap())
+    });
+    g.bench_function("summary_10_fins", |b| {
+        b.iter(|| seal.summary_in(&mut ws, black_box(&mode), Barotropy::HigherOrder, Options::default()).unwrap())
+    });
+    g.finish();
+}
+
+criterion_group!(benches, solves, dimensional, multi_fin, stepped, honeycomb);
 
 criterion_main!(benches);

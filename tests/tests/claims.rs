@@ -20,6 +20,30 @@ fn root() -> PathBuf {
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
         "docs/theory.md",
+        "points to 1e-12, `crates/seal-compare`'s honeycomb snapshot)",
+        "crates/seal-compare/tests/snapshots.rs",
+        "honeycomb_cells_against_the_nonlinear_run",
+    ),
+    (
+        "docs/theory.md",
+        "with the block solve to 1e-11 with every barotropy, option and swirl",
+        "crates/seal-linear/tests/honeycomb.rs",
+        "the_two_fin_fast_path_with_cells_is_the_block_solve",
+    ),
+    (
+        "docs/theory.md",
+        "dense LU and the summary solve), `run --json` and Python, to 1e-8.",
+        "crates/seal-flutter/tests/honeycomb.rs",
+        "the_reference_values_come_through_run_json",
+    ),
+    (
+        "docs/theory.md",
+        "the stepped values below, and the library matches it to 1e-11 on a land",
+        "crates/seal-linear/tests/honeycomb.rs",
+        "the_independent_generator_agrees_with_cells_on_stepped_seals",
+    ),
+    (
+        "docs/theory.md",
         "normal within 1e-6 rad of radial (CAD writes cos 90° as 6.1e-17) is taken",
         "crates/seal-flutter/tests/messages.rs",
         "a_normal_within_the_stated_angle_of_radial_is_radial",

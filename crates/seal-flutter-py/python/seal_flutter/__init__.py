@@ -369,7 +369,9 @@ def run(
 
     Any case the command line reads: two or N fins, a stepped seal
     (``geometry.tip_radii``) with rigid motions (``mode.torsion_centre_radius``,
-    ``modes[i].motion``; docs/theory.md section 14), the drawing, swirl.
+    ``modes[i].motion``; docs/theory.md section 14), the drawing, swirl,
+    honeycomb lands (``honeycomb``: cell depth and open fraction;
+    docs/theory.md section 15).
 
     Parameters
     ----------
