@@ -23,6 +23,7 @@
 //! critical swirls; with a `[sweep]` the sweep and Campbell charts; with
 //! `--samples` P(unstable) per mode and the tornado), and the provenance.
 
+mod section;
 use crate::case::Case;
 use crate::error::UserError;
 use crate::run::{RunResult, digits};
@@ -816,6 +817,14 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
         &seal_plot::mode_chart(&chart)?,
         "W per mode against its nodal diameter (red unstable, blue stable), the frequency on the right axis.",
     );
+    if let Some(svg) = section::section_figure(case)? {
+        figure(
+            o,
+            &format!("{prefix}fig-section"),
+            &svg,
+            "The seal as the case describes it: the fins on their carrier, the land facing them and its honeycomb cells hatched to their depth (docs/theory.md §15), the torsion centre's axial position.",
+        );
+    }
     if let Some(svg) = shapes_figure(case, &shapes)? {
         let more = shapes.len().saturating_sub(SHAPES_DRAWN);
         figure(

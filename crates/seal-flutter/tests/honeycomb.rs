@@ -250,3 +250,22 @@ fn the_cells_reach_sweep_points_maps_and_screens() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(String::from_utf8_lossy(&o.stdout).contains("honeycomb.toml"));
 }
+
+#[test]
+fn the_report_draws_the_land_with_its_cells_and_tables_their_ratio() {
+    let out = common::tmp("cells.html");
+    let o = run(&["run", "examples/honeycomb.toml", "--report", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let html = std::fs::read_to_string(&out).unwrap();
+    let section = &html[html.find("id=\"fig-section\"").expect("the section figure")..];
+    let section = &section[..section.find("</figure>").unwrap()];
+    for needle in ["honeycomb cells", "land", "fin carrier", "torsion centre z_c"] {
+        assert!(section.contains(needle), "{needle}");
+    }
+    assert!(html.contains("cell volume ratio φ<sub>k</sub>") && html.contains("<td>0.83150</td>"));
+    assert!(html.contains("honeycomb open fraction"));
+    // A smooth seal's report has no section figure (its bytes are as before).
+    let smooth = common::tmp("smooth.html");
+    assert!(run(&["run", "examples/four-fin.toml", "--report", smooth.to_str().unwrap()]).status.success());
+    assert!(!std::fs::read_to_string(&smooth).unwrap().contains("fig-section"));
+}

@@ -338,11 +338,13 @@ pub fn line_chart(c: &Chart, series: &[Series]) -> Result<String, PlotError> {
 mod campbell;
 mod heat_map;
 mod mode_chart;
+mod sketch;
 mod tornado;
 
 pub use campbell::{Campbell, CampbellPoint, campbell_chart};
 pub use heat_map::{HeatMap, heat_map};
 pub use mode_chart::{ModeChart, ModePoint, mode_chart};
+pub use sketch::{Fill, Sketch, SketchBox, sketch_chart};
 pub use tornado::{Tornado, tornado_chart};
 
 #[cfg(test)]
