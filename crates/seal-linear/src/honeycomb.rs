@@ -98,7 +98,7 @@ impl Honeycomb {
             check::at_least("cell_depth", d, 0.0, "finite and >= 0 m (0 for a smooth land over a cavity)")?;
         }
         let phi = check::finite("open_fraction", open_fraction)?;
-        if !(phi > 0.0 && phi <= 1.0) {
+        if phi <= 0.0 || phi > 1.0 {
             return Err(ParamError { name: "open_fraction", value: phi, range: "in (0, 1]" }.into());
         }
         if let Some(speeds) = &land_speed {

@@ -328,7 +328,7 @@ impl MultiGeometry {
         )?;
         for (c, &d) in honeycomb.depths().iter().enumerate() {
             let ratio = honeycomb.open_fraction() * d / self.heights[c];
-            if !(ratio <= CELL_RATIO_MAX) {
+            if ratio > CELL_RATIO_MAX {
                 return Err(ParamError {
                     name: "cell_depth",
                     value: d,
