@@ -210,7 +210,9 @@ fn the_embedded_default_case_is_examples_paper_fig10() {
 fn every_published_crate_has_its_readme_and_stays_inside_its_folder() {
     // cargo publish packages a crate's own folder only.
     let root = root();
-    for krate in ["seal-flow", "seal-calibrate", "seal-analytic", "seal-linear", "seal-transient", "seal-plot", "seal-flutter"] {
+    for krate in
+        ["seal-flow", "seal-calibrate", "seal-analytic", "seal-linear", "seal-transient", "seal-plot", "seal-flutter"]
+    {
         let dir = root.join("crates").join(krate);
         let manifest = std::fs::read_to_string(dir.join("Cargo.toml")).unwrap();
         assert!(manifest.contains("readme = \"README.md\""), "{krate}: readme");

@@ -33,6 +33,10 @@ pub enum DischargeModel {
     Laby3,
     /// Given values, one per fin (C_d does not depend on the clearance).
     Constant(Vec<f64>),
+    /// The Laby3 polynomial times a factor s > 0, as a calibration to
+    /// measured data gives it (docs/theory.md §16): C_d = s C_d,Laby3(w/c),
+    /// whose κ is Laby3's.
+    ScaledLaby3(f64),
 }
 
 impl DischargeModel {
@@ -270,12 +274,23 @@ fn fin(j: usize, c: f64, w: f64, pitch: f64, model: &DischargeModel, carry: bool
         limit,
     };
     let (cd, dln_cd) = match model {
-        DischargeModel::Laby3 => {
+        DischargeModel::Laby3 | DischargeModel::ScaledLaby3(_) => {
             let (cd, dln_cd) = laby3(s);
             if !(cd.is_finite() && cd > 0.0 && cd <= 1.0) {
                 return Err(outside("Laby3", "C_d", cd, LABY3_CD_LIMIT));
             }
-            (cd, dln_cd)
+            match model {
+                DischargeModel::ScaledLaby3(k) if !(k.is_finite() && *k > 0.0 && k * cd <= 2.0) => {
+                    return Err(ParamError {
+                        name: "cd_scale",
+                        value: *k,
+                        range: "finite, > 0, with cd_scale x C_d <= 2",
+                    }
+                    .into());
+                }
+                DischargeModel::ScaledLaby3(k) => (k * cd, dln_cd),
+                _ => (cd, dln_cd),
+            }
         }
         DischargeModel::Constant(v) => {
             let cd = v[j];
@@ -298,7 +313,8 @@ fn fin(j: usize, c: f64, w: f64, pitch: f64, model: &DischargeModel, carry: bool
     }
     let kappa = 1.0 + dln_cd + dln_mu;
     if !(kappa.is_finite() && kappa > 0.0) {
-        let correlation = if matches!(model, DischargeModel::Laby3) { "Laby3" } else { "Vermes" };
+        let correlation =
+            if matches!(model, DischargeModel::Laby3 | DischargeModel::ScaledLaby3(_)) { "Laby3" } else { "Vermes" };
         return Err(outside(correlation, "kappa = d ln H/d ln c", kappa, "> 0 (opening the clearance opens the gap)"));
     }
     Ok(FinDischarge {

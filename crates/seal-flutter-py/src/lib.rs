@@ -690,7 +690,7 @@ fn effective_gaps(
         e => PyValueError::new_err(py_message(&e)),
     })?;
     let warning = match model {
-        DischargeModel::Laby3 => laby3_fit_warning(&fins),
+        DischargeModel::Laby3 | DischargeModel::ScaledLaby3(_) => laby3_fit_warning(&fins),
         DischargeModel::Constant(_) => None,
     };
     let col = |f: fn(&seal_flow::discharge::FinDischarge) -> f64| fins.iter().map(f).collect::<Vec<f64>>();

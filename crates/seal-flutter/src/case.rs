@@ -608,6 +608,7 @@ impl CaseFile {
             model: DischargeKind::Laby3,
             cd: None,
             carry_over: None,
+            cd_scale: None,
         });
         let cd = match section.cd {
             None => None,
@@ -621,6 +622,15 @@ impl CaseFile {
             }
         };
         let model = DischargeModel::from_name(section.model.name(), cd).map_err(|m| err(format!("[discharge] {m}")))?;
+        let model = match (model, section.cd_scale) {
+            (m, None) => m,
+            (DischargeModel::Laby3, Some(k)) => DischargeModel::ScaledLaby3(k),
+            (_, Some(_)) => {
+                return Err(err(
+                    "[discharge] cd_scale is a factor on the Laby3 C_d (model = \"laby3\"): with model = \"constant\" give the calibrated cd itself".into(),
+                ));
+            }
+        };
         let interlocking = self.swirl.as_ref().and_then(|s| s.fins_on) == Some(FinsOn::Interlocking);
         let carry = match section.carry_over {
             Some(CarryOver::Vermes) if interlocking => {

@@ -24,6 +24,8 @@ pub use seal_flow as flow;
 pub use seal_linear as linear;
 pub use seal_transient as transient;
 
+#[cfg(feature = "report")]
+pub mod calibrate;
 pub mod case;
 #[cfg(feature = "cli")]
 pub mod cli;

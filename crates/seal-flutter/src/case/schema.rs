@@ -139,6 +139,10 @@ pub struct DischargeSection {
     /// `"vermes"` (default; none for interlocking fins) or `"none"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub carry_over: Option<seal_flow::discharge::CarryOver>,
+    /// A factor on the Laby3 C_d (`model = "laby3"`), as `calibrate` fits
+    /// it (docs/theory.md §16).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cd_scale: Option<f64>,
 }
 
 /// `[discharge] model`: how C_d is found (docs/theory.md §13).

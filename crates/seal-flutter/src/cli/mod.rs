@@ -8,6 +8,7 @@ use seal_analytic::Model;
 use seal_linear::Options;
 use std::io::Write;
 
+mod cmd_calibrate;
 mod cmd_critical;
 mod cmd_flow;
 mod cmd_map;
@@ -17,6 +18,7 @@ mod cmd_screen;
 mod cmd_transient;
 pub mod signals;
 
+use cmd_calibrate::{CalibrateArgs, cmd_calibrate};
 use cmd_critical::{CriticalArgs, cmd_critical};
 use cmd_flow::{FlowArgs, cmd_flow};
 use cmd_map::{MapArgs, cmd_map};
@@ -54,6 +56,8 @@ enum Command {
     Screen(ScreenArgs),
     /// Nonlinear time-domain run of a case at one ND (two fins; N fins at ND 0), against the linear W (docs/theory.md section 7).
     Transient(TransientArgs),
+    /// Calibrate a case to measured cavity pressures and leakage: effective gaps or the discharge model, with their uncertainty (docs/theory.md section 16).
+    Calibrate(CalibrateArgs),
 }
 
 /// A number argument: what Rust reads as an `f64`, except a literal that
@@ -178,5 +182,6 @@ pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<Outcome, UserError> {
         Some(Command::Map(a)) => done(cmd_map(&a, out)),
         Some(Command::Screen(a)) => cmd_screen(&a, out),
         Some(Command::Transient(a)) => done(cmd_transient(&a, out)),
+        Some(Command::Calibrate(a)) => done(cmd_calibrate(&a, out)),
     }
 }

@@ -1,0 +1,516 @@
+//! `calibrate`: a case matched to measured cavity pressures and leakage
+//! (docs/theory.md §16), through seal-calibrate.
+//!
+//! The data file is CSV with a header naming its columns, in any order, in
+//! SI units: `p0`, `t0`, `pe` (Pa, K, Pa) and the measurements `m_dot`
+//! (kg/s, the total leakage) and `p1` … `p<N−1>` (Pa, cavity 1 behind fin
+//! 1); optionally `speed` (rad/s, carried along), `set` (a clearance-set
+//! label), `c1` … `c<N>` (that set's clearances, m) and standard deviations
+//! `sd_m_dot`, `sd_p1` …. An empty cell is a measurement not made. Lines
+//! starting with `#` are comments.
+//!
+//! What is fitted follows the case unless the request says otherwise: a
+//! case with effective gaps calibrates its gaps (per clearance set), one
+//! with `clearances` its `[discharge]` model (a constant C_d per fin, or a
+//! scale on the Laby3 C_d). The calibrated case is the case file with the
+//! fitted inputs filled in, under a comment block naming the data's
+//! SHA-256 and the fit.
+
+use crate::case::{CaseFile, DischargeKind, DischargeSection, OneOrManyF64};
+use crate::error::UserError;
+use seal_calibrate::{CalibrationError, Drawn, Fit, Forward, Point, Unknowns, direct_gaps, fit, kappa_from_sets};
+use seal_flow::discharge::CarryOver;
+use serde::Serialize;
+
+/// What is fitted.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FitKind {
+    /// Per-fin effective gaps, per clearance set.
+    Gaps,
+    /// A constant C_d per fin (with the case's carry-over).
+    Cd,
+    /// One scale on the Laby3 C_d.
+    Laby3Scale,
+    /// C_d and μ per fin apart: never identifiable, asked for to be told so.
+    CdMu,
+}
+
+impl FitKind {
+    /// The name the command line and JSON use.
+    pub fn name(self) -> &'static str {
+        match self {
+            FitKind::Gaps => "gaps",
+            FitKind::Cd => "cd",
+            FitKind::Laby3Scale => "laby3-scale",
+            FitKind::CdMu => "cd-mu",
+        }
+    }
+}
+
+/// What the user asks of a calibration.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Request {
+    /// What to fit; `None`: what the case gives.
+    pub fit: Option<FitKind>,
+    /// Carry-over on every fin 2..N or none; `None`: the case's.
+    pub carry_over: Option<CarryOver>,
+}
+
+/// One measured point as read, with its line in the file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// The line of the data file (the header is line 1).
+    pub line: usize,
+    /// The measurements.
+    pub point: Point,
+}
+
+/// The fit of one group of points (a clearance set, or all of them).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SetFit {
+    /// The set's label (`all` without sets).
+    pub label: String,
+    /// The set's clearances, m, when the data give them.
+    pub clearances: Option<Vec<f64>>,
+    /// The data lines of its points.
+    pub lines: Vec<usize>,
+    /// The fit.
+    pub fit: Fit,
+}
+
+/// The least stable mode of a case's run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Least {
+    /// Nodal diameter.
+    pub nd: i32,
+    /// Frequency, Hz.
+    pub frequency: f64,
+    /// W, J.
+    pub work_per_cycle: f64,
+    /// `stable`, `neutral` or `unstable`.
+    pub verdict: &'static str,
+    /// Unstable modes of all.
+    pub unstable_modes: usize,
+    /// Modes.
+    pub modes: usize,
+}
+
+/// What `calibrate` found.
+#[derive(Debug, Clone, Serialize)]
+pub struct Calibration {
+    /// The case file.
+    pub case: String,
+    /// The data file and its SHA-256.
+    pub data: String,
+    /// SHA-256 of the data file's text.
+    pub data_sha256: String,
+    /// What was fitted.
+    pub fit: FitKind,
+    /// The carry-over the fit used (the drawing's fits).
+    pub carry_over: Option<&'static str>,
+    /// One fit per clearance set (gaps), or one for all points.
+    pub sets: Vec<SetFit>,
+    /// κ_j per fin, where known.
+    pub kappa: Vec<Option<f64>>,
+    /// Where κ comes from.
+    pub kappa_source: String,
+    /// The least stable mode before calibration.
+    pub before: Least,
+    /// The same with the calibrated inputs.
+    pub after: Least,
+    /// The calibrated case's warnings, and what the calibration could not do.
+    pub warnings: Vec<String>,
+    /// The calibrated case file's text.
+    #[serde(skip)]
+    pub calibrated_text: String,
+}
+
+/// The columns a data file may have for `fins` fins.
+fn known_column(name: &str, fins: usize) -> bool {
+    let indexed = |prefix: &str, max: usize| {
+        name.strip_prefix(prefix).and_then(|k| k.parse::<usize>().ok()).is_some_and(|k| (1..=max).contains(&k))
+    };
+    ["p0", "t0", "pe", "m_dot", "speed", "set", "sd_m_dot"].contains(&name)
+        || indexed("p", fins - 1)
+        || indexed("sd_p", fins - 1)
+        || indexed("c", fins)
+}
+
+/// The points of a data file (`name` for messages) for a seal of `fins`
+/// fins.
+///
+/// # Errors
+/// One line naming the file, the line and the column: an unknown or
+/// repeated column, a missing p0, t0 or pe column, a cell that is not a
+/// number, a row of the wrong length, or no data row.
+pub fn read_points(text: &str, name: &str, fins: usize) -> Result<Vec<Row>, UserError> {
+    let err = |line: usize, msg: String| UserError::new(format!("{name}: line {line}: {msg}"));
+    let mut lines =
+        text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())).filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let Some((head_line, head)) = lines.next() else {
+        return Err(err(1, "no header: the first line names the columns (p0, t0, pe, m_dot, p1, ...)".into()));
+    };
+    let columns: Vec<String> = head.split(',').map(|c| c.trim().to_ascii_lowercase()).collect();
+    for (i, c) in columns.iter().enumerate() {
+        if !known_column(c, fins) {
+            return Err(err(
+                head_line,
+                format!(
+                    "column '{c}' is unknown: expected p0, t0, pe, m_dot, p1 ... p{}, and optionally speed, set, c1 ... c{fins}, sd_m_dot, sd_p1 ... (a seal of {fins} fins)",
+                    fins - 1
+                ),
+            ));
+        }
+        if columns[..i].contains(c) {
+            return Err(err(head_line, format!("column '{c}' is given twice")));
+        }
+    }
+    for need in ["p0", "t0", "pe"] {
+        if !columns.iter().any(|c| c == need) {
+            return Err(err(
+                head_line,
+                format!("column '{need}' is missing: every point needs p0 (Pa), t0 (K) and pe (Pa)"),
+            ));
+        }
+    }
+    let index = |c: &str| columns.iter().position(|x| x == c);
+    let mut rows = Vec::new();
+    for (line, l) in lines {
+        let cells: Vec<&str> = l.split(',').map(str::trim).collect();
+        if cells.len() != columns.len() {
+            return Err(err(line, format!("{} cells for {} columns", cells.len(), columns.len())));
+        }
+        let number = |c: &str| -> Result<Option<f64>, UserError> {
+            let Some(i) = index(c) else { return Ok(None) };
+            let cell = cells[i];
+            if cell.is_empty() {
+                return Ok(None);
+            }
+            cell.parse::<f64>().map(Some).map_err(|_| err(line, format!("column {c}: '{cell}' is not a number")))
+        };
+        let required = |c: &str| -> Result<f64, UserError> {
+            number(c)?.ok_or_else(|| err(line, format!("column {c} is empty: every point needs p0, t0 and pe")))
+        };
+        let pressures = (1..fins).map(|k| number(&format!("p{k}"))).collect::<Result<Vec<_>, _>>()?;
+        let sd_pressures = (1..fins).map(|k| number(&format!("sd_p{k}"))).collect::<Result<Vec<_>, _>>()?;
+        let clearances = (1..=fins).map(|j| number(&format!("c{j}"))).collect::<Result<Vec<_>, _>>()?;
+        let clearances = match clearances.iter().filter(|c| c.is_some()).count() {
+            0 => None,
+            n if n == fins => Some(clearances.into_iter().flatten().collect()),
+            _ => return Err(err(line, format!("a clearance set gives every clearance c1 ... c{fins}, or none"))),
+        };
+        rows.push(Row {
+            line,
+            point: Point {
+                p0: required("p0")?,
+                t0: required("t0")?,
+                pe: required("pe")?,
+                m_dot: number("m_dot")?,
+                pressures,
+                sd_m_dot: number("sd_m_dot")?,
+                sd_pressures,
+                clearances,
+                set: index("set").map(|i| cells[i].to_owned()).filter(|s| !s.is_empty()),
+            },
+        });
+    }
+    if rows.is_empty() {
+        return Err(err(head_line, "no data row under the header".into()));
+    }
+    Ok(rows)
+}
+
+/// The rows grouped by clearance set, in the order the sets first appear.
+fn sets(rows: &[Row]) -> Vec<(String, Vec<&Row>)> {
+    let mut out: Vec<(String, Vec<&Row>)> = Vec::new();
+    for r in rows {
+        let label = match (&r.point.set, &r.point.clearances) {
+            (Some(s), _) => s.clone(),
+            (None, Some(c)) => c.iter().map(|x| format!("{x:e}")).collect::<Vec<_>>().join("/"),
+            (None, None) => "all".into(),
+        };
+        match out.iter_mut().find(|(l, _)| *l == label) {
+            Some((_, v)) => v.push(r),
+            None => out.push((label, vec![r])),
+        }
+    }
+    out
+}
+
+/// A calibration error as one line naming the data file and, for a bad
+/// measurement, its line and column (`rows` maps the library's row).
+fn message(e: CalibrationError, data: &str, rows: &[&Row]) -> UserError {
+    match e {
+        CalibrationError::Data { row, column, why } => {
+            let line = rows.get(row - 1).map_or(0, |r| r.line);
+            UserError::new(format!("{data}: line {line}, column {column}: {why}"))
+        }
+        other => UserError::new(format!("{data}: {other}")),
+    }
+}
+
+/// The least stable mode of `file`'s run.
+fn least(file: &CaseFile, source: &str) -> Result<(Least, Vec<String>), UserError> {
+    let case = file.validate(source)?;
+    let run = crate::run::evaluate(&case, case.barotropy)?;
+    let l = crate::run::least_stable(&run).ok_or_else(|| UserError::new(format!("{source}: the case has no mode")))?;
+    let unstable = run.modes.iter().filter(|m| m.verdict == seal_linear::Verdict::Unstable).count();
+    Ok((
+        Least {
+            nd: l.nd,
+            frequency: l.frequency,
+            work_per_cycle: l.work_per_cycle,
+            verdict: l.verdict.name(),
+            unstable_modes: unstable,
+            modes: run.modes.len(),
+        },
+        case.warnings,
+    ))
+}
+
+/// Calibrates the case `file` (read from `source`) to the data `data`
+/// (read from `data_name`) as `request` asks.
+///
+/// # Errors
+/// One line naming the file and field: bad data (line and column), a fit
+/// the case cannot take (C_d without clearances), an unidentifiable
+/// problem, or a fit that does not converge.
+pub fn calibrate(
+    file: &CaseFile,
+    source: &str,
+    data: &str,
+    data_name: &str,
+    request: &Request,
+) -> Result<Calibration, UserError> {
+    let case = file.validate(source)?;
+    let seal = &case.seal;
+    let fins = seal.fins();
+    let rows = read_points(data, data_name, fins)?;
+    let forward = if seal.is_stepped() {
+        Forward::stepped(*seal.gas(), seal.tip_radii().to_vec())
+    } else {
+        Forward::straight(*seal.gas(), seal.radius(), fins)
+    };
+    let drawing = case.drawing.as_ref();
+    let kind = request.fit.unwrap_or(match (drawing, file.discharge.as_ref().map(|d| d.model)) {
+        (None, _) => FitKind::Gaps,
+        (Some(_), Some(DischargeKind::Constant)) => FitKind::Cd,
+        (Some(_), _) => FitKind::Laby3Scale,
+    });
+    let carry: Vec<bool> = match (request.carry_over, drawing) {
+        (Some(CarryOver::Vermes), _) => (0..fins).map(|j| j > 0).collect(),
+        (Some(CarryOver::None), _) => vec![false; fins],
+        (None, Some(d)) => d.fins.iter().map(|f| f.carry_over).collect(),
+        (None, None) => vec![false; fins],
+    };
+    let drawn = |what: &str| -> Result<Drawn, UserError> {
+        let d = drawing.ok_or_else(|| {
+            UserError::new(format!(
+                "{source}: --fit {what} fits the discharge model of [geometry] clearances (with tip_width), which the case does not give: fit its effective gaps (--fit gaps)"
+            ))
+        })?;
+        Ok(Drawn {
+            clearances: d.fins.iter().map(|f| f.clearance).collect(),
+            tip_widths: d.fins.iter().map(|f| f.tip_width).collect(),
+            pitch: seal.pitch(),
+            carry_over: carry.clone(),
+        })
+    };
+    let groups = sets(&rows);
+    let mut warnings = Vec::new();
+    let mut fits = Vec::new();
+    let fit_of = |unknowns: &Unknowns, members: &[&Row], start: &[f64]| -> Result<Fit, UserError> {
+        let points: Vec<Point> = members.iter().map(|r| r.point.clone()).collect();
+        fit(&forward, &points, unknowns, start).map_err(|e| message(e, data_name, members))
+    };
+    match kind {
+        FitKind::Gaps => {
+            for (label, members) in &groups {
+                // Start from the direct inversion of the set's first complete point.
+                let start = members
+                    .iter()
+                    .find_map(|r| direct_gaps(&forward, &r.point).ok())
+                    .unwrap_or_else(|| seal.gaps().to_vec());
+                let f = fit_of(&Unknowns::Gaps, members, &start)?;
+                fits.push(SetFit {
+                    label: label.clone(),
+                    clearances: members[0].point.clearances.clone(),
+                    lines: members.iter().map(|r| r.line).collect(),
+                    fit: f,
+                });
+            }
+        }
+        FitKind::Cd | FitKind::Laby3Scale | FitKind::CdMu => {
+            let d = drawn(kind.name())?;
+            let cd: Vec<f64> = drawing.map(|w| w.fins.iter().map(|f| f.cd).collect()).unwrap_or_default();
+            let (unknowns, start) = match kind {
+                FitKind::Cd => (Unknowns::ConstantCd(d), cd),
+                FitKind::Laby3Scale => {
+                    (Unknowns::Laby3Scale(d), vec![file.discharge.as_ref().and_then(|s| s.cd_scale).unwrap_or(1.0)])
+                }
+                _ => {
+                    // C_d over the drawing's μ, and μ's factor 1.
+                    let start = cd.iter().copied().chain(std::iter::repeat_n(1.0, fins)).collect();
+                    (Unknowns::CdAndMu(d), start)
+                }
+            };
+            let all: Vec<&Row> = rows.iter().collect();
+            let f = fit_of(&unknowns, &all, &start)?;
+            fits.push(SetFit {
+                label: "all".into(),
+                clearances: None,
+                lines: all.iter().map(|r| r.line).collect(),
+                fit: f,
+            });
+        }
+    }
+    // The calibrated case file.
+    let mut calibrated = file.clone();
+    let first = &fits[0].fit;
+    match kind {
+        FitKind::Gaps => {
+            let g = &mut calibrated.geometry;
+            (g.gaps, g.gap_inlet, g.gap_exit) = (Some(first.values.clone()), None, None);
+            if g.clearances.is_some() {
+                (g.clearances, g.tip_width, g.tip_widths) = (None, None, None);
+                calibrated.discharge = None;
+                warnings.push("the calibrated case gives effective gaps in place of the clearances: its modes' gap changes are the geometric ones (kappa (H/c) = 1); fit the discharge model (--fit cd or laby3-scale) to keep the drawing's kappa".into());
+            }
+            if fits.len() > 1 {
+                warnings.push(format!(
+                    "the calibrated case takes the gaps of clearance set '{}' (the first of {})",
+                    fits[0].label,
+                    fits.len()
+                ));
+            }
+        }
+        FitKind::Cd | FitKind::Laby3Scale => {
+            let carry_over = Some(if carry.iter().any(|&c| c) { CarryOver::Vermes } else { CarryOver::None });
+            let (model, cd, cd_scale) = match kind {
+                FitKind::Cd => (DischargeKind::Constant, Some(OneOrManyF64::Many(first.values.clone())), None),
+                _ => (DischargeKind::Laby3, None, Some(first.values[0])),
+            };
+            calibrated.discharge = Some(DischargeSection { model, cd, carry_over, cd_scale });
+            if carry.iter().skip(1).any(|&c| !c) && carry.iter().any(|&c| c) {
+                warnings.push("carry-over was fitted on some fins only (the case's default for a stepped seal); the calibrated case's [discharge] carry_over = \"vermes\" forces it on every fin: check".into());
+            }
+        }
+        FitKind::CdMu => {}
+    }
+    // κ: from clearance sets, or from the calibrated discharge model.
+    let with_clearances: Vec<(Vec<f64>, Vec<f64>)> =
+        fits.iter().filter_map(|s| s.clearances.clone().map(|c| (c, s.fit.values.clone()))).collect();
+    let calibrated_case = calibrated.validate(source)?;
+    let (kappa, kappa_source) = if kind == FitKind::Gaps && with_clearances.len() >= 2 {
+        (
+            kappa_from_sets(&with_clearances),
+            format!("from the gaps of {} clearance sets (d ln H/d ln c)", with_clearances.len()),
+        )
+    } else if let Some(d) = &calibrated_case.drawing {
+        (
+            d.fins.iter().map(|f| Some(f.kappa)).collect(),
+            "from the calibrated discharge model (docs/theory.md §13)".into(),
+        )
+    } else {
+        (vec![None; fins], "not known: no data at a second clearance set and no discharge model (steady data at one clearance cannot give kappa)".into())
+    };
+    let data_sha256 = crate::report::sha256_hex(data);
+    let mut head = format!(
+        "# Calibrated by seal-flutter calibrate (docs/theory.md section 16) from\n# {data_name}, SHA-256 {data_sha256}:\n# fit {}, {} measurements, residual norm {:.6e}, condition {:.3e}\n",
+        kind.name(),
+        first.residuals.len(),
+        first.residual_norm,
+        first.condition
+    );
+    for (k, n) in first.names.iter().enumerate() {
+        let se = first.std_errors.as_ref().map_or("-".to_owned(), |s| format!("{:.4e}", s[k]));
+        head += &format!("#   {n} = {:.9e} (standard error {se})\n", first.values[k]);
+    }
+    head += &format!("# kappa {kappa_source}\n");
+    let body = toml::to_string(&calibrated)
+        .map_err(|e| UserError::new(format!("the calibrated case cannot be written: {e}")))?;
+    let (before, _) = least(file, source)?;
+    let (after, case_warnings) = least(&calibrated, source)?;
+    warnings.extend(case_warnings);
+    Ok(Calibration {
+        case: source.to_owned(),
+        data: data_name.to_owned(),
+        data_sha256,
+        fit: kind,
+        carry_over: (kind != FitKind::Gaps).then(|| if carry.iter().any(|&c| c) { "vermes" } else { "none" }),
+        sets: fits,
+        kappa,
+        kappa_source,
+        before,
+        after,
+        warnings,
+        calibrated_text: format!("{head}\n{body}"),
+    })
+}
+
+/// The calibration as `calibrate` prints it.
+pub fn to_text(c: &Calibration) -> String {
+    use std::fmt::Write as _;
+    let mut o = String::new();
+    let _ = writeln!(o, "seal-flutter calibrate: {} with {} (SHA-256 {})", c.case, c.data, &c.data_sha256[..16]);
+    let _ = writeln!(
+        o,
+        "fit: {}{} (docs/theory.md section 16)",
+        c.fit.name(),
+        c.carry_over.map_or(String::new(), |k| format!(", carry-over {k}"))
+    );
+    for s in &c.sets {
+        let f = &s.fit;
+        let _ = writeln!(
+            o,
+            "\nset {} (data lines {}): {} measurements, {} parameters, residual norm {:.4e}, condition {:.3e}, {}",
+            s.label,
+            s.lines.iter().map(usize::to_string).collect::<Vec<_>>().join(", "),
+            f.residuals.len(),
+            f.values.len(),
+            f.residual_norm,
+            f.condition,
+            if f.weighted {
+                "weighted by the given standard deviations"
+            } else {
+                "unweighted (errors from the residual variance)"
+            }
+        );
+        let _ = writeln!(o, "  {:<10} {:>14} {:>14}", "parameter", "value", "std error");
+        for (k, n) in f.names.iter().enumerate() {
+            let se = f.std_errors.as_ref().map_or("-".to_owned(), |s| format!("{:.4e}", s[k]));
+            let _ = writeln!(o, "  {:<10} {:>14.6e} {:>14}", n, f.values[k], se);
+        }
+        if let Some(r) = &f.correlation {
+            let _ = writeln!(o, "  correlation");
+            for row in r {
+                let _ = writeln!(o, "   {}", row.iter().map(|x| format!("{x:+.3}")).collect::<Vec<_>>().join(" "));
+            }
+        }
+        let _ = writeln!(o, "  {:>5} {:<8} {:>14} {:>14} {:>10}", "line", "quantity", "measured", "model", "residual");
+        for (r, line) in f.residuals.iter().map(|r| (r, s.lines.get(r.row - 1).copied().unwrap_or(0))) {
+            let _ = writeln!(
+                o,
+                "  {:>5} {:<8} {:>14.6e} {:>14.6e} {:>+10.3e}",
+                line, r.quantity, r.measured, r.model, r.normalised
+            );
+        }
+    }
+    let kappa: Vec<String> = c.kappa.iter().map(|k| k.map_or("-".into(), |k| format!("{k:.5}"))).collect();
+    let _ = writeln!(o, "\nkappa = d ln H/d ln c per fin: {} ({})", kappa.join(", "), c.kappa_source);
+    let show = |l: &Least| {
+        format!(
+            "{} (ND {} at {:.3} Hz, W = {:+.5e} J; {} of {} modes unstable)",
+            l.verdict.to_uppercase(),
+            l.nd,
+            l.frequency,
+            l.work_per_cycle,
+            l.unstable_modes,
+            l.modes
+        )
+    };
+    let _ = writeln!(o, "verdict before: {}", show(&c.before));
+    let _ = writeln!(o, "verdict after:  {}", show(&c.after));
+    o
+}
