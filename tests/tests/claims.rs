@@ -20,6 +20,12 @@ fn root() -> PathBuf {
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
         "docs/theory.md",
+        "each point, to 1e-12 (unchoked, choked and stepped seals), and a",
+        "crates/seal-calibrate/tests/calibrate.rs",
+        "the_models_own_data_give_back_its_gaps_directly_and_by_least_squares",
+    ),
+    (
+        "docs/theory.md",
         "points to 1e-12, `crates/seal-compare`'s honeycomb snapshot)",
         "crates/seal-compare/tests/snapshots.rs",
         "honeycomb_cells_against_the_nonlinear_run",

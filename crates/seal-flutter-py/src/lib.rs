@@ -705,6 +705,62 @@ fn effective_gaps(
 }
 
 /// The compiled kernels of `seal_flutter`.
+/// `calibrate --json` of a case (as `run` takes it) against CSV data
+/// (`data`, named `data_name`): the JSON document, with the calibrated
+/// case file's text as `calibrated_case`.
+#[pyfunction]
+#[pyo3(signature = (text, name, path, data, data_name, fit, carry_over))]
+#[allow(clippy::too_many_arguments)]
+fn calibrate(
+    py: Python<'_>,
+    text: Option<String>,
+    name: &str,
+    path: Option<std::path::PathBuf>,
+    data: String,
+    data_name: &str,
+    fit: Option<String>,
+    carry_over: Option<String>,
+) -> PyResult<String> {
+    use seal_flutter::calibrate::{FitKind, Request};
+    let fit = match fit.as_deref() {
+        None => None,
+        Some("gaps") => Some(FitKind::Gaps),
+        Some("cd") => Some(FitKind::Cd),
+        Some("laby3-scale") => Some(FitKind::Laby3Scale),
+        Some("cd-mu") => Some(FitKind::CdMu),
+        Some(other) => {
+            return Err(PyValueError::new_err(format!(
+                "fit = '{other}' is unknown: expected 'gaps', 'cd', 'laby3-scale' or 'cd-mu'"
+            )));
+        }
+    };
+    let carry_over = match carry_over.as_deref() {
+        None => None,
+        Some("vermes") => Some(seal_flow::discharge::CarryOver::Vermes),
+        Some("none") => Some(seal_flow::discharge::CarryOver::None),
+        Some(other) => {
+            return Err(PyValueError::new_err(format!(
+                "carry_over = '{other}' is unknown: expected 'vermes' or 'none'"
+            )));
+        }
+    };
+    let (name, data_name) = (name.to_owned(), data_name.to_owned());
+    py.detach(move || {
+        use seal_flutter::case::CaseFile;
+        let (file, source, _) = match (text, path.as_deref()) {
+            (_, Some(p)) => CaseFile::read(Some(p)),
+            (Some(t), None) => CaseFile::parse(&t, &name).map(|f| (f, name.clone(), t)),
+            (None, None) => CaseFile::read(None),
+        }?;
+        let c = seal_flutter::calibrate::calibrate(&file, &source, &data, &data_name, &Request { fit, carry_over })?;
+        let json_err = |e: serde_json::Error| seal_flutter::UserError::new(e.to_string());
+        let mut doc = serde_json::to_value(&c).map_err(json_err)?;
+        doc["calibrated_case"] = serde_json::Value::String(c.calibrated_text.clone());
+        serde_json::to_string(&doc).map_err(json_err)
+    })
+    .map_err(|e: seal_flutter::UserError| PyValueError::new_err(e.to_string()))
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(flow, m)?)?;
@@ -716,5 +772,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(map, m)?)?;
     m.add_function(wrap_pyfunction!(effective_gaps, m)?)?;
+    m.add_function(wrap_pyfunction!(calibrate, m)?)?;
     Ok(())
 }

@@ -682,3 +682,38 @@ def test_run_takes_honeycomb_lands():
         sf.run(dict(base, honeycomb=dict(cells, open_fraction=1.2)))
     with pytest.raises(ValueError, match=r"\[honeycomb\] land_speed"):
         sf.run(dict(base, honeycomb=cells, swirl={"cavity": 40.0}))
+
+
+def test_calibrate_gives_the_cli_numbers_and_takes_columns_as_a_dict():
+    # docs/theory.md section 16: the example's rig data (made with
+    # cd_scale = 0.93) through Python and the command line alike.
+    case, data = ROOT / "examples" / "calibration" / "rig.toml", ROOT / "examples" / "calibration" / "rig.csv"
+    r = sf.calibrate(case, data)
+    cli = cli_json("calibrate", "examples/calibration/rig.toml", "--data", "examples/calibration/rig.csv")
+    assert isinstance(r["sets"][0]["fit"]["values"], np.ndarray)
+    assert r["sets"][0]["fit"]["values"][0] == cli["sets"][0]["fit"]["values"][0]
+    assert abs(r["sets"][0]["fit"]["values"][0] - 0.93) < 1.96 * r["sets"][0]["fit"]["std_errors"][0]
+    assert "cd_scale" in r["calibrated_case"] and r["after"] == cli["after"]
+    # The model's own data as a dict of columns, one pressure not measured:
+    # the gaps of examples/four-fin.toml back to 1e-12.
+    cols = {"p0": [], "t0": [], "pe": [], "m_dot": [], "p1": [], "p2": [], "p3": []}
+    for p0 in (2e5, 3e5, 5e5):
+        s = sf.run(_four_fin(p0))["steady"]
+        for k, v in (("p0", p0), ("t0", 300.0), ("pe", 1e5), ("m_dot", s["m_dot"])):
+            cols[k].append(v)
+        for k, p in enumerate(s["cavity_pressures"]):
+            cols[f"p{k + 1}"].append(p)
+    cols["p2"][1] = float("nan")
+    r = sf.calibrate(_four_fin(3e5), cols)
+    assert r["fit"] == "gaps"
+    assert r["sets"][0]["fit"]["values"] == pytest.approx([1e-4] * 4, rel=1e-12)
+    with pytest.raises(ValueError, match="cannot identify"):
+        sf.calibrate(case, data, fit="cd-mu")
+    with pytest.raises(ValueError, match="fit = 'gap' is unknown"):
+        sf.calibrate(case, data, fit="gap")
+
+
+def _four_fin(p0):
+    return {"gas": {"gamma": 1.4, "r_gas": 287.05}, "operating": {"p0": p0, "t0": 300.0, "pe": 1e5},
+            "geometry": {"radius": 0.12, "pitch": 7.9e-3, "height": 5e-3, "gaps": [1e-4] * 4},
+            "mode": {"frequency": 2450.0, "torsion_centre": 0.0, "nodal_diameters": [0]}}

@@ -10,9 +10,11 @@
 //! | [`analytic`] | seal-analytic | closed forms and stability limits (Eqs. 29–37) |
 //! | [`linear`] | seal-linear | the 3×3 harmonic system (faer), the dimensional seal (Eqs. 13, 18, 21, 32–33) |
 //! | [`transient`] | seal-transient | the nonlinear cavity equations in time, validating the linear layer (docs/theory.md §7) |
+//! | [`calibration`] | seal-calibrate | effective gaps and C_d fitted to measured pressures and leakage (docs/theory.md §16) |
 //!
 //! and adds what an engineer's job needs: [`case`] files, the [`run`]
-//! report and streamed [`map`]s; with the `report` feature SVG plots and
+//! report and streamed [`map`]s; with the `report` feature `calibrate` (a
+//! case matched to a data file); with the `report` feature SVG plots and
 //! the HTML design-review report (the `report` module), and with
 //! the `cli` feature (on by default, required by the binary, and implying
 //! `report`) the command line itself (`cli`). The paper's reproduction (tables, figures, claims) is the
@@ -20,6 +22,7 @@
 //! product carries neither.
 
 pub use seal_analytic as analytic;
+pub use seal_calibrate as calibration;
 pub use seal_flow as flow;
 pub use seal_linear as linear;
 pub use seal_transient as transient;

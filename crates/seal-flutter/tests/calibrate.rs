@@ -136,13 +136,13 @@ fn bad_data_and_impossible_fits_are_refused_naming_line_and_column() {
     let good = "3e5,300,1e5,0.033,2.69e5,2.33e5,1.88e5\n";
     let bad = [
         (format!("p0,t0,pe,m_dot,p1,p2,p3,q\n{good}"), "line 1: column 'q' is unknown"),
-        (format!("t0,pe,m_dot,p1\n300,1e5,0.03,2e5\n"), "column 'p0' is missing"),
+        ("t0,pe,m_dot,p1\n300,1e5,0.03,2e5\n".to_owned(), "column 'p0' is missing"),
         (format!("{head}{good}3e5,300,1e5,abc,,,\n"), "line 3: column m_dot: 'abc' is not a number"),
         (format!("{head}{good}3e5,300,1e5,0.033,2.69e5,2.70e5,1.88e5\n"), "line 3, column p2"),
         (format!("{head}{good}3e5,300,1e5,0.033,2.69e5,2.33e5,0.9e5\n"), "not above pe"),
         (format!("{head}{good}3e5,300,1e5,-0.03,,,\n"), "line 3, column m_dot"),
         (format!("{head}3e5,300,1e5,0.033,,,\n"), "1 measurements cannot fix 4 parameters"),
-        (format!("p0,t0,pe,m_dot,p1,p2,p3,p4\n"), "column 'p4' is unknown"),
+        ("p0,t0,pe,m_dot,p1,p2,p3,p4\n".to_owned(), "column 'p4' is unknown"),
         (head.to_owned(), "no data row"),
     ];
     for (i, (csv, needle)) in bad.iter().enumerate() {

@@ -42,6 +42,7 @@ __all__ = [
     "report",
     "map",
     "effective_gaps",
+    "calibrate",
     "MODELS",
     "ModelRangeWarning",
 ]
@@ -563,3 +564,65 @@ def effective_gaps(
         _warnings.warn(ModelRangeWarning(warning), stacklevel=2)
     keys = ("cd", "carry_over_factor", "kappa", "effective_gap", "gap_sensitivity")
     return {k: _np.asarray(v, dtype=_np.float64) for k, v in zip(keys, cols)}
+
+
+def calibrate(
+    case: _t.Union[str, "_os.PathLike[str]", _t.Dict[str, _t.Any], None],
+    data: _t.Union[str, "_os.PathLike[str]", _t.Dict[str, _t.Any]],
+    fit: _t.Optional[str] = None,
+    carry_over: _t.Optional[str] = None,
+) -> _t.Dict[str, _t.Any]:
+    """Calibrate a case to measured cavity pressures and leakage:
+    ``seal-flutter calibrate CASE --data DATA --json`` (docs/theory.md
+    section 16).
+
+    Parameters
+    ----------
+    case : path, str, dict or None
+        As for :func:`run`.
+    data : path, str or dict
+        The measured points: a CSV file, its text, or a dict of columns
+        (``{"p0": [...], "t0": [...], "pe": [...], "m_dot": [...],
+        "p1": [...], ...}``, NaN or None for a measurement not made), in SI
+        units: Pa, K, kg/s, and optionally ``set``, ``c1`` ... (m),
+        ``sd_m_dot``, ``sd_p1`` ....
+    fit : str, optional
+        ``"gaps"``, ``"cd"``, ``"laby3-scale"`` or ``"cd-mu"``; by default
+        what the case gives (effective gaps, or its ``[discharge]`` model).
+    carry_over : str, optional
+        ``"vermes"`` or ``"none"`` for the drawing's fits; the case's by default.
+
+    Returns
+    -------
+    dict
+        As ``calibrate --json``: ``fit``, ``sets`` (each with ``fit``:
+        ``names``, ``values``, ``std_errors`` and ``correlation`` as NumPy
+        arrays, ``residuals``, ``residual_norm``, ``condition``), ``kappa``,
+        ``kappa_source``, ``before`` and ``after`` (the least stable mode),
+        ``warnings``, and ``calibrated_case`` (the calibrated case file's text).
+    """
+    text, name, path = _case_args(case)
+    if isinstance(data, dict):
+        columns = list(data)
+        rows = zip(*(data[c] for c in columns))
+        cell = lambda v: v if isinstance(v, str) else "" if v is None or v != v else repr(float(v))
+        csv = ",".join(columns) + "\n" + "\n".join(",".join(cell(v) for v in r) for r in rows) + "\n"
+        data_text, data_name = csv, "data (dict)"
+    elif isinstance(data, _os.PathLike) or (isinstance(data, str) and "\n" not in data):
+        data_name = _os.fspath(data)
+        try:
+            with open(data_name, encoding="utf-8") as f:
+                data_text = f.read()
+        except OSError as e:
+            raise ValueError(f"data '{data_name}' cannot be read: {e}") from None
+    elif isinstance(data, str):
+        data_text, data_name = data, "data (text)"
+    else:
+        raise ValueError(f"data: expected a path, CSV text or a dict of columns, got {type(data).__name__}")
+    doc = _json.loads(_core.calibrate(text, name, path, data_text, data_name, fit, carry_over))
+    for s in doc["sets"]:
+        f = s["fit"]
+        for key in ("values", "std_errors", "correlation"):
+            if f.get(key) is not None:
+                f[key] = _np.asarray(f[key], dtype=float)
+    return doc

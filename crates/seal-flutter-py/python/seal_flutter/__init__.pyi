@@ -56,3 +56,10 @@ def effective_gaps(
 ) -> Dict[str, npt.NDArray[np.float64]]: ...
 
 class ModelRangeWarning(UserWarning): ...
+
+def calibrate(
+    case: Union[str, "os.PathLike[str]", Dict[str, Any], None],
+    data: Union[str, "os.PathLike[str]", Dict[str, Any]],
+    fit: Optional[str] = ...,
+    carry_over: Optional[str] = ...,
+) -> Dict[str, Any]: ...
