@@ -265,3 +265,49 @@ fn the_independent_generator_agrees_with_cells_on_stepped_seals() {
     let w = work(&s, 5, |nd| Mode::general(900.0, nd, shape.clone(), 1.0, None).unwrap());
     assert_relative_eq!(w, -117331.80047600699, max_relative = 1e-11);
 }
+
+#[test]
+fn the_critical_swirl_over_cells_is_the_same_by_both_paths_and_moves_with_the_cells() {
+    // The critical swirl scans the same solve: the two-fin fast path and
+    // the block path agree over cells on a moving land, and the cells move
+    // the swirl at which W changes sign.
+    let geo = |cells: bool| {
+        let g = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4, 1e-4]).unwrap();
+        if cells {
+            g.with_honeycomb(Honeycomb::new(vec![3e-3], 0.88, CellProcess::Isentropic, Some(vec![-100.0])).unwrap())
+                .unwrap()
+        } else {
+            g
+        }
+    };
+    let mode = Mode::new(2450.0, 6, 3.95e-3, 1e-3, None).unwrap();
+    let fast = Labyrinth::new(gas(), op(), geo(true)).unwrap();
+    let block = Labyrinth::new_general(gas(), op(), geo(true)).unwrap();
+    let smooth = Labyrinth::new(gas(), op(), geo(false)).unwrap();
+    let (a, b) = (
+        fast.critical_swirl(&mode, Barotropy::HigherOrder, Options::default()).unwrap(),
+        block.critical_swirl(&mode, Barotropy::HigherOrder, Options::default()).unwrap(),
+    );
+    let c = smooth.critical_swirl(&mode, Barotropy::HigherOrder, Options::default()).unwrap();
+    assert!(!a.is_empty() && a.len() == b.len(), "{a:?} {b:?}");
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x - y).abs() < 1e-6 * x.abs().max(1.0), "{a:?} vs {b:?}");
+    }
+    // Every root moves but the frozen wave's, U = ωR/ND, where the momentum
+    // row without the exchange forces P = 0 whatever the cells store.
+    let frozen = 2.0 * std::f64::consts::PI * 2450.0 * 0.12 / 6.0;
+    assert!(a.iter().any(|x| (x - frozen).abs() < 1e-6) && c.iter().any(|x| (x - frozen).abs() < 1e-6));
+    assert!((a[0] - c[0]).abs() > 50.0, "{a:?} vs smooth {c:?}");
+    // W changes sign there.
+    for u in &a {
+        let w = |du: f64| {
+            fast.clone()
+                .with_uniform_swirl(u + du)
+                .unwrap()
+                .evaluate(&mode, Barotropy::HigherOrder, Options::default())
+                .unwrap()
+                .work_per_cycle
+        };
+        assert!(w(-0.5) * w(0.5) < 0.0, "{u}");
+    }
+}
