@@ -59,6 +59,24 @@ pub struct Fit {
     pub evaluations: usize,
 }
 
+impl Fit {
+    /// The parameters at the standard normal draw `z` (one per parameter):
+    /// ln p = ln p̂ + L z with L the Cholesky factor of the logarithms'
+    /// covariance, so that draws of z give the fit's correlated
+    /// distribution (docs/theory.md §16). `None` without a covariance, for
+    /// one that is not positive definite, or a `z` of the wrong length.
+    pub fn draw(&self, z: &[f64]) -> Option<Vec<f64>> {
+        let cov = self.covariance_ln.as_ref()?;
+        let n = self.values.len();
+        if z.len() != n {
+            return None;
+        }
+        let l = DMatrix::from_fn(n, n, |a, b| cov[a][b]).cholesky()?.l();
+        let dx = l * DVector::from_column_slice(z);
+        Some(self.values.iter().zip(dx.iter()).map(|(v, d)| v * d.exp()).collect())
+    }
+}
+
 /// The problem as levenberg-marquardt sees it: x = ln(parameters).
 struct Problem<'a> {
     forward: &'a Forward,

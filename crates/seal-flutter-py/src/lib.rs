@@ -709,7 +709,7 @@ fn effective_gaps(
 /// (`data`, named `data_name`): the JSON document, with the calibrated
 /// case file's text as `calibrated_case`.
 #[pyfunction]
-#[pyo3(signature = (text, name, path, data, data_name, fit, carry_over))]
+#[pyo3(signature = (text, name, path, data, data_name, fit, carry_over, samples, seed))]
 #[allow(clippy::too_many_arguments)]
 fn calibrate(
     py: Python<'_>,
@@ -720,6 +720,8 @@ fn calibrate(
     data_name: &str,
     fit: Option<String>,
     carry_over: Option<String>,
+    samples: Option<usize>,
+    seed: u64,
 ) -> PyResult<String> {
     use seal_flutter::calibrate::{FitKind, Request};
     let fit = match fit.as_deref() {
@@ -752,7 +754,11 @@ fn calibrate(
             (Some(t), None) => CaseFile::parse(&t, &name).map(|f| (f, name.clone(), t)),
             (None, None) => CaseFile::read(None),
         }?;
-        let c = seal_flutter::calibrate::calibrate(&file, &source, &data, &data_name, &Request { fit, carry_over })?;
+        let mut c =
+            seal_flutter::calibrate::calibrate(&file, &source, &data, &data_name, &Request { fit, carry_over })?;
+        if let Some(n) = samples {
+            c.flutter = Some(seal_flutter::calibrate::sample(&c, &file, &source, n, seed)?);
+        }
         let json_err = |e: serde_json::Error| seal_flutter::UserError::new(e.to_string());
         let mut doc = serde_json::to_value(&c).map_err(json_err)?;
         doc["calibrated_case"] = serde_json::Value::String(c.calibrated_text.clone());

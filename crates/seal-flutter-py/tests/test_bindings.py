@@ -707,6 +707,10 @@ def test_calibrate_gives_the_cli_numbers_and_takes_columns_as_a_dict():
     r = sf.calibrate(_four_fin(3e5), cols)
     assert r["fit"] == "gaps"
     assert r["sets"][0]["fit"]["values"] == pytest.approx([1e-4] * 4, rel=1e-12)
+    f = sf.calibrate(case, data, samples=300, seed=3)["flutter"]
+    assert f == cli_json("calibrate", "examples/calibration/rig.toml", "--data", "examples/calibration/rig.csv",
+                         "--samples", "300", "--seed", "3")["flutter"]
+    assert f["samples"] == 300 and f["interval95"][0] <= f["p_flutter"] <= f["interval95"][1]
     with pytest.raises(ValueError, match="cannot identify"):
         sf.calibrate(case, data, fit="cd-mu")
     with pytest.raises(ValueError, match="fit = 'gap' is unknown"):

@@ -121,6 +121,9 @@ pub struct Calibration {
     pub after: Least,
     /// The calibrated case's warnings, and what the calibration could not do.
     pub warnings: Vec<String>,
+    /// P(flutter) with the fitted covariance, with `--samples`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flutter: Option<Flutter>,
     /// The calibrated case file's text.
     #[serde(skip)]
     pub calibrated_text: String,
@@ -366,37 +369,20 @@ pub fn calibrate(
         }
     }
     // The calibrated case file.
-    let mut calibrated = file.clone();
     let first = &fits[0].fit;
-    match kind {
-        FitKind::Gaps => {
-            let g = &mut calibrated.geometry;
-            (g.gaps, g.gap_inlet, g.gap_exit) = (Some(first.values.clone()), None, None);
-            if g.clearances.is_some() {
-                (g.clearances, g.tip_width, g.tip_widths) = (None, None, None);
-                calibrated.discharge = None;
-                warnings.push("the calibrated case gives effective gaps in place of the clearances: its modes' gap changes are the geometric ones (kappa (H/c) = 1); fit the discharge model (--fit cd or laby3-scale) to keep the drawing's kappa".into());
-            }
-            if fits.len() > 1 {
-                warnings.push(format!(
-                    "the calibrated case takes the gaps of clearance set '{}' (the first of {})",
-                    fits[0].label,
-                    fits.len()
-                ));
-            }
-        }
-        FitKind::Cd | FitKind::Laby3Scale => {
-            let carry_over = Some(if carry.iter().any(|&c| c) { CarryOver::Vermes } else { CarryOver::None });
-            let (model, cd, cd_scale) = match kind {
-                FitKind::Cd => (DischargeKind::Constant, Some(OneOrManyF64::Many(first.values.clone())), None),
-                _ => (DischargeKind::Laby3, None, Some(first.values[0])),
-            };
-            calibrated.discharge = Some(DischargeSection { model, cd, carry_over, cd_scale });
-            if carry.iter().skip(1).any(|&c| !c) && carry.iter().any(|&c| c) {
-                warnings.push("carry-over was fitted on some fins only (the case's default for a stepped seal); the calibrated case's [discharge] carry_over = \"vermes\" forces it on every fin: check".into());
-            }
-        }
-        FitKind::CdMu => {}
+    let calibrated = filled(file, kind, &first.values, &carry);
+    if kind == FitKind::Gaps && file.geometry.clearances.is_some() {
+        warnings.push("the calibrated case gives effective gaps in place of the clearances: its modes' gap changes are the geometric ones (kappa (H/c) = 1); fit the discharge model (--fit cd or laby3-scale) to keep the drawing's kappa".into());
+    }
+    if kind == FitKind::Gaps && fits.len() > 1 {
+        warnings.push(format!(
+            "the calibrated case takes the gaps of clearance set '{}' (the first of {})",
+            fits[0].label,
+            fits.len()
+        ));
+    }
+    if kind != FitKind::Gaps && carry.iter().skip(1).any(|&c| !c) && carry.iter().any(|&c| c) {
+        warnings.push("carry-over was fitted on some fins only (the case's default for a stepped seal); the calibrated case's [discharge] carry_over = \"vermes\" forces it on every fin: check".into());
     }
     // κ: from clearance sets, or from the calibrated discharge model.
     let with_clearances: Vec<(Vec<f64>, Vec<f64>)> =
@@ -445,7 +431,140 @@ pub fn calibrate(
         before,
         after,
         warnings,
+        flutter: None,
         calibrated_text: format!("{head}\n{body}"),
+    })
+}
+
+/// `file` with the fitted `values` of `kind` filled in: the gaps (in place
+/// of any clearances), or `[discharge]` with the constant C_d per fin or the
+/// Laby3 scale and the carry-over `carry` used.
+fn filled(file: &CaseFile, kind: FitKind, values: &[f64], carry: &[bool]) -> CaseFile {
+    let mut out = file.clone();
+    match kind {
+        FitKind::Gaps => {
+            let g = &mut out.geometry;
+            (g.gaps, g.gap_inlet, g.gap_exit) = (Some(values.to_vec()), None, None);
+            if g.clearances.is_some() {
+                (g.clearances, g.tip_width, g.tip_widths) = (None, None, None);
+                out.discharge = None;
+            }
+        }
+        FitKind::Cd | FitKind::Laby3Scale => {
+            let carry_over = Some(if carry.iter().any(|&c| c) { CarryOver::Vermes } else { CarryOver::None });
+            let (model, cd, cd_scale) = match kind {
+                FitKind::Cd => (DischargeKind::Constant, Some(OneOrManyF64::Many(values.to_vec())), None),
+                _ => (DischargeKind::Laby3, None, Some(values[0])),
+            };
+            out.discharge = Some(DischargeSection { model, cd, carry_over, cd_scale });
+        }
+        FitKind::CdMu => {}
+    }
+    out
+}
+
+/// P(flutter) of the calibrated case with its parameters drawn from the
+/// fit's covariance (docs/theory.md §16).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Flutter {
+    /// Samples drawn.
+    pub samples: usize,
+    /// The seed.
+    pub seed: u64,
+    /// Samples whose parameters left the model (not counted).
+    pub samples_rejected: usize,
+    /// The fraction of the counted samples with any mode unstable.
+    pub p_flutter: f64,
+    /// Its 95 % Wilson interval.
+    pub interval95: (f64, f64),
+    /// Per mode (ND, frequency in Hz): the fraction in which it is unstable.
+    pub modes: Vec<(i32, f64, f64)>,
+}
+
+/// The 95 % Wilson score interval of `k` successes in `n` trials.
+///
+/// # Examples
+/// ```
+/// let (lo, hi) = seal_flutter::calibrate::wilson(0, 100);
+/// assert_eq!(lo, 0.0);
+/// assert!((hi - 0.036994).abs() < 1e-6); // the "rule of three" is 0.03
+/// assert_eq!(seal_flutter::calibrate::wilson(100, 100).1, 1.0);
+/// ```
+pub fn wilson(k: usize, n: usize) -> (f64, f64) {
+    if n == 0 {
+        return (0.0, 1.0);
+    }
+    let (z, n, p) = (1.959_963_984_540_054, n as f64, k as f64 / n as f64);
+    let centre = (p + z * z / (2.0 * n)) / (1.0 + z * z / n);
+    let half = z * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt() / (1.0 + z * z / n);
+    // The interval holds p itself (rounding at 0 of n or n of n must not
+    // put p outside it).
+    ((centre - half).clamp(0.0, p), (centre + half).clamp(p, 1.0))
+}
+
+/// `samples` draws of the calibrated parameters from the fit's covariance
+/// (ln p ~ N(ln p̂, C), correlated through C's Cholesky factor; `seed`
+/// seeds the one generator), each the case `file` with those parameters
+/// filled in and solved by the summary solve: P(any mode unstable) with
+/// its Wilson interval, and per mode.
+///
+/// # Errors
+/// A fit without a covariance (no degrees of freedom and no standard
+/// deviations), `samples` = 0, or a nominal case that does not run.
+pub fn sample(c: &Calibration, file: &CaseFile, source: &str, samples: usize, seed: u64) -> Result<Flutter, UserError> {
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, StandardNormal};
+    if samples == 0 {
+        return Err(UserError::new("--samples = 0 is out of range: must be an integer >= 1"));
+    }
+    let fit = &c.sets[0].fit;
+    fit.covariance_ln.as_ref().ok_or_else(|| {
+        UserError::new(format!(
+            "{}: --samples needs the fit's covariance, which an exact fit without standard deviations lacks: give more measurements than parameters, or sd_ columns",
+            c.data
+        ))
+    })?;
+    let n = fit.values.len();
+    if fit.draw(&vec![0.0; n]).is_none() {
+        return Err(UserError::new(format!("{}: the fit's covariance is not positive definite", c.data)));
+    }
+    let carry: Vec<bool> = match c.carry_over {
+        Some("vermes") => (0..file.geometry.fins()).map(|j| j > 0).collect(),
+        _ => vec![false; file.geometry.fins()],
+    };
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let nominal = filled(file, c.fit, &fit.values, &carry).validate(source)?;
+    let modes: Vec<(i32, f64)> = nominal.modes.iter().map(|m| (m.nodal_diameter(), m.frequency())).collect();
+    let (mut any, mut counted, mut rejected) = (0usize, 0usize, 0usize);
+    let mut per_mode = vec![0usize; modes.len()];
+    for _ in 0..samples {
+        let z: Vec<f64> = (0..n).map(|_| StandardNormal.sample(&mut rng)).collect();
+        let Some(values) = fit.draw(&z) else {
+            return Err(UserError::new("the fit's covariance is not positive definite"));
+        };
+        let Ok(case) = filled(file, c.fit, &values, &carry).validate(source) else {
+            rejected += 1;
+            continue;
+        };
+        let Ok(summary) = crate::run::summaries(&case, case.barotropy) else {
+            rejected += 1;
+            continue;
+        };
+        counted += 1;
+        let unstable: Vec<bool> = summary.iter().map(|s| s.verdict == seal_linear::Verdict::Unstable).collect();
+        any += usize::from(unstable.iter().any(|&u| u));
+        for (k, u) in unstable.iter().enumerate() {
+            per_mode[k] += usize::from(*u);
+        }
+    }
+    let frac = |k: usize| if counted == 0 { 0.0 } else { k as f64 / counted as f64 };
+    Ok(Flutter {
+        samples,
+        seed,
+        samples_rejected: rejected,
+        p_flutter: frac(any),
+        interval95: wilson(any, counted),
+        modes: modes.iter().zip(&per_mode).map(|(&(nd, f), &k)| (nd, f, frac(k))).collect(),
     })
 }
 
@@ -512,5 +631,20 @@ pub fn to_text(c: &Calibration) -> String {
     };
     let _ = writeln!(o, "verdict before: {}", show(&c.before));
     let _ = writeln!(o, "verdict after:  {}", show(&c.after));
+    if let Some(f) = &c.flutter {
+        let _ = writeln!(
+            o,
+            "P(flutter) with the fitted covariance: {:.4} (95 % Wilson {:.4} to {:.4}) over {} samples (seed {}{})",
+            f.p_flutter,
+            f.interval95.0,
+            f.interval95.1,
+            f.samples - f.samples_rejected,
+            f.seed,
+            if f.samples_rejected > 0 { format!(", {} left the model", f.samples_rejected) } else { String::new() }
+        );
+        for (nd, freq, p) in &f.modes {
+            let _ = writeln!(o, "  ND {nd:>4} at {freq:.3} Hz: P(unstable) {p:.4}");
+        }
+    }
     o
 }

@@ -160,3 +160,60 @@ fn bad_data_and_impossible_fits_are_refused_naming_line_and_column() {
     rejected(&["calibrate", case, "--data", "no/such.csv"], &["--data 'no/such.csv' cannot be read"]);
     rejected(&["calibrate", case, "--data", &data, "--out", "no/such/dir/x.toml"], &["--out"]);
 }
+
+#[test]
+fn p_flutter_from_the_fitted_covariance_is_the_normal_probability_beyond_the_flip() {
+    // The rig's one parameter, the Laby3 scale s, is fitted with ln s ~
+    // N(ln ŝ, σ²). Move the torsion centre so that ND 4 flips exactly at
+    // s* = ŝ e^σ: then P(ND 4 unstable) = Φ(1) or 1 − Φ(1) (= 0.1587),
+    // by the side of s* that ŝ is on. The Monte Carlo over 4000 draws must
+    // give it within 3 binomial standard deviations (0.017).
+    use seal_flutter::calibrate::{Request, calibrate, sample};
+    use seal_flutter::case::CaseFile;
+    let text = include_str!("../../../examples/calibration/rig.toml");
+    let data = include_str!("../../../examples/calibration/rig.csv");
+    let file = CaseFile::parse(text, "rig.toml").unwrap();
+    let c = calibrate(&file, "rig.toml", data, "rig.csv", &Request::default()).unwrap();
+    let (s_hat, se) = (c.sets[0].fit.values[0], c.sets[0].fit.std_errors.as_ref().unwrap()[0]);
+    let sigma = se / s_hat;
+    let case_at = |r: f64, scale: f64| -> String {
+        text.replace("torsion_centre = -9.525e-3", &format!("torsion_centre = {r:e}"))
+            .replace("nodal_diameters = [0, 2, 4, 6]", "nodal_diameters = [4]")
+            .replace("carry_over = \"vermes\"", &format!("carry_over = \"vermes\"\ncd_scale = {scale:e}"))
+    };
+    let w = |r: f64, scale: f64| -> f64 {
+        let f = CaseFile::parse(&case_at(r, scale), "x.toml").unwrap();
+        let case = f.validate("x.toml").unwrap();
+        seal_flutter::run::evaluate(&case, case.barotropy).unwrap().modes[0].work_per_cycle
+    };
+    // The torsion centre where ND 4 flips at s* = ŝ e^σ: bisection on r.
+    let target = s_hat * sigma.exp();
+    let (mut lo, mut hi) = (-2e-2, -1e-2);
+    assert!(w(lo, target).signum() != w(hi, target).signum(), "no flip of ND 4 between the bounds");
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if w(mid, target).signum() == w(lo, target).signum() { lo = mid } else { hi = mid }
+    }
+    let r = 0.5 * (lo + hi);
+    let file_r = CaseFile::parse(&case_at(r, 1.0).replace("\ncd_scale = 1e0", ""), "x.toml").unwrap();
+    let f = sample(&c, &file_r, "x.toml", 4000, 7).unwrap();
+    let unstable_at_hat = w(r, s_hat) > 0.0;
+    let want = if unstable_at_hat { 1.0 - 0.158655 } else { 0.158655 };
+    let got = f.modes[0].2;
+    assert!((got - want).abs() < 3.0 * (want * (1.0 - want) / 4000.0).sqrt(), "P {got} vs {want}");
+    assert!(f.interval95.0 <= f.p_flutter && f.p_flutter <= f.interval95.1);
+    // The same seed gives the same numbers; the CLI says it.
+    assert_eq!(sample(&c, &file_r, "x.toml", 4000, 7).unwrap(), f);
+    let o = run(&[
+        "calibrate",
+        "examples/calibration/rig.toml",
+        "--data",
+        "examples/calibration/rig.csv",
+        "--samples",
+        "200",
+        "--json",
+    ]);
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["flutter"]["samples"].as_u64(), Some(200));
+    assert!(v["flutter"]["p_flutter"].as_f64().unwrap() > 0.99, "the rig's ND 0 and 2 are far from their flip");
+}

@@ -571,6 +571,8 @@ def calibrate(
     data: _t.Union[str, "_os.PathLike[str]", _t.Dict[str, _t.Any]],
     fit: _t.Optional[str] = None,
     carry_over: _t.Optional[str] = None,
+    samples: _t.Optional[int] = None,
+    seed: int = 0,
 ) -> _t.Dict[str, _t.Any]:
     """Calibrate a case to measured cavity pressures and leakage:
     ``seal-flutter calibrate CASE --data DATA --json`` (docs/theory.md
@@ -591,6 +593,10 @@ def calibrate(
         what the case gives (effective gaps, or its ``[discharge]`` model).
     carry_over : str, optional
         ``"vermes"`` or ``"none"`` for the drawing's fits; the case's by default.
+    samples, seed : int, optional
+        Also draw this many samples of the fitted parameters from their
+        covariance and give ``flutter``: P(any mode unstable) of the
+        calibrated case with its 95 % Wilson interval, and per mode.
 
     Returns
     -------
@@ -619,7 +625,10 @@ def calibrate(
         data_text, data_name = data, "data (text)"
     else:
         raise ValueError(f"data: expected a path, CSV text or a dict of columns, got {type(data).__name__}")
-    doc = _json.loads(_core.calibrate(text, name, path, data_text, data_name, fit, carry_over))
+    if samples is not None:
+        samples = _count("samples", samples, 1, 10**9)
+    seed = _count("seed", seed, 0, 2**64 - 1)
+    doc = _json.loads(_core.calibrate(text, name, path, data_text, data_name, fit, carry_over, samples, seed))
     for s in doc["sets"]:
         f = s["fit"]
         for key in ("values", "std_errors", "correlation"):

@@ -62,4 +62,6 @@ def calibrate(
     data: Union[str, "os.PathLike[str]", Dict[str, Any]],
     fit: Optional[str] = ...,
     carry_over: Optional[str] = ...,
+    samples: Optional[int] = ...,
+    seed: int = ...,
 ) -> Dict[str, Any]: ...

@@ -48,6 +48,12 @@ pub(crate) struct CalibrateArgs {
     /// Carry-over for the drawing's fits; by default the case's.
     #[arg(long = "carry-over", value_enum)]
     pub(crate) carry_over: Option<CarryArg>,
+    /// Also draw this many samples of the fitted parameters from their covariance (correlated normals in their logarithms) and give P(flutter) of the calibrated case.
+    #[arg(long)]
+    pub(crate) samples: Option<usize>,
+    /// The seed of --samples (the same seed gives the same numbers).
+    #[arg(long, default_value_t = 0)]
+    pub(crate) seed: u64,
     /// Print one JSON document.
     #[arg(long)]
     pub(crate) json: bool,
@@ -73,7 +79,10 @@ pub(super) fn cmd_calibrate(a: &CalibrateArgs, out: &mut dyn Write) -> Result<()
             CarryArg::None => CarryOver::None,
         }),
     };
-    let c = calibrate(&file, &source, &data, &data_name, &request)?;
+    let mut c = calibrate(&file, &source, &data, &data_name, &request)?;
+    if let Some(n) = a.samples {
+        c.flutter = Some(crate::calibrate::sample(&c, &file, &source, n, a.seed)?);
+    }
     for w in &c.warnings {
         eprintln!("warning: {w}");
     }
