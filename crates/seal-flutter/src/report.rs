@@ -23,6 +23,7 @@
 //! critical swirls; with a `[sweep]` the sweep and Campbell charts; with
 //! `--samples` P(unstable) per mode and the tornado), and the provenance.
 
+mod calibration;
 mod section;
 use crate::case::Case;
 use crate::error::UserError;
@@ -30,6 +31,7 @@ use crate::run::{RunResult, digits};
 use crate::screen::ScreenRow;
 use crate::sweep::Sweep;
 use crate::uncertainty::Uncertainty;
+pub use calibration::calibration_report;
 use seal_linear::Verdict;
 use sha2::{Digest, Sha256};
 use std::fmt::Write as _;

@@ -217,3 +217,43 @@ fn p_flutter_from_the_fitted_covariance_is_the_normal_probability_beyond_the_fli
     assert_eq!(v["flutter"]["samples"].as_u64(), Some(200));
     assert!(v["flutter"]["p_flutter"].as_f64().unwrap() > 0.99, "the rig's ND 0 and 2 are far from their flip");
 }
+
+#[test]
+fn the_calibration_page_shows_the_fit_every_measurement_and_both_verdicts() {
+    let page = tmp("calibration.html");
+    let out = tmp("calibration.toml");
+    let o = run(&[
+        "calibrate",
+        "examples/calibration/rig.toml",
+        "--data",
+        "examples/calibration/rig.csv",
+        "--report",
+        page.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--samples",
+        "100",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let html = std::fs::read_to_string(&page).unwrap();
+    // 24 measurements (6 points x leakage and 3 pressures), one row each.
+    assert_eq!(html.matches("</td><td class=\"l\">p").count() + html.matches("</td><td class=\"l\">m_dot").count(), 24);
+    for needle in ["cd_scale", "fig-pressures-all", "as given", "calibrated", "P(flutter)", "SHA-256"] {
+        assert!(html.contains(needle), "{needle}");
+    }
+    assert!(!html.contains("<script"), "self-contained, no script");
+    // A report that cannot be written leaves no calibrated case either.
+    let fresh = tmp("never.toml");
+    let o = run(&[
+        "calibrate",
+        "examples/calibration/rig.toml",
+        "--data",
+        "examples/calibration/rig.csv",
+        "--report",
+        "no/such/dir/page.html",
+        "--out",
+        fresh.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!fresh.exists());
+}

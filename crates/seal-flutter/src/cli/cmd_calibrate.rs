@@ -48,6 +48,9 @@ pub(crate) struct CalibrateArgs {
     /// Carry-over for the drawing's fits; by default the case's.
     #[arg(long = "carry-over", value_enum)]
     pub(crate) carry_over: Option<CarryArg>,
+    /// Write the calibration page (the fit, every measurement against the model, the pressure lines, the verdict before and after) as HTML.
+    #[arg(long, value_name = "FILE.html")]
+    pub(crate) report: Option<PathBuf>,
     /// Also draw this many samples of the fitted parameters from their covariance (correlated normals in their logarithms) and give P(flutter) of the calibrated case.
     #[arg(long)]
     pub(crate) samples: Option<usize>,
@@ -60,9 +63,11 @@ pub(crate) struct CalibrateArgs {
 }
 
 pub(super) fn cmd_calibrate(a: &CalibrateArgs, out: &mut dyn Write) -> Result<(), UserError> {
-    if let Some(path) = &a.out {
-        check_outputs(&[("--out", path.as_path())], &[("case file", a.case.as_path()), ("--data", a.data.as_path())])?;
-    }
+    let outputs: Vec<(&str, &std::path::Path)> = [("--out", &a.out), ("--report", &a.report)]
+        .into_iter()
+        .filter_map(|(flag, p)| p.as_deref().map(|p| (flag, p)))
+        .collect();
+    check_outputs(&outputs, &[("case file", a.case.as_path()), ("--data", a.data.as_path())])?;
     let (file, source) = CaseFile::load(Some(&a.case))?;
     let data_name = a.data.display().to_string();
     let data = std::fs::read_to_string(&a.data)
@@ -86,8 +91,13 @@ pub(super) fn cmd_calibrate(a: &CalibrateArgs, out: &mut dyn Write) -> Result<()
     for w in &c.warnings {
         eprintln!("warning: {w}");
     }
+    // Every output is made before the first is written.
+    let page = a.report.as_ref().map(|_| crate::report::calibration_report(&c)).transpose()?;
     if let Some(path) = &a.out {
         write_atomic(path, c.calibrated_text.as_bytes())?;
+    }
+    if let (Some(path), Some(page)) = (&a.report, &page) {
+        write_atomic(path, page.as_bytes())?;
     }
     let text = if a.json { crate::documents::to_pretty(&c)? } else { to_text(&c) };
     emit(out, &text)
