@@ -481,6 +481,25 @@ pub struct Flutter {
     pub modes: Vec<(i32, f64, f64)>,
 }
 
+impl Flutter {
+    /// P(flutter) in words, as the text and the page say it.
+    pub fn sentence(&self) -> String {
+        format!(
+            "P(flutter) of the calibrated case with the fitted covariance: {:.4} (95 % Wilson {:.4} to {:.4}) over {} samples (seed {}{})",
+            self.p_flutter,
+            self.interval95.0,
+            self.interval95.1,
+            self.samples - self.samples_rejected,
+            self.seed,
+            if self.samples_rejected > 0 {
+                format!(", {} left the model", self.samples_rejected)
+            } else {
+                String::new()
+            }
+        )
+    }
+}
+
 /// The 95 % Wilson score interval of `k` successes in `n` trials.
 ///
 /// # Examples
@@ -632,16 +651,7 @@ pub fn to_text(c: &Calibration) -> String {
     let _ = writeln!(o, "verdict before: {}", show(&c.before));
     let _ = writeln!(o, "verdict after:  {}", show(&c.after));
     if let Some(f) = &c.flutter {
-        let _ = writeln!(
-            o,
-            "P(flutter) with the fitted covariance: {:.4} (95 % Wilson {:.4} to {:.4}) over {} samples (seed {}{})",
-            f.p_flutter,
-            f.interval95.0,
-            f.interval95.1,
-            f.samples - f.samples_rejected,
-            f.seed,
-            if f.samples_rejected > 0 { format!(", {} left the model", f.samples_rejected) } else { String::new() }
-        );
+        let _ = writeln!(o, "{}", f.sentence());
         for (nd, freq, p) in &f.modes {
             let _ = writeln!(o, "  ND {nd:>4} at {freq:.3} Hz: P(unstable) {p:.4}");
         }

@@ -33,15 +33,7 @@ pub fn calibration_report(c: &Calibration) -> Result<String, UserError> {
         verdict(&c.after)
     );
     if let Some(f) = &c.flutter {
-        let _ = writeln!(
-            o,
-            "<p>P(flutter) of the calibrated case with the fitted covariance: {:.4} (95 % Wilson {:.4} to {:.4}) over {} samples, seed {}.</p>",
-            f.p_flutter,
-            f.interval95.0,
-            f.interval95.1,
-            f.samples - f.samples_rejected,
-            f.seed
-        );
+        let _ = writeln!(o, "<p>{}.</p>", escape(&f.sentence()));
     }
     o.push_str("</section>\n");
     let _ = writeln!(
