@@ -675,6 +675,13 @@ def test_run_takes_honeycomb_lands():
     assert works(dict(base, honeycomb=dict(cells, cell_depth=[3e-3, 0.0, 3e-3])))[1] == pytest.approx(104.566092, rel=1e-8)
     r = sf.run(dict(base, honeycomb=cells))
     assert r["steady"]["honeycomb"]["cell_volume_ratio"] == pytest.approx([0.8314961] * 3, rel=1e-7)
+    # The stepped seal of section 14 over 2.5 mm cells (phi_k = 0.45).
+    stepped = {"gas": base["gas"], "operating": base["operating"],
+               "geometry": {"tip_radii": [0.120, 0.122, 0.124, 0.126], "pitch": 7.9e-3, "height": 5e-3, "gaps": [1e-4] * 4},
+               "mode": {"frequency": 2450.0, "torsion_centre": -15.8e-3, "torsion_centre_radius": 0.10,
+                        "nodal_diameters": [0, 4], "amplitude": 1e-5},
+               "honeycomb": {"cell_depth": 2.5e-3, "open_fraction": 0.9}}
+    assert works(stepped) == pytest.approx([552.933980, 839.791142], rel=1e-8)
     # The example file gives what the command line gives.
     assert sf.run(ROOT / "examples" / "honeycomb.toml")["modes"] == cli_json("run", "examples/honeycomb.toml")["modes"]
     # Bad cells: the command line's one line, as a ValueError.
@@ -713,6 +720,8 @@ def test_calibrate_gives_the_cli_numbers_and_takes_columns_as_a_dict():
     assert f["samples"] == 300 and f["interval95"][0] <= f["p_flutter"] <= f["interval95"][1]
     with pytest.raises(ValueError, match="cannot identify"):
         sf.calibrate(case, data, fit="cd-mu")
+    with pytest.raises(ValueError, match="one value per point"):
+        sf.calibrate(_four_fin(3e5), dict(cols, p1=cols["p1"][:2]))
     with pytest.raises(ValueError, match="fit = 'gap' is unknown"):
         sf.calibrate(case, data, fit="gap")
 

@@ -610,6 +610,9 @@ def calibrate(
     text, name, path = _case_args(case)
     if isinstance(data, dict):
         columns = list(data)
+        lengths = {c: len(data[c]) for c in columns}
+        if len(set(lengths.values())) > 1:
+            raise ValueError(f"data: every column needs one value per point, got lengths {lengths}")
         rows = zip(*(data[c] for c in columns))
         cell = lambda v: v if isinstance(v, str) else "" if v is None or v != v else repr(float(v))
         csv = ",".join(columns) + "\n" + "\n".join(",".join(cell(v) for v in r) for r in rows) + "\n"
