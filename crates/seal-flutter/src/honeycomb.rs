@@ -84,18 +84,13 @@ pub fn with_cells(
             ));
         }
     };
-    let radii: Vec<f64> = (0..nc).map(|c| cavity_radius(&geometry, c)).collect();
+    let radii: Vec<f64> = (0..nc).map(|c| geometry.mean_radius(c)).collect();
     let land_speed = match &h.land_speed {
         Some(u) => Some(u.0.to_vec(nc).ok_or_else(|| count("land_speed", u.0.len()))?),
         None => land_speed_of(swirl, &radii),
     };
     let cells = Honeycomb::new(depths, open, h.cell_process.unwrap_or_default(), land_speed).map_err(library)?;
     geometry.with_honeycomb(cells).map_err(library)
-}
-
-/// R̄_k of cavity `c`: R for a straight seal, the mean tip radius otherwise.
-fn cavity_radius(geometry: &MultiGeometry, c: usize) -> f64 {
-    if geometry.is_straight() { geometry.radius() } else { geometry.cavity_radius(c) }
 }
 
 /// The warnings of what §15 leaves out, for a seal over cells: the swirl

@@ -133,6 +133,7 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
     // largest k d per cavity, with the mode it is reached at.
     let mut deep: Vec<(usize, f64, i32, f64)> = Vec::new();
     let cells = seal.geometry().honeycomb();
+    let radii = seal.cavity_radii();
     for m in modes {
         // Every refusal below names the mode the same way.
         let refuse = |what: String| {
@@ -172,7 +173,6 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
                     "over honeycomb cells at ND != 0 the land's speed relative to the vibrating part is needed, and [swirl] does not give it (a given swirl, or fins_on = \"interlocking\"): give [honeycomb] land_speed (m/s; 0 when the land is part of the vibrating part), or [swirl] rotor_speed with fins_on and vibrating (docs/theory.md §15)".into(),
                 ));
             };
-            let radii = seal.cavity_radii();
             for (c, &d) in cells.depths().iter().enumerate() {
                 let u = speeds.get(c).copied().unwrap_or(0.0);
                 let kd = (m.omega() - f64::from(nd) * u / radii[c]).abs() * d / a_c;

@@ -69,12 +69,6 @@ impl From<Seal> for Labyrinth {
     }
 }
 
-/// The mean radius R̄_k of cavity `c`: R itself for a straight seal (the
-/// reference radius, not the mean of equal tip radii re-added).
-fn mean_radius(geometry: &MultiGeometry, c: usize) -> f64 {
-    if geometry.is_straight() { geometry.radius() } else { geometry.cavity_radius(c) }
-}
-
 /// R̄_{k−1}/R̄_k of every cavity (1 for the first): the jet brings the
 /// upstream cavity's angular momentum (docs/theory.md §14); empty for a
 /// straight seal, where every factor is 1.
@@ -94,7 +88,7 @@ fn work_weights(geometry: &MultiGeometry, steady: &SteadyLabyrinth) -> Vec<f64> 
         .map(|c| {
             2.0 * PI
                 * PI
-                * mean_radius(geometry, c)
+                * geometry.mean_radius(c)
                 * steady.cavity_pressures[c]
                 * geometry.heights()[c]
                 * geometry.pitch()
@@ -169,7 +163,7 @@ impl Labyrinth {
     /// Mean radius R̄_k = (R_k + R_{k+1})/2 of every cavity, m (all R for a
     /// straight seal; docs/theory.md §14).
     pub fn cavity_radii(&self) -> Vec<f64> {
-        (0..self.cavities()).map(|c| mean_radius(&self.geometry, c)).collect()
+        (0..self.cavities()).map(|c| self.geometry.mean_radius(c)).collect()
     }
 
     /// Whether the fins sit at different radii (a stepped seal, §14).
@@ -530,8 +524,9 @@ impl Labyrinth {
         ws.omega.extend((0..nc).map(|c| self.omega_of(c, w)));
         // The Doppler ratio ω_f,k/ω = 1 − ND U_k/(ω R̄_k) and σ_k (§9, §14).
         ws.doppler.clear();
-        ws.doppler
-            .extend(swirl.iter().enumerate().map(|(c, u)| 1.0 - nd * u / (w * geo.radius() * self.radius_ratio(c))));
+        // The same shift for the land's frequency (§15): 1 − ND U_land,k/(ω R̄_k).
+        let shifted = |c: usize, u: f64| 1.0 - nd * u / (w * geo.radius() * self.radius_ratio(c));
+        ws.doppler.extend(swirl.iter().enumerate().map(|(c, &u)| shifted(c, u)));
         ws.sigma.clear();
         ws.sigma.extend((0..nc).map(|c| sigma / self.radius_ratio(c)));
         // The cells' storage at the frequency the land sees (§15):
@@ -540,11 +535,9 @@ impl Labyrinth {
         if let Some(cells) = geo.honeycomb() {
             let factor = cells.process().storage_factor(self.gas.gamma());
             let speeds = land_speed(cells, mode.nodal_diameter())?;
-            ws.cells.extend((0..nc).map(|c| {
-                let u = speeds.map_or(0.0, |s| s[c]);
-                let land = 1.0 - nd * u / (w * geo.radius() * self.radius_ratio(c));
-                ws.omega[c] * land * factor * geo.cell_ratio(c)
-            }));
+            ws.cells.extend(
+                (0..nc).map(|c| ws.omega[c] * shifted(c, speeds.map_or(0.0, |s| s[c])) * factor * geo.cell_ratio(c)),
+            );
         }
         ws.a.clear();
         ws.fv.clear();

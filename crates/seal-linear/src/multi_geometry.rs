@@ -383,6 +383,15 @@ impl MultiGeometry {
         self.land_normals.as_ref().and_then(|n| n.get(j)).is_some_and(|&n| normal_faces_riser(n, self.land))
     }
 
+    /// The mean radius R̄_k of cavity `c` (0-based) that the rows use, m:
+    /// the reference radius R itself for a straight seal (not the mean of
+    /// equal tip radii re-added, which can differ from R in its last bit),
+    /// [`Self::cavity_radius`] for a stepped one.
+    #[inline]
+    pub fn mean_radius(&self, c: usize) -> f64 {
+        if self.straight { self.radius } else { self.cavity_radius(c) }
+    }
+
     /// Mean radius R̄_k = (R_k + R_{k+1})/2 of cavity `c` (0-based), m.
     #[inline]
     pub fn cavity_radius(&self, c: usize) -> f64 {
