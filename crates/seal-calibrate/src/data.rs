@@ -53,6 +53,12 @@ impl Point {
     }
 }
 
+/// Whether the data give standard deviations (row 1 decides; the others
+/// must follow it, [`check_points`]).
+pub(crate) fn weighted(points: &[Point]) -> bool {
+    points.first().is_some_and(|p| p.sd_m_dot.is_some() || p.sd_pressures.iter().any(Option::is_some))
+}
+
 /// Checks `points` for a seal of `fins` fins: finite positive values, an
 /// exit below the supply, a leakage above 0, N − 1 cavity pressures each
 /// between the exit and the supply and falling along the flow
@@ -72,7 +78,7 @@ pub fn check_points(points: &[Point], fins: usize, parameters: usize) -> Result<
             Err(bad(row, column, format!("{v} {unit} must be finite and > 0")))
         }
     };
-    let weighted = points.first().is_some_and(|p| p.sd_m_dot.is_some() || p.sd_pressures.iter().any(Option::is_some));
+    let weighted = weighted(points);
     for (i, p) in points.iter().enumerate() {
         let row = i + 1;
         positive(row, "p0", p.p0, "Pa")?;

@@ -181,8 +181,8 @@ pub fn fit(forward: &Forward, points: &[Point], unknowns: &Unknowns, initial: &[
     let names = unknowns.names(forward.fins());
     let x0 = DVector::from_iterator(n, initial.iter().map(|v| v.ln()));
     let mut problem = Problem { forward, points, unknowns, x: x0.clone(), r: None };
-    problem.set_params(&x0);
-    problem.evaluate(&x0)?;
+    // The residuals at the start, with the error where the model fails there.
+    problem.r = Some(problem.evaluate(&x0)?.0);
     // Identifiability first: a rank-deficient problem is told, not fitted.
     identifiable(&problem, &names)?;
     let (problem, report) = LevenbergMarquardt::new()
@@ -194,10 +194,9 @@ pub fn fit(forward: &Forward, points: &[Point], unknowns: &Unknowns, initial: &[
     if !report.termination.was_successful() {
         return Err(CalibrationError::NoConvergence(format!("{:?}", report.termination)));
     }
-    let condition = identifiable(&problem, &names)?;
+    let (condition, j) = identifiable(&problem, &names)?;
     let (r, what) = problem.evaluate(&problem.x)?;
-    let j = problem.jacobian_at(&problem.x).ok_or_else(|| CalibrationError::NoConvergence("no Jacobian".into()))?;
-    let weighted = points.first().is_some_and(|p| p.sd_m_dot.is_some() || p.sd_pressures.iter().any(Option::is_some));
+    let weighted = crate::data::weighted(points);
     let (m, rss) = (r.len(), r.norm_squared());
     let scale = if weighted { Some(1.0) } else { (m > n).then(|| rss / (m - n) as f64) };
     let values: Vec<f64> = problem.x.iter().map(|v| v.exp()).collect();
@@ -227,11 +226,11 @@ pub fn fit(forward: &Forward, points: &[Point], unknowns: &Unknowns, initial: &[
     })
 }
 
-/// σ_max/σ_min of the Jacobian at the problem's parameters, or the
-/// parameters of its null direction.
-fn identifiable(problem: &Problem<'_>, names: &[String]) -> Result<f64, CalibrationError> {
+/// σ_max/σ_min of the Jacobian at the problem's parameters, with the
+/// Jacobian; or the parameters of its null direction.
+fn identifiable(problem: &Problem<'_>, names: &[String]) -> Result<(f64, DMatrix<f64>), CalibrationError> {
     let j = problem.jacobian_at(&problem.x).ok_or_else(|| CalibrationError::NoConvergence("no Jacobian".into()))?;
-    let svd = j.svd(false, true);
+    let svd = j.clone().svd(false, true);
     let s = &svd.singular_values;
     let (max, min) = (s.max(), s.min());
     let condition = if min > 0.0 { max / min } else { f64::INFINITY };
@@ -242,5 +241,5 @@ fn identifiable(problem: &Problem<'_>, names: &[String]) -> Result<f64, Calibrat
         let parameters = names.iter().zip(row.iter()).filter(|(_, v)| v.abs() > 0.1).map(|(n, _)| n.clone()).collect();
         return Err(CalibrationError::Unidentifiable { parameters, condition });
     }
-    Ok(condition)
+    Ok((condition, j))
 }

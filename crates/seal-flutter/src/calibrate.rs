@@ -127,6 +127,9 @@ pub struct Calibration {
     /// The calibrated case file's text.
     #[serde(skip)]
     pub calibrated_text: String,
+    /// Per fin, whether the fit used carry-over (what `carry_over` says).
+    #[serde(skip)]
+    carry: Vec<bool>,
 }
 
 /// The columns a data file may have for `fins` fins.
@@ -253,23 +256,20 @@ fn message(e: CalibrationError, data: &str, rows: &[&Row]) -> UserError {
     }
 }
 
-/// The least stable mode of `file`'s run.
-fn least(file: &CaseFile, source: &str) -> Result<(Least, Vec<String>), UserError> {
-    let case = file.validate(source)?;
-    let run = crate::run::evaluate(&case, case.barotropy)?;
-    let l = crate::run::least_stable(&run).ok_or_else(|| UserError::new(format!("{source}: the case has no mode")))?;
+/// The least stable mode of `case`'s run.
+fn least(case: &crate::case::Case) -> Result<Least, UserError> {
+    let run = crate::run::evaluate(case, case.barotropy)?;
+    let l = crate::run::least_stable(&run)
+        .ok_or_else(|| UserError::new(format!("{}: the case has no mode", case.source)))?;
     let unstable = run.modes.iter().filter(|m| m.verdict == seal_linear::Verdict::Unstable).count();
-    Ok((
-        Least {
-            nd: l.nd,
-            frequency: l.frequency,
-            work_per_cycle: l.work_per_cycle,
-            verdict: l.verdict.name(),
-            unstable_modes: unstable,
-            modes: run.modes.len(),
-        },
-        case.warnings,
-    ))
+    Ok(Least {
+        nd: l.nd,
+        frequency: l.frequency,
+        work_per_cycle: l.work_per_cycle,
+        verdict: l.verdict.name(),
+        unstable_modes: unstable,
+        modes: run.modes.len(),
+    })
 }
 
 /// Calibrates the case `file` (read from `source`) to the data `data`
@@ -416,15 +416,15 @@ pub fn calibrate(
     head += &format!("# kappa {kappa_source}\n");
     let body = toml::to_string(&calibrated)
         .map_err(|e| UserError::new(format!("the calibrated case cannot be written: {e}")))?;
-    let (before, _) = least(file, source)?;
-    let (after, case_warnings) = least(&calibrated, source)?;
-    warnings.extend(case_warnings);
+    let (before, after) = (least(&case)?, least(&calibrated_case)?);
+    warnings.extend(calibrated_case.warnings.iter().cloned());
     Ok(Calibration {
         case: source.to_owned(),
         data: data_name.to_owned(),
         data_sha256,
         fit: kind,
         carry_over: (kind != FitKind::Gaps).then(|| if carry.iter().any(|&c| c) { "vermes" } else { "none" }),
+        carry,
         sets: fits,
         kappa,
         kappa_source,
@@ -547,12 +547,9 @@ pub fn sample(c: &Calibration, file: &CaseFile, source: &str, samples: usize, se
     if fit.draw(&vec![0.0; n]).is_none() {
         return Err(UserError::new(format!("{}: the fit's covariance is not positive definite", c.data)));
     }
-    let carry: Vec<bool> = match c.carry_over {
-        Some("vermes") => (0..file.geometry.fins()).map(|j| j > 0).collect(),
-        _ => vec![false; file.geometry.fins()],
-    };
+    let carry = &c.carry;
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-    let nominal = filled(file, c.fit, &fit.values, &carry).validate(source)?;
+    let nominal = filled(file, c.fit, &fit.values, carry).validate(source)?;
     let modes: Vec<(i32, f64)> = nominal.modes.iter().map(|m| (m.nodal_diameter(), m.frequency())).collect();
     let (mut any, mut counted, mut rejected) = (0usize, 0usize, 0usize);
     let mut per_mode = vec![0usize; modes.len()];
@@ -561,7 +558,7 @@ pub fn sample(c: &Calibration, file: &CaseFile, source: &str, samples: usize, se
         let Some(values) = fit.draw(&z) else {
             return Err(UserError::new("the fit's covariance is not positive definite"));
         };
-        let Ok(case) = filled(file, c.fit, &values, &carry).validate(source) else {
+        let Ok(case) = filled(file, c.fit, &values, carry).validate(source) else {
             rejected += 1;
             continue;
         };

@@ -610,16 +610,14 @@ impl CaseFile {
             carry_over: None,
             cd_scale: None,
         });
-        let cd = match section.cd {
+        let cd = match &section.cd {
             None => None,
-            Some(OneOrManyF64::One(x)) => Some(vec![x; n]),
-            Some(OneOrManyF64::Many(v)) if v.len() == n => Some(v),
-            Some(OneOrManyF64::Many(v)) => {
-                return Err(err(format!(
+            Some(v) => Some(v.to_vec(n).ok_or_else(|| {
+                err(format!(
                     "[discharge] cd has {} values but the seal has {n} fins: give one value for every fin or one per fin",
                     v.len()
-                )));
-            }
+                ))
+            })?),
         };
         let model = DischargeModel::from_name(section.model.name(), cd).map_err(|m| err(format!("[discharge] {m}")))?;
         let model = match (model, section.cd_scale) {
