@@ -20,6 +20,36 @@ fn root() -> PathBuf {
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
         "docs/theory.md",
+        "gives the drawing's gaps and W to 2.5e-5 (O(Δ ln c²));",
+        "crates/seal-flutter/tests/calibrate.rs",
+        "kappa_from_two_clearance_sets_matches_the_drawing",
+    ),
+    (
+        "docs/theory.md",
+        "the drawing's own gaps and κ as `model = \"calibrated\"` give its W at every ND to 1e-12;",
+        "crates/seal-flutter/tests/drawing.rs",
+        "the_drawings_own_gaps_and_kappa_as_calibrated_gaps_give_its_work",
+    ),
+    (
+        "docs/theory.md",
+        "finite differences of the slope itself) weighted by that set's variance, to 1e-9;",
+        "crates/seal-calibrate/tests/calibrate.rs",
+        "kappas_standard_error_is_its_slope_sensitivity_times_each_sets_spread",
+    ),
+    (
+        "docs/theory.md",
+        "4000 draws spread κ by it (mean within 3 se/√n, standard deviation within 3.4 %);",
+        "crates/seal-flutter/tests/calibrate.rs",
+        "draws_over_clearance_sets_spread_kappa_by_its_standard_error",
+    ),
+    (
+        "docs/theory.md",
+        "fin against the drawing's 1.008, 1.290, 1.245, 1.290 (each within one standard error;",
+        "crates/seal-flutter/tests/calibrate.rs",
+        "the_sets_example_gives_kappa_within_a_standard_error_of_the_drawings",
+    ),
+    (
+        "docs/theory.md",
         "each point, to 1e-12 (unchoked, choked and stepped seals), and a",
         "crates/seal-calibrate/tests/calibrate.rs",
         "the_models_own_data_give_back_its_gaps_directly_and_by_least_squares",

@@ -53,3 +53,31 @@ pub fn kappa_from_sets(sets: &[(Vec<f64>, Vec<f64>)]) -> Vec<Option<f64>> {
         })
         .collect()
 }
+
+/// The standard error of [`kappa_from_sets`]'s κ_j, with each set's gaps
+/// independent (each set's own points) and `ln_variances[i][j]` the
+/// variance of ln H_j in set i (its fit's covariance diagonal): the slope
+/// is Σ_i w_i ln H_ij with w_i = (x_i − x̄)/Σ(x − x̄)², x = ln c_ij, so its
+/// variance is Σ_i w_i² var(ln H_ij) (two sets: √(var_a + var_b)/|Δ ln c|).
+/// `None` where κ_j is.
+///
+/// # Examples
+/// ```
+/// // Two sets 10 % apart in c, ln H known to 1 % in each.
+/// let c = [vec![1.0e-3], vec![1.1e-3]];
+/// let se = seal_calibrate::kappa_std_errors(&c, &[vec![1e-4], vec![1e-4]]);
+/// let want = (2e-4f64).sqrt() / 1.1f64.ln();
+/// assert!((se[0].unwrap() - want).abs() < 1e-15);
+/// ```
+pub fn kappa_std_errors(clearances: &[Vec<f64>], ln_variances: &[Vec<f64>]) -> Vec<Option<f64>> {
+    let fins = clearances.first().map_or(0, Vec::len);
+    (0..fins)
+        .map(|j| {
+            let x: Vec<f64> = clearances.iter().map(|c| c[j].ln()).collect();
+            let mx = x.iter().sum::<f64>() / x.len() as f64;
+            let sxx: f64 = x.iter().map(|x| (x - mx).powi(2)).sum();
+            (sxx > 0.0)
+                .then(|| x.iter().zip(ln_variances).map(|(x, v)| ((x - mx) / sxx).powi(2) * v[j]).sum::<f64>().sqrt())
+        })
+        .collect()
+}

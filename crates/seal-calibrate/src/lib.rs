@@ -19,7 +19,8 @@
 //!   the condition of the problem, and [`CalibrationError::Unidentifiable`]
 //!   where the data cannot tell parameters apart (C_d and μ, always);
 //! - [`kappa_from_sets`]: κ_j = d ln H_j/d ln c_j from gaps fitted at two or
-//!   more clearance sets, which no data at one clearance contain.
+//!   more clearance sets, which no data at one clearance contain, and
+//!   [`kappa_std_errors`] its standard error from the sets' fits.
 //!
 //! The forward model is [`seal_flow::SteadyLabyrinth`] (straight or
 //! stepped, [`Forward`]); the drawing's correlations are seal-flow's
@@ -31,7 +32,7 @@ mod fit;
 mod model;
 
 pub use data::{Point, check_points};
-pub use direct::{direct_gaps, kappa_from_sets};
+pub use direct::{direct_gaps, kappa_from_sets, kappa_std_errors};
 pub use fit::{Fit, Residual, fit};
 pub use model::{Drawn, Forward, Unknowns};
 

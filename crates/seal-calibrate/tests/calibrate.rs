@@ -6,7 +6,9 @@
 
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal};
-use seal_calibrate::{CalibrationError, Drawn, Forward, Point, Unknowns, direct_gaps, fit, kappa_from_sets};
+use seal_calibrate::{
+    CalibrationError, Drawn, Forward, Point, Unknowns, direct_gaps, fit, kappa_from_sets, kappa_std_errors,
+};
 use seal_flow::Gas;
 use seal_flow::discharge::{CarryOver, DischargeModel, from_drawing};
 
@@ -117,6 +119,31 @@ fn kappa_from_two_clearance_sets_is_the_drawings_to_second_order() {
     assert!(e1 < 1e-4, "{e1:e}");
     // O(Δc²): halving the difference quarters the error.
     assert!((e1 / e2 - 4.0).abs() < 0.2, "{e1:e} {e2:e}");
+}
+
+#[test]
+fn kappas_standard_error_is_its_slope_sensitivity_times_each_sets_spread() {
+    // κ is linear in the sets' ln H: its sensitivity to set i's ln H_j,
+    // by a finite difference of kappa_from_sets itself, squared and
+    // weighted by set i's variance, summed, is the variance
+    // kappa_std_errors gives (three uneven sets, two fins, the second fin's
+    // clearance fixed: no κ and no error).
+    let c = vec![vec![0.9e-3, 0.3e-3], vec![1.0e-3, 0.3e-3], vec![1.25e-3, 0.3e-3]];
+    let h = [vec![0.6e-3, 0.2e-3], vec![0.7e-3, 0.2e-3], vec![0.95e-3, 0.2e-3]];
+    let var = [vec![4e-4, 1e-4], vec![1e-4, 1e-4], vec![9e-4, 1e-4]];
+    let kappa = |h: &[Vec<f64>]| kappa_from_sets(&c.iter().cloned().zip(h.iter().cloned()).collect::<Vec<_>>());
+    let base = kappa(&h)[0].unwrap();
+    let mut want = 0.0;
+    for i in 0..3 {
+        let mut up = h.to_vec();
+        up[i][0] *= 1e-3f64.exp();
+        let d = (kappa(&up)[0].unwrap() - base) / 1e-3;
+        want += d * d * var[i][0];
+    }
+    let se = kappa_std_errors(&c, &var);
+    assert!((se[0].unwrap() / want.sqrt() - 1.0).abs() < 1e-9, "{se:?} vs {}", want.sqrt());
+    assert_eq!(se[1], None);
+    assert_eq!(kappa(&h)[1], None);
 }
 
 #[test]

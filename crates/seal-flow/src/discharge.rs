@@ -37,6 +37,19 @@ pub enum DischargeModel {
     /// measured data gives it (docs/theory.md §16): C_d = s C_d,Laby3(w/c),
     /// whose κ is Laby3's.
     ScaledLaby3(f64),
+    /// Effective gaps measured at reference clearances, with their
+    /// sensitivity κ per fin (docs/theory.md §16): the power law
+    /// H_j(c) = H_j,0 (c/c_j,0)^κ_j, whose d ln H/d ln c is κ_j at every c.
+    /// The measured gap holds C_d μ together: no carry-over is applied on
+    /// top (μ = 1, C_d = H/c is the product).
+    Calibrated {
+        /// H_j,0 per fin, m.
+        gaps: Vec<f64>,
+        /// c_j,0 per fin, the clearances H_j,0 was measured at, m.
+        at_clearances: Vec<f64>,
+        /// κ_j per fin.
+        kappa: Vec<f64>,
+    },
 }
 
 impl DischargeModel {
@@ -235,6 +248,19 @@ fn fins_of(
     {
         return Err(ParamError { name: "cd", value: cd.len() as f64, range: "one value, or one per fin" }.into());
     }
+    if let DischargeModel::Calibrated { gaps, at_clearances, kappa } = model {
+        check::count("gaps", gaps.len(), clearances.len(), "one per fin")?;
+        check::count("at_clearances", at_clearances.len(), clearances.len(), "one per fin")?;
+        check::count("kappa", kappa.len(), clearances.len(), "one per fin")?;
+        if carry.iter().skip(1).any(|&c| c) {
+            return Err(ParamError {
+                name: "carry_over",
+                value: 1.0,
+                range: "none with calibrated gaps (the measured gap holds the carry-over)",
+            }
+            .into());
+        }
+    }
     clearances
         .iter()
         .zip(tip_widths)
@@ -298,6 +324,13 @@ fn fin(j: usize, c: f64, w: f64, pitch: f64, model: &DischargeModel, carry: bool
                 return Err(ParamError { name: "cd", value: cd, range: "finite, in (0, 2]" }.into());
             }
             (cd, 0.0)
+        }
+        DischargeModel::Calibrated { gaps, at_clearances, kappa } => {
+            let h0 = check::positive("gaps", gaps[j])?;
+            let c0 = check::positive("at_clearances", at_clearances[j])?;
+            let k = check::positive("kappa", kappa[j])?;
+            // H = H_0 (c/c_0)^κ, so C_d μ = H/c and d ln(H/c)/d ln c = κ − 1.
+            (h0 * (c / c0).powf(k) / c, k - 1.0)
         }
     };
     let (mu, dln_mu) = match carry {
@@ -392,8 +425,16 @@ mod tests {
     fn kappa_is_the_log_slope_of_the_effective_gap() {
         // Central differences of ln H(c) against the analytic κ, every model.
         let (w, pitch) = (0.15e-3, 3.175e-3);
-        for model in [DischargeModel::Laby3, DischargeModel::Constant(vec![0.7; 3])] {
+        let calibrated = DischargeModel::Calibrated {
+            gaps: vec![0.2e-3; 3],
+            at_clearances: vec![0.3e-3; 3],
+            kappa: vec![0.9, 1.2, 1.4],
+        };
+        for model in [DischargeModel::Laby3, DischargeModel::Constant(vec![0.7; 3]), calibrated] {
             for carry in [CarryOver::Vermes, CarryOver::None] {
+                if carry == CarryOver::Vermes && matches!(model, DischargeModel::Calibrated { .. }) {
+                    continue;
+                }
                 for c0 in [0.05e-3, 0.2e-3, 0.6e-3, 1.2e-3] {
                     let h = |c: f64| {
                         from_drawing(&[c; 3], &[w; 3], pitch, &model, carry)
@@ -415,6 +456,53 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    #[test]
+    fn calibrated_gaps_follow_their_power_law() {
+        // H_0 = 0.21 mm measured at c_0 = 0.30 mm with κ = 1.3: at
+        // c = 0.33 mm the gap is 0.21 (1.1)^1.3 = 0.2377 mm (1.1^1.3 =
+        // exp(1.3 x 0.0953102) = 1.1319063), and κ is 1.3 there too.
+        let model = DischargeModel::Calibrated {
+            gaps: vec![0.21e-3, 0.25e-3],
+            at_clearances: vec![0.30e-3, 0.30e-3],
+            kappa: vec![1.3, 0.8],
+        };
+        let f = from_drawing(&[0.33e-3, 0.30e-3], &[0.15e-3; 2], 3.175e-3, &model, CarryOver::None).unwrap();
+        assert!((f[0].effective_gap - 0.21e-3 * 1.131_906_34).abs() < 1e-12, "{:?}", f[0]);
+        assert_eq!(f[1].effective_gap, 0.25e-3, "at its own clearance the measured gap");
+        assert!((f[0].kappa - 1.3).abs() < 1e-14 && (f[1].kappa - 0.8).abs() < 1e-14);
+        assert!(f.iter().all(|f| f.mu == 1.0 && !f.carry_over));
+        // dH/dc = κ H/c.
+        assert!((f[1].gap_sensitivity() - 0.8 * 0.25 / 0.30).abs() < 1e-14);
+        // The carry-over is in the measured gap: asking for it again is refused.
+        let e = from_drawing(&[0.3e-3; 2], &[0.15e-3; 2], 3.175e-3, &model, CarryOver::Vermes).unwrap_err();
+        assert_eq!(e.param().map(|p| p.name), Some("carry_over"));
+        for (bad, name) in [
+            (
+                DischargeModel::Calibrated { gaps: vec![0.2e-3], at_clearances: vec![0.3e-3; 2], kappa: vec![1.0; 2] },
+                "gaps",
+            ),
+            (
+                DischargeModel::Calibrated {
+                    gaps: vec![0.2e-3; 2],
+                    at_clearances: vec![0.3e-3; 2],
+                    kappa: vec![1.0, 0.0],
+                },
+                "kappa",
+            ),
+            (
+                DischargeModel::Calibrated {
+                    gaps: vec![0.2e-3; 2],
+                    at_clearances: vec![-0.3e-3; 2],
+                    kappa: vec![1.0; 2],
+                },
+                "at_clearances",
+            ),
+        ] {
+            let e = from_drawing(&[0.3e-3; 2], &[0.15e-3; 2], 3.175e-3, &bad, CarryOver::None).unwrap_err();
+            assert_eq!(e.param().map(|p| p.name), Some(name));
         }
     }
 

@@ -691,7 +691,7 @@ fn effective_gaps(
     })?;
     let warning = match model {
         DischargeModel::Laby3 | DischargeModel::ScaledLaby3(_) => laby3_fit_warning(&fins),
-        DischargeModel::Constant(_) => None,
+        DischargeModel::Constant(_) | DischargeModel::Calibrated { .. } => None,
     };
     let col = |f: fn(&seal_flow::discharge::FinDischarge) -> f64| fins.iter().map(f).collect::<Vec<f64>>();
     Ok((

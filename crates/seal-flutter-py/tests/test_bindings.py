@@ -691,6 +691,25 @@ def test_run_takes_honeycomb_lands():
         sf.run(dict(base, honeycomb=cells, swirl={"cavity": 40.0}))
 
 
+def test_calibrate_over_clearance_sets_carries_kappa_into_the_case():
+    # docs/theory.md section 16: sets.csv is rig.toml's seal at clearances
+    # x 0.95, 1 and 1.05 plus noise; kappa per fin from the three sets lies
+    # within 3 standard errors of the Laby3/Vermes kappa it was made with
+    # (docs/theory.md section 13's reference values), and the calibrated
+    # case carries it as [discharge] model = "calibrated" at the nominal set.
+    case = ROOT / "examples" / "calibration" / "rig.toml"
+    r = sf.calibrate(case, ROOT / "examples" / "calibration" / "sets.csv", fit="gaps")
+    assert [s["label"] for s in r["sets"]] == ["low", "nominal", "high"] and r["reference"] == 1
+    drawn = np.array([1.00801154, 1.29016118, 1.24531953, 1.29016118])
+    assert isinstance(r["kappa"], np.ndarray) and np.all(np.isfinite(r["kappa_std_errors"]))
+    assert np.all(np.abs(r["kappa"] - drawn) < 3 * r["kappa_std_errors"]), (r["kappa"], r["kappa_std_errors"])
+    assert 'model = "calibrated"' in r["calibrated_case"] and "kappa = [" in r["calibrated_case"]
+    # One set: kappa is the case's discharge model's, with no error.
+    one = sf.calibrate(case, ROOT / "examples" / "calibration" / "rig.csv", fit="gaps")
+    assert one["kappa"] == pytest.approx(drawn, rel=1e-8) and np.all(np.isnan(one["kappa_std_errors"]))
+    assert "discharge model" in one["kappa_source"]
+
+
 def test_calibrate_gives_the_cli_numbers_and_takes_columns_as_a_dict():
     # docs/theory.md section 16: the example's rig data (made with
     # cd_scale = 0.93) through Python and the command line alike.

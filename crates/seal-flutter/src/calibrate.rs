@@ -18,13 +18,17 @@
 
 use crate::case::{CaseFile, DischargeKind, DischargeSection, OneOrManyF64};
 use crate::error::UserError;
-use seal_calibrate::{CalibrationError, Drawn, Fit, Forward, Point, Unknowns, direct_gaps, fit, kappa_from_sets};
+use seal_calibrate::{
+    CalibrationError, Drawn, Fit, Forward, Point, Unknowns, direct_gaps, fit, kappa_from_sets, kappa_std_errors,
+};
 use seal_flow::discharge::CarryOver;
 use serde::Serialize;
 
 mod data;
+mod sample;
 use data::sets;
 pub use data::{Row, read_points};
+pub use sample::{Draw, Flutter, parameter_draws, sample, wilson};
 
 /// What is fitted.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -106,8 +110,14 @@ pub struct Calibration {
     pub carry_over: Option<&'static str>,
     /// One fit per clearance set (gaps), or one for all points.
     pub sets: Vec<SetFit>,
+    /// The set (index into `sets`) whose fit the calibrated case takes and
+    /// `--samples` draws from.
+    pub reference: usize,
     /// κ_j per fin, where known.
     pub kappa: Vec<Option<f64>>,
+    /// κ_j's standard error per fin, where κ_j comes from clearance sets
+    /// whose fits have a covariance.
+    pub kappa_std_errors: Vec<Option<f64>>,
     /// Where κ comes from.
     pub kappa_source: String,
     /// The least stable mode before calibration.
@@ -125,6 +135,20 @@ pub struct Calibration {
     /// Per fin, whether the fit used carry-over (what `carry_over` says).
     #[serde(skip)]
     carry: Vec<bool>,
+    /// What a gaps fit on a drawing carries into `[discharge]`.
+    #[serde(skip)]
+    carried: Option<Carried>,
+}
+
+/// The reference clearances and κ per fin a gaps fit on a drawing writes
+/// as `[discharge] model = "calibrated"` (H = gaps (c/at_clearances)^κ).
+#[derive(Debug, Clone, PartialEq)]
+struct Carried {
+    at_clearances: Vec<f64>,
+    kappa: Vec<f64>,
+    /// The sets (indices into [`Calibration::sets`]) κ was fitted over;
+    /// empty when it came from the discharge model.
+    kappa_sets: Vec<usize>,
 }
 
 /// A calibration error as one line naming the data file and, for a bad
@@ -180,7 +204,7 @@ pub fn calibrate(
     };
     let drawing = case.drawing.as_ref();
     let kind = request.fit.unwrap_or(match (drawing, file.discharge.as_ref().map(|d| d.model)) {
-        (None, _) => FitKind::Gaps,
+        (None, _) | (Some(_), Some(DischargeKind::Calibrated)) => FitKind::Gaps,
         (Some(_), Some(DischargeKind::Constant)) => FitKind::Cd,
         (Some(_), _) => FitKind::Laby3Scale,
     });
@@ -251,57 +275,74 @@ pub fn calibrate(
             });
         }
     }
-    // The calibrated case file.
-    let first = &fits[0].fit;
-    let calibrated = filled(file, kind, &first.values, &carry);
-    if kind == FitKind::Gaps && file.geometry.clearances.is_some() {
-        warnings.push("the calibrated case gives effective gaps in place of the clearances: its modes' gap changes are the geometric ones (kappa (H/c) = 1); fit the discharge model (--fit cd or laby3-scale) to keep the drawing's kappa".into());
+    let case_c: Option<Vec<f64>> = drawing.map(|d| d.fins.iter().map(|f| f.clearance).collect());
+    let reference = case_c.as_deref().map_or(0, |c0| nearest_set(&fits, c0));
+    let at: Vec<f64> = fits[reference].clearances.clone().or(case_c).unwrap_or_default();
+    let kappa_sets: Vec<usize> = (0..fits.len()).filter(|&k| fits[k].clearances.is_some()).collect();
+    let with_clearances = kappa_sets.len();
+    let GapKappa { kappa, std_errors: kappa_se, source: kappa_source } = if kind == FitKind::Gaps {
+        gap_kappa(&fits, &kappa_sets, drawing, &at)
+    } else {
+        GapKappa { kappa: vec![None; fins], std_errors: vec![None; fins], source: String::new() }
+    };
+    // A gaps fit on a drawing carries κ as [discharge] model = "calibrated".
+    let carried = (kind == FitKind::Gaps && drawing.is_some() && kappa.iter().all(Option::is_some)).then(|| Carried {
+        at_clearances: at.clone(),
+        kappa: kappa.iter().flatten().copied().collect(),
+        kappa_sets: if with_clearances >= 2 { kappa_sets.clone() } else { Vec::new() },
+    });
+    let reference_fit = &fits[reference].fit;
+    let calibrated = filled(file, kind, &reference_fit.values, &carry, carried.as_ref());
+    if kind == FitKind::Gaps && carried.is_none() {
+        warnings.push(if with_clearances >= 2 {
+            "the calibrated case gives effective gaps without the drawing, so its modes' gap changes are the geometric ones (kappa (H/c) = 1), not the kappa the clearance sets give: add [geometry] clearances and tip_width to the case to carry it".into()
+        } else {
+            "the calibrated case gives effective gaps: its modes' gap changes are the geometric ones (kappa (H/c) = 1); data at a second clearance set, or a case with clearances, give kappa".into()
+        });
     }
     if kind == FitKind::Gaps && fits.len() > 1 {
         warnings.push(format!(
-            "the calibrated case takes the gaps of clearance set '{}' (the first of {})",
-            fits[0].label,
-            fits.len()
+            "the calibrated case takes the gaps of clearance set '{}' (of {}), {}",
+            fits[reference].label,
+            fits.len(),
+            if carried.is_some() {
+                "the nearest the case's clearances, and follows the others by the fitted kappa"
+            } else {
+                "the first"
+            }
         ));
     }
     if kind != FitKind::Gaps && carry.iter().skip(1).any(|&c| !c) && carry.iter().any(|&c| c) {
         warnings.push("carry-over was fitted on some fins only (the case's default for a stepped seal); the calibrated case's [discharge] carry_over = \"vermes\" forces it on every fin: check".into());
     }
-    // κ: from clearance sets, or from the calibrated discharge model.
-    let with_clearances: Vec<(Vec<f64>, Vec<f64>)> =
-        fits.iter().filter_map(|s| s.clearances.clone().map(|c| (c, s.fit.values.clone()))).collect();
     let calibrated_case = calibrated.validate(source)?;
-    let (kappa, kappa_source) = if kind == FitKind::Gaps && with_clearances.len() >= 2 {
-        (
-            kappa_from_sets(&with_clearances),
-            format!("from the gaps of {} clearance sets (d ln H/d ln c)", with_clearances.len()),
-        )
-    } else if let Some(d) = &calibrated_case.drawing {
-        (
+    let (kappa, kappa_source) = match (&calibrated_case.drawing, kind) {
+        (Some(d), k) if k != FitKind::Gaps => (
             d.fins.iter().map(|f| Some(f.kappa)).collect(),
             "from the calibrated discharge model (docs/theory.md §13)".into(),
-        )
-    } else {
-        (vec![None; fins], "not known: no data at a second clearance set and no discharge model (steady data at one clearance cannot give kappa)".into())
+        ),
+        _ => (kappa, kappa_source),
     };
     let data_sha256 = crate::report::sha256_hex(data);
     let mut head = format!(
         "# Calibrated by seal-flutter calibrate (docs/theory.md section 16) from\n# {data_name}, SHA-256 {data_sha256}:\n# fit {}, {} measurements, residual norm {:.6e}, condition {:.3e}\n",
         kind.name(),
-        first.residuals.len(),
-        first.residual_norm,
-        first.condition
+        reference_fit.residuals.len(),
+        reference_fit.residual_norm,
+        reference_fit.condition
     );
-    for (k, n) in first.names.iter().enumerate() {
-        let se = first.std_errors.as_ref().map_or("-".to_owned(), |s| format!("{:.4e}", s[k]));
-        head += &format!("#   {n} = {:.9e} (standard error {se})\n", first.values[k]);
+    if fits.len() > 1 {
+        head += &format!("# (clearance set '{}', {} of {})\n", fits[reference].label, reference + 1, fits.len());
     }
-    head += &format!("# kappa {kappa_source}\n");
+    for (k, n) in reference_fit.names.iter().enumerate() {
+        let se = reference_fit.std_errors.as_ref().map_or("-".to_owned(), |s| format!("{:.4e}", s[k]));
+        head += &format!("#   {n} = {:.9e} (standard error {se})\n", reference_fit.values[k]);
+    }
     let body = toml::to_string(&calibrated)
         .map_err(|e| UserError::new(format!("the calibrated case cannot be written: {e}")))?;
     let (before, after) = (least(&case)?, least(&calibrated_case)?);
     warnings.extend(calibrated_case.warnings.iter().cloned());
-    Ok(Calibration {
+    let mut out = Calibration {
         case: source.to_owned(),
         data: data_name.to_owned(),
         data_sha256,
@@ -309,162 +350,148 @@ pub fn calibrate(
         carry_over: (kind != FitKind::Gaps).then(|| if carry.iter().any(|&c| c) { "vermes" } else { "none" }),
         carry,
         sets: fits,
+        reference,
         kappa,
+        kappa_std_errors: kappa_se,
         kappa_source,
         before,
         after,
         warnings,
         flutter: None,
-        calibrated_text: format!("{head}\n{body}"),
-    })
+        calibrated_text: String::new(),
+        carried,
+    };
+    head += &format!("# kappa = {} ({})\n", kappa_list(&out), out.kappa_source);
+    out.calibrated_text = format!("{head}\n{body}");
+    Ok(out)
 }
 
-/// `file` with the fitted `values` of `kind` filled in: the gaps (in place
-/// of any clearances), or `[discharge]` with the constant C_d per fin or the
-/// Laby3 scale and the carry-over `carry` used.
-fn filled(file: &CaseFile, kind: FitKind, values: &[f64], carry: &[bool]) -> CaseFile {
+/// The set of `fits` nearest the clearances `c0` (least Σ ln²(c/c0); a set
+/// without clearances is at them).
+fn nearest_set(fits: &[SetFit], c0: &[f64]) -> usize {
+    let dist = |k: usize| {
+        fits[k].clearances.as_ref().map_or(0.0, |c| c.iter().zip(c0).map(|(x, y)| (x / y).ln().powi(2)).sum())
+    };
+    (0..fits.len()).min_by(|&a, &b| dist(a).total_cmp(&dist(b))).unwrap_or(0)
+}
+
+/// κ per fin of a gaps fit, its standard errors and where it came from.
+struct GapKappa {
+    kappa: Vec<Option<f64>>,
+    std_errors: Vec<Option<f64>>,
+    source: String,
+}
+
+/// κ of a gaps fit (docs/theory.md §16): from the sets `kappa_sets` of
+/// `fits` (those with clearances) when there are two or more, with the
+/// standard error from their covariances, and a fin whose clearance never
+/// changed from the `drawing`'s discharge model at the reference
+/// clearances `at`; from that model alone at one set; otherwise unknown.
+fn gap_kappa(
+    fits: &[SetFit],
+    kappa_sets: &[usize],
+    drawing: Option<&seal_flow::discharge::Drawing>,
+    at: &[f64],
+) -> GapKappa {
+    let fins = fits[0].fit.values.len();
+    let model = drawing.and_then(|d| {
+        let widths: Vec<f64> = d.fins.iter().map(|f| f.tip_width).collect();
+        let flags: Vec<bool> = d.fins.iter().map(|f| f.carry_over).collect();
+        seal_flow::discharge::Drawing::with_carry(at, &widths, d.pitch, d.model.clone(), d.carry_over, &flags)
+            .ok()
+            .map(|d| d.fins.iter().map(|f| f.kappa).collect::<Vec<_>>())
+    });
+    if kappa_sets.len() < 2 {
+        return match model {
+            Some(k) => GapKappa {
+                kappa: k.into_iter().map(Some).collect(),
+                std_errors: vec![None; fins],
+                source: "from the case's discharge model at the data's clearances (docs/theory.md §13): the data are at one clearance set".into(),
+            },
+            None => GapKappa {
+                kappa: vec![None; fins],
+                std_errors: vec![None; fins],
+                source: "not known: no data at a second clearance set and no discharge model (steady data at one clearance cannot give kappa)".into(),
+            },
+        };
+    }
+    let sets: Vec<(Vec<f64>, Vec<f64>)> = kappa_sets
+        .iter()
+        .map(|&k| (fits[k].clearances.clone().unwrap_or_default(), fits[k].fit.values.clone()))
+        .collect();
+    let from_sets = kappa_from_sets(&sets);
+    let same: Vec<String> =
+        from_sets.iter().enumerate().filter(|(_, k)| k.is_none()).map(|(j, _)| (j + 1).to_string()).collect();
+    let kappa = from_sets.iter().enumerate().map(|(j, k)| k.or(model.as_ref().map(|m| m[j]))).collect();
+    let variances: Option<Vec<Vec<f64>>> = kappa_sets
+        .iter()
+        .map(|&k| fits[k].fit.covariance_ln.as_ref().map(|c| (0..fins).map(|j| c[j][j]).collect()))
+        .collect();
+    let std_errors = variances
+        .map_or(vec![None; fins], |v| kappa_std_errors(&sets.iter().map(|s| s.0.clone()).collect::<Vec<_>>(), &v));
+    let mut source = format!("from the gaps of {} clearance sets (d ln H/d ln c)", sets.len());
+    if !same.is_empty() {
+        source += &format!(
+            "; fin {} kept its clearance in every set: {}",
+            same.join(", "),
+            if model.is_some() { "from the case's discharge model" } else { "not known" }
+        );
+    }
+    GapKappa { kappa, std_errors, source }
+}
+
+/// `file` with the fitted `values` of `kind` filled in: the gaps (as
+/// `[discharge] model = "calibrated"` with `carried`'s κ on a drawing, in
+/// place of any clearances without it), or `[discharge]` with the constant
+/// C_d per fin or the Laby3 scale and the carry-over `carry` used.
+fn filled(file: &CaseFile, kind: FitKind, values: &[f64], carry: &[bool], carried: Option<&Carried>) -> CaseFile {
     let mut out = file.clone();
     match kind {
-        FitKind::Gaps => {
-            let g = &mut out.geometry;
-            (g.gaps, g.gap_inlet, g.gap_exit) = (Some(values.to_vec()), None, None);
-            if g.clearances.is_some() {
-                (g.clearances, g.tip_width, g.tip_widths) = (None, None, None);
-                out.discharge = None;
+        FitKind::Gaps => match carried {
+            Some(k) => {
+                out.discharge = Some(DischargeSection {
+                    model: DischargeKind::Calibrated,
+                    gaps: Some(values.to_vec()),
+                    at_clearances: Some(k.at_clearances.clone()),
+                    kappa: Some(k.kappa.clone()),
+                    ..DischargeSection::default()
+                });
             }
-        }
+            None => {
+                let g = &mut out.geometry;
+                (g.gaps, g.gap_inlet, g.gap_exit) = (Some(values.to_vec()), None, None);
+                if g.clearances.is_some() {
+                    (g.clearances, g.tip_width, g.tip_widths) = (None, None, None);
+                    out.discharge = None;
+                }
+            }
+        },
         FitKind::Cd | FitKind::Laby3Scale => {
             let carry_over = Some(if carry.iter().any(|&c| c) { CarryOver::Vermes } else { CarryOver::None });
             let (model, cd, cd_scale) = match kind {
                 FitKind::Cd => (DischargeKind::Constant, Some(OneOrManyF64::Many(values.to_vec())), None),
                 _ => (DischargeKind::Laby3, None, Some(values[0])),
             };
-            out.discharge = Some(DischargeSection { model, cd, carry_over, cd_scale });
+            out.discharge = Some(DischargeSection { model, cd, carry_over, cd_scale, ..DischargeSection::default() });
         }
         FitKind::CdMu => {}
     }
     out
 }
 
-/// P(flutter) of the calibrated case with its parameters drawn from the
-/// fit's covariance (docs/theory.md §16).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Flutter {
-    /// Samples drawn.
-    pub samples: usize,
-    /// The seed.
-    pub seed: u64,
-    /// Samples whose parameters left the model (not counted).
-    pub samples_rejected: usize,
-    /// The fraction of the counted samples with any mode unstable.
-    pub p_flutter: f64,
-    /// Its 95 % Wilson interval.
-    pub interval95: (f64, f64),
-    /// Per mode (ND, frequency in Hz): the fraction in which it is unstable.
-    pub modes: Vec<(i32, f64, f64)>,
-}
-
-impl Flutter {
-    /// P(flutter) in words, as the text and the page say it.
-    pub fn sentence(&self) -> String {
-        format!(
-            "P(flutter) of the calibrated case with the fitted covariance: {:.4} (95 % Wilson {:.4} to {:.4}) over {} samples (seed {}{})",
-            self.p_flutter,
-            self.interval95.0,
-            self.interval95.1,
-            self.samples - self.samples_rejected,
-            self.seed,
-            if self.samples_rejected > 0 {
-                format!(", {} left the model", self.samples_rejected)
-            } else {
-                String::new()
-            }
-        )
-    }
-}
-
-/// The 95 % Wilson score interval of `k` successes in `n` trials.
-///
-/// # Examples
-/// ```
-/// let (lo, hi) = seal_flutter::calibrate::wilson(0, 100);
-/// assert_eq!(lo, 0.0);
-/// assert!((hi - 0.036994).abs() < 1e-6); // the "rule of three" is 0.03
-/// assert_eq!(seal_flutter::calibrate::wilson(100, 100).1, 1.0);
-/// ```
-pub fn wilson(k: usize, n: usize) -> (f64, f64) {
-    if n == 0 {
-        return (0.0, 1.0);
-    }
-    let (z, n, p) = (1.959_963_984_540_054, n as f64, k as f64 / n as f64);
-    let centre = (p + z * z / (2.0 * n)) / (1.0 + z * z / n);
-    let half = z * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt() / (1.0 + z * z / n);
-    // The interval holds p itself (rounding at 0 of n or n of n must not
-    // put p outside it).
-    ((centre - half).clamp(0.0, p), (centre + half).clamp(p, 1.0))
-}
-
-/// `samples` draws of the calibrated parameters from the fit's covariance
-/// (ln p ~ N(ln p̂, C), correlated through C's Cholesky factor; `seed`
-/// seeds the one generator), each the case `file` with those parameters
-/// filled in and solved by the summary solve: P(any mode unstable) with
-/// its Wilson interval, and per mode.
-///
-/// # Errors
-/// A fit without a covariance (no degrees of freedom and no standard
-/// deviations), `samples` = 0, or a nominal case that does not run.
-pub fn sample(c: &Calibration, file: &CaseFile, source: &str, samples: usize, seed: u64) -> Result<Flutter, UserError> {
-    use rand::SeedableRng;
-    use rand_distr::{Distribution, StandardNormal};
-    if samples == 0 {
-        return Err(UserError::new("--samples = 0 is out of range: must be an integer >= 1"));
-    }
-    let fit = &c.sets[0].fit;
-    fit.covariance_ln.as_ref().ok_or_else(|| {
-        UserError::new(format!(
-            "{}: --samples needs the fit's covariance, which an exact fit without standard deviations lacks: give more measurements than parameters, or sd_ columns",
-            c.data
-        ))
-    })?;
-    let n = fit.values.len();
-    if fit.draw(&vec![0.0; n]).is_none() {
-        return Err(UserError::new(format!("{}: the fit's covariance is not positive definite", c.data)));
-    }
-    let carry = &c.carry;
-    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-    let nominal = filled(file, c.fit, &fit.values, carry).validate(source)?;
-    let modes: Vec<(i32, f64)> = nominal.modes.iter().map(|m| (m.nodal_diameter(), m.frequency())).collect();
-    let (mut any, mut counted, mut rejected) = (0usize, 0usize, 0usize);
-    let mut per_mode = vec![0usize; modes.len()];
-    for _ in 0..samples {
-        let z: Vec<f64> = (0..n).map(|_| StandardNormal.sample(&mut rng)).collect();
-        let Some(values) = fit.draw(&z) else {
-            return Err(UserError::new("the fit's covariance is not positive definite"));
-        };
-        let Ok(case) = filled(file, c.fit, &values, carry).validate(source) else {
-            rejected += 1;
-            continue;
-        };
-        let Ok(summary) = crate::run::summaries(&case, case.barotropy) else {
-            rejected += 1;
-            continue;
-        };
-        counted += 1;
-        let unstable: Vec<bool> = summary.iter().map(|s| s.verdict == seal_linear::Verdict::Unstable).collect();
-        any += usize::from(unstable.iter().any(|&u| u));
-        for (k, u) in unstable.iter().enumerate() {
-            per_mode[k] += usize::from(*u);
-        }
-    }
-    let frac = |k: usize| if counted == 0 { 0.0 } else { k as f64 / counted as f64 };
-    Ok(Flutter {
-        samples,
-        seed,
-        samples_rejected: rejected,
-        p_flutter: frac(any),
-        interval95: wilson(any, counted),
-        modes: modes.iter().zip(&per_mode).map(|(&(nd, f), &k)| (nd, f, frac(k))).collect(),
-    })
+/// κ per fin as the text and the calibrated file show it: the value, ± its
+/// standard error where known, `-` where κ is not known.
+pub fn kappa_list(c: &Calibration) -> String {
+    c.kappa
+        .iter()
+        .zip(&c.kappa_std_errors)
+        .map(|(k, se)| match (k, se) {
+            (Some(k), Some(se)) => format!("{k:.5} +- {se:.2e}"),
+            (Some(k), None) => format!("{k:.5}"),
+            _ => "-".into(),
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// The calibration as `calibrate` prints it.
@@ -515,8 +542,7 @@ pub fn to_text(c: &Calibration) -> String {
             );
         }
     }
-    let kappa: Vec<String> = c.kappa.iter().map(|k| k.map_or("-".into(), |k| format!("{k:.5}"))).collect();
-    let _ = writeln!(o, "\nkappa = d ln H/d ln c per fin: {} ({})", kappa.join(", "), c.kappa_source);
+    let _ = writeln!(o, "\nkappa = d ln H/d ln c per fin: {} ({})", kappa_list(c), c.kappa_source);
     let show = |l: &Least| {
         format!(
             "{} (ND {} at {:.3} Hz, W = {:+.5e} J; {} of {} modes unstable)",

@@ -604,33 +604,62 @@ impl CaseFile {
                 ));
             }
         };
-        let section = self.discharge.clone().unwrap_or(DischargeSection {
-            model: DischargeKind::Laby3,
-            cd: None,
-            carry_over: None,
-            cd_scale: None,
-        });
-        let cd = match &section.cd {
-            None => None,
-            Some(v) => Some(v.to_vec(n).ok_or_else(|| {
-                err(format!(
-                    "[discharge] cd has {} values but the seal has {n} fins: give one value for every fin or one per fin",
-                    v.len()
-                ))
-            })?),
-        };
-        let model = DischargeModel::from_name(section.model.name(), cd).map_err(|m| err(format!("[discharge] {m}")))?;
-        let model = match (model, section.cd_scale) {
-            (m, None) => m,
-            (DischargeModel::Laby3, Some(k)) => DischargeModel::ScaledLaby3(k),
-            (_, Some(_)) => {
+        let section = self.discharge.clone().unwrap_or_default();
+        let model = if section.model == DischargeKind::Calibrated {
+            if section.cd.is_some() || section.cd_scale.is_some() {
                 return Err(err(
-                    "[discharge] cd_scale is a factor on the Laby3 C_d (model = \"laby3\"): with model = \"constant\" give the calibrated cd itself".into(),
+                    "[discharge] cd and cd_scale are for model = \"constant\" and \"laby3\": model = \"calibrated\" gives gaps, at_clearances and kappa".into(),
                 ));
             }
+            let list = |name: &str, v: &Option<Vec<f64>>| match v {
+                Some(v) if v.len() == n => Ok(v.clone()),
+                Some(v) => Err(err(format!(
+                    "[discharge] {name} has {} values but the seal has {n} fins: one per fin",
+                    v.len()
+                ))),
+                None => Err(err(format!("[discharge] model = \"calibrated\" needs {name} (one per fin)"))),
+            };
+            DischargeModel::Calibrated {
+                gaps: list("gaps", &section.gaps)?,
+                at_clearances: list("at_clearances", &section.at_clearances)?,
+                kappa: list("kappa", &section.kappa)?,
+            }
+        } else {
+            if section.gaps.is_some() || section.at_clearances.is_some() || section.kappa.is_some() {
+                return Err(err(
+                    "[discharge] gaps, at_clearances and kappa are for model = \"calibrated\" (measured gaps with their sensitivity)".into(),
+                ));
+            }
+            let cd = match &section.cd {
+                None => None,
+                Some(v) => Some(v.to_vec(n).ok_or_else(|| {
+                    err(format!(
+                        "[discharge] cd has {} values but the seal has {n} fins: give one value for every fin or one per fin",
+                        v.len()
+                    ))
+                })?),
+            };
+            let model =
+                DischargeModel::from_name(section.model.name(), cd).map_err(|m| err(format!("[discharge] {m}")))?;
+            match (model, section.cd_scale) {
+                (m, None) => m,
+                (DischargeModel::Laby3, Some(k)) => DischargeModel::ScaledLaby3(k),
+                (_, Some(_)) => {
+                    return Err(err(
+                        "[discharge] cd_scale is a factor on the Laby3 C_d (model = \"laby3\"): with model = \"constant\" give the calibrated cd itself".into(),
+                    ));
+                }
+            }
         };
+        let calibrated = matches!(model, DischargeModel::Calibrated { .. });
         let interlocking = self.swirl.as_ref().and_then(|s| s.fins_on) == Some(FinsOn::Interlocking);
         let carry = match section.carry_over {
+            Some(CarryOver::Vermes) if calibrated => {
+                return Err(err(
+                    "[discharge] carry_over = \"vermes\" with model = \"calibrated\": the measured gaps already hold the carry-over (leave carry_over out)".into(),
+                ));
+            }
+            None if calibrated => CarryOver::None,
             Some(CarryOver::Vermes) if interlocking => {
                 return Err(err(
                     "[discharge] carry_over = \"vermes\" with [swirl] fins_on = \"interlocking\": interlocking fins have no carry-over".into(),
@@ -680,7 +709,7 @@ impl CaseFile {
                         seal_flow::param::show_digits(p.value, 5)
                     ))
                 }
-                "cd" => err(param_message("[discharge] cd", p)),
+                "cd" | "gaps" | "at_clearances" | "kappa" => err(param_message(&format!("[discharge] {}", p.name), p)),
                 "tip_widths" if g.tip_width.is_some() => err(param_message("[geometry] tip_width", p)),
                 name => err(param_message(&format!("[geometry] {name}"), p)),
             }

@@ -391,6 +391,9 @@ pub fn normals_text(normals: &[[f64; 2]]) -> String {
 /// 3, 4", with the fins the stepped default left without it.
 pub fn carry_over_text(d: &seal_flow::discharge::Drawing) -> String {
     let list = |v: &[usize]| v.iter().map(usize::to_string).collect::<Vec<_>>().join(", ");
+    if matches!(d.model, seal_flow::discharge::DischargeModel::Calibrated { .. }) {
+        return "calibrated gaps (docs/theory.md section 16): H = gaps (c/at_clearances)^kappa as measured, carry-over included, so C_d here is the product C_d mu".to_owned();
+    }
     let with = d.carry_over_fins();
     let without: Vec<usize> = (2..=d.fins.len()).filter(|j| !with.contains(j)).collect();
     match (with.is_empty(), without.is_empty()) {

@@ -94,6 +94,45 @@ fn kappa_from_two_clearance_sets_matches_the_drawing() {
         assert!((k.as_f64().unwrap() / want - 1.0).abs() < 1e-4, "fin {}: {k} vs {want}", j + 1);
     }
     assert!(v["kappa_source"].as_str().unwrap().contains("2 clearance sets"));
+    // The calibrated case carries the gaps and κ as [discharge] model =
+    // "calibrated", referred to the set nearer the nominal clearances (ln
+    // 1.005 is nearer 0 than ln 0.995): at the nominal clearances its gaps
+    // are the drawing's to O(Δc²) (Δ ln c = 0.005 from the reference, so
+    // within (Δ ln c)² = 2.5e-5 for ln H's curvature of order 1; seen: 3e-6),
+    // its κ the fitted one exactly, and its W the drawing's as closely.
+    let out = tmp("sets-calibrated.toml");
+    let data = case_with("sets.csv", &csv);
+    let w = json(&[
+        "calibrate",
+        "examples/from-drawing.toml",
+        "--data",
+        &data,
+        "--fit",
+        "gaps",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(w["reference"], 1, "the high set is nearer nominal");
+    let parsed: toml::Value = toml::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let d = &parsed["discharge"];
+    assert_eq!(d["model"].as_str(), Some("calibrated"));
+    let at: Vec<f64> = d["at_clearances"].as_array().unwrap().iter().map(|x| x.as_float().unwrap()).collect();
+    for (a, c) in at.iter().zip(clearances) {
+        assert!((a / (c * 1.005) - 1.0).abs() < 1e-15, "{at:?}");
+    }
+    assert!(parsed["geometry"]["clearances"].is_array(), "the drawing's clearances stay");
+    let cal = json(&["run", out.to_str().unwrap(), "--json"]);
+    for j in 0..4 {
+        let (a, b) = (&cal["steady"]["fin_gaps"][j], &nominal["steady"]["fin_gaps"][j]);
+        let (ha, hb) = (a["effective_gap"].as_f64().unwrap(), b["effective_gap"].as_f64().unwrap());
+        assert!((ha / hb - 1.0).abs() < 2.5e-5, "fin {}: {ha} vs {hb}", j + 1);
+        assert!((a["kappa"].as_f64().unwrap() / v["kappa"][j].as_f64().unwrap() - 1.0).abs() < 1e-12);
+    }
+    let (wa, wb) = (&w["after"], &w["before"]);
+    assert_eq!(wa["nd"], wb["nd"]);
+    let (a, b) = (wa["work_per_cycle"].as_f64().unwrap(), wb["work_per_cycle"].as_f64().unwrap());
+    assert!((a / b - 1.0).abs() < 2.5e-5, "W {a} vs the drawing's {b}");
 }
 
 #[test]
@@ -256,4 +295,73 @@ fn the_calibration_page_shows_the_fit_every_measurement_and_both_verdicts() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(!fresh.exists());
+}
+
+#[test]
+fn draws_over_clearance_sets_spread_kappa_by_its_standard_error() {
+    // κ is linear in the sets' ln H and each set's ln H is drawn normal from
+    // its fit, so κ's draws are normal with the fitted κ as mean and
+    // kappa_std_errors as standard deviation: over 4000 draws the mean
+    // within 3 se/√n, the standard deviation within 3/√(2n) = 3.4 % of it.
+    // The reference set's gaps spread by their own standard errors.
+    use seal_flutter::calibrate::{FitKind, Request, calibrate, parameter_draws};
+    use seal_flutter::case::CaseFile;
+    let file = CaseFile::parse(include_str!("../../../examples/calibration/rig.toml"), "rig.toml").unwrap();
+    let data = include_str!("../../../examples/calibration/sets.csv");
+    let c = calibrate(&file, "rig.toml", data, "sets.csv", &Request { fit: Some(FitKind::Gaps), carry_over: None })
+        .unwrap();
+    assert_eq!((c.sets.len(), c.reference), (3, 1));
+    let n = 4000;
+    let draws = parameter_draws(&c, n, 11).unwrap();
+    let stats = |x: Vec<f64>| {
+        let m = x.iter().sum::<f64>() / x.len() as f64;
+        (m, (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (x.len() - 1) as f64).sqrt())
+    };
+    let bound = 3.0 / (2.0 * n as f64).sqrt();
+    for j in 0..4 {
+        let (k, se) = (c.kappa[j].unwrap(), c.kappa_std_errors[j].unwrap());
+        let (m, sd) = stats(draws.iter().map(|d| d.kappa.as_ref().unwrap()[j]).collect());
+        assert!((m - k).abs() < 3.0 * se / (n as f64).sqrt(), "fin {}: mean {m} vs {k}", j + 1);
+        assert!((sd / se - 1.0).abs() < bound, "fin {}: sd {sd} vs se {se}", j + 1);
+        let f = &c.sets[1].fit;
+        let (_, sd_ln) = stats(draws.iter().map(|d| d.values[j].ln()).collect());
+        let se_ln = f.covariance_ln.as_ref().unwrap()[j][j].sqrt();
+        assert!((sd_ln / se_ln - 1.0).abs() < bound, "fin {}: ln H sd {sd_ln} vs {se_ln}", j + 1);
+    }
+    // A fit of the Laby3 scale carries no κ of its own.
+    let rig = calibrate(
+        &file,
+        "rig.toml",
+        include_str!("../../../examples/calibration/rig.csv"),
+        "rig.csv",
+        &Request::default(),
+    )
+    .unwrap();
+    assert!(parameter_draws(&rig, 3, 1).unwrap().iter().all(|d| d.kappa.is_none()));
+}
+
+#[test]
+fn the_sets_example_gives_kappa_within_a_standard_error_of_the_drawings() {
+    // examples/calibration/sets.csv: rig.toml's seal (cd_scale 0.93, whose
+    // κ is Laby3's) at clearances x 0.95, 1, 1.05 plus noise. The theory
+    // manual quotes κ ± se per fin; each lies within one standard error of
+    // the Laby3/Vermes κ (docs/theory.md §13's reference values).
+    let v = json(&[
+        "calibrate",
+        "examples/calibration/rig.toml",
+        "--data",
+        "examples/calibration/sets.csv",
+        "--fit",
+        "gaps",
+        "--json",
+    ]);
+    let drawn = [1.008_011_54, 1.290_161_18, 1.245_319_53, 1.290_161_18];
+    let quoted = [(1.056, 0.083), (1.200, 0.143), (1.250, 0.082), (1.305, 0.075)];
+    for j in 0..4 {
+        let (k, se) = (v["kappa"][j].as_f64().unwrap(), v["kappa_std_errors"][j].as_f64().unwrap());
+        assert!((k - quoted[j].0).abs() < 5e-4 && (se - quoted[j].1).abs() < 5e-4, "fin {}: {k} ± {se}", j + 1);
+        assert!((k - drawn[j]).abs() < se, "fin {}: {k} ± {se} vs {}", j + 1, drawn[j]);
+    }
+    assert_eq!(v["reference"], 1);
+    assert_eq!(v["sets"][1]["label"], "nominal");
 }

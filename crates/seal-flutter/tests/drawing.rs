@@ -154,7 +154,7 @@ fn drawing_inputs_are_checked_and_named() {
     let bad = d.replacen("model = \"laby3\"", "model = \"laby9\"", 1);
     rejected(
         &["run", &case_with("model.toml", &bad)],
-        &["[discharge] model", "unknown variant `laby9`, expected `laby3` or `constant`"],
+        &["[discharge] model", "unknown variant `laby9`, expected one of `laby3`, `constant`, `calibrated`"],
     );
     let carry = d.replacen("carry_over = \"vermes\"", "carry_over = \"full\"", 1);
     rejected(
@@ -174,6 +174,53 @@ fn drawing_inputs_are_checked_and_named() {
         warnings.iter().any(|w| w.as_str().unwrap().contains("laby3") && w.as_str().unwrap().contains("fin 3")),
         "{doc}"
     );
+}
+
+#[test]
+fn the_drawings_own_gaps_and_kappa_as_calibrated_gaps_give_its_work() {
+    // [discharge] model = "calibrated" with the drawing's H_j and κ_j at its
+    // own clearances is the same seal: the same gaps and dH/dc = κ H/c, so
+    // the same W at every ND to rounding.
+    let nominal = json(&["run", "examples/from-drawing.toml", "--json"]);
+    let fins = nominal["steady"]["fin_gaps"].as_array().unwrap();
+    let list =
+        |key: &str| fins.iter().map(|f| format!("{:e}", f[key].as_f64().unwrap())).collect::<Vec<_>>().join(", ");
+    let section = format!(
+        "[discharge]\nmodel = \"calibrated\"\ngaps = [{}]\nat_clearances = [{}]\nkappa = [{}]\n",
+        list("effective_gap"),
+        list("clearance"),
+        list("kappa")
+    );
+    let d = drawing();
+    let (head, tail) = d.split_once("[discharge]").unwrap();
+    let tail = tail.split_once("\n[").map_or(String::new(), |(_, t)| format!("\n[{t}"));
+    let calibrated = format!("{head}{section}{tail}");
+    let (a, b) = (w_per_amp2("calibrated-own.toml", &calibrated), w_per_amp2("drawing-own.toml", &d));
+    assert_eq!(a.len(), b.len());
+    for ((na, wa), (nb, wb)) in a.iter().zip(&b) {
+        assert_eq!(na, nb);
+        assert!((wa - wb).abs() <= 1e-12 * wb.abs(), "ND {na}: {wa} vs {wb}");
+    }
+    // Each of its inputs is checked and named.
+    for (edit, want) in [
+        ("kappa = [", "kappa = [1.0, "),
+        ("model = \"calibrated\"", "model = \"calibrated\"\ncarry_over = \"vermes\""),
+        ("model = \"calibrated\"", "model = \"calibrated\"\ncd = 0.7"),
+    ] {
+        let bad = calibrated.replacen(edit, want, 1);
+        let words: &[&str] = match want {
+            w if w.starts_with("kappa") => &["[discharge] kappa has 5 values", "4 fins"],
+            w if w.contains("vermes") => &["carry_over", "already hold the carry-over"],
+            _ => &["[discharge] cd", "calibrated"],
+        };
+        rejected(&["run", &case_with("calibrated-bad.toml", &bad)], words);
+    }
+    let negative = calibrated.replacen("kappa = [", "kappa = [-", 1);
+    rejected(&["run", &case_with("calibrated-neg.toml", &negative)], &["[discharge] kappa = -", "> 0"]);
+    let missing = calibrated.replacen("at_clearances", "#at_clearances", 1);
+    rejected(&["run", &case_with("calibrated-miss.toml", &missing)], &["needs at_clearances"]);
+    let stray = d.replacen("model = \"laby3\"", "model = \"laby3\"\nkappa = [1.0, 1.0, 1.0, 1.0]", 1);
+    rejected(&["run", &case_with("stray-kappa.toml", &stray)], &["kappa", "model = \"calibrated\""]);
 }
 
 #[test]

@@ -603,7 +603,9 @@ def calibrate(
     dict
         As ``calibrate --json``: ``fit``, ``sets`` (each with ``fit``:
         ``names``, ``values``, ``std_errors`` and ``correlation`` as NumPy
-        arrays, ``residuals``, ``residual_norm``, ``condition``), ``kappa``,
+        arrays, ``residuals``, ``residual_norm``, ``condition``),
+        ``reference`` (the set the calibrated case takes), ``kappa`` and
+        ``kappa_std_errors`` (NumPy arrays per fin, NaN where not known),
         ``kappa_source``, ``before`` and ``after`` (the least stable mode),
         ``warnings``, and ``calibrated_case`` (the calibrated case file's text).
     """
@@ -637,4 +639,6 @@ def calibrate(
         for key in ("values", "std_errors", "correlation"):
             if f.get(key) is not None:
                 f[key] = _np.asarray(f[key], dtype=float)
+    for key in ("kappa", "kappa_std_errors"):
+        doc[key] = _np.asarray([_np.nan if v is None else v for v in doc[key]], dtype=float)
     return doc

@@ -127,10 +127,10 @@ impl GeometrySection {
 
 /// `[discharge]`: how `[geometry] clearances` become effective gaps
 /// (docs/theory.md §13).
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct DischargeSection {
-    /// `"laby3"` (default) or `"constant"`.
+    /// `"laby3"` (default), `"constant"` or `"calibrated"`.
     #[serde(default)]
     pub model: DischargeKind,
     /// C_d for `"constant"`: one value or one per fin.
@@ -143,6 +143,16 @@ pub struct DischargeSection {
     /// it (docs/theory.md §16).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cd_scale: Option<f64>,
+    /// Measured effective gaps per fin for `"calibrated"`, m, at
+    /// `at_clearances`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gaps: Option<Vec<f64>>,
+    /// The clearances per fin the `gaps` were measured at, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub at_clearances: Option<Vec<f64>>,
+    /// κ = d ln H/d ln c per fin for `"calibrated"`: H = gaps (c/at_clearances)^κ.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kappa: Option<Vec<f64>>,
 }
 
 /// `[discharge] model`: how C_d is found (docs/theory.md §13).
@@ -154,6 +164,9 @@ pub enum DischargeKind {
     Laby3,
     /// Given values, `cd`.
     Constant,
+    /// Measured gaps with their κ (docs/theory.md §16), as `calibrate`
+    /// writes them.
+    Calibrated,
 }
 
 impl DischargeKind {
@@ -162,6 +175,7 @@ impl DischargeKind {
         match self {
             DischargeKind::Laby3 => "laby3",
             DischargeKind::Constant => "constant",
+            DischargeKind::Calibrated => "calibrated",
         }
     }
 }

@@ -38,10 +38,16 @@ pub fn calibration_report(c: &Calibration) -> Result<String, UserError> {
     o.push_str("</section>\n");
     let _ = writeln!(
         o,
-        "<section id=\"fit\">\n<h2>Fit</h2>\n<p>{} by least squares on ln p and ln ṁ (Levenberg–Marquardt, docs/theory.md §16){}. κ {}.</p>",
+        "<section id=\"fit\">\n<h2>Fit</h2>\n<p>{} by least squares on ln p and ln ṁ (Levenberg–Marquardt, docs/theory.md §16){}. κ = d ln H/d ln c per fin: {} ({}).{}</p>",
         escape(c.fit.name()),
         c.carry_over.map_or(String::new(), |k| format!(", carry-over {k}")),
-        escape(&c.kappa_source)
+        escape(&crate::calibrate::kappa_list(c)).replace("+-", "±"),
+        escape(&c.kappa_source),
+        if c.sets.len() > 1 {
+            format!(" The calibrated case takes set {}.", escape(&c.sets[c.reference].label))
+        } else {
+            String::new()
+        }
     );
     for s in &c.sets {
         let f = &s.fit;
