@@ -155,16 +155,21 @@ pub struct TransientRunJson {
     pub verdict_linear: &'static str,
     /// Periods integrated in all (start-up, Newton, error estimate).
     pub cycles: usize,
-    /// Time steps per period.
+    /// Time steps per period (`shooting`), or collocation points per
+    /// period (`collocation`).
     pub steps_per_period: usize,
     /// The periodicity residual of the periodic state found by shooting,
-    /// max_i |Φ(x)_i − x_i|/s_i (docs/theory.md §7).
+    /// max_i |Φ(x)_i − x_i|/s_i, or the scaled residual of the collocation
+    /// equations, each relative to the oscillation (docs/theory.md §7).
     pub periodicity_residual: f64,
-    /// Newton iterations on the period map.
+    /// Newton iterations on the period map or the collocation equations.
     pub newton_iterations: usize,
-    /// The time-integration error of W estimated from twice the steps, J
-    /// (null where the finer run did not reach the periodicity tolerance).
+    /// The discretisation error of W, J: from twice the steps (shooting)
+    /// or half the points (collocation); null where that run did not
+    /// reach the tolerance.
     pub work_error_estimate: Option<f64>,
+    /// `shooting` (ND 0) or `collocation` (the travelling wave, ND ≠ 0).
+    pub method: &'static str,
 }
 
 /// `doc` on one line, keys sorted, newline-terminated.

@@ -1,7 +1,9 @@
 //! The nonlinear check of a case (docs/theory.md §7): one mode of the case
 //! integrated in time by the nonlinear cavity equations (seal-transient) at
-//! one or more amplitudes, each against the linear W of the same mode. Two
-//! fins at any nodal diameter; N fins at ND 0 through the chained cavities.
+//! one or more amplitudes, each against the linear W of the same mode: at
+//! ND 0 the chained cavities by shooting (two fins: the two-fin run), at
+//! any other ND the travelling wave solved by collocation (any N, stepped
+//! or from the drawing, a swirl per cavity).
 //! `seal-flutter transient` parses its arguments, calls [`study`] and
 //! renders the result ([`Study::to_text`], [`Study::document`],
 //! [`Study::loop_chart`]).
@@ -10,7 +12,7 @@ use crate::case::Case;
 use crate::documents::{TransientJson, TransientRunJson};
 use crate::error::{UserError, flag_err, param_message};
 use seal_linear::{Barotropy, LinearError, Mode, Options, Verdict};
-use seal_transient::{TransientSettings, simulate_multi, simulate_with_progress};
+use seal_transient::{Method, TransientSettings, simulate_multi, simulate_wave, simulate_with_progress};
 
 /// The Ω range over which the nonlinear run's agreement with the linear W
 /// was shown (docs/theory.md §7, §12); outside it the study warns.
@@ -36,9 +38,12 @@ pub struct Run {
     pub periodicity_residual: f64,
     /// Newton iterations on the period map.
     pub newton_iterations: usize,
-    /// The time-integration error of W from twice the steps, J (`None`
-    /// where the finer run did not reach the periodicity tolerance).
+    /// The discretisation error of W, J: from twice the steps (shooting) or
+    /// half the collocation points (`None` where that run did not reach
+    /// the tolerance).
     pub work_error_estimate: Option<f64>,
+    /// How the periodic state was found.
+    pub method: Method,
 }
 
 impl Run {
@@ -109,14 +114,9 @@ pub fn study(
         )));
     }
     let nd = crate::case::nodal_diameter("--nd", nd).map_err(UserError::new)?;
-    if case.seal.fins() > 2 && nd != 0 {
-        return Err(UserError::new(format!(
-            "--nd = {nd} is out of range for {} (N fins): the chained N-fin cavities run at ND 0 only",
-            case.source
-        )));
-    }
     // Honeycomb cells (docs/theory.md §15) live in the chained cavities,
-    // which take two fins as well, at ND 0.
+    // which take two fins as well, at ND 0: their gas moves with the land,
+    // which the travelling wave does not follow.
     let cells = case.seal.geometry().honeycomb().is_some();
     if cells && nd != 0 {
         return Err(UserError::new(format!(
@@ -124,7 +124,7 @@ pub fn study(
             case.source
         )));
     }
-    if case.drawing.is_some() && case.seal.fins() == 2 && !case.rotations {
+    if case.drawing.is_some() && case.seal.fins() == 2 && !case.rotations && nd == 0 {
         return Err(UserError::new(format!(
             "{}: transient of two fins from the drawing takes a rigid rotation ([mode] or [[modes]] torsion_centre), not a general shape",
             case.source
@@ -163,7 +163,18 @@ pub fn study(
         // the swirl carries the pattern at the wave speed) is refused at
         // once instead of after the whole nonlinear run.
         let lin = case.seal.evaluate(mode, Barotropy::HigherOrder, options).map_err(flag_err)?;
+        // The drawing's gaps follow the clearances nonlinearly,
+        // H_j(c_j(t)) = C_d(c) μ(c) c with c = c_j + s/(dH/dc)_j.
+        let drawn_law = case.drawing.as_ref().map(|d| {
+            move |j: usize, s: f64| {
+                let f = d.fins.get(j)?;
+                d.effective_gap_at(j, f.clearance + s / f.gap_sensitivity())
+            }
+        });
+        let drawn_law = drawn_law.as_ref().map(|l| l as &seal_transient::GapLaw<'_>);
         let nl = match (case.seal.two_fin().filter(|_| !cells), &case.drawing) {
+            // Any ND but 0: the travelling wave, any N.
+            _ if nd != 0 => simulate_wave(&case.seal, mode, &settings, drawn_law).map_err(fail)?,
             // Two fins: the rotation back from its drawn shape (δA = L r),
             // each fin's gap C_d(c) μ(c) c at c = c_j + s.
             (Some(seal), Some(d)) => {
@@ -176,14 +187,8 @@ pub fn study(
                 seal_transient::simulate_with_gaps(seal, &rotation, &settings, Some(&law), cycle).map_err(fail)?
             }
             (Some(seal), None) => simulate_with_progress(seal, mode, &settings, cycle).map_err(fail)?,
-            // N fins from the drawing: the gaps follow the clearances
-            // nonlinearly, H_j(c_j(t)) = C_d(c) μ(c) c with c = c_j + s/(dH/dc)_j.
-            (None, Some(d)) => {
-                let law = |j: usize, s: f64| {
-                    let f = d.fins.get(j)?;
-                    d.effective_gap_at(j, f.clearance + s / f.gap_sensitivity())
-                };
-                seal_transient::simulate_multi_with_gaps(&case.seal, mode, &settings, Some(&law)).map_err(fail)?
+            (None, Some(_)) => {
+                seal_transient::simulate_multi_with_gaps(&case.seal, mode, &settings, drawn_law).map_err(fail)?
             }
             (None, None) => simulate_multi(&case.seal, mode, &settings).map_err(fail)?,
         };
@@ -200,6 +205,7 @@ pub fn study(
             periodicity_residual: nl.periodicity_residual,
             newton_iterations: nl.newton_iterations,
             work_error_estimate: Some(nl.error_estimate).filter(|e| e.is_finite()),
+            method: nl.method,
         });
     }
     let mut warnings = case.warnings.clone();
@@ -248,12 +254,22 @@ impl Study {
                 r.work_error_estimate.map_or_else(|| "-".to_owned(), |e| format!("{e:.1e}"))
             );
         }
-        if let Some(r) = self.runs.first() {
-            t += &format!(
-                "  the periodic state by shooting (Newton on the period map), {} RK4 steps per period; W err: the time-integration error of W from {} steps (docs/theory.md section 7)\n",
-                r.steps_per_period,
-                2 * r.steps_per_period
-            );
+        match self.runs.first() {
+            Some(r) if r.method == Method::Collocation => {
+                t += &format!(
+                    "  the periodic state as a travelling wave (Newton on its collocation equations; periods 0: nothing integrated), {} points per period in the wave's phase; W err: the change of W on {} points (docs/theory.md section 7)\n",
+                    r.steps_per_period,
+                    r.steps_per_period / 2 + 1
+                );
+            }
+            Some(r) => {
+                t += &format!(
+                    "  the periodic state by shooting (Newton on the period map), {} RK4 steps per period; W err: the time-integration error of W from {} steps (docs/theory.md section 7)\n",
+                    r.steps_per_period,
+                    2 * r.steps_per_period
+                );
+            }
+            None => {}
         }
         t
     }
@@ -282,6 +298,7 @@ impl Study {
                     periodicity_residual: r.periodicity_residual,
                     newton_iterations: r.newton_iterations,
                     work_error_estimate: r.work_error_estimate,
+                    method: r.method.name(),
                 })
                 .collect(),
             warnings: self.warnings.clone(),

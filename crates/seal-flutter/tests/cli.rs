@@ -386,9 +386,17 @@ fn transient_converges_to_the_linear_work() {
     rejected(&["transient", "--nd", "2", "--amplitude", "0"], &["--amplitude", "> 0"]);
     // Every amplitude is checked before the first run, under its own flag.
     rejected(&["transient", "--nd", "2", "--amplitudes", "1e-5,-1"], &["--amplitudes", "> 0"]);
-    // A high ND whose acoustic CFL limit would take minutes is refused.
-    rejected(&["transient", "--nd", "100000"], &["ND 100000", "time steps per period", "lower ND"]);
-    rejected(&["transient", "examples/four-fin.toml", "--nd", "2"], &["--nd", "ND 0 only"]);
+    // A high ND is a travelling wave on 33 points like any other (the
+    // two-fin time-domain run refused it: its acoustic CFL limit took
+    // minutes); one whose Newton cannot converge is refused, with no ratio.
+    let v = json(&["transient", "--nd", "1000", "--amplitude", "1e-6", "--json"]);
+    assert_eq!(v["runs"][0]["method"], "collocation");
+    assert!((v["runs"][0]["ratio"].as_f64().unwrap() - 1.0).abs() < 1e-7, "{v}");
+    rejected(&["transient", "--nd", "100000"], &["ND 100000", "periodic state was not found"]);
+    // N fins at ND != 0 (once refused): the travelling wave.
+    let v = json(&["transient", "examples/four-fin.toml", "--nd", "2", "--amplitude", "1e-6", "--json"]);
+    assert_eq!((v["runs"][0]["method"].as_str(), v["runs"][0]["cycles"].as_u64()), (Some("collocation"), Some(0)));
+    assert!((v["runs"][0]["ratio"].as_f64().unwrap() - 1.0).abs() < 1e-7, "{v}");
     // The chained N-fin cavities at ND 0 run through the CLI (once refused).
     let v = json(&["transient", "examples/four-fin.toml", "--nd", "0", "--amplitude", "1e-5", "--json"]);
     let r = v["runs"][0]["ratio"].as_f64().unwrap();

@@ -69,29 +69,8 @@ pub fn simulate_multi_with_gaps(
     check_settles(mode, seal.omegas(mode.omega()).into_iter().fold(0.0, f64::max), settings)?;
     let geo = seal.geometry();
     let (nf, nc) = (geo.fins(), geo.cavities());
-    // Per fin the gap change and per cavity the volume change per unit
-    // modal amplitude as (in phase with sin ωt, with cos ωt): the rigid
-    // rotation δH_j = r − ξ_j, δA_k = L (r − ξ̄_k), or the general shape
-    // (docs/theory.md §10: A_j = H_j + Im(δH_j Δq e^{iωt})).
-    let (gap_change, area_change): (Vec<Phasor>, Vec<Phasor>) = match mode.shape() {
-        seal_linear::Shape::Torsion { centre: r } => (
-            (1..=nf).map(|j| (r - geo.fin_position(j), 0.0)).collect(),
-            (1..=nc).map(|k| (geo.pitch() * (r - geo.cavity_midpoint(k)), 0.0)).collect(),
-        ),
-        seal_linear::Shape::General(sh) => {
-            check::count("gap_change", sh.gap_change().len(), nf, "one value per fin of the seal")?;
-            (
-                sh.gap_change().iter().map(|z| (z.re, z.im)).collect(),
-                sh.area_change().iter().map(|z| (z.re, z.im)).collect(),
-            )
-        }
-    };
+    let (gap_change, area_change) = phasors(geo, mode)?;
     let dq = mode.amplitude();
-    for (j, &(re, im)) in gap_change.iter().enumerate() {
-        if dq * re.hypot(im) >= geo.gaps()[j] {
-            return Err(TransientError::Rubbing { fin: j + 1, gap: geo.gaps()[j], amplitude: dq });
-        }
-    }
     let g = seal.gas().gamma();
     let rg = seal.gas().r_gas();
     let (p0, t0, pe) = (seal.operating().p0, seal.operating().t0, seal.operating().pe);
@@ -201,6 +180,38 @@ pub fn simulate_multi_with_gaps(
         },
         &mut |_| {},
     )
+}
+
+/// Per fin the gap change and per cavity the volume change per unit modal
+/// amplitude as (in phase with sin ωt, with cos ωt): the rigid rotation
+/// δH_j = r − ξ_j, δA_k = L (r − ξ̄_k), or the general shape (docs/theory.md
+/// §10: A_j = H_j + Im(δH_j Δq e^{iωt})); refused where a fin's gap closes
+/// within the amplitude.
+pub(crate) fn phasors(
+    geo: &seal_linear::MultiGeometry,
+    mode: &Mode,
+) -> Result<(Vec<Phasor>, Vec<Phasor>), TransientError> {
+    let (nf, nc) = (geo.fins(), geo.cavities());
+    let (gap_change, area_change): (Vec<Phasor>, Vec<Phasor>) = match mode.shape() {
+        seal_linear::Shape::Torsion { centre: r } => (
+            (1..=nf).map(|j| (r - geo.fin_position(j), 0.0)).collect(),
+            (1..=nc).map(|k| (geo.pitch() * (r - geo.cavity_midpoint(k)), 0.0)).collect(),
+        ),
+        seal_linear::Shape::General(sh) => {
+            check::count("gap_change", sh.gap_change().len(), nf, "one value per fin of the seal")?;
+            (
+                sh.gap_change().iter().map(|z| (z.re, z.im)).collect(),
+                sh.area_change().iter().map(|z| (z.re, z.im)).collect(),
+            )
+        }
+    };
+    let dq = mode.amplitude();
+    for (j, &(re, im)) in gap_change.iter().enumerate() {
+        if dq * re.hypot(im) >= geo.gaps()[j] {
+            return Err(TransientError::Rubbing { fin: j + 1, gap: geo.gaps()[j], amplitude: dq });
+        }
+    }
+    Ok((gap_change, area_change))
 }
 
 /// A cavity's honeycomb cells (docs/theory.md §15): their volume, the

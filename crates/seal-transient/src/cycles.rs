@@ -371,5 +371,6 @@ pub(crate) fn run_cycles(
         periodicity_residual: relative,
         newton_iterations: iterations,
         error_estimate,
+        method: crate::Method::Shooting,
     })
 }

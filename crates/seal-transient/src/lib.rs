@@ -63,13 +63,15 @@ mod cycles;
 mod error;
 mod settings;
 mod two_fin;
+mod wave;
 
 pub use chain::{simulate_multi, simulate_multi_with_gaps};
+pub use wave::simulate_wave;
 
 /// A fin's gap A_j(t) from its linear swing (see [`simulate_multi_with_gaps`]).
 pub type GapLaw<'a> = dyn Fn(usize, f64) -> Option<f64> + Sync + 'a;
 pub use error::TransientError;
-pub use settings::{TransientResult, TransientSettings};
+pub use settings::{Method, TransientResult, TransientSettings};
 pub use two_fin::{simulate, simulate_with_gaps, simulate_with_progress};
 
 /// A real amplitude pair (in phase with sin ωt, with cos ωt) per unit modal
@@ -97,6 +99,18 @@ pub const MIN_AMPLITUDE: f64 = 1e-8;
 /// Refuses, before any step, a run that cannot settle: an amplitude below
 /// [`MIN_AMPLITUDE`] or an Ω whose start-up transient outlasts `max_cycles`.
 fn check_settles(mode: &Mode, omega: f64, settings: &TransientSettings) -> Result<(), TransientError> {
+    check_amplitude(mode)?;
+    // The start-up cycles decay on the discharge time Ω/ω to the change at
+    // which Newton takes over.
+    let cycles = omega * (1.0 / cycles::WARM_UP_CHANGE).ln() / (2.0 * PI);
+    if cycles.is_nan() || cycles > settings.max_cycles as f64 {
+        return Err(TransientError::TooManyCycles { omega, cycles, limit: settings.max_cycles });
+    }
+    Ok(())
+}
+
+/// Refuses an amplitude below [`MIN_AMPLITUDE`].
+fn check_amplitude(mode: &Mode) -> Result<(), TransientError> {
     if mode.amplitude() < MIN_AMPLITUDE {
         return Err(ParamError {
             name: "amplitude",
@@ -104,12 +118,6 @@ fn check_settles(mode: &Mode, omega: f64, settings: &TransientSettings) -> Resul
             range: ">= 1e-8 for the nonlinear run (rounding swamps smaller cycles; the linear W needs no amplitude)",
         }
         .into());
-    }
-    // The start-up cycles decay on the discharge time Ω/ω to the change at
-    // which Newton takes over.
-    let cycles = omega * (1.0 / cycles::WARM_UP_CHANGE).ln() / (2.0 * PI);
-    if cycles.is_nan() || cycles > settings.max_cycles as f64 {
-        return Err(TransientError::TooManyCycles { omega, cycles, limit: settings.max_cycles });
     }
     Ok(())
 }

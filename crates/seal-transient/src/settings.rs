@@ -97,6 +97,31 @@ pub struct TransientResult {
     /// Newton iterations on the period map.
     pub newton_iterations: usize,
     /// The time-integration error of W estimated from one period of the
-    /// periodic orbit at twice the steps, J (RK4: about |W_n − W_2n| · 16/15).
+    /// periodic orbit at twice the steps, J (RK4: about |W_n − W_2n| · 16/15);
+    /// for [`Method::Collocation`], |W_m − W_{m/2}| from half the points.
     pub error_estimate: f64,
+    /// How the periodic state was found.
+    pub method: Method,
+}
+
+/// How a run found its periodic state (docs/theory.md §7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// RK4 in time with Newton–Krylov on the period map: `steps_per_period`
+    /// are time steps, `cycles` the periods integrated.
+    Shooting,
+    /// The travelling wave solved on collocation points in its phase:
+    /// `steps_per_period` are the points, no period is integrated.
+    Collocation,
+}
+
+impl Method {
+    /// The name the outputs use.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Shooting => "shooting",
+            Method::Collocation => "collocation",
+        }
+    }
 }

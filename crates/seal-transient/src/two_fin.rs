@@ -39,7 +39,7 @@ struct Problem<'a> {
 }
 
 /// Fourier spectral differentiation on m equispaced points of a period Λ.
-fn fourier_matrix(m: usize, period: f64) -> Vec<f64> {
+pub(crate) fn fourier_matrix(m: usize, period: f64) -> Vec<f64> {
     let h = 2.0 * PI / m as f64;
     let scale = 2.0 * PI / period;
     let mut d = vec![0.0; m * m];
@@ -55,7 +55,7 @@ fn fourier_matrix(m: usize, period: f64) -> Vec<f64> {
     d
 }
 
-fn derivative(d: &[f64], m: usize, u: &[f64], out: &mut [f64]) {
+pub(crate) fn derivative(d: &[f64], m: usize, u: &[f64], out: &mut [f64]) {
     for i in 0..m {
         let row = &d[i * m..(i + 1) * m];
         out[i] = row.iter().zip(u).map(|(a, b)| a * b).sum();

@@ -1,0 +1,491 @@
+//! The chained cavities of an N-fin labyrinth at any nodal diameter, their
+//! periodic state solved directly as a travelling wave (docs/theory.md §7,
+//! §8, §9, §14).
+//!
+//! Under θ = Δθ sin(ωt − ND φ) the equations and the forcing are unchanged
+//! by a time shift τ with a turn of ωτ/ND, so the periodic state (unique
+//! near the steady one) is a travelling wave: every quantity is a function
+//! of the phase ξ = ωt − ND φ alone, ∂/∂t = ω d/dξ and, in cavity k at its
+//! mean radius R̄_k, ∂/∂z = −(ND/R̄_k) d/dξ. The periodic state is then a
+//! periodic problem in ξ, solved on m equispaced collocation points with
+//! Fourier differentiation (spectral: exact for the band-limited response)
+//! by Newton's method: no time integration, no start-up transient and no
+//! stopping rule. At ND = 0 the same equations are the chain of ODEs in
+//! time (ξ = ωt), which the shooting run ([`simulate_multi`](crate::simulate_multi))
+//! solves independently: the two are each other's check.
+
+use crate::chain::phasors;
+use crate::two_fin::derivative;
+use crate::{GapLaw, Phasor, TransientError, TransientResult, TransientSettings, cavity_sources};
+use faer::linalg::solvers::Solve;
+use seal_flow::ParamError;
+use seal_linear::{Labyrinth, Mode};
+use std::f64::consts::PI;
+
+/// The most Newton iterations (a chord step reuses the Jacobian; a step
+/// that does not halve the residual recomputes it).
+const NEWTON_MAX: usize = 30;
+/// Rounding's floor on the scaled collocation residual: the residual is
+/// formed from the oscillation itself (the steady values taken out before
+/// any difference), so it reaches a few ulps of the steady magnitudes.
+const ROUNDING_FLOOR: f64 = 16.0 * f64::EPSILON;
+/// Where Newton stalls, a residual within this factor of
+/// [`ROUNDING_FLOOR`] is accepted; a larger one is a failure.
+const STALL_FACTOR: f64 = 100.0;
+/// The finite-difference step of the Jacobian in the scaled unknowns.
+const JACOBIAN_STEP: f64 = 1e-7;
+
+/// The chained cavities of `seal` under `mode` at any nodal diameter, the
+/// periodic state found as a travelling wave (see the module doc). Per
+/// cavity k and collocation point, with V_k, A_j scaled to the reference
+/// radius as in [`simulate_multi`](crate::simulate_multi), U_k the cavity's
+/// swirl relative to the vibrating part and v = U_k + v′:
+///
+/// ```text
+/// ∂(ρV)/∂t + ∂(ρvV)/∂z                       = ṁ_k − ṁ_{k+1}
+/// ∂(pV)/∂t/(γ−1) + ∂(ρ v c_p T V)/∂z          = ṁ_k c_p T_{k−1} − ṁ_{k+1} c_p T_k − p ∂V/∂t     (U_k = 0)
+/// ∂(pV)/∂t/(γ−1) + ∂(pvV)/∂z/(γ−1) + p ∂(vV)/∂z = the same                                   (U_k ≠ 0, §9)
+/// ∂v/∂t + v ∂v/∂z + (1/ρ) ∂p/∂z              = −(ṁ_k/(ρV)) [(v − U_k) − (R̄_{k−1}/R̄_k)(v_{k−1} − U_{k−1})]
+/// ```
+///
+/// the last right side with the through-flow momentum exchange only (the
+/// jet brings the upstream cavity's swirl perturbation with its angular
+/// momentum; the held mean swirls U_k are the linear model's). Without the
+/// exchange nothing fixes the mean of v at ND ≠ 0, and its second-order
+/// drive has no periodic state: as the two-fin run holds the wavelength
+/// mean of v at U, each cavity's momentum row here gains a constant λ_k
+/// with the condition mean(v) = U_k. W = 4π² R Σ_k mean_ξ[(p_k − p̄_k)
+/// dV_k/dξ] (J, the whole circumference).
+///
+/// The result's `newton_iterations` and `periodicity_residual` are those of
+/// the collocation equations (each scaled by its steady magnitude, over
+/// the oscillation's size), `steps_per_period` the collocation points
+/// (m = [`TransientSettings::points_per_wavelength`] + 1, odd), and
+/// `error_estimate` |W_m − W_m′| from the same solve on m′ = m/2 + 1
+/// points (a bound: the spectral error of W_m is far below it).
+///
+/// # Errors
+/// [`TransientError::Param`] for bad settings, an amplitude below
+/// [`MIN_AMPLITUDE`](crate::MIN_AMPLITUDE) or a land with honeycomb cells
+/// (their gas moves with the land, which this run does not follow);
+/// [`TransientError::Rubbing`] where a gap closes;
+/// [`TransientError::ReverseFlow`] / [`TransientError::Diverged`] at an
+/// iterate; [`TransientError::NoConvergence`] when Newton does not reach
+/// [`TransientSettings::tolerance`].
+///
+/// # Examples
+/// ```
+/// use seal_flow::{Gas, OperatingPoint};
+/// use seal_linear::{Barotropy, Labyrinth, Mode, MultiGeometry, Options};
+/// use seal_transient::{TransientSettings, simulate_wave};
+/// let geo = MultiGeometry::new(0.12, 3.175e-3, vec![3.175e-3; 3], vec![1e-4; 4]).unwrap();
+/// let gas = Gas::new(1.4, 287.05).unwrap();
+/// let seal = Labyrinth::new(gas, OperatingPoint::new(3e5, 300.0, 1e5).unwrap(), geo).unwrap();
+/// let mode = Mode::new(2450.0, 3, -9.525e-3, 1e-5, None).unwrap();
+/// let nonlinear = simulate_wave(&seal, &mode, &TransientSettings::default(), None).unwrap();
+/// let linear = seal.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap();
+/// assert!((nonlinear.work_per_cycle / linear.work_per_cycle - 1.0).abs() < 1e-4);
+/// ```
+pub fn simulate_wave(
+    seal: &Labyrinth,
+    mode: &Mode,
+    settings: &TransientSettings,
+    gap_law: Option<&GapLaw<'_>>,
+) -> Result<TransientResult, TransientError> {
+    settings.validate()?;
+    crate::check_amplitude(mode)?;
+    if seal.geometry().honeycomb().is_some() {
+        return Err(ParamError {
+            name: "honeycomb",
+            value: f64::from(mode.nodal_diameter()),
+            range: "a smooth land for the travelling-wave run (the cells' gas moves with the land; the shooting run holds cells at ND 0)",
+        }
+        .into());
+    }
+    // An odd grid (see [`odd_fourier_matrix`]): one point more than the
+    // time-domain run's wavelength, and about half as many for the error.
+    let m = settings.points_per_wavelength + 1;
+    let fine = Wave::new(seal, mode, settings, gap_law, m)?.solve(settings.tolerance)?;
+    let half = settings.points_per_wavelength / 2 + 1;
+    let error_estimate = Wave::new(seal, mode, settings, gap_law, half)?
+        .solve(settings.tolerance)
+        .map_or(f64::NAN, |coarse| (fine.work - coarse.work).abs());
+    Ok(TransientResult {
+        work_per_cycle: fine.work,
+        cycles: 0,
+        history: vec![fine.work],
+        steps_per_period: m,
+        last_cycle: fine.cycle,
+        periodicity_residual: fine.residual,
+        newton_iterations: fine.iterations,
+        error_estimate,
+        method: crate::Method::Collocation,
+    })
+}
+
+/// Fourier spectral differentiation on `m` (odd) equispaced points of the
+/// period 2π: D_ij = (−1)^(i−j) / (2 sin((i − j)π/m)). An odd grid has no
+/// Nyquist mode, which an even one's differentiation annihilates (the
+/// sawtooth (−1)^i has a zero derivative there): the collocation equations
+/// would leave it free, and their Jacobian singular.
+fn odd_fourier_matrix(m: usize) -> Vec<f64> {
+    let mut d = vec![0.0; m * m];
+    for i in 0..m {
+        for j in 0..m {
+            if i != j {
+                let di = i as f64 - j as f64;
+                let sign = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
+                d[i * m + j] = 0.5 * sign / (di * PI / m as f64).sin();
+            }
+        }
+    }
+    d
+}
+
+/// The solved travelling wave on one grid.
+struct Solved {
+    work: f64,
+    residual: f64,
+    iterations: usize,
+    cycle: Vec<(f64, f64, f64)>,
+}
+
+/// The fixed data of one collocation problem. Unknowns, scaled: per cavity
+/// k a block of ρ/ρ̄_k − 1, p/p̄_k − 1 and (ND ≠ 0) (v − U_k)/a_c at the m
+/// points, then (ND ≠ 0 without the exchange) λ_k/(ω a_c) per cavity.
+struct Wave {
+    m: usize,
+    nc: usize,
+    nf: usize,
+    /// ND ≠ 0: v is an unknown and the z-terms are there.
+    with_v: bool,
+    /// ND ≠ 0 without the exchange: λ_k and mean(v) = U_k.
+    hold_mean: bool,
+    gamma: f64,
+    r_gas: f64,
+    cp: f64,
+    p0: f64,
+    t0: f64,
+    pe: f64,
+    orifice: seal_flow::Orifice,
+    exit_temperature: bool,
+    throughflow: bool,
+    w: f64,
+    radius: f64,
+    /// ∂/∂z = kappa_k d/dξ in cavity k.
+    kappa: Vec<f64>,
+    /// V_k(ξ_i) and dV_k/dξ, scaled; row k, column i.
+    vol: Vec<f64>,
+    dvol: Vec<f64>,
+    /// The steady scaled volume per cavity.
+    vol0: Vec<f64>,
+    /// A_j(ξ_i), scaled; row j, column i.
+    gap: Vec<f64>,
+    rho_bar: Vec<f64>,
+    p_bar: Vec<f64>,
+    swirl: Vec<f64>,
+    /// R̄_{k−1}/R̄_k (1 for the first cavity).
+    inflow: Vec<f64>,
+    a_c: f64,
+    /// Fourier differentiation on the period 2π, m × m row-major.
+    d: Vec<f64>,
+}
+
+impl Wave {
+    fn new(
+        seal: &Labyrinth,
+        mode: &Mode,
+        settings: &TransientSettings,
+        gap_law: Option<&GapLaw<'_>>,
+        m: usize,
+    ) -> Result<Self, TransientError> {
+        let geo = seal.geometry();
+        let (nf, nc) = (geo.fins(), geo.cavities());
+        let (gap_change, area_change) = phasors(geo, mode)?;
+        let nd = mode.nodal_diameter();
+        let dq = mode.amplitude();
+        let xi: Vec<f64> = (0..m).map(|i| 2.0 * PI * i as f64 / m as f64).collect();
+        let swing = |(re, im): Phasor, x: f64| dq * (re * x.sin() + im * x.cos());
+        let slope = |(re, im): Phasor, x: f64| dq * (re * x.cos() - im * x.sin());
+        let straight = geo.is_straight();
+        let scale = |x: f64, f: f64| if straight { x } else { x * f };
+        let cav_scale: Vec<f64> = (0..nc).map(|k| geo.cavity_radius(k) / geo.radius()).collect();
+        let fin_scale: Vec<f64> = geo.tip_radii().iter().map(|r| r / geo.radius()).collect();
+        let vol0: Vec<f64> = (0..nc).map(|k| scale(geo.heights()[k] * geo.pitch(), cav_scale[k])).collect();
+        let mut vol = Vec::with_capacity(nc * m);
+        let mut dvol = Vec::with_capacity(nc * m);
+        for k in 0..nc {
+            for &x in &xi {
+                vol.push(vol0[k] + scale(swing(area_change[k], x), cav_scale[k]));
+                dvol.push(scale(slope(area_change[k], x), cav_scale[k]));
+            }
+        }
+        let mut gap = Vec::with_capacity(nf * m);
+        for j in 0..nf {
+            for &x in &xi {
+                let s = swing(gap_change[j], x);
+                let a = match gap_law {
+                    None => geo.gaps()[j] + s,
+                    Some(law) => {
+                        law(j, s).ok_or(TransientError::Rubbing { fin: j + 1, gap: geo.gaps()[j], amplitude: dq })?
+                    }
+                };
+                gap.push(scale(a, fin_scale[j]));
+            }
+        }
+        let with_v = nd != 0;
+        let g = seal.gas().gamma();
+        let rg = seal.gas().r_gas();
+        let op = seal.operating();
+        Ok(Self {
+            m,
+            nc,
+            nf,
+            with_v,
+            hold_mean: with_v && !settings.throughflow_momentum,
+            gamma: g,
+            r_gas: rg,
+            cp: g * rg / (g - 1.0),
+            p0: op.p0,
+            t0: op.t0,
+            pe: op.pe,
+            orifice: *seal.gas().orifice(),
+            exit_temperature: settings.exit_temperature,
+            throughflow: settings.throughflow_momentum,
+            w: mode.omega(),
+            radius: geo.radius(),
+            kappa: (0..nc).map(|k| -f64::from(nd) / geo.mean_radius(k)).collect(),
+            vol,
+            dvol,
+            vol0,
+            gap,
+            rho_bar: seal.cavity_densities().to_vec(),
+            p_bar: seal.cavity_pressures().to_vec(),
+            swirl: seal.swirl().to_vec(),
+            inflow: (0..nc).map(|k| if k == 0 { 1.0 } else { geo.mean_radius(k - 1) / geo.mean_radius(k) }).collect(),
+            a_c: seal.a_c(),
+            d: odd_fourier_matrix(m),
+        })
+    }
+
+    /// Unknowns per cavity block.
+    fn block(&self) -> usize {
+        if self.with_v { 3 * self.m } else { 2 * self.m }
+    }
+
+    fn unknowns(&self) -> usize {
+        self.nc * self.block() + if self.hold_mean { self.nc } else { 0 }
+    }
+
+    /// Cavity k's (ρ, p, v) at point i of the scaled unknowns `x`.
+    fn state(&self, x: &[f64], k: usize, i: usize) -> (f64, f64, f64) {
+        let (b, m) = (k * self.block(), self.m);
+        let rho = self.rho_bar[k] * (1.0 + x[b + i]);
+        let p = self.p_bar[k] * (1.0 + x[b + m + i]);
+        let v = if self.with_v { self.swirl[k] + self.a_c * x[b + 2 * m + i] } else { self.swirl[k] };
+        (rho, p, v)
+    }
+
+    /// The scaled collocation residual of `x` into `r`, and W (J).
+    fn residual(&self, x: &[f64], r: &mut [f64]) -> Result<f64, TransientError> {
+        let (m, nc, nf) = (self.m, self.nc, self.nf);
+        let (g, rg, cp, w) = (self.gamma, self.r_gas, self.cp, self.w);
+        // Fin flows at every point: fin j from the region upstream.
+        let mut flow = vec![0.0; nf * m];
+        let mut temp = vec![0.0; nc * m];
+        for i in 0..m {
+            let (mut p_up, mut t_up) = (self.p0, self.t0);
+            for j in 0..nf {
+                let (p_dn, t_dn) = if j < nc {
+                    let (rho, p, _) = self.state(x, j, i);
+                    if !(rho.is_finite() && p.is_finite() && rho > 0.0) {
+                        return Err(TransientError::Diverged { time: i as f64 / m as f64 * 2.0 * PI / w });
+                    }
+                    (p, p / (rho * rg))
+                } else {
+                    (self.pe, t_up)
+                };
+                if !(p_up > p_dn) {
+                    return Err(TransientError::ReverseFlow {
+                        time: i as f64 / m as f64 * 2.0 * PI / w,
+                        pressure: p_dn,
+                    });
+                }
+                let rt = if self.exit_temperature { rg * t_up } else { rg * self.t0 };
+                flow[j * m + i] = self.gap[j * m + i] * p_up * self.orifice.f(p_up / p_dn).unwrap_or(0.0) / rt.sqrt();
+                if j < nc {
+                    temp[j * m + i] = t_dn;
+                }
+                (p_up, t_up) = (p_dn, t_dn);
+            }
+        }
+        let mut work = 0.0;
+        let (mut f, mut df) = (vec![0.0; m], vec![0.0; m]);
+        let dx = |f: &[f64], out: &mut [f64]| derivative(&self.d, m, f, out);
+        for k in 0..nc {
+            let b = k * self.block();
+            let (rho_bar, p_bar, u) = (self.rho_bar[k], self.p_bar[k], self.swirl[k]);
+            let v0 = self.vol0[k];
+            let vol = &self.vol[k * m..(k + 1) * m];
+            let dvol = &self.dvol[k * m..(k + 1) * m];
+            let mass_scale = w * rho_bar * v0;
+            let energy_scale = w * p_bar * v0 / (g - 1.0);
+            let sources: Vec<(f64, f64)> = (0..m)
+                .map(|i| {
+                    let (_, p, _) = self.state(x, k, i);
+                    let t_in = if k == 0 { self.t0 } else { temp[(k - 1) * m + i] };
+                    cavity_sources(flow[k * m + i], t_in, flow[(k + 1) * m + i], temp[k * m + i], cp, p, w * dvol[i])
+                })
+                .collect();
+            // ∂(ρV)/∂t: ω d(ρV − ρ̄V̄)/dξ (the constant taken out first, so
+            // that rounding is that of the oscillation).
+            for i in 0..m {
+                let (rho, _, _) = self.state(x, k, i);
+                f[i] = rho * vol[i] - rho_bar * v0;
+            }
+            dx(&f, &mut df);
+            for i in 0..m {
+                r[b + i] = w * df[i] - sources[i].0;
+            }
+            for i in 0..m {
+                let (_, p, _) = self.state(x, k, i);
+                f[i] = (p * vol[i] - p_bar * v0) / (g - 1.0);
+            }
+            dx(&f, &mut df);
+            for i in 0..m {
+                r[b + m + i] = w * df[i] - sources[i].1;
+            }
+            if self.with_v {
+                let kz = self.kappa[k];
+                // Mass flux ρvV.
+                for i in 0..m {
+                    let (rho, _, v) = self.state(x, k, i);
+                    f[i] = rho * v * vol[i] - rho_bar * u * v0;
+                }
+                dx(&f, &mut df);
+                for i in 0..m {
+                    r[b + i] += kz * df[i];
+                }
+                // Energy flux: ρ v c_p T V = γ/(γ−1) p v V at U = 0; the
+                // internal-energy form p v V/(γ−1) + p ∂(vV)/∂z otherwise.
+                let flux = if u == 0.0 { g / (g - 1.0) } else { 1.0 / (g - 1.0) };
+                for i in 0..m {
+                    let (_, p, v) = self.state(x, k, i);
+                    f[i] = flux * (p * v * vol[i] - p_bar * u * v0);
+                }
+                dx(&f, &mut df);
+                for i in 0..m {
+                    r[b + m + i] += kz * df[i];
+                }
+                if u != 0.0 {
+                    for i in 0..m {
+                        let (_, _, v) = self.state(x, k, i);
+                        f[i] = v * vol[i] - u * v0;
+                    }
+                    dx(&f, &mut df);
+                    for i in 0..m {
+                        let (_, p, _) = self.state(x, k, i);
+                        r[b + m + i] += p * kz * df[i];
+                    }
+                }
+                // Momentum: ω dv/dξ + v κ dv/dξ + κ (dp/dξ)/ρ = exchange + λ_k.
+                let mut dv = vec![0.0; m];
+                for i in 0..m {
+                    f[i] = self.state(x, k, i).2 - u;
+                }
+                dx(&f, &mut dv);
+                for i in 0..m {
+                    f[i] = self.state(x, k, i).1 - p_bar;
+                }
+                dx(&f, &mut df);
+                let lambda = if self.hold_mean { x[nc * self.block() + k] * w * self.a_c } else { 0.0 };
+                for i in 0..m {
+                    let (rho, _, v) = self.state(x, k, i);
+                    let exchange = if self.throughflow {
+                        let upstream = if k == 0 { 0.0 } else { self.state(x, k - 1, i).2 - self.swirl[k - 1] };
+                        -flow[k * m + i] / (rho * vol[i]) * ((v - u) - self.inflow[k] * upstream)
+                    } else {
+                        0.0
+                    };
+                    r[b + 2 * m + i] =
+                        (w * dv[i] + v * kz * dv[i] + kz * df[i] / rho - exchange - lambda) / (w * self.a_c);
+                }
+                if self.hold_mean {
+                    r[nc * self.block() + k] = (0..m).map(|i| x[b + 2 * m + i]).sum::<f64>() / m as f64;
+                }
+            }
+            for i in 0..m {
+                r[b + i] /= mass_scale;
+                r[b + m + i] /= energy_scale;
+                let (_, p, _) = self.state(x, k, i);
+                work += (p - p_bar) * dvol[i];
+            }
+        }
+        Ok(4.0 * PI * PI * self.radius * work / m as f64)
+    }
+
+    /// The dense Jacobian of the residual at `x` (forward differences).
+    fn jacobian(&self, x: &[f64], r0: &[f64]) -> Result<faer::Mat<f64>, TransientError> {
+        let n = x.len();
+        let mut j = faer::Mat::<f64>::zeros(n, n);
+        let mut xp = x.to_vec();
+        let mut rp = vec![0.0; n];
+        for c in 0..n {
+            xp[c] = x[c] + JACOBIAN_STEP;
+            self.residual(&xp, &mut rp)?;
+            xp[c] = x[c];
+            for (row, (a, b)) in rp.iter().zip(r0).enumerate() {
+                j[(row, c)] = (a - b) / JACOBIAN_STEP;
+            }
+        }
+        Ok(j)
+    }
+
+    /// Newton's method (chord steps on one Jacobian while they at least
+    /// halve the residual) from the steady state to a residual of `tol`
+    /// times the oscillation, or rounding's floor.
+    fn solve(&self, tol: f64) -> Result<Solved, TransientError> {
+        let n = self.unknowns();
+        let max_abs = |v: &[f64]| v.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        let mut x = vec![0.0; n];
+        let mut r = vec![0.0; n];
+        let mut work = self.residual(&x, &mut r)?;
+        let mut res = max_abs(&r);
+        let mut lu = self.jacobian(&x, &r)?.partial_piv_lu();
+        let mut fresh = true;
+        let mut iterations = 0;
+        let done = |res: f64, x: &[f64]| res <= (tol * max_abs(x)).max(ROUNDING_FLOOR) && max_abs(x) > 0.0;
+        while !done(res, &x) && iterations < NEWTON_MAX {
+            iterations += 1;
+            let mut step = faer::Mat::<f64>::from_fn(n, 1, |i, _| -r[i]);
+            lu.solve_in_place(step.as_mut());
+            let trial: Vec<f64> = (0..n).map(|i| x[i] + step[(i, 0)]).collect();
+            let mut r_t = vec![0.0; n];
+            let accepted = match self.residual(&trial, &mut r_t) {
+                Ok(w_t) if max_abs(&r_t) <= 0.5 * res || (fresh && max_abs(&r_t) < res) => {
+                    res = max_abs(&r_t);
+                    (x, r, work) = (trial, r_t, w_t);
+                    fresh = false;
+                    true
+                }
+                Ok(_) | Err(_) if !fresh => false,
+                Ok(_) => break,
+                Err(e) => return Err(e),
+            };
+            if !accepted {
+                // The chord has stalled: a fresh Jacobian at x.
+                lu = self.jacobian(&x, &r)?.partial_piv_lu();
+                fresh = true;
+            }
+        }
+        let osc = max_abs(&x);
+        let relative = res / osc.max(f64::MIN_POSITIVE);
+        if !(res <= (tol * osc).max(STALL_FACTOR * ROUNDING_FLOOR)) {
+            return Err(TransientError::NoConvergence { iterations, tolerance: tol, residual: relative });
+        }
+        let cycle = (0..self.m)
+            .map(|i| (i as f64 / self.m as f64 * 2.0 * PI / self.w, self.state(&x, 0, i).1, self.vol[i]))
+            .collect();
+        Ok(Solved { work, residual: relative, iterations, cycle })
+    }
+}
