@@ -19,6 +19,24 @@ fn root() -> PathBuf {
 /// `measured` for a benchmark script named as the test file).
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
+        "README.md",
+        "the two agree to 1e-9 where both apply.",
+        "crates/seal-transient/tests/wave.rs",
+        "at_nd_0_the_wave_is_the_shooting_chain",
+    ),
+    (
+        "docs/theory.md",
+        "chain agree to 1e-9 (3 and 5 fins, with and without both options)",
+        "crates/seal-transient/tests/wave.rs",
+        "at_nd_0_the_wave_is_the_shooting_chain",
+    ),
+    (
+        "docs/theory.md",
+        "the collocation residual (relative to the oscillation, to 1e-10 or rounding's floor)",
+        "crates/seal-transient/tests/wave.rs",
+        "n_fins_at_nd_3_and_8_tend_to_the_linear_work_as_the_amplitude_squared",
+    ),
+    (
         "docs/theory.md",
         "gives the drawing's gaps and W to 2.5e-5 (O(Δ ln c²));",
         "crates/seal-flutter/tests/calibrate.rs",

@@ -198,21 +198,28 @@ fn the_stepped_seal_against_the_nonlinear_equations() {
 
 #[test]
 fn the_n_fin_chain_tends_to_the_linear_work_as_the_amplitude_squared() {
-    // docs/theory.md §7, §8: the periodic state found by shooting, so the
-    // ratio's error falls as O(dq^2), ~100x per decade, down to the floor
-    // the periodicity residual leaves (the old stopping rule left an
-    // eight-fin chain at +7.7e-6 whatever the amplitude).
+    // docs/theory.md §7, §8: the periodic state found directly (shooting at
+    // ND 0, the travelling wave elsewhere), so the ratio's error falls as
+    // O(dq^2), ~100x per decade, down to the floor the residual leaves (the
+    // old stopping rule left an eight-fin chain at +7.7e-6 whatever the
+    // amplitude): straight chains of 3, 5 and 8 fins at ND 0, 3 and 8, a
+    // swirl per cavity, the stepped reproduction and the drawing.
     let rows = seal_compare::proof_rows();
-    assert_eq!(rows.len(), 9);
+    assert_eq!(rows.len(), 27 + 6 + 9 + 9);
     for chain in rows.chunks(3) {
         for pair in chain.windows(2) {
             let (e1, e2) = (1.0 - pair[0].ratio(), 1.0 - pair[1].ratio());
             let order = (e1 / e2).ln() / 10f64.ln();
             assert!((1.8..2.2).contains(&order) || e2.abs() < 1e-8, "{pair:?}: order {order}");
         }
-        assert!((1.0 - chain[2].ratio()).abs() < 1e-8, "{:?}", chain[2]);
+        assert!((1.0 - chain[2].ratio()).abs() < 1e-7, "{:?}", chain[2]);
+        let method = if chain[0].nd == 0 { "shooting" } else { "collocation" };
+        assert!(chain.iter().all(|r| r.method == method), "{chain:?}");
     }
-    insta::assert_snapshot!("n_fin_chain_proof_nd0", seal_compare::proof_table(&rows));
+    // The reproduction of docs/theory.md §7: 0.9999957 at 1e-5 rad, ND 0.
+    let repro = rows.iter().find(|r| r.case == "stepped" && r.nd == 0 && r.amplitude == 1e-5).unwrap();
+    assert!((repro.ratio() - 0.9999957).abs() < 2e-7, "{repro:?}");
+    insta::assert_snapshot!("n_fin_proof", seal_compare::proof_table(&rows));
 }
 
 #[test]

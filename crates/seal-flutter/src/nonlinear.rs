@@ -1,9 +1,10 @@
 //! The nonlinear check of a case (docs/theory.md §7): one mode of the case
 //! integrated in time by the nonlinear cavity equations (seal-transient) at
-//! one or more amplitudes, each against the linear W of the same mode: at
-//! ND 0 the chained cavities by shooting (two fins: the two-fin run), at
-//! any other ND the travelling wave solved by collocation (any N, stepped
-//! or from the drawing, a swirl per cavity).
+//! one or more amplitudes, each against the linear W of the same mode: the
+//! periodic state solved on collocation points in the phase ωt − ND φ (a
+//! travelling wave; time alone at ND 0), any N, stepped or from the
+//! drawing, a swirl per cavity; with honeycomb cells (ND 0) the chained
+//! cavities by shooting.
 //! `seal-flutter transient` parses its arguments, calls [`study`] and
 //! renders the result ([`Study::to_text`], [`Study::document`],
 //! [`Study::loop_chart`]).
@@ -12,7 +13,7 @@ use crate::case::Case;
 use crate::documents::{TransientJson, TransientRunJson};
 use crate::error::{UserError, flag_err, param_message};
 use seal_linear::{Barotropy, LinearError, Mode, Options, Verdict};
-use seal_transient::{Method, TransientSettings, simulate_multi, simulate_wave, simulate_with_progress};
+use seal_transient::{Method, TransientSettings, simulate_wave};
 
 /// The Ω range over which the nonlinear run's agreement with the linear W
 /// was shown (docs/theory.md §7, §12); outside it the study warns.
@@ -96,8 +97,8 @@ pub struct Study {
 ///
 /// # Errors
 /// A case of another barotropy than HO (the nonlinear equations are the
-/// HO ones), an ND out of range or ≠ 0 on N fins, a two-fin case from the drawing with a
-/// general shape, an amplitude out of range, or a run that fails.
+/// HO ones), an ND out of range (≠ 0 with honeycomb cells), an amplitude
+/// out of range, or a run that fails.
 pub fn study(
     case: &Case,
     nd: i64,
@@ -121,12 +122,6 @@ pub fn study(
     if cells && nd != 0 {
         return Err(UserError::new(format!(
             "--nd = {nd} is out of range for {} (honeycomb cells): the chained cavities that hold the cells run at ND 0 only",
-            case.source
-        )));
-    }
-    if case.drawing.is_some() && case.seal.fins() == 2 && !case.rotations && nd == 0 {
-        return Err(UserError::new(format!(
-            "{}: transient of two fins from the drawing takes a rigid rotation ([mode] or [[modes]] torsion_centre), not a general shape",
             case.source
         )));
     }
@@ -158,7 +153,6 @@ pub fn study(
         let fail = |e: seal_transient::TransientError| {
             UserError::new(format!("{}: ND {nd}, amplitude {amp:e}: {e}", case.source))
         };
-        let cycle = |c: usize| progress(k, c);
         // The linear W first: a mode it cannot solve (a frozen wave, where
         // the swirl carries the pattern at the wave speed) is refused at
         // once instead of after the whole nonlinear run.
@@ -172,26 +166,16 @@ pub fn study(
             }
         });
         let drawn_law = drawn_law.as_ref().map(|l| l as &seal_transient::GapLaw<'_>);
-        let nl = match (case.seal.two_fin().filter(|_| !cells), &case.drawing) {
-            // Any ND but 0: the travelling wave, any N.
-            _ if nd != 0 => simulate_wave(&case.seal, mode, &settings, drawn_law).map_err(fail)?,
-            // Two fins: the rotation back from its drawn shape (δA = L r),
-            // each fin's gap C_d(c) μ(c) c at c = c_j + s.
-            (Some(seal), Some(d)) => {
-                let r = match mode.shape() {
-                    seal_linear::Shape::General(g) => g.area_change()[0].re / seal.geometry().pitch(),
-                    seal_linear::Shape::Torsion { centre } => *centre,
-                };
-                let rotation = mode.with_torsion_centre(r).map_err(flag_err)?;
-                let law = |j: usize, s: f64| d.effective_gap_at(j, d.fins.get(j)?.clearance + s);
-                seal_transient::simulate_with_gaps(seal, &rotation, &settings, Some(&law), cycle).map_err(fail)?
-            }
-            (Some(seal), None) => simulate_with_progress(seal, mode, &settings, cycle).map_err(fail)?,
-            (None, Some(_)) => {
-                seal_transient::simulate_multi_with_gaps(&case.seal, mode, &settings, drawn_law).map_err(fail)?
-            }
-            (None, None) => simulate_multi(&case.seal, mode, &settings).map_err(fail)?,
-        };
+        // Honeycomb cells (ND 0 here): the shooting chain holds their gas.
+        // Every other case: the periodic state on collocation points in
+        // the phase ωt − ND φ (at ND 0, time), any N.
+        let nl = if cells {
+            seal_transient::simulate_multi_with_gaps(&case.seal, mode, &settings, drawn_law)
+        } else {
+            simulate_wave(&case.seal, mode, &settings, drawn_law)
+        }
+        .map_err(fail)?;
+        progress(k, nl.cycles);
         if loop_pv.is_empty() || amp >= runs.iter().map(|r| r.amplitude).fold(0.0, f64::max) {
             loop_pv = nl.last_cycle.iter().map(|&(_, p, v)| (v, p)).collect();
         }
@@ -257,7 +241,7 @@ impl Study {
         match self.runs.first() {
             Some(r) if r.method == Method::Collocation => {
                 t += &format!(
-                    "  the periodic state as a travelling wave (Newton on its collocation equations; periods 0: nothing integrated), {} points per period in the wave's phase; W err: the change of W on {} points (docs/theory.md section 7)\n",
+                    "  the periodic state on {} collocation points per period in the phase wt - ND phi (Newton on the collocation equations; periods 0: nothing integrated); W err: the change of W on {} points (docs/theory.md section 7)\n",
                     r.steps_per_period,
                     r.steps_per_period / 2 + 1
                 );

@@ -250,13 +250,17 @@ fn the_nonlinear_run_with_the_instantaneous_effective_gaps_converges_to_the_kapp
     // The chained ND 0 cavities forced by H_j(c_j(t)) = C_d(c) mu(c) c: as the
     // amplitude shrinks W_nonlinear/W_linear -> 1 with an O(dtheta^2) error,
     // which holds only if the linear forcing is dH = kappa (H/c) dc.
-    let ratio = |amp: &str| {
-        let doc = json(&["transient", "examples/from-drawing.toml", "--nd", "0", "--amplitude", amp, "--json"]);
-        doc["runs"][0]["ratio"].as_f64().unwrap()
-    };
-    let (big, small) = (ratio("1e-4"), ratio("1e-5"));
-    assert!((small - 1.0).abs() < 1e-6, "1e-5: {small}");
-    assert!((big - 1.0).abs() < 1e-5 && (small - 1.0).abs() < (big - 1.0).abs(), "1e-4: {big}, 1e-5: {small}");
+    // The same at ND 3 and -6, four fins: 1 - ratio falls a hundredfold.
+    for nd in ["0", "3", "-6"] {
+        let ratio = |amp: &str| {
+            let doc = json(&["transient", "examples/from-drawing.toml", "--nd", nd, "--amplitude", amp, "--json"]);
+            doc["runs"][0]["ratio"].as_f64().unwrap()
+        };
+        let (big, small) = (ratio("1e-4"), ratio("1e-5"));
+        assert!((small - 1.0).abs() < 1e-6, "ND {nd}, 1e-5: {small}");
+        let order = ((1.0 - big) / (1.0 - small)).log10();
+        assert!((big - 1.0).abs() < 1e-4 && (1.9..2.1).contains(&order), "ND {nd}: 1e-4: {big}, 1e-5: {small}");
+    }
     // The effective-gap forcing (dH = dc) is far from the nonlinear run:
     // its linear W at ND 0 is 75.53 J/rad^2 against 155.28.
     let doc = json(&["transient", "examples/from-drawing.toml", "--nd", "0", "--amplitude", "1e-5", "--json"]);

@@ -40,9 +40,18 @@ fn extreme_case_values_name_their_field_and_range() {
 #[test]
 fn a_transient_that_cannot_settle_is_refused_at_once() {
     rejected(&["transient", "--nd", "0", "--amplitude", "1e-16"], &["amplitude", ">= 1e-8"]);
+    // Ω ≈ 9000: the collocation solve has no start-up transient to wait
+    // for (the shooting run refused this, its cycles being ~Ω), and meets
+    // the linear W; it warns that Ω is beyond where that was shown.
     let fast = default_with("fast.toml", "frequency = 2450.0 ", "frequency = 1e6 ");
+    let v = json(&["transient", &fast, "--nd", "0", "--amplitude", "1e-5", "--json"]);
+    assert!((v["runs"][0]["ratio"].as_f64().unwrap() - 1.0).abs() < 1e-8, "{v}");
+    assert!(v["warnings"].as_array().unwrap().iter().any(|w| w.as_str().unwrap().contains("Omega")), "{v}");
+    // Honeycomb cells take the shooting chain, which still refuses at once.
+    let text = std::fs::read_to_string("../../examples/honeycomb.toml").unwrap();
+    let cells = case_with("fast-cells.toml", &text.replacen("frequency = 2450.0 ", "frequency = 1e6 ", 1));
     let t = std::time::Instant::now();
-    rejected(&["transient", &fast, "--nd", "0"], &["Omega", "cycles", "linear model"]);
+    rejected(&["transient", &cells, "--nd", "0"], &["Omega", "cycles", "linear model"]);
     assert!(t.elapsed().as_secs() < 5, "refused before running");
 }
 

@@ -206,7 +206,10 @@ fn derived_numbers_in_messages_have_five_digits() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("closes within the amplitude"), "{err}");
+    // The case's path (a temporary folder with random hex digits) is not a
+    // derived number.
     let longest = err
+        .replace(p.as_str(), "CASE")
         .split(|c: char| !(c.is_ascii_digit() || c == '.'))
         .map(|t| t.chars().filter(char::is_ascii_digit).count())
         .max()

@@ -466,11 +466,18 @@ fn the_six_fin_chain_gives_its_periodic_answer_not_an_early_stop() {
         let order = ((1.0 - ratio(k)) / (1.0 - ratio(k + 1))).ln() / (10.0f64 / 3.0).ln();
         assert!((1.8..2.2).contains(&order), "amplitudes {k}, {}: order {order}", k + 1);
     }
+    // The same seal at ND -3 and 5 (once refused: N fins ran at ND 0 only).
+    for nd in ["-3", "5"] {
+        let v = json(&["transient", &case, "--nd", nd, "--amplitudes", "1e-5,1e-6", "--json"]);
+        let r: Vec<f64> = v["runs"].as_array().unwrap().iter().map(|r| r["ratio"].as_f64().unwrap()).collect();
+        let order = ((1.0 - r[0]) / (1.0 - r[1])).log10();
+        assert!((1.9..2.1).contains(&order) && (r[1] - 1.0).abs() < 1e-7, "ND {nd}: {r:?}");
+    }
     // The run reports how periodic the state is, how it was found and how
-    // large the time-integration error of W is.
+    // large the discretisation error of W is: on 33 collocation points.
     for r in runs {
         assert!(r["newton_iterations"].as_u64().unwrap() >= 1, "{r}");
-        assert_eq!(r["steps_per_period"], 400);
+        assert_eq!((r["steps_per_period"].as_u64(), r["method"].as_str()), (Some(33), Some("collocation")));
         assert!(r["periodicity_residual"].as_f64().unwrap() < 1e-7, "{r}");
         let err = r["work_error_estimate"].as_f64().unwrap();
         assert!(err < 1e-6 * r["work_per_cycle"].as_f64().unwrap().abs(), "{r}");

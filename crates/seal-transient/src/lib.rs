@@ -1,4 +1,12 @@
-//! # seal-transient: the cavity's nonlinear equations integrated in time
+//! # seal-transient: the cavities' nonlinear equations at their periodic state
+//!
+//! Two ways to the same periodic state, each the other's check:
+//! [`simulate_wave`] for N fins at any ND (collocation in the phase of the
+//! travelling wave, docs/theory.md §7; any geometry, shape, swirl and
+//! option the linear model takes but honeycomb cells), and the time-domain
+//! runs below, [`simulate`] for two fins at any ND and [`simulate_multi`]
+//! for N fins at ND 0 (cells included), which integrate in time and shoot
+//! for the periodic orbit. The time-domain equations of the two-fin cavity:
 //!
 //! The paper checks its model against linearised CFD; this crate checks the
 //! linear chain (h′, Eq. 13, the signs, Eq. 32–33) against the model's own

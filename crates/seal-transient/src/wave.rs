@@ -123,6 +123,23 @@ pub fn simulate_wave(
     })
 }
 
+/// The points of the cycle the result reports.
+const CYCLE_POINTS: usize = 256;
+
+/// The trigonometric interpolant of `f` (odd m values at ξ_i = 2πi/m) at
+/// `xi`: Σ_i f_i sin(m(ξ − ξ_i)/2)/(m sin((ξ − ξ_i)/2)).
+fn interpolate(f: &[f64], xi: f64) -> f64 {
+    let m = f.len() as f64;
+    f.iter()
+        .enumerate()
+        .map(|(i, fi)| {
+            let d = xi - 2.0 * PI * i as f64 / m;
+            let s = (0.5 * d).sin();
+            if s.abs() < 1e-14 { *fi } else { fi * (0.5 * m * d).sin() / (m * s) }
+        })
+        .sum()
+}
+
 /// Fourier spectral differentiation on `m` (odd) equispaced points of the
 /// period 2π: D_ij = (−1)^(i−j) / (2 sin((i − j)π/m)). An odd grid has no
 /// Nyquist mode, which an even one's differentiation annihilates (the
@@ -152,7 +169,9 @@ struct Solved {
 
 /// The fixed data of one collocation problem. Unknowns, scaled: per cavity
 /// k a block of ρ/ρ̄_k − 1, p/p̄_k − 1 and (ND ≠ 0) (v − U_k)/a_c at the m
-/// points, then (ND ≠ 0 without the exchange) λ_k/(ω a_c) per cavity.
+/// points, then (ND ≠ 0 without the exchange) λ_k/(ω a_c). A cavity's
+/// equations reach only its own and its neighbours' unknowns (the fins
+/// between them), so the Jacobian is block tridiagonal.
 struct Wave {
     m: usize,
     nc: usize,
@@ -179,6 +198,9 @@ struct Wave {
     dvol: Vec<f64>,
     /// The steady scaled volume per cavity.
     vol0: Vec<f64>,
+    /// Cavity 1's scaled volume as a function of the phase (for the cycle
+    /// drawn on a finer grid).
+    vol_first: (f64, Phasor, f64, f64),
     /// A_j(ξ_i), scaled; row j, column i.
     gap: Vec<f64>,
     rho_bar: Vec<f64>,
@@ -234,6 +256,7 @@ impl Wave {
             }
         }
         let with_v = nd != 0;
+        let vol_first = (vol0[0], area_change[0], dq, if straight { 1.0 } else { cav_scale[0] });
         let g = seal.gas().gamma();
         let rg = seal.gas().r_gas();
         let op = seal.operating();
@@ -258,6 +281,7 @@ impl Wave {
             vol,
             dvol,
             vol0,
+            vol_first,
             gap,
             rho_bar: seal.cavity_densities().to_vec(),
             p_bar: seal.cavity_pressures().to_vec(),
@@ -268,13 +292,13 @@ impl Wave {
         })
     }
 
-    /// Unknowns per cavity block.
+    /// Unknowns per cavity block: ρ, p (and v) at the points, then λ_k.
     fn block(&self) -> usize {
-        if self.with_v { 3 * self.m } else { 2 * self.m }
+        (if self.with_v { 3 * self.m } else { 2 * self.m }) + usize::from(self.hold_mean)
     }
 
     fn unknowns(&self) -> usize {
-        self.nc * self.block() + if self.hold_mean { self.nc } else { 0 }
+        self.nc * self.block()
     }
 
     /// Cavity k's (ρ, p, v) at point i of the scaled unknowns `x`.
@@ -305,7 +329,7 @@ impl Wave {
                 } else {
                     (self.pe, t_up)
                 };
-                if !(p_up > p_dn) {
+                if p_up.partial_cmp(&p_dn) != Some(std::cmp::Ordering::Greater) {
                     return Err(TransientError::ReverseFlow {
                         time: i as f64 / m as f64 * 2.0 * PI / w,
                         pressure: p_dn,
@@ -390,15 +414,15 @@ impl Wave {
                 }
                 // Momentum: ω dv/dξ + v κ dv/dξ + κ (dp/dξ)/ρ = exchange + λ_k.
                 let mut dv = vec![0.0; m];
-                for i in 0..m {
-                    f[i] = self.state(x, k, i).2 - u;
+                for (i, fi) in f.iter_mut().enumerate() {
+                    *fi = self.state(x, k, i).2 - u;
                 }
                 dx(&f, &mut dv);
-                for i in 0..m {
-                    f[i] = self.state(x, k, i).1 - p_bar;
+                for (i, fi) in f.iter_mut().enumerate() {
+                    *fi = self.state(x, k, i).1 - p_bar;
                 }
                 dx(&f, &mut df);
-                let lambda = if self.hold_mean { x[nc * self.block() + k] * w * self.a_c } else { 0.0 };
+                let lambda = if self.hold_mean { x[b + 3 * m] * w * self.a_c } else { 0.0 };
                 for i in 0..m {
                     let (rho, _, v) = self.state(x, k, i);
                     let exchange = if self.throughflow {
@@ -411,7 +435,7 @@ impl Wave {
                         (w * dv[i] + v * kz * dv[i] + kz * df[i] / rho - exchange - lambda) / (w * self.a_c);
                 }
                 if self.hold_mean {
-                    r[nc * self.block() + k] = (0..m).map(|i| x[b + 2 * m + i]).sum::<f64>() / m as f64;
+                    r[b + 3 * m] = (0..m).map(|i| x[b + 2 * m + i]).sum::<f64>() / m as f64;
                 }
             }
             for i in 0..m {
@@ -424,21 +448,47 @@ impl Wave {
         Ok(4.0 * PI * PI * self.radius * work / m as f64)
     }
 
-    /// The dense Jacobian of the residual at `x` (forward differences).
-    fn jacobian(&self, x: &[f64], r0: &[f64]) -> Result<faer::Mat<f64>, TransientError> {
-        let n = x.len();
-        let mut j = faer::Mat::<f64>::zeros(n, n);
+    /// The block-tridiagonal Jacobian of the residual at `x` (forward
+    /// differences), factorised. Cavities three apart share no equation, so
+    /// one residual evaluation perturbs the same unknown of every third
+    /// cavity at once: 3 b evaluations for blocks of b unknowns.
+    fn jacobian(&self, x: &[f64], r0: &[f64]) -> Result<BlockLu, TransientError> {
+        let (nc, b) = (self.nc, self.block());
+        let zero = || faer::Mat::<f64>::zeros(b, b);
+        // Row block k against column blocks k − 1, k, k + 1.
+        let (mut lower, mut diag, mut upper): (Vec<_>, Vec<_>, Vec<_>) =
+            (0..nc).map(|_| (zero(), zero(), zero())).fold((vec![], vec![], vec![]), |mut a, (l, d, u)| {
+                a.0.push(l);
+                a.1.push(d);
+                a.2.push(u);
+                a
+            });
         let mut xp = x.to_vec();
-        let mut rp = vec![0.0; n];
-        for c in 0..n {
-            xp[c] = x[c] + JACOBIAN_STEP;
-            self.residual(&xp, &mut rp)?;
-            xp[c] = x[c];
-            for (row, (a, b)) in rp.iter().zip(r0).enumerate() {
-                j[(row, c)] = (a - b) / JACOBIAN_STEP;
+        let mut rp = vec![0.0; x.len()];
+        for colour in 0..3.min(nc) {
+            for c in 0..b {
+                let cavities: Vec<usize> = (colour..nc).step_by(3).collect();
+                for &k in &cavities {
+                    xp[k * b + c] = x[k * b + c] + JACOBIAN_STEP;
+                }
+                self.residual(&xp, &mut rp)?;
+                for &k in &cavities {
+                    xp[k * b + c] = x[k * b + c];
+                    for row_block in k.saturating_sub(1)..(k + 2).min(nc) {
+                        let target = match row_block {
+                            rb if rb == k => &mut diag[rb],
+                            rb if rb + 1 == k => &mut upper[rb],
+                            rb => &mut lower[rb],
+                        };
+                        for row in 0..b {
+                            let i = row_block * b + row;
+                            target[(row, c)] = (rp[i] - r0[i]) / JACOBIAN_STEP;
+                        }
+                    }
+                }
             }
         }
-        Ok(j)
+        Ok(BlockLu::new(lower, diag, upper))
     }
 
     /// Newton's method (chord steps on one Jacobian while they at least
@@ -451,15 +501,14 @@ impl Wave {
         let mut r = vec![0.0; n];
         let mut work = self.residual(&x, &mut r)?;
         let mut res = max_abs(&r);
-        let mut lu = self.jacobian(&x, &r)?.partial_piv_lu();
+        let mut lu = self.jacobian(&x, &r)?;
         let mut fresh = true;
         let mut iterations = 0;
         let done = |res: f64, x: &[f64]| res <= (tol * max_abs(x)).max(ROUNDING_FLOOR) && max_abs(x) > 0.0;
         while !done(res, &x) && iterations < NEWTON_MAX {
             iterations += 1;
-            let mut step = faer::Mat::<f64>::from_fn(n, 1, |i, _| -r[i]);
-            lu.solve_in_place(step.as_mut());
-            let trial: Vec<f64> = (0..n).map(|i| x[i] + step[(i, 0)]).collect();
+            let step = lu.solve(&r);
+            let trial: Vec<f64> = (0..n).map(|i| x[i] - step[i]).collect();
             let mut r_t = vec![0.0; n];
             let accepted = match self.residual(&trial, &mut r_t) {
                 Ok(w_t) if max_abs(&r_t) <= 0.5 * res || (fresh && max_abs(&r_t) < res) => {
@@ -474,18 +523,104 @@ impl Wave {
             };
             if !accepted {
                 // The chord has stalled: a fresh Jacobian at x.
-                lu = self.jacobian(&x, &r)?.partial_piv_lu();
+                lu = self.jacobian(&x, &r)?;
                 fresh = true;
             }
         }
         let osc = max_abs(&x);
         let relative = res / osc.max(f64::MIN_POSITIVE);
-        if !(res <= (tol * osc).max(STALL_FACTOR * ROUNDING_FLOOR)) {
+        if res.is_nan() || res > (tol * osc).max(STALL_FACTOR * ROUNDING_FLOOR) {
             return Err(TransientError::NoConvergence { iterations, tolerance: tol, residual: relative });
         }
-        let cycle = (0..self.m)
-            .map(|i| (i as f64 / self.m as f64 * 2.0 * PI / self.w, self.state(&x, 0, i).1, self.vol[i]))
+        // Cavity 1's p–V cycle at z = 0 on CYCLE_POINTS phases, p by the
+        // trigonometric interpolant of its collocation values (exact for
+        // the band-limited solution), V as the mode gives it.
+        let p: Vec<f64> = (0..self.m).map(|i| self.state(&x, 0, i).1).collect();
+        let (v0, (re, im), dq, scale) = self.vol_first;
+        let cycle = (0..CYCLE_POINTS)
+            .map(|q| {
+                let xi = 2.0 * PI * q as f64 / CYCLE_POINTS as f64;
+                let vol = v0 + scale * dq * (re * xi.sin() + im * xi.cos());
+                (xi / self.w, interpolate(&p, xi), vol)
+            })
             .collect();
         Ok(Solved { work, residual: relative, iterations, cycle })
+    }
+}
+
+/// The block LU of a block-tridiagonal matrix (the block Thomas algorithm):
+/// S_0 = A_0, W_k = S_{k−1}⁻¹ C_{k−1}, S_k = A_k − B_k W_k with B the
+/// blocks below the diagonal and C those above; each S_k by faer's
+/// partial-pivot LU.
+struct BlockLu {
+    lower: Vec<faer::Mat<f64>>,
+    pivots: Vec<faer::linalg::solvers::PartialPivLu<f64>>,
+    /// W_k for k ≥ 1 (W_0 unused, empty).
+    w: Vec<faer::Mat<f64>>,
+}
+
+impl BlockLu {
+    fn new(lower: Vec<faer::Mat<f64>>, diag: Vec<faer::Mat<f64>>, upper: Vec<faer::Mat<f64>>) -> Self {
+        let nc = diag.len();
+        let mut pivots = Vec::with_capacity(nc);
+        let mut w = Vec::with_capacity(nc);
+        for (k, a) in diag.into_iter().enumerate() {
+            let (s, wk) = if k == 0 {
+                (a, faer::Mat::<f64>::zeros(0, 0))
+            } else {
+                let prev: &faer::linalg::solvers::PartialPivLu<f64> = &pivots[k - 1];
+                let wk = prev.solve(&upper[k - 1]);
+                (a - &lower[k] * &wk, wk)
+            };
+            pivots.push(s.partial_piv_lu());
+            w.push(wk);
+        }
+        Self { lower, pivots, w }
+    }
+
+    /// J⁻¹ r.
+    fn solve(&self, r: &[f64]) -> Vec<f64> {
+        let nc = self.pivots.len();
+        let b = r.len() / nc.max(1);
+        let col = |v: &[f64]| faer::Mat::<f64>::from_fn(v.len(), 1, |i, _| v[i]);
+        let mut z: Vec<faer::Mat<f64>> = Vec::with_capacity(nc);
+        for k in 0..nc {
+            let mut rk = col(&r[k * b..(k + 1) * b]);
+            if k > 0 {
+                rk -= &self.lower[k] * &z[k - 1];
+            }
+            z.push(self.pivots[k].solve(&rk));
+        }
+        for k in (0..nc.saturating_sub(1)).rev() {
+            let next = &self.w[k + 1] * &z[k + 1];
+            z[k] -= next;
+        }
+        z.iter().flat_map(|zk| (0..b).map(move |i| zk[(i, 0)])).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// f(ξ) = 1 + 2 sin ξ − 0.5 cos 3ξ + 0.25 sin 8ξ on 17 points (harmonics
+    /// up to 8 = (17 − 1)/2): the interpolant is f between the points, and
+    /// D f is f′ = 2 cos ξ + 1.5 sin 3ξ + 2 cos 8ξ at them.
+    #[test]
+    fn the_odd_grid_interpolates_and_differentiates_its_harmonics_exactly() {
+        let f = |x: f64| 1.0 + 2.0 * x.sin() - 0.5 * (3.0 * x).cos() + 0.25 * (8.0 * x).sin();
+        let df = |x: f64| 2.0 * x.cos() + 1.5 * (3.0 * x).sin() + 2.0 * (8.0 * x).cos();
+        let m = 17;
+        let xi: Vec<f64> = (0..m).map(|i| 2.0 * PI * i as f64 / m as f64).collect();
+        let values: Vec<f64> = xi.iter().map(|&x| f(x)).collect();
+        for x in [0.0, 0.1, 1.234, 3.0, 2.0 * PI - 1e-3, xi[5]] {
+            assert!((interpolate(&values, x) - f(x)).abs() < 1e-13, "{x}");
+        }
+        let d = odd_fourier_matrix(m);
+        let mut out = vec![0.0; m];
+        derivative(&d, m, &values, &mut out);
+        for (o, &x) in out.iter().zip(&xi) {
+            assert!((o - df(x)).abs() < 1e-12, "{x}: {o} vs {}", df(x));
+        }
     }
 }

@@ -28,6 +28,10 @@ fn settings(options: Options) -> TransientSettings {
 fn ratio(seal: &Labyrinth, mode: &Mode, options: Options) -> f64 {
     let nl = simulate_wave(seal, mode, &settings(options), None).unwrap();
     assert_eq!((nl.method, nl.cycles), (Method::Collocation, 0));
+    // The collocation residual, relative to the oscillation: 1e-10, or
+    // rounding's floor (a few 1e-13 of the steady state) at 1e-6 and below.
+    assert!(nl.periodicity_residual <= 1e-10 || mode.amplitude() < 1e-5, "{:e}", nl.periodicity_residual);
+    assert!(nl.periodicity_residual <= 1e-8, "{:e}", nl.periodicity_residual);
     nl.work_per_cycle / seal.evaluate(mode, Barotropy::HigherOrder, options).unwrap().work_per_cycle
 }
 

@@ -12,9 +12,9 @@ use std::path::PathBuf;
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
 pub(crate) struct TransientArgs {
-    /// Case file (two fins at any ND, N fins at ND 0; - reads TOML from standard input); the embedded default when omitted.
+    /// Case file (any N at any ND; honeycomb cells at ND 0; - reads TOML from standard input); the embedded default when omitted.
     pub(crate) case: Option<PathBuf>,
-    /// Nodal diameter (signed integer, |ND| <= 100000; N fins: 0).
+    /// Nodal diameter (signed integer, |ND| <= 100000; with honeycomb cells: 0).
     #[arg(long)]
     pub(crate) nd: i64,
     /// Rotation amplitude, rad (default: the case's).
@@ -50,7 +50,7 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
     };
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new_spinner();
-        if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} {msg} cycle {pos} {elapsed}") {
+        if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} {msg} periods {pos} {elapsed}") {
             b.set_style(style);
         }
         b
