@@ -19,8 +19,14 @@ fn root() -> PathBuf {
 /// `measured` for a benchmark script named as the test file).
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
+        "docs/theory.md",
+        "shooting chain below (ṁ_h = C dp/dt solved with the cavity's energy) within 3e-9",
+        "crates/seal-transient/tests/wave.rs",
+        "honeycomb_cells_in_the_wave_are_the_shooting_chains_and_meet_the_linear_model",
+    ),
+    (
         "README.md",
-        "the two agree to 1e-9 where both apply.",
+        "the two agree to 1e-9 where both apply (3e-9 with isothermal honeycomb cells).",
         "crates/seal-transient/tests/wave.rs",
         "at_nd_0_the_wave_is_the_shooting_chain",
     ),
@@ -167,12 +173,6 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
         "the two-fin steady state is solved for every π_T > 1 there",
         "crates/seal-flow/tests/steady.rs",
         "the_steady_state_solves_down_to_one_ulp_above_pi_t_one",
-    ),
-    (
-        "README.md",
-        "(W changing by 1e-3) within 2000 cycles",
-        "crates/seal-flutter/tests/hardening.rs",
-        "a_transient_that_cannot_settle_is_refused_at_once",
     ),
     (
         "README.md",

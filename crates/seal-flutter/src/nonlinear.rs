@@ -3,8 +3,8 @@
 //! one or more amplitudes, each against the linear W of the same mode: the
 //! periodic state solved on collocation points in the phase ωt − ND φ (a
 //! travelling wave; time alone at ND 0), any N, stepped or from the
-//! drawing, a swirl per cavity; with honeycomb cells (ND 0) the chained
-//! cavities by shooting.
+//! drawing, a swirl per cavity, honeycomb cells. (The time-domain runs of
+//! seal-transient, shooting for the same state, are its cross-check.)
 //! `seal-flutter transient` parses its arguments, calls [`study`] and
 //! renders the result ([`Study::to_text`], [`Study::document`],
 //! [`Study::loop_chart`]).
@@ -97,8 +97,8 @@ pub struct Study {
 ///
 /// # Errors
 /// A case of another barotropy than HO (the nonlinear equations are the
-/// HO ones), an ND out of range (≠ 0 with honeycomb cells), an amplitude
-/// out of range, or a run that fails.
+/// HO ones), an ND out of range (≠ 0 with honeycomb cells of unknown land
+/// speed), an amplitude out of range, or a run that fails.
 pub fn study(
     case: &Case,
     nd: i64,
@@ -115,13 +115,11 @@ pub fn study(
         )));
     }
     let nd = crate::case::nodal_diameter("--nd", nd).map_err(UserError::new)?;
-    // Honeycomb cells (docs/theory.md §15) live in the chained cavities,
-    // which take two fins as well, at ND 0: their gas moves with the land,
-    // which the travelling wave does not follow.
-    let cells = case.seal.geometry().honeycomb().is_some();
-    if cells && nd != 0 {
+    // Honeycomb cells (docs/theory.md §15) at ND != 0 see their land's
+    // frequency: the land's speed must be known.
+    if nd != 0 && case.seal.geometry().honeycomb().is_some_and(|h| h.land_speed().is_none()) {
         return Err(UserError::new(format!(
-            "--nd = {nd} is out of range for {} (honeycomb cells): the chained cavities that hold the cells run at ND 0 only",
+            "--nd = {nd} is out of range for {}: [honeycomb] land_speed is not known (a given [swirl], or interlocking fins) and at ND != 0 the cells see their land's frequency: give land_speed (m/s relative to the vibrating part), or use --nd 0",
             case.source
         )));
     }
@@ -166,15 +164,9 @@ pub fn study(
             }
         });
         let drawn_law = drawn_law.as_ref().map(|l| l as &seal_transient::GapLaw<'_>);
-        // Honeycomb cells (ND 0 here): the shooting chain holds their gas.
-        // Every other case: the periodic state on collocation points in
-        // the phase ωt − ND φ (at ND 0, time), any N.
-        let nl = if cells {
-            seal_transient::simulate_multi_with_gaps(&case.seal, mode, &settings, drawn_law)
-        } else {
-            simulate_wave(&case.seal, mode, &settings, drawn_law)
-        }
-        .map_err(fail)?;
+        // The periodic state on collocation points in the phase ωt − ND φ
+        // (at ND 0, time), any N, cells included.
+        let nl = simulate_wave(&case.seal, mode, &settings, drawn_law).map_err(fail)?;
         progress(k, nl.cycles);
         if loop_pv.is_empty() || amp >= runs.iter().map(|r| r.amplitude).fold(0.0, f64::max) {
             loop_pv = nl.last_cycle.iter().map(|&(_, p, v)| (v, p)).collect();

@@ -38,7 +38,7 @@ fn extreme_case_values_name_their_field_and_range() {
 }
 
 #[test]
-fn a_transient_that_cannot_settle_is_refused_at_once() {
+fn a_transient_below_rounding_is_refused_and_a_fast_one_runs() {
     rejected(&["transient", "--nd", "0", "--amplitude", "1e-16"], &["amplitude", ">= 1e-8"]);
     // Ω ≈ 9000: the collocation solve has no start-up transient to wait
     // for (the shooting run refused this, its cycles being ~Ω), and meets
@@ -47,12 +47,11 @@ fn a_transient_that_cannot_settle_is_refused_at_once() {
     let v = json(&["transient", &fast, "--nd", "0", "--amplitude", "1e-5", "--json"]);
     assert!((v["runs"][0]["ratio"].as_f64().unwrap() - 1.0).abs() < 1e-8, "{v}");
     assert!(v["warnings"].as_array().unwrap().iter().any(|w| w.as_str().unwrap().contains("Omega")), "{v}");
-    // Honeycomb cells take the shooting chain, which still refuses at once.
+    // With honeycomb cells likewise (their gas in the same collocation).
     let text = std::fs::read_to_string("../../examples/honeycomb.toml").unwrap();
     let cells = case_with("fast-cells.toml", &text.replacen("frequency = 2450.0 ", "frequency = 1e6 ", 1));
-    let t = std::time::Instant::now();
-    rejected(&["transient", &cells, "--nd", "0"], &["Omega", "cycles", "linear model"]);
-    assert!(t.elapsed().as_secs() < 5, "refused before running");
+    let v = json(&["transient", &cells, "--nd", "0", "--amplitude", "1e-5", "--json"]);
+    assert!((v["runs"][0]["ratio"].as_f64().unwrap() - 1.0).abs() < 1e-6, "{v}");
 }
 
 #[test]

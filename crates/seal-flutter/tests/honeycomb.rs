@@ -269,3 +269,36 @@ fn the_report_draws_the_land_with_its_cells_and_tables_their_ratio() {
     assert!(run(&["run", "examples/four-fin.toml", "--report", smooth.to_str().unwrap()]).status.success());
     assert!(!std::fs::read_to_string(&smooth).unwrap().contains("fig-section"));
 }
+
+#[test]
+fn transient_takes_the_cells_at_every_nd_the_land_speed_allows() {
+    // The example's cells (isentropic, the land at rest relative to the
+    // vibrating part) at ND 4, and swept at −150 m/s: the nonlinear W meets
+    // the linear one at least as O(Δθ): the cells fill with the cavity's
+    // enthalpy and empty with their own, whose temperatures differ at first
+    // order, a kink the linear model's single exchange does not have (docs/
+    // theory.md §15; seen here 2.2e-7 to 2.4e-8 at rest). A given swirl
+    // says nothing of the land: ND 4 is refused before any run, naming
+    // land_speed.
+    let cells = "[honeycomb]\ncell_depth = 3.0e-3\nopen_fraction = 0.88\n";
+    for (name, extra) in [("at-rest", ""), ("swept", "land_speed = -150.0\n")] {
+        let text = format!("{}{extra}", example(cells, "[4]"));
+        let v = json(&[
+            "transient",
+            &case_with(&format!("{name}.toml"), &text),
+            "--nd",
+            "4",
+            "--amplitudes",
+            "1e-5,1e-6",
+            "--json",
+        ]);
+        let r: Vec<f64> = v["runs"].as_array().unwrap().iter().map(|r| r["ratio"].as_f64().unwrap()).collect();
+        let order = ((1.0 - r[0]) / (1.0 - r[1])).log10();
+        assert!(order > 0.9 && (r[1] - 1.0).abs() < 1e-7, "{name}: {r:?}: order {order}");
+        assert_eq!(v["runs"][0]["method"], "collocation");
+    }
+    let given = format!("{}[swirl]\ncavity = 50.0\n", example(cells, "[0]"));
+    let given = case_with("given-t.toml", &given);
+    assert!(run(&["transient", &given, "--nd", "0", "--amplitude", "1e-5"]).status.success());
+    rejected(&["transient", &given, "--nd", "4"], &["--nd = 4", "[honeycomb] land_speed is not known"]);
+}

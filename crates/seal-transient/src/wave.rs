@@ -66,8 +66,8 @@ const JACOBIAN_STEP: f64 = 1e-7;
 ///
 /// # Errors
 /// [`TransientError::Param`] for bad settings, an amplitude below
-/// [`MIN_AMPLITUDE`](crate::MIN_AMPLITUDE) or a land with honeycomb cells
-/// (their gas moves with the land, which this run does not follow);
+/// [`MIN_AMPLITUDE`](crate::MIN_AMPLITUDE), or honeycomb cells at ND ≠ 0
+/// without their land's speed;
 /// [`TransientError::Rubbing`] where a gap closes;
 /// [`TransientError::ReverseFlow`] / [`TransientError::Diverged`] at an
 /// iterate; [`TransientError::NoConvergence`] when Newton does not reach
@@ -94,11 +94,14 @@ pub fn simulate_wave(
 ) -> Result<TransientResult, TransientError> {
     settings.validate()?;
     crate::check_amplitude(mode)?;
-    if seal.geometry().honeycomb().is_some() {
+    if let Some(h) = seal.geometry().honeycomb()
+        && mode.nodal_diameter() != 0
+        && h.land_speed().is_none()
+    {
         return Err(ParamError {
-            name: "honeycomb",
+            name: "land_speed",
             value: f64::from(mode.nodal_diameter()),
-            range: "a smooth land for the travelling-wave run (the cells' gas moves with the land; the shooting run holds cells at ND 0)",
+            range: "known for honeycomb cells at ND != 0 (the cells see their land's frequency)",
         }
         .into());
     }
@@ -209,6 +212,12 @@ struct Wave {
     /// R̄_{k−1}/R̄_k (1 for the first cavity).
     inflow: Vec<f64>,
     a_c: f64,
+    /// Honeycomb cells per cavity: their scaled volume V_h,k (0 without),
+    /// the polytropic index n of their gas and ω_land,k/ω = 1 + U_land,k
+    /// κ_k/ω, the rate at which the land sweeps the wave.
+    cells: Vec<f64>,
+    cell_index: f64,
+    land_rate: Vec<f64>,
     /// Fourier differentiation on the period 2π, m × m row-major.
     d: Vec<f64>,
 }
@@ -257,6 +266,7 @@ impl Wave {
         }
         let with_v = nd != 0;
         let vol_first = (vol0[0], area_change[0], dq, if straight { 1.0 } else { cav_scale[0] });
+        let cells: Vec<f64> = (0..nc).map(|k| geo.cell_ratio(k) * vol0[k]).collect();
         let g = seal.gas().gamma();
         let rg = seal.gas().r_gas();
         let op = seal.operating();
@@ -288,6 +298,17 @@ impl Wave {
             swirl: seal.swirl().to_vec(),
             inflow: (0..nc).map(|k| if k == 0 { 1.0 } else { geo.mean_radius(k - 1) / geo.mean_radius(k) }).collect(),
             a_c: seal.a_c(),
+            cells,
+            cell_index: geo.honeycomb().map_or(g, |h| match h.process() {
+                seal_linear::CellProcess::Isentropic => g,
+                seal_linear::CellProcess::Isothermal => 1.0,
+            }),
+            land_rate: (0..nc)
+                .map(|k| {
+                    let u = geo.honeycomb().and_then(|h| h.land_speed()).map_or(0.0, |u| u[k]);
+                    1.0 - f64::from(nd) * u / geo.mean_radius(k) / mode.omega()
+                })
+                .collect(),
             d: odd_fourier_matrix(m),
         })
     }
@@ -378,6 +399,25 @@ impl Wave {
             dx(&f, &mut df);
             for i in 0..m {
                 r[b + m + i] = w * df[i] - sources[i].1;
+            }
+            if self.cells[k] > 0.0 {
+                // Honeycomb cells (docs/theory.md §15): gas at the cavity's
+                // pressure with the density ρ̄ (p/p̄)^(1/n) in the volume V_h,
+                // swept by the land: ṁ_h = ω_land d(V_h ρ_h)/dξ, filling with
+                // the cavity's enthalpy and emptying with the cells'.
+                let n = self.cell_index;
+                let rho_h = |p: f64| rho_bar * (p / p_bar).powf(1.0 / n);
+                for (i, fi) in f.iter_mut().enumerate() {
+                    *fi = self.cells[k] * (rho_h(self.state(x, k, i).1) - rho_bar);
+                }
+                dx(&f, &mut df);
+                for i in 0..m {
+                    let (_, p, _) = self.state(x, k, i);
+                    let into = w * self.land_rate[k] * df[i];
+                    let t_x = if into > 0.0 { temp[k * m + i] } else { p / (rho_h(p) * rg) };
+                    r[b + i] += into;
+                    r[b + m + i] += into * cp * t_x;
+                }
             }
             if self.with_v {
                 let kz = self.kappa[k];

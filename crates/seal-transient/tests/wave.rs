@@ -186,12 +186,43 @@ fn what_the_wave_cannot_take_is_refused() {
         simulate_wave(&seal, &ok, &bad, None).unwrap_err().param().map(|p| p.name),
         Some("points_per_wavelength")
     );
-    let cells = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3; 2], vec![1e-4; 3])
-        .unwrap()
-        .with_honeycomb(
-            seal_linear::Honeycomb::new(vec![2e-3; 2], 0.9, seal_linear::CellProcess::Isentropic, None).unwrap(),
-        )
-        .unwrap();
-    let honeycomb = Labyrinth::new(gas(), OperatingPoint::new(4e5, 300.0, 1e5).unwrap(), cells).unwrap();
-    assert_eq!(simulate_wave(&honeycomb, &ok, &s, None).unwrap_err().param().map(|p| p.name), Some("honeycomb"));
+}
+
+#[test]
+fn honeycomb_cells_in_the_wave_are_the_shooting_chains_and_meet_the_linear_model() {
+    // docs/theory.md §15: cells over every cavity, isentropic and
+    // isothermal. At ND 0 the wave's cell gas (ṁ_h = d(V_h ρ_h)/dt from the
+    // spectral derivative) and the shooting chain's (ṁ_h = C dp/dt solved
+    // with the cavity's energy) are two forms of the same exchange: W within
+    // 3e-9 (seen: 1.3e-10 isentropic, the shooting run's own error; 1.8e-9
+    // isothermal, whose cells empty at T̄ and fill at the cavity's T, a kink
+    // in time that neither method resolves spectrally). At ND 3 the land
+    // sweeps the wave at U_land = −150 m/s: 1 − W_nl/W_lin falls a
+    // hundredfold per decade isentropic, tenfold isothermal (the kink's
+    // O(Δθ), seen 2.3e-6 to 2.4e-7).
+    for process in [seal_linear::CellProcess::Isentropic, seal_linear::CellProcess::Isothermal] {
+        let cells = |u: Option<Vec<f64>>| {
+            let g = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3; 3], vec![1e-4; 4])
+                .unwrap()
+                .with_honeycomb(seal_linear::Honeycomb::new(vec![3e-3; 3], 0.88, process, u).unwrap())
+                .unwrap();
+            Labyrinth::new(gas(), OperatingPoint::new(4e5, 300.0, 1e5).unwrap(), g).unwrap()
+        };
+        let seal = cells(None);
+        let mode = Mode::new(2450.0, 0, -2.0 * 7.9e-3, 1e-5, None).unwrap();
+        let s = TransientSettings::default();
+        let a = simulate_multi(&seal, &mode, &s).unwrap();
+        let b = simulate_wave(&seal, &mode, &s, None).unwrap();
+        let d = b.work_per_cycle / a.work_per_cycle - 1.0;
+        assert!(d.abs() < 3e-9, "{process:?}: wave {} vs shooting {} ({d:e})", b.work_per_cycle, a.work_per_cycle);
+        let lin = seal.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
+        assert!((b.work_per_cycle / lin - 1.0).abs() < 1e-5, "{process:?}: ratio {}", b.work_per_cycle / lin);
+        let swept = cells(Some(vec![-150.0; 3]));
+        let at = |amp: f64| ratio(&swept, &Mode::new(2450.0, 3, -2.0 * 7.9e-3, amp, None).unwrap(), Options::default());
+        let (e1, e2) = (1.0 - at(1e-5), 1.0 - at(1e-6));
+        assert!(e2.abs() < e1.abs() / 5.0 && e2.abs() < 1e-5, "{process:?} ND 3: {e1:e}, {e2:e}");
+        // Without the land's speed ND != 0 is refused.
+        let e = simulate_wave(&seal, &Mode::new(2450.0, 3, 0.0, 1e-5, None).unwrap(), &s, None).unwrap_err();
+        assert_eq!(e.param().map(|p| p.name), Some("land_speed"));
+    }
 }
