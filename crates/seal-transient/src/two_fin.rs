@@ -38,7 +38,11 @@ struct Problem<'a> {
     orifice: seal_flow::Orifice,
 }
 
-/// Fourier spectral differentiation on m equispaced points of a period Λ.
+/// Fourier spectral differentiation on m equispaced points of a period Λ:
+/// D_ij = (−1)^(i−j) (2π/Λ) cot((i − j)π/m)/2 for even m, and
+/// (−1)^(i−j) (2π/Λ) csc((i − j)π/m)/2 for odd m, whose grid has no Nyquist
+/// mode (an even grid's D annihilates the sawtooth (−1)^i; the travelling
+/// wave's collocation takes odd m so that nothing is left free).
 pub(crate) fn fourier_matrix(m: usize, period: f64) -> Vec<f64> {
     let h = 2.0 * PI / m as f64;
     let scale = 2.0 * PI / period;
@@ -46,9 +50,10 @@ pub(crate) fn fourier_matrix(m: usize, period: f64) -> Vec<f64> {
     for i in 0..m {
         for j in 0..m {
             if i != j {
-                let di = i as f64 - j as f64;
+                let x = 0.5 * (i as f64 - j as f64) * h;
                 let sign = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
-                d[i * m + j] = scale * 0.5 * sign / (0.5 * di * h).tan();
+                let inverse = if m.is_multiple_of(2) { x.tan() } else { x.sin() };
+                d[i * m + j] = scale * 0.5 * sign / inverse;
             }
         }
     }

@@ -15,7 +15,7 @@
 //! solves independently: the two are each other's check.
 
 use crate::chain::phasors;
-use crate::two_fin::derivative;
+use crate::two_fin::{derivative, fourier_matrix};
 use crate::{GapLaw, Phasor, TransientError, TransientResult, TransientSettings, cavity_sources};
 use faer::linalg::solvers::Solve;
 use seal_flow::ParamError;
@@ -105,7 +105,7 @@ pub fn simulate_wave(
         }
         .into());
     }
-    // An odd grid (see [`odd_fourier_matrix`]): one point more than the
+    // An odd grid (no Nyquist mode for the equations to leave free): one point more than the
     // time-domain run's wavelength, and about half as many for the error.
     let m = settings.points_per_wavelength + 1;
     let fine = Wave::new(seal, mode, settings, gap_law, m)?.solve(settings.tolerance)?;
@@ -141,25 +141,6 @@ fn interpolate(f: &[f64], xi: f64) -> f64 {
             if s.abs() < 1e-14 { *fi } else { fi * (0.5 * m * d).sin() / (m * s) }
         })
         .sum()
-}
-
-/// Fourier spectral differentiation on `m` (odd) equispaced points of the
-/// period 2π: D_ij = (−1)^(i−j) / (2 sin((i − j)π/m)). An odd grid has no
-/// Nyquist mode, which an even one's differentiation annihilates (the
-/// sawtooth (−1)^i has a zero derivative there): the collocation equations
-/// would leave it free, and their Jacobian singular.
-fn odd_fourier_matrix(m: usize) -> Vec<f64> {
-    let mut d = vec![0.0; m * m];
-    for i in 0..m {
-        for j in 0..m {
-            if i != j {
-                let di = i as f64 - j as f64;
-                let sign = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
-                d[i * m + j] = 0.5 * sign / (di * PI / m as f64).sin();
-            }
-        }
-    }
-    d
 }
 
 /// The solved travelling wave on one grid.
@@ -309,7 +290,7 @@ impl Wave {
                     1.0 - f64::from(nd) * u / geo.mean_radius(k) / mode.omega()
                 })
                 .collect(),
-            d: odd_fourier_matrix(m),
+            d: fourier_matrix(m, 2.0 * PI),
         })
     }
 
@@ -656,7 +637,7 @@ mod tests {
         for x in [0.0, 0.1, 1.234, 3.0, 2.0 * PI - 1e-3, xi[5]] {
             assert!((interpolate(&values, x) - f(x)).abs() < 1e-13, "{x}");
         }
-        let d = odd_fourier_matrix(m);
+        let d = fourier_matrix(m, 2.0 * PI);
         let mut out = vec![0.0; m];
         derivative(&d, m, &values, &mut out);
         for (o, &x) in out.iter().zip(&xi) {

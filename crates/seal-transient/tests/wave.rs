@@ -25,6 +25,12 @@ fn settings(options: Options) -> TransientSettings {
     }
 }
 
+/// `a` within `rtol` of `b`, relative.
+fn agree(a: f64, b: f64, rtol: f64, what: &str) {
+    let d = a / b - 1.0;
+    assert!(d.abs() < rtol, "{what}: {a} vs {b} ({d:e})");
+}
+
 fn ratio(seal: &Labyrinth, mode: &Mode, options: Options) -> f64 {
     let nl = simulate_wave(seal, mode, &settings(options), None).unwrap();
     assert_eq!((nl.method, nl.cycles), (Method::Collocation, 0));
@@ -47,13 +53,7 @@ fn at_nd_0_the_wave_is_the_shooting_chain() {
             let a = simulate_multi(&seal, &mode, &settings(options)).unwrap();
             let b = simulate_wave(&seal, &mode, &settings(options), None).unwrap();
             assert_eq!(a.method, Method::Shooting);
-            let d = b.work_per_cycle / a.work_per_cycle - 1.0;
-            assert!(
-                d.abs() < 1e-9,
-                "{n} fins {options:?}: wave {} vs shooting {} ({d:e})",
-                b.work_per_cycle,
-                a.work_per_cycle
-            );
+            agree(b.work_per_cycle, a.work_per_cycle, 1e-9, &format!("{n} fins {options:?}: wave vs shooting"));
         }
     }
 }
@@ -79,12 +79,11 @@ fn two_fins_at_nd_6_are_the_two_fin_time_domain_run() {
         let fine = TransientSettings { steps_per_period: 1600, ..settings(options) };
         let a = simulate(&two, &mode, &fine).unwrap();
         let b = simulate_wave(&lab, &mode, &settings(options), None).unwrap();
-        let d = b.work_per_cycle / a.work_per_cycle - 1.0;
-        assert!(
-            d.abs() < 1.5e-10,
-            "U {u} exchange {throughflow}: wave {} vs time domain {} ({d:e})",
+        agree(
             b.work_per_cycle,
-            a.work_per_cycle
+            a.work_per_cycle,
+            1.5e-10,
+            &format!("U {u} exchange {throughflow}: wave vs time domain"),
         );
         // The wave's own error estimate (half the points) is far below that.
         assert!(b.error_estimate < 1e-10 * b.work_per_cycle.abs(), "{:e}", b.error_estimate);

@@ -68,7 +68,7 @@ pub fn wilson(k: usize, n: usize) -> (f64, f64) {
 /// One draw of the calibrated parameters ([`parameter_draws`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Draw {
-    /// The reference set's parameters (as [`Fit::values`]).
+    /// The reference set's parameters (as [`seal_calibrate::Fit::values`]).
     pub values: Vec<f64>,
     /// κ per fin, where the calibrated case carries κ of its own.
     pub kappa: Option<Vec<f64>>,
