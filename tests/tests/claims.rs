@@ -19,6 +19,12 @@ fn root() -> PathBuf {
 /// `measured` for a benchmark script named as the test file).
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
+        "README.md",
+        "nearest critical swirl to the case's (and whether it is within 0.3 a_c),",
+        "crates/seal-flutter/tests/decision.rs",
+        "the_nearest_flip_is_a_sign_change_of_its_mode",
+    ),
+    (
         "docs/theory.md",
         "shooting chain below (ṁ_h = C dp/dt solved with the cavity's energy) within 3e-9",
         "crates/seal-transient/tests/wave.rs",

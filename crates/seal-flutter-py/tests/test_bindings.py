@@ -572,7 +572,7 @@ def test_report_writes_the_same_page_as_the_cli(tmp_path):
     assert done.returncode == 0, done.stderr
     assert out.read_bytes() == cli.read_bytes()
     html = out.read_text()
-    assert "UNSTABLE: least stable mode ND 6 at 2450.000 Hz" in html and "<script" not in html.lower()
+    assert "UNSTABLE: 15 of 21 modes unstable; least stable ND 6 at 2450.000 Hz" in html and "<script" not in html.lower()
     # A dict case and a Monte Carlo; the report may not overwrite its case.
     sf.report({"operating": {"p0": 2e5, "t0": 300.0, "pe": 1e5},
                "geometry": {"radius": 0.12, "pitch": 7.9e-3, "height": 5e-3, "gap_inlet": 1e-4, "gap_exit": 1e-4},
@@ -749,3 +749,15 @@ def _four_fin(p0):
     return {"gas": {"gamma": 1.4, "r_gas": 287.05}, "operating": {"p0": p0, "t0": 300.0, "pe": 1e5},
             "geometry": {"radius": 0.12, "pitch": 7.9e-3, "height": 5e-3, "gaps": [1e-4] * 4},
             "mode": {"frequency": 2450.0, "torsion_centre": 0.0, "nodal_diameters": [0]}}
+
+
+def test_run_gives_the_one_decision_the_command_line_gives():
+    # The paper seal with the structure's damping zeta_s = 0.002 on every
+    # mode: stable net of it, though 15 of 21 modes are aerodynamically
+    # unstable (README, One decision); the same dict as run --json's.
+    text = (ROOT / "examples" / "paper-fig10.toml").read_text()
+    damped = text.replace("amplitude = 1.0e-3", "amplitude = 1.0e-3\nmodal_inertia = 0.05\nstructural_damping = 0.002", 1)
+    s = sf.run(damped)["stability"]
+    assert (s["verdict"], s["criterion"], s["unstable_modes"], s["aerodynamically_unstable_modes"]) == ("stable", "net", 0, 15)
+    assert s["least_stable"]["nd"] == 6
+    assert sf.run(ROOT / "examples" / "paper-fig10.toml")["stability"] == cli_json("run", "examples/paper-fig10.toml")["stability"]

@@ -13,7 +13,8 @@
 //! | [`calibration`] | seal-calibrate | effective gaps and C_d fitted to measured pressures and leakage (docs/theory.md §16) |
 //!
 //! and adds what an engineer's job needs: [`case`] files, the [`run`]
-//! report and streamed [`map`]s; with the `report` feature `calibrate` (a
+//! report, the one stability [`decision`] every output tells, and
+//! streamed [`map`]s; with the `report` feature `calibrate` (a
 //! case matched to a data file); with the `report` feature SVG plots and
 //! the HTML design-review report (the `report` module), and with
 //! the `cli` feature (on by default, required by the binary, and implying
@@ -33,6 +34,7 @@ pub mod case;
 #[cfg(feature = "cli")]
 pub mod cli;
 pub mod critical;
+pub mod decision;
 pub mod documents;
 pub mod error;
 pub mod fe;

@@ -133,36 +133,56 @@ fn model_line(case: &Case, run: &RunResult) -> String {
     )
 }
 
-/// The verdict box of one case.
+/// The verdict box of one case: the one decision (crate::decision).
 fn verdict_section(o: &mut String, case: &Case, run: &RunResult, id: &str) {
-    let worst = crate::run::least_stable_net(run);
-    let n_unstable = run.modes.iter().filter(|m| m.verdict == Verdict::Unstable).count();
-    let verdict = worst.map_or(Verdict::Neutral, |w| w.net_verdict().unwrap_or(w.verdict));
+    let d = crate::decision::Decision::of_run(case, run);
+    let verdict = match d.verdict {
+        "unstable" => Verdict::Unstable,
+        "stable" => Verdict::Stable,
+        _ => Verdict::Neutral,
+    };
     let _ = write!(o, "<section id=\"{id}\" class=\"verdict {}\">\n<h2>Verdict</h2>\n", verdict_class(verdict));
-    if let Some(w) = worst {
+    if let Some(w) = &d.least_stable {
+        let _ = writeln!(o, "<p class=\"big\">{}</p>", escape(&d.headline()));
+        for note in d.notes() {
+            let _ = writeln!(o, "<p>{}</p>", escape(&note));
+        }
         let _ = writeln!(
             o,
-            "<p class=\"big\">{}: least stable mode ND {} at {} Hz, W = {} J per cycle</p>",
-            verdict.name().to_uppercase(),
+            "<table>\n<tr><th class=\"l\">least stable mode (by {})</th><td>ND {} at {} Hz</td></tr>",
+            d.measure.name(),
             w.nd,
-            digits(w.frequency, 3),
-            sci(w.work_per_cycle)
+            digits(w.frequency, 3)
         );
         let _ = writeln!(
             o,
-            "<table>\n<tr><th class=\"l\">stability margin (energy the gas removes per cycle)</th><td>{} J</td></tr>",
+            "<tr><th class=\"l\">its W per unit amplitude squared</th><td>{} {}</td></tr>",
+            sci(w.work_per_amplitude_squared),
+            escape(w.work_unit)
+        );
+        let _ = writeln!(
+            o,
+            "<tr><th class=\"l\">its stability margin at the case's amplitude (energy the gas removes per cycle)</th><td>{} J</td></tr>",
             sci(0.0 - w.work_per_cycle)
         );
         let _ = writeln!(
             o,
-            "<tr><th class=\"l\">unstable modes ({})</th><td>{n_unstable} of {}</td></tr>",
+            "<tr><th class=\"l\">unstable modes ({}, W &gt; 0)</th><td>{} of {}</td></tr>",
             run.barotropy.name(),
-            run.modes.len()
+            d.aerodynamically_unstable_modes,
+            d.modes
         );
+        if d.criterion == crate::decision::Criterion::Net {
+            let _ = writeln!(
+                o,
+                "<tr><th class=\"l\">unstable modes with the structure's damping (the decision)</th><td>{} of {}</td></tr>",
+                d.unstable_modes, d.modes
+            );
+        }
         if let Some(z) = w.damping_ratio {
             let _ = writeln!(o, "<tr><th class=\"l\">aerodynamic damping ratio ζ</th><td>{}</td></tr>", sci(z));
         }
-        if let (Some(zs), Some(net)) = (w.structural_damping, w.net_damping_ratio()) {
+        if let (Some(zs), Some(net)) = (w.structural_damping, w.net_damping_ratio) {
             let _ = writeln!(
                 o,
                 "<tr><th class=\"l\">with the structure's ζ_s = {}: net ζ</th><td>{}</td></tr>",
@@ -982,11 +1002,10 @@ pub struct ScreenedSeal {
 /// # Errors
 /// A figure that cannot be drawn.
 pub fn screen_report(seals: &[ScreenedSeal]) -> Result<String, UserError> {
-    let mut order: Vec<usize> = (0..seals.len()).collect();
-    // The margin −W (J) of each seal's least stable mode; failed cases last.
-    let key = |s: &ScreenedSeal| s.row.margin.unwrap_or(f64::INFINITY);
-    order.sort_by(|&a, &b| key(&seals[a]).total_cmp(&key(&seals[b])).then(a.cmp(&b)));
-    let unstable = seals.iter().filter(|s| s.row.net_verdict.or(s.row.verdict) == Some("unstable")).count();
+    // The order of every form of `screen` (crate::screen::ranking).
+    let rows: Vec<ScreenRow> = seals.iter().map(|s| s.row.clone()).collect();
+    let (order, by) = crate::screen::ranking(&rows);
+    let unstable = seals.iter().filter(|s| s.row.verdict == Some("unstable")).count();
     let failed = seals.iter().filter(|s| s.row.error.is_some()).count();
     let mut o = head("seal-flutter screening report");
     let _ = write!(
@@ -997,21 +1016,23 @@ pub fn screen_report(seals: &[ScreenedSeal]) -> Result<String, UserError> {
     let class = if unstable > 0 || failed > 0 { "unstable" } else { "stable" };
     let _ = write!(
         o,
-        "<section id=\"verdict\" class=\"verdict {class}\">\n<h2>Verdict</h2>\n<p class=\"big\">{unstable} of {} unstable{}</p>\n<table>\n<tr><th class=\"l\">case</th><th>ND</th><th>f (Hz)</th><th>W (J)</th><th>ζ</th><th>margin −W (J)</th><th>modes unstable</th><th>verdict</th><th class=\"l\">note</th></tr>\n",
+        "<section id=\"verdict\" class=\"verdict {class}\">\n<h2>Verdict</h2>\n<p class=\"big\">{unstable} of {} unstable{}</p>\n<p>Unstable seals first, then ranked by {}; ζ is net of the structure's ζ_s where the case gives it.</p>\n<table>\n<tr><th class=\"l\">case</th><th>ND</th><th>f (Hz)</th><th>W (J)</th><th>W/a² (J/rad²)</th><th>ζ</th><th>margin −W (J)</th><th>modes unstable</th><th>verdict</th><th class=\"l\">note</th></tr>\n",
         crate::output::count(seals.len(), "seal", "seals"),
-        if failed > 0 { format!(", {failed} failed") } else { String::new() }
+        if failed > 0 { format!(", {failed} failed") } else { String::new() },
+        escape(by)
     );
     for (rank, &i) in order.iter().enumerate() {
         let r = &seals[i].row;
-        let v = r.net_verdict.or(r.verdict);
+        let v = r.verdict;
         let name = escape(&r.case);
         let link = if seals[i].detail.is_some() { format!("<a href=\"#seal{}\">{name}</a>", rank + 1) } else { name };
         let _ = writeln!(
             o,
-            "<tr><td class=\"l\">{link}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"v-{}\">{}</td><td class=\"l\">{}</td></tr>",
+            "<tr><td class=\"l\">{link}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"v-{}\">{}</td><td class=\"l\">{}</td></tr>",
             r.nd.map_or_else(|| "–".into(), |n| n.to_string()),
             r.frequency.map_or_else(|| "–".into(), |f| digits(f, 3)),
             opt(r.work_per_cycle),
+            opt(r.work_per_amplitude_squared),
             opt(r.net_damping_ratio.or(r.damping_ratio)),
             opt(r.margin),
             r.unstable_modes.map_or_else(|| "–".into(), |n| n.to_string()),

@@ -213,15 +213,19 @@ pub fn stream(
                 doc[*key] = value.clone();
             }
             let text = serde_json::to_string_pretty(&doc).map_err(|e| UserError::new(e.to_string()))? + "\n";
-            let (head, tail) = text
+            let (head, _) = text
                 .split_once("\"modes\": []")
                 .ok_or_else(|| UserError::new("internal: the JSON document has no modes key"))?;
             write(out, head)?;
             write(out, "\"modes\": [\n")?;
+            // The decision follows the modes (its key sorts after theirs),
+            // built as they pass.
+            let mut decision = crate::decision::Builder::new(case);
             for range in blocks {
                 let start = range.start;
                 let mut text = String::new();
                 for (j, r) in evaluate_range(case, barotropy, true, range)?.iter().enumerate() {
+                    decision.push(start + j, r, None);
                     let value = serde_json::to_value(json::mode_json(case, start + j, r))
                         .map_err(|e| UserError::new(e.to_string()))?;
                     let item = serde_json::to_string_pretty(&value).map_err(|e| UserError::new(e.to_string()))?;
@@ -239,6 +243,15 @@ pub fn stream(
                 write(out, &text)?;
             }
             write(out, "\n  ]")?;
+            if !case.modes.is_empty() {
+                doc["stability"] =
+                    serde_json::to_value(decision.finish()).map_err(|e| UserError::new(e.to_string()))?;
+            }
+            let text = serde_json::to_string_pretty(&doc).map_err(|e| UserError::new(e.to_string()))? + "\n";
+            let tail = text
+                .split_once("\"modes\": []")
+                .map(|(_, t)| t)
+                .ok_or_else(|| UserError::new("internal: the JSON document has no modes key"))?;
             write(out, tail)?;
         }
     }
@@ -490,6 +503,11 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         if case.options.exit_temperature { "on" } else { "off" },
         if case.options.throughflow_momentum { "on" } else { "off" },
     );
+    let decision = crate::decision::Decision::of(case, run, Some(cv));
+    let _ = writeln!(o, "\ndecision: {}", decision.headline());
+    for note in decision.notes() {
+        let _ = writeln!(o, "  {note}");
+    }
     let (op, pitch) = (case.seal.operating(), case.seal.pitch());
     let section = if case.seal.fins() == 2 { "1" } else { "8" };
     let _ = writeln!(o, "\nsteady state (docs/theory.md section {section})");
@@ -753,20 +771,19 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
             let _ = writeln!(o, "  ND {:>4} {:>10} Hz: {}", r.nd, digits(r.frequency, 2), cells.join("  "));
         }
     }
-    if let Some(worst) = least_stable(run) {
+    if decision.modes > 0 {
         let _ = writeln!(
             o,
-            "\nleast stable: ND {} at {} Hz ({}), W = {:+.5e} J; stability margin (energy the gas removes per cycle) {:+.5e} J{}",
-            worst.nd,
-            digits(worst.frequency, 3),
-            verdict(worst.verdict),
-            worst.work_per_cycle,
-            // 0 − W: a zero margin is +0, not −0.
-            0.0 - worst.work_per_cycle,
-            worst.damping_ratio.map_or_else(String::new, |z| format!(", damping ratio {z:+.5e}")),
+            "\nunstable modes ({}): {} of {} aerodynamically (W > 0){}",
+            run.barotropy.name(),
+            decision.aerodynamically_unstable_modes,
+            decision.modes,
+            if decision.criterion == crate::decision::Criterion::Net {
+                format!(", {} with the structure's damping (the decision above)", decision.unstable_modes)
+            } else {
+                String::new()
+            }
         );
-        let n_unstable = run.modes.iter().filter(|r| !r.stable).count();
-        let _ = writeln!(o, "unstable modes ({}): {n_unstable} of {}", run.barotropy.name(), run.modes.len());
     }
     for w in &case.warnings {
         let _ = writeln!(o, "warning: {w}");

@@ -24,18 +24,28 @@ pub struct ScreenRow {
     pub work_per_cycle: Option<f64>,
     /// Its damping ratio, with a modal inertia or mass.
     pub damping_ratio: Option<f64>,
-    /// Its verdict: "stable", "neutral" or "unstable".
+    /// The seal's decision (crate::decision): "stable", "neutral" or
+    /// "unstable", net of the structure's damping where the case gives it.
     pub verdict: Option<&'static str>,
+    /// What decides: `aerodynamic` or `net`.
+    pub criterion: Option<crate::decision::Criterion>,
+    /// The least stable mode's W per unit amplitude squared (J/rad² for a
+    /// rotation): with ζ, the amplitude-free measures seals are ranked by.
+    pub work_per_amplitude_squared: Option<f64>,
+    /// Validity warnings fired: the verdict is advisory.
+    pub advisory: Option<bool>,
     /// Its net damping ratio ζ + ζ_s, when the case gives structural damping.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub net_damping_ratio: Option<f64>,
     /// The verdict of ζ + ζ_s, when the case gives structural damping.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub net_verdict: Option<&'static str>,
+    /// The least stable mode's aerodynamic verdict (W > 0 unstable).
+    pub aerodynamic_verdict: Option<&'static str>,
     /// The stability margin −W, J: the energy the gas removes per cycle
     /// (negative when unstable).
     pub margin: Option<f64>,
-    /// Every mode unstable, counted.
+    /// The modes unstable by the criterion, counted.
     pub unstable_modes: Option<usize>,
     /// The one-line error, when the case failed.
     pub error: Option<String>,
@@ -125,8 +135,12 @@ fn screen_case(path: &Path, critical_swirl: bool) -> (ScreenRow, Option<ScreenDe
             work_per_cycle: None,
             damping_ratio: None,
             verdict: None,
+            criterion: None,
+            work_per_amplitude_squared: None,
+            advisory: None,
             net_damping_ratio: None,
             net_verdict: None,
+            aerodynamic_verdict: None,
             margin: None,
             unstable_modes: None,
             error: Some(e.to_string()),
@@ -155,27 +169,64 @@ fn screen_case(path: &Path, critical_swirl: bool) -> (ScreenRow, Option<ScreenDe
         .and_then(|case| run::evaluate_with(&case, case.barotropy, critical_swirl).map(|r| (case, r)));
     match evaluated {
         Err(e) => failed(e),
-        Ok((case, r)) => match run::least_stable_net(&r) {
-            None => failed(UserError::new("the case has no mode")),
-            Some(worst) => {
-                let row = ScreenRow {
-                    case: name.clone(),
-                    nd: Some(worst.nd),
-                    frequency: Some(worst.frequency),
-                    work_per_cycle: Some(worst.work_per_cycle),
-                    damping_ratio: worst.damping_ratio,
-                    verdict: Some(worst.verdict.name()),
-                    net_damping_ratio: worst.net_damping_ratio(),
-                    net_verdict: worst.net_verdict().map(Verdict::name),
-                    margin: Some(0.0 - worst.work_per_cycle),
-                    unstable_modes: Some(r.modes.iter().filter(|m| m.verdict == Verdict::Unstable).count()),
-                    error: None,
-                    note,
-                };
-                (row, Some((case, text, r)))
+        Ok((case, r)) => {
+            let d = crate::decision::Decision::of_run(&case, &r);
+            match &d.least_stable {
+                None => failed(UserError::new("the case has no mode")),
+                Some(worst) => {
+                    let row = ScreenRow {
+                        case: name.clone(),
+                        nd: Some(worst.nd),
+                        frequency: Some(worst.frequency),
+                        work_per_cycle: Some(worst.work_per_cycle),
+                        damping_ratio: worst.damping_ratio,
+                        verdict: Some(d.verdict),
+                        criterion: Some(d.criterion),
+                        work_per_amplitude_squared: Some(worst.work_per_amplitude_squared),
+                        advisory: Some(d.advisory),
+                        net_damping_ratio: worst.net_damping_ratio,
+                        net_verdict: worst.net_damping_ratio.and(r.modes[worst.index].net_verdict()).map(Verdict::name),
+                        aerodynamic_verdict: Some(worst.aerodynamic_verdict),
+                        margin: Some(0.0 - worst.work_per_cycle),
+                        unstable_modes: Some(d.unstable_modes),
+                        error: None,
+                        note,
+                    };
+                    (row, Some((case, text, r)))
+                }
             }
-        },
+        }
     }
+}
+
+/// The order seals are listed in, in every form of `screen`, and what it
+/// ranks by: unstable seals first, then the least stable by ζ (net of ζ_s
+/// where given) when every seal has one, otherwise by W per unit amplitude
+/// squared (never by W at an amplitude, which moves with its square);
+/// failed cases last, each group in the order given.
+pub fn ranking(rows: &[ScreenRow]) -> (Vec<usize>, &'static str) {
+    let ok: Vec<&ScreenRow> = rows.iter().filter(|r| r.error.is_none()).collect();
+    let by_zeta = !ok.is_empty() && ok.iter().all(|r| r.net_damping_ratio.or(r.damping_ratio).is_some());
+    let key = |r: &ScreenRow| -> (u8, f64) {
+        match &r.error {
+            Some(_) => (2, 0.0),
+            None => {
+                let group = u8::from(r.verdict != Some("unstable"));
+                let value = if by_zeta {
+                    r.net_damping_ratio.or(r.damping_ratio).unwrap_or(f64::INFINITY)
+                } else {
+                    -r.work_per_amplitude_squared.unwrap_or(f64::NEG_INFINITY)
+                };
+                (group, value)
+            }
+        }
+    };
+    let mut order: Vec<usize> = (0..rows.len()).collect();
+    order.sort_by(|&a, &b| {
+        let (ka, kb) = (key(&rows[a]), key(&rows[b]));
+        ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1)).then(a.cmp(&b))
+    });
+    (order, if by_zeta { "zeta (net of zeta_s where given)" } else { "W per unit amplitude squared" })
 }
 
 /// Every case of `files` in parallel, in the order given; `tick` is called
@@ -204,16 +255,18 @@ pub fn screen_detailed(files: &[PathBuf], tick: &(dyn Fn() + Sync)) -> Vec<(Scre
         .collect()
 }
 
-/// The rows as CSV (header first; empty cells for what a failed case lacks).
+/// The rows as CSV (header first; empty cells for what a failed case
+/// lacks), in [`ranking`]'s order.
 pub fn to_csv(rows: &[ScreenRow]) -> String {
     let cell = |v: Option<f64>| v.map_or_else(String::new, |x| format!("{x:e}"));
     let mut o = String::from(
-        "case,nd,frequency_hz,work_per_cycle_j,damping_ratio,verdict,margin_j,unstable_modes,error,note\n",
+        "case,nd,frequency_hz,work_per_cycle_j,damping_ratio,verdict,margin_j,unstable_modes,error,note,net_damping_ratio,net_verdict,criterion,work_per_amplitude_squared,aerodynamic_verdict,advisory\n",
     );
-    for r in rows {
+    let (order, _) = ranking(rows);
+    for r in order.iter().map(|&i| &rows[i]) {
         let quote = |s: &str| format!("\"{}\"", s.replace('"', "\"\""));
         o += &format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             quote(&r.case),
             r.nd.map_or_else(String::new, |n| n.to_string()),
             cell(r.frequency),
@@ -226,32 +279,47 @@ pub fn to_csv(rows: &[ScreenRow]) -> String {
             r.note.as_deref().map_or_else(String::new, quote),
             cell(r.net_damping_ratio),
             r.net_verdict.unwrap_or(""),
+            r.criterion.map_or("", |c| match c {
+                crate::decision::Criterion::Net => "net",
+                crate::decision::Criterion::Aerodynamic => "aerodynamic",
+            }),
+            cell(r.work_per_amplitude_squared),
+            r.aerodynamic_verdict.unwrap_or(""),
+            r.advisory.map_or_else(String::new, |a| a.to_string()),
         );
     }
     o
 }
 
-/// The rows as a human table.
+/// The rows as a human table, in [`ranking`]'s order (as the report's).
 pub fn to_text(rows: &[ScreenRow]) -> String {
     let d = |x: f64| run::digits(x, 3);
+    let (order, by) = ranking(rows);
     let mut o = format!(
-        "{:<40} {:>5} {:>11} {:>13} {:>12} {:>9} {:>13}  modes unstable\n",
-        "case", "ND", "f (Hz)", "W (J)", "damping", "verdict", "margin -W (J)"
+        "{:<40} {:>5} {:>11} {:>13} {:>13} {:>12} {:>9}  modes unstable\n",
+        "case", "ND", "f (Hz)", "W (J)", "W/a^2", "zeta", "verdict"
     );
-    for r in rows {
+    for r in order.iter().map(|&i| &rows[i]) {
         match &r.error {
             Some(e) => o += &format!("{:<40} error: {e}\n", r.case),
             None => {
+                let zeta = r.net_damping_ratio.or(r.damping_ratio);
                 o += &format!(
-                    "{:<40} {:>5} {:>11} {:>+13.5e} {:>12} {:>9} {:>+13.5e}  {}\n",
+                    "{:<40} {:>5} {:>11} {:>+13.5e} {:>+13.5e} {:>12} {:>9}  {}{}\n",
                     r.case,
                     r.nd.unwrap_or_default(),
                     d(r.frequency.unwrap_or_default()),
                     r.work_per_cycle.unwrap_or_default(),
-                    r.damping_ratio.map_or_else(|| "-".to_owned(), |z| format!("{z:+.3e}")),
+                    r.work_per_amplitude_squared.unwrap_or_default(),
+                    zeta.map_or_else(|| "-".to_owned(), |z| format!("{z:+.3e}")),
                     r.verdict.unwrap_or(""),
-                    r.margin.unwrap_or_default(),
                     r.unstable_modes.unwrap_or_default(),
+                    match (r.criterion, r.advisory) {
+                        (Some(crate::decision::Criterion::Net), Some(true)) => " (net of zeta_s; advisory)",
+                        (Some(crate::decision::Criterion::Net), _) => " (net of zeta_s)",
+                        (_, Some(true)) => " (advisory)",
+                        _ => "",
+                    }
                 );
                 if let Some(n) = &r.note {
                     o += &format!("{:<40} note: {n}\n", "");
@@ -261,6 +329,9 @@ pub fn to_text(rows: &[ScreenRow]) -> String {
     }
     let failed = rows.iter().filter(|r| r.error.is_some()).count();
     let unstable = rows.iter().filter(|r| r.verdict == Some("unstable")).count();
-    o += &format!("{}: {unstable} unstable, {failed} failed\n", crate::output::count(rows.len(), "seal", "seals"));
+    o += &format!(
+        "{}: {unstable} unstable, {failed} failed (unstable first, then ranked by {by}; zeta is net of zeta_s where given)\n",
+        crate::output::count(rows.len(), "seal", "seals")
+    );
     o
 }

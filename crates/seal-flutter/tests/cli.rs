@@ -145,7 +145,12 @@ fn default_run_reports_every_nodal_diameter() {
     let o = run(&[]);
     assert!(o.status.success());
     let text = String::from_utf8(o.stdout).unwrap();
-    assert!(text.contains("least stable: ND"), "{text}");
+    // The decision first: the verdict, the unstable modes and the least
+    // stable mode by W per rad² (the paper seal's ND 6: +104.03 J/rad²).
+    let first = text.lines().find(|l| l.starts_with("decision: ")).unwrap();
+    assert!(first.starts_with("decision: UNSTABLE: 15 of 21 modes unstable; least stable ND 6"), "{first}");
+    assert!(first.contains("W/a^2 = +1.04029e2 J/rad^2"), "{first}");
+    assert!(text.find("decision: ").unwrap() < text.find("steady state").unwrap(), "{text}");
     assert!(text.contains("2.871912"), "h' in the report");
     assert!(!text.contains("NaN"));
     let v = json(&["run", "--json"]);

@@ -84,7 +84,13 @@ fn execute(args: &[String]) -> Result<String, String> {
 /// ND 0, without a modal inertia, for N fins or general shapes, in a failed
 /// row); a null anywhere else is a number that went missing (serde_json
 /// writes NaN and ±inf as null).
-const NULLABLE: [&str; 35] = [
+const NULLABLE: [&str; 41] = [
+    "stability",
+    "least_stable",
+    "net_damping_ratio",
+    "structural_damping",
+    "nearest_swirl_flip",
+    "range_edge",
     "log_decrement",
     "clearance",
     "tip_width",

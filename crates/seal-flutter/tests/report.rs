@@ -49,7 +49,11 @@ fn the_default_cases_report_is_the_reviewed_page() {
     // The verdict first: ND 6 is the least stable mode of the default case.
     let verdict = html.find("id=\"verdict\"").unwrap();
     assert!(verdict < html.find("id=\"inputs\"").unwrap());
-    assert!(html.contains("UNSTABLE: least stable mode ND 6 at 2450.000 Hz, W = +1.04029e-4 J per cycle"));
+    assert!(
+        html.contains(
+            "UNSTABLE: 15 of 21 modes unstable; least stable ND 6 at 2450.000 Hz, W/a^2 = +1.04029e2 J/rad^2"
+        )
+    );
     assert!(html.contains("<td>15 of 21</td>"));
     // Provenance: the SHA-256 of the case text as read.
     let text =
@@ -181,7 +185,11 @@ fn the_report_renders_in_a_real_browser() {
     let (page, _) = report_of(&["run", "examples/paper-fig10.toml"], "browser-fig10.html");
     let dom = browser(&exe, &page, &["--dump-dom"]);
     // The verdict, every section and every figure are in the rendered DOM.
-    assert!(dom.contains("UNSTABLE: least stable mode ND 6 at 2450.000 Hz"), "{}", &dom[..dom.len().min(2000)]);
+    assert!(
+        dom.contains("UNSTABLE: 15 of 21 modes unstable; least stable ND 6 at 2450.000 Hz"),
+        "{}",
+        &dom[..dom.len().min(2000)]
+    );
     for id in ["verdict", "inputs", "steady", "modes", "figures", "fig-modes", "fig-swirl", "provenance"] {
         assert!(dom.contains(&format!("id=\"{id}\"")), "section {id} missing from the DOM");
     }
@@ -317,23 +325,37 @@ fn markup_in_a_case_is_shown_not_run() {
 }
 
 #[test]
-fn screen_report_sorts_every_seal_by_margin_with_a_section_each() {
+fn screen_report_ranks_every_seal_as_the_text_does_with_a_section_each() {
     let (page, html) = report_of(&["screen", "examples"], "screen-all.html");
     let files = seal_flutter::screen::collect(&[PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples"))])
         .unwrap();
     assert_eq!(html.matches("<article id=\"seal").count(), files.len(), "a section per seal");
-    // The table's margins ascend (least stable first).
+    // Unstable seals first, then by W per rad² (the examples do not all
+    // give ζ), largest first: an amplitude-free measure, never W itself.
     let table = &html[html.find("id=\"verdict\"").unwrap()..html.find("</table>").unwrap()];
-    let margins: Vec<f64> = table
+    assert!(table.contains("ranked by W per unit amplitude squared"), "{table}");
+    let rows: Vec<(bool, f64, String)> = table
         .lines()
         .filter(|l| l.starts_with("<tr><td"))
         .map(|l| {
-            let cells: Vec<&str> = l.split("<td>").collect();
-            cells[5].trim_end_matches("</td>").parse::<f64>().unwrap()
+            let cells: Vec<&str> = l.split("<td").collect();
+            let value = |k: usize| cells[k].split('>').nth(1).unwrap().trim_end_matches("</td").to_owned();
+            let at = cells[1].find("examples").unwrap();
+            let name = cells[1][at..at + cells[1][at..].find('<').unwrap()].to_owned();
+            (l.contains("class=\"v-unstable\""), value(5).parse::<f64>().unwrap(), name)
         })
         .collect();
-    assert_eq!(margins.len(), files.len());
-    assert!(margins.windows(2).all(|w| w[0] <= w[1]), "{margins:?}");
+    assert_eq!(rows.len(), files.len());
+    for w in rows.windows(2) {
+        assert!(w[0].0 >= w[1].0, "unstable first: {rows:?}");
+        assert!(w[0].0 != w[1].0 || w[0].1 >= w[1].1, "W/a^2 descending within a verdict: {rows:?}");
+    }
+    // screen's text lists them in the same order.
+    let text = String::from_utf8(run(&["screen", "examples"]).stdout).unwrap();
+    let names: Vec<&str> =
+        text.lines().skip(1).filter_map(|l| l.split_whitespace().next()).filter(|n| n.ends_with(".toml")).collect();
+    let html_names: Vec<&str> = rows.iter().map(|r| r.2.as_str()).collect();
+    assert_eq!(names, html_names);
     if let Some(exe) = chromium() {
         let dom = browser(&exe, &page, &["--dump-dom"]);
         assert_eq!(dom.matches("<article id=\"seal").count(), files.len());

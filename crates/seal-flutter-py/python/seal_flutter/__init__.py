@@ -392,7 +392,11 @@ def run(
     Returns
     -------
     dict
-        ``steady``, ``modes`` (per mode: ``nd``, ``frequency`` in Hz,
+        ``stability`` (the one decision every output tells: ``verdict``,
+        ``criterion`` (``aerodynamic`` or ``net`` of the structure's
+        damping), ``measure``, ``least_stable``, ``unstable_modes``,
+        ``aerodynamically_unstable_modes``, ``nearest_swirl_flip``,
+        ``range_edge``, ``advisory``), ``steady``, ``modes`` (per mode: ``nd``, ``frequency`` in Hz,
         ``work_per_cycle`` in J, ``verdict``, ``damping_ratio``, ``doppler``,
         ``critical_swirl`` in m/s, ...), ``model`` and ``warnings``; with a
         ``[sweep]`` section ``sweep`` (a point that failed carries its

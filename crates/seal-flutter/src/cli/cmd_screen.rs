@@ -19,7 +19,7 @@ pub(crate) struct ScreenArgs {
     /// Print the rows as CSV.
     #[arg(long)]
     pub(crate) csv: bool,
-    /// Exit with code 1 when any seal is unstable (by its net damping when the case gives structural_damping).
+    /// Exit with code 1 when any seal's decision is unstable (net of its structural_damping when the case gives it for every mode, as the verdict column says).
     #[arg(long = "fail-on-unstable")]
     pub(crate) fail_on_unstable: bool,
     /// Write the design-review report: one HTML page with every seal sorted by margin and a section per seal.
@@ -75,7 +75,8 @@ pub(super) fn cmd_screen(a: &ScreenArgs, out: &mut dyn Write) -> Result<Outcome,
     if failed > 0 {
         return Err(UserError::new(format!("{failed} of {} cases failed (see their rows)", rows.len())));
     }
-    // With the structure's damping given, the net verdict decides.
-    let unstable = rows.iter().any(|r| r.net_verdict.or(r.verdict) == Some("unstable"));
+    // The decision of every row (net of the structure's damping where the
+    // case gives it), as every form of the output tells it.
+    let unstable = rows.iter().any(|r| r.verdict == Some("unstable"));
     Ok(if a.fail_on_unstable && unstable { Outcome::Unstable } else { Outcome::Done })
 }

@@ -19,6 +19,10 @@ pub struct RunJson<'a> {
     pub modes: Vec<ModeJson>,
     /// The case's warnings (inputs outside the model's assumptions).
     pub warnings: &'a [String],
+    /// The stability decision (crate::decision) as every output tells it
+    /// (without the CV model's comparison, which `run --json` does not
+    /// evaluate); null for a case without modes.
+    pub stability: Option<crate::decision::Decision>,
 }
 
 /// The model of a run.
@@ -286,6 +290,7 @@ impl<'a> RunJson<'a> {
             steady,
             modes,
             warnings: &case.warnings,
+            stability: (!run.modes.is_empty()).then(|| crate::decision::Decision::of(case, run, None)),
         }
     }
 }

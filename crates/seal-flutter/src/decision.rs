@@ -1,0 +1,366 @@
+//! The one decision of a run (docs/theory.md §5): computed once here from
+//! the case and its modes, and rendered by every output — `run` (text and
+//! JSON), `screen` (text, JSON, CSV, HTML and `--fail-on-unstable`) and the
+//! report — so that they cannot tell different answers.
+//!
+//! It states the criterion (aerodynamic, or net of the structure's own
+//! damping where the case gives ζ_s for every mode), the least stable mode
+//! by a measure that does not depend on the modal amplitude (net ζ, ζ, or
+//! W per unit amplitude squared), how many modes are unstable by that
+//! criterion and by the aerodynamics alone, the nearest flip the run knows
+//! (the critical swirl nearest the case's, the edge of the ND range), the
+//! modes on which the CV model's verdict differs, and whether a validity
+//! warning makes it advisory.
+
+use crate::case::Case;
+use crate::run::{ModeRow, RunResult, digits};
+use seal_linear::Verdict;
+use serde::Serialize;
+
+/// What decides.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Criterion {
+    /// W > 0 (the gas feeds the vibration) is unstable.
+    Aerodynamic,
+    /// ζ + ζ_s < 0 is unstable: every mode has a modal inertia (or mass)
+    /// and the structure's damping ratio ζ_s.
+    Net,
+}
+
+/// The amplitude-free measure the least stable mode is ranked by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Measure {
+    /// The net damping ratio ζ + ζ_s (smallest least stable).
+    NetDampingRatio,
+    /// The aerodynamic damping ratio ζ (smallest least stable).
+    DampingRatio,
+    /// W per unit modal amplitude squared (largest least stable).
+    WorkPerAmplitudeSquared,
+}
+
+impl Measure {
+    /// The measure's name in outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Measure::NetDampingRatio => "net zeta",
+            Measure::DampingRatio => "zeta",
+            Measure::WorkPerAmplitudeSquared => "W per amplitude^2",
+        }
+    }
+}
+
+/// The least stable mode.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LeastStable {
+    /// Its place among the case's modes (0-based).
+    pub index: usize,
+    /// Nodal diameter.
+    pub nd: i32,
+    /// Frequency, Hz.
+    pub frequency: f64,
+    /// W at the case's amplitude, J.
+    pub work_per_cycle: f64,
+    /// W per unit amplitude squared, in `work_unit`.
+    pub work_per_amplitude_squared: f64,
+    /// `J/rad^2` for a rotation, `J per unit amplitude^2` otherwise.
+    pub work_unit: &'static str,
+    /// ζ, with a modal inertia or mass.
+    pub damping_ratio: Option<f64>,
+    /// ζ + ζ_s, with the structure's damping.
+    pub net_damping_ratio: Option<f64>,
+    /// ζ_s, when given.
+    pub structural_damping: Option<f64>,
+    /// The logarithmic decrement of ζ.
+    pub log_decrement: Option<f64>,
+    /// Its aerodynamic verdict.
+    pub aerodynamic_verdict: &'static str,
+}
+
+/// The nearest change of verdict with the swirl that the run computed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SwirlFlip {
+    /// The mode's nodal diameter.
+    pub nd: i32,
+    /// Its frequency, Hz.
+    pub frequency: f64,
+    /// The uniform swirl at which its W changes sign, m/s.
+    pub critical_swirl: f64,
+    /// The case's mean swirl, m/s.
+    pub case_swirl: f64,
+    /// Whether the case's swirl is within 0.3 a_c of it (the swirl is
+    /// uncertain by more than that in practice).
+    pub within_0_3_a_c: bool,
+}
+
+/// The one decision of a case's run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Decision {
+    /// `stable`, `neutral` or `unstable`, by the criterion.
+    pub verdict: &'static str,
+    /// What decides.
+    pub criterion: Criterion,
+    /// What ranks the modes.
+    pub measure: Measure,
+    /// The least stable mode by the measure.
+    pub least_stable: Option<LeastStable>,
+    /// Modes unstable by the criterion.
+    pub unstable_modes: usize,
+    /// Modes with W > 0 (the aerodynamics alone).
+    pub aerodynamically_unstable_modes: usize,
+    /// Modes.
+    pub modes: usize,
+    /// The critical swirl nearest the case's, over the modes that have one.
+    pub nearest_swirl_flip: Option<SwirlFlip>,
+    /// The least stable mode's ND where it is the edge of the range
+    /// computed (more ND beyond it may be less stable).
+    pub range_edge: Option<i32>,
+    /// The NDs where the CV model's verdict differs from the decision's
+    /// model's; not given where the CV model was not run (`run --json`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cv_disagrees: Option<Vec<i32>>,
+    /// Validity warnings fired: the decision is advisory.
+    pub advisory: bool,
+}
+
+/// The decision built one mode at a time (what a streamed run needs: no
+/// mode is held after it is pushed).
+#[derive(Debug, Clone)]
+pub struct Builder<'c> {
+    case: &'c Case,
+    modes: usize,
+    all_net: bool,
+    all_zeta: bool,
+    aero_unstable: usize,
+    net_unstable: usize,
+    /// The least stable by each measure, with its key.
+    by_net: Option<(f64, LeastStable, Verdict)>,
+    by_zeta: Option<(f64, LeastStable, Verdict)>,
+    by_work: Option<(f64, LeastStable, Verdict)>,
+    flip: Option<SwirlFlip>,
+    nd_range: Option<(i32, i32)>,
+    /// Up to three distinct NDs (enough to tell a range from a point).
+    distinct: Vec<i32>,
+    cv_disagrees: Option<Vec<i32>>,
+}
+
+impl<'c> Builder<'c> {
+    /// An empty decision on `case`.
+    pub fn new(case: &'c Case) -> Self {
+        Self {
+            case,
+            modes: 0,
+            all_net: true,
+            all_zeta: true,
+            aero_unstable: 0,
+            net_unstable: 0,
+            by_net: None,
+            by_zeta: None,
+            by_work: None,
+            flip: None,
+            nd_range: None,
+            distinct: Vec::new(),
+            cv_disagrees: None,
+        }
+    }
+
+    /// Adds mode `index` of the case, its row `m`, and the CV model's
+    /// verdict of it where that was evaluated.
+    pub fn push(&mut self, index: usize, m: &ModeRow, cv: Option<Verdict>) {
+        let case = self.case;
+        self.modes += 1;
+        let amplitude = case.modes.get(index).map_or(1.0, |md| md.amplitude());
+        let per_amp2 = m.work_per_cycle / (amplitude * amplitude);
+        let least = LeastStable {
+            index,
+            nd: m.nd,
+            frequency: m.frequency,
+            work_per_cycle: m.work_per_cycle,
+            work_per_amplitude_squared: per_amp2,
+            work_unit: if case.rotations { "J/rad^2" } else { "J per unit amplitude^2" },
+            damping_ratio: m.damping_ratio,
+            net_damping_ratio: m.net_damping_ratio(),
+            structural_damping: m.structural_damping,
+            log_decrement: m.log_decrement(),
+            aerodynamic_verdict: m.verdict.name(),
+        };
+        let net_verdict = m.net_verdict().unwrap_or(m.verdict);
+        self.aero_unstable += usize::from(m.verdict == Verdict::Unstable);
+        self.net_unstable += usize::from(net_verdict == Verdict::Unstable);
+        // Keep the smallest key of each measure (the first where equal).
+        let keep = |slot: &mut Option<(f64, LeastStable, Verdict)>, key: f64, v: Verdict| {
+            if slot.as_ref().is_none_or(|(k, _, _)| key < *k) {
+                *slot = Some((key, least.clone(), v));
+            }
+        };
+        match m.net_damping_ratio() {
+            Some(n) => keep(&mut self.by_net, n, net_verdict),
+            None => self.all_net = false,
+        }
+        match m.damping_ratio {
+            Some(z) => keep(&mut self.by_zeta, z, m.verdict),
+            None => self.all_zeta = false,
+        }
+        keep(&mut self.by_work, -per_amp2, m.verdict);
+        // The critical swirl nearest the case's mean swirl.
+        let case_swirl =
+            if case.swirl.is_empty() { 0.0 } else { case.swirl.iter().sum::<f64>() / case.swirl.len() as f64 };
+        let nearest = m.critical_swirl.as_ref().and_then(|roots| {
+            roots.iter().copied().min_by(|a, b| (a - case_swirl).abs().total_cmp(&(b - case_swirl).abs()))
+        });
+        if let Some(u) = nearest
+            && self.flip.as_ref().is_none_or(|f| (u - case_swirl).abs() < (f.critical_swirl - case_swirl).abs())
+        {
+            self.flip = Some(SwirlFlip {
+                nd: m.nd,
+                frequency: m.frequency,
+                critical_swirl: u,
+                case_swirl,
+                within_0_3_a_c: (u - case_swirl).abs() <= 0.3 * case.seal.a_c(),
+            });
+        }
+        self.nd_range = Some(self.nd_range.map_or((m.nd, m.nd), |(lo, hi)| (lo.min(m.nd), hi.max(m.nd))));
+        if self.distinct.len() < 3 && !self.distinct.contains(&m.nd) {
+            self.distinct.push(m.nd);
+        }
+        if let Some(v) = cv {
+            let list = self.cv_disagrees.get_or_insert_with(Vec::new);
+            if v != m.verdict {
+                list.push(m.nd);
+            }
+        }
+    }
+
+    /// The decision.
+    pub fn finish(self) -> Decision {
+        let any = self.modes > 0;
+        let (criterion, measure, chosen, unstable_modes) = if any && self.all_net {
+            (Criterion::Net, Measure::NetDampingRatio, self.by_net, self.net_unstable)
+        } else if any && self.all_zeta {
+            (Criterion::Aerodynamic, Measure::DampingRatio, self.by_zeta, self.aero_unstable)
+        } else {
+            (Criterion::Aerodynamic, Measure::WorkPerAmplitudeSquared, self.by_work, self.aero_unstable)
+        };
+        let verdict = match &chosen {
+            _ if unstable_modes > 0 => Verdict::Unstable,
+            Some((_, _, v)) => *v,
+            None => Verdict::Neutral,
+        };
+        let least_stable = chosen.map(|(_, l, _)| l);
+        // The edge of the ND range: the least stable mode at the largest
+        // or smallest ND of three or more, not ND 0.
+        let range_edge = least_stable.as_ref().map(|l| l.nd).filter(|&nd| {
+            nd != 0 && self.distinct.len() >= 3 && self.nd_range.is_some_and(|(lo, hi)| nd == lo || nd == hi)
+        });
+        Decision {
+            verdict: verdict.name(),
+            criterion,
+            measure,
+            least_stable,
+            unstable_modes,
+            aerodynamically_unstable_modes: self.aero_unstable,
+            modes: self.modes,
+            nearest_swirl_flip: self.flip,
+            range_edge,
+            cv_disagrees: self.cv_disagrees,
+            advisory: !self.case.warnings.is_empty(),
+        }
+    }
+}
+
+impl Decision {
+    /// The decision on `run` of `case`, with the CV model's run `cv` where
+    /// it was made (its modes in the same order).
+    pub fn of(case: &Case, run: &RunResult, cv: Option<&RunResult>) -> Self {
+        let mut b = Builder::new(case);
+        let cv = cv.filter(|cv| cv.barotropy != run.barotropy);
+        for (i, m) in run.modes.iter().enumerate() {
+            b.push(i, m, cv.and_then(|cv| cv.modes.get(i)).map(|c| c.verdict));
+        }
+        b.finish()
+    }
+
+    /// The decision on `run` of `case`, with the CV model's run made here
+    /// (unless `run` is the CV model's, or it fails).
+    pub fn of_run(case: &Case, run: &RunResult) -> Self {
+        let cv = (run.barotropy != seal_linear::Barotropy::Isentropic)
+            .then(|| crate::run::evaluate(case, seal_linear::Barotropy::Isentropic).ok())
+            .flatten();
+        Self::of(case, run, cv.as_ref())
+    }
+
+    /// Whether the decision is unstable.
+    pub fn is_unstable(&self) -> bool {
+        self.verdict == "unstable"
+    }
+
+    /// The decision in one line: the verdict and its criterion, the
+    /// unstable modes, and the least stable mode by the measure.
+    pub fn headline(&self) -> String {
+        let mut o = self.verdict.to_uppercase();
+        if self.criterion == Criterion::Net {
+            let zs = self.least_stable.as_ref().and_then(|l| l.structural_damping);
+            o += &format!(
+                " with the structure's damping{} (net zeta = zeta + zeta_s decides)",
+                zs.map_or_else(String::new, |z| format!(" zeta_s = {}", digits(z, 4)))
+            );
+        }
+        o += &format!(": {} of {} modes unstable", self.unstable_modes, self.modes);
+        if self.criterion == Criterion::Net && self.aerodynamically_unstable_modes != self.unstable_modes {
+            o += &format!(" ({} aerodynamically, W > 0)", self.aerodynamically_unstable_modes);
+        }
+        if let Some(l) = &self.least_stable {
+            o += &format!(
+                "; least stable ND {} at {} Hz, {}",
+                l.nd,
+                digits(l.frequency, 3),
+                least_measure(l, self.measure)
+            );
+        }
+        if self.advisory {
+            o += " [advisory: see the warnings]";
+        }
+        o
+    }
+
+    /// What else the decision knows, one line each: the nearest flip, the
+    /// range edge, the CV model's differing verdicts.
+    pub fn notes(&self) -> Vec<String> {
+        let mut v = Vec::new();
+        if let Some(f) = &self.nearest_swirl_flip {
+            v.push(format!(
+                "nearest flip: W of ND {} at {} Hz changes sign at a uniform swirl of {:+.1} m/s (the case's: {:+.1} m/s{})",
+                f.nd,
+                digits(f.frequency, 3),
+                f.critical_swirl,
+                f.case_swirl,
+                if f.within_0_3_a_c { ", within 0.3 a_c of it" } else { "" }
+            ));
+        }
+        if let Some(nd) = self.range_edge {
+            v.push(format!(
+                "the least stable mode, ND {nd}, is at the edge of the NDs computed: extend nodal_diameters beyond it"
+            ));
+        }
+        if let Some(nds) = self.cv_disagrees.as_ref().filter(|v| !v.is_empty()) {
+            let list: Vec<String> = nds.iter().map(i32::to_string).collect();
+            v.push(format!("the CV model's verdict differs at ND {}", list.join(", ")));
+        }
+        v
+    }
+}
+
+/// The least stable mode's measure in words: ζ's (with the net one), or W
+/// per amplitude squared, with W at the case's amplitude beside it.
+fn least_measure(l: &LeastStable, measure: Measure) -> String {
+    let w = format!(
+        "W/a^2 = {:+.5e} {} (W = {:+.4e} J at the case's amplitude)",
+        l.work_per_amplitude_squared, l.work_unit, l.work_per_cycle
+    );
+    match (measure, l.damping_ratio, l.net_damping_ratio) {
+        (Measure::NetDampingRatio, Some(z), Some(n)) => format!("net zeta = {n:+.4e} (zeta = {z:+.4e}); {w}"),
+        (_, Some(z), _) => format!("zeta = {z:+.4e}; {w}"),
+        _ => w,
+    }
+}
