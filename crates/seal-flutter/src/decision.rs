@@ -122,6 +122,86 @@ pub struct Decision {
     pub cv_disagrees: Option<Vec<i32>>,
     /// Validity warnings fired: the decision is advisory.
     pub advisory: bool,
+    /// With a `[sweep]`: the operating line beside the nominal point.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub operating_line: Option<OperatingLine>,
+    /// With `--samples`: how often any mode is unstable.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub samples: Option<SampledVerdict>,
+}
+
+/// What a run has beside its nominal point: a `[sweep]`'s operating line
+/// and the Monte Carlo's P(any mode unstable).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Beside {
+    /// The operating line, with a `[sweep]`.
+    pub operating_line: Option<OperatingLine>,
+    /// P(any mode unstable), with `--samples`.
+    pub samples: Option<SampledVerdict>,
+}
+
+impl Beside {
+    /// Of `case`'s `sweep` (the worst point: the one whose least stable
+    /// mode has the largest W per unit amplitude squared) and Monte Carlo
+    /// `u`, where run.
+    pub fn of(case: &Case, sweep: Option<&crate::sweep::Sweep>, u: Option<&crate::uncertainty::Uncertainty>) -> Self {
+        let amplitude = |i: usize| case.modes.get(i).map_or(1.0, |m| m.amplitude());
+        let operating_line = sweep.and_then(|sweep| {
+            let ok: Vec<&crate::sweep::SweepPoint> = sweep.points.iter().filter(|p| p.error.is_none()).collect();
+            let worst = ok
+                .iter()
+                .flat_map(|p| {
+                    p.modes
+                        .iter()
+                        .enumerate()
+                        .map(move |(i, m)| (p, m, m.work_per_cycle / (amplitude(i) * amplitude(i))))
+                })
+                .max_by(|a, b| a.2.total_cmp(&b.2))?;
+            let (p, m, w) = worst;
+            Some(OperatingLine {
+                points: ok.len(),
+                unstable_points: ok.iter().filter(|p| p.modes.iter().any(|m| m.verdict == Verdict::Unstable)).count(),
+                worst_speed: p.speed,
+                speed_unit: sweep.speed_unit.to_string(),
+                worst_nd: m.nd,
+                worst_work_per_amplitude_squared: w,
+            })
+        });
+        let samples = u.map(|u| SampledVerdict {
+            samples: u.samples - u.samples_rejected,
+            p_any_unstable: u.p_any_unstable,
+            interval95: u.p_any_unstable_interval95,
+        });
+        Self { operating_line, samples }
+    }
+}
+
+/// The operating line of a `[sweep]` (W > 0 unstable: a sweep solves W).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OperatingLine {
+    /// Points evaluated (failed ones not counted).
+    pub points: usize,
+    /// Points with any mode unstable.
+    pub unstable_points: usize,
+    /// The worst point: its speed, in `speed_unit`.
+    pub worst_speed: f64,
+    /// `rpm` or `rad/s`.
+    pub speed_unit: String,
+    /// Its least stable mode's ND.
+    pub worst_nd: i32,
+    /// That mode's W per unit amplitude squared there.
+    pub worst_work_per_amplitude_squared: f64,
+}
+
+/// P(any mode unstable) over the Monte Carlo samples, by the criterion.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SampledVerdict {
+    /// Samples counted (those that left the model are not).
+    pub samples: usize,
+    /// The fraction with any mode unstable.
+    pub p_any_unstable: f64,
+    /// Its 95 % Wilson interval (at 0 of n, the upper end is the bound).
+    pub interval95: (f64, f64),
 }
 
 /// The decision built one mode at a time (what a streamed run needs: no
@@ -265,6 +345,8 @@ impl<'c> Builder<'c> {
             range_edge,
             cv_disagrees: self.cv_disagrees,
             advisory: !self.case.warnings.is_empty(),
+            operating_line: None,
+            samples: None,
         }
     }
 }
@@ -288,6 +370,13 @@ impl Decision {
             .then(|| crate::run::evaluate(case, seal_linear::Barotropy::Isentropic).ok())
             .flatten();
         Self::of(case, run, cv.as_ref())
+    }
+
+    /// The decision with what the run has beside the nominal point.
+    pub fn beside(mut self, b: &Beside) -> Self {
+        self.operating_line = b.operating_line.clone();
+        self.samples = b.samples.clone();
+        self
     }
 
     /// Whether the decision is unstable.
@@ -341,6 +430,24 @@ impl Decision {
         if let Some(nd) = self.range_edge {
             v.push(format!(
                 "the least stable mode, ND {nd}, is at the edge of the NDs computed: extend nodal_diameters beyond it"
+            ));
+        }
+        if let Some(l) = &self.operating_line {
+            v.push(format!(
+                "over the operating line ([sweep]): {} of {} points unstable (W > 0); the worst at {} {}, ND {} with W/a^2 = {:+.4e} {} (the verdict above is the nominal point's)",
+                l.unstable_points,
+                l.points,
+                digits(l.worst_speed, 1),
+                l.speed_unit,
+                l.worst_nd,
+                l.worst_work_per_amplitude_squared,
+                self.least_stable.as_ref().map_or("", |m| m.work_unit)
+            ));
+        }
+        if let Some(s) = &self.samples {
+            v.push(format!(
+                "P(any mode unstable) over {} samples: {:.4} (95 % Wilson interval {:.4} to {:.4})",
+                s.samples, s.p_any_unstable, s.interval95.0, s.interval95.1
             ));
         }
         if let Some(nds) = self.cv_disagrees.as_ref().filter(|v| !v.is_empty()) {

@@ -134,8 +134,10 @@ fn model_line(case: &Case, run: &RunResult) -> String {
 }
 
 /// The verdict box of one case: the one decision (crate::decision).
-fn verdict_section(o: &mut String, case: &Case, run: &RunResult, id: &str) {
-    let d = crate::decision::Decision::of_run(case, run);
+fn verdict_section(o: &mut String, r: &ReportInput<'_>, id: &str) {
+    let (case, run) = (r.case, r.run);
+    let d =
+        crate::decision::Decision::of_run(case, run).beside(&crate::decision::Beside::of(case, r.sweep, r.uncertainty));
     let verdict = match d.verdict {
         "unstable" => Verdict::Unstable,
         "stable" => Verdict::Stable,
@@ -825,7 +827,7 @@ fn p_unstable_figure(case: &Case, u: &Uncertainty) -> Result<String, UserError> 
 /// `prefix` keeps element ids unique when several cases share a page.
 fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), UserError> {
     let (case, run) = (r.case, r.run);
-    verdict_section(o, case, run, &format!("{prefix}verdict"));
+    verdict_section(o, r, &format!("{prefix}verdict"));
     inputs_section(o, case, r.case_text, &format!("{prefix}inputs"));
     steady_section(o, case, &format!("{prefix}steady"));
     let shapes = shape_rows(case);

@@ -170,8 +170,8 @@ pub enum StreamFormat {
     /// The `--csv` table.
     Csv,
     /// The `--json` document, with further top-level sections (`sweep`,
-    /// `uncertainty`) by key.
-    Json(Vec<(&'static str, serde_json::Value)>),
+    /// `uncertainty`) by key, and what they add to the decision.
+    Json(Vec<(&'static str, serde_json::Value)>, crate::decision::Beside),
 }
 
 /// Writes the `--csv` table or the `--json` document of `case` to `out`
@@ -204,7 +204,7 @@ pub fn stream(
                 write(out, &text)?;
             }
         }
-        StreamFormat::Json(extras) => {
+        StreamFormat::Json(extras, beside) => {
             // The document without its modes, pretty-printed as to_json's
             // is, and the modes written in its place one block at a time.
             let empty = RunResult { barotropy, modes: Vec::new() };
@@ -244,8 +244,8 @@ pub fn stream(
             }
             write(out, "\n  ]")?;
             if !case.modes.is_empty() {
-                doc["stability"] =
-                    serde_json::to_value(decision.finish()).map_err(|e| UserError::new(e.to_string()))?;
+                doc["stability"] = serde_json::to_value(decision.finish().beside(beside))
+                    .map_err(|e| UserError::new(e.to_string()))?;
             }
             let text = serde_json::to_string_pretty(&doc).map_err(|e| UserError::new(e.to_string()))? + "\n";
             let tail = text
@@ -494,6 +494,12 @@ fn motion_shapes(o: &mut String, case: &Case) {
 /// case's model and the Corral–Vega model side by side, and the least
 /// stable nodal diameter.
 pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
+    to_text_beside(case, run, cv, &crate::decision::Beside::default())
+}
+
+/// [`to_text`] with what the run has `beside` the nominal point in its
+/// decision.
+pub fn to_text_beside(case: &Case, run: &RunResult, cv: &RunResult, beside: &crate::decision::Beside) -> String {
     let mut o = String::new();
     let _ = writeln!(o, "seal-flutter run: {}", case.source);
     let _ = writeln!(
@@ -503,7 +509,7 @@ pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
         if case.options.exit_temperature { "on" } else { "off" },
         if case.options.throughflow_momentum { "on" } else { "off" },
     );
-    let decision = crate::decision::Decision::of(case, run, Some(cv));
+    let decision = crate::decision::Decision::of(case, run, Some(cv)).beside(beside);
     let _ = writeln!(o, "\ndecision: {}", decision.headline());
     for note in decision.notes() {
         let _ = writeln!(o, "  {note}");

@@ -240,6 +240,27 @@ fn evaluate(nominal: &Case, edits: &[Edit]) -> Result<Vec<Sampled>, UserError> {
     Ok(r.iter().map(|m| (m.work_per_cycle, m.damping_ratio, m.verdict)).collect())
 }
 
+/// The 95 % Wilson score interval of `k` successes in `n` trials.
+///
+/// # Examples
+/// ```
+/// let (lo, hi) = seal_flutter::uncertainty::wilson(0, 100);
+/// assert_eq!(lo, 0.0);
+/// assert!((hi - 0.036994).abs() < 1e-6); // the "rule of three" is 0.03
+/// assert_eq!(seal_flutter::uncertainty::wilson(100, 100).1, 1.0);
+/// ```
+pub fn wilson(k: usize, n: usize) -> (f64, f64) {
+    if n == 0 {
+        return (0.0, 1.0);
+    }
+    let (z, n, p) = (1.959_963_984_540_054, n as f64, k as f64 / n as f64);
+    let centre = (p + z * z / (2.0 * n)) / (1.0 + z * z / n);
+    let half = z * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt() / (1.0 + z * z / n);
+    // The interval holds p itself (rounding at 0 of n or n of n must not
+    // put p outside it).
+    ((centre - half).clamp(0.0, p), (centre + half).clamp(p, 1.0))
+}
+
 /// The statistics of one mode over the samples.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModeStats {
@@ -296,6 +317,11 @@ pub struct Uncertainty {
     pub seed: u64,
     /// Per mode, in the case's order.
     pub modes: Vec<ModeStats>,
+    /// The fraction of the counted samples in which any mode is unstable,
+    /// by the decision's criterion (net of ζ_s where every mode gives it).
+    pub p_any_unstable: f64,
+    /// Its 95 % Wilson interval (at 0 of n, the upper end is the bound).
+    pub p_any_unstable_interval95: (f64, f64),
     /// The least stable nominal mode (ND, frequency) the tornado is about.
     pub sensitivity_mode: (i32, f64),
     /// One bar per uncertain input.
@@ -397,6 +423,11 @@ pub fn monte_carlo(
     let mut w_q: Vec<[P2; 3]> = (0..nm).map(|_| quant()).collect();
     let mut z_q: Vec<[P2; 3]> = (0..nm).map(|_| quant()).collect();
     let mut unstable = vec![0usize; nm];
+    // Any mode unstable per sample, by the decision's criterion: net of
+    // ζ_s where every nominal mode has it (crate::decision).
+    let structural: Option<Vec<f64>> =
+        nominal.modes.iter().map(|m| m.net_damping_ratio().and(m.structural_damping)).collect();
+    let mut any_unstable = 0usize;
     let (mut ok, mut done) = (0usize, 0usize);
     // Rejected samples per reason (their total is the count rejected).
     let mut by_reason: std::collections::BTreeMap<String, usize> = std::collections::BTreeMap::new();
@@ -418,7 +449,14 @@ pub fn monte_carlo(
         for r in &results {
             match r {
                 Err(why) => *by_reason.entry(why.clone()).or_insert(0) += 1,
-                Ok(_) => ok += 1,
+                Ok(modes) => {
+                    ok += 1;
+                    let unstable = |(i, &(_, z, v)): (usize, &Sampled)| match (&structural, z) {
+                        (Some(zs), Some(z)) => z + zs[i] < 0.0,
+                        _ => v == Verdict::Unstable,
+                    };
+                    any_unstable += usize::from(modes.iter().enumerate().any(unstable));
+                }
             }
         }
         // Each mode's estimators take the block's samples in order, the
@@ -486,6 +524,8 @@ pub fn monte_carlo(
         samples_rejected_by: by_reason,
         seed,
         modes,
+        p_any_unstable: any_unstable as f64 / ok as f64,
+        p_any_unstable_interval95: wilson(any_unstable, ok),
         sensitivity_mode,
         sensitivity,
     })

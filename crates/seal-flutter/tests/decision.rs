@@ -129,3 +129,38 @@ fn the_nearest_flip_is_a_sign_change_of_its_mode() {
     };
     assert!(w(u - 1.0) * w(u + 1.0) < 0.0, "ND {nd} at {u} m/s");
 }
+
+#[test]
+fn the_operating_line_and_the_samples_enter_the_decision() {
+    // [sweep]: the decision's operating line counts the points with any
+    // mode W > 0 and names the worst (largest W per amplitude²), both read
+    // back from the sweep section of the same document.
+    let doc = json(&["run", "examples/sweep.toml", "--json"]);
+    let line = &doc["stability"]["operating_line"];
+    let points = doc["sweep"]["points"].as_array().unwrap();
+    let unstable =
+        points.iter().filter(|p| p["modes"].as_array().unwrap().iter().any(|m| m["verdict"] == "unstable")).count();
+    assert_eq!(line["unstable_points"].as_u64(), Some(unstable as u64), "{line}");
+    assert_eq!(line["points"].as_u64(), Some(points.len() as u64));
+    let l = &doc["stability"]["least_stable"];
+    let a2 = l["work_per_cycle"].as_f64().unwrap() / l["work_per_amplitude_squared"].as_f64().unwrap();
+    let worst = points
+        .iter()
+        .flat_map(|p| p["modes"].as_array().unwrap().iter().map(|m| m["work_per_cycle"].as_f64().unwrap()))
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!((line["worst_work_per_amplitude_squared"].as_f64().unwrap() * a2 / worst - 1.0).abs() < 1e-12, "{line}");
+    // --samples: P(any mode unstable) lies between the largest per-mode
+    // P(unstable) and their sum, inside its own Wilson interval; the text
+    // says it in the decision.
+    let doc = json(&["run", "examples/uncertainty.toml", "--samples", "64", "--json"]);
+    let s = &doc["stability"]["samples"];
+    let p = s["p_any_unstable"].as_f64().unwrap();
+    let per: Vec<f64> =
+        doc["uncertainty"]["modes"].as_array().unwrap().iter().map(|m| m["p_unstable"].as_f64().unwrap()).collect();
+    let max = per.iter().copied().fold(0.0, f64::max);
+    assert!(max <= p && p <= per.iter().sum::<f64>().min(1.0), "{p} vs {per:?}");
+    let (lo, hi) = (s["interval95"][0].as_f64().unwrap(), s["interval95"][1].as_f64().unwrap());
+    assert!(lo <= p && p <= hi && hi - lo < 0.2, "{s}");
+    let text = String::from_utf8(run(&["run", "examples/uncertainty.toml", "--samples", "64"]).stdout).unwrap();
+    assert!(text.contains("P(any mode unstable) over 64 samples"), "{text}");
+}

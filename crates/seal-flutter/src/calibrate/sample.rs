@@ -44,26 +44,7 @@ impl Flutter {
     }
 }
 
-/// The 95 % Wilson score interval of `k` successes in `n` trials.
-///
-/// # Examples
-/// ```
-/// let (lo, hi) = seal_flutter::calibrate::wilson(0, 100);
-/// assert_eq!(lo, 0.0);
-/// assert!((hi - 0.036994).abs() < 1e-6); // the "rule of three" is 0.03
-/// assert_eq!(seal_flutter::calibrate::wilson(100, 100).1, 1.0);
-/// ```
-pub fn wilson(k: usize, n: usize) -> (f64, f64) {
-    if n == 0 {
-        return (0.0, 1.0);
-    }
-    let (z, n, p) = (1.959_963_984_540_054, n as f64, k as f64 / n as f64);
-    let centre = (p + z * z / (2.0 * n)) / (1.0 + z * z / n);
-    let half = z * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt() / (1.0 + z * z / n);
-    // The interval holds p itself (rounding at 0 of n or n of n must not
-    // put p outside it).
-    ((centre - half).clamp(0.0, p), (centre + half).clamp(p, 1.0))
-}
+pub use crate::uncertainty::wilson;
 
 /// One draw of the calibrated parameters ([`parameter_draws`]).
 #[derive(Debug, Clone, PartialEq)]

@@ -161,9 +161,10 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
             extras.push(("sweep", value(serde_json::to_value(sw))?));
         }
     }
+    let beside = crate::decision::Beside::of(&case, sweep.as_ref(), uncertainty.as_ref());
     if streamed {
         // The sweep's figures are the only files a streamed run writes.
-        let format = if a.json { run::StreamFormat::Json(extras) } else { run::StreamFormat::Csv };
+        let format = if a.json { run::StreamFormat::Json(extras, beside) } else { run::StreamFormat::Csv };
         run::stream(&case, case.barotropy, &format, out)?;
         write_figures(&figures)?;
         return sweep.as_ref().map_or(Ok(()), crate::sweep::check_points);
@@ -174,12 +175,16 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
         for (key, v) in extras {
             doc[key] = v;
         }
+        if !main.modes.is_empty() {
+            let d = crate::decision::Decision::of(&case, main, None).beside(&beside);
+            doc["stability"] = serde_json::to_value(d).map_err(|e| UserError::new(e.to_string()))?;
+        }
         serde_json::to_string_pretty(&doc).map_err(|e| UserError::new(e.to_string()))? + "\n"
     } else if a.csv {
         run::to_csv(main)
     } else {
         let cv = run::evaluate(&case, Barotropy::Isentropic)?;
-        run::to_text(&case, main, &cv)
+        run::to_text_beside(&case, main, &cv, &beside)
             + &sweep.as_ref().map(crate::sweep::to_text).unwrap_or_default()
             + &uncertainty.as_ref().map(crate::uncertainty::to_text).unwrap_or_default()
     };
