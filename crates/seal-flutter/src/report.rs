@@ -819,6 +819,9 @@ fn p_unstable_figure(case: &Case, u: &Uncertainty) -> Result<String, UserError> 
         ),
         value_label: "P(unstable) (-)".into(),
         modes,
+        threshold: (0.0, String::new()),
+        unstable_above: true,
+        least_stable: None,
     };
     Ok(seal_plot::mode_chart(&chart)?)
 }
@@ -834,12 +837,19 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
     shapes_section(o, case, &shapes, &format!("{prefix}shapes"));
     modes_section(o, run, &format!("{prefix}modes"));
     let _ = write!(o, "<section id=\"{prefix}figures\">\n<h2>Figures</h2>\n");
-    let chart = crate::run::mode_chart(case, run, false)?;
+    // The aero-damping chart: ζ where every mode has it, else W per
+    // amplitude squared.
+    let damping = run.modes.iter().all(|m| m.damping_ratio.is_some());
+    let chart = crate::run::mode_chart(case, run, damping)?;
     figure(
         o,
         &format!("{prefix}fig-modes"),
         &seal_plot::mode_chart(&chart)?,
-        "W per mode against its nodal diameter (red unstable, blue stable), the frequency on the right axis.",
+        if damping {
+            "The aerodynamic damping ratio ζ per mode against its nodal diameter (red unstable, blue stable), the structure's −ζ_s dashed where it is given, the unstable side shaded, the least stable mode ringed, the frequency on the right axis."
+        } else {
+            "W per unit amplitude squared per mode against its nodal diameter (red unstable, blue stable), the unstable side shaded, the least stable mode ringed, the frequency on the right axis."
+        },
     );
     if let Some(svg) = section::section_figure(case)? {
         figure(

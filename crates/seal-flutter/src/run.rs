@@ -797,17 +797,26 @@ pub fn to_text_beside(case: &Case, run: &RunResult, cv: &RunResult, beside: &cra
     o
 }
 
-/// The per-ND chart of `run --svg` (docs/theory.md §10): W (J) or, with
-/// `damping`, ζ of every mode against its ND, its frequency on the right axis.
+/// The per-ND chart of `run --svg` and the report, the aero-damping chart
+/// (docs/theory.md §5, §10): with `damping` ζ of every mode, the structure's
+/// ζ_s as the threshold −ζ_s where every mode gives the same one, and the
+/// points coloured by the decision (net of ζ_s where it decides);
+/// otherwise W per unit amplitude squared (> 0 unstable), never W at an
+/// amplitude. The unstable side is shaded, the least stable mode of the
+/// decision marked, each mode's frequency on the right axis.
 ///
 /// # Errors
 /// `--svg-quantity damping` on a mode without a modal inertia or mass.
 #[cfg(feature = "report")]
 pub fn mode_chart(case: &Case, run: &RunResult, damping: bool) -> Result<seal_plot::ModeChart, UserError> {
+    let decision = crate::decision::Decision::of(case, run, None);
+    let net = decision.criterion == crate::decision::Criterion::Net;
+    let amplitude = |i: usize| case.modes.get(i).map_or(1.0, seal_linear::Mode::amplitude);
     let modes = run
         .modes
         .iter()
-        .map(|r| {
+        .enumerate()
+        .map(|(i, r)| {
             let value = if damping {
                 r.damping_ratio.ok_or_else(|| {
                     UserError::new(format!(
@@ -817,19 +826,35 @@ pub fn mode_chart(case: &Case, run: &RunResult, damping: bool) -> Result<seal_pl
                     ))
                 })?
             } else {
-                r.work_per_cycle
+                r.work_per_cycle / (amplitude(i) * amplitude(i))
             };
-            Ok(seal_plot::ModePoint { nd: r.nd, frequency: r.frequency, value, unstable: r.verdict == Verdict::Unstable })
+            let verdict = if damping && net { r.net_verdict().unwrap_or(r.verdict) } else { r.verdict };
+            Ok(seal_plot::ModePoint { nd: r.nd, frequency: r.frequency, value, unstable: verdict == Verdict::Unstable })
         })
         .collect::<Result<Vec<_>, UserError>>()?;
-    let what = if damping { "damping ratio" } else { "work per cycle" };
+    // One ζ_s for every mode: its threshold.
+    let zs: Option<f64> = run.modes.first().and_then(|m| m.structural_damping);
+    let uniform = zs.filter(|z| *z > 0.0 && run.modes.iter().all(|m| m.structural_damping == Some(*z)));
+    let threshold = match (damping, uniform) {
+        (true, Some(z)) => (-z, format!("-zeta_s = {}: net unstable below", digits(-z, 4))),
+        _ => (0.0, String::new()),
+    };
+    let unit = if case.rotations { "J/rad^2" } else { "J per unit amplitude^2" };
     Ok(seal_plot::ModeChart {
-        title: format!("{}: {what} per mode ({})", case.file_name(), run.barotropy.name()),
+        title: format!(
+            "{}: {} per mode ({})",
+            case.file_name(),
+            if damping { "aerodynamic damping ratio" } else { "work per amplitude squared" },
+            run.barotropy.name()
+        ),
         value_label: if damping {
             "damping ratio ζ (-, < 0 unstable)".into()
         } else {
-            "W (J per cycle, > 0 unstable)".into()
+            format!("W per amplitude² ({unit}, > 0 unstable)")
         },
         modes,
+        threshold,
+        unstable_above: !damping,
+        least_stable: decision.least_stable.map(|l| l.nd),
     })
 }

@@ -164,3 +164,25 @@ fn the_operating_line_and_the_samples_enter_the_decision() {
     let text = String::from_utf8(run(&["run", "examples/uncertainty.toml", "--samples", "64"]).stdout).unwrap();
     assert!(text.contains("P(any mode unstable) over 64 samples"), "{text}");
 }
+
+#[test]
+fn the_aero_damping_chart_marks_the_decisions_least_stable_mode_and_the_threshold() {
+    // --svg: W per rad² (not W), the unstable side shaded, the decision's
+    // least stable mode ringed and named; with ζ and a uniform ζ_s, the
+    // threshold −ζ_s dashed and named.
+    let svg = tmp("aero-w.svg");
+    assert!(run(&["run", "examples/paper-fig10.toml", "--svg", svg.to_str().unwrap()]).status.success());
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("least stable: ND 6") && text.contains("W per amplitude"), "{}", &text[..400]);
+    let case = case_with("damped-chart.toml", &damped(0.002));
+    let svg = tmp("aero-zeta.svg");
+    let o = run(&["run", &case, "--svg", svg.to_str().unwrap(), "--svg-quantity", "damping"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("-zeta_s = -0.0020: net unstable below") && text.contains("least stable: ND 6"));
+    // The report draws the same chart (ζ where every mode has it).
+    let page = tmp("aero-report.html");
+    assert!(run(&["run", &case, "--report", page.to_str().unwrap()]).status.success());
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(html.contains("-zeta_s = -0.0020: net unstable below") && html.contains("The aerodynamic damping ratio"));
+}

@@ -1,5 +1,7 @@
-//! The per-ND stability chart of `run --svg`: W or ζ per mode with its
-//! frequency on a second axis.
+//! The per-ND stability chart of `run --svg`: the aero-damping chart — ζ
+//! (or W per unit amplitude squared) per mode with its frequency on a
+//! second axis, the zero line, the structure's ζ_s as a threshold, the
+//! unstable band shaded and the least stable ND marked.
 
 use crate::{PALETTE, PlotError, engineering_tick, err, frame, legend};
 use plotters::prelude::*;
@@ -28,6 +30,15 @@ pub struct ModeChart {
     pub value_label: String,
     /// The modes.
     pub modes: Vec<ModePoint>,
+    /// The value at which a mode turns unstable (0 for W and ζ; −ζ_s for
+    /// ζ against the structure's damping), drawn dashed with its label when
+    /// not 0.
+    pub threshold: (f64, String),
+    /// Whether values above the threshold are the unstable side (W), or
+    /// below it (ζ): that side is shaded.
+    pub unstable_above: bool,
+    /// The least stable mode's ND, marked on the chart.
+    pub least_stable: Option<i32>,
 }
 
 /// Renders a [`ModeChart`] to an SVG string (900×560): filled circles for the
@@ -47,7 +58,7 @@ pub fn mode_chart(c: &ModeChart) -> Result<String, PlotError> {
     let nd_lo = c.modes.iter().map(|m| m.nd).min().unwrap_or(0);
     let nd_hi = c.modes.iter().map(|m| m.nd).max().unwrap_or(0);
     let (x0, x1) = (f64::from(nd_lo) - 0.5, f64::from(nd_hi) + 0.5);
-    let vmax = c.modes.iter().fold(0.0f64, |a, m| a.max(m.value.abs()));
+    let vmax = c.modes.iter().fold(c.threshold.0.abs(), |a, m| a.max(m.value.abs()));
     let vpad = if vmax > 0.0 { 1.1 * vmax } else { 1.0 };
     let fmax = c.modes.iter().fold(0.0f64, |a, m| a.max(m.frequency));
     let mut svg = String::new();
@@ -73,7 +84,19 @@ pub fn mode_chart(c: &ModeChart) -> Result<String, PlotError> {
             .draw()
             .map_err(err)?;
         ch.configure_secondary_axes().y_desc("frequency (Hz), grey squares").draw().map_err(err)?;
+        // The unstable side of the threshold, shaded; the threshold dashed
+        // where it is not the zero line.
+        let (t, ref t_label) = c.threshold;
+        let t = t.clamp(-vpad, vpad);
+        let band = if c.unstable_above { [(x0, t), (x1, vpad)] } else { [(x0, -vpad), (x1, t)] };
+        ch.draw_series(std::iter::once(Rectangle::new(band, PALETTE[1].mix(0.08).filled()))).map_err(err)?;
         ch.draw_series(LineSeries::new(vec![(x0, 0.0), (x1, 0.0)], BLACK.stroke_width(1))).map_err(err)?;
+        if t != 0.0 {
+            ch.draw_series(DashedLineSeries::new(vec![(x0, t), (x1, t)], 6, 4, PALETTE[1].stroke_width(2)))
+                .map_err(err)?
+                .label(t_label.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], PALETTE[1].stroke_width(2)));
+        }
         let grey = RGBColor(120, 120, 120);
         let mut by_nd: Vec<(f64, f64)> = c.modes.iter().map(|m| (f64::from(m.nd), m.frequency)).collect();
         by_nd.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
@@ -97,6 +120,17 @@ pub fn mode_chart(c: &ModeChart) -> Result<String, PlotError> {
         .map_err(err)?
         .label("stable or neutral")
         .legend(move |(x, y)| Circle::new((x + 9, y), 5, blue.filled()));
+        if let Some(m) = c.least_stable.and_then(|nd| c.modes.iter().find(|m| m.nd == nd)) {
+            // A ring round the least stable mode and its ND beside it.
+            let at = (f64::from(m.nd), m.value);
+            ch.draw_series(std::iter::once(Circle::new(at, 9, BLACK.stroke_width(2)))).map_err(err)?;
+            let above = if m.value >= 0.0 { -28 } else { 14 };
+            ch.draw_series(std::iter::once(
+                EmptyElement::at(at)
+                    + Text::new(format!("least stable: ND {}", m.nd), (12, above), ("sans-serif", 14).into_font()),
+            ))
+            .map_err(err)?;
+        }
         legend(&mut ch, SeriesLabelPosition::UpperLeft)?;
         root.present().map_err(err)?;
     }

@@ -226,7 +226,7 @@ fn tornado_bars_carry_their_input_values_and_mode_charts_integer_nd_ticks() {
     let bare = tornado_chart(&Tornado { inputs: vec![], ..t }).unwrap();
     assert!(!texts(&bare).contains(&"191.8e3"));
     // Mode chart: every x tick label is an integer ND, none empty-between.
-    use seal_plot::{ModeChart, ModePoint, mode_chart};
+    use seal_plot::{ModePoint, mode_chart};
     let modes: Vec<ModePoint> = (-4..=4)
         .map(|nd| ModePoint {
             nd,
@@ -235,7 +235,7 @@ fn tornado_bars_carry_their_input_values_and_mode_charts_integer_nd_ticks() {
             unstable: nd > 0,
         })
         .collect();
-    let svg = mode_chart(&ModeChart { title: "m".into(), value_label: "W (J)".into(), modes }).unwrap();
+    let svg = mode_chart(&w_chart(modes)).unwrap();
     let texts = texts(&svg);
     for nd in -4..=4 {
         assert!(texts.contains(&nd.to_string().as_str()), "ND {nd} tick missing: {texts:?}");
@@ -293,7 +293,7 @@ fn ticks_at_zero_have_no_sign() {
 /// chart (its value axis symmetric about zero) has its "0".
 #[test]
 fn engineering_axes_through_zero_label_zero_as_zero() {
-    use seal_plot::{ModeChart, ModePoint, mode_chart};
+    use seal_plot::{ModePoint, mode_chart};
     // Is `t` the text of a number smaller than 1e-9 of `scale` but not 0?
     let tiny = |t: &str, scale: f64| t.parse::<f64>().is_ok_and(|v| v != 0.0 && v.abs() < 1e-9 * scale);
     let mut zeros = 0;
@@ -303,10 +303,7 @@ fn engineering_axes_through_zero_label_zero_as_zero() {
             ModePoint { nd: 0, frequency: 100.0, value: v, unstable: true },
             ModePoint { nd: 1, frequency: 100.0, value: -0.3 * v, unstable: false },
         ];
-        let ticks = texts(&mode_chart(&ModeChart { title: "m".into(), value_label: "W (J)".into(), modes }).unwrap())
-            .into_iter()
-            .map(str::to_owned)
-            .collect::<Vec<_>>();
+        let ticks = texts(&mode_chart(&w_chart(modes)).unwrap()).into_iter().map(str::to_owned).collect::<Vec<_>>();
         assert!(!ticks.iter().any(|t| tiny(t, v)), "W up to {v}: {ticks:?}");
         zeros += usize::from(ticks.iter().any(|t| t == "0"));
         let t = Tornado {
@@ -321,4 +318,16 @@ fn engineering_axes_through_zero_label_zero_as_zero() {
     }
     // Each chart's symmetric value axis has its zero tick.
     assert_eq!(zeros, 60);
+}
+
+/// A W chart of `modes` titled "m": zero threshold, nothing marked.
+fn w_chart(modes: Vec<seal_plot::ModePoint>) -> seal_plot::ModeChart {
+    seal_plot::ModeChart {
+        title: "m".into(),
+        value_label: "W (J)".into(),
+        modes,
+        threshold: (0.0, String::new()),
+        unstable_above: true,
+        least_stable: None,
+    }
 }
