@@ -543,7 +543,8 @@ fn run(
     let name = name.to_owned();
     py.detach(move || {
         let e = evaluate_case(text, &name, path.as_deref(), samples, seed)?;
-        let mut doc = seal_flutter::run::to_json(&e.case, &e.main);
+        let beside = seal_flutter::decision::Beside::of(&e.case, e.sweep.as_ref(), e.uncertainty.as_ref());
+        let mut doc = seal_flutter::run::to_json_beside(&e.case, &e.main, &beside);
         let json_err = |e: serde_json::Error| seal_flutter::UserError::new(e.to_string());
         if let Some(sw) = &e.sweep {
             doc["sweep"] = serde_json::to_value(sw).map_err(json_err)?;

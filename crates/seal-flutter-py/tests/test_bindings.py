@@ -761,3 +761,6 @@ def test_run_gives_the_one_decision_the_command_line_gives():
     assert (s["verdict"], s["criterion"], s["unstable_modes"], s["aerodynamically_unstable_modes"]) == ("stable", "net", 0, 15)
     assert s["least_stable"]["nd"] == 6
     assert sf.run(ROOT / "examples" / "paper-fig10.toml")["stability"] == cli_json("run", "examples/paper-fig10.toml")["stability"]
+    # With a [sweep] the decision carries the operating line, in Python too.
+    sweep = sf.run(ROOT / "examples" / "sweep.toml")["stability"]
+    assert sweep == cli_json("run", "examples/sweep.toml")["stability"] and sweep["operating_line"]["points"] > 1

@@ -78,7 +78,7 @@ pub struct SetFit {
     pub fit: Fit,
 }
 
-/// The least stable mode of a case's run.
+/// The least stable mode of a case's run and its decision (crate::decision).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Least {
     /// Nodal diameter.
@@ -87,9 +87,10 @@ pub struct Least {
     pub frequency: f64,
     /// W, J.
     pub work_per_cycle: f64,
-    /// `stable`, `neutral` or `unstable`.
+    /// The decision: `stable`, `neutral` or `unstable` (net of ζ_s where
+    /// the case gives it for every mode).
     pub verdict: &'static str,
-    /// Unstable modes of all.
+    /// Unstable modes of all, by the decision's criterion.
     pub unstable_modes: usize,
     /// Modes.
     pub modes: usize,
@@ -163,19 +164,19 @@ fn message(e: CalibrationError, data: &str, rows: &[&Row]) -> UserError {
     }
 }
 
-/// The least stable mode of `case`'s run.
+/// The least stable mode of `case`'s run, as its decision
+/// (crate::decision) tells it.
 fn least(case: &crate::case::Case) -> Result<Least, UserError> {
     let run = crate::run::evaluate(case, case.barotropy)?;
-    let l = crate::run::least_stable(&run)
-        .ok_or_else(|| UserError::new(format!("{}: the case has no mode", case.source)))?;
-    let unstable = run.modes.iter().filter(|m| m.verdict == seal_linear::Verdict::Unstable).count();
+    let d = crate::decision::Decision::of(case, &run, None);
+    let l = d.least_stable.ok_or_else(|| UserError::new(format!("{}: the case has no mode", case.source)))?;
     Ok(Least {
         nd: l.nd,
         frequency: l.frequency,
         work_per_cycle: l.work_per_cycle,
-        verdict: l.verdict.name(),
-        unstable_modes: unstable,
-        modes: run.modes.len(),
+        verdict: d.verdict.name(),
+        unstable_modes: d.unstable_modes,
+        modes: d.modes,
     })
 }
 

@@ -75,7 +75,7 @@ pub struct LeastStable {
     /// The logarithmic decrement of ζ.
     pub log_decrement: Option<f64>,
     /// Its aerodynamic verdict.
-    pub aerodynamic_verdict: &'static str,
+    pub aerodynamic_verdict: Verdict,
 }
 
 /// The nearest change of verdict with the swirl that the run computed.
@@ -98,7 +98,7 @@ pub struct SwirlFlip {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Decision {
     /// `stable`, `neutral` or `unstable`, by the criterion.
-    pub verdict: &'static str,
+    pub verdict: Verdict,
     /// What decides.
     pub criterion: Criterion,
     /// What ranks the modes.
@@ -219,6 +219,8 @@ pub struct Builder<'c> {
     by_zeta: Option<(f64, LeastStable, Verdict)>,
     by_work: Option<(f64, LeastStable, Verdict)>,
     flip: Option<SwirlFlip>,
+    /// The case's mean swirl, m/s, the flips are measured from.
+    case_swirl: f64,
     nd_range: Option<(i32, i32)>,
     /// Up to three distinct NDs (enough to tell a range from a point).
     distinct: Vec<i32>,
@@ -239,6 +241,11 @@ impl<'c> Builder<'c> {
             by_zeta: None,
             by_work: None,
             flip: None,
+            case_swirl: if case.swirl.is_empty() {
+                0.0
+            } else {
+                case.swirl.iter().sum::<f64>() / case.swirl.len() as f64
+            },
             nd_range: None,
             distinct: Vec::new(),
             cv_disagrees: None,
@@ -263,7 +270,7 @@ impl<'c> Builder<'c> {
             net_damping_ratio: m.net_damping_ratio(),
             structural_damping: m.structural_damping,
             log_decrement: m.log_decrement(),
-            aerodynamic_verdict: m.verdict.name(),
+            aerodynamic_verdict: m.verdict,
         };
         let net_verdict = m.net_verdict().unwrap_or(m.verdict);
         self.aero_unstable += usize::from(m.verdict == Verdict::Unstable);
@@ -284,8 +291,7 @@ impl<'c> Builder<'c> {
         }
         keep(&mut self.by_work, -per_amp2, m.verdict);
         // The critical swirl nearest the case's mean swirl.
-        let case_swirl =
-            if case.swirl.is_empty() { 0.0 } else { case.swirl.iter().sum::<f64>() / case.swirl.len() as f64 };
+        let case_swirl = self.case_swirl;
         let nearest = m.critical_swirl.as_ref().and_then(|roots| {
             roots.iter().copied().min_by(|a, b| (a - case_swirl).abs().total_cmp(&(b - case_swirl).abs()))
         });
@@ -334,7 +340,7 @@ impl<'c> Builder<'c> {
             nd != 0 && self.distinct.len() >= 3 && self.nd_range.is_some_and(|(lo, hi)| nd == lo || nd == hi)
         });
         Decision {
-            verdict: verdict.name(),
+            verdict,
             criterion,
             measure,
             least_stable,
@@ -379,15 +385,10 @@ impl Decision {
         self
     }
 
-    /// Whether the decision is unstable.
-    pub fn is_unstable(&self) -> bool {
-        self.verdict == "unstable"
-    }
-
     /// The decision in one line: the verdict and its criterion, the
     /// unstable modes, and the least stable mode by the measure.
     pub fn headline(&self) -> String {
-        let mut o = self.verdict.to_uppercase();
+        let mut o = self.verdict.name().to_uppercase();
         if self.criterion == Criterion::Net {
             let zs = self.least_stable.as_ref().and_then(|l| l.structural_damping);
             o += &format!(

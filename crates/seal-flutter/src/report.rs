@@ -138,12 +138,7 @@ fn verdict_section(o: &mut String, r: &ReportInput<'_>, id: &str) {
     let (case, run) = (r.case, r.run);
     let d =
         crate::decision::Decision::of_run(case, run).beside(&crate::decision::Beside::of(case, r.sweep, r.uncertainty));
-    let verdict = match d.verdict {
-        "unstable" => Verdict::Unstable,
-        "stable" => Verdict::Stable,
-        _ => Verdict::Neutral,
-    };
-    let _ = write!(o, "<section id=\"{id}\" class=\"verdict {}\">\n<h2>Verdict</h2>\n", verdict_class(verdict));
+    let _ = write!(o, "<section id=\"{id}\" class=\"verdict {}\">\n<h2>Verdict</h2>\n", verdict_class(d.verdict));
     if let Some(w) = &d.least_stable {
         let _ = writeln!(o, "<p class=\"big\">{}</p>", escape(&d.headline()));
         for note in d.notes() {

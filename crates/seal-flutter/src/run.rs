@@ -300,23 +300,13 @@ pub fn critical_swirl_scanned(cavities: usize, modes: usize) -> bool {
     cavities <= CRITICAL_SWIRL_MAX_CAVITIES && cavities.saturating_mul(modes) <= CRITICAL_SWIRL_BUDGET
 }
 
-/// The least stable mode with the structure's damping: the smallest net
-/// damping ratio ζ + ζ_s when every mode has one, else [`least_stable`].
-pub fn least_stable_net(run: &RunResult) -> Option<&ModeRow> {
-    let nets: Option<Vec<f64>> = run.modes.iter().map(ModeRow::net_damping_ratio).collect();
-    match nets {
-        Some(n) if !n.is_empty() => run.modes.iter().zip(n).min_by(|a, b| a.1.total_cmp(&b.1)).map(|(m, _)| m),
-        _ => least_stable(run),
-    }
-}
-
 /// The least stable mode: the largest work per cycle.
 pub fn least_stable(run: &RunResult) -> Option<&ModeRow> {
     run.modes.iter().max_by(|a, b| a.work_per_cycle.total_cmp(&b.work_per_cycle))
 }
 
 mod json;
-pub use json::{ModeJson, ModelJson, RunJson, SteadyJson, to_json};
+pub use json::{ModeJson, ModelJson, RunJson, SteadyJson, to_json, to_json_beside};
 
 fn cell(v: Option<f64>) -> String {
     v.map_or_else(String::new, |x| format!("{x:e}"))

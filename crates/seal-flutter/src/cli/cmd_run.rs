@@ -171,13 +171,9 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
     }
     let main = rows()?;
     let text = if a.json {
-        let mut doc = run::to_json(&case, main);
+        let mut doc = run::to_json_beside(&case, main, &beside);
         for (key, v) in extras {
             doc[key] = v;
-        }
-        if !main.modes.is_empty() {
-            let d = crate::decision::Decision::of(&case, main, None).beside(&beside);
-            doc["stability"] = serde_json::to_value(d).map_err(|e| UserError::new(e.to_string()))?;
         }
         serde_json::to_string_pretty(&doc).map_err(|e| UserError::new(e.to_string()))? + "\n"
     } else if a.csv {

@@ -221,8 +221,9 @@ pub struct ModeJson {
 }
 
 impl<'a> RunJson<'a> {
-    /// The document of `run` on `case`.
-    pub fn new(case: &'a Case, run: &RunResult) -> Self {
+    /// The document of `run` on `case`, its decision with what the run has
+    /// `beside` the nominal point.
+    pub fn new(case: &'a Case, run: &RunResult, beside: &crate::decision::Beside) -> Self {
         let seal = &case.seal;
         let multi = seal.fins() > 2;
         let (ratios, choked) = (seal.fin_ratios(), seal.choked());
@@ -290,7 +291,7 @@ impl<'a> RunJson<'a> {
             steady,
             modes,
             warnings: &case.warnings,
-            stability: (!run.modes.is_empty()).then(|| crate::decision::Decision::of(case, run, None)),
+            stability: (!run.modes.is_empty()).then(|| crate::decision::Decision::of(case, run, None).beside(beside)),
         }
     }
 }
@@ -338,5 +339,11 @@ pub(super) fn mode_json(case: &Case, i: usize, r: &super::ModeRow) -> ModeJson {
 /// The `--json` document as a JSON value (other sections, such as
 /// `uncertainty`, are added to it by their commands).
 pub fn to_json(case: &Case, run: &RunResult) -> Value {
-    serde_json::to_value(RunJson::new(case, run)).unwrap_or(Value::Null)
+    to_json_beside(case, run, &crate::decision::Beside::default())
+}
+
+/// [`to_json`] with what the run has `beside` the nominal point (a
+/// `[sweep]`'s operating line, the Monte Carlo) in its decision.
+pub fn to_json_beside(case: &Case, run: &RunResult, beside: &crate::decision::Beside) -> Value {
+    serde_json::to_value(RunJson::new(case, run, beside)).unwrap_or(Value::Null)
 }
