@@ -75,22 +75,41 @@ pub fn sha256_hex(text: &str) -> String {
     })
 }
 
+/// The page's style. On screen the tables scroll inside their own box
+/// with the first column kept in view and the figures scale to the page;
+/// below 600 px the verdict's two-column table stacks; on paper (A4) the
+/// colours print as shown, nothing breaks inside a figure or a table,
+/// headings stay with what follows, the case file is open and the verdict
+/// cells differ by their words and borders, not by colour alone.
 const STYLE: &str = "\
 body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,sans-serif;margin:0;background:#f4f5f7;color:#1d2433}\
 main{max-width:1000px;margin:0 auto;padding:24px;background:#fff}\
-h1{font-size:1.6em;margin:0 0 4px}h2{font-size:1.25em;border-bottom:2px solid #d6dae2;padding-bottom:4px;margin-top:32px}\
+h1{font-size:1.6em;margin:0 0 4px;overflow-wrap:anywhere}h2{font-size:1.25em;border-bottom:2px solid #d6dae2;padding-bottom:4px;margin-top:32px;overflow-wrap:anywhere}\
 h3{font-size:1.05em;margin:20px 0 6px}.sub{color:#5a6478;margin:0}\
-table{border-collapse:collapse;margin:8px 0;font-size:.92em}th,td{border:1px solid #d6dae2;padding:3px 8px;text-align:right}\
+table{border-collapse:collapse;margin:8px 0;font-size:.92em;display:block;max-width:100%;overflow-x:auto}\
+th,td{border:1px solid #d6dae2;padding:3px 8px;text-align:right}\
 td{white-space:nowrap}th{background:#eef0f4}td.l,th.l{text-align:left;white-space:normal}\
+tr>:first-child{position:sticky;left:0;background:#eef0f4}td.l a{overflow-wrap:anywhere}td.l:first-child{min-width:10em}\
+tr.least>td{background:#fff3c4}tr.least>td:first-child{background:#f6d365}\
 .verdict{border-radius:6px;padding:12px 16px;margin-top:16px}.verdict h2{border:0;margin:0 0 6px}\
 .verdict.unstable{background:#fde8e8;border:2px solid #c81e1e}.verdict.stable{background:#e6f4ea;border:2px solid #15803d}\
-.verdict.neutral{background:#fff7e0;border:2px solid #b7791f}.big{font-size:1.3em;font-weight:600;margin:4px 0}\
-.v-unstable{color:#fff;background:#c81e1e;font-weight:600}.v-stable{color:#fff;background:#15803d}\
-.v-neutral{color:#1d2433;background:#f6d365}.warn{color:#8a4b00}\
-figure{margin:16px 0;overflow-x:auto}figcaption{color:#5a6478;font-size:.9em}\
-pre{background:#f6f8fa;border:1px solid #d6dae2;padding:8px;overflow-x:auto;font-size:.85em}\
-footer{margin-top:32px;color:#5a6478;font-size:.85em;border-top:1px solid #d6dae2;padding-top:8px}\
-code{font-size:.95em}";
+.verdict.neutral{background:#fff7e0;border:2px solid #b7791f}.big{font-size:1.3em;font-weight:600;margin:4px 0;overflow-wrap:anywhere}\
+.v-unstable{color:#fff;background:#c81e1e;font-weight:700;outline:2px solid #1d2433;outline-offset:-3px}\
+.v-stable{color:#fff;background:#15803d}.v-neutral{color:#1d2433;background:#f6d365;font-style:italic}.warn{color:#8a4b00}\
+figure{margin:16px 0;max-width:100%}figure svg{max-width:100%;height:auto;display:block}figcaption{color:#5a6478;font-size:.9em}\
+pre{background:#f6f8fa;border:1px solid #d6dae2;padding:8px;overflow-x:auto;font-size:.85em;max-width:100%;box-sizing:border-box}\
+footer{margin-top:32px;color:#5a6478;font-size:.85em;border-top:1px solid #d6dae2;padding-top:8px;overflow-wrap:anywhere}\
+code{font-size:.95em;overflow-wrap:anywhere}\
+@media (max-width:600px){main{padding:10px}.verdict{padding:8px 10px}\
+table.kv,table.kv tbody,table.kv tr,table.kv th,table.kv td{display:block;text-align:left;white-space:normal;position:static}\
+table.kv tr{border-bottom:1px solid #d6dae2}table.kv th,table.kv td{border:0}}\
+@page{size:A4;margin:12mm}\
+@media print{*{-webkit-print-color-adjust:exact;print-color-adjust:exact}\
+body{background:#fff;font-size:10pt}main{max-width:none;padding:0}\
+table{display:table;font-size:.75em;overflow:visible;max-width:100%}td,th{white-space:normal;overflow-wrap:anywhere;padding:2px 4px}tr>:first-child{position:static}\
+figure,table,tr,.verdict,pre{break-inside:avoid}h1,h2,h3{break-after:avoid}\
+details::details-content{content-visibility:visible;display:block}details>summary{list-style:none}\
+pre{white-space:pre-wrap;overflow:visible}.v-stable{outline:1px dashed #1d2433;outline-offset:-3px}}";
 
 /// The head of a report page: no script, nothing fetched (the policy
 /// forbids both; inline style and inline SVG only).
@@ -134,10 +153,8 @@ fn model_line(case: &Case, run: &RunResult) -> String {
 }
 
 /// The verdict box of one case: the one decision (crate::decision).
-fn verdict_section(o: &mut String, r: &ReportInput<'_>, id: &str) {
+fn verdict_section(o: &mut String, r: &ReportInput<'_>, d: &crate::decision::Decision, id: &str) {
     let (case, run) = (r.case, r.run);
-    let d =
-        crate::decision::Decision::of_run(case, run).beside(&crate::decision::Beside::of(case, r.sweep, r.uncertainty));
     let _ = write!(o, "<section id=\"{id}\" class=\"verdict {}\">\n<h2>Verdict</h2>\n", verdict_class(d.verdict));
     if let Some(w) = &d.least_stable {
         let _ = writeln!(o, "<p class=\"big\">{}</p>", escape(&d.headline()));
@@ -146,7 +163,7 @@ fn verdict_section(o: &mut String, r: &ReportInput<'_>, id: &str) {
         }
         let _ = writeln!(
             o,
-            "<table>\n<tr><th class=\"l\">least stable mode (by {})</th><td>ND {} at {} Hz</td></tr>",
+            "<table class=\"kv\">\n<tr><th class=\"l\">least stable mode (by {})</th><td>ND {} at {} Hz</td></tr>",
             d.measure.name(),
             w.nd,
             digits(w.frequency, 3)
@@ -571,7 +588,8 @@ fn shapes_section(o: &mut String, case: &Case, rows: &[ShapeRow], id: &str) {
 }
 
 /// The per-mode table.
-fn modes_section(o: &mut String, run: &RunResult, id: &str) {
+/// The per-mode table, the least stable mode's row (`least`) highlighted.
+fn modes_section(o: &mut String, run: &RunResult, least: Option<usize>, id: &str) {
     let net = run.modes.iter().any(|m| m.structural_damping.is_some());
     let _ = write!(
         o,
@@ -582,10 +600,11 @@ fn modes_section(o: &mut String, run: &RunResult, id: &str) {
         o.push_str("<th>ζ_s</th><th>net ζ</th><th>net verdict</th>");
     }
     o.push_str("<th>verdict</th></tr>\n");
-    for m in &run.modes {
+    for (i, m) in run.modes.iter().enumerate() {
         let _ = write!(
             o,
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
+            "<tr{}><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
+            if least == Some(i) { " class=\"least\"" } else { "" },
             m.nd,
             digits(m.frequency, 3),
             m.st.map_or_else(|| "∞".to_owned(), |s| digits(s, 4)),
@@ -606,7 +625,14 @@ fn modes_section(o: &mut String, run: &RunResult, id: &str) {
         }
         let _ = writeln!(o, "<td class=\"v-{}\">{}</td></tr>", verdict_class(m.verdict), m.verdict.name());
     }
-    o.push_str("</table>\n<p>W &gt; 0: the gas feeds the vibration (unstable); ζ = −W/(4πE) and δ = 2πζ/√(1 − ζ²) need a modal inertia or mass (docs/theory.md §5).</p>\n</section>\n");
+    o.push_str("</table>\n<p>W &gt; 0: the gas feeds the vibration (unstable); ζ = −W/(4πE) and δ = 2πζ/√(1 − ζ²) need a modal inertia or mass (docs/theory.md §5).");
+    if run.modes.iter().any(|m| m.damping_ratio.is_none()) {
+        o.push_str(" Where ζ is “–”, give <code>modal_inertia</code> (kg m², a rotation) or <code>modal_mass</code> (kg, a translation or shape) for ζ.");
+    }
+    if least.is_some() {
+        o.push_str(" The highlighted row is the least stable mode.");
+    }
+    o.push_str("</p>\n</section>\n");
 }
 
 fn figure(o: &mut String, id: &str, svg: &str, caption: &str) {
@@ -825,12 +851,14 @@ fn p_unstable_figure(case: &Case, u: &Uncertainty) -> Result<String, UserError> 
 /// `prefix` keeps element ids unique when several cases share a page.
 fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), UserError> {
     let (case, run) = (r.case, r.run);
-    verdict_section(o, r, &format!("{prefix}verdict"));
+    let d =
+        crate::decision::Decision::of_run(case, run).beside(&crate::decision::Beside::of(case, r.sweep, r.uncertainty));
+    verdict_section(o, r, &d, &format!("{prefix}verdict"));
     inputs_section(o, case, r.case_text, &format!("{prefix}inputs"));
     steady_section(o, case, &format!("{prefix}steady"));
     let shapes = shape_rows(case);
     shapes_section(o, case, &shapes, &format!("{prefix}shapes"));
-    modes_section(o, run, &format!("{prefix}modes"));
+    modes_section(o, run, d.least_stable.as_ref().map(|w| w.index), &format!("{prefix}modes"));
     let _ = write!(o, "<section id=\"{prefix}figures\">\n<h2>Figures</h2>\n");
     // The aero-damping chart: ζ where every mode has it, else W per
     // amplitude squared.
@@ -1023,7 +1051,7 @@ pub fn screen_report(seals: &[ScreenedSeal]) -> Result<String, UserError> {
     let class = if unstable > 0 || failed > 0 { "unstable" } else { "stable" };
     let _ = write!(
         o,
-        "<section id=\"verdict\" class=\"verdict {class}\">\n<h2>Verdict</h2>\n<p class=\"big\">{unstable} of {} unstable{}</p>\n<p>Unstable seals first, then ranked by {}; ζ is net of the structure's ζ_s where the case gives it.</p>\n<table>\n<tr><th class=\"l\">case</th><th>ND</th><th>f (Hz)</th><th>W (J)</th><th>W/a² (J/rad²)</th><th>ζ</th><th>margin −W (J)</th><th>modes unstable</th><th>verdict</th><th class=\"l\">note</th></tr>\n",
+        "<section id=\"verdict\" class=\"verdict {class}\">\n<h2>Verdict</h2>\n<p class=\"big\">{unstable} of {} unstable{}</p>\n<p>Unstable seals first, then ranked by {}; ζ is net of the structure's ζ_s where the case gives it.</p>\n<table>\n<tr><th class=\"l\">case</th><th>verdict</th><th>ND</th><th>f (Hz)</th><th>W (J)</th><th>W/a² (J/rad²)</th><th>ζ</th><th>margin −W (J)</th><th>modes unstable</th><th class=\"l\">note</th></tr>\n",
         crate::output::count(seals.len(), "seal", "seals"),
         if failed > 0 { format!(", {failed} failed") } else { String::new() },
         escape(by)
@@ -1035,7 +1063,13 @@ pub fn screen_report(seals: &[ScreenedSeal]) -> Result<String, UserError> {
         let link = if seals[i].detail.is_some() { format!("<a href=\"#seal{}\">{name}</a>", rank + 1) } else { name };
         let _ = writeln!(
             o,
-            "<tr><td class=\"l\">{link}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"v-{}\">{}</td><td class=\"l\">{}</td></tr>",
+            "<tr><td class=\"l\">{link}</td><td class=\"v-{}\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"l\">{}</td></tr>",
+            match v {
+                Some("unstable") => "unstable",
+                Some("stable") => "stable",
+                _ => "neutral",
+            },
+            v.unwrap_or("failed"),
             r.nd.map_or_else(|| "–".into(), |n| n.to_string()),
             r.frequency.map_or_else(|| "–".into(), |f| digits(f, 3)),
             opt(r.work_per_cycle),
@@ -1043,12 +1077,6 @@ pub fn screen_report(seals: &[ScreenedSeal]) -> Result<String, UserError> {
             opt(r.net_damping_ratio.or(r.damping_ratio)),
             opt(r.margin),
             r.unstable_modes.map_or_else(|| "–".into(), |n| n.to_string()),
-            match v {
-                Some("unstable") => "unstable",
-                Some("stable") => "stable",
-                _ => "neutral",
-            },
-            v.unwrap_or("failed"),
             escape(r.error.as_deref().or(r.note.as_deref()).unwrap_or(""))
         );
     }

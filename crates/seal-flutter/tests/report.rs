@@ -219,6 +219,116 @@ fn the_report_renders_in_a_real_browser() {
     assert!(dom.contains("id=\"fig-shapes\""), "the shape figure is missing");
 }
 
+/// What the page measures in Chromium at a given width: the document's
+/// `scrollWidth` against the viewport, every figure, table, preformatted
+/// block, SVG and verdict box that leaves the viewport, the left and right
+/// edges of the screen summary's verdict column, and whether the case
+/// file's text is rendered. The report (its policy forbids scripts) is
+/// shown unchanged in an iframe of that width; the measuring script runs
+/// in the page around it. `print` applies the report's print rules (its
+/// `@media print` block) at the width of an A4 page inside its margins:
+/// headless Chromium cannot switch the media type from its command line.
+#[derive(Debug)]
+struct Fit {
+    viewport: f64,
+    scroll_width: f64,
+    outside: Vec<String>,
+    verdict_column: Option<(f64, f64)>,
+    case_text_shown: Option<bool>,
+}
+
+/// A4 is 210 mm wide; the report's `@page` margins are 12 mm: 186 mm at
+/// 96 px per inch.
+const A4_INNER_PX: u32 = 703;
+
+fn measure(exe: &Path, page: &Path, width: u32, print: bool) -> Fit {
+    let mut html = std::fs::read_to_string(page).unwrap();
+    if print {
+        assert!(html.contains("@page{size:A4;margin:12mm}"), "the report sets its page to A4");
+        html = html.replace("@media print{", "@media all{");
+    }
+    let src = html.replace('&', "&amp;").replace('"', "&quot;");
+    let outer = format!(
+        r#"<!DOCTYPE html><html><body style="margin:0"><iframe id="f" style="border:0;width:{width}px;height:1000px" srcdoc="{src}"></iframe>
+<script>
+document.getElementById('f').onload = function () {{
+  var d = this.contentDocument, w = this.contentWindow, out = [];
+  d.querySelectorAll('figure, table, pre, svg, .verdict').forEach(function (e) {{
+    var b = e.getBoundingClientRect();
+    if (b.right > w.innerWidth + 0.5 || b.left < -0.5)
+      out.push(e.tagName + ' ' + (e.id || '') + ' after "' + (e.previousElementSibling ? e.previousElementSibling.textContent.slice(0, 40) : '') + '": ' + b.left.toFixed(0) + '..' + b.right.toFixed(0));
+  }});
+  var r = {{viewport: w.innerWidth, scroll: d.documentElement.scrollWidth, out: out}};
+  var head = d.querySelector('#verdict table tr');
+  if (head) {{
+    var k = Array.prototype.findIndex.call(head.children, function (c) {{ return c.textContent === 'verdict'; }});
+    var cell = k >= 0 ? d.querySelector('#verdict table tr:nth-child(2)').children[k] : null;
+    if (cell) {{ var b = cell.getBoundingClientRect(); r.column = [b.left, b.right]; }}
+  }}
+  var text = d.querySelector('details pre');
+  if (text) r.shown = text.checkVisibility();
+  document.body.setAttribute('data-fit', JSON.stringify(r));
+}};
+</script></body></html>"#
+    );
+    let wrapper = page.with_extension(if print { "print-fit.html" } else { "fit.html" });
+    std::fs::write(&wrapper, outer).unwrap();
+    let dom = browser(exe, &wrapper, &["--window-size=1200,1000", "--virtual-time-budget=10000", "--dump-dom"]);
+    let at = dom.find("data-fit=\"").unwrap_or_else(|| panic!("no measurement: {}", &dom[..dom.len().min(500)]));
+    let raw = &dom[at + "data-fit=\"".len()..];
+    let raw = raw[..raw.find('"').unwrap()].replace("&quot;", "\"").replace("&lt;", "<").replace("&gt;", ">");
+    let j: serde_json::Value = serde_json::from_str(&raw.replace("&amp;", "&")).unwrap();
+    Fit {
+        viewport: j["viewport"].as_f64().unwrap(),
+        scroll_width: j["scroll"].as_f64().unwrap(),
+        outside: j["out"].as_array().unwrap().iter().map(|v| v.as_str().unwrap().to_owned()).collect(),
+        verdict_column: j["column"].as_array().map(|c| (c[0].as_f64().unwrap(), c[1].as_f64().unwrap())),
+        case_text_shown: j["shown"].as_bool(),
+    }
+}
+
+#[test]
+fn the_report_fits_a_phone_and_an_a4_page() {
+    let Some(exe) = chromium() else { return };
+    let reports = [
+        report_of(&["run", "examples/paper-fig10.toml"], "fit-fig10.html").0,
+        report_of(&["run", "examples/fe-modes.toml"], "fit-fe.html").0,
+        report_of(&["run", "examples/sweep.toml"], "fit-sweep.html").0,
+        report_of(&["run", "examples/stepped.toml"], "fit-stepped.html").0,
+        report_of(&["run", "examples/honeycomb.toml"], "fit-honeycomb.html").0,
+        report_of(&["run", "examples/uncertainty.toml", "--samples", "64", "--seed", "1"], "fit-unc.html").0,
+        report_of(&["screen", "examples"], "fit-screen.html").0,
+    ];
+    for page in &reports {
+        let name = page.file_name().unwrap().to_string_lossy().into_owned();
+        // A phone: the page itself never scrolls sideways (wide tables
+        // scroll inside their own box), and nothing sticks out.
+        let phone = measure(&exe, page, 400, false);
+        assert_eq!(phone.viewport, 400.0, "{name}: the frame is 400 px wide");
+        assert!(phone.scroll_width <= phone.viewport, "{name} at 400 px scrolls sideways: {phone:?}");
+        assert!(phone.outside.is_empty(), "{name} at 400 px: {:?}", phone.outside);
+        assert_eq!(phone.case_text_shown, Some(false), "{name}: the case file is folded on screen");
+        // A4: every figure and table within the page, the case file open.
+        let paper = measure(&exe, page, A4_INNER_PX, true);
+        assert!(paper.scroll_width <= paper.viewport, "{name} on A4 is wider than the page: {paper:?}");
+        assert!(paper.outside.is_empty(), "{name} on A4: {:?}", paper.outside);
+        assert_eq!(paper.case_text_shown, Some(true), "{name}: the case file is printed");
+        if name == "fit-screen.html" {
+            // The screen summary's verdict column is in view on a phone.
+            let (left, right) = phone.verdict_column.expect("the screen table has a verdict column");
+            assert!(left >= 0.0 && right <= phone.viewport, "verdict column at {left}..{right} of 400 px");
+        }
+    }
+    // And printed for real: A4 pages (595 × 842 pt), more than one.
+    let pdf = tmp("fit-fig10.pdf");
+    browser(&exe, &reports[0], &["--no-pdf-header-footer", &format!("--print-to-pdf={}", pdf.display())]);
+    let bytes = std::fs::read(&pdf).unwrap();
+    let text = String::from_utf8_lossy(&bytes);
+    let pages = text.matches("/MediaBox").count();
+    let a4 = text.matches("/MediaBox [0 0 594.95996 841.91998]").count();
+    assert!(a4 >= 2 && a4 == pages, "{a4} A4 pages of {pages}");
+}
+
 #[test]
 fn the_drawing_and_the_mode_shapes_are_in_the_report() {
     // From the drawing, per fin: c, w, w/c, C_d, mu, kappa and dH/dc =
@@ -342,7 +452,7 @@ fn screen_report_ranks_every_seal_as_the_text_does_with_a_section_each() {
             let value = |k: usize| cells[k].split('>').nth(1).unwrap().trim_end_matches("</td").to_owned();
             let at = cells[1].find("examples").unwrap();
             let name = cells[1][at..at + cells[1][at..].find('<').unwrap()].to_owned();
-            (l.contains("class=\"v-unstable\""), value(5).parse::<f64>().unwrap(), name)
+            (l.contains("class=\"v-unstable\""), value(6).parse::<f64>().unwrap(), name)
         })
         .collect();
     assert_eq!(rows.len(), files.len());
