@@ -108,6 +108,8 @@ fn main() {
         x: (1.0, 2e7),
         y: (lo / 2.0, hi * 2.0),
         legend_low: true,
+        bands: Vec::new(),
+        points: Vec::new(),
     };
     let svg = line_chart(
         &chart,

@@ -306,6 +306,8 @@ impl Study {
             x: span(&vx),
             y: span(&px),
             legend_low: false,
+            bands: Vec::new(),
+            points: Vec::new(),
         };
         let mut pts = self.loop_pv.clone();
         if let Some(&first) = pts.first() {

@@ -42,6 +42,21 @@ fn closed(e: &std::io::Error) {
     }
 }
 
+/// `value` with the digits that a resolution of ± half `spacing` supports
+/// (an interpolation between points `spacing` apart): 4248.9 between points
+/// 500 apart reads "4200", between points 20 apart "4250".
+pub fn to_spacing(value: f64, spacing: f64) -> String {
+    let half = 0.5 * spacing.abs();
+    if !(half > 0.0 && half.is_finite() && value.is_finite()) {
+        return crate::run::digits(value, 1);
+    }
+    // One significant digit of the half spacing sets the last digit shown.
+    let k = half.log10().floor() as i32;
+    let q = 10f64.powi(k);
+    let decimals = usize::try_from(-k).unwrap_or(0);
+    crate::run::unsigned_zero(format!("{:.decimals$}", (value / q).round() * q))
+}
+
 /// `n` and its noun, singular for one: "1 seal", "2 seals", "1 cavity".
 pub fn count(n: usize, one: &str, many: &str) -> String {
     if n == 1 { format!("1 {one}") } else { format!("{n} {many}") }

@@ -538,6 +538,8 @@ fn shapes_figure(case: &Case, rows: &[ShapeRow]) -> Result<Option<String>, UserE
         x: (xi[0] - half, xi[xi.len() - 1] + half),
         y: (lo - pad, hi + pad),
         legend_low: false,
+        bands: Vec::new(),
+        points: Vec::new(),
     };
     Ok(Some(seal_plot::line_chart(&chart, &series)?))
 }
@@ -678,11 +680,10 @@ fn swirl_figure(case: &Case, run: &RunResult) -> Result<Option<String>, UserErro
         let name = if k == 0 { "critical swirl (W = 0)" } else { "" };
         series.push(seal_plot::Series::dashed(name, vec![(u, lo), (u, hi)]).colored(1));
     }
-    if case.swirl.iter().any(|&u| u != 0.0) {
-        let mean = case.swirl.iter().sum::<f64>() / case.swirl.len() as f64;
-        series.push(seal_plot::Series::dashed("the case's mean swirl", vec![(mean, lo), (mean, hi)]).colored(3));
-    }
-    let chart = seal_plot::Chart {
+    // The case itself: its W at its swirl's mean (the curve's uniform
+    // swirl equals it where the case's swirl is uniform).
+    let mean = if case.swirl.is_empty() { 0.0 } else { case.swirl.iter().sum::<f64>() / case.swirl.len() as f64 };
+    let mut chart = seal_plot::Chart {
         title: format!(
             "{}: W against a uniform cavity swirl, ND {} ({})",
             case.file_name(),
@@ -696,7 +697,15 @@ fn swirl_figure(case: &Case, run: &RunResult) -> Result<Option<String>, UserErro
         x: (-reach, reach),
         y: (lo, hi),
         legend_low: true,
+        bands: Vec::new(),
+        points: Vec::new(),
     };
+    let limit = crate::swirl::SWIRL_WARN_MACH * a_c;
+    chart.bands.push((
+        (-limit.min(reach), limit.min(reach)),
+        format!("|U| ≤ {} a_c = {} m/s: the model's swirl range", crate::swirl::SWIRL_WARN_MACH, digits(limit, 1)),
+    ));
+    chart.points.push((mean, m.work_per_cycle, format!("the case: U = {} m/s (mean)", digits(mean, 1))));
     Ok(Some(seal_plot::line_chart(&chart, &series)?))
 }
 
@@ -736,6 +745,8 @@ pub fn sweep_figures(case: &Case, sw: &Sweep) -> Result<(String, String), UserEr
         x: (s0, s1),
         y: (lo - pad, hi + pad),
         legend_low: false,
+        bands: Vec::new(),
+        points: Vec::new(),
     };
     let sweep_svg = seal_plot::line_chart(&chart, &series)?;
     // Per ND the cavity acoustic frequency in the vibrating part's frame:
@@ -762,8 +773,45 @@ pub fn sweep_figures(case: &Case, sw: &Sweep) -> Result<(String, String), UserEr
         lines: by_nd.iter().map(|(nd, v)| (format!("ND {nd}"), v.clone())).collect(),
         eo_hz_per_speed: Some(sw.speed_unit.hz_per_unit()),
         acoustic,
+        crossings: crate::sweep::crossings(sw).iter().map(|x| (x.speed, x.frequency, x.unstable)).collect(),
     };
     Ok((sweep_svg, seal_plot::campbell_chart(&campbell)?))
+}
+
+/// The engine-order crossings of the Campbell chart as a table: speed
+/// (± the spacing of the points that bracket it), EO, ND, frequency and W
+/// there, unstable ones flagged.
+fn crossings_table(o: &mut String, sw: &Sweep, id: &str) {
+    let all = crate::sweep::crossings(sw);
+    if all.is_empty() {
+        let _ = writeln!(o, "<p id=\"{id}\">No engine order crosses a mode's frequency along the operating line.</p>");
+        return;
+    }
+    let _ = write!(
+        o,
+        "<table id=\"{id}\">\n<tr><th>speed ({u})</th><th>± ({u})</th><th>EO</th><th>ND</th><th>f (Hz)</th><th>W (J per cycle)</th><th>there</th></tr>\n",
+        u = sw.speed_unit
+    );
+    for x in &all {
+        let v = if x.unstable { Verdict::Unstable } else { Verdict::Stable };
+        let _ = writeln!(
+            o,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"v-{}\">{}</td></tr>",
+            crate::output::to_spacing(x.speed, x.spacing),
+            crate::output::to_spacing(0.5 * x.spacing, x.spacing),
+            x.engine_order,
+            x.nd,
+            digits(x.frequency, 1),
+            sci(x.work_per_cycle),
+            verdict_class(v),
+            v.name()
+        );
+    }
+    let _ = writeln!(
+        o,
+        "</table>\n<p>{} engine-order crossings, interpolated linearly between the points of the line (± half their spacing); W there is interpolated too.</p>",
+        all.len()
+    );
 }
 
 /// The tornado of `--samples` (`run --tornado-svg`): the least stable
@@ -800,6 +848,7 @@ pub fn tornado_figure(case: &Case, run: &RunResult, u: &Uncertainty) -> Result<S
         nominal,
         bars: drawn.iter().map(|b| (label(b), b.w_low.unwrap_or(nominal), b.w_high.unwrap_or(nominal))).collect(),
         inputs: drawn.iter().map(|b| (b.low, b.high)).collect(),
+        units: drawn.iter().map(|b| crate::uncertainty::unit_of(&b.input).to_owned()).collect(),
     };
     seal_plot::tornado_chart(&chart).map_err(|e| UserError::new(format!("--tornado-svg: {e}")))
 }
@@ -820,31 +869,27 @@ fn left_the_model(u: &Uncertainty) -> String {
     )
 }
 
-/// P(unstable) of every mode against its ND.
+/// P(unstable) of every mode against its ND, 0–100 % with its 95 %
+/// (Wilson) interval.
 fn p_unstable_figure(case: &Case, u: &Uncertainty) -> Result<String, UserError> {
-    let modes = u
-        .modes
-        .iter()
-        .map(|m| seal_plot::ModePoint {
-            nd: m.nd,
-            frequency: m.frequency,
-            value: m.p_unstable,
-            unstable: m.p_unstable > 0.5,
-        })
-        .collect();
-    let chart = seal_plot::ModeChart {
+    let counted = u.samples.saturating_sub(u.samples_rejected);
+    let chart = seal_plot::Probability {
         title: format!(
             "{}: probability of flutter per mode ({})",
             case.file_name(),
             crate::output::count(u.samples, "sample", "samples")
         ),
-        value_label: "P(unstable) (-)".into(),
-        modes,
-        threshold: (0.0, String::new()),
-        unstable_above: true,
-        least_stable: None,
+        modes: u
+            .modes
+            .iter()
+            .map(|m| {
+                let k = (m.p_unstable * counted as f64).round() as usize;
+                let (lo, hi) = crate::uncertainty::wilson(k, counted);
+                (m.nd, m.p_unstable, lo, hi)
+            })
+            .collect(),
     };
-    Ok(seal_plot::mode_chart(&chart)?)
+    Ok(seal_plot::probability_chart(&chart)?)
 }
 
 /// The body of one case: verdict, inputs, steady state, modes, figures;
@@ -869,17 +914,17 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
         &format!("{prefix}fig-modes"),
         &seal_plot::mode_chart(&chart)?,
         if damping {
-            "The aerodynamic damping ratio ζ per mode against its nodal diameter (red unstable, blue stable), the structure's −ζ_s dashed where it is given, the unstable side shaded, the least stable mode ringed, the frequency on the right axis."
+            "The aerodynamic damping ratio ζ per mode against its nodal diameter (vermillion triangles unstable, open blue circles stable), the structure's −ζ_s dashed where it is given, the unstable side shaded, the least stable mode ringed, the frequency on the right axis."
         } else {
-            "W per unit amplitude squared per mode against its nodal diameter (red unstable, blue stable), the unstable side shaded, the least stable mode ringed, the frequency on the right axis."
+            "W per unit amplitude squared per mode against its nodal diameter (vermillion triangles unstable, open blue circles stable), the unstable side shaded, the least stable mode ringed, the frequency on the right axis."
         },
     );
-    if let Some(svg) = section::section_figure(case)? {
+    if let Some(svg) = section::section_figure(case, d.least_stable.as_ref().map(|w| w.index))? {
         figure(
             o,
             &format!("{prefix}fig-section"),
             &svg,
-            "The seal as the case describes it: the fins on their carrier, the land facing them and its honeycomb cells hatched to their depth (docs/theory.md §15), the torsion centre's axial position.",
+            "The seal as the case describes it: the fins at their radii and pitch on their carrier, the land facing them (any honeycomb cells hatched to their depth, docs/theory.md §15), the torsion centre's axial position, and the least stable mode's gap change at each fin as an arrow.",
         );
     }
     if let Some(svg) = shapes_figure(case, &shapes)? {
@@ -899,7 +944,7 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
             o,
             &format!("{prefix}fig-swirl"),
             &svg,
-            "W of the least stable travelling-wave mode against a uniform cavity swirl; dashed: the critical swirls where W changes sign (docs/theory.md §9).",
+            "W of the least stable travelling-wave mode against a uniform cavity swirl: dashed, the critical swirls where W changes sign (docs/theory.md §9); the diamond, the case at its swirl; shaded, the swirl range within 0.3 a_c of zero where the model's assumptions hold.",
         );
     } else if run.modes.iter().any(|m| m.nd != 0)
         && !crate::run::critical_swirl_scanned(case.seal.cavities(), case.modes.len())
@@ -922,15 +967,19 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
             o,
             &format!("{prefix}fig-campbell"),
             &campbell_svg,
-            "Campbell chart: every mode's frequency against speed, circles coloured by the sign of W (red unstable) and sized by |W|.",
+            "Campbell chart: every mode's frequency against speed, points sized by |W| (vermillion triangles unstable, open blue circles stable), each engine-order crossing marked (a cross where the mode is unstable there).",
         );
+        crossings_table(o, sw, &format!("{prefix}crossings"));
     }
     if let Some(u) = r.uncertainty {
         figure(
             o,
             &format!("{prefix}fig-p-unstable"),
             &p_unstable_figure(case, u)?,
-            &format!("The fraction of Monte Carlo samples in which each mode is unstable.{}", left_the_model(u)),
+            &format!(
+                "P(unstable): the percentage of Monte Carlo samples in which each mode is unstable, with its 95 % (Wilson) interval.{}",
+                left_the_model(u)
+            ),
         );
         let left: Vec<&str> = u
             .sensitivity

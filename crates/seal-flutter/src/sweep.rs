@@ -309,6 +309,68 @@ pub fn check_points(s: &Sweep) -> Result<(), UserError> {
     }
 }
 
+/// Where an engine order's frequency crosses a mode's on the operating
+/// line (the resonances of a Campbell chart), by linear interpolation
+/// between the two points that bracket it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Crossing {
+    /// The interpolated speed, in the sweep's unit.
+    pub speed: f64,
+    /// The spacing of the two points that bracket it (the interpolation's
+    /// resolution), in the sweep's unit.
+    pub spacing: f64,
+    /// The engine order k: f = k × speed × (revolutions per second per unit).
+    pub engine_order: u32,
+    /// The mode's nodal diameter.
+    pub nd: i32,
+    /// The frequency there, Hz.
+    pub frequency: f64,
+    /// W there (interpolated), J per cycle.
+    pub work_per_cycle: f64,
+    /// Whether W > 0 there.
+    pub unstable: bool,
+}
+
+/// The engine orders above this are not searched for crossings.
+pub const MAX_ENGINE_ORDER: u32 = 200;
+
+/// Every engine-order crossing of every mode along `s`, by speed.
+pub fn crossings(s: &Sweep) -> Vec<Crossing> {
+    let e = s.speed_unit.hz_per_unit();
+    let mut out = Vec::new();
+    for pair in s.points.windows(2) {
+        let (sa, sb) = (pair[0].speed, pair[1].speed);
+        if sa <= 0.0 {
+            continue;
+        }
+        for a in &pair[0].modes {
+            let Some(b) = pair[1].modes.iter().find(|m| m.nd == a.nd) else { continue };
+            // The orders k with f = k e s between the two points.
+            let (ka, kb) = (a.frequency / (e * sa), b.frequency / (e * sb));
+            let (lo, hi) = (ka.min(kb), ka.max(kb));
+            let first = lo.floor() as i64 + 1;
+            let last = (hi.floor() as i64).min(i64::from(MAX_ENGINE_ORDER));
+            for k in first.max(1)..=last {
+                let kf = k as f64;
+                let (ga, gb) = (a.frequency - kf * e * sa, b.frequency - kf * e * sb);
+                let t = if ga != gb { (ga / (ga - gb)).clamp(0.0, 1.0) } else { 0.5 };
+                let work = a.work_per_cycle + t * (b.work_per_cycle - a.work_per_cycle);
+                out.push(Crossing {
+                    speed: sa + t * (sb - sa),
+                    spacing: sb - sa,
+                    engine_order: u32::try_from(k).unwrap_or(u32::MAX),
+                    nd: a.nd,
+                    frequency: a.frequency + t * (b.frequency - a.frequency),
+                    work_per_cycle: work,
+                    unstable: work > 0.0,
+                });
+            }
+        }
+    }
+    out.sort_by(|x, y| x.speed.total_cmp(&y.speed).then(x.nd.cmp(&y.nd)));
+    out
+}
+
 /// The sweep section of the text report: W per (point, ND) and the flips.
 pub fn to_text(s: &Sweep) -> String {
     let mut o = format!("\noperating line ({} points), W (J) per mode; * unstable\n", s.points.len());

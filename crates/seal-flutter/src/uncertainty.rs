@@ -165,6 +165,29 @@ impl Input {
     }
 }
 
+impl Input {
+    /// The unit of the input's values ("-" for a factor or fraction).
+    pub fn unit(self) -> &'static str {
+        match self {
+            Input::P0 | Input::Pe => "Pa",
+            Input::T0 => "K",
+            Input::Swirl => "m/s",
+            Input::Frequency => "Hz",
+            Input::TorsionCentre | Input::TorsionCentreRadius => "m",
+            Input::GapFactor | Input::GapFactorOf(_) | Input::CellDepthFactor | Input::OpenFraction => "-",
+        }
+    }
+}
+
+/// The unit of the input named `name` as [`Input::name`] writes it ("-"
+/// for a factor, a fraction or an unknown name).
+pub fn unit_of(name: &str) -> &'static str {
+    [Input::P0, Input::Pe, Input::T0, Input::Swirl, Input::Frequency, Input::TorsionCentre, Input::TorsionCentreRadius]
+        .into_iter()
+        .find(|i| i.name() == name)
+        .map_or("-", Input::unit)
+}
+
 impl UncertaintySection {
     /// The inputs given, in the one fixed order the samples are drawn in.
     fn entries(&self) -> Vec<(Input, Dist)> {

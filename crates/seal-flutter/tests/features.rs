@@ -286,9 +286,10 @@ fn run_draws_every_mode_against_its_nd_with_the_frequency() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.starts_with("<svg") && text.contains("frequency (Hz)") && text.contains("damping ratio"));
-    // Four modes: four filled circles, plus the two legend circles and the
-    // ring round the least stable mode.
-    assert_eq!(text.matches("<circle").count(), 4 + 2 + 1, "{text}");
+    // Four modes: a triangle (unstable) or an open circle (stable) each,
+    // plus the legend's two samples and the ring round the least stable
+    // mode.
+    assert_eq!(text.matches("<circle").count() + text.matches("<polygon").count(), 4 + 2 + 1, "{text}");
     assert!(text.contains("least stable: ND"), "{text}");
     // ζ needs a modal mass on every mode: refused, and no file is left behind.
     let none = tmp("none.svg");

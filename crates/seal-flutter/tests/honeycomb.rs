@@ -264,10 +264,15 @@ fn the_report_draws_the_land_with_its_cells_and_tables_their_ratio() {
     }
     assert!(html.contains("cell volume ratio φ<sub>k</sub>") && html.contains("<td>0.83150</td>"));
     assert!(html.contains("honeycomb open fraction"));
-    // A smooth seal's report has no section figure (its bytes are as before).
+    // A smooth seal is drawn too (issue 41: a drawing of every seal), its
+    // land smooth, with the least stable mode's gap change at the fins.
     let smooth = common::tmp("smooth.html");
     assert!(run(&["run", "examples/four-fin.toml", "--report", smooth.to_str().unwrap()]).status.success());
-    assert!(!std::fs::read_to_string(&smooth).unwrap().contains("fig-section"));
+    let html = std::fs::read_to_string(&smooth).unwrap();
+    let section = &html[html.find("id=\"fig-section\"").expect("the section figure")..];
+    let section = &section[..section.find("<figcaption").unwrap()];
+    assert!(section.contains("land (smooth)") && !section.contains("honeycomb cells"));
+    assert!(section.contains("gap change δH_j of ND"), "the mode's arrows");
 }
 
 #[test]

@@ -190,10 +190,11 @@ fn the_report_renders_in_a_real_browser() {
         "{}",
         &dom[..dom.len().min(2000)]
     );
-    for id in ["verdict", "inputs", "steady", "modes", "figures", "fig-modes", "fig-swirl", "provenance"] {
+    for id in ["verdict", "inputs", "steady", "modes", "figures", "fig-modes", "fig-section", "fig-swirl", "provenance"]
+    {
         assert!(dom.contains(&format!("id=\"{id}\"")), "section {id} missing from the DOM");
     }
-    assert_eq!(dom.matches("<svg").count(), 2, "two figures drawn");
+    assert_eq!(dom.matches("<svg").count(), 3, "three figures drawn: modes, section, swirl");
     assert!(!dom.to_lowercase().contains("<script"));
     // The page is not blank: a PNG with ink and colour (red and green verdicts, figures).
     let shot = tmp("browser-fig10.png");
@@ -327,6 +328,45 @@ fn the_report_fits_a_phone_and_an_a4_page() {
     let pages = text.matches("/MediaBox").count();
     let a4 = text.matches("/MediaBox [0 0 594.95996 841.91998]").count();
     assert!(a4 >= 2 && a4 == pages, "{a4} A4 pages of {pages}");
+}
+
+/// Every inline SVG of `html`.
+fn svgs(html: &str) -> Vec<&str> {
+    let mut out = Vec::new();
+    let mut rest = html;
+    while let Some(i) = rest.find("<svg") {
+        let end = rest[i..].find("</svg>").map_or(rest.len(), |j| i + j + "</svg>".len());
+        out.push(&rest[i..end]);
+        rest = &rest[end..];
+    }
+    out
+}
+
+#[test]
+fn every_report_figure_passes_the_layout_check() {
+    let reports = [
+        report_of(&["run", "examples/paper-fig10.toml"], "layout-fig10.html").1,
+        report_of(&["run", "examples/fe-modes.toml"], "layout-fe.html").1,
+        report_of(&["run", "examples/sweep.toml"], "layout-sweep.html").1,
+        report_of(&["run", "examples/stepped.toml"], "layout-stepped.html").1,
+        report_of(&["run", "examples/honeycomb.toml"], "layout-honeycomb.html").1,
+        report_of(&["run", "examples/swirl-estimate.toml"], "layout-swirl.html").1,
+        report_of(&["run", "examples/from-drawing.toml"], "layout-drawing.html").1,
+        report_of(&["run", "examples/uncertainty.toml", "--samples", "64", "--seed", "1"], "layout-unc.html").1,
+        report_of(&["screen", "examples/engine"], "layout-screen.html").1,
+    ];
+    let mut problems = Vec::new();
+    let mut checked = 0;
+    for (k, html) in reports.iter().enumerate() {
+        for (i, svg) in svgs(html).into_iter().enumerate() {
+            checked += 1;
+            problems.extend(
+                seal_plot::layout::layout_problems(svg).into_iter().map(|p| format!("report {k} figure {i}: {p}")),
+            );
+        }
+    }
+    assert!(checked >= 20, "{checked} figures");
+    assert!(problems.is_empty(), "{} problems:\n{}", problems.len(), problems.join("\n"));
 }
 
 #[test]

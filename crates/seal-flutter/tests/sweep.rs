@@ -40,7 +40,9 @@ fn each_sweep_point_is_the_case_at_that_point() {
         &w.display().to_string(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(std::fs::read_to_string(&c).unwrap().matches("<circle").count() >= 16);
+    // Every point: an open circle (stable) or a filled triangle (unstable).
+    let campbell = std::fs::read_to_string(&c).unwrap();
+    assert!(campbell.matches("<circle").count() + campbell.matches("<polygon").count() >= 16);
     assert!(std::fs::read_to_string(&w).unwrap().contains("ND 4"));
 }
 
@@ -117,4 +119,37 @@ fn every_sweep_override_is_the_case_with_that_value() {
         let line = pair[0].0 + pair[0].1 / (pair[0].1 - pair[1].1) * (pair[1].0 - pair[0].0);
         assert!((s - line).abs() < 1e-9 * s, "ND {nd}: {s} vs {line}");
     }
+}
+
+#[test]
+fn engine_order_crossings_are_where_k_times_the_speed_meets_the_mode() {
+    use seal_flutter::sweep::{SpeedUnit, Sweep, SweepMode, SweepPoint, crossings};
+    use seal_linear::Verdict;
+    // A 1000 Hz mode from 5000 to 7000 rpm: EO k meets it at 60000/k rpm,
+    // k = 12, 11, 10, 9 (k = 8 would need 7500 rpm); W runs linearly from
+    // −1 to +1.5 J, so it is −1 + (s − 5000)/800 there, zero at 5800 rpm.
+    let point = |speed: f64, w: f64| SweepPoint {
+        speed,
+        modes: vec![SweepMode { nd: 3, frequency: 1000.0, work_per_cycle: w, verdict: Verdict::Stable }],
+        error: None,
+        acoustic: None,
+    };
+    let s = Sweep { speed_unit: SpeedUnit::Rpm, points: vec![point(5000.0, -1.0), point(7000.0, 1.5)], flips: vec![] };
+    let x = crossings(&s);
+    let got: Vec<(u32, f64)> = x.iter().map(|c| (c.engine_order, c.speed)).collect();
+    let want = [(12, 5000.0), (11, 60000.0 / 11.0), (10, 6000.0), (9, 60000.0 / 9.0)];
+    assert_eq!(got.len(), want.len(), "{got:?}");
+    for ((k, s), (wk, ws)) in got.iter().zip(want) {
+        assert_eq!(*k, wk);
+        assert!((s - ws).abs() < 1e-9, "EO {k}: {s} rpm, expected {ws}");
+    }
+    for c in &x {
+        assert!((c.work_per_cycle - (-1.0 + (c.speed - 5000.0) / 800.0)).abs() < 1e-12);
+        assert_eq!(c.unstable, c.speed > 5800.0, "{c:?}");
+        assert_eq!((c.nd, c.frequency, c.spacing), (3, 1000.0, 2000.0));
+    }
+    // Honest digits: the speed to the resolution of points 2000 rpm apart.
+    assert_eq!(seal_flutter::output::to_spacing(60000.0 / 9.0, 2000.0), "7000");
+    assert_eq!(seal_flutter::output::to_spacing(4248.9, 20.0), "4250");
+    assert_eq!(seal_flutter::output::to_spacing(4248.9, 500.0), "4200");
 }

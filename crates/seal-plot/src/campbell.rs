@@ -2,7 +2,10 @@
 //! frequency against speed with its work per cycle, the engine orders and
 //! the cavity acoustic lines, where what matters is where they cross.
 
-use crate::{PALETTE, PlotError, engineering_tick, err, frame, legend};
+use crate::style::{Marker, Placer, text_width};
+use crate::{
+    Axis, DESC_PX, Entry, PALETTE, PlotError, Sample, TICK_PX, draw_legend, err, font, frame, legend_width, marker,
+};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -10,9 +13,9 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 pub type CampbellPoint = (f64, f64, f64);
 
 /// A Campbell chart: every mode's frequency against speed, one line per ND
-/// in its own colour and labelled at its end, each point a circle coloured
-/// by the sign of W (red unstable, with a black ring; blue stable) and
-/// sized by |W|; the engine orders EO = k (f = k × `eo_hz_per_speed` ×
+/// in its own colour and labelled at its end, each point a vermillion
+/// triangle (unstable) or an open blue circle (stable) sized by |W|, the
+/// engine-order crossings marked (a cross where the mode is unstable); the engine orders EO = k (f = k × `eo_hz_per_speed` ×
 /// speed) that cross the modes' frequencies as grey lines labelled "EO k"
 /// (at most 12: every n-th of more); and per ND
 /// its cavity acoustic frequency (St_f = 1 in the gas frame, shifted by the
@@ -31,16 +34,18 @@ pub struct Campbell {
     /// Per ND (aligned with `lines`): its acoustic frequency (speed, Hz),
     /// or an empty list (ND 0 has none).
     pub acoustic: Vec<Vec<(f64, f64)>>,
+    /// The engine-order crossings of the modes' frequencies to mark:
+    /// (speed, frequency in Hz, unstable there).
+    pub crossings: Vec<(f64, f64, bool)>,
 }
 
 /// The most engine-order lines drawn: beyond it every n-th order is.
 const MAX_EO_LINES: usize = 12;
 
-/// The ND lines' colours: none of them red or blue, which mark unstable
-/// and stable points (the line palette's green, purple and orange, then
-/// teal, brown and grey).
-const ND_PALETTE: [RGBColor; 6] =
-    [PALETTE[3], PALETTE[4], PALETTE[5], RGBColor(0, 150, 160), RGBColor(140, 90, 40), RGBColor(90, 90, 90)];
+/// The ND lines' colours: none of them vermillion or blue, which mark
+/// unstable and stable points (bluish green, reddish purple, orange, sky
+/// blue, black); each line is also labelled at its end.
+const ND_PALETTE: [RGBColor; 5] = [PALETTE[3], PALETTE[4], PALETTE[5], PALETTE[6], PALETTE[0]];
 
 /// The part of the polyline `p` below `ymax` (cut where it crosses), as
 /// pieces.
@@ -66,7 +71,8 @@ fn below(p: &[(f64, f64)], ymax: f64) -> Vec<Vec<(f64, f64)>> {
     out
 }
 
-/// Renders a [`Campbell`] chart to an SVG string (900×560).
+/// Renders a [`Campbell`] chart to an SVG string (900×560 and the legend's
+/// column).
 ///
 /// # Errors
 /// [`PlotError::TooFewPoints`] without points; [`PlotError::Backend`] if
@@ -85,24 +91,83 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
     let pad = 0.05 * (s1 - s0).max(1e-9);
     let (x0, x1) = (s0 - pad, s1 + pad);
     let ymax = (1.25 * fmax).max(1.0);
+    let (red, blue, grey) = (PALETTE[1], PALETTE[2], RGBColor(150, 150, 150));
+    let mut entries = vec![
+        Entry {
+            name: "stable (W < 0), area ~ |W|".into(),
+            sample: Sample::Point { color: blue, marker: Marker::Circle, filled: false },
+        },
+        Entry {
+            name: "unstable (W > 0), area ~ |W|".into(),
+            sample: Sample::Point { color: red, marker: Marker::Triangle, filled: true },
+        },
+    ];
+    let eo = c.eo_hz_per_speed.filter(|e| e.is_finite() && *e > 0.0);
+    if eo.is_some() {
+        entries.push(Entry {
+            name: "engine order EO k (f = k × speed)".into(),
+            sample: Sample::Line { color: grey, dash: Some((3, 3)), marker: Marker::None, width: 1 },
+        });
+    }
+    if c.acoustic.iter().any(|a| !a.is_empty()) {
+        entries.push(Entry {
+            name: "cavity acoustic St_f = 1 (per ND)".into(),
+            sample: Sample::Line { color: ND_PALETTE[0], dash: Some((8, 4)), marker: Marker::None, width: 1 },
+        });
+    }
+    if !c.crossings.is_empty() {
+        entries.push(Entry {
+            name: "EO crossing".into(),
+            sample: Sample::Point { color: BLACK, marker: Marker::Diamond, filled: false },
+        });
+        entries.push(Entry {
+            name: "unstable EO crossing".into(),
+            sample: Sample::Point { color: BLACK, marker: Marker::Cross, filled: true },
+        });
+    }
+    let lw = legend_width(&entries);
+    let (width, height) = (900 + lw, 560);
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let mut ch = frame(&root, c.title.as_str(), 80).build_cartesian_2d(x0..x1, 0.0..ymax).map_err(err)?;
-        let label_y = |v: &f64| engineering_tick(*v, ymax);
+        let mut ch = frame(&root, c.title.as_str(), 80, lw).build_cartesian_2d(x0..x1, 0.0..ymax).map_err(err)?;
+        let (sx, fy) = (Axis::linear(&c.speed_label, x0, x1), Axis::linear("frequency (Hz)", 0.0, ymax));
+        let (tx, ty) = (|v: &f64| sx.tick(*v), |v: &f64| fy.tick(*v));
         ch.configure_mesh()
-            .x_desc(c.speed_label.as_str())
-            .y_desc("frequency (Hz)")
-            .y_label_formatter(&label_y)
+            .x_desc(sx.label.as_str())
+            .y_desc(fy.label.as_str())
+            .x_label_formatter(&tx)
+            .y_label_formatter(&ty)
+            .label_style(font(TICK_PX))
+            .axis_desc_style(font(DESC_PX))
             .light_line_style(WHITE.mix(0.0))
             .draw()
             .map_err(err)?;
-        let grey = RGBColor(150, 150, 150);
+        // Labels on the data: each kept only where it covers no other.
+        let mut placer = Placer::new(width, height);
+        let label = |placer: &mut Placer,
+                     ch: &ChartContext<'_, SVGBackend<'_>, _>,
+                     text: &str,
+                     at: (f64, f64),
+                     color: RGBColor,
+                     left: bool| {
+            let (px, py) = ch.backend_coord(&at);
+            let w = text_width(text, TICK_PX);
+            let (px, py) = (f64::from(px), f64::from(py));
+            // Beside the point, then above or below it.
+            let spots = [(4.0, -TICK_PX - 2.0), (4.0, 2.0), (-w - 4.0, -TICK_PX - 2.0), (-w - 4.0, 2.0)];
+            let order: Vec<_> = if left { spots.iter().rev().copied().collect() } else { spots.to_vec() };
+            order.into_iter().find_map(|(dx, dy)| {
+                let b = (px + dx, py + dy, px + dx + w, py + dy + TICK_PX);
+                placer.take(b).then_some((b.0 as i32, b.1 as i32, color, text.to_owned()))
+            })
+        };
+        let mut texts = Vec::new();
         // Engine orders f = k e s that cross the modes' band (between the
         // lowest and the highest mode frequency over the speeds), at most
         // MAX_EO_LINES of them (every n-th); each runs to the chart's edge.
-        if let Some(e) = c.eo_hz_per_speed.filter(|e| e.is_finite() && *e > 0.0) {
+        if let Some(e) = eo {
             let lo = x0.max(0.0);
             let fmin = pts.iter().fold(f64::INFINITY, |a, p| a.min(p.1));
             let kmin = ((fmin / (e * s1.max(f64::MIN_POSITIVE))).ceil() as usize).max(1);
@@ -114,69 +179,58 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
                 if end.0 <= lo {
                     continue;
                 }
-                let anno = ch
-                    .draw_series(DashedLineSeries::new(vec![(lo, f(lo)), end], 3, 3, grey.stroke_width(1)))
+                ch.draw_series(DashedLineSeries::new(vec![(lo, f(lo)), end], 3, 3, grey.stroke_width(1)))
                     .map_err(err)?;
-                if k == kmin {
-                    anno.label("engine orders EO k (f = k × speed)")
-                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(1)));
+                // Inside the data area, left of and below the line's end.
+                let text = format!("EO {k}");
+                let (px, py) = ch.backend_coord(&end);
+                let w = text_width(&text, TICK_PX);
+                let b =
+                    (f64::from(px) - w - 3.0, f64::from(py) + 3.0, f64::from(px) - 3.0, f64::from(py) + 3.0 + TICK_PX);
+                if placer.take(b) {
+                    texts.push((b.0 as i32, b.1 as i32, RGBColor(110, 110, 110), text));
                 }
-                let style = TextStyle::from(("sans-serif", 11).into_font())
-                    .color(&grey)
-                    .pos(Pos::new(HPos::Right, VPos::Bottom));
-                ch.draw_series(std::iter::once(Text::new(format!("EO {k}"), end, style))).map_err(err)?;
             }
         }
         // Per ND: the acoustic line (dashed, cut at the chart's top), the
-        // mode line and its label; one legend entry, on the first ND that
-        // has an acoustic line on the chart.
+        // mode line and its label.
         let acoustic: Vec<Vec<Vec<(f64, f64)>>> = c.acoustic.iter().map(|a| below(a, ymax)).collect();
-        let legend_nd = acoustic.iter().position(|pieces| !pieces.is_empty());
         for (n, (name, v)) in c.lines.iter().enumerate() {
             let color = ND_PALETTE[n % ND_PALETTE.len()];
             if let Some(pieces) = acoustic.get(n) {
-                for (i, piece) in pieces.iter().enumerate() {
-                    let anno = ch
-                        .draw_series(DashedLineSeries::new(piece.clone(), 8, 4, color.stroke_width(1)))
-                        .map_err(err)?;
-                    if i == 0 && legend_nd == Some(n) {
-                        anno.label("cavity acoustic St_f = 1 (dashed, per ND)").legend(move |(x, y)| {
-                            EmptyElement::at((x, y))
-                                + PathElement::new(vec![(0, 0), (8, 0)], color.stroke_width(1))
-                                + PathElement::new(vec![(12, 0), (20, 0)], color.stroke_width(1))
-                        });
-                    }
+                for piece in pieces {
+                    ch.draw_series(DashedLineSeries::new(piece.clone(), 8, 4, color.stroke_width(1))).map_err(err)?;
                 }
             }
             ch.draw_series(LineSeries::new(v.iter().map(|p| (p.0, p.1)), color.stroke_width(2))).map_err(err)?;
-            if let Some(last) = v.last() {
-                let style = TextStyle::from(("sans-serif", 13).into_font())
-                    .color(&color)
-                    .pos(Pos::new(HPos::Left, VPos::Bottom));
-                ch.draw_series(std::iter::once(Text::new(name.clone(), (last.0, last.1), style))).map_err(err)?;
+            if let Some(last) = v.last()
+                && let Some(t) = label(&mut placer, &ch, name, (last.0, last.1), color, true)
+            {
+                texts.push(t);
             }
         }
-        let (red, blue) = (PALETTE[1], PALETTE[2]);
-        let size = |w: f64| if wmax > 0.0 { (3.0 + 9.0 * (w.abs() / wmax).sqrt()).round() as i32 } else { 3 };
-        ch.draw_series(pts.iter().map(|p| {
-            let color = if p.2 > 0.0 { red } else { blue };
-            Circle::new((p.0, p.1), size(p.2), color.mix(0.8).filled())
-        }))
-        .map_err(err)?
-        .label("stable (W < 0), area ~ |W|")
-        .legend(move |(x, y)| Circle::new((x + 10, y), 5, blue.mix(0.8).filled()));
-        // Unstable points are ringed in black as well as red.
+        let size = |w: f64| if wmax > 0.0 { (3.0 + 8.0 * (w.abs() / wmax).sqrt()).round() as i32 } else { 3 };
         ch.draw_series(
-            pts.iter().filter(|p| p.2 > 0.0).map(|p| Circle::new((p.0, p.1), size(p.2) + 2, BLACK.stroke_width(1))),
+            pts.iter().filter(|p| p.2 <= 0.0).map(|p| marker((p.0, p.1), Marker::Circle, blue, size(p.2), false)),
         )
-        .map_err(err)?
-        .label("unstable (W > 0), ringed")
-        .legend(move |(x, y)| {
-            EmptyElement::at((x, y))
-                + Circle::new((10, 0), 5, red.mix(0.8).filled())
-                + Circle::new((10, 0), 7, BLACK.stroke_width(1))
-        });
-        legend(&mut ch, SeriesLabelPosition::LowerRight)?;
+        .map_err(err)?;
+        ch.draw_series(
+            pts.iter().filter(|p| p.2 > 0.0).map(|p| marker((p.0, p.1), Marker::Triangle, red, size(p.2), true)),
+        )
+        .map_err(err)?;
+        ch.draw_series(c.crossings.iter().filter(|x| x.1 <= ymax).map(|&(s, f, unstable)| {
+            if unstable {
+                marker((s, f), Marker::Cross, BLACK, 7, true)
+            } else {
+                marker((s, f), Marker::Diamond, BLACK, 6, false)
+            }
+        }))
+        .map_err(err)?;
+        for (x, y, color, text) in texts {
+            let style = TextStyle::from(font(TICK_PX)).color(&color).pos(Pos::new(HPos::Left, VPos::Top));
+            root.draw(&Text::new(text, (x, y), style)).map_err(err)?;
+        }
+        draw_legend(&root, crate::legend_left(width, lw), 44, &entries)?;
         root.present().map_err(err)?;
     }
     Ok(svg)

@@ -1,6 +1,7 @@
 //! The stability-map heat map (W̃ over St and ẽh′) with overlaid points.
 
-use crate::{PlotError, default_tick, engineering_tick, err};
+use crate::style::{Marker, fit_title};
+use crate::{Axis, DESC_PX, Entry, PlotError, Sample, TICK_PX, default_tick, draw_legend, err, font, legend_width};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -48,15 +49,16 @@ fn colour_bar(area: &DrawingArea<SVGBackend<'_>, Shift>, scale: f64, label: &str
         .y_label_area_size(80)
         .build_cartesian_2d(0.0..1.0, -s..s)
         .map_err(err)?;
-    let label_y = |v: &f64| engineering_tick(*v, 2.0 * s);
+    let axis = Axis::linear(label, -s, s);
+    let label_y = |v: &f64| axis.tick(*v);
     ch.configure_mesh()
         .disable_mesh()
         .disable_x_axis()
-        .y_desc(label)
+        .y_desc(axis.label.as_str())
         .y_label_formatter(&label_y)
         .y_labels(9)
-        .y_label_style(("sans-serif", 13))
-        .axis_desc_style(("sans-serif", 14))
+        .y_label_style(font(TICK_PX))
+        .axis_desc_style(font(DESC_PX))
         .draw()
         .map_err(err)?;
     let n = 120;
@@ -71,7 +73,8 @@ fn colour_bar(area: &DrawingArea<SVGBackend<'_>, Shift>, scale: f64, label: &str
     Ok(())
 }
 
-/// Renders the heat map to an SVG string (1000×640: the map and its colour bar).
+/// Renders the heat map to an SVG string (1000×640: the map and its colour
+/// bar, then the legend's column).
 ///
 /// # Errors
 /// A [`PlotError`] if plotters fails.
@@ -100,23 +103,45 @@ pub fn heat_map(h: &HeatMap) -> Result<String, PlotError> {
     };
     let ex = edges(&h.x, true);
     let ey = edges(&h.y, false);
+    let mut entries = vec![
+        Entry { name: h.legend.0.to_owned(), sample: Sample::Swatch { color: RGBColor(200, 20, 20), alpha: 1.0 } },
+        Entry { name: h.legend.1.to_owned(), sample: Sample::Swatch { color: RGBColor(20, 70, 200), alpha: 1.0 } },
+    ];
+    if !h.curve.is_empty() {
+        entries.push(Entry {
+            name: "critical St (W̃ = 0)".into(),
+            sample: Sample::Point { color: BLACK, marker: Marker::Circle, filled: true },
+        });
+    }
+    let lw = legend_width(&entries);
+    let width = 1000 + lw;
     let mut svg = String::new();
     {
-        let full = SVGBackend::with_string(&mut svg, (1000, 640)).into_drawing_area();
+        let full = SVGBackend::with_string(&mut svg, (width, 640)).into_drawing_area();
         full.fill(&WHITE).map_err(err)?;
-        let (root, bar) = full.split_horizontally(870);
+        let (maps, _) = full.split_horizontally(1000);
+        let (root, bar) = maps.split_horizontally(870);
+        let (title, px) = fit_title(&h.title, 870.0);
         let mut ch = ChartBuilder::on(&root)
-            .caption(h.title.as_str(), ("sans-serif", 20))
+            .caption(title, font(px))
             .margin(12)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
+            .x_label_area_size(50)
+            .y_label_area_size(70)
             .build_cartesian_2d((ex[0]..ex[nx]).log_scale(), ey[0]..ey[ny])
             .map_err(err)?;
+        let label_x = |v: &f64| {
+            let k = v.log10().round();
+            if *v > 0.0 && (v.log10() - k).abs() < 1e-9 { crate::log_tick(*v) } else { String::new() }
+        };
         let label_y = |v: &f64| default_tick::<plotters::coord::types::RangedCoordf64>(v);
         ch.configure_mesh()
             .x_desc(h.x_label.as_str())
             .y_desc(h.y_label.as_str())
+            .x_labels(2 * ((ex[nx] / ex[0]).log10().floor().max(1.0) as usize))
+            .x_label_formatter(&label_x)
             .y_label_formatter(&label_y)
+            .label_style(font(TICK_PX))
+            .axis_desc_style(font(DESC_PX))
             .disable_mesh()
             .draw()
             .map_err(err)?;
@@ -129,13 +154,6 @@ pub fn heat_map(h: &HeatMap) -> Result<String, PlotError> {
             })
         }))
         .map_err(err)?;
-        // The legend's two swatches: an empty rectangle each, labelled.
-        for (colour, label) in [(RGBColor(200, 20, 20), h.legend.0), (RGBColor(20, 70, 200), h.legend.1)] {
-            ch.draw_series(std::iter::once(Rectangle::new([(ex[0], ey[0]), (ex[0], ey[0])], colour.filled())))
-                .map_err(err)?
-                .label(label)
-                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], colour.filled()));
-        }
         if !h.curve.is_empty() {
             ch.draw_series(
                 h.curve
@@ -143,12 +161,10 @@ pub fn heat_map(h: &HeatMap) -> Result<String, PlotError> {
                     .filter(|(x, y)| x.is_finite() && y.is_finite())
                     .map(|&p| Circle::new(p, 2, BLACK.filled())),
             )
-            .map_err(err)?
-            .label("critical St (W̃ = 0)")
-            .legend(|(x, y)| Circle::new((x + 6, y), 3, BLACK.filled()));
+            .map_err(err)?;
         }
-        ch.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).draw().map_err(err)?;
         colour_bar(&bar, scale, &h.bar_label)?;
+        draw_legend(&full, crate::legend_left(width, lw), 44, &entries)?;
         full.present().map_err(err)?;
     }
     Ok(svg)

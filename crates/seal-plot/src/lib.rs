@@ -59,14 +59,6 @@ pub fn engineering(x: f64) -> String {
     if e3 == 0 { text } else { format!("{text}e{e3}") }
 }
 
-/// A tick label in engineering notation on a linear axis spanning `span`:
-/// a tick within 1e-9 of the span from zero is "0". plotters places the
-/// ticks as sums of steps, so the one meant to be zero lands at a rounding
-/// error (−3.388e-21) that [`engineering`] would print as a value.
-pub(crate) fn engineering_tick(v: f64, span: f64) -> String {
-    if v.abs() <= 1e-9 * span.abs() { "0".to_owned() } else { engineering(v) }
-}
-
 /// One named curve.
 #[derive(Debug, Clone)]
 pub struct Series {
@@ -115,57 +107,114 @@ pub struct Chart {
     pub x: (f64, f64),
     /// y range.
     pub y: (f64, f64),
-    /// Put the legend in the lower right corner instead of the upper right.
+    /// Kept for callers of the first release; the legend is always beside
+    /// the data now, outside it.
     pub legend_low: bool,
+    /// x ranges shaded behind the curves, each with its legend text.
+    pub bands: Vec<((f64, f64), String)>,
+    /// Points marked on the chart (x, y, label), drawn as black diamonds
+    /// with the label in the legend.
+    pub points: Vec<(f64, f64, String)>,
 }
 
-const PALETTE: [RGBColor; 6] = [
-    RGBColor(0, 0, 0),
-    RGBColor(200, 30, 30),
-    RGBColor(30, 90, 200),
-    RGBColor(20, 140, 60),
-    RGBColor(150, 60, 170),
-    RGBColor(220, 130, 0),
-];
+impl Chart {
+    /// A chart of `title` with its axis labels and ranges, linear axes,
+    /// no bands and no marked points.
+    pub fn new(
+        title: impl Into<String>,
+        x_label: impl Into<String>,
+        y_label: impl Into<String>,
+        x: (f64, f64),
+        y: (f64, f64),
+    ) -> Self {
+        Self {
+            title: title.into(),
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            log_x: false,
+            log_y: false,
+            x,
+            y,
+            legend_low: false,
+            bands: Vec::new(),
+            points: Vec::new(),
+        }
+    }
+}
+
+mod style;
+pub(crate) use style::{Axis, DESC_PX, Entry, PALETTE, Sample, TICK_PX, draw_legend, font, legend_width, marker};
+use style::{dash_of, fit_title, marker_of};
 
 fn err<E: std::fmt::Display>(e: E) -> PlotError {
     PlotError::Backend(e.to_string())
 }
 
-/// The house frame of a chart on `root`: `title` in 20 px sans-serif, a
-/// 12 px margin, 45 px under the x axis and `y_labels` px beside the y axis.
+/// The house frame of a chart on `root`: its title fitted to the width
+/// (17 px, smaller to 12 px for a long one), a 12 px margin, 50 px under
+/// the x axis, `y_labels` px beside the y axis and `legend` px kept clear
+/// on the right for the legend.
 fn frame<'a, 'b>(
     root: &'a DrawingArea<SVGBackend<'b>, Shift>,
     title: &str,
     y_labels: u32,
+    legend: u32,
 ) -> ChartBuilder<'a, 'static, SVGBackend<'b>> {
+    let (title, px) = fit_title(title, f64::from(root.dim_in_pixel().0.saturating_sub(legend)));
     let mut b = ChartBuilder::on(root);
-    b.caption(title, ("sans-serif", 20)).margin(12).x_label_area_size(45).y_label_area_size(y_labels);
+    b.caption(title, font(px)).margin(12).margin_right(12 + legend).x_label_area_size(50).y_label_area_size(y_labels);
     b
 }
 
-/// Draws the series labels at `position` on a translucent white box with a
-/// black border.
-fn legend<'a, 'b: 'a, CT: CoordTranslate>(
-    chart: &mut ChartContext<'a, SVGBackend<'b>, CT>,
-    position: SeriesLabelPosition,
-) -> Result<(), PlotError> {
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(position)
-        .draw()
-        .map_err(err)
+/// The legend column's left edge on a canvas `width` px wide whose
+/// legend is `legend` px wide.
+fn legend_left(width: u32, legend: u32) -> i32 {
+    i32::try_from(width.saturating_sub(legend + 6)).unwrap_or(0)
+}
+
+/// The legend entries of `series` (named ones) and of the chart's bands
+/// and points.
+fn entries(c: &Chart, series: &[Series]) -> Vec<Entry> {
+    let mut out: Vec<Entry> = Vec::new();
+    for (k, s) in series.iter().enumerate() {
+        if s.name.is_empty() || out.iter().any(|e| e.name == s.name) {
+            continue;
+        }
+        let ci = s.color.unwrap_or(k);
+        out.push(Entry {
+            name: s.name.clone(),
+            sample: Sample::Line {
+                color: PALETTE[ci % PALETTE.len()],
+                dash: dash_of(ci, s.dashed),
+                marker: marker_of(ci),
+                width: 2,
+            },
+        });
+    }
+    for (_, name) in &c.bands {
+        out.push(Entry { name: name.clone(), sample: Sample::Swatch { color: PALETTE[6], alpha: 0.25 } });
+    }
+    for (_, _, name) in &c.points {
+        out.push(Entry {
+            name: name.clone(),
+            sample: Sample::Point { color: BLACK, marker: style::Marker::Diamond, filled: true },
+        });
+    }
+    out
 }
 
 fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64>>(
     chart: &mut ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>,
+    c: &Chart,
     series: &[Series],
-    legend_low: bool,
 ) -> Result<(), PlotError> {
+    for ((x0, x1), _) in &c.bands {
+        let band = [(*x0, c.y.0), (*x1, c.y.1)];
+        chart.draw_series(std::iter::once(Rectangle::new(band, PALETTE[6].mix(0.25).filled()))).map_err(err)?;
+    }
     for (k, s) in series.iter().enumerate() {
-        let color = PALETTE[s.color.unwrap_or(k) % PALETTE.len()];
+        let ci = s.color.unwrap_or(k);
+        let color = PALETTE[ci % PALETTE.len()];
         let style = color.stroke_width(2);
         // Split at non-finite points.
         let mut segments: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
@@ -176,59 +225,149 @@ fn draw_series<'a, 'b: 'a, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64
                 segments.push(Vec::new());
             }
         }
-        let mut labelled = false;
         for seg in segments.into_iter().filter(|s| !s.is_empty()) {
-            let anno = if s.dashed {
-                chart.draw_series(DashedLineSeries::new(seg, 6, 4, style)).map_err(err)?
-            } else {
-                chart.draw_series(LineSeries::new(seg, style)).map_err(err)?
-            };
-            // A series without a name (a marker line) stays out of the legend.
-            if !labelled && !s.name.is_empty() {
-                // The legend's sample is dashed like its curve.
-                let dashed = s.dashed;
-                anno.label(s.name.clone()).legend(move |(x, y)| {
-                    // Composed elements are placed relative to the anchor (x, y).
-                    let seg = |a: i32, b: i32| PathElement::new(vec![(a, 0), (b, 0)], color.stroke_width(2));
-                    // Three pieces either way (one type): gaps for a dashed curve.
-                    let (a, b) = if dashed { ((0, 5), (8, 13)) } else { ((0, 8), (7, 14)) };
-                    EmptyElement::at((x, y)) + seg(a.0, a.1) + seg(b.0, b.1) + seg(if dashed { 16 } else { 13 }, 20)
-                });
-                labelled = true;
+            match dash_of(ci, s.dashed) {
+                Some((on, off)) => {
+                    chart.draw_series(DashedLineSeries::new(seg.clone(), on, off, style)).map_err(err)?;
+                }
+                None => {
+                    chart.draw_series(LineSeries::new(seg.clone(), style)).map_err(err)?;
+                }
+            }
+            // The colour's marker at about eight places along the curve
+            // (at the middle of a two-point marker line), so that curves
+            // differ by shape as well as by hue.
+            let m = marker_of(ci);
+            if m != style::Marker::None {
+                let at: Vec<(f64, f64)> = if seg.len() <= 2 {
+                    vec![(0.5 * (seg[0].0 + seg[seg.len() - 1].0), 0.5 * (seg[0].1 + seg[seg.len() - 1].1))]
+                } else {
+                    let step = (seg.len() / 8).max(1);
+                    seg.iter().skip(step / 2).step_by(step).copied().collect()
+                };
+                chart.draw_series(at.into_iter().map(|p| marker(p, m, color, 4, true))).map_err(err)?;
             }
         }
     }
-    legend(chart, if legend_low { SeriesLabelPosition::LowerRight } else { SeriesLabelPosition::UpperRight })
+    for &(x, y, _) in &c.points {
+        chart.draw_series(std::iter::once(marker((x, y), style::Marker::Diamond, BLACK, 6, true))).map_err(err)?;
+    }
+    Ok(())
 }
 
 fn mesh<'a, 'b: 'a, X, Y>(
     chart: &mut ChartContext<'a, SVGBackend<'b>, Cartesian2d<X, Y>>,
     c: &Chart,
-) -> Result<(), PlotError>
+) -> Result<(Axis, Axis), PlotError>
 where
     X: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>,
     Y: Ranged<ValueType = f64> + plotters::coord::ranged1d::ValueFormatter<f64>,
 {
     let (fx, fy) = (narrow_axis(c.x, c.log_x), narrow_axis(c.y, c.log_y));
-    let (ex, ey) = (wide_axis(c.x, c.log_x), wide_axis(c.y, c.log_y));
-    let (lx, ly) = (wide_log_axis(c.x, c.log_x), wide_log_axis(c.y, c.log_y));
-    // Other axes keep plotters' default labels ([`default_tick`]).
-    let label = |wide: bool, log: bool, narrow: Option<usize>, span: f64, v: f64| {
+    let (ax, ay) = (Axis::linear(&c.x_label, c.x.0, c.x.1), Axis::linear(&c.y_label, c.y.0, c.y.1));
+    // A log axis labels its decades only (the light ticks between them
+    // would repeat "10.0"); a narrow axis keeps its exponent form; other
+    // axes read in their prefixed unit.
+    let label = |log: bool, narrow: Option<usize>, axis: &Axis, v: f64| {
         if log {
-            Some(log_tick(v))
-        } else if wide {
-            Some(engineering_tick(v, span))
+            let k = v.log10().round();
+            if v > 0.0 && (v.log10() - k).abs() < 1e-9 { log_tick(v) } else { String::new() }
+        } else if let Some(digits) = narrow {
+            narrow_tick(v, digits)
         } else {
-            narrow.map(|digits| narrow_tick(v, digits))
+            axis.tick(v)
         }
     };
-    let (sx, sy) = (c.x.1 - c.x.0, c.y.1 - c.y.0);
-    let label_x = move |v: &f64| label(ex, lx, fx, sx, *v).unwrap_or_else(|| default_tick::<X>(v));
-    let label_y = move |v: &f64| label(ey, ly, fy, sy, *v).unwrap_or_else(|| default_tick::<Y>(v));
+    let (ax2, ay2) = (ax.clone(), ay.clone());
+    let label_x = move |v: &f64| label(c.log_x, fx, &ax2, *v);
+    let label_y = move |v: &f64| label(c.log_y, fy, &ay2, *v);
+    let x_desc = if c.log_x || fx.is_some() { c.x_label.clone() } else { ax.label.clone() };
+    let y_desc = if c.log_y || fy.is_some() { c.y_label.clone() } else { ay.label.clone() };
     let mut mesh = chart.configure_mesh();
-    mesh.x_desc(c.x_label.as_str()).y_desc(c.y_label.as_str()).light_line_style(WHITE.mix(0.0));
+    mesh.x_desc(x_desc).y_desc(y_desc).light_line_style(WHITE.mix(0.0));
     mesh.x_label_formatter(&label_x).y_label_formatter(&label_y);
-    mesh.draw().map_err(err)
+    mesh.label_style(font(TICK_PX)).axis_desc_style(font(DESC_PX));
+    // Twice as many labels as decades: plotters then puts its labels on
+    // the decades only (more would add light ticks, the last of which
+    // lands on the next decade and prints it twice).
+    let decades = |(a, b): (f64, f64)| 2 * ((b / a).abs().log10().floor().max(1.0) as usize);
+    if c.log_x {
+        mesh.x_labels(decades(c.x));
+    }
+    if c.log_y {
+        mesh.y_labels(decades(c.y));
+    }
+    mesh.draw().map_err(err)?;
+    Ok((ax, ay))
+}
+
+/// A log axis's end values, labelled where the nearest labelled decade
+/// is more than a third of a decade away, so that no decade of the axis
+/// goes without a number.
+fn log_ends<X, Y>(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    chart: &ChartContext<'_, SVGBackend<'_>, Cartesian2d<X, Y>>,
+    c: &Chart,
+) -> Result<(), PlotError>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    // The decades plotters labels, found as plotters finds them (from
+    // 10^⌈ln lo / ln 10⌉, times ten while ≤ hi), which can miss an end
+    // that is itself a decade by a rounding.
+    let far = |v: f64, lo: f64, hi: f64| {
+        let mut d = 10f64.powf((lo.ln() / 10f64.ln()).ceil());
+        let mut nearest = f64::INFINITY;
+        while d <= hi {
+            nearest = nearest.min((v.log10() - d.log10()).abs());
+            d *= 10.0;
+        }
+        nearest > 1.0 / 3.0
+    };
+    let area = chart.plotting_area();
+    let (w, h) = area.dim_in_pixel();
+    let (bx, by) = area.get_base_pixel();
+    let (w, h) = (i32::try_from(w).unwrap_or(0), i32::try_from(h).unwrap_or(0));
+    let style = |pos| TextStyle::from(font(TICK_PX)).color(&BLACK).pos(pos);
+    if c.log_x {
+        let (lo, hi) = (c.x.0.min(c.x.1), c.x.0.max(c.x.1));
+        for (v, x) in [(lo, bx), (hi, bx + w)] {
+            if far(v, lo, hi) {
+                let at = (x, by + h + 8);
+                root.draw(&Text::new(log_end(v), at, style(Pos::new(HPos::Center, VPos::Top)))).map_err(err)?;
+            }
+        }
+    }
+    if c.log_y {
+        let (lo, hi) = (c.y.0.min(c.y.1), c.y.0.max(c.y.1));
+        for (v, y) in [(lo, by + h), (hi, by)] {
+            if far(v, lo, hi) {
+                root.draw(&Text::new(log_end(v), (bx - 8, y), style(Pos::new(HPos::Right, VPos::Center))))
+                    .map_err(err)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// An end value of a log axis in two significant digits: 0.3, 25, 3×10⁻⁵.
+fn log_end(v: f64) -> String {
+    if (1e-3..1e4).contains(&v.abs()) {
+        let k = v.abs().log10().floor() as i32;
+        let d = usize::try_from((1 - k).max(0)).unwrap_or(0);
+        format!("{v:.d$}")
+    } else {
+        let k = v.abs().log10().floor() as i32;
+        format!("{:.1}×10{}", v / 10f64.powi(k), style_superscript(k))
+    }
+}
+
+fn style_superscript(k: i32) -> String {
+    const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    let digits: String = k.unsigned_abs().to_string().chars().map(|d| SUP[d as usize - '0' as usize]).collect();
+    format!("{}{digits}", if k < 0 { "⁻" } else { "" })
 }
 
 /// plotters' default tick label of an axis of type `R`, without the sign
@@ -255,26 +394,9 @@ fn narrow_axis(range: (f64, f64), log: bool) -> Option<usize> {
     Some(((mag / (span / 5.0)).log10().ceil() as usize + 1).clamp(3, 16))
 }
 
-/// A linear axis whose magnitude is below 1e-2 or from 1e4 up, where
-/// plotters' plain labels read "0.00006" or "250000.0": its ticks are in
-/// engineering notation ([`engineering`]). A narrow axis (see
-/// [`narrow_axis`]) keeps its exponent form.
-fn wide_axis(range: (f64, f64), log: bool) -> bool {
-    let mag = range.0.abs().max(range.1.abs());
-    !log && narrow_axis(range, log).is_none() && mag.is_finite() && mag > 0.0 && !(1e-2..1e4).contains(&mag)
-}
-
-/// A logarithmic axis reaching below 1e-2 or to 1e4 and beyond, where
-/// plotters' plain labels read "9.99999e-5" or "1000000.0": its ticks are
-/// powers of ten ([`log_tick`]).
-fn wide_log_axis(range: (f64, f64), log: bool) -> bool {
-    let (lo, hi) = (range.0.abs().min(range.1.abs()), range.0.abs().max(range.1.abs()));
-    log && lo > 0.0 && hi.is_finite() && (lo < 1e-2 || hi >= 1e4)
-}
-
 /// A tick of a logarithmic axis: a power of ten as 10ᵏ (0.01 … 1000
 /// written out), any other value in engineering notation.
-fn log_tick(v: f64) -> String {
+pub(crate) fn log_tick(v: f64) -> String {
     let k = v.log10().round();
     if v > 0.0 && (v.log10() - k).abs() < 1e-9 {
         let k = k as i32;
@@ -295,40 +417,49 @@ fn narrow_tick(v: f64, digits: usize) -> String {
 
 fn build(root: &DrawingArea<SVGBackend<'_>, Shift>, c: &Chart, series: &[Series]) -> Result<(), PlotError> {
     root.fill(&WHITE).map_err(err)?;
-    let mut b = frame(root, c.title.as_str(), 70);
+    let legend = entries(c, series);
+    let lw = legend_width(&legend);
+    let mut b = frame(root, c.title.as_str(), 80, lw);
     let (x0, x1, y0, y1) = (c.x.0, c.x.1, c.y.0, c.y.1);
     match (c.log_x, c.log_y) {
         (false, false) => {
             let mut ch = b.build_cartesian_2d(x0..x1, y0..y1).map_err(err)?;
             mesh(&mut ch, c)?;
-            draw_series(&mut ch, series, c.legend_low)
+            log_ends(root, &ch, c)?;
+            draw_series(&mut ch, c, series)?;
         }
         (true, false) => {
             let mut ch = b.build_cartesian_2d((x0..x1).log_scale(), y0..y1).map_err(err)?;
             mesh(&mut ch, c)?;
-            draw_series(&mut ch, series, c.legend_low)
+            log_ends(root, &ch, c)?;
+            draw_series(&mut ch, c, series)?;
         }
         (false, true) => {
             let mut ch = b.build_cartesian_2d(x0..x1, (y0..y1).log_scale()).map_err(err)?;
             mesh(&mut ch, c)?;
-            draw_series(&mut ch, series, c.legend_low)
+            log_ends(root, &ch, c)?;
+            draw_series(&mut ch, c, series)?;
         }
         (true, true) => {
             let mut ch = b.build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale()).map_err(err)?;
             mesh(&mut ch, c)?;
-            draw_series(&mut ch, series, c.legend_low)
+            log_ends(root, &ch, c)?;
+            draw_series(&mut ch, c, series)?;
         }
     }
+    draw_legend(root, legend_left(root.dim_in_pixel().0, lw), 44, &legend)
 }
 
-/// Renders a line chart to an SVG string (800×560).
+/// Renders a line chart to an SVG string: 800×560 px for the data and
+/// its axes, wider by the legend's column.
 ///
 /// # Errors
 /// A [`PlotError`] if plotters fails (for example an empty range).
 pub fn line_chart(c: &Chart, series: &[Series]) -> Result<String, PlotError> {
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (800, 560)).into_drawing_area();
+        let width = 800 + legend_width(&entries(c, series));
+        let root = SVGBackend::with_string(&mut svg, (width, 560)).into_drawing_area();
         build(&root, c, series)?;
         root.present().map_err(err)?;
     }
@@ -337,14 +468,17 @@ pub fn line_chart(c: &Chart, series: &[Series]) -> Result<String, PlotError> {
 
 mod campbell;
 mod heat_map;
+pub mod layout;
 mod mode_chart;
+mod probability;
 mod sketch;
 mod tornado;
 
 pub use campbell::{Campbell, CampbellPoint, campbell_chart};
 pub use heat_map::{HeatMap, heat_map};
 pub use mode_chart::{ModeChart, ModePoint, mode_chart};
-pub use sketch::{Fill, Sketch, SketchBox, sketch_chart};
+pub use probability::{Probability, probability_chart};
+pub use sketch::{Arrow, Fill, Sketch, SketchBox, sketch_chart};
 pub use tornado::{Tornado, tornado_chart};
 
 #[cfg(test)]

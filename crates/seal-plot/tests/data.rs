@@ -4,8 +4,9 @@
 
 use seal_plot::{Campbell, HeatMap, Tornado, campbell_chart, heat_map, tornado_chart};
 
-const RED: &str = "#C81E1E";
-const BLUE: &str = "#1E5AC8";
+/// The Okabe–Ito vermillion (unstable) and blue (stable).
+const RED: &str = "#D55E00";
+const BLUE: &str = "#0072B2";
 
 /// The value of attribute `name` in an SVG element line.
 fn attr<'a>(line: &'a str, name: &str) -> &'a str {
@@ -65,16 +66,19 @@ fn campbell_points_are_red_where_w_is_positive_and_sized_by_its_magnitude() {
         lines: vec![line(2, 1.0), line(4, -1.0), line(6, 1.0)],
         eo_hz_per_speed: Some(1.0 / 60.0),
         acoustic: vec![vec![(1000.0, 150.0), (5000.0, 170.0)], vec![], vec![(1000.0, 900.0), (5000.0, 900.0)]],
+        crossings: vec![],
     };
     let svg = campbell_chart(&c).unwrap();
     assert_eq!(svg, campbell_chart(&c).unwrap(), "deterministic bytes");
     let points: Vec<(f64, f64, f64)> = c.lines.iter().flat_map(|(_, v)| v.iter().copied()).collect();
-    // The filled circles are the points (in order); the black rings mark
-    // the unstable ones; the legend's samples come after.
-    let all = elements(&svg, "circle");
-    let circles = &all[..points.len()];
-    let rings: Vec<&&str> = all[points.len()..].iter().filter(|c| attr(c, "stroke") == "#000000").collect();
-    assert_eq!(rings.len() - 1, points.iter().filter(|p| p.2 > 0.0).count(), "one ring per unstable point (+ legend)");
+    // Stable points are open blue circles, unstable ones vermillion
+    // triangles (told apart by shape as well as hue), in order; the
+    // legend's samples come after.
+    let circles: Vec<&str> = elements(&svg, "circle").into_iter().filter(|c| attr(c, "stroke") == BLUE).collect();
+    let stable: Vec<&(f64, f64, f64)> = points.iter().filter(|p| p.2 <= 0.0).collect();
+    assert_eq!(circles.len(), stable.len() + 1, "one circle per stable point (+ legend)");
+    let triangles = elements(&svg, "polygon").into_iter().filter(|p| attr(p, "fill") == RED).count();
+    assert_eq!(triangles, points.len() - stable.len() + 1, "one triangle per unstable point (+ legend)");
     // Every ND is labelled, and the engine orders that cross the modes'
     // band: the chart starts at 1000 − 5 % of the 4000 rpm span = 800 rpm,
     // the modes span 200..612 Hz up to 5000 rpm, so EO k crosses them for
@@ -84,17 +88,20 @@ fn campbell_points_are_red_where_w_is_positive_and_sized_by_its_magnitude() {
     for name in ["ND 2", "ND 4", "ND 6"] {
         assert!(t.contains(&name), "{name} not labelled: {t:?}");
     }
-    let eo: Vec<&&str> = t.iter().filter(|s| s.starts_with("EO ")).collect();
-    assert_eq!(eo.len(), 11, "{eo:?}");
-    assert!(t.contains(&"EO 3") && t.contains(&"EO 43") && !t.contains(&"EO 2") && !t.contains(&"EO 47"));
+    // Each drawn order is a dashed grey line; its label is kept where it
+    // covers no other label (the orders crowd at the top left).
+    let dashed = svg.matches("stroke=\"#969696\"").count();
+    assert!(dashed >= 11 * 2, "eleven dashed EO lines: {dashed} grey strokes");
+    let eo: Vec<u32> = t.iter().filter_map(|s| s.strip_prefix("EO ")?.parse().ok()).collect();
+    assert!(eo.len() >= 8 && eo.contains(&3), "{eo:?}");
+    assert!(eo.iter().all(|k| (3..=43).contains(k) && (k - 3) % 4 == 0), "{eo:?}");
     let wmax = points.iter().fold(0.0f64, |a, p| a.max(p.2.abs()));
-    for (circle, p) in circles.iter().zip(&points) {
-        assert_eq!(attr(circle, "fill"), if p.2 > 0.0 { RED } else { BLUE }, "{p:?}: {circle}");
-        let r = (3.0 + 9.0 * (p.2.abs() / wmax).sqrt()).round();
+    for (circle, p) in circles.iter().zip(&stable) {
+        let r = (3.0 + 8.0 * (p.2.abs() / wmax).sqrt()).round();
         assert_eq!(num(circle, "r"), r, "{p:?}: {circle}");
     }
     // Positions: x grows with speed, y falls with frequency (SVG y runs down).
-    for pair in circles.windows(2).take(4) {
+    for pair in circles[..stable.len()].windows(2).take(3) {
         assert!(num(pair[1], "cx") > num(pair[0], "cx") && num(pair[1], "cy") < num(pair[0], "cy"));
     }
 }
@@ -107,6 +114,7 @@ fn tornado_bars_end_at_their_low_and_high_values_widest_on_top() {
         nominal: 1.0,
         bars: vec![("p0".into(), 0.2, 3.0), ("t0".into(), 1.5, 0.75), ("gap".into(), -1.0, 2.0)],
         inputs: vec![(191_775.73, 208_224.27), (290.0, 310.0), (0.9, 1.1)],
+        units: vec!["Pa".into(), "K".into(), "-".into()],
     };
     let svg = tornado_chart(&t).unwrap();
     assert_eq!(svg, tornado_chart(&t).unwrap(), "deterministic bytes");
@@ -177,7 +185,7 @@ fn heat_map_cells_carry_the_sign_and_the_magnitude_of_their_values() {
     // (top, full red), the scale symmetric about 0.
     let mut bar: Vec<(f64, (u8, u8, u8))> = elements(&svg, "rect")
         .into_iter()
-        .filter(|r| attr(r, "fill").starts_with('#') && num(r, "x") > 870.0)
+        .filter(|r| attr(r, "fill").starts_with('#') && num(r, "x") > 870.0 && num(r, "x") < 985.0)
         .map(|r| (num(r, "y"), rgb(attr(r, "fill"))))
         .collect();
     bar.sort_by(|a, b| b.0.total_cmp(&a.0));
@@ -216,15 +224,17 @@ fn tornado_bars_carry_their_input_values_and_mode_charts_integer_nd_ticks() {
         nominal: 1.0,
         bars: vec![("p0".into(), 0.2, 3.0), ("t0".into(), 1.5, 0.75)],
         inputs: vec![(191_775.73, 208_224.27), (290.0, 310.0)],
+        units: vec!["Pa".into(), "K".into()],
     };
     let svg = tornado_chart(&t).unwrap();
+    // Each bar's label gives its input's range in its unit, SI-prefixed.
     let labels = texts(&svg);
-    for label in ["191.8e3", "208.2e3", "290.0", "310.0"] {
+    for label in ["p0: 191.8 … 208.2 kPa", "t0: 290.0 … 310.0 K"] {
         assert!(labels.contains(&label), "{label} not on the chart: {labels:?}");
     }
-    // Without inputs no value labels.
+    // Without inputs the label is the input's name alone.
     let bare = tornado_chart(&Tornado { inputs: vec![], ..t }).unwrap();
-    assert!(!texts(&bare).contains(&"191.8e3"));
+    assert!(texts(&bare).contains(&"p0") && !texts(&bare).iter().any(|l| l.contains("191.8")));
     // Mode chart: every x tick label is an integer ND, none empty-between.
     use seal_plot::{ModePoint, mode_chart};
     let modes: Vec<ModePoint> = (-4..=4)
@@ -242,8 +252,9 @@ fn tornado_bars_carry_their_input_values_and_mode_charts_integer_nd_ticks() {
     }
     // No half-ND tick labels (-3.5, 0.5, ...).
     assert!(!texts.iter().any(|t| t.parse::<f64>().is_ok_and(|v| (v.fract().abs() - 0.5).abs() < 1e-9)), "{texts:?}");
-    // The value axis in engineering notation: W of 1e-6 J reads 4.000e-6, not 0.0.
-    assert!(texts.contains(&"4.000e-6") && !texts.contains(&"-0.0"), "{texts:?}");
+    // The value axis in its prefixed unit: W of 4e-6 J reads 4 on an axis
+    // in µJ, not 4.000e-6 or 0.0.
+    assert!(texts.contains(&"W (µJ)") && texts.contains(&"4") && !texts.contains(&"-0.0"), "{texts:?}");
 }
 
 /// An axis through zero keeps plotters' labels but not the sign of its
@@ -276,12 +287,14 @@ fn ticks_at_zero_have_no_sign() {
         x: (-1.0, 1.0),
         y: (-0.3, 0.3),
         legend_low: false,
+        bands: Vec::new(),
+        points: Vec::new(),
     };
     let series =
         [seal_plot::Series { name: String::new(), points: vec![(-1.0, -0.3), (1.0, 0.3)], dashed: false, color: None }];
     let ticks: Vec<String> =
         texts(&seal_plot::line_chart(&chart, &series).unwrap()).into_iter().map(str::to_owned).collect();
-    assert!(ticks.iter().any(|t| t == "0.0"), "{ticks:?}");
+    assert!(ticks.iter().any(|t| t == "0"), "{ticks:?}");
     assert!(!ticks.iter().any(|t| t.starts_with("-0") && t.parse::<f64>() == Ok(0.0)), "{ticks:?}");
 }
 
@@ -312,6 +325,7 @@ fn engineering_axes_through_zero_label_zero_as_zero() {
             nominal: 0.1 * v,
             bars: vec![("a".into(), -0.37 * v, v)],
             inputs: vec![],
+            units: vec![],
         };
         let ticks = texts(&tornado_chart(&t).unwrap()).into_iter().map(str::to_owned).collect::<Vec<_>>();
         assert!(!ticks.iter().any(|t| tiny(t, v)), "tornado to {v}: {ticks:?}");

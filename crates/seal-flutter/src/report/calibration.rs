@@ -137,6 +137,8 @@ fn pressure_lines(s: &crate::calibrate::SetFit) -> Result<Option<String>, UserEr
         x: (0.8, last as f64 + 0.2),
         y: ((lo - pad) / 1e3, (hi + pad) / 1e3),
         legend_low: false,
+        bands: Vec::new(),
+        points: Vec::new(),
     };
     Ok(Some(seal_plot::line_chart(&chart, &series)?))
 }
