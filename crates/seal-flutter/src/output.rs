@@ -57,6 +57,18 @@ pub fn to_spacing(value: f64, spacing: f64) -> String {
     crate::run::unsigned_zero(format!("{:.decimals$}", (value / q).round() * q))
 }
 
+/// Half of `spacing` in two significant digits: the ± of a value that
+/// [`to_spacing`] prints (3000 rpm apart: "1500").
+pub fn half_spacing(spacing: f64) -> String {
+    let half = 0.5 * spacing.abs();
+    if !(half > 0.0 && half.is_finite()) {
+        return "0".into();
+    }
+    let k = half.log10().floor() as i32 - 1;
+    let decimals = usize::try_from(-k).unwrap_or(0);
+    format!("{:.decimals$}", (half / 10f64.powi(k)).round() * 10f64.powi(k))
+}
+
 /// `n` and its noun, singular for one: "1 seal", "2 seals", "1 cavity".
 pub fn count(n: usize, one: &str, many: &str) -> String {
     if n == 1 { format!("1 {one}") } else { format!("{n} {many}") }

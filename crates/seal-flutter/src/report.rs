@@ -798,7 +798,7 @@ fn crossings_table(o: &mut String, sw: &Sweep, id: &str) {
             o,
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"v-{}\">{}</td></tr>",
             crate::output::to_spacing(x.speed, x.spacing),
-            crate::output::to_spacing(0.5 * x.spacing, x.spacing),
+            crate::output::half_spacing(x.spacing),
             x.engine_order,
             x.nd,
             digits(x.frequency, 1),

@@ -88,6 +88,9 @@ pub struct Flip {
     pub nd: i32,
     /// The interpolated speed where W = 0, in `speed_unit`.
     pub speed: f64,
+    /// The spacing of the two points that bracket it (the resolution of
+    /// the interpolation), in `speed_unit`.
+    pub spacing: f64,
     /// "stable -> unstable" or "unstable -> stable" with increasing speed.
     pub change: &'static str,
 }
@@ -248,6 +251,7 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
                 flips.push(Flip {
                     nd: a.nd,
                     speed: pair[0].speed + t.clamp(0.0, 1.0) * (pair[1].speed - pair[0].speed),
+                    spacing: pair[1].speed - pair[0].speed,
                     change: if ub { "stable -> unstable" } else { "unstable -> stable" },
                 });
             }
@@ -398,7 +402,15 @@ pub fn to_text(s: &Sweep) -> String {
         o += "  no verdict changes along the line\n";
     }
     for f in &s.flips {
-        o += &format!("  ND {}: {} at about {} {}\n", f.nd, f.change, run::digits(f.speed, 1), s.speed_unit);
+        // Honest digits: the interpolated speed to the points' spacing.
+        o += &format!(
+            "  ND {}: {} at about {} {u} (± {} {u}, half the spacing of the points)\n",
+            f.nd,
+            f.change,
+            crate::output::to_spacing(f.speed, f.spacing),
+            crate::output::half_spacing(f.spacing),
+            u = s.speed_unit
+        );
     }
     o
 }

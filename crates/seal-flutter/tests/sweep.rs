@@ -152,4 +152,7 @@ fn engine_order_crossings_are_where_k_times_the_speed_meets_the_mode() {
     assert_eq!(seal_flutter::output::to_spacing(60000.0 / 9.0, 2000.0), "7000");
     assert_eq!(seal_flutter::output::to_spacing(4248.9, 20.0), "4250");
     assert_eq!(seal_flutter::output::to_spacing(4248.9, 500.0), "4200");
+    assert_eq!(seal_flutter::output::half_spacing(3000.0), "1500");
+    assert_eq!(seal_flutter::output::half_spacing(0.5), "0.25");
+    assert_eq!(seal_flutter::output::half_spacing(25.0), "13");
 }
