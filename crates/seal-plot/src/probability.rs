@@ -1,7 +1,7 @@
 //! P(unstable) per mode from a Monte Carlo: a percentage on 0–100 % with
 //! each mode's 95 % interval as a bar.
 
-use crate::style::{Marker, fit_title};
+use crate::style::Marker;
 use crate::{DESC_PX, Entry, PALETTE, PlotError, Sample, TICK_PX, draw_legend, err, font, legend_width, marker};
 use plotters::prelude::*;
 
@@ -53,15 +53,7 @@ pub fn probability_chart(c: &Probability) -> Result<String, PlotError> {
     {
         let root = SVGBackend::with_string(&mut svg, (width, 480)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let (title, px) = fit_title(&c.title, f64::from(width - lw));
-        let mut ch = ChartBuilder::on(&root)
-            .caption(title, font(px))
-            .margin(12)
-            .margin_right(12 + lw)
-            .x_label_area_size(50)
-            .y_label_area_size(70)
-            .build_cartesian_2d(x0..x1, 0.0..100.0)
-            .map_err(err)?;
+        let mut ch = crate::frame(&root, &c.title, 70, lw).build_cartesian_2d(x0..x1, 0.0..100.0).map_err(err)?;
         let n = usize::try_from(hi - lo + 1).unwrap_or(1).clamp(2, 21);
         let nd_label =
             |x: &f64| if (x - x.round()).abs() < 1e-9 { format!("{}", x.round() as i64) } else { String::new() };

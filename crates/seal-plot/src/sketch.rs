@@ -2,7 +2,7 @@
 //! meridional section with (solid, outlined or hatched boxes and labelled
 //! points), at one scale on both axes.
 
-use crate::style::{Marker, Placer, fit_title, text_width};
+use crate::style::{Marker, Placer, text_width};
 use crate::{Axis, DESC_PX, Entry, PALETTE, PlotError, Sample, TICK_PX, draw_legend, err, font, legend_width, marker};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -102,13 +102,7 @@ pub fn sketch_chart(s: &Sketch) -> Result<String, PlotError> {
     {
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let (title, tpx) = fit_title(&s.title, f64::from(width - lw));
-        let mut ch = ChartBuilder::on(&root)
-            .caption(title, font(tpx))
-            .margin(12)
-            .margin_right(12 + lw)
-            .x_label_area_size(50)
-            .y_label_area_size(80)
+        let mut ch = crate::frame(&root, &s.title, 80, lw)
             .build_cartesian_2d((x0 - px)..(x1 + px), (y0 - py)..(y1 + py))
             .map_err(err)?;
         let (ax, ay) = (Axis::linear(&s.x_label, x0 - px, x1 + px), Axis::linear(&s.y_label, y0 - py, y1 + py));

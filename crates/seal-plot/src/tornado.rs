@@ -1,6 +1,6 @@
 //! The one-at-a-time sensitivity (tornado) chart of `[uncertainty]`.
 
-use crate::style::{fit_title, text_width};
+use crate::style::text_width;
 use crate::{Axis, DESC_PX, Entry, PALETTE, PlotError, Sample, TICK_PX, draw_legend, err, font, legend_width};
 use plotters::prelude::*;
 
@@ -98,13 +98,7 @@ pub fn tornado_chart(t: &Tornado) -> Result<String, PlotError> {
     {
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let (title, px) = fit_title(&t.title, f64::from(width - lw));
-        let mut ch = ChartBuilder::on(&root)
-            .caption(title, font(px))
-            .margin(12)
-            .margin_right(12 + lw)
-            .x_label_area_size(50)
-            .y_label_area_size(label_area)
+        let mut ch = crate::frame(&root, &t.title, label_area, lw)
             .build_cartesian_2d((lo - pad)..(hi + pad), -0.5..(n as f64 - 0.5))
             .map_err(err)?;
         let label_y = move |y: &f64| {
