@@ -44,7 +44,7 @@ fn unescape(s: &str) -> String {
 
 /// Characters that take width: combining marks (U+0300–U+036F) sit on
 /// the previous glyph.
-fn glyphs(text: &str) -> usize {
+pub(crate) fn glyphs(text: &str) -> usize {
     text.chars().filter(|c| !('\u{300}'..='\u{36f}').contains(c)).count()
 }
 

@@ -360,14 +360,8 @@ fn log_end(v: f64) -> String {
         format!("{v:.d$}")
     } else {
         let k = v.abs().log10().floor() as i32;
-        format!("{:.1}×10{}", v / 10f64.powi(k), style_superscript(k))
+        format!("{:.1}×10{}", v / 10f64.powi(k), style::superscript(k))
     }
-}
-
-fn style_superscript(k: i32) -> String {
-    const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
-    let digits: String = k.unsigned_abs().to_string().chars().map(|d| SUP[d as usize - '0' as usize]).collect();
-    format!("{}{digits}", if k < 0 { "⁻" } else { "" })
 }
 
 /// plotters' default tick label of an axis of type `R`, without the sign
@@ -403,9 +397,7 @@ pub(crate) fn log_tick(v: f64) -> String {
         if (-2..=3).contains(&k) {
             return format!("{}", 10f64.powi(k));
         }
-        const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
-        let digits: String = k.unsigned_abs().to_string().chars().map(|d| SUP[d as usize - '0' as usize]).collect();
-        return format!("10{}{digits}", if k < 0 { "⁻" } else { "" });
+        return format!("10{}", style::superscript(k));
     }
     engineering(v)
 }

@@ -40,7 +40,7 @@ pub(crate) fn font(px: f64) -> FontDesc<'static> {
 
 /// The estimated width of `text` at `px`, as [`crate::layout`] estimates it.
 pub(crate) fn text_width(text: &str, px: f64) -> f64 {
-    crate::layout::GLYPH_WIDTH * px * text.chars().filter(|c| !('\u{300}'..='\u{36f}').contains(c)).count() as f64
+    crate::layout::GLYPH_WIDTH * px * crate::layout::glyphs(text) as f64
 }
 
 /// A title that fits `width` px: at [`TITLE_PX`], else smaller down to
@@ -268,7 +268,8 @@ pub(crate) struct Axis {
 /// Units that take an SI prefix, longest first.
 const PREFIXABLE: [&str; 9] = ["J/rad^2", "J/rad²", "m/s", "rpm", "Hz", "Pa", "J", "m", "W"];
 
-fn superscript(k: i32) -> String {
+/// `k` in superscript digits: −3 is ⁻³.
+pub(crate) fn superscript(k: i32) -> String {
     const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
     let digits: String = k.unsigned_abs().to_string().chars().map(|d| SUP[d as usize - '0' as usize]).collect();
     format!("{}{digits}", if k < 0 { "⁻" } else { "" })
