@@ -31,12 +31,18 @@ fn screening_an_engine_gives_one_row_per_seal_with_its_least_stable_mode() {
         let unstable = modes.iter().filter(|m| m["verdict"] == "unstable").count();
         assert_eq!(r["unstable_modes"].as_u64().unwrap() as usize, unstable, "{case}");
     }
-    let lpt = rows.iter().find(|r| r["case"].as_str().unwrap().ends_with("lpt-interstage.toml")).unwrap();
-    assert_eq!(lpt["verdict"], "stable");
+    // Two of the four engine seals are stable net of the structure's
+    // damping (the HPT cover plate and the stepped HPC drum), two not.
+    let verdict =
+        |name: &str| rows.iter().find(|r| r["case"].as_str().unwrap().ends_with(name)).unwrap()["verdict"].clone();
+    assert_eq!(verdict("hpt-cover-plate.toml"), "stable");
+    assert_eq!(verdict("hpc-stepped-drum.toml"), "stable");
+    assert_eq!(verdict("lpt-interstage.toml"), "unstable");
+    assert_eq!(verdict("fan-shaft.toml"), "unstable");
     // A design-review pipeline: exit 1 when any seal is unstable.
     assert_eq!(run(&["screen", "examples/engine"]).status.code(), Some(0));
     assert_eq!(run(&["screen", "examples/engine", "--fail-on-unstable"]).status.code(), Some(1));
-    assert_eq!(run(&["screen", "examples/engine/lpt-interstage.toml", "--fail-on-unstable"]).status.code(), Some(0));
+    assert_eq!(run(&["screen", "examples/engine/hpt-cover-plate.toml", "--fail-on-unstable"]).status.code(), Some(0));
     let csv = String::from_utf8(run(&["screen", "examples/engine", "--csv"]).stdout).unwrap();
     assert!(csv.starts_with("case,nd,frequency_hz,work_per_cycle_j,damping_ratio,verdict,margin_j"));
     assert_eq!(csv.lines().count(), 5);
