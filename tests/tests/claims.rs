@@ -19,6 +19,12 @@ fn root() -> PathBuf {
 /// `measured` for a benchmark script named as the test file).
 const CLAIMS: &[(&str, &str, &str, &str)] = &[
     (
+        "docs/theory.md",
+        "within 1 % of a central difference over ±0.5 mm.",
+        "crates/seal-flutter/tests/levers.rs",
+        "the_torsion_centre_and_clearance_levers_are_the_slopes_the_case_files_give",
+    ),
+    (
         "README.md",
         "nearest critical swirl to the case's (and whether it is within 0.3 a_c),",
         "crates/seal-flutter/tests/decision.rs",

@@ -764,3 +764,10 @@ def test_run_gives_the_one_decision_the_command_line_gives():
     # With a [sweep] the decision carries the operating line, in Python too.
     sweep = sf.run(ROOT / "examples" / "sweep.toml")["stability"]
     assert sweep == cli_json("run", "examples/sweep.toml")["stability"] and sweep["operating_line"]["points"] > 1
+    # The levers come with it, each with its number: on the paper seal the
+    # swirl change that stabilises every mode, and the one-sided slopes of
+    # W per rad^2 in the torsion centre (+21.2 J/rad^2 per mm) and the gap.
+    levers = {l["kind"]: l for l in sf.run(ROOT / "examples" / "paper-fig10.toml")["stability"]["levers"]}
+    assert set(levers) == {"swirl", "torsion_centre", "clearance"}
+    assert abs(levers["torsion_centre"]["value"] - 21.204) < 1e-2 and levers["torsion_centre"]["unit"] == "J/rad^2 per mm"
+    assert levers["clearance"]["value"] < 0 and "opening the clearances adds margin" in levers["clearance"]["text"]

@@ -14,8 +14,11 @@
 
 use crate::case::Case;
 use crate::run::{ModeRow, RunResult, digits};
-use seal_linear::Verdict;
+use seal_linear::{Barotropy, Verdict};
 use serde::Serialize;
+
+pub mod levers;
+pub use levers::{DERIVATIVE_STEP, Lever, LeverKind};
 
 /// What decides.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -128,6 +131,11 @@ pub struct Decision {
     /// With `--samples`: how often any mode is unstable.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub samples: Option<SampledVerdict>,
+    /// What would move the decision, each computed with its number
+    /// ([`levers`]): the swirl, the input that matters most, the torsion
+    /// centre and the clearance.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub levers: Vec<Lever>,
 }
 
 /// What a run has beside its nominal point: a `[sweep]`'s operating line
@@ -138,6 +146,8 @@ pub struct Beside {
     pub operating_line: Option<OperatingLine>,
     /// P(any mode unstable), with `--samples`.
     pub samples: Option<SampledVerdict>,
+    /// The levers the Monte Carlo gives (the input that matters most).
+    pub levers: Vec<Lever>,
 }
 
 impl Beside {
@@ -172,7 +182,8 @@ impl Beside {
             p_any_unstable: u.p_any_unstable,
             interval95: u.p_any_unstable_interval95,
         });
-        Self { operating_line, samples }
+        let levers = u.and_then(levers::sensitivity).into_iter().collect();
+        Self { operating_line, samples, levers }
     }
 }
 
@@ -225,6 +236,10 @@ pub struct Builder<'c> {
     /// Up to three distinct NDs (enough to tell a range from a point).
     distinct: Vec<i32>,
     cv_disagrees: Option<Vec<i32>>,
+    /// The model the modes were solved with (the levers' solves use it).
+    barotropy: Barotropy,
+    /// Every mode's critical swirls, while every mode of ND ≠ 0 has them.
+    swirl_roots: Option<Vec<levers::SwirlRoots>>,
 }
 
 impl<'c> Builder<'c> {
@@ -249,7 +264,16 @@ impl<'c> Builder<'c> {
             nd_range: None,
             distinct: Vec::new(),
             cv_disagrees: None,
+            barotropy: case.barotropy,
+            swirl_roots: Some(Vec::new()),
         }
+    }
+
+    /// The decision on modes solved with `barotropy` (the case's own by
+    /// default).
+    pub fn with_barotropy(mut self, barotropy: Barotropy) -> Self {
+        self.barotropy = barotropy;
+        self
     }
 
     /// Adds mode `index` of the case, its row `m`, and the CV model's
@@ -306,6 +330,11 @@ impl<'c> Builder<'c> {
                 within_0_3_a_c: (u - case_swirl).abs() <= 0.3 * case.seal.a_c(),
             });
         }
+        match (&mut self.swirl_roots, &m.critical_swirl) {
+            (Some(list), Some(roots)) => list.push((index, m.nd, m.verdict, roots.clone())),
+            (_, None) if m.nd != 0 => self.swirl_roots = None,
+            _ => {}
+        }
         self.nd_range = Some(self.nd_range.map_or((m.nd, m.nd), |(lo, hi)| (lo.min(m.nd), hi.max(m.nd))));
         if self.distinct.len() < 3 && !self.distinct.contains(&m.nd) {
             self.distinct.push(m.nd);
@@ -339,7 +368,17 @@ impl<'c> Builder<'c> {
         let range_edge = least_stable.as_ref().map(|l| l.nd).filter(|&nd| {
             nd != 0 && self.distinct.len() >= 3 && self.nd_range.is_some_and(|(lo, hi)| nd == lo || nd == hi)
         });
+        // The levers: the swirl (an aerodynamically unstable case), the
+        // torsion centre and the clearance of the least stable mode.
+        let mut found: Vec<Lever> = Vec::new();
+        if let Some(roots) = &self.swirl_roots {
+            found.extend(levers::swirl(self.case, self.barotropy, roots));
+        }
+        if let Some(l) = &least_stable {
+            found.extend(levers::derivatives(self.case, self.barotropy, l.index, l.nd, measure, l.work_unit));
+        }
         Decision {
+            levers: found,
             verdict,
             criterion,
             measure,
@@ -361,7 +400,7 @@ impl Decision {
     /// The decision on `run` of `case`, with the CV model's run `cv` where
     /// it was made (its modes in the same order).
     pub fn of(case: &Case, run: &RunResult, cv: Option<&RunResult>) -> Self {
-        let mut b = Builder::new(case);
+        let mut b = Builder::new(case).with_barotropy(run.barotropy);
         let cv = cv.filter(|cv| cv.barotropy != run.barotropy);
         for (i, m) in run.modes.iter().enumerate() {
             b.push(i, m, cv.and_then(|cv| cv.modes.get(i)).map(|c| c.verdict));
@@ -382,6 +421,7 @@ impl Decision {
     pub fn beside(mut self, b: &Beside) -> Self {
         self.operating_line = b.operating_line.clone();
         self.samples = b.samples.clone();
+        self.levers.extend(b.levers.iter().cloned());
         self
     }
 

@@ -42,6 +42,56 @@ fn closed(e: &std::io::Error) {
     }
 }
 
+/// `x` in `n` significant digits, without a sign when positive: plain
+/// decimals from 1e-3 to below 10ⁿ (and 1e6) (0.12 in 5 digits: "0.12000", 7.9: "7.9000",
+/// 200: "200.00"), scientific outside ("1.2346e7", "4.5000e-5"). The one
+/// format of the value columns of `run` and of the report's tables.
+pub fn sig(x: f64, n: usize) -> String {
+    let n = n.max(1);
+    if !x.is_finite() {
+        return "–".into();
+    }
+    if x == 0.0 {
+        return format!("{:.*}", n - 1, 0.0);
+    }
+    // The decade of x rounded to n digits (9.99996 in 5 digits is 10.000).
+    let e = x.abs().log10().floor() as i32;
+    let q = 10f64.powi(e - n as i32 + 1);
+    let e = if (x.abs() / q).round() * q >= 10f64.powi(e + 1) { e + 1 } else { e };
+    // Plain while every digit shown is significant (below 10^n, and 1e6).
+    if (-3..(n as i32).min(6)).contains(&e) {
+        let decimals = usize::try_from(n as i32 - 1 - e).unwrap_or(0);
+        crate::run::unsigned_zero(format!("{x:.decimals$}"))
+    } else {
+        crate::run::unsigned_zero(format!("{x:.*e}", n - 1))
+    }
+}
+
+/// `text` broken at spaces into lines of at most `width` columns, the
+/// first indented by `indent` spaces and the rest by `indent + 2` (a word
+/// longer than a line is left whole). Each line ends in a newline.
+pub fn wrap(text: &str, width: usize, indent: usize) -> String {
+    let mut out = String::new();
+    let mut line = " ".repeat(indent);
+    let mut empty = true;
+    for word in text.split(' ').filter(|w| !w.is_empty()) {
+        if !empty && line.chars().count() + 1 + word.chars().count() > width {
+            out.push_str(&line);
+            out.push('\n');
+            line = " ".repeat(indent + 2);
+            empty = true;
+        }
+        if !empty {
+            line.push(' ');
+        }
+        line.push_str(word);
+        empty = false;
+    }
+    out.push_str(&line);
+    out.push('\n');
+    out
+}
+
 /// `value` with the digits that a resolution of ± half `spacing` supports
 /// (an interpolation between points `spacing` apart): 4248.9 between points
 /// 500 apart reads "4200", between points 20 apart "4250".
@@ -478,6 +528,32 @@ impl Write for Writeback {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn significant_digits_in_one_format() {
+        use super::sig;
+        assert_eq!(sig(0.12, 5), "0.12000");
+        assert_eq!(sig(7.9, 5), "7.9000");
+        assert_eq!(sig(200.0, 5), "200.00");
+        assert_eq!(sig(-0.012345, 5), "-0.012345");
+        assert_eq!(sig(9.99996, 5), "10.000");
+        assert_eq!(sig(0.0099999, 5), "0.0099999");
+        assert_eq!(sig(0.00999999, 5), "0.010000");
+        assert_eq!(sig(99999.9, 5), "1.0000e5");
+        assert_eq!(sig(123456.0, 5), "1.2346e5");
+        assert_eq!(sig(4.5e-5, 5), "4.5000e-5");
+        assert_eq!(sig(0.0, 3), "0.00");
+        assert_eq!(sig(-1e-9, 3), "-1.00e-9");
+        assert_eq!(sig(f64::NAN, 3), "–");
+    }
+
+    #[test]
+    fn wrapping_keeps_words_and_indents_the_rest() {
+        let w = super::wrap("decision: UNSTABLE: 15 of 21 modes unstable; least stable ND 6", 30, 0);
+        assert_eq!(w, "decision: UNSTABLE: 15 of 21\n  modes unstable; least stable\n  ND 6\n");
+        assert!(w.lines().all(|l| l.chars().count() <= 30));
+        assert_eq!(super::wrap("short", 30, 2), "  short\n");
+    }
+
     use crate::run::{digits, unsigned_zero};
 
     #[test]

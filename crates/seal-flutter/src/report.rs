@@ -161,6 +161,13 @@ fn verdict_section(o: &mut String, r: &ReportInput<'_>, d: &crate::decision::Dec
         for note in d.notes() {
             let _ = writeln!(o, "<p>{}</p>", escape(&note));
         }
+        if !d.levers.is_empty() {
+            o.push_str("<h3>Levers (computed from this run, docs/theory.md §5)</h3>\n<ul class=\"levers\">\n");
+            for lever in &d.levers {
+                let _ = writeln!(o, "<li>{}</li>", escape(&lever.text));
+            }
+            o.push_str("</ul>\n");
+        }
         let _ = writeln!(
             o,
             "<table class=\"kv\">\n<tr><th class=\"l\">least stable mode (by {})</th><td>ND {} at {} Hz</td></tr>",
@@ -224,33 +231,41 @@ fn row(o: &mut String, name: &str, value: String, unit: &str) {
     let _ = writeln!(o, "<tr><th class=\"l\">{name}</th><td>{value}</td><td class=\"l\">{unit}</td></tr>");
 }
 
-fn list(v: &[f64], d: usize) -> String {
-    v.iter().map(|x| digits(*x, d)).collect::<Vec<_>>().join(", ")
+/// Every value of the report's tables in one format: five significant
+/// digits, no sign on a positive input (crate::output::sig).
+fn num(x: f64) -> String {
+    crate::output::sig(x, 5)
 }
 
-fn sci_list(v: &[f64]) -> String {
-    v.iter().map(|x| format!("{x:.4e}")).collect::<Vec<_>>().join(", ")
+/// Metres as millimetres, the report's one length unit.
+fn mm(x: f64) -> String {
+    num(x * 1e3)
 }
 
-/// The inputs with units and the case file echoed.
+fn list(v: &[f64], f: fn(f64) -> String) -> String {
+    v.iter().map(|x| f(*x)).collect::<Vec<_>>().join(", ")
+}
+
+/// The inputs with units and the case file echoed: one format (five
+/// significant digits), lengths in mm and pressures in kPa.
 fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
     let s = &case.seal;
     let _ = write!(
         o,
         "<section id=\"{id}\">\n<h2>Inputs</h2>\n<table>\n<tr><th class=\"l\">quantity</th><th>value</th><th class=\"l\">unit</th></tr>\n"
     );
-    row(o, "heat-capacity ratio γ", digits(s.gas().gamma(), 4), "–");
-    row(o, "gas constant R_g", digits(s.gas().r_gas(), 3), "J/(kg K)");
+    row(o, "heat-capacity ratio γ", num(s.gas().gamma()), "–");
+    row(o, "gas constant R_g", num(s.gas().r_gas()), "J/(kg K)");
     let op = s.operating();
-    row(o, "supply total pressure p0", sci(op.p0), "Pa");
-    row(o, "supply total temperature T0", digits(op.t0, 2), "K");
-    row(o, "exit static pressure pe", sci(op.pe), "Pa");
-    row(o, "pressure ratio π_T = p0/pe", digits(op.pi_t(), 5), "–");
+    row(o, "supply total pressure p0", num(op.p0 * 1e-3), "kPa");
+    row(o, "supply total temperature T0", num(op.t0), "K");
+    row(o, "exit static pressure pe", num(op.pe * 1e-3), "kPa");
+    row(o, "pressure ratio π_T = p0/pe", num(op.pi_t()), "–");
     row(o, "fins N", s.fins().to_string(), "");
     if s.is_stepped() {
-        row(o, "tip radii R_j", list(s.tip_radii(), 5), "m");
+        row(o, "tip radii R_j", list(s.tip_radii(), mm), "mm");
     } else {
-        row(o, "seal radius R", digits(s.radius(), 5), "m");
+        row(o, "seal radius R", mm(s.radius()), "mm");
     }
     let geometry = s.geometry();
     if geometry.land() == seal_linear::Land::Inside || geometry.land_normals().is_some() {
@@ -259,19 +274,19 @@ fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
     if let Some(normals) = geometry.land_normals() {
         row(o, "land normals [n_z, n_r] per fin", crate::run::normals_text(normals), "– (absolute (z, r), normalised)");
     }
-    row(o, "fin pitch L", sci(s.pitch()), "m");
-    row(o, "cavity heights s_k", sci_list(s.heights()), "m");
-    row(o, "effective gaps H_j", sci_list(s.gaps()), "m");
+    row(o, "fin pitch L", mm(s.pitch()), "mm");
+    row(o, "cavity heights s_k", list(s.heights(), mm), "mm");
+    row(o, "effective gaps H_j", list(s.gaps(), mm), "mm");
     if let Some(d) = &case.drawing {
         let c: Vec<f64> = d.fins.iter().map(|f| f.clearance).collect();
-        row(o, "clearances c_j (from the drawing)", sci_list(&c), "m");
+        row(o, "clearances c_j (from the drawing)", list(&c, mm), "mm");
     }
     if let Some(h) = geometry.honeycomb() {
-        row(o, "honeycomb cell depth d_k (docs/theory.md §15)", sci_list(h.depths()), "m");
-        row(o, "honeycomb open fraction", digits(h.open_fraction(), 5), "–");
+        row(o, "honeycomb cell depth d_k (docs/theory.md §15)", list(h.depths(), mm), "mm");
+        row(o, "honeycomb open fraction", num(h.open_fraction()), "–");
         row(o, "cell gas", h.process().name().to_owned(), "");
         match h.land_speed() {
-            Some(u) => row(o, "land speed U_land,k (relative to the vibrating part)", list(u, 3), "m/s"),
+            Some(u) => row(o, "land speed U_land,k (relative to the vibrating part)", list(u, num), "m/s"),
             None => row(o, "land speed U_land,k", "not known (ND 0 only)".into(), ""),
         }
     }
@@ -286,16 +301,16 @@ fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
         // A rotation from the drawing is solved as its κ-scaled shape (§13).
         let centre = case.torsion_centres.first().copied().flatten();
         match centre {
-            Some(r) => row(o, "torsion centre r", sci(r), "m (+ toward the low-pressure side)"),
+            Some(r) => row(o, "torsion centre r", mm(r), "mm (+ toward the low-pressure side)"),
             None => row(o, "mode shape", "general (gap and area changes)".into(), "per unit modal amplitude"),
         }
-        row(o, "amplitude", sci(m.amplitude()), if centre.is_some() { "rad" } else { "(modal)" });
+        row(o, "amplitude", num(m.amplitude()), if centre.is_some() { "rad" } else { "(modal)" });
     }
     if case.swirl.iter().any(|&u| u != 0.0) {
-        row(o, "cavity swirl U_k (relative to the vibrating part)", list(&case.swirl, 3), "m/s");
+        row(o, "cavity swirl U_k (relative to the vibrating part)", list(&case.swirl, num), "m/s");
     }
     if let Some(u) = &case.swirl_stationary {
-        row(o, "cavity swirl, stationary frame (estimated, docs/theory.md §9)", list(u, 3), "m/s");
+        row(o, "cavity swirl, stationary frame (estimated, docs/theory.md §9)", list(u, num), "m/s");
     }
     o.push_str("</table>\n");
     let _ = write!(
@@ -323,43 +338,43 @@ fn steady_section(o: &mut String, case: &Case, id: &str) {
     let _ = write!(
         o,
         "<section id=\"{id}\">\n<h2>Steady state</h2>\n<p>Leakage {} kg/s in total ({} kg/(s m) per unit circumference), sound speed a_c = {} m/s (docs/theory.md §1, §8).</p>\n",
-        sci(s.m_dot()),
-        sci(s.m_dot_per_length()),
-        digits(s.a_c(), 3)
+        num(s.m_dot()),
+        num(s.m_dot_per_length()),
+        num(s.a_c())
     );
     let (ratios, choked, gaps) = (s.fin_ratios(), s.choked(), s.gaps());
     let radii = s.tip_radii();
-    o.push_str("<h3>Per fin</h3>\n<table>\n<tr><th>fin</th><th>pressure ratio p<sub>j−1</sub>/p<sub>j</sub></th><th>choked</th><th>effective gap H (m)</th>");
+    o.push_str("<h3>Per fin</h3>\n<table>\n<tr><th>fin</th><th>pressure ratio p<sub>j−1</sub>/p<sub>j</sub></th><th>choked</th><th>effective gap H (mm)</th>");
     if s.is_stepped() {
-        o.push_str("<th>tip radius (m)</th>");
+        o.push_str("<th>tip radius (mm)</th>");
     }
     if case.drawing.is_some() {
-        o.push_str("<th>clearance c (m)</th><th>tip width w (m)</th><th>w/c</th><th>C_d</th><th>μ</th><th>κ</th><th>dH/dc</th>");
+        o.push_str("<th>clearance c (mm)</th><th>tip width w (mm)</th><th>w/c</th><th>C_d</th><th>μ</th><th>κ</th><th>dH/dc</th>");
     }
     o.push_str("</tr>\n");
     for j in 0..n {
         let _ = write!(
             o,
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.4e}</td>",
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
             j + 1,
-            digits(ratios[j], 6),
+            num(ratios[j]),
             if choked[j] { "yes" } else { "no" },
-            gaps[j]
+            mm(gaps[j])
         );
         if s.is_stepped() {
-            let _ = write!(o, "<td>{}</td>", digits(radii[j], 5));
+            let _ = write!(o, "<td>{}</td>", mm(radii[j]));
         }
         if let Some(f) = case.drawing.as_ref().and_then(|d| d.fins.get(j)) {
             let _ = write!(
                 o,
-                "<td>{:.4e}</td><td>{:.4e}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
-                f.clearance,
-                f.tip_width,
-                digits(f.tip_width / f.clearance, 3),
-                digits(f.cd, 5),
-                digits(f.mu, 5),
-                digits(f.kappa, 5),
-                digits(f.gap_sensitivity(), 4)
+                "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
+                mm(f.clearance),
+                mm(f.tip_width),
+                num(f.tip_width / f.clearance),
+                num(f.cd),
+                num(f.mu),
+                num(f.kappa),
+                num(f.gap_sensitivity())
             );
         }
         o.push_str("</tr>\n");
@@ -371,7 +386,7 @@ fn steady_section(o: &mut String, case: &Case, id: &str) {
             let _ = writeln!(o, "<p>{}.</p>", escape(&crate::run::carry_over_text(d)));
         }
     }
-    o.push_str("<h3>Per cavity</h3>\n<table>\n<tr><th>cavity</th><th>p<sub>k</sub> (Pa)</th><th>ρ<sub>k</sub> (kg/m³)</th><th>h′<sub>k</sub></th><th>swirl U<sub>k</sub> (m/s)</th>");
+    o.push_str("<h3>Per cavity</h3>\n<table>\n<tr><th>cavity</th><th>p<sub>k</sub> (kPa)</th><th>ρ<sub>k</sub> (kg/m³)</th><th>h′<sub>k</sub></th><th>swirl U<sub>k</sub> (m/s)</th>");
     if case.swirl_stationary.is_some() {
         o.push_str("<th>estimated U<sub>k</sub>, stationary (m/s)</th>");
     }
@@ -384,18 +399,18 @@ fn steady_section(o: &mut String, case: &Case, id: &str) {
     for k in 0..s.cavities() {
         let _ = write!(
             o,
-            "<tr><td>{}</td><td>{:.6e}</td><td>{}</td><td>{}</td><td>{}</td>",
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
             k + 1,
-            p[k],
-            digits(rho[k], 5),
-            digits(h[k], 6),
-            digits(case.swirl.get(k).copied().unwrap_or(0.0), 3)
+            num(p[k] * 1e-3),
+            num(rho[k]),
+            num(h[k]),
+            num(case.swirl.get(k).copied().unwrap_or(0.0))
         );
         if let Some(u) = case.swirl_stationary.as_ref().and_then(|u| u.get(k)) {
-            let _ = write!(o, "<td>{}</td>", digits(*u, 3));
+            let _ = write!(o, "<td>{}</td>", num(*u));
         }
         if cells {
-            let _ = write!(o, "<td>{}</td>", digits(s.geometry().cell_ratio(k), 5));
+            let _ = write!(o, "<td>{}</td>", num(s.geometry().cell_ratio(k)));
         }
         o.push_str("</tr>\n");
     }
@@ -1019,13 +1034,103 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
         );
     }
     if let Some(u) = r.uncertainty {
-        let _ = write!(
-            o,
-            "<section id=\"{prefix}uncertainty\">\n<h2>Uncertainty</h2>\n<pre>{}</pre>\n</section>\n",
-            escape(&crate::uncertainty::to_text(u))
-        );
+        uncertainty_section(o, u, &format!("{prefix}uncertainty"));
     }
     Ok(())
+}
+
+/// A fraction as a percentage in one format.
+fn percent(p: f64) -> String {
+    format!("{:.1}", 100.0 * p)
+}
+
+/// The Monte Carlo as tables: per mode P(unstable) with its 95 % (Wilson)
+/// interval and the W (and ζ) percentiles; the sensitivity per input with
+/// its change per +1σ, the largest first.
+fn uncertainty_section(o: &mut String, u: &crate::uncertainty::Uncertainty, id: &str) {
+    let counted = u.samples - u.samples_rejected;
+    let why = if u.samples_rejected_by.is_empty() {
+        String::new()
+    } else {
+        let parts: Vec<String> = u.samples_rejected_by.iter().map(|(r, n)| format!("{r}: {n}")).collect();
+        format!(" ({})", parts.join(", "))
+    };
+    let (lo, hi) = u.p_any_unstable_interval95;
+    let _ = write!(
+        o,
+        "<section id=\"{id}\">\n<h2>Uncertainty</h2>\n<p>{} drawn (seed {}), {} left the model{}. P(any mode unstable) = {} % (95 % Wilson interval {} to {} %) over the {} counted.</p>\n",
+        crate::output::count(u.samples, "sample", "samples"),
+        u.seed,
+        u.samples_rejected,
+        escape(&why),
+        percent(u.p_any_unstable),
+        percent(lo),
+        percent(hi),
+        counted
+    );
+    let zeta = u.modes.iter().any(|m| m.zeta_p50.is_some());
+    o.push_str("<table>\n<tr><th>ND</th><th>f (Hz)</th><th>P(unstable) (%)</th><th>95 % interval (%)</th><th>W p5 (J)</th><th>W p50 (J)</th><th>W p95 (J)</th>");
+    if zeta {
+        o.push_str("<th>ζ p5</th><th>ζ p50</th><th>ζ p95</th>");
+    }
+    o.push_str("</tr>\n");
+    for m in &u.modes {
+        let k = (m.p_unstable * counted as f64).round() as usize;
+        let (a, b) = crate::uncertainty::wilson(k, counted);
+        let _ = write!(
+            o,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{} – {}</td><td>{}</td><td>{}</td><td>{}</td>",
+            m.nd,
+            digits(m.frequency, 3),
+            percent(m.p_unstable),
+            percent(a),
+            percent(b),
+            sci(m.w_p5),
+            sci(m.w_p50),
+            sci(m.w_p95)
+        );
+        if zeta {
+            let _ = write!(o, "<td>{}</td><td>{}</td><td>{}</td>", opt(m.zeta_p5), opt(m.zeta_p50), opt(m.zeta_p95));
+        }
+        o.push_str("</tr>\n");
+    }
+    o.push_str("</table>\n");
+    if u.sensitivity.is_empty() {
+        o.push_str("</section>\n");
+        return;
+    }
+    let zeta = u.sensitivity.iter().any(|s| s.zeta_per_sd.is_some());
+    let _ = write!(
+        o,
+        "<h3>Sensitivity of ND {} at {} Hz (the least stable mode)</h3>\n<table>\n<tr><th class=\"l\">input</th><th class=\"l\">unit</th><th>nominal</th><th>σ</th><th>5 %</th><th>95 %</th><th>W at 5 % (J)</th><th>W at 95 % (J)</th><th>ΔW per +1σ (J)</th>{}</tr>\n",
+        u.sensitivity_mode.0,
+        digits(u.sensitivity_mode.1, 3),
+        if zeta { "<th>Δζ per +1σ</th>" } else { "" }
+    );
+    let key = |s: &crate::uncertainty::Sensitivity| if zeta { s.zeta_per_sd } else { s.w_per_sd }.map_or(0.0, f64::abs);
+    let mut rows: Vec<&crate::uncertainty::Sensitivity> = u.sensitivity.iter().collect();
+    rows.sort_by(|a, b| key(b).total_cmp(&key(a)));
+    for s in rows {
+        let (unit, k) = crate::uncertainty::shown_unit_of(&s.input);
+        let _ = write!(
+            o,
+            "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
+            escape(&s.input),
+            unit,
+            num(s.nominal * k),
+            num(s.sd * k),
+            num(s.low * k),
+            num(s.high * k),
+            opt(s.w_low),
+            opt(s.w_high),
+            opt(s.w_per_sd)
+        );
+        if zeta {
+            let _ = write!(o, "<td>{}</td>", opt(s.zeta_per_sd));
+        }
+        o.push_str("</tr>\n");
+    }
+    o.push_str("</table>\n<p>One input at a time at its 5 % and 95 % quantiles, the others nominal; the change per +1σ is the secant across the two (to the nominal point where one end left the model, shown “–”) times the input's standard deviation σ. The largest first.</p>\n</section>\n");
 }
 
 fn provenance(o: &mut String, case: &Case, run: &RunResult, case_text: &str) {

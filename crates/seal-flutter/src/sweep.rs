@@ -375,28 +375,44 @@ pub fn crossings(s: &Sweep) -> Vec<Crossing> {
     out
 }
 
-/// The sweep section of the text report: W per (point, ND) and the flips.
+/// Modes per block of the sweep's text table (12 + 14 columns each: six
+/// fit 100 columns).
+const SWEEP_TEXT_MODES: usize = 6;
+
+/// The sweep section of the text report: W per (point, ND), six modes per
+/// block, and the flips.
 pub fn to_text(s: &Sweep) -> String {
     let mut o = format!("\noperating line ({} points), W (J) per mode; * unstable\n", s.points.len());
     let nds: Vec<i32> =
         s.points.iter().find(|p| !p.modes.is_empty()).map_or_else(Vec::new, |p| p.modes.iter().map(|m| m.nd).collect());
-    o += &format!("  {:>10}", format!("speed ({})", s.speed_unit));
-    for nd in &nds {
-        o += &format!(" {:>13}", format!("ND {nd}"));
-    }
-    o += "\n";
-    for p in &s.points {
-        o += &format!("  {:>10}", run::digits(p.speed, 1));
-        match &p.error {
-            Some(e) => o += &format!(" error: {e}"),
-            None => {
-                for m in &p.modes {
-                    let star = if m.verdict == Verdict::Unstable { "*" } else { " " };
-                    o += &format!(" {:>+12.4e}{star}", m.work_per_cycle);
-                }
-            }
+    // Six modes per block keep every line within 100 columns.
+    // (One empty block when no point has modes: the speeds alone.)
+    let starts: Vec<usize> = (0..nds.len().max(1)).step_by(SWEEP_TEXT_MODES).collect();
+    let blocks = starts.into_iter().map(|i| i.min(nds.len())..(i + SWEEP_TEXT_MODES).min(nds.len()));
+    for (b, range) in blocks.enumerate() {
+        if b > 0 {
+            o += "\n";
+        }
+        o += &format!("  {:>10}", format!("speed ({})", s.speed_unit));
+        for nd in &nds[range.clone()] {
+            o += &format!(" {:>13}", format!("ND {nd}"));
         }
         o += "\n";
+        for p in &s.points {
+            let mut line = format!("  {:>10}", run::digits(p.speed, 1));
+            match &p.error {
+                Some(e) if b == 0 => line += &format!(" error: {e}"),
+                Some(_) => line += " error (above)",
+                None => {
+                    for m in p.modes.get(range.clone()).unwrap_or_default() {
+                        let star = if m.verdict == Verdict::Unstable { "*" } else { " " };
+                        line += &format!(" {:>+12.4e}{star}", m.work_per_cycle);
+                    }
+                }
+            }
+            o += line.trim_end();
+            o += "\n";
+        }
     }
     if s.flips.is_empty() {
         o += "  no verdict changes along the line\n";

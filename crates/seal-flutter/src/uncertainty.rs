@@ -77,6 +77,17 @@ impl Dist {
         }
     }
 
+    /// The standard deviation of the input: sd; (high − low)/√12; and
+    /// median·e^(σ²/2)·√(e^(σ²) − 1) for the lognormal.
+    pub fn sd(&self) -> f64 {
+        match *self {
+            Dist::Normal { sd, .. } => sd,
+            // Halves first: high − low overflows for ±1e308.
+            Dist::Uniform { low, high } => (0.5 * high - 0.5 * low) / 3f64.sqrt(),
+            Dist::Lognormal { median, sigma } => median * (0.5 * sigma * sigma).exp() * (sigma * sigma).exp_m1().sqrt(),
+        }
+    }
+
     /// The 5 % and 95 % quantiles (the ends of a tornado bar).
     pub fn p5_p95(&self) -> (f64, f64) {
         match *self {
@@ -176,6 +187,17 @@ impl Input {
             Input::TorsionCentre | Input::TorsionCentreRadius => "m",
             Input::GapFactor | Input::GapFactorOf(_) | Input::CellDepthFactor | Input::OpenFraction => "-",
         }
+    }
+}
+
+/// The unit the tables show the input named `name` in, and the factor from
+/// its SI value: pressures in kPa and lengths in mm (the units of the
+/// report's inputs table), the others as given.
+pub fn shown_unit_of(name: &str) -> (&'static str, f64) {
+    match unit_of(name) {
+        "Pa" => ("kPa", 1e-3),
+        "m" => ("mm", 1e3),
+        unit => (unit, 1.0),
     }
 }
 
@@ -309,8 +331,12 @@ pub struct ModeStats {
     pub zeta_p95: Option<f64>,
 }
 
-/// One bar of the tornado: the least stable nominal mode's W with one input
-/// at its 5 % and 95 % quantiles, the others nominal.
+/// One bar of the tornado: the least stable nominal mode's W (and ζ) with
+/// one input at its 5 % and 95 % quantiles, the others nominal, and the
+/// change per +1σ of the input: the secant slope across the bar times the
+/// input's standard deviation, (W(x₉₅) − W(x₅))/(x₉₅ − x₅)·σ (from the
+/// nominal point to the one end that evaluated, where the other left the
+/// model).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Sensitivity {
     /// The input.
@@ -319,10 +345,36 @@ pub struct Sensitivity {
     pub low: f64,
     /// Its 95 % quantile.
     pub high: f64,
+    /// Its nominal value (mean, midpoint or median).
+    pub nominal: f64,
+    /// Its standard deviation σ, in the input's unit.
+    pub sd: f64,
     /// W at `low`, J (`None` if that input leaves the model).
     pub w_low: Option<f64>,
     /// W at `high`, J.
     pub w_high: Option<f64>,
+    /// ζ at `low` (with a modal inertia or mass).
+    pub zeta_low: Option<f64>,
+    /// ζ at `high`.
+    pub zeta_high: Option<f64>,
+    /// ΔW per +1σ of the input, J (`None` where both ends left the model).
+    pub w_per_sd: Option<f64>,
+    /// Δζ per +1σ of the input (with a modal inertia or mass).
+    pub zeta_per_sd: Option<f64>,
+}
+
+/// The change per +1σ of a quantity `y` across a bar: the secant from the
+/// 5 % to the 95 % quantile, or from the nominal point to the one end that
+/// evaluated, times σ.
+fn per_sd(x: (f64, f64, f64), y: (Option<f64>, Option<f64>, Option<f64>), sd: f64) -> Option<f64> {
+    let (lo, nom, hi) = x;
+    let slope = match y {
+        (Some(a), _, Some(b)) => (b - a) / (hi - lo),
+        (Some(a), Some(n), None) => (n - a) / (nom - lo),
+        (None, Some(n), Some(b)) => (b - n) / (hi - nom),
+        _ => return None,
+    };
+    Some(slope * sd).filter(|v| v.is_finite())
 }
 
 /// The result of `run --samples`.
@@ -523,10 +575,9 @@ pub fn monte_carlo(
             }
         })
         .collect();
-    // The tornado: the least stable nominal mode, one input at a time.
-    let worst = (0..nm)
-        .max_by(|&a, &b| nominal.modes[a].work_per_cycle.total_cmp(&nominal.modes[b].work_per_cycle))
-        .unwrap_or(0);
+    // The tornado: the decision's least stable nominal mode (by its
+    // amplitude-free measure, crate::decision), one input at a time.
+    let worst = crate::decision::Decision::of(&nominal_case, &nominal, None).least_stable.map_or(0, |l| l.index);
     let sensitivity = entries
         .iter()
         .map(|(input, d)| {
@@ -534,10 +585,31 @@ pub fn monte_carlo(
             let at = |x: f64| {
                 evaluate(&nominal_case, &[input.edit(x)])
                     .ok()
-                    .and_then(|r| r.get(worst).map(|m| m.0))
-                    .filter(|w| w.is_finite())
+                    .and_then(|r| r.get(worst).copied())
+                    .filter(|m| m.0.is_finite())
             };
-            Sensitivity { input: input.name(), low, high, w_low: at(low), w_high: at(high) }
+            let (a, b) = (at(low), at(high));
+            let (nominal, sd) = (d.nominal(), d.sd());
+            let x = (low, nominal, high);
+            let (w_low, w_high) = (a.map(|m| m.0), b.map(|m| m.0));
+            let (zeta_low, zeta_high) = (a.and_then(|m| m.1), b.and_then(|m| m.1));
+            // Where one end left the model, the secant runs from the
+            // input's own nominal value (which need not be the case's).
+            let mid = if a.is_none() || b.is_none() { at(nominal) } else { None };
+            let (w0, z0) = (mid.map(|m| m.0), mid.and_then(|m| m.1));
+            Sensitivity {
+                input: input.name(),
+                low,
+                high,
+                nominal,
+                sd,
+                w_low,
+                w_high,
+                zeta_low,
+                zeta_high,
+                w_per_sd: per_sd(x, (w_low, w0, w_high), sd),
+                zeta_per_sd: per_sd(x, (zeta_low, z0, zeta_high), sd),
+            }
         })
         .collect();
     let sensitivity_mode = nominal.modes.get(worst).map_or((0, 0.0), |m| (m.nd, m.frequency));
@@ -554,13 +626,12 @@ pub fn monte_carlo(
     })
 }
 
-/// The uncertainty section of the text report.
+/// The uncertainty section of the text report (within 100 columns): the
+/// per-mode statistics, the ζ percentiles where the case gives them, and
+/// the sensitivity table.
 pub fn to_text(u: &Uncertainty) -> String {
     let d = |x: f64| format!("{x:+.4e}");
-    // ζ percentiles when the case gives a modal inertia or mass.
-    let zeta = u.modes.iter().any(|m| m.zeta_p50.is_some());
-    let zeta_head =
-        if zeta { format!(" {:>12} {:>12} {:>12}", "zeta p5", "zeta p50", "zeta p95") } else { String::new() };
+    let opt = |z: Option<f64>| z.map_or_else(|| "-".to_owned(), d);
     // Why samples left the model, when any did.
     let why = if u.samples_rejected_by.is_empty() {
         String::new()
@@ -568,28 +639,24 @@ pub fn to_text(u: &Uncertainty) -> String {
         let parts: Vec<String> = u.samples_rejected_by.iter().map(|(r, n)| format!("{r}: {n}")).collect();
         format!(" ({})", parts.join(", "))
     };
-    let mut o = format!(
-        "\nuncertainty: {} (seed {}), {} left the model{why}\n  {:>4} {:>10} {:>11} {:>9} {:>12} {:>12} {:>12}{zeta_head}\n",
-        crate::output::count(u.samples, "sample", "samples"),
-        u.seed,
-        u.samples_rejected,
-        "ND",
-        "f (Hz)",
-        "P(unstable)",
-        "+-",
-        "W p5 (J)",
-        "W p50 (J)",
-        "W p95 (J)"
+    let mut o = crate::output::wrap(
+        &format!(
+            "uncertainty: {} (seed {}), {} left the model{why}",
+            crate::output::count(u.samples, "sample", "samples"),
+            u.seed,
+            u.samples_rejected
+        ),
+        100,
+        0,
     );
-    let opt = |z: Option<f64>| z.map_or_else(|| "-".to_owned(), d);
+    o.insert(0, '\n');
+    o += &format!(
+        "  {:>4} {:>9} {:>11} {:>7} {:>11} {:>11} {:>11}\n",
+        "ND", "f (Hz)", "P(unstable)", "+-", "W p5 (J)", "W p50 (J)", "W p95 (J)"
+    );
     for m in &u.modes {
-        let z = if zeta {
-            format!(" {:>12} {:>12} {:>12}", opt(m.zeta_p5), opt(m.zeta_p50), opt(m.zeta_p95))
-        } else {
-            String::new()
-        };
         o += &format!(
-            "  {:>4} {:>10} {:>11.4} {:>9.4} {:>12} {:>12} {:>12}{z}\n",
+            "  {:>4} {:>9} {:>11.4} {:>7.4} {:>11} {:>11} {:>11}\n",
             m.nd,
             run::digits(m.frequency, 2),
             m.p_unstable,
@@ -599,23 +666,53 @@ pub fn to_text(u: &Uncertainty) -> String {
             d(m.w_p95)
         );
     }
-    o += &format!(
-        "sensitivity of W (ND {} at {} Hz), one input at a time at its 5 % and 95 % quantiles\n",
-        u.sensitivity_mode.0,
-        run::digits(u.sensitivity_mode.1, 2)
+    // ζ percentiles when the case gives a modal inertia or mass.
+    if u.modes.iter().any(|m| m.zeta_p50.is_some()) {
+        o += &format!("  {:>4} {:>9} {:>11} {:>11} {:>11}\n", "ND", "f (Hz)", "zeta p5", "zeta p50", "zeta p95");
+        for m in &u.modes {
+            o += &format!(
+                "  {:>4} {:>9} {:>11} {:>11} {:>11}\n",
+                m.nd,
+                run::digits(m.frequency, 2),
+                opt(m.zeta_p5),
+                opt(m.zeta_p50),
+                opt(m.zeta_p95)
+            );
+        }
+    }
+    o += &crate::output::wrap(
+        &format!(
+            "sensitivity of ND {} at {} Hz (the least stable mode), one input at a time at its 5 % and 95 % quantiles; per +1sd: the secant across them times the input's standard deviation",
+            u.sensitivity_mode.0,
+            run::digits(u.sensitivity_mode.1, 2)
+        ),
+        100,
+        0,
     );
-    let cell = |w: Option<f64>| w.map_or_else(|| "(left the model)".to_owned(), d);
+    let zeta = u.sensitivity.iter().any(|s| s.zeta_per_sd.is_some());
     // The name column fits the longest name (torsion_centre_radius).
     let width = u.sensitivity.iter().map(|s| s.input.chars().count()).max().unwrap_or(0).max(15);
+    let zeta_head = if zeta { format!(" {:>11}", "dzeta/+1sd") } else { String::new() };
+    o += &format!(
+        "  {:<width$} {:<4} {:>10} {:>10} {:>11} {:>11} {:>11}{zeta_head}\n",
+        "input", "unit", "5 %", "95 %", "W at 5 %", "W at 95 %", "dW/+1sd (J)"
+    );
     for s in &u.sensitivity {
+        let z = if zeta { format!(" {:>11}", opt(s.zeta_per_sd)) } else { String::new() };
+        let (unit, k) = shown_unit_of(&s.input);
         o += &format!(
-            "  {:<width$} {:>12} .. {:<12} W {} .. {}\n",
+            "  {:<width$} {:<4} {:>10} {:>10} {:>11} {:>11} {:>11}{z}\n",
             s.input,
-            run::digits(s.low, 4),
-            run::digits(s.high, 4),
-            cell(s.w_low),
-            cell(s.w_high)
+            unit,
+            crate::output::sig(s.low * k, 5),
+            crate::output::sig(s.high * k, 5),
+            opt(s.w_low),
+            opt(s.w_high),
+            opt(s.w_per_sd)
         );
+    }
+    if u.sensitivity.iter().any(|s| s.w_low.is_none() || s.w_high.is_none()) {
+        o += "  (-: at that quantile the case left the model)\n";
     }
     o
 }
@@ -631,6 +728,19 @@ mod tests {
         assert!((lo - 0.8355146).abs() < 1e-6 && (hi - 1.1644854).abs() < 1e-6);
         assert_eq!(Dist::Uniform { low: 0.0, high: 10.0 }.p5_p95(), (0.5, 9.5));
         assert!(Dist::Normal { mean: 1.0, sd: 0.0 }.check("p0").is_err());
+        // σ: the normal's sd; (b − a)/√12; the lognormal's
+        // m·e^(σ²/2)·√(e^(σ²) − 1) (m = 300, σ = 0.05: 15.0282 K).
+        assert_eq!(n.sd(), 0.1);
+        assert!((Dist::Uniform { low: 0.0, high: 12.0 }.sd() - 12f64.sqrt()).abs() < 1e-12);
+        let ln = Dist::Lognormal { median: 300.0, sigma: 0.05 }.sd();
+        assert!(
+            (ln - 300.0 * 0.00125f64.exp() * 0.0025f64.exp_m1().sqrt()).abs() < 1e-9 && (ln - 15.0282).abs() < 1e-4
+        );
+        // Per +1σ: the secant across the bar, or to the nominal point.
+        assert_eq!(per_sd((0.0, 1.0, 2.0), (Some(1.0), Some(2.0), Some(5.0)), 0.5), Some(1.0));
+        assert_eq!(per_sd((0.0, 1.0, 2.0), (None, Some(2.0), Some(5.0)), 0.5), Some(1.5));
+        assert_eq!(per_sd((0.0, 1.0, 2.0), (Some(1.0), Some(2.0), None), 0.5), Some(0.5));
+        assert_eq!(per_sd((0.0, 1.0, 2.0), (None, Some(2.0), None), 0.5), None);
         assert!(Dist::Uniform { low: 2.0, high: 1.0 }.check("p0").is_err());
         assert!(Dist::Lognormal { median: -1.0, sigma: 0.1 }.check("t0").is_err());
     }

@@ -147,11 +147,15 @@ fn default_run_reports_every_nodal_diameter() {
     let text = String::from_utf8(o.stdout).unwrap();
     // The decision first: the verdict, the unstable modes and the least
     // stable mode by W per rad² (the paper seal's ND 6: +104.03 J/rad²).
-    let first = text.lines().find(|l| l.starts_with("decision: ")).unwrap();
+    // (Lines wrap at 100 columns, continued with an indent.)
+    let joined = text.replace("\n    ", " ").replace("\n  ", " ");
+    let first = joined.lines().find(|l| l.starts_with("decision: ")).unwrap();
     assert!(first.starts_with("decision: UNSTABLE: 15 of 21 modes unstable; least stable ND 6"), "{first}");
     assert!(first.contains("W/a^2 = +1.04029e2 J/rad^2"), "{first}");
+    assert!(text.lines().all(|l| l.chars().count() <= 100), "{text}");
     assert!(text.find("decision: ").unwrap() < text.find("steady state").unwrap(), "{text}");
-    assert!(text.contains("2.871912"), "h' in the report");
+    let h = text.lines().find(|l| l.contains("h' = 1 + g(pi_s) + g(pi_c)")).unwrap();
+    assert!(h.ends_with(" 2.87191 -"), "h' in the report: {h}");
     assert!(!text.contains("NaN"));
     let v = json(&["run", "--json"]);
     let s = &v["steady"];

@@ -90,7 +90,9 @@ fn the_structures_damping_decides_and_the_headline_says_so() {
     assert!((l["damping_ratio"].as_f64().unwrap() + 1.3974e-6).abs() < 5e-11, "{l}");
     assert!((l["net_damping_ratio"].as_f64().unwrap() - (0.002 - 1.3974e-6)).abs() < 5e-11, "{l}");
     let text = String::from_utf8(run(&["run", &case]).stdout).unwrap();
-    let line = text.lines().find(|l| l.starts_with("decision: ")).unwrap();
+    // (Lines wrap at 100 columns, continued with an indent.)
+    let joined = text.replace("\n    ", " ").replace("\n  ", " ");
+    let line = joined.lines().find(|l| l.starts_with("decision: ")).unwrap();
     assert!(line.starts_with("decision: STABLE with the structure's damping zeta_s = 0.0020"), "{line}");
     assert!(line.contains("0 of 21 modes unstable (15 aerodynamically, W > 0)"), "{line}");
     // A structure too weakly damped: ζ_s = 1e-7 leaves ND 6 unstable net.

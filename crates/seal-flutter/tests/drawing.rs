@@ -241,8 +241,8 @@ fn interlocking_fins_have_no_carry_over_and_the_swirl_estimate_uses_the_clearanc
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("effective gaps from the drawing") && text.contains("kappa"), "{text}");
     // The rotation keeps its centre and its unit, though it is solved as a shape.
-    assert!(text.contains("torsion centre r                 -9.525000e-3 m (r/L = -3.0000)"), "{text}");
-    assert!(text.contains("amplitude                            1.000e-3 rad"), "{text}");
+    assert!(text.contains("torsion centre r                     -9.52500 mm (r/L = -3.0000)"), "{text}");
+    assert!(text.contains("amplitude                            0.001000 rad"), "{text}");
 }
 
 #[test]

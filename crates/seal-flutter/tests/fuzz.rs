@@ -84,7 +84,7 @@ fn execute(args: &[String]) -> Result<String, String> {
 /// ND 0, without a modal inertia, for N fins or general shapes, in a failed
 /// row); a null anywhere else is a number that went missing (serde_json
 /// writes NaN and ±inf as null).
-const NULLABLE: [&str; 41] = [
+const NULLABLE: &[&str] = &[
     "stability",
     "least_stable",
     "net_damping_ratio",
@@ -116,6 +116,10 @@ const NULLABLE: [&str; 41] = [
     "zeta_p95",
     "w_low",
     "w_high",
+    "zeta_low",
+    "zeta_high",
+    "w_per_sd",
+    "zeta_per_sd",
     "error",
     "nd",
     "frequency",

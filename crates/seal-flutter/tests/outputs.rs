@@ -193,3 +193,25 @@ fn a_folder_or_a_link_to_one_is_refused() {
     rejected(&["run", "--svg", dir.to_str().unwrap()], &["--svg", "is a folder"]);
     rejected(&["run", "--svg", link.to_str().unwrap()], &["--svg", "links to the folder"]);
 }
+
+#[test]
+fn run_text_fits_100_columns_and_starts_with_the_decision_on_every_example() {
+    let files = seal_flutter::screen::collect(&[std::path::PathBuf::from("../../examples")]).unwrap();
+    assert!(files.len() >= 15);
+    // (The binary runs in the workspace's root.)
+    let rel = |f: &std::path::PathBuf| f.strip_prefix("../../").unwrap().display().to_string();
+    let mut cases: Vec<Vec<String>> = files.iter().map(|f| vec!["run".into(), rel(f)]).collect();
+    cases.push(["run", "examples/uncertainty.toml", "--samples", "32"].map(String::from).to_vec());
+    for args in &cases {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = run(&args);
+        assert!(o.status.success(), "{args:?}");
+        let text = String::from_utf8(o.stdout).unwrap();
+        for line in text.lines() {
+            assert!(line.chars().count() <= 100, "{args:?}: {} columns: {line}", line.chars().count());
+            assert!(line == line.trim_end(), "{args:?}: trailing blanks: {line:?}");
+        }
+        let first = text.lines().position(|l| l.starts_with("decision: ")).unwrap();
+        assert!(first <= 4, "{args:?}: the decision comes first");
+    }
+}

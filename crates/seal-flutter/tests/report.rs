@@ -377,14 +377,15 @@ fn the_drawing_and_the_mode_shapes_are_in_the_report() {
     // 1.1838).
     let (_, html) = report_of(&["run", "examples/from-drawing.toml"], "drawing.html");
     assert!(html.contains(
-        "<th>clearance c (m)</th><th>tip width w (m)</th><th>w/c</th><th>C_d</th><th>μ</th><th>κ</th><th>dH/dc</th>"
+        "<th>clearance c (mm)</th><th>tip width w (mm)</th><th>w/c</th><th>C_d</th><th>μ</th><th>κ</th><th>dH/dc</th>"
     ));
-    assert!(html.contains("<td>3.0000e-4</td><td>1.5000e-4</td><td>0.500</td><td>0.65390</td><td>1.00000</td><td>1.00801</td><td>0.6591</td></tr>"));
-    assert!(html.contains("<td>0.65390</td><td>1.40318</td><td>1.29016</td><td>1.1838</td></tr>"));
+    // Five significant digits in every column, lengths in mm.
+    assert!(html.contains("<td>0.30000</td><td>0.15000</td><td>0.50000</td><td>0.65390</td><td>1.0000</td><td>1.0080</td><td>0.65914</td></tr>"));
+    assert!(html.contains("<td>0.65390</td><td>1.4032</td><td>1.2902</td><td>1.1838</td></tr>"));
     // Its rotation about r = -3L keeps its centre in the inputs and is shown
     // as the shape it is solved as: δH_1 = dH/dc (r − ξ_1) = 0.659139 ×
     // (−3L + 1.5L) = −3.13915e-3 m with L = 3.175 mm, δA_1 = L(r + L) = −2.01612e-5.
-    assert!(html.contains("<tr><th class=\"l\">torsion centre r</th><td>-9.52500e-3</td>"));
+    assert!(html.contains("<tr><th class=\"l\">torsion centre r</th><td>-9.5250</td><td class=\"l\">mm (+ toward the low-pressure side)</td>"));
     assert!(html.contains("<td class=\"l\">torsion about r = -9.52500e-3 m</td><td>-3.13915e-3</td>"), "{html}");
     assert!(html.contains("<td>-2.01612e-5</td>"));
     // A stepped seal's rotation about (z_c, r_c) = (−2L, 0.10 m): δH_j = z_c − ξ_j
@@ -442,7 +443,7 @@ fn an_estimated_swirl_is_shown_in_both_frames() {
         "<tr><th class=\"l\">cavity swirl, stationary frame (estimated, docs/theory.md §9)</th><td>74.230, 86.396, 93.859, 98.443</td><td class=\"l\">m/s</td></tr>"
     ));
     assert!(html.contains("<th>estimated U<sub>k</sub>, stationary (m/s)</th>"));
-    assert!(html.contains("<td>-105.770</td><td>74.230</td></tr>"), "cavity 1: 74.230 - 180 m/s relative");
+    assert!(html.contains("<td>-105.77</td><td>74.230</td></tr>"), "cavity 1: 74.230 - 180 m/s relative");
     // Without an estimate neither appears.
     let (_, plain) = report_of(&["run", "examples/four-fin.toml"], "plain-swirl.html");
     assert!(!plain.contains("stationary"));

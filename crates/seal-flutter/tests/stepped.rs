@@ -150,7 +150,7 @@ fn a_fin_facing_a_riser_makes_a_rotation_depend_on_the_centres_radius() {
         "{text}"
     );
     assert!(
-        text.contains("gap change dH_j (+ opening)    -3.950000e-3, -1.185000e-2, 2.000000e-2, -2.765000e-2 m"),
+        text.contains("gap change dH_j (m, + opening) -3.950000e-3, -1.185000e-2, 2.000000e-2, -2.765000e-2\n"),
         "{text}"
     );
     // map --r-range rotates about (r/L · L, r_c) there too: its row at the
@@ -175,11 +175,11 @@ fn the_example_prints_the_shape_it_used() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("stepped seal (docs/theory.md section 14)"), "{text}");
-    assert!(text.contains("tip radii R_j                  0.12000, 0.12200, 0.12400, 0.12600 m"), "{text}");
+    assert!(text.contains("tip radii R_j (mm)             120.000, 122.000, 124.000, 126.000\n"), "{text}");
     // δH_j = z_c − ξ_j = −2L − (−1.5L …) and δA_k = Δr u_z(m_k) − L u_r(m_k) at r_c = 0.10 m:
     // cavity 1: 0.002·(−(0.121 − 0.10)) − L·(−L − (−2L)) = −4.2e-5 − 6.241e-5 = −1.0441e-4.
-    assert!(text.contains("gap change dH_j (+ opening)    -3.950000e-3, -1.185000e-2, -1.975000e-2, -2.765000e-2 m"));
-    assert!(text.contains("area change dA_k (chord rule)  -1.044100e-4, -1.708200e-4, -2.372300e-4 m^2/m"));
+    assert!(text.contains("gap change dH_j (m, + opening) -3.950000e-3, -1.185000e-2, -1.975000e-2, -2.765000e-2\n"));
+    assert!(text.contains("area change dA_k (m^2/m)       -1.044100e-4, -1.708200e-4, -2.372300e-4\n"));
 }
 
 #[test]
@@ -331,7 +331,7 @@ fn the_centres_radius_is_an_uncertain_input_of_a_stepped_seal() {
     // The text's name column fits the name.
     let o = run(&["run", &case_with("u.toml", &(mode(0.12) + u)), "--samples", "64", "--seed", "3"]);
     let text = String::from_utf8_lossy(&o.stdout);
-    assert!(text.contains("\n  torsion_centre_radius       0.1020 .. 0.1380       W "), "{text}");
+    assert!(text.contains("\n  torsion_centre_radius mm       102.00     138.00 "), "{text}");
     // On a straight seal it would change nothing: refused; a fin facing a
     // riser makes it count again.
     let straight = mode(0.12).replace("tip_radii = [0.120, 0.122, 0.124, 0.126]", "radius = 0.12") + u;
