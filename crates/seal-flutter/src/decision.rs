@@ -460,11 +460,11 @@ impl Decision {
         let mut v = Vec::new();
         if let Some(f) = &self.nearest_swirl_flip {
             v.push(format!(
-                "nearest flip: W of ND {} at {} Hz changes sign at a uniform swirl of {:+.1} m/s (the case's: {:+.1} m/s{})",
+                "nearest flip: W of ND {} at {} Hz changes sign at a uniform swirl of {:+.1} m/s (the case's: {} m/s{})",
                 f.nd,
                 digits(f.frequency, 3),
                 f.critical_swirl,
-                f.case_swirl,
+                digits(f.case_swirl, 1),
                 if f.within_0_3_a_c { ", within 0.3 a_c of it" } else { "" }
             ));
         }

@@ -329,8 +329,10 @@ pub fn to_text(rows: &[ScreenRow]) -> String {
     }
     let failed = rows.iter().filter(|r| r.error.is_some()).count();
     let unstable = rows.iter().filter(|r| r.verdict == Some("unstable")).count();
+    // The zeta column is net of ζ_s where given: said once.
+    let zeta_note = if by.starts_with("zeta") { "" } else { "; zeta is net of zeta_s where given" };
     o += &format!(
-        "{}: {unstable} unstable, {failed} failed (unstable first, then ranked by {by}; zeta is net of zeta_s where given)\n",
+        "{}: {unstable} unstable, {failed} failed (unstable first, then ranked by {by}{zeta_note})\n",
         crate::output::count(rows.len(), "seal", "seals")
     );
     o
