@@ -650,17 +650,21 @@ pub fn to_text(u: &Uncertainty) -> String {
         0,
     );
     o.insert(0, '\n');
+    // P(unstable) with its 95 % Wilson interval (at 0 of n a standard
+    // error of 0 would claim certainty; the interval's upper end does not).
+    let counted = u.samples - u.samples_rejected;
     o += &format!(
-        "  {:>4} {:>9} {:>11} {:>7} {:>11} {:>11} {:>11}\n",
-        "ND", "f (Hz)", "P(unstable)", "+-", "W p5 (J)", "W p50 (J)", "W p95 (J)"
+        "  {:>4} {:>9} {:>11} {:>15} {:>11} {:>11} {:>11}\n",
+        "ND", "f (Hz)", "P(unstable)", "95 % interval", "W p5 (J)", "W p50 (J)", "W p95 (J)"
     );
     for m in &u.modes {
+        let (lo, hi) = wilson((m.p_unstable * counted as f64).round() as usize, counted);
         o += &format!(
-            "  {:>4} {:>9} {:>11.4} {:>7.4} {:>11} {:>11} {:>11}\n",
+            "  {:>4} {:>9} {:>11.4} {:>15} {:>11} {:>11} {:>11}\n",
             m.nd,
             run::digits(m.frequency, 2),
             m.p_unstable,
-            m.p_unstable_stderr,
+            format!("{lo:.4} - {hi:.4}"),
             d(m.w_p5),
             d(m.w_p50),
             d(m.w_p95)
