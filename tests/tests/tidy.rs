@@ -228,3 +228,117 @@ fn every_published_crate_has_its_readme_and_stays_inside_its_folder() {
         }
     }
 }
+
+/// Source files over [`MAX_FILE_LINES`] lines and functions over
+/// [`MAX_FN_LINES`], each with the length it may not exceed: a ratchet.
+/// Issue 40 splits them by concept; an entry leaves the list when its item
+/// fits, and no new one may join it.
+const MAX_FILE_LINES: usize = 600;
+const MAX_FN_LINES: usize = 120;
+const LONG_FILES: &[(&str, usize)] = &[
+    ("crates/seal-linear/src/any_fins.rs", 808),
+    ("crates/seal-linear/src/labyrinth.rs", 800),
+    ("crates/seal-flutter-py/src/lib.rs", 784),
+    ("crates/seal-flutter/src/case/schema.rs", 697),
+    ("crates/seal-transient/src/wave.rs", 647),
+    ("crates/seal-flow/src/discharge.rs", 629),
+];
+const LONG_FNS: &[(&str, &str, usize)] = &[
+    ("crates/seal-paper/src/reference.rs", "generate", 349),
+    ("crates/seal-flutter/src/validity.rs", "check", 197),
+    ("crates/seal-flutter/src/case/modes.rs", "modes_of", 192),
+    ("crates/seal-flutter/src/calibrate.rs", "calibrate", 179),
+    ("crates/seal-flutter/src/case.rs", "validate_from", 172),
+    ("crates/seal-plot/src/campbell.rs", "campbell_chart", 158),
+    ("crates/seal-transient/src/wave.rs", "residual", 155),
+    ("crates/seal-flutter/src/sweep.rs", "evaluate", 150),
+    ("crates/seal-flutter/src/cli/cmd_run.rs", "cmd_run", 144),
+    ("crates/seal-flutter/src/case/drawing.rs", "drawing", 143),
+    ("crates/seal-transient/src/chain.rs", "simulate_multi_with_gaps", 130),
+    ("crates/seal-flutter/src/report.rs", "case_body", 129),
+    ("crates/seal-flutter/src/uncertainty.rs", "monte_carlo", 127),
+];
+
+/// Every function of `text` (rustfmt's layout: the closing brace at the
+/// signature's indent) as (name, lines from signature to closing brace).
+fn functions(text: &str) -> Vec<(String, usize)> {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut out = Vec::new();
+    for (i, line) in lines.iter().enumerate() {
+        let body = line.trim_start();
+        let indent = &line[..line.len() - body.len()];
+        let rest = ["pub(crate) ", "pub(super) ", "pub "].iter().find_map(|p| body.strip_prefix(p)).unwrap_or(body);
+        let rest = rest.strip_prefix("const ").unwrap_or(rest);
+        let Some(sig) = rest.strip_prefix("fn ") else { continue };
+        if line.trim_end().ends_with(';') {
+            continue;
+        }
+        let name: String = sig.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+        let close = format!("{indent}}}");
+        if let Some(end) = lines[i..].iter().position(|l| *l == close) {
+            out.push((name, end + 1));
+        }
+    }
+    out
+}
+
+/// The Rust sources of every crate's `src` (and xtask's), relative to the root.
+fn sources() -> Vec<(String, String)> {
+    let root = root();
+    let mut all = Vec::new();
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(root.join("crates")).unwrap().map(|e| e.unwrap().path()).collect();
+    dirs.push(root.join("xtask"));
+    for dir in dirs.iter().map(|d| d.join("src")).filter(|d| d.is_dir()) {
+        let mut found = Vec::new();
+        files(&dir, &mut found);
+        for f in found.into_iter().filter(|f| f.extension().is_some_and(|e| e == "rs")) {
+            let rel = f.strip_prefix(&root).unwrap().display().to_string();
+            all.push((rel, std::fs::read_to_string(&f).unwrap()));
+        }
+    }
+    all.sort();
+    all
+}
+
+#[test]
+fn files_and_functions_fit_their_limits_or_do_not_grow() {
+    let mut problems = Vec::new();
+    for (path, text) in sources() {
+        let n = text.lines().count();
+        let cap = LONG_FILES.iter().find(|(p, _)| *p == path).map_or(MAX_FILE_LINES, |(_, c)| *c);
+        if n > cap {
+            problems.push(format!("{path}: {n} lines (at most {cap}: split it by concept)"));
+        }
+        for (name, len) in functions(&text) {
+            let cap = LONG_FNS.iter().find(|(p, f, _)| *p == path && *f == name).map_or(MAX_FN_LINES, |(_, _, c)| *c);
+            if len > cap {
+                problems.push(format!("{path}: fn {name} is {len} lines (at most {cap})"));
+            }
+        }
+    }
+    // A listed item that now fits leaves the list (the ratchet tightens).
+    let all = sources();
+    for (path, _) in LONG_FILES {
+        let n = all.iter().find(|(p, _)| p == path).map_or(0, |(_, t)| t.lines().count());
+        if n <= MAX_FILE_LINES {
+            problems.push(format!("{path}: {n} lines fits now: take it off LONG_FILES"));
+        }
+    }
+    for (path, name, _) in LONG_FNS {
+        let len = all
+            .iter()
+            .filter(|(p, _)| p == path)
+            .flat_map(|(_, t)| functions(t))
+            .filter(|(f, _)| f == name)
+            .map(|(_, l)| l)
+            .max()
+            .unwrap_or(0);
+        if len <= MAX_FN_LINES {
+            problems.push(format!("{path}: fn {name} ({len} lines) fits now: take it off LONG_FNS"));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+    // The counter itself: a two-line function, a declaration skipped.
+    let f = functions("fn a() {\n}\n    pub(crate) fn b(x: u8) -> u8 {\n        x\n    }\n    fn c();\n");
+    assert_eq!(f, [("a".to_owned(), 2), ("b".to_owned(), 3)]);
+}

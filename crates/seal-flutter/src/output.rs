@@ -42,6 +42,28 @@ fn closed(e: &std::io::Error) {
     }
 }
 
+/// A derived number (a limit, a ratio, an accuracy) to five significant
+/// digits: plain from 1e-3 to 1e6 without trailing zeros ("104.17",
+/// "0.3"; a whole number from 1e5 on keeps its sixth digit, "179468"), in
+/// exponent form elsewhere ("8.5000e-5"); a non-finite value spelled out.
+/// The user's own values are echoed in full (`seal_flow::param::show`).
+pub(crate) fn five_digits(x: f64) -> String {
+    if !x.is_finite() {
+        return seal_flow::param::show(x);
+    }
+    if x == 0.0 {
+        return "0".to_owned();
+    }
+    if !(1e-3..1e6).contains(&x.abs()) {
+        return format!("{x:.4e}");
+    }
+    // Five significant digits: 4 − ⌊log10 |x|⌋ decimals, then the zeros
+    // they end in trimmed.
+    let decimals = (4 - x.abs().log10().floor() as i32).max(0) as usize;
+    let text = format!("{x:.decimals$}");
+    if text.contains('.') { text.trim_end_matches('0').trim_end_matches('.').to_owned() } else { text }
+}
+
 /// `x` in `n` significant digits, without a sign when positive: plain
 /// decimals from 1e-3 to below 10ⁿ (and 1e6) (0.12 in 5 digits: "0.12000", 7.9: "7.9000",
 /// 200: "200.00"), scientific outside ("1.2346e7", "4.5000e-5"). The one

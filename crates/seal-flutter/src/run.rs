@@ -308,7 +308,7 @@ pub fn least_stable(run: &RunResult) -> Option<&ModeRow> {
 mod json;
 pub use json::{ModeJson, ModelJson, RunJson, SteadyJson, to_json, to_json_beside};
 mod text;
-pub use text::{carry_over_text, motion_text, normals_text, to_text, to_text_beside};
+pub use text::{TEXT_COLUMNS, carry_over_text, motion_text, normals_text, to_text, to_text_beside};
 
 fn cell(v: Option<f64>) -> String {
     v.map_or_else(String::new, |x| format!("{x:e}"))

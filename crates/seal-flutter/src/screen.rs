@@ -52,6 +52,9 @@ pub struct ScreenRow {
     /// What the row does not cover: the case's `[sweep]` and
     /// `[uncertainty]` sections, which screening does not evaluate.
     pub note: Option<String>,
+    /// The case's validity warnings (inputs outside the model's
+    /// assumptions, docs/theory.md §12): why the row is advisory.
+    pub warnings: Vec<String>,
 }
 
 /// Whether `p` names a case file by its extension (`.toml` or `.json`, any case).
@@ -145,6 +148,7 @@ fn screen_case(path: &Path, critical_swirl: bool) -> (ScreenRow, Option<ScreenDe
             unstable_modes: None,
             error: Some(e.to_string()),
             note: None,
+            warnings: Vec::new(),
         };
         (row, None)
     };
@@ -191,6 +195,7 @@ fn screen_case(path: &Path, critical_swirl: bool) -> (ScreenRow, Option<ScreenDe
                         unstable_modes: Some(d.unstable_modes),
                         error: None,
                         note,
+                        warnings: case.warnings.clone(),
                     };
                     (row, Some((case, text, r)))
                 }
@@ -260,13 +265,13 @@ pub fn screen_detailed(files: &[PathBuf], tick: &(dyn Fn() + Sync)) -> Vec<(Scre
 pub fn to_csv(rows: &[ScreenRow]) -> String {
     let cell = |v: Option<f64>| v.map_or_else(String::new, |x| format!("{x:e}"));
     let mut o = String::from(
-        "case,nd,frequency_hz,work_per_cycle_j,damping_ratio,verdict,margin_j,unstable_modes,error,note,net_damping_ratio,net_verdict,criterion,work_per_amplitude_squared,aerodynamic_verdict,advisory\n",
+        "case,nd,frequency_hz,work_per_cycle_j,damping_ratio,verdict,margin_j,unstable_modes,error,note,net_damping_ratio,net_verdict,criterion,work_per_amplitude_squared,aerodynamic_verdict,advisory,warnings\n",
     );
     let (order, _) = ranking(rows);
     for r in order.iter().map(|&i| &rows[i]) {
         let quote = |s: &str| format!("\"{}\"", s.replace('"', "\"\""));
         o += &format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             quote(&r.case),
             r.nd.map_or_else(String::new, |n| n.to_string()),
             cell(r.frequency),
@@ -286,6 +291,7 @@ pub fn to_csv(rows: &[ScreenRow]) -> String {
             cell(r.work_per_amplitude_squared),
             r.aerodynamic_verdict.unwrap_or(""),
             r.advisory.map_or_else(String::new, |a| a.to_string()),
+            if r.warnings.is_empty() { String::new() } else { quote(&r.warnings.join("; ")) },
         );
     }
     o

@@ -73,6 +73,9 @@ pub struct SweepPoint {
     pub modes: Vec<SweepMode>,
     /// The one-line error, when the point failed.
     pub error: Option<String>,
+    /// The point's validity warnings (inputs outside the model's
+    /// assumptions at this point, docs/theory.md §12).
+    pub warnings: Vec<String>,
     /// The point's cavity sound speed a_c (m/s), mean cavity swirl U
     /// relative to the vibrating part (m/s) and seal radius R (m), for the
     /// Campbell chart's acoustic lines f = ND (a_c + U)/(2πR) (St_f = 1,
@@ -213,10 +216,10 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
             let result = case.and_then(|case| {
                 let u = case.swirl.iter().sum::<f64>() / case.swirl.len().max(1) as f64;
                 let acoustic = (case.seal.a_c(), u, case.seal.radius());
-                run::evaluate(&case, case.barotropy).map(|r| (r, acoustic))
+                run::evaluate(&case, case.barotropy).map(|r| (r, acoustic, case.warnings))
             });
             match result {
-                Ok((r, acoustic)) => SweepPoint {
+                Ok((r, acoustic, warnings)) => SweepPoint {
                     speed: sweep.speed[i],
                     modes: r
                         .modes
@@ -229,12 +232,14 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
                         })
                         .collect(),
                     error: None,
+                    warnings,
                     acoustic: Some(acoustic),
                 },
                 Err(e) => SweepPoint {
                     speed: sweep.speed[i],
                     modes: Vec::new(),
                     error: Some(name_sweep_field(&e.to_string(), sweep, i)),
+                    warnings: Vec::new(),
                     acoustic: None,
                 },
             }
@@ -412,6 +417,16 @@ pub fn to_text(s: &Sweep) -> String {
             }
             o += line.trim_end();
             o += "\n";
+        }
+    }
+    // Each point's warnings, under the table (the numbers they qualify).
+    for p in s.points.iter().filter(|p| !p.warnings.is_empty()) {
+        for w in &p.warnings {
+            o += &crate::output::wrap(
+                &format!("warning at {} {}: {w}", run::digits(p.speed, 1), s.speed_unit),
+                crate::run::TEXT_COLUMNS,
+                2,
+            );
         }
     }
     if s.flips.is_empty() {

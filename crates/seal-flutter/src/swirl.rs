@@ -35,7 +35,7 @@ pub fn of_case(
             Err(err(format!(
                 "{name} = {} m/s is out of range: must be finite with |U| < {SWIRL_MAX_MACH} a_c = {} m/s",
                 show(u),
-                crate::validity::five_digits(SWIRL_MAX_MACH * a_c)
+                crate::output::five_digits(SWIRL_MAX_MACH * a_c)
             )))
         }
     };

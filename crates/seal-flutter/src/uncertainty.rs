@@ -33,101 +33,16 @@ use crate::error::UserError;
 use crate::run;
 use rand::SeedableRng;
 use rand::rngs::StdRng;
-use rand_distr::{Distribution, LogNormal, Normal, Uniform};
 use rayon::prelude::*;
 use seal_linear::Verdict;
 use serde::Serialize;
 
+mod dist;
 mod quantile;
+mod text;
+use dist::Sampler;
 use quantile::P2;
-
-/// The z of the 5 % and 95 % quantiles of the standard normal.
-const Z95: f64 = 1.6448536269514722;
-
-impl Dist {
-    fn check(&self, field: &str) -> Result<(), String> {
-        let ok = |x: f64| x.is_finite();
-        match *self {
-            Dist::Normal { mean, sd } if ok(mean) && ok(sd) && sd > 0.0 => Ok(()),
-            Dist::Normal { .. } => Err(format!("{field}: a normal needs a finite mean and sd > 0")),
-            Dist::Uniform { low, high } if ok(low) && ok(high) && low < high => Ok(()),
-            Dist::Uniform { .. } => Err(format!("{field}: a uniform needs finite low < high")),
-            Dist::Lognormal { median, sigma } if ok(median) && median > 0.0 && ok(sigma) && sigma > 0.0 => Ok(()),
-            Dist::Lognormal { .. } => Err(format!("{field}: a lognormal needs median > 0 and sigma > 0")),
-        }?;
-        // The sensitivity runs the case at the 5 % and 95 % quantiles: both
-        // must be numbers (sd = 1.2e308 puts them at ±inf).
-        let (lo, hi) = self.p5_p95();
-        if !(lo.is_finite() && hi.is_finite() && self.nominal().is_finite()) {
-            return Err(format!(
-                "{field}: its 5 % and 95 % quantiles ({} .. {}) overflow double precision: narrow the distribution",
-                seal_flow::param::show(lo),
-                seal_flow::param::show(hi)
-            ));
-        }
-        Ok(())
-    }
-
-    /// The nominal value: the mean, the midpoint or the median.
-    pub fn nominal(&self) -> f64 {
-        match *self {
-            Dist::Normal { mean, .. } => mean,
-            Dist::Uniform { low, high } => 0.5 * low + 0.5 * high,
-            Dist::Lognormal { median, .. } => median,
-        }
-    }
-
-    /// The standard deviation of the input: sd; (high − low)/√12; and
-    /// median·e^(σ²/2)·√(e^(σ²) − 1) for the lognormal.
-    pub fn sd(&self) -> f64 {
-        match *self {
-            Dist::Normal { sd, .. } => sd,
-            // Halves first: high − low overflows for ±1e308.
-            Dist::Uniform { low, high } => (0.5 * high - 0.5 * low) / 3f64.sqrt(),
-            Dist::Lognormal { median, sigma } => median * (0.5 * sigma * sigma).exp() * (sigma * sigma).exp_m1().sqrt(),
-        }
-    }
-
-    /// The 5 % and 95 % quantiles (the ends of a tornado bar).
-    pub fn p5_p95(&self) -> (f64, f64) {
-        match *self {
-            Dist::Normal { mean, sd } => (mean - Z95 * sd, mean + Z95 * sd),
-            // Weighted sums: high − low overflows for ±1e308.
-            Dist::Uniform { low, high } => (0.95 * low + 0.05 * high, 0.05 * low + 0.95 * high),
-            Dist::Lognormal { median, sigma } => (median * (-Z95 * sigma).exp(), median * (Z95 * sigma).exp()),
-        }
-    }
-
-    fn sampler(&self) -> Sampler {
-        // The parameters were checked by `check`, so every constructor succeeds.
-        match *self {
-            Dist::Normal { mean, sd } => Normal::new(mean, sd).map(Sampler::Normal),
-            Dist::Uniform { low, high } => {
-                return Uniform::new(low, high).map_or(Sampler::Fixed(low), Sampler::Uniform);
-            }
-            Dist::Lognormal { median, sigma } => LogNormal::new(median.ln(), sigma).map(Sampler::LogNormal),
-        }
-        .unwrap_or(Sampler::Fixed(self.nominal()))
-    }
-}
-
-enum Sampler {
-    Normal(Normal<f64>),
-    Uniform(Uniform<f64>),
-    LogNormal(LogNormal<f64>),
-    Fixed(f64),
-}
-
-impl Sampler {
-    fn draw(&self, rng: &mut StdRng) -> f64 {
-        match self {
-            Sampler::Normal(d) => d.sample(rng),
-            Sampler::Uniform(d) => d.sample(rng),
-            Sampler::LogNormal(d) => d.sample(rng),
-            Sampler::Fixed(x) => *x,
-        }
-    }
-}
+pub use text::to_text;
 
 /// One uncertain input, resolved when the section is read: where a
 /// sampled value goes in the case.
@@ -424,57 +339,8 @@ pub fn monte_carlo(
     if samples == 0 {
         return Err(UserError::new("--samples = 0 is out of range: must be an integer >= 1"));
     }
-    let entries = section.entries();
-    if entries.is_empty() {
-        return Err(err(
-            "has no entry: give at least one of gap_factor, p0, pe, t0, swirl, frequency, torsion_centre, torsion_centre_radius, cell_depth_factor, open_fraction".into()
-        ));
-    }
-    for (input, d) in &entries {
-        d.check(&input.name()).map_err(err)?;
-    }
-    if let Some(v) = &section.gap_factors {
-        let fins = file.geometry.fins();
-        if v.len() != fins {
-            return Err(err(format!(
-                "gap_factors has {} entries but the seal has {fins} fins: give one per fin",
-                v.len()
-            )));
-        }
-    }
-    // An input must have somewhere to go: a sampled frequency replaces the
-    // one frequency of [mode] (or of [[modes]] entries that share one); a
-    // torsion centre needs rigid-rotation modes. Otherwise refuse, rather
-    // than give every mode one frequency or ignore the input.
+    let entries = checked_entries(file, section, source)?;
     let inputs: Vec<Input> = entries.iter().map(|(n, _)| *n).collect();
-    // The honeycomb's inputs need cells to act on.
-    if let Some(i) = inputs.iter().find(|i| matches!(i, Input::CellDepthFactor | Input::OpenFraction))
-        && file.honeycomb.is_none()
-    {
-        return Err(err(format!("{} needs a [honeycomb] section: the case has a smooth land", i.name())));
-    }
-    if inputs.contains(&Input::Frequency) {
-        let distinct = |v: &[f64]| v.iter().any(|&f| f != v[0]);
-        let ok = match (&file.mode, &file.modes) {
-            (Some(_), _) => true,
-            (None, Some(list)) => !distinct(&list.iter().map(|e| e.frequency).collect::<Vec<_>>()),
-            _ => false,
-        };
-        if !ok {
-            return Err(err(
-                "frequency needs one frequency to sample: a [mode] section, or [[modes]] entries that share one (this case's modes have several, or come from [fe])".into(),
-            ));
-        }
-    }
-    if inputs.contains(&Input::TorsionCentre) {
-        let ok = file.mode.is_some()
-            || file.modes.as_ref().is_some_and(|list| list.iter().any(|e| e.torsion_centre.is_some()));
-        if !ok {
-            return Err(err(
-                "torsion_centre needs rigid-rotation modes ([mode], or [[modes]] with torsion_centre): this case's modes are general shapes".into(),
-            ));
-        }
-    }
     let mut nominal_file = file.clone();
     nominal_file.uncertainty = None;
     let nominal_case = nominal_file.validate(source)?;
@@ -575,15 +441,103 @@ pub fn monte_carlo(
             }
         })
         .collect();
+    let (sensitivity_mode, sensitivity) = one_at_a_time(&nominal_case, &nominal, &entries);
+    Ok(Uncertainty {
+        samples,
+        samples_rejected: by_reason.values().sum(),
+        samples_rejected_by: by_reason,
+        seed,
+        modes,
+        p_any_unstable: any_unstable as f64 / ok as f64,
+        p_any_unstable_interval95: wilson(any_unstable, ok),
+        sensitivity_mode,
+        sensitivity,
+    })
+}
+
+/// The entries of `section` in their fixed order, each checked, and each
+/// with somewhere to go in `file`'s case (the torsion centre's radius is
+/// checked on the validated case).
+///
+/// # Errors
+/// No entry, an invalid distribution, or an input the case cannot take.
+fn checked_entries(
+    file: &CaseFile,
+    section: &UncertaintySection,
+    source: &str,
+) -> Result<Vec<(Input, Dist)>, UserError> {
+    let err = |m: String| UserError::new(format!("{source}: [uncertainty] {m}"));
+    let entries = section.entries();
+    if entries.is_empty() {
+        return Err(err(
+            "has no entry: give at least one of gap_factor, p0, pe, t0, swirl, frequency, torsion_centre, torsion_centre_radius, cell_depth_factor, open_fraction".into()
+        ));
+    }
+    for (input, d) in &entries {
+        d.check(&input.name()).map_err(err)?;
+    }
+    if let Some(v) = &section.gap_factors {
+        let fins = file.geometry.fins();
+        if v.len() != fins {
+            return Err(err(format!(
+                "gap_factors has {} entries but the seal has {fins} fins: give one per fin",
+                v.len()
+            )));
+        }
+    }
+    // An input must have somewhere to go: a sampled frequency replaces the
+    // one frequency of [mode] (or of [[modes]] entries that share one); a
+    // torsion centre needs rigid-rotation modes. Otherwise refuse, rather
+    // than give every mode one frequency or ignore the input.
+    let inputs: Vec<Input> = entries.iter().map(|(n, _)| *n).collect();
+    // The honeycomb's inputs need cells to act on.
+    if let Some(i) = inputs.iter().find(|i| matches!(i, Input::CellDepthFactor | Input::OpenFraction))
+        && file.honeycomb.is_none()
+    {
+        return Err(err(format!("{} needs a [honeycomb] section: the case has a smooth land", i.name())));
+    }
+    if inputs.contains(&Input::Frequency) {
+        let distinct = |v: &[f64]| v.iter().any(|&f| f != v[0]);
+        let ok = match (&file.mode, &file.modes) {
+            (Some(_), _) => true,
+            (None, Some(list)) => !distinct(&list.iter().map(|e| e.frequency).collect::<Vec<_>>()),
+            _ => false,
+        };
+        if !ok {
+            return Err(err(
+                "frequency needs one frequency to sample: a [mode] section, or [[modes]] entries that share one (this case's modes have several, or come from [fe])".into(),
+            ));
+        }
+    }
+    if inputs.contains(&Input::TorsionCentre) {
+        let ok = file.mode.is_some()
+            || file.modes.as_ref().is_some_and(|list| list.iter().any(|e| e.torsion_centre.is_some()));
+        if !ok {
+            return Err(err(
+                "torsion_centre needs rigid-rotation modes ([mode], or [[modes]] with torsion_centre): this case's modes are general shapes".into(),
+            ));
+        }
+    }
+    Ok(entries)
+}
+
+/// The tornado: the decision's least stable mode of the nominal case (ND,
+/// frequency), and its W and ζ with each input at its 5 % and 95 %
+/// quantiles, the others nominal, with the change per +1σ.
+fn one_at_a_time(
+    nominal_case: &Case,
+    nominal: &run::RunResult,
+    entries: &[(Input, Dist)],
+) -> ((i32, f64), Vec<Sensitivity>) {
     // The tornado: the decision's least stable nominal mode (by its
     // amplitude-free measure, crate::decision), one input at a time.
-    let worst = crate::decision::Decision::of(&nominal_case, &nominal, None).least_stable.map_or(0, |l| l.index);
-    let sensitivity = entries
+    let worst = crate::decision::Decision::of(nominal_case, nominal, None).least_stable.map_or(0, |l| l.index);
+    let sensitivity: Vec<Sensitivity> = entries
         .iter()
         .map(|(input, d)| {
             let (low, high) = d.p5_p95();
             let at = |x: f64| {
-                evaluate(&nominal_case, &[input.edit(x)])
+                evaluate(nominal_case, &[input.edit(x)])
                     .ok()
                     .and_then(|r| r.get(worst).copied())
                     .filter(|m| m.0.is_finite())
@@ -613,112 +567,7 @@ pub fn monte_carlo(
         })
         .collect();
     let sensitivity_mode = nominal.modes.get(worst).map_or((0, 0.0), |m| (m.nd, m.frequency));
-    Ok(Uncertainty {
-        samples,
-        samples_rejected: by_reason.values().sum(),
-        samples_rejected_by: by_reason,
-        seed,
-        modes,
-        p_any_unstable: any_unstable as f64 / ok as f64,
-        p_any_unstable_interval95: wilson(any_unstable, ok),
-        sensitivity_mode,
-        sensitivity,
-    })
-}
-
-/// The uncertainty section of the text report (within 100 columns): the
-/// per-mode statistics, the ζ percentiles where the case gives them, and
-/// the sensitivity table.
-pub fn to_text(u: &Uncertainty) -> String {
-    let d = |x: f64| format!("{x:+.4e}");
-    let opt = |z: Option<f64>| z.map_or_else(|| "-".to_owned(), d);
-    // Why samples left the model, when any did.
-    let why = if u.samples_rejected_by.is_empty() {
-        String::new()
-    } else {
-        let parts: Vec<String> = u.samples_rejected_by.iter().map(|(r, n)| format!("{r}: {n}")).collect();
-        format!(" ({})", parts.join(", "))
-    };
-    let mut o = crate::output::wrap(
-        &format!(
-            "uncertainty: {} (seed {}), {} left the model{why}",
-            crate::output::count(u.samples, "sample", "samples"),
-            u.seed,
-            u.samples_rejected
-        ),
-        100,
-        0,
-    );
-    o.insert(0, '\n');
-    // P(unstable) with its 95 % Wilson interval (at 0 of n a standard
-    // error of 0 would claim certainty; the interval's upper end does not).
-    let counted = u.samples - u.samples_rejected;
-    o += &format!(
-        "  {:>4} {:>9} {:>11} {:>15} {:>11} {:>11} {:>11}\n",
-        "ND", "f (Hz)", "P(unstable)", "95 % interval", "W p5 (J)", "W p50 (J)", "W p95 (J)"
-    );
-    for m in &u.modes {
-        let (lo, hi) = wilson((m.p_unstable * counted as f64).round() as usize, counted);
-        o += &format!(
-            "  {:>4} {:>9} {:>11.4} {:>15} {:>11} {:>11} {:>11}\n",
-            m.nd,
-            run::digits(m.frequency, 2),
-            m.p_unstable,
-            format!("{lo:.4} - {hi:.4}"),
-            d(m.w_p5),
-            d(m.w_p50),
-            d(m.w_p95)
-        );
-    }
-    // ζ percentiles when the case gives a modal inertia or mass.
-    if u.modes.iter().any(|m| m.zeta_p50.is_some()) {
-        o += &format!("  {:>4} {:>9} {:>11} {:>11} {:>11}\n", "ND", "f (Hz)", "zeta p5", "zeta p50", "zeta p95");
-        for m in &u.modes {
-            o += &format!(
-                "  {:>4} {:>9} {:>11} {:>11} {:>11}\n",
-                m.nd,
-                run::digits(m.frequency, 2),
-                opt(m.zeta_p5),
-                opt(m.zeta_p50),
-                opt(m.zeta_p95)
-            );
-        }
-    }
-    o += &crate::output::wrap(
-        &format!(
-            "sensitivity of ND {} at {} Hz (the least stable mode), one input at a time at its 5 % and 95 % quantiles; per +1sd: the secant across them times the input's standard deviation",
-            u.sensitivity_mode.0,
-            run::digits(u.sensitivity_mode.1, 2)
-        ),
-        100,
-        0,
-    );
-    let zeta = u.sensitivity.iter().any(|s| s.zeta_per_sd.is_some());
-    // The name column fits the longest name (torsion_centre_radius).
-    let width = u.sensitivity.iter().map(|s| s.input.chars().count()).max().unwrap_or(0).max(15);
-    let zeta_head = if zeta { format!(" {:>11}", "dzeta/+1sd") } else { String::new() };
-    o += &format!(
-        "  {:<width$} {:<4} {:>10} {:>10} {:>11} {:>11} {:>11}{zeta_head}\n",
-        "input", "unit", "5 %", "95 %", "W at 5 %", "W at 95 %", "dW/+1sd (J)"
-    );
-    for s in &u.sensitivity {
-        let z = if zeta { format!(" {:>11}", opt(s.zeta_per_sd)) } else { String::new() };
-        let (unit, k) = shown_unit_of(&s.input);
-        o += &format!(
-            "  {:<width$} {:<4} {:>10} {:>10} {:>11} {:>11} {:>11}{z}\n",
-            s.input,
-            unit,
-            crate::output::sig(s.low * k, 5),
-            crate::output::sig(s.high * k, 5),
-            opt(s.w_low),
-            opt(s.w_high),
-            opt(s.w_per_sd)
-        );
-    }
-    if u.sensitivity.iter().any(|s| s.w_low.is_none() || s.w_high.is_none()) {
-        o += "  (-: at that quantile the case left the model)\n";
-    }
-    o
+    (sensitivity_mode, sensitivity)
 }
 
 #[cfg(test)]

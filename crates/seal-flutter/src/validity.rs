@@ -3,6 +3,7 @@
 //! within the amplitude).
 
 use crate::error::UserError;
+use crate::output::five_digits;
 use crate::swirl::SWIRL_WARN_MACH;
 use seal_flow::param::show;
 use seal_linear::Labyrinth;
@@ -39,28 +40,6 @@ fn gap_swing(mode: &Mode, positions: &[f64]) -> Vec<f64> {
         Shape::Torsion { centre } => positions.iter().map(|x| (centre - x).abs() * mode.amplitude()).collect(),
         Shape::General(s) => s.gap_change().iter().map(|z| z.norm() * mode.amplitude()).collect(),
     }
-}
-
-/// A derived number (a limit, a ratio, an accuracy) to five significant
-/// digits: plain from 1e-3 to 1e6 without trailing zeros ("104.17",
-/// "0.3"; a whole number from 1e5 on keeps its sixth digit, "179468"), in
-/// exponent form elsewhere ("8.5000e-5"); a non-finite value spelled out.
-/// The user's own values are echoed in full ([`show`]).
-pub(crate) fn five_digits(x: f64) -> String {
-    if !x.is_finite() {
-        return show(x);
-    }
-    if x == 0.0 {
-        return "0".to_owned();
-    }
-    if !(1e-3..1e6).contains(&x.abs()) {
-        return format!("{x:.4e}");
-    }
-    // Five significant digits: 4 − ⌊log10 |x|⌋ decimals, then the zeros
-    // they end in trimmed.
-    let decimals = (4 - x.abs().log10().floor() as i32).max(0) as usize;
-    let text = format!("{x:.decimals$}");
-    if text.contains('.') { text.trim_end_matches('0').trim_end_matches('.').to_owned() } else { text }
 }
 
 /// The highest frequency (Hz) whose largest cavity Ω stays within

@@ -114,6 +114,13 @@ fn a_fin_facing_a_riser_makes_a_rotation_depend_on_the_centres_radius() {
         "{w:?}"
     );
     assert!(warned("[0.0, -1.0]").is_empty());
+    // An edited case (a sweep point, a Monte Carlo sample) keeps it: the
+    // edit goes through the same warnings as the file.
+    let path = case_with("riser-inside-edit.toml", &inside("[0.0, 1.0]"));
+    let loaded = seal_flutter::case::Case::load(Some(std::path::Path::new(&path))).unwrap();
+    let edited = loaded.edited(&[seal_flutter::case::Edit::P0(2.9e5)]).unwrap();
+    let normal = |c: &seal_flutter::case::Case| c.warnings.iter().filter(|w| w.contains("land_normals")).count();
+    assert_eq!((normal(&loaded), normal(&edited)), (1, 1), "{:?}", edited.warnings);
     let mut by_rc = Vec::new();
     for rc in [0.10, 0.14] {
         let v = json(&["run", &case_with("riser.toml", &rot(&format!("torsion_centre_radius = {rc}\n"))), "--json"]);
@@ -304,6 +311,25 @@ fn two_stepped_fins_take_the_n_fin_solve_and_equal_radii_the_closed_form() {
     assert!(stepped["modes"][0]["p_hat_c"].is_null());
     assert!(stepped["modes"][0]["motion"].is_object());
     assert_eq!(stepped["steady"]["fins"], 2);
+    // The same keys either way (issue 40): the one cavity's h′, p_c and ρ_c
+    // are given without the closed form too, where they were null. As the
+    // step shrinks to 0.1 µm the block solve's h′ and p_c tend to the
+    // closed form's (2.871912…, the default case's).
+    // (A stepped seal adds its tip radii.)
+    let keys = |v: &serde_json::Value| {
+        v["steady"].as_object().unwrap().keys().filter(|k| *k != "tip_radii").cloned().collect::<Vec<_>>()
+    };
+    assert_eq!(keys(&flat), keys(&stepped));
+    for key in ["h_prime", "p_c", "rho_c"] {
+        assert!(stepped["steady"][key].as_f64().is_some_and(f64::is_finite), "{key}: {}", stepped["steady"]);
+    }
+    let tiny = json(&["run", &case_with("two-tiny-step.toml", &two("[0.12, 0.1200001]")), "--json"]);
+    assert!(tiny["modes"][0]["p_hat_c"].is_null(), "the block solve");
+    for key in ["h_prime", "p_c", "rho_c"] {
+        let (a, b) = (tiny["steady"][key].as_f64().unwrap(), flat["steady"][key].as_f64().unwrap());
+        assert!((a / b - 1.0).abs() < 1e-6, "{key}: {a} vs {b}");
+    }
+    assert_eq!(flat["steady"]["h_prime"], paper["steady"]["h_prime"]);
 }
 
 #[test]

@@ -132,6 +132,7 @@ fn engine_order_crossings_are_where_k_times_the_speed_meets_the_mode() {
         speed,
         modes: vec![SweepMode { nd: 3, frequency: 1000.0, work_per_cycle: w, verdict: Verdict::Stable }],
         error: None,
+        warnings: Vec::new(),
         acoustic: None,
     };
     let s = Sweep { speed_unit: SpeedUnit::Rpm, points: vec![point(5000.0, -1.0), point(7000.0, 1.5)], flips: vec![] };

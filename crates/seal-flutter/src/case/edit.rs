@@ -242,7 +242,7 @@ impl Case {
             }
         }
         if let Some(list) = &modes
-            && super::has_duplicates(list)
+            && super::modes::has_duplicates(list)
         {
             return None;
         }
@@ -286,9 +286,9 @@ impl Case {
             origin: Arc::clone(&self.origin),
             edits: all.to_vec(),
         };
-        case.warnings = crate::validity::check(&case.seal, &case.modes, &case.source).ok()?;
-        // No drawing here (that takes the file).
-        case.warnings.extend(crate::honeycomb::warnings(case.seal.geometry(), case.swirl_stationary.is_some(), false));
+        // The same warnings as a loaded case (no drawing here: that takes
+        // the file, and so its Laby3 range is not in question).
+        case.collect_warnings(false).ok()?;
         Some(case)
     }
 }

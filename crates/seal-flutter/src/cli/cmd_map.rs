@@ -143,14 +143,15 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
                 DimAxis::Frequency(c, d)
             }
             (None, Some(t)) => {
+                let max = crate::case::MAX_ND;
                 let bad = || {
                     UserError::new(format!(
-                        "--nd-range = '{t}' is out of range: expected A:B with integers -100000 <= A < B <= 100000"
+                        "--nd-range = '{t}' is out of range: expected A:B with integers -{max} <= A < B <= {max}"
                     ))
                 };
                 let (x, y) = t.rsplit_once(':').ok_or_else(bad)?;
                 let (x, y): (i32, i32) = (x.trim().parse().map_err(|_| bad())?, y.trim().parse().map_err(|_| bad())?);
-                if x >= y || y > 100_000 || x < -100_000 {
+                if x >= y || i64::from(y) > max || i64::from(x) < -max {
                     return Err(bad());
                 }
                 DimAxis::NodalDiameter(x, y)
@@ -164,6 +165,11 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
         }
         let map = DimMap::of_case(&case, rows, axis, a.nd, n)?;
         check_size(map.row_count(), map.size_bound(), a.force, &a.out)?;
+        // The map's numbers are the case's: its warnings are said with them
+        // (once the arguments are known good: a refusal stays one line).
+        for w in &case.warnings {
+            eprintln!("warning: {w}");
+        }
         return stream_atomic(&a.out, out, |file| map.write_csv(file, progress));
     }
     // The dimensional axes mean nothing without a case: say so instead of ignoring them.

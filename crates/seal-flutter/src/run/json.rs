@@ -37,9 +37,10 @@ pub struct ModelJson {
 }
 
 /// The steady state of a run: the same keys for two and N fins, where the
-/// two-fin quantities without an N-fin meaning (`h_prime`, `p_c`) are null
-/// and the N-fin lists (`h_prime_cavities`, `cavity_pressures`,
-/// `choked_fins`) are present only for N ≥ 3.
+/// one-cavity quantities (`h_prime`, `p_c`, `rho_c`) are those of the one
+/// cavity of two fins (closed form or not) and null for N ≥ 3, and the
+/// N-fin lists (`h_prime_cavities`, `cavity_pressures`, `choked_fins`) are
+/// present only for N ≥ 3.
 #[derive(Debug, Clone, Serialize)]
 pub struct SteadyJson {
     /// N.
@@ -50,12 +51,12 @@ pub struct SteadyJson {
     pub pi_s: f64,
     /// The last fin's pressure ratio.
     pub pi_c: f64,
-    /// h′ (two fins; null for N ≥ 3).
+    /// h′ of the one cavity (two fins; null for N ≥ 3).
     pub h_prime: Option<f64>,
     /// h′ of every cavity (N ≥ 3).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub h_prime_cavities: Option<Vec<f64>>,
-    /// Cavity pressure, Pa (two fins; null for N ≥ 3).
+    /// The one cavity's pressure, Pa (two fins; null for N ≥ 3).
     pub p_c: Option<f64>,
     /// Every cavity's pressure, Pa (N ≥ 3).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -228,17 +229,19 @@ impl<'a> RunJson<'a> {
         let multi = seal.fins() > 2;
         let (ratios, choked) = (seal.fin_ratios(), seal.choked());
         let n = seal.fins();
-        let two = seal.two_fin().map(|s| *s.steady());
+        // One cavity (two fins, with or without the closed form: stepped,
+        // facing a riser): its h′, pressure and density by name.
+        let one = (seal.cavities() == 1).then_some(0);
         let steady = SteadyJson {
             fins: n,
             pi_t: seal.operating().pi_t(),
             pi_s: ratios[0],
             pi_c: ratios[n - 1],
-            h_prime: two.map(|s| s.state.h_prime),
+            h_prime: one.map(|k| seal.h_primes()[k]),
             h_prime_cavities: multi.then(|| seal.h_primes().to_vec()),
-            p_c: two.map(|s| s.p_c),
+            p_c: one.map(|k| seal.cavity_pressures()[k]),
             cavity_pressures: multi.then(|| seal.cavity_pressures().to_vec()),
-            rho_c: two.map(|s| s.rho_c),
+            rho_c: one.map(|k| seal.cavity_densities()[k]),
             a_c: seal.a_c(),
             m_dot: seal.m_dot(),
             m_dot_per_length: seal.m_dot_per_length(),

@@ -1,0 +1,231 @@
+//! The effective gaps from the drawing (docs/theory.md §13): `[geometry]
+//! clearances` and tip widths through `[discharge]`, the stepped
+//! carry-over default and the modes' gap changes δH = κ (H/c) δc.
+
+use super::{CaseFile, DischargeKind, FinsOn};
+use crate::error::{UserError, param_message};
+use seal_flow::FlowError;
+use seal_linear::{GeneralShape, LinearError, Mode, Shape, c64};
+
+impl CaseFile {
+    /// The fins from the drawing: `[geometry] clearances` with `tip_width`
+    /// or `tip_widths`, and `[discharge]`; `None` without clearances.
+    pub(super) fn drawing(&self, source: &str) -> Result<Option<seal_flow::discharge::Drawing>, UserError> {
+        use seal_flow::discharge::{CarryOver, DischargeModel, Drawing};
+        let err = |msg: String| UserError::new(format!("{source}: {msg}"));
+        let g = &self.geometry;
+        let Some(c) = &g.clearances else {
+            if g.tip_width.is_some() || g.tip_widths.is_some() || self.discharge.is_some() {
+                return Err(err(
+                    "[geometry] tip_width and [discharge] go with clearances = [c1, ..., cN] (the geometric clearances from the drawing, m)".into(),
+                ));
+            }
+            return Ok(None);
+        };
+        let n = c.len();
+        if n < 2 {
+            return Err(err("[geometry] clearances must list at least 2 fins".into()));
+        }
+        let widths = match (g.tip_width, &g.tip_widths) {
+            (Some(w), None) => vec![w; n],
+            (None, Some(v)) if v.len() == n => v.clone(),
+            (None, Some(v)) => {
+                return Err(err(format!(
+                    "[geometry] tip_widths has {} values but clearances has {n}: one per fin",
+                    v.len()
+                )));
+            }
+            (Some(_), Some(_)) => return Err(err("[geometry] give tip_width or tip_widths, not both".into())),
+            (None, None) => {
+                return Err(err(
+                    "[geometry] clearances need the fin tip width: tip_width = w (m) or tip_widths = [...]".into(),
+                ));
+            }
+        };
+        let section = self.discharge.clone().unwrap_or_default();
+        let model = if section.model == DischargeKind::Calibrated {
+            if section.cd.is_some() || section.cd_scale.is_some() {
+                return Err(err(
+                    "[discharge] cd and cd_scale are for model = \"constant\" and \"laby3\": model = \"calibrated\" gives gaps, at_clearances and kappa".into(),
+                ));
+            }
+            let list = |name: &str, v: &Option<Vec<f64>>| match v {
+                Some(v) if v.len() == n => Ok(v.clone()),
+                Some(v) => Err(err(format!(
+                    "[discharge] {name} has {} values but the seal has {n} fins: one per fin",
+                    v.len()
+                ))),
+                None => Err(err(format!("[discharge] model = \"calibrated\" needs {name} (one per fin)"))),
+            };
+            DischargeModel::Calibrated {
+                gaps: list("gaps", &section.gaps)?,
+                at_clearances: list("at_clearances", &section.at_clearances)?,
+                kappa: list("kappa", &section.kappa)?,
+            }
+        } else {
+            if section.gaps.is_some() || section.at_clearances.is_some() || section.kappa.is_some() {
+                return Err(err(
+                    "[discharge] gaps, at_clearances and kappa are for model = \"calibrated\" (measured gaps with their sensitivity)".into(),
+                ));
+            }
+            let cd = match &section.cd {
+                None => None,
+                Some(v) => Some(v.to_vec(n).ok_or_else(|| {
+                    err(format!(
+                        "[discharge] cd has {} values but the seal has {n} fins: give one value for every fin or one per fin",
+                        v.len()
+                    ))
+                })?),
+            };
+            let model =
+                DischargeModel::from_name(section.model.name(), cd).map_err(|m| err(format!("[discharge] {m}")))?;
+            match (model, section.cd_scale) {
+                (m, None) => m,
+                (DischargeModel::Laby3, Some(k)) => DischargeModel::ScaledLaby3(k),
+                (_, Some(_)) => {
+                    return Err(err(
+                        "[discharge] cd_scale is a factor on the Laby3 C_d (model = \"laby3\"): with model = \"constant\" give the calibrated cd itself".into(),
+                    ));
+                }
+            }
+        };
+        let calibrated = matches!(model, DischargeModel::Calibrated { .. });
+        let interlocking = self.swirl.as_ref().and_then(|s| s.fins_on) == Some(FinsOn::Interlocking);
+        let carry = match section.carry_over {
+            Some(CarryOver::Vermes) if calibrated => {
+                return Err(err(
+                    "[discharge] carry_over = \"vermes\" with model = \"calibrated\": the measured gaps already hold the carry-over (leave carry_over out)".into(),
+                ));
+            }
+            None if calibrated => CarryOver::None,
+            Some(CarryOver::Vermes) if interlocking => {
+                return Err(err(
+                    "[discharge] carry_over = \"vermes\" with [swirl] fins_on = \"interlocking\": interlocking fins have no carry-over".into(),
+                ));
+            }
+            Some(carry) => carry,
+            None if interlocking => CarryOver::None,
+            None => CarryOver::Vermes,
+        };
+        // Per fin: Vermes' carry-over where asked for; by default not where
+        // the tip radius steps by more than the fin's clearance or the fin
+        // faces a riser, since the jet then meets the step, not the next
+        // clearance (docs/theory.md §14). `carry_over = "vermes"` forces it.
+        // The drawing is read before the geometry is built: the radii and
+        // normals as written.
+        let radii = g.tip_radii.clone().unwrap_or_else(|| vec![g.radius.unwrap_or(0.0); n]);
+        let per_fin: Vec<bool> = (0..n)
+            .map(|j| match (carry, section.carry_over) {
+                (CarryOver::None, _) => false,
+                (CarryOver::Vermes, Some(_)) => true,
+                (CarryOver::Vermes, None) => {
+                    !jet_break(j, &radii, c[j], g.land_normals.as_deref(), g.land.unwrap_or_default()).any()
+                }
+            })
+            .collect();
+        Drawing::with_carry(c, &widths, g.pitch, model, carry, &per_fin).map(Some).map_err(|e| {
+            if let FlowError::Correlation { fin, w_over_c, correlation, quantity, value, limit } = e {
+                let (lo, hi) = seal_flow::discharge::LABY3_S_RANGE;
+                let show = seal_flow::param::show_digits;
+                return err(format!(
+                    "[geometry] clearances: fin {fin} has w/c = {} (tip width {} m over clearance {} m), where the {correlation} correlation (fitted for w/c of order {lo}..{hi}) gives {quantity} = {}, which must be {limit}: it means nothing there; check the clearance and tip width, or give [discharge] model = \"constant\" with a C_d from CFD",
+                    show(w_over_c, 5),
+                    show(widths[fin - 1], 5),
+                    show(c[fin - 1], 5),
+                    show(value, 5)
+                ));
+            }
+            let Some(p) = e.param() else { return err(e.to_string()) };
+            match p.name {
+                "carry_over" => {
+                    // The first fin whose carry-over has no physical μ; p.value is its X.
+                    let fin = (1..n)
+                        .find(|&j| per_fin[j] && seal_flow::discharge::vermes((g.pitch - widths[j]) / c[j]).is_none())
+                        .map_or(2, |j| j + 1);
+                    err(format!(
+                        "[discharge] carry_over = vermes: at fin {fin} X = (L - w)/c = {} gives alpha = 8.52/(X + 7.23) >= 1, which is not physical (X must exceed 1.29: a clearance well below the pitch); use carry_over = \"none\" or check clearances",
+                        seal_flow::param::show_digits(p.value, 5)
+                    ))
+                }
+                "cd" | "gaps" | "at_clearances" | "kappa" => err(param_message(&format!("[discharge] {}", p.name), p)),
+                "tip_widths" if g.tip_width.is_some() => err(param_message("[geometry] tip_width", p)),
+                name => err(param_message(&format!("[geometry] {name}"), p)),
+            }
+        })
+    }
+}
+
+/// How the geometry breaks the jet arriving at a fin (docs/theory.md §14),
+/// so that Vermes' straight-through carry-over does not hold there.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub(super) struct JetBreak {
+    /// The tip radius steps by more than the fin's clearance.
+    pub(super) step: bool,
+    /// The fin faces a riser (its land normal is not the radial one).
+    pub(super) riser: bool,
+}
+
+impl JetBreak {
+    pub(super) fn any(self) -> bool {
+        self.step || self.riser
+    }
+}
+
+/// How the jet arriving at fin `j` (0-based; fin 0 sees the plenum) is
+/// broken, for tip radii `radii`, the fin's clearance, the land normals as
+/// given (or kept) and the land's side: the one rule of the stepped
+/// carry-over default and of its warnings.
+pub(super) fn jet_break(
+    j: usize,
+    radii: &[f64],
+    clearance: f64,
+    normals: Option<&[[f64; 2]]>,
+    land: seal_linear::Land,
+) -> JetBreak {
+    if j == 0 {
+        return JetBreak::default();
+    }
+    JetBreak {
+        step: radii.get(j).zip(radii.get(j - 1)).is_some_and(|(a, b)| (a - b).abs() > clearance),
+        riser: normals.and_then(|v| v.get(j)).is_some_and(|&nv| seal_linear::normal_faces_riser(nv, land)),
+    }
+}
+
+/// A mode with its gap changes as the drawing makes them (docs/theory.md
+/// §13): the mode moves the geometric clearances (a rigid rotation about r
+/// by (r − ξ_j) per radian, a general shape by its listed gap changes), and
+/// the effective gaps follow by δH_j = κ_j (H_j/c_j) δc_j; the cavity area
+/// changes are geometric as they are. A rotation becomes the general shape
+/// δH_j = κ_j (H_j/c_j)(r − ξ_j), δA_k = L (r − ξ̄_k).
+///
+/// # Errors
+/// A shape that does not fit the fins, or a mode the linear layer refuses.
+pub fn drawn_mode(
+    m: &Mode,
+    fins: &[seal_flow::discharge::FinDischarge],
+    positions: &[f64],
+    pitch: f64,
+) -> Result<Mode, LinearError> {
+    let dh_dc = fins.iter().map(seal_flow::discharge::FinDischarge::gap_sensitivity);
+    let (gap, area): (Vec<c64>, Vec<c64>) = match m.shape() {
+        Shape::Torsion { centre } => (
+            positions.iter().zip(dh_dc).map(|(x, k)| c64::new(k * (centre - x), 0.0)).collect(),
+            positions.windows(2).map(|w| c64::new(pitch * (centre - 0.5 * (w[0] + w[1])), 0.0)).collect(),
+        ),
+        Shape::General(s) => (s.gap_change().iter().zip(dh_dc).map(|(z, k)| z * k).collect(), s.area_change().to_vec()),
+    };
+    Mode::general(m.frequency(), m.nodal_diameter(), GeneralShape::new(gap, area)?, m.amplitude(), m.modal_inertia())
+}
+
+pub(super) fn from_drawing_modes(
+    modes: &[Mode],
+    fins: &[seal_flow::discharge::FinDischarge],
+    positions: &[f64],
+    pitch: f64,
+    source: &str,
+) -> Result<Vec<Mode>, UserError> {
+    modes
+        .iter()
+        .map(|m| drawn_mode(m, fins, positions, pitch).map_err(|e| UserError::new(format!("{source}: {e}"))))
+        .collect()
+}

@@ -1,0 +1,270 @@
+//! The modes of a case file (`[mode]`, `[[modes]]`, `[fe]`): read, checked
+//! and turned into the linear layer's modes, with the rigid motion each was
+//! made from and the structure's damping of each.
+
+use super::{CaseFile, ModesRead, nodal_diameter};
+use crate::error::{UserError, param_message};
+use seal_linear::{GeneralShape, LinearError, Mode, Motion, MultiGeometry, Shape, c64};
+use std::path::Path;
+use std::sync::Arc;
+
+impl CaseFile {
+    /// Each mode's structural damping ratio ζ_s, in the order
+    /// [`CaseFile::modes_of`] makes the modes; checked ≥ 0 with a modal
+    /// inertia or mass to turn it into a net damping.
+    pub(super) fn structural_dampings(&self, source: &str, modes: &[Mode]) -> Result<Vec<Option<f64>>, UserError> {
+        // Per mode its ζ_s and the [[modes]] entry it came from (0 for [mode]
+        // and [fe]); the section's name is formed only for a message.
+        let per_mode: Vec<(usize, Option<f64>)> = match (&self.mode, &self.modes, &self.fe) {
+            (Some(m), _, _) => vec![(0, m.structural_damping); modes.len()],
+            (None, Some(list), _) => list
+                .iter()
+                .enumerate()
+                .flat_map(|(i, e)| std::iter::repeat_n((i, e.structural_damping), e.nd.to_vec().len()))
+                .collect(),
+            (None, None, Some(fe)) => vec![(0, fe.structural_damping); modes.len()],
+            _ => vec![(0, None); modes.len()],
+        };
+        let section = |entry: usize| match (&self.mode, &self.modes, &self.fe) {
+            (Some(_), _, _) => "[mode]".to_owned(),
+            (None, Some(_), _) => format!("[[modes]] entry {}", entry + 1),
+            (None, None, Some(_)) => "[fe]".to_owned(),
+            _ => String::new(),
+        };
+        modes
+            .iter()
+            .zip(per_mode)
+            .map(|(m, (entry, zeta))| match zeta {
+                None => Ok(None),
+                Some(z) if !(z.is_finite() && z >= 0.0) => Err(UserError::new(format!(
+                    "{source}: {} structural_damping = {} is out of range: must be a finite damping ratio >= 0 (e.g. 0.002)",
+                    section(entry),
+                    seal_flow::param::show(z)
+                ))),
+                Some(_) if m.modal_inertia().is_none() => Err(UserError::new(format!(
+                    "{source}: {} structural_damping needs the modal inertia or mass (modal_inertia in [mode], modal_mass in [[modes]] and [fe]) to compare with the aerodynamic damping",
+                    section(entry)
+                ))),
+                Some(z) => Ok(Some(z)),
+            })
+            .collect()
+    }
+
+    /// The modes of `[mode]`, `[[modes]]` or `[fe]` (exactly one of them),
+    /// with the rigid motion each was made from (docs/theory.md §14): a
+    /// rotation of a stepped seal, or a `[[modes]] motion`, becomes the
+    /// general shape `geometry`'s chord rule gives.
+    pub(super) fn modes_of(
+        &self,
+        source: &str,
+        base_dir: &Path,
+        geometry: &MultiGeometry,
+    ) -> Result<ModesRead, UserError> {
+        let fins = geometry.fins();
+        let mut files = Vec::new();
+        let err = |msg: String| UserError::new(format!("{source}: {msg}"));
+        let by_chord = geometry.rotation_needs_centre_radius();
+        let why = if geometry.is_straight() {
+            "a land normal is not the radial one toward the land ([0, 1] for a land outside, [0, -1] inside, absolute (z, r)), so a rotation's gap changes depend"
+        } else {
+            "the tip radii differ, so a rotation's gap and area changes depend"
+        };
+        // A rotation about (z_c, r_c): kept as the torsion of §10 on a
+        // straight seal with radial lands (r_c does not matter there),
+        // turned into the chord rule's shape otherwise.
+        let rotation = |section: &str, zc: f64, rc: Option<f64>| -> Result<Option<Motion>, UserError> {
+            match (by_chord, rc) {
+                (false, _) => Ok(None),
+                (true, Some(rc)) => {
+                    centre_radius(rc)
+                        .map_err(|e| err(param_message(&format!("{section} torsion_centre_radius"), &e)))?;
+                    Ok(Some(Motion::rotation_about(zc, rc)))
+                }
+                (true, None) => Err(err(format!(
+                    "{section} torsion_centre_radius is missing: {why} on the centre's radius (m, absolute; docs/theory.md section 14)"
+                ))),
+            }
+        };
+        let mut motions = Vec::new();
+        let lin = |section: &str, e: LinearError| match e.param() {
+            Some(_) => err(UserError::from_library(&e, |name| format!("{section} {name}")).0),
+            None => err(format!("{section}: {e}")),
+        };
+        // `field` names the value as the user wrote it ("[[modes]] entry 2 nd").
+        let nd_of = |field: &str, nd: i64| nodal_diameter(field, nd).map_err(err);
+        let mut modes = Vec::new();
+        match (&self.mode, &self.modes, &self.fe) {
+            (Some(m), None, None) => {
+                if m.nodal_diameters.is_empty() {
+                    return Err(err("[mode] nodal_diameters is empty: give at least one integer".into()));
+                }
+                let motion = rotation("[mode]", m.torsion_centre, m.torsion_centre_radius)?;
+                for &nd in &m.nodal_diameters {
+                    let nd = nd_of("[mode] nodal_diameters", nd)?;
+                    let mode = match &motion {
+                        None => Mode::new(m.frequency, nd, m.torsion_centre, m.amplitude, m.modal_inertia),
+                        Some(mo) => geometry
+                            .rigid_shape(mo)
+                            .and_then(|s| Mode::general(m.frequency, nd, s, m.amplitude, m.modal_inertia)),
+                    };
+                    modes.push(mode.map_err(|e| lin("[mode]", e))?);
+                    motions.push(motion);
+                }
+            }
+            (None, Some(list), None) => {
+                if list.is_empty() {
+                    return Err(err("[[modes]] is empty: give at least one entry".into()));
+                }
+                for (i, e) in list.iter().enumerate() {
+                    let section = format!("[[modes]] entry {}", i + 1);
+                    let nds = e.nd.to_vec();
+                    if nds.is_empty() {
+                        return Err(err(format!("{section} nd is empty: give an integer or a list")));
+                    }
+                    let mut motion = None;
+                    if e.torsion_centre_radius.is_some() && e.torsion_centre.is_none() {
+                        return Err(err(format!(
+                            "{section} torsion_centre_radius goes with torsion_centre (or give the centre in motion)"
+                        )));
+                    }
+                    let shape = match (e.torsion_centre, &e.gap_change, &e.area_change, &e.motion) {
+                        (Some(r), None, None, None) => {
+                            motion = rotation(&section, r, e.torsion_centre_radius)?;
+                            match &motion {
+                                None => Shape::Torsion { centre: r },
+                                Some(mo) => Shape::General(geometry.rigid_shape(mo).map_err(|x| lin(&section, x))?),
+                            }
+                        }
+                        (None, None, None, Some(mo)) => {
+                            let centre = match (mo.centre, mo.rotation) {
+                                (Some(c), _) => {
+                                    centre_radius(c[1]).map_err(|e| {
+                                        err(format!(
+                                            "{section} motion centre = [{}, {}]: r_c = {} is out of range: must be {}",
+                                            seal_flow::param::show(c[0]),
+                                            seal_flow::param::show(c[1]),
+                                            seal_flow::param::show(c[1]),
+                                            e.range
+                                        ))
+                                    })?;
+                                    c
+                                }
+                                (None, 0.0) => [0.0, 0.0],
+                                (None, _) => {
+                                    return Err(err(format!(
+                                        "{section} motion: a rotation needs centre = [z_c, r_c] (m: z from the seal midpoint, r absolute)"
+                                    )));
+                                }
+                            };
+                            let m = Motion { axial: mo.axial, radial: mo.radial, rotation: mo.rotation, centre };
+                            let shape = geometry.rigid_shape(&m).map_err(|x| {
+                                err(format!(
+                                    "{section} motion {}",
+                                    match x.param() {
+                                        Some(p) if p.value == 0.0 => "moves no gap and no cavity wall: give axial (on a stepped seal), radial or rotation".to_owned(),
+                                        _ => "must hold finite numbers (axial m, radial m, rotation rad, centre [m, m])".to_owned(),
+                                    }
+                                ))
+                            })?;
+                            motion = Some(m);
+                            Shape::General(shape)
+                        }
+                        (None, _, _, Some(_)) | (Some(_), _, _, Some(_)) => {
+                            return Err(err(format!(
+                                "{section}: give one of torsion_centre, motion, or gap_change and area_change"
+                            )));
+                        }
+                        (None, Some(g), Some(a), None) => {
+                            let c = |v: &[[f64; 2]]| v.iter().map(|z| c64::new(z[0], z[1])).collect::<Vec<_>>();
+                            if g.len() != fins {
+                                return Err(err(format!(
+                                    "{section} gap_change has {} values: the seal has {fins} fins (one [re, im] per fin)",
+                                    g.len()
+                                )));
+                            }
+                            if a.len() + 1 != fins {
+                                return Err(err(format!(
+                                    "{section} area_change has {} values: the seal has {} cavities (one [re, im] per cavity)",
+                                    a.len(),
+                                    fins - 1
+                                )));
+                            }
+                            Shape::General(GeneralShape::new(c(g), c(a)).map_err(|e| lin(&section, e))?)
+                        }
+                        (Some(_), _, _, None) => {
+                            return Err(err(format!(
+                                "{section}: give either torsion_centre or gap_change and area_change, not both"
+                            )));
+                        }
+                        _ => {
+                            return Err(err(format!(
+                                "{section}: give torsion_centre (m), motion = {{ axial, radial, rotation, centre }}, or gap_change and area_change together"
+                            )));
+                        }
+                    };
+                    for nd in nds {
+                        let nd = nd_of(&format!("{section} nd"), nd)?;
+                        let mode = match &shape {
+                            Shape::Torsion { centre } => Mode::new(e.frequency, nd, *centre, e.amplitude, e.modal_mass),
+                            Shape::General(g) => Mode::general(e.frequency, nd, g.clone(), e.amplitude, e.modal_mass),
+                        }
+                        .map_err(|x| lin(&section, x))?;
+                        modes.push(mode);
+                        motions.push(motion);
+                    }
+                }
+            }
+            (None, None, Some(fe)) => {
+                let path = base_dir.join(&fe.modes_csv);
+                let text = std::fs::read_to_string(&path)
+                    .map_err(|e| err(format!("[fe] modes_csv: cannot read '{}': {e}", path.display())))?;
+                let csv_name = path.display().to_string();
+                for (nd, f, shape) in crate::fe::parse_modes_csv(&text, &csv_name, fins)? {
+                    let nd = nd_of(&format!("{csv_name}: nd"), nd)?;
+                    modes.push(Mode::general(f, nd, shape, fe.amplitude, fe.modal_mass).map_err(|e| lin("[fe]", e))?);
+                    motions.push(None);
+                }
+                files.push((csv_name, Arc::from(text)));
+            }
+            (None, None, None) => {
+                return Err(err("missing modes: give [mode], [[modes]] or [fe] (see docs/theory.md §10)".into()));
+            }
+            _ => return Err(err("give only one of [mode], [[modes]] and [fe]".into())),
+        }
+        // Duplicates by sorting (no hashing per case); the first one in the
+        // file's order is then named by the ordered scan.
+        let any_duplicate = has_duplicates(&modes);
+        let mut seen = std::collections::HashSet::new();
+        for m in modes.iter().filter(|_| any_duplicate) {
+            if !seen.insert((m.nodal_diameter(), m.frequency().to_bits())) {
+                return Err(err(format!(
+                    "duplicate mode: ND {} at {} Hz appears twice",
+                    m.nodal_diameter(),
+                    seal_flow::param::show(m.frequency())
+                )));
+            }
+        }
+        Ok((modes, motions, files))
+    }
+}
+
+/// A rotation centre's absolute radius r_c, m: finite and ≥ 0 (the axis is
+/// the smallest radius there is).
+pub(super) fn centre_radius(rc: f64) -> Result<f64, seal_flow::ParamError> {
+    if rc.is_finite() && rc >= 0.0 {
+        Ok(rc)
+    } else {
+        Err(seal_flow::ParamError {
+            name: "torsion_centre_radius",
+            value: rc,
+            range: "a finite absolute radius >= 0 m (r is measured from the axis, not from the seal)",
+        })
+    }
+}
+
+/// Whether two modes share their ND and frequency (found by sorting).
+pub(super) fn has_duplicates(modes: &[Mode]) -> bool {
+    let mut keys: Vec<(i32, u64)> = modes.iter().map(|m| (m.nodal_diameter(), m.frequency().to_bits())).collect();
+    keys.sort_unstable();
+    keys.windows(2).any(|w| w[0] == w[1])
+}
