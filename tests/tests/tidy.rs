@@ -251,12 +251,10 @@ const LONG_FNS: &[(&str, &str, usize)] = &[
     ("crates/seal-flutter/src/case.rs", "validate_from", 172),
     ("crates/seal-plot/src/campbell.rs", "campbell_chart", 158),
     ("crates/seal-transient/src/wave.rs", "residual", 155),
-    ("crates/seal-flutter/src/sweep.rs", "evaluate", 150),
     ("crates/seal-flutter/src/cli/cmd_run.rs", "cmd_run", 144),
     ("crates/seal-flutter/src/case/drawing.rs", "drawing", 143),
     ("crates/seal-transient/src/chain.rs", "simulate_multi_with_gaps", 130),
     ("crates/seal-flutter/src/report.rs", "case_body", 129),
-    ("crates/seal-flutter/src/uncertainty.rs", "monte_carlo", 127),
 ];
 
 /// Every function of `text` (rustfmt's layout: the closing brace at the

@@ -239,12 +239,23 @@ impl CaseFile {
         }
     }
 
-    /// Validates every field and solves the steady state.
+    /// Validates every field (the `[sweep]` and `[uncertainty]` sections
+    /// too) and solves the steady state.
     ///
     /// # Errors
     /// A one-line [`UserError`] naming the file, the field and its range.
     pub fn validate(&self, source: &str) -> Result<Case, UserError> {
-        self.validate_from(source, None, Vec::new())
+        let case = self.validate_from(source, None, Vec::new())?;
+        // The study sections are checked at load: a bad entry is a load
+        // error naming it, whether or not this command evaluates them
+        // (`screen`, a `run` without `--samples`).
+        if let Some(sweep) = &self.sweep {
+            crate::sweep::check(self, sweep, source)?;
+        }
+        if let Some(section) = &self.uncertainty {
+            crate::uncertainty::check(self, section, source, &case)?;
+        }
+        Ok(case)
     }
 
     /// [`CaseFile::validate`] of this file, which is `origin` with `edits`

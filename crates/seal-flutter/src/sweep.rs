@@ -109,12 +109,13 @@ pub struct Sweep {
     pub flips: Vec<Flip>,
 }
 
-/// Evaluates the sweep of `file` (named `source`).
+/// Checks the `[sweep]` of `file` (named `source`) without evaluating it:
+/// what [`evaluate`] refuses, found when the case is loaded.
 ///
 /// # Errors
-/// One line naming `[sweep]` and the field: an unknown unit, lists of the
-/// wrong length, a Campbell table missing an ND, speeds not increasing.
-pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<Sweep, UserError> {
+/// One line naming `[sweep]` and the field: lists of the wrong length, a
+/// Campbell table missing an ND, speeds not increasing.
+pub fn check(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<(), UserError> {
     let err = |m: String| UserError::new(format!("{source}: [sweep] {m}"));
     let n = sweep.speed.len();
     if n < 2 {
@@ -181,6 +182,17 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
             }
         }
     }
+    Ok(())
+}
+
+/// Evaluates the sweep of `file` (named `source`).
+///
+/// # Errors
+/// One line naming `[sweep]` and the field: an unknown unit, lists of the
+/// wrong length, a Campbell table missing an ND, speeds not increasing.
+pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<Sweep, UserError> {
+    check(file, sweep, source)?;
+    let n = sweep.speed.len();
     let mut nominal = file.clone();
     nominal.sweep = None;
     // The nominal case edited per point; a nominal file that is not a valid

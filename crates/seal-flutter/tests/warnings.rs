@@ -49,3 +49,27 @@ fn a_warning_reaches_every_output_that_reports_the_numbers() {
     assert!(text.contains("  warning at 2000.0 rpm: cavity 1: swirl 150"), "{text}");
     assert!(!text.contains("warning at 1000.0"), "{text}");
 }
+
+#[test]
+fn a_bad_sweep_or_uncertainty_entry_is_a_load_error_naming_it() {
+    // Found when the case is loaded, whether or not the command evaluates
+    // the section: `run` without --samples, `screen`, and the report.
+    let paper = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
+    let bad_u = case_with(
+        "bad-u.toml",
+        &(paper.clone() + "\n[uncertainty]\np0 = { dist = \"normal\", mean = 2e5, sd = 0.0 }\n"),
+    );
+    rejected(&["run", &bad_u], &["[uncertainty] p0: a normal needs a finite mean and sd > 0"]);
+    let bad_s = case_with("bad-s.toml", &(paper.clone() + "\n[sweep]\nspeed = [1000.0, 2000.0]\np0 = [2e5]\n"));
+    rejected(&["run", &bad_s, "--json"], &["[sweep] p0 has 1 values but speed has 2"]);
+    for (case, said) in [(&bad_u, "sd > 0"), (&bad_s, "speed has 2")] {
+        let o = run(&["screen", case, "--json"]);
+        assert_eq!(o.status.code(), Some(2), "a failed case fails the screening");
+        let rows: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert!(rows[0]["error"].as_str().unwrap().contains(said), "{rows}");
+    }
+    // A good section loads and runs as before.
+    let good =
+        case_with("good-u.toml", &(paper + "\n[uncertainty]\np0 = { dist = \"normal\", mean = 2e5, sd = 5e3 }\n"));
+    assert!(run(&["run", &good]).status.success());
+}
