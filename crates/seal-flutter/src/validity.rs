@@ -176,8 +176,8 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             }
         }
         if let Shape::General(s) = m.shape() {
-            for (k, (dz, &h)) in s.area_change().iter().zip(heights).enumerate() {
-                let (d, area) = (dz.norm() * m.amplitude(), pitch * h);
+            for (k, dz) in s.area_change().iter().enumerate().take(seal.cavities()) {
+                let (d, area) = (dz.norm() * m.amplitude(), seal.geometry().cavity_area(k));
                 if d >= area {
                     return Err(refuse(format!(
                         "cavity {} collapses within the amplitude (area change {} m^2/m >= cavity area L s = {} m^2/m): reduce the amplitude or check area_change",

@@ -19,6 +19,7 @@ use crate::error::LinearError;
 use crate::labyrinth::{BlockStore, Rows, summarize};
 pub use crate::multi_geometry::MultiGeometry;
 use crate::seal::{Groups, Mode, ModeResult, Seal, SealGeometry, Shape, Verdict};
+use crate::verdict::Totals;
 use faer::c64;
 use seal_flow::param::check;
 use seal_flow::{Gas, MultiFinState, OperatingPoint, ParamError, SteadyLabyrinth};
@@ -487,7 +488,7 @@ impl Labyrinth {
     /// ṁ = 2πR ṁ′ the total flow (ω ρ_k s_k L/(γ ṁ′) for a straight seal).
     fn omega_of(&self, c: usize, w: f64) -> f64 {
         let g = &self.geometry;
-        let v = g.heights()[c] * g.pitch() * self.radius_ratio(c);
+        let v = g.cavity_area(c) * self.radius_ratio(c);
         w * self.steady.cavity_densities[c] * v / (self.gas.gamma() * self.steady.m_dot_per_length)
     }
 
@@ -714,18 +715,10 @@ impl Labyrinth {
     /// W, its scale, the verdict and ζ from the work and the scale per unit
     /// modal amplitude squared (docs/theory.md §5, §10).
     fn totals(&self, mode: &Mode, work_unit: f64, scale_unit: f64) -> Result<Totals, LinearError> {
-        let dq = mode.amplitude();
         if !work_unit.is_finite() || !scale_unit.is_finite() {
             return Err(LinearError::Overflow { quantity: "work per cycle" });
         }
-        let w = mode.omega();
-        let damping_ratio = mode.modal_inertia().map(|inertia| 0.0 - work_unit / (2.0 * PI * inertia * w * w));
-        Ok(Totals {
-            work: work_unit * dq * dq,
-            scale: scale_unit * dq * dq,
-            verdict: Verdict::of(work_unit, scale_unit),
-            damping_ratio,
-        })
+        Ok(Totals::of(mode, work_unit, scale_unit))
     }
 
     fn result(
@@ -797,12 +790,4 @@ pub(crate) fn land_speed(cells: &crate::Honeycomb, nd: i32) -> Result<Option<&[f
         }
         .into()),
     }
-}
-
-/// W, its scale, the verdict and ζ of one mode (J, J, −, −).
-struct Totals {
-    work: f64,
-    scale: f64,
-    verdict: Verdict,
-    damping_ratio: Option<f64>,
 }

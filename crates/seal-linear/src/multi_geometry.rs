@@ -352,6 +352,14 @@ impl MultiGeometry {
         Ok(Self { land_normals: self.land_normals.clone(), honeycomb: self.honeycomb.clone(), ..g })
     }
 
+    /// The meridional area s_k L of cavity `c` (0-based), m² per unit
+    /// circumference: its volume per unit length before the radius ratio
+    /// of a stepped seal (docs/theory.md §8, §14). The one place it is formed.
+    #[inline]
+    pub fn cavity_area(&self, c: usize) -> f64 {
+        self.heights[c] * self.pitch
+    }
+
     /// φ_k = V_h,k/V_k = φ_open d_k/s_k of cavity `c` (0-based): the cells'
     /// volume over the cavity's (docs/theory.md §15); 0 for a smooth land.
     #[inline]

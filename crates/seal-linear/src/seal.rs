@@ -7,6 +7,7 @@ use crate::error::LinearError;
 pub use crate::mode::{GeneralShape, Mode, Shape};
 use crate::solve::{Response, solve_fixed};
 use crate::system::SystemParams;
+use crate::verdict::Totals;
 pub use crate::verdict::{NEUTRAL_RTOL, Verdict};
 use faer::c64;
 use seal_flow::param::check;
@@ -364,7 +365,6 @@ impl Seal {
     /// Assembles the per-mode result from a solved response.
     fn result(&self, mode: &Mode, barotropy: Barotropy, groups: Groups, response: Response) -> ModeResult {
         let h = self.steady.state.h_prime;
-        let dq = mode.amplitude();
         let p_c = self.steady.p_c;
         // Per unit modal amplitude squared first: the verdict and ζ stay
         // defined when Δq² underflows (W itself is then 0).
@@ -380,13 +380,10 @@ impl Seal {
             }
         };
         // + 0.0: a work that is zero (no forcing) is +0, never −0.
-        let work_unit = work_unit + 0.0;
-        let (work, scale) = (work_unit * dq * dq, scale_unit * dq * dq);
+        let t = Totals::of(mode, work_unit + 0.0, scale_unit);
+        let (work, scale, verdict, damping_ratio) = (t.work, t.scale, t.verdict, t.damping_ratio);
         let p_hat_c = (groups.f_a != 0.0).then(|| response.p.im * h / groups.f_a);
         let w_tilde = p_hat_c.zip(groups.eh).map(|(p, e)| seal_w_tilde(e, p));
-        let w = mode.omega();
-        let damping_ratio = mode.modal_inertia().map(|i| 0.0 - work_unit / (2.0 * PI * i * w * w));
-        let verdict = Verdict::of(work_unit, scale_unit);
         ModeResult {
             mode: mode.clone(),
             barotropy,

@@ -223,7 +223,7 @@ impl Wave {
         let scale = |x: f64, f: f64| if straight { x } else { x * f };
         let cav_scale: Vec<f64> = (0..nc).map(|k| geo.cavity_radius(k) / geo.radius()).collect();
         let fin_scale: Vec<f64> = geo.tip_radii().iter().map(|r| r / geo.radius()).collect();
-        let vol0: Vec<f64> = (0..nc).map(|k| scale(geo.heights()[k] * geo.pitch(), cav_scale[k])).collect();
+        let vol0: Vec<f64> = (0..nc).map(|k| scale(geo.cavity_area(k), cav_scale[k])).collect();
         let mut vol = Vec::with_capacity(nc * m);
         let mut dvol = Vec::with_capacity(nc * m);
         for k in 0..nc {
