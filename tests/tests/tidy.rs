@@ -238,7 +238,7 @@ const MAX_FN_LINES: usize = 120;
 const LONG_FILES: &[(&str, usize)] = &[
     ("crates/seal-linear/src/any_fins.rs", 808),
     ("crates/seal-linear/src/labyrinth.rs", 800),
-    ("crates/seal-flutter-py/src/lib.rs", 784),
+    ("crates/seal-flutter-py/src/lib.rs", 771),
     ("crates/seal-flutter/src/case/schema.rs", 697),
     ("crates/seal-transient/src/wave.rs", 647),
     ("crates/seal-flow/src/discharge.rs", 629),
@@ -251,7 +251,6 @@ const LONG_FNS: &[(&str, &str, usize)] = &[
     ("crates/seal-flutter/src/case.rs", "validate_from", 172),
     ("crates/seal-plot/src/campbell.rs", "campbell_chart", 158),
     ("crates/seal-transient/src/wave.rs", "residual", 155),
-    ("crates/seal-flutter/src/cli/cmd_run.rs", "cmd_run", 144),
     ("crates/seal-flutter/src/case/drawing.rs", "drawing", 143),
     ("crates/seal-transient/src/chain.rs", "simulate_multi_with_gaps", 130),
     ("crates/seal-flutter/src/report.rs", "case_body", 129),

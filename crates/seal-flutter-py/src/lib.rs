@@ -513,16 +513,10 @@ fn evaluate_case(
     }?;
     let case = file.validate(&source)?;
     let main = seal_flutter::run::evaluate_with(&case, case.barotropy, true)?;
-    let sweep = file.sweep.as_ref().map(|sec| seal_flutter::sweep::evaluate(&file, sec, &source)).transpose()?;
-    let uncertainty = match samples {
-        None => None,
-        Some(n) => {
-            let section = file.uncertainty.clone().ok_or_else(|| {
-                seal_flutter::UserError::new(format!("{source}: samples needs an [uncertainty] section"))
-            })?;
-            Some(seal_flutter::uncertainty::monte_carlo(&file, &section, &source, n, seed, &|_| {})?)
-        }
-    };
+    // The sections beside the run: the library's one study call, as `run`'s.
+    let request = seal_flutter::study::Request { samples, seed, samples_name: "samples" };
+    let seal_flutter::study::Beside { sweep, uncertainty } =
+        seal_flutter::study::beside(Some((&file, &source)), &request, &|_| {})?;
     Ok(Evaluated { case, case_text, main, sweep, uncertainty })
 }
 
@@ -543,15 +537,8 @@ fn run(
     let name = name.to_owned();
     py.detach(move || {
         let e = evaluate_case(text, &name, path.as_deref(), samples, seed)?;
-        let beside = seal_flutter::decision::Beside::of(&e.case, e.sweep.as_ref(), e.uncertainty.as_ref());
-        let mut doc = seal_flutter::run::to_json_beside(&e.case, &e.main, &beside);
-        let json_err = |e: serde_json::Error| seal_flutter::UserError::new(e.to_string());
-        if let Some(sw) = &e.sweep {
-            doc["sweep"] = serde_json::to_value(sw).map_err(json_err)?;
-        }
-        if let Some(u) = &e.uncertainty {
-            doc["uncertainty"] = serde_json::to_value(u).map_err(json_err)?;
-        }
+        let beside = seal_flutter::study::Beside { sweep: e.sweep, uncertainty: e.uncertainty };
+        let doc = beside.document(&e.case, &e.main)?;
         serde_json::to_string(&doc).map_err(|e| seal_flutter::UserError::new(e.to_string()))
     })
     .map_err(|e| PyValueError::new_err(e.to_string()))

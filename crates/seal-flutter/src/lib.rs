@@ -49,6 +49,7 @@ pub use seal_plot as plot;
 pub mod report;
 pub mod run;
 pub mod screen;
+pub mod study;
 pub mod sweep;
 pub mod swirl;
 pub mod uncertainty;

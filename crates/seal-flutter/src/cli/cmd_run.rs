@@ -100,40 +100,21 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
     let rows = || main.as_ref().ok_or_else(|| UserError::new("internal: the run was streamed"));
     // Everything is computed before the first file is written, so that an
     // error (an invalid [sweep] line, a failed sample) leaves no output:
-    // first the operating line of a [sweep] section, when the case has one.
-    let sweep = match &file {
-        Some((file, source)) => match &file.sweep {
-            Some(sec) => Some(crate::sweep::evaluate(file, sec, source)?),
-            None => None,
-        },
-        None => None,
-    };
-    if (a.sweep_svg.is_some() || a.campbell_svg.is_some()) && sweep.is_none() {
+    // the [sweep] operating line and the Monte Carlo, in one library call.
+    if (a.sweep_svg.is_some() || a.campbell_svg.is_some()) && file.as_ref().is_none_or(|(f, _)| f.sweep.is_none()) {
         return Err(UserError::new("--sweep-svg and --campbell-svg need a case with a [sweep] section"));
     }
-    let uncertainty = match a.samples {
-        None => None,
-        Some(n) => {
-            let Some((file, source)) = &file else {
-                return Err(UserError::new("--samples needs a case file, not standard input"));
-            };
-            let section = file.uncertainty.clone().ok_or_else(|| {
-                UserError::new(format!(
-                    "{source}: --samples needs an [uncertainty] section (see the README, Screening an engine)"
-                ))
-            })?;
-            let bar = std::io::stderr().is_terminal().then(|| indicatif::ProgressBar::new(n as u64));
-            let u = crate::uncertainty::monte_carlo(file, &section, source, n, a.seed, &|done| {
-                if let Some(b) = &bar {
-                    b.set_position(done as u64);
-                }
-            })?;
-            if let Some(b) = bar {
-                b.finish_and_clear();
-            }
-            Some(u)
+    let bar = a.samples.filter(|_| std::io::stderr().is_terminal()).map(|n| indicatif::ProgressBar::new(n as u64));
+    let request = crate::study::Request { samples: a.samples, seed: a.seed, samples_name: "--samples" };
+    let studied = crate::study::beside(file.as_ref().map(|(f, s)| (f, s.as_str())), &request, &|done| {
+        if let Some(b) = &bar {
+            b.set_position(done as u64);
         }
-    };
+    })?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let (sweep, uncertainty) = (&studied.sweep, &studied.uncertainty);
     // The figures, each with the file it goes to.
     let mut figures: Vec<(&std::path::Path, String)> = Vec::new();
     if let Some(path) = &a.svg {
@@ -150,31 +131,18 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
     if let (Some(path), Some(u)) = (&a.tornado_svg, &uncertainty) {
         figures.push((path, crate::report::tornado_figure(&case, rows()?, u)?));
     }
-    // The JSON document's sections beside the run's own.
-    let mut extras = Vec::new();
-    if a.json {
-        let value = |v: serde_json::Result<serde_json::Value>| v.map_err(|e| UserError::new(e.to_string()));
-        if let Some(u) = &uncertainty {
-            extras.push(("uncertainty", value(serde_json::to_value(u))?));
-        }
-        if let Some(sw) = &sweep {
-            extras.push(("sweep", value(serde_json::to_value(sw))?));
-        }
-    }
-    let beside = crate::decision::Beside::of(&case, sweep.as_ref(), uncertainty.as_ref());
+    let beside = studied.decision(&case);
     if streamed {
         // The sweep's figures are the only files a streamed run writes.
-        let format = if a.json { run::StreamFormat::Json(extras, beside) } else { run::StreamFormat::Csv };
+        let format =
+            if a.json { run::StreamFormat::Json(studied.json_sections()?, beside) } else { run::StreamFormat::Csv };
         run::stream(&case, case.barotropy, &format, out)?;
         write_figures(&figures)?;
         return sweep.as_ref().map_or(Ok(()), crate::sweep::check_points);
     }
     let main = rows()?;
     let text = if a.json {
-        let mut doc = run::to_json_beside(&case, main, &beside);
-        for (key, v) in extras {
-            doc[key] = v;
-        }
+        let doc = studied.document(&case, main)?;
         serde_json::to_string_pretty(&doc).map_err(|e| UserError::new(e.to_string()))? + "\n"
     } else if a.csv {
         run::to_csv(main)
