@@ -253,7 +253,6 @@ const LONG_FNS: &[(&str, &str, usize)] = &[
     ("crates/seal-transient/src/wave.rs", "residual", 155),
     ("crates/seal-flutter/src/case/drawing.rs", "drawing", 143),
     ("crates/seal-transient/src/chain.rs", "simulate_multi_with_gaps", 130),
-    ("crates/seal-flutter/src/report.rs", "case_body", 129),
 ];
 
 /// Every function of `text` (rustfmt's layout: the closing brace at the

@@ -39,7 +39,7 @@ use seal_linear::Verdict;
 use sha2::{Digest, Sha256};
 use shapes::{SHAPES_DRAWN, shape_rows, shapes_figure, shapes_section};
 use std::fmt::Write as _;
-use study::{crossings_table, left_the_model, p_unstable_figure, uncertainty_section};
+use study::{crossings_table, uncertainty_figures, uncertainty_section};
 pub use study::{sweep_figures, tornado_figure};
 use tables::{inputs_section, modes_section, steady_section};
 
@@ -386,43 +386,7 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
         crossings_table(o, sw, &format!("{prefix}crossings"));
     }
     if let Some(u) = r.uncertainty {
-        figure(
-            o,
-            &format!("{prefix}fig-p-unstable"),
-            &p_unstable_figure(case, u)?,
-            &format!(
-                "P(unstable): the percentage of Monte Carlo samples in which each mode is unstable, with its 95 % (Wilson) interval.{}",
-                left_the_model(u)
-            ),
-        );
-        let left: Vec<&str> = u
-            .sensitivity
-            .iter()
-            .filter(|b| b.w_low.is_none() || b.w_high.is_none())
-            .map(|b| b.input.as_str())
-            .collect();
-        let left_text = if left.is_empty() {
-            String::new()
-        } else {
-            format!(
-                " At a quantile of {} the case left the model: that end of its bar is the nominal W.",
-                left.join(", ")
-            )
-        };
-        if u.sensitivity.iter().any(|b| b.w_low.is_some() || b.w_high.is_some()) {
-            figure(
-                o,
-                &format!("{prefix}fig-tornado"),
-                &tornado_figure(case, run, u)?,
-                &format!("One input at a time at its 5 % and 95 % quantiles: the least stable mode's W.{left_text}"),
-            );
-        } else if !u.sensitivity.is_empty() {
-            let _ = writeln!(
-                o,
-                "<p id=\"{prefix}no-tornado\">No sensitivity figure: at both quantiles of every input ({}) the case left the model.</p>",
-                escape(&left.join(", "))
-            );
-        }
+        uncertainty_figures(o, case, run, u, prefix)?;
     }
     o.push_str("</section>\n");
     if let Some(sw) = r.sweep {

@@ -3,7 +3,7 @@
 //! tables.
 
 use super::tables::num;
-use super::{escape, opt, sci, verdict_class};
+use super::{escape, figure, opt, sci, verdict_class};
 use crate::case::Case;
 use crate::error::UserError;
 use crate::run::{RunResult, digits};
@@ -159,7 +159,7 @@ pub fn tornado_figure(case: &Case, run: &RunResult, u: &Uncertainty) -> Result<S
 /// What of a Monte Carlo left the model, for a figure's caption: "" when
 /// nothing did, else " 14 of 100 samples left the model ([mode]
 /// frequency: 14) and are not counted."
-pub(super) fn left_the_model(u: &Uncertainty) -> String {
+fn left_the_model(u: &Uncertainty) -> String {
     if u.samples_rejected == 0 {
         return String::new();
     }
@@ -174,7 +174,7 @@ pub(super) fn left_the_model(u: &Uncertainty) -> String {
 
 /// P(unstable) of every mode against its ND, 0–100 % with its 95 %
 /// (Wilson) interval.
-pub(super) fn p_unstable_figure(case: &Case, u: &Uncertainty) -> Result<String, UserError> {
+fn p_unstable_figure(case: &Case, u: &Uncertainty) -> Result<String, UserError> {
     let counted = u.samples.saturating_sub(u.samples_rejected);
     let chart = seal_plot::Probability {
         title: format!(
@@ -287,4 +287,49 @@ pub(super) fn uncertainty_section(o: &mut String, u: &crate::uncertainty::Uncert
         o.push_str("</tr>\n");
     }
     o.push_str("</table>\n<p>One input at a time at its 5 % and 95 % quantiles, the others nominal; the change per +1σ is the secant across the two (to the nominal point where one end left the model, shown “–”) times the input's standard deviation σ. The largest first.</p>\n</section>\n");
+}
+
+/// The Monte Carlo's figures: P(unstable) per mode, and the tornado of the
+/// least stable mode (or why there is none).
+///
+/// # Errors
+/// A chart that cannot be drawn.
+pub(super) fn uncertainty_figures(
+    o: &mut String,
+    case: &Case,
+    run: &RunResult,
+    u: &Uncertainty,
+    prefix: &str,
+) -> Result<(), UserError> {
+    figure(
+        o,
+        &format!("{prefix}fig-p-unstable"),
+        &p_unstable_figure(case, u)?,
+        &format!(
+            "P(unstable): the percentage of Monte Carlo samples in which each mode is unstable, with its 95 % (Wilson) interval.{}",
+            left_the_model(u)
+        ),
+    );
+    let left: Vec<&str> =
+        u.sensitivity.iter().filter(|b| b.w_low.is_none() || b.w_high.is_none()).map(|b| b.input.as_str()).collect();
+    let left_text = if left.is_empty() {
+        String::new()
+    } else {
+        format!(" At a quantile of {} the case left the model: that end of its bar is the nominal W.", left.join(", "))
+    };
+    if u.sensitivity.iter().any(|b| b.w_low.is_some() || b.w_high.is_some()) {
+        figure(
+            o,
+            &format!("{prefix}fig-tornado"),
+            &tornado_figure(case, run, u)?,
+            &format!("One input at a time at its 5 % and 95 % quantiles: the least stable mode's W.{left_text}"),
+        );
+    } else if !u.sensitivity.is_empty() {
+        let _ = writeln!(
+            o,
+            "<p id=\"{prefix}no-tornado\">No sensitivity figure: at both quantiles of every input ({}) the case left the model.</p>",
+            escape(&left.join(", "))
+        );
+    }
+    Ok(())
 }
