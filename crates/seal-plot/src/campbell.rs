@@ -2,7 +2,7 @@
 //! frequency against speed with its work per cycle, the engine orders and
 //! the cavity acoustic lines, where what matters is where they cross.
 
-use crate::style::{Marker, Placer, text_width};
+use crate::style::{Marker, Placer, STABLE, UNSTABLE, text_width};
 use crate::{
     Axis, DESC_PX, Entry, PALETTE, PlotError, Sample, TICK_PX, draw_legend, err, font, frame, legend_width, marker,
 };
@@ -91,17 +91,8 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
     let pad = 0.05 * (s1 - s0).max(1e-9);
     let (x0, x1) = (s0 - pad, s1 + pad);
     let ymax = (1.25 * fmax).max(1.0);
-    let (red, blue, grey) = (PALETTE[1], PALETTE[2], RGBColor(150, 150, 150));
-    let mut entries = vec![
-        Entry {
-            name: "stable (W < 0), area ~ |W|".into(),
-            sample: Sample::Point { color: blue, marker: Marker::Circle, filled: false },
-        },
-        Entry {
-            name: "unstable (W > 0), area ~ |W|".into(),
-            sample: Sample::Point { color: red, marker: Marker::Triangle, filled: true },
-        },
-    ];
+    let grey = RGBColor(150, 150, 150);
+    let mut entries = vec![STABLE.entry("stable (W < 0), area ~ |W|"), UNSTABLE.entry("unstable (W > 0), area ~ |W|")];
     let eo = c.eo_hz_per_speed.filter(|e| e.is_finite() && *e > 0.0);
     if eo.is_some() {
         entries.push(Entry {
@@ -210,14 +201,8 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
             }
         }
         let size = |w: f64| if wmax > 0.0 { (3.0 + 8.0 * (w.abs() / wmax).sqrt()).round() as i32 } else { 3 };
-        ch.draw_series(
-            pts.iter().filter(|p| p.2 <= 0.0).map(|p| marker((p.0, p.1), Marker::Circle, blue, size(p.2), false)),
-        )
-        .map_err(err)?;
-        ch.draw_series(
-            pts.iter().filter(|p| p.2 > 0.0).map(|p| marker((p.0, p.1), Marker::Triangle, red, size(p.2), true)),
-        )
-        .map_err(err)?;
+        ch.draw_series(pts.iter().filter(|p| p.2 <= 0.0).map(|p| STABLE.at((p.0, p.1), size(p.2)))).map_err(err)?;
+        ch.draw_series(pts.iter().filter(|p| p.2 > 0.0).map(|p| UNSTABLE.at((p.0, p.1), size(p.2)))).map_err(err)?;
         ch.draw_series(c.crossings.iter().filter(|x| x.1 <= ymax).map(|&(s, f, unstable)| {
             if unstable {
                 marker((s, f), Marker::Cross, BLACK, 7, true)

@@ -3,7 +3,7 @@
 //! second axis, the zero line, the structure's ζ_s as a threshold, the
 //! unstable band shaded and the least stable ND marked.
 
-use crate::style::Marker;
+use crate::style::{Marker, STABLE, UNSTABLE};
 use crate::{
     Axis, DESC_PX, Entry, PALETTE, PlotError, Sample, TICK_PX, draw_legend, err, font, frame, legend_width, marker,
 };
@@ -65,13 +65,10 @@ pub fn mode_chart(c: &ModeChart) -> Result<String, PlotError> {
     let vmax = c.modes.iter().fold(c.threshold.0.abs(), |a, m| a.max(m.value.abs()));
     let vpad = if vmax > 0.0 { 1.1 * vmax } else { 1.0 };
     let fmax = c.modes.iter().fold(0.0f64, |a, m| a.max(m.frequency));
-    let (red, blue, grey) = (PALETTE[1], PALETTE[2], RGBColor(120, 120, 120));
+    let (red, grey) = (PALETTE[1], RGBColor(120, 120, 120));
     let mut entries = vec![
-        Entry { name: "unstable".into(), sample: Sample::Point { color: red, marker: Marker::Triangle, filled: true } },
-        Entry {
-            name: "stable or neutral".into(),
-            sample: Sample::Point { color: blue, marker: Marker::Circle, filled: false },
-        },
+        UNSTABLE.entry("unstable"),
+        STABLE.entry("stable or neutral"),
         Entry {
             name: "frequency (right axis)".into(),
             sample: Sample::Point { color: grey, marker: Marker::Square, filled: false },
@@ -136,20 +133,10 @@ pub fn mode_chart(c: &ModeChart) -> Result<String, PlotError> {
         ch.draw_secondary_series(by_nd.iter().map(|&p| marker(p, Marker::Square, grey, 4, false))).map_err(err)?;
         // Unstable: filled triangles; stable: open circles (told apart by
         // shape, not by hue alone).
-        ch.draw_series(
-            c.modes
-                .iter()
-                .filter(|m| m.unstable)
-                .map(|m| marker((f64::from(m.nd), m.value), Marker::Triangle, red, 5, true)),
-        )
-        .map_err(err)?;
-        ch.draw_series(
-            c.modes
-                .iter()
-                .filter(|m| !m.unstable)
-                .map(|m| marker((f64::from(m.nd), m.value), Marker::Circle, blue, 5, false)),
-        )
-        .map_err(err)?;
+        ch.draw_series(c.modes.iter().filter(|m| m.unstable).map(|m| UNSTABLE.at((f64::from(m.nd), m.value), 5)))
+            .map_err(err)?;
+        ch.draw_series(c.modes.iter().filter(|m| !m.unstable).map(|m| STABLE.at((f64::from(m.nd), m.value), 5)))
+            .map_err(err)?;
         if let Some(m) = c.least_stable.and_then(|nd| c.modes.iter().find(|m| m.nd == nd)) {
             // A ring round the least stable mode and its ND beside it, on
             // the side of the zero line away from the point, toward the

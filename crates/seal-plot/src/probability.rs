@@ -1,8 +1,8 @@
 //! P(unstable) per mode from a Monte Carlo: a percentage on 0–100 % with
 //! each mode's 95 % interval as a bar.
 
-use crate::style::Marker;
-use crate::{DESC_PX, Entry, PALETTE, PlotError, Sample, TICK_PX, draw_legend, err, font, legend_width, marker};
+use crate::style::{Marker, STABLE, UNSTABLE};
+use crate::{DESC_PX, Entry, PlotError, Sample, TICK_PX, draw_legend, err, font, legend_width};
 use plotters::prelude::*;
 
 /// The probability of flutter per mode.
@@ -32,16 +32,9 @@ pub fn probability_chart(c: &Probability) -> Result<String, PlotError> {
     let lo = c.modes.iter().map(|m| m.0).min().unwrap_or(0);
     let hi = c.modes.iter().map(|m| m.0).max().unwrap_or(0);
     let (x0, x1) = (f64::from(lo) - 0.5, f64::from(hi) + 0.5);
-    let (red, blue) = (PALETTE[1], PALETTE[2]);
     let entries = vec![
-        Entry {
-            name: "P(unstable) > 50 %".into(),
-            sample: Sample::Point { color: red, marker: Marker::Triangle, filled: true },
-        },
-        Entry {
-            name: "P(unstable) ≤ 50 %".into(),
-            sample: Sample::Point { color: blue, marker: Marker::Circle, filled: false },
-        },
+        UNSTABLE.entry("P(unstable) > 50 %"),
+        STABLE.entry("P(unstable) ≤ 50 %"),
         Entry {
             name: "95 % interval (Wilson)".into(),
             sample: Sample::Line { color: BLACK, dash: None, marker: Marker::None, width: 1 },
@@ -86,11 +79,7 @@ pub fn probability_chart(c: &Probability) -> Result<String, PlotError> {
         }
         ch.draw_series(c.modes.iter().map(|&(nd, p, _, _)| {
             let at = (f64::from(nd), 100.0 * p);
-            if p > 0.5 {
-                marker(at, Marker::Triangle, red, 5, true)
-            } else {
-                marker(at, Marker::Circle, blue, 5, false)
-            }
+            if p > 0.5 { UNSTABLE.at(at, 5) } else { STABLE.at(at, 5) }
         }))
         .map_err(err)?;
         draw_legend(&root, crate::legend_left(width, lw), 44, &entries)?;

@@ -198,6 +198,37 @@ pub(crate) struct Entry {
     pub sample: Sample,
 }
 
+/// How a verdict is drawn in every chart, in its legend sample and its
+/// points alike: unstable a filled vermillion triangle ([`UNSTABLE`]),
+/// stable an open blue circle ([`STABLE`]), told apart by shape as well as
+/// hue.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Glyph {
+    marker: Marker,
+    color: RGBColor,
+    filled: bool,
+}
+
+/// An unstable mode's glyph.
+pub(crate) const UNSTABLE: Glyph = Glyph { marker: Marker::Triangle, color: PALETTE[1], filled: true };
+/// A stable (or neutral) mode's glyph.
+pub(crate) const STABLE: Glyph = Glyph { marker: Marker::Circle, color: PALETTE[2], filled: false };
+
+impl Glyph {
+    /// Its legend entry, named `name`.
+    pub(crate) fn entry(self, name: &str) -> Entry {
+        Entry {
+            name: name.into(),
+            sample: Sample::Point { color: self.color, marker: self.marker, filled: self.filled },
+        }
+    }
+
+    /// Its marker at `at`, `size` px.
+    pub(crate) fn at<C>(self, at: C, size: i32) -> MarkerElement<C> {
+        marker(at, self.marker, self.color, size, self.filled)
+    }
+}
+
 /// Legend rows are this far apart, px.
 const ROW_PX: i32 = 22;
 
