@@ -321,6 +321,15 @@ pub struct Uncertainty {
     pub sensitivity: Vec<Sensitivity>,
 }
 
+impl Uncertainty {
+    /// The 95 % Wilson interval of mode `m`'s P(unstable) over the samples
+    /// counted (at 0 of n its upper end is the bound).
+    pub fn interval95(&self, m: &ModeStats) -> (f64, f64) {
+        let counted = self.samples.saturating_sub(self.samples_rejected);
+        wilson((m.p_unstable * counted as f64).round() as usize, counted)
+    }
+}
+
 /// Samples per block: drawn in order, evaluated in parallel.
 const BLOCK: usize = 1024;
 

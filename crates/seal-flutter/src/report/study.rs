@@ -175,7 +175,6 @@ fn left_the_model(u: &Uncertainty) -> String {
 /// P(unstable) of every mode against its ND, 0–100 % with its 95 %
 /// (Wilson) interval.
 fn p_unstable_figure(case: &Case, u: &Uncertainty) -> Result<String, UserError> {
-    let counted = u.samples.saturating_sub(u.samples_rejected);
     let chart = seal_plot::Probability {
         title: format!(
             "{}: probability of flutter per mode ({})",
@@ -186,8 +185,7 @@ fn p_unstable_figure(case: &Case, u: &Uncertainty) -> Result<String, UserError> 
             .modes
             .iter()
             .map(|m| {
-                let k = (m.p_unstable * counted as f64).round() as usize;
-                let (lo, hi) = crate::uncertainty::wilson(k, counted);
+                let (lo, hi) = u.interval95(m);
                 (m.nd, m.p_unstable, lo, hi)
             })
             .collect(),
@@ -231,8 +229,7 @@ pub(super) fn uncertainty_section(o: &mut String, u: &crate::uncertainty::Uncert
     }
     o.push_str("</tr>\n");
     for m in &u.modes {
-        let k = (m.p_unstable * counted as f64).round() as usize;
-        let (a, b) = crate::uncertainty::wilson(k, counted);
+        let (a, b) = u.interval95(m);
         let _ = write!(
             o,
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{} – {}</td><td>{}</td><td>{}</td><td>{}</td>",

@@ -1,6 +1,6 @@
 //! The uncertainty section of `run`'s text.
 
-use super::{Uncertainty, shown_unit_of, wilson};
+use super::{Uncertainty, shown_unit_of};
 use crate::run;
 
 /// The uncertainty section of the text report (within 100 columns): the
@@ -29,13 +29,12 @@ pub fn to_text(u: &Uncertainty) -> String {
     o.insert(0, '\n');
     // P(unstable) with its 95 % Wilson interval (at 0 of n a standard
     // error of 0 would claim certainty; the interval's upper end does not).
-    let counted = u.samples - u.samples_rejected;
     o += &format!(
         "  {:>4} {:>9} {:>11} {:>15} {:>11} {:>11} {:>11}\n",
         "ND", "f (Hz)", "P(unstable)", "95 % interval", "W p5 (J)", "W p50 (J)", "W p95 (J)"
     );
     for m in &u.modes {
-        let (lo, hi) = wilson((m.p_unstable * counted as f64).round() as usize, counted);
+        let (lo, hi) = u.interval95(m);
         o += &format!(
             "  {:>4} {:>9} {:>11.4} {:>15} {:>11} {:>11} {:>11}\n",
             m.nd,
