@@ -236,8 +236,6 @@ fn every_published_crate_has_its_readme_and_stays_inside_its_folder() {
 const MAX_FILE_LINES: usize = 600;
 const MAX_FN_LINES: usize = 120;
 const LONG_FILES: &[(&str, usize)] = &[
-    ("crates/seal-linear/src/any_fins.rs", 808),
-    ("crates/seal-linear/src/labyrinth.rs", 800),
     ("crates/seal-flutter-py/src/lib.rs", 771),
     ("crates/seal-flutter/src/case/schema.rs", 697),
     ("crates/seal-transient/src/wave.rs", 647),

@@ -174,12 +174,58 @@ pub enum StreamFormat {
     Json(Vec<(&'static str, serde_json::Value)>, crate::decision::Beside),
 }
 
+/// Output [`stream`] holds back before writing any: while the whole
+/// output fits, every mode is solved once and nothing is written until all
+/// have solved.
+pub const STREAM_HOLD: usize = 4 << 20;
+
+/// The text of [`stream`], held until it exceeds `limit` bytes
+/// ([`STREAM_HOLD`]). There, before the first byte goes out, the modes not
+/// yet formatted are checked (solved by the summary solve: an error is
+/// still an error before output); from then on blocks are written as they
+/// are formed.
+struct Held<'a> {
+    out: &'a mut dyn std::io::Write,
+    text: Option<String>,
+    limit: usize,
+}
+
+impl<'a> Held<'a> {
+    fn new(out: &'a mut dyn std::io::Write, limit: usize) -> Self {
+        Held { out, text: Some(String::new()), limit }
+    }
+
+    /// Appends `text`; `check_rest` checks the modes after it, called
+    /// once, before the held text is first written.
+    fn push(&mut self, text: &str, check_rest: impl FnOnce() -> Result<(), UserError>) -> Result<(), UserError> {
+        match &mut self.text {
+            Some(held) => {
+                held.push_str(text);
+                if held.len() > self.limit {
+                    check_rest()?;
+                    crate::output::emit(self.out, held)?;
+                    self.text = None;
+                }
+                Ok(())
+            }
+            None => crate::output::emit(self.out, text),
+        }
+    }
+
+    /// Writes what is still held.
+    fn finish(self) -> Result<(), UserError> {
+        self.text.map_or(Ok(()), |held| crate::output::emit(self.out, &held))
+    }
+}
+
 /// Writes the `--csv` table or the `--json` document of `case` to `out`
 /// in blocks of [`STREAM_BLOCK`] modes, the same bytes as [`to_csv`] and
 /// [`to_json`] (pretty-printed, newline-terminated) of [`evaluate_with`]
 /// (with the critical swirl for JSON): memory stays flat in the number of
-/// modes. Every mode is solved once by the summary solve before anything
-/// is written, so a mode that cannot be solved is an error before output.
+/// modes. Nothing is written before every mode is known to solve, so a
+/// mode that cannot be solved is an error before output: each mode is
+/// solved once while the output fits in [`STREAM_HOLD`] bytes, and past
+/// that the modes not yet formatted are checked by the summary solve first.
 ///
 /// # Errors
 /// A one-line [`UserError`]: a mode's solve, or the output.
@@ -189,19 +235,20 @@ pub fn stream(
     format: &StreamFormat,
     out: &mut dyn std::io::Write,
 ) -> Result<(), UserError> {
-    summaries(case, barotropy)?;
-    let write = |out: &mut dyn std::io::Write, text: &str| crate::output::emit(out, text);
     let n = case.modes.len();
+    let mut held = Held::new(out, STREAM_HOLD);
+    let rest = |from: usize| move || check_modes(case, barotropy, from..n);
     let blocks = (0..n).step_by(STREAM_BLOCK).map(|a| a..(a + STREAM_BLOCK).min(n));
     match format {
         StreamFormat::Csv => {
-            write(out, CSV_HEADER)?;
+            held.push(CSV_HEADER, rest(0))?;
             for range in blocks {
+                let end = range.end;
                 let mut text = String::new();
                 for r in &evaluate_range(case, barotropy, false, range)? {
                     csv_row(&mut text, r);
                 }
-                write(out, &text)?;
+                held.push(&text, rest(end))?;
             }
         }
         StreamFormat::Json(extras, beside) => {
@@ -216,13 +263,12 @@ pub fn stream(
             let (head, _) = text
                 .split_once("\"modes\": []")
                 .ok_or_else(|| UserError::new("internal: the JSON document has no modes key"))?;
-            write(out, head)?;
-            write(out, "\"modes\": [\n")?;
+            held.push(&format!("{head}\"modes\": [\n"), rest(0))?;
             // The decision follows the modes (its key sorts after theirs),
             // built as they pass.
             let mut decision = crate::decision::Builder::new(case);
             for range in blocks {
-                let start = range.start;
+                let (start, end) = (range.start, range.end);
                 let mut text = String::new();
                 for (j, r) in evaluate_range(case, barotropy, true, range)?.iter().enumerate() {
                     decision.push(start + j, r, None);
@@ -240,9 +286,8 @@ pub fn stream(
                         text.push_str(line);
                     }
                 }
-                write(out, &text)?;
+                held.push(&text, rest(end))?;
             }
-            write(out, "\n  ]")?;
             if !case.modes.is_empty() {
                 doc["stability"] = serde_json::to_value(decision.finish().beside(beside))
                     .map_err(|e| UserError::new(e.to_string()))?;
@@ -252,8 +297,21 @@ pub fn stream(
                 .split_once("\"modes\": []")
                 .map(|(_, t)| t)
                 .ok_or_else(|| UserError::new("internal: the JSON document has no modes key"))?;
-            write(out, tail)?;
+            held.push(&format!("\n  ]{tail}"), rest(n))?;
         }
+    }
+    held.finish()
+}
+
+/// Checks that the modes `range` of `case` solve, by the summary solve,
+/// keeping nothing.
+///
+/// # Errors
+/// A one-line [`UserError`] naming the nodal diameter whose solve failed.
+fn check_modes(case: &Case, barotropy: Barotropy, range: std::ops::Range<usize>) -> Result<(), UserError> {
+    let mut ws = seal_linear::MultiWorkspace::new();
+    for m in &case.modes[range] {
+        case.seal.summary_in(&mut ws, m, barotropy, case.options).map_err(|e| mode_error(case, m, e))?;
     }
     Ok(())
 }
@@ -426,4 +484,42 @@ pub fn mode_chart(case: &Case, run: &RunResult, damping: bool) -> Result<seal_pl
         unstable_above: !damping,
         least_stable: decision.least_stable.map(|l| l.nd),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn held_output_is_written_only_after_the_rest_is_checked() {
+        // Within the limit nothing is written before finish, and the check
+        // of the rest is never needed.
+        let mut out = Vec::new();
+        let mut held = Held::new(&mut out, 10);
+        held.push("abcd", || Err(UserError::new("not called"))).unwrap();
+        held.push("efgh", || Err(UserError::new("not called"))).unwrap();
+        held.finish().unwrap();
+        assert_eq!(out, b"abcdefgh");
+        // Past the limit a failing check leaves the output empty.
+        let mut out = Vec::new();
+        let mut held = Held::new(&mut out, 10);
+        held.push("abcdef", || Ok(())).unwrap();
+        let e = held.push("ghijkl", || Err(UserError::new("ND 7 fails"))).unwrap_err();
+        assert!(e.to_string().contains("ND 7"), "{e}");
+        assert!(out.is_empty());
+        // Past the limit a passing check writes what is held, then every
+        // later piece at once, and checks once.
+        let mut out = Vec::new();
+        let mut held = Held::new(&mut out, 10);
+        let mut checks = 0;
+        held.push("abcdef", || Ok(())).unwrap();
+        held.push("ghijkl", || {
+            checks += 1;
+            Ok(())
+        })
+        .unwrap();
+        held.push("mn", || Err(UserError::new("not called"))).unwrap();
+        held.finish().unwrap();
+        assert_eq!((out.as_slice(), checks), (b"abcdefghijklmn".as_slice(), 1));
+    }
 }

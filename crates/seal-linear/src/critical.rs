@@ -6,9 +6,9 @@
 //! found by scanning W over [−2a_c, 2a_c], bracketing each sign change and
 //! refining it with Brent's method.
 
-use crate::any_fins::{Labyrinth, MultiWorkspace};
 use crate::cavity::{Barotropy, Options};
 use crate::error::LinearError;
+use crate::labyrinth::{Labyrinth, MultiWorkspace};
 use crate::seal::{Mode, Seal};
 use crate::verdict::Verdict;
 use seal_flow::FlowError;

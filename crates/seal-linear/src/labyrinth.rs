@@ -1,800 +1,376 @@
-//! The cavity rows of a labyrinth with any number of fins (docs/theory.md
-//! §8–§10) and their O(N) block-tridiagonal solve.
+//! The labyrinth seal: one type for every fin count N ≥ 2 (docs/theory.md
+//! §1–§5 for two fins, §8 for N, §9 swirl, §10 mode shapes, §14 stepped).
 //!
-//! Unknowns per cavity k = 1..N−1, normalised by the cavity's own steady
-//! pressure and density: x_k = (P_k, Rh_k, V_k). With Ω_k the cavity's
-//! discharge group, d_k = ω_f,k/ω its Doppler ratio (§9; 1 without swirl),
-//! σ_k = ND a_c/(ω R̄_k) (signed; R̄_k the cavity's mean radius, R for a
-//! straight seal, §14), g_j fin j's log-slope, ã_j the gap forcing and
-//! F_v,k the volume forcing (complex for a general mode shape, §10), the rows
-//! are, per unit modal amplitude:
-//!
-//! ```text
-//! mass k:     iγΩ_k d_k Rh_k + iΩ_k σ_k V_k + (g_k + 1 + g_{k+1}) P_k − (1 + g_k) P_{k−1} − g_{k+1} P_{k+1}
-//!                 = ã_k − ã_{k+1} − iγΩ_k d_k F_v,k
-//! energy k:   (1 + iΩ_k d_k) P_k − (1 + iγΩ_k d_k) Rh_k = P_{k−1} − Rh_{k−1}    (HO; CV P_k = γRh_k; isothermal P_k = Rh_k)
-//! momentum k: σ_k P_k + (d_k − i x/(γΩ_k)) V_k + (i x/(γΩ_k)) V_{k−1} = 0        (x = 1 with the through-flow exchange)
-//! ```
-//!
-//! with P_0 = P_N = Rh_0 = V_0 = 0. The momentum row is §9's Ω-multiplied row
-//! divided by Ω_k (not by Ω_f,k), so it stays regular where the wave is frozen
-//! in the gas (d_k = 0). The exit-temperature option adds +1/2 (P_{j−1} −
-//! Rh_{j−1}) to the left side of the balance of fin j's flow (§7).
-//!
-//! Solve: cavity k couples to every unknown of cavity k−1 (the lower block
-//! L_k) and to cavity k+1 only through P_{k+1} in its mass row (the upper
-//! coupling is rank one). Forward elimination keeps x_k = y_k − z_k P_{k+1}:
-//! the diagonal block of cavity k loses L_k z_{k−1} from its P column and the
-//! right side loses L_k y_{k−1}; each 3×3 block is solved with partial
-//! pivoting for two right sides. Back substitution from the last cavity
-//! (z = 0) gives every x_k. O(N) time and memory; the normwise backward error
-//! of the whole system is checked afterwards ([`crate::RESIDUAL_TOL`]).
+//! A [`Labyrinth`] holds the gas, the operating point, the geometry (per
+//! fin: gaps and tip radii; per cavity: heights) and the dimensional steady
+//! state ([`SteadyLabyrinth`], solved in seal-flow), with a swirl per
+//! cavity. One solve serves every N: the O(N) block-tridiagonal elimination
+//! of the cavity rows (see the `rows` module's documentation for the
+//! rows), with the dense faer LU of the same rows
+//! ([`Labyrinth::evaluate_dense`]) as its cross-check. Two fins at one
+//! radius take the paper's closed-form fast path inside the solve ([`Seal`]:
+//! the 3×3 system of docs/theory.md §3, and the non-dimensional groups ẽh′,
+//! p̂_c, W̃); [`Labyrinth::new_general`] takes the N-fin march and the
+//! block solve whatever N, the fast path's equivalence check (to 1e-13
+//! with every option).
 
-// The 3×3 block algebra reads best with explicit row and column indices.
-#![allow(clippy::needless_range_loop)]
-
-use crate::cavity::{Barotropy, Cavity, Coeffs, Options, abs1, i_times};
 use crate::error::LinearError;
-use crate::solve::RESIDUAL_TOL;
-use faer::c64;
+pub use crate::geometry::MultiGeometry;
+use crate::seal::{Seal, SealGeometry};
+use seal_flow::param::check;
+use seal_flow::{Gas, MultiFinState, OperatingPoint, SteadyLabyrinth};
+use serde::Serialize;
+use std::f64::consts::PI;
 
-/// The coefficients of one labyrinth's cavity rows (docs/theory.md §8–§10).
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Rows<'a> {
-    /// γ.
-    pub gamma: f64,
-    /// Log-slope g_j of every fin (N values).
-    pub g: &'a [f64],
-    /// Ω_k of every cavity (N − 1 values, > 0).
-    pub omega: &'a [f64],
-    /// ω_f,k/ω of every cavity (N − 1 values).
-    pub doppler: &'a [f64],
-    /// σ_k = ND a_c/(ω R̄_k) of every cavity (N − 1 values), signed.
-    pub sigma: &'a [f64],
-    /// ã_j per unit modal amplitude (N values).
-    pub gap_forcing: &'a [c64],
-    /// F_v,k per unit modal amplitude (N − 1 values).
-    pub volume_forcing: &'a [c64],
-    /// R̄_{k−1}/R̄_k of every cavity (1 for the first) of a stepped seal,
-    /// read by the through-flow exchange (docs/theory.md §14); `None` at
-    /// one radius.
-    pub inflow: Option<&'a [f64]>,
-    /// The honeycomb cells' storage Ω_k (ω_land,k/ω)(γ/n) φ_k of every
-    /// cavity (docs/theory.md §15); `None` for smooth lands.
-    pub cells: Option<&'a [f64]>,
-    /// Row 2 of each cavity.
-    pub barotropy: Barotropy,
-    /// Exit temperature and through-flow exchange.
-    pub options: Options,
+/// A labyrinth seal of N ≥ 2 fins with its steady state solved.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Labyrinth {
+    /// The gas.
+    gas: Gas,
+    /// The operating point.
+    operating: OperatingPoint,
+    /// The geometry: per-fin and per-cavity values.
+    geometry: MultiGeometry,
+    /// The dimensional steady state.
+    steady: SteadyLabyrinth,
+    /// The swirl of every cavity relative to the vibrating part, m/s.
+    swirl: Vec<f64>,
+    /// 2π² R̄_k p_k s_k L of every cavity, J per unit F_v,k: the weight of
+    /// Im(P_k conj F_v,k) in W (δA_k = s_k L F_v,k), for the summary solve.
+    #[serde(skip)]
+    work_weights: Vec<f64>,
+    /// R̄_{k−1}/R̄_k of every cavity (1 for the first) of a stepped seal, the
+    /// through-flow's angular-momentum factor (docs/theory.md §14); empty at
+    /// one radius. Geometry only: computed once, not per mode.
+    #[serde(skip)]
+    inflow: Vec<f64>,
+    /// The paper's two-fin model of the same seal (two fins at one
+    /// radius): the closed-form fast path of every solve.
+    #[serde(skip)]
+    two: Option<Seal>,
 }
 
-/// One cavity's blocks: its diagonal block D, its coupling to the cavity
-/// upstream L, the coefficient of P_{k+1} in its mass row, and its right side.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Block {
-    d: [[c64; 3]; 3],
-    l: [[c64; 3]; 3],
-    up: c64,
-    b: [c64; 3],
-}
+/// The N-fin seal under its former name.
+#[deprecated(since = "0.3.0", note = "one seal type for every fin count: use `Labyrinth`")]
+pub type MultiSeal = Labyrinth;
 
-const ZERO: c64 = c64 { re: 0.0, im: 0.0 };
+/// One mode's result under its former name.
+#[deprecated(since = "0.3.0", note = "one result type for every fin count: use `LabyrinthResult`")]
+pub type MultiModeResult = LabyrinthResult;
 
-fn re(x: f64) -> c64 {
-    c64::new(x, 0.0)
-}
-
-impl Rows<'_> {
-    fn cavities(&self) -> usize {
-        self.omega.len()
-    }
-
-    /// The blocks of every cavity, assembled once into `out`.
-    fn blocks_into(&self, out: &mut Vec<Block>) {
-        out.clear();
-        out.extend((0..self.cavities()).map(|c| self.block(c)));
-    }
-
-    /// The blocks of cavity `c` (0-based), laid out from its coefficients
-    /// ([`Rows::coeffs`]: the cavity equations are written once).
-    #[inline(always)]
-    fn block(&self, c: usize) -> Block {
-        let (k, _) = self.coeffs(c);
-        let upstream = c > 0;
-        let mut d = [[ZERO; 3]; 3];
-        let mut l = [[ZERO; 3]; 3];
-        // Mass.
-        d[0][0] = k.d00;
-        d[0][1] = k.d01;
-        d[0][2] = c64::new(0.0, k.d02);
-        // Energy (barotropy).
-        d[1][0] = k.d10;
-        d[1][1] = k.d11;
-        // Momentum, divided by Ω_k: regular at d_k = 0.
-        d[2][0] = re(k.sigma);
-        d[2][2] = k.d22;
-        if upstream {
-            l[0][0] = re(k.l00);
-            l[0][1] = re(k.l01);
-            l[1][0] = re(k.l10);
-            l[1][1] = re(k.l11);
-            l[2][2] = c64::new(0.0, k.t);
-        }
-        Block { d, l, up: re(k.up), b: [k.b0, ZERO, ZERO] }
+/// The paper's two-fin seal as a labyrinth, its steady state as it was
+/// solved (nothing is solved again).
+impl From<Seal> for Labyrinth {
+    fn from(seal: Seal) -> Self {
+        Self::of_two_fin(MultiGeometry::from_two_fin(seal.geometry()), seal)
     }
 }
 
-/// Reusable storage of the block solve: O(N).
-#[derive(Debug, Clone, Default)]
-pub(crate) struct BlockStore {
-    /// The structural coefficients of every cavity, kept by the structured
-    /// elimination for its residual.
-    coeffs: Vec<Coeffs>,
-    y: Vec<[c64; 3]>,
-    z: Vec<[c64; 3]>,
+/// R̄_{k−1}/R̄_k of every cavity (1 for the first): the jet brings the
+/// upstream cavity's angular momentum (docs/theory.md §14); empty for a
+/// straight seal, where every factor is 1.
+fn inflow_ratios(geometry: &MultiGeometry) -> Vec<f64> {
+    if geometry.is_straight() {
+        return Vec::new();
+    }
+    (0..geometry.cavities())
+        .map(|c| if c == 0 { 1.0 } else { geometry.cavity_radius(c - 1) / geometry.cavity_radius(c) })
+        .collect()
 }
 
-/// Solves the 3×3 system `a [u v] = [p q]` by partial pivoting; `None` on a
-/// zero pivot.
-#[inline]
-fn solve3x2(mut a: [[c64; 3]; 3], mut p: [c64; 3], mut q: [c64; 3]) -> Option<([c64; 3], [c64; 3])> {
-    for k in 0..3 {
-        let mut piv = k;
-        for r in k + 1..3 {
-            if abs1(a[r][k]) > abs1(a[piv][k]) {
-                piv = r;
-            }
-        }
-        if abs1(a[piv][k]) == 0.0 {
-            return None;
-        }
-        a.swap(k, piv);
-        p.swap(k, piv);
-        q.swap(k, piv);
-        let inv = a[k][k].inv();
-        for r in k + 1..3 {
-            let f = a[r][k] * inv;
-            if f != ZERO {
-                for c in k..3 {
-                    let t = a[k][c];
-                    a[r][c] -= f * t;
-                }
-                p[r] -= f * p[k];
-                q[r] -= f * q[k];
-            }
-        }
-    }
-    let mut u = [ZERO; 3];
-    let mut v = [ZERO; 3];
-    for k in (0..3).rev() {
-        let mut su = p[k];
-        let mut sv = q[k];
-        for c in k + 1..3 {
-            su -= a[k][c] * u[c];
-            sv -= a[k][c] * v[c];
-        }
-        let inv = a[k][k].inv();
-        u[k] = su * inv;
-        v[k] = sv * inv;
-    }
-    Some((u, v))
-}
-
-/// 1/z with one real division.
-#[inline(always)]
-fn recip(z: c64) -> c64 {
-    let s = 1.0 / (z.re * z.re + z.im * z.im);
-    c64::new(z.re * s, -z.im * s)
-}
-
-/// L v for the structure of a lower block: rows 0 and 1 couple to P and Rh
-/// upstream, row 2 to V upstream.
-#[inline(always)]
-fn lower_vec(l: &[[c64; 3]; 3], v: &[c64; 3]) -> [c64; 3] {
-    [l[0][0] * v[0] + l[0][1] * v[1], l[1][0] * v[0] + l[1][1] * v[1], l[2][2] * v[2]]
-}
-
-/// Solves the cavity rows; returns (P_k, Rh_k, V_k) per cavity into `x` and
-/// the normwise backward error. The cavities are eliminated by their
-/// structure ([`eliminate_structured`]); where that meets a zero pivot, or its result
-/// fails the backward-error check, the whole system is solved again with
-/// partial pivoting in every 3×3 block.
-///
-/// # Errors
-/// [`LinearError::Singular`] on a zero pivot, a non-finite solution or a
-/// backward error above [`RESIDUAL_TOL`].
-pub(crate) fn solve(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3]>) -> Result<f64, LinearError> {
-    // The blocks are cheap to form and are formed where they are used (here
-    // and in the residual) rather than stored: O(1) memory beyond y, z, x.
-    let blocks = |c: usize| rows.block(c);
-    let nc = rows.cavities();
-    if let Some(norms) = eliminate_structured(rows, store, x)
-        && let Ok(res) = residual_structured(store, x, norms)
-    {
-        return Ok(res);
-    }
-    if !eliminate(nc, blocks, store, x) {
-        return Err(LinearError::Singular { residual: f64::INFINITY });
-    }
-    residual(nc, blocks, x)
-}
-
-/// Forward elimination with partial pivoting in every 3×3 block, and back
-/// substitution, over the blocks of [`Rows::block`]. `false` on a zero pivot.
-fn eliminate(nc: usize, block: impl Fn(usize) -> Block, store: &mut BlockStore, x: &mut Vec<[c64; 3]>) -> bool {
-    store.y.clear();
-    store.z.clear();
-    let (mut y_prev, mut z_prev) = ([ZERO; 3], [ZERO; 3]);
-    for c in 0..nc {
-        let blk = &block(c);
-        let mut d = blk.d;
-        let mut b = blk.b;
-        if c > 0 {
-            let lz = lower_vec(&blk.l, &z_prev);
-            let ly = lower_vec(&blk.l, &y_prev);
-            for r in 0..3 {
-                d[r][0] -= lz[r];
-                b[r] -= ly[r];
-            }
-        }
-        let Some((y, z)) = solve3x2(d, b, [blk.up, ZERO, ZERO]) else { return false };
-        store.y.push(y);
-        store.z.push(z);
-        (y_prev, z_prev) = (y, z);
-    }
-    back_substitute(store, x);
-    true
-}
-
-/// x_k = y_k − z_k P_{k+1}, from the last cavity (z = 0) up.
-fn back_substitute(store: &BlockStore, x: &mut Vec<[c64; 3]>) {
-    let nc = store.y.len();
-    x.clear();
-    x.resize(nc, [ZERO; 3]);
-    let mut next_p = ZERO;
-    for c in (0..nc).rev() {
-        let (y, z) = (store.y[c], store.z[c]);
-        x[c] = [y[0] - z[0] * next_p, y[1] - z[1] * next_p, y[2] - z[2] * next_p];
-        next_p = x[c][0];
-    }
-}
-
-impl Rows<'_> {
-    /// The nonzeros of cavity `c`'s rows (0-based) and the ∞-norms of its
-    /// three rows of A, from the one table of the cavity equations
-    /// ([`Coeffs::of`]): the structured elimination, its residual and the
-    /// summary solve read them, and [`Rows::block`] lays them out for the
-    /// pivoting path and the dense LU.
-    #[inline(always)]
-    fn coeffs(&self, c: usize) -> (Coeffs, [f64; 3]) {
-        let (g_in, g_out) = (self.g[c], self.g[c + 1]);
-        let cavity = Cavity {
-            gamma: self.gamma,
-            omega: self.omega[c],
-            doppler: self.doppler[c],
-            sigma: self.sigma[c],
-            g_in,
-            mass: g_in + 1.0 + g_out,
-            up: if c + 1 < self.cavities() { -g_out } else { 0.0 },
-            gap_forcing: self.gap_forcing[c] - self.gap_forcing[c + 1],
-            volume_forcing: self.volume_forcing[c],
-            cells: self.cells.map_or(0.0, |s| s[c]),
-            upstream: c > 0,
-            inflow: self.inflow.map_or(1.0, |r| r[c]),
-        };
-        Coeffs::of(&cavity, self.barotropy, self.options)
-    }
-}
-
-/// One cavity's step of the structured elimination: x_k = y − z P_{k+1},
-/// with the pivots and multipliers the summary's certificate reads.
-#[derive(Debug, Clone, Copy)]
-struct Step {
-    y: [c64; 3],
-    z: [c64; 3],
-    /// The P column of the energy and momentum rows after the upstream
-    /// elimination (d10 − (L z)_1, σ − (L z)_2).
-    d10: c64,
-    d20: c64,
-    /// 1/d11, 1/d22 and 1/(the Schur complement of P).
-    i11: c64,
-    i22: c64,
-    is: c64,
-    /// The multipliers of Rh and V in the mass row, d01/d11 and iΩσ/d22.
-    a1: c64,
-    a2: c64,
-    /// The Schur complement of P (the mass row's pivot).
-    schur: c64,
-}
-
-/// Eliminates cavity `k` given the y and z of the cavity upstream (zero
-/// above the first): the energy row gives Rh and the momentum row V from
-/// P, and the mass row's Schur complement gives P. `None` where a pivot
-/// vanishes.
-///
-/// `EXIT` and `EXCH` say whether the exit-temperature and the through-flow
-/// exchange terms may be nonzero: `step::<true, true>` is the general step
-/// (the full solve), and the summary takes the one its options allow, in
-/// which the terms that are zero by construction are not formed (without
-/// the exchange nothing downstream reads V, so y\[2\] and z\[2\] are dead).
-#[inline(always)]
-fn step<const EXIT: bool, const EXCH: bool>(k: &Coeffs, yp: &[c64; 3], zp: &[c64; 3]) -> Option<Step> {
-    let lower = |v: &[c64; 3]| -> [c64; 3] {
-        [
-            if EXIT { v[0] * k.l00 + v[1] * k.l01 } else { v[0] * k.l00 },
-            v[0] * k.l10 + v[1] * k.l11,
-            if EXCH { i_times(k.t, v[2]) } else { ZERO },
-        ]
-    };
-    let (ly, lz) = (lower(yp), lower(zp));
-    // Diagonal block with the eliminated upstream coupling in column P.
-    let d00 = k.d00 - lz[0];
-    let d10 = k.d10 - lz[1];
-    let d20 = if EXCH { c64::new(k.sigma, 0.0) - lz[2] } else { c64::new(k.sigma, 0.0) };
-    let b0 = k.b0 - ly[0];
-    let (b1, b2) = (-ly[1], -ly[2]);
-    if abs1(k.d22) == 0.0 {
-        return None;
-    }
-    let (i11, i22) = (recip(k.d11), recip(k.d22));
-    let (a1, a2) = (k.d01 * i11, i_times(k.d02, i22));
-    let schur = d00 - a1 * d10 - a2 * d20;
-    if abs1(schur) == 0.0 {
-        return None;
-    }
-    let is = recip(schur);
-    let y0 = if EXCH { (b0 - a1 * b1 - a2 * b2) * is } else { (b0 - a1 * b1) * is };
-    let z0 = is * k.up;
-    let y = [y0, (b1 - d10 * y0) * i11, (b2 - d20 * y0) * i22];
-    let z = [z0, -(d10 * z0) * i11, -(d20 * z0) * i22];
-    Some(Step { y, z, d10, d20, i11, i22, is, a1, a2, schur })
-}
-
-/// The forward elimination of [`eliminate`] without pivoting, written on the
-/// rows' own coefficients (docs/theory.md §8–§10, the rows of this module's
-/// documentation) rather than on assembled blocks: the energy row holds P
-/// and Rh only and the momentum row P and V only, so Rh and V follow from P
-/// and the mass row's Schur complement gives P; real coefficients multiply
-/// as reals. `false` where one of these pivots vanishes (the frozen wave
-/// without the through-flow exchange has a zero V pivot): the caller then
-/// pivots. The result is checked by the same backward error as every solve.
-///
-/// Returns ‖A‖∞ and ‖b‖∞ (|z| as |Re z| + |Im z|) for the residual.
-fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3]>) -> Option<(f64, f64)> {
-    let nc = rows.cavities();
-    store.y.clear();
-    store.z.clear();
-    store.coeffs.clear();
-    let (mut a_norm, mut b_norm) = (0.0f64, 0.0f64);
-    // y and z of the cavity upstream (zero above the first: L_1 = 0).
-    let (mut yp, mut zp) = ([ZERO; 3], [ZERO; 3]);
-    for c in 0..nc {
-        let (k, row_sums) = rows.coeffs(c);
-        a_norm = a_norm.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
-        b_norm = b_norm.max(abs1(k.b0));
-        store.coeffs.push(k);
-        let s = step::<true, true>(&k, &yp, &zp)?;
-        store.y.push(s.y);
-        store.z.push(s.z);
-        (yp, zp) = (s.y, s.z);
-    }
-    back_substitute(store, x);
-    Some((a_norm, b_norm))
-}
-
-/// The constant c of the summary's certificate η ≤ c u ρ (u = 2⁻⁵³): the
-/// structured elimination is Gaussian elimination without pivoting in the
-/// order (Rh_k, V_k, P_k), k = 1..N−1, whose every entry of L̂ Û and every
-/// step of the two triangular solves is an inner product of at most six
-/// terms (the band), so Higham's Theorems 9.3–9.4 give |ΔA| ≤ (3γ₆ + γ₆²)
-/// |L̂||Û| ≈ 18u |L̂||Û| in real arithmetic; complex products and the
-/// one-division reciprocal at most double that (Higham §3.6). 64 leaves a
-/// margin of almost two.
-pub(crate) const CERTIFICATE_C: f64 = 64.0;
-
-/// Unit roundoff u = 2⁻⁵³.
-const UNIT_ROUNDOFF: f64 = f64::EPSILON / 2.0;
-
-/// What the summary solve returns.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Summary {
-    /// Σ_k c_k P_k for the caller's weights c_k.
-    pub sum: c64,
-    /// Σ_k s_k, the caller's second per-cavity value (the verdict's scale).
-    pub scale: f64,
-    /// The bound c u ρ on the normwise backward error,
-    /// ρ = ‖|L̂||Û|‖∞/‖A‖∞ (at most [`RESIDUAL_TOL`]).
-    pub bound: f64,
-}
-
-/// Σ_k c_k P_k over the cavities without the per-cavity solution: the
-/// structured elimination forward only, with the back substitution folded
-/// into the sum. With P_k = y_k − z_k P_{k+1} (the P components of
-/// [`Step`]), the partial sum Σ_{j≤k} c_j P_j = u_k + v_k P_{k+1} where
-/// u_k = u_{k−1} + (v_{k−1} + c_k) y_k and v_k = −(v_{k−1} + c_k) z_k; the
-/// last cavity has z = 0, so the sum is u_{N−1}. O(1) memory. `weight(k)`
-/// gives (c_k, s_k); the s_k are summed alongside.
-///
-/// The certificate: the growth ρ = ‖|L̂||Û|‖∞/‖A‖∞ of the point LU this
-/// elimination is, bounded row by row from the pivots and multipliers of
-/// each step (each row of L̂ has at most five entries off its diagonal, so
-/// O(1) per cavity, in real arithmetic on |·|₁ magnitudes, |ab|₁ ≤ |a|₁|b|₁).
-/// The computed x̂ solves (A + ΔA) x̂ = b with ‖ΔA‖∞ ≤ c u ‖|L̂||Û|‖∞ ≤
-/// c u ρ ‖A‖∞ ([`CERTIFICATE_C`]), and the folded back substitution is the
-/// adjoint solve with the same Û, covered by the same bound. `None` (the
-/// caller takes the full solve with its measured residual) where a pivot
-/// vanishes, a value is not finite, or c u ρ exceeds [`RESIDUAL_TOL`], the
-/// test every full solve passes.
-#[inline]
-pub(crate) fn summarize(rows: &Rows<'_>, weight: impl Fn(usize) -> (c64, f64)) -> Option<Summary> {
-    match (rows.options.exit_temperature, rows.options.throughflow_momentum) {
-        (false, false) => summarize_as::<false, false>(rows, weight),
-        (true, false) => summarize_as::<true, false>(rows, weight),
-        (false, true) => summarize_as::<false, true>(rows, weight),
-        (true, true) => summarize_as::<true, true>(rows, weight),
-    }
-}
-
-/// [`summarize`] with the step its options allow (see [`step`]).
-#[inline(always)]
-fn summarize_as<const EXIT: bool, const EXCH: bool>(
-    rows: &Rows<'_>,
-    weight: impl Fn(usize) -> (c64, f64),
-) -> Option<Summary> {
-    let nc = rows.cavities();
-    let (mut a_norm, mut lu_norm) = (0.0f64, 0.0f64);
-    let (mut yp, mut zp) = ([ZERO; 3], [ZERO; 3]);
-    let (mut u, mut v, mut scale) = (ZERO, ZERO, 0.0);
-    // Magnitudes of the upstream cavity's step: |1/d11|, |1/d22|, |d10'|,
-    // |d20'|, |1/Schur| and the 1-norms of its three rows of Û (energy,
-    // momentum, mass); zero above the first cavity, which has no upstream.
-    let (mut i11p, mut i22p, mut d10p, mut d20p, mut isp) = (0.0, 0.0, 0.0, 0.0, 0.0);
-    let mut pn = [0.0f64; 3];
-    for c in 0..nc {
-        let (k, row_sums) = rows.coeffs(c);
-        a_norm = a_norm.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
-        let s = step::<EXIT, EXCH>(&k, &yp, &zp)?;
-        // Û rows: energy [d11 (Rh), d10' (P)], momentum [d22 (V), d20' (P)],
-        // mass [Schur (P), up (P_{k+1})].
-        let (d10, d20) = (abs1(s.d10), abs1(s.d20));
-        let un = [abs1(k.d11) + d10, abs1(k.d22) + d20, abs1(s.schur) + k.up.abs()];
-        // L̂ rows times the Û row norms: the unit diagonal, the mass row's
-        // multipliers of Rh and V, and the multipliers of the upstream
-        // cavity's pivots Rh_{k−1} (1/d11 per unit entry), V_{k−1} (i t/d22)
-        // and P_{k−1} (the entries those eliminations leave, over the Schur
-        // complement).
-        let (l00, l01, l10, l11, t) = (k.l00.abs(), k.l01.abs(), k.l10.abs(), k.l11.abs(), k.t.abs());
-        let rp = d10p * i11p;
-        let e = un[0] + l11 * i11p * pn[0] + (l10 + l11 * rp) * isp * pn[2];
-        let m = if EXCH { un[1] + t * i22p * (pn[1] + d20p * isp * pn[2]) } else { un[1] };
-        let mass = if EXIT {
-            un[2] + abs1(s.a1) * un[0] + abs1(s.a2) * un[1] + l01 * i11p * pn[0] + (l00 + l01 * rp) * isp * pn[2]
-        } else {
-            un[2] + abs1(s.a1) * un[0] + abs1(s.a2) * un[1] + l00 * isp * pn[2]
-        };
-        lu_norm = lu_norm.max(e).max(m).max(mass);
-        // The sum, with P_{k+1} still unknown.
-        let (ck, sk) = weight(c);
-        let w = v + ck;
-        u += w * s.y[0];
-        v = -(w * s.z[0]);
-        scale += sk;
-        (yp, zp) = (s.y, s.z);
-        (i11p, i22p, d10p, d20p, isp) = (abs1(s.i11), abs1(s.i22), d10, d20, abs1(s.is));
-        pn = un;
-    }
-    let bound = CERTIFICATE_C * UNIT_ROUNDOFF * (lu_norm / a_norm);
-    let finite = u.re.is_finite() && u.im.is_finite();
-    (finite && bound <= RESIDUAL_TOL).then_some(Summary { sum: u, scale, bound })
-}
-
-/// The normwise backward error of the structured elimination's solution,
-/// from the coefficients it kept: as [`residual`], on the same rows.
-fn residual_structured(store: &BlockStore, x: &[[c64; 3]], (a_norm, b_norm): (f64, f64)) -> Result<f64, LinearError> {
-    let nc = x.len();
-    let (mut rn, mut xn) = (0.0f64, 0.0f64);
-    let mut prev = [ZERO; 3];
-    for (c, (k, xc)) in store.coeffs.iter().zip(x).enumerate() {
-        for z in xc {
-            if !(z.re.is_finite() && z.im.is_finite()) {
-                return Err(LinearError::Singular { residual: f64::INFINITY });
-            }
-            xn = xn.max(abs1(*z));
-        }
-        let next_p = if c + 1 < nc { x[c + 1][0] } else { ZERO };
-        let r0 =
-            k.d00 * xc[0] + k.d01 * xc[1] + i_times(k.d02, xc[2]) + prev[0] * k.l00 + prev[1] * k.l01 + next_p * k.up
-                - k.b0;
-        let r1 = k.d10 * xc[0] + k.d11 * xc[1] + (prev[0] * k.l10 + prev[1] * k.l11);
-        let r2 = xc[0] * k.sigma + k.d22 * xc[2] + i_times(k.t, prev[2]);
-        rn = rn.max(abs1(r0)).max(abs1(r1)).max(abs1(r2));
-        prev = *xc;
-    }
-    let scale = a_norm * xn + b_norm;
-    let res = if scale == 0.0 { 0.0 } else { rn / scale };
-    if res.is_nan() || res > RESIDUAL_TOL {
-        return Err(LinearError::Singular { residual: res });
-    }
-    Ok(res)
-}
-
-/// The normwise backward error ‖A x − b‖∞/(‖A‖∞ ‖x‖∞ + ‖b‖∞) of the whole
-/// system, with |z| measured as |Re z| + |Im z|.
-fn residual(nc: usize, block: impl Fn(usize) -> Block, x: &[[c64; 3]]) -> Result<f64, LinearError> {
-    let (mut rn, mut an, mut bn, mut xn) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-    for xc in x {
-        for z in xc {
-            if !(z.re.is_finite() && z.im.is_finite()) {
-                return Err(LinearError::Singular { residual: f64::INFINITY });
-            }
-            xn = xn.max(abs1(*z));
-        }
-    }
-    // The structural nonzeros only (see `Rows::block`): the mass row couples
-    // to every unknown here, to P and Rh upstream and to P downstream; the
-    // energy row to P and Rh here and upstream; the momentum row to P and V
-    // here and to V upstream.
-    for (c, xc) in x.iter().enumerate().take(nc) {
-        let blk = &block(c);
-        let (d, l) = (&blk.d, &blk.l);
-        let xp = if c > 0 { x[c - 1] } else { [ZERO; 3] };
-        let xn0 = if c + 1 < nc { x[c + 1][0] } else { ZERO };
-        let s0 = d[0][0] * xc[0] + d[0][1] * xc[1] + d[0][2] * xc[2] + l[0][0] * xp[0] + l[0][1] * xp[1] + blk.up * xn0
-            - blk.b[0];
-        let s1 = d[1][0] * xc[0] + d[1][1] * xc[1] + l[1][0] * xp[0] + l[1][1] * xp[1] - blk.b[1];
-        let s2 = d[2][0] * xc[0] + d[2][2] * xc[2] + l[2][2] * xp[2] - blk.b[2];
-        let a0 = abs1(d[0][0]) + abs1(d[0][1]) + abs1(d[0][2]) + abs1(l[0][0]) + abs1(l[0][1]) + abs1(blk.up);
-        let a1 = abs1(d[1][0]) + abs1(d[1][1]) + abs1(l[1][0]) + abs1(l[1][1]);
-        let a2 = abs1(d[2][0]) + abs1(d[2][2]) + abs1(l[2][2]);
-        rn = rn.max(abs1(s0)).max(abs1(s1)).max(abs1(s2));
-        an = an.max(a0).max(a1).max(a2);
-        bn = bn.max(abs1(blk.b[0])).max(abs1(blk.b[1])).max(abs1(blk.b[2]));
-    }
-    let scale = an * xn + bn;
-    let res = if scale == 0.0 { 0.0 } else { rn / scale };
-    if res.is_nan() || res > RESIDUAL_TOL {
-        return Err(LinearError::Singular { residual: res });
-    }
-    Ok(res)
-}
-
-/// The same system assembled densely and solved by faer's partial-pivot LU:
-/// O(N³), the cross-check of the block solve in tests.
-///
-/// # Errors
-/// As [`solve`].
-pub(crate) fn solve_dense(rows: &Rows<'_>) -> Result<(Vec<[c64; 3]>, f64), LinearError> {
-    use faer::Mat;
-    use faer::linalg::solvers::Solve;
-    let mut blocks = Vec::new();
-    rows.blocks_into(&mut blocks);
-    let nc = blocks.len();
-    let n = 3 * nc;
-    let mut a = Mat::<c64>::zeros(n, n);
-    let mut b = Mat::<c64>::zeros(n, 1);
-    for (c, blk) in blocks.iter().enumerate() {
-        for r in 0..3 {
-            for j in 0..3 {
-                a[(3 * c + r, 3 * c + j)] = blk.d[r][j];
-                if c > 0 {
-                    a[(3 * c + r, 3 * (c - 1) + j)] = blk.l[r][j];
-                }
-            }
-            b[(3 * c + r, 0)] = blk.b[r];
-        }
-        if c + 1 < nc {
-            a[(3 * c, 3 * (c + 1))] = blk.up;
-        }
-    }
-    let sol = a.partial_piv_lu().solve(&b);
-    let x: Vec<[c64; 3]> = (0..nc).map(|c| [sol[(3 * c, 0)], sol[(3 * c + 1, 0)], sol[(3 * c + 2, 0)]]).collect();
-    let res = residual(nc, |c| blocks[c], &x)?;
-    Ok((x, res))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use proptest::prelude::*;
-
-    /// ρ = ‖|L||U|‖∞/‖A‖∞ of Gaussian elimination without pivoting on the
-    /// dense system, unknowns and rows reordered to (Rh_k, V_k, P_k) and
-    /// (energy_k, momentum_k, mass_k): the growth the summary's certificate
-    /// accumulates, computed here from the whole matrix.
-    fn dense_growth(rows: &Rows<'_>) -> f64 {
-        let mut blocks = Vec::new();
-        rows.blocks_into(&mut blocks);
-        let nc = blocks.len();
-        let n = 3 * nc;
-        // Block row r (mass 0, energy 1, momentum 2) and column j (P, Rh, V)
-        // of cavity c go to position 3c + perm[r] / 3c + perm[j].
-        let perm = [2usize, 0, 1];
-        let mut a = vec![vec![ZERO; n]; n];
-        for (c, blk) in blocks.iter().enumerate() {
-            for r in 0..3 {
-                for j in 0..3 {
-                    a[3 * c + perm[r]][3 * c + perm[j]] = blk.d[r][j];
-                    if c > 0 {
-                        a[3 * c + perm[r]][3 * (c - 1) + perm[j]] = blk.l[r][j];
-                    }
-                }
-            }
-            if c + 1 < nc {
-                a[3 * c + perm[0]][3 * (c + 1) + perm[0]] = blk.up;
-            }
-        }
-        let a_norm = a.iter().map(|r| r.iter().map(|z| abs1(*z)).sum::<f64>()).fold(0.0, f64::max);
-        let mut u = a.clone();
-        let mut l = vec![vec![ZERO; n]; n];
-        for k in 0..n {
-            l[k][k] = c64::new(1.0, 0.0);
-            for r in k + 1..n {
-                let m = u[r][k] / u[k][k];
-                l[r][k] = m;
-                for j in k..n {
-                    let t = u[k][j];
-                    u[r][j] -= m * t;
-                }
-            }
-        }
-        let lu = (0..n)
-            .map(|r| (0..n).map(|j| abs1(l[r][j]) * u[j].iter().map(|z| abs1(*z)).sum::<f64>()).sum::<f64>())
-            .fold(0.0, f64::max);
-        lu / a_norm
-    }
-
-    #[derive(Debug, Clone)]
-    struct Case {
-        g: Vec<f64>,
-        omega: Vec<f64>,
-        doppler: Vec<f64>,
-        sigma: Vec<f64>,
-        a: Vec<c64>,
-        fv: Vec<c64>,
-    }
-
-    fn rows<'a>(c: &'a Case, barotropy: Barotropy, options: Options) -> Rows<'a> {
-        Rows {
-            gamma: 1.4,
-            g: &c.g,
-            omega: &c.omega,
-            doppler: &c.doppler,
-            sigma: &c.sigma,
-            gap_forcing: &c.a,
-            volume_forcing: &c.fv,
-            inflow: None,
-            cells: None,
-            barotropy,
-            options,
-        }
-    }
-
-    fn case() -> impl Strategy<Value = Case> {
-        (2usize..7).prop_flat_map(|nc| {
-            (
-                proptest::collection::vec(0.0f64..4.0, nc + 1),
-                proptest::collection::vec(0.05f64..60.0, nc),
-                proptest::collection::vec(-2.0f64..2.0, nc),
-                proptest::collection::vec(-3.0f64..3.0, nc),
-                proptest::collection::vec((-1.0f64..1.0, -1.0f64..1.0), nc + 1),
-                proptest::collection::vec((-1.0f64..1.0, -1.0f64..1.0), nc),
-            )
-                .prop_map(|(g, omega, doppler, sigma, a, fv)| Case {
-                    g,
-                    omega,
-                    doppler,
-                    sigma,
-                    a: a.into_iter().map(|(x, y)| c64::new(x, y)).collect(),
-                    fv: fv.into_iter().map(|(x, y)| c64::new(x, y)).collect(),
-                })
+/// 2π² R̄_k p_k s_k L of every cavity (J per unit F_v,k): the weights of W
+/// in the summary solve.
+fn work_weights(geometry: &MultiGeometry, steady: &SteadyLabyrinth) -> Vec<f64> {
+    (0..geometry.cavities())
+        .map(|c| {
+            2.0 * PI
+                * PI
+                * geometry.mean_radius(c)
+                * steady.cavity_pressures[c]
+                * geometry.heights()[c]
+                * geometry.pitch()
         })
+        .collect()
+}
+
+/// Read access to the validated fields.
+impl Labyrinth {
+    /// The gas.
+    #[inline]
+    pub fn gas(&self) -> &Gas {
+        &self.gas
     }
 
-    const BAROTROPIES: [Barotropy; 3] = [Barotropy::HigherOrder, Barotropy::Isentropic, Barotropy::Isothermal];
-
-    proptest! {
-        /// The growth accumulated per cavity bounds the growth of the whole
-        /// elimination from above, within the factor its products of
-        /// |·|₁ norms may add (|ab|₁ ≤ |a|₁|b|₁): the certificate is neither
-        /// optimistic nor far off.
-        #[test]
-        fn the_certificate_bounds_the_growth_of_the_elimination(c in case(), b in 0usize..3, opt in 0u8..4) {
-            let options = Options { exit_temperature: opt & 1 != 0, throughflow_momentum: opt & 2 != 0 };
-            let r = rows(&c, BAROTROPIES[b], options);
-            let dense = dense_growth(&r);
-            if let Some(s) = summarize(&r, |_| (c64::new(1.0, 0.0), 0.0)) {
-                let rho = s.bound / (CERTIFICATE_C * UNIT_ROUNDOFF);
-                prop_assert!(rho >= dense * (1.0 - 1e-9), "rho {rho} below the dense growth {dense}");
-                prop_assert!(rho <= 2.0 * dense, "rho {rho} far above the dense growth {dense}");
-            } else {
-                // Refused only for growth near or beyond the bound (the
-                // accumulated ρ is at most twice the dense one), or a zero pivot.
-                prop_assert!(2.0 * CERTIFICATE_C * UNIT_ROUNDOFF * dense > RESIDUAL_TOL || !dense.is_finite());
-            }
-        }
-
-        /// The folded sum equals Σ c_k P_k of the full structured solve, and
-        /// the full solve's measured backward error stays below the bound.
-        #[test]
-        fn the_folded_sum_is_the_sum_of_the_solution(c in case(), b in 0usize..3, opt in 0u8..4) {
-            let options = Options { exit_temperature: opt & 1 != 0, throughflow_momentum: opt & 2 != 0 };
-            let r = rows(&c, BAROTROPIES[b], options);
-            let weight = |k: usize| c64::new(1.0 + k as f64, 0.5 - k as f64);
-            let pair = |k: usize| (weight(k), 0.0);
-            let mut store = BlockStore::default();
-            let mut x = Vec::new();
-            if let (Some(s), Some(norms)) = (summarize(&r, pair), eliminate_structured(&r, &mut store, &mut x)) {
-                let full: c64 = x.iter().enumerate().map(|(k, xk)| weight(k) * xk[0]).sum();
-                let mag: f64 = x.iter().enumerate().map(|(k, xk)| abs1(weight(k)) * abs1(xk[0])).sum();
-                prop_assert!(abs1(s.sum - full) <= 1e-13 * mag.max(f64::MIN_POSITIVE), "{:?} vs {full:?}", s.sum);
-                let res = residual_structured(&store, &x, norms).unwrap();
-                prop_assert!(res <= s.bound, "residual {res} above the certificate {}", s.bound);
-            }
-        }
+    /// The operating point.
+    #[inline]
+    pub fn operating(&self) -> &OperatingPoint {
+        &self.operating
     }
 
-    /// A frozen wave without the through-flow exchange has a zero V pivot:
-    /// no summary, the caller pivots. Close to it the growth is beyond the
-    /// bound and the summary is refused too.
-    #[test]
-    fn frozen_and_nearly_frozen_waves_are_refused() {
-        let mut c = Case {
-            g: vec![1.0, 0.8, 0.9, 1.2],
-            omega: vec![20.0; 3],
-            doppler: vec![1.0, 0.0, 1.0],
-            sigma: vec![0.7; 3],
-            a: vec![c64::new(1.0, 0.0); 4],
-            fv: vec![c64::new(0.5, 0.0); 3],
-        };
-        let r = rows(&c, Barotropy::HigherOrder, Options::default());
-        assert!(summarize(&r, |_| (c64::new(1.0, 0.0), 0.0)).is_none());
-        c.doppler[1] = 1e-9;
-        let r = rows(&c, Barotropy::HigherOrder, Options::default());
-        assert!(dense_growth(&r) > 1e6);
-        assert!(summarize(&r, |_| (c64::new(1.0, 0.0), 0.0)).is_none());
-        // With the exchange the V pivot is regular: the summary is certified.
-        let ex = Options { exit_temperature: false, throughflow_momentum: true };
-        c.doppler[1] = 0.0;
-        let r = rows(&c, Barotropy::HigherOrder, ex);
-        let s = summarize(&r, |_| (c64::new(1.0, 0.0), 0.0)).unwrap();
-        assert!(s.bound < 1e-13, "{}", s.bound);
+    /// The geometry.
+    #[inline]
+    pub fn geometry(&self) -> &MultiGeometry {
+        &self.geometry
     }
 
-    /// The coupling of cavity 2 to cavity 1 (the L block) from the table
-    /// against docs/theory.md §8's rows written out by hand, g_2 = 0.8,
-    /// Ω_2 = 2, γ = 1.4: mass −(1 + g_2) P⁻ (with the exit temperature
-    /// ½(P⁻ − Rh⁻) more), the HO energy row's −(P⁻ − Rh⁻) moved to the
-    /// left (none for CV and isothermal), the exchange's i/(γΩ) V⁻; the
-    /// first cavity has none.
-    #[test]
-    fn the_upstream_coupling_from_the_table_is_the_rows_written_out() {
-        let c = Case {
-            g: vec![1.0, 0.8, 0.9, 1.2],
-            omega: vec![3.0, 2.0, 5.0],
-            doppler: vec![1.0; 3],
-            sigma: vec![0.7; 3],
-            a: vec![c64::new(1.0, 0.0); 4],
-            fv: vec![c64::new(0.5, 0.0); 3],
-        };
-        let z = c64::new;
-        let both = Options { exit_temperature: true, throughflow_momentum: true };
-        let ho = rows(&c, Barotropy::HigherOrder, both).block(1).l;
-        let expected = [
-            [z(0.5 - 1.8, 0.0), z(-0.5, 0.0), z(0.0, 0.0)],
-            [z(-1.0, 0.0), z(1.0, 0.0), z(0.0, 0.0)],
-            [z(0.0, 0.0), z(0.0, 0.0), z(0.0, 1.0 / 2.8)],
-        ];
-        for (r, row) in expected.iter().enumerate() {
-            for (k, e) in row.iter().enumerate() {
-                assert!((ho[r][k] - e).norm() < 1e-15, "HO L[{r}][{k}] = {} against {e}", ho[r][k]);
-            }
-        }
-        for b in [Barotropy::Isentropic, Barotropy::Isothermal] {
-            let l = rows(&c, b, Options::default()).block(1).l;
-            assert_eq!(l[0], [z(-1.8, 0.0), z(0.0, 0.0), z(0.0, 0.0)], "{b:?}");
-            assert_eq!(l[1], [ZERO; 3], "{b:?}");
-            assert_eq!(l[2], [ZERO; 3], "{b:?}");
-        }
-        assert_eq!(rows(&c, Barotropy::HigherOrder, both).block(0).l, [[ZERO; 3]; 3]);
+    /// The dimensional steady state.
+    #[inline]
+    pub fn steady(&self) -> &SteadyLabyrinth {
+        &self.steady
+    }
+
+    /// The non-dimensional steady state.
+    #[inline]
+    pub fn state(&self) -> &MultiFinState {
+        &self.steady.state
+    }
+
+    /// The paper's two-fin model of this seal, when it is one (two fins at
+    /// one radius): its closed-form solve and non-dimensional groups.
+    #[inline]
+    pub fn two_fin(&self) -> Option<&Seal> {
+        self.two.as_ref()
+    }
+
+    /// The number of fins N.
+    #[inline]
+    pub fn fins(&self) -> usize {
+        self.geometry.fins()
+    }
+
+    /// The number of cavities N − 1.
+    #[inline]
+    pub fn cavities(&self) -> usize {
+        self.geometry.cavities()
+    }
+
+    /// Seal radius R (the reference radius of a stepped seal), m.
+    #[inline]
+    pub fn radius(&self) -> f64 {
+        self.geometry.radius()
+    }
+
+    /// Tip radius R_j of every fin, m (all R for a straight seal;
+    /// docs/theory.md §14).
+    #[inline]
+    pub fn tip_radii(&self) -> &[f64] {
+        self.geometry.tip_radii()
+    }
+
+    /// Mean radius R̄_k = (R_k + R_{k+1})/2 of every cavity, m (all R for a
+    /// straight seal; docs/theory.md §14).
+    pub fn cavity_radii(&self) -> Vec<f64> {
+        (0..self.cavities()).map(|c| self.geometry.mean_radius(c)).collect()
+    }
+
+    /// Whether the fins sit at different radii (a stepped seal, §14).
+    #[inline]
+    pub fn is_stepped(&self) -> bool {
+        !self.geometry.is_straight()
+    }
+
+    /// Fin pitch L, m.
+    #[inline]
+    pub fn pitch(&self) -> f64 {
+        self.geometry.pitch()
+    }
+
+    /// Effective gaps H_j, j = 1..N (fin 1 on the high-pressure side), m.
+    #[inline]
+    pub fn gaps(&self) -> &[f64] {
+        self.geometry.gaps()
+    }
+
+    /// Cavity heights s_k, k = 1..N−1, m.
+    #[inline]
+    pub fn heights(&self) -> &[f64] {
+        self.geometry.heights()
+    }
+
+    /// Fin positions ξ_j from the seal midpoint along the flow, m.
+    pub fn fin_positions(&self) -> Vec<f64> {
+        (1..=self.fins()).map(|j| self.geometry.fin_position(j)).collect()
+    }
+
+    /// Cavity pressures p_k, Pa.
+    #[inline]
+    pub fn cavity_pressures(&self) -> &[f64] {
+        &self.steady.cavity_pressures
+    }
+
+    /// Cavity densities ρ_k = p_k/(R_g T0), kg/m³.
+    #[inline]
+    pub fn cavity_densities(&self) -> &[f64] {
+        &self.steady.cavity_densities
+    }
+
+    /// h′ of every cavity (Eq. 17; the diagonal of the N-fin mass equation).
+    #[inline]
+    pub fn h_primes(&self) -> &[f64] {
+        &self.steady.h_primes
+    }
+
+    /// Each fin's pressure ratio p_{j−1}/p_j, j = 1..N (π_s and π_c for two fins).
+    #[inline]
+    pub fn fin_ratios(&self) -> &[f64] {
+        &self.steady.state.fin_ratios
+    }
+
+    /// Whether each fin is choked, j = 1..N.
+    #[inline]
+    pub fn choked(&self) -> &[bool] {
+        &self.steady.state.choked
+    }
+
+    /// Speed of sound, the same in every cavity (T0), m/s.
+    #[inline]
+    pub fn a_c(&self) -> f64 {
+        self.steady.a_c
+    }
+
+    /// Leakage per unit circumferential length, kg/(s·m).
+    #[inline]
+    pub fn m_dot_per_length(&self) -> f64 {
+        self.steady.m_dot_per_length
+    }
+
+    /// Total leakage 2πR ṁ, kg/s.
+    #[inline]
+    pub fn m_dot(&self) -> f64 {
+        self.steady.m_dot
     }
 }
+
+impl Labyrinth {
+    /// Builds the seal and solves its steady state; no cavity swirl. Two
+    /// fins at one radius (their lands facing the tips) are solved by the
+    /// two-fin closed form
+    /// ([`seal_flow::steady_seal`]) and keep the paper's fast path; any
+    /// other seal by the N-fin march ([`SteadyLabyrinth::solve`]).
+    ///
+    /// # Errors
+    /// [`LinearError::Flow`] from the steady state.
+    ///
+    /// # Examples
+    /// ```
+    /// use seal_flow::{Gas, OperatingPoint};
+    /// use seal_linear::{Barotropy, Labyrinth, Mode, MultiGeometry, MultiWorkspace, Options};
+    /// let (gas, op) = (Gas::new(1.4, 287.0).unwrap(), OperatingPoint::new(2e5, 300.0, 1e5).unwrap());
+    /// let mode = Mode::new(2450.0, 6, 3.95e-3, 1.0, None).unwrap();
+    /// let two = Labyrinth::new(gas, op, MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4; 2]).unwrap()).unwrap();
+    /// // docs/theory.md §9 (R_g = 287.0): W per unit Δθ² = +104.0554 J at U = 0.
+    /// let r = two.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap();
+    /// assert!((r.work_per_cycle - 104.0554).abs() < 1e-3 && r.groups.is_some());
+    /// // The N-fin march and block solve of the same seal: the fast path's cross-check.
+    /// let geo = two.geometry().clone();
+    /// let general = Labyrinth::new_general(gas, op, geo).unwrap();
+    /// let b = general.evaluate_in(&mut MultiWorkspace::new(), &mode, Barotropy::HigherOrder, Options::default()).unwrap();
+    /// assert!((b.work_per_cycle / r.work_per_cycle - 1.0).abs() < 1e-12 && b.groups.is_none());
+    /// ```
+    pub fn new(gas: Gas, operating: OperatingPoint, geometry: MultiGeometry) -> Result<Self, LinearError> {
+        // The paper's closed form holds for two fins at one radius whose
+        // lands face their tips (a riser makes a rotation depend on r_c, §14).
+        if geometry.fins() != 2 || geometry.rotation_needs_centre_radius() {
+            return Self::new_general(gas, operating, geometry);
+        }
+        let (h, s) = (geometry.gaps(), geometry.heights()[0]);
+        let mut seal =
+            Seal::new(gas, operating, SealGeometry::new(geometry.radius(), geometry.pitch(), s, h[0], h[1])?)?;
+        if let Some(cells) = geometry.honeycomb() {
+            let storage = cells.process().storage_factor(gas.gamma()) * geometry.cell_ratio(0);
+            // An unknown land speed only serves ND = 0 (the solve refuses
+            // ND ≠ 0 in `prepare`): 0 there changes nothing.
+            seal = seal.with_cells(storage, cells.land_speed().map_or(0.0, |u| u[0]));
+        }
+        Ok(Self::of_two_fin(geometry, seal))
+    }
+
+    /// The labyrinth of the two-fin `seal` on `geometry` (its own, with any
+    /// land the caller gave): the closed form's steady state and swirl as
+    /// they are, the seal kept for the fast path.
+    fn of_two_fin(geometry: MultiGeometry, seal: Seal) -> Self {
+        let (gas, operating) = (*seal.gas(), *seal.operating());
+        let h = geometry.gaps();
+        let steady = SteadyLabyrinth::from_two_fin(seal.steady(), &gas, &operating, [h[0], h[1]]);
+        let work_weights = work_weights(&geometry, &steady);
+        let inflow = inflow_ratios(&geometry);
+        Self { gas, operating, geometry, steady, swirl: vec![seal.swirl()], work_weights, inflow, two: Some(seal) }
+    }
+
+    /// As [`Labyrinth::new`] without the two-fin fast path: the N-fin march
+    /// of the steady state and the block solve of the rows whatever N, and
+    /// no two-fin groups. For two fins this is the cross-check of the
+    /// closed form (docs/theory.md §8: the two agree to 1e-13 with every
+    /// option); for N ≥ 3 or a stepped seal it is [`Labyrinth::new`].
+    ///
+    /// # Errors
+    /// As [`Labyrinth::new`].
+    pub fn new_general(gas: Gas, operating: OperatingPoint, geometry: MultiGeometry) -> Result<Self, LinearError> {
+        // One total flow through every fin's 2πR_j H_j (docs/theory.md §14):
+        // §8's march on the gaps weighted by R_j/R (the gaps when straight).
+        let gaps = if geometry.is_straight() { geometry.gaps().to_vec() } else { geometry.weighted_gaps() };
+        let steady = SteadyLabyrinth::solve(&gas, &operating, &gaps, geometry.radius())?;
+        let swirl = vec![0.0; geometry.cavities()];
+        let work_weights = work_weights(&geometry, &steady);
+        let inflow = inflow_ratios(&geometry);
+        Ok(Self { gas, operating, geometry, steady, swirl, work_weights, inflow, two: None })
+    }
+
+    /// The same seal with cavity k swirling at `swirl[k]` (m/s, relative to
+    /// the vibrating part, + toward +z; docs/theory.md §9).
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `swirl` for a wrong length or a value
+    /// that is not finite.
+    pub fn with_swirl(mut self, swirl: Vec<f64>) -> Result<Self, LinearError> {
+        check::count("swirl", swirl.len(), self.geometry.cavities(), "one value per cavity (one fewer than the fins)")?;
+        for &u in &swirl {
+            check::finite("swirl", u)?;
+        }
+        if let Some(two) = self.two {
+            self.two = Some(two.with_swirl(swirl[0])?);
+        }
+        self.swirl = swirl;
+        Ok(self)
+    }
+
+    /// The same seal with every cavity swirling at `u` (m/s).
+    ///
+    /// # Errors
+    /// [`LinearError::Param`] naming `swirl` when `u` is not finite.
+    pub fn with_uniform_swirl(self, u: f64) -> Result<Self, LinearError> {
+        let n = self.cavities();
+        self.with_swirl(vec![u; n])
+    }
+
+    /// The cavity swirl relative to the vibrating part, m/s per cavity.
+    pub fn swirl(&self) -> &[f64] {
+        &self.swirl
+    }
+
+    /// Ω_k of every cavity for angular frequency `w` (rad/s).
+    pub fn omegas(&self, w: f64) -> Vec<f64> {
+        (0..self.geometry.cavities()).map(|c| self.omega_of(c, w)).collect()
+    }
+
+    /// Ω_k = ω ρ_k V_k/(γ ṁ) of cavity `c` (0-based), V_k = 2πR̄_k s_k L and
+    /// ṁ = 2πR ṁ′ the total flow (ω ρ_k s_k L/(γ ṁ′) for a straight seal).
+    fn omega_of(&self, c: usize, w: f64) -> f64 {
+        let g = &self.geometry;
+        let v = g.cavity_area(c) * self.radius_ratio(c);
+        w * self.steady.cavity_densities[c] * v / (self.gas.gamma() * self.steady.m_dot_per_length)
+    }
+
+    /// R̄_k/R of cavity `c` (exactly 1 for a straight seal).
+    #[inline(always)]
+    fn radius_ratio(&self, c: usize) -> f64 {
+        let g = &self.geometry;
+        if g.is_straight() { 1.0 } else { g.cavity_radius(c) / g.radius() }
+    }
+}
+
+mod result;
+mod solve;
+
+pub use result::{LabyrinthResult, ModeSummary};
+pub use solve::MultiWorkspace;

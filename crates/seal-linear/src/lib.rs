@@ -51,27 +51,27 @@
 //! assert!(a.residual < 1e-15);
 //! ```
 
-mod any_fins;
 mod cavity;
 mod critical;
 mod error;
+mod geometry;
 mod honeycomb;
 mod labyrinth;
 mod mode;
-mod multi_geometry;
+mod rows;
 mod seal;
 mod solve;
 mod system;
 mod verdict;
 
-pub use any_fins::{Labyrinth, LabyrinthResult, ModeSummary, MultiGeometry, MultiWorkspace};
-#[allow(deprecated)]
-pub use any_fins::{MultiModeResult, MultiSeal};
 pub use critical::{CRITICAL_SWIRL_MACH_MAX, CRITICAL_SWIRL_RTOL, CRITICAL_SWIRL_SCAN};
 pub use error::LinearError;
 pub use faer::c64;
+pub use geometry::{Land, Motion, RADIAL_NORMAL_TOLERANCE, normal_faces_riser, unit_normal};
 pub use honeycomb::{CELL_RATIO_MAX, CellProcess, Honeycomb};
-pub use multi_geometry::{Land, Motion, RADIAL_NORMAL_TOLERANCE, normal_faces_riser, unit_normal};
+pub use labyrinth::{Labyrinth, LabyrinthResult, ModeSummary, MultiGeometry, MultiWorkspace};
+#[allow(deprecated)]
+pub use labyrinth::{MultiModeResult, MultiSeal};
 
 pub use cavity::{Barotropy, Options};
 pub use seal::{GeneralShape, Groups, Mode, ModeResult, NEUTRAL_RTOL, Seal, SealGeometry, Shape, Verdict};

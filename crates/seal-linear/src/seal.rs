@@ -344,7 +344,7 @@ impl Seal {
         let gaps = [geo.gap_inlet, geo.gap_exit];
         let a: Vec<c64> = shape.gap_change().iter().zip(gaps).map(|(d, h)| d / h).collect();
         let fv = [shape.area_change()[0] / geo.cavity_area()];
-        let rows = crate::labyrinth::Rows {
+        let rows = crate::rows::Rows {
             gamma: self.gas.gamma(),
             g: &[st.g_inlet, st.g_exit],
             omega: &[groups.omega],
@@ -358,7 +358,7 @@ impl Seal {
             options,
         };
         let mut x = Vec::with_capacity(1);
-        let residual = crate::labyrinth::solve(&rows, &mut Default::default(), &mut x)?;
+        let residual = crate::rows::solve(&rows, &mut Default::default(), &mut x)?;
         Ok(Response { p: x[0][0], rh: x[0][1], v: x[0][2], residual })
     }
 

@@ -70,7 +70,17 @@ fn cavity_work_adds_up_and_zero_nd_has_no_velocity() {
     assert_eq!(r.cavity_work.len(), 3);
     assert_relative_eq!(r.cavity_work.iter().sum::<f64>(), r.work_per_cycle, max_relative = 1e-15);
     assert!(r.response.iter().all(|x| x[2].norm() == 0.0));
-    assert!(r.residual < 1e-14);
+    // The block solve reports its certificate's bound on the backward
+    // error; the same system by a dense LU has a measured residual at
+    // rounding, and the two solutions agree.
+    assert!(r.residual <= seal_linear::RESIDUAL_TOL, "{}", r.residual);
+    let d = s.evaluate_dense(&mode, Barotropy::HigherOrder, Options::default()).unwrap();
+    assert!(d.residual < 1e-15, "{}", d.residual);
+    for (x, y) in r.response.iter().zip(&d.response) {
+        for (a, b) in x.iter().zip(y) {
+            assert!((a - b).norm() <= 1e-13 * b.norm().max(1e-300), "{a} {b}");
+        }
+    }
 }
 
 #[test]

@@ -135,7 +135,10 @@ fn the_block_solve_equals_the_dense_lu_with_swirl_per_cavity() {
                 let mode = Mode::new(1800.0, nd, 0.01, 1e-3, None).unwrap();
                 let blk = seal.evaluate(&mode, b, opts).unwrap();
                 let dense = seal.evaluate_dense(&mode, b, opts).unwrap();
-                assert!(blk.residual < 1e-14, "{}", blk.residual);
+                // The block solve's backward error is its certificate's
+                // bound (docs/theory.md §8); the dense LU's is measured.
+                assert!(blk.residual <= seal_linear::RESIDUAL_TOL, "{}", blk.residual);
+                assert!(dense.residual < 1e-14, "{}", dense.residual);
                 for (x, y) in blk.cavity_work.iter().zip(&dense.cavity_work) {
                     assert!((x - y).abs() <= SAME_RTOL * blk.work_scale, "{x} vs {y}");
                 }

@@ -1,0 +1,337 @@
+//! The solve of one mode of a [`Labyrinth`]: its per-cavity inputs, the
+//! cavity rows, the block solve or the summary solve, and the result
+//! (docs/theory.md §8–§10, §14, §15).
+
+use super::{Labyrinth, LabyrinthResult, ModeSummary};
+use crate::cavity::{Barotropy, Options};
+use crate::error::LinearError;
+use crate::rows::{BlockStore, Rows, summarize};
+use crate::seal::{Mode, Shape, Verdict};
+use crate::verdict::Totals;
+use faer::c64;
+use seal_flow::ParamError;
+use seal_flow::param::check;
+use std::f64::consts::PI;
+
+/// Reusable storage for N-fin solves: O(N), no allocation after the first
+/// solve of a given size.
+#[derive(Debug, Clone, Default)]
+pub struct MultiWorkspace {
+    inputs: Inputs,
+    store: BlockStore,
+    x: Vec<[c64; 3]>,
+}
+
+/// The per-fin and per-cavity inputs of one mode's rows.
+#[derive(Debug, Clone, Default)]
+struct Inputs {
+    a: Vec<c64>,
+    fv: Vec<c64>,
+    omega: Vec<f64>,
+    doppler: Vec<f64>,
+    sigma: Vec<f64>,
+    /// The cells' storage Ω_k (ω_land,k/ω)(γ/n) φ_k (§15); empty for
+    /// smooth lands.
+    cells: Vec<f64>,
+}
+
+impl MultiWorkspace {
+    /// An empty workspace; it grows to the first system it solves.
+    pub fn new() -> Self {
+        Self::default()
+    }
+}
+
+impl Labyrinth {
+    /// Evaluates `mode` with a fresh workspace.
+    ///
+    /// # Errors
+    /// [`LinearError::Singular`] for a singular system.
+    pub fn evaluate(
+        &self,
+        mode: &Mode,
+        barotropy: Barotropy,
+        options: Options,
+    ) -> Result<LabyrinthResult, LinearError> {
+        self.evaluate_in(&mut MultiWorkspace::new(), mode, barotropy, options)
+    }
+
+    /// Fills the per-fin and per-cavity inputs of `mode` with the cavities
+    /// swirling at `swirl` (m/s, one per cavity); returns σ at the
+    /// reference radius R (σ_k = σ R/R̄_k per cavity, docs/theory.md §14).
+    fn prepare(&self, ws: &mut Inputs, mode: &Mode, swirl: &[f64]) -> Result<f64, LinearError> {
+        let geo = &self.geometry;
+        let nc = geo.cavities();
+        let w = mode.omega();
+        let nd = f64::from(mode.nodal_diameter());
+        let sigma = if mode.nodal_diameter() == 0 { 0.0 } else { nd * self.steady.a_c / (w * geo.radius()) };
+        ws.omega.clear();
+        ws.omega.extend((0..nc).map(|c| self.omega_of(c, w)));
+        // The Doppler ratio ω_f,k/ω = 1 − ND U_k/(ω R̄_k) and σ_k (§9, §14).
+        ws.doppler.clear();
+        // The same shift for the land's frequency (§15): 1 − ND U_land,k/(ω R̄_k).
+        let shifted = |c: usize, u: f64| 1.0 - nd * u / (w * geo.radius() * self.radius_ratio(c));
+        ws.doppler.extend(swirl.iter().enumerate().map(|(c, &u)| shifted(c, u)));
+        ws.sigma.clear();
+        ws.sigma.extend((0..nc).map(|c| sigma / self.radius_ratio(c)));
+        // The cells' storage at the frequency the land sees (§15):
+        // Ω_k (1 − ND U_land,k/(ω R̄_k)) (γ/n) φ_k.
+        ws.cells.clear();
+        if let Some(cells) = geo.honeycomb() {
+            let factor = cells.process().storage_factor(self.gas.gamma());
+            let speeds = land_speed(cells, mode.nodal_diameter())?;
+            ws.cells.extend(
+                (0..nc).map(|c| ws.omega[c] * shifted(c, speeds.map_or(0.0, |s| s[c])) * factor * geo.cell_ratio(c)),
+            );
+        }
+        ws.a.clear();
+        ws.fv.clear();
+        match mode.shape() {
+            Shape::Torsion { centre } if geo.rotation_needs_centre_radius() => {
+                return Err(ParamError {
+                    name: "torsion_centre",
+                    value: *centre,
+                    range: "a rigid motion with the centre's radius for a stepped seal or a fin facing a riser (MultiGeometry::rigid_shape): its gap changes depend on r_c",
+                }
+                .into());
+            }
+            Shape::Torsion { centre: r } => {
+                ws.a.extend((1..=geo.fins()).map(|j| c64::new((r - geo.fin_position(j)) / geo.gaps()[j - 1], 0.0)));
+                ws.fv.extend((1..=nc).map(|k| c64::new((r - geo.cavity_midpoint(k)) / geo.heights()[k - 1], 0.0)));
+            }
+            Shape::General(shape) => {
+                check::count("gap_change", shape.gap_change().len(), geo.fins(), "one value per fin of the seal")?;
+                ws.a.extend(shape.gap_change().iter().zip(geo.gaps()).map(|(d, h)| d / h));
+                ws.fv.extend(shape.area_change().iter().zip(geo.heights()).map(|(d, s)| d / (s * geo.pitch())));
+            }
+        }
+        Ok(sigma)
+    }
+
+    /// The fast path's check of what `prepare` refuses: a land speed that
+    /// is not known at ND ≠ 0 over cells.
+    fn check_land_speed(&self, mode: &Mode) -> Result<(), LinearError> {
+        match self.geometry.honeycomb() {
+            Some(cells) => land_speed(cells, mode.nodal_diameter()).map(|_| ()),
+            None => Ok(()),
+        }
+    }
+
+    fn rows<'a>(&'a self, ws: &'a Inputs, barotropy: Barotropy, options: Options) -> Rows<'a> {
+        Rows {
+            gamma: self.gas.gamma(),
+            g: &self.steady.state.g,
+            omega: &ws.omega,
+            doppler: &ws.doppler,
+            sigma: &ws.sigma,
+            gap_forcing: &ws.a,
+            volume_forcing: &ws.fv,
+            inflow: (!self.inflow.is_empty()).then_some(&self.inflow[..]),
+            cells: (!ws.cells.is_empty()).then_some(&ws.cells[..]),
+            barotropy,
+            options,
+        }
+    }
+
+    /// Evaluates `mode` in a reusable workspace: two fins at one radius by
+    /// the closed-form fast path ([`Seal::evaluate`]: the 3×3 system of a
+    /// rigid rotation, the N = 2 rows of a general shape), any other seal
+    /// by the O(N) block solve of the cavity rows (docs/theory.md §8).
+    ///
+    /// # Errors
+    /// [`LinearError::Singular`] for a singular system; [`LinearError::Param`]
+    /// for a shape of the wrong size or a result that overflows.
+    pub fn evaluate_in(
+        &self,
+        ws: &mut MultiWorkspace,
+        mode: &Mode,
+        barotropy: Barotropy,
+        options: Options,
+    ) -> Result<LabyrinthResult, LinearError> {
+        match &self.two {
+            Some(seal) => {
+                self.check_land_speed(mode)?;
+                seal.evaluate(mode, barotropy, options).map(LabyrinthResult::from_two_fin)
+            }
+            None => self.evaluate_swirl_in(ws, mode, barotropy, options, &self.swirl),
+        }
+    }
+
+    /// W, the verdict and ζ of `mode` by the summary solve (the `labyrinth`
+    /// module's `summarize`): the elimination forward only, with W's sum
+    /// folded into it and a certificate of backward stability accumulated
+    /// on the way (the growth of the elimination, O(1) per cavity). Where
+    /// the certificate fails it takes [`Labyrinth::evaluate_in`] with its
+    /// measured residual, so the answer is always one [`crate::RESIDUAL_TOL`]
+    /// vouches for. Equal to [`Labyrinth::evaluate_in`]'s W to rounding.
+    ///
+    /// # Errors
+    /// As [`Labyrinth::evaluate_in`].
+    pub fn summary_in(
+        &self,
+        ws: &mut MultiWorkspace,
+        mode: &Mode,
+        barotropy: Barotropy,
+        options: Options,
+    ) -> Result<ModeSummary, LinearError> {
+        if let Some(seal) = &self.two {
+            // Two fins: the 3×3 closed-form solve is O(1) already.
+            self.check_land_speed(mode)?;
+            let r = seal.evaluate(mode, barotropy, options)?;
+            return Ok(ModeSummary::of(
+                r.work_per_cycle,
+                r.work_scale,
+                r.verdict,
+                r.damping_ratio,
+                r.response.residual,
+            ));
+        }
+        self.prepare(&mut ws.inputs, mode, &self.swirl)?;
+        let rows = self.rows(&ws.inputs, barotropy, options);
+        // W_k = 2π² R̄_k p_k Im(P_k conj δA_k) with δA_k = s_k L F_v,k (the
+        // volume forcing the rows were given): Im(c_k P_k), c_k = w_k conj F_v,k,
+        // and the verdict's scale w_k |F_v,k|.
+        let (fv, ww) = (&ws.inputs.fv, &self.work_weights);
+        let weight = |c: usize| -> (c64, f64) {
+            let f = fv[c];
+            (f.conj() * ww[c], ww[c] * (f.re * f.re + f.im * f.im).sqrt())
+        };
+        if let Some(s) = summarize(&rows, weight) {
+            let t = self.totals(mode, s.sum.im + 0.0, s.scale)?;
+            return Ok(ModeSummary {
+                work_per_cycle: t.work,
+                work_scale: t.scale,
+                verdict: t.verdict,
+                damping_ratio: t.damping_ratio,
+                backward_error: s.bound,
+                certified: true,
+            });
+        }
+        let r = self.evaluate_swirl_in(ws, mode, barotropy, options, &self.swirl)?;
+        Ok(ModeSummary::of(r.work_per_cycle, r.work_scale, r.verdict, r.damping_ratio, r.residual))
+    }
+
+    /// The block solve of `mode` (whatever N: no two-fin fast path) with the
+    /// cavities swirling at `swirl` (m/s, one per cavity) instead of the
+    /// seal's own swirl.
+    pub(crate) fn evaluate_swirl_in(
+        &self,
+        ws: &mut MultiWorkspace,
+        mode: &Mode,
+        barotropy: Barotropy,
+        options: Options,
+        swirl: &[f64],
+    ) -> Result<LabyrinthResult, LinearError> {
+        let sigma = self.prepare(&mut ws.inputs, mode, swirl)?;
+        let rows = self.rows(&ws.inputs, barotropy, options);
+        let residual = crate::rows::solve(&rows, &mut ws.store, &mut ws.x)?;
+        self.result(&ws.inputs, mode, barotropy, sigma, &ws.x, residual)
+    }
+
+    /// The same evaluation by a dense faer LU of the whole system (O(N³)):
+    /// the cross-check of [`Labyrinth::evaluate_in`].
+    ///
+    /// # Errors
+    /// As [`Labyrinth::evaluate_in`].
+    pub fn evaluate_dense(
+        &self,
+        mode: &Mode,
+        barotropy: Barotropy,
+        options: Options,
+    ) -> Result<LabyrinthResult, LinearError> {
+        let mut inputs = Inputs::default();
+        let sigma = self.prepare(&mut inputs, mode, &self.swirl)?;
+        let (x, residual) = crate::rows::solve_dense(&self.rows(&inputs, barotropy, options))?;
+        self.result(&inputs, mode, barotropy, sigma, &x, residual)
+    }
+
+    /// δA_k of cavity `c` (0-based) per unit modal amplitude: L(r − ξ̄_k)
+    /// for a torsion, the shape's own otherwise.
+    #[inline(always)]
+    fn area_change(&self, mode: &Mode, c: usize) -> c64 {
+        let geo = &self.geometry;
+        match mode.shape() {
+            Shape::Torsion { centre: r } => c64::new(geo.pitch() * (r - geo.cavity_midpoint(c + 1)), 0.0),
+            Shape::General(shape) => shape.area_change()[c],
+        }
+    }
+
+    /// W, its scale, the verdict and ζ from the work and the scale per unit
+    /// modal amplitude squared (docs/theory.md §5, §10).
+    fn totals(&self, mode: &Mode, work_unit: f64, scale_unit: f64) -> Result<Totals, LinearError> {
+        if !work_unit.is_finite() || !scale_unit.is_finite() {
+            return Err(LinearError::Overflow { quantity: "work per cycle" });
+        }
+        Ok(Totals::of(mode, work_unit, scale_unit))
+    }
+
+    fn result(
+        &self,
+        ws: &Inputs,
+        mode: &Mode,
+        barotropy: Barotropy,
+        sigma: f64,
+        x: &[[c64; 3]],
+        residual: f64,
+    ) -> Result<LabyrinthResult, LinearError> {
+        let geo = &self.geometry;
+        let nc = geo.cavities();
+        let dq = mode.amplitude();
+        // Per unit modal amplitude squared first: the verdict and ζ stay
+        // defined when Δq² underflows (W itself is then 0). W_k carries the
+        // cavity's own mean radius (§14): 2π² R̄_k.
+        let k0 = 2.0 * PI * PI * geo.radius();
+        // W_k per unit amplitude² (Eq. 32 per cavity, docs/theory.md §10) and
+        // the verdict's scale Σ k p_k |δA_k|, in one pass; cavity_work holds
+        // W_k per unit amplitude² until it is scaled below.
+        let (mut work_unit, mut scale_unit) = (0.0, 0.0);
+        let mut cavity_work = Vec::with_capacity(nc);
+        for (c, (xc, &p)) in x.iter().zip(&self.steady.cavity_pressures).enumerate() {
+            let (a, kp) = (self.area_change(mode, c), k0 * self.radius_ratio(c) * p);
+            let w = kp * (xc[0] * a.conj()).im;
+            work_unit += w;
+            scale_unit += kp * (a.re * a.re + a.im * a.im).sqrt();
+            cavity_work.push(w);
+        }
+        // + 0.0: a work that is zero (no forcing) is +0, never −0.
+        cavity_work.iter_mut().for_each(|w| *w = *w * dq * dq + 0.0);
+        let t = self.totals(mode, work_unit + 0.0, scale_unit)?;
+        Ok(LabyrinthResult {
+            mode: mode.clone(),
+            barotropy,
+            omega: ws.omega.clone(),
+            doppler: ws.doppler.clone(),
+            st: (sigma != 0.0).then(|| 1.0 / sigma),
+            groups: None,
+            p_hat_c: None,
+            w_tilde: None,
+            response: x.to_vec(),
+            cavity_work,
+            work_per_cycle: t.work,
+            work_scale: t.scale,
+            verdict: t.verdict,
+            stable: t.verdict != Verdict::Unstable,
+            damping_ratio: t.damping_ratio,
+            residual,
+        })
+    }
+}
+
+/// The land speeds of `cells` for a mode at nodal diameter `nd`: `None`
+/// (zero) at ND 0, where ω_land = ω whatever the land does.
+///
+/// # Errors
+/// [`LinearError::Param`] naming `land_speed` at ND ≠ 0 when it is not
+/// known (docs/theory.md §15).
+fn land_speed(cells: &crate::Honeycomb, nd: i32) -> Result<Option<&[f64]>, LinearError> {
+    match cells.land_speed() {
+        Some(u) => Ok(Some(u)),
+        None if nd == 0 => Ok(None),
+        None => Err(ParamError {
+            name: "land_speed",
+            value: f64::from(nd),
+            range: "known for a mode at ND != 0 over honeycomb cells: the cells see the frequency of their land, which moves relative to the vibrating part (give land_speed, or the rotor speed and which parts carry the fins and vibrate)",
+        }
+        .into()),
+    }
+}
