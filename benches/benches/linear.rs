@@ -29,23 +29,29 @@ fn solves(c: &mut Criterion) {
 
 fn dimensional(c: &mut Criterion) {
     let case = seal_flutter::case::Case::load(None).unwrap();
-    let seal = case.seal.two_fin().expect("the default case has two fins at one radius");
+    // Two fins at one radius: the closed form, inside the labyrinth's solve
+    // (its summary: W, verdict and zeta with nothing per cavity allocated,
+    // what the closed form's own call cost before it became private).
+    let seal = &case.seal;
+    let mut ws = seal_linear::MultiWorkspace::new();
     let mut g = c.benchmark_group("linear/dimensional");
     g.throughput(Throughput::Elements(case.modes.len() as u64));
     g.bench_function("default_case_21_modes", |b| {
         b.iter(|| {
             for m in &case.modes {
-                black_box(seal.evaluate(black_box(m), Barotropy::HigherOrder, Options::default()).unwrap());
+                black_box(seal.summary_in(&mut ws, black_box(m), Barotropy::HigherOrder, Options::default()).unwrap());
             }
         })
     });
     // The same modes with the cavity swirling at 80 m/s (docs/theory.md §9):
     // the Doppler ratio is one multiply more per mode.
-    let swirled = seal.with_swirl(80.0).unwrap();
+    let swirled = seal.clone().with_uniform_swirl(80.0).unwrap();
     g.bench_function("default_case_21_modes_swirl", |b| {
         b.iter(|| {
             for m in &case.modes {
-                black_box(swirled.evaluate(black_box(m), Barotropy::HigherOrder, Options::default()).unwrap());
+                black_box(
+                    swirled.summary_in(&mut ws, black_box(m), Barotropy::HigherOrder, Options::default()).unwrap(),
+                );
             }
         })
     });

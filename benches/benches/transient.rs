@@ -5,16 +5,16 @@
 //! ND 0 by shooting (docs/theory.md §7).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use seal_linear::{Labyrinth, Mode, MultiGeometry, Seal, SealGeometry};
+use seal_linear::{Labyrinth, Mode, MultiGeometry};
 use seal_transient::{TransientSettings, simulate, simulate_multi, simulate_wave};
 use std::hint::black_box;
 
 fn transient(c: &mut Criterion) {
     let gas = seal_flow::Gas::new(1.4, 287.05).unwrap();
     let op = seal_flow::OperatingPoint::new(2e5, 300.0, 1e5).unwrap();
-    let geo = SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1e-4).unwrap();
-    let seal = Seal::new(gas, op, geo).unwrap();
-    let two = Labyrinth::from(seal);
+    let geo = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4, 1e-4]).unwrap();
+    let two = Labyrinth::new(gas, op, geo).unwrap();
+    let seal = two.clone();
     let eight = Labyrinth::new(
         gas,
         seal_flow::OperatingPoint::new(4e5, 300.0, 1e5).unwrap(),

@@ -246,7 +246,6 @@ const LONG_FNS: &[(&str, &str, usize)] = &[
     ("crates/seal-flutter/src/validity.rs", "check", 197),
     ("crates/seal-flutter/src/case/modes.rs", "modes_of", 192),
     ("crates/seal-flutter/src/calibrate.rs", "calibrate", 179),
-    ("crates/seal-flutter/src/case.rs", "validate_from", 172),
     ("crates/seal-plot/src/campbell.rs", "campbell_chart", 158),
     ("crates/seal-transient/src/wave.rs", "residual", 155),
     ("crates/seal-flutter/src/case/drawing.rs", "drawing", 143),

@@ -29,7 +29,7 @@ pub(crate) fn options_name(o: Options) -> &'static str {
 /// {100, 2450, 20000} Hz and exit/inlet gap ratios {0.8, 1, 1.25}.
 pub fn multi_fin_equivalence() -> Vec<(Barotropy, Options, f64)> {
     use paper_seal as ps;
-    use seal_linear::{Labyrinth, Mode, MultiGeometry, MultiWorkspace, Seal, SealGeometry};
+    use seal_linear::{Labyrinth, Mode, MultiGeometry, MultiWorkspace};
     let gas = seal_flow::Gas::new(ps::GAMMA, ps::R_GAS).expect("valid");
     let op = seal_flow::OperatingPoint::new(ps::P0, ps::T0, ps::PE).expect("valid");
     let mut out = Vec::new();
@@ -39,27 +39,29 @@ pub fn multi_fin_equivalence() -> Vec<(Barotropy, Options, f64)> {
             let mut worst = 0.0f64;
             for ratio in [0.8, 1.0, 1.25] {
                 let (h1, h2) = (ps::GAP, ps::GAP * ratio);
-                let two =
-                    Seal::new(gas, op, SealGeometry::new(ps::RADIUS, ps::PITCH, ps::HEIGHT, h1, h2).expect("valid"))
-                        .expect("valid");
                 let geo = MultiGeometry::new(ps::RADIUS, ps::PITCH, vec![ps::HEIGHT], vec![h1, h2]).expect("valid");
+                // The closed form (Labyrinth::new takes it for two fins) and the block solve.
+                let two = Labyrinth::new(gas, op, geo.clone()).expect("valid");
                 let multi = Labyrinth::new_general(gas, op, geo).expect("valid");
+                let surface = 2.0 * std::f64::consts::PI * ps::RADIUS * ps::PITCH;
                 for rl in [-4.0, -1.0, 0.5, 2.0, 7.0] {
                     for nd in [0, 1, 3, 8, 20] {
                         for f in [100.0, 2450.0, 20000.0] {
                             let mode = Mode::new(f, nd, rl * ps::PITCH, ps::AMPLITUDE, None).expect("valid");
                             let a = two.evaluate(&mode, b, opts).expect("regular");
                             let m = multi.evaluate_in(&mut ws, &mode, b, opts).expect("regular");
-                            let d = (m.response[0][0] - a.response.p).norm() / a.response.p.norm();
+                            assert!(a.groups.is_some() && m.groups.is_none());
+                            let p = a.response[0][0];
+                            let d = (m.response[0][0] - p).norm() / p.norm();
                             // W relative to its scale π S |r| p_c Δθ² |P|: W ∝ Im P can
                             // cancel to far below |P|, and the solves agree in P.
                             let scale = std::f64::consts::PI
-                                * two.geometry().surface()
+                                * surface
                                 * mode.torsion_centre().unwrap_or_default().abs()
-                                * two.steady().p_c
+                                * two.cavity_pressures()[0]
                                 * mode.amplitude()
                                 * mode.amplitude()
-                                * a.response.p.norm();
+                                * p.norm();
                             let dw = (m.work_per_cycle - a.work_per_cycle).abs() / scale;
                             worst = worst.max(d).max(dw);
                         }

@@ -154,7 +154,7 @@ pub fn swirl_transient_rows() -> Vec<SwirlTransientRow> {
         .iter()
         .map(|&(nd, f, rl, u, opts)| {
             let mode = Mode::new(f, nd, rl * ps::PITCH, 1e-5, None).expect("valid");
-            let s = seal.with_swirl(u).expect("finite");
+            let s = seal.clone().with_uniform_swirl(u).expect("finite");
             let settings = seal_transient::TransientSettings {
                 exit_temperature: opts.exit_temperature,
                 throughflow_momentum: opts.throughflow_momentum,
@@ -168,7 +168,7 @@ pub fn swirl_transient_rows() -> Vec<SwirlTransientRow> {
                 frequency: f,
                 r_over_l: rl,
                 swirl: u,
-                doppler: lin.groups.doppler,
+                doppler: lin.groups.expect("two fins at one radius").doppler,
                 options: opts,
                 w_still: still,
                 w_nonlinear: nl,

@@ -63,7 +63,7 @@ pub fn transient_rows() -> Vec<TransientRow> {
                 nd,
                 frequency: f,
                 r_over_l: rl,
-                omega: ho.groups.omega,
+                omega: ho.groups.expect("two fins at one radius").omega,
                 options: opts,
                 w_nonlinear: nl,
                 ratio: [

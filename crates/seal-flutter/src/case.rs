@@ -36,7 +36,7 @@
 
 use crate::error::{UserError, param_message};
 use seal_flow::{FlowError, Gas, OperatingPoint};
-use seal_linear::{Barotropy, Labyrinth, LinearError, Mode, Motion, MultiGeometry, Options, SealGeometry};
+use seal_linear::{Barotropy, Labyrinth, LinearError, Mode, Motion, MultiGeometry, Options};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -258,57 +258,61 @@ impl CaseFile {
         Ok(case)
     }
 
-    /// [`CaseFile::validate`] of this file, which is `origin` with `edits`
-    /// applied (`None`: the file itself, copied once the case is valid).
-    fn validate_from(&self, source: &str, origin: Option<Arc<CaseFile>>, edits: Vec<Edit>) -> Result<Case, UserError> {
-        let field = |section: &str, e: LinearError| -> UserError {
-            match e {
-                LinearError::Param(p) | LinearError::Flow(FlowError::Param(p)) => {
-                    // The section a parameter is written in, whichever
-                    // constructor checked it (a gap ratio is geometry).
-                    let section = match p.name.split([' ', '/']).next().unwrap_or_default() {
-                        "p0" | "pe" | "t0" => "operating",
-                        "gamma" | "r_gas" => "gas",
-                        n if n.starts_with("gap")
-                            || ["radius", "pitch", "height", "heights", "tip_radii", "land_normals"].contains(&n) =>
-                        {
-                            "geometry"
-                        }
-                        _ => section,
-                    };
-                    if p.name == "gap_exit/gap_inlet" && self.geometry.gaps.is_some() {
-                        // The two-fin check of a `gaps = [H1, H2]` list: a
-                        // ratio the user did not write, in five digits.
-                        return UserError::new(format!(
-                            "{source}: [geometry] gaps: fin 2's gap is {} times fin 1's, out of range: must be {}",
-                            seal_flow::param::show_digits(p.value, 5),
-                            p.range
-                        ));
+    /// The one-line error of a library error `e` met while validating
+    /// `section` of this case file, naming the section the parameter is
+    /// written in.
+    fn field_error(&self, source: &str, section: &str, e: LinearError) -> UserError {
+        match e {
+            LinearError::Param(p) | LinearError::Flow(FlowError::Param(p)) => {
+                // The section a parameter is written in, whichever
+                // constructor checked it (a gap ratio is geometry).
+                let section = match p.name.split([' ', '/']).next().unwrap_or_default() {
+                    "p0" | "pe" | "t0" => "operating",
+                    "gamma" | "r_gas" => "gas",
+                    n if n.starts_with("gap")
+                        || ["radius", "pitch", "height", "heights", "tip_radii", "land_normals"].contains(&n) =>
+                    {
+                        "geometry"
                     }
-                    UserError::new(format!("{source}: {}", param_message(&format!("[{section}] {}", p.name), &p)))
+                    _ => section,
+                };
+                if p.name == "gap_exit/gap_inlet" && self.geometry.gaps.is_some() {
+                    // The two-fin check of a `gaps = [H1, H2]` list: a
+                    // ratio the user did not write, in five digits.
+                    return UserError::new(format!(
+                        "{source}: [geometry] gaps: fin 2's gap is {} times fin 1's, out of range: must be {}",
+                        seal_flow::param::show_digits(p.value, 5),
+                        p.range
+                    ));
                 }
-                LinearError::Flow(FlowError::NoForwardFlow { p0, pe }) => UserError::new(format!(
-                    "{source}: [operating] pe = {} Pa is out of range: must be below p0 = {} Pa (forward flow)",
-                    seal_flow::param::show(pe),
-                    seal_flow::param::show(p0)
-                )),
-                LinearError::Flow(FlowError::Solve(e)) => UserError::new(format!(
-                    "{source}: [operating] and [geometry]: the steady state could not be solved for pi_T = p0/pe = {} with these gaps (double precision runs out: {e}); bring the gaps or the pressure ratio closer to a real seal",
-                    seal_flow::param::show(self.operating.p0 / self.operating.pe)
-                )),
-                e @ (LinearError::TipRadii { .. } | LinearError::ZeroNormal { .. }) => {
-                    UserError::new(format!("{source}: [geometry] {e}"))
-                }
-                other => UserError::new(format!("{source}: {other}")),
+                UserError::new(format!("{source}: {}", param_message(&format!("[{section}] {}", p.name), &p)))
             }
-        };
-        let gas = Gas::new(self.gas.gamma, self.gas.r_gas).map_err(|e| field("gas", e.into()))?;
-        let o = &self.operating;
-        let operating = OperatingPoint::new(o.p0, o.t0, o.pe).map_err(|e| field("operating", e.into()))?;
+            LinearError::Flow(FlowError::NoForwardFlow { p0, pe }) => UserError::new(format!(
+                "{source}: [operating] pe = {} Pa is out of range: must be below p0 = {} Pa (forward flow)",
+                seal_flow::param::show(pe),
+                seal_flow::param::show(p0)
+            )),
+            LinearError::Flow(FlowError::Solve(e)) => UserError::new(format!(
+                "{source}: [operating] and [geometry]: the steady state could not be solved for pi_T = p0/pe = {} with these gaps (double precision runs out: {e}); bring the gaps or the pressure ratio closer to a real seal",
+                seal_flow::param::show(self.operating.p0 / self.operating.pe)
+            )),
+            e @ (LinearError::TipRadii { .. } | LinearError::ZeroNormal { .. }) => {
+                UserError::new(format!("{source}: [geometry] {e}"))
+            }
+            other => UserError::new(format!("{source}: {other}")),
+        }
+    }
+
+    /// The `[geometry]` section resolved: the gaps (effective, or from the
+    /// `drawing`), heights, tip radii and lands, before the cells.
+    fn geometry_of(
+        &self,
+        source: &str,
+        drawing: Option<&seal_flow::discharge::Drawing>,
+    ) -> Result<MultiGeometry, UserError> {
         let g = &self.geometry;
         let missing = |what: &str| UserError::new(format!("{source}: [geometry] {what}"));
         // Effective gaps as given, or from the drawing (docs/theory.md §13).
-        let drawing = self.drawing(source)?;
         let gaps: Vec<f64> = match (&g.gaps, g.gap_inlet, g.gap_exit, &drawing) {
             (None, None, None, Some(d)) => d.fins.iter().map(|f| f.effective_gap).collect(),
             (_, _, _, Some(_)) => {
@@ -375,10 +379,14 @@ impl CaseFile {
         // first, so its errors name gap_inlet and gap_exit.
         let straight = radii.iter().all(|&r| r == radii[0]);
         if gaps.len() == 2 && straight {
-            SealGeometry::new(radii[0], g.pitch, heights[0], gaps[0], gaps[1]).map_err(|e| field("geometry", e))?;
+            let named = [("radius", radii[0]), ("pitch", g.pitch), ("height", heights[0])];
+            for (name, v) in named.into_iter().chain([("gap_inlet", gaps[0]), ("gap_exit", gaps[1])]) {
+                seal_flow::param::check::positive(name, v)
+                    .map_err(|e| self.field_error(source, "geometry", LinearError::from(e)))?;
+            }
         }
         // The geometry the kinematics of a rigid motion are read on.
-        let kinematics = MultiGeometry::stepped(
+        MultiGeometry::stepped(
             radii.clone(),
             g.pitch,
             heights.clone(),
@@ -386,7 +394,20 @@ impl CaseFile {
             g.land.unwrap_or_default(),
             g.land_normals.clone(),
         )
-        .map_err(|e| field("geometry", e))?;
+        .map_err(|e| self.field_error(source, "geometry", e))
+    }
+
+    /// [`CaseFile::validate`] of this file, which is `origin` with `edits`
+    /// applied (`None`: the file itself, copied once the case is valid).
+    fn validate_from(&self, source: &str, origin: Option<Arc<CaseFile>>, edits: Vec<Edit>) -> Result<Case, UserError> {
+        let field = |section: &str, e: LinearError| self.field_error(source, section, e);
+        let gas = Gas::new(self.gas.gamma, self.gas.r_gas).map_err(|e| field("gas", e.into()))?;
+        let o = &self.operating;
+        let operating = OperatingPoint::new(o.p0, o.t0, o.pe).map_err(|e| field("operating", e.into()))?;
+        let g = &self.geometry;
+        // Effective gaps as given, or from the drawing (docs/theory.md §13).
+        let drawing = self.drawing(source)?;
+        let kinematics = self.geometry_of(source, drawing.as_ref())?;
         // Honeycomb cells in the land (docs/theory.md §15), the land's speed
         // from the machine's `[swirl]` as the file gave it (an edit's swirl
         // moves the gas, not the rotor).

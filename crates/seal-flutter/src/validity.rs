@@ -193,8 +193,8 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
         if eps > EPSILON_WARN {
             large_eps.push((m.nodal_diameter(), m.frequency(), eps));
         }
-        if let (Some(s), Some(_)) = (seal.two_fin(), m.torsion_centre())
-            && let Some(eh) = s.groups(m).eh.filter(|e| e.abs() > EH_WARN)
+        if m.torsion_centre().is_some()
+            && let Some(eh) = seal.groups(m).and_then(|g| g.eh).filter(|e| e.abs() > EH_WARN)
         {
             large_eh.push((m.nodal_diameter(), m.frequency(), eh.abs()));
         }

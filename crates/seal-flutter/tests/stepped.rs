@@ -330,6 +330,21 @@ fn two_stepped_fins_take_the_n_fin_solve_and_equal_radii_the_closed_form() {
         assert!((a / b - 1.0).abs() < 1e-6, "{key}: {a} vs {b}");
     }
     assert_eq!(flat["steady"]["h_prime"], paper["steady"]["h_prime"]);
+    // The text names the one cavity's steady state alike, closed form or
+    // not: the fin ratios, p_c and h' (not a per-cavity table).
+    let steady_rows = |radii: &str, name: &str| -> Vec<String> {
+        let o = run(&["run", &case_with(name, &two(radii))]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let text = String::from_utf8(o.stdout).unwrap();
+        let block = text.split("\nsteady state").nth(1).unwrap().split("\n\n").next().unwrap().to_owned();
+        block.lines().skip(1).map(|l| l.split("  ").find(|w| !w.is_empty()).unwrap_or("").trim().to_owned()).collect()
+    };
+    let (flat_rows, step_rows) =
+        (steady_rows("[0.12, 0.12]", "two-flat.toml"), steady_rows("[0.12, 0.125]", "two-step.toml"));
+    assert_eq!(flat_rows, step_rows);
+    for name in ["inlet fin ratio pi_s = p0/pc", "cavity pressure pc", "h' = 1 + g(pi_s) + g(pi_c)", "choked fins"] {
+        assert!(step_rows.iter().any(|r| r == name), "{name}: {step_rows:?}");
+    }
 }
 
 #[test]

@@ -9,7 +9,8 @@
 use crate::cavity::{Barotropy, Options};
 use crate::error::LinearError;
 use crate::labyrinth::{Labyrinth, MultiWorkspace};
-use crate::seal::{Mode, Seal};
+use crate::mode::Mode;
+use crate::two_fin::Seal;
 use crate::verdict::Verdict;
 use seal_flow::FlowError;
 use seal_flow::roots::sign_changes;
@@ -84,7 +85,7 @@ impl Labyrinth {
     /// # Errors
     /// A solve that fails at a scanned swirl.
     pub fn critical_swirl(&self, mode: &Mode, barotropy: Barotropy, options: Options) -> Result<Vec<f64>, LinearError> {
-        if let Some(seal) = self.two_fin() {
+        if let Some(seal) = self.closed_form() {
             return seal.critical_swirl(mode, barotropy, options);
         }
         if mode.nodal_diameter() == 0 {

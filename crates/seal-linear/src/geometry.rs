@@ -8,7 +8,7 @@
 use crate::error::LinearError;
 use crate::honeycomb::{CELL_RATIO_MAX, Honeycomb};
 use crate::mode::GeneralShape;
-use crate::seal::SealGeometry;
+use crate::two_fin::SealGeometry;
 use faer::c64;
 use seal_flow::ParamError;
 use seal_flow::param::check;
@@ -212,8 +212,14 @@ impl MultiGeometry {
     }
 
     /// The geometry of a two-fin seal: one cavity of height s between gaps
-    /// H1 and H2, at one radius (everything [`SealGeometry::new`] accepts).
+    /// H1 and H2, at one radius (everything `SealGeometry::new` accepts).
+    #[deprecated(since = "0.4.0", note = "use `MultiGeometry::new(radius, pitch, vec![height], vec![h1, h2])`")]
     pub fn from_two_fin(g: &SealGeometry) -> Self {
+        Self::of_two_fin(g)
+    }
+
+    /// [`MultiGeometry::from_two_fin`], for the crate's own closed form.
+    pub(crate) fn of_two_fin(g: &SealGeometry) -> Self {
         let radius = g.radius();
         Self {
             radius,

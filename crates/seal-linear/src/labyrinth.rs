@@ -8,15 +8,16 @@
 //! of the cavity rows (see the `rows` module's documentation for the
 //! rows), with the dense faer LU of the same rows
 //! ([`Labyrinth::evaluate_dense`]) as its cross-check. Two fins at one
-//! radius take the paper's closed-form fast path inside the solve ([`Seal`]:
-//! the 3×3 system of docs/theory.md §3, and the non-dimensional groups ẽh′,
-//! p̂_c, W̃); [`Labyrinth::new_general`] takes the N-fin march and the
+//! radius take the paper's closed-form fast path inside the solve (the 3×3
+//! system of docs/theory.md §3, visible only as the non-dimensional groups
+//! ẽh′, p̂_c, W̃ on the result); [`Labyrinth::new_general`] takes the N-fin march and the
 //! block solve whatever N, the fast path's equivalence check (to 1e-13
 //! with every option).
 
 use crate::error::LinearError;
 pub use crate::geometry::MultiGeometry;
-use crate::seal::{Seal, SealGeometry};
+use crate::mode::Mode;
+use crate::two_fin::{Groups, Seal, SealGeometry};
 use seal_flow::param::check;
 use seal_flow::{Gas, MultiFinState, OperatingPoint, SteadyLabyrinth};
 use serde::Serialize;
@@ -62,7 +63,7 @@ pub type MultiModeResult = LabyrinthResult;
 /// solved (nothing is solved again).
 impl From<Seal> for Labyrinth {
     fn from(seal: Seal) -> Self {
-        Self::of_two_fin(MultiGeometry::from_two_fin(seal.geometry()), seal)
+        Self::of_two_fin(MultiGeometry::of_two_fin(seal.geometry()), seal)
     }
 }
 
@@ -126,10 +127,41 @@ impl Labyrinth {
     }
 
     /// The paper's two-fin model of this seal, when it is one (two fins at
-    /// one radius): its closed-form solve and non-dimensional groups.
+    /// one radius): the closed form its solve takes.
+    #[inline]
+    pub(crate) fn closed_form(&self) -> Option<&Seal> {
+        self.two.as_ref()
+    }
+
+    /// The paper's two-fin model of this seal, when it is one.
+    #[deprecated(
+        since = "0.4.0",
+        note = "the closed form is the solve's own choice: read `LabyrinthResult::groups`, or `Labyrinth::groups`"
+    )]
     #[inline]
     pub fn two_fin(&self) -> Option<&Seal> {
         self.two.as_ref()
+    }
+
+    /// The paper's non-dimensional groups of `mode` (Ω, St, k, F_a, F_v,
+    /// ẽh′, ε; docs/theory.md §2, §9) where this seal takes the two-fin
+    /// closed form (two fins at one radius), as its solve's result carries
+    /// them; `None` for any other seal.
+    ///
+    /// # Examples
+    /// ```
+    /// use seal_flow::{Gas, OperatingPoint};
+    /// use seal_linear::{Labyrinth, Mode, MultiGeometry};
+    /// let (gas, op) = (Gas::new(1.4, 287.05).unwrap(), OperatingPoint::new(2e5, 300.0, 1e5).unwrap());
+    /// let two = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4; 2]).unwrap();
+    /// let three = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3; 2], vec![1e-4; 3]).unwrap();
+    /// let mode = Mode::new(2450.0, 4, 3.95e-3, 1e-3, None).unwrap();
+    /// let g = Labyrinth::new(gas, op, two).unwrap().groups(&mode).unwrap();
+    /// assert!(g.omega > 0.0 && g.st.is_some() && g.eh.is_some());
+    /// assert!(Labyrinth::new(gas, op, three).unwrap().groups(&mode).is_none());
+    /// ```
+    pub fn groups(&self, mode: &Mode) -> Option<Groups> {
+        self.two.as_ref().map(|s| s.groups(mode))
     }
 
     /// The number of fins N.

@@ -25,13 +25,14 @@
 //! | [`condition_number`], [`Response::p_error_bound`] | κ∞(A) and the error bound on P it gives: how many digits a solve can be trusted with |
 //! | [`solve_nalgebra`] | nalgebra `Matrix3<Complex<f64>>`: closed-form inverse, its LU when the residual check rejects that; allocation-free |
 //! | [`solve_fixed`] | partial-pivot elimination written out for 3×3 on register-held rows, residual checked: the hot path of dimensional maps (timings: README, Speed) |
-//! | [`Labyrinth`], [`LabyrinthResult`] | the one seal type, N ≥ 2 fins and N − 1 cavities ([`MultiGeometry`]): the block-tridiagonal system of docs/theory.md §8, solved in O(N) (dense faer LU as its cross-check), a swirl per cavity (§9), any mode shape (§10), stepped fins (§14), W per cavity; two fins at one radius solved by the closed-form fast path ([`Seal`]) inside the same call |
+//! | [`Labyrinth`], [`LabyrinthResult`] | the one seal type, N ≥ 2 fins and N − 1 cavities ([`MultiGeometry`]): the block-tridiagonal system of docs/theory.md §8, solved in O(N) (dense faer LU as its cross-check), a swirl per cavity (§9), any mode shape (§10), stepped fins (§14), W per cavity; two fins at one radius solved by the paper's closed form inside the same call (visible only as the optional groups ẽh′, p̂_c, W̃ on the result, [`Groups`]) |
 //! | [`ModeSummary`], [`Labyrinth::summary_in`] | W, verdict and ζ alone: the N-fin elimination forward only, W folded in, with a backward-stability certificate per step (growth of the elimination) and the full solve where it fails |
 //! | [`Mode`], [`Shape`], [`GeneralShape`] | signed ND, a rigid rotation or a general shape per unit modal amplitude (§10) |
 //! | [`Honeycomb`], [`MultiGeometry::with_honeycomb`] | honeycomb cells in the land as a capacitance on each cavity (§15): the mass row gains i Ω_k (ω_land,k/ω)(γ/n) φ_k P_k |
 //! | [`Verdict`] | stable, neutral or unstable against the work scale (§5) |
-//! | [`Seal`], [`Mode`] | the paper's two-fin seal: SI geometry, operating point and mode → Ω, St, k, F_a, F_v, ẽh′, ε, W in joules (Eq. 32–33), ζ |
+//! | [`Groups`], [`Labyrinth::groups`] | the paper's non-dimensional groups of a two-fin seal at one radius: Ω, St, k, F_a, F_v, ẽh′, ε (§2) |
 //! | `MultiSeal`, `MultiModeResult` | deprecated aliases of [`Labyrinth`] and [`LabyrinthResult`] (one release) |
+//! | `Seal`, `SealGeometry`, `ModeResult` | deprecated: the two-fin closed form as a type of its own (one release); [`Labyrinth`] takes it inside its solve |
 //!
 //! The solve is the reference the closed forms of `seal-analytic` are
 //! checked against (to 1e-12 relative, in `seal-compare` and this crate's
@@ -59,9 +60,9 @@ mod honeycomb;
 mod labyrinth;
 mod mode;
 mod rows;
-mod seal;
 mod solve;
 mod system;
+mod two_fin;
 mod verdict;
 
 pub use critical::{CRITICAL_SWIRL_MACH_MAX, CRITICAL_SWIRL_RTOL, CRITICAL_SWIRL_SCAN};
@@ -74,7 +75,27 @@ pub use labyrinth::{Labyrinth, LabyrinthResult, ModeSummary, MultiGeometry, Mult
 pub use labyrinth::{MultiModeResult, MultiSeal};
 
 pub use cavity::{Barotropy, Options};
-pub use seal::{GeneralShape, Groups, Mode, ModeResult, NEUTRAL_RTOL, Seal, SealGeometry, Shape, Verdict};
+pub use mode::{GeneralShape, Mode, Shape};
+pub use two_fin::Groups;
+pub use verdict::{NEUTRAL_RTOL, Verdict};
+
+/// The paper's two-fin seal as a type of its own.
+#[deprecated(
+    since = "0.4.0",
+    note = "the two-fin closed form is chosen inside the solve: build a `Labyrinth` (two gaps, one height); its result carries the groups"
+)]
+pub type Seal = two_fin::Seal;
+
+/// The two-fin geometry of the deprecated [`Seal`].
+#[deprecated(
+    since = "0.4.0",
+    note = "use `MultiGeometry::new(radius, pitch, vec![height], vec![gap_inlet, gap_exit])`"
+)]
+pub type SealGeometry = two_fin::SealGeometry;
+
+/// The result of the deprecated [`Seal`].
+#[deprecated(since = "0.4.0", note = "use `LabyrinthResult` (the groups, p̂_c and W̃ as options)")]
+pub type ModeResult = two_fin::ModeResult;
 pub use solve::{FaerWorkspace, RESIDUAL_TOL, Response, condition_number, solve_faer, solve_fixed, solve_nalgebra};
 pub use system::SystemParams;
 

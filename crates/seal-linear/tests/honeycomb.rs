@@ -133,7 +133,8 @@ fn the_two_fin_fast_path_with_cells_is_the_block_solve() {
         .unwrap();
     let fast = Labyrinth::new(gas(), op(), geo.clone()).unwrap().with_uniform_swirl(35.0).unwrap();
     let block = Labyrinth::new_general(gas(), op(), geo).unwrap().with_uniform_swirl(35.0).unwrap();
-    assert!(fast.two_fin().is_some() && block.two_fin().is_none());
+    let m = Mode::new(2450.0, 3, 3.95e-3, 1e-4, None).unwrap();
+    assert!(fast.groups(&m).is_some() && block.groups(&m).is_none());
     let all = [
         Options::default(),
         Options { exit_temperature: true, throughflow_momentum: false },

@@ -15,9 +15,12 @@ fn pair() -> (Labyrinth, Labyrinth) {
 }
 
 #[test]
+#[allow(deprecated)] // `Seal`, kept one release as an alias: it must equal the labyrinth's closed form
 fn two_fins_at_one_radius_take_the_paper_seal_and_keep_its_numbers() {
     let (two, multi) = pair();
     assert!(two.two_fin().is_some() && multi.two_fin().is_none());
+    let mode = Mode::new(2450.0, 3, 3.95e-3, 1.0, Some(0.02)).unwrap();
+    assert!(two.groups(&mode).is_some() && multi.groups(&mode).is_none());
     // The paper's seal as a labyrinth is the same labyrinth, bit for bit.
     let gas = Gas::new(1.4, 287.0).unwrap();
     let op = OperatingPoint::new(2e5, 300.0, 1e5).unwrap();
@@ -81,8 +84,8 @@ fn a_work_per_cycle_that_overflows_is_its_own_error() {
     // 1e8 m radius at 1e306 Pa: an overflow, reported as such, never inf.
     let gas = Gas::new(1.4, 287.0).unwrap();
     let op = OperatingPoint::new(1e306, 300.0, 5e305).unwrap();
-    let two: Labyrinth =
-        Seal::new(gas, op, SealGeometry::new(1e8, 7.9e-3, 5e-3, 1e-4, 1.2e-4).unwrap()).unwrap().into();
+    let two =
+        Labyrinth::new(gas, op, MultiGeometry::new(1e8, 7.9e-3, vec![5e-3], vec![1e-4, 1.2e-4]).unwrap()).unwrap();
     let four = Labyrinth::new(gas, op, MultiGeometry::new(1e8, 7.9e-3, vec![5e-3; 3], vec![1e-4; 4]).unwrap()).unwrap();
     let mode = Mode::new(2450.0, 3, 3.95e-3, 1.0, None).unwrap();
     for seal in [two, four] {

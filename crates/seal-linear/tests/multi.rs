@@ -23,12 +23,13 @@ const ALL_OPTIONS: [Options; 4] = [
 #[test]
 fn two_fins_equal_the_two_fin_model_with_every_option() {
     let (h1, h2, s, l, radius) = (1.1e-4, 0.9e-4, 5e-3, 7.9e-3, 0.12);
-    let two = Seal::new(gas(), op(), SealGeometry::new(radius, l, s, h1, h2).unwrap()).unwrap();
+    // The closed form (Labyrinth::new takes it for two fins at one radius).
+    let two = Labyrinth::new(gas(), op(), MultiGeometry::new(radius, l, vec![s], vec![h1, h2]).unwrap()).unwrap();
     // The N-fin march and block solve at N = 2 (not the two-fin fast path).
     let multi =
         Labyrinth::new_general(gas(), op(), MultiGeometry::new(radius, l, vec![s], vec![h1, h2]).unwrap()).unwrap();
-    assert_relative_eq!(multi.cavity_pressures()[0], two.steady().p_c, max_relative = 1e-13);
-    assert_relative_eq!(multi.m_dot_per_length(), two.steady().m_dot_per_length, max_relative = 1e-13);
+    assert_relative_eq!(multi.cavity_pressures()[0], two.cavity_pressures()[0], max_relative = 1e-13);
+    assert_relative_eq!(multi.m_dot_per_length(), two.m_dot_per_length(), max_relative = 1e-13);
     for b in Barotropy::ALL {
         for opts in ALL_OPTIONS {
             for (r_over_l, nd, f) in [(0.5, 0, 2450.0), (-4.0, 3, 2450.0), (7.0, 8, 800.0), (0.1, 1, 50.0)] {
@@ -37,13 +38,13 @@ fn two_fins_equal_the_two_fin_model_with_every_option() {
                 let m = multi.evaluate(&mode, b, opts).unwrap();
                 let p = m.response[0][0];
                 assert!(
-                    (p - a.response.p).norm() <= 1e-13 * a.response.p.norm(),
+                    (p - a.response[0][0]).norm() <= 1e-13 * a.response[0][0].norm(),
                     "{b:?} {opts:?} {p} {}",
-                    a.response.p
+                    a.response[0][0]
                 );
                 assert_relative_eq!(m.work_per_cycle, a.work_per_cycle, max_relative = 1e-12);
                 assert_eq!(m.stable, a.stable);
-                assert_relative_eq!(m.omega[0], a.groups.omega, max_relative = 1e-13);
+                assert_relative_eq!(m.omega[0], a.groups.unwrap().omega, max_relative = 1e-13);
             }
         }
     }

@@ -225,6 +225,7 @@ fn invalid_system_inputs_are_named() {
     assert!(singular.param().is_none());
 }
 
+#[allow(deprecated)]
 fn paper_seal(gap_exit_ratio: f64) -> Seal {
     // Fig. 10 proportions: L/s = 1.58, H/s = 0.02, π_T = 2.
     let s = 5e-3;
@@ -234,7 +235,10 @@ fn paper_seal(gap_exit_ratio: f64) -> Seal {
     Seal::new(gas, op, geometry).unwrap()
 }
 
+// The closed form's own numbers, through the deprecated two-fin types
+// kept one release (`Labyrinth` takes the same closed form inside).
 #[test]
+#[allow(deprecated)]
 fn dimensional_work_matches_eq_33_for_equal_gaps() {
     let seal = paper_seal(1.0);
     let g = seal.geometry();
@@ -270,6 +274,7 @@ fn dimensional_work_matches_eq_33_for_equal_gaps() {
 }
 
 #[test]
+#[allow(deprecated)]
 fn fig10_seal_groups_by_hand() {
     let seal = paper_seal(1.0);
     let g = seal.geometry();
@@ -293,6 +298,7 @@ fn fig10_seal_groups_by_hand() {
 }
 
 #[test]
+#[allow(deprecated)]
 fn unequal_gaps_flip_the_torsion_centre_sign_on_the_low_pressure_side() {
     // H2,eff < H1,eff: at r/L = 7 ẽh′ < 0 although r > 0 (the paper's Fig. 7c).
     let seal = paper_seal(0.8);
@@ -319,6 +325,7 @@ fn unequal_gaps_flip_the_torsion_centre_sign_on_the_low_pressure_side() {
 }
 
 #[test]
+#[allow(deprecated)]
 fn invalid_mode_and_geometry_are_named() {
     let name = |e: LinearError| match e {
         LinearError::Param(p) => p.name,

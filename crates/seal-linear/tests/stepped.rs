@@ -208,9 +208,9 @@ fn a_stepped_seal_refuses_a_torsion_without_the_centres_radius() {
     assert!(e.unwrap_err().to_string().contains("torsion_centre"));
     // Two such fins do not take the paper's closed form, which has no normals.
     let two = seal(&[0.12; 2], Land::Outside, Some(vec![[0.0, 1.0], [1.0, 0.0]]));
-    assert!(two.two_fin().is_none());
+    assert!(two.groups(&torsion).is_none());
     assert!(two.evaluate(&torsion, Barotropy::HigherOrder, Options::default()).is_err());
-    assert!(seal(&[0.12; 2], Land::Outside, Some(vec![[0.0, 1.0]; 2])).two_fin().is_some());
+    assert!(seal(&[0.12; 2], Land::Outside, Some(vec![[0.0, 1.0]; 2])).groups(&torsion).is_some());
     for (land, n_r) in [(Land::Outside, 2.0), (Land::Inside, -1.0)] {
         let radial = seal(&[0.12; 4], land, Some(vec![[0.0, n_r]; 4]));
         assert!(!radial.geometry().rotation_needs_centre_radius(), "{land:?}");

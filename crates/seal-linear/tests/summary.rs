@@ -129,7 +129,7 @@ fn the_labyrinth_takes_the_summary_for_n_fins_and_the_solve_for_two() {
         MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4; 2]).unwrap(),
     )
     .unwrap();
-    assert!(two.two_fin().is_some());
+    assert!(two.groups(&Mode::new(2450.0, 3, 3.95e-3, 1e-3, None).unwrap()).is_some());
     let mode = Mode::new(2450.0, 6, 3.95e-3, 1e-4, Some(0.05)).unwrap();
     let mut ws = MultiWorkspace::new();
     let full = two.evaluate_in(&mut ws, &mode, Barotropy::HigherOrder, Options::default()).unwrap();

@@ -4,7 +4,7 @@
 
 use approx::assert_relative_eq;
 use seal_flow::{Gas, OperatingPoint};
-use seal_linear::{Barotropy, GeneralShape, Labyrinth, Mode, MultiGeometry, Options, Seal, SealGeometry, Verdict, c64};
+use seal_linear::{Barotropy, GeneralShape, Labyrinth, Mode, MultiGeometry, Options, Verdict, c64};
 
 /// Reference values are quoted to 7 significant figures.
 const REF_RTOL: f64 = 2e-7;
@@ -25,12 +25,13 @@ fn air() -> Gas {
     Gas::new(1.4, 287.0).unwrap()
 }
 
-fn default_seal() -> Seal {
-    let geo = SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1e-4).unwrap();
-    Seal::new(air(), OperatingPoint::new(2e5, 300.0, 1e5).unwrap(), geo).unwrap()
+/// The paper's two-fin seal (the closed form inside the labyrinth's solve).
+fn default_seal() -> Labyrinth {
+    let geo = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4, 1e-4]).unwrap();
+    Labyrinth::new(air(), OperatingPoint::new(2e5, 300.0, 1e5).unwrap(), geo).unwrap()
 }
 
-fn w(seal: &Seal, mode: &Mode) -> f64 {
+fn w(seal: &Labyrinth, mode: &Mode) -> f64 {
     seal.evaluate(mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle
 }
 
@@ -40,16 +41,24 @@ fn the_theory_manual_swirl_reference_values_hold() {
     let seal = default_seal();
     let mode = Mode::new(2450.0, 6, 7.9e-3 / 2.0, 1.0, None).unwrap();
     assert_relative_eq!(w(&seal, &mode), 104.0554, max_relative = REF_RTOL);
-    assert_relative_eq!(w(&seal.with_swirl(100.0).unwrap(), &mode), 34.37979, max_relative = REF_RTOL);
-    assert_relative_eq!(w(&seal.with_swirl(-100.0).unwrap(), &mode), -118.7932, max_relative = REF_RTOL);
-    assert_relative_eq!(w(&seal.with_swirl(300.0).unwrap(), &mode), 0.8689949, max_relative = REF_RTOL);
+    assert_relative_eq!(w(&seal.clone().with_uniform_swirl(100.0).unwrap(), &mode), 34.37979, max_relative = REF_RTOL);
+    assert_relative_eq!(
+        w(&seal.clone().with_uniform_swirl(-100.0).unwrap(), &mode),
+        -118.7932,
+        max_relative = REF_RTOL
+    );
+    assert_relative_eq!(w(&seal.clone().with_uniform_swirl(300.0).unwrap(), &mode), 0.8689949, max_relative = REF_RTOL);
     let frozen = 2.0 * std::f64::consts::PI * 2450.0 * 0.12 / 6.0;
     assert_relative_eq!(frozen, 307.876, max_relative = 2e-6);
-    let at_frozen =
-        seal.with_swirl(frozen).unwrap().evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap();
+    let at_frozen = seal
+        .clone()
+        .with_uniform_swirl(frozen)
+        .unwrap()
+        .evaluate(&mode, Barotropy::HigherOrder, Options::default())
+        .unwrap();
     assert!(at_frozen.work_per_cycle.abs() < 1e-12 * at_frozen.work_scale, "{}", at_frozen.work_per_cycle);
     assert_eq!(at_frozen.verdict, Verdict::Neutral);
-    let d = seal.with_swirl(100.0).unwrap().groups(&mode).doppler;
+    let d = seal.clone().with_uniform_swirl(100.0).unwrap().groups(&mode).unwrap().doppler;
     assert_relative_eq!(d, 0.6752, max_relative = 1e-4);
 }
 
@@ -60,8 +69,8 @@ fn a_backward_wave_with_reversed_swirl_is_the_same_mode() {
         for u in [-250.0, -40.0, 0.0, 65.0, 180.0] {
             let fwd = Mode::new(2450.0, 6, 3.95e-3, 1.0, None).unwrap();
             let bwd = fwd.with_nodal_diameter(-6);
-            let a = seal.with_swirl(u).unwrap().evaluate(&fwd, Barotropy::HigherOrder, opts).unwrap();
-            let b = seal.with_swirl(-u).unwrap().evaluate(&bwd, Barotropy::HigherOrder, opts).unwrap();
+            let a = seal.clone().with_uniform_swirl(u).unwrap().evaluate(&fwd, Barotropy::HigherOrder, opts).unwrap();
+            let b = seal.clone().with_uniform_swirl(-u).unwrap().evaluate(&bwd, Barotropy::HigherOrder, opts).unwrap();
             assert_relative_eq!(a.work_per_cycle, b.work_per_cycle, max_relative = SAME_RTOL);
         }
     }
@@ -71,10 +80,10 @@ fn a_backward_wave_with_reversed_swirl_is_the_same_mode() {
 fn swirl_leaves_an_axisymmetric_mode_alone_and_overtaking_flips_the_sign() {
     let seal = default_seal();
     let nd0 = Mode::new(2450.0, 0, 3.95e-3, 1.0, None).unwrap();
-    assert_eq!(w(&seal, &nd0), w(&seal.with_swirl(150.0).unwrap(), &nd0));
+    assert_eq!(w(&seal, &nd0), w(&seal.clone().with_uniform_swirl(150.0).unwrap(), &nd0));
     // Beyond the frozen swirl the gas overtakes the wave: ω_f < 0.
     let nd6 = Mode::new(2450.0, 6, 3.95e-3, 1.0, None).unwrap();
-    assert!(w(&seal, &nd6) > 0.0 && w(&seal.with_swirl(400.0).unwrap(), &nd6) < 0.0);
+    assert!(w(&seal, &nd6) > 0.0 && w(&seal.clone().with_uniform_swirl(400.0).unwrap(), &nd6) < 0.0);
 }
 
 #[test]
@@ -86,17 +95,17 @@ fn the_critical_swirl_contains_the_frozen_wave_and_brackets_sign_changes() {
     assert!(roots.iter().any(|u| (u - frozen).abs() < 1e-9 * frozen), "{roots:?}");
     assert!(roots.windows(2).all(|p| p[0] < p[1]));
     for &u in &roots {
-        let wu = |du: f64| w(&seal.with_swirl(u + du).unwrap(), &mode);
+        let wu = |du: f64| w(&seal.clone().with_uniform_swirl(u + du).unwrap(), &mode);
         assert!(wu(-0.5) * wu(0.5) < 0.0, "no sign change at {u}");
     }
     // Between the roots the sign of W is constant: check one point per gap.
-    let mut edges = vec![-2.0 * seal.steady().a_c];
+    let mut edges = vec![-2.0 * seal.a_c()];
     edges.extend(&roots);
-    edges.push(2.0 * seal.steady().a_c);
+    edges.push(2.0 * seal.a_c());
     let mut last = 0.0f64;
     for pair in edges.windows(2) {
         let mid = 0.5 * (pair[0] + pair[1]);
-        let s = w(&seal.with_swirl(mid).unwrap(), &mode).signum();
+        let s = w(&seal.clone().with_uniform_swirl(mid).unwrap(), &mode).signum();
         assert!(last != s, "two gaps in a row with sign {s}");
         last = s;
     }
@@ -117,7 +126,7 @@ fn two_fins_equal_the_n_fin_solver_with_swirl_and_every_option() {
         for b in Barotropy::ALL {
             for (nd, u) in [(0, 0.0), (3, 120.0), (-5, 60.0), (8, -200.0)] {
                 let mode = Mode::new(2450.0, nd, -2.0e-3, 1e-3, Some(0.02)).unwrap();
-                let a = two.with_swirl(u).unwrap().evaluate(&mode, b, opts).unwrap();
+                let a = two.clone().with_uniform_swirl(u).unwrap().evaluate(&mode, b, opts).unwrap();
                 let m = n2.clone().with_swirl(vec![u]).unwrap().evaluate(&mode, b, opts).unwrap();
                 assert_relative_eq!(a.work_per_cycle, m.work_per_cycle, max_relative = 1e-13);
                 assert_relative_eq!(a.damping_ratio.unwrap(), m.damping_ratio.unwrap(), max_relative = 1e-13);
@@ -220,7 +229,7 @@ fn torsion_through_the_general_path_equals_the_torsion_path() {
     for opts in ALL_OPTIONS {
         for b in Barotropy::ALL {
             for (nd, u, r) in [(0, 0.0, 0.5 * l), (4, 80.0, -1.3 * l), (-9, -30.0, 3.0 * l)] {
-                let s = two.with_swirl(u).unwrap();
+                let s = two.clone().with_uniform_swirl(u).unwrap();
                 let t = Mode::new(2450.0, nd, r, 1e-3, Some(0.03)).unwrap();
                 let shape =
                     GeneralShape::new(vec![c(r + 0.5 * l, 0.0), c(r - 0.5 * l, 0.0)], vec![c(l * r, 0.0)]).unwrap();
@@ -230,8 +239,11 @@ fn torsion_through_the_general_path_equals_the_torsion_path() {
                 // rows' structured elimination) agree on P to 1e-13 relative;
                 // W = k Im P with the work scale k (per unit |P|), so W agrees
                 // to 1e-13 k |P|.
-                let p = a.response.p.norm();
-                assert!((a.response.p - bb.response.p).norm() <= 1e-13 * p, "{opts:?} {b:?} {nd}: {a:?} {bb:?}");
+                let p = a.response[0][0].norm();
+                assert!(
+                    (a.response[0][0] - bb.response[0][0]).norm() <= 1e-13 * p,
+                    "{opts:?} {b:?} {nd}: {a:?} {bb:?}"
+                );
                 assert!(
                     (a.work_per_cycle - bb.work_per_cycle).abs() <= 1e-13 * a.work_scale * p,
                     "{opts:?} {b:?} {nd}: {} vs {}",
@@ -271,13 +283,13 @@ fn a_radial_translation_matches_the_hand_derivation() {
     let shape = GeneralShape::new(vec![c(delta, 0.0), c(delta, 0.0)], vec![c(7.9e-3 * delta, 0.0)]).unwrap();
     let mode = Mode::general(2450.0, 0, shape, 1.0, None).unwrap();
     let r = two.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap();
-    let g = two.groups(&mode);
-    let (o, gam, h) = (g.omega, 1.4, two.steady().state.h_prime);
+    let g = two.groups(&mode).unwrap();
+    let (o, gam, h) = (g.omega, 1.4, two.h_primes()[0]);
     let i = c(0.0, 1.0);
     let fv = delta / 5e-3;
     let p = -i * (gam * o * fv) / (h + i * (gam * o) * (1.0 + i * o) / (1.0 + i * (gam * o)));
-    assert!((r.response.p - p).norm() < 1e-13 * p.norm());
-    let hand = 2.0 * std::f64::consts::PI.powi(2) * 0.12 * two.steady().p_c * 7.9e-3 * delta * p.im;
+    assert!((r.response[0][0] - p).norm() < 1e-13 * p.norm());
+    let hand = 2.0 * std::f64::consts::PI.powi(2) * 0.12 * two.cavity_pressures()[0] * 7.9e-3 * delta * p.im;
     assert_relative_eq!(r.work_per_cycle, hand, max_relative = 1e-13);
     assert!(r.work_per_cycle < 0.0, "a pure breathing of the cavity is damped");
 }
@@ -329,7 +341,7 @@ fn bad_shapes_are_refused_with_the_field_named() {
     );
     assert_eq!(name(multi(4, 3e5).evaluate(&m, Barotropy::HigherOrder, Options::default()).unwrap_err()), "gap_change");
     assert_eq!(name(multi(4, 3e5).with_swirl(vec![1.0]).unwrap_err()), "swirl");
-    assert_eq!(name(default_seal().with_swirl(f64::INFINITY).unwrap_err()), "swirl");
+    assert_eq!(name(default_seal().with_uniform_swirl(f64::INFINITY).unwrap_err()), "swirl");
 }
 
 #[test]

@@ -199,10 +199,10 @@ pub mod paper_seal {
     ///
     /// # Panics
     /// Never: every constant above is in range.
-    pub fn seal() -> seal_linear::Seal {
+    pub fn seal() -> seal_linear::Labyrinth {
         let gas = seal_flow::Gas::new(GAMMA, R_GAS).expect("valid");
         let op = seal_flow::OperatingPoint::new(P0, T0, PE).expect("valid");
-        let geo = seal_linear::SealGeometry::new(RADIUS, PITCH, HEIGHT, GAP, GAP).expect("valid");
-        seal_linear::Seal::new(gas, op, geo).expect("valid")
+        let geo = seal_linear::MultiGeometry::new(RADIUS, PITCH, vec![HEIGHT], vec![GAP, GAP]).expect("valid");
+        seal_linear::Labyrinth::new(gas, op, geo).expect("valid")
     }
 }

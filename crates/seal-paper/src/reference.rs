@@ -470,11 +470,8 @@ fn stepped_figure(push: &mut impl FnMut(&str, String)) -> Result<(), PlotError> 
 /// swirl (where W changes sign) marked by a dashed vertical line.
 fn swirl_figure(push: &mut impl FnMut(&str, String)) -> Result<(), PlotError> {
     use crate::paper_seal as ps;
-    use seal_linear::{Barotropy, Mode, Options, Seal, SealGeometry};
-    let gas = seal_flow::Gas::new(ps::GAMMA, ps::R_GAS).expect("valid");
-    let op = seal_flow::OperatingPoint::new(ps::P0, ps::T0, ps::PE).expect("valid");
-    let geo = SealGeometry::new(ps::RADIUS, ps::PITCH, ps::HEIGHT, ps::GAP, ps::GAP).expect("valid");
-    let seal = Seal::new(gas, op, geo).expect("valid");
+    use seal_linear::{Barotropy, Mode, Options};
+    let seal = ps::seal();
     let nds = [2, -2, 6, -6];
     let us = linspace(-500.0, 500.0, 801);
     let modes: Vec<Mode> = nds
@@ -482,7 +479,8 @@ fn swirl_figure(push: &mut impl FnMut(&str, String)) -> Result<(), PlotError> {
         .map(|&nd| Mode::new(ps::FREQUENCY, nd, ps::TORSION_CENTRE, ps::AMPLITUDE, None).expect("valid"))
         .collect();
     let w = |u: f64, m: &Mode| {
-        seal.with_swirl(u)
+        seal.clone()
+            .with_uniform_swirl(u)
             .expect("finite")
             .evaluate(m, Barotropy::HigherOrder, Options::default())
             .expect("regular")

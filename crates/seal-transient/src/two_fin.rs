@@ -6,7 +6,8 @@ use crate::{
     GapLaw, Schedule, TransientError, TransientResult, TransientSettings, cavity_sources, check_settles, run_cycles,
     torsion_centre,
 };
-use seal_linear::{Mode, Seal};
+use seal_flow::ParamError;
+use seal_linear::{Labyrinth, Mode};
 use std::f64::consts::PI;
 
 /// The fixed data of one run.
@@ -172,21 +173,28 @@ impl Problem<'_> {
 /// [`TransientError::ReverseFlow`] / [`TransientError::Diverged`] during the
 /// run, [`TransientError::NoConvergence`] after `max_cycles`,
 /// [`TransientError::TooManySteps`] when a high ND needs more than
-/// `max_steps_per_period`, [`TransientError::Param`] for bad settings.
+/// `max_steps_per_period`, [`TransientError::Param`] for bad settings or a
+/// seal that is not the paper's two-fin seal (two fins at one radius with
+/// their lands facing the tips, smooth lands: [`crate::simulate_wave`] and
+/// [`crate::simulate_multi`] take any other).
 ///
 /// # Examples
 /// ```
 /// use seal_flow::{Gas, OperatingPoint};
-/// use seal_linear::{Barotropy, Mode, Options, Seal, SealGeometry};
+/// use seal_linear::{Barotropy, Labyrinth, Mode, MultiGeometry, Options};
 /// use seal_transient::{TransientSettings, simulate};
-/// let geo = SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1e-4).unwrap();
-/// let seal = Seal::new(Gas::new(1.4, 287.05).unwrap(), OperatingPoint::new(2e5, 300.0, 1e5).unwrap(), geo).unwrap();
+/// let geo = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4, 1e-4]).unwrap();
+/// let seal = Labyrinth::new(Gas::new(1.4, 287.05).unwrap(), OperatingPoint::new(2e5, 300.0, 1e5).unwrap(), geo).unwrap();
 /// let mode = Mode::new(2450.0, 0, 3.95e-3, 1e-5, None).unwrap();
 /// let nonlinear = simulate(&seal, &mode, &TransientSettings::default()).unwrap().work_per_cycle;
 /// let linear = seal.evaluate(&mode, Barotropy::HigherOrder, Options::default()).unwrap().work_per_cycle;
 /// assert!((nonlinear / linear - 1.0).abs() < 2e-5);
 /// ```
-pub fn simulate(seal: &Seal, mode: &Mode, settings: &TransientSettings) -> Result<TransientResult, TransientError> {
+pub fn simulate(
+    seal: &Labyrinth,
+    mode: &Mode,
+    settings: &TransientSettings,
+) -> Result<TransientResult, TransientError> {
     simulate_with_progress(seal, mode, settings, |_| {})
 }
 
@@ -195,7 +203,7 @@ pub fn simulate(seal: &Seal, mode: &Mode, settings: &TransientSettings) -> Resul
 /// # Errors
 /// As [`simulate`].
 pub fn simulate_with_progress(
-    seal: &Seal,
+    seal: &Labyrinth,
     mode: &Mode,
     settings: &TransientSettings,
     progress: impl FnMut(usize),
@@ -212,20 +220,30 @@ pub fn simulate_with_progress(
 /// # Errors
 /// As [`simulate`].
 pub fn simulate_with_gaps(
-    seal: &Seal,
+    seal: &Labyrinth,
     mode: &Mode,
     settings: &TransientSettings,
     gap_law: Option<&GapLaw<'_>>,
     mut progress: impl FnMut(usize),
 ) -> Result<TransientResult, TransientError> {
     let geo = seal.geometry();
-    let s = seal.steady();
+    // The paper's seal: the closed form's groups exist exactly for it.
+    let Some(groups) = seal.groups(mode).filter(|_| geo.honeycomb().is_none()) else {
+        return Err(ParamError {
+            name: "seal",
+            value: seal.fins() as f64,
+            range: "two fins at one radius with their lands facing the tips and smooth lands (simulate_wave or simulate_multi take any other seal)",
+        }
+        .into());
+    };
+    let (gaps, height) = (geo.gaps(), geo.heights()[0]);
+    let (p_c, rho_c, a_c) = (seal.cavity_pressures()[0], seal.cavity_densities()[0], seal.a_c());
     settings.validate()?;
-    check_settles(mode, seal.groups(mode).omega, settings)?;
+    check_settles(mode, groups.omega, settings)?;
     let half = 0.5 * geo.pitch();
     let r = torsion_centre(mode)?;
-    let swirl = seal.swirl();
-    for (fin, gap, arm) in [(1, geo.gap_inlet(), r + half), (2, geo.gap_exit(), r - half)] {
+    let swirl = seal.swirl()[0];
+    for (fin, gap, arm) in [(1, gaps[0], r + half), (2, gaps[1], r - half)] {
         if mode.amplitude() * arm.abs() >= gap {
             return Err(TransientError::Rubbing { fin, gap, amplitude: mode.amplitude() });
         }
@@ -241,7 +259,7 @@ pub fn simulate_with_gaps(
     // RK4 on the Fourier operator is stable for a k_max Δt ≤ 2.8: keep 2.5.
     let k_max = PI * m as f64 / period_z;
     // The fastest wave runs at a + |U|.
-    let cfl_steps = if nd == 0 { 0 } else { (period * (s.a_c * 1.2 + swirl.abs()) * k_max / 2.5).ceil() as usize };
+    let cfl_steps = if nd == 0 { 0 } else { (period * (a_c * 1.2 + swirl.abs()) * k_max / 2.5).ceil() as usize };
     let steps = settings.steps_per_period.max(cfl_steps);
     if steps > settings.max_steps_per_period {
         return Err(TransientError::TooManySteps { nd, steps, limit: settings.max_steps_per_period });
@@ -253,12 +271,12 @@ pub fn simulate_with_gaps(
         p0: seal.operating().p0,
         t0: seal.operating().t0,
         pe: seal.operating().pe,
-        p_c: s.p_c,
-        h1: geo.gap_inlet(),
-        h2: geo.gap_exit(),
+        p_c,
+        h1: gaps[0],
+        h2: gaps[1],
         half_pitch: half,
         pitch: geo.pitch(),
-        height: geo.height(),
+        height,
         r,
         dtheta: mode.amplitude(),
         w,
@@ -271,11 +289,11 @@ pub fn simulate_with_gaps(
         orifice: *seal.gas().orifice(),
     };
     let n = 3 * m + 1;
-    let vol0 = geo.height() * geo.pitch();
+    let vol0 = geo.cavity_area(0);
     let mut y = vec![0.0; n];
     for i in 0..m {
-        y[i] = s.rho_c * vol0;
-        y[m + i] = s.p_c * vol0 / (p.gamma - 1.0);
+        y[i] = rho_c * vol0;
+        y[m + i] = p_c * vol0 / (p.gamma - 1.0);
         y[2 * m + i] = swirl;
     }
     let dt = period / steps as f64;
@@ -284,11 +302,11 @@ pub fn simulate_with_gaps(
     let remove_mean_swirl = m > 1 && !settings.throughflow_momentum;
     // Each entry's own scale for the periodicity residual: the steady mass
     // and energy, and the sound speed for the velocity.
-    let a_c = (p.gamma * s.p_c / s.rho_c).sqrt();
+    let a_c = (p.gamma * p_c / rho_c).sqrt();
     let scales: Vec<f64> = (0..n)
         .map(|i| match i / m {
-            0 => s.rho_c * vol0,
-            1 => s.p_c * vol0 / (p.gamma - 1.0),
+            0 => rho_c * vol0,
+            1 => p_c * vol0 / (p.gamma - 1.0),
             _ => a_c,
         })
         .collect();

@@ -2,7 +2,7 @@
 //! amplitude shrinks (docs/theory.md §7), for ND = 0 and ND ≥ 1, torsion centres on
 //! both sides, Ω from ~0.2 to ~22, and each option against its linear twin.
 
-use seal_linear::{Barotropy, Mode, Options, Seal, SealGeometry};
+use seal_linear::{Barotropy, Labyrinth, Mode, MultiGeometry, Options};
 use seal_transient::{TransientError, TransientSettings, simulate};
 
 /// Required agreement of W_nonlinear/W_linear with 1 at Δθ = 1e-5.
@@ -15,16 +15,16 @@ const RATIO_TOL_AT_1E_5: f64 = 2e-5;
 /// states (2e-6); measured 1.4e-8 to 1.1e-6.
 const CHAINED_RATIO_TOL: f64 = 2e-6;
 
-fn seal() -> Seal {
+fn seal() -> Labyrinth {
     // The Fig. 10 seal of the default case: Ω = 22 at 2450 Hz.
     let gas = seal_flow::Gas::new(1.4, 287.05).unwrap();
     let op = seal_flow::OperatingPoint::new(2e5, 300.0, 1e5).unwrap();
-    Seal::new(gas, op, SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1e-4).unwrap()).unwrap()
+    Labyrinth::new(gas, op, MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4, 1e-4]).unwrap()).unwrap()
 }
 
 const L: f64 = 7.9e-3;
 
-fn ratio(seal: &Seal, f: f64, nd: i32, r_over_l: f64, amp: f64, opts: Options) -> (f64, usize) {
+fn ratio(seal: &Labyrinth, f: f64, nd: i32, r_over_l: f64, amp: f64, opts: Options) -> (f64, usize) {
     let mode = Mode::new(f, nd, r_over_l * L, amp, None).unwrap();
     let settings = TransientSettings {
         exit_temperature: opts.exit_temperature,

@@ -3,7 +3,7 @@
 //! form of the energy equation, against the Doppler-shifted linear W.
 
 use seal_flow::{Gas, OperatingPoint};
-use seal_linear::{Barotropy, Mode, Options, Seal, SealGeometry};
+use seal_linear::{Barotropy, Labyrinth, Mode, MultiGeometry, Options};
 use seal_transient::{TransientSettings, simulate};
 
 /// W/Δθ² at Δθ = 1e-5 matches the linear W to this relative tolerance (the
@@ -12,11 +12,11 @@ use seal_transient::{TransientSettings, simulate};
 /// exchange); the snapshot's rows are within 1e-6.
 const SWIRL_RATIO_TOL: f64 = 2e-6;
 
-fn seal(u: f64) -> Seal {
-    let geo = SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1e-4).unwrap();
-    Seal::new(Gas::new(1.4, 287.0).unwrap(), OperatingPoint::new(2e5, 300.0, 1e5).unwrap(), geo)
+fn seal(u: f64) -> Labyrinth {
+    let geo = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4, 1e-4]).unwrap();
+    Labyrinth::new(Gas::new(1.4, 287.0).unwrap(), OperatingPoint::new(2e5, 300.0, 1e5).unwrap(), geo)
         .unwrap()
-        .with_swirl(u)
+        .with_uniform_swirl(u)
         .unwrap()
 }
 

@@ -4,7 +4,7 @@
 //! O(Δθ²) for N fins at ND ≠ 0 with every option the linear model takes.
 
 use seal_flow::{Gas, OperatingPoint};
-use seal_linear::{Barotropy, GeneralShape, Labyrinth, Land, Mode, Motion, MultiGeometry, Options, Seal, SealGeometry};
+use seal_linear::{Barotropy, GeneralShape, Labyrinth, Land, Mode, Motion, MultiGeometry, Options};
 use seal_transient::{Method, TransientError, TransientSettings, simulate, simulate_multi, simulate_wave};
 
 fn gas() -> Gas {
@@ -68,12 +68,11 @@ fn two_fins_at_nd_6_are_the_two_fin_time_domain_run() {
     // is 2.1e-9 off at every swirl, which its own estimate from twice the
     // steps gives as 2.4e-9 at U = 0 but 2.2e-10 at U = 100: the wave is the
     // better reference.
-    let g2 = SealGeometry::new(0.12, 7.9e-3, 5e-3, 1e-4, 1e-4).unwrap();
+    let g2 = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3], vec![1e-4, 1e-4]).unwrap();
     let op = OperatingPoint::new(2e5, 300.0, 1e5).unwrap();
     for (u, throughflow) in [(0.0, false), (-185.0, false), (100.0, false), (100.0, true)] {
-        let two = Seal::new(gas(), op, g2).unwrap().with_swirl(u).unwrap();
-        let lab =
-            Labyrinth::new_general(gas(), op, MultiGeometry::from_two_fin(&g2)).unwrap().with_swirl(vec![u]).unwrap();
+        let two = Labyrinth::new(gas(), op, g2.clone()).unwrap().with_uniform_swirl(u).unwrap();
+        let lab = Labyrinth::new_general(gas(), op, g2.clone()).unwrap().with_swirl(vec![u]).unwrap();
         let options = Options { exit_temperature: false, throughflow_momentum: throughflow };
         let mode = Mode::new(2450.0, 6, 3.95e-3, 1e-5, None).unwrap();
         let fine = TransientSettings { steps_per_period: 1600, ..settings(options) };

@@ -266,18 +266,21 @@ fn steady_text(o: &mut String, case: &Case) {
     row(o, "exit static pressure pe", six(op.pe * 1e-3), "kPa");
     row(o, "supply total temperature T0", six(op.t0), "K");
     row(o, "pressure ratio pi_T = p0/pe", six(op.pi_t()), "-");
-    match case.seal.two_fin() {
-        Some(seal) => {
-            let s = seal.steady();
-            row(o, "inlet fin ratio pi_s = p0/pc", six(s.state.pi_s), "-");
-            row(o, "exit fin ratio pi_c = pc/pe", six(s.state.pi_c), "-");
-            row(o, "cavity pressure pc", six(s.p_c * 1e-3), "kPa");
-            row(o, "cavity density rho_c", six(s.rho_c), "kg/m^3");
-            row(o, "cavity sound speed a_c", six(s.a_c), "m/s");
-            row(o, "h' = 1 + g(pi_s) + g(pi_c)", six(s.state.h_prime), "-");
-            row(o, "leakage per unit length", six(s.m_dot_per_length), "kg/(s m)");
-            row(o, "leakage total", six(s.m_dot), "kg/s");
-            let choked = match (s.state.inlet_choked, s.state.exit_choked) {
+    // One cavity (two fins, whether or not the closed form solves them):
+    // the paper's steady state by name; more: a row per cavity.
+    match case.seal.cavities() {
+        1 => {
+            let seal = &case.seal;
+            let (ratios, choked) = (seal.fin_ratios(), seal.choked());
+            row(o, "inlet fin ratio pi_s = p0/pc", six(ratios[0]), "-");
+            row(o, "exit fin ratio pi_c = pc/pe", six(ratios[1]), "-");
+            row(o, "cavity pressure pc", six(seal.cavity_pressures()[0] * 1e-3), "kPa");
+            row(o, "cavity density rho_c", six(seal.cavity_densities()[0]), "kg/m^3");
+            row(o, "cavity sound speed a_c", six(seal.a_c()), "m/s");
+            row(o, "h' = 1 + g(pi_s) + g(pi_c)", six(seal.h_primes()[0]), "-");
+            row(o, "leakage per unit length", six(seal.m_dot_per_length()), "kg/(s m)");
+            row(o, "leakage total", six(seal.m_dot()), "kg/s");
+            let choked = match (choked[0], choked[1]) {
                 (false, false) => "none",
                 (true, false) => "inlet (fin 1)",
                 (false, true) => "exit (fin 2)",
@@ -285,7 +288,7 @@ fn steady_text(o: &mut String, case: &Case) {
             };
             row(o, "choked fins", choked.to_owned(), "");
         }
-        None => {
+        _ => {
             let (seal, st) = (&case.seal, case.seal.state());
             let n = st.fins();
             row(o, "fins", n.to_string(), "");
@@ -398,9 +401,9 @@ fn groups_text(o: &mut String, case: &Case, run: &RunResult) {
         }
     }
     row(o, "amplitude", crate::output::sig(m.amplitude(), 4), if centre.is_some() { "rad" } else { "(modal)" });
-    match (first.groups, case.seal.two_fin()) {
-        (Some(gr), Some(seal)) if m.torsion_centre().is_some() => {
-            let h = seal.steady().state.h_prime;
+    match first.groups {
+        Some(gr) if m.torsion_centre().is_some() => {
+            let h = case.seal.h_primes()[0];
             row(o, "Omega (Eq. 14)", six(gr.omega), "");
             row(o, "Omega~ = Omega/h'", six(gr.omega / h), "");
             row(o, "F_a (gap forcing)", six(gr.f_a), "per rad");

@@ -2,7 +2,9 @@
 //! the full result and the summary.
 
 use crate::cavity::Barotropy;
-use crate::seal::{Groups, Mode, ModeResult, Verdict};
+use crate::mode::Mode;
+use crate::two_fin::{Groups, ModeResult};
+use crate::verdict::Verdict;
 use faer::c64;
 use serde::Serialize;
 

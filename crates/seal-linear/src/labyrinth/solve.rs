@@ -5,9 +5,10 @@
 use super::{Labyrinth, LabyrinthResult, ModeSummary};
 use crate::cavity::{Barotropy, Options};
 use crate::error::LinearError;
+use crate::mode::{Mode, Shape};
 use crate::rows::{BlockStore, Rows, summarize};
-use crate::seal::{Mode, Shape, Verdict};
 use crate::verdict::Totals;
+use crate::verdict::Verdict;
 use faer::c64;
 use seal_flow::ParamError;
 use seal_flow::param::check;

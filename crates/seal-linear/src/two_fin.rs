@@ -4,11 +4,11 @@
 
 use crate::cavity::{Barotropy, Options};
 use crate::error::LinearError;
-pub use crate::mode::{GeneralShape, Mode, Shape};
+use crate::mode::{GeneralShape, Mode, Shape};
 use crate::solve::{Response, solve_fixed};
 use crate::system::SystemParams;
 use crate::verdict::Totals;
-pub use crate::verdict::{NEUTRAL_RTOL, Verdict};
+use crate::verdict::Verdict;
 use faer::c64;
 use seal_flow::param::check;
 use seal_flow::{Gas, OperatingPoint, SteadySeal, steady_seal};
