@@ -32,14 +32,16 @@ fn dimensional(c: &mut Criterion) {
     // Two fins at one radius: the closed form, inside the labyrinth's solve
     // (its summary: W, verdict and zeta with nothing per cavity allocated,
     // what the closed form's own call cost before it became private).
-    let seal = &case.seal;
+    let seal = case.seal();
     let mut ws = seal_linear::MultiWorkspace::new();
     let mut g = c.benchmark_group("linear/dimensional");
-    g.throughput(Throughput::Elements(case.modes.len() as u64));
+    g.throughput(Throughput::Elements(case.modes().len() as u64));
     g.bench_function("default_case_21_modes", |b| {
         b.iter(|| {
-            for m in &case.modes {
-                black_box(seal.summary_in(&mut ws, black_box(m), Barotropy::HigherOrder, Options::default()).unwrap());
+            for m in case.modes() {
+                black_box(
+                    seal.summary_in(&mut ws, black_box(m.mode()), Barotropy::HigherOrder, Options::default()).unwrap(),
+                );
             }
         })
     });
@@ -48,9 +50,11 @@ fn dimensional(c: &mut Criterion) {
     let swirled = seal.clone().with_uniform_swirl(80.0).unwrap();
     g.bench_function("default_case_21_modes_swirl", |b| {
         b.iter(|| {
-            for m in &case.modes {
+            for m in case.modes() {
                 black_box(
-                    swirled.summary_in(&mut ws, black_box(m), Barotropy::HigherOrder, Options::default()).unwrap(),
+                    swirled
+                        .summary_in(&mut ws, black_box(m.mode()), Barotropy::HigherOrder, Options::default())
+                        .unwrap(),
                 );
             }
         })

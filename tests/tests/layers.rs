@@ -7,8 +7,8 @@ use seal_paper::paper_seal as ps;
 #[test]
 fn seal_compare_paper_seal_is_the_default_case() {
     let case = Case::load(None).unwrap();
-    let seal = &case.seal;
-    assert!(seal.groups(&case.modes[0]).is_some(), "two fins at one radius: the closed form");
+    let seal = case.seal();
+    assert!(seal.groups(case.modes()[0].mode()).is_some(), "two fins at one radius: the closed form");
     assert_eq!(seal.operating().p0, ps::P0);
     assert_eq!(seal.operating().t0, ps::T0);
     assert_eq!(seal.operating().pe, ps::PE);
@@ -18,20 +18,20 @@ fn seal_compare_paper_seal_is_the_default_case() {
     assert_eq!(seal.geometry().gaps(), [ps::GAP, ps::GAP]);
     assert_eq!(seal.gas().gamma(), ps::GAMMA);
     assert_eq!(seal.gas().r_gas(), ps::R_GAS);
-    let m = case.modes[0].clone();
+    let m = case.modes()[0].clone();
     assert_eq!(
-        (m.frequency(), m.torsion_centre(), m.amplitude()),
+        (m.mode().frequency(), m.mode().torsion_centre(), m.mode().amplitude()),
         (ps::FREQUENCY, Some(ps::TORSION_CENTRE), ps::AMPLITUDE)
     );
-    assert_eq!(case.modes.len(), 21);
+    assert_eq!(case.modes().len(), 21);
 }
 
 #[test]
 fn default_case_matches_the_paper_fig10_groups() {
     // docs/theory.md §6: h′ = 2.87, r/L = 0.5 gives ẽh′ = 0.040; Ω ≈ 22 (the paper: "Ω = 22", Ω̃ = 7.6).
     let case = Case::load(None).unwrap();
-    let seal = &case.seal;
-    let g = seal.groups(&case.modes[1]).expect("two fins at one radius");
+    let seal = case.seal();
+    let g = seal.groups(case.modes()[1].mode()).expect("two fins at one radius");
     assert_relative_eq!(seal.h_primes()[0], 2.87, max_relative = 1e-3);
     assert_relative_eq!(g.eh.unwrap(), 0.040, max_relative = 0.01);
     assert_relative_eq!(g.omega, 22.0, max_relative = 0.01);

@@ -243,7 +243,6 @@ const LONG_FILES: &[(&str, usize)] = &[
 ];
 const LONG_FNS: &[(&str, &str, usize)] = &[
     ("crates/seal-paper/src/reference.rs", "generate", 349),
-    ("crates/seal-flutter/src/validity.rs", "check", 197),
     ("crates/seal-flutter/src/case/modes.rs", "modes_of", 192),
     ("crates/seal-flutter/src/calibrate.rs", "calibrate", 179),
     ("crates/seal-plot/src/campbell.rs", "campbell_chart", 158),

@@ -46,7 +46,10 @@ pub use multi::{MultiFinState, SteadyLabyrinth, multi_fin};
 
 pub use orifice::Orifice;
 pub use param::ParamError;
-pub use steady::{Gas, OperatingPoint, STEADY_RTOL, SteadySeal, TwoFinState, representable, steady_seal, two_fin};
+pub use steady::{
+    AIR_GAMMA, AIR_R_GAS, Gas, OperatingPoint, STEADY_RTOL, SteadySeal, TwoFinState, representable, steady_seal,
+    two_fin,
+};
 
 /// The examples of the crate's README, compiled and run as doctests.
 #[cfg(doctest)]

@@ -9,6 +9,13 @@ use serde::Serialize;
 /// Relative abscissa tolerance of the steady-state root solve.
 pub const STEADY_RTOL: f64 = 1e-15;
 
+/// γ of air at ordinary temperatures: the default of case files and of
+/// the command line's non-dimensional commands.
+pub const AIR_GAMMA: f64 = 1.4;
+
+/// R_g of air, J/(kg·K): the default of case files.
+pub const AIR_R_GAS: f64 = 287.05;
+
 /// A validated ideal gas: heat-capacity ratio γ and specific gas constant R_g.
 ///
 /// # Examples

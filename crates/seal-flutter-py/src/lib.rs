@@ -512,7 +512,7 @@ fn evaluate_case(
         (None, None) => CaseFile::read(None),
     }?;
     let case = file.validate(&source)?;
-    let main = seal_flutter::run::evaluate_with(&case, case.barotropy, true)?;
+    let main = seal_flutter::run::evaluate_with(&case, case.barotropy(), true)?;
     // The sections beside the run: the library's one study call, as `run`'s.
     let request = seal_flutter::study::Request { samples, seed, samples_name: "samples" };
     let seal_flutter::study::Beside { sweep, uncertainty } =

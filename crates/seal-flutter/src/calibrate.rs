@@ -167,9 +167,9 @@ fn message(e: CalibrationError, data: &str, rows: &[&Row]) -> UserError {
 /// The least stable mode of `case`'s run, as its decision
 /// (crate::decision) tells it.
 fn least(case: &crate::case::Case) -> Result<Least, UserError> {
-    let run = crate::run::evaluate(case, case.barotropy)?;
+    let run = crate::run::evaluate(case, case.barotropy())?;
     let d = crate::decision::Decision::of(case, &run, None);
-    let l = d.least_stable.ok_or_else(|| UserError::new(format!("{}: the case has no mode", case.source)))?;
+    let l = d.least_stable.ok_or_else(|| UserError::new(format!("{}: the case has no mode", case.source())))?;
     Ok(Least {
         nd: l.nd,
         frequency: l.frequency,
@@ -195,7 +195,7 @@ pub fn calibrate(
     request: &Request,
 ) -> Result<Calibration, UserError> {
     let case = file.validate(source)?;
-    let seal = &case.seal;
+    let seal = case.seal();
     let fins = seal.fins();
     let rows = read_points(data, data_name, fins)?;
     let forward = if seal.is_stepped() {
@@ -203,7 +203,7 @@ pub fn calibrate(
     } else {
         Forward::straight(*seal.gas(), seal.radius(), fins)
     };
-    let drawing = case.drawing.as_ref();
+    let drawing = case.drawing();
     let kind = request.fit.unwrap_or(match (drawing, file.discharge.as_ref().map(|d| d.model)) {
         (None, _) | (Some(_), Some(DischargeKind::Calibrated)) => FitKind::Gaps,
         (Some(_), Some(DischargeKind::Constant)) => FitKind::Cd,
@@ -317,14 +317,14 @@ pub fn calibrate(
         warnings.push("carry-over was fitted on some fins only (the case's default for a stepped seal); the calibrated case's [discharge] carry_over = \"vermes\" forces it on every fin: check".into());
     }
     let calibrated_case = calibrated.validate(source)?;
-    let (kappa, kappa_source) = match (&calibrated_case.drawing, kind) {
+    let (kappa, kappa_source) = match (&calibrated_case.drawing(), kind) {
         (Some(d), k) if k != FitKind::Gaps => (
             d.fins.iter().map(|f| Some(f.kappa)).collect(),
             "from the calibrated discharge model (docs/theory.md §13)".into(),
         ),
         _ => (kappa, kappa_source),
     };
-    let data_sha256 = crate::report::sha256_hex(data);
+    let data_sha256 = crate::output::sha256_hex(data);
     let mut head = format!(
         "# Calibrated by seal-flutter calibrate (docs/theory.md section 16) from\n# {data_name}, SHA-256 {data_sha256}:\n# fit {}, {} measurements, residual norm {:.6e}, condition {:.3e}\n",
         kind.name(),
@@ -342,7 +342,7 @@ pub fn calibrate(
     let body = toml::to_string(&calibrated)
         .map_err(|e| UserError::new(format!("the calibrated case cannot be written: {e}")))?;
     let (before, after) = (least(&case)?, least(&calibrated_case)?);
-    warnings.extend(calibrated_case.warnings.iter().cloned());
+    warnings.extend(calibrated_case.warnings().iter().cloned());
     let mut out = Calibration {
         case: source.to_owned(),
         data: data_name.to_owned(),

@@ -55,6 +55,7 @@ mod warnings;
 pub use drawing::drawn_mode;
 use drawing::from_drawing_modes;
 use messages::{field_at, field_path, json_message, no_nan, offset_to_line, toml_message};
+pub use modes::CaseMode;
 pub use schema::*;
 
 /// The files besides the case file that a case was read from, each as named
@@ -69,45 +70,32 @@ type ModesRead = (Vec<Mode>, Vec<Option<Motion>>, InputFiles);
 #[derive(Debug, Clone)]
 pub struct Case {
     /// Where it came from (a path, or the embedded default).
-    pub source: String,
+    source: String,
     /// The seal.
-    pub seal: Labyrinth,
-    /// One mode per (nodal diameter, frequency), in the file's order.
-    pub modes: Vec<Mode>,
+    seal: Labyrinth,
+    /// One mode per (nodal diameter, frequency), in the file's order, with
+    /// what the case says of each besides the solver's mode.
+    modes: Vec<CaseMode>,
     /// Barotropy of the case's model.
-    pub barotropy: Barotropy,
+    barotropy: Barotropy,
     /// Options of the case's model.
-    pub options: Options,
+    options: Options,
     /// The cavity swirl, m/s per cavity, relative to the vibrating part
     /// (zeros without a `[swirl]` section).
-    pub swirl: Vec<f64>,
+    swirl: Vec<f64>,
     /// The estimated swirl in the stationary frame, m/s per cavity, when
     /// the case estimates it from the machine.
-    pub swirl_stationary: Option<Vec<f64>>,
+    swirl_stationary: Option<Vec<f64>>,
     /// Every fin's C_d, μ, κ and effective gap when the geometry gives
     /// clearances from the drawing (docs/theory.md §13); the modes' gap
     /// changes are then δH_j = κ_j (H_j/c_j) δc_j.
-    pub drawing: Option<seal_flow::discharge::Drawing>,
-    /// The structure's own damping ratio ζ_s of every mode (aligned with
-    /// `modes`), when the case gives `structural_damping`.
-    pub structural_damping: Vec<Option<f64>>,
+    drawing: Option<seal_flow::discharge::Drawing>,
     /// Every mode of the file is a rigid rotation about a torsion centre
     /// (from the drawing they are solved as κ-scaled general shapes, but
     /// they are still rotations: `map --r-range` may move their centre).
-    pub rotations: bool,
-    /// The torsion centre r each mode was given with, m (aligned with
-    /// `modes`): a §10 torsion's own, kept for a rotation from the drawing,
-    /// which is solved as its κ-scaled shape; `None` for a shape or a
-    /// rigid motion (`motions`).
-    pub torsion_centres: Vec<Option<f64>>,
-    /// The rigid motion of the fin carrier each mode was made from
-    /// (aligned with `modes`; docs/theory.md §14): a `[[modes]] motion`, or
-    /// a rotation of a stepped seal about (torsion_centre,
-    /// torsion_centre_radius). Such a mode is solved as the general shape
-    /// the chord rule gives.
-    pub motions: Vec<Option<seal_linear::Motion>>,
+    rotations: bool,
     /// Inputs outside the model's assumptions (docs/theory.md §12).
-    pub warnings: Vec<String>,
+    warnings: Vec<String>,
     /// The files besides the case file that the result depends on, each
     /// as it was named (resolved against the case's folder) and its text as
     /// read: `[fe] modes_csv`.
@@ -430,6 +418,13 @@ impl CaseFile {
         let (swirl, swirl_stationary) =
             crate::swirl::of_case(self.swirl.as_ref(), &seal, clearances.as_deref(), source)?;
         let seal = seal.with_swirl(swirl.clone()).map_err(|e| field("swirl", e))?;
+        let modes = modes
+            .into_iter()
+            .zip(structural_damping)
+            .zip(torsion_centres)
+            .zip(motions)
+            .map(|(((m, zeta), centre), motion)| CaseMode::new(m, zeta, centre, motion))
+            .collect();
         let mut case = Case {
             source: source.to_owned(),
             seal,
@@ -440,9 +435,6 @@ impl CaseFile {
             swirl_stationary,
             drawing,
             rotations,
-            torsion_centres,
-            motions,
-            structural_damping,
             warnings: Vec::new(),
             input_files,
             origin: origin.unwrap_or_else(|| Arc::new(self.clone())),
@@ -456,6 +448,63 @@ impl CaseFile {
 }
 
 impl Case {
+    /// Where the case came from: its path as given, or `<default>` for the
+    /// embedded default.
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// The seal, its steady state solved, with the case's swirl.
+    pub fn seal(&self) -> &Labyrinth {
+        &self.seal
+    }
+
+    /// One mode per (nodal diameter, frequency), in the file's order, each
+    /// with its damping, torsion centre and rigid motion ([`CaseMode`]).
+    pub fn modes(&self) -> &[CaseMode] {
+        &self.modes
+    }
+
+    /// The barotropy of the case's model.
+    pub fn barotropy(&self) -> Barotropy {
+        self.barotropy
+    }
+
+    /// The options of the case's model (exit temperature, through-flow
+    /// momentum).
+    pub fn options(&self) -> Options {
+        self.options
+    }
+
+    /// The cavity swirl, m/s per cavity, relative to the vibrating part
+    /// (zeros without a `[swirl]` section).
+    pub fn swirl(&self) -> &[f64] {
+        &self.swirl
+    }
+
+    /// The estimated swirl in the stationary frame, m/s per cavity, when
+    /// the case estimates it from the machine.
+    pub fn swirl_stationary(&self) -> Option<&[f64]> {
+        self.swirl_stationary.as_deref()
+    }
+
+    /// Every fin's C_d, μ, κ and effective gap when the geometry gives
+    /// clearances from the drawing (docs/theory.md §13).
+    pub fn drawing(&self) -> Option<&seal_flow::discharge::Drawing> {
+        self.drawing.as_ref()
+    }
+
+    /// Whether every mode of the file is a rigid rotation about a torsion
+    /// centre (`map --r-range` may move it).
+    pub fn rotations(&self) -> bool {
+        self.rotations
+    }
+
+    /// Inputs outside the model's assumptions (docs/theory.md §12).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
     /// The files besides the case file that the result depends on
     /// (`[fe] modes_csv`), each as named and with its text as read: the
     /// report names and hashes every one of them.
@@ -473,10 +522,10 @@ impl Case {
     /// stepped seal or a fin facing a riser, docs/theory.md §14): such modes
     /// are rotations that `map --r-range` may move axially.
     pub fn rotation_radius(&self) -> Option<f64> {
-        let first = self.motions.first().copied().flatten()?;
+        let first = self.modes.first()?.motion()?;
         let unit = |m: &Motion| m.axial == 0.0 && m.radial == 0.0 && m.rotation == 1.0;
         (self.seal.geometry().rotation_needs_centre_radius()
-            && self.motions.iter().all(|m| m.is_some_and(|m| unit(&m) && m.centre[1] == first.centre[1])))
+            && self.modes.iter().all(|m| m.motion().is_some_and(|m| unit(m) && m.centre[1] == first.centre[1])))
         .then_some(first.centre[1])
     }
 
@@ -490,7 +539,7 @@ impl Case {
     /// use seal_flutter::{case::Case, run};
     /// // The embedded default: the paper's Fig. 10 seal, ND 0-20 at 2450 Hz.
     /// let case = Case::load(None).unwrap();
-    /// let result = run::evaluate(&case, case.barotropy).unwrap();
+    /// let result = run::evaluate(&case, case.barotropy()).unwrap();
     /// let worst = run::least_stable(&result).unwrap();
     /// assert_eq!(worst.nd, 6);
     /// assert!(worst.work_per_cycle > 0.0, "ND 6 flutters");

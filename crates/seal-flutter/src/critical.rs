@@ -7,10 +7,14 @@
 
 use crate::documents::{CriticalJson, ZeroNdCriticalJson};
 use crate::error::{UserError, flag_err};
-use crate::map::EH_RANGE_MAX;
-use crate::run::digits;
+use crate::output::digits;
 use seal_analytic::{Model, Params};
 use seal_flow::param::show;
+
+/// The largest |ẽh′| the product takes (`critical --eh`, an `--eh-range`
+/// end): beyond it W̃ leaves double precision's comfortable range and ẽh′
+/// means a torsion centre that zeroes the gap forcing.
+pub const EH_RANGE_MAX: f64 = 1e12;
 
 /// What is held fixed while St varies.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -155,7 +155,7 @@ impl Beside {
     /// mode has the largest W per unit amplitude squared) and Monte Carlo
     /// `u`, where run.
     pub fn of(case: &Case, sweep: Option<&crate::sweep::Sweep>, u: Option<&crate::uncertainty::Uncertainty>) -> Self {
-        let amplitude = |i: usize| case.modes.get(i).map_or(1.0, |m| m.amplitude());
+        let amplitude = |i: usize| case.modes().get(i).map_or(1.0, |m| m.mode().amplitude());
         let operating_line = sweep.and_then(|sweep| {
             let ok: Vec<&crate::sweep::SweepPoint> = sweep.points.iter().filter(|p| p.error.is_none()).collect();
             let worst = ok
@@ -256,15 +256,15 @@ impl<'c> Builder<'c> {
             by_zeta: None,
             by_work: None,
             flip: None,
-            case_swirl: if case.swirl.is_empty() {
+            case_swirl: if case.swirl().is_empty() {
                 0.0
             } else {
-                case.swirl.iter().sum::<f64>() / case.swirl.len() as f64
+                case.swirl().iter().sum::<f64>() / case.swirl().len() as f64
             },
             nd_range: None,
             distinct: Vec::new(),
             cv_disagrees: None,
-            barotropy: case.barotropy,
+            barotropy: case.barotropy(),
             swirl_roots: Some(Vec::new()),
         }
     }
@@ -281,7 +281,7 @@ impl<'c> Builder<'c> {
     pub fn push(&mut self, index: usize, m: &ModeRow, cv: Option<Verdict>) {
         let case = self.case;
         self.modes += 1;
-        let amplitude = case.modes.get(index).map_or(1.0, |md| md.amplitude());
+        let amplitude = case.modes().get(index).map_or(1.0, |md| md.mode().amplitude());
         let per_amp2 = m.work_per_cycle / (amplitude * amplitude);
         let least = LeastStable {
             index,
@@ -289,7 +289,7 @@ impl<'c> Builder<'c> {
             frequency: m.frequency,
             work_per_cycle: m.work_per_cycle,
             work_per_amplitude_squared: per_amp2,
-            work_unit: if case.rotations { "J/rad^2" } else { "J per unit amplitude^2" },
+            work_unit: if case.rotations() { "J/rad^2" } else { "J per unit amplitude^2" },
             damping_ratio: m.damping_ratio,
             net_damping_ratio: m.net_damping_ratio(),
             structural_damping: m.structural_damping,
@@ -327,7 +327,7 @@ impl<'c> Builder<'c> {
                 frequency: m.frequency,
                 critical_swirl: u,
                 case_swirl,
-                within_0_3_a_c: (u - case_swirl).abs() <= 0.3 * case.seal.a_c(),
+                within_0_3_a_c: (u - case_swirl).abs() <= 0.3 * case.seal().a_c(),
             });
         }
         match (&mut self.swirl_roots, &m.critical_swirl) {
@@ -389,7 +389,7 @@ impl<'c> Builder<'c> {
             nearest_swirl_flip: self.flip,
             range_edge,
             cv_disagrees: self.cv_disagrees,
-            advisory: !self.case.warnings.is_empty(),
+            advisory: !self.case.warnings().is_empty(),
             operating_line: None,
             samples: None,
         }

@@ -30,10 +30,13 @@ pub const MAX_N: usize = 100_000;
 /// The largest map written without `--force`, bytes of CSV.
 pub const MAP_SIZE_LIMIT: f64 = 2e9;
 
-/// The largest |value| of an --eh-range end: beyond it W̃ leaves double
-/// precision's comfortable range and ẽh′ means a torsion centre that zeroes
-/// the gap forcing.
-pub const EH_RANGE_MAX: f64 = 1e12;
+/// The largest |value| of an --eh-range end (the bound of every ẽh′ the
+/// product takes: [`crate::critical::EH_RANGE_MAX`]).
+pub use crate::critical::EH_RANGE_MAX;
+
+/// Sizes of a map from which its size is reported before it is written,
+/// bytes of CSV.
+pub const MAP_NOTE_BYTES: f64 = 1e7;
 
 /// The largest |r/L| of an --r-range end.
 pub const R_RANGE_MAX: f64 = 1e6;
@@ -355,11 +358,11 @@ mod tests {
         for rows in [RowAxis::TorsionCentre(-1.0, 1.0), RowAxis::Swirl(-33.3, 77.7)] {
             for axis in [DimAxis::Frequency(100.0, 12_345.678), DimAxis::NodalDiameter(-3, 20)] {
                 let map = DimMap {
-                    seal: case.seal.clone(),
-                    base: case.modes[0].clone(),
-                    modes: case.modes.clone(),
-                    barotropy: case.barotropy,
-                    options: case.options,
+                    seal: case.seal().clone(),
+                    base: case.modes()[0].mode().clone(),
+                    modes: case.modes().iter().map(|m| m.mode().clone()).collect(),
+                    barotropy: case.barotropy(),
+                    options: case.options(),
                     rows,
                     axis,
                     n: 9,

@@ -78,7 +78,7 @@ pub struct Study {
 /// Runs the nonlinear study of the case's first mode at nodal diameter `nd`
 /// (named `--nd` in messages) and each of `amplitudes` (named `amplitude_label` in messages, e.g.
 /// `--amplitudes`), with the physics `options` in both the nonlinear and the
-/// linear W (`case.options` for the case as it is);
+/// linear W (`case.options()` for the case as it is);
 /// `progress(run, cycle)` after every cycle of every run.
 ///
 /// # Examples
@@ -87,11 +87,11 @@ pub struct Study {
 /// // The default case at ND 0: at a small amplitude the nonlinear W is the
 /// // linear one (docs/theory.md §7).
 /// let case = Case::load(None).unwrap();
-/// let s = nonlinear::study(&case, 0, &[1e-5], "--amplitude", case.options, &|_, _| {}).unwrap();
+/// let s = nonlinear::study(&case, 0, &[1e-5], "--amplitude", case.options(), &|_, _| {}).unwrap();
 /// let ratio = s.runs[0].ratio().unwrap();
 /// assert!((ratio - 1.0).abs() < 1e-3, "{ratio}");
 /// // ND 0 on a two-fin case is fine; an ND beyond the range is named.
-/// let e = nonlinear::study(&case, 1 << 40, &[1e-5], "--amplitude", case.options, &|_, _| {});
+/// let e = nonlinear::study(&case, 1 << 40, &[1e-5], "--amplitude", case.options(), &|_, _| {});
 /// assert!(e.unwrap_err().to_string().starts_with("--nd = "));
 /// ```
 ///
@@ -107,24 +107,24 @@ pub fn study(
     options: Options,
     progress: &dyn Fn(usize, usize),
 ) -> Result<Study, UserError> {
-    if case.barotropy != Barotropy::HigherOrder {
+    if case.barotropy() != Barotropy::HigherOrder {
         return Err(UserError::new(format!(
             "{}: [model] barotropy = {}: the nonlinear run integrates the higher-order equations only (docs/theory.md section 7); set barotropy = \"ho\" (or remove [model] barotropy) to compare it with the linear HO model",
-            case.source,
-            case.barotropy.name()
+            case.source(),
+            case.barotropy().name()
         )));
     }
     let nd = crate::case::nodal_diameter("--nd", nd).map_err(UserError::new)?;
     // Honeycomb cells (docs/theory.md §15) at ND != 0 see their land's
     // frequency: the land's speed must be known.
-    if nd != 0 && case.seal.geometry().honeycomb().is_some_and(|h| h.land_speed().is_none()) {
+    if nd != 0 && case.seal().geometry().honeycomb().is_some_and(|h| h.land_speed().is_none()) {
         return Err(UserError::new(format!(
             "--nd = {nd} is out of range for {}: [honeycomb] land_speed is not known (a given [swirl], or interlocking fins) and at ND != 0 the cells see their land's frequency: give land_speed (m/s relative to the vibrating part), or use --nd 0",
-            case.source
+            case.source()
         )));
     }
-    let Some(base) = case.modes.first() else {
-        return Err(UserError::new(format!("{}: the case has no mode", case.source)));
+    let Some(base) = case.modes().first() else {
+        return Err(UserError::new(format!("{}: the case has no mode", case.source())));
     };
     if amplitudes.is_empty() {
         return Err(UserError::new(format!("{amplitude_label} needs at least one value")));
@@ -138,26 +138,26 @@ pub fn study(
     let modes = amplitudes
         .iter()
         .map(|&amp| {
-            base.with_nodal_diameter(nd).with_amplitude(amp).map_err(|e| match e {
+            base.mode().with_nodal_diameter(nd).with_amplitude(amp).map_err(|e| match e {
                 LinearError::Param(p) if p.name == "amplitude" => UserError::new(param_message(amplitude_label, &p)),
                 other => flag_err(other),
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let omega = case.seal.omegas(base.omega()).into_iter().fold(0.0, f64::max);
+    let omega = case.seal().omegas(base.mode().omega()).into_iter().fold(0.0, f64::max);
     let mut runs: Vec<Run> = Vec::new();
     let mut loop_pv = Vec::new();
     for (k, (&amp, mode)) in amplitudes.iter().zip(&modes).enumerate() {
         let fail = |e: seal_transient::TransientError| {
-            UserError::new(format!("{}: ND {nd}, amplitude {amp:e}: {e}", case.source))
+            UserError::new(format!("{}: ND {nd}, amplitude {amp:e}: {e}", case.source()))
         };
         // The linear W first: a mode it cannot solve (a frozen wave, where
         // the swirl carries the pattern at the wave speed) is refused at
         // once instead of after the whole nonlinear run.
-        let lin = case.seal.evaluate(mode, Barotropy::HigherOrder, options).map_err(flag_err)?;
+        let lin = case.seal().evaluate(mode, Barotropy::HigherOrder, options).map_err(flag_err)?;
         // The drawing's gaps follow the clearances nonlinearly,
         // H_j(c_j(t)) = C_d(c) μ(c) c with c = c_j + s/(dH/dc)_j.
-        let drawn_law = case.drawing.as_ref().map(|d| {
+        let drawn_law = case.drawing().map(|d| {
             move |j: usize, s: f64| {
                 let f = d.fins.get(j)?;
                 d.effective_gap_at(j, f.clearance + s / f.gap_sensitivity())
@@ -166,7 +166,7 @@ pub fn study(
         let drawn_law = drawn_law.as_ref().map(|l| l as &seal_transient::GapLaw<'_>);
         // The periodic state on collocation points in the phase ωt − ND φ
         // (at ND 0, time), any N, cells included.
-        let nl = simulate_wave(&case.seal, mode, &settings, drawn_law).map_err(fail)?;
+        let nl = simulate_wave(case.seal(), mode, &settings, drawn_law).map_err(fail)?;
         progress(k, nl.cycles);
         if loop_pv.is_empty() || amp >= runs.iter().map(|r| r.amplitude).fold(0.0, f64::max) {
             loop_pv = nl.last_cycle.iter().map(|&(_, p, v)| (v, p)).collect();
@@ -184,7 +184,7 @@ pub fn study(
             method: nl.method,
         });
     }
-    let mut warnings = case.warnings.clone();
+    let mut warnings = case.warnings().to_vec();
     if !(TRANSIENT_OMEGA_SHOWN.0..=TRANSIENT_OMEGA_SHOWN.1).contains(&omega) {
         warnings.push(format!(
             "Omega = {omega:.4} is outside {}..{}, where the nonlinear run's agreement with the linear W was shown (docs/theory.md section 12)",
@@ -192,10 +192,10 @@ pub fn study(
         ));
     }
     Ok(Study {
-        source: case.source.clone(),
-        mode: base.with_nodal_diameter(nd),
+        source: case.source().to_owned(),
+        mode: base.mode().with_nodal_diameter(nd),
         options,
-        swirl: case.swirl.clone(),
+        swirl: case.swirl().to_vec(),
         runs,
         loop_pv,
         warnings,

@@ -36,7 +36,6 @@ use crate::sweep::Sweep;
 use crate::uncertainty::Uncertainty;
 pub use calibration::calibration_report;
 use seal_linear::Verdict;
-use sha2::{Digest, Sha256};
 use shapes::{SHAPES_DRAWN, shape_rows, shapes_figure, shapes_section};
 use std::fmt::Write as _;
 use study::{crossings_table, uncertainty_figures, uncertainty_section};
@@ -74,13 +73,7 @@ pub fn escape(s: &str) -> String {
     o
 }
 
-/// The lowercase hex SHA-256 of `text`.
-pub fn sha256_hex(text: &str) -> String {
-    Sha256::digest(text.as_bytes()).iter().fold(String::with_capacity(64), |mut s, b| {
-        let _ = write!(s, "{b:02x}");
-        s
-    })
-}
+pub use crate::output::sha256_hex;
 
 /// The page's style. On screen the tables scroll inside their own box
 /// with the first column kept in view and the figures scale to the page;
@@ -154,8 +147,8 @@ fn model_line(case: &Case, run: &RunResult) -> String {
     format!(
         "{} (exit temperature {}, through-flow momentum {})",
         run.barotropy.name(),
-        if case.options.exit_temperature { "on" } else { "off" },
-        if case.options.throughflow_momentum { "on" } else { "off" }
+        if case.options().exit_temperature { "on" } else { "off" },
+        if case.options().throughflow_momentum { "on" } else { "off" }
     )
 }
 
@@ -222,11 +215,11 @@ fn verdict_section(o: &mut String, r: &ReportInput<'_>, d: &crate::decision::Dec
     } else {
         o.push_str("<p class=\"big\">the case has no mode</p>\n");
     }
-    if case.warnings.is_empty() {
+    if case.warnings().is_empty() {
         o.push_str("<p>No warnings: every input is inside the model's assumptions (docs/theory.md §12).</p>\n");
     } else {
-        let _ = writeln!(o, "<h3>Warnings ({})</h3>\n<ul class=\"warn\">", case.warnings.len());
-        for w in &case.warnings {
+        let _ = writeln!(o, "<h3>Warnings ({})</h3>\n<ul class=\"warn\">", case.warnings().len());
+        for w in case.warnings() {
             let _ = writeln!(o, "<li>{}</li>", escape(w));
         }
         o.push_str("</ul>\n");
@@ -250,20 +243,20 @@ fn swirl_figure(case: &Case, run: &RunResult) -> Result<Option<String>, UserErro
     else {
         return Ok(None);
     };
-    if case.seal.cavities() > crate::run::CRITICAL_SWIRL_MAX_CAVITIES {
+    if case.seal().cavities() > crate::run::CRITICAL_SWIRL_MAX_CAVITIES {
         return Ok(None);
     }
     let crit = m.critical_swirl.clone().unwrap_or_default();
-    let a_c = case.seal.a_c();
+    let a_c = case.seal().a_c();
     let reach = crit.iter().fold(0.5 * a_c, |a, u| a.max(1.2 * u.abs())).min(1.9 * a_c);
-    let mode = &case.modes[i];
+    let mode = case.modes()[i].mode();
     let n = 161;
     let mut pts = Vec::with_capacity(n);
     let mut ws = seal_linear::MultiWorkspace::new();
     for k in 0..n {
         let u = -reach + 2.0 * reach * k as f64 / (n - 1) as f64;
-        let seal = case.seal.clone().with_uniform_swirl(u).map_err(|e| UserError::new(e.to_string()))?;
-        match seal.evaluate_in(&mut ws, mode, run.barotropy, case.options) {
+        let seal = case.seal().clone().with_uniform_swirl(u).map_err(|e| UserError::new(e.to_string()))?;
+        match seal.evaluate_in(&mut ws, mode, run.barotropy, case.options()) {
             Ok(r) => pts.push((u, r.work_per_cycle)),
             Err(_) => pts.push((u, f64::NAN)),
         }
@@ -279,7 +272,7 @@ fn swirl_figure(case: &Case, run: &RunResult) -> Result<Option<String>, UserErro
     }
     // The case itself: its W at its swirl's mean (the curve's uniform
     // swirl equals it where the case's swirl is uniform).
-    let mean = if case.swirl.is_empty() { 0.0 } else { case.swirl.iter().sum::<f64>() / case.swirl.len() as f64 };
+    let mean = if case.swirl().is_empty() { 0.0 } else { case.swirl().iter().sum::<f64>() / case.swirl().len() as f64 };
     let mut chart = seal_plot::Chart {
         title: format!(
             "{}: W against a uniform cavity swirl, ND {} ({})",
@@ -361,15 +354,15 @@ fn case_body(o: &mut String, r: &ReportInput<'_>, prefix: &str) -> Result<(), Us
             "W of the least stable travelling-wave mode against a uniform cavity swirl: dashed, the critical swirls where W changes sign (docs/theory.md §9); the diamond, the case at its swirl; shaded, the swirl range within 0.3 a_c of zero where the model's assumptions hold.",
         );
     } else if run.modes.iter().any(|m| m.nd != 0)
-        && !crate::run::critical_swirl_scanned(case.seal.cavities(), case.modes.len())
+        && !crate::run::critical_swirl_scanned(case.seal().cavities(), case.modes().len())
     {
         // Said, not silently dropped: the scan that the figure is drawn
         // from was skipped for the size of the case.
         let _ = writeln!(
             o,
             "<p id=\"{prefix}no-swirl\">No swirl figure: the critical-swirl scan was skipped ({} × {}; it runs up to {} cavities and {} cavities × modes). <code>seal-flutter map --case FILE --swirl-range A:B</code> maps W over the swirl of any mode.</p>",
-            crate::output::count(case.seal.cavities(), "cavity", "cavities"),
-            crate::output::count(case.modes.len(), "mode", "modes"),
+            crate::output::count(case.seal().cavities(), "cavity", "cavities"),
+            crate::output::count(case.modes().len(), "mode", "modes"),
             crate::run::CRITICAL_SWIRL_MAX_CAVITIES,
             crate::run::CRITICAL_SWIRL_BUDGET
         );
@@ -434,8 +427,8 @@ pub fn run_report(r: &ReportInput<'_>) -> Result<String, UserError> {
         o,
         "<header>\n<h1>Labyrinth seal flutter: {}</h1>\n<p class=\"sub\">{} fins{}, {} modes, model {}</p>\n</header>\n",
         escape(&name),
-        r.case.seal.fins(),
-        if r.case.seal.is_stepped() { ", stepped" } else { "" },
+        r.case.seal().fins(),
+        if r.case.seal().is_stepped() { ", stepped" } else { "" },
         r.run.modes.len(),
         escape(&model_line(r.case, r.run))
     );

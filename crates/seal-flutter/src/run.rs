@@ -1,10 +1,12 @@
 //! `seal-flutter run`: a case's steady state, groups and verdict per nodal
 //! diameter, as a human report, JSON or CSV.
 
-use crate::case::Case;
+use crate::case::{Case, CaseMode};
 use crate::error::UserError;
 use seal_linear::{Barotropy, Groups, Verdict};
 use std::fmt::Write as _;
+
+pub use crate::output::{digits, unsigned_zero};
 
 /// One mode's result, for either kind of seal.
 #[derive(Debug, Clone, PartialEq)]
@@ -104,7 +106,7 @@ pub fn evaluate(case: &Case, barotropy: Barotropy) -> Result<RunResult, UserErro
 /// # Errors
 /// A one-line [`UserError`] naming the nodal diameter whose solve failed.
 pub fn evaluate_with(case: &Case, barotropy: Barotropy, critical_swirl: bool) -> Result<RunResult, UserError> {
-    let modes = evaluate_range(case, barotropy, critical_swirl, 0..case.modes.len())?;
+    let modes = evaluate_range(case, barotropy, critical_swirl, 0..case.modes().len())?;
     Ok(RunResult { barotropy, modes })
 }
 
@@ -120,19 +122,17 @@ fn evaluate_range(
     range: std::ops::Range<usize>,
 ) -> Result<Vec<ModeRow>, UserError> {
     let fail = |m: &seal_linear::Mode, e| mode_error(case, m, e);
-    let seal = &case.seal;
+    let seal = case.seal();
     let mut ws = seal_linear::MultiWorkspace::new();
     // The scan costs ~1600 solves per mode: within a budget of cavity-modes.
-    let scan = critical_swirl && critical_swirl_scanned(seal.cavities(), case.modes.len());
-    let start = range.start;
-    case.modes[range]
+    let scan = critical_swirl && critical_swirl_scanned(seal.cavities(), case.modes().len());
+    case.modes()[range]
         .iter()
-        .enumerate()
-        .map(|(j, m)| {
-            let i = start + j;
-            let r = seal.evaluate_in(&mut ws, m, barotropy, case.options).map_err(|e| fail(m, e))?;
+        .map(|cm| {
+            let m = cm.mode();
+            let r = seal.evaluate_in(&mut ws, m, barotropy, case.options()).map_err(|e| fail(m, e))?;
             let crit = if scan {
-                Some(seal.critical_swirl(m, barotropy, case.options).map_err(|e| fail(m, e))?)
+                Some(seal.critical_swirl(m, barotropy, case.options()).map_err(|e| fail(m, e))?)
             } else {
                 None
             };
@@ -151,7 +151,7 @@ fn evaluate_range(
                 stable: r.stable,
                 verdict: r.verdict,
                 damping_ratio: r.damping_ratio,
-                structural_damping: case.structural_damping.get(i).copied().flatten(),
+                structural_damping: cm.structural_damping(),
                 doppler: r.doppler,
                 critical_swirl: crit,
                 general_shape: m.torsion_centre().is_none(),
@@ -235,7 +235,7 @@ pub fn stream(
     format: &StreamFormat,
     out: &mut dyn std::io::Write,
 ) -> Result<(), UserError> {
-    let n = case.modes.len();
+    let n = case.modes().len();
     let mut held = Held::new(out, STREAM_HOLD);
     let rest = |from: usize| move || check_modes(case, barotropy, from..n);
     let blocks = (0..n).step_by(STREAM_BLOCK).map(|a| a..(a + STREAM_BLOCK).min(n));
@@ -288,7 +288,7 @@ pub fn stream(
                 }
                 held.push(&text, rest(end))?;
             }
-            if !case.modes.is_empty() {
+            if !case.modes().is_empty() {
                 doc["stability"] = serde_json::to_value(decision.finish().beside(beside))
                     .map_err(|e| UserError::new(e.to_string()))?;
             }
@@ -310,8 +310,8 @@ pub fn stream(
 /// A one-line [`UserError`] naming the nodal diameter whose solve failed.
 fn check_modes(case: &Case, barotropy: Barotropy, range: std::ops::Range<usize>) -> Result<(), UserError> {
     let mut ws = seal_linear::MultiWorkspace::new();
-    for m in &case.modes[range] {
-        case.seal.summary_in(&mut ws, m, barotropy, case.options).map_err(|e| mode_error(case, m, e))?;
+    for m in case.modes()[range].iter().map(CaseMode::mode) {
+        case.seal().summary_in(&mut ws, m, barotropy, case.options()).map_err(|e| mode_error(case, m, e))?;
     }
     Ok(())
 }
@@ -320,7 +320,7 @@ fn check_modes(case: &Case, barotropy: Barotropy, range: std::ops::Range<usize>)
 fn mode_error(case: &Case, m: &seal_linear::Mode, e: seal_linear::LinearError) -> UserError {
     UserError::new(format!(
         "{}: ND {} at {} Hz: {e}",
-        case.source,
+        case.source(),
         m.nodal_diameter(),
         seal_flow::param::show(m.frequency())
     ))
@@ -335,9 +335,10 @@ fn mode_error(case: &Case, m: &seal_linear::Mode, e: seal_linear::LinearError) -
 /// A one-line [`UserError`] naming the nodal diameter whose solve failed.
 pub fn summaries(case: &Case, barotropy: Barotropy) -> Result<Vec<seal_linear::ModeSummary>, UserError> {
     let mut ws = seal_linear::MultiWorkspace::new();
-    case.modes
+    case.modes()
         .iter()
-        .map(|m| case.seal.summary_in(&mut ws, m, barotropy, case.options).map_err(|e| mode_error(case, m, e)))
+        .map(CaseMode::mode)
+        .map(|m| case.seal().summary_in(&mut ws, m, barotropy, case.options()).map_err(|e| mode_error(case, m, e)))
         .collect()
 }
 
@@ -407,23 +408,6 @@ pub fn to_csv(run: &RunResult) -> String {
     out
 }
 
-/// A number for a report: fixed with `decimals` decimals between 1e-3 and
-/// 1e9, exponent form outside (no 300-digit numbers).
-pub fn digits(x: f64, decimals: usize) -> String {
-    let text =
-        if x == 0.0 || (1e-3..1e9).contains(&x.abs()) { format!("{x:.decimals$}") } else { format!("{x:.decimals$e}") };
-    unsigned_zero(text)
-}
-
-/// `-0.000` and `-0.00e0` (a negative zero, or a negative number that
-/// rounds to zero) without the sign, which reads as a result of its own.
-pub fn unsigned_zero(text: String) -> String {
-    match text.strip_prefix('-') {
-        Some(rest) if rest.bytes().take_while(|b| *b != b'e').all(|b| b == b'0' || b == b'.') => rest.to_owned(),
-        _ => text,
-    }
-}
-
 /// The per-ND chart of `run --svg` and the report, the aero-damping chart
 /// (docs/theory.md §5, §10): with `damping` ζ of every mode, the structure's
 /// ζ_s as the threshold −ζ_s where every mode gives the same one, and the
@@ -438,7 +422,7 @@ pub fn unsigned_zero(text: String) -> String {
 pub fn mode_chart(case: &Case, run: &RunResult, damping: bool) -> Result<seal_plot::ModeChart, UserError> {
     let decision = crate::decision::Decision::of(case, run, None);
     let net = decision.criterion == crate::decision::Criterion::Net;
-    let amplitude = |i: usize| case.modes.get(i).map_or(1.0, seal_linear::Mode::amplitude);
+    let amplitude = |i: usize| case.modes().get(i).map_or(1.0, |m| m.mode().amplitude());
     let modes = run
         .modes
         .iter()
@@ -466,7 +450,7 @@ pub fn mode_chart(case: &Case, run: &RunResult, damping: bool) -> Result<seal_pl
         (true, Some(z)) => (-z, format!("-zeta_s = {}: net unstable below", digits(-z, 4))),
         _ => (0.0, String::new()),
     };
-    let unit = if case.rotations { "J/rad^2" } else { "J per unit amplitude^2" };
+    let unit = if case.rotations() { "J/rad^2" } else { "J per unit amplitude^2" };
     Ok(seal_plot::ModeChart {
         title: format!(
             "{}: {} per mode ({})",

@@ -170,7 +170,7 @@ fn screen_case(path: &Path, critical_swirl: bool) -> (ScreenRow, Option<ScreenDe
     });
     let evaluated = file
         .validate(&source)
-        .and_then(|case| run::evaluate_with(&case, case.barotropy, critical_swirl).map(|r| (case, r)));
+        .and_then(|case| run::evaluate_with(&case, case.barotropy(), critical_swirl).map(|r| (case, r)));
     match evaluated {
         Err(e) => failed(e),
         Ok((case, r)) => {
@@ -195,7 +195,7 @@ fn screen_case(path: &Path, critical_swirl: bool) -> (ScreenRow, Option<ScreenDe
                         unstable_modes: Some(d.unstable_modes),
                         error: None,
                         note,
-                        warnings: case.warnings.clone(),
+                        warnings: case.warnings().to_vec(),
                     };
                     (row, Some((case, text, r)))
                 }

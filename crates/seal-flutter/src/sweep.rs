@@ -226,9 +226,9 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
                 None => nominal.validate_edited(source, &edits),
             };
             let result = case.and_then(|case| {
-                let u = case.swirl.iter().sum::<f64>() / case.swirl.len().max(1) as f64;
-                let acoustic = (case.seal.a_c(), u, case.seal.radius());
-                run::evaluate(&case, case.barotropy).map(|r| (r, acoustic, case.warnings))
+                let u = case.swirl().iter().sum::<f64>() / case.swirl().len().max(1) as f64;
+                let acoustic = (case.seal().a_c(), u, case.seal().radius());
+                run::evaluate(&case, case.barotropy()).map(|r| (r, acoustic, case.warnings().to_vec()))
             });
             match result {
                 Ok((r, acoustic, warnings)) => SweepPoint {

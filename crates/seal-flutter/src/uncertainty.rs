@@ -199,7 +199,7 @@ type Sampled = (f64, Option<f64>, Verdict);
 /// [`seal_linear::Labyrinth::summary_in`]).
 fn evaluate(nominal: &Case, edits: &[Edit]) -> Result<Vec<Sampled>, UserError> {
     let case = nominal.edited(edits)?;
-    let r = run::summaries(&case, case.barotropy)?;
+    let r = run::summaries(&case, case.barotropy())?;
     Ok(r.iter().map(|m| (m.work_per_cycle, m.damping_ratio, m.verdict)).collect())
 }
 
@@ -357,7 +357,7 @@ pub fn monte_carlo(
     nominal_file.uncertainty = None;
     let nominal_case = nominal_file.validate(source)?;
     centre_radius_acts(file, &nominal_case, &inputs, source)?;
-    let nominal = run::evaluate(&nominal_case, nominal_case.barotropy)?;
+    let nominal = run::evaluate(&nominal_case, nominal_case.barotropy())?;
     let nm = nominal.modes.len();
     let samplers: Vec<(Input, Sampler)> = entries.iter().map(|(n, d)| (*n, d.sampler())).collect();
     let mut rng = StdRng::seed_from_u64(seed);

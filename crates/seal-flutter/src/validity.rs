@@ -56,57 +56,14 @@ pub fn frequency_limit(seal: &Labyrinth) -> f64 {
 /// A gap that closes within a mode's amplitude, naming the fin and the mode;
 /// a frequency whose Ω exceeds [`OMEGA_MAX`], naming the mode and the largest
 /// frequency the seal allows.
-pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<String>, UserError> {
-    let (gaps, heights, pitch, positions, a_c) =
-        (seal.gaps(), seal.heights(), seal.pitch(), seal.fin_positions(), seal.a_c());
+pub fn check<'a>(
+    seal: &Labyrinth,
+    modes: impl IntoIterator<Item = &'a Mode>,
+    source: &str,
+) -> Result<Vec<String>, UserError> {
+    let (gaps, positions, a_c) = (seal.gaps(), seal.fin_positions(), seal.a_c());
     let h_min = seal.h_primes().iter().copied().fold(f64::INFINITY, f64::min);
-    let mut w = Vec::new();
-    let state = seal.state();
-    let accuracy = state.accuracy();
-    if accuracy > STEADY_ACCURACY_WARN {
-        w.push(format!(
-            "pressure ratio {} over {} fins: the steady state is held only to about {} relative near pi_T = 1 (docs/theory.md §8), and W and the damping to no more digits than that",
-            show(state.pi_t),
-            state.fins(),
-            five_digits(accuracy)
-        ));
-    }
-    for (j, (&gap, &s)) in gaps.iter().zip(heights.iter().chain(heights.last())).enumerate() {
-        if gap > s {
-            w.push(format!(
-                "fin {}: the gap {} m is larger than the cavity height {} m: the fin no longer throttles the flow (docs/theory.md §12)",
-                j + 1,
-                five_digits(gap),
-                five_digits(s)
-            ));
-        }
-    }
-    // A step taller than the cavity: the cavity is no longer the s × L
-    // box the model lumps (docs/theory.md §14).
-    let radii = seal.tip_radii();
-    for (k, &s) in heights.iter().enumerate() {
-        let step = (radii[k + 1] - radii[k]).abs();
-        if step > s {
-            w.push(format!(
-                "cavity {}: the tip radius steps by {} m, more than the cavity height {} m: the cavity is no longer the s x L section the model lumps (docs/theory.md §14)",
-                k + 1,
-                five_digits(step),
-                five_digits(s)
-            ));
-        }
-    }
-    for (k, &s) in heights.iter().enumerate() {
-        let ar = pitch / s;
-        if !(ASPECT_RANGE.0..=ASPECT_RANGE.1).contains(&ar) {
-            w.push(format!(
-                "cavity {}: aspect ratio L/s = {} is outside {}..{} (the paper's seals have L/s ~ 1.6; the lumped cavity is less reliable)",
-                k + 1,
-                five_digits(ar),
-                ASPECT_RANGE.0,
-                ASPECT_RANGE.1
-            ));
-        }
-    }
+    let mut w = geometry_warnings(seal);
     let (mut large_eps, mut large_eh) = (Vec::new(), Vec::new());
     // Cells deeper than the wavelength allows (docs/theory.md §15): the
     // largest k d per cavity, with the mode it is reached at.
@@ -133,17 +90,16 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
                 show(m.amplitude())
             )));
         }
-        // St = ωR/(ND a_c) (Eq. 15) must leave σ² = 1/St² representable.
-        if m.nodal_diameter() != 0 {
-            let st = m.omega() * seal.radius() / (f64::from(m.nodal_diameter()) * a_c);
-            if st.is_nan() || st.abs() < ST_MIN {
-                return Err(refuse(format!(
-                    "St = omega R/(ND a_c) = {} is below {ST_MIN:e}: check [geometry] {} = {} m (and the frequency)",
-                    five_digits(st.abs()),
-                    if seal.is_stepped() { "tip_radii, whose mean" } else { "radius" },
-                    show(seal.radius())
-                )));
-            }
+        // St (Eq. 15) must leave σ² = 1/St² representable.
+        if let Some(st) = seal.strouhal(m)
+            && (st.is_nan() || st.abs() < ST_MIN)
+        {
+            return Err(refuse(format!(
+                "St = omega R/(ND a_c) = {} is below {ST_MIN:e}: check [geometry] {} = {} m (and the frequency)",
+                five_digits(st.abs()),
+                if seal.is_stepped() { "tip_radii, whose mean" } else { "radius" },
+                show(seal.radius())
+            )));
         }
         if let Some(cells) = cells {
             let nd = m.nodal_diameter();
@@ -199,27 +155,7 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             large_eh.push((m.nodal_diameter(), m.frequency(), eh.abs()));
         }
     }
-    // One warning per kind, naming the modes, rather than one per mode.
-    let modes = |v: &[(i32, f64, f64)]| -> String {
-        let shown: Vec<String> = v.iter().take(6).map(|(nd, f, _)| format!("ND {nd} at {} Hz", show(*f))).collect();
-        let more = if v.len() > 6 { format!(" and {} more", v.len() - 6) } else { String::new() };
-        format!("{}{more}", shown.join(", "))
-    };
-    if !large_eps.is_empty() {
-        let worst = large_eps.iter().fold(0.0f64, |a, x| a.max(x.2));
-        w.push(format!(
-            "epsilon = F_a dq/h' up to {worst:.3} exceeds {EPSILON_WARN} ({}): the linear model's W ~ amplitude^2 no longer holds",
-            modes(&large_eps)
-        ));
-    }
-    if !large_eh.is_empty() {
-        let worst = large_eh.iter().fold(0.0f64, |a, x| a.max(x.2));
-        w.push(format!(
-            "|e h'| up to {worst:.3e} exceeds {} ({}): the torsion centre nearly zeroes the gap forcing F_a",
-            show(EH_WARN),
-            modes(&large_eh)
-        ));
-    }
+    per_kind_warnings(&mut w, &large_eps, &large_eh);
     for (c, kd, nd, f) in deep {
         w.push(format!(
             "cavity {}: honeycomb cells {} m deep are not short against the wavelength (k d = {} > {} at ND {nd}, {} Hz): the lumped capacitance of docs/theory.md §15 is off by about (k d)^2/3",
@@ -230,6 +166,92 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             show(f)
         ));
     }
+    swirl_warnings(seal, &mut w);
+    Ok(w)
+}
+
+/// The warnings of the seal itself: the steady state's accuracy, a gap
+/// wider than its cavity, a step taller than it, the cavities' aspect.
+fn geometry_warnings(seal: &Labyrinth) -> Vec<String> {
+    let (gaps, heights, pitch) = (seal.gaps(), seal.heights(), seal.pitch());
+    let mut w = Vec::new();
+    let state = seal.state();
+    let accuracy = state.accuracy();
+    if accuracy > STEADY_ACCURACY_WARN {
+        w.push(format!(
+            "pressure ratio {} over {} fins: the steady state is held only to about {} relative near pi_T = 1 (docs/theory.md §8), and W and the damping to no more digits than that",
+            show(state.pi_t),
+            state.fins(),
+            five_digits(accuracy)
+        ));
+    }
+    for (j, (&gap, &s)) in gaps.iter().zip(heights.iter().chain(heights.last())).enumerate() {
+        if gap > s {
+            w.push(format!(
+                "fin {}: the gap {} m is larger than the cavity height {} m: the fin no longer throttles the flow (docs/theory.md §12)",
+                j + 1,
+                five_digits(gap),
+                five_digits(s)
+            ));
+        }
+    }
+    // A step taller than the cavity: the cavity is no longer the s × L
+    // box the model lumps (docs/theory.md §14).
+    let radii = seal.tip_radii();
+    for (k, &s) in heights.iter().enumerate() {
+        let step = (radii[k + 1] - radii[k]).abs();
+        if step > s {
+            w.push(format!(
+                "cavity {}: the tip radius steps by {} m, more than the cavity height {} m: the cavity is no longer the s x L section the model lumps (docs/theory.md §14)",
+                k + 1,
+                five_digits(step),
+                five_digits(s)
+            ));
+        }
+    }
+    for (k, &s) in heights.iter().enumerate() {
+        let ar = pitch / s;
+        if !(ASPECT_RANGE.0..=ASPECT_RANGE.1).contains(&ar) {
+            w.push(format!(
+                "cavity {}: aspect ratio L/s = {} is outside {}..{} (the paper's seals have L/s ~ 1.6; the lumped cavity is less reliable)",
+                k + 1,
+                five_digits(ar),
+                ASPECT_RANGE.0,
+                ASPECT_RANGE.1
+            ));
+        }
+    }
+    w
+}
+
+/// One warning per kind of the modes' ε and ẽh′, naming the modes,
+/// rather than one per mode.
+fn per_kind_warnings(w: &mut Vec<String>, large_eps: &[(i32, f64, f64)], large_eh: &[(i32, f64, f64)]) {
+    let modes = |v: &[(i32, f64, f64)]| -> String {
+        let shown: Vec<String> = v.iter().take(6).map(|(nd, f, _)| format!("ND {nd} at {} Hz", show(*f))).collect();
+        let more = if v.len() > 6 { format!(" and {} more", v.len() - 6) } else { String::new() };
+        format!("{}{more}", shown.join(", "))
+    };
+    if !large_eps.is_empty() {
+        let worst = large_eps.iter().fold(0.0f64, |a, x| a.max(x.2));
+        w.push(format!(
+            "epsilon = F_a dq/h' up to {worst:.3} exceeds {EPSILON_WARN} ({}): the linear model's W ~ amplitude^2 no longer holds",
+            modes(large_eps)
+        ));
+    }
+    if !large_eh.is_empty() {
+        let worst = large_eh.iter().fold(0.0f64, |a, x| a.max(x.2));
+        w.push(format!(
+            "|e h'| up to {worst:.3e} exceeds {} ({}): the torsion centre nearly zeroes the gap forcing F_a",
+            show(EH_WARN),
+            modes(large_eh)
+        ));
+    }
+}
+
+/// The cavities' swirl against the low-Mach model (docs/theory.md §9).
+fn swirl_warnings(seal: &Labyrinth, w: &mut Vec<String>) {
+    let a_c = seal.a_c();
     for (k, &u) in seal.swirl().iter().enumerate() {
         if u.abs() > SWIRL_WARN_MACH * a_c {
             w.push(format!(
@@ -251,7 +273,6 @@ pub fn check(seal: &Labyrinth, modes: &[Mode], source: &str) -> Result<Vec<Strin
             ));
         }
     }
-    Ok(w)
 }
 
 #[cfg(test)]

@@ -223,7 +223,7 @@ fn p_flutter_from_the_fitted_covariance_is_the_normal_probability_beyond_the_fli
     let w = |r: f64, scale: f64| -> f64 {
         let f = CaseFile::parse(&case_at(r, scale), "x.toml").unwrap();
         let case = f.validate("x.toml").unwrap();
-        seal_flutter::run::evaluate(&case, case.barotropy).unwrap().modes[0].work_per_cycle
+        seal_flutter::run::evaluate(&case, case.barotropy()).unwrap().modes[0].work_per_cycle
     };
     // The torsion centre where ND 4 flips at s* = ŝ e^σ: bisection on r.
     let target = s_hat * sigma.exp();

@@ -163,15 +163,15 @@ mod fuzz {
             let w = 10f64.powf(log_w);
             match Case::from_text(&drawing(&c, w, carry), "fuzz.toml") {
                 Ok(case) => {
-                    let d = case.drawing.as_ref().unwrap();
+                    let d = case.drawing().unwrap();
                     for f in &d.fins {
                         prop_assert!(f.cd > 0.0 && f.cd <= 1.0 && f.kappa > 0.0 && f.mu >= 1.0, "{f:?}");
                     }
                     // The warning names exactly the fins outside 0.1..5.
                     let outside: Vec<usize> =
                         (0..c.len()).filter(|&j| !(0.1..=5.0).contains(&(w / c[j]))).map(|j| j + 1).collect();
-                    let warning = case.warnings.iter().find(|m| m.contains("[discharge] laby3"));
-                    prop_assert_eq!(warning.is_some(), !outside.is_empty(), "{:?}", case.warnings);
+                    let warning = case.warnings().iter().find(|m| m.contains("[discharge] laby3"));
+                    prop_assert_eq!(warning.is_some(), !outside.is_empty(), "{:?}", case.warnings());
                     if let Some(m) = warning {
                         for j in 1..=c.len() {
                             prop_assert_eq!(m.contains(&format!("fin {j} (")), outside.contains(&j), "{}", m);

@@ -26,11 +26,11 @@ fn examples() -> Vec<PathBuf> {
 fn seen(case: Result<Case, seal_flutter::UserError>) -> String {
     match case {
         Err(e) => format!("error: {e}"),
-        Ok(c) => match run::evaluate(&c, c.barotropy) {
+        Ok(c) => match run::evaluate(&c, c.barotropy()) {
             Err(e) => format!("run error: {e}"),
             Ok(r) => {
                 let cv = run::evaluate(&c, seal_flutter::linear::Barotropy::Isentropic).unwrap_or(r.clone());
-                format!("{}\n{}\n{:?}", run::to_json(&c, &r), run::to_text(&c, &r, &cv), c.warnings)
+                format!("{}\n{}\n{:?}", run::to_json(&c, &r), run::to_text(&c, &r, &cv), c.warnings())
             }
         },
     }
@@ -99,19 +99,19 @@ fn an_edited_case_is_the_edited_file_validated() {
 fn edits_move_what_they_name_and_nothing_else() {
     let case = Case::load(None).unwrap();
     let hot = case.with_operating(2.5e5, 320.0, 1.1e5).unwrap();
-    let op = hot.seal.operating();
+    let op = hot.seal().operating();
     assert_eq!((op.p0, op.t0, op.pe), (2.5e5, 320.0, 1.1e5));
-    assert_eq!(hot.seal.gaps(), case.seal.gaps());
-    assert_eq!(hot.modes, case.modes);
+    assert_eq!(hot.seal().gaps(), case.seal().gaps());
+    assert_eq!(hot.modes(), case.modes());
     let wide = case.with_gap_factor(1.2).unwrap();
-    for (a, b) in wide.seal.gaps().iter().zip(case.seal.gaps()) {
+    for (a, b) in wide.seal().gaps().iter().zip(case.seal().gaps()) {
         assert_eq!(*a, b * 1.2);
     }
     let swirled = case.with_uniform_swirl(40.0).unwrap();
-    assert_eq!(swirled.swirl, vec![40.0]);
-    assert_eq!(swirled.seal.swirl(), &[40.0]);
+    assert_eq!(swirled.swirl(), vec![40.0]);
+    assert_eq!(swirled.seal().swirl(), &[40.0]);
     let f = case.with_frequency(1000.0).unwrap();
-    assert!(f.modes.iter().all(|m| m.frequency() == 1000.0));
+    assert!(f.modes().iter().all(|m| m.mode().frequency() == 1000.0));
     // An exit pressure above the supply names the field.
     let e = case.with_operating(1e5, 300.0, 2e5).unwrap_err().to_string();
     assert!(e.contains("[operating] pe") && e.contains("forward flow"), "{e}");

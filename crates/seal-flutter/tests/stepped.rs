@@ -119,8 +119,8 @@ fn a_fin_facing_a_riser_makes_a_rotation_depend_on_the_centres_radius() {
     let path = case_with("riser-inside-edit.toml", &inside("[0.0, 1.0]"));
     let loaded = seal_flutter::case::Case::load(Some(std::path::Path::new(&path))).unwrap();
     let edited = loaded.edited(&[seal_flutter::case::Edit::P0(2.9e5)]).unwrap();
-    let normal = |c: &seal_flutter::case::Case| c.warnings.iter().filter(|w| w.contains("land_normals")).count();
-    assert_eq!((normal(&loaded), normal(&edited)), (1, 1), "{:?}", edited.warnings);
+    let normal = |c: &seal_flutter::case::Case| c.warnings().iter().filter(|w| w.contains("land_normals")).count();
+    assert_eq!((normal(&loaded), normal(&edited)), (1, 1), "{:?}", edited.warnings());
     let mut by_rc = Vec::new();
     for rc in [0.10, 0.14] {
         let v = json(&["run", &case_with("riser.toml", &rot(&format!("torsion_centre_radius = {rc}\n"))), "--json"]);

@@ -131,7 +131,8 @@ pub fn sample(c: &Calibration, file: &CaseFile, source: &str, samples: usize, se
     let fit = &c.sets[c.reference].fit;
     let carry = &c.carry;
     let nominal = filled(file, c.fit, &fit.values, carry, c.carried.as_ref()).validate(source)?;
-    let modes: Vec<(i32, f64)> = nominal.modes.iter().map(|m| (m.nodal_diameter(), m.frequency())).collect();
+    let modes: Vec<(i32, f64)> =
+        nominal.modes().iter().map(|m| (m.mode().nodal_diameter(), m.mode().frequency())).collect();
     let (mut any, mut counted, mut rejected) = (0usize, 0usize, 0usize);
     let mut per_mode = vec![0usize; modes.len()];
     for Draw { values, kappa } in draws {
@@ -140,7 +141,7 @@ pub fn sample(c: &Calibration, file: &CaseFile, source: &str, samples: usize, se
             rejected += 1;
             continue;
         };
-        let Ok(summary) = crate::run::summaries(&case, case.barotropy) else {
+        let Ok(summary) = crate::run::summaries(&case, case.barotropy()) else {
             rejected += 1;
             continue;
         };

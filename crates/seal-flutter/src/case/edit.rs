@@ -13,10 +13,10 @@
 //! leaves the model, are always those the edited file gives (tested on
 //! every example).
 
-use super::{Case, CaseFile, Edit, ModeSection, ModesEntry, OneOrMany, OneOrManyF64, SwirlSection};
+use super::{Case, CaseFile, CaseMode, Edit, ModeSection, ModesEntry, OneOrMany, OneOrManyF64, SwirlSection};
 use crate::error::UserError;
 use seal_flow::OperatingPoint;
-use seal_linear::{Labyrinth, Mode};
+use seal_linear::Labyrinth;
 use std::sync::Arc;
 
 impl Edit {
@@ -134,8 +134,8 @@ impl Case {
     /// let case = Case::load(None).unwrap();
     /// // The default case at p0 = 2.2e5 Pa with every gap 10 % wider.
     /// let hot = case.edited(&[Edit::P0(2.2e5), Edit::GapFactor(1.1)]).unwrap();
-    /// assert_eq!(hot.seal.operating().p0, 2.2e5);
-    /// assert!((hot.seal.gaps()[0] / case.seal.gaps()[0] - 1.1).abs() < 1e-15);
+    /// assert_eq!(hot.seal().operating().p0, 2.2e5);
+    /// assert!((hot.seal().gaps()[0] / case.seal().gaps()[0] - 1.1).abs() < 1e-15);
     /// // An exit pressure above the supply leaves the model, naming the field.
     /// let e = case.edited(&[Edit::Pe(3e5)]).unwrap_err();
     /// assert!(e.to_string().contains("[operating] pe"), "{e}");
@@ -197,7 +197,7 @@ impl Case {
         let op = self.seal.operating();
         let (mut p0, mut t0, mut pe) = (op.p0, op.t0, op.pe);
         let mut gaps: Option<Vec<f64>> = None;
-        let mut modes: Option<Vec<Mode>> = None;
+        let mut modes: Option<Vec<CaseMode>> = None;
         // The cells' depth factor and open fraction (a smooth land: through the file).
         let cells = self.seal.geometry().honeycomb();
         let (mut depth_factor, mut open) = (1.0, cells.map(|h| h.open_fraction()));
@@ -225,15 +225,15 @@ impl Case {
                 Edit::Frequency(f) => {
                     let list = modes.get_or_insert_with(|| self.modes.clone());
                     for m in list.iter_mut() {
-                        *m = m.with_frequency(f).ok()?;
+                        *m = m.with_mode(m.mode().with_frequency(f).ok()?);
                     }
                 }
                 // A stepped seal's rotations are chord-rule shapes: through the file.
-                Edit::TorsionCentre(_) if self.motions.iter().any(Option::is_some) => return None,
+                Edit::TorsionCentre(_) if self.modes.iter().any(|m| m.motion().is_some()) => return None,
                 Edit::TorsionCentre(r) => {
                     let list = modes.get_or_insert_with(|| self.modes.clone());
-                    for m in list.iter_mut().filter(|m| m.torsion_centre().is_some()) {
-                        *m = m.with_torsion_centre(r).ok()?;
+                    for m in list.iter_mut().filter(|m| m.mode().torsion_centre().is_some()) {
+                        *m = m.with_mode(m.mode().with_torsion_centre(r).ok()?);
                     }
                 }
                 Edit::TorsionCentreRadius(_) | Edit::Campbell(_) => return None,
@@ -242,7 +242,7 @@ impl Case {
             }
         }
         if let Some(list) = &modes
-            && super::modes::has_duplicates(list)
+            && super::modes::has_duplicates(list.iter().map(CaseMode::mode))
         {
             return None;
         }
@@ -271,16 +271,13 @@ impl Case {
         let mut case = Case {
             source: self.source.clone(),
             seal,
-            torsion_centres: modes.iter().map(Mode::torsion_centre).collect(),
             modes,
             barotropy: self.barotropy,
             options: self.options,
             swirl,
             swirl_stationary,
             drawing: None,
-            structural_damping: self.structural_damping.clone(),
             rotations: self.rotations,
-            motions: self.motions.clone(),
             warnings: Vec::new(),
             input_files: self.input_files.clone(),
             origin: Arc::clone(&self.origin),

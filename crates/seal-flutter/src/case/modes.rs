@@ -263,8 +263,63 @@ pub(super) fn centre_radius(rc: f64) -> Result<f64, seal_flow::ParamError> {
 }
 
 /// Whether two modes share their ND and frequency (found by sorting).
-pub(super) fn has_duplicates(modes: &[Mode]) -> bool {
-    let mut keys: Vec<(i32, u64)> = modes.iter().map(|m| (m.nodal_diameter(), m.frequency().to_bits())).collect();
+pub(super) fn has_duplicates<'a>(modes: impl IntoIterator<Item = &'a Mode>) -> bool {
+    let mut keys: Vec<(i32, u64)> = modes.into_iter().map(|m| (m.nodal_diameter(), m.frequency().to_bits())).collect();
     keys.sort_unstable();
     keys.windows(2).any(|w| w[0] == w[1])
+}
+
+/// One mode of a case: the solver's [`Mode`] and what the case file says of
+/// it besides (docs/theory.md §5, §10, §14).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseMode {
+    mode: Mode,
+    structural_damping: Option<f64>,
+    torsion_centre: Option<f64>,
+    motion: Option<seal_linear::Motion>,
+}
+
+impl CaseMode {
+    /// `mode` with its damping ζ_s, the torsion centre it was given with
+    /// (kept where the mode is solved as a shape, as a rotation from the
+    /// drawing is) and the rigid motion it was made from.
+    pub(super) fn new(
+        mode: Mode,
+        structural_damping: Option<f64>,
+        torsion_centre: Option<f64>,
+        motion: Option<seal_linear::Motion>,
+    ) -> Self {
+        CaseMode { mode, structural_damping, torsion_centre, motion }
+    }
+
+    /// The mode as the solver takes it.
+    pub fn mode(&self) -> &Mode {
+        &self.mode
+    }
+
+    /// The structure's own damping ratio ζ_s, where the case gives it.
+    pub fn structural_damping(&self) -> Option<f64> {
+        self.structural_damping
+    }
+
+    /// The torsion centre r the mode was given with, m: a §10 torsion's
+    /// own, kept for a rotation from the drawing, which is solved as its
+    /// κ-scaled shape; `None` for a shape or a rigid motion.
+    pub fn given_torsion_centre(&self) -> Option<f64> {
+        self.torsion_centre
+    }
+
+    /// The rigid motion of the fin carrier the mode was made from
+    /// (a `[[modes]] motion`, or a rotation of a stepped seal about
+    /// (torsion_centre, torsion_centre_radius)), solved as the general shape
+    /// the chord rule gives (docs/theory.md §14).
+    pub fn motion(&self) -> Option<&seal_linear::Motion> {
+        self.motion.as_ref()
+    }
+
+    /// The same with the solver's mode replaced by `mode`, its torsion
+    /// centre with it (a typed edit).
+    pub(super) fn with_mode(&self, mode: Mode) -> Self {
+        CaseMode { torsion_centre: mode.torsion_centre(), mode, ..self.clone() }
+    }
 }

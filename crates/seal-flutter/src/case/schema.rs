@@ -18,10 +18,10 @@ pub struct GasSection {
 }
 
 fn default_gamma() -> f64 {
-    1.4
+    seal_flow::AIR_GAMMA
 }
 fn default_r_gas() -> f64 {
-    287.05
+    seal_flow::AIR_R_GAS
 }
 fn default_amplitude() -> f64 {
     1e-3

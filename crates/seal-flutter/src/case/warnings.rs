@@ -1,8 +1,8 @@
 //! The validity warnings of a case (docs/theory.md §12), one function for a
 //! case loaded and a case edited.
 
-use super::Case;
 use super::drawing::{JetBreak, jet_break};
+use super::{Case, CaseMode};
 use crate::error::UserError;
 
 impl Case {
@@ -16,7 +16,7 @@ impl Case {
     /// # Errors
     /// A mode the validity check cannot read.
     pub(crate) fn collect_warnings(&mut self, laby3: bool) -> Result<(), UserError> {
-        self.warnings = crate::validity::check(&self.seal, &self.modes, &self.source)?;
+        self.warnings = crate::validity::check(&self.seal, self.modes.iter().map(CaseMode::mode), &self.source)?;
         self.warnings.extend(crate::honeycomb::warnings(
             self.seal.geometry(),
             self.swirl_stationary.is_some(),

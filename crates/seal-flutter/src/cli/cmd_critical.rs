@@ -35,7 +35,7 @@ pub(crate) struct CriticalArgs {
     #[arg(long = "zero-nd")]
     pub(crate) zero_nd: bool,
     /// Heat-capacity ratio (> 1).
-    #[arg(value_parser = super::number, long, default_value_t = 1.4)]
+    #[arg(value_parser = super::number, long, default_value_t = seal_flow::AIR_GAMMA)]
     pub(crate) gamma: f64,
     /// Model.
     #[arg(long, value_enum, default_value_t = ModelArg::Ho)]

@@ -16,7 +16,7 @@ pub(crate) struct FlowArgs {
     #[arg(value_parser = super::number, long = "pi-t", value_name = "X")]
     pub(crate) pi_t: f64,
     /// Heat-capacity ratio (> 1).
-    #[arg(value_parser = super::number, long, default_value_t = 1.4)]
+    #[arg(value_parser = super::number, long, default_value_t = seal_flow::AIR_GAMMA)]
     pub(crate) gamma: f64,
     /// Effective gap ratio A2/A1 (exit/inlet, > 0).
     #[arg(value_parser = super::number, long = "area-ratio", default_value_t = 1.0)]

@@ -31,7 +31,7 @@ pub(crate) struct MapArgs {
     #[arg(value_parser = super::number, long = "h-prime", value_name = "H", conflicts_with = "case")]
     pub(crate) h_prime: Option<f64>,
     /// Heat-capacity ratio (1 + 1e-6 to 10; non-dimensional map: a case has its own).
-    #[arg(value_parser = super::number, long, default_value_t = 1.4, conflicts_with = "case")]
+    #[arg(value_parser = super::number, long, default_value_t = seal_flow::AIR_GAMMA, conflicts_with = "case")]
     pub(crate) gamma: f64,
     /// Model (non-dimensional map: a case has its own `[model]`).
     #[arg(long, value_enum, default_value_t = ModelArg::Ho, conflicts_with = "case")]
@@ -108,7 +108,7 @@ pub(super) fn check_size(rows: f64, bytes: f64, force: bool, out: &std::path::Pa
             MAP_SIZE_LIMIT / 1e9
         )));
     }
-    if bytes > 1e7 {
+    if bytes > crate::map::MAP_NOTE_BYTES {
         let to = if out.as_os_str() == "-" { "standard output".to_owned() } else { format!("'{}'", out.display()) };
         eprintln!("seal-flutter: map: {rows:.3e} rows, up to {:.0} MB, to {to}", bytes / 1e6);
     }
@@ -167,7 +167,7 @@ pub(super) fn cmd_map(a: &MapArgs, out: &mut dyn Write) -> Result<(), UserError>
         check_size(map.row_count(), map.size_bound(), a.force, &a.out)?;
         // The map's numbers are the case's: its warnings are said with them
         // (once the arguments are known good: a refusal stays one line).
-        for w in &case.warnings {
+        for w in case.warnings() {
             eprintln!("warning: {w}");
         }
         return stream_atomic(&a.out, out, |file| map.write_csv(file, progress));

@@ -27,7 +27,7 @@ pub(crate) struct PointArgs {
     #[arg(value_parser = super::number, long = "h-prime", value_name = "H")]
     pub(crate) h_prime: f64,
     /// Heat-capacity ratio (> 1).
-    #[arg(value_parser = super::number, long, default_value_t = 1.4)]
+    #[arg(value_parser = super::number, long, default_value_t = seal_flow::AIR_GAMMA)]
     pub(crate) gamma: f64,
     /// Model.
     #[arg(long, value_enum, default_value_t = ModelArg::Ho)]

@@ -85,10 +85,10 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
     if a.csv && file.as_ref().is_some_and(|(f, _)| f.sweep.is_some()) {
         return Err(UserError::new(format!(
             "--csv carries the per-mode table only, but {} has a [sweep] operating line: use --json for both, or the text report",
-            case.source
+            case.source()
         )));
     }
-    for w in &case.warnings {
+    for w in case.warnings() {
         eprintln!("warning: {w}");
     }
     // JSON and CSV alone are streamed in blocks of modes (memory flat in
@@ -96,7 +96,7 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
     let streamed = (a.json || a.csv) && a.svg.is_none() && a.report.is_none() && a.tornado_svg.is_none();
     // The critical swirl is part of every report and JSON document (the CSV
     // table has one row per mode and no room for a list).
-    let main = if streamed { None } else { Some(run::evaluate_with(&case, case.barotropy, !a.csv)?) };
+    let main = if streamed { None } else { Some(run::evaluate_with(&case, case.barotropy(), !a.csv)?) };
     let rows = || main.as_ref().ok_or_else(|| UserError::new("internal: the run was streamed"));
     // Everything is computed before the first file is written, so that an
     // error (an invalid [sweep] line, a failed sample) leaves no output:
@@ -136,7 +136,7 @@ pub(super) fn cmd_run(a: &RunArgs, out: &mut dyn Write) -> Result<(), UserError>
         // The sweep's figures are the only files a streamed run writes.
         let format =
             if a.json { run::StreamFormat::Json(studied.json_sections()?, beside) } else { run::StreamFormat::Csv };
-        run::stream(&case, case.barotropy, &format, out)?;
+        run::stream(&case, case.barotropy(), &format, out)?;
         write_figures(&figures)?;
         return sweep.as_ref().map_or(Ok(()), crate::sweep::check_points);
     }

@@ -46,7 +46,7 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
     let (amps, label) = match (&a.amplitudes, a.amplitude) {
         (Some(v), None) => (v.clone(), "--amplitudes"),
         (None, Some(x)) => (vec![x], "--amplitude"),
-        _ => (case.modes.first().map(seal_linear::Mode::amplitude).into_iter().collect(), "--amplitude"),
+        _ => (case.modes().first().map(|m| m.mode().amplitude()).into_iter().collect(), "--amplitude"),
     };
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new_spinner();
@@ -61,7 +61,7 @@ pub(super) fn cmd_transient(a: &TransientArgs, out: &mut dyn Write) -> Result<()
             b.set_position(cycle as u64);
         }
     };
-    let study = crate::nonlinear::study(&case, a.nd, &amps, label, a.physics.options(case.options), &progress)?;
+    let study = crate::nonlinear::study(&case, a.nd, &amps, label, a.physics.options(case.options()), &progress)?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }

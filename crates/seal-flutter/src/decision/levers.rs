@@ -63,9 +63,9 @@ fn measure_at(case: &Case, barotropy: Barotropy, index: usize, edits: &[Edit], m
     // [fe] re-validates its file).
     let owned = if edits.is_empty() { None } else { Some(case.edited(edits).ok()?) };
     let edited = owned.as_ref().unwrap_or(case);
-    let mode = edited.modes.get(index)?;
+    let mode = edited.modes().get(index)?.mode();
     let mut ws = seal_linear::MultiWorkspace::new();
-    let s = edited.seal.summary_in(&mut ws, mode, barotropy, edited.options).ok()?;
+    let s = edited.seal().summary_in(&mut ws, mode, barotropy, edited.options()).ok()?;
     let a = mode.amplitude();
     let v = match measure {
         Measure::NetDampingRatio | Measure::DampingRatio => s.damping_ratio?,
@@ -94,14 +94,13 @@ pub(super) fn derivatives(
     let mut out = Vec::new();
     let Some(m0) = measure_at(case, barotropy, index, &[], measure) else { return out };
     let (name, unit, larger_is_better) = measure_words(measure, work_unit);
-    let pitch = case.seal.pitch();
+    let pitch = case.seal().pitch();
     // One centre for every mode (the edit moves them all): a torsion's r,
     // or a stepped seal's rotation about (z_c, r_c), whose z_c it moves.
     let centres: Vec<Option<f64>> = case
-        .torsion_centres
+        .modes()
         .iter()
-        .zip(&case.motions)
-        .map(|(r, m)| r.or_else(|| m.filter(|m| m.rotation != 0.0).map(|m| m.centre[0])))
+        .map(|m| m.given_torsion_centre().or_else(|| m.motion().filter(|m| m.rotation != 0.0).map(|m| m.centre[0])))
         .collect();
     let shared = centres.first().copied().flatten().filter(|r| centres.iter().all(|c| *c == Some(*r)));
     if let Some(r) = shared {
@@ -124,9 +123,9 @@ pub(super) fn derivatives(
             }
         }
     }
-    let clearances: Vec<f64> = match &case.drawing {
+    let clearances: Vec<f64> = match case.drawing() {
         Some(d) => d.fins.iter().map(|f| f.clearance).collect(),
-        None => case.seal.gaps().to_vec(),
+        None => case.seal().gaps().to_vec(),
     };
     let mean = clearances.iter().sum::<f64>() / clearances.len().max(1) as f64;
     if mean > 0.0
@@ -135,7 +134,7 @@ pub(super) fn derivatives(
         let slope = (m1 - m0) / (DERIVATIVE_STEP * mean * 1e3);
         if slope.is_finite() && slope != 0.0 {
             let opening = (slope > 0.0) == larger_is_better;
-            let what = if case.drawing.is_some() { "clearance" } else { "effective gap" };
+            let what = if case.drawing().is_some() { "clearance" } else { "effective gap" };
             out.push(Lever {
                 kind: LeverKind::Clearance,
                 value: slope,
@@ -161,9 +160,9 @@ pub(super) fn swirl(case: &Case, barotropy: Barotropy, modes: &[SwirlRoots]) -> 
     }
     // The roots are of a uniform swirl: where the case's swirl differs from
     // cavity to cavity, the signs are taken at its mean, solved uniform.
-    let n = case.swirl.len().max(1) as f64;
-    let u0 = case.swirl.iter().sum::<f64>() / n;
-    let uniform = case.swirl.iter().all(|&u| u == u0);
+    let n = case.swirl().len().max(1) as f64;
+    let u0 = case.swirl().iter().sum::<f64>() / n;
+    let uniform = case.swirl().iter().all(|&u| u == u0);
     let at_mean: Vec<SwirlRoots>;
     let modes = if uniform {
         modes
@@ -180,7 +179,7 @@ pub(super) fn swirl(case: &Case, barotropy: Barotropy, modes: &[SwirlRoots]) -> 
     if modes.iter().any(|m| m.1 == 0 && m.2 == Verdict::Unstable) {
         return None;
     }
-    let a_c = case.seal.a_c();
+    let a_c = case.seal().a_c();
     let lim = seal_linear::CRITICAL_SWIRL_MACH_MAX * a_c;
     let mut edges: Vec<f64> = modes.iter().flat_map(|m| m.3.iter().copied()).filter(|u| u.abs() < lim).collect();
     edges.extend([-lim, lim]);

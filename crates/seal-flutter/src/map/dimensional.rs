@@ -80,15 +80,15 @@ impl DimMap {
             RowAxis::TorsionCentre(..) => {
                 // From the drawing every mode reads as a general shape, but a
                 // rotation about each row's centre is rebuilt from the fins.
-                if !case.rotations && case.rotation_radius().is_none() {
+                if !case.rotations() && case.rotation_radius().is_none() {
                     return Err(UserError::new(format!(
                         "--r-range maps rigid rotations about a torsion centre, but {} has general mode shapes: map them over --swirl-range A:B (m/s) instead",
-                        case.source
+                        case.source()
                     )));
                 }
             }
             RowAxis::Swirl(x, y) => {
-                let limit = crate::swirl::SWIRL_MAX_MACH * case.seal.a_c();
+                let limit = crate::swirl::SWIRL_MAX_MACH * case.seal().a_c();
                 if x.abs().max(y.abs()) >= limit {
                     return Err(UserError::new(format!(
                         "--swirl-range = {}:{} is out of range: |U| must stay below {} a_c = {} m/s",
@@ -101,39 +101,39 @@ impl DimMap {
             }
         }
         if let DimAxis::Frequency(c, d) = axis {
-            let limit = crate::validity::frequency_limit(&case.seal);
+            let limit = crate::validity::frequency_limit(case.seal());
             if c <= 0.0 || d > limit || limit.is_nan() {
                 return Err(UserError::new(format!(
                     "--frequency-range = {}:{} is out of range: frequencies must be > 0 Hz and at most {} Hz for {} (Omega <= {}, as for run)",
                     show(c),
                     show(d),
                     crate::output::five_digits(limit),
-                    case.source,
+                    case.source(),
                     show(crate::validity::OMEGA_MAX)
                 )));
             }
         }
         let base = match (axis, nd) {
             (DimAxis::Frequency(..), Some(nd)) => case
-                .modes
+                .modes()
                 .iter()
-                .find(|m| m.nodal_diameter() == nd)
-                .cloned()
-                .or_else(|| case.modes.first().map(|m| m.with_nodal_diameter(nd))),
+                .find(|m| m.mode().nodal_diameter() == nd)
+                .map(|m| m.mode().clone())
+                .or_else(|| case.modes().first().map(|m| m.mode().with_nodal_diameter(nd))),
             (DimAxis::Frequency(..), None) => {
-                let mut nds: Vec<i32> = case.modes.iter().map(|m| m.nodal_diameter()).collect();
+                let mut nds: Vec<i32> = case.modes().iter().map(|m| m.mode().nodal_diameter()).collect();
                 nds.sort_unstable();
                 nds.dedup();
                 if nds.len() > 1 {
                     return Err(UserError::new(format!(
                         "--frequency-range maps one nodal diameter: give --nd N ({} has NDs {})",
-                        case.source,
+                        case.source(),
                         nds.iter().map(i32::to_string).collect::<Vec<_>>().join(", ")
                     )));
                 }
-                case.modes.first().cloned()
+                case.modes().first().map(|m| m.mode().clone())
             }
-            _ => case.modes.first().cloned(),
+            _ => case.modes().first().map(|m| m.mode().clone()),
         }
         .ok_or_else(|| UserError::new("the case has no mode"))?;
         // Over honeycomb cells a wave at ND != 0 needs the land's speed
@@ -142,23 +142,23 @@ impl DimMap {
             DimAxis::NodalDiameter(x, y) => x != 0 || y != 0,
             DimAxis::Frequency(..) => base.nodal_diameter() != 0,
         };
-        if travelling && case.seal.geometry().honeycomb().is_some_and(|h| h.land_speed().is_none()) {
+        if travelling && case.seal().geometry().honeycomb().is_some_and(|h| h.land_speed().is_none()) {
             return Err(UserError::new(format!(
                 "{}: [honeycomb] land_speed is not known (a given [swirl], or interlocking fins) and the map reaches ND != 0, where the cells see their land's frequency: give land_speed (m/s relative to the vibrating part), or map ND 0 only",
-                case.source
+                case.source()
             )));
         }
         Ok(DimMap {
-            seal: case.seal.clone(),
+            seal: case.seal().clone(),
             base,
-            modes: case.modes.clone(),
-            barotropy: case.barotropy,
-            options: case.options,
+            modes: case.modes().iter().map(|m| m.mode().clone()).collect(),
+            barotropy: case.barotropy(),
+            options: case.options(),
             rows,
             axis,
             n,
             centre_radius: case.rotation_radius(),
-            drawing: case.drawing.as_ref().map(|d| d.fins.clone()),
+            drawing: case.drawing().map(|d| d.fins.clone()),
         })
     }
 

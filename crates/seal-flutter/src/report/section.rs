@@ -15,12 +15,12 @@ const MM: f64 = 1e3;
 /// The gap change δH_j (in-phase part, per unit modal amplitude) of mode
 /// `i` at every fin: a general shape's own, a torsion's rigid shape.
 fn gap_changes(case: &Case, i: usize) -> Option<Vec<f64>> {
-    let m = case.modes.get(i)?;
-    let shape = match m.shape() {
+    let m = case.modes().get(i)?;
+    let shape = match m.mode().shape() {
         seal_linear::Shape::General(shape) => shape.clone(),
         seal_linear::Shape::Torsion { centre } => {
-            let rotation = seal_linear::Motion::rotation_about(*centre, case.seal.radius());
-            case.seal.geometry().rigid_shape(&rotation).ok()?
+            let rotation = seal_linear::Motion::rotation_about(*centre, case.seal().radius());
+            case.seal().geometry().rigid_shape(&rotation).ok()?
         }
     };
     Some(shape.gap_change().iter().map(|z| z.re).collect())
@@ -32,7 +32,7 @@ fn gap_changes(case: &Case, i: usize) -> Option<Vec<f64>> {
 /// # Errors
 /// A figure that cannot be drawn.
 pub(crate) fn section_figure(case: &Case, least: Option<usize>) -> Result<Option<String>, UserError> {
-    let g = case.seal.geometry();
+    let g = case.seal().geometry();
     let cells = g.honeycomb();
     let (n, l, sign) = (g.fins(), g.pitch(), g.land().sign());
     let heights = g.heights();
@@ -40,7 +40,7 @@ pub(crate) fn section_figure(case: &Case, least: Option<usize>) -> Result<Option
     // Each fin stands on the carrier as tall as its taller neighbouring cavity.
     let height = |j: usize| heights[j.saturating_sub(1).min(n - 2)].max(heights[j.min(n - 2)]);
     let thickness =
-        |j: usize| case.drawing.as_ref().and_then(|d| d.fins.get(j)).map_or(0.08 * l, |f| f.tip_width.min(0.5 * l));
+        |j: usize| case.drawing().and_then(|d| d.fins.get(j)).map_or(0.08 * l, |f| f.tip_width.min(0.5 * l));
     let b = |from: (f64, f64), to: (f64, f64), fill, color, label: &str| SketchBox {
         from: (from.0 * MM, from.1 * MM),
         to: (to.0 * MM, to.1 * MM),
@@ -80,7 +80,7 @@ pub(crate) fn section_figure(case: &Case, least: Option<usize>) -> Result<Option
         }
     }
     let mut points = Vec::new();
-    if let Some(zc) = case.torsion_centres.first().copied().flatten() {
+    if let Some(zc) = case.modes().first().and_then(|m| m.given_torsion_centre()) {
         let r = g.tip_radii()[0] - sign * (height(0) + band);
         points.push((zc * MM, r * MM, "torsion centre z_c".to_owned()));
     }
@@ -95,7 +95,7 @@ pub(crate) fn section_figure(case: &Case, least: Option<usize>) -> Result<Option
             let scale = 0.6 * s_min / biggest;
             let label = format!(
                 "gap change δH_j of ND {} (in phase, scaled; toward the land: closing)",
-                case.modes[i].nodal_diameter()
+                case.modes()[i].mode().nodal_diameter()
             );
             for (j, &d) in dh.iter().enumerate() {
                 let (z, r) = (g.fin_position(j + 1), g.tip_radii()[j]);

@@ -36,32 +36,31 @@ type ShapeRow = (seal_linear::GeneralShape, Made, Vec<(f64, Vec<i32>)>);
 /// origin and frequency, so that thousands of FE modes cost no more than
 /// their count.
 pub(super) fn shape_rows(case: &Case) -> Vec<ShapeRow> {
-    if !case.modes.iter().any(|m| matches!(m.shape(), seal_linear::Shape::General(_))) {
+    if !case.modes().iter().any(|m| matches!(m.mode().shape(), seal_linear::Shape::General(_))) {
         return Vec::new();
     }
     let mut rows: Vec<ShapeRow> = Vec::new();
     let mut row_of: std::collections::HashMap<Vec<u64>, usize> = std::collections::HashMap::new();
     let mut group_of: std::collections::HashMap<(usize, u64), usize> = std::collections::HashMap::new();
-    for (i, m) in case.modes.iter().enumerate() {
-        let (shape, made) = match m.shape() {
+    for (i, m) in case.modes().iter().enumerate() {
+        let (shape, made) = match m.mode().shape() {
             seal_linear::Shape::General(shape) => {
-                let made =
-                    match (case.motions.get(i).copied().flatten(), case.torsion_centres.get(i).copied().flatten()) {
-                        (Some(mo), _) => Made::Motion(mo),
-                        // A rotation from the drawing, as its κ-scaled shape.
-                        (None, Some(r)) => Made::Torsion(r),
-                        (None, None) => Made::Given,
-                    };
+                let made = match (case.modes()[i].motion(), case.modes()[i].given_torsion_centre()) {
+                    (Some(mo), _) => Made::Motion(*mo),
+                    // A rotation from the drawing, as its κ-scaled shape.
+                    (None, Some(r)) => Made::Torsion(r),
+                    (None, None) => Made::Given,
+                };
                 (shape.clone(), made)
             }
             seal_linear::Shape::Torsion { centre } => {
                 // A torsion is kept as such only where r_c does not matter (§14).
-                let rotation = seal_linear::Motion::rotation_about(*centre, case.seal.radius());
-                let Ok(shape) = case.seal.geometry().rigid_shape(&rotation) else { continue };
+                let rotation = seal_linear::Motion::rotation_about(*centre, case.seal().radius());
+                let Ok(shape) = case.seal().geometry().rigid_shape(&rotation) else { continue };
                 (shape, Made::Torsion(*centre))
             }
         };
-        let (f, nd) = (m.frequency(), m.nodal_diameter());
+        let (f, nd) = (m.mode().frequency(), m.mode().nodal_diameter());
         let mut key: Vec<u64> = match made {
             Made::Given => vec![0],
             Made::Motion(mo) => {
@@ -108,7 +107,7 @@ pub(super) fn shapes_figure(case: &Case, rows: &[ShapeRow]) -> Result<Option<Str
     if rows.is_empty() {
         return Ok(None);
     }
-    let (xi, pitch) = (case.seal.fin_positions(), case.seal.pitch());
+    let (xi, pitch) = (case.seal().fin_positions(), case.seal().pitch());
     let mid: Vec<f64> = xi.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
     let mut series = Vec::new();
     for (k, (shape, _, modes)) in rows.iter().take(SHAPES_DRAWN).enumerate() {
@@ -153,12 +152,16 @@ pub(super) fn shapes_section(o: &mut String, case: &Case, rows: &[ShapeRow], id:
     if rows.is_empty() {
         return;
     }
-    let (n, c) = (case.seal.fins(), case.seal.cavities());
+    let (n, c) = (case.seal().fins(), case.seal().cavities());
     let _ = write!(
         o,
         "<section id=\"{id}\">\n<h2>Mode shapes</h2>\n<p>Per unit modal amplitude: δH<sub>j</sub> the change of fin j's effective gap (m, + opening{}), δA<sub>k</sub> the change of cavity k's cross-section (m²/m, + growing); docs/theory.md §10{}.</p>\n",
-        if case.drawing.is_some() { "; the clearance change times dH/dc, docs/theory.md §13" } else { "" },
-        if case.motions.iter().any(Option::is_some) { ", §14 (a rigid motion by the chord rule)" } else { "" }
+        if case.drawing().is_some() { "; the clearance change times dH/dc, docs/theory.md §13" } else { "" },
+        if case.modes().iter().any(|m| m.motion().is_some()) {
+            ", §14 (a rigid motion by the chord rule)"
+        } else {
+            ""
+        }
     );
     o.push_str("<table>\n<tr><th class=\"l\">modes</th>");
     let with_made = rows.iter().any(|r| r.1 != Made::Given);

@@ -30,7 +30,7 @@ pub(super) fn list(v: &[f64], f: fn(f64) -> String) -> String {
 /// The inputs with units and the case file echoed: one format (five
 /// significant digits), lengths in mm and pressures in kPa.
 pub(super) fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &str) {
-    let s = &case.seal;
+    let s = case.seal();
     let _ = write!(
         o,
         "<section id=\"{id}\">\n<h2>Inputs</h2>\n<table>\n<tr><th class=\"l\">quantity</th><th>value</th><th class=\"l\">unit</th></tr>\n"
@@ -58,7 +58,7 @@ pub(super) fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &
     row(o, "fin pitch L", mm(s.pitch()), "mm");
     row(o, "cavity heights s_k", list(s.heights(), mm), "mm");
     row(o, "effective gaps H_j", list(s.gaps(), mm), "mm");
-    if let Some(d) = &case.drawing {
+    if let Some(d) = &case.drawing() {
         let c: Vec<f64> = d.fins.iter().map(|f| f.clearance).collect();
         row(o, "clearances c_j (from the drawing)", list(&c, mm), "mm");
     }
@@ -71,26 +71,26 @@ pub(super) fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &
             None => row(o, "land speed U_land,k", "not known (ND 0 only)".into(), ""),
         }
     }
-    let freqs: std::collections::BTreeSet<u64> = case.modes.iter().map(|m| m.frequency().to_bits()).collect();
+    let freqs: std::collections::BTreeSet<u64> = case.modes().iter().map(|m| m.mode().frequency().to_bits()).collect();
     row(
         o,
         "modes",
-        format!("{} ({} frequenc{})", case.modes.len(), freqs.len(), if freqs.len() == 1 { "y" } else { "ies" }),
+        format!("{} ({} frequenc{})", case.modes().len(), freqs.len(), if freqs.len() == 1 { "y" } else { "ies" }),
         "",
     );
-    if let Some(m) = case.modes.first() {
+    if let Some(m) = case.modes().first() {
         // A rotation from the drawing is solved as its κ-scaled shape (§13).
-        let centre = case.torsion_centres.first().copied().flatten();
+        let centre = case.modes().first().and_then(|m| m.given_torsion_centre());
         match centre {
             Some(r) => row(o, "torsion centre r", mm(r), "mm (+ toward the low-pressure side)"),
             None => row(o, "mode shape", "general (gap and area changes)".into(), "per unit modal amplitude"),
         }
-        row(o, "amplitude", num(m.amplitude()), if centre.is_some() { "rad" } else { "(modal)" });
+        row(o, "amplitude", num(m.mode().amplitude()), if centre.is_some() { "rad" } else { "(modal)" });
     }
-    if case.swirl.iter().any(|&u| u != 0.0) {
-        row(o, "cavity swirl U_k (relative to the vibrating part)", list(&case.swirl, num), "m/s");
+    if case.swirl().iter().any(|&u| u != 0.0) {
+        row(o, "cavity swirl U_k (relative to the vibrating part)", list(case.swirl(), num), "m/s");
     }
-    if let Some(u) = &case.swirl_stationary {
+    if let Some(u) = &case.swirl_stationary() {
         row(o, "cavity swirl, stationary frame (estimated, docs/theory.md §9)", list(u, num), "m/s");
     }
     o.push_str("</table>\n");
@@ -114,7 +114,7 @@ pub(super) fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &
 
 /// The steady state per fin and per cavity.
 pub(super) fn steady_section(o: &mut String, case: &Case, id: &str) {
-    let s = &case.seal;
+    let s = case.seal();
     let n = s.fins();
     let _ = write!(
         o,
@@ -129,7 +129,7 @@ pub(super) fn steady_section(o: &mut String, case: &Case, id: &str) {
     if s.is_stepped() {
         o.push_str("<th>tip radius (mm)</th>");
     }
-    if case.drawing.is_some() {
+    if case.drawing().is_some() {
         o.push_str("<th>clearance c (mm)</th><th>tip width w (mm)</th><th>w/c</th><th>C_d</th><th>μ</th><th>κ</th><th>dH/dc</th>");
     }
     o.push_str("</tr>\n");
@@ -145,7 +145,7 @@ pub(super) fn steady_section(o: &mut String, case: &Case, id: &str) {
         if s.is_stepped() {
             let _ = write!(o, "<td>{}</td>", mm(radii[j]));
         }
-        if let Some(f) = case.drawing.as_ref().and_then(|d| d.fins.get(j)) {
+        if let Some(f) = case.drawing().and_then(|d| d.fins.get(j)) {
             let _ = write!(
                 o,
                 "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>",
@@ -161,14 +161,14 @@ pub(super) fn steady_section(o: &mut String, case: &Case, id: &str) {
         o.push_str("</tr>\n");
     }
     o.push_str("</table>\n");
-    if case.drawing.is_some() {
+    if case.drawing().is_some() {
         o.push_str("<p>From the drawing (docs/theory.md §13): H = C<sub>d</sub> μ c; a mode's clearance change δc moves the effective gap by δH = κ (H/c) δc, so dH/dc = κ C<sub>d</sub> μ (1 for effective gaps given directly).</p>\n");
-        if let Some(d) = &case.drawing {
+        if let Some(d) = &case.drawing() {
             let _ = writeln!(o, "<p>{}.</p>", escape(&crate::run::carry_over_text(d)));
         }
     }
     o.push_str("<h3>Per cavity</h3>\n<table>\n<tr><th>cavity</th><th>p<sub>k</sub> (kPa)</th><th>ρ<sub>k</sub> (kg/m³)</th><th>h′<sub>k</sub></th><th>swirl U<sub>k</sub> (m/s)</th>");
-    if case.swirl_stationary.is_some() {
+    if case.swirl_stationary().is_some() {
         o.push_str("<th>estimated U<sub>k</sub>, stationary (m/s)</th>");
     }
     let cells = s.geometry().honeycomb().is_some();
@@ -185,9 +185,9 @@ pub(super) fn steady_section(o: &mut String, case: &Case, id: &str) {
             num(p[k] * 1e-3),
             num(rho[k]),
             num(h[k]),
-            num(case.swirl.get(k).copied().unwrap_or(0.0))
+            num(case.swirl().get(k).copied().unwrap_or(0.0))
         );
-        if let Some(u) = case.swirl_stationary.as_ref().and_then(|u| u.get(k)) {
+        if let Some(u) = case.swirl_stationary().as_ref().and_then(|u| u.get(k)) {
             let _ = write!(o, "<td>{}</td>", num(*u));
         }
         if cells {

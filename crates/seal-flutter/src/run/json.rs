@@ -225,7 +225,7 @@ impl<'a> RunJson<'a> {
     /// The document of `run` on `case`, its decision with what the run has
     /// `beside` the nominal point.
     pub fn new(case: &'a Case, run: &RunResult, beside: &crate::decision::Beside) -> Self {
-        let seal = &case.seal;
+        let seal = case.seal();
         let multi = seal.fins() > 2;
         let (ratios, choked) = (seal.fin_ratios(), seal.choked());
         let n = seal.fins();
@@ -248,9 +248,9 @@ impl<'a> RunJson<'a> {
             inlet_choked: choked[0],
             exit_choked: choked[n - 1],
             choked_fins: multi.then(|| (1..=n).filter(|&j| choked[j - 1]).collect()),
-            cavity_swirl: case.swirl.clone(),
-            cavity_swirl_stationary: case.swirl_stationary.clone(),
-            fin_gaps: match &case.drawing {
+            cavity_swirl: case.swirl().to_vec(),
+            cavity_swirl_stationary: case.swirl_stationary().map(<[f64]>::to_vec),
+            fin_gaps: match case.drawing() {
                 Some(d) => d
                     .fins
                     .iter()
@@ -285,15 +285,15 @@ impl<'a> RunJson<'a> {
         };
         let modes = run.modes.iter().enumerate().map(|(i, r)| mode_json(case, i, r)).collect();
         RunJson {
-            case: &case.source,
+            case: case.source(),
             model: ModelJson {
                 barotropy: run.barotropy.name(),
-                exit_temperature: case.options.exit_temperature,
-                throughflow_momentum: case.options.throughflow_momentum,
+                exit_temperature: case.options().exit_temperature,
+                throughflow_momentum: case.options().throughflow_momentum,
             },
             steady,
             modes,
-            warnings: &case.warnings,
+            warnings: case.warnings(),
             stability: (!run.modes.is_empty()).then(|| crate::decision::Decision::of(case, run, None).beside(beside)),
         }
     }
@@ -302,8 +302,8 @@ impl<'a> RunJson<'a> {
 /// The JSON entry of mode `i` of `case`, whose row is `r`.
 pub(super) fn mode_json(case: &Case, i: usize, r: &super::ModeRow) -> ModeJson {
     let motion = || -> Option<MotionJson> {
-        let mo = case.motions.get(i).copied().flatten()?;
-        let seal_linear::Shape::General(shape) = case.modes.get(i)?.shape() else { return None };
+        let mo = *case.modes().get(i)?.motion()?;
+        let seal_linear::Shape::General(shape) = case.modes().get(i)?.mode().shape() else { return None };
         Some(MotionJson {
             axial: mo.axial,
             radial: mo.radial,
@@ -313,7 +313,7 @@ pub(super) fn mode_json(case: &Case, i: usize, r: &super::ModeRow) -> ModeJson {
             area_change: shape.area_change().iter().map(|z| z.re).collect(),
         })
     };
-    let per_cavity = case.seal.fins() > 2 || r.general_shape;
+    let per_cavity = case.seal().fins() > 2 || r.general_shape;
     ModeJson {
         nd: r.nd,
         st: r.st,

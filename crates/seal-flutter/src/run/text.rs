@@ -57,7 +57,7 @@ pub fn carry_over_text(d: &seal_flow::discharge::Drawing) -> String {
 /// The honeycomb block of `run`'s text (docs/theory.md §15), when the land
 /// has cells.
 fn honeycomb_text(o: &mut String, case: &Case) {
-    let g = case.seal.geometry();
+    let g = case.seal().geometry();
     let Some(h) = g.honeycomb() else { return };
     let list = |v: &[f64], d: usize| v.iter().map(|x| digits(*x, d)).collect::<Vec<_>>().join(", ");
     let ratios: Vec<f64> = (0..g.cavities()).map(|c| g.cell_ratio(c)).collect();
@@ -98,18 +98,17 @@ pub fn motion_text(mo: &seal_linear::Motion) -> String {
 /// the chord rule gives (docs/theory.md §14), one block per distinct motion.
 fn motion_shapes(o: &mut String, case: &Case) {
     let mut seen: Vec<seal_linear::Motion> = Vec::new();
-    for (mode, motion) in case.modes.iter().zip(&case.motions) {
-        let (Some(mo), seal_linear::Shape::General(shape)) = (motion, mode.shape()) else { continue };
+    for cm in case.modes() {
+        let (Some(mo), seal_linear::Shape::General(shape)) = (cm.motion(), cm.mode().shape()) else { continue };
         if seen.contains(mo) {
             continue;
         }
         seen.push(*mo);
         let nds: Vec<String> = case
-            .modes
+            .modes()
             .iter()
-            .zip(&case.motions)
-            .filter(|(_, m)| m.as_ref() == Some(mo))
-            .map(|(m, _)| m.nodal_diameter().to_string())
+            .filter(|m| m.motion() == Some(mo))
+            .map(|m| m.mode().nodal_diameter().to_string())
             .collect();
         *o += &wrap(&format!(
             "\nrigid motion of the fin carrier (docs/theory.md section 14), ND {}: per unit modal amplitude",
@@ -145,12 +144,12 @@ pub const TEXT_COLUMNS: usize = 100;
 /// decision.
 pub fn to_text_beside(case: &Case, run: &RunResult, cv: &RunResult, beside: &crate::decision::Beside) -> String {
     let mut o = String::new();
-    let _ = writeln!(o, "seal-flutter run: {}", case.source);
+    let _ = writeln!(o, "seal-flutter run: {}", case.source());
     o += &wrap(&format!(
         "model: {} (exit temperature {}, through-flow momentum {}); compared with cv (isentropic Corral-Vega)",
         run.barotropy.name(),
-        on(case.options.exit_temperature),
-        on(case.options.throughflow_momentum),
+        on(case.options().exit_temperature),
+        on(case.options().throughflow_momentum),
     ));
     let decision = crate::decision::Decision::of(case, run, Some(cv)).beside(beside);
     o.push('\n');
@@ -168,8 +167,8 @@ pub fn to_text_beside(case: &Case, run: &RunResult, cv: &RunResult, beside: &cra
     drawing_text(&mut o, case);
     stepped_text(&mut o, case);
     honeycomb_text(&mut o, case);
-    if let Some(normals) = case.seal.geometry().land_normals() {
-        let side = case.seal.geometry().land().name();
+    if let Some(normals) = case.seal().geometry().land_normals() {
+        let side = case.seal().geometry().land().name();
         o += &wrap(&format!(
             "\nland normals [n_z, n_r] per fin, absolute (docs/theory.md section 14; the land {side} the tips)"
         ));
@@ -182,7 +181,7 @@ pub fn to_text_beside(case: &Case, run: &RunResult, cv: &RunResult, beside: &cra
     swirl_text(&mut o, case, run);
     modes_text(&mut o, run, cv);
     damping_text(&mut o, run);
-    if case.seal.fins() > 2 || run.modes.iter().any(|r| r.general_shape) {
+    if case.seal().fins() > 2 || run.modes.iter().any(|r| r.general_shape) {
         let _ = writeln!(o, "\nwork per cavity ({}), J", run.barotropy.name());
         for r in &run.modes {
             let cells: Vec<String> = r.cavity_work.iter().map(|w| format!("{w:+.4e}")).collect();
@@ -202,7 +201,7 @@ pub fn to_text_beside(case: &Case, run: &RunResult, cv: &RunResult, beside: &cra
             }
         ));
     }
-    for w in &case.warnings {
+    for w in case.warnings() {
         o += &wrap(&format!("warning: {w}"));
     }
     o
@@ -259,8 +258,8 @@ fn six(x: f64) -> String {
 /// The steady state: the operating point, the fins' ratios, the cavities'
 /// pressures and h′, the leakage (docs/theory.md section 1 or 8).
 fn steady_text(o: &mut String, case: &Case) {
-    let op = case.seal.operating();
-    let section = if case.seal.fins() == 2 { "1" } else { "8" };
+    let op = case.seal().operating();
+    let section = if case.seal().fins() == 2 { "1" } else { "8" };
     let _ = writeln!(o, "\nsteady state (docs/theory.md section {section})");
     row(o, "supply total pressure p0", six(op.p0 * 1e-3), "kPa");
     row(o, "exit static pressure pe", six(op.pe * 1e-3), "kPa");
@@ -268,9 +267,9 @@ fn steady_text(o: &mut String, case: &Case) {
     row(o, "pressure ratio pi_T = p0/pe", six(op.pi_t()), "-");
     // One cavity (two fins, whether or not the closed form solves them):
     // the paper's steady state by name; more: a row per cavity.
-    match case.seal.cavities() {
+    match case.seal().cavities() {
         1 => {
-            let seal = &case.seal;
+            let seal = case.seal();
             let (ratios, choked) = (seal.fin_ratios(), seal.choked());
             row(o, "inlet fin ratio pi_s = p0/pc", six(ratios[0]), "-");
             row(o, "exit fin ratio pi_c = pc/pe", six(ratios[1]), "-");
@@ -289,7 +288,7 @@ fn steady_text(o: &mut String, case: &Case) {
             row(o, "choked fins", choked.to_owned(), "");
         }
         _ => {
-            let (seal, st) = (&case.seal, case.seal.state());
+            let (seal, st) = (case.seal(), case.seal().state());
             let n = st.fins();
             row(o, "fins", n.to_string(), "");
             row(o, "cavity sound speed a_c", six(seal.a_c()), "m/s");
@@ -317,7 +316,7 @@ fn steady_text(o: &mut String, case: &Case) {
 /// The effective gaps from the drawing (docs/theory.md section 13), lengths
 /// in mm.
 fn drawing_text(o: &mut String, case: &Case) {
-    let Some(d) = &case.drawing else { return };
+    let Some(d) = &case.drawing() else { return };
     let _ =
         writeln!(o, "\neffective gaps from the drawing (docs/theory.md section 13): H = C_d mu c, dH = kappa (H/c) dc");
     let _ = writeln!(
@@ -351,41 +350,41 @@ fn drawing_text(o: &mut String, case: &Case) {
 
 /// The radii of a stepped seal (docs/theory.md section 14), in mm.
 fn stepped_text(o: &mut String, case: &Case) {
-    if !case.seal.is_stepped() {
+    if !case.seal().is_stepped() {
         return;
     }
     let _ = writeln!(o, "\nstepped seal (docs/theory.md section 14): flows 2 pi R_j H_j, volumes 2 pi Rbar_k A_k");
     let mm = |v: &[f64]| v.iter().map(|x| crate::output::sig(x * 1e3, 6)).collect::<Vec<_>>();
-    *o += &list_lines(&format!("  {:<30} ", "tip radii R_j (mm)"), &commas(mm(case.seal.tip_radii())), " ");
+    *o += &list_lines(&format!("  {:<30} ", "tip radii R_j (mm)"), &commas(mm(case.seal().tip_radii())), " ");
     *o += &list_lines(
         &format!("  {:<30} ", "cavity mean radii Rbar_k (mm)"),
-        &commas(mm(&case.seal.cavity_radii())),
+        &commas(mm(&case.seal().cavity_radii())),
         " ",
     );
     let _ = writeln!(
         o,
         "  {:<30} {} mm (the mean tip radius)",
         "St and k quoted at R",
-        crate::output::sig(case.seal.radius() * 1e3, 6)
+        crate::output::sig(case.seal().radius() * 1e3, 6)
     );
 }
 
 /// The mode and its groups (docs/theory.md sections 2, 10).
 fn groups_text(o: &mut String, case: &Case, run: &RunResult) {
-    let (Some(first), Some(m)) = (run.modes.first(), case.modes.first()) else { return };
+    let (Some(first), Some(m)) = (run.modes.first(), case.modes().first()) else { return };
     let _ = writeln!(o, "\nmode and groups (docs/theory.md sections 2, 10)");
-    let freqs: std::collections::BTreeSet<u64> = case.modes.iter().map(|m| m.frequency().to_bits()).collect();
+    let freqs: std::collections::BTreeSet<u64> = case.modes().iter().map(|m| m.mode().frequency().to_bits()).collect();
     if freqs.len() == 1 {
-        row(o, "frequency", six(m.frequency()), "Hz");
+        row(o, "frequency", six(m.mode().frequency()), "Hz");
     } else {
         row(o, "frequencies", freqs.len().to_string(), "(one per mode, in the table)");
     }
     // A rotation from the drawing is solved as its κ-scaled shape (§13).
-    let centre = case.torsion_centres.first().copied().flatten();
+    let centre = case.modes().first().and_then(|m| m.given_torsion_centre());
     match centre {
         Some(r) => {
-            row(o, "torsion centre r", six(r * 1e3), &format!("mm (r/L = {})", digits(r / case.seal.pitch(), 4)));
-            if m.torsion_centre().is_none() {
+            row(o, "torsion centre r", six(r * 1e3), &format!("mm (r/L = {})", digits(r / case.seal().pitch(), 4)));
+            if m.mode().torsion_centre().is_none() {
                 *o += &crate::output::wrap(
                     &format!(
                         "{:<30} the rotation's clearance changes times dH/dc (docs/theory.md section 13)",
@@ -400,10 +399,10 @@ fn groups_text(o: &mut String, case: &Case, run: &RunResult) {
             let _ = writeln!(o, "  {:<30} general (gap and area changes per unit amplitude)", "mode shape");
         }
     }
-    row(o, "amplitude", crate::output::sig(m.amplitude(), 4), if centre.is_some() { "rad" } else { "(modal)" });
+    row(o, "amplitude", crate::output::sig(m.mode().amplitude(), 4), if centre.is_some() { "rad" } else { "(modal)" });
     match first.groups {
-        Some(gr) if m.torsion_centre().is_some() => {
-            let h = case.seal.h_primes()[0];
+        Some(gr) if m.mode().torsion_centre().is_some() => {
+            let h = case.seal().h_primes()[0];
             row(o, "Omega (Eq. 14)", six(gr.omega), "");
             row(o, "Omega~ = Omega/h'", six(gr.omega / h), "");
             row(o, "F_a (gap forcing)", six(gr.f_a), "per rad");
@@ -422,11 +421,11 @@ fn groups_text(o: &mut String, case: &Case, run: &RunResult) {
 /// section 9).
 fn swirl_text(o: &mut String, case: &Case, run: &RunResult) {
     let scanned = run.modes.iter().any(|r| r.critical_swirl.is_some());
-    let swirls = case.swirl.iter().any(|&u| u != 0.0);
+    let swirls = case.swirl().iter().any(|&u| u != 0.0);
     if !scanned && !swirls && run.modes.iter().any(|r| r.nd != 0) {
         *o += &wrap(&format!(
             "\ncritical uniform swirl: not scanned ({} cavities x {} modes; the scan runs up to {CRITICAL_SWIRL_MAX_CAVITIES} cavities and {CRITICAL_SWIRL_BUDGET} cavities x modes): map --case FILE --swirl-range A:B maps W over the swirl",
-            case.seal.cavities(),
+            case.seal().cavities(),
             run.modes.len()
         ));
     }
@@ -435,8 +434,8 @@ fn swirl_text(o: &mut String, case: &Case, run: &RunResult) {
     }
     let _ = writeln!(o, "\ncavity swirl (docs/theory.md section 9), m/s per cavity, + toward +z");
     let four = |v: &[f64]| v.iter().map(|u| digits(*u, 4)).collect::<Vec<_>>();
-    *o += &list_lines(&format!("  {:<30} ", "relative to the vibrating part"), &commas(four(&case.swirl)), " ");
-    if let Some(st) = &case.swirl_stationary {
+    *o += &list_lines(&format!("  {:<30} ", "relative to the vibrating part"), &commas(four(case.swirl())), " ");
+    if let Some(st) = &case.swirl_stationary() {
         *o += &list_lines(&format!("  {:<30} ", "stationary frame (estimated)"), &commas(four(st)), " ");
     }
     let _ = writeln!(o, "  {:>4} {:>10}  omega_f/omega per cavity; critical uniform swirl (m/s)", "ND", "f (Hz)");

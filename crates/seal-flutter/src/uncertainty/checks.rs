@@ -29,7 +29,7 @@ pub(super) fn centre_radius_acts(
     let err = |m: String| UserError::new(format!("{source}: [uncertainty] {m}"));
     let nominal_case = case;
     if inputs.contains(&Input::TorsionCentreRadius) {
-        let stepped = nominal_case.seal.geometry().rotation_needs_centre_radius();
+        let stepped = nominal_case.seal().geometry().rotation_needs_centre_radius();
         let rotations = file.mode.is_some()
             || file.modes.as_ref().is_some_and(|list| {
                 list.iter().any(|e| e.torsion_centre.is_some() || e.motion.is_some_and(|m| m.rotation != 0.0))

@@ -44,6 +44,23 @@ impl MultiWorkspace {
 }
 
 impl Labyrinth {
+    /// σ = ND a_c/(ωR) = 1/St at the reference radius R (Eq. 15; 0 at
+    /// ND 0): the one place the block solve and the case's checks form it.
+    #[inline]
+    fn sigma(&self, mode: &Mode) -> f64 {
+        let nd = f64::from(mode.nodal_diameter());
+        if mode.nodal_diameter() == 0 { 0.0 } else { nd * self.steady.a_c / (mode.omega() * self.geometry.radius()) }
+    }
+
+    /// St = ωR/(ND a_c) of `mode` at the reference radius R (Eq. 15),
+    /// signed like ND, as the block solve's result gives it; `None` at ND 0.
+    /// (The two-fin closed form gives the paper's group of the same name,
+    /// equal to rounding.)
+    pub fn strouhal(&self, mode: &Mode) -> Option<f64> {
+        let sigma = self.sigma(mode);
+        (sigma != 0.0).then(|| 1.0 / sigma)
+    }
+
     /// Evaluates `mode` with a fresh workspace.
     ///
     /// # Errors
@@ -58,14 +75,14 @@ impl Labyrinth {
     }
 
     /// Fills the per-fin and per-cavity inputs of `mode` with the cavities
-    /// swirling at `swirl` (m/s, one per cavity); returns σ at the
-    /// reference radius R (σ_k = σ R/R̄_k per cavity, docs/theory.md §14).
-    fn prepare(&self, ws: &mut Inputs, mode: &Mode, swirl: &[f64]) -> Result<f64, LinearError> {
+    /// swirling at `swirl` (m/s, one per cavity); σ_k = σ R/R̄_k per cavity
+    /// from σ at the reference radius R (docs/theory.md §14).
+    fn prepare(&self, ws: &mut Inputs, mode: &Mode, swirl: &[f64]) -> Result<(), LinearError> {
         let geo = &self.geometry;
         let nc = geo.cavities();
         let w = mode.omega();
         let nd = f64::from(mode.nodal_diameter());
-        let sigma = if mode.nodal_diameter() == 0 { 0.0 } else { nd * self.steady.a_c / (w * geo.radius()) };
+        let sigma = self.sigma(mode);
         ws.omega.clear();
         ws.omega.extend((0..nc).map(|c| self.omega_of(c, w)));
         // The Doppler ratio ω_f,k/ω = 1 − ND U_k/(ω R̄_k) and σ_k (§9, §14).
@@ -106,7 +123,7 @@ impl Labyrinth {
                 ws.fv.extend(shape.area_change().iter().zip(geo.heights()).map(|(d, s)| d / (s * geo.pitch())));
             }
         }
-        Ok(sigma)
+        Ok(())
     }
 
     /// The fast path's check of what `prepare` refuses: a land speed that
@@ -223,10 +240,10 @@ impl Labyrinth {
         options: Options,
         swirl: &[f64],
     ) -> Result<LabyrinthResult, LinearError> {
-        let sigma = self.prepare(&mut ws.inputs, mode, swirl)?;
+        self.prepare(&mut ws.inputs, mode, swirl)?;
         let rows = self.rows(&ws.inputs, barotropy, options);
         let residual = crate::rows::solve(&rows, &mut ws.store, &mut ws.x)?;
-        self.result(&ws.inputs, mode, barotropy, sigma, &ws.x, residual)
+        self.result(&ws.inputs, mode, barotropy, &ws.x, residual)
     }
 
     /// The same evaluation by a dense faer LU of the whole system (O(N³)):
@@ -241,9 +258,9 @@ impl Labyrinth {
         options: Options,
     ) -> Result<LabyrinthResult, LinearError> {
         let mut inputs = Inputs::default();
-        let sigma = self.prepare(&mut inputs, mode, &self.swirl)?;
+        self.prepare(&mut inputs, mode, &self.swirl)?;
         let (x, residual) = crate::rows::solve_dense(&self.rows(&inputs, barotropy, options))?;
-        self.result(&inputs, mode, barotropy, sigma, &x, residual)
+        self.result(&inputs, mode, barotropy, &x, residual)
     }
 
     /// δA_k of cavity `c` (0-based) per unit modal amplitude: L(r − ξ̄_k)
@@ -271,7 +288,6 @@ impl Labyrinth {
         ws: &Inputs,
         mode: &Mode,
         barotropy: Barotropy,
-        sigma: f64,
         x: &[[c64; 3]],
         residual: f64,
     ) -> Result<LabyrinthResult, LinearError> {
@@ -302,7 +318,7 @@ impl Labyrinth {
             barotropy,
             omega: ws.omega.clone(),
             doppler: ws.doppler.clone(),
-            st: (sigma != 0.0).then(|| 1.0 / sigma),
+            st: self.strouhal(mode),
             groups: None,
             p_hat_c: None,
             w_tilde: None,
