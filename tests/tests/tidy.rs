@@ -239,7 +239,6 @@ const LONG_FILES: &[(&str, usize)] = &[
     ("crates/seal-flutter-py/src/lib.rs", 771),
     ("crates/seal-flutter/src/case/schema.rs", 697),
     ("crates/seal-transient/src/wave.rs", 647),
-    ("crates/seal-flow/src/discharge.rs", 629),
 ];
 const LONG_FNS: &[(&str, &str, usize)] = &[
     ("crates/seal-paper/src/reference.rs", "generate", 349),

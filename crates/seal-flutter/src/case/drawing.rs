@@ -77,8 +77,7 @@ impl CaseFile {
                     ))
                 })?),
             };
-            let model =
-                DischargeModel::from_name(section.model.name(), cd).map_err(|m| err(format!("[discharge] {m}")))?;
+            let model = DischargeModel::of(section.model, cd).map_err(|m| err(format!("[discharge] {m}")))?;
             match (model, section.cd_scale) {
                 (m, None) => m,
                 (DischargeModel::Laby3, Some(k)) => DischargeModel::ScaledLaby3(k),

@@ -155,30 +155,9 @@ pub struct DischargeSection {
     pub kappa: Option<Vec<f64>>,
 }
 
-/// `[discharge] model`: how C_d is found (docs/theory.md §13).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Deserialize, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum DischargeKind {
-    /// The Laby3 polynomial in w/c (the default).
-    #[default]
-    Laby3,
-    /// Given values, `cd`.
-    Constant,
-    /// Measured gaps with their κ (docs/theory.md §16), as `calibrate`
-    /// writes them.
-    Calibrated,
-}
-
-impl DischargeKind {
-    /// The name as written in case files.
-    pub fn name(self) -> &'static str {
-        match self {
-            DischargeKind::Laby3 => "laby3",
-            DischargeKind::Constant => "constant",
-            DischargeKind::Calibrated => "calibrated",
-        }
-    }
-}
+/// `[discharge] model`: how C_d is found (docs/theory.md §13), read by
+/// serde straight into seal-flow's enum.
+pub use seal_flow::discharge::DischargeKind;
 
 /// One number or a list of numbers.
 #[derive(Debug, Clone, Serialize)]
