@@ -36,7 +36,7 @@
 
 use crate::error::{UserError, param_message};
 use seal_flow::{FlowError, Gas, OperatingPoint};
-use seal_linear::{Barotropy, Labyrinth, LinearError, Mode, Motion, MultiGeometry, Options};
+use seal_linear::{Barotropy, Labyrinth, LinearError, Motion, MultiGeometry, Options};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -62,9 +62,9 @@ pub use schema::*;
 /// and with its text as read.
 pub type InputFiles = Vec<(String, Arc<str>)>;
 
-/// What [`CaseFile::modes_of`] reads: the modes, the rigid motion each was
-/// made from, and the files it read.
-type ModesRead = (Vec<Mode>, Vec<Option<Motion>>, InputFiles);
+/// What [`CaseFile::modes_of`] reads: the modes (each with the rigid
+/// motion it was made from), and the files it read.
+type ModesRead = (Vec<CaseMode>, InputFiles);
 
 /// A validated case: the seal with its steady state, the modes and the model.
 #[derive(Debug, Clone)]
@@ -402,29 +402,21 @@ impl CaseFile {
         let machine_swirl = origin.as_ref().map_or(self.swirl.as_ref(), |o| o.swirl.as_ref());
         let kinematics = crate::honeycomb::with_cells(self.honeycomb.as_ref(), machine_swirl, kinematics, source)?;
         let base_dir = Path::new(source).parent().map(Path::to_path_buf).unwrap_or_default();
-        let (mut modes, motions, input_files) = self.modes_of(source, &base_dir, &kinematics)?;
+        let (mut modes, input_files) = self.modes_of(source, &base_dir, &kinematics)?;
         let seal = Labyrinth::new(gas, operating, kinematics).map_err(|e| field("operating", e))?;
         let options = Options {
             exit_temperature: self.model.exit_temperature,
             throughflow_momentum: self.model.throughflow_momentum,
         };
-        let structural_damping = self.structural_dampings(source, &modes)?;
-        let torsion_centres: Vec<Option<f64>> = modes.iter().map(Mode::torsion_centre).collect();
-        let rotations = torsion_centres.iter().all(Option::is_some);
+        self.structural_dampings(source, &mut modes)?;
+        let rotations = modes.iter().all(|m| m.given_torsion_centre().is_some());
         if let Some(d) = &drawing {
-            modes = from_drawing_modes(&modes, &d.fins, &seal.fin_positions(), g.pitch, source)?;
+            from_drawing_modes(&mut modes, &d.fins, &seal.fin_positions(), g.pitch, source)?;
         }
         let clearances: Option<Vec<f64>> = drawing.as_ref().map(|d| d.fins.iter().map(|f| f.clearance).collect());
         let (swirl, swirl_stationary) =
             crate::swirl::of_case(self.swirl.as_ref(), &seal, clearances.as_deref(), source)?;
         let seal = seal.with_swirl(swirl.clone()).map_err(|e| field("swirl", e))?;
-        let modes = modes
-            .into_iter()
-            .zip(structural_damping)
-            .zip(torsion_centres)
-            .zip(motions)
-            .map(|(((m, zeta), centre), motion)| CaseMode::new(m, zeta, centre, motion))
-            .collect();
         let mut case = Case {
             source: source.to_owned(),
             seal,

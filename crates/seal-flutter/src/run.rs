@@ -177,7 +177,7 @@ pub enum StreamFormat {
 /// Output [`stream`] holds back before writing any: while the whole
 /// output fits, every mode is solved once and nothing is written until all
 /// have solved.
-pub const STREAM_HOLD: usize = 4 << 20;
+pub const STREAM_HOLD: usize = 2 << 20;
 
 /// The text of [`stream`], held until it exceeds `limit` bytes
 /// ([`STREAM_HOLD`]). There, before the first byte goes out, the modes not
@@ -186,35 +186,43 @@ pub const STREAM_HOLD: usize = 4 << 20;
 /// are formed.
 struct Held<'a> {
     out: &'a mut dyn std::io::Write,
-    text: Option<String>,
+    /// The pieces held (kept apart: no copy as they grow) and their bytes;
+    /// `None` once written.
+    pieces: Option<(Vec<String>, usize)>,
     limit: usize,
 }
 
 impl<'a> Held<'a> {
     fn new(out: &'a mut dyn std::io::Write, limit: usize) -> Self {
-        Held { out, text: Some(String::new()), limit }
+        Held { out, pieces: Some((Vec::new(), 0)), limit }
     }
 
     /// Appends `text`; `check_rest` checks the modes after it, called
     /// once, before the held text is first written.
-    fn push(&mut self, text: &str, check_rest: impl FnOnce() -> Result<(), UserError>) -> Result<(), UserError> {
-        match &mut self.text {
-            Some(held) => {
-                held.push_str(text);
-                if held.len() > self.limit {
+    fn push(&mut self, text: String, check_rest: impl FnOnce() -> Result<(), UserError>) -> Result<(), UserError> {
+        match &mut self.pieces {
+            Some((held, bytes)) => {
+                *bytes += text.len();
+                held.push(text);
+                if *bytes > self.limit {
                     check_rest()?;
-                    crate::output::emit(self.out, held)?;
-                    self.text = None;
+                    for piece in held.iter() {
+                        crate::output::emit(self.out, piece)?;
+                    }
+                    self.pieces = None;
                 }
                 Ok(())
             }
-            None => crate::output::emit(self.out, text),
+            None => crate::output::emit(self.out, &text),
         }
     }
 
     /// Writes what is still held.
     fn finish(self) -> Result<(), UserError> {
-        self.text.map_or(Ok(()), |held| crate::output::emit(self.out, &held))
+        for piece in self.pieces.map(|(held, _)| held).unwrap_or_default() {
+            crate::output::emit(self.out, &piece)?;
+        }
+        Ok(())
     }
 }
 
@@ -241,14 +249,14 @@ pub fn stream(
     let blocks = (0..n).step_by(STREAM_BLOCK).map(|a| a..(a + STREAM_BLOCK).min(n));
     match format {
         StreamFormat::Csv => {
-            held.push(CSV_HEADER, rest(0))?;
+            held.push(CSV_HEADER.to_owned(), rest(0))?;
             for range in blocks {
                 let end = range.end;
                 let mut text = String::new();
                 for r in &evaluate_range(case, barotropy, false, range)? {
                     csv_row(&mut text, r);
                 }
-                held.push(&text, rest(end))?;
+                held.push(text, rest(end))?;
             }
         }
         StreamFormat::Json(extras, beside) => {
@@ -263,7 +271,7 @@ pub fn stream(
             let (head, _) = text
                 .split_once("\"modes\": []")
                 .ok_or_else(|| UserError::new("internal: the JSON document has no modes key"))?;
-            held.push(&format!("{head}\"modes\": [\n"), rest(0))?;
+            held.push(format!("{head}\"modes\": [\n"), rest(0))?;
             // The decision follows the modes (its key sorts after theirs),
             // built as they pass.
             let mut decision = crate::decision::Builder::new(case);
@@ -286,7 +294,7 @@ pub fn stream(
                         text.push_str(line);
                     }
                 }
-                held.push(&text, rest(end))?;
+                held.push(text, rest(end))?;
             }
             if !case.modes().is_empty() {
                 doc["stability"] = serde_json::to_value(decision.finish().beside(beside))
@@ -297,7 +305,7 @@ pub fn stream(
                 .split_once("\"modes\": []")
                 .map(|(_, t)| t)
                 .ok_or_else(|| UserError::new("internal: the JSON document has no modes key"))?;
-            held.push(&format!("\n  ]{tail}"), rest(n))?;
+            held.push(format!("\n  ]{tail}"), rest(n))?;
         }
     }
     held.finish()
@@ -480,15 +488,15 @@ mod tests {
         // of the rest is never needed.
         let mut out = Vec::new();
         let mut held = Held::new(&mut out, 10);
-        held.push("abcd", || Err(UserError::new("not called"))).unwrap();
-        held.push("efgh", || Err(UserError::new("not called"))).unwrap();
+        held.push("abcd".into(), || Err(UserError::new("not called"))).unwrap();
+        held.push("efgh".into(), || Err(UserError::new("not called"))).unwrap();
         held.finish().unwrap();
         assert_eq!(out, b"abcdefgh");
         // Past the limit a failing check leaves the output empty.
         let mut out = Vec::new();
         let mut held = Held::new(&mut out, 10);
-        held.push("abcdef", || Ok(())).unwrap();
-        let e = held.push("ghijkl", || Err(UserError::new("ND 7 fails"))).unwrap_err();
+        held.push("abcdef".into(), || Ok(())).unwrap();
+        let e = held.push("ghijkl".into(), || Err(UserError::new("ND 7 fails"))).unwrap_err();
         assert!(e.to_string().contains("ND 7"), "{e}");
         assert!(out.is_empty());
         // Past the limit a passing check writes what is held, then every
@@ -496,13 +504,13 @@ mod tests {
         let mut out = Vec::new();
         let mut held = Held::new(&mut out, 10);
         let mut checks = 0;
-        held.push("abcdef", || Ok(())).unwrap();
-        held.push("ghijkl", || {
+        held.push("abcdef".into(), || Ok(())).unwrap();
+        held.push("ghijkl".into(), || {
             checks += 1;
             Ok(())
         })
         .unwrap();
-        held.push("mn", || Err(UserError::new("not called"))).unwrap();
+        held.push("mn".into(), || Err(UserError::new("not called"))).unwrap();
         held.finish().unwrap();
         assert_eq!((out.as_slice(), checks), (b"abcdefghijklmn".as_slice(), 1));
     }

@@ -127,9 +127,6 @@ impl Rows<'_> {
 /// Reusable storage of the block solve: O(N).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct BlockStore {
-    /// The structural coefficients of every cavity, kept by the structured
-    /// elimination for its residual.
-    coeffs: Vec<Coeffs>,
     y: Vec<[c64; 3]>,
     z: Vec<[c64; 3]>,
 }
@@ -198,10 +195,10 @@ fn lower_vec(l: &[[c64; 3]; 3], v: &[c64; 3]) -> [c64; 3] {
 /// the normwise backward error. The cavities are eliminated by their
 /// structure, certified once on the way ([`certificate`]: the bound c u ρ of
 /// the summary solve, returned as the backward error, no second pass over
-/// the rows); where the certificate fails, the residual of the structured
-/// elimination is measured ([`eliminate_structured`]); where that meets a
-/// zero pivot or fails the backward-error check, the whole system is solved
-/// again with partial pivoting in every 3×3 block.
+/// the rows); where the bound exceeds [`RESIDUAL_TOL`], the residual of that
+/// same solution is measured ([`residual_structured`]); where a pivot
+/// vanishes or the residual fails too, the whole system is solved again
+/// with partial pivoting in every 3×3 block.
 ///
 /// # Errors
 /// [`LinearError::Singular`] on a zero pivot, a non-finite solution or a
@@ -211,13 +208,14 @@ pub(crate) fn solve(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3
     // and in the residual) rather than stored: O(1) memory beyond y, z, x.
     let blocks = |c: usize| rows.block(c);
     let nc = rows.cavities();
-    if let Some(bound) = certificate::eliminate_certified(rows, store, x) {
-        return Ok(bound);
-    }
-    if let Some(norms) = eliminate_structured(rows, store, x)
-        && let Ok(res) = residual_structured(store, x, norms)
-    {
-        return Ok(res);
+    match certificate::eliminate_certified(rows, store, x) {
+        Some(bound) if bound <= RESIDUAL_TOL => return Ok(bound),
+        Some(_) => {
+            if let Ok(res) = residual_structured(rows, x) {
+                return Ok(res);
+            }
+        }
+        None => {}
     }
     if !eliminate(nc, blocks, store, x) {
         return Err(LinearError::Singular { residual: f64::INFINITY });
@@ -356,45 +354,18 @@ fn step<const EXIT: bool, const EXCH: bool>(k: &Coeffs, yp: &[c64; 3], zp: &[c64
     Some(Step { y, z, d10, d20, i11, i22, is, a1, a2, schur })
 }
 
-/// The forward elimination of [`eliminate`] without pivoting, written on the
-/// rows' own coefficients (docs/theory.md §8–§10, the rows of this module's
-/// documentation) rather than on assembled blocks: the energy row holds P
-/// and Rh only and the momentum row P and V only, so Rh and V follow from P
-/// and the mass row's Schur complement gives P; real coefficients multiply
-/// as reals. `false` where one of these pivots vanishes (the frozen wave
-/// without the through-flow exchange has a zero V pivot): the caller then
-/// pivots. The result is checked by the same backward error as every solve.
-///
-/// Returns ‖A‖∞ and ‖b‖∞ (|z| as |Re z| + |Im z|) for the residual.
-fn eliminate_structured(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3]>) -> Option<(f64, f64)> {
-    let nc = rows.cavities();
-    store.y.clear();
-    store.z.clear();
-    store.coeffs.clear();
-    let (mut a_norm, mut b_norm) = (0.0f64, 0.0f64);
-    // y and z of the cavity upstream (zero above the first: L_1 = 0).
-    let (mut yp, mut zp) = ([ZERO; 3], [ZERO; 3]);
-    for c in 0..nc {
+/// The normwise backward error ‖A x − b‖∞/(‖A‖∞ ‖x‖∞ + ‖b‖∞) of `x` on
+/// the rows' own coefficients ([`Rows::coeffs`], formed again here rather
+/// than kept): the check of a structured solution the certificate does not
+/// vouch for.
+fn residual_structured(rows: &Rows<'_>, x: &[[c64; 3]]) -> Result<f64, LinearError> {
+    let nc = x.len();
+    let (mut rn, mut xn, mut a_norm, mut b_norm) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let mut prev = [ZERO; 3];
+    for (c, xc) in x.iter().enumerate() {
         let (k, row_sums) = rows.coeffs(c);
         a_norm = a_norm.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
         b_norm = b_norm.max(abs1(k.b0));
-        store.coeffs.push(k);
-        let s = step::<true, true>(&k, &yp, &zp)?;
-        store.y.push(s.y);
-        store.z.push(s.z);
-        (yp, zp) = (s.y, s.z);
-    }
-    back_substitute(store, x);
-    Some((a_norm, b_norm))
-}
-
-/// The normwise backward error of the structured elimination's solution,
-/// from the coefficients it kept: as [`residual`], on the same rows.
-fn residual_structured(store: &BlockStore, x: &[[c64; 3]], (a_norm, b_norm): (f64, f64)) -> Result<f64, LinearError> {
-    let nc = x.len();
-    let (mut rn, mut xn) = (0.0f64, 0.0f64);
-    let mut prev = [ZERO; 3];
-    for (c, (k, xc)) in store.coeffs.iter().zip(x).enumerate() {
         for z in xc {
             if !(z.re.is_finite() && z.im.is_finite()) {
                 return Err(LinearError::Singular { residual: f64::INFINITY });

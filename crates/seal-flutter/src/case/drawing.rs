@@ -2,7 +2,7 @@
 //! clearances` and tip widths through `[discharge]`, the stepped
 //! carry-over default and the modes' gap changes δH = κ (H/c) δc.
 
-use super::{CaseFile, DischargeKind, FinsOn};
+use super::{CaseFile, CaseMode, DischargeKind, FinsOn};
 use crate::error::{UserError, param_message};
 use seal_flow::FlowError;
 use seal_linear::{GeneralShape, LinearError, Mode, Shape, c64};
@@ -217,14 +217,16 @@ pub fn drawn_mode(
 }
 
 pub(super) fn from_drawing_modes(
-    modes: &[Mode],
+    modes: &mut [CaseMode],
     fins: &[seal_flow::discharge::FinDischarge],
     positions: &[f64],
     pitch: f64,
     source: &str,
-) -> Result<Vec<Mode>, UserError> {
-    modes
-        .iter()
-        .map(|m| drawn_mode(m, fins, positions, pitch).map_err(|e| UserError::new(format!("{source}: {e}"))))
-        .collect()
+) -> Result<(), UserError> {
+    for m in modes {
+        let drawn =
+            drawn_mode(m.mode(), fins, positions, pitch).map_err(|e| UserError::new(format!("{source}: {e}")))?;
+        m.solved_as(drawn);
+    }
+    Ok(())
 }

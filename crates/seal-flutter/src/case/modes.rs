@@ -12,7 +12,7 @@ impl CaseFile {
     /// Each mode's structural damping ratio ζ_s, in the order
     /// [`CaseFile::modes_of`] makes the modes; checked ≥ 0 with a modal
     /// inertia or mass to turn it into a net damping.
-    pub(super) fn structural_dampings(&self, source: &str, modes: &[Mode]) -> Result<Vec<Option<f64>>, UserError> {
+    pub(super) fn structural_dampings(&self, source: &str, modes: &mut [CaseMode]) -> Result<(), UserError> {
         // Per mode its ζ_s and the [[modes]] entry it came from (0 for [mode]
         // and [fe]); the section's name is formed only for a message.
         let per_mode: Vec<(usize, Option<f64>)> = match (&self.mode, &self.modes, &self.fe) {
@@ -31,23 +31,26 @@ impl CaseFile {
             (None, None, Some(_)) => "[fe]".to_owned(),
             _ => String::new(),
         };
-        modes
-            .iter()
-            .zip(per_mode)
-            .map(|(m, (entry, zeta))| match zeta {
-                None => Ok(None),
-                Some(z) if !(z.is_finite() && z >= 0.0) => Err(UserError::new(format!(
-                    "{source}: {} structural_damping = {} is out of range: must be a finite damping ratio >= 0 (e.g. 0.002)",
-                    section(entry),
-                    seal_flow::param::show(z)
-                ))),
-                Some(_) if m.modal_inertia().is_none() => Err(UserError::new(format!(
-                    "{source}: {} structural_damping needs the modal inertia or mass (modal_inertia in [mode], modal_mass in [[modes]] and [fe]) to compare with the aerodynamic damping",
-                    section(entry)
-                ))),
-                Some(z) => Ok(Some(z)),
-            })
-            .collect()
+        for (m, (entry, zeta)) in modes.iter_mut().zip(per_mode) {
+            m.structural_damping = match zeta {
+                None => None,
+                Some(z) if !(z.is_finite() && z >= 0.0) => {
+                    return Err(UserError::new(format!(
+                        "{source}: {} structural_damping = {} is out of range: must be a finite damping ratio >= 0 (e.g. 0.002)",
+                        section(entry),
+                        seal_flow::param::show(z)
+                    )));
+                }
+                Some(_) if m.mode.modal_inertia().is_none() => {
+                    return Err(UserError::new(format!(
+                        "{source}: {} structural_damping needs the modal inertia or mass (modal_inertia in [mode], modal_mass in [[modes]] and [fe]) to compare with the aerodynamic damping",
+                        section(entry)
+                    )));
+                }
+                Some(z) => Some(z),
+            };
+        }
+        Ok(())
     }
 
     /// The modes of `[mode]`, `[[modes]]` or `[fe]` (exactly one of them),
@@ -85,7 +88,6 @@ impl CaseFile {
                 ))),
             }
         };
-        let mut motions = Vec::new();
         let lin = |section: &str, e: LinearError| match e.param() {
             Some(_) => err(UserError::from_library(&e, |name| format!("{section} {name}")).0),
             None => err(format!("{section}: {e}")),
@@ -107,8 +109,7 @@ impl CaseFile {
                             .rigid_shape(mo)
                             .and_then(|s| Mode::general(m.frequency, nd, s, m.amplitude, m.modal_inertia)),
                     };
-                    modes.push(mode.map_err(|e| lin("[mode]", e))?);
-                    motions.push(motion);
+                    modes.push(CaseMode::read(mode.map_err(|e| lin("[mode]", e))?, motion));
                 }
             }
             (None, Some(list), None) => {
@@ -209,8 +210,7 @@ impl CaseFile {
                             Shape::General(g) => Mode::general(e.frequency, nd, g.clone(), e.amplitude, e.modal_mass),
                         }
                         .map_err(|x| lin(&section, x))?;
-                        modes.push(mode);
-                        motions.push(motion);
+                        modes.push(CaseMode::read(mode, motion));
                     }
                 }
             }
@@ -221,8 +221,8 @@ impl CaseFile {
                 let csv_name = path.display().to_string();
                 for (nd, f, shape) in crate::fe::parse_modes_csv(&text, &csv_name, fins)? {
                     let nd = nd_of(&format!("{csv_name}: nd"), nd)?;
-                    modes.push(Mode::general(f, nd, shape, fe.amplitude, fe.modal_mass).map_err(|e| lin("[fe]", e))?);
-                    motions.push(None);
+                    let mode = Mode::general(f, nd, shape, fe.amplitude, fe.modal_mass).map_err(|e| lin("[fe]", e))?;
+                    modes.push(CaseMode::read(mode, None));
                 }
                 files.push((csv_name, Arc::from(text)));
             }
@@ -233,9 +233,9 @@ impl CaseFile {
         }
         // Duplicates by sorting (no hashing per case); the first one in the
         // file's order is then named by the ordered scan.
-        let any_duplicate = has_duplicates(&modes);
+        let any_duplicate = has_duplicates(modes.iter().map(CaseMode::mode));
         let mut seen = std::collections::HashSet::new();
-        for m in modes.iter().filter(|_| any_duplicate) {
+        for m in modes.iter().map(CaseMode::mode).filter(|_| any_duplicate) {
             if !seen.insert((m.nodal_diameter(), m.frequency().to_bits())) {
                 return Err(err(format!(
                     "duplicate mode: ND {} at {} Hz appears twice",
@@ -244,7 +244,7 @@ impl CaseFile {
                 )));
             }
         }
-        Ok((modes, motions, files))
+        Ok((modes, files))
     }
 }
 
@@ -280,16 +280,17 @@ pub struct CaseMode {
 }
 
 impl CaseMode {
-    /// `mode` with its damping ζ_s, the torsion centre it was given with
-    /// (kept where the mode is solved as a shape, as a rotation from the
-    /// drawing is) and the rigid motion it was made from.
-    pub(super) fn new(
-        mode: Mode,
-        structural_damping: Option<f64>,
-        torsion_centre: Option<f64>,
-        motion: Option<seal_linear::Motion>,
-    ) -> Self {
-        CaseMode { mode, structural_damping, torsion_centre, motion }
+    /// A mode as the case file gives it, made from `motion` where it is
+    /// one: its torsion centre its own, no damping yet
+    /// ([`CaseFile::structural_dampings`] sets it).
+    fn read(mode: Mode, motion: Option<seal_linear::Motion>) -> Self {
+        CaseMode { torsion_centre: mode.torsion_centre(), mode, structural_damping: None, motion }
+    }
+
+    /// The same mode solved as `mode` (a rotation from the drawing as its
+    /// κ-scaled shape), everything else kept.
+    pub(super) fn solved_as(&mut self, mode: Mode) {
+        self.mode = mode;
     }
 
     /// The mode as the solver takes it.

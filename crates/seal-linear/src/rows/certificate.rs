@@ -76,13 +76,13 @@ fn summarize_as<const EXIT: bool, const EXCH: bool>(
         scale += sk;
     })?;
     let finite = u.re.is_finite() && u.im.is_finite();
-    finite.then_some(Summary { sum: u, scale, bound })
+    (finite && bound <= RESIDUAL_TOL).then_some(Summary { sum: u, scale, bound })
 }
 
 /// The structured elimination forward, every cavity's [`Step`] handed to
 /// `each`, with the certificate of [`summarize`] accumulated on the way:
-/// the bound c u ρ on the normwise backward error, or `None` where a pivot
-/// vanishes or the bound is not finite or exceeds [`RESIDUAL_TOL`]. The
+/// the bound c u ρ on the normwise backward error (to be held to
+/// [`RESIDUAL_TOL`] by the caller), or `None` where a pivot vanishes. The
 /// summary folds W into `each`; the full solve keeps y and z.
 #[inline(always)]
 fn certified<const EXIT: bool, const EXCH: bool>(rows: &Rows<'_>, mut each: impl FnMut(usize, &Step)) -> Option<f64> {
@@ -122,13 +122,13 @@ fn certified<const EXIT: bool, const EXCH: bool>(rows: &Rows<'_>, mut each: impl
         (i11p, i22p, d10p, d20p, isp) = (abs1(s.i11), abs1(s.i22), d10, d20, abs1(s.is));
         pn = un;
     }
-    let bound = CERTIFICATE_C * UNIT_ROUNDOFF * (lu_norm / a_norm);
-    (bound <= RESIDUAL_TOL).then_some(bound)
+    Some(CERTIFICATE_C * UNIT_ROUNDOFF * (lu_norm / a_norm))
 }
 
 /// The full solve certified once: [`certified`] keeping every cavity's y
-/// and z, then the back substitution; the certificate's bound, or `None`
-/// (the caller measures the residual) where it fails or x is not finite.
+/// and z, then the back substitution; the certificate's bound (which the
+/// caller holds to [`RESIDUAL_TOL`], measuring the residual where it is
+/// larger), or `None` where a pivot vanishes or x is not finite.
 pub(super) fn eliminate_certified(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3]>) -> Option<f64> {
     match (rows.options.exit_temperature, rows.options.throughflow_momentum) {
         (false, false) => eliminate_as::<false, false>(rows, store, x),

@@ -1,6 +1,6 @@
 //! The block solve, its certificate and the dense LU against each other.
 
-use super::certificate::{CERTIFICATE_C, UNIT_ROUNDOFF, summarize};
+use super::certificate::{CERTIFICATE_C, UNIT_ROUNDOFF, eliminate_certified, summarize};
 use super::*;
 use proptest::prelude::*;
 
@@ -130,11 +130,13 @@ proptest! {
         let pair = |k: usize| (weight(k), 0.0);
         let mut store = BlockStore::default();
         let mut x = Vec::new();
-        if let (Some(s), Some(norms)) = (summarize(&r, pair), eliminate_structured(&r, &mut store, &mut x)) {
+        if let (Some(s), Some(bound)) = (summarize(&r, pair), eliminate_certified(&r, &mut store, &mut x)) {
+            // The full solve is the same elimination: the same bound.
+            prop_assert_eq!(bound, s.bound);
             let full: c64 = x.iter().enumerate().map(|(k, xk)| weight(k) * xk[0]).sum();
             let mag: f64 = x.iter().enumerate().map(|(k, xk)| abs1(weight(k)) * abs1(xk[0])).sum();
             prop_assert!(abs1(s.sum - full) <= 1e-13 * mag.max(f64::MIN_POSITIVE), "{:?} vs {full:?}", s.sum);
-            let res = residual_structured(&store, &x, norms).unwrap();
+            let res = residual_structured(&r, &x).unwrap();
             prop_assert!(res <= s.bound, "residual {res} above the certificate {}", s.bound);
         }
     }
@@ -159,6 +161,19 @@ fn frozen_and_nearly_frozen_waves_are_refused() {
     let r = rows(&c, Barotropy::HigherOrder, Options::default());
     assert!(dense_growth(&r) > 1e6);
     assert!(summarize(&r, |_| (c64::new(1.0, 0.0), 0.0)).is_none());
+    // The full solve's bound is as loose; it measures the residual of its
+    // solution instead (or pivots), and agrees with the dense LU.
+    let (mut store, mut x) = (BlockStore::default(), Vec::new());
+    let bound = eliminate_certified(&r, &mut store, &mut x).unwrap();
+    assert!(bound > RESIDUAL_TOL, "{bound}");
+    let res = solve(&r, &mut store, &mut x).unwrap();
+    assert!(res <= RESIDUAL_TOL && res < bound, "{res} vs {bound}");
+    let (dense, _) = solve_dense(&r).unwrap();
+    for (a, b) in x.iter().zip(&dense) {
+        for (p, q) in a.iter().zip(b) {
+            assert!(abs1(p - q) <= 1e-6 * abs1(*q).max(1.0), "{p} vs {q}");
+        }
+    }
     // With the exchange the V pivot is regular: the summary is certified.
     let ex = Options { exit_temperature: false, throughflow_momentum: true };
     c.doppler[1] = 0.0;
