@@ -79,8 +79,10 @@ impl Seal {
 }
 
 impl Labyrinth {
-    /// As [`Seal::critical_swirl`], with the same swirl in every cavity
-    /// (two fins at one radius: [`Seal::critical_swirl`] itself).
+    /// Every uniform cavity swirl U (m/s, relative to the vibrating part,
+    /// |U| ≤ 2a_c) at which the work per cycle of `mode` changes sign, the
+    /// same swirl in every cavity, sorted; empty for ND 0 (two fins at one
+    /// radius: by the closed form's own scan).
     ///
     /// # Errors
     /// A solve that fails at a scanned swirl.

@@ -1,4 +1,4 @@
-//! What the solve of one mode of a [`Labyrinth`](super::Labyrinth) gives:
+//! What the solve of one mode of a [`Labyrinth`](super::Labyrinth)(super::Labyrinth) gives:
 //! the full result and the summary.
 
 use crate::cavity::Barotropy;
@@ -8,7 +8,7 @@ use crate::verdict::Verdict;
 use faer::c64;
 use serde::Serialize;
 
-/// One mode of a [`Labyrinth`]: the same fields for every fin count; what
+/// One mode of a [`Labyrinth`](super::Labyrinth): the same fields for every fin count; what
 /// exists for two fins at one radius alone (the groups ẽh′, p̂_c, W̃) is an
 /// `Option`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -80,7 +80,7 @@ impl LabyrinthResult {
 }
 
 /// W, the verdict and ζ of one mode without its per-cavity solution
-/// ([`Labyrinth::summary_in`]).
+/// ([`Labyrinth::summary_in`](super::Labyrinth::summary_in)).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ModeSummary {
     /// Total work per cycle, J (W > 0 unstable).

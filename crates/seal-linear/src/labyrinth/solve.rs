@@ -152,7 +152,7 @@ impl Labyrinth {
     }
 
     /// Evaluates `mode` in a reusable workspace: two fins at one radius by
-    /// the closed-form fast path ([`Seal::evaluate`]: the 3×3 system of a
+    /// the paper's closed form (crate-private: the 3×3 system of a
     /// rigid rotation, the N = 2 rows of a general shape), any other seal
     /// by the O(N) block solve of the cavity rows (docs/theory.md §8).
     ///
