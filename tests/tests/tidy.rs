@@ -237,7 +237,6 @@ const MAX_FILE_LINES: usize = 600;
 const MAX_FN_LINES: usize = 120;
 const LONG_FILES: &[(&str, usize)] = &[
     ("crates/seal-flutter-py/src/lib.rs", 771),
-    ("crates/seal-flutter/src/case/schema.rs", 697),
     ("crates/seal-transient/src/wave.rs", 647),
 ];
 const LONG_FNS: &[(&str, &str, usize)] = &[
