@@ -1,6 +1,10 @@
 //! The discharge models and the drawing's effective gaps.
 
-use super::*;
+use super::{
+    CarryOver, DischargeKind, DischargeModel, Drawing, FinDischarge, from_drawing, laby3, laby3_fit_warning,
+    laby3_outside_fit,
+};
+use crate::error::FlowError;
 
 fn reference() -> Vec<FinDischarge> {
     let c = [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3];

@@ -1,7 +1,10 @@
 //! The block solve, its certificate and the dense LU against each other.
 
 use super::certificate::{CERTIFICATE_C, UNIT_ROUNDOFF, eliminate_certified, summarize};
-use super::*;
+use super::{BlockStore, Rows, ZERO, residual_structured, solve, solve_dense};
+use crate::cavity::{Barotropy, Options, abs1};
+use crate::solve::RESIDUAL_TOL;
+use faer::c64;
 use proptest::prelude::*;
 
 /// ρ = ‖|L||U|‖∞/‖A‖∞ of Gaussian elimination without pivoting on the
