@@ -317,11 +317,21 @@ pub fn stream(
 /// # Errors
 /// A one-line [`UserError`] naming the nodal diameter whose solve failed.
 fn check_modes(case: &Case, barotropy: Barotropy, range: std::ops::Range<usize>) -> Result<(), UserError> {
+    summaries_of(case, barotropy, range).try_for_each(|s| s.map(drop))
+}
+
+/// The summary solve of the modes `range` of `case`, one at a time in one
+/// workspace: what [`summaries`] collects and [`stream`]'s check drops.
+fn summaries_of(
+    case: &Case,
+    barotropy: Barotropy,
+    range: std::ops::Range<usize>,
+) -> impl Iterator<Item = Result<seal_linear::ModeSummary, UserError>> {
     let mut ws = seal_linear::MultiWorkspace::new();
-    for m in case.modes()[range].iter().map(CaseMode::mode) {
-        case.seal().summary_in(&mut ws, m, barotropy, case.options()).map_err(|e| mode_error(case, m, e))?;
-    }
-    Ok(())
+    case.modes()[range]
+        .iter()
+        .map(CaseMode::mode)
+        .map(move |m| case.seal().summary_in(&mut ws, m, barotropy, case.options()).map_err(|e| mode_error(case, m, e)))
 }
 
 /// The one-line error of a mode whose solve failed, naming it.
@@ -342,12 +352,7 @@ fn mode_error(case: &Case, m: &seal_linear::Mode, e: seal_linear::LinearError) -
 /// # Errors
 /// A one-line [`UserError`] naming the nodal diameter whose solve failed.
 pub fn summaries(case: &Case, barotropy: Barotropy) -> Result<Vec<seal_linear::ModeSummary>, UserError> {
-    let mut ws = seal_linear::MultiWorkspace::new();
-    case.modes()
-        .iter()
-        .map(CaseMode::mode)
-        .map(|m| case.seal().summary_in(&mut ws, m, barotropy, case.options()).map_err(|e| mode_error(case, m, e)))
-        .collect()
+    summaries_of(case, barotropy, 0..case.modes().len()).collect()
 }
 
 /// Above this many cavities `run` does not scan for the critical swirl (the
