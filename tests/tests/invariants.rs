@@ -204,29 +204,12 @@ fn circles(edges: &BTreeMap<String, BTreeSet<String>>) -> Vec<Vec<String>> {
     s.out
 }
 
-/// The import circles still standing, per crate (issue 40 breaks them): a
-/// ratchet, as the long files are. A circle not listed fails; a listed one
-/// that is gone must leave the list.
-///
-/// What holds this one together: the case checks its `[sweep]` and
-/// `[uncertainty]` sections at load with those modules' own checks, which
-/// take the case; `run`'s stream and JSON colour the modes by the decision,
-/// which reads the run's rows; the Monte Carlo's tornado follows the
-/// decision's least stable mode, and the decision reads the Monte Carlo.
-const ALLOWED_CIRCLES: &[(&str, &[&str])] = &[(
-    "seal-flutter",
-    &[
-        "case",
-        "decision",
-        "decision::levers",
-        "run",
-        "run::json",
-        "sweep",
-        "uncertainty",
-        "uncertainty::checks",
-        "uncertainty::text",
-    ],
-)];
+/// The import circles still standing, per crate: a ratchet, as the long
+/// files are. A circle not listed fails; a listed one that is gone must
+/// leave the list. None stands: the last one (the case's study-section
+/// checks, `run` and the decision, the decision and the Monte Carlo's
+/// tornado) was broken by `case/sections.rs`, `evaluation` and `ranking`.
+const ALLOWED_CIRCLES: &[(&str, &[&str])] = &[];
 
 #[test]
 fn the_circle_finder_finds_circles_and_only_them() {

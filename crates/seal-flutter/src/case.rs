@@ -51,12 +51,15 @@ mod edit;
 mod messages;
 mod modes;
 pub(crate) mod schema;
+mod sections;
 mod warnings;
 pub use drawing::drawn_mode;
 use drawing::from_drawing_modes;
 use messages::{field_at, field_path, json_message, no_nan, offset_to_line, toml_message};
 pub use modes::CaseMode;
 pub use schema::*;
+pub use sections::Input;
+pub(crate) use sections::{centre_radius_acts, check_sweep, check_uncertainty, checked_entries};
 
 /// The files besides the case file that a case was read from, each as named
 /// and with its text as read.
@@ -238,10 +241,10 @@ impl CaseFile {
         // error naming it, whether or not this command evaluates them
         // (`screen`, a `run` without `--samples`).
         if let Some(sweep) = &self.sweep {
-            crate::sweep::check(self, sweep, source)?;
+            check_sweep(self, sweep, source)?;
         }
         if let Some(section) = &self.uncertainty {
-            crate::uncertainty::check(self, section, source, &case)?;
+            check_uncertainty(self, section, source, &case)?;
         }
         Ok(case)
     }

@@ -13,73 +13,15 @@
 //! warning makes it advisory.
 
 use crate::case::Case;
-use crate::run::{ModeRow, RunResult, digits};
+use crate::evaluation::{ModeRow, RunResult};
+use crate::output::digits;
+use crate::ranking::{Ranked, Ranking};
 use seal_linear::{Barotropy, Verdict};
 use serde::Serialize;
 
 pub mod levers;
+pub use crate::ranking::{Criterion, LeastStable, Measure};
 pub use levers::{DERIVATIVE_STEP, Lever, LeverKind};
-
-/// What decides.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Criterion {
-    /// W > 0 (the gas feeds the vibration) is unstable.
-    Aerodynamic,
-    /// ζ + ζ_s < 0 is unstable: every mode has a modal inertia (or mass)
-    /// and the structure's damping ratio ζ_s.
-    Net,
-}
-
-/// The amplitude-free measure the least stable mode is ranked by.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Measure {
-    /// The net damping ratio ζ + ζ_s (smallest least stable).
-    NetDampingRatio,
-    /// The aerodynamic damping ratio ζ (smallest least stable).
-    DampingRatio,
-    /// W per unit modal amplitude squared (largest least stable).
-    WorkPerAmplitudeSquared,
-}
-
-impl Measure {
-    /// The measure's name in outputs.
-    pub fn name(self) -> &'static str {
-        match self {
-            Measure::NetDampingRatio => "net zeta",
-            Measure::DampingRatio => "zeta",
-            Measure::WorkPerAmplitudeSquared => "W per amplitude^2",
-        }
-    }
-}
-
-/// The least stable mode.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct LeastStable {
-    /// Its place among the case's modes (0-based).
-    pub index: usize,
-    /// Nodal diameter.
-    pub nd: i32,
-    /// Frequency, Hz.
-    pub frequency: f64,
-    /// W at the case's amplitude, J.
-    pub work_per_cycle: f64,
-    /// W per unit amplitude squared, in `work_unit`.
-    pub work_per_amplitude_squared: f64,
-    /// `J/rad^2` for a rotation, `J per unit amplitude^2` otherwise.
-    pub work_unit: &'static str,
-    /// ζ, with a modal inertia or mass.
-    pub damping_ratio: Option<f64>,
-    /// ζ + ζ_s, with the structure's damping.
-    pub net_damping_ratio: Option<f64>,
-    /// ζ_s, when given.
-    pub structural_damping: Option<f64>,
-    /// The logarithmic decrement of ζ.
-    pub log_decrement: Option<f64>,
-    /// Its aerodynamic verdict.
-    pub aerodynamic_verdict: Verdict,
-}
 
 /// The nearest change of verdict with the swirl that the run computed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -220,15 +162,8 @@ pub struct SampledVerdict {
 #[derive(Debug, Clone)]
 pub struct Builder<'c> {
     case: &'c Case,
-    modes: usize,
-    all_net: bool,
-    all_zeta: bool,
-    aero_unstable: usize,
-    net_unstable: usize,
-    /// The least stable by each measure, with its key.
-    by_net: Option<(f64, LeastStable, Verdict)>,
-    by_zeta: Option<(f64, LeastStable, Verdict)>,
-    by_work: Option<(f64, LeastStable, Verdict)>,
+    /// The modes ranked by each measure.
+    ranking: Ranking,
     flip: Option<SwirlFlip>,
     /// The case's mean swirl, m/s, the flips are measured from.
     case_swirl: f64,
@@ -247,14 +182,7 @@ impl<'c> Builder<'c> {
     pub fn new(case: &'c Case) -> Self {
         Self {
             case,
-            modes: 0,
-            all_net: true,
-            all_zeta: true,
-            aero_unstable: 0,
-            net_unstable: 0,
-            by_net: None,
-            by_zeta: None,
-            by_work: None,
+            ranking: Ranking::default(),
             flip: None,
             case_swirl: if case.swirl().is_empty() {
                 0.0
@@ -280,40 +208,7 @@ impl<'c> Builder<'c> {
     /// verdict of it where that was evaluated.
     pub fn push(&mut self, index: usize, m: &ModeRow, cv: Option<Verdict>) {
         let case = self.case;
-        self.modes += 1;
-        let amplitude = case.modes().get(index).map_or(1.0, |md| md.mode().amplitude());
-        let per_amp2 = m.work_per_cycle / (amplitude * amplitude);
-        let least = LeastStable {
-            index,
-            nd: m.nd,
-            frequency: m.frequency,
-            work_per_cycle: m.work_per_cycle,
-            work_per_amplitude_squared: per_amp2,
-            work_unit: if case.rotations() { "J/rad^2" } else { "J per unit amplitude^2" },
-            damping_ratio: m.damping_ratio,
-            net_damping_ratio: m.net_damping_ratio(),
-            structural_damping: m.structural_damping,
-            log_decrement: m.log_decrement(),
-            aerodynamic_verdict: m.verdict,
-        };
-        let net_verdict = m.net_verdict().unwrap_or(m.verdict);
-        self.aero_unstable += usize::from(m.verdict == Verdict::Unstable);
-        self.net_unstable += usize::from(net_verdict == Verdict::Unstable);
-        // Keep the smallest key of each measure (the first where equal).
-        let keep = |slot: &mut Option<(f64, LeastStable, Verdict)>, key: f64, v: Verdict| {
-            if slot.as_ref().is_none_or(|(k, _, _)| key < *k) {
-                *slot = Some((key, least.clone(), v));
-            }
-        };
-        match m.net_damping_ratio() {
-            Some(n) => keep(&mut self.by_net, n, net_verdict),
-            None => self.all_net = false,
-        }
-        match m.damping_ratio {
-            Some(z) => keep(&mut self.by_zeta, z, m.verdict),
-            None => self.all_zeta = false,
-        }
-        keep(&mut self.by_work, -per_amp2, m.verdict);
+        self.ranking.push(case, index, m);
         // The critical swirl nearest the case's mean swirl.
         let case_swirl = self.case_swirl;
         let nearest = m.critical_swirl.as_ref().and_then(|roots| {
@@ -349,20 +244,8 @@ impl<'c> Builder<'c> {
 
     /// The decision.
     pub fn finish(self) -> Decision {
-        let any = self.modes > 0;
-        let (criterion, measure, chosen, unstable_modes) = if any && self.all_net {
-            (Criterion::Net, Measure::NetDampingRatio, self.by_net, self.net_unstable)
-        } else if any && self.all_zeta {
-            (Criterion::Aerodynamic, Measure::DampingRatio, self.by_zeta, self.aero_unstable)
-        } else {
-            (Criterion::Aerodynamic, Measure::WorkPerAmplitudeSquared, self.by_work, self.aero_unstable)
-        };
-        let verdict = match &chosen {
-            _ if unstable_modes > 0 => Verdict::Unstable,
-            Some((_, _, v)) => *v,
-            None => Verdict::Neutral,
-        };
-        let least_stable = chosen.map(|(_, l, _)| l);
+        let Ranked { criterion, measure, verdict, least_stable, unstable_modes, aerodynamically_unstable_modes, modes } =
+            self.ranking.finish();
         // The edge of the ND range: the least stable mode at the largest
         // or smallest ND of three or more, not ND 0.
         let range_edge = least_stable.as_ref().map(|l| l.nd).filter(|&nd| {
@@ -384,8 +267,8 @@ impl<'c> Builder<'c> {
             measure,
             least_stable,
             unstable_modes,
-            aerodynamically_unstable_modes: self.aero_unstable,
-            modes: self.modes,
+            aerodynamically_unstable_modes,
+            modes,
             nearest_swirl_flip: self.flip,
             range_edge,
             cv_disagrees: self.cv_disagrees,
@@ -412,7 +295,7 @@ impl Decision {
     /// (unless `run` is the CV model's, or it fails).
     pub fn of_run(case: &Case, run: &RunResult) -> Self {
         let cv = (run.barotropy != seal_linear::Barotropy::Isentropic)
-            .then(|| crate::run::evaluate(case, seal_linear::Barotropy::Isentropic).ok())
+            .then(|| crate::evaluation::evaluate(case, seal_linear::Barotropy::Isentropic).ok())
             .flatten();
         Self::of(case, run, cv.as_ref())
     }

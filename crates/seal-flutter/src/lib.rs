@@ -37,12 +37,14 @@ pub mod critical;
 pub mod decision;
 pub mod documents;
 pub mod error;
+pub mod evaluation;
 pub mod fe;
 pub mod honeycomb;
 pub mod map;
 pub mod nonlinear;
 pub mod output;
 pub mod point;
+pub mod ranking;
 #[cfg(feature = "report")]
 pub use seal_plot as plot;
 #[cfg(feature = "report")]

@@ -26,6 +26,10 @@ pub(crate) use text::five_digits;
 pub use text::sha256_hex;
 pub use text::{count, digits, half_spacing, sig, to_spacing, unsigned_zero, wrap};
 
+/// The width of `run`'s text (and the sweep's): a prose line longer than
+/// this is wrapped, a table is laid out within it.
+pub const TEXT_COLUMNS: usize = 100;
+
 /// Prints `text` to `out` (a command's standard output).
 ///
 /// # Errors

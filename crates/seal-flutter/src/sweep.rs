@@ -22,7 +22,8 @@
 pub use crate::case::{CampbellLine, SpeedUnit, SweepSection};
 use crate::case::{CaseFile, Edit};
 use crate::error::UserError;
-use crate::run;
+use crate::evaluation;
+use crate::output::digits;
 use seal_linear::Verdict;
 use serde::Serialize;
 
@@ -116,73 +117,7 @@ pub struct Sweep {
 /// One line naming `[sweep]` and the field: lists of the wrong length, a
 /// Campbell table missing an ND, speeds not increasing.
 pub fn check(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<(), UserError> {
-    let err = |m: String| UserError::new(format!("{source}: [sweep] {m}"));
-    let n = sweep.speed.len();
-    if n < 2 {
-        return Err(err("speed needs at least 2 points".into()));
-    }
-    if sweep.speed.iter().any(|s| !s.is_finite()) || sweep.speed.windows(2).any(|w| w[1] <= w[0]) {
-        return Err(err("speed must be finite and strictly increasing".into()));
-    }
-    let lists = [
-        ("p0", &sweep.p0),
-        ("pe", &sweep.pe),
-        ("t0", &sweep.t0),
-        ("clearance_factor", &sweep.clearance_factor),
-        ("swirl", &sweep.swirl),
-    ];
-    for (name, list) in &lists {
-        if let Some(v) = list
-            && v.len() != n
-        {
-            return Err(err(format!("{name} has {} values but speed has {n}: give one per point", v.len())));
-        }
-    }
-    for (name, list) in &lists {
-        if let Some(i) = list.as_ref().and_then(|v| v.iter().position(|x| !x.is_finite())) {
-            return Err(err(format!("{name}[{}] is not a finite number", i + 1)));
-        }
-    }
-    if let Some(i) = sweep.clearance_factor.as_ref().and_then(|v| v.iter().position(|&x| x <= 0.0)) {
-        return Err(err(format!(
-            "clearance_factor[{}] = {} is out of range: must be > 0 (it multiplies every gap)",
-            i + 1,
-            seal_flow::param::show(sweep.clearance_factor.as_ref().map_or(0.0, |v| v[i]))
-        )));
-    }
-    if let Some(c) = &sweep.campbell {
-        let base = file
-            .mode
-            .as_ref()
-            .ok_or_else(|| err("campbell needs a [mode] section (torsion centre, amplitude)".into()))?;
-        for line in c {
-            if line.frequency.len() != n {
-                return Err(err(format!(
-                    "campbell ND {} has {} frequencies but speed has {n}: give one per point",
-                    line.nd,
-                    line.frequency.len()
-                )));
-            }
-        }
-        for nd in &base.nodal_diameters {
-            if !c.iter().any(|l| l.nd == *nd) {
-                return Err(err(format!("campbell has no line for ND {nd} of [mode] nodal_diameters")));
-            }
-        }
-        for (i, line) in c.iter().enumerate() {
-            if !base.nodal_diameters.contains(&line.nd) {
-                return Err(err(format!(
-                    "campbell entry {} is ND {}, which is not in [mode] nodal_diameters: add it there or remove the line",
-                    i + 1,
-                    line.nd
-                )));
-            }
-            if c[..i].iter().any(|l| l.nd == line.nd) {
-                return Err(err(format!("campbell has two lines for ND {}: give one per ND", line.nd)));
-            }
-        }
-    }
-    Ok(())
+    crate::case::check_sweep(file, sweep, source)
 }
 
 /// Evaluates the sweep of `file` (named `source`).
@@ -228,7 +163,7 @@ pub fn evaluate(file: &CaseFile, sweep: &SweepSection, source: &str) -> Result<S
             let result = case.and_then(|case| {
                 let u = case.swirl().iter().sum::<f64>() / case.swirl().len().max(1) as f64;
                 let acoustic = (case.seal().a_c(), u, case.seal().radius());
-                run::evaluate(&case, case.barotropy()).map(|r| (r, acoustic, case.warnings().to_vec()))
+                evaluation::evaluate(&case, case.barotropy()).map(|r| (r, acoustic, case.warnings().to_vec()))
             });
             match result {
                 Ok((r, acoustic, warnings)) => SweepPoint {
@@ -416,7 +351,7 @@ pub fn to_text(s: &Sweep) -> String {
         }
         o += "\n";
         for p in &s.points {
-            let mut line = format!("  {:>10}", run::digits(p.speed, 1));
+            let mut line = format!("  {:>10}", digits(p.speed, 1));
             match &p.error {
                 Some(e) if b == 0 => line += &format!(" error: {e}"),
                 Some(_) => line += " error (above)",
@@ -435,8 +370,8 @@ pub fn to_text(s: &Sweep) -> String {
     for p in s.points.iter().filter(|p| !p.warnings.is_empty()) {
         for w in &p.warnings {
             o += &crate::output::wrap(
-                &format!("warning at {} {}: {w}", run::digits(p.speed, 1), s.speed_unit),
-                crate::run::TEXT_COLUMNS,
+                &format!("warning at {} {}: {w}", digits(p.speed, 1), s.speed_unit),
+                crate::output::TEXT_COLUMNS,
                 2,
             );
         }

@@ -27,85 +27,31 @@
 //! Monte Carlo and the sensitivity share the one order of the inputs and
 //! the one evaluation of a sampled case; the quantile estimator is apart.)
 
-use crate::case::{Case, CaseFile, Edit};
-pub use crate::case::{Dist, UncertaintySection};
+use crate::case::{Case, CaseFile, Edit, centre_radius_acts, checked_entries};
+pub use crate::case::{Dist, Input, UncertaintySection};
 use crate::error::UserError;
-use crate::run;
+use crate::evaluation;
 use rand::SeedableRng;
 use rand::rngs::StdRng;
 use rayon::prelude::*;
 use seal_linear::Verdict;
 use serde::Serialize;
 
-mod checks;
 mod dist;
 mod quantile;
 mod text;
-pub use checks::check;
-use checks::{centre_radius_acts, checked_entries};
 use dist::Sampler;
 use quantile::P2;
 pub use text::to_text;
 
-/// One uncertain input, resolved when the section is read: where a
-/// sampled value goes in the case.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Input {
-    /// Multiplies every gap (or clearance).
-    GapFactor,
-    /// Multiplies the gap of fin j (0-based; written 1-based).
-    GapFactorOf(usize),
-    /// Supply total pressure, Pa.
-    P0,
-    /// Exit static pressure, Pa.
-    Pe,
-    /// Supply total temperature, K.
-    T0,
-    /// A uniform cavity swirl, m/s.
-    Swirl,
-    /// The frequency of every mode, Hz.
-    Frequency,
-    /// The torsion centre of every rigid rotation, m.
-    TorsionCentre,
-    /// The centre's radius r_c of every rotation, m.
-    TorsionCentreRadius,
-    /// Multiplies every honeycomb cell depth.
-    CellDepthFactor,
-    /// The honeycomb's open-area fraction.
-    OpenFraction,
-}
-
-impl Input {
-    /// The name as written in `[uncertainty]` (`gap_factors[j]` 1-based).
-    pub fn name(self) -> String {
-        match self {
-            Input::GapFactor => "gap_factor".into(),
-            Input::GapFactorOf(j) => format!("gap_factors[{}]", j + 1),
-            Input::P0 => "p0".into(),
-            Input::Pe => "pe".into(),
-            Input::T0 => "t0".into(),
-            Input::Swirl => "swirl".into(),
-            Input::Frequency => "frequency".into(),
-            Input::TorsionCentre => "torsion_centre".into(),
-            Input::TorsionCentreRadius => "torsion_centre_radius".into(),
-            Input::CellDepthFactor => "cell_depth_factor".into(),
-            Input::OpenFraction => "open_fraction".into(),
-        }
-    }
-}
-
-impl Input {
-    /// The unit of the input's values ("-" for a factor or fraction).
-    pub fn unit(self) -> &'static str {
-        match self {
-            Input::P0 | Input::Pe => "Pa",
-            Input::T0 => "K",
-            Input::Swirl => "m/s",
-            Input::Frequency => "Hz",
-            Input::TorsionCentre | Input::TorsionCentreRadius => "m",
-            Input::GapFactor | Input::GapFactorOf(_) | Input::CellDepthFactor | Input::OpenFraction => "-",
-        }
-    }
+/// Checks the `[uncertainty]` of `file` (named `source`), whose validated
+/// case is `case`, without sampling it: what [`monte_carlo`] refuses, found
+/// when the case is loaded.
+///
+/// # Errors
+/// One line naming `[uncertainty]` and the entry.
+pub fn check(file: &CaseFile, section: &UncertaintySection, source: &str, case: &Case) -> Result<(), UserError> {
+    crate::case::check_uncertainty(file, section, source, case)
 }
 
 /// The unit the tables show the input named `name` in, and the factor from
@@ -126,48 +72,6 @@ pub fn unit_of(name: &str) -> &'static str {
         .into_iter()
         .find(|i| i.name() == name)
         .map_or("-", Input::unit)
-}
-
-impl UncertaintySection {
-    /// The inputs given, in the one fixed order the samples are drawn in.
-    fn entries(&self) -> Vec<(Input, Dist)> {
-        let all = [
-            (Input::GapFactor, self.gap_factor),
-            (Input::P0, self.p0),
-            (Input::Pe, self.pe),
-            (Input::T0, self.t0),
-            (Input::Swirl, self.swirl),
-            (Input::Frequency, self.frequency),
-            (Input::TorsionCentre, self.torsion_centre),
-            (Input::TorsionCentreRadius, self.torsion_centre_radius),
-            (Input::CellDepthFactor, self.cell_depth_factor),
-            (Input::OpenFraction, self.open_fraction),
-        ];
-        let mut out: Vec<(Input, Dist)> = all.into_iter().filter_map(|(n, d)| d.map(|d| (n, d))).collect();
-        if let Some(v) = &self.gap_factors {
-            out.extend(v.iter().enumerate().map(|(j, d)| (Input::GapFactorOf(j), *d)));
-        }
-        out
-    }
-}
-
-impl Input {
-    /// The edit of the case that sets this input to `x`.
-    fn edit(self, x: f64) -> Edit {
-        match self {
-            Input::GapFactorOf(j) => Edit::GapFactorOf(j, x),
-            Input::GapFactor => Edit::GapFactor(x),
-            Input::P0 => Edit::P0(x),
-            Input::Pe => Edit::Pe(x),
-            Input::T0 => Edit::T0(x),
-            Input::Swirl => Edit::UniformSwirl(x),
-            Input::Frequency => Edit::Frequency(x),
-            Input::TorsionCentre => Edit::TorsionCentre(x),
-            Input::TorsionCentreRadius => Edit::TorsionCentreRadius(x),
-            Input::CellDepthFactor => Edit::CellDepthFactor(x),
-            Input::OpenFraction => Edit::OpenFraction(x),
-        }
-    }
 }
 
 /// Why a sample left the model, for counting: the field its error names
@@ -199,7 +103,7 @@ type Sampled = (f64, Option<f64>, Verdict);
 /// [`seal_linear::Labyrinth::summary_in`]).
 fn evaluate(nominal: &Case, edits: &[Edit]) -> Result<Vec<Sampled>, UserError> {
     let case = nominal.edited(edits)?;
-    let r = run::summaries(&case, case.barotropy())?;
+    let r = evaluation::summaries(&case, case.barotropy())?;
     Ok(r.iter().map(|m| (m.work_per_cycle, m.damping_ratio, m.verdict)).collect())
 }
 
@@ -357,7 +261,7 @@ pub fn monte_carlo(
     nominal_file.uncertainty = None;
     let nominal_case = nominal_file.validate(source)?;
     centre_radius_acts(file, &nominal_case, &inputs, source)?;
-    let nominal = run::evaluate(&nominal_case, nominal_case.barotropy())?;
+    let nominal = evaluation::evaluate(&nominal_case, nominal_case.barotropy())?;
     let nm = nominal.modes.len();
     let samplers: Vec<(Input, Sampler)> = entries.iter().map(|(n, d)| (*n, d.sampler())).collect();
     let mut rng = StdRng::seed_from_u64(seed);
@@ -461,12 +365,12 @@ pub fn monte_carlo(
 /// quantiles, the others nominal, with the change per +1σ.
 fn one_at_a_time(
     nominal_case: &Case,
-    nominal: &run::RunResult,
+    nominal: &evaluation::RunResult,
     entries: &[(Input, Dist)],
 ) -> ((i32, f64), Vec<Sensitivity>) {
     // The tornado: the decision's least stable nominal mode (by its
-    // amplitude-free measure, crate::decision), one input at a time.
-    let worst = crate::decision::Decision::of(nominal_case, nominal, None).least_stable.map_or(0, |l| l.index);
+    // amplitude-free measure, crate::ranking), one input at a time.
+    let worst = crate::ranking::least_stable(nominal_case, nominal).map_or(0, |l| l.index);
     let sensitivity: Vec<Sensitivity> = entries
         .iter()
         .map(|(input, d)| {

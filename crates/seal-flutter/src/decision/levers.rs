@@ -16,7 +16,7 @@
 
 use super::Measure;
 use crate::case::{Case, Edit};
-use crate::run::digits;
+use crate::output::digits;
 use seal_linear::{Barotropy, Verdict};
 use serde::Serialize;
 
@@ -168,7 +168,7 @@ pub(super) fn swirl(case: &Case, barotropy: Barotropy, modes: &[SwirlRoots]) -> 
         modes
     } else {
         let c = case.edited(&[Edit::UniformSwirl(u0)]).ok()?;
-        let s = crate::run::summaries(&c, barotropy).ok()?;
+        let s = crate::evaluation::summaries(&c, barotropy).ok()?;
         at_mean = modes.iter().map(|m| Some((m.0, m.1, s.get(m.0)?.verdict, m.3.clone()))).collect::<Option<_>>()?;
         &at_mean
     };
@@ -205,7 +205,7 @@ pub(super) fn swirl(case: &Case, barotropy: Barotropy, modes: &[SwirlRoots]) -> 
     let checked = candidates.into_iter().take(4).find(|&(lo, hi, _)| {
         let mid = 0.5 * (lo + hi);
         case.edited(&[Edit::UniformSwirl(mid)])
-            .and_then(|c| crate::run::summaries(&c, barotropy))
+            .and_then(|c| crate::evaluation::summaries(&c, barotropy))
             .is_ok_and(|s| s.iter().all(|m| m.verdict != Verdict::Unstable))
     })?;
     let (lo, hi, near) = checked;

@@ -4,6 +4,7 @@
 
 use super::{CRITICAL_SWIRL_BUDGET, CRITICAL_SWIRL_MAX_CAVITIES, RunResult, digits};
 use crate::case::Case;
+use crate::output::TEXT_COLUMNS;
 use seal_linear::Verdict;
 use std::fmt::Write as _;
 
@@ -135,10 +136,6 @@ fn motion_shapes(o: &mut String, case: &Case) {
 pub fn to_text(case: &Case, run: &RunResult, cv: &RunResult) -> String {
     to_text_beside(case, run, cv, &crate::decision::Beside::default())
 }
-
-/// The width of `run`'s text: a prose line longer than this is wrapped, a
-/// table is laid out within it.
-pub const TEXT_COLUMNS: usize = 100;
 
 /// [`to_text`] with what the run has `beside` the nominal point in its
 /// decision.

@@ -1,7 +1,7 @@
 //! The uncertainty section of `run`'s text.
 
 use super::{Uncertainty, shown_unit_of};
-use crate::run;
+use crate::output::digits;
 
 /// The uncertainty section of the text report (within 100 columns): the
 /// per-mode statistics, the ζ percentiles where the case gives them, and
@@ -38,7 +38,7 @@ pub fn to_text(u: &Uncertainty) -> String {
         o += &format!(
             "  {:>4} {:>9} {:>11.4} {:>15} {:>11} {:>11} {:>11}\n",
             m.nd,
-            run::digits(m.frequency, 2),
+            digits(m.frequency, 2),
             m.p_unstable,
             format!("{lo:.4} - {hi:.4}"),
             d(m.w_p5),
@@ -53,7 +53,7 @@ pub fn to_text(u: &Uncertainty) -> String {
             o += &format!(
                 "  {:>4} {:>9} {:>11} {:>11} {:>11}\n",
                 m.nd,
-                run::digits(m.frequency, 2),
+                digits(m.frequency, 2),
                 opt(m.zeta_p5),
                 opt(m.zeta_p50),
                 opt(m.zeta_p95)
@@ -64,7 +64,7 @@ pub fn to_text(u: &Uncertainty) -> String {
         &format!(
             "sensitivity of ND {} at {} Hz (the least stable mode), one input at a time at its 5 % and 95 % quantiles; per +1sd: the secant across them times the input's standard deviation",
             u.sensitivity_mode.0,
-            run::digits(u.sensitivity_mode.1, 2)
+            digits(u.sensitivity_mode.1, 2)
         ),
         100,
         0,
