@@ -54,7 +54,7 @@ pub(crate) mod schema;
 mod sections;
 mod warnings;
 pub use drawing::drawn_mode;
-use drawing::from_drawing_modes;
+use drawing::{DrawingInputs, from_drawing_modes};
 use messages::{field_at, field_path, json_message, no_nan, offset_to_line, toml_message};
 pub use modes::CaseMode;
 pub use schema::*;
@@ -93,6 +93,8 @@ pub struct Case {
     /// clearances from the drawing (docs/theory.md §13); the modes' gap
     /// changes are then δH_j = κ_j (H_j/c_j) δc_j.
     drawing: Option<seal_flow::discharge::Drawing>,
+    /// What the drawing's fins are resolved from besides their clearances.
+    drawing_inputs: Option<DrawingInputs>,
     /// Every mode of the file is a rigid rotation about a torsion centre
     /// (from the drawing they are solved as κ-scaled general shapes, but
     /// they are still rotations: `map --r-range` may move their centre).
@@ -397,7 +399,7 @@ impl CaseFile {
         let operating = OperatingPoint::new(o.p0, o.t0, o.pe).map_err(|e| field("operating", e.into()))?;
         let g = &self.geometry;
         // Effective gaps as given, or from the drawing (docs/theory.md §13).
-        let drawing = self.drawing(source)?;
+        let (drawing, drawing_inputs) = self.drawing(source)?.unzip();
         let kinematics = self.geometry_of(source, drawing.as_ref())?;
         // Honeycomb cells in the land (docs/theory.md §15), the land's speed
         // from the machine's `[swirl]` as the file gave it (an edit's swirl
@@ -429,6 +431,7 @@ impl CaseFile {
             swirl,
             swirl_stationary,
             drawing,
+            drawing_inputs,
             rotations,
             warnings: Vec::new(),
             input_files,

@@ -68,6 +68,24 @@ fn edit_sets() -> Vec<Vec<Edit>> {
         vec![OpenFraction(1.5)],
         vec![CellDepthFactor(0.8), OpenFraction(0.95), GapFactor(1.1), UniformSwirl(30.0)],
     ];
+    // Campbell tables (a [sweep]'s modes per point): NDs the case has, one
+    // it lacks, a duplicate, a frequency out of range; and the centre's
+    // edits (a stepped seal's rotations are chord-rule shapes).
+    sets.extend([
+        vec![Campbell(vec![(0, 2100.0), (2, 2300.0), (4, 2500.0)])],
+        vec![Campbell(vec![(2, 2300.0), (7, 2500.0)])],
+        vec![Campbell(vec![(0, 2100.0), (0, 2100.0)])],
+        vec![Campbell(vec![(2, -5.0)])],
+        vec![TorsionCentreRadius(-1.0)],
+        vec![TorsionCentre(-5e-3), TorsionCentreRadius(0.11)],
+        vec![
+            Campbell(vec![(0, 2100.0), (2, 2300.0)]),
+            TorsionCentre(-5e-3),
+            TorsionCentreRadius(0.09),
+            Frequency(2000.0),
+            Campbell(vec![(0, 1900.0)]),
+        ],
+    ]);
     // An edit after an edit: the second starts from the first's case.
     sets.push(vec![P0(2.4e5), GapFactor(1.05)]);
     sets
@@ -93,6 +111,71 @@ fn an_edited_case_is_the_edited_file_validated() {
         assert_eq!(seen(twice), seen(nominal.validate_edited(&source, &[Edit::P0(2.4e5), Edit::GapFactor(1.05)])));
     }
     assert!(compared >= 15 * 21, "only {compared} comparisons");
+}
+
+/// A stepped seal whose modes are given every way a centre can be: a
+/// rotation by its centre, a motion with its centre, a motion without
+/// one, gap and area changes.
+const STEPPED_MOTIONS: &str = r#"
+[operating]
+p0 = 3.0e5
+t0 = 300.0
+pe = 1.0e5
+
+[geometry]
+tip_radii = [0.120, 0.122, 0.124, 0.126]
+land = "outside"
+pitch = 7.9e-3
+height = 5.0e-3
+gaps = [1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4]
+
+[[modes]]
+nd = [0, 2]
+frequency = 2450.0
+torsion_centre = -15.8e-3
+torsion_centre_radius = 0.10
+amplitude = 1.0e-4
+modal_mass = 2.0e-3
+structural_damping = 0.002
+
+[[modes]]
+nd = 3
+frequency = 2450.0
+motion = { axial = 1.0e-5, rotation = 1.0e-4, centre = [-5.0e-3, 0.11] }
+
+[[modes]]
+nd = 4
+frequency = 2450.0
+motion = { radial = 2.0e-5 }
+
+[[modes]]
+nd = 5
+frequency = 2450.0
+gap_change = [[1.0e-5, 0.0], [2.0e-5, 0.0], [3.0e-5, 0.0], [4.0e-5, 0.0]]
+area_change = [[1.0e-7, 0.0], [1.0e-7, 0.0], [1.0e-7, 0.0]]
+"#;
+
+#[test]
+fn every_way_a_mode_gives_its_centre_is_edited_as_the_file_is() {
+    let source = "stepped-motions.toml";
+    let file = CaseFile::parse(STEPPED_MOTIONS, source).unwrap();
+    let case = file.validate(source).unwrap();
+    assert!(case.modes().iter().filter(|m| m.motion().is_some()).count() == 4, "the rotations and motions");
+    for edits in edit_sets() {
+        let direct = seen(case.edited(&edits));
+        let via_file = seen(file.validate_edited(source, &edits));
+        assert_eq!(direct, via_file, "{edits:?}");
+    }
+    // The radius reaches the rotations and the motion with a centre, and
+    // only them: the radial motion keeps its centre, the shape its changes.
+    let moved = case.edited(&[Edit::TorsionCentreRadius(0.09)]).unwrap();
+    let centres: Vec<Option<[f64; 2]>> = moved.modes().iter().map(|m| m.motion().map(|mo| mo.centre)).collect();
+    assert_eq!(
+        centres,
+        [Some([-15.8e-3, 0.09]), Some([-15.8e-3, 0.09]), Some([-5.0e-3, 0.09]), Some([0.0, 0.0]), None]
+    );
+    assert_ne!(moved.modes()[0].mode(), case.modes()[0].mode(), "the rotation's shape moved with its centre");
+    assert_eq!(moved.modes()[4].mode(), case.modes()[4].mode());
 }
 
 #[test]

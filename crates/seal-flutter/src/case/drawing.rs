@@ -10,8 +10,11 @@ use seal_linear::{GeneralShape, LinearError, Mode, Shape, c64};
 impl CaseFile {
     /// The fins from the drawing: `[geometry] clearances` with `tip_width`
     /// or `tip_widths`, and `[discharge]`; `None` without clearances.
-    pub(super) fn drawing(&self, source: &str) -> Result<Option<seal_flow::discharge::Drawing>, UserError> {
-        use seal_flow::discharge::{CarryOver, DischargeModel, Drawing};
+    pub(super) fn drawing(
+        &self,
+        source: &str,
+    ) -> Result<Option<(seal_flow::discharge::Drawing, DrawingInputs)>, UserError> {
+        use seal_flow::discharge::{CarryOver, DischargeModel};
         let err = |msg: String| UserError::new(format!("{source}: {msg}"));
         let g = &self.geometry;
         let Some(c) = &g.clearances else {
@@ -112,17 +115,19 @@ impl CaseFile {
         // clearance (docs/theory.md §14). `carry_over = "vermes"` forces it.
         // The drawing is read before the geometry is built: the radii and
         // normals as written.
-        let radii = g.tip_radii.clone().unwrap_or_else(|| vec![g.radius.unwrap_or(0.0); n]);
-        let per_fin: Vec<bool> = (0..n)
-            .map(|j| match (carry, section.carry_over) {
-                (CarryOver::None, _) => false,
-                (CarryOver::Vermes, Some(_)) => true,
-                (CarryOver::Vermes, None) => {
-                    !jet_break(j, &radii, c[j], g.land_normals.as_deref(), g.land.unwrap_or_default()).any()
-                }
-            })
-            .collect();
-        Drawing::with_carry(c, &widths, g.pitch, model, carry, &per_fin).map(Some).map_err(|e| {
+        let inputs = DrawingInputs {
+            widths,
+            pitch: g.pitch,
+            model,
+            carry,
+            asked: section.carry_over,
+            radii: g.tip_radii.clone().unwrap_or_else(|| vec![g.radius.unwrap_or(0.0); n]),
+            normals: g.land_normals.clone(),
+            land: g.land.unwrap_or_default(),
+        };
+        let per_fin = inputs.per_fin(c);
+        let widths = &inputs.widths;
+        inputs.draw(c).map(|d| Some((d, inputs.clone()))).map_err(|e| {
             if let FlowError::Correlation { fin, w_over_c, correlation, quantity, value, limit } = e {
                 let (lo, hi) = seal_flow::discharge::LABY3_S_RANGE;
                 let show = seal_flow::param::show_digits;
@@ -156,6 +161,57 @@ impl CaseFile {
 
 /// How the geometry breaks the jet arriving at a fin (docs/theory.md §14),
 /// so that Vermes' straight-through carry-over does not hold there.
+/// What the drawing's fins are resolved from besides their clearances:
+/// kept with the case, so that a typed edit of the clearances draws the
+/// fins again (docs/theory.md §13, §14) without the case file.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct DrawingInputs {
+    widths: Vec<f64>,
+    pitch: f64,
+    model: seal_flow::discharge::DischargeModel,
+    carry: seal_flow::discharge::CarryOver,
+    /// `[discharge] carry_over` as written (`None`: by the jet's breaks).
+    asked: Option<seal_flow::discharge::CarryOver>,
+    /// The tip radii, normals and land as written.
+    radii: Vec<f64>,
+    normals: Option<Vec<[f64; 2]>>,
+    land: seal_linear::Land,
+}
+
+impl DrawingInputs {
+    /// Per fin, whether it has Vermes' carry-over at `clearances`: where
+    /// asked for; by default not where the tip radius steps by more than
+    /// the fin's clearance or the fin faces a riser, since the jet then
+    /// meets the step, not the next clearance (docs/theory.md §14).
+    fn per_fin(&self, clearances: &[f64]) -> Vec<bool> {
+        use seal_flow::discharge::CarryOver;
+        (0..clearances.len())
+            .map(|j| match (self.carry, self.asked) {
+                (CarryOver::None, _) => false,
+                (CarryOver::Vermes, Some(_)) => true,
+                (CarryOver::Vermes, None) => {
+                    !jet_break(j, &self.radii, clearances[j], self.normals.as_deref(), self.land).any()
+                }
+            })
+            .collect()
+    }
+
+    /// The fins drawn at `clearances` (m, one per fin).
+    ///
+    /// # Errors
+    /// As [`seal_flow::discharge::Drawing::with_carry`].
+    pub(super) fn draw(&self, clearances: &[f64]) -> Result<seal_flow::discharge::Drawing, FlowError> {
+        seal_flow::discharge::Drawing::with_carry(
+            clearances,
+            &self.widths,
+            self.pitch,
+            self.model.clone(),
+            self.carry,
+            &self.per_fin(clearances),
+        )
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub(super) struct JetBreak {
     /// The tip radius steps by more than the fin's clearance.

@@ -3,20 +3,25 @@
 //! frequency or torsion centre), applied to the [`Case`] itself.
 //!
 //! [`Case::edited`] rebuilds only what an edit reaches: the operating point
-//! and the geometry go to a new [`Labyrinth`] (its steady state), the swirl
-//! is resolved again on it, the modes are edited in place, and the checks
-//! of docs/theory.md §12 run again. A form it does not rebuild directly
-//! (effective gaps from the drawing, a stepped seal's rotation, a Campbell
-//! table's modes), and every edit that fails, goes through the case file:
-//! the edits applied to the file the case was read from, which is then
-//! validated as a whole. So an edited case, and the error of an edit that
-//! leaves the model, are always those the edited file gives (tested on
-//! every example).
+//! and the geometry go to a new [`Labyrinth`] (its steady state; clearances
+//! from the drawing are drawn again into effective gaps, docs/theory.md
+//! §13), the swirl is resolved again on it, the modes are edited in place
+//! (a stepped seal's rotation is the chord rule's shape about its edited
+//! centre, a Campbell table's modes are the `[mode]` rotation at each line's
+//! point, and from the drawing every mode is scaled by the new fins' κ
+//! again), and the checks and warnings of docs/theory.md §12 run again.
+//! Only an edit that fails goes through the case file: the edits applied to
+//! the file the case was read from, which is then validated as a whole, so
+//! that the error names the field as the file would. So an edited case, and
+//! the error of an edit that leaves the model, are always those the edited
+//! file gives (tested on every example, and on a stepped seal with every
+//! kind of mode).
 
+use super::modes::Given;
 use super::{Case, CaseFile, CaseMode, Edit, ModeSection, ModesEntry, OneOrMany, OneOrManyF64, SwirlSection};
 use crate::error::UserError;
 use seal_flow::OperatingPoint;
-use seal_linear::Labyrinth;
+use seal_linear::{Labyrinth, Motion};
 use std::sync::Arc;
 
 impl Edit {
@@ -181,26 +186,33 @@ impl Case {
     }
 
     /// The edits applied directly to the validated parts, or `None` where
-    /// they take the case file (a form rebuilt only there, or any failure:
-    /// the file then gives the error). Mirrors `CaseFile::validate` for
+    /// one fails (the file then gives the error). Mirrors `CaseFile::validate` for
     /// what the edits reach: the operating point and the gaps through
     /// [`Labyrinth::new`], the swirl through `swirl::of_case`, the modes
     /// through the same constructors, the checks through
     /// `validity::check`.
     fn rebuilt(&self, edits: &[Edit], all: &[Edit]) -> Option<Case> {
         let file = &*self.origin;
-        // Effective gaps from the drawing and the Laby3 range warning are
-        // formed from the clearances: through the file.
-        if self.drawing.is_some() {
-            return None;
-        }
         let op = self.seal.operating();
         let (mut p0, mut t0, mut pe) = (op.p0, op.t0, op.pe);
+        // The gaps as the file gives them: effective, or the drawing's
+        // clearances (which are drawn again below, docs/theory.md §13).
+        let given_gaps = || match &self.drawing {
+            Some(d) => d.fins.iter().map(|f| f.clearance).collect(),
+            None => self.seal.gaps().to_vec(),
+        };
         let mut gaps: Option<Vec<f64>> = None;
+        // The modes as the file gives them (before the drawing's κ).
+        let given_modes = || self.modes.iter().map(CaseMode::undrawn).collect::<Vec<_>>();
         let mut modes: Option<Vec<CaseMode>> = None;
-        // The cells' depth factor and open fraction (a smooth land: through the file).
+        // The cells' depth factor and open fraction.
         let cells = self.seal.geometry().honeycomb();
         let (mut depth_factor, mut open) = (1.0, cells.map(|h| h.open_fraction()));
+        // The geometry the modes' shapes are drawn on (a rigid shape
+        // depends on the fins' positions, radii and normals, not the gaps).
+        let geometry0 = self.seal.geometry();
+        // Whether a Campbell table has replaced `[mode]` already.
+        let mut campbell = self.edits.iter().any(|e| matches!(e, Edit::Campbell(_)));
         // The `[swirl]` in force: the last uniform swirl of the edits so far, or the file's.
         let mut swirl = self.edits.iter().rev().find_map(|e| match e {
             Edit::UniformSwirl(u) => Some(SwirlSection { cavity: Some(*u), ..SwirlSection::default() }),
@@ -209,10 +221,10 @@ impl Case {
         for e in edits {
             match *e {
                 Edit::GapFactor(x) => {
-                    gaps.get_or_insert_with(|| self.seal.gaps().to_vec()).iter_mut().for_each(|h| *h *= x);
+                    gaps.get_or_insert_with(given_gaps).iter_mut().for_each(|h| *h *= x);
                 }
                 Edit::GapFactorOf(j, x) => {
-                    if let Some(h) = gaps.get_or_insert_with(|| self.seal.gaps().to_vec()).get_mut(j) {
+                    if let Some(h) = gaps.get_or_insert_with(given_gaps).get_mut(j) {
                         *h *= x;
                     }
                 }
@@ -223,20 +235,53 @@ impl Case {
                 // [fe] modes keep their frequency (the file's edit does not reach them).
                 Edit::Frequency(_) if file.fe.is_some() => {}
                 Edit::Frequency(f) => {
-                    let list = modes.get_or_insert_with(|| self.modes.clone());
+                    let list = modes.get_or_insert_with(given_modes);
                     for m in list.iter_mut() {
                         *m = m.with_mode(m.mode().with_frequency(f).ok()?);
                     }
                 }
-                // A stepped seal's rotations are chord-rule shapes: through the file.
-                Edit::TorsionCentre(_) if self.modes.iter().any(|m| m.motion().is_some()) => return None,
-                Edit::TorsionCentre(r) => {
-                    let list = modes.get_or_insert_with(|| self.modes.clone());
-                    for m in list.iter_mut().filter(|m| m.mode().torsion_centre().is_some()) {
-                        *m = m.with_mode(m.mode().with_torsion_centre(r).ok()?);
+                // Every mode given by a centre: a §10 torsion moves its
+                // centre, a stepped seal's rotation is the chord rule's
+                // shape about the new one (docs/theory.md §14).
+                Edit::TorsionCentre(z) => {
+                    let list = modes.get_or_insert_with(given_modes);
+                    for m in list.iter_mut().filter(|m| m.given() == Given::Centre) {
+                        *m = match m.motion() {
+                            None => m.with_mode(m.mode().with_torsion_centre(z).ok()?),
+                            Some(mo) => m.with_motion(geometry0, Motion::rotation_about(z, mo.centre[1])).ok()?,
+                        };
                     }
                 }
-                Edit::TorsionCentreRadius(_) | Edit::Campbell(_) => return None,
+                // The centre's radius of every rotation given by a centre,
+                // and of every motion that gives its centre.
+                Edit::TorsionCentreRadius(r) => {
+                    let list = modes.get_or_insert_with(given_modes);
+                    for m in list.iter_mut() {
+                        let moved = match (m.given(), m.motion()) {
+                            (Given::Centre, Some(mo)) => Motion { centre: [mo.centre[0], r], ..*mo },
+                            (Given::Motion { centre: true }, Some(mo)) => Motion { centre: [mo.centre[0], r], ..*mo },
+                            _ => continue,
+                        };
+                        super::modes::centre_radius(r).ok()?;
+                        *m = m.with_motion(geometry0, moved).ok()?;
+                    }
+                }
+                // A Campbell table replaces `[mode]`'s modes by one per line
+                // (ND, frequency), each the `[mode]` rotation at that point;
+                // once replaced, the file has no `[mode]` and a table no effect.
+                Edit::Campbell(ref lines) => {
+                    if file.mode.is_none() || campbell {
+                        continue;
+                    }
+                    campbell = true;
+                    let list = modes.get_or_insert_with(given_modes);
+                    // Every `[mode]` mode is the one rotation at its ND.
+                    let base = list.first()?.clone();
+                    *list = lines
+                        .iter()
+                        .map(|&(nd, f)| base.at(super::nodal_diameter("", nd).ok()?, f).ok())
+                        .collect::<Option<_>>()?;
+                }
                 Edit::CellDepthFactor(x) => depth_factor *= x,
                 Edit::OpenFraction(x) => open = Some(x),
             }
@@ -247,10 +292,18 @@ impl Case {
             return None;
         }
         let operating = OperatingPoint::new(p0, t0, pe).ok()?;
-        let geometry = match gaps {
-            None => self.seal.geometry().clone(),
+        // The fins drawn again at edited clearances.
+        let drawing = match (&self.drawing_inputs, &gaps) {
+            (Some(inputs), Some(c)) => Some(inputs.draw(c).ok()?),
+            _ => self.drawing.clone(),
+        };
+        let geometry = match (gaps, &drawing) {
+            (None, _) => self.seal.geometry().clone(),
             // Every other input of the geometry kept: its normals, its cells.
-            Some(gaps) => self.seal.geometry().with_gaps(gaps).ok()?,
+            (Some(_), Some(d)) => {
+                self.seal.geometry().with_gaps(d.fins.iter().map(|f| f.effective_gap).collect()).ok()?
+            }
+            (Some(gaps), None) => self.seal.geometry().with_gaps(gaps).ok()?,
         };
         let geometry = match cells {
             Some(h) if depth_factor != 1.0 || open != Some(h.open_fraction()) => {
@@ -259,15 +312,27 @@ impl Case {
                 let cells = seal_linear::Honeycomb::new(depths, open?, h.process(), land).ok()?;
                 geometry.with_honeycomb(cells).ok()?
             }
-            // A cell edit of a case without cells: the file says what it means.
-            None if depth_factor != 1.0 || open.is_some() => return None,
+            // A cell edit of a case without cells changes nothing (as in
+            // the file: there is no `[honeycomb]` to edit).
             _ => geometry,
         };
         let seal = Labyrinth::new(*self.seal.gas(), operating, geometry).ok()?;
         let section = swirl.as_ref().or(file.swirl.as_ref());
-        let (swirl, swirl_stationary) = crate::swirl::of_case(section, &seal, None, &self.source).ok()?;
+        let clearances: Option<Vec<f64>> = drawing.as_ref().map(|d| d.fins.iter().map(|f| f.clearance).collect());
+        let (swirl, swirl_stationary) =
+            crate::swirl::of_case(section, &seal, clearances.as_deref(), &self.source).ok()?;
         let seal = seal.with_swirl(swirl.clone()).ok()?;
-        let modes = modes.unwrap_or_else(|| self.modes.clone());
+        // The modes drawn again where the modes or the fins changed.
+        let modes = match (modes, &drawing) {
+            (None, _) if drawing == self.drawing => self.modes.clone(),
+            (modes, Some(d)) => {
+                let mut list = modes.unwrap_or_else(given_modes);
+                super::drawing::from_drawing_modes(&mut list, &d.fins, &seal.fin_positions(), d.pitch, &self.source)
+                    .ok()?;
+                list
+            }
+            (modes, None) => modes.unwrap_or_else(|| self.modes.clone()),
+        };
         let mut case = Case {
             source: self.source.clone(),
             seal,
@@ -276,16 +341,17 @@ impl Case {
             options: self.options,
             swirl,
             swirl_stationary,
-            drawing: None,
+            drawing,
+            drawing_inputs: self.drawing_inputs.clone(),
             rotations: self.rotations,
             warnings: Vec::new(),
             input_files: self.input_files.clone(),
             origin: Arc::clone(&self.origin),
             edits: all.to_vec(),
         };
-        // The same warnings as a loaded case (no drawing here: that takes
-        // the file, and so its Laby3 range is not in question).
-        case.collect_warnings(false).ok()?;
+        // The same warnings as a loaded case.
+        let laby3 = file.discharge.as_ref().is_none_or(|d| d.model == super::DischargeKind::Laby3);
+        case.collect_warnings(laby3).ok()?;
         Some(case)
     }
 }

@@ -109,7 +109,7 @@ impl CaseFile {
                             .rigid_shape(mo)
                             .and_then(|s| Mode::general(m.frequency, nd, s, m.amplitude, m.modal_inertia)),
                     };
-                    modes.push(CaseMode::read(mode.map_err(|e| lin("[mode]", e))?, motion));
+                    modes.push(CaseMode::read(mode.map_err(|e| lin("[mode]", e))?, motion, Given::Centre));
                 }
             }
             (None, Some(list), None) => {
@@ -123,6 +123,11 @@ impl CaseFile {
                         return Err(err(format!("{section} nd is empty: give an integer or a list")));
                     }
                     let mut motion = None;
+                    let given = match (&e.torsion_centre, &e.motion) {
+                        (Some(_), _) => Given::Centre,
+                        (None, Some(mo)) => Given::Motion { centre: mo.centre.is_some() },
+                        (None, None) => Given::Shape,
+                    };
                     if e.torsion_centre_radius.is_some() && e.torsion_centre.is_none() {
                         return Err(err(format!(
                             "{section} torsion_centre_radius goes with torsion_centre (or give the centre in motion)"
@@ -210,7 +215,7 @@ impl CaseFile {
                             Shape::General(g) => Mode::general(e.frequency, nd, g.clone(), e.amplitude, e.modal_mass),
                         }
                         .map_err(|x| lin(&section, x))?;
-                        modes.push(CaseMode::read(mode, motion));
+                        modes.push(CaseMode::read(mode, motion, given));
                     }
                 }
             }
@@ -222,7 +227,7 @@ impl CaseFile {
                 for (nd, f, shape) in crate::fe::parse_modes_csv(&text, &csv_name, fins)? {
                     let nd = nd_of(&format!("{csv_name}: nd"), nd)?;
                     let mode = Mode::general(f, nd, shape, fe.amplitude, fe.modal_mass).map_err(|e| lin("[fe]", e))?;
-                    modes.push(CaseMode::read(mode, None));
+                    modes.push(CaseMode::read(mode, None, Given::Shape));
                 }
                 files.push((csv_name, Arc::from(text)));
             }
@@ -269,6 +274,20 @@ pub(super) fn has_duplicates<'a>(modes: impl IntoIterator<Item = &'a Mode>) -> b
     keys.windows(2).any(|w| w[0] == w[1])
 }
 
+/// How the case file gave a mode: what a typed edit of the torsion centre
+/// or its radius reaches (as `Edit`'s edit of the file does).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Given {
+    /// A torsion centre (`[mode]`, or a `[[modes]]` entry's
+    /// `torsion_centre`): a §10 torsion, or on a stepped seal the rotation
+    /// about (torsion_centre, torsion_centre_radius).
+    Centre,
+    /// A `[[modes]] motion`, with or without its `centre`.
+    Motion { centre: bool },
+    /// Gap and area changes, or an `[fe]` shape: no centre to edit.
+    Shape,
+}
+
 /// One mode of a case: the solver's [`Mode`] and what the case file says of
 /// it besides (docs/theory.md §5, §10, §14).
 #[derive(Debug, Clone, PartialEq)]
@@ -277,20 +296,35 @@ pub struct CaseMode {
     structural_damping: Option<f64>,
     torsion_centre: Option<f64>,
     motion: Option<seal_linear::Motion>,
+    given: Given,
+    /// The mode as the file gave it, where the drawing's κ scales it
+    /// ([`CaseMode::solved_as`]): what a typed edit starts from.
+    undrawn: Option<Mode>,
 }
 
 impl CaseMode {
     /// A mode as the case file gives it, made from `motion` where it is
     /// one: its torsion centre its own, no damping yet
     /// ([`CaseFile::structural_dampings`] sets it).
-    fn read(mode: Mode, motion: Option<seal_linear::Motion>) -> Self {
-        CaseMode { torsion_centre: mode.torsion_centre(), mode, structural_damping: None, motion }
+    fn read(mode: Mode, motion: Option<seal_linear::Motion>, given: Given) -> Self {
+        CaseMode { torsion_centre: mode.torsion_centre(), mode, structural_damping: None, motion, given, undrawn: None }
     }
 
     /// The same mode solved as `mode` (a rotation from the drawing as its
     /// κ-scaled shape), everything else kept.
     pub(super) fn solved_as(&mut self, mode: Mode) {
-        self.mode = mode;
+        let given = std::mem::replace(&mut self.mode, mode);
+        self.undrawn.get_or_insert(given);
+    }
+
+    /// The mode as the file gave it, before the drawing's κ scaled it (the
+    /// same mode without a drawing): a typed edit edits this one and draws
+    /// it again.
+    pub(super) fn undrawn(&self) -> Self {
+        match &self.undrawn {
+            Some(m) => CaseMode { mode: m.clone(), undrawn: None, ..self.clone() },
+            None => self.clone(),
+        }
     }
 
     /// The mode as the solver takes it.
@@ -322,5 +356,37 @@ impl CaseMode {
     /// centre with it (a typed edit).
     pub(super) fn with_mode(&self, mode: Mode) -> Self {
         CaseMode { torsion_centre: mode.torsion_centre(), mode, ..self.clone() }
+    }
+
+    /// The same mode at nodal diameter `nd` and `frequency` (Hz): a Campbell
+    /// line's point of a `[mode]` mode, everything else kept.
+    ///
+    /// # Errors
+    /// A frequency or ND the linear layer refuses.
+    pub(super) fn at(&self, nd: i32, frequency: f64) -> Result<Self, LinearError> {
+        let m = &self.mode;
+        let mode = match m.shape() {
+            Shape::Torsion { centre } => Mode::new(frequency, nd, *centre, m.amplitude(), m.modal_inertia()),
+            Shape::General(g) => Mode::general(frequency, nd, g.clone(), m.amplitude(), m.modal_inertia()),
+        }?;
+        Ok(self.with_mode(mode))
+    }
+
+    /// How the case file gave the mode.
+    pub(super) fn given(&self) -> Given {
+        self.given
+    }
+
+    /// The same mode made from the rigid motion `motion` on `geometry`
+    /// (the chord rule's shape, docs/theory.md §14), everything else kept:
+    /// a typed edit of a rotation's centre.
+    ///
+    /// # Errors
+    /// A motion that moves nothing or is not finite.
+    pub(super) fn with_motion(&self, geometry: &MultiGeometry, motion: Motion) -> Result<Self, LinearError> {
+        let m = &self.mode;
+        let shape = geometry.rigid_shape(&motion)?;
+        let mode = Mode::general(m.frequency(), m.nodal_diameter(), shape, m.amplitude(), m.modal_inertia())?;
+        Ok(CaseMode { torsion_centre: mode.torsion_centre(), mode, motion: Some(motion), ..self.clone() })
     }
 }

@@ -59,8 +59,7 @@ pub(super) type SwirlRoots = (usize, i32, Verdict, Vec<f64>);
 /// The measure of mode `index` of `case` with `edits` (the summary solve):
 /// ζ for the damping measures, W per amplitude squared otherwise.
 fn measure_at(case: &Case, barotropy: Barotropy, index: usize, edits: &[Edit], measure: Measure) -> Option<f64> {
-    // No edit: the case itself (an edit of a case from the drawing or
-    // [fe] re-validates its file).
+    // No edit: the case itself (an edit re-solves the steady state).
     let owned = if edits.is_empty() { None } else { Some(case.edited(edits).ok()?) };
     let edited = owned.as_ref().unwrap_or(case);
     let mode = edited.modes().get(index)?.mode();
