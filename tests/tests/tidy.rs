@@ -239,11 +239,9 @@ const LONG_FILES: &[(&str, usize)] =
     &[("crates/seal-flutter-py/src/lib.rs", 771), ("crates/seal-transient/src/wave.rs", 647)];
 const LONG_FNS: &[(&str, &str, usize)] = &[
     ("crates/seal-paper/src/reference.rs", "generate", 349),
-    ("crates/seal-flutter/src/case/modes.rs", "modes_of", 192),
     ("crates/seal-flutter/src/calibrate.rs", "calibrate", 179),
     ("crates/seal-plot/src/campbell.rs", "campbell_chart", 158),
     ("crates/seal-transient/src/wave.rs", "residual", 155),
-    ("crates/seal-flutter/src/case/drawing.rs", "drawing", 143),
     ("crates/seal-transient/src/chain.rs", "simulate_multi_with_gaps", 130),
 ];
 

@@ -46,51 +46,7 @@ impl CaseFile {
             }
         };
         let section = self.discharge.clone().unwrap_or_default();
-        let model = if section.model == DischargeKind::Calibrated {
-            if section.cd.is_some() || section.cd_scale.is_some() {
-                return Err(err(
-                    "[discharge] cd and cd_scale are for model = \"constant\" and \"laby3\": model = \"calibrated\" gives gaps, at_clearances and kappa".into(),
-                ));
-            }
-            let list = |name: &str, v: &Option<Vec<f64>>| match v {
-                Some(v) if v.len() == n => Ok(v.clone()),
-                Some(v) => Err(err(format!(
-                    "[discharge] {name} has {} values but the seal has {n} fins: one per fin",
-                    v.len()
-                ))),
-                None => Err(err(format!("[discharge] model = \"calibrated\" needs {name} (one per fin)"))),
-            };
-            DischargeModel::Calibrated {
-                gaps: list("gaps", &section.gaps)?,
-                at_clearances: list("at_clearances", &section.at_clearances)?,
-                kappa: list("kappa", &section.kappa)?,
-            }
-        } else {
-            if section.gaps.is_some() || section.at_clearances.is_some() || section.kappa.is_some() {
-                return Err(err(
-                    "[discharge] gaps, at_clearances and kappa are for model = \"calibrated\" (measured gaps with their sensitivity)".into(),
-                ));
-            }
-            let cd = match &section.cd {
-                None => None,
-                Some(v) => Some(v.to_vec(n).ok_or_else(|| {
-                    err(format!(
-                        "[discharge] cd has {} values but the seal has {n} fins: give one value for every fin or one per fin",
-                        v.len()
-                    ))
-                })?),
-            };
-            let model = DischargeModel::of(section.model, cd).map_err(|m| err(format!("[discharge] {m}")))?;
-            match (model, section.cd_scale) {
-                (m, None) => m,
-                (DischargeModel::Laby3, Some(k)) => DischargeModel::ScaledLaby3(k),
-                (_, Some(_)) => {
-                    return Err(err(
-                        "[discharge] cd_scale is a factor on the Laby3 C_d (model = \"laby3\"): with model = \"constant\" give the calibrated cd itself".into(),
-                    ));
-                }
-            }
-        };
+        let model = discharge_model(&section, n).map_err(err)?;
         let calibrated = matches!(model, DischargeModel::Calibrated { .. });
         let interlocking = self.swirl.as_ref().and_then(|s| s.fins_on) == Some(FinsOn::Interlocking);
         let carry = match section.carry_over {
@@ -161,6 +117,60 @@ impl CaseFile {
 
 /// How the geometry breaks the jet arriving at a fin (docs/theory.md §14),
 /// so that Vermes' straight-through carry-over does not hold there.
+/// The discharge model `[discharge]` (`section`) asks for, for `n` fins.
+///
+/// # Errors
+/// The message (without the file's name) of fields that do not go
+/// together or lists of the wrong length.
+fn discharge_model(
+    section: &super::DischargeSection,
+    n: usize,
+) -> Result<seal_flow::discharge::DischargeModel, String> {
+    use seal_flow::discharge::DischargeModel;
+    Ok(if section.model == DischargeKind::Calibrated {
+        if section.cd.is_some() || section.cd_scale.is_some() {
+            return Err(
+                "[discharge] cd and cd_scale are for model = \"constant\" and \"laby3\": model = \"calibrated\" gives gaps, at_clearances and kappa".into(),
+            );
+        }
+        let list = |name: &str, v: &Option<Vec<f64>>| match v {
+            Some(v) if v.len() == n => Ok(v.clone()),
+            Some(v) => Err(format!("[discharge] {name} has {} values but the seal has {n} fins: one per fin", v.len())),
+            None => Err(format!("[discharge] model = \"calibrated\" needs {name} (one per fin)")),
+        };
+        DischargeModel::Calibrated {
+            gaps: list("gaps", &section.gaps)?,
+            at_clearances: list("at_clearances", &section.at_clearances)?,
+            kappa: list("kappa", &section.kappa)?,
+        }
+    } else {
+        if section.gaps.is_some() || section.at_clearances.is_some() || section.kappa.is_some() {
+            return Err(
+                "[discharge] gaps, at_clearances and kappa are for model = \"calibrated\" (measured gaps with their sensitivity)".into(),
+            );
+        }
+        let cd = match &section.cd {
+            None => None,
+            Some(v) => Some(v.to_vec(n).ok_or_else(|| {
+                format!(
+                    "[discharge] cd has {} values but the seal has {n} fins: give one value for every fin or one per fin",
+                    v.len()
+                )
+            })?),
+        };
+        let model = DischargeModel::of(section.model, cd).map_err(|m| format!("[discharge] {m}"))?;
+        match (model, section.cd_scale) {
+            (m, None) => m,
+            (DischargeModel::Laby3, Some(k)) => DischargeModel::ScaledLaby3(k),
+            (_, Some(_)) => {
+                return Err(
+                    "[discharge] cd_scale is a factor on the Laby3 C_d (model = \"laby3\"): with model = \"constant\" give the calibrated cd itself".into(),
+                );
+            }
+        }
+    })
+}
+
 /// What the drawing's fins are resolved from besides their clearances:
 /// kept with the case, so that a typed edit of the clearances draws the
 /// fins again (docs/theory.md §13, §14) without the case file.

@@ -21,7 +21,8 @@ use super::modes::Given;
 use super::{Case, CaseFile, CaseMode, Edit, ModeSection, ModesEntry, OneOrMany, OneOrManyF64, SwirlSection};
 use crate::error::UserError;
 use seal_flow::OperatingPoint;
-use seal_linear::{Labyrinth, Motion};
+use seal_flow::discharge::Drawing;
+use seal_linear::{Labyrinth, Motion, MultiGeometry};
 use std::sync::Arc;
 
 impl Edit {
@@ -193,140 +194,28 @@ impl Case {
     /// `validity::check`.
     fn rebuilt(&self, edits: &[Edit], all: &[Edit]) -> Option<Case> {
         let file = &*self.origin;
-        let op = self.seal.operating();
-        let (mut p0, mut t0, mut pe) = (op.p0, op.t0, op.pe);
-        // The gaps as the file gives them: effective, or the drawing's
-        // clearances (which are drawn again below, docs/theory.md §13).
-        let given_gaps = || match &self.drawing {
-            Some(d) => d.fins.iter().map(|f| f.clearance).collect(),
-            None => self.seal.gaps().to_vec(),
-        };
-        let mut gaps: Option<Vec<f64>> = None;
-        // The modes as the file gives them (before the drawing's κ).
-        let given_modes = || self.modes.iter().map(CaseMode::undrawn).collect::<Vec<_>>();
-        let mut modes: Option<Vec<CaseMode>> = None;
-        // The cells' depth factor and open fraction.
-        let cells = self.seal.geometry().honeycomb();
-        let (mut depth_factor, mut open) = (1.0, cells.map(|h| h.open_fraction()));
-        // The geometry the modes' shapes are drawn on (a rigid shape
-        // depends on the fins' positions, radii and normals, not the gaps).
-        let geometry0 = self.seal.geometry();
-        // Whether a Campbell table has replaced `[mode]` already.
-        let mut campbell = self.edits.iter().any(|e| matches!(e, Edit::Campbell(_)));
-        // The `[swirl]` in force: the last uniform swirl of the edits so far, or the file's.
-        let mut swirl = self.edits.iter().rev().find_map(|e| match e {
-            Edit::UniformSwirl(u) => Some(SwirlSection { cavity: Some(*u), ..SwirlSection::default() }),
-            _ => None,
-        });
+        let mut p = self.pending();
         for e in edits {
-            match *e {
-                Edit::GapFactor(x) => {
-                    gaps.get_or_insert_with(given_gaps).iter_mut().for_each(|h| *h *= x);
-                }
-                Edit::GapFactorOf(j, x) => {
-                    if let Some(h) = gaps.get_or_insert_with(given_gaps).get_mut(j) {
-                        *h *= x;
-                    }
-                }
-                Edit::P0(x) => p0 = x,
-                Edit::Pe(x) => pe = x,
-                Edit::T0(x) => t0 = x,
-                Edit::UniformSwirl(u) => swirl = Some(SwirlSection { cavity: Some(u), ..SwirlSection::default() }),
-                // [fe] modes keep their frequency (the file's edit does not reach them).
-                Edit::Frequency(_) if file.fe.is_some() => {}
-                Edit::Frequency(f) => {
-                    let list = modes.get_or_insert_with(given_modes);
-                    for m in list.iter_mut() {
-                        *m = m.with_mode(m.mode().with_frequency(f).ok()?);
-                    }
-                }
-                // Every mode given by a centre: a §10 torsion moves its
-                // centre, a stepped seal's rotation is the chord rule's
-                // shape about the new one (docs/theory.md §14).
-                Edit::TorsionCentre(z) => {
-                    let list = modes.get_or_insert_with(given_modes);
-                    for m in list.iter_mut().filter(|m| m.given() == Given::Centre) {
-                        *m = match m.motion() {
-                            None => m.with_mode(m.mode().with_torsion_centre(z).ok()?),
-                            Some(mo) => m.with_motion(geometry0, Motion::rotation_about(z, mo.centre[1])).ok()?,
-                        };
-                    }
-                }
-                // The centre's radius of every rotation given by a centre,
-                // and of every motion that gives its centre.
-                Edit::TorsionCentreRadius(r) => {
-                    let list = modes.get_or_insert_with(given_modes);
-                    for m in list.iter_mut() {
-                        let moved = match (m.given(), m.motion()) {
-                            (Given::Centre, Some(mo)) => Motion { centre: [mo.centre[0], r], ..*mo },
-                            (Given::Motion { centre: true }, Some(mo)) => Motion { centre: [mo.centre[0], r], ..*mo },
-                            _ => continue,
-                        };
-                        super::modes::centre_radius(r).ok()?;
-                        *m = m.with_motion(geometry0, moved).ok()?;
-                    }
-                }
-                // A Campbell table replaces `[mode]`'s modes by one per line
-                // (ND, frequency), each the `[mode]` rotation at that point;
-                // once replaced, the file has no `[mode]` and a table no effect.
-                Edit::Campbell(ref lines) => {
-                    if file.mode.is_none() || campbell {
-                        continue;
-                    }
-                    campbell = true;
-                    let list = modes.get_or_insert_with(given_modes);
-                    // Every `[mode]` mode is the one rotation at its ND.
-                    let base = list.first()?.clone();
-                    *list = lines
-                        .iter()
-                        .map(|&(nd, f)| base.at(super::nodal_diameter("", nd).ok()?, f).ok())
-                        .collect::<Option<_>>()?;
-                }
-                Edit::CellDepthFactor(x) => depth_factor *= x,
-                Edit::OpenFraction(x) => open = Some(x),
-            }
+            self.take(&mut p, e)?;
         }
-        if let Some(list) = &modes
+        if let Some(list) = &p.modes
             && super::modes::has_duplicates(list.iter().map(CaseMode::mode))
         {
             return None;
         }
-        let operating = OperatingPoint::new(p0, t0, pe).ok()?;
-        // The fins drawn again at edited clearances.
-        let drawing = match (&self.drawing_inputs, &gaps) {
-            (Some(inputs), Some(c)) => Some(inputs.draw(c).ok()?),
-            _ => self.drawing.clone(),
-        };
-        let geometry = match (gaps, &drawing) {
-            (None, _) => self.seal.geometry().clone(),
-            // Every other input of the geometry kept: its normals, its cells.
-            (Some(_), Some(d)) => {
-                self.seal.geometry().with_gaps(d.fins.iter().map(|f| f.effective_gap).collect()).ok()?
-            }
-            (Some(gaps), None) => self.seal.geometry().with_gaps(gaps).ok()?,
-        };
-        let geometry = match cells {
-            Some(h) if depth_factor != 1.0 || open != Some(h.open_fraction()) => {
-                let depths = h.depths().iter().map(|d| d * depth_factor).collect();
-                let land = h.land_speed().map(<[f64]>::to_vec);
-                let cells = seal_linear::Honeycomb::new(depths, open?, h.process(), land).ok()?;
-                geometry.with_honeycomb(cells).ok()?
-            }
-            // A cell edit of a case without cells changes nothing (as in
-            // the file: there is no `[honeycomb]` to edit).
-            _ => geometry,
-        };
+        let operating = OperatingPoint::new(p.p0, p.t0, p.pe).ok()?;
+        let (geometry, drawing) = self.geometry_for(p.gaps, p.depth_factor, p.open)?;
         let seal = Labyrinth::new(*self.seal.gas(), operating, geometry).ok()?;
-        let section = swirl.as_ref().or(file.swirl.as_ref());
+        let section = p.swirl.as_ref().or(file.swirl.as_ref());
         let clearances: Option<Vec<f64>> = drawing.as_ref().map(|d| d.fins.iter().map(|f| f.clearance).collect());
         let (swirl, swirl_stationary) =
             crate::swirl::of_case(section, &seal, clearances.as_deref(), &self.source).ok()?;
         let seal = seal.with_swirl(swirl.clone()).ok()?;
         // The modes drawn again where the modes or the fins changed.
-        let modes = match (modes, &drawing) {
+        let modes = match (p.modes, &drawing) {
             (None, _) if drawing == self.drawing => self.modes.clone(),
             (modes, Some(d)) => {
-                let mut list = modes.unwrap_or_else(given_modes);
+                let mut list = modes.unwrap_or_else(|| self.given_modes());
                 super::drawing::from_drawing_modes(&mut list, &d.fins, &seal.fin_positions(), d.pitch, &self.source)
                     .ok()?;
                 list
@@ -354,4 +243,170 @@ impl Case {
         case.collect_warnings(laby3).ok()?;
         Some(case)
     }
+
+    /// Nothing edited yet: the case's own values, and the `[swirl]` and
+    /// Campbell table its earlier edits left in force.
+    fn pending(&self) -> Pending {
+        let op = self.seal.operating();
+        Pending {
+            p0: op.p0,
+            t0: op.t0,
+            pe: op.pe,
+            gaps: None,
+            modes: None,
+            depth_factor: 1.0,
+            open: self.seal.geometry().honeycomb().map(|h| h.open_fraction()),
+            swirl: self.edits.iter().rev().find_map(|e| match e {
+                Edit::UniformSwirl(u) => Some(SwirlSection { cavity: Some(*u), ..SwirlSection::default() }),
+                _ => None,
+            }),
+            campbell: self.edits.iter().any(|e| matches!(e, Edit::Campbell(_))),
+        }
+    }
+
+    /// The gaps as the file gives them: effective, or the drawing's
+    /// clearances (which are drawn again, docs/theory.md §13).
+    fn given_gaps(&self) -> Vec<f64> {
+        match &self.drawing {
+            Some(d) => d.fins.iter().map(|f| f.clearance).collect(),
+            None => self.seal.gaps().to_vec(),
+        }
+    }
+
+    /// The modes as the file gives them (before the drawing's κ).
+    fn given_modes(&self) -> Vec<CaseMode> {
+        self.modes.iter().map(CaseMode::undrawn).collect()
+    }
+
+    /// Takes edit `e` into `p`, as the file's edit ([`Edit::apply_to`])
+    /// changes the file; `None` where a mode it edits leaves the model.
+    fn take(&self, p: &mut Pending, e: &Edit) -> Option<()> {
+        match *e {
+            Edit::GapFactor(x) => {
+                p.gaps.get_or_insert_with(|| self.given_gaps()).iter_mut().for_each(|h| *h *= x);
+            }
+            Edit::GapFactorOf(j, x) => {
+                if let Some(h) = p.gaps.get_or_insert_with(|| self.given_gaps()).get_mut(j) {
+                    *h *= x;
+                }
+            }
+            Edit::P0(x) => p.p0 = x,
+            Edit::Pe(x) => p.pe = x,
+            Edit::T0(x) => p.t0 = x,
+            Edit::UniformSwirl(u) => p.swirl = Some(SwirlSection { cavity: Some(u), ..SwirlSection::default() }),
+            Edit::CellDepthFactor(x) => p.depth_factor *= x,
+            Edit::OpenFraction(x) => p.open = Some(x),
+            // [fe] modes keep their frequency (the file's edit does not reach them).
+            Edit::Frequency(_) if self.origin.fe.is_some() => {}
+            // Once a Campbell table has replaced `[mode]`, the file has no
+            // `[mode]` and another table no effect.
+            Edit::Campbell(_) if self.origin.mode.is_none() || p.campbell => {}
+            Edit::Frequency(_) | Edit::TorsionCentre(_) | Edit::TorsionCentreRadius(_) | Edit::Campbell(_) => {
+                p.campbell |= matches!(e, Edit::Campbell(_));
+                let list = p.modes.get_or_insert_with(|| self.given_modes());
+                self.edit_modes(list, e)?;
+            }
+        }
+        Some(())
+    }
+
+    /// The modes `list` with the mode edit `e` applied.
+    fn edit_modes(&self, list: &mut Vec<CaseMode>, e: &Edit) -> Option<()> {
+        // The geometry the modes' shapes are drawn on (a rigid shape
+        // depends on the fins' positions, radii and normals, not the gaps).
+        let geometry = self.seal.geometry();
+        match *e {
+            Edit::Frequency(f) => {
+                for m in list.iter_mut() {
+                    *m = m.with_mode(m.mode().with_frequency(f).ok()?);
+                }
+            }
+            // Every mode given by a centre: a §10 torsion moves its centre,
+            // a stepped seal's rotation is the chord rule's shape about the
+            // new one (docs/theory.md §14).
+            Edit::TorsionCentre(z) => {
+                for m in list.iter_mut().filter(|m| m.given() == Given::Centre) {
+                    *m = match m.motion() {
+                        None => m.with_mode(m.mode().with_torsion_centre(z).ok()?),
+                        Some(mo) => m.with_motion(geometry, Motion::rotation_about(z, mo.centre[1])).ok()?,
+                    };
+                }
+            }
+            // The centre's radius of every rotation given by a centre, and
+            // of every motion that gives its centre.
+            Edit::TorsionCentreRadius(r) => {
+                for m in list.iter_mut() {
+                    let moved = match (m.given(), m.motion()) {
+                        (Given::Centre | Given::Motion { centre: true }, Some(mo)) => {
+                            Motion { centre: [mo.centre[0], r], ..*mo }
+                        }
+                        _ => continue,
+                    };
+                    super::modes::centre_radius(r).ok()?;
+                    *m = m.with_motion(geometry, moved).ok()?;
+                }
+            }
+            // A Campbell table replaces `[mode]`'s modes by one per line
+            // (ND, frequency), each the `[mode]` rotation at that point
+            // (every `[mode]` mode is the one rotation at its ND).
+            Edit::Campbell(ref lines) => {
+                let base = list.first()?.clone();
+                *list = lines
+                    .iter()
+                    .map(|&(nd, f)| base.at(super::nodal_diameter("", nd).ok()?, f).ok())
+                    .collect::<Option<_>>()?;
+            }
+            _ => {}
+        }
+        Some(())
+    }
+
+    /// The geometry at edited `gaps` (as the file gives them; from the
+    /// drawing, its fins drawn again), cell depth factor and open fraction,
+    /// every other input kept (its normals, its cells), with the drawing.
+    fn geometry_for(
+        &self,
+        gaps: Option<Vec<f64>>,
+        depth_factor: f64,
+        open: Option<f64>,
+    ) -> Option<(MultiGeometry, Option<Drawing>)> {
+        let drawing = match (&self.drawing_inputs, &gaps) {
+            (Some(inputs), Some(c)) => Some(inputs.draw(c).ok()?),
+            _ => self.drawing.clone(),
+        };
+        let geometry = match (gaps, &drawing) {
+            (None, _) => self.seal.geometry().clone(),
+            (Some(_), Some(d)) => {
+                self.seal.geometry().with_gaps(d.fins.iter().map(|f| f.effective_gap).collect()).ok()?
+            }
+            (Some(gaps), None) => self.seal.geometry().with_gaps(gaps).ok()?,
+        };
+        let geometry = match self.seal.geometry().honeycomb() {
+            Some(h) if depth_factor != 1.0 || open != Some(h.open_fraction()) => {
+                let depths = h.depths().iter().map(|d| d * depth_factor).collect();
+                let land = h.land_speed().map(<[f64]>::to_vec);
+                let cells = seal_linear::Honeycomb::new(depths, open?, h.process(), land).ok()?;
+                geometry.with_honeycomb(cells).ok()?
+            }
+            // A cell edit of a case without cells changes nothing (as in
+            // the file: there is no `[honeycomb]` to edit).
+            _ => geometry,
+        };
+        Some((geometry, drawing))
+    }
+}
+
+/// What a list of edits asks of a case, gathered in order: the operating
+/// point, the gaps as the file gives them, the modes (edited as they come),
+/// the cells, the swirl, and whether a Campbell table has replaced `[mode]`.
+struct Pending {
+    p0: f64,
+    t0: f64,
+    pe: f64,
+    gaps: Option<Vec<f64>>,
+    modes: Option<Vec<CaseMode>>,
+    depth_factor: f64,
+    open: Option<f64>,
+    swirl: Option<SwirlSection>,
+    campbell: bool,
 }

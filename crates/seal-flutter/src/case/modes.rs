@@ -2,7 +2,7 @@
 //! and turned into the linear layer's modes, with the rigid motion each was
 //! made from and the structure's damping of each.
 
-use super::{CaseFile, ModesRead, nodal_diameter};
+use super::{CaseFile, ModesEntry, ModesRead, nodal_diameter};
 use crate::error::{UserError, param_message};
 use seal_linear::{GeneralShape, LinearError, Mode, Motion, MultiGeometry, Shape, c64};
 use std::path::Path;
@@ -63,178 +63,51 @@ impl CaseFile {
         base_dir: &Path,
         geometry: &MultiGeometry,
     ) -> Result<ModesRead, UserError> {
-        let fins = geometry.fins();
+        let read = Reader { source, geometry };
         let mut files = Vec::new();
-        let err = |msg: String| UserError::new(format!("{source}: {msg}"));
-        let by_chord = geometry.rotation_needs_centre_radius();
-        let why = if geometry.is_straight() {
-            "a land normal is not the radial one toward the land ([0, 1] for a land outside, [0, -1] inside, absolute (z, r)), so a rotation's gap changes depend"
-        } else {
-            "the tip radii differ, so a rotation's gap and area changes depend"
-        };
-        // A rotation about (z_c, r_c): kept as the torsion of §10 on a
-        // straight seal with radial lands (r_c does not matter there),
-        // turned into the chord rule's shape otherwise.
-        let rotation = |section: &str, zc: f64, rc: Option<f64>| -> Result<Option<Motion>, UserError> {
-            match (by_chord, rc) {
-                (false, _) => Ok(None),
-                (true, Some(rc)) => {
-                    centre_radius(rc)
-                        .map_err(|e| err(param_message(&format!("{section} torsion_centre_radius"), &e)))?;
-                    Ok(Some(Motion::rotation_about(zc, rc)))
-                }
-                (true, None) => Err(err(format!(
-                    "{section} torsion_centre_radius is missing: {why} on the centre's radius (m, absolute; docs/theory.md section 14)"
-                ))),
-            }
-        };
-        let lin = |section: &str, e: LinearError| match e.param() {
-            Some(_) => err(UserError::from_library(&e, |name| format!("{section} {name}")).0),
-            None => err(format!("{section}: {e}")),
-        };
-        // `field` names the value as the user wrote it ("[[modes]] entry 2 nd").
-        let nd_of = |field: &str, nd: i64| nodal_diameter(field, nd).map_err(err);
         let mut modes = Vec::new();
         match (&self.mode, &self.modes, &self.fe) {
             (Some(m), None, None) => {
                 if m.nodal_diameters.is_empty() {
-                    return Err(err("[mode] nodal_diameters is empty: give at least one integer".into()));
+                    return Err(read.err("[mode] nodal_diameters is empty: give at least one integer".into()));
                 }
-                let motion = rotation("[mode]", m.torsion_centre, m.torsion_centre_radius)?;
+                let motion = read.rotation("[mode]", m.torsion_centre, m.torsion_centre_radius)?;
                 for &nd in &m.nodal_diameters {
-                    let nd = nd_of("[mode] nodal_diameters", nd)?;
+                    let nd = read.nd("[mode] nodal_diameters", nd)?;
                     let mode = match &motion {
                         None => Mode::new(m.frequency, nd, m.torsion_centre, m.amplitude, m.modal_inertia),
                         Some(mo) => geometry
                             .rigid_shape(mo)
                             .and_then(|s| Mode::general(m.frequency, nd, s, m.amplitude, m.modal_inertia)),
                     };
-                    modes.push(CaseMode::read(mode.map_err(|e| lin("[mode]", e))?, motion, Given::Centre));
+                    modes.push(CaseMode::read(mode.map_err(|e| read.lin("[mode]", e))?, motion, Given::Centre));
                 }
             }
             (None, Some(list), None) => {
                 if list.is_empty() {
-                    return Err(err("[[modes]] is empty: give at least one entry".into()));
+                    return Err(read.err("[[modes]] is empty: give at least one entry".into()));
                 }
                 for (i, e) in list.iter().enumerate() {
-                    let section = format!("[[modes]] entry {}", i + 1);
-                    let nds = e.nd.to_vec();
-                    if nds.is_empty() {
-                        return Err(err(format!("{section} nd is empty: give an integer or a list")));
-                    }
-                    let mut motion = None;
-                    let given = match (&e.torsion_centre, &e.motion) {
-                        (Some(_), _) => Given::Centre,
-                        (None, Some(mo)) => Given::Motion { centre: mo.centre.is_some() },
-                        (None, None) => Given::Shape,
-                    };
-                    if e.torsion_centre_radius.is_some() && e.torsion_centre.is_none() {
-                        return Err(err(format!(
-                            "{section} torsion_centre_radius goes with torsion_centre (or give the centre in motion)"
-                        )));
-                    }
-                    let shape = match (e.torsion_centre, &e.gap_change, &e.area_change, &e.motion) {
-                        (Some(r), None, None, None) => {
-                            motion = rotation(&section, r, e.torsion_centre_radius)?;
-                            match &motion {
-                                None => Shape::Torsion { centre: r },
-                                Some(mo) => Shape::General(geometry.rigid_shape(mo).map_err(|x| lin(&section, x))?),
-                            }
-                        }
-                        (None, None, None, Some(mo)) => {
-                            let centre = match (mo.centre, mo.rotation) {
-                                (Some(c), _) => {
-                                    centre_radius(c[1]).map_err(|e| {
-                                        err(format!(
-                                            "{section} motion centre = [{}, {}]: r_c = {} is out of range: must be {}",
-                                            seal_flow::param::show(c[0]),
-                                            seal_flow::param::show(c[1]),
-                                            seal_flow::param::show(c[1]),
-                                            e.range
-                                        ))
-                                    })?;
-                                    c
-                                }
-                                (None, 0.0) => [0.0, 0.0],
-                                (None, _) => {
-                                    return Err(err(format!(
-                                        "{section} motion: a rotation needs centre = [z_c, r_c] (m: z from the seal midpoint, r absolute)"
-                                    )));
-                                }
-                            };
-                            let m = Motion { axial: mo.axial, radial: mo.radial, rotation: mo.rotation, centre };
-                            let shape = geometry.rigid_shape(&m).map_err(|x| {
-                                err(format!(
-                                    "{section} motion {}",
-                                    match x.param() {
-                                        Some(p) if p.value == 0.0 => "moves no gap and no cavity wall: give axial (on a stepped seal), radial or rotation".to_owned(),
-                                        _ => "must hold finite numbers (axial m, radial m, rotation rad, centre [m, m])".to_owned(),
-                                    }
-                                ))
-                            })?;
-                            motion = Some(m);
-                            Shape::General(shape)
-                        }
-                        (None, _, _, Some(_)) | (Some(_), _, _, Some(_)) => {
-                            return Err(err(format!(
-                                "{section}: give one of torsion_centre, motion, or gap_change and area_change"
-                            )));
-                        }
-                        (None, Some(g), Some(a), None) => {
-                            let c = |v: &[[f64; 2]]| v.iter().map(|z| c64::new(z[0], z[1])).collect::<Vec<_>>();
-                            if g.len() != fins {
-                                return Err(err(format!(
-                                    "{section} gap_change has {} values: the seal has {fins} fins (one [re, im] per fin)",
-                                    g.len()
-                                )));
-                            }
-                            if a.len() + 1 != fins {
-                                return Err(err(format!(
-                                    "{section} area_change has {} values: the seal has {} cavities (one [re, im] per cavity)",
-                                    a.len(),
-                                    fins - 1
-                                )));
-                            }
-                            Shape::General(GeneralShape::new(c(g), c(a)).map_err(|e| lin(&section, e))?)
-                        }
-                        (Some(_), _, _, None) => {
-                            return Err(err(format!(
-                                "{section}: give either torsion_centre or gap_change and area_change, not both"
-                            )));
-                        }
-                        _ => {
-                            return Err(err(format!(
-                                "{section}: give torsion_centre (m), motion = {{ axial, radial, rotation, centre }}, or gap_change and area_change together"
-                            )));
-                        }
-                    };
-                    for nd in nds {
-                        let nd = nd_of(&format!("{section} nd"), nd)?;
-                        let mode = match &shape {
-                            Shape::Torsion { centre } => Mode::new(e.frequency, nd, *centre, e.amplitude, e.modal_mass),
-                            Shape::General(g) => Mode::general(e.frequency, nd, g.clone(), e.amplitude, e.modal_mass),
-                        }
-                        .map_err(|x| lin(&section, x))?;
-                        modes.push(CaseMode::read(mode, motion, given));
-                    }
+                    read.entry(&format!("[[modes]] entry {}", i + 1), e, &mut modes)?;
                 }
             }
             (None, None, Some(fe)) => {
                 let path = base_dir.join(&fe.modes_csv);
                 let text = std::fs::read_to_string(&path)
-                    .map_err(|e| err(format!("[fe] modes_csv: cannot read '{}': {e}", path.display())))?;
+                    .map_err(|e| read.err(format!("[fe] modes_csv: cannot read '{}': {e}", path.display())))?;
                 let csv_name = path.display().to_string();
-                for (nd, f, shape) in crate::fe::parse_modes_csv(&text, &csv_name, fins)? {
-                    let nd = nd_of(&format!("{csv_name}: nd"), nd)?;
-                    let mode = Mode::general(f, nd, shape, fe.amplitude, fe.modal_mass).map_err(|e| lin("[fe]", e))?;
+                for (nd, f, shape) in crate::fe::parse_modes_csv(&text, &csv_name, geometry.fins())? {
+                    let nd = read.nd(&format!("{csv_name}: nd"), nd)?;
+                    let mode =
+                        Mode::general(f, nd, shape, fe.amplitude, fe.modal_mass).map_err(|e| read.lin("[fe]", e))?;
                     modes.push(CaseMode::read(mode, None, Given::Shape));
                 }
                 files.push((csv_name, Arc::from(text)));
             }
             (None, None, None) => {
-                return Err(err("missing modes: give [mode], [[modes]] or [fe] (see docs/theory.md §10)".into()));
+                return Err(read.err("missing modes: give [mode], [[modes]] or [fe] (see docs/theory.md §10)".into()));
             }
-            _ => return Err(err("give only one of [mode], [[modes]] and [fe]".into())),
+            _ => return Err(read.err("give only one of [mode], [[modes]] and [fe]".into())),
         }
         // Duplicates by sorting (no hashing per case); the first one in the
         // file's order is then named by the ordered scan.
@@ -242,7 +115,7 @@ impl CaseFile {
         let mut seen = std::collections::HashSet::new();
         for m in modes.iter().map(CaseMode::mode).filter(|_| any_duplicate) {
             if !seen.insert((m.nodal_diameter(), m.frequency().to_bits())) {
-                return Err(err(format!(
+                return Err(read.err(format!(
                     "duplicate mode: ND {} at {} Hz appears twice",
                     m.nodal_diameter(),
                     seal_flow::param::show(m.frequency())
@@ -250,6 +123,172 @@ impl CaseFile {
             }
         }
         Ok((modes, files))
+    }
+}
+
+/// What reads the modes of a case file (`source`) on its `geometry`.
+struct Reader<'a> {
+    source: &'a str,
+    geometry: &'a MultiGeometry,
+}
+
+impl Reader<'_> {
+    /// An error of the file, `msg` naming the field.
+    fn err(&self, msg: String) -> UserError {
+        UserError::new(format!("{}: {msg}", self.source))
+    }
+
+    /// A library error met reading `section`: an input out of range named
+    /// as `section` and the parameter.
+    fn lin(&self, section: &str, e: LinearError) -> UserError {
+        match e.param() {
+            Some(_) => self.err(UserError::from_library(&e, |name| format!("{section} {name}")).0),
+            None => self.err(format!("{section}: {e}")),
+        }
+    }
+
+    /// The ND `nd` checked, `field` naming the value as the user wrote it
+    /// ("[[modes]] entry 2 nd").
+    fn nd(&self, field: &str, nd: i64) -> Result<i32, UserError> {
+        nodal_diameter(field, nd).map_err(|m| self.err(m))
+    }
+
+    /// A rotation about (z_c, r_c): kept as the torsion of §10 on a
+    /// straight seal with radial lands (r_c does not matter there), turned
+    /// into the chord rule's shape otherwise.
+    fn rotation(&self, section: &str, zc: f64, rc: Option<f64>) -> Result<Option<Motion>, UserError> {
+        let why = if self.geometry.is_straight() {
+            "a land normal is not the radial one toward the land ([0, 1] for a land outside, [0, -1] inside, absolute (z, r)), so a rotation's gap changes depend"
+        } else {
+            "the tip radii differ, so a rotation's gap and area changes depend"
+        };
+        match (self.geometry.rotation_needs_centre_radius(), rc) {
+            (false, _) => Ok(None),
+            (true, Some(rc)) => {
+                centre_radius(rc)
+                    .map_err(|e| self.err(param_message(&format!("{section} torsion_centre_radius"), &e)))?;
+                Ok(Some(Motion::rotation_about(zc, rc)))
+            }
+            (true, None) => Err(self.err(format!(
+                "{section} torsion_centre_radius is missing: {why} on the centre's radius (m, absolute; docs/theory.md section 14)"
+            ))),
+        }
+    }
+
+    /// The modes of one `[[modes]]` entry (named `section`), appended to
+    /// `modes`.
+    fn entry(&self, section: &str, e: &ModesEntry, modes: &mut Vec<CaseMode>) -> Result<(), UserError> {
+        let nds = e.nd.to_vec();
+        if nds.is_empty() {
+            return Err(self.err(format!("{section} nd is empty: give an integer or a list")));
+        }
+        if e.torsion_centre_radius.is_some() && e.torsion_centre.is_none() {
+            return Err(self.err(format!(
+                "{section} torsion_centre_radius goes with torsion_centre (or give the centre in motion)"
+            )));
+        }
+        let given = match (&e.torsion_centre, &e.motion) {
+            (Some(_), _) => Given::Centre,
+            (None, Some(mo)) => Given::Motion { centre: mo.centre.is_some() },
+            (None, None) => Given::Shape,
+        };
+        let (shape, motion) = self.entry_shape(section, e)?;
+        for nd in nds {
+            let nd = self.nd(&format!("{section} nd"), nd)?;
+            let mode = match &shape {
+                Shape::Torsion { centre } => Mode::new(e.frequency, nd, *centre, e.amplitude, e.modal_mass),
+                Shape::General(g) => Mode::general(e.frequency, nd, g.clone(), e.amplitude, e.modal_mass),
+            }
+            .map_err(|x| self.lin(section, x))?;
+            modes.push(CaseMode::read(mode, motion, given));
+        }
+        Ok(())
+    }
+
+    /// The shape one `[[modes]]` entry gives (named `section`), with the
+    /// rigid motion it is made from.
+    fn entry_shape(&self, section: &str, e: &ModesEntry) -> Result<(Shape, Option<Motion>), UserError> {
+        let fins = self.geometry.fins();
+        match (e.torsion_centre, &e.gap_change, &e.area_change, &e.motion) {
+            (Some(r), None, None, None) => {
+                let motion = self.rotation(section, r, e.torsion_centre_radius)?;
+                let shape = match &motion {
+                    None => Shape::Torsion { centre: r },
+                    Some(mo) => Shape::General(self.geometry.rigid_shape(mo).map_err(|x| self.lin(section, x))?),
+                };
+                Ok((shape, motion))
+            }
+            (None, None, None, Some(mo)) => {
+                let m = self.motion(section, mo)?;
+                Ok((Shape::General(self.motion_shape(section, &m)?), Some(m)))
+            }
+            (None, _, _, Some(_)) | (Some(_), _, _, Some(_)) => Err(self.err(format!(
+                "{section}: give one of torsion_centre, motion, or gap_change and area_change"
+            ))),
+            (None, Some(g), Some(a), None) => {
+                let c = |v: &[[f64; 2]]| v.iter().map(|z| c64::new(z[0], z[1])).collect::<Vec<_>>();
+                if g.len() != fins {
+                    return Err(self.err(format!(
+                        "{section} gap_change has {} values: the seal has {fins} fins (one [re, im] per fin)",
+                        g.len()
+                    )));
+                }
+                if a.len() + 1 != fins {
+                    return Err(self.err(format!(
+                        "{section} area_change has {} values: the seal has {} cavities (one [re, im] per cavity)",
+                        a.len(),
+                        fins - 1
+                    )));
+                }
+                let shape = GeneralShape::new(c(g), c(a)).map_err(|e| self.lin(section, e))?;
+                Ok((Shape::General(shape), None))
+            }
+            (Some(_), _, _, None) => Err(self.err(format!(
+                "{section}: give either torsion_centre or gap_change and area_change, not both"
+            ))),
+            _ => Err(self.err(format!(
+                "{section}: give torsion_centre (m), motion = {{ axial, radial, rotation, centre }}, or gap_change and area_change together"
+            ))),
+        }
+    }
+
+    /// A `[[modes]] motion` (named `section`) checked: its centre's radius,
+    /// and a centre for a rotation.
+    fn motion(&self, section: &str, mo: &super::MotionEntry) -> Result<Motion, UserError> {
+        let centre = match (mo.centre, mo.rotation) {
+            (Some(c), _) => {
+                centre_radius(c[1]).map_err(|e| {
+                    self.err(format!(
+                        "{section} motion centre = [{}, {}]: r_c = {} is out of range: must be {}",
+                        seal_flow::param::show(c[0]),
+                        seal_flow::param::show(c[1]),
+                        seal_flow::param::show(c[1]),
+                        e.range
+                    ))
+                })?;
+                c
+            }
+            (None, 0.0) => [0.0, 0.0],
+            (None, _) => {
+                return Err(self.err(format!(
+                    "{section} motion: a rotation needs centre = [z_c, r_c] (m: z from the seal midpoint, r absolute)"
+                )));
+            }
+        };
+        Ok(Motion { axial: mo.axial, radial: mo.radial, rotation: mo.rotation, centre })
+    }
+
+    /// The chord rule's shape of the motion `m` of `section`.
+    fn motion_shape(&self, section: &str, m: &Motion) -> Result<GeneralShape, UserError> {
+        self.geometry.rigid_shape(m).map_err(|x| {
+            self.err(format!(
+                "{section} motion {}",
+                match x.param() {
+                    Some(p) if p.value == 0.0 => "moves no gap and no cavity wall: give axial (on a stepped seal), radial or rotation".to_owned(),
+                    _ => "must hold finite numbers (axial m, radial m, rotation rad, centre [m, m])".to_owned(),
+                }
+            ))
+        })
     }
 }
 
