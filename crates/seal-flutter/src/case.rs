@@ -463,6 +463,12 @@ impl Case {
         &self.modes
     }
 
+    /// The solver's mode of every [`CaseMode`], in the file's order (what a
+    /// map over the case solves).
+    pub fn solver_modes(&self) -> Vec<seal_linear::Mode> {
+        self.modes.iter().map(|m| m.mode().clone()).collect()
+    }
+
     /// The barotropy of the case's model.
     pub fn barotropy(&self) -> Barotropy {
         self.barotropy

@@ -360,7 +360,7 @@ mod tests {
                 let map = DimMap {
                     seal: case.seal().clone(),
                     base: case.modes()[0].mode().clone(),
-                    modes: case.modes().iter().map(|m| m.mode().clone()).collect(),
+                    modes: case.solver_modes(),
                     barotropy: case.barotropy(),
                     options: case.options(),
                     rows,

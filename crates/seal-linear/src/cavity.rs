@@ -98,6 +98,16 @@ pub struct Options {
     pub throughflow_momentum: bool,
 }
 
+/// Ω = ω ρ V/(γ ṁ) (Eq. 14): the reduced frequency of a cavity of
+/// density `rho` (kg/m³) and volume per unit circumferential length `area`
+/// (m², s L for a straight seal) at angular frequency `w` (rad/s), with the
+/// leakage `m_dot` per unit circumferential length (kg/(s·m)). The one
+/// place Ω is formed, for the closed form and the labyrinth rows alike.
+#[inline]
+pub(crate) fn omega(w: f64, rho: f64, area: f64, gamma: f64, m_dot: f64) -> f64 {
+    w * rho * area / (gamma * m_dot)
+}
+
 /// |Re z| + |Im z|: within √2 of |z|, without a square root.
 #[inline]
 pub(crate) fn abs1(z: c64) -> f64 {

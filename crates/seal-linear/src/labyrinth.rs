@@ -17,7 +17,7 @@
 use crate::error::LinearError;
 pub use crate::geometry::MultiGeometry;
 use crate::mode::Mode;
-use crate::two_fin::{Groups, Seal, SealGeometry};
+use crate::two_fin::{ClosedForm, Groups, Seal, SealGeometry};
 use seal_flow::param::check;
 use seal_flow::{Gas, MultiFinState, OperatingPoint, SteadyLabyrinth};
 use serde::Serialize;
@@ -45,10 +45,11 @@ pub struct Labyrinth {
     /// one radius. Geometry only: computed once, not per mode.
     #[serde(skip)]
     inflow: Vec<f64>,
-    /// The paper's two-fin model of the same seal (two fins at one
-    /// radius): the closed-form fast path of every solve.
+    /// What the paper's two-fin model of the same seal (two fins at one
+    /// radius) has of its own: the closed-form fast path of every solve
+    /// ([`Labyrinth::closed_form`] joins it to the rest).
     #[serde(skip)]
-    two: Option<Seal>,
+    two: Option<ClosedForm>,
 }
 
 /// The N-fin seal under its former name.
@@ -129,18 +130,20 @@ impl Labyrinth {
     /// The paper's two-fin model of this seal, when it is one (two fins at
     /// one radius): the closed form its solve takes.
     #[inline]
-    pub(crate) fn closed_form(&self) -> Option<&Seal> {
-        self.two.as_ref()
+    pub(crate) fn closed_form(&self) -> Option<Seal> {
+        let g = SealGeometry::of_labyrinth(&self.geometry);
+        self.two.map(|own| Seal::of_parts(self.gas, self.operating, g, own, self.swirl[0]))
     }
 
-    /// The paper's two-fin model of this seal, when it is one.
+    /// The paper's two-fin model of this seal, when it is one (by value
+    /// since 0.4.0: the labyrinth keeps its parts once).
     #[deprecated(
         since = "0.4.0",
         note = "the closed form is the solve's own choice: read `LabyrinthResult::groups`, or `Labyrinth::groups`"
     )]
     #[inline]
-    pub fn two_fin(&self) -> Option<&Seal> {
-        self.two.as_ref()
+    pub fn two_fin(&self) -> Option<Seal> {
+        self.closed_form()
     }
 
     /// The paper's non-dimensional groups of `mode` (Ω, St, k, F_a, F_v,
@@ -161,7 +164,7 @@ impl Labyrinth {
     /// assert!(Labyrinth::new(gas, op, three).unwrap().groups(&mode).is_none());
     /// ```
     pub fn groups(&self, mode: &Mode) -> Option<Groups> {
-        self.two.as_ref().map(|s| s.groups(mode))
+        self.closed_form().map(|s| s.groups(mode))
     }
 
     /// The number of fins N.
@@ -326,7 +329,8 @@ impl Labyrinth {
         let steady = SteadyLabyrinth::from_two_fin(seal.steady(), &gas, &operating, [h[0], h[1]]);
         let work_weights = work_weights(&geometry, &steady);
         let inflow = inflow_ratios(&geometry);
-        Self { gas, operating, geometry, steady, swirl: vec![seal.swirl()], work_weights, inflow, two: Some(seal) }
+        let two = Some(seal.own());
+        Self { gas, operating, geometry, steady, swirl: vec![seal.swirl()], work_weights, inflow, two }
     }
 
     /// As [`Labyrinth::new`] without the two-fin fast path: the N-fin march
@@ -359,9 +363,6 @@ impl Labyrinth {
         for &u in &swirl {
             check::finite("swirl", u)?;
         }
-        if let Some(two) = self.two {
-            self.two = Some(two.with_swirl(swirl[0])?);
-        }
         self.swirl = swirl;
         Ok(self)
     }
@@ -390,7 +391,7 @@ impl Labyrinth {
     fn omega_of(&self, c: usize, w: f64) -> f64 {
         let g = &self.geometry;
         let v = g.cavity_area(c) * self.radius_ratio(c);
-        w * self.steady.cavity_densities[c] * v / (self.gas.gamma() * self.steady.m_dot_per_length)
+        crate::cavity::omega(w, self.steady.cavity_densities[c], v, self.gas.gamma(), self.steady.m_dot_per_length)
     }
 
     /// R̄_k/R of cavity `c` (exactly 1 for a straight seal).

@@ -201,7 +201,42 @@ pub struct ModeResult {
     pub damping_ratio: Option<f64>,
 }
 
+/// What the closed form has of its own inside a [`crate::Labyrinth`]: the
+/// two-fin steady state as it was solved, and the cells' storage and land
+/// speed. The gas, operating point, geometry and swirl are the labyrinth's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ClosedForm {
+    steady: SteadySeal,
+    cells: (f64, f64),
+}
+
+impl SealGeometry {
+    /// The two-fin geometry of `g`, two fins at one radius (which
+    /// [`SealGeometry::new`] accepted when the labyrinth was built).
+    pub(crate) fn of_labyrinth(g: &crate::MultiGeometry) -> Self {
+        let (h, s) = (g.gaps(), g.heights()[0]);
+        Self { radius: g.radius(), pitch: g.pitch(), height: s, gap_inlet: h[0], gap_exit: h[1] }
+    }
+}
+
 impl Seal {
+    /// What the closed form keeps of this seal inside a labyrinth.
+    pub(crate) fn own(&self) -> ClosedForm {
+        ClosedForm { steady: self.steady, cells: self.cells }
+    }
+
+    /// The closed form of a labyrinth: its gas, operating point, two-fin
+    /// geometry and swirl, with the closed form's own state.
+    pub(crate) fn of_parts(
+        gas: Gas,
+        operating: OperatingPoint,
+        geometry: SealGeometry,
+        own: ClosedForm,
+        swirl: f64,
+    ) -> Self {
+        Self { gas, operating, geometry, steady: own.steady, swirl, cells: own.cells }
+    }
+
     /// Builds the seal and solves its steady state; no cavity swirl.
     ///
     /// # Errors
@@ -257,7 +292,13 @@ impl Seal {
 
     /// Ω = ω ρ_c V_s/(γ ṁ_s) (Eq. 14) at angular frequency `w` (rad/s).
     pub fn omega_at(&self, w: f64) -> f64 {
-        w * self.steady.rho_c * self.geometry.cavity_area() / (self.gas.gamma() * self.steady.m_dot_per_length)
+        crate::cavity::omega(
+            w,
+            self.steady.rho_c,
+            self.geometry.cavity_area(),
+            self.gas.gamma(),
+            self.steady.m_dot_per_length,
+        )
     }
 
     /// The non-dimensional groups of `mode` (docs/theory.md §2, §9).

@@ -151,7 +151,7 @@ impl DimMap {
         Ok(DimMap {
             seal: case.seal().clone(),
             base,
-            modes: case.modes().iter().map(|m| m.mode().clone()).collect(),
+            modes: case.solver_modes(),
             barotropy: case.barotropy(),
             options: case.options(),
             rows,

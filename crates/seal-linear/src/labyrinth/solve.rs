@@ -166,7 +166,7 @@ impl Labyrinth {
         barotropy: Barotropy,
         options: Options,
     ) -> Result<LabyrinthResult, LinearError> {
-        match &self.two {
+        match self.closed_form() {
             Some(seal) => {
                 self.check_land_speed(mode)?;
                 seal.evaluate(mode, barotropy, options).map(LabyrinthResult::from_two_fin)
@@ -192,7 +192,7 @@ impl Labyrinth {
         barotropy: Barotropy,
         options: Options,
     ) -> Result<ModeSummary, LinearError> {
-        if let Some(seal) = &self.two {
+        if let Some(seal) = self.closed_form() {
             // Two fins: the 3×3 closed-form solve is O(1) already.
             self.check_land_speed(mode)?;
             let r = seal.evaluate(mode, barotropy, options)?;
