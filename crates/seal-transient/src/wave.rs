@@ -15,12 +15,14 @@
 //! solves independently: the two are each other's check.
 
 use crate::chain::phasors;
-use crate::two_fin::{derivative, fourier_matrix};
-use crate::{GapLaw, Phasor, TransientError, TransientResult, TransientSettings, cavity_sources};
+use crate::two_fin::fourier_matrix;
+use crate::{GapLaw, Phasor, TransientError, TransientResult, TransientSettings};
 use faer::linalg::solvers::Solve;
 use seal_flow::ParamError;
 use seal_linear::{Labyrinth, Mode};
 use std::f64::consts::PI;
+
+mod residual;
 
 /// The most Newton iterations (a chord step reuses the Jacobian; a step
 /// that does not halve the residual recomputes it).
@@ -312,163 +314,6 @@ impl Wave {
         (rho, p, v)
     }
 
-    /// The scaled collocation residual of `x` into `r`, and W (J).
-    fn residual(&self, x: &[f64], r: &mut [f64]) -> Result<f64, TransientError> {
-        let (m, nc, nf) = (self.m, self.nc, self.nf);
-        let (g, rg, cp, w) = (self.gamma, self.r_gas, self.cp, self.w);
-        // Fin flows at every point: fin j from the region upstream.
-        let mut flow = vec![0.0; nf * m];
-        let mut temp = vec![0.0; nc * m];
-        for i in 0..m {
-            let (mut p_up, mut t_up) = (self.p0, self.t0);
-            for j in 0..nf {
-                let (p_dn, t_dn) = if j < nc {
-                    let (rho, p, _) = self.state(x, j, i);
-                    if !(rho.is_finite() && p.is_finite() && rho > 0.0) {
-                        return Err(TransientError::Diverged { time: i as f64 / m as f64 * 2.0 * PI / w });
-                    }
-                    (p, p / (rho * rg))
-                } else {
-                    (self.pe, t_up)
-                };
-                if p_up.partial_cmp(&p_dn) != Some(std::cmp::Ordering::Greater) {
-                    return Err(TransientError::ReverseFlow {
-                        time: i as f64 / m as f64 * 2.0 * PI / w,
-                        pressure: p_dn,
-                    });
-                }
-                let rt = if self.exit_temperature { rg * t_up } else { rg * self.t0 };
-                flow[j * m + i] = self.gap[j * m + i] * p_up * self.orifice.f(p_up / p_dn).unwrap_or(0.0) / rt.sqrt();
-                if j < nc {
-                    temp[j * m + i] = t_dn;
-                }
-                (p_up, t_up) = (p_dn, t_dn);
-            }
-        }
-        let mut work = 0.0;
-        let (mut f, mut df) = (vec![0.0; m], vec![0.0; m]);
-        let dx = |f: &[f64], out: &mut [f64]| derivative(&self.d, m, f, out);
-        for k in 0..nc {
-            let b = k * self.block();
-            let (rho_bar, p_bar, u) = (self.rho_bar[k], self.p_bar[k], self.swirl[k]);
-            let v0 = self.vol0[k];
-            let vol = &self.vol[k * m..(k + 1) * m];
-            let dvol = &self.dvol[k * m..(k + 1) * m];
-            let mass_scale = w * rho_bar * v0;
-            let energy_scale = w * p_bar * v0 / (g - 1.0);
-            let sources: Vec<(f64, f64)> = (0..m)
-                .map(|i| {
-                    let (_, p, _) = self.state(x, k, i);
-                    let t_in = if k == 0 { self.t0 } else { temp[(k - 1) * m + i] };
-                    cavity_sources(flow[k * m + i], t_in, flow[(k + 1) * m + i], temp[k * m + i], cp, p, w * dvol[i])
-                })
-                .collect();
-            // ∂(ρV)/∂t: ω d(ρV − ρ̄V̄)/dξ (the constant taken out first, so
-            // that rounding is that of the oscillation).
-            for i in 0..m {
-                let (rho, _, _) = self.state(x, k, i);
-                f[i] = rho * vol[i] - rho_bar * v0;
-            }
-            dx(&f, &mut df);
-            for i in 0..m {
-                r[b + i] = w * df[i] - sources[i].0;
-            }
-            for i in 0..m {
-                let (_, p, _) = self.state(x, k, i);
-                f[i] = (p * vol[i] - p_bar * v0) / (g - 1.0);
-            }
-            dx(&f, &mut df);
-            for i in 0..m {
-                r[b + m + i] = w * df[i] - sources[i].1;
-            }
-            if self.cells[k] > 0.0 {
-                // Honeycomb cells (docs/theory.md §15): gas at the cavity's
-                // pressure with the density ρ̄ (p/p̄)^(1/n) in the volume V_h,
-                // swept by the land: ṁ_h = ω_land d(V_h ρ_h)/dξ, filling with
-                // the cavity's enthalpy and emptying with the cells'.
-                let n = self.cell_index;
-                let rho_h = |p: f64| rho_bar * (p / p_bar).powf(1.0 / n);
-                for (i, fi) in f.iter_mut().enumerate() {
-                    *fi = self.cells[k] * (rho_h(self.state(x, k, i).1) - rho_bar);
-                }
-                dx(&f, &mut df);
-                for i in 0..m {
-                    let (_, p, _) = self.state(x, k, i);
-                    let into = w * self.land_rate[k] * df[i];
-                    let t_x = if into > 0.0 { temp[k * m + i] } else { p / (rho_h(p) * rg) };
-                    r[b + i] += into;
-                    r[b + m + i] += into * cp * t_x;
-                }
-            }
-            if self.with_v {
-                let kz = self.kappa[k];
-                // Mass flux ρvV.
-                for i in 0..m {
-                    let (rho, _, v) = self.state(x, k, i);
-                    f[i] = rho * v * vol[i] - rho_bar * u * v0;
-                }
-                dx(&f, &mut df);
-                for i in 0..m {
-                    r[b + i] += kz * df[i];
-                }
-                // Energy flux: ρ v c_p T V = γ/(γ−1) p v V at U = 0; the
-                // internal-energy form p v V/(γ−1) + p ∂(vV)/∂z otherwise.
-                let flux = if u == 0.0 { g / (g - 1.0) } else { 1.0 / (g - 1.0) };
-                for i in 0..m {
-                    let (_, p, v) = self.state(x, k, i);
-                    f[i] = flux * (p * v * vol[i] - p_bar * u * v0);
-                }
-                dx(&f, &mut df);
-                for i in 0..m {
-                    r[b + m + i] += kz * df[i];
-                }
-                if u != 0.0 {
-                    for i in 0..m {
-                        let (_, _, v) = self.state(x, k, i);
-                        f[i] = v * vol[i] - u * v0;
-                    }
-                    dx(&f, &mut df);
-                    for i in 0..m {
-                        let (_, p, _) = self.state(x, k, i);
-                        r[b + m + i] += p * kz * df[i];
-                    }
-                }
-                // Momentum: ω dv/dξ + v κ dv/dξ + κ (dp/dξ)/ρ = exchange + λ_k.
-                let mut dv = vec![0.0; m];
-                for (i, fi) in f.iter_mut().enumerate() {
-                    *fi = self.state(x, k, i).2 - u;
-                }
-                dx(&f, &mut dv);
-                for (i, fi) in f.iter_mut().enumerate() {
-                    *fi = self.state(x, k, i).1 - p_bar;
-                }
-                dx(&f, &mut df);
-                let lambda = if self.hold_mean { x[b + 3 * m] * w * self.a_c } else { 0.0 };
-                for i in 0..m {
-                    let (rho, _, v) = self.state(x, k, i);
-                    let exchange = if self.throughflow {
-                        let upstream = if k == 0 { 0.0 } else { self.state(x, k - 1, i).2 - self.swirl[k - 1] };
-                        -flow[k * m + i] / (rho * vol[i]) * ((v - u) - self.inflow[k] * upstream)
-                    } else {
-                        0.0
-                    };
-                    r[b + 2 * m + i] =
-                        (w * dv[i] + v * kz * dv[i] + kz * df[i] / rho - exchange - lambda) / (w * self.a_c);
-                }
-                if self.hold_mean {
-                    r[b + 3 * m] = (0..m).map(|i| x[b + 2 * m + i]).sum::<f64>() / m as f64;
-                }
-            }
-            for i in 0..m {
-                r[b + i] /= mass_scale;
-                r[b + m + i] /= energy_scale;
-                let (_, p, _) = self.state(x, k, i);
-                work += (p - p_bar) * dvol[i];
-            }
-        }
-        Ok(4.0 * PI * PI * self.radius * work / m as f64)
-    }
-
     /// The block-tridiagonal Jacobian of the residual at `x` (forward
     /// differences), factorised. Cavities three apart share no equation, so
     /// one residual evaluation perturbs the same unknown of every third
@@ -622,7 +467,9 @@ impl BlockLu {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
+    use super::{fourier_matrix, interpolate};
+    use crate::two_fin::derivative;
+    use std::f64::consts::PI;
 
     /// f(ξ) = 1 + 2 sin ξ − 0.5 cos 3ξ + 0.25 sin 8ξ on 17 points (harmonics
     /// up to 8 = (17 − 1)/2): the interpolant is f between the points, and
