@@ -18,16 +18,15 @@
 
 use crate::case::{CaseFile, DischargeKind, DischargeSection, OneOrManyF64};
 use crate::error::UserError;
-use seal_calibrate::{
-    CalibrationError, Drawn, Fit, Forward, Point, Unknowns, direct_gaps, fit, kappa_from_sets, kappa_std_errors,
-};
+use seal_calibrate::{CalibrationError, Fit, Forward};
 use seal_flow::discharge::CarryOver;
 use serde::Serialize;
 
 mod data;
+mod fits;
 mod sample;
-use data::sets;
 pub use data::{Row, read_points};
+use fits::{GapKappa, Setup, gap_kappa, nearest_set};
 pub use sample::{Draw, Flutter, parameter_draws, sample, wilson};
 
 /// What is fitted.
@@ -215,67 +214,8 @@ pub fn calibrate(
         (None, Some(d)) => d.fins.iter().map(|f| f.carry_over).collect(),
         (None, None) => vec![false; fins],
     };
-    let drawn = |what: &str| -> Result<Drawn, UserError> {
-        let d = drawing.ok_or_else(|| {
-            UserError::new(format!(
-                "{source}: --fit {what} fits the discharge model of [geometry] clearances (with tip_width), which the case does not give: fit its effective gaps (--fit gaps)"
-            ))
-        })?;
-        Ok(Drawn {
-            clearances: d.fins.iter().map(|f| f.clearance).collect(),
-            tip_widths: d.fins.iter().map(|f| f.tip_width).collect(),
-            pitch: seal.pitch(),
-            carry_over: carry.clone(),
-        })
-    };
-    let groups = sets(&rows);
+    let fits = Setup { case: &case, file, source, data_name, forward: &forward, carry: &carry }.fits(kind, &rows)?;
     let mut warnings = Vec::new();
-    let mut fits = Vec::new();
-    let fit_of = |unknowns: &Unknowns, members: &[&Row], start: &[f64]| -> Result<Fit, UserError> {
-        let points: Vec<Point> = members.iter().map(|r| r.point.clone()).collect();
-        fit(&forward, &points, unknowns, start).map_err(|e| message(e, data_name, members))
-    };
-    match kind {
-        FitKind::Gaps => {
-            for (label, members) in &groups {
-                // Start from the direct inversion of the set's first complete point.
-                let start = members
-                    .iter()
-                    .find_map(|r| direct_gaps(&forward, &r.point).ok())
-                    .unwrap_or_else(|| seal.gaps().to_vec());
-                let f = fit_of(&Unknowns::Gaps, members, &start)?;
-                fits.push(SetFit {
-                    label: label.clone(),
-                    clearances: members[0].point.clearances.clone(),
-                    lines: members.iter().map(|r| r.line).collect(),
-                    fit: f,
-                });
-            }
-        }
-        FitKind::Cd | FitKind::Laby3Scale | FitKind::CdMu => {
-            let d = drawn(kind.name())?;
-            let cd: Vec<f64> = drawing.map(|w| w.fins.iter().map(|f| f.cd).collect()).unwrap_or_default();
-            let (unknowns, start) = match kind {
-                FitKind::Cd => (Unknowns::ConstantCd(d), cd),
-                FitKind::Laby3Scale => {
-                    (Unknowns::Laby3Scale(d), vec![file.discharge.as_ref().and_then(|s| s.cd_scale).unwrap_or(1.0)])
-                }
-                _ => {
-                    // C_d over the drawing's μ, and μ's factor 1.
-                    let start = cd.iter().copied().chain(std::iter::repeat_n(1.0, fins)).collect();
-                    (Unknowns::CdAndMu(d), start)
-                }
-            };
-            let all: Vec<&Row> = rows.iter().collect();
-            let f = fit_of(&unknowns, &all, &start)?;
-            fits.push(SetFit {
-                label: "all".into(),
-                clearances: None,
-                lines: all.iter().map(|r| r.line).collect(),
-                fit: f,
-            });
-        }
-    }
     let case_c: Option<Vec<f64>> = drawing.map(|d| d.fins.iter().map(|f| f.clearance).collect());
     let reference = case_c.as_deref().map_or(0, |c0| nearest_set(&fits, c0));
     let at: Vec<f64> = fits[reference].clearances.clone().or(case_c).unwrap_or_default();
@@ -294,28 +234,7 @@ pub fn calibrate(
     });
     let reference_fit = &fits[reference].fit;
     let calibrated = filled(file, kind, &reference_fit.values, &carry, carried.as_ref());
-    if kind == FitKind::Gaps && carried.is_none() {
-        warnings.push(if with_clearances >= 2 {
-            "the calibrated case gives effective gaps without the drawing, so its modes' gap changes are the geometric ones (kappa (H/c) = 1), not the kappa the clearance sets give: add [geometry] clearances and tip_width to the case to carry it".into()
-        } else {
-            "the calibrated case gives effective gaps: its modes' gap changes are the geometric ones (kappa (H/c) = 1); data at a second clearance set, or a case with clearances, give kappa".into()
-        });
-    }
-    if kind == FitKind::Gaps && fits.len() > 1 {
-        warnings.push(format!(
-            "the calibrated case takes the gaps of clearance set '{}' (of {}), {}",
-            fits[reference].label,
-            fits.len(),
-            if carried.is_some() {
-                "the nearest the case's clearances, and follows the others by the fitted kappa"
-            } else {
-                "the first"
-            }
-        ));
-    }
-    if kind != FitKind::Gaps && carry.iter().skip(1).any(|&c| !c) && carry.iter().any(|&c| c) {
-        warnings.push("carry-over was fitted on some fins only (the case's default for a stepped seal); the calibrated case's [discharge] carry_over = \"vermes\" forces it on every fin: check".into());
-    }
+    warnings.extend(fit_warnings(kind, &fits, reference, carried.is_some(), with_clearances, &carry));
     let calibrated_case = calibrated.validate(source)?;
     let (kappa, kappa_source) = match (&calibrated_case.drawing(), kind) {
         (Some(d), k) if k != FitKind::Gaps => (
@@ -325,20 +244,7 @@ pub fn calibrate(
         _ => (kappa, kappa_source),
     };
     let data_sha256 = crate::output::sha256_hex(data);
-    let mut head = format!(
-        "# Calibrated by seal-flutter calibrate (docs/theory.md section 16) from\n# {data_name}, SHA-256 {data_sha256}:\n# fit {}, {} measurements, residual norm {:.6e}, condition {:.3e}\n",
-        kind.name(),
-        reference_fit.residuals.len(),
-        reference_fit.residual_norm,
-        reference_fit.condition
-    );
-    if fits.len() > 1 {
-        head += &format!("# (clearance set '{}', {} of {})\n", fits[reference].label, reference + 1, fits.len());
-    }
-    for (k, n) in reference_fit.names.iter().enumerate() {
-        let se = reference_fit.std_errors.as_ref().map_or("-".to_owned(), |s| format!("{:.4e}", s[k]));
-        head += &format!("#   {n} = {:.9e} (standard error {se})\n", reference_fit.values[k]);
-    }
+    let mut head = header(data_name, &data_sha256, kind, &fits, reference);
     let body = toml::to_string(&calibrated)
         .map_err(|e| UserError::new(format!("the calibrated case cannot be written: {e}")))?;
     let (before, after) = (least(&case)?, least(&calibrated_case)?);
@@ -367,78 +273,63 @@ pub fn calibrate(
     Ok(out)
 }
 
-/// The set of `fits` nearest the clearances `c0` (least Σ ln²(c/c0); a set
-/// without clearances is at them).
-fn nearest_set(fits: &[SetFit], c0: &[f64]) -> usize {
-    let dist = |k: usize| {
-        fits[k].clearances.as_ref().map_or(0.0, |c| c.iter().zip(c0).map(|(x, y)| (x / y).ln().powi(2)).sum())
-    };
-    (0..fits.len()).min_by(|&a, &b| dist(a).total_cmp(&dist(b))).unwrap_or(0)
-}
-
-/// κ per fin of a gaps fit, its standard errors and where it came from.
-struct GapKappa {
-    kappa: Vec<Option<f64>>,
-    std_errors: Vec<Option<f64>>,
-    source: String,
-}
-
-/// κ of a gaps fit (docs/theory.md §16): from the sets `kappa_sets` of
-/// `fits` (those with clearances) when there are two or more, with the
-/// standard error from their covariances, and a fin whose clearance never
-/// changed from the `drawing`'s discharge model at the reference
-/// clearances `at`; from that model alone at one set; otherwise unknown.
-fn gap_kappa(
+/// What a calibration of `kind` warns of: a gaps fit that does not carry κ
+/// (`carried`), the clearance set the calibrated case takes of several
+/// (`reference`; `with_clearances` of them have clearances), carry-over
+/// fitted on some fins only.
+fn fit_warnings(
+    kind: FitKind,
     fits: &[SetFit],
-    kappa_sets: &[usize],
-    drawing: Option<&seal_flow::discharge::Drawing>,
-    at: &[f64],
-) -> GapKappa {
-    let fins = fits[0].fit.values.len();
-    let model = drawing.and_then(|d| {
-        let widths: Vec<f64> = d.fins.iter().map(|f| f.tip_width).collect();
-        let flags: Vec<bool> = d.fins.iter().map(|f| f.carry_over).collect();
-        seal_flow::discharge::Drawing::with_carry(at, &widths, d.pitch, d.model.clone(), d.carry_over, &flags)
-            .ok()
-            .map(|d| d.fins.iter().map(|f| f.kappa).collect::<Vec<_>>())
-    });
-    if kappa_sets.len() < 2 {
-        return match model {
-            Some(k) => GapKappa {
-                kappa: k.into_iter().map(Some).collect(),
-                std_errors: vec![None; fins],
-                source: "from the case's discharge model at the data's clearances (docs/theory.md §13): the data are at one clearance set".into(),
-            },
-            None => GapKappa {
-                kappa: vec![None; fins],
-                std_errors: vec![None; fins],
-                source: "not known: no data at a second clearance set and no discharge model (steady data at one clearance cannot give kappa)".into(),
-            },
-        };
+    reference: usize,
+    carried: bool,
+    with_clearances: usize,
+    carry: &[bool],
+) -> Vec<String> {
+    let mut warnings = Vec::new();
+    if kind == FitKind::Gaps && !carried {
+        warnings.push(if with_clearances >= 2 {
+            "the calibrated case gives effective gaps without the drawing, so its modes' gap changes are the geometric ones (kappa (H/c) = 1), not the kappa the clearance sets give: add [geometry] clearances and tip_width to the case to carry it".into()
+        } else {
+            "the calibrated case gives effective gaps: its modes' gap changes are the geometric ones (kappa (H/c) = 1); data at a second clearance set, or a case with clearances, give kappa".into()
+        });
     }
-    let sets: Vec<(Vec<f64>, Vec<f64>)> = kappa_sets
-        .iter()
-        .map(|&k| (fits[k].clearances.clone().unwrap_or_default(), fits[k].fit.values.clone()))
-        .collect();
-    let from_sets = kappa_from_sets(&sets);
-    let same: Vec<String> =
-        from_sets.iter().enumerate().filter(|(_, k)| k.is_none()).map(|(j, _)| (j + 1).to_string()).collect();
-    let kappa = from_sets.iter().enumerate().map(|(j, k)| k.or(model.as_ref().map(|m| m[j]))).collect();
-    let variances: Option<Vec<Vec<f64>>> = kappa_sets
-        .iter()
-        .map(|&k| fits[k].fit.covariance_ln.as_ref().map(|c| (0..fins).map(|j| c[j][j]).collect()))
-        .collect();
-    let std_errors = variances
-        .map_or(vec![None; fins], |v| kappa_std_errors(&sets.iter().map(|s| s.0.clone()).collect::<Vec<_>>(), &v));
-    let mut source = format!("from the gaps of {} clearance sets (d ln H/d ln c)", sets.len());
-    if !same.is_empty() {
-        source += &format!(
-            "; fin {} kept its clearance in every set: {}",
-            same.join(", "),
-            if model.is_some() { "from the case's discharge model" } else { "not known" }
-        );
+    if kind == FitKind::Gaps && fits.len() > 1 {
+        warnings.push(format!(
+            "the calibrated case takes the gaps of clearance set '{}' (of {}), {}",
+            fits[reference].label,
+            fits.len(),
+            if carried {
+                "the nearest the case's clearances, and follows the others by the fitted kappa"
+            } else {
+                "the first"
+            }
+        ));
     }
-    GapKappa { kappa, std_errors, source }
+    if kind != FitKind::Gaps && carry.iter().skip(1).any(|&c| !c) && carry.iter().any(|&c| c) {
+        warnings.push("carry-over was fitted on some fins only (the case's default for a stepped seal); the calibrated case's [discharge] carry_over = \"vermes\" forces it on every fin: check".into());
+    }
+    warnings
+}
+
+/// The comment lines that open the calibrated case file: the data and its
+/// SHA-256, the fit, and every fitted value of the `reference` set.
+fn header(data_name: &str, data_sha256: &str, kind: FitKind, fits: &[SetFit], reference: usize) -> String {
+    let reference_fit = &fits[reference].fit;
+    let mut head = format!(
+        "# Calibrated by seal-flutter calibrate (docs/theory.md section 16) from\n# {data_name}, SHA-256 {data_sha256}:\n# fit {}, {} measurements, residual norm {:.6e}, condition {:.3e}\n",
+        kind.name(),
+        reference_fit.residuals.len(),
+        reference_fit.residual_norm,
+        reference_fit.condition
+    );
+    if fits.len() > 1 {
+        head += &format!("# (clearance set '{}', {} of {})\n", fits[reference].label, reference + 1, fits.len());
+    }
+    for (k, n) in reference_fit.names.iter().enumerate() {
+        let se = reference_fit.std_errors.as_ref().map_or("-".to_owned(), |s| format!("{:.4e}", s[k]));
+        head += &format!("#   {n} = {:.9e} (standard error {se})\n", reference_fit.values[k]);
+    }
+    head
 }
 
 /// `file` with the fitted `values` of `kind` filled in: the gaps (as
