@@ -237,7 +237,6 @@ const MAX_FILE_LINES: usize = 600;
 const MAX_FN_LINES: usize = 120;
 const LONG_FILES: &[(&str, usize)] = &[];
 const LONG_FNS: &[(&str, &str, usize)] = &[
-    ("crates/seal-plot/src/campbell.rs", "campbell_chart", 158),
     ("crates/seal-transient/src/chain.rs", "simulate_multi_with_gaps", 130),
 ];
 

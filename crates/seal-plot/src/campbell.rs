@@ -6,6 +6,7 @@ use crate::style::{Marker, Placer, STABLE, UNSTABLE, text_width};
 use crate::{
     Axis, DESC_PX, Entry, PALETTE, PlotError, Sample, TICK_PX, draw_legend, err, font, frame, legend_width, marker,
 };
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -91,31 +92,8 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
     let pad = 0.05 * (s1 - s0).max(1e-9);
     let (x0, x1) = (s0 - pad, s1 + pad);
     let ymax = (1.25 * fmax).max(1.0);
-    let grey = RGBColor(150, 150, 150);
-    let mut entries = vec![STABLE.entry("stable (W < 0), area ~ |W|"), UNSTABLE.entry("unstable (W > 0), area ~ |W|")];
     let eo = c.eo_hz_per_speed.filter(|e| e.is_finite() && *e > 0.0);
-    if eo.is_some() {
-        entries.push(Entry {
-            name: "engine order EO k (f = k × speed)".into(),
-            sample: Sample::Line { color: grey, dash: Some((3, 3)), marker: Marker::None, width: 1 },
-        });
-    }
-    if c.acoustic.iter().any(|a| !a.is_empty()) {
-        entries.push(Entry {
-            name: "cavity acoustic St_f = 1 (per ND)".into(),
-            sample: Sample::Line { color: ND_PALETTE[0], dash: Some((8, 4)), marker: Marker::None, width: 1 },
-        });
-    }
-    if !c.crossings.is_empty() {
-        entries.push(Entry {
-            name: "EO crossing".into(),
-            sample: Sample::Point { color: BLACK, marker: Marker::Diamond, filled: false },
-        });
-        entries.push(Entry {
-            name: "unstable EO crossing".into(),
-            sample: Sample::Point { color: BLACK, marker: Marker::Cross, filled: true },
-        });
-    }
+    let entries = legend_entries(c, eo.is_some());
     let lw = legend_width(&entries);
     let (width, height) = (900 + lw, 560);
     let mut svg = String::new();
@@ -137,51 +115,11 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
             .map_err(err)?;
         // Labels on the data: each kept only where it covers no other.
         let mut placer = Placer::new(width, height);
-        let label = |placer: &mut Placer,
-                     ch: &ChartContext<'_, SVGBackend<'_>, _>,
-                     text: &str,
-                     at: (f64, f64),
-                     color: RGBColor,
-                     left: bool| {
-            let (px, py) = ch.backend_coord(&at);
-            let w = text_width(text, TICK_PX);
-            let (px, py) = (f64::from(px), f64::from(py));
-            // Beside the point, then above or below it.
-            let spots = [(4.0, -TICK_PX - 2.0), (4.0, 2.0), (-w - 4.0, -TICK_PX - 2.0), (-w - 4.0, 2.0)];
-            let order: Vec<_> = if left { spots.iter().rev().copied().collect() } else { spots.to_vec() };
-            order.into_iter().find_map(|(dx, dy)| {
-                let b = (px + dx, py + dy, px + dx + w, py + dy + TICK_PX);
-                placer.take(b).then_some((b.0 as i32, b.1 as i32, color, text.to_owned()))
-            })
-        };
         let mut texts = Vec::new();
-        // Engine orders f = k e s that cross the modes' band (between the
-        // lowest and the highest mode frequency over the speeds), at most
-        // MAX_EO_LINES of them (every n-th); each runs to the chart's edge.
         if let Some(e) = eo {
-            let lo = x0.max(0.0);
             let fmin = pts.iter().fold(f64::INFINITY, |a, p| a.min(p.1));
-            let kmin = ((fmin / (e * s1.max(f64::MIN_POSITIVE))).ceil() as usize).max(1);
-            let kmax = if lo > 0.0 { (fmax / (e * lo)).floor() as usize } else { kmin + MAX_EO_LINES };
-            let step = (kmax.saturating_sub(kmin) + 1).div_ceil(MAX_EO_LINES).max(1);
-            for k in (kmin..=kmax).step_by(step) {
-                let f = |s: f64| k as f64 * e * s;
-                let end = if f(x1) <= ymax { (x1, f(x1)) } else { (ymax / (k as f64 * e), ymax) };
-                if end.0 <= lo {
-                    continue;
-                }
-                ch.draw_series(DashedLineSeries::new(vec![(lo, f(lo)), end], 3, 3, grey.stroke_width(1)))
-                    .map_err(err)?;
-                // Inside the data area, left of and below the line's end.
-                let text = format!("EO {k}");
-                let (px, py) = ch.backend_coord(&end);
-                let w = text_width(&text, TICK_PX);
-                let b =
-                    (f64::from(px) - w - 3.0, f64::from(py) + 3.0, f64::from(px) - 3.0, f64::from(py) + 3.0 + TICK_PX);
-                if placer.take(b) {
-                    texts.push((b.0 as i32, b.1 as i32, RGBColor(110, 110, 110), text));
-                }
-            }
+            let band = Band { x: (x0, x1), s1, f: (fmin, fmax), ymax };
+            engine_orders(&mut ch, &mut placer, &mut texts, e, &band)?;
         }
         // Per ND: the acoustic line (dashed, cut at the chart's top), the
         // mode line and its label.
@@ -219,4 +157,108 @@ pub fn campbell_chart(c: &Campbell) -> Result<String, PlotError> {
         root.present().map_err(err)?;
     }
     Ok(svg)
+}
+
+/// The chart's plotting area on (speed, frequency in Hz).
+type Area<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// A text placed on the chart: (x, y) in pixels, colour, text.
+type Placed = (i32, i32, RGBColor, String);
+
+/// The engine orders' grey.
+const EO_GREY: RGBColor = RGBColor(150, 150, 150);
+
+/// The legend of `c`: the points, and the engine orders (`engine_orders`),
+/// the acoustic lines and the crossings where the chart has them.
+fn legend_entries(c: &Campbell, engine_orders: bool) -> Vec<Entry> {
+    let mut entries = vec![STABLE.entry("stable (W < 0), area ~ |W|"), UNSTABLE.entry("unstable (W > 0), area ~ |W|")];
+    if engine_orders {
+        entries.push(Entry {
+            name: "engine order EO k (f = k × speed)".into(),
+            sample: Sample::Line { color: EO_GREY, dash: Some((3, 3)), marker: Marker::None, width: 1 },
+        });
+    }
+    if c.acoustic.iter().any(|a| !a.is_empty()) {
+        entries.push(Entry {
+            name: "cavity acoustic St_f = 1 (per ND)".into(),
+            sample: Sample::Line { color: ND_PALETTE[0], dash: Some((8, 4)), marker: Marker::None, width: 1 },
+        });
+    }
+    if !c.crossings.is_empty() {
+        entries.push(Entry {
+            name: "EO crossing".into(),
+            sample: Sample::Point { color: BLACK, marker: Marker::Diamond, filled: false },
+        });
+        entries.push(Entry {
+            name: "unstable EO crossing".into(),
+            sample: Sample::Point { color: BLACK, marker: Marker::Cross, filled: true },
+        });
+    }
+    entries
+}
+
+/// `text` beside the point `at` (then above or below it; from the left
+/// first with `left`), kept only where it covers no other text.
+fn label(
+    placer: &mut Placer,
+    ch: &Area<'_, '_>,
+    text: &str,
+    at: (f64, f64),
+    color: RGBColor,
+    left: bool,
+) -> Option<Placed> {
+    let (px, py) = ch.backend_coord(&at);
+    let w = text_width(text, TICK_PX);
+    let (px, py) = (f64::from(px), f64::from(py));
+    // Beside the point, then above or below it.
+    let spots = [(4.0, -TICK_PX - 2.0), (4.0, 2.0), (-w - 4.0, -TICK_PX - 2.0), (-w - 4.0, 2.0)];
+    let order: Vec<_> = if left { spots.iter().rev().copied().collect() } else { spots.to_vec() };
+    order.into_iter().find_map(|(dx, dy)| {
+        let b = (px + dx, py + dy, px + dx + w, py + dy + TICK_PX);
+        placer.take(b).then_some((b.0 as i32, b.1 as i32, color, text.to_owned()))
+    })
+}
+
+/// Where the engine orders are drawn: the speed axis (x0, x1), the highest
+/// speed s1 of the data, the modes' frequency band and the chart's top.
+struct Band {
+    x: (f64, f64),
+    s1: f64,
+    f: (f64, f64),
+    ymax: f64,
+}
+
+/// Engine orders f = k e s that cross the modes' band (between the lowest
+/// and the highest mode frequency over the speeds), at most MAX_EO_LINES of
+/// them (every n-th); each runs to the chart's edge, labelled "EO k" where
+/// the label covers no other text.
+fn engine_orders(
+    ch: &mut Area<'_, '_>,
+    placer: &mut Placer,
+    texts: &mut Vec<Placed>,
+    e: f64,
+    band: &Band,
+) -> Result<(), PlotError> {
+    let Band { x: (x0, x1), s1, f: (fmin, fmax), ymax } = *band;
+    let lo = x0.max(0.0);
+    let kmin = ((fmin / (e * s1.max(f64::MIN_POSITIVE))).ceil() as usize).max(1);
+    let kmax = if lo > 0.0 { (fmax / (e * lo)).floor() as usize } else { kmin + MAX_EO_LINES };
+    let step = (kmax.saturating_sub(kmin) + 1).div_ceil(MAX_EO_LINES).max(1);
+    for k in (kmin..=kmax).step_by(step) {
+        let f = |s: f64| k as f64 * e * s;
+        let end = if f(x1) <= ymax { (x1, f(x1)) } else { (ymax / (k as f64 * e), ymax) };
+        if end.0 <= lo {
+            continue;
+        }
+        ch.draw_series(DashedLineSeries::new(vec![(lo, f(lo)), end], 3, 3, EO_GREY.stroke_width(1))).map_err(err)?;
+        // Inside the data area, left of and below the line's end.
+        let text = format!("EO {k}");
+        let (px, py) = ch.backend_coord(&end);
+        let w = text_width(&text, TICK_PX);
+        let b = (f64::from(px) - w - 3.0, f64::from(py) + 3.0, f64::from(px) - 3.0, f64::from(py) + 3.0 + TICK_PX);
+        if placer.take(b) {
+            texts.push((b.0 as i32, b.1 as i32, RGBColor(110, 110, 110), text));
+        }
+    }
+    Ok(())
 }
