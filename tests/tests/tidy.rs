@@ -231,14 +231,12 @@ fn every_published_crate_has_its_readme_and_stays_inside_its_folder() {
 
 /// Source files over [`MAX_FILE_LINES`] lines and functions over
 /// [`MAX_FN_LINES`], each with the length it may not exceed: a ratchet.
-/// Issue 40 splits them by concept; an entry leaves the list when its item
-/// fits, and no new one may join it.
+/// Issue 40 split them by concept until both lists were empty; no entry may
+/// join them (split the file or the function instead).
 const MAX_FILE_LINES: usize = 600;
 const MAX_FN_LINES: usize = 120;
 const LONG_FILES: &[(&str, usize)] = &[];
-const LONG_FNS: &[(&str, &str, usize)] = &[
-    ("crates/seal-transient/src/chain.rs", "simulate_multi_with_gaps", 130),
-];
+const LONG_FNS: &[(&str, &str, usize)] = &[];
 
 /// Every function of `text` (rustfmt's layout: the closing brace at the
 /// signature's indent) as (name, lines from signature to closing brace).

@@ -57,14 +57,7 @@ pub fn simulate_multi_with_gaps(
     settings: &TransientSettings,
     gap_law: Option<&GapLaw<'_>>,
 ) -> Result<TransientResult, TransientError> {
-    if mode.nodal_diameter() != 0 {
-        return Err(ParamError {
-            name: "nd",
-            value: f64::from(mode.nodal_diameter()),
-            range: "0 (the chained N-fin simulation is ND 0 only)",
-        }
-        .into());
-    }
+    nd_zero(mode)?;
     settings.validate()?;
     check_settles(mode, seal.omegas(mode.omega()).into_iter().fold(0.0, f64::max), settings)?;
     let geo = seal.geometry();
@@ -87,14 +80,7 @@ pub fn simulate_multi_with_gaps(
     let straight = geo.is_straight();
     let scaled = |x: f64, f: f64| if straight { x } else { x * f };
     let vol0: Vec<f64> = geo.heights().iter().enumerate().map(|(k, s)| scaled(s * geo.pitch(), cav_scale[k])).collect();
-    // Honeycomb cells (docs/theory.md §15): per cavity the cells' volume
-    // (rigid with their land, so constant) and polytropic index.
-    let honeycomb = geo.honeycomb();
-    let cell_volume: Vec<f64> = (0..nc).map(|k| geo.cell_ratio(k) * vol0[k]).collect();
-    let index = honeycomb.map_or(g, |h| match h.process() {
-        seal_linear::CellProcess::Isentropic => g,
-        seal_linear::CellProcess::Isothermal => 1.0,
-    });
+    let (cell_volume, index) = cell_volumes(geo, &vol0, g);
     let cells_at = |k: usize| Cells {
         volume: cell_volume[k],
         density: seal.cavity_densities()[k],
@@ -180,6 +166,31 @@ pub fn simulate_multi_with_gaps(
         },
         &mut |_| {},
     )
+}
+
+/// The chained simulation's refusal of a mode of ND ≠ 0.
+fn nd_zero(mode: &Mode) -> Result<(), TransientError> {
+    if mode.nodal_diameter() != 0 {
+        return Err(ParamError {
+            name: "nd",
+            value: f64::from(mode.nodal_diameter()),
+            range: "0 (the chained N-fin simulation is ND 0 only)",
+        }
+        .into());
+    }
+    Ok(())
+}
+
+/// Honeycomb cells (docs/theory.md §15): per cavity the cells' volume
+/// (rigid with their land, so constant; `vol0` the cavities' mean volumes)
+/// and the cells' polytropic index (γ = `gamma` without cells).
+fn cell_volumes(geo: &seal_linear::MultiGeometry, vol0: &[f64], gamma: f64) -> (Vec<f64>, f64) {
+    let cell_volume: Vec<f64> = (0..geo.cavities()).map(|k| geo.cell_ratio(k) * vol0[k]).collect();
+    let index = geo.honeycomb().map_or(gamma, |h| match h.process() {
+        seal_linear::CellProcess::Isentropic => gamma,
+        seal_linear::CellProcess::Isothermal => 1.0,
+    });
+    (cell_volume, index)
 }
 
 /// Per fin the gap change and per cavity the volume change per unit modal
