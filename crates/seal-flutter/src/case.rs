@@ -276,19 +276,23 @@ impl CaseFile {
                         "{source}: [geometry] gaps: fin 2's gap is {} times fin 1's, out of range: must be {}",
                         seal_flow::param::show_digits(p.value, 5),
                         p.range
-                    ));
+                    ))
+                    .about("[geometry] gaps");
                 }
-                UserError::new(format!("{source}: {}", param_message(&format!("[{section}] {}", p.name), &p)))
+                let field = format!("[{section}] {}", p.name);
+                UserError::new(format!("{source}: {}", param_message(&field, &p))).about(field)
             }
             LinearError::Flow(FlowError::NoForwardFlow { p0, pe }) => UserError::new(format!(
                 "{source}: [operating] pe = {} Pa is out of range: must be below p0 = {} Pa (forward flow)",
                 seal_flow::param::show(pe),
                 seal_flow::param::show(p0)
-            )),
+            ))
+            .about("[operating] pe"),
             LinearError::Flow(FlowError::Solve(e)) => UserError::new(format!(
                 "{source}: [operating] and [geometry]: the steady state could not be solved for pi_T = p0/pe = {} with these gaps (double precision runs out: {e}); bring the gaps or the pressure ratio closer to a real seal",
                 seal_flow::param::show(self.operating.p0 / self.operating.pe)
-            )),
+            ))
+            .about("[operating] and [geometry]"),
             e @ (LinearError::TipRadii { .. } | LinearError::ZeroNormal { .. }) => {
                 UserError::new(format!("{source}: [geometry] {e}"))
             }

@@ -5,9 +5,17 @@ use std::fmt;
 
 /// A user-facing error: one line that names the argument, field or file
 /// and, for a value, its valid range. The CLI prints it and exits with 2.
+///
+/// Where the error is about one input of a case (a field as the file names
+/// it, `[operating] pe`, `[[modes]] entry 2 frequency`; a mode's check; a
+/// mode's solve) it says so apart from the message ([`UserError::subject`]):
+/// the typed reason a Monte Carlo sample that left the model is counted by.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{}", one_line(.0))]
-pub struct UserError(pub String);
+#[error("{}", one_line(&self.message))]
+pub struct UserError {
+    message: String,
+    subject: Option<String>,
+}
 
 /// Never more than one line, whatever a dependency's message holds.
 fn one_line(msg: &str) -> String {
@@ -17,7 +25,25 @@ fn one_line(msg: &str) -> String {
 impl UserError {
     /// An error from a message.
     pub fn new(msg: impl Into<String>) -> Self {
-        Self(msg.into())
+        Self { message: msg.into(), subject: None }
+    }
+
+    /// The same error about `subject`: the field, check or solve it names
+    /// (`[operating] pe`, `mode: frequency out of range`, `a mode's solve`).
+    #[must_use]
+    pub fn about(mut self, subject: impl Into<String>) -> Self {
+        self.subject = Some(subject.into());
+        self
+    }
+
+    /// What the error is about, where it is about one input of a case.
+    pub fn subject(&self) -> Option<&str> {
+        self.subject.as_deref()
+    }
+
+    /// The message as it was made (the `Display` form is it on one line).
+    pub fn message(&self) -> &str {
+        &self.message
     }
 }
 
@@ -51,9 +77,19 @@ impl UserError {
     /// with its value and range; any other error keeps the library's message.
     pub fn from_library(e: &impl LibraryError, label: impl Fn(&str) -> String) -> Self {
         match e.param() {
-            Some(p) => Self::new(param_message(&label(p.name), p)),
+            Some(p) => {
+                let field = label(p.name);
+                Self::new(param_message(&field, p)).about(field)
+            }
             None => Self::new(e.to_string()),
         }
+    }
+
+    /// This error's message and subject behind `prefix` (the file's name:
+    /// `"case.toml: "`), the subject kept.
+    #[must_use]
+    pub fn prefixed(self, prefix: &str) -> Self {
+        Self { message: format!("{prefix}{}", self.message), subject: self.subject }
     }
 }
 

@@ -190,6 +190,7 @@ fn mode_error(case: &Case, m: &seal_linear::Mode, e: seal_linear::LinearError) -
         m.nodal_diameter(),
         seal_flow::param::show(m.frequency())
     ))
+    .about("a mode's solve")
 }
 
 /// W, the verdict and ζ of every mode of `case` with `barotropy`, by the

@@ -64,7 +64,7 @@ pub fn with_cells(
     };
     let depths = h.cell_depth.0.to_vec(nc).ok_or_else(|| count("cell_depth", h.cell_depth.0.len()))?;
     let library = |e: LinearError| match e.param() {
-        Some(p) => err(param_message(p.name, p)),
+        Some(p) => err(param_message(p.name, p)).about(format!("[honeycomb] {}", p.name)),
         None => err(e.to_string()),
     };
     let open = match (h.open_fraction, h.cell_size, h.foil_thickness) {

@@ -36,7 +36,8 @@ pub fn of_case(
                 "{name} = {} m/s is out of range: must be finite with |U| < {SWIRL_MAX_MACH} a_c = {} m/s",
                 show(u),
                 crate::output::five_digits(SWIRL_MAX_MACH * a_c)
-            )))
+            ))
+            .about(format!("[swirl] {name}")))
         }
     };
     // The estimate's inputs; viscosity is its only optional one.
@@ -65,7 +66,8 @@ pub fn of_case(
             let stationary =
                 estimate(seal, clearances, rotor_speed, inlet_ratio, fins_on, sw.viscosity).map_err(|e| {
                     match e.param() {
-                        Some(_) => err(UserError::from_library(&e, str::to_owned).0),
+                        Some(_) => UserError::from_library(&e, |name| format!("[swirl] {name}"))
+                            .prefixed(&format!("{source}: ")),
                         None => err(format!("the swirl estimate failed: {e}")),
                     }
                 })?;

@@ -74,23 +74,19 @@ pub fn unit_of(name: &str) -> &'static str {
         .map_or("-", Input::unit)
 }
 
-/// Why a sample left the model, for counting: the field its error names
-/// (`[operating] pe`, `[geometry] gaps`, …), or the failed solve.
-fn reason(message: &str, source: &str) -> String {
-    let m = message.strip_prefix(source).and_then(|r| r.strip_prefix(": ")).unwrap_or(message);
-    let head = |t: &str| {
-        let end = [" = ", ":", " is ", " has ", " ("].iter().filter_map(|p| t.find(p)).min().unwrap_or(t.len());
-        t[..end].trim_end().to_owned()
-    };
-    if m.starts_with('[') {
-        head(m)
-    } else if let Some(rest) = m.strip_prefix("mode ND ").and_then(|r| r.split_once(": ")) {
-        // "mode ND 3 at 2450 Hz: frequency out of range: …" → "mode: frequency out of range".
-        format!("mode: {}", head(rest.1))
-    } else if m.starts_with("ND ") {
-        "a mode's solve".to_owned()
-    } else {
-        m.split(':').next().unwrap_or(m).to_owned()
+/// Why a sample left the model, for counting: what its error is about
+/// ([`UserError::subject`]: the field as the file names it, `[operating]
+/// pe`, `[geometry] gaps`, …; a mode's check; a mode's solve). An error
+/// about no one input (none is known that a sampled input reaches) is
+/// counted by its message up to the first colon, the file's name left out.
+fn reason(e: &UserError, source: &str) -> String {
+    match e.subject() {
+        Some(s) => s.to_owned(),
+        None => {
+            let m = e.message();
+            let m = m.strip_prefix(source).and_then(|r| r.strip_prefix(": ")).unwrap_or(m);
+            m.split(':').next().unwrap_or(m).to_owned()
+        }
     }
 }
 
@@ -288,7 +284,7 @@ pub fn monte_carlo(
                 match evaluate(&nominal_case, &edits) {
                     Ok(r) if r.len() == nm => Ok(r),
                     Ok(_) => Err("a different number of modes".to_owned()),
-                    Err(e) => Err(reason(&e.to_string(), source)),
+                    Err(e) => Err(reason(&e, source)),
                 }
             })
             .collect();

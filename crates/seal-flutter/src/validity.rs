@@ -72,40 +72,56 @@ pub fn check<'a>(
     let radii = seal.cavity_radii();
     for m in modes {
         // Every refusal below names the mode the same way.
-        let refuse = |what: String| {
-            UserError::new(format!("{source}: mode ND {} at {} Hz: {what}", m.nodal_diameter(), show(m.frequency())))
+        // `about` is the check that refuses it (a sample is counted by it).
+        let refuse = |about: &str, why: String| {
+            UserError::new(format!(
+                "{source}: mode ND {} at {} Hz: {about}{why}",
+                m.nodal_diameter(),
+                show(m.frequency())
+            ))
+            .about(format!("mode: {about}"))
         };
         let omega_max = seal.omegas(m.omega()).into_iter().fold(0.0, f64::max);
         if omega_max.is_nan() || omega_max > OMEGA_MAX {
-            return Err(refuse(format!(
-                "frequency out of range: it gives Omega = {} (discharge time x omega), above {} where fewer than six digits of W survive; this seal allows frequencies up to {} Hz",
-                five_digits(omega_max),
-                show(OMEGA_MAX),
-                five_digits(frequency_limit(seal))
-            )));
+            return Err(refuse(
+                "frequency out of range",
+                format!(
+                    ": it gives Omega = {} (discharge time x omega), above {} where fewer than six digits of W survive; this seal allows frequencies up to {} Hz",
+                    five_digits(omega_max),
+                    show(OMEGA_MAX),
+                    five_digits(frequency_limit(seal))
+                ),
+            ));
         }
         if m.amplitude() < AMPLITUDE_MIN {
-            return Err(refuse(format!(
-                "amplitude = {} is out of range: must be >= {AMPLITUDE_MIN:e} (W grows as the amplitude squared and would underflow to 0 J; the verdict and the damping ratio do not depend on the amplitude)",
-                show(m.amplitude())
-            )));
+            return Err(refuse(
+                "amplitude",
+                format!(
+                    " = {} is out of range: must be >= {AMPLITUDE_MIN:e} (W grows as the amplitude squared and would underflow to 0 J; the verdict and the damping ratio do not depend on the amplitude)",
+                    show(m.amplitude())
+                ),
+            ));
         }
         // St (Eq. 15) must leave σ² = 1/St² representable.
         if let Some(st) = seal.strouhal(m)
             && (st.is_nan() || st.abs() < ST_MIN)
         {
-            return Err(refuse(format!(
-                "St = omega R/(ND a_c) = {} is below {ST_MIN:e}: check [geometry] {} = {} m (and the frequency)",
-                five_digits(st.abs()),
-                if seal.is_stepped() { "tip_radii, whose mean" } else { "radius" },
-                show(seal.radius())
-            )));
+            return Err(refuse(
+                "St",
+                format!(
+                    " = omega R/(ND a_c) = {} is below {ST_MIN:e}: check [geometry] {} = {} m (and the frequency)",
+                    five_digits(st.abs()),
+                    if seal.is_stepped() { "tip_radii, whose mean" } else { "radius" },
+                    show(seal.radius())
+                ),
+            ));
         }
         if let Some(cells) = cells {
             let nd = m.nodal_diameter();
             let Some(speeds) = cells.land_speed().or((nd == 0).then_some(&[][..])) else {
                 return Err(refuse(
-                    "over honeycomb cells at ND != 0 the land's speed relative to the vibrating part is needed, and [swirl] does not give it (a given swirl, or fins_on = \"interlocking\"): give [honeycomb] land_speed (m/s; 0 when the land is part of the vibrating part), or [swirl] rotor_speed with fins_on and vibrating (docs/theory.md §15)".into(),
+                    "over honeycomb cells at ND != 0 the land's speed relative to the vibrating part",
+                    " is needed, and [swirl] does not give it (a given swirl, or fins_on = \"interlocking\"): give [honeycomb] land_speed (m/s; 0 when the land is part of the vibrating part), or [swirl] rotor_speed with fins_on and vibrating (docs/theory.md §15)".into(),
                 ));
             };
             for (c, &d) in cells.depths().iter().enumerate() {
@@ -123,24 +139,24 @@ pub fn check<'a>(
         let swing = gap_swing(m, &positions);
         for (j, (&d, &gap)) in swing.iter().zip(gaps).enumerate() {
             if d >= gap {
-                return Err(refuse(format!(
-                    "fin {} closes within the amplitude (gap change {} m >= gap {} m): reduce the amplitude",
-                    j + 1,
-                    five_digits(d),
-                    five_digits(gap)
-                )));
+                return Err(refuse(
+                    &format!("fin {} closes within the amplitude", j + 1),
+                    format!(" (gap change {} m >= gap {} m): reduce the amplitude", five_digits(d), five_digits(gap)),
+                ));
             }
         }
         if let Shape::General(s) = m.shape() {
             for (k, dz) in s.area_change().iter().enumerate().take(seal.cavities()) {
                 let (d, area) = (dz.norm() * m.amplitude(), seal.geometry().cavity_area(k));
                 if d >= area {
-                    return Err(refuse(format!(
-                        "cavity {} collapses within the amplitude (area change {} m^2/m >= cavity area L s = {} m^2/m): reduce the amplitude or check area_change",
-                        k + 1,
-                        five_digits(d),
-                        five_digits(area)
-                    )));
+                    return Err(refuse(
+                        &format!("cavity {} collapses within the amplitude", k + 1),
+                        format!(
+                            " (area change {} m^2/m >= cavity area L s = {} m^2/m): reduce the amplitude or check area_change",
+                            five_digits(d),
+                            five_digits(area)
+                        ),
+                    ));
                 }
             }
         }

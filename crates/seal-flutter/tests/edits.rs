@@ -56,6 +56,9 @@ fn edit_sets() -> Vec<Vec<Edit>> {
         vec![Frequency(-1.0)],
         vec![TorsionCentre(-2e-3)],
         vec![TorsionCentre(f64::INFINITY)],
+        vec![TorsionCentre(2.0)],   // a gap closes within the amplitude
+        vec![Frequency(5.0e7)],     // Ω beyond what the model resolves
+        vec![Pe(2.0e5), P0(2.0e5)], // no forward flow
         vec![TorsionCentreRadius(0.1)],
         vec![GapFactor(0.9), P0(3.1e5), Pe(0.98e5), T0(310.0), UniformSwirl(20.0), TorsionCentre(5e-3)],
         vec![GapFactor(1.1), GapFactorOf(0, 0.95), Frequency(2000.0)],
@@ -154,6 +157,54 @@ frequency = 2450.0
 gap_change = [[1.0e-5, 0.0], [2.0e-5, 0.0], [3.0e-5, 0.0], [4.0e-5, 0.0]]
 area_change = [[1.0e-7, 0.0], [1.0e-7, 0.0], [1.0e-7, 0.0]]
 "#;
+
+/// The reason a sample that left the model was counted by before it was
+/// typed: the message's field, read back from the text. The oracle of
+/// `an_error_says_what_it_is_about`.
+fn reason_read_from(message: &str, source: &str) -> String {
+    let m = message.strip_prefix(source).and_then(|r| r.strip_prefix(": ")).unwrap_or(message);
+    let head = |t: &str| {
+        let end = [" = ", ":", " is ", " has ", " ("].iter().filter_map(|p| t.find(p)).min().unwrap_or(t.len());
+        t[..end].trim_end().to_owned()
+    };
+    if m.starts_with('[') {
+        head(m)
+    } else if let Some(rest) = m.strip_prefix("mode ND ").and_then(|r| r.split_once(": ")) {
+        format!("mode: {}", head(rest.1))
+    } else if m.starts_with("ND ") {
+        "a mode's solve".to_owned()
+    } else {
+        m.split(':').next().unwrap_or(m).to_owned()
+    }
+}
+
+#[test]
+fn an_error_says_what_it_is_about() {
+    // Every edit that leaves the model, on every example: the error's typed
+    // subject (what a rejected sample is counted by) is the field its
+    // message names.
+    let mut checked = 0;
+    for path in examples() {
+        let (file, source) = CaseFile::load(Some(&path)).unwrap();
+        let mut nominal = file.clone();
+        nominal.sweep = None;
+        nominal.uncertainty = None;
+        let Ok(case) = nominal.validate(&source) else { continue };
+        for edits in edit_sets() {
+            let err = match case.edited(&edits) {
+                Err(e) => e,
+                Ok(c) => match run::summaries(&c, c.barotropy()) {
+                    Err(e) => e,
+                    Ok(_) => continue,
+                },
+            };
+            let read = reason_read_from(&err.to_string(), &source);
+            assert_eq!(err.subject(), Some(read.as_str()), "{}: {edits:?}: {err}", path.display());
+            checked += 1;
+        }
+    }
+    assert!(checked >= 100, "only {checked} errors");
+}
 
 #[test]
 fn every_way_a_mode_gives_its_centre_is_edited_as_the_file_is() {

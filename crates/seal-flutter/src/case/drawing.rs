@@ -93,7 +93,8 @@ impl CaseFile {
                     show(widths[fin - 1], 5),
                     show(c[fin - 1], 5),
                     show(value, 5)
-                ));
+                ))
+                .about("[geometry] clearances");
             }
             let Some(p) = e.param() else { return err(e.to_string()) };
             match p.name {
@@ -106,10 +107,16 @@ impl CaseFile {
                         "[discharge] carry_over = vermes: at fin {fin} X = (L - w)/c = {} gives alpha = 8.52/(X + 7.23) >= 1, which is not physical (X must exceed 1.29: a clearance well below the pitch); use carry_over = \"none\" or check clearances",
                         seal_flow::param::show_digits(p.value, 5)
                     ))
+                    .about("[discharge] carry_over")
                 }
-                "cd" | "gaps" | "at_clearances" | "kappa" => err(param_message(&format!("[discharge] {}", p.name), p)),
-                "tip_widths" if g.tip_width.is_some() => err(param_message("[geometry] tip_width", p)),
-                name => err(param_message(&format!("[geometry] {name}"), p)),
+                name => {
+                    let field = match name {
+                        "cd" | "gaps" | "at_clearances" | "kappa" => format!("[discharge] {name}"),
+                        "tip_widths" if g.tip_width.is_some() => "[geometry] tip_width".to_owned(),
+                        name => format!("[geometry] {name}"),
+                    };
+                    err(param_message(&field, p)).about(field)
+                }
             }
         })
     }

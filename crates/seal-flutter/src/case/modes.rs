@@ -115,11 +115,13 @@ impl CaseFile {
         let mut seen = std::collections::HashSet::new();
         for m in modes.iter().map(CaseMode::mode).filter(|_| any_duplicate) {
             if !seen.insert((m.nodal_diameter(), m.frequency().to_bits())) {
-                return Err(read.err(format!(
-                    "duplicate mode: ND {} at {} Hz appears twice",
-                    m.nodal_diameter(),
-                    seal_flow::param::show(m.frequency())
-                )));
+                return Err(read
+                    .err(format!(
+                        "duplicate mode: ND {} at {} Hz appears twice",
+                        m.nodal_diameter(),
+                        seal_flow::param::show(m.frequency())
+                    ))
+                    .about("duplicate mode"));
             }
         }
         Ok((modes, files))
@@ -142,8 +144,10 @@ impl Reader<'_> {
     /// as `section` and the parameter.
     fn lin(&self, section: &str, e: LinearError) -> UserError {
         match e.param() {
-            Some(_) => self.err(UserError::from_library(&e, |name| format!("{section} {name}")).0),
-            None => self.err(format!("{section}: {e}")),
+            Some(_) => {
+                UserError::from_library(&e, |name| format!("{section} {name}")).prefixed(&format!("{}: ", self.source))
+            }
+            None => self.err(format!("{section}: {e}")).about(section),
         }
     }
 
@@ -165,13 +169,15 @@ impl Reader<'_> {
         match (self.geometry.rotation_needs_centre_radius(), rc) {
             (false, _) => Ok(None),
             (true, Some(rc)) => {
-                centre_radius(rc)
-                    .map_err(|e| self.err(param_message(&format!("{section} torsion_centre_radius"), &e)))?;
+                let field = format!("{section} torsion_centre_radius");
+                centre_radius(rc).map_err(|e| self.err(param_message(&field, &e)).about(field.clone()))?;
                 Ok(Some(Motion::rotation_about(zc, rc)))
             }
-            (true, None) => Err(self.err(format!(
-                "{section} torsion_centre_radius is missing: {why} on the centre's radius (m, absolute; docs/theory.md section 14)"
-            ))),
+            (true, None) => Err(self
+                .err(format!(
+                    "{section} torsion_centre_radius is missing: {why} on the centre's radius (m, absolute; docs/theory.md section 14)"
+                ))
+                .about(format!("{section} torsion_centre_radius"))),
         }
     }
 
@@ -265,6 +271,7 @@ impl Reader<'_> {
                         seal_flow::param::show(c[1]),
                         e.range
                     ))
+                    .about(format!("{section} motion centre"))
                 })?;
                 c
             }
@@ -281,13 +288,13 @@ impl Reader<'_> {
     /// The chord rule's shape of the motion `m` of `section`.
     fn motion_shape(&self, section: &str, m: &Motion) -> Result<GeneralShape, UserError> {
         self.geometry.rigid_shape(m).map_err(|x| {
-            self.err(format!(
-                "{section} motion {}",
-                match x.param() {
-                    Some(p) if p.value == 0.0 => "moves no gap and no cavity wall: give axial (on a stepped seal), radial or rotation".to_owned(),
-                    _ => "must hold finite numbers (axial m, radial m, rotation rad, centre [m, m])".to_owned(),
+            let (what, why) = match x.param() {
+                Some(p) if p.value == 0.0 => {
+                    ("moves no gap and no cavity wall", ": give axial (on a stepped seal), radial or rotation")
                 }
-            ))
+                _ => ("must hold finite numbers", " (axial m, radial m, rotation rad, centre [m, m])"),
+            };
+            self.err(format!("{section} motion {what}{why}")).about(format!("{section} motion {what}"))
         })
     }
 }
