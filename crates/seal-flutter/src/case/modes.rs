@@ -341,11 +341,14 @@ pub struct CaseMode {
     mode: Mode,
     structural_damping: Option<f64>,
     torsion_centre: Option<f64>,
-    motion: Option<seal_linear::Motion>,
+    /// (Boxed, as `undrawn` is: most modes have none.)
+    motion: Option<Box<seal_linear::Motion>>,
     given: Given,
     /// The mode as the file gave it, where the drawing's κ scales it
     /// ([`CaseMode::solved_as`]): what a typed edit starts from.
-    undrawn: Option<Mode>,
+    /// (Boxed: only a case from the drawing has it, and a case of 10⁵
+    /// modes should not carry a second mode each.)
+    undrawn: Option<Box<Mode>>,
 }
 
 impl CaseMode {
@@ -353,6 +356,7 @@ impl CaseMode {
     /// one: its torsion centre its own, no damping yet
     /// ([`CaseFile::structural_dampings`] sets it).
     fn read(mode: Mode, motion: Option<seal_linear::Motion>, given: Given) -> Self {
+        let motion = motion.map(Box::new);
         CaseMode { torsion_centre: mode.torsion_centre(), mode, structural_damping: None, motion, given, undrawn: None }
     }
 
@@ -360,7 +364,7 @@ impl CaseMode {
     /// κ-scaled shape), everything else kept.
     pub(super) fn solved_as(&mut self, mode: Mode) {
         let given = std::mem::replace(&mut self.mode, mode);
-        self.undrawn.get_or_insert(given);
+        self.undrawn.get_or_insert_with(|| Box::new(given));
     }
 
     /// The mode as the file gave it, before the drawing's κ scaled it (the
@@ -368,7 +372,7 @@ impl CaseMode {
     /// it again.
     pub(super) fn undrawn(&self) -> Self {
         match &self.undrawn {
-            Some(m) => CaseMode { mode: m.clone(), undrawn: None, ..self.clone() },
+            Some(m) => CaseMode { mode: (**m).clone(), undrawn: None, ..self.clone() },
             None => self.clone(),
         }
     }
@@ -395,7 +399,7 @@ impl CaseMode {
     /// (torsion_centre, torsion_centre_radius)), solved as the general shape
     /// the chord rule gives (docs/theory.md §14).
     pub fn motion(&self) -> Option<&seal_linear::Motion> {
-        self.motion.as_ref()
+        self.motion.as_deref()
     }
 
     /// The same with the solver's mode replaced by `mode`, its torsion
@@ -433,6 +437,6 @@ impl CaseMode {
         let m = &self.mode;
         let shape = geometry.rigid_shape(&motion)?;
         let mode = Mode::general(m.frequency(), m.nodal_diameter(), shape, m.amplitude(), m.modal_inertia())?;
-        Ok(CaseMode { torsion_centre: mode.torsion_centre(), mode, motion: Some(motion), ..self.clone() })
+        Ok(CaseMode { torsion_centre: mode.torsion_centre(), mode, motion: Some(Box::new(motion)), ..self.clone() })
     }
 }
