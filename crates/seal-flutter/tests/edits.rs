@@ -94,15 +94,26 @@ fn edit_sets() -> Vec<Vec<Edit>> {
     sets
 }
 
-#[test]
-fn an_edited_case_is_the_edited_file_validated() {
-    let mut compared = 0;
+/// Every example that is a valid case without its `[sweep]` and
+/// `[uncertainty]`: its path, that file, its name and the case.
+fn nominal_cases() -> Vec<(PathBuf, CaseFile, String, Case)> {
+    let mut out = Vec::new();
     for path in examples() {
         let (file, source) = CaseFile::load(Some(&path)).unwrap();
         let mut nominal = file.clone();
         nominal.sweep = None;
         nominal.uncertainty = None;
-        let Ok(case) = nominal.validate(&source) else { continue };
+        if let Ok(case) = nominal.validate(&source) {
+            out.push((path, nominal, source, case));
+        }
+    }
+    out
+}
+
+#[test]
+fn an_edited_case_is_the_edited_file_validated() {
+    let mut compared = 0;
+    for (path, nominal, source, case) in nominal_cases() {
         for edits in edit_sets() {
             let direct = seen(case.edited(&edits));
             let via_file = seen(nominal.validate_edited(&source, &edits));
@@ -184,12 +195,7 @@ fn an_error_says_what_it_is_about() {
     // subject (what a rejected sample is counted by) is the field its
     // message names.
     let mut checked = 0;
-    for path in examples() {
-        let (file, source) = CaseFile::load(Some(&path)).unwrap();
-        let mut nominal = file.clone();
-        nominal.sweep = None;
-        nominal.uncertainty = None;
-        let Ok(case) = nominal.validate(&source) else { continue };
+    for (path, _, source, case) in nominal_cases() {
         for edits in edit_sets() {
             let err = match case.edited(&edits) {
                 Err(e) => e,
