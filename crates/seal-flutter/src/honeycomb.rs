@@ -43,6 +43,17 @@ fn land_speed_of(swirl: Option<&SwirlSection>, radii: &[f64]) -> Option<Vec<f64>
     Some(radii.iter().map(|r| speed * r + 0.0).collect())
 }
 
+/// The one-line error of the cells that the library refused with `e`,
+/// naming the `[honeycomb]` field; the one place the file's load and a
+/// typed edit of the cells make it.
+pub(crate) fn cells_error(e: LinearError, source: &str) -> UserError {
+    match e.param() {
+        Some(p) => UserError::new(format!("{source}: [honeycomb] {}", param_message(p.name, p)))
+            .about(format!("[honeycomb] {}", p.name)),
+        None => UserError::new(format!("{source}: [honeycomb] {e}")),
+    }
+}
+
 /// `geometry` with the cells of `section`, the land speed from
 /// `section.land_speed` or, by default, from `swirl` (the machine's
 /// `[swirl]`, as the case file gave it before any edit: a sweep's swirl
@@ -63,10 +74,7 @@ pub fn with_cells(
         err(format!("{name} has {n} values: the seal has {nc} cavities (give one value, or one per cavity)"))
     };
     let depths = h.cell_depth.0.to_vec(nc).ok_or_else(|| count("cell_depth", h.cell_depth.0.len()))?;
-    let library = |e: LinearError| match e.param() {
-        Some(p) => err(param_message(p.name, p)).about(format!("[honeycomb] {}", p.name)),
-        None => err(e.to_string()),
-    };
+    let library = |e: LinearError| cells_error(e, source);
     let open = match (h.open_fraction, h.cell_size, h.foil_thickness) {
         (Some(phi), None, None) => phi,
         (None, Some(d), Some(t)) => Honeycomb::open_fraction_of(d, t).map_err(library)?,

@@ -172,7 +172,16 @@ pub fn check<'a>(
         }
     }
     per_kind_warnings(&mut w, &large_eps, &large_eh);
-    for (c, kd, nd, f) in deep {
+    deep_cells_warnings(seal, &mut w, &deep);
+    swirl_warnings(seal, &mut w);
+    Ok(w)
+}
+
+/// The cells deeper than the wavelength allows (docs/theory.md §15): per
+/// cavity in `deep` its largest k d, with the ND and frequency (Hz) it is
+/// reached at.
+fn deep_cells_warnings(seal: &Labyrinth, w: &mut Vec<String>, deep: &[(usize, f64, i32, f64)]) {
+    for &(c, kd, nd, f) in deep {
         w.push(format!(
             "cavity {}: honeycomb cells {} m deep are not short against the wavelength (k d = {} > {} at ND {nd}, {} Hz): the lumped capacitance of docs/theory.md §15 is off by about (k d)^2/3",
             c + 1,
@@ -182,8 +191,6 @@ pub fn check<'a>(
             show(f)
         ));
     }
-    swirl_warnings(seal, &mut w);
-    Ok(w)
 }
 
 /// The warnings of the seal itself: the steady state's accuracy, a gap

@@ -89,6 +89,19 @@ fn edit_sets() -> Vec<Vec<Edit>> {
             Campbell(vec![(0, 1900.0)]),
         ],
     ]);
+    // Edits that leave the model in every other place the load checks, and
+    // a value an edit replaces before the case is built.
+    sets.extend([
+        vec![Frequency(-1.0), Frequency(2000.0)],
+        vec![GapFactorOf(0, 0.0)],
+        vec![GapFactor(1e-3)],
+        vec![GapFactor(50.0), P0(1.5e5)],
+        vec![CellDepthFactor(1e6)],
+        vec![TorsionCentreRadius(f64::NAN)],
+        vec![Campbell(vec![(0, 2100.0), (2, 2300.0)]), Frequency(-3.0)],
+        vec![Campbell(vec![(1 << 40, 2100.0)])],
+        vec![T0(1e-3), GapFactor(0.0), Frequency(-1.0)],
+    ]);
     // An edit after an edit: the second starts from the first's case.
     sets.push(vec![P0(2.4e5), GapFactor(1.05)]);
     sets

@@ -81,44 +81,8 @@ impl CaseFile {
             normals: g.land_normals.clone(),
             land: g.land.unwrap_or_default(),
         };
-        let per_fin = inputs.per_fin(c);
-        let widths = &inputs.widths;
-        inputs.draw(c).map(|d| Some((d, inputs.clone()))).map_err(|e| {
-            if let FlowError::Correlation { fin, w_over_c, correlation, quantity, value, limit } = e {
-                let (lo, hi) = seal_flow::discharge::LABY3_S_RANGE;
-                let show = seal_flow::param::show_digits;
-                return err(format!(
-                    "[geometry] clearances: fin {fin} has w/c = {} (tip width {} m over clearance {} m), where the {correlation} correlation (fitted for w/c of order {lo}..{hi}) gives {quantity} = {}, which must be {limit}: it means nothing there; check the clearance and tip width, or give [discharge] model = \"constant\" with a C_d from CFD",
-                    show(w_over_c, 5),
-                    show(widths[fin - 1], 5),
-                    show(c[fin - 1], 5),
-                    show(value, 5)
-                ))
-                .about("[geometry] clearances");
-            }
-            let Some(p) = e.param() else { return err(e.to_string()) };
-            match p.name {
-                "carry_over" => {
-                    // The first fin whose carry-over has no physical μ; p.value is its X.
-                    let fin = (1..n)
-                        .find(|&j| per_fin[j] && seal_flow::discharge::vermes((g.pitch - widths[j]) / c[j]).is_none())
-                        .map_or(2, |j| j + 1);
-                    err(format!(
-                        "[discharge] carry_over = vermes: at fin {fin} X = (L - w)/c = {} gives alpha = 8.52/(X + 7.23) >= 1, which is not physical (X must exceed 1.29: a clearance well below the pitch); use carry_over = \"none\" or check clearances",
-                        seal_flow::param::show_digits(p.value, 5)
-                    ))
-                    .about("[discharge] carry_over")
-                }
-                name => {
-                    let field = match name {
-                        "cd" | "gaps" | "at_clearances" | "kappa" => format!("[discharge] {name}"),
-                        "tip_widths" if g.tip_width.is_some() => "[geometry] tip_width".to_owned(),
-                        name => format!("[geometry] {name}"),
-                    };
-                    err(param_message(&field, p)).about(field)
-                }
-            }
-        })
+        let drawing = inputs.draw(c).map_err(|e| inputs.error(e, c, g.tip_width.is_some(), source))?;
+        Ok(Some((drawing, inputs)))
     }
 }
 
@@ -211,6 +175,49 @@ impl DrawingInputs {
                 }
             })
             .collect()
+    }
+
+    /// The one-line error of the fins drawn at `c` (m, one per fin) that
+    /// failed with `e`, naming the field (`tip_width_given`: the file gives
+    /// one `tip_width`, not `tip_widths`). The one place the file's load
+    /// and a typed edit of its clearances make it.
+    pub(super) fn error(&self, e: FlowError, c: &[f64], tip_width_given: bool, source: &str) -> UserError {
+        let err = |msg: String| UserError::new(format!("{source}: {msg}"));
+        let (n, widths, per_fin) = (c.len(), &self.widths, self.per_fin(c));
+        if let FlowError::Correlation { fin, w_over_c, correlation, quantity, value, limit } = e {
+            let (lo, hi) = seal_flow::discharge::LABY3_S_RANGE;
+            let show = seal_flow::param::show_digits;
+            return err(format!(
+                    "[geometry] clearances: fin {fin} has w/c = {} (tip width {} m over clearance {} m), where the {correlation} correlation (fitted for w/c of order {lo}..{hi}) gives {quantity} = {}, which must be {limit}: it means nothing there; check the clearance and tip width, or give [discharge] model = \"constant\" with a C_d from CFD",
+                    show(w_over_c, 5),
+                    show(widths[fin - 1], 5),
+                    show(c[fin - 1], 5),
+                    show(value, 5)
+                ))
+                .about("[geometry] clearances");
+        }
+        let Some(p) = e.param() else { return err(e.to_string()) };
+        match p.name {
+            "carry_over" => {
+                // The first fin whose carry-over has no physical μ; p.value is its X.
+                let fin = (1..n)
+                    .find(|&j| per_fin[j] && seal_flow::discharge::vermes((self.pitch - widths[j]) / c[j]).is_none())
+                    .map_or(2, |j| j + 1);
+                err(format!(
+                        "[discharge] carry_over = vermes: at fin {fin} X = (L - w)/c = {} gives alpha = 8.52/(X + 7.23) >= 1, which is not physical (X must exceed 1.29: a clearance well below the pitch); use carry_over = \"none\" or check clearances",
+                        seal_flow::param::show_digits(p.value, 5)
+                    ))
+                    .about("[discharge] carry_over")
+            }
+            name => {
+                let field = match name {
+                    "cd" | "gaps" | "at_clearances" | "kappa" => format!("[discharge] {name}"),
+                    "tip_widths" if tip_width_given => "[geometry] tip_width".to_owned(),
+                    name => format!("[geometry] {name}"),
+                };
+                err(param_message(&field, p)).about(field)
+            }
+        }
     }
 
     /// The fins drawn at `clearances` (m, one per fin).

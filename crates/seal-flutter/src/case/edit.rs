@@ -2,27 +2,28 @@
 //! sample changes (an operating value, a gap factor, the swirl, the modes'
 //! frequency or torsion centre), applied to the [`Case`] itself.
 //!
-//! [`Case::edited`] rebuilds only what an edit reaches: the operating point
-//! and the geometry go to a new [`Labyrinth`] (its steady state; clearances
-//! from the drawing are drawn again into effective gaps, docs/theory.md
-//! §13), the swirl is resolved again on it, the modes are edited in place
-//! (a stepped seal's rotation is the chord rule's shape about its edited
-//! centre, a Campbell table's modes are the `[mode]` rotation at each line's
-//! point, and from the drawing every mode is scaled by the new fins' κ
-//! again), and the checks and warnings of docs/theory.md §12 run again.
-//! Only an edit that fails goes through the case file: the edits applied to
-//! the file the case was read from, which is then validated as a whole, so
-//! that the error names the field as the file would. So an edited case, and
+//! [`Case::edited`] gathers what the edits ask (values only) and builds
+//! the case from them in the order the file's load takes it: the operating
+//! point, the fins drawn again from edited clearances (docs/theory.md §13),
+//! the gaps, the cells, the modes (made by the file's own reader: a §10
+//! torsion, the chord rule's shape of a stepped seal's rotation or of a
+//! motion about an edited centre, a Campbell line as its `[[modes]]`
+//! entry), the steady state ([`Labyrinth`]), the drawing's κ on the modes,
+//! the swirl and the checks and warnings of docs/theory.md §12. Every error
+//! is made by the constructor the load uses for it. So an edited case, and
 //! the error of an edit that leaves the model, are always those the edited
-//! file gives (tested on every example, and on a stepped seal with every
-//! kind of mode).
+//! file gives, without the file being edited or validated again (tested on
+//! every example against `CaseFile::validate_edited`, which does exactly
+//! that, and on a stepped seal with every kind of mode).
 
-use super::modes::Given;
-use super::{Case, CaseFile, CaseMode, Edit, ModeSection, ModesEntry, OneOrMany, OneOrManyF64, SwirlSection};
+use super::modes::{Given, Reader};
+use super::{
+    Case, CaseFile, CaseMode, Edit, ModeSection, ModesEntry, MotionEntry, OneOrMany, OneOrManyF64, SwirlSection,
+};
 use crate::error::UserError;
 use seal_flow::OperatingPoint;
 use seal_flow::discharge::Drawing;
-use seal_linear::{Labyrinth, Motion, MultiGeometry};
+use seal_linear::{Labyrinth, Mode, MultiGeometry, Shape};
 use std::sync::Arc;
 
 impl Edit {
@@ -148,10 +149,7 @@ impl Case {
     /// ```
     pub fn edited(&self, edits: &[Edit]) -> Result<Case, UserError> {
         let all = [self.edits.as_slice(), edits].concat();
-        match self.rebuilt(edits, &all) {
-            Some(case) => Ok(case),
-            None => edited_file(&self.origin, &self.source, all),
-        }
+        self.rebuilt(edits, &all)
     }
 
     /// The case at another operating point (Pa, K, Pa).
@@ -186,42 +184,40 @@ impl Case {
         self.edited(&[Edit::Frequency(frequency)])
     }
 
-    /// The edits applied directly to the validated parts, or `None` where
-    /// one fails (the file then gives the error). Mirrors `CaseFile::validate` for
-    /// what the edits reach: the operating point and the gaps through
-    /// [`Labyrinth::new`], the swirl through `swirl::of_case`, the modes
-    /// through the same constructors, the checks through
-    /// `validity::check`.
-    fn rebuilt(&self, edits: &[Edit], all: &[Edit]) -> Option<Case> {
+    /// The edits applied to the validated parts in the order the file's
+    /// load takes them (`CaseFile::validate`): the operating point, the
+    /// fins drawn again, the gaps, the cells, the modes (through the
+    /// file's reader), the steady state ([`Labyrinth::new`]), the drawing's
+    /// κ on the modes, the swirl (`swirl::of_case`) and the checks
+    /// (`Case::collect_warnings`); an error is made by the constructor the
+    /// load uses for it, so it is the edited file's.
+    fn rebuilt(&self, edits: &[Edit], all: &[Edit]) -> Result<Case, UserError> {
         let file = &*self.origin;
+        let source = self.source.as_str();
         let mut p = self.pending();
         for e in edits {
-            self.take(&mut p, e)?;
+            self.take(&mut p, e);
         }
-        if let Some(list) = &p.modes
-            && super::modes::has_duplicates(list.iter().map(CaseMode::mode))
-        {
-            return None;
-        }
-        let operating = OperatingPoint::new(p.p0, p.t0, p.pe).ok()?;
-        let (geometry, drawing) = self.geometry_for(p.gaps, p.depth_factor, p.open)?;
-        let seal = Labyrinth::new(*self.seal.gas(), operating, geometry).ok()?;
-        let section = p.swirl.as_ref().or(file.swirl.as_ref());
-        let clearances: Option<Vec<f64>> = drawing.as_ref().map(|d| d.fins.iter().map(|f| f.clearance).collect());
-        let (swirl, swirl_stationary) =
-            crate::swirl::of_case(section, &seal, clearances.as_deref(), &self.source).ok()?;
-        let seal = seal.with_swirl(swirl.clone()).ok()?;
+        let field =
+            |section: &str, e| super::field_error(source, section, e, file.geometry.gaps.is_some(), (p.p0, p.pe));
+        let operating = OperatingPoint::new(p.p0, p.t0, p.pe).map_err(|e| field("operating", e.into()))?;
+        let (geometry, drawing) = self.geometry_for(&p, &field)?;
+        let edited_modes = self.modes_for(&p, &geometry)?;
+        let seal = Labyrinth::new(*self.seal.gas(), operating, geometry).map_err(|e| field("operating", e))?;
         // The modes drawn again where the modes or the fins changed.
-        let modes = match (p.modes, &drawing) {
+        let modes = match (edited_modes, &drawing) {
             (None, _) if drawing == self.drawing => self.modes.clone(),
             (modes, Some(d)) => {
                 let mut list = modes.unwrap_or_else(|| self.given_modes());
-                super::drawing::from_drawing_modes(&mut list, &d.fins, &seal.fin_positions(), d.pitch, &self.source)
-                    .ok()?;
+                super::drawing::from_drawing_modes(&mut list, &d.fins, &seal.fin_positions(), d.pitch, source)?;
                 list
             }
             (modes, None) => modes.unwrap_or_else(|| self.modes.clone()),
         };
+        let section = p.swirl.as_ref().or(file.swirl.as_ref());
+        let clearances: Option<Vec<f64>> = drawing.as_ref().map(|d| d.fins.iter().map(|f| f.clearance).collect());
+        let (swirl, swirl_stationary) = crate::swirl::of_case(section, &seal, clearances.as_deref(), source)?;
+        let seal = seal.with_swirl(swirl.clone()).map_err(|e| field("swirl", e))?;
         let mut case = Case {
             source: self.source.clone(),
             seal,
@@ -240,8 +236,8 @@ impl Case {
         };
         // The same warnings as a loaded case.
         let laby3 = file.discharge.as_ref().is_none_or(|d| d.model == super::DischargeKind::Laby3);
-        case.collect_warnings(laby3).ok()?;
-        Some(case)
+        case.collect_warnings(laby3)?;
+        Ok(case)
     }
 
     /// Nothing edited yet: the case's own values, and the `[swirl]` and
@@ -253,7 +249,6 @@ impl Case {
             t0: op.t0,
             pe: op.pe,
             gaps: None,
-            modes: None,
             depth_factor: 1.0,
             open: self.seal.geometry().honeycomb().map(|h| h.open_fraction()),
             swirl: self.edits.iter().rev().find_map(|e| match e {
@@ -261,6 +256,10 @@ impl Case {
                 _ => None,
             }),
             campbell: self.edits.iter().any(|e| matches!(e, Edit::Campbell(_))),
+            frequency: None,
+            centre: None,
+            radius: None,
+            lines: None,
         }
     }
 
@@ -279,134 +278,227 @@ impl Case {
     }
 
     /// Takes edit `e` into `p`, as the file's edit ([`Edit::apply_to`])
-    /// changes the file; `None` where a mode it edits leaves the model.
-    fn take(&self, p: &mut Pending, e: &Edit) -> Option<()> {
-        match *e {
-            Edit::GapFactor(x) => {
-                p.gaps.get_or_insert_with(|| self.given_gaps()).iter_mut().for_each(|h| *h *= x);
-            }
+    /// changes the file: values only, checked when the case is built.
+    fn take(&self, p: &mut Pending, e: &Edit) {
+        match e {
+            Edit::GapFactor(x) => p.gaps.get_or_insert_with(|| self.given_gaps()).iter_mut().for_each(|h| *h *= x),
             Edit::GapFactorOf(j, x) => {
-                if let Some(h) = p.gaps.get_or_insert_with(|| self.given_gaps()).get_mut(j) {
+                if let Some(h) = p.gaps.get_or_insert_with(|| self.given_gaps()).get_mut(*j) {
                     *h *= x;
                 }
             }
-            Edit::P0(x) => p.p0 = x,
-            Edit::Pe(x) => p.pe = x,
-            Edit::T0(x) => p.t0 = x,
-            Edit::UniformSwirl(u) => p.swirl = Some(SwirlSection { cavity: Some(u), ..SwirlSection::default() }),
+            Edit::P0(x) => p.p0 = *x,
+            Edit::Pe(x) => p.pe = *x,
+            Edit::T0(x) => p.t0 = *x,
+            Edit::UniformSwirl(u) => p.swirl = Some(SwirlSection { cavity: Some(*u), ..SwirlSection::default() }),
             Edit::CellDepthFactor(x) => p.depth_factor *= x,
-            Edit::OpenFraction(x) => p.open = Some(x),
+            Edit::OpenFraction(x) => p.open = Some(*x),
             // [fe] modes keep their frequency (the file's edit does not reach them).
             Edit::Frequency(_) if self.origin.fe.is_some() => {}
-            // Once a Campbell table has replaced `[mode]`, the file has no
-            // `[mode]` and another table no effect.
+            Edit::Frequency(f) => match &mut p.lines {
+                Some(lines) => lines.iter_mut().for_each(|l| l.1 = *f),
+                None => p.frequency = Some(*f),
+            },
+            Edit::TorsionCentre(z) => p.centre = Some(*z),
+            Edit::TorsionCentreRadius(r) => p.radius = Some(*r),
+            // A Campbell table replaces `[mode]`'s modes by one `[[modes]]`
+            // entry per line; once replaced, the file has no `[mode]` and
+            // another table no effect.
             Edit::Campbell(_) if self.origin.mode.is_none() || p.campbell => {}
-            Edit::Frequency(_) | Edit::TorsionCentre(_) | Edit::TorsionCentreRadius(_) | Edit::Campbell(_) => {
-                p.campbell |= matches!(e, Edit::Campbell(_));
-                let list = p.modes.get_or_insert_with(|| self.given_modes());
-                self.edit_modes(list, e)?;
+            Edit::Campbell(lines) => {
+                p.campbell = true;
+                p.lines = Some(lines.clone());
             }
         }
-        Some(())
     }
 
-    /// The modes `list` with the mode edit `e` applied.
-    fn edit_modes(&self, list: &mut Vec<CaseMode>, e: &Edit) -> Option<()> {
-        // The geometry the modes' shapes are drawn on (a rigid shape
-        // depends on the fins' positions, radii and normals, not the gaps).
-        let geometry = self.seal.geometry();
-        match *e {
-            Edit::Frequency(f) => {
-                for m in list.iter_mut() {
-                    *m = m.with_mode(m.mode().with_frequency(f).ok()?);
-                }
-            }
-            // Every mode given by a centre: a §10 torsion moves its centre,
-            // a stepped seal's rotation is the chord rule's shape about the
-            // new one (docs/theory.md §14).
-            Edit::TorsionCentre(z) => {
-                for m in list.iter_mut().filter(|m| m.given() == Given::Centre) {
-                    *m = match m.motion() {
-                        None => m.with_mode(m.mode().with_torsion_centre(z).ok()?),
-                        Some(mo) => m.with_motion(geometry, Motion::rotation_about(z, mo.centre[1])).ok()?,
-                    };
-                }
-            }
-            // The centre's radius of every rotation given by a centre, and
-            // of every motion that gives its centre.
-            Edit::TorsionCentreRadius(r) => {
-                for m in list.iter_mut() {
-                    let moved = match (m.given(), m.motion()) {
-                        (Given::Centre | Given::Motion { centre: true }, Some(mo)) => {
-                            Motion { centre: [mo.centre[0], r], ..*mo }
-                        }
-                        _ => continue,
-                    };
-                    super::modes::centre_radius(r).ok()?;
-                    *m = m.with_motion(geometry, moved).ok()?;
-                }
-            }
-            // A Campbell table replaces `[mode]`'s modes by one per line
-            // (ND, frequency), each the `[mode]` rotation at that point
-            // (every `[mode]` mode is the one rotation at its ND).
-            Edit::Campbell(ref lines) => {
-                let base = list.first()?.clone();
-                *list = lines
-                    .iter()
-                    .map(|&(nd, f)| base.at(super::nodal_diameter("", nd).ok()?, f).ok())
-                    .collect::<Option<_>>()?;
-            }
-            _ => {}
+    /// The modes as the edited file's reader makes them on `geometry`, in
+    /// the file's order, or `None` where no edit reaches them.
+    ///
+    /// # Errors
+    /// The reader's error of the first mode that leaves the model.
+    fn modes_for(&self, p: &Pending, geometry: &MultiGeometry) -> Result<Option<Vec<CaseMode>>, UserError> {
+        if p.frequency.is_none() && p.centre.is_none() && p.radius.is_none() && p.lines.is_none() {
+            return Ok(None);
         }
-        Some(())
+        let read = Reader { source: &self.source, geometry };
+        let given = self.given_modes();
+        let modes = match &p.lines {
+            // Every `[mode]` mode is the one rotation at its ND: each line
+            // is that rotation at its point, as `[[modes]]` entry i.
+            Some(lines) => {
+                let base = given
+                    .first()
+                    .ok_or_else(|| read.err("[mode] nodal_diameters is empty: give at least one integer".into()))?;
+                let mut out = Vec::with_capacity(lines.len());
+                for (i, &(nd, f)) in lines.iter().enumerate() {
+                    let entry = i + 1;
+                    let section = format!("[[modes]] entry {entry}");
+                    let edited = Values { frequency: Some(f), ..p.values() };
+                    out.push(self.remade(&read, base, &section, Some(nd), &edited, entry)?);
+                }
+                out
+            }
+            None => {
+                let mut out = Vec::with_capacity(given.len());
+                for m in &given {
+                    let entry = m.entry() as usize;
+                    let section = if entry == 0 { "[mode]".to_owned() } else { format!("[[modes]] entry {entry}") };
+                    out.push(self.remade(&read, m, &section, None, &p.values(), entry)?);
+                }
+                out
+            }
+        };
+        read.no_duplicates(&modes)?;
+        Ok(Some(modes))
     }
 
-    /// The geometry at edited `gaps` (as the file gives them; from the
-    /// drawing, its fins drawn again), cell depth factor and open fraction,
-    /// every other input kept (its normals, its cells), with the drawing.
+    /// Mode `m` (of `section`) with the edited `values`, at ND `nd` where a
+    /// Campbell line gives one, made as the reader makes the file's: a §10
+    /// torsion, the chord rule's shape of a rotation or a motion, or a
+    /// shape with its frequency.
+    ///
+    /// # Errors
+    /// The reader's error: the ND, the centre's radius, the motion, or the
+    /// mode the linear layer refuses.
+    fn remade(
+        &self,
+        read: &Reader<'_>,
+        m: &CaseMode,
+        section: &str,
+        nd: Option<i64>,
+        values: &Values,
+        entry: usize,
+    ) -> Result<CaseMode, UserError> {
+        let mode = m.mode();
+        let (amplitude, inertia) = (mode.amplitude(), mode.modal_inertia());
+        let frequency = values.frequency.unwrap_or(mode.frequency());
+        let lin = |e| read.lin(section, e);
+        let (motion, shape) = match (m.given(), m.motion()) {
+            (Given::Centre, motion) => {
+                let z = values
+                    .centre
+                    .unwrap_or_else(|| motion.map_or(m.given_torsion_centre().unwrap_or(0.0), |mo| mo.centre[0]));
+                let r = values.radius.or(motion.map(|mo| mo.centre[1]));
+                match read.rotation(section, z, r)? {
+                    None => (None, Shape::Torsion { centre: z }),
+                    Some(mo) => (Some(mo), Shape::General(read.geometry.rigid_shape(&mo).map_err(lin)?)),
+                }
+            }
+            (Given::Motion { centre }, Some(mo)) => {
+                let given = MotionEntry {
+                    axial: mo.axial,
+                    radial: mo.radial,
+                    rotation: mo.rotation,
+                    centre: centre.then(|| [mo.centre[0], values.radius.unwrap_or(mo.centre[1])]),
+                };
+                let mo = read.motion(section, &given)?;
+                (Some(mo), Shape::General(read.motion_shape(section, &mo)?))
+            }
+            _ => (None, mode.shape().clone()),
+        };
+        let nd = match nd {
+            Some(nd) => read.nd(&format!("{section} nd"), nd)?,
+            None => mode.nodal_diameter(),
+        };
+        let mode = match shape {
+            Shape::Torsion { centre } => Mode::new(frequency, nd, centre, amplitude, inertia),
+            Shape::General(g) => Mode::general(frequency, nd, g, amplitude, inertia),
+        }
+        .map_err(lin)?;
+        Ok(m.remade(mode, motion, entry as u32))
+    }
+
+    /// The geometry at the edited gaps (as the file gives them; from the
+    /// drawing, its fins drawn again), cell depth factor and open fraction
+    /// of `p`, every other input kept (its normals, its cells), with the
+    /// drawing; `field` makes a library error the user's.
+    ///
+    /// # Errors
+    /// The drawing's, the gaps' or the cells' error, as the file's load
+    /// names it.
     fn geometry_for(
         &self,
-        gaps: Option<Vec<f64>>,
-        depth_factor: f64,
-        open: Option<f64>,
-    ) -> Option<(MultiGeometry, Option<Drawing>)> {
-        let drawing = match (&self.drawing_inputs, &gaps) {
-            (Some(inputs), Some(c)) => Some(inputs.draw(c).ok()?),
+        p: &Pending,
+        field: &impl Fn(&str, seal_linear::LinearError) -> UserError,
+    ) -> Result<(MultiGeometry, Option<Drawing>), UserError> {
+        let source = self.source.as_str();
+        let drawing = match (&self.drawing_inputs, &p.gaps) {
+            (Some(inputs), Some(c)) => {
+                let tip_width = self.origin.geometry.tip_width.is_some();
+                Some(inputs.draw(c).map_err(|e| inputs.error(e, c, tip_width, source))?)
+            }
             _ => self.drawing.clone(),
         };
-        let geometry = match (gaps, &drawing) {
+        let geometry = match (&p.gaps, &drawing) {
             (None, _) => self.seal.geometry().clone(),
-            (Some(_), Some(d)) => {
-                self.seal.geometry().with_gaps(d.fins.iter().map(|f| f.effective_gap).collect()).ok()?
+            (Some(gaps), d) => {
+                let gaps: Vec<f64> = match d {
+                    Some(d) => d.fins.iter().map(|f| f.effective_gap).collect(),
+                    None => gaps.clone(),
+                };
+                // Two fins at one radius are validated as the paper's seal
+                // first, so that the errors name gap_inlet and gap_exit.
+                let g = self.seal.geometry();
+                if gaps.len() == 2 && g.is_straight() {
+                    for (name, v) in [("gap_inlet", gaps[0]), ("gap_exit", gaps[1])] {
+                        seal_flow::param::check::positive(name, v).map_err(|e| field("geometry", e.into()))?;
+                    }
+                }
+                g.with_gaps(gaps).map_err(|e| field("geometry", e))?
             }
-            (Some(gaps), None) => self.seal.geometry().with_gaps(gaps).ok()?,
         };
         let geometry = match self.seal.geometry().honeycomb() {
-            Some(h) if depth_factor != 1.0 || open != Some(h.open_fraction()) => {
-                let depths = h.depths().iter().map(|d| d * depth_factor).collect();
+            Some(h) if p.depth_factor != 1.0 || p.open != Some(h.open_fraction()) => {
+                let depths = h.depths().iter().map(|d| d * p.depth_factor).collect();
                 let land = h.land_speed().map(<[f64]>::to_vec);
-                let cells = seal_linear::Honeycomb::new(depths, open?, h.process(), land).ok()?;
-                geometry.with_honeycomb(cells).ok()?
+                let cells_error = |e| crate::honeycomb::cells_error(e, source);
+                let open = p.open.unwrap_or(h.open_fraction());
+                let cells = seal_linear::Honeycomb::new(depths, open, h.process(), land).map_err(cells_error)?;
+                geometry.with_honeycomb(cells).map_err(cells_error)?
             }
             // A cell edit of a case without cells changes nothing (as in
             // the file: there is no `[honeycomb]` to edit).
             _ => geometry,
         };
-        Some((geometry, drawing))
+        Ok((geometry, drawing))
     }
 }
 
-/// What a list of edits asks of a case, gathered in order: the operating
-/// point, the gaps as the file gives them, the modes (edited as they come),
-/// the cells, the swirl, and whether a Campbell table has replaced `[mode]`.
+/// What a list of edits asks of a case, gathered in order (values only:
+/// the case is built from them as the edited file would be): the operating
+/// point, the gaps as the file gives them, the cells, the swirl, the modes'
+/// frequency, centre and its radius, and the Campbell table that replaced
+/// `[mode]` (with its frequencies as edited since).
 struct Pending {
     p0: f64,
     t0: f64,
     pe: f64,
     gaps: Option<Vec<f64>>,
-    modes: Option<Vec<CaseMode>>,
     depth_factor: f64,
     open: Option<f64>,
     swirl: Option<SwirlSection>,
+    /// Whether a Campbell table has replaced `[mode]` (by these edits or
+    /// earlier ones).
     campbell: bool,
+    frequency: Option<f64>,
+    centre: Option<f64>,
+    radius: Option<f64>,
+    lines: Option<Vec<(i64, f64)>>,
+}
+
+impl Pending {
+    /// The modes' edited values.
+    fn values(&self) -> Values {
+        Values { frequency: self.frequency, centre: self.centre, radius: self.radius }
+    }
+}
+
+/// A mode's edited values: its frequency (Hz), its torsion centre and the
+/// centre's radius (m), each where an edit gives it.
+#[derive(Debug, Clone, Copy)]
+struct Values {
+    frequency: Option<f64>,
+    centre: Option<f64>,
+    radius: Option<f64>,
 }

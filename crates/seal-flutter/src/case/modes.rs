@@ -80,7 +80,7 @@ impl CaseFile {
                             .rigid_shape(mo)
                             .and_then(|s| Mode::general(m.frequency, nd, s, m.amplitude, m.modal_inertia)),
                     };
-                    modes.push(CaseMode::read(mode.map_err(|e| read.lin("[mode]", e))?, motion, Given::Centre));
+                    modes.push(CaseMode::read(mode.map_err(|e| read.lin("[mode]", e))?, motion, Given::Centre, 0));
                 }
             }
             (None, Some(list), None) => {
@@ -88,7 +88,7 @@ impl CaseFile {
                     return Err(read.err("[[modes]] is empty: give at least one entry".into()));
                 }
                 for (i, e) in list.iter().enumerate() {
-                    read.entry(&format!("[[modes]] entry {}", i + 1), e, &mut modes)?;
+                    read.entry(i + 1, e, &mut modes)?;
                 }
             }
             (None, None, Some(fe)) => {
@@ -100,7 +100,7 @@ impl CaseFile {
                     let nd = read.nd(&format!("{csv_name}: nd"), nd)?;
                     let mode =
                         Mode::general(f, nd, shape, fe.amplitude, fe.modal_mass).map_err(|e| read.lin("[fe]", e))?;
-                    modes.push(CaseMode::read(mode, None, Given::Shape));
+                    modes.push(CaseMode::read(mode, None, Given::Shape, 0));
                 }
                 files.push((csv_name, Arc::from(text)));
             }
@@ -109,13 +109,29 @@ impl CaseFile {
             }
             _ => return Err(read.err("give only one of [mode], [[modes]] and [fe]".into())),
         }
-        // Duplicates by sorting (no hashing per case); the first one in the
-        // file's order is then named by the ordered scan.
+        read.no_duplicates(&modes)?;
+        Ok((modes, files))
+    }
+}
+
+/// What reads the modes of a case file (`source`) on its `geometry`: the
+/// file's load, and a typed edit of its modes, which makes them as the
+/// file's edit would be read.
+pub(super) struct Reader<'a> {
+    pub(super) source: &'a str,
+    pub(super) geometry: &'a MultiGeometry,
+}
+
+impl Reader<'_> {
+    /// No two of `modes` share their ND and frequency: duplicates found by
+    /// sorting (no hashing per case), the first one in the file's order
+    /// then named by the ordered scan.
+    pub(super) fn no_duplicates(&self, modes: &[CaseMode]) -> Result<(), UserError> {
         let any_duplicate = has_duplicates(modes.iter().map(CaseMode::mode));
         let mut seen = std::collections::HashSet::new();
         for m in modes.iter().map(CaseMode::mode).filter(|_| any_duplicate) {
             if !seen.insert((m.nodal_diameter(), m.frequency().to_bits())) {
-                return Err(read
+                return Err(self
                     .err(format!(
                         "duplicate mode: ND {} at {} Hz appears twice",
                         m.nodal_diameter(),
@@ -124,25 +140,17 @@ impl CaseFile {
                     .about("duplicate mode"));
             }
         }
-        Ok((modes, files))
+        Ok(())
     }
-}
 
-/// What reads the modes of a case file (`source`) on its `geometry`.
-struct Reader<'a> {
-    source: &'a str,
-    geometry: &'a MultiGeometry,
-}
-
-impl Reader<'_> {
     /// An error of the file, `msg` naming the field.
-    fn err(&self, msg: String) -> UserError {
+    pub(super) fn err(&self, msg: String) -> UserError {
         UserError::new(format!("{}: {msg}", self.source))
     }
 
     /// A library error met reading `section`: an input out of range named
     /// as `section` and the parameter.
-    fn lin(&self, section: &str, e: LinearError) -> UserError {
+    pub(super) fn lin(&self, section: &str, e: LinearError) -> UserError {
         match e.param() {
             Some(_) => {
                 UserError::from_library(&e, |name| format!("{section} {name}")).prefixed(&format!("{}: ", self.source))
@@ -153,14 +161,14 @@ impl Reader<'_> {
 
     /// The ND `nd` checked, `field` naming the value as the user wrote it
     /// ("[[modes]] entry 2 nd").
-    fn nd(&self, field: &str, nd: i64) -> Result<i32, UserError> {
-        nodal_diameter(field, nd).map_err(|m| self.err(m))
+    pub(super) fn nd(&self, field: &str, nd: i64) -> Result<i32, UserError> {
+        nodal_diameter(field, nd).map_err(|m| self.err(m).about(field))
     }
 
     /// A rotation about (z_c, r_c): kept as the torsion of §10 on a
     /// straight seal with radial lands (r_c does not matter there), turned
     /// into the chord rule's shape otherwise.
-    fn rotation(&self, section: &str, zc: f64, rc: Option<f64>) -> Result<Option<Motion>, UserError> {
+    pub(super) fn rotation(&self, section: &str, zc: f64, rc: Option<f64>) -> Result<Option<Motion>, UserError> {
         let why = if self.geometry.is_straight() {
             "a land normal is not the radial one toward the land ([0, 1] for a land outside, [0, -1] inside, absolute (z, r)), so a rotation's gap changes depend"
         } else {
@@ -183,7 +191,8 @@ impl Reader<'_> {
 
     /// The modes of one `[[modes]]` entry (named `section`), appended to
     /// `modes`.
-    fn entry(&self, section: &str, e: &ModesEntry, modes: &mut Vec<CaseMode>) -> Result<(), UserError> {
+    fn entry(&self, entry: usize, e: &ModesEntry, modes: &mut Vec<CaseMode>) -> Result<(), UserError> {
+        let section = &format!("[[modes]] entry {entry}");
         let nds = e.nd.to_vec();
         if nds.is_empty() {
             return Err(self.err(format!("{section} nd is empty: give an integer or a list")));
@@ -206,7 +215,7 @@ impl Reader<'_> {
                 Shape::General(g) => Mode::general(e.frequency, nd, g.clone(), e.amplitude, e.modal_mass),
             }
             .map_err(|x| self.lin(section, x))?;
-            modes.push(CaseMode::read(mode, motion, given));
+            modes.push(CaseMode::read(mode, motion, given, entry as u32));
         }
         Ok(())
     }
@@ -260,7 +269,7 @@ impl Reader<'_> {
 
     /// A `[[modes]] motion` (named `section`) checked: its centre's radius,
     /// and a centre for a rotation.
-    fn motion(&self, section: &str, mo: &super::MotionEntry) -> Result<Motion, UserError> {
+    pub(super) fn motion(&self, section: &str, mo: &super::MotionEntry) -> Result<Motion, UserError> {
         let centre = match (mo.centre, mo.rotation) {
             (Some(c), _) => {
                 centre_radius(c[1]).map_err(|e| {
@@ -286,7 +295,7 @@ impl Reader<'_> {
     }
 
     /// The chord rule's shape of the motion `m` of `section`.
-    fn motion_shape(&self, section: &str, m: &Motion) -> Result<GeneralShape, UserError> {
+    pub(super) fn motion_shape(&self, section: &str, m: &Motion) -> Result<GeneralShape, UserError> {
         self.geometry.rigid_shape(m).map_err(|x| {
             let (what, why) = match x.param() {
                 Some(p) if p.value == 0.0 => {
@@ -344,6 +353,9 @@ pub struct CaseMode {
     /// (Boxed, as `undrawn` is: most modes have none.)
     motion: Option<Box<seal_linear::Motion>>,
     given: Given,
+    /// The `[[modes]]` entry (1-based) the mode was read from; 0 for
+    /// `[mode]` and `[fe]`.
+    entry: u32,
     /// The mode as the file gave it, where the drawing's κ scales it
     /// ([`CaseMode::solved_as`]): what a typed edit starts from.
     /// (Boxed: only a case from the drawing has it, and a case of 10⁵
@@ -355,9 +367,22 @@ impl CaseMode {
     /// A mode as the case file gives it, made from `motion` where it is
     /// one: its torsion centre its own, no damping yet
     /// ([`CaseFile::structural_dampings`] sets it).
-    fn read(mode: Mode, motion: Option<seal_linear::Motion>, given: Given) -> Self {
+    pub(super) fn read(mode: Mode, motion: Option<seal_linear::Motion>, given: Given, entry: u32) -> Self {
         let motion = motion.map(Box::new);
-        CaseMode { torsion_centre: mode.torsion_centre(), mode, structural_damping: None, motion, given, undrawn: None }
+        let torsion_centre = mode.torsion_centre();
+        CaseMode { torsion_centre, mode, structural_damping: None, motion, given, undrawn: None, entry }
+    }
+
+    /// The `[[modes]]` entry (1-based) the mode was read from; 0 for
+    /// `[mode]` and `[fe]`.
+    pub(super) fn entry(&self) -> u32 {
+        self.entry
+    }
+
+    /// The same mode as `mode` (made from `motion`, from `[[modes]]` entry
+    /// `entry` or 0), its structural damping kept: a typed edit's mode.
+    pub(super) fn remade(&self, mode: Mode, motion: Option<seal_linear::Motion>, entry: u32) -> Self {
+        CaseMode { structural_damping: self.structural_damping, ..CaseMode::read(mode, motion, self.given, entry) }
     }
 
     /// The same mode solved as `mode` (a rotation from the drawing as its
@@ -402,41 +427,8 @@ impl CaseMode {
         self.motion.as_deref()
     }
 
-    /// The same with the solver's mode replaced by `mode`, its torsion
-    /// centre with it (a typed edit).
-    pub(super) fn with_mode(&self, mode: Mode) -> Self {
-        CaseMode { torsion_centre: mode.torsion_centre(), mode, ..self.clone() }
-    }
-
-    /// The same mode at nodal diameter `nd` and `frequency` (Hz): a Campbell
-    /// line's point of a `[mode]` mode, everything else kept.
-    ///
-    /// # Errors
-    /// A frequency or ND the linear layer refuses.
-    pub(super) fn at(&self, nd: i32, frequency: f64) -> Result<Self, LinearError> {
-        let m = &self.mode;
-        let mode = match m.shape() {
-            Shape::Torsion { centre } => Mode::new(frequency, nd, *centre, m.amplitude(), m.modal_inertia()),
-            Shape::General(g) => Mode::general(frequency, nd, g.clone(), m.amplitude(), m.modal_inertia()),
-        }?;
-        Ok(self.with_mode(mode))
-    }
-
     /// How the case file gave the mode.
     pub(super) fn given(&self) -> Given {
         self.given
-    }
-
-    /// The same mode made from the rigid motion `motion` on `geometry`
-    /// (the chord rule's shape, docs/theory.md §14), everything else kept:
-    /// a typed edit of a rotation's centre.
-    ///
-    /// # Errors
-    /// A motion that moves nothing or is not finite.
-    pub(super) fn with_motion(&self, geometry: &MultiGeometry, motion: Motion) -> Result<Self, LinearError> {
-        let m = &self.mode;
-        let shape = geometry.rigid_shape(&motion)?;
-        let mode = Mode::general(m.frequency(), m.nodal_diameter(), shape, m.amplitude(), m.modal_inertia())?;
-        Ok(CaseMode { torsion_centre: mode.torsion_centre(), mode, motion: Some(Box::new(motion)), ..self.clone() })
     }
 }
