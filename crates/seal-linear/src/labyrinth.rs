@@ -131,8 +131,10 @@ impl Labyrinth {
     /// one radius): the closed form its solve takes.
     #[inline]
     pub(crate) fn closed_form(&self) -> Option<Seal> {
-        let g = SealGeometry::of_labyrinth(&self.geometry);
-        self.two.map(|own| Seal::of_parts(self.gas, self.operating, g, own, self.swirl[0]))
+        self.two.map(|own| {
+            let g = SealGeometry::of_labyrinth(&self.geometry);
+            Seal::of_parts(self.gas, self.operating, g, own, self.swirl[0])
+        })
     }
 
     /// The paper's two-fin model of this seal, when it is one (by value

@@ -322,29 +322,27 @@ impl Case {
             return Ok(None);
         }
         let read = Reader { source: &self.source, geometry };
-        let given = self.given_modes();
+        // Each mode as the file gives it (before the drawing's κ), taken
+        // one at a time: a case may hold 10⁵ modes.
         let modes = match &p.lines {
             // Every `[mode]` mode is the one rotation at its ND: each line
             // is that rotation at its point, as `[[modes]]` entry i.
             Some(lines) => {
-                let base = given
+                let base = self
+                    .modes
                     .first()
                     .ok_or_else(|| read.err("[mode] nodal_diameters is empty: give at least one integer".into()))?;
                 let mut out = Vec::with_capacity(lines.len());
                 for (i, &(nd, f)) in lines.iter().enumerate() {
-                    let entry = i + 1;
-                    let section = format!("[[modes]] entry {entry}");
                     let edited = Values { frequency: Some(f), ..p.values() };
-                    out.push(self.remade(&read, base, &section, Some(nd), &edited, entry)?);
+                    out.push(self.remade(&read, base, Some(nd), &edited, i as u32 + 1)?);
                 }
                 out
             }
             None => {
-                let mut out = Vec::with_capacity(given.len());
-                for m in &given {
-                    let entry = m.entry() as usize;
-                    let section = if entry == 0 { "[mode]".to_owned() } else { format!("[[modes]] entry {entry}") };
-                    out.push(self.remade(&read, m, &section, None, &p.values(), entry)?);
+                let mut out = Vec::with_capacity(self.modes.len());
+                for m in &self.modes {
+                    out.push(self.remade(&read, m, None, &p.values(), m.entry())?);
                 }
                 out
             }
@@ -353,10 +351,11 @@ impl Case {
         Ok(Some(modes))
     }
 
-    /// Mode `m` (of `section`) with the edited `values`, at ND `nd` where a
-    /// Campbell line gives one, made as the reader makes the file's: a §10
-    /// torsion, the chord rule's shape of a rotation or a motion, or a
-    /// shape with its frequency.
+    /// Mode `m` with the edited `values`, at ND `nd` where a Campbell line
+    /// gives one, as `[[modes]]` entry `entry` (0: `[mode]`), made as the
+    /// reader makes the file's: a §10 torsion, the chord rule's shape of a
+    /// rotation or a motion, or a shape with its frequency. (The section's
+    /// name is formed only where a message needs it.)
     ///
     /// # Errors
     /// The reader's error: the ND, the centre's radius, the motion, or the
@@ -365,22 +364,27 @@ impl Case {
         &self,
         read: &Reader<'_>,
         m: &CaseMode,
-        section: &str,
         nd: Option<i64>,
         values: &Values,
-        entry: usize,
+        entry: u32,
     ) -> Result<CaseMode, UserError> {
-        let mode = m.mode();
+        let section = || if entry == 0 { "[mode]".to_owned() } else { format!("[[modes]] entry {entry}") };
+        // The mode as the file gives it (before the drawing's κ).
+        let mode = m.given_mode();
         let (amplitude, inertia) = (mode.amplitude(), mode.modal_inertia());
         let frequency = values.frequency.unwrap_or(mode.frequency());
-        let lin = |e| read.lin(section, e);
+        let lin = |e| read.lin(&section(), e);
         let (motion, shape) = match (m.given(), m.motion()) {
             (Given::Centre, motion) => {
                 let z = values
                     .centre
                     .unwrap_or_else(|| motion.map_or(m.given_torsion_centre().unwrap_or(0.0), |mo| mo.centre[0]));
                 let r = values.radius.or(motion.map(|mo| mo.centre[1]));
-                match read.rotation(section, z, r)? {
+                // A rotation is the chord rule's shape where the centre's
+                // radius matters (a stepped seal, a riser), else a torsion.
+                let rotation =
+                    if read.geometry.rotation_needs_centre_radius() { read.rotation(&section(), z, r)? } else { None };
+                match rotation {
                     None => (None, Shape::Torsion { centre: z }),
                     Some(mo) => (Some(mo), Shape::General(read.geometry.rigid_shape(&mo).map_err(lin)?)),
                 }
@@ -392,13 +396,13 @@ impl Case {
                     rotation: mo.rotation,
                     centre: centre.then(|| [mo.centre[0], values.radius.unwrap_or(mo.centre[1])]),
                 };
-                let mo = read.motion(section, &given)?;
-                (Some(mo), Shape::General(read.motion_shape(section, &mo)?))
+                let mo = read.motion(&section(), &given)?;
+                (Some(mo), Shape::General(read.motion_shape(&section(), &mo)?))
             }
             _ => (None, mode.shape().clone()),
         };
         let nd = match nd {
-            Some(nd) => read.nd(&format!("{section} nd"), nd)?,
+            Some(nd) => read.nd(&format!("{} nd", section()), nd)?,
             None => mode.nodal_diameter(),
         };
         let mode = match shape {
@@ -406,7 +410,7 @@ impl Case {
             Shape::General(g) => Mode::general(frequency, nd, g, amplitude, inertia),
         }
         .map_err(lin)?;
-        Ok(m.remade(mode, motion, entry as u32))
+        Ok(m.remade(mode, motion, entry))
     }
 
     /// The geometry at the edited gaps (as the file gives them; from the

@@ -373,6 +373,12 @@ impl CaseMode {
         CaseMode { torsion_centre, mode, structural_damping: None, motion, given, undrawn: None, entry }
     }
 
+    /// The mode as the file gives it: before the drawing's κ scaled it
+    /// (the mode itself without a drawing).
+    pub(super) fn given_mode(&self) -> &Mode {
+        self.undrawn.as_deref().unwrap_or(&self.mode)
+    }
+
     /// The `[[modes]]` entry (1-based) the mode was read from; 0 for
     /// `[mode]` and `[fe]`.
     pub(super) fn entry(&self) -> u32 {
