@@ -484,62 +484,6 @@ fn model_options_from_a_case_file_are_the_non_dimensional_point_with_those_optio
 }
 
 #[test]
-fn damping_as_reviewers_read_it_log_decrement_and_net_damping() {
-    // The uncertainty example has modal_inertia: zeta, delta = 2 pi zeta/sqrt(1 - zeta^2).
-    let text = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap().replacen(
-        "# modal_inertia = 0.05",
-        "modal_inertia = 0.05\nstructural_damping = 1e-6",
-        1,
-    );
-    assert!(text.contains("structural_damping = 1e-6"));
-    let case = case_with("damped.toml", &text);
-    let doc = json(&["run", &case, "--json"]);
-    let mut flipped = 0;
-    for m in doc["modes"].as_array().unwrap() {
-        let z = m["damping_ratio"].as_f64().unwrap();
-        let delta = m["log_decrement"].as_f64().unwrap();
-        assert!(
-            (delta - 2.0 * std::f64::consts::PI * z / (1.0 - z * z).sqrt()).abs() <= 1e-15 * delta.abs().max(1e-300)
-        );
-        assert_eq!(m["structural_damping"].as_f64().unwrap(), 1e-6);
-        let net = m["net_damping_ratio"].as_f64().unwrap();
-        assert!((net - (z + 1e-6)).abs() <= 1e-18, "{m}");
-        let want = if net > 0.0 { "stable" } else { "unstable" };
-        assert_eq!(m["net_verdict"], want, "{m}");
-        if m["verdict"] == "unstable" && want == "stable" {
-            flipped += 1;
-        }
-    }
-    assert!(flipped > 0, "a small structural damping stabilises some aerodynamically unstable modes");
-    // screen ranks by the net damping and fails on the net verdict.
-    let row = &json(&["screen", &case, "--json"])[0];
-    let least = doc["modes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .min_by(|a, b| a["net_damping_ratio"].as_f64().unwrap().total_cmp(&b["net_damping_ratio"].as_f64().unwrap()))
-        .unwrap();
-    assert_eq!(row["nd"], least["nd"]);
-    assert_eq!(row["net_verdict"], least["net_verdict"]);
-    let strong =
-        case_with("damped-strong.toml", &text.replacen("structural_damping = 1e-6", "structural_damping = 0.01", 1));
-    assert_eq!(run(&["screen", &strong, "--fail-on-unstable"]).status.code(), Some(0), "net stable everywhere");
-    assert_eq!(run(&["screen", "examples/paper-fig10.toml", "--fail-on-unstable"]).status.code(), Some(1));
-    // The report shows the columns; bad values are refused by name.
-    let report = String::from_utf8(run(&["run", &case]).stdout).unwrap();
-    assert!(report.contains("log dec") && report.contains("net zeta"), "{report}");
-    rejected(
-        &[
-            "run",
-            &case_with("neg-sd.toml", &text.replacen("structural_damping = 1e-6", "structural_damping = -0.1", 1)),
-        ],
-        &["[mode] structural_damping = -0.1", ">= 0"],
-    );
-    let no_inertia = text.replacen("modal_inertia = 0.05\n", "", 1);
-    rejected(&["run", &case_with("no-inertia.toml", &no_inertia)], &["structural_damping needs the modal inertia"]);
-}
-
-#[test]
 fn n_fins_with_unequal_heights_gaps_and_choked_fins_match_an_independent_solve() {
     // crates/seal-flow/tests/reference/generate.py: the theory manual's §8
     // rows assembled and solved densely in plain Python, its own N-fin

@@ -2,7 +2,9 @@
 //! two", item 1 and 2): a device or FIFO is written into, a symbolic link
 //! is followed and its target replaced (the link stays a link), two
 //! outputs that are one file, or an output that is the case itself, are
-//! refused before any work, and `--out -` is standard output.
+//! refused before any work, and `--out -` is standard output; and no
+//! refused, failed or interrupted run leaves a file, or part of one, behind
+//! (issue "Hardening").
 
 mod common;
 
@@ -214,4 +216,118 @@ fn run_text_fits_100_columns_and_starts_with_the_decision_on_every_example() {
         let first = text.lines().position(|l| l.starts_with("decision: ")).unwrap();
         assert!(first <= 4, "{args:?}: the decision comes first");
     }
+}
+
+fn nd_map(out: &str, extra: &[&str]) -> std::process::Output {
+    let mut args =
+        vec!["map", "--omega", "10", "--h-prime", "2.5", "--eh-range=-2:1", "--st-range", "0.1:10", "--out", out];
+    args.extend_from_slice(extra);
+    run(&args)
+}
+
+fn leftovers(dir: &std::path::Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
+        .filter(|n| n.contains(".partial-"))
+        .collect()
+}
+
+#[test]
+fn a_run_refused_after_its_solve_writes_none_of_its_files() {
+    // The [sweep] line is checked after the nominal solve, and --svg was
+    // once written before it: a run that fails writes no chart or report.
+    let sweep = include_str!("../../../examples/sweep.toml");
+    assert!(sweep.contains("speed = [4000.0, 7000.0,"));
+    let case = case_with("late-sweep.toml", &sweep.replace("speed = [4000.0, 7000.0,", "speed = [4000.0, 2.0,"));
+    let dir = tmp("late-refusal");
+    std::fs::create_dir_all(&dir).unwrap();
+    let files: Vec<String> = ["mode.svg", "sweep.svg", "campbell.svg", "report.html"]
+        .iter()
+        .map(|f| dir.join(f).display().to_string())
+        .collect();
+    for f in &files {
+        let _ = std::fs::remove_file(f);
+    }
+    let args = |case: &str| -> Vec<String> {
+        let flags = ["--svg", "--sweep-svg", "--campbell-svg", "--report"];
+        let mut v = vec!["run".to_owned(), case.to_owned()];
+        v.extend(flags.iter().zip(&files).flat_map(|(flag, f)| [(*flag).to_owned(), f.clone()]));
+        v
+    };
+    let refused = args(&case);
+    rejected(&refused.iter().map(String::as_str).collect::<Vec<_>>(), &["[sweep] speed", "strictly increasing"]);
+    for f in &files {
+        assert!(!std::path::Path::new(f).exists(), "{f} written by a failed run");
+    }
+    // The same with the case's own line: every file is written.
+    let good = args("examples/sweep.toml");
+    assert!(run(&good.iter().map(String::as_str).collect::<Vec<_>>()).status.success());
+    for f in &files {
+        assert!(std::fs::metadata(f).unwrap().len() > 1000, "{f}");
+    }
+}
+
+#[test]
+fn outputs_are_checked_before_any_work_and_never_left_partial() {
+    let dir = tmp("outputs");
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("m.csv");
+    let csv_s = csv.display().to_string();
+    // A bad --svg folder once failed only after the CSV was written.
+    let o = nd_map(&csv_s, &["--svg", "/nonexistent-folder/m.svg"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--svg"));
+    assert!(!csv.exists(), "no CSV before the outputs are known to be writable");
+    // --out and --svg the same file: refused, not overwritten.
+    let o = nd_map(&csv_s, &["--svg", &csv_s]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("same file"));
+    // A map above the size limit is refused unless --force, before writing.
+    let o = nd_map(&csv_s, &["--n", "100000"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("--force") && err.contains("GB"), "{err}");
+    assert!(!csv.exists());
+    // Grid ends near the overflow limit are refused instead of written as ±1.8e308.
+    let o = run(&[
+        "map",
+        "--omega",
+        "10",
+        "--h-prime",
+        "2.5",
+        "--eh-range=-1e308:1e308",
+        "--st-range",
+        "0.1:10",
+        "--n",
+        "5",
+        "--out",
+        &csv_s,
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--eh-range"));
+    assert!(leftovers(csv.parent().unwrap()).is_empty());
+}
+
+#[test]
+fn ctrl_c_leaves_no_partial_map() {
+    let dir = tmp("ctrl-c");
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("big.csv");
+    let child = bin()
+        .args(words("map --omega 10 --h-prime 2.5 --eh-range=-2:1 --st-range 0.1:10 --n 30000 --force --out"))
+        .arg(&csv)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(600));
+    let killed = std::process::Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(killed.success());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    // 128 + SIGINT, as run exits when Ctrl-C ends it.
+    assert_eq!(out.status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted"), "{err}");
+    assert!(!csv.exists(), "the target was never written");
+    assert!(leftovers(csv.parent().unwrap()).is_empty(), "the temporary file was removed");
 }
