@@ -12,7 +12,8 @@
 //! | [`transient`] | seal-transient | the nonlinear cavity equations in time, validating the linear layer (docs/theory.md §7) |
 //! | [`calibration`] | seal-calibrate | effective gaps and C_d fitted to measured pressures and leakage (docs/theory.md §16) |
 //!
-//! and adds what an engineer's job needs: [`case`] files, the [`run`]
+//! and adds what an engineer's job needs: [`case`] files, every mode's
+//! [`evaluation`] and the [`ranking`] of the least stable, the [`run`]
 //! report, the one stability [`decision`] every output tells, and
 //! streamed [`map`]s; with the `report` feature `calibrate` (a
 //! case matched to a data file); with the `report` feature SVG plots and
