@@ -34,7 +34,7 @@ pub struct DrawingRow {
 pub fn drawing_rows() -> Vec<DrawingRow> {
     let (pitch, c) = (3.175e-3, [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3]);
     let d = Drawing::new(&c, &[0.15e-3; 4], pitch, DischargeModel::Laby3, CarryOver::Vermes).expect("valid drawing");
-    let h: Vec<f64> = d.fins.iter().map(|f| f.effective_gap).collect();
+    let h = d.effective_gaps();
     let geo = MultiGeometry::new(0.12, pitch, vec![pitch; 3], h).expect("valid geometry");
     let seal =
         Labyrinth::new(Gas::new(1.4, 287.05).expect("air"), OperatingPoint::new(3e5, 300.0, 1e5).expect("op"), geo)

@@ -152,7 +152,7 @@ pub fn proof_rows() -> Vec<ProofRow> {
     }
     let (pitch, c) = (3.175e-3, [0.30e-3, 0.30e-3, 0.25e-3, 0.30e-3]);
     let d = Drawing::new(&c, &[0.15e-3; 4], pitch, DischargeModel::Laby3, CarryOver::Vermes).expect("valid drawing");
-    let h: Vec<f64> = d.fins.iter().map(|f| f.effective_gap).collect();
+    let h = d.effective_gaps();
     let geo = MultiGeometry::new(0.12, pitch, vec![pitch; 3], h).expect("valid geometry");
     let drawn = Labyrinth::new(air(), OperatingPoint::new(3e5, 300.0, 1e5).expect("op"), geo).expect("steady state");
     let xi: Vec<f64> = (1..=4).map(|j| drawn.geometry().fin_position(j)).collect();

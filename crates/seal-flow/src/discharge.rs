@@ -246,6 +246,16 @@ impl Drawing {
         Ok(Self { fins, model, carry_over, pitch })
     }
 
+    /// Every fin's drawn clearance c, m.
+    pub fn clearances(&self) -> Vec<f64> {
+        self.fins.iter().map(|f| f.clearance).collect()
+    }
+
+    /// Every fin's effective gap H = C_d μ c, m.
+    pub fn effective_gaps(&self) -> Vec<f64> {
+        self.fins.iter().map(|f| f.effective_gap).collect()
+    }
+
     /// The fins (1-based) that have Vermes' carry-over.
     pub fn carry_over_fins(&self) -> Vec<usize> {
         self.fins.iter().enumerate().filter(|(_, f)| f.carry_over).map(|(j, _)| j + 1).collect()

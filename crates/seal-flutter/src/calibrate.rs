@@ -19,7 +19,7 @@
 use crate::case::{CaseFile, DischargeKind, DischargeSection, OneOrManyF64};
 use crate::error::UserError;
 use seal_calibrate::{CalibrationError, Fit, Forward};
-use seal_flow::discharge::CarryOver;
+use seal_flow::discharge::{CarryOver, Drawing};
 use serde::Serialize;
 
 mod data;
@@ -216,7 +216,7 @@ pub fn calibrate(
     };
     let fits = Setup { case: &case, file, source, data_name, forward: &forward, carry: &carry }.fits(kind, &rows)?;
     let mut warnings = Vec::new();
-    let case_c: Option<Vec<f64>> = drawing.map(|d| d.fins.iter().map(|f| f.clearance).collect());
+    let case_c: Option<Vec<f64>> = drawing.map(Drawing::clearances);
     let reference = case_c.as_deref().map_or(0, |c0| nearest_set(&fits, c0));
     let at: Vec<f64> = fits[reference].clearances.clone().or(case_c).unwrap_or_default();
     let kappa_sets: Vec<usize> = (0..fits.len()).filter(|&k| fits[k].clearances.is_some()).collect();

@@ -34,8 +34,8 @@
 //! throughflow_momentum = false
 //! ```
 
-use crate::error::{UserError, param_message};
-use seal_flow::{FlowError, Gas, OperatingPoint};
+use crate::error::UserError;
+use seal_flow::{Gas, OperatingPoint};
 use seal_linear::{Barotropy, Labyrinth, LinearError, Motion, MultiGeometry, Options};
 use std::path::Path;
 use std::sync::Arc;
@@ -55,7 +55,7 @@ mod sections;
 mod warnings;
 pub use drawing::drawn_mode;
 use drawing::{DrawingInputs, from_drawing_modes};
-use messages::{field_at, field_path, json_message, no_nan, offset_to_line, toml_message};
+use messages::{field_at, field_error, field_path, json_message, no_nan, offset_to_line, toml_message};
 pub use modes::CaseMode;
 pub use schema::*;
 pub use sections::Input;
@@ -270,7 +270,7 @@ impl CaseFile {
         let missing = |what: &str| UserError::new(format!("{source}: [geometry] {what}"));
         // Effective gaps as given, or from the drawing (docs/theory.md §13).
         let gaps: Vec<f64> = match (&g.gaps, g.gap_inlet, g.gap_exit, &drawing) {
-            (None, None, None, Some(d)) => d.fins.iter().map(|f| f.effective_gap).collect(),
+            (None, None, None, Some(d)) => d.effective_gaps(),
             (_, _, _, Some(_)) => {
                 return Err(missing(
                     "clearances = [...] (geometric, from the drawing) replaces gaps, gap_inlet and gap_exit (effective): give one form",
@@ -331,16 +331,8 @@ impl CaseFile {
                 gaps.len()
             )));
         }
-        // Two fins at one radius are the paper's seal: validated as such
-        // first, so its errors name gap_inlet and gap_exit.
-        let straight = radii.iter().all(|&r| r == radii[0]);
-        if gaps.len() == 2 && straight {
-            let named = [("radius", radii[0]), ("pitch", g.pitch), ("height", heights[0])];
-            for (name, v) in named.into_iter().chain([("gap_inlet", gaps[0]), ("gap_exit", gaps[1])]) {
-                seal_flow::param::check::positive(name, v)
-                    .map_err(|e| self.field_error(source, "geometry", LinearError::from(e)))?;
-            }
-        }
+        paper_seal_checks(&radii, g.pitch, &heights, &gaps)
+            .map_err(|e| self.field_error(source, "geometry", LinearError::from(e)))?;
         // The geometry the kinematics of a rigid motion are read on.
         MultiGeometry::stepped(
             radii.clone(),
@@ -381,7 +373,7 @@ impl CaseFile {
         if let Some(d) = &drawing {
             from_drawing_modes(&mut modes, &d.fins, &seal.fin_positions(), g.pitch, source)?;
         }
-        let clearances: Option<Vec<f64>> = drawing.as_ref().map(|d| d.fins.iter().map(|f| f.clearance).collect());
+        let clearances = drawing.as_ref().map(seal_flow::discharge::Drawing::clearances);
         let (swirl, swirl_stationary) =
             crate::swirl::of_case(self.swirl.as_ref(), &seal, clearances.as_deref(), source)?;
         let seal = seal.with_swirl(swirl.clone()).map_err(|e| field("swirl", e))?;
@@ -408,61 +400,23 @@ impl CaseFile {
     }
 }
 
-/// The one-line error of a library error `e` met while validating `section`
-/// of the case file `source`, naming the section the parameter is written
-/// in, with what it is about; `gaps_listed` when the file writes `gaps =
-/// [...]`, `(p0, pe)` its pressures (Pa). The one place the file's load and
-/// a typed edit of the case turn a library error into the user's.
-pub(super) fn field_error(
-    source: &str,
-    section: &str,
-    e: LinearError,
-    gaps_listed: bool,
-    (p0, pe): (f64, f64),
-) -> UserError {
-    match e {
-        LinearError::Param(p) | LinearError::Flow(FlowError::Param(p)) => {
-            // The section a parameter is written in, whichever
-            // constructor checked it (a gap ratio is geometry).
-            let section = match p.name.split([' ', '/']).next().unwrap_or_default() {
-                "p0" | "pe" | "t0" => "operating",
-                "gamma" | "r_gas" => "gas",
-                n if n.starts_with("gap")
-                    || ["radius", "pitch", "height", "heights", "tip_radii", "land_normals"].contains(&n) =>
-                {
-                    "geometry"
-                }
-                _ => section,
-            };
-            if p.name == "gap_exit/gap_inlet" && gaps_listed {
-                // The two-fin check of a `gaps = [H1, H2]` list: a
-                // ratio the user did not write, in five digits.
-                return UserError::new(format!(
-                    "{source}: [geometry] gaps: fin 2's gap is {} times fin 1's, out of range: must be {}",
-                    seal_flow::param::show_digits(p.value, 5),
-                    p.range
-                ))
-                .about("[geometry] gaps");
-            }
-            let field = format!("[{section}] {}", p.name);
-            UserError::new(format!("{source}: {}", param_message(&field, &p))).about(field)
+/// Two fins at one radius are the paper's seal: validated as such first
+/// (radius, pitch, height, gap_inlet, gap_exit > 0), so that its errors name
+/// gap_inlet and gap_exit; the one check the file's load and a typed edit
+/// of its gaps make.
+pub(super) fn paper_seal_checks(
+    radii: &[f64],
+    pitch: f64,
+    heights: &[f64],
+    gaps: &[f64],
+) -> Result<(), seal_flow::ParamError> {
+    if gaps.len() == 2 && radii.iter().all(|&r| r == radii[0]) {
+        let named = [("radius", radii[0]), ("pitch", pitch), ("height", heights[0])];
+        for (name, v) in named.into_iter().chain([("gap_inlet", gaps[0]), ("gap_exit", gaps[1])]) {
+            seal_flow::param::check::positive(name, v)?;
         }
-        LinearError::Flow(FlowError::NoForwardFlow { p0, pe }) => UserError::new(format!(
-            "{source}: [operating] pe = {} Pa is out of range: must be below p0 = {} Pa (forward flow)",
-            seal_flow::param::show(pe),
-            seal_flow::param::show(p0)
-        ))
-        .about("[operating] pe"),
-        LinearError::Flow(FlowError::Solve(e)) => UserError::new(format!(
-            "{source}: [operating] and [geometry]: the steady state could not be solved for pi_T = p0/pe = {} with these gaps (double precision runs out: {e}); bring the gaps or the pressure ratio closer to a real seal",
-            seal_flow::param::show(p0 / pe)
-        ))
-        .about("[operating] and [geometry]"),
-        e @ (LinearError::TipRadii { .. } | LinearError::ZeroNormal { .. }) => {
-            UserError::new(format!("{source}: [geometry] {e}"))
-        }
-        other => UserError::new(format!("{source}: {other}")),
     }
+    Ok(())
 }
 
 impl Case {

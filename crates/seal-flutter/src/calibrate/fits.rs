@@ -89,7 +89,7 @@ impl Setup<'_> {
             ))
         })?;
         Ok(Drawn {
-            clearances: d.fins.iter().map(|f| f.clearance).collect(),
+            clearances: d.clearances(),
             tip_widths: d.fins.iter().map(|f| f.tip_width).collect(),
             pitch: self.case.seal().pitch(),
             carry_over: self.carry.to_vec(),

@@ -204,9 +204,11 @@ impl Case {
         let (geometry, drawing) = self.geometry_for(&p, &field)?;
         let edited_modes = self.modes_for(&p, &geometry)?;
         let seal = Labyrinth::new(*self.seal.gas(), operating, geometry).map_err(|e| field("operating", e))?;
-        // The modes drawn again where the modes or the fins changed.
+        // The modes drawn again where the modes or the fins changed (the
+        // fins are drawn again where the clearances are edited).
+        let redrawn = self.drawing_inputs.is_some() && p.gaps.is_some();
         let modes = match (edited_modes, &drawing) {
-            (None, _) if drawing == self.drawing => self.modes.clone(),
+            (None, _) if !redrawn => self.modes.clone(),
             (modes, Some(d)) => {
                 let mut list = modes.unwrap_or_else(|| self.given_modes());
                 super::drawing::from_drawing_modes(&mut list, &d.fins, &seal.fin_positions(), d.pitch, source)?;
@@ -215,7 +217,7 @@ impl Case {
             (modes, None) => modes.unwrap_or_else(|| self.modes.clone()),
         };
         let section = p.swirl.as_ref().or(file.swirl.as_ref());
-        let clearances: Option<Vec<f64>> = drawing.as_ref().map(|d| d.fins.iter().map(|f| f.clearance).collect());
+        let clearances = drawing.as_ref().map(Drawing::clearances);
         let (swirl, swirl_stationary) = crate::swirl::of_case(section, &seal, clearances.as_deref(), source)?;
         let seal = seal.with_swirl(swirl.clone()).map_err(|e| field("swirl", e))?;
         let mut case = Case {
@@ -263,11 +265,12 @@ impl Case {
         }
     }
 
-    /// The gaps as the file gives them: effective, or the drawing's
-    /// clearances (which are drawn again, docs/theory.md §13).
-    fn given_gaps(&self) -> Vec<f64> {
+    /// The gaps as the file gives them (m): the effective gaps, or the
+    /// drawing's clearances (which an edit draws again, docs/theory.md
+    /// §13): what [`Edit::GapFactor`] multiplies.
+    pub fn given_gaps(&self) -> Vec<f64> {
         match &self.drawing {
-            Some(d) => d.fins.iter().map(|f| f.clearance).collect(),
+            Some(d) => d.clearances(),
             None => self.seal.gaps().to_vec(),
         }
     }
@@ -438,17 +441,12 @@ impl Case {
             (None, _) => self.seal.geometry().clone(),
             (Some(gaps), d) => {
                 let gaps: Vec<f64> = match d {
-                    Some(d) => d.fins.iter().map(|f| f.effective_gap).collect(),
+                    Some(d) => d.effective_gaps(),
                     None => gaps.clone(),
                 };
-                // Two fins at one radius are validated as the paper's seal
-                // first, so that the errors name gap_inlet and gap_exit.
                 let g = self.seal.geometry();
-                if gaps.len() == 2 && g.is_straight() {
-                    for (name, v) in [("gap_inlet", gaps[0]), ("gap_exit", gaps[1])] {
-                        seal_flow::param::check::positive(name, v).map_err(|e| field("geometry", e.into()))?;
-                    }
-                }
+                super::paper_seal_checks(g.tip_radii(), g.pitch(), g.heights(), &gaps)
+                    .map_err(|e| field("geometry", e.into()))?;
                 g.with_gaps(gaps).map_err(|e| field("geometry", e))?
             }
         };

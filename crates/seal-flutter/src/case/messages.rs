@@ -1,5 +1,10 @@
 //! The messages of a case file that does not parse: the field a TOML or
-//! JSON error belongs to, and its wording.
+//! JSON error belongs to, and its wording; and a library error met while
+//! validating one, as the field it is written in ([`field_error`]).
+
+use crate::error::{UserError, param_message};
+use seal_flow::FlowError;
+use seal_linear::LinearError;
 
 /// A parser's message with a NaN it quotes spelled out, as every other
 /// message spells it (the program never prints "NaN").
@@ -87,4 +92,61 @@ pub(super) fn json_message(msg: &str) -> String {
 
 pub(super) fn offset_to_line(text: &str, offset: usize) -> usize {
     text[..offset.min(text.len())].bytes().filter(|&b| b == b'\n').count() + 1
+}
+
+/// The one-line error of a library error `e` met while validating `section`
+/// of the case file `source`, naming the section the parameter is written
+/// in, with what it is about; `gaps_listed` when the file writes `gaps =
+/// [...]`, `(p0, pe)` its pressures (Pa). The one place the file's load and
+/// a typed edit of the case turn a library error into the user's.
+pub(super) fn field_error(
+    source: &str,
+    section: &str,
+    e: LinearError,
+    gaps_listed: bool,
+    (p0, pe): (f64, f64),
+) -> UserError {
+    match e {
+        LinearError::Param(p) | LinearError::Flow(FlowError::Param(p)) => {
+            // The section a parameter is written in, whichever
+            // constructor checked it (a gap ratio is geometry).
+            let section = match p.name.split([' ', '/']).next().unwrap_or_default() {
+                "p0" | "pe" | "t0" => "operating",
+                "gamma" | "r_gas" => "gas",
+                n if n.starts_with("gap")
+                    || ["radius", "pitch", "height", "heights", "tip_radii", "land_normals"].contains(&n) =>
+                {
+                    "geometry"
+                }
+                _ => section,
+            };
+            if p.name == "gap_exit/gap_inlet" && gaps_listed {
+                // The two-fin check of a `gaps = [H1, H2]` list: a
+                // ratio the user did not write, in five digits.
+                return UserError::new(format!(
+                    "{source}: [geometry] gaps: fin 2's gap is {} times fin 1's, out of range: must be {}",
+                    seal_flow::param::show_digits(p.value, 5),
+                    p.range
+                ))
+                .about("[geometry] gaps");
+            }
+            let field = format!("[{section}] {}", p.name);
+            UserError::new(format!("{source}: {}", param_message(&field, &p))).about(field)
+        }
+        LinearError::Flow(FlowError::NoForwardFlow { p0, pe }) => UserError::new(format!(
+            "{source}: [operating] pe = {} Pa is out of range: must be below p0 = {} Pa (forward flow)",
+            seal_flow::param::show(pe),
+            seal_flow::param::show(p0)
+        ))
+        .about("[operating] pe"),
+        LinearError::Flow(FlowError::Solve(e)) => UserError::new(format!(
+            "{source}: [operating] and [geometry]: the steady state could not be solved for pi_T = p0/pe = {} with these gaps (double precision runs out: {e}); bring the gaps or the pressure ratio closer to a real seal",
+            seal_flow::param::show(p0 / pe)
+        ))
+        .about("[operating] and [geometry]"),
+        e @ (LinearError::TipRadii { .. } | LinearError::ZeroNormal { .. }) => {
+            UserError::new(format!("{source}: [geometry] {e}"))
+        }
+        other => UserError::new(format!("{source}: {other}")),
+    }
 }

@@ -13,38 +13,36 @@ impl CaseFile {
     /// [`CaseFile::modes_of`] makes the modes; checked ≥ 0 with a modal
     /// inertia or mass to turn it into a net damping.
     pub(super) fn structural_dampings(&self, source: &str, modes: &mut [CaseMode]) -> Result<(), UserError> {
-        // Per mode its ζ_s and the [[modes]] entry it came from (0 for [mode]
-        // and [fe]); the section's name is formed only for a message.
-        let per_mode: Vec<(usize, Option<f64>)> = match (&self.mode, &self.modes, &self.fe) {
-            (Some(m), _, _) => vec![(0, m.structural_damping); modes.len()],
-            (None, Some(list), _) => list
-                .iter()
-                .enumerate()
-                .flat_map(|(i, e)| std::iter::repeat_n((i, e.structural_damping), e.nd.to_vec().len()))
-                .collect(),
-            (None, None, Some(fe)) => vec![(0, fe.structural_damping); modes.len()],
-            _ => vec![(0, None); modes.len()],
+        // Each mode's ζ_s from the section it came from (its `[[modes]]`
+        // entry, 1-based); the section's name is formed only for a message.
+        let zeta_of = |m: &CaseMode| match (&self.mode, &self.modes, &self.fe) {
+            (Some(s), _, _) => s.structural_damping,
+            (None, Some(list), _) => {
+                m.entry.checked_sub(1).and_then(|i| list.get(i as usize)).and_then(|e| e.structural_damping)
+            }
+            (None, None, Some(fe)) => fe.structural_damping,
+            _ => None,
         };
-        let section = |entry: usize| match (&self.mode, &self.modes, &self.fe) {
+        let section = |m: &CaseMode| match (&self.mode, &self.modes, &self.fe) {
             (Some(_), _, _) => "[mode]".to_owned(),
-            (None, Some(_), _) => format!("[[modes]] entry {}", entry + 1),
+            (None, Some(_), _) => format!("[[modes]] entry {}", m.entry),
             (None, None, Some(_)) => "[fe]".to_owned(),
             _ => String::new(),
         };
-        for (m, (entry, zeta)) in modes.iter_mut().zip(per_mode) {
-            m.structural_damping = match zeta {
+        for m in modes.iter_mut() {
+            m.structural_damping = match zeta_of(m) {
                 None => None,
                 Some(z) if !(z.is_finite() && z >= 0.0) => {
                     return Err(UserError::new(format!(
                         "{source}: {} structural_damping = {} is out of range: must be a finite damping ratio >= 0 (e.g. 0.002)",
-                        section(entry),
+                        section(m),
                         seal_flow::param::show(z)
                     )));
                 }
                 Some(_) if m.mode.modal_inertia().is_none() => {
                     return Err(UserError::new(format!(
                         "{source}: {} structural_damping needs the modal inertia or mass (modal_inertia in [mode], modal_mass in [[modes]] and [fe]) to compare with the aerodynamic damping",
-                        section(entry)
+                        section(m)
                     )));
                 }
                 Some(z) => Some(z),

@@ -122,10 +122,7 @@ pub(super) fn derivatives(
             }
         }
     }
-    let clearances: Vec<f64> = match case.drawing() {
-        Some(d) => d.fins.iter().map(|f| f.clearance).collect(),
-        None => case.seal().gaps().to_vec(),
-    };
+    let clearances = case.given_gaps();
     let mean = clearances.iter().sum::<f64>() / clearances.len().max(1) as f64;
     if mean > 0.0
         && let Some(m1) = measure_at(case, barotropy, index, &[Edit::GapFactor(1.0 + DERIVATIVE_STEP)], measure)

@@ -59,8 +59,7 @@ pub(super) fn inputs_section(o: &mut String, case: &Case, case_text: &str, id: &
     row(o, "cavity heights s_k", list(s.heights(), mm), "mm");
     row(o, "effective gaps H_j", list(s.gaps(), mm), "mm");
     if let Some(d) = &case.drawing() {
-        let c: Vec<f64> = d.fins.iter().map(|f| f.clearance).collect();
-        row(o, "clearances c_j (from the drawing)", list(&c, mm), "mm");
+        row(o, "clearances c_j (from the drawing)", list(&d.clearances(), mm), "mm");
     }
     if let Some(h) = geometry.honeycomb() {
         row(o, "honeycomb cell depth d_k (docs/theory.md §15)", list(h.depths(), mm), "mm");
