@@ -92,16 +92,14 @@ fn h_prime_figure(push: &mut impl FnMut(&str, String)) -> Result<(), PlotError> 
         "figures/h_prime.svg",
         line_chart(
             &Chart {
-                title: "h′ = 1 + g(π_s) + g(π_c), equal gaps (theory §1)".into(),
-                x_label: "π_T = P0/pe (-)".into(),
-                y_label: "h′ (-)".into(),
-                log_x: false,
                 log_y: true,
-                x: (1.0, 4.0),
-                y: (2.0, 50.0),
-                legend_low: false,
-                bands: Vec::new(),
-                points: Vec::new(),
+                ..Chart::new(
+                    "h′ = 1 + g(π_s) + g(π_c), equal gaps (theory §1)",
+                    "π_T = P0/pe (-)",
+                    "h′ (-)",
+                    (1.0, 4.0),
+                    (2.0, 50.0),
+                )
             },
             &series,
         )?,
@@ -120,16 +118,14 @@ fn fig2_auxiliaries(push: &mut impl FnMut(&str, String)) -> Result<(), PlotError
         "figures/fig2_auxiliaries.svg",
         line_chart(
             &Chart {
-                title: format!("Fig. 2: auxiliary functions, choked seal (h′ = {h_min:.4}, γ = 1.4)"),
-                x_label: "Ω (-)".into(),
-                y_label: "Ω̂, α (-)".into(),
                 log_x: true,
-                log_y: false,
-                x: (1e-2, 1e2),
-                y: (0.0, 1.5),
-                legend_low: false,
-                bands: Vec::new(),
-                points: Vec::new(),
+                ..Chart::new(
+                    format!("Fig. 2: auxiliary functions, choked seal (h′ = {h_min:.4}, γ = 1.4)"),
+                    "Ω (-)",
+                    "Ω̂, α (-)",
+                    (1e-2, 1e2),
+                    (0.0, 1.5),
+                )
             },
             &[
                 Series::solid("Ω̂ (Eq. 30)", rows.iter().map(|r| (r[0], r[1])).collect()),
@@ -174,16 +170,14 @@ fn fig3_zero_nd_work(push: &mut impl FnMut(&str, String)) -> Result<(), PlotErro
             &format!("figures/fig3{tag}_zero_nd_work.svg"),
             line_chart(
                 &Chart {
-                    title: format!("Fig. 3{tag}: ND 0, ẽh′ = {e} ({what}), h′ = {h2:.3}"),
-                    x_label: "Ω̃ = Ω/h′ (-)".into(),
-                    y_label: "W̃/|1 + ẽh′| (-)".into(),
                     log_x: true,
-                    log_y: false,
-                    x: (1e-2, 1e2),
-                    y: (lo - pad, hi + pad),
-                    legend_low: false,
-                    bands: Vec::new(),
-                    points: Vec::new(),
+                    ..Chart::new(
+                        format!("Fig. 3{tag}: ND 0, ẽh′ = {e} ({what}), h′ = {h2:.3}"),
+                        "Ω̃ = Ω/h′ (-)",
+                        "W̃/|1 + ẽh′| (-)",
+                        (1e-2, 1e2),
+                        (lo - pad, hi + pad),
+                    )
                 },
                 &[Series::solid("higher-order", ho), Series::dashed("CV (isentropic)", cv)],
             )?,
@@ -217,16 +211,14 @@ fn fig4_effective_eh(push: &mut impl FnMut(&str, String)) -> Result<(), PlotErro
         "figures/fig4_eh_eff_ratio.svg",
         line_chart(
             &Chart {
-                title: "Fig. 4: ẽh′_eff / ẽh′ = (1 + α)/Ω̂ (Eq. 31), γ = 1.4".into(),
-                x_label: "Ω (-)".into(),
-                y_label: "ẽh′_eff / ẽh′ (-)".into(),
                 log_x: true,
-                log_y: false,
-                x: (1e-2, 1e2),
-                y: (0.65, 1.15),
-                legend_low: false,
-                bands: Vec::new(),
-                points: Vec::new(),
+                ..Chart::new(
+                    "Fig. 4: ẽh′_eff / ẽh′ = (1 + α)/Ω̂ (Eq. 31), γ = 1.4",
+                    "Ω (-)",
+                    "ẽh′_eff / ẽh′ (-)",
+                    (1e-2, 1e2),
+                    (0.65, 1.15),
+                )
             },
             &series,
         )?,
@@ -255,16 +247,15 @@ fn fig5_zero_nd_boundary(push: &mut impl FnMut(&str, String)) -> Result<(), Plot
         "figures/fig5_zero_nd_boundary.svg",
         line_chart(
             &Chart {
-                title: "Fig. 5: ND 0 critical ẽh′ (unstable between it and 0)".into(),
-                x_label: "Ω̃ = Ω/h′ (-)".into(),
-                y_label: "critical ẽh′ (-)".into(),
                 log_x: true,
-                log_y: false,
-                x: (1e-2, 1e2),
-                y: (-1.5, -0.8),
                 legend_low: true,
-                bands: Vec::new(),
-                points: Vec::new(),
+                ..Chart::new(
+                    "Fig. 5: ND 0 critical ẽh′ (unstable between it and 0)",
+                    "Ω̃ = Ω/h′ (-)",
+                    "critical ẽh′ (-)",
+                    (1e-2, 1e2),
+                    (-1.5, -0.8),
+                )
             },
             &[
                 Series::solid(format!("HO, π_T = 1.05 (h′ = {h_low:.2})"), rows.iter().map(|r| (r[0], r[1])).collect()),
@@ -302,16 +293,14 @@ fn fig8_critical_st(push: &mut impl FnMut(&str, String)) -> Result<(), PlotError
         "figures/fig8_critical_st.svg",
         line_chart(
             &Chart {
-                title: "Fig. 8: critical St at Ω = 10 (unstable below for ẽh′ > 0, above for ẽh′ < 0)".into(),
-                x_label: "ẽh′ (-)".into(),
-                y_label: "St_c (-)".into(),
-                log_x: false,
                 log_y: true,
-                x: (-1.0, 2.0),
-                y: (0.5, 20.0),
-                legend_low: false,
-                bands: Vec::new(),
-                points: Vec::new(),
+                ..Chart::new(
+                    "Fig. 8: critical St at Ω = 10 (unstable below for ẽh′ > 0, above for ẽh′ < 0)",
+                    "ẽh′ (-)",
+                    "St_c (-)",
+                    (-1.0, 2.0),
+                    (0.5, 20.0),
+                )
             },
             &[
                 Series::solid(format!("HO, π_T = 1.05 (h′ = {h_low:.2})"), rows.iter().map(|r| (r[0], r[1])).collect()),
@@ -355,19 +344,17 @@ fn fig9_work_against_st(push: &mut impl FnMut(&str, String)) -> Result<(), PlotE
     push(
         "figures/fig9_work_vs_st.svg",
         line_chart(
+            // The resonance dip goes far below; the interest is the sign
+            // change above St = 1 (CSV has the full curves).
             &Chart {
-                title: "Fig. 9: W̃ against St, Ω = 10, h′ = 2.5 (W̃ > 0 unstable)".into(),
-                x_label: "St = ω R/(ND a_c) (-)".into(),
-                y_label: "W̃ = sign(ẽh′) p̂_c (-)".into(),
                 log_x: true,
-                log_y: false,
-                x: (0.1, 10.0),
-                // The resonance dip goes far below; the interest is the sign
-                // change above St = 1 (CSV has the full curves).
-                y: (-0.4, 0.2),
-                legend_low: false,
-                bands: Vec::new(),
-                points: Vec::new(),
+                ..Chart::new(
+                    "Fig. 9: W̃ against St, Ω = 10, h′ = 2.5 (W̃ > 0 unstable)",
+                    "St = ω R/(ND a_c) (-)",
+                    "W̃ = sign(ẽh′) p̂_c (-)",
+                    (0.1, 10.0),
+                    (-0.4, 0.2),
+                )
             },
             &series,
         )?,

@@ -30,16 +30,14 @@ pub(super) fn fin_count_figure(push: &mut impl FnMut(&str, String)) -> Result<()
         "figures/fin_count_torsion_centre.svg",
         line_chart(
             &Chart {
-                title: "Least stable ND (0-20): max W per cycle, Fig. 10 seal with N fins (W > 0 unstable)".into(),
-                x_label: "torsion centre r/L from the seal midpoint (+ low-pressure side) (-)".into(),
-                y_label: "max over ND of W (J per cycle)".into(),
-                log_x: false,
-                log_y: false,
-                x: (-6.0, 6.0),
-                y: (lo * 1.05, hi * 1.05),
                 legend_low: true,
-                bands: Vec::new(),
-                points: Vec::new(),
+                ..Chart::new(
+                    "Least stable ND (0-20): max W per cycle, Fig. 10 seal with N fins (W > 0 unstable)",
+                    "torsion centre r/L from the seal midpoint (+ low-pressure side) (-)",
+                    "max over ND of W (J per cycle)",
+                    (-6.0, 6.0),
+                    (lo * 1.05, hi * 1.05),
+                )
             },
             &series,
         )?,
@@ -91,18 +89,13 @@ pub(super) fn stepped_figure(push: &mut impl FnMut(&str, String)) -> Result<(), 
     push(
         "figures/stepped_centre_radius.svg",
         line_chart(
-            &Chart {
-                title: "Rotation about (z_c = -2L, r_c): W per rad^2 (HO, 2450 Hz), stepped 0.120-0.126 m vs straight 0.12 m".into(),
-                x_label: "radius r_c of the torsion centre (m, absolute)".into(),
-                y_label: "W (J per cycle per rad^2, > 0 unstable)".into(),
-                log_x: false,
-                log_y: false,
-                x: (0.05, 0.20),
-                y: (lo, hi),
-                legend_low: false,
-                bands: Vec::new(),
-                points: Vec::new(),
-            },
+            &Chart::new(
+                "Rotation about (z_c = -2L, r_c): W per rad^2 (HO, 2450 Hz), stepped 0.120-0.126 m vs straight 0.12 m",
+                "radius r_c of the torsion centre (m, absolute)",
+                "W (J per cycle per rad^2, > 0 unstable)",
+                (0.05, 0.20),
+                (lo, hi),
+            ),
             &series,
         )?,
     );
@@ -159,16 +152,14 @@ pub(super) fn swirl_figure(push: &mut impl FnMut(&str, String)) -> Result<(), Pl
         "figures/swirl_work.svg",
         line_chart(
             &Chart {
-                title: "Fig. 10 seal with cavity swirl: W per cycle (HO); dashed: critical swirl (W = 0)".into(),
-                x_label: "uniform cavity swirl U relative to the vibrating part (m/s, + toward +z)".into(),
-                y_label: "W (J per cycle, > 0 unstable)".into(),
-                log_x: false,
-                log_y: false,
-                x: (-500.0, 500.0),
-                y: (lo, hi),
                 legend_low: true,
-                bands: Vec::new(),
-                points: Vec::new(),
+                ..Chart::new(
+                    "Fig. 10 seal with cavity swirl: W per cycle (HO); dashed: critical swirl (W = 0)",
+                    "uniform cavity swirl U relative to the vibrating part (m/s, + toward +z)",
+                    "W (J per cycle, > 0 unstable)",
+                    (-500.0, 500.0),
+                    (lo, hi),
+                )
             },
             &series,
         )?,
