@@ -294,21 +294,16 @@ impl Study {
             let pad = 0.05 * (hi - lo).max(hi.abs() * 1e-12);
             (lo - pad, hi + pad)
         };
-        let chart = crate::plot::Chart {
-            title: format!(
+        let chart = crate::plot::Chart::new(
+            format!(
                 "cavity p-V loop (cavity 1), last cycle, ND {} (clockwise: the gas does work)",
                 self.mode.nodal_diameter()
             ),
-            x_label: "cavity volume per unit length (m^2)".into(),
-            y_label: "cavity pressure (Pa)".into(),
-            log_x: false,
-            log_y: false,
-            x: span(&vx),
-            y: span(&px),
-            legend_low: false,
-            bands: Vec::new(),
-            points: Vec::new(),
-        };
+            "cavity volume per unit length (m^2)",
+            "cavity pressure (Pa)",
+            span(&vx),
+            span(&px),
+        );
         let mut pts = self.loop_pv.clone();
         if let Some(&first) = pts.first() {
             pts.push(first);

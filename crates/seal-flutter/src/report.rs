@@ -274,21 +274,14 @@ fn swirl_figure(case: &Case, run: &RunResult) -> Result<Option<String>, UserErro
     // swirl equals it where the case's swirl is uniform).
     let mean = if case.swirl().is_empty() { 0.0 } else { case.swirl().iter().sum::<f64>() / case.swirl().len() as f64 };
     let mut chart = seal_plot::Chart {
-        title: format!(
-            "{}: W against a uniform cavity swirl, ND {} ({})",
-            case.file_name(),
-            m.nd,
-            run.barotropy.name()
-        ),
-        x_label: "uniform cavity swirl U relative to the vibrating part (m/s, + toward +z)".into(),
-        y_label: "W (J per cycle, > 0 unstable)".into(),
-        log_x: false,
-        log_y: false,
-        x: (-reach, reach),
-        y: (lo, hi),
         legend_low: true,
-        bands: Vec::new(),
-        points: Vec::new(),
+        ..seal_plot::Chart::new(
+            format!("{}: W against a uniform cavity swirl, ND {} ({})", case.file_name(), m.nd, run.barotropy.name()),
+            "uniform cavity swirl U relative to the vibrating part (m/s, + toward +z)",
+            "W (J per cycle, > 0 unstable)",
+            (-reach, reach),
+            (lo, hi),
+        )
     };
     let limit = crate::swirl::SWIRL_WARN_MACH * a_c;
     chart.bands.push((

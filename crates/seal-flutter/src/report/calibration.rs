@@ -128,17 +128,12 @@ fn pressure_lines(s: &crate::calibrate::SetFit) -> Result<Option<String>, UserEr
         return Ok(None);
     }
     let pad = 0.05 * (hi - lo).max(1.0);
-    let chart = seal_plot::Chart {
-        title: format!("cavity pressures, set {}", s.label),
-        x_label: "cavity k (1 behind fin 1)".into(),
-        y_label: "p_k (kPa)".into(),
-        log_x: false,
-        log_y: false,
-        x: (0.8, last as f64 + 0.2),
-        y: ((lo - pad) / 1e3, (hi + pad) / 1e3),
-        legend_low: false,
-        bands: Vec::new(),
-        points: Vec::new(),
-    };
+    let chart = seal_plot::Chart::new(
+        format!("cavity pressures, set {}", s.label),
+        "cavity k (1 behind fin 1)",
+        "p_k (kPa)",
+        (0.8, last as f64 + 0.2),
+        ((lo - pad) / 1e3, (hi + pad) / 1e3),
+    );
     Ok(Some(seal_plot::line_chart(&chart, &series)?))
 }

@@ -129,18 +129,13 @@ pub(super) fn shapes_figure(case: &Case, rows: &[ShapeRow]) -> Result<Option<Str
         return Ok(None);
     }
     let half = 0.5 * pitch;
-    let chart = seal_plot::Chart {
-        title: format!("{}: mode shapes per unit modal amplitude", case.file_name()),
-        x_label: "axial position z from the seal midpoint (m, + toward the low-pressure side)".into(),
-        y_label: "δH_j (solid) and δA_k/L (dashed), m".into(),
-        log_x: false,
-        log_y: false,
-        x: (xi[0] - half, xi[xi.len() - 1] + half),
-        y: (lo - pad, hi + pad),
-        legend_low: false,
-        bands: Vec::new(),
-        points: Vec::new(),
-    };
+    let chart = seal_plot::Chart::new(
+        format!("{}: mode shapes per unit modal amplitude", case.file_name()),
+        "axial position z from the seal midpoint (m, + toward the low-pressure side)",
+        "δH_j (solid) and δA_k/L (dashed), m",
+        (xi[0] - half, xi[xi.len() - 1] + half),
+        (lo - pad, hi + pad),
+    );
     Ok(Some(seal_plot::line_chart(&chart, &series)?))
 }
 

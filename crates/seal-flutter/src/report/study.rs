@@ -39,18 +39,13 @@ pub fn sweep_figures(case: &Case, sw: &Sweep) -> Result<(String, String), UserEr
         _ => (0.0, 1.0),
     };
     let pad = 0.05 * (hi - lo).max(1e-30);
-    let chart = seal_plot::Chart {
-        title: format!("{}: work per cycle along the operating line (> 0 unstable)", case.file_name()),
-        x_label: label.clone(),
-        y_label: "W (J per cycle)".into(),
-        log_x: false,
-        log_y: false,
-        x: (s0, s1),
-        y: (lo - pad, hi + pad),
-        legend_low: false,
-        bands: Vec::new(),
-        points: Vec::new(),
-    };
+    let chart = seal_plot::Chart::new(
+        format!("{}: work per cycle along the operating line (> 0 unstable)", case.file_name()),
+        label.clone(),
+        "W (J per cycle)",
+        (s0, s1),
+        (lo - pad, hi + pad),
+    );
     let sweep_svg = seal_plot::line_chart(&chart, &series)?;
     // Per ND the cavity acoustic frequency in the vibrating part's frame:
     // St_f = 1 in the gas frame, ω_f = ND a_c/R, shifted by the mean swirl,
