@@ -193,9 +193,10 @@ fn lower_vec(l: &[[c64; 3]; 3], v: &[c64; 3]) -> [c64; 3] {
 
 /// Solves the cavity rows; returns (P_k, Rh_k, V_k) per cavity into `x` and
 /// the normwise backward error. The cavities are eliminated by their
-/// structure, certified once on the way ([`certificate`]: the bound c u ρ of
-/// the summary solve, returned as the backward error, no second pass over
-/// the rows); where the bound exceeds [`RESIDUAL_TOL`], the residual of that
+/// structure, certified once on the way ([`certificate`]: the summary
+/// solve's growth, held against the norms of the computed x̂, returned as
+/// the backward error, no second pass over the rows); where the bound
+/// exceeds [`RESIDUAL_TOL`], the residual of that
 /// same solution is measured ([`residual_structured`]); where a pivot
 /// vanishes or the residual fails too, the whole system is solved again
 /// with partial pivoting in every 3×3 block.

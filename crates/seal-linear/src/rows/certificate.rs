@@ -74,34 +74,81 @@ fn summarize_as<const EXIT: bool, const EXCH: bool>(
         u += w * s.y[0];
         v = -(w * s.z[0]);
         scale += sk;
-    })?;
+    })?
+    .a_priori();
     let finite = u.re.is_finite() && u.im.is_finite();
     (finite && bound <= RESIDUAL_TOL).then_some(Summary { sum: u, scale, bound })
 }
 
+/// What the certificate accumulates over the forward pass: the norms its
+/// a priori bound (the summary's) and its a posteriori bound (the full
+/// solve's, once x̂ is known) are formed from.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Norms {
+    /// ‖A‖∞.
+    a: f64,
+    /// ‖b‖∞.
+    b: f64,
+    /// ‖|L̂||Û|‖∞.
+    lu: f64,
+    /// The largest row sum of |L̂||Û| over the columns of P and Rh, and
+    /// over the columns of V.
+    lu_pr: f64,
+    lu_v: f64,
+}
+
+impl Norms {
+    /// The a priori bound c u ρ, ρ = ‖|L̂||Û|‖∞/‖A‖∞: from
+    /// ‖b − A x̂‖ ≤ c u ‖|L̂||Û|‖ ‖x̂‖ and the denominator's ‖A‖ ‖x̂‖.
+    pub(super) fn a_priori(&self) -> f64 {
+        CERTIFICATE_C * UNIT_ROUNDOFF * (self.lu / self.a)
+    }
+
+    /// The a posteriori bound on the normwise backward error of the
+    /// computed x̂ whose largest P or Rh is `x_pr` and largest V `x_v`
+    /// (|·|₁): |b − A x̂| ≤ c u |L̂||Û||x̂| row by row, whose every row is at
+    /// most [`Norms::lu_pr`] x_pr + [`Norms::lu_v`] x_v, over
+    /// ‖A‖ ‖x̂‖ + ‖b‖; never above [`Norms::a_priori`]. At a high ND the
+    /// mass row's Schur complement holds Ω σ²/d₂₂, σ times ‖A‖ (ρ ∝ σ), but
+    /// V is σ/d₂₂ times P there too, so ‖A‖ ‖x̂‖ grows as fast and this
+    /// bound stays O(c u) where the a priori one passes
+    /// [`RESIDUAL_TOL`] (docs/theory.md §8).
+    pub(super) fn a_posteriori(&self, x_pr: f64, x_v: f64) -> f64 {
+        let prior = self.a_priori();
+        let scale = self.a * x_pr.max(x_v) + self.b;
+        if scale > 0.0 {
+            prior.min(CERTIFICATE_C * UNIT_ROUNDOFF * ((self.lu_pr * x_pr + self.lu_v * x_v) / scale))
+        } else {
+            prior
+        }
+    }
+}
+
 /// The structured elimination forward, every cavity's [`Step`] handed to
 /// `each`, with the certificate of [`summarize`] accumulated on the way:
-/// the bound c u ρ on the normwise backward error (to be held to
+/// the norms of its bounds on the normwise backward error (to be held to
 /// [`RESIDUAL_TOL`] by the caller), or `None` where a pivot vanishes. The
 /// summary folds W into `each`; the full solve keeps y and z.
 #[inline(always)]
-fn certified<const EXIT: bool, const EXCH: bool>(rows: &Rows<'_>, mut each: impl FnMut(usize, &Step)) -> Option<f64> {
+fn certified<const EXIT: bool, const EXCH: bool>(rows: &Rows<'_>, mut each: impl FnMut(usize, &Step)) -> Option<Norms> {
     let nc = rows.cavities();
-    let (mut a_norm, mut lu_norm) = (0.0f64, 0.0f64);
+    let mut n = Norms { a: 0.0, b: 0.0, lu: 0.0, lu_pr: 0.0, lu_v: 0.0 };
     let (mut yp, mut zp) = ([ZERO; 3], [ZERO; 3]);
     // Magnitudes of the upstream cavity's step: |1/d11|, |1/d22|, |d10'|,
-    // |d20'|, |1/Schur| and the 1-norms of its three rows of Û (energy,
-    // momentum, mass); zero above the first cavity, which has no upstream.
-    let (mut i11p, mut i22p, mut d10p, mut d20p, mut isp) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    // |d20'|, |1/Schur|, |d22| and the 1-norms of its three rows of Û
+    // (energy, momentum, mass); zero above the first cavity, which has no
+    // upstream.
+    let (mut i11p, mut i22p, mut d10p, mut d20p, mut isp, mut d22p) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     let mut pn = [0.0f64; 3];
     for c in 0..nc {
         let (k, row_sums) = rows.coeffs(c);
-        a_norm = a_norm.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
+        n.a = n.a.max(row_sums[0]).max(row_sums[1]).max(row_sums[2]);
+        n.b = n.b.max(abs1(k.b0));
         let s = step::<EXIT, EXCH>(&k, &yp, &zp)?;
         // Û rows: energy [d11 (Rh), d10' (P)], momentum [d22 (V), d20' (P)],
         // mass [Schur (P), up (P_{k+1})].
-        let (d10, d20) = (abs1(s.d10), abs1(s.d20));
-        let un = [abs1(k.d11) + d10, abs1(k.d22) + d20, abs1(s.schur) + k.up.abs()];
+        let (d10, d20, d22) = (abs1(s.d10), abs1(s.d20), abs1(k.d22));
+        let un = [abs1(k.d11) + d10, d22 + d20, abs1(s.schur) + k.up.abs()];
         // L̂ rows times the Û row norms: the unit diagonal, the mass row's
         // multipliers of Rh and V, and the multipliers of the upstream
         // cavity's pivots Rh_{k−1} (1/d11 per unit entry), V_{k−1} (i t/d22)
@@ -111,23 +158,37 @@ fn certified<const EXIT: bool, const EXCH: bool>(rows: &Rows<'_>, mut each: impl
         let rp = d10p * i11p;
         let e = un[0] + l11 * i11p * pn[0] + (l10 + l11 * rp) * isp * pn[2];
         let m = if EXCH { un[1] + t * i22p * (pn[1] + d20p * isp * pn[2]) } else { un[1] };
+        let a2 = abs1(s.a2);
         let mass = if EXIT {
-            un[2] + abs1(s.a1) * un[0] + abs1(s.a2) * un[1] + l01 * i11p * pn[0] + (l00 + l01 * rp) * isp * pn[2]
+            un[2] + abs1(s.a1) * un[0] + a2 * un[1] + l01 * i11p * pn[0] + (l00 + l01 * rp) * isp * pn[2]
         } else {
-            un[2] + abs1(s.a1) * un[0] + abs1(s.a2) * un[1] + l00 * isp * pn[2]
+            un[2] + abs1(s.a1) * un[0] + a2 * un[1] + l00 * isp * pn[2]
         };
-        lu_norm = lu_norm.max(e).max(m).max(mass);
+        n.lu = n.lu.max(e).max(m).max(mass);
+        // The same rows split by column: only the momentum rows of Û (this
+        // cavity's and the upstream one's) reach a V column, through d22.
+        let m_v = if EXCH { d22 + t * i22p * d22p } else { d22 };
+        let m_pr = if EXCH { d20 + t * i22p * (d20p + d20p * isp * pn[2]) } else { d20 };
+        let mass_v = a2 * d22;
+        let mass_pr = if EXIT {
+            un[2] + abs1(s.a1) * un[0] + a2 * d20 + l01 * i11p * pn[0] + (l00 + l01 * rp) * isp * pn[2]
+        } else {
+            un[2] + abs1(s.a1) * un[0] + a2 * d20 + l00 * isp * pn[2]
+        };
+        n.lu_v = n.lu_v.max(m_v).max(mass_v);
+        n.lu_pr = n.lu_pr.max(e).max(m_pr).max(mass_pr);
         each(c, &s);
         (yp, zp) = (s.y, s.z);
-        (i11p, i22p, d10p, d20p, isp) = (abs1(s.i11), abs1(s.i22), d10, d20, abs1(s.is));
+        (i11p, i22p, d10p, d20p, isp, d22p) = (abs1(s.i11), abs1(s.i22), d10, d20, abs1(s.is), d22);
         pn = un;
     }
-    Some(CERTIFICATE_C * UNIT_ROUNDOFF * (lu_norm / a_norm))
+    Some(n)
 }
 
 /// The full solve certified once: [`certified`] keeping every cavity's y
-/// and z, then the back substitution; the certificate's bound (which the
-/// caller holds to [`RESIDUAL_TOL`], measuring the residual where it is
+/// and z, then the back substitution; the certificate's a posteriori bound
+/// ([`Norms::a_posteriori`], with the norms of x̂ taken on the way; the
+/// caller holds it to [`RESIDUAL_TOL`], measuring the residual where it is
 /// larger), or `None` where a pivot vanishes or x is not finite.
 pub(super) fn eliminate_certified(rows: &Rows<'_>, store: &mut BlockStore, x: &mut Vec<[c64; 3]>) -> Option<f64> {
     match (rows.options.exit_temperature, rows.options.throughflow_momentum) {
@@ -146,10 +207,18 @@ fn eliminate_as<const EXIT: bool, const EXCH: bool>(
 ) -> Option<f64> {
     store.y.clear();
     store.z.clear();
-    let bound = certified::<EXIT, EXCH>(rows, |_, s| {
+    let norms = certified::<EXIT, EXCH>(rows, |_, s| {
         store.y.push(s.y);
         store.z.push(s.z);
     })?;
     back_substitute(store, x);
-    x.iter().flatten().all(|z| z.re.is_finite() && z.im.is_finite()).then_some(bound)
+    // The largest P or Rh and the largest V of x̂ (|·|₁), and whether
+    // every value is finite.
+    let (mut x_pr, mut x_v, mut finite) = (0.0f64, 0.0f64, true);
+    for xc in x.iter() {
+        finite &= xc.iter().all(|z| z.re.is_finite() && z.im.is_finite());
+        x_pr = x_pr.max(abs1(xc[0])).max(abs1(xc[1]));
+        x_v = x_v.max(abs1(xc[2]));
+    }
+    finite.then(|| norms.a_posteriori(x_pr, x_v))
 }

@@ -134,15 +134,80 @@ proptest! {
         let mut store = BlockStore::default();
         let mut x = Vec::new();
         if let (Some(s), Some(bound)) = (summarize(&r, pair), eliminate_certified(&r, &mut store, &mut x)) {
-            // The full solve is the same elimination: the same bound.
-            prop_assert_eq!(bound, s.bound);
+            // The full solve is the same elimination; its bound, held
+            // against x̂'s norms, is never looser.
+            prop_assert!(bound <= s.bound, "{bound} above the summary's {}", s.bound);
             let full: c64 = x.iter().enumerate().map(|(k, xk)| weight(k) * xk[0]).sum();
             let mag: f64 = x.iter().enumerate().map(|(k, xk)| abs1(weight(k)) * abs1(xk[0])).sum();
             prop_assert!(abs1(s.sum - full) <= 1e-13 * mag.max(f64::MIN_POSITIVE), "{:?} vs {full:?}", s.sum);
             let res = residual_structured(&r, &x).unwrap();
-            prop_assert!(res <= s.bound, "residual {res} above the certificate {}", s.bound);
+            prop_assert!(res <= bound, "residual {res} above the certificate {bound}");
         }
     }
+}
+
+fn high_nd_case() -> impl Strategy<Value = Case> {
+    (case(), 2.0f64..5.0, any::<bool>()).prop_map(|(mut c, decades, negative)| {
+        // σ = ND a_c/(ωR) of 10² to 10⁵, one sign for the seal, each
+        // cavity within a factor two of the others (a stepped seal's R̄_k).
+        let s = if negative { -10f64.powf(decades) } else { 10f64.powf(decades) };
+        for (k, sigma) in c.sigma.iter_mut().enumerate() {
+            *sigma = s * (1.0 + 0.15 * k as f64);
+        }
+        c
+    })
+}
+
+proptest! {
+    /// At a high ND the growth of the elimination is σ times ‖A‖ (the
+    /// Schur complement's Ω σ²/d₂₂), so the a priori bound c u ρ fails
+    /// past σ ≈ 10²; held against x̂, whose V is σ/d₂₂ times its P, the
+    /// full solve's bound stays within [`RESIDUAL_TOL`], and it is a bound:
+    /// the residual measured on the rows is below it.
+    #[test]
+    fn the_full_solve_is_certified_at_a_high_nd(c in high_nd_case(), b in 0usize..3, opt in 0u8..4) {
+        let options = Options { exit_temperature: opt & 1 != 0, throughflow_momentum: opt & 2 != 0 };
+        let r = rows(&c, BAROTROPIES[b], options);
+        let (mut store, mut x) = (BlockStore::default(), Vec::new());
+        let Some(bound) = eliminate_certified(&r, &mut store, &mut x) else {
+            // A zero pivot: only where a Doppler ratio vanishes.
+            prop_assert!(c.doppler.iter().any(|d| d.abs() < 1e-3));
+            return Ok(());
+        };
+        let res = residual_structured(&r, &x).map_err(|e| TestCaseError::fail(format!("{e}")))?;
+        prop_assert!(res <= bound, "residual {res} above the bound {bound}");
+        let sigma_max = c.sigma.iter().fold(0.0f64, |m, s| m.max(s.abs()));
+        let d22_min = c.doppler.iter().fold(f64::INFINITY, |m, d| m.min(d.abs()));
+        if d22_min > 0.05 {
+            prop_assert!(bound <= RESIDUAL_TOL, "bound {bound} at sigma {sigma_max}");
+        }
+        if let Some(s) = summarize(&r, |_| (c64::new(1.0, 0.0), 0.0)) {
+            prop_assert!(bound <= s.bound);
+        }
+    }
+}
+
+/// The a priori bound fails at ND 10⁵ where the a posteriori one holds,
+/// for the 11-fin seal of the README's speed table in its rows' terms
+/// (Ω ≈ 5, σ ≈ 0.19 ND at ω = 2π 2450 rad/s, g ≈ 1).
+#[test]
+fn the_a_priori_bound_fails_where_the_a_posteriori_one_holds() {
+    let c = Case {
+        g: vec![1.1; 11],
+        omega: vec![5.0; 10],
+        doppler: vec![1.0; 10],
+        sigma: vec![0.19e5; 10],
+        a: vec![c64::new(40.0, 0.0); 11],
+        fv: vec![c64::new(0.8, 0.0); 10],
+    };
+    let r = rows(&c, Barotropy::HigherOrder, Options::default());
+    assert!(summarize(&r, |_| (c64::new(1.0, 0.0), 0.0)).is_none(), "the a priori bound holds");
+    let (mut store, mut x) = (BlockStore::default(), Vec::new());
+    let bound = eliminate_certified(&r, &mut store, &mut x).unwrap();
+    // c u (lu_pr x_pr + lu_v x_v)/(‖A‖ ‖x‖) with both products ≈ ‖A‖ ‖x‖:
+    // at most 2 c u ≈ 1.4e-14 up to the cavities' spread.
+    assert!(bound < 5.0 * CERTIFICATE_C * UNIT_ROUNDOFF, "{bound}");
+    assert!(residual_structured(&r, &x).unwrap() <= bound);
 }
 
 /// A frozen wave without the through-flow exchange has a zero V pivot:
