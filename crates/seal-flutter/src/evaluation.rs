@@ -66,15 +66,21 @@ impl ModeRow {
     /// unstable when < 0; without structural damping (or ζ_s = 0) the
     /// aerodynamic verdict, neutral level included.
     pub fn net_verdict(&self) -> Option<Verdict> {
-        let net = self.net_damping_ratio()?;
-        Some(if self.structural_damping == Some(0.0) || net == 0.0 {
-            self.verdict
-        } else if net > 0.0 {
-            Verdict::Stable
-        } else {
-            Verdict::Unstable
-        })
+        net_verdict(self.verdict, self.damping_ratio, self.structural_damping)
     }
+}
+
+/// The verdict with the structure's damping ζ_s of a mode of aerodynamic
+/// `verdict` and damping ratio `zeta`: as [`ModeRow::net_verdict`].
+pub(crate) fn net_verdict(verdict: Verdict, zeta: Option<f64>, structural_damping: Option<f64>) -> Option<Verdict> {
+    let net = zeta? + structural_damping?;
+    Some(if structural_damping == Some(0.0) || net == 0.0 {
+        verdict
+    } else if net > 0.0 {
+        Verdict::Stable
+    } else {
+        Verdict::Unstable
+    })
 }
 
 /// δ = 2πζ/√(1 − ζ²) for |ζ| < 1 (docs/theory.md §5).
@@ -180,6 +186,46 @@ fn summaries_of(
         .iter()
         .map(CaseMode::mode)
         .map(move |m| case.seal().summary_in(&mut ws, m, barotropy, case.options()).map_err(|e| mode_error(case, m, e)))
+}
+
+/// The most modes per task of [`scalars_mapped`]: each is solved in one
+/// workspace.
+const SCALARS_CHUNK: usize = 2048;
+
+/// `f` of the one-per-mode numbers of every mode of `case` with
+/// `barotropy`: the full solve's, bit for bit, without its per-cavity
+/// lists ([`seal_linear::Labyrinth::scalars_in`]), what the `--csv` table
+/// prints. The modes are solved in chunks (eight per thread, at most
+/// [`SCALARS_CHUNK`] modes each) on the rayon pool, one workspace per
+/// chunk; each mode's numbers are the same whichever thread solves it.
+/// Returned chunk by chunk in the case's order.
+///
+/// # Errors
+/// The one-line [`UserError`] of the first mode, in the case's order,
+/// whose solve failed.
+pub(crate) fn scalars_mapped<T: Send>(
+    case: &Case,
+    barotropy: Barotropy,
+    f: impl Fn(&seal_linear::ModeScalars) -> T + Sync,
+) -> Result<Vec<Vec<T>>, UserError> {
+    use rayon::prelude::*;
+    let per = (case.modes().len() / (8 * rayon::current_num_threads().max(1))).clamp(1, SCALARS_CHUNK);
+    let chunks: Vec<Result<Vec<T>, UserError>> = case
+        .modes()
+        .par_chunks(per)
+        .map(|modes| {
+            let mut ws = seal_linear::MultiWorkspace::new();
+            modes
+                .iter()
+                .map(|cm| {
+                    let m = cm.mode();
+                    let s = case.seal().scalars_in(&mut ws, m, barotropy, case.options());
+                    s.map(|s| f(&s)).map_err(|e| mode_error(case, m, e))
+                })
+                .collect()
+        })
+        .collect();
+    chunks.into_iter().collect()
 }
 
 /// The one-line error of a mode whose solve failed, naming it.

@@ -21,10 +21,10 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 mod text;
-pub(crate) use text::five_digits;
 #[cfg(feature = "report")]
 pub use text::sha256_hex;
 pub use text::{count, digits, half_spacing, sig, to_spacing, unsigned_zero, wrap};
+pub(crate) use text::{five_digits, push_exponent_form};
 
 /// The width of `run`'s text (and the sweep's): a prose line longer than
 /// this is wrapped, a table is laid out within it.
@@ -35,7 +35,15 @@ pub const TEXT_COLUMNS: usize = 100;
 /// # Errors
 /// The write's I/O error as one line.
 pub fn emit(out: &mut dyn Write, text: &str) -> Result<(), UserError> {
-    out.write_all(text.as_bytes()).and_then(|()| out.flush()).map_err(|e| {
+    emit_bytes(out, text.as_bytes())
+}
+
+/// Prints the ASCII or UTF-8 `bytes` to `out`, as [`emit`] does.
+///
+/// # Errors
+/// The write's I/O error as one line.
+pub fn emit_bytes(out: &mut dyn Write, bytes: &[u8]) -> Result<(), UserError> {
+    out.write_all(bytes).and_then(|()| out.flush()).map_err(|e| {
         closed(&e);
         UserError::new(format!("cannot write output: {e}"))
     })
@@ -472,6 +480,53 @@ mod tests {
         assert_eq!(sig(0.0, 3), "0.00");
         assert_eq!(sig(-1e-9, 3), "-1.00e-9");
         assert_eq!(sig(f64::NAN, 3), "–");
+    }
+
+    #[test]
+    fn the_exponent_form_is_core_fmts_byte_for_byte() {
+        // Random bit patterns (every exponent, subnormals), values of every
+        // decade, decimal grids, and the places where Żmij's spelling
+        // changes (plain below 1e16 and from 1e-5, exponents beyond).
+        let mut x: u64 = 0x2545_F491_4F6C_DD1D;
+        let mut values: Vec<f64> = (0..300_000)
+            .map(|i| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                match i % 3 {
+                    0 => f64::from_bits(x),
+                    1 => (x as f64 / u64::MAX as f64 - 0.5) * 10f64.powi((x >> 58) as i32 - 30),
+                    _ => ((x % 2_000_001) as f64 - 1e6) * 1e-3,
+                }
+            })
+            .collect();
+        for e in -325..=309 {
+            for m in [1.0, 1.5, 9.999999999999999, 2.45, 100.5, 7.0e-1] {
+                values.extend([m * 10f64.powi(e), -m * 10f64.powi(e)]);
+            }
+        }
+        values.extend([0.0, -0.0, 5e-324, f64::MAX, f64::MIN, f64::MIN_POSITIVE, 1e15, 1e16, 1e-5, 1e-4, 0.1]);
+        // Ties, where the two spellings part: 1 + 2^-17 is halfway between
+        // 1.0000076293945312 and ..313, as is -1149636667324797.25.
+        values.extend([1.0 + 2f64.powi(-17), f64::from_bits(0xc310_565a_94b4_e5f5), 0.5, 2450.0, 1.25e-3]);
+        // Where ties are possible and near it: m 2^e with few bits after
+        // the point, |v| from 2^40 to 2^64.
+        for e in -12..=12 {
+            for _ in 0..8_000 {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                let m = (1u64 << 52) | (x >> 12);
+                values.push(m as f64 * 2f64.powi(e));
+            }
+        }
+        values.extend([f64::INFINITY, f64::NEG_INFINITY, f64::NAN]);
+        let mut out = Vec::new();
+        for v in values {
+            out.clear();
+            super::push_exponent_form(&mut out, v);
+            assert_eq!(String::from_utf8_lossy(&out), format!("{v:e}"), "bits {:#x}", v.to_bits());
+        }
     }
 
     #[test]

@@ -5,7 +5,6 @@ use crate::case::Case;
 use crate::error::UserError;
 use crate::evaluation::{check_modes, evaluate_range};
 use seal_linear::{Barotropy, Verdict};
-use std::fmt::Write as _;
 
 pub use crate::evaluation::{
     CRITICAL_SWIRL_BUDGET, CRITICAL_SWIRL_MAX_CAVITIES, ModeRow, RunResult, critical_swirl_scanned, evaluate,
@@ -79,14 +78,19 @@ impl<'a> Held<'a> {
     }
 }
 
-/// Writes the `--csv` table or the `--json` document of `case` to `out`
-/// in blocks of [`STREAM_BLOCK`] modes, the same bytes as [`to_csv`] and
-/// [`to_json`] (pretty-printed, newline-terminated) of [`evaluate_with`]
-/// (with the critical swirl for JSON): memory stays flat in the number of
-/// modes. Nothing is written before every mode is known to solve, so a
-/// mode that cannot be solved is an error before output: each mode is
-/// solved once while the output fits in [`STREAM_HOLD`] bytes, and past
-/// that the modes not yet formatted are checked by the summary solve first.
+/// Writes the `--csv` table or the `--json` document of `case` to `out`,
+/// the same bytes as [`to_csv`] and [`to_json`] (pretty-printed,
+/// newline-terminated) of [`evaluate_with`] (with the critical swirl for
+/// JSON), without the per-cavity lists of every mode in memory. Nothing
+/// is written before every mode is known to solve, so a mode that cannot
+/// be solved is an error before output:
+/// - the table solves each mode once, keeping the numbers of its row (72
+///   bytes a mode), then formats and writes the rows (both on the rayon
+///   pool, the rows written in order);
+/// - the document is formed in blocks of [`STREAM_BLOCK`] modes; each mode
+///   is solved once while the document fits in [`STREAM_HOLD`] bytes, and
+///   past that the modes not yet formatted are checked by the summary
+///   solve first.
 ///
 /// # Errors
 /// A one-line [`UserError`]: a mode's solve, or the output.
@@ -97,22 +101,41 @@ pub fn stream(
     out: &mut dyn std::io::Write,
 ) -> Result<(), UserError> {
     let n = case.modes().len();
-    let mut held = Held::new(out, STREAM_HOLD);
     let rest = |from: usize| move || check_modes(case, barotropy, from..n);
     let blocks = (0..n).step_by(STREAM_BLOCK).map(|a| a..(a + STREAM_BLOCK).min(n));
     match format {
         StreamFormat::Csv => {
-            held.push(CSV_HEADER.to_owned(), rest(0))?;
-            for range in blocks {
-                let end = range.end;
-                let mut text = String::new();
-                for r in &evaluate_range(case, barotropy, false, range)? {
-                    csv_row(&mut text, r);
+            // Each mode solved once, all before the first byte: its row's
+            // numbers are kept (72 bytes a mode, half a `CaseMode`), then
+            // the rows are formatted on the rayon pool, a few chunks at a
+            // time, and written in order.
+            use rayon::prelude::*;
+            let numbers = crate::evaluation::scalars_mapped(case, barotropy, CsvNumbers::of)?;
+            crate::output::emit(out, CSV_HEADER)?;
+            // Each chunk with the index of its first mode.
+            let starts = numbers.iter().scan(0, |at, rows| Some(std::mem::replace(at, *at + rows.len())));
+            let chunks: Vec<(usize, &Vec<CsvNumbers>)> = starts.zip(&numbers).collect();
+            let per_write = 2 * rayon::current_num_threads().max(1);
+            for window in chunks.chunks(per_write) {
+                let texts: Vec<Vec<u8>> = window
+                    .par_iter()
+                    .map(|&(start, rows)| {
+                        let mut text = Vec::with_capacity(rows.len() * 128);
+                        for (cm, n) in case.modes()[start..start + rows.len()].iter().zip(rows) {
+                            let m = cm.mode();
+                            csv_line(&mut text, m.nodal_diameter(), m.frequency(), cm.structural_damping(), n);
+                        }
+                        text
+                    })
+                    .collect();
+                for text in &texts {
+                    crate::output::emit_bytes(out, text)?;
                 }
-                held.push(text, rest(end))?;
             }
+            Ok(())
         }
         StreamFormat::Json(extras, beside) => {
+            let mut held = Held::new(out, STREAM_HOLD);
             // The document without its modes, pretty-printed as to_json's
             // is, and the modes written in its place one block at a time.
             let empty = RunResult { barotropy, modes: Vec::new() };
@@ -159,9 +182,9 @@ pub fn stream(
                 .map(|(_, t)| t)
                 .ok_or_else(|| UserError::new("internal: the JSON document has no modes key"))?;
             held.push(format!("\n  ]{tail}"), rest(n))?;
+            held.finish()
         }
     }
-    held.finish()
 }
 
 mod json;
@@ -170,43 +193,107 @@ mod text;
 pub use crate::output::TEXT_COLUMNS;
 pub use text::{carry_over_text, motion_text, normals_text, to_text, to_text_beside};
 
-fn cell(v: Option<f64>) -> String {
-    v.map_or_else(String::new, |x| format!("{x:e}"))
-}
-
 /// The header line of the `--csv` table.
 const CSV_HEADER: &str = "nd,st,omega,k,eh,p_hat_c,w_tilde,work_per_cycle_j,stable,damping_ratio,frequency_hz,verdict,log_decrement,net_damping_ratio,net_verdict\n";
 
-/// One row of the `--csv` table, appended to `out`.
-fn csv_row(out: &mut String, r: &ModeRow) {
-    let _ = writeln!(
-        out,
-        "{},{},{:e},{:e},{},{},{},{:e},{},{},{:e},{},{},{},{}",
-        r.nd,
-        cell(r.st),
-        r.omega,
-        r.k,
-        cell(r.groups.and_then(|g| g.eh)),
-        cell(r.p_hat_c),
-        cell(r.w_tilde),
-        r.work_per_cycle,
-        r.stable,
-        cell(r.damping_ratio),
-        r.frequency,
-        r.verdict.name(),
-        cell(r.log_decrement()),
-        cell(r.net_damping_ratio()),
-        r.net_verdict().map_or("", Verdict::name),
-    );
+/// The numbers of one `--csv` row that come from the solve: the row's
+/// st, Ω, k, ẽh′, p̂_c, W̃, W and ζ, which of the optional ones are given,
+/// and the verdict. What [`stream`] keeps of each mode until every mode
+/// has solved; the mode itself gives ND, the frequency and ζ_s.
+#[derive(Debug, Clone, Copy)]
+struct CsvNumbers {
+    values: [f64; 8],
+    /// Bit i: `values[i]` is given (always for Ω, k and W).
+    given: u8,
+    verdict: Verdict,
+    /// Not unstable.
+    stable: bool,
+}
+
+impl CsvNumbers {
+    const ST: usize = 0;
+    const OMEGA: usize = 1;
+    const K: usize = 2;
+    const EH: usize = 3;
+    const P_HAT_C: usize = 4;
+    const W_TILDE: usize = 5;
+    const WORK: usize = 6;
+    const ZETA: usize = 7;
+
+    fn new(cells: [Option<f64>; 8], verdict: Verdict) -> Self {
+        let mut n = CsvNumbers { values: [0.0; 8], given: 0, verdict, stable: verdict != Verdict::Unstable };
+        for (i, c) in cells.iter().enumerate() {
+            if let Some(v) = c {
+                n.values[i] = *v;
+                n.given |= 1 << i;
+            }
+        }
+        n
+    }
+
+    /// The numbers of a mode solved without its per-cavity lists.
+    fn of(s: &seal_linear::ModeScalars) -> Self {
+        let k = s.groups.as_ref().map_or(s.k(), |g| g.k);
+        let eh = s.groups.and_then(|g| g.eh);
+        Self::new(
+            [s.st, Some(s.omega), Some(k), eh, s.p_hat_c, s.w_tilde, Some(s.work_per_cycle), s.damping_ratio],
+            s.verdict,
+        )
+    }
+
+    /// The numbers of a row of [`RunResult`].
+    fn of_row(r: &ModeRow) -> Self {
+        let eh = r.groups.and_then(|g| g.eh);
+        let cells = [r.st, Some(r.omega), Some(r.k), eh, r.p_hat_c, r.w_tilde, Some(r.work_per_cycle), r.damping_ratio];
+        Self { stable: r.stable, ..Self::new(cells, r.verdict) }
+    }
+
+    fn get(&self, i: usize) -> Option<f64> {
+        (self.given & (1 << i) != 0).then_some(self.values[i])
+    }
+}
+
+/// Appends one row of the `--csv` table: `{:e}` for every number
+/// ([`crate::output::push_exponent_form`]), an empty cell for a null.
+fn csv_line(out: &mut Vec<u8>, nd: i32, frequency: f64, structural_damping: Option<f64>, n: &CsvNumbers) {
+    let cell = |out: &mut Vec<u8>, v: Option<f64>| {
+        if let Some(v) = v {
+            crate::output::push_exponent_form(out, v);
+        }
+        out.push(b',');
+    };
+    out.extend_from_slice(itoa::Buffer::new().format(nd).as_bytes());
+    out.push(b',');
+    cell(out, n.get(CsvNumbers::ST));
+    cell(out, n.get(CsvNumbers::OMEGA));
+    cell(out, n.get(CsvNumbers::K));
+    cell(out, n.get(CsvNumbers::EH));
+    cell(out, n.get(CsvNumbers::P_HAT_C));
+    cell(out, n.get(CsvNumbers::W_TILDE));
+    cell(out, n.get(CsvNumbers::WORK));
+    out.extend_from_slice(if n.stable { b"true," } else { b"false," });
+    let zeta = n.get(CsvNumbers::ZETA);
+    cell(out, zeta);
+    cell(out, Some(frequency));
+    out.extend_from_slice(n.verdict.name().as_bytes());
+    out.push(b',');
+    cell(out, zeta.and_then(log_decrement));
+    let net = zeta.zip(structural_damping).map(|(z, zs)| z + zs);
+    cell(out, net);
+    if let Some(v) = crate::evaluation::net_verdict(n.verdict, zeta, structural_damping) {
+        out.extend_from_slice(v.name().as_bytes());
+    }
+    out.push(b'\n');
 }
 
 /// The `--csv` per-ND table (header line first; empty cells for null).
 pub fn to_csv(run: &RunResult) -> String {
-    let mut out = String::from(CSV_HEADER);
+    let mut out = Vec::from(CSV_HEADER);
     for r in &run.modes {
-        csv_row(&mut out, r);
+        csv_line(&mut out, r.nd, r.frequency, r.structural_damping, &CsvNumbers::of_row(r));
     }
-    out
+    // Every byte is ASCII.
+    String::from_utf8(out).unwrap_or_default()
 }
 
 /// The per-ND chart of `run --svg` and the report, the aero-damping chart

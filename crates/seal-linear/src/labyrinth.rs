@@ -407,5 +407,5 @@ impl Labyrinth {
 mod result;
 mod solve;
 
-pub use result::{LabyrinthResult, ModeSummary};
+pub use result::{LabyrinthResult, ModeScalars, ModeSummary};
 pub use solve::MultiWorkspace;

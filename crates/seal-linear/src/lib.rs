@@ -70,7 +70,7 @@ pub use error::LinearError;
 pub use faer::c64;
 pub use geometry::{Land, Motion, RADIAL_NORMAL_TOLERANCE, normal_faces_riser, unit_normal};
 pub use honeycomb::{CELL_RATIO_MAX, CellProcess, Honeycomb};
-pub use labyrinth::{Labyrinth, LabyrinthResult, ModeSummary, MultiGeometry, MultiWorkspace};
+pub use labyrinth::{Labyrinth, LabyrinthResult, ModeScalars, ModeSummary, MultiGeometry, MultiWorkspace};
 #[allow(deprecated)]
 pub use labyrinth::{MultiModeResult, MultiSeal};
 

@@ -43,6 +43,9 @@ fn work(s: &Labyrinth, nd: i32, mode_of: impl Fn(i32) -> Mode) -> f64 {
     assert_relative_eq!(r.work_per_cycle, dense.work_per_cycle, max_relative = SAME_RTOL);
     let summary = s.summary_in(&mut MultiWorkspace::new(), &mode, Barotropy::HigherOrder, Options::default()).unwrap();
     assert_relative_eq!(r.work_per_cycle, summary.work_per_cycle, max_relative = SAME_RTOL);
+    // Over cells too, the one-per-mode numbers are the full solve's, bit for bit.
+    let lean = s.scalars_in(&mut MultiWorkspace::new(), &mode, Barotropy::HigherOrder, Options::default()).unwrap();
+    assert_eq!(lean, r.scalars());
     r.work_per_cycle
 }
 
@@ -196,6 +199,8 @@ fn an_unknown_land_speed_serves_nd_0_and_is_refused_elsewhere() {
         assert_eq!(e.param().map(|p| p.name), Some("land_speed"), "{e}");
         let e = s.summary_in(&mut MultiWorkspace::new(), &torsion(-2), Barotropy::HigherOrder, Options::default());
         assert!(e.is_err());
+        let e = s.scalars_in(&mut MultiWorkspace::new(), &torsion(-2), Barotropy::HigherOrder, Options::default());
+        assert_eq!(e.unwrap_err().param().map(|p| p.name), Some("land_speed"));
     }
 }
 

@@ -27,6 +27,7 @@ fn seal(n: usize, gaps: impl Fn(usize) -> f64) -> Labyrinth {
 fn agree(s: &Labyrinth, mode: &Mode, b: Barotropy, o: Options) -> ModeSummary {
     let mut ws = MultiWorkspace::new();
     let full = s.evaluate_in(&mut ws, mode, b, o).unwrap();
+    scalars_are_the_full_solves(s, &mut ws, mode, b, o, &full);
     let sum = s.summary_in(&mut ws, mode, b, o).unwrap();
     let tol = 1e-12 * full.work_scale;
     assert!(
@@ -46,6 +47,22 @@ fn agree(s: &Labyrinth, mode: &Mode, b: Barotropy, o: Options) -> ModeSummary {
     }
     assert!(sum.backward_error <= RESIDUAL_TOL);
     sum
+}
+
+/// The one-per-mode numbers without the lists are the full solve's, bit
+/// for bit: the same solve, not one equal to rounding.
+fn scalars_are_the_full_solves(
+    s: &Labyrinth,
+    ws: &mut MultiWorkspace,
+    mode: &Mode,
+    b: Barotropy,
+    o: Options,
+    full: &LabyrinthResult,
+) {
+    let lean = s.scalars_in(ws, mode, b, o).unwrap();
+    assert_eq!(lean, full.scalars(), "N = {} ND {} {b:?} {o:?}", s.geometry().fins(), mode.nodal_diameter());
+    assert_eq!(lean.work_per_cycle.to_bits(), full.work_per_cycle.to_bits());
+    assert_eq!(lean.k().to_bits(), full.k().to_bits());
 }
 
 #[test]
@@ -110,6 +127,7 @@ fn a_frozen_wave_falls_back_to_the_full_solve() {
         let s = seal(4, |_| 1e-4).with_swirl(vec![0.0, u, 0.0]).unwrap();
         let mut ws = MultiWorkspace::new();
         let full = s.evaluate_in(&mut ws, &mode, Barotropy::HigherOrder, Options::default()).unwrap();
+        scalars_are_the_full_solves(&s, &mut ws, &mode, Barotropy::HigherOrder, Options::default(), &full);
         let sum = s.summary_in(&mut ws, &mode, Barotropy::HigherOrder, Options::default()).unwrap();
         assert!(!sum.certified, "U = {u}: certified with a bound {}", sum.backward_error);
         // The fallback is the full solve itself: the same W and its residual.
@@ -133,6 +151,9 @@ fn the_labyrinth_takes_the_summary_for_n_fins_and_the_solve_for_two() {
     let mode = Mode::new(2450.0, 6, 3.95e-3, 1e-4, Some(0.05)).unwrap();
     let mut ws = MultiWorkspace::new();
     let full = two.evaluate_in(&mut ws, &mode, Barotropy::HigherOrder, Options::default()).unwrap();
+    // The closed form's groups come along with the one-per-mode numbers.
+    scalars_are_the_full_solves(&two, &mut ws, &mode, Barotropy::HigherOrder, Options::default(), &full);
+    assert!(two.scalars_in(&mut ws, &mode, Barotropy::HigherOrder, Options::default()).unwrap().groups.is_some());
     let sum = two.summary_in(&mut ws, &mode, Barotropy::HigherOrder, Options::default()).unwrap();
     assert_eq!(sum.work_per_cycle, full.work_per_cycle);
     assert!(!sum.certified && sum.backward_error <= 1e-15);

@@ -70,6 +70,8 @@ impl CaseFile {
                     return Err(read.err("[mode] nodal_diameters is empty: give at least one integer".into()));
                 }
                 let motion = read.rotation("[mode]", m.torsion_centre, m.torsion_centre_radius)?;
+                // Exactly: a case of 10⁵ modes holds no spare capacity.
+                modes.reserve_exact(m.nodal_diameters.len());
                 for &nd in &m.nodal_diameters {
                     let nd = read.nd("[mode] nodal_diameters", nd)?;
                     let mode = match &motion {
@@ -85,6 +87,7 @@ impl CaseFile {
                 if list.is_empty() {
                     return Err(read.err("[[modes]] is empty: give at least one entry".into()));
                 }
+                modes.reserve_exact(list.iter().map(|e| e.nd.len()).sum());
                 for (i, e) in list.iter().enumerate() {
                     read.entry(i + 1, e, &mut modes)?;
                 }

@@ -131,3 +131,87 @@ pub fn sha256_hex(text: &str) -> String {
         s
     })
 }
+
+/// Appends `v` to `out` as `format!("{v:e}")` writes it, byte for byte
+/// ("1.857935966807601e-5", "2.45e3", "0e0", "-0e0": the shortest digits
+/// that read back as `v`, one before the point, the exponent without a
+/// '+'), from Żmij's shortest round-trip text (`zmij`), about five times
+/// faster than `core::fmt`'s: the `--csv` table's number cells.
+///
+/// The two part only where two texts of the shortest length are equally
+/// near `v` (Żmij takes the even last digit, `core::fmt` the larger), so
+/// a value whose exact decimal is that short goes through `core::fmt`
+/// ([`may_tie`]), as does a value that is not finite ("inf", "NaN").
+pub(crate) fn push_exponent_form(out: &mut Vec<u8>, v: f64) {
+    use std::io::Write as _;
+    if !v.is_finite() || may_tie(v) {
+        let _ = write!(out, "{v:e}");
+        return;
+    }
+    let mut buf = zmij::Buffer::new();
+    let text = buf.format_finite(v).as_bytes();
+    let (sign, rest) = match text.split_first() {
+        Some((b'-', rest)) => (&text[..1], rest),
+        _ => (&text[..0], text),
+    };
+    out.extend_from_slice(sign);
+    // Żmij's exponent form, "d[.ddd]e[+|-]x", is the same but for a '+'.
+    if let Some(e) = rest.iter().position(|&b| b == b'e') {
+        out.extend_from_slice(&rest[..=e]);
+        out.extend_from_slice(rest[e + 1..].strip_prefix(b"+").unwrap_or(&rest[e + 1..]));
+        return;
+    }
+    // Its plain form, "ddd.ddd" (a digit after the point, "0." below 1):
+    // the first digit not zero, the digits after it without the point and
+    // the trailing zeros, and the first digit's decade.
+    let point = rest.iter().position(|&b| b == b'.').unwrap_or(rest.len());
+    let (int, frac) = (&rest[..point], rest.get(point + 1..).unwrap_or(&[]));
+    let mut digits = [0u8; 40];
+    let (lead, n, exp) = if int != b"0" {
+        let n = int.len() - 1 + frac.len();
+        digits[..int.len() - 1].copy_from_slice(&int[1..]);
+        digits[int.len() - 1..n].copy_from_slice(frac);
+        (int[0], n, int.len() as i64 - 1)
+    } else {
+        match frac.iter().position(|&b| b != b'0') {
+            Some(z) => {
+                let n = frac.len() - z - 1;
+                digits[..n].copy_from_slice(&frac[z + 1..]);
+                (frac[z], n, -(z as i64) - 1)
+            }
+            None => (b'0', 0, 0),
+        }
+    };
+    let n = digits[..n].iter().rposition(|&b| b != b'0').map_or(0, |i| i + 1);
+    out.push(lead);
+    if n > 0 {
+        out.push(b'.');
+        out.extend_from_slice(&digits[..n]);
+    }
+    out.push(b'e');
+    out.extend_from_slice(itoa::Buffer::new().format(exp).as_bytes());
+}
+
+/// Whether `v` (finite) may lie halfway between two shortest texts. The
+/// shortest text has at most 17 digits, and a tie between two of n digits
+/// needs the exact decimal of v to end in a 5 at digit n + 1. With
+/// v = m 2^e (m odd) and e < 0 that decimal is N = m 5^−e over 10^−e, so
+/// a tie needs N below 10^18; with e ≥ 0 v is an integer, exact in its
+/// own digits below 2^53 (no tie), and taken as a possible tie above.
+fn may_tie(v: f64) -> bool {
+    let bits = v.to_bits();
+    let field = ((bits >> 52) & 0x7ff) as i32;
+    let fraction = bits & ((1u64 << 52) - 1);
+    let (m, e) = if field == 0 { (fraction, -1074) } else { (fraction | (1u64 << 52), field - 1075) };
+    if m == 0 {
+        return false;
+    }
+    let tz = m.trailing_zeros();
+    let (m, e) = (m >> tz, e + tz as i32);
+    if e >= 0 {
+        return v.abs() >= 2f64.powi(53);
+    }
+    // 5^27 > 10^18: N is too long to tie whatever m.
+    let k = -e;
+    k <= 26 && u128::from(m) * u128::from(5u64.pow(k as u32)) < 1_000_000_000_000_000_000
+}

@@ -79,6 +79,77 @@ impl LabyrinthResult {
     }
 }
 
+/// One mode of a [`Labyrinth`](super::Labyrinth) without its per-cavity
+/// lists ([`Labyrinth::scalars_in`](super::Labyrinth::scalars_in)): the
+/// numbers of [`LabyrinthResult`] that are one per mode, bit for bit as it
+/// gives them, with nothing allocated. What a table of many modes prints.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ModeScalars {
+    /// St = ωR/(ND a_c), signed like ND; `None` for ND = 0.
+    pub st: Option<f64>,
+    /// Ω of the first cavity (Eq. 14), in the frame of the vibrating part.
+    pub omega: f64,
+    /// The two-fin groups (`None` unless two fins at one radius).
+    pub groups: Option<Groups>,
+    /// p̂_c (two fins, rigid torsion with F_a ≠ 0).
+    pub p_hat_c: Option<f64>,
+    /// W̃ (two fins, rigid torsion with F_a ≠ 0).
+    pub w_tilde: Option<f64>,
+    /// Work per cycle, J (Eq. 32–33, per cavity §10).
+    pub work_per_cycle: f64,
+    /// The scale the verdict compares W with, J.
+    pub work_scale: f64,
+    /// Stable, neutral or unstable (docs/theory.md §5).
+    pub verdict: Verdict,
+    /// ζ = −W/(4πE), with the mode's modal inertia or mass.
+    pub damping_ratio: Option<f64>,
+    /// The normwise backward error of the solve, as
+    /// [`LabyrinthResult::residual`].
+    pub residual: f64,
+}
+
+impl ModeScalars {
+    /// k = Ω/St of the first cavity (Eq. 37), 0 for ND = 0: as
+    /// [`LabyrinthResult::k`].
+    pub fn k(&self) -> f64 {
+        self.st.map_or(0.0, |s| self.omega / s)
+    }
+
+    /// The two-fin closed form's numbers, as [`LabyrinthResult`] takes them.
+    pub(super) fn from_two_fin(r: &ModeResult) -> Self {
+        ModeScalars {
+            st: r.groups.st,
+            omega: r.groups.omega,
+            groups: Some(r.groups),
+            p_hat_c: r.p_hat_c,
+            w_tilde: r.w_tilde,
+            work_per_cycle: r.work_per_cycle,
+            work_scale: r.work_scale,
+            verdict: r.verdict,
+            damping_ratio: r.damping_ratio,
+            residual: r.response.residual,
+        }
+    }
+}
+
+impl LabyrinthResult {
+    /// The numbers that are one per mode.
+    pub fn scalars(&self) -> ModeScalars {
+        ModeScalars {
+            st: self.st,
+            omega: self.omega.first().copied().unwrap_or(0.0),
+            groups: self.groups,
+            p_hat_c: self.p_hat_c,
+            w_tilde: self.w_tilde,
+            work_per_cycle: self.work_per_cycle,
+            work_scale: self.work_scale,
+            verdict: self.verdict,
+            damping_ratio: self.damping_ratio,
+            residual: self.residual,
+        }
+    }
+}
+
 /// W, the verdict and ζ of one mode without its per-cavity solution
 /// ([`Labyrinth::summary_in`](super::Labyrinth::summary_in)).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

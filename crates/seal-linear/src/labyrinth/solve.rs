@@ -2,7 +2,7 @@
 //! cavity rows, the block solve or the summary solve, and the result
 //! (docs/theory.md §8–§10, §14, §15).
 
-use super::{Labyrinth, LabyrinthResult, ModeSummary};
+use super::{Labyrinth, LabyrinthResult, ModeScalars, ModeSummary};
 use crate::cavity::{Barotropy, Options};
 use crate::error::LinearError;
 use crate::mode::{Mode, Shape};
@@ -175,6 +175,43 @@ impl Labyrinth {
         }
     }
 
+    /// The numbers of [`Labyrinth::evaluate_in`] that are one per mode, bit
+    /// for bit, by the same solve, without the per-cavity lists: nothing is
+    /// allocated once the workspace has grown. What a table of many modes
+    /// reads (`run --csv`).
+    ///
+    /// # Errors
+    /// As [`Labyrinth::evaluate_in`].
+    pub fn scalars_in(
+        &self,
+        ws: &mut MultiWorkspace,
+        mode: &Mode,
+        barotropy: Barotropy,
+        options: Options,
+    ) -> Result<ModeScalars, LinearError> {
+        if let Some(seal) = self.closed_form() {
+            self.check_land_speed(mode)?;
+            return seal.evaluate(mode, barotropy, options).map(|r| ModeScalars::from_two_fin(&r));
+        }
+        self.prepare(&mut ws.inputs, mode, &self.swirl)?;
+        let rows = self.rows(&ws.inputs, barotropy, options);
+        let residual = crate::rows::solve(&rows, &mut ws.store, &mut ws.x)?;
+        let (work_unit, scale_unit) = self.work_units(mode, &ws.x, |_| {});
+        let t = self.totals(mode, work_unit, scale_unit)?;
+        Ok(ModeScalars {
+            st: self.strouhal(mode),
+            omega: ws.inputs.omega.first().copied().unwrap_or(0.0),
+            groups: None,
+            p_hat_c: None,
+            w_tilde: None,
+            work_per_cycle: t.work,
+            work_scale: t.scale,
+            verdict: t.verdict,
+            damping_ratio: t.damping_ratio,
+            residual,
+        })
+    }
+
     /// W, the verdict and ζ of `mode` by the summary solve (the `labyrinth`
     /// module's `summarize`): the elimination forward only, with W's sum
     /// folded into it and a certificate of backward stability accumulated
@@ -283,6 +320,26 @@ impl Labyrinth {
         Ok(Totals::of(mode, work_unit, scale_unit))
     }
 
+    /// W and the verdict's scale Σ k p_k |δA_k| per unit modal amplitude
+    /// squared from the cavities' solution `x`, in one pass (Eq. 32 per
+    /// cavity, docs/theory.md §10), each cavity's W_k handed to `each`: the
+    /// one place the block solve forms them. Per unit amplitude squared, so
+    /// the verdict and ζ stay defined when Δq² underflows; W_k carries the
+    /// cavity's own mean radius (§14): 2π² R̄_k. The work is +0, never −0.
+    #[inline]
+    fn work_units(&self, mode: &Mode, x: &[[c64; 3]], mut each: impl FnMut(f64)) -> (f64, f64) {
+        let k0 = 2.0 * PI * PI * self.geometry.radius();
+        let (mut work_unit, mut scale_unit) = (0.0, 0.0);
+        for (c, (xc, &p)) in x.iter().zip(&self.steady.cavity_pressures).enumerate() {
+            let (a, kp) = (self.area_change(mode, c), k0 * self.radius_ratio(c) * p);
+            let w = kp * (xc[0] * a.conj()).im;
+            work_unit += w;
+            scale_unit += kp * (a.re * a.re + a.im * a.im).sqrt();
+            each(w);
+        }
+        (work_unit + 0.0, scale_unit)
+    }
+
     fn result(
         &self,
         ws: &Inputs,
@@ -291,28 +348,13 @@ impl Labyrinth {
         x: &[[c64; 3]],
         residual: f64,
     ) -> Result<LabyrinthResult, LinearError> {
-        let geo = &self.geometry;
-        let nc = geo.cavities();
         let dq = mode.amplitude();
-        // Per unit modal amplitude squared first: the verdict and ζ stay
-        // defined when Δq² underflows (W itself is then 0). W_k carries the
-        // cavity's own mean radius (§14): 2π² R̄_k.
-        let k0 = 2.0 * PI * PI * geo.radius();
-        // W_k per unit amplitude² (Eq. 32 per cavity, docs/theory.md §10) and
-        // the verdict's scale Σ k p_k |δA_k|, in one pass; cavity_work holds
-        // W_k per unit amplitude² until it is scaled below.
-        let (mut work_unit, mut scale_unit) = (0.0, 0.0);
-        let mut cavity_work = Vec::with_capacity(nc);
-        for (c, (xc, &p)) in x.iter().zip(&self.steady.cavity_pressures).enumerate() {
-            let (a, kp) = (self.area_change(mode, c), k0 * self.radius_ratio(c) * p);
-            let w = kp * (xc[0] * a.conj()).im;
-            work_unit += w;
-            scale_unit += kp * (a.re * a.re + a.im * a.im).sqrt();
-            cavity_work.push(w);
-        }
+        // cavity_work holds W_k per unit amplitude² until it is scaled below.
+        let mut cavity_work = Vec::with_capacity(self.geometry.cavities());
+        let (work_unit, scale_unit) = self.work_units(mode, x, |w| cavity_work.push(w));
         // + 0.0: a work that is zero (no forcing) is +0, never −0.
         cavity_work.iter_mut().for_each(|w| *w = *w * dq * dq + 0.0);
-        let t = self.totals(mode, work_unit + 0.0, scale_unit)?;
+        let t = self.totals(mode, work_unit, scale_unit)?;
         Ok(LabyrinthResult {
             mode: mode.clone(),
             barotropy,

@@ -136,6 +136,19 @@ impl OneOrMany {
             OneOrMany::Many(v) => v.clone(),
         }
     }
+
+    /// How many values.
+    pub fn len(&self) -> usize {
+        match self {
+            OneOrMany::One(_) => 1,
+            OneOrMany::Many(v) => v.len(),
+        }
+    }
+
+    /// Whether there is none (an empty list).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
 }
 
 /// A list of `[re, im]` pairs, each exactly two numbers (serde's fixed
