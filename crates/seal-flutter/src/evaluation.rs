@@ -165,13 +165,16 @@ pub(crate) fn evaluate_range(
         .collect()
 }
 
-/// Checks that the modes `range` of `case` solve, by the summary solve,
-/// keeping nothing.
+/// Checks that the modes `range` of `case` solve, keeping nothing: the
+/// solve a row takes ([`scalars_mapped`], on the rayon pool), certified
+/// in its one pass at any ND (the summary solve's a priori bound fails at
+/// a high ND, where it takes the full solve after its own).
 ///
 /// # Errors
-/// A one-line [`UserError`] naming the nodal diameter whose solve failed.
+/// A one-line [`UserError`] naming the first nodal diameter whose solve
+/// failed.
 pub(crate) fn check_modes(case: &Case, barotropy: Barotropy, range: std::ops::Range<usize>) -> Result<(), UserError> {
-    summaries_of(case, barotropy, range).try_for_each(|s| s.map(drop))
+    scalars_mapped(case, barotropy, range, |_| ()).map(drop)
 }
 
 /// The summary solve of the modes `range` of `case`, one at a time in one
@@ -192,7 +195,7 @@ fn summaries_of(
 /// workspace.
 const SCALARS_CHUNK: usize = 2048;
 
-/// `f` of the one-per-mode numbers of every mode of `case` with
+/// `f` of the one-per-mode numbers of the modes `range` of `case` with
 /// `barotropy`: the full solve's, bit for bit, without its per-cavity
 /// lists ([`seal_linear::Labyrinth::scalars_in`]), what the `--csv` table
 /// prints. The modes are solved in chunks (eight per thread, at most
@@ -206,12 +209,13 @@ const SCALARS_CHUNK: usize = 2048;
 pub(crate) fn scalars_mapped<T: Send>(
     case: &Case,
     barotropy: Barotropy,
+    range: std::ops::Range<usize>,
     f: impl Fn(&seal_linear::ModeScalars) -> T + Sync,
 ) -> Result<Vec<Vec<T>>, UserError> {
     use rayon::prelude::*;
-    let per = (case.modes().len() / (8 * rayon::current_num_threads().max(1))).clamp(1, SCALARS_CHUNK);
-    let chunks: Vec<Result<Vec<T>, UserError>> = case
-        .modes()
+    let modes = &case.modes()[range];
+    let per = (modes.len() / (8 * rayon::current_num_threads().max(1))).clamp(1, SCALARS_CHUNK);
+    let chunks: Vec<Result<Vec<T>, UserError>> = modes
         .par_chunks(per)
         .map(|modes| {
             let mut ws = seal_linear::MultiWorkspace::new();

@@ -33,9 +33,9 @@ pub const STREAM_HOLD: usize = 2 << 20;
 
 /// The text of [`stream`], held until it exceeds `limit` bytes
 /// ([`STREAM_HOLD`]). There, before the first byte goes out, the modes not
-/// yet formatted are checked (solved by the summary solve: an error is
-/// still an error before output); from then on blocks are written as they
-/// are formed.
+/// yet formatted are checked (solved as a row of the table is: an error
+/// is still an error before output); from then on blocks are written as
+/// they are formed.
 struct Held<'a> {
     out: &'a mut dyn std::io::Write,
     /// The pieces held (kept apart: no copy as they grow) and their bytes;
@@ -89,8 +89,8 @@ impl<'a> Held<'a> {
 ///   pool, the rows written in order);
 /// - the document is formed in blocks of [`STREAM_BLOCK`] modes; each mode
 ///   is solved once while the document fits in [`STREAM_HOLD`] bytes, and
-///   past that the modes not yet formatted are checked by the summary
-///   solve first.
+///   past that the modes not yet formatted are checked first, solved as a
+///   row of the table is.
 ///
 /// # Errors
 /// A one-line [`UserError`]: a mode's solve, or the output.
@@ -110,7 +110,7 @@ pub fn stream(
             // the rows are formatted on the rayon pool, a few chunks at a
             // time, and written in order.
             use rayon::prelude::*;
-            let numbers = crate::evaluation::scalars_mapped(case, barotropy, CsvNumbers::of)?;
+            let numbers = crate::evaluation::scalars_mapped(case, barotropy, 0..n, CsvNumbers::of)?;
             crate::output::emit(out, CSV_HEADER)?;
             // Each chunk with the index of its first mode.
             let starts = numbers.iter().scan(0, |at, rows| Some(std::mem::replace(at, *at + rows.len())));

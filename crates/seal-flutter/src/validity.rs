@@ -61,120 +61,193 @@ pub fn check<'a>(
     modes: impl IntoIterator<Item = &'a Mode>,
     source: &str,
 ) -> Result<Vec<String>, UserError> {
-    let (gaps, positions, a_c) = (seal.gaps(), seal.fin_positions(), seal.a_c());
-    let h_min = seal.h_primes().iter().copied().fold(f64::INFINITY, f64::min);
+    use rayon::prelude::*;
+    let scan = Scan {
+        seal,
+        source,
+        gaps: seal.gaps(),
+        positions: seal.fin_positions(),
+        a_c: seal.a_c(),
+        h_min: seal.h_primes().iter().copied().fold(f64::INFINITY, f64::min),
+        radii: seal.cavity_radii(),
+    };
+    let modes: Vec<&Mode> = modes.into_iter().collect();
+    // A case of many modes (an FE model's, a fine ND list) is checked in
+    // chunks on the rayon pool, their findings joined in the modes' order:
+    // the same first refusal and the same warnings as one pass.
+    let found = if modes.len() < PARALLEL_MODES {
+        scan.modes(&modes)?
+    } else {
+        let per = modes.len().div_ceil(8 * rayon::current_num_threads().max(1));
+        let chunks: Vec<Result<Found, UserError>> = modes.par_chunks(per).map(|c| scan.modes(c)).collect();
+        let mut all = Found::default();
+        for chunk in chunks {
+            all.join(chunk?);
+        }
+        all
+    };
     let mut w = geometry_warnings(seal);
-    let (mut large_eps, mut large_eh) = (Vec::new(), Vec::new());
-    // Cells deeper than the wavelength allows (docs/theory.md §15): the
-    // largest k d per cavity, with the mode it is reached at.
-    let mut deep: Vec<(usize, f64, i32, f64)> = Vec::new();
-    let cells = seal.geometry().honeycomb();
-    let radii = seal.cavity_radii();
-    for m in modes {
-        // Every refusal below names the mode the same way.
-        // `about` is the check that refuses it (a sample is counted by it).
-        let refuse = |about: &str, why: String| {
-            UserError::new(format!(
-                "{source}: mode ND {} at {} Hz: {about}{why}",
-                m.nodal_diameter(),
-                show(m.frequency())
-            ))
-            .about(format!("mode: {about}"))
-        };
-        let omega_max = seal.omegas(m.omega()).into_iter().fold(0.0, f64::max);
-        if omega_max.is_nan() || omega_max > OMEGA_MAX {
-            return Err(refuse(
-                "frequency out of range",
-                format!(
-                    ": it gives Omega = {} (discharge time x omega), above {} where fewer than six digits of W survive; this seal allows frequencies up to {} Hz",
-                    five_digits(omega_max),
-                    show(OMEGA_MAX),
-                    five_digits(frequency_limit(seal))
-                ),
-            ));
+    per_kind_warnings(&mut w, &found.large_eps, &found.large_eh);
+    deep_cells_warnings(seal, &mut w, &found.deep);
+    swirl_warnings(seal, &mut w);
+    Ok(w)
+}
+
+/// From this many modes on, [`check`] checks them in parallel chunks.
+const PARALLEL_MODES: usize = 4096;
+
+/// What [`check`] reads of the seal for every mode.
+struct Scan<'a> {
+    seal: &'a Labyrinth,
+    source: &'a str,
+    gaps: &'a [f64],
+    positions: Vec<f64>,
+    a_c: f64,
+    h_min: f64,
+    radii: Vec<f64>,
+}
+
+/// What the modes' checks found that warns: the modes of a large ε and of
+/// a large ẽh′, in the modes' order, and the cells deeper than the
+/// wavelength allows (docs/theory.md §15): per cavity, in the order each
+/// first warns, the largest k d with the first mode it is reached at.
+#[derive(Debug, Default)]
+struct Found {
+    large_eps: Vec<(i32, f64, f64)>,
+    large_eh: Vec<(i32, f64, f64)>,
+    deep: Vec<(usize, f64, i32, f64)>,
+}
+
+impl Found {
+    /// Notes cavity `c`'s k d at a mode (c, k d, ND, Hz).
+    fn deeper(&mut self, d: (usize, f64, i32, f64)) {
+        match self.deep.iter_mut().find(|x| x.0 == d.0) {
+            Some(x) if x.1 < d.1 => *x = d,
+            Some(_) => {}
+            None => self.deep.push(d),
         }
-        if m.amplitude() < AMPLITUDE_MIN {
-            return Err(refuse(
-                "amplitude",
-                format!(
-                    " = {} is out of range: must be >= {AMPLITUDE_MIN:e} (W grows as the amplitude squared and would underflow to 0 J; the verdict and the damping ratio do not depend on the amplitude)",
-                    show(m.amplitude())
-                ),
-            ));
+    }
+
+    /// Appends what the modes after these found: the same as one pass.
+    fn join(&mut self, later: Found) {
+        self.large_eps.extend(later.large_eps);
+        self.large_eh.extend(later.large_eh);
+        for d in later.deep {
+            self.deeper(d);
         }
-        // St (Eq. 15) must leave σ² = 1/St² representable.
-        if let Some(st) = seal.strouhal(m)
-            && (st.is_nan() || st.abs() < ST_MIN)
-        {
-            return Err(refuse(
-                "St",
-                format!(
-                    " = omega R/(ND a_c) = {} is below {ST_MIN:e}: check [geometry] {} = {} m (and the frequency)",
-                    five_digits(st.abs()),
-                    if seal.is_stepped() { "tip_radii, whose mean" } else { "radius" },
-                    show(seal.radius())
-                ),
-            ));
-        }
-        if let Some(cells) = cells {
-            let nd = m.nodal_diameter();
-            let Some(speeds) = cells.land_speed().or((nd == 0).then_some(&[][..])) else {
+    }
+}
+
+impl Scan<'_> {
+    /// Checks `modes` in order: what they found, or the first refusal.
+    fn modes(&self, modes: &[&Mode]) -> Result<Found, UserError> {
+        let Scan { seal, source, gaps, a_c, h_min, .. } = *self;
+        let (positions, radii) = (&self.positions, &self.radii);
+        let cells = seal.geometry().honeycomb();
+        let mut found = Found::default();
+        for &m in modes {
+            // Every refusal below names the mode the same way.
+            // `about` is the check that refuses it (a sample is counted by it).
+            let refuse = |about: &str, why: String| {
+                UserError::new(format!(
+                    "{source}: mode ND {} at {} Hz: {about}{why}",
+                    m.nodal_diameter(),
+                    show(m.frequency())
+                ))
+                .about(format!("mode: {about}"))
+            };
+            let omega_max = seal.omegas(m.omega()).into_iter().fold(0.0, f64::max);
+            if omega_max.is_nan() || omega_max > OMEGA_MAX {
                 return Err(refuse(
+                    "frequency out of range",
+                    format!(
+                        ": it gives Omega = {} (discharge time x omega), above {} where fewer than six digits of W survive; this seal allows frequencies up to {} Hz",
+                        five_digits(omega_max),
+                        show(OMEGA_MAX),
+                        five_digits(frequency_limit(seal))
+                    ),
+                ));
+            }
+            if m.amplitude() < AMPLITUDE_MIN {
+                return Err(refuse(
+                    "amplitude",
+                    format!(
+                        " = {} is out of range: must be >= {AMPLITUDE_MIN:e} (W grows as the amplitude squared and would underflow to 0 J; the verdict and the damping ratio do not depend on the amplitude)",
+                        show(m.amplitude())
+                    ),
+                ));
+            }
+            // St (Eq. 15) must leave σ² = 1/St² representable.
+            if let Some(st) = seal.strouhal(m)
+                && (st.is_nan() || st.abs() < ST_MIN)
+            {
+                return Err(refuse(
+                    "St",
+                    format!(
+                        " = omega R/(ND a_c) = {} is below {ST_MIN:e}: check [geometry] {} = {} m (and the frequency)",
+                        five_digits(st.abs()),
+                        if seal.is_stepped() { "tip_radii, whose mean" } else { "radius" },
+                        show(seal.radius())
+                    ),
+                ));
+            }
+            if let Some(cells) = cells {
+                let nd = m.nodal_diameter();
+                let Some(speeds) = cells.land_speed().or((nd == 0).then_some(&[][..])) else {
+                    return Err(refuse(
                     "over honeycomb cells at ND != 0 the land's speed relative to the vibrating part",
                     " is needed, and [swirl] does not give it (a given swirl, or fins_on = \"interlocking\"): give [honeycomb] land_speed (m/s; 0 when the land is part of the vibrating part), or [swirl] rotor_speed with fins_on and vibrating (docs/theory.md §15)".into(),
                 ));
-            };
-            for (c, &d) in cells.depths().iter().enumerate() {
-                let u = speeds.get(c).copied().unwrap_or(0.0);
-                let kd = (m.omega() - f64::from(nd) * u / radii[c]).abs() * d / a_c;
-                if kd > crate::honeycomb::CELL_WAVE_WARN {
-                    match deep.iter_mut().find(|x| x.0 == c) {
-                        Some(x) if x.1 < kd => *x = (c, kd, nd, m.frequency()),
-                        Some(_) => {}
-                        None => deep.push((c, kd, nd, m.frequency())),
+                };
+                for (c, &d) in cells.depths().iter().enumerate() {
+                    let u = speeds.get(c).copied().unwrap_or(0.0);
+                    let kd = (m.omega() - f64::from(nd) * u / radii[c]).abs() * d / a_c;
+                    if kd > crate::honeycomb::CELL_WAVE_WARN {
+                        found.deeper((c, kd, nd, m.frequency()));
                     }
                 }
             }
-        }
-        let swing = gap_swing(m, &positions);
-        for (j, (&d, &gap)) in swing.iter().zip(gaps).enumerate() {
-            if d >= gap {
-                return Err(refuse(
-                    &format!("fin {} closes within the amplitude", j + 1),
-                    format!(" (gap change {} m >= gap {} m): reduce the amplitude", five_digits(d), five_digits(gap)),
-                ));
-            }
-        }
-        if let Shape::General(s) = m.shape() {
-            for (k, dz) in s.area_change().iter().enumerate().take(seal.cavities()) {
-                let (d, area) = (dz.norm() * m.amplitude(), seal.geometry().cavity_area(k));
-                if d >= area {
+            let swing = gap_swing(m, positions);
+            for (j, (&d, &gap)) in swing.iter().zip(gaps).enumerate() {
+                if d >= gap {
                     return Err(refuse(
-                        &format!("cavity {} collapses within the amplitude", k + 1),
+                        &format!("fin {} closes within the amplitude", j + 1),
                         format!(
-                            " (area change {} m^2/m >= cavity area L s = {} m^2/m): reduce the amplitude or check area_change",
+                            " (gap change {} m >= gap {} m): reduce the amplitude",
                             five_digits(d),
-                            five_digits(area)
+                            five_digits(gap)
                         ),
                     ));
                 }
             }
+            if let Shape::General(s) = m.shape() {
+                for (k, dz) in s.area_change().iter().enumerate().take(seal.cavities()) {
+                    let (d, area) = (dz.norm() * m.amplitude(), seal.geometry().cavity_area(k));
+                    if d >= area {
+                        return Err(refuse(
+                            &format!("cavity {} collapses within the amplitude", k + 1),
+                            format!(
+                                " (area change {} m^2/m >= cavity area L s = {} m^2/m): reduce the amplitude or check area_change",
+                                five_digits(d),
+                                five_digits(area)
+                            ),
+                        ));
+                    }
+                }
+            }
+            let eps = swing.windows(2).zip(gaps.windows(2)).map(|(d, g)| d[0] / g[0] + d[1] / g[1]).fold(0.0, f64::max)
+                / h_min;
+            if eps > EPSILON_WARN {
+                found.large_eps.push((m.nodal_diameter(), m.frequency(), eps));
+            }
+            if m.torsion_centre().is_some()
+                && let Some(eh) = seal.groups(m).and_then(|g| g.eh).filter(|e| e.abs() > EH_WARN)
+            {
+                found.large_eh.push((m.nodal_diameter(), m.frequency(), eh.abs()));
+            }
         }
-        let eps =
-            swing.windows(2).zip(gaps.windows(2)).map(|(d, g)| d[0] / g[0] + d[1] / g[1]).fold(0.0, f64::max) / h_min;
-        if eps > EPSILON_WARN {
-            large_eps.push((m.nodal_diameter(), m.frequency(), eps));
-        }
-        if m.torsion_centre().is_some()
-            && let Some(eh) = seal.groups(m).and_then(|g| g.eh).filter(|e| e.abs() > EH_WARN)
-        {
-            large_eh.push((m.nodal_diameter(), m.frequency(), eh.abs()));
-        }
+        Ok(found)
     }
-    per_kind_warnings(&mut w, &large_eps, &large_eh);
-    deep_cells_warnings(seal, &mut w, &deep);
-    swirl_warnings(seal, &mut w);
-    Ok(w)
 }
 
 /// The cells deeper than the wavelength allows (docs/theory.md §15): per
@@ -300,7 +373,50 @@ fn swirl_warnings(seal: &Labyrinth, w: &mut Vec<String>) {
 
 #[cfg(test)]
 mod tests {
-    use super::five_digits;
+    use super::{Found, five_digits};
+
+    /// The findings of chunks joined in order are those of one pass: the
+    /// deep cells' order of first warning, each cavity's largest k d at the
+    /// first mode that reaches it (ties keep the earlier), the modes' order.
+    #[test]
+    fn chunks_joined_in_order_find_what_one_pass_finds() {
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        // (cavity, k d, ND, Hz): five cavities, k d on a coarse grid so
+        // that maxima tie.
+        let deep: Vec<(usize, f64, i32, f64)> =
+            (0..400).map(|i| ((next() % 5) as usize, (next() % 7) as f64, i, 100.0 + i as f64)).collect();
+        let eps: Vec<(i32, f64, f64)> = (0..400).map(|i| (i, 1.0, (next() % 9) as f64)).collect();
+        let mut one = Found::default();
+        for (d, e) in deep.iter().zip(&eps) {
+            one.deeper(*d);
+            one.large_eps.push(*e);
+        }
+        for cuts in [vec![0, 400], vec![0, 1, 400], vec![0, 133, 134, 290, 400], vec![0, 100, 200, 300, 400]] {
+            let mut all = Found::default();
+            for w in cuts.windows(2) {
+                let mut chunk = Found::default();
+                for i in w[0]..w[1] {
+                    chunk.deeper(deep[i]);
+                    chunk.large_eps.push(eps[i]);
+                }
+                all.join(chunk);
+            }
+            assert_eq!(all.deep, one.deep, "{cuts:?}");
+            assert_eq!(all.large_eps, one.large_eps, "{cuts:?}");
+        }
+        // Each cavity warns once, at its largest k d, first reached.
+        for (c, kd, nd, _) in &one.deep {
+            let best = deep.iter().filter(|d| d.0 == *c).fold(0.0f64, |m, d| m.max(d.1));
+            let first = deep.iter().find(|d| d.0 == *c && d.1 == best).unwrap();
+            assert_eq!((*kd, *nd), (best, first.2));
+        }
+    }
 
     /// Derived numbers read as an engineer writes them: five significant
     /// digits, plain where that is short, trailing zeros dropped.

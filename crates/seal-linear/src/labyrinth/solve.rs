@@ -89,9 +89,19 @@ impl Labyrinth {
         ws.doppler.clear();
         // The same shift for the land's frequency (§15): 1 − ND U_land,k/(ω R̄_k).
         let shifted = |c: usize, u: f64| 1.0 - nd * u / (w * geo.radius() * self.radius_ratio(c));
-        ws.doppler.extend(swirl.iter().enumerate().map(|(c, &u)| shifted(c, u)));
+        if swirl.iter().all(|&u| u == 0.0) {
+            // 1 − (±0) is exactly 1: no division per cavity.
+            ws.doppler.resize(nc, 1.0);
+        } else {
+            ws.doppler.extend(swirl.iter().enumerate().map(|(c, &u)| shifted(c, u)));
+        }
         ws.sigma.clear();
-        ws.sigma.extend((0..nc).map(|c| sigma / self.radius_ratio(c)));
+        if geo.is_straight() {
+            // R̄_k/R is exactly 1 and σ/1 exactly σ.
+            ws.sigma.resize(nc, sigma);
+        } else {
+            ws.sigma.extend((0..nc).map(|c| sigma / self.radius_ratio(c)));
+        }
         // The cells' storage at the frequency the land sees (§15):
         // Ω_k (1 − ND U_land,k/(ω R̄_k)) (γ/n) φ_k.
         ws.cells.clear();

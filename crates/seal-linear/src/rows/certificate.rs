@@ -211,14 +211,8 @@ fn eliminate_as<const EXIT: bool, const EXCH: bool>(
         store.y.push(s.y);
         store.z.push(s.z);
     })?;
-    back_substitute(store, x);
-    // The largest P or Rh and the largest V of x̂ (|·|₁), and whether
-    // every value is finite.
-    let (mut x_pr, mut x_v, mut finite) = (0.0f64, 0.0f64, true);
-    for xc in x.iter() {
-        finite &= xc.iter().all(|z| z.re.is_finite() && z.im.is_finite());
-        x_pr = x_pr.max(abs1(xc[0])).max(abs1(xc[1]));
-        x_v = x_v.max(abs1(xc[2]));
-    }
-    finite.then(|| norms.a_posteriori(x_pr, x_v))
+    // The largest P or Rh and the largest V of x̂ (|·|₁); a value that is
+    // not finite makes them so.
+    let [x_pr, x_v] = back_substitute(store, x);
+    (x_pr.is_finite() && x_v.is_finite()).then(|| norms.a_posteriori(x_pr, x_v))
 }
