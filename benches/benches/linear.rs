@@ -85,6 +85,11 @@ fn multi_fin(c: &mut Criterion) {
         g.bench_function(criterion::BenchmarkId::new("summary", n), |b| {
             b.iter(|| seal.summary_in(&mut ws, black_box(&mode), Barotropy::HigherOrder, Options::default()).unwrap())
         });
+        // The full solve's one-per-mode numbers without the per-cavity lists
+        // (what a `run --csv` row takes; issue 40: within 1.5x of the summary).
+        g.bench_function(criterion::BenchmarkId::new("scalars", n), |b| {
+            b.iter(|| seal.scalars_in(&mut ws, black_box(&mode), Barotropy::HigherOrder, Options::default()).unwrap())
+        });
     }
     g.finish();
 }

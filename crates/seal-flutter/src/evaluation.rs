@@ -199,8 +199,9 @@ const SCALARS_CHUNK: usize = 2048;
 /// `barotropy`: the full solve's, bit for bit, without its per-cavity
 /// lists ([`seal_linear::Labyrinth::scalars_in`]), what the `--csv` table
 /// prints. The modes are solved in chunks (eight per thread, at most
-/// [`SCALARS_CHUNK`] modes each) on the rayon pool, one workspace per
-/// chunk; each mode's numbers are the same whichever thread solves it.
+/// [`SCALARS_CHUNK`] modes each) on the rayon pool, a workspace reused
+/// within each of the pool's jobs; each mode's numbers are the same
+/// whichever thread solves it.
 /// Returned chunk by chunk in the case's order.
 ///
 /// # Errors
@@ -217,13 +218,12 @@ pub(crate) fn scalars_mapped<T: Send>(
     let per = (modes.len() / (8 * rayon::current_num_threads().max(1))).clamp(1, SCALARS_CHUNK);
     let chunks: Vec<Result<Vec<T>, UserError>> = modes
         .par_chunks(per)
-        .map(|modes| {
-            let mut ws = seal_linear::MultiWorkspace::new();
+        .map_init(seal_linear::MultiWorkspace::new, |ws, modes| {
             modes
                 .iter()
                 .map(|cm| {
                     let m = cm.mode();
-                    let s = case.seal().scalars_in(&mut ws, m, barotropy, case.options());
+                    let s = case.seal().scalars_in(ws, m, barotropy, case.options());
                     s.map(|s| f(&s)).map_err(|e| mode_error(case, m, e))
                 })
                 .collect()

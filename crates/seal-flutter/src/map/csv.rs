@@ -71,22 +71,40 @@ pub(super) fn put_ryu_spelling(buf: &mut [u8], at: usize, s: &[u8]) -> usize {
 pub(super) fn copy_short(buf: &mut [u8], at: usize, s: &[u8]) -> usize {
     let n = s.len();
     let d = &mut buf[at..at + n];
+    // Both words are read before either is written, as whole integers:
+    // left as two slice copies, the compiler may merge them back into one
+    // variable-length copy (a memcpy call per cell).
     match n {
         16..=32 => {
-            d[..16].copy_from_slice(&s[..16]);
-            d[n - 16..].copy_from_slice(&s[n - 16..]);
+            let (a, b) = (word::<16>(&s[..16]), word::<16>(&s[n - 16..]));
+            d[..16].copy_from_slice(&a);
+            d[n - 16..].copy_from_slice(&b);
         }
         8..=15 => {
-            d[..8].copy_from_slice(&s[..8]);
-            d[n - 8..].copy_from_slice(&s[n - 8..]);
+            let (a, b) = (u64::from_ne_bytes(word(&s[..8])), u64::from_ne_bytes(word(&s[n - 8..])));
+            d[..8].copy_from_slice(&a.to_ne_bytes());
+            d[n - 8..].copy_from_slice(&b.to_ne_bytes());
         }
         4..=7 => {
-            d[..4].copy_from_slice(&s[..4]);
-            d[n - 4..].copy_from_slice(&s[n - 4..]);
+            let (a, b) = (u32::from_ne_bytes(word(&s[..4])), u32::from_ne_bytes(word(&s[n - 4..])));
+            d[..4].copy_from_slice(&a.to_ne_bytes());
+            d[n - 4..].copy_from_slice(&b.to_ne_bytes());
         }
-        _ => d.copy_from_slice(s),
+        _ => {
+            for (t, &c) in d.iter_mut().zip(s) {
+                *t = c;
+            }
+        }
     }
     at + n
+}
+
+/// The first `N` bytes of `s` (which has at least `N`).
+#[inline(always)]
+fn word<const N: usize>(s: &[u8]) -> [u8; N] {
+    let mut w = [0; N];
+    w.copy_from_slice(&s[..N]);
+    w
 }
 
 /// The text of a run of rows in [`stream_rows`] (each `row` call appends
