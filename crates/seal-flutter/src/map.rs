@@ -233,18 +233,8 @@ mod tests {
     fn float_text_is_ryu_byte_for_byte() {
         // Random bit patterns (every exponent, subnormals), decimal grids,
         // and the values where the spellings part: positive exponents.
-        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
-        let mut values: Vec<f64> = (0..1_000_000)
-            .map(|i| {
-                x ^= x << 13;
-                x ^= x >> 7;
-                x ^= x << 17;
-                match i % 3 {
-                    0 => f64::from_bits(x),
-                    1 => (x as f64 / u64::MAX as f64 - 0.5) * 10f64.powi((x >> 58) as i32 - 30),
-                    _ => ((x % 2_000_001) as f64 - 1e6) * 1e-3,
-                }
-            })
+        let mut values: Vec<f64> = crate::output::test_floats(0x9E37_79B9_7F4A_7C15, 1_000_000)
+            .into_iter()
             .filter(|v| v.is_finite())
             .collect();
         values.extend([

@@ -462,6 +462,26 @@ impl Write for Writeback {
     }
 }
 
+/// `n` test values from the xorshift generator seeded with `seed`, in
+/// turn: random bit patterns (every exponent, subnormals, NaN and
+/// infinities), values of random sign and decade, and a decimal grid.
+#[cfg(test)]
+pub(crate) fn test_floats(seed: u64, n: usize) -> Vec<f64> {
+    let mut x = seed;
+    (0..n)
+        .map(|i| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            match i % 3 {
+                0 => f64::from_bits(x),
+                1 => (x as f64 / u64::MAX as f64 - 0.5) * 10f64.powi((x >> 58) as i32 - 30),
+                _ => ((x % 2_000_001) as f64 - 1e6) * 1e-3,
+            }
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -487,19 +507,8 @@ mod tests {
         // Random bit patterns (every exponent, subnormals), values of every
         // decade, decimal grids, and the places where Żmij's spelling
         // changes (plain below 1e16 and from 1e-5, exponents beyond).
-        let mut x: u64 = 0x2545_F491_4F6C_DD1D;
-        let mut values: Vec<f64> = (0..300_000)
-            .map(|i| {
-                x ^= x << 13;
-                x ^= x >> 7;
-                x ^= x << 17;
-                match i % 3 {
-                    0 => f64::from_bits(x),
-                    1 => (x as f64 / u64::MAX as f64 - 0.5) * 10f64.powi((x >> 58) as i32 - 30),
-                    _ => ((x % 2_000_001) as f64 - 1e6) * 1e-3,
-                }
-            })
-            .collect();
+        let mut values = super::test_floats(0x2545_F491_4F6C_DD1D, 300_000);
+        let mut x: u64 = 0x5851_F42D_4C95_7F2D;
         for e in -325..=309 {
             for m in [1.0, 1.5, 9.999999999999999, 2.45, 100.5, 7.0e-1] {
                 values.extend([m * 10f64.powi(e), -m * 10f64.powi(e)]);
