@@ -385,6 +385,12 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
     ),
     (
         "docs/theory.md",
+        "holds it to 1e-12 like any other",
+        "crates/seal-linear/src/rows/tests.rs",
+        "the_full_solve_is_certified_at_a_high_nd",
+    ),
+    (
+        "docs/theory.md",
         "2.2361 < St < 1833.8 at",
         "crates/seal-analytic/tests/claims.rs",
         "implicit_critical_st_finds_the_far_root_of_a_small_k",
