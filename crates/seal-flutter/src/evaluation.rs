@@ -191,8 +191,7 @@ fn summaries_of(
         .map(move |m| case.seal().summary_in(&mut ws, m, barotropy, case.options()).map_err(|e| mode_error(case, m, e)))
 }
 
-/// The most modes per task of [`scalars_mapped`]: each is solved in one
-/// workspace.
+/// The most modes per task of [`scalars_mapped`].
 const SCALARS_CHUNK: usize = 2048;
 
 /// `f` of the one-per-mode numbers of the modes `range` of `case` with
@@ -201,8 +200,8 @@ const SCALARS_CHUNK: usize = 2048;
 /// prints. The modes are solved in chunks (eight per thread, at most
 /// [`SCALARS_CHUNK`] modes each) on the rayon pool, a workspace reused
 /// within each of the pool's jobs; each mode's numbers are the same
-/// whichever thread solves it.
-/// Returned chunk by chunk in the case's order.
+/// whichever thread solves it. Returned chunk by chunk in the case's
+/// order.
 ///
 /// # Errors
 /// The one-line [`UserError`] of the first mode, in the case's order,

@@ -292,8 +292,8 @@ pub fn to_csv(run: &RunResult) -> String {
     for r in &run.modes {
         csv_line(&mut out, r.nd, r.frequency, r.structural_damping, &CsvNumbers::of_row(r));
     }
-    // Every byte is ASCII.
-    String::from_utf8(out).unwrap_or_default()
+    // Every byte is ASCII: the conversion copies nothing.
+    String::from_utf8(out).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
 }
 
 /// The per-ND chart of `run --svg` and the report, the aero-damping chart
