@@ -173,14 +173,17 @@ pub struct ModeSummary {
 }
 
 impl ModeSummary {
-    /// The summary of a full solve (not certified: its residual measured).
-    pub(super) fn of(
-        work_per_cycle: f64,
-        work_scale: f64,
-        verdict: Verdict,
-        damping_ratio: Option<f64>,
-        residual: f64,
-    ) -> Self {
-        ModeSummary { work_per_cycle, work_scale, verdict, damping_ratio, backward_error: residual, certified: false }
+    /// The summary of a full solve (or of the two-fin closed form): not
+    /// certified by the summary's own bound, with the full solve's
+    /// backward error.
+    pub(super) fn of(s: &ModeScalars) -> Self {
+        ModeSummary {
+            work_per_cycle: s.work_per_cycle,
+            work_scale: s.work_scale,
+            verdict: s.verdict,
+            damping_ratio: s.damping_ratio,
+            backward_error: s.residual,
+            certified: false,
+        }
     }
 }

@@ -203,9 +203,7 @@ impl Labyrinth {
             self.check_land_speed(mode)?;
             return seal.evaluate(mode, barotropy, options).map(|r| ModeScalars::from_two_fin(&r));
         }
-        self.prepare(&mut ws.inputs, mode, &self.swirl)?;
-        let rows = self.rows(&ws.inputs, barotropy, options);
-        let residual = crate::rows::solve(&rows, &mut ws.store, &mut ws.x)?;
+        let residual = self.block_solve(ws, mode, barotropy, options, &self.swirl)?;
         let (work_unit, scale_unit) = self.work_units(mode, &ws.x, |_| {});
         let t = self.totals(mode, work_unit, scale_unit)?;
         Ok(ModeScalars {
@@ -226,9 +224,11 @@ impl Labyrinth {
     /// module's `summarize`): the elimination forward only, with W's sum
     /// folded into it and a certificate of backward stability accumulated
     /// on the way (the growth of the elimination, O(1) per cavity). Where
-    /// the certificate fails it takes [`Labyrinth::evaluate_in`] with its
-    /// measured residual, so the answer is always one [`crate::RESIDUAL_TOL`]
-    /// vouches for. Equal to [`Labyrinth::evaluate_in`]'s W to rounding.
+    /// the certificate fails it takes the full solve
+    /// ([`Labyrinth::scalars_in`], nothing allocated) with its own bound or
+    /// measured residual, so the answer is always one
+    /// [`crate::RESIDUAL_TOL`] vouches for. Equal to
+    /// [`Labyrinth::evaluate_in`]'s W to rounding.
     ///
     /// # Errors
     /// As [`Labyrinth::evaluate_in`].
@@ -239,17 +239,9 @@ impl Labyrinth {
         barotropy: Barotropy,
         options: Options,
     ) -> Result<ModeSummary, LinearError> {
-        if let Some(seal) = self.closed_form() {
+        if self.closed_form().is_some() {
             // Two fins: the 3×3 closed-form solve is O(1) already.
-            self.check_land_speed(mode)?;
-            let r = seal.evaluate(mode, barotropy, options)?;
-            return Ok(ModeSummary::of(
-                r.work_per_cycle,
-                r.work_scale,
-                r.verdict,
-                r.damping_ratio,
-                r.response.residual,
-            ));
+            return self.scalars_in(ws, mode, barotropy, options).map(|s| ModeSummary::of(&s));
         }
         self.prepare(&mut ws.inputs, mode, &self.swirl)?;
         let rows = self.rows(&ws.inputs, barotropy, options);
@@ -272,8 +264,22 @@ impl Labyrinth {
                 certified: true,
             });
         }
-        let r = self.evaluate_swirl_in(ws, mode, barotropy, options, &self.swirl)?;
-        Ok(ModeSummary::of(r.work_per_cycle, r.work_scale, r.verdict, r.damping_ratio, r.residual))
+        self.scalars_in(ws, mode, barotropy, options).map(|s| ModeSummary::of(&s))
+    }
+
+    /// The block solve of `mode`'s rows with the cavities swirling at
+    /// `swirl`, the solution left in `ws`; returns its backward error.
+    fn block_solve(
+        &self,
+        ws: &mut MultiWorkspace,
+        mode: &Mode,
+        barotropy: Barotropy,
+        options: Options,
+        swirl: &[f64],
+    ) -> Result<f64, LinearError> {
+        self.prepare(&mut ws.inputs, mode, swirl)?;
+        let rows = self.rows(&ws.inputs, barotropy, options);
+        crate::rows::solve(&rows, &mut ws.store, &mut ws.x)
     }
 
     /// The block solve of `mode` (whatever N: no two-fin fast path) with the
@@ -287,9 +293,7 @@ impl Labyrinth {
         options: Options,
         swirl: &[f64],
     ) -> Result<LabyrinthResult, LinearError> {
-        self.prepare(&mut ws.inputs, mode, swirl)?;
-        let rows = self.rows(&ws.inputs, barotropy, options);
-        let residual = crate::rows::solve(&rows, &mut ws.store, &mut ws.x)?;
+        let residual = self.block_solve(ws, mode, barotropy, options, swirl)?;
         self.result(&ws.inputs, mode, barotropy, &ws.x, residual)
     }
 
