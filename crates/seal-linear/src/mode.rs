@@ -202,6 +202,33 @@ impl Mode {
         }
     }
 
+    /// Whether `other` has this mode's shape bit for bit: the same torsion
+    /// centre (−0 is not +0), or the same gap and area changes. What a run
+    /// of modes that share their shape forms once (the forcing of
+    /// [`crate::Labyrinth::scalars_each`]).
+    ///
+    /// # Examples
+    /// ```
+    /// let m = seal_linear::Mode::new(2450.0, 3, 3.95e-3, 1e-3, None).unwrap();
+    /// assert!(m.same_shape(&m.with_nodal_diameter(4)));
+    /// assert!(!m.same_shape(&m.with_torsion_centre(4e-3).unwrap()));
+    /// let (plus, minus) = (m.with_torsion_centre(0.0).unwrap(), m.with_torsion_centre(-0.0).unwrap());
+    /// assert!(plus.shape() == minus.shape() && !plus.same_shape(&minus));
+    /// ```
+    pub fn same_shape(&self, other: &Mode) -> bool {
+        let same = |a: &[c64], b: &[c64]| {
+            a.len() == b.len()
+                && a.iter().zip(b).all(|(x, y)| x.re.to_bits() == y.re.to_bits() && x.im.to_bits() == y.im.to_bits())
+        };
+        match (&self.shape, &other.shape) {
+            (Shape::Torsion { centre: a }, Shape::Torsion { centre: b }) => a.to_bits() == b.to_bits(),
+            (Shape::General(a), Shape::General(b)) => {
+                same(a.gap_change(), b.gap_change()) && same(a.area_change(), b.area_change())
+            }
+            _ => false,
+        }
+    }
+
     /// The modal amplitude (Δθ in rad for torsion, Δq for a general shape).
     pub fn amplitude(&self) -> f64 {
         self.amplitude

@@ -162,3 +162,72 @@ fn the_labyrinth_takes_the_summary_for_n_fins_and_the_solve_for_two() {
     let sum = multi.summary_in(&mut ws, &mode, Barotropy::HigherOrder, Options::default()).unwrap();
     assert!(sum.certified && (sum.work_per_cycle - full.work_per_cycle).abs() <= 1e-12 * full.work_scale);
 }
+
+/// A run of modes solved in turn ([`Labyrinth::scalars_each`]) gives each
+/// mode's [`Labyrinth::scalars_in`] bit for bit, and the same errors,
+/// whether a mode shares the frequency, the shape, both or neither with
+/// the one before it, and after a mode that fails.
+#[test]
+fn a_run_of_modes_gives_each_modes_own_numbers() {
+    let (b, o) = (Barotropy::HigherOrder, Options { exit_temperature: true, throughflow_momentum: true });
+    let torsion = |f: f64, nd: i32, r: f64| Mode::new(f, nd, r, 1e-4, Some(0.05)).unwrap();
+    // One frequency and centre over many NDs, then each input changed
+    // alone, a centre of −0 after +0 (forced with the same bits only), and
+    // back.
+    let mut modes: Vec<Mode> = (-3..40).map(|nd| torsion(2450.0, nd, 3.95e-3)).collect();
+    modes.extend([
+        torsion(2450.0, 5, -0.02),
+        torsion(800.0, 5, -0.02),
+        torsion(800.0, 6, 3.95e-3),
+        torsion(2450.0, 6, 0.0),
+        torsion(2450.0, 7, -0.0),
+        torsion(2450.0, 8, 0.0),
+        torsion(2450.0, 9, 3.95e-3),
+    ]);
+    let swirling = seal(6, |j| 1e-4 * (1.0 + 0.1 * j as f64)).with_swirl(vec![40.0, -30.0, 80.0, 0.0, 120.0]).unwrap();
+    let radii: Vec<f64> = (0..5).map(|j| 0.12 + 0.002 * j as f64).collect();
+    let geo = MultiGeometry::stepped(radii, 7.9e-3, vec![5e-3; 4], vec![1e-4; 5], Land::Outside, None).unwrap();
+    let stepped = Labyrinth::new(gas(), OperatingPoint::new(4e5, 300.0, 1e5).unwrap(), geo).unwrap();
+    let shape = stepped.geometry().rigid_shape(&Motion::rotation_about(-0.0158, 0.10)).unwrap();
+    let other = stepped.geometry().rigid_shape(&Motion::rotation_about(-0.0100, 0.10)).unwrap();
+    let mut general: Vec<Mode> =
+        (0..12).map(|nd| Mode::general(2450.0, nd, shape.clone(), 1e-4, None).unwrap()).collect();
+    general.push(Mode::general(2450.0, 3, other, 1e-4, None).unwrap());
+    general.push(Mode::general(2450.0, 4, shape.clone(), 1e-4, None).unwrap());
+    // A torsion about a centre whose radius the stepped seal needs fails
+    // in the middle of the run; the modes after it still solve.
+    general.insert(5, torsion(2450.0, 2, 3.95e-3));
+    // Cells whose land speed is not known solve at ND 0 only: a run that
+    // starts with a failure, of the frequency and shape that follow.
+    let cells = Honeycomb::new(vec![3e-3; 4], 0.88, CellProcess::Isentropic, None).unwrap();
+    let celled = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3; 4], vec![1e-4; 5]).unwrap().with_honeycomb(cells).unwrap();
+    let celled = Labyrinth::new(gas(), OperatingPoint::new(4e5, 300.0, 1e5).unwrap(), celled).unwrap();
+    let alternating: Vec<Mode> = [1, 0, 2, 0, 0, -1, 0].map(|nd| torsion(2450.0, nd, 3.95e-3)).to_vec();
+    let cases: [(&Labyrinth, &[Mode], usize); 5] = [
+        (&seal(11, |_| 1e-4), &modes, 0),
+        (&swirling, &modes, 0),
+        (&stepped, &general, 1),
+        (&seal(2, |_| 1e-4), &modes, 0),
+        (&celled, &alternating, 3),
+    ];
+    for (s, modes, failing) in cases {
+        let mut ws = MultiWorkspace::new();
+        let run: Vec<_> = s.scalars_each(&mut ws, modes, b, o).collect();
+        assert_eq!(run.len(), modes.len());
+        for (m, got) in modes.iter().zip(&run) {
+            let alone = s.scalars_in(&mut MultiWorkspace::new(), m, b, o);
+            let tag = format!("N = {} ND {} {:?}", s.fins(), m.nodal_diameter(), m.shape());
+            match (got, &alone) {
+                (Ok(g), Ok(a)) => {
+                    assert_eq!(g, a, "{tag}");
+                    assert_eq!(g.work_per_cycle.to_bits(), a.work_per_cycle.to_bits(), "{tag}");
+                    assert_eq!(g.residual.to_bits(), a.residual.to_bits(), "{tag}");
+                }
+                (Err(g), Err(a)) => assert_eq!(g.to_string(), a.to_string(), "{tag}"),
+                _ => panic!("{tag}: {got:?} alone {alone:?}"),
+            }
+        }
+        // The stepped seal's torsion fails, and the cells' modes at ND ≠ 0.
+        assert_eq!(run.iter().filter(|r| r.is_err()).count(), failing);
+    }
+}

@@ -36,6 +36,28 @@ struct Inputs {
     cells: Vec<f64>,
 }
 
+/// Which of a mode's inputs are those of the mode solved just before it
+/// in the same workspace on the same labyrinth, and are not formed again
+/// ([`Labyrinth::scalars_each`]): the cavities' Ω_k where the frequency
+/// is the same bits, the forcing ã_j and F_v,k where the shape is.
+#[derive(Debug, Clone, Copy, Default)]
+struct Reuse {
+    omega: bool,
+    forcing: bool,
+}
+
+impl Reuse {
+    /// Everything formed afresh: any solve that is not one of a run.
+    const NONE: Reuse = Reuse { omega: false, forcing: false };
+
+    /// What `mode` shares with `before`, the mode solved just before it:
+    /// bit for bit (a torsion centre of −0 is not one of +0), so that the
+    /// inputs kept are the ones `mode` would form.
+    fn between(before: &Mode, mode: &Mode) -> Reuse {
+        Reuse { omega: before.frequency().to_bits() == mode.frequency().to_bits(), forcing: before.same_shape(mode) }
+    }
+}
+
 impl MultiWorkspace {
     /// An empty workspace; it grows to the first system it solves.
     pub fn new() -> Self {
@@ -76,15 +98,19 @@ impl Labyrinth {
 
     /// Fills the per-fin and per-cavity inputs of `mode` with the cavities
     /// swirling at `swirl` (m/s, one per cavity); σ_k = σ R/R̄_k per cavity
-    /// from σ at the reference radius R (docs/theory.md §14).
-    fn prepare(&self, ws: &mut Inputs, mode: &Mode, swirl: &[f64]) -> Result<(), LinearError> {
+    /// from σ at the reference radius R (docs/theory.md §14). What `reuse`
+    /// says is the mode before's is kept as it is: those inputs are a
+    /// function of the frequency, or of the shape, alone.
+    fn prepare(&self, ws: &mut Inputs, mode: &Mode, swirl: &[f64], reuse: Reuse) -> Result<(), LinearError> {
         let geo = &self.geometry;
         let nc = geo.cavities();
         let w = mode.omega();
         let nd = f64::from(mode.nodal_diameter());
         let sigma = self.sigma(mode);
-        ws.omega.clear();
-        ws.omega.extend((0..nc).map(|c| self.omega_of(c, w)));
+        if !reuse.omega {
+            ws.omega.clear();
+            ws.omega.extend((0..nc).map(|c| self.omega_of(c, w)));
+        }
         // The Doppler ratio ω_f,k/ω = 1 − ND U_k/(ω R̄_k) and σ_k (§9, §14).
         ws.doppler.clear();
         // The same shift for the land's frequency (§15): 1 − ND U_land,k/(ω R̄_k).
@@ -112,25 +138,29 @@ impl Labyrinth {
                 (0..nc).map(|c| ws.omega[c] * shifted(c, speeds.map_or(0.0, |s| s[c])) * factor * geo.cell_ratio(c)),
             );
         }
-        ws.a.clear();
-        ws.fv.clear();
-        match mode.shape() {
-            Shape::Torsion { centre } if geo.rotation_needs_centre_radius() => {
-                return Err(ParamError {
-                    name: "torsion_centre",
-                    value: *centre,
-                    range: "a rigid motion with the centre's radius for a stepped seal or a fin facing a riser (MultiGeometry::rigid_shape): its gap changes depend on r_c",
+        // The forcing of a shape the mode before had (and passed the
+        // checks below with) is the same.
+        if !reuse.forcing {
+            ws.a.clear();
+            ws.fv.clear();
+            match mode.shape() {
+                Shape::Torsion { centre } if geo.rotation_needs_centre_radius() => {
+                    return Err(ParamError {
+                        name: "torsion_centre",
+                        value: *centre,
+                        range: "a rigid motion with the centre's radius for a stepped seal or a fin facing a riser (MultiGeometry::rigid_shape): its gap changes depend on r_c",
+                    }
+                    .into());
                 }
-                .into());
-            }
-            Shape::Torsion { centre: r } => {
-                ws.a.extend((1..=geo.fins()).map(|j| c64::new((r - geo.fin_position(j)) / geo.gaps()[j - 1], 0.0)));
-                ws.fv.extend((1..=nc).map(|k| c64::new((r - geo.cavity_midpoint(k)) / geo.heights()[k - 1], 0.0)));
-            }
-            Shape::General(shape) => {
-                check::count("gap_change", shape.gap_change().len(), geo.fins(), "one value per fin of the seal")?;
-                ws.a.extend(shape.gap_change().iter().zip(geo.gaps()).map(|(d, h)| d / h));
-                ws.fv.extend(shape.area_change().iter().zip(geo.heights()).map(|(d, s)| d / (s * geo.pitch())));
+                Shape::Torsion { centre: r } => {
+                    ws.a.extend((1..=geo.fins()).map(|j| c64::new((r - geo.fin_position(j)) / geo.gaps()[j - 1], 0.0)));
+                    ws.fv.extend((1..=nc).map(|k| c64::new((r - geo.cavity_midpoint(k)) / geo.heights()[k - 1], 0.0)));
+                }
+                Shape::General(shape) => {
+                    check::count("gap_change", shape.gap_change().len(), geo.fins(), "one value per fin of the seal")?;
+                    ws.a.extend(shape.gap_change().iter().zip(geo.gaps()).map(|(d, h)| d / h));
+                    ws.fv.extend(shape.area_change().iter().zip(geo.heights()).map(|(d, s)| d / (s * geo.pitch())));
+                }
             }
         }
         Ok(())
@@ -188,7 +218,7 @@ impl Labyrinth {
     /// The numbers of [`Labyrinth::evaluate_in`] that are one per mode, bit
     /// for bit, by the same solve, without the per-cavity lists: nothing is
     /// allocated once the workspace has grown. What a table of many modes
-    /// reads (`run --csv`).
+    /// reads (`run --csv`, through [`Labyrinth::scalars_each`]).
     ///
     /// # Errors
     /// As [`Labyrinth::evaluate_in`].
@@ -199,11 +229,47 @@ impl Labyrinth {
         barotropy: Barotropy,
         options: Options,
     ) -> Result<ModeScalars, LinearError> {
+        self.scalars_reusing(ws, mode, barotropy, options, Reuse::NONE)
+    }
+
+    /// [`Labyrinth::scalars_in`] of each of `modes` in turn in `ws`: the
+    /// same numbers and errors, bit for bit, with what depends on the
+    /// frequency alone (each cavity's Ω_k, Eq. 14) or on the shape alone
+    /// (the forcing ã_j and F_v,k) formed once for a run of modes that
+    /// share it, as an ND list of one frequency and one torsion centre
+    /// does: a fifth of the solve of a ten-cavity mode.
+    pub fn scalars_each<'a>(
+        &'a self,
+        ws: &'a mut MultiWorkspace,
+        modes: impl IntoIterator<Item = &'a Mode> + 'a,
+        barotropy: Barotropy,
+        options: Options,
+    ) -> impl Iterator<Item = Result<ModeScalars, LinearError>> + 'a {
+        // The mode solved just before, while its inputs are whole in `ws`
+        // (a failed solve may have left them half formed).
+        let mut before: Option<&'a Mode> = None;
+        modes.into_iter().map(move |mode| {
+            let reuse = before.map_or(Reuse::NONE, |b| Reuse::between(b, mode));
+            let s = self.scalars_reusing(ws, mode, barotropy, options, reuse);
+            before = s.is_ok().then_some(mode);
+            s
+        })
+    }
+
+    /// [`Labyrinth::scalars_in`], keeping the inputs `reuse` names.
+    fn scalars_reusing(
+        &self,
+        ws: &mut MultiWorkspace,
+        mode: &Mode,
+        barotropy: Barotropy,
+        options: Options,
+        reuse: Reuse,
+    ) -> Result<ModeScalars, LinearError> {
         if let Some(seal) = self.closed_form() {
             self.check_land_speed(mode)?;
             return seal.evaluate(mode, barotropy, options).map(|r| ModeScalars::from_two_fin(&r));
         }
-        let residual = self.block_solve(ws, mode, barotropy, options, &self.swirl)?;
+        let residual = self.block_solve(ws, mode, barotropy, options, &self.swirl, reuse)?;
         let (work_unit, scale_unit) = self.work_units(mode, &ws.x, |_| {});
         let t = self.totals(mode, work_unit, scale_unit)?;
         Ok(ModeScalars {
@@ -243,7 +309,7 @@ impl Labyrinth {
             // Two fins: the 3×3 closed-form solve is O(1) already.
             return self.scalars_in(ws, mode, barotropy, options).map(|s| ModeSummary::of(&s));
         }
-        self.prepare(&mut ws.inputs, mode, &self.swirl)?;
+        self.prepare(&mut ws.inputs, mode, &self.swirl, Reuse::NONE)?;
         let rows = self.rows(&ws.inputs, barotropy, options);
         // W_k = 2π² R̄_k p_k Im(P_k conj δA_k) with δA_k = s_k L F_v,k (the
         // volume forcing the rows were given): Im(c_k P_k), c_k = w_k conj F_v,k,
@@ -268,7 +334,8 @@ impl Labyrinth {
     }
 
     /// The block solve of `mode`'s rows with the cavities swirling at
-    /// `swirl`, the solution left in `ws`; returns its backward error.
+    /// `swirl`, the solution left in `ws` (its inputs kept as `reuse`
+    /// says); returns its backward error.
     fn block_solve(
         &self,
         ws: &mut MultiWorkspace,
@@ -276,8 +343,9 @@ impl Labyrinth {
         barotropy: Barotropy,
         options: Options,
         swirl: &[f64],
+        reuse: Reuse,
     ) -> Result<f64, LinearError> {
-        self.prepare(&mut ws.inputs, mode, swirl)?;
+        self.prepare(&mut ws.inputs, mode, swirl, reuse)?;
         let rows = self.rows(&ws.inputs, barotropy, options);
         crate::rows::solve(&rows, &mut ws.store, &mut ws.x)
     }
@@ -293,7 +361,7 @@ impl Labyrinth {
         options: Options,
         swirl: &[f64],
     ) -> Result<LabyrinthResult, LinearError> {
-        let residual = self.block_solve(ws, mode, barotropy, options, swirl)?;
+        let residual = self.block_solve(ws, mode, barotropy, options, swirl, Reuse::NONE)?;
         self.result(&ws.inputs, mode, barotropy, &ws.x, residual)
     }
 
@@ -309,7 +377,7 @@ impl Labyrinth {
         options: Options,
     ) -> Result<LabyrinthResult, LinearError> {
         let mut inputs = Inputs::default();
-        self.prepare(&mut inputs, mode, &self.swirl)?;
+        self.prepare(&mut inputs, mode, &self.swirl, Reuse::NONE)?;
         let (x, residual) = crate::rows::solve_dense(&self.rows(&inputs, barotropy, options))?;
         self.result(&inputs, mode, barotropy, &x, residual)
     }
