@@ -199,7 +199,9 @@ const SCALARS_CHUNK: usize = 2048;
 /// lists ([`seal_linear::Labyrinth::scalars_in`]), what the `--csv` table
 /// prints. The modes are solved in chunks (eight per thread, at most
 /// [`SCALARS_CHUNK`] modes each) on the rayon pool, a workspace reused
-/// within each of the pool's jobs; each mode's numbers are the same
+/// within each of the pool's jobs, each chunk's modes in turn
+/// ([`seal_linear::Labyrinth::scalars_each`]: a run of modes of one
+/// frequency and shape forms their Ω_k and forcing once); each mode's numbers are the same
 /// whichever thread solves it. Returned chunk by chunk in the case's
 /// order.
 ///
@@ -218,14 +220,8 @@ pub(crate) fn scalars_mapped<T: Send>(
     let chunks: Vec<Result<Vec<T>, UserError>> = modes
         .par_chunks(per)
         .map_init(seal_linear::MultiWorkspace::new, |ws, modes| {
-            modes
-                .iter()
-                .map(|cm| {
-                    let m = cm.mode();
-                    let s = case.seal().scalars_in(ws, m, barotropy, case.options());
-                    s.map(|s| f(&s)).map_err(|e| mode_error(case, m, e))
-                })
-                .collect()
+            let solved = case.seal().scalars_each(ws, modes.iter().map(CaseMode::mode), barotropy, case.options());
+            solved.zip(modes).map(|(s, cm)| s.map(|s| f(&s)).map_err(|e| mode_error(case, cm.mode(), e))).collect()
         })
         .collect();
     chunks.into_iter().collect()

@@ -121,9 +121,17 @@ pub fn stream(
                     .par_iter()
                     .map(|&(start, rows)| {
                         let mut text = Vec::with_capacity(rows.len() * 128);
+                        let mut repeats = Repeats::new();
                         for (cm, n) in case.modes()[start..start + rows.len()].iter().zip(rows) {
                             let m = cm.mode();
-                            csv_line(&mut text, m.nodal_diameter(), m.frequency(), cm.structural_damping(), n);
+                            csv_line(
+                                &mut text,
+                                &mut repeats,
+                                m.nodal_diameter(),
+                                m.frequency(),
+                                cm.structural_damping(),
+                                n,
+                            );
                         }
                         text
                     })
@@ -253,13 +261,58 @@ impl CsvNumbers {
     }
 }
 
-/// Appends one row of the `--csv` table: `{:e}` for every number
-/// ([`crate::output::push_exponent_form`]), an empty cell for a null.
-fn csv_line(out: &mut Vec<u8>, nd: i32, frequency: f64, structural_damping: Option<f64>, n: &CsvNumbers) {
-    let cell = |out: &mut Vec<u8>, v: Option<f64>| {
-        if let Some(v) = v {
-            crate::output::push_exponent_form(out, v);
+/// The spelling of each number column's last value in a run of `--csv`
+/// rows: a column whose value repeats from row to row (Ω and the
+/// frequency of modes of one frequency, ζ_s of one entry) copies its text
+/// instead of spelling it again. The same bytes either way.
+struct Repeats {
+    /// Per column: the value's bits, and its text (at most 24 bytes,
+    /// "-1.2345678901234567e-308") with its length.
+    last: [(u64, [u8; 32], u8); 11],
+}
+
+impl Repeats {
+    fn new() -> Self {
+        // No spelling yet: a NaN's bits that no cell is given first (a
+        // cell that is not finite is spelled by core::fmt every time).
+        Repeats { last: [(f64::NAN.to_bits(), [0; 32], 0); 11] }
+    }
+
+    /// Appends `v` as [`crate::output::push_exponent_form`] spells it, to
+    /// `out`, from column `col`'s last text where `v` is its last value.
+    fn push(&mut self, out: &mut Vec<u8>, col: usize, v: f64) {
+        let (bits, text, len) = &mut self.last[col];
+        if v.to_bits() == *bits && v.is_finite() {
+            out.extend_from_slice(&text[..usize::from(*len)]);
+            return;
         }
+        let at = out.len();
+        crate::output::push_exponent_form(out, v);
+        let spelled = &out[at..];
+        if spelled.len() <= text.len() {
+            text[..spelled.len()].copy_from_slice(spelled);
+            (*bits, *len) = (v.to_bits(), spelled.len() as u8);
+        }
+    }
+}
+
+/// Appends one row of the `--csv` table: `{:e}` for every number
+/// ([`crate::output::push_exponent_form`], through `repeats` for a value
+/// its column had in the row before), an empty cell for a null.
+fn csv_line(
+    out: &mut Vec<u8>,
+    repeats: &mut Repeats,
+    nd: i32,
+    frequency: f64,
+    structural_damping: Option<f64>,
+    n: &CsvNumbers,
+) {
+    let mut col = 0;
+    let mut cell = |out: &mut Vec<u8>, v: Option<f64>| {
+        if let Some(v) = v {
+            repeats.push(out, col, v);
+        }
+        col += 1;
         out.push(b',');
     };
     out.extend_from_slice(itoa::Buffer::new().format(nd).as_bytes());
@@ -289,8 +342,9 @@ fn csv_line(out: &mut Vec<u8>, nd: i32, frequency: f64, structural_damping: Opti
 /// The `--csv` per-ND table (header line first; empty cells for null).
 pub fn to_csv(run: &RunResult) -> String {
     let mut out = Vec::from(CSV_HEADER);
+    let mut repeats = Repeats::new();
     for r in &run.modes {
-        csv_line(&mut out, r.nd, r.frequency, r.structural_damping, &CsvNumbers::of_row(r));
+        csv_line(&mut out, &mut repeats, r.nd, r.frequency, r.structural_damping, &CsvNumbers::of_row(r));
     }
     // Every byte is ASCII: the conversion copies nothing.
     String::from_utf8(out).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
@@ -393,5 +447,31 @@ mod tests {
         held.push("mn".into(), || Err(UserError::new("not called"))).unwrap();
         held.finish().unwrap();
         assert_eq!((out.as_slice(), checks), (b"abcdefghijklmn".as_slice(), 1));
+    }
+
+    #[test]
+    fn a_repeated_cell_is_spelled_as_core_fmt_spells_it() {
+        // Runs of one value (every bit pattern, the non-finite ones and the
+        // two zeros among them) in one column, a value and its neighbours,
+        // and each value after itself: the bytes of `{:e}` every time.
+        let values = crate::output::test_floats(0x9E37_79B9_7F4A_7C15, 30_000);
+        let mut repeats = Repeats::new();
+        let (mut got, mut want) = (Vec::new(), String::new());
+        let mut cell = |v: f64| {
+            repeats.push(&mut got, 3, v);
+            got.push(b',');
+            want.push_str(&format!("{v:e},"));
+        };
+        for (i, &v) in values.iter().enumerate() {
+            for _ in 0..=(i % 3) {
+                cell(v);
+            }
+            cell(f64::from_bits(v.to_bits() ^ 1));
+            cell(v);
+        }
+        for v in [0.0, -0.0, -0.0, 0.0, f64::NAN, f64::NAN, f64::INFINITY, f64::INFINITY, 2450.0, 2450.0] {
+            cell(v);
+        }
+        assert_eq!(String::from_utf8(got).unwrap(), want);
     }
 }

@@ -141,10 +141,15 @@ impl Found {
 impl Scan<'_> {
     /// Checks `modes` in order: what they found, or the first refusal.
     fn modes(&self, modes: &[&Mode]) -> Result<Found, UserError> {
-        let Scan { seal, source, gaps, a_c, h_min, .. } = *self;
-        let (positions, radii) = (&self.positions, &self.radii);
+        let Scan { seal, source, a_c, .. } = *self;
+        let radii = &self.radii;
         let cells = seal.geometry().honeycomb();
         let mut found = Found::default();
+        // The mode checked just before (it passed) and its ε: a mode of the
+        // same frequency passes the frequency's check, and one of the same
+        // shape and amplitude the gaps' and areas' with the same ε, as an
+        // ND list of one frequency and one torsion centre is.
+        let mut before: Option<(&Mode, f64)> = None;
         for &m in modes {
             // Every refusal below names the mode the same way.
             // `about` is the check that refuses it (a sample is counted by it).
@@ -156,7 +161,8 @@ impl Scan<'_> {
                 ))
                 .about(format!("mode: {about}"))
             };
-            let omega_max = seal.omegas(m.omega()).into_iter().fold(0.0, f64::max);
+            let same_frequency = before.is_some_and(|(b, _)| b.frequency().to_bits() == m.frequency().to_bits());
+            let omega_max = if same_frequency { 0.0 } else { seal.omegas(m.omega()).into_iter().fold(0.0, f64::max) };
             if omega_max.is_nan() || omega_max > OMEGA_MAX {
                 return Err(refuse(
                     "frequency out of range",
@@ -207,36 +213,10 @@ impl Scan<'_> {
                     }
                 }
             }
-            let swing = gap_swing(m, positions);
-            for (j, (&d, &gap)) in swing.iter().zip(gaps).enumerate() {
-                if d >= gap {
-                    return Err(refuse(
-                        &format!("fin {} closes within the amplitude", j + 1),
-                        format!(
-                            " (gap change {} m >= gap {} m): reduce the amplitude",
-                            five_digits(d),
-                            five_digits(gap)
-                        ),
-                    ));
-                }
-            }
-            if let Shape::General(s) = m.shape() {
-                for (k, dz) in s.area_change().iter().enumerate().take(seal.cavities()) {
-                    let (d, area) = (dz.norm() * m.amplitude(), seal.geometry().cavity_area(k));
-                    if d >= area {
-                        return Err(refuse(
-                            &format!("cavity {} collapses within the amplitude", k + 1),
-                            format!(
-                                " (area change {} m^2/m >= cavity area L s = {} m^2/m): reduce the amplitude or check area_change",
-                                five_digits(d),
-                                five_digits(area)
-                            ),
-                        ));
-                    }
-                }
-            }
-            let eps = swing.windows(2).zip(gaps.windows(2)).map(|(d, g)| d[0] / g[0] + d[1] / g[1]).fold(0.0, f64::max)
-                / h_min;
+            let eps = match before {
+                Some((b, eps)) if b.same_shape(m) && b.amplitude().to_bits() == m.amplitude().to_bits() => eps,
+                _ => self.shape_eps(m, &refuse)?,
+            };
             if eps > EPSILON_WARN {
                 found.large_eps.push((m.nodal_diameter(), m.frequency(), eps));
             }
@@ -245,8 +225,41 @@ impl Scan<'_> {
             {
                 found.large_eh.push((m.nodal_diameter(), m.frequency(), eh.abs()));
             }
+            before = Some((m, eps));
         }
         Ok(found)
+    }
+
+    /// The gaps' and the cavities' check of mode `m` (`refuse` names it):
+    /// no fin closes and no cavity collapses within the amplitude; returns
+    /// ε = F_a Δθ/h′ (its largest over the cavities).
+    fn shape_eps(&self, m: &Mode, refuse: &impl Fn(&str, String) -> UserError) -> Result<f64, UserError> {
+        let Scan { seal, gaps, h_min, .. } = *self;
+        let swing = gap_swing(m, &self.positions);
+        for (j, (&d, &gap)) in swing.iter().zip(gaps).enumerate() {
+            if d >= gap {
+                return Err(refuse(
+                    &format!("fin {} closes within the amplitude", j + 1),
+                    format!(" (gap change {} m >= gap {} m): reduce the amplitude", five_digits(d), five_digits(gap)),
+                ));
+            }
+        }
+        if let Shape::General(s) = m.shape() {
+            for (k, dz) in s.area_change().iter().enumerate().take(seal.cavities()) {
+                let (d, area) = (dz.norm() * m.amplitude(), seal.geometry().cavity_area(k));
+                if d >= area {
+                    return Err(refuse(
+                        &format!("cavity {} collapses within the amplitude", k + 1),
+                        format!(
+                            " (area change {} m^2/m >= cavity area L s = {} m^2/m): reduce the amplitude or check area_change",
+                            five_digits(d),
+                            five_digits(area)
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(swing.windows(2).zip(gaps.windows(2)).map(|(d, g)| d[0] / g[0] + d[1] / g[1]).fold(0.0, f64::max) / h_min)
     }
 }
 

@@ -498,3 +498,34 @@ fn an_underflowing_amplitude_is_refused_and_no_negative_zero_is_printed() {
     let o = run(&["run", &mid, "--json"]);
     assert!(!String::from_utf8_lossy(&o.stdout).contains("-0.0"));
 }
+
+#[test]
+fn each_mode_of_a_list_is_checked_as_if_alone() {
+    // The checks of a mode that shares the frequency, the shape and the
+    // amplitude of the one before are that mode's own: ten modes at
+    // epsilon ~ 0.3 all warn, the two after them at a tenth of the
+    // amplitude do not, and a mode after them that closes a fin or leaves
+    // the frequency range is refused by name.
+    let text = std::fs::read_to_string("../../examples/paper-fig10.toml").unwrap();
+    let (head, rest) = text.split_once("[mode]").unwrap();
+    let (_, model) = rest.split_once("[model]").unwrap();
+    let entry = |nd: &str, f: &str, amp: &str| {
+        format!("[[modes]]\nnd = {nd}\nfrequency = {f}\ntorsion_centre = 3.95e-3\namplitude = {amp}\n\n")
+    };
+    let listed = |extra: &str| {
+        format!(
+            "{head}{}{}{extra}[model]{model}",
+            entry("[0, 1, 2, 3, 4, 5, 6, 7, 8, 9]", "2450.0", "1.0e-2"),
+            entry("[10, 11]", "2450.0", "1.0e-3")
+        )
+    };
+    let v = json(&["run", &case_with("list-eps.toml", &listed("")), "--json"]);
+    let w: Vec<&str> = v["warnings"].as_array().unwrap().iter().map(|x| x.as_str().unwrap()).collect();
+    let eps: Vec<&&str> = w.iter().filter(|x| x.contains("epsilon")).collect();
+    assert_eq!(eps.len(), 1, "{w:?}");
+    assert!(eps[0].contains("ND 0 at 2450 Hz") && eps[0].contains("and 4 more"), "{}", eps[0]);
+    let closes = case_with("list-closes.toml", &listed(&entry("12", "2450.0", "2.0e-2")));
+    rejected(&["run", &closes, "--csv"], &["ND 12 at 2450 Hz", "fin 1 closes within the amplitude"]);
+    let fast = case_with("list-fast.toml", &listed(&entry("12", "1.0e16", "1.0e-3")));
+    rejected(&["run", &fast, "--csv"], &["ND 12 at 1e16 Hz", "frequency out of range"]);
+}
