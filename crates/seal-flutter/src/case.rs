@@ -228,7 +228,12 @@ impl CaseFile {
                 UserError::new(format!("{source}{line}:{field} {}", no_nan(&toml_message(e.message()))))
             };
             let de = toml::Deserializer::parse(text).map_err(|e| toml_error(&e, None))?;
-            serde_path_to_error::deserialize(de).map_err(|e| toml_error(e.inner(), field_path(e.path())))
+            // Read without tracking the path (a tenth of a long list's
+            // parse); a file that fails is read again to name the field.
+            <Self as serde::Deserialize>::deserialize(de).or_else(|_| {
+                let de = toml::Deserializer::parse(text).map_err(|e| toml_error(&e, None))?;
+                serde_path_to_error::deserialize(de).map_err(|e| toml_error(e.inner(), field_path(e.path())))
+            })
         }
     }
 

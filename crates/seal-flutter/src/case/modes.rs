@@ -72,15 +72,24 @@ impl CaseFile {
                 let motion = read.rotation("[mode]", m.torsion_centre, m.torsion_centre_radius)?;
                 // Exactly: a case of 10⁵ modes holds no spare capacity.
                 modes.reserve_exact(m.nodal_diameters.len());
+                // The section's mode is made (and checked) at its first ND;
+                // the others are it at their own ND.
+                let mut first: Option<Mode> = None;
                 for &nd in &m.nodal_diameters {
                     let nd = read.nd("[mode] nodal_diameters", nd)?;
-                    let mode = match &motion {
-                        None => Mode::new(m.frequency, nd, m.torsion_centre, m.amplitude, m.modal_inertia),
-                        Some(mo) => geometry
-                            .rigid_shape(mo)
-                            .and_then(|s| Mode::general(m.frequency, nd, s, m.amplitude, m.modal_inertia)),
+                    let mode = match &first {
+                        Some(f) => f.with_nodal_diameter(nd),
+                        None => {
+                            let mode = match &motion {
+                                None => Mode::new(m.frequency, nd, m.torsion_centre, m.amplitude, m.modal_inertia),
+                                Some(mo) => geometry
+                                    .rigid_shape(mo)
+                                    .and_then(|s| Mode::general(m.frequency, nd, s, m.amplitude, m.modal_inertia)),
+                            };
+                            first.insert(mode.map_err(|e| read.lin("[mode]", e))?).clone()
+                        }
                     };
-                    modes.push(CaseMode::read(mode.map_err(|e| read.lin("[mode]", e))?, motion, Given::Centre, 0));
+                    modes.push(CaseMode::read(mode, motion, Given::Centre, 0));
                 }
             }
             (None, Some(list), None) => {
@@ -323,9 +332,18 @@ pub(super) fn centre_radius(rc: f64) -> Result<f64, seal_flow::ParamError> {
     }
 }
 
-/// Whether two modes share their ND and frequency (found by sorting).
-pub(super) fn has_duplicates<'a>(modes: impl IntoIterator<Item = &'a Mode>) -> bool {
-    let mut keys: Vec<(i32, u64)> = modes.into_iter().map(|m| (m.nodal_diameter(), m.frequency().to_bits())).collect();
+/// Whether two modes share their ND and frequency: none where the modes
+/// come in increasing (ND, frequency) order, as an ND list usually does
+/// (one pass, nothing allocated); found by sorting otherwise.
+pub(super) fn has_duplicates<'a>(modes: impl IntoIterator<Item = &'a Mode> + Clone) -> bool {
+    let key = |m: &Mode| (m.nodal_diameter(), m.frequency().to_bits());
+    let mut keys = modes.clone().into_iter().map(key);
+    let increasing =
+        keys.next().is_none_or(|first| keys.try_fold(first, |before, k| (before < k).then_some(k)).is_some());
+    if increasing {
+        return false;
+    }
+    let mut keys: Vec<(i32, u64)> = modes.into_iter().map(key).collect();
     keys.sort_unstable();
     keys.windows(2).any(|w| w[0] == w[1])
 }
@@ -437,5 +455,31 @@ impl CaseMode {
     /// How the case file gave the mode.
     pub(super) fn given(&self) -> Given {
         self.given
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::has_duplicates;
+    use seal_linear::Mode;
+
+    #[test]
+    fn duplicates_are_found_in_any_order() {
+        let modes = |keys: &[(i32, f64)]| -> Vec<Mode> {
+            keys.iter().map(|&(nd, f)| Mode::new(f, nd, 0.0, 1e-3, None).unwrap()).collect()
+        };
+        let found = |keys: &[(i32, f64)]| has_duplicates(modes(keys).iter());
+        // In increasing order (the one pass), in none, decreasing, and one
+        // ND at two frequencies: no duplicate.
+        assert!(!found(&[]));
+        assert!(!found(&[(0, 100.0), (1, 100.0), (2, 100.0), (2, 200.0)]));
+        assert!(!found(&[(3, 100.0), (-1, 100.0), (2, 100.0)]));
+        assert!(!found(&[(2, 100.0), (1, 100.0), (0, 100.0)]));
+        assert!(!found(&[(1, 200.0), (1, 100.0)]));
+        // Duplicates after an increasing run, side by side or apart.
+        assert!(found(&[(0, 100.0), (1, 100.0), (2, 100.0), (2, 100.0)]));
+        assert!(found(&[(0, 100.0), (1, 100.0), (2, 100.0), (1, 100.0)]));
+        assert!(found(&[(3, 100.0), (1, 100.0), (2, 100.0), (1, 100.0)]));
+        assert!(found(&[(1, 100.0), (1, 100.0)]));
     }
 }
