@@ -70,27 +70,30 @@ impl CaseFile {
                     return Err(read.err("[mode] nodal_diameters is empty: give at least one integer".into()));
                 }
                 let motion = read.rotation("[mode]", m.torsion_centre, m.torsion_centre_radius)?;
-                // Exactly: a case of 10⁵ modes holds no spare capacity.
-                modes.reserve_exact(m.nodal_diameters.len());
-                // The section's mode is made (and checked) at its first ND;
-                // the others are it at their own ND.
-                let mut first: Option<Mode> = None;
-                for &nd in &m.nodal_diameters {
-                    let nd = read.nd("[mode] nodal_diameters", nd)?;
-                    let mode = match &first {
-                        Some(f) => f.with_nodal_diameter(nd),
-                        None => {
-                            let mode = match &motion {
-                                None => Mode::new(m.frequency, nd, m.torsion_centre, m.amplitude, m.modal_inertia),
-                                Some(mo) => geometry
-                                    .rigid_shape(mo)
-                                    .and_then(|s| Mode::general(m.frequency, nd, s, m.amplitude, m.modal_inertia)),
-                            };
-                            first.insert(mode.map_err(|e| read.lin("[mode]", e))?).clone()
-                        }
-                    };
-                    modes.push(CaseMode::read(mode, motion, Given::Centre, 0));
+                // The section's mode is made (and checked) at its first ND,
+                // every ND checked in the file's order, and the others are
+                // that mode at their own ND: made in parallel chunks (a list
+                // of 10⁵ NDs is 14 MB of modes), into a vector with no spare
+                // capacity.
+                let field = "[mode] nodal_diameters";
+                let first_nd = read.nd(field, m.nodal_diameters[0])?;
+                let first = match &motion {
+                    None => Mode::new(m.frequency, first_nd, m.torsion_centre, m.amplitude, m.modal_inertia),
+                    Some(mo) => geometry
+                        .rigid_shape(mo)
+                        .and_then(|s| Mode::general(m.frequency, first_nd, s, m.amplitude, m.modal_inertia)),
                 }
+                .map_err(|e| read.lin("[mode]", e))?;
+                for &nd in &m.nodal_diameters[1..] {
+                    read.nd(field, nd)?;
+                }
+                use rayon::prelude::*;
+                m.nodal_diameters
+                    .par_iter()
+                    .with_min_len(4096)
+                    // Each ND is within ±MAX_ND, checked above.
+                    .map(|&nd| CaseMode::read(first.with_nodal_diameter(nd as i32), motion, Given::Centre, 0))
+                    .collect_into_vec(&mut modes);
             }
             (None, Some(list), None) => {
                 if list.is_empty() {
