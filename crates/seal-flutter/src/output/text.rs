@@ -155,8 +155,11 @@ pub(crate) fn push_exponent_form(out: &mut Vec<u8>, v: f64) {
         _ => (&text[..0], text),
     };
     out.extend_from_slice(sign);
-    // Żmij's exponent form, "d[.ddd]e[+|-]x", is the same but for a '+'.
-    if let Some(e) = rest.iter().position(|&b| b == b'e') {
+    // Żmij's exponent form, "d[.ddd]e[+|-]x", is the same but for a '+';
+    // its 'e' is among the last five bytes (the exponent has at most three
+    // digits), where the plain form has none.
+    let tail = rest.len().saturating_sub(5);
+    if let Some(e) = rest[tail..].iter().position(|&b| b == b'e').map(|i| tail + i) {
         out.extend_from_slice(&rest[..=e]);
         out.extend_from_slice(rest[e + 1..].strip_prefix(b"+").unwrap_or(&rest[e + 1..]));
         return;
