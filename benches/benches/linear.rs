@@ -68,7 +68,9 @@ fn dimensional(c: &mut Criterion) {
 fn multi_fin(c: &mut Criterion) {
     use seal_linear::{Labyrinth, Mode, MultiGeometry, MultiWorkspace};
     let mut g = c.benchmark_group("linear/multi_fin_mode");
-    for n in [2usize, 4, 10, 50, 1000] {
+    let mut runs = Vec::new();
+    // 11: the fins of the README's 10⁵-ND case (`benches/end_to_end.sh`).
+    for n in [2usize, 4, 10, 11, 50, 1000] {
         let geo = MultiGeometry::new(0.12, 7.9e-3, vec![5e-3; n - 1], vec![1e-4; n]).unwrap();
         let op = seal_flow::OperatingPoint::new(2e5 * (n as f64 / 2.0).max(1.0), 300.0, 1e5).unwrap();
         let seal = Labyrinth::new(seal_flow::Gas::new(1.4, 287.05).unwrap(), op, geo).unwrap();
@@ -89,6 +91,24 @@ fn multi_fin(c: &mut Criterion) {
         // (what a `run --csv` row takes; issue 40: within 1.5x of the summary).
         g.bench_function(criterion::BenchmarkId::new("scalars", n), |b| {
             b.iter(|| seal.scalars_in(&mut ws, black_box(&mode), Barotropy::HigherOrder, Options::default()).unwrap())
+        });
+        // The same over a run of NDs of one frequency and centre, as a
+        // `run --csv` chunk solves them (scalars_each), in its own group
+        // for its time per mode.
+        let run: Vec<Mode> = (0..100).map(|nd| mode.with_nodal_diameter(nd)).collect();
+        runs.push((n, seal, run));
+    }
+    g.finish();
+    let mut g = c.benchmark_group("linear/multi_fin_run");
+    let mut ws = MultiWorkspace::new();
+    for (n, seal, run) in &runs {
+        g.throughput(Throughput::Elements(run.len() as u64));
+        g.bench_function(criterion::BenchmarkId::new("scalars_each", n), |b| {
+            b.iter(|| {
+                for s in seal.scalars_each(&mut ws, black_box(run), Barotropy::HigherOrder, Options::default()) {
+                    black_box(s.unwrap());
+                }
+            })
         });
     }
     g.finish();
