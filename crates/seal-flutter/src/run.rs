@@ -120,20 +120,12 @@ pub fn stream(
                 let texts: Vec<Vec<u8>> = window
                     .par_iter()
                     .map(|&(start, rows)| {
-                        let mut text = Vec::with_capacity(rows.len() * 128);
-                        let mut repeats = Repeats::new();
+                        let mut text = CsvRows::new(Vec::with_capacity(rows.len() * 128));
                         for (cm, n) in case.modes()[start..start + rows.len()].iter().zip(rows) {
                             let m = cm.mode();
-                            csv_line(
-                                &mut text,
-                                &mut repeats,
-                                m.nodal_diameter(),
-                                m.frequency(),
-                                cm.structural_damping(),
-                                n,
-                            );
+                            text.row(m.nodal_diameter(), m.frequency(), cm.structural_damping(), n);
                         }
-                        text
+                        text.text
                     })
                     .collect();
                 for text in &texts {
@@ -261,93 +253,82 @@ impl CsvNumbers {
     }
 }
 
-/// The spelling of each number column's last value in a run of `--csv`
-/// rows: a column whose value repeats from row to row (Ω and the
-/// frequency of modes of one frequency, ζ_s of one entry) copies its text
-/// instead of spelling it again. The same bytes either way.
-struct Repeats {
-    /// Per column: the value's bits, and its text (at most 24 bytes,
-    /// "-1.2345678901234567e-308") with its length.
-    last: [(u64, [u8; 32], u8); 11],
+/// Rows of the `--csv` table being written, and where each number
+/// column's last value is spelled in them: a column whose value repeats
+/// from row to row (Ω and the frequency of modes of one frequency, ζ_s of
+/// one entry) copies that text instead of spelling it again. The same
+/// bytes either way.
+struct CsvRows {
+    text: Vec<u8>,
+    /// Per column: the last value's bits, and where its text is in `text`.
+    last: [(u64, usize, usize); 11],
 }
 
-impl Repeats {
-    fn new() -> Self {
-        // No spelling yet: a NaN's bits that no cell is given first (a
-        // cell that is not finite is spelled by core::fmt every time).
-        Repeats { last: [(f64::NAN.to_bits(), [0; 32], 0); 11] }
+impl CsvRows {
+    /// Rows appended to `text`.
+    fn new(text: Vec<u8>) -> Self {
+        // No value yet: a NaN's bits, which never match (a value that is
+        // not finite is spelled by core::fmt every time).
+        CsvRows { text, last: [(f64::NAN.to_bits(), 0, 0); 11] }
     }
 
-    /// Appends `v` as [`crate::output::push_exponent_form`] spells it, to
-    /// `out`, from column `col`'s last text where `v` is its last value.
-    fn push(&mut self, out: &mut Vec<u8>, col: usize, v: f64) {
-        let (bits, text, len) = &mut self.last[col];
+    /// Appends `v` as [`crate::output::push_exponent_form`] spells it,
+    /// copied from column `col`'s last text where `v` is its last value.
+    fn number(&mut self, col: usize, v: f64) {
+        let (bits, at, len) = &mut self.last[col];
+        let start = self.text.len();
         if v.to_bits() == *bits && v.is_finite() {
-            out.extend_from_slice(&text[..usize::from(*len)]);
-            return;
+            self.text.extend_from_within(*at..*at + *len);
+        } else {
+            crate::output::push_exponent_form(&mut self.text, v);
+            *bits = v.to_bits();
         }
-        let at = out.len();
-        crate::output::push_exponent_form(out, v);
-        let spelled = &out[at..];
-        if spelled.len() <= text.len() {
-            text[..spelled.len()].copy_from_slice(spelled);
-            (*bits, *len) = (v.to_bits(), spelled.len() as u8);
-        }
+        (*at, *len) = (start, self.text.len() - start);
     }
-}
 
-/// Appends one row of the `--csv` table: `{:e}` for every number
-/// ([`crate::output::push_exponent_form`], through `repeats` for a value
-/// its column had in the row before), an empty cell for a null.
-fn csv_line(
-    out: &mut Vec<u8>,
-    repeats: &mut Repeats,
-    nd: i32,
-    frequency: f64,
-    structural_damping: Option<f64>,
-    n: &CsvNumbers,
-) {
-    let mut col = 0;
-    let mut cell = |out: &mut Vec<u8>, v: Option<f64>| {
-        if let Some(v) = v {
-            repeats.push(out, col, v);
+    /// Appends one row: `{:e}` for every number, an empty cell for a null.
+    fn row(&mut self, nd: i32, frequency: f64, structural_damping: Option<f64>, n: &CsvNumbers) {
+        let mut col = 0;
+        let mut cell = |rows: &mut CsvRows, v: Option<f64>| {
+            if let Some(v) = v {
+                rows.number(col, v);
+            }
+            col += 1;
+            rows.text.push(b',');
+        };
+        self.text.extend_from_slice(itoa::Buffer::new().format(nd).as_bytes());
+        self.text.push(b',');
+        cell(self, n.get(CsvNumbers::ST));
+        cell(self, n.get(CsvNumbers::OMEGA));
+        cell(self, n.get(CsvNumbers::K));
+        cell(self, n.get(CsvNumbers::EH));
+        cell(self, n.get(CsvNumbers::P_HAT_C));
+        cell(self, n.get(CsvNumbers::W_TILDE));
+        cell(self, n.get(CsvNumbers::WORK));
+        self.text.extend_from_slice(if n.stable { b"true," } else { b"false," });
+        let zeta = n.get(CsvNumbers::ZETA);
+        cell(self, zeta);
+        cell(self, Some(frequency));
+        self.text.extend_from_slice(n.verdict.name().as_bytes());
+        self.text.push(b',');
+        cell(self, zeta.and_then(log_decrement));
+        let net = zeta.zip(structural_damping).map(|(z, zs)| z + zs);
+        cell(self, net);
+        if let Some(v) = crate::evaluation::net_verdict(n.verdict, zeta, structural_damping) {
+            self.text.extend_from_slice(v.name().as_bytes());
         }
-        col += 1;
-        out.push(b',');
-    };
-    out.extend_from_slice(itoa::Buffer::new().format(nd).as_bytes());
-    out.push(b',');
-    cell(out, n.get(CsvNumbers::ST));
-    cell(out, n.get(CsvNumbers::OMEGA));
-    cell(out, n.get(CsvNumbers::K));
-    cell(out, n.get(CsvNumbers::EH));
-    cell(out, n.get(CsvNumbers::P_HAT_C));
-    cell(out, n.get(CsvNumbers::W_TILDE));
-    cell(out, n.get(CsvNumbers::WORK));
-    out.extend_from_slice(if n.stable { b"true," } else { b"false," });
-    let zeta = n.get(CsvNumbers::ZETA);
-    cell(out, zeta);
-    cell(out, Some(frequency));
-    out.extend_from_slice(n.verdict.name().as_bytes());
-    out.push(b',');
-    cell(out, zeta.and_then(log_decrement));
-    let net = zeta.zip(structural_damping).map(|(z, zs)| z + zs);
-    cell(out, net);
-    if let Some(v) = crate::evaluation::net_verdict(n.verdict, zeta, structural_damping) {
-        out.extend_from_slice(v.name().as_bytes());
+        self.text.push(b'\n');
     }
-    out.push(b'\n');
 }
 
 /// The `--csv` per-ND table (header line first; empty cells for null).
 pub fn to_csv(run: &RunResult) -> String {
-    let mut out = Vec::from(CSV_HEADER);
-    let mut repeats = Repeats::new();
+    let mut rows = CsvRows::new(Vec::from(CSV_HEADER));
     for r in &run.modes {
-        csv_line(&mut out, &mut repeats, r.nd, r.frequency, r.structural_damping, &CsvNumbers::of_row(r));
+        rows.row(r.nd, r.frequency, r.structural_damping, &CsvNumbers::of_row(r));
     }
     // Every byte is ASCII: the conversion copies nothing.
-    String::from_utf8(out).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
+    String::from_utf8(rows.text).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
 }
 
 /// The per-ND chart of `run --svg` and the report, the aero-damping chart
@@ -455,11 +436,11 @@ mod tests {
         // two zeros among them) in one column, a value and its neighbours,
         // and each value after itself: the bytes of `{:e}` every time.
         let values = crate::output::test_floats(0x9E37_79B9_7F4A_7C15, 30_000);
-        let mut repeats = Repeats::new();
-        let (mut got, mut want) = (Vec::new(), String::new());
+        let mut rows = CsvRows::new(Vec::new());
+        let mut want = String::new();
         let mut cell = |v: f64| {
-            repeats.push(&mut got, 3, v);
-            got.push(b',');
+            rows.number(3, v);
+            rows.text.push(b',');
             want.push_str(&format!("{v:e},"));
         };
         for (i, &v) in values.iter().enumerate() {
@@ -472,6 +453,6 @@ mod tests {
         for v in [0.0, -0.0, -0.0, 0.0, f64::NAN, f64::NAN, f64::INFINITY, f64::INFINITY, 2450.0, 2450.0] {
             cell(v);
         }
-        assert_eq!(String::from_utf8(got).unwrap(), want);
+        assert_eq!(String::from_utf8(rows.text).unwrap(), want);
     }
 }
