@@ -255,22 +255,22 @@ fn eliminate(nc: usize, block: impl Fn(usize) -> Block, store: &mut BlockStore, 
 /// largest |P| or |Rh| and the largest |V| of x (|·|₁; not finite where a
 /// value is not).
 fn back_substitute(store: &BlockStore, x: &mut Vec<[c64; 3]>) -> [f64; 2] {
-    let nc = store.y.len();
     x.clear();
-    x.resize(nc, [ZERO; 3]);
+    x.resize(store.y.len(), [ZERO; 3]);
     let mut next_p = ZERO;
-    let (mut pr, mut v, mut finite) = (0.0f64, 0.0f64, true);
-    for c in (0..nc).rev() {
-        let (y, z) = (store.y[c], store.z[c]);
-        let xc = [y[0] - z[0] * next_p, y[1] - z[1] * next_p, y[2] - z[2] * next_p];
-        finite &= xc.iter().all(|z| z.re.is_finite() && z.im.is_finite());
+    // `zero` adds 0 a over every part a of x: exactly ±0 while they are
+    // finite, NaN from the first that is not (never an overflow).
+    let (mut pr, mut v, mut zero) = (0.0f64, 0.0f64, 0.0f64);
+    for ((xc, y), z) in x.iter_mut().zip(&store.y).zip(&store.z).rev() {
+        *xc = [y[0] - z[0] * next_p, y[1] - z[1] * next_p, y[2] - z[2] * next_p];
+        let d = |z: c64| z.re * 0.0 + z.im * 0.0;
+        zero += d(xc[0]) + d(xc[1]) + d(xc[2]);
         pr = pr.max(abs1(xc[0])).max(abs1(xc[1]));
         v = v.max(abs1(xc[2]));
-        x[c] = xc;
         next_p = xc[0];
     }
     // f64::max passes over a NaN: a value that is not finite is said so.
-    if finite { [pr, v] } else { [f64::NAN, f64::NAN] }
+    if zero == 0.0 { [pr, v] } else { [f64::NAN, f64::NAN] }
 }
 
 impl Rows<'_> {

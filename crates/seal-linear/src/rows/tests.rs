@@ -1,7 +1,7 @@
 //! The block solve, its certificate and the dense LU against each other.
 
 use super::certificate::{CERTIFICATE_C, UNIT_ROUNDOFF, eliminate_certified, summarize};
-use super::{BlockStore, Rows, ZERO, residual_structured, solve, solve_dense};
+use super::{BlockStore, Rows, ZERO, back_substitute, residual_structured, solve, solve_dense};
 use crate::cavity::{Barotropy, Options, abs1};
 use crate::solve::RESIDUAL_TOL;
 use faer::c64;
@@ -286,4 +286,49 @@ fn the_upstream_coupling_from_the_table_is_the_rows_written_out() {
         assert_eq!(l[2], [ZERO; 3], "{b:?}");
     }
     assert_eq!(rows(&c, Barotropy::HigherOrder, both).block(0).l, [[ZERO; 3]; 3]);
+}
+
+#[test]
+fn the_back_substitution_gives_x_its_largest_parts_and_says_what_is_not_finite() {
+    // x_k = y_k − z_k P_{k+1} from the last cavity up, against the loop
+    // written out; its largest |P| or |Rh| and |V| (|·|₁).
+    let z = c64::new;
+    let store = |y: Vec<[c64; 3]>, zs: Vec<[c64; 3]>| BlockStore { y, z: zs };
+    let y = vec![
+        [z(1.0, -2.0), z(0.5, 0.0), z(-3.0, 1.0)],
+        [z(2.0, 1.0), z(-1.0, 4.0), z(0.25, 0.0)],
+        [z(-1.5, 0.5), z(0.0, 2.0), z(1.0, -1.0)],
+    ];
+    let zs = vec![[z(0.5, 0.5), z(-1.0, 0.0), z(2.0, -1.0)], [z(0.0, 1.0), z(3.0, 0.0), z(-0.5, 0.5)], [ZERO; 3]];
+    let mut x = Vec::new();
+    let norms = back_substitute(&store(y.clone(), zs.clone()), &mut x);
+    let mut want = vec![[ZERO; 3]; 3];
+    let mut next = ZERO;
+    for c in (0..3).rev() {
+        for r in 0..3 {
+            want[c][r] = y[c][r] - zs[c][r] * next;
+        }
+        next = want[c][0];
+    }
+    assert_eq!(x, want);
+    let pr = want.iter().flat_map(|v| [abs1(v[0]), abs1(v[1])]).fold(0.0, f64::max);
+    let v = want.iter().map(|v| abs1(v[2])).fold(0.0, f64::max);
+    assert_eq!(norms, [pr, v]);
+    // One part that is not finite, wherever it is: both norms are NaN
+    // (f64::max alone would pass over a NaN); huge finite parts are finite.
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for (c, r, im) in [(0, 0, false), (1, 2, true), (2, 1, false), (2, 2, true)] {
+            let mut y = y.clone();
+            if im {
+                y[c][r].im = bad
+            } else {
+                y[c][r].re = bad
+            }
+            let norms = back_substitute(&store(y, zs.clone()), &mut x);
+            assert!(norms[0].is_nan() && norms[1].is_nan(), "{bad} at {c} {r}: {norms:?}");
+        }
+    }
+    let big = vec![[z(f64::MAX, -f64::MAX), z(f64::MAX, f64::MAX), z(-f64::MAX, 0.0)]];
+    let norms = back_substitute(&store(big, vec![[ZERO; 3]]), &mut x);
+    assert_eq!(norms, [f64::INFINITY, f64::MAX], "|·|₁ of the largest doubles overflows, but they are finite");
 }
