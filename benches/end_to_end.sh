@@ -17,6 +17,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --quiet
+# shellcheck source=benches/cases.sh
+source benches/cases.sh
 bin=target/release/seal-flutter
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -51,14 +53,7 @@ measure() { # label, binary, arguments...
   printf ']\n\n[mode]\nfrequency = 2450.0\ntorsion_centre = 3.95e-3\nnodal_diameters = [0, 2, 4, 6, 8, 10]\namplitude = 1.0e-6\n'
 } >"$work/n10000.toml"
 
-# Eleven fins, P0 = 6e5 Pa, ND 0 .. 99 999.
-{
-  printf '[operating]\np0 = 6.0e5\nt0 = 300.0\npe = 1.0e5\n\n[geometry]\nradius = 0.12\npitch = 7.9e-3\nheight = 5.0e-3\n'
-  printf 'gaps = [1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4]\n\n'
-  printf '[mode]\nfrequency = 2450.0\ntorsion_centre = 3.95e-3\namplitude = 1.0e-4\nnodal_diameters = ['
-  seq -s ', ' 0 99999 | tr -d '\n'
-  printf ']\n'
-} >"$work/nd100k.toml"
+eleven_fins_nd100k >"$work/nd100k.toml"
 
 # 1001 fins, P0 = 6e5 Pa, ND 0 .. 999.
 {

@@ -152,6 +152,29 @@ impl Case {
         self.rebuilt(edits, &all)
     }
 
+    /// The case with its mode `index` alone (`None` past its modes), all
+    /// else as it is, without copying the others: what a lever, which
+    /// measures one mode of an edited case, edits ([`Case::edited`] of a
+    /// case of 10⁵ modes would copy and check every one).
+    pub(crate) fn only_mode(&self, index: usize) -> Option<Case> {
+        Some(Case {
+            source: self.source.clone(),
+            seal: self.seal.clone(),
+            modes: vec![self.modes.get(index)?.clone()],
+            barotropy: self.barotropy,
+            options: self.options,
+            swirl: self.swirl.clone(),
+            swirl_stationary: self.swirl_stationary.clone(),
+            drawing: self.drawing.clone(),
+            drawing_inputs: self.drawing_inputs.clone(),
+            rotations: self.rotations,
+            warnings: self.warnings.clone(),
+            input_files: self.input_files.clone(),
+            origin: Arc::clone(&self.origin),
+            edits: self.edits.clone(),
+        })
+    }
+
     /// The case at another operating point (Pa, K, Pa).
     ///
     /// # Errors

@@ -59,9 +59,10 @@ pub(super) type SwirlRoots = (usize, i32, Verdict, Vec<f64>);
 /// The measure of mode `index` of `case` with `edits` (the summary solve):
 /// ζ for the damping measures, W per amplitude squared otherwise.
 fn measure_at(case: &Case, barotropy: Barotropy, index: usize, edits: &[Edit], measure: Measure) -> Option<f64> {
-    // No edit: the case itself (an edit re-solves the steady state).
-    let owned = if edits.is_empty() { None } else { Some(case.edited(edits).ok()?) };
-    let edited = owned.as_ref().unwrap_or(case);
+    // No edit: the case itself; an edit re-solves the steady state, of
+    // the case with this mode alone (the edit moves every mode alike).
+    let owned = if edits.is_empty() { None } else { Some(case.only_mode(index)?.edited(edits).ok()?) };
+    let (edited, index) = owned.as_ref().map_or((case, index), |one| (one, 0));
     let mode = edited.modes().get(index)?.mode();
     let mut ws = seal_linear::MultiWorkspace::new();
     let s = edited.seal().summary_in(&mut ws, mode, barotropy, edited.options()).ok()?;
@@ -261,4 +262,51 @@ pub(super) fn sensitivity(u: &crate::uncertainty::Uncertainty) -> Option<Lever> 
             u.sensitivity_mode.0
         ),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Measure, measure_at};
+    use crate::case::{Case, Edit};
+
+    /// A lever edits the case with its mode alone: the measure is the one
+    /// of that mode in the whole case edited, bit for bit, on every
+    /// example (straight, stepped, from the drawing, FE shapes, cells).
+    #[test]
+    fn a_lever_measures_its_mode_as_the_whole_edited_case_does() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+        let mut paths: Vec<_> = ["", "engine"]
+            .iter()
+            .flat_map(|d| std::fs::read_dir(dir.join(d)).unwrap())
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+            .collect();
+        paths.sort();
+        let mut compared = 0;
+        for path in &paths {
+            let case = Case::load(Some(path)).unwrap();
+            let centre = case.modes()[0].given_torsion_centre();
+            let mut edit_sets = vec![vec![Edit::GapFactor(1.01)]];
+            edit_sets.extend(centre.map(|r| vec![Edit::TorsionCentre(r + 1e-4)]));
+            for index in 0..case.modes().len().min(6) {
+                for edits in &edit_sets {
+                    let whole = case.edited(edits).ok().and_then(|e| {
+                        let m = e.modes()[index].mode();
+                        let mut ws = seal_linear::MultiWorkspace::new();
+                        let s = e.seal().summary_in(&mut ws, m, case.barotropy(), e.options()).ok()?;
+                        Some(s.work_per_cycle / (m.amplitude() * m.amplitude()))
+                    });
+                    let one = measure_at(&case, case.barotropy(), index, edits, Measure::WorkPerAmplitudeSquared);
+                    assert_eq!(
+                        one.map(f64::to_bits),
+                        whole.map(f64::to_bits),
+                        "{} mode {index} {edits:?}",
+                        path.display()
+                    );
+                    compared += usize::from(one.is_some());
+                }
+            }
+        }
+        assert!(compared > 50, "{compared}");
+    }
 }
