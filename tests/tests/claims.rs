@@ -247,7 +247,6 @@ const CLAIMS: &[(&str, &str, &str, &str)] = &[
         "eq35_against_the_zero_nd_limit",
     ),
     ("README.md", "within 2× of the map kernel per point", "crates/seal-flutter-py/bench/bench_point.py", "measured"),
-    ("README.md", "≤ 0.06 s, within 1.5× of the summary solve per mode", "benches/end_to_end.sh", "measured"),
     (
         "README.md",
         "within 3× of the outer-grid path per point",
