@@ -201,9 +201,9 @@ const SCALARS_CHUNK: usize = 2048;
 /// [`SCALARS_CHUNK`] modes each) on the rayon pool, a workspace reused
 /// within each of the pool's jobs, each chunk's modes in turn
 /// ([`seal_linear::Labyrinth::scalars_each`]: a run of modes of one
-/// frequency and shape forms their Ω_k and forcing once); each mode's numbers are the same
-/// whichever thread solves it. Returned chunk by chunk in the case's
-/// order.
+/// frequency and shape forms their Ω_k and forcing once); each mode's
+/// numbers are the same whichever thread solves it. Returned chunk by
+/// chunk in the case's order.
 ///
 /// # Errors
 /// The one-line [`UserError`] of the first mode, in the case's order,

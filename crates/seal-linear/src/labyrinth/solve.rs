@@ -237,7 +237,7 @@ impl Labyrinth {
     /// frequency alone (each cavity's Ω_k, Eq. 14) or on the shape alone
     /// (the forcing ã_j and F_v,k) formed once for a run of modes that
     /// share it, as an ND list of one frequency and one torsion centre
-    /// does: a fifth of the solve of a ten-cavity mode.
+    /// does: an eighth of a ten-cavity mode's instructions.
     pub fn scalars_each<'a>(
         &'a self,
         ws: &'a mut MultiWorkspace,
