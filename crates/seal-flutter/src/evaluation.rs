@@ -59,7 +59,7 @@ impl ModeRow {
 
     /// The net damping ratio ζ + ζ_s, with the structure's own damping.
     pub fn net_damping_ratio(&self) -> Option<f64> {
-        Some(self.damping_ratio? + self.structural_damping?)
+        net_damping_ratio(self.damping_ratio, self.structural_damping)
     }
 
     /// The verdict with the structure's damping: stable when ζ + ζ_s > 0,
@@ -70,10 +70,16 @@ impl ModeRow {
     }
 }
 
+/// ζ + ζ_s of a mode of damping ratio `zeta` and structural damping
+/// `structural_damping`: as [`ModeRow::net_damping_ratio`].
+pub(crate) fn net_damping_ratio(zeta: Option<f64>, structural_damping: Option<f64>) -> Option<f64> {
+    Some(zeta? + structural_damping?)
+}
+
 /// The verdict with the structure's damping ζ_s of a mode of aerodynamic
 /// `verdict` and damping ratio `zeta`: as [`ModeRow::net_verdict`].
 pub(crate) fn net_verdict(verdict: Verdict, zeta: Option<f64>, structural_damping: Option<f64>) -> Option<Verdict> {
-    let net = zeta? + structural_damping?;
+    let net = net_damping_ratio(zeta, structural_damping)?;
     Some(if structural_damping == Some(0.0) || net == 0.0 {
         verdict
     } else if net > 0.0 {
@@ -81,6 +87,13 @@ pub(crate) fn net_verdict(verdict: Verdict, zeta: Option<f64>, structural_dampin
     } else {
         Verdict::Unstable
     })
+}
+
+/// The k a row reports (Eq. 37): the two-fin closed form's own group
+/// where the seal takes it (`groups`), `omega_over_st` (Ω/St of the first
+/// cavity, equal to it to rounding) otherwise.
+pub(crate) fn reported_k(groups: Option<&Groups>, omega_over_st: f64) -> f64 {
+    groups.map_or(omega_over_st, |g| g.k)
 }
 
 /// δ = 2πζ/√(1 − ζ²) for |ζ| < 1 (docs/theory.md §5).
@@ -146,7 +159,7 @@ pub(crate) fn evaluate_range(
                 frequency: m.frequency(),
                 st: r.st,
                 omega: r.omega[0],
-                k: r.groups.as_ref().map_or(r.k(), |g| g.k),
+                k: reported_k(r.groups.as_ref(), r.k()),
                 omega_cavities: r.omega,
                 groups: r.groups,
                 p_hat_c: r.p_hat_c,

@@ -233,7 +233,7 @@ impl CsvNumbers {
 
     /// The numbers of a mode solved without its per-cavity lists.
     fn of(s: &seal_linear::ModeScalars) -> Self {
-        let k = s.groups.as_ref().map_or(s.k(), |g| g.k);
+        let k = crate::evaluation::reported_k(s.groups.as_ref(), s.k());
         let eh = s.groups.and_then(|g| g.eh);
         Self::new(
             [s.st, Some(s.omega), Some(k), eh, s.p_hat_c, s.w_tilde, Some(s.work_per_cycle), s.damping_ratio],
@@ -312,8 +312,7 @@ impl CsvRows {
         self.text.extend_from_slice(n.verdict.name().as_bytes());
         self.text.push(b',');
         cell(self, zeta.and_then(log_decrement));
-        let net = zeta.zip(structural_damping).map(|(z, zs)| z + zs);
-        cell(self, net);
+        cell(self, crate::evaluation::net_damping_ratio(zeta, structural_damping));
         if let Some(v) = crate::evaluation::net_verdict(n.verdict, zeta, structural_damping) {
             self.text.extend_from_slice(v.name().as_bytes());
         }

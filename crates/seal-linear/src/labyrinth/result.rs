@@ -52,7 +52,7 @@ pub struct LabyrinthResult {
 impl LabyrinthResult {
     /// k = Ω/St of the first cavity (Eq. 37), 0 for ND = 0.
     pub fn k(&self) -> f64 {
-        self.st.map_or(0.0, |s| self.omega.first().copied().unwrap_or(0.0) / s)
+        k_of(self.st, self.omega.first().copied().unwrap_or(0.0))
     }
 
     /// The two-fin closed form's result in the labyrinth's terms, every
@@ -77,6 +77,12 @@ impl LabyrinthResult {
             damping_ratio: r.damping_ratio,
         }
     }
+}
+
+/// k = Ω/St (Eq. 37) of a mode's St and its first cavity's Ω, 0 for
+/// ND = 0 (no St): what [`LabyrinthResult::k`] and [`ModeScalars::k`] give.
+fn k_of(st: Option<f64>, omega: f64) -> f64 {
+    st.map_or(0.0, |s| omega / s)
 }
 
 /// One mode of a [`Labyrinth`](super::Labyrinth) without its per-cavity
@@ -112,7 +118,7 @@ impl ModeScalars {
     /// k = Ω/St of the first cavity (Eq. 37), 0 for ND = 0: as
     /// [`LabyrinthResult::k`].
     pub fn k(&self) -> f64 {
-        self.st.map_or(0.0, |s| self.omega / s)
+        k_of(self.st, self.omega)
     }
 
     /// The two-fin closed form's numbers, as [`LabyrinthResult`] takes them.
